@@ -19,12 +19,15 @@ function(shadebake_test name)
     SHADEBAKE_SHARED_DIR="${SHADEBAKE_SHARED_DIR}"
     SHADEBAKE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     SHADEBAKE_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  # Test names are prefixed with the executable's name, so two executables may reuse TEST names.
+  set(props TIMEOUT ${T_TIMEOUT} ENVIRONMENT "XDG_RUNTIME_DIR=${SHADEBAKE_TEST_RUNTIME_DIR}")
+  if(T_LABELS)
+    list(APPEND props LABELS "${T_LABELS}")
+  endif()
   gtest_discover_tests(${name}
+    TEST_PREFIX "${name}."
     DISCOVERY_MODE PRE_TEST
-    PROPERTIES
-      LABELS "${T_LABELS}"
-      TIMEOUT ${T_TIMEOUT}
-      ENVIRONMENT "XDG_RUNTIME_DIR=${SHADEBAKE_TEST_RUNTIME_DIR}")
+    PROPERTIES ${props})
 endfunction()
 
 foreach(sub aa shading shaders surface io sample bake lightfield svbrdf render app bench)
