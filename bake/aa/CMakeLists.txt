@@ -1,0 +1,14 @@
+# bake/aa: number types (Interval, Affine), rounding, approximations of non-affine functions.
+# std only. Contraction off (project_options) so each operation is rounded once.
+add_library(bake_aa STATIC
+  interval_elementary.cpp
+  affine.cpp
+  affine_elementary.cpp
+  provenance.cpp)
+target_include_directories(bake_aa PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_compile_features(bake_aa PUBLIC cxx_std_20)
+target_link_libraries(bake_aa PRIVATE project_options)
+# -ffp-contract=off must also hold in every includer's copy of the inline interval arithmetic.
+target_compile_options(bake_aa PUBLIC -ffp-contract=off -fno-fast-math)
+
+# add_subdirectory(tools)

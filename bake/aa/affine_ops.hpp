@@ -1,0 +1,56 @@
+#pragma once
+// Internal to bake/aa: the pieces every Affine operation is built from. Not for users.
+#include "aa/affine.hpp"
+
+namespace aa::detail {
+
+// Room for the terms of an intermediate result before condensation (two full forms and a new
+// symbol).
+inline constexpr int kScratchTerms = 2 * kMaxSymbols + 2;
+
+struct TermBuffer {
+  std::uint64_t ids[kScratchTerms];
+  double coefs[kScratchTerms];
+};
+
+struct AffineOps {
+  // The context of a binary operation; throws std::invalid_argument for two different ones.
+  static AffineContext* context_of(const Affine& x, const Affine& y);
+
+  // Where the terms of z are written: z's own storage when `needed` terms fit, else `scratch`.
+  static std::uint64_t* ids_target(Affine& z, TermBuffer& scratch, int needed) noexcept {
+    return needed <= kMaxSymbols ? z.ids_ : scratch.ids;
+  }
+  static double* coefs_target(Affine& z, TermBuffer& scratch, int needed) noexcept {
+    return needed <= kMaxSymbols ? z.coefs_ : scratch.coefs;
+  }
+
+  // Completes z from n terms in (ids, coefs) (z's own storage or a scratch buffer): condenses the
+  // smallest non-input terms into err if there are more than K (or than the capacity), sets
+  // err = err_sum.value(), and turns z into the entire form (Overflow) if anything is not finite.
+  static void finish(Affine& z, const std::uint64_t* ids, const double* coefs, int n, UpperSum& err_sum);
+
+  // alpha * x + mid(band) + rad(band) * e_new, where e_new is a new symbol with x's groups (and
+  // extra_mask) when x has a context, else part of err. This is how every univariate non-affine
+  // operation ends: f(t) lies in alpha * t + band for all t in the range of x.
+  static Affine apply_linear(const Affine& x, double alpha, const Interval& band, Flags flags,
+                             GroupMask extra_mask = 0);
+
+  // x * c with c a double, OR-ing extra flags.
+  static Affine scale(const Affine& x, double c, Flags extra);
+
+  // x / c with c a double.
+  static Affine divide(const Affine& x, double c);
+  static Affine add(const Affine& x, const Affine& y, bool subtract);
+  static Affine multiply(const Affine& x, const Affine& y);
+  static Affine join(const Affine& a, const Affine& b, GroupMask extra_mask);
+  static Affine make_entire(Flags f) noexcept;
+
+  // Raw access for the elementary functions.
+  static Affine& set_flags(Affine& z, Flags f) noexcept {
+    z.flags_ |= f;
+    return z;
+  }
+};
+
+}  // namespace aa::detail

@@ -1,0 +1,265 @@
+// Unit tests of the number types: construction, exact cases, flags, budget, provenance.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include <boost/multiprecision/mpfr.hpp>
+
+#include "aa/aa.hpp"
+
+namespace {
+
+using aa::Affine;
+using aa::AffineContext;
+using aa::Bool3;
+using aa::Flag;
+using aa::Group;
+using aa::Interval;
+
+TEST(Rounding, NextUpDown) {
+  EXPECT_EQ(aa::next_up(1.0), std::nextafter(1.0, 2.0));
+  EXPECT_EQ(aa::next_down(1.0), std::nextafter(1.0, 0.0));
+  EXPECT_EQ(aa::next_up(-1.0), std::nextafter(-1.0, 0.0));
+  EXPECT_EQ(aa::next_up(0.0), std::numeric_limits<double>::denorm_min());
+  EXPECT_EQ(aa::next_up(-0.0), std::numeric_limits<double>::denorm_min());
+  EXPECT_EQ(aa::next_down(0.0), -std::numeric_limits<double>::denorm_min());
+  EXPECT_EQ(aa::next_up(aa::kInf), aa::kInf);
+  EXPECT_EQ(aa::next_down(aa::kInf), aa::kMaxDouble);
+  EXPECT_EQ(aa::next_up(-aa::kInf), -aa::kMaxDouble);
+  EXPECT_EQ(aa::next_up(-std::numeric_limits<double>::denorm_min()), 0.0);
+  EXPECT_TRUE(std::isnan(aa::next_up(std::nan(""))));
+}
+
+TEST(Rounding, DirectedSumsAreTight) {
+  EXPECT_EQ(aa::add_down(1.0, 2.0), 3.0);
+  EXPECT_EQ(aa::add_up(1.0, 2.0), 3.0);
+  // 1 + 2^-60 is not representable: the bounds bracket it by one ulp.
+  EXPECT_EQ(aa::add_down(1.0, 0x1p-60), 1.0);
+  EXPECT_EQ(aa::add_up(1.0, 0x1p-60), aa::next_up(1.0));
+  EXPECT_EQ(aa::add_down(aa::kMaxDouble, aa::kMaxDouble), aa::kMaxDouble);
+  EXPECT_EQ(aa::add_up(aa::kMaxDouble, aa::kMaxDouble), aa::kInf);
+}
+
+TEST(Interval, BasicArithmetic) {
+  const Interval a(1.0, 2.0), b(-3.0, 4.0);
+  const Interval s = a + b;
+  EXPECT_EQ(s.lo(), -2.0);
+  EXPECT_EQ(s.hi(), 6.0);
+  const Interval p = a * b;
+  EXPECT_LE(p.lo(), -6.0);
+  EXPECT_GE(p.hi(), 8.0);
+  EXPECT_LT(p.hi(), 8.000001);
+  const Interval q = a / Interval(2.0, 4.0);
+  EXPECT_LE(q.lo(), 0.25);
+  EXPECT_GE(q.hi(), 1.0);
+  EXPECT_TRUE((Interval(0.0, 0.0) * Interval::entire()).contains(0.0));
+  EXPECT_EQ((Interval(0.0, 0.0) * Interval::entire()).hi(), 0.0);
+}
+
+TEST(Interval, DegenerateInputsGiveFlagsNotNaN) {
+  const Interval d = Interval(1.0, 2.0) / Interval(-1.0, 1.0);
+  EXPECT_TRUE(d.is_entire());
+  EXPECT_TRUE(d.flags().has(Flag::DivisionByZero));
+  const Interval s = sqrt(Interval(-1.0, 4.0));
+  EXPECT_TRUE(s.flags().has(Flag::DomainClipped));
+  EXPECT_EQ(s.lo(), 0.0);
+  EXPECT_GE(s.hi(), 2.0);
+  const Interval l = log(Interval(-1.0, 1.0));
+  EXPECT_TRUE(l.flags().has(Flag::DomainClipped));
+  EXPECT_EQ(l.lo(), -aa::kInf);
+  const Interval n(std::nan(""));
+  EXPECT_TRUE(n.is_entire());
+  EXPECT_TRUE(n.flags().has(Flag::NonFiniteInput));
+  const Interval o = exp(Interval(1.0, 1000.0));
+  EXPECT_TRUE(o.flags().has(Flag::Overflow));
+  EXPECT_EQ(o.hi(), aa::kInf);
+  // flags travel
+  EXPECT_TRUE((d + Interval(1.0)).flags().has(Flag::DivisionByZero));
+}
+
+TEST(Interval, Comparisons) {
+  EXPECT_TRUE((Interval(1.0, 2.0) < Interval(3.0, 4.0)).is_true());
+  EXPECT_TRUE((Interval(3.0, 4.0) < Interval(1.0, 3.0)).is_false());
+  EXPECT_TRUE((Interval(1.0, 3.0) < Interval(2.0, 4.0)).is_unknown());
+  EXPECT_TRUE((Interval(1.0, 2.0) <= 2.0).is_true());
+  EXPECT_TRUE((Interval(1.0, 2.0) < 2.0).is_unknown());
+  const Interval j = select(Interval(0.0, 1.0) < 0.5, Interval(1.0), Interval(3.0));
+  EXPECT_EQ(j.lo(), 1.0);
+  EXPECT_EQ(j.hi(), 3.0);
+  EXPECT_TRUE(j.flags().has(Flag::Discontinuity));
+}
+
+TEST(Interval, TrigonometryFindsExtrema) {
+  const Interval s = sin(Interval(0.0, 3.5));
+  EXPECT_EQ(s.hi(), 1.0);
+  EXPECT_LT(s.lo(), std::sin(3.5));
+  EXPECT_GT(s.lo(), std::sin(3.5) - 1e-15);
+  const Interval c = cos(Interval(1.0, 4.0));
+  EXPECT_EQ(c.lo(), -1.0);
+  EXPECT_GT(c.hi(), std::cos(1.0) - 1e-15);
+  EXPECT_LT(c.hi(), std::cos(1.0) + 1e-15);
+  EXPECT_TRUE(tan(Interval(1.0, 2.0)).is_entire());
+  EXPECT_TRUE(tan(Interval(1.0, 2.0)).flags().has(Flag::DivisionByZero));
+}
+
+TEST(Affine, InputsAndCoefficients) {
+  AffineContext ctx(8);
+  const Affine u = ctx.input(0.5, 0.5, Group::Surface);
+  const Affine v = ctx.input(Interval(2.0, 3.0), Group::Light);
+  EXPECT_EQ(u.size(), 1);
+  EXPECT_TRUE(u.id(0).is_input());
+  EXPECT_EQ(u.id(0).mask(), aa::mask_of(Group::Surface));
+  EXPECT_EQ(u.coefficient(u.id(0)), 0.5);
+  const Affine w = 3.0 * u - 2.0 * v + 1.0;
+  EXPECT_EQ(w.coefficient(u.id(0)), 1.5);
+  EXPECT_EQ(w.coefficient(v.id(0)), -1.0);
+  EXPECT_EQ(w.context(), &ctx);
+  const Interval r = u.range();
+  EXPECT_EQ(r.lo(), 0.0);
+  EXPECT_EQ(r.hi(), 1.0);
+}
+
+TEST(Affine, CorrelationsCancel) {
+  AffineContext ctx(16);
+  const Affine x = ctx.input(0.5, 0.5, Group::Surface);
+  const Affine zero = x - x;
+  EXPECT_EQ(zero.range().lo(), 0.0);
+  EXPECT_EQ(zero.range().hi(), 0.0);
+  const Interval r = (x * (1.0 - x)).range();
+  EXPECT_LE(r.lo(), 0.0);
+  EXPECT_GE(r.hi(), 0.25);
+  EXPECT_LT(r.hi(), 0.25 + 1e-12);  // x (1 - x) over [0, 1]: the improved product is exact here
+  EXPECT_GT(r.lo(), -1e-12);
+}
+
+TEST(Affine, DegenerateInputs) {
+  AffineContext ctx(8);
+  const Affine x = ctx.input(0.0, 1.0, Group::Surface);
+  const Affine d = 1.0 / x;
+  EXPECT_TRUE(d.is_entire());
+  EXPECT_TRUE(d.flags().has(Flag::DivisionByZero));
+  EXPECT_TRUE(d.range().is_entire());
+  EXPECT_TRUE(sqrt(x).flags().has(Flag::DomainClipped));
+  EXPECT_TRUE(log(x).is_entire());
+  EXPECT_TRUE(exp(x * 1000.0).flags().has(Flag::Overflow));
+  const Affine n(std::nan(""));
+  EXPECT_TRUE(n.is_entire());
+  EXPECT_TRUE(n.flags().has(Flag::NonFiniteInput));
+  EXPECT_TRUE((n + x).is_entire());
+  EXPECT_TRUE(ctx.input(std::nan(""), 1.0, Group::View).flags().has(Flag::NonFiniteInput));
+}
+
+TEST(Affine, BudgetCondensesSmallestDerivedSymbols) {
+  AffineContext ctx(4);
+  const Affine u = ctx.input(0.5, 0.5, Group::Surface);
+  const Affine v = ctx.input(0.5, 0.25, Group::View);
+  Affine acc = u;
+  for (int i = 0; i < 20; ++i) {
+    // each round adds two derived symbols (sin, and the product): beyond K = 4 they condense
+    acc = 0.5 * acc + 0.01 * sin(u * (i + 1.0)) * v + 0.1 * v;
+    ASSERT_LE(acc.size(), 4);
+  }
+  // The two inputs are never condensed.
+  EXPECT_NE(acc.coefficient(u.id(0)), 0.0);
+  EXPECT_NE(acc.coefficient(v.id(0)), 0.0);
+  EXPECT_GT(acc.error(), 0.0);
+  EXPECT_THROW(ctx.set_max_symbols(1), std::invalid_argument);
+  ctx.input(0.0, 1.0, Group::Light);
+  ctx.input(0.0, 1.0, Group::Light);
+  EXPECT_THROW(ctx.input(0.0, 1.0, Group::Light), std::length_error);
+}
+
+TEST(Affine, ContextsMustNotMix) {
+  AffineContext a, b;
+  const Affine x = a.input(0.0, 1.0, Group::Surface);
+  const Affine y = b.input(0.0, 1.0, Group::Surface);
+  EXPECT_THROW(x + y, std::invalid_argument);
+  EXPECT_NO_THROW(x + Affine(2.0));
+}
+
+TEST(Affine, ProvenanceAttributesWidth) {
+  AffineContext ctx(16);
+  const Affine u = ctx.input(0.5, 0.5, Group::Surface);
+  const Affine l = ctx.input(0.0, 0.1, Group::Light);
+  const Affine f = 2.0 * u + l;
+  const aa::GroupWidths w = width_by_group(f);
+  EXPECT_DOUBLE_EQ(w[Group::Surface], 2.0);
+  EXPECT_DOUBLE_EQ(w[Group::Light], 0.2);
+  EXPECT_EQ(w[Group::View], 0.0);
+  const Affine g = sin(u) * exp(l);  // derived symbols carry Surface|Light
+  const aa::GroupWidths wg = width_by_group(g);
+  EXPECT_GT(wg[Group::Surface], 0.0);
+  EXPECT_GT(wg[Group::Light], 0.0);
+  EXPECT_EQ(wg[Group::View], 0.0);
+  EXPECT_NEAR(wg.total(), g.range().width(), 1e-12);
+  EXPECT_TRUE(depends_on(g, aa::mask_of(Group::Light)));
+  EXPECT_FALSE(depends_on(sin(u), aa::mask_of(Group::Light)));
+  // An unknown comparison carries its groups into select's join.
+  const Affine s = select(l < 0.0, Affine(1.0), Affine(2.0));
+  EXPECT_TRUE(depends_on(s, aa::mask_of(Group::Light)));
+  EXPECT_TRUE(s.flags().has(Flag::Discontinuity));
+}
+
+TEST(Affine, SelectJoinContainsBothSides) {
+  AffineContext ctx(16);
+  const Affine u = ctx.input(0.5, 0.5, Group::Surface);
+  const Affine a = 2.0 * u + 1.0, b = sin(u);
+  const Affine j = select(Bool3::unknown(), a, b);
+  for (double e = -1.0; e <= 1.0; e += 0.125) {
+    auto noise = [&](aa::SymbolId s) { return s == u.id(0) ? e : 0.0; };
+    const Interval jv = j.evaluate([&](aa::SymbolId s) { return s == u.id(0) ? e : 0.0; });
+    // the join's value set at this assignment (its own new symbol free) contains a(e) and b(e)
+    const double rest = jv.rad() + 2.0 * std::fabs(j.coef(j.size() - 1));
+    EXPECT_LE(std::fabs(a.evaluate(noise).mid() - jv.mid()), rest);
+    EXPECT_LE(std::fabs(std::sin(0.5 + 0.5 * e) - jv.mid()), rest);
+  }
+}
+
+TEST(PointTypes, SameDefinitions) {
+  EXPECT_EQ(aa::step(0.5, 0.25), 0.0);
+  EXPECT_EQ(aa::step(0.5, 0.5), 1.0);
+  EXPECT_EQ(aa::smoothstep(0.0, 1.0, 0.5), 0.5);
+  EXPECT_EQ(aa::smoothstep(1.0, 1.0, 1.0), 1.0);
+  EXPECT_EQ(aa::smoothstep(1.0, 1.0, 0.5), 0.0);
+  EXPECT_EQ(aa::clamp(2.0, 0.0, 1.0), 1.0);
+  EXPECT_EQ(aa::mix(1.0, 3.0, 0.5), 2.0);
+  EXPECT_EQ(aa::fract(-0.25), 0.75);
+  EXPECT_EQ(aa::mod(-0.5, 1.0), 0.5);
+  EXPECT_EQ(aa::select(true, 1.0, 2.0), 1.0);
+  EXPECT_EQ(aa::sqr(3.0), 9.0);
+  EXPECT_EQ(aa::recip(4.0), 0.25);
+  EXPECT_EQ(aa::lower(2.0), 2.0);
+  EXPECT_TRUE(aa::to_interval(0.1).contains(0.1));
+}
+
+using Mp = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<200>,
+                                         boost::multiprecision::et_off>;
+using MpEt = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<200>>;
+
+TEST(PointTypes, WorkWithMpfr) {
+  const Mp x("0.3");
+  EXPECT_EQ(aa::step(Mp(0.5), x), Mp(0));
+  EXPECT_EQ(aa::step(0.25, x), Mp(1));
+  const Mp s = aa::smoothstep(0.0, 1.0, x);
+  EXPECT_EQ(s, x * x * (3 - 2 * x));
+  EXPECT_EQ(aa::clamp(x, 0.5, 1.0), Mp(0.5));
+  EXPECT_EQ(aa::mix(Mp(1), Mp(3), x), (1 - x) * 1 + x * 3);
+  EXPECT_EQ(aa::fract(Mp("-0.25")), Mp("0.75"));
+  EXPECT_EQ(aa::mod(Mp("-0.5"), 1.0), Mp("0.5"));
+  EXPECT_EQ(aa::select(false, x, 2.0), Mp(2));
+  EXPECT_EQ(aa::min(x, 1.0), x);
+  EXPECT_EQ(aa::max(x, 1.0), Mp(1));
+  EXPECT_EQ(aa::sqr(x), x * x);
+  const Interval r = aa::to_interval(x);
+  EXPECT_LT(Mp(r.lo()), x);  // 0.3 is not a double: strictly inside
+  EXPECT_GT(Mp(r.hi()), x);
+  EXPECT_EQ(aa::next_up(r.lo()), r.hi());
+  // default (expression-template) numbers work when passed as named values
+  const MpEt y("0.75");
+  const MpEt t = aa::smoothstep(MpEt(0), MpEt(1), y);
+  EXPECT_EQ(t, y * y * (3 - 2 * y));
+  EXPECT_EQ(aa::step(0.5, y), MpEt(1));
+}
+
+}  // namespace
