@@ -32,6 +32,8 @@ Affine AffineContext::input(double centre, double radius, Group g) {
   Affine x;
   x.ctx_ = this;
   x.centre_ = centre;
+  x.blo_ = sub_down(centre, radius);
+  x.bhi_ = add_up(centre, radius);
   const SymbolId id = SymbolId::make(next_serial_++, true, mask_of(g));
   if (radius > 0.0) {
     x.ids_[0] = id.bits();
@@ -54,13 +56,15 @@ Affine AffineContext::input(const Interval& range, Group g) {
 }
 
 // ---- form basics -------------------------------------------------------------------------------
-Affine::Affine(double v) noexcept : centre_(v) {
+Affine::Affine(double v) noexcept : centre_(v), blo_(v), bhi_(v) {
   if (!std::isfinite(v)) *this = entire(Flag::NonFiniteInput);
 }
 
 void Affine::copy_from(const Affine& o) noexcept {
   centre_ = o.centre_;
   err_ = o.err_;
+  blo_ = o.blo_;
+  bhi_ = o.bhi_;
   ctx_ = o.ctx_;
   n_ = o.n_;
   err_mask_ = o.err_mask_;
@@ -77,6 +81,8 @@ Affine Affine::from_interval(const Interval& iv) noexcept {
   x.centre_ = iv.mid();
   x.err_ = iv.rad();
   x.flags_ = iv.flags();
+  x.blo_ = iv.lo();
+  x.bhi_ = iv.hi();
   return x;
 }
 
@@ -108,8 +114,15 @@ double Affine::radius() const noexcept {
 Interval Affine::range() const noexcept {
   if (is_entire()) return Interval::entire(flags_);
   const double r = radius();
-  if (r == 0.0) return Interval::raw(centre_, centre_, flags_);
-  return Interval::raw(sub_down(centre_, r), add_up(centre_, r), flags_);
+  double lo = centre_, hi = centre_;
+  if (r != 0.0) {
+    lo = sub_down(centre_, r);
+    hi = add_up(centre_, r);
+  }
+  // Both contain the true values, so they overlap; guard anyway.
+  const double blo = std::max(lo, blo_), bhi = std::min(hi, bhi_);
+  if (blo <= bhi) return Interval::raw(blo, bhi, flags_);
+  return Interval::raw(lo, hi, flags_);
 }
 
 // ---- shared machinery --------------------------------------------------------------------------
@@ -119,6 +132,8 @@ Affine AffineOps::make_entire(Flags f) noexcept {
   Affine z;
   z.err_ = kInf;
   z.flags_ = f;
+  z.blo_ = -kInf;
+  z.bhi_ = kInf;
   return z;
 }
 
@@ -192,6 +207,9 @@ Affine AffineOps::add(const Affine& x, const Affine& y, bool subtract) {
   const double sy = subtract ? -1.0 : 1.0;
   const double yc = sy * y.centre_;
   z.centre_ = x.centre_ + yc;
+  const Interval b = subtract ? x.bound() - y.bound() : x.bound() + y.bound();
+  z.blo_ = b.lo();
+  z.bhi_ = b.hi();
   UpperSum err;
   err.add_exact(x.err_);
   err.add_exact(y.err_);
@@ -250,6 +268,7 @@ Affine AffineOps::scale(const Affine& x, double c, Flags extra) {
   z.flags_ = x.flags_ | extra;
   z.err_mask_ = x.err_mask_;
   z.centre_ = x.centre_ * c;
+  set_bound(z, x.bound() * Interval(c));
   UpperSum err;
   const double ac = std::fabs(c);
   if (x.err_ != 0.0) err.add(x.err_ * ac, 1);
@@ -283,6 +302,7 @@ Affine AffineOps::divide(const Affine& x, double c) {
   z.flags_ = x.flags_;
   z.err_mask_ = x.err_mask_;
   z.centre_ = x.centre_ / c;
+  set_bound(z, x.bound() / Interval(c));
   UpperSum err;
   const double ac = std::fabs(c);
   if (x.err_ != 0.0) err.add(x.err_ / ac, 1);
@@ -360,6 +380,7 @@ Affine AffineOps::multiply(const Affine& x, const Affine& y) {
   }
   const double p0 = x0 * y0;
   z.centre_ = p0 + 0.5 * d;
+  set_bound(z, x.bound() * y.bound());
 
   UpperSum err;
   // anonymous cross terms
@@ -407,6 +428,7 @@ Affine AffineOps::join(const Affine& a, const Affine& b, GroupMask extra_mask) {
   z.ctx_ = context_of(a, b);
   z.flags_ = a.flags_ | b.flags_;
   z.centre_ = 0.5 * a.centre_ + 0.5 * b.centre_;
+  set_bound(z, hull(a.bound(), b.bound()));
   UpperSum ra, rb;
   ra.add_exact(a.err_);
   rb.add_exact(b.err_);
@@ -462,8 +484,8 @@ Affine AffineOps::join(const Affine& a, const Affine& b, GroupMask extra_mask) {
 }
 
 // alpha * x + beta + delta * e_new with beta = mid(band), delta = rad(band).
-Affine AffineOps::apply_linear(const Affine& x, double alpha, const Interval& band, Flags flags,
-                               GroupMask extra_mask) {
+Affine AffineOps::apply_linear(const Affine& x, double alpha, const Interval& band, const Interval& f_range,
+                               Flags flags, GroupMask extra_mask) {
   const Flags f = x.flags_ | flags | band.flags();
   if (x.is_entire()) return make_entire(f);
   if (!std::isfinite(alpha) || !band.is_bounded()) return make_entire(f | Flag::Overflow);
@@ -472,6 +494,7 @@ Affine AffineOps::apply_linear(const Affine& x, double alpha, const Interval& ba
   z.flags_ = f;
   const double beta = band.mid();
   const double delta = band.rad();
+  set_bound(z, f_range);
   UpperSum err;
   GroupMask mask = x.err_mask_ | extra_mask;
   TermBuffer scratch;

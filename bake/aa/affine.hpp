@@ -17,6 +17,13 @@
 // * Provenance: the id of a symbol carries its group mask (group.hpp). A derived symbol (the new
 //   symbol of a non-affine operation) carries the OR of the masks of the operands' terms and error
 //   terms; err carries the OR of the masks of what was folded into it (error_mask()).
+// * Range bound: every form also carries an interval known to contain its true values (bound():
+//   interval arithmetic on the operands' bounds, or the range of the function over the argument's
+//   range, e.g. [-1, 1] for sin, [0, inf) for sqr). range() is the intersection of the affine range
+//   with it, so a result is never looser than interval arithmetic on the same ranges at each step,
+//   and the next non-affine operation approximates its function over that tighter range. This is
+//   rigorous for the same reason as domain clipping: the approximation only has to hold at the
+//   true values, and they lie in the bound.
 #include <cstdint>
 #include <stdexcept>
 
@@ -109,8 +116,11 @@ class Affine {
 
   // Upper bound on sum |x_i| + err.
   double radius() const noexcept;
-  // Outward-rounded range [centre - radius, centre + radius] with the form's flags.
+  // The outward-rounded affine range [centre - radius, centre + radius], intersected with
+  // bound(), with the form's flags.
   Interval range() const noexcept;
+  // The interval bound carried along (see above).
+  Interval bound() const noexcept { return Interval::raw(blo_, bhi_, flags_); }
   // The form at a noise assignment: the centre plus sum coefficient * value(symbol), as an
   // interval that also includes +-err and the rounding of this sum. value(SymbolId) -> double in
   // [-1, 1]; symbols it does not know should get 0 (and are then covered only if err covers them).
@@ -133,6 +143,7 @@ class Affine {
 
   double centre_ = 0.0;
   double err_ = 0.0;
+  double blo_ = 0.0, bhi_ = 0.0;  // bound()
   AffineContext* ctx_ = nullptr;
   std::uint16_t n_ = 0;
   GroupMask err_mask_ = 0;

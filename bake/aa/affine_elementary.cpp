@@ -97,7 +97,7 @@ Interval pow_at(double t, double p) { return pow(Interval(t), p); }
 Affine power_positive(const Affine& x, double a, double b, double p, Flags f) {
   const Interval fa = pow_at(a, p), fb = pow_at(b, p);
   if (!fb.is_bounded() || !fa.is_bounded()) return Affine::entire(x.flags() | f | Flag::Overflow);
-  if (a == b) return AffineOps::apply_linear(x, 0.0, fa, f);
+  if (a == b) return AffineOps::apply_linear(x, 0.0, fa, fa, f);
   double alpha = (std::pow(b, p) - std::pow(a, p)) / (b - a);
   double t = std::pow(alpha / p, 1.0 / (p - 1.0));
   t = clamp_t(t, a, b);
@@ -115,7 +115,7 @@ Affine power_positive(const Affine& x, double a, double b, double p, Flags f) {
       band = checked(g_at(fb, alpha, b).lo(), g_at(fa, alpha, a).hi());
     }
   }
-  return AffineOps::apply_linear(x, alpha, band, f);
+  return AffineOps::apply_linear(x, alpha, band, p > 0.0 ? Interval::raw(fa.lo(), fb.hi()) : Interval::raw(fb.lo(), fa.hi()), f);
 }
 
 // Taylor band for the trigonometric-like functions, with the fallback to the interval result.
@@ -124,8 +124,8 @@ Affine taylor_or_interval(const Affine& x, double a, double b, const Interval& i
   const double alpha = dfm.mid();
   const Interval band = taylor_band(a, b, alpha, m, fm, dfm, d2f);
   if (!band.is_bounded() || !(form_width(a, b, alpha, band) <= iv.hi() - iv.lo()))
-    return AffineOps::apply_linear(x, 0.0, iv, f);
-  return AffineOps::apply_linear(x, alpha, band, f);
+    return AffineOps::apply_linear(x, 0.0, iv, iv, f);
+  return AffineOps::apply_linear(x, alpha, band, iv, f);
 }
 
 // max(0, t) on a range straddling 0: Chebyshev (secant) slope b / (b - a); g is convex and
@@ -134,7 +134,7 @@ Affine max0_straddling(const Affine& d, double a, double b) {
   const double alpha = b / (b - a);
   const Interval ga = g_at(Interval(0.0), alpha, a), gb = g_at(Interval(b), alpha, b);
   const Interval band = checked(std::min({0.0, ga.lo(), gb.lo()}), std::max({0.0, ga.hi(), gb.hi()}));
-  return AffineOps::apply_linear(d, alpha, band, {});
+  return AffineOps::apply_linear(d, alpha, band, Interval(0.0, b), {});
 }
 
 // The smoothstep polynomial S(t) = 0 (t <= 0), 3t^2 - 2t^3 (0 < t < 1), 1 (t >= 1) on a point.
@@ -155,7 +155,7 @@ Affine smooth_cubic(const Affine& w, Flags f) {
   if (b <= 0.0) return constant(0.0, w.flags() | f);
   if (a >= 1.0) return constant(1.0, w.flags() | f);
   const Interval iv = Interval::raw(cubic_at(a).lo(), cubic_at(b).hi());
-  if (a == b || !r.is_bounded()) return AffineOps::apply_linear(w, 0.0, iv, f);
+  if (a == b || !r.is_bounded()) return AffineOps::apply_linear(w, 0.0, iv, iv, f);
   const double m = midpoint(a, b);
   const Interval fm = cubic_at(m);
   Interval dfm(0.0);
@@ -198,7 +198,7 @@ Affine recip(const Affine& x) {
   const double a = r.lo(), b = r.hi();
   const Interval fa = Interval(1.0) / Interval(a), fb = Interval(1.0) / Interval(b);
   if (!fa.is_bounded()) return Affine::entire(x.flags() | Flag::Overflow);
-  if (a == b) return AffineOps::apply_linear(x, 0.0, fa, {});
+  if (a == b) return AffineOps::apply_linear(x, 0.0, fa, fa, {});
   double alpha = -(1.0 / a) * (1.0 / b);
   const double t = clamp_t(std::sqrt(a) * std::sqrt(b), a, b);
   const Interval ft = Interval(1.0) / Interval(t);
@@ -207,7 +207,7 @@ Affine recip(const Affine& x) {
     alpha = (-sqr(fb)).hi();
     band = checked(g_at(fb, alpha, b).lo(), g_at(fa, alpha, a).hi());
   }
-  return AffineOps::apply_linear(x, alpha, band, {});
+  return AffineOps::apply_linear(x, alpha, band, Interval::raw(fb.lo(), fa.hi()), {});
 }
 
 // t^2: convex, Chebyshev slope a + b, tangent point (a + b)/2; min-range when the form's range
@@ -217,7 +217,7 @@ Affine sqr(const Affine& x) {
   const Interval r = x.range();
   const double a = r.lo(), b = r.hi();
   const Interval fa = sqr(Interval(a)), fb = sqr(Interval(b));
-  if (a == b) return AffineOps::apply_linear(x, 0.0, fa, {});
+  if (a == b) return AffineOps::apply_linear(x, 0.0, fa, fa, {});
   double alpha = a + b;
   const double t = clamp_t(0.5 * alpha, a, b);
   Interval band = convex_band(a, b, alpha, fa, fb, t, sqr(Interval(t)), Interval(2.0) * Interval(t));
@@ -233,7 +233,7 @@ Affine sqr(const Affine& x) {
       band = sqr(r);
     }
   }
-  return AffineOps::apply_linear(x, alpha, band, {});
+  return AffineOps::apply_linear(x, alpha, band, sqr(r), {});
 }
 
 // sqrt: the argument is clipped to [0, inf) (DomainClipped; entirely below 0 gives 0). Concave:
@@ -252,13 +252,13 @@ Affine sqrt(const Affine& x) {
   }
   if (b == 0.0) return constant(0.0, x.flags() | f);
   const Interval fa = sqrt(Interval(a)), fb = sqrt(Interval(b));
-  if (a == b) return AffineOps::apply_linear(x, 0.0, fa, f);
+  if (a == b) return AffineOps::apply_linear(x, 0.0, fa, fa, f);
   const double alpha = 1.0 / (std::sqrt(a) + std::sqrt(b));
   double t = clamp_t(0.25 / (alpha * alpha), a, b);
   if (!(t > 0.0)) t = midpoint(a, b);
   const Interval ft = sqrt(Interval(t));
   const Interval band = concave_band(a, b, alpha, fa, fb, t, ft, Interval(0.5) / ft);
-  return AffineOps::apply_linear(x, alpha, band, f);
+  return AffineOps::apply_linear(x, alpha, band, Interval::raw(fa.lo(), fb.hi()), f);
 }
 
 // Integer powers. n = 0 gives 1 (also for 0^0), 1 gives x, 2 sqr, -1 recip. On one side of 0 it is
@@ -289,14 +289,14 @@ Affine pow(const Affine& x, int n) {
   if (even) {
     const double t = clamp_t(alpha < 0.0 ? -root : root, a, b);
     Interval band = convex_band(a, b, alpha, fa, fb, t, pow_at(t, p), df(t));
-    if (form_lower(a, b, alpha, band) < 0.0) return AffineOps::apply_linear(x, 0.0, pow(r, n), {});
-    return AffineOps::apply_linear(x, alpha, band, {});
+    if (form_lower(a, b, alpha, band) < 0.0) return AffineOps::apply_linear(x, 0.0, pow(r, n), pow(r, n), {});
+    return AffineOps::apply_linear(x, alpha, band, pow(r, n), {});
   }
   const Interval zero(0.0);
   const double t1 = clamp_t(-root, a, 0.0), t2 = clamp_t(root, 0.0, b);
   const Interval left = concave_band(a, 0.0, alpha, fa, zero, t1, pow_at(t1, p), df(t1));
   const Interval right = convex_band(0.0, b, alpha, zero, fb, t2, pow_at(t2, p), df(t2));
-  return AffineOps::apply_linear(x, alpha, hull(left, right), {});
+  return AffineOps::apply_linear(x, alpha, hull(left, right), Interval::raw(fa.lo(), fb.hi()), {});
 }
 
 // Real exponents: integral p is pow(x, int). Otherwise the domain is t >= 0 (t > 0 for p < 0): the
@@ -333,7 +333,7 @@ Affine exp(const Affine& x) {
   const double a = r.lo(), b = r.hi();
   const Interval fa = exp(Interval(a)), fb = exp(Interval(b));
   if (!fb.is_bounded()) return Affine::entire(x.flags() | Flag::Overflow);
-  if (a == b) return AffineOps::apply_linear(x, 0.0, fa, {});
+  if (a == b) return AffineOps::apply_linear(x, 0.0, fa, fa, {});
   double alpha = (std::exp(b) - std::exp(a)) / (b - a);
   const double t = clamp_t(std::log(alpha), a, b);
   const Interval ft = exp(Interval(t));
@@ -342,7 +342,7 @@ Affine exp(const Affine& x) {
     alpha = fa.lo();
     band = checked(g_at(fa, alpha, a).lo(), g_at(fb, alpha, b).hi());
   }
-  return AffineOps::apply_linear(x, alpha, band, {});
+  return AffineOps::apply_linear(x, alpha, band, Interval::raw(fa.lo(), fb.hi()), {});
 }
 
 // log: concave on (0, inf); Chebyshev slope (log b - log a)/(b - a), tangent point 1/alpha,
@@ -358,11 +358,11 @@ Affine log(const Affine& x) {
     return Affine::entire(x.flags() | f);
   }
   const Interval fa = log(Interval(a)), fb = log(Interval(b));
-  if (a == b) return AffineOps::apply_linear(x, 0.0, fa, {});
+  if (a == b) return AffineOps::apply_linear(x, 0.0, fa, fa, {});
   const double alpha = (std::log(b) - std::log(a)) / (b - a);
   const double t = clamp_t(1.0 / alpha, a, b);
   const Interval band = concave_band(a, b, alpha, fa, fb, t, log(Interval(t)), Interval(1.0) / Interval(t));
-  return AffineOps::apply_linear(x, alpha, band, {});
+  return AffineOps::apply_linear(x, alpha, band, Interval::raw(fa.lo(), fb.hi()), {});
 }
 
 // ---- trigonometric -----------------------------------------------------------------------------
@@ -371,11 +371,11 @@ Affine log(const Affine& x) {
 // [-1, 1] or close to it there.
 namespace {
 Affine trig(const Affine& x, bool is_cos) {
-  if (x.is_entire()) return AffineOps::apply_linear(Affine(0.0), 0.0, Interval(-1.0, 1.0), x.flags());
+  if (x.is_entire()) return AffineOps::apply_linear(Affine(0.0), 0.0, Interval(-1.0, 1.0), Interval(-1.0, 1.0), x.flags());
   const Interval r = x.range();
   const Interval iv = is_cos ? cos(r) : sin(r);
   const double a = r.lo(), b = r.hi();
-  if (a == b || !(b - a < 3.0)) return AffineOps::apply_linear(x, 0.0, iv, {});
+  if (a == b || !(b - a < 3.0)) return AffineOps::apply_linear(x, 0.0, iv, iv, {});
   const double m = midpoint(a, b);
   double s, c;
   ::sincos(m, &s, &c);
@@ -396,7 +396,7 @@ Affine tan(const Affine& x) {
   const Interval iv = tan(r);
   if (iv.is_entire()) return Affine::entire(x.flags() | iv.flags());
   const double a = r.lo(), b = r.hi();
-  if (a == b) return AffineOps::apply_linear(x, 0.0, iv, {});
+  if (a == b) return AffineOps::apply_linear(x, 0.0, iv, iv, {});
   const double m = midpoint(a, b);
   const Interval fm = libm_point(std::tan(m));
   const Interval dfm = Interval(1.0) + sqr(fm);
@@ -411,11 +411,11 @@ Affine tan(const Affine& x) {
 // atan: slope f'(m) = 1/(1 + m^2); Taylor band with f''(t) = -2t/(1 + t^2)^2, whose range over
 // [a, b] is the hull of its values at a, b and, inside, its extremes -+3 sqrt(3)/8 at +-1/sqrt(3).
 Affine atan(const Affine& x) {
-  if (x.is_entire()) return AffineOps::apply_linear(Affine(0.0), 0.0, Interval(-kHalfPiUp, kHalfPiUp), x.flags());
+  if (x.is_entire()) return AffineOps::apply_linear(Affine(0.0), 0.0, Interval(-kHalfPiUp, kHalfPiUp), Interval(-kHalfPiUp, kHalfPiUp), x.flags());
   const Interval r = x.range();
   const Interval iv = atan(r);
   const double a = r.lo(), b = r.hi();
-  if (a == b) return AffineOps::apply_linear(x, 0.0, iv, {});
+  if (a == b) return AffineOps::apply_linear(x, 0.0, iv, iv, {});
   const double m = midpoint(a, b);
   const Interval mm(m);
   const Interval fm = atan(mm);
@@ -442,14 +442,18 @@ Affine atan2(const Affine& y, const Affine& x) {
   const Interval ry = y.range(), rx = x.range();
   const double ymin = ry.contains_zero() ? 0.0 : std::min(std::fabs(ry.lo()), std::fabs(ry.hi()));
   const bool use_x = rx.lo() > 0.0 && rx.lo() >= ymin;
-  if (use_x || (rx.lo() > 0.0 && ymin == 0.0)) return atan(y / x);
+  const Interval iv = atan2(ry, rx);
+  if (use_x || (rx.lo() > 0.0 && ymin == 0.0)) {
+    Affine z = atan(y / x);
+    return AffineOps::restrict(z, iv);
+  }
   if (ry.lo() > 0.0 || ry.hi() < 0.0) {
     const Affine half_pi = Affine::from_interval(Interval(kHalfPi, kHalfPiUp));
     const Affine t = atan(x / y);
-    return ry.lo() > 0.0 ? half_pi - t : -half_pi - t;
+    Affine z = ry.lo() > 0.0 ? half_pi - t : -half_pi - t;
+    return AffineOps::restrict(z, iv);
   }
-  const Interval iv = atan2(ry, rx);
-  return AffineOps::apply_linear(base_of(y, x), 0.0, iv, f, x.mask() | y.mask());
+  return AffineOps::apply_linear(base_of(y, x), 0.0, iv, iv, f, x.mask() | y.mask());
 }
 
 // ---- piecewise linear --------------------------------------------------------------------------
@@ -465,7 +469,7 @@ Affine abs(const Affine& x) {
   const double alpha = (a + b) / (b - a);
   const Interval ga = g_at(Interval(-a), alpha, a), gb = g_at(Interval(b), alpha, b);
   const Interval band = checked(std::min({0.0, ga.lo(), gb.lo()}), std::max({0.0, ga.hi(), gb.hi()}));
-  return AffineOps::apply_linear(x, alpha, band, {});
+  return AffineOps::apply_linear(x, alpha, band, Interval(0.0, std::max(-a, b)), {});
 }
 
 // max(x, y) = y + max(0, x - y) and min(x, y) = x - max(0, x - y): exact (x or y) when the sign of
@@ -476,7 +480,8 @@ Affine max(const Affine& x, const Affine& y) {
   const Interval r = d.range();
   if (r.lo() >= 0.0) { Affine z = x; z.add_flags(y.flags()); return z; }
   if (r.hi() <= 0.0) { Affine z = y; z.add_flags(x.flags()); return z; }
-  return y + max0_straddling(d, r.lo(), r.hi());
+  Affine z = y + max0_straddling(d, r.lo(), r.hi());
+  return AffineOps::restrict(z, max(x.range(), y.range()));
 }
 
 Affine min(const Affine& x, const Affine& y) {
@@ -485,13 +490,20 @@ Affine min(const Affine& x, const Affine& y) {
   const Interval r = d.range();
   if (r.lo() >= 0.0) { Affine z = y; z.add_flags(x.flags()); return z; }
   if (r.hi() <= 0.0) { Affine z = x; z.add_flags(y.flags()); return z; }
-  return x - max0_straddling(d, r.lo(), r.hi());
+  Affine z = x - max0_straddling(d, r.lo(), r.hi());
+  return AffineOps::restrict(z, min(x.range(), y.range()));
 }
 
-Affine clamp(const Affine& x, const Affine& lo, const Affine& hi) { return min(max(x, lo), hi); }
+Affine clamp(const Affine& x, const Affine& lo, const Affine& hi) {
+  Affine z = min(max(x, lo), hi);
+  return AffineOps::restrict(z, clamp(x.range(), lo.range(), hi.range()));
+}
 
 // a + t (b - a): the same function as (1 - t) a + t b with one product instead of two.
-Affine mix(const Affine& a, const Affine& b, const Affine& t) { return a + t * (b - a); }
+Affine mix(const Affine& a, const Affine& b, const Affine& t) {
+  Affine z = a + t * (b - a);
+  return AffineOps::restrict(z, mix(a.range(), b.range(), t.range()));
+}
 
 // ---- discontinuous -----------------------------------------------------------------------------
 // floor: exact (a constant) inside one unit cell. Crossing one integer k + 1: the join of the
@@ -502,20 +514,26 @@ Affine floor(const Affine& x) {
   const Interval r = x.range();
   const double ka = std::floor(r.lo()), kb = std::floor(r.hi());
   if (ka == kb) return constant(ka, x.flags());
-  if (kb - ka == 1.0) return AffineOps::apply_linear(x, 0.0, Interval(ka, kb), Flag::Discontinuity);
-  return AffineOps::apply_linear(x, 1.0, Interval(-1.0, 0.0), Flag::Discontinuity);
+  if (kb - ka == 1.0) return AffineOps::apply_linear(x, 0.0, Interval(ka, kb), Interval(ka, kb), Flag::Discontinuity);
+  return AffineOps::apply_linear(x, 1.0, Interval(-1.0, 0.0), Interval(ka, kb), Flag::Discontinuity);
 }
 
-Affine ceil(const Affine& x) { return -floor(-x); }
+Affine ceil(const Affine& x) {
+  Affine z = -floor(-x);
+  return AffineOps::restrict(z, ceil(x.range()));
+}
 
 // fract = x - floor(x): exactly x - k inside one unit cell k; otherwise the join [0, 1] on a new
 // symbol (Discontinuity).
 Affine fract(const Affine& x) {
-  if (x.is_entire()) return AffineOps::apply_linear(Affine(0.0), 0.0, Interval(0.0, 1.0), x.flags());
+  if (x.is_entire()) return AffineOps::apply_linear(Affine(0.0), 0.0, Interval(0.0, 1.0), Interval(0.0, 1.0), x.flags());
   const Interval r = x.range();
   const double k = std::floor(r.lo());
-  if (std::floor(r.hi()) == k) return x - k;
-  return AffineOps::apply_linear(x, 0.0, Interval(0.0, 1.0), Flag::Discontinuity);
+  if (std::floor(r.hi()) == k) {
+    Affine z = x - k;
+    return AffineOps::restrict(z, Interval(0.0, 1.0));
+  }
+  return AffineOps::apply_linear(x, 0.0, Interval(0.0, 1.0), Interval(0.0, 1.0), Flag::Discontinuity);
 }
 
 // mod(a, b) = a - b floor(a/b). A divisor range containing 0 gives the whole line (DivisionByZero).
@@ -532,10 +550,10 @@ Affine mod(const Affine& a, const Affine& b) {
   if (rq.is_bounded() && std::floor(rq.hi()) == k) {
     Affine z = a - b * k;
     z.add_flags(f);
-    return z;
+    return AffineOps::restrict(z, mod(a.range(), b.range()));
   }
   const Interval range = rb.lo() > 0.0 ? Interval(0.0, rb.hi()) : Interval(rb.lo(), 0.0);
-  return AffineOps::apply_linear(base_of(a, b), 0.0, range, f | Flag::Discontinuity, a.mask() | b.mask());
+  return AffineOps::apply_linear(base_of(a, b), 0.0, range, range, f | Flag::Discontinuity, a.mask() | b.mask());
 }
 
 // step(edge, x) = 0 where x < edge, 1 elsewhere; unknown: [0, 1] on a new symbol with the groups
@@ -545,7 +563,7 @@ Affine step(const Affine& edge, const Affine& x) {
   const Bool3 below = x < edge;
   if (below.is_true()) return constant(0.0, f);
   if (below.is_false()) return constant(1.0, f);
-  return AffineOps::apply_linear(base_of(x, edge), 0.0, Interval(0.0, 1.0), f | Flag::Discontinuity,
+  return AffineOps::apply_linear(base_of(x, edge), 0.0, Interval(0.0, 1.0), Interval(0.0, 1.0), f | Flag::Discontinuity,
                                  below.mask() | x.mask() | edge.mask());
 }
 
@@ -554,17 +572,19 @@ Affine step(const Affine& edge, const Affine& x) {
 // e1 <= e0 is the step at e0. Otherwise the interval smoothstep on a new symbol.
 Affine smoothstep(const Affine& e0, const Affine& e1, const Affine& x) {
   const Flags f = e0.flags() | e1.flags() | x.flags();
-  if (e0.is_entire() || e1.is_entire() || x.is_entire()) return AffineOps::apply_linear(Affine(0.0), 0.0, Interval(0.0, 1.0), f);
+  if (e0.is_entire() || e1.is_entire() || x.is_entire()) return AffineOps::apply_linear(Affine(0.0), 0.0, Interval(0.0, 1.0), Interval(0.0, 1.0), f);
   const Affine den = e1 - e0;
   const Interval rden = den.range();
   if (rden.lo() > 0.0) {
     Affine w = (x - e0) / den;
-    return smooth_cubic(w, f);
+    AffineOps::restrict(w, (x.range() - e0.range()) / rden);
+    Affine z = smooth_cubic(w, f);
+    return AffineOps::restrict(z, smoothstep(e0.range(), e1.range(), x.range()));
   }
   if (e0.is_exact_constant() && e1.is_exact_constant()) return step(e0, x);
   const Interval iv = smoothstep(e0.range(), e1.range(), x.range());
   const Affine& base = x.context() ? x : base_of(e0, e1);
-  return AffineOps::apply_linear(base, 0.0, iv, f, e0.mask() | e1.mask() | x.mask());
+  return AffineOps::apply_linear(base, 0.0, iv, iv, f, e0.mask() | e1.mask() | x.mask());
 }
 
 // ---- comparisons and select --------------------------------------------------------------------

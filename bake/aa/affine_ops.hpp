@@ -33,8 +33,9 @@ struct AffineOps {
   // alpha * x + mid(band) + rad(band) * e_new, where e_new is a new symbol with x's groups (and
   // extra_mask) when x has a context, else part of err. This is how every univariate non-affine
   // operation ends: f(t) lies in alpha * t + band for all t in the range of x.
-  static Affine apply_linear(const Affine& x, double alpha, const Interval& band, Flags flags,
-                             GroupMask extra_mask = 0);
+  // f_range: an interval containing f over the range of x (the result's bound).
+  static Affine apply_linear(const Affine& x, double alpha, const Interval& band, const Interval& f_range,
+                             Flags flags, GroupMask extra_mask = 0);
 
   // x * c with c a double, OR-ing extra flags.
   static Affine scale(const Affine& x, double c, Flags extra);
@@ -45,6 +46,21 @@ struct AffineOps {
   static Affine multiply(const Affine& x, const Affine& y);
   static Affine join(const Affine& a, const Affine& b, GroupMask extra_mask);
   static Affine make_entire(Flags f) noexcept;
+
+  // Intersects z's bound with r (both contain the true values of z).
+  static Affine& restrict(Affine& z, const Interval& r) noexcept {
+    if (z.is_entire()) return z;
+    const double lo = std::max(z.blo_, r.lo()), hi = std::min(z.bhi_, r.hi());
+    if (lo <= hi) {
+      z.blo_ = lo;
+      z.bhi_ = hi;
+    }
+    return z;
+  }
+  static void set_bound(Affine& z, const Interval& r) noexcept {
+    z.blo_ = r.lo();
+    z.bhi_ = r.hi();
+  }
 
   // Raw access for the elementary functions.
   static Affine& set_flags(Affine& z, Flags f) noexcept {

@@ -290,15 +290,14 @@ Interval atan(const Interval& x) noexcept {
 
 // The angle of the points of a box that neither contains the origin nor touches the negative
 // x axis is an arc whose ends are at corners: libm atan2 at the four corners, widened by 2 ulps.
-// A box touching the negative x axis from above (y >= 0, x < 0) reaches +pi (IEEE 1788 treats the
-// axis as y = +0); a box reaching below it gets [-pi, pi] (Discontinuity: the branch cut). A box
-// containing the origin gets [-pi, pi] (Discontinuity).
+// A box that touches or crosses the negative x axis (the branch cut), or contains the origin, gets
+// [-pi, pi] (Discontinuity): on the axis itself atan2 is +pi for y = +0 but -pi for y = -0, and a
+// point evaluation can produce either zero, so both ends belong to the range.
 Interval atan2(const Interval& y, const Interval& x) noexcept {
   Flags f = y.flags() | x.flags();
   const double yl = (y.lo() == 0.0) ? 0.0 : y.lo(), yh = y.hi(), xl = x.lo(), xh = x.hi();
+  if (y.contains_zero() && xl < 0.0) return Interval::raw(-kPiUp, kPiUp, f | Flag::Discontinuity);
   if (y.contains_zero() && x.contains_zero()) return Interval::raw(-kPiUp, kPiUp, f | Flag::Discontinuity);
-  const bool touches_cut = xl < 0.0 && yl <= 0.0 && yh >= 0.0;
-  if (touches_cut && yl < 0.0) return Interval::raw(-kPiUp, kPiUp, f | Flag::Discontinuity);
   double lo = kInf, hi = -kInf;
   auto corner = [&](double yy, double xx) {
     if (yy == 0.0 && xx > 0.0) {  // exact 0
@@ -314,7 +313,6 @@ Interval atan2(const Interval& y, const Interval& x) noexcept {
   corner(yl, xh);
   corner(yh, xl);
   corner(yh, xh);
-  if (touches_cut) hi = kPiUp;  // y = +0 on the negative axis is +pi
   return Interval::raw(std::max(lo, -kPiUp), std::min(hi, kPiUp), f);
 }
 

@@ -5,3 +5,7 @@ shadebake_test(aa_unit_test SOURCES unit_test.cpp LIBS bake_aa mpfr_reference)
 shadebake_test(aa_containment_test SOURCES containment_test.cpp LIBS bake_aa mpfr_reference)
 shadebake_test(aa_containment_stress SOURCES containment_test.cpp LIBS bake_aa mpfr_reference LABELS stress TIMEOUT 3000)
 target_compile_definitions(aa_containment_stress PRIVATE AA_TRIAL_SCALE=100)
+
+shadebake_test(aa_expression_tree_test SOURCES expression_tree_test.cpp LIBS bake_aa mpfr_reference)
+shadebake_test(aa_expression_tree_stress SOURCES expression_tree_test.cpp LIBS bake_aa mpfr_reference LABELS stress TIMEOUT 3000)
+target_compile_definitions(aa_expression_tree_stress PRIVATE AA_TRIAL_SCALE=100)

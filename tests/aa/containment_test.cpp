@@ -248,12 +248,13 @@ std::vector<Op> make_ops() {
 }
 
 struct Tally {
-  long trials = 0, skipped = 0, entire = 0, failures = 0;
+  long trials = 0, skipped = 0, outside_bound = 0, entire = 0, failures = 0;
 };
 
 void report(const char* kind, const Op& op, const Tally& t) {
-  std::printf("%-8s %-13s trials %7ld  skipped (outside domain) %5ld  whole-line results %5ld  escapes %ld\n", kind,
-              op.name, t.trials, t.skipped, t.entire, t.failures);
+  std::printf("%-8s %-13s trials %7ld  skipped: outside domain %5ld, outside operand bound %5ld;  "
+              "whole-line results %5ld  escapes %ld\n", kind, op.name, t.trials, t.skipped, t.outside_bound, t.entire,
+              t.failures);
 }
 
 Tally run_affine(const Op& op, std::uint64_t seed) {
@@ -269,7 +270,17 @@ Tally run_affine(const Op& op, std::uint64_t seed) {
     const Affine z = op.aa(a, p);
     Noise noise;
     std::array<MX, 3> v;
-    for (int i = 0; i < op.arity; ++i) v[i] = aa_test::form_value(a[i], noise, rng, rng.noise());
+    bool in_bounds = true;
+    for (int i = 0; i < op.arity; ++i) {
+      v[i] = aa_test::form_value(a[i], noise, rng, rng.noise());
+      // A form stands for the values it takes inside its interval bound (affine.hpp): a noise
+      // assignment outside it is no true value of the operand.
+      in_bounds = in_bounds && aa_test::interval_contains(a[i].bound(), v[i]);
+    }
+    if (!in_bounds) {
+      ++t.outside_bound;
+      continue;
+    }
     if (!op.defined(v, p)) {
       ++t.skipped;
       continue;
