@@ -14,7 +14,8 @@ namespace aa {
 //   * the error term is attributed the same way by its mask (error_mask(): the groups of
 //     everything folded into it: condensed symbols, rounding of coefficients, operand errors);
 //   * a term or error term with an empty mask (rounding of constants) counts as unattributed.
-// So the groups' widths plus `unattributed` add up to the width 2 * radius (up to rounding).
+// So the groups' widths plus `unattributed` add up to the affine width 2 * x.radius() (up to
+// rounding); range() may be narrower than that where the form's interval bound cuts it.
 struct GroupWidths {
   std::array<double, kGroupCount> width{};
   double unattributed = 0.0;

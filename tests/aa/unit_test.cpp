@@ -192,7 +192,7 @@ TEST(Affine, ProvenanceAttributesWidth) {
   EXPECT_GT(wg[Group::Surface], 0.0);
   EXPECT_GT(wg[Group::Light], 0.0);
   EXPECT_EQ(wg[Group::View], 0.0);
-  EXPECT_NEAR(wg.total(), g.range().width(), 1e-12);
+  EXPECT_NEAR(wg.total(), 2.0 * g.radius(), 1e-12);  // the affine width (range() may be narrower: bound)
   EXPECT_TRUE(depends_on(g, aa::mask_of(Group::Light)));
   EXPECT_FALSE(depends_on(sin(u), aa::mask_of(Group::Light)));
   // An unknown comparison carries its groups into select's join.
