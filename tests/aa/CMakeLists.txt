@@ -9,3 +9,11 @@ target_compile_definitions(aa_containment_stress PRIVATE AA_TRIAL_SCALE=100)
 shadebake_test(aa_expression_tree_test SOURCES expression_tree_test.cpp LIBS bake_aa mpfr_reference)
 shadebake_test(aa_expression_tree_stress SOURCES expression_tree_test.cpp LIBS bake_aa mpfr_reference LABELS stress TIMEOUT 3000)
 target_compile_definitions(aa_expression_tree_stress PRIVATE AA_TRIAL_SCALE=100)
+
+# ITF1788 vectors: a reader/runner library, the runner executable (any .itl file) and the ctest test
+# over the two files in shared/itf1788.
+add_library(aa_itl STATIC itl.cpp)
+target_link_libraries(aa_itl PUBLIC bake_aa mpfr_reference PRIVATE project_options)
+add_executable(aa_itl_runner itl_runner.cpp)
+target_link_libraries(aa_itl_runner PRIVATE aa_itl project_options)
+shadebake_test(aa_itf1788_test SOURCES itf1788_test.cpp LIBS aa_itl)

@@ -1,0 +1,44 @@
+#pragma once
+// A reader and runner for ITF1788 test files (ITL, Interval Test Framework for IEEE 1788,
+// Nehmeier and Heimlich) against aa::Interval in containment mode: a case passes when our result
+// contains the expected interval; it is "tightest" when the bounds are equal. Inputs are read
+// as the tightest double intervals containing the written numbers (MPFR directed rounding).
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace aa_itl {
+
+struct Summary {
+  long cases_seen = 0;
+  long cases_run = 0;
+  long passed = 0;
+  long tightest = 0;
+  long failures = 0;
+  // Expected [empty] from nonempty inputs (outside the domain): aa::Interval has no empty set;
+  // these pass when the result carries a domain flag (DomainClipped, DivisionByZero or
+  // Discontinuity).
+  long domain_cases = 0;
+  long domain_flagged = 0;
+  long skipped_empty_input = 0;  // an input is [empty]
+  long skipped_nai = 0;          // an input is [nai]
+  std::map<std::string, long> skipped_ops;   // unsupported operation -> cases
+  std::map<std::string, long> run_per_op;
+  std::map<std::string, long> tight_per_op;
+  // Widening of non-tightest results, in ulps per bound (bounded expected bounds only).
+  std::vector<double> widening_ulps;
+  long widened_to_unbounded = 0;  // a finite expected bound where ours is infinite
+  std::vector<std::string> failure_lines;
+  std::vector<std::string> parse_errors;
+
+  void merge(const Summary& o);
+};
+
+// Runs every case of an .itl file. Throws std::runtime_error if the file cannot be read.
+Summary run_file(const std::string& path);
+
+// Prints the summary (cases run, tightest, wider-by, skipped operations, failures).
+void print(const std::string& title, const Summary& s);
+
+}  // namespace aa_itl
