@@ -179,12 +179,26 @@ const Affine& base_of(const Affine& x, const Affine& y) { return x.context() != 
 // err / |c| is rounded up. c = 0 gives the whole line (DivisionByZero).
 Affine operator/(const Affine& x, double c) { return AffineOps::divide(x, c); }
 
+namespace {
+// A power of two near |v| (1 for 0 or non-finite v): dividing by it is exact unless the result
+// under- or overflows, and brings the centre of a form to [1, 2).
+double power_of_two_near(double v) {
+  if (v == 0.0 || !std::isfinite(v)) return 1.0;
+  return std::ldexp(1.0, std::ilogb(v));
+}
+}  // namespace
+
+// x / y = (x / s) (1 / (y / s)) with s a power of two near y's centre, so that the reciprocal is
+// taken near 1 and neither it nor its slopes under- or overflow when y is tiny or huge.
 Affine operator/(const Affine& x, const Affine& y) {
   if (y.is_exact_constant()) return x / y.centre();
-  return x * recip(y);
+  const double s = power_of_two_near(y.centre());
+  if (s == 1.0) return x * recip(y);
+  return (x / s) * recip(y / s);
 }
 
-Affine operator/(double c, const Affine& x) { return c * recip(x); }
+// c / x as Affine(c) / x (scaled as above: no intermediate reciprocal of a tiny or huge x).
+Affine operator/(double c, const Affine& x) { return Affine(c) / x; }
 
 // ---- reciprocal, square, roots, powers ---------------------------------------------------------
 // 1/t: a range containing 0 gives the whole line (DivisionByZero); for b < 0, 1/x = -(1/(-x)).
@@ -195,6 +209,12 @@ Affine recip(const Affine& x) {
   const Interval r = x.range();
   if (r.contains_zero()) return Affine::entire(x.flags() | Flag::DivisionByZero);
   if (r.hi() < 0.0) return -recip(-x);
+  // Far from 1 the slope -1/(ab) and the band's terms under- or overflow: 1/x = (1/(x/s))/s with
+  // s a power of two near the centre.
+  if (!(r.lo() > 0x1p-500 && r.hi() < 0x1p500)) {
+    const double s = std::ldexp(1.0, std::ilogb(x.centre() > 0.0 ? x.centre() : r.hi()));
+    if (s != 1.0 && std::isfinite(s) && s > 0.0) return recip(x / s) / s;
+  }
   const double a = r.lo(), b = r.hi();
   const Interval fa = Interval(1.0) / Interval(a), fb = Interval(1.0) / Interval(b);
   if (!fa.is_bounded()) return Affine::entire(x.flags() | Flag::Overflow);

@@ -83,22 +83,31 @@ inline double sub_down(double x, double y) noexcept { return add_down(x, -y); }
 inline double sub_up(double x, double y) noexcept { return add_up(x, -y); }
 
 // Products and quotients rounded down / up by one-ulp widening. A zero factor (or an infinite
-// divisor) gives an exact zero, also for 0 * inf, which IEEE 1788 defines as 0 for bounds.
+// divisor) gives an exact zero, also for 0 * inf, which IEEE 1788 defines as 0 for bounds. A
+// result that underflowed to zero keeps the sign of the exact value: the bound on that side is 0.
 inline double mul_down(double x, double y) noexcept {
   if (x == 0.0 || y == 0.0) return 0.0;
-  return next_down(x * y);
+  const double p = x * y;
+  if (p == 0.0) return std::signbit(x) != std::signbit(y) ? -kMinSubnormal : 0.0;
+  return next_down(p);
 }
 inline double mul_up(double x, double y) noexcept {
   if (x == 0.0 || y == 0.0) return 0.0;
-  return next_up(x * y);
+  const double p = x * y;
+  if (p == 0.0) return std::signbit(x) != std::signbit(y) ? 0.0 : kMinSubnormal;
+  return next_up(p);
 }
 inline double div_down(double x, double y) noexcept {
   if (x == 0.0 || std::isinf(y)) return 0.0;
-  return next_down(x / y);
+  const double q = x / y;
+  if (q == 0.0) return std::signbit(x) != std::signbit(y) ? -kMinSubnormal : 0.0;
+  return next_down(q);
 }
 inline double div_up(double x, double y) noexcept {
   if (x == 0.0 || std::isinf(y)) return 0.0;
-  return next_up(x / y);
+  const double q = x / y;
+  if (q == 0.0) return std::signbit(x) != std::signbit(y) ? 0.0 : kMinSubnormal;
+  return next_up(q);
 }
 inline double sqrt_down(double x) noexcept {
   if (x == 0.0 || x == kInf) return std::sqrt(x);

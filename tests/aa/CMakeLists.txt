@@ -17,3 +17,7 @@ target_link_libraries(aa_itl PUBLIC bake_aa mpfr_reference PRIVATE project_optio
 add_executable(aa_itl_runner itl_runner.cpp)
 target_link_libraries(aa_itl_runner PRIVATE aa_itl project_options)
 shadebake_test(aa_itf1788_test SOURCES itf1788_test.cpp LIBS aa_itl)
+
+shadebake_test(aa_stability_test SOURCES stability_test.cpp LIBS bake_aa mpfr_reference)
+shadebake_test(aa_stability_stress SOURCES stability_test.cpp LIBS bake_aa mpfr_reference LABELS stress TIMEOUT 3000)
+target_compile_definitions(aa_stability_stress PRIVATE AA_TRIAL_SCALE=100)
