@@ -11,4 +11,4 @@ target_link_libraries(bake_aa PRIVATE project_options)
 # -ffp-contract=off must also hold in every includer's copy of the inline interval arithmetic.
 target_compile_options(bake_aa PUBLIC -ffp-contract=off -fno-fast-math)
 
-# add_subdirectory(tools)
+add_subdirectory(tools)

@@ -131,10 +131,14 @@ inline double sqrt_up(double x) noexcept {
 //   add_underflow(k):    k absolute underflow errors of eta = 2^-1075 each (one per product or
 //                        quotient above that may have underflowed).
 // The running sum is rounded to nearest too (one more rounding per contribution). With K the
-// largest k plus the number of contributions, value() multiplies by 1 + (K + 2) 2^-52, which
-// exceeds (1 - u)^-K for K < 2^40, rounds up by one ulp (covering the rounding of that product,
-// also when subnormal), then adds the underflow count times 2^-1074 (twice eta), rounded up.
-// A single exact contribution is returned as it is.
+// largest k plus the number of contributions, value() multiplies by 1 + (K + 4) 2^-52, rounds up
+// by one ulp (covering the rounding of that product, also when subnormal), and covers underflow:
+//   * (1 - u)^-K <= 1 + (K + 1) 2^-53 for K < 2^26, so the margin leaves at least 3 2^-52 of
+//     relative slack beyond the rounding errors;
+//   * above 2^-960 that slack exceeds 2^-1011, more than any count (< 2^60) of underflow errors;
+//   * below it the underflow count times 2^-1074 (twice eta) is added, rounded up.
+// This keeps subnormal arithmetic (slow on x86: a microcode assist per operation) out of the
+// normal path. A single exact contribution is returned as it is.
 class UpperSum {
  public:
   UpperSum() = default;
@@ -154,9 +158,9 @@ class UpperSum {
   double raw() const noexcept { return sum_; }
   double value() const noexcept {
     if (!rounded_ && underflows_ == 0 && terms_ <= 1) return sum_;
-    const double margin = 1.0 + (chain_ + terms_ + 2) * 0x1p-52;
+    const double margin = 1.0 + (chain_ + terms_ + 4) * 0x1p-52;
     double r = next_up(sum_ * margin);
-    if (underflows_ > 0) r = next_up(r + underflows_ * kMinSubnormal);
+    if (underflows_ > 0 && r < 0x1p-960) r = next_up(r + underflows_ * kMinSubnormal);
     return r;
   }
 
@@ -170,10 +174,12 @@ class UpperSum {
 
 // Lower bound on an exact nonnegative quantity whose value v was computed by at most k roundings
 // with at most `underflows` underflow errors: exact >= v (1 - u)^k - underflows eta, and
-// (1 - u)^k >= 1 - (k + 1) 2^-52 > 0; clamped at 0.
+// (1 - u)^k >= 1 - (k + 1) 2^-53; clamped at 0.
+// As in UpperSum, above 2^-960 the margin's 3 2^-52 of extra relative slack covers underflow.
 inline double lower_bound_of_rounded(double v, int roundings, int underflows) noexcept {
-  const double margin = 1.0 - (roundings + 1) * 0x1p-52;
-  const double r = next_down(next_down(v * margin) - underflows * kMinSubnormal);
+  const double margin = 1.0 - (roundings + 4) * 0x1p-52;
+  double r = next_down(v * margin);
+  if (underflows > 0 && r < 0x1p-960) r = next_down(r - underflows * kMinSubnormal);
   return r > 0.0 ? r : 0.0;
 }
 
