@@ -146,6 +146,12 @@ AffineContext* AffineOps::context_of(const Affine& x, const Affine& y) {
 
 void AffineOps::finish(Affine& z, const std::uint64_t* ids, const double* coefs, int n, UpperSum& err_sum) {
   const int budget = z.ctx_ != nullptr ? z.ctx_->max_symbols() : kMaxSymbols;
+  if (n <= budget && ids == z.ids_) {  // the common case: in place, within the budget
+    z.n_ = static_cast<std::uint16_t>(n);
+    z.err_ = err_sum.value();
+    if (!(std::fabs(z.err_) <= kMaxDouble) || !(std::fabs(z.centre_) <= kMaxDouble)) z = make_entire(z.flags_ | Flag::Overflow);
+    return;
+  }
   if (n > budget) {
     // Condense the r smallest non-input terms (inputs never are; a context holds at most K of
     // them, so there are at least r others). Sorted order is kept by compacting in place.
@@ -259,6 +265,46 @@ Affine AffineOps::add(const Affine& x, const Affine& y, bool subtract) {
   return z;
 }
 
+Affine AffineOps::add_constant(const Affine& x, bool negate, double c) {
+  if (!std::isfinite(c)) return make_entire(x.flags_ | Flag::NonFiniteInput);
+  if (x.is_entire()) return make_entire(x.flags_);
+  Affine z;
+  z.ctx_ = x.ctx_;
+  z.flags_ = x.flags_;
+  z.err_mask_ = x.err_mask_;
+  const int n = x.n_;
+  z.n_ = x.n_;
+  if (negate) {
+    for (int i = 0; i < n; ++i) {
+      z.ids_[i] = x.ids_[i];
+      z.coefs_[i] = -x.coefs_[i];
+    }
+  } else {
+    std::memcpy(z.ids_, x.ids_, sizeof(std::uint64_t) * n);
+    std::memcpy(z.coefs_, x.coefs_, sizeof(double) * n);
+  }
+  const double x0 = negate ? -x.centre_ : x.centre_;
+  z.centre_ = x0 + c;
+  const double e = std::fabs(two_sum_error(x0, c, z.centre_));
+  if (e != 0.0) {
+    UpperSum err;
+    err.add_exact(x.err_);
+    err.add_exact(e);
+    z.err_ = err.value();
+  } else {
+    z.err_ = x.err_;
+  }
+  if (negate) {
+    z.blo_ = add_down(-x.bhi_, c);
+    z.bhi_ = add_up(-x.blo_, c);
+  } else {
+    z.blo_ = add_down(x.blo_, c);
+    z.bhi_ = add_up(x.bhi_, c);
+  }
+  if (!(std::fabs(z.err_) <= kMaxDouble) || !(std::fabs(z.centre_) <= kMaxDouble)) z = make_entire(z.flags_ | Flag::Overflow);
+  return z;
+}
+
 // x * c: each coefficient rounds with error <= u |x_i c| + eta.
 Affine AffineOps::scale(const Affine& x, double c, Flags extra) {
   if (!std::isfinite(c)) return make_entire(x.flags_ | extra | Flag::NonFiniteInput);
@@ -272,23 +318,27 @@ Affine AffineOps::scale(const Affine& x, double c, Flags extra) {
   UpperSum err;
   const double ac = std::fabs(c);
   if (x.err_ != 0.0) err.add(x.err_ * ac, 1);
-  const bool exact_scale = (c == 1.0 || c == -1.0 || c == 0.0);
+  if (c == 0.0) {  // exact zero (the bound is [0, 0] too)
+    z.centre_ = 0.0;
+    z.err_mask_ = 0;
+    return z;
+  }
   double s = std::fabs(z.centre_);
-  int k = 0;
-  for (int i = 0; i < x.n_; ++i) {
+  GroupMask mask = 0;
+  const int n = x.n_;
+  for (int i = 0; i < n; ++i) {
     const double v = x.coefs_[i] * c;
     s += std::fabs(v);
-    if (v != 0.0 || !exact_scale) {
-      z.ids_[k] = x.ids_[i];
-      z.coefs_[k++] = v;
-    }
+    mask |= mask_of_bits(x.ids_[i]);
+    z.ids_[i] = x.ids_[i];
+    z.coefs_[i] = v;
   }
-  if (!exact_scale) {
-    err.add(kUnitRoundoff * s, x.n_ + 3);
-    err.add_underflow(x.n_ + 2);  // each product (and x.err * |c|) may underflow
-    z.err_mask_ |= x.mask();
+  if (c != 1.0 && c != -1.0) {  // +-1 scale exactly
+    err.add(kUnitRoundoff * s, n + 3);
+    err.add_underflow(n + 2);  // each product (and x.err * |c|) may underflow
+    z.err_mask_ |= mask;
   }
-  finish(z, z.ids_, z.coefs_, k, err);
+  finish(z, z.ids_, z.coefs_, n, err);
   return z;
 }
 
@@ -534,6 +584,73 @@ Affine AffineOps::apply_linear(const Affine& x, double alpha, const Interval& ba
   return z;
 }
 
+// The Taylor form (see affine_ops.hpp). With alpha = d1 and X the true argument:
+//   f(X) = alpha X + (fm - alpha m) + E,
+//   E = (f(m) - fm) + (f'(m) - alpha)(X - m) + R,  R in [qlo, qhi] H,  H = hmax^2 / 2,
+// so E lies within shift +- (fm_err + d1_err hmax + (qhi - qlo) H / 2 + |shift - (qlo + qhi) H / 2|)
+// for the computed shift ~ (qlo + qhi) H / 2.
+Affine AffineOps::apply_taylor(const Affine& x, const Taylor& t, Flags flags) {
+  const Flags f = x.flags_ | flags;
+  if (x.is_entire()) return make_entire(f);
+  const double alpha = t.d1;
+  const double qlo = std::min(0.0, t.c_lo), qhi = std::max(0.0, t.c_hi);
+  const double h2 = next_up(t.hmax * t.hmax);
+  const double big_h = next_up(0.5 * h2);
+  const double shift = (0.5 * (qlo + qhi)) * big_h;
+  UpperSum delta;  // the new symbol's radius
+  delta.add_exact(t.fm_err);
+  delta.add(t.d1_err * t.hmax, 1);
+  // (Callers keep c_lo, c_hi zero or normal, so no intermediate underflows before the
+  // multiplication by H, which may be large.)
+  delta.add((0.5 * (qhi - qlo)) * big_h, 3);
+  delta.add(kUnitRoundoff * (2.0 * (std::fabs(qlo) + std::fabs(qhi)) * big_h), 4);  // rounding of shift
+  delta.add_underflow(6);
+  Affine z;
+  z.ctx_ = x.ctx_;
+  z.flags_ = f;
+  z.blo_ = t.f_range.lo();
+  z.bhi_ = t.f_range.hi();
+  const int n = x.n_;
+  const bool full = n + 1 > kMaxSymbols;
+  TermBuffer scratch;
+  std::uint64_t* oi = full ? scratch.ids : z.ids_;
+  double* oc = full ? scratch.coefs : z.coefs_;
+  double s = 0.0;
+  GroupMask mask = x.err_mask_;
+  for (int i = 0; i < n; ++i) {
+    const double v = alpha * x.coefs_[i];
+    s += std::fabs(v);
+    mask |= mask_of_bits(x.ids_[i]);
+    oi[i] = x.ids_[i];
+    oc[i] = v;
+  }
+  // centre = alpha x0 + ((fm - alpha m) + shift)
+  const double p = alpha * x.centre_;
+  const double q = alpha * t.m;
+  const double g = t.fm - q;
+  const double beta = g + shift;
+  z.centre_ = p + beta;
+  UpperSum err;
+  if (x.err_ != 0.0) err.add(std::fabs(alpha) * x.err_, 1);
+  err.add(kUnitRoundoff * (s + std::fabs(p) + std::fabs(q) + std::fabs(g) + std::fabs(beta) + std::fabs(z.centre_)),
+          n + 8);
+  err.add_underflow(n + 6);
+  z.err_mask_ = mask;
+  const double d = delta.value();
+  int k = n;
+  if (d != 0.0) {
+    if (z.ctx_ != nullptr) {
+      oi[k] = z.ctx_->new_symbol(mask).bits();
+      oc[k++] = d;
+    } else {
+      err.add_exact(d);
+    }
+  }
+  if (!(std::fabs(alpha) <= kMaxDouble) || !(d <= kMaxDouble)) return make_entire(f | Flag::Overflow);
+  finish(z, oi, oc, k, err);
+  return z;
+}
+
 }  // namespace detail
 
 // ---- public linear operations ------------------------------------------------------------------
@@ -541,10 +658,10 @@ Affine operator+(const Affine& x) { return x; }
 Affine operator-(const Affine& x) { return AffineOps::scale(x, -1.0, {}); }
 Affine operator+(const Affine& x, const Affine& y) { return AffineOps::add(x, y, false); }
 Affine operator-(const Affine& x, const Affine& y) { return AffineOps::add(x, y, true); }
-Affine operator+(const Affine& x, double c) { return AffineOps::add(x, Affine(c), false); }
-Affine operator+(double c, const Affine& x) { return AffineOps::add(x, Affine(c), false); }
-Affine operator-(const Affine& x, double c) { return AffineOps::add(x, Affine(c), true); }
-Affine operator-(double c, const Affine& x) { return AffineOps::add(Affine(c), x, true); }
+Affine operator+(const Affine& x, double c) { return AffineOps::add_constant(x, false, c); }
+Affine operator+(double c, const Affine& x) { return AffineOps::add_constant(x, false, c); }
+Affine operator-(const Affine& x, double c) { return AffineOps::add_constant(x, false, -c); }
+Affine operator-(double c, const Affine& x) { return AffineOps::add_constant(x, true, c); }
 Affine operator*(const Affine& x, double c) { return AffineOps::scale(x, c, {}); }
 Affine operator*(double c, const Affine& x) { return AffineOps::scale(x, c, {}); }
 Affine operator*(const Affine& x, const Affine& y) { return AffineOps::multiply(x, y); }

@@ -88,6 +88,35 @@ Affine constant(double v, Flags f) {
 
 Interval libm_point(double r) { return Interval::raw(libm_down(r), libm_up(r)); }
 
+// ---- narrow ranges: the Taylor form (AffineOps::apply_taylor) ---------------------------------
+// Where the range is narrow relative to the function's scale, the Taylor form needs one libm
+// call and a few operations, against the Chebyshev construction's four calls and some twenty
+// interval operations, at the same width to leading order. Each function states its bounds on
+// f(m), f'(m) and f'' over the range. Relative error constants: kLib = 2^-51 covers a libm result
+// within 1 ulp (documented, see rounding.hpp) and IEEE results within 1/2 ulp; kFew = 2^-48 covers
+// a few more roundings of a quantity derived from those. They are only used on normal numbers
+// (>= 2^-900 in magnitude), where relative bounds hold and their products stay normal.
+constexpr double kLib = 0x1p-51;
+constexpr double kFew = 0x1p-48;
+constexpr double kNormalFloor = 0x1p-900;
+
+bool normal_or_zero(double v) { return v == 0.0 || std::fabs(v) >= kNormalFloor; }
+
+struct NarrowRange {
+  double m, hmax;
+};
+
+// Midpoint and half-width (rounded up) of [a, b].
+NarrowRange narrow(double a, double b) {
+  const double m = midpoint(a, b);
+  return {m, std::max(sub_up(b, m), sub_up(m, a))};
+}
+
+// |v| (1 + rel) rounded up: an upper bound on a magnitude known to relative error rel.
+double up_rel(double v, double rel) { return next_up(std::fabs(v) * (1.0 + rel)); }
+// |v| rel rounded up: the error bound itself.
+double rel_err(double v, double rel) { return next_up(std::fabs(v) * rel); }
+
 // t^p at a point (interval pow, which widens libm by 2 ulps).
 Interval pow_at(double t, double p) { return pow(Interval(t), p); }
 
@@ -192,6 +221,8 @@ double power_of_two_near(double v) {
 // taken near 1 and neither it nor its slopes under- or overflow when y is tiny or huge.
 Affine operator/(const Affine& x, const Affine& y) {
   if (y.is_exact_constant()) return x / y.centre();
+  const double yc = std::fabs(y.centre());
+  if (yc > 0x1p-500 && yc < 0x1p500) return x * recip(y);
   const double s = power_of_two_near(y.centre());
   if (s == 1.0) return x * recip(y);
   return (x / s) * recip(y / s);
@@ -209,13 +240,23 @@ Affine recip(const Affine& x) {
   const Interval r = x.range();
   if (r.contains_zero()) return Affine::entire(x.flags() | Flag::DivisionByZero);
   if (r.hi() < 0.0) return -recip(-x);
-  // Far from 1 the slope -1/(ab) and the band's terms under- or overflow: 1/x = (1/(x/s))/s with
-  // s a power of two near the centre.
-  if (!(r.lo() > 0x1p-500 && r.hi() < 0x1p500)) {
+  // Far from 1 the slope -1/(ab) and the band's terms (f'' = 2/t^3) under- or overflow:
+  // 1/x = (1/(x/s))/s with s a power of two near the centre.
+  if (!(r.lo() > 0x1p-200 && r.hi() < 0x1p200)) {
     const double s = std::ldexp(1.0, std::ilogb(x.centre() > 0.0 ? x.centre() : r.hi()));
     if (s != 1.0 && std::isfinite(s) && s > 0.0) return recip(x / s) / s;
   }
   const double a = r.lo(), b = r.hi();
+  // Narrow (b - a <= a): f(m) = 1/m, f'(m) = -1/m^2, f'' = 2/t^3 in (0, 2/a^3].
+  if (b - a <= a) {  // a in (2^-200, 2^200): 1/m, 1/m^2 and 2/a^3 are normal numbers
+    const auto [m, h] = narrow(a, b);
+    const double fm = 1.0 / m;
+    const double d1 = -(fm * fm);
+    const double ia = 1.0 / a;
+    const double c_hi = up_rel(2.0 * ia * ia * ia, kFew);
+    const Interval range = Interval::raw(div_down(1.0, b), div_up(1.0, a));
+    return AffineOps::apply_taylor(x, {m, h, fm, rel_err(fm, kLib), d1, rel_err(d1, kFew), 0.0, c_hi, range}, {});
+  }
   const Interval fa = Interval(1.0) / Interval(a), fb = Interval(1.0) / Interval(b);
   if (!fa.is_bounded()) return Affine::entire(x.flags() | Flag::Overflow);
   if (a == b) return AffineOps::apply_linear(x, 0.0, fa, fa, {});
@@ -271,6 +312,18 @@ Affine sqrt(const Affine& x) {
     f |= Flag::DomainClipped;
   }
   if (b == 0.0) return constant(0.0, x.flags() | f);
+  // Narrow (b - a <= a): f(m) = sqrt m, f'(m) = 1/(2 sqrt m), f'' = -1/(4 t^1.5) in
+  // [-1/(4 a^1.5), 0); concave, so f(b) <= f(m) + f'(m)(b - m).
+  // Only for a in [2^-600, 2^600], where f''(a) is a normal number.
+  if (b - a <= a && a >= 0x1p-600 && b <= 0x1p600) {
+    const auto [m, h] = narrow(a, b);
+    const double fm = std::sqrt(m);
+    const double d1 = 0.5 / fm;
+    const double sa = std::sqrt(a);
+    const double c_lo = -up_rel(0.25 / (a * sa), kFew);
+    const Interval range = Interval::raw(sqrt_down(a), up_rel(fm + d1 * h, kFew));
+    return AffineOps::apply_taylor(x, {m, h, fm, rel_err(fm, kLib), d1, rel_err(d1, kFew), c_lo, 0.0, range}, f);
+  }
   const Interval fa = sqrt(Interval(a)), fb = sqrt(Interval(b));
   if (a == b) return AffineOps::apply_linear(x, 0.0, fa, fa, f);
   const double alpha = 1.0 / (std::sqrt(a) + std::sqrt(b));
@@ -351,6 +404,18 @@ Affine exp(const Affine& x) {
   if (x.is_entire()) return x;
   const Interval r = x.range();
   const double a = r.lo(), b = r.hi();
+  // Narrow (b - a <= 1): f(m) = f'(m) = e^m (libm), f'' = e^t in (0, e^m e^h] with
+  // e^h <= 1 + h + 0.6 h^2 for h <= 1/2; by convexity e^t >= e^m (1 - h).
+  if (b - a <= 1.0) {
+    const auto [m, h] = narrow(a, b);
+    const double fm = std::exp(m);
+    if (fm >= kNormalFloor && fm < 0x1p900) {
+      const double fm_err = rel_err(fm, kLib);
+      const double c_hi = up_rel(fm * (1.0 + h + 0.6 * h * h), kFew);
+      const Interval range = Interval::raw(std::max(0.0, next_down(fm * (1.0 - h) * (1.0 - kFew))), c_hi);
+      return AffineOps::apply_taylor(x, {m, h, fm, fm_err, fm, fm_err, 0.0, c_hi, range}, {});
+    }
+  }
   const Interval fa = exp(Interval(a)), fb = exp(Interval(b));
   if (!fb.is_bounded()) return Affine::entire(x.flags() | Flag::Overflow);
   if (a == b) return AffineOps::apply_linear(x, 0.0, fa, fa, {});
@@ -377,6 +442,23 @@ Affine log(const Affine& x) {
     if (a < 0.0) f |= Flag::DomainClipped;
     return Affine::entire(x.flags() | f);
   }
+  // Narrow (b - a <= a): f(m) = log m (libm), f'(m) = 1/m, f'' = -1/t^2 in [-1/a^2, 0);
+  // log b <= log m + (b - m)/m (concave), log a >= log m - (m - a)/a (mean value).
+  // Only for a in [2^-500, 2^500], where 1/a^2 is a normal number.
+  if (b - a <= a && a >= 0x1p-500 && b <= 0x1p500) {
+    const auto [m, h] = narrow(a, b);
+    const double fm = std::log(m);
+    if (normal_or_zero(fm)) {
+      const double fm_err = rel_err(fm, kLib);
+      const double d1 = 1.0 / m;
+      const double ia = 1.0 / a;
+      const double c_lo = -up_rel(ia * ia, kFew);
+      const double lo = fm - up_rel(h * ia, kFew) - fm_err;
+      const double hi = fm + up_rel(h * d1, kFew) + fm_err;
+      const Interval range = Interval::raw(next_down(next_down(lo)), next_up(next_up(hi)));
+      return AffineOps::apply_taylor(x, {m, h, fm, fm_err, d1, rel_err(d1, kFew), c_lo, 0.0, range}, {});
+    }
+  }
   const Interval fa = log(Interval(a)), fb = log(Interval(b));
   if (a == b) return AffineOps::apply_linear(x, 0.0, fa, fa, {});
   const double alpha = (std::log(b) - std::log(a)) / (b - a);
@@ -393,8 +475,26 @@ namespace {
 Affine trig(const Affine& x, bool is_cos) {
   if (x.is_entire()) return AffineOps::apply_linear(Affine(0.0), 0.0, Interval(-1.0, 1.0), Interval(-1.0, 1.0), x.flags());
   const Interval r = x.range();
-  const Interval iv = is_cos ? cos(r) : sin(r);
   const double a = r.lo(), b = r.hi();
+  // Narrow (b - a <= 2): one sincos at m. f(m), f'(m) from libm; f'' = -f(t) and
+  // |f(t) - f(m)| <= |t - m| <= h (|f'| <= 1), so f'' in -(f(m) +- (h + err)) within [-1, 1];
+  // the range is f(m) +- (|f'(m)| h + h^2/2 + errors) within [-1, 1] (Taylor, |f''| <= 1).
+  if (b - a <= 2.0 && r.is_bounded() && a != b) {
+    const auto [m, h] = narrow(a, b);
+    double sm, cm;
+    ::sincos(m, &sm, &cm);
+    const double fm = is_cos ? cm : sm, d1 = is_cos ? -sm : cm;
+    if (normal_or_zero(fm) && normal_or_zero(d1)) {
+      const double fm_err = rel_err(fm, kLib), d1_err = rel_err(d1, kLib);
+      const double spread = next_up(next_up(h + fm_err) * (1.0 + kFew));
+      const double c_lo = std::max(-1.0, next_down(-fm - spread)), c_hi = std::min(1.0, next_up(-fm + spread));
+      const double reach = up_rel(std::fabs(d1) * h + 0.5 * h * h + d1_err * h, kFew) + fm_err;
+      const Interval range = Interval::raw(std::max(-1.0, next_down(next_down(fm - reach))),
+                                           std::min(1.0, next_up(next_up(fm + reach))));
+      return AffineOps::apply_taylor(x, {m, h, fm, fm_err, d1, d1_err, c_lo, c_hi, range}, {});
+    }
+  }
+  const Interval iv = is_cos ? cos(r) : sin(r);
   if (a == b || !(b - a < 3.0)) return AffineOps::apply_linear(x, 0.0, iv, iv, {});
   const double m = midpoint(a, b);
   double s, c;

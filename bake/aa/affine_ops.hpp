@@ -42,6 +42,22 @@ struct AffineOps {
 
   // x / c with c a double.
   static Affine divide(const Affine& x, double c);
+  // sx * x + c with sx = +-1 and c a double: the terms are copied, the centre's rounding error is
+  // exact (TwoSum).
+  static Affine add_constant(const Affine& x, bool negate, double c);
+
+  // The narrow-range form of a univariate f around m: for every t in the range of x,
+  //   f(t) in fm + d1 (t - m) + [min(0, c_lo), max(0, c_hi)] (t - m)^2 / 2 + [-fm_err, fm_err]
+  //        + [-d1_err, d1_err] |t - m|,
+  // with |t - m| <= hmax: Taylor at m with the Lagrange remainder, f'' in [c_lo, c_hi] over the
+  // range, f(m) and f'(m) known to within fm_err and d1_err. The result is d1 x + the band's
+  // midpoint + its radius on a new symbol; every rounding is bounded in plain floating point and
+  // folded into err. f_range becomes the bound.
+  struct Taylor {
+    double m, hmax, fm, fm_err, d1, d1_err, c_lo, c_hi;
+    Interval f_range;
+  };
+  static Affine apply_taylor(const Affine& x, const Taylor& t, Flags flags);
   static Affine add(const Affine& x, const Affine& y, bool subtract);
   static Affine multiply(const Affine& x, const Affine& y);
   static Affine join(const Affine& a, const Affine& b, GroupMask extra_mask);

@@ -135,13 +135,29 @@ inline Interval operator/(const Interval& a, const Interval& b) noexcept {
   return Interval::raw(lo, hi, f);
 }
 
-inline Interval operator+(const Interval& a, double b) noexcept { return a + Interval(b); }
-inline Interval operator+(double a, const Interval& b) noexcept { return Interval(a) + b; }
-inline Interval operator-(const Interval& a, double b) noexcept { return a - Interval(b); }
-inline Interval operator-(double a, const Interval& b) noexcept { return Interval(a) - b; }
-inline Interval operator*(const Interval& a, double b) noexcept { return a * Interval(b); }
-inline Interval operator*(double a, const Interval& b) noexcept { return Interval(a) * b; }
-inline Interval operator/(const Interval& a, double b) noexcept { return a / Interval(b); }
+// Mixed operations with a double: the same bounds as with the point interval, without its sign
+// cases. A non-finite scalar takes the general path (which flags it).
+inline Interval operator+(const Interval& a, double b) noexcept {
+  if (!std::isfinite(b)) return a + Interval(b);
+  return Interval::raw(add_down(a.lo(), b), add_up(a.hi(), b), a.flags());
+}
+inline Interval operator+(double a, const Interval& b) noexcept { return b + a; }
+inline Interval operator-(const Interval& a, double b) noexcept { return a + (-b); }
+inline Interval operator-(double a, const Interval& b) noexcept {
+  if (!std::isfinite(a)) return Interval(a) - b;
+  return Interval::raw(sub_down(a, b.hi()), sub_up(a, b.lo()), b.flags());
+}
+inline Interval operator*(const Interval& a, double b) noexcept {
+  if (!std::isfinite(b)) return a * Interval(b);
+  if (b >= 0.0) return Interval::raw(mul_down(a.lo(), b), mul_up(a.hi(), b), a.flags());
+  return Interval::raw(mul_down(a.hi(), b), mul_up(a.lo(), b), a.flags());
+}
+inline Interval operator*(double a, const Interval& b) noexcept { return b * a; }
+inline Interval operator/(const Interval& a, double b) noexcept {
+  if (!std::isfinite(b) || b == 0.0) return a / Interval(b);
+  if (b > 0.0) return Interval::raw(div_down(a.lo(), b), div_up(a.hi(), b), a.flags());
+  return Interval::raw(div_down(a.hi(), b), div_up(a.lo(), b), a.flags());
+}
 inline Interval operator/(double a, const Interval& b) noexcept { return Interval(a) / b; }
 
 inline Interval& Interval::operator+=(const Interval& o) noexcept { return *this = *this + o; }
