@@ -144,14 +144,8 @@ AffineContext* AffineOps::context_of(const Affine& x, const Affine& y) {
   return x.ctx_;
 }
 
-void AffineOps::finish(Affine& z, const std::uint64_t* ids, const double* coefs, int n, UpperSum& err_sum) {
+void AffineOps::finish_slow(Affine& z, const std::uint64_t* ids, const double* coefs, int n, UpperSum& err_sum) {
   const int budget = z.ctx_ != nullptr ? z.ctx_->max_symbols() : kMaxSymbols;
-  if (n <= budget && ids == z.ids_) {  // the common case: in place, within the budget
-    z.n_ = static_cast<std::uint16_t>(n);
-    z.err_ = err_sum.value();
-    if (!(std::fabs(z.err_) <= kMaxDouble) || !(std::fabs(z.centre_) <= kMaxDouble)) z = make_entire(z.flags_ | Flag::Overflow);
-    return;
-  }
   if (n > budget) {
     // Condense the r smallest non-input terms (inputs never are; a context holds at most K of
     // them, so there are at least r others). Sorted order is kept by compacting in place.
@@ -314,7 +308,13 @@ Affine AffineOps::scale(const Affine& x, double c, Flags extra) {
   z.flags_ = x.flags_ | extra;
   z.err_mask_ = x.err_mask_;
   z.centre_ = x.centre_ * c;
-  set_bound(z, x.bound() * Interval(c));
+  if (c >= 0.0) {
+    z.blo_ = mul_down(x.blo_, c);
+    z.bhi_ = mul_up(x.bhi_, c);
+  } else {
+    z.blo_ = mul_down(x.bhi_, c);
+    z.bhi_ = mul_up(x.blo_, c);
+  }
   UpperSum err;
   const double ac = std::fabs(c);
   if (x.err_ != 0.0) err.add(x.err_ * ac, 1);

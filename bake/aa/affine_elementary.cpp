@@ -113,9 +113,15 @@ NarrowRange narrow(double a, double b) {
 }
 
 // |v| (1 + rel) rounded up: an upper bound on a magnitude known to relative error rel.
-double up_rel(double v, double rel) { return next_up(std::fabs(v) * (1.0 + rel)); }
-// |v| rel rounded up: the error bound itself.
-double rel_err(double v, double rel) { return next_up(std::fabs(v) * rel); }
+// (For a normal product, multiplying by 1 + rel + 2^-51 instead of rounding up by one ulp is at
+// least as large: fl(p (1 + 2^-51)) >= p + ulp(p).)
+double up_rel(double v, double rel) {
+  const double p = std::fabs(v) * (1.0 + rel + 0x1p-51);
+  return p >= 0x1p-1020 ? p : next_up(p);
+}
+// |v| rel rounded up: the error bound itself. rel is a power of two, so the product is exact
+// for the normal numbers it is used on (|v| rel >= 2^-951).
+double rel_err(double v, double rel) { return std::fabs(v) * rel; }
 
 // t^p at a point (interval pow, which widens libm by 2 ulps).
 Interval pow_at(double t, double p) { return pow(Interval(t), p); }
@@ -277,6 +283,15 @@ Affine sqr(const Affine& x) {
   if (x.is_entire()) return x;
   const Interval r = x.range();
   const double a = r.lo(), b = r.hi();
+  // Within (-2^400, 2^400): the exact Taylor form t^2 = m^2 + 2m (t - m) + (t - m)^2 with
+  // f'' = 2, i.e. the Chebyshev slope a + b up to the choice of m; the bound sqr(r) keeps the range
+  // at or above 0.
+  if (a > -0x1p400 && b < 0x1p400 && a != b) {
+    const auto [m, h] = narrow(a, b);
+    const double fm = m * m;  // rounded to nearest: error <= u fm = fm 2^-53 when normal
+    if (fm == 0.0 ? m == 0.0 : fm >= kNormalFloor)
+      return AffineOps::apply_taylor(x, {m, h, fm, rel_err(fm, 0x1p-52), 2.0 * m, 0.0, 2.0, 2.0, sqr(r)}, {});
+  }
   const Interval fa = sqr(Interval(a)), fb = sqr(Interval(b));
   if (a == b) return AffineOps::apply_linear(x, 0.0, fa, fa, {});
   double alpha = a + b;

@@ -28,7 +28,17 @@ struct AffineOps {
   // Completes z from n terms in (ids, coefs) (z's own storage or a scratch buffer): condenses the
   // smallest non-input terms into err if there are more than K (or than the capacity), sets
   // err = err_sum.value(), and turns z into the entire form (Overflow) if anything is not finite.
-  static void finish(Affine& z, const std::uint64_t* ids, const double* coefs, int n, UpperSum& err_sum);
+  static void finish(Affine& z, const std::uint64_t* ids, const double* coefs, int n, UpperSum& err_sum) {
+    const int budget = z.ctx_ != nullptr ? z.ctx_->max_symbols() : kMaxSymbols;
+    if (n <= budget && ids == z.ids_) {  // the common case: in place, within the budget
+      z.n_ = static_cast<std::uint16_t>(n);
+      z.err_ = err_sum.value();
+      if (!(std::fabs(z.err_) <= kMaxDouble) || !(std::fabs(z.centre_) <= kMaxDouble)) z = make_entire(z.flags_ | Flag::Overflow);
+      return;
+    }
+    finish_slow(z, ids, coefs, n, err_sum);
+  }
+  static void finish_slow(Affine& z, const std::uint64_t* ids, const double* coefs, int n, UpperSum& err_sum);
 
   // alpha * x + mid(band) + rad(band) * e_new, where e_new is a new symbol with x's groups (and
   // extra_mask) when x has a context, else part of err. This is how every univariate non-affine

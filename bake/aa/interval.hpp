@@ -3,8 +3,8 @@
 //
 // Rounding: + and - are rounded down/up exactly (TwoSum tells the sign of the rounding error,
 // so a representable result stays tight); * / and sqrt are widened by one ulp (the basic operations
-// are correctly rounded, so one ulp is enough); libm functions by kLibmUlps ulps (rounding.hpp).
-// The rounding mode is never switched.
+// are correctly rounded, so one ulp is enough; exact zeros stay exact); libm functions by
+// kLibmUlps ulps (rounding.hpp). The rounding mode is never switched.
 //
 // Representation: lo <= hi; lo may be -inf and hi +inf (unbounded ranges as in IEEE 1788), never
 // lo = +inf or hi = -inf. There is no empty interval: every degenerate case gives a defined,

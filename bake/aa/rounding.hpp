@@ -5,7 +5,10 @@
 // direction is obtained in one of two ways, named at each use:
 //   * one-ulp widening: an IEEE basic operation (+ - * / sqrt) is correctly rounded, so the exact
 //     result lies in [next_down(r), next_up(r)] of the rounded result r (this holds for subnormal
-//     results and for overflow to +-inf too: next_down(+inf) = DBL_MAX);
+//     results and for overflow to +-inf too: next_down(+inf) = DBL_MAX); this is how Interval
+//     products, quotients and roots are rounded (std::nextafter would give the same values;
+//     next_up here is bit arithmetic, without a library call); sums use TwoSum instead, which
+//     finds the sign of the rounding error and keeps representable sums exact;
 //   * error-free bounds: a rounding error that is bounded a priori (|fl(x op y) - x op y| <=
 //     u |fl(x op y)| + eta, u = 2^-53, eta = 2^-1075 for products and quotients, 0 for sums) is
 //     accumulated into an UpperSum, whose value() is rounded up.
@@ -66,7 +69,8 @@ inline double two_sum_error(double x, double y, double s) noexcept {
   return (x - xx) + (y - yy);
 }
 
-// Sum rounded down / up: tight (the exact sum when it is representable), from TwoSum.
+// Sum rounded down / up: tight (the exact sum when it is representable), from TwoSum. (Measured:
+// no slower in interval expressions than one-ulp widening.)
 inline double add_down(double x, double y) noexcept {
   const double s = x + y;
   if (s == kInf) return (x == kInf || y == kInf) ? kInf : kMaxDouble;   // finite overflow
@@ -131,14 +135,16 @@ inline double sqrt_up(double x) noexcept {
 //   add_underflow(k):    k absolute underflow errors of eta = 2^-1075 each (one per product or
 //                        quotient above that may have underflowed).
 // The running sum is rounded to nearest too (one more rounding per contribution). With K the
-// largest k plus the number of contributions, value() multiplies by 1 + (K + 4) 2^-52, rounds up
-// by one ulp (covering the rounding of that product, also when subnormal), and covers underflow:
-//   * (1 - u)^-K <= 1 + (K + 1) 2^-53 for K < 2^26, so the margin leaves at least 3 2^-52 of
-//     relative slack beyond the rounding errors;
+// largest k plus the number of contributions, value() multiplies by M = 1 + (K + 6) 2^-52:
+//   * (1 - u)^-K <= 1 + (K + 1) 2^-53 for K < 2^26, and the rounding of the product itself costs
+//     at most a factor (1 - u) when the product is a normal number, so fl(sum M) leaves at least
+//     3 2^-52 of relative slack beyond all rounding errors;
 //   * above 2^-960 that slack exceeds 2^-1011, more than any count (< 2^60) of underflow errors;
-//   * below it the underflow count times 2^-1074 (twice eta) is added, rounded up.
-// This keeps subnormal arithmetic (slow on x86: a microcode assist per operation) out of the
-// normal path. A single exact contribution is returned as it is.
+//   * below 2^-960 the product is rounded up by one ulp (which also covers a subnormal product)
+//     and the underflow count times 2^-1074 (twice eta) is added, rounded up.
+// This keeps subnormal arithmetic (slow on x86: a microcode assist per operation) and the
+// bit manipulation of next_up out of the normal path. A single exact contribution is returned as
+// it is.
 class UpperSum {
  public:
   UpperSum() = default;
@@ -158,9 +164,12 @@ class UpperSum {
   double raw() const noexcept { return sum_; }
   double value() const noexcept {
     if (!rounded_ && underflows_ == 0 && terms_ <= 1) return sum_;
-    const double margin = 1.0 + (chain_ + terms_ + 4) * 0x1p-52;
-    double r = next_up(sum_ * margin);
-    if (underflows_ > 0 && r < 0x1p-960) r = next_up(r + underflows_ * kMinSubnormal);
+    const double margin = 1.0 + (chain_ + terms_ + 6) * 0x1p-52;
+    double r = sum_ * margin;
+    if (r < 0x1p-960) {
+      r = next_up(r);
+      if (underflows_ > 0) r = next_up(r + underflows_ * kMinSubnormal);
+    }
     return r;
   }
 

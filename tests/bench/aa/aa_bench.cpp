@@ -1,11 +1,12 @@
 // aa_bench: nanoseconds per operation for double, Interval and Affine at K = 8, 16, 32, and the
 // DESIGN.md target: a shader-like expression of about 20 operations (sqrt, sin, exp, a division)
 // evaluated over a box, in units of point samples, beside Boost.Interval, all in one run.
-// Every number is the median over repetitions. Usage: aa_bench [--quick]
+// Every number is the median over repetitions of the thread's CPU time (CLOCK_THREAD_CPUTIME_ID:
+// robust against other processes on a shared machine). Usage: aa_bench [--quick]
 #include <boost/numeric/interval.hpp>
 
 #include <algorithm>
-#include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstring>
 #include <functional>
@@ -20,7 +21,11 @@ namespace {
 using aa::Affine;
 using aa::AffineContext;
 using aa::Interval;
-using Clock = std::chrono::steady_clock;
+double cpu_ns() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec * 1e9 + t.tv_nsec;
+}
 
 int g_reps = 21;
 volatile double g_sink = 0.0;
@@ -34,10 +39,11 @@ template <class Body>
 double median_ns(int n, Body&& body) {
   std::vector<double> t;
   for (int r = 0; r < g_reps; ++r) {
-    const auto t0 = Clock::now();
-    for (int i = 0; i < n; ++i) body(i);
-    const auto t1 = Clock::now();
-    t.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() / n);
+    const double t0 = cpu_ns();
+    for (int rep = 0; rep < 8; ++rep)
+      for (int i = 0; i < n; ++i) body(i);
+    const double t1 = cpu_ns();
+    t.push_back((t1 - t0) / (8.0 * n));
   }
   std::nth_element(t.begin(), t.begin() + t.size() / 2, t.end());
   return t[t.size() / 2];
@@ -140,7 +146,8 @@ using BoostInterval = boost::numeric::interval<
 int main(int argc, char** argv) {
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
   if (quick) g_reps = 5;
-  std::printf("aa_bench: median over %d repetitions; Affine operands hold K terms (2 inputs + derived)\n\n", g_reps);
+  std::printf("aa_bench: median over %d repetitions of thread CPU time; Affine operands hold K terms "
+              "(2 inputs + derived symbols)\n\n", g_reps);
 
   // ---- ns per operation -------------------------------------------------------------------------
   const int budgets[] = {8, 16, 32};
