@@ -165,7 +165,7 @@ double ulps_between(double a, double b) {
     const auto bits = std::bit_cast<std::int64_t>(x);
     return bits < 0 ? std::numeric_limits<std::int64_t>::min() - bits : bits;
   };
-  return static_cast<double>(key(b) - key(a));
+  return static_cast<double>(key(b)) - static_cast<double>(key(a));  // may exceed int64
 }
 
 }  // namespace
