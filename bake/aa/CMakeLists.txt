@@ -8,6 +8,8 @@ add_library(bake_aa STATIC
 target_include_directories(bake_aa PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_features(bake_aa PUBLIC cxx_std_20)
 target_link_libraries(bake_aa PRIVATE project_options)
+# Copies of a few terms stay inline loops (GCC would turn them into memcpy calls).
+target_compile_options(bake_aa PRIVATE -fno-tree-loop-distribute-patterns)
 # -ffp-contract=off must also hold in every includer's copy of the inline interval arithmetic.
 target_compile_options(bake_aa PUBLIC -ffp-contract=off -fno-fast-math)
 

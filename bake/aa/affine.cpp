@@ -69,8 +69,10 @@ void Affine::copy_from(const Affine& o) noexcept {
   n_ = o.n_;
   err_mask_ = o.err_mask_;
   flags_ = o.flags_;
-  std::memcpy(ids_, o.ids_, sizeof(std::uint64_t) * n_);
-  std::memcpy(coefs_, o.coefs_, sizeof(double) * n_);
+  for (int i = 0; i < n_; ++i) {
+    ids_[i] = o.ids_[i];
+    coefs_[i] = o.coefs_[i];
+  }
 }
 
 Affine Affine::entire(Flags flags) noexcept { return AffineOps::make_entire(flags); }
@@ -130,10 +132,7 @@ namespace detail {
 
 Affine AffineOps::make_entire(Flags f) noexcept {
   Affine z;
-  z.err_ = kInf;
-  z.flags_ = f;
-  z.blo_ = -kInf;
-  z.bhi_ = kInf;
+  set_entire(z, f);
   return z;
 }
 
@@ -193,14 +192,14 @@ void AffineOps::finish_slow(Affine& z, const std::uint64_t* ids, const double* c
   }
   z.n_ = static_cast<std::uint16_t>(n);
   z.err_ = err_sum.value();
-  if (!std::isfinite(z.err_) || !std::isfinite(z.centre_)) z = make_entire(z.flags_ | Flag::Overflow);
+  if (!std::isfinite(z.err_) || !std::isfinite(z.centre_)) set_entire(z, z.flags_ | Flag::Overflow);
 }
 
 // x +- y: coefficients add exactly where only one form holds a symbol; each shared sum rounds
 // with error <= u |sum|, the centre's rounding error is exact (TwoSum).
 Affine AffineOps::add(const Affine& x, const Affine& y, bool subtract) {
-  if (x.is_entire() || y.is_entire()) return make_entire(x.flags_ | y.flags_);
   Affine z;
+  if (x.is_entire() || y.is_entire()) { set_entire(z, x.flags_ | y.flags_); return z; }
   z.ctx_ = context_of(x, y);
   z.flags_ = x.flags_ | y.flags_;
   z.err_mask_ = x.err_mask_ | y.err_mask_;
@@ -260,9 +259,9 @@ Affine AffineOps::add(const Affine& x, const Affine& y, bool subtract) {
 }
 
 Affine AffineOps::add_constant(const Affine& x, bool negate, double c) {
-  if (!std::isfinite(c)) return make_entire(x.flags_ | Flag::NonFiniteInput);
-  if (x.is_entire()) return make_entire(x.flags_);
   Affine z;
+  if (!std::isfinite(c)) { set_entire(z, x.flags_ | Flag::NonFiniteInput); return z; }
+  if (x.is_entire()) { set_entire(z, x.flags_); return z; }
   z.ctx_ = x.ctx_;
   z.flags_ = x.flags_;
   z.err_mask_ = x.err_mask_;
@@ -274,8 +273,10 @@ Affine AffineOps::add_constant(const Affine& x, bool negate, double c) {
       z.coefs_[i] = -x.coefs_[i];
     }
   } else {
-    std::memcpy(z.ids_, x.ids_, sizeof(std::uint64_t) * n);
-    std::memcpy(z.coefs_, x.coefs_, sizeof(double) * n);
+    for (int i = 0; i < n; ++i) {
+      z.ids_[i] = x.ids_[i];
+      z.coefs_[i] = x.coefs_[i];
+    }
   }
   const double x0 = negate ? -x.centre_ : x.centre_;
   z.centre_ = x0 + c;
@@ -295,15 +296,15 @@ Affine AffineOps::add_constant(const Affine& x, bool negate, double c) {
     z.blo_ = add_down(x.blo_, c);
     z.bhi_ = add_up(x.bhi_, c);
   }
-  if (!(std::fabs(z.err_) <= kMaxDouble) || !(std::fabs(z.centre_) <= kMaxDouble)) z = make_entire(z.flags_ | Flag::Overflow);
+  if (!(std::fabs(z.err_) <= kMaxDouble) || !(std::fabs(z.centre_) <= kMaxDouble)) set_entire(z, z.flags_ | Flag::Overflow);
   return z;
 }
 
 // x * c: each coefficient rounds with error <= u |x_i c| + eta.
 Affine AffineOps::scale(const Affine& x, double c, Flags extra) {
-  if (!std::isfinite(c)) return make_entire(x.flags_ | extra | Flag::NonFiniteInput);
-  if (x.is_entire()) return make_entire(x.flags_ | extra);
   Affine z;
+  if (!std::isfinite(c)) { set_entire(z, x.flags_ | extra | Flag::NonFiniteInput); return z; }
+  if (x.is_entire()) { set_entire(z, x.flags_ | extra); return z; }
   z.ctx_ = x.ctx_;
   z.flags_ = x.flags_ | extra;
   z.err_mask_ = x.err_mask_;
@@ -343,11 +344,10 @@ Affine AffineOps::scale(const Affine& x, double c, Flags extra) {
 }
 
 Affine AffineOps::divide(const Affine& x, double c) {
-  if (c == 0.0) return make_entire(x.flags_ | Flag::DivisionByZero);
-  if (!std::isfinite(c)) return make_entire(x.flags_ | Flag::NonFiniteInput);
-  if (x.is_entire()) return make_entire(x.flags_);
-  if (c == 1.0 || c == -1.0) return scale(x, c, {});
   Affine z;
+  if (c == 0.0) { set_entire(z, x.flags_ | Flag::DivisionByZero); return z; }
+  if (!std::isfinite(c)) { set_entire(z, x.flags_ | Flag::NonFiniteInput); return z; }
+  if (x.is_entire()) { set_entire(z, x.flags_); return z; }
   z.ctx_ = x.ctx_;
   z.flags_ = x.flags_;
   z.err_mask_ = x.err_mask_;
@@ -379,10 +379,8 @@ Affine AffineOps::divide(const Affine& x, double c) {
 // diagonal). D/2 moves into the centre; Rx Ry - M/2 (rounded up) becomes a new symbol with the
 // groups of both operands; x0 ey + y0 ex and every rounding error go to err.
 Affine AffineOps::multiply(const Affine& x, const Affine& y) {
-  if (x.is_entire() || y.is_entire()) return make_entire(x.flags_ | y.flags_);
-  if (x.is_exact_constant()) return scale(y, x.centre_, x.flags_);
-  if (y.is_exact_constant()) return scale(x, y.centre_, y.flags_);
   Affine z;
+  if (x.is_entire() || y.is_entire()) { set_entire(z, x.flags_ | y.flags_); return z; }
   z.ctx_ = context_of(x, y);
   z.flags_ = x.flags_ | y.flags_;
   z.err_mask_ = x.err_mask_ | y.err_mask_;
@@ -473,8 +471,8 @@ Affine AffineOps::multiply(const Affine& x, const Affine& y) {
 // |a - z| and |b - z| over all noise values, including both error terms. z itself needs no
 // rounding analysis: whatever was rounded, the radius is computed from the rounded z.
 Affine AffineOps::join(const Affine& a, const Affine& b, GroupMask extra_mask) {
-  if (a.is_entire() || b.is_entire()) return make_entire(a.flags_ | b.flags_);
   Affine z;
+  if (a.is_entire() || b.is_entire()) { set_entire(z, a.flags_ | b.flags_); return z; }
   z.ctx_ = context_of(a, b);
   z.flags_ = a.flags_ | b.flags_;
   z.centre_ = 0.5 * a.centre_ + 0.5 * b.centre_;
@@ -536,10 +534,10 @@ Affine AffineOps::join(const Affine& a, const Affine& b, GroupMask extra_mask) {
 // alpha * x + beta + delta * e_new with beta = mid(band), delta = rad(band).
 Affine AffineOps::apply_linear(const Affine& x, double alpha, const Interval& band, const Interval& f_range,
                                Flags flags, GroupMask extra_mask) {
-  const Flags f = x.flags_ | flags | band.flags();
-  if (x.is_entire()) return make_entire(f);
-  if (!std::isfinite(alpha) || !band.is_bounded()) return make_entire(f | Flag::Overflow);
   Affine z;
+  const Flags f = x.flags_ | flags | band.flags();
+  if (x.is_entire()) { set_entire(z, f); return z; }
+  if (!std::isfinite(alpha) || !band.is_bounded()) { set_entire(z, f | Flag::Overflow); return z; }
   z.ctx_ = x.ctx_;
   z.flags_ = f;
   const double beta = band.mid();
@@ -590,12 +588,15 @@ Affine AffineOps::apply_linear(const Affine& x, double alpha, const Interval& ba
 // so E lies within shift +- (fm_err + d1_err hmax + (qhi - qlo) H / 2 + |shift - (qlo + qhi) H / 2|)
 // for the computed shift ~ (qlo + qhi) H / 2.
 Affine AffineOps::apply_taylor(const Affine& x, const Taylor& t, Flags flags) {
+  Affine z;
   const Flags f = x.flags_ | flags;
-  if (x.is_entire()) return make_entire(f);
+  if (x.is_entire()) { set_entire(z, f); return z; }
   const double alpha = t.d1;
   const double qlo = std::min(0.0, t.c_lo), qhi = std::max(0.0, t.c_hi);
-  const double h2 = next_up(t.hmax * t.hmax);
-  const double big_h = next_up(0.5 * h2);
+  // H >= hmax^2 / 2: one rounding, then a margin of 2^-50 relative (4u) and 2^-900 absolute, then
+  // an exact halving (the sum is a normal number).
+  const double h2 = t.hmax * t.hmax;
+  const double big_h = 0.5 * (h2 + (h2 * 0x1p-50 + 0x1p-900));
   const double shift = (0.5 * (qlo + qhi)) * big_h;
   UpperSum delta;  // the new symbol's radius
   delta.add_exact(t.fm_err);
@@ -605,7 +606,6 @@ Affine AffineOps::apply_taylor(const Affine& x, const Taylor& t, Flags flags) {
   delta.add((0.5 * (qhi - qlo)) * big_h, 3);
   delta.add(kUnitRoundoff * (2.0 * (std::fabs(qlo) + std::fabs(qhi)) * big_h), 4);  // rounding of shift
   delta.add_underflow(6);
-  Affine z;
   z.ctx_ = x.ctx_;
   z.flags_ = f;
   z.blo_ = t.f_range.lo();
@@ -646,7 +646,7 @@ Affine AffineOps::apply_taylor(const Affine& x, const Taylor& t, Flags flags) {
       err.add_exact(d);
     }
   }
-  if (!(std::fabs(alpha) <= kMaxDouble) || !(d <= kMaxDouble)) return make_entire(f | Flag::Overflow);
+  if (!(std::fabs(alpha) <= kMaxDouble) || !(d <= kMaxDouble)) { set_entire(z, f | Flag::Overflow); return z; }
   finish(z, oi, oc, k, err);
   return z;
 }
@@ -664,7 +664,11 @@ Affine operator-(const Affine& x, double c) { return AffineOps::add_constant(x, 
 Affine operator-(double c, const Affine& x) { return AffineOps::add_constant(x, true, c); }
 Affine operator*(const Affine& x, double c) { return AffineOps::scale(x, c, {}); }
 Affine operator*(double c, const Affine& x) { return AffineOps::scale(x, c, {}); }
-Affine operator*(const Affine& x, const Affine& y) { return AffineOps::multiply(x, y); }
+Affine operator*(const Affine& x, const Affine& y) {
+  if (x.is_exact_constant() && !y.is_entire()) return AffineOps::scale(y, x.centre(), x.flags());
+  if (y.is_exact_constant() && !x.is_entire()) return AffineOps::scale(x, y.centre(), y.flags());
+  return AffineOps::multiply(x, y);
+}
 Affine join(const Affine& a, const Affine& b, GroupMask extra_mask) { return AffineOps::join(a, b, extra_mask); }
 
 }  // namespace aa

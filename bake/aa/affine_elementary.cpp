@@ -102,6 +102,14 @@ constexpr double kNormalFloor = 0x1p-900;
 
 bool normal_or_zero(double v) { return v == 0.0 || std::fabs(v) >= kNormalFloor; }
 
+// Upper / lower bounds on a quantity computed with at most 3 roundings from exact values (relative
+// error <= 3u): 2^-50 |v| is at least 4 u |v| >= 2 ulp(v), so the sum moves past every error,
+// and 2^-900 covers the absolute errors of tiny values. No branches and no bit manipulation (the
+// narrow-range paths run these a dozen times per operation); the loss, 2^-50 relative, is far
+// below the widths they bound.
+inline double up4(double v) { return v + (std::fabs(v) * 0x1p-50 + 0x1p-900); }
+inline double down4(double v) { return v - (std::fabs(v) * 0x1p-50 + 0x1p-900); }
+
 struct NarrowRange {
   double m, hmax;
 };
@@ -109,7 +117,7 @@ struct NarrowRange {
 // Midpoint and half-width (rounded up) of [a, b].
 NarrowRange narrow(double a, double b) {
   const double m = midpoint(a, b);
-  return {m, std::max(sub_up(b, m), sub_up(m, a))};
+  return {m, up4(std::max(b - m, m - a))};
 }
 
 // |v| (1 + rel) rounded up: an upper bound on a magnitude known to relative error rel.
@@ -427,7 +435,7 @@ Affine exp(const Affine& x) {
     if (fm >= kNormalFloor && fm < 0x1p900) {
       const double fm_err = rel_err(fm, kLib);
       const double c_hi = up_rel(fm * (1.0 + h + 0.6 * h * h), kFew);
-      const Interval range = Interval::raw(std::max(0.0, next_down(fm * (1.0 - h) * (1.0 - kFew))), c_hi);
+      const Interval range = Interval::raw(std::max(0.0, down4(fm * (1.0 - h))), c_hi);
       return AffineOps::apply_taylor(x, {m, h, fm, fm_err, fm, fm_err, 0.0, c_hi, range}, {});
     }
   }
@@ -468,9 +476,9 @@ Affine log(const Affine& x) {
       const double d1 = 1.0 / m;
       const double ia = 1.0 / a;
       const double c_lo = -up_rel(ia * ia, kFew);
-      const double lo = fm - up_rel(h * ia, kFew) - fm_err;
-      const double hi = fm + up_rel(h * d1, kFew) + fm_err;
-      const Interval range = Interval::raw(next_down(next_down(lo)), next_up(next_up(hi)));
+      const double lo = down4(down4(fm - up_rel(h * ia, kFew)) - fm_err);
+      const double hi = up4(up4(fm + up_rel(h * d1, kFew)) + fm_err);
+      const Interval range = Interval::raw(lo, hi);
       return AffineOps::apply_taylor(x, {m, h, fm, fm_err, d1, rel_err(d1, kFew), c_lo, 0.0, range}, {});
     }
   }
@@ -501,11 +509,10 @@ Affine trig(const Affine& x, bool is_cos) {
     const double fm = is_cos ? cm : sm, d1 = is_cos ? -sm : cm;
     if (normal_or_zero(fm) && normal_or_zero(d1)) {
       const double fm_err = rel_err(fm, kLib), d1_err = rel_err(d1, kLib);
-      const double spread = next_up(next_up(h + fm_err) * (1.0 + kFew));
-      const double c_lo = std::max(-1.0, next_down(-fm - spread)), c_hi = std::min(1.0, next_up(-fm + spread));
-      const double reach = up_rel(std::fabs(d1) * h + 0.5 * h * h + d1_err * h, kFew) + fm_err;
-      const Interval range = Interval::raw(std::max(-1.0, next_down(next_down(fm - reach))),
-                                           std::min(1.0, next_up(next_up(fm + reach))));
+      const double spread = up4(h + fm_err);
+      const double c_lo = std::max(-1.0, down4(-fm - spread)), c_hi = std::min(1.0, up4(-fm + spread));
+      const double reach = up4(up4(std::fabs(d1) * h + 0.5 * h * h + d1_err * h) + fm_err);
+      const Interval range = Interval::raw(std::max(-1.0, down4(fm - reach)), std::min(1.0, up4(fm + reach)));
       return AffineOps::apply_taylor(x, {m, h, fm, fm_err, d1, d1_err, c_lo, c_hi, range}, {});
     }
   }

@@ -33,7 +33,7 @@ struct AffineOps {
     if (n <= budget && ids == z.ids_) {  // the common case: in place, within the budget
       z.n_ = static_cast<std::uint16_t>(n);
       z.err_ = err_sum.value();
-      if (!(std::fabs(z.err_) <= kMaxDouble) || !(std::fabs(z.centre_) <= kMaxDouble)) z = make_entire(z.flags_ | Flag::Overflow);
+      if (!(std::fabs(z.err_) <= kMaxDouble) || !(std::fabs(z.centre_) <= kMaxDouble)) set_entire(z, z.flags_ | Flag::Overflow);
       return;
     }
     finish_slow(z, ids, coefs, n, err_sum);
@@ -72,6 +72,16 @@ struct AffineOps {
   static Affine multiply(const Affine& x, const Affine& y);
   static Affine join(const Affine& a, const Affine& b, GroupMask extra_mask);
   static Affine make_entire(Flags f) noexcept;
+  static void set_entire(Affine& z, Flags f) noexcept {
+    z.centre_ = 0.0;
+    z.err_ = kInf;
+    z.blo_ = -kInf;
+    z.bhi_ = kInf;
+    z.ctx_ = nullptr;
+    z.n_ = 0;
+    z.err_mask_ = 0;
+    z.flags_ = f;
+  }
 
   // Intersects z's bound with r (both contain the true values of z).
   static Affine& restrict(Affine& z, const Interval& r) noexcept {

@@ -41,8 +41,22 @@ struct Tree {
   int depth = 0;
 };
 
+// Largest magnitude of an intermediate MPFR value of the last reference evaluation (it scales
+// the reference's own rounding error, see the containment test).
+double g_reference_magnitude = 0.0;
+
+template <class S>
+S eval_node(const Tree& t, int i, const std::array<S, 3>& vars);
+
 template <class S>
 S eval(const Tree& t, int i, const std::array<S, 3>& vars) {
+  S v = eval_node<S>(t, i, vars);
+  if constexpr (std::is_same_v<S, Mp>) g_reference_magnitude = std::max(g_reference_magnitude, std::fabs(static_cast<double>(v)));
+  return v;
+}
+
+template <class S>
+S eval_node(const Tree& t, int i, const std::array<S, 3>& vars) {
   using namespace aa;
   using std::abs;
   const Node& n = t.nodes[i];
@@ -184,11 +198,19 @@ TEST(ExpressionTrees, ContainmentAffineAndInterval) {
         noise.value[av[k].id(0).bits()] = e;
         mv[k] = Mp(box.centre[k]) + Mp(box.radius[k]) * Mp(e);
       }
+      g_reference_magnitude = 0.0;
       const Mp z = eval<Mp>(t, t.root, mv);
       ASSERT_TRUE(isfinite(z));
       const MpExact truth(z);
+      // The reference rounds too (200 bits: at most 2^-200 of the largest intermediate magnitude
+      // per operation): allow it 2^-160 (M + 1) per node, M that magnitude. That is about 2^-100
+      // below the rounding slack of any double result, so an escape of even one ulp of a double
+      // is still found. (Without it, a result that is exactly affine, e.g. mix(x, x, t) = x with
+      // no slack at all, fails on the reference's own rounding.)
+      const MpExact tol =
+          MpExact(std::ldexp(1.0, -160)) * (MpExact(g_reference_magnitude) + 1) * static_cast<int>(t.nodes.size());
       ++checks;
-      const aa_test::Check c = aa_test::affine_contains(za, noise, truth);
+      const aa_test::Check c = aa_test::affine_contains(za, noise, truth, tol);
       if (!c.ok() && escapes_aa == 0) {
         for (size_t q = 0; q < t.nodes.size(); ++q)
           std::printf("  node %zu op %d children %d %d %d param %g\n", q, int(t.nodes[q].op), t.nodes[q].child[0],
@@ -198,7 +220,7 @@ TEST(ExpressionTrees, ContainmentAffineAndInterval) {
       if (!c.ok() && ++escapes_aa <= 3)
         std::printf("ESCAPE affine tree %ld depth %d: %s truth %s\n", i, depth, aa_test::describe(za).c_str(),
                     aa_test::to_string(truth).c_str());
-      if (!aa_test::interval_contains(zi, truth) && ++escapes_ia <= 3)
+      if (!aa_test::interval_contains(zi, truth, tol) && ++escapes_ia <= 3)
         std::printf("ESCAPE interval tree %ld depth %d: [%.17g, %.17g] truth %s\n", i, depth, zi.lo(), zi.hi(),
                     aa_test::to_string(truth).c_str());
     }

@@ -86,17 +86,19 @@ struct Check {
   bool ok() const { return range_ok && value_ok; }
 };
 
-inline bool interval_contains(const aa::Interval& r, const MpExact& v) {
-  return MpExact(r.lo()) <= v && v <= MpExact(r.hi());
+// tol: the uncertainty of a reference value that was itself rounded (0 for exact references).
+inline bool interval_contains(const aa::Interval& r, const MpExact& v, const MpExact& tol = MpExact(0)) {
+  return MpExact(r.lo()) - tol <= v && v <= MpExact(r.hi()) + tol;
 }
 
 // Containment of the true value z_true in the result form z: its range, and its value at the
 // operands' noise assignment (symbols z shares with the operands take their values; z's new
 // symbols and its error term are free in [-1, 1], so they widen the value by their radius).
-inline Check affine_contains(const aa::Affine& z, const Noise& noise, const MpExact& z_true) {
+inline Check affine_contains(const aa::Affine& z, const Noise& noise, const MpExact& z_true,
+                             const MpExact& tol = MpExact(0)) {
   Check c;
   if (z.is_entire()) return c;
-  c.range_ok = interval_contains(z.range(), z_true);
+  c.range_ok = interval_contains(z.range(), z_true, tol);
   MpExact v = z.centre();
   MpExact slack = z.error();
   for (int i = 0; i < z.size(); ++i) {
@@ -106,7 +108,7 @@ inline Check affine_contains(const aa::Affine& z, const Noise& noise, const MpEx
     else
       slack += abs(MpExact(z.coef(i)));
   }
-  c.value_ok = abs(z_true - v) <= slack;
+  c.value_ok = abs(z_true - v) <= slack + tol;
   return c;
 }
 

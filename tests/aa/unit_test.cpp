@@ -3,6 +3,8 @@
 
 #include <cmath>
 #include <limits>
+#include <thread>
+#include <vector>
 
 #include <boost/multiprecision/mpfr.hpp>
 
@@ -168,6 +170,24 @@ TEST(Affine, BudgetCondensesSmallestDerivedSymbols) {
   ctx.input(0.0, 1.0, Group::Light);
   ctx.input(0.0, 1.0, Group::Light);
   EXPECT_THROW(ctx.input(0.0, 1.0, Group::Light), std::length_error);
+}
+
+// No global state: threads with their own contexts compute exactly what one thread computes.
+TEST(Affine, ThreadsWithOwnContextsAgree) {
+  auto work = [](int seed) {
+    AffineContext ctx(16);
+    const Affine u = ctx.input(0.1 * seed, 0.05, Group::Surface), v = ctx.input(0.3, 0.02, Group::Light);
+    Affine acc = u;
+    for (int i = 0; i < 200; ++i) acc = sin(acc * 1.3 + v) * 0.9 + sqrt(sqr(u) + 1.0) * 0.05;
+    const Interval r = acc.range();
+    return std::pair{r.lo(), r.hi()};
+  };
+  std::vector<std::pair<double, double>> serial, parallel(8);
+  for (int t = 0; t < 8; ++t) serial.push_back(work(t));
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 8; ++t) threads.emplace_back([&, t] { parallel[t] = work(t); });
+  for (auto& th : threads) th.join();
+  EXPECT_EQ(serial, parallel);
 }
 
 TEST(Affine, ContextsMustNotMix) {
