@@ -593,10 +593,10 @@ Affine AffineOps::apply_taylor(const Affine& x, const Taylor& t, Flags flags) {
   if (x.is_entire()) { set_entire(z, f); return z; }
   const double alpha = t.d1;
   const double qlo = std::min(0.0, t.c_lo), qhi = std::max(0.0, t.c_hi);
-  // H >= hmax^2 / 2: one rounding, then a margin of 2^-50 relative (4u) and 2^-900 absolute, then
-  // an exact halving (the sum is a normal number).
+  // H >= hmax^2 / 2: one rounding, then a margin of 2^-48 relative and 2^-900 absolute, then an
+  // exact halving (the sum is a normal number).
   const double h2 = t.hmax * t.hmax;
-  const double big_h = 0.5 * (h2 + (h2 * 0x1p-50 + 0x1p-900));
+  const double big_h = 0.5 * (h2 + (h2 * 0x1p-48 + 0x1p-900));
   const double shift = (0.5 * (qlo + qhi)) * big_h;
   UpperSum delta;  // the new symbol's radius
   delta.add_exact(t.fm_err);

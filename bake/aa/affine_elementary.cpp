@@ -102,13 +102,13 @@ constexpr double kNormalFloor = 0x1p-900;
 
 bool normal_or_zero(double v) { return v == 0.0 || std::fabs(v) >= kNormalFloor; }
 
-// Upper / lower bounds on a quantity computed with at most 3 roundings from exact values (relative
-// error <= 3u): 2^-50 |v| is at least 4 u |v| >= 2 ulp(v), so the sum moves past every error,
-// and 2^-900 covers the absolute errors of tiny values. No branches and no bit manipulation (the
-// narrow-range paths run these a dozen times per operation); the loss, 2^-50 relative, is far
-// below the widths they bound.
-inline double up4(double v) { return v + (std::fabs(v) * 0x1p-50 + 0x1p-900); }
-inline double down4(double v) { return v - (std::fabs(v) * 0x1p-50 + 0x1p-900); }
+// Upper / lower bounds on a quantity v computed from exact values with a relative error of at
+// most 24 u (u = 2^-53; a few roundings, or a libm value within 2 ulps and some roundings): 2^-48 |v|
+// = 32 u |v| exceeds that error plus the two roundings of the bound itself, and 2^-900 covers the
+// absolute errors of tiny values. No branches and no bit manipulation (the narrow-range paths run
+// these a dozen times per operation); the loss, 2^-48 relative, is far below the widths they bound.
+inline double up4(double v) { return v + (std::fabs(v) * 0x1p-48 + 0x1p-900); }
+inline double down4(double v) { return v - (std::fabs(v) * 0x1p-48 + 0x1p-900); }
 
 struct NarrowRange {
   double m, hmax;
@@ -428,13 +428,13 @@ Affine exp(const Affine& x) {
   const Interval r = x.range();
   const double a = r.lo(), b = r.hi();
   // Narrow (b - a <= 1): f(m) = f'(m) = e^m (libm), f'' = e^t in (0, e^m e^h] with
-  // e^h <= 1 + h + 0.6 h^2 for h <= 1/2; by convexity e^t >= e^m (1 - h).
+  // e^h <= 1 + h + 0.65 h^2 for h <= 0.7 (h is at most 1/2 here); by convexity e^t >= e^m (1 - h).
   if (b - a <= 1.0) {
     const auto [m, h] = narrow(a, b);
     const double fm = std::exp(m);
     if (fm >= kNormalFloor && fm < 0x1p900) {
       const double fm_err = rel_err(fm, kLib);
-      const double c_hi = up_rel(fm * (1.0 + h + 0.6 * h * h), kFew);
+      const double c_hi = up_rel(fm * (1.0 + h + 0.65 * h * h), kFew);
       const Interval range = Interval::raw(std::max(0.0, down4(fm * (1.0 - h))), c_hi);
       return AffineOps::apply_taylor(x, {m, h, fm, fm_err, fm, fm_err, 0.0, c_hi, range}, {});
     }
