@@ -344,9 +344,10 @@ Tally run_interval(const Op& op, std::uint64_t seed) {
   return t;
 }
 
-class Containment : public ::testing::TestWithParam<int> {};
+#define CONTAINMENT AA_SUITE(Containment)
+class CONTAINMENT : public ::testing::TestWithParam<int> {};
 
-TEST_P(Containment, AffineAndInterval) {
+TEST_P(CONTAINMENT, AffineAndInterval) {
   static const std::vector<Op> ops = make_ops();
   const Op& op = ops[GetParam()];
   const std::uint64_t seed = 0x5eed0000u + 977u * GetParam() + 1000003u * aa_test::kTrialScale;
@@ -368,7 +369,7 @@ std::string op_name(const ::testing::TestParamInfo<int>& info) {
   return ops[info.param].name;
 }
 
-INSTANTIATE_TEST_SUITE_P(Ops, Containment, ::testing::Range(0, static_cast<int>(make_ops().size())), op_name);
+INSTANTIATE_TEST_SUITE_P(Ops, CONTAINMENT, ::testing::Range(0, static_cast<int>(make_ops().size())), op_name);
 
 // The libm widening (kLibmUlps = 2) is justified by glibc's documented maximum errors of 1 ulp;
 // measure the largest error here and fail above 1 ulp. Also check the widened values contain the
@@ -381,7 +382,7 @@ double ulp_error(double r, const Mp& exact) {
   return static_cast<double>(abs(Mp(r) - exact) / Mp(ulp));
 }
 
-TEST(LibmAccuracy, WithinDocumentedUlps) {
+TEST(AA_SUITE(LibmAccuracy), WithinDocumentedUlps) {
   Rng rng(42 + aa_test::kTrialScale);
   const long n = 4000 * aa_test::kTrialScale;
   struct Fn {

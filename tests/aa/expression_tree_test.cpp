@@ -93,7 +93,14 @@ S eval_node(const Tree& t, int i, const std::array<S, 3>& vars) {
     case Op::Step: return S(step(c(1), c(0)));
     case Op::Smoothstep: { const S e0 = c(1); return S(smoothstep(e0, S(e0 + 1.0), c(0))); }
     case Op::Clamp: return S(clamp(c(0), S(-1.0), S(1.0)));
-    case Op::Mix: return S(mix(c(0), c(1), S(sqr(S(sin(c(2)))))));
+    case Op::Mix: {
+      // The reference computes mix as a + t (b - a): the same real function as (1 - t) a + t b,
+      // but exact when a == b, as Affine's mix is. Otherwise its 200-bit rounding can flip a
+      // comparison that mix(x, x, t) == x feeds into (step(x, mix(x, x, t)) is exactly 1).
+      const S a = c(0), b = c(1), t = S(sqr(S(sin(c(2)))));
+      if constexpr (std::is_same_v<S, Mp>) return S(a + t * (b - a));
+      else return S(mix(a, b, t));
+    }
     case Op::Select: { const S a = c(0), b = c(1); return S(select(a < b, a, S(b * 0.5))); }
     case Op::Count: break;
   }
@@ -163,7 +170,7 @@ Box random_box(Rng& rng) {
   return b;
 }
 
-TEST(ExpressionTrees, ContainmentAffineAndInterval) {
+TEST(AA_SUITE(ExpressionTrees), ContainmentAffineAndInterval) {
   Rng rng(2024 + aa_test::kTrialScale);
   TreeMaker maker(rng);
   const long trees = 1500 * aa_test::kTrialScale;
@@ -245,7 +252,7 @@ struct Ratios {
   double mean() const { return sum / n; }
 };
 
-TEST(ExpressionTrees, AffineTighterOnCorrelatedExpressions) {
+TEST(AA_SUITE(ExpressionTrees), AffineTighterOnCorrelatedExpressions) {
   Rng rng(77);
   const int boxes = 2000;
   Ratios self, logistic, diff_squares, poly, horner;

@@ -29,6 +29,14 @@ using MpExact = boost::multiprecision::number<boost::multiprecision::mpfr_float_
 #endif
 inline constexpr long kTrialScale = AA_TRIAL_SCALE;
 
+// The stress builds compile the same tests with more trials; their test names get a suffix so
+// that ctest (which keys tests and their labels by name) keeps the two sets apart.
+#if AA_TRIAL_SCALE > 1
+#define AA_SUITE(name) name##_stress
+#else
+#define AA_SUITE(name) name
+#endif
+
 class Rng {
  public:
   explicit Rng(std::uint64_t seed) : gen_(seed) {}

@@ -99,9 +99,10 @@ void run_chain(int kind, double m, int budget, const char* label) {
   EXPECT_EQ(ra.escapes + ri.escapes, 0) << label << " m=" << m;
 }
 
-class Chains : public ::testing::TestWithParam<int> {};
+#define CHAINS AA_SUITE(Chains)
+class CHAINS : public ::testing::TestWithParam<int> {};
 
-TEST_P(Chains, StayFiniteAndContain) {
+TEST_P(CHAINS, StayFiniteAndContain) {
   const int kind = GetParam();
   if (kind == 7) {
     for (int budget : {8, 32}) run_chain(kind, 1.0, budget, kChainNames[kind]);
@@ -115,11 +116,11 @@ TEST_P(Chains, StayFiniteAndContain) {
     run_chain(kind, m, kind == 6 ? 8 : 16, kChainNames[kind]);
 }
 
-INSTANTIATE_TEST_SUITE_P(Kinds, Chains, ::testing::Range(0, 8));
+INSTANTIATE_TEST_SUITE_P(Kinds, CHAINS, ::testing::Range(0, 8));
 
 // Subnormal arithmetic directly: sums, products and quotients at the bottom of the range stay
 // enclosed, finite and NaN-free.
-TEST(Subnormals, ArithmeticStaysEnclosed) {
+TEST(AA_SUITE(Subnormals), ArithmeticStaysEnclosed) {
   AffineContext ctx(8);
   const double d = std::numeric_limits<double>::denorm_min();
   const Affine x = ctx.input(1000 * d, 10 * d, aa::Group::Surface);
