@@ -261,8 +261,8 @@ Affine recip(const Affine& x) {
     if (s != 1.0 && std::isfinite(s) && s > 0.0) return recip(x / s) / s;
   }
   const double a = r.lo(), b = r.hi();
-  // Narrow (b - a <= a): f(m) = 1/m, f'(m) = -1/m^2, f'' = 2/t^3 in (0, 2/a^3].
-  if (b - a <= a) {  // a in (2^-200, 2^200): 1/m, 1/m^2 and 2/a^3 are normal numbers
+  // Narrow (b - a <= a/2, where f'' varies by at most 3.4x; its maximum is used): f(m) = 1/m, f'(m) = -1/m^2, f'' = 2/t^3 in (0, 2/a^3].
+  if (b - a <= 0.5 * a) {  // a in (2^-200, 2^200): 1/m, 1/m^2 and 2/a^3 are normal numbers
     const auto [m, h] = narrow(a, b);
     const double fm = 1.0 / m;
     const double d1 = -(fm * fm);
@@ -335,10 +335,10 @@ Affine sqrt(const Affine& x) {
     f |= Flag::DomainClipped;
   }
   if (b == 0.0) return constant(0.0, x.flags() | f);
-  // Narrow (b - a <= a): f(m) = sqrt m, f'(m) = 1/(2 sqrt m), f'' = -1/(4 t^1.5) in
+  // Narrow (b - a <= a/2): f(m) = sqrt m, f'(m) = 1/(2 sqrt m), f'' = -1/(4 t^1.5) in
   // [-1/(4 a^1.5), 0); concave, so f(b) <= f(m) + f'(m)(b - m).
   // Only for a in [2^-600, 2^600], where f''(a) is a normal number.
-  if (b - a <= a && a >= 0x1p-600 && b <= 0x1p600) {
+  if (b - a <= 0.5 * a && a >= 0x1p-600 && b <= 0x1p600) {
     const auto [m, h] = narrow(a, b);
     const double fm = std::sqrt(m);
     const double d1 = 0.5 / fm;
@@ -465,10 +465,10 @@ Affine log(const Affine& x) {
     if (a < 0.0) f |= Flag::DomainClipped;
     return Affine::entire(x.flags() | f);
   }
-  // Narrow (b - a <= a): f(m) = log m (libm), f'(m) = 1/m, f'' = -1/t^2 in [-1/a^2, 0);
+  // Narrow (b - a <= a/2): f(m) = log m (libm), f'(m) = 1/m, f'' = -1/t^2 in [-1/a^2, 0);
   // log b <= log m + (b - m)/m (concave), log a >= log m - (m - a)/a (mean value).
   // Only for a in [2^-500, 2^500], where 1/a^2 is a normal number.
-  if (b - a <= a && a >= 0x1p-500 && b <= 0x1p500) {
+  if (b - a <= 0.5 * a && a >= 0x1p-500 && b <= 0x1p500) {
     const auto [m, h] = narrow(a, b);
     const double fm = std::log(m);
     if (normal_or_zero(fm)) {
@@ -499,21 +499,24 @@ Affine trig(const Affine& x, bool is_cos) {
   if (x.is_entire()) return AffineOps::apply_linear(Affine(0.0), 0.0, Interval(-1.0, 1.0), Interval(-1.0, 1.0), x.flags());
   const Interval r = x.range();
   const double a = r.lo(), b = r.hi();
-  // Narrow (b - a <= 2): one sincos at m. f(m), f'(m) from libm; f'' = -f(t) and
-  // |f(t) - f(m)| <= |t - m| <= h (|f'| <= 1), so f'' in -(f(m) +- (h + err)) within [-1, 1];
-  // the range is f(m) +- (|f'(m)| h + h^2/2 + errors) within [-1, 1] (Taylor, |f''| <= 1).
-  if (b - a <= 2.0 && r.is_bounded() && a != b) {
+  // Narrow (b - a <= 1): one sincos at m. With d = t - m in [-h, h]:
+  //   sin t = sin m cos d + cos m sin d,  cos t = cos m cos d - sin m sin d,
+  //   cos d in [1 - h^2/2, 1],  sin d in [-h, h],
+  // which encloses f(t) over the range to O(h^3) (its range, the bound) and f''(t) = -f(t) (the
+  // remainder); f(m), f'(m) from libm within their errors.
+  if (b - a <= 1.0 && r.is_bounded() && a != b) {
     const auto [m, h] = narrow(a, b);
     double sm, cm;
     ::sincos(m, &sm, &cm);
     const double fm = is_cos ? cm : sm, d1 = is_cos ? -sm : cm;
     if (normal_or_zero(fm) && normal_or_zero(d1)) {
       const double fm_err = rel_err(fm, kLib), d1_err = rel_err(d1, kLib);
-      const double spread = up4(h + fm_err);
-      const double c_lo = std::max(-1.0, down4(-fm - spread)), c_hi = std::min(1.0, up4(-fm + spread));
-      const double reach = up4(up4(std::fabs(d1) * h + 0.5 * h * h + d1_err * h) + fm_err);
-      const Interval range = Interval::raw(std::max(-1.0, down4(fm - reach)), std::min(1.0, up4(fm + reach)));
-      return AffineOps::apply_taylor(x, {m, h, fm, fm_err, d1, d1_err, c_lo, c_hi, range}, {});
+      const double shrink = fm * (1.0 - 0.5 * h * h);                // fm cos d at |d| = h
+      const double p_lo = std::min(fm, shrink), p_hi = std::max(fm, shrink);
+      const double q = up4(up4(std::fabs(d1) * h) + fm_err + d1_err * h);  // |f'(m) sin d| + errors
+      const double lo = std::max(-1.0, down4(down4(p_lo) - q)), hi = std::min(1.0, up4(up4(p_hi) + q));
+      const Interval range = Interval::raw(lo, hi);
+      return AffineOps::apply_taylor(x, {m, h, fm, fm_err, d1, d1_err, -hi, -lo, range}, {});
     }
   }
   const Interval iv = is_cos ? cos(r) : sin(r);
