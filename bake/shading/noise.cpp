@@ -1,0 +1,38 @@
+// The lattice hash and the explicit instantiations of noise for the project's number types.
+#include "shading/noise_impl.hpp"
+
+namespace shading {
+
+namespace {
+inline uint32_t mix32(uint32_t x) {
+  x ^= x >> 16;
+  x *= 0x7FEB352Du;
+  x ^= x >> 15;
+  x *= 0x846CA68Bu;
+  x ^= x >> 16;
+  return x;
+}
+}  // namespace
+
+uint32_t noise_hash(int64_t i, int64_t j, int64_t k, uint32_t axis, uint32_t channel) {
+  uint32_t h = mix32(channel * 0x9E3779B9u + 0x632BE5ABu);
+  h = mix32(h ^ uint32_t(uint64_t(i)));
+  h = mix32(h + uint32_t(uint64_t(j)));
+  h = mix32(h ^ uint32_t(uint64_t(k)));
+  h = mix32(h + 0x85EBCA6Bu * (axis + 1u));
+  return h;
+}
+
+double noise_gradient(int64_t i, int64_t j, int64_t k, uint32_t axis, uint32_t channel) {
+  return double(noise_hash(i, j, k, axis, channel)) * 0x1p-31 - 1.0;
+}
+
+#define SHADEBAKE_NOISE_INSTANTIATE(T)            \
+  template T noise<T>(const T&);                  \
+  template T noise<T>(const Vec3<T>&);            \
+  template Vec3<T> point_noise<T>(const T&);      \
+  template Vec3<T> point_noise<T>(const Vec3<T>&);
+SHADEBAKE_NOISE_INSTANTIATE(double)
+SHADEBAKE_NOISE_INSTANTIATE(Dual<double>)
+
+}  // namespace shading

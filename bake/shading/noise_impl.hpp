@@ -1,0 +1,207 @@
+#pragma once
+// Definitions of the noise templates declared in noise.hpp. Include this only where a new number
+// type is instantiated (noise.cpp, and tests with MPFR floats).
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include "shading/noise.hpp"
+
+namespace shading {
+namespace detail {
+
+// Restrict a fractional coordinate to [0, 1]. For duals the derivative is kept: inside the cell
+// being evaluated the restriction is the identity, and outside it the value is not used.
+template <class T>
+T restrict_unit(const T& f) {
+  using namespace aa;
+  if constexpr (is_dual<T>::value) {
+    using S = decltype(f.v);
+    return T(clamp(f.v, S(0.0), S(1.0)), f.du, f.dv);
+  } else {
+    return clamp(f, T(0.0), T(1.0));
+  }
+}
+
+template <class T>
+T join_any(const T& a, const T& b) {
+  if constexpr (is_dual<T>::value) return T(join(a.v, b.v), join(a.du, b.du), join(a.dv, b.dv));
+  else return join(a, b);
+}
+
+// The cells [first, last] that a coordinate can lie in; `ok` false when there are too many or the
+// bounds are not finite (then the caller uses the certified range).
+struct CellSpan {
+  int64_t first = 0, last = 0;
+  bool ok = true;
+  int64_t count() const { return last - first + 1; }
+};
+
+template <class T>
+CellSpan cell_span(const T& x) {
+  using namespace aa;
+  const auto& xv = value_of(x);
+  CellSpan c;
+  if constexpr (!is_range_v<std::remove_cvref_t<decltype(xv)>>) {
+    double fl = double(floor(xv));
+    if (!std::isfinite(fl) || std::abs(fl) > 0x1p52) { c.ok = false; return c; }
+    c.first = c.last = int64_t(fl);
+  } else {
+    double lo = lower_of(xv), hi = upper_of(xv);
+    if (!std::isfinite(lo) || !std::isfinite(hi) || std::abs(lo) > 0x1p52 || std::abs(hi) > 0x1p52 ||
+        hi - lo > double(kNoiseCellCap)) {
+      c.ok = false;
+      return c;
+    }
+    c.first = int64_t(std::floor(lo));
+    double fh = std::floor(hi);
+    // A range ending exactly on a lattice plane needs no cell beyond it: the left cell at f = 1
+    // gives the same value (the noise is continuous).
+    if (fh == hi && fh > lo) fh -= 1.0;
+    c.last = int64_t(fh);
+  }
+  return c;
+}
+
+// Hermite pieces of one fractional coordinate.
+template <class T>
+struct HermiteAxis {
+  T A, B, w;  // slope bases A (corner 0), B (corner 1) and value weight w of corner 1
+  explicit HermiteAxis(const T& f) {
+    T g = 1.0 - f;
+    T ff = f * f;
+    A = f * g * g;
+    B = -(ff * g);
+    w = ff * (3.0 - 2.0 * f);
+  }
+};
+
+template <class T>
+T lerp_w(const T& a, const T& b, const T& w) { return a + w * (b - a); }
+
+template <class T>
+T noise1_cell(const T& f, int64_t i, uint32_t channel) {
+  double g0 = noise_gradient(i, 0, 0, 0, channel);
+  double g1 = noise_gradient(i + 1, 0, 0, 0, channel);
+  T g = 1.0 - f;
+  T n1 = f * g * (g0 * g - g1 * f);
+  return 0.5 + 2.0 * n1;
+}
+
+template <class T>
+T noise3_cell(const Vec3<T>& f, int64_t i, int64_t j, int64_t k, uint32_t channel) {
+  HermiteAxis<T> hx(f.x), hy(f.y), hz(f.z);
+  // Gradients of the 8 corners: grad[cx][cy][cz][axis].
+  double grad[2][2][2][3];
+  for (int cx = 0; cx < 2; ++cx)
+    for (int cy = 0; cy < 2; ++cy)
+      for (int cz = 0; cz < 2; ++cz)
+        for (int a = 0; a < 3; ++a)
+          grad[cx][cy][cz][a] = noise_gradient(i + cx, j + cy, k + cz, uint32_t(a), channel);
+  T ex[2][2], ey[2][2], ez[2][2];
+  for (int c1 = 0; c1 < 2; ++c1)
+    for (int c2 = 0; c2 < 2; ++c2) {
+      ex[c1][c2] = grad[0][c1][c2][0] * hx.A + grad[1][c1][c2][0] * hx.B;  // blend y (c1), z (c2)
+      ey[c1][c2] = grad[c1][0][c2][1] * hy.A + grad[c1][1][c2][1] * hy.B;  // blend x (c1), z (c2)
+      ez[c1][c2] = grad[c1][c2][0][2] * hz.A + grad[c1][c2][1][2] * hz.B;  // blend x (c1), y (c2)
+    }
+  T tx = lerp_w(lerp_w(ex[0][0], ex[1][0], hy.w), lerp_w(ex[0][1], ex[1][1], hy.w), hz.w);
+  T ty = lerp_w(lerp_w(ey[0][0], ey[1][0], hx.w), lerp_w(ey[0][1], ey[1][1], hx.w), hz.w);
+  T tz = lerp_w(lerp_w(ez[0][0], ez[1][0], hx.w), lerp_w(ez[0][1], ez[1][1], hx.w), hy.w);
+  return 0.5 + kNoise3Scale * (tx + ty + tz);
+}
+
+// The certified range of the noise, with derivative bounds for duals.
+template <class T>
+T noise1_global(const T& x) {
+  if constexpr (is_dual<T>::value) {
+    using S = decltype(x.v);
+    S slope = certified_range<S>(-kNoise1SlopeBound, kNoise1SlopeBound);
+    return T(certified_range<S>(0.0, 1.0), slope * x.du, slope * x.dv);
+  } else {
+    return certified_range<T>(0.0, 1.0);
+  }
+}
+template <class T>
+T noise3_global(const Vec3<T>& p) {
+  if constexpr (is_dual<T>::value) {
+    using S = decltype(p.x.v);
+    S sx = certified_range<S>(-kNoise3SlopeBound, kNoise3SlopeBound);
+    S sy = certified_range<S>(-kNoise3SlopeBound, kNoise3SlopeBound);
+    S sz = certified_range<S>(-kNoise3SlopeBound, kNoise3SlopeBound);
+    return T(certified_range<S>(1.0 - 0.5 - 0.75 * kNoise3Scale, 0.5 + 0.75 * kNoise3Scale),
+             sx * p.x.du + sy * p.y.du + sz * p.z.du, sx * p.x.dv + sy * p.y.dv + sz * p.z.dv);
+  } else {
+    return certified_range<T>(0.5 - 0.75 * kNoise3Scale, 0.5 + 0.75 * kNoise3Scale);
+  }
+}
+
+template <class T>
+T noise1_channel(const T& x, uint32_t channel, int64_t offset) {
+  CellSpan c = cell_span(x);
+  if (!c.ok) return noise1_global(x);
+  if (c.count() == 1) return noise1_cell(T(x - double(c.first)), c.first + offset, channel);
+  T result{};
+  for (int64_t i = c.first; i <= c.last; ++i) {
+    T part = noise1_cell(restrict_unit(T(x - double(i))), i + offset, channel);
+    result = i == c.first ? part : join_any(result, part);
+  }
+  return result;
+}
+
+template <class T>
+T noise3_channel(const Vec3<T>& p, uint32_t channel, const int64_t* offset) {
+  CellSpan cx = cell_span(p.x), cy = cell_span(p.y), cz = cell_span(p.z);
+  if (!cx.ok || !cy.ok || !cz.ok || cx.count() * cy.count() * cz.count() > kNoiseCellCap)
+    return noise3_global(p);
+  if (cx.count() == 1 && cy.count() == 1 && cz.count() == 1) {
+    Vec3<T> f(T(p.x - double(cx.first)), T(p.y - double(cy.first)), T(p.z - double(cz.first)));
+    return noise3_cell(f, cx.first + offset[0], cy.first + offset[1], cz.first + offset[2], channel);
+  }
+  T result{};
+  bool first = true;
+  for (int64_t i = cx.first; i <= cx.last; ++i)
+    for (int64_t j = cy.first; j <= cy.last; ++j)
+      for (int64_t k = cz.first; k <= cz.last; ++k) {
+        auto frac = [](const T& x, int64_t cell, bool single) {
+          T f = x - double(cell);
+          return single ? f : restrict_unit(f);
+        };
+        Vec3<T> f(frac(p.x, i, cx.count() == 1), frac(p.y, j, cy.count() == 1),
+                  frac(p.z, k, cz.count() == 1));
+        T part = noise3_cell(f, i + offset[0], j + offset[1], k + offset[2], channel);
+        result = first ? part : join_any(result, part);
+        first = false;
+      }
+  return result;
+}
+
+}  // namespace detail
+
+template <class T>
+T noise(const T& x) {
+  return detail::noise1_channel(x, 0, 0);
+}
+
+template <class T>
+T noise(const Vec3<T>& p) {
+  static constexpr int64_t zero[3] = {0, 0, 0};
+  return detail::noise3_channel(p, 0, zero);
+}
+
+template <class T>
+Vec3<T> point_noise(const T& x) {
+  return Vec3<T>(detail::noise1_channel(x, 0, kPointNoiseOffsets[0][0]),
+                 detail::noise1_channel(x, 0, kPointNoiseOffsets[1][0]),
+                 detail::noise1_channel(x, 0, kPointNoiseOffsets[2][0]));
+}
+
+template <class T>
+Vec3<T> point_noise(const Vec3<T>& p) {
+  return Vec3<T>(detail::noise3_channel(p, 0, kPointNoiseOffsets[0]),
+                 detail::noise3_channel(p, 0, kPointNoiseOffsets[1]),
+                 detail::noise3_channel(p, 0, kPointNoiseOffsets[2]));
+}
+
+}  // namespace shading

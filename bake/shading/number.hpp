@@ -1,0 +1,80 @@
+#pragma once
+// The number types shading code is written over, and the few generic helpers it needs on top of
+// the aa contract (TEAM.md): `S` is a point type (double, an MPFR float) or a range type
+// (aa::Interval, aa::Affine). Everything here is found by ADL or `using namespace aa`.
+
+#include <cmath>
+#include <type_traits>
+#include <utility>
+
+#include "shading/point_ops.hpp"
+
+namespace shading {
+
+// Point types (double) use std's functions and aa's point helpers; bring both into this
+// namespace so that unqualified calls here see them next to the dual-number overloads.
+using std::abs;
+using std::atan2;
+using std::ceil;
+using std::cos;
+using std::exp;
+using std::floor;
+using std::log;
+using std::max;
+using std::min;
+using std::pow;
+using std::sin;
+using std::sqrt;
+using std::tan;
+using aa::clamp;
+using aa::fract;
+using aa::lower;
+using aa::mix;
+using aa::mod;
+using aa::recip;
+using aa::select;
+using aa::smoothstep;
+using aa::sqr;
+using aa::step;
+using aa::upper;
+
+// True for types whose values are ranges (their comparisons are three-valued). Point types give a
+// plain bool from `<`, so the test is exactly the contract's distinction.
+template <class S>
+inline constexpr bool is_range_v =
+    !std::is_same_v<decltype(std::declval<const S&>() < std::declval<const S&>()), bool>;
+
+// Lower and upper bound of a value as doubles (degenerate for double, outward for the others).
+template <class S>
+double lower_of(const S& x) {
+  using namespace aa;
+  return double(lower(x));
+}
+template <class S>
+double upper_of(const S& x) {
+  using namespace aa;
+  return double(upper(x));
+}
+
+// The join (hull) of two values: a value that contains both at every point of the input domain.
+// Used where a function is evaluated piecewise (noise cells, spline segments) and the pieces are
+// joined. Point types never reach this with differing pieces; they keep the first.
+template <class S>
+S join(const S& a, const S& b) {
+  if constexpr (is_range_v<S>) {
+    using namespace aa;
+    return select(Bool3::Unknown, a, b);
+  } else {
+    (void)b;
+    return a;
+  }
+}
+
+// A value of S that is only known to lie in [lo, hi] (a certified range, no dependence on inputs).
+template <class S>
+S certified_range(double lo, double hi) {
+  if constexpr (is_range_v<S>) return join(S(lo), S(hi));
+  else return S(0.5 * (lo + hi));
+}
+
+}  // namespace shading

@@ -1,0 +1,185 @@
+#pragma once
+// RenderMan's point/vector/normal and colour types over any scalar T (a number type S, or a dual
+// number over S), with the built-ins dot, cross, length, normalize, faceforward and reflect.
+// Points, vectors and normals share one type: RenderMan distinguishes them only by how transforms
+// act on them, and the transform helpers below say which they apply.
+
+#include <array>
+#include <type_traits>
+
+#include "shading/number.hpp"
+
+namespace shading {
+
+template <class T>
+struct Vec3 {
+  T x{}, y{}, z{};
+  constexpr Vec3() = default;
+  constexpr Vec3(T x_, T y_, T z_) : x(std::move(x_)), y(std::move(y_)), z(std::move(z_)) {}
+  // Widening from another scalar type (double -> S, S -> Dual<S>).
+  template <class U>
+    requires(!std::is_same_v<U, T> && std::is_constructible_v<T, const U&>)
+  explicit Vec3(const Vec3<U>& o) : x(T(o.x)), y(T(o.y)), z(T(o.z)) {}
+  const T& operator[](int i) const { return i == 0 ? x : (i == 1 ? y : z); }
+  T& operator[](int i) { return i == 0 ? x : (i == 1 ? y : z); }
+};
+
+template <class T>
+struct Color {
+  T r{}, g{}, b{};
+  constexpr Color() = default;
+  constexpr Color(T r_, T g_, T b_) : r(std::move(r_)), g(std::move(g_)), b(std::move(b_)) {}
+  constexpr explicit Color(const T& grey) : r(grey), g(grey), b(grey) {}
+  template <class U>
+    requires(!std::is_same_v<U, T> && std::is_constructible_v<T, const U&>)
+  explicit Color(const Color<U>& o) : r(T(o.r)), g(T(o.g)), b(T(o.b)) {}
+  const T& operator[](int i) const { return i == 0 ? r : (i == 1 ? g : b); }
+  T& operator[](int i) { return i == 0 ? r : (i == 1 ? g : b); }
+};
+
+template <class T> struct is_triple : std::false_type {};
+template <class T> struct is_triple<Vec3<T>> : std::true_type {};
+template <class T> struct is_triple<Color<T>> : std::true_type {};
+template <class K>
+concept Scalarish = !is_triple<std::remove_cvref_t<K>>::value;
+
+// --- Vec3 arithmetic ------------------------------------------------------------------------------
+template <class A, class B>
+auto operator+(const Vec3<A>& a, const Vec3<B>& b) {
+  using R = decltype(a.x + b.x);
+  return Vec3<R>(a.x + b.x, a.y + b.y, a.z + b.z);
+}
+template <class A, class B>
+auto operator-(const Vec3<A>& a, const Vec3<B>& b) {
+  using R = decltype(a.x - b.x);
+  return Vec3<R>(a.x - b.x, a.y - b.y, a.z - b.z);
+}
+template <class T>
+Vec3<T> operator-(const Vec3<T>& a) { return Vec3<T>(-a.x, -a.y, -a.z); }
+template <class T, Scalarish K>
+auto operator*(const Vec3<T>& a, const K& k) {
+  using R = decltype(a.x * k);
+  return Vec3<R>(a.x * k, a.y * k, a.z * k);
+}
+template <class T, Scalarish K>
+auto operator*(const K& k, const Vec3<T>& a) {
+  using R = decltype(k * a.x);
+  return Vec3<R>(k * a.x, k * a.y, k * a.z);
+}
+template <class T, Scalarish K>
+auto operator/(const Vec3<T>& a, const K& k) {
+  using R = decltype(a.x / k);
+  return Vec3<R>(a.x / k, a.y / k, a.z / k);
+}
+
+// --- Color arithmetic (componentwise, as in RenderMan) ---------------------------------------------
+template <class A, class B>
+auto operator+(const Color<A>& a, const Color<B>& b) {
+  using R = decltype(a.r + b.r);
+  return Color<R>(a.r + b.r, a.g + b.g, a.b + b.b);
+}
+template <class A, class B>
+auto operator-(const Color<A>& a, const Color<B>& b) {
+  using R = decltype(a.r - b.r);
+  return Color<R>(a.r - b.r, a.g - b.g, a.b - b.b);
+}
+template <class A, class B>
+auto operator*(const Color<A>& a, const Color<B>& b) {
+  using R = decltype(a.r * b.r);
+  return Color<R>(a.r * b.r, a.g * b.g, a.b * b.b);
+}
+template <class T, Scalarish K>
+auto operator*(const Color<T>& a, const K& k) {
+  using R = decltype(a.r * k);
+  return Color<R>(a.r * k, a.g * k, a.b * k);
+}
+template <class T, Scalarish K>
+auto operator*(const K& k, const Color<T>& a) {
+  using R = decltype(k * a.r);
+  return Color<R>(k * a.r, k * a.g, k * a.b);
+}
+
+// --- Built-ins -------------------------------------------------------------------------------------
+template <class A, class B>
+auto dot(const Vec3<A>& a, const Vec3<B>& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+
+template <class A, class B>
+auto cross(const Vec3<A>& a, const Vec3<B>& b) {
+  using R = decltype(a.x * b.x);
+  return Vec3<R>(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x);
+}
+
+template <class T>
+T length(const Vec3<T>& a) {
+  using namespace aa;
+  return sqrt(dot(a, a));
+}
+
+// normalize(v) = v / |v|; one reciprocal and three products.
+template <class T>
+Vec3<T> normalize(const Vec3<T>& a) {
+  using namespace aa;
+  T inv = 1.0 / sqrt(dot(a, a));
+  return a * inv;
+}
+
+// Componentwise select for triples (the same three-valued or plain condition for all three).
+template <class C, class T>
+Vec3<T> select(const C& cond, const Vec3<T>& a, const Vec3<T>& b) {
+  using namespace aa;
+  return Vec3<T>(select(cond, a.x, b.x), select(cond, a.y, b.y), select(cond, a.z, b.z));
+}
+template <class C, class T>
+Color<T> select(const C& cond, const Color<T>& a, const Color<T>& b) {
+  using namespace aa;
+  return Color<T>(select(cond, a.r, b.r), select(cond, a.g, b.g), select(cond, a.b, b.b));
+}
+
+// faceforward(N, I, Nref): N turned to face against I, judged by the reference (geometric) normal:
+// N where dot(I, Nref) <= 0, else -N. Where the sign is uncertain over a range, both are joined.
+template <class T, class U, class W>
+Vec3<T> faceforward(const Vec3<T>& N, const Vec3<U>& I, const Vec3<W>& Nref) {
+  return select(dot(I, Nref) > 0.0, -N, N);
+}
+
+// reflect(I, N) = I - 2 (I . N) N  (N unit length).
+template <class T>
+Vec3<T> reflect(const Vec3<T>& I, const Vec3<T>& N) {
+  T k = 2.0 * dot(I, N);
+  return I - N * k;
+}
+
+template <class T>
+Color<T> mix(const Color<T>& a, const Color<T>& b, const T& t) {
+  T omt = 1.0 - t;
+  return a * omt + b * t;
+}
+
+// --- Affine transforms (double coefficients) --------------------------------------------------------
+// y = M x + c, row-major 3x4. Used for the per-material shader-space transform.
+struct Transform {
+  std::array<std::array<double, 4>, 3> m{{{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}}};
+  static Transform identity() { return {}; }
+  bool is_identity() const {
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 4; ++j)
+        if (m[i][j] != (i == j ? 1.0 : 0.0)) return false;
+    return true;
+  }
+  template <class T>
+  Vec3<T> point(const Vec3<T>& p) const {
+    if (is_identity()) return p;
+    return Vec3<T>(p.x * m[0][0] + p.y * m[0][1] + p.z * m[0][2] + m[0][3],
+                   p.x * m[1][0] + p.y * m[1][1] + p.z * m[1][2] + m[1][3],
+                   p.x * m[2][0] + p.y * m[2][1] + p.z * m[2][2] + m[2][3]);
+  }
+  template <class T>
+  Vec3<T> vector(const Vec3<T>& p) const {
+    if (is_identity()) return p;
+    return Vec3<T>(p.x * m[0][0] + p.y * m[0][1] + p.z * m[0][2],
+                   p.x * m[1][0] + p.y * m[1][1] + p.z * m[1][2],
+                   p.x * m[2][0] + p.y * m[2][1] + p.z * m[2][2]);
+  }
+};
+
+}  // namespace shading
