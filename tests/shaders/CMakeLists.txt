@@ -1,0 +1,2 @@
+shadebake_test(shaders_point_sample_test SOURCES point_sample_test.cpp LIBS shaders)
+shadebake_test(shaders_registry_test SOURCES registry_test.cpp LIBS shaders)
