@@ -16,10 +16,10 @@ std::vector<BezierControl> teapot_patches(double scale) {
 }
 
 std::vector<double> teapot_patch_flips() {
-  // The data's patches all have dPdu x dPdv (u along a row of control points, v down the rows)
-  // pointing into the teapot, in the rotated frame as in the original: checked per patch by
-  // tests/surface (teapot normals point away from the body, spout and handle axes).
-  return std::vector<double>(32, -1.0);
+  // In the data's patch order (u along a row of control points, v down the rows) dPdu x dPdv
+  // already points out of the teapot for all 32 patches (the rotation to +Y up is proper, so it
+  // keeps orientation); tests/surface checks this against the body, spout and handle axes.
+  return std::vector<double>(32, 1.0);
 }
 
 std::shared_ptr<ParametricSurface> make_teapot(double scale, double gutter) {
