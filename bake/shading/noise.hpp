@@ -29,7 +29,9 @@
 // Value range (proof): |A| + |B| = f (1-f) <= 1/4 on [0, 1] and the value bases are >= 0 and sum
 // to 1 along every axis, so for 1-D |n1| <= 1/4 and for 3-D each axis term is <= 1/4 in magnitude,
 // |n3| <= 3/4. Hence noise(x) in [0, 1] (reached at f = 1/2 with opposite-sign unit gradients) and
-// noise(p) in [1/2 - 3K/4, 1/2 + 3K/4], inside [0, 1]. At lattice points noise = 1/2.
+// noise(p) in [1/2 - 3K/4, 1/2 + 3K/4], inside [0, 1] (the certified range used beyond the cap is
+// [0, 1] for both). Hashed gradients rarely align: dense samples of the 3-D noise fill about
+// [0.2, 0.8]. At lattice points noise = 1/2.
 // The noise is C1 (value and gradient agree across cell faces).
 // Slope bound (for derivatives beyond the cell cap): |d noise1/dx| <= 2 and
 // |d noise3/dx_a| <= K (1 + 3/4 + 3/4) < 5/3 for each axis a.

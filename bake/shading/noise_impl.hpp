@@ -130,10 +130,10 @@ T noise3_global(const Vec3<T>& p) {
     S sx = certified_range<S>(-kNoise3SlopeBound, kNoise3SlopeBound);
     S sy = certified_range<S>(-kNoise3SlopeBound, kNoise3SlopeBound);
     S sz = certified_range<S>(-kNoise3SlopeBound, kNoise3SlopeBound);
-    return T(certified_range<S>(1.0 - 0.5 - 0.75 * kNoise3Scale, 0.5 + 0.75 * kNoise3Scale),
+    return T(certified_range<S>(0.0, 1.0),
              sx * p.x.du + sy * p.y.du + sz * p.z.du, sx * p.x.dv + sy * p.y.dv + sz * p.z.dv);
   } else {
-    return certified_range<T>(0.5 - 0.75 * kNoise3Scale, 0.5 + 0.75 * kNoise3Scale);
+    return certified_range<T>(0.0, 1.0);  // contains [1/2 - 3K/4, 1/2 + 3K/4]
   }
 }
 
