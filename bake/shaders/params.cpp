@@ -14,7 +14,10 @@ std::string inputs_to_string(Inputs inputs) {
       {kFootprint, "footprint"}, {kView, "view"}, {kLights, "lights"}};
   std::string out;
   for (const auto& [bit, name] : names)
-    if (inputs & bit) out += (out.empty() ? "" : "|") + std::string(name);
+    if (inputs & bit) {
+      if (!out.empty()) out += "|";
+      out += name;
+    }
   return out.empty() ? "none" : out;
 }
 
@@ -50,7 +53,10 @@ void set_param(const std::string& shader, const std::string& name, const nlohman
 void unknown_param(const std::string& shader, const std::string& name,
                    const std::vector<ParamInfo>& known) {
   std::string list;
-  for (const auto& p : known) list += (list.empty() ? "" : ", ") + p.name;
+  for (const auto& p : known) {
+    if (!list.empty()) list += ", ";
+    list += p.name;
+  }
   throw std::invalid_argument("shader '" + shader + "': unknown parameter '" + name + "' (known: " +
                               list + ", Cs, Os)");
 }

@@ -34,7 +34,10 @@ Material make_material(std::string_view shader, const nlohmann::json& params,
   const ShaderInfo* info = find_shader(shader);
   if (!info) {
     std::string list;
-    for (const auto& s : all_shaders()) list += (list.empty() ? "" : ", ") + s.name;
+    for (const auto& s : all_shaders()) {
+      if (!list.empty()) list += ", ";
+      list += s.name;
+    }
     throw std::invalid_argument("unknown shader '" + std::string(shader) + "' (known: " + list + ")");
   }
   require_object(info->name, params);

@@ -128,7 +128,13 @@ Dual<S> select(const C& cond, const Dual<S>& a, const Dual<S>& b) {
   using namespace aa;
   return {select(cond, a.v, b.v), select(cond, a.du, b.du), select(cond, a.dv, b.dv)};
 }
-template <class S> Dual<S> abs(const Dual<S>& a) { return select(a.v < 0.0, -a, a); }
+// abs: the value through S's own abs (tight over ranges that straddle 0), the derivative's sign
+// from the value (joined where it is uncertain).
+template <class S> Dual<S> abs(const Dual<S>& a) {
+  using namespace aa;
+  auto negative = a.v < 0.0;
+  return {abs(a.v), select(negative, -a.du, a.du), select(negative, -a.dv, a.dv)};
+}
 template <class S> Dual<S> floor(const Dual<S>& a) {
   using namespace aa;
   return Dual<S>(floor(a.v));

@@ -34,5 +34,9 @@ double noise_gradient(int64_t i, int64_t j, int64_t k, uint32_t axis, uint32_t c
   template Vec3<T> point_noise<T>(const Vec3<T>&);
 SHADEBAKE_NOISE_INSTANTIATE(double)
 SHADEBAKE_NOISE_INSTANTIATE(Dual<double>)
+SHADEBAKE_NOISE_INSTANTIATE(aa::Interval)
+SHADEBAKE_NOISE_INSTANTIATE(Dual<aa::Interval>)
+SHADEBAKE_NOISE_INSTANTIATE(aa::Affine)
+SHADEBAKE_NOISE_INSTANTIATE(Dual<aa::Affine>)
 
 }  // namespace shading

@@ -77,5 +77,9 @@ template <class T> T snoise(const Vec3<T>& p) { return 2.0 * noise(p) - 1.0; }
   extern template Vec3<T> point_noise<T>(const Vec3<T>&);
 SHADEBAKE_NOISE_EXTERN(double)
 SHADEBAKE_NOISE_EXTERN(Dual<double>)
+SHADEBAKE_NOISE_EXTERN(aa::Interval)
+SHADEBAKE_NOISE_EXTERN(Dual<aa::Interval>)
+SHADEBAKE_NOISE_EXTERN(aa::Affine)
+SHADEBAKE_NOISE_EXTERN(Dual<aa::Affine>)
 
 }  // namespace shading

@@ -137,17 +137,93 @@ T noise3_global(const Vec3<T>& p) {
   }
 }
 
+// Width of a value (0 for point types).
+template <class S>
+double width_of(const S& x) {
+  if constexpr (is_range_v<S>) return upper_of(x) - lower_of(x);
+  else return 0.0;
+}
+template <class S>
+const S& narrower(const S& a, const S& b) {
+  return width_of(a) <= width_of(b) ? a : b;
+}
+
+// A range-type result is never wider than the certified range: the value part is clamped to
+// [0, 1] (the noise lies there, so clamping every enclosed value keeps the true one) or replaced
+// by the certified range where that is narrower; a derivative part wider than the slope bound's
+// is replaced by it. global_of() gives the certified form (noise*_global).
+template <class T, class Global>
+T within_certified(const T& r, Global&& global_of) {
+  using namespace aa;
+  if constexpr (is_dual<T>::value) {
+    using S = decltype(r.v);
+    if constexpr (is_range_v<S>) {
+      T global = global_of();
+      S clamped = clamp(r.v, S(0.0), S(1.0));
+      return T(narrower(clamped, global.v), narrower(r.du, global.du), narrower(r.dv, global.dv));
+    } else {
+      return r;
+    }
+  } else if constexpr (is_range_v<T>) {
+    if (lower_of(r) >= 0.0 && upper_of(r) <= 1.0) return r;
+    T clamped = clamp(r, T(0.0), T(1.0));
+    if (width_of(clamped) <= 1.0) return clamped;
+    return global_of();
+  } else {
+    return r;
+  }
+}
+
+// Across several cells the per-cell polynomials are evaluated on a restricted coordinate that
+// has lost its correlation with the inputs, where affine products only add error terms: for
+// affine forms the same cells are also evaluated with intervals and the narrower result is kept.
+template <class S> struct IntervalOf { using type = S; };
+template <> struct IntervalOf<aa::Affine> { using type = aa::Interval; };
+template <class S> struct IntervalOf<Dual<S>> { using type = Dual<typename IntervalOf<S>::type>; };
+
+template <class T>
+auto to_interval_any(const T& x) {
+  if constexpr (is_dual<T>::value) {
+    return Dual<aa::Interval>(aa::to_interval(x.v), aa::to_interval(x.du), aa::to_interval(x.dv));
+  } else {
+    return aa::to_interval(x);
+  }
+}
+template <class T, class I>
+T from_interval_any(const I& x) {
+  if constexpr (is_dual<T>::value) {
+    return T(aa::Affine::from_interval(x.v), aa::Affine::from_interval(x.du), aa::Affine::from_interval(x.dv));
+  } else {
+    return aa::Affine::from_interval(x);
+  }
+}
+template <class T>
+T narrower_any(const T& a, const T& b) {
+  if constexpr (is_dual<T>::value) return T(narrower(a.v, b.v), narrower(a.du, b.du), narrower(a.dv, b.dv));
+  else return narrower(a, b);
+}
+template <class T>
+constexpr bool is_affine_based() {
+  if constexpr (is_dual<T>::value) return std::is_same_v<decltype(std::declval<T>().v), aa::Affine>;
+  else return std::is_same_v<T, aa::Affine>;
+}
+
 template <class T>
 T noise1_channel(const T& x, uint32_t channel, int64_t offset) {
   CellSpan c = cell_span(x);
   if (!c.ok) return noise1_global(x);
-  if (c.count() == 1) return noise1_cell(T(x - double(c.first)), c.first + offset, channel);
+  if (c.count() == 1)
+    return within_certified(noise1_cell(T(x - double(c.first)), c.first + offset, channel), [&] { return noise1_global(x); });
   T result{};
   for (int64_t i = c.first; i <= c.last; ++i) {
     T part = noise1_cell(restrict_unit(T(x - double(i))), i + offset, channel);
     result = i == c.first ? part : join_any(result, part);
   }
-  return result;
+  if constexpr (is_affine_based<T>()) {
+    using I = typename IntervalOf<T>::type;
+    result = narrower_any(result, from_interval_any<T>(noise1_channel(I(to_interval_any(x)), channel, offset)));
+  }
+  return within_certified(result, [&] { return noise1_global(x); });
 }
 
 template <class T>
@@ -157,7 +233,8 @@ T noise3_channel(const Vec3<T>& p, uint32_t channel, const int64_t* offset) {
     return noise3_global(p);
   if (cx.count() == 1 && cy.count() == 1 && cz.count() == 1) {
     Vec3<T> f(T(p.x - double(cx.first)), T(p.y - double(cy.first)), T(p.z - double(cz.first)));
-    return noise3_cell(f, cx.first + offset[0], cy.first + offset[1], cz.first + offset[2], channel);
+    return within_certified(noise3_cell(f, cx.first + offset[0], cy.first + offset[1], cz.first + offset[2], channel),
+                            [&] { return noise3_global(p); });
   }
   T result{};
   bool first = true;
@@ -174,7 +251,12 @@ T noise3_channel(const Vec3<T>& p, uint32_t channel, const int64_t* offset) {
         result = first ? part : join_any(result, part);
         first = false;
       }
-  return result;
+  if constexpr (is_affine_based<T>()) {
+    using I = typename IntervalOf<T>::type;
+    Vec3<I> pi(I(to_interval_any(p.x)), I(to_interval_any(p.y)), I(to_interval_any(p.z)));
+    result = narrower_any(result, from_interval_any<T>(noise3_channel(pi, channel, offset)));
+  }
+  return within_certified(result, [&] { return noise3_global(p); });
 }
 
 }  // namespace detail

@@ -7,7 +7,7 @@
 #include <type_traits>
 #include <utility>
 
-#include "shading/point_ops.hpp"
+#include "aa/aa.hpp"
 
 namespace shading {
 
@@ -61,9 +61,12 @@ double upper_of(const S& x) {
 // joined. Point types never reach this with differing pieces; they keep the first.
 template <class S>
 S join(const S& a, const S& b) {
-  if constexpr (is_range_v<S>) {
-    using namespace aa;
-    return select(Bool3::Unknown, a, b);
+  if constexpr (std::is_same_v<S, aa::Interval>) {
+    return aa::hull(a, b);
+  } else if constexpr (std::is_same_v<S, aa::Affine>) {
+    return aa::join(a, b);
+  } else if constexpr (is_range_v<S>) {
+    return aa::select(aa::Bool3::unknown(), a, b);
   } else {
     (void)b;
     return a;

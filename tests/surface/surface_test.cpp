@@ -16,14 +16,6 @@ using Mp = boost::multiprecision::number<boost::multiprecision::mpfr_float_backe
 using namespace surface;
 using shading::Vec3;
 
-}  // namespace
-
-// MPFR floats: the aa helpers for a point type, found by ADL in boost::multiprecision.
-namespace boost::multiprecision {
-inline Mp sqr(const Mp& x) { return x * x; }
-}  // namespace boost::multiprecision
-
-namespace {
 
 TEST(Atlas, GridChartsAreDisjointAndInside) {
   auto charts = grid_atlas(32, 1.0 / 256);
