@@ -39,8 +39,10 @@
 // Area version (range types): inside one cell the noise is a polynomial in the fractional
 // coordinates and is evaluated as such, so AA follows it exactly up to its product rule. A range
 // that spans several cells (at most kNoiseCellCap in all) is evaluated per cell on the fractional
-// coordinate restricted to [0, 1] (correct for every point of that cell) and the cells are joined.
-// Beyond the cap the certified global range is used.
+// coordinate restricted to [0, 1] (correct for every point of that cell) and the cells are joined;
+// for affine forms the same cells are also evaluated with intervals and the narrower result kept.
+// Beyond the cap the certified global range is used. A range result is never wider than the
+// certified range: its value is clamped to [0, 1] (the derivative parts to the slope bounds).
 //
 // T is a number type S or a dual number Dual<S> (then derivatives follow by the chain rule).
 

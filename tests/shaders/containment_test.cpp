@@ -19,6 +19,8 @@
 #include "shaders/wood.hpp"
 #include "shading/noise_impl.hpp"
 #include "shading/spline.hpp"
+#include "surface/gltf_io.hpp"
+#include "surface/mesh_surface.hpp"
 #include "surface/parametric_surface.hpp"
 #include "surface/teapot.hpp"
 
@@ -65,7 +67,9 @@ bool try_patch(const Patch& p, const Mp& u, const Mp& v, PatchPoint<Mp>& out) {
   out = sp->template evaluate<Mp>(u, v);
   return true;
 }
-Geometry<Mp> geometry_mp(const ParametricSurface& surf, PieceId piece, const Mp& s, const Mp& t) {
+Geometry<Mp> geometry_mp(const TextureSurface& any, PieceId piece, const Mp& s, const Mp& t) {
+  if (auto* mesh = dynamic_cast<const MeshSurface*>(&any)) return mesh->geometry_any<Mp>(piece, s, t);
+  const auto& surf = dynamic_cast<const ParametricSurface&>(any);
   return surf.geometry_with(piece, s, t, [&](const Mp& u, const Mp& v) {
     PatchPoint<Mp> r;
     const Patch& p = surf.patch(piece);
@@ -98,12 +102,13 @@ void check(const std::string& shader, Counts& counts, int regions_per_surface) {
   auto lights_s = shading::make_lights<S>(specs);
   auto lights_d = shading::make_lights<double>(specs);
   auto lights_m = shading::make_lights<Mp>(specs);
-  std::vector<std::shared_ptr<ParametricSurface>> surfaces = {make_sphere_surface(1.0), make_teapot(1.0 / 3.0),
-                                                              make_plane_surface(3.0, 3.0)};
+  std::vector<std::shared_ptr<TextureSurface>> surfaces = {
+      make_sphere_surface(1.0), make_teapot(1.0 / 3.0), make_plane_surface(3.0, 3.0),
+      std::make_shared<MeshSurface>(load_gltf_mesh(std::string(SHADEBAKE_SHARED_DIR) + "/gltf-samples/Cube/Cube.gltf"))};
   for (const auto& surf : surfaces)
     for (int r = 0; r < regions_per_surface; ++r) {
       PieceId piece = PieceId(rng() % surf->piece_count());
-      const Rect& c = surf->charts()[piece];
+      const Rect c = surf->piece_bounds(piece);  // a chart, or a triangle's bounds (its formula extends)
       // region size from 1/4096 to 1/64 of texture space, inside the chart
       double size = std::pow(2.0, -6.0 - 6.0 * u01(rng));
       double w = std::min(size, c.s1 - c.s0), h = std::min(size, c.t1 - c.t0);
