@@ -28,6 +28,7 @@ struct Brushed {
   static constexpr const char* kName = "brushed";
   static constexpr const char* kSummary = "brushed metal: anisotropic Ward lobe along s + small diffuse";
   static constexpr Inputs kInputs = kPosition | kNormal | kTexcoord | kView | kLights;
+  static constexpr Derivatives kDerivatives = Derivatives::Position;
   double Ka = 0.05, Kd = 0.1, Ks = 0.8, alpha_along = 0.08, alpha_across = 0.3;
   Color<double> specularcolor{0.95, 0.93, 0.88};
 

@@ -16,6 +16,7 @@ struct Bumpmap {
   static constexpr const char* kName = "bumpmap";
   static constexpr const char* kSummary = "analytic sine bumps, plastic shading (Table 1, reconstruction)";
   static constexpr Inputs kInputs = kPosition | kNormal | kTexcoord | kView | kLights;
+  static constexpr Derivatives kDerivatives = Derivatives::Normal;
   double Km = 0.02, frequency = 8, Ka = 0.1, Kd = 0.6, Ks = 0.4, roughness = 0.1;
 
   template <class Self, class F>

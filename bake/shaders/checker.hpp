@@ -13,6 +13,7 @@ struct Checker {
   static constexpr const char* kName = "checker";
   static constexpr const char* kSummary = "unlit hard-edged checkerboard in (s, t)";
   static constexpr Inputs kInputs = kTexcoord;
+  static constexpr Derivatives kDerivatives = Derivatives::TexcoordsOnly;
   double frequency = 8;
   Color<double> color0{0.9, 0.9, 0.85}, color1{0.1, 0.1, 0.15};
 

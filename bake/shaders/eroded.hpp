@@ -17,6 +17,7 @@ struct Eroded {
   static constexpr const char* kName = "eroded";
   static constexpr const char* kSummary = "acid-eroded metal with holes, bump from noise (Table 1)";
   static constexpr Inputs kInputs = kPosition | kNormal | kView | kLights;
+  static constexpr Derivatives kDerivatives = Derivatives::Normal;
   double Ks = 0.4, Ka = 0.1, Km = 0.3, roughness = 0.25;
 
   template <class Self, class F>

@@ -19,7 +19,8 @@
 //  - view (optional): unit direction from the surface towards the eye, as S (the light-field bake
 //    passes it as range inputs); then I = -view. Without it I = P - eye.
 //  - lights: Light<S>, whose direction/position may be S-valued (the SVBRDF bake's light inputs).
-// The material's Inputs (material.inputs()) say which of these the shader reads at all.
+// The material's Inputs (material.inputs()) say which of these the shader reads at all, and
+// material.derivatives() which derivatives the surface must compute (evaluate passes it on).
 #include <span>
 
 #include "shaders/material.hpp"
@@ -62,7 +63,7 @@ template <class S>
 Shaded<S> evaluate(const Material& material, const surface::TextureSurface& surf,
                    surface::PieceId piece, std::span<const shading::Light<S>> lights,
                    const Vec3<double>& eye, const ShadeInput<S>& in) {
-  surface::Geometry<S> geo = surf.geometry(piece, in.s, in.t);
+  surface::Geometry<S> geo = surf.geometry(piece, in.s, in.t, material.derivatives());
   return material.shade(make_globals(material, geo, lights, eye, in));
 }
 

@@ -23,6 +23,7 @@ struct Marble {
   static constexpr const char* kName = "marble";
   static constexpr const char* kSummary = "blue marble: spline of footprint-limited turbulence (Table 1)";
   static constexpr Inputs kInputs = kPosition | kNormal | kFootprint | kView | kLights;
+  static constexpr Derivatives kDerivatives = Derivatives::Position;
   double Ks = 0.4, Kd = 0.6, Ka = 0.1, roughness = 0.1, txtscale = 1;
   Color<double> specularcolor{1.0, 1.0, 1.0};
 

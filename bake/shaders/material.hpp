@@ -16,6 +16,7 @@ class Material {
   const ShaderInfo& shader() const { return *info_; }
   const std::string& shader_name() const { return info_->name; }
   Inputs inputs() const { return info_->inputs; }
+  Derivatives derivatives() const { return info_->derivatives; }
   const Color<double>& Cs() const { return Cs_; }
   double Os() const { return Os_; }
   const shading::Transform& shader_from_world() const { return xf_; }

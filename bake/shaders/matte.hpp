@@ -11,6 +11,7 @@ struct Matte {
   static constexpr const char* kName = "matte";
   static constexpr const char* kSummary = "Lambertian matte (view-independent)";
   static constexpr Inputs kInputs = kPosition | kNormal | kLights;
+  static constexpr Derivatives kDerivatives = Derivatives::None;
   double Ka = 1, Kd = 1;
 
   template <class Self, class F>

@@ -10,6 +10,7 @@ struct Plastic {
   static constexpr const char* kName = "plastic";
   static constexpr const char* kSummary = "RenderMan standard plastic";
   static constexpr Inputs kInputs = kPosition | kNormal | kView | kLights;
+  static constexpr Derivatives kDerivatives = Derivatives::None;
   double Ka = 1, Kd = 0.5, Ks = 0.5, roughness = 0.1;
   Color<double> specularcolor{1.0, 1.0, 1.0};
 

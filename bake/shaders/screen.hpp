@@ -13,6 +13,7 @@ struct Screen {
   static constexpr const char* kName = "screen";
   static constexpr const char* kSummary = "metal wire mesh with hard-edged holes (Table 1)";
   static constexpr Inputs kInputs = kPosition | kNormal | kTexcoord | kView | kLights;
+  static constexpr Derivatives kDerivatives = Derivatives::None;
   double Ks = 0.5, Kd = 0.5, Ka = 0.1, roughness = 0.1, density = 0.25, frequency = 20;
   Color<double> specularcolor{1.0, 1.0, 1.0};
 

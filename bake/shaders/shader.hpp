@@ -16,6 +16,7 @@
 
 #include "shading/globals.hpp"
 #include "shading/number_types.hpp"
+#include "surface/texture_surface.hpp"
 
 namespace shaders {
 
@@ -34,6 +35,8 @@ enum Input : uint32_t {
   kLights = 1u << 5,     // the light sources
 };
 using Inputs = uint32_t;
+// Which derivatives of P and N a shader reads (surface::Derivatives; the surfaces skip the rest).
+using surface::Derivatives;
 std::string inputs_to_string(Inputs inputs);  // e.g. "position|normal|view|lights"
 
 struct ParamInfo {
@@ -55,6 +58,7 @@ struct ShaderInfo {
   std::string name;
   std::string summary;
   Inputs inputs = 0;
+  Derivatives derivatives = Derivatives::Normal;
   std::vector<ParamInfo> params;
   // Builds an instance from a JSON object of parameter values (missing ones take defaults).
   // Throws std::invalid_argument with a one-line message for unknown names or bad values.
@@ -63,6 +67,7 @@ struct ShaderInfo {
 
 // A shader struct Sh provides:
 //   static constexpr const char* kName, kSummary;  static constexpr Inputs kInputs;
+//   static constexpr Derivatives kDerivatives;  // TexcoordsOnly, None, Position (dPdu, dPdv), Normal
 //   template <class Self, class F> static void params(Self& self, F&& f);  // f(name, member)
 //   std::string validate() const;     // empty when the values are usable
 //   template <class S> Shaded<S> shade(const ShadingGlobals<S>&) const;
@@ -111,6 +116,7 @@ ShaderInfo make_shader_info() {
   info.name = Sh::kName;
   info.summary = Sh::kSummary;
   info.inputs = Sh::kInputs;
+  info.derivatives = Sh::kDerivatives;
   info.params = param_infos<Sh>();
   info.make = [params = info.params](const nlohmann::json& values) {
     const std::string shader = Sh::kName;

@@ -15,6 +15,7 @@ struct Wood {
   static constexpr const char* kName = "wood";
   static constexpr const char* kSummary = "solid wood rings with noise (Table 1)";
   static constexpr Inputs kInputs = kPosition | kNormal | kView | kLights;
+  static constexpr Derivatives kDerivatives = Derivatives::None;
   double ringscale = 10, Ka = 0.2, Kd = 0.4, Ks = 0.6, roughness = 0.1;
   Color<double> lightwood{0.3, 0.12, 0.03}, darkwood{0.05, 0.01, 0.005};
 

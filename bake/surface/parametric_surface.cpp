@@ -42,9 +42,9 @@ std::optional<PieceId> ParametricSurface::piece_at(double s, double t) const {
 }
 
 #define SHADEBAKE_X(S)                                                                        \
-  Geometry<S> ParametricSurface::geometry(PieceId piece, const S& s, const S& t) const {     \
-    const Patch& p = *patches_.at(piece);                                                     \
-    return geometry_with(piece, s, t, [&](const S& u, const S& v) { return p.eval(u, v); }); \
+  Geometry<S> ParametricSurface::geometry(PieceId piece, const S& s, const S& t, Derivatives need) const { \
+    const Patch& p = *patches_.at(piece);                                                                  \
+    return geometry_with(piece, s, t, [&](const S& u, const S& v) { return p.eval(u, v, need); });        \
   }
 SHADEBAKE_FOR_EACH_NUMBER_TYPE(SHADEBAKE_X)
 #undef SHADEBAKE_X

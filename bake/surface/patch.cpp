@@ -15,8 +15,8 @@ ShapePatch<Shape>::ShapePatch(const Shape& shape) : shape_(shape) {
 
 #define SHADEBAKE_X(S)                                                               \
   template <class Shape>                                                             \
-  PatchPoint<S> ShapePatch<Shape>::eval(const S& u, const S& v) const {              \
-    return evaluate(u, v);                                                           \
+  PatchPoint<S> ShapePatch<Shape>::eval(const S& u, const S& v, Derivatives need) const { \
+    return evaluate(u, v, need);                                                          \
   }
 SHADEBAKE_FOR_EACH_NUMBER_TYPE(SHADEBAKE_X)
 #undef SHADEBAKE_X
@@ -28,11 +28,11 @@ template class ShapePatch<TorusShape>;
 template class ShapePatch<BezierShape>;
 
 #define SHADEBAKE_X(S)                                                                    \
-  template PatchPoint<S> ShapePatch<PlaneShape>::evaluate<S>(const S&, const S&) const;    \
-  template PatchPoint<S> ShapePatch<SphereShape>::evaluate<S>(const S&, const S&) const;   \
-  template PatchPoint<S> ShapePatch<CylinderShape>::evaluate<S>(const S&, const S&) const; \
-  template PatchPoint<S> ShapePatch<TorusShape>::evaluate<S>(const S&, const S&) const;    \
-  template PatchPoint<S> ShapePatch<BezierShape>::evaluate<S>(const S&, const S&) const;
+  template PatchPoint<S> ShapePatch<PlaneShape>::evaluate<S>(const S&, const S&, Derivatives) const;    \
+  template PatchPoint<S> ShapePatch<SphereShape>::evaluate<S>(const S&, const S&, Derivatives) const;   \
+  template PatchPoint<S> ShapePatch<CylinderShape>::evaluate<S>(const S&, const S&, Derivatives) const; \
+  template PatchPoint<S> ShapePatch<TorusShape>::evaluate<S>(const S&, const S&, Derivatives) const;    \
+  template PatchPoint<S> ShapePatch<BezierShape>::evaluate<S>(const S&, const S&, Derivatives) const;
 SHADEBAKE_FOR_EACH_NUMBER_TYPE(SHADEBAKE_X)
 #undef SHADEBAKE_X
 
@@ -49,7 +49,7 @@ std::shared_ptr<const Patch> make_torus(double major, double minor) {
   return std::make_shared<ShapePatch<TorusShape>>(TorusShape{major, minor});
 }
 std::shared_ptr<const Patch> make_bezier(const std::array<std::array<Vec3<double>, 4>, 4>& cp, double flip) {
-  return std::make_shared<ShapePatch<BezierShape>>(BezierShape{cp, flip});
+  return std::make_shared<ShapePatch<BezierShape>>(BezierShape(cp, flip));
 }
 
 }  // namespace surface

@@ -12,6 +12,7 @@
 #include "shading/dual.hpp"
 #include "shading/number_types.hpp"
 #include "shading/vec.hpp"
+#include "surface/texture_surface.hpp"
 
 namespace surface {
 
@@ -27,7 +28,8 @@ struct PatchPoint {
 class Patch {
  public:
   virtual ~Patch() = default;
-#define SHADEBAKE_PATCH_VIRTUAL(S) virtual PatchPoint<S> eval(const S& u, const S& v) const = 0;
+#define SHADEBAKE_PATCH_VIRTUAL(S) \
+  virtual PatchPoint<S> eval(const S& u, const S& v, Derivatives need = Derivatives::Normal) const = 0;
   SHADEBAKE_FOR_EACH_NUMBER_TYPE(SHADEBAKE_PATCH_VIRTUAL)
 #undef SHADEBAKE_PATCH_VIRTUAL
   // Sign of (dPdu x dPdv) . N (constant over a patch).
@@ -91,37 +93,51 @@ struct TorusShape {  // around +Y: major radius R, minor radius r; v runs round 
   }
 };
 
-// Bicubic Bezier patch: control points cp[row][col], u along columns, v along rows.
-// P = sum_ij B_i(v) B_j(u) cp[i][j] (Bernstein B_0..B_3). N = flip * dPdu x dPdv.
+// Bicubic Bezier patch: control points cp[row][col], u along columns, v along rows,
+// P = sum_ij B_i(v) B_j(u) cp[i][j] (Bernstein B_0..B_3), evaluated in the power basis
+// P = sum_ij a[i][j] v^i u^j by Horner's rule (a = M cp M^T with the Bernstein-to-power matrix M,
+// computed once in double: those coefficients define the patch). dPdu and dPdv use the
+// differentiated coefficients; N = flip * dPdu x dPdv.
 struct BezierShape {
-  std::array<std::array<Vec3<double>, 4>, 4> cp{};
+  std::array<std::array<Vec3<double>, 4>, 4> a{};   // P
+  std::array<std::array<Vec3<double>, 4>, 4> au{};  // dPdu: au[i][j] = (j+1) a[i][j+1]
+  std::array<std::array<Vec3<double>, 4>, 4> av{};  // dPdv: av[i][j] = (i+1) a[i+1][j]
   double flip = 1.0;
-  template <class T> static std::array<T, 4> bernstein(const T& x) {
-    T y = 1.0 - x;
-    T x2 = x * x, y2 = y * y;
-    return {y2 * y, 3.0 * x * y2, 3.0 * x2 * y, x2 * x};
+
+  BezierShape() = default;
+  BezierShape(const std::array<std::array<Vec3<double>, 4>, 4>& cp, double flip_) : flip(flip_) {
+    static constexpr double M[4][4] = {{1, 0, 0, 0}, {-3, 3, 0, 0}, {3, -6, 3, 0}, {-1, 3, -3, 1}};
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) {
+        Vec3<double> sum(0.0, 0.0, 0.0);
+        for (int k = 0; k < 4; ++k)
+          for (int l = 0; l < 4; ++l) sum = sum + cp[k][l] * (M[i][k] * M[j][l]);
+        a[i][j] = sum;
+      }
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) {
+        au[i][j] = j < 3 ? a[i][j + 1] * double(j + 1) : Vec3<double>(0.0, 0.0, 0.0);
+        av[i][j] = i < 3 ? a[i + 1][j] * double(i + 1) : Vec3<double>(0.0, 0.0, 0.0);
+      }
   }
-  template <class T> static std::array<T, 4> bernstein_derivative(const T& x) {
-    T y = 1.0 - x;  // d/dx of the above: 3 [B^2_(j-1) - B^2_j]
-    T a = -3.0 * (y * y), b = 3.0 * (y * (y - 2.0 * x)), c = 3.0 * (x * (2.0 * y - x)), d = 3.0 * (x * x);
-    return {a, b, c, d};
-  }
-  template <class T> Vec3<T> combine(const std::array<T, 4>& bu, const std::array<T, 4>& bv) const {
-    Vec3<T> sum(T(0.0), T(0.0), T(0.0));
-    for (int i = 0; i < 4; ++i) {
-      Vec3<T> row(T(0.0), T(0.0), T(0.0));
-      for (int j = 0; j < 4; ++j) row = row + Vec3<T>(bu[j] * cp[i][j].x, bu[j] * cp[i][j].y, bu[j] * cp[i][j].z);
-      sum = sum + row * bv[i];
+  // sum_ij c[i][j] v^i u^j, with degrees du_max in u and dv_max in v.
+  template <class T>
+  static Vec3<T> horner(const std::array<std::array<Vec3<double>, 4>, 4>& c, const T& u, const T& v, int nu, int nv) {
+    Vec3<T> out;
+    for (int k = 0; k < 3; ++k) {
+      T acc_v{};
+      for (int i = nv; i >= 0; --i) {
+        T acc_u = T(c[i][nu][k]);
+        for (int j = nu - 1; j >= 0; --j) acc_u = acc_u * u + c[i][j][k];
+        acc_v = i == nv ? acc_u : acc_v * v + acc_u;
+      }
+      out[k] = acc_v;
     }
-    return sum;
+    return out;
   }
-  template <class T> Vec3<T> position(const T& u, const T& v) const { return combine(bernstein(u), bernstein(v)); }
-  template <class T> Vec3<T> dpdu(const T& u, const T& v) const {
-    return combine(bernstein_derivative(u), bernstein(v));
-  }
-  template <class T> Vec3<T> dpdv(const T& u, const T& v) const {
-    return combine(bernstein(u), bernstein_derivative(v));
-  }
+  template <class T> Vec3<T> position(const T& u, const T& v) const { return horner(a, u, v, 3, 3); }
+  template <class T> Vec3<T> dpdu(const T& u, const T& v) const { return horner(au, u, v, 2, 3); }
+  template <class T> Vec3<T> dpdv(const T& u, const T& v) const { return horner(av, u, v, 3, 2); }
   template <class T> Vec3<T> normal(const T& u, const T& v) const {
     return shading::cross(dpdu(u, v), dpdv(u, v)) * flip;
   }
@@ -132,7 +148,8 @@ template <class Shape>
 class ShapePatch final : public Patch {
  public:
   explicit ShapePatch(const Shape& shape);
-#define SHADEBAKE_PATCH_OVERRIDE(S) PatchPoint<S> eval(const S& u, const S& v) const override;
+#define SHADEBAKE_PATCH_OVERRIDE(S) \
+  PatchPoint<S> eval(const S& u, const S& v, Derivatives need = Derivatives::Normal) const override;
   SHADEBAKE_FOR_EACH_NUMBER_TYPE(SHADEBAKE_PATCH_OVERRIDE)
 #undef SHADEBAKE_PATCH_OVERRIDE
   double orientation() const override { return orientation_; }
@@ -140,8 +157,12 @@ class ShapePatch final : public Patch {
 
   // The evaluation for any number type (used by the overrides, and by tests with MPFR floats).
   template <class S>
-  PatchPoint<S> evaluate(const S& u, const S& v) const {
+  PatchPoint<S> evaluate(const S& u, const S& v, Derivatives need = Derivatives::Normal) const {
+    auto lift = [](const Vec3<S>& x) { return Vec3<Dual<S>>(Dual<S>(x.x), Dual<S>(x.y), Dual<S>(x.z)); };
+    if (need == Derivatives::TexcoordsOnly) return {};
+    if (need == Derivatives::None) return {lift(shape_.position(u, v)), lift(shape_.normal(u, v))};
     Dual<S> du = Dual<S>::variable_u(u), dv = Dual<S>::variable_v(v);
+    if (need == Derivatives::Position) return {shape_.position(du, dv), lift(shape_.normal(u, v))};
     return {shape_.position(du, dv), shape_.normal(du, dv)};
   }
 
@@ -158,11 +179,11 @@ std::shared_ptr<const Patch> make_bezier(const std::array<std::array<Vec3<double
                                          double flip = 1.0);
 
 #define SHADEBAKE_X(S)                                                                   \
-  extern template PatchPoint<S> ShapePatch<PlaneShape>::evaluate<S>(const S&, const S&) const;  \
-  extern template PatchPoint<S> ShapePatch<SphereShape>::evaluate<S>(const S&, const S&) const; \
-  extern template PatchPoint<S> ShapePatch<CylinderShape>::evaluate<S>(const S&, const S&) const; \
-  extern template PatchPoint<S> ShapePatch<TorusShape>::evaluate<S>(const S&, const S&) const;  \
-  extern template PatchPoint<S> ShapePatch<BezierShape>::evaluate<S>(const S&, const S&) const;
+  extern template PatchPoint<S> ShapePatch<PlaneShape>::evaluate<S>(const S&, const S&, Derivatives) const;    \
+  extern template PatchPoint<S> ShapePatch<SphereShape>::evaluate<S>(const S&, const S&, Derivatives) const;   \
+  extern template PatchPoint<S> ShapePatch<CylinderShape>::evaluate<S>(const S&, const S&, Derivatives) const; \
+  extern template PatchPoint<S> ShapePatch<TorusShape>::evaluate<S>(const S&, const S&, Derivatives) const;    \
+  extern template PatchPoint<S> ShapePatch<BezierShape>::evaluate<S>(const S&, const S&, Derivatives) const;
 SHADEBAKE_FOR_EACH_NUMBER_TYPE(SHADEBAKE_X)
 #undef SHADEBAKE_X
 

@@ -26,6 +26,13 @@ struct Rect {
 
 using PieceId = uint32_t;
 
+// How much geometry a shader needs (the sampler passes the material's level): TexcoordsOnly gives
+// s, t, u, v and leaves P, N, Ng zero; None gives P and N values (their derivative parts are 0);
+// Position adds dPdu and dPdv; Normal also the derivatives of N (for calculatenormal of a
+// displaced P). Cheaper levels skip real work on parametric surfaces; meshes always provide
+// everything (their geometry is affine, its derivatives constants).
+enum class Derivatives : uint8_t { TexcoordsOnly = 0, None = 1, Position = 2, Normal = 3 };
+
 // The geometry at texture coordinates (s, t) on one piece, with derivatives with respect to the
 // surface parameters (u, v) of that piece.
 template <class S>
@@ -72,8 +79,9 @@ class TextureSurface {
 
   // The geometry of a piece at (s, t); s and t may lie a little outside the piece (the piece's
   // formula extends smoothly), so a region can be evaluated whole.
-#define SHADEBAKE_GEOMETRY_VIRTUAL(S) \
-  virtual Geometry<S> geometry(PieceId piece, const S& s, const S& t) const = 0;
+#define SHADEBAKE_GEOMETRY_VIRTUAL(S)                                 \
+  virtual Geometry<S> geometry(PieceId piece, const S& s, const S& t, \
+                               Derivatives need = Derivatives::Normal) const = 0;
   SHADEBAKE_FOR_EACH_NUMBER_TYPE(SHADEBAKE_GEOMETRY_VIRTUAL)
 #undef SHADEBAKE_GEOMETRY_VIRTUAL
 

@@ -1,3 +1,3 @@
 shadebake_test(shaders_point_sample_test SOURCES point_sample_test.cpp LIBS shaders)
-shadebake_test(shaders_registry_test SOURCES registry_test.cpp LIBS shaders)
+shadebake_test(shaders_registry_test SOURCES registry_test.cpp LIBS shaders surface)
 shadebake_test(shaders_containment_test SOURCES containment_test.cpp LIBS shaders mpfr_reference)

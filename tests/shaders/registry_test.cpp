@@ -76,3 +76,41 @@ TEST(Registry, ClearErrors) {
 }
 
 }  // namespace
+
+#include "shaders/evaluate.hpp"
+#include "surface/teapot.hpp"
+
+namespace {
+
+// Each shader's declared derivative level is enough: shading with the geometry it asks for gives
+// exactly what shading with the full geometry gives.
+TEST(Registry, DeclaredDerivativeLevelsSuffice) {
+  auto teapot = surface::make_teapot(1.0 / 3.0);
+  std::vector<shading::LightSpec> specs(3);
+  specs[0].type = shading::LightType::Ambient;
+  specs[1].type = shading::LightType::Distant;
+  specs[1].direction = {-0.3, -1, -0.5};
+  specs[2].type = shading::LightType::Point;
+  specs[2].position = {2, 3, 4};
+  specs[2].intensity = 20;
+  auto lights = shading::make_lights<double>(specs);
+  const shading::Vec3<double> eye(0.3, 1.2, 5);
+  for (const auto& info : shaders::all_shaders()) {
+    auto m = shaders::make_material(info.name);
+    EXPECT_EQ(m.derivatives(), info.derivatives);
+    for (int k = 0; k < 300; ++k) {
+      surface::PieceId p = surface::PieceId(k % 32);
+      const auto& c = teapot->charts()[p];
+      double s = c.s0 + (c.s1 - c.s0) * (0.05 + 0.9 * ((k * 37) % 101) / 100.0);
+      double t = c.t0 + (c.t1 - c.t0) * (0.05 + 0.9 * ((k * 53) % 97) / 96.0);
+      shaders::ShadeInput<double> in{s, t, 1e-3, 1e-3};
+      auto declared = shaders::evaluate<double>(m, *teapot, p, lights, eye, in);
+      auto full_geo = teapot->geometry(p, s, t, surface::Derivatives::Normal);
+      auto full = m.shade(shaders::make_globals<double>(m, full_geo, lights, eye, in));
+      EXPECT_EQ(declared.Oi, full.Oi) << info.name;
+      for (int ch = 0; ch < 3; ++ch) EXPECT_EQ(declared.Ci[ch], full.Ci[ch]) << info.name;
+    }
+  }
+}
+
+}  // namespace
