@@ -55,8 +55,10 @@ auto for_spline_segments(const S& x, std::size_t n, F&& f) {
     return f(SplineBasis<S>(y - double(j)), j);
   } else {
     double lo = lower_of(y), hi = upper_of(y);
-    int j0 = int(std::floor(std::max(lo, 0.0)));
-    int j1 = int(std::floor(std::min(hi, double(segments))));
+    if (!(lo > 0.0)) lo = 0.0;  // also NaN: then every segment is joined
+    if (!(hi < double(segments))) hi = double(segments);
+    int j0 = int(std::floor(lo));
+    int j1 = int(std::floor(hi));
     if (j1 > segments - 1) j1 = segments - 1;
     if (j0 > j1) j0 = j1;
     if (j0 == j1) return f(SplineBasis<S>(y - double(j0)), j0);

@@ -192,3 +192,76 @@ TEST(ShaderContainment, Checker) { check_both("checker"); }
 TEST(ShaderContainment, Brushed) { check_both("brushed"); }
 
 }  // namespace
+
+namespace {
+
+// The light-field and SVBRDF bakes pass the view direction and a light's direction as range
+// inputs: the result must contain every sample of those directions over the region too.
+TEST(ShaderContainment, ViewAndLightDirectionsAsAffineInputs) {
+  auto sphere = make_sphere_surface(1.0);
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> u01(0, 1);
+  long samples = 0, escapes = 0;
+  bool depends_on_view = false, depends_on_light = false;
+  for (const char* name : {"plastic", "brushed", "wood", "matte"}) {
+    auto m = shaders::make_material(name);
+    for (int r = 0; r < 20; ++r) {
+      const Rect& c = sphere->charts()[0];
+      double w = 1.0 / 512, s0 = c.s0 + (c.s1 - c.s0 - w) * u01(rng), t0 = c.t0 + 0.2 + 0.5 * u01(rng) * (c.t1 - c.t0);
+      // view direction around vc, light direction around lc, each component +- 0.02
+      Vec3<double> vc(u01(rng) - 0.5, 0.5 + u01(rng), 1.0), lc(u01(rng) - 0.5, -1.0, -0.5 - u01(rng));
+      vc = shading::normalize(vc);
+      lc = shading::normalize(lc);
+      const double dr = 0.02;
+      aa::AffineContext ctx;
+      aa::Affine s = ctx.input(aa::Interval(s0, s0 + w), aa::Group::Surface);
+      aa::Affine t = ctx.input(aa::Interval(t0, t0 + w), aa::Group::Surface);
+      Vec3<aa::Affine> view(ctx.input(vc.x, dr, aa::Group::View), ctx.input(vc.y, dr, aa::Group::View),
+                            ctx.input(vc.z, dr, aa::Group::View));
+      std::vector<shading::Light<aa::Affine>> lights(2);
+      lights[0].type = shading::LightType::Ambient;
+      lights[0].intensity = 0.1;
+      lights[1].type = shading::LightType::Distant;
+      lights[1].direction = Vec3<aa::Affine>(ctx.input(lc.x, dr, aa::Group::Light), ctx.input(lc.y, dr, aa::Group::Light),
+                                             ctx.input(lc.z, dr, aa::Group::Light));
+      shaders::ShadeInput<aa::Affine> in{s, t, aa::Affine(w), aa::Affine(w), &view};
+      auto area = shaders::evaluate<aa::Affine>(m, *sphere, 0, lights, Vec3<double>(0, 0, 0), in);
+      depends_on_view = depends_on_view || (area.Ci.r.mask() & aa::mask_of(aa::Group::View));
+      depends_on_light = depends_on_light || (area.Ci.r.mask() & aa::mask_of(aa::Group::Light));
+      Geometry<double> centre = sphere->geometry(0, s0 + w / 2, t0 + w / 2);
+      double facing = shading::dot(vc, shading::normalize(centre.Ng));
+      if (std::string(name) == "matte" && std::abs(facing) > 0.1) {
+        // away from the silhouette the view only picks the (certain) side: no dependence
+        EXPECT_FALSE(area.Ci.r.mask() & aa::mask_of(aa::Group::View))
+            << "matte reads no view; facing " << facing << " flags " << unsigned(area.Ci.r.flags().bits());
+      }
+      for (int k = 0; k < 60; ++k) {
+        auto pick = [&](double c0, double d) { return c0 + d * (2 * u01(rng) - 1); };
+        Vec3<double> v(pick(vc.x, dr), pick(vc.y, dr), pick(vc.z, dr)), l(pick(lc.x, dr), pick(lc.y, dr), pick(lc.z, dr));
+        std::vector<shading::Light<double>> pl(2);
+        pl[0].type = shading::LightType::Ambient;
+        pl[0].intensity = 0.1;
+        pl[1].type = shading::LightType::Distant;
+        pl[1].direction = l;
+        shaders::ShadeInput<double> pin{s0 + w * u01(rng), t0 + w * u01(rng), w, w, &v};
+        auto p = shaders::evaluate<double>(m, *sphere, 0, pl, Vec3<double>(0, 0, 0), pin);
+        double val[4] = {p.Ci.r, p.Ci.g, p.Ci.b, p.Oi};
+        const aa::Affine* bound[4] = {&area.Ci.r, &area.Ci.g, &area.Ci.b, &area.Oi};
+        for (int ch = 0; ch < 4; ++ch) {
+          double slack = 1e-12 * (1.0 + std::abs(val[ch]));
+          bool inside = val[ch] >= aa::lower(*bound[ch]) - slack && val[ch] <= aa::upper(*bound[ch]) + slack;
+          escapes += !inside;
+          EXPECT_TRUE(inside) << name << " channel " << ch << ": " << val[ch] << " not in [" << aa::lower(*bound[ch])
+                              << ", " << aa::upper(*bound[ch]) << "]";
+        }
+        ++samples;
+      }
+    }
+  }
+  EXPECT_EQ(escapes, 0);
+  EXPECT_TRUE(depends_on_view);
+  EXPECT_TRUE(depends_on_light);
+  std::printf("view/light inputs: %ld samples, %ld escapes\n", samples, escapes);
+}
+
+}  // namespace
