@@ -5,7 +5,10 @@
 // direction is obtained in one of two ways, named at each use:
 //   * one-ulp widening: an IEEE basic operation (+ - * / sqrt) is correctly rounded, so the exact
 //     result lies in [next_down(r), next_up(r)] of the rounded result r (this holds for subnormal
-//     results and for overflow to +-inf too: next_down(+inf) = DBL_MAX);
+//     results and for overflow to +-inf too: next_down(+inf) = DBL_MAX); this is how Interval
+//     products, quotients and roots are rounded (std::nextafter would give the same values;
+//     next_up here is bit arithmetic, without a library call); sums use TwoSum instead, which
+//     finds the sign of the rounding error and keeps representable sums exact;
 //   * error-free bounds: a rounding error that is bounded a priori (|fl(x op y) - x op y| <=
 //     u |fl(x op y)| + eta, u = 2^-53, eta = 2^-1075 for products and quotients, 0 for sums) is
 //     accumulated into an UpperSum, whose value() is rounded up.
@@ -66,7 +69,8 @@ inline double two_sum_error(double x, double y, double s) noexcept {
   return (x - xx) + (y - yy);
 }
 
-// Sum rounded down / up: tight (the exact sum when it is representable), from TwoSum.
+// Sum rounded down / up: tight (the exact sum when it is representable), from TwoSum. (Measured:
+// no slower in interval expressions than one-ulp widening.)
 inline double add_down(double x, double y) noexcept {
   const double s = x + y;
   if (s == kInf) return (x == kInf || y == kInf) ? kInf : kMaxDouble;   // finite overflow
@@ -83,22 +87,31 @@ inline double sub_down(double x, double y) noexcept { return add_down(x, -y); }
 inline double sub_up(double x, double y) noexcept { return add_up(x, -y); }
 
 // Products and quotients rounded down / up by one-ulp widening. A zero factor (or an infinite
-// divisor) gives an exact zero, also for 0 * inf, which IEEE 1788 defines as 0 for bounds.
+// divisor) gives an exact zero, also for 0 * inf, which IEEE 1788 defines as 0 for bounds. A
+// result that underflowed to zero keeps the sign of the exact value: the bound on that side is 0.
 inline double mul_down(double x, double y) noexcept {
   if (x == 0.0 || y == 0.0) return 0.0;
-  return next_down(x * y);
+  const double p = x * y;
+  if (p == 0.0) return std::signbit(x) != std::signbit(y) ? -kMinSubnormal : 0.0;
+  return next_down(p);
 }
 inline double mul_up(double x, double y) noexcept {
   if (x == 0.0 || y == 0.0) return 0.0;
-  return next_up(x * y);
+  const double p = x * y;
+  if (p == 0.0) return std::signbit(x) != std::signbit(y) ? 0.0 : kMinSubnormal;
+  return next_up(p);
 }
 inline double div_down(double x, double y) noexcept {
   if (x == 0.0 || std::isinf(y)) return 0.0;
-  return next_down(x / y);
+  const double q = x / y;
+  if (q == 0.0) return std::signbit(x) != std::signbit(y) ? -kMinSubnormal : 0.0;
+  return next_down(q);
 }
 inline double div_up(double x, double y) noexcept {
   if (x == 0.0 || std::isinf(y)) return 0.0;
-  return next_up(x / y);
+  const double q = x / y;
+  if (q == 0.0) return std::signbit(x) != std::signbit(y) ? 0.0 : kMinSubnormal;
+  return next_up(q);
 }
 inline double sqrt_down(double x) noexcept {
   if (x == 0.0 || x == kInf) return std::sqrt(x);
@@ -122,10 +135,16 @@ inline double sqrt_up(double x) noexcept {
 //   add_underflow(k):    k absolute underflow errors of eta = 2^-1075 each (one per product or
 //                        quotient above that may have underflowed).
 // The running sum is rounded to nearest too (one more rounding per contribution). With K the
-// largest k plus the number of contributions, value() multiplies by 1 + (K + 2) 2^-52, which
-// exceeds (1 - u)^-K for K < 2^40, rounds up by one ulp (covering the rounding of that product,
-// also when subnormal), then adds the underflow count times 2^-1074 (twice eta), rounded up.
-// A single exact contribution is returned as it is.
+// largest k plus the number of contributions, value() multiplies by M = 1 + (K + 6) 2^-52:
+//   * (1 - u)^-K <= 1 + (K + 1) 2^-53 for K < 2^26, and the rounding of the product itself costs
+//     at most a factor (1 - u) when the product is a normal number, so fl(sum M) leaves at least
+//     3 2^-52 of relative slack beyond all rounding errors;
+//   * above 2^-960 that slack exceeds 2^-1011, more than any count (< 2^60) of underflow errors;
+//   * below 2^-960 the product is rounded up by one ulp (which also covers a subnormal product)
+//     and the underflow count times 2^-1074 (twice eta) is added, rounded up.
+// This keeps subnormal arithmetic (slow on x86: a microcode assist per operation) and the
+// bit manipulation of next_up out of the normal path. A single exact contribution is returned as
+// it is.
 class UpperSum {
  public:
   UpperSum() = default;
@@ -145,9 +164,12 @@ class UpperSum {
   double raw() const noexcept { return sum_; }
   double value() const noexcept {
     if (!rounded_ && underflows_ == 0 && terms_ <= 1) return sum_;
-    const double margin = 1.0 + (chain_ + terms_ + 2) * 0x1p-52;
-    double r = next_up(sum_ * margin);
-    if (underflows_ > 0) r = next_up(r + underflows_ * kMinSubnormal);
+    const double margin = 1.0 + (chain_ + terms_ + 6) * 0x1p-52;
+    double r = sum_ * margin;
+    if (r < 0x1p-960) {
+      r = next_up(r);
+      if (underflows_ > 0) r = next_up(r + underflows_ * kMinSubnormal);
+    }
     return r;
   }
 
@@ -161,10 +183,12 @@ class UpperSum {
 
 // Lower bound on an exact nonnegative quantity whose value v was computed by at most k roundings
 // with at most `underflows` underflow errors: exact >= v (1 - u)^k - underflows eta, and
-// (1 - u)^k >= 1 - (k + 1) 2^-52 > 0; clamped at 0.
+// (1 - u)^k >= 1 - (k + 1) 2^-53; clamped at 0.
+// As in UpperSum, above 2^-960 the margin's 3 2^-52 of extra relative slack covers underflow.
 inline double lower_bound_of_rounded(double v, int roundings, int underflows) noexcept {
-  const double margin = 1.0 - (roundings + 1) * 0x1p-52;
-  const double r = next_down(next_down(v * margin) - underflows * kMinSubnormal);
+  const double margin = 1.0 - (roundings + 4) * 0x1p-52;
+  double r = next_down(v * margin);
+  if (underflows > 0 && r < 0x1p-960) r = next_down(r - underflows * kMinSubnormal);
   return r > 0.0 ? r : 0.0;
 }
 
