@@ -95,8 +95,8 @@ struct TorusShape {  // around +Y: major radius R, minor radius r; v runs round 
 
 // Bicubic Bezier patch: control points cp[row][col], u along columns, v along rows,
 // P = sum_ij B_i(v) B_j(u) cp[i][j] (Bernstein B_0..B_3), evaluated in the power basis
-// P = sum_ij a[i][j] v^i u^j by Horner's rule (a = M cp M^T with the Bernstein-to-power matrix M,
-// computed once in double: those coefficients define the patch). dPdu and dPdv use the
+// P = sum_ij a[i][j] v^i u^j (a = M cp M^T with the Bernstein-to-power matrix M, computed once in
+// double: those coefficients define the patch), from shared monomials. dPdu and dPdv use the
 // differentiated coefficients; N = flip * dPdu x dPdv.
 struct BezierShape {
   std::array<std::array<Vec3<double>, 4>, 4> a{};   // P
@@ -120,26 +120,37 @@ struct BezierShape {
         av[i][j] = i < 3 ? a[i + 1][j] * double(i + 1) : Vec3<double>(0.0, 0.0, 0.0);
       }
   }
-  // sum_ij c[i][j] v^i u^j, with degrees du_max in u and dv_max in v.
+  // The monomials v^i u^j, i, j <= 3: 13 products, shared by every coordinate and derivative
+  // (each polynomial is then a linear combination, cheap and exact for affine forms).
   template <class T>
-  static Vec3<T> horner(const std::array<std::array<Vec3<double>, 4>, 4>& c, const T& u, const T& v, int nu, int nv) {
+  struct Monomials {
+    std::array<std::array<T, 4>, 4> m;
+    Monomials(const T& u, const T& v) {
+      const T U[4] = {T(1.0), u, u * u, u * u * u};
+      const T V[4] = {T(1.0), v, v * v, v * v * v};
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) m[i][j] = i == 0 ? U[j] : (j == 0 ? V[i] : V[i] * U[j]);
+    }
+  };
+  template <class T>
+  static Vec3<T> combine(const std::array<std::array<Vec3<double>, 4>, 4>& c, const Monomials<T>& m, int nu,
+                         int nv) {
     Vec3<T> out;
     for (int k = 0; k < 3; ++k) {
-      T acc_v{};
-      for (int i = nv; i >= 0; --i) {
-        T acc_u = T(c[i][nu][k]);
-        for (int j = nu - 1; j >= 0; --j) acc_u = acc_u * u + c[i][j][k];
-        acc_v = i == nv ? acc_u : acc_v * v + acc_u;
-      }
-      out[k] = acc_v;
+      T acc = T(c[0][0][k]);
+      for (int i = 0; i <= nv; ++i)
+        for (int j = 0; j <= nu; ++j)
+          if (i + j > 0) acc = acc + m.m[i][j] * c[i][j][k];
+      out[k] = acc;
     }
     return out;
   }
-  template <class T> Vec3<T> position(const T& u, const T& v) const { return horner(a, u, v, 3, 3); }
-  template <class T> Vec3<T> dpdu(const T& u, const T& v) const { return horner(au, u, v, 2, 3); }
-  template <class T> Vec3<T> dpdv(const T& u, const T& v) const { return horner(av, u, v, 3, 2); }
+  template <class T> Vec3<T> position(const T& u, const T& v) const { return combine(a, Monomials<T>(u, v), 3, 3); }
+  template <class T> Vec3<T> dpdu(const T& u, const T& v) const { return combine(au, Monomials<T>(u, v), 2, 3); }
+  template <class T> Vec3<T> dpdv(const T& u, const T& v) const { return combine(av, Monomials<T>(u, v), 3, 2); }
   template <class T> Vec3<T> normal(const T& u, const T& v) const {
-    return shading::cross(dpdu(u, v), dpdv(u, v)) * flip;
+    Monomials<T> m(u, v);
+    return shading::cross(combine(au, m, 2, 3), combine(av, m, 3, 2)) * flip;
   }
 };
 
