@@ -41,7 +41,7 @@ struct Marble {
     Vec3<Dual<S>> PPd = g.shader_from_world.point(g.P) * txtscale;
     S pixelsize = sqrt(area(PPd, g.du, g.dv));
     S turb = turbulence(value_of(PPd), pixelsize);
-    S csp = clamp(4.0 * turb - 3.0, S(0.0), S(1.0));
+    S csp = clamp_range(4.0 * turb - 3.0, 0.0, 1.0);
     Color<S> Ci = spline(csp, std::span<const Color<double>>(kMarbleKnots));
     Vec3<S> Nf = front_normal(g), V = view_vector(g), P = g.Pv();
     Ci = Ci * (ambient(g.lights) * Ka + diffuse(g.lights, P, Nf) * Kd);

@@ -17,10 +17,9 @@ template <class T>
 T restrict_unit(const T& f) {
   using namespace aa;
   if constexpr (is_dual<T>::value) {
-    using S = decltype(f.v);
-    return T(clamp(f.v, S(0.0), S(1.0)), f.du, f.dv);
+    return T(clamp_range(f.v, 0.0, 1.0), f.du, f.dv);
   } else {
-    return clamp(f, T(0.0), T(1.0));
+    return clamp_range(f, 0.0, 1.0);
   }
 }
 

@@ -80,4 +80,18 @@ S certified_range(double lo, double hi) {
   else return S(0.5 * (lo + hi));
 }
 
+// clamp(x, lo, hi) whose result is never wider than [lo, hi]: for range types a clamp whose
+// bounds reach outside [lo, hi] (an unbounded x gives an unbounded affine clamp) is replaced by
+// the certified range [lo, hi], which contains clamp(x) for every x.
+template <class S>
+S clamp_range(const S& x, double lo, double hi) {
+  using namespace aa;
+  S c = clamp(x, S(lo), S(hi));
+  if constexpr (is_range_v<S>) {
+    const double slack = 1e-12 * (std::abs(lo) + std::abs(hi) + 1.0);
+    if (!(lower_of(c) >= lo - slack) || !(upper_of(c) <= hi + slack)) return certified_range<S>(lo, hi);
+  }
+  return c;
+}
+
 }  // namespace shading

@@ -47,7 +47,7 @@ auto for_spline_segments(const S& x, std::size_t n, F&& f) {
   using namespace aa;
   if (n < 4) throw std::invalid_argument("spline: needs at least 4 knots");
   const int segments = int(n - 3);
-  S y = clamp(x, S(0.0), S(1.0)) * double(segments);
+  S y = clamp_range(x, 0.0, 1.0) * double(segments);
   if constexpr (!is_range_v<S>) {
     int j = int(double(floor(y)));
     if (j > segments - 1) j = segments - 1;
@@ -62,9 +62,9 @@ auto for_spline_segments(const S& x, std::size_t n, F&& f) {
     if (j1 > segments - 1) j1 = segments - 1;
     if (j0 > j1) j0 = j1;
     if (j0 == j1) return f(SplineBasis<S>(y - double(j0)), j0);
-    auto result = f(SplineBasis<S>(clamp(y - double(j0), S(0.0), S(1.0))), j0);
+    auto result = f(SplineBasis<S>(clamp_range(y - double(j0), 0.0, 1.0)), j0);
     for (int j = j0 + 1; j <= j1; ++j) {
-      auto part = f(SplineBasis<S>(clamp(y - double(j), S(0.0), S(1.0))), j);
+      auto part = f(SplineBasis<S>(clamp_range(y - double(j), 0.0, 1.0)), j);
       result = join_values(result, part);
     }
     return result;

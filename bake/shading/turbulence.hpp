@@ -23,7 +23,7 @@ S turbulence(const Vec3<S>& PP, const S& pixelsize) {
   S inv_pixel = 1.0 / pixelsize;
   double scale = 1.0;
   for (int k = 0; k < kTurbulenceOctaves; ++k, scale *= 0.5) {
-    S w = clamp(scale * inv_pixel - 1.0, S(0.0), S(1.0));
+    S w = clamp_range(scale * inv_pixel - 1.0, 0.0, 1.0);
     if (upper_of(w) <= 0.0) break;  // this and every smaller octave weigh exactly 0
     double freq = 1.0 / scale;      // a power of two: PP * freq is exact
     S n = noise(Vec3<S>(PP.x * freq, PP.y * freq, PP.z * freq));

@@ -102,6 +102,10 @@ struct BezierShape {
   std::array<std::array<Vec3<double>, 4>, 4> a{};   // P
   std::array<std::array<Vec3<double>, 4>, 4> au{};  // dPdu: au[i][j] = (j+1) a[i][j+1]
   std::array<std::array<Vec3<double>, 4>, 4> av{};  // dPdv: av[i][j] = (i+1) a[i+1][j]
+  std::array<std::array<Vec3<double>, 4>, 4> aq{};  // dPdu / v where the v = 0 row is one point
+  bool apex_v0 = false;  // the first row of control points is a single point (the teapot's lid tip
+                         // and base centre): dPdu = v Q, and N uses Q x dPdv, which has N's
+                         // direction for v > 0 and stays non-zero at v = 0
   double flip = 1.0;
 
   BezierShape() = default;
@@ -114,11 +118,25 @@ struct BezierShape {
           for (int l = 0; l < 4; ++l) sum = sum + cp[k][l] * (M[i][k] * M[j][l]);
         a[i][j] = sum;
       }
+    apex_v0 = true;
+    for (int j = 1; j < 4; ++j)
+      for (int k = 0; k < 3; ++k) apex_v0 = apex_v0 && cp[0][j][k] == cp[0][0][k];
+    if (apex_v0) {
+      // A constant first row: P(u, 0) = cp[0][0] exactly, so a[0][0] = cp[0][0] and a[0][j] = 0
+      // for j > 0 (set exactly rather than left to rounding).
+      a[0][0] = cp[0][0];
+      for (int j = 1; j < 4; ++j) a[0][j] = Vec3<double>(0.0, 0.0, 0.0);
+    }
     for (int i = 0; i < 4; ++i)
       for (int j = 0; j < 4; ++j) {
         au[i][j] = j < 3 ? a[i][j + 1] * double(j + 1) : Vec3<double>(0.0, 0.0, 0.0);
         av[i][j] = i < 3 ? a[i + 1][j] * double(i + 1) : Vec3<double>(0.0, 0.0, 0.0);
       }
+    if (apex_v0) {
+      // au[0][*] = 0, so dPdu = v Q with Q's coefficients au[i+1][j].
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) aq[i][j] = i < 3 ? au[i + 1][j] : Vec3<double>(0.0, 0.0, 0.0);
+    }
   }
   // The monomials v^i u^j, i, j <= 3: 13 products, shared by every coordinate and derivative
   // (each polynomial is then a linear combination, cheap and exact for affine forms).
@@ -150,6 +168,7 @@ struct BezierShape {
   template <class T> Vec3<T> dpdv(const T& u, const T& v) const { return combine(av, Monomials<T>(u, v), 3, 2); }
   template <class T> Vec3<T> normal(const T& u, const T& v) const {
     Monomials<T> m(u, v);
+    if (apex_v0) return shading::cross(combine(aq, m, 2, 2), combine(av, m, 3, 2)) * flip;
     return shading::cross(combine(au, m, 2, 3), combine(av, m, 3, 2)) * flip;
   }
 };

@@ -265,3 +265,36 @@ TEST(ShaderContainment, ViewAndLightDirectionsAsAffineInputs) {
 }
 
 }  // namespace
+
+namespace {
+
+// Regions touching the teapot's apexes (lid tip, base centre) give finite bounds: the apex
+// normal is defined there, and an unbounded footprint (pixelsize reaching 0) only widens the
+// turbulence weights to their certified [0, 1].
+TEST(ShaderContainment, TeapotApexRegionsAreBounded) {
+  auto teapot = make_teapot(1.0 / 3.0);
+  auto specs = test_lights();
+  auto lights = shading::make_lights<aa::Affine>(specs);
+  for (const char* name : {"plastic", "marble", "wood", "matte", "screen", "brushed"}) {
+    auto m = shaders::make_material(name);
+    for (PieceId p : {20u, 22u, 28u, 31u}) {
+      const Rect& c = teapot->charts()[p];
+      double w = 1.0 / 1024;
+      aa::AffineContext ctx;
+      shaders::ShadeInput<aa::Affine> in{ctx.input(aa::Interval(c.s0 + 0.3 * (c.s1 - c.s0), c.s0 + 0.3 * (c.s1 - c.s0) + w), aa::Group::Surface),
+                                         ctx.input(aa::Interval(c.t0, c.t0 + w), aa::Group::Surface), aa::Affine(w), aa::Affine(w)};
+      auto r = shaders::evaluate<aa::Affine>(m, *teapot, p, lights, kEye, in);
+      for (int ch = 0; ch < 3; ++ch) {
+        EXPECT_TRUE(std::isfinite(aa::lower(r.Ci[ch])) && std::isfinite(aa::upper(r.Ci[ch]))) << name << " patch " << p;
+      }
+    }
+  }
+  aa::AffineContext ctx;
+  aa::Affine x = ctx.input(0.0, 1.0, aa::Group::Surface);
+  aa::Affine unbounded = 1.0 / (x * x);
+  aa::Affine c = shading::clamp_range(unbounded, 0.0, 1.0);
+  EXPECT_GE(aa::lower(c), 0.0);
+  EXPECT_LE(aa::upper(c), 1.0);
+}
+
+}  // namespace

@@ -237,3 +237,30 @@ TEST(Evaluate, EntryPointShadesASphere) {
 }
 
 }  // namespace
+
+namespace {
+
+// The lid tip and the base centre are apexes (a patch row collapsed to one point): their normals
+// stay defined there and keep the direction of dPdu x dPdv nearby.
+TEST(Teapot, ApexNormalsAreDefined) {
+  auto cps = teapot_patches(1.0);
+  for (int p : {20, 21, 22, 23, 28, 29, 30, 31}) {
+    ShapePatch<BezierShape> patch(BezierShape(cps[p], 1.0));
+    EXPECT_TRUE(patch.shape().apex_v0) << p;
+    for (double u : {0.0, 0.3, 0.8}) {
+      Vec3<double> n0 = shading::value_of(patch.evaluate(u, 0.0, Derivatives::None).N);
+      ASSERT_GT(shading::length(n0), 1e-6) << p;
+      double up = shading::normalize(n0).y;
+      EXPECT_GT(std::abs(up), 0.99) << p;  // vertical at the tip and at the base centre
+      EXPECT_EQ(up > 0, p < 28) << p;       // up on the lid, down under the base
+      // away from the apex: same direction as the cross product of the derivatives
+      BezierShape b(cps[p], 1.0);
+      Vec3<double> c = shading::cross(b.dpdu(u, 0.3), b.dpdv(u, 0.3));
+      Vec3<double> n = b.normal(u, 0.3);
+      EXPECT_NEAR(shading::dot(shading::normalize(c), shading::normalize(n)), 1.0, 1e-12);
+    }
+  }
+  EXPECT_FALSE(BezierShape(cps[5], 1.0).apex_v0);
+}
+
+}  // namespace
