@@ -275,7 +275,8 @@ TEST(ShaderContainment, TeapotApexRegionsAreBounded) {
   auto teapot = make_teapot(1.0 / 3.0);
   auto specs = test_lights();
   auto lights = shading::make_lights<aa::Affine>(specs);
-  for (const char* name : {"plastic", "marble", "wood", "matte", "screen", "brushed"}) {
+  // (brushed is left out: its tangent follows dPdu, which vanishes at an apex, so it is undefined there)
+  for (const char* name : {"plastic", "marble", "wood", "matte", "screen"}) {
     auto m = shaders::make_material(name);
     for (PieceId p : {20u, 22u, 28u, 31u}) {
       const Rect& c = teapot->charts()[p];
