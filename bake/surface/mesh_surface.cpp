@@ -138,7 +138,7 @@ std::optional<PieceId> MeshSurface::piece_at(double s, double t) const {
 }
 
 #define SHADEBAKE_X(S)                                                                  \
-  Geometry<S> MeshSurface::geometry(PieceId piece, const S& s, const S& t, Derivatives) const { \
+  Geometry<S> MeshSurface::geometry(PieceId piece, const S& s, const S& t) const {     \
     return geometry_any(piece, s, t);                                                   \
   }
 SHADEBAKE_FOR_EACH_NUMBER_TYPE(SHADEBAKE_X)

@@ -25,8 +25,12 @@ class ParametricSurface final : public TextureSurface {
   Rect piece_bounds(PieceId piece) const override { return charts_.at(piece); }
   void pieces_overlapping(const Rect& r, std::vector<PieceId>& out) const override;
   std::optional<PieceId> piece_at(double s, double t) const override;
-#define SHADEBAKE_X(S) \
-  Geometry<S> geometry(PieceId piece, const S& s, const S& t, Derivatives need = Derivatives::Normal) const override;
+  using TextureSurface::geometry;
+#define SHADEBAKE_X(S)                                                                    \
+  Geometry<S> geometry(PieceId piece, const S& s, const S& t) const override {           \
+    return geometry(piece, s, t, Derivatives::Normal);                                    \
+  }                                                                                       \
+  Geometry<S> geometry(PieceId piece, const S& s, const S& t, Derivatives need) const override;
   SHADEBAKE_FOR_EACH_NUMBER_TYPE(SHADEBAKE_X)
 #undef SHADEBAKE_X
   TriangleMesh tessellate(int resolution) const override;

@@ -78,10 +78,16 @@ class TextureSurface {
   bool outside_all_charts(double s, double t) const { return !piece_at(s, t).has_value(); }
 
   // The geometry of a piece at (s, t); s and t may lie a little outside the piece (the piece's
-  // formula extends smoothly), so a region can be evaluated whole.
-#define SHADEBAKE_GEOMETRY_VIRTUAL(S)                                 \
-  virtual Geometry<S> geometry(PieceId piece, const S& s, const S& t, \
-                               Derivatives need = Derivatives::Normal) const = 0;
+  // formula extends smoothly), so a region can be evaluated whole. The three-argument form gives
+  // everything (Derivatives::Normal); the four-argument form may skip what `need` leaves out, and
+  // by default (a surface that only overrides the first, such as a wrapper) gives everything too.
+  // Classes that override one of them add `using TextureSurface::geometry;`.
+#define SHADEBAKE_GEOMETRY_VIRTUAL(S)                                                           \
+  virtual Geometry<S> geometry(PieceId piece, const S& s, const S& t) const = 0;                \
+  virtual Geometry<S> geometry(PieceId piece, const S& s, const S& t, Derivatives need) const { \
+    (void)need;                                                                                 \
+    return geometry(piece, s, t);                                                               \
+  }
   SHADEBAKE_FOR_EACH_NUMBER_TYPE(SHADEBAKE_GEOMETRY_VIRTUAL)
 #undef SHADEBAKE_GEOMETRY_VIRTUAL
 
