@@ -1,0 +1,11 @@
+# bake_sample: the adaptive area sampler (n-dimensional regions, split by provenance), per-texel
+# reconstruction, point sampling on the same path, and the texture product.
+add_library(bake_sample STATIC
+  adaptive_sampler.cpp
+  coverage.cpp
+  domain.cpp
+  point_sampling.cpp
+  reconstruct.cpp
+  texture_bake.cpp)
+target_include_directories(bake_sample PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(bake_sample PUBLIC TBB::tbb PRIVATE project_options)

@@ -1,0 +1,213 @@
+#include "sample/adaptive_sampler.hpp"
+
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <chrono>
+
+#include "sample/reconstruct.hpp"
+
+namespace bake::sample {
+
+namespace {
+
+bool splittable(const Domain& domain, const Region& region, int d, bool uniform) {
+  return uniform ? region.span(d) > domain.unitsPerCell() : region.span(d) > 1;
+}
+
+struct AtomicLevel {
+  std::atomic<std::uint64_t> evaluated{0}, accepted{0}, unresolved{0}, skipped{0};
+};
+
+class Traversal {
+ public:
+  Traversal(const Domain& domain, const AreaEvaluator& evaluator, const ChartMask* coverage,
+            RegionSink& sink, const SamplerSettings& settings, Progress* progress)
+      : domain_(domain), evaluator_(evaluator), coverage_(coverage), sink_(sink),
+        settings_(settings), progress_(progress), channels_(evaluator.channels()) {}
+
+  void visit(const Region& region) {
+    if (coverage_ && coverage_->classify(domain_, region) == Overlap::Outside) {
+      level(region).skipped.fetch_add(1, std::memory_order_relaxed);
+      finished(region);
+      return;
+    }
+    const bool uniform = settings_.uniform;
+    unsigned mask = 0;
+    if (uniform && !coversOneCellAtMost(region)) {
+      for (int d = 0; d < domain_.axes; ++d)
+        if (splittable(domain_, region, d, true)) mask |= 1u << d;
+    } else {
+      AreaSample sample;
+      evaluator_.evaluate(domain_, region, sample);
+      level(region).evaluated.fetch_add(1, std::memory_order_relaxed);
+      evaluations_.fetch_add(sample.evaluations, std::memory_order_relaxed);
+      flags_.fetch_or(sample.flags, std::memory_order_relaxed);
+      const bool within = uniform || withinTolerance(region, sample);
+      if (!within) mask = chooseSplitAxes(domain_, region, sample, channels_, settings_);
+      if (within || mask == 0) {
+        level(region).accepted.fetch_add(1, std::memory_order_relaxed);
+        if (!within) level(region).unresolved.fetch_add(1, std::memory_order_relaxed);
+        sink_.accept(domain_, region, sample);
+        finished(region);
+        return;
+      }
+    }
+    std::array<Region, 1 << kMaxAxes> children;
+    const int n = splitRegion(domain_, region, mask, children);
+    // Children that split a cell share it with their siblings: keep them on this thread, in order.
+    bool cellAligned = true;
+    for (int d = 0; d < domain_.axes; ++d)
+      if ((mask >> d & 1u) && region.span(d) <= domain_.unitsPerCell()) cellAligned = false;
+    if (cellAligned && cellsTouched(domain_, region) >= settings_.parallelGrainCells) {
+      tbb::parallel_for(0, n, [&](int i) { visit(children[static_cast<std::size_t>(i)]); });
+    } else {
+      for (int i = 0; i < n; ++i) visit(children[static_cast<std::size_t>(i)]);
+    }
+    // A whole-cell region split below cell size reports its cells once its pieces are done.
+    if (!cellAligned && coversWholeCells(domain_, region)) addProgress(region);
+  }
+
+  SamplerStats stats() const {
+    SamplerStats s;
+    int deepest = -1;
+    for (int k = 0; k < kMaxDepth; ++k)
+      if (levels_[k].evaluated || levels_[k].skipped) deepest = k;
+    s.levels.resize(static_cast<std::size_t>(deepest + 1));
+    for (int k = 0; k <= deepest; ++k) {
+      auto& l = s.levels[static_cast<std::size_t>(k)];
+      l.evaluated = levels_[k].evaluated;
+      l.accepted = levels_[k].accepted;
+      l.unresolved = levels_[k].unresolved;
+      l.skipped = levels_[k].skipped;
+      s.areaSamples += l.evaluated;
+    }
+    s.shaderEvaluations = evaluations_;
+    s.flags = flags_;
+    return s;
+  }
+
+ private:
+  AtomicLevel& level(const Region& r) { return levels_[std::min(r.depth, kMaxDepth - 1)]; }
+
+  bool coversOneCellAtMost(const Region& r) const {
+    for (int d = 0; d < domain_.axes; ++d)
+      if (r.span(d) > domain_.unitsPerCell()) return false;
+    return true;
+  }
+
+  bool withinTolerance(const Region& region, const AreaSample& sample) const {
+    for (int c = 0; c < channels_; ++c)
+      if (!(cellBoundWidth(domain_, region, sample.channel[static_cast<std::size_t>(c)]) <=
+            settings_.tolerance[static_cast<std::size_t>(c)]))
+        return false;
+    return true;
+  }
+
+  // Progress counts whole cells; pieces of a cell are counted by the whole-cell region above them.
+  void finished(const Region& region) {
+    if (coversWholeCells(domain_, region)) addProgress(region);
+  }
+  void addProgress(const Region& region) {
+    if (progress_)
+      progress_->cellsDone.fetch_add(static_cast<std::uint64_t>(cellsTouched(domain_, region)),
+                                     std::memory_order_relaxed);
+  }
+
+  const Domain& domain_;
+  const AreaEvaluator& evaluator_;
+  const ChartMask* coverage_;
+  RegionSink& sink_;
+  const SamplerSettings& settings_;
+  Progress* progress_;
+  int channels_;
+  std::array<AtomicLevel, kMaxDepth> levels_{};
+  std::atomic<std::uint64_t> evaluations_{0};
+  std::atomic<std::uint32_t> flags_{0};
+};
+
+}  // namespace
+
+unsigned chooseSplitAxes(const Domain& domain, const Region& region, const AreaSample& sample,
+                         int channels, const SamplerSettings& settings) {
+  unsigned splittableAxes = 0;
+  std::array<bool, kMaxGroups> groupHasAxis{};
+  for (int d = 0; d < domain.axes; ++d)
+    if (splittable(domain, region, d, settings.uniform)) {
+      splittableAxes |= 1u << d;
+      groupHasAxis[static_cast<std::size_t>(domain.axis[d].group)] = true;
+    }
+  if (splittableAxes == 0) return 0;
+  // Each group's width relative to the tolerance, worst over the channels that miss it.
+  std::array<double, kMaxGroups> score{};
+  for (int c = 0; c < channels; ++c) {
+    const ChannelForm& f = sample.channel[static_cast<std::size_t>(c)];
+    const double tol = settings.tolerance[static_cast<std::size_t>(c)];
+    if (cellBoundWidth(domain, region, f) <= tol) continue;
+    for (int g = 0; g < kMaxGroups; ++g)
+      score[static_cast<std::size_t>(g)] =
+          std::max(score[static_cast<std::size_t>(g)], f.groupWidth[static_cast<std::size_t>(g)] / tol);
+  }
+  double best = 0.0, bestAnywhere = 0.0;
+  for (int g = 0; g < kMaxGroups; ++g) {
+    bestAnywhere = std::max(bestAnywhere, score[static_cast<std::size_t>(g)]);
+    if (groupHasAxis[static_cast<std::size_t>(g)]) best = std::max(best, score[static_cast<std::size_t>(g)]);
+  }
+  if (!(bestAnywhere > 0.0)) return splittableAxes;  // no provenance (intervals, points): split everything
+  if (!(best > 0.0)) return 0;  // the width comes from inputs that can no longer be split
+  unsigned mask = 0;
+  for (int d = 0; d < domain.axes; ++d) {
+    const auto g = static_cast<std::size_t>(domain.axis[d].group);
+    if ((splittableAxes >> d & 1u) && score[g] >= settings.splitGroupFraction * best) mask |= 1u << d;
+  }
+  return mask;
+}
+
+int splitRegion(const Domain& domain, const Region& region, unsigned mask,
+                std::array<Region, 1 << kMaxAxes>& children) {
+  const std::int64_t upc = domain.unitsPerCell();
+  std::array<std::int64_t, kMaxAxes> mid{};
+  std::array<int, kMaxAxes> axes{};
+  int k = 0;
+  for (int d = 0; d < domain.axes; ++d) {
+    if (!(mask >> d & 1u)) continue;
+    const std::int64_t span = region.span(d);
+    // Above cell size split at a cell boundary (regions stay cell-aligned), below it in halves
+    // (spans there are powers of two).
+    mid[static_cast<std::size_t>(d)] = span > upc ? region.lo[d] + (span / upc / 2) * upc : region.lo[d] + span / 2;
+    axes[static_cast<std::size_t>(k++)] = d;
+  }
+  const int n = 1 << k;
+  for (int i = 0; i < n; ++i) {
+    Region c = region;
+    c.depth = region.depth + 1;
+    for (int j = 0; j < k; ++j) {
+      const int d = axes[static_cast<std::size_t>(j)];
+      if (i >> j & 1)
+        c.lo[d] = mid[static_cast<std::size_t>(d)];
+      else
+        c.hi[d] = mid[static_cast<std::size_t>(d)];
+    }
+    children[static_cast<std::size_t>(i)] = c;
+  }
+  return n;
+}
+
+SamplerStats sampleAdaptively(const Domain& domain, const AreaEvaluator& evaluator,
+                              const ChartMask* coverage, RegionSink& sink,
+                              const SamplerSettings& settings, Progress* progress) {
+  const int threads = settings.threads > 0 ? settings.threads : tbb::this_task_arena::max_concurrency();
+  if (progress) progress->cellsTotal = static_cast<std::uint64_t>(domain.cellCount());
+  Traversal traversal(domain, evaluator, coverage, sink, settings, progress);
+  const auto start = std::chrono::steady_clock::now();
+  tbb::task_arena arena(threads);
+  arena.execute([&] { traversal.visit(rootRegion(domain)); });
+  SamplerStats stats = traversal.stats();
+  stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  stats.threads = threads;
+  return stats;
+}
+
+}  // namespace bake::sample

@@ -1,0 +1,79 @@
+#pragma once
+// The adaptive area sampler: evaluate a region as one area sample; where the per-cell bound it
+// gives is wider than the tolerance, split the region and recurse, down to single units (cells,
+// or sub-cells when the domain has sub-levels). Splitting follows provenance: only the axes of the
+// input groups that contribute most to the width are split, so that a 2-D texture is a quadtree
+// and a higher-dimensional domain is refined only along the inputs that matter there.
+//
+// Work is spread over TBB tasks; the tree and every leaf depend only on the region, so the result
+// is the same whatever the thread count.
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <vector>
+
+#include "sample/area_evaluator.hpp"
+#include "sample/coverage.hpp"
+#include "sample/domain.hpp"
+
+namespace bake::sample {
+
+struct SamplerSettings {
+  std::array<double, kMaxChannels> tolerance{1.0 / 256, 1.0 / 256, 1.0 / 256, 1.0 / 256};
+  // Uniform sampling (point sampling's mode): nothing is evaluated above cell size and every
+  // covered cell is evaluated once, whatever its bound.
+  bool uniform = false;
+  int threads = 0;  // 0: all cores
+  // A group is split when its width, relative to the tolerance, is at least this fraction of the
+  // largest group's. 1 would split only the single worst group; 0 every group.
+  double splitGroupFraction = 0.5;
+  // Regions touching at least this many cells hand their children to other threads.
+  std::int64_t parallelGrainCells = 64;
+};
+
+struct LevelStats {
+  std::uint64_t evaluated = 0;   // area samples taken at this depth
+  std::uint64_t accepted = 0;    // of those, leaves (within tolerance or at the finest level)
+  std::uint64_t unresolved = 0;  // leaves at the finest level still wider than the tolerance
+  std::uint64_t skipped = 0;     // regions at this depth outside every chart (not evaluated)
+};
+
+struct SamplerStats {
+  std::vector<LevelStats> levels;  // index = depth (0 = the whole domain)
+  std::uint64_t areaSamples = 0;
+  std::uint64_t shaderEvaluations = 0;
+  std::uint32_t flags = 0;
+  double seconds = 0.0;
+  int threads = 0;
+};
+
+// Receives the leaves. Leaves that touch the same cell are delivered from one thread, one after
+// the other, in a fixed order; leaves of different cells may arrive concurrently.
+class RegionSink {
+ public:
+  virtual ~RegionSink() = default;
+  virtual void accept(const Domain& domain, const Region& region, const AreaSample& sample) = 0;
+};
+
+// Cells finished so far, for a progress display running on another thread.
+struct Progress {
+  std::atomic<std::uint64_t> cellsDone{0};
+  std::uint64_t cellsTotal = 0;
+};
+
+// coverage may be null (every cell belongs to the object). It applies to axes 0 and 1.
+SamplerStats sampleAdaptively(const Domain& domain, const AreaEvaluator& evaluator,
+                              const ChartMask* coverage, RegionSink& sink,
+                              const SamplerSettings& settings, Progress* progress = nullptr);
+
+// Which axes to split a region along (bit d = axis d), given its sample: the splittable axes of the
+// groups that contribute most to the width of the channels that miss their tolerance. Exposed for
+// tests.
+unsigned chooseSplitAxes(const Domain& domain, const Region& region, const AreaSample& sample,
+                         int channels, const SamplerSettings& settings);
+
+// The children of a region split along the axes in mask, in a fixed order.
+int splitRegion(const Domain& domain, const Region& region, unsigned mask,
+                std::array<Region, 1 << kMaxAxes>& children);
+
+}  // namespace bake::sample

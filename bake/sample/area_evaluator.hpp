@@ -1,0 +1,25 @@
+#pragma once
+// The sampler's view of a shaded object: something that evaluates a whole region at once.
+#include "sample/area_sample.hpp"
+#include "sample/domain.hpp"
+
+namespace bake::sample {
+
+enum class Arithmetic { Affine, Interval, Point };
+
+const char* arithmeticName(Arithmetic a);  // "aa", "ia", "ps"
+
+class AreaEvaluator {
+ public:
+  virtual ~AreaEvaluator() = default;
+  virtual int channels() const = 0;
+  virtual Arithmetic arithmetic() const = 0;
+  // Fills `out` for the region. Called concurrently from many threads: must not mutate shared state.
+  // Must be deterministic (the same region gives the same sample whatever the thread), so that the
+  // bake does not depend on the thread count.
+  virtual void evaluate(const Domain& domain, const Region& region, AreaSample& out) const = 0;
+  // Whether the bounds are guaranteed (AA, IA) or estimates (point sampling).
+  bool guaranteed() const { return arithmetic() != Arithmetic::Point; }
+};
+
+}  // namespace bake::sample

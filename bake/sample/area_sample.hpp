@@ -1,0 +1,35 @@
+#pragma once
+// What one evaluation of a region returns: per channel, an affine reconstruction over the region's
+// input symbols and a guaranteed bound. This is independent of the number type that produced it:
+// an Affine form gives centre, slopes and the rest of its radius; an Interval gives only a centre
+// and a radius; point sampling gives the sample mean and the sample range (an estimate).
+#include <array>
+#include <cstdint>
+
+#include "sample/domain.hpp"
+
+namespace bake::sample {
+
+struct ChannelForm {
+  // Over the region, the channel's value lies within
+  //   centre + sum_d slope[d] * e_d  +-  rest,
+  // where e_d in [-1, 1] is the normalised coordinate of axis d (see normalisedCoordinate).
+  double centre = 0.0;
+  std::array<double, kMaxAxes> slope{};
+  double rest = 0.0;  // >= 0: everything that is not linear in the axes
+  // A guaranteed bound over the whole region; it may be tighter than the form's own range (an
+  // affine form clipped to a known domain, an interval).
+  double lower = 0.0;
+  double upper = 0.0;
+  // The form's width attributed to each provenance group (the aa provenance query). All zero when
+  // the number type carries no provenance: the sampler then splits every axis.
+  std::array<double, kMaxGroups> groupWidth{};
+};
+
+struct AreaSample {
+  std::array<ChannelForm, kMaxChannels> channel{};
+  std::uint32_t flags = 0;        // aa flags OR-ed over the channels
+  std::uint32_t evaluations = 1;  // shader evaluations this sample cost (spp for point sampling)
+};
+
+}  // namespace bake::sample

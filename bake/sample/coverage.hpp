@@ -1,0 +1,49 @@
+#pragma once
+// Which cells of the first two axes (s, t) belong to the object: texels inside its UV charts.
+// The sampler skips regions that touch no covered cell, and the texture writes covered cells only.
+#include <cstdint>
+#include <vector>
+
+#include "sample/domain.hpp"
+
+namespace bake::sample {
+
+enum class Overlap { Outside, Partial, Inside };
+
+struct UvTriangle {
+  double s[3];
+  double t[3];
+};
+
+class ChartMask {
+ public:
+  // Every cell covered (parametric surfaces: the whole (s, t) square is one chart).
+  static ChartMask full(std::int64_t width, std::int64_t height);
+  // Conservative rasterisation: a texel is covered when its closed box meets the triangle.
+  // Triangles with zero UV area cover nothing (they have no texels to shade).
+  static ChartMask fromTriangles(const std::vector<UvTriangle>& triangles, std::int64_t width,
+                                 std::int64_t height);
+
+  std::int64_t width() const { return width_; }
+  std::int64_t height() const { return height_; }
+  bool covered(std::int64_t i, std::int64_t j) const {
+    return mask_[static_cast<std::size_t>(j * width_ + i)] != 0;
+  }
+  std::int64_t coveredCount() const { return count(0, 0, width_, height_); }
+  // Covered cells in [i0, i1) x [j0, j1), in O(1) from a summed-area table.
+  std::int64_t count(std::int64_t i0, std::int64_t j0, std::int64_t i1, std::int64_t j1) const;
+  // How the region's cells on axes 0 and 1 meet the mask.
+  Overlap classify(const Domain& domain, const Region& region) const;
+
+ private:
+  ChartMask(std::int64_t w, std::int64_t h, std::vector<std::uint8_t> mask);
+  std::int64_t width_ = 0, height_ = 0;
+  std::vector<std::uint8_t> mask_;
+  std::vector<std::int64_t> sat_;  // (w+1) x (h+1) prefix sums
+};
+
+// Whether the closed axis-aligned box [s0, s1] x [t0, t1] meets the closed triangle (separating
+// axis test, widened by a relative epsilon so that rounding can only add texels, never drop one).
+bool boxMeetsTriangle(const UvTriangle& tri, double s0, double t0, double s1, double t1);
+
+}  // namespace bake::sample

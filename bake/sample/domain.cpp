@@ -1,0 +1,73 @@
+#include "sample/domain.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace bake::sample {
+
+Region rootRegion(const Domain& domain) {
+  Region r;
+  for (int d = 0; d < domain.axes; ++d) {
+    r.lo[d] = 0;
+    r.hi[d] = domain.units(d);
+  }
+  return r;
+}
+
+std::int64_t cellsTouched(const Domain& domain, const Region& region) {
+  const std::int64_t upc = domain.unitsPerCell();
+  std::int64_t n = 1;
+  for (int d = 0; d < domain.axes; ++d) {
+    const std::int64_t first = region.lo[d] / upc;
+    const std::int64_t last = (region.hi[d] - 1) / upc;
+    n *= last - first + 1;
+  }
+  return n;
+}
+
+bool coversWholeCells(const Domain& domain, const Region& region) {
+  for (int d = 0; d < domain.axes; ++d)
+    if (region.span(d) < domain.unitsPerCell()) return false;
+  return true;
+}
+
+namespace {
+bool isPowerOfTwo(std::int64_t n) { return n > 0 && (n & (n - 1)) == 0; }
+}  // namespace
+
+AxisRange axisRange(const Domain& domain, const Region& region, int d) {
+  const Axis& axis = domain.axis[d];
+  const auto units = static_cast<double>(domain.units(d));  // exact: units < 2^53
+  const double width = axis.hi - axis.lo;
+  const auto lo = static_cast<double>(region.lo[d]);
+  const auto hi = static_cast<double>(region.hi[d]);
+  AxisRange r;
+  // x(u) = axis.lo + (u / units) * width, so centre = x((lo+hi)/2) and halfWidth = (hi-lo)/2/units*width.
+  r.centre = axis.lo + ((lo + hi) * 0.5 / units) * width;
+  r.halfWidth = ((hi - lo) * 0.5 / units) * width;
+  // Exact when the axis is [0, 1] (or any range whose ends and width are exact powers-of-two
+  // multiples) and units is a power of two: every step above is then a scaling by 2^k.
+  const bool exact = isPowerOfTwo(domain.units(d)) && axis.lo == 0.0 && axis.hi == 1.0;
+  if (!exact) {
+    // Each of the few operations above rounds once with relative error <= 2^-53; 16 ulps of the
+    // magnitudes involved is a generous bound for all of them together.
+    constexpr double u = std::numeric_limits<double>::epsilon() * 0.5;
+    r.error = 16.0 * u * (std::abs(axis.lo) + std::abs(width) + std::abs(r.centre) + r.halfWidth) +
+              std::numeric_limits<double>::denorm_min();
+  }
+  r.lo = std::nextafter(r.centre - r.halfWidth - r.error, -std::numeric_limits<double>::infinity());
+  r.hi = std::nextafter(r.centre + r.halfWidth + r.error, std::numeric_limits<double>::infinity());
+  if (exact) {
+    r.lo = lo / units;
+    r.hi = hi / units;
+  }
+  return r;
+}
+
+double normalisedCoordinate(const Region& region, int d, double unitCoordinate) {
+  const auto lo = static_cast<double>(region.lo[d]);
+  const auto hi = static_cast<double>(region.hi[d]);
+  return (2.0 * unitCoordinate - lo - hi) / (hi - lo);
+}
+
+}  // namespace bake::sample

@@ -1,0 +1,91 @@
+#include "sample/reconstruct.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace bake::sample {
+
+namespace {
+constexpr double kUnitRoundoff = std::numeric_limits<double>::epsilon() * 0.5;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+double down(double x) { return std::nextafter(x, -kInf); }
+double up(double x) { return std::nextafter(x, kInf); }
+
+// A cell's normalised half-size: a cell spans unitsPerCell units of the region's span (capped at
+// the region itself when the region is smaller than a cell).
+double halfSize(const Domain& domain, const Region& region, int d) {
+  const auto span = static_cast<double>(region.span(d));
+  const auto upc = static_cast<double>(domain.unitsPerCell());
+  return std::min(upc, span) / span;
+}
+
+// Radius of the slopes over a cell plus rest, and a bound on the rounding of the whole
+// reconstruction (value and radius). About 4(n + 2) roundings happen, each relative <= u of the
+// magnitudes summed; 4(n + 4)u of those magnitudes bounds them all.
+struct Radius {
+  double slopes = 0.0;
+  double rounding = 0.0;
+};
+Radius radius(const Domain& domain, const ChannelForm& form, const CellPlace& place) {
+  Radius r;
+  double magnitude = std::abs(form.centre) + form.rest;
+  for (int d = 0; d < domain.axes; ++d) {
+    r.slopes += std::abs(form.slope[d]) * place.halfSize[d];
+    magnitude += std::abs(form.slope[d]) * (std::abs(place.centre[d]) + place.halfSize[d]);
+  }
+  r.rounding = 4.0 * (domain.axes + 4) * kUnitRoundoff * magnitude +
+               std::numeric_limits<double>::denorm_min();
+  return r;
+}
+}  // namespace
+
+CellPlace cellPlace(const Domain& domain, const Region& region,
+                    const std::array<std::int64_t, kMaxAxes>& cell) {
+  CellPlace p;
+  const std::int64_t upc = domain.unitsPerCell();
+  for (int d = 0; d < domain.axes; ++d) {
+    // The part of the cell inside the region, in units (exact integers), then normalised.
+    const std::int64_t a = std::max(region.lo[d], cell[d] * upc);
+    const std::int64_t b = std::min(region.hi[d], (cell[d] + 1) * upc);
+    const auto span = static_cast<double>(region.span(d));
+    p.centre[d] = static_cast<double>(a + b - region.lo[d] - region.hi[d]) / span;
+    p.halfSize[d] = static_cast<double>(b - a) / span;
+  }
+  return p;
+}
+
+CellBound reconstructCell(const Domain& domain, const ChannelForm& form, const CellPlace& place) {
+  double value = form.centre;
+  for (int d = 0; d < domain.axes; ++d) value += form.slope[d] * place.centre[d];
+  const Radius r = radius(domain, form, place);
+  CellBound c;
+  c.lower = std::max(down(value - (r.slopes + form.rest) - r.rounding), form.lower);
+  c.upper = std::min(up(value + (r.slopes + form.rest) + r.rounding), form.upper);
+  c.meanLower = std::max(down(value - form.rest - r.rounding), form.lower);
+  c.meanUpper = std::min(up(value + form.rest + r.rounding), form.upper);
+  if (!(c.lower <= c.upper)) {  // a NaN somewhere: nothing is known
+    c.lower = c.meanLower = -kInf;
+    c.upper = c.meanUpper = kInf;
+  }
+  c.value = std::isfinite(value) ? std::clamp(value, c.meanLower, c.meanUpper) : 0.0;
+  return c;
+}
+
+double cellBoundWidth(const Domain& domain, const Region& region, const ChannelForm& form) {
+  // Width of value +- (slopes + rest + rounding), capped by the region's own bound. The rounding
+  // term depends on the cell's position only through |c_d| <= 1; use the worst case.
+  CellPlace worst;
+  for (int d = 0; d < domain.axes; ++d) {
+    worst.halfSize[d] = halfSize(domain, region, d);
+    worst.centre[d] = 1.0;
+  }
+  const Radius r = radius(domain, form, worst);
+  const double w = 2.0 * (r.slopes + form.rest + r.rounding);
+  const double regionWidth = form.upper - form.lower;
+  if (std::isnan(w) || !(regionWidth >= 0.0)) return kInf;  // NaN anywhere: nothing is known
+  return std::min(w, regionWidth);
+}
+
+}  // namespace bake::sample

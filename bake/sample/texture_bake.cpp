@@ -1,0 +1,221 @@
+#include "sample/texture_bake.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "sample/reconstruct.hpp"
+
+namespace bake::sample {
+
+float floatDown(double x) {
+  if (std::isnan(x)) return -std::numeric_limits<float>::infinity();
+  auto f = static_cast<float>(x);
+  if (static_cast<double>(f) > x) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
+  return f;
+}
+
+float floatUp(double x) {
+  if (std::isnan(x)) return std::numeric_limits<float>::infinity();
+  auto f = static_cast<float>(x);
+  if (static_cast<double>(f) < x) f = std::nextafter(f, std::numeric_limits<float>::infinity());
+  return f;
+}
+
+TextureBuffers::TextureBuffers(std::int64_t w, std::int64_t h, int c) : width(w), height(h), channels(c) {
+  const auto n = static_cast<std::size_t>(w * h);
+  value.assign(4 * n, 0.0f);
+  lower.assign(4 * n, 0.0f);
+  upper.assign(4 * n, 0.0f);
+  meanLower.assign(4 * n, 0.0f);
+  meanUpper.assign(4 * n, 0.0f);
+  state.assign(n, TexelState::Empty);
+  depth.assign(n, 0);
+}
+
+float TextureBuffers::boundWidth(std::int64_t i, std::int64_t j) const {
+  const std::size_t k = index(i, j);
+  if (state[k] != TexelState::Baked) return 0.0f;
+  float w = 0.0f;
+  for (int c = 0; c < channels; ++c) w = std::max(w, upper[4 * k + c] - lower[4 * k + c]);
+  return w;
+}
+
+std::vector<float> TextureBuffers::errorPlane() const {
+  std::vector<float> e(static_cast<std::size_t>(width * height));
+  for (std::int64_t j = 0; j < height; ++j)
+    for (std::int64_t i = 0; i < width; ++i) e[index(i, j)] = boundWidth(i, j);
+  return e;
+}
+
+Domain textureDomain(std::int64_t width, std::int64_t height, int subLevels, int surfaceGroup) {
+  Domain d;
+  d.axes = 2;
+  d.axis[0] = Axis{width, 0.0, 1.0, surfaceGroup};
+  d.axis[1] = Axis{height, 0.0, 1.0, surfaceGroup};
+  d.subLevels = subLevels;
+  return d;
+}
+
+int maxDepth(const Domain& domain) {
+  // Every split halves (at least) each split axis; the deepest leaf is one unit on every axis.
+  int depth = 0;
+  for (int a = 0; a < domain.axes; ++a) {
+    int k = 0;
+    while ((std::int64_t{1} << k) < domain.units(a)) ++k;
+    depth = std::max(depth, k);
+  }
+  return depth;
+}
+
+namespace {
+
+// Writes leaves into the buffers. Leaves covering whole texels overwrite them; pieces of a texel
+// (sub-texel levels) are combined: joins for the range bounds, area-weighted sums for the mean.
+class TextureSink final : public RegionSink {
+ public:
+  TextureSink(TextureBuffers& out, const ChartMask* coverage) : out_(out), coverage_(coverage) {}
+
+  void accept(const Domain& domain, const Region& region, const AreaSample& sample) override {
+    const std::int64_t upc = domain.unitsPerCell();
+    const std::int64_t i0 = region.lo[0] / upc, i1 = (region.hi[0] - 1) / upc;
+    const std::int64_t j0 = region.lo[1] / upc, j1 = (region.hi[1] - 1) / upc;
+    const bool whole = coversWholeCells(domain, region);
+    std::array<std::int64_t, kMaxAxes> cell{};
+    for (std::int64_t j = j0; j <= j1; ++j)
+      for (std::int64_t i = i0; i <= i1; ++i) {
+        if (coverage_ && !coverage_->covered(i, j)) continue;
+        cell[0] = i, cell[1] = j;
+        const CellPlace place = cellPlace(domain, region, cell);
+        const std::size_t k = out_.index(i, j);
+        // The piece's share of the texel's area (a power-of-two fraction: exact).
+        const auto piece = [&](int d, std::int64_t c) {
+          const std::int64_t a = std::max(region.lo[d], c * upc), b = std::min(region.hi[d], (c + 1) * upc);
+          return static_cast<double>(b - a) / static_cast<double>(upc);
+        };
+        const double weight = piece(0, i) * piece(1, j);
+        const bool first = whole || out_.state[k] == TexelState::Empty;
+        for (int c = 0; c < out_.channels; ++c) {
+          const CellBound b = reconstructCell(domain, sample.channel[static_cast<std::size_t>(c)], place);
+          const std::size_t q = 4 * k + static_cast<std::size_t>(c);
+          if (whole) {
+            out_.value[q] = static_cast<float>(b.value);
+            out_.lower[q] = floatDown(b.lower);
+            out_.upper[q] = floatUp(b.upper);
+            out_.meanLower[q] = floatDown(b.meanLower);
+            out_.meanUpper[q] = floatUp(b.meanUpper);
+          } else if (first) {
+            out_.value[q] = static_cast<float>(weight * b.value);
+            out_.lower[q] = floatDown(b.lower);
+            out_.upper[q] = floatUp(b.upper);
+            out_.meanLower[q] = floatDown(weight * b.meanLower);
+            out_.meanUpper[q] = floatUp(weight * b.meanUpper);
+          } else {
+            out_.value[q] = static_cast<float>(out_.value[q] + weight * b.value);
+            out_.lower[q] = std::min(out_.lower[q], floatDown(b.lower));
+            out_.upper[q] = std::max(out_.upper[q], floatUp(b.upper));
+            // The double sum rounds by at most one ulp of double: step once more outward before
+            // rounding to float.
+            const double lo = static_cast<double>(out_.meanLower[q]) + weight * b.meanLower;
+            const double hi = static_cast<double>(out_.meanUpper[q]) + weight * b.meanUpper;
+            out_.meanLower[q] = floatDown(std::nextafter(lo, -std::numeric_limits<double>::infinity()));
+            out_.meanUpper[q] = floatUp(std::nextafter(hi, std::numeric_limits<double>::infinity()));
+          }
+        }
+        out_.state[k] = TexelState::Baked;
+        out_.depth[k] = std::max<std::uint8_t>(first ? 0 : out_.depth[k],
+                                               static_cast<std::uint8_t>(std::min(region.depth, 255)));
+      }
+  }
+
+ private:
+  TextureBuffers& out_;
+  const ChartMask* coverage_;
+};
+
+}  // namespace
+
+std::int64_t dilate(TextureBuffers& b, int rings) {
+  std::int64_t filled = 0;
+  const std::int64_t w = b.width, h = b.height;
+  for (int ring = 0; ring < rings; ++ring) {
+    const std::vector<TexelState> before = b.state;
+    std::int64_t filledThisRing = 0;
+    for (std::int64_t j = 0; j < h; ++j)
+      for (std::int64_t i = 0; i < w; ++i) {
+        const std::size_t k = b.index(i, j);
+        if (before[k] != TexelState::Empty) continue;
+        int n = 0;
+        std::array<double, 4> sum{};
+        std::array<float, 4> lo{}, hi{}, mlo{}, mhi{};
+        for (std::int64_t dj = -1; dj <= 1; ++dj)
+          for (std::int64_t di = -1; di <= 1; ++di) {
+            const std::int64_t x = i + di, y = j + dj;
+            if (x < 0 || y < 0 || x >= w || y >= h) continue;
+            const std::size_t q = b.index(x, y);
+            if (before[q] == TexelState::Empty) continue;
+            for (int c = 0; c < 4; ++c) {
+              const std::size_t p = 4 * q + static_cast<std::size_t>(c);
+              sum[c] += b.value[p];
+              lo[c] = n == 0 ? b.lower[p] : std::min(lo[c], b.lower[p]);
+              hi[c] = n == 0 ? b.upper[p] : std::max(hi[c], b.upper[p]);
+              mlo[c] = n == 0 ? b.meanLower[p] : std::min(mlo[c], b.meanLower[p]);
+              mhi[c] = n == 0 ? b.meanUpper[p] : std::max(mhi[c], b.meanUpper[p]);
+            }
+            ++n;
+          }
+        if (n == 0) continue;
+        for (int c = 0; c < 4; ++c) {
+          const std::size_t p = 4 * k + static_cast<std::size_t>(c);
+          b.value[p] = static_cast<float>(sum[c] / n);
+          b.lower[p] = lo[c];
+          b.upper[p] = hi[c];
+          b.meanLower[p] = mlo[c];
+          b.meanUpper[p] = mhi[c];
+        }
+        b.state[k] = TexelState::Dilated;
+        ++filledThisRing;
+      }
+    filled += filledThisRing;
+    if (filledThisRing == 0) break;
+  }
+  return filled;
+}
+
+TextureSummary bakeTexture(const AreaEvaluator& evaluator, const ChartMask* coverage,
+                           const TextureSettings& settings, int surfaceGroup, TextureBuffers& out,
+                           Progress* progress) {
+  const int subLevels = evaluator.arithmetic() == Arithmetic::Point ? 0 : settings.subLevels;
+  const Domain domain = textureDomain(settings.width, settings.height, subLevels, surfaceGroup);
+  SamplerSettings sampler = settings.sampler;
+  sampler.uniform = evaluator.arithmetic() == Arithmetic::Point;
+  out = TextureBuffers(settings.width, settings.height, evaluator.channels());
+  TextureSink sink(out, coverage);
+  TextureSummary summary;
+  summary.sampler = sampleAdaptively(domain, evaluator, coverage, sink, sampler, progress);
+  summary.maxDepth = maxDepth(domain);
+  double sumBound = 0.0;
+  for (std::int64_t j = 0; j < out.height; ++j)
+    for (std::int64_t i = 0; i < out.width; ++i) {
+      const std::size_t k = out.index(i, j);
+      if (out.state[k] != TexelState::Baked) continue;
+      ++summary.coveredTexels;
+      const double w = out.boundWidth(i, j);
+      double mw = 0.0;
+      bool finite = true;
+      for (int c = 0; c < out.channels; ++c) {
+        const std::size_t q = 4 * k + static_cast<std::size_t>(c);
+        mw = std::max(mw, static_cast<double>(out.meanUpper[q]) - out.meanLower[q]);
+        finite = finite && std::isfinite(out.lower[q]) && std::isfinite(out.upper[q]);
+      }
+      if (!finite) ++summary.nonFiniteTexels;
+      summary.largestBound = std::max(summary.largestBound, w);
+      summary.largestMeanBound = std::max(summary.largestMeanBound, mw);
+      sumBound += w;
+    }
+  if (summary.coveredTexels > 0) summary.meanBound = sumBound / static_cast<double>(summary.coveredTexels);
+  summary.dilatedTexels = dilate(out, settings.dilate);
+  return summary;
+}
+
+}  // namespace bake::sample

@@ -1,0 +1,73 @@
+#pragma once
+// The texture product: a 2-D domain over (s, t) sampled adaptively into per-texel values, guaranteed
+// per-texel bounds and box-filter bounds, then dilated a few texels beyond the charts.
+//
+// Texel (i, j) covers s in [i/W, (i+1)/W], t in [j/H, (j+1)/H] (t = 0 is the top row, glTF).
+#include <cstdint>
+#include <vector>
+
+#include "sample/adaptive_sampler.hpp"
+#include "sample/area_evaluator.hpp"
+#include "sample/coverage.hpp"
+
+namespace bake::sample {
+
+enum class TexelState : std::uint8_t { Empty = 0, Baked = 1, Dilated = 2 };
+
+// RGBA float planes, 4 floats per texel whatever the evaluator's channel count (unused channels 0).
+struct TextureBuffers {
+  std::int64_t width = 0, height = 0;
+  int channels = 4;
+  std::vector<float> value;      // the box-filtered estimate
+  std::vector<float> lower;      // every value of the shader inside the texel is >= lower
+  std::vector<float> upper;      // ... and <= upper (rounded outward to float)
+  std::vector<float> meanLower;  // bound on the texel's box-filtered (mean) value
+  std::vector<float> meanUpper;
+  std::vector<TexelState> state;
+  std::vector<std::uint8_t> depth;  // depth of the deepest leaf that produced the texel
+
+  TextureBuffers(std::int64_t w, std::int64_t h, int channels);
+  std::size_t index(std::int64_t i, std::int64_t j) const { return static_cast<std::size_t>(j * width + i); }
+  // max over channels of (upper - lower) at a baked texel; 0 elsewhere.
+  float boundWidth(std::int64_t i, std::int64_t j) const;
+  std::vector<float> errorPlane() const;
+};
+
+struct TextureSettings {
+  std::int64_t width = 256, height = 256;
+  int subLevels = 0;  // sub-texel levels (box-filter bounds tighten with each)
+  int dilate = 4;     // texels to grow the result beyond the charts
+  SamplerSettings sampler;
+};
+
+struct TextureSummary {
+  SamplerStats sampler;
+  std::int64_t coveredTexels = 0;
+  std::int64_t dilatedTexels = 0;
+  double largestBound = 0.0;      // max over baked texels of the bound width
+  double meanBound = 0.0;
+  double largestMeanBound = 0.0;  // max over baked texels of the box-filter bound width
+  int maxDepth = 0;               // the finest depth the sampler was allowed
+  std::uint64_t nonFiniteTexels = 0;
+};
+
+// The 2-D domain of a W x H texture: axes s and t, both in provenance group surfaceGroup.
+Domain textureDomain(std::int64_t width, std::int64_t height, int subLevels, int surfaceGroup);
+
+// The finest depth a quadtree over the domain can reach.
+int maxDepth(const Domain& domain);
+
+// Bakes the evaluator into buffers; coverage null means the whole square is one chart.
+TextureSummary bakeTexture(const AreaEvaluator& evaluator, const ChartMask* coverage,
+                           const TextureSettings& settings, int surfaceGroup, TextureBuffers& out,
+                           Progress* progress = nullptr);
+
+// Grows the baked texels `rings` times into empty neighbours (8-neighbourhood, mean of the
+// neighbours' values, join of their bounds). Deterministic. Returns the texels filled.
+std::int64_t dilate(TextureBuffers& buffers, int rings);
+
+// Rounding a double bound to float without losing it.
+float floatDown(double x);
+float floatUp(double x);
+
+}  // namespace bake::sample
