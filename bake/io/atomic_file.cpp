@@ -1,0 +1,65 @@
+#include "io/atomic_file.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace bake::io {
+
+namespace {
+std::atomic<unsigned> counter{0};
+}
+
+AtomicFile::AtomicFile(std::filesystem::path destination) : destination_(std::move(destination)) {
+  // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) about "." + std::string.
+  std::string name(1, '.');
+  name += destination_.stem().string();
+  name += ".tmp-";
+  name += std::to_string(::getpid());
+  name += '-';
+  name += std::to_string(counter.fetch_add(1));
+  name += destination_.extension().string();
+  temporary_ = destination_.parent_path() / name;
+}
+
+AtomicFile::~AtomicFile() {
+  if (!committed_) {
+    std::error_code ignored;
+    std::filesystem::remove(temporary_, ignored);
+  }
+}
+
+void AtomicFile::commit() {
+  std::error_code ec;
+  std::filesystem::rename(temporary_, destination_, ec);
+  if (ec) throw std::runtime_error("cannot write " + destination_.string() + ": " + ec.message());
+  committed_ = true;
+}
+
+void writeFileAtomically(const std::filesystem::path& destination, std::string_view bytes) {
+  AtomicFile file(destination);
+  {
+    std::ofstream out(file.temporary(), std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write " + destination.string() + ": " + std::strerror(errno));
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    out.close();
+    if (!out) throw std::runtime_error("cannot write " + destination.string() + ": write failed");
+  }
+  file.commit();
+}
+
+std::string readFile(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path.string() + ": " + std::strerror(errno));
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace bake::io

@@ -1,0 +1,61 @@
+#include "io/image_io.hpp"
+
+#include <OpenImageIO/imageio.h>
+
+#include <stdexcept>
+#include <string>
+
+#include "io/atomic_file.hpp"
+
+namespace bake::io {
+
+namespace {
+
+void writeWithOiio(const std::filesystem::path& path, OIIO::ImageSpec spec, const void* pixels) {
+  AtomicFile file(path);
+  auto out = OIIO::ImageOutput::create(file.temporary().string());
+  if (!out) throw std::runtime_error("cannot write " + path.string() + ": " + OIIO::geterror());
+  if (!out->open(file.temporary().string(), spec) || !out->write_image(spec.format, pixels)) {
+    const std::string err = out->geterror();
+    out->close();
+    throw std::runtime_error("cannot write " + path.string() + ": " + err);
+  }
+  if (!out->close()) throw std::runtime_error("cannot write " + path.string() + ": " + out->geterror());
+  out.reset();
+  file.commit();
+}
+
+}  // namespace
+
+void writeExr(const std::filesystem::path& path, const Image& image) {
+  OIIO::ImageSpec spec(image.width, image.height, image.channels, OIIO::TypeDesc::FLOAT);
+  if (image.channels == 1) spec.channelnames = {"Y"};
+  if (image.channels == 4) spec.alpha_channel = 3;
+  spec.attribute("compression", "zip");
+  spec.attribute("oiio:ColorSpace", "Linear");
+  writeWithOiio(path, spec, image.pixels.data());
+}
+
+void writePng(const std::filesystem::path& path, const Image8& image) {
+  OIIO::ImageSpec spec(image.width, image.height, image.channels, OIIO::TypeDesc::UINT8);
+  if (image.channels == 4) spec.alpha_channel = 3;
+  spec.attribute("oiio:ColorSpace", "sRGB");
+  // The preview's alpha is straight: tell the writer not to un-premultiply it again.
+  spec.attribute("oiio:UnassociatedAlpha", 1);
+  writeWithOiio(path, spec, image.pixels.data());
+}
+
+Image readImage(const std::filesystem::path& path, bool rawAlpha) {
+  OIIO::ImageSpec config;
+  if (rawAlpha) config.attribute("oiio:UnassociatedAlpha", 1);
+  auto in = OIIO::ImageInput::open(path.string(), &config);
+  if (!in) throw std::runtime_error("cannot read " + path.string() + ": " + OIIO::geterror());
+  const OIIO::ImageSpec& spec = in->spec();
+  Image image(spec.width, spec.height, spec.nchannels);
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.pixels.data()))
+    throw std::runtime_error("cannot read " + path.string() + ": " + in->geterror());
+  in->close();
+  return image;
+}
+
+}  // namespace bake::io

@@ -1,0 +1,108 @@
+#include "io/manifest.hpp"
+
+namespace bake::io {
+
+namespace {
+OrderedJson vec(const std::array<double, 3>& v) { return OrderedJson::array({v[0], v[1], v[2]}); }
+}  // namespace
+
+OrderedJson lightJson(const Light& l) {
+  OrderedJson j;
+  j["type"] = lightTypeName(l.type);
+  j["color"] = vec(l.color);
+  j["intensity"] = l.intensity;
+  if (l.type == LightType::Distant) j["direction"] = vec(l.direction);
+  if (l.type == LightType::Point) j["position"] = vec(l.position);
+  return j;
+}
+
+OrderedJson cameraJson(const Camera& c) {
+  OrderedJson j;
+  j["eye"] = vec(c.eye);
+  j["target"] = vec(c.target);
+  j["up"] = vec(c.up);
+  j["fov_y_deg"] = c.fovYDeg;
+  if (c.distance) j["distance"] = {(*c.distance)[0], (*c.distance)[1]};
+  if (c.viewport) j["viewport"] = {(*c.viewport)[0], (*c.viewport)[1]};
+  return j;
+}
+
+OrderedJson manifestJson(const Manifest& m) {
+  OrderedJson j;
+  j["format"] = "shadebake-bake";
+  j["version"] = 1;
+  j["scene"] = m.scene;
+  j["camera"] = cameraJson(m.camera);
+  j["lights"] = OrderedJson::array();
+  for (const Light& l : m.lights) j["lights"].push_back(lightJson(l));
+  j["objects"] = OrderedJson::array();
+  for (const ManifestObject& o : m.objects) {
+    OrderedJson oj;
+    oj["name"] = o.name;
+    oj["material"] = o.material;
+    oj["shader"] = o.shader;
+    oj["gltf"] = o.gltf;
+    oj["display"] = o.display;
+    oj["texture"] = {{"value", o.texture.value}, {"error", o.texture.error}, {"stats", o.texture.stats}};
+    j["objects"].push_back(oj);
+  }
+  return j;
+}
+
+void writeManifest(const std::filesystem::path& path, const Manifest& m) { writeJsonAtomically(path, manifestJson(m)); }
+
+Manifest readManifest(const std::filesystem::path& path) {
+  const Json doc = readJsonFile(path);
+  const JsonNode root(doc, path.string(), "");
+  if (!root.isObject()) root.fail("expected an object");
+  if (root.at("format").string() != "shadebake-bake") root.at("format").fail("expected \"shadebake-bake\"");
+  if (root.at("version").integer() != 1) root.at("version").fail("unsupported version");
+  Manifest m;
+  m.scene = root.at("scene").string();
+  const JsonNode cam = root.at("camera");
+  m.camera.eye = cam.at("eye").vec3();
+  m.camera.target = cam.at("target").vec3();
+  m.camera.up = cam.at("up").vec3();
+  m.camera.fovYDeg = cam.at("fov_y_deg").number();
+  const JsonNode lights = root.at("lights");
+  lights.requireArray();
+  for (std::size_t i = 0; i < lights.size(); ++i) {
+    const JsonNode n = lights[i];
+    Light l;
+    const std::string type = n.at("type").string();
+    if (type == "ambient") {
+      l.type = LightType::Ambient;
+    } else if (type == "distant") {
+      l.type = LightType::Distant;
+      l.direction = n.at("direction").vec3();
+    } else if (type == "point") {
+      l.type = LightType::Point;
+      l.position = n.at("position").vec3();
+    } else {
+      n.at("type").fail("unknown light type \"" + type + "\"");
+    }
+    l.color = n.at("color").vec3();
+    l.intensity = n.at("intensity").number();
+    m.lights.push_back(l);
+  }
+  const JsonNode objects = root.at("objects");
+  objects.requireArray();
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    const JsonNode n = objects[i];
+    ManifestObject o;
+    o.name = n.at("name").string();
+    o.material = n.at("material").string();
+    o.shader = n.at("shader").string();
+    o.gltf = n.at("gltf").string();
+    o.display = n.at("display").string();
+    if (auto t = n.find("texture")) {
+      o.texture.value = t->at("value").string();
+      o.texture.error = t->at("error").string();
+      o.texture.stats = t->at("stats").string();
+    }
+    m.objects.push_back(o);
+  }
+  return m;
+}
+
+}  // namespace bake::io

@@ -1,0 +1,42 @@
+#pragma once
+// out/<scene>/manifest.json: what the viewer loads (TEAM.md "Bake output").
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "io/json_io.hpp"
+#include "io/scene.hpp"
+
+namespace bake::io {
+
+struct ManifestTexture {
+  std::string value;  // paths relative to the manifest
+  std::string error;
+  std::string stats;
+};
+
+struct ManifestObject {
+  std::string name;
+  std::string material;
+  std::string shader;
+  std::string gltf;
+  std::string display = "texture";
+  ManifestTexture texture;
+};
+
+struct Manifest {
+  std::string scene;
+  Camera camera;
+  std::vector<Light> lights;
+  std::vector<ManifestObject> objects;
+};
+
+OrderedJson manifestJson(const Manifest& manifest);
+void writeManifest(const std::filesystem::path& path, const Manifest& manifest);
+// Reads and validates (missing required keys are errors; unknown keys are ignored).
+Manifest readManifest(const std::filesystem::path& path);
+
+OrderedJson lightJson(const Light& light);
+OrderedJson cameraJson(const Camera& camera);
+
+}  // namespace bake::io

@@ -1,0 +1,309 @@
+// bake_io: atomic writes, images through OpenImageIO, previews and heat maps, scene files with
+// their validation messages, the manifest, and the glTF copy (loaded back with tinygltf).
+#include <gtest/gtest.h>
+#include <tiny_gltf.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "io/atomic_file.hpp"
+#include "io/colour.hpp"
+#include "io/gltf_export.hpp"
+#include "io/image_io.hpp"
+#include "io/json_io.hpp"
+#include "io/manifest.hpp"
+#include "io/scene.hpp"
+
+namespace fs = std::filesystem;
+using namespace bake::io;
+
+namespace {
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::path(SHADEBAKE_BINARY_DIR) / "test-scratch" / "io" / name;
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+std::size_t filesIn(const fs::path& dir) {
+  return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
+}
+
+// The message a scene document is rejected with ("" when it is accepted).
+std::string rejection(const std::string& text, const fs::path& file = "scene.json") {
+  try {
+    parseScene(Json::parse(text), file);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const char* kMinimal = R"({"format": "shadebake-scene", "version": 1, "name": "t",
+  "camera": {"eye": [0, 0, 5], "target": [0, 0, 0]}, "lights": [],
+  "models": [{"name": "a", "surface": "sphere", "material": {"shader": "matte"}}]})";
+
+std::string withModel(const std::string& model) {
+  return R"({"format": "shadebake-scene", "version": 1, "name": "t",
+    "camera": {"eye": [0, 0, 5], "target": [0, 0, 0]}, "lights": [], "models": [)" + model + "]}";
+}
+
+}  // namespace
+
+TEST(AtomicFile, ReplacesOnlyWhenComplete) {
+  const fs::path dir = scratch("atomic");
+  const fs::path f = dir / "out.json";
+  writeFileAtomically(f, "old");
+  EXPECT_EQ(readFile(f), "old");
+  {
+    AtomicFile pending(f);
+    std::ofstream(pending.temporary()) << "half";
+    EXPECT_EQ(readFile(f), "old");  // not committed: the old file is intact
+  }
+  EXPECT_EQ(readFile(f), "old");
+  EXPECT_EQ(filesIn(dir), 1u);  // and the temporary file is gone
+  writeFileAtomically(f, "new");
+  EXPECT_EQ(readFile(f), "new");
+  EXPECT_EQ(filesIn(dir), 1u);
+}
+
+TEST(Images, ExrRoundTripKeepsFloatsExactly) {
+  const fs::path dir = scratch("exr");
+  Image img(5, 3, 4);
+  for (std::size_t k = 0; k < img.pixels.size(); ++k) img.pixels[k] = 0.1f * static_cast<float>(k) - 2.5f + 1e-7f;
+  img.at(4, 2, 3) = -std::numeric_limits<float>::infinity();
+  writeExr(dir / "a.exr", img);
+  const Image back = readImage(dir / "a.exr");
+  ASSERT_EQ(back.width, 5);
+  ASSERT_EQ(back.height, 3);
+  ASSERT_EQ(back.channels, 4);
+  EXPECT_EQ(back.pixels, img.pixels);
+  Image one(4, 4, 1);
+  one.at(1, 2, 0) = 0.25f;
+  writeExr(dir / "e.exr", one);
+  EXPECT_EQ(readImage(dir / "e.exr").at(1, 2, 0), 0.25f);
+  EXPECT_EQ(filesIn(dir), 2u);
+}
+
+TEST(Images, FailedWriteLeavesTheOldFile) {
+  const fs::path dir = scratch("fail");
+  Image img(2, 2, 4);
+  img.at(0, 0, 0) = 0.5f;
+  writeExr(dir / "v.exr", img);
+  Image bad;  // zero size: the writer refuses it
+  EXPECT_THROW(writeExr(dir / "v.exr", bad), std::runtime_error);
+  EXPECT_EQ(readImage(dir / "v.exr").at(0, 0, 0), 0.5f);
+  EXPECT_EQ(filesIn(dir), 1u);
+  EXPECT_THROW(writeExr(dir / "missing-folder" / "v.exr", img), std::runtime_error);
+}
+
+TEST(Images, PreviewIsStraightAlphaSrgb) {
+  const fs::path dir = scratch("png");
+  Image v(3, 1, 4);
+  // premultiplied: colour 0.5 at alpha 0.5 is straight colour 1.0
+  v.at(0, 0, 0) = 0.5f, v.at(0, 0, 3) = 0.5f;
+  v.at(1, 0, 1) = 0.21586f, v.at(1, 0, 3) = 1.0f;  // linear 0.21586 is sRGB 128/255
+  v.at(2, 0, 2) = 0.3f;                             // alpha 0: colour dropped
+  const Image8 p = previewFromPremultiplied(v);
+  EXPECT_EQ(p.pixels[0], 255);
+  EXPECT_EQ(p.pixels[3], 128);
+  EXPECT_EQ(p.pixels[5], 128);
+  EXPECT_EQ(p.pixels[7], 255);
+  EXPECT_EQ(p.pixels[10], 0);
+  EXPECT_EQ(p.pixels[11], 0);
+  writePng(dir / "p.png", p);
+  const Image back = readImage(dir / "p.png");  // stored straight, read back raw
+  EXPECT_NEAR(back.at(0, 0, 0), 1.0f, 1e-6);
+  EXPECT_NEAR(back.at(0, 0, 3), 128 / 255.0f, 1e-6);
+  EXPECT_NEAR(back.at(1, 0, 1), 128 / 255.0f, 1e-6);
+}
+
+TEST(Images, HeatMapIsMonotoneAndTransparentOutside) {
+  std::uint8_t prev[3] = {0, 0, 0};
+  int brighter = 0;
+  for (int e = -14; e <= 1; ++e) {
+    std::uint8_t rgb[3];
+    heatColour(std::ldexp(1.0, e), rgb);
+    const int sum = rgb[0] + rgb[1] + rgb[2], prevSum = prev[0] + prev[1] + prev[2];
+    EXPECT_GE(sum, prevSum);
+    brighter += sum > prevSum;
+    std::copy(rgb, rgb + 3, prev);
+  }
+  EXPECT_GE(brighter, 10);
+  Image err(2, 1, 1);
+  err.at(0, 0, 0) = 0.1f;
+  const Image8 h = heatMap(err, {1, 0});
+  EXPECT_EQ(h.pixels[3], 255);
+  EXPECT_EQ(h.pixels[7], 0);
+}
+
+TEST(Scene, DemoSceneParses) {
+  const Scene s = readScene(fs::path(SHADEBAKE_SOURCE_DIR) / "assets/scenes/demo.json");
+  EXPECT_EQ(s.name, "demo");
+  ASSERT_EQ(s.models.size(), 3u);
+  EXPECT_EQ(s.models[0].surface, "teapot");
+  EXPECT_EQ(s.models[0].material.shader, "marble");
+  EXPECT_EQ(s.models[0].material.params.at("txtscale"), std::vector<double>{2.0});
+  EXPECT_EQ(s.lights.size(), 3u);
+  EXPECT_EQ(s.lights[1].type, LightType::Distant);
+  ASSERT_TRUE(s.bake.resolution);
+  EXPECT_EQ((*s.bake.resolution)[0], 512);
+  // Per-model overrides win over the scene's settings.
+  const BakeSettings floor = s.models[2].bake.over(s.bake);
+  EXPECT_EQ((*floor.resolution)[0], 256);
+  EXPECT_EQ(*floor.arith, "aa");
+  // translate(-1.2, 0, 0) * scale(0.5)
+  EXPECT_DOUBLE_EQ(s.models[0].worldFromObject[0][0], 0.5);
+  EXPECT_DOUBLE_EQ(s.models[0].worldFromObject[3][0], -1.2);
+}
+
+TEST(Scene, TransformsComposeTranslateRotateScale) {
+  const Json j = Json::parse(R"({"translate": [1, 2, 3], "rotate": [90, 0, 0, 1], "scale": [2, 1, 1]})");
+  const glm::dmat4 m = parseTransform(JsonNode(j, "f", "t"));
+  const glm::dvec4 p = m * glm::dvec4(1, 0, 0, 1);  // scaled to (2,0,0), rotated to (0,2,0), moved
+  EXPECT_NEAR(p.x, 1, 1e-12);
+  EXPECT_NEAR(p.y, 4, 1e-12);
+  EXPECT_NEAR(p.z, 3, 1e-12);
+}
+
+TEST(Scene, RejectsBadInputWithOneLineMessages) {
+  EXPECT_EQ(rejection(kMinimal), "");
+  struct Case {
+    std::string text, message;
+  };
+  const std::vector<Case> cases = {
+      {R"({"format": "shadebake-scene", "version": 1})", "scene.json: (top level): missing required key 'name'"},
+      {R"({"format": "other", "version": 1})", "scene.json: format: expected \"shadebake-scene\""},
+      {R"({"format": "shadebake-scene", "version": 2})", "scene.json: version: unsupported version"},
+      {withModel(R"({"name": "a", "surface": "sphere", "material": {"shader": "matte"}, "transfrom": {}})"),
+       "scene.json: models[0].transfrom: unknown key (expected one of: name, surface, gltf, transform, material, bake)"},
+      {withModel(R"({"name": "a", "material": {"shader": "matte"}})"),
+       "scene.json: models[0]: give exactly one of \"surface\""},
+      {withModel(R"({"name": "a", "surface": "sphere", "gltf": "x.gltf", "material": {"shader": "matte"}})"),
+       "scene.json: models[0]: give exactly one of"},
+      {withModel(R"({"name": "a", "gltf": "nowhere.gltf", "material": {"shader": "matte"}})"),
+       "scene.json: models[0].gltf: no such file: nowhere.gltf"},
+      {withModel(R"({"name": "a/b", "surface": "sphere", "material": {"shader": "matte"}})"),
+       "scene.json: models[0].name: names may use"},
+      {withModel(R"({"name": "a", "surface": "sphere", "material": {"shader": 3}})"),
+       "scene.json: models[0].material.shader: expected a string, got number"},
+      {withModel(R"({"name": "a", "surface": "sphere", "material": {"shader": "m", "params": {"Kd": [1, 2]}}})"),
+       "scene.json: models[0].material.params.Kd: expected a number or an array of 3 numbers"},
+      {withModel(R"({"name": "a", "surface": "sphere", "material": {"shader": "m", "opacity": [1, 2, 1]}})"),
+       "scene.json: models[0].material.opacity: opacity components must be in [0, 1]"},
+      {withModel(R"({"name": "a", "surface": "s", "material": {"shader": "m"}, "bake": {"resolution": 0}})"),
+       "scene.json: models[0].bake.resolution: resolution must be between 1 and 16384 texels"},
+      {withModel(R"({"name": "a", "surface": "s", "material": {"shader": "m"}, "bake": {"arith": "fp"}})"),
+       "scene.json: models[0].bake.arith: expected \"aa\", \"ia\" or \"ps\", got \"fp\""},
+      {withModel(R"({"name": "a", "surface": "s", "material": {"shader": "m"}, "bake": {"tolerance": -1}})"),
+       "scene.json: models[0].bake.tolerance: tolerance must be > 0"},
+      {withModel(R"({"name": "a", "surface": "s", "material": {"shader": "m"}, "transform": {"scale": 0}})"),
+       "scene.json: models[0].transform.scale: scale factors must not be zero"},
+      {withModel(R"({"name": "a", "surface": "s", "material": {"shader": "m"}}, {"name": "a", "surface": "s", "material": {"shader": "m"}})"),
+       "scene.json: models[1].name: duplicate model name \"a\""},
+      {withModel(""), "scene.json: models: a scene needs at least one model"},
+      {R"({"format": "shadebake-scene", "version": 1, "name": "t", "camera": {"eye": [0, 0, 5], "target": [0, 0, 5]}, "lights": [], "models": []})",
+       "scene.json: camera: eye and target must differ"},
+      {R"({"format": "shadebake-scene", "version": 1, "name": "t", "camera": {"eye": [0, 5, 0], "target": [0, 0, 0]}, "lights": [], "models": []})",
+       "scene.json: camera: the default up [0, 1, 0] is parallel to the view direction"},
+      {R"({"format": "shadebake-scene", "version": 1, "name": "t", "camera": {"eye": [0, 0, 5], "target": [0, 0, 0]},
+          "lights": [{"type": "spot"}], "models": []})",
+       "scene.json: lights[0].type: unknown light type \"spot\" (expected ambient, distant or point)"},
+      {R"({"format": "shadebake-scene", "version": 1, "name": "t", "camera": {"eye": [0, 0, 5], "target": [0, 0, 0]},
+          "lights": [{"type": "distant", "direction": [0, 0, 0]}], "models": []})",
+       "scene.json: lights[0].direction: direction must not be zero"},
+      {R"({"format": "shadebake-scene", "version": 1, "name": "t", "camera": {"eye": [0, 0, 5], "target": [0, 0, 0]},
+          "lights": [{"type": "point", "position": [0, 0, 1], "color": [1, -1, 0]}], "models": []})",
+       "scene.json: lights[0].color: colour components must be >= 0"},
+  };
+  for (const Case& c : cases) {
+    const std::string got = rejection(c.text);
+    EXPECT_EQ(got.substr(0, c.message.size()), c.message) << "got: " << got;
+    EXPECT_EQ(got.find('\n'), std::string::npos);
+  }
+}
+
+TEST(Scene, SyntaxErrorsNameLineAndColumn) {
+  const fs::path dir = scratch("syntax");
+  writeFileAtomically(dir / "bad.json", "{\n  \"name\": \"x\",\n  \"version\" 1\n}\n");
+  try {
+    readScene(dir / "bad.json");
+    FAIL() << "accepted a broken file";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("bad.json:3:"), std::string::npos) << m;
+    EXPECT_NE(m.find("invalid JSON"), std::string::npos) << m;
+  }
+  EXPECT_THROW(readScene(dir / "absent.json"), InputError);
+}
+
+TEST(Manifest, RoundTrip) {
+  const fs::path dir = scratch("manifest");
+  Manifest m;
+  m.scene = "demo";
+  m.camera = defaultCamera();
+  m.lights = defaultLights();
+  ManifestObject o;
+  o.name = "teapot";
+  o.material = "blue_marble";
+  o.shader = "marble";
+  o.gltf = "teapot/model.gltf";
+  o.texture = {"teapot/texture/value.exr", "teapot/texture/error.exr", "teapot/texture/stats.json"};
+  m.objects.push_back(o);
+  writeManifest(dir / "manifest.json", m);
+  const Json j = readJsonFile(dir / "manifest.json");
+  EXPECT_EQ(j["format"], "shadebake-bake");
+  EXPECT_EQ(j["version"], 1);
+  EXPECT_EQ(j["lights"][1]["type"], "distant");
+  EXPECT_EQ(j["lights"][1]["direction"].size(), 3u);
+  EXPECT_FALSE(j["lights"][0].contains("direction"));
+  EXPECT_EQ(j["objects"][0]["display"], "texture");
+  const Manifest back = readManifest(dir / "manifest.json");
+  EXPECT_EQ(back.objects.at(0).texture.error, "teapot/texture/error.exr");
+  EXPECT_EQ(back.lights.at(1).direction, m.lights.at(1).direction);
+  EXPECT_EQ(back.camera.eye, m.camera.eye);
+  // A missing required key is an error naming it.
+  writeFileAtomically(dir / "broken.json", R"({"format": "shadebake-bake", "version": 1, "scene": "x", "lights": [], "objects": []})");
+  try {
+    readManifest(dir / "broken.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("missing required key 'camera'"), std::string::npos);
+  }
+}
+
+TEST(Gltf, ExportLoadsWithTinygltf) {
+  const fs::path dir = scratch("gltf");
+  MeshData mesh;
+  mesh.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  mesh.normals = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
+  mesh.texcoords = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
+  mesh.indices = {0, 1, 2, 0, 2, 3};
+  fs::create_directories(dir / "texture");
+  Image8 tex(2, 2, 4);
+  writePng(dir / "texture/preview.png", tex);
+  writeTexturedGltf(dir / "model.gltf", mesh, GltfMaterial{"mat", "texture/preview.png", true}, "quad");
+  tinygltf::TinyGLTF loader;
+  tinygltf::Model model;
+  std::string err, warn;
+  ASSERT_TRUE(loader.LoadASCIIFromFile(&model, &err, &warn, (dir / "model.gltf").string())) << err;
+  ASSERT_EQ(model.meshes.size(), 1u);
+  const auto& prim = model.meshes[0].primitives.at(0);
+  EXPECT_EQ(model.accessors.at(static_cast<std::size_t>(prim.attributes.at("POSITION"))).count, 4u);
+  EXPECT_EQ(model.accessors.at(static_cast<std::size_t>(prim.indices)).count, 6u);
+  EXPECT_TRUE(prim.attributes.count("TEXCOORD_0"));
+  const auto& mat = model.materials.at(0);
+  EXPECT_EQ(mat.alphaMode, "BLEND");
+  EXPECT_TRUE(mat.extensions.count("KHR_materials_unlit"));
+  EXPECT_EQ(model.images.at(0).uri, "texture/preview.png");
+  EXPECT_EQ(model.extensionsUsed, std::vector<std::string>{"KHR_materials_unlit"});
+  // Bad meshes are refused before anything is written.
+  MeshData bad = mesh;
+  bad.indices.push_back(9);
+  bad.indices.push_back(0);
+  bad.indices.push_back(1);
+  EXPECT_THROW(writeTexturedGltf(dir / "bad.gltf", bad, GltfMaterial{"m", "t.png", false}, "x"), std::runtime_error);
+  EXPECT_FALSE(fs::exists(dir / "bad.gltf"));
+  EXPECT_FALSE(fs::exists(dir / "bad.bin"));
+}
