@@ -130,7 +130,7 @@ Light parseLight(const JsonNode& n) {
 }
 
 Material parseMaterial(const JsonNode& n) {
-  n.requireObject({"name", "shader", "params", "shader_transform", "color", "opacity"});
+  n.requireObject({"name", "shader", "params", "shader_transform"});
   Material m;
   m.where = n.where();
   m.shader = n.at("shader").string();
@@ -144,19 +144,11 @@ Material parseMaterial(const JsonNode& n) {
     if (!p->isObject()) p->fail("expected an object of parameter values");
     for (auto it = p->raw().begin(); it != p->raw().end(); ++it) {
       if (!it.key().empty() && it.key()[0] == '_') continue;
-      const JsonNode value = p->at(it.key().c_str());
-      std::vector<double> numbers = value.numbers();
-      if (numbers.size() != 1 && numbers.size() != 3) value.fail("expected a number or an array of 3 numbers");
-      m.params[it.key()] = std::move(numbers);
+      p->at(it.key().c_str()).numbers();  // a number or an array of numbers
+      m.params[it.key()] = it.value();
     }
   }
   if (auto t = n.find("shader_transform")) m.shaderFromObject = parseTransform(*t);
-  if (auto c = n.find("color")) m.color = nonNegativeColour(*c);
-  if (auto o = n.find("opacity")) {
-    m.opacity = o->vec3();
-    for (double x : m.opacity)
-      if (x < 0 || x > 1) o->fail("opacity components must be in [0, 1]");
-  }
   return m;
 }
 

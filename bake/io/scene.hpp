@@ -15,21 +15,20 @@
 //                "transform": {"translate": [..], "rotate": [deg, ax, ay, az] | [[..], ..],
 //                              "scale": s | [sx,sy,sz]}  |  {"matrix": [16 numbers, column-major]},
 //                "material": {"name": "blue_marble", "shader": "marble",
-//                             "params": {"txtscale": 2, "specularcolor": [1,1,1]},
-//                             "shader_transform": {same as transform}, "color": [1,1,1],
-//                             "opacity": [1,1,1]},
+//                             "params": {"txtscale": 2, "specularcolor": [1,1,1], "Cs": [1,1,1], "Os": 1},
+//                             "shader_transform": {same as transform}},
 //                "bake": {same keys as the scene's bake, overriding it for this model}} ] }
 //
 // The transform maps object space to world space (T * R * S: scale first; several rotations apply
 // in the order listed). shader_transform maps object space to shader space. Paths are relative to
 // the scene file. Keys starting with '_' are comments; any other unknown key is an error (a typo
-// must not be ignored silently). Shader names, parameter names and builtin surface names are
-// checked against the registries by the bake command, not here.
+// must not be ignored silently). Shader names, parameters (each a number or an array of numbers;
+// Cs and Os are parameters too) and builtin surface names are checked against the registries by
+// the bake command, not here.
 #include <array>
 #include <cstdint>
 #include <filesystem>
 #include <glm/mat4x4.hpp>
-#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -73,10 +72,8 @@ struct BakeSettings {
 struct Material {
   std::string name;    // defaults to the shader's name
   std::string shader;
-  std::map<std::string, std::vector<double>> params;  // each value: 1 or 3 numbers
+  Json params = Json::object();  // name -> number or array of numbers (comments removed)
   glm::dmat4 shaderFromObject{1.0};
-  std::array<double, 3> color{1, 1, 1};    // Cs
-  std::array<double, 3> opacity{1, 1, 1};  // Os
   std::string where;  // "models[i].material", for messages
 };
 

@@ -202,6 +202,9 @@ SamplerStats sampleAdaptively(const Domain& domain, const AreaEvaluator& evaluat
   if (progress) progress->cellsTotal = static_cast<std::uint64_t>(domain.cellCount());
   Traversal traversal(domain, evaluator, coverage, sink, settings, progress);
   const auto start = std::chrono::steady_clock::now();
+  // Allow more threads than cores when asked (TBB caps workers at the core count otherwise).
+  tbb::global_control allow(tbb::global_control::max_allowed_parallelism,
+                            static_cast<std::size_t>(std::max(threads, tbb::this_task_arena::max_concurrency())));
   tbb::task_arena arena(threads);
   arena.execute([&] { traversal.visit(rootRegion(domain)); });
   SamplerStats stats = traversal.stats();

@@ -12,7 +12,7 @@
 namespace bake::sample {
 
 inline constexpr int kMaxAxes = 6;      // UV x light direction x view direction
-inline constexpr int kMaxGroups = 8;    // provenance groups (aa::Group values are below this)
+inline constexpr int kMaxGroups = 16;   // provenance groups (aa::kGroupCount)
 inline constexpr int kMaxChannels = 4;  // RGBA
 inline constexpr int kMaxDepth = 64;    // per-level statistics size; real trees are far shallower
 

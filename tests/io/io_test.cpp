@@ -144,7 +144,7 @@ TEST(Scene, DemoSceneParses) {
   ASSERT_EQ(s.models.size(), 3u);
   EXPECT_EQ(s.models[0].surface, "teapot");
   EXPECT_EQ(s.models[0].material.shader, "marble");
-  EXPECT_EQ(s.models[0].material.params.at("txtscale"), std::vector<double>{2.0});
+  EXPECT_EQ(s.models[0].material.params.at("txtscale"), 2.0);
   EXPECT_EQ(s.lights.size(), 3u);
   EXPECT_EQ(s.lights[1].type, LightType::Distant);
   ASSERT_TRUE(s.bake.resolution);
@@ -188,10 +188,10 @@ TEST(Scene, RejectsBadInputWithOneLineMessages) {
        "scene.json: models[0].name: names may use"},
       {withModel(R"({"name": "a", "surface": "sphere", "material": {"shader": 3}})"),
        "scene.json: models[0].material.shader: expected a string, got number"},
-      {withModel(R"({"name": "a", "surface": "sphere", "material": {"shader": "m", "params": {"Kd": [1, 2]}}})"),
-       "scene.json: models[0].material.params.Kd: expected a number or an array of 3 numbers"},
+      {withModel(R"({"name": "a", "surface": "sphere", "material": {"shader": "m", "params": {"Kd": "x"}}})"),
+       "scene.json: models[0].material.params.Kd: expected a number or an array of numbers"},
       {withModel(R"({"name": "a", "surface": "sphere", "material": {"shader": "m", "opacity": [1, 2, 1]}})"),
-       "scene.json: models[0].material.opacity: opacity components must be in [0, 1]"},
+       "scene.json: models[0].material.opacity: unknown key (expected one of: name, shader, params, shader_transform)"},
       {withModel(R"({"name": "a", "surface": "s", "material": {"shader": "m"}, "bake": {"resolution": 0}})"),
        "scene.json: models[0].bake.resolution: resolution must be between 1 and 16384 texels"},
       {withModel(R"({"name": "a", "surface": "s", "material": {"shader": "m"}, "bake": {"arith": "fp"}})"),
