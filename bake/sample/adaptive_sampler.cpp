@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 
 #include "sample/reconstruct.hpp"
 
@@ -18,7 +19,7 @@ bool splittable(const Domain& domain, const Region& region, int d, bool uniform)
 }
 
 struct AtomicLevel {
-  std::atomic<std::uint64_t> evaluated{0}, accepted{0}, unresolved{0}, skipped{0};
+  std::atomic<std::uint64_t> evaluated{0}, accepted{0}, unresolved{0}, skipped{0}, deferred{0};
 };
 
 class Traversal {
@@ -45,8 +46,22 @@ class Traversal {
       level(region).evaluated.fetch_add(1, std::memory_order_relaxed);
       evaluations_.fetch_add(sample.evaluations, std::memory_order_relaxed);
       flags_.fetch_or(sample.flags, std::memory_order_relaxed);
-      const bool within = uniform || withinTolerance(region, sample);
-      if (!within) mask = chooseSplitAxes(domain_, region, sample, channels_, settings_);
+      bool within = false;
+      if (sample.splitFirst) {
+        level(region).deferred.fetch_add(1, std::memory_order_relaxed);
+        for (int d = 0; d < domain_.axes; ++d)
+          if (splittable(domain_, region, d, uniform)) mask |= 1u << d;
+      } else {
+        within = uniform || withinTolerance(region, sample);
+        if (!within) mask = chooseSplitAxes(domain_, region, sample, channels_, settings_);
+      }
+      if (sample.splitFirst && mask == 0) {  // a broken evaluator contract: know nothing
+        for (auto& f : sample.channel) {
+          f.lower = -std::numeric_limits<double>::infinity();
+          f.upper = std::numeric_limits<double>::infinity();
+          f.rest = std::numeric_limits<double>::infinity();
+        }
+      }
       if (within || mask == 0) {
         level(region).accepted.fetch_add(1, std::memory_order_relaxed);
         if (!within) level(region).unresolved.fetch_add(1, std::memory_order_relaxed);
@@ -82,7 +97,8 @@ class Traversal {
       l.accepted = levels_[k].accepted;
       l.unresolved = levels_[k].unresolved;
       l.skipped = levels_[k].skipped;
-      s.areaSamples += l.evaluated;
+      l.deferred = levels_[k].deferred;
+      s.areaSamples += l.evaluated - l.deferred;
     }
     s.shaderEvaluations = evaluations_;
     s.flags = flags_;

@@ -36,11 +36,12 @@ struct LevelStats {
   std::uint64_t accepted = 0;    // of those, leaves (within tolerance or at the finest level)
   std::uint64_t unresolved = 0;  // leaves at the finest level still wider than the tolerance
   std::uint64_t skipped = 0;     // regions at this depth outside every chart (not evaluated)
+  std::uint64_t deferred = 0;    // of `evaluated`, regions the evaluator declined (split first)
 };
 
 struct SamplerStats {
   std::vector<LevelStats> levels;  // index = depth (0 = the whole domain)
-  std::uint64_t areaSamples = 0;
+  std::uint64_t areaSamples = 0;  // regions actually evaluated (evaluated - deferred, all levels)
   std::uint64_t shaderEvaluations = 0;
   std::uint32_t flags = 0;
   double seconds = 0.0;

@@ -30,6 +30,15 @@ struct AreaSample {
   std::array<ChannelForm, kMaxChannels> channel{};
   std::uint32_t flags = 0;        // aa flags OR-ed over the channels
   std::uint32_t evaluations = 1;  // shader evaluations this sample cost (spp for point sampling)
+  // The evaluator declined to evaluate (the region overlaps too many surface pieces to be worth
+  // joining): the sampler splits it without looking at the channels.
+  bool splitFirst = false;
 };
+
+// A form valid wherever either a or b is (used to join the forms of several surface pieces that
+// a region overlaps): the midpoint of their linear parts, with a rest that covers both.
+ChannelForm joinForms(const ChannelForm& a, const ChannelForm& b, int axes);
+// Joins every channel of b into a (flags OR-ed, evaluations added).
+void joinInto(AreaSample& a, const AreaSample& b, int channels, int axes);
 
 }  // namespace bake::sample

@@ -23,6 +23,11 @@ ChartMask ChartMask::full(std::int64_t width, std::int64_t height) {
   return ChartMask(width, height, std::vector<std::uint8_t>(static_cast<std::size_t>(width * height), 1));
 }
 
+ChartMask ChartMask::fromTexels(std::int64_t width, std::int64_t height, std::vector<std::uint8_t> covered) {
+  covered.resize(static_cast<std::size_t>(width * height), 0);
+  return ChartMask(width, height, std::move(covered));
+}
+
 std::int64_t ChartMask::count(std::int64_t i0, std::int64_t j0, std::int64_t i1, std::int64_t j1) const {
   const std::int64_t w1 = width_ + 1;
   auto at = [&](std::int64_t i, std::int64_t j) { return sat_[static_cast<std::size_t>(j * w1 + i)]; };

@@ -21,6 +21,8 @@ class ChartMask {
   static ChartMask full(std::int64_t width, std::int64_t height);
   // Conservative rasterisation: a texel is covered when its closed box meets the triangle.
   // Triangles with zero UV area cover nothing (they have no texels to shade).
+  // From one byte per texel (row-major, nonzero = covered).
+  static ChartMask fromTexels(std::int64_t width, std::int64_t height, std::vector<std::uint8_t> covered);
   static ChartMask fromTriangles(const std::vector<UvTriangle>& triangles, std::int64_t width,
                                  std::int64_t height);
 

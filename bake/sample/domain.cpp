@@ -25,6 +25,12 @@ std::int64_t cellsTouched(const Domain& domain, const Region& region) {
   return n;
 }
 
+bool isFinest(const Domain& domain, const Region& region) {
+  for (int d = 0; d < domain.axes; ++d)
+    if (region.span(d) > 1) return false;
+  return true;
+}
+
 bool coversWholeCells(const Domain& domain, const Region& region) {
   for (int d = 0; d < domain.axes; ++d)
     if (region.span(d) < domain.unitsPerCell()) return false;

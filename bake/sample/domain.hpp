@@ -53,6 +53,9 @@ Region rootRegion(const Domain& domain);
 // Number of cells the region touches (partially or wholly).
 std::int64_t cellsTouched(const Domain& domain, const Region& region);
 
+// Whether the region is a single unit on every axis (it can no longer be split).
+bool isFinest(const Domain& domain, const Region& region);
+
 // Whether the region is at least one cell wide on every axis (it then covers whole cells only).
 bool coversWholeCells(const Domain& domain, const Region& region);
 

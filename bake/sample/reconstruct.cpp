@@ -88,4 +88,32 @@ double cellBoundWidth(const Domain& domain, const Region& region, const ChannelF
   return std::min(w, regionWidth);
 }
 
+ChannelForm joinForms(const ChannelForm& a, const ChannelForm& b, int axes) {
+  ChannelForm j;
+  j.centre = 0.5 * (a.centre + b.centre);
+  double ra = std::abs(a.centre - j.centre) + a.rest, rb = std::abs(b.centre - j.centre) + b.rest;
+  double magnitude = std::abs(a.centre) + std::abs(b.centre) + a.rest + b.rest;
+  for (int d = 0; d < axes; ++d) {
+    j.slope[d] = 0.5 * (a.slope[d] + b.slope[d]);
+    ra += std::abs(a.slope[d] - j.slope[d]);
+    rb += std::abs(b.slope[d] - j.slope[d]);
+    magnitude += std::abs(a.slope[d]) + std::abs(b.slope[d]);
+  }
+  // Each of the ~3(axes + 2) operations above rounds by at most u of the magnitudes involved.
+  j.rest = up(std::max(ra, rb) + 4.0 * (axes + 3) * kUnitRoundoff * magnitude) + std::numeric_limits<double>::denorm_min();
+  if (std::isnan(j.rest)) j.rest = kInf;
+  j.lower = std::min(a.lower, b.lower);
+  j.upper = std::max(a.upper, b.upper);
+  for (std::size_t g = 0; g < j.groupWidth.size(); ++g) j.groupWidth[g] = std::max(a.groupWidth[g], b.groupWidth[g]);
+  return j;
+}
+
+void joinInto(AreaSample& a, const AreaSample& b, int channels, int axes) {
+  for (int c = 0; c < channels; ++c)
+    a.channel[static_cast<std::size_t>(c)] =
+        joinForms(a.channel[static_cast<std::size_t>(c)], b.channel[static_cast<std::size_t>(c)], axes);
+  a.flags |= b.flags;
+  a.evaluations += b.evaluations;
+}
+
 }  // namespace bake::sample

@@ -1,0 +1,20 @@
+# The bake command and its glue: scene objects -> area evaluators -> the sampler -> output files.
+# bake_lib holds everything but main() so tests can drive it.
+add_library(bake_lib STATIC
+  chart_coverage.cpp
+  progress_bar.cpp
+  scene_object.cpp
+  shader_evaluator.cpp
+  texture_command.cpp
+  texture_outputs.cpp
+  world_surface.cpp)
+target_include_directories(bake_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bake_lib
+  PUBLIC bake_sample bake_io shaders surface shading aa glm::glm
+  PRIVATE project_options)
+if(TARGET CLI11::CLI11)
+  target_link_libraries(bake_lib PUBLIC CLI11::CLI11)
+endif()
+
+add_executable(bake main.cpp)
+target_link_libraries(bake PRIVATE bake_lib project_options)

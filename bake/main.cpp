@@ -1,0 +1,24 @@
+// The bake command: `bake texture ...` (later: lightfield, svbrdf, auto).
+#include <CLI/CLI.hpp>
+#include <cstdio>
+
+#include "texture_command.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app("bake: sample procedural shaders over areas with affine arithmetic into textures with guaranteed bounds");
+  app.require_subcommand(1);
+  // Bad input: one clear line and a non-zero exit.
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    return std::string("bake: error: ") + e.what() + " (see bake --help)\n";
+  });
+  int exitCode = 0;
+  bake::TextureOptions texture;
+  bake::addTextureCommand(app, texture, exitCode);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  return exitCode;
+}

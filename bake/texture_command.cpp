@@ -1,0 +1,350 @@
+#include "texture_command.hpp"
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "aa/flags.hpp"
+#include "chart_coverage.hpp"
+#include "io/manifest.hpp"
+#include "io/scene.hpp"
+#include "progress_bar.hpp"
+#include "sample/texture_bake.hpp"
+#include "scene_object.hpp"
+#include "shader_evaluator.hpp"
+#include "shaders/registry.hpp"
+#include "surface/gltf_io.hpp"
+#include "texture_outputs.hpp"
+
+namespace fs = std::filesystem;
+
+namespace bake {
+
+namespace {
+
+// Resolved settings of one object: command line over model over scene over defaults.
+struct Resolved {
+  std::int64_t width = 256, height = 256;
+  std::array<double, 4> tolerance{1.0 / 256, 1.0 / 256, 1.0 / 256, 1.0 / 256};
+  sample::Arithmetic arith = sample::Arithmetic::Affine;
+  int spp = 16, subtexel = 0, dilate = 4;
+};
+
+[[noreturn]] void bad(const std::string& what) { throw io::InputError(what); }
+
+sample::Arithmetic arithmeticFrom(const std::string& s) {
+  if (s == "aa") return sample::Arithmetic::Affine;
+  if (s == "ia") return sample::Arithmetic::Interval;
+  if (s == "ps") return sample::Arithmetic::Point;
+  bad("--arith: expected aa, ia or ps, got \"" + s + "\"");
+}
+
+double parseNumber(const std::string& option, const std::string& text) {
+  std::size_t used = 0;
+  double x = 0;
+  try {
+    x = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || text.empty() || !std::isfinite(x)) bad(option + ": \"" + text + "\" is not a number");
+  return x;
+}
+
+std::vector<std::string> splitOn(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::string piece;
+  std::istringstream in(s);
+  while (std::getline(in, piece, sep)) out.push_back(piece);
+  if (!s.empty() && s.back() == sep) out.emplace_back();
+  return out;
+}
+
+// The command line's settings as a BakeSettings layer (validated like a scene's).
+io::BakeSettings commandLineLayer(const TextureOptions& o) {
+  io::BakeSettings b;
+  if (o.res) {
+    std::vector<std::string> parts = splitOn(*o.res, 'x');
+    if (parts.size() == 1) parts.push_back(parts[0]);
+    if (parts.size() != 2) bad("--res: expected N or WxH, got \"" + *o.res + "\"");
+    std::array<std::int64_t, 2> r{};
+    for (int k = 0; k < 2; ++k) {
+      const double x = parseNumber("--res", parts[static_cast<std::size_t>(k)]);
+      if (x != std::floor(x) || x < 1 || x > 16384) bad("--res: sizes must be whole numbers from 1 to 16384, got \"" + *o.res + "\"");
+      r[static_cast<std::size_t>(k)] = static_cast<std::int64_t>(x);
+    }
+    b.resolution = r;
+  }
+  if (o.tol) {
+    const std::vector<std::string> parts = splitOn(*o.tol, ',');
+    if (parts.size() != 1 && parts.size() != 4) bad("--tol: expected a number or r,g,b,a");
+    std::array<double, 4> t{};
+    for (int c = 0; c < 4; ++c) {
+      t[static_cast<std::size_t>(c)] = parseNumber("--tol", parts[parts.size() == 1 ? 0 : static_cast<std::size_t>(c)]);
+      if (!(t[static_cast<std::size_t>(c)] > 0)) bad("--tol: the tolerance must be > 0, got \"" + *o.tol + "\"");
+    }
+    b.tolerance = t;
+  }
+  if (o.arith) {
+    arithmeticFrom(*o.arith);
+    b.arith = *o.arith;
+  }
+  if (o.spp) {
+    if (*o.spp < 1 || *o.spp > 65536) bad("--spp: must be between 1 and 65536");
+    b.spp = *o.spp;
+  }
+  if (o.subtexel) {
+    if (*o.subtexel < 0 || *o.subtexel > 8) bad("--subtexel: must be between 0 and 8");
+    b.subtexel = *o.subtexel;
+  }
+  if (o.dilate) {
+    if (*o.dilate < 0 || *o.dilate > 64) bad("--dilate: must be between 0 and 64");
+    b.dilate = *o.dilate;
+  }
+  return b;
+}
+
+Resolved resolve(const io::BakeSettings& b) {
+  Resolved r;
+  if (b.resolution) r.width = (*b.resolution)[0], r.height = (*b.resolution)[1];
+  if (b.tolerance) r.tolerance = *b.tolerance;
+  if (b.arith) r.arith = arithmeticFrom(*b.arith);
+  if (b.spp) r.spp = static_cast<int>(*b.spp);
+  if (b.subtexel) r.subtexel = static_cast<int>(*b.subtexel);
+  if (b.dilate) r.dilate = static_cast<int>(*b.dilate);
+  return r;
+}
+
+// name=value: a number, r,g,b, or any JSON value.
+io::Json parseParamValue(const std::string& name, const std::string& text) {
+  try {
+    return io::Json::parse(text);
+  } catch (const std::exception&) {
+  }
+  const std::vector<std::string> parts = splitOn(text, ',');
+  io::Json a = io::Json::array();
+  for (const std::string& p : parts) a.push_back(parseNumber("--param " + name, p));
+  return parts.size() == 1 ? a[0] : a;
+}
+
+io::Scene singleObjectScene(const TextureOptions& o) {
+  if (o.model.empty() || o.shader.empty()) bad("give a scene file, or --model and --shader for one object (see --help)");
+  io::Scene scene;
+  scene.camera = io::defaultCamera();
+  scene.lights = io::defaultLights();
+  io::Model m;
+  m.where = "--model";
+  const fs::path p(o.model);
+  const bool isFile = p.extension() == ".gltf" || p.extension() == ".glb";
+  if (isFile) {
+    std::error_code ec;
+    if (!fs::is_regular_file(p, ec)) bad("--model: no such file: " + o.model);
+    m.gltf = fs::absolute(p);
+    m.name = p.stem().string();
+  } else {
+    m.surface = o.model;
+    m.name = o.model;
+  }
+  if (!io::isSafeName(m.name)) m.name = "object";
+  m.material.where = "--shader/--param";
+  m.material.shader = o.shader;
+  m.material.name = o.material.empty() ? o.shader : o.material;
+  if (!io::isSafeName(m.material.name)) bad("--material: names may use letters, digits, '_', '-' and '.' only");
+  for (const std::string& kv : o.params) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0) bad("--param: expected name=value, got \"" + kv + "\"");
+    const std::string name = kv.substr(0, eq);
+    m.material.params[name] = parseParamValue(name, kv.substr(eq + 1));
+  }
+  scene.name = m.name + "-" + o.shader;
+  if (!io::isSafeName(scene.name)) scene.name = "object";
+  scene.models.push_back(m);
+  return scene;
+}
+
+std::vector<std::string> flagNames(std::uint32_t bits) {
+  std::vector<std::string> out;
+  if (bits == 0) return out;
+  const std::string all = aa::to_string(aa::Flags::from_bits(static_cast<std::uint8_t>(bits)));
+  for (const std::string& f : splitOn(all, '|'))
+    if (!f.empty() && f != "none") out.push_back(f);
+  return out;
+}
+
+void printSummary(const std::string& name, const TextureRunInfo& info, const Resolved& r,
+                  const sample::TextureSummary& s) {
+  std::printf("%s: %s on %s, %s, %lldx%lld, tolerance %.6g, max level %d\n", name.c_str(), info.shader.c_str(),
+              info.model.c_str(), sample::arithmeticName(r.arith), static_cast<long long>(r.width),
+              static_cast<long long>(r.height), r.tolerance[0], s.maxDepth);
+  std::printf("  %-5s %14s %10s %10s %10s\n", "level", "area samples", "accepted", "unresolved", "skipped");
+  for (std::size_t k = 0; k < s.sampler.levels.size(); ++k) {
+    const auto& l = s.sampler.levels[k];
+    std::printf("  %-5zu %14llu %10llu %10llu %10llu\n", k, static_cast<unsigned long long>(l.evaluated - l.deferred),
+                static_cast<unsigned long long>(l.accepted), static_cast<unsigned long long>(l.unresolved),
+                static_cast<unsigned long long>(l.skipped));
+  }
+  std::printf("  %llu area samples, %llu shader evaluations, %.3f s on %d threads\n",
+              static_cast<unsigned long long>(s.sampler.areaSamples),
+              static_cast<unsigned long long>(s.sampler.shaderEvaluations), s.sampler.seconds, s.sampler.threads);
+  std::printf("  largest bound %.6g, mean bound %.6g%s; %lld texels baked, %lld dilated; flags: %s\n", s.largestBound,
+              s.meanBound, r.arith == sample::Arithmetic::Point ? " (sample range: an estimate)" : "",
+              static_cast<long long>(s.coveredTexels), static_cast<long long>(s.dilatedTexels),
+              info.flags.empty() ? "none" : [&] {
+                std::string j;
+                for (const auto& f : info.flags) j += (j.empty() ? "" : ",") + f;
+                return j;
+              }().c_str());
+  std::fflush(stdout);
+}
+
+struct Job {
+  SceneObject object;
+  Resolved settings;
+};
+
+}  // namespace
+
+CLI::App* addTextureCommand(CLI::App& app, TextureOptions& o, int& exitCode) {
+  CLI::App* cmd = app.add_subcommand("texture", "Bake objects into textures with guaranteed per-texel bounds");
+  cmd->add_option("scene", o.scene, "Scene file (assets/scenes/*.json)");
+  cmd->add_option("--model", o.model, "One object instead of a scene: a builtin surface (teapot, sphere, plane, cylinder, torus) or a .gltf/.glb file");
+  cmd->add_option("--shader", o.shader, "Shader of the single object (screen, wood, marble, eroded, bumpmap, plastic, matte, checker, brushed)");
+  cmd->add_option("--param", o.params, "Shader parameter name=value (a number, r,g,b, or JSON); repeatable");
+  cmd->add_option("--material", o.material, "Material name of the single object (default: the shader's name)");
+  cmd->add_option("--res", o.res, "Texture resolution N or WxH (default 256, or the scene's)");
+  cmd->add_option("--tol", o.tol, "Tolerance on each texel's bound width, x or r,g,b,a (default 1/256)");
+  cmd->add_option("--arith", o.arith, "aa (affine), ia (interval) or ps (stratified point sampling)");
+  cmd->add_option("--spp", o.spp, "Point samples per texel for --arith ps (default 16)");
+  cmd->add_option("--subtexel", o.subtexel, "Sub-texel levels for bounds on each texel's box-filtered value (default 0)");
+  cmd->add_option("--dilate", o.dilate, "Texels to dilate beyond the UV charts (default 4)");
+  cmd->add_option("--threads", o.threads, "Worker threads (default: all cores)")->check(CLI::Range(0, 1024));
+  cmd->add_option("--symbols", o.symbols, "Affine symbol budget K (default 16)")->check(CLI::Range(2, 32));
+  cmd->add_option("--mesh-resolution", o.meshResolution, "Quads per chart side in the glTF copy of a parametric surface (default 16)")
+      ->check(CLI::Range(1, 256));
+  cmd->add_option("--out", o.out, "Output folder (default out); writes <out>/<scene>/...");
+  cmd->add_option("--only", o.only, "Bake only these objects of the scene (repeatable)");
+  cmd->add_flag("--quiet", o.quiet, "No progress bar");
+  cmd->callback([&o, &exitCode] { exitCode = runTexture(o); });
+  return cmd;
+}
+
+int runTexture(const TextureOptions& o) {
+  std::vector<Job> jobs;
+  io::Scene scene;
+  fs::path sceneFolder;
+  try {
+    // 1. Everything is read and checked before any output is touched.
+    if (!o.scene.empty()) {
+      if (!o.model.empty() || !o.shader.empty() || !o.params.empty())
+        bad("give either a scene file or --model/--shader/--param, not both");
+      scene = io::readScene(o.scene);
+    } else {
+      scene = singleObjectScene(o);
+    }
+    const io::BakeSettings cli = commandLineLayer(o);
+    for (const std::string& name : o.only) {
+      bool found = false;
+      for (const io::Model& m : scene.models) found = found || m.name == name;
+      if (!found) bad("--only: the scene has no object \"" + name + "\"");
+    }
+    for (const io::Model& m : scene.models) {
+      if (!o.only.empty() && std::find(o.only.begin(), o.only.end(), m.name) == o.only.end()) continue;
+      Job job{makeSceneObject(scene, m), resolve(cli.over(m.bake.over(scene.bake)))};
+      jobs.push_back(std::move(job));
+    }
+    sceneFolder = fs::path(o.out) / scene.name;
+    std::error_code ec;
+    fs::create_directories(sceneFolder, ec);
+    if (ec) bad("--out: cannot create " + sceneFolder.string() + ": " + ec.message());
+  } catch (const io::InputError& e) {
+    std::fprintf(stderr, "bake: error: %s\n", e.what());
+    return 2;
+  }
+
+  // 2. Bake and write each object.
+  try {
+    io::Manifest manifest;
+    const fs::path manifestPath = sceneFolder / "manifest.json";
+    if (!o.only.empty() && fs::exists(manifestPath)) {
+      try {
+        manifest = io::readManifest(manifestPath);  // keep the objects not baked this time
+      } catch (const io::InputError&) {
+        manifest = io::Manifest{};
+      }
+    }
+    manifest.scene = scene.name;
+    manifest.camera = scene.camera;
+    manifest.lights = scene.lights;
+    for (const Job& job : jobs) {
+      const Resolved& r = job.settings;
+      const fs::path objectFolder = sceneFolder / job.object.name;
+      fs::create_directories(objectFolder / "texture");
+      const sample::ChartMask mask = chartMask(*job.object.surface, r.width, r.height);
+      EvaluatorSettings es;
+      es.width = r.width;
+      es.height = r.height;
+      es.symbols = o.symbols;
+      es.spp = r.spp;
+      const auto evaluator = makeAreaEvaluator(job.object, r.arith, es);
+      sample::TextureSettings ts;
+      ts.width = r.width;
+      ts.height = r.height;
+      ts.subLevels = r.subtexel;
+      ts.dilate = r.dilate;
+      ts.sampler.tolerance = r.tolerance;
+      ts.sampler.threads = o.threads;
+      sample::TextureBuffers buffers(1, 1, 4);
+      sample::Progress progress;
+      sample::TextureSummary summary;
+      {
+        ProgressBar bar(job.object.name, progress, !o.quiet);
+        summary = sample::bakeTexture(*evaluator, &mask, ts, static_cast<int>(aa::Group::Surface), buffers, &progress);
+      }
+      TextureRunInfo info;
+      info.object = job.object.name;
+      info.material = job.object.materialName;
+      info.shader = job.object.material->shader_name();
+      info.model = job.object.model;
+      info.arith = r.arith;
+      info.spp = r.spp;
+      info.tolerance = r.tolerance;
+      info.subLevels = r.arith == sample::Arithmetic::Point ? 0 : r.subtexel;
+      info.dilate = r.dilate;
+      info.flags = flagNames(summary.sampler.flags);
+      info.inputs = shaders::inputs_to_string(job.object.material->inputs());
+      writeTextureOutputs(objectFolder / "texture", info, summary, buffers);
+      surface::GltfWriteOptions go;
+      go.base_color_uri = "texture/preview.png";
+      go.unlit = true;
+      go.blend = hasTransparency(buffers);
+      go.double_sided = true;
+      go.name = job.object.materialName;
+      surface::write_gltf(job.object.surface->tessellate(o.meshResolution), (objectFolder / "model.gltf").string(), go);
+      io::ManifestObject entry;
+      entry.name = job.object.name;
+      entry.material = job.object.materialName;
+      entry.shader = info.shader;
+      entry.gltf = job.object.name + "/model.gltf";
+      entry.texture = {job.object.name + "/texture/value.exr", job.object.name + "/texture/error.exr",
+                       job.object.name + "/texture/stats.json"};
+      auto it = std::find_if(manifest.objects.begin(), manifest.objects.end(),
+                             [&](const io::ManifestObject& x) { return x.name == entry.name; });
+      if (it != manifest.objects.end())
+        *it = entry;
+      else
+        manifest.objects.push_back(entry);
+      printSummary(job.object.name, info, r, summary);
+    }
+    io::writeManifest(manifestPath, manifest);
+    std::printf("wrote %s\n", manifestPath.string().c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bake: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace bake

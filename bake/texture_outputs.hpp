@@ -1,0 +1,43 @@
+#pragma once
+// Writing one baked object's texture product (TEAM.md "Bake output"): value/lower/upper EXR,
+// error EXR + heat-map PNG, sRGB preview PNG, statistics JSON (plus mean_lower/mean_upper EXR, the
+// guaranteed bounds of each texel's box-filtered value). Every file is written atomically.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "io/json_io.hpp"
+#include "sample/area_evaluator.hpp"
+#include "sample/texture_bake.hpp"
+
+namespace bake {
+
+// What stats.json says about the bake besides the sampler's numbers.
+struct TextureRunInfo {
+  std::string object, material, shader, model;  // model: builtin surface name or glTF path
+  sample::Arithmetic arith = sample::Arithmetic::Affine;
+  int spp = 1;
+  std::array<double, 4> tolerance{};
+  int subLevels = 0;
+  int dilate = 0;
+  std::vector<std::string> flags;  // names of the aa flags raised anywhere
+  std::string inputs;              // which inputs the shader reads
+};
+
+// Fractions of baked texels whose bound width is below / within some thresholds (Must show 3).
+struct WidthFractions {
+  double below1over256 = 0, below3percent = 0, from5to10percent = 0, above10percent = 0;
+};
+WidthFractions widthFractions(const sample::TextureBuffers& buffers);
+
+io::OrderedJson textureStatsJson(const TextureRunInfo& info, const sample::TextureSummary& summary,
+                                 const sample::TextureBuffers& buffers);
+
+// Writes <folder>/value.exr ... stats.json (the folder must exist).
+void writeTextureOutputs(const std::filesystem::path& folder, const TextureRunInfo& info,
+                         const sample::TextureSummary& summary, const sample::TextureBuffers& buffers);
+
+// Whether any baked or dilated texel has opacity below 1 (the glTF copy then blends).
+bool hasTransparency(const sample::TextureBuffers& buffers);
+
+}  // namespace bake
