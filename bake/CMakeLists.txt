@@ -1,5 +1,10 @@
 # The bake command and its glue: scene objects -> area evaluators -> the sampler -> output files.
-# bake_lib holds everything but main() so tests can drive it.
+# bake_lib holds everything but main() so tests can drive it. It needs the number types (aa) and
+# the shaders and surfaces (shaders, surface, shading).
+if(NOT (TARGET aa AND TARGET shaders AND TARGET surface))
+  message(STATUS "bake: the bake command needs the aa, shaders and surface modules; not built")
+  return()
+endif()
 add_library(bake_lib STATIC
   chart_coverage.cpp
   progress_bar.cpp
