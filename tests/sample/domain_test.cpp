@@ -194,3 +194,23 @@ TEST(ChartMask, ConservativeAgainstDensePointTest) {
   EXPECT_EQ(m.classify(d, r), Overlap::Partial);
   EXPECT_EQ(ChartMask::full(40, 30).classify(d, r), Overlap::Inside);
 }
+
+TEST(Join, JoinedFormContainsBothForms) {
+  // Two forms over (e0, e1); the join must contain each one's range at every point.
+  ChannelForm a, b;
+  a.centre = 0.3, a.slope[0] = 0.1, a.slope[1] = -0.05, a.rest = 0.01, a.lower = 0.1, a.upper = 0.5;
+  b.centre = 0.6, b.slope[0] = -0.2, b.slope[1] = 0.02, b.rest = 0.03, b.lower = 0.3, b.upper = 0.9;
+  const ChannelForm j = joinForms(a, b, 2);
+  EXPECT_EQ(j.lower, 0.1);
+  EXPECT_EQ(j.upper, 0.9);
+  for (int k = 0; k < 1000; ++k) {
+    const double e0 = 2 * unitFromBits(mixBits(static_cast<std::uint64_t>(k))) - 1;
+    const double e1 = 2 * unitFromBits(mixBits(static_cast<std::uint64_t>(k) + 99999)) - 1;
+    const double jv = j.centre + j.slope[0] * e0 + j.slope[1] * e1;
+    for (const ChannelForm* f : {&a, &b}) {
+      const double v = f->centre + f->slope[0] * e0 + f->slope[1] * e1;
+      EXPECT_LE(jv - j.rest, v - f->rest);
+      EXPECT_GE(jv + j.rest, v + f->rest);
+    }
+  }
+}
