@@ -1,8 +1,8 @@
 # The bake command and its glue: scene objects -> area evaluators -> the sampler -> output files.
 # bake_lib holds everything but main() so tests can drive it. It needs the number types (aa) and
 # the shaders and surfaces (shaders, surface, shading).
-if(NOT (TARGET aa AND TARGET shaders AND TARGET surface))
-  message(STATUS "bake: the bake command needs the aa, shaders and surface modules; not built")
+if(NOT (TARGET shaders AND TARGET surface))
+  message(STATUS "bake: the bake command needs the shaders and surface modules; not built")
   return()
 endif()
 add_library(bake_lib STATIC
@@ -15,8 +15,13 @@ add_library(bake_lib STATIC
   world_surface.cpp)
 target_include_directories(bake_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bake_lib
-  PUBLIC bake_sample bake_io shaders surface shading aa glm::glm
+  PUBLIC bake_sample bake_io shaders surface shading glm::glm
   PRIVATE project_options)
+# Until the aa branch is merged only point sampling is available (temporary).
+if(TARGET aa)
+  target_link_libraries(bake_lib PUBLIC aa)
+  target_compile_definitions(bake_lib PUBLIC SHADEBAKE_WITH_AA=1)
+endif()
 if(TARGET CLI11::CLI11)
   target_link_libraries(bake_lib PUBLIC CLI11::CLI11)
 endif()

@@ -2,10 +2,13 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <vector>
 
+#if SHADEBAKE_WITH_AA
 #include "aa/affine.hpp"
 #include "aa/interval.hpp"
+#endif
 #include "sample/domain.hpp"
 #include "shaders/evaluate.hpp"
 
@@ -15,6 +18,7 @@ namespace {
 
 using sample::ChannelForm;
 
+#if SHADEBAKE_WITH_AA
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kUnitRoundoff = std::numeric_limits<double>::epsilon() * 0.5;
 
@@ -109,7 +113,10 @@ class ShaderAreaEvaluator final : public sample::AreaEvaluator {
     pieces.clear();
     object_.surface->pieces_overlapping(surface::Rect{rs.lo, rt.lo, rs.hi, rt.hi}, pieces);
     out.evaluations = 0;
-    if (pieces.empty()) return;  // nothing of the object here (the sink writes no texel)
+    if (pieces.empty()) {  // nothing of the object here (the sink writes no texel)
+      out.empty = true;
+      return;
+    }
     if (static_cast<int>(pieces.size()) > settings_.maxPiecesPerRegion && !sample::isFinest(domain, region)) {
       out.splitFirst = true;
       return;
@@ -141,6 +148,8 @@ class ShaderAreaEvaluator final : public sample::AreaEvaluator {
   EvaluatorSettings settings_;
   double ds_, dt_;
 };
+
+#endif  // SHADEBAKE_WITH_AA
 
 class PointSamplingEvaluator final : public sample::AreaEvaluator {
  public:
@@ -182,8 +191,13 @@ bool ShaderPointFunction::evaluate(const std::array<double, sample::kMaxAxes>& x
 std::unique_ptr<sample::AreaEvaluator> makeAreaEvaluator(const SceneObject& object, sample::Arithmetic arith,
                                                           const EvaluatorSettings& settings) {
   switch (arith) {
+#if SHADEBAKE_WITH_AA
     case sample::Arithmetic::Affine: return std::make_unique<ShaderAreaEvaluator<aa::Affine>>(object, settings);
     case sample::Arithmetic::Interval: return std::make_unique<ShaderAreaEvaluator<aa::Interval>>(object, settings);
+#else
+    case sample::Arithmetic::Affine:
+    case sample::Arithmetic::Interval: throw std::runtime_error("this build has no aa number types (point sampling only)");
+#endif
     case sample::Arithmetic::Point: return std::make_unique<PointSamplingEvaluator>(object, settings);
   }
   return nullptr;

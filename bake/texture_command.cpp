@@ -7,7 +7,9 @@
 #include <iostream>
 #include <sstream>
 
+#if SHADEBAKE_WITH_AA
 #include "aa/flags.hpp"
+#endif
 #include "chart_coverage.hpp"
 #include "io/manifest.hpp"
 #include "io/scene.hpp"
@@ -168,7 +170,11 @@ io::Scene singleObjectScene(const TextureOptions& o) {
 std::vector<std::string> flagNames(std::uint32_t bits) {
   std::vector<std::string> out;
   if (bits == 0) return out;
+#if SHADEBAKE_WITH_AA
   const std::string all = aa::to_string(aa::Flags::from_bits(static_cast<std::uint8_t>(bits)));
+#else
+  const std::string all = std::to_string(bits);
+#endif
   for (const std::string& f : splitOn(all, '|'))
     if (!f.empty() && f != "none") out.push_back(f);
   return out;
@@ -182,6 +188,7 @@ void printSummary(const std::string& name, const TextureRunInfo& info, const Res
   std::printf("  %-5s %14s %10s %10s %10s\n", "level", "area samples", "accepted", "unresolved", "skipped");
   for (std::size_t k = 0; k < s.sampler.levels.size(); ++k) {
     const auto& l = s.sampler.levels[k];
+    if (l.evaluated == 0 && l.skipped == 0) continue;
     std::printf("  %-5zu %14llu %10llu %10llu %10llu\n", k, static_cast<unsigned long long>(l.evaluated - l.deferred),
                 static_cast<unsigned long long>(l.accepted), static_cast<unsigned long long>(l.unresolved),
                 static_cast<unsigned long long>(l.skipped));
@@ -200,6 +207,8 @@ void printSummary(const std::string& name, const TextureRunInfo& info, const Res
   std::fflush(stdout);
 }
 
+constexpr int kSurfaceGroup = 0;  // aa::Group::Surface
+
 struct Job {
   SceneObject object;
   Resolved settings;
@@ -212,7 +221,7 @@ CLI::App* addTextureCommand(CLI::App& app, TextureOptions& o, int& exitCode) {
   cmd->add_option("scene", o.scene, "Scene file (assets/scenes/*.json)");
   cmd->add_option("--model", o.model, "One object instead of a scene: a builtin surface (teapot, sphere, plane, cylinder, torus) or a .gltf/.glb file");
   cmd->add_option("--shader", o.shader, "Shader of the single object (screen, wood, marble, eroded, bumpmap, plastic, matte, checker, brushed)");
-  cmd->add_option("--param", o.params, "Shader parameter name=value (a number, r,g,b, or JSON); repeatable");
+  cmd->add_option("--param", o.params, "Shader parameter name=value (a number, r,g,b, or JSON); repeatable")->expected(1);
   cmd->add_option("--material", o.material, "Material name of the single object (default: the shader's name)");
   cmd->add_option("--res", o.res, "Texture resolution N or WxH (default 256, or the scene's)");
   cmd->add_option("--tol", o.tol, "Tolerance on each texel's bound width, x or r,g,b,a (default 1/256)");
@@ -225,7 +234,7 @@ CLI::App* addTextureCommand(CLI::App& app, TextureOptions& o, int& exitCode) {
   cmd->add_option("--mesh-resolution", o.meshResolution, "Quads per chart side in the glTF copy of a parametric surface (default 16)")
       ->check(CLI::Range(1, 256));
   cmd->add_option("--out", o.out, "Output folder (default out); writes <out>/<scene>/...");
-  cmd->add_option("--only", o.only, "Bake only these objects of the scene (repeatable)");
+  cmd->add_option("--only", o.only, "Bake only these objects of the scene (repeatable)")->expected(1);
   cmd->add_flag("--quiet", o.quiet, "No progress bar");
   cmd->callback([&o, &exitCode] { exitCode = runTexture(o); });
   return cmd;
@@ -301,7 +310,7 @@ int runTexture(const TextureOptions& o) {
       sample::TextureSummary summary;
       {
         ProgressBar bar(job.object.name, progress, !o.quiet);
-        summary = sample::bakeTexture(*evaluator, &mask, ts, static_cast<int>(aa::Group::Surface), buffers, &progress);
+        summary = sample::bakeTexture(*evaluator, &mask, ts, kSurfaceGroup, buffers, &progress);
       }
       TextureRunInfo info;
       info.object = job.object.name;

@@ -33,6 +33,9 @@ struct AreaSample {
   // The evaluator declined to evaluate (the region overlaps too many surface pieces to be worth
   // joining): the sampler splits it without looking at the channels.
   bool splitFirst = false;
+  // Nothing of the object was found in the region (no surface piece; no point sample landed on
+  // the surface): the texels get no value and are left to dilation.
+  bool empty = false;
 };
 
 // A form valid wherever either a or b is (used to join the forms of several surface pieces that

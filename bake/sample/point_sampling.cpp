@@ -71,6 +71,7 @@ void StratifiedEvaluator::evaluate(const Domain& domain, const Region& region, A
   }
   out = AreaSample{};
   out.evaluations = static_cast<std::uint32_t>(spp_);
+  out.empty = valid == 0;
   for (int c = 0; c < channels; ++c) {
     ChannelForm& f = out.channel[static_cast<std::size_t>(c)];
     const double mean = valid ? sum[c] / valid : 0.0;

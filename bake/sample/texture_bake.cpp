@@ -77,6 +77,7 @@ class TextureSink final : public RegionSink {
   TextureSink(TextureBuffers& out, const ChartMask* coverage) : out_(out), coverage_(coverage) {}
 
   void accept(const Domain& domain, const Region& region, const AreaSample& sample) override {
+    if (sample.empty) return;
     const std::int64_t upc = domain.unitsPerCell();
     const std::int64_t i0 = region.lo[0] / upc, i1 = (region.hi[0] - 1) / upc;
     const std::int64_t j0 = region.lo[1] / upc, j1 = (region.hi[1] - 1) / upc;
