@@ -17,10 +17,14 @@ target_include_directories(bake_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bake_lib
   PUBLIC bake_sample bake_io shaders surface shading glm::glm
   PRIVATE project_options)
-# Until the aa branch is merged only point sampling is available (temporary).
-if(TARGET aa)
-  target_link_libraries(bake_lib PUBLIC aa)
+# Area sampling needs the shaders instantiated for aa's number types (shading links bake_aa);
+# until then only point sampling is available (temporary, while the branches come together).
+get_target_property(_shading_links shading INTERFACE_LINK_LIBRARIES)
+if(TARGET bake_aa AND "bake_aa" IN_LIST _shading_links)
+  target_link_libraries(bake_lib PUBLIC bake_aa)
   target_compile_definitions(bake_lib PUBLIC SHADEBAKE_WITH_AA=1)
+else()
+  message(STATUS "bake: shading is not built over aa yet: point sampling only")
 endif()
 if(TARGET CLI11::CLI11)
   target_link_libraries(bake_lib PUBLIC CLI11::CLI11)
