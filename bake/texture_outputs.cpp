@@ -76,7 +76,8 @@ io::OrderedJson textureStatsJson(const TextureRunInfo& info, const sample::Textu
   }
   j["levels"] = levels;
   j["texels"] = {{"total", b.width * b.height},
-                 {"covered", s.coveredTexels},
+                 {"in_charts", s.chartTexels},
+                 {"baked", s.coveredTexels},
                  {"dilated", s.dilatedTexels},
                  {"empty", b.width * b.height - s.coveredTexels - s.dilatedTexels},
                  {"non_finite", s.nonFiniteTexels}};
@@ -92,7 +93,7 @@ io::OrderedJson textureStatsJson(const TextureRunInfo& info, const sample::Textu
   j["flags"] = info.flags;
   j["skipped"] = io::OrderedJson::array(
       {{{"what", "regions outside the UV charts"}, {"count", skipped}},
-       {{"what", "texels outside the UV charts"}, {"count", b.width * b.height - s.coveredTexels}}});
+       {{"what", "texels outside the UV charts"}, {"count", b.width * b.height - s.chartTexels}}});
   j["error_png"] = {{"scale", "log2"}, {"darkest", std::ldexp(1.0, static_cast<int>(io::kHeatLowLog2))},
                     {"brightest", 1.0}, {"transparent", "outside the charts"}};
   return j;

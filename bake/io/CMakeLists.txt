@@ -1,9 +1,9 @@
-# bake_io: images through OpenImageIO, scene files, manifest and statistics JSON, glTF export.
+# bake_io: images through OpenImageIO, scene files, manifest and statistics JSON (the glTF copy
+# of a model is written by the surface module's write_gltf).
 # Every output goes through a temporary file and a rename (atomic_file).
 add_library(bake_io STATIC
   atomic_file.cpp
   colour.cpp
-  gltf_export.cpp
   image_io.cpp
   json_io.cpp
   manifest.cpp

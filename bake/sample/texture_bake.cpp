@@ -195,6 +195,7 @@ TextureSummary bakeTexture(const AreaEvaluator& evaluator, const ChartMask* cove
   TextureSummary summary;
   summary.sampler = sampleAdaptively(domain, evaluator, coverage, sink, sampler, progress);
   summary.maxDepth = maxDepth(domain);
+  summary.chartTexels = coverage ? coverage->coveredCount() : settings.width * settings.height;
   double sumBound = 0.0;
   for (std::int64_t j = 0; j < out.height; ++j)
     for (std::int64_t i = 0; i < out.width; ++i) {

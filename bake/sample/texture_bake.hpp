@@ -42,7 +42,8 @@ struct TextureSettings {
 
 struct TextureSummary {
   SamplerStats sampler;
-  std::int64_t coveredTexels = 0;
+  std::int64_t chartTexels = 0;    // texels the chart mask covers (what the sampler may bake)
+  std::int64_t coveredTexels = 0;  // texels baked (chart texels where the object was found)
   std::int64_t dilatedTexels = 0;
   double largestBound = 0.0;      // max over baked texels of the bound width
   double meanBound = 0.0;

@@ -1,3 +1,3 @@
 shadebake_test(io_test
   SOURCES io_test.cpp
-  LIBS bake_io TinyGLTF::TinyGLTF)
+  LIBS bake_io)

@@ -1,14 +1,12 @@
 // bake_io: atomic writes, images through OpenImageIO, previews and heat maps, scene files with
-// their validation messages, the manifest, and the glTF copy (loaded back with tinygltf).
+// their validation messages, and the manifest.
 #include <gtest/gtest.h>
-#include <tiny_gltf.h>
 
 #include <filesystem>
 #include <fstream>
 
 #include "io/atomic_file.hpp"
 #include "io/colour.hpp"
-#include "io/gltf_export.hpp"
 #include "io/image_io.hpp"
 #include "io/json_io.hpp"
 #include "io/manifest.hpp"
@@ -271,39 +269,4 @@ TEST(Manifest, RoundTrip) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("missing required key 'camera'"), std::string::npos);
   }
-}
-
-TEST(Gltf, ExportLoadsWithTinygltf) {
-  const fs::path dir = scratch("gltf");
-  MeshData mesh;
-  mesh.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
-  mesh.normals = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
-  mesh.texcoords = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
-  mesh.indices = {0, 1, 2, 0, 2, 3};
-  fs::create_directories(dir / "texture");
-  Image8 tex(2, 2, 4);
-  writePng(dir / "texture/preview.png", tex);
-  writeTexturedGltf(dir / "model.gltf", mesh, GltfMaterial{"mat", "texture/preview.png", true}, "quad");
-  tinygltf::TinyGLTF loader;
-  tinygltf::Model model;
-  std::string err, warn;
-  ASSERT_TRUE(loader.LoadASCIIFromFile(&model, &err, &warn, (dir / "model.gltf").string())) << err;
-  ASSERT_EQ(model.meshes.size(), 1u);
-  const auto& prim = model.meshes[0].primitives.at(0);
-  EXPECT_EQ(model.accessors.at(static_cast<std::size_t>(prim.attributes.at("POSITION"))).count, 4u);
-  EXPECT_EQ(model.accessors.at(static_cast<std::size_t>(prim.indices)).count, 6u);
-  EXPECT_TRUE(prim.attributes.count("TEXCOORD_0"));
-  const auto& mat = model.materials.at(0);
-  EXPECT_EQ(mat.alphaMode, "BLEND");
-  EXPECT_TRUE(mat.extensions.count("KHR_materials_unlit"));
-  EXPECT_EQ(model.images.at(0).uri, "texture/preview.png");
-  EXPECT_EQ(model.extensionsUsed, std::vector<std::string>{"KHR_materials_unlit"});
-  // Bad meshes are refused before anything is written.
-  MeshData bad = mesh;
-  bad.indices.push_back(9);
-  bad.indices.push_back(0);
-  bad.indices.push_back(1);
-  EXPECT_THROW(writeTexturedGltf(dir / "bad.gltf", bad, GltfMaterial{"m", "t.png", false}, "x"), std::runtime_error);
-  EXPECT_FALSE(fs::exists(dir / "bad.gltf"));
-  EXPECT_FALSE(fs::exists(dir / "bad.bin"));
 }

@@ -1,0 +1,61 @@
+#pragma once
+// Running the real `bake` executable from tests, and looking at what it wrote.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+
+namespace bake::testing {
+
+namespace fs = std::filesystem;
+
+inline fs::path bakeExecutable() { return fs::path(SHADEBAKE_BINARY_DIR) / "bake" / "bake"; }
+
+inline fs::path scratch(const std::string& name) {
+  const fs::path p = fs::path(SHADEBAKE_BINARY_DIR) / "test-scratch" / "bake" / name;
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+inline std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct RunResult {
+  int code = -1;
+  std::string out, err;
+};
+
+// Runs `bake <args>` (args are passed through the shell: quote as needed).
+inline RunResult runBake(const std::string& args, const fs::path& workdir) {
+  const fs::path outFile = workdir / ".stdout", errFile = workdir / ".stderr";
+  const std::string cmd = "cd '" + workdir.string() + "' && '" + bakeExecutable().string() + "' " + args + " >'" +
+                          outFile.string() + "' 2>'" + errFile.string() + "'";
+  const int status = std::system(cmd.c_str());
+  RunResult r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(outFile);
+  r.err = slurp(errFile);
+  fs::remove(outFile);
+  fs::remove(errFile);
+  return r;
+}
+
+// Every file under a folder with its bytes (to prove a failed run touched nothing).
+inline std::map<std::string, std::string> snapshot(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  if (!fs::exists(dir)) return files;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) files[fs::relative(e.path(), dir).string()] = slurp(e.path());
+  return files;
+}
+
+}  // namespace bake::testing
