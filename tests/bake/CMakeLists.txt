@@ -4,4 +4,11 @@ if(TARGET bake_lib)
     SOURCES cli_test.cpp coverage_test.cpp
     LIBS bake_lib TinyGLTF::TinyGLTF)
   add_dependencies(bake_cli_test bake)
+  get_property(_area GLOBAL PROPERTY SHADEBAKE_BAKE_AREA_SAMPLING)
+  if(_area)
+    # Area sampling with real shaders: Must show 2 (the guarantee, with MPFR), 3 (wood widths).
+    shadebake_test(bake_area_test
+      SOURCES containment_test.cpp area_bake_test.cpp
+      LIBS bake_lib mpfr_reference)
+  endif()
 endif()

@@ -1,0 +1,48 @@
+// Area bakes of real shaders: the paper's figure-3 claim as a test (AA's per-texel bound widths on
+// wood beat IA's at the same maximum level), and thread-count independence with a real shader.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "../bench/bake/wood_figures.hpp"
+
+using namespace bake;
+
+TEST(WoodWidths, AffineBeatsIntervalAtTheSameMaximumLevel) {
+  const SceneObject wood = bench::woodOnPlane();
+  // A tolerance nothing meets: every texel refined to the finest level with both.
+  const bench::WoodBake ia = bench::bakeWood(wood, sample::Arithmetic::Interval, 128, 1e-9, 0);
+  const bench::WoodBake aa = bench::bakeWood(wood, sample::Arithmetic::Affine, 128, 1e-9, 0);
+  EXPECT_EQ(ia.summary.sampler.levels.size(), aa.summary.sampler.levels.size());
+  EXPECT_EQ(ia.summary.sampler.levels.back().evaluated, 128u * 128u);
+  EXPECT_EQ(aa.summary.sampler.levels.back().evaluated, 128u * 128u);
+  std::printf("wood 128^2  <1/256  <3%%  5-10%%  >10%%\n  IA  %5.1f%% %5.1f%% %5.1f%% %5.1f%%\n  AA  %5.1f%% %5.1f%% %5.1f%% %5.1f%%\n",
+              100 * ia.fractions.below1over256, 100 * ia.fractions.below3percent, 100 * ia.fractions.from5to10percent,
+              100 * ia.fractions.above10percent, 100 * aa.fractions.below1over256, 100 * aa.fractions.below3percent,
+              100 * aa.fractions.from5to10percent, 100 * aa.fractions.above10percent);
+  EXPECT_GT(aa.fractions.below3percent, ia.fractions.below3percent);
+  EXPECT_GE(aa.fractions.below1over256, ia.fractions.below1over256);
+  EXPECT_LT(aa.fractions.above10percent, ia.fractions.above10percent);
+  EXPECT_LT(aa.summary.meanBound, ia.summary.meanBound);
+}
+
+TEST(Threads, RealShaderBakeIsTheSameOnOneAndManyThreads) {
+  const SceneObject marble = bench::object("teapot", "marble");
+  EvaluatorSettings es;
+  es.width = es.height = 48;
+  const auto evaluator = makeAreaEvaluator(marble, sample::Arithmetic::Affine, es);
+  const sample::ChartMask mask = chartMask(*marble.surface, 48, 48);
+  sample::TextureSettings ts;
+  ts.width = ts.height = 48;
+  ts.sampler.tolerance = {1.0 / 64, 1.0 / 64, 1.0 / 64, 1.0 / 64};
+  sample::TextureBuffers one(1, 1, 4), many(1, 1, 4);
+  ts.sampler.threads = 1;
+  const auto a = sample::bakeTexture(*evaluator, &mask, ts, 0, one);
+  ts.sampler.threads = 4;
+  ts.sampler.parallelGrainCells = 4;
+  const auto b = sample::bakeTexture(*evaluator, &mask, ts, 0, many);
+  EXPECT_EQ(a.sampler.areaSamples, b.sampler.areaSamples);
+  for (const auto* plane : {&sample::TextureBuffers::value, &sample::TextureBuffers::lower, &sample::TextureBuffers::upper,
+                            &sample::TextureBuffers::meanLower, &sample::TextureBuffers::meanUpper})
+    EXPECT_EQ(std::memcmp((one.*plane).data(), (many.*plane).data(), (one.*plane).size() * sizeof(float)), 0);
+}

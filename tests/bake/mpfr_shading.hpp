@@ -1,0 +1,78 @@
+#pragma once
+// Shading a scene object at one point with 200-bit MPFR floats: the concrete shader and patch
+// types, reached through the registry's instances, evaluate their templates over the MPFR type.
+#include <boost/multiprecision/mpfr.hpp>
+#include <stdexcept>
+
+#include "aa/aa.hpp"
+#include "scene_object.hpp"
+#include "shaders/brushed.hpp"
+#include "shaders/bumpmap.hpp"
+#include "shaders/checker.hpp"
+#include "shaders/eroded.hpp"
+#include "shaders/evaluate.hpp"
+#include "shaders/marble.hpp"
+#include "shaders/matte.hpp"
+#include "shaders/plastic.hpp"
+#include "shaders/screen.hpp"
+#include "shaders/wood.hpp"
+#include "shading/noise_impl.hpp"
+#include "shading/spline.hpp"
+#include "surface/parametric_surface.hpp"
+#include "world_surface.hpp"
+
+namespace bake::testing {
+
+using Mp = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<200>, boost::multiprecision::et_off>;
+
+template <class Sh>
+bool tryShade(const shaders::Material& m, const shading::ShadingGlobals<Mp>& g, shading::Shaded<Mp>& out) {
+  const auto* inst = dynamic_cast<const shaders::ShaderInstanceOf<Sh>*>(&m.instance());
+  if (!inst) return false;
+  out = inst->shader().template shade<Mp>(g);
+  return true;
+}
+
+inline shading::Shaded<Mp> shadeMp(const shaders::Material& m, const shading::ShadingGlobals<Mp>& g) {
+  shading::Shaded<Mp> r;
+  if (tryShade<shaders::Screen>(m, g, r) || tryShade<shaders::Wood>(m, g, r) || tryShade<shaders::Marble>(m, g, r) ||
+      tryShade<shaders::Eroded>(m, g, r) || tryShade<shaders::Bumpmap>(m, g, r) || tryShade<shaders::Plastic>(m, g, r) ||
+      tryShade<shaders::Matte>(m, g, r) || tryShade<shaders::Checker>(m, g, r) || tryShade<shaders::Brushed>(m, g, r))
+    return r;
+  throw std::runtime_error("shadeMp: unknown shader");
+}
+
+template <class Shape>
+bool tryPatch(const surface::Patch& p, const Mp& u, const Mp& v, surface::PatchPoint<Mp>& out) {
+  const auto* sp = dynamic_cast<const surface::ShapePatch<Shape>*>(&p);
+  if (!sp) return false;
+  out = sp->template evaluate<Mp>(u, v);
+  return true;
+}
+
+// The object's channels (Ci premultiplied, Oi) at (s, t) on `piece` with MPFR; parametric
+// surfaces only.
+inline std::array<Mp, 4> shadeObjectMp(const SceneObject& o, surface::PieceId piece, double s, double t, double ds, double dt) {
+  const auto* world = dynamic_cast<const WorldSurface*>(o.surface.get());
+  const auto* surf = world ? dynamic_cast<const surface::ParametricSurface*>(&world->object()) : nullptr;
+  if (!surf) throw std::runtime_error("shadeObjectMp: parametric surfaces only");
+  const Mp ms(s), mt(t);
+  const surface::Geometry<Mp> object = surf->geometry_with(piece, ms, mt, [&](const Mp& u, const Mp& v) {
+    surface::PatchPoint<Mp> r;
+    const surface::Patch& p = surf->patch(piece);
+    if (tryPatch<surface::SphereShape>(p, u, v, r) || tryPatch<surface::BezierShape>(p, u, v, r) ||
+        tryPatch<surface::PlaneShape>(p, u, v, r) || tryPatch<surface::TorusShape>(p, u, v, r) ||
+        tryPatch<surface::CylinderShape>(p, u, v, r))
+      return r;
+    throw std::runtime_error("shadeObjectMp: unknown patch");
+  });
+  const surface::Geometry<Mp> geo = world->toWorld(object);
+  const std::vector<shading::Light<Mp>> lights = shading::make_lights<Mp>(o.lights);
+  const shaders::ShadeInput<Mp> in{ms, mt, Mp(ds), Mp(dt)};
+  const shading::ShadingGlobals<Mp> g =
+      shaders::make_globals<Mp>(*o.material, geo, std::span<const shading::Light<Mp>>(lights), o.eye, in);
+  const shading::Shaded<Mp> r = shadeMp(*o.material, g);
+  return {r.Ci.r, r.Ci.g, r.Ci.b, r.Oi};
+}
+
+}  // namespace bake::testing

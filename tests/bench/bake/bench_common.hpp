@@ -1,0 +1,43 @@
+#pragma once
+// Shared helpers of the bake benchmarks: objects on builtin surfaces with the demo lights, timing.
+#include <algorithm>
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "io/scene.hpp"
+#include "scene_object.hpp"
+
+namespace bake::bench {
+
+// One object: a builtin surface (object space = world space unless transform given) with a
+// shader, under the default lights and camera of a single-object bake.
+inline SceneObject object(const std::string& surface, const std::string& shader, const io::Json& params = io::Json::object(),
+                          const glm::dmat4& shaderFromObject = glm::dmat4(1.0)) {
+  io::Scene scene;
+  scene.name = "bench";
+  scene.camera = io::defaultCamera();
+  scene.lights = io::defaultLights();
+  io::Model m;
+  m.name = surface;
+  m.surface = surface;
+  m.where = "bench";
+  m.material.shader = shader;
+  m.material.name = shader;
+  m.material.params = params;
+  m.material.shaderFromObject = shaderFromObject;
+  m.material.where = "bench";
+  return makeSceneObject(scene, m);
+}
+
+inline double seconds(std::chrono::steady_clock::time_point a) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
+}
+
+inline double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+}  // namespace bake::bench
