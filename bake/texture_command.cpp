@@ -291,6 +291,7 @@ int runTexture(const TextureOptions& o) {
       const Resolved& r = job.settings;
       const fs::path objectFolder = sceneFolder / job.object.name;
       fs::create_directories(objectFolder / "texture");
+      const auto start = std::chrono::steady_clock::now();
       const sample::ChartMask mask = chartMask(*job.object.surface, r.width, r.height);
       EvaluatorSettings es;
       es.width = r.width;
@@ -324,6 +325,7 @@ int runTexture(const TextureOptions& o) {
       info.dilate = r.dilate;
       info.flags = flagNames(summary.sampler.flags);
       info.inputs = shaders::inputs_to_string(job.object.material->inputs());
+      const auto written = std::chrono::steady_clock::now();
       writeTextureOutputs(objectFolder / "texture", info, summary, buffers);
       surface::GltfWriteOptions go;
       go.base_color_uri = "texture/preview.png";
@@ -346,6 +348,9 @@ int runTexture(const TextureOptions& o) {
       else
         manifest.objects.push_back(entry);
       printSummary(job.object.name, info, r, summary);
+      const auto end = std::chrono::steady_clock::now();
+      std::printf("  %.2f s in all (%.2f s writing the outputs)\n", std::chrono::duration<double>(end - start).count(),
+                  std::chrono::duration<double>(end - written).count());
     }
     io::writeManifest(manifestPath, manifest);
     std::printf("wrote %s\n", manifestPath.string().c_str());

@@ -1,6 +1,10 @@
 #include "texture_outputs.hpp"
 
+#include <tbb/parallel_for.h>
+
 #include <cmath>
+#include <exception>
+#include <functional>
 
 #include "io/colour.hpp"
 #include "io/image_io.hpp"
@@ -101,19 +105,31 @@ io::OrderedJson textureStatsJson(const TextureRunInfo& info, const sample::Textu
 
 void writeTextureOutputs(const std::filesystem::path& folder, const TextureRunInfo& info,
                          const sample::TextureSummary& summary, const sample::TextureBuffers& b) {
-  io::writeExr(folder / "value.exr", plane(b, b.value));
-  io::writeExr(folder / "lower.exr", plane(b, b.lower));
-  io::writeExr(folder / "upper.exr", plane(b, b.upper));
-  io::writeExr(folder / "mean_lower.exr", plane(b, b.meanLower));
-  io::writeExr(folder / "mean_upper.exr", plane(b, b.meanUpper));
   io::Image error(static_cast<int>(b.width), static_cast<int>(b.height), 1);
   error.pixels = b.errorPlane();
-  io::writeExr(folder / "error.exr", error);
   std::vector<std::uint8_t> inside(b.state.size());
   for (std::size_t k = 0; k < b.state.size(); ++k) inside[k] = b.state[k] == sample::TexelState::Baked;
-  io::writePng(folder / "error.png", io::heatMap(error, inside));
-  io::writePng(folder / "preview.png", io::previewFromPremultiplied(plane(b, b.value)));
-  io::writeJsonAtomically(folder / "stats.json", textureStatsJson(info, summary, b));
+  // The files are independent: compress and write them concurrently (EXR compression dominates).
+  std::vector<std::function<void()>> writes = {
+      [&] { io::writeExr(folder / "value.exr", plane(b, b.value)); },
+      [&] { io::writeExr(folder / "lower.exr", plane(b, b.lower)); },
+      [&] { io::writeExr(folder / "upper.exr", plane(b, b.upper)); },
+      [&] { io::writeExr(folder / "mean_lower.exr", plane(b, b.meanLower)); },
+      [&] { io::writeExr(folder / "mean_upper.exr", plane(b, b.meanUpper)); },
+      [&] { io::writeExr(folder / "error.exr", error); },
+      [&] { io::writePng(folder / "error.png", io::heatMap(error, inside)); },
+      [&] { io::writePng(folder / "preview.png", io::previewFromPremultiplied(plane(b, b.value))); },
+      [&] { io::writeJsonAtomically(folder / "stats.json", textureStatsJson(info, summary, b)); }};
+  std::vector<std::exception_ptr> failures(writes.size());
+  tbb::parallel_for(std::size_t{0}, writes.size(), [&](std::size_t k) {
+    try {
+      writes[k]();
+    } catch (...) {
+      failures[k] = std::current_exception();
+    }
+  });
+  for (const auto& f : failures)
+    if (f) std::rethrow_exception(f);
 }
 
 }  // namespace bake

@@ -27,14 +27,15 @@ TEST(WoodWidths, AffineBeatsIntervalAtTheSameMaximumLevel) {
 }
 
 TEST(Threads, RealShaderBakeIsTheSameOnOneAndManyThreads) {
-  const SceneObject marble = bench::object("teapot", "marble");
+  // Wood on the teapot: regions joined across charts, gutters skipped, uneven refinement.
+  const SceneObject wood = bench::object("teapot", "wood");
   EvaluatorSettings es;
-  es.width = es.height = 48;
-  const auto evaluator = makeAreaEvaluator(marble, sample::Arithmetic::Affine, es);
-  const sample::ChartMask mask = chartMask(*marble.surface, 48, 48);
+  es.width = es.height = 24;
+  const auto evaluator = makeAreaEvaluator(wood, sample::Arithmetic::Affine, es);
+  const sample::ChartMask mask = chartMask(*wood.surface, 24, 24);
   sample::TextureSettings ts;
-  ts.width = ts.height = 48;
-  ts.sampler.tolerance = {1.0 / 64, 1.0 / 64, 1.0 / 64, 1.0 / 64};
+  ts.width = ts.height = 24;
+  ts.sampler.tolerance = {1.0 / 8, 1.0 / 8, 1.0 / 8, 1.0 / 8};
   sample::TextureBuffers one(1, 1, 4), many(1, 1, 4);
   ts.sampler.threads = 1;
   const auto a = sample::bakeTexture(*evaluator, &mask, ts, 0, one);
@@ -42,7 +43,8 @@ TEST(Threads, RealShaderBakeIsTheSameOnOneAndManyThreads) {
   ts.sampler.parallelGrainCells = 4;
   const auto b = sample::bakeTexture(*evaluator, &mask, ts, 0, many);
   EXPECT_EQ(a.sampler.areaSamples, b.sampler.areaSamples);
-  for (const auto* plane : {&sample::TextureBuffers::value, &sample::TextureBuffers::lower, &sample::TextureBuffers::upper,
+  EXPECT_GT(a.sampler.levels.size(), 3u);
+  for (auto plane : {&sample::TextureBuffers::value, &sample::TextureBuffers::lower, &sample::TextureBuffers::upper,
                             &sample::TextureBuffers::meanLower, &sample::TextureBuffers::meanUpper})
     EXPECT_EQ(std::memcmp((one.*plane).data(), (many.*plane).data(), (one.*plane).size() * sizeof(float)), 0);
 }
