@@ -146,10 +146,10 @@ TEST(Scene, DemoSceneParses) {
   EXPECT_EQ(s.lights.size(), 3u);
   EXPECT_EQ(s.lights[1].type, LightType::Distant);
   ASSERT_TRUE(s.bake.resolution);
-  EXPECT_EQ((*s.bake.resolution)[0], 512);
+  EXPECT_EQ((*s.bake.resolution)[0], 256);
   // Per-model overrides win over the scene's settings.
   const BakeSettings floor = s.models[2].bake.over(s.bake);
-  EXPECT_EQ((*floor.resolution)[0], 256);
+  EXPECT_EQ((*floor.resolution)[0], 512);
   EXPECT_EQ(*floor.arith, "aa");
   // translate(-1.2, 0, 0) * scale(0.5)
   EXPECT_DOUBLE_EQ(s.models[0].worldFromObject[0][0], 0.5);
