@@ -73,8 +73,8 @@ io::OrderedJson textureStatsJson(const TextureRunInfo& info, const sample::Textu
   std::uint64_t unresolved = 0, skipped = 0;
   for (std::size_t k = 0; k < s.sampler.levels.size(); ++k) {
     const auto& l = s.sampler.levels[k];
-    levels.push_back({{"level", k}, {"area_samples", l.evaluated}, {"accepted", l.accepted},
-                      {"unresolved", l.unresolved}, {"skipped", l.skipped}});
+    levels.push_back({{"level", k}, {"area_samples", l.evaluated - l.deferred}, {"accepted", l.accepted},
+                      {"unresolved", l.unresolved}, {"skipped", l.skipped}, {"split_first", l.deferred}});
     unresolved += l.unresolved;
     skipped += l.skipped;
   }
@@ -86,6 +86,7 @@ io::OrderedJson textureStatsJson(const TextureRunInfo& info, const sample::Textu
                  {"empty", b.width * b.height - s.coveredTexels - s.dilatedTexels},
                  {"non_finite", s.nonFiniteTexels}};
   j["unresolved_regions"] = unresolved;
+  // JSON has no infinity: an unbounded texel makes these null (texels.non_finite counts them).
   j["largest_bound"] = s.largestBound;
   j["mean_bound"] = s.meanBound;
   j["largest_mean_bound"] = s.largestMeanBound;

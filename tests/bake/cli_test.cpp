@@ -32,7 +32,7 @@ TEST(Cli, Help) {
 
 TEST(Cli, WritesTheBakeOutputs) {
   const fs::path dir = scratch("outputs");
-  const RunResult r = runBake(std::string("texture --model sphere --shader screen --res 32 --spp 4 --quiet --arith ") + kArith +
+  const RunResult r = runBake(std::string("texture --model sphere --shader screen --res 128 --spp 4 --quiet --arith ") + kArith +
                                   " --param density=0.5 --out o",
                               dir);
   ASSERT_EQ(r.code, 0) << r.err;
@@ -58,14 +58,14 @@ TEST(Cli, WritesTheBakeOutputs) {
   const auto lower = bake::io::readImage(scene / "sphere/texture/lower.exr");
   const auto upper = bake::io::readImage(scene / "sphere/texture/upper.exr");
   const auto error = bake::io::readImage(scene / "sphere/texture/error.exr");
-  EXPECT_EQ(value.width, 32);
+  EXPECT_EQ(value.width, 128);
   EXPECT_EQ(value.channels, 4);
   EXPECT_EQ(error.channels, 1);
   const auto preview = bake::io::readImage(scene / "sphere/texture/preview.png");
   EXPECT_EQ(preview.channels, 4);
   int transparent = 0;
-  for (int y = 0; y < 32; ++y)
-    for (int x = 0; x < 32; ++x) {
+  for (int y = 0; y < 128; ++y)
+    for (int x = 0; x < 128; ++x) {
       float w = 0;
       for (int c = 0; c < 4; ++c) {
         EXPECT_LE(lower.at(x, y, c), value.at(x, y, c));
@@ -73,14 +73,14 @@ TEST(Cli, WritesTheBakeOutputs) {
         w = std::max(w, upper.at(x, y, c) - lower.at(x, y, c));
       }
       EXPECT_FLOAT_EQ(error.at(x, y, 0), w);
-      transparent += value.at(x, y, 3) < 0.5f;
+      transparent += value.at(x, y, 3) < 0.25f;
     }
   EXPECT_GT(transparent, 0);  // the screen has holes
 
   const auto stats = nlohmann::json::parse(slurp(scene / "sphere/texture/stats.json"));
   EXPECT_EQ(stats["arith"], kArith);
-  EXPECT_EQ(stats["resolution"][0], 32);
-  EXPECT_EQ(stats["max_level"], 5);
+  EXPECT_EQ(stats["resolution"][0], 128);
+  EXPECT_EQ(stats["max_level"], 7);
   EXPECT_GT(stats["area_samples"].get<long>(), 0);
   EXPECT_FALSE(stats["levels"].empty());
 
