@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
     o.res = res;
     o.tol = tol;
     o.threads = threads;
-    o.out = "bench-out/teapot";
+    o.out = "out/bench/teapot";
     const auto t0 = std::chrono::steady_clock::now();
     const int rc = bake::runTexture(o);
     times.push_back(bake::bench::seconds(t0));

@@ -4,8 +4,8 @@
 // texels below 1/256, below 3 % and between 5 and 10 %. The paper: AA mostly below 3 %, IA mostly
 // between 5 and 10 %.
 //
-//   build/release/tests/bench/bake/bench_bake_wood [--res 512] [--tol 1e-9] [--threads 0] [--out bench-out/wood]
-// then (the plot): /usr/bin/python3 tests/bench/bake/plot_wood_histogram.py bench-out/wood
+//   build/release/tests/bench/bake/bench_bake_wood [--res 512] [--tol 1e-9] [--threads 0] [--out out/bench/wood]
+// then (the plot): /usr/bin/python3 tests/bench/bake/plot_wood_histogram.py out/bench/wood
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
   std::int64_t n = 512;
   double tol = 1e-9;
   int threads = 0;
-  std::string out = "bench-out/wood";
+  std::string out = "out/bench/wood";
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--res") && i + 1 < argc) n = std::atol(argv[++i]);
     else if (!std::strcmp(argv[i], "--tol") && i + 1 < argc) tol = std::atof(argv[++i]);

@@ -2,7 +2,7 @@
 """The paper's figure 3 from bench_bake_wood's histogram.csv: per-texel bound width histograms for
 interval (left) and affine (right) arithmetic. Needs Debian's python3-matplotlib (/usr/bin/python3).
 
-    /usr/bin/python3 tests/bench/bake/plot_wood_histogram.py bench-out/wood
+    /usr/bin/python3 tests/bench/bake/plot_wood_histogram.py out/bench/wood
 """
 import csv
 import sys
@@ -39,4 +39,4 @@ def main(folder):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1] if len(sys.argv) > 1 else "bench-out/wood")
+    main(sys.argv[1] if len(sys.argv) > 1 else "out/bench/wood")
