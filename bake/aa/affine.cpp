@@ -69,8 +69,10 @@ void Affine::copy_from(const Affine& o) noexcept {
   n_ = o.n_;
   err_mask_ = o.err_mask_;
   flags_ = o.flags_;
-  std::memcpy(ids_, o.ids_, sizeof(std::uint64_t) * n_);
-  std::memcpy(coefs_, o.coefs_, sizeof(double) * n_);
+  for (int i = 0; i < n_; ++i) {
+    ids_[i] = o.ids_[i];
+    coefs_[i] = o.coefs_[i];
+  }
 }
 
 Affine Affine::entire(Flags flags) noexcept { return AffineOps::make_entire(flags); }
@@ -130,10 +132,7 @@ namespace detail {
 
 Affine AffineOps::make_entire(Flags f) noexcept {
   Affine z;
-  z.err_ = kInf;
-  z.flags_ = f;
-  z.blo_ = -kInf;
-  z.bhi_ = kInf;
+  set_entire(z, f);
   return z;
 }
 
@@ -144,7 +143,7 @@ AffineContext* AffineOps::context_of(const Affine& x, const Affine& y) {
   return x.ctx_;
 }
 
-void AffineOps::finish(Affine& z, const std::uint64_t* ids, const double* coefs, int n, UpperSum& err_sum) {
+void AffineOps::finish_slow(Affine& z, const std::uint64_t* ids, const double* coefs, int n, UpperSum& err_sum) {
   const int budget = z.ctx_ != nullptr ? z.ctx_->max_symbols() : kMaxSymbols;
   if (n > budget) {
     // Condense the r smallest non-input terms (inputs never are; a context holds at most K of
@@ -193,14 +192,14 @@ void AffineOps::finish(Affine& z, const std::uint64_t* ids, const double* coefs,
   }
   z.n_ = static_cast<std::uint16_t>(n);
   z.err_ = err_sum.value();
-  if (!std::isfinite(z.err_) || !std::isfinite(z.centre_)) z = make_entire(z.flags_ | Flag::Overflow);
+  if (!std::isfinite(z.err_) || !std::isfinite(z.centre_)) set_entire(z, z.flags_ | Flag::Overflow);
 }
 
 // x +- y: coefficients add exactly where only one form holds a symbol; each shared sum rounds
 // with error <= u |sum|, the centre's rounding error is exact (TwoSum).
 Affine AffineOps::add(const Affine& x, const Affine& y, bool subtract) {
-  if (x.is_entire() || y.is_entire()) return make_entire(x.flags_ | y.flags_);
   Affine z;
+  if (x.is_entire() || y.is_entire()) { set_entire(z, x.flags_ | y.flags_); return z; }
   z.ctx_ = context_of(x, y);
   z.flags_ = x.flags_ | y.flags_;
   z.err_mask_ = x.err_mask_ | y.err_mask_;
@@ -259,45 +258,96 @@ Affine AffineOps::add(const Affine& x, const Affine& y, bool subtract) {
   return z;
 }
 
+Affine AffineOps::add_constant(const Affine& x, bool negate, double c) {
+  Affine z;
+  if (!std::isfinite(c)) { set_entire(z, x.flags_ | Flag::NonFiniteInput); return z; }
+  if (x.is_entire()) { set_entire(z, x.flags_); return z; }
+  z.ctx_ = x.ctx_;
+  z.flags_ = x.flags_;
+  z.err_mask_ = x.err_mask_;
+  const int n = x.n_;
+  z.n_ = x.n_;
+  if (negate) {
+    for (int i = 0; i < n; ++i) {
+      z.ids_[i] = x.ids_[i];
+      z.coefs_[i] = -x.coefs_[i];
+    }
+  } else {
+    for (int i = 0; i < n; ++i) {
+      z.ids_[i] = x.ids_[i];
+      z.coefs_[i] = x.coefs_[i];
+    }
+  }
+  const double x0 = negate ? -x.centre_ : x.centre_;
+  z.centre_ = x0 + c;
+  const double e = std::fabs(two_sum_error(x0, c, z.centre_));
+  if (e != 0.0) {
+    UpperSum err;
+    err.add_exact(x.err_);
+    err.add_exact(e);
+    z.err_ = err.value();
+  } else {
+    z.err_ = x.err_;
+  }
+  if (negate) {
+    z.blo_ = add_down(-x.bhi_, c);
+    z.bhi_ = add_up(-x.blo_, c);
+  } else {
+    z.blo_ = add_down(x.blo_, c);
+    z.bhi_ = add_up(x.bhi_, c);
+  }
+  if (!(std::fabs(z.err_) <= kMaxDouble) || !(std::fabs(z.centre_) <= kMaxDouble)) set_entire(z, z.flags_ | Flag::Overflow);
+  return z;
+}
+
 // x * c: each coefficient rounds with error <= u |x_i c| + eta.
 Affine AffineOps::scale(const Affine& x, double c, Flags extra) {
-  if (!std::isfinite(c)) return make_entire(x.flags_ | extra | Flag::NonFiniteInput);
-  if (x.is_entire()) return make_entire(x.flags_ | extra);
   Affine z;
+  if (!std::isfinite(c)) { set_entire(z, x.flags_ | extra | Flag::NonFiniteInput); return z; }
+  if (x.is_entire()) { set_entire(z, x.flags_ | extra); return z; }
   z.ctx_ = x.ctx_;
   z.flags_ = x.flags_ | extra;
   z.err_mask_ = x.err_mask_;
   z.centre_ = x.centre_ * c;
-  set_bound(z, x.bound() * Interval(c));
+  if (c >= 0.0) {
+    z.blo_ = mul_down(x.blo_, c);
+    z.bhi_ = mul_up(x.bhi_, c);
+  } else {
+    z.blo_ = mul_down(x.bhi_, c);
+    z.bhi_ = mul_up(x.blo_, c);
+  }
   UpperSum err;
   const double ac = std::fabs(c);
   if (x.err_ != 0.0) err.add(x.err_ * ac, 1);
-  const bool exact_scale = (c == 1.0 || c == -1.0 || c == 0.0);
+  if (c == 0.0) {  // exact zero (the bound is [0, 0] too)
+    z.centre_ = 0.0;
+    z.err_mask_ = 0;
+    return z;
+  }
   double s = std::fabs(z.centre_);
-  int k = 0;
-  for (int i = 0; i < x.n_; ++i) {
+  GroupMask mask = 0;
+  const int n = x.n_;
+  for (int i = 0; i < n; ++i) {
     const double v = x.coefs_[i] * c;
     s += std::fabs(v);
-    if (v != 0.0 || !exact_scale) {
-      z.ids_[k] = x.ids_[i];
-      z.coefs_[k++] = v;
-    }
+    mask |= mask_of_bits(x.ids_[i]);
+    z.ids_[i] = x.ids_[i];
+    z.coefs_[i] = v;
   }
-  if (!exact_scale) {
-    err.add(kUnitRoundoff * s, x.n_ + 3);
-    err.add_underflow(x.n_ + 2);  // each product (and x.err * |c|) may underflow
-    z.err_mask_ |= x.mask();
+  if (c != 1.0 && c != -1.0) {  // +-1 scale exactly
+    err.add(kUnitRoundoff * s, n + 3);
+    err.add_underflow(n + 2);  // each product (and x.err * |c|) may underflow
+    z.err_mask_ |= mask;
   }
-  finish(z, z.ids_, z.coefs_, k, err);
+  finish(z, z.ids_, z.coefs_, n, err);
   return z;
 }
 
 Affine AffineOps::divide(const Affine& x, double c) {
-  if (c == 0.0) return make_entire(x.flags_ | Flag::DivisionByZero);
-  if (!std::isfinite(c)) return make_entire(x.flags_ | Flag::NonFiniteInput);
-  if (x.is_entire()) return make_entire(x.flags_);
-  if (c == 1.0 || c == -1.0) return scale(x, c, {});
   Affine z;
+  if (c == 0.0) { set_entire(z, x.flags_ | Flag::DivisionByZero); return z; }
+  if (!std::isfinite(c)) { set_entire(z, x.flags_ | Flag::NonFiniteInput); return z; }
+  if (x.is_entire()) { set_entire(z, x.flags_); return z; }
   z.ctx_ = x.ctx_;
   z.flags_ = x.flags_;
   z.err_mask_ = x.err_mask_;
@@ -329,10 +379,8 @@ Affine AffineOps::divide(const Affine& x, double c) {
 // diagonal). D/2 moves into the centre; Rx Ry - M/2 (rounded up) becomes a new symbol with the
 // groups of both operands; x0 ey + y0 ex and every rounding error go to err.
 Affine AffineOps::multiply(const Affine& x, const Affine& y) {
-  if (x.is_entire() || y.is_entire()) return make_entire(x.flags_ | y.flags_);
-  if (x.is_exact_constant()) return scale(y, x.centre_, x.flags_);
-  if (y.is_exact_constant()) return scale(x, y.centre_, y.flags_);
   Affine z;
+  if (x.is_entire() || y.is_entire()) { set_entire(z, x.flags_ | y.flags_); return z; }
   z.ctx_ = context_of(x, y);
   z.flags_ = x.flags_ | y.flags_;
   z.err_mask_ = x.err_mask_ | y.err_mask_;
@@ -423,8 +471,8 @@ Affine AffineOps::multiply(const Affine& x, const Affine& y) {
 // |a - z| and |b - z| over all noise values, including both error terms. z itself needs no
 // rounding analysis: whatever was rounded, the radius is computed from the rounded z.
 Affine AffineOps::join(const Affine& a, const Affine& b, GroupMask extra_mask) {
-  if (a.is_entire() || b.is_entire()) return make_entire(a.flags_ | b.flags_);
   Affine z;
+  if (a.is_entire() || b.is_entire()) { set_entire(z, a.flags_ | b.flags_); return z; }
   z.ctx_ = context_of(a, b);
   z.flags_ = a.flags_ | b.flags_;
   z.centre_ = 0.5 * a.centre_ + 0.5 * b.centre_;
@@ -486,10 +534,10 @@ Affine AffineOps::join(const Affine& a, const Affine& b, GroupMask extra_mask) {
 // alpha * x + beta + delta * e_new with beta = mid(band), delta = rad(band).
 Affine AffineOps::apply_linear(const Affine& x, double alpha, const Interval& band, const Interval& f_range,
                                Flags flags, GroupMask extra_mask) {
-  const Flags f = x.flags_ | flags | band.flags();
-  if (x.is_entire()) return make_entire(f);
-  if (!std::isfinite(alpha) || !band.is_bounded()) return make_entire(f | Flag::Overflow);
   Affine z;
+  const Flags f = x.flags_ | flags | band.flags();
+  if (x.is_entire()) { set_entire(z, f); return z; }
+  if (!std::isfinite(alpha) || !band.is_bounded()) { set_entire(z, f | Flag::Overflow); return z; }
   z.ctx_ = x.ctx_;
   z.flags_ = f;
   const double beta = band.mid();
@@ -534,6 +582,75 @@ Affine AffineOps::apply_linear(const Affine& x, double alpha, const Interval& ba
   return z;
 }
 
+// The Taylor form (see affine_ops.hpp). With alpha = d1 and X the true argument:
+//   f(X) = alpha X + (fm - alpha m) + E,
+//   E = (f(m) - fm) + (f'(m) - alpha)(X - m) + R,  R in [qlo, qhi] H,  H = hmax^2 / 2,
+// so E lies within shift +- (fm_err + d1_err hmax + (qhi - qlo) H / 2 + |shift - (qlo + qhi) H / 2|)
+// for the computed shift ~ (qlo + qhi) H / 2.
+Affine AffineOps::apply_taylor(const Affine& x, const Taylor& t, Flags flags) {
+  Affine z;
+  const Flags f = x.flags_ | flags;
+  if (x.is_entire()) { set_entire(z, f); return z; }
+  const double alpha = t.d1;
+  const double qlo = std::min(0.0, t.c_lo), qhi = std::max(0.0, t.c_hi);
+  // H >= hmax^2 / 2: one rounding, then a margin of 2^-48 relative and 2^-900 absolute, then an
+  // exact halving (the sum is a normal number).
+  const double h2 = t.hmax * t.hmax;
+  const double big_h = 0.5 * (h2 + (h2 * 0x1p-48 + 0x1p-900));
+  const double shift = (0.5 * (qlo + qhi)) * big_h;
+  UpperSum delta;  // the new symbol's radius
+  delta.add_exact(t.fm_err);
+  delta.add(t.d1_err * t.hmax, 1);
+  // (Callers keep c_lo, c_hi zero or normal, so no intermediate underflows before the
+  // multiplication by H, which may be large.)
+  delta.add((0.5 * (qhi - qlo)) * big_h, 3);
+  delta.add(kUnitRoundoff * (2.0 * (std::fabs(qlo) + std::fabs(qhi)) * big_h), 4);  // rounding of shift
+  delta.add_underflow(6);
+  z.ctx_ = x.ctx_;
+  z.flags_ = f;
+  z.blo_ = t.f_range.lo();
+  z.bhi_ = t.f_range.hi();
+  const int n = x.n_;
+  const bool full = n + 1 > kMaxSymbols;
+  TermBuffer scratch;
+  std::uint64_t* oi = full ? scratch.ids : z.ids_;
+  double* oc = full ? scratch.coefs : z.coefs_;
+  double s = 0.0;
+  GroupMask mask = x.err_mask_;
+  for (int i = 0; i < n; ++i) {
+    const double v = alpha * x.coefs_[i];
+    s += std::fabs(v);
+    mask |= mask_of_bits(x.ids_[i]);
+    oi[i] = x.ids_[i];
+    oc[i] = v;
+  }
+  // centre = alpha x0 + ((fm - alpha m) + shift)
+  const double p = alpha * x.centre_;
+  const double q = alpha * t.m;
+  const double g = t.fm - q;
+  const double beta = g + shift;
+  z.centre_ = p + beta;
+  UpperSum err;
+  if (x.err_ != 0.0) err.add(std::fabs(alpha) * x.err_, 1);
+  err.add(kUnitRoundoff * (s + std::fabs(p) + std::fabs(q) + std::fabs(g) + std::fabs(beta) + std::fabs(z.centre_)),
+          n + 8);
+  err.add_underflow(n + 6);
+  z.err_mask_ = mask;
+  const double d = delta.value();
+  int k = n;
+  if (d != 0.0) {
+    if (z.ctx_ != nullptr) {
+      oi[k] = z.ctx_->new_symbol(mask).bits();
+      oc[k++] = d;
+    } else {
+      err.add_exact(d);
+    }
+  }
+  if (!(std::fabs(alpha) <= kMaxDouble) || !(d <= kMaxDouble)) { set_entire(z, f | Flag::Overflow); return z; }
+  finish(z, oi, oc, k, err);
+  return z;
+}
+
 }  // namespace detail
 
 // ---- public linear operations ------------------------------------------------------------------
@@ -541,13 +658,17 @@ Affine operator+(const Affine& x) { return x; }
 Affine operator-(const Affine& x) { return AffineOps::scale(x, -1.0, {}); }
 Affine operator+(const Affine& x, const Affine& y) { return AffineOps::add(x, y, false); }
 Affine operator-(const Affine& x, const Affine& y) { return AffineOps::add(x, y, true); }
-Affine operator+(const Affine& x, double c) { return AffineOps::add(x, Affine(c), false); }
-Affine operator+(double c, const Affine& x) { return AffineOps::add(x, Affine(c), false); }
-Affine operator-(const Affine& x, double c) { return AffineOps::add(x, Affine(c), true); }
-Affine operator-(double c, const Affine& x) { return AffineOps::add(Affine(c), x, true); }
+Affine operator+(const Affine& x, double c) { return AffineOps::add_constant(x, false, c); }
+Affine operator+(double c, const Affine& x) { return AffineOps::add_constant(x, false, c); }
+Affine operator-(const Affine& x, double c) { return AffineOps::add_constant(x, false, -c); }
+Affine operator-(double c, const Affine& x) { return AffineOps::add_constant(x, true, c); }
 Affine operator*(const Affine& x, double c) { return AffineOps::scale(x, c, {}); }
 Affine operator*(double c, const Affine& x) { return AffineOps::scale(x, c, {}); }
-Affine operator*(const Affine& x, const Affine& y) { return AffineOps::multiply(x, y); }
+Affine operator*(const Affine& x, const Affine& y) {
+  if (x.is_exact_constant() && !y.is_entire()) return AffineOps::scale(y, x.centre(), x.flags());
+  if (y.is_exact_constant() && !x.is_entire()) return AffineOps::scale(x, y.centre(), y.flags());
+  return AffineOps::multiply(x, y);
+}
 Affine join(const Affine& a, const Affine& b, GroupMask extra_mask) { return AffineOps::join(a, b, extra_mask); }
 
 }  // namespace aa

@@ -12,6 +12,7 @@
 #include "shading/dual.hpp"
 #include "shading/number_types.hpp"
 #include "shading/vec.hpp"
+#include "surface/texture_surface.hpp"
 
 namespace surface {
 
@@ -27,7 +28,8 @@ struct PatchPoint {
 class Patch {
  public:
   virtual ~Patch() = default;
-#define SHADEBAKE_PATCH_VIRTUAL(S) virtual PatchPoint<S> eval(const S& u, const S& v) const = 0;
+#define SHADEBAKE_PATCH_VIRTUAL(S) \
+  virtual PatchPoint<S> eval(const S& u, const S& v, Derivatives need = Derivatives::Normal) const = 0;
   SHADEBAKE_FOR_EACH_NUMBER_TYPE(SHADEBAKE_PATCH_VIRTUAL)
 #undef SHADEBAKE_PATCH_VIRTUAL
   // Sign of (dPdu x dPdv) . N (constant over a patch).
@@ -91,39 +93,83 @@ struct TorusShape {  // around +Y: major radius R, minor radius r; v runs round 
   }
 };
 
-// Bicubic Bezier patch: control points cp[row][col], u along columns, v along rows.
-// P = sum_ij B_i(v) B_j(u) cp[i][j] (Bernstein B_0..B_3). N = flip * dPdu x dPdv.
+// Bicubic Bezier patch: control points cp[row][col], u along columns, v along rows,
+// P = sum_ij B_i(v) B_j(u) cp[i][j] (Bernstein B_0..B_3), evaluated in the power basis
+// P = sum_ij a[i][j] v^i u^j (a = M cp M^T with the Bernstein-to-power matrix M, computed once in
+// double: those coefficients define the patch), from shared monomials. dPdu and dPdv use the
+// differentiated coefficients; N = flip * dPdu x dPdv.
 struct BezierShape {
-  std::array<std::array<Vec3<double>, 4>, 4> cp{};
+  std::array<std::array<Vec3<double>, 4>, 4> a{};   // P
+  std::array<std::array<Vec3<double>, 4>, 4> au{};  // dPdu: au[i][j] = (j+1) a[i][j+1]
+  std::array<std::array<Vec3<double>, 4>, 4> av{};  // dPdv: av[i][j] = (i+1) a[i+1][j]
+  std::array<std::array<Vec3<double>, 4>, 4> aq{};  // dPdu / v where the v = 0 row is one point
+  bool apex_v0 = false;  // the first row of control points is a single point (the teapot's lid tip
+                         // and base centre): dPdu = v Q, and N uses Q x dPdv, which has N's
+                         // direction for v > 0 and stays non-zero at v = 0
   double flip = 1.0;
-  template <class T> static std::array<T, 4> bernstein(const T& x) {
-    T y = 1.0 - x;
-    T x2 = x * x, y2 = y * y;
-    return {y2 * y, 3.0 * x * y2, 3.0 * x2 * y, x2 * x};
-  }
-  template <class T> static std::array<T, 4> bernstein_derivative(const T& x) {
-    T y = 1.0 - x;  // d/dx of the above: 3 [B^2_(j-1) - B^2_j]
-    T a = -3.0 * (y * y), b = 3.0 * (y * (y - 2.0 * x)), c = 3.0 * (x * (2.0 * y - x)), d = 3.0 * (x * x);
-    return {a, b, c, d};
-  }
-  template <class T> Vec3<T> combine(const std::array<T, 4>& bu, const std::array<T, 4>& bv) const {
-    Vec3<T> sum(T(0.0), T(0.0), T(0.0));
-    for (int i = 0; i < 4; ++i) {
-      Vec3<T> row(T(0.0), T(0.0), T(0.0));
-      for (int j = 0; j < 4; ++j) row = row + Vec3<T>(bu[j] * cp[i][j].x, bu[j] * cp[i][j].y, bu[j] * cp[i][j].z);
-      sum = sum + row * bv[i];
+
+  BezierShape() = default;
+  BezierShape(const std::array<std::array<Vec3<double>, 4>, 4>& cp, double flip_) : flip(flip_) {
+    static constexpr double M[4][4] = {{1, 0, 0, 0}, {-3, 3, 0, 0}, {3, -6, 3, 0}, {-1, 3, -3, 1}};
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) {
+        Vec3<double> sum(0.0, 0.0, 0.0);
+        for (int k = 0; k < 4; ++k)
+          for (int l = 0; l < 4; ++l) sum = sum + cp[k][l] * (M[i][k] * M[j][l]);
+        a[i][j] = sum;
+      }
+    apex_v0 = true;
+    for (int j = 1; j < 4; ++j)
+      for (int k = 0; k < 3; ++k) apex_v0 = apex_v0 && cp[0][j][k] == cp[0][0][k];
+    if (apex_v0) {
+      // A constant first row: P(u, 0) = cp[0][0] exactly, so a[0][0] = cp[0][0] and a[0][j] = 0
+      // for j > 0 (set exactly rather than left to rounding).
+      a[0][0] = cp[0][0];
+      for (int j = 1; j < 4; ++j) a[0][j] = Vec3<double>(0.0, 0.0, 0.0);
     }
-    return sum;
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) {
+        au[i][j] = j < 3 ? a[i][j + 1] * double(j + 1) : Vec3<double>(0.0, 0.0, 0.0);
+        av[i][j] = i < 3 ? a[i + 1][j] * double(i + 1) : Vec3<double>(0.0, 0.0, 0.0);
+      }
+    if (apex_v0) {
+      // au[0][*] = 0, so dPdu = v Q with Q's coefficients au[i+1][j].
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) aq[i][j] = i < 3 ? au[i + 1][j] : Vec3<double>(0.0, 0.0, 0.0);
+    }
   }
-  template <class T> Vec3<T> position(const T& u, const T& v) const { return combine(bernstein(u), bernstein(v)); }
-  template <class T> Vec3<T> dpdu(const T& u, const T& v) const {
-    return combine(bernstein_derivative(u), bernstein(v));
+  // The monomials v^i u^j, i, j <= 3: 13 products, shared by every coordinate and derivative
+  // (each polynomial is then a linear combination, cheap and exact for affine forms).
+  template <class T>
+  struct Monomials {
+    std::array<std::array<T, 4>, 4> m;
+    Monomials(const T& u, const T& v) {
+      const T U[4] = {T(1.0), u, u * u, u * u * u};
+      const T V[4] = {T(1.0), v, v * v, v * v * v};
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) m[i][j] = i == 0 ? U[j] : (j == 0 ? V[i] : V[i] * U[j]);
+    }
+  };
+  template <class T>
+  static Vec3<T> combine(const std::array<std::array<Vec3<double>, 4>, 4>& c, const Monomials<T>& m, int nu,
+                         int nv) {
+    Vec3<T> out;
+    for (int k = 0; k < 3; ++k) {
+      T acc = T(c[0][0][k]);
+      for (int i = 0; i <= nv; ++i)
+        for (int j = 0; j <= nu; ++j)
+          if (i + j > 0) acc = acc + m.m[i][j] * c[i][j][k];
+      out[k] = acc;
+    }
+    return out;
   }
-  template <class T> Vec3<T> dpdv(const T& u, const T& v) const {
-    return combine(bernstein(u), bernstein_derivative(v));
-  }
+  template <class T> Vec3<T> position(const T& u, const T& v) const { return combine(a, Monomials<T>(u, v), 3, 3); }
+  template <class T> Vec3<T> dpdu(const T& u, const T& v) const { return combine(au, Monomials<T>(u, v), 2, 3); }
+  template <class T> Vec3<T> dpdv(const T& u, const T& v) const { return combine(av, Monomials<T>(u, v), 3, 2); }
   template <class T> Vec3<T> normal(const T& u, const T& v) const {
-    return shading::cross(dpdu(u, v), dpdv(u, v)) * flip;
+    Monomials<T> m(u, v);
+    if (apex_v0) return shading::cross(combine(aq, m, 2, 2), combine(av, m, 3, 2)) * flip;
+    return shading::cross(combine(au, m, 2, 3), combine(av, m, 3, 2)) * flip;
   }
 };
 
@@ -132,7 +178,8 @@ template <class Shape>
 class ShapePatch final : public Patch {
  public:
   explicit ShapePatch(const Shape& shape);
-#define SHADEBAKE_PATCH_OVERRIDE(S) PatchPoint<S> eval(const S& u, const S& v) const override;
+#define SHADEBAKE_PATCH_OVERRIDE(S) \
+  PatchPoint<S> eval(const S& u, const S& v, Derivatives need = Derivatives::Normal) const override;
   SHADEBAKE_FOR_EACH_NUMBER_TYPE(SHADEBAKE_PATCH_OVERRIDE)
 #undef SHADEBAKE_PATCH_OVERRIDE
   double orientation() const override { return orientation_; }
@@ -140,8 +187,12 @@ class ShapePatch final : public Patch {
 
   // The evaluation for any number type (used by the overrides, and by tests with MPFR floats).
   template <class S>
-  PatchPoint<S> evaluate(const S& u, const S& v) const {
+  PatchPoint<S> evaluate(const S& u, const S& v, Derivatives need = Derivatives::Normal) const {
+    auto lift = [](const Vec3<S>& x) { return Vec3<Dual<S>>(Dual<S>(x.x), Dual<S>(x.y), Dual<S>(x.z)); };
+    if (need == Derivatives::TexcoordsOnly) return {};
+    if (need == Derivatives::None) return {lift(shape_.position(u, v)), lift(shape_.normal(u, v))};
     Dual<S> du = Dual<S>::variable_u(u), dv = Dual<S>::variable_v(v);
+    if (need == Derivatives::Position) return {shape_.position(du, dv), lift(shape_.normal(u, v))};
     return {shape_.position(du, dv), shape_.normal(du, dv)};
   }
 
@@ -158,11 +209,11 @@ std::shared_ptr<const Patch> make_bezier(const std::array<std::array<Vec3<double
                                          double flip = 1.0);
 
 #define SHADEBAKE_X(S)                                                                   \
-  extern template PatchPoint<S> ShapePatch<PlaneShape>::evaluate<S>(const S&, const S&) const;  \
-  extern template PatchPoint<S> ShapePatch<SphereShape>::evaluate<S>(const S&, const S&) const; \
-  extern template PatchPoint<S> ShapePatch<CylinderShape>::evaluate<S>(const S&, const S&) const; \
-  extern template PatchPoint<S> ShapePatch<TorusShape>::evaluate<S>(const S&, const S&) const;  \
-  extern template PatchPoint<S> ShapePatch<BezierShape>::evaluate<S>(const S&, const S&) const;
+  extern template PatchPoint<S> ShapePatch<PlaneShape>::evaluate<S>(const S&, const S&, Derivatives) const;    \
+  extern template PatchPoint<S> ShapePatch<SphereShape>::evaluate<S>(const S&, const S&, Derivatives) const;   \
+  extern template PatchPoint<S> ShapePatch<CylinderShape>::evaluate<S>(const S&, const S&, Derivatives) const; \
+  extern template PatchPoint<S> ShapePatch<TorusShape>::evaluate<S>(const S&, const S&, Derivatives) const;    \
+  extern template PatchPoint<S> ShapePatch<BezierShape>::evaluate<S>(const S&, const S&, Derivatives) const;
 SHADEBAKE_FOR_EACH_NUMBER_TYPE(SHADEBAKE_X)
 #undef SHADEBAKE_X
 
