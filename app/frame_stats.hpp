@@ -1,0 +1,16 @@
+// Frame-time bookkeeping shared by the headless and window loops.
+#pragma once
+
+#include <algorithm>
+#include <vector>
+
+namespace viewer {
+
+inline double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+}  // namespace viewer

@@ -1,0 +1,81 @@
+#include "ui_panel.hpp"
+
+#include "initial_view.hpp"
+
+#include <imgui.h>
+
+#include <algorithm>
+
+namespace viewer {
+namespace {
+
+std::size_t triangle_count(const render::Model& m) {
+  std::size_t n = 0;
+  for (const auto& inst : m.instances)
+    for (const auto& p : m.meshes[std::size_t(inst.mesh)].primitives) n += p.triangle_count();
+  return n;
+}
+
+}  // namespace
+
+void draw_panel(PanelState& s) {
+  ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(360, 0), ImGuiCond_FirstUseEver);
+  ImGui::Begin("shadebake");
+  ImGui::Text("%s (%s), %dx MSAA", s.renderer.device_name().c_str(), s.renderer.device_type().c_str(),
+              s.renderer.samples());
+  ImGui::Text("frame time %.2f ms (%.0f fps), %ld frames", s.frame_ms, s.frame_ms > 0 ? 1000.0 / s.frame_ms : 0.0,
+              s.presented);
+
+  ImGui::Separator();
+  ImGui::TextUnformatted("display");
+  for (render::DisplayMode m : {render::DisplayMode::Texture, render::DisplayMode::Gltf}) {
+    const bool all = std::all_of(s.view.modes.begin(), s.view.modes.end(), [&](auto x) { return x == m; });
+    if (ImGui::RadioButton(render::display_mode_name(m), all)) s.view.modes = modes_for(s.renderer, s.scene.objects.size(), m);
+    ImGui::SameLine();
+  }
+  ImGui::TextDisabled("(M, 1, 2)");
+  ImGui::Checkbox("error heat map (E)", &s.view.error_overlay);
+  if (s.view.error_overlay) {
+    ImGui::SliderFloat("scale", &s.view.error_scale, 0.0f, 1.0f, s.view.error_scale > 0 ? "%.2e" : "object max",
+                       ImGuiSliderFlags_Logarithmic);
+  }
+  if (ImGui::Button("screenshot (F12)")) s.screenshot_requested = true;
+  if (!s.last_screenshot.empty()) {
+    ImGui::SameLine();
+    ImGui::TextDisabled("%s", s.last_screenshot.c_str());
+  }
+  const auto& cam = s.view.camera;
+  ImGui::Text("camera %.1f, %.1f, %.3f", cam.azimuth_deg, cam.elevation_deg, cam.distance);
+  ImGui::TextDisabled("drag: rotate, shift+drag: pan, wheel: zoom, R: reset");
+
+  ImGui::Separator();
+  ImGui::TextUnformatted("objects");
+  for (std::size_t i = 0; i < s.scene.objects.size(); ++i) {
+    const render::SceneObject& o = s.scene.objects[i];
+    ImGui::PushID(int(i));
+    if (ImGui::CollapsingHeader(o.name.c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
+      ImGui::Text("shown as %s, %zu triangles", render::display_mode_name(s.renderer.shown_mode(i, s.view)),
+                  triangle_count(o.model));
+      if (!o.material.empty()) ImGui::Text("material %s, shader %s", o.material.c_str(), o.shader.c_str());
+      if (o.texture) {
+        ImGui::Text("texture %dx%d, max error %.3e", o.texture->value.width, o.texture->value.height,
+                    double(o.texture->max_error));
+        if (!o.texture->stats.empty() && ImGui::BeginTable("stats", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
+          for (const auto& [key, value] : o.texture->stats) {
+            ImGui::TableNextRow();
+            ImGui::TableNextColumn();
+            ImGui::TextUnformatted(key.c_str());
+            ImGui::TableNextColumn();
+            ImGui::TextWrapped("%s", value.c_str());
+          }
+          ImGui::EndTable();
+        }
+      }
+    }
+    ImGui::PopID();
+  }
+  ImGui::End();
+}
+
+}  // namespace viewer

@@ -1,0 +1,46 @@
+# GLSL compiled to SPIR-V at build time by glslang (glslangValidator), so a shader error fails the
+# build. Each variant becomes a C header with a uint32_t array (glslangValidator --vn), and the
+# library `glsl` looks them up by name: glsl::spirv("texture_translucent.frag").
+
+set(GLSL_INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/include)
+file(GLOB GLSL_INCLUDES CONFIGURE_DEPENDS ${GLSL_INCLUDE_DIR}/*.glsl)
+set(GLSL_OUT ${CMAKE_CURRENT_BINARY_DIR}/spirv)
+file(MAKE_DIRECTORY ${GLSL_OUT})
+
+set(GLSL_HEADERS "")
+set(GLSL_TABLE "")
+# shadebake_glsl(<variant name> <source> [defines...])
+function(shadebake_glsl variant source)
+  string(MAKE_C_IDENTIFIER "spirv_${variant}" symbol)
+  set(header ${GLSL_OUT}/${symbol}.h)
+  set(defines "")
+  foreach(d IN LISTS ARGN)
+    list(APPEND defines "-D${d}")
+  endforeach()
+  add_custom_command(
+    OUTPUT ${header}
+    COMMAND Vulkan::glslangValidator -V --target-env vulkan1.3 -I${GLSL_INCLUDE_DIR} ${defines}
+            --vn ${symbol} -o ${header} ${CMAKE_CURRENT_SOURCE_DIR}/${source}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${source} ${GLSL_INCLUDES}
+    COMMENT "glslang: ${source} -> ${variant}"
+    VERBATIM)
+  set(GLSL_HEADERS ${GLSL_HEADERS} ${header} PARENT_SCOPE)
+  set(GLSL_TABLE "${GLSL_TABLE}#include \"${symbol}.h\"\n" PARENT_SCOPE)
+  set(GLSL_ENTRIES "${GLSL_ENTRIES}    {\"${variant}\", {${symbol}, sizeof(${symbol}) / sizeof(std::uint32_t)}},\n" PARENT_SCOPE)
+endfunction()
+
+shadebake_glsl(mesh.vert mesh.vert)
+shadebake_glsl(texture_opaque.frag texture.frag)
+shadebake_glsl(texture_translucent.frag texture.frag TRANSLUCENT)
+shadebake_glsl(gltf_opaque.frag gltf.frag)
+shadebake_glsl(gltf_translucent.frag gltf.frag TRANSLUCENT)
+shadebake_glsl(composite.vert composite.vert)
+shadebake_glsl(composite_opaque.frag composite.frag)
+shadebake_glsl(composite_translucent.frag composite.frag TRANSLUCENT)
+
+configure_file(spirv_table.cpp.in ${GLSL_OUT}/spirv_table.cpp @ONLY)
+
+add_library(glsl STATIC ${GLSL_OUT}/spirv_table.cpp ${GLSL_HEADERS})
+target_include_directories(glsl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(glsl PRIVATE ${GLSL_OUT})
+target_link_libraries(glsl PRIVATE project_options)

@@ -1,0 +1,28 @@
+# render_scene: what the viewer reads from files (glTF, images, bake manifests) and the camera;
+# no Vulkan, so tests' CPU references link it cheaply.
+add_library(render_scene STATIC
+  image.cpp
+  gltf_model.cpp
+  view_scene.cpp)
+target_include_directories(render_scene PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(render_scene
+  PUBLIC glm::glm
+  PRIVATE TinyGLTF::TinyGLTF PkgConfig::OIIO nlohmann_json::nlohmann_json project_options)
+
+# render: the Vulkan renderer. The only place that includes vulkan_raii.hpp, through a
+# precompiled header; keep the number of translation units small.
+add_library(render STATIC
+  vulkan_context.cpp
+  gpu_resources.cpp
+  pipelines.cpp
+  display_modes.cpp
+  texture_mode.cpp
+  gltf_mode.cpp
+  frame_target.cpp
+  renderer.cpp
+  window_target.cpp
+  ui_layer.cpp)
+target_precompile_headers(render PRIVATE pch.hpp)
+target_link_libraries(render
+  PUBLIC render_scene Vulkan::Vulkan
+  PRIVATE glsl PkgConfig::OIIO PkgConfig::IMGUI project_options)

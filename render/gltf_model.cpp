@@ -1,0 +1,558 @@
+#include "render/gltf_model.hpp"
+
+#include "render/load_error.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+// Debian's tinygltf is a shared library with the implementation compiled in: include the header
+// only (no TINYGLTF_IMPLEMENTATION). Images are decoded through OpenImageIO by our own callback.
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <cstring>
+#include <functional>
+#include <limits>
+
+namespace render {
+namespace {
+
+namespace tg = tinygltf;
+
+// Everything the image callback produces, indexed like model.images.
+struct DecodedImages {
+  std::vector<Image> images;
+};
+
+bool decode_image_callback(tg::Image* image, const int index, std::string* err, std::string*,
+                           int, int, const unsigned char* bytes, int size, void* user) {
+  auto* decoded = static_cast<DecodedImages*>(user);
+  if (decoded->images.size() <= std::size_t(index)) decoded->images.resize(std::size_t(index) + 1);
+  const std::string name =
+      "image " + std::to_string(index) + (image->uri.empty() || image->uri.rfind("data:", 0) == 0
+                                               ? std::string()
+                                               : " (" + image->uri + ")");
+  try {
+    Image img = decode_image({bytes, std::size_t(std::max(size, 0))}, name, 4);
+    image->width = img.width;
+    image->height = img.height;
+    image->component = 4;
+    image->bits = 8;
+    decoded->images[std::size_t(index)] = std::move(img);
+  } catch (const LoadError& e) {
+    if (err) *err += e.what();
+    return false;
+  }
+  return true;
+}
+
+class Reader {
+ public:
+  Reader(const tg::Model& gltf, const std::filesystem::path& path) : g_(gltf), file_(path.string()) {}
+
+  [[noreturn]] void fail(const std::string& what) const { throw LoadError(file_ + ": " + what); }
+
+  // One accessor decoded to float components (count x components), normalised integers mapped
+  // to [0, 1] or [-1, 1], sparse values substituted. `allowed` lists the component types the
+  // caller accepts for this use.
+  std::vector<float> floats(int accessor_index, int type, std::initializer_list<int> allowed,
+                            const std::string& what) const {
+    const tg::Accessor& a = accessor(accessor_index, what);
+    if (a.type != type)
+      fail(what + ": accessor " + std::to_string(accessor_index) + " has type " +
+           type_name(a.type) + ", expected " + type_name(type));
+    if (std::find(allowed.begin(), allowed.end(), a.componentType) == allowed.end())
+      fail(what + ": accessor " + std::to_string(accessor_index) + " has component type " +
+           std::to_string(a.componentType) + ", not allowed here");
+    if (a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && !a.normalized)
+      fail(what + ": accessor " + std::to_string(accessor_index) +
+           " holds integers that are not normalised");
+    const int n = tg::GetNumComponentsInType(std::uint32_t(type));
+    std::vector<float> out(a.count * std::size_t(n), 0.0f);
+    auto decode = [&](const unsigned char* src, float* dst) {
+      for (int c = 0; c < n; ++c) dst[c] = component(src, a.componentType, c);
+    };
+    if (a.bufferView >= 0) {
+      const Span s = view_span(a.bufferView, a.byteOffset, a.count, element_size(a), what,
+                               accessor_index);
+      for (std::size_t i = 0; i < a.count; ++i) decode(s.data + i * s.stride, &out[i * n]);
+    }
+    if (a.sparse.isSparse) {
+      const std::vector<std::uint32_t> where = sparse_indices(a, accessor_index, what);
+      const int values_view = a.sparse.values.bufferView;
+      const Span s = view_span(values_view, std::size_t(std::max(a.sparse.values.byteOffset, 0)),
+                               where.size(), element_size(a), what + " (sparse values)",
+                               accessor_index, /*tight=*/true);
+      for (std::size_t k = 0; k < where.size(); ++k)
+        decode(s.data + k * s.stride, &out[std::size_t(where[k]) * n]);
+    }
+    return out;
+  }
+
+  // An index accessor (SCALAR u8/u16/u32), sparse-aware; every value checked against
+  // `vertex_count`.
+  std::vector<std::uint32_t> indices(int accessor_index, std::size_t vertex_count,
+                                     int& component_type) const {
+    const std::string what = "indices";
+    const tg::Accessor& a = accessor(accessor_index, what);
+    if (a.type != TINYGLTF_TYPE_SCALAR)
+      fail("indices: accessor " + std::to_string(accessor_index) + " has type " +
+           type_name(a.type) + ", expected SCALAR");
+    component_type = a.componentType;
+    if (a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+        a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+        a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
+      fail("indices: accessor " + std::to_string(accessor_index) +
+           " must hold unsigned byte, short or int values");
+    std::vector<std::uint32_t> out(a.count, 0);
+    if (a.bufferView >= 0) {
+      const Span s = view_span(a.bufferView, a.byteOffset, a.count, element_size(a), what,
+                               accessor_index);
+      for (std::size_t i = 0; i < a.count; ++i) out[i] = unsigned_value(s.data + i * s.stride, a.componentType);
+    }
+    if (a.sparse.isSparse) {
+      const std::vector<std::uint32_t> where = sparse_indices(a, accessor_index, what);
+      const Span s = view_span(a.sparse.values.bufferView,
+                               std::size_t(std::max(a.sparse.values.byteOffset, 0)), where.size(),
+                               element_size(a), "indices (sparse values)", accessor_index, true);
+      for (std::size_t k = 0; k < where.size(); ++k)
+        out[where[k]] = unsigned_value(s.data + k * s.stride, a.componentType);
+    }
+    for (std::size_t i = 0; i < out.size(); ++i)
+      if (out[i] >= vertex_count)
+        fail("indices: accessor " + std::to_string(accessor_index) + " index " +
+             std::to_string(i) + " is " + std::to_string(out[i]) + ", out of range for " +
+             std::to_string(vertex_count) + " vertices");
+    return out;
+  }
+
+  std::size_t count(int accessor_index, const std::string& what) const {
+    return accessor(accessor_index, what).count;
+  }
+
+ private:
+  struct Span {
+    const unsigned char* data;
+    std::size_t stride;
+  };
+
+  const tg::Accessor& accessor(int index, const std::string& what) const {
+    if (index < 0 || std::size_t(index) >= g_.accessors.size())
+      fail(what + ": accessor " + std::to_string(index) + " does not exist");
+    const tg::Accessor& a = g_.accessors[std::size_t(index)];
+    if (tg::GetComponentSizeInBytes(std::uint32_t(a.componentType)) <= 0)
+      fail(what + ": accessor " + std::to_string(index) + " has an invalid component type " +
+           std::to_string(a.componentType));
+    if (tg::GetNumComponentsInType(std::uint32_t(a.type)) <= 0)
+      fail(what + ": accessor " + std::to_string(index) + " has an invalid type");
+    return a;
+  }
+
+  static std::size_t element_size(const tg::Accessor& a) {
+    return std::size_t(tg::GetComponentSizeInBytes(std::uint32_t(a.componentType))) *
+           std::size_t(tg::GetNumComponentsInType(std::uint32_t(a.type)));
+  }
+
+  // The bytes of `count` elements of `elem` bytes at `offset` in a buffer view, bounds-checked
+  // against the view and the view against its buffer.
+  Span view_span(int view_index, std::size_t offset, std::size_t count, std::size_t elem,
+                 const std::string& what, int accessor_index, bool tight = false) const {
+    const std::string acc = "accessor " + std::to_string(accessor_index);
+    if (view_index < 0 || std::size_t(view_index) >= g_.bufferViews.size())
+      fail(what + ": " + acc + " names buffer view " + std::to_string(view_index) +
+           ", which does not exist");
+    const tg::BufferView& v = g_.bufferViews[std::size_t(view_index)];
+    if (v.buffer < 0 || std::size_t(v.buffer) >= g_.buffers.size())
+      fail(what + ": buffer view " + std::to_string(view_index) + " names a missing buffer");
+    const tg::Buffer& b = g_.buffers[std::size_t(v.buffer)];
+    if (v.byteOffset > b.data.size() || v.byteLength > b.data.size() - v.byteOffset)
+      fail(what + ": buffer view " + std::to_string(view_index) + " (bytes " +
+           std::to_string(v.byteOffset) + ".." + std::to_string(v.byteOffset + v.byteLength) +
+           ") runs past the end of buffer " + std::to_string(v.buffer) + " (" +
+           std::to_string(b.data.size()) + " bytes): truncated buffer?");
+    const std::size_t stride = (tight || v.byteStride == 0) ? elem : v.byteStride;
+    if (stride < elem)
+      fail(what + ": buffer view " + std::to_string(view_index) + " has byteStride " +
+           std::to_string(stride) + ", smaller than one element (" + std::to_string(elem) + ")");
+    if (count > 0) {
+      const std::size_t last = offset + (count - 1) * stride + elem;  // one past the last byte
+      if ((count - 1) > (std::numeric_limits<std::size_t>::max() - offset - elem) / stride ||
+          last > v.byteLength)
+        fail(what + ": " + acc + " (" + std::to_string(count) + " elements) runs past the end of buffer view " +
+             std::to_string(view_index) + " (" + std::to_string(v.byteLength) + " bytes)");
+    }
+    return {b.data.data() + v.byteOffset + offset, stride};
+  }
+
+  std::vector<std::uint32_t> sparse_indices(const tg::Accessor& a, int accessor_index,
+                                            const std::string& what) const {
+    const int ct = a.sparse.indices.componentType;
+    if (ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+        ct != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
+      fail(what + ": accessor " + std::to_string(accessor_index) +
+           " has sparse indices that are not unsigned integers");
+    if (a.sparse.count < 0 || std::size_t(a.sparse.count) > a.count)
+      fail(what + ": accessor " + std::to_string(accessor_index) + " has a sparse count of " +
+           std::to_string(a.sparse.count) + " for " + std::to_string(a.count) + " elements");
+    const Span s = view_span(a.sparse.indices.bufferView,
+                             std::size_t(std::max(a.sparse.indices.byteOffset, 0)),
+                             std::size_t(a.sparse.count),
+                             std::size_t(tg::GetComponentSizeInBytes(std::uint32_t(ct))),
+                             what + " (sparse indices)", accessor_index, true);
+    std::vector<std::uint32_t> out(std::size_t(a.sparse.count));
+    for (std::size_t k = 0; k < out.size(); ++k) {
+      out[k] = unsigned_value(s.data + k * s.stride, ct);
+      if (out[k] >= a.count)
+        fail(what + ": accessor " + std::to_string(accessor_index) + " sparse index " +
+             std::to_string(out[k]) + " is out of range for " + std::to_string(a.count) + " elements");
+    }
+    return out;
+  }
+
+  static std::uint32_t unsigned_value(const unsigned char* p, int ct) {
+    switch (ct) {
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return *p;
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+        std::uint16_t v;
+        std::memcpy(&v, p, 2);
+        return v;
+      }
+      default: {
+        std::uint32_t v;
+        std::memcpy(&v, p, 4);
+        return v;
+      }
+    }
+  }
+
+  static float component(const unsigned char* p, int ct, int c) {
+    switch (ct) {
+      case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+        float v;
+        std::memcpy(&v, p + 4 * c, 4);
+        return v;
+      }
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return float(p[c]) / 255.0f;
+      case TINYGLTF_COMPONENT_TYPE_BYTE: return std::max(float(std::int8_t(p[c])) / 127.0f, -1.0f);
+      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+        std::uint16_t v;
+        std::memcpy(&v, p + 2 * c, 2);
+        return float(v) / 65535.0f;
+      }
+      case TINYGLTF_COMPONENT_TYPE_SHORT: {
+        std::int16_t v;
+        std::memcpy(&v, p + 2 * c, 2);
+        return std::max(float(v) / 32767.0f, -1.0f);
+      }
+      default: return 0.0f;  // rejected before decoding
+    }
+  }
+
+  static std::string type_name(int type) {
+    switch (type) {
+      case TINYGLTF_TYPE_SCALAR: return "SCALAR";
+      case TINYGLTF_TYPE_VEC2: return "VEC2";
+      case TINYGLTF_TYPE_VEC3: return "VEC3";
+      case TINYGLTF_TYPE_VEC4: return "VEC4";
+      case TINYGLTF_TYPE_MAT2: return "MAT2";
+      case TINYGLTF_TYPE_MAT3: return "MAT3";
+      case TINYGLTF_TYPE_MAT4: return "MAT4";
+      default: return "unknown";
+    }
+  }
+
+  const tg::Model& g_;
+  std::string file_;
+};
+
+Sampler convert_sampler(const tg::Sampler& s) {
+  Sampler out;
+  auto filter = [](int f, Filter fallback) {
+    switch (f) {
+      case TINYGLTF_TEXTURE_FILTER_NEAREST:
+      case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST:
+      case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_LINEAR: return Filter::Nearest;
+      case -1: return fallback;
+      default: return Filter::Linear;
+    }
+  };
+  auto wrap = [](int w) {
+    switch (w) {
+      case TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE: return Wrap::ClampToEdge;
+      case TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT: return Wrap::MirroredRepeat;
+      default: return Wrap::Repeat;
+    }
+  };
+  out.mag = filter(s.magFilter, Filter::Linear);
+  out.min = filter(s.minFilter, Filter::Linear);
+  switch (s.minFilter) {
+    case TINYGLTF_TEXTURE_FILTER_NEAREST:
+    case TINYGLTF_TEXTURE_FILTER_LINEAR: out.mip = MipFilter::None; break;
+    case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST:
+    case TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_NEAREST: out.mip = MipFilter::Nearest; break;
+    default: out.mip = MipFilter::Linear; break;  // includes "not given"
+  }
+  out.wrap_s = wrap(s.wrapS);
+  out.wrap_t = wrap(s.wrapT);
+  return out;
+}
+
+glm::dmat4 local_transform(const tg::Node& n) {
+  if (n.matrix.size() == 16) return glm::make_mat4(n.matrix.data());  // column-major, as glTF
+  glm::dmat4 m(1.0);
+  if (n.translation.size() == 3)
+    m = glm::translate(m, glm::dvec3(n.translation[0], n.translation[1], n.translation[2]));
+  if (n.rotation.size() == 4)  // glTF stores (x, y, z, w); glm's constructor takes (w, x, y, z)
+    m = m * glm::mat4_cast(glm::dquat(n.rotation[3], n.rotation[0], n.rotation[1], n.rotation[2]));
+  if (n.scale.size() == 3) m = glm::scale(m, glm::dvec3(n.scale[0], n.scale[1], n.scale[2]));
+  return m;
+}
+
+// Triangle lists from TRIANGLES, TRIANGLE_STRIP and TRIANGLE_FAN (as vertex ids into the
+// primitive's vertex order: indices if present, else 0..n-1).
+std::vector<std::uint32_t> triangle_list(int mode, const std::vector<std::uint32_t>& ids) {
+  if (mode == TINYGLTF_MODE_TRIANGLES) return ids;
+  std::vector<std::uint32_t> out;
+  for (std::size_t i = 2; i < ids.size(); ++i) {
+    if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
+      if (i % 2 == 0)
+        out.insert(out.end(), {ids[i - 2], ids[i - 1], ids[i]});
+      else
+        out.insert(out.end(), {ids[i - 1], ids[i - 2], ids[i]});  // keep the winding
+    } else {  // fan
+      out.insert(out.end(), {ids[0], ids[i - 1], ids[i]});
+    }
+  }
+  return out;
+}
+
+// Flat normals for a triangle list: every triangle gets its own three vertices.
+void compute_flat_normals(Primitive& p) {
+  std::vector<Vertex> flat;
+  const bool indexed = p.index_width != IndexWidth::None;
+  const std::size_t n = indexed ? p.indices.size() : p.vertices.size();
+  flat.reserve(n);
+  for (std::size_t t = 0; t + 2 < n; t += 3) {
+    Vertex v[3];
+    for (int k = 0; k < 3; ++k) v[k] = p.vertices[indexed ? p.indices[t + k] : t + k];
+    glm::vec3 normal = glm::cross(v[1].position - v[0].position, v[2].position - v[0].position);
+    const float len = glm::length(normal);
+    normal = len > 0.0f ? normal / len : glm::vec3(0, 0, 1);  // degenerate: any unit vector
+    for (auto& x : v) {
+      x.normal = normal;
+      flat.push_back(x);
+    }
+  }
+  p.vertices = std::move(flat);
+  p.indices.clear();
+  p.index_width = IndexWidth::None;
+  p.normals_computed = true;
+}
+
+}  // namespace
+
+const Material& Model::material(int index) const {
+  static const Material kDefault{};
+  return index >= 0 && std::size_t(index) < materials.size() ? materials[std::size_t(index)] : kDefault;
+}
+
+Model load_gltf(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw LoadError(file + ": file not found");
+
+  tg::Model g;
+  tg::TinyGLTF loader;
+  DecodedImages decoded;
+  loader.SetImageLoader(&decode_image_callback, &decoded);
+  std::string err, warn;
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  bool ok;
+  try {
+    ok = ext == ".glb" ? loader.LoadBinaryFromFile(&g, &err, &warn, file)
+                       : loader.LoadASCIIFromFile(&g, &err, &warn, file);
+  } catch (const std::exception& e) {  // nlohmann::json throws on some malformed input
+    throw LoadError(file + ": malformed glTF: " + e.what());
+  }
+  if (!ok) throw LoadError(file + ": malformed glTF: " + (err.empty() ? warn : err));
+
+  Model model;
+  model.source = path;
+  Reader read(g, path);
+  decoded.images.resize(g.images.size());
+
+  // Images and textures. An image that could not be read (tinygltf only warns about a missing
+  // external file) is an error as soon as a material uses it.
+  for (std::size_t i = 0; i < g.images.size(); ++i) model.images.push_back(std::move(decoded.images[i]));
+  for (std::size_t i = 0; i < g.textures.size(); ++i) {
+    const tg::Texture& t = g.textures[i];
+    Texture tex;
+    tex.image = t.source;
+    if (t.sampler >= 0) {
+      if (std::size_t(t.sampler) >= g.samplers.size())
+        read.fail("texture " + std::to_string(i) + " names sampler " + std::to_string(t.sampler) +
+                  ", which does not exist");
+      tex.sampler = convert_sampler(g.samplers[std::size_t(t.sampler)]);
+    }
+    model.textures.push_back(tex);
+  }
+
+  for (std::size_t i = 0; i < g.materials.size(); ++i) {
+    const tg::Material& m = g.materials[i];
+    Material mat;
+    mat.name = m.name;
+    const auto& f = m.pbrMetallicRoughness.baseColorFactor;
+    if (f.size() == 4) mat.base_color_factor = glm::vec4(float(f[0]), float(f[1]), float(f[2]), float(f[3]));
+    const int tex = m.pbrMetallicRoughness.baseColorTexture.index;
+    if (tex >= 0) {
+      if (std::size_t(tex) >= model.textures.size())
+        read.fail("material " + std::to_string(i) + " names texture " + std::to_string(tex) +
+                  ", which does not exist");
+      const int image = model.textures[std::size_t(tex)].image;
+      if (image < 0 || std::size_t(image) >= model.images.size())
+        read.fail("texture " + std::to_string(tex) + " has no image source");
+      if (model.images[std::size_t(image)].empty()) {
+        const std::string uri = g.images[std::size_t(image)].uri;
+        read.fail("missing texture: image " + std::to_string(image) +
+                  (uri.empty() ? std::string() : " (" + uri + ")") + " could not be read");
+      }
+      mat.base_color_texture = tex;
+      mat.base_color_texcoord = m.pbrMetallicRoughness.baseColorTexture.texCoord;
+    }
+    if (m.alphaMode == "MASK")
+      mat.alpha_mode = AlphaMode::Mask;
+    else if (m.alphaMode == "BLEND")
+      mat.alpha_mode = AlphaMode::Blend;
+    else if (m.alphaMode == "OPAQUE" || m.alphaMode.empty())
+      mat.alpha_mode = AlphaMode::Opaque;
+    else
+      read.fail("material " + std::to_string(i) + " has unknown alphaMode '" + m.alphaMode + "'");
+    mat.alpha_cutoff = float(m.alphaCutoff);
+    mat.double_sided = m.doubleSided;
+    model.materials.push_back(mat);
+  }
+
+  // Meshes.
+  for (std::size_t mi = 0; mi < g.meshes.size(); ++mi) {
+    const tg::Mesh& gm = g.meshes[mi];
+    Mesh mesh;
+    mesh.name = gm.name;
+    for (std::size_t pi = 0; pi < gm.primitives.size(); ++pi) {
+      const tg::Primitive& gp = gm.primitives[pi];
+      const std::string where = "mesh " + std::to_string(mi) + " primitive " + std::to_string(pi);
+      if (gp.mode != TINYGLTF_MODE_TRIANGLES && gp.mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
+          gp.mode != TINYGLTF_MODE_TRIANGLE_FAN && gp.mode != -1) {
+        model.warnings.push_back(where + ": not triangles (mode " + std::to_string(gp.mode) + "), skipped");
+        continue;
+      }
+      const int mode = gp.mode == -1 ? TINYGLTF_MODE_TRIANGLES : gp.mode;
+      if (gp.material >= 0 && std::size_t(gp.material) >= model.materials.size())
+        read.fail(where + ": material " + std::to_string(gp.material) + " does not exist");
+      auto pos_it = gp.attributes.find("POSITION");
+      if (pos_it == gp.attributes.end()) read.fail(where + ": no POSITION attribute");
+      const std::vector<float> pos =
+          read.floats(pos_it->second, TINYGLTF_TYPE_VEC3, {TINYGLTF_COMPONENT_TYPE_FLOAT}, where + " POSITION");
+      const std::size_t n = pos.size() / 3;
+      for (float v : pos)
+        if (!std::isfinite(v)) read.fail(where + " POSITION: not a finite number");
+
+      Primitive prim;
+      prim.material = gp.material;
+      prim.vertices.resize(n);
+      for (std::size_t v = 0; v < n; ++v) {
+        prim.vertices[v].position = glm::vec3(pos[3 * v], pos[3 * v + 1], pos[3 * v + 2]);
+        prim.vertices[v].normal = glm::vec3(0, 0, 1);
+        prim.vertices[v].uv = glm::vec2(0);
+      }
+      auto read_optional = [&](const std::string& name, int type, std::initializer_list<int> allowed)
+          -> std::vector<float> {
+        auto it = gp.attributes.find(name);
+        if (it == gp.attributes.end()) return {};
+        if (read.count(it->second, where + " " + name) != n)
+          read.fail(where + ": " + name + " has " + std::to_string(read.count(it->second, name)) +
+                    " elements but POSITION has " + std::to_string(n));
+        return read.floats(it->second, type, allowed, where + " " + name);
+      };
+      const std::vector<float> normals = read_optional("NORMAL", TINYGLTF_TYPE_VEC3, {TINYGLTF_COMPONENT_TYPE_FLOAT});
+      const int texcoord = model.material(gp.material).base_color_texcoord;
+      const std::vector<float> uvs = read_optional(
+          "TEXCOORD_" + std::to_string(texcoord), TINYGLTF_TYPE_VEC2,
+          {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+           TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT});
+      for (std::size_t v = 0; v < n && !normals.empty(); ++v)
+        prim.vertices[v].normal = glm::vec3(normals[3 * v], normals[3 * v + 1], normals[3 * v + 2]);
+      for (std::size_t v = 0; v < n && !uvs.empty(); ++v)
+        prim.vertices[v].uv = glm::vec2(uvs[2 * v], uvs[2 * v + 1]);
+
+      std::vector<std::uint32_t> ids;
+      int index_type = -1;
+      if (gp.indices >= 0) {
+        ids = read.indices(gp.indices, n, index_type);
+      } else {
+        ids.resize(n);
+        for (std::size_t v = 0; v < n; ++v) ids[v] = std::uint32_t(v);
+      }
+      ids = triangle_list(mode, ids);
+      if (ids.size() % 3 != 0)
+        read.fail(where + ": " + std::to_string(ids.size()) + " vertices do not make whole triangles");
+      if (gp.indices >= 0 || mode != TINYGLTF_MODE_TRIANGLES) {
+        prim.indices = std::move(ids);
+        prim.index_width = (index_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT || n > 65535)
+                               ? IndexWidth::U32 : IndexWidth::U16;
+      }
+      if (normals.empty()) compute_flat_normals(prim);
+      if (prim.triangle_count() == 0) {
+        model.warnings.push_back(where + ": no triangles, skipped");
+        continue;
+      }
+      mesh.primitives.push_back(std::move(prim));
+    }
+    model.meshes.push_back(std::move(mesh));
+  }
+
+  // Node hierarchy: the default scene (or scene 0, or every root node when there are no scenes).
+  std::vector<int> roots;
+  if (!g.scenes.empty()) {
+    const int s = g.defaultScene >= 0 ? g.defaultScene : 0;
+    if (std::size_t(s) >= g.scenes.size()) read.fail("default scene " + std::to_string(s) + " does not exist");
+    roots = g.scenes[std::size_t(s)].nodes;
+  } else {
+    std::vector<bool> is_child(g.nodes.size(), false);
+    for (const auto& n : g.nodes)
+      for (int c : n.children)
+        if (c >= 0 && std::size_t(c) < g.nodes.size()) is_child[std::size_t(c)] = true;
+    for (std::size_t i = 0; i < g.nodes.size(); ++i)
+      if (!is_child[i]) roots.push_back(int(i));
+  }
+  std::vector<bool> on_path(g.nodes.size(), false);
+  std::function<void(int, const glm::dmat4&)> visit = [&](int index, const glm::dmat4& parent) {
+    if (index < 0 || std::size_t(index) >= g.nodes.size())
+      read.fail("node " + std::to_string(index) + " does not exist");
+    if (on_path[std::size_t(index)]) read.fail("node " + std::to_string(index) + " is its own ancestor");
+    on_path[std::size_t(index)] = true;
+    const tg::Node& node = g.nodes[std::size_t(index)];
+    const glm::dmat4 world = parent * local_transform(node);
+    if (node.mesh >= 0) {
+      if (std::size_t(node.mesh) >= model.meshes.size())
+        read.fail("node " + std::to_string(index) + " names mesh " + std::to_string(node.mesh) +
+                  ", which does not exist");
+      model.instances.push_back({node.mesh, world});
+    }
+    for (int c : node.children) visit(c, world);
+    on_path[std::size_t(index)] = false;
+  };
+  for (int r : roots) visit(r, glm::dmat4(1.0));
+
+  std::size_t triangles = 0;
+  for (const MeshInstance& inst : model.instances)
+    for (const Primitive& p : model.meshes[std::size_t(inst.mesh)].primitives) {
+      triangles += p.triangle_count();
+      for (const Vertex& v : p.vertices) model.bounds.add(glm::dvec3(inst.world * glm::dvec4(glm::dvec3(v.position), 1.0)));
+    }
+  if (triangles == 0) read.fail("nothing to draw (no triangles in the scene's nodes)");
+  return model;
+}
+
+}  // namespace render

@@ -1,0 +1,81 @@
+// Descriptor and pipeline layouts, the mesh pipelines that display modes are made of, and the
+// output (composite) pass. Internal to render/.
+#pragma once
+
+#include "render/vulkan_context.hpp"
+
+#include <vulkan/vulkan_raii.hpp>
+
+#include <glm/glm.hpp>
+
+#include <string_view>
+
+namespace render {
+
+// Mirrors glsl/include/mesh_push.glsl.
+struct MeshPush {
+  glm::mat4 clip_from_object;
+  glm::vec4 base_color;
+  glm::vec4 alpha;    // x: opaque threshold, y: hole threshold, z: 1 = use alpha
+  glm::vec4 overlay;  // x: error heat map on, y: 1 / error scale
+  glm::uvec4 target;  // x: framebuffer width, y: fragment slots per pixel
+};
+static_assert(sizeof(MeshPush) == 128, "push constants must fit the guaranteed 128 bytes");
+
+// Mirrors the push constants of glsl/composite.frag.
+struct CompositePush {
+  glm::uvec4 target;  // x: width, y: slots per pixel, z: unused, w: output flags (renderer_impl.hpp)
+};
+
+inline constexpr int kMaxOitLayers = 16;  // glsl/composite.frag kMaxLayers
+
+// The colour format of the frame's opaque image (linear, premultiplied, filterable everywhere).
+inline constexpr vk::Format kSceneColorFormat = vk::Format::eR16G16B16A16Sfloat;
+
+struct PipelineLayouts {
+  vk::raii::DescriptorSetLayout frame{nullptr};      // mesh set 0: k-buffer storage buffers
+  vk::raii::DescriptorSetLayout material{nullptr};   // mesh set 1: two combined image samplers
+  vk::raii::PipelineLayout mesh{nullptr};
+  vk::raii::DescriptorSetLayout composite_set{nullptr};  // opaque image + k-buffer
+  vk::raii::PipelineLayout composite{nullptr};
+};
+
+PipelineLayouts create_pipeline_layouts(const VulkanContext& ctx);
+
+struct MeshPipelineDesc {
+  std::string_view vertex = "mesh.vert";
+  std::string_view fragment_opaque;       // e.g. "texture_opaque.frag"
+  std::string_view fragment_translucent;  // e.g. "texture_translucent.frag"
+  vk::Format depth_format;
+  vk::SampleCountFlagBits samples;
+};
+
+// The two pipelines of a display mode: the opaque pass (multisampled colour + depth, depth write)
+// and the translucent pass (single-sampled, depth test against the resolved opaque depth, no
+// colour attachment: fragments go to the k-buffer). Cull mode is dynamic (per material).
+struct MeshPipelines {
+  vk::raii::Pipeline opaque{nullptr};
+  vk::raii::Pipeline translucent{nullptr};
+};
+
+MeshPipelines create_mesh_pipelines(const VulkanContext& ctx, const PipelineLayouts& layouts,
+                                    const MeshPipelineDesc& desc);
+
+// The output pass: a classic render pass (Dear ImGui 1.86's Vulkan backend needs one) with one
+// colour attachment in `format`, left in `final_layout` (TRANSFER_SRC for offscreen images,
+// PRESENT_SRC for swapchain images).
+vk::raii::RenderPass create_output_render_pass(const VulkanContext& ctx, vk::Format format,
+                                               vk::ImageLayout final_layout);
+
+// The composite pass in two variants: without translucent fragments, and with the k-buffer
+// blended over the opaque image.
+struct CompositePipelines {
+  vk::raii::Pipeline opaque{nullptr};
+  vk::raii::Pipeline translucent{nullptr};
+  vk::Pipeline get(bool with_translucent) const { return with_translucent ? *translucent : *opaque; }
+};
+
+CompositePipelines create_composite_pipelines(const VulkanContext& ctx, const PipelineLayouts& layouts,
+                                              const vk::raii::RenderPass& render_pass);
+
+}  // namespace render

@@ -1,0 +1,361 @@
+#include "render/renderer.hpp"
+
+#include "render/renderer_impl.hpp"
+#include "render/ui_layer.hpp"
+#include "render/window_target.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <stdexcept>
+
+namespace render {
+namespace {
+
+vk::raii::CommandBuffer allocate_command_buffer(const VulkanContext& ctx) {
+  vk::raii::CommandBuffers buffers(
+      ctx.device, vk::CommandBufferAllocateInfo(*ctx.command_pool, vk::CommandBufferLevel::ePrimary, 1));
+  return std::move(buffers.front());
+}
+
+ContextOptions context_options(const RendererOptions& o) {
+  ContextOptions c;
+  c.validation = o.validation;
+  c.instance_extensions = o.instance_extensions;
+  c.create_surface = o.create_surface;
+  c.device_filter = o.device_filter;
+  return c;
+}
+
+}  // namespace
+
+Renderer::Impl::Impl(const RendererOptions& o)
+    : options(o), ctx(context_options(o)), layouts(create_pipeline_layouts(ctx)) {
+  if (o.oit_layers < 1 || o.oit_layers > kMaxOitLayers)
+    throw std::invalid_argument("translucent layers must be between 1 and " + std::to_string(kMaxOitLayers));
+  depth_format = ctx.depth_format();
+  samples = ctx.supported_samples(std::max(o.samples, 1));
+  Image one_white{1, 1, 4, {1.0f, 1.0f, 1.0f, 1.0f}};
+  white = upload_texture(ctx, {one_white}, vk::Format::eR8G8B8A8Srgb);
+  Image one_zero{1, 1, 1, {0.0f}};
+  zero = upload_texture(ctx, {one_zero}, vk::Format::eR32Sfloat);
+  default_sampler = create_sampler(ctx, Sampler{});
+  mode_resources = std::make_unique<ModeResources>(
+      ModeResources{ctx, layouts, depth_format, samples, white, zero, *default_sampler});
+  modes = create_display_modes(*mode_resources);
+
+  offscreen_pass = create_output_render_pass(ctx, vk::Format::eR8G8B8A8Unorm, vk::ImageLayout::eTransferSrcOptimal);
+  offscreen_composite = create_composite_pipelines(ctx, layouts, offscreen_pass);
+  offscreen_cmd = allocate_command_buffer(ctx);
+  offscreen_fence = vk::raii::Fence(ctx.device, vk::FenceCreateInfo());
+  if (ctx.properties.limits.timestampComputeAndGraphics)
+    timestamps = vk::raii::QueryPool(ctx.device, vk::QueryPoolCreateInfo({}, vk::QueryType::eTimestamp, 5));
+}
+
+Renderer::Impl::~Impl() {
+  if (*ctx.device) ctx.device.waitIdle();
+}
+
+DisplayModeRenderer* Renderer::Impl::mode_renderer(DisplayMode mode) const {
+  for (const auto& m : modes)
+    if (m->mode() == mode) return m.get();
+  return nullptr;
+}
+
+DisplayMode Renderer::Impl::shown_mode(std::size_t i, const FrameView& view) const {
+  const GpuObject& o = objects[i];
+  if (i < view.modes.size() && o.bindings.count(view.modes[i])) return view.modes[i];
+  return o.default_mode;
+}
+
+bool Renderer::Impl::any_translucent(const FrameView& view) const {
+  for (std::size_t i = 0; i < objects.size(); ++i)
+    if (objects[i].translucent.at(shown_mode(i, view))) return true;
+  return false;
+}
+
+void Renderer::Impl::record_scene(const vk::raii::CommandBuffer& cmd, FrameTarget& t, const FrameView& view,
+                                  bool translucent, const vk::raii::QueryPool* timestamps) const {
+  using S = vk::PipelineStageFlagBits2;
+  using A = vk::AccessFlagBits2;
+  using L = vk::ImageLayout;
+  const vk::Extent2D ext = t.extent;
+  const auto depth_aspect = vk::ImageAspectFlagBits::eDepth;
+  const auto color_aspect = vk::ImageAspectFlagBits::eColor;
+  const vk::PipelineStageFlags2 depth_stages = S::eEarlyFragmentTests | S::eLateFragmentTests;
+  const vk::AccessFlags2 depth_access = A::eDepthStencilAttachmentRead | A::eDepthStencilAttachmentWrite;
+  // A depth resolve writes in the colour-output stage; cover both ways the depth image is written.
+  const vk::PipelineStageFlags2 depth_write_stages = depth_stages | S::eColorAttachmentOutput;
+  const vk::AccessFlags2 depth_write_access = depth_access | A::eColorAttachmentWrite;
+
+  // 1. Empty the k-buffer (after the previous frame's composite has read it).
+  if (translucent) {
+    memory_barrier(cmd, S::eFragmentShader, A::eShaderStorageRead | A::eShaderStorageWrite, S::eClear,
+                   A::eTransferWrite);
+    cmd.fillBuffer(*t.oit_counts.buffer, 0, VK_WHOLE_SIZE, 0);
+    cmd.fillBuffer(*t.oit_overflow.buffer, 0, VK_WHOLE_SIZE, 0);
+    memory_barrier(cmd, S::eClear, A::eTransferWrite, S::eFragmentShader,
+                   A::eShaderStorageRead | A::eShaderStorageWrite);
+  }
+
+  // 2. Attachments start undefined each frame (their old contents are not needed).
+  image_barrier(cmd, *t.color.image, color_aspect, L::eUndefined, L::eColorAttachmentOptimal, S::eFragmentShader,
+                A::eNone, S::eColorAttachmentOutput, A::eColorAttachmentWrite);
+  image_barrier(cmd, *t.depth.image, depth_aspect, L::eUndefined, L::eDepthAttachmentOptimal, depth_write_stages,
+                A::eNone, depth_write_stages, depth_write_access);
+  if (t.multisampled()) {
+    image_barrier(cmd, *t.color_ms.image, color_aspect, L::eUndefined, L::eColorAttachmentOptimal,
+                  S::eColorAttachmentOutput, A::eNone, S::eColorAttachmentOutput, A::eColorAttachmentWrite);
+    image_barrier(cmd, *t.depth_ms.image, depth_aspect, L::eUndefined, L::eDepthAttachmentOptimal, depth_stages,
+                  A::eNone, depth_stages, depth_access);
+  }
+
+  // Camera: clip planes around the scene's bounding sphere.
+  double near_plane = 0.01, far_plane = 100.0;
+  if (!bounds.empty()) view.camera.clip_planes(bounds.centre(), bounds.radius(), near_plane, far_plane);
+  DrawContext frame;
+  frame.clip_from_world = view.camera.projection(double(ext.width) / double(ext.height), near_plane, far_plane) *
+                          view.camera.view();
+  frame.width = ext.width;
+  frame.oit_layers = t.oit_layers;
+  frame.error_overlay = view.error_overlay;
+  frame.error_scale = view.error_scale;
+  frame.frame_set = *t.frame_set;
+  frame.layout = *layouts.mesh;
+
+  const vk::Viewport viewport(0.0f, 0.0f, float(ext.width), float(ext.height), 0.0f, 1.0f);
+  const vk::Rect2D area({0, 0}, ext);
+  auto draw_all = [&](Pass pass) {
+    cmd.setViewport(0, viewport);
+    cmd.setScissor(0, area);
+    cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *layouts.mesh, 0, *t.frame_set, {});
+    for (std::size_t i = 0; i < objects.size(); ++i) {
+      const GpuObject& o = objects[i];
+      const DisplayMode mode = shown_mode(i, view);
+      const ObjectDraw draw{o.model, *o.bindings.at(mode), o.translucent.at(mode), o.max_error};
+      mode_renderer(mode)->draw(cmd, pass, draw, frame);
+    }
+  };
+
+  // 3. Opaque pass: multisampled, resolved into the single-sampled colour (average) and depth
+  // (sample 0) that the later passes read.
+  const glm::vec4 bg = view.background;
+  const vk::ClearValue clear_color(vk::ClearColorValue(std::array<float, 4>{bg.r * bg.a, bg.g * bg.a, bg.b * bg.a, bg.a}));
+  const vk::ClearValue clear_depth(vk::ClearDepthStencilValue(1.0f, 0));
+  const bool ms = t.multisampled();
+  vk::RenderingAttachmentInfo color_att(ms ? *t.color_ms.view : *t.color.view, L::eColorAttachmentOptimal,
+                                        ms ? vk::ResolveModeFlagBits::eAverage : vk::ResolveModeFlagBits::eNone,
+                                        ms ? *t.color.view : vk::ImageView(), L::eColorAttachmentOptimal,
+                                        vk::AttachmentLoadOp::eClear,
+                                        ms ? vk::AttachmentStoreOp::eDontCare : vk::AttachmentStoreOp::eStore,
+                                        clear_color);
+  vk::RenderingAttachmentInfo depth_att(ms ? *t.depth_ms.view : *t.depth.view, L::eDepthAttachmentOptimal,
+                                        ms ? vk::ResolveModeFlagBits::eSampleZero : vk::ResolveModeFlagBits::eNone,
+                                        ms ? *t.depth.view : vk::ImageView(), L::eDepthAttachmentOptimal,
+                                        vk::AttachmentLoadOp::eClear,
+                                        ms ? vk::AttachmentStoreOp::eDontCare : vk::AttachmentStoreOp::eStore,
+                                        clear_depth);
+  cmd.beginRendering(vk::RenderingInfo({}, area, 1, 0, color_att, &depth_att));
+  draw_all(Pass::Opaque);
+  cmd.endRendering();
+  if (timestamps) cmd.writeTimestamp2(S::eAllCommands, **timestamps, 1);
+
+  // 4. Translucent pass: single-sampled, tested against the opaque depth, into the k-buffer.
+  if (translucent) {
+    image_barrier(cmd, *t.depth.image, depth_aspect, L::eDepthAttachmentOptimal, L::eDepthAttachmentOptimal,
+                  depth_write_stages, depth_write_access, depth_stages, A::eDepthStencilAttachmentRead);
+    vk::RenderingAttachmentInfo depth_read(*t.depth.view, L::eDepthAttachmentOptimal, vk::ResolveModeFlagBits::eNone,
+                                           {}, L::eUndefined, vk::AttachmentLoadOp::eLoad,
+                                           vk::AttachmentStoreOp::eStore);
+    cmd.beginRendering(vk::RenderingInfo({}, area, 1, 0, {}, &depth_read));
+    draw_all(Pass::Translucent);
+    cmd.endRendering();
+    memory_barrier(cmd, S::eFragmentShader, A::eShaderStorageWrite, S::eFragmentShader, A::eShaderStorageRead);
+  }
+
+  if (timestamps) cmd.writeTimestamp2(S::eAllCommands, **timestamps, 2);
+
+  // 5. The composite shader reads the opaque colour.
+  image_barrier(cmd, *t.color.image, color_aspect, L::eColorAttachmentOptimal, L::eShaderReadOnlyOptimal,
+                S::eColorAttachmentOutput, A::eColorAttachmentWrite, S::eFragmentShader, A::eShaderSampledRead);
+}
+
+void Renderer::Impl::record_output(const vk::raii::CommandBuffer& cmd, const FrameTarget& t, vk::RenderPass pass,
+                                   vk::Framebuffer framebuffer, const CompositePipelines& composite,
+                                   std::uint32_t output_flags,
+                                   bool translucent, bool with_ui) const {
+  const vk::Rect2D area({0, 0}, t.extent);
+  cmd.beginRenderPass(vk::RenderPassBeginInfo(pass, framebuffer, area, {}), vk::SubpassContents::eInline);
+  cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, composite.get(translucent));
+  cmd.setViewport(0, vk::Viewport(0.0f, 0.0f, float(t.extent.width), float(t.extent.height), 0.0f, 1.0f));
+  cmd.setScissor(0, area);
+  cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *layouts.composite, 0, *t.composite_set, {});
+  const CompositePush push{glm::uvec4(t.extent.width, t.oit_layers, 0u, output_flags)};
+  cmd.pushConstants<CompositePush>(*layouts.composite, vk::ShaderStageFlagBits::eFragment, 0, push);
+  cmd.draw(3, 1, 0, 0);
+  if (with_ui && ui) ui->record(cmd);
+  cmd.endRenderPass();
+}
+
+void Renderer::Impl::collect_overflow(FrameTarget& t) {
+  std::uint32_t dropped = 0;
+  std::memcpy(&dropped, t.oit_overflow.mapped, sizeof dropped);
+  overflow_total += dropped;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+Renderer::Renderer(const RendererOptions& options) : impl_(std::make_unique<Impl>(options)) {}
+Renderer::~Renderer() = default;
+
+std::string Renderer::device_name() const { return impl_->ctx.properties.deviceName.data(); }
+
+std::string Renderer::device_type() const {
+  switch (impl_->ctx.properties.deviceType) {
+    case vk::PhysicalDeviceType::eDiscreteGpu: return "discrete GPU";
+    case vk::PhysicalDeviceType::eIntegratedGpu: return "integrated GPU";
+    case vk::PhysicalDeviceType::eVirtualGpu: return "virtual GPU";
+    case vk::PhysicalDeviceType::eCpu: return "CPU";
+    default: return "other";
+  }
+}
+
+int Renderer::samples() const { return int(impl_->samples); }
+bool Renderer::validation_enabled() const { return impl_->ctx.validation; }
+std::size_t Renderer::validation_messages() const { return impl_->ctx.message_count(); }
+std::uint64_t Renderer::oit_overflow() const { return impl_->overflow_total; }
+
+void Renderer::load(const ViewScene& scene) {
+  Impl& r = *impl_;
+  r.ctx.device.waitIdle();
+  r.objects.clear();
+  r.bounds = scene.bounds;
+  for (const SceneObject& o : scene.objects) {
+    GpuObject g;
+    g.name = o.name;
+    g.model = upload_model(r.ctx, o.model);
+    g.max_error = o.texture ? o.texture->max_error : 0.0f;
+    for (DisplayMode m : o.available_modes()) {
+      DisplayModeRenderer* renderer = r.mode_renderer(m);
+      if (!renderer) continue;
+      std::unique_ptr<ModeBinding> binding = renderer->prepare(o);
+      if (!binding) continue;
+      g.bindings.emplace(m, std::move(binding));
+      g.translucent[m] = o.translucent(m);
+    }
+    if (g.bindings.empty()) throw std::runtime_error(o.name + ": no display mode can show this object");
+    g.default_mode = g.bindings.count(o.display) ? o.display : g.bindings.begin()->first;
+    r.objects.push_back(std::move(g));
+  }
+}
+
+std::vector<DisplayMode> Renderer::object_modes(std::size_t object) const {
+  const GpuObject& o = impl_->objects.at(object);
+  std::vector<DisplayMode> out{o.default_mode};
+  for (const auto& [mode, binding] : o.bindings)
+    if (mode != o.default_mode) out.push_back(mode);
+  return out;
+}
+
+DisplayMode Renderer::shown_mode(std::size_t object, const FrameView& view) const {
+  return impl_->shown_mode(object, view);
+}
+
+RgbaImage Renderer::render_offscreen(const FrameView& view, int width, int height) {
+  Impl& r = *impl_;
+  if (width <= 0 || height <= 0) throw std::invalid_argument("image size must be positive");
+  const vk::Extent2D ext{std::uint32_t(width), std::uint32_t(height)};
+  if (!r.offscreen_target || r.offscreen_target->extent != ext) {
+    r.ctx.device.waitIdle();
+    r.offscreen_target = std::make_unique<FrameTarget>(r.ctx, r.layouts, ext, r.samples, r.depth_format,
+                                                       std::uint32_t(r.options.oit_layers));
+    r.offscreen_output = std::make_unique<OffscreenOutput>(r.ctx, ext, r.offscreen_pass);
+  }
+  FrameTarget& t = *r.offscreen_target;
+  OffscreenOutput& out = *r.offscreen_output;
+  const bool translucent = r.any_translucent(view);
+
+  const vk::raii::CommandBuffer& cmd = r.offscreen_cmd;
+  cmd.reset();
+  cmd.begin(vk::CommandBufferBeginInfo(vk::CommandBufferUsageFlagBits::eOneTimeSubmit));
+  const vk::raii::QueryPool* timestamps = *r.timestamps ? &r.timestamps : nullptr;
+  if (timestamps) {
+    cmd.resetQueryPool(*r.timestamps, 0, 5);
+    cmd.writeTimestamp2(vk::PipelineStageFlagBits2::eAllCommands, *r.timestamps, 0);
+  }
+  r.record_scene(cmd, t, view, translucent, timestamps);
+  r.record_output(cmd, t, *r.offscreen_pass, *out.framebuffer, r.offscreen_composite, kOutputStraightAlpha,
+                  translucent, false);
+  if (timestamps) cmd.writeTimestamp2(vk::PipelineStageFlagBits2::eAllCommands, *r.timestamps, 3);
+  const vk::BufferImageCopy copy(0, 0, 0, vk::ImageSubresourceLayers(vk::ImageAspectFlagBits::eColor, 0, 0, 1),
+                                 vk::Offset3D(0, 0, 0), vk::Extent3D(ext, 1));
+  cmd.copyImageToBuffer(*out.image.image, vk::ImageLayout::eTransferSrcOptimal, *out.readback.buffer, copy);
+  memory_barrier(cmd, vk::PipelineStageFlagBits2::eCopy, vk::AccessFlagBits2::eTransferWrite,
+                 vk::PipelineStageFlagBits2::eHost, vk::AccessFlagBits2::eHostRead);
+  if (timestamps) cmd.writeTimestamp2(vk::PipelineStageFlagBits2::eAllCommands, *r.timestamps, 4);
+  cmd.end();
+  r.ctx.device.resetFences(*r.offscreen_fence);
+  const vk::CommandBuffer raw = *cmd;
+  r.ctx.queue.submit(vk::SubmitInfo({}, {}, raw), *r.offscreen_fence);
+  if (r.ctx.device.waitForFences(*r.offscreen_fence, VK_TRUE, UINT64_MAX) != vk::Result::eSuccess)
+    throw std::runtime_error("waiting for an offscreen frame failed");
+  if (translucent) r.collect_overflow(t);
+  if (timestamps) {
+    const auto [result, ticks] = r.timestamps.getResults<std::uint64_t>(
+        0, 5, 5 * sizeof(std::uint64_t), sizeof(std::uint64_t), vk::QueryResultFlagBits::e64 | vk::QueryResultFlagBits::eWait);
+    const double ms_per_tick = double(r.ctx.properties.limits.timestampPeriod) * 1e-6;
+    auto span = [&](int a, int b) { return double(ticks[std::size_t(b)] - ticks[std::size_t(a)]) * ms_per_tick; };
+    r.pass_times = PassTimes{span(0, 1), span(1, 2), span(2, 3), span(3, 4)};
+  }
+
+  RgbaImage image;
+  image.width = width;
+  image.height = height;
+  image.pixels.resize(std::size_t(width) * height * 4);
+  std::memcpy(image.pixels.data(), out.readback.mapped, image.pixels.size());
+  return image;
+}
+
+PassTimes Renderer::last_pass_times() const { return impl_->pass_times; }
+
+void Renderer::init_ui(int width, int height) {
+  Impl& r = *impl_;
+  if (!*r.ctx.surface) throw std::logic_error("init_ui needs a window (RendererOptions::create_surface)");
+  if (!r.window)
+    r.window = std::make_unique<WindowTarget>(
+        r, vk::Extent2D{std::uint32_t(std::max(width, 1)), std::uint32_t(std::max(height, 1))});
+  r.ui = std::make_unique<UiLayer>(r.ctx, r.window->render_pass(), r.window->image_count());
+}
+
+void Renderer::begin_ui_frame() {
+  if (impl_->ui) impl_->ui->new_frame();
+}
+
+void Renderer::shutdown_ui() {
+  wait_idle();
+  impl_->ui.reset();
+}
+
+WindowFrameResult Renderer::draw_window_frame(const FrameView& view, int width, int height,
+                                              const std::filesystem::path* screenshot) {
+  Impl& r = *impl_;
+  if (!*r.ctx.surface) throw std::logic_error("draw_window_frame needs RendererOptions::create_surface");
+  const vk::Extent2D size(std::uint32_t(std::max(width, 0)), std::uint32_t(std::max(height, 0)));
+  if (!r.window) {
+    if (size.width == 0 || size.height == 0) return {};
+    r.window = std::make_unique<WindowTarget>(r, size);
+  }
+  return r.window->draw(view, size, screenshot);
+}
+
+void Renderer::wait_idle() { impl_->ctx.device.waitIdle(); }
+
+void Renderer::provoke_validation_message_for_test() {
+  // samplerAnisotropy was not enabled at device creation, so anisotropyEnable = VK_TRUE is
+  // invalid usage (VUID-VkSamplerCreateInfo-anisotropyEnable-01070); drivers accept it harmlessly.
+  vk::SamplerCreateInfo info;
+  info.anisotropyEnable = VK_TRUE;
+  info.maxAnisotropy = 2.0f;
+  vk::raii::Sampler sampler(impl_->ctx.device, info);
+}
+
+}  // namespace render

@@ -1,0 +1,112 @@
+// The Vulkan renderer: picks a device (a discrete GPU when there is one, lavapipe otherwise),
+// uploads a ViewScene, and draws frames either offscreen (headless PNGs) or into a window's
+// swapchain, through one code path (record_scene + the output pass). This header does not
+// include Vulkan-Hpp; only the C handle types of <vulkan/vulkan_core.h> appear, for the window
+// system's surface.
+#pragma once
+
+#include "render/camera.hpp"
+#include "render/view_scene.hpp"
+
+#include <vulkan/vulkan_core.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace render {
+
+struct RendererOptions {
+  bool validation = false;  // Khronos validation layer + a messenger that counts messages
+  int samples = 4;          // multisampling wanted (clamped to what the device supports; 1 = off)
+  int oit_layers = 8;       // translucent fragments kept per pixel (1..16)
+  std::string device_filter;  // use the first device whose name contains this
+
+  // Window only: the instance extensions the window system needs and a function that creates the
+  // window's surface for an instance.
+  std::vector<std::string> instance_extensions;
+  std::function<VkSurfaceKHR(VkInstance)> create_surface;
+  bool vsync = true;
+};
+
+struct FrameView {
+  OrbitCamera camera;
+  glm::vec4 background{0.05f, 0.05f, 0.06f, 1.0f};  // linear RGB, straight alpha
+  std::vector<DisplayMode> modes;  // per object; missing or unavailable: the object's own mode
+  bool error_overlay = false;      // texture mode: the baked error map as a heat map
+  float error_scale = 0.0f;        // error at the top of the heat map; 0: each object's largest
+};
+
+// 8-bit RGBA, sRGB-encoded, straight alpha, top row first.
+struct RgbaImage {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> pixels;
+};
+
+// Device time of the passes of the last offscreen frame, from timestamp queries (milliseconds).
+struct PassTimes {
+  double opaque = 0.0;       // k-buffer reset, opaque pass with its resolves
+  double translucent = 0.0;  // translucent pass (0 when no object is translucent)
+  double output = 0.0;       // composite into the 8-bit output image
+  double readback = 0.0;     // copy to host memory
+  double total() const { return opaque + translucent + output + readback; }
+};
+
+struct WindowFrameResult {
+  bool presented = false;           // false when the window is minimised or the swapchain was rebuilt
+  bool screenshot_written = false;
+};
+
+class Renderer {
+ public:
+  explicit Renderer(const RendererOptions& options);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  std::string device_name() const;
+  std::string device_type() const;  // "discrete GPU", "integrated GPU", "CPU", ...
+  int samples() const;              // multisampling in use
+  bool validation_enabled() const;
+  std::size_t validation_messages() const;  // warnings and errors from the messenger so far
+  std::uint64_t oit_overflow() const;       // translucent fragments dropped (slots full), all frames
+
+  // Uploads the scene (geometry, textures, one binding per object and display mode). Replaces
+  // what was loaded before.
+  void load(const ViewScene& scene);
+
+  // The display modes an object can be shown in by this renderer, its load-time mode first.
+  std::vector<DisplayMode> object_modes(std::size_t object) const;
+  // The mode `view` shows the object in.
+  DisplayMode shown_mode(std::size_t object, const FrameView& view) const;
+
+  // Renders one frame offscreen and reads it back (waits for the GPU).
+  RgbaImage render_offscreen(const FrameView& view, int width, int height);
+  PassTimes last_pass_times() const;
+
+  // Window (needs RendererOptions::create_surface). init_ui creates the swapchain for a
+  // framebuffer of width x height and starts Dear ImGui's Vulkan backend (after
+  // ImGui::CreateContext and the platform backend); draw_window_frame then draws
+  // ImGui::GetDrawData() over each frame. A screenshot path saves that frame as PNG.
+  void init_ui(int width, int height);
+  void begin_ui_frame();  // the backend's part of a new ImGui frame
+  void shutdown_ui();     // before ImGui::DestroyContext
+  WindowFrameResult draw_window_frame(const FrameView& view, int width, int height,
+                                      const std::filesystem::path* screenshot = nullptr);
+  void wait_idle();
+
+  // Makes one deliberate invalid Vulkan call (a sampler with anisotropy while the feature is
+  // off), so tests can prove that the validation layer is active and its messages are counted.
+  void provoke_validation_message_for_test();
+
+  class Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace render

@@ -1,0 +1,262 @@
+#include "render/view_scene.hpp"
+
+#include "render/load_error.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+namespace render {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+json read_json(const fs::path& path, const std::string& what) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) throw LoadError(path.string() + ": " + what + " not found");
+  std::ifstream in(path);
+  if (!in) throw LoadError(path.string() + ": cannot open " + what);
+  try {
+    return json::parse(in);
+  } catch (const json::exception& e) {
+    throw LoadError(path.string() + ": malformed JSON: " + e.what());
+  }
+}
+
+// Flattens a JSON value into display lines ("key", "value"), recursing into objects.
+void flatten(const std::string& key, const json& v,
+             std::vector<std::pair<std::string, std::string>>& out) {
+  constexpr std::size_t kMaxLines = 64, kMaxArray = 12;
+  if (out.size() >= kMaxLines) return;
+  if (v.is_object()) {
+    for (auto it = v.begin(); it != v.end(); ++it)
+      flatten(key.empty() ? it.key() : key + "." + it.key(), it.value(), out);
+    return;
+  }
+  std::string text;
+  if (v.is_string()) {
+    text = v.get<std::string>();
+  } else if (v.is_array()) {
+    std::ostringstream s;
+    s << "[";
+    for (std::size_t i = 0; i < v.size() && i < kMaxArray; ++i) {
+      if (i) s << ", ";
+      s << (v[i].is_string() ? v[i].get<std::string>() : v[i].dump());
+    }
+    if (v.size() > kMaxArray) s << ", ... (" << v.size() << ")";
+    s << "]";
+    text = s.str();
+  } else {
+    text = v.dump();
+  }
+  out.emplace_back(key, text);
+}
+
+glm::dvec3 vec3_of(const json& j, const std::string& key, const fs::path& file) {
+  if (!j.contains(key) || !j[key].is_array() || j[key].size() != 3)
+    throw LoadError(file.string() + ": camera." + key + " must be an array of 3 numbers");
+  glm::dvec3 v;
+  for (int i = 0; i < 3; ++i) {
+    if (!j[key][std::size_t(i)].is_number())
+      throw LoadError(file.string() + ": camera." + key + " must be an array of 3 numbers");
+    v[i] = j[key][std::size_t(i)].get<double>();
+  }
+  return v;
+}
+
+std::string required_string(const json& j, const std::string& key, const std::string& where,
+                            const fs::path& file) {
+  if (!j.contains(key)) throw LoadError(file.string() + ": " + where + " has no \"" + key + "\"");
+  if (!j[key].is_string())
+    throw LoadError(file.string() + ": " + where + " \"" + key + "\" must be a string");
+  return j[key].get<std::string>();
+}
+
+std::string optional_string(const json& j, const std::string& key) {
+  return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : std::string();
+}
+
+BakedTexture load_baked_texture(const json& t, const fs::path& base, const std::string& where,
+                                const fs::path& file) {
+  if (!t.is_object()) throw LoadError(file.string() + ": " + where + " \"texture\" must be an object");
+  BakedTexture bt;
+  bt.value_path = base / required_string(t, "value", where + " texture", file);
+  bt.value = read_image(bt.value_path, 4);
+  for (std::size_t i = 3; i < bt.value.pixels.size(); i += 4) {
+    const float a = bt.value.pixels[i];
+    if (a > kAlphaEpsilon && a < 1.0f - kAlphaEpsilon) {
+      bt.has_partial_alpha = true;
+      break;
+    }
+  }
+  if (t.contains("error")) {
+    bt.error_path = base / required_string(t, "error", where + " texture", file);
+    bt.error = read_image(bt.error_path, 1);
+    for (float e : bt.error.pixels)
+      if (std::isfinite(e)) bt.max_error = std::max(bt.max_error, e);
+  }
+  if (t.contains("stats")) {
+    bt.stats_path = base / required_string(t, "stats", where + " texture", file);
+    flatten("", read_json(bt.stats_path, "statistics file"), bt.stats);
+  }
+  return bt;
+}
+
+void finish(ViewScene& scene) {
+  for (const SceneObject& o : scene.objects) scene.bounds.add(o.model.bounds);
+  for (const SceneObject& o : scene.objects)
+    for (const std::string& w : o.model.warnings) scene.warnings.push_back(o.name + ": " + w);
+}
+
+}  // namespace
+
+const char* display_mode_name(DisplayMode mode) {
+  switch (mode) {
+    case DisplayMode::Gltf: return "gltf";
+    case DisplayMode::Texture: return "texture";
+    case DisplayMode::Lightfield: return "lightfield";
+    case DisplayMode::Svbrdf: return "svbrdf";
+  }
+  return "?";
+}
+
+std::optional<DisplayMode> parse_display_mode(const std::string& name) {
+  for (DisplayMode m : {DisplayMode::Gltf, DisplayMode::Texture, DisplayMode::Lightfield, DisplayMode::Svbrdf})
+    if (name == display_mode_name(m)) return m;
+  return std::nullopt;
+}
+
+std::vector<DisplayMode> SceneObject::available_modes() const {
+  std::vector<DisplayMode> modes{display};
+  auto add = [&](DisplayMode m) {
+    if (std::find(modes.begin(), modes.end(), m) == modes.end()) modes.push_back(m);
+  };
+  if (texture) add(DisplayMode::Texture);
+  add(DisplayMode::Gltf);
+  return modes;
+}
+
+bool SceneObject::translucent(DisplayMode mode) const {
+  bool blend = false;
+  for (const Material& m : model.materials) blend = blend || m.alpha_mode == AlphaMode::Blend;
+  if (mode == DisplayMode::Texture && texture) return blend || texture->has_partial_alpha;
+  return blend;
+}
+
+ViewScene load_gltf_scene(const fs::path& gltf_file) {
+  ViewScene scene;
+  scene.source = gltf_file;
+  scene.name = gltf_file.stem().string();
+  SceneObject object;
+  object.name = scene.name;
+  object.model = load_gltf(gltf_file);
+  object.display = DisplayMode::Gltf;
+  scene.objects.push_back(std::move(object));
+  finish(scene);
+  return scene;
+}
+
+ViewScene load_manifest(const fs::path& manifest_file) {
+  const json m = read_json(manifest_file, "bake manifest");
+  const fs::path& f = manifest_file;
+  if (!m.is_object()) throw LoadError(f.string() + ": a bake manifest must be a JSON object");
+  if (required_string(m, "format", "manifest", f) != "shadebake-bake")
+    throw LoadError(f.string() + ": not a shadebake bake manifest (format is not \"shadebake-bake\")");
+  if (!m.contains("version") || !m["version"].is_number_integer())
+    throw LoadError(f.string() + ": manifest has no integer \"version\"");
+  if (m["version"].get<int>() != 1)
+    throw LoadError(f.string() + ": manifest version " + std::to_string(m["version"].get<int>()) +
+                    " is not supported (this viewer reads version 1)");
+  if (!m.contains("objects") || !m["objects"].is_array() || m["objects"].empty())
+    throw LoadError(f.string() + ": manifest has no \"objects\" array (or it is empty)");
+
+  ViewScene scene;
+  scene.source = manifest_file;
+  scene.name = m.contains("scene") && m["scene"].is_string() ? m["scene"].get<std::string>()
+                                                             : manifest_file.parent_path().filename().string();
+  const fs::path base = manifest_file.parent_path();
+  if (m.contains("camera")) {
+    const json& c = m["camera"];
+    if (!c.is_object()) throw LoadError(f.string() + ": \"camera\" must be an object");
+    CameraHint hint;
+    hint.eye = vec3_of(c, "eye", f);
+    hint.target = vec3_of(c, "target", f);
+    if (c.contains("fov_y_deg")) {
+      if (!c["fov_y_deg"].is_number()) throw LoadError(f.string() + ": camera.fov_y_deg must be a number");
+      hint.fov_y_deg = c["fov_y_deg"].get<double>();
+      if (!(hint.fov_y_deg > 0.0 && hint.fov_y_deg < 180.0))
+        throw LoadError(f.string() + ": camera.fov_y_deg must be between 0 and 180 degrees");
+    }
+    scene.camera = hint;
+  }
+
+  for (std::size_t i = 0; i < m["objects"].size(); ++i) {
+    const json& o = m["objects"][i];
+    const std::string where = "object " + std::to_string(i);
+    if (!o.is_object()) throw LoadError(f.string() + ": " + where + " must be an object");
+    SceneObject object;
+    object.name = required_string(o, "name", where, f);
+    const std::string here = "object '" + object.name + "'";
+    object.material = optional_string(o, "material");
+    object.shader = optional_string(o, "shader");
+    object.model = load_gltf(base / required_string(o, "gltf", here, f));
+    if (o.contains("texture")) object.texture = load_baked_texture(o["texture"], base, here, f);
+
+    const std::string display = o.contains("display") ? required_string(o, "display", here, f) : "texture";
+    const std::optional<DisplayMode> mode = parse_display_mode(display);
+    if (!mode) throw LoadError(f.string() + ": " + here + " has unknown display mode '" + display + "'");
+    object.display = *mode;
+    if (object.display == DisplayMode::Texture && !object.texture)
+      throw LoadError(f.string() + ": " + here + " is shown as \"texture\" but has no \"texture\" entry");
+    if (object.display == DisplayMode::Lightfield || object.display == DisplayMode::Svbrdf) {
+      const DisplayMode fallback = object.texture ? DisplayMode::Texture : DisplayMode::Gltf;
+      scene.warnings.push_back(here + ": display mode '" + display + "' is not implemented yet, showing '" +
+                               display_mode_name(fallback) + "'");
+      object.display = fallback;
+    }
+    scene.objects.push_back(std::move(object));
+  }
+  finish(scene);
+  return scene;
+}
+
+ViewScene load_view_scene(const fs::path& input, const std::optional<fs::path>& bake_dir) {
+  std::error_code ec;
+  if (!fs::exists(input, ec)) throw LoadError(input.string() + ": file not found");
+  if (fs::is_directory(input, ec)) {
+    const fs::path manifest = input / "manifest.json";
+    if (!fs::is_regular_file(manifest, ec))
+      throw LoadError(input.string() + ": not a bake output folder (no manifest.json)");
+    return load_manifest(manifest);
+  }
+  std::string ext = input.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (ext == ".gltf" || ext == ".glb") return load_gltf_scene(input);
+  if (ext != ".json")
+    throw LoadError(input.string() + ": expected a scene file (.json), a bake output folder or a .gltf/.glb model");
+
+  const json j = read_json(input, "scene file");
+  if (j.is_object() && j.contains("format") && j["format"] == "shadebake-bake") return load_manifest(input);
+  if (!j.is_object() || !j.contains("name") || !j["name"].is_string())
+    throw LoadError(input.string() + ": scene file has no top-level \"name\"");
+  const std::string name = j["name"].get<std::string>();
+  std::vector<fs::path> candidates;
+  if (bake_dir) {
+    candidates.push_back(*bake_dir / "manifest.json");
+    candidates.push_back(*bake_dir / name / "manifest.json");
+  } else {
+    candidates.push_back(fs::path("out") / name / "manifest.json");
+    candidates.push_back(fs::absolute(input, ec).parent_path().parent_path().parent_path() / "out" /
+                         name / "manifest.json");
+  }
+  for (const fs::path& c : candidates)
+    if (fs::is_regular_file(c, ec)) return load_manifest(c);
+  throw LoadError(input.string() + ": no bake output for scene '" + name + "' (looked for " +
+                  candidates.front().string() + "; run `bake texture " + input.string() +
+                  "` first or pass --bake-dir)");
+}
+
+}  // namespace render

@@ -1,0 +1,199 @@
+#include "render/vulkan_context.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+
+namespace render {
+namespace {
+
+constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
+
+bool has_layer(const vk::raii::Context& context, const char* name) {
+  for (const auto& l : context.enumerateInstanceLayerProperties())
+    if (std::strcmp(l.layerName, name) == 0) return true;
+  return false;
+}
+
+bool has_instance_extension(const vk::raii::Context& context, const char* name) {
+  for (const auto& e : context.enumerateInstanceExtensionProperties())
+    if (std::strcmp(e.extensionName, name) == 0) return true;
+  return false;
+}
+
+// Discrete GPUs first, lavapipe (a CPU device) last.
+int device_rank(vk::PhysicalDeviceType type) {
+  switch (type) {
+    case vk::PhysicalDeviceType::eDiscreteGpu: return 4;
+    case vk::PhysicalDeviceType::eIntegratedGpu: return 3;
+    case vk::PhysicalDeviceType::eVirtualGpu: return 2;
+    case vk::PhysicalDeviceType::eCpu: return 1;
+    default: return 0;
+  }
+}
+
+}  // namespace
+
+VKAPI_ATTR VkBool32 VKAPI_CALL VulkanContext::on_message(
+    VkDebugUtilsMessageSeverityFlagBitsEXT severity, VkDebugUtilsMessageTypeFlagsEXT,
+    const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
+  auto* self = static_cast<VulkanContext*>(user);
+  self->messages_.fetch_add(1);
+  const char* level = (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) ? "error" : "warning";
+  std::fprintf(stderr, "vulkan %s: %s\n", level, data && data->pMessage ? data->pMessage : "(no text)");
+  return VK_FALSE;
+}
+
+VulkanContext::VulkanContext(const ContextOptions& options) {
+  const std::uint32_t loader_version = context.enumerateInstanceVersion();
+  if (loader_version < VK_API_VERSION_1_3)
+    throw std::runtime_error("the Vulkan loader supports only version " +
+                             std::to_string(VK_API_VERSION_MAJOR(loader_version)) + "." +
+                             std::to_string(VK_API_VERSION_MINOR(loader_version)) + "; 1.3 is needed");
+
+  std::vector<const char*> layers;
+  std::vector<const char*> extensions;
+  for (const std::string& e : options.instance_extensions) extensions.push_back(e.c_str());
+  validation = options.validation;
+  if (validation) {
+    if (!has_layer(context, kValidationLayer))
+      throw std::runtime_error(std::string("validation requested but ") + kValidationLayer +
+                               " is not installed (Debian: vulkan-validationlayers)");
+    if (!has_instance_extension(context, VK_EXT_DEBUG_UTILS_EXTENSION_NAME))
+      throw std::runtime_error("validation requested but VK_EXT_debug_utils is missing");
+    layers.push_back(kValidationLayer);
+    extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+    enabled_layers.emplace_back(kValidationLayer);
+  }
+
+  const vk::DebugUtilsMessengerCreateInfoEXT messenger_info(
+      {},
+      vk::DebugUtilsMessageSeverityFlagBitsEXT::eWarning | vk::DebugUtilsMessageSeverityFlagBitsEXT::eError,
+      vk::DebugUtilsMessageTypeFlagBitsEXT::eGeneral | vk::DebugUtilsMessageTypeFlagBitsEXT::eValidation |
+          vk::DebugUtilsMessageTypeFlagBitsEXT::ePerformance,
+      &VulkanContext::on_message, this);
+
+  const vk::ApplicationInfo app("shadebake viewer", 1, "shadebake", 1, VK_API_VERSION_1_3);
+  vk::InstanceCreateInfo instance_info({}, &app, layers, extensions);
+  // Chained at creation too, so that messages from instance creation itself are counted.
+  if (validation) instance_info.setPNext(&messenger_info);
+  instance = vk::raii::Instance(context, instance_info);
+  if (validation) messenger = vk::raii::DebugUtilsMessengerEXT(instance, messenger_info);
+
+  if (options.create_surface) {
+    VkSurfaceKHR raw = options.create_surface(static_cast<VkInstance>(*instance));
+    if (raw == VK_NULL_HANDLE) throw std::runtime_error("cannot create a Vulkan surface for the window");
+    surface = vk::raii::SurfaceKHR(instance, raw);
+  }
+
+  // Choose the device: Vulkan 1.3, a graphics queue (that can present, for a window), the
+  // features the renderer uses; among those the best ranked type.
+  vk::raii::PhysicalDevices devices(instance);
+  int best_rank = -1;
+  std::string rejected;
+  for (auto& d : devices) {
+    const vk::PhysicalDeviceProperties p = d.getProperties();
+    const std::string name = p.deviceName.data();
+    if (!options.device_filter.empty() && name.find(options.device_filter) == std::string::npos) continue;
+    auto reject = [&](const std::string& why) { rejected += " " + name + ": " + why + ";"; };
+    if (p.apiVersion < VK_API_VERSION_1_3) {
+      reject("not Vulkan 1.3");
+      continue;
+    }
+    const auto chain = d.getFeatures2<vk::PhysicalDeviceFeatures2, vk::PhysicalDeviceVulkan13Features>();
+    const auto& f10 = chain.get<vk::PhysicalDeviceFeatures2>().features;
+    const auto& f13 = chain.get<vk::PhysicalDeviceVulkan13Features>();
+    if (!f13.dynamicRendering || !f13.synchronization2 || !f10.fragmentStoresAndAtomics) {
+      reject("lacks dynamic rendering, synchronization2 or fragment stores");
+      continue;
+    }
+    std::optional<std::uint32_t> family;
+    const auto families = d.getQueueFamilyProperties();
+    for (std::uint32_t i = 0; i < families.size() && !family; ++i) {
+      if (!(families[i].queueFlags & vk::QueueFlagBits::eGraphics)) continue;
+      if (*surface && !d.getSurfaceSupportKHR(i, *surface)) continue;
+      family = i;
+    }
+    if (!family) {
+      reject(*surface ? "no graphics queue that can present to the window" : "no graphics queue");
+      continue;
+    }
+    const int rank = device_rank(p.deviceType);
+    if (rank > best_rank) {
+      best_rank = rank;
+      physical = d;
+      queue_family = *family;
+      properties = p;
+    }
+  }
+  if (best_rank < 0)
+    throw std::runtime_error("no usable Vulkan 1.3 device" +
+                             (options.device_filter.empty() ? std::string() : " matching '" + options.device_filter + "'") +
+                             (rejected.empty() ? std::string() : " (" + rejected.substr(1) + ")"));
+
+  const float priority = 1.0f;
+  const vk::DeviceQueueCreateInfo queue_info({}, queue_family, 1, &priority);
+  std::vector<const char*> device_extensions;
+  if (*surface) device_extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
+  vk::PhysicalDeviceFeatures2 features;
+  features.features.fragmentStoresAndAtomics = VK_TRUE;
+  vk::PhysicalDeviceVulkan13Features features13;
+  features13.dynamicRendering = VK_TRUE;
+  features13.synchronization2 = VK_TRUE;
+  features.pNext = &features13;
+  vk::DeviceCreateInfo device_info({}, queue_info, {}, device_extensions);
+  device_info.pNext = &features;
+  device = vk::raii::Device(physical, device_info);
+  queue = vk::raii::Queue(device, queue_family, 0);
+  command_pool = vk::raii::CommandPool(
+      device, vk::CommandPoolCreateInfo(vk::CommandPoolCreateFlagBits::eResetCommandBuffer, queue_family));
+}
+
+std::uint32_t VulkanContext::memory_type(std::uint32_t type_bits, vk::MemoryPropertyFlags wanted) const {
+  const vk::PhysicalDeviceMemoryProperties mem = physical.getMemoryProperties();
+  for (std::uint32_t i = 0; i < mem.memoryTypeCount; ++i)
+    if ((type_bits & (1u << i)) && (mem.memoryTypes[i].propertyFlags & wanted) == wanted) return i;
+  throw std::runtime_error("no Vulkan memory type with the required properties");
+}
+
+void VulkanContext::run_once(const std::function<void(const vk::raii::CommandBuffer&)>& record) const {
+  vk::raii::CommandBuffers buffers(device, vk::CommandBufferAllocateInfo(*command_pool, vk::CommandBufferLevel::ePrimary, 1));
+  const vk::raii::CommandBuffer& cmd = buffers.front();
+  cmd.begin(vk::CommandBufferBeginInfo(vk::CommandBufferUsageFlagBits::eOneTimeSubmit));
+  record(cmd);
+  cmd.end();
+  vk::raii::Fence fence(device, vk::FenceCreateInfo());
+  const vk::CommandBuffer raw = *cmd;
+  queue.submit(vk::SubmitInfo({}, {}, raw), *fence);
+  if (device.waitForFences(*fence, VK_TRUE, UINT64_MAX) != vk::Result::eSuccess)
+    throw std::runtime_error("waiting for an upload to finish failed");
+}
+
+vk::SampleCountFlagBits VulkanContext::supported_samples(int wanted) const {
+  const vk::SampleCountFlags counts =
+      properties.limits.framebufferColorSampleCounts & properties.limits.framebufferDepthSampleCounts;
+  for (int s : {64, 32, 16, 8, 4, 2}) {
+    if (s > wanted) continue;
+    const auto bit = static_cast<vk::SampleCountFlagBits>(s);
+    if (counts & bit) return bit;
+  }
+  return vk::SampleCountFlagBits::e1;
+}
+
+vk::Format VulkanContext::depth_format() const {
+  for (vk::Format f : {vk::Format::eD32Sfloat, vk::Format::eD32SfloatS8Uint, vk::Format::eD24UnormS8Uint})
+    if (physical.getFormatProperties(f).optimalTilingFeatures & vk::FormatFeatureFlagBits::eDepthStencilAttachment)
+      return f;
+  throw std::runtime_error("the device supports no depth attachment format");
+}
+
+void VulkanContext::inject_test_message(const char* text) const {
+  if (!validation) return;
+  vk::DebugUtilsMessengerCallbackDataEXT data;
+  data.pMessage = text;
+  instance.submitDebugUtilsMessageEXT(vk::DebugUtilsMessageSeverityFlagBitsEXT::eWarning,
+                                      vk::DebugUtilsMessageTypeFlagBitsEXT::eGeneral, data);
+}
+
+}  // namespace render

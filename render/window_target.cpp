@@ -1,0 +1,189 @@
+#include "render/window_target.hpp"
+
+#include "render/image.hpp"
+#include "render/ui_layer.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <stdexcept>
+
+namespace render {
+namespace {
+
+bool is_srgb(vk::Format f) { return f == vk::Format::eB8G8R8A8Srgb || f == vk::Format::eR8G8B8A8Srgb; }
+
+}  // namespace
+
+WindowTarget::WindowTarget(Renderer::Impl& r, vk::Extent2D size) : r_(r) {
+  const VulkanContext& ctx = r_.ctx;
+  // 8-bit UNORM, so that the composite shader's sRGB encoding (the same as offscreen) is what
+  // reaches the screen and Dear ImGui's sRGB-authored colours are not encoded twice.
+  const auto formats = ctx.physical.getSurfaceFormatsKHR(*ctx.surface);
+  format_ = formats.front();
+  for (const auto& f : formats)
+    if ((f.format == vk::Format::eB8G8R8A8Unorm || f.format == vk::Format::eR8G8B8A8Unorm) &&
+        f.colorSpace == vk::ColorSpaceKHR::eSrgbNonlinear) {
+      format_ = f;
+      break;
+    }
+  const auto modes = ctx.physical.getSurfacePresentModesKHR(*ctx.surface);
+  auto has = [&](vk::PresentModeKHR m) { return std::find(modes.begin(), modes.end(), m) != modes.end(); };
+  present_mode_ = vk::PresentModeKHR::eFifo;  // always available
+  if (!r_.options.vsync) {
+    if (has(vk::PresentModeKHR::eMailbox))
+      present_mode_ = vk::PresentModeKHR::eMailbox;
+    else if (has(vk::PresentModeKHR::eImmediate))
+      present_mode_ = vk::PresentModeKHR::eImmediate;
+  }
+  render_pass_ = create_output_render_pass(ctx, format_.format, vk::ImageLayout::ePresentSrcKHR);
+  composite_ = create_composite_pipelines(ctx, r_.layouts, render_pass_);
+  for (InFlight& f : frames_) {
+    vk::raii::CommandBuffers buffers(ctx.device,
+                                     vk::CommandBufferAllocateInfo(*ctx.command_pool, vk::CommandBufferLevel::ePrimary, 1));
+    f.cmd = std::move(buffers.front());
+    f.fence = vk::raii::Fence(ctx.device, vk::FenceCreateInfo(vk::FenceCreateFlagBits::eSignaled));
+    f.acquired = vk::raii::Semaphore(ctx.device, vk::SemaphoreCreateInfo());
+  }
+  create_swapchain(size);
+}
+
+WindowTarget::~WindowTarget() {
+  if (*r_.ctx.device) r_.ctx.device.waitIdle();
+}
+
+void WindowTarget::create_swapchain(vk::Extent2D size) {
+  const VulkanContext& ctx = r_.ctx;
+  ctx.device.waitIdle();
+  const vk::SurfaceCapabilitiesKHR caps = ctx.physical.getSurfaceCapabilitiesKHR(*ctx.surface);
+  vk::Extent2D extent = caps.currentExtent;
+  if (extent.width == 0xFFFFFFFFu) {
+    extent.width = std::clamp(size.width, caps.minImageExtent.width, caps.maxImageExtent.width);
+    extent.height = std::clamp(size.height, caps.minImageExtent.height, caps.maxImageExtent.height);
+  }
+  std::uint32_t count = std::max(caps.minImageCount + 1, 2u);
+  if (caps.maxImageCount > 0) count = std::min(count, caps.maxImageCount);
+  can_copy_ = bool(caps.supportedUsageFlags & vk::ImageUsageFlagBits::eTransferSrc);
+  vk::ImageUsageFlags usage = vk::ImageUsageFlagBits::eColorAttachment;
+  if (can_copy_) usage |= vk::ImageUsageFlagBits::eTransferSrc;
+  vk::CompositeAlphaFlagBitsKHR alpha = vk::CompositeAlphaFlagBitsKHR::eOpaque;
+  if (!(caps.supportedCompositeAlpha & alpha))
+    for (auto a : {vk::CompositeAlphaFlagBitsKHR::eInherit, vk::CompositeAlphaFlagBitsKHR::ePreMultiplied,
+                   vk::CompositeAlphaFlagBitsKHR::ePostMultiplied})
+      if (caps.supportedCompositeAlpha & a) {
+        alpha = a;
+        break;
+      }
+  vk::SwapchainCreateInfoKHR info({}, *ctx.surface, count, format_.format, format_.colorSpace, extent, 1, usage,
+                                  vk::SharingMode::eExclusive, {}, caps.currentTransform, alpha, present_mode_, VK_TRUE,
+                                  *swapchain_);
+  framebuffers_.clear();
+  views_.clear();
+  vk::raii::SwapchainKHR next(ctx.device, info);
+  swapchain_ = std::move(next);
+  extent_ = extent;
+  images_ = swapchain_.getImages();
+  for (vk::Image image : images_) {
+    views_.emplace_back(ctx.device, vk::ImageViewCreateInfo({}, image, vk::ImageViewType::e2D, format_.format, {},
+                                                            vk::ImageSubresourceRange(vk::ImageAspectFlagBits::eColor, 0, 1, 0, 1)));
+    const vk::ImageView view = *views_.back();
+    framebuffers_.emplace_back(ctx.device,
+                               vk::FramebufferCreateInfo({}, *render_pass_, view, extent.width, extent.height, 1));
+  }
+  rendered_.clear();
+  for (std::size_t i = 0; i < images_.size(); ++i) rendered_.emplace_back(ctx.device, vk::SemaphoreCreateInfo());
+  if (!target_ || target_->extent != extent)
+    target_ = std::make_unique<FrameTarget>(ctx, r_.layouts, extent, r_.samples, r_.depth_format,
+                                            std::uint32_t(r_.options.oit_layers));
+  if (can_copy_)
+    screenshot_buffer_ = create_buffer(ctx, vk::DeviceSize(extent.width) * extent.height * 4,
+                                       vk::BufferUsageFlagBits::eTransferDst, true);
+  if (r_.ui) r_.ui->set_image_count(std::uint32_t(images_.size()));
+  rebuild_ = false;
+}
+
+WindowFrameResult WindowTarget::draw(const FrameView& view, vk::Extent2D size, const std::filesystem::path* screenshot) {
+  const VulkanContext& ctx = r_.ctx;
+  if (size.width == 0 || size.height == 0) return {};  // minimised
+  if (rebuild_ || size != extent_) create_swapchain(size);
+
+  InFlight& f = frames_[frame_];
+  if (ctx.device.waitForFences(*f.fence, VK_TRUE, UINT64_MAX) != vk::Result::eSuccess)
+    throw std::runtime_error("waiting for a frame failed");
+  if (r_.any_translucent(view)) r_.collect_overflow(*target_);  // approximate with frames in flight
+
+  std::uint32_t index = 0;
+  try {
+    const auto [result, i] = swapchain_.acquireNextImage(UINT64_MAX, *f.acquired, nullptr);
+    if (result == vk::Result::eSuboptimalKHR) rebuild_ = true;  // still usable for this frame
+    index = i;
+  } catch (const vk::OutOfDateKHRError&) {
+    create_swapchain(size);
+    return {};
+  }
+  ctx.device.resetFences(*f.fence);
+
+  const bool translucent = r_.any_translucent(view);
+  const bool shoot = screenshot && can_copy_;
+  const vk::raii::CommandBuffer& cmd = f.cmd;
+  cmd.reset();
+  cmd.begin(vk::CommandBufferBeginInfo(vk::CommandBufferUsageFlagBits::eOneTimeSubmit));
+  r_.record_scene(cmd, *target_, view, translucent);
+  r_.record_output(cmd, *target_, *render_pass_, *framebuffers_[index], composite_,
+                   is_srgb(format_.format) ? kOutputFormatIsSrgb : 0u, translucent, true);
+  if (shoot) {
+    const vk::Image image = images_[index];
+    const auto aspect = vk::ImageAspectFlagBits::eColor;
+    image_barrier(cmd, image, aspect, vk::ImageLayout::ePresentSrcKHR, vk::ImageLayout::eTransferSrcOptimal,
+                  vk::PipelineStageFlagBits2::eColorAttachmentOutput, vk::AccessFlagBits2::eColorAttachmentWrite,
+                  vk::PipelineStageFlagBits2::eCopy, vk::AccessFlagBits2::eTransferRead);
+    const vk::BufferImageCopy copy(0, 0, 0, vk::ImageSubresourceLayers(aspect, 0, 0, 1), vk::Offset3D(0, 0, 0),
+                                   vk::Extent3D(extent_, 1));
+    cmd.copyImageToBuffer(image, vk::ImageLayout::eTransferSrcOptimal, *screenshot_buffer_.buffer, copy);
+    image_barrier(cmd, image, aspect, vk::ImageLayout::eTransferSrcOptimal, vk::ImageLayout::ePresentSrcKHR,
+                  vk::PipelineStageFlagBits2::eCopy, vk::AccessFlagBits2::eNone,
+                  vk::PipelineStageFlagBits2::eBottomOfPipe, vk::AccessFlagBits2::eNone);
+    memory_barrier(cmd, vk::PipelineStageFlagBits2::eCopy, vk::AccessFlagBits2::eTransferWrite,
+                   vk::PipelineStageFlagBits2::eHost, vk::AccessFlagBits2::eHostRead);
+  }
+  cmd.end();
+
+  const vk::PipelineStageFlags wait_stage = vk::PipelineStageFlagBits::eColorAttachmentOutput;
+  const vk::Semaphore wait = *f.acquired;
+  const vk::Semaphore signal = *rendered_[index];
+  const vk::CommandBuffer raw = *cmd;
+  ctx.queue.submit(vk::SubmitInfo(wait, wait_stage, raw, signal), *f.fence);
+
+  WindowFrameResult result;
+  try {
+    const vk::SwapchainKHR sc = *swapchain_;
+    const vk::Result present = ctx.queue.presentKHR(vk::PresentInfoKHR(signal, sc, index));
+    if (present == vk::Result::eSuboptimalKHR) rebuild_ = true;
+    result.presented = true;
+  } catch (const vk::OutOfDateKHRError&) {
+    rebuild_ = true;
+  }
+  frame_ = (frame_ + 1) % kFramesInFlight;
+
+  if (shoot) {
+    if (ctx.device.waitForFences(*f.fence, VK_TRUE, UINT64_MAX) != vk::Result::eSuccess)
+      throw std::runtime_error("waiting for a screenshot failed");
+    save_screenshot(*screenshot);
+    result.screenshot_written = true;
+  } else if (screenshot) {
+    throw std::runtime_error("this swapchain does not allow screenshots (no TRANSFER_SRC usage)");
+  }
+  return result;
+}
+
+void WindowTarget::save_screenshot(const std::filesystem::path& path) const {
+  std::vector<std::uint8_t> rgba(std::size_t(extent_.width) * extent_.height * 4);
+  std::memcpy(rgba.data(), screenshot_buffer_.mapped, rgba.size());
+  const bool bgra = format_.format == vk::Format::eB8G8R8A8Unorm || format_.format == vk::Format::eB8G8R8A8Srgb;
+  for (std::size_t i = 0; i < rgba.size(); i += 4) {
+    if (bgra) std::swap(rgba[i], rgba[i + 2]);
+    rgba[i + 3] = 255;  // what the window shows is opaque
+  }
+  write_png_rgba8(path, int(extent_.width), int(extent_.height), rgba);
+}
+
+}  // namespace render
