@@ -24,5 +24,5 @@ add_library(render STATIC
   ui_layer.cpp)
 target_precompile_headers(render PRIVATE pch.hpp)
 target_link_libraries(render
-  PUBLIC render_scene Vulkan::Vulkan
-  PRIVATE glsl PkgConfig::OIIO PkgConfig::IMGUI project_options)
+  PUBLIC render_scene Vulkan::Headers
+  PRIVATE glsl PkgConfig::OIIO PkgConfig::IMGUI Vulkan::Vulkan project_options)  # libimgui.a needs libvulkan after it

@@ -16,7 +16,8 @@ FrameTarget::FrameTarget(const VulkanContext& ctx, const PipelineLayouts& layout
                                   depth_aspect});
   }
   color = create_image(ctx, {ext, kSceneColorFormat, U::eColorAttachment | U::eSampled});
-  depth = create_image(ctx, {ext, depth_format, U::eDepthStencilAttachment, 1, vk::SampleCountFlagBits::e1, depth_aspect});
+  depth = create_image(ctx, {ext, depth_format, U::eDepthStencilAttachment | U::eSampled, 1, vk::SampleCountFlagBits::e1,
+                             depth_aspect});
 
   // Each fragment slot is 3 words; stay inside the largest storage buffer the device can bind.
   const vk::DeviceSize pixels = vk::DeviceSize(ext.width) * ext.height;
@@ -36,7 +37,7 @@ FrameTarget::FrameTarget(const VulkanContext& ctx, const PipelineLayouts& layout
   nearest = vk::raii::Sampler(ctx.device, nearest_info);
 
   const std::array<vk::DescriptorPoolSize, 2> sizes = {vk::DescriptorPoolSize(vk::DescriptorType::eStorageBuffer, 5),
-                                                       vk::DescriptorPoolSize(vk::DescriptorType::eCombinedImageSampler, 1)};
+                                                       vk::DescriptorPoolSize(vk::DescriptorType::eCombinedImageSampler, 2)};
   pool = vk::raii::DescriptorPool(
       ctx.device, vk::DescriptorPoolCreateInfo(vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, 2, sizes));
   const std::array<vk::DescriptorSetLayout, 2> set_layouts = {*layouts.frame, *layouts.composite_set};
@@ -48,11 +49,13 @@ FrameTarget::FrameTarget(const VulkanContext& ctx, const PipelineLayouts& layout
   const vk::DescriptorBufferInfo fragments(*oit_fragments.buffer, 0, VK_WHOLE_SIZE);
   const vk::DescriptorBufferInfo overflow(*oit_overflow.buffer, 0, VK_WHOLE_SIZE);
   const vk::DescriptorImageInfo opaque(*nearest, *color.view, vk::ImageLayout::eShaderReadOnlyOptimal);
+  const vk::DescriptorImageInfo opaque_depth(*nearest, *depth.view, vk::ImageLayout::eDepthStencilReadOnlyOptimal);
   const auto storage = vk::DescriptorType::eStorageBuffer;
-  const std::array<vk::WriteDescriptorSet, 6> writes = {
+  const std::array<vk::WriteDescriptorSet, 7> writes = {
       vk::WriteDescriptorSet(*frame_set, 0, 0, storage, {}, counts),
       vk::WriteDescriptorSet(*frame_set, 1, 0, storage, {}, fragments),
       vk::WriteDescriptorSet(*frame_set, 2, 0, storage, {}, overflow),
+      vk::WriteDescriptorSet(*frame_set, 3, 0, vk::DescriptorType::eCombinedImageSampler, opaque_depth),
       vk::WriteDescriptorSet(*composite_set, 0, 0, vk::DescriptorType::eCombinedImageSampler, opaque),
       vk::WriteDescriptorSet(*composite_set, 1, 0, storage, {}, counts),
       vk::WriteDescriptorSet(*composite_set, 2, 0, storage, {}, fragments)};

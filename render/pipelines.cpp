@@ -27,10 +27,11 @@ vk::raii::Pipeline create_composite_pipeline(const VulkanContext& ctx, const Pip
 PipelineLayouts create_pipeline_layouts(const VulkanContext& ctx) {
   PipelineLayouts l;
   const auto frag = vk::ShaderStageFlagBits::eFragment;
-  const std::array<vk::DescriptorSetLayoutBinding, 3> frame = {
+  const std::array<vk::DescriptorSetLayoutBinding, 4> frame = {
       vk::DescriptorSetLayoutBinding(0, vk::DescriptorType::eStorageBuffer, 1, frag),
       vk::DescriptorSetLayoutBinding(1, vk::DescriptorType::eStorageBuffer, 1, frag),
-      vk::DescriptorSetLayoutBinding(2, vk::DescriptorType::eStorageBuffer, 1, frag)};
+      vk::DescriptorSetLayoutBinding(2, vk::DescriptorType::eStorageBuffer, 1, frag),
+      vk::DescriptorSetLayoutBinding(3, vk::DescriptorType::eCombinedImageSampler, 1, frag)};
   l.frame = vk::raii::DescriptorSetLayout(ctx.device, vk::DescriptorSetLayoutCreateInfo({}, frame));
   const std::array<vk::DescriptorSetLayoutBinding, 2> material = {
       vk::DescriptorSetLayoutBinding(0, vk::DescriptorType::eCombinedImageSampler, 1, frag),
@@ -88,15 +89,15 @@ MeshPipelines create_mesh_pipelines(const VulkanContext& ctx, const PipelineLayo
     info.pNext = &rendering;
     out.opaque = vk::raii::Pipeline(ctx.device, nullptr, info);
   }
-  {  // Translucent pass.
+  {  // Translucent pass: no attachments; the shader tests the opaque depth itself.
     const vk::raii::ShaderModule frag = shader(ctx, desc.fragment_translucent);
     const std::array<vk::PipelineShaderStageCreateInfo, 2> stages = {
         vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eVertex, *vert, "main"),
         vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eFragment, *frag, "main")};
     const vk::PipelineMultisampleStateCreateInfo multisample({}, vk::SampleCountFlagBits::e1);
-    const vk::PipelineDepthStencilStateCreateInfo depth({}, VK_TRUE, VK_FALSE, vk::CompareOp::eLess);
+    const vk::PipelineDepthStencilStateCreateInfo depth({}, VK_FALSE, VK_FALSE, vk::CompareOp::eAlways);
     const vk::PipelineColorBlendStateCreateInfo blending({}, VK_FALSE, vk::LogicOp::eCopy, {});
-    vk::PipelineRenderingCreateInfo rendering(0, {}, desc.depth_format);
+    vk::PipelineRenderingCreateInfo rendering(0, {}, vk::Format::eUndefined);
     vk::GraphicsPipelineCreateInfo info({}, stages, &vertex_input, &assembly, nullptr, &viewport, &raster,
                                         &multisample, &depth, &blending, &dynamic, *layouts.mesh);
     info.pNext = &rendering;

@@ -33,7 +33,7 @@ inline constexpr int kMaxOitLayers = 16;  // glsl/composite.frag kMaxLayers
 inline constexpr vk::Format kSceneColorFormat = vk::Format::eR16G16B16A16Sfloat;
 
 struct PipelineLayouts {
-  vk::raii::DescriptorSetLayout frame{nullptr};      // mesh set 0: k-buffer storage buffers
+  vk::raii::DescriptorSetLayout frame{nullptr};      // mesh set 0: k-buffer buffers, opaque depth
   vk::raii::DescriptorSetLayout material{nullptr};   // mesh set 1: two combined image samplers
   vk::raii::PipelineLayout mesh{nullptr};
   vk::raii::DescriptorSetLayout composite_set{nullptr};  // opaque image + k-buffer
@@ -51,8 +51,8 @@ struct MeshPipelineDesc {
 };
 
 // The two pipelines of a display mode: the opaque pass (multisampled colour + depth, depth write)
-// and the translucent pass (single-sampled, depth test against the resolved opaque depth, no
-// colour attachment: fragments go to the k-buffer). Cull mode is dynamic (per material).
+// and the translucent pass (single-sampled, no attachments: the shader tests the resolved opaque
+// depth and appends to the k-buffer). Cull mode is dynamic (per material).
 struct MeshPipelines {
   vk::raii::Pipeline opaque{nullptr};
   vk::raii::Pipeline translucent{nullptr};

@@ -100,12 +100,12 @@ void Renderer::Impl::record_scene(const vk::raii::CommandBuffer& cmd, FrameTarge
   // 2. Attachments start undefined each frame (their old contents are not needed).
   image_barrier(cmd, *t.color.image, color_aspect, L::eUndefined, L::eColorAttachmentOptimal, S::eFragmentShader,
                 A::eNone, S::eColorAttachmentOutput, A::eColorAttachmentWrite);
-  image_barrier(cmd, *t.depth.image, depth_aspect, L::eUndefined, L::eDepthAttachmentOptimal, depth_write_stages,
-                A::eNone, depth_write_stages, depth_write_access);
+  image_barrier(cmd, *t.depth.image, depth_aspect, L::eUndefined, L::eDepthStencilAttachmentOptimal,
+                depth_write_stages | S::eFragmentShader, A::eNone, depth_write_stages, depth_write_access);
   if (t.multisampled()) {
     image_barrier(cmd, *t.color_ms.image, color_aspect, L::eUndefined, L::eColorAttachmentOptimal,
                   S::eColorAttachmentOutput, A::eNone, S::eColorAttachmentOutput, A::eColorAttachmentWrite);
-    image_barrier(cmd, *t.depth_ms.image, depth_aspect, L::eUndefined, L::eDepthAttachmentOptimal, depth_stages,
+    image_barrier(cmd, *t.depth_ms.image, depth_aspect, L::eUndefined, L::eDepthStencilAttachmentOptimal, depth_stages,
                   A::eNone, depth_stages, depth_access);
   }
 
@@ -148,9 +148,9 @@ void Renderer::Impl::record_scene(const vk::raii::CommandBuffer& cmd, FrameTarge
                                         vk::AttachmentLoadOp::eClear,
                                         ms ? vk::AttachmentStoreOp::eDontCare : vk::AttachmentStoreOp::eStore,
                                         clear_color);
-  vk::RenderingAttachmentInfo depth_att(ms ? *t.depth_ms.view : *t.depth.view, L::eDepthAttachmentOptimal,
+  vk::RenderingAttachmentInfo depth_att(ms ? *t.depth_ms.view : *t.depth.view, L::eDepthStencilAttachmentOptimal,
                                         ms ? vk::ResolveModeFlagBits::eSampleZero : vk::ResolveModeFlagBits::eNone,
-                                        ms ? *t.depth.view : vk::ImageView(), L::eDepthAttachmentOptimal,
+                                        ms ? *t.depth.view : vk::ImageView(), L::eDepthStencilAttachmentOptimal,
                                         vk::AttachmentLoadOp::eClear,
                                         ms ? vk::AttachmentStoreOp::eDontCare : vk::AttachmentStoreOp::eStore,
                                         clear_depth);
@@ -159,14 +159,12 @@ void Renderer::Impl::record_scene(const vk::raii::CommandBuffer& cmd, FrameTarge
   cmd.endRendering();
   if (timestamps) cmd.writeTimestamp2(S::eAllCommands, **timestamps, 1);
 
-  // 4. Translucent pass: single-sampled, tested against the opaque depth, into the k-buffer.
+  // 4. Translucent pass: single-sampled, no attachments; fragments in front of the opaque depth
+  // (read as a texture) go to the k-buffer.
   if (translucent) {
-    image_barrier(cmd, *t.depth.image, depth_aspect, L::eDepthAttachmentOptimal, L::eDepthAttachmentOptimal,
-                  depth_write_stages, depth_write_access, depth_stages, A::eDepthStencilAttachmentRead);
-    vk::RenderingAttachmentInfo depth_read(*t.depth.view, L::eDepthAttachmentOptimal, vk::ResolveModeFlagBits::eNone,
-                                           {}, L::eUndefined, vk::AttachmentLoadOp::eLoad,
-                                           vk::AttachmentStoreOp::eStore);
-    cmd.beginRendering(vk::RenderingInfo({}, area, 1, 0, {}, &depth_read));
+    image_barrier(cmd, *t.depth.image, depth_aspect, L::eDepthStencilAttachmentOptimal, L::eDepthStencilReadOnlyOptimal,
+                  depth_write_stages, depth_write_access, S::eFragmentShader, A::eShaderSampledRead);
+    cmd.beginRendering(vk::RenderingInfo({}, area, 1, 0, {}, nullptr));
     draw_all(Pass::Translucent);
     cmd.endRendering();
     memory_barrier(cmd, S::eFragmentShader, A::eShaderStorageWrite, S::eFragmentShader, A::eShaderStorageRead);

@@ -13,6 +13,9 @@ class TextureBinding : public ModeBinding {
   vk::raii::Sampler error_sampler{nullptr};
   vk::raii::DescriptorPool pool{nullptr};
   vk::raii::DescriptorSet set{nullptr};
+  // Back faces are culled only when nothing can be seen through the surface: holes and
+  // translucency show the far side of the model, whose inside faces away from the camera.
+  bool see_through = false;
 };
 
 class TextureMode : public DisplayModeRenderer {
@@ -29,6 +32,7 @@ class TextureMode : public DisplayModeRenderer {
     if (!object.texture) return nullptr;
     auto b = std::make_unique<TextureBinding>();
     const BakedTexture& t = *object.texture;
+    b->see_through = !t.fully_opaque || object.translucent(DisplayMode::Texture);
     b->value = upload_texture(r_.ctx, build_mip_chain(t.value, ColorEncoding::Linear),
                               vk::Format::eR16G16B16A16Sfloat);
     // The baked texture replaces the model's base colour texture: sample it the same way.
@@ -73,7 +77,7 @@ class TextureMode : public DisplayModeRenderer {
       cmd.pushConstants<MeshPush>(frame.layout, vk::ShaderStageFlagBits::eVertex | vk::ShaderStageFlagBits::eFragment,
                                   0, push);
       for (const GpuPrimitive& p : object.model.meshes[std::size_t(inst.mesh)])
-        draw_primitive(cmd, p, object.model.material(p.material).double_sided);
+        draw_primitive(cmd, p, b.see_through || object.model.material(p.material).double_sided);
     }
   }
 

@@ -87,10 +87,8 @@ BakedTexture load_baked_texture(const json& t, const fs::path& base, const std::
   bt.value = read_image(bt.value_path, 4);
   for (std::size_t i = 3; i < bt.value.pixels.size(); i += 4) {
     const float a = bt.value.pixels[i];
-    if (a > kAlphaEpsilon && a < 1.0f - kAlphaEpsilon) {
-      bt.has_partial_alpha = true;
-      break;
-    }
+    if (a < 1.0f - kAlphaEpsilon) bt.fully_opaque = false;
+    if (a > kAlphaEpsilon && a < 1.0f - kAlphaEpsilon) bt.has_partial_alpha = true;
   }
   if (t.contains("error")) {
     bt.error_path = base / required_string(t, "error", where + " texture", file);

@@ -32,6 +32,7 @@ struct BakedTexture {
   Image error;  // 1 channel (max over channels of upper - lower); empty when the bake has none
   float max_error = 0.0f;
   bool has_partial_alpha = false;  // some texel has 0 < alpha < 1 (soft edges, translucency)
+  bool fully_opaque = true;        // every texel has alpha 1: back faces can never be seen
   // stats.json flattened for display: ("key", "value") pairs in file order.
   std::vector<std::pair<std::string, std::string>> stats;
 };

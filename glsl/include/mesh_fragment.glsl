@@ -3,7 +3,6 @@
 // Compiled twice: plain for the opaque pass, with TRANSLUCENT defined for the translucent pass.
 #ifdef TRANSLUCENT
 #include "oit.glsl"
-layout(early_fragment_tests) in;  // the opaque depth hides fragments before they are stored
 #else
 layout(location = 0) out vec4 out_color;
 #endif
@@ -13,6 +12,10 @@ void emit(vec4 premultiplied) {
   if (a < pc.alpha.y) discard;  // a hole
 #ifdef TRANSLUCENT
   if (a >= pc.alpha.x) discard;  // opaque: drawn by the opaque pass
+  // Hidden by an opaque surface. Tested here rather than by a depth attachment with early
+  // fragment tests: llvmpipe runs this shader's stores even for fragments that then fail a late
+  // depth test, and a store is a side effect that a later test cannot undo.
+  if (gl_FragCoord.z >= texelFetch(opaque_depth, ivec2(gl_FragCoord.xy), 0).r) discard;
   const uint pixel = uint(gl_FragCoord.y) * pc.target.x + uint(gl_FragCoord.x);
   const uint slot = atomicAdd(oit_counts[pixel], 1u);
   if (slot < pc.target.y) {

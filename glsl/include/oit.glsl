@@ -5,5 +5,7 @@
 layout(std430, set = 0, binding = 0) buffer OitCounts { uint oit_counts[]; };
 layout(std430, set = 0, binding = 1) buffer OitFragments { uint oit_fragments[]; };
 layout(std430, set = 0, binding = 2) buffer OitOverflow { uint oit_overflow; };
+// The opaque pass's depth (resolved to one sample): translucent fragments behind it are hidden.
+layout(set = 0, binding = 3) uniform sampler2D opaque_depth;
 
 const uint kOitWordsPerFragment = 3u;

@@ -1,0 +1,31 @@
+# Renderer tests. render_reference_test: CPU only (camera, reference renderer, loader facts).
+# render_image_test: the viewer executable on lavapipe against the CPU references.
+# render_vulkan_test: the renderer library under the validation layer.
+add_library(render_test_support STATIC
+  cpu_reference.cpp
+  cpu_raster.cpp
+  reference_gltf.cpp
+  image_compare.cpp
+  test_scenes.cpp
+  viewer_process.cpp
+  viewer_checks.cpp)
+target_include_directories(render_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(render_test_support
+  PUBLIC render_scene nlohmann_json::nlohmann_json GTest::gtest
+  PRIVATE TinyGLTF::TinyGLTF PkgConfig::OIIO project_options)
+target_compile_definitions(render_test_support PRIVATE
+  SHADEBAKE_BINARY_DIR="${CMAKE_BINARY_DIR}"
+  VIEWER_EXECUTABLE="$<TARGET_FILE:viewer>")
+
+shadebake_test(render_reference_test
+  SOURCES camera_test.cpp reference_test.cpp image_compare_test.cpp gltf_model_test.cpp view_scene_test.cpp
+  LIBS render_test_support render_scene)
+
+shadebake_test(render_image_test
+  SOURCES textured_image_test.cpp translucency_test.cpp silhouette_test.cpp malformed_input_test.cpp
+  LIBS render_test_support render_scene)
+add_dependencies(render_image_test viewer)
+
+shadebake_test(render_vulkan_test
+  SOURCES validation_test.cpp
+  LIBS render render_test_support)

@@ -1,0 +1,40 @@
+// Image comparison for the image tests: PSNR of 8-bit RGB, silhouette masks and their
+// intersection over union, and the actual / reference / difference PNGs written on failure.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace reftest {
+
+struct Rgba8 {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> pixels;  // RGBA, top row first
+};
+
+// Reads a PNG as stored (straight alpha). Throws on failure.
+Rgba8 read_png(const std::filesystem::path& path);
+
+// Peak signal-to-noise ratio over the RGB channels (peak 255); +infinity for identical images.
+// `mask`, when given, restricts the comparison to pixels where it is non-zero.
+double psnr_rgb(const Rgba8& a, const Rgba8& b, const std::vector<std::uint8_t>* mask = nullptr);
+
+// 1 where alpha >= 128.
+std::vector<std::uint8_t> alpha_mask(const Rgba8& image);
+
+// |A and B| / |A or B|; 1 when both are empty.
+double iou(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b);
+
+std::size_t count(const std::vector<std::uint8_t>& mask);
+
+// Writes <dir>/<name>-actual.png, -reference.png and -difference.png (|a - b| x 4) and returns
+// the folder, for the failure message.
+std::filesystem::path write_failure_images(const std::string& name, const Rgba8& actual, const Rgba8& reference);
+
+// Folder for test outputs: <build>/test-output/<area>/, created.
+std::filesystem::path output_dir(const std::string& area);
+
+}  // namespace reftest

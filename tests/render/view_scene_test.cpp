@@ -1,0 +1,86 @@
+// Reading bake output folders, manifests and scene files (TEAM.md "Bake output").
+#include "test_scenes.hpp"
+
+#include "render/load_error.hpp"
+#include "render/view_scene.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+reftest::BakeObject ball(const std::string& name, bool holes) {
+  reftest::BakeObject o;
+  o.name = name;
+  o.mesh = reftest::uv_sphere(16, 8, 0.5f);
+  o.value = holes ? reftest::holes_pattern(32, 16) : reftest::test_pattern(32, 16);
+  o.error = reftest::error_pattern(32, 16);
+  o.blend = holes;
+  return o;
+}
+
+TEST(ViewScene, ReadsABakeOutputFolder) {
+  const auto dir = reftest::fresh_dir("scene-folder");
+  reftest::write_bake_folder(dir, {ball("solid", false), ball("screen", true)},
+                             json{{"eye", {0, 1, 3}}, {"target", {0, 0.5, 0}}, {"up", {0, 1, 0}}, {"fov_y_deg", 40}});
+  const render::ViewScene s = render::load_view_scene(dir);
+  ASSERT_EQ(s.objects.size(), 2u);
+  const auto& solid = s.objects[0];
+  EXPECT_EQ(solid.name, "solid");
+  EXPECT_EQ(solid.display, render::DisplayMode::Texture);
+  ASSERT_TRUE(solid.texture);
+  EXPECT_EQ(solid.texture->value.width, 32);
+  EXPECT_NEAR(solid.texture->max_error, 1e-3f * (1.0f - 1.0f / 16.0f), 1e-6f);
+  EXPECT_FALSE(solid.translucent(render::DisplayMode::Texture));
+  EXPECT_TRUE(solid.texture->fully_opaque);
+  EXPECT_TRUE(s.objects[1].translucent(render::DisplayMode::Texture));
+  EXPECT_FALSE(s.objects[1].texture->fully_opaque);
+  bool found = false;
+  for (const auto& [k, v] : solid.texture->stats) found = found || (k == "tolerance" && v == "0.001");
+  EXPECT_TRUE(found);
+  ASSERT_TRUE(s.camera);
+  EXPECT_DOUBLE_EQ(s.camera->fov_y_deg, 40.0);
+  EXPECT_EQ(solid.available_modes(), (std::vector{render::DisplayMode::Texture, render::DisplayMode::Gltf}));
+}
+
+TEST(ViewScene, SceneFileFindsItsBakeOutputByName) {
+  const auto dir = reftest::fresh_dir("scene-file");
+  reftest::write_bake_folder(dir / "out" / "demo2", {ball("b", false)});
+  reftest::write_text(dir / "demo2.json", json{{"name", "demo2"}, {"objects", json::array()}}.dump());
+  const render::ViewScene s = render::load_view_scene(dir / "demo2.json", dir / "out");
+  EXPECT_EQ(s.objects.size(), 1u);
+  EXPECT_THROW(render::load_view_scene(dir / "demo2.json", dir / "elsewhere"), render::LoadError);
+}
+
+TEST(ViewScene, LaterDisplayModesFallBackWithAWarning) {
+  const auto dir = reftest::fresh_dir("scene-lightfield");
+  const auto manifest = reftest::write_bake_folder(dir, {ball("b", false)});
+  json m = json::parse(std::ifstream(manifest));
+  m["objects"][0]["display"] = "lightfield";
+  m["objects"][0]["unknown_key"] = 3;  // ignored
+  reftest::write_text(manifest, m.dump());
+  const render::ViewScene s = render::load_view_scene(dir);
+  EXPECT_EQ(s.objects[0].display, render::DisplayMode::Texture);
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_NE(s.warnings[0].find("lightfield"), std::string::npos);
+}
+
+TEST(ViewScene, MissingRequiredKeysAreOneLineErrors) {
+  const auto dir = reftest::fresh_dir("scene-bad");
+  const auto manifest = reftest::write_bake_folder(dir, {ball("b", false)});
+  json m = json::parse(std::ifstream(manifest));
+  m["objects"][0].erase("gltf");
+  reftest::write_text(manifest, m.dump());
+  try {
+    render::load_view_scene(dir);
+    FAIL() << "no error";
+  } catch (const render::LoadError& e) {
+    EXPECT_NE(std::string(e.what()).find("\"gltf\""), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
