@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <deque>
 #include <stdexcept>
+#include <string>
 
 namespace viewer {
 namespace {
@@ -85,13 +86,20 @@ void on_scroll(GLFWwindow* w, double, double dy) {
   OrbitControls::zoom(state_of(w).view->camera, dy);
 }
 
-void on_glfw_error(int code, const char* text) { std::fprintf(stderr, "viewer: GLFW error %d: %s\n", code, text); }
+// GLFW errors before the window exists become part of the one-line failure message; later ones
+// are printed as they come.
+std::string g_glfw_error;
+bool g_window_open = false;
+void on_glfw_error(int code, const char* text) {
+  g_glfw_error = text ? text : "error " + std::to_string(code);
+  if (g_window_open) std::fprintf(stderr, "viewer: GLFW: %s\n", g_glfw_error.c_str());
+}
 
 }  // namespace
 
 int run_window(const render::ViewScene& scene, const Options& options) {
   glfwSetErrorCallback(&on_glfw_error);
-  if (!glfwInit()) throw std::runtime_error("cannot open a window (no display?); use --headless");
+  if (!glfwInit()) throw std::runtime_error("cannot open a window (" + g_glfw_error + "); use --headless");
   struct GlfwTerminate {
     ~GlfwTerminate() { glfwTerminate(); }
   } terminate_glfw;
@@ -99,7 +107,8 @@ int run_window(const render::ViewScene& scene, const Options& options) {
   glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
   const std::string title = "shadebake viewer - " + scene.name;
   GLFWwindow* window = glfwCreateWindow(options.width, options.height, title.c_str(), nullptr, nullptr);
-  if (!window) throw std::runtime_error("cannot create a window");
+  if (!window) throw std::runtime_error("cannot create a window (" + g_glfw_error + "); use --headless");
+  g_window_open = true;
   struct WindowDestroy {
     GLFWwindow* w;
     ~WindowDestroy() { glfwDestroyWindow(w); }

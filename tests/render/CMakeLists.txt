@@ -16,6 +16,8 @@ target_link_libraries(render_test_support
 target_compile_definitions(render_test_support PRIVATE
   SHADEBAKE_BINARY_DIR="${CMAKE_BINARY_DIR}"
   VIEWER_EXECUTABLE="$<TARGET_FILE:viewer>")
+# Tests use VIEWER_EXECUTABLE too (tests/app runs it under xvfb-run).
+target_compile_definitions(render_test_support INTERFACE VIEWER_EXECUTABLE="$<TARGET_FILE:viewer>")
 
 shadebake_test(render_reference_test
   SOURCES camera_test.cpp reference_test.cpp image_compare_test.cpp gltf_model_test.cpp view_scene_test.cpp

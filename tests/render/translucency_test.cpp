@@ -17,9 +17,9 @@ struct Scene {
   render::OrbitCamera camera;
 };
 
-Scene holes_scene() {
+Scene holes_scene(const std::string& name) {  // a folder per test: ctest runs tests in parallel
   Scene s;
-  s.dir = fresh_dir("holes");
+  s.dir = fresh_dir(name);
   s.mesh = uv_sphere(64, 32, 1.0f);
   BakeObject o;
   o.name = "screen";
@@ -57,8 +57,8 @@ class Translucency : public ::testing::TestWithParam<int> {};
 
 TEST_P(Translucency, HolesAndSoftEdgesMatchTheExactComposite) {
   const int samples = GetParam();
-  const Scene s = holes_scene();
-  const auto out = s.dir / ("shot" + std::to_string(samples) + ".png");
+  const Scene s = holes_scene("holes-msaa" + std::to_string(samples));
+  const auto out = s.dir / "shot.png";
   const auto r = run_viewer([&] {
     std::vector<std::string> a{s.dir.string(), "--headless", "--validate", "--out", out.string()};
     for (auto& x : args(s, samples, 8)) a.push_back(x);
@@ -74,8 +74,8 @@ INSTANTIATE_TEST_SUITE_P(Samples, Translucency, ::testing::Values(1, 4));
 // With one fragment slot per pixel the renderer must drop fragments where two translucent layers
 // overlap, say so, and differ visibly from the exact composite: the test above can fail.
 TEST(TranslucencyControl, TooFewLayersIsDetectedAndVisible) {
-  const Scene s = holes_scene();
-  const auto out = s.dir / "one-layer.png";
+  const Scene s = holes_scene("holes-one-layer");
+  const auto out = s.dir / "shot.png";
   std::vector<std::string> a{s.dir.string(), "--headless", "--validate", "--out", out.string()};
   for (auto& x : args(s, 1, 1)) a.push_back(x);
   const auto r = run_viewer(a);

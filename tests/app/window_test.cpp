@@ -1,0 +1,58 @@
+// Must show 3: the windowed viewer under xvfb-run opens, presents 60 frames, saves a screenshot
+// when its key arrives through the X server and GLFW's key callback (--screenshot-at sends the key
+// event), exits cleanly, with no validation message. The screenshot shows the same image as a
+// headless render of the same view (one code path), apart from the UI panel.
+#include "test_scenes.hpp"
+#include "viewer_checks.hpp"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace reftest;
+
+TEST(Window, PresentsSixtyFramesAndSavesAScreenshotOnItsKey) {
+  const fs::path dir = fresh_dir("window");
+  BakeObject o;
+  o.mesh = uv_sphere(64, 32, 1.0f);
+  o.value = test_pattern(256, 128);
+  o.error = error_pattern(256, 128);
+  write_bake_folder(dir, {o});
+  render::OrbitCamera cam;
+  cam.azimuth_deg = 30;
+  cam.elevation_deg = 20;
+  cam.distance = 3.0;
+  const fs::path shot = dir / "screenshot.png";
+  std::vector<std::string> argv{"xvfb-run", "-a", "-s", "-screen 0 1280x720x24", VIEWER_EXECUTABLE, dir.string(),
+                                "--validate", "--frames", "60", "--screenshot-at", "30", "--screenshot-path",
+                                shot.string(), "--no-vsync"};
+  for (const auto& a : camera_args(cam)) argv.push_back(a);
+  const ProcessResult r = run_process(argv);
+  ASSERT_TRUE(clean_run(r));
+  EXPECT_NE(r.out.find("presented 60 frames"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("saved screenshot " + shot.string() + " at frame 30"), std::string::npos) << r.out;
+  ASSERT_TRUE(fs::exists(shot)) << r.describe();
+  const Rgba8 window = read_png(shot);
+  ASSERT_EQ(window.width, 1280);
+  ASSERT_EQ(window.height, 720);
+
+  // The same view rendered headless. Compare right of the panel (which starts at the top left).
+  std::vector<std::string> extra = camera_args(cam);
+  extra.insert(extra.end(), {"--width", "1280", "--height", "720"});
+  const Rgba8 headless_image = headless(dir, dir / "headless.png", extra);
+  ASSERT_EQ(headless_image.width, 1280);
+  std::vector<std::uint8_t> right_of_panel(1280 * 720, 0);
+  for (int y = 0; y < 720; ++y)
+    for (int x = 420; x < 1280; ++x) right_of_panel[std::size_t(y) * 1280 + x] = 1;
+  const double psnr = psnr_rgb(window, headless_image, &right_of_panel);
+  std::printf("window screenshot vs headless render (x >= 420): PSNR %.2f dB\n", psnr);
+  EXPECT_GE(psnr, 40.0);
+  // The panel is there: the top-left corner differs from the headless image.
+  std::vector<std::uint8_t> panel(1280 * 720, 0);
+  for (int y = 20; y < 60; ++y)
+    for (int x = 20; x < 300; ++x) panel[std::size_t(y) * 1280 + x] = 1;
+  EXPECT_LT(psnr_rgb(window, headless_image, &panel), 30.0);
+}
+
+}  // namespace
