@@ -37,8 +37,10 @@ void draw_panel(PanelState& s) {
   ImGui::TextDisabled("(M, 1, 2)");
   ImGui::Checkbox("error heat map (E)", &s.view.error_overlay);
   if (s.view.error_overlay) {
-    ImGui::SliderFloat("scale", &s.view.error_scale, 0.0f, 1.0f, s.view.error_scale > 0 ? "%.2e" : "object max",
-                       ImGuiSliderFlags_Logarithmic);
+    ImGui::DragFloatRange2("log2 range", &s.view.error_range_log2.x, &s.view.error_range_log2.y, 0.1f, -40.0f, 10.0f,
+                           "2^%.1f", "2^%.1f");
+    ImGui::TextDisabled("bound width 2^%.1f (dark) .. 2^%.1f (bright)", double(s.view.error_range_log2.x),
+                        double(s.view.error_range_log2.y));
   }
   if (ImGui::Button("screenshot (F12)")) s.screenshot_requested = true;
   if (!s.last_screenshot.empty()) {

@@ -16,7 +16,7 @@ void main() {
   vec4 c = texture(value_texture, uv);
   if (pc.overlay.x != 0.0) {
     const float e = textureLod(error_texture, uv, 0.0).r;
-    c.rgb = heat(e * pc.overlay.y) * c.a;
+    c.rgb = heat(e, pc.overlay.y, pc.overlay.z) * c.a;
   }
   emit(c);
 }

@@ -47,7 +47,7 @@ struct DrawContext {
   std::uint32_t width = 0;       // framebuffer width (k-buffer addressing)
   std::uint32_t oit_layers = 0;  // fragment slots per pixel
   bool error_overlay = false;
-  float error_scale = 0.0f;  // error at the top of the heat map; <= 0: each object's largest error
+  glm::vec2 error_range_log2{-12.0f, 0.0f};  // heat map scale (log2 of the bound width)
   vk::DescriptorSet frame_set;   // set 0
   vk::PipelineLayout layout;
 };

@@ -17,7 +17,7 @@ struct MeshPush {
   glm::mat4 clip_from_object;
   glm::vec4 base_color;
   glm::vec4 alpha;    // x: opaque threshold, y: hole threshold, z: 1 = use alpha
-  glm::vec4 overlay;  // x: error heat map on, y: 1 / error scale
+  glm::vec4 overlay;  // x: error heat map on, y, z: log2 of the bottom and top of its scale
   glm::uvec4 target;  // x: framebuffer width, y: fragment slots per pixel
 };
 static_assert(sizeof(MeshPush) == 128, "push constants must fit the guaranteed 128 bytes");

@@ -118,7 +118,7 @@ void Renderer::Impl::record_scene(const vk::raii::CommandBuffer& cmd, FrameTarge
   frame.width = ext.width;
   frame.oit_layers = t.oit_layers;
   frame.error_overlay = view.error_overlay;
-  frame.error_scale = view.error_scale;
+  frame.error_range_log2 = view.error_range_log2;
   frame.frame_set = *t.frame_set;
   frame.layout = *layouts.mesh;
 

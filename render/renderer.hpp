@@ -37,7 +37,9 @@ struct FrameView {
   glm::vec4 background{0.05f, 0.05f, 0.06f, 1.0f};  // linear RGB, straight alpha
   std::vector<DisplayMode> modes;  // per object; missing or unavailable: the object's own mode
   bool error_overlay = false;      // texture mode: the baked error map as a heat map
-  float error_scale = 0.0f;        // error at the top of the heat map; 0: each object's largest
+  // Its scale, log2 of the bound width at the darkest and brightest colour; the default is
+  // error.png's (bake/io/colour.hpp): 2^-12 .. 1.
+  glm::vec2 error_range_log2{-12.0f, 0.0f};
 };
 
 // 8-bit RGBA, sRGB-encoded, straight alpha, top row first.

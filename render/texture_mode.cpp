@@ -66,14 +66,13 @@ class TextureMode : public DisplayModeRenderer {
     cmd.bindPipeline(vk::PipelineBindPoint::eGraphics,
                      pass == Pass::Opaque ? *pipelines_.opaque : *pipelines_.translucent);
     cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, frame.layout, 1, *b.set, {});
-    const float scale = frame.error_scale > 0.0f ? frame.error_scale : object.max_error;
     for (const MeshInstance& inst : object.model.instances) {
       MeshPush push = base_push(frame, inst);
       // Translucent objects split fragments at (almost) 0 and 1; opaque ones are cut out at 0.5
       // so that a stray partial alpha (filtering at a chart border) never leaves a hole.
       push.alpha = object.translucent ? glm::vec4(1.0f - kAlphaEpsilon, kAlphaEpsilon, 1.0f, 0.0f)
                                       : glm::vec4(0.5f, 0.5f, 1.0f, 0.0f);
-      push.overlay = glm::vec4(frame.error_overlay ? 1.0f : 0.0f, scale > 0.0f ? 1.0f / scale : 0.0f, 0, 0);
+      push.overlay = glm::vec4(frame.error_overlay ? 1.0f : 0.0f, frame.error_range_log2.x, frame.error_range_log2.y, 0.0f);
       cmd.pushConstants<MeshPush>(frame.layout, vk::ShaderStageFlagBits::eVertex | vk::ShaderStageFlagBits::eFragment,
                                   0, push);
       for (const GpuPrimitive& p : object.model.meshes[std::size_t(inst.mesh)])

@@ -6,8 +6,24 @@ vec3 srgb_encode(vec3 l) {
 vec3 srgb_decode(vec3 e) {
   return mix(e / 12.92, pow((e + 0.055) / 1.055, vec3(2.4)), step(vec3(0.04045), e));
 }
-// Heat map for error overlays: black, red, yellow, white as t goes 0 -> 1 (linear output).
-vec3 heat(float t) {
-  t = clamp(t, 0.0, 1.0);
-  return srgb_decode(clamp(vec3(3.0 * t, 3.0 * t - 1.0, 3.0 * t - 2.0), 0.0, 1.0));
+// The error heat map of the bake's error.png (bake/io/colour.hpp): a logarithmic scale from
+// 2^low_log2 (darkest) to 2^high_log2 and above or NaN (brightest), through five sRGB stops
+// (black, purple, red, orange, pale yellow). Returns linear colour.
+vec3 heat(float width, float low_log2, float high_log2) {
+  float t = 0.0;
+  if (isnan(width) || width >= exp2(high_log2))
+    t = 1.0;
+  else if (width > 0.0)
+    t = clamp((log2(width) - low_log2) / (high_log2 - low_log2), 0.0, 1.0);
+  const float f = t * 4.0;
+  vec3 c;
+  if (f < 1.0)
+    c = mix(vec3(0, 0, 4), vec3(87, 16, 110), f);
+  else if (f < 2.0)
+    c = mix(vec3(87, 16, 110), vec3(188, 55, 84), f - 1.0);
+  else if (f < 3.0)
+    c = mix(vec3(188, 55, 84), vec3(249, 142, 9), f - 2.0);
+  else
+    c = mix(vec3(249, 142, 9), vec3(252, 255, 164), f - 3.0);
+  return srgb_decode(c / 255.0);
 }

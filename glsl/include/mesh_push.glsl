@@ -7,7 +7,8 @@ layout(push_constant) uniform MeshPush {
   // y: alpha below which a fragment is a hole (dropped)
   // z: 1 = use the material's alpha, 0 = treat it as 1 (glTF OPAQUE)
   vec4 alpha;
-  // x: 1 = show the error map as a heat map; y: 1 / (error at the top of the colour scale)
+  // x: 1 = show the error map as a heat map; y, z: log2 of the errors at the bottom and top of
+  // its scale
   vec4 overlay;
   // x: framebuffer width; y: fragments kept per pixel (translucent pass)
   uvec4 target;

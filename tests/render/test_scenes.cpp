@@ -194,7 +194,7 @@ render::Image error_pattern(int w, int h) {
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       const double v = (y + 0.5) / h;
-      img.at(x, y, 0) = float(v < 0.5 ? 0.0 : (v - 0.5) * 2.0 * 1e-3);
+      img.at(x, y, 0) = float(v < 0.5 ? 0.0 : std::exp2(-12.0 + 12.0 * (v - 0.5) * 2.0));
     }
   return img;
 }

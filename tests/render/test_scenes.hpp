@@ -50,7 +50,7 @@ std::vector<RefTriangle> triangles_of(const TestMesh& mesh, bool double_sided, g
 render::Image test_pattern(int width, int height);
 // Premultiplied, with holes (alpha 0), opaque bands and soft ramps between them.
 render::Image holes_pattern(int width, int height);
-// One channel: 0 on the top half (t < 0.5), ramping to 1e-3 across the bottom half.
+// One channel: 0 on the top half (t < 0.5), then 2^-12 rising geometrically to 1 at t = 1.
 render::Image error_pattern(int width, int height);
 
 void write_exr(const std::filesystem::path& file, const render::Image& image);

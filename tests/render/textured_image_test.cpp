@@ -114,8 +114,9 @@ TEST(TexturedImage, ErrorOverlayShowsTheErrorMapAsAHeatMap) {
   a.push_back("--overlay");
   const Rgba8 img = headless(s.dir, s.dir / "shot.png", a);
   ASSERT_EQ(img.width, 256);
-  // Classify pixels by the texture coordinate the reference ray hits: error 0 (t < 0.5) is black,
-  // large errors (t above 0.8, 60% of the scale and more) are yellow to white.
+  // Classify pixels by the texture coordinate the reference ray hits: error 0 (t < 0.5) is black;
+  // t above 0.88 has errors above 2^-2.9, the top quarter of the default log scale: orange to
+  // pale yellow.
   const RayCaster caster(triangles_of(s.mesh, false));
   int dark = 0, bright = 0, checked_dark = 0, checked_bright = 0;
   for (int y = 0; y < 256; y += 3)
@@ -130,9 +131,9 @@ TEST(TexturedImage, ErrorOverlayShowsTheErrorMapAsAHeatMap) {
       if (t > 0.1 && t < 0.45) {
         ++checked_dark;
         dark += (px[0] < 20 && px[1] < 20 && px[2] < 20) ? 1 : 0;
-      } else if (t > 0.82 && t < 0.95) {
+      } else if (t > 0.88 && t < 0.98) {
         ++checked_bright;
-        bright += (px[0] > 200 && px[1] > 200) ? 1 : 0;
+        bright += (px[0] > 200 && px[1] > 130 && px[2] < 200) ? 1 : 0;
       }
     }
   ASSERT_GT(checked_dark, 50);

@@ -34,7 +34,7 @@ TEST(ViewScene, ReadsABakeOutputFolder) {
   EXPECT_EQ(solid.display, render::DisplayMode::Texture);
   ASSERT_TRUE(solid.texture);
   EXPECT_EQ(solid.texture->value.width, 32);
-  EXPECT_NEAR(solid.texture->max_error, 1e-3f * (1.0f - 1.0f / 16.0f), 1e-6f);
+  EXPECT_NEAR(solid.texture->max_error, std::exp2(-12.0f + 12.0f * (15.5f / 16.0f - 0.5f) * 2.0f), 1e-6f);
   EXPECT_FALSE(solid.translucent(render::DisplayMode::Texture));
   EXPECT_TRUE(solid.texture->fully_opaque);
   EXPECT_TRUE(s.objects[1].translucent(render::DisplayMode::Texture));
