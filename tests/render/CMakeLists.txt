@@ -31,3 +31,20 @@ add_dependencies(render_image_test viewer)
 shadebake_test(render_vulkan_test
   SOURCES validation_test.cpp
   LIBS render render_test_support)
+
+# Must show 1 on the real bake: needs the `bake` command (bakeio branch).
+if(TARGET bake)
+  shadebake_test(render_teapot_test
+    SOURCES teapot_test.cpp
+    LIBS render_test_support render_scene)
+  target_compile_definitions(render_teapot_test PRIVATE BAKE_EXECUTABLE="$<TARGET_FILE:bake>")
+  add_dependencies(render_teapot_test viewer bake)
+  # The demo-resolution bake takes minutes on two cores: stress label only.
+  shadebake_test(render_teapot_stress_test
+    SOURCES teapot_test.cpp
+    LIBS render_test_support render_scene
+    LABELS stress
+    TIMEOUT 3600)
+  target_compile_definitions(render_teapot_stress_test PRIVATE BAKE_EXECUTABLE="$<TARGET_FILE:bake>" TEAPOT_STRESS)
+  add_dependencies(render_teapot_stress_test viewer bake)
+endif()
