@@ -67,6 +67,13 @@ DisplayMode Renderer::Impl::shown_mode(std::size_t i, const FrameView& view) con
   return o.default_mode;
 }
 
+std::uint32_t Renderer::Impl::oit_layers_needed() const {
+  for (const GpuObject& o : objects)
+    for (const auto& [mode, translucent] : o.translucent)
+      if (translucent) return std::uint32_t(options.oit_layers);
+  return 1;
+}
+
 bool Renderer::Impl::any_translucent(const FrameView& view) const {
   for (std::size_t i = 0; i < objects.size(); ++i)
     if (objects[i].translucent.at(shown_mode(i, view))) return true;
@@ -148,9 +155,11 @@ void Renderer::Impl::record_scene(const vk::raii::CommandBuffer& cmd, FrameTarge
                                         vk::AttachmentLoadOp::eClear,
                                         ms ? vk::AttachmentStoreOp::eDontCare : vk::AttachmentStoreOp::eStore,
                                         clear_color);
+  // The single-sample depth is only read by the translucent pass: resolve it only then.
+  const bool resolve_depth = ms && translucent;
   vk::RenderingAttachmentInfo depth_att(ms ? *t.depth_ms.view : *t.depth.view, L::eDepthStencilAttachmentOptimal,
-                                        ms ? vk::ResolveModeFlagBits::eSampleZero : vk::ResolveModeFlagBits::eNone,
-                                        ms ? *t.depth.view : vk::ImageView(), L::eDepthStencilAttachmentOptimal,
+                                        resolve_depth ? vk::ResolveModeFlagBits::eSampleZero : vk::ResolveModeFlagBits::eNone,
+                                        resolve_depth ? *t.depth.view : vk::ImageView(), L::eDepthStencilAttachmentOptimal,
                                         vk::AttachmentLoadOp::eClear,
                                         ms ? vk::AttachmentStoreOp::eDontCare : vk::AttachmentStoreOp::eStore,
                                         clear_depth);
@@ -226,6 +235,8 @@ void Renderer::load(const ViewScene& scene) {
   Impl& r = *impl_;
   r.ctx.device.waitIdle();
   r.objects.clear();
+  r.offscreen_target.reset();  // the k-buffer size depends on the scene
+  if (r.window) r.window->scene_changed();
   r.bounds = scene.bounds;
   for (const SceneObject& o : scene.objects) {
     GpuObject g;
@@ -265,7 +276,7 @@ RgbaImage Renderer::render_offscreen(const FrameView& view, int width, int heigh
   if (!r.offscreen_target || r.offscreen_target->extent != ext) {
     r.ctx.device.waitIdle();
     r.offscreen_target = std::make_unique<FrameTarget>(r.ctx, r.layouts, ext, r.samples, r.depth_format,
-                                                       std::uint32_t(r.options.oit_layers));
+                                                       r.oit_layers_needed());
     r.offscreen_output = std::make_unique<OffscreenOutput>(r.ctx, ext, r.offscreen_pass);
   }
   FrameTarget& t = *r.offscreen_target;

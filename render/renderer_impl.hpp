@@ -56,6 +56,9 @@ class Renderer::Impl {
   DisplayModeRenderer* mode_renderer(DisplayMode mode) const;
   DisplayMode shown_mode(std::size_t object, const FrameView& view) const;
   bool any_translucent(const FrameView& view) const;
+  // Fragment slots per pixel the frame targets need: the option when some object can be
+  // translucent in some mode, else 1 (the k-buffer is then never written).
+  std::uint32_t oit_layers_needed() const;
 
   // Everything up to the output pass: k-buffer reset, opaque pass, translucent pass, barriers
   // that make the results readable by the composite shader.

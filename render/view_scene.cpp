@@ -37,6 +37,17 @@ void flatten(const std::string& key, const json& v,
     return;
   }
   std::string text;
+  auto scalar = [](const json& x) { return x.is_string() ? x.get<std::string>() : x.dump(); };
+  if (v.is_array() && !v.empty() && v[0].is_object()) {
+    // A table (e.g. per-level sample counts): one line per row, "name value, name value".
+    for (std::size_t i = 0; i < v.size() && out.size() < kMaxLines; ++i) {
+      std::string row;
+      for (auto it = v[i].begin(); it != v[i].end(); ++it)
+        row += (row.empty() ? "" : ", ") + it.key() + " " + scalar(it.value());
+      out.emplace_back(key + "[" + std::to_string(i) + "]", row);
+    }
+    return;
+  }
   if (v.is_string()) {
     text = v.get<std::string>();
   } else if (v.is_array()) {

@@ -93,7 +93,7 @@ void WindowTarget::create_swapchain(vk::Extent2D size) {
   for (std::size_t i = 0; i < images_.size(); ++i) rendered_.emplace_back(ctx.device, vk::SemaphoreCreateInfo());
   if (!target_ || target_->extent != extent)
     target_ = std::make_unique<FrameTarget>(ctx, r_.layouts, extent, r_.samples, r_.depth_format,
-                                            std::uint32_t(r_.options.oit_layers));
+                                            r_.oit_layers_needed());
   if (can_copy_)
     screenshot_buffer_ = create_buffer(ctx, vk::DeviceSize(extent.width) * extent.height * 4,
                                        vk::BufferUsageFlagBits::eTransferDst, true);

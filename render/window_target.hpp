@@ -12,6 +12,8 @@ class WindowTarget {
   ~WindowTarget();
 
   WindowFrameResult draw(const FrameView& view, vk::Extent2D size, const std::filesystem::path* screenshot);
+  // A new scene may need a different k-buffer: rebuild the frame target before the next frame.
+  void scene_changed() { target_.reset(), rebuild_ = true; }
 
   vk::RenderPass render_pass() const { return *render_pass_; }
   std::uint32_t image_count() const { return std::uint32_t(images_.size()); }

@@ -39,9 +39,14 @@ TEST(ViewScene, ReadsABakeOutputFolder) {
   EXPECT_TRUE(solid.texture->fully_opaque);
   EXPECT_TRUE(s.objects[1].translucent(render::DisplayMode::Texture));
   EXPECT_FALSE(s.objects[1].texture->fully_opaque);
-  bool found = false;
-  for (const auto& [k, v] : solid.texture->stats) found = found || (k == "tolerance" && v == "0.001");
-  EXPECT_TRUE(found);
+  auto stat = [&](const std::string& key) {
+    for (const auto& [k, v] : solid.texture->stats)
+      if (k == key) return v;
+    return std::string("(missing)");
+  };
+  EXPECT_EQ(stat("tolerance"), "0.001");
+  EXPECT_EQ(stat("area_samples_per_level"), "[1, 4, 16, 40]");
+  EXPECT_EQ(stat("levels[1]"), "area_samples 4, level 1");  // a table: one line per row
   ASSERT_TRUE(s.camera);
   EXPECT_DOUBLE_EQ(s.camera->fov_y_deg, 40.0);
   EXPECT_EQ(solid.available_modes(), (std::vector{render::DisplayMode::Texture, render::DisplayMode::Gltf}));

@@ -1,6 +1,7 @@
 #include "viewer_process.hpp"
 
 #include <fcntl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -53,9 +54,12 @@ ProcessResult run_process(const std::vector<std::string>& argv) {
     _exit(127);
   }
   int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
+  rusage usage{};
+  while (wait4(pid, &status, 0, &usage) < 0) {
   }
   ProcessResult r;
+  r.cpu_seconds = double(usage.ru_utime.tv_sec) + 1e-6 * double(usage.ru_utime.tv_usec) +
+                  double(usage.ru_stime.tv_sec) + 1e-6 * double(usage.ru_stime.tv_usec);
   r.signaled = WIFSIGNALED(status);
   r.signal = r.signaled ? WTERMSIG(status) : 0;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -4,6 +4,10 @@
 // Uses the demo scene's bake output (out/demo) when it exists, otherwise a comparable textured
 // model written here (a 16k-triangle sphere with a 1024x512 baked texture).
 //
+// Also the processor time per headless frame ((CPU time of N + 1 frames - CPU time of 1 frame) / N),
+// which does not depend on how busy the machine is: on an idle machine the frame time is about this
+// divided by the cores lavapipe uses.
+//
 //   bench_render_frame_time [--frames N] [--scene DIR]
 #include "test_scenes.hpp"
 #include "viewer_process.hpp"
@@ -61,14 +65,20 @@ int main(int argc, char** argv) {
 
   const std::string n = std::to_string(frames);
   std::printf("viewer frame time at 1280x720, median over %d frames (first frame excluded)\n", frames);
-  std::printf("%-32s %-9s %7s %12s %12s  %s\n", "scene", "target", "samples", "median ms", "fps", "device passes (ms)");
+  std::printf("%-32s %-9s %7s %12s %12s %12s  %s\n", "scene", "target", "samples", "median ms", "fps", "CPU ms/frame",
+              "device passes (ms)");
   std::ofstream csv(fs::path(SHADEBAKE_BINARY_DIR) / "bench-render-frame-time.csv");
   csv << "scene,target,samples,median_ms\n";
   for (const auto& [name, dir] : scenes)
     for (int samples : {1, 4}) {
-      const ProcessResult h = run_viewer({dir.string(), "--headless", "--width", "1280", "--height", "720", "--samples",
-                                          std::to_string(samples), "--frames", std::to_string(frames + 1), "--out",
-                                          (fs::path(SHADEBAKE_BINARY_DIR) / "bench-render-headless.png").string()});
+      auto headless_run = [&](int n) {
+        return run_viewer({dir.string(), "--headless", "--width", "1280", "--height", "720", "--samples",
+                           std::to_string(samples), "--frames", std::to_string(n), "--out",
+                           (fs::path(SHADEBAKE_BINARY_DIR) / "bench-render-headless.png").string()});
+      };
+      const ProcessResult one = headless_run(1);
+      const ProcessResult h = headless_run(frames + 1);
+      const double cpu_ms = 1000.0 * (h.cpu_seconds - one.cpu_seconds) / frames;
       const double hm = parse(h.out, R"(median ([0-9.]+) ms)");
       const std::string passes = [&] {
         std::smatch m;
@@ -78,7 +88,8 @@ int main(int argc, char** argv) {
                    : std::string("?");
       }();
       if (hm < 0) std::fprintf(stderr, "headless run failed: %s\n", h.describe().c_str());
-      std::printf("%-32s %-9s %7d %12.3f %12.1f  %s\n", name.c_str(), "headless", samples, hm, 1000.0 / hm, passes.c_str());
+      std::printf("%-32s %-9s %7d %12.3f %12.1f %12.1f  %s\n", name.c_str(), "headless", samples, hm, 1000.0 / hm, cpu_ms,
+                  passes.c_str());
       csv << name << ",headless," << samples << "," << hm << "\n";
 
       const ProcessResult w = run_process({"xvfb-run", "-a", "-s", "-screen 0 1280x720x24", VIEWER_EXECUTABLE, dir.string(),
@@ -86,7 +97,7 @@ int main(int argc, char** argv) {
                                            "--frames", std::to_string(frames + 1), "--no-vsync"});
       const double wm = parse(w.out, R"(window frame time median ([0-9.]+) ms)");
       if (wm < 0) std::fprintf(stderr, "windowed run failed: %s\n", w.describe().c_str());
-      std::printf("%-32s %-9s %7d %12.3f %12.1f\n", name.c_str(), "window", samples, wm, 1000.0 / wm);
+      std::printf("%-32s %-9s %7d %12.3f %12.1f %12s\n", name.c_str(), "window", samples, wm, 1000.0 / wm, "");
       csv << name << ",window," << samples << "," << wm << "\n";
       std::fflush(stdout);
     }
