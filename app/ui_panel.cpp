@@ -20,7 +20,7 @@ std::size_t triangle_count(const render::Model& m) {
 
 void draw_panel(PanelState& s) {
   ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(360, 0), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(420, 0), ImGuiCond_FirstUseEver);
   ImGui::Begin("shadebake");
   ImGui::Text("%s (%s), %dx MSAA", s.renderer.device_name().c_str(), s.renderer.device_type().c_str(),
               s.renderer.samples());
@@ -63,15 +63,20 @@ void draw_panel(PanelState& s) {
       if (o.texture) {
         ImGui::Text("texture %dx%d, max error %.3e", o.texture->value.width, o.texture->value.height,
                     double(o.texture->max_error));
-        if (!o.texture->stats.empty() && ImGui::BeginTable("stats", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
-          for (const auto& [key, value] : o.texture->stats) {
-            ImGui::TableNextRow();
-            ImGui::TableNextColumn();
-            ImGui::TextUnformatted(key.c_str());
-            ImGui::TableNextColumn();
-            ImGui::TextWrapped("%s", value.c_str());
+        if (!o.texture->stats.empty() && ImGui::TreeNodeEx("bake statistics (stats.json)", i == 0 ? ImGuiTreeNodeFlags_DefaultOpen : 0)) {
+          if (ImGui::BeginTable("stats", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
+            ImGui::TableSetupColumn("key", ImGuiTableColumnFlags_WidthFixed);
+            ImGui::TableSetupColumn("value", ImGuiTableColumnFlags_WidthStretch);
+            for (const auto& [key, value] : o.texture->stats) {
+              ImGui::TableNextRow();
+              ImGui::TableNextColumn();
+              ImGui::TextUnformatted(key.c_str());
+              ImGui::TableNextColumn();
+              ImGui::TextWrapped("%s", value.c_str());
+            }
+            ImGui::EndTable();
           }
-          ImGui::EndTable();
+          ImGui::TreePop();
         }
       }
     }

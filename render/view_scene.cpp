@@ -14,20 +14,22 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-json read_json(const fs::path& path, const std::string& what) {
+template <class Json = json>
+Json read_json(const fs::path& path, const std::string& what) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) throw LoadError(path.string() + ": " + what + " not found");
   std::ifstream in(path);
   if (!in) throw LoadError(path.string() + ": cannot open " + what);
   try {
-    return json::parse(in);
-  } catch (const json::exception& e) {
+    return Json::parse(in);
+  } catch (const typename Json::exception& e) {
     throw LoadError(path.string() + ": malformed JSON: " + e.what());
   }
 }
 
-// Flattens a JSON value into display lines ("key", "value"), recursing into objects.
-void flatten(const std::string& key, const json& v,
+// Flattens a JSON value into display lines ("key", "value"), recursing into objects; keys keep
+// the file's order.
+void flatten(const std::string& key, const nlohmann::ordered_json& v,
              std::vector<std::pair<std::string, std::string>>& out) {
   constexpr std::size_t kMaxLines = 64, kMaxArray = 12;
   if (out.size() >= kMaxLines) return;
@@ -37,7 +39,7 @@ void flatten(const std::string& key, const json& v,
     return;
   }
   std::string text;
-  auto scalar = [](const json& x) { return x.is_string() ? x.get<std::string>() : x.dump(); };
+  auto scalar = [](const nlohmann::ordered_json& x) { return x.is_string() ? x.get<std::string>() : x.dump(); };
   if (v.is_array() && !v.empty() && v[0].is_object()) {
     // A table (e.g. per-level sample counts): one line per row, "name value, name value".
     for (std::size_t i = 0; i < v.size() && out.size() < kMaxLines; ++i) {
@@ -109,7 +111,7 @@ BakedTexture load_baked_texture(const json& t, const fs::path& base, const std::
   }
   if (t.contains("stats")) {
     bt.stats_path = base / required_string(t, "stats", where + " texture", file);
-    flatten("", read_json(bt.stats_path, "statistics file"), bt.stats);
+    flatten("", read_json<nlohmann::ordered_json>(bt.stats_path, "statistics file"), bt.stats);
   }
   return bt;
 }

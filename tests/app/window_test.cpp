@@ -44,9 +44,9 @@ TEST(Window, PresentsSixtyFramesAndSavesAScreenshotOnItsKey) {
   ASSERT_EQ(headless_image.width, 1280);
   std::vector<std::uint8_t> right_of_panel(1280 * 720, 0);
   for (int y = 0; y < 720; ++y)
-    for (int x = 420; x < 1280; ++x) right_of_panel[std::size_t(y) * 1280 + x] = 1;
+    for (int x = 460; x < 1280; ++x) right_of_panel[std::size_t(y) * 1280 + x] = 1;
   const double psnr = psnr_rgb(window, headless_image, &right_of_panel);
-  std::printf("window screenshot vs headless render (x >= 420): PSNR %.2f dB\n", psnr);
+  std::printf("window screenshot vs headless render (x >= 460): PSNR %.2f dB\n", psnr);
   EXPECT_GE(psnr, 40.0);
   // The panel is there: the top-left corner differs from the headless image.
   std::vector<std::uint8_t> panel(1280 * 720, 0);

@@ -225,7 +225,7 @@ fs::path write_bake_folder(const fs::path& dir, const std::vector<BakeObject>& o
       texture["error"] = o.name + "/texture/error.exr";
     }
     write_text(obj_dir / "texture" / "stats.json",
-               json{{"tolerance", 0.001},
+               nlohmann::ordered_json{{"tolerance", 0.001},
                     {"time_s", 1.5},
                     {"area_samples_per_level", {1, 4, 16, 40}},
                     {"levels", {{{"level", 0}, {"area_samples", 1}}, {{"level", 1}, {"area_samples", 4}}}},

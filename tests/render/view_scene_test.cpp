@@ -46,7 +46,7 @@ TEST(ViewScene, ReadsABakeOutputFolder) {
   };
   EXPECT_EQ(stat("tolerance"), "0.001");
   EXPECT_EQ(stat("area_samples_per_level"), "[1, 4, 16, 40]");
-  EXPECT_EQ(stat("levels[1]"), "area_samples 4, level 1");  // a table: one line per row
+  EXPECT_EQ(stat("levels[1]"), "level 1, area_samples 4");  // a table: one line per row, file order
   ASSERT_TRUE(s.camera);
   EXPECT_DOUBLE_EQ(s.camera->fov_y_deg, 40.0);
   EXPECT_EQ(solid.available_modes(), (std::vector{render::DisplayMode::Texture, render::DisplayMode::Gltf}));
