@@ -7,6 +7,10 @@
 
 #include <gtest/gtest.h>
 
+// Sanitizer builds: see viewer_process.cpp (lavapipe and the validation layer are unloaded before
+// exit, and their remaining allocations cannot be suppressed by name).
+extern "C" const char* __lsan_default_options() { return "detect_leaks=0"; }
+
 namespace {
 
 using namespace reftest;

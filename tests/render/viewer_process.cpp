@@ -42,6 +42,13 @@ ProcessResult run_process(const std::vector<std::string>& argv) {
   const pid_t pid = fork();
   if (pid < 0) throw std::runtime_error("fork failed");
   if (pid == 0) {
+    // Sanitizer builds: the Vulkan loader unloads lavapipe and the validation layer at
+    // vkDestroyInstance, so what they keep until exit is reported as leaks from "<unknown
+    // module>", which no suppression can name. Leak checking stays on for the Vulkan-free tests;
+    // ASan's other checks stay on here.
+    const char* asan = std::getenv("ASAN_OPTIONS");
+    const std::string options = std::string(asan ? asan : "") + (asan && *asan ? ":" : "") + "detect_leaks=0";
+    setenv("ASAN_OPTIONS", options.c_str(), 1);
     const int out = open(out_path.c_str(), O_WRONLY | O_TRUNC);
     const int err = open(err_path.c_str(), O_WRONLY | O_TRUNC);
     if (out < 0 || err < 0) _exit(126);
