@@ -14,7 +14,7 @@ packages=(
   libboost-dev libmpfr-dev libgmp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth
-  python3-numpy python3-matplotlib
+  python3-numpy python3-matplotlib python3-openimageio
 )
 
 missing=()
