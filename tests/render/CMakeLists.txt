@@ -6,6 +6,7 @@ add_library(render_test_support STATIC
   cpu_raster.cpp
   reference_gltf.cpp
   image_compare.cpp
+  flip.cpp
   test_scenes.cpp
   viewer_process.cpp
   viewer_checks.cpp)
@@ -20,7 +21,7 @@ target_compile_definitions(render_test_support PRIVATE
 target_compile_definitions(render_test_support INTERFACE VIEWER_EXECUTABLE="$<TARGET_FILE:viewer>")
 
 shadebake_test(render_reference_test
-  SOURCES camera_test.cpp reference_test.cpp image_compare_test.cpp gltf_model_test.cpp view_scene_test.cpp
+  SOURCES camera_test.cpp reference_test.cpp image_compare_test.cpp flip_test.cpp gltf_model_test.cpp view_scene_test.cpp
   LIBS render_test_support render_scene)
 
 shadebake_test(render_image_test

@@ -1,9 +1,12 @@
 #include "image_compare.hpp"
 
+#include "flip.hpp"
+
 #include "render/image.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
@@ -70,8 +73,31 @@ std::filesystem::path write_failure_images(const std::string& name, const Rgba8&
       diff[i] = (i % 4 == 3) ? 255
                              : std::uint8_t(std::min(255, 4 * std::abs(int(actual.pixels[i]) - int(reference.pixels[i]))));
     render::write_png_rgba8(dir / (name + "-difference.png"), actual.width, actual.height, diff);
+    const Rgba8 heat = flip_heat_map(flip(reference, actual).flip);
+    render::write_png_rgba8(dir / (name + "-flip.png"), heat.width, heat.height, heat.pixels);
   }
   return dir;
+}
+
+double report_mean_flip(const std::string& name, const Rgba8& actual, const Rgba8& reference) {
+  const double m = mean_flip(reference, actual);
+  std::printf("%s: mean FLIP %.4f\n", name.c_str(), m);
+  ::testing::Test::RecordProperty(name + "_mean_flip", std::to_string(m));
+  return m;
+}
+
+::testing::AssertionResult flip_at_most(const std::string& name, const Rgba8& actual, const Rgba8& reference,
+                                        double threshold, double* flip_out) {
+  if (actual.width != reference.width || actual.height != reference.height)
+    return ::testing::AssertionFailure() << name << ": image sizes differ";
+  const double m = mean_flip(reference, actual);
+  if (flip_out) *flip_out = m;
+  std::printf("%s: mean FLIP %.4f (threshold %.3f)\n", name.c_str(), m, threshold);
+  ::testing::Test::RecordProperty(name + "_mean_flip", std::to_string(m));
+  if (m <= threshold) return ::testing::AssertionSuccess();
+  const auto dir = write_failure_images(name, actual, reference);
+  return ::testing::AssertionFailure() << name << ": mean FLIP " << m << " > " << threshold
+                                       << "; actual, reference, difference and FLIP images in " << dir;
 }
 
 }  // namespace reftest

@@ -1,6 +1,9 @@
-// Image comparison for the image tests: PSNR of 8-bit RGB, silhouette masks and their
-// intersection over union, and the actual / reference / difference PNGs written on failure.
+// Image comparison for the image tests: PSNR of 8-bit RGB, mean FLIP (flip.hpp), silhouette masks
+// and their intersection over union, and the actual / reference / difference / FLIP PNGs written
+// on failure.
 #pragma once
+
+#include <gtest/gtest.h>
 
 #include <cstdint>
 #include <filesystem>
@@ -30,9 +33,19 @@ double iou(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& 
 
 std::size_t count(const std::vector<std::uint8_t>& mask);
 
-// Writes <dir>/<name>-actual.png, -reference.png and -difference.png (|a - b| x 4) and returns
-// the folder, for the failure message.
+// Writes <dir>/<name>-actual.png, -reference.png, -difference.png (|a - b| x 4) and -flip.png
+// (the FLIP map as a heat map, black 0 to pale yellow 1) and returns the folder, for the failure
+// message.
 std::filesystem::path write_failure_images(const std::string& name, const Rgba8& actual, const Rgba8& reference);
+
+// Mean LDR-FLIP of `actual` against `reference` for the default observer (67 pixels per degree):
+// printed as "<name>: mean FLIP x" and recorded as the test property <name>_mean_flip.
+double report_mean_flip(const std::string& name, const Rgba8& actual, const Rgba8& reference);
+
+// gtest assertion: mean FLIP at most `threshold`; on failure writes the images above and says
+// where.
+::testing::AssertionResult flip_at_most(const std::string& name, const Rgba8& actual, const Rgba8& reference,
+                                        double threshold, double* flip_out = nullptr);
 
 // Folder for test outputs: <build>/test-output/<area>/, created.
 std::filesystem::path output_dir(const std::string& area);

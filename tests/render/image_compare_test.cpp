@@ -36,12 +36,26 @@ TEST(ImageCompare, IouOfMasks) {
 
 TEST(ImageCompare, FailureImagesAreWritten) {
   const auto dir = reftest::write_failure_images("self-test", flat(4, 4, 10), flat(4, 4, 20));
-  for (const char* suffix : {"-actual.png", "-reference.png", "-difference.png"}) {
+  for (const char* suffix : {"-actual.png", "-reference.png", "-difference.png", "-flip.png"}) {
     const auto path = dir / (std::string("self-test") + suffix);
     ASSERT_TRUE(std::filesystem::exists(path)) << path;
   }
   const auto diff = reftest::read_png(dir / "self-test-difference.png");
   EXPECT_EQ(int(diff.pixels[0]), 40);
+  // Flat grey 10 against 20: a small colour error, low on the heat map (dark purple).
+  const auto heat = reftest::read_png(dir / "self-test-flip.png");
+  EXPECT_GT(int(heat.pixels[2]), 4);
+  EXPECT_LT(int(heat.pixels[0]), 87);
+}
+
+TEST(ImageCompare, FlipAssertionPassesAndFails) {
+  const auto a = flat(16, 16, 100), b = flat(16, 16, 104);
+  double m = -1.0;
+  EXPECT_TRUE(reftest::flip_at_most("flip-pass", a, a, 0.0, &m));
+  EXPECT_EQ(m, 0.0);
+  EXPECT_FALSE(reftest::flip_at_most("flip-fail", a, b, 0.01, &m));
+  EXPECT_GT(m, 0.01);
+  EXPECT_TRUE(std::filesystem::exists(reftest::output_dir("render-failures") / "flip-fail-flip.png"));
 }
 
 }  // namespace

@@ -51,6 +51,7 @@ std::vector<std::string> camera_args(const render::OrbitCamera& c) {
   if (psnr_out) *psnr_out = psnr;
   std::printf("%s: PSNR %.2f dB (threshold %.1f)\n", name.c_str(), psnr, threshold);
   ::testing::Test::RecordProperty(name + "_psnr_db", std::to_string(psnr));
+  report_mean_flip(name, actual, reference);
   if (psnr >= threshold) return ::testing::AssertionSuccess();
   const auto dir = write_failure_images(name, actual, reference);
   return ::testing::AssertionFailure() << name << ": PSNR " << psnr << " dB < " << threshold

@@ -26,8 +26,8 @@ std::string numbers(std::initializer_list<double> values);  // "a,b,c"
 // Camera arguments (--camera, --target) for an orbit camera.
 std::vector<std::string> camera_args(const render::OrbitCamera& camera);
 
-// PSNR of the viewer image against the reference; on failure below `threshold`, writes the
-// images and says where.
+// PSNR of the viewer image against the reference (its mean FLIP is printed too); on failure below
+// `threshold`, writes the images and says where.
 ::testing::AssertionResult psnr_at_least(const std::string& name, const Rgba8& actual, const Rgba8& reference,
                                          double threshold, double* psnr_out = nullptr);
 
