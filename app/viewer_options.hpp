@@ -24,7 +24,7 @@ struct Options {
   bool error_overlay = false;
   std::optional<glm::vec4> background;     // linear RGBA, straight alpha
 
-  int samples = 4;
+  int samples = 0;  // 0: the renderer's default (4 on a GPU, 1 on a CPU device)
   int oit_layers = 8;
 #ifdef NDEBUG
   bool validate = false;

@@ -11,11 +11,11 @@ FrameTarget::FrameTarget(const VulkanContext& ctx, const PipelineLayouts& layout
   using U = vk::ImageUsageFlagBits;
   const auto depth_aspect = vk::ImageAspectFlagBits::eDepth;
   if (multisampled()) {
-    color_ms = create_image(ctx, {ext, kSceneColorFormat, U::eColorAttachment | U::eTransientAttachment, 1, s});
+    color_ms = create_image(ctx, {ext, layouts.scene_color_format, U::eColorAttachment | U::eTransientAttachment, 1, s});
     depth_ms = create_image(ctx, {ext, depth_format, U::eDepthStencilAttachment | U::eTransientAttachment, 1, s,
                                   depth_aspect});
   }
-  color = create_image(ctx, {ext, kSceneColorFormat, U::eColorAttachment | U::eSampled});
+  color = create_image(ctx, {ext, layouts.scene_color_format, U::eColorAttachment | U::eSampled | U::eTransferSrc});
   depth = create_image(ctx, {ext, depth_format, U::eDepthStencilAttachment | U::eSampled, 1, vk::SampleCountFlagBits::e1,
                              depth_aspect});
 

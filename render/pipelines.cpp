@@ -24,8 +24,9 @@ const std::array<vk::DynamicState, 2> kFullscreenDynamicState = {vk::DynamicStat
 vk::raii::Pipeline create_composite_pipeline(const VulkanContext& ctx, const PipelineLayouts& layouts,
                                              const vk::raii::RenderPass& render_pass, std::string_view fragment);
 
-PipelineLayouts create_pipeline_layouts(const VulkanContext& ctx) {
+PipelineLayouts create_pipeline_layouts(const VulkanContext& ctx, vk::Format scene_color_format) {
   PipelineLayouts l;
+  l.scene_color_format = scene_color_format;
   const auto frag = vk::ShaderStageFlagBits::eFragment;
   const std::array<vk::DescriptorSetLayoutBinding, 4> frame = {
       vk::DescriptorSetLayoutBinding(0, vk::DescriptorType::eStorageBuffer, 1, frag),
@@ -82,14 +83,14 @@ MeshPipelines create_mesh_pipelines(const VulkanContext& ctx, const PipelineLayo
     blend.colorWriteMask = vk::ColorComponentFlagBits::eR | vk::ColorComponentFlagBits::eG |
                            vk::ColorComponentFlagBits::eB | vk::ColorComponentFlagBits::eA;
     const vk::PipelineColorBlendStateCreateInfo blending({}, VK_FALSE, vk::LogicOp::eCopy, blend);
-    const vk::Format color = kSceneColorFormat;
+    const vk::Format color = layouts.scene_color_format;
     vk::PipelineRenderingCreateInfo rendering(0, color, desc.depth_format);
     vk::GraphicsPipelineCreateInfo info({}, stages, &vertex_input, &assembly, nullptr, &viewport, &raster,
                                         &multisample, &depth, &blending, &dynamic, *layouts.mesh);
     info.pNext = &rendering;
     out.opaque = vk::raii::Pipeline(ctx.device, nullptr, info);
   }
-  {  // Translucent pass: no attachments; the shader tests the opaque depth itself.
+  if (!desc.fragment_translucent.empty()) {  // Translucent pass: no attachments; the shader tests the opaque depth itself.
     const vk::raii::ShaderModule frag = shader(ctx, desc.fragment_translucent);
     const std::array<vk::PipelineShaderStageCreateInfo, 2> stages = {
         vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eVertex, *vert, "main"),
@@ -107,19 +108,21 @@ MeshPipelines create_mesh_pipelines(const VulkanContext& ctx, const PipelineLayo
 }
 
 vk::raii::RenderPass create_output_render_pass(const VulkanContext& ctx, vk::Format format,
-                                               vk::ImageLayout final_layout) {
-  const vk::AttachmentDescription attachment({}, format, vk::SampleCountFlagBits::e1, vk::AttachmentLoadOp::eDontCare,
-                                             vk::AttachmentStoreOp::eStore, vk::AttachmentLoadOp::eDontCare,
-                                             vk::AttachmentStoreOp::eDontCare, vk::ImageLayout::eUndefined, final_layout);
+                                               vk::ImageLayout final_layout, bool keep_contents) {
+  const vk::AttachmentDescription attachment(
+      {}, format, vk::SampleCountFlagBits::e1, keep_contents ? vk::AttachmentLoadOp::eLoad : vk::AttachmentLoadOp::eDontCare,
+      vk::AttachmentStoreOp::eStore, vk::AttachmentLoadOp::eDontCare, vk::AttachmentStoreOp::eDontCare,
+      keep_contents ? vk::ImageLayout::eColorAttachmentOptimal : vk::ImageLayout::eUndefined, final_layout);
   const vk::AttachmentReference ref(0, vk::ImageLayout::eColorAttachmentOptimal);
   const vk::SubpassDescription subpass({}, vk::PipelineBindPoint::eGraphics, {}, ref);
   const std::array<vk::SubpassDependency, 2> dependencies = {
-      // The previous use of the image (a copy out, or presentation through the acquire
-      // semaphore, which waits at colour output) finishes before this pass writes it.
+      // The previous use of the image (a copy out or in, or presentation through the acquire
+      // semaphore, which waits at colour output) finishes before this pass reads or writes it.
       vk::SubpassDependency(VK_SUBPASS_EXTERNAL, 0,
                             vk::PipelineStageFlagBits::eColorAttachmentOutput | vk::PipelineStageFlagBits::eTransfer,
-                            vk::PipelineStageFlagBits::eColorAttachmentOutput, vk::AccessFlagBits::eTransferRead,
-                            vk::AccessFlagBits::eColorAttachmentWrite),
+                            vk::PipelineStageFlagBits::eColorAttachmentOutput,
+                            vk::AccessFlagBits::eTransferRead | vk::AccessFlagBits::eTransferWrite,
+                            vk::AccessFlagBits::eColorAttachmentRead | vk::AccessFlagBits::eColorAttachmentWrite),
       // A copy of the finished image (offscreen readback, screenshots) waits for the pass.
       vk::SubpassDependency(0, VK_SUBPASS_EXTERNAL, vk::PipelineStageFlagBits::eColorAttachmentOutput,
                             vk::PipelineStageFlagBits::eTransfer, vk::AccessFlagBits::eColorAttachmentWrite,

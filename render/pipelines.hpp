@@ -29,30 +29,32 @@ struct CompositePush {
 
 inline constexpr int kMaxOitLayers = 16;  // glsl/composite.frag kMaxLayers
 
-// The colour format of the frame's opaque image (linear, premultiplied, filterable everywhere).
-inline constexpr vk::Format kSceneColorFormat = vk::Format::eR16G16B16A16Sfloat;
-
+// Descriptor and pipeline layouts, and the colour format of the frame's opaque image, which every
+// mesh pipeline renders to: 8-bit sRGB (premultiplied; the output is 8-bit sRGB anyway), so that
+// a frame without translucent fragments can be copied out as it is (renderer README, A frame).
 struct PipelineLayouts {
   vk::raii::DescriptorSetLayout frame{nullptr};      // mesh set 0: k-buffer buffers, opaque depth
   vk::raii::DescriptorSetLayout material{nullptr};   // mesh set 1: two combined image samplers
   vk::raii::PipelineLayout mesh{nullptr};
   vk::raii::DescriptorSetLayout composite_set{nullptr};  // opaque image + k-buffer
   vk::raii::PipelineLayout composite{nullptr};
+  vk::Format scene_color_format = vk::Format::eR8G8B8A8Srgb;
 };
 
-PipelineLayouts create_pipeline_layouts(const VulkanContext& ctx);
+PipelineLayouts create_pipeline_layouts(const VulkanContext& ctx, vk::Format scene_color_format);
 
 struct MeshPipelineDesc {
   std::string_view vertex = "mesh.vert";
   std::string_view fragment_opaque;       // e.g. "texture_opaque.frag"
-  std::string_view fragment_translucent;  // e.g. "texture_translucent.frag"
+  std::string_view fragment_translucent;  // e.g. "texture_translucent.frag"; empty: no translucent pipeline
   vk::Format depth_format;
   vk::SampleCountFlagBits samples;
 };
 
 // The two pipelines of a display mode: the opaque pass (multisampled colour + depth, depth write)
 // and the translucent pass (single-sampled, no attachments: the shader tests the resolved opaque
-// depth and appends to the k-buffer). Cull mode is dynamic (per material).
+// depth and appends to the k-buffer; absent when the description names no shader for it). Cull
+// mode is dynamic (per material).
 struct MeshPipelines {
   vk::raii::Pipeline opaque{nullptr};
   vk::raii::Pipeline translucent{nullptr};
@@ -63,9 +65,11 @@ MeshPipelines create_mesh_pipelines(const VulkanContext& ctx, const PipelineLayo
 
 // The output pass: a classic render pass (Dear ImGui 1.86's Vulkan backend needs one) with one
 // colour attachment in `format`, left in `final_layout` (TRANSFER_SRC for offscreen images,
-// PRESENT_SRC for swapchain images).
+// PRESENT_SRC for swapchain images). `keep_contents`: the attachment already holds the frame
+// (copied in, COLOR_ATTACHMENT_OPTIMAL) and the pass only draws the UI over it; the two kinds are
+// compatible, so pipelines and framebuffers made for one serve the other.
 vk::raii::RenderPass create_output_render_pass(const VulkanContext& ctx, vk::Format format,
-                                               vk::ImageLayout final_layout);
+                                               vk::ImageLayout final_layout, bool keep_contents = false);
 
 // The composite pass in two variants: without translucent fragments, and with the k-buffer
 // blended over the opaque image.

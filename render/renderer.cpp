@@ -17,6 +17,26 @@ vk::raii::CommandBuffer allocate_command_buffer(const VulkanContext& ctx) {
   return std::move(buffers.front());
 }
 
+// The frame's colour image: the sRGB twin of the window's swapchain format, so a frame without
+// translucency is copied into the swapchain image as it is; R8G8B8A8 sRGB offscreen.
+vk::Format scene_color_format(const VulkanContext& ctx) {
+  if (*ctx.surface) {
+    const vk::Format twin = srgb_twin(choose_surface_format(ctx).format);
+    using F = vk::FormatFeatureFlagBits;
+    const vk::FormatFeatureFlags needed = F::eColorAttachment | F::eSampledImage | F::eTransferSrc;
+    if (twin != vk::Format::eUndefined && (ctx.physical.getFormatProperties(twin).optimalTilingFeatures & needed) == needed)
+      return twin;
+  }
+  return vk::Format::eR8G8B8A8Srgb;
+}
+
+// Multisampling when not asked for: 4x on GPUs; none on CPU devices (lavapipe), where every
+// sample is rasterised, depth-tested and stored by the same cores that shade, and the resolve
+// reads all of them again: 4x costs about 3x the frame time there (renderer README).
+int default_samples(const VulkanContext& ctx) {
+  return ctx.properties.deviceType == vk::PhysicalDeviceType::eCpu ? 1 : 4;
+}
+
 ContextOptions context_options(const RendererOptions& o) {
   ContextOptions c;
   c.validation = o.validation;
@@ -29,11 +49,11 @@ ContextOptions context_options(const RendererOptions& o) {
 }  // namespace
 
 Renderer::Impl::Impl(const RendererOptions& o)
-    : options(o), ctx(context_options(o)), layouts(create_pipeline_layouts(ctx)) {
+    : options(o), ctx(context_options(o)), layouts(create_pipeline_layouts(ctx, scene_color_format(ctx))) {
   if (o.oit_layers < 1 || o.oit_layers > kMaxOitLayers)
     throw std::invalid_argument("translucent layers must be between 1 and " + std::to_string(kMaxOitLayers));
   depth_format = ctx.depth_format();
-  samples = ctx.supported_samples(std::max(o.samples, 1));
+  samples = ctx.supported_samples(o.samples > 0 ? o.samples : default_samples(ctx));
   Image one_white{1, 1, 4, {1.0f, 1.0f, 1.0f, 1.0f}};
   white = upload_texture(ctx, {one_white}, vk::Format::eR8G8B8A8Srgb);
   Image one_zero{1, 1, 1, {0.0f}};
@@ -80,8 +100,12 @@ bool Renderer::Impl::any_translucent(const FrameView& view) const {
   return false;
 }
 
+bool Renderer::Impl::needs_composite(const FrameView& view) const {
+  return view.background.a < 1.0f || any_translucent(view);
+}
+
 void Renderer::Impl::record_scene(const vk::raii::CommandBuffer& cmd, FrameTarget& t, const FrameView& view,
-                                  bool translucent, const vk::raii::QueryPool* timestamps) const {
+                                  bool translucent, SceneOutput output, const vk::raii::QueryPool* timestamps) const {
   using S = vk::PipelineStageFlagBits2;
   using A = vk::AccessFlagBits2;
   using L = vk::ImageLayout;
@@ -104,9 +128,10 @@ void Renderer::Impl::record_scene(const vk::raii::CommandBuffer& cmd, FrameTarge
                    A::eShaderStorageRead | A::eShaderStorageWrite);
   }
 
-  // 2. Attachments start undefined each frame (their old contents are not needed).
-  image_barrier(cmd, *t.color.image, color_aspect, L::eUndefined, L::eColorAttachmentOptimal, S::eFragmentShader,
-                A::eNone, S::eColorAttachmentOutput, A::eColorAttachmentWrite);
+  // 2. Attachments start undefined each frame (their old contents are not needed; the previous
+  // frame's readers, the composite shader or a copy, finish first).
+  image_barrier(cmd, *t.color.image, color_aspect, L::eUndefined, L::eColorAttachmentOptimal,
+                S::eFragmentShader | S::eCopy, A::eNone, S::eColorAttachmentOutput, A::eColorAttachmentWrite);
   image_barrier(cmd, *t.depth.image, depth_aspect, L::eUndefined, L::eDepthStencilAttachmentOptimal,
                 depth_write_stages | S::eFragmentShader, A::eNone, depth_write_stages, depth_write_access);
   if (t.multisampled()) {
@@ -155,13 +180,13 @@ void Renderer::Impl::record_scene(const vk::raii::CommandBuffer& cmd, FrameTarge
                                         vk::AttachmentLoadOp::eClear,
                                         ms ? vk::AttachmentStoreOp::eDontCare : vk::AttachmentStoreOp::eStore,
                                         clear_color);
-  // The single-sample depth is only read by the translucent pass: resolve it only then.
+  // The single-sample depth is only read by the translucent pass: resolve or store it only then.
   const bool resolve_depth = ms && translucent;
   vk::RenderingAttachmentInfo depth_att(ms ? *t.depth_ms.view : *t.depth.view, L::eDepthStencilAttachmentOptimal,
                                         resolve_depth ? vk::ResolveModeFlagBits::eSampleZero : vk::ResolveModeFlagBits::eNone,
                                         resolve_depth ? *t.depth.view : vk::ImageView(), L::eDepthStencilAttachmentOptimal,
                                         vk::AttachmentLoadOp::eClear,
-                                        ms ? vk::AttachmentStoreOp::eDontCare : vk::AttachmentStoreOp::eStore,
+                                        ms || !translucent ? vk::AttachmentStoreOp::eDontCare : vk::AttachmentStoreOp::eStore,
                                         clear_depth);
   cmd.beginRendering(vk::RenderingInfo({}, area, 1, 0, color_att, &depth_att));
   draw_all(Pass::Opaque);
@@ -181,9 +206,13 @@ void Renderer::Impl::record_scene(const vk::raii::CommandBuffer& cmd, FrameTarge
 
   if (timestamps) cmd.writeTimestamp2(S::eAllCommands, **timestamps, 2);
 
-  // 5. The composite shader reads the opaque colour.
-  image_barrier(cmd, *t.color.image, color_aspect, L::eColorAttachmentOptimal, L::eShaderReadOnlyOptimal,
-                S::eColorAttachmentOutput, A::eColorAttachmentWrite, S::eFragmentShader, A::eShaderSampledRead);
+  // 5. The composite shader reads the opaque colour, or it is copied out.
+  if (output == SceneOutput::Composite)
+    image_barrier(cmd, *t.color.image, color_aspect, L::eColorAttachmentOptimal, L::eShaderReadOnlyOptimal,
+                  S::eColorAttachmentOutput, A::eColorAttachmentWrite, S::eFragmentShader, A::eShaderSampledRead);
+  else
+    image_barrier(cmd, *t.color.image, color_aspect, L::eColorAttachmentOptimal, L::eTransferSrcOptimal,
+                  S::eColorAttachmentOutput, A::eColorAttachmentWrite, S::eCopy, A::eTransferRead);
 }
 
 void Renderer::Impl::record_output(const vk::raii::CommandBuffer& cmd, const FrameTarget& t, vk::RenderPass pass,
@@ -200,6 +229,14 @@ void Renderer::Impl::record_output(const vk::raii::CommandBuffer& cmd, const Fra
   cmd.pushConstants<CompositePush>(*layouts.composite, vk::ShaderStageFlagBits::eFragment, 0, push);
   cmd.draw(3, 1, 0, 0);
   if (with_ui && ui) ui->record(cmd);
+  cmd.endRenderPass();
+}
+
+void Renderer::Impl::record_ui_pass(const vk::raii::CommandBuffer& cmd, vk::RenderPass pass,
+                                    vk::Framebuffer framebuffer, vk::Extent2D extent) const {
+  cmd.beginRenderPass(vk::RenderPassBeginInfo(pass, framebuffer, vk::Rect2D({0, 0}, extent), {}),
+                      vk::SubpassContents::eInline);
+  if (ui) ui->record(cmd);
   cmd.endRenderPass();
 }
 
@@ -282,6 +319,8 @@ RgbaImage Renderer::render_offscreen(const FrameView& view, int width, int heigh
   FrameTarget& t = *r.offscreen_target;
   OffscreenOutput& out = *r.offscreen_output;
   const bool translucent = r.any_translucent(view);
+  const bool composite = r.needs_composite(view);
+  r.composited = composite;
 
   const vk::raii::CommandBuffer& cmd = r.offscreen_cmd;
   cmd.reset();
@@ -291,13 +330,16 @@ RgbaImage Renderer::render_offscreen(const FrameView& view, int width, int heigh
     cmd.resetQueryPool(*r.timestamps, 0, 5);
     cmd.writeTimestamp2(vk::PipelineStageFlagBits2::eAllCommands, *r.timestamps, 0);
   }
-  r.record_scene(cmd, t, view, translucent, timestamps);
-  r.record_output(cmd, t, *r.offscreen_pass, *out.framebuffer, r.offscreen_composite, kOutputStraightAlpha,
-                  translucent, false);
+  r.record_scene(cmd, t, view, translucent, composite ? SceneOutput::Composite : SceneOutput::Copy, timestamps);
+  if (composite)
+    r.record_output(cmd, t, *r.offscreen_pass, *out.framebuffer, r.offscreen_composite, kOutputStraightAlpha,
+                    translucent, false);
   if (timestamps) cmd.writeTimestamp2(vk::PipelineStageFlagBits2::eAllCommands, *r.timestamps, 3);
+  // Without the composite pass the frame's colour image is the output (8-bit sRGB, opaque).
   const vk::BufferImageCopy copy(0, 0, 0, vk::ImageSubresourceLayers(vk::ImageAspectFlagBits::eColor, 0, 0, 1),
                                  vk::Offset3D(0, 0, 0), vk::Extent3D(ext, 1));
-  cmd.copyImageToBuffer(*out.image.image, vk::ImageLayout::eTransferSrcOptimal, *out.readback.buffer, copy);
+  cmd.copyImageToBuffer(composite ? *out.image.image : *t.color.image, vk::ImageLayout::eTransferSrcOptimal,
+                        *out.readback.buffer, copy);
   memory_barrier(cmd, vk::PipelineStageFlagBits2::eCopy, vk::AccessFlagBits2::eTransferWrite,
                  vk::PipelineStageFlagBits2::eHost, vk::AccessFlagBits2::eHostRead);
   if (timestamps) cmd.writeTimestamp2(vk::PipelineStageFlagBits2::eAllCommands, *r.timestamps, 4);
@@ -319,12 +361,15 @@ RgbaImage Renderer::render_offscreen(const FrameView& view, int width, int heigh
   RgbaImage image;
   image.width = width;
   image.height = height;
-  image.pixels.resize(std::size_t(width) * height * 4);
-  std::memcpy(image.pixels.data(), out.readback.mapped, image.pixels.size());
+  const auto* mapped = static_cast<const std::uint8_t*>(out.readback.mapped);
+  image.pixels.assign(mapped, mapped + std::size_t(width) * std::size_t(height) * 4);  // one pass, no zero fill
+  if (!composite && r.layouts.scene_color_format == vk::Format::eB8G8R8A8Srgb)
+    for (std::size_t i = 0; i < image.pixels.size(); i += 4) std::swap(image.pixels[i], image.pixels[i + 2]);
   return image;
 }
 
 PassTimes Renderer::last_pass_times() const { return impl_->pass_times; }
+bool Renderer::last_frame_composited() const { return impl_->composited; }
 
 void Renderer::init_ui(int width, int height) {
   Impl& r = *impl_;

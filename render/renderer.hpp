@@ -21,7 +21,9 @@ namespace render {
 
 struct RendererOptions {
   bool validation = false;  // Khronos validation layer + a messenger that counts messages
-  int samples = 4;          // multisampling wanted (clamped to what the device supports; 1 = off)
+  // Multisampling wanted (clamped to what the device supports; 1 = off). 0: the default, 4 on a
+  // GPU and 1 on a CPU device such as lavapipe, where 4x costs about 3x the frame time.
+  int samples = 0;
   int oit_layers = 8;       // translucent fragments kept per pixel (1..16)
   std::string device_filter;  // use the first device whose name contains this
 
@@ -89,6 +91,9 @@ class Renderer {
   // Renders one frame offscreen and reads it back (waits for the GPU).
   RgbaImage render_offscreen(const FrameView& view, int width, int height);
   PassTimes last_pass_times() const;
+  // Whether the last offscreen frame went through the composite pass (translucent fragments or a
+  // see-through background) rather than being copied out of the opaque pass's image.
+  bool last_frame_composited() const;
 
   // Window (needs RendererOptions::create_surface). init_ui creates the swapchain for a
   // framebuffer of width x height and starts Dear ImGui's Vulkan backend (after

@@ -22,6 +22,11 @@ struct GpuObject {
 class WindowTarget;
 class UiLayer;
 
+// Where the frame's colour image goes after record_scene: read by the composite shader (with
+// translucent fragments, or for straight alpha over a see-through background), or copied out as
+// it is (already the output: 8-bit sRGB, and straight alpha because everything is opaque).
+enum class SceneOutput { Composite, Copy };
+
 class Renderer::Impl {
  public:
   explicit Impl(const RendererOptions& options);
@@ -49,6 +54,7 @@ class Renderer::Impl {
   vk::raii::Fence offscreen_fence{nullptr};
   vk::raii::QueryPool timestamps{nullptr};  // 5 per offscreen frame: start and after each pass
   PassTimes pass_times;
+  bool composited = false;
 
   std::unique_ptr<WindowTarget> window;
   std::unique_ptr<UiLayer> ui;
@@ -56,20 +62,27 @@ class Renderer::Impl {
   DisplayModeRenderer* mode_renderer(DisplayMode mode) const;
   DisplayMode shown_mode(std::size_t object, const FrameView& view) const;
   bool any_translucent(const FrameView& view) const;
+  // The frame needs the composite pass: translucent fragments to blend, or a background that is
+  // not opaque (the opaque image is premultiplied; the output has straight alpha).
+  bool needs_composite(const FrameView& view) const;
   // Fragment slots per pixel the frame targets need: the option when some object can be
   // translucent in some mode, else 1 (the k-buffer is then never written).
   std::uint32_t oit_layers_needed() const;
 
-  // Everything up to the output pass: k-buffer reset, opaque pass, translucent pass, barriers
-  // that make the results readable by the composite shader.
+  // Everything up to the output pass: k-buffer reset (only with translucency), opaque pass,
+  // translucent pass, and the barrier that hands the colour image to `output` (SHADER_READ_ONLY
+  // for the composite shader, TRANSFER_SRC for a copy).
   void record_scene(const vk::raii::CommandBuffer& cmd, FrameTarget& target, const FrameView& view,
-                    bool translucent, const vk::raii::QueryPool* timestamps = nullptr) const;
+                    bool translucent, SceneOutput output, const vk::raii::QueryPool* timestamps = nullptr) const;
 
   // The output pass into `framebuffer`: composite, then (optionally) the UI.
   void record_output(const vk::raii::CommandBuffer& cmd, const FrameTarget& target, vk::RenderPass pass,
                      vk::Framebuffer framebuffer, const CompositePipelines& composite, std::uint32_t output_flags,
                      bool translucent, bool with_ui) const;
 
+  // Only the UI, in a pass that keeps the image's contents (a frame copied in).
+  void record_ui_pass(const vk::raii::CommandBuffer& cmd, vk::RenderPass pass, vk::Framebuffer framebuffer,
+                      vk::Extent2D extent) const;
   // Adds the frame's dropped-fragment count (the frame must have finished).
   void collect_overflow(FrameTarget& target);
 };

@@ -1,5 +1,7 @@
 // Display mode "texture": the baked value texture (value.exr: linear, premultiplied RGBA), unlit,
-// with trilinear mipmapping; the error map (error.exr) as an optional heat-map overlay.
+// with trilinear mipmapping; the error map (error.exr) as an optional heat-map overlay. Shader
+// variants rather than uniform branches (llvmpipe runs both sides of a branch): with or without
+// the overlay, and a discard-free opaque variant for fully opaque textures.
 #include "render/mode_common.hpp"
 
 namespace render {
@@ -16,15 +18,31 @@ class TextureBinding : public ModeBinding {
   // Back faces are culled only when nothing can be seen through the surface: holes and
   // translucency show the far side of the model, whose inside faces away from the camera.
   bool see_through = false;
+  // Every texel is opaque (so is every filtered value): the opaque pass needs no discard.
+  bool solid = false;
 };
+
+// The pipelines of one overlay setting.
+struct TexturePipelines {
+  MeshPipelines cutout;  // opaque pass with discard (holes, translucent parts) + translucent pass
+  MeshPipelines solid;   // opaque pass only, no discard
+};
+
+TexturePipelines create_texture_pipelines(const ModeResources& r, bool overlay) {
+  const std::string_view vert = "mesh.vert";
+  return {create_mesh_pipelines(r.ctx, r.layouts,
+                                {vert, overlay ? "texture_overlay_opaque.frag" : "texture_opaque.frag",
+                                 overlay ? "texture_overlay_translucent.frag" : "texture_translucent.frag",
+                                 r.depth_format, r.samples}),
+          create_mesh_pipelines(r.ctx, r.layouts,
+                                {vert, overlay ? "texture_overlay_solid.frag" : "texture_solid.frag", {},
+                                 r.depth_format, r.samples})};
+}
 
 class TextureMode : public DisplayModeRenderer {
  public:
   explicit TextureMode(const ModeResources& r)
-      : r_(r),
-        pipelines_(create_mesh_pipelines(r.ctx, r.layouts,
-                                         {"mesh.vert", "texture_opaque.frag", "texture_translucent.frag",
-                                          r.depth_format, r.samples})) {}
+      : r_(r), plain_(create_texture_pipelines(r, false)), overlay_(create_texture_pipelines(r, true)) {}
 
   DisplayMode mode() const override { return DisplayMode::Texture; }
 
@@ -33,6 +51,7 @@ class TextureMode : public DisplayModeRenderer {
     auto b = std::make_unique<TextureBinding>();
     const BakedTexture& t = *object.texture;
     b->see_through = !t.fully_opaque || object.translucent(DisplayMode::Texture);
+    b->solid = !b->see_through;
     b->value = upload_texture(r_.ctx, build_mip_chain(t.value, ColorEncoding::Linear),
                               vk::Format::eR16G16B16A16Sfloat);
     // The baked texture replaces the model's base colour texture: sample it the same way.
@@ -63,8 +82,10 @@ class TextureMode : public DisplayModeRenderer {
             const DrawContext& frame) const override {
     if (pass == Pass::Translucent && !object.translucent) return;
     const auto& b = static_cast<const TextureBinding&>(object.binding);
-    cmd.bindPipeline(vk::PipelineBindPoint::eGraphics,
-                     pass == Pass::Opaque ? *pipelines_.opaque : *pipelines_.translucent);
+    const TexturePipelines& p = frame.error_overlay ? overlay_ : plain_;
+    cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, pass == Pass::Translucent ? *p.cutout.translucent
+                                                       : b.solid                 ? *p.solid.opaque
+                                                                                 : *p.cutout.opaque);
     cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, frame.layout, 1, *b.set, {});
     for (const MeshInstance& inst : object.model.instances) {
       MeshPush push = base_push(frame, inst);
@@ -82,7 +103,7 @@ class TextureMode : public DisplayModeRenderer {
 
  private:
   const ModeResources& r_;
-  MeshPipelines pipelines_;
+  TexturePipelines plain_, overlay_;
 };
 
 }  // namespace

@@ -14,18 +14,26 @@ bool is_srgb(vk::Format f) { return f == vk::Format::eB8G8R8A8Srgb || f == vk::F
 
 }  // namespace
 
-WindowTarget::WindowTarget(Renderer::Impl& r, vk::Extent2D size) : r_(r) {
-  const VulkanContext& ctx = r_.ctx;
-  // 8-bit UNORM, so that the composite shader's sRGB encoding (the same as offscreen) is what
-  // reaches the screen and Dear ImGui's sRGB-authored colours are not encoded twice.
+vk::SurfaceFormatKHR choose_surface_format(const VulkanContext& ctx) {
   const auto formats = ctx.physical.getSurfaceFormatsKHR(*ctx.surface);
-  format_ = formats.front();
   for (const auto& f : formats)
     if ((f.format == vk::Format::eB8G8R8A8Unorm || f.format == vk::Format::eR8G8B8A8Unorm) &&
-        f.colorSpace == vk::ColorSpaceKHR::eSrgbNonlinear) {
-      format_ = f;
-      break;
-    }
+        f.colorSpace == vk::ColorSpaceKHR::eSrgbNonlinear)
+      return f;
+  return formats.front();
+}
+
+vk::Format srgb_twin(vk::Format unorm) {
+  switch (unorm) {
+    case vk::Format::eB8G8R8A8Unorm: return vk::Format::eB8G8R8A8Srgb;
+    case vk::Format::eR8G8B8A8Unorm: return vk::Format::eR8G8B8A8Srgb;
+    default: return vk::Format::eUndefined;
+  }
+}
+
+WindowTarget::WindowTarget(Renderer::Impl& r, vk::Extent2D size) : r_(r) {
+  const VulkanContext& ctx = r_.ctx;
+  format_ = choose_surface_format(ctx);
   const auto modes = ctx.physical.getSurfacePresentModesKHR(*ctx.surface);
   auto has = [&](vk::PresentModeKHR m) { return std::find(modes.begin(), modes.end(), m) != modes.end(); };
   present_mode_ = vk::PresentModeKHR::eFifo;  // always available
@@ -36,6 +44,7 @@ WindowTarget::WindowTarget(Renderer::Impl& r, vk::Extent2D size) : r_(r) {
       present_mode_ = vk::PresentModeKHR::eImmediate;
   }
   render_pass_ = create_output_render_pass(ctx, format_.format, vk::ImageLayout::ePresentSrcKHR);
+  ui_pass_ = create_output_render_pass(ctx, format_.format, vk::ImageLayout::ePresentSrcKHR, true);
   composite_ = create_composite_pipelines(ctx, r_.layouts, render_pass_);
   for (InFlight& f : frames_) {
     vk::raii::CommandBuffers buffers(ctx.device,
@@ -63,8 +72,13 @@ void WindowTarget::create_swapchain(vk::Extent2D size) {
   std::uint32_t count = std::max(caps.minImageCount + 1, 2u);
   if (caps.maxImageCount > 0) count = std::min(count, caps.maxImageCount);
   can_copy_ = bool(caps.supportedUsageFlags & vk::ImageUsageFlagBits::eTransferSrc);
+  // The frame's colour image has the swapchain's bytes in sRGB encoding (renderer.cpp), so a copy
+  // is the whole output pass when nothing translucent is shown.
+  can_copy_in_ = bool(caps.supportedUsageFlags & vk::ImageUsageFlagBits::eTransferDst) &&
+                 srgb_twin(format_.format) == r_.layouts.scene_color_format;
   vk::ImageUsageFlags usage = vk::ImageUsageFlagBits::eColorAttachment;
   if (can_copy_) usage |= vk::ImageUsageFlagBits::eTransferSrc;
+  if (can_copy_in_) usage |= vk::ImageUsageFlagBits::eTransferDst;
   vk::CompositeAlphaFlagBitsKHR alpha = vk::CompositeAlphaFlagBitsKHR::eOpaque;
   if (!(caps.supportedCompositeAlpha & alpha))
     for (auto a : {vk::CompositeAlphaFlagBitsKHR::eInherit, vk::CompositeAlphaFlagBitsKHR::ePreMultiplied,
@@ -123,13 +137,31 @@ WindowFrameResult WindowTarget::draw(const FrameView& view, vk::Extent2D size, c
   ctx.device.resetFences(*f.fence);
 
   const bool translucent = r_.any_translucent(view);
+  const bool copy = can_copy_in_ && !r_.needs_composite(view);
   const bool shoot = screenshot && can_copy_;
   const vk::raii::CommandBuffer& cmd = f.cmd;
   cmd.reset();
   cmd.begin(vk::CommandBufferBeginInfo(vk::CommandBufferUsageFlagBits::eOneTimeSubmit));
-  r_.record_scene(cmd, *target_, view, translucent);
-  r_.record_output(cmd, *target_, *render_pass_, *framebuffers_[index], composite_,
-                   is_srgb(format_.format) ? kOutputFormatIsSrgb : 0u, translucent, true);
+  r_.record_scene(cmd, *target_, view, translucent, copy ? SceneOutput::Copy : SceneOutput::Composite);
+  if (copy) {
+    const vk::Image image = images_[index];
+    const auto aspect = vk::ImageAspectFlagBits::eColor;
+    // The acquire semaphore is waited for at colour output and transfer (submit below).
+    image_barrier(cmd, image, aspect, vk::ImageLayout::eUndefined, vk::ImageLayout::eTransferDstOptimal,
+                  vk::PipelineStageFlagBits2::eColorAttachmentOutput | vk::PipelineStageFlagBits2::eCopy,
+                  vk::AccessFlagBits2::eNone, vk::PipelineStageFlagBits2::eCopy, vk::AccessFlagBits2::eTransferWrite);
+    const vk::ImageSubresourceLayers layers(aspect, 0, 0, 1);
+    cmd.copyImage(*target_->color.image, vk::ImageLayout::eTransferSrcOptimal, image, vk::ImageLayout::eTransferDstOptimal,
+                  vk::ImageCopy(layers, {0, 0, 0}, layers, {0, 0, 0}, vk::Extent3D(extent_, 1)));
+    image_barrier(cmd, image, aspect, vk::ImageLayout::eTransferDstOptimal, vk::ImageLayout::eColorAttachmentOptimal,
+                  vk::PipelineStageFlagBits2::eCopy, vk::AccessFlagBits2::eTransferWrite,
+                  vk::PipelineStageFlagBits2::eColorAttachmentOutput,
+                  vk::AccessFlagBits2::eColorAttachmentRead | vk::AccessFlagBits2::eColorAttachmentWrite);
+    r_.record_ui_pass(cmd, *ui_pass_, *framebuffers_[index], extent_);
+  } else {
+    r_.record_output(cmd, *target_, *render_pass_, *framebuffers_[index], composite_,
+                     is_srgb(format_.format) ? kOutputFormatIsSrgb : 0u, translucent, true);
+  }
   if (shoot) {
     const vk::Image image = images_[index];
     const auto aspect = vk::ImageAspectFlagBits::eColor;
@@ -147,7 +179,8 @@ WindowFrameResult WindowTarget::draw(const FrameView& view, vk::Extent2D size, c
   }
   cmd.end();
 
-  const vk::PipelineStageFlags wait_stage = vk::PipelineStageFlagBits::eColorAttachmentOutput;
+  const vk::PipelineStageFlags wait_stage =
+      vk::PipelineStageFlagBits::eColorAttachmentOutput | vk::PipelineStageFlagBits::eTransfer;
   const vk::Semaphore wait = *f.acquired;
   const vk::Semaphore signal = *rendered_[index];
   const vk::CommandBuffer raw = *cmd;

@@ -6,6 +6,14 @@
 
 namespace render {
 
+// The swapchain format: 8-bit UNORM with the sRGB colour space when the surface offers it, so
+// that the frame's own sRGB encoding (the same as offscreen) is what reaches the screen and Dear
+// ImGui's sRGB-authored colours are not encoded twice.
+vk::SurfaceFormatKHR choose_surface_format(const VulkanContext& ctx);
+
+// The sRGB format with the same bytes as `unorm` (B8G8R8A8 or R8G8B8A8), or eUndefined.
+vk::Format srgb_twin(vk::Format unorm);
+
 class WindowTarget {
  public:
   WindowTarget(Renderer::Impl& renderer, vk::Extent2D size);
@@ -29,7 +37,9 @@ class WindowTarget {
   vk::PresentModeKHR present_mode_ = vk::PresentModeKHR::eFifo;
   bool can_copy_ = false;  // swapchain images can be copied from (screenshots)
   vk::raii::RenderPass render_pass_{nullptr};
+  vk::raii::RenderPass ui_pass_{nullptr};  // the UI over a frame copied into the image
   CompositePipelines composite_;
+  bool can_copy_in_ = false;  // frames without translucency are copied in (TRANSFER_DST, same bytes)
 
   vk::raii::SwapchainKHR swapchain_{nullptr};
   vk::Extent2D extent_;

@@ -1,6 +1,9 @@
 // The end of every mesh fragment shader: route a premultiplied colour to the opaque pass (colour
 // attachment) or to the translucent pass (k-buffer), by the thresholds in the push constants.
 // Compiled twice: plain for the opaque pass, with TRANSLUCENT defined for the translucent pass.
+// A third, optional variant with SOLID defined is for the opaque pass of surfaces whose alpha
+// never falls below the opaque threshold (every texel opaque): it never discards, which lets
+// llvmpipe test depth before shading and skip the kill masks.
 #ifdef TRANSLUCENT
 #include "oit.glsl"
 #else
@@ -9,7 +12,9 @@ layout(location = 0) out vec4 out_color;
 
 void emit(vec4 premultiplied) {
   const float a = premultiplied.a;
+#ifndef SOLID
   if (a < pc.alpha.y) discard;  // a hole
+#endif
 #ifdef TRANSLUCENT
   if (a >= pc.alpha.x) discard;  // opaque: drawn by the opaque pass
   // Hidden by an opaque surface. Tested here rather than by a depth attachment with early
@@ -27,7 +32,9 @@ void emit(vec4 premultiplied) {
     atomicAdd(oit_overflow, 1u);
   }
 #else
+#ifndef SOLID
   if (a < pc.alpha.x) discard;  // translucent: drawn by the translucent pass
+#endif
   out_color = vec4(premultiplied.rgb / a, 1.0);
 #endif
 }

@@ -30,7 +30,7 @@ shadebake_test(render_image_test
 add_dependencies(render_image_test viewer)
 
 shadebake_test(render_vulkan_test
-  SOURCES validation_test.cpp
+  SOURCES validation_test.cpp frame_paths_test.cpp
   LIBS render render_test_support)
 
 # Must show 1 on the real bake: needs the `bake` command (bakeio branch).

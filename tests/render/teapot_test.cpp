@@ -65,7 +65,8 @@ void compare_teapot(const fs::path& bake, const std::string& name) {
     }
 
   auto args = camera_args(cam);
-  args.insert(args.end(), {"--width", "256", "--height", "256", "--background", "0.05,0.05,0.06,1"});
+  // 4x multisampling (a GPU's default; lavapipe's is 1): the reference takes the same 4 samples.
+  args.insert(args.end(), {"--width", "256", "--height", "256", "--samples", "4", "--background", "0.05,0.05,0.06,1"});
   const Rgba8 actual = headless(bake, bake / "teapot-256.png", args);
   ASSERT_EQ(actual.width, 256);
 
@@ -74,7 +75,7 @@ void compare_teapot(const fs::path& bake, const std::string& name) {
     ReferenceOptions o;
     o.width = o.height = 256;
     o.camera = c;
-    o.samples = 4;  // the viewer's default multisampling, same sample positions
+    o.samples = 4;  // --samples 4 above, the same sample positions
     o.translucent = translucent;
     o.background = {0.05, 0.05, 0.06, 1.0};
     return Rgba8{256, 256, encode_like_viewer(render_reference(caster, tex, o))};
