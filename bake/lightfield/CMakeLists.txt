@@ -1,0 +1,14 @@
+# Light fields: the container and the slab lookup (bake_lightfield_format, light enough for the
+# viewer to link: GLM, nlohmann_json, Imath half, zlib), and the ray casting and resampling that
+# fill slabs (bake_lightfield).
+find_package(Imath CONFIG REQUIRED)  # half floats (comes with libopenimageio-dev)
+find_package(ZLIB REQUIRED)          # CRC-32 of the container's blob
+
+add_library(bake_lightfield_format STATIC
+  slab_geometry.cpp
+  container.cpp
+  quadrilinear.cpp)
+target_include_directories(bake_lightfield_format PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(bake_lightfield_format
+  PUBLIC glm::glm nlohmann_json::nlohmann_json
+  PRIVATE Imath::Imath ZLIB::ZLIB project_options)
