@@ -12,3 +12,10 @@ target_include_directories(bake_lightfield_format PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bake_lightfield_format
   PUBLIC glm::glm nlohmann_json::nlohmann_json
   PRIVATE Imath::Imath ZLIB::ZLIB project_options)
+
+add_library(bake_lightfield STATIC
+  triangle_mesh.cpp
+  bvh.cpp)
+target_link_libraries(bake_lightfield
+  PUBLIC bake_lightfield_format
+  PRIVATE TBB::tbb project_options)
