@@ -15,7 +15,8 @@ target_link_libraries(bake_lightfield_format
 
 add_library(bake_lightfield STATIC
   triangle_mesh.cpp
-  bvh.cpp)
+  bvh.cpp
+  resample.cpp)
 target_link_libraries(bake_lightfield
   PUBLIC bake_lightfield_format
   PRIVATE TBB::tbb project_options)

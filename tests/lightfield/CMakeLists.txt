@@ -10,3 +10,4 @@ shadebake_test(lightfield_geometry_test SOURCES test_slab_geometry.cpp LIBS bake
 shadebake_test(lightfield_container_test SOURCES test_container.cpp LIBS bake_lightfield_format ZLIB::ZLIB Imath::Imath LABELS lightfield)
 shadebake_test(lightfield_bvh_test SOURCES test_bvh.cpp LIBS lightfield_test_meshes LABELS lightfield)
 shadebake_test(lightfield_lookup_test SOURCES test_quadrilinear.cpp LIBS bake_lightfield_format LABELS lightfield)
+shadebake_test(lightfield_resample_test SOURCES test_resample.cpp LIBS lightfield_test_meshes TBB::tbb LABELS lightfield)
