@@ -8,7 +8,8 @@ add_library(bake_lightfield_format STATIC
   slab_geometry.cpp
   container.cpp
   quadrilinear.cpp)
-target_include_directories(bake_lightfield_format PUBLIC ${PROJECT_SOURCE_DIR})
+# Included as "lightfield/...", like the other bake modules (include root bake/).
+target_include_directories(bake_lightfield_format PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(bake_lightfield_format
   PUBLIC glm::glm nlohmann_json::nlohmann_json
   PRIVATE Imath::Imath ZLIB::ZLIB project_options)

@@ -1,4 +1,4 @@
-#include "bake/lightfield/bvh.hpp"
+#include "lightfield/bvh.hpp"
 
 #include <algorithm>
 #include <array>

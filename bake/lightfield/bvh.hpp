@@ -11,8 +11,8 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
-#include "bake/lightfield/slab_geometry.hpp"
-#include "bake/lightfield/triangle_mesh.hpp"
+#include "lightfield/slab_geometry.hpp"
+#include "lightfield/triangle_mesh.hpp"
 
 namespace lightfield {
 

@@ -1,4 +1,4 @@
-#include "bake/lightfield/container.hpp"
+#include "lightfield/container.hpp"
 
 #include <algorithm>
 #include <bit>

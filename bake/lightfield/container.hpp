@@ -71,7 +71,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bake/lightfield/slab_geometry.hpp"
+#include "lightfield/slab_geometry.hpp"
 
 namespace lightfield {
 

@@ -1,4 +1,4 @@
-#include "bake/lightfield/quadrilinear.hpp"
+#include "lightfield/quadrilinear.hpp"
 
 #include <algorithm>
 #include <cmath>

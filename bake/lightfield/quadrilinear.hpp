@@ -16,8 +16,8 @@
 // sub-texel weight precision (subTexelPrecisionBits).
 #include <glm/vec4.hpp>
 
-#include "bake/lightfield/container.hpp"
-#include "bake/lightfield/slab_geometry.hpp"
+#include "lightfield/container.hpp"
+#include "lightfield/slab_geometry.hpp"
 
 namespace lightfield {
 

@@ -1,4 +1,4 @@
-#include "bake/lightfield/resample.hpp"
+#include "lightfield/resample.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -10,7 +10,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
-#include "bake/lightfield/quadrilinear.hpp"
+#include "lightfield/quadrilinear.hpp"
 
 namespace lightfield {
 

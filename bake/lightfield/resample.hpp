@@ -18,9 +18,9 @@
 #include <glm/vec4.hpp>
 #include <nlohmann/json.hpp>
 
-#include "bake/lightfield/bvh.hpp"
-#include "bake/lightfield/container.hpp"
-#include "bake/lightfield/slab_geometry.hpp"
+#include "lightfield/bvh.hpp"
+#include "lightfield/container.hpp"
+#include "lightfield/slab_geometry.hpp"
 
 namespace lightfield {
 

@@ -1,4 +1,4 @@
-#include "bake/lightfield/slab_geometry.hpp"
+#include "lightfield/slab_geometry.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -17,6 +17,11 @@
 //   half sizes (h_y + h_x, h_z + h_x), the camera window (h_y + h_x + D, h_z + h_x + D): every ray
 //   that hits the box crosses both windows of the slab its direction picks. The same holds for the
 //   other five faces with the axes permuted.
+//   Cost of the finite camera plane: an image-plane point only uses the camera samples within D of
+//   it on each axis (slopes up to 1), a fraction D / (W + D) of the camera window per axis (W the
+//   image window's half size); the rest hold rays that a neighbouring slab serves. A larger D spends
+//   more camera samples on rays that are used; an eye on the camera plane (distance D from the
+//   mid-plane) sees every ray of its image through one (s, t), exactly at a sample or between them.
 //   Picking a slab: the axis of the direction's largest absolute component (the lowest axis on a
 //   tie), and the side the ray comes from (the sign opposite to that component): slab_for_direction.
 //   Orientation: each slab's edges follow a camera that looks into the box from its side, edge u

@@ -1,4 +1,4 @@
-#include "bake/lightfield/triangle_mesh.hpp"
+#include "lightfield/triangle_mesh.hpp"
 
 #include <cmath>
 #include <limits>
@@ -13,7 +13,7 @@ Box3 TriangleMesh::bounds() const {
   Box3 box{glm::dvec3(std::numeric_limits<double>::infinity()),
            glm::dvec3(-std::numeric_limits<double>::infinity())};
   for (std::uint32_t index : indices) {
-    const glm::dvec3 p(positions.at(index));
+    const glm::dvec3& p = positions.at(index);
     box.min = glm::min(box.min, p);
     box.max = glm::max(box.max, p);
   }
@@ -35,7 +35,7 @@ void TriangleMesh::validate() const {
       throw std::invalid_argument("mesh index " + std::to_string(index) + " out of range (" +
                                   std::to_string(positions.size()) + " vertices)");
   }
-  for (const glm::vec3& p : positions) {
+  for (const glm::dvec3& p : positions) {
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
       throw std::invalid_argument("mesh has a non-finite vertex position");
   }

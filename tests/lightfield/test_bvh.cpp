@@ -9,7 +9,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "bake/lightfield/bvh.hpp"
+#include "lightfield/bvh.hpp"
 #include "test_meshes.hpp"
 
 namespace lightfield {
@@ -68,7 +68,7 @@ int expect_same_as_brute_force(const TriangleMesh& mesh, const std::vector<Ray>&
 }
 
 TEST(Bvh, SphereMatchesBruteForce) {
-  const TriangleMesh sphere = test::make_sphere({0.3f, -0.2f, 0.1f}, 1.5f, 48, 24);
+  const TriangleMesh sphere = test::make_sphere({0.3, -0.2, 0.1}, 1.5, 48, 24);
   const Bvh bvh(sphere);
   EXPECT_GT(bvh.node_count(), 100u);
   const int hits = expect_same_as_brute_force(sphere, random_rays(sphere.bounds(), 0.5, 6000, 1));
@@ -99,7 +99,7 @@ TEST(Bvh, SphereHitsAgreeWithTheAnalyticSphere) {
   const glm::dvec3 center(0.3, -0.2, 0.1);
   const double radius = 1.5;
   const int segments = 64, rings = 32;
-  const TriangleMesh sphere = test::make_sphere(glm::vec3(center), float(radius), segments, rings);
+  const TriangleMesh sphere = test::make_sphere(center, radius, segments, rings);
   const Bvh bvh(sphere);
   // Smallest distance from the centre to the mesh: every triangle's plane is at least this far.
   const double inner = radius * std::cos(std::numbers::pi / segments) * std::cos(std::numbers::pi / rings);
@@ -147,7 +147,7 @@ TEST(Bvh, SphereHitsAgreeWithTheAnalyticSphere) {
 
 // Rays through the mesh's vertices and edge midpoints never slip through the cracks.
 TEST(Bvh, WatertightAtSharedEdgesAndVertices) {
-  const TriangleMesh sphere = test::make_sphere({0, 0, 0}, 1.0f, 32, 16);
+  const TriangleMesh sphere = test::make_sphere({0, 0, 0}, 1.0, 32, 16);
   const Bvh bvh(sphere);
   int tested = 0;
   for (std::size_t tri = 0; tri < sphere.triangle_count(); ++tri) {
@@ -170,7 +170,7 @@ TEST(Bvh, InterpolatesAttributesAtTheHit) {
   TriangleMesh tri;
   tri.positions = {{0, 0, 0}, {2, 0, 0}, {0, 2, 0}};
   tri.normals = {{0, 0, 1}, {1, 0, 1}, {0, 1, 1}};
-  tri.texcoords = {{0.1f, 0.2f}, {0.9f, 0.2f}, {0.1f, 0.8f}};
+  tri.texcoords = {{0.1, 0.2}, {0.9, 0.2}, {0.1, 0.8}};
   tri.indices = {0, 1, 2};
   const Bvh bvh(tri);
   // Barycentrics (0.5, 0.25, 0.25): the point (0.5, 0.5, 0).
@@ -182,10 +182,10 @@ TEST(Bvh, InterpolatesAttributesAtTheHit) {
   EXPECT_NEAR(hit->barycentric.y, 0.25, 1e-12);
   EXPECT_NEAR(hit->barycentric.z, 0.25, 1e-12);
   EXPECT_NEAR(glm::length(hit->position - glm::dvec3(0.5, 0.5, 0.0)), 0.0, 1e-12);
-  EXPECT_NEAR(hit->texcoord.x, 0.5 * 0.1 + 0.25 * 0.9 + 0.25 * 0.1, 1e-7);
-  EXPECT_NEAR(hit->texcoord.y, 0.5 * 0.2 + 0.25 * 0.2 + 0.25 * 0.8, 1e-7);
+  EXPECT_NEAR(hit->texcoord.x, 0.5 * 0.1 + 0.25 * 0.9 + 0.25 * 0.1, 1e-12);
+  EXPECT_NEAR(hit->texcoord.y, 0.5 * 0.2 + 0.25 * 0.2 + 0.25 * 0.8, 1e-12);
   const glm::dvec3 n = glm::normalize(glm::dvec3(0.25, 0.25, 1.0));
-  EXPECT_NEAR(glm::length(hit->normal - n), 0.0, 1e-7);
+  EXPECT_NEAR(glm::length(hit->normal - n), 0.0, 1e-12);
   EXPECT_NEAR(glm::length(hit->geometric_normal - glm::dvec3(0, 0, 1)), 0.0, 1e-12);
   // Behind the origin, beyond t_max, and off the triangle: misses.
   EXPECT_FALSE(bvh.intersect(Ray{{0.5, 0.5, 3.0}, {0, 0, 1}}).has_value());

@@ -12,7 +12,7 @@
 #include <Imath/half.h>
 #include <zlib.h>
 
-#include "bake/lightfield/container.hpp"
+#include "lightfield/container.hpp"
 
 namespace lightfield {
 namespace {

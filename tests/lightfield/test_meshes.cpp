@@ -158,7 +158,7 @@ TriangleMesh load_gltf_mesh(const std::filesystem::path& path) {
   return mesh;
 }
 
-TriangleMesh make_sphere(const glm::vec3& center, float radius, int segments, int rings) {
+TriangleMesh make_sphere(const glm::dvec3& center, double radius, int segments, int rings) {
   TriangleMesh mesh;
   for (int r = 0; r <= rings; ++r) {
     const double theta = std::numbers::pi * r / rings;
@@ -167,8 +167,8 @@ TriangleMesh make_sphere(const glm::vec3& center, float radius, int segments, in
       // the mesh has no crack there.
       const double phi = 2.0 * std::numbers::pi * (s % segments) / segments;
       const glm::dvec3 n(std::sin(theta) * std::sin(phi), std::cos(theta), std::sin(theta) * std::cos(phi));
-      mesh.positions.emplace_back(glm::dvec3(center) + double(radius) * n);
-      mesh.normals.emplace_back(n);
+      mesh.positions.push_back(center + radius * n);
+      mesh.normals.push_back(n);
       mesh.texcoords.emplace_back(double(s) / segments, double(r) / rings);
     }
   }
@@ -183,10 +183,10 @@ TriangleMesh make_sphere(const glm::vec3& center, float radius, int segments, in
   return mesh;
 }
 
-TriangleMesh make_square(float half, float z) {
+TriangleMesh make_square(double half, double z) {
   TriangleMesh mesh;
   mesh.positions = {{-half, -half, z}, {half, -half, z}, {half, half, z}, {-half, half, z}};
-  mesh.normals.assign(4, glm::vec3(0, 0, 1));
+  mesh.normals.assign(4, glm::dvec3(0, 0, 1));
   mesh.texcoords = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
   mesh.indices = {0, 1, 2, 0, 2, 3};
   return mesh;

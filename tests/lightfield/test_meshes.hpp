@@ -3,7 +3,7 @@
 // until the shading branch's mesh loader is merged), and generated shapes.
 #include <filesystem>
 
-#include "bake/lightfield/triangle_mesh.hpp"
+#include "lightfield/triangle_mesh.hpp"
 
 namespace lightfield::test {
 
@@ -14,10 +14,10 @@ TriangleMesh load_gltf_mesh(const std::filesystem::path& path);
 
 // A UV sphere: `segments` around (longitude), `rings` from pole to pole, with normals and
 // texcoords (s = longitude / 2 pi, t = colatitude / pi), seam vertices duplicated.
-TriangleMesh make_sphere(const glm::vec3& center, float radius, int segments, int rings);
+TriangleMesh make_sphere(const glm::dvec3& center, double radius, int segments, int rings);
 
 // A square in the plane z = `z`, [-half, half]^2 in x and y, two triangles, normal +z,
 // texcoords (x, y) mapped to [0, 1]^2.
-TriangleMesh make_square(float half, float z);
+TriangleMesh make_square(double half, double z);
 
 }  // namespace lightfield::test

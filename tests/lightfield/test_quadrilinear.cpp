@@ -5,7 +5,7 @@
 #include <cmath>
 #include <random>
 
-#include "bake/lightfield/quadrilinear.hpp"
+#include "lightfield/quadrilinear.hpp"
 
 namespace lightfield {
 namespace {

@@ -14,8 +14,8 @@
 #include <glm/geometric.hpp>
 #include <tbb/global_control.h>
 
-#include "bake/lightfield/quadrilinear.hpp"
-#include "bake/lightfield/resample.hpp"
+#include "lightfield/quadrilinear.hpp"
+#include "lightfield/resample.hpp"
 #include "test_meshes.hpp"
 
 namespace lightfield {
@@ -39,7 +39,7 @@ RadianceSource slab_function_source(const Slab& slab, std::function<glm::dvec4(c
 }
 
 struct FlatSetup {
-  Bvh bvh{test::make_square(2.0f, 0.0f)};
+  Bvh bvh{test::make_square(2.0, 0.0)};
   Box3 bounds{{-1, -1, -0.5}, {1, 1, 0.5}};
   Slab slab = default_slabs(bounds)[default_slab_index({2, 1})];
   ResampleOptions options(const SlabGrid& grid) const {
@@ -135,7 +135,7 @@ struct SphereShading {
 };
 
 const TriangleMesh& sphere_mesh() {
-  static const TriangleMesh mesh = test::make_sphere({0.0f, 0.0f, 0.0f}, 1.0f, 64, 32);
+  static const TriangleMesh mesh = test::make_sphere({0.0, 0.0, 0.0}, 1.0, 64, 32);
   return mesh;
 }
 

@@ -7,7 +7,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "bake/lightfield/slab_geometry.hpp"
+#include "lightfield/slab_geometry.hpp"
 
 namespace lightfield {
 namespace {

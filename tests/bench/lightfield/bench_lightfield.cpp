@@ -17,8 +17,8 @@
 #include <tbb/info.h>
 
 #include "../../lightfield/test_meshes.hpp"
-#include "bake/lightfield/bvh.hpp"
-#include "bake/lightfield/resample.hpp"
+#include "lightfield/bvh.hpp"
+#include "lightfield/resample.hpp"
 
 using namespace lightfield;
 
@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
   std::printf("%10s %10s %8s %14s %14s %8s\n", "triangles", "build ms", "depth", "BVH Mrays/s", "brute Mrays/s", "ratio");
   const std::vector<Ray> rays = random_rays(quick ? 20000 : 200000);
   for (int segments : {32, 128, 512}) {
-    const TriangleMesh mesh = test::make_sphere({0, 0, 0}, 1.0f, segments, segments / 2);
+    const TriangleMesh mesh = test::make_sphere({0, 0, 0}, 1.0, segments, segments / 2);
     std::unique_ptr<Bvh> bvh;
     const double build = median_seconds(runs, [&] { bvh = std::make_unique<Bvh>(mesh); });
     int sink = 0;
@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
                 brute_rate, bvh_rate / brute_rate, sink == -1 ? "!" : "");
   }
 
-  const Bvh bvh(test::make_sphere({0, 0, 0}, 1.0f, 128, 64));
+  const Bvh bvh(test::make_sphere({0, 0, 0}, 1.0, 128, 64));
   std::printf("\nresampling an analytic view-dependent source into 6 slabs (sphere, %zu triangles)\n",
               bvh.mesh().triangle_count());
   const glm::dvec3 light = glm::normalize(glm::dvec3(0.4, 0.7, 0.6));
