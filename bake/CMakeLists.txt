@@ -7,6 +7,8 @@ if(NOT (TARGET shaders AND TARGET surface))
 endif()
 add_library(bake_lib STATIC
   chart_coverage.cpp
+  lightfield_command.cpp
+  lightfield_outputs.cpp
   progress_bar.cpp
   scene_object.cpp
   shader_evaluator.cpp
@@ -30,6 +32,8 @@ endif()
 if(TARGET CLI11::CLI11)
   target_link_libraries(bake_lib PUBLIC CLI11::CLI11)
 endif()
+
+target_link_libraries(bake_lib PUBLIC bake_lightfield_acquisition)  # `bake lightfield`
 
 add_executable(bake main.cpp)
 target_link_libraries(bake PRIVATE bake_lib project_options)

@@ -43,7 +43,11 @@ OrderedJson manifestJson(const Manifest& m) {
     oj["shader"] = o.shader;
     oj["gltf"] = o.gltf;
     oj["display"] = o.display;
-    oj["texture"] = {{"value", o.texture.value}, {"error", o.texture.error}, {"stats", o.texture.stats}};
+    if (!o.texture.value.empty())
+      oj["texture"] = {{"value", o.texture.value}, {"error", o.texture.error}, {"stats", o.texture.stats}};
+    if (!o.lightfield.container.empty())
+      oj["lightfield"] = {{"container", o.lightfield.container}, {"stats", o.lightfield.stats},
+                          {"contact_sheet", o.lightfield.contact_sheet}};
     j["objects"].push_back(oj);
   }
   return j;
@@ -99,6 +103,11 @@ Manifest readManifest(const std::filesystem::path& path) {
       o.texture.value = t->at("value").string();
       o.texture.error = t->at("error").string();
       o.texture.stats = t->at("stats").string();
+    }
+    if (auto l = n.find("lightfield")) {
+      o.lightfield.container = l->at("container").string();
+      if (auto st = l->find("stats")) o.lightfield.stats = st->string();
+      if (auto cs = l->find("contact_sheet")) o.lightfield.contact_sheet = cs->string();
     }
     m.objects.push_back(o);
   }

@@ -15,13 +15,21 @@ struct ManifestTexture {
   std::string stats;
 };
 
+// `bake lightfield`'s outputs (empty container: the object has no light field).
+struct ManifestLightField {
+  std::string container;      // the slabs (bake/lightfield/container.hpp)
+  std::string stats;          // statistics JSON
+  std::string contact_sheet;  // PNG of one slab's layers, for people
+};
+
 struct ManifestObject {
   std::string name;
   std::string material;
   std::string shader;
   std::string gltf;
   std::string display = "texture";
-  ManifestTexture texture;
+  ManifestTexture texture;       // empty value: no "texture" entry
+  ManifestLightField lightfield;
 };
 
 struct Manifest {

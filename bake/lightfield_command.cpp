@@ -1,0 +1,362 @@
+#include "lightfield_command.hpp"
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "io/manifest.hpp"
+#include "io/scene.hpp"
+#include "lightfield/lightfield_bake.hpp"
+#include "lightfield_outputs.hpp"
+#include "scene_object.hpp"
+#include "shaders/registry.hpp"
+#include "surface/gltf_io.hpp"
+
+namespace fs = std::filesystem;
+namespace lf = lightfield;
+
+namespace bake {
+
+namespace {
+
+[[noreturn]] void bad(const std::string& what) { throw io::InputError(what); }
+
+std::vector<std::string> splitOn(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::string piece;
+  std::istringstream in(s);
+  while (std::getline(in, piece, sep)) out.push_back(piece);
+  if (!s.empty() && s.back() == sep) out.emplace_back();
+  return out;
+}
+
+double parseNumber(const std::string& option, const std::string& text) {
+  std::size_t used = 0;
+  double x = 0;
+  try {
+    x = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || text.empty() || !std::isfinite(x)) bad(option + ": \"" + text + "\" is not a number");
+  return x;
+}
+
+// N or AxB, each in [lo, hi].
+std::array<int, 2> parsePair(const std::string& option, const std::string& text, int lo, int hi) {
+  std::vector<std::string> parts = splitOn(text, 'x');
+  if (parts.size() == 1) parts.push_back(parts[0]);
+  if (parts.size() != 2) bad(option + ": expected N or AxB, got \"" + text + "\"");
+  std::array<int, 2> r{};
+  for (int k = 0; k < 2; ++k) {
+    const double x = parseNumber(option, parts[std::size_t(k)]);
+    if (x != std::floor(x) || x < lo || x > hi)
+      bad(option + ": sizes must be whole numbers from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got \"" +
+          text + "\"");
+    r[std::size_t(k)] = int(x);
+  }
+  return r;
+}
+
+std::optional<lf::SlabId> parseSlab(const std::string& name) {
+  for (const lf::SlabId id : lf::all_slab_ids())
+    if (lf::slab_name(id) == name) return id;
+  return std::nullopt;
+}
+
+io::Json parseParamValue(const std::string& name, const std::string& text) {
+  try {
+    return io::Json::parse(text);
+  } catch (const std::exception&) {
+  }
+  const std::vector<std::string> parts = splitOn(text, ',');
+  io::Json a = io::Json::array();
+  for (const std::string& p : parts) a.push_back(parseNumber("--param " + name, p));
+  return parts.size() == 1 ? a[0] : a;
+}
+
+io::Scene singleObjectScene(const LightFieldOptions& o) {
+  if (o.model.empty() || o.shader.empty()) bad("give a scene file, or --model and --shader for one object (see --help)");
+  io::Scene scene;
+  scene.camera = io::defaultCamera();
+  scene.lights = io::defaultLights();
+  io::Model m;
+  m.where = "--model";
+  const fs::path p(o.model);
+  if (p.extension() == ".gltf" || p.extension() == ".glb") {
+    std::error_code ec;
+    if (!fs::is_regular_file(p, ec)) bad("--model: no such file: " + o.model);
+    m.gltf = fs::absolute(p);
+    m.name = p.stem().string();
+  } else {
+    m.surface = o.model;
+    m.name = o.model;
+  }
+  if (!io::isSafeName(m.name)) m.name = "object";
+  m.material.where = "--shader/--param";
+  m.material.shader = o.shader;
+  m.material.name = o.material.empty() ? o.shader : o.material;
+  if (!io::isSafeName(m.material.name)) bad("--material: names may use letters, digits, '_', '-' and '.' only");
+  for (const std::string& kv : o.params) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0) bad("--param: expected name=value, got \"" + kv + "\"");
+    m.material.params[kv.substr(0, eq)] = parseParamValue(kv.substr(0, eq), kv.substr(eq + 1));
+  }
+  scene.name = m.name + "-" + o.shader;
+  if (!io::isSafeName(scene.name)) scene.name = "object";
+  scene.models.push_back(m);
+  return scene;
+}
+
+// Everything from the command line that does not depend on the object, checked before any work.
+lf::LightFieldBakeOptions bakeOptions(const LightFieldOptions& o) {
+  lf::LightFieldBakeOptions b;
+  lf::AcquisitionSettings& a = b.acquisition;
+  if (o.surfaceRes < 1 || o.surfaceRes > 8192) bad("--surface-res: must be between 1 and 8192");
+  if (o.viewRes < 1 || o.viewRes > 1024) bad("--view-res: must be between 1 and 1024");
+  a.surface_resolution = o.surfaceRes;
+  a.view_resolution = o.viewRes;
+  const std::vector<std::string> tol = splitOn(o.tol, ',');
+  if (tol.size() != 1 && tol.size() != 4) bad("--tol: expected a number or r,g,b,a");
+  for (std::size_t c = 0; c < 4; ++c) {
+    a.tolerance[c] = parseNumber("--tol", tol[tol.size() == 1 ? 0 : c]);
+    if (!(a.tolerance[c] > 0)) bad("--tol: the tolerance must be > 0, got \"" + o.tol + "\"");
+  }
+  if (o.arith == "aa") a.arithmetic = sample::Arithmetic::Affine;
+  else if (o.arith == "ia") a.arithmetic = sample::Arithmetic::Interval;
+  else bad("--arith: expected aa or ia, got \"" + o.arith + "\"");
+  a.symbols = o.symbols;
+  if (!(o.maxPointBound > 0)) bad("--max-point-bound: must be > 0");
+  a.max_point_bound = o.maxPointBound;
+  a.threads = o.threads;
+  const auto cam = parsePair("--camera-res", o.cameraRes, 2, 4096);
+  const auto img = parsePair("--image-res", o.imageRes, 2, 16384);
+  b.resample.grid = lf::SlabGrid{cam[0], cam[1], img[0], img[1]};
+  if (o.cameraDistance < 0 || !std::isfinite(o.cameraDistance)) bad("--camera-distance: must be >= 0");
+  b.resample.camera_distance = o.cameraDistance;
+  const auto format = lf::parse_value_format(o.format);
+  if (!format) bad("--format: expected rgba16f or rgba32f, got \"" + o.format + "\"");
+  b.resample.value_format = *format;
+  if (!o.slabs.empty())
+    for (const std::string& name : splitOn(o.slabs, ',')) {
+      const auto id = parseSlab(name);
+      if (!id) bad("--slabs: unknown slab \"" + name + "\" (known: +x,-x,+y,-y,+z,-z)");
+      if (std::find(b.resample.slabs.begin(), b.resample.slabs.end(), *id) != b.resample.slabs.end())
+        bad("--slabs: slab " + name + " given twice");
+      b.resample.slabs.push_back(*id);
+    }
+  if (!o.sheetSlab.empty()) {
+    const auto id = parseSlab(o.sheetSlab);
+    if (!id) bad("--sheet-slab: unknown slab \"" + o.sheetSlab + "\"");
+    if (!b.resample.slabs.empty() && std::find(b.resample.slabs.begin(), b.resample.slabs.end(), *id) == b.resample.slabs.end())
+      bad("--sheet-slab: slab " + o.sheetSlab + " is not among --slabs");
+  }
+  b.resample.estimate_interpolation = !o.noInterpolationEstimate;
+  b.brute_force = !o.noBruteForce;
+  return b;
+}
+
+// The slab whose rays the scene camera sends, if the field has it; else the first.
+int sheetSlab(const lf::LightField& field, const io::Camera& camera, const std::string& requested) {
+  if (!requested.empty()) {
+    const int k = field.find_slab(*parseSlab(requested));
+    if (k < 0) bad("--sheet-slab: the light field has no slab " + requested + " (see --slabs)");
+    return k;
+  }
+  const glm::dvec3 d(camera.target[0] - camera.eye[0], camera.target[1] - camera.eye[1], camera.target[2] - camera.eye[2]);
+  const int k = glm::length(d) > 0 ? field.find_slab(lf::slab_for_direction(d)) : -1;
+  return k >= 0 ? k : 0;
+}
+
+void printSummary(const LightFieldRunInfo& info, const lf::LightFieldBakeOptions& o, const lf::LightFieldBake& b) {
+  const lf::LightFieldBakeStats& st = b.stats;
+  const lf::SlabGrid& g = b.field.grid;
+  std::printf("%s: light field of %s on %s (mesh %d: %zu triangles), %zu slabs, camera %dx%d, image %dx%d, %s\n",
+              info.object.c_str(), info.shader.c_str(), info.model.c_str(), info.meshResolution, info.triangles,
+              b.field.slabs.size(), g.ns, g.nt, g.nu, g.nv, lf::to_string(b.field.value_format).c_str());
+  const lf::AcquisitionSettings& a = o.acquisition;
+  std::printf("  acquisition: surface %dx%d, view %dx%d per face, %s, tolerance %.6g, points with bounds above %.4g shaded directly\n",
+              a.surface_resolution, a.surface_resolution, a.view_resolution, a.view_resolution,
+              a.arithmetic == sample::Arithmetic::Interval ? "ia" : "aa", a.tolerance[0], a.max_point_bound);
+  std::printf("  %-4s %-5s %10s %12s %12s %9s %12s %9s %8s\n", "face", "side", "cells", "area samples", "evaluations",
+              "leaves", "view-refined", "declined", "seconds");
+  if (b.acquisition)
+    for (const lf::FaceAcquisitionStats& f : b.acquisition->stats())
+      std::printf("  %-4s %-5s %10llu %12llu %12llu %9llu %12llu %9llu %8.2f\n", lf::slab_name(f.face).c_str(),
+                  f.front ? "front" : "back", static_cast<unsigned long long>(f.visible_cells),
+                  static_cast<unsigned long long>(f.area_samples), static_cast<unsigned long long>(f.sampler.shaderEvaluations),
+                  static_cast<unsigned long long>(f.leaves), static_cast<unsigned long long>(f.view_refined_leaves),
+                  static_cast<unsigned long long>(f.declined), f.sampler.seconds);
+  std::printf("  hierarchical: %.3f s in all: visibility %.3f s (%llu rays), acquisition %.3f s (%llu area samples, %llu shader "
+              "evaluations over regions), resampling %.3f s (%llu rays, %llu hits, %llu shaded directly)\n",
+              st.hierarchical_seconds(), st.visibility.seconds, static_cast<unsigned long long>(st.visibility.rays),
+              st.acquisition_seconds, static_cast<unsigned long long>(st.area_samples),
+              static_cast<unsigned long long>(st.acquisition_evaluations), st.resample.seconds,
+              static_cast<unsigned long long>(st.resample.rays), static_cast<unsigned long long>(st.resample.hits),
+              static_cast<unsigned long long>(st.direct_fallbacks));
+  if (st.brute_force_run) {
+    const lf::BruteForceComparison& c = st.comparison;
+    std::printf("  brute force: %.3f s, %llu shader evaluations (point samples) for %llu sample rays\n", st.brute_force.seconds,
+                static_cast<unsigned long long>(st.brute_force.source_evaluations),
+                static_cast<unsigned long long>(st.brute_force.rays));
+    std::printf("  hierarchical against brute force over %llu covered samples: max |error| %.6g, mean %.6g, rms %.6g; "
+                "bound R max %.6g, mean %.6g; samples outside their bound: %llu\n",
+                static_cast<unsigned long long>(c.covered), c.max_abs_error, c.mean_abs_error, c.rms_error, c.max_bound,
+                c.mean_bound, static_cast<unsigned long long>(c.outside_bound));
+  }
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+CLI::App* addLightFieldCommand(CLI::App& app, LightFieldOptions& o, int& exitCode) {
+  CLI::App* cmd = app.add_subcommand("lightfield", "Bake objects into light-field slabs (hierarchical AA acquisition over UV x view direction)");
+  cmd->add_option("scene", o.scene, "Scene file (assets/scenes/*.json)");
+  cmd->add_option("--model", o.model, "One object instead of a scene: a builtin surface or a .gltf/.glb file");
+  cmd->add_option("--shader", o.shader, "Shader of the single object");
+  cmd->add_option("--param", o.params, "Shader parameter name=value; repeatable")->expected(1);
+  cmd->add_option("--material", o.material, "Material name of the single object (default: the shader's name)");
+  cmd->add_option("--only", o.only, "Bake only these objects of the scene (repeatable)")->expected(1);
+  cmd->add_option("--surface-res", o.surfaceRes, "Acquisition cells along s and t (default 128)");
+  cmd->add_option("--view-res", o.viewRes, "Acquisition cells along each view axis of a cube face (default 8)");
+  cmd->add_option("--tol", o.tol, "Tolerance on each acquisition cell's bound width, x or r,g,b,a (default 1/64)");
+  cmd->add_option("--arith", o.arith, "aa (affine, default) or ia (interval)");
+  cmd->add_option("--symbols", o.symbols, "Affine symbol budget K (default 16)")->check(CLI::Range(5, 32));
+  cmd->add_option("--max-point-bound", o.maxPointBound, "Shade a slab sample directly where the acquired bound exceeds this (default 0.125)");
+  cmd->add_option("--camera-res", o.cameraRes, "Camera-plane samples per slab, N or NsxNt (default 16)");
+  cmd->add_option("--image-res", o.imageRes, "Image-plane samples per slab, N or NuxNv (default 64)");
+  cmd->add_option("--camera-distance", o.cameraDistance, "Image plane to camera plane (default: the box diagonal)");
+  cmd->add_option("--slabs", o.slabs, "Slabs to build, comma list of +x,-x,+y,-y,+z,-z (default: all six)");
+  cmd->add_option("--format", o.format, "Sample format: rgba16f (default) or rgba32f");
+  cmd->add_option("--mesh-resolution", o.meshResolution, "Quads per chart side when tessellating a parametric surface (default 16)")
+      ->check(CLI::Range(1, 256));
+  cmd->add_flag("--no-brute-force", o.noBruteForce, "Skip brute-force shading of every sample (and the comparison)");
+  cmd->add_flag("--no-interpolation-estimate", o.noInterpolationEstimate, "Skip the interpolation estimate G (stored as 0)");
+  cmd->add_option("--sheet-slab", o.sheetSlab, "Slab shown in contact_sheet.png (default: the one the scene camera looks through)");
+  cmd->add_option("--threads", o.threads, "Worker threads of the acquisition (default: all cores)")->check(CLI::Range(0, 1024));
+  cmd->add_option("--out", o.out, "Output folder (default out); writes <out>/<scene>/...");
+  cmd->add_flag("--quiet", o.quiet, "Less output");
+  cmd->callback([&o, &exitCode] { exitCode = runLightField(o); });
+  return cmd;
+}
+
+int runLightField(const LightFieldOptions& o) {
+  struct Job {
+    SceneObject object;
+  };
+  std::vector<Job> jobs;
+  io::Scene scene;
+  fs::path sceneFolder;
+  lf::LightFieldBakeOptions options;
+  try {
+    if (!o.scene.empty()) {
+      if (!o.model.empty() || !o.shader.empty() || !o.params.empty())
+        bad("give either a scene file or --model/--shader/--param, not both");
+      scene = io::readScene(o.scene);
+    } else {
+      scene = singleObjectScene(o);
+    }
+    options = bakeOptions(o);
+    for (const std::string& name : o.only) {
+      bool found = false;
+      for (const io::Model& m : scene.models) found = found || m.name == name;
+      if (!found) bad("--only: the scene has no object \"" + name + "\"");
+    }
+    for (const io::Model& m : scene.models) {
+      if (!o.only.empty() && std::find(o.only.begin(), o.only.end(), m.name) == o.only.end()) continue;
+      jobs.push_back(Job{makeSceneObject(scene, m)});
+    }
+    sceneFolder = fs::path(o.out) / scene.name;
+    std::error_code ec;
+    fs::create_directories(sceneFolder, ec);
+    if (ec) bad("--out: cannot create " + sceneFolder.string() + ": " + ec.message());
+  } catch (const io::InputError& e) {
+    std::fprintf(stderr, "bake: error: %s\n", e.what());
+    return 2;
+  }
+
+  try {
+    io::Manifest manifest;
+    const fs::path manifestPath = sceneFolder / "manifest.json";
+    if (fs::exists(manifestPath)) {
+      try {
+        manifest = io::readManifest(manifestPath);  // keep the other objects and their textures
+      } catch (const io::InputError&) {
+        manifest = io::Manifest{};
+      }
+    }
+    manifest.scene = scene.name;
+    manifest.camera = scene.camera;
+    manifest.lights = scene.lights;
+    for (const Job& job : jobs) {
+      const auto start = std::chrono::steady_clock::now();
+      const fs::path objectFolder = sceneFolder / job.object.name;
+      fs::create_directories(objectFolder / "lightfield");
+      // The mesh the slabs are cast against is the viewer's proxy (model.gltf).
+      const surface::TriangleMesh mesh = job.object.surface->tessellate(o.meshResolution);
+      lf::ShadingScene shading = lf::make_shading_scene(mesh, job.object.material, job.object.lights);
+      shading.eye = job.object.eye;
+      shading.ds = 1.0 / options.acquisition.surface_resolution;
+      shading.dt = 1.0 / options.acquisition.surface_resolution;
+      lf::LightFieldBakeOptions jobOptions = options;
+      jobOptions.resample.source = {{"object", job.object.name},
+                                    {"material", job.object.materialName},
+                                    {"shader", job.object.material->shader_name()},
+                                    {"model", job.object.model}};
+      if (!o.quiet) std::fprintf(stderr, "%s: baking the light field...\n", job.object.name.c_str());
+      const lf::LightFieldBake result = lf::bake_light_field(shading, jobOptions);
+
+      LightFieldRunInfo info;
+      info.object = job.object.name;
+      info.material = job.object.materialName;
+      info.shader = job.object.material->shader_name();
+      info.model = job.object.model;
+      info.inputs = shaders::inputs_to_string(job.object.material->inputs());
+      info.meshResolution = o.meshResolution;
+      info.triangles = mesh.triangle_count();
+      info.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      writeLightFieldOutputs(objectFolder / "lightfield", info, jobOptions, result,
+                             sheetSlab(result.field, scene.camera, o.sheetSlab));
+
+      surface::GltfWriteOptions go;
+      if (fs::exists(objectFolder / "texture" / "preview.png")) go.base_color_uri = "texture/preview.png";
+      go.unlit = true;
+      go.double_sided = true;
+      go.name = job.object.materialName;
+      surface::write_gltf(mesh, (objectFolder / "model.gltf").string(), go);
+
+      io::ManifestObject entry;
+      auto it = std::find_if(manifest.objects.begin(), manifest.objects.end(),
+                             [&](const io::ManifestObject& x) { return x.name == job.object.name; });
+      if (it != manifest.objects.end()) entry = *it;  // keeps its texture entry
+      entry.name = job.object.name;
+      entry.material = job.object.materialName;
+      entry.shader = info.shader;
+      entry.gltf = job.object.name + "/model.gltf";
+      entry.display = "lightfield";
+      entry.lightfield = {job.object.name + "/lightfield/lightfield.sblf", job.object.name + "/lightfield/stats.json",
+                          job.object.name + "/lightfield/contact_sheet.png"};
+      if (it != manifest.objects.end())
+        *it = entry;
+      else
+        manifest.objects.push_back(entry);
+      printSummary(info, jobOptions, result);
+      std::printf("  %.2f s in all\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    }
+    io::writeManifest(manifestPath, manifest);
+    std::printf("wrote %s\n", manifestPath.string().c_str());
+  } catch (const io::InputError& e) {
+    std::fprintf(stderr, "bake: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bake: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace bake
