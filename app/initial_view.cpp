@@ -48,7 +48,7 @@ render::FrameView initial_view(const render::ViewScene& scene, const render::Ren
   for (std::size_t i = 0; i < scene.objects.size(); ++i) view.modes.push_back(renderer.object_modes(i).front());
   if (options.mode) {
     const auto mode = render::parse_display_mode(*options.mode);
-    if (!mode) throw render::LoadError("--mode: unknown display mode '" + *options.mode + "' (texture, gltf)");
+    if (!mode) throw render::LoadError("--mode: unknown display mode '" + *options.mode + "' (texture, gltf, lightfield)");
     view.modes = modes_for(renderer, scene.objects.size(), *mode);
   }
   return view;

@@ -2,6 +2,8 @@
 
 #include "initial_view.hpp"
 
+#include "render/baked_lightfield.hpp"
+
 #include <imgui.h>
 
 #include <algorithm>
@@ -29,12 +31,12 @@ void draw_panel(PanelState& s) {
 
   ImGui::Separator();
   ImGui::TextUnformatted("display");
-  for (render::DisplayMode m : {render::DisplayMode::Texture, render::DisplayMode::Gltf}) {
+  for (render::DisplayMode m : {render::DisplayMode::Texture, render::DisplayMode::Gltf, render::DisplayMode::Lightfield}) {
     const bool all = std::all_of(s.view.modes.begin(), s.view.modes.end(), [&](auto x) { return x == m; });
     if (ImGui::RadioButton(render::display_mode_name(m), all)) s.view.modes = modes_for(s.renderer, s.scene.objects.size(), m);
     ImGui::SameLine();
   }
-  ImGui::TextDisabled("(M, 1, 2)");
+  ImGui::TextDisabled("(M, 1, 2, 3)");
   ImGui::Checkbox("error heat map (E)", &s.view.error_overlay);
   if (s.view.error_overlay) {
     ImGui::DragFloatRange2("log2 range", &s.view.error_range_log2.x, &s.view.error_range_log2.y, 0.1f, -40.0f, 10.0f,
@@ -60,6 +62,26 @@ void draw_panel(PanelState& s) {
       ImGui::Text("shown as %s, %zu triangles", render::display_mode_name(s.renderer.shown_mode(i, s.view)),
                   triangle_count(o.model));
       if (!o.material.empty()) ImGui::Text("material %s, shader %s", o.material.c_str(), o.shader.c_str());
+      if (o.lightfield) {
+        const auto& g = o.lightfield->file.header.grid;
+        ImGui::Text("light field: %zu slabs, camera %dx%d, image %dx%d", o.lightfield->file.header.slabs.size(), g.ns, g.nt,
+                    g.nu, g.nv);
+        if (!o.lightfield->stats.empty() && ImGui::TreeNodeEx("light-field statistics (stats.json)", 0)) {
+          if (ImGui::BeginTable("lfstats", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
+            ImGui::TableSetupColumn("key", ImGuiTableColumnFlags_WidthFixed);
+            ImGui::TableSetupColumn("value", ImGuiTableColumnFlags_WidthStretch);
+            for (const auto& [key, value] : o.lightfield->stats) {
+              ImGui::TableNextRow();
+              ImGui::TableNextColumn();
+              ImGui::TextUnformatted(key.c_str());
+              ImGui::TableNextColumn();
+              ImGui::TextWrapped("%s", value.c_str());
+            }
+            ImGui::EndTable();
+          }
+          ImGui::TreePop();
+        }
+      }
       if (o.texture) {
         ImGui::Text("texture %dx%d, max error %.3e", o.texture->value.width, o.texture->value.height,
                     double(o.texture->max_error));

@@ -43,7 +43,7 @@ std::optional<Options> parse_options(int argc, char** argv, int& exit_code) {
   app.add_option("--target", target, "X,Y,Z orbit centre (default: the scene's)");
   app.add_option("--fov", fov, "vertical field of view in degrees (default 45)")->check(CLI::Range(1.0, 170.0));
   app.add_option("--out", out, "headless output PNG (default shot.png)");
-  app.add_option("--mode", mode, "display mode for every object that has it: texture, gltf");
+  app.add_option("--mode", mode, "display mode for every object that has it: texture, gltf, lightfield");
   app.add_flag("--overlay", o.error_overlay, "show the baked error map as a heat map");
   app.add_option("--background", background, "R,G,B,A linear background (straight alpha)");
   app.add_option("--samples", o.samples, "multisampling (1 = off; clamped to the device)")->check(CLI::Range(1, 64));

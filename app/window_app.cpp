@@ -37,7 +37,8 @@ WindowState& state_of(GLFWwindow* w) { return *static_cast<WindowState*>(glfwGet
 
 void cycle_mode(WindowState& s) {
   // The next mode after the first object's current one, applied to every object that has it.
-  const std::vector<render::DisplayMode> all = {render::DisplayMode::Texture, render::DisplayMode::Gltf};
+  const std::vector<render::DisplayMode> all = {render::DisplayMode::Texture, render::DisplayMode::Gltf,
+                                                render::DisplayMode::Lightfield};
   const render::DisplayMode now = s.view->modes.empty() ? all.front() : s.view->modes.front();
   std::size_t i = 0;
   while (i < all.size() && all[i] != now) ++i;
@@ -54,6 +55,7 @@ void on_key(GLFWwindow* w, int key, int, int action, int) {
     case GLFW_KEY_M: cycle_mode(s); break;
     case GLFW_KEY_1: s.view->modes = modes_for(*s.renderer, s.scene->objects.size(), render::DisplayMode::Texture); break;
     case GLFW_KEY_2: s.view->modes = modes_for(*s.renderer, s.scene->objects.size(), render::DisplayMode::Gltf); break;
+    case GLFW_KEY_3: s.view->modes = modes_for(*s.renderer, s.scene->objects.size(), render::DisplayMode::Lightfield); break;
     case GLFW_KEY_E: s.view->error_overlay = !s.view->error_overlay; break;
     case GLFW_KEY_R: s.view->camera = s.home; break;
     case GLFW_KEY_ESCAPE:

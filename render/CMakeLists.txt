@@ -1,12 +1,13 @@
 # render_scene: what the viewer reads from files (glTF, images, bake manifests) and the camera;
 # no Vulkan, so tests' CPU references link it cheaply.
 add_library(render_scene STATIC
+  baked_lightfield.cpp
   image.cpp
   gltf_model.cpp
   view_scene.cpp)
 target_include_directories(render_scene PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(render_scene
-  PUBLIC glm::glm
+  PUBLIC glm::glm bake_lightfield_format
   PRIVATE TinyGLTF::TinyGLTF PkgConfig::OIIO nlohmann_json::nlohmann_json project_options)
 
 # render: the Vulkan renderer. The only place that includes vulkan_raii.hpp, through a
@@ -17,6 +18,8 @@ add_library(render STATIC
   pipelines.cpp
   display_modes.cpp
   texture_mode.cpp
+  lightfield_mode.cpp
+  lightfield_probe.cpp
   gltf_mode.cpp
   frame_target.cpp
   renderer.cpp

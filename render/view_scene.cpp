@@ -1,5 +1,6 @@
 #include "render/view_scene.hpp"
 
+#include "render/baked_lightfield.hpp"
 #include "render/load_error.hpp"
 
 #include <nlohmann/json.hpp>
@@ -146,6 +147,7 @@ std::vector<DisplayMode> SceneObject::available_modes() const {
     if (std::find(modes.begin(), modes.end(), m) == modes.end()) modes.push_back(m);
   };
   if (texture) add(DisplayMode::Texture);
+  if (lightfield) add(DisplayMode::Lightfield);
   add(DisplayMode::Gltf);
   return modes;
 }
@@ -215,6 +217,11 @@ ViewScene load_manifest(const fs::path& manifest_file) {
     object.shader = optional_string(o, "shader");
     object.model = load_gltf(base / required_string(o, "gltf", here, f));
     if (o.contains("texture")) object.texture = load_baked_texture(o["texture"], base, here, f);
+    if (o.contains("lightfield")) {
+      auto lf = std::make_shared<BakedLightField>(load_baked_lightfield(o["lightfield"], base, here, f));
+      if (!lf->stats_path.empty()) flatten("", read_json<nlohmann::ordered_json>(lf->stats_path, "statistics file"), lf->stats);
+      object.lightfield = std::move(lf);
+    }
 
     const std::string display = o.contains("display") ? required_string(o, "display", here, f) : "texture";
     const std::optional<DisplayMode> mode = parse_display_mode(display);
@@ -222,7 +229,9 @@ ViewScene load_manifest(const fs::path& manifest_file) {
     object.display = *mode;
     if (object.display == DisplayMode::Texture && !object.texture)
       throw LoadError(f.string() + ": " + here + " is shown as \"texture\" but has no \"texture\" entry");
-    if (object.display == DisplayMode::Lightfield || object.display == DisplayMode::Svbrdf) {
+    if (object.display == DisplayMode::Lightfield && !object.lightfield)
+      throw LoadError(f.string() + ": " + here + " is shown as \"lightfield\" but has no \"lightfield\" entry");
+    if (object.display == DisplayMode::Svbrdf) {
       const DisplayMode fallback = object.texture ? DisplayMode::Texture : DisplayMode::Gltf;
       scene.warnings.push_back(here + ": display mode '" + display + "' is not implemented yet, showing '" +
                                display_mode_name(fallback) + "'");

@@ -7,6 +7,7 @@
 #include "render/image.hpp"
 
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -37,6 +38,8 @@ struct BakedTexture {
   std::vector<std::pair<std::string, std::string>> stats;
 };
 
+struct BakedLightField;  // render/baked_lightfield.hpp
+
 struct SceneObject {
   std::string name;
   std::string material;  // bake material name ("" for plain glTF)
@@ -44,6 +47,7 @@ struct SceneObject {
   Model model;
   DisplayMode display = DisplayMode::Gltf;  // chosen at load time
   std::optional<BakedTexture> texture;
+  std::shared_ptr<const BakedLightField> lightfield;  // `bake lightfield` output, if any
 
   // The modes this object can be shown in (what its files provide), the load-time choice first.
   std::vector<DisplayMode> available_modes() const;

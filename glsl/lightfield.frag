@@ -1,0 +1,34 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+// Display mode "lightfield": the eye ray through this fragment of the proxy, looked up in the
+// light field's slabs (lightfield_lookup.glsl). The eye's object-space position arrives in
+// pc.base_color.xyz (render/lightfield_mode.cpp). With the overlay on, the lookup's error
+// shows which slab each fragment's ray used (+x red, -x dark red, +y green, ... ) over the colour.
+#include "mesh_push.glsl"
+
+layout(set = 1, binding = 0) uniform sampler2DArray lf_values;
+layout(set = 1, binding = 1) uniform sampler2D lf_table;
+
+layout(location = 0) in vec3 object_position;
+layout(location = 1) in vec2 uv;
+
+#include "lightfield_lookup.glsl"
+#include "mesh_fragment.glsl"
+
+void main() {
+  const vec3 eye = pc.base_color.xyz;
+  const vec3 direction = object_position - eye;
+  vec4 c = lf_lookup(lf_values, lf_table, eye, direction);
+  if (pc.overlay.x != 0.0) {
+    const vec3 ad = abs(direction);
+    int axis = 0;
+    if (ad.y > ad[axis]) axis = 1;
+    if (ad.z > ad[axis]) axis = 2;
+    vec3 tint = vec3(0.0);
+    tint[axis] = direction[axis] < 0.0 ? 1.0 : 0.5;
+    // Slab colours over a checker of the texture coordinates (which also shows the charts).
+    const float check = (int(floor(uv.x * 16.0)) + int(floor(uv.y * 16.0))) % 2 == 0 ? 1.0 : 0.8;
+    c = vec4(mix(c.rgb, tint * c.a, 0.5) * check, c.a);
+  }
+  emit(c);
+}

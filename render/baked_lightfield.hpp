@@ -1,0 +1,29 @@
+// A light field as the viewer holds it: the validated container (bake/lightfield/container.hpp,
+// header and raw blob, uploaded as it is) and its statistics for the panel. No Vulkan here.
+#pragma once
+
+#include "lightfield/container.hpp"
+
+#include <nlohmann/json_fwd.hpp>
+
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace render {
+
+struct BakedLightField {
+  std::filesystem::path container_path, stats_path, contact_sheet_path;
+  lightfield::LightFieldFile file;
+  // stats.json flattened for display: ("key", "value") pairs in file order.
+  std::vector<std::pair<std::string, std::string>> stats;
+};
+
+// Reads a manifest object's "lightfield" entry ({"container", "stats", "contact_sheet"}, paths
+// relative to `base`). Throws LoadError ("<manifest>: <where>: ...") on a missing key, a missing
+// file or a container that fails validation.
+BakedLightField load_baked_lightfield(const nlohmann::json& entry, const std::filesystem::path& base,
+                                      const std::string& where, const std::filesystem::path& manifest);
+
+}  // namespace render

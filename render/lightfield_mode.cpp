@@ -1,0 +1,217 @@
+// Display mode "lightfield": the proxy mesh (the model the slabs were cast against) shaded per
+// fragment by the light-field lookup of its eye ray (glsl/lightfield.frag, the lookup in
+// glsl/include/lightfield_lookup.glsl), and the upload of a container as a 2-D array texture.
+#include "render/lightfield_gpu.hpp"
+#include "render/mode_common.hpp"
+
+#include "render/baked_lightfield.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+namespace render {
+
+namespace {
+
+void array_barrier(const vk::raii::CommandBuffer& cmd, vk::Image image, vk::ImageLayout from, vk::ImageLayout to,
+                   vk::PipelineStageFlags2 src_stage, vk::AccessFlags2 src_access, vk::PipelineStageFlags2 dst_stage,
+                   vk::AccessFlags2 dst_access) {
+  const vk::ImageMemoryBarrier2 b(src_stage, src_access, dst_stage, dst_access, from, to, VK_QUEUE_FAMILY_IGNORED,
+                                  VK_QUEUE_FAMILY_IGNORED, image,
+                                  vk::ImageSubresourceRange(vk::ImageAspectFlagBits::eColor, 0, 1, 0,
+                                                            VK_REMAINING_ARRAY_LAYERS));
+  cmd.pipelineBarrier2(vk::DependencyInfo({}, {}, {}, b));
+}
+
+vk::raii::Sampler make_sampler(const VulkanContext& ctx, vk::Filter filter) {
+  vk::SamplerCreateInfo info({}, filter, filter, vk::SamplerMipmapMode::eNearest, vk::SamplerAddressMode::eClampToEdge,
+                             vk::SamplerAddressMode::eClampToEdge, vk::SamplerAddressMode::eClampToEdge);
+  info.maxLod = 0.25f;
+  return vk::raii::Sampler(ctx.device, info);
+}
+
+// The slab table of lightfield_lookup.glsl.
+std::vector<float> slab_table(const lightfield::LightFieldHeader& h, const LightFieldGpu& gpu) {
+  std::vector<float> t(4 * (2 + 7 * 6), 0.0f);
+  const lightfield::SlabGrid& g = h.grid;
+  auto put = [&](int texel, float x, float y, float z, float w) {
+    t[4 * std::size_t(texel)] = x;
+    t[4 * std::size_t(texel) + 1] = y;
+    t[4 * std::size_t(texel) + 2] = z;
+    t[4 * std::size_t(texel) + 3] = w;
+  };
+  auto put_vec = [&](int texel, const glm::dvec3& v, double w) { put(texel, float(v.x), float(v.y), float(v.z), float(w)); };
+  put(0, float(g.ns), float(g.nt), float(g.nu), float(g.nv));
+  put(1, float(gpu.tiles_x), float(gpu.tiles_y), float(gpu.tiles_x * gpu.tiles_y), 0.0f);
+  for (std::size_t k = 0; k < h.slabs.size(); ++k) {
+    const lightfield::Slab& s = h.slabs[k].geometry;
+    const int base = 2 + 7 * lightfield::default_slab_index(s.id);
+    put(base, 1.0f, float(k * g.layers()), 0.0f, 0.0f);
+    auto inv2 = [](const glm::dvec3& e) { return 1.0 / (e.x * e.x + e.y * e.y + e.z * e.z); };
+    put_vec(base + 1, s.camera.origin, 0.0);
+    put_vec(base + 2, s.camera.edge_a, inv2(s.camera.edge_a));
+    put_vec(base + 3, s.camera.edge_b, inv2(s.camera.edge_b));
+    put_vec(base + 4, s.image.origin, 0.0);
+    put_vec(base + 5, s.image.edge_a, inv2(s.image.edge_a));
+    put_vec(base + 6, s.image.edge_b, inv2(s.image.edge_b));
+  }
+  return t;
+}
+
+}  // namespace
+
+LightFieldGpu upload_lightfield(const VulkanContext& ctx, const lightfield::LightFieldFile& file,
+                                std::uint32_t max_array_layers) {
+  const lightfield::LightFieldHeader& h = file.header;
+  const lightfield::SlabGrid& g = h.grid;
+  const vk::Format format = h.value_format == lightfield::ValueFormat::Rgba16f ? vk::Format::eR16G16B16A16Sfloat
+                                                                               : vk::Format::eR32G32B32A32Sfloat;
+  const vk::FormatProperties props = ctx.physical.getFormatProperties(format);
+  if (!(props.optimalTilingFeatures & vk::FormatFeatureFlagBits::eSampledImageFilterLinear))
+    throw std::runtime_error("light field: the device cannot filter " + lightfield::to_string(h.value_format) + " textures");
+  const std::size_t texel = lightfield::value_texel_bytes(h.value_format);
+  const std::uint64_t camera_layers = std::uint64_t(h.slabs.size()) * g.layers();
+  const vk::PhysicalDeviceLimits& limits = ctx.properties.limits;
+
+  LightFieldGpu gpu;
+  // More camera layers than array layers: put several side by side in each (tiles).
+  const std::uint64_t max_layers =
+      max_array_layers > 0 ? std::min(max_array_layers, limits.maxImageArrayLayers) : limits.maxImageArrayLayers;
+  const std::uint64_t per_layer = (camera_layers + max_layers - 1) / max_layers;
+  gpu.tiles_x = std::uint32_t(std::ceil(std::sqrt(double(per_layer))));
+  gpu.tiles_y = std::uint32_t((per_layer + gpu.tiles_x - 1) / gpu.tiles_x);
+  const std::uint32_t tiles = gpu.tiles_x * gpu.tiles_y;
+  gpu.array_layers = std::uint32_t((camera_layers + tiles - 1) / tiles);
+  const std::uint64_t width = std::uint64_t(g.nu) * gpu.tiles_x, height = std::uint64_t(g.nv) * gpu.tiles_y;
+  if (width > limits.maxImageDimension2D || height > limits.maxImageDimension2D)
+    throw std::runtime_error("light field: " + std::to_string(camera_layers) + " layers of " + std::to_string(g.nu) + "x" +
+                             std::to_string(g.nv) + " do not fit the device's textures");
+
+  gpu.values = vk::raii::Image(
+      ctx.device, vk::ImageCreateInfo({}, vk::ImageType::e2D, format, vk::Extent3D(std::uint32_t(width), std::uint32_t(height), 1),
+                                      1, gpu.array_layers, vk::SampleCountFlagBits::e1, vk::ImageTiling::eOptimal,
+                                      vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst));
+  const vk::MemoryRequirements req = gpu.values.getMemoryRequirements();
+  gpu.values_memory = vk::raii::DeviceMemory(
+      ctx.device, vk::MemoryAllocateInfo(req.size, ctx.memory_type(req.memoryTypeBits, vk::MemoryPropertyFlagBits::eDeviceLocal)));
+  gpu.values.bindMemory(*gpu.values_memory, 0);
+  gpu.values_view = vk::raii::ImageView(
+      ctx.device, vk::ImageViewCreateInfo({}, *gpu.values, vk::ImageViewType::e2DArray, format, {},
+                                          vk::ImageSubresourceRange(vk::ImageAspectFlagBits::eColor, 0, 1, 0, gpu.array_layers)));
+
+  // The blob goes up as stored; each camera layer is copied to its array layer and tile.
+  Buffer staging = create_buffer(ctx, file.blob.size(), vk::BufferUsageFlagBits::eTransferSrc, true);
+  std::memcpy(staging.mapped, file.blob.data(), file.blob.size());
+  std::vector<vk::BufferImageCopy> copies;
+  const std::uint64_t layer_bytes = std::uint64_t(g.layer_texels()) * texel;
+  for (std::size_t k = 0; k < h.slabs.size(); ++k)
+    for (std::uint64_t l = 0; l < g.layers(); ++l) {
+      const std::uint64_t camera_layer = k * g.layers() + l;
+      const std::uint32_t array_layer = std::uint32_t(camera_layer / tiles), tile = std::uint32_t(camera_layer % tiles);
+      copies.emplace_back(h.slabs[k].value.offset + l * layer_bytes, 0, 0,
+                          vk::ImageSubresourceLayers(vk::ImageAspectFlagBits::eColor, 0, array_layer, 1),
+                          vk::Offset3D(std::int32_t((tile % gpu.tiles_x) * std::uint32_t(g.nu)),
+                                       std::int32_t((tile / gpu.tiles_x) * std::uint32_t(g.nv)), 0),
+                          vk::Extent3D(std::uint32_t(g.nu), std::uint32_t(g.nv), 1));
+    }
+  ctx.run_once([&](const vk::raii::CommandBuffer& cmd) {
+    array_barrier(cmd, *gpu.values, vk::ImageLayout::eUndefined, vk::ImageLayout::eTransferDstOptimal,
+                  vk::PipelineStageFlagBits2::eNone, vk::AccessFlagBits2::eNone, vk::PipelineStageFlagBits2::eCopy,
+                  vk::AccessFlagBits2::eTransferWrite);
+    cmd.copyBufferToImage(*staging.buffer, *gpu.values, vk::ImageLayout::eTransferDstOptimal, copies);
+    array_barrier(cmd, *gpu.values, vk::ImageLayout::eTransferDstOptimal, vk::ImageLayout::eShaderReadOnlyOptimal,
+                  vk::PipelineStageFlagBits2::eCopy, vk::AccessFlagBits2::eTransferWrite,
+                  vk::PipelineStageFlagBits2::eFragmentShader | vk::PipelineStageFlagBits2::eComputeShader,
+                  vk::AccessFlagBits2::eShaderSampledRead);
+  });
+  gpu.values_sampler = make_sampler(ctx, vk::Filter::eLinear);
+
+  // The slab table: one row of RGBA32F texels.
+  const std::vector<float> table = slab_table(h, gpu);
+  const std::uint32_t table_width = std::uint32_t(table.size() / 4);
+  Buffer table_staging = create_buffer(ctx, table.size() * sizeof(float), vk::BufferUsageFlagBits::eTransferSrc, true);
+  std::memcpy(table_staging.mapped, table.data(), table.size() * sizeof(float));
+  gpu.table = create_image(ctx, {vk::Extent2D(table_width, 1), vk::Format::eR32G32B32A32Sfloat,
+                                 vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst});
+  ctx.run_once([&](const vk::raii::CommandBuffer& cmd) {
+    image_barrier(cmd, *gpu.table.image, gpu.table.aspect, vk::ImageLayout::eUndefined, vk::ImageLayout::eTransferDstOptimal,
+                  vk::PipelineStageFlagBits2::eNone, vk::AccessFlagBits2::eNone, vk::PipelineStageFlagBits2::eCopy,
+                  vk::AccessFlagBits2::eTransferWrite);
+    cmd.copyBufferToImage(*table_staging.buffer, *gpu.table.image, vk::ImageLayout::eTransferDstOptimal,
+                          vk::BufferImageCopy(0, 0, 0, vk::ImageSubresourceLayers(vk::ImageAspectFlagBits::eColor, 0, 0, 1),
+                                              vk::Offset3D(0, 0, 0), vk::Extent3D(table_width, 1, 1)));
+    image_barrier(cmd, *gpu.table.image, gpu.table.aspect, vk::ImageLayout::eTransferDstOptimal,
+                  vk::ImageLayout::eShaderReadOnlyOptimal, vk::PipelineStageFlagBits2::eCopy,
+                  vk::AccessFlagBits2::eTransferWrite,
+                  vk::PipelineStageFlagBits2::eFragmentShader | vk::PipelineStageFlagBits2::eComputeShader,
+                  vk::AccessFlagBits2::eShaderSampledRead);
+  });
+  gpu.table_sampler = make_sampler(ctx, vk::Filter::eNearest);
+  return gpu;
+}
+
+namespace {
+
+class LightFieldBinding : public ModeBinding {
+ public:
+  LightFieldGpu gpu;
+  vk::raii::DescriptorPool pool{nullptr};
+  vk::raii::DescriptorSet set{nullptr};
+};
+
+class LightFieldMode : public DisplayModeRenderer {
+ public:
+  explicit LightFieldMode(const ModeResources& r)
+      : r_(r),
+        pipelines_(create_mesh_pipelines(r.ctx, r.layouts,
+                                         {"lightfield.vert", "lightfield_opaque.frag", "lightfield_translucent.frag",
+                                          r.depth_format, r.samples})) {}
+
+  DisplayMode mode() const override { return DisplayMode::Lightfield; }
+
+  std::unique_ptr<ModeBinding> prepare(const SceneObject& object) override {
+    if (!object.lightfield) return nullptr;
+    auto b = std::make_unique<LightFieldBinding>();
+    b->gpu = upload_lightfield(r_.ctx, object.lightfield->file);
+    b->pool = create_set_pool(r_.ctx, 1);
+    b->set = create_material_set(r_.ctx, r_.layouts, b->pool, *b->gpu.values_view, *b->gpu.values_sampler,
+                                 *b->gpu.table.view, *b->gpu.table_sampler);
+    return b;
+  }
+
+  void draw(const vk::raii::CommandBuffer& cmd, Pass pass, const ObjectDraw& object,
+            const DrawContext& frame) const override {
+    if (pass != Pass::Opaque) return;  // drawn opaque: the proxy's rasterisation gives the coverage
+    const auto& b = static_cast<const LightFieldBinding&>(object.binding);
+    cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipelines_.opaque);
+    cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, frame.layout, 1, *b.set, {});
+    for (const MeshInstance& inst : object.model.instances) {
+      MeshPush push = base_push(frame, inst);
+      // The eye in the proxy's object space (where the slabs are), computed in double: the null
+      // vector of the projection, (0, 0, 1, 0) in clip space.
+      const glm::dvec4 eye = glm::inverse(frame.clip_from_world * inst.world) * glm::dvec4(0.0, 0.0, 1.0, 0.0);
+      push.base_color = glm::vec4(glm::dvec3(eye) / eye.w, 1.0f);
+      // Samples with alpha below one half are holes (rays that miss); the rest is opaque.
+      push.alpha = glm::vec4(0.5f, 0.5f, 1.0f, 0.0f);
+      push.overlay = glm::vec4(frame.error_overlay ? 1.0f : 0.0f, 0.0f, 0.0f, 0.0f);
+      cmd.pushConstants<MeshPush>(frame.layout, vk::ShaderStageFlagBits::eVertex | vk::ShaderStageFlagBits::eFragment,
+                                  0, push);
+      // No back-face culling: rays of an open surface see its inside too.
+      for (const GpuPrimitive& p : object.model.meshes[std::size_t(inst.mesh)]) draw_primitive(cmd, p, true);
+    }
+  }
+
+ private:
+  const ModeResources& r_;
+  MeshPipelines pipelines_;
+};
+
+}  // namespace
+
+std::unique_ptr<DisplayModeRenderer> create_lightfield_mode(const ModeResources& resources) {
+  return std::make_unique<LightFieldMode>(resources);
+}
+
+}  // namespace render
