@@ -2,8 +2,9 @@
 #extension GL_GOOGLE_include_directive : require
 // Display mode "lightfield": the eye ray through this fragment of the proxy, looked up in the
 // light field's slabs (lightfield_lookup.glsl). The eye's object-space position arrives in
-// pc.base_color.xyz (render/lightfield_mode.cpp). With the overlay on, the lookup's error
-// shows which slab each fragment's ray used (+x red, -x dark red, +y green, ... ) over the colour.
+// pc.base_color.xyz (render/lightfield_mode.cpp). The OVERLAY variant (error overlay on) tints
+// each fragment by the slab its ray used (+x red, -x dark red, +y green, ...) over a checker of
+// the texture coordinates. Variants rather than a uniform branch: llvmpipe runs both sides.
 #include "mesh_push.glsl"
 
 layout(set = 1, binding = 0) uniform sampler2DArray lf_values;
@@ -19,7 +20,8 @@ void main() {
   const vec3 eye = pc.base_color.xyz;
   const vec3 direction = object_position - eye;
   vec4 c = lf_lookup(lf_values, lf_table, eye, direction);
-  if (pc.overlay.x != 0.0) {
+#ifdef OVERLAY
+  {
     const vec3 ad = abs(direction);
     int axis = 0;
     if (ad.y > ad[axis]) axis = 1;
@@ -30,5 +32,8 @@ void main() {
     const float check = (int(floor(uv.x * 16.0)) + int(floor(uv.y * 16.0))) % 2 == 0 ? 1.0 : 0.8;
     c = vec4(mix(c.rgb, tint * c.a, 0.5) * check, c.a);
   }
+#else
+  if (uv.x < -1e30) c = vec4(0.0);  // reads uv, which the shared vertex layout provides
+#endif
   emit(c);
 }

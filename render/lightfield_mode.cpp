@@ -165,9 +165,10 @@ class LightFieldMode : public DisplayModeRenderer {
  public:
   explicit LightFieldMode(const ModeResources& r)
       : r_(r),
-        pipelines_(create_mesh_pipelines(r.ctx, r.layouts,
-                                         {"lightfield.vert", "lightfield_opaque.frag", "lightfield_translucent.frag",
-                                          r.depth_format, r.samples})) {}
+        plain_(create_mesh_pipelines(r.ctx, r.layouts,
+                                     {"lightfield.vert", "lightfield_opaque.frag", {}, r.depth_format, r.samples})),
+        overlay_(create_mesh_pipelines(r.ctx, r.layouts,
+                                       {"lightfield.vert", "lightfield_overlay_opaque.frag", {}, r.depth_format, r.samples})) {}
 
   DisplayMode mode() const override { return DisplayMode::Lightfield; }
 
@@ -185,7 +186,7 @@ class LightFieldMode : public DisplayModeRenderer {
             const DrawContext& frame) const override {
     if (pass != Pass::Opaque) return;  // drawn opaque: the proxy's rasterisation gives the coverage
     const auto& b = static_cast<const LightFieldBinding&>(object.binding);
-    cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, *pipelines_.opaque);
+    cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, frame.error_overlay ? *overlay_.opaque : *plain_.opaque);
     cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, frame.layout, 1, *b.set, {});
     for (const MeshInstance& inst : object.model.instances) {
       MeshPush push = base_push(frame, inst);
@@ -195,7 +196,6 @@ class LightFieldMode : public DisplayModeRenderer {
       push.base_color = glm::vec4(glm::dvec3(eye) / eye.w, 1.0f);
       // Samples with alpha below one half are holes (rays that miss); the rest is opaque.
       push.alpha = glm::vec4(0.5f, 0.5f, 1.0f, 0.0f);
-      push.overlay = glm::vec4(frame.error_overlay ? 1.0f : 0.0f, 0.0f, 0.0f, 0.0f);
       cmd.pushConstants<MeshPush>(frame.layout, vk::ShaderStageFlagBits::eVertex | vk::ShaderStageFlagBits::eFragment,
                                   0, push);
       // No back-face culling: rays of an open surface see its inside too.
@@ -205,7 +205,7 @@ class LightFieldMode : public DisplayModeRenderer {
 
  private:
   const ModeResources& r_;
-  MeshPipelines pipelines_;
+  MeshPipelines plain_, overlay_;
 };
 
 }  // namespace

@@ -18,3 +18,8 @@ if(TARGET bake_lightfield_acquisition)
   target_link_libraries(lightfield_test_scene PUBLIC bake_lightfield_acquisition PRIVATE project_options)
   shadebake_test(lightfield_acquisition_test SOURCES test_acquisition.cpp LIBS lightfield_test_scene LABELS lightfield)
 endif()
+
+# Must show 2: the GLSL lookup on lavapipe against the CPU lookup (needs the renderer).
+if(TARGET render)
+  shadebake_test(lightfield_gpu_lookup_test SOURCES test_gpu_lookup.cpp LIBS render bake_lightfield_format LABELS lightfield)
+endif()
