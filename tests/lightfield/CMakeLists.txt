@@ -23,3 +23,13 @@ endif()
 if(TARGET render)
   shadebake_test(lightfield_gpu_lookup_test SOURCES test_gpu_lookup.cpp LIBS render bake_lightfield_format LABELS lightfield)
 endif()
+
+# Must show 1: `bake lightfield` of the demo teapot, drawn by the viewer's light-field mode headless,
+# against a CPU reference that shades every pixel's ray directly (needs the bake command, the
+# viewer and the image-test support of tests/render).
+if(TARGET render AND TARGET bake)
+  shadebake_test(lightfield_image_test SOURCES test_lightfield_image.cpp
+    LIBS render_test_support bake_lib bake_lightfield_acquisition LABELS lightfield)
+  target_compile_definitions(lightfield_image_test PRIVATE BAKE_EXECUTABLE="$<TARGET_FILE:bake>")
+  add_dependencies(lightfield_image_test viewer bake)
+endif()
