@@ -194,7 +194,9 @@ class FaceEvaluator final : public FaceAreaEvaluator {
       double known = 0.0;
       for (double w : f.groupWidth) known += w;
       const double width = std::isfinite(f.rest) ? 2.0 * f.rest : std::numeric_limits<double>::infinity();
-      if (known > 0.0 || !(width > 0.0)) continue;
+      // A channel whose range is one number (Oi = 1, say) is exact: its rest is only the rounding
+      // guard, not width to attribute.
+      if (known > 0.0 || !(width > 0.0) || f.lower == f.upper) continue;
       f.groupWidth[std::size_t(kSurfaceGroup)] = width;
       if (scene_.material->inputs() & shaders::kView) f.groupWidth[std::size_t(kViewGroup)] = width;
       if (!counted) unknown_.fetch_add(1, std::memory_order_relaxed);

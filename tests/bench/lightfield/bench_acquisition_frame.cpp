@@ -10,6 +10,7 @@
 //
 //   lightfield_acquisition_bench [--shaders marble,wood] [--surface-res 32] [--view-res 4]
 //                                [--camera-res 8] [--image-res 48] [--frames 30] [--repeats 3]
+//                                [--frame-camera-res 16] [--frame-image-res 64] [--only-acquisition | --only-frame]
 #include "lightfield_test_scene.hpp"
 #include "test_scenes.hpp"
 #include "viewer_process.hpp"
@@ -46,6 +47,7 @@ double parse(const std::string& text, const std::string& pattern) {
 struct Settings {
   std::vector<std::string> shaders{"marble", "wood"};
   int surface_res = 32, view_res = 4, camera_res = 8, image_res = 48, frames = 30, repeats = 3;
+  int frame_camera_res = 16, frame_image_res = 64;  // the light field of the frame-time runs
 };
 
 void acquisition_table(const Settings& s) {
@@ -87,19 +89,19 @@ void frame_time_table(const Settings& s) {
   const ProcessResult t = run_process({BAKE_EXECUTABLE, "texture", demo.string(), "--only", "teapot", "--out", out.string(),
                                        "--quiet", "--res", "256", "--arith", "ps", "--spp", "1"});
   const ProcessResult l = run_process({BAKE_EXECUTABLE, "lightfield", demo.string(), "--only", "teapot", "--out",
-                                       out.string(), "--quiet", "--no-brute-force", "--surface-res",
-                                       std::to_string(s.surface_res), "--view-res", std::to_string(s.view_res),
-                                       "--camera-res", std::to_string(s.camera_res), "--image-res",
-                                       std::to_string(s.image_res), "--mesh-resolution", "16"});
+                                       out.string(), "--quiet", "--no-brute-force", "--surface-res", "8", "--view-res", "1",
+                                       "--camera-res", std::to_string(s.frame_camera_res), "--image-res",
+                                       std::to_string(s.frame_image_res), "--mesh-resolution", "8"});
   if (t.exit_code != 0 || l.exit_code != 0) {
     std::fprintf(stderr, "bake failed:\n%s\n%s\n", t.describe().c_str(), l.describe().c_str());
     return;
   }
   const fs::path scene = out / "demo";
   std::printf("\nframe time at 1280x720, headless, 1 sample, demo camera, teapot only (texture 256x256 point-sampled; light "
-              "field: 6 slabs, camera %dx%d, image %dx%d, proxy mesh 16 x 16 quads per patch); median over %d frames, "
+              "field: 6 slabs, camera %dx%d, image %dx%d, proxy mesh 8 x 8 quads per patch, acquired coarsely: frame time "
+              "depends on the slab sizes, not on how the samples were computed); median over %d frames, "
               "median of %d repeats, modes alternating\n",
-              s.camera_res, s.camera_res, s.image_res, s.image_res, s.frames, s.repeats);
+              s.frame_camera_res, s.frame_camera_res, s.frame_image_res, s.frame_image_res, s.frames, s.repeats);
   std::vector<double> ms[2], cpu[2];
   std::string device;
   const char* modes[2] = {"texture", "lightfield"};
@@ -149,6 +151,8 @@ int main(int argc, char** argv) {
     else if (a == "--view-res" && has) s.view_res = std::atoi(argv[++i]);
     else if (a == "--camera-res" && has) s.camera_res = std::atoi(argv[++i]);
     else if (a == "--image-res" && has) s.image_res = std::atoi(argv[++i]);
+    else if (a == "--frame-camera-res" && has) s.frame_camera_res = std::atoi(argv[++i]);
+    else if (a == "--frame-image-res" && has) s.frame_image_res = std::atoi(argv[++i]);
     else if (a == "--frames" && has) s.frames = std::max(1, std::atoi(argv[++i]));
     else if (a == "--repeats" && has) s.repeats = std::max(1, std::atoi(argv[++i]));
     else if (a == "--only-acquisition") frame = false;
@@ -156,7 +160,7 @@ int main(int argc, char** argv) {
     else {
       std::fprintf(stderr,
                    "usage: lightfield_acquisition_bench [--shaders a,b] [--surface-res N] [--view-res N] [--camera-res N] "
-                   "[--image-res N] [--frames N] [--repeats N] [--only-acquisition | --only-frame]\n");
+                   "[--image-res N] [--frame-camera-res N] [--frame-image-res N] [--frames N] [--repeats N] [--only-acquisition | --only-frame]\n");
       return 1;
     }
   }
