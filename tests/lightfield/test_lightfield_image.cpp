@@ -145,32 +145,34 @@ void expect_matches(const render::OrbitCamera& camera, const std::string& name) 
   std::printf("%s: mean FLIP %.4f (turned camera: %.4f)\n", name.c_str(), flip, wrong);
 }
 
-TEST(MustShow1, BakeUsedTheStatedResolutions) {
+// One test, one bake: ctest runs every test case in a process of its own, and the bake is the
+// expensive part.
+TEST(MustShow1, LightFieldRenderingMatchesDirectShadingFromThreeCameras) {
   const Baked& b = baked();
-  EXPECT_EQ(b.field.grid, (lightfield::SlabGrid{kCameraRes, kCameraRes, kImageRes, kImageRes}));
-  EXPECT_EQ(b.field.slabs.size(), 3u);
-  // How much of the slabs' values came from the acquisition and how much from direct shading
-  // (points whose acquired bound exceeds --max-point-bound): printed, for the report.
-  std::printf("stats: %s\n", b.stats.dump().substr(0, 2000).c_str());
-}
-
-TEST(MustShow1, EyeAtACameraSample) {
-  const double s = 8.0 / (kCameraRes - 1), t = 5.0 / (kCameraRes - 1);
-  expect_matches(camera_at(on_camera_plane({2, 1}, s, t)), "lightfield-teapot-at-sample");
-}
-
-TEST(MustShow1, EyeBetweenCameraSamples) {
-  // s = t = 1/2 lies midway between nodes 7/15 and 8/15 on both axes: the lookup blends four layers.
-  expect_matches(camera_at(on_camera_plane({2, 1}, 0.5, 0.5)), "lightfield-teapot-between-samples");
-}
-
-TEST(MustShow1, FreeOrbitCameraThroughThreeSlabs) {
-  render::OrbitCamera c;
-  c.target = baked().field.bounds.center();
-  c.azimuth_deg = 35;
-  c.elevation_deg = 25;
-  c.distance = 3.2;
-  expect_matches(c, "lightfield-teapot-orbit");
+  ASSERT_EQ(b.field.grid, (lightfield::SlabGrid{kCameraRes, kCameraRes, kImageRes, kImageRes}));
+  ASSERT_EQ(b.field.slabs.size(), 3u);
+  // How much of the slabs' values came from the acquisition and how much was shaded directly
+  // (points whose acquired bound exceeds --max-point-bound), for the report.
+  if (b.stats.contains("resample")) std::printf("resample: %s\n", b.stats["resample"].dump().c_str());
+  {
+    SCOPED_TRACE("A: eye on the +z camera plane at the camera sample (8/15, 5/15)");
+    const double s = 8.0 / (kCameraRes - 1), t = 5.0 / (kCameraRes - 1);
+    expect_matches(camera_at(on_camera_plane({2, 1}, s, t)), "lightfield-teapot-at-sample");
+  }
+  {
+    // s = t = 1/2 lies midway between nodes 7/15 and 8/15 on both axes: the lookup blends four layers.
+    SCOPED_TRACE("B: eye on the +z camera plane between four camera samples (1/2, 1/2)");
+    expect_matches(camera_at(on_camera_plane({2, 1}, 0.5, 0.5)), "lightfield-teapot-between-samples");
+  }
+  {
+    SCOPED_TRACE("C: free orbit camera (azimuth 35, elevation 25, distance 3.2), slabs +x, +y, +z");
+    render::OrbitCamera c;
+    c.target = b.field.bounds.center();
+    c.azimuth_deg = 35;
+    c.elevation_deg = 25;
+    c.distance = 3.2;
+    expect_matches(c, "lightfield-teapot-orbit");
+  }
 }
 
 }  // namespace
