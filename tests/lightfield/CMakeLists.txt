@@ -1,0 +1,35 @@
+# Light-field tests: slab geometry, container, BVH, lookup, resampling. Each runs in well under a
+# second or two in release.
+find_package(ZLIB REQUIRED)          # the container test recomputes CRCs of edited files
+find_package(Imath CONFIG REQUIRED)  # and reads half floats
+
+add_library(lightfield_test_meshes STATIC test_meshes.cpp)
+target_link_libraries(lightfield_test_meshes PUBLIC bake_lightfield TinyGLTF::TinyGLTF PRIVATE project_options)
+
+shadebake_test(lightfield_geometry_test SOURCES test_slab_geometry.cpp LIBS bake_lightfield_format LABELS lightfield)
+shadebake_test(lightfield_container_test SOURCES test_container.cpp LIBS bake_lightfield_format ZLIB::ZLIB Imath::Imath LABELS lightfield)
+shadebake_test(lightfield_bvh_test SOURCES test_bvh.cpp LIBS lightfield_test_meshes LABELS lightfield)
+shadebake_test(lightfield_lookup_test SOURCES test_quadrilinear.cpp LIBS bake_lightfield_format LABELS lightfield)
+shadebake_test(lightfield_resample_test SOURCES test_resample.cpp LIBS lightfield_test_meshes TBB::tbb LABELS lightfield)
+
+# Phase B: the acquisition and the product (need the shaders over aa).
+if(TARGET bake_lightfield_acquisition)
+  add_library(lightfield_test_scene STATIC lightfield_test_scene.cpp)
+  target_link_libraries(lightfield_test_scene PUBLIC bake_lightfield_acquisition PRIVATE project_options)
+  shadebake_test(lightfield_acquisition_test SOURCES test_acquisition.cpp LIBS lightfield_test_scene LABELS lightfield)
+endif()
+
+# Must show 2: the GLSL lookup on lavapipe against the CPU lookup (needs the renderer).
+if(TARGET render)
+  shadebake_test(lightfield_gpu_lookup_test SOURCES test_gpu_lookup.cpp LIBS render bake_lightfield_format LABELS lightfield)
+endif()
+
+# Must show 1: `bake lightfield` of the demo teapot, drawn by the viewer's light-field mode headless,
+# against a CPU reference that shades every pixel's ray directly (needs the bake command, the
+# viewer and the image-test support of tests/render).
+if(TARGET render AND TARGET bake)
+  shadebake_test(lightfield_image_test SOURCES test_lightfield_image.cpp
+    LIBS render_test_support bake_lib bake_lightfield_acquisition LABELS lightfield)
+  target_compile_definitions(lightfield_image_test PRIVATE BAKE_EXECUTABLE="$<TARGET_FILE:bake>")
+  add_dependencies(lightfield_image_test viewer bake)
+endif()
