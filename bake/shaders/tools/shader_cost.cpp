@@ -1,10 +1,16 @@
 // shader_cost: time per sample of each shader as a point sample (double), an AA area sample and an
-// IA area sample, side by side in one run (medians of 5 repetitions of 4096 samples), on small
-// regions (1/1024 of texture space) of the teapot or the sphere. On demand, not a test:
-//   cmake --build build/release --target shader_cost && build/release/bake/shaders/shader_cost [teapot|sphere]
+// IA area sample, side by side in one run (medians of 5 repetitions of 4096 samples, thread CPU
+// time), on small regions (1/1024 of texture space) of the teapot or the sphere, with the median
+// and 90th percentile over the regions of the AA result's width (largest channel of Ci, Oi), so
+// that speed and tightness are read side by side. On demand, not a test:
+//   cmake --build build/release --target shader_cost
+//   build/release/bake/shaders/shader_cost [teapot|sphere] [SHADER...] [--aa-only] [--reps N] [--k K]
+// --aa-only skips the point and IA runs (for profiling the AA path: perf record, callgrind).
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <ctime>
 #include <random>
 #include <string>
 
@@ -15,22 +21,41 @@
 
 namespace {
 
+double cpu_ms() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+
+int g_reps = 5;
+int g_k = 16;  // AffineContext symbol budget
+
 template <class F>
 double median_ms(F&& run) {
   std::vector<double> t;
-  for (int rep = 0; rep < 5; ++rep) {
-    auto t0 = std::chrono::steady_clock::now();
+  for (int rep = 0; rep < g_reps; ++rep) {
+    const double t0 = cpu_ms();
     run();
-    t.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    t.push_back(cpu_ms() - t0);
   }
   std::sort(t.begin(), t.end());
-  return t[2];
+  return t[t.size() / 2];
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::string which = argc > 1 ? argv[1] : "teapot";
+  std::string which = "teapot";
+  std::vector<std::string> only;
+  bool aa_only = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "teapot" || a == "sphere") which = a;
+    else if (a == "--aa-only") aa_only = true;
+    else if (a == "--reps" && i + 1 < argc) g_reps = std::max(1, std::atoi(argv[++i]));
+    else if (a == "--k" && i + 1 < argc) g_k = std::atoi(argv[++i]);
+    else only.push_back(a);
+  }
   std::shared_ptr<surface::ParametricSurface> surf =
       which == "sphere" ? surface::make_sphere_surface(1.0) : surface::make_teapot(1.0 / 3.0);
   std::vector<shading::LightSpec> specs(3);
@@ -55,34 +80,49 @@ int main(int argc, char** argv) {
     const auto& c = surf->charts()[p];
     regions.push_back({p, c.s0 + (c.s1 - c.s0 - w) * u01(rng), c.t0 + (c.t1 - c.t0 - w) * u01(rng)});
   }
-  std::printf("%s, 4096 samples per run, median of 5 runs, region size %g\n", which.c_str(), w);
-  std::printf("%-8s %9s %9s %9s %8s %8s\n", "shader", "ps us", "aa us", "ia us", "aa/ps", "ia/ps");
+  std::printf("%s, 4096 samples per run, median of %d runs (thread CPU time), region size %g, K = %d\n",
+              which.c_str(), g_reps, w, g_k);
+  std::printf("%-8s %9s %9s %9s %8s %8s %10s %10s\n", "shader", "ps us", "aa us", "ia us", "aa/ps", "ia/ps", "aa w med",
+              "aa w p90");
   volatile double sink = 0;
   for (const auto& info : shaders::all_shaders()) {
+    if (!only.empty() && std::find(only.begin(), only.end(), info.name) == only.end()) continue;
     auto m = shaders::make_material(info.name);
-    double ps = median_ms([&] {
-      for (const auto& r : regions) {
-        shaders::ShadeInput<double> in{r.s + w / 2, r.t + w / 2, w, w};
-        sink = sink + shaders::evaluate<double>(m, *surf, r.piece, ld, eye, in).Oi;
-      }
-    });
+    double ps = 0, iv = 0;
+    if (!aa_only)
+      ps = median_ms([&] {
+        for (const auto& r : regions) {
+          shaders::ShadeInput<double> in{r.s + w / 2, r.t + w / 2, w, w};
+          sink = sink + shaders::evaluate<double>(m, *surf, r.piece, ld, eye, in).Oi;
+        }
+      });
+    std::vector<double> widths;  // per region, the largest channel width of the AA result
     double af = median_ms([&] {
+      widths.clear();
       for (const auto& r : regions) {
-        aa::AffineContext ctx;
+        aa::AffineContext ctx(g_k);
         shaders::ShadeInput<aa::Affine> in{ctx.input(r.s + w / 2, w / 2, aa::Group::Surface),
                                            ctx.input(r.t + w / 2, w / 2, aa::Group::Surface), aa::Affine(w), aa::Affine(w)};
-        sink = sink + aa::lower(shaders::evaluate<aa::Affine>(m, *surf, r.piece, la, eye, in).Oi);
+        const auto res = shaders::evaluate<aa::Affine>(m, *surf, r.piece, la, eye, in);
+        double wmax = res.Oi.range().width();
+        for (int ch = 0; ch < 3; ++ch) wmax = std::max(wmax, res.Ci[ch].range().width());
+        widths.push_back(wmax);
       }
     });
-    double iv = median_ms([&] {
-      for (const auto& r : regions) {
-        shaders::ShadeInput<aa::Interval> in{aa::Interval(r.s, r.s + w), aa::Interval(r.t, r.t + w), aa::Interval(w),
-                                             aa::Interval(w)};
-        sink = sink + aa::lower(shaders::evaluate<aa::Interval>(m, *surf, r.piece, li, eye, in).Oi);
-      }
-    });
+    if (!aa_only)
+      iv = median_ms([&] {
+        for (const auto& r : regions) {
+          shaders::ShadeInput<aa::Interval> in{aa::Interval(r.s, r.s + w), aa::Interval(r.t, r.t + w), aa::Interval(w),
+                                               aa::Interval(w)};
+          sink = sink + aa::lower(shaders::evaluate<aa::Interval>(m, *surf, r.piece, li, eye, in).Oi);
+        }
+      });
+    std::sort(widths.begin(), widths.end());
+    const double width = widths[widths.size() / 2];
+    const double width90 = widths[widths.size() * 9 / 10];
     const double k = 1000.0 / 4096;  // ms per 4096 -> us per sample
-    std::printf("%-8s %9.3f %9.2f %9.2f %8.0f %8.0f\n", info.name.c_str(), ps * k, af * k, iv * k, af / ps, iv / ps);
+    std::printf("%-8s %9.3f %9.2f %9.2f %8.1f %8.1f %10.4g %10.4g\n", info.name.c_str(), ps * k, af * k, iv * k,
+                aa_only ? 0.0 : af / ps, aa_only ? 0.0 : iv / ps, width, width90);
   }
   return 0;
 }
