@@ -651,6 +651,104 @@ Affine AffineOps::apply_taylor(const Affine& x, const Taylor& t, Flags flags) {
   return z;
 }
 
+// linear_form (affine.hpp). The terms: a k-way merge of the x[k] (k <= 4), each output
+// coefficient sum_k g_k x_k,i rounded with error <= gamma_k sum_k |g_k x_k,i| + k eta (the products
+// and the sums, Higham's bound; gamma_k <= (k + 2) u with room for the rounding of the magnitudes
+// themselves). The centre c0 + sum_k g_k t_k with t_k = x_k,0 - m_k: t_k's rounding error is exact
+// (TwoSum) and enters as |g_k| |e_k|; the products and the sums round with error <= (k + 2) u
+// (|c0| + sum_k |g_k t_k|) + k eta likewise. The error terms: |g_k| err_k.
+Affine AffineOps::linear_form(double c0, std::span<const double> g, std::span<const Affine* const> x,
+                              std::span<const double> m, double delta, const Interval& bound, Flags flags) {
+  Affine z;
+  const int nk = static_cast<int>(x.size());
+  if (nk > kMaxBlockInputs || static_cast<int>(g.size()) != nk || static_cast<int>(m.size()) != nk)
+    throw std::invalid_argument("aa::linear_form: g, x and m must have the same size (at most 4)");
+  Flags f = flags | bound.flags();
+  GroupMask all_mask = 0;
+  AffineContext* ctx = nullptr;
+  bool finite = std::isfinite(c0) && std::isfinite(delta) && delta >= 0.0;
+  for (int k = 0; k < nk; ++k) {
+    const Affine& xk = *x[k];
+    f |= xk.flags_;
+    finite = finite && !xk.is_entire() && std::isfinite(g[k]) && std::isfinite(m[k]);
+    if (xk.ctx_ != nullptr) {
+      if (ctx != nullptr && ctx != xk.ctx_)
+        throw std::invalid_argument("aa::Affine: forms of two different AffineContexts combined");
+      ctx = xk.ctx_;
+    }
+  }
+  if (!finite) { set_entire(z, f | Flag::Overflow); return z; }
+  z.ctx_ = ctx;
+  z.flags_ = f;
+  set_bound(z, bound);
+  UpperSum err;
+  // centre
+  double cabs = std::fabs(c0), centre = c0;
+  for (int k = 0; k < nk; ++k) {
+    const double t = x[k]->centre_ - m[k];
+    const double e = two_sum_error(x[k]->centre_, -m[k], t);
+    if (e != 0.0) err.add(std::fabs(g[k]) * std::fabs(e), 1);
+    const double p = g[k] * t;
+    cabs += std::fabs(p);
+    centre += p;
+    if (x[k]->err_ != 0.0) {
+      err.add(std::fabs(g[k]) * x[k]->err_, 1);
+      z.err_mask_ |= x[k]->err_mask_;
+    }
+    all_mask |= x[k]->mask();
+  }
+  z.centre_ = centre;
+  if (nk > 0) {
+    err.add(kUnitRoundoff * (nk + 2) * cabs, 2 * nk + 3);
+    err.add_underflow(2 * nk + 2);
+  }
+  // terms
+  TermBuffer scratch;
+  int needed = 1;
+  for (int k = 0; k < nk; ++k) needed += x[k]->n_;
+  std::uint64_t* oi = ids_target(z, scratch, needed);
+  double* oc = coefs_target(z, scratch, needed);
+  int head[kMaxBlockInputs] = {};
+  int out = 0;
+  double sabs = 0.0;
+  GroupMask rounded_mask = 0;
+  for (;;) {
+    std::uint64_t id = ~std::uint64_t{0};
+    for (int k = 0; k < nk; ++k)
+      if (head[k] < x[k]->n_) id = std::min(id, x[k]->ids_[head[k]]);
+    if (id == ~std::uint64_t{0}) break;
+    double c = 0.0;
+    for (int k = 0; k < nk; ++k) {
+      if (head[k] < x[k]->n_ && x[k]->ids_[head[k]] == id) {
+        const double p = g[k] * x[k]->coefs_[head[k]++];
+        sabs += std::fabs(p);
+        c += p;
+      }
+    }
+    rounded_mask |= mask_of_bits(id);
+    if (c != 0.0) {
+      oi[out] = id;
+      oc[out++] = c;
+    }
+  }
+  if (sabs != 0.0) {
+    err.add(kUnitRoundoff * (nk + 2) * sabs, needed * nk + 2);  // sabs: up to needed nk rounded sums
+    err.add_underflow(needed * nk + 1);
+    z.err_mask_ |= rounded_mask;
+  }
+  if (delta != 0.0) {
+    if (z.ctx_ != nullptr) {
+      oi[out] = z.ctx_->new_symbol(all_mask).bits();
+      oc[out++] = delta;
+    } else {
+      err.add_exact(delta);
+      z.err_mask_ |= all_mask;
+    }
+  }
+  finish(z, oi, oc, out, err);
+  return z;
+}
+
 }  // namespace detail
 
 // ---- public linear operations ------------------------------------------------------------------
@@ -670,5 +768,14 @@ Affine operator*(const Affine& x, const Affine& y) {
   return AffineOps::multiply(x, y);
 }
 Affine join(const Affine& a, const Affine& b, GroupMask extra_mask) { return AffineOps::join(a, b, extra_mask); }
+Affine intersect_bound(const Affine& x, const Interval& r) {
+  Affine z = x;
+  z.add_flags(r.flags());
+  return AffineOps::restrict(z, r);
+}
+Affine linear_form(double c0, std::span<const double> g, std::span<const Affine* const> x, std::span<const double> m,
+                   double delta, const Interval& bound, Flags flags) {
+  return AffineOps::linear_form(c0, g, x, m, delta, bound, flags);
+}
 
 }  // namespace aa

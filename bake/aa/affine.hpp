@@ -25,6 +25,7 @@
 //   rigorous for the same reason as domain clipping: the approximation only has to hold at the
 //   true values, and they lie in the bound.
 #include <cstdint>
+#include <span>
 #include <stdexcept>
 
 #include "aa/bool3.hpp"
@@ -198,6 +199,22 @@ Affine mix(const Affine& a, const Affine& b, const Affine& t);
 // its range at that assignment): the midpoint form (a + b)/2 plus a new symbol of radius
 // rad((a - b)/2) + max(err_a, err_b) with the masks of both (and of extra_mask).
 Affine join(const Affine& a, const Affine& b, GroupMask extra_mask = 0);
+
+// ---- block approximations ----------------------------------------------------------------------
+// The affine form  c0 + sum_k g[k] (x[k] - m[k]) + delta e_new  for up to kMaxBlockInputs forms
+// x[k] of one context: how a block approximation of a smooth function f of several values ends
+// (a Taylor or mean-value form around the point m, whose remainder and whose errors in c0 and g
+// the caller has bounded by delta, so that f(x) lies in the form at every true x). e_new is a new
+// symbol with the groups of all x[k] (part of err for constant inputs); the rounding of the
+// centre and of the coefficients goes to err; bound() is `bound` (an interval containing f over
+// the true values). Non-finite input or delta gives the entire form (Overflow).
+// x with its bound() intersected with r, which must contain every true value of x (a range known
+// by other means, e.g. interval arithmetic on the same inputs): range() and the next non-affine
+// operation then use the tighter of the two, while the form keeps its correlations.
+Affine intersect_bound(const Affine& x, const Interval& r);
+inline constexpr int kMaxBlockInputs = 4;
+Affine linear_form(double c0, std::span<const double> g, std::span<const Affine* const> x, std::span<const double> m,
+                   double delta, const Interval& bound, Flags flags = {});
 
 // ---- comparisons: over the range of the difference (correlations count) ------------------------
 Bool3 operator<(const Affine& x, const Affine& y);

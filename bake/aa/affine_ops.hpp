@@ -69,6 +69,8 @@ struct AffineOps {
   };
   static Affine apply_taylor(const Affine& x, const Taylor& t, Flags flags);
   static Affine add(const Affine& x, const Affine& y, bool subtract);
+  static Affine linear_form(double c0, std::span<const double> g, std::span<const Affine* const> x,
+                            std::span<const double> m, double delta, const Interval& bound, Flags flags);
   static Affine multiply(const Affine& x, const Affine& y);
   static Affine join(const Affine& a, const Affine& b, GroupMask extra_mask);
   static Affine make_entire(Flags f) noexcept;

@@ -2,11 +2,13 @@
 // Definitions of the noise templates declared in noise.hpp. Include this only where a new number
 // type is instantiated (noise.cpp, and tests with MPFR floats).
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 
 #include "shading/noise.hpp"
+#include "shading/noise_block.hpp"
 
 namespace shading {
 namespace detail {
@@ -196,10 +198,13 @@ T from_interval_any(const I& x) {
     return aa::Affine::from_interval(x);
   }
 }
-template <class T>
-T narrower_any(const T& a, const T& b) {
-  if constexpr (is_dual<T>::value) return T(narrower(a.v, b.v), narrower(a.du, b.du), narrower(a.dv, b.dv));
-  else return narrower(a, b);
+// An affine result whose bound is intersected with the interval result of the same cells (both
+// contain the true values): the form keeps its correlations, its range is the tighter of the two.
+template <class T, class I>
+T bounded_by(const T& a, const I& b) {
+  if constexpr (is_dual<T>::value)
+    return T(aa::intersect_bound(a.v, b.v), aa::intersect_bound(a.du, b.du), aa::intersect_bound(a.dv, b.dv));
+  else return aa::intersect_bound(a, b);
 }
 template <class T>
 constexpr bool is_affine_based() {
@@ -207,20 +212,105 @@ constexpr bool is_affine_based() {
   else return std::is_same_v<T, aa::Affine>;
 }
 
+// The part of a fractional coordinate's range inside its cell ([0, 1]): it contains every true
+// coordinate of a point of that cell.
+inline aa::Interval cell_part(const aa::Interval& r) {
+  const double lo = std::max(r.lo(), 0.0), hi = std::min(r.hi(), 1.0);
+  return lo <= hi ? aa::Interval::raw(lo, hi) : aa::Interval(std::clamp(r.lo(), 0.0, 1.0));
+}
+
+// One cell of affine-based T through the block approximation (noise_block.hpp): the cell's
+// polynomial as one first-order form over the cell part of the range, and for duals its
+// gradient forms for the chain rule. f holds the unrestricted fractional coordinates.
+template <class T>
+T noise3_cell_affine(const Vec3<T>& f, int64_t i, int64_t j, int64_t k, uint32_t channel) {
+  const Vec3<aa::Affine> fv(value_of(f.x), value_of(f.y), value_of(f.z));
+  const aa::Interval box[3] = {cell_part(fv.x.range()), cell_part(fv.y.range()), cell_part(fv.z.range())};
+  if constexpr (is_dual<T>::value) {
+    Vec3<aa::Affine> grad;
+    aa::Affine v = noise3_cell_block(fv, box, i, j, k, channel, &grad);
+    aa::Affine du = grad.x * f.x.du + grad.y * f.y.du + grad.z * f.z.du;
+    aa::Affine dv = grad.x * f.x.dv + grad.y * f.y.dv + grad.z * f.z.dv;
+    return T(std::move(v), std::move(du), std::move(dv));
+  } else {
+    return noise3_cell_block(fv, box, i, j, k, channel, nullptr);
+  }
+}
+template <class T>
+T noise1_cell_affine(const T& f, int64_t i, uint32_t channel) {
+  const aa::Affine& fv = value_of(f);
+  const aa::Interval box = cell_part(fv.range());
+  if constexpr (is_dual<T>::value) {
+    aa::Affine slope;
+    aa::Affine v = noise1_cell_block(fv, box, i, channel, &slope);
+    return T(std::move(v), slope * f.du, slope * f.dv);
+  } else {
+    return noise1_cell_block(fv, box, i, channel, nullptr);
+  }
+}
+
+// The same for interval-based T: the range of the expansion (noise3_cell_range), which is
+// tighter than interval arithmetic on the Hermite polynomials on all but cell-sized boxes.
+template <class T>
+constexpr bool is_interval_based() {
+  if constexpr (is_dual<T>::value) return std::is_same_v<decltype(std::declval<T>().v), aa::Interval>;
+  else return std::is_same_v<T, aa::Interval>;
+}
+template <class T>
+T noise3_cell_interval(const Vec3<T>& f, int64_t i, int64_t j, int64_t k, uint32_t channel) {
+  const aa::Interval box[3] = {cell_part(value_of(f.x)), cell_part(value_of(f.y)), cell_part(value_of(f.z))};
+  if constexpr (is_dual<T>::value) {
+    Vec3<aa::Interval> grad;
+    aa::Interval v = noise3_cell_range(box, i, j, k, channel, &grad);
+    return T(v, grad.x * f.x.du + grad.y * f.y.du + grad.z * f.z.du, grad.x * f.x.dv + grad.y * f.y.dv + grad.z * f.z.dv);
+  } else {
+    return noise3_cell_range(box, i, j, k, channel, nullptr);
+  }
+}
+template <class T>
+T noise1_cell_interval(const T& f, int64_t i, uint32_t channel) {
+  const aa::Interval box = cell_part(value_of(f));
+  if constexpr (is_dual<T>::value) {
+    aa::Interval slope;
+    aa::Interval v = noise1_cell_range(box, i, channel, &slope);
+    return T(v, slope * f.du, slope * f.dv);
+  } else {
+    return noise1_cell_range(box, i, channel, nullptr);
+  }
+}
+
+// One cell of the 3-D noise from the unrestricted fractional coordinates f of that cell, for
+// every number type: the blocks for affine and interval types, the Hermite polynomial on the
+// coordinates restricted to the cell otherwise (point types need no restriction).
+template <class T>
+T noise3_cell_any(const Vec3<T>& f, int64_t i, int64_t j, int64_t k, uint32_t channel, bool restrict) {
+  if constexpr (is_affine_based<T>()) return noise3_cell_affine(f, i, j, k, channel);
+  else if constexpr (is_interval_based<T>()) return noise3_cell_interval(f, i, j, k, channel);
+  else if (!restrict) return noise3_cell(f, i, j, k, channel);
+  else return noise3_cell(Vec3<T>(restrict_unit(f.x), restrict_unit(f.y), restrict_unit(f.z)), i, j, k, channel);
+}
+template <class T>
+T noise1_cell_any(const T& f, int64_t i, uint32_t channel, bool restrict) {
+  if constexpr (is_affine_based<T>()) return noise1_cell_affine(f, i, channel);
+  else if constexpr (is_interval_based<T>()) return noise1_cell_interval(f, i, channel);
+  else return noise1_cell(restrict ? restrict_unit(f) : f, i, channel);
+}
+
 template <class T>
 T noise1_channel(const T& x, uint32_t channel, int64_t offset) {
   CellSpan c = cell_span(x);
   if (!c.ok) return noise1_global(x);
   if (c.count() == 1)
-    return within_certified(noise1_cell(T(x - double(c.first)), c.first + offset, channel), [&] { return noise1_global(x); });
+    return within_certified(noise1_cell_any(T(x - double(c.first)), c.first + offset, channel, false),
+                            [&] { return noise1_global(x); });
   T result{};
   for (int64_t i = c.first; i <= c.last; ++i) {
-    T part = noise1_cell(restrict_unit(T(x - double(i))), i + offset, channel);
+    T part = noise1_cell_any(T(x - double(i)), i + offset, channel, true);
     result = i == c.first ? part : join_any(result, part);
   }
   if constexpr (is_affine_based<T>()) {
     using I = typename IntervalOf<T>::type;
-    result = narrower_any(result, from_interval_any<T>(noise1_channel(I(to_interval_any(x)), channel, offset)));
+    result = bounded_by(result, noise1_channel(I(to_interval_any(x)), channel, offset));
   }
   return within_certified(result, [&] { return noise1_global(x); });
 }
@@ -232,7 +322,7 @@ T noise3_channel(const Vec3<T>& p, uint32_t channel, const int64_t* offset) {
     return noise3_global(p);
   if (cx.count() == 1 && cy.count() == 1 && cz.count() == 1) {
     Vec3<T> f(T(p.x - double(cx.first)), T(p.y - double(cy.first)), T(p.z - double(cz.first)));
-    return within_certified(noise3_cell(f, cx.first + offset[0], cy.first + offset[1], cz.first + offset[2], channel),
+    return within_certified(noise3_cell_any(f, cx.first + offset[0], cy.first + offset[1], cz.first + offset[2], channel, false),
                             [&] { return noise3_global(p); });
   }
   T result{};
@@ -240,20 +330,17 @@ T noise3_channel(const Vec3<T>& p, uint32_t channel, const int64_t* offset) {
   for (int64_t i = cx.first; i <= cx.last; ++i)
     for (int64_t j = cy.first; j <= cy.last; ++j)
       for (int64_t k = cz.first; k <= cz.last; ++k) {
-        auto frac = [](const T& x, int64_t cell, bool single) {
-          T f = x - double(cell);
-          return single ? f : restrict_unit(f);
-        };
-        Vec3<T> f(frac(p.x, i, cx.count() == 1), frac(p.y, j, cy.count() == 1),
-                  frac(p.z, k, cz.count() == 1));
-        T part = noise3_cell(f, i + offset[0], j + offset[1], k + offset[2], channel);
+        // The blocks clip each coordinate's box to the cell; the Hermite polynomial needs the
+        // coordinates restricted to it (correct for every point of that cell).
+        Vec3<T> f(T(p.x - double(i)), T(p.y - double(j)), T(p.z - double(k)));
+        T part = noise3_cell_any(f, i + offset[0], j + offset[1], k + offset[2], channel, true);
         result = first ? part : join_any(result, part);
         first = false;
       }
   if constexpr (is_affine_based<T>()) {
     using I = typename IntervalOf<T>::type;
     Vec3<I> pi(I(to_interval_any(p.x)), I(to_interval_any(p.y)), I(to_interval_any(p.z)));
-    result = narrower_any(result, from_interval_any<T>(noise3_channel(pi, channel, offset)));
+    result = bounded_by(result, noise3_channel(pi, channel, offset));
   }
   return within_certified(result, [&] { return noise3_global(p); });
 }

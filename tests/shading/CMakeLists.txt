@@ -1,3 +1,4 @@
 shadebake_test(shading_noise_test SOURCES noise_test.cpp LIBS shading mpfr_reference)
 shadebake_test(shading_builtins_test SOURCES builtins_test.cpp LIBS shading mpfr_reference)
 shadebake_test(shading_noise_area_test SOURCES noise_area_test.cpp LIBS shading mpfr_reference)
+shadebake_test(shading_noise_block_test SOURCES noise_block_test.cpp LIBS shading mpfr_reference)

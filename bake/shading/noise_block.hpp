@@ -1,0 +1,68 @@
+#pragma once
+// Block approximations of the lattice noise inside one cell (noise.hpp defines the noise).
+//
+// Inside cell (i, j, k) the 3-D noise is 1/2 + K n3(f) with n3 a polynomial of degree 3 in each
+// fractional coordinate f_a. Instead of following that polynomial operation by operation (some
+// 100 affine operations, each with its own new symbol), its Taylor expansion at a point c of the
+// cell part of the box is computed exactly in plain floating point, with rounding bounds:
+//
+//   n3(c + d) = sum_alpha b_alpha d^alpha   (alpha in {0..3}^3, 64 coefficients),
+//
+// and the affine result is the first-order part applied to the centred input forms plus the
+// rest bounded over the box |d_a| <= h_a:
+//
+//   noise(f) in 1/2 + K b_000 + sum_a K b_(e_a) (f_a - c_a) + [-R, R],
+//   R = K (sum_(|alpha| >= 2) |b_alpha| h^alpha + rounding bounds),
+//
+// which is rigorous for every f in the box (the expansion of a polynomial is finite, so this
+// remainder is exact up to the triangle inequality), costs one pass over 64 coefficients and adds
+// one symbol. Rounding: every coefficient is a sum of products of exact inputs (c, the corner
+// gradients, small integers) computed along at most 16 roundings, so its error is at most
+// gamma_16 times the same sum evaluated on absolute values (Higham, Accuracy and Stability of
+// Numerical Algorithms, 3.1), which is computed alongside; 2^-47 relative covers gamma_16 with
+// room, 2^-1000 absolute covers underflow.
+//
+// The gradient of the noise is a polynomial too; its expansion follows from the same
+// coefficients (d n3 / d f_a has coefficients alpha_a b_alpha at d^(alpha - e_a)), which is how
+// dual numbers over affine forms get their derivative parts.
+//
+// The 1-D noise works the same way with 4 coefficients.
+
+#include <cstdint>
+
+#include "aa/aa.hpp"
+#include "shading/vec.hpp"
+
+namespace shading::detail {
+
+// The Taylor expansion of the 3-D noise cell polynomial n3 of cell (i, j, k) at the point c of
+// the cell ([0, 1]^3): b[p][q][r] is the coefficient of dx^p dy^q dz^r, err[p][q][r] a bound on
+// its rounding error.
+struct Noise3Taylor {
+  double b[4][4][4];
+  double err[4][4][4];
+};
+void noise3_taylor(const double c[3], int64_t i, int64_t j, int64_t k, uint32_t channel, Noise3Taylor& t);
+
+// 1-D: the expansion of n1 of cell i at c in [0, 1].
+struct Noise1Taylor {
+  double b[4];
+  double err[4];
+};
+void noise1_taylor(double c, int64_t i, uint32_t channel, Noise1Taylor& t);
+
+// The affine forms of noise(p) over the part of cell (i, j, k) given by box[a] (subsets of
+// [0, 1] containing every true fractional coordinate of this cell), from the fractional
+// coordinate forms f (f[a] = p[a] - cell[a]). `gradient`, when not null, receives the forms of the
+// noise's partial derivatives d noise / d f_a over the same box.
+aa::Affine noise3_cell_block(const Vec3<aa::Affine>& f, const aa::Interval box[3], int64_t i, int64_t j, int64_t k,
+                             uint32_t channel, Vec3<aa::Affine>* gradient);
+// The same as an interval (value and, when `gradient` is not null, the partial derivatives).
+aa::Interval noise3_cell_range(const aa::Interval box[3], int64_t i, int64_t j, int64_t k, uint32_t channel,
+                               Vec3<aa::Interval>* gradient);
+
+// 1-D: noise(x) over the part box of cell i from f = x - i; `slope` receives d noise / d f.
+aa::Affine noise1_cell_block(const aa::Affine& f, const aa::Interval& box, int64_t i, uint32_t channel, aa::Affine* slope);
+aa::Interval noise1_cell_range(const aa::Interval& box, int64_t i, uint32_t channel, aa::Interval* slope);
+
+}  // namespace shading::detail
