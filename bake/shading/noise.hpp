@@ -37,12 +37,15 @@
 // |d noise3/dx_a| <= K (1 + 3/4 + 3/4) < 5/3 for each axis a.
 //
 // Area version (range types): inside one cell the noise is a polynomial in the fractional
-// coordinates and is evaluated as such, so AA follows it exactly up to its product rule. A range
-// that spans several cells (at most kNoiseCellCap in all) is evaluated per cell on the fractional
-// coordinate restricted to [0, 1] (correct for every point of that cell) and the cells are joined;
-// for affine forms the same cells are also evaluated with intervals and the narrower result kept.
-// Beyond the cap the certified global range is used. A range result is never wider than the
-// certified range: its value is clamped to [0, 1] (the derivative parts to the slope bounds).
+// coordinates. Affine forms and intervals evaluate it as one block (noise_block.hpp): its Taylor
+// expansion at a point of the cell part of the box, computed in floating point with rounding
+// bounds, gives the first-order form (or the range) plus a rigorous remainder; the partial
+// derivatives (for dual numbers) come from the same expansion. A range that spans several cells
+// (at most kNoiseCellCap in all) is evaluated per cell on the part of the box inside that cell and
+// the cells are joined; for affine forms the same cells are also evaluated with intervals and the
+// affine result's bound intersected with theirs. Beyond the cap the certified global range is
+// used. A range result is never wider than the certified range: its value is clamped to [0, 1]
+// (the derivative parts to the slope bounds). Point types evaluate the Hermite polynomial.
 //
 // T is a number type S or a dual number Dual<S> (then derivatives follow by the chain rule).
 
