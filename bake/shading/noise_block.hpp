@@ -17,9 +17,9 @@
 // which is rigorous for every f in the box (the expansion of a polynomial is finite, so this
 // remainder is exact up to the triangle inequality), costs one pass over 64 coefficients and adds
 // one symbol. Rounding: every coefficient is a sum of products of exact inputs (c, the corner
-// gradients, small integers) computed along at most 16 roundings, so its error is at most
-// gamma_16 times the same sum evaluated on absolute values (Higham, Accuracy and Stability of
-// Numerical Algorithms, 3.1), which is computed alongside; 2^-47 relative covers gamma_16 with
+// gradients, small integers) computed along at most 14 roundings, so its error is at most
+// gamma_14 times the same sum evaluated on absolute values (Higham, Accuracy and Stability of
+// Numerical Algorithms, 3.1), which is bounded alongside; 2^-49 relative covers gamma_14 with
 // room, 2^-1000 absolute covers underflow.
 //
 // The gradient of the noise is a polynomial too; its expansion follows from the same

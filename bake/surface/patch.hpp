@@ -8,6 +8,7 @@
 // from outside, so dPdu x dPdv points inward for sphere/cylinder/torus (orientation -1).
 #include <array>
 #include <memory>
+#include <type_traits>
 
 #include "shading/dual.hpp"
 #include "shading/number_types.hpp"
@@ -173,6 +174,14 @@ struct BezierShape {
   }
 };
 
+// A Bezier patch over affine forms or intervals as a block approximation (bezier_block.cpp):
+// every output polynomial is shifted to the centre of (u, v) exactly in floating point and
+// becomes one form with the input symbols and one new symbol (or an interval), instead of some
+// hundred operations. (u, v) must be bounded.
+PatchPoint<aa::Affine> bezier_block(const BezierShape& shape, const aa::Affine& u, const aa::Affine& v, Derivatives need);
+PatchPoint<aa::Interval> bezier_block(const BezierShape& shape, const aa::Interval& u, const aa::Interval& v,
+                                      Derivatives need);
+
 // A shape as a Patch, evaluated with dual numbers.
 template <class Shape>
 class ShapePatch final : public Patch {
@@ -185,9 +194,21 @@ class ShapePatch final : public Patch {
   double orientation() const override { return orientation_; }
   const Shape& shape() const { return shape_; }
 
-  // The evaluation for any number type (used by the overrides, and by tests with MPFR floats).
+  // The evaluation for any number type (used by the overrides, and by tests with MPFR floats):
+  // Bezier patches over bounded affine forms or intervals go through bezier_block, everything
+  // else through evaluate_operations.
   template <class S>
   PatchPoint<S> evaluate(const S& u, const S& v, Derivatives need = Derivatives::Normal) const {
+    if constexpr (std::is_same_v<Shape, BezierShape> &&
+                  (std::is_same_v<S, aa::Affine> || std::is_same_v<S, aa::Interval>)) {
+      if (need != Derivatives::TexcoordsOnly && aa::to_interval(u).is_bounded() && aa::to_interval(v).is_bounded())
+        return bezier_block(shape_, u, v, need);
+    }
+    return evaluate_operations(u, v, need);
+  }
+  // The shape's formulas followed operation by operation in S (the reference for the blocks).
+  template <class S>
+  PatchPoint<S> evaluate_operations(const S& u, const S& v, Derivatives need = Derivatives::Normal) const {
     auto lift = [](const Vec3<S>& x) { return Vec3<Dual<S>>(Dual<S>(x.x), Dual<S>(x.y), Dual<S>(x.z)); };
     if (need == Derivatives::TexcoordsOnly) return {};
     if (need == Derivatives::None) return {lift(shape_.position(u, v)), lift(shape_.normal(u, v))};

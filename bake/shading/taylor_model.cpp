@@ -1,0 +1,509 @@
+// Second-order Taylor models (see taylor_model.hpp).
+#include "shading/taylor_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <span>
+
+namespace shading::taylor {
+
+namespace {
+
+// Final sums of nonnegative terms: computed by fewer than 1000 roundings in round-to-nearest, so
+// a factor 1 + 2^-40 and 2^-1000 absolute bound the exact sum from above.
+constexpr double kSumMargin = 1.0 + 0x1p-40;
+constexpr double kSumAbs = 0x1p-1000;
+// One rounding of a product or sum with result v: at most u |v| + eta (2^-52 = 2u, with room).
+inline double one_rounding(double v) { return std::fabs(v) * 0x1p-52 + 0x1p-1070; }
+
+// Coefficients of a Taylor shift: at most 12 roundings along any path, so gamma_12 of the same
+// computation on absolute values bounds the error (Higham 3.1), and that computation is itself
+// within gamma_12 of its exact value: 12 u (1 + 13 u)^2 < 16 u = 2^-49. 2^-1000 covers underflow.
+constexpr double kCoefRel = 0x1p-49;
+constexpr double kCoefAbs = 0x1p-1000;
+
+struct VA {  // a value and the same expression on absolute values
+  double v, a;
+};
+inline VA operator+(VA x, VA y) { return {x.v + y.v, x.a + y.a}; }
+inline VA operator*(VA x, VA y) { return {x.v * y.v, x.a * y.a}; }
+
+void set_powers(Frame& f, int a) {
+  const double h = f.h[a];
+  f.hp[a][0] = 1.0;
+  f.hp[a][1] = h;
+  f.hp[a][2] = h * h;
+  f.hp[a][3] = h * h * h;
+}
+
+bool linear_parts(const aa::Affine* const x[], int axes, LinearParts& L) {
+  int head[kMaxAxes] = {0, 0, 0};
+  for (;;) {
+    std::uint64_t id = ~std::uint64_t{0};
+    for (int a = 0; a < axes; ++a)
+      if (head[a] < x[a]->size()) id = std::min(id, x[a]->id(head[a]).bits());
+    if (id == ~std::uint64_t{0}) break;
+    if (L.n == kQuadraticSymbols) return false;
+    for (int a = 0; a < kMaxAxes; ++a) {
+      double c = 0.0;
+      if (a < axes && head[a] < x[a]->size() && x[a]->id(head[a]).bits() == id) c = x[a]->coef(head[a]++);
+      L.v[L.n][a] = c;
+      L.R[a] += std::fabs(c);
+    }
+    ++L.n;
+  }
+  for (int a = 0; a < axes; ++a) L.e[a] = x[a]->error();
+  return true;
+}
+
+// Centre and half-width (rounded up) of a box side.
+void box_side(const aa::Interval& r, double& c, double& h) {
+  const double lo = r.lo(), hi = r.hi();
+  c = lo + 0.5 * (hi - lo);
+  const double w = std::max(hi - c, c - lo);
+  h = w + one_rounding(w);
+}
+
+struct Bounds {
+  double lo, hi;
+};
+
+// An interval containing Q(d) = d^T P d (P symmetric) at every true d of the forms of L:
+//   diagonal symbols: (v_s^T P v_s) e_s^2 with e_s^2 in [0, 1];
+//   pairs s < t: 2 v_s^T P v_t e_s e_t in +-2 |v_s^T P v_t|;
+//   the private error terms: Q(lin + err xi) - Q(lin) within 2 R^T |P| err + err^T |P| err.
+// Rounding: every quantity above is a sum of products of v and P entries; with fewer than
+// n^2 + 40 roundings on any path the error is below that many u times the same sums on absolute
+// values, which are at most A = (R + err)^T |P| (R + err).
+Bounds quadratic_bound(const double P[kMaxAxes][kMaxAxes], const LinearParts& L) {
+  double lo = 0.0, hi = 0.0;
+  double w[kQuadraticSymbols][kMaxAxes];
+  for (int s = 0; s < L.n; ++s) {
+    for (int b = 0; b < kMaxAxes; ++b) w[s][b] = P[0][b] * L.v[s][0] + P[1][b] * L.v[s][1] + P[2][b] * L.v[s][2];
+    const double css = w[s][0] * L.v[s][0] + w[s][1] * L.v[s][1] + w[s][2] * L.v[s][2];
+    lo += std::min(css, 0.0);
+    hi += std::max(css, 0.0);
+  }
+  double off = 0.0;
+  for (int s = 0; s < L.n; ++s)
+    for (int t = s + 1; t < L.n; ++t) off += std::fabs(w[s][0] * L.v[t][0] + w[s][1] * L.v[t][1] + w[s][2] * L.v[t][2]);
+  double xi = 0.0, abs_all = 0.0;
+  for (int a = 0; a < kMaxAxes; ++a)
+    for (int b = 0; b < kMaxAxes; ++b) {
+      const double p = std::fabs(P[a][b]);
+      xi += p * (2.0 * L.R[a] + L.e[a]) * L.e[b];
+      abs_all += p * (L.R[a] + L.e[a]) * (L.R[b] + L.e[b]);
+    }
+  const double spread = 2.0 * off + xi;
+  const double rounding = (double(L.n) * L.n + 40.0) * 0x1p-52 * abs_all * kSumMargin + kSumAbs;
+  return {lo - spread - rounding, hi + spread + rounding};  // the two subtractions: within `rounding`
+}
+
+// Per-degree magnitudes of a model's polynomial part over the box: deg[k] >= sum over |alpha| = k
+// of (|t_alpha| + e_alpha) h^alpha.
+void degree_magnitudes(const Model& m, const Frame& f, double deg[3]) {
+  deg[0] = std::fabs(m.t0) + m.e0;
+  deg[1] = 0.0;
+  deg[2] = 0.0;
+  for (int a = 0; a < f.axes; ++a) {
+    deg[1] += (std::fabs(m.t1[a]) + m.e1[a]) * f.h[a];
+    for (int b = a; b < f.axes; ++b) deg[2] += (std::fabs(m.t2[a][b]) + m.e2[a][b]) * f.h[a] * f.h[b];
+  }
+}
+
+// A coefficient product p q with its error bound from those of p and q and its own rounding.
+struct VE {
+  double v, e;
+};
+inline VE mul(double p, double ep, double q, double eq) {
+  const double v = p * q;
+  return {v, std::fabs(p) * eq + ep * std::fabs(q) + ep * eq + one_rounding(v)};
+}
+inline VE operator+(VE x, VE y) {
+  const double v = x.v + y.v;
+  return {v, x.e + y.e + one_rounding(v)};
+}
+
+}  // namespace
+
+Frame frame_of(const aa::Affine* const x[], const aa::Interval box[], int axes) {
+  Frame f;
+  f.axes = axes;
+  // (When a form's bound, and so the box, is much tighter than its affine range, the box centre
+  // is the better expansion point.)
+  bool centred = true;
+  for (int a = 0; a < axes && centred; ++a)
+    centred = box[a].contains(x[a]->centre()) && x[a]->radius() <= 0.55 * (box[a].hi() - box[a].lo());
+  if (centred) centred = linear_parts(x, axes, f.L);
+  f.symbolic = centred;
+  for (int a = 0; a < axes; ++a) {
+    if (centred) {
+      // every true value is within the radius (rounded up) of the centre, and inside the box
+      const double c = x[a]->centre();
+      const double to_box = std::max(c - box[a].lo(), box[a].hi() - c);
+      f.c[a] = c;
+      f.h[a] = std::min(x[a]->radius(), to_box + one_rounding(to_box));
+    } else {
+      box_side(box[a], f.c[a], f.h[a]);
+    }
+  }
+  for (int a = 0; a < kMaxAxes; ++a) set_powers(f, a);
+  return f;
+}
+
+Frame frame_of(const aa::Interval box[], int axes) {
+  Frame f;
+  f.axes = axes;
+  for (int a = 0; a < axes; ++a) box_side(box[a], f.c[a], f.h[a]);
+  for (int a = 0; a < kMaxAxes; ++a) set_powers(f, a);
+  return f;
+}
+
+// Degrees used per axis (unused axes only have degree 0).
+inline int degree_limit(const Frame& f, int a) { return a < f.axes ? 4 : 1; }
+
+// The affine approximation of a monomial e^alpha of the scaled offsets e_a = d_a / h_a in
+// [-1, 1]: e^alpha = M + sum_a S_a e_a + r with |r| <= R. Per axis, e^0 = 1, e^1 = e,
+// e^2 = 1/2 + [-1/2, 1/2], e^3 = (3/4) e + [-1/4, 1/4] (the Chebyshev line of the cube),
+// e^4 = 1/2 + [-1/2, 1/2], each of total magnitude 1; a product of such factors keeps M = prod m_a and S_a = s_a prod_(b != a) m_b,
+// and the rest is at most 1 - |M| - sum |S_a|. A monomial with only even powers lies in [0, 1]:
+// M = R = 1/2 (tighter than the product rule there).
+struct MonomialLine {
+  double M, S[kMaxAxes], R;
+};
+MonomialLine monomial_line(const int k[kMaxAxes]) {
+  // powers up to 4 (products of two models); e^4 in [0, 1] like e^2
+  static constexpr double m_of[5] = {1.0, 0.0, 0.5, 0.0, 0.5}, s_of[5] = {0.0, 1.0, 0.0, 0.75, 0.0};
+  MonomialLine l{};
+  bool all_even = true;
+  l.M = 1.0;
+  for (int a = 0; a < kMaxAxes; ++a) {
+    l.M *= m_of[k[a]];
+    all_even = all_even && k[a] % 2 == 0;
+  }
+  if (all_even && (k[0] + k[1] + k[2]) > 0) {
+    l.M = 0.5;
+    l.R = 0.5;
+    return l;
+  }
+  double used = std::fabs(l.M);
+  for (int a = 0; a < kMaxAxes; ++a) {
+    double v = s_of[k[a]];
+    for (int b = 0; b < kMaxAxes; ++b)
+      if (b != a) v *= m_of[k[b]];
+    l.S[a] = v;
+    used += std::fabs(v);
+  }
+  l.R = 1.0 - used;  // exact: M, S_a and their sums are small dyadic fractions
+  return l;
+}
+
+// Adds the term b d^k (|k| >= 3, b known within eb) to m: its monomial line's M into t0, S_a
+// into the slope of d_a (as b h^(k - e_a) S_a, no division), R into rest. The additions to t0
+// and t1 are rounded (one_rounding into e0, e1, with the products' own rounding).
+double power(const Frame& f, int a, int k) { return k <= 3 ? f.hp[a][k] : f.hp[a][2] * f.hp[a][2]; }
+void add_high_term(Model& m, const Frame& f, const int k[kMaxAxes], double b, double eb) {
+  const double hp = power(f, 0, k[0]) * power(f, 1, k[1]) * power(f, 2, k[2]);
+  m.rest += eb * hp;
+  if (b == 0.0) return;
+  const MonomialLine l = monomial_line(k);
+  const double bh = b * hp;
+  // bh = b h^k with h^k (and the lowered powers) computed by at most 7 roundings:
+  // 8 one_rounding(bh) = 16 u |bh| covers their relative error in all three parts.
+  m.rest += std::fabs(bh) * l.R + 8.0 * one_rounding(bh);
+  if (l.M != 0.0) {
+    m.t0 += bh * l.M;
+    m.e0 += one_rounding(m.t0);
+  }
+  for (int a = 0; a < f.axes; ++a) {
+    if (l.S[a] == 0.0) continue;
+    const int b1 = (a + 1) % 3, b2 = (a + 2) % 3;
+    const double ha = (k[a] > 0 ? power(f, a, k[a] - 1) : 0.0) * power(f, b1, k[b1]) * power(f, b2, k[b2]);
+    const double add = b * ha * l.S[a];
+    m.t1[a] += add;
+    m.e1[a] += one_rounding(add) + one_rounding(m.t1[a]);
+  }
+}
+
+Model from_coefficients(const double coef[4][4][4], const double err[4][4][4], const Frame& f) {
+  Model m;
+  m.t0 = coef[0][0][0];
+  m.e0 = err[0][0][0];
+  const int unit[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  for (int a = 0; a < f.axes; ++a) {
+    m.t1[a] = coef[unit[a][0]][unit[a][1]][unit[a][2]];
+    m.e1[a] = err[unit[a][0]][unit[a][1]][unit[a][2]];
+    for (int b = a; b < f.axes; ++b) {
+      const int p = unit[a][0] + unit[b][0], q = unit[a][1] + unit[b][1], r = unit[a][2] + unit[b][2];
+      m.t2[a][b] = coef[p][q][r];
+      m.e2[a][b] = err[p][q][r];
+    }
+  }
+  // Terms of degree >= 3: b d^alpha = b h^alpha e^alpha with the monomial's line (add_high_term).
+  const int nq = degree_limit(f, 1), nr = degree_limit(f, 2);
+  for (int p = 0; p < 4; ++p)
+    for (int q = 0; q < nq; ++q)
+      for (int r = 0; r < nr; ++r) {
+        if (p + q + r < 3) continue;
+        const int k[3] = {p, q, r};
+        add_high_term(m, f, k, coef[p][q][r], err[p][q][r]);
+      }
+  return m;
+}
+
+Model partial_from_coefficients(const double coef[4][4][4], const double err[4][4][4], const Frame& f, int a) {
+  double dc[4][4][4], de[4][4][4];
+  const int nq = degree_limit(f, 1), nr = degree_limit(f, 2);
+  for (int p = 0; p < 4; ++p)
+    for (int q = 0; q < nq; ++q)
+      for (int r = 0; r < nr; ++r) {
+        dc[p][q][r] = de[p][q][r] = 0.0;
+        const int pp = p + (a == 0), qq = q + (a == 1), rr = r + (a == 2);
+        if (pp > 3 || qq > 3 || rr > 3) continue;
+        const double n = a == 0 ? pp : (a == 1 ? qq : rr);
+        dc[p][q][r] = n * coef[pp][qq][rr];
+        // the scaled error of the coefficient and the rounding of n * coef itself
+        de[p][q][r] = n * err[pp][qq][rr] + one_rounding(dc[p][q][r]);
+      }
+  return from_coefficients(dc, de, f);
+}
+
+Model operator+(const Model& x, const Model& y) {
+  Model z;
+  z.t0 = x.t0 + y.t0;
+  z.e0 = x.e0 + y.e0 + one_rounding(z.t0);
+  for (int a = 0; a < kMaxAxes; ++a) {
+    z.t1[a] = x.t1[a] + y.t1[a];
+    z.e1[a] = x.e1[a] + y.e1[a] + one_rounding(z.t1[a]);
+    for (int b = a; b < kMaxAxes; ++b) {
+      z.t2[a][b] = x.t2[a][b] + y.t2[a][b];
+      z.e2[a][b] = x.e2[a][b] + y.e2[a][b] + one_rounding(z.t2[a][b]);
+    }
+  }
+  z.rest = x.rest + y.rest;
+  return z;
+}
+
+Model operator*(const Model& x, double k) {
+  Model z;
+  const double ak = std::fabs(k);
+  z.t0 = x.t0 * k;
+  z.e0 = x.e0 * ak + one_rounding(z.t0);
+  for (int a = 0; a < kMaxAxes; ++a) {
+    z.t1[a] = x.t1[a] * k;
+    z.e1[a] = x.e1[a] * ak + one_rounding(z.t1[a]);
+    for (int b = a; b < kMaxAxes; ++b) {
+      z.t2[a][b] = x.t2[a][b] * k;
+      z.e2[a][b] = x.e2[a][b] * ak + one_rounding(z.t2[a][b]);
+    }
+  }
+  z.rest = x.rest * ak;
+  return z;
+}
+
+Model operator-(const Model& x, const Model& y) { return x + y * -1.0; }
+
+Model product(const Model& x, const Model& y, const Frame& f) {
+  Model z;
+  const VE c0 = mul(x.t0, x.e0, y.t0, y.e0);
+  z.t0 = c0.v;
+  z.e0 = c0.e;
+  for (int a = 0; a < f.axes; ++a) {
+    const VE c1 = mul(x.t0, x.e0, y.t1[a], y.e1[a]) + mul(x.t1[a], x.e1[a], y.t0, y.e0);
+    z.t1[a] = c1.v;
+    z.e1[a] = c1.e;
+    for (int b = a; b < f.axes; ++b) {
+      VE c2 = mul(x.t0, x.e0, y.t2[a][b], y.e2[a][b]) + mul(x.t2[a][b], x.e2[a][b], y.t0, y.e0);
+      if (a == b) c2 = c2 + mul(x.t1[a], x.e1[a], y.t1[a], y.e1[a]);
+      else c2 = c2 + (mul(x.t1[a], x.e1[a], y.t1[b], y.e1[b]) + mul(x.t1[b], x.e1[b], y.t1[a], y.e1[a]));
+      z.t2[a][b] = c2.v;
+      z.e2[a][b] = c2.e;
+    }
+  }
+  // The products of degree 3 and 4 of the polynomial parts: collected per monomial, then each
+  // through its monomial line (add_high_term); everything with a rest is bounded by magnitudes.
+  double X[3], Y[3];
+  degree_magnitudes(x, f, X);
+  degree_magnitudes(y, f, Y);
+  const double xall = X[0] + X[1] + X[2], yall = Y[0] + Y[1] + Y[2];
+  z.rest = xall * y.rest + x.rest * yall + x.rest * y.rest;
+  struct Term {
+    int k[kMaxAxes];
+    double v, e;
+  };
+  // the model's terms of degree 1 and 2 as (exponent, value, error)
+  auto terms_of = [&](const Model& m, Term* out) {
+    int n = 0;
+    for (int a = 0; a < f.axes; ++a) {
+      Term t{{0, 0, 0}, m.t1[a], m.e1[a]};
+      t.k[a] = 1;
+      out[n++] = t;
+    }
+    for (int a = 0; a < f.axes; ++a)
+      for (int b = a; b < f.axes; ++b) {
+        Term t{{0, 0, 0}, m.t2[a][b], m.e2[a][b]};
+        ++t.k[a];
+        ++t.k[b];
+        out[n++] = t;
+      }
+    return n;
+  };
+  Term tx[9], ty[9];
+  const int nx = terms_of(x, tx), ny = terms_of(y, ty);
+  double hv[5][5][5] = {}, he[5][5][5] = {};
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < ny; ++j) {
+      const int k0 = tx[i].k[0] + ty[j].k[0], k1 = tx[i].k[1] + ty[j].k[1], k2 = tx[i].k[2] + ty[j].k[2];
+      if (k0 + k1 + k2 < 3) continue;
+      const VE c = mul(tx[i].v, tx[i].e, ty[j].v, ty[j].e);
+      hv[k0][k1][k2] += c.v;
+      he[k0][k1][k2] += c.e + one_rounding(hv[k0][k1][k2]);
+    }
+  for (int k0 = 0; k0 < 5; ++k0)
+    for (int k1 = 0; k1 < 5; ++k1)
+      for (int k2 = 0; k2 < 5; ++k2)
+        if (k0 + k1 + k2 >= 3 && (hv[k0][k1][k2] != 0.0 || he[k0][k1][k2] != 0.0)) {
+          const int k[3] = {k0, k1, k2};
+          add_high_term(z, f, k, hv[k0][k1][k2], he[k0][k1][k2]);
+        }
+  return z;
+}
+
+namespace {
+
+// The pieces of offset + scale * m that to_form and to_range share: the centre c0, the slopes,
+// and the radius delta of everything else.
+struct Linearized {
+  double c0, slope[kMaxAxes], delta;
+};
+Linearized linearize(const Model& m, const Frame& f, double scale, double offset) {
+  // The quadratic part: over the box (d_a^2 in [0, h_a^2], d_a d_b in +-h_a h_b), and over the
+  // symbols when the frame has them.
+  double qneg = 0.0, qpos = 0.0, errs = m.e0;
+  for (int a = 0; a < f.axes; ++a) {
+    errs += m.e1[a] * f.h[a];
+    for (int b = a; b < f.axes; ++b) {
+      const double t = m.t2[a][b] * f.h[a] * f.h[b];
+      if (a == b) {
+        qneg += std::max(-t, 0.0);
+        qpos += std::max(t, 0.0);
+      } else {
+        qneg += std::fabs(t);
+        qpos += std::fabs(t);
+      }
+      errs += m.e2[a][b] * f.h[a] * f.h[b];
+    }
+  }
+  double qlo = -(qneg * kSumMargin + kSumAbs), qhi = qpos * kSumMargin + kSumAbs;
+  if (f.symbolic) {
+    double P[kMaxAxes][kMaxAxes];
+    for (int a = 0; a < kMaxAxes; ++a)
+      for (int b = a; b < kMaxAxes; ++b) P[a][b] = P[b][a] = a == b ? m.t2[a][a] : 0.5 * m.t2[a][b];  // halving: exact
+    const Bounds q = quadratic_bound(P, f.L);
+    qlo = std::max(qlo, q.lo);
+    qhi = std::min(qhi, q.hi);
+  }
+  const double qmid = 0.5 * (qlo + qhi);
+  const double qrad = std::max(qhi - qmid, qmid - qlo);
+  const double v0 = m.t0 + qmid;
+  double inner = m.rest + errs + qrad + one_rounding(qrad) + one_rounding(v0);
+  Linearized out;
+  const double sv0 = scale * v0;
+  out.c0 = offset + sv0;
+  double slack = one_rounding(sv0) + one_rounding(out.c0);
+  for (int a = 0; a < kMaxAxes; ++a) {
+    out.slope[a] = scale * m.t1[a];
+    slack += one_rounding(out.slope[a]) * f.h[a];
+  }
+  out.delta = (std::fabs(scale) * inner + slack) * kSumMargin + kSumAbs;
+  return out;
+}
+
+aa::Interval range_of(const Linearized& l, const Frame& f, const aa::Interval& bound) {
+  double r = l.delta;
+  for (int a = 0; a < f.axes; ++a) r += std::fabs(l.slope[a]) * f.h[a];
+  r = r * kSumMargin + kSumAbs;
+  const double lo = std::max(aa::sub_down(l.c0, r), bound.lo()), hi = std::min(aa::add_up(l.c0, r), bound.hi());
+  return lo <= hi ? aa::Interval::raw(lo, hi, bound.flags()) : bound;
+}
+
+// A second range of the same model, exact for its separable quadratic part: each axis's
+// t1_a d + t2_aa d^2 over [-h_a, h_a] has its range at the ends or the vertex (where a linear
+// form can only take the midpoint of d^2's range), the mixed terms within +-|t2_ab| h_a h_b,
+// plus the remainder and the coefficient errors. Each computed value is widened by four roundings
+// of its magnitude.
+aa::Interval separable_range(const Model& m, const Frame& f, double scale, double offset, const aa::Interval& bound) {
+  double lo = m.t0, hi = m.t0;
+  double slack = m.rest + m.e0 + one_rounding(m.t0);
+  for (int a = 0; a < f.axes; ++a) {
+    const double s = m.t1[a], q = m.t2[a][a], h = f.h[a];
+    const double sh = s * h, qh = q * h * h;
+    double glo = std::min(qh - sh, qh + sh), ghi = std::max(qh - sh, qh + sh);
+    if (q != 0.0) {
+      const double vertex = -s / (2.0 * q);  // inside the box: the extreme there
+      if (std::fabs(vertex) < h) {
+        const double gv = -(s * s) / (4.0 * q);
+        glo = std::min(glo, gv);
+        ghi = std::max(ghi, gv);
+      }
+      // the vertex value rounds too (a few ulps of s^2 / |q|, at most |s| h / 2 here)
+      slack += 4.0 * one_rounding(std::fabs(sh));
+    }
+    lo += glo;
+    hi += ghi;
+    slack += 4.0 * (one_rounding(sh) + one_rounding(qh)) + 2.0 * (one_rounding(lo) + one_rounding(hi));
+    slack += m.e1[a] * h + m.e2[a][a] * h * h;
+    for (int b = a + 1; b < f.axes; ++b) slack += (std::fabs(m.t2[a][b]) + m.e2[a][b]) * h * f.h[b];
+  }
+  slack = slack * kSumMargin + kSumAbs;
+  lo -= slack;
+  hi += slack;
+  // offset + scale [lo, hi], rounded outward
+  const aa::Interval v = aa::Interval(offset) + aa::Interval(lo, hi) * scale;
+  const double l2 = std::max(v.lo(), bound.lo()), h2 = std::min(v.hi(), bound.hi());
+  return l2 <= h2 ? aa::Interval::raw(l2, h2, bound.flags()) : bound;
+}
+
+}  // namespace
+
+aa::Affine to_form(const Model& m, const Frame& f, const aa::Affine* const x[], double scale, double offset,
+                   const aa::Interval& bound) {
+  const Linearized l = linearize(m, f, scale, offset);
+  // Both ranges contain the values: their intersection is the form's bound.
+  const aa::Interval range = range_of(l, f, separable_range(m, f, scale, offset, bound));
+  return aa::linear_form(l.c0, std::span<const double>(l.slope, f.axes), std::span<const aa::Affine* const>(x, f.axes),
+                         std::span<const double>(f.c, f.axes), l.delta, range);
+}
+
+aa::Interval to_range(const Model& m, const Frame& f, double scale, double offset, const aa::Interval& bound) {
+  return range_of(linearize(m, f, scale, offset), f, separable_range(m, f, scale, offset, bound));
+}
+
+void taylor_shift2(const double a[4][4], double cx, double cy, double coef[4][4][4], double err[4][4][4]) {
+  // Repeated synthetic division: after pass k, c[k] is the k-th Taylor coefficient; at most 6
+  // roundings per shift along any path, 12 for both.
+  auto shift = [](VA c[4], VA x) {
+    for (int k = 0; k < 3; ++k)
+      for (int j = 2; j >= k; --j) c[j] = c[j] + c[j + 1] * x;
+  };
+  const VA X{cx, std::fabs(cx)}, Y{cy, std::fabs(cy)};
+  VA r[4][4];  // r[i][p]: power y^i, dx^p
+  for (int i = 0; i < 4; ++i) {
+    VA row[4];
+    for (int j = 0; j < 4; ++j) row[j] = {a[i][j], std::fabs(a[i][j])};
+    shift(row, X);
+    for (int p = 0; p < 4; ++p) r[i][p] = row[p];
+  }
+  for (int p = 0; p < 4; ++p) {
+    VA col[4];
+    for (int i = 0; i < 4; ++i) col[i] = r[i][p];
+    shift(col, Y);
+    for (int q = 0; q < 4; ++q)
+      for (int s = 0; s < 4; ++s) {
+        coef[p][q][s] = s == 0 ? col[q].v : 0.0;
+        err[p][q][s] = s == 0 ? col[q].a * kCoefRel + kCoefAbs : 0.0;
+      }
+  }
+}
+
+}  // namespace shading::taylor
