@@ -467,6 +467,163 @@ Affine AffineOps::multiply(const Affine& x, const Affine& y) {
   return z;
 }
 
+// sum_of_products (affine.hpp). Per pair k, with x_k = x0 + X + ex, y_k = y0 + Y + ey, as in
+// multiply: x_k y_k = x0 y0 + x0 Y + y0 X + x0 ey + y0 ex + Q_k, Q_k = (X + ex)(Y + ey) in
+// D_k / 2 +- (Rx Ry - M_k / 2); for a square, Q_k = (X + ex)^2 in [0, R^2], taken as
+// s_k +- max(s_k, R^2 - s_k) with s_k ~ R^2 / 2. The linear terms of all pairs are merged in one
+// pass; the radii of the Q_k add up on one new symbol; D_k / 2 and s_k go to the centre.
+// Rounding: each output coefficient is a sum of at most 2n products, error <= gamma_2n of the
+// sum of their magnitudes, i.e. in all (2n + 1) u sum_k (|y0| Rx + |x0| Ry) plus underflow;
+// the centre's products, halvings and sums likewise with (2n + 2) u.
+Affine AffineOps::sum_of_products(std::span<const Affine* const> x, std::span<const Affine* const> y,
+                                  std::span<const double> w) {
+  Affine z;
+  const int n = static_cast<int>(x.size());
+  if (n > kMaxBlockInputs || static_cast<int>(y.size()) != n || static_cast<int>(w.size()) != n)
+    throw std::invalid_argument("aa::sum_of_products: x, y and w must have the same size (at most 4)");
+  Flags f;
+  bool entire = false;
+  AffineContext* ctx = nullptr;
+  for (int k = 0; k < n; ++k) {
+    if (w[k] != 1.0 && w[k] != -1.0) throw std::invalid_argument("aa::sum_of_products: weights must be +1 or -1");
+    f |= x[k]->flags_ | y[k]->flags_;
+    entire = entire || x[k]->is_entire() || y[k]->is_entire();
+    for (const Affine* a : {x[k], y[k]}) {
+      if (a->ctx_ != nullptr) {
+        if (ctx != nullptr && ctx != a->ctx_)
+          throw std::invalid_argument("aa::Affine: forms of two different AffineContexts combined");
+        ctx = a->ctx_;
+      }
+    }
+  }
+  if (entire) { set_entire(z, f); return z; }
+  z.ctx_ = ctx;
+  z.flags_ = f;
+  UpperSum err;
+  Interval bound(0.0);
+  double centre = 0.0, cabs = 0.0, coef_abs = 0.0, qsum = 0.0;
+  int q_roundings = 0, needed = 1, lists = 0, underflows = 0;
+  GroupMask mask = 0;
+  // The lists of the merge: each form's terms with its multiplier (w y0 for x's terms, w x0 for
+  // y's; a square's one list with 2 w x0, exact).
+  const Affine* list[2 * kMaxBlockInputs];
+  double mult[2 * kMaxBlockInputs];
+  for (int k = 0; k < n; ++k) {
+    const Affine& a = *x[k];
+    const Affine& b = *y[k];
+    const bool square = x[k] == y[k];
+    const double x0 = a.centre_, y0 = b.centre_;
+    double rx = 0.0, ry = 0.0;
+    for (int i = 0; i < a.n_; ++i) rx += std::fabs(a.coefs_[i]);
+    for (int i = 0; i < b.n_; ++i) ry += std::fabs(b.coefs_[i]);
+    const double p0 = x0 * y0;
+    double shift, q;
+    if (square) {
+      // R^2 with R = rx + err rounded up, then the interval [0, R^2] as shift +- q
+      UpperSum rs;
+      rs.add(rx, a.n_);
+      rs.add_exact(a.err_);
+      const double r2 = next_up(rs.value() * rs.value());
+      shift = 0.5 * r2;
+      q = next_up(std::max(shift, r2 - shift));
+      if (a.err_ != 0.0) err.add(2.0 * std::fabs(x0) * a.err_, 1);
+      coef_abs += 2.0 * std::fabs(x0) * rx;
+      bound = w[k] > 0 ? bound + sqr(a.bound()) : bound - sqr(a.bound());
+      list[lists] = &a;
+      mult[lists++] = 2.0 * w[k] * x0;
+      needed += a.n_;
+      underflows += a.n_ + 2;
+    } else {
+      // D = sum over shared symbols of x_i y_i, M = sum |x_i y_i|
+      double d = 0.0, m = 0.0;
+      int shared = 0;
+      for (int i = 0, j = 0; i < a.n_ && j < b.n_;) {
+        if (a.ids_[i] == b.ids_[j]) {
+          const double p = a.coefs_[i++] * b.coefs_[j++];
+          d += p;
+          m += std::fabs(p);
+          ++shared;
+        } else if (a.ids_[i] < b.ids_[j]) {
+          ++i;
+        } else {
+          ++j;
+        }
+      }
+      shift = 0.5 * d;
+      UpperSum rxs, rys;
+      rxs.add(rx, a.n_);
+      rxs.add_exact(a.err_);
+      rys.add(ry, b.n_);
+      rys.add_exact(b.err_);
+      const double t = next_up(rxs.value() * rys.value());
+      const double half_m_low = next_down(0.5 * lower_bound_of_rounded(m, shared + 1, shared));
+      q = std::max(next_up(t - std::max(half_m_low, 0.0)), 0.0);
+      if (b.err_ != 0.0) err.add(std::fabs(x0) * b.err_, 1);
+      if (a.err_ != 0.0) err.add(std::fabs(y0) * a.err_, 1);
+      coef_abs += std::fabs(x0) * ry + std::fabs(y0) * rx;
+      // D's own rounding (shared + 1 roundings of sums and products)
+      cabs += (shared + 1) * m;
+      const Interval pb = a.bound() * b.bound();
+      bound = w[k] > 0 ? bound + pb : bound - pb;
+      list[lists] = &a;
+      mult[lists++] = w[k] * y0;
+      list[lists] = &b;
+      mult[lists++] = w[k] * x0;
+      needed += a.n_ + b.n_;
+      underflows += 2 * (a.n_ + b.n_) + shared + 3;
+    }
+    const double term = p0 + shift;
+    centre += w[k] * term;
+    cabs += std::fabs(p0) + std::fabs(shift) + std::fabs(term) + std::fabs(centre);
+    qsum += q;
+    q_roundings += 1;
+    z.err_mask_ |= a.err_mask_ | b.err_mask_;
+    mask |= a.mask() | b.mask();
+  }
+  z.centre_ = centre;
+  set_bound(z, bound);
+  err.add(kUnitRoundoff * (2 * n + 1) * coef_abs, needed * 2 * n + 8);
+  err.add(kUnitRoundoff * (2 * n + 2) * cabs, needed * 2 * n + 8);
+  err.add_underflow(underflows + 2);
+
+  TermBuffer scratch;
+  std::uint64_t* oi = ids_target(z, scratch, needed);
+  double* oc = coefs_target(z, scratch, needed);
+  int head[2 * kMaxBlockInputs] = {};
+  int out = 0;
+  GroupMask rounded_mask = 0;
+  for (;;) {
+    std::uint64_t id = ~std::uint64_t{0};
+    for (int l = 0; l < lists; ++l)
+      if (head[l] < list[l]->n_) id = std::min(id, list[l]->ids_[head[l]]);
+    if (id == ~std::uint64_t{0}) break;
+    double c = 0.0;
+    for (int l = 0; l < lists; ++l)
+      if (head[l] < list[l]->n_ && list[l]->ids_[head[l]] == id) c += mult[l] * list[l]->coefs_[head[l]++];
+    rounded_mask |= mask_of_bits(id);
+    if (c != 0.0) {
+      oi[out] = id;
+      oc[out++] = c;
+    }
+  }
+  z.err_mask_ |= rounded_mask;
+  // the quadratic parts: sum of the q_k (each rounded up), rounded up as a sum
+  UpperSum qs;
+  qs.add(qsum, q_roundings);
+  const double qtotal = qs.value();
+  if (qtotal != 0.0) {
+    if (z.ctx_ != nullptr) {
+      oi[out] = z.ctx_->new_symbol(mask).bits();
+      oc[out++] = qtotal;
+    } else {
+      err.add_exact(qtotal);
+      z.err_mask_ |= mask;
+    }
+  }
+  finish(z, oi, oc, out, err);
+  return z;
+}
+
 // The join (see affine.hpp): z = (a + b)/2 coefficientwise; the new symbol's radius bounds
 // |a - z| and |b - z| over all noise values, including both error terms. z itself needs no
 // rounding analysis: whatever was rounded, the radius is computed from the rounded z.
@@ -776,6 +933,9 @@ Affine intersect_bound(const Affine& x, const Interval& r) {
 Affine linear_form(double c0, std::span<const double> g, std::span<const Affine* const> x, std::span<const double> m,
                    double delta, const Interval& bound, Flags flags) {
   return AffineOps::linear_form(c0, g, x, m, delta, bound, flags);
+}
+Affine sum_of_products(std::span<const Affine* const> x, std::span<const Affine* const> y, std::span<const double> w) {
+  return AffineOps::sum_of_products(x, y, w);
 }
 
 }  // namespace aa

@@ -216,6 +216,14 @@ inline constexpr int kMaxBlockInputs = 4;
 Affine linear_form(double c0, std::span<const double> g, std::span<const Affine* const> x, std::span<const double> m,
                    double delta, const Interval& bound, Flags flags = {});
 
+// sum_k w[k] x[k] y[k] (w[k] = +1 or -1, at most kMaxBlockInputs products) as one operation: the
+// linear part and the anonymous and rounding errors are those of the products and sums done one
+// by one, and all the quadratic terms share one new symbol (those of separate products are fresh
+// symbols used nowhere else, so nothing correlates with them). A pair whose two operands are the
+// same form is a square: its quadratic part X^2 lies in [0, R^2] (R the radius), as for sqr.
+// Used for dot and cross products.
+Affine sum_of_products(std::span<const Affine* const> x, std::span<const Affine* const> y, std::span<const double> w);
+
 // ---- comparisons: over the range of the difference (correlations count) ------------------------
 Bool3 operator<(const Affine& x, const Affine& y);
 Bool3 operator<=(const Affine& x, const Affine& y);

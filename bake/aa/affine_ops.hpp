@@ -72,6 +72,8 @@ struct AffineOps {
   static Affine linear_form(double c0, std::span<const double> g, std::span<const Affine* const> x,
                             std::span<const double> m, double delta, const Interval& bound, Flags flags);
   static Affine multiply(const Affine& x, const Affine& y);
+  static Affine sum_of_products(std::span<const Affine* const> x, std::span<const Affine* const> y,
+                                std::span<const double> w);
   static Affine join(const Affine& a, const Affine& b, GroupMask extra_mask);
   static Affine make_entire(Flags f) noexcept;
   static void set_entire(Affine& z, Flags f) noexcept {

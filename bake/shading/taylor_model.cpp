@@ -350,22 +350,20 @@ Model product(const Model& x, const Model& y, const Frame& f) {
   };
   Term tx[9], ty[9];
   const int nx = terms_of(x, tx), ny = terms_of(y, ty);
-  double hv[5][5][5] = {}, he[5][5][5] = {};
+  Term high[32];  // the distinct monomials of degree 3 and 4 (at most 25 for three axes)
+  int nh = 0;
   for (int i = 0; i < nx; ++i)
     for (int j = 0; j < ny; ++j) {
       const int k0 = tx[i].k[0] + ty[j].k[0], k1 = tx[i].k[1] + ty[j].k[1], k2 = tx[i].k[2] + ty[j].k[2];
       if (k0 + k1 + k2 < 3) continue;
       const VE c = mul(tx[i].v, tx[i].e, ty[j].v, ty[j].e);
-      hv[k0][k1][k2] += c.v;
-      he[k0][k1][k2] += c.e + one_rounding(hv[k0][k1][k2]);
+      int h = 0;
+      while (h < nh && !(high[h].k[0] == k0 && high[h].k[1] == k1 && high[h].k[2] == k2)) ++h;
+      if (h == nh) high[nh++] = Term{{k0, k1, k2}, 0.0, 0.0};
+      high[h].v += c.v;
+      high[h].e += c.e + one_rounding(high[h].v);
     }
-  for (int k0 = 0; k0 < 5; ++k0)
-    for (int k1 = 0; k1 < 5; ++k1)
-      for (int k2 = 0; k2 < 5; ++k2)
-        if (k0 + k1 + k2 >= 3 && (hv[k0][k1][k2] != 0.0 || he[k0][k1][k2] != 0.0)) {
-          const int k[3] = {k0, k1, k2};
-          add_high_term(z, f, k, hv[k0][k1][k2], he[k0][k1][k2]);
-        }
+  for (int h = 0; h < nh; ++h) add_high_term(z, f, high[h].k, high[h].v, high[h].e);
   return z;
 }
 

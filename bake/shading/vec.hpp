@@ -109,6 +109,26 @@ auto cross(const Vec3<A>& a, const Vec3<B>& b) {
   return Vec3<R>(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x);
 }
 
+// Affine vectors: each dot product (and each component of a cross product) is one operation
+// (aa::sum_of_products): the same linear part and errors as the products and sums one by one, one
+// new symbol for all the quadratic terms instead of one per product, and a vector dotted with
+// itself is a sum of squares (its quadratic part in [0, R^2]).
+inline aa::Affine dot(const Vec3<aa::Affine>& a, const Vec3<aa::Affine>& b) {
+  const aa::Affine* const x[3] = {&a.x, &a.y, &a.z};
+  const aa::Affine* const y[3] = {&b.x, &b.y, &b.z};
+  const double w[3] = {1.0, 1.0, 1.0};
+  return aa::sum_of_products(x, y, w);
+}
+inline Vec3<aa::Affine> cross(const Vec3<aa::Affine>& a, const Vec3<aa::Affine>& b) {
+  auto two = [](const aa::Affine& p, const aa::Affine& q, const aa::Affine& r, const aa::Affine& s) {  // p q - r s
+    const aa::Affine* const x[2] = {&p, &r};
+    const aa::Affine* const y[2] = {&q, &s};
+    const double w[2] = {1.0, -1.0};
+    return aa::sum_of_products(x, y, w);
+  };
+  return Vec3<aa::Affine>(two(a.y, b.z, a.z, b.y), two(a.z, b.x, a.x, b.z), two(a.x, b.y, a.y, b.x));
+}
+
 template <class T>
 T length(const Vec3<T>& a) {
   using namespace aa;

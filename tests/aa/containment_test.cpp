@@ -226,6 +226,34 @@ std::vector<Op> make_ops() {
   ops.push_back({"mix", 3, {D, D, Domain::Unit}, no_param, [](const A& a, double) { return mix(a[0], a[1], a[2]); },
                  [](const I& a, double) { return mix(a[0], a[1], a[2]); },
                  [](const M& v, double) { return aa::mix(v[0], v[1], v[2]); }});
+  // Fused sums of products (dot and cross products): a general pair and a square, and three
+  // pairs of shared operands with mixed signs.
+  ops.push_back({"sop_mixed", 3, {D, D, D}, no_param,
+                 [](const A& a, double) {
+                   const Affine* const x[2] = {&a[0], &a[2]};
+                   const Affine* const y[2] = {&a[1], &a[2]};
+                   const double w[2] = {1.0, -1.0};
+                   return aa::sum_of_products(x, y, w);
+                 },
+                 [](const I& a, double) { return a[0] * a[1] - sqr(a[2]); },
+                 [](const M& v, double) { return MX(v[0] * v[1] - v[2] * v[2]); }});
+  ops.push_back({"sop_three", 3, {D, D, D}, no_param,
+                 [](const A& a, double) {
+                   const Affine* const x[3] = {&a[0], &a[1], &a[2]};
+                   const Affine* const y[3] = {&a[1], &a[2], &a[0]};
+                   const double w[3] = {1.0, 1.0, -1.0};
+                   return aa::sum_of_products(x, y, w);
+                 },
+                 [](const I& a, double) { return a[0] * a[1] + a[1] * a[2] - a[2] * a[0]; },
+                 [](const M& v, double) { return MX(v[0] * v[1] + v[1] * v[2] - v[2] * v[0]); }});
+  ops.push_back({"sop_squares", 3, {D, D, D}, no_param,
+                 [](const A& a, double) {
+                   const Affine* const x[3] = {&a[0], &a[1], &a[2]};
+                   const double w[3] = {1.0, 1.0, 1.0};
+                   return aa::sum_of_products(x, x, w);
+                 },
+                 [](const I& a, double) { return sqr(a[0]) + sqr(a[1]) + sqr(a[2]); },
+                 [](const M& v, double) { return MX(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }});
   ops.push_back({"select", 3, {D, D, D}, no_param,
                  [](const A& a, double) { return select(a[0] < a[1], a[1], a[2]); },
                  [](const I& a, double) { return select(a[0] < a[1], a[1], a[2]); },
