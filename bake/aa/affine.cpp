@@ -1,6 +1,7 @@
 // Affine forms: construction, the context, linear operations, multiplication, join and the
 // condensation of symbols beyond the budget K.
 #include <algorithm>
+#include <bit>
 #include <cstring>
 
 #include "aa/affine.hpp"
@@ -143,47 +144,52 @@ AffineContext* AffineOps::context_of(const Affine& x, const Affine& y) {
   return x.ctx_;
 }
 
+// Condensation drops the r = n - K smallest non-input terms. Selection works on keys: the bit
+// pattern of |coefficient| (which orders like the magnitude) with the term's index in its low 7
+// bits (so keys are distinct; the 7 lost mantissa bits only matter for near-ties). One victim
+// (a unary operation on a full form) is a minimum scan; more use nth_element on the keys. Which
+// symbols go only affects tightness, never rigour: each dropped |coefficient| is added to err.
 void AffineOps::finish_slow(Affine& z, const std::uint64_t* ids, const double* coefs, int n, UpperSum& err_sum) {
   const int budget = z.ctx_ != nullptr ? z.ctx_->max_symbols() : kMaxSymbols;
   if (n > budget) {
-    // Condense the r smallest non-input terms (inputs never are; a context holds at most K of
-    // them, so there are at least r others). Sorted order is kept by compacting in place.
-    const int r = n - budget;
-    bool drop[kScratchTerms] = {};
+    constexpr std::uint64_t kIndexBits = 0x7f, kNever = ~std::uint64_t{0};
+    static_assert(kScratchTerms <= 128);
+    std::uint64_t key[kScratchTerms];
+    int m = 0;
+    for (int i = 0; i < n; ++i) {
+      const std::uint64_t mag = std::bit_cast<std::uint64_t>(std::fabs(coefs[i]));
+      const bool in = is_input_bits(ids[i]);
+      key[i] = in ? kNever : ((mag & ~kIndexBits) | static_cast<std::uint64_t>(i));
+      m += !in;
+    }
+    // Inputs never go (a context holds at most K of them, so r <= m).
+    const int r = std::min(n - budget, m);
+    std::uint64_t threshold = 0;  // non-input terms with key <= threshold are dropped
     if (r == 1) {
-      int best = -1;
-      double best_mag = kInf;
-      for (int i = 0; i < n; ++i) {
-        if (is_input_bits(ids[i])) continue;
-        const double m = std::fabs(coefs[i]);
-        if (m < best_mag || best < 0) {
-          best_mag = m;
-          best = i;
-        }
-      }
-      if (best >= 0) drop[best] = true;
-    } else {
-      int idx[kScratchTerms];
-      int m = 0;
-      for (int i = 0; i < n; ++i)
-        if (!is_input_bits(ids[i])) idx[m++] = i;
-      const int take = std::min(r, m);
-      if (take > 0)
-        std::nth_element(idx, idx + take - 1, idx + m, [&](int a, int b) {
-        return std::fabs(coefs[a]) < std::fabs(coefs[b]);
-      });
-      for (int k = 0; k < take; ++k) drop[idx[k]] = true;
+      threshold = kNever;
+      for (int i = 0; i < n; ++i) threshold = std::min(threshold, key[i]);
+    } else if (r > 1) {
+      std::uint64_t sel[kScratchTerms];
+      std::copy(key, key + n, sel);
+      std::nth_element(sel, sel + (r - 1), sel + n);
+      threshold = sel[r - 1];
     }
     int k = 0;
+    double dropped = 0.0;
+    std::uint64_t dropped_bits = 0;
     for (int i = 0; i < n; ++i) {
-      if (drop[i]) {
-        err_sum.add_exact(std::fabs(coefs[i]));
-        z.err_mask_ |= mask_of_bits(ids[i]);
+      if (r > 0 && key[i] <= threshold) {
+        dropped += std::fabs(coefs[i]);
+        dropped_bits |= ids[i];
       } else {
-        z.ids_[k] = ids[i];
+        z.ids_[k] = ids[i];  // k <= i: in-place compaction is safe
         z.coefs_[k] = coefs[i];
         ++k;
       }
+    }
+    if (k < n) {
+      err_sum.add(dropped, n - k);  // a sum of n - k exact magnitudes, rounded n - k - 1 times
+      z.err_mask_ |= mask_of_bits(dropped_bits);
     }
     n = k;
   } else if (ids != z.ids_) {
@@ -589,23 +595,31 @@ Affine AffineOps::sum_of_products(std::span<const Affine* const> x, std::span<co
   TermBuffer scratch;
   std::uint64_t* oi = ids_target(z, scratch, needed);
   double* oc = coefs_target(z, scratch, needed);
+  // k-way merge; next[l] is list l's next id (~0 once exhausted, which no symbol id reaches:
+  // serial numbers stay far below 2^47)
+  constexpr std::uint64_t kDone = ~std::uint64_t{0};
   int head[2 * kMaxBlockInputs] = {};
+  std::uint64_t next[2 * kMaxBlockInputs];
+  for (int l = 0; l < lists; ++l) next[l] = list[l]->n_ > 0 ? list[l]->ids_[0] : kDone;
   int out = 0;
-  GroupMask rounded_mask = 0;
+  std::uint64_t id_bits = 0;
   for (;;) {
-    std::uint64_t id = ~std::uint64_t{0};
-    for (int l = 0; l < lists; ++l)
-      if (head[l] < list[l]->n_) id = std::min(id, list[l]->ids_[head[l]]);
-    if (id == ~std::uint64_t{0}) break;
+    std::uint64_t id = kDone;
+    for (int l = 0; l < lists; ++l) id = std::min(id, next[l]);
+    if (id == kDone) break;
     double c = 0.0;
-    for (int l = 0; l < lists; ++l)
-      if (head[l] < list[l]->n_ && list[l]->ids_[head[l]] == id) c += mult[l] * list[l]->coefs_[head[l]++];
-    rounded_mask |= mask_of_bits(id);
-    if (c != 0.0) {
-      oi[out] = id;
-      oc[out++] = c;
+    for (int l = 0; l < lists; ++l) {
+      if (next[l] != id) continue;
+      const Affine& f = *list[l];
+      c += mult[l] * f.coefs_[head[l]];
+      next[l] = ++head[l] < f.n_ ? f.ids_[head[l]] : kDone;
     }
+    id_bits |= id;
+    oi[out] = id;
+    oc[out] = c;
+    out += c != 0.0;
   }
+  const GroupMask rounded_mask = mask_of_bits(id_bits);
   z.err_mask_ |= rounded_mask;
   // the quadratic parts: sum of the q_k (each rounded up), rounded up as a sum
   UpperSum qs;
@@ -865,29 +879,33 @@ Affine AffineOps::linear_form(double c0, std::span<const double> g, std::span<co
   for (int k = 0; k < nk; ++k) needed += x[k]->n_;
   std::uint64_t* oi = ids_target(z, scratch, needed);
   double* oc = coefs_target(z, scratch, needed);
+  // k-way merge (as in sum_of_products)
+  constexpr std::uint64_t kDone = ~std::uint64_t{0};
   int head[kMaxBlockInputs] = {};
+  std::uint64_t next[kMaxBlockInputs];
+  for (int k = 0; k < nk; ++k) next[k] = x[k]->n_ > 0 ? x[k]->ids_[0] : kDone;
   int out = 0;
   double sabs = 0.0;
-  GroupMask rounded_mask = 0;
+  std::uint64_t id_bits = 0;
   for (;;) {
-    std::uint64_t id = ~std::uint64_t{0};
-    for (int k = 0; k < nk; ++k)
-      if (head[k] < x[k]->n_) id = std::min(id, x[k]->ids_[head[k]]);
-    if (id == ~std::uint64_t{0}) break;
+    std::uint64_t id = kDone;
+    for (int k = 0; k < nk; ++k) id = std::min(id, next[k]);
+    if (id == kDone) break;
     double c = 0.0;
     for (int k = 0; k < nk; ++k) {
-      if (head[k] < x[k]->n_ && x[k]->ids_[head[k]] == id) {
-        const double p = g[k] * x[k]->coefs_[head[k]++];
-        sabs += std::fabs(p);
-        c += p;
-      }
+      if (next[k] != id) continue;
+      const Affine& f = *x[k];
+      const double p = g[k] * f.coefs_[head[k]];
+      sabs += std::fabs(p);
+      c += p;
+      next[k] = ++head[k] < f.n_ ? f.ids_[head[k]] : kDone;
     }
-    rounded_mask |= mask_of_bits(id);
-    if (c != 0.0) {
-      oi[out] = id;
-      oc[out++] = c;
-    }
+    id_bits |= id;
+    oi[out] = id;
+    oc[out] = c;
+    out += c != 0.0;
   }
+  const GroupMask rounded_mask = mask_of_bits(id_bits);
   if (sabs != 0.0) {
     err.add(kUnitRoundoff * (nk + 2) * sabs, needed * nk + 2);  // sabs: up to needed nk rounded sums
     err.add_underflow(needed * nk + 1);
