@@ -86,7 +86,7 @@ Color<S> diffuse(std::span<const Light<S>> lights, const Vec3<S>& P, const Vec3<
   using namespace aa;
   Color<S> sum(S(0.0), S(0.0), S(0.0));
   illuminance(lights, P, [&](const Vec3<S>& L, const Color<S>& Cl) {
-    S cosine = max(S(0.0), dot(normalize(L), N));
+    S cosine = max(S(0.0), unit_component(dot(normalize(L), N)));  // two unit vectors: in [-1, 1]
     sum = sum + Cl * cosine;
   });
   return sum;
@@ -111,7 +111,7 @@ Color<S> specular(std::span<const Light<S>> lights, const Vec3<S>& P, const Vec3
   Color<S> sum(S(0.0), S(0.0), S(0.0));
   illuminance(lights, P, [&](const Vec3<S>& L, const Color<S>& Cl) {
     Vec3<S> H = normalize(normalize(L) + V);
-    S c = max(S(0.0), dot(N, H));
+    S c = max(S(0.0), unit_component(dot(N, H)));  // two unit vectors: in [-1, 1]
     sum = sum + Cl * specular_power(c, roughness);
   });
   return sum;

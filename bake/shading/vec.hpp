@@ -135,13 +135,34 @@ T length(const Vec3<T>& a) {
   return sqrt(dot(a, a));
 }
 
+// A unit vector's components, and the dot product of two unit vectors, lie in [-1, 1]: over a
+// range the bound is narrowed to it (affine forms keep their terms). Where |v| may be 0 over a
+// range (a degenerate normal at a patch's apex), the division by the norm is unbounded; the
+// component is then [-1, 1], which contains v / |v| at every true v != 0 and keeps the flag
+// (DivisionByZero) that says the direction is undefined somewhere. Points (double, MPFR) pass
+// through.
+template <class T>
+T unit_component(const T& x) {
+  return x;
+}
+inline aa::Interval unit_component(const aa::Interval& x) {
+  const double lo = x.lo() >= -1.0 ? x.lo() : -1.0, hi = x.hi() <= 1.0 ? x.hi() : 1.0;  // NaN -> [-1, 1]
+  return lo <= hi ? aa::Interval::raw(lo, hi, x.flags()) : aa::Interval::raw(-1.0, 1.0, x.flags());
+}
+aa::Affine unit_component(const aa::Affine& x);  // normalize_block.cpp
+
 // normalize(v) = v / |v|; one reciprocal and three products.
 template <class T>
 Vec3<T> normalize(const Vec3<T>& a) {
   using namespace aa;
   T inv = 1.0 / sqrt(dot(a, a));
-  return a * inv;
+  return Vec3<T>(unit_component(a.x * inv), unit_component(a.y * inv), unit_component(a.z * inv));
 }
+
+// Affine vectors: one block (normalize_block.cpp): the second-order Taylor expansion of v / |v|
+// at the centre with a rigorous third-order remainder, the quadratic part bounded over the input
+// symbols; one new symbol per component. Near the origin, the division by the norm.
+Vec3<aa::Affine> normalize(const Vec3<aa::Affine>& a);
 
 // Componentwise select for triples (the same three-valued or plain condition for all three).
 template <class C, class T>

@@ -2,3 +2,8 @@ shadebake_test(shading_noise_test SOURCES noise_test.cpp LIBS shading mpfr_refer
 shadebake_test(shading_builtins_test SOURCES builtins_test.cpp LIBS shading mpfr_reference)
 shadebake_test(shading_noise_area_test SOURCES noise_area_test.cpp LIBS shading mpfr_reference)
 shadebake_test(shading_noise_block_test SOURCES noise_block_test.cpp LIBS shading mpfr_reference)
+shadebake_test(shading_normalize_block_test SOURCES normalize_block_test.cpp LIBS shading mpfr_reference)
+shadebake_test(shading_normalize_block_stress SOURCES normalize_block_test.cpp LIBS shading mpfr_reference LABELS stress TIMEOUT 3000)
+target_compile_definitions(shading_normalize_block_stress PRIVATE NORMALIZE_TRIAL_SCALE=100)
+shadebake_test(shading_noise_block_stress SOURCES noise_block_test.cpp LIBS shading mpfr_reference LABELS stress TIMEOUT 3000)
+target_compile_definitions(shading_noise_block_stress PRIVATE BLOCK_TRIAL_SCALE=100)

@@ -13,6 +13,10 @@
 #include "shading/noise_block.hpp"
 #include "shading/noise_impl.hpp"
 
+#ifndef BLOCK_TRIAL_SCALE
+#define BLOCK_TRIAL_SCALE 1  // the stress variant runs 100x the containment trials
+#endif
+
 namespace {
 
 using aa::Affine;
@@ -101,7 +105,7 @@ TEST(NoiseBlock, AffineAndIntervalBlocksContainMpfrSamples) {
   std::uniform_real_distribution<double> u01(0, 1);
   long checks = 0;
   for (double size : {1e-4, 1e-2, 0.1, 0.45}) {
-    for (int trial = 0; trial < 60; ++trial) {
+    for (int trial = 0; trial < 60 * BLOCK_TRIAL_SCALE; ++trial) {
       const Box b = random_box(rng, size);
       const int64_t i = int64_t(rng() % 64) - 32, j = int64_t(rng() % 64) - 32, k = int64_t(rng() % 64) - 32;
       aa::AffineContext ctx;
@@ -144,7 +148,7 @@ TEST(NoiseBlock, AffineAndIntervalBlocksContainMpfrSamples) {
   }
   // 1-D
   for (double size : {1e-4, 1e-2, 0.2, 0.45}) {
-    for (int trial = 0; trial < 60; ++trial) {
+    for (int trial = 0; trial < 60 * BLOCK_TRIAL_SCALE; ++trial) {
       const double c = size + (1 - 2 * size) * u01(rng), a = size * u01(rng) * 0.9;
       const int64_t i = int64_t(rng() % 64) - 32;
       aa::AffineContext ctx;

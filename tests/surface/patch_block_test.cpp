@@ -14,6 +14,10 @@
 #include "surface/patch.hpp"
 #include "surface/teapot.hpp"
 
+#ifndef BLOCK_TRIAL_SCALE
+#define BLOCK_TRIAL_SCALE 1  // the stress variant runs 100x the containment trials
+#endif
+
 namespace {
 
 using Mp = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<120>, boost::multiprecision::et_off>;
@@ -52,7 +56,7 @@ TEST(BezierBlock, ContainsMpfrEvaluationsAtEveryLevel) {
   for (std::size_t p = 0; p < cps.size(); ++p) {
     const ShapePatch<BezierShape> patch(BezierShape(cps[p], flips[p]));
     for (double size : {1e-5, 1e-3, 0.03, 0.2}) {
-      for (int trial = 0; trial < 3; ++trial) {
+      for (int trial = 0; trial < 3 * BLOCK_TRIAL_SCALE; ++trial) {
         const double u0 = (1 - size) * u01(rng), v0 = trial == 0 ? 0.0 : (1 - size) * u01(rng);  // v = 0: apex rows
         for (Derivatives need : kLevels) {
           aa::AffineContext ctx;
