@@ -4,7 +4,7 @@
 //   n(c + d) = n + J d + (1/2) d^T H_i d + R3,
 //   J_ab = (delta_ab - n_a n_b) / r,
 //   H_iab = (3 n_i n_a n_b - delta_ia n_b - delta_ib n_a - delta_ab n_i) / r^2,
-// all at c, computed in interval arithmetic at the point (coefficient = midpoint, error = radius).
+// all at c, computed in plain floating point with bounds on their rounding errors.
 // The Lagrange remainder: along a direction d with |d| = D, writing a = n . d and p = d - a n,
 // n' = p / r, n'' = -(2 a p + |p|^2 n) / r^2, n''' = ((6 a^2 - 3 |p|^2) p + 6 a |p|^2 n) / r^3,
 // and |n'''|^2 = D^6 (36 t - 72 t^2 + 45 t^3) / r^6 with t = |p|^2 / D^2 in [0, 1], at most 9 D^6 / r^6;
@@ -54,6 +54,9 @@ aa::Affine unit_component(const aa::Affine& x) {
 
 Vec3<aa::Affine> normalize(const Vec3<aa::Affine>& v) {
   using aa::Interval;
+  // Constants (a plane's normal, a distant light's direction): nothing to expand, and the three
+  // operations on symbol-free forms cost a tenth of the block.
+  if (v.x.size() == 0 && v.y.size() == 0 && v.z.size() == 0) return normalize_operations(v);
   const Interval box[3] = {v.x.range(), v.y.range(), v.z.range()};
   if (!box[0].is_bounded() || !box[1].is_bounded() || !box[2].is_bounded()) return normalize_operations(v);
   const double rmin = norm_lower(box);
@@ -69,12 +72,19 @@ Vec3<aa::Affine> normalize(const Vec3<aa::Affine>& v) {
   const double r3 = aa::mul_down(aa::mul_down(rmin, rmin), rmin);
   const double remainder = aa::div_up(d3, aa::mul_down(2.0, r3));
 
-  const Interval c[3] = {Interval(f.c[0]), Interval(f.c[1]), Interval(f.c[2])};
-  const Interval r = sqrt(sqr(c[0]) + sqr(c[1]) + sqr(c[2]));
-  const Interval inv_r = Interval(1.0) / r;
-  const Interval inv_r2 = sqr(inv_r);
-  Interval n[3];
-  for (int a = 0; a < 3; ++a) n[a] = c[a] * inv_r;
+  // The expansion's coefficients in plain floating point: r = |c| (3 roundings on positive terms
+  // and a square root: relative error below 3u, u = 2^-53), q = 1/r and n_a = c_a q (below 5u);
+  // J and H are polynomials of degree <= 3 in n and q with coefficients 0, +-1, 3, 1/2, each
+  // computed along at most 8 more roundings, so each entry's error is below 50u times the same
+  // expression on magnitudes (|n_a| <= 1 + 5u): at most 2q for J, 6q^2 for H, 1 for n. The bounds
+  // used, 2^-44 (512u) times those for J and H, 2^-50 (8u) for n, plus 2^-980 for underflow,
+  // cover that with room, and the use of the computed q in them.
+  const double r = std::sqrt(f.c[0] * f.c[0] + f.c[1] * f.c[1] + f.c[2] * f.c[2]);
+  const double q = 1.0 / r, q2 = q * q;
+  constexpr double kSlack = 0x1p-44, kTiny = 0x1p-980;
+  const double e0 = 0x1p-50 + kTiny, eJ = kSlack * 2.0 * q + kTiny, eH = kSlack * 6.0 * q2 + kTiny;
+  if (!std::isfinite(remainder) || !std::isfinite(eH) || !(r > 0.0)) return normalize_operations(v);
+  const double n[3] = {f.c[0] * q, f.c[1] * q, f.c[2] * q};
   // v_i times the range of 1 / |v| (|v|^2 as an affine dot product, so correlations count) bounds
   // each component too, and is sometimes tighter on one side, where a component's own box edge
   // dominates: the result's bound is the intersection.
@@ -83,22 +93,20 @@ Vec3<aa::Affine> normalize(const Vec3<aa::Affine>& v) {
   Vec3<aa::Affine> out;
   for (int i = 0; i < 3; ++i) {
     taylor::Model m;
-    m.t0 = n[i].mid();
-    m.e0 = n[i].rad();
+    m.t0 = n[i];
+    m.e0 = e0;
     for (int a = 0; a < 3; ++a) {
-      const Interval J = (Interval(i == a ? 1.0 : 0.0) - n[i] * n[a]) * inv_r;
-      m.t1[a] = J.mid();
-      m.e1[a] = J.rad();
+      m.t1[a] = ((i == a ? 1.0 : 0.0) - n[i] * n[a]) * q;
+      m.e1[a] = eJ;
       for (int b = a; b < 3; ++b) {
-        Interval H = Interval(3.0) * n[i] * n[a] * n[b];
-        if (i == a) H = H - n[b];
-        if (i == b) H = H - n[a];
-        if (a == b) H = H - n[i];
-        H = H * inv_r2;
+        double H = 3.0 * n[i] * n[a] * n[b];
+        if (i == a) H -= n[b];
+        if (i == b) H -= n[a];
+        if (a == b) H -= n[i];
+        H *= q2;
         // the coefficient of d_a d_b in (1/2) d^T H_i d: H_iab for a < b, H_iaa / 2
-        if (a == b) H = H * 0.5;
-        m.t2[a][b] = H.mid();
-        m.e2[a][b] = H.rad();
+        m.t2[a][b] = a == b ? 0.5 * H : H;
+        m.e2[a][b] = eH;
       }
     }
     m.rest = remainder;

@@ -2,6 +2,7 @@
 // Shared helpers of the bake benchmarks: objects on builtin surfaces with the demo lights, timing.
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,14 @@ inline SceneObject object(const std::string& surface, const std::string& shader,
 
 inline double seconds(std::chrono::steady_clock::time_point a) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
+}
+
+// CPU time of the calling thread: what the one-thread benchmarks measure, so that other processes
+// on a shared machine do not count.
+inline double thread_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
 }
 
 inline double median(std::vector<double> v) {

@@ -1,6 +1,7 @@
 // Must show 4: the seed paper's Table 1. For screen, wood, marble, bumpmap (our reconstruction)
 // and eroded: the time of 4096 point samples against 4096 AA area samples (and, for context,
-// 4096 IA area samples), medians over repetitions, on one thread, side by side in one run.
+// 4096 IA area samples), medians over repetitions of thread CPU time, on one thread, side by side
+// in one run.
 //
 // The 4096 samples are the texels of a 64 x 64 texture of the object: each point sample is one
 // jittered point of a texel, each area sample covers a whole texel (the finest level of a bake).
@@ -24,7 +25,7 @@ double timeAll(const sample::AreaEvaluator& e, const sample::Domain& d, std::uin
   sample::AreaSample s;
   evaluations = 0;
   double checksum = 0;
-  const auto t0 = std::chrono::steady_clock::now();
+  const double t0 = bench::thread_seconds();
   sample::Region r;
   r.depth = 6;
   for (std::int64_t j = 0; j < 64; ++j)
@@ -35,7 +36,7 @@ double timeAll(const sample::AreaEvaluator& e, const sample::Domain& d, std::uin
       evaluations += s.evaluations;
       checksum += s.channel[0].centre;
     }
-  const double t = bench::seconds(t0);
+  const double t = bench::thread_seconds() - t0;
   if (checksum == -1.0) std::puts("");  // keep the work observable
   return t;
 }
@@ -60,7 +61,7 @@ int main(int argc, char** argv) {
     double ratio;  // Time(aa) / Time(ps) in the paper
   };
   const PaperRow paper[] = {{"screen", 7.32}, {"wood", 10.38}, {"marble", 9.36}, {"bumpmap", 5.43}, {"eroded", 10.27}};
-  std::printf("Table 1 on %s: 4096 samples (64 x 64 texels), median of %d runs, 1 thread\n", surface.c_str(), repeat);
+  std::printf("Table 1 on %s: 4096 samples (64 x 64 texels), median of %d runs, 1 thread, thread CPU time\n", surface.c_str(), repeat);
   std::printf("%-8s %12s %12s %10s %12s %10s %12s\n", "shader", "ps (ms)", "aa (ms)", "ps:aa", "ia (ms)", "ps:ia", "paper ps:aa");
   std::ofstream out;
   if (!csv.empty()) {
