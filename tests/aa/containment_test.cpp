@@ -6,7 +6,8 @@
 // evaluate the operands there exactly in MPFR, apply the operation in MPFR, and check that the
 // double result contains it: its range, and its value at that assignment widened by its new
 // symbols and error term. Interval trials draw operand intervals and points inside them
-// (endpoints included). Zero escapes allowed. The default run does >= 1e5 trials in total; the
+// (endpoints included). Zero escapes allowed. The default run does >= 1e5 trials in total (the
+// block operation sum_of_products 8 times as many as the others: >= 1e4 per variant); the
 // *_stress build (label stress) 100 times as many.
 #include <gtest/gtest.h>
 
@@ -126,6 +127,8 @@ struct Op {
   std::function<MX(const std::array<MX, 3>&, double)> mp;
   // Whether the MPFR value is a true value of the operation (inside its domain).
   std::function<bool(const std::array<MX, 3>&, double)> defined = [](const auto&, double) { return true; };
+  // Block operations run this many times kTrialsPerOp (>= 1e4 trials each in the default run).
+  int trial_factor = 1;
 };
 
 double no_param(Rng&) { return 0.0; }
@@ -254,6 +257,7 @@ std::vector<Op> make_ops() {
                  },
                  [](const I& a, double) { return sqr(a[0]) + sqr(a[1]) + sqr(a[2]); },
                  [](const M& v, double) { return MX(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }});
+  for (auto it = ops.end() - 3; it != ops.end(); ++it) it->trial_factor = 8;  // the three sop_ entries
   ops.push_back({"select", 3, {D, D, D}, no_param,
                  [](const A& a, double) { return select(a[0] < a[1], a[1], a[2]); },
                  [](const I& a, double) { return select(a[0] < a[1], a[1], a[2]); },
@@ -288,7 +292,7 @@ void report(const char* kind, const Op& op, const Tally& t) {
 Tally run_affine(const Op& op, std::uint64_t seed) {
   Rng rng(seed);
   Tally t;
-  for (long trial = 0; trial < kTrialsPerOp; ++trial) {
+  for (long trial = 0; trial < kTrialsPerOp * op.trial_factor; ++trial) {
     static constexpr int kBudgets[] = {8, 16, 32};
     AffineContext ctx(kBudgets[rng.integer(0, 2)]);
     FormMaker maker(rng, ctx);
@@ -337,7 +341,7 @@ Tally run_affine(const Op& op, std::uint64_t seed) {
 Tally run_interval(const Op& op, std::uint64_t seed) {
   Rng rng(seed);
   Tally t;
-  for (long trial = 0; trial < kTrialsPerOp; ++trial) {
+  for (long trial = 0; trial < kTrialsPerOp * op.trial_factor; ++trial) {
     AffineContext ctx(16);
     FormMaker maker(rng, ctx);
     std::array<Interval, 3> iv;
