@@ -1,6 +1,7 @@
 // Affine forms: construction, the context, linear operations, multiplication, join and the
 // condensation of symbols beyond the budget K.
 #include <algorithm>
+#include <bit>
 #include <cstring>
 
 #include "aa/affine.hpp"
@@ -143,47 +144,52 @@ AffineContext* AffineOps::context_of(const Affine& x, const Affine& y) {
   return x.ctx_;
 }
 
+// Condensation drops the r = n - K smallest non-input terms. Selection works on keys: the bit
+// pattern of |coefficient| (which orders like the magnitude) with the term's index in its low 7
+// bits (so keys are distinct; the 7 lost mantissa bits only matter for near-ties). One victim
+// (a unary operation on a full form) is a minimum scan; more use nth_element on the keys. Which
+// symbols go only affects tightness, never rigour: each dropped |coefficient| is added to err.
 void AffineOps::finish_slow(Affine& z, const std::uint64_t* ids, const double* coefs, int n, UpperSum& err_sum) {
   const int budget = z.ctx_ != nullptr ? z.ctx_->max_symbols() : kMaxSymbols;
   if (n > budget) {
-    // Condense the r smallest non-input terms (inputs never are; a context holds at most K of
-    // them, so there are at least r others). Sorted order is kept by compacting in place.
-    const int r = n - budget;
-    bool drop[kScratchTerms] = {};
+    constexpr std::uint64_t kIndexBits = 0x7f, kNever = ~std::uint64_t{0};
+    static_assert(kScratchTerms <= 128);
+    std::uint64_t key[kScratchTerms];
+    int m = 0;
+    for (int i = 0; i < n; ++i) {
+      const std::uint64_t mag = std::bit_cast<std::uint64_t>(std::fabs(coefs[i]));
+      const bool in = is_input_bits(ids[i]);
+      key[i] = in ? kNever : ((mag & ~kIndexBits) | static_cast<std::uint64_t>(i));
+      m += !in;
+    }
+    // Inputs never go (a context holds at most K of them, so r <= m).
+    const int r = std::min(n - budget, m);
+    std::uint64_t threshold = 0;  // non-input terms with key <= threshold are dropped
     if (r == 1) {
-      int best = -1;
-      double best_mag = kInf;
-      for (int i = 0; i < n; ++i) {
-        if (is_input_bits(ids[i])) continue;
-        const double m = std::fabs(coefs[i]);
-        if (m < best_mag || best < 0) {
-          best_mag = m;
-          best = i;
-        }
-      }
-      if (best >= 0) drop[best] = true;
-    } else {
-      int idx[kScratchTerms];
-      int m = 0;
-      for (int i = 0; i < n; ++i)
-        if (!is_input_bits(ids[i])) idx[m++] = i;
-      const int take = std::min(r, m);
-      if (take > 0)
-        std::nth_element(idx, idx + take - 1, idx + m, [&](int a, int b) {
-        return std::fabs(coefs[a]) < std::fabs(coefs[b]);
-      });
-      for (int k = 0; k < take; ++k) drop[idx[k]] = true;
+      threshold = kNever;
+      for (int i = 0; i < n; ++i) threshold = std::min(threshold, key[i]);
+    } else if (r > 1) {
+      std::uint64_t sel[kScratchTerms];
+      std::copy(key, key + n, sel);
+      std::nth_element(sel, sel + (r - 1), sel + n);
+      threshold = sel[r - 1];
     }
     int k = 0;
+    double dropped = 0.0;
+    std::uint64_t dropped_bits = 0;
     for (int i = 0; i < n; ++i) {
-      if (drop[i]) {
-        err_sum.add_exact(std::fabs(coefs[i]));
-        z.err_mask_ |= mask_of_bits(ids[i]);
+      if (r > 0 && key[i] <= threshold) {
+        dropped += std::fabs(coefs[i]);
+        dropped_bits |= ids[i];
       } else {
-        z.ids_[k] = ids[i];
+        z.ids_[k] = ids[i];  // k <= i: in-place compaction is safe
         z.coefs_[k] = coefs[i];
         ++k;
       }
+    }
+    if (k < n) {
+      err_sum.add(dropped, n - k);  // a sum of n - k exact magnitudes, rounded n - k - 1 times
+      z.err_mask_ |= mask_of_bits(dropped_bits);
     }
     n = k;
   } else if (ids != z.ids_) {
@@ -467,6 +473,171 @@ Affine AffineOps::multiply(const Affine& x, const Affine& y) {
   return z;
 }
 
+// sum_of_products (affine.hpp). Per pair k, with x_k = x0 + X + ex, y_k = y0 + Y + ey, as in
+// multiply: x_k y_k = x0 y0 + x0 Y + y0 X + x0 ey + y0 ex + Q_k, Q_k = (X + ex)(Y + ey) in
+// D_k / 2 +- (Rx Ry - M_k / 2); for a square, Q_k = (X + ex)^2 in [0, R^2], taken as
+// s_k +- max(s_k, R^2 - s_k) with s_k ~ R^2 / 2. The linear terms of all pairs are merged in one
+// pass; the radii of the Q_k add up on one new symbol; D_k / 2 and s_k go to the centre.
+// Rounding: each output coefficient is a sum of at most 2n products, error <= gamma_2n of the
+// sum of their magnitudes, i.e. in all (2n + 1) u sum_k (|y0| Rx + |x0| Ry) plus underflow;
+// the centre's products, halvings and sums likewise with (2n + 2) u.
+Affine AffineOps::sum_of_products(std::span<const Affine* const> x, std::span<const Affine* const> y,
+                                  std::span<const double> w) {
+  Affine z;
+  const int n = static_cast<int>(x.size());
+  if (n > kMaxBlockInputs || static_cast<int>(y.size()) != n || static_cast<int>(w.size()) != n)
+    throw std::invalid_argument("aa::sum_of_products: x, y and w must have the same size (at most 4)");
+  Flags f;
+  bool entire = false;
+  AffineContext* ctx = nullptr;
+  for (int k = 0; k < n; ++k) {
+    if (w[k] != 1.0 && w[k] != -1.0) throw std::invalid_argument("aa::sum_of_products: weights must be +1 or -1");
+    f |= x[k]->flags_ | y[k]->flags_;
+    entire = entire || x[k]->is_entire() || y[k]->is_entire();
+    for (const Affine* a : {x[k], y[k]}) {
+      if (a->ctx_ != nullptr) {
+        if (ctx != nullptr && ctx != a->ctx_)
+          throw std::invalid_argument("aa::Affine: forms of two different AffineContexts combined");
+        ctx = a->ctx_;
+      }
+    }
+  }
+  if (entire) { set_entire(z, f); return z; }
+  z.ctx_ = ctx;
+  z.flags_ = f;
+  UpperSum err;
+  Interval bound(0.0);
+  double centre = 0.0, cabs = 0.0, coef_abs = 0.0, qsum = 0.0;
+  int q_roundings = 0, needed = 1, lists = 0, underflows = 0;
+  GroupMask mask = 0;
+  // The lists of the merge: each form's terms with its multiplier (w y0 for x's terms, w x0 for
+  // y's; a square's one list with 2 w x0, exact).
+  const Affine* list[2 * kMaxBlockInputs];
+  double mult[2 * kMaxBlockInputs];
+  for (int k = 0; k < n; ++k) {
+    const Affine& a = *x[k];
+    const Affine& b = *y[k];
+    const bool square = x[k] == y[k];
+    const double x0 = a.centre_, y0 = b.centre_;
+    double rx = 0.0, ry = 0.0;
+    for (int i = 0; i < a.n_; ++i) rx += std::fabs(a.coefs_[i]);
+    for (int i = 0; i < b.n_; ++i) ry += std::fabs(b.coefs_[i]);
+    const double p0 = x0 * y0;
+    double shift, q;
+    if (square) {
+      // R^2 with R = rx + err rounded up, then the interval [0, R^2] as shift +- q
+      UpperSum rs;
+      rs.add(rx, a.n_);
+      rs.add_exact(a.err_);
+      const double r2 = next_up(rs.value() * rs.value());
+      shift = 0.5 * r2;
+      q = next_up(std::max(shift, r2 - shift));
+      if (a.err_ != 0.0) err.add(2.0 * std::fabs(x0) * a.err_, 1);
+      coef_abs += 2.0 * std::fabs(x0) * rx;
+      bound = w[k] > 0 ? bound + sqr(a.bound()) : bound - sqr(a.bound());
+      list[lists] = &a;
+      mult[lists++] = 2.0 * w[k] * x0;
+      needed += a.n_;
+      underflows += a.n_ + 2;
+    } else {
+      // D = sum over shared symbols of x_i y_i, M = sum |x_i y_i|
+      double d = 0.0, m = 0.0;
+      int shared = 0;
+      for (int i = 0, j = 0; i < a.n_ && j < b.n_;) {
+        if (a.ids_[i] == b.ids_[j]) {
+          const double p = a.coefs_[i++] * b.coefs_[j++];
+          d += p;
+          m += std::fabs(p);
+          ++shared;
+        } else if (a.ids_[i] < b.ids_[j]) {
+          ++i;
+        } else {
+          ++j;
+        }
+      }
+      shift = 0.5 * d;
+      UpperSum rxs, rys;
+      rxs.add(rx, a.n_);
+      rxs.add_exact(a.err_);
+      rys.add(ry, b.n_);
+      rys.add_exact(b.err_);
+      const double t = next_up(rxs.value() * rys.value());
+      const double half_m_low = next_down(0.5 * lower_bound_of_rounded(m, shared + 1, shared));
+      q = std::max(next_up(t - std::max(half_m_low, 0.0)), 0.0);
+      if (b.err_ != 0.0) err.add(std::fabs(x0) * b.err_, 1);
+      if (a.err_ != 0.0) err.add(std::fabs(y0) * a.err_, 1);
+      coef_abs += std::fabs(x0) * ry + std::fabs(y0) * rx;
+      // D's own rounding (shared + 1 roundings of sums and products)
+      cabs += (shared + 1) * m;
+      const Interval pb = a.bound() * b.bound();
+      bound = w[k] > 0 ? bound + pb : bound - pb;
+      list[lists] = &a;
+      mult[lists++] = w[k] * y0;
+      list[lists] = &b;
+      mult[lists++] = w[k] * x0;
+      needed += a.n_ + b.n_;
+      underflows += 2 * (a.n_ + b.n_) + shared + 3;
+    }
+    const double term = p0 + shift;
+    centre += w[k] * term;
+    cabs += std::fabs(p0) + std::fabs(shift) + std::fabs(term) + std::fabs(centre);
+    qsum += q;
+    q_roundings += 1;
+    z.err_mask_ |= a.err_mask_ | b.err_mask_;
+    mask |= a.mask() | b.mask();
+  }
+  z.centre_ = centre;
+  set_bound(z, bound);
+  err.add(kUnitRoundoff * (2 * n + 1) * coef_abs, needed * 2 * n + 8);
+  err.add(kUnitRoundoff * (2 * n + 2) * cabs, needed * 2 * n + 8);
+  err.add_underflow(underflows + 2);
+
+  TermBuffer scratch;
+  std::uint64_t* oi = ids_target(z, scratch, needed);
+  double* oc = coefs_target(z, scratch, needed);
+  // k-way merge; next[l] is list l's next id (~0 once exhausted, which no symbol id reaches:
+  // serial numbers stay far below 2^47)
+  constexpr std::uint64_t kDone = ~std::uint64_t{0};
+  int head[2 * kMaxBlockInputs] = {};
+  std::uint64_t next[2 * kMaxBlockInputs];
+  for (int l = 0; l < lists; ++l) next[l] = list[l]->n_ > 0 ? list[l]->ids_[0] : kDone;
+  int out = 0;
+  std::uint64_t id_bits = 0;
+  for (;;) {
+    std::uint64_t id = kDone;
+    for (int l = 0; l < lists; ++l) id = std::min(id, next[l]);
+    if (id == kDone) break;
+    double c = 0.0;
+    for (int l = 0; l < lists; ++l) {
+      if (next[l] != id) continue;
+      const Affine& f = *list[l];
+      c += mult[l] * f.coefs_[head[l]];
+      next[l] = ++head[l] < f.n_ ? f.ids_[head[l]] : kDone;
+    }
+    id_bits |= id;
+    oi[out] = id;
+    oc[out] = c;
+    out += c != 0.0;
+  }
+  const GroupMask rounded_mask = mask_of_bits(id_bits);
+  z.err_mask_ |= rounded_mask;
+  // the quadratic parts: sum of the q_k (each rounded up), rounded up as a sum
+  UpperSum qs;
+  qs.add(qsum, q_roundings);
+  const double qtotal = qs.value();
+  if (qtotal != 0.0) {
+    if (z.ctx_ != nullptr) {
+      oi[out] = z.ctx_->new_symbol(mask).bits();
+      oc[out++] = qtotal;
+    } else {
+      err.add_exact(qtotal);
+      z.err_mask_ |= mask;
+    }
+  }
+  finish(z, oi, oc, out, err);
+  return z;
+}
+
 // The join (see affine.hpp): z = (a + b)/2 coefficientwise; the new symbol's radius bounds
 // |a - z| and |b - z| over all noise values, including both error terms. z itself needs no
 // rounding analysis: whatever was rounded, the radius is computed from the rounded z.
@@ -651,6 +822,108 @@ Affine AffineOps::apply_taylor(const Affine& x, const Taylor& t, Flags flags) {
   return z;
 }
 
+// linear_form (affine.hpp). The terms: a k-way merge of the x[k] (k <= 4), each output
+// coefficient sum_k g_k x_k,i rounded with error <= gamma_k sum_k |g_k x_k,i| + k eta (the products
+// and the sums, Higham's bound; gamma_k <= (k + 2) u with room for the rounding of the magnitudes
+// themselves). The centre c0 + sum_k g_k t_k with t_k = x_k,0 - m_k: t_k's rounding error is exact
+// (TwoSum) and enters as |g_k| |e_k|; the products and the sums round with error <= (k + 2) u
+// (|c0| + sum_k |g_k t_k|) + k eta likewise. The error terms: |g_k| err_k.
+Affine AffineOps::linear_form(double c0, std::span<const double> g, std::span<const Affine* const> x,
+                              std::span<const double> m, double delta, const Interval& bound, Flags flags) {
+  Affine z;
+  const int nk = static_cast<int>(x.size());
+  if (nk > kMaxBlockInputs || static_cast<int>(g.size()) != nk || static_cast<int>(m.size()) != nk)
+    throw std::invalid_argument("aa::linear_form: g, x and m must have the same size (at most 4)");
+  Flags f = flags | bound.flags();
+  GroupMask all_mask = 0;
+  AffineContext* ctx = nullptr;
+  bool finite = std::isfinite(c0) && std::isfinite(delta) && delta >= 0.0;
+  for (int k = 0; k < nk; ++k) {
+    const Affine& xk = *x[k];
+    f |= xk.flags_;
+    finite = finite && !xk.is_entire() && std::isfinite(g[k]) && std::isfinite(m[k]);
+    if (xk.ctx_ != nullptr) {
+      if (ctx != nullptr && ctx != xk.ctx_)
+        throw std::invalid_argument("aa::Affine: forms of two different AffineContexts combined");
+      ctx = xk.ctx_;
+    }
+  }
+  if (!finite) { set_entire(z, f | Flag::Overflow); return z; }
+  z.ctx_ = ctx;
+  z.flags_ = f;
+  set_bound(z, bound);
+  UpperSum err;
+  // centre
+  double cabs = std::fabs(c0), centre = c0;
+  for (int k = 0; k < nk; ++k) {
+    const double t = x[k]->centre_ - m[k];
+    const double e = two_sum_error(x[k]->centre_, -m[k], t);
+    if (e != 0.0) err.add(std::fabs(g[k]) * std::fabs(e), 1);
+    const double p = g[k] * t;
+    cabs += std::fabs(p);
+    centre += p;
+    if (x[k]->err_ != 0.0) {
+      err.add(std::fabs(g[k]) * x[k]->err_, 1);
+      z.err_mask_ |= x[k]->err_mask_;
+    }
+    all_mask |= x[k]->mask();
+  }
+  z.centre_ = centre;
+  if (nk > 0) {
+    err.add(kUnitRoundoff * (nk + 2) * cabs, 2 * nk + 3);
+    err.add_underflow(2 * nk + 2);
+  }
+  // terms
+  TermBuffer scratch;
+  int needed = 1;
+  for (int k = 0; k < nk; ++k) needed += x[k]->n_;
+  std::uint64_t* oi = ids_target(z, scratch, needed);
+  double* oc = coefs_target(z, scratch, needed);
+  // k-way merge (as in sum_of_products)
+  constexpr std::uint64_t kDone = ~std::uint64_t{0};
+  int head[kMaxBlockInputs] = {};
+  std::uint64_t next[kMaxBlockInputs];
+  for (int k = 0; k < nk; ++k) next[k] = x[k]->n_ > 0 ? x[k]->ids_[0] : kDone;
+  int out = 0;
+  double sabs = 0.0;
+  std::uint64_t id_bits = 0;
+  for (;;) {
+    std::uint64_t id = kDone;
+    for (int k = 0; k < nk; ++k) id = std::min(id, next[k]);
+    if (id == kDone) break;
+    double c = 0.0;
+    for (int k = 0; k < nk; ++k) {
+      if (next[k] != id) continue;
+      const Affine& f = *x[k];
+      const double p = g[k] * f.coefs_[head[k]];
+      sabs += std::fabs(p);
+      c += p;
+      next[k] = ++head[k] < f.n_ ? f.ids_[head[k]] : kDone;
+    }
+    id_bits |= id;
+    oi[out] = id;
+    oc[out] = c;
+    out += c != 0.0;
+  }
+  const GroupMask rounded_mask = mask_of_bits(id_bits);
+  if (sabs != 0.0) {
+    err.add(kUnitRoundoff * (nk + 2) * sabs, needed * nk + 2);  // sabs: up to needed nk rounded sums
+    err.add_underflow(needed * nk + 1);
+    z.err_mask_ |= rounded_mask;
+  }
+  if (delta != 0.0) {
+    if (z.ctx_ != nullptr) {
+      oi[out] = z.ctx_->new_symbol(all_mask).bits();
+      oc[out++] = delta;
+    } else {
+      err.add_exact(delta);
+      z.err_mask_ |= all_mask;
+    }
+  }
+  finish(z, oi, oc, out, err);
+  return z;
+}
+
 }  // namespace detail
 
 // ---- public linear operations ------------------------------------------------------------------
@@ -670,5 +943,17 @@ Affine operator*(const Affine& x, const Affine& y) {
   return AffineOps::multiply(x, y);
 }
 Affine join(const Affine& a, const Affine& b, GroupMask extra_mask) { return AffineOps::join(a, b, extra_mask); }
+Affine intersect_bound(const Affine& x, const Interval& r) {
+  Affine z = x;
+  z.add_flags(r.flags());
+  return AffineOps::restrict(z, r);
+}
+Affine linear_form(double c0, std::span<const double> g, std::span<const Affine* const> x, std::span<const double> m,
+                   double delta, const Interval& bound, Flags flags) {
+  return AffineOps::linear_form(c0, g, x, m, delta, bound, flags);
+}
+Affine sum_of_products(std::span<const Affine* const> x, std::span<const Affine* const> y, std::span<const double> w) {
+  return AffineOps::sum_of_products(x, y, w);
+}
 
 }  // namespace aa

@@ -109,19 +109,60 @@ auto cross(const Vec3<A>& a, const Vec3<B>& b) {
   return Vec3<R>(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x);
 }
 
+// Affine vectors: each dot product (and each component of a cross product) is one operation
+// (aa::sum_of_products): the same linear part and errors as the products and sums one by one, one
+// new symbol for all the quadratic terms instead of one per product, and a vector dotted with
+// itself is a sum of squares (its quadratic part in [0, R^2]).
+inline aa::Affine dot(const Vec3<aa::Affine>& a, const Vec3<aa::Affine>& b) {
+  const aa::Affine* const x[3] = {&a.x, &a.y, &a.z};
+  const aa::Affine* const y[3] = {&b.x, &b.y, &b.z};
+  const double w[3] = {1.0, 1.0, 1.0};
+  return aa::sum_of_products(x, y, w);
+}
+inline Vec3<aa::Affine> cross(const Vec3<aa::Affine>& a, const Vec3<aa::Affine>& b) {
+  auto two = [](const aa::Affine& p, const aa::Affine& q, const aa::Affine& r, const aa::Affine& s) {  // p q - r s
+    const aa::Affine* const x[2] = {&p, &r};
+    const aa::Affine* const y[2] = {&q, &s};
+    const double w[2] = {1.0, -1.0};
+    return aa::sum_of_products(x, y, w);
+  };
+  return Vec3<aa::Affine>(two(a.y, b.z, a.z, b.y), two(a.z, b.x, a.x, b.z), two(a.x, b.y, a.y, b.x));
+}
+
 template <class T>
 T length(const Vec3<T>& a) {
   using namespace aa;
   return sqrt(dot(a, a));
 }
 
+// A unit vector's components, and the dot product of two unit vectors, lie in [-1, 1]: over a
+// range the bound is narrowed to it (affine forms keep their terms). Where |v| may be 0 over a
+// range (a degenerate normal at a patch's apex), the division by the norm is unbounded; the
+// component is then [-1, 1], which contains v / |v| at every true v != 0 and keeps the flag
+// (DivisionByZero) that says the direction is undefined somewhere. Points (double, MPFR) pass
+// through.
+template <class T>
+T unit_component(const T& x) {
+  return x;
+}
+inline aa::Interval unit_component(const aa::Interval& x) {
+  const double lo = x.lo() >= -1.0 ? x.lo() : -1.0, hi = x.hi() <= 1.0 ? x.hi() : 1.0;  // NaN -> [-1, 1]
+  return lo <= hi ? aa::Interval::raw(lo, hi, x.flags()) : aa::Interval::raw(-1.0, 1.0, x.flags());
+}
+aa::Affine unit_component(const aa::Affine& x);  // normalize_block.cpp
+
 // normalize(v) = v / |v|; one reciprocal and three products.
 template <class T>
 Vec3<T> normalize(const Vec3<T>& a) {
   using namespace aa;
   T inv = 1.0 / sqrt(dot(a, a));
-  return a * inv;
+  return Vec3<T>(unit_component(a.x * inv), unit_component(a.y * inv), unit_component(a.z * inv));
 }
+
+// Affine vectors: one block (normalize_block.cpp): the second-order Taylor expansion of v / |v|
+// at the centre with a rigorous third-order remainder, the quadratic part bounded over the input
+// symbols; one new symbol per component. Near the origin, the division by the norm.
+Vec3<aa::Affine> normalize(const Vec3<aa::Affine>& a);
 
 // Componentwise select for triples (the same three-valued or plain condition for all three).
 template <class C, class T>

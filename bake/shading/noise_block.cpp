@@ -1,0 +1,201 @@
+// Block approximations of the noise inside one lattice cell (see noise_block.hpp).
+#include "shading/noise_block.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <span>
+
+#include "shading/noise.hpp"
+#include "shading/taylor_model.hpp"
+
+namespace shading::detail {
+
+namespace {
+
+// A value computed in round-to-nearest together with the same expression evaluated on absolute
+// values (subtraction becomes addition). For an expression of + - * over exact inputs with at
+// most m roundings on any path, |computed v - exact v| <= gamma_m * exact a (Higham 3.1), and the
+// computed a is within gamma_m of its exact value too.
+struct VA {
+  double v, a;
+};
+inline VA operator+(VA x, VA y) { return {x.v + y.v, x.a + y.a}; }
+inline VA operator-(VA x, VA y) { return {x.v - y.v, x.a + y.a}; }
+inline VA operator*(VA x, VA y) { return {x.v * y.v, x.a * y.a}; }
+inline VA operator*(double k, VA y) { return {k * y.v, std::fabs(k) * y.a}; }
+inline VA neg(VA x) { return {-x.v, x.a}; }
+
+// Relative and absolute rounding bounds of the coefficients: at most 14 roundings on any path
+// (see noise3_taylor), so gamma_14 of the absolute-value computation bounds the error, and that
+// computation (the abs_sum bound, 4 more roundings) is within gamma_18 of its exact value:
+// 14 u (1 + 15 u)(1 + 19 u) < 16 u = 2^-49. Underflow: fewer than 2^12 products, each off by at
+// most 2^-1075.
+constexpr double kCoefRel = 0x1p-49;
+constexpr double kCoefAbs = 0x1p-1000;
+
+// The Hermite bases of noise.hpp shifted to c: p(c + d) = sum_k p[k] d^k.
+//   A = f (1-f)^2 = f - 2f^2 + f^3,  B = -f^2 (1-f) = f^3 - f^2,
+//   W1 = w = 3f^2 - 2f^3 (value weight of corner 1),  W0 = 1 - w (corner 0).
+struct Bases {
+  VA A[4], B[4], W[2][4];  // W[0] = W0, W[1] = W1
+};
+Bases bases_at(double c) {
+  const VA x{c, std::fabs(c)}, one{1.0, 1.0};
+  const VA x2 = x * x, x3 = x2 * x;
+  Bases s;
+  s.A[0] = (x - 2.0 * x2) + x3;
+  s.A[1] = (one - 4.0 * x) + 3.0 * x2;
+  s.A[2] = 3.0 * x - 2.0 * one;
+  s.A[3] = one;
+  s.B[0] = x3 - x2;
+  s.B[1] = 3.0 * x2 - 2.0 * x;
+  s.B[2] = 3.0 * x - one;
+  s.B[3] = one;
+  s.W[1][0] = 3.0 * x2 - 2.0 * x3;
+  s.W[1][1] = 6.0 * x - 6.0 * x2;
+  s.W[1][2] = 3.0 * one - 6.0 * x;
+  s.W[1][3] = -2.0 * one;
+  s.W[0][0] = one - s.W[1][0];
+  for (int k = 1; k < 4; ++k) s.W[0][k] = neg(s.W[1][k]);
+  return s;
+}
+
+}  // namespace
+
+void noise3_taylor(const double c[3], int64_t i, int64_t j, int64_t k, uint32_t channel, Noise3Taylor& t) {
+  double g[2][2][2][3];
+  for (int cx = 0; cx < 2; ++cx)
+    for (int cy = 0; cy < 2; ++cy)
+      for (int cz = 0; cz < 2; ++cz)
+        for (int a = 0; a < 3; ++a) g[cx][cy][cz][a] = noise_gradient(i + cx, j + cy, k + cz, uint32_t(a), channel);
+  const Bases bx = bases_at(c[0]), by = bases_at(c[1]), bz = bases_at(c[2]);
+  // n3 = sum over the slope axis a and the corners of g_(corner, a) H1(c_a, d_a) prod H0(c_b, d_b).
+  // The x- and y-slope terms are blended into G_cz(dx, dy) first (both end with the z weight of
+  // corner cz), the z-slope term into F_cy(dx, dz) (it ends with the y weight of corner cy).
+  double G[2][4][4] = {}, F[2][4][4] = {};
+  for (int cz = 0; cz < 2; ++cz)
+    for (int cy = 0; cy < 2; ++cy)
+      for (int p = 0; p < 4; ++p) {
+        const double e = g[0][cy][cz][0] * bx.A[p].v + g[1][cy][cz][0] * bx.B[p].v;
+        for (int q = 0; q < 4; ++q) G[cz][p][q] += e * by.W[cy][q].v;
+      }
+  for (int cz = 0; cz < 2; ++cz)
+    for (int cx = 0; cx < 2; ++cx)
+      for (int q = 0; q < 4; ++q) {
+        const double e = g[cx][0][cz][1] * by.A[q].v + g[cx][1][cz][1] * by.B[q].v;
+        for (int p = 0; p < 4; ++p) G[cz][p][q] += bx.W[cx][p].v * e;
+      }
+  for (int cy = 0; cy < 2; ++cy)
+    for (int cx = 0; cx < 2; ++cx)
+      for (int r = 0; r < 4; ++r) {
+        const double e = g[cx][cy][0][2] * bz.A[r].v + g[cx][cy][1][2] * bz.B[r].v;
+        for (int p = 0; p < 4; ++p) F[cy][p][r] += bx.W[cx][p].v * e;
+      }
+  for (int p = 0; p < 4; ++p)
+    for (int q = 0; q < 4; ++q)
+      for (int r = 0; r < 4; ++r)
+        t.b[p][q][r] = (G[0][p][q] * bz.W[0][r].v + G[1][p][q] * bz.W[1][r].v) +
+                       (by.W[0][q].v * F[0][p][r] + by.W[1][q].v * F[1][p][r]);
+  // Rounding: the same sums on absolute values, with |g| <= 1 and both corners' bases summed,
+  // factor into one product per axis term: abs(b_pqr) <= S1x_p S0y_q S0z_r + S0x_p S1y_q S0z_r +
+  // S0x_p S0y_q S1z_r with S1 = |A| + |B| and S0 = |W0| + |W1| (each on absolute values). The
+  // depth of the value computation: 5 (bases) + 2 (slope blend) + 4 (product and the sum of four
+  // into G) + 3 (product and two sums into b) = 14 roundings at most.
+  double s1[3][4], s0[3][4];
+  const Bases* ax[3] = {&bx, &by, &bz};
+  for (int a = 0; a < 3; ++a)
+    for (int p = 0; p < 4; ++p) {
+      s1[a][p] = ax[a]->A[p].a + ax[a]->B[p].a;
+      s0[a][p] = ax[a]->W[0][p].a + ax[a]->W[1][p].a;
+    }
+  for (int p = 0; p < 4; ++p)
+    for (int q = 0; q < 4; ++q)
+      for (int r = 0; r < 4; ++r) {
+        const double abs_sum = s1[0][p] * s0[1][q] * s0[2][r] + s0[0][p] * s1[1][q] * s0[2][r] +
+                               s0[0][p] * s0[1][q] * s1[2][r];
+        t.err[p][q][r] = abs_sum * kCoefRel + kCoefAbs;
+      }
+}
+
+void noise1_taylor(double c, int64_t i, uint32_t channel, Noise1Taylor& t) {
+  const double g0 = noise_gradient(i, 0, 0, 0, channel), g1 = noise_gradient(i + 1, 0, 0, 0, channel);
+  const Bases s = bases_at(c);
+  for (int p = 0; p < 4; ++p) {
+    const VA v = g0 * s.A[p] + g1 * s.B[p];
+    t.b[p] = v.v;
+    t.err[p] = v.a * kCoefRel + kCoefAbs;
+  }
+}
+
+using taylor::Frame;
+
+aa::Affine noise3_cell_block(const Vec3<aa::Affine>& f, const aa::Interval box[3], int64_t i, int64_t j, int64_t k,
+                             uint32_t channel, Vec3<aa::Affine>* gradient) {
+  const aa::Affine* const x[3] = {&f.x, &f.y, &f.z};
+  const Frame frame = taylor::frame_of(x, box, 3);
+  Noise3Taylor t;
+  noise3_taylor(frame.c, i, j, k, channel, t);
+  if (gradient) {
+    const aa::Interval slope_bound(-kNoise3SlopeBound, kNoise3SlopeBound);
+    for (int a = 0; a < 3; ++a)
+      (*gradient)[a] = taylor::to_form(taylor::partial_from_coefficients(t.b, t.err, frame, a), frame, x, kNoise3Scale,
+                                       0.0, slope_bound);
+  }
+  // the value lies in [1/2 - 3K/4, 1/2 + 3K/4], inside [0, 1] (noise.hpp)
+  return taylor::to_form(taylor::from_coefficients(t.b, t.err, frame), frame, x, kNoise3Scale, 0.5,
+                         aa::Interval(0.0, 1.0));
+}
+
+aa::Interval noise3_cell_range(const aa::Interval box[3], int64_t i, int64_t j, int64_t k, uint32_t channel,
+                               Vec3<aa::Interval>* gradient) {
+  const Frame frame = taylor::frame_of(box, 3);
+  Noise3Taylor t;
+  noise3_taylor(frame.c, i, j, k, channel, t);
+  if (gradient) {
+    const aa::Interval slope_bound(-kNoise3SlopeBound, kNoise3SlopeBound);
+    for (int a = 0; a < 3; ++a)
+      (*gradient)[a] =
+          taylor::to_range(taylor::partial_from_coefficients(t.b, t.err, frame, a), frame, kNoise3Scale, 0.0, slope_bound);
+  }
+  return taylor::to_range(taylor::from_coefficients(t.b, t.err, frame), frame, kNoise3Scale, 0.5, aa::Interval(0.0, 1.0));
+}
+
+namespace {
+
+// The 1-D expansion as a polynomial of the first axis.
+void noise1_coefficients(double c, int64_t i, uint32_t channel, double coef[4][4][4], double err[4][4][4]) {
+  Noise1Taylor t;
+  noise1_taylor(c, i, channel, t);
+  for (int p = 0; p < 4; ++p)
+    for (int q = 0; q < 4; ++q)
+      for (int r = 0; r < 4; ++r) {
+        coef[p][q][r] = q == 0 && r == 0 ? t.b[p] : 0.0;
+        err[p][q][r] = q == 0 && r == 0 ? t.err[p] : 0.0;
+      }
+}
+
+}  // namespace
+
+// noise1 = 1/2 + 2 n1; d noise1 / df = 2 n1'.
+aa::Affine noise1_cell_block(const aa::Affine& f, const aa::Interval& box, int64_t i, uint32_t channel, aa::Affine* slope) {
+  const aa::Affine* const x[1] = {&f};
+  const Frame frame = taylor::frame_of(x, &box, 1);
+  double coef[4][4][4], err[4][4][4];
+  noise1_coefficients(frame.c[0], i, channel, coef, err);
+  if (slope)
+    *slope = taylor::to_form(taylor::partial_from_coefficients(coef, err, frame, 0), frame, x, 2.0, 0.0,
+                             aa::Interval(-kNoise1SlopeBound, kNoise1SlopeBound));
+  return taylor::to_form(taylor::from_coefficients(coef, err, frame), frame, x, 2.0, 0.5, aa::Interval(0.0, 1.0));
+}
+
+aa::Interval noise1_cell_range(const aa::Interval& box, int64_t i, uint32_t channel, aa::Interval* slope) {
+  const Frame frame = taylor::frame_of(&box, 1);
+  double coef[4][4][4], err[4][4][4];
+  noise1_coefficients(frame.c[0], i, channel, coef, err);
+  if (slope)
+    *slope = taylor::to_range(taylor::partial_from_coefficients(coef, err, frame, 0), frame, 2.0, 0.0,
+                              aa::Interval(-kNoise1SlopeBound, kNoise1SlopeBound));
+  return taylor::to_range(taylor::from_coefficients(coef, err, frame), frame, 2.0, 0.5, aa::Interval(0.0, 1.0));
+}
+
+}  // namespace shading::detail
