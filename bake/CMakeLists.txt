@@ -6,6 +6,7 @@ if(NOT (TARGET shaders AND TARGET surface))
   return()
 endif()
 add_library(bake_lib STATIC
+  auto_analysis.cpp auto_command.cpp auto_resolution.cpp  # bake auto (evidence)
   chart_coverage.cpp
   progress_bar.cpp
   scene_object.cpp

@@ -1,0 +1,39 @@
+#pragma once
+// `bake auto`: bake what each object of a scene needs, and nothing else.
+//  - texture: always (through `bake texture`'s code, at the capped resolution);
+//  - light field: only when the material is view-dependent (auto_analysis.hpp: a witness, or no
+//    proof of independence);
+//  - BRDF fit: only when it is light-dependent;
+//  - the texture's finest level (its resolution) capped at what the scene's closest camera can
+//    resolve (auto_resolution.hpp);
+//  - texels outside the UV charts are never sampled (the sampler's chart mask).
+// Every decision is printed with its reason and recorded in the object's stats.json ("auto") and
+// in <out>/<scene>/auto.json.
+#include <CLI/App.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "auto_analysis.hpp"
+
+namespace bake {
+
+struct AutoOptions {
+  std::string scene;
+  std::string out = "out";
+  std::vector<std::string> only;
+  std::optional<std::string> tol;
+  std::optional<std::string> arith;
+  int threads = 0;
+  int symbols = 16;
+  bool noCap = false;
+  bool quiet = false;
+  DirectionAnalysisSettings analysis;
+};
+
+CLI::App* addAutoCommand(CLI::App& app, AutoOptions& options, int& exitCode);
+
+// 0 ok, 2 bad input, 1 failure while baking or writing.
+int runAuto(const AutoOptions& options);
+
+}  // namespace bake
