@@ -1,0 +1,123 @@
+// `bake auto` through the real executable on a demo-like scene: what it skips, and why, in its
+// statistics (Must show of issue 7), and its handling of bad input.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "../bake/bake_runner.hpp"
+
+namespace bake::testing {
+namespace {
+
+nlohmann::json readJson(const fs::path& p) { return nlohmann::json::parse(slurp(p)); }
+
+const nlohmann::json& objectIn(const nlohmann::json& autoJson, const std::string& name) {
+  for (const auto& o : autoJson["objects"])
+    if (o["object"] == name) return o;
+  throw std::runtime_error("no object " + name + " in auto.json");
+}
+
+bool skippedListNames(const nlohmann::json& stats, const std::string& what) {
+  for (const auto& s : stats["skipped"])
+    if (s["what"].get<std::string>().rfind(what, 0) == 0) return true;
+  return false;
+}
+
+class AutoCommand : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = scratch("auto-demo-like");
+    const fs::path scene = fs::path(SHADEBAKE_SOURCE_DIR) / "tests/auto/scenes/demo_like.json";
+    result_ = runBake("auto '" + scene.string() + "' --out out --quiet --threads 2", dir_);
+  }
+  static fs::path dir_;
+  static RunResult result_;
+  fs::path scene() const { return dir_ / "out" / "demo_like"; }
+};
+fs::path AutoCommand::dir_;
+RunResult AutoCommand::result_;
+
+TEST_F(AutoCommand, SkipsTheLightFieldOfAViewIndependentMaterialAndTheBrdfFitOfALightIndependentOne) {
+  ASSERT_EQ(result_.code, 0) << result_.err;
+  const nlohmann::json all = readJson(scene() / "auto.json");
+  EXPECT_EQ(all["format"], "shadebake-auto");
+  ASSERT_EQ(all["objects"].size(), 4u);
+
+  // matte: no light field (proved view-independent), but a BRDF fit (it is lit).
+  const auto& floor = objectIn(all, "floor")["products"];
+  EXPECT_FALSE(floor["lightfield"]["needed"].get<bool>());
+  EXPECT_EQ(floor["lightfield"]["analysis"]["verdict"], "independent");
+  EXPECT_GT(floor["lightfield"]["analysis"]["area_samples"].get<int>(), 0);
+  EXPECT_TRUE(floor["svbrdf"]["needed"].get<bool>());
+  EXPECT_EQ(floor["svbrdf"]["analysis"]["verdict"], "dependent");
+  EXPECT_FALSE(floor["svbrdf"]["analysis"]["witness"].get<std::string>().empty());
+
+  // checker: neither.
+  const auto& ball = objectIn(all, "ball")["products"];
+  EXPECT_FALSE(ball["lightfield"]["needed"].get<bool>());
+  EXPECT_FALSE(ball["svbrdf"]["needed"].get<bool>());
+  EXPECT_EQ(ball["svbrdf"]["analysis"]["verdict"], "independent");
+
+  // marble: both, and this build says honestly that it did not build them.
+  const auto& teapot = objectIn(all, "teapot")["products"];
+  for (const char* product : {"lightfield", "svbrdf"}) {
+    EXPECT_TRUE(teapot[product]["needed"].get<bool>()) << product;
+    EXPECT_EQ(teapot[product]["analysis"]["verdict"], "dependent") << product;
+    if (!teapot[product]["built"].get<bool>()) {
+      EXPECT_NE(teapot[product]["note"].get<std::string>().find("not built in this build"), std::string::npos);
+    }
+  }
+
+  // The texture statistics record the same, in their "skipped" list and an "auto" section.
+  const nlohmann::json floorStats = readJson(scene() / "floor/texture/stats.json");
+  EXPECT_TRUE(skippedListNames(floorStats, "light field"));
+  EXPECT_FALSE(skippedListNames(floorStats, "BRDF fit"));
+  EXPECT_FALSE(floorStats["auto"]["products"]["lightfield"]["needed"].get<bool>());
+  const nlohmann::json ballStats = readJson(scene() / "ball/texture/stats.json");
+  EXPECT_TRUE(skippedListNames(ballStats, "light field"));
+  EXPECT_TRUE(skippedListNames(ballStats, "BRDF fit"));
+  const nlohmann::json teapotStats = readJson(scene() / "teapot/texture/stats.json");
+  EXPECT_FALSE(skippedListNames(teapotStats, "light field"));
+  EXPECT_TRUE(skippedListNames(teapotStats, "texels outside the UV charts"));
+
+  // And says so on stdout.
+  EXPECT_NE(result_.out.find("skipped: view-independent"), std::string::npos) << result_.out;
+  EXPECT_NE(result_.out.find("skipped: light-independent"), std::string::npos) << result_.out;
+}
+
+TEST_F(AutoCommand, CapsTheTextureOfAFarObjectAtWhatTheClosestCameraResolves) {
+  ASSERT_EQ(result_.code, 0) << result_.err;
+  // moon: a sphere of radius 0.3, 30 from the target; the eye stays within 12 of the target, so
+  // it is at least 17.7 away: a pixel is 2 * 17.7 * tan(22.5 deg) / 720 = 0.0204; 2 pi 0.3 / 0.0204
+  // = 93 texels around (128), pi 0.3 / 0.0204 = 46 from pole to pole (64). It asked for 512.
+  const nlohmann::json all = readJson(scene() / "auto.json");
+  const auto& texture = objectIn(all, "moon")["products"]["texture"];
+  EXPECT_EQ(texture["requested_resolution"], nlohmann::json::array({512, 512}));
+  EXPECT_EQ(texture["resolution"], nlohmann::json::array({128, 64}));
+  EXPECT_TRUE(texture["cap"]["applies"].get<bool>());
+  const nlohmann::json stats = readJson(scene() / "moon/texture/stats.json");
+  EXPECT_EQ(stats["resolution"], nlohmann::json::array({128, 64}));
+  EXPECT_TRUE(skippedListNames(stats, "texture levels finer than 128x64"));
+  // Objects the camera can come close to keep their resolution.
+  EXPECT_EQ(objectIn(all, "floor")["products"]["texture"]["resolution"], nlohmann::json::array({32, 32}));
+  // Every object is in the manifest, shown as a texture.
+  const nlohmann::json manifest = readJson(scene() / "manifest.json");
+  EXPECT_EQ(manifest["objects"].size(), 4u);
+}
+
+TEST(AutoCommandInput, BadInputIsOneClearLineAndANonZeroExitWithoutOutputs) {
+  const fs::path dir = scratch("auto-bad-input");
+  RunResult r = runBake("auto no-such-scene.json --out out", dir);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err.rfind("bake: error: ", 0), 0u) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  const fs::path scene = fs::path(SHADEBAKE_SOURCE_DIR) / "tests/auto/scenes/demo_like.json";
+  r = runBake("auto '" + scene.string() + "' --only nobody --out out", dir);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("nobody"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+}  // namespace
+}  // namespace bake::testing
