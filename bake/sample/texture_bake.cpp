@@ -22,6 +22,13 @@ float floatUp(double x) {
   return f;
 }
 
+// A value estimate as float: saturated at the largest finite float, so an estimate beyond float's
+// range (only where the bound is unbounded and flagged) never turns into an infinite texel.
+float floatValue(double x) {
+  constexpr double kMax = std::numeric_limits<float>::max();
+  return static_cast<float>(std::clamp(x, -kMax, kMax));
+}
+
 TextureBuffers::TextureBuffers(std::int64_t w, std::int64_t h, int c) : width(w), height(h), channels(c) {
   const auto n = static_cast<std::size_t>(w * h);
   value.assign(4 * n, 0.0f);
@@ -72,9 +79,35 @@ namespace {
 
 // Writes leaves into the buffers. Leaves covering whole texels overwrite them; pieces of a texel
 // (sub-texel levels) are combined: joins for the range bounds, area-weighted sums for the mean.
+// Pieces where the object was not found (empty samples) add nothing, so a texel on a chart's edge
+// holds a sum over less than its whole area; normalise() turns the sums into means over the area
+// found (without it such texels came out darker and more transparent than every piece of them).
 class TextureSink final : public RegionSink {
  public:
-  TextureSink(TextureBuffers& out, const ChartMask* coverage) : out_(out), coverage_(coverage) {}
+  TextureSink(TextureBuffers& out, const ChartMask* coverage)
+      : out_(out), coverage_(coverage), found_(out.state.size(), 0.0f) {}
+
+  // Divides the area-weighted sums of partly found texels by the area found (outward rounding
+  // for the mean bounds). Found areas are sums of power-of-two fractions: exact in float.
+  // Also keeps each value inside its bounds: the value of a pieced texel is a float sum of the
+  // pieces' values, whose rounding can step a hair outside bounds that are tight.
+  void normalise() {
+    for (std::size_t k = 0; k < found_.size(); ++k) {
+      const double a = found_[k];
+      if (out_.state[k] != TexelState::Baked || !(a > 0.0)) continue;
+      for (int c = 0; c < out_.channels; ++c) {
+        const std::size_t q = 4 * k + static_cast<std::size_t>(c);
+        if (a < 1.0) {
+          out_.value[q] = floatValue(static_cast<double>(out_.value[q]) / a);
+          out_.meanLower[q] = floatDown(std::nextafter(out_.meanLower[q] / a, -std::numeric_limits<double>::infinity()));
+          out_.meanUpper[q] = floatUp(std::nextafter(out_.meanUpper[q] / a, std::numeric_limits<double>::infinity()));
+        }
+        // Both bounds hold the true mean, so their intersection is not empty.
+        const float lo = std::max(out_.lower[q], out_.meanLower[q]), hi = std::min(out_.upper[q], out_.meanUpper[q]);
+        if (lo <= hi) out_.value[q] = std::clamp(out_.value[q], lo, hi);
+      }
+    }
+  }
 
   void accept(const Domain& domain, const Region& region, const AreaSample& sample) override {
     if (sample.empty) return;
@@ -100,19 +133,19 @@ class TextureSink final : public RegionSink {
           const CellBound b = reconstructCell(domain, sample.channel[static_cast<std::size_t>(c)], place);
           const std::size_t q = 4 * k + static_cast<std::size_t>(c);
           if (whole) {
-            out_.value[q] = static_cast<float>(b.value);
+            out_.value[q] = floatValue(b.value);
             out_.lower[q] = floatDown(b.lower);
             out_.upper[q] = floatUp(b.upper);
             out_.meanLower[q] = floatDown(b.meanLower);
             out_.meanUpper[q] = floatUp(b.meanUpper);
           } else if (first) {
-            out_.value[q] = static_cast<float>(weight * b.value);
+            out_.value[q] = floatValue(weight * b.value);
             out_.lower[q] = floatDown(b.lower);
             out_.upper[q] = floatUp(b.upper);
             out_.meanLower[q] = floatDown(weight * b.meanLower);
             out_.meanUpper[q] = floatUp(weight * b.meanUpper);
           } else {
-            out_.value[q] = static_cast<float>(out_.value[q] + weight * b.value);
+            out_.value[q] = floatValue(out_.value[q] + weight * b.value);
             out_.lower[q] = std::min(out_.lower[q], floatDown(b.lower));
             out_.upper[q] = std::max(out_.upper[q], floatUp(b.upper));
             // The double sum rounds by at most one ulp of double: step once more outward before
@@ -123,6 +156,7 @@ class TextureSink final : public RegionSink {
             out_.meanUpper[q] = floatUp(std::nextafter(hi, std::numeric_limits<double>::infinity()));
           }
         }
+        found_[k] = whole ? 1.0f : (first ? 0.0f : found_[k]) + static_cast<float>(weight);
         out_.state[k] = TexelState::Baked;
         out_.depth[k] = std::max<std::uint8_t>(first ? 0 : out_.depth[k],
                                                static_cast<std::uint8_t>(std::min(region.depth, 255)));
@@ -132,6 +166,7 @@ class TextureSink final : public RegionSink {
  private:
   TextureBuffers& out_;
   const ChartMask* coverage_;
+  std::vector<float> found_;  // per texel: the share of its area where the object was found
 };
 
 }  // namespace
@@ -194,6 +229,7 @@ TextureSummary bakeTexture(const AreaEvaluator& evaluator, const ChartMask* cove
   TextureSink sink(out, coverage);
   TextureSummary summary;
   summary.sampler = sampleAdaptively(domain, evaluator, coverage, sink, sampler, progress);
+  sink.normalise();
   summary.maxDepth = maxDepth(domain);
   summary.chartTexels = coverage ? coverage->coveredCount() : settings.width * settings.height;
   double sumBound = 0.0;

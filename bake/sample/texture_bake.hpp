@@ -70,5 +70,7 @@ std::int64_t dilate(TextureBuffers& buffers, int rings);
 // Rounding a double bound to float without losing it.
 float floatDown(double x);
 float floatUp(double x);
+// A value estimate to float, saturated at the largest finite float (never infinite).
+float floatValue(double x);
 
 }  // namespace bake::sample

@@ -2,6 +2,8 @@
 // statistics (Must show of issue 7), and its handling of bad input.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <nlohmann/json.hpp>
 
 #include "../bake/bake_runner.hpp"
@@ -25,11 +27,14 @@ bool skippedListNames(const nlohmann::json& stats, const std::string& what) {
 
 class AutoCommand : public ::testing::Test {
  protected:
+  // One folder per process: ctest runs each test of this suite as its own process, in parallel,
+  // and each runs this set-up (a shared folder would be wiped under another's feet).
   static void SetUpTestSuite() {
-    dir_ = scratch("auto-demo-like");
+    dir_ = scratch("auto-demo-like-" + std::to_string(::getpid()));
     const fs::path scene = fs::path(SHADEBAKE_SOURCE_DIR) / "tests/auto/scenes/demo_like.json";
     result_ = runBake("auto '" + scene.string() + "' --out out --quiet --threads 2", dir_);
   }
+  static void TearDownTestSuite() { fs::remove_all(dir_); }
   static fs::path dir_;
   static RunResult result_;
   fs::path scene() const { return dir_ / "out" / "demo_like"; }
