@@ -146,6 +146,12 @@ class Reader {
            std::to_string(a.componentType));
     if (tg::GetNumComponentsInType(std::uint32_t(a.type)) <= 0)
       fail(what + ": accessor " + std::to_string(index) + " has an invalid type");
+    // The count comes from the file and sizes an allocation before any buffer bounds it (an
+    // accessor without a bufferView has none): refuse absurd ones (a crash
+    // found while fuzzing, issue 7).
+    if (a.count > (std::size_t{1} << 26))
+      fail(what + ": accessor " + std::to_string(index) + " has " + std::to_string(a.count) +
+           " elements, more than the viewer loads");
     return a;
   }
 

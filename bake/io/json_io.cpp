@@ -31,6 +31,10 @@ Json readJsonFile(const std::filesystem::path& path) {
     if (auto p = what.find("syntax error"); p != std::string::npos) what = what.substr(p);
     throw InputError(path.string() + ":" + std::to_string(line) + ":" + std::to_string(column) +
                      ": invalid JSON: " + what);
+  } catch (const Json::exception& e) {
+    // The parser also throws out_of_range, for a number beyond double's range such as 1e400
+    // (found by fuzz_scene, issue 7; kept in tests/fuzz/regressions/scene/).
+    throw InputError(path.string() + ": invalid JSON: " + e.what());
   }
 }
 

@@ -1,4 +1,5 @@
 // Loading glTF meshes through tinygltf (Debian's shared library, which has the implementation).
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -53,8 +54,13 @@ void read_view(const std::string& path, const tinygltf::Model& m, int view_index
   int csize = tinygltf::GetComponentSizeInBytes(uint32_t(ctype));
   if (csize <= 0) fail(path, "unknown component type");
   size_t stride = view.byteStride ? view.byteStride : size_t(stride_hint > 0 ? stride_hint : csize * ncomp);
+  const size_t element = size_t(csize * ncomp);
+  // Checked without overflow: offsets, strides and counts come from the file (issue 7 fuzzing).
+  if (view.byteOffset > buf.size() || offset > buf.size() - view.byteOffset)
+    fail(path, "accessor starts past the end of its buffer");
   size_t base = view.byteOffset + offset;
-  if (count > 0 && base + stride * (count - 1) + size_t(csize * ncomp) > buf.size())
+  const size_t available = buf.size() - base;
+  if (count > 0 && (element > available || (count - 1) > (available - element) / std::max<size_t>(stride, 1)))
     fail(path, "accessor reads past the end of its buffer");
   for (size_t i = 0; i < count; ++i)
     for (int c = 0; c < ncomp; ++c)
@@ -68,6 +74,11 @@ std::vector<double> read_accessor(const std::string& path, const tinygltf::Model
   int ncomp = tinygltf::GetNumComponentsInType(uint32_t(acc.type));
   if (ncomp != want_comp) fail(path, "accessor has " + std::to_string(ncomp) + " components, expected " +
                                          std::to_string(want_comp));
+  // Counts come from the file: refuse absurd ones before allocating (an accessor without a
+  // bufferView, all zeros, has no buffer to bound it; a crash found while fuzzing, issue 7).
+  constexpr size_t kMaxElements = size_t{1} << 26;
+  if (acc.count > kMaxElements || (acc.sparse.isSparse && size_t(acc.sparse.count) > acc.count))
+    fail(path, "accessor count " + std::to_string(acc.count) + " too large");
   std::vector<double> out(acc.count * size_t(ncomp), 0.0);
   if (acc.bufferView >= 0)
     read_view(path, m, acc.bufferView, acc.byteOffset, acc.componentType, ncomp, acc.normalized, acc.count, 0,

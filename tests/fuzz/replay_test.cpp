@@ -1,0 +1,91 @@
+// Replays every kept fuzz input (tests/fuzz/regressions/<target>/: inputs that once crashed a
+// loader or made it fail uncleanly) and every seed through the loaders, without the fuzzer: each
+// must load, or be rejected with the loader's own error type and a one-line message. A crash or
+// another exception fails the test (under the debug preset, so does any ASan/UBSan report).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <vector>
+
+#include "fuzz_entries.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<fs::path> filesIn(const fs::path& dir, bool recursive) {
+  std::vector<fs::path> files;
+  if (!fs::is_directory(dir)) return files;
+  auto keep = [&](const fs::directory_entry& e) {
+    if (e.is_regular_file() && e.path().extension() != ".md") files.push_back(e.path());
+  };
+  if (recursive)
+    for (const auto& e : fs::recursive_directory_iterator(dir)) keep(e);
+  else
+    for (const auto& e : fs::directory_iterator(dir)) keep(e);
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// Kept inputs of a kind ("seeds", "regressions") for a target. The glTF seeds also take the shared
+// Khronos samples (test inputs read where they are, as the fuzz script's corpus does).
+std::vector<fs::path> inputs(const std::string& kind, const std::string& target) {
+  std::vector<fs::path> files = filesIn(fs::path(SHADEBAKE_FUZZ_DIR) / kind / target, false);
+  if (kind == "seeds" && target == "gltf")
+    for (const fs::path& p : filesIn(fs::path(SHADEBAKE_SHARED_DIR) / "gltf-samples", true))
+      if (p.extension() == ".gltf" || p.extension() == ".glb") files.push_back(p);
+  return files;
+}
+
+std::vector<std::uint8_t> bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+using Loader = shadebake::fuzz::Outcome (*)(const std::uint8_t*, std::size_t);
+
+int replay(const std::string& kind, const std::string& target, Loader load) {
+  int n = 0;
+  for (const fs::path& p : inputs(kind, target)) {
+    SCOPED_TRACE(p.string());
+    const std::vector<std::uint8_t> b = bytes(p);
+    shadebake::fuzz::Outcome o;
+    EXPECT_NO_THROW(o = load(b.data(), b.size()));
+    if (!o.loaded) {
+      EXPECT_TRUE(shadebake::fuzz::cleanMessage(o.message)) << "unclean rejection: '" << o.message << "'";
+    }
+    ++n;
+  }
+  return n;
+}
+
+TEST(FuzzRegressions, GltfInputsLoadOrAreRejectedCleanly) {
+  EXPECT_GT(replay("seeds", "gltf", shadebake::fuzz::loadGltf), 0);
+  replay("regressions", "gltf", shadebake::fuzz::loadGltf);
+}
+
+TEST(FuzzRegressions, SceneInputsLoadOrAreRejectedCleanly) {
+  EXPECT_GT(replay("seeds", "scene", shadebake::fuzz::loadScene), 0);
+  replay("regressions", "scene", shadebake::fuzz::loadScene);
+}
+
+// The seeds hold good files too: the entry points really load them (the replay would pass
+// vacuously if every input were rejected).
+TEST(FuzzRegressions, GoodSeedsLoad) {
+  const fs::path seeds = fs::path(SHADEBAKE_FUZZ_DIR) / "seeds", shared = fs::path(SHADEBAKE_SHARED_DIR) / "gltf-samples";
+  for (const auto& [file, load] :
+       {std::pair{shared / "BoxTextured/glTF-Binary/BoxTextured.glb", Loader{shadebake::fuzz::loadGltf}},
+        std::pair{shared / "BoxTextured/glTF-Embedded/BoxTextured.gltf", Loader{shadebake::fuzz::loadGltf}},
+        std::pair{seeds / "gltf/quad.gltf", Loader{shadebake::fuzz::loadGltf}},
+        std::pair{seeds / "scene/demo.json", Loader{shadebake::fuzz::loadScene}}}) {
+    const std::vector<std::uint8_t> b = bytes(file);
+    ASSERT_FALSE(b.empty()) << file;
+    const shadebake::fuzz::Outcome o = load(b.data(), b.size());
+    EXPECT_TRUE(o.loaded) << file << ": " << o.message;
+  }
+}
+
+}  // namespace
