@@ -46,6 +46,7 @@ struct Options {
   std::string model = "teapot";
   std::vector<std::string> shaders;  // empty: all
   std::int64_t res = 512;
+  int subtexel = 0;  // sub-texel levels of IA and AA (0, bake's default: tolerances steer only above texels)
   int refSpp = 1024;
   std::vector<int> spp{1, 4, 16, 64, 256};
   std::vector<double> tols{1.0 / 4, 1.0 / 16, 1.0 / 64, 1.0 / 256};
@@ -88,6 +89,7 @@ void usage(const char* argv0) {
       "  --model teapot                  builtin surface\n"
       "  --shaders a,b,...               shaders of the error benchmark (default: all)\n"
       "  --res 512                       texture resolution of the error benchmark\n"
+      "  --subtexel 0                    sub-texel levels of IA and AA in the error benchmark\n"
       "  --ref-spp 1024                  samples per texel of the stratified reference\n"
       "  --spp 1,4,16,64,256             uniform point sampling rates\n"
       "  --tols 1/4,1/16,1/64,1/256      tolerances of IA and AA\n"
@@ -110,11 +112,13 @@ struct BakeResult {
 };
 
 // One bake of the object's texture (no dilation: only baked texels are compared).
-BakeResult bakeOnce(const SceneObject& o, const sample::AreaEvaluator& evaluator, std::int64_t res, double tol, int threads) {
+BakeResult bakeOnce(const SceneObject& o, const sample::AreaEvaluator& evaluator, std::int64_t res, double tol, int threads,
+                    int subtexel = 0) {
   BakeResult r;
   const sample::ChartMask mask = chartMask(*o.surface, res, res);
   sample::TextureSettings ts;
   ts.width = ts.height = res;
+  ts.subLevels = subtexel;  // ignored for point sampling
   ts.dilate = 0;
   ts.sampler.tolerance = {tol, tol, tol, tol};
   ts.sampler.threads = threads;
@@ -128,11 +132,11 @@ BakeResult bakeOnce(const SceneObject& o, const sample::AreaEvaluator& evaluator
 }
 
 BakeResult bakeRepeated(const SceneObject& o, const sample::AreaEvaluator& e, std::int64_t res, double tol, int threads,
-                        int repeat) {
+                        int repeat, int subtexel = 0) {
   std::vector<double> walls, cpus;
   BakeResult last;
   for (int k = 0; k < std::max(1, repeat); ++k) {
-    last = bakeOnce(o, e, res, tol, threads);
+    last = bakeOnce(o, e, res, tol, threads, subtexel);
     walls.push_back(last.wall);
     cpus.push_back(last.cpu);
   }
@@ -199,7 +203,7 @@ std::string num(double x) {
 }
 
 void errorBenchmark(const Options& o, std::ofstream& csv) {
-  csv << "shader,method,param,resolution,threads,symbols,seconds,cpu_seconds,shader_evaluations,area_samples,texels,"
+  csv << "shader,method,param,resolution,subtexel,threads,symbols,seconds,cpu_seconds,shader_evaluations,area_samples,texels,"
          "max_error,rms_error,p99_error,range_contains_ref,mean_contains_ref,mean_bound,unbounded_texels,max_error_bounded\n";
   std::vector<std::string> names = o.shaders;
   if (names.empty())
@@ -222,7 +226,8 @@ void errorBenchmark(const Options& o, std::ofstream& csv) {
                 "evaluations", "max err", "rms err", "p99 err", "in range", "in mean", "unbounded", "max err b.");
     auto row = [&](const std::string& method, double param, const BakeResult& r) {
       const ErrorStats e = compare(r.buffers, ref.buffers);
-      csv << shader << "," << method << "," << num(param) << "," << o.res << "," << o.threads << "," << o.symbols << ","
+      csv << shader << "," << method << "," << num(param) << "," << o.res << "," << (method == "ia" || method == "aa" ? o.subtexel : 0)
+          << "," << o.threads << "," << o.symbols << ","
           << num(r.wall) << "," << num(r.cpu) << "," << r.summary.sampler.shaderEvaluations << ","
           << r.summary.sampler.areaSamples << "," << e.texels << "," << num(e.maxError) << "," << num(e.rmsError) << ","
           << num(e.p99Error) << "," << num(e.rangeContains) << "," << num(e.meanContains) << "," << num(e.meanBound)
@@ -242,7 +247,8 @@ void errorBenchmark(const Options& o, std::ofstream& csv) {
     }
     for (const auto arith : {sample::Arithmetic::Interval, sample::Arithmetic::Affine}) {
       const auto ev = makeAreaEvaluator(object, arith, es);
-      for (double tol : o.tols) row(sample::arithmeticName(arith), tol, bakeRepeated(object, *ev, o.res, tol, o.threads, o.repeat));
+      for (double tol : o.tols)
+        row(sample::arithmeticName(arith), tol, bakeRepeated(object, *ev, o.res, tol, o.threads, o.repeat, o.subtexel));
     }
   }
 }
@@ -381,6 +387,7 @@ int main(int argc, char** argv) {
       else if (a == "--model") o.model = next();
       else if (a == "--shaders") o.shaders = parseList<std::string>(next());
       else if (a == "--res") o.res = std::stoll(next());
+      else if (a == "--subtexel") o.subtexel = std::stoi(next());
       else if (a == "--ref-spp") o.refSpp = std::stoi(next());
       else if (a == "--spp") o.spp = parseList<int>(next());
       else if (a == "--tols") o.tols = parseList<double>(next());
