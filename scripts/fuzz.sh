@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Fuzzes the loaders with libFuzzer (issue 7): builds the targets with clang-14 (ASan + UBSan) in
 # build/fuzz, then runs each for a bounded time.
-#   scripts/fuzz.sh [SECONDS_PER_TARGET] [TARGET...]      (default 60 s; targets: gltf scene)
+#   scripts/fuzz.sh [SECONDS_PER_TARGET] [TARGET...]      (default 60 s; targets: gltf scene, and
+#                                                         lightfield where bake/lightfield exists)
 # Corpora grow in build/fuzz/corpus/<target>, seeded from tests/fuzz/seeds/<target>, the kept
 # regressions and, for glTF, the shared Khronos samples; mutations use a dictionary of the format's
 # keys (tests/fuzz/<target>.dict). A finding is written to build/fuzz/findings/<target>/: fix the
@@ -14,10 +15,14 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 seconds="${1:-60}"
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(gltf scene)
+if [ ${#targets[@]} -eq 0 ]; then
+  targets=(gltf scene)
+  [ -f "$root/bake/lightfield/container.cpp" ] && targets+=(lightfield)
+fi
 shared="${SHADEBAKE_SHARED_DIR:-$root/shared}"
 [ -d "$shared" ] || shared="$root/../shared"
 build="$root/build/fuzz"
+mkdir -p "$build"
 
 if ! command -v clang++-14 >/dev/null; then
   echo "fuzz.sh: error: clang++-14 not found (apt-get install clang-14 libclang-rt-14-dev)" >&2
@@ -25,7 +30,9 @@ if ! command -v clang++-14 >/dev/null; then
 fi
 cmake -S "$root/tests/fuzz/standalone" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Debug \
   -DCMAKE_CXX_COMPILER=clang++-14 >"$build.configure.log" 2>&1 || { cat "$build.configure.log" >&2; exit 2; }
-cmake --build "$build" -j2 $(printf -- '--target fuzz_%s ' "${targets[@]}")
+extra=()
+[[ " ${targets[*]} " == *" lightfield "* ]] && extra=(--target make_lightfield_seed)
+cmake --build "$build" -j2 $(printf -- '--target fuzz_%s ' "${targets[@]}") "${extra[@]}"
 
 status=0
 for t in "${targets[@]}"; do
@@ -36,6 +43,7 @@ for t in "${targets[@]}"; do
   if [ "$t" = gltf ] && [ -d "$shared/gltf-samples" ]; then
     find "$shared/gltf-samples" \( -name '*.gltf' -o -name '*.glb' \) -exec cp -n {} "$corpus/" \;
   fi
+  [ "$t" = lightfield ] && "$build/make_lightfield_seed" "$corpus"
   rm -f "$corpus"/*.md
   echo "fuzz.sh: $t for ${seconds} s (corpus $corpus)"
   # One worker: the machine is shared. Inputs up to 64 KiB; an input running over 10 s or using

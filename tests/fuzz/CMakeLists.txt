@@ -9,4 +9,10 @@ if(TARGET surface AND TARGET bake_io AND TARGET render_scene)
   target_include_directories(fuzz_regressions_test PRIVATE ${CMAKE_SOURCE_DIR}/bake ${CMAKE_SOURCE_DIR})
   target_compile_definitions(fuzz_regressions_test PRIVATE
     SHADEBAKE_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  # The light-field container (bake/lightfield, lightfield branch): replayed once it is merged.
+  if(TARGET bake_lightfield_format)
+    target_sources(fuzz_regressions_test PRIVATE lightfield_entry.cpp)
+    target_link_libraries(fuzz_regressions_test PRIVATE bake_lightfield_format)
+    target_compile_definitions(fuzz_regressions_test PRIVATE SHADEBAKE_FUZZ_LIGHTFIELD=1)
+  endif()
 endif()

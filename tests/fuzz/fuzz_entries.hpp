@@ -22,6 +22,10 @@ Outcome loadGltf(const std::uint8_t* data, std::size_t size);
 // A scene file through bake::io::readScene.
 Outcome loadScene(const std::uint8_t* data, std::size_t size);
 
+// A light-field container through lightfield::load_lightfield (defined in lightfield_entry.cpp,
+// built only where bake/lightfield exists).
+Outcome loadLightField(const std::uint8_t* data, std::size_t size);
+
 // True when a rejection's message is a clean error: not empty, one line.
 inline bool cleanMessage(const std::string& m) { return !m.empty() && m.find('\n') == std::string::npos; }
 

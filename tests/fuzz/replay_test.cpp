@@ -72,6 +72,17 @@ TEST(FuzzRegressions, SceneInputsLoadOrAreRejectedCleanly) {
   replay("regressions", "scene", shadebake::fuzz::loadScene);
 }
 
+#ifdef SHADEBAKE_FUZZ_LIGHTFIELD
+TEST(FuzzRegressions, LightFieldInputsLoadOrAreRejectedCleanly) {
+  EXPECT_GT(replay("seeds", "lightfield", shadebake::fuzz::loadLightField), 0);
+  replay("regressions", "lightfield", shadebake::fuzz::loadLightField);
+  for (const fs::path& p : inputs("seeds", "lightfield")) {  // the seeds are valid containers
+    const std::vector<std::uint8_t> b = bytes(p);
+    EXPECT_TRUE(shadebake::fuzz::loadLightField(b.data(), b.size()).loaded) << p;
+  }
+}
+#endif
+
 // The seeds hold good files too: the entry points really load them (the replay would pass
 // vacuously if every input were rejected).
 TEST(FuzzRegressions, GoodSeedsLoad) {

@@ -36,3 +36,20 @@ foreach(t gltf scene)
   target_link_libraries(fuzz_${t} PRIVATE fuzz_loaders)
   target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
 endforeach()
+
+# The light-field container (bake/lightfield, from the lightfield branch): only where it exists.
+if(EXISTS ${ROOT}/bake/lightfield/container.cpp)
+  find_package(Imath CONFIG REQUIRED)
+  find_package(ZLIB REQUIRED)
+  add_library(fuzz_lightfield_format STATIC
+    ${CMAKE_CURRENT_SOURCE_DIR}/../lightfield_entry.cpp
+    ${ROOT}/bake/lightfield/container.cpp ${ROOT}/bake/lightfield/slab_geometry.cpp)
+  target_include_directories(fuzz_lightfield_format PUBLIC ${ROOT}/bake ${CMAKE_CURRENT_SOURCE_DIR}/..)
+  target_link_libraries(fuzz_lightfield_format PUBLIC nlohmann_json::nlohmann_json glm::glm Imath::Imath ZLIB::ZLIB)
+  add_executable(fuzz_lightfield ${CMAKE_CURRENT_SOURCE_DIR}/../fuzz_lightfield.cpp)
+  target_link_libraries(fuzz_lightfield PRIVATE fuzz_lightfield_format)
+  target_link_options(fuzz_lightfield PRIVATE -fsanitize=fuzzer)
+  add_executable(make_lightfield_seed ${CMAKE_CURRENT_SOURCE_DIR}/../make_lightfield_seed.cpp)
+  target_link_libraries(make_lightfield_seed PRIVATE fuzz_lightfield_format)
+  target_link_options(make_lightfield_seed PRIVATE -fsanitize=fuzzer-no-link)
+endif()
