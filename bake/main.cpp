@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
+#include "auto_command.hpp"
 #include "lightfield_command.hpp"
 #include "texture_command.hpp"
 
@@ -15,6 +16,8 @@ int main(int argc, char** argv) {
   int exitCode = 0;
   bake::TextureOptions texture;
   bake::addTextureCommand(app, texture, exitCode);
+  bake::AutoOptions automatic;
+  bake::addAutoCommand(app, automatic, exitCode);
   bake::LightFieldOptions lightfield;
   bake::addLightFieldCommand(app, lightfield, exitCode);
   try {
