@@ -1,0 +1,3 @@
+# Benchmarks of the SVBRDF product (run on demand, never under ctest).
+add_executable(svbrdf_fit_bench fit_bench.cpp)
+target_link_libraries(svbrdf_fit_bench PRIVATE bake_svbrdf project_options)
