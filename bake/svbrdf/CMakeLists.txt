@@ -5,7 +5,8 @@ add_library(bake_svbrdf STATIC
   frame.cpp
   sample.cpp
   fit.cpp
-  directions.cpp)
+  directions.cpp
+  acquisition.cpp)
 target_include_directories(bake_svbrdf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(bake_svbrdf
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json

@@ -1,0 +1,183 @@
+// Direction sampling, the uniform acquisition through a shader interface, and the bookkeeping
+// that compares strategies at equal error.
+#include "svbrdf/acquisition.hpp"
+#include "svbrdf/fit.hpp"
+
+#include <Eigen/Geometry>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace svbrdf {
+namespace {
+
+TEST(Directions, OneUnitDirectionPerStratum) {
+  Random r(3);
+  const int nz = 7, nphi = 13;
+  std::vector<Vec3> d = stratified_hemisphere(nz, nphi, r);
+  ASSERT_EQ(d.size(), static_cast<size_t>(nz * nphi));
+  std::vector<int> hits(nz * nphi, 0);
+  for (const Vec3 &v : d) {
+    ASSERT_NEAR(v.norm(), 1.0, 1e-12);
+    ASSERT_GE(v.z(), 0.0);
+    double phi = std::atan2(v.y(), v.x());
+    if (phi < 0) phi += 2 * kPi;
+    int i = std::min(nz - 1, static_cast<int>(v.z() * nz));
+    int j = std::min(nphi - 1, static_cast<int>(phi / (2 * kPi) * nphi));
+    ++hits[i * nphi + j];
+  }
+  for (int h : hits) EXPECT_EQ(h, 1);
+}
+
+TEST(Directions, ReproducibleForASeed) {
+  Random a(99), b(99), c(100);
+  std::vector<Vec3> x = stratified_hemisphere(4, 8, a), y = stratified_hemisphere(4, 8, b),
+                    z = stratified_hemisphere(4, 8, c);
+  for (size_t i = 0; i < x.size(); ++i) EXPECT_EQ(x[i], y[i]);
+  EXPECT_NE(x[0], z[0]);
+  // Cell centres without jitter.
+  Random unused(1);
+  std::vector<Vec3> centres = stratified_hemisphere(2, 4, unused, false);
+  EXPECT_NEAR(centres[0].z(), 0.25, 1e-15);
+  EXPECT_NEAR(std::atan2(centres[0].y(), centres[0].x()), 2 * kPi / 8, 1e-12);
+}
+
+TEST(Directions, UniformInSolidAngle) {
+  // Stratified estimates of hemisphere integrals: int cos = pi, int cos^2 = 2 pi / 3,
+  // int x^2 = 2 pi / 3. With one jittered sample per cell of height 1/32 in z the estimate of
+  // int cos has a standard deviation of 2 pi sqrt(2048 (1/32)^2 / 12) / 2048 = 1.3e-3: tolerance
+  // 5e-3 (a cosine-weighted set instead would give 4 pi / 3 for the first, far outside).
+  Random r(17);
+  std::vector<Vec3> d = stratified_hemisphere(32, 64, r);
+  double c1 = 0, c2 = 0, x2 = 0;
+  for (const Vec3 &v : d) c1 += v.z(), c2 += v.z() * v.z(), x2 += v.x() * v.x();
+  double w = 2 * kPi / static_cast<double>(d.size());
+  EXPECT_NEAR(c1 * w, kPi, 5e-3);
+  EXPECT_NEAR(c2 * w, 2 * kPi / 3, 5e-3);
+  EXPECT_NEAR(x2 * w, 2 * kPi / 3, 5e-3);
+}
+
+TEST(Directions, PairsAreTheProductOfTwoSets) {
+  std::vector<DirectionPair> p = uniform_direction_pairs(2, 3, 4, 5, 7);
+  ASSERT_EQ(p.size(), static_cast<size_t>(6 * 20));
+  for (int l = 0; l < 6; ++l)
+    for (int v = 0; v < 20; ++v) {
+      EXPECT_EQ(p[l * 20 + v].light, p[l * 20].light);
+      EXPECT_EQ(p[l * 20 + v].view, p[v].view);
+    }
+  EXPECT_THROW(uniform_direction_pairs(0, 3, 4, 5, 7), std::invalid_argument);
+}
+
+// A shader that is a Ward texel in world space, placed on a surface whose frame is not the
+// identity, with a known variation across the texel (rho_d grows with the s offset).
+class WardShader : public TexelShader {
+ public:
+  WardShader(const WardParams &p, const TexelFrame &frame) : p_(p), frame_(frame) {}
+  Rgb point(const Eigen::Vector2d &offset, const Vec3 &l, const Vec3 &v) const override {
+    ++calls;
+    WardParams q = p_;
+    q.diffuse *= 0.9 + 0.2 * offset.x();  // mean over the texel: p_.diffuse
+    return radiance_world(q, frame_, l, v);
+  }
+  std::optional<AreaResponse> area(const BrdfDomainBox &) const override { return std::nullopt; }
+  mutable int calls = 0;
+
+ private:
+  WardParams p_;
+  TexelFrame frame_;
+};
+
+TEST(UniformAcquisition, SamplesInTheReferenceFrameAndRecoversTheTexel) {
+  TexelFrame frame = TexelFrame::from_normal_tangent(Vec3(0.3, 1.0, -0.2), Vec3(1.0, 0.0, 0.5));
+  WardParams truth;
+  truth.diffuse = Rgb(0.4, 0.3, 0.2);
+  truth.specular = Rgb(0.3, 0.3, 0.35);
+  truth.alpha_t = 0.08;
+  truth.alpha_b = 0.25;
+  truth.tangent_angle = 0.2;
+  truth.normal = Vec3(0.1, -0.15, 1.0).normalized();
+  WardShader shader(truth, frame);
+  UniformAcquisitionOptions options;
+  options.jitter_in_texel = false;  // at the centre the shader is exactly `truth`
+  UniformAcquisition uniform(options);
+  AcquisitionCounters counters;
+  std::vector<BrdfSample> samples = uniform.acquire(frame, shader, counters);
+  ASSERT_EQ(samples.size(), uniform.samples_per_texel());
+  EXPECT_EQ(samples.size(), static_cast<size_t>(72 * 72));
+  EXPECT_EQ(counters.samples, samples.size());
+  EXPECT_EQ(counters.point_evaluations, samples.size());
+  EXPECT_EQ(shader.calls, static_cast<int>(samples.size()));
+  EXPECT_EQ(counters.area_evaluations, 0u);
+  EXPECT_GE(counters.seconds, 0.0);
+  for (size_t k = 0; k < samples.size(); k += 97) {
+    Rgb local = radiance(truth, samples[k].light, samples[k].view);
+    for (int c = 0; c < 3; ++c) ASSERT_NEAR(samples[k].radiance[c], local[c], 1e-12 * (1 + local[c]));
+  }
+  FitResult fit = fit_texel(samples);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(fit.params.diffuse[c], truth.diffuse[c], 1e-6);
+    EXPECT_NEAR(fit.params.specular[c], truth.specular[c], 1e-6);
+  }
+  EXPECT_NEAR(fit.params.alpha_t, truth.alpha_t, 1e-6);
+  EXPECT_NEAR(fit.params.tangent_angle, truth.tangent_angle, 1e-6);
+
+  // Jittered inside the texel, the fit sees the texel's mean diffuse albedo.
+  UniformAcquisition jittered(UniformAcquisitionOptions{});
+  std::vector<BrdfSample> js = jittered.acquire(frame, shader, counters);
+  FitResult jfit = fit_texel(js);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(jfit.params.diffuse[c], truth.diffuse[c], 0.01 * truth.diffuse[c]);
+  EXPECT_EQ(counters.samples, 2 * samples.size());
+  EXPECT_EQ(jittered.setting(), "6x12 lights x 6x12 views");
+}
+
+AcquisitionRun run(const std::string &strategy, std::uint64_t samples, double seconds, double error) {
+  AcquisitionRun r;
+  r.strategy = strategy;
+  r.acquisition.samples = samples;
+  r.acquisition.seconds = seconds;
+  r.fit_seconds = 0.0;
+  r.validation_error = error;
+  return r;
+}
+
+TEST(EqualErrorComparison, InterpolatesLogLogInsideTheSweep) {
+  // Uniform error = 1 / sqrt(samples), time proportional to samples: exact in log-log.
+  std::vector<AcquisitionRun> sweep;
+  for (std::uint64_t n : {64u, 256u, 4096u, 1024u})  // deliberately unsorted
+    sweep.push_back(run("uniform", n, 1e-3 * static_cast<double>(n), 1.0 / std::sqrt(static_cast<double>(n))));
+  AcquisitionRun adaptive = run("adaptive", 300, 0.2, 1.0 / std::sqrt(2000.0));
+  EqualErrorComparison c = compare_at_equal_error(adaptive, sweep);
+  EXPECT_EQ(c.bracket, Bracket::inside);
+  EXPECT_NEAR(c.uniform_samples, 2000.0, 1e-6);
+  EXPECT_NEAR(c.uniform_seconds, 2.0, 1e-9);
+  EXPECT_NEAR(c.sample_ratio, 2000.0 / 300.0, 1e-9);
+  EXPECT_NEAR(c.time_ratio, 10.0, 1e-9);
+  EXPECT_NEAR(c.target_error, adaptive.validation_error, 0.0);
+}
+
+TEST(EqualErrorComparison, SaysWhenTheSweepDoesNotReach) {
+  std::vector<AcquisitionRun> sweep = {run("uniform", 100, 1.0, 0.1), run("uniform", 400, 4.0, 0.05)};
+  EqualErrorComparison below = compare_at_equal_error(run("adaptive", 50, 0.5, 0.01), sweep);
+  EXPECT_EQ(below.bracket, Bracket::below_sweep);
+  EXPECT_EQ(below.uniform_samples, 400.0);  // uniform needs more than this: a lower bound
+  EXPECT_EQ(below.sample_ratio, 8.0);
+  EqualErrorComparison above = compare_at_equal_error(run("adaptive", 50, 0.5, 0.5), sweep);
+  EXPECT_EQ(above.bracket, Bracket::above_sweep);
+  EXPECT_EQ(above.uniform_samples, 100.0);  // uniform needs at most this: an upper bound
+  EXPECT_EQ(to_string(Bracket::below_sweep), "below_sweep");
+  EXPECT_THROW(compare_at_equal_error(run("adaptive", 1, 1, 0.1), {}), std::invalid_argument);
+  EXPECT_THROW(compare_at_equal_error(run("adaptive", 1, 1, 0.0), sweep), std::invalid_argument);
+}
+
+TEST(AcquisitionCounters, Accumulate) {
+  AcquisitionCounters a{10, 20, 3, 1.5}, b{1, 2, 3, 0.5};
+  a += b;
+  EXPECT_EQ(a.samples, 11u);
+  EXPECT_EQ(a.point_evaluations, 22u);
+  EXPECT_EQ(a.area_evaluations, 6u);
+  EXPECT_DOUBLE_EQ(a.seconds, 2.0);
+}
+
+}  // namespace
+}  // namespace svbrdf
