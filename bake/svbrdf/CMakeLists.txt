@@ -6,7 +6,10 @@ add_library(bake_svbrdf STATIC
   sample.cpp
   fit.cpp
   directions.cpp
-  acquisition.cpp)
+  acquisition.cpp
+  atomic_files.cpp
+  maps.cpp
+  gltf_material.cpp)
 target_include_directories(bake_svbrdf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(bake_svbrdf
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
