@@ -9,8 +9,9 @@ add_library(bake_svbrdf STATIC
   acquisition.cpp
   atomic_files.cpp
   maps.cpp
-  gltf_material.cpp)
+  gltf_material.cpp
+  material_texel.cpp)
 target_include_directories(bake_svbrdf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(bake_svbrdf
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json shaders surface
   PRIVATE PkgConfig::OIIO project_options)
