@@ -21,7 +21,7 @@ namespace svbrdf {
 struct BoundedLmOptions {
   int max_iterations = 200;         // accepted or rejected steps together
   double step_tolerance = 1e-10;    // stop when max |dx_i| <= tol * (1 + max |x_i|)
-  double cost_tolerance = 1e-14;    // ... or when 3 accepted steps in a row lower the cost by less
+  double cost_tolerance = 1e-9;     // ... or when 3 accepted steps in a row lower the cost by less
   double initial_lambda = 1e-3;     //     than this fraction
 };
 
