@@ -29,7 +29,9 @@
 // Value range (proof): |A| + |B| = f (1-f) <= 1/4 on [0, 1] and the value bases are >= 0 and sum
 // to 1 along every axis, so for 1-D |n1| <= 1/4 and for 3-D each axis term is <= 1/4 in magnitude,
 // |n3| <= 3/4. Hence noise(x) in [0, 1] (reached at f = 1/2 with opposite-sign unit gradients) and
-// noise(p) in [1/2 - 3K/4, 1/2 + 3K/4], inside [0, 1]. At lattice points noise = 1/2.
+// noise(p) in [1/2 - 3K/4, 1/2 + 3K/4], inside [0, 1] (the certified range used beyond the cap is
+// [0, 1] for both). Hashed gradients rarely align: dense samples of the 3-D noise fill about
+// [0.2, 0.8]. At lattice points noise = 1/2.
 // The noise is C1 (value and gradient agree across cell faces).
 // Slope bound (for derivatives beyond the cell cap): |d noise1/dx| <= 2 and
 // |d noise3/dx_a| <= K (1 + 3/4 + 3/4) < 5/3 for each axis a.
@@ -37,8 +39,10 @@
 // Area version (range types): inside one cell the noise is a polynomial in the fractional
 // coordinates and is evaluated as such, so AA follows it exactly up to its product rule. A range
 // that spans several cells (at most kNoiseCellCap in all) is evaluated per cell on the fractional
-// coordinate restricted to [0, 1] (correct for every point of that cell) and the cells are joined.
-// Beyond the cap the certified global range is used.
+// coordinate restricted to [0, 1] (correct for every point of that cell) and the cells are joined;
+// for affine forms the same cells are also evaluated with intervals and the narrower result kept.
+// Beyond the cap the certified global range is used. A range result is never wider than the
+// certified range: its value is clamped to [0, 1] (the derivative parts to the slope bounds).
 //
 // T is a number type S or a dual number Dual<S> (then derivatives follow by the chain rule).
 
@@ -75,5 +79,9 @@ template <class T> T snoise(const Vec3<T>& p) { return 2.0 * noise(p) - 1.0; }
   extern template Vec3<T> point_noise<T>(const Vec3<T>&);
 SHADEBAKE_NOISE_EXTERN(double)
 SHADEBAKE_NOISE_EXTERN(Dual<double>)
+SHADEBAKE_NOISE_EXTERN(aa::Interval)
+SHADEBAKE_NOISE_EXTERN(Dual<aa::Interval>)
+SHADEBAKE_NOISE_EXTERN(aa::Affine)
+SHADEBAKE_NOISE_EXTERN(Dual<aa::Affine>)
 
 }  // namespace shading
