@@ -2,6 +2,9 @@
 
 #include "svbrdf/atomic_files.hpp"
 
+#include "io/colour.hpp"
+#include "io/image_io.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -29,45 +32,40 @@ std::pair<double, double> gltf_alphas(const GltfTexel &g) {
   return {alpha + s2 * (1.0 - alpha), alpha};
 }
 
-std::uint8_t encode_unorm8(double value) {
-  double v = std::clamp(value, 0.0, 1.0);
-  return static_cast<std::uint8_t>(std::lround(v * 255.0));
-}
+std::uint8_t encode_unorm8(double value) { return bake::io::to8bit(value); }
 
-std::uint8_t encode_srgb8(double linear) {
-  double v = std::clamp(linear, 0.0, 1.0);
-  double s = v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055;
-  return encode_unorm8(s);
-}
+std::uint8_t encode_srgb8(double linear) { return bake::io::to8bit(bake::io::srgbFromLinear(linear)); }
 
 void write_gltf_textures(const std::filesystem::path &folder, const SvbrdfMaps &maps) {
   std::size_t n = maps.params.size();
   if (n != static_cast<std::size_t>(maps.width) * static_cast<std::size_t>(maps.height) ||
       maps.opacity.size() != n)
     throw std::invalid_argument("write_gltf_textures: inconsistent maps");
-  std::vector<std::uint8_t> base(4 * n), mr(3 * n), normal(3 * n), aniso(3 * n), spec(3 * n);
-  for (std::size_t k = 0; k < n; ++k) {
-    GltfTexel g = to_gltf(maps.params[k]);
-    for (int c = 0; c < 3; ++c) {
-      base[4 * k + c] = encode_srgb8(g.base_color[c]);
-      spec[3 * k + c] = encode_srgb8(g.specular_color[c]);
-      normal[3 * k + c] = encode_unorm8(g.normal[c] * 0.5 + 0.5);
+  const int w = maps.width, h = maps.height;
+  bake::io::Image8 base(w, h, 4), mr(w, h, 3), normal(w, h, 3), aniso(w, h, 3), spec(w, h, 3);
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) {
+      std::size_t k = maps.index(i, j);
+      GltfTexel g = to_gltf(maps.params[k]);
+      for (int c = 0; c < 3; ++c) {
+        base.at(i, j, c) = encode_srgb8(g.base_color[c]);
+        spec.at(i, j, c) = encode_srgb8(g.specular_color[c]);
+        normal.at(i, j, c) = encode_unorm8(g.normal[c] * 0.5 + 0.5);
+      }
+      base.at(i, j, 3) = encode_unorm8(maps.opacity[k]);
+      mr.at(i, j, 0) = 0;
+      mr.at(i, j, 1) = encode_unorm8(g.roughness);
+      mr.at(i, j, 2) = 0;
+      aniso.at(i, j, 0) = encode_unorm8(std::cos(g.anisotropy_angle) * 0.5 + 0.5);
+      aniso.at(i, j, 1) = encode_unorm8(std::sin(g.anisotropy_angle) * 0.5 + 0.5);
+      aniso.at(i, j, 2) = encode_unorm8(g.anisotropy_strength);
     }
-    base[4 * k + 3] = encode_unorm8(maps.opacity[k]);
-    mr[3 * k + 0] = 0;
-    mr[3 * k + 1] = encode_unorm8(g.roughness);
-    mr[3 * k + 2] = 0;
-    aniso[3 * k + 0] = encode_unorm8(std::cos(g.anisotropy_angle) * 0.5 + 0.5);
-    aniso[3 * k + 1] = encode_unorm8(std::sin(g.anisotropy_angle) * 0.5 + 0.5);
-    aniso[3 * k + 2] = encode_unorm8(g.anisotropy_strength);
-  }
   AtomicFileSet files;
-  int w = maps.width, h = maps.height;
-  write_u8_image(files.stage(folder / GltfTextureFiles::base_color), w, h, 4, base);
-  write_u8_image(files.stage(folder / GltfTextureFiles::metallic_roughness), w, h, 3, mr);
-  write_u8_image(files.stage(folder / GltfTextureFiles::normal), w, h, 3, normal);
-  write_u8_image(files.stage(folder / GltfTextureFiles::anisotropy), w, h, 3, aniso);
-  write_u8_image(files.stage(folder / GltfTextureFiles::specular_color), w, h, 3, spec);
+  bake::io::writePng(files.stage(folder / GltfTextureFiles::base_color), base);
+  bake::io::writePng(files.stage(folder / GltfTextureFiles::metallic_roughness), mr);
+  bake::io::writePng(files.stage(folder / GltfTextureFiles::normal), normal);
+  bake::io::writePng(files.stage(folder / GltfTextureFiles::anisotropy), aniso);
+  bake::io::writePng(files.stage(folder / GltfTextureFiles::specular_color), spec);
   files.commit();
 }
 

@@ -77,7 +77,7 @@ struct GltfTextureIndices {
 // `blend` (some texel has opacity < 1), else OPAQUE.
 nlohmann::json gltf_material(const std::string &name, const GltfTextureIndices &textures, bool blend);
 
-// 8-bit encodings used by the textures (exposed for tests): sRGB transfer and linear [0, 1].
+// 8-bit encodings used by the textures (bake/io's sRGB transfer and rounding; exposed for tests).
 std::uint8_t encode_srgb8(double linear);
 std::uint8_t encode_unorm8(double value);
 

@@ -2,6 +2,9 @@
 
 #include "svbrdf/atomic_files.hpp"
 
+#include "io/atomic_file.hpp"
+#include "io/image_io.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -92,43 +95,44 @@ nlohmann::json map_statistics(const SvbrdfMaps &maps) {
 
 void write_svbrdf_maps(const fs::path &folder, const SvbrdfMaps &maps, const nlohmann::json &stats) {
   check_consistent(maps);
-  std::size_t n = maps.params.size();
-  std::vector<float> diffuse(4 * n), specular(3 * n), lobe(3 * n), normal(3 * n), ambient(4 * n),
-      error(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const WardParams &p = maps.params[k];
-    for (int c = 0; c < 3; ++c) {
-      diffuse[4 * k + c] = static_cast<float>(p.diffuse[c]);
-      specular[3 * k + c] = static_cast<float>(p.specular[c]);
-      normal[3 * k + c] = static_cast<float>(p.normal[c]);
-      ambient[4 * k + c] = static_cast<float>(maps.ambient[k][c]);
+  const int w = maps.width, h = maps.height;
+  bake::io::Image diffuse(w, h, 4), specular(w, h, 3), lobe(w, h, 3), normal(w, h, 3),
+      ambient(w, h, 4), error(w, h, 1);
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) {
+      std::size_t k = maps.index(i, j);
+      const WardParams &p = maps.params[k];
+      for (int c = 0; c < 3; ++c) {
+        diffuse.at(i, j, c) = static_cast<float>(p.diffuse[c]);
+        specular.at(i, j, c) = static_cast<float>(p.specular[c]);
+        normal.at(i, j, c) = static_cast<float>(p.normal[c]);
+        ambient.at(i, j, c) = static_cast<float>(maps.ambient[k][c]);
+      }
+      diffuse.at(i, j, 3) = maps.covered[k] ? 1.0f : 0.0f;
+      ambient.at(i, j, 3) = maps.opacity[k];
+      lobe.at(i, j, 0) = static_cast<float>(p.alpha_t);
+      lobe.at(i, j, 1) = static_cast<float>(p.alpha_b);
+      lobe.at(i, j, 2) = static_cast<float>(p.tangent_angle);
+      error.at(i, j, 0) = maps.covered[k] ? maps.fit_error[k] : 0.0f;
     }
-    diffuse[4 * k + 3] = maps.covered[k] ? 1.0f : 0.0f;
-    ambient[4 * k + 3] = maps.opacity[k];
-    lobe[3 * k + 0] = static_cast<float>(p.alpha_t);
-    lobe[3 * k + 1] = static_cast<float>(p.alpha_b);
-    lobe[3 * k + 2] = static_cast<float>(p.tangent_angle);
-    error[k] = maps.covered[k] ? maps.fit_error[k] : 0.0f;
-  }
   AtomicFileSet files;
-  const std::vector<std::string> rgba = {"R", "G", "B", "A"}, rgb = {"R", "G", "B"};
-  write_float_image(files.stage(folder / SvbrdfFiles::diffuse), maps.width, maps.height, rgba, diffuse);
-  write_float_image(files.stage(folder / SvbrdfFiles::specular), maps.width, maps.height, rgb, specular);
-  write_float_image(files.stage(folder / SvbrdfFiles::lobe), maps.width, maps.height, rgb, lobe);
-  write_float_image(files.stage(folder / SvbrdfFiles::normal), maps.width, maps.height, rgb, normal);
-  write_float_image(files.stage(folder / SvbrdfFiles::ambient), maps.width, maps.height, rgba, ambient);
-  write_float_image(files.stage(folder / SvbrdfFiles::fit_error), maps.width, maps.height, {"Y"}, error);
-  write_text(files.stage(folder / SvbrdfFiles::stats), stats.dump(2) + "\n");
+  bake::io::writeExr(files.stage(folder / SvbrdfFiles::diffuse), diffuse);
+  bake::io::writeExr(files.stage(folder / SvbrdfFiles::specular), specular);
+  bake::io::writeExr(files.stage(folder / SvbrdfFiles::lobe), lobe);
+  bake::io::writeExr(files.stage(folder / SvbrdfFiles::normal), normal);
+  bake::io::writeExr(files.stage(folder / SvbrdfFiles::ambient), ambient);
+  bake::io::writeExr(files.stage(folder / SvbrdfFiles::fit_error), error);
+  bake::io::writeFileAtomically(files.stage(folder / SvbrdfFiles::stats), stats.dump(2) + "\n");
   files.commit();
 }
 
 namespace {
 
-FloatImage read_checked(const fs::path &path, int channels, int width, int height) {
-  FloatImage image = read_float_image(path);
-  if (static_cast<int>(image.channel_names.size()) != channels)
+bake::io::Image read_checked(const fs::path &path, int channels, int width, int height) {
+  bake::io::Image image = bake::io::readImage(path);
+  if (image.channels != channels)
     throw std::runtime_error(path.string() + ": expected " + std::to_string(channels) +
-                             " channels, found " + std::to_string(image.channel_names.size()));
+                             " channels, found " + std::to_string(image.channels));
   if (width > 0 && (image.width != width || image.height != height))
     throw std::runtime_error(path.string() + ": size " + std::to_string(image.width) + "x" +
                              std::to_string(image.height) + " differs from diffuse.exr's " +
@@ -139,29 +143,31 @@ FloatImage read_checked(const fs::path &path, int channels, int width, int heigh
 }  // namespace
 
 SvbrdfMaps read_svbrdf_maps(const fs::path &folder) {
-  FloatImage diffuse = read_checked(folder / SvbrdfFiles::diffuse, 4, 0, 0);
-  int w = diffuse.width, h = diffuse.height;
-  FloatImage specular = read_checked(folder / SvbrdfFiles::specular, 3, w, h);
-  FloatImage lobe = read_checked(folder / SvbrdfFiles::lobe, 3, w, h);
-  FloatImage normal = read_checked(folder / SvbrdfFiles::normal, 3, w, h);
-  FloatImage ambient = read_checked(folder / SvbrdfFiles::ambient, 4, w, h);
-  FloatImage error = read_checked(folder / SvbrdfFiles::fit_error, 1, w, h);
+  bake::io::Image diffuse = read_checked(folder / SvbrdfFiles::diffuse, 4, 0, 0);
+  const int w = diffuse.width, h = diffuse.height;
+  bake::io::Image specular = read_checked(folder / SvbrdfFiles::specular, 3, w, h);
+  bake::io::Image lobe = read_checked(folder / SvbrdfFiles::lobe, 3, w, h);
+  bake::io::Image normal = read_checked(folder / SvbrdfFiles::normal, 3, w, h);
+  bake::io::Image ambient = read_checked(folder / SvbrdfFiles::ambient, 4, w, h);
+  bake::io::Image error = read_checked(folder / SvbrdfFiles::fit_error, 1, w, h);
   SvbrdfMaps maps(w, h);
-  for (std::size_t k = 0; k < maps.params.size(); ++k) {
-    WardParams &p = maps.params[k];
-    for (int c = 0; c < 3; ++c) {
-      p.diffuse[c] = diffuse.pixels[4 * k + c];
-      p.specular[c] = specular.pixels[3 * k + c];
-      p.normal[c] = normal.pixels[3 * k + c];
-      maps.ambient[k][c] = ambient.pixels[4 * k + c];
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) {
+      std::size_t k = maps.index(i, j);
+      WardParams &p = maps.params[k];
+      for (int c = 0; c < 3; ++c) {
+        p.diffuse[c] = diffuse.at(i, j, c);
+        p.specular[c] = specular.at(i, j, c);
+        p.normal[c] = normal.at(i, j, c);
+        maps.ambient[k][c] = ambient.at(i, j, c);
+      }
+      maps.covered[k] = diffuse.at(i, j, 3) > 0.5f ? 1 : 0;
+      maps.opacity[k] = ambient.at(i, j, 3);
+      p.alpha_t = lobe.at(i, j, 0);
+      p.alpha_b = lobe.at(i, j, 1);
+      p.tangent_angle = lobe.at(i, j, 2);
+      maps.fit_error[k] = error.at(i, j, 0);
     }
-    maps.covered[k] = diffuse.pixels[4 * k + 3] > 0.5f ? 1 : 0;
-    maps.opacity[k] = ambient.pixels[4 * k + 3];
-    p.alpha_t = lobe.pixels[3 * k + 0];
-    p.alpha_b = lobe.pixels[3 * k + 1];
-    p.tangent_angle = lobe.pixels[3 * k + 2];
-    maps.fit_error[k] = error.pixels[k];
-  }
   return maps;
 }
 

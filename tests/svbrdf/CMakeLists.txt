@@ -2,7 +2,7 @@
 shadebake_test(svbrdf_model_test SOURCES ward_test.cpp LIBS bake_svbrdf)
 shadebake_test(svbrdf_fit_test SOURCES fit_test.cpp LIBS bake_svbrdf)
 shadebake_test(svbrdf_acquisition_test SOURCES acquisition_test.cpp LIBS bake_svbrdf)
-shadebake_test(svbrdf_maps_test SOURCES maps_test.cpp LIBS bake_svbrdf PkgConfig::OIIO)
+shadebake_test(svbrdf_maps_test SOURCES maps_test.cpp LIBS bake_svbrdf bake_io PkgConfig::OIIO)
 shadebake_test(svbrdf_shader_fit_test SOURCES shader_fit_test.cpp LIBS bake_svbrdf)
 
 # Quadratures and fits over thousands of samples: unoptimised (with the sanitizers of the debug

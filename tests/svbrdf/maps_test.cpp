@@ -5,6 +5,9 @@
 #include "svbrdf/gltf_material.hpp"
 #include "svbrdf/maps.hpp"
 
+#include "io/atomic_file.hpp"
+#include "io/image_io.hpp"
+
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
@@ -105,7 +108,7 @@ TEST(SvbrdfMaps, FilesHaveTheDocumentedChannels) {
     EXPECT_EQ(in->spec().height, 3);
   }
   // Row 0 is the top row: texel (i, j) = (2, 0) is pixel (2, 0) of the file.
-  FloatImage lobe = read_float_image(folder / "lobe.exr");
+  bake::io::Image lobe = bake::io::readImage(folder / "lobe.exr");
   EXPECT_EQ(lobe.pixels[3 * 2 + 0], static_cast<float>(m.params[m.index(2, 0)].alpha_t));
 }
 
@@ -152,7 +155,7 @@ TEST(SvbrdfMaps, FailedWriteLeavesOldFilesUntouched) {
   // by a folder, so writing it fails. The six finished temporaries must be removed, the old
   // outputs kept.
   SvbrdfMaps new_maps = random_maps(6, 5, 3);
-  fs::path blocker = folder / ("stats.tmp" + std::to_string(::getpid()) + "-6.json");
+  fs::path blocker = folder / ("stats.set" + std::to_string(::getpid()) + "-6.json");
   fs::create_directory(blocker);
   EXPECT_THROW(write_svbrdf_maps(folder, new_maps, map_statistics(new_maps)), std::runtime_error);
   fs::remove(blocker);
@@ -168,10 +171,10 @@ TEST(SvbrdfMaps, FailedWriteLeavesOldFilesUntouched) {
 
 TEST(AtomicFileSet, UnwrittenStagedFileFailsTheCommit) {
   fs::path folder = fresh_folder("staged");
-  write_text(folder / "a.txt", "old");
+  bake::io::writeFileAtomically(folder / "a.txt", "old");
   {
     AtomicFileSet files;
-    write_text(files.stage(folder / "a.txt"), "new");
+    bake::io::writeFileAtomically(files.stage(folder / "a.txt"), "new");
     files.stage(folder / "b.txt");  // never written
     EXPECT_THROW(files.commit(), std::runtime_error);
   }
@@ -185,7 +188,12 @@ TEST(SvbrdfMaps, ReadingRejectsWrongFiles) {
   SvbrdfMaps m = random_maps(3, 3, 6);
   write_svbrdf_maps(folder, m, map_statistics(m));
   // A lobe map with the wrong size.
-  write_float_image(folder / "lobe.exr", 2, 3, {"R", "G", "B"}, std::vector<float>(18, 0.5f));
+  auto constant = [](int w, int h, int c) {
+    bake::io::Image image(w, h, c);
+    std::fill(image.pixels.begin(), image.pixels.end(), 0.5f);
+    return image;
+  };
+  bake::io::writeExr(folder / "lobe.exr", constant(2, 3, 3));
   try {
     read_svbrdf_maps(folder);
     FAIL() << "a wrong-sized lobe map was accepted";
@@ -193,8 +201,8 @@ TEST(SvbrdfMaps, ReadingRejectsWrongFiles) {
     EXPECT_NE(std::string(e.what()).find("lobe.exr"), std::string::npos) << e.what();
   }
   // A specular map with one channel.
-  write_float_image(folder / "lobe.exr", 3, 3, {"R", "G", "B"}, std::vector<float>(27, 0.5f));
-  write_float_image(folder / "specular.exr", 3, 3, {"Y"}, std::vector<float>(9, 0.5f));
+  bake::io::writeExr(folder / "lobe.exr", constant(3, 3, 3));
+  bake::io::writeExr(folder / "specular.exr", constant(3, 3, 1));
   EXPECT_THROW(read_svbrdf_maps(folder), std::runtime_error);
 }
 

@@ -15,6 +15,7 @@
 #include "svbrdf/maps.hpp"
 #include "svbrdf/material_texel.hpp"
 
+#include "io/image_io.hpp"
 #include "shaders/registry.hpp"
 #include "surface/parametric_surface.hpp"
 
@@ -57,8 +58,7 @@ int main(int argc, char **argv) {
     int lm_iterations = 0;
     // One light for the pictures: from above-left-front in the texel frame.
     Vec3 light_local = Vec3(-0.4, 0.3, 0.87).normalized();
-    std::vector<std::uint8_t> shader_px(3 * res * res, 0), fitted_px(3 * res * res, 0),
-        error_px(3 * res * res, 0);
+    bake::io::Image8 shader_px(res, res, 3), fitted_px(res, res, 3), error_px(res, res, 3);
     for (int j = 0; j < res; ++j)
       for (int i = 0; i < res; ++i) {
         surface::Rect texel{double(i) / res, double(j) / res, double(i + 1) / res, double(j + 1) / res};
@@ -78,9 +78,9 @@ int main(int argc, char **argv) {
         Rgb truth = t.point({0.5, 0.5}, t.frame().to_world(light_local), t.frame().normal());
         Rgb model = radiance(fit.params, light_local, Vec3::UnitZ());
         for (int c = 0; c < 3; ++c) {
-          shader_px[3 * k + c] = encode_srgb8(truth[c]);
-          fitted_px[3 * k + c] = encode_srgb8(model[c]);
-          error_px[3 * k + c] = heat(fit.fit_error, c);
+          shader_px.at(i, j, c) = encode_srgb8(truth[c]);
+          fitted_px.at(i, j, c) = encode_srgb8(model[c]);
+          error_px.at(i, j, c) = heat(fit.fit_error, c);
         }
       }
     nlohmann::json stats = map_statistics(maps);
@@ -91,9 +91,9 @@ int main(int argc, char **argv) {
     write_svbrdf_maps(out, maps, stats);
     write_gltf_textures(out, maps);
     AtomicFileSet pictures;
-    write_u8_image(pictures.stage(out / "look_shader.png"), res, res, 3, shader_px);
-    write_u8_image(pictures.stage(out / "look_fitted.png"), res, res, 3, fitted_px);
-    write_u8_image(pictures.stage(out / "look_fit_error.png"), res, res, 3, error_px);
+    bake::io::writePng(pictures.stage(out / "look_shader.png"), shader_px);
+    bake::io::writePng(pictures.stage(out / "look_fitted.png"), fitted_px);
+    bake::io::writePng(pictures.stage(out / "look_fit_error.png"), error_px);
     pictures.commit();
     const auto &e = stats["fit_error"];
     std::printf("%s on the sphere, %dx%d texels (%d covered), %s per texel, %s\n", shader.c_str(), res,
