@@ -95,13 +95,17 @@ struct TorusShape {  // around +Y: major radius R, minor radius r; v runs round 
 
 // Bicubic Bezier patch: control points cp[row][col], u along columns, v along rows,
 // P = sum_ij B_i(v) B_j(u) cp[i][j] (Bernstein B_0..B_3), evaluated in the power basis
-// P = sum_ij a[i][j] v^i u^j by Horner's rule (a = M cp M^T with the Bernstein-to-power matrix M,
-// computed once in double: those coefficients define the patch). dPdu and dPdv use the
+// P = sum_ij a[i][j] v^i u^j (a = M cp M^T with the Bernstein-to-power matrix M, computed once in
+// double: those coefficients define the patch), from shared monomials. dPdu and dPdv use the
 // differentiated coefficients; N = flip * dPdu x dPdv.
 struct BezierShape {
   std::array<std::array<Vec3<double>, 4>, 4> a{};   // P
   std::array<std::array<Vec3<double>, 4>, 4> au{};  // dPdu: au[i][j] = (j+1) a[i][j+1]
   std::array<std::array<Vec3<double>, 4>, 4> av{};  // dPdv: av[i][j] = (i+1) a[i+1][j]
+  std::array<std::array<Vec3<double>, 4>, 4> aq{};  // dPdu / v where the v = 0 row is one point
+  bool apex_v0 = false;  // the first row of control points is a single point (the teapot's lid tip
+                         // and base centre): dPdu = v Q, and N uses Q x dPdv, which has N's
+                         // direction for v > 0 and stays non-zero at v = 0
   double flip = 1.0;
 
   BezierShape() = default;
@@ -114,32 +118,58 @@ struct BezierShape {
           for (int l = 0; l < 4; ++l) sum = sum + cp[k][l] * (M[i][k] * M[j][l]);
         a[i][j] = sum;
       }
+    apex_v0 = true;
+    for (int j = 1; j < 4; ++j)
+      for (int k = 0; k < 3; ++k) apex_v0 = apex_v0 && cp[0][j][k] == cp[0][0][k];
+    if (apex_v0) {
+      // A constant first row: P(u, 0) = cp[0][0] exactly, so a[0][0] = cp[0][0] and a[0][j] = 0
+      // for j > 0 (set exactly rather than left to rounding).
+      a[0][0] = cp[0][0];
+      for (int j = 1; j < 4; ++j) a[0][j] = Vec3<double>(0.0, 0.0, 0.0);
+    }
     for (int i = 0; i < 4; ++i)
       for (int j = 0; j < 4; ++j) {
         au[i][j] = j < 3 ? a[i][j + 1] * double(j + 1) : Vec3<double>(0.0, 0.0, 0.0);
         av[i][j] = i < 3 ? a[i + 1][j] * double(i + 1) : Vec3<double>(0.0, 0.0, 0.0);
       }
+    if (apex_v0) {
+      // au[0][*] = 0, so dPdu = v Q with Q's coefficients au[i+1][j].
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) aq[i][j] = i < 3 ? au[i + 1][j] : Vec3<double>(0.0, 0.0, 0.0);
+    }
   }
-  // sum_ij c[i][j] v^i u^j, with degrees du_max in u and dv_max in v.
+  // The monomials v^i u^j, i, j <= 3: 13 products, shared by every coordinate and derivative
+  // (each polynomial is then a linear combination, cheap and exact for affine forms).
   template <class T>
-  static Vec3<T> horner(const std::array<std::array<Vec3<double>, 4>, 4>& c, const T& u, const T& v, int nu, int nv) {
+  struct Monomials {
+    std::array<std::array<T, 4>, 4> m;
+    Monomials(const T& u, const T& v) {
+      const T U[4] = {T(1.0), u, u * u, u * u * u};
+      const T V[4] = {T(1.0), v, v * v, v * v * v};
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) m[i][j] = i == 0 ? U[j] : (j == 0 ? V[i] : V[i] * U[j]);
+    }
+  };
+  template <class T>
+  static Vec3<T> combine(const std::array<std::array<Vec3<double>, 4>, 4>& c, const Monomials<T>& m, int nu,
+                         int nv) {
     Vec3<T> out;
     for (int k = 0; k < 3; ++k) {
-      T acc_v{};
-      for (int i = nv; i >= 0; --i) {
-        T acc_u = T(c[i][nu][k]);
-        for (int j = nu - 1; j >= 0; --j) acc_u = acc_u * u + c[i][j][k];
-        acc_v = i == nv ? acc_u : acc_v * v + acc_u;
-      }
-      out[k] = acc_v;
+      T acc = T(c[0][0][k]);
+      for (int i = 0; i <= nv; ++i)
+        for (int j = 0; j <= nu; ++j)
+          if (i + j > 0) acc = acc + m.m[i][j] * c[i][j][k];
+      out[k] = acc;
     }
     return out;
   }
-  template <class T> Vec3<T> position(const T& u, const T& v) const { return horner(a, u, v, 3, 3); }
-  template <class T> Vec3<T> dpdu(const T& u, const T& v) const { return horner(au, u, v, 2, 3); }
-  template <class T> Vec3<T> dpdv(const T& u, const T& v) const { return horner(av, u, v, 3, 2); }
+  template <class T> Vec3<T> position(const T& u, const T& v) const { return combine(a, Monomials<T>(u, v), 3, 3); }
+  template <class T> Vec3<T> dpdu(const T& u, const T& v) const { return combine(au, Monomials<T>(u, v), 2, 3); }
+  template <class T> Vec3<T> dpdv(const T& u, const T& v) const { return combine(av, Monomials<T>(u, v), 3, 2); }
   template <class T> Vec3<T> normal(const T& u, const T& v) const {
-    return shading::cross(dpdu(u, v), dpdv(u, v)) * flip;
+    Monomials<T> m(u, v);
+    if (apex_v0) return shading::cross(combine(aq, m, 2, 2), combine(av, m, 3, 2)) * flip;
+    return shading::cross(combine(au, m, 2, 3), combine(av, m, 3, 2)) * flip;
   }
 };
 

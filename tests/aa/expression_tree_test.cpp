@@ -41,8 +41,22 @@ struct Tree {
   int depth = 0;
 };
 
+// Largest magnitude of an intermediate MPFR value of the last reference evaluation (it scales
+// the reference's own rounding error, see the containment test).
+double g_reference_magnitude = 0.0;
+
+template <class S>
+S eval_node(const Tree& t, int i, const std::array<S, 3>& vars);
+
 template <class S>
 S eval(const Tree& t, int i, const std::array<S, 3>& vars) {
+  S v = eval_node<S>(t, i, vars);
+  if constexpr (std::is_same_v<S, Mp>) g_reference_magnitude = std::max(g_reference_magnitude, std::fabs(static_cast<double>(v)));
+  return v;
+}
+
+template <class S>
+S eval_node(const Tree& t, int i, const std::array<S, 3>& vars) {
   using namespace aa;
   using std::abs;
   const Node& n = t.nodes[i];
@@ -79,7 +93,14 @@ S eval(const Tree& t, int i, const std::array<S, 3>& vars) {
     case Op::Step: return S(step(c(1), c(0)));
     case Op::Smoothstep: { const S e0 = c(1); return S(smoothstep(e0, S(e0 + 1.0), c(0))); }
     case Op::Clamp: return S(clamp(c(0), S(-1.0), S(1.0)));
-    case Op::Mix: return S(mix(c(0), c(1), S(sqr(S(sin(c(2)))))));
+    case Op::Mix: {
+      // The reference computes mix as a + t (b - a): the same real function as (1 - t) a + t b,
+      // but exact when a == b, as Affine's mix is. Otherwise its 200-bit rounding can flip a
+      // comparison that mix(x, x, t) == x feeds into (step(x, mix(x, x, t)) is exactly 1).
+      const S a = c(0), b = c(1), t = S(sqr(S(sin(c(2)))));
+      if constexpr (std::is_same_v<S, Mp>) return S(a + t * (b - a));
+      else return S(mix(a, b, t));
+    }
     case Op::Select: { const S a = c(0), b = c(1); return S(select(a < b, a, S(b * 0.5))); }
     case Op::Count: break;
   }
@@ -149,7 +170,7 @@ Box random_box(Rng& rng) {
   return b;
 }
 
-TEST(ExpressionTrees, ContainmentAffineAndInterval) {
+TEST(AA_SUITE(ExpressionTrees), ContainmentAffineAndInterval) {
   Rng rng(2024 + aa_test::kTrialScale);
   TreeMaker maker(rng);
   const long trees = 1500 * aa_test::kTrialScale;
@@ -184,11 +205,19 @@ TEST(ExpressionTrees, ContainmentAffineAndInterval) {
         noise.value[av[k].id(0).bits()] = e;
         mv[k] = Mp(box.centre[k]) + Mp(box.radius[k]) * Mp(e);
       }
+      g_reference_magnitude = 0.0;
       const Mp z = eval<Mp>(t, t.root, mv);
       ASSERT_TRUE(isfinite(z));
       const MpExact truth(z);
+      // The reference rounds too (200 bits: at most 2^-200 of the largest intermediate magnitude
+      // per operation): allow it 2^-160 (M + 1) per node, M that magnitude. That is about 2^-100
+      // below the rounding slack of any double result, so an escape of even one ulp of a double
+      // is still found. (Without it, a result that is exactly affine, e.g. mix(x, x, t) = x with
+      // no slack at all, fails on the reference's own rounding.)
+      const MpExact tol =
+          MpExact(std::ldexp(1.0, -160)) * (MpExact(g_reference_magnitude) + 1) * static_cast<int>(t.nodes.size());
       ++checks;
-      const aa_test::Check c = aa_test::affine_contains(za, noise, truth);
+      const aa_test::Check c = aa_test::affine_contains(za, noise, truth, tol);
       if (!c.ok() && escapes_aa == 0) {
         for (size_t q = 0; q < t.nodes.size(); ++q)
           std::printf("  node %zu op %d children %d %d %d param %g\n", q, int(t.nodes[q].op), t.nodes[q].child[0],
@@ -198,7 +227,7 @@ TEST(ExpressionTrees, ContainmentAffineAndInterval) {
       if (!c.ok() && ++escapes_aa <= 3)
         std::printf("ESCAPE affine tree %ld depth %d: %s truth %s\n", i, depth, aa_test::describe(za).c_str(),
                     aa_test::to_string(truth).c_str());
-      if (!aa_test::interval_contains(zi, truth) && ++escapes_ia <= 3)
+      if (!aa_test::interval_contains(zi, truth, tol) && ++escapes_ia <= 3)
         std::printf("ESCAPE interval tree %ld depth %d: [%.17g, %.17g] truth %s\n", i, depth, zi.lo(), zi.hi(),
                     aa_test::to_string(truth).c_str());
     }
@@ -223,7 +252,7 @@ struct Ratios {
   double mean() const { return sum / n; }
 };
 
-TEST(ExpressionTrees, AffineTighterOnCorrelatedExpressions) {
+TEST(AA_SUITE(ExpressionTrees), AffineTighterOnCorrelatedExpressions) {
   Rng rng(77);
   const int boxes = 2000;
   Ratios self, logistic, diff_squares, poly, horner;
