@@ -9,5 +9,6 @@ add_executable(viewer
   window_app.cpp
   orbit_controls.cpp
   ui_panel.cpp
+  light_controls.cpp
   x11_key.cpp)
 target_link_libraries(viewer PRIVATE render render_scene glfw PkgConfig::IMGUI CLI11::CLI11 X11::X11 project_options)

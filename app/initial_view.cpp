@@ -45,10 +45,11 @@ render::FrameView initial_view(const render::ViewScene& scene, const render::Ren
   view.camera = initial_camera(scene, options);
   if (options.background) view.background = *options.background;
   view.error_overlay = options.error_overlay;
+  view.lights = lights_for(scene.lights, options.lights);
   for (std::size_t i = 0; i < scene.objects.size(); ++i) view.modes.push_back(renderer.object_modes(i).front());
   if (options.mode) {
     const auto mode = render::parse_display_mode(*options.mode);
-    if (!mode) throw render::LoadError("--mode: unknown display mode '" + *options.mode + "' (texture, gltf)");
+    if (!mode) throw render::LoadError("--mode: unknown display mode '" + *options.mode + "' (texture, svbrdf, gltf)");
     view.modes = modes_for(renderer, scene.objects.size(), *mode);
   }
   return view;

@@ -1,6 +1,7 @@
 #include "ui_panel.hpp"
 
 #include "initial_view.hpp"
+#include "light_controls.hpp"
 
 #include <imgui.h>
 
@@ -29,12 +30,12 @@ void draw_panel(PanelState& s) {
 
   ImGui::Separator();
   ImGui::TextUnformatted("display");
-  for (render::DisplayMode m : {render::DisplayMode::Texture, render::DisplayMode::Gltf}) {
+  for (render::DisplayMode m : {render::DisplayMode::Texture, render::DisplayMode::Svbrdf, render::DisplayMode::Gltf}) {
     const bool all = std::all_of(s.view.modes.begin(), s.view.modes.end(), [&](auto x) { return x == m; });
     if (ImGui::RadioButton(render::display_mode_name(m), all)) s.view.modes = modes_for(s.renderer, s.scene.objects.size(), m);
     ImGui::SameLine();
   }
-  ImGui::TextDisabled("(M, 1, 2)");
+  ImGui::TextDisabled("(M, 1, 3, 2)");
   ImGui::Checkbox("error heat map (E)", &s.view.error_overlay);
   if (s.view.error_overlay) {
     ImGui::DragFloatRange2("log2 range", &s.view.error_range_log2.x, &s.view.error_range_log2.y, 0.1f, -40.0f, 10.0f,
@@ -46,6 +47,31 @@ void draw_panel(PanelState& s) {
   if (!s.last_screenshot.empty()) {
     ImGui::SameLine();
     ImGui::TextDisabled("%s", s.last_screenshot.c_str());
+  }
+  if (ImGui::TreeNodeEx("lights (svbrdf mode)", ImGuiTreeNodeFlags_DefaultOpen)) {
+    int distant = 0;
+    for (std::size_t k = 0; k < s.view.lights.size(); ++k) {
+      render::SceneLight& l = s.view.lights[k];
+      ImGui::PushID(int(k));
+      if (l.type == render::SceneLight::Type::Distant) {
+        glm::dvec2 a = light_angles(l);
+        float az = float(a.x), el = float(a.y);
+        ImGui::Text("distant %d", ++distant);
+        bool changed = ImGui::SliderFloat("azimuth", &az, -180.0f, 180.0f, "%.0f deg");
+        changed |= ImGui::SliderFloat("elevation", &el, -89.0f, 89.0f, "%.0f deg");
+        if (changed) set_light_angles(l, az, el);
+        ImGui::SliderFloat("intensity", &l.intensity, 0.0f, 4.0f);
+      } else if (l.type == render::SceneLight::Type::Ambient) {
+        ImGui::SliderFloat("ambient", &l.intensity, 0.0f, 2.0f);
+      } else {
+        ImGui::Text("point light at %.2f, %.2f, %.2f", l.position.x, l.position.y, l.position.z);
+        ImGui::SliderFloat("intensity", &l.intensity, 0.0f, 100.0f);
+      }
+      ImGui::PopID();
+    }
+    if (ImGui::Button("add a distant light")) s.view.lights.push_back(distant_light(30.0, 45.0, 1.0));
+    ImGui::TextDisabled("arrows or Alt+drag: move the first distant light");
+    ImGui::TreePop();
   }
   const auto& cam = s.view.camera;
   ImGui::Text("camera %.1f, %.1f, %.3f", cam.azimuth_deg, cam.elevation_deg, cam.distance);
@@ -68,6 +94,25 @@ void draw_panel(PanelState& s) {
             ImGui::TableSetupColumn("key", ImGuiTableColumnFlags_WidthFixed);
             ImGui::TableSetupColumn("value", ImGuiTableColumnFlags_WidthStretch);
             for (const auto& [key, value] : o.texture->stats) {
+              ImGui::TableNextRow();
+              ImGui::TableNextColumn();
+              ImGui::TextUnformatted(key.c_str());
+              ImGui::TableNextColumn();
+              ImGui::TextWrapped("%s", value.c_str());
+            }
+            ImGui::EndTable();
+          }
+          ImGui::TreePop();
+        }
+      }
+      if (o.svbrdf) {
+        ImGui::Text("svbrdf maps %dx%d, largest fit error %.3f", o.svbrdf->diffuse.width, o.svbrdf->diffuse.height,
+                    double(o.svbrdf->max_error));
+        if (!o.svbrdf->stats.empty() && ImGui::TreeNode("svbrdf statistics (stats.json)")) {
+          if (ImGui::BeginTable("svbrdf_stats", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
+            ImGui::TableSetupColumn("key", ImGuiTableColumnFlags_WidthFixed);
+            ImGui::TableSetupColumn("value", ImGuiTableColumnFlags_WidthStretch);
+            for (const auto& [key, value] : o.svbrdf->stats) {
               ImGui::TableNextRow();
               ImGui::TableNextColumn();
               ImGui::TextUnformatted(key.c_str());

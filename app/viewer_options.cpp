@@ -32,6 +32,7 @@ std::optional<Options> parse_options(int argc, char** argv, int& exit_code) {
   Options o;
   CLI::App app{"shadebake viewer: shows baked shaders (or any glTF model) with Vulkan"};
   std::string input, bake_dir, camera, target, mode, background, out, screenshot;
+  std::vector<std::string> light_args;
   double fov = 0.0;
   bool no_validate = false, validate = false, no_vsync = false;
   app.add_option("input", input, "scene file (.json), bake output folder, manifest.json, or .gltf/.glb")->required();
@@ -43,7 +44,11 @@ std::optional<Options> parse_options(int argc, char** argv, int& exit_code) {
   app.add_option("--target", target, "X,Y,Z orbit centre (default: the scene's)");
   app.add_option("--fov", fov, "vertical field of view in degrees (default 45)")->check(CLI::Range(1.0, 170.0));
   app.add_option("--out", out, "headless output PNG (default shot.png)");
-  app.add_option("--mode", mode, "display mode for every object that has it: texture, gltf");
+  app.add_option("--mode", mode, "display mode for every object that has it: texture, svbrdf, gltf");
+  app.add_option("--light", light_args,
+                 "AZIMUTH,ELEVATION[,INTENSITY]: a distant light from that direction (degrees, the camera's "
+                 "convention; repeatable); replaces the scene's distant and point lights in lit modes (svbrdf)")
+      ->expected(1);
   app.add_flag("--overlay", o.error_overlay, "show the baked error map as a heat map");
   app.add_option("--background", background, "R,G,B,A linear background (straight alpha)");
   app.add_option("--samples", o.samples, "multisampling (1 = off; clamped to the device)")->check(CLI::Range(1, 64));
@@ -87,6 +92,13 @@ std::optional<Options> parse_options(int argc, char** argv, int& exit_code) {
   if (!background.empty()) {
     if (!parse_numbers(background, 4, v)) return bad("--background wants R,G,B,A, got '" + background + "'");
     o.background = glm::vec4(float(v[0]), float(v[1]), float(v[2]), float(v[3]));
+  }
+  for (const std::string& l : light_args) {
+    if (!parse_numbers(l, 2, v) && !parse_numbers(l, 3, v))
+      return bad("--light wants AZIMUTH,ELEVATION[,INTENSITY], got '" + l + "'");
+    if (v[1] < -90.0 || v[1] > 90.0) return bad("--light elevation must be within [-90, 90] degrees");
+    if (v.size() == 3 && !(v[2] >= 0.0)) return bad("--light intensity must not be negative");
+    o.lights.push_back({v[0], v[1], v.size() == 3 ? v[2] : 1.0});
   }
   if (fov > 0.0) o.fov_y_deg = fov;
   if (!mode.empty()) o.mode = mode;

@@ -1,6 +1,8 @@
 // The viewer's command line.
 #pragma once
 
+#include "light_controls.hpp"
+
 #include <glm/glm.hpp>
 
 #include <filesystem>
@@ -23,6 +25,7 @@ struct Options {
   std::optional<std::string> mode;         // display mode for every object that has it
   bool error_overlay = false;
   std::optional<glm::vec4> background;     // linear RGBA, straight alpha
+  std::vector<LightSpec> lights;           // --light: replace the scene's distant and point lights
 
   int samples = 4;
   int oit_layers = 8;

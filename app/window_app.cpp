@@ -2,6 +2,7 @@
 
 #include "frame_stats.hpp"
 #include "initial_view.hpp"
+#include "light_controls.hpp"
 #include "orbit_controls.hpp"
 #include "ui_panel.hpp"
 #include "x11_key.hpp"
@@ -13,6 +14,7 @@
 #include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <deque>
@@ -31,13 +33,24 @@ struct WindowState {
   OrbitControls controls;
   bool screenshot_requested = false;
   int height = 1;
+  bool moving_light = false;  // Alt + drag moves the first distant light
+  double light_x = 0.0, light_y = 0.0;
 };
+
+// Turns the first distant light by (d_azimuth, d_elevation) degrees.
+void turn_light(WindowState& s, double d_azimuth, double d_elevation) {
+  render::SceneLight* l = first_distant(s.view->lights);
+  if (!l) return;
+  const glm::dvec2 a = light_angles(*l);
+  set_light_angles(*l, a.x + d_azimuth, std::clamp(a.y + d_elevation, -89.0, 89.0));
+}
 
 WindowState& state_of(GLFWwindow* w) { return *static_cast<WindowState*>(glfwGetWindowUserPointer(w)); }
 
 void cycle_mode(WindowState& s) {
   // The next mode after the first object's current one, applied to every object that has it.
-  const std::vector<render::DisplayMode> all = {render::DisplayMode::Texture, render::DisplayMode::Gltf};
+  const std::vector<render::DisplayMode> all = {render::DisplayMode::Texture, render::DisplayMode::Svbrdf,
+                                                render::DisplayMode::Gltf};
   const render::DisplayMode now = s.view->modes.empty() ? all.front() : s.view->modes.front();
   std::size_t i = 0;
   while (i < all.size() && all[i] != now) ++i;
@@ -54,6 +67,11 @@ void on_key(GLFWwindow* w, int key, int, int action, int) {
     case GLFW_KEY_M: cycle_mode(s); break;
     case GLFW_KEY_1: s.view->modes = modes_for(*s.renderer, s.scene->objects.size(), render::DisplayMode::Texture); break;
     case GLFW_KEY_2: s.view->modes = modes_for(*s.renderer, s.scene->objects.size(), render::DisplayMode::Gltf); break;
+    case GLFW_KEY_3: s.view->modes = modes_for(*s.renderer, s.scene->objects.size(), render::DisplayMode::Svbrdf); break;
+    case GLFW_KEY_LEFT: turn_light(s, -5.0, 0.0); break;
+    case GLFW_KEY_RIGHT: turn_light(s, 5.0, 0.0); break;
+    case GLFW_KEY_UP: turn_light(s, 0.0, 5.0); break;
+    case GLFW_KEY_DOWN: turn_light(s, 0.0, -5.0); break;
     case GLFW_KEY_E: s.view->error_overlay = !s.view->error_overlay; break;
     case GLFW_KEY_R: s.view->camera = s.home; break;
     case GLFW_KEY_ESCAPE:
@@ -66,17 +84,29 @@ void on_mouse_button(GLFWwindow* w, int button, int action, int mods) {
   WindowState& s = state_of(w);
   if (action == GLFW_RELEASE) {
     s.controls.release();
+    s.moving_light = false;
     return;
   }
   if (ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse) return;
   double x, y;
   glfwGetCursorPos(w, &x, &y);
+  if (button == GLFW_MOUSE_BUTTON_LEFT && (mods & GLFW_MOD_ALT)) {
+    s.moving_light = true;
+    s.light_x = x, s.light_y = y;
+    return;
+  }
   const bool pan = button != GLFW_MOUSE_BUTTON_LEFT || (mods & (GLFW_MOD_SHIFT | GLFW_MOD_CONTROL));
   s.controls.press(pan, x, y);
 }
 
 void on_cursor(GLFWwindow* w, double x, double y) {
   WindowState& s = state_of(w);
+  if (s.moving_light) {  // 180 degrees per window height
+    const double k = 180.0 / std::max(1, s.height);
+    turn_light(s, (x - s.light_x) * k, -(y - s.light_y) * k);
+    s.light_x = x, s.light_y = y;
+    return;
+  }
   s.controls.move(s.view->camera, x, y, s.height);
   s.controls.track(x, y);
 }

@@ -10,12 +10,13 @@ add_library(bake_lib STATIC
   progress_bar.cpp
   scene_object.cpp
   shader_evaluator.cpp
+  svbrdf_command.cpp
   texture_command.cpp
   texture_outputs.cpp
   world_surface.cpp)
 target_include_directories(bake_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bake_lib
-  PUBLIC bake_sample bake_io shaders surface shading glm::glm
+  PUBLIC bake_sample bake_io bake_svbrdf shaders surface shading glm::glm
   PRIVATE project_options)
 # Area sampling needs the shaders instantiated for aa's number types (shading links bake_aa);
 # until then only point sampling is available (temporary, while the branches come together).

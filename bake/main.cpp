@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
+#include "svbrdf_command.hpp"
 #include "texture_command.hpp"
 
 int main(int argc, char** argv) {
@@ -14,6 +15,8 @@ int main(int argc, char** argv) {
   int exitCode = 0;
   bake::TextureOptions texture;
   bake::addTextureCommand(app, texture, exitCode);
+  bake::SvbrdfOptions svbrdf;
+  bake::addSvbrdfCommand(app, svbrdf, exitCode);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

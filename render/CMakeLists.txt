@@ -3,6 +3,7 @@
 add_library(render_scene STATIC
   image.cpp
   gltf_model.cpp
+  svbrdf_scene.cpp
   view_scene.cpp)
 target_include_directories(render_scene PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(render_scene
@@ -18,6 +19,8 @@ add_library(render STATIC
   display_modes.cpp
   texture_mode.cpp
   gltf_mode.cpp
+  svbrdf_mode.cpp
+  svbrdf_glsl_check.cpp
   frame_target.cpp
   renderer.cpp
   window_target.cpp

@@ -89,7 +89,8 @@ std::vector<std::unique_ptr<DisplayModeRenderer>> create_display_modes(const Mod
   std::vector<std::unique_ptr<DisplayModeRenderer>> modes;
   modes.push_back(create_texture_mode(resources));
   modes.push_back(create_gltf_mode(resources));
-  // Later issues: modes.push_back(create_lightfield_mode(resources)), create_svbrdf_mode(...).
+  modes.push_back(create_svbrdf_mode(resources));
+  // Later issues: modes.push_back(create_lightfield_mode(resources)).
   return modes;
 }
 

@@ -50,6 +50,8 @@ struct DrawContext {
   glm::vec2 error_range_log2{-12.0f, 0.0f};  // heat map scale (log2 of the bound width)
   vk::DescriptorSet frame_set;   // set 0
   vk::PipelineLayout layout;
+  glm::dvec3 eye{0.0};                           // camera position, world space
+  const std::vector<SceneLight>* lights = nullptr;  // FrameView::lights
 };
 
 // One object as a mode draws it.
@@ -80,6 +82,12 @@ class DisplayModeRenderer {
   // Records the object's draws for one pass (pipeline, descriptor sets, push constants).
   virtual void draw(const vk::raii::CommandBuffer& cmd, Pass pass, const ObjectDraw& object,
                     const DrawContext& frame) const = 0;
+  // Records what the mode needs once per frame before the passes, outside any rendering (e.g. the
+  // frame's lights into a uniform buffer with vkCmdUpdateBuffer, ordered in the queue against the
+  // frames still in flight).
+  virtual void record_frame_setup(const vk::raii::CommandBuffer& cmd, const DrawContext& frame) const {
+    (void)cmd, (void)frame;
+  }
 };
 
 std::vector<std::unique_ptr<DisplayModeRenderer>> create_display_modes(const ModeResources& resources);

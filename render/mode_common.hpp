@@ -22,5 +22,6 @@ vk::raii::DescriptorSet create_material_set(const VulkanContext& ctx, const Pipe
 
 std::unique_ptr<DisplayModeRenderer> create_texture_mode(const ModeResources& resources);
 std::unique_ptr<DisplayModeRenderer> create_gltf_mode(const ModeResources& resources);
+std::unique_ptr<DisplayModeRenderer> create_svbrdf_mode(const ModeResources& resources);
 
 }  // namespace render

@@ -57,10 +57,13 @@ MeshPipelines create_mesh_pipelines(const VulkanContext& ctx, const PipelineLayo
   const vk::raii::ShaderModule vert = shader(ctx, desc.vertex);
   const vk::VertexInputBindingDescription binding(0, sizeof(Vertex), vk::VertexInputRate::eVertex);
   // Only the attributes the vertex shader reads (a declared but unread attribute is a warning).
-  const std::array<vk::VertexInputAttributeDescription, 2> attributes = {
+  const std::array<vk::VertexInputAttributeDescription, 3> attributes = {
       vk::VertexInputAttributeDescription(0, 0, vk::Format::eR32G32B32Sfloat, offsetof(Vertex, position)),
-      vk::VertexInputAttributeDescription(1, 0, vk::Format::eR32G32Sfloat, offsetof(Vertex, uv))};
-  const vk::PipelineVertexInputStateCreateInfo vertex_input({}, binding, attributes);
+      vk::VertexInputAttributeDescription(1, 0, vk::Format::eR32G32Sfloat, offsetof(Vertex, uv)),
+      vk::VertexInputAttributeDescription(2, 0, vk::Format::eR32G32B32Sfloat, offsetof(Vertex, normal))};
+  vk::PipelineVertexInputStateCreateInfo vertex_input({}, binding, attributes);
+  vertex_input.vertexAttributeDescriptionCount = desc.normals ? 3u : 2u;
+  const vk::PipelineLayout layout = desc.layout ? desc.layout : *layouts.mesh;
   const vk::PipelineInputAssemblyStateCreateInfo assembly({}, vk::PrimitiveTopology::eTriangleList);
   const vk::PipelineViewportStateCreateInfo viewport({}, 1, nullptr, 1, nullptr);
   // The projection flips y (camera.hpp), which keeps glTF's counter-clockwise front faces
@@ -85,7 +88,7 @@ MeshPipelines create_mesh_pipelines(const VulkanContext& ctx, const PipelineLayo
     const vk::Format color = kSceneColorFormat;
     vk::PipelineRenderingCreateInfo rendering(0, color, desc.depth_format);
     vk::GraphicsPipelineCreateInfo info({}, stages, &vertex_input, &assembly, nullptr, &viewport, &raster,
-                                        &multisample, &depth, &blending, &dynamic, *layouts.mesh);
+                                        &multisample, &depth, &blending, &dynamic, layout);
     info.pNext = &rendering;
     out.opaque = vk::raii::Pipeline(ctx.device, nullptr, info);
   }
@@ -99,7 +102,7 @@ MeshPipelines create_mesh_pipelines(const VulkanContext& ctx, const PipelineLayo
     const vk::PipelineColorBlendStateCreateInfo blending({}, VK_FALSE, vk::LogicOp::eCopy, {});
     vk::PipelineRenderingCreateInfo rendering(0, {}, vk::Format::eUndefined);
     vk::GraphicsPipelineCreateInfo info({}, stages, &vertex_input, &assembly, nullptr, &viewport, &raster,
-                                        &multisample, &depth, &blending, &dynamic, *layouts.mesh);
+                                        &multisample, &depth, &blending, &dynamic, layout);
     info.pNext = &rendering;
     out.translucent = vk::raii::Pipeline(ctx.device, nullptr, info);
   }

@@ -48,6 +48,10 @@ struct MeshPipelineDesc {
   std::string_view fragment_translucent;  // e.g. "texture_translucent.frag"
   vk::Format depth_format;
   vk::SampleCountFlagBits samples;
+  // A mode with descriptors of its own passes its layout (set 0 must be layouts.frame and the push
+  // constants MeshPush, so that the frame's set 0 stays bound); null: layouts.mesh.
+  vk::PipelineLayout layout = nullptr;
+  bool normals = false;  // also feed the vertex normal, at location 2
 };
 
 // The two pipelines of a display mode: the opaque pass (multisampled colour + depth, depth write)

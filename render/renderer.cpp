@@ -128,6 +128,9 @@ void Renderer::Impl::record_scene(const vk::raii::CommandBuffer& cmd, FrameTarge
   frame.error_range_log2 = view.error_range_log2;
   frame.frame_set = *t.frame_set;
   frame.layout = *layouts.mesh;
+  frame.eye = view.camera.eye();
+  frame.lights = &view.lights;
+  for (const auto& m : modes) m->record_frame_setup(cmd, frame);
 
   const vk::Viewport viewport(0.0f, 0.0f, float(ext.width), float(ext.height), 0.0f, 1.0f);
   const vk::Rect2D area({0, 0}, ext);

@@ -40,6 +40,9 @@ struct FrameView {
   // Its scale, log2 of the bound width at the darkest and brightest colour; the default is
   // error.png's (bake/io/colour.hpp): 2^-12 .. 1.
   glm::vec2 error_range_log2{-12.0f, 0.0f};
+  // Lit display modes (svbrdf): the lights in world space; the viewer starts from the scene's and
+  // moves them.
+  std::vector<SceneLight> lights;
 };
 
 // 8-bit RGBA, sRGB-encoded, straight alpha, top row first.

@@ -116,6 +116,41 @@ BakedTexture load_baked_texture(const json& t, const fs::path& base, const std::
   return bt;
 }
 
+// The manifest's lights (TEAM.md "Bake output"); unknown types are errors, like bake's reader.
+std::vector<SceneLight> read_lights(const json& lights, const fs::path& file) {
+  if (!lights.is_array()) throw LoadError(file.string() + ": \"lights\" must be an array");
+  std::vector<SceneLight> out;
+  auto vec = [&](const json& l, const char* key, std::size_t i) {
+    const std::string where = "lights[" + std::to_string(i) + "]." + key;
+    if (!l.contains(key) || !l[key].is_array() || l[key].size() != 3)
+      throw LoadError(file.string() + ": " + where + " must be an array of 3 numbers");
+    glm::dvec3 v;
+    for (int c = 0; c < 3; ++c) {
+      if (!l[key][std::size_t(c)].is_number()) throw LoadError(file.string() + ": " + where + " must be an array of 3 numbers");
+      v[c] = l[key][std::size_t(c)].get<double>();
+    }
+    return v;
+  };
+  for (std::size_t i = 0; i < lights.size(); ++i) {
+    const json& l = lights[i];
+    const std::string where = "lights[" + std::to_string(i) + "]";
+    if (!l.is_object()) throw LoadError(file.string() + ": " + where + " must be an object");
+    SceneLight s;
+    const std::string type = required_string(l, "type", where, file);
+    if (type == "ambient") s.type = SceneLight::Type::Ambient;
+    else if (type == "distant") s.type = SceneLight::Type::Distant, s.direction = vec(l, "direction", i);
+    else if (type == "point") s.type = SceneLight::Type::Point, s.position = vec(l, "position", i);
+    else throw LoadError(file.string() + ": " + where + " has unknown type '" + type + "'");
+    if (l.contains("color")) s.color = glm::vec3(vec(l, "color", i));
+    if (l.contains("intensity")) {
+      if (!l["intensity"].is_number()) throw LoadError(file.string() + ": " + where + ".intensity must be a number");
+      s.intensity = l["intensity"].get<float>();
+    }
+    out.push_back(s);
+  }
+  return out;
+}
+
 void finish(ViewScene& scene) {
   for (const SceneObject& o : scene.objects) scene.bounds.add(o.model.bounds);
   for (const SceneObject& o : scene.objects)
@@ -146,6 +181,7 @@ std::vector<DisplayMode> SceneObject::available_modes() const {
     if (std::find(modes.begin(), modes.end(), m) == modes.end()) modes.push_back(m);
   };
   if (texture) add(DisplayMode::Texture);
+  if (svbrdf) add(DisplayMode::Svbrdf);
   add(DisplayMode::Gltf);
   return modes;
 }
@@ -154,6 +190,7 @@ bool SceneObject::translucent(DisplayMode mode) const {
   bool blend = false;
   for (const Material& m : model.materials) blend = blend || m.alpha_mode == AlphaMode::Blend;
   if (mode == DisplayMode::Texture && texture) return blend || texture->has_partial_alpha;
+  if (mode == DisplayMode::Svbrdf && svbrdf) return blend || svbrdf->has_partial_alpha;
   return blend;
 }
 
@@ -203,6 +240,7 @@ ViewScene load_manifest(const fs::path& manifest_file) {
     }
     scene.camera = hint;
   }
+  if (m.contains("lights")) scene.lights = read_lights(m["lights"], f);
 
   for (std::size_t i = 0; i < m["objects"].size(); ++i) {
     const json& o = m["objects"][i];
@@ -215,6 +253,14 @@ ViewScene load_manifest(const fs::path& manifest_file) {
     object.shader = optional_string(o, "shader");
     object.model = load_gltf(base / required_string(o, "gltf", here, f));
     if (o.contains("texture")) object.texture = load_baked_texture(o["texture"], base, here, f);
+    if (o.contains("svbrdf")) {
+      const json& s = o["svbrdf"];
+      if (!s.is_object()) throw LoadError(f.string() + ": " + here + " \"svbrdf\" must be an object");
+      auto path = [&](const char* key) { return base / required_string(s, key, here + " svbrdf", f); };
+      object.svbrdf = load_baked_svbrdf(path("diffuse"), path("specular"), path("lobe"), path("normal"),
+                                        path("ambient"), path("error"), path("stats"));
+      flatten("", read_json<nlohmann::ordered_json>(object.svbrdf->stats_path, "statistics file"), object.svbrdf->stats);
+    }
 
     const std::string display = o.contains("display") ? required_string(o, "display", here, f) : "texture";
     const std::optional<DisplayMode> mode = parse_display_mode(display);
@@ -222,7 +268,9 @@ ViewScene load_manifest(const fs::path& manifest_file) {
     object.display = *mode;
     if (object.display == DisplayMode::Texture && !object.texture)
       throw LoadError(f.string() + ": " + here + " is shown as \"texture\" but has no \"texture\" entry");
-    if (object.display == DisplayMode::Lightfield || object.display == DisplayMode::Svbrdf) {
+    if (object.display == DisplayMode::Svbrdf && !object.svbrdf)
+      throw LoadError(f.string() + ": " + here + " is shown as \"svbrdf\" but has no \"svbrdf\" entry");
+    if (object.display == DisplayMode::Lightfield) {
       const DisplayMode fallback = object.texture ? DisplayMode::Texture : DisplayMode::Gltf;
       scene.warnings.push_back(here + ": display mode '" + display + "' is not implemented yet, showing '" +
                                display_mode_name(fallback) + "'");

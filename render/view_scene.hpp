@@ -5,6 +5,7 @@
 
 #include "render/gltf_model.hpp"
 #include "render/image.hpp"
+#include "render/svbrdf_scene.hpp"
 
 #include <filesystem>
 #include <optional>
@@ -44,6 +45,7 @@ struct SceneObject {
   Model model;
   DisplayMode display = DisplayMode::Gltf;  // chosen at load time
   std::optional<BakedTexture> texture;
+  std::optional<BakedSvbrdf> svbrdf;  // the manifest's "svbrdf" entry (BRDF mode)
 
   // The modes this object can be shown in (what its files provide), the load-time choice first.
   std::vector<DisplayMode> available_modes() const;
@@ -63,6 +65,7 @@ struct ViewScene {
   std::filesystem::path source;  // what was opened
   std::vector<SceneObject> objects;
   std::optional<CameraHint> camera;  // from the manifest
+  std::vector<SceneLight> lights;    // from the manifest (lit display modes)
   Bounds bounds;                     // world space, all objects
   std::vector<std::string> warnings;
 };

@@ -43,7 +43,11 @@ OrderedJson manifestJson(const Manifest& m) {
     oj["shader"] = o.shader;
     oj["gltf"] = o.gltf;
     oj["display"] = o.display;
-    oj["texture"] = {{"value", o.texture.value}, {"error", o.texture.error}, {"stats", o.texture.stats}};
+    if (!o.texture.value.empty())
+      oj["texture"] = {{"value", o.texture.value}, {"error", o.texture.error}, {"stats", o.texture.stats}};
+    if (const auto& s = o.svbrdf)
+      oj["svbrdf"] = {{"diffuse", s->diffuse}, {"specular", s->specular}, {"lobe", s->lobe}, {"normal", s->normal},
+                      {"ambient", s->ambient}, {"error", s->error},     {"stats", s->stats}};
     j["objects"].push_back(oj);
   }
   return j;
@@ -99,6 +103,17 @@ Manifest readManifest(const std::filesystem::path& path) {
       o.texture.value = t->at("value").string();
       o.texture.error = t->at("error").string();
       o.texture.stats = t->at("stats").string();
+    }
+    if (auto s = n.find("svbrdf")) {
+      ManifestSvbrdf v;
+      v.diffuse = s->at("diffuse").string();
+      v.specular = s->at("specular").string();
+      v.lobe = s->at("lobe").string();
+      v.normal = s->at("normal").string();
+      v.ambient = s->at("ambient").string();
+      v.error = s->at("error").string();
+      v.stats = s->at("stats").string();
+      o.svbrdf = v;
     }
     m.objects.push_back(o);
   }

@@ -1,6 +1,7 @@
 #pragma once
 // out/<scene>/manifest.json: what the viewer loads (TEAM.md "Bake output").
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,13 +16,19 @@ struct ManifestTexture {
   std::string stats;
 };
 
+// The SVBRDF maps of an object (bake svbrdf; bake/svbrdf/maps.hpp), paths relative to the manifest.
+struct ManifestSvbrdf {
+  std::string diffuse, specular, lobe, normal, ambient, error, stats;
+};
+
 struct ManifestObject {
   std::string name;
   std::string material;
   std::string shader;
   std::string gltf;
   std::string display = "texture";
-  ManifestTexture texture;
+  ManifestTexture texture;  // written when value is set (an object baked only as an SVBRDF has none)
+  std::optional<ManifestSvbrdf> svbrdf;
 };
 
 struct Manifest {

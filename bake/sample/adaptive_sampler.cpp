@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <limits>
 
 #include "sample/reconstruct.hpp"
@@ -116,7 +117,7 @@ class Traversal {
 
   bool withinTolerance(const Region& region, const AreaSample& sample) const {
     for (int c = 0; c < channels_; ++c)
-      if (!(cellBoundWidth(domain_, region, sample.channel[static_cast<std::size_t>(c)]) <=
+      if (!(acceptanceWidth(domain_, region, sample.channel[static_cast<std::size_t>(c)], settings_.acceptance) <=
             settings_.tolerance[static_cast<std::size_t>(c)]))
         return false;
     return true;
@@ -146,6 +147,12 @@ class Traversal {
 
 }  // namespace
 
+double acceptanceWidth(const Domain& domain, const Region& region, const ChannelForm& form, Acceptance acceptance) {
+  if (acceptance == Acceptance::PerCellBound) return cellBoundWidth(domain, region, form);
+  const double w = 2.0 * form.rest;  // exact doubling
+  return std::isnan(w) ? std::numeric_limits<double>::infinity() : w;
+}
+
 unsigned chooseSplitAxes(const Domain& domain, const Region& region, const AreaSample& sample,
                          int channels, const SamplerSettings& settings) {
   unsigned splittableAxes = 0;
@@ -161,7 +168,7 @@ unsigned chooseSplitAxes(const Domain& domain, const Region& region, const AreaS
   for (int c = 0; c < channels; ++c) {
     const ChannelForm& f = sample.channel[static_cast<std::size_t>(c)];
     const double tol = settings.tolerance[static_cast<std::size_t>(c)];
-    if (cellBoundWidth(domain, region, f) <= tol) continue;
+    if (acceptanceWidth(domain, region, f, settings.acceptance) <= tol) continue;
     for (int g = 0; g < kMaxGroups; ++g)
       score[static_cast<std::size_t>(g)] =
           std::max(score[static_cast<std::size_t>(g)], f.groupWidth[static_cast<std::size_t>(g)] / tol);

@@ -18,8 +18,17 @@
 
 namespace bake::sample {
 
+// What a region must meet to be a leaf (per channel, against the tolerance).
+//  PerCellBound: the bound every cell of the region gets, value +- (slopes over a cell + rest),
+//    is narrower than the tolerance (the texture product's guarantee per texel).
+//  LinearRemainder: the form's non-linear remainder, 2 * rest, is narrower than the tolerance,
+//    whatever the slopes: for products that read the linear part at sample points (the SVBRDF
+//    fit's samples) rather than bound whole cells, a linear stretch needs no splitting.
+enum class Acceptance { PerCellBound, LinearRemainder };
+
 struct SamplerSettings {
   std::array<double, kMaxChannels> tolerance{1.0 / 256, 1.0 / 256, 1.0 / 256, 1.0 / 256};
+  Acceptance acceptance = Acceptance::PerCellBound;
   // Uniform sampling (point sampling's mode): nothing is evaluated above cell size and every
   // covered cell is evaluated once, whatever its bound.
   bool uniform = false;
@@ -66,6 +75,9 @@ struct Progress {
 SamplerStats sampleAdaptively(const Domain& domain, const AreaEvaluator& evaluator,
                               const ChartMask* coverage, RegionSink& sink,
                               const SamplerSettings& settings, Progress* progress = nullptr);
+
+// The width the acceptance test compares with the tolerance (+infinity for a NaN form).
+double acceptanceWidth(const Domain& domain, const Region& region, const ChannelForm& form, Acceptance acceptance);
 
 // Which axes to split a region along (bit d = axis d), given its sample: the splittable axes of the
 // groups that contribute most to the width of the channels that miss their tolerance. Exposed for

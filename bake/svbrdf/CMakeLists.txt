@@ -10,10 +10,14 @@ add_library(bake_svbrdf STATIC
   atomic_files.cpp
   maps.cpp
   gltf_material.cpp
-  material_texel.cpp)
+  material_texel.cpp
+  adaptive_acquisition.cpp
+  fit_weights.cpp
+  map_fit.cpp
+  gltf_copy.cpp)
 target_include_directories(bake_svbrdf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(bake_svbrdf
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json shaders surface
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json shaders surface bake_sample
   PRIVATE bake_io project_options)
 # The fit is Eigen expression templates and AutoDiffScalar: unoptimised they run about 500 times
 # slower, which makes the sanitizer (debug) test run take many minutes. -O1 keeps ASan and UBSan

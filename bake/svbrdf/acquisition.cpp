@@ -18,7 +18,18 @@ AcquisitionCounters &AcquisitionCounters::operator+=(const AcquisitionCounters &
 UniformAcquisition::UniformAcquisition(const UniformAcquisitionOptions &options)
     : options_(options),
       pairs_(uniform_direction_pairs(options.light_z, options.light_phi, options.view_z,
-                                     options.view_phi, options.seed)) {}
+                                     options.view_phi, options.seed,
+                                     std::cos(options.range.max_light_deg * kPi / 180.0),
+                                     std::cos(options.range.max_view_deg * kPi / 180.0))) {}
+
+Vec3 direction_from_angles(double theta, double phi) {
+  const double s = std::sin(theta);
+  return {s * std::cos(phi), s * std::sin(phi), std::cos(theta)};
+}
+
+double direction_measure(double theta0, double theta1, double phi0, double phi1) {
+  return (std::cos(theta0) - std::cos(theta1)) * (phi1 - phi0);
+}
 
 std::string UniformAcquisition::setting() const {
   return std::to_string(options_.light_z) + "x" + std::to_string(options_.light_phi) +
@@ -26,8 +37,7 @@ std::string UniformAcquisition::setting() const {
          " views";
 }
 
-std::vector<BrdfSample> UniformAcquisition::acquire(const TexelFrame &frame,
-                                                    const TexelShader &shader,
+std::vector<BrdfSample> UniformAcquisition::acquire(const TexelShader &shader,
                                                     AcquisitionCounters &counters) const {
   auto start = std::chrono::steady_clock::now();
   // The in-texel positions are stratified along the sample sequence and jittered with their own
@@ -38,7 +48,7 @@ std::vector<BrdfSample> UniformAcquisition::acquire(const TexelFrame &frame,
   for (const DirectionPair &d : pairs_) {
     Eigen::Vector2d offset(0.5, 0.5);
     if (options_.jitter_in_texel) offset = {random.uniform(), random.uniform()};
-    Rgb ci = shader.point(offset, frame.to_world(d.light), frame.to_world(d.view));
+    Rgb ci = shader.point(offset, d.light, d.view);
     out.push_back({d.light, d.view, ci, 1.0});
   }
   counters.samples += out.size();

@@ -1,17 +1,19 @@
 // Acquiring a texel's response to one distant light: which (light, view) directions the shader is
 // sampled at, what that cost, and how two strategies are compared at equal error.
 //
-// The shader side is abstract (TexelShader): whoever drives the bake binds a texel of a surface
-// and a shader to it (phase B, on the bakeio sampler and the shading branch's shaders). Both
-// methods answer for a distant light of intensity 1 and colour (1, 1, 1) from `light` (towards the
-// light, world space), seen from `view` (towards the eye, world space), with no ambient light:
-// that is the texel's Ci(l, v) of ward.hpp. Directions are sampled in the texel's reference frame
-// (frame.hpp) and handed to the shader in world space.
+// The shader side is abstract (TexelShader; material_texel.hpp binds a texel of a surface and a
+// material to it). Both methods answer for a distant light of intensity 1 and colour (1, 1, 1)
+// from `light` (towards the light), seen from `view` (towards the eye), with no ambient light:
+// that is the texel's Ci(l, v) of ward.hpp. Directions are in the reference frame (frame.hpp) of
+// the point where the shader is sampled.
 #pragma once
 
 #include "svbrdf/directions.hpp"
 #include "svbrdf/frame.hpp"
 #include "svbrdf/sample.hpp"
+
+#include "sample/area_sample.hpp"
+#include "sample/domain.hpp"
 
 #include <cstdint>
 #include <optional>
@@ -21,33 +23,58 @@
 
 namespace svbrdf {
 
-// A box of one texel's acquisition domain: the sub-texel area ([0, 1]^2 = the whole texel) and the
-// light and view directions as boxes of the (z, phi) parameterisation of directions.hpp
-// (z = cos(theta) in [0, 1], phi in [0, 2 pi) as the fraction w = phi / 2 pi in [0, 1]).
-struct UnitBox2 {
-  double u0 = 0, u1 = 1, w0 = 0, w1 = 1;
-};
-struct BrdfDomainBox {
-  UnitBox2 texel;  // (s, t) offsets inside the texel
-  UnitBox2 light;  // (z, w) of the light direction
-  UnitBox2 view;   // (z, w) of the view direction
-};
+// The acquisition domain of one texel, as the adaptive sampler (bake/sample) sees it: six axes,
+// each a range of [0, 1] with the provenance group of its input:
+//   kTexelU, kTexelV        the sample's position inside the texel, in [0, 1]             Surface
+//   kLightTheta, kLightPhi  the light direction's polar angle theta in [0, theta_max] and
+//                           azimuth phi in [0, 2 pi] (radians) in the reference frame       Light
+//   kViewTheta, kViewPhi    the view direction likewise                                    View
+// Angles rather than (cos theta, phi): cos and sin of a narrow angle range are tight in affine
+// arithmetic, while sqrt(1 - z^2) near the normal (z = 1) is not. A box's solid angle is
+// (cos theta_0 - cos theta_1) (phi_1 - phi_0) (direction_measure below).
+inline constexpr int kTexelU = 0, kTexelV = 1, kLightTheta = 2, kLightPhi = 3, kViewTheta = 4, kViewPhi = 5;
+inline constexpr int kAcquisitionAxes = 6;
 
-// Guaranteed bounds of Ci over a box (from an affine or interval evaluation of the shader) and the
-// value the affine form's linear part reconstructs at the box centre.
-struct AreaResponse {
-  Rgb lower, upper, centre;
+// The direction (sin theta cos phi, sin theta sin phi, cos theta).
+Vec3 direction_from_angles(double theta, double phi);
+// The solid angle of theta in [theta0, theta1] x phi in [phi0, phi1].
+double direction_measure(double theta0, double theta1, double phi0, double phi1);
+
+// Which directions are acquired (both strategies alike): light and view within these angles of the
+// reference normal. The view stops short of the horizon by default: a view direction at grazing
+// makes faceforward() (every shader's Nf) undecidable for an area sample, whose bounds then join
+// both sides, while such views cover almost no pixels of a picture (fit_weights.hpp).
+struct DirectionRange {
+  double max_light_deg = 90.0;
+  double max_view_deg = 85.0;
 };
 
 class TexelShader {
  public:
   virtual ~TexelShader() = default;
-  // Ci at the point `texel_offset` in [0, 1]^2 of the texel (0.5, 0.5 = its centre).
-  virtual Rgb point(const Eigen::Vector2d &texel_offset, const Vec3 &light_world,
-                    const Vec3 &view_world) const = 0;
-  // Bounds over a box of the texel's domain (directions of the box mapped through the texel's
-  // reference frame), or nullopt where the shader has no area evaluation.
-  virtual std::optional<AreaResponse> area(const BrdfDomainBox &box) const = 0;
+  // Ci at the point `texel_offset` in [0, 1]^2 of the texel (0.5, 0.5 = its centre), for
+  // directions given in the reference frame *at that point* (frame.hpp): the maps are tangent-
+  // space maps that the viewer applies in the frame it interpolates per pixel, so a sample's
+  // directions are relative to the frame where it is taken. On a curved surface a fixed world
+  // direction is a different local direction at each point of a texel; taking every sample in its
+  // own frame keeps the surface's curvature out of the texel's BRDF.
+  virtual Rgb point(const Eigen::Vector2d &texel_offset, const Vec3 &light_local,
+                    const Vec3 &view_local) const = 0;
+  // An area sample of Ci (channels 0..2) over a region of a domain laid out as above (the domain's
+  // axis ranges may be narrower than [0, 1]; the region's inputs are domain.axis[d] ranges), by
+  // affine arithmetic over the region's inputs: slopes along the six axes, a guaranteed bound,
+  // width per provenance group. The directions are relative to the frame at the centre of the
+  // region's texel part (the point where the acquisition reads the region's linear part), so the
+  // value there means what point() means. Returns false where the shader has no area evaluation.
+  virtual bool area(const bake::sample::Domain &domain, const bake::sample::Region &region,
+                    bake::sample::AreaSample &out) const = 0;
+};
+
+// One texel as a whole map needs it: its response (TexelShader) and the parts the fit cannot hold.
+class TexelProbe : public TexelShader {
+ public:
+  virtual Rgb ambient_response() const = 0;  // Ci under an ambient light of intensity 1 alone
+  virtual double opacity() const = 0;        // Oi
 };
 
 // What an acquisition spent.
@@ -59,22 +86,23 @@ struct AcquisitionCounters {
   AcquisitionCounters &operator+=(const AcquisitionCounters &o);
 };
 
-// A strategy for one texel. The uniform one is below; the adaptive one (issue 6, phase B) refines
-// BrdfDomainBoxes with TexelShader::area where the bounds are wider than a tolerance (the
-// highlights), on the project's n-dimensional sampler over UV x light x view, and implements this
-// same interface so the comparison below treats both alike.
+// A strategy for one texel: the uniform one below, the adaptive one in adaptive_acquisition.hpp
+// (the project's n-dimensional sampler over the texel x light x view domain above, refining with
+// TexelShader::area where the bounds are wider than a tolerance: the highlights). Both implement
+// this interface, so the comparison below treats them alike.
 class DirectionAcquisition {
  public:
   virtual ~DirectionAcquisition() = default;
   virtual std::string name() const = 0;      // "uniform", "adaptive"
   virtual std::string setting() const = 0;   // its parameters in words, for tables
-  virtual std::vector<BrdfSample> acquire(const TexelFrame &frame, const TexelShader &shader,
+  virtual std::vector<BrdfSample> acquire(const TexelShader &shader,
                                           AcquisitionCounters &counters) const = 0;
 };
 
 struct UniformAcquisitionOptions {
   int light_z = 6, light_phi = 12;  // stratified light set: light_z x light_phi cells
   int view_z = 6, view_phi = 12;    // stratified view set
+  DirectionRange range;             // cells of equal solid angle within it
   std::uint64_t seed = 1;
   bool jitter_in_texel = true;      // each sample at a random point of the texel (else the centre)
 };
@@ -87,7 +115,7 @@ class UniformAcquisition final : public DirectionAcquisition {
   explicit UniformAcquisition(const UniformAcquisitionOptions &options);
   std::string name() const override { return "uniform"; }
   std::string setting() const override;
-  std::vector<BrdfSample> acquire(const TexelFrame &frame, const TexelShader &shader,
+  std::vector<BrdfSample> acquire(const TexelShader &shader,
                                   AcquisitionCounters &counters) const override;
   std::size_t samples_per_texel() const { return pairs_.size(); }
 

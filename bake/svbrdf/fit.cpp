@@ -261,7 +261,7 @@ WardParams best_albedos(const WardParams &p, std::span<const BrdfSample> samples
 FitResult fit_texel(std::span<const BrdfSample> samples, const FitOptions &options) {
   std::vector<Packed> packed = pack(samples);
   if (!(options.min_roughness > 0.0) || !(options.max_roughness >= options.min_roughness) ||
-      !(options.max_slope > 0.0) || options.lm_starts < 1)
+      !(options.max_slope > 0.0) || options.lm_starts < 1 || options.warm_lm_starts < 0)
     throw std::invalid_argument("svbrdf fit: invalid options");
 
   // 1.-2. Normal guesses.
@@ -324,18 +324,20 @@ FitResult fit_texel(std::span<const BrdfSample> samples, const FitOptions &optio
   }
   std::sort(candidates.begin(), candidates.end(),
             [](const Candidate &x, const Candidate &y) { return x.cost < y.cost; });
-  // The best candidate of each normal guess first, then the next best overall.
+  // The best candidate of each normal guess first, then the next best overall (fewer besides a
+  // warm start).
+  const int grid_starts = options.warm_start ? options.warm_lm_starts : options.lm_starts;
   std::vector<const Candidate *> starts;
   std::vector<bool> normal_used(normals.size(), false);
   for (const Candidate &c : candidates) {
-    if (static_cast<int>(starts.size()) >= options.lm_starts) break;
+    if (static_cast<int>(starts.size()) >= grid_starts) break;
     if (!normal_used[c.normal]) {
       normal_used[c.normal] = true;
       starts.push_back(&c);
     }
   }
   for (const Candidate &c : candidates) {
-    if (static_cast<int>(starts.size()) >= options.lm_starts) break;
+    if (static_cast<int>(starts.size()) >= grid_starts) break;
     if (std::find(starts.begin(), starts.end(), &c) == starts.end()) starts.push_back(&c);
   }
 
@@ -354,8 +356,19 @@ FitResult fit_texel(std::span<const BrdfSample> samples, const FitOptions &optio
   result.candidates = static_cast<int>(candidates.size());
   double best_cost = INFINITY;
   XVec best_x;
-  for (const Candidate *c : starts) {
-    XVec x = x_from(c->lobe, c->rho_d, c->rho_s);
+  std::vector<XVec> initial;
+  if (const WardParams *w = options.warm_start) {
+    double p = 0.0, q = 0.0;
+    slopes_of(w->normal, options.max_slope, p, q);
+    Lobe lobe{std::clamp(w->alpha_t, options.min_roughness, options.max_roughness),
+              std::clamp(w->alpha_b, options.min_roughness, options.max_roughness), p, q,
+              w->tangent_angle};
+    Rgb rho_d, rho_s;
+    albedos_for(packed, lobe_frame(slope_normal(p, q), lobe.psi), lobe.alpha_t, lobe.alpha_b, rho_d, rho_s);
+    initial.push_back(x_from(lobe, rho_d, rho_s));
+  }
+  for (const Candidate *c : starts) initial.push_back(x_from(c->lobe, c->rho_d, c->rho_s));
+  for (XVec x : initial) {
     BoundedLmReport report = bounded_lm<kUnknowns>(problem, x, lower, upper, options.lm);
     ++result.lm_runs;
     result.lm_iterations += report.iterations;

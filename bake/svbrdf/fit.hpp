@@ -20,6 +20,8 @@
 //     solve (a 2-unknown quadratic programme per channel on the triangle rho_d, rho_s >= 0,
 //     rho_d + rho_s <= 1), and the best `lm_starts` candidates (the best of each normal guess
 //     first) start a Levenberg-Marquardt run; the lowest final cost wins.
+//  5. with a warm start (a neighbour's result, FitOptions::warm_start), one more run starts from
+//     it (with its own optimal albedos), and only `warm_lm_starts` grid candidates run besides.
 #pragma once
 
 #include "svbrdf/bounded_lm.hpp"
@@ -35,6 +37,11 @@ struct FitOptions {
   double max_slope = 2.0;  // |p|, |q| of the normal (p, q, 1)
   int lm_starts = 4;       // Levenberg-Marquardt runs from the best candidates
   BoundedLmOptions lm;
+  // Warm start (a neighbouring texel's fit): Levenberg-Marquardt runs from it first, then from
+  // only the best `warm_lm_starts` grid candidates (neighbours are usually alike, and when they are
+  // not the grid still offers its best guess). Null: the cold start above.
+  const WardParams *warm_start = nullptr;
+  int warm_lm_starts = 1;
 };
 
 struct FitResult {

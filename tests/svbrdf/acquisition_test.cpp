@@ -69,27 +69,28 @@ TEST(Directions, PairsAreTheProductOfTwoSets) {
   EXPECT_THROW(uniform_direction_pairs(0, 3, 4, 5, 7), std::invalid_argument);
 }
 
-// A shader that is a Ward texel in world space, placed on a surface whose frame is not the
-// identity, with a known variation across the texel (rho_d grows with the s offset).
+// A shader that is a Ward texel (directions in the frame of the point sampled), with a known
+// variation across the texel (rho_d grows with the s offset).
 class WardShader : public TexelShader {
  public:
-  WardShader(const WardParams &p, const TexelFrame &frame) : p_(p), frame_(frame) {}
+  explicit WardShader(const WardParams &p) : p_(p) {}
   Rgb point(const Eigen::Vector2d &offset, const Vec3 &l, const Vec3 &v) const override {
     ++calls;
     WardParams q = p_;
     q.diffuse *= 0.9 + 0.2 * offset.x();  // mean over the texel: p_.diffuse
-    return radiance_world(q, frame_, l, v);
+    return radiance(q, l, v);
   }
-  std::optional<AreaResponse> area(const BrdfDomainBox &) const override { return std::nullopt; }
+  bool area(const bake::sample::Domain &, const bake::sample::Region &,
+            bake::sample::AreaSample &) const override {
+    return false;
+  }
   mutable int calls = 0;
 
  private:
   WardParams p_;
-  TexelFrame frame_;
 };
 
-TEST(UniformAcquisition, SamplesInTheReferenceFrameAndRecoversTheTexel) {
-  TexelFrame frame = TexelFrame::from_normal_tangent(Vec3(0.3, 1.0, -0.2), Vec3(1.0, 0.0, 0.5));
+TEST(UniformAcquisition, SamplesTheTexelAndRecoversIt) {
   WardParams truth;
   truth.diffuse = Rgb(0.4, 0.3, 0.2);
   truth.specular = Rgb(0.3, 0.3, 0.35);
@@ -97,12 +98,12 @@ TEST(UniformAcquisition, SamplesInTheReferenceFrameAndRecoversTheTexel) {
   truth.alpha_b = 0.25;
   truth.tangent_angle = 0.2;
   truth.normal = Vec3(0.1, -0.15, 1.0).normalized();
-  WardShader shader(truth, frame);
+  WardShader shader(truth);
   UniformAcquisitionOptions options;
   options.jitter_in_texel = false;  // at the centre the shader is exactly `truth`
   UniformAcquisition uniform(options);
   AcquisitionCounters counters;
-  std::vector<BrdfSample> samples = uniform.acquire(frame, shader, counters);
+  std::vector<BrdfSample> samples = uniform.acquire(shader, counters);
   ASSERT_EQ(samples.size(), uniform.samples_per_texel());
   EXPECT_EQ(samples.size(), static_cast<size_t>(72 * 72));
   EXPECT_EQ(counters.samples, samples.size());
@@ -124,7 +125,7 @@ TEST(UniformAcquisition, SamplesInTheReferenceFrameAndRecoversTheTexel) {
 
   // Jittered inside the texel, the fit sees the texel's mean diffuse albedo.
   UniformAcquisition jittered(UniformAcquisitionOptions{});
-  std::vector<BrdfSample> js = jittered.acquire(frame, shader, counters);
+  std::vector<BrdfSample> js = jittered.acquire(shader, counters);
   FitResult jfit = fit_texel(js);
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(jfit.params.diffuse[c], truth.diffuse[c], 0.01 * truth.diffuse[c]);
   EXPECT_EQ(counters.samples, 2 * samples.size());

@@ -33,7 +33,7 @@ FitResult fit_shader_texel(const shaders::Material &m, const surface::TextureSur
   options.jitter_in_texel = jitter;
   UniformAcquisition uniform(options);
   AcquisitionCounters counters;
-  std::vector<BrdfSample> samples = uniform.acquire(shader.frame(), shader, counters);
+  std::vector<BrdfSample> samples = uniform.acquire(shader, counters);
   FitResult fit = fit_texel(samples);
   if (samples_out) *samples_out = std::move(samples);
   return fit;

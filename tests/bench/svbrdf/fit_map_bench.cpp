@@ -64,7 +64,7 @@ int main(int argc, char **argv) {
         surface::Rect texel{double(i) / res, double(j) / res, double(i + 1) / res, double(j + 1) / res};
         if (sphere->outside_all_charts(0.5 * (texel.s0 + texel.s1), 0.5 * (texel.t0 + texel.t1))) continue;
         MaterialTexel t(material, *sphere, texel);
-        std::vector<BrdfSample> samples = uniform.acquire(t.frame(), t, counters);
+        std::vector<BrdfSample> samples = uniform.acquire(t, counters);
         auto t0 = std::chrono::steady_clock::now();
         FitResult fit = fit_texel(samples);
         fit_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -75,7 +75,7 @@ int main(int argc, char **argv) {
         maps.covered[k] = 1;
         maps.ambient[k] = t.ambient_response();
         maps.opacity[k] = static_cast<float>(t.opacity());
-        Rgb truth = t.point({0.5, 0.5}, t.frame().to_world(light_local), t.frame().normal());
+        Rgb truth = t.point({0.5, 0.5}, light_local, Vec3::UnitZ());
         Rgb model = radiance(fit.params, light_local, Vec3::UnitZ());
         for (int c = 0; c < 3; ++c) {
           shader_px.at(i, j, c) = encode_srgb8(truth[c]);

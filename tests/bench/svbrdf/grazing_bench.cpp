@@ -30,7 +30,7 @@ int main() {
     options.jitter_in_texel = false;
     UniformAcquisition uniform(options);
     AcquisitionCounters counters;
-    std::vector<BrdfSample> samples = uniform.acquire(texel.frame(), texel, counters);
+    std::vector<BrdfSample> samples = uniform.acquire(texel, counters);
     for (double cutoff_deg : {90.0, 75.0, 60.0}) {
       double zmin = std::cos(cutoff_deg * kPi / 180);
       std::vector<BrdfSample> weighted = samples;
@@ -42,7 +42,7 @@ int main() {
           for (double az : {0.0, 90.0, 180.0}) {
             double a = lt * kPi / 180, b = vt * kPi / 180, z = az * kPi / 180;
             Vec3 l(std::sin(a), 0, std::cos(a)), v(std::sin(b) * std::cos(z), std::sin(b) * std::sin(z), std::cos(b));
-            Rgb y = texel.point({0.5, 0.5}, texel.frame().to_world(l), texel.frame().to_world(v));
+            Rgb y = texel.point({0.5, 0.5}, l, v);
             Rgb f = radiance(fit.params, l, v);
             num += (f - y).square().sum();
             den += y.square().sum();

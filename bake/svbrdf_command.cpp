@@ -1,0 +1,356 @@
+#include "svbrdf_command.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "chart_coverage.hpp"
+#include "io/colour.hpp"
+#include "io/image_io.hpp"
+#include "io/manifest.hpp"
+#include "io/scene.hpp"
+#include "progress_bar.hpp"
+#include "scene_object.hpp"
+#include "shaders/registry.hpp"
+#include "svbrdf/adaptive_acquisition.hpp"
+#include "svbrdf/gltf_copy.hpp"
+#include "svbrdf/gltf_material.hpp"
+#include "svbrdf/map_fit.hpp"
+#include "svbrdf/maps.hpp"
+#include "svbrdf/material_texel.hpp"
+
+namespace fs = std::filesystem;
+
+namespace bake {
+
+namespace {
+
+[[noreturn]] void bad(const std::string& what) { throw io::InputError(what); }
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::string piece;
+  std::istringstream in(s);
+  while (std::getline(in, piece, sep)) out.push_back(piece);
+  if (!s.empty() && s.back() == sep) out.emplace_back();
+  return out;
+}
+
+double number(const std::string& option, const std::string& text) {
+  std::size_t used = 0;
+  double x = 0;
+  try {
+    x = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (text.empty() || used != text.size() || !std::isfinite(x)) bad(option + ": \"" + text + "\" is not a number");
+  return x;
+}
+
+std::array<int, 2> resolution(const std::string& text) {
+  std::vector<std::string> parts = split(text, 'x');
+  if (parts.size() == 1) parts.push_back(parts[0]);
+  if (parts.size() != 2) bad("--res: expected N or WxH, got \"" + text + "\"");
+  std::array<int, 2> r{};
+  for (int k = 0; k < 2; ++k) {
+    const double x = number("--res", parts[static_cast<std::size_t>(k)]);
+    if (x != std::floor(x) || x < 1 || x > 4096) bad("--res: sizes must be whole numbers from 1 to 4096, got \"" + text + "\"");
+    r[static_cast<std::size_t>(k)] = static_cast<int>(x);
+  }
+  return r;
+}
+
+// name=value: any JSON value, else a number or r,g,b.
+io::Json paramValue(const std::string& name, const std::string& text) {
+  try {
+    return io::Json::parse(text);
+  } catch (const std::exception&) {
+  }
+  const std::vector<std::string> parts = split(text, ',');
+  io::Json a = io::Json::array();
+  for (const std::string& p : parts) a.push_back(number("--param " + name, p));
+  return parts.size() == 1 ? a[0] : a;
+}
+
+io::Scene singleObjectScene(const SvbrdfOptions& o) {
+  if (o.model.empty() || o.shader.empty()) bad("give a scene file, or --model and --shader for one object (see --help)");
+  io::Scene scene;
+  scene.camera = io::defaultCamera();
+  scene.lights = io::defaultLights();
+  io::Model m;
+  m.where = "--model";
+  const fs::path p(o.model);
+  if (p.extension() == ".gltf" || p.extension() == ".glb") {
+    std::error_code ec;
+    if (!fs::is_regular_file(p, ec)) bad("--model: no such file: " + o.model);
+    m.gltf = fs::absolute(p);
+    m.name = p.stem().string();
+  } else {
+    m.surface = o.model;
+    m.name = o.model;
+  }
+  if (!io::isSafeName(m.name)) m.name = "object";
+  m.material.where = "--shader/--param";
+  m.material.shader = o.shader;
+  m.material.name = o.material.empty() ? o.shader : o.material;
+  if (!io::isSafeName(m.material.name)) bad("--material: names may use letters, digits, '_', '-' and '.' only");
+  for (const std::string& kv : o.params) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0) bad("--param: expected name=value, got \"" + kv + "\"");
+    m.material.params[kv.substr(0, eq)] = paramValue(kv.substr(0, eq), kv.substr(eq + 1));
+  }
+  scene.name = m.name + "-" + o.shader;
+  if (!io::isSafeName(scene.name)) scene.name = "object";
+  scene.models.push_back(m);
+  return scene;
+}
+
+struct Job {
+  SceneObject object;
+  int width = 64, height = 64, dilate = 4;
+};
+
+std::unique_ptr<svbrdf::DirectionAcquisition> makeAcquisition(const SvbrdfOptions& o) {
+  svbrdf::DirectionRange range;
+  range.max_view_deg = o.maxViewDeg;
+  if (o.acquisition == "adaptive") {
+    svbrdf::AdaptiveAcquisitionOptions a;
+    a.light_z_cells = a.view_z_cells = o.cells;
+    a.light_w_cells = a.view_w_cells = 2 * o.cells;
+    a.sub_levels = o.subLevels;
+    a.tolerance = o.tolerance;
+    a.texel_area = !o.texelCentre;
+    a.texel_levels = o.texelLevels;
+    a.range = range;
+    return std::make_unique<svbrdf::AdaptiveAcquisition>(a);
+  }
+  if (o.acquisition == "uniform") {
+    svbrdf::UniformAcquisitionOptions u;
+    u.light_z = u.view_z = o.uniform;
+    u.light_phi = u.view_phi = 2 * o.uniform;
+    u.jitter_in_texel = !o.texelCentre;
+    u.range = range;
+    return std::make_unique<svbrdf::UniformAcquisition>(u);
+  }
+  bad("--acquisition: expected adaptive or uniform, got \"" + o.acquisition + "\"");
+}
+
+// The error map for people: bake/io's heat map of the relative RMS (log scale, 2^-12 .. 1).
+bake::io::Image8 fitErrorPng(const svbrdf::SvbrdfMaps& maps) {
+  bake::io::Image error(maps.width, maps.height, 1);
+  for (int j = 0; j < maps.height; ++j)
+    for (int i = 0; i < maps.width; ++i) error.at(i, j, 0) = maps.fit_error[maps.index(i, j)];
+  return bake::io::heatMap(error, maps.covered);
+}
+
+nlohmann::json statistics(const Job& job, const svbrdf::SvbrdfMaps& maps, const svbrdf::MapFitStats& s,
+                          const svbrdf::DirectionAcquisition& acquisition, const SvbrdfOptions& o,
+                          std::int64_t dilated, double seconds) {
+  nlohmann::json j = svbrdf::map_statistics(maps);
+  j["object"] = job.object.name;
+  j["material"] = job.object.materialName;
+  j["shader"] = job.object.material->shader_name();
+  j["model"] = job.object.model;
+  const double texels = static_cast<double>(std::max<std::int64_t>(1, s.texels_fitted));
+  j["acquisition"] = {{"strategy", acquisition.name()},
+                      {"setting", acquisition.setting()},
+                      {"max_view_deg", o.maxViewDeg},
+                      {"samples", s.acquisition.samples},
+                      {"samples_per_texel", static_cast<double>(s.acquisition.samples) / texels},
+                      {"area_evaluations", s.acquisition.area_evaluations},
+                      {"area_evaluations_per_texel_max", s.area_samples_max},
+                      {"point_evaluations", s.acquisition.point_evaluations},
+                      {"non_finite_samples_dropped", s.non_finite_samples},
+                      {"thread_seconds", s.acquisition.seconds}};
+  j["fit"] = {{"solver", "box-constrained Levenberg-Marquardt (bounded_lm.hpp), Eigen LDLT, AutoDiff Jacobians"},
+              {"weighting", svbrdf::to_string(svbrdf::FitWeighting{o.weighting == "cos", 90.0})},
+              {"warm_start", true},
+              {"tile", o.tile},
+              {"lm_runs", s.lm_runs},
+              {"lm_iterations", s.lm_iterations},
+              {"thread_seconds", s.fit_seconds}};
+  j["texels"]["fitted"] = s.texels_fitted;
+  j["texels"]["skipped"] = s.texels_skipped;
+  j["texels"]["dilated"] = dilated;
+  j["threads"] = s.threads;
+  j["seconds"] = seconds;
+  return j;
+}
+
+}  // namespace
+
+CLI::App* addSvbrdfCommand(CLI::App& app, SvbrdfOptions& o, int& exitCode) {
+  CLI::App* cmd = app.add_subcommand("svbrdf", "Fit objects as space-variant BRDFs (Lambert + anisotropic Ward per texel)");
+  cmd->add_option("scene", o.scene, "Scene file (assets/scenes/*.json)");
+  cmd->add_option("--model", o.model, "One object instead of a scene: a builtin surface (teapot, sphere, plane, cylinder, torus) or a .gltf/.glb file");
+  cmd->add_option("--shader", o.shader, "Shader of the single object");
+  cmd->add_option("--param", o.params, "Shader parameter name=value (a number, r,g,b, or JSON); repeatable")->expected(1);
+  cmd->add_option("--material", o.material, "Material name of the single object (default: the shader's name)");
+  cmd->add_option("--res", o.res, "Map resolution N or WxH (default 64; the scene's texture resolution is not used)");
+  cmd->add_option("--dilate", o.dilate, "Texels to dilate beyond the UV charts (default: the scene's, else 4)")->check(CLI::Range(0, 64));
+  cmd->add_option("--acquisition", o.acquisition, "adaptive (affine area samples, refined at highlights) or uniform (stratified point samples)");
+  cmd->add_option("--tol", o.tolerance, "Adaptive: largest non-linear remainder (x2) of an accepted region, per channel (default 0.125)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--cells", o.cells, "Adaptive: base grid of N x 2N light and view directions (default 4)")->check(CLI::Range(1, 16));
+  cmd->add_option("--sub-levels", o.subLevels, "Adaptive: halvings of a base cell where the shader needs them (default 1)")->check(CLI::Range(0, 6));
+  cmd->add_option("--texel-levels", o.texelLevels, "Adaptive: halvings of the texel where the shader needs them (default 1)")->check(CLI::Range(0, 6));
+  cmd->add_flag("--texel-centre", o.texelCentre, "Sample each texel at its centre only (no sub-texel averaging)");
+  cmd->add_option("--uniform", o.uniform, "Uniform: N x 2N light and N x 2N view directions per texel (default 4)")->check(CLI::Range(1, 32));
+  cmd->add_option("--weighting", o.weighting, "Fit weights: cos (view cosine, as pictures weigh texels; default) or measure")
+      ->check(CLI::IsMember({"cos", "measure"}));
+  cmd->add_option("--max-view-deg", o.maxViewDeg, "Largest view angle from the normal acquired (default 85)")->check(CLI::Range(1.0, 90.0));
+  cmd->add_option("--tile", o.tile, "Tile side for the parallel fit with warm starts (default 8)")->check(CLI::Range(1, 1024));
+  cmd->add_option("--threads", o.threads, "Worker threads (default: all cores)")->check(CLI::Range(0, 1024));
+  cmd->add_option("--symbols", o.symbols, "Affine symbol budget K (default 24)")->check(CLI::Range(8, 32));
+  cmd->add_option("--mesh-resolution", o.meshResolution, "Quads per chart side in the glTF copy of a parametric surface (default 16)")
+      ->check(CLI::Range(1, 256));
+  cmd->add_option("--out", o.out, "Output folder (default out); writes <out>/<scene>/...");
+  cmd->add_option("--only", o.only, "Fit only these objects of the scene (repeatable)")->expected(1);
+  cmd->add_flag("--quiet", o.quiet, "No progress bar");
+  cmd->callback([&o, &exitCode] { exitCode = runSvbrdf(o); });
+  return cmd;
+}
+
+int runSvbrdf(const SvbrdfOptions& o) {
+  std::vector<Job> jobs;
+  io::Scene scene;
+  fs::path sceneFolder;
+  std::unique_ptr<svbrdf::DirectionAcquisition> acquisition;
+  try {
+    // 1. Everything is read and checked before any output is touched.
+    if (!o.scene.empty()) {
+      if (!o.model.empty() || !o.shader.empty() || !o.params.empty())
+        bad("give either a scene file or --model/--shader/--param, not both");
+      scene = io::readScene(o.scene);
+    } else {
+      scene = singleObjectScene(o);
+    }
+    acquisition = makeAcquisition(o);
+    const std::optional<std::array<int, 2>> res = o.res ? std::optional(resolution(*o.res)) : std::nullopt;
+    for (const std::string& name : o.only)
+      if (std::none_of(scene.models.begin(), scene.models.end(), [&](const io::Model& m) { return m.name == name; }))
+        bad("--only: the scene has no object \"" + name + "\"");
+    for (const io::Model& m : scene.models) {
+      if (!o.only.empty() && std::find(o.only.begin(), o.only.end(), m.name) == o.only.end()) continue;
+      Job job{makeSceneObject(scene, m)};
+      if (res) job.width = (*res)[0], job.height = (*res)[1];
+      const io::BakeSettings b = m.bake.over(scene.bake);
+      job.dilate = o.dilate ? *o.dilate : (b.dilate ? static_cast<int>(*b.dilate) : 4);
+      jobs.push_back(std::move(job));
+    }
+    sceneFolder = fs::path(o.out) / scene.name;
+    std::error_code ec;
+    fs::create_directories(sceneFolder, ec);
+    if (ec) bad("--out: cannot create " + sceneFolder.string() + ": " + ec.message());
+  } catch (const io::InputError& e) {
+    std::fprintf(stderr, "bake: error: %s\n", e.what());
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "bake: error: %s\n", e.what());
+    return 2;
+  }
+
+  // 2. Fit and write each object.
+  try {
+    io::Manifest manifest;
+    const fs::path manifestPath = sceneFolder / "manifest.json";
+    if (fs::exists(manifestPath)) {
+      try {
+        manifest = io::readManifest(manifestPath);  // keep the other objects and products
+      } catch (const io::InputError&) {
+        manifest = io::Manifest{};
+      }
+    }
+    manifest.scene = scene.name;
+    manifest.camera = scene.camera;
+    manifest.lights = scene.lights;
+    for (const Job& job : jobs) {
+      const auto start = std::chrono::steady_clock::now();
+      const std::string name = job.object.name;
+      const fs::path folder = sceneFolder / name / "svbrdf";
+      const sample::ChartMask mask = chartMask(*job.object.surface, job.width, job.height);
+      std::vector<std::uint8_t> covered(static_cast<std::size_t>(job.width) * job.height);
+      for (int j = 0; j < job.height; ++j)
+        for (int i = 0; i < job.width; ++i) covered[static_cast<std::size_t>(j) * job.width + i] = mask.covered(i, j) ? 1 : 0;
+      const double w = 1.0 / job.width, h = 1.0 / job.height;
+      const svbrdf::TexelFactory texels = [&](int i, int j) {
+        auto t = std::make_unique<svbrdf::MaterialTexel>(*job.object.material, *job.object.surface,
+                                                         surface::Rect{i * w, j * h, (i + 1) * w, (j + 1) * h});
+        t->set_symbols(o.symbols);
+        return t;
+      };
+      svbrdf::MapFitOptions mo;
+      mo.tile = o.tile;
+      mo.threads = o.threads;
+      mo.weighting.view_cosine = o.weighting == "cos";
+      svbrdf::MapFitStats fs_stats;
+      svbrdf::MapFitProgress progress;
+      svbrdf::SvbrdfMaps maps;
+      {
+        ProgressBar bar(name, progress, !o.quiet);
+        maps = svbrdf::fit_map(job.width, job.height, covered, texels, *acquisition, mo, fs_stats, &progress);
+      }
+      bool blend = false;
+      for (std::size_t k = 0; k < maps.params.size(); ++k)
+        blend = blend || (maps.covered[k] && maps.opacity[k] < 1.0f - 1.0f / 1024.0f);
+      const std::int64_t dilated = svbrdf::dilate(maps, job.dilate);
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const nlohmann::json stats = statistics(job, maps, fs_stats, *acquisition, o, dilated, seconds);
+      svbrdf::write_svbrdf_maps(folder, maps, stats);
+      svbrdf::write_gltf_textures(folder, maps);
+      bake::io::writePng(folder / "fit_error.png", fitErrorPng(maps));
+      svbrdf::GltfCopyOptions go;
+      go.material_name = job.object.materialName;
+      go.blend = blend;
+      go.double_sided = true;
+      svbrdf::write_svbrdf_gltf(job.object.surface->tessellate(o.meshResolution), folder / "model.gltf", go);
+
+      io::ManifestSvbrdf entry{name + "/svbrdf/diffuse.exr", name + "/svbrdf/specular.exr",
+                               name + "/svbrdf/lobe.exr",    name + "/svbrdf/normal.exr",
+                               name + "/svbrdf/ambient.exr", name + "/svbrdf/fit_error.exr",
+                               name + "/svbrdf/stats.json"};
+      auto it = std::find_if(manifest.objects.begin(), manifest.objects.end(),
+                             [&](const io::ManifestObject& x) { return x.name == name; });
+      if (it == manifest.objects.end()) {
+        io::ManifestObject obj;
+        obj.name = name;
+        obj.gltf = name + "/svbrdf/model.gltf";
+        manifest.objects.push_back(obj);
+        it = std::prev(manifest.objects.end());
+      }
+      it->material = job.object.materialName;
+      it->shader = job.object.material->shader_name();
+      it->display = "svbrdf";
+      it->svbrdf = entry;
+
+      const auto& e = stats["fit_error"];
+      std::printf("%s: %s on %s, %dx%d, %s acquisition (%s), %s\n", name.c_str(),
+                  job.object.material->shader_name().c_str(), job.object.model.c_str(), job.width, job.height,
+                  acquisition->name().c_str(), acquisition->setting().c_str(), svbrdf::to_string(mo.weighting).c_str());
+      std::printf("  %lld texels fitted, %lld skipped, %lld dilated; %.1f samples per texel, %llu area + %llu point evaluations\n",
+                  static_cast<long long>(fs_stats.texels_fitted), static_cast<long long>(fs_stats.texels_skipped),
+                  static_cast<long long>(dilated),
+                  static_cast<double>(fs_stats.acquisition.samples) / std::max<std::int64_t>(1, fs_stats.texels_fitted),
+                  static_cast<unsigned long long>(fs_stats.acquisition.area_evaluations),
+                  static_cast<unsigned long long>(fs_stats.acquisition.point_evaluations));
+      std::printf("  fit error mean %.4f median %.4f p95 %.4f max %.4f; acquisition %.2f s, fit %.2f s (thread time), %.2f s on %d threads\n",
+                  e["mean"].get<double>(), e["median"].get<double>(), e["p95"].get<double>(), e["max"].get<double>(),
+                  fs_stats.acquisition.seconds, fs_stats.fit_seconds, seconds, fs_stats.threads);
+      std::fflush(stdout);
+    }
+    io::writeManifest(manifestPath, manifest);
+    std::printf("wrote %s\n", manifestPath.string().c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bake: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace bake

@@ -1,0 +1,64 @@
+#include "render/svbrdf_glsl_check.hpp"
+
+#include "glsl/spirv.hpp"
+#include "render/gpu_resources.hpp"
+#include "render/vulkan_context.hpp"
+
+#include <cstring>
+#include <stdexcept>
+
+namespace render {
+
+WardGlslResult run_ward_glsl(const std::vector<float>& cases, bool validation) {
+  if (cases.empty() || cases.size() % 12) throw std::invalid_argument("run_ward_glsl: 12 floats per case");
+  const std::uint32_t count = std::uint32_t(cases.size() / 12);
+  ContextOptions co;
+  co.validation = validation;
+  WardGlslResult result;
+  {
+    VulkanContext ctx(co);
+    result.device = ctx.properties.deviceName.data();
+    const vk::DeviceSize in_bytes = cases.size() * sizeof(float), out_bytes = 2ull * count * sizeof(float);
+    Buffer in = create_buffer(ctx, in_bytes, vk::BufferUsageFlagBits::eStorageBuffer, true);
+    Buffer out = create_buffer(ctx, out_bytes, vk::BufferUsageFlagBits::eStorageBuffer, true);
+    std::memcpy(in.mapped, cases.data(), in_bytes);
+
+    const auto stage = vk::ShaderStageFlagBits::eCompute;
+    const std::array<vk::DescriptorSetLayoutBinding, 2> bindings = {
+        vk::DescriptorSetLayoutBinding(0, vk::DescriptorType::eStorageBuffer, 1, stage),
+        vk::DescriptorSetLayoutBinding(1, vk::DescriptorType::eStorageBuffer, 1, stage)};
+    const vk::raii::DescriptorSetLayout set_layout(ctx.device, vk::DescriptorSetLayoutCreateInfo({}, bindings));
+    const vk::PushConstantRange push(stage, 0, sizeof(std::uint32_t));
+    const vk::DescriptorSetLayout raw_layout = *set_layout;
+    const vk::raii::PipelineLayout layout(ctx.device, vk::PipelineLayoutCreateInfo({}, raw_layout, push));
+    const std::span<const std::uint32_t> words = glsl::spirv("svbrdf_ward_test.comp");
+    const vk::raii::ShaderModule module(ctx.device,
+                                        vk::ShaderModuleCreateInfo({}, words.size() * sizeof(std::uint32_t), words.data()));
+    const vk::raii::Pipeline pipeline(
+        ctx.device, nullptr,
+        vk::ComputePipelineCreateInfo({}, vk::PipelineShaderStageCreateInfo({}, stage, *module, "main"), *layout));
+    const vk::DescriptorPoolSize size(vk::DescriptorType::eStorageBuffer, 2);
+    const vk::raii::DescriptorPool pool(
+        ctx.device, vk::DescriptorPoolCreateInfo(vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, 1, size));
+    vk::raii::DescriptorSets sets(ctx.device, vk::DescriptorSetAllocateInfo(*pool, raw_layout));
+    const vk::DescriptorBufferInfo in_info(*in.buffer, 0, in_bytes), out_info(*out.buffer, 0, out_bytes);
+    const std::array<vk::WriteDescriptorSet, 2> writes = {
+        vk::WriteDescriptorSet(*sets.front(), 0, 0, vk::DescriptorType::eStorageBuffer, {}, in_info),
+        vk::WriteDescriptorSet(*sets.front(), 1, 0, vk::DescriptorType::eStorageBuffer, {}, out_info)};
+    ctx.device.updateDescriptorSets(writes, {});
+    ctx.run_once([&](const vk::raii::CommandBuffer& cmd) {
+      cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *pipeline);
+      cmd.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *layout, 0, *sets.front(), {});
+      cmd.pushConstants<std::uint32_t>(*layout, stage, 0, count);
+      cmd.dispatch((count + 63) / 64, 1, 1);
+      memory_barrier(cmd, vk::PipelineStageFlagBits2::eComputeShader, vk::AccessFlagBits2::eShaderStorageWrite,
+                     vk::PipelineStageFlagBits2::eHost, vk::AccessFlagBits2::eHostRead);
+    });
+    result.terms.resize(2ull * count);
+    std::memcpy(result.terms.data(), out.mapped, out_bytes);
+    result.validation_messages = ctx.message_count();
+  }
+  return result;
+}
+
+}  // namespace render
