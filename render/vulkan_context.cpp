@@ -141,6 +141,9 @@ VulkanContext::VulkanContext(const ContextOptions& options) {
   vk::PhysicalDeviceVulkan13Features features13;
   features13.dynamicRendering = VK_TRUE;
   features13.synchronization2 = VK_TRUE;
+  // Mandatory in Vulkan 1.3; glslang's SPIR-V 1.6 compute shaders (svbrdf_ward_test.comp) declare
+  // their workgroup size with LocalSizeId, which needs it enabled.
+  features13.maintenance4 = VK_TRUE;
   features.pNext = &features13;
   vk::DeviceCreateInfo device_info({}, queue_info, {}, device_extensions);
   device_info.pNext = &features;

@@ -11,3 +11,8 @@ foreach(t svbrdf_model_test svbrdf_fit_test svbrdf_acquisition_test svbrdf_maps_
           svbrdf_shader_fit_test)
   target_compile_options(${t} PRIVATE $<$<CONFIG:Debug>:-O1>)
 endforeach()
+
+# Must show 3: the viewer's GLSL Ward evaluation against the CPU one, on the Vulkan device.
+if(TARGET render)
+  shadebake_test(svbrdf_glsl_test SOURCES glsl_ward_test.cpp LIBS bake_svbrdf render)
+endif()
