@@ -169,7 +169,7 @@ nlohmann::json statistics(const Job& job, const svbrdf::SvbrdfMaps& maps, const 
                       {"non_finite_samples_dropped", s.non_finite_samples},
                       {"thread_seconds", s.acquisition.seconds}};
   j["fit"] = {{"solver", "box-constrained Levenberg-Marquardt (bounded_lm.hpp), Eigen LDLT, AutoDiff Jacobians"},
-              {"weighting", svbrdf::to_string(svbrdf::FitWeighting{o.weighting == "cos", 90.0})},
+              {"weighting", svbrdf::to_string(svbrdf::FitWeighting{o.weighting == "cos", o.fitCutDeg, o.relativeFloor})},
               {"warm_start", true},
               {"tile", o.tile},
               {"lm_runs", s.lm_runs},
@@ -204,6 +204,11 @@ CLI::App* addSvbrdfCommand(CLI::App& app, SvbrdfOptions& o, int& exitCode) {
   cmd->add_option("--uniform", o.uniform, "Uniform: N x 2N light and N x 2N view directions per texel (default 4)")->check(CLI::Range(1, 32));
   cmd->add_option("--weighting", o.weighting, "Fit weights: cos (view cosine, as pictures weigh texels; default) or measure")
       ->check(CLI::IsMember({"cos", "measure"}));
+  cmd->add_option("--relative", o.relativeFloor,
+                  "Fit relative errors: weights / (radiance + X)^2 (0 = absolute errors)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--fit-cut-deg", o.fitCutDeg,
+                  "Fit only samples with light and view within this angle of the normal (default 90: all)")
+      ->check(CLI::Range(1.0, 90.0));
   cmd->add_option("--max-view-deg", o.maxViewDeg, "Largest view angle from the normal acquired (default 85)")->check(CLI::Range(1.0, 90.0));
   cmd->add_option("--tile", o.tile, "Tile side for the parallel fit with warm starts (default 8)")->check(CLI::Range(1, 1024));
   cmd->add_option("--threads", o.threads, "Worker threads (default: all cores)")->check(CLI::Range(0, 1024));
@@ -289,6 +294,8 @@ int runSvbrdf(const SvbrdfOptions& o) {
       mo.tile = o.tile;
       mo.threads = o.threads;
       mo.weighting.view_cosine = o.weighting == "cos";
+      mo.weighting.relative_floor = o.relativeFloor;
+      mo.weighting.max_angle_deg = o.fitCutDeg;
       svbrdf::MapFitStats fs_stats;
       svbrdf::MapFitProgress progress;
       svbrdf::SvbrdfMaps maps;

@@ -31,6 +31,8 @@ struct SvbrdfOptions {
   bool texelCentre = false;
   int uniform = 4;                 // uniform: n x 2n lights x n x 2n views
   std::string weighting = "cos";
+  double relativeFloor = 0.0;      // > 0: relative residuals (fit_weights.hpp)
+  double fitCutDeg = 90.0;         // samples with light or view beyond this angle get no weight
   double maxViewDeg = 85.0;
   int tile = 8;
   int threads = 0;

@@ -51,6 +51,11 @@ void fit_tile(int i0, int j0, int i1, int j1, const std::vector<std::uint8_t> &c
       const std::size_t before = samples.size();
       std::erase_if(samples, [](const BrdfSample &s) { return !s.radiance.allFinite(); });
       ts.non_finite += before - samples.size();
+      // The map's fit error is the relative RMS over all acquired samples (with the view cosine
+      // when chosen), whatever the fit itself emphasised (cut, relative residuals): one meaning
+      // for every map.
+      std::vector<BrdfSample> all = samples;
+      apply_fit_weighting(all, error_weighting(options.weighting));
       apply_fit_weighting(samples, options.weighting);
       if (samples.empty()) {
         ++ts.skipped;
@@ -64,7 +69,7 @@ void fit_tile(int i0, int j0, int i1, int j1, const std::vector<std::uint8_t> &c
       ts.lm_runs += static_cast<std::uint64_t>(fit.lm_runs);
       ts.lm_iterations += static_cast<std::uint64_t>(fit.lm_iterations);
       maps.params[k] = fit.params;
-      maps.fit_error[k] = static_cast<float>(fit.fit_error);
+      maps.fit_error[k] = static_cast<float>(relative_rms(fit.params, all));
       maps.covered[k] = 1;
       maps.ambient[k] = probe->ambient_response();
       maps.opacity[k] = static_cast<float>(probe->opacity());

@@ -16,3 +16,11 @@ endforeach()
 if(TARGET render)
   shadebake_test(svbrdf_glsl_test SOURCES glsl_ward_test.cpp LIBS bake_svbrdf render)
 endif()
+
+# Must show 2: BRDF-mode renderings of the bumpmap and wood teapots against a CPU reference that
+# shades every pixel with the procedural shader (the `bake` and `viewer` executables, lavapipe).
+if(TARGET render AND TARGET bake)
+  shadebake_test(svbrdf_image_test SOURCES brdf_image_test.cpp LIBS render_test_support render_scene bake_lib)
+  target_compile_definitions(svbrdf_image_test PRIVATE BAKE_EXECUTABLE="$<TARGET_FILE:bake>")
+  add_dependencies(svbrdf_image_test viewer bake)
+endif()
