@@ -16,8 +16,11 @@
 //                                  never shows, so the fit cannot hold them), A = Oi, the opacity;
 //                                  both taken with the view along N0 (our shaders' ambient term and
 //                                  opacity do not depend on the view or the lights)
-//     fit_error.exr  Y    float32  the fit error: relative RMS of the fit over the texel's samples
-//                                  (sample.hpp: relative_rms); 0 outside the charts
+//     fit_error.exr  Y    float32  the fit error: relative RMS of the fit over all the texel's
+//                                  acquired samples (sample.hpp: relative_rms), weighted by their
+//                                  measure and, with the default weighting, the view cosine, but
+//                                  never by the fit's cut or relative residuals (fit_weights.hpp:
+//                                  error_weighting); 0 outside the charts
 //     stats.json     statistics, see map_statistics() below and the bake's additions
 //     gltf_*.png     the glTF copy's textures (gltf_material.hpp)
 //
