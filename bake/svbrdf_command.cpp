@@ -190,11 +190,17 @@ CLI::App* addSvbrdfCommand(CLI::App& app, SvbrdfOptions& o, int& exitCode) {
   cmd->add_option("scene", o.scene, "Scene file (assets/scenes/*.json)");
   cmd->add_option("--model", o.model, "One object instead of a scene: a builtin surface (teapot, sphere, plane, cylinder, torus) or a .gltf/.glb file");
   cmd->add_option("--shader", o.shader, "Shader of the single object");
-  cmd->add_option("--param", o.params, "Shader parameter name=value (a number, r,g,b, or JSON); repeatable")->expected(1);
+  // One value per occurrence, any number of occurrences (expected(1) would allow only one in all).
+  cmd->add_option("--param", o.params, "Shader parameter name=value (a number, r,g,b, or JSON); repeatable")
+      ->allow_extra_args(false);
   cmd->add_option("--material", o.material, "Material name of the single object (default: the shader's name)");
   cmd->add_option("--res", o.res, "Map resolution N or WxH (default 64; the scene's texture resolution is not used)");
   cmd->add_option("--dilate", o.dilate, "Texels to dilate beyond the UV charts (default: the scene's, else 4)")->check(CLI::Range(0, 64));
-  cmd->add_option("--acquisition", o.acquisition, "adaptive (affine area samples, refined at highlights) or uniform (stratified point samples)");
+  cmd->add_option("--acquisition", o.acquisition,
+                  "uniform (default: stratified point samples) or adaptive (affine area samples, refined at highlights). "
+                  "Uniform is the default because it wins at equal fit error: 1-11 % of the adaptive samples and "
+                  "under 1.2 % of its time (svbrdf_acquisition_bench, bake/svbrdf/README.md)")
+      ->check(CLI::IsMember({"uniform", "adaptive"}));
   cmd->add_option("--tol", o.tolerance, "Adaptive: largest non-linear remainder (x2) of an accepted region, per channel (default 0.125)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--cells", o.cells, "Adaptive: base grid of N x 2N light and view directions (default 4)")->check(CLI::Range(1, 16));

@@ -23,7 +23,7 @@ struct SvbrdfOptions {
   std::string material;
   std::optional<std::string> res;  // N or WxH; default 64 (the scene's texture resolution is not used)
   std::optional<int> dilate;       // default: the scene's, else 4
-  std::string acquisition = "adaptive";
+  std::string acquisition = "uniform";  // README "Acquisition": uniform wins at equal fit error
   double tolerance = 0.125;        // adaptive: 2 x the non-linear remainder allowed
   int cells = 4;                   // adaptive base grid: cells x 2 cells per hemisphere
   int subLevels = 1;

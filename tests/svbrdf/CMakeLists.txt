@@ -24,4 +24,8 @@ if(TARGET render AND TARGET bake)
   shadebake_test(svbrdf_image_test SOURCES brdf_image_test.cpp LIBS render_test_support render_scene bake_lib)
   target_compile_definitions(svbrdf_image_test PRIVATE BAKE_EXECUTABLE="$<TARGET_FILE:bake>")
   add_dependencies(svbrdf_image_test viewer bake)
+  # `bake svbrdf` as a command: default acquisition, --acquisition adaptive, --param, errors.
+  shadebake_test(svbrdf_command_test SOURCES command_test.cpp LIBS render_test_support)
+  target_compile_definitions(svbrdf_command_test PRIVATE BAKE_EXECUTABLE="$<TARGET_FILE:bake>")
+  add_dependencies(svbrdf_command_test bake)
 endif()

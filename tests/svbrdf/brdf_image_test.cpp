@@ -45,6 +45,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -59,6 +60,7 @@ constexpr int kSize = 256;
 // The bake: map resolution and uniform acquisition (N x 2N lights x N x 2N views per texel).
 const char* const kMapRes = std::getenv("SVBRDF_IMAGE_TEST_RES") ? std::getenv("SVBRDF_IMAGE_TEST_RES") : "128";
 const char* const kUniform = std::getenv("SVBRDF_IMAGE_TEST_UNIFORM") ? std::getenv("SVBRDF_IMAGE_TEST_UNIFORM") : "2";
+const int kReferenceSamples = std::getenv("SVBRDF_IMAGE_TEST_REF_SS") ? std::atoi(std::getenv("SVBRDF_IMAGE_TEST_REF_SS")) : 1;
 constexpr double kAmbient = 0.2;  // the single-object scene's ambient light (io::defaultLights)
 
 struct LightDir {
@@ -83,8 +85,15 @@ fs::path bake(const std::string& shader) {
                                 "--acquisition", "uniform", "--uniform", kUniform, "--relative", "0.05", "--fit-cut-deg", "60",
                                 "--out", out.string(), "--quiet"};
   const nlohmann::json params = diagnostic_params();
-  for (const auto& [name, value] : params.items())
-    argv.insert(argv.end(), {"--param", name + "=" + value.dump()});
+  for (const auto& [name, value] : params.items()) {
+    // Colours as r,g,b: CLI11 would read a bracketed JSON array as a list of values.
+    std::string text = value.dump();
+    if (value.is_array()) {
+      text.clear();
+      for (const auto& c : value) text += (text.empty() ? "" : ",") + c.dump();
+    }
+    argv.insert(argv.end(), {"--param", name + "=" + text});
+  }
   if (const char* extra = std::getenv("SVBRDF_IMAGE_TEST_BAKE_ARGS")) {  // for experiments by hand
     std::istringstream in(extra);
     for (std::string a; in >> a;) argv.push_back(a);
@@ -110,27 +119,37 @@ render::Image reference(const std::vector<RefTriangle>& tris, const render::Orbi
   const std::vector<shading::Light<double>> lights = shading::make_lights<double>(specs);
   const glm::dvec3 e = cam.eye();
   const shading::Vec3<double> eye(e.x, e.y, e.z);
+  // Ci and Oi where a ray meets the teapot (zero where it misses).
+  auto shade = [&](const render::Ray& ray) -> std::array<double, 4> {
+    const std::vector<Hit> hits = caster.hits(ray);
+    if (hits.empty()) return {0, 0, 0, 0};
+    const RefTriangle& t = caster.triangle(hits.front().triangle);
+    // Barycentric coordinates of the hit point.
+    const glm::dvec3 p = ray.origin + hits.front().t * ray.direction;
+    const glm::dvec3 e1 = t.p[1] - t.p[0], e2 = t.p[2] - t.p[0], q = p - t.p[0];
+    const double d11 = glm::dot(e1, e1), d12 = glm::dot(e1, e2), d22 = glm::dot(e2, e2);
+    const double q1 = glm::dot(q, e1), q2 = glm::dot(q, e2), det = d11 * d22 - d12 * d12;
+    const double b1 = (d22 * q1 - d12 * q2) / det, b2 = (d11 * q2 - d12 * q1) / det;
+    const glm::dvec2 uv = t.uv[0] + b1 * (t.uv[1] - t.uv[0]) + b2 * (t.uv[2] - t.uv[0]);
+    const std::optional<surface::PieceId> piece = teapot->piece_at(uv.x, uv.y);
+    if (!piece) return {0, 0, 0, 0};  // in a gutter between charts: leave it empty (rare)
+    const shaders::ShadeInput<double> in{uv.x, uv.y, 0.0, 0.0};
+    const shading::Shaded<double> r =
+        shaders::evaluate<double>(material, *teapot, *piece, std::span<const shading::Light<double>>(lights), eye, in);
+    return {r.Ci.r, r.Ci.g, r.Ci.b, r.Oi};
+  };
+  const int n = kReferenceSamples;
   render::Image img{kSize, kSize, 4, std::vector<float>(std::size_t(kSize) * kSize * 4, 0.0f)};
   for (int y = 0; y < kSize; ++y)
     for (int x = 0; x < kSize; ++x) {
-      const render::Ray ray = cam.ray(x + 0.5, y + 0.5, kSize, kSize);
-      const std::vector<Hit> hits = caster.hits(ray);
-      if (hits.empty()) continue;
-      const RefTriangle& t = caster.triangle(hits.front().triangle);
-      // Barycentric coordinates of the hit point.
-      const glm::dvec3 p = ray.origin + hits.front().t * ray.direction;
-      const glm::dvec3 e1 = t.p[1] - t.p[0], e2 = t.p[2] - t.p[0], q = p - t.p[0];
-      const double d11 = glm::dot(e1, e1), d12 = glm::dot(e1, e2), d22 = glm::dot(e2, e2);
-      const double q1 = glm::dot(q, e1), q2 = glm::dot(q, e2), det = d11 * d22 - d12 * d12;
-      const double b1 = (d22 * q1 - d12 * q2) / det, b2 = (d11 * q2 - d12 * q1) / det;
-      const glm::dvec2 uv = t.uv[0] + b1 * (t.uv[1] - t.uv[0]) + b2 * (t.uv[2] - t.uv[0]);
-      const std::optional<surface::PieceId> piece = teapot->piece_at(uv.x, uv.y);
-      if (!piece) continue;  // in a gutter between charts: leave it empty (rare)
-      const shaders::ShadeInput<double> in{uv.x, uv.y, 0.0, 0.0};
-      const shading::Shaded<double> r =
-          shaders::evaluate<double>(material, *teapot, *piece, std::span<const shading::Light<double>>(lights), eye, in);
+      std::array<double, 4> sum{0, 0, 0, 0};
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+          const std::array<double, 4> c = shade(cam.ray(x + (i + 0.5) / n, y + (j + 0.5) / n, kSize, kSize));
+          for (int k = 0; k < 4; ++k) sum[std::size_t(k)] += c[std::size_t(k)];
+        }
       float* px = &img.pixels[(std::size_t(y) * kSize + x) * 4];
-      px[0] = float(r.Ci.r), px[1] = float(r.Ci.g), px[2] = float(r.Ci.b), px[3] = float(r.Oi);
+      for (int k = 0; k < 4; ++k) px[k] = float(sum[std::size_t(k)] / (n * n));
     }
   return img;
 }
