@@ -135,6 +135,7 @@ std::unique_ptr<svbrdf::DirectionAcquisition> makeAcquisition(const SvbrdfOption
     u.light_z = u.view_z = o.uniform;
     u.light_phi = u.view_phi = 2 * o.uniform;
     u.jitter_in_texel = !o.texelCentre;
+    u.texel_grid = o.texelGrid;
     u.range = range;
     return std::make_unique<svbrdf::UniformAcquisition>(u);
   }
@@ -207,6 +208,10 @@ CLI::App* addSvbrdfCommand(CLI::App& app, SvbrdfOptions& o, int& exitCode) {
   cmd->add_option("--sub-levels", o.subLevels, "Adaptive: halvings of a base cell where the shader needs them (default 1)")->check(CLI::Range(0, 6));
   cmd->add_option("--texel-levels", o.texelLevels, "Adaptive: halvings of the texel where the shader needs them (default 1)")->check(CLI::Range(0, 6));
   cmd->add_flag("--texel-centre", o.texelCentre, "Sample each texel at its centre only (no sub-texel averaging)");
+  cmd->add_option("--texel-grid", o.texelGrid,
+                  "Uniform: each sample the mean over N x N jittered points of the texel, its box-filtered "
+                  "response, the same points for every direction (default 2; with --texel-centre: the centre only)")
+      ->check(CLI::Range(1, 8));
   cmd->add_option("--uniform", o.uniform, "Uniform: N x 2N light and N x 2N view directions per texel (default 4)")->check(CLI::Range(1, 32));
   cmd->add_option("--weighting", o.weighting, "Fit weights: cos (view cosine, as pictures weigh texels; default) or measure")
       ->check(CLI::IsMember({"cos", "measure"}));

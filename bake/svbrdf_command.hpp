@@ -30,6 +30,7 @@ struct SvbrdfOptions {
   int texelLevels = 1;
   bool texelCentre = false;
   int uniform = 4;                 // uniform: n x 2n lights x n x 2n views
+  int texelGrid = 2;               // uniform: each sample the mean of n x n points of the texel
   std::string weighting = "cos";
   double relativeFloor = 0.0;      // > 0: relative residuals (fit_weights.hpp)
   double fitCutDeg = 90.0;         // samples with light or view beyond this angle get no weight

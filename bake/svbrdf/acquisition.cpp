@@ -45,14 +45,23 @@ std::vector<BrdfSample> UniformAcquisition::acquire(const TexelShader &shader,
   Random random(options_.seed ^ 0x9e3779b97f4a7c15ull);
   std::vector<BrdfSample> out;
   out.reserve(pairs_.size());
+  // The texel's points: one random place in each cell of a grid x grid grid over the texel
+  // (its centre without jitter), the same points for every direction pair, so that the samples
+  // differ only by their directions: the texel's variation is averaged, never turned into noise
+  // between directions that a lobe would fit.
+  const int grid = options_.jitter_in_texel ? std::max(1, options_.texel_grid) : 1;
+  std::vector<Eigen::Vector2d> points;
+  for (int j = 0; j < grid; ++j)
+    for (int i = 0; i < grid; ++i)
+      points.emplace_back(options_.jitter_in_texel ? Eigen::Vector2d((i + random.uniform()) / grid, (j + random.uniform()) / grid)
+                                                   : Eigen::Vector2d(0.5, 0.5));
   for (const DirectionPair &d : pairs_) {
-    Eigen::Vector2d offset(0.5, 0.5);
-    if (options_.jitter_in_texel) offset = {random.uniform(), random.uniform()};
-    Rgb ci = shader.point(offset, d.light, d.view);
-    out.push_back({d.light, d.view, ci, 1.0});
+    Rgb ci = Rgb::Zero();
+    for (const Eigen::Vector2d &offset : points) ci += shader.point(offset, d.light, d.view);
+    out.push_back({d.light, d.view, ci / double(points.size()), 1.0});
   }
   counters.samples += out.size();
-  counters.point_evaluations += out.size();
+  counters.point_evaluations += out.size() * points.size();
   counters.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }

@@ -105,6 +105,11 @@ struct UniformAcquisitionOptions {
   DirectionRange range;             // cells of equal solid angle within it
   std::uint64_t seed = 1;
   bool jitter_in_texel = true;      // each sample at a random point of the texel (else the centre)
+  // With jitter: each sample is the mean of texel_grid x texel_grid points, one at a random place
+  // in each cell of a regular grid over the texel, so that it estimates the texel's mean response
+  // (its box-filtered BRDF) for that light and view. One point per sample (texel_grid 1) makes
+  // the texel's variation look like noise between directions, which the lobe then fits.
+  int texel_grid = 1;
 };
 
 // Every light of a stratified uniform set with every view of another one (directions.hpp), weight

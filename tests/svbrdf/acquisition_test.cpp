@@ -123,13 +123,57 @@ TEST(UniformAcquisition, SamplesTheTexelAndRecoversIt) {
   EXPECT_NEAR(fit.params.alpha_t, truth.alpha_t, 1e-6);
   EXPECT_NEAR(fit.params.tangent_angle, truth.tangent_angle, 1e-6);
 
-  // Jittered inside the texel, the fit sees the texel's mean diffuse albedo.
-  UniformAcquisition jittered(UniformAcquisitionOptions{});
+  // Jittered inside the texel (8 x 8 points, each sample their mean), the fit sees the texel's
+  // mean diffuse albedo.
+  UniformAcquisitionOptions jopts;
+  jopts.texel_grid = 8;
+  UniformAcquisition jittered(jopts);
   std::vector<BrdfSample> js = jittered.acquire(shader, counters);
   FitResult jfit = fit_texel(js);
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(jfit.params.diffuse[c], truth.diffuse[c], 0.01 * truth.diffuse[c]);
   EXPECT_EQ(counters.samples, 2 * samples.size());
+  EXPECT_EQ(counters.point_evaluations, samples.size() + 64 * js.size());
   EXPECT_EQ(jittered.setting(), "6x12 lights x 6x12 views");
+}
+
+// A texel whose response depends only on where in the texel it is sampled.
+class PositionShader : public TexelShader {
+ public:
+  Rgb point(const Eigen::Vector2d &offset, const Vec3 &, const Vec3 &) const override {
+    return Rgb(offset.x(), offset.y(), 0.0);
+  }
+  bool area(const bake::sample::Domain &, const bake::sample::Region &,
+            bake::sample::AreaSample &) const override {
+    return false;
+  }
+};
+
+// Every direction pair sees the same texel points: the texel's variation must not turn into noise
+// between directions (which a lobe would fit: a diffuse texel then got a spurious highlight).
+TEST(UniformAcquisition, SameTexelPointsForEveryDirection) {
+  for (int grid : {1, 2, 3}) {
+    UniformAcquisitionOptions o;
+    o.light_z = o.view_z = 2;
+    o.light_phi = o.view_phi = 4;
+    o.texel_grid = grid;
+    AcquisitionCounters counters;
+    const std::vector<BrdfSample> s = UniformAcquisition(o).acquire(PositionShader(), counters);
+    ASSERT_EQ(s.size(), 64u);
+    EXPECT_EQ(counters.point_evaluations, 64u * grid * grid);
+    for (const BrdfSample &x : s)
+      for (int c = 0; c < 3; ++c) ASSERT_EQ(x.radiance[c], s.front().radiance[c]) << "grid " << grid;
+    // One point in each cell of the grid: the mean lies within half a cell of the texel's centre.
+    for (int c = 0; c < 2; ++c) EXPECT_NEAR(s.front().radiance[c], 0.5, 0.5 / grid) << "grid " << grid;
+  }
+  UniformAcquisitionOptions centre;
+  centre.light_z = centre.view_z = 1;
+  centre.light_phi = centre.view_phi = 2;
+  centre.jitter_in_texel = false;
+  centre.texel_grid = 4;  // ignored without jitter: the centre only
+  AcquisitionCounters counters;
+  const std::vector<BrdfSample> s = UniformAcquisition(centre).acquire(PositionShader(), counters);
+  EXPECT_EQ(counters.point_evaluations, s.size());
+  EXPECT_EQ(s.front().radiance[0], 0.5);
 }
 
 AcquisitionRun run(const std::string &strategy, std::uint64_t samples, double seconds, double error) {

@@ -60,6 +60,10 @@ constexpr int kSize = 256;
 // The bake: map resolution and uniform acquisition (N x 2N lights x N x 2N views per texel).
 const char* const kMapRes = std::getenv("SVBRDF_IMAGE_TEST_RES") ? std::getenv("SVBRDF_IMAGE_TEST_RES") : "128";
 const char* const kUniform = std::getenv("SVBRDF_IMAGE_TEST_UNIFORM") ? std::getenv("SVBRDF_IMAGE_TEST_UNIFORM") : "2";
+// The fit's weighting (bake/svbrdf/fit_weights.hpp): relative-residual floor and cut angle.
+const char* const kRelative = std::getenv("SVBRDF_IMAGE_TEST_RELATIVE") ? std::getenv("SVBRDF_IMAGE_TEST_RELATIVE") : "0.05";
+const char* const kCutDeg = std::getenv("SVBRDF_IMAGE_TEST_CUT_DEG") ? std::getenv("SVBRDF_IMAGE_TEST_CUT_DEG") : "60";
+// Reference rays per pixel: N x N at the centres of a regular grid over the pixel, averaged.
 const int kReferenceSamples = std::getenv("SVBRDF_IMAGE_TEST_REF_SS") ? std::atoi(std::getenv("SVBRDF_IMAGE_TEST_REF_SS")) : 1;
 constexpr double kAmbient = 0.2;  // the single-object scene's ambient light (io::defaultLights)
 
@@ -82,7 +86,7 @@ nlohmann::json diagnostic_params() {
 fs::path bake(const std::string& shader) {
   const fs::path out = fresh_dir("svbrdf-" + shader);
   std::vector<std::string> argv{BAKE_EXECUTABLE, "svbrdf", "--model", "teapot", "--shader", shader, "--res", kMapRes,
-                                "--acquisition", "uniform", "--uniform", kUniform, "--relative", "0.05", "--fit-cut-deg", "60",
+                                "--acquisition", "uniform", "--uniform", kUniform, "--relative", kRelative, "--fit-cut-deg", kCutDeg,
                                 "--out", out.string(), "--quiet"};
   const nlohmann::json params = diagnostic_params();
   for (const auto& [name, value] : params.items()) {

@@ -1,5 +1,6 @@
 // `bake svbrdf` as a command: the default acquisition is the uniform one (bake/svbrdf/README.md,
-// "Acquisition": it wins at equal fit error), `--acquisition adaptive` still runs, `--param`
+// "Acquisition": it wins at equal fit error) with 2 x 2 texel points per sample, `--acquisition
+// adaptive` still runs, `--param`
 // repeats, and a wrong acquisition name is a one-line error with a non-zero exit.
 #include "test_scenes.hpp"
 #include "viewer_process.hpp"
@@ -38,6 +39,8 @@ TEST(SvbrdfCommand, DefaultAcquisitionIsUniform) {
   EXPECT_EQ(s["acquisition"]["strategy"], "uniform");
   EXPECT_EQ(s["acquisition"]["area_evaluations"], 0);
   EXPECT_DOUBLE_EQ(s["acquisition"]["samples_per_texel"].get<double>(), 64.0);  // 2x4 lights x 2x4 views
+  // Default --texel-grid 2: each sample the mean of 2 x 2 points of its texel.
+  EXPECT_EQ(s["acquisition"]["point_evaluations"].get<long long>(), 4 * s["acquisition"]["samples"].get<long long>());
   EXPECT_LT(s["fit_error"]["max"].get<double>(), 1e-6);                          // matte is Lambertian
 }
 
