@@ -40,8 +40,8 @@ std::string UniformAcquisition::setting() const {
 std::vector<BrdfSample> UniformAcquisition::acquire(const TexelShader &shader,
                                                     AcquisitionCounters &counters) const {
   auto start = std::chrono::steady_clock::now();
-  // The in-texel positions are stratified along the sample sequence and jittered with their own
-  // stream, so the direction pattern is the same for every texel.
+  // The in-texel positions come from their own stream, so the direction pattern is the same for
+  // every texel.
   Random random(options_.seed ^ 0x9e3779b97f4a7c15ull);
   std::vector<BrdfSample> out;
   out.reserve(pairs_.size());
@@ -55,7 +55,9 @@ std::vector<BrdfSample> UniformAcquisition::acquire(const TexelShader &shader,
     for (int i = 0; i < grid; ++i)
       points.emplace_back(options_.jitter_in_texel ? Eigen::Vector2d((i + random.uniform()) / grid, (j + random.uniform()) / grid)
                                                    : Eigen::Vector2d(0.5, 0.5));
+  if (options_.jitter_in_texel && !options_.shared_texel_points) points.assign(1, Eigen::Vector2d(0.5, 0.5));
   for (const DirectionPair &d : pairs_) {
+    if (options_.jitter_in_texel && !options_.shared_texel_points) points[0] = {random.uniform(), random.uniform()};
     Rgb ci = Rgb::Zero();
     for (const Eigen::Vector2d &offset : points) ci += shader.point(offset, d.light, d.view);
     out.push_back({d.light, d.view, ci / double(points.size()), 1.0});

@@ -110,6 +110,10 @@ struct UniformAcquisitionOptions {
   // (its box-filtered BRDF) for that light and view. One point per sample (texel_grid 1) makes
   // the texel's variation look like noise between directions, which the lobe then fits.
   int texel_grid = 1;
+  // false: each sample at its own random point of the texel (texel_grid ignored), the old
+  // behaviour; right for an independent validation set (a Monte Carlo estimate over texel x
+  // directions), wrong for a fit, which then sees the texel's variation as noise.
+  bool shared_texel_points = true;
 };
 
 // Every light of a stratified uniform set with every view of another one (directions.hpp), weight

@@ -174,6 +174,13 @@ TEST(UniformAcquisition, SameTexelPointsForEveryDirection) {
   const std::vector<BrdfSample> s = UniformAcquisition(centre).acquire(PositionShader(), counters);
   EXPECT_EQ(counters.point_evaluations, s.size());
   EXPECT_EQ(s.front().radiance[0], 0.5);
+  // Independent points (validation sets): the samples differ.
+  UniformAcquisitionOptions independent;
+  independent.shared_texel_points = false;
+  independent.light_z = independent.view_z = 2;
+  independent.light_phi = independent.view_phi = 4;
+  const std::vector<BrdfSample> v = UniformAcquisition(independent).acquire(PositionShader(), counters);
+  EXPECT_NE(v[0].radiance[0], v[1].radiance[0]);
 }
 
 AcquisitionRun run(const std::string &strategy, std::uint64_t samples, double seconds, double error) {

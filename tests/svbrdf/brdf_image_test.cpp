@@ -4,9 +4,8 @@
 // at most 0.1 over the teapot's pixels.
 //
 // Pipeline: `bake svbrdf --model teapot --shader S` (the real command; 128 x 128 maps with the
-// uniform acquisition, 2 x 4 lights x 2 x 4 views jittered in each texel, which keeps each bake
-// near ten seconds on 2 cores, where the adaptive one takes far longer at current affine-arithmetic
-// costs; the comparison does not depend on how the samples were taken), then
+// uniform acquisition, 2 x 4 lights x 2 x 4 views, each sample the mean of the shader at the
+// texel's 2 x 2 points, the default --texel-grid; each bake takes some seconds on 2 cores), then
 // `viewer <bake> --headless --mode svbrdf --light AZ,EL` with one sample per pixel. The reference
 // casts each pixel centre's ray against the bake's glTF copy (the same triangles the viewer draws),
 // takes the hit's texture coordinates (s, t) and evaluates the shader there on the exact teapot
@@ -19,17 +18,19 @@
 // bright at grazing light, which the Ward lobe (with its cosine) cannot follow, and with all
 // samples weighted alike those grazing samples pull the lobe away from what the camera sees.
 //
-// What can still differ: the model (the same mismatch, now where the light is grazing; the fit
-// error map says how much per texel), the maps' resolution (bumps and rings reconstructed
+// What can still differ: the model (the lobe against specular(), which has no light cosine; the
+// fit error map says how much per texel), the maps' resolution (bumps and rings reconstructed
 // bilinearly from 128 x 128 texels), and the tessellation (the viewer's normal and tangent come from
-// the glTF copy, the reference's from the exact surface). Measured (README, "Must show 2"): the
-// bumpmap teapot passes; the wood teapot does not (worst mean FLIP about 0.14), and with the
-// highlight switched off (SVBRDF_IMAGE_TEST_PARAMS='{"Ks":0}') it drops to about 0.06, so what is
-// left is the lobe's mismatch with specular(), not the maps or the viewer.
+// the glTF copy, the reference's from the exact surface). Measured (bake/svbrdf/README.md, "Tests"):
+// a one-colour diffuse wood gives mean FLIP 0.01 (mesh, normals, frame, light, sRGB, ambient agree);
+// the diffuse rings 0.085 at 128 maps (2 x 2 points), 0.064 at 256 and 0.049 at 512 (texel
+// centres): the maps' resolution; the bumpmap teapot passes; the wood teapot with its highlight does not (worst about 0.14, the lobe).
 //
 // Knobs for measurements by hand (defaults are the test): SVBRDF_IMAGE_TEST_RES,
 // SVBRDF_IMAGE_TEST_UNIFORM, SVBRDF_IMAGE_TEST_BAKE_ARGS (more `bake svbrdf` options),
-// SVBRDF_IMAGE_TEST_PARAMS (shader parameters as JSON, given to both the bake and the reference).
+// SVBRDF_IMAGE_TEST_PARAMS (shader parameters as JSON, given to both the bake and the reference),
+// SVBRDF_IMAGE_TEST_RELATIVE and SVBRDF_IMAGE_TEST_CUT_DEG (the fit weighting),
+// SVBRDF_IMAGE_TEST_REF_SS (N: the reference averages N x N rays per pixel, default 1).
 #include "cpu_reference.hpp"
 #include "flip.hpp"
 #include "image_compare.hpp"
@@ -206,7 +207,7 @@ void compare(const std::string& shader) {
 }
 
 TEST(BrdfImage, BumpmapTeapotUnderThreeLights) { compare("bumpmap"); }
-// Known failure (issue 6 Must show 2 is unfinished for wood): worst mean FLIP 0.138 > 0.1, measured
+// Known failure (issue 6 Must show 2 is unfinished for wood): worst mean FLIP 0.139 > 0.1, measured
 // as the Ward lobe's mismatch with RenderMan's specular() (see the top and bake/svbrdf/README.md).
 // Skipped in the default run so that the suite states what passes; SVBRDF_IMAGE_TEST_WOOD=1 runs
 // it with the same bound, and it fails until the model or the fit changes.

@@ -53,6 +53,7 @@ std::vector<BrdfSample> validation_set(const MaterialTexel &t, const FitWeightin
   o.light_phi = o.view_phi = 16;
   o.seed = 977;  // independent of the sweep's seeds
   o.jitter_in_texel = true;
+  o.shared_texel_points = false;  // independent points: a Monte Carlo estimate over texel x directions
   AcquisitionCounters c;
   std::vector<BrdfSample> v = UniformAcquisition(o).acquire(t, c);
   apply_fit_weighting(v, weighting);
@@ -132,6 +133,7 @@ int main(int argc, char **argv) {
       UniformAcquisitionOptions uo;
       uo.light_z = uo.view_z = n;
       uo.light_phi = uo.view_phi = 2 * n;
+      uo.shared_texel_points = false;  // as measured in bake/svbrdf/README.md (before shared points)
       sweep.push_back(run(UniformAcquisition(uo), m, *teapot, texels, validation, weighting, nullptr));
       print_row(sweep.back());
     }
