@@ -218,9 +218,9 @@ CLI::App* addLightFieldCommand(CLI::App& app, LightFieldOptions& o, int& exitCod
   cmd->add_option("scene", o.scene, "Scene file (assets/scenes/*.json)");
   cmd->add_option("--model", o.model, "One object instead of a scene: a builtin surface or a .gltf/.glb file");
   cmd->add_option("--shader", o.shader, "Shader of the single object");
-  cmd->add_option("--param", o.params, "Shader parameter name=value; repeatable")->expected(1);
+  cmd->add_option("--param", o.params, "Shader parameter name=value; repeatable")->allow_extra_args(false);
   cmd->add_option("--material", o.material, "Material name of the single object (default: the shader's name)");
-  cmd->add_option("--only", o.only, "Bake only these objects of the scene (repeatable)")->expected(1);
+  cmd->add_option("--only", o.only, "Bake only these objects of the scene (repeatable)")->allow_extra_args(false);
   cmd->add_option("--surface-res", o.surfaceRes, "Acquisition cells along s and t (default 128)");
   cmd->add_option("--view-res", o.viewRes, "Acquisition cells along each view axis of a cube face (default 8)");
   cmd->add_option("--tol", o.tol, "Tolerance on each acquisition cell's bound width, x or r,g,b,a (default 1/64)");

@@ -4,6 +4,7 @@
 
 #include "auto_command.hpp"
 #include "lightfield_command.hpp"
+#include "svbrdf_command.hpp"
 #include "texture_command.hpp"
 
 int main(int argc, char** argv) {
@@ -20,6 +21,8 @@ int main(int argc, char** argv) {
   bake::addAutoCommand(app, automatic, exitCode);
   bake::LightFieldOptions lightfield;
   bake::addLightFieldCommand(app, lightfield, exitCode);
+  bake::SvbrdfOptions svbrdf;
+  bake::addSvbrdfCommand(app, svbrdf, exitCode);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -221,7 +221,7 @@ CLI::App* addTextureCommand(CLI::App& app, TextureOptions& o, int& exitCode) {
   cmd->add_option("scene", o.scene, "Scene file (assets/scenes/*.json)");
   cmd->add_option("--model", o.model, "One object instead of a scene: a builtin surface (teapot, sphere, plane, cylinder, torus) or a .gltf/.glb file");
   cmd->add_option("--shader", o.shader, "Shader of the single object (screen, wood, marble, eroded, bumpmap, plastic, matte, checker, brushed)");
-  cmd->add_option("--param", o.params, "Shader parameter name=value (a number, r,g,b, or JSON); repeatable")->expected(1);
+  cmd->add_option("--param", o.params, "Shader parameter name=value (a number, r,g,b, or JSON); repeatable")->allow_extra_args(false);
   cmd->add_option("--material", o.material, "Material name of the single object (default: the shader's name)");
   cmd->add_option("--res", o.res, "Texture resolution N or WxH (default 256, or the scene's)");
   cmd->add_option("--tol", o.tol, "Tolerance on each texel's bound width, x or r,g,b,a (default 1/256)");
@@ -234,7 +234,7 @@ CLI::App* addTextureCommand(CLI::App& app, TextureOptions& o, int& exitCode) {
   cmd->add_option("--mesh-resolution", o.meshResolution, "Quads per chart side in the glTF copy of a parametric surface (default 16)")
       ->check(CLI::Range(1, 256));
   cmd->add_option("--out", o.out, "Output folder (default out); writes <out>/<scene>/...");
-  cmd->add_option("--only", o.only, "Bake only these objects of the scene (repeatable)")->expected(1);
+  cmd->add_option("--only", o.only, "Bake only these objects of the scene (repeatable)")->allow_extra_args(false);
   cmd->add_flag("--quiet", o.quiet, "No progress bar");
   cmd->callback([&o, &exitCode] { exitCode = runTexture(o); });
   return cmd;

@@ -4,6 +4,7 @@ add_library(render_scene STATIC
   baked_lightfield.cpp
   image.cpp
   gltf_model.cpp
+  svbrdf_scene.cpp
   view_scene.cpp)
 target_include_directories(render_scene PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(render_scene
@@ -21,6 +22,8 @@ add_library(render STATIC
   lightfield_mode.cpp
   lightfield_probe.cpp
   gltf_mode.cpp
+  svbrdf_mode.cpp
+  svbrdf_glsl_check.cpp
   frame_target.cpp
   renderer.cpp
   window_target.cpp

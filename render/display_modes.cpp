@@ -90,7 +90,7 @@ std::vector<std::unique_ptr<DisplayModeRenderer>> create_display_modes(const Mod
   modes.push_back(create_texture_mode(resources));
   modes.push_back(create_gltf_mode(resources));
   modes.push_back(create_lightfield_mode(resources));
-  // Later issues: modes.push_back(create_svbrdf_mode(resources)).
+  modes.push_back(create_svbrdf_mode(resources));
   return modes;
 }
 

@@ -48,6 +48,9 @@ OrderedJson manifestJson(const Manifest& m) {
     if (!o.lightfield.container.empty())
       oj["lightfield"] = {{"container", o.lightfield.container}, {"stats", o.lightfield.stats},
                           {"contact_sheet", o.lightfield.contact_sheet}};
+    if (const auto& s = o.svbrdf)
+      oj["svbrdf"] = {{"diffuse", s->diffuse}, {"specular", s->specular}, {"lobe", s->lobe}, {"normal", s->normal},
+                      {"ambient", s->ambient}, {"error", s->error},     {"stats", s->stats}};
     j["objects"].push_back(oj);
   }
   return j;
@@ -108,6 +111,17 @@ Manifest readManifest(const std::filesystem::path& path) {
       o.lightfield.container = l->at("container").string();
       if (auto st = l->find("stats")) o.lightfield.stats = st->string();
       if (auto cs = l->find("contact_sheet")) o.lightfield.contact_sheet = cs->string();
+    }
+    if (auto s = n.find("svbrdf")) {
+      ManifestSvbrdf v;
+      v.diffuse = s->at("diffuse").string();
+      v.specular = s->at("specular").string();
+      v.lobe = s->at("lobe").string();
+      v.normal = s->at("normal").string();
+      v.ambient = s->at("ambient").string();
+      v.error = s->at("error").string();
+      v.stats = s->at("stats").string();
+      o.svbrdf = v;
     }
     m.objects.push_back(o);
   }

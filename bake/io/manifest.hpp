@@ -1,6 +1,7 @@
 #pragma once
 // out/<scene>/manifest.json: what the viewer loads (TEAM.md "Bake output").
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,14 +23,20 @@ struct ManifestLightField {
   std::string contact_sheet;  // PNG of one slab's layers, for people
 };
 
+// The SVBRDF maps of an object (bake svbrdf; bake/svbrdf/maps.hpp), paths relative to the manifest.
+struct ManifestSvbrdf {
+  std::string diffuse, specular, lobe, normal, ambient, error, stats;
+};
+
 struct ManifestObject {
   std::string name;
   std::string material;
   std::string shader;
   std::string gltf;
   std::string display = "texture";
-  ManifestTexture texture;       // empty value: no "texture" entry
-  ManifestLightField lightfield;
+  ManifestTexture texture;       // empty value: no "texture" entry (an object baked only as an SVBRDF has none)
+  ManifestLightField lightfield;  // empty container: no light field
+  std::optional<ManifestSvbrdf> svbrdf;
 };
 
 struct Manifest {
