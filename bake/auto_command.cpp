@@ -11,6 +11,8 @@
 #include "io/scene.hpp"
 #include "scene_object.hpp"
 #include "shaders/shader.hpp"
+#include "lightfield_command.hpp"
+#include "svbrdf_command.hpp"
 #include "texture_command.hpp"
 
 namespace fs = std::filesystem;
@@ -28,14 +30,56 @@ struct Plan {
   DirectionAnalysis view, light;
 };
 
-// Whether a product can be built by this build: the light-field and BRDF bakes are other
-// engineers' work (issues 5 and 6); when their commands land, this is where `bake auto` calls them.
+std::string resolutionText(const std::array<std::int64_t, 2>& r) {
+  return std::to_string(r[0]) + "x" + std::to_string(r[1]);
+}
+
+// A product that was needed: built through its own command's code (`bake lightfield`,
+// `bake svbrdf`), with the auto command's settings, or left out on request.
 struct ProductBuild {
   bool built = false;
   std::string note;
+  int exitCode = 0;
 };
-ProductBuild buildLightField(const Plan&) { return {false, "not built in this build: `bake lightfield` is not part of it yet"}; }
-ProductBuild buildSvbrdf(const Plan&) { return {false, "not built in this build: `bake svbrdf` is not part of it yet"}; }
+
+ProductBuild buildLightField(const Plan& p, const AutoOptions& o) {
+  if (o.noLightField) return {false, "not built: --no-lightfield"};
+  LightFieldOptions l;
+  l.scene = o.scene;
+  l.only = {p.object.name};
+  l.surfaceRes = o.lightField.surfaceRes;
+  l.viewRes = o.lightField.viewRes;
+  l.cameraRes = o.lightField.cameraRes;
+  l.imageRes = o.lightField.imageRes;
+  if (o.tol) l.tol = *o.tol;
+  if (o.arith && *o.arith == "ia") l.arith = "ia";  // point sampling has no light-field acquisition: AA
+  l.symbols = std::max(o.symbols, 5);
+  l.threads = o.threads;
+  l.noBruteForce = true;  // the comparison with brute force is `bake lightfield`'s diagnostic, not a product
+  l.out = o.out;
+  l.quiet = o.quiet;
+  const int rc = runLightField(l);
+  if (rc != 0) return {false, "failed: `bake lightfield` exited with " + std::to_string(rc), rc};
+  return {true, "built: " + p.object.name + "/lightfield/lightfield.sblf (camera plane " + l.cameraRes +
+                    ", image plane " + l.imageRes + ")"};
+}
+
+ProductBuild buildSvbrdf(const Plan& p, const AutoOptions& o) {
+  if (o.noSvbrdf) return {false, "not built: --no-svbrdf"};
+  SvbrdfOptions b;
+  b.scene = o.scene;
+  b.only = {p.object.name};
+  // The maps need no more texels than the texture the camera resolves.
+  const std::int64_t w = std::min<std::int64_t>(o.svbrdfRes, p.resolution[0]);
+  const std::int64_t h = std::min<std::int64_t>(o.svbrdfRes, p.resolution[1]);
+  b.res = resolutionText({w, h});
+  b.threads = o.threads;
+  b.out = o.out;
+  b.quiet = o.quiet;
+  const int rc = runSvbrdf(b);
+  if (rc != 0) return {false, "failed: `bake svbrdf` exited with " + std::to_string(rc), rc};
+  return {true, "built: " + p.object.name + "/svbrdf/ (" + *b.res + " parameter maps)"};
+}
 
 io::OrderedJson analysisJson(const DirectionAnalysis& a, const DirectionAnalysisSettings& s, bool declared) {
   io::OrderedJson j;
@@ -52,10 +96,6 @@ io::OrderedJson analysisJson(const DirectionAnalysis& a, const DirectionAnalysis
   j["min_elevation_deg"] = s.minElevationDeg;
   j["seconds"] = a.seconds;
   return j;
-}
-
-std::string resolutionText(const std::array<std::int64_t, 2>& r) {
-  return std::to_string(r[0]) + "x" + std::to_string(r[1]);
 }
 
 // The decisions of one object as JSON (stats.json "auto" and auto.json), with the products built.
@@ -133,6 +173,16 @@ CLI::App* addAutoCommand(CLI::App& app, AutoOptions& o, int& exitCode) {
   cmd->add_option("--analysis-budget", o.analysis.maxAreaSamples,
                   "Most affine samples the proof of independence may take per object and direction (default 400000)")
       ->check(CLI::Range(std::uint64_t{64}, std::uint64_t{1} << 40));
+  cmd->add_flag("--no-lightfield", o.noLightField, "Build no light field, even for view-dependent materials");
+  cmd->add_flag("--no-svbrdf", o.noSvbrdf, "Fit no BRDF maps, even for light-dependent materials");
+  cmd->add_option("--lightfield-camera-res", o.lightField.cameraRes, "Light field: camera-plane samples N or NsxNt (default 16)");
+  cmd->add_option("--lightfield-image-res", o.lightField.imageRes, "Light field: image-plane samples N or NuxNv (default 64)");
+  cmd->add_option("--lightfield-surface-res", o.lightField.surfaceRes, "Light field: acquisition cells along s and t (default 32)")
+      ->check(CLI::Range(1, 8192));
+  cmd->add_option("--lightfield-view-res", o.lightField.viewRes, "Light field: acquisition cells per view axis of a cube face (default 4)")
+      ->check(CLI::Range(1, 1024));
+  cmd->add_option("--svbrdf-res", o.svbrdfRes, "BRDF maps: at most this many texels along each side (default 128, never more than the texture)")
+      ->check(CLI::Range(1, 8192));
   cmd->add_flag("--no-cap", o.noCap, "Bake at the scene's resolution even where the camera cannot resolve it");
   cmd->add_flag("--quiet", o.quiet, "No progress bar");
   cmd->callback([&o, &exitCode] { exitCode = runAuto(o); });
@@ -212,8 +262,10 @@ int runAuto(const AutoOptions& o) {
     const int rc = runTexture(t);
     if (rc != 0) return rc;
     const bool needLf = p.view.verdict != Verdict::Independent, needBrdf = p.light.verdict != Verdict::Independent;
-    const ProductBuild lf = needLf ? buildLightField(p) : ProductBuild{};
-    const ProductBuild brdf = needBrdf ? buildSvbrdf(p) : ProductBuild{};
+    const ProductBuild lf = needLf ? buildLightField(p, o) : ProductBuild{};
+    if (lf.exitCode != 0) return lf.exitCode;
+    const ProductBuild brdf = needBrdf ? buildSvbrdf(p, o) : ProductBuild{};
+    if (brdf.exitCode != 0) return brdf.exitCode;
     std::printf("%s: products\n", p.object.name.c_str());
     printDecision("lightfield", needLf, p.view.reason, &lf);
     printDecision("svbrdf", needBrdf, p.light.reason, &brdf);

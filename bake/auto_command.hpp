@@ -10,6 +10,7 @@
 // Every decision is printed with its reason and recorded in the object's stats.json ("auto") and
 // in <out>/<scene>/auto.json.
 #include <CLI/App.hpp>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,6 +28,17 @@ struct AutoOptions {
   int threads = 0;
   int symbols = 16;
   bool noCap = false;
+  bool noLightField = false;  // needed light fields are built unless this is set
+  bool noSvbrdf = false;      // needed BRDF fits likewise
+  // The light field's settings: those the light-field image test shows within mean FLIP 0.1 of
+  // direct shading on the demo's marble teapot (tests/lightfield/test_lightfield_image.cpp).
+  struct LightFieldSettings {
+    int surfaceRes = 32;
+    int viewRes = 4;
+    std::string cameraRes = "16";
+    std::string imageRes = "64";
+  } lightField;
+  std::int64_t svbrdfRes = 128;
   bool quiet = false;
   DirectionAnalysisSettings analysis;
 };

@@ -139,7 +139,7 @@ TEST(Images, HeatMapIsMonotoneAndTransparentOutside) {
 TEST(Scene, DemoSceneParses) {
   const Scene s = readScene(fs::path(SHADEBAKE_SOURCE_DIR) / "assets/scenes/demo.json");
   EXPECT_EQ(s.name, "demo");
-  ASSERT_EQ(s.models.size(), 3u);
+  ASSERT_EQ(s.models.size(), 4u);
   EXPECT_EQ(s.models[0].surface, "teapot");
   EXPECT_EQ(s.models[0].material.shader, "marble");
   EXPECT_EQ(s.models[0].material.params.at("txtscale"), 2.0);
