@@ -148,7 +148,7 @@ TEST(Scene, DemoSceneParses) {
   ASSERT_TRUE(s.bake.resolution);
   EXPECT_EQ((*s.bake.resolution)[0], 256);
   // Per-model overrides win over the scene's settings.
-  const BakeSettings floor = s.models[2].bake.over(s.bake);
+  const BakeSettings floor = s.models[3].bake.over(s.bake);
   EXPECT_EQ((*floor.resolution)[0], 512);
   EXPECT_EQ(*floor.arith, "aa");
   // translate(-1.2, 0, 0) * scale(0.5)

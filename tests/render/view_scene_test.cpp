@@ -61,17 +61,39 @@ TEST(ViewScene, SceneFileFindsItsBakeOutputByName) {
   EXPECT_THROW(render::load_view_scene(dir / "demo2.json", dir / "elsewhere"), render::LoadError);
 }
 
-TEST(ViewScene, LaterDisplayModesFallBackWithAWarning) {
-  const auto dir = reftest::fresh_dir("scene-lightfield");
+// Every display mode is implemented now: an object shown in a mode whose entry is missing is a
+// one-line error naming the mode, and unknown keys are still ignored.
+TEST(ViewScene, DisplayModeWithoutItsEntryIsAOneLineError) {
+  for (const char* mode : {"lightfield", "svbrdf"}) {
+    SCOPED_TRACE(mode);
+    const auto dir = reftest::fresh_dir(std::string("scene-") + mode);
+    const auto manifest = reftest::write_bake_folder(dir, {ball("b", false)});
+    json m = json::parse(std::ifstream(manifest));
+    m["objects"][0]["display"] = mode;
+    m["objects"][0]["unknown_key"] = 3;  // ignored
+    reftest::write_text(manifest, m.dump());
+    try {
+      render::load_view_scene(dir);
+      FAIL() << "no error";
+    } catch (const render::LoadError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(std::string("shown as \"") + mode + "\" but has no"), std::string::npos) << what;
+      EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    }
+  }
+}
+
+TEST(ViewScene, UnknownKeysAreIgnored) {
+  const auto dir = reftest::fresh_dir("scene-unknown-key");
   const auto manifest = reftest::write_bake_folder(dir, {ball("b", false)});
   json m = json::parse(std::ifstream(manifest));
-  m["objects"][0]["display"] = "lightfield";
-  m["objects"][0]["unknown_key"] = 3;  // ignored
+  m["objects"][0]["unknown_key"] = 3;
+  m["unknown_top_level"] = {1, 2};
   reftest::write_text(manifest, m.dump());
   const render::ViewScene s = render::load_view_scene(dir);
+  ASSERT_EQ(s.objects.size(), 1u);
   EXPECT_EQ(s.objects[0].display, render::DisplayMode::Texture);
-  ASSERT_EQ(s.warnings.size(), 1u);
-  EXPECT_NE(s.warnings[0].find("lightfield"), std::string::npos);
+  EXPECT_TRUE(s.warnings.empty());
 }
 
 TEST(ViewScene, MissingRequiredKeysAreOneLineErrors) {
