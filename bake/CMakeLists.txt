@@ -8,6 +8,7 @@ endif()
 add_library(bake_lib STATIC
   auto_analysis.cpp auto_command.cpp auto_resolution.cpp  # bake auto (evidence)
   chart_coverage.cpp
+  command_args.cpp  # shared by the texture, lightfield and svbrdf commands
   lightfield_command.cpp
   lightfield_outputs.cpp
   progress_bar.cpp

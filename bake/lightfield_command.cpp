@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "command_args.hpp"
 #include "io/manifest.hpp"
 #include "io/scene.hpp"
 #include "lightfield/lightfield_bake.hpp"
@@ -24,27 +25,6 @@ namespace bake {
 namespace {
 
 [[noreturn]] void bad(const std::string& what) { throw io::InputError(what); }
-
-std::vector<std::string> splitOn(const std::string& s, char sep) {
-  std::vector<std::string> out;
-  std::string piece;
-  std::istringstream in(s);
-  while (std::getline(in, piece, sep)) out.push_back(piece);
-  if (!s.empty() && s.back() == sep) out.emplace_back();
-  return out;
-}
-
-double parseNumber(const std::string& option, const std::string& text) {
-  std::size_t used = 0;
-  double x = 0;
-  try {
-    x = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || text.empty() || !std::isfinite(x)) bad(option + ": \"" + text + "\" is not a number");
-  return x;
-}
 
 // N or AxB, each in [lo, hi].
 std::array<int, 2> parsePair(const std::string& option, const std::string& text, int lo, int hi) {
@@ -66,50 +46,6 @@ std::optional<lf::SlabId> parseSlab(const std::string& name) {
   for (const lf::SlabId id : lf::all_slab_ids())
     if (lf::slab_name(id) == name) return id;
   return std::nullopt;
-}
-
-io::Json parseParamValue(const std::string& name, const std::string& text) {
-  try {
-    return io::Json::parse(text);
-  } catch (const std::exception&) {
-  }
-  const std::vector<std::string> parts = splitOn(text, ',');
-  io::Json a = io::Json::array();
-  for (const std::string& p : parts) a.push_back(parseNumber("--param " + name, p));
-  return parts.size() == 1 ? a[0] : a;
-}
-
-io::Scene singleObjectScene(const LightFieldOptions& o) {
-  if (o.model.empty() || o.shader.empty()) bad("give a scene file, or --model and --shader for one object (see --help)");
-  io::Scene scene;
-  scene.camera = io::defaultCamera();
-  scene.lights = io::defaultLights();
-  io::Model m;
-  m.where = "--model";
-  const fs::path p(o.model);
-  if (p.extension() == ".gltf" || p.extension() == ".glb") {
-    std::error_code ec;
-    if (!fs::is_regular_file(p, ec)) bad("--model: no such file: " + o.model);
-    m.gltf = fs::absolute(p);
-    m.name = p.stem().string();
-  } else {
-    m.surface = o.model;
-    m.name = o.model;
-  }
-  if (!io::isSafeName(m.name)) m.name = "object";
-  m.material.where = "--shader/--param";
-  m.material.shader = o.shader;
-  m.material.name = o.material.empty() ? o.shader : o.material;
-  if (!io::isSafeName(m.material.name)) bad("--material: names may use letters, digits, '_', '-' and '.' only");
-  for (const std::string& kv : o.params) {
-    const auto eq = kv.find('=');
-    if (eq == std::string::npos || eq == 0) bad("--param: expected name=value, got \"" + kv + "\"");
-    m.material.params[kv.substr(0, eq)] = parseParamValue(kv.substr(0, eq), kv.substr(eq + 1));
-  }
-  scene.name = m.name + "-" + o.shader;
-  if (!io::isSafeName(scene.name)) scene.name = "object";
-  scene.models.push_back(m);
-  return scene;
 }
 
 // Everything from the command line that does not depend on the object, checked before any work.
@@ -258,7 +194,7 @@ int runLightField(const LightFieldOptions& o) {
         bad("give either a scene file or --model/--shader/--param, not both");
       scene = io::readScene(o.scene);
     } else {
-      scene = singleObjectScene(o);
+      scene = singleObjectScene({o.model, o.shader, o.material, o.params});
     }
     options = bakeOptions(o);
     for (const std::string& name : o.only) {

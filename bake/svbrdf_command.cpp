@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "chart_coverage.hpp"
+#include "command_args.hpp"
 #include "io/colour.hpp"
 #include "io/image_io.hpp"
 #include "io/manifest.hpp"
@@ -32,83 +33,17 @@ namespace {
 
 [[noreturn]] void bad(const std::string& what) { throw io::InputError(what); }
 
-std::vector<std::string> split(const std::string& s, char sep) {
-  std::vector<std::string> out;
-  std::string piece;
-  std::istringstream in(s);
-  while (std::getline(in, piece, sep)) out.push_back(piece);
-  if (!s.empty() && s.back() == sep) out.emplace_back();
-  return out;
-}
-
-double number(const std::string& option, const std::string& text) {
-  std::size_t used = 0;
-  double x = 0;
-  try {
-    x = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (text.empty() || used != text.size() || !std::isfinite(x)) bad(option + ": \"" + text + "\" is not a number");
-  return x;
-}
-
 std::array<int, 2> resolution(const std::string& text) {
-  std::vector<std::string> parts = split(text, 'x');
+  std::vector<std::string> parts = splitOn(text, 'x');
   if (parts.size() == 1) parts.push_back(parts[0]);
   if (parts.size() != 2) bad("--res: expected N or WxH, got \"" + text + "\"");
   std::array<int, 2> r{};
   for (int k = 0; k < 2; ++k) {
-    const double x = number("--res", parts[static_cast<std::size_t>(k)]);
+    const double x = parseNumber("--res", parts[static_cast<std::size_t>(k)]);
     if (x != std::floor(x) || x < 1 || x > 4096) bad("--res: sizes must be whole numbers from 1 to 4096, got \"" + text + "\"");
     r[static_cast<std::size_t>(k)] = static_cast<int>(x);
   }
   return r;
-}
-
-// name=value: any JSON value, else a number or r,g,b.
-io::Json paramValue(const std::string& name, const std::string& text) {
-  try {
-    return io::Json::parse(text);
-  } catch (const std::exception&) {
-  }
-  const std::vector<std::string> parts = split(text, ',');
-  io::Json a = io::Json::array();
-  for (const std::string& p : parts) a.push_back(number("--param " + name, p));
-  return parts.size() == 1 ? a[0] : a;
-}
-
-io::Scene singleObjectScene(const SvbrdfOptions& o) {
-  if (o.model.empty() || o.shader.empty()) bad("give a scene file, or --model and --shader for one object (see --help)");
-  io::Scene scene;
-  scene.camera = io::defaultCamera();
-  scene.lights = io::defaultLights();
-  io::Model m;
-  m.where = "--model";
-  const fs::path p(o.model);
-  if (p.extension() == ".gltf" || p.extension() == ".glb") {
-    std::error_code ec;
-    if (!fs::is_regular_file(p, ec)) bad("--model: no such file: " + o.model);
-    m.gltf = fs::absolute(p);
-    m.name = p.stem().string();
-  } else {
-    m.surface = o.model;
-    m.name = o.model;
-  }
-  if (!io::isSafeName(m.name)) m.name = "object";
-  m.material.where = "--shader/--param";
-  m.material.shader = o.shader;
-  m.material.name = o.material.empty() ? o.shader : o.material;
-  if (!io::isSafeName(m.material.name)) bad("--material: names may use letters, digits, '_', '-' and '.' only");
-  for (const std::string& kv : o.params) {
-    const auto eq = kv.find('=');
-    if (eq == std::string::npos || eq == 0) bad("--param: expected name=value, got \"" + kv + "\"");
-    m.material.params[kv.substr(0, eq)] = paramValue(kv.substr(0, eq), kv.substr(eq + 1));
-  }
-  scene.name = m.name + "-" + o.shader;
-  if (!io::isSafeName(scene.name)) scene.name = "object";
-  scene.models.push_back(m);
-  return scene;
 }
 
 struct Job {
@@ -245,7 +180,7 @@ int runSvbrdf(const SvbrdfOptions& o) {
         bad("give either a scene file or --model/--shader/--param, not both");
       scene = io::readScene(o.scene);
     } else {
-      scene = singleObjectScene(o);
+      scene = singleObjectScene({o.model, o.shader, o.material, o.params});
     }
     acquisition = makeAcquisition(o);
     const std::optional<std::array<int, 2>> res = o.res ? std::optional(resolution(*o.res)) : std::nullopt;

@@ -11,6 +11,7 @@
 #include "aa/flags.hpp"
 #endif
 #include "chart_coverage.hpp"
+#include "command_args.hpp"
 #include "io/manifest.hpp"
 #include "io/scene.hpp"
 #include "progress_bar.hpp"
@@ -44,28 +45,6 @@ sample::Arithmetic arithmeticFrom(const std::string& s) {
   bad("--arith: expected aa, ia or ps, got \"" + s + "\"");
 }
 
-double parseNumber(const std::string& option, const std::string& text) {
-  std::size_t used = 0;
-  double x = 0;
-  try {
-    x = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || text.empty() || !std::isfinite(x)) bad(option + ": \"" + text + "\" is not a number");
-  return x;
-}
-
-std::vector<std::string> splitOn(const std::string& s, char sep) {
-  std::vector<std::string> out;
-  std::string piece;
-  std::istringstream in(s);
-  while (std::getline(in, piece, sep)) out.push_back(piece);
-  if (!s.empty() && s.back() == sep) out.emplace_back();
-  return out;
-}
-
-// The command line's settings as a BakeSettings layer (validated like a scene's).
 io::BakeSettings commandLineLayer(const TextureOptions& o) {
   io::BakeSettings b;
   if (o.res) {
@@ -118,53 +97,6 @@ Resolved resolve(const io::BakeSettings& b) {
   if (b.subtexel) r.subtexel = static_cast<int>(*b.subtexel);
   if (b.dilate) r.dilate = static_cast<int>(*b.dilate);
   return r;
-}
-
-// name=value: a number, r,g,b, or any JSON value.
-io::Json parseParamValue(const std::string& name, const std::string& text) {
-  try {
-    return io::Json::parse(text);
-  } catch (const std::exception&) {
-  }
-  const std::vector<std::string> parts = splitOn(text, ',');
-  io::Json a = io::Json::array();
-  for (const std::string& p : parts) a.push_back(parseNumber("--param " + name, p));
-  return parts.size() == 1 ? a[0] : a;
-}
-
-io::Scene singleObjectScene(const TextureOptions& o) {
-  if (o.model.empty() || o.shader.empty()) bad("give a scene file, or --model and --shader for one object (see --help)");
-  io::Scene scene;
-  scene.camera = io::defaultCamera();
-  scene.lights = io::defaultLights();
-  io::Model m;
-  m.where = "--model";
-  const fs::path p(o.model);
-  const bool isFile = p.extension() == ".gltf" || p.extension() == ".glb";
-  if (isFile) {
-    std::error_code ec;
-    if (!fs::is_regular_file(p, ec)) bad("--model: no such file: " + o.model);
-    m.gltf = fs::absolute(p);
-    m.name = p.stem().string();
-  } else {
-    m.surface = o.model;
-    m.name = o.model;
-  }
-  if (!io::isSafeName(m.name)) m.name = "object";
-  m.material.where = "--shader/--param";
-  m.material.shader = o.shader;
-  m.material.name = o.material.empty() ? o.shader : o.material;
-  if (!io::isSafeName(m.material.name)) bad("--material: names may use letters, digits, '_', '-' and '.' only");
-  for (const std::string& kv : o.params) {
-    const auto eq = kv.find('=');
-    if (eq == std::string::npos || eq == 0) bad("--param: expected name=value, got \"" + kv + "\"");
-    const std::string name = kv.substr(0, eq);
-    m.material.params[name] = parseParamValue(name, kv.substr(eq + 1));
-  }
-  scene.name = m.name + "-" + o.shader;
-  if (!io::isSafeName(scene.name)) scene.name = "object";
-  scene.models.push_back(m);
-  return scene;
 }
 
 std::vector<std::string> flagNames(std::uint32_t bits) {
@@ -251,7 +183,7 @@ int runTexture(const TextureOptions& o) {
         bad("give either a scene file or --model/--shader/--param, not both");
       scene = io::readScene(o.scene);
     } else {
-      scene = singleObjectScene(o);
+      scene = singleObjectScene({o.model, o.shader, o.material, o.params});
     }
     const io::BakeSettings cli = commandLineLayer(o);
     for (const std::string& name : o.only) {

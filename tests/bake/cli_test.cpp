@@ -30,6 +30,22 @@ TEST(Cli, Help) {
     EXPECT_NE(sub.out.find(option), std::string::npos) << option;
 }
 
+// --param repeats, one name=value per occurrence (CLI11's expected(1) once allowed only one in all).
+// Kd = 0 leaves matte's constant ambient term only, so every texel's bound is only the outward
+// rounding to float (about 1e-8) instead of the diffuse term's variation (about 0.1); the second
+// occurrence must have reached the shader for that.
+TEST(Cli, ParamRepeats) {
+  const fs::path dir = scratch("params");
+  const RunResult r = runBake("texture --model sphere --shader matte --res 16 --quiet --param Ka=0.5 --param Kd=0 --out o", dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto stats = nlohmann::json::parse(slurp(dir / "o" / "sphere-matte" / "sphere" / "texture" / "stats.json"));
+  EXPECT_LT(stats["largest_bound"].get<double>(), 1e-6);
+  const RunResult lit = runBake("texture --model sphere --shader matte --res 16 --quiet --param Ka=0.5 --out lit", dir);
+  ASSERT_EQ(lit.code, 0) << lit.err;
+  const auto litStats = nlohmann::json::parse(slurp(dir / "lit" / "sphere-matte" / "sphere" / "texture" / "stats.json"));
+  EXPECT_GT(litStats["largest_bound"].get<double>(), 1e-3);  // the diffuse term varies: the test can tell
+}
+
 TEST(Cli, WritesTheBakeOutputs) {
   const fs::path dir = scratch("outputs");
   const RunResult r = runBake(std::string("texture --model sphere --shader screen --res 128 --spp 4 --quiet --arith ") + kArith +

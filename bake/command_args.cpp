@@ -1,0 +1,80 @@
+#include "command_args.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace bake {
+
+void badArgument(const std::string& what) { throw io::InputError(what); }
+
+std::vector<std::string> splitOn(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::string piece;
+  std::istringstream in(s);
+  while (std::getline(in, piece, sep)) out.push_back(piece);
+  if (!s.empty() && s.back() == sep) out.emplace_back();
+  return out;
+}
+
+double parseNumber(const std::string& option, const std::string& text) {
+  std::size_t used = 0;
+  double x = 0;
+  try {
+    x = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (text.empty() || used != text.size() || !std::isfinite(x)) badArgument(option + ": \"" + text + "\" is not a number");
+  return x;
+}
+
+io::Json parseParamValue(const std::string& name, const std::string& text) {
+  try {
+    return io::Json::parse(text);
+  } catch (const std::exception&) {
+  }
+  const std::vector<std::string> parts = splitOn(text, ',');
+  io::Json a = io::Json::array();
+  for (const std::string& p : parts) a.push_back(parseNumber("--param " + name, p));
+  return parts.size() == 1 ? a[0] : a;
+}
+
+io::Scene singleObjectScene(const SingleObjectArgs& o) {
+  if (o.model.empty() || o.shader.empty())
+    badArgument("give a scene file, or --model and --shader for one object (see --help)");
+  io::Scene scene;
+  scene.camera = io::defaultCamera();
+  scene.lights = io::defaultLights();
+  io::Model m;
+  m.where = "--model";
+  const fs::path p(o.model);
+  if (p.extension() == ".gltf" || p.extension() == ".glb") {
+    std::error_code ec;
+    if (!fs::is_regular_file(p, ec)) badArgument("--model: no such file: " + o.model);
+    m.gltf = fs::absolute(p);
+    m.name = p.stem().string();
+  } else {
+    m.surface = o.model;
+    m.name = o.model;
+  }
+  if (!io::isSafeName(m.name)) m.name = "object";
+  m.material.where = "--shader/--param";
+  m.material.shader = o.shader;
+  m.material.name = o.material.empty() ? o.shader : o.material;
+  if (!io::isSafeName(m.material.name)) badArgument("--material: names may use letters, digits, '_', '-' and '.' only");
+  for (const std::string& kv : o.params) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0) badArgument("--param: expected name=value, got \"" + kv + "\"");
+    const std::string name = kv.substr(0, eq);
+    m.material.params[name] = parseParamValue(name, kv.substr(eq + 1));
+  }
+  scene.name = m.name + "-" + o.shader;
+  if (!io::isSafeName(scene.name)) scene.name = "object";
+  scene.models.push_back(m);
+  return scene;
+}
+
+}  // namespace bake

@@ -1,0 +1,35 @@
+#pragma once
+// Command-line pieces that `bake texture`, `bake lightfield` and `bake svbrdf` share: number and
+// list parsing with one-line errors, shader parameters given as name=value, and the one-object
+// scene that --model/--shader/--param stand for. Every error is an io::InputError (exit 2).
+#include <string>
+#include <vector>
+
+#include "io/json_io.hpp"
+#include "io/scene.hpp"
+
+namespace bake {
+
+[[noreturn]] void badArgument(const std::string& what);
+
+// Splits on sep, keeping empty pieces (a trailing separator gives a last empty piece).
+std::vector<std::string> splitOn(const std::string& s, char sep);
+
+// The whole text as a finite number, else "<option>: "<text>" is not a number".
+double parseNumber(const std::string& option, const std::string& text);
+
+// A --param value: any JSON value, else a number or a comma list of numbers (r,g,b).
+io::Json parseParamValue(const std::string& name, const std::string& text);
+
+// What the command line says about a single object instead of a scene file.
+struct SingleObjectArgs {
+  std::string model;   // a builtin surface name, or a .gltf/.glb file
+  std::string shader;
+  std::string material;                // empty: the shader's name
+  std::vector<std::string> params;     // name=value
+};
+
+// A scene with that one object under the default camera and lights, named "<model>-<shader>".
+io::Scene singleObjectScene(const SingleObjectArgs& args);
+
+}  // namespace bake
