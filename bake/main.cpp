@@ -1,4 +1,4 @@
-// The bake command: `bake texture ...` (later: lightfield, svbrdf, auto).
+// The bake command: `bake texture`, `bake lightfield`, `bake svbrdf` and `bake auto` (one *_command.cpp each).
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
