@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "auto_resolution.hpp"
+#include "command_args.hpp"
 #include "io/json_io.hpp"
 #include "io/scene.hpp"
 #include "scene_object.hpp"
@@ -196,13 +197,8 @@ int runAuto(const AutoOptions& o) {
   // 1. Read and check everything, and decide, before anything is written.
   try {
     scene = io::readScene(o.scene);
-    for (const std::string& name : o.only) {
-      bool found = false;
-      for (const io::Model& m : scene.models) found = found || m.name == name;
-      if (!found) throw io::InputError("--only: the scene has no object \"" + name + "\"");
-    }
-    for (const io::Model& m : scene.models) {
-      if (!o.only.empty() && std::find(o.only.begin(), o.only.end(), m.name) == o.only.end()) continue;
+    for (const io::Model* model : selectModels(scene, o.only)) {
+      const io::Model& m = *model;
       Plan p{makeSceneObject(scene, m), {}, {}, {}, {}, {}};
       const io::BakeSettings b = m.bake.over(scene.bake);
       if (b.resolution) p.requested = *b.resolution;

@@ -1,5 +1,6 @@
 #include "command_args.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -75,6 +76,39 @@ io::Scene singleObjectScene(const SingleObjectArgs& o) {
   if (!io::isSafeName(scene.name)) scene.name = "object";
   scene.models.push_back(m);
   return scene;
+}
+
+std::vector<const io::Model*> selectModels(const io::Scene& scene, const std::vector<std::string>& only) {
+  for (const std::string& name : only)
+    if (std::none_of(scene.models.begin(), scene.models.end(), [&](const io::Model& m) { return m.name == name; }))
+      badArgument("--only: the scene has no object \"" + name + "\"");
+  std::vector<const io::Model*> selected;
+  for (const io::Model& m : scene.models)
+    if (only.empty() || std::find(only.begin(), only.end(), m.name) != only.end()) selected.push_back(&m);
+  return selected;
+}
+
+fs::path createSceneFolder(const std::string& out, const std::string& sceneName) {
+  const fs::path folder = fs::path(out) / sceneName;
+  std::error_code ec;
+  fs::create_directories(folder, ec);
+  if (ec) badArgument("--out: cannot create " + folder.string() + ": " + ec.message());
+  return folder;
+}
+
+io::Manifest manifestToExtend(const fs::path& manifestPath, const io::Scene& scene, bool keepExisting) {
+  io::Manifest manifest;
+  if (keepExisting && fs::exists(manifestPath)) {
+    try {
+      manifest = io::readManifest(manifestPath);
+    } catch (const io::InputError&) {
+      manifest = io::Manifest{};
+    }
+  }
+  manifest.scene = scene.name;
+  manifest.camera = scene.camera;
+  manifest.lights = scene.lights;
+  return manifest;
 }
 
 }  // namespace bake

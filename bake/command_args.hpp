@@ -2,10 +2,12 @@
 // Command-line pieces that `bake texture`, `bake lightfield` and `bake svbrdf` share: number and
 // list parsing with one-line errors, shader parameters given as name=value, and the one-object
 // scene that --model/--shader/--param stand for. Every error is an io::InputError (exit 2).
+#include <filesystem>
 #include <string>
 #include <vector>
 
 #include "io/json_io.hpp"
+#include "io/manifest.hpp"
 #include "io/scene.hpp"
 
 namespace bake {
@@ -31,5 +33,17 @@ struct SingleObjectArgs {
 
 // A scene with that one object under the default camera and lights, named "<model>-<shader>".
 io::Scene singleObjectScene(const SingleObjectArgs& args);
+
+// The scene's models that --only names (all of them when it names none), in the scene's order; a
+// name the scene lacks is an error.
+std::vector<const io::Model*> selectModels(const io::Scene& scene, const std::vector<std::string>& only);
+
+// <out>/<scene name>, created; an error names --out when it cannot be.
+std::filesystem::path createSceneFolder(const std::string& out, const std::string& sceneName);
+
+// The manifest a command adds its objects to: the one already in the folder (so that other objects
+// and other products stay), or an empty one when there is none or it cannot be read; then the
+// scene's name, camera and lights.
+io::Manifest manifestToExtend(const std::filesystem::path& manifestPath, const io::Scene& scene, bool keepExisting = true);
 
 }  // namespace bake

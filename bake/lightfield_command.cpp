@@ -197,37 +197,19 @@ int runLightField(const LightFieldOptions& o) {
       scene = singleObjectScene({o.model, o.shader, o.material, o.params});
     }
     options = bakeOptions(o);
-    for (const std::string& name : o.only) {
-      bool found = false;
-      for (const io::Model& m : scene.models) found = found || m.name == name;
-      if (!found) bad("--only: the scene has no object \"" + name + "\"");
-    }
-    for (const io::Model& m : scene.models) {
-      if (!o.only.empty() && std::find(o.only.begin(), o.only.end(), m.name) == o.only.end()) continue;
+    for (const io::Model* model : selectModels(scene, o.only)) {
+      const io::Model& m = *model;
       jobs.push_back(Job{makeSceneObject(scene, m)});
     }
-    sceneFolder = fs::path(o.out) / scene.name;
-    std::error_code ec;
-    fs::create_directories(sceneFolder, ec);
-    if (ec) bad("--out: cannot create " + sceneFolder.string() + ": " + ec.message());
+    sceneFolder = createSceneFolder(o.out, scene.name);
   } catch (const io::InputError& e) {
     std::fprintf(stderr, "bake: error: %s\n", e.what());
     return 2;
   }
 
   try {
-    io::Manifest manifest;
     const fs::path manifestPath = sceneFolder / "manifest.json";
-    if (fs::exists(manifestPath)) {
-      try {
-        manifest = io::readManifest(manifestPath);  // keep the other objects and their textures
-      } catch (const io::InputError&) {
-        manifest = io::Manifest{};
-      }
-    }
-    manifest.scene = scene.name;
-    manifest.camera = scene.camera;
-    manifest.lights = scene.lights;
+    io::Manifest manifest = manifestToExtend(manifestPath, scene);  // keeps other objects and their textures
     for (const Job& job : jobs) {
       const auto start = std::chrono::steady_clock::now();
       const fs::path objectFolder = sceneFolder / job.object.name;

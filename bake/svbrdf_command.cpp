@@ -184,21 +184,15 @@ int runSvbrdf(const SvbrdfOptions& o) {
     }
     acquisition = makeAcquisition(o);
     const std::optional<std::array<int, 2>> res = o.res ? std::optional(resolution(*o.res)) : std::nullopt;
-    for (const std::string& name : o.only)
-      if (std::none_of(scene.models.begin(), scene.models.end(), [&](const io::Model& m) { return m.name == name; }))
-        bad("--only: the scene has no object \"" + name + "\"");
-    for (const io::Model& m : scene.models) {
-      if (!o.only.empty() && std::find(o.only.begin(), o.only.end(), m.name) == o.only.end()) continue;
+    for (const io::Model* model : selectModels(scene, o.only)) {
+      const io::Model& m = *model;
       Job job{makeSceneObject(scene, m)};
       if (res) job.width = (*res)[0], job.height = (*res)[1];
       const io::BakeSettings b = m.bake.over(scene.bake);
       job.dilate = o.dilate ? *o.dilate : (b.dilate ? static_cast<int>(*b.dilate) : 4);
       jobs.push_back(std::move(job));
     }
-    sceneFolder = fs::path(o.out) / scene.name;
-    std::error_code ec;
-    fs::create_directories(sceneFolder, ec);
-    if (ec) bad("--out: cannot create " + sceneFolder.string() + ": " + ec.message());
+    sceneFolder = createSceneFolder(o.out, scene.name);
   } catch (const io::InputError& e) {
     std::fprintf(stderr, "bake: error: %s\n", e.what());
     return 2;
@@ -209,18 +203,8 @@ int runSvbrdf(const SvbrdfOptions& o) {
 
   // 2. Fit and write each object.
   try {
-    io::Manifest manifest;
     const fs::path manifestPath = sceneFolder / "manifest.json";
-    if (fs::exists(manifestPath)) {
-      try {
-        manifest = io::readManifest(manifestPath);  // keep the other objects and products
-      } catch (const io::InputError&) {
-        manifest = io::Manifest{};
-      }
-    }
-    manifest.scene = scene.name;
-    manifest.camera = scene.camera;
-    manifest.lights = scene.lights;
+    io::Manifest manifest = manifestToExtend(manifestPath, scene);  // keeps other objects and products
     for (const Job& job : jobs) {
       const auto start = std::chrono::steady_clock::now();
       const std::string name = job.object.name;

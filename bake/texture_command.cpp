@@ -186,20 +186,12 @@ int runTexture(const TextureOptions& o) {
       scene = singleObjectScene({o.model, o.shader, o.material, o.params});
     }
     const io::BakeSettings cli = commandLineLayer(o);
-    for (const std::string& name : o.only) {
-      bool found = false;
-      for (const io::Model& m : scene.models) found = found || m.name == name;
-      if (!found) bad("--only: the scene has no object \"" + name + "\"");
-    }
-    for (const io::Model& m : scene.models) {
-      if (!o.only.empty() && std::find(o.only.begin(), o.only.end(), m.name) == o.only.end()) continue;
+    for (const io::Model* model : selectModels(scene, o.only)) {
+      const io::Model& m = *model;
       Job job{makeSceneObject(scene, m), resolve(cli.over(m.bake.over(scene.bake)))};
       jobs.push_back(std::move(job));
     }
-    sceneFolder = fs::path(o.out) / scene.name;
-    std::error_code ec;
-    fs::create_directories(sceneFolder, ec);
-    if (ec) bad("--out: cannot create " + sceneFolder.string() + ": " + ec.message());
+    sceneFolder = createSceneFolder(o.out, scene.name);
   } catch (const io::InputError& e) {
     std::fprintf(stderr, "bake: error: %s\n", e.what());
     return 2;
@@ -207,18 +199,9 @@ int runTexture(const TextureOptions& o) {
 
   // 2. Bake and write each object.
   try {
-    io::Manifest manifest;
     const fs::path manifestPath = sceneFolder / "manifest.json";
-    if (!o.only.empty() && fs::exists(manifestPath)) {
-      try {
-        manifest = io::readManifest(manifestPath);  // keep the objects not baked this time
-      } catch (const io::InputError&) {
-        manifest = io::Manifest{};
-      }
-    }
-    manifest.scene = scene.name;
-    manifest.camera = scene.camera;
-    manifest.lights = scene.lights;
+    // A whole-scene bake starts a fresh manifest; --only keeps the objects not baked this time.
+    io::Manifest manifest = manifestToExtend(manifestPath, scene, !o.only.empty());
     for (const Job& job : jobs) {
       const Resolved& r = job.settings;
       const fs::path objectFolder = sceneFolder / job.object.name;
