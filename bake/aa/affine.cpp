@@ -12,6 +12,11 @@ namespace aa {
 using detail::AffineOps;
 using detail::TermBuffer;
 
+namespace {
+// c != 0 (either sign of zero) as an integer, without the NaN-aware compare.
+inline int nonzero(double c) noexcept { return (std::bit_cast<std::uint64_t>(c) << 1) != 0; }
+}  // namespace
+
 // ---- context -----------------------------------------------------------------------------------
 AffineContext::AffineContext(int max_symbols) : max_symbols_(max_symbols) {
   if (max_symbols < 1 || max_symbols > kMaxSymbols)
@@ -33,8 +38,7 @@ Affine AffineContext::input(double centre, double radius, Group g) {
   Affine x;
   x.ctx_ = this;
   x.centre_ = centre;
-  x.blo_ = sub_down(centre, radius);
-  x.bhi_ = add_up(centre, radius);
+  x.rad_ = radius;
   const SymbolId id = SymbolId::make(next_serial_++, true, mask_of(g));
   if (radius > 0.0) {
     x.ids_[0] = id.bits();
@@ -57,23 +61,8 @@ Affine AffineContext::input(const Interval& range, Group g) {
 }
 
 // ---- form basics -------------------------------------------------------------------------------
-Affine::Affine(double v) noexcept : centre_(v), blo_(v), bhi_(v) {
-  if (!std::isfinite(v)) *this = entire(Flag::NonFiniteInput);
-}
-
-void Affine::copy_from(const Affine& o) noexcept {
-  centre_ = o.centre_;
-  err_ = o.err_;
-  blo_ = o.blo_;
-  bhi_ = o.bhi_;
-  ctx_ = o.ctx_;
-  n_ = o.n_;
-  err_mask_ = o.err_mask_;
-  flags_ = o.flags_;
-  for (int i = 0; i < n_; ++i) {
-    ids_[i] = o.ids_[i];
-    coefs_[i] = o.coefs_[i];
-  }
+Affine::Affine(double v) noexcept : centre_(v) {
+  if (!std::isfinite(v)) set_entire(Flag::NonFiniteInput);
 }
 
 Affine Affine::entire(Flags flags) noexcept { return AffineOps::make_entire(flags); }
@@ -83,9 +72,11 @@ Affine Affine::from_interval(const Interval& iv) noexcept {
   Affine x;
   x.centre_ = iv.mid();
   x.err_ = iv.rad();
+  x.rad_ = x.err_;
   x.flags_ = iv.flags();
   x.blo_ = iv.lo();
   x.bhi_ = iv.hi();
+  x.has_bound_ = true;
   return x;
 }
 
@@ -97,45 +88,21 @@ double Affine::coefficient(SymbolId s) const noexcept {
 }
 
 GroupMask Affine::mask() const noexcept {
-  GroupMask m = err_mask_;
-  for (int i = 0; i < n_; ++i) m |= mask_of_bits(ids_[i]);
-  return m;
+  std::uint64_t bits = err_mask_;
+  for (int i = 0; i < n_; ++i) bits |= ids_[i];
+  return mask_of_bits(bits);
 }
 
-double Affine::radius() const noexcept {
-  if (is_entire()) return kInf;
-  UpperSum r;
-  r.add_exact(err_);
-  double s = 0.0;
-  for (int i = 0; i < n_; ++i) s += std::fabs(coefs_[i]);
-  // s is a sum of exact values rounded n-1 times: within the UpperSum contract for n <= 32.
-  if (n_ > 1) r.add(s, n_);  // a rounded sum of exact values (no underflow in sums)
-  else r.add_exact(s);
-  return r.value();
-}
-
-Interval Affine::range() const noexcept {
-  if (is_entire()) return Interval::entire(flags_);
-  const double r = radius();
-  double lo = centre_, hi = centre_;
-  if (r != 0.0) {
-    lo = sub_down(centre_, r);
-    hi = add_up(centre_, r);
-  }
-  // Both contain the true values, so they overlap; guard anyway.
-  const double blo = std::max(lo, blo_), bhi = std::min(hi, bhi_);
-  if (blo <= bhi) return Interval::raw(blo, bhi, flags_);
-  return Interval::raw(lo, hi, flags_);
+// The rare end of scaled(): the form held more terms than its context's budget (the budget was
+// lowered after it was made).
+void Affine::finish_scaled() noexcept {
+  UpperSum err;
+  err.add_exact(err_);
+  AffineOps::finish_slow(*this, ids_, coefs_, n_, err);
 }
 
 // ---- shared machinery --------------------------------------------------------------------------
 namespace detail {
-
-Affine AffineOps::make_entire(Flags f) noexcept {
-  Affine z;
-  set_entire(z, f);
-  return z;
-}
 
 AffineContext* AffineOps::context_of(const Affine& x, const Affine& y) {
   if (x.ctx_ == nullptr) return y.ctx_;
@@ -144,36 +111,70 @@ AffineContext* AffineOps::context_of(const Affine& x, const Affine& y) {
   return x.ctx_;
 }
 
-// Condensation drops the r = n - K smallest non-input terms. Selection works on keys: the bit
-// pattern of |coefficient| (which orders like the magnitude) with the term's index in its low 7
-// bits (so keys are distinct; the 7 lost mantissa bits only matter for near-ties). One victim
-// (a unary operation on a full form) is a minimum scan; more use nth_element on the keys. Which
-// symbols go only affects tightness, never rigour: each dropped |coefficient| is added to err.
+// Condensation: when an operation leaves more than K terms, the smallest non-input terms are
+// dropped into err until kCondenseTarget(K) remain (about 3/4 K: hysteresis, so that a run of
+// non-affine operations on a full form condenses once every K/4 operations instead of at each).
+// Selection works on keys: the bit pattern of |coefficient| (which orders like the magnitude) with
+// the term's index in its low kKeyIndexBits bits (so keys are distinct; the lost mantissa bits only
+// matter for near-ties). One victim is a minimum scan; more use nth_element on the keys (linear
+// time). Which symbols go only affects tightness, never rigour: each dropped |coefficient| is
+// added to err.
+int condense_target(int budget) noexcept { return budget - std::max(1, budget / 4); }
+
+namespace {
+// The r-th smallest of the m non-input keys (inputs carry ~0, never selected), with `keep` = m - r
+// of them to stay: a sorted insertion buffer of min(r, keep) + 1 keys, linear in n for the small
+// counts condensation has (nearly every key is rejected by one comparison with the buffer's end).
+std::uint64_t drop_threshold(const std::uint64_t* key, int n, int r, int keep) noexcept {
+  constexpr std::uint64_t kNever = ~std::uint64_t{0};
+  std::uint64_t buf[kScratchTerms + 1];
+  if (r <= keep) {  // the r smallest: ascending buffer; the threshold is its largest
+    int len = 0;
+    for (int i = 0; i < n; ++i) {
+      const std::uint64_t v = key[i];
+      if (v == kNever || (len == r && v >= buf[r - 1])) continue;
+      int p = len < r ? len++ : r - 1;
+      while (p > 0 && buf[p - 1] > v) {
+        buf[p] = buf[p - 1];
+        --p;
+      }
+      buf[p] = v;
+    }
+    return buf[r - 1];
+  }
+  // The keep largest non-inputs stay: descending buffer; every key below its smallest goes.
+  if (keep == 0) return kNever - 1;
+  int len = 0;
+  for (int i = 0; i < n; ++i) {
+    const std::uint64_t v = key[i];
+    if (v == kNever || (len == keep && v <= buf[keep - 1])) continue;
+    int p = len < keep ? len++ : keep - 1;
+    while (p > 0 && buf[p - 1] < v) {
+      buf[p] = buf[p - 1];
+      --p;
+    }
+    buf[p] = v;
+  }
+  return buf[keep - 1] - 1;  // keys are distinct: the largest key that goes is below the kept ones
+}
+}  // namespace
+
 void AffineOps::finish_slow(Affine& z, const std::uint64_t* ids, const double* coefs, int n, UpperSum& err_sum) {
+  check_needed(n);
   const int budget = z.ctx_ != nullptr ? z.ctx_->max_symbols() : kMaxSymbols;
   if (n > budget) {
-    constexpr std::uint64_t kIndexBits = 0x7f, kNever = ~std::uint64_t{0};
-    static_assert(kScratchTerms <= 128);
-    std::uint64_t key[kScratchTerms];
+    constexpr std::uint64_t kIndexMask = (std::uint64_t{1} << kKeyIndexBits) - 1, kNever = ~std::uint64_t{0};
+    alignas(64) std::uint64_t key[kScratchTerms];
     int m = 0;
     for (int i = 0; i < n; ++i) {
       const std::uint64_t mag = std::bit_cast<std::uint64_t>(std::fabs(coefs[i]));
       const bool in = is_input_bits(ids[i]);
-      key[i] = in ? kNever : ((mag & ~kIndexBits) | static_cast<std::uint64_t>(i));
+      key[i] = in ? kNever : ((mag & ~kIndexMask) | static_cast<std::uint64_t>(i));
       m += !in;
     }
-    // Inputs never go (a context holds at most K of them, so r <= m).
-    const int r = std::min(n - budget, m);
-    std::uint64_t threshold = 0;  // non-input terms with key <= threshold are dropped
-    if (r == 1) {
-      threshold = kNever;
-      for (int i = 0; i < n; ++i) threshold = std::min(threshold, key[i]);
-    } else if (r > 1) {
-      std::uint64_t sel[kScratchTerms];
-      std::copy(key, key + n, sel);
-      std::nth_element(sel, sel + (r - 1), sel + n);
-      threshold = sel[r - 1];
-    }
+    // Inputs never go (a context holds at most K of them, so the budget can always be met).
+    const int r = std::min(n - condense_target(budget), m);
+    const std::uint64_t threshold = r > 0 ? drop_threshold(key, n, r, m - r) : 0;  // keys <= threshold go
     int k = 0;
     double dropped = 0.0;
     std::uint64_t dropped_bits = 0;
@@ -198,154 +199,89 @@ void AffineOps::finish_slow(Affine& z, const std::uint64_t* ids, const double* c
   }
   z.n_ = static_cast<std::uint16_t>(n);
   z.err_ = err_sum.value();
-  if (!std::isfinite(z.err_) || !std::isfinite(z.centre_)) set_entire(z, z.flags_ | Flag::Overflow);
+  z.rad_ = radius_of(z.coefs_, n, z.err_);
+  finish_checks(z);
 }
 
 // x +- y: coefficients add exactly where only one form holds a symbol; each shared sum rounds
-// with error <= u |sum|, the centre's rounding error is exact (TwoSum).
+// with error <= u |sum|, the centre's rounding error is exact (TwoSum). The merge is written with
+// selects rather than a three-way branch: the order of two forms' symbols is data, not a pattern
+// the branch predictor can learn. An explicit bound is carried only if an operand has one.
 Affine AffineOps::add(const Affine& x, const Affine& y, bool subtract) {
   Affine z;
-  if (x.is_entire() || y.is_entire()) { set_entire(z, x.flags_ | y.flags_); return z; }
+  if (x.is_entire() || y.is_entire()) {
+    z.set_entire(x.flags_ | y.flags_);
+    return z;
+  }
   z.ctx_ = context_of(x, y);
   z.flags_ = x.flags_ | y.flags_;
   z.err_mask_ = x.err_mask_ | y.err_mask_;
   const double sy = subtract ? -1.0 : 1.0;
-  const double yc = sy * y.centre_;
-  z.centre_ = x.centre_ + yc;
-  const Interval b = subtract ? x.bound() - y.bound() : x.bound() + y.bound();
-  z.blo_ = b.lo();
-  z.bhi_ = b.hi();
+  const double y0 = sy * y.centre_;
+  z.centre_ = x.centre_ + y0;
+  if (x.has_bound_ || y.has_bound_) set_bound(z, subtract ? x.bound() - y.bound() : x.bound() + y.bound());
+
+  TermBuffer scratch;
+  const int nx = x.n_, ny = y.n_;
+  const int needed = nx + ny;
+  std::uint64_t* __restrict ti = ids_target(z, scratch, needed);
+  double* __restrict tc = coefs_target(z, scratch, needed);
+  const std::uint64_t* __restrict xi = x.ids_;
+  const std::uint64_t* __restrict yi = y.ids_;
+  const double* __restrict xc = x.coefs_;
+  const double* __restrict yc = y.coefs_;
+  int i = 0, j = 0, k = 0;
+  double s = 0.0;  // sum of the magnitudes of the rounded (shared) sums
+  std::uint64_t rounded_bits = 0;
+  // Shared symbols first (the common case: inputs and older derived symbols), then the merge.
+  const int nmin = std::min(nx, ny);
+  for (; i < nmin && xi[i] == yi[i]; ++i) {
+    const double c = xc[i] + sy * yc[i];
+    s += std::fabs(c);
+    rounded_bits |= xi[i];
+    ti[k] = xi[i];
+    tc[k] = c;
+    k += nonzero(c);
+  }
+  j = i;
+  while (i < nx && j < ny) {
+    const std::uint64_t a = xi[i], b = yi[j];
+    if (a < b) {
+      ti[k] = a;
+      tc[k++] = xc[i++];
+    } else if (b < a) {
+      ti[k] = b;
+      tc[k++] = sy * yc[j++];
+    } else {
+      const double c = xc[i++] + sy * yc[j++];
+      s += std::fabs(c);
+      rounded_bits |= a;
+      ti[k] = a;
+      tc[k] = c;
+      k += nonzero(c);
+    }
+  }
+  for (; i < nx; ++i, ++k) {
+    ti[k] = xi[i];
+    tc[k] = xc[i];
+  }
+  for (; j < ny; ++j, ++k) {
+    ti[k] = yi[j];
+    tc[k] = sy * yc[j];
+  }
+  // err: both error terms, the centre's exact TwoSum error, u |c| per shared sum (s: a rounded sum
+  // of rounded sums, so the bound holds for any number of shared terms within the chain of
+  // UpperSum; u * s may underflow).
   UpperSum err;
   err.add_exact(x.err_);
   err.add_exact(y.err_);
-  err.add_exact(std::fabs(two_sum_error(x.centre_, yc, z.centre_)));
-
-  TermBuffer scratch;
-  const int needed = x.n_ + y.n_;
-  std::uint64_t* oi = ids_target(z, scratch, needed);
-  double* oc = coefs_target(z, scratch, needed);
-  int i = 0, j = 0, k = 0;
-  double s = 0.0;
-  GroupMask rounded_mask = 0;
-  while (i < x.n_ && j < y.n_) {
-    const std::uint64_t a = x.ids_[i], b = y.ids_[j];
-    if (a == b) {
-      const double c = x.coefs_[i] + sy * y.coefs_[j];
-      s += std::fabs(c);
-      rounded_mask |= mask_of_bits(a);
-      if (c != 0.0) {
-        oi[k] = a;
-        oc[k++] = c;
-      }
-      ++i;
-      ++j;
-    } else if (a < b) {
-      oi[k] = a;
-      oc[k++] = x.coefs_[i++];
-    } else {
-      oi[k] = b;
-      oc[k++] = sy * y.coefs_[j++];
-    }
-  }
-  while (i < x.n_) {
-    oi[k] = x.ids_[i];
-    oc[k++] = x.coefs_[i++];
-  }
-  while (j < y.n_) {
-    oi[k] = y.ids_[j];
-    oc[k++] = sy * y.coefs_[j++];
-  }
+  err.add_exact(std::fabs(two_sum_error(x.centre_, y0, z.centre_)));
   if (s != 0.0) {
-    err.add(kUnitRoundoff * s, needed + 1);  // s: a rounded sum of exact values; u * s may underflow
+    err.add(kUnitRoundoff * s, needed + 1);
     err.add_underflow(1);
-    z.err_mask_ |= rounded_mask;
+    z.err_mask_ |= mask_of_bits(rounded_bits);
   }
-  finish(z, oi, oc, k, err);
-  return z;
-}
-
-Affine AffineOps::add_constant(const Affine& x, bool negate, double c) {
-  Affine z;
-  if (!std::isfinite(c)) { set_entire(z, x.flags_ | Flag::NonFiniteInput); return z; }
-  if (x.is_entire()) { set_entire(z, x.flags_); return z; }
-  z.ctx_ = x.ctx_;
-  z.flags_ = x.flags_;
-  z.err_mask_ = x.err_mask_;
-  const int n = x.n_;
-  z.n_ = x.n_;
-  if (negate) {
-    for (int i = 0; i < n; ++i) {
-      z.ids_[i] = x.ids_[i];
-      z.coefs_[i] = -x.coefs_[i];
-    }
-  } else {
-    for (int i = 0; i < n; ++i) {
-      z.ids_[i] = x.ids_[i];
-      z.coefs_[i] = x.coefs_[i];
-    }
-  }
-  const double x0 = negate ? -x.centre_ : x.centre_;
-  z.centre_ = x0 + c;
-  const double e = std::fabs(two_sum_error(x0, c, z.centre_));
-  if (e != 0.0) {
-    UpperSum err;
-    err.add_exact(x.err_);
-    err.add_exact(e);
-    z.err_ = err.value();
-  } else {
-    z.err_ = x.err_;
-  }
-  if (negate) {
-    z.blo_ = add_down(-x.bhi_, c);
-    z.bhi_ = add_up(-x.blo_, c);
-  } else {
-    z.blo_ = add_down(x.blo_, c);
-    z.bhi_ = add_up(x.bhi_, c);
-  }
-  if (!(std::fabs(z.err_) <= kMaxDouble) || !(std::fabs(z.centre_) <= kMaxDouble)) set_entire(z, z.flags_ | Flag::Overflow);
-  return z;
-}
-
-// x * c: each coefficient rounds with error <= u |x_i c| + eta.
-Affine AffineOps::scale(const Affine& x, double c, Flags extra) {
-  Affine z;
-  if (!std::isfinite(c)) { set_entire(z, x.flags_ | extra | Flag::NonFiniteInput); return z; }
-  if (x.is_entire()) { set_entire(z, x.flags_ | extra); return z; }
-  z.ctx_ = x.ctx_;
-  z.flags_ = x.flags_ | extra;
-  z.err_mask_ = x.err_mask_;
-  z.centre_ = x.centre_ * c;
-  if (c >= 0.0) {
-    z.blo_ = mul_down(x.blo_, c);
-    z.bhi_ = mul_up(x.bhi_, c);
-  } else {
-    z.blo_ = mul_down(x.bhi_, c);
-    z.bhi_ = mul_up(x.blo_, c);
-  }
-  UpperSum err;
-  const double ac = std::fabs(c);
-  if (x.err_ != 0.0) err.add(x.err_ * ac, 1);
-  if (c == 0.0) {  // exact zero (the bound is [0, 0] too)
-    z.centre_ = 0.0;
-    z.err_mask_ = 0;
-    return z;
-  }
-  double s = std::fabs(z.centre_);
-  GroupMask mask = 0;
-  const int n = x.n_;
-  for (int i = 0; i < n; ++i) {
-    const double v = x.coefs_[i] * c;
-    s += std::fabs(v);
-    mask |= mask_of_bits(x.ids_[i]);
-    z.ids_[i] = x.ids_[i];
-    z.coefs_[i] = v;
-  }
-  if (c != 1.0 && c != -1.0) {  // +-1 scale exactly
-    err.add(kUnitRoundoff * s, n + 3);
-    err.add_underflow(n + 2);  // each product (and x.err * |c|) may underflow
-    z.err_mask_ |= mask;
-  }
-  finish(z, z.ids_, z.coefs_, n, err);
+  finish(z, ti, tc, k, err);
   return z;
 }
 
@@ -358,7 +294,7 @@ Affine AffineOps::divide(const Affine& x, double c) {
   z.flags_ = x.flags_;
   z.err_mask_ = x.err_mask_;
   z.centre_ = x.centre_ / c;
-  set_bound(z, x.bound() / Interval(c));
+  if (x.has_bound_) set_bound(z, x.bound() / Interval(c));
   UpperSum err;
   const double ac = std::fabs(c);
   if (x.err_ != 0.0) err.add(x.err_ / ac, 1);
@@ -384,81 +320,111 @@ Affine AffineOps::divide(const Affine& x, double c) {
 // M = sum_i |x_i y_i|, Rx = sum |x_i| + ex, Ry likewise (the classic bound Rx Ry improved by the
 // diagonal). D/2 moves into the centre; Rx Ry - M/2 (rounded up) becomes a new symbol with the
 // groups of both operands; x0 ey + y0 ex and every rounding error go to err.
+//
+// The merge needs no sums of magnitudes: Rx and Ry are bounded by the operands' radii, and so are
+// the coefficient roundings (|x0 y_i + y0 x_i| <= |x0| |y_i| + |y0| |x_i|). Two forms over the same
+// symbols (x * x, or forms that differ only in their coefficients) take a plain loop.
 Affine AffineOps::multiply(const Affine& x, const Affine& y) {
   Affine z;
-  if (x.is_entire() || y.is_entire()) { set_entire(z, x.flags_ | y.flags_); return z; }
+  if (x.is_entire() || y.is_entire()) {
+    z.set_entire(x.flags_ | y.flags_);
+    return z;
+  }
   z.ctx_ = context_of(x, y);
   z.flags_ = x.flags_ | y.flags_;
   z.err_mask_ = x.err_mask_ | y.err_mask_;
   const double x0 = x.centre_, y0 = y.centre_;
 
   TermBuffer scratch;
-  const int needed = x.n_ + y.n_ + 1;
+  const int nx = x.n_, ny = y.n_;
+  const int needed = nx + ny + 1;
   std::uint64_t* oi = ids_target(z, scratch, needed);
   double* oc = coefs_target(z, scratch, needed);
-  int i = 0, j = 0, k = 0, shared = 0;
-  double rx = 0.0, ry = 0.0, s = 0.0, d = 0.0, m = 0.0;
-  GroupMask mask = 0;
-  while (i < x.n_ || j < y.n_) {
-    const std::uint64_t a = i < x.n_ ? x.ids_[i] : ~std::uint64_t{0};
-    const std::uint64_t b = j < y.n_ ? y.ids_[j] : ~std::uint64_t{0};
+  const std::uint64_t* __restrict xi = x.ids_;
+  const std::uint64_t* __restrict yi = y.ids_;
+  const double* __restrict xc = x.coefs_;
+  const double* __restrict yc = y.coefs_;
+  std::uint64_t* __restrict ti = oi;
+  double* __restrict tc = oc;
+  int i = 0, j = 0, k = 0;
+  double d = 0.0, m = 0.0;
+  std::uint64_t id_bits = 0;
+  // The symbols both hold come first in the common case (inputs and older derived symbols): a
+  // plain loop while the ids agree, then the merge of the rest.
+  const int nmin = std::min(nx, ny);
+  while (i < nmin && xi[i] == yi[i]) {
+    const double c = x0 * yc[i] + y0 * xc[i];
+    const double p = xc[i] * yc[i];
+    d += p;
+    m += std::fabs(p);
+    id_bits |= xi[i];
+    ti[k] = xi[i];
+    tc[k] = c;
+    k += nonzero(c);
+    ++i;
+  }
+  j = i;
+  int shared = i;
+  while (i < nx && j < ny) {
+    const std::uint64_t a = xi[i], b = yi[j];
     double c;
     std::uint64_t id;
-    if (a == b) {
-      const double xi = x.coefs_[i++], yi = y.coefs_[j++];
-      rx += std::fabs(xi);
-      ry += std::fabs(yi);
-      c = x0 * yi + y0 * xi;
-      const double p = xi * yi;
+    if (a < b) {
+      c = y0 * xc[i++];
+      id = a;
+    } else if (b < a) {
+      c = x0 * yc[j++];
+      id = b;
+    } else {
+      c = x0 * yc[j] + y0 * xc[i];
+      const double p = xc[i++] * yc[j++];
       d += p;
       m += std::fabs(p);
       ++shared;
       id = a;
-    } else if (a < b) {
-      const double xi = x.coefs_[i++];
-      rx += std::fabs(xi);
-      c = y0 * xi;
-      id = a;
-    } else {
-      const double yi = y.coefs_[j++];
-      ry += std::fabs(yi);
-      c = x0 * yi;
-      id = b;
     }
-    mask |= mask_of_bits(id);
-    s += std::fabs(c);
-    if (c != 0.0) {
-      oi[k] = id;
-      oc[k++] = c;
-    }
+    id_bits |= id;
+    ti[k] = id;
+    tc[k] = c;
+    k += nonzero(c);
   }
+  for (; i < nx; ++i) {
+    const double c = y0 * xc[i];
+    id_bits |= xi[i];
+    ti[k] = xi[i];
+    tc[k] = c;
+    k += nonzero(c);
+  }
+  for (; j < ny; ++j) {
+    const double c = x0 * yc[j];
+    id_bits |= yi[j];
+    ti[k] = yi[j];
+    tc[k] = c;
+    k += nonzero(c);
+  }
+  const GroupMask mask = mask_of_bits(id_bits);
   const double p0 = x0 * y0;
   z.centre_ = p0 + 0.5 * d;
-  set_bound(z, x.bound() * y.bound());
 
+  // err: the anonymous cross terms |x0| ey + |y0| ex; the coefficient roundings, each of x0 y_i,
+  // y0 x_i (u |.| + eta) and their sum (u |c|), with sum |c_i| <= (1 + u) (|x0| Ry + |y0| Rx) + etas;
+  // the centre: x0 y0 (u |p0| + eta), D ((shared + 1) u M + etas), D/2 (eta), the final sum
+  // (u |centre|). At most 32 + 12 roundings on any contribution (m: at most 32 terms).
+  const double ax0 = std::fabs(x0), ay0 = std::fabs(y0);
+  const double linear = ax0 * y.rad_ + ay0 * x.rad_;
   UpperSum err;
-  // anonymous cross terms
-  if (y.err_ != 0.0) err.add(std::fabs(x0) * y.err_, 1);
-  if (x.err_ != 0.0) err.add(std::fabs(y0) * x.err_, 1);
-  // coefficient roundings: each of x0 y_i, y0 x_i (u |.| + eta) and their sum (u |c|)
-  const int chain = x.n_ + y.n_ + 8;
-  err.add(kUnitRoundoff * ((std::fabs(x0) * ry + std::fabs(y0) * rx) + s), chain);
-  err.add_underflow(2 * (x.n_ + y.n_) + 2);  // every coefficient product, and the two above
-  // centre: x0 y0 (u |p0| + eta), D (n u M + n eta), D/2 (eta), the final sum (u |centre|)
-  err.add(kUnitRoundoff * (std::fabs(p0) + std::fabs(z.centre_) + (shared + 1) * m), chain);
-  err.add_underflow(shared + 3);  // x0 y0, each x_i y_i, D/2, and the product u * (...)
+  err.add_exact(up_err((ax0 * y.err_ + ay0 * x.err_) +
+                           kUnitRoundoff * (2.0 * linear + std::fabs(p0) + std::fabs(z.centre_) + (shared + 1) * m),
+                       2 * (nx + ny) + shared + 10));
   z.err_mask_ |= mask;
 
-  // quadratic part: Rx Ry - M/2, rounded up
-  UpperSum rxs, rys;
-  rxs.add(rx, x.n_);
-  rxs.add_exact(x.err_);
-  rys.add(ry, y.n_);
-  rys.add_exact(y.err_);
-  const double t = next_up(rxs.value() * rys.value());
-  const double half_m_low = next_down(0.5 * lower_bound_of_rounded(m, shared + 1, shared));
-  double q = next_up(t - std::max(half_m_low, 0.0));
-  if (q < 0.0) q = 0.0;
+  // quadratic part: Rx Ry - M/2, rounded up (the radii bound sum |x_i| + ex and sum |y_i| + ey)
+  const double t = above_rounded(x.rad_ * y.rad_);
+  // The interval product of the operands' ranges can be narrower than the affine product only
+  // where the quadratic part is a sizeable share of the width (or an operand carries a bound).
+  if (x.has_bound_ || y.has_bound_ || !(8.0 * t <= linear)) set_bound(z, x.bound() * y.bound());
+  const double half_m_low = std::max(below_rounded(0.5 * lower_bound_of_rounded(m, shared + 1, shared)), 0.0);
+  const double q = t > half_m_low ? above_rounded(t - half_m_low) : 0.0;
   if (q != 0.0) {
     const GroupMask qmask = mask | x.err_mask_ | y.err_mask_;
     if (z.ctx_ != nullptr) {
@@ -702,54 +668,60 @@ Affine AffineOps::join(const Affine& a, const Affine& b, GroupMask extra_mask) {
   return z;
 }
 
-// alpha * x + beta + delta * e_new with beta = mid(band), delta = rad(band).
+// alpha * x + beta + delta * e_new with beta = mid(band), delta = rad(band). The coefficient
+// roundings and the new radius are bounded through radius(x) (scale_terms), without a pass of sums.
 Affine AffineOps::apply_linear(const Affine& x, double alpha, const Interval& band, const Interval& f_range,
                                Flags flags, GroupMask extra_mask) {
   Affine z;
   const Flags f = x.flags_ | flags | band.flags();
-  if (x.is_entire()) { set_entire(z, f); return z; }
-  if (!std::isfinite(alpha) || !band.is_bounded()) { set_entire(z, f | Flag::Overflow); return z; }
+  if (x.is_entire()) {
+    z.set_entire(f);
+    return z;
+  }
+  if (!std::isfinite(alpha) || !band.is_bounded()) {
+    z.set_entire(f | Flag::Overflow);
+    return z;
+  }
   z.ctx_ = x.ctx_;
   z.flags_ = f;
   const double beta = band.mid();
   const double delta = band.rad();
   set_bound(z, f_range);
   UpperSum err;
-  GroupMask mask = x.err_mask_ | extra_mask;
   TermBuffer scratch;
-  const int needed = x.n_ + 1;
-  std::uint64_t* oi = ids_target(z, scratch, needed);
-  double* oc = coefs_target(z, scratch, needed);
+  const int n = x.n_;
+  std::uint64_t* oi = ids_target(z, scratch, n + 1);
+  double* oc = coefs_target(z, scratch, n + 1);
   int k = 0;
+  double terms_rad = 0.0;
+  std::uint64_t bits = 0;
   if (alpha == 0.0) {
     z.centre_ = beta;
-    for (int i = 0; i < x.n_; ++i) mask |= mask_of_bits(x.ids_[i]);
+    for (int i = 0; i < n; ++i) bits |= x.ids_[i];
   } else {
-    double s = 0.0;
-    for (int i = 0; i < x.n_; ++i) {
-      const double v = alpha * x.coefs_[i];
-      mask |= mask_of_bits(x.ids_[i]);
-      s += std::fabs(v);
-      oi[k] = x.ids_[i];
-      oc[k++] = v;
-    }
+    bits = scale_terms(x, alpha, oi, oc);
+    k = n;
+    terms_rad = scaled_terms_radius(x, alpha);
     const double p = alpha * x.centre_;
     z.centre_ = p + beta;
     if (x.err_ != 0.0) err.add(std::fabs(alpha) * x.err_, 1);
-    err.add(kUnitRoundoff * (s + std::fabs(p) + std::fabs(z.centre_)), x.n_ + 4);
-    err.add_underflow(x.n_ + 3);  // each product alpha * x_i, alpha * x0, alpha * err, u * (...)
-    z.err_mask_ |= mask;
+    // u sum |fl(alpha x_i)| + u |p| + u |centre| (and the etas below)
+    err.add(kUnitRoundoff * (terms_rad + std::fabs(p) + std::fabs(z.centre_)), 4);
+    err.add_underflow(n + 3);  // each product alpha * x_i, alpha * x0, alpha * err, u * (...)
   }
+  const GroupMask mask = x.err_mask_ | extra_mask | mask_of_bits(bits);
+  if (alpha != 0.0) z.err_mask_ |= mask;
   if (delta != 0.0) {
     if (z.ctx_ != nullptr) {
       oi[k] = z.ctx_->new_symbol(mask).bits();
       oc[k++] = delta;
+      terms_rad = add_up(terms_rad, delta);
     } else {
       err.add_exact(delta);
       z.err_mask_ |= mask;
     }
   }
-  finish(z, oi, oc, k, err);
+  finish_with_radius(z, oi, oc, k, err, terms_rad);
   return z;
 }
 
@@ -769,32 +741,21 @@ Affine AffineOps::apply_taylor(const Affine& x, const Taylor& t, Flags flags) {
   const double h2 = t.hmax * t.hmax;
   const double big_h = 0.5 * (h2 + (h2 * 0x1p-48 + 0x1p-900));
   const double shift = (0.5 * (qlo + qhi)) * big_h;
-  UpperSum delta;  // the new symbol's radius
-  delta.add_exact(t.fm_err);
-  delta.add(t.d1_err * t.hmax, 1);
+  // The new symbol's radius: fm_err + d1_err hmax + (qhi - qlo) H / 2 + the rounding of shift.
   // (Callers keep c_lo, c_hi zero or normal, so no intermediate underflows before the
   // multiplication by H, which may be large.)
-  delta.add((0.5 * (qhi - qlo)) * big_h, 3);
-  delta.add(kUnitRoundoff * (2.0 * (std::fabs(qlo) + std::fabs(qhi)) * big_h), 4);  // rounding of shift
-  delta.add_underflow(6);
+  const double d = up_err(t.fm_err + t.d1_err * t.hmax + (0.5 * (qhi - qlo)) * big_h +
+                              kUnitRoundoff * (2.0 * (std::fabs(qlo) + std::fabs(qhi)) * big_h),
+                          6);
   z.ctx_ = x.ctx_;
   z.flags_ = f;
-  z.blo_ = t.f_range.lo();
-  z.bhi_ = t.f_range.hi();
+  set_bound(z, t.f_range);
   const int n = x.n_;
-  const bool full = n + 1 > kMaxSymbols;
   TermBuffer scratch;
-  std::uint64_t* oi = full ? scratch.ids : z.ids_;
-  double* oc = full ? scratch.coefs : z.coefs_;
-  double s = 0.0;
-  GroupMask mask = x.err_mask_;
-  for (int i = 0; i < n; ++i) {
-    const double v = alpha * x.coefs_[i];
-    s += std::fabs(v);
-    mask |= mask_of_bits(x.ids_[i]);
-    oi[i] = x.ids_[i];
-    oc[i] = v;
-  }
+  std::uint64_t* oi = ids_target(z, scratch, n + 1);
+  double* oc = coefs_target(z, scratch, n + 1);
+  const GroupMask mask = x.err_mask_ | mask_of_bits(scale_terms(x, alpha, oi, oc));
+  double terms_rad = scaled_terms_radius(x, alpha);
   // centre = alpha x0 + ((fm - alpha m) + shift)
   const double p = alpha * x.centre_;
   const double q = alpha * t.m;
@@ -802,23 +763,25 @@ Affine AffineOps::apply_taylor(const Affine& x, const Taylor& t, Flags flags) {
   const double beta = g + shift;
   z.centre_ = p + beta;
   UpperSum err;
-  if (x.err_ != 0.0) err.add(std::fabs(alpha) * x.err_, 1);
-  err.add(kUnitRoundoff * (s + std::fabs(p) + std::fabs(q) + std::fabs(g) + std::fabs(beta) + std::fabs(z.centre_)),
-          n + 8);
-  err.add_underflow(n + 6);
+  err.add_exact(up_err(std::fabs(alpha) * x.err_ + kUnitRoundoff * (terms_rad + std::fabs(p) + std::fabs(q) +
+                                                                   std::fabs(g) + std::fabs(beta) + std::fabs(z.centre_)),
+                       n + 6));
   z.err_mask_ = mask;
-  const double d = delta.value();
   int k = n;
   if (d != 0.0) {
     if (z.ctx_ != nullptr) {
       oi[k] = z.ctx_->new_symbol(mask).bits();
       oc[k++] = d;
+      terms_rad = add_up(terms_rad, d);
     } else {
       err.add_exact(d);
     }
   }
-  if (!(std::fabs(alpha) <= kMaxDouble) || !(d <= kMaxDouble)) { set_entire(z, f | Flag::Overflow); return z; }
-  finish(z, oi, oc, k, err);
+  if (!(std::fabs(alpha) <= kMaxDouble) || !(d <= kMaxDouble)) {
+    z.set_entire(f | Flag::Overflow);
+    return z;
+  }
+  finish_with_radius(z, oi, oc, k, err, terms_rad);
   return z;
 }
 
@@ -927,16 +890,8 @@ Affine AffineOps::linear_form(double c0, std::span<const double> g, std::span<co
 }  // namespace detail
 
 // ---- public linear operations ------------------------------------------------------------------
-Affine operator+(const Affine& x) { return x; }
-Affine operator-(const Affine& x) { return AffineOps::scale(x, -1.0, {}); }
 Affine operator+(const Affine& x, const Affine& y) { return AffineOps::add(x, y, false); }
 Affine operator-(const Affine& x, const Affine& y) { return AffineOps::add(x, y, true); }
-Affine operator+(const Affine& x, double c) { return AffineOps::add_constant(x, false, c); }
-Affine operator+(double c, const Affine& x) { return AffineOps::add_constant(x, false, c); }
-Affine operator-(const Affine& x, double c) { return AffineOps::add_constant(x, false, -c); }
-Affine operator-(double c, const Affine& x) { return AffineOps::add_constant(x, true, c); }
-Affine operator*(const Affine& x, double c) { return AffineOps::scale(x, c, {}); }
-Affine operator*(double c, const Affine& x) { return AffineOps::scale(x, c, {}); }
 Affine operator*(const Affine& x, const Affine& y) {
   if (x.is_exact_constant() && !y.is_entire()) return AffineOps::scale(y, x.centre(), x.flags());
   if (y.is_exact_constant() && !x.is_entire()) return AffineOps::scale(x, y.centre(), y.flags());

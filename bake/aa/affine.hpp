@@ -17,13 +17,17 @@
 // * Provenance: the id of a symbol carries its group mask (group.hpp). A derived symbol (the new
 //   symbol of a non-affine operation) carries the OR of the masks of the operands' terms and error
 //   terms; err carries the OR of the masks of what was folded into it (error_mask()).
-// * Range bound: every form also carries an interval known to contain its true values (bound():
+// * Radius: every form keeps an upper bound radius() on sum_i |x_i| + err, maintained by each
+//   operation (O(1) for scalings and shifts, one pass over the output terms otherwise), so range()
+//   and the rounding-error bounds of later operations never loop over the terms again.
+// * Range bound: a form may also carry an interval known to contain its true values (bound():
 //   interval arithmetic on the operands' bounds, or the range of the function over the argument's
-//   range, e.g. [-1, 1] for sin, [0, inf) for sqr). range() is the intersection of the affine range
-//   with it, so a result is never looser than interval arithmetic on the same ranges at each step,
-//   and the next non-affine operation approximates its function over that tighter range. This is
-//   rigorous for the same reason as domain clipping: the approximation only has to hold at the
-//   true values, and they lie in the bound.
+//   range, e.g. [-1, 1] for sin, [0, inf) for sqr). It is kept only where it is narrower than the
+//   affine range (otherwise bound() is the affine range and linear operations skip it). range() is
+//   the intersection of the affine range with it, so a result is never looser than interval
+//   arithmetic on the same ranges at each step, and the next non-affine operation approximates its
+//   function over that tighter range. This is rigorous for the same reason as domain clipping: the
+//   approximation only has to hold at the true values, and they lie in the bound.
 #include <cstdint>
 #include <span>
 #include <stdexcept>
@@ -115,13 +119,14 @@ class Affine {
   // OR of the masks of all terms and of the error term.
   GroupMask mask() const noexcept;
 
-  // Upper bound on sum |x_i| + err.
-  double radius() const noexcept;
+  // Upper bound on sum |x_i| + err (kept up to date by every operation: O(1)).
+  double radius() const noexcept { return rad_; }
   // The outward-rounded affine range [centre - radius, centre + radius], intersected with
   // bound(), with the form's flags.
   Interval range() const noexcept;
-  // The interval bound carried along (see above).
-  Interval bound() const noexcept { return Interval::raw(blo_, bhi_, flags_); }
+  // The interval bound carried along (see above); the affine range where the form carries none.
+  Interval bound() const noexcept;
+  bool has_bound() const noexcept { return has_bound_; }
   // The form at a noise assignment: the centre plus sum coefficient * value(symbol), as an
   // interval that also includes +-err and the rounding of this sum. value(SymbolId) -> double in
   // [-1, 1]; symbols it does not know should get 0 (and are then covered only if err covers them).
@@ -140,32 +145,57 @@ class Affine {
  private:
   friend struct detail::AffineOps;
   friend class AffineContext;
+  friend Affine operator-(const Affine& x);
+  friend Affine operator+(const Affine& x, double c);
+  friend Affine operator+(double c, const Affine& x);
+  friend Affine operator-(const Affine& x, double c);
+  friend Affine operator-(double c, const Affine& x);
+  friend Affine operator*(const Affine& x, double c);
+  friend Affine operator*(double c, const Affine& x);
   void copy_from(const Affine& o) noexcept;
+  // sx x + c with sx = +-1 (the terms copied, the centre's rounding error exact by TwoSum).
+  Affine shifted(bool negate, double c) const noexcept;
+  // x c, OR-ing extra flags.
+  Affine scaled(double c, Flags extra) const noexcept;
+  void set_entire(Flags f) noexcept {
+    centre_ = 0.0;
+    err_ = kInf;
+    rad_ = kInf;
+    ctx_ = nullptr;
+    n_ = 0;
+    err_mask_ = 0;
+    flags_ = f;
+    has_bound_ = false;
+  }
+  // Condenses (more than K terms) and checks for overflow: the out-of-line end of scaled().
+  void finish_scaled() noexcept;
 
   double centre_ = 0.0;
   double err_ = 0.0;
-  double blo_ = 0.0, bhi_ = 0.0;  // bound()
+  double rad_ = 0.0;              // radius()
+  double blo_ = 0.0, bhi_ = 0.0;  // bound() when has_bound_
   AffineContext* ctx_ = nullptr;
   std::uint16_t n_ = 0;
   GroupMask err_mask_ = 0;
   Flags flags_;
+  bool has_bound_ = false;
   // Only the first n_ entries are meaningful (and copied).
   std::uint64_t ids_[kMaxSymbols];
   double coefs_[kMaxSymbols];
 };
 
-// ---- linear operations (affine.cpp) ------------------------------------------------------------
-Affine operator+(const Affine& x);
-Affine operator-(const Affine& x);
+// ---- linear operations (shifts and scalings inline below; the rest in affine.cpp) ---------------
 Affine operator+(const Affine& x, const Affine& y);
 Affine operator-(const Affine& x, const Affine& y);
-Affine operator+(const Affine& x, double c);
-Affine operator+(double c, const Affine& x);
-Affine operator-(const Affine& x, double c);
-Affine operator-(double c, const Affine& x);
-Affine operator*(const Affine& x, double c);
-Affine operator*(double c, const Affine& x);
 Affine operator/(const Affine& x, double c);
+inline Affine operator+(const Affine& x) { return x; }
+inline Affine operator-(const Affine& x) { return x.scaled(-1.0, {}); }
+inline Affine operator+(const Affine& x, double c) { return x.shifted(false, c); }
+inline Affine operator+(double c, const Affine& x) { return x.shifted(false, c); }
+inline Affine operator-(const Affine& x, double c) { return x.shifted(false, -c); }
+inline Affine operator-(double c, const Affine& x) { return x.shifted(true, c); }
+inline Affine operator*(const Affine& x, double c) { return x.scaled(c, {}); }
+inline Affine operator*(double c, const Affine& x) { return x.scaled(c, {}); }
 
 // ---- non-affine operations (affine_elementary.cpp; each states its approximation) -------------
 Affine operator*(const Affine& x, const Affine& y);
@@ -255,6 +285,154 @@ inline Affine& Affine::operator+=(double o) { return *this = *this + o; }
 inline Affine& Affine::operator-=(double o) { return *this = *this - o; }
 inline Affine& Affine::operator*=(double o) { return *this = *this * o; }
 inline Affine& Affine::operator/=(double o) { return *this = *this / o; }
+
+inline void Affine::copy_from(const Affine& o) noexcept {
+  centre_ = o.centre_;
+  err_ = o.err_;
+  rad_ = o.rad_;
+  blo_ = o.blo_;
+  bhi_ = o.bhi_;
+  ctx_ = o.ctx_;
+  n_ = o.n_;
+  err_mask_ = o.err_mask_;
+  flags_ = o.flags_;
+  has_bound_ = o.has_bound_;
+  for (int i = 0; i < n_; ++i) {
+    ids_[i] = o.ids_[i];
+    coefs_[i] = o.coefs_[i];
+  }
+}
+
+inline Interval Affine::range() const noexcept {
+  if (is_entire()) return Interval::entire(flags_);
+  double lo = centre_, hi = centre_;
+  if (rad_ != 0.0) {
+    // TwoSum tells whether each end was rounded inwards: exact ends stay exact (an input's
+    // [0, 1] stays [0, 1]), rounded ones step out (branch-free selects; an overflowed end is
+    // infinite, where the NaN error selects no step).
+    lo = centre_ - rad_;
+    hi = centre_ + rad_;
+    const double elo = two_sum_error(centre_, -rad_, lo), ehi = two_sum_error(centre_, rad_, hi);
+    lo = elo < 0.0 ? below_rounded(lo) : lo;
+    hi = ehi > 0.0 ? above_rounded(hi) : hi;
+  }
+  if (has_bound_) {
+    // Both contain the true values, so they overlap; guard anyway.
+    const double blo = lo > blo_ ? lo : blo_, bhi = hi < bhi_ ? hi : bhi_;
+    if (blo <= bhi) return Interval::raw(blo, bhi, flags_);
+  }
+  return Interval::raw(lo, hi, flags_);
+}
+
+inline Interval Affine::bound() const noexcept {
+  if (has_bound_) return Interval::raw(blo_, bhi_, flags_);
+  return range();
+}
+
+// sx x + c: the terms are copied (negated exactly), the centre's rounding error is exact (TwoSum)
+// and joins err, rounded up; the radius grows by the same amount.
+inline Affine Affine::shifted(bool negate, double c) const noexcept {
+  Affine z;
+  if (!(std::fabs(c) <= kMaxDouble)) {
+    z.set_entire(flags_ | Flag::NonFiniteInput);
+    return z;
+  }
+  if (is_entire()) {
+    z.set_entire(flags_);
+    return z;
+  }
+  const double sx = negate ? -1.0 : 1.0;
+  const int n = n_;
+  z.ctx_ = ctx_;
+  z.flags_ = flags_;
+  z.err_mask_ = err_mask_;
+  z.n_ = static_cast<std::uint16_t>(n);
+  const std::uint64_t* __restrict xi = ids_;
+  const double* __restrict xc = coefs_;
+  std::uint64_t* __restrict zi = z.ids_;
+  double* __restrict zc = z.coefs_;
+  for (int i = 0; i < n; ++i) {
+    zi[i] = xi[i];
+    zc[i] = sx * xc[i];
+  }
+  const double x0 = sx * centre_;
+  z.centre_ = x0 + c;
+  const double e = std::fabs(two_sum_error(x0, c, z.centre_));
+  if (e == 0.0) {
+    z.err_ = err_;
+    z.rad_ = rad_;
+  } else {
+    z.err_ = add_up(err_, e);
+    z.rad_ = add_up(rad_, e);
+  }
+  if (has_bound_) {
+    z.has_bound_ = true;
+    z.blo_ = add_down(negate ? -bhi_ : blo_, c);
+    z.bhi_ = add_up(negate ? -blo_ : bhi_, c);
+  }
+  if (!(std::fabs(z.centre_) <= kMaxDouble) || !(z.rad_ <= kMaxDouble)) [[unlikely]]
+    z.set_entire(flags_ | Flag::Overflow);
+  return z;
+}
+
+// x c: each coefficient x_i c rounds with error <= u |fl(x_i c)| + eta; their sum is at most
+// u (1 + u) |c| radius(x) + n eta, so the error bound needs no pass over the terms, and neither
+// does the new radius: sum |fl(x_i c)| <= (1 + u) |c| sum |x_i| + n eta. c = +-1 is exact.
+inline Affine Affine::scaled(double c, Flags extra) const noexcept {
+  Affine z;
+  if (!(std::fabs(c) <= kMaxDouble)) {
+    z.set_entire(flags_ | extra | Flag::NonFiniteInput);
+    return z;
+  }
+  if (is_entire()) {
+    z.set_entire(flags_ | extra);
+    return z;
+  }
+  const int n = n_;
+  z.ctx_ = ctx_;
+  z.flags_ = flags_ | extra;
+  if (c == 0.0) return z;  // the exact zero (the bound is [0, 0] too)
+  z.n_ = static_cast<std::uint16_t>(n);
+  z.centre_ = centre_ * c;
+  const std::uint64_t* __restrict xi = ids_;
+  const double* __restrict xc = coefs_;
+  std::uint64_t* __restrict zi = z.ids_;
+  double* __restrict zc = z.coefs_;
+  std::uint64_t id_bits = 0;
+  for (int i = 0; i < n; ++i) {
+    zi[i] = xi[i];
+    zc[i] = xc[i] * c;
+    id_bits |= xi[i];
+  }
+  const double ac = std::fabs(c);
+  if (ac == 1.0) {  // exact
+    z.err_ = err_;
+    z.rad_ = rad_;
+    z.err_mask_ = err_mask_;
+  } else {
+    // |c| err (1 rounding), u |fl(x0 c)| + u (1 + u) |c| radius (4 roundings); etas: each product,
+    // the centre, |c| err, u (...)
+    z.err_ = up_err(ac * err_ + kUnitRoundoff * (std::fabs(z.centre_) + ac * rad_), 2 * n + 4);
+    // (1 + u) |c| sum |x_i| <= (1 + u) |c| radius: 3 roundings, n etas; plus the new err, exact
+    z.rad_ = up_err(ac * rad_ + z.err_, n + 1);
+    z.err_mask_ = err_mask_ | mask_of_bits(id_bits);  // the roundings of the terms
+  }
+  if (has_bound_) {
+    z.has_bound_ = true;
+    if (c >= 0.0) {
+      z.blo_ = mul_down(blo_, c);
+      z.bhi_ = mul_up(bhi_, c);
+    } else {
+      z.blo_ = mul_down(bhi_, c);
+      z.bhi_ = mul_up(blo_, c);
+    }
+  }
+  if (ctx_ != nullptr && n > ctx_->max_symbols()) [[unlikely]]
+    z.finish_scaled();
+  if (!(std::fabs(z.centre_) <= kMaxDouble) || !(z.rad_ <= kMaxDouble)) [[unlikely]]
+    z.set_entire(z.flags_ | Flag::Overflow);
+  return z;
+}
 
 template <class NoiseFn>
 Interval Affine::evaluate(NoiseFn&& value) const {

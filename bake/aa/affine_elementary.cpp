@@ -495,6 +495,9 @@ Affine log(const Affine& x) {
 // cos of the range). Ranges of width >= 3 (or unbounded) use the interval result, which is
 // [-1, 1] or close to it there.
 namespace {
+
+
+constexpr double kTrigNarrowWidth = 1.5;
 Affine trig(const Affine& x, bool is_cos) {
   if (x.is_entire()) return AffineOps::apply_linear(Affine(0.0), 0.0, Interval(-1.0, 1.0), Interval(-1.0, 1.0), x.flags());
   const Interval r = x.range();
@@ -504,7 +507,7 @@ Affine trig(const Affine& x, bool is_cos) {
   //   cos d in [1 - h^2/2, 1],  sin d in [-h, h],
   // which encloses f(t) over the range to O(h^3) (its range, the bound) and f''(t) = -f(t) (the
   // remainder); f(m), f'(m) from libm within their errors.
-  if (b - a <= 1.0 && r.is_bounded() && a != b) {
+  if (b - a <= kTrigNarrowWidth && r.is_bounded() && a != b) {
     const auto [m, h] = narrow(a, b);
     double sm, cm;
     ::sincos(m, &sm, &cm);

@@ -43,6 +43,17 @@ inline double next_up(double x) noexcept {
 // Largest double below x (IEEE 754 nextDown).
 inline double next_down(double x) noexcept { return -next_up(-x); }
 
+// Branch-free outward steps for a value v that is the round-to-nearest result of one operation
+// on exact operands: below_rounded(v) <= exact <= above_rounded(v). The step |v| 2^-51 + 2^-1074
+// is at least 2 ulps of v (4 u |v|) for normal v, at least the smallest subnormal otherwise; the
+// operations that apply it round by at most u |result| each, which leaves more than the u |v| of
+// the original rounding (subnormal sums and differences are exact). Infinite v stays infinite.
+// Cheaper than add_down/add_up (no TwoSum, no branch) and at most 3 ulps looser: for bounds whose
+// last ulps do not matter (the affine range handed to the next approximation). Not for
+// below_rounded(+inf) or above_rounded(-inf) (NaN).
+inline double below_rounded(double v) noexcept { return v - (std::fabs(v) * 0x1p-51 + 0x1p-1074); }
+inline double above_rounded(double v) noexcept { return v + (std::fabs(v) * 0x1p-51 + 0x1p-1074); }
+
 // Glibc's libm is not correctly rounded. Its documented maximum errors for x86_64 double in
 // round-to-nearest (sysdeps/x86_64/fpu/libm-test-ulps, "Known Maximum Errors in Math Functions" of
 // the glibc manual) are: exp 1, log 1, sin 1, cos 1, sincos 1, tan 0 (i.e. below 1), atan 1,
@@ -180,6 +191,22 @@ class UpperSum {
   int underflows_ = 0;
   bool rounded_ = false;
 };
+
+// The same bound in one step, for the common case of a fixed chain: an upper bound on a
+// nonnegative exact quantity that was computed as v from nonnegative exact values by at most 64
+// roundings (sums, products, quotients, relative error <= u each) with at most `underflows`
+// (< 2^40) absolute underflow errors of eta. v (1 + 2^-46) leaves 128 u of relative slack, which
+// covers (1 - u)^-64 and the rounding of the product whenever it is normal; below 2^-960 the result
+// is rounded up by one ulp (covering a subnormal product) and the underflows are added. An exact 0
+// computed without possible underflows stays 0.
+inline double up_err(double v, int underflows) noexcept {
+  double r = v * (1.0 + 0x1p-46);
+  if (r < 0x1p-960) {
+    if (r == 0.0 && underflows == 0) return 0.0;
+    r = next_up(r + underflows * kMinSubnormal);
+  }
+  return r;
+}
 
 // Lower bound on an exact nonnegative quantity whose value v was computed by at most k roundings
 // with at most `underflows` underflow errors: exact >= v (1 - u)^k - underflows eta, and
