@@ -362,8 +362,9 @@ inline Affine Affine::shifted(bool negate, double c) const noexcept {
     z.err_ = err_;
     z.rad_ = rad_;
   } else {
+    // rad_ - err_ (rounded up) still bounds the terms; the new err is added to it.
     z.err_ = add_up(err_, e);
-    z.rad_ = add_up(rad_, e);
+    z.rad_ = add_up(sub_up(rad_, err_), z.err_);
   }
   if (has_bound_) {
     z.has_bound_ = true;

@@ -21,3 +21,7 @@ shadebake_test(aa_itf1788_test SOURCES itf1788_test.cpp LIBS aa_itl)
 shadebake_test(aa_stability_test SOURCES stability_test.cpp LIBS bake_aa mpfr_reference)
 shadebake_test(aa_stability_stress SOURCES stability_test.cpp LIBS bake_aa mpfr_reference LABELS stress TIMEOUT 3000)
 target_compile_definitions(aa_stability_stress PRIVATE AA_TRIAL_SCALE=100)
+
+# Full forms with disjoint derived symbols through sum_of_products, linear_form and the binary
+# operations at K = 8, 16, 24, 32 (buffer bounds; also under the ASan/UBSan preset).
+shadebake_test(aa_full_forms_test SOURCES full_forms_test.cpp LIBS bake_aa mpfr_reference)

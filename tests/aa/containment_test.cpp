@@ -38,7 +38,9 @@ struct Operands {
 };
 
 // Random affine forms over a few shared input symbols (radius 1, so e_i is the input) and
-// derived symbols (from products and squares of inputs).
+// derived symbols (from products and squares of inputs). Half of the forms are then filled up to
+// the budget K with derived symbols of their own, so that operands are full and disjoint and every
+// operation condenses (the budgets of the affine trials are K = 4..8).
 class FormMaker {
  public:
   FormMaker(Rng& rng, AffineContext& ctx) : rng_(rng), ctx_(ctx) {
@@ -51,7 +53,7 @@ class FormMaker {
   Affine form(Domain d) {
     double s = rng_.scale();
     if (d == Domain::ExpSafe) s = std::pow(10.0, rng_.uniform(-3.0, 2.4));
-    if (d == Domain::Trig) s = std::pow(10.0, rng_.uniform(-3.0, 6.0));
+    if (d == Domain::Trig) s = std::pow(10.0, rng_.uniform(-3.0, 15.0));
     if (d == Domain::Moderate) s = std::pow(10.0, rng_.uniform(-2.0, 1.5));
     if (d == Domain::Unit) s = 1.0;
     const double w = std::pow(10.0, rng_.uniform(-4.0, 0.0));  // relative width
@@ -82,8 +84,16 @@ class FormMaker {
       default:
         break;
     }
+    if (rng_.chance(0.5)) fill(x, s * w);
     if (rng_.chance(0.05)) x = Affine(x.centre());  // exact constants too
     return x;
+  }
+
+  // Adds fresh derived symbols (squares of inputs, each a new symbol) of size about `scale` until x
+  // holds K terms. The additions may condense x itself on the way; that is what they test too.
+  void fill(Affine& x, double scale) {
+    for (int guard = 0; x.size() < ctx_.max_symbols() && guard < 64; ++guard)
+      x = x + sqr(pick() * rng_.uniform(0.5, 1.0) + rng_.uniform(-1.0, 1.0)) * (rng_.uniform(-0.5, 0.5) * scale);
   }
 
  private:
@@ -293,8 +303,9 @@ Tally run_affine(const Op& op, std::uint64_t seed) {
   Rng rng(seed);
   Tally t;
   for (long trial = 0; trial < kTrialsPerOp * op.trial_factor; ++trial) {
-    static constexpr int kBudgets[] = {8, 16, 32};
-    AffineContext ctx(kBudgets[rng.integer(0, 2)]);
+    // K = 4..8: forms are full, every operation condenses (fill()); K = 16 and 32 now and then.
+    static constexpr int kBudgets[] = {4, 5, 6, 7, 8, 16, 32};
+    AffineContext ctx(kBudgets[rng.integer(0, 6)]);
     FormMaker maker(rng, ctx);
     std::array<Affine, 3> a;
     for (int i = 0; i < op.arity; ++i) a[i] = maker.form(op.domain[i]);
@@ -327,8 +338,8 @@ Tally run_affine(const Op& op, std::uint64_t seed) {
     const aa_test::Check c = aa_test::affine_contains(z, noise, truth);
     if (!c.ok()) {
       if (++t.failures <= 5) {
-        std::printf("ESCAPE affine %s (param %.17g) %s%s\n", op.name, p, c.range_ok ? "" : "range ",
-                    c.value_ok ? "" : "value");
+        std::printf("ESCAPE affine %s (param %.17g) %s%s%s\n", op.name, p, c.range_ok ? "" : "range ",
+                    c.value_ok ? "" : "value ", c.radius_ok ? "" : "radius");
         for (int i = 0; i < op.arity; ++i)
           std::printf("  operand %d: %s\n  value %s\n", i, aa_test::describe(a[i]).c_str(), aa_test::to_string(v[i]).c_str());
         std::printf("  result: %s\n  truth %s\n", aa_test::describe(z).c_str(), aa_test::to_string(truth).c_str());

@@ -91,7 +91,8 @@ inline MpExact form_value(const aa::Affine& x, Noise& noise, Rng& rng, double er
 struct Check {
   bool range_ok = true;
   bool value_ok = true;
-  bool ok() const { return range_ok && value_ok; }
+  bool radius_ok = true;  // radius() >= sum |coefficients| + error, exactly
+  bool ok() const { return range_ok && value_ok && radius_ok; }
 };
 
 // tol: the uncertainty of a reference value that was itself rounded (0 for exact references).
@@ -117,6 +118,9 @@ inline Check affine_contains(const aa::Affine& z, const Noise& noise, const MpEx
       slack += abs(MpExact(z.coef(i)));
   }
   c.value_ok = abs(z_true - v) <= slack + tol;
+  MpExact sum = z.error();
+  for (int i = 0; i < z.size(); ++i) sum += abs(MpExact(z.coef(i)));
+  c.radius_ok = sum <= MpExact(z.radius());
   return c;
 }
 
