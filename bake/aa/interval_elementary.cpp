@@ -192,8 +192,11 @@ Interval pow(const Interval& x, double p) noexcept {
   if (p > 0.0) {
     r = Interval::raw(std::max(pow_down(a, p), 0.0), pow_up(b, p), f);
   } else {
+    // The pole at 0: the upper bound is inf; at [0, 0] the lower one is the largest double (an
+    // interval never has lo = +inf: [DBL_MAX, inf] with the flag, as for a point at +inf).
     if (a == 0.0) f |= Flag::DivisionByZero;
-    r = Interval::raw(std::max(pow_down(b, p), 0.0), a == 0.0 ? kInf : pow_up(a, p), f);
+    const double lo = b == 0.0 ? kMaxDouble : std::min(std::max(pow_down(b, p), 0.0), kMaxDouble);
+    r = Interval::raw(lo, a == 0.0 ? kInf : pow_up(a, p), f);
   }
   r.add_flags(overflow_flag(Interval::raw(a, b), r));
   return r;

@@ -21,6 +21,8 @@
 #include <cstdint>
 #include <limits>
 
+#include "aa/fp_environment.hpp"
+
 namespace aa {
 
 inline constexpr double kInf = std::numeric_limits<double>::infinity();

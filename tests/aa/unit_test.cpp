@@ -283,3 +283,68 @@ TEST(PointTypes, WorkWithMpfr) {
 }
 
 }  // namespace
+
+// Every Interval result is a valid interval (lo <= hi, no NaN, never lo = +inf or hi = -inf) for
+// the edge operands of every function: points at 0 (both signs), at the largest double, at the
+// smallest subnormal, half-lines, the whole line. pow(x, p) with p < 0 at [0, 0] used to give
+// [+inf, +inf], and then p - p had NaN bounds.
+TEST(Interval, EveryResultIsAValidInterval) {
+  using aa::kInf;
+  using aa::kMaxDouble;
+  const double tiny = std::numeric_limits<double>::denorm_min();
+  const std::vector<Interval> edges = {
+      Interval(0.0),          Interval(-0.0),          Interval(-0.0, 0.0),     Interval(tiny),
+      Interval(-tiny, tiny),  Interval(kMaxDouble),    Interval(-kMaxDouble),   Interval(kMaxDouble, kInf),
+      Interval(-kInf, -kMaxDouble), Interval(-kInf, kInf), Interval(0.0, kInf), Interval(-kInf, 0.0),
+      Interval(-1.0, 0.0),    Interval(0.0, 1.0),      Interval(1e308, kMaxDouble), Interval(-2.0, 3.0),
+      Interval(709.0, 710.0), Interval(-1e300, 1e300), Interval(1e15, 1e15 + 2.0)};
+  auto valid = [](const Interval& r) {
+    return !std::isnan(r.lo()) && !std::isnan(r.hi()) && r.lo() <= r.hi() && r.lo() != kInf && r.hi() != -kInf;
+  };
+  long checked = 0;
+  auto check = [&](const Interval& r, const char* what, const Interval& a, const Interval& b) {
+    ++checked;
+    EXPECT_TRUE(valid(r)) << what << " of [" << a.lo() << ", " << a.hi() << "] and [" << b.lo() << ", " << b.hi()
+                          << "] gives [" << r.lo() << ", " << r.hi() << "]";
+    const Interval d = r - r;  // must stay valid too
+    EXPECT_TRUE(valid(d)) << what << ": r - r";
+  };
+  const double exponents[] = {-3.0, -2.5, -1.0, -0.5, 0.0, 0.5, 1.0, 2.0, 2.5, 3.0, 1e9 + 0.5};
+  for (const Interval& a : edges) {
+    const Interval none(0.0);
+    check(-a, "neg", a, none);
+    check(sqr(a), "sqr", a, none);
+    check(sqrt(a), "sqrt", a, none);
+    check(recip(a), "recip", a, none);
+    check(abs(a), "abs", a, none);
+    check(exp(a), "exp", a, none);
+    check(log(a), "log", a, none);
+    check(sin(a), "sin", a, none);
+    check(cos(a), "cos", a, none);
+    check(tan(a), "tan", a, none);
+    check(atan(a), "atan", a, none);
+    check(floor(a), "floor", a, none);
+    check(ceil(a), "ceil", a, none);
+    check(fract(a), "fract", a, none);
+    for (double p : exponents) {
+      check(pow(a, p), "pow(x, p)", a, Interval(p));
+      if (p == std::trunc(p)) check(pow(a, static_cast<int>(p)), "pow(x, n)", a, Interval(p));
+    }
+    for (const Interval& b : edges) {
+      check(a + b, "+", a, b);
+      check(a - b, "-", a, b);
+      check(a * b, "*", a, b);
+      check(a / b, "/", a, b);
+      check(pow(a, b), "pow(x, y)", a, b);
+      check(atan2(a, b), "atan2", a, b);
+      check(min(a, b), "min", a, b);
+      check(max(a, b), "max", a, b);
+      check(mod(a, b), "mod", a, b);
+      check(step(a, b), "step", a, b);
+      check(smoothstep(a, b, Interval(0.5)), "smoothstep", a, b);
+      check(clamp(Interval(0.5), a, b), "clamp", a, b);
+      check(mix(a, b, Interval(0.0, 1.0)), "mix", a, b);
+    }
+  }
+  EXPECT_GT(checked, 5000);
+}

@@ -2,7 +2,9 @@
 // DESIGN.md target: a shader-like expression of about 20 operations (sqrt, sin, exp, a division)
 // evaluated over a box, in units of point samples, beside Boost.Interval, all in one run.
 // Every number is the median over repetitions of the thread's CPU time (CLOCK_THREAD_CPUTIME_ID:
-// robust against other processes on a shared machine). Usage: aa_bench [--quick]
+// robust against other processes on a shared machine). Usage: aa_bench [--quick] [--tsv]
+// --tsv prints one tab-separated line per number (row, column, value) instead of the tables, for
+// scripts/aa_bench_compare.sh, which builds this file against another revision's bake/aa too.
 #include <boost/numeric/interval.hpp>
 
 #include <algorithm>
@@ -144,10 +146,14 @@ using BoostInterval = boost::numeric::interval<
 }  // namespace
 
 int main(int argc, char** argv) {
-  const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
-  if (quick) g_reps = 5;
-  std::printf("aa_bench: median over %d repetitions of thread CPU time; Affine operands hold K terms "
-              "(2 inputs + derived symbols)\n\n", g_reps);
+  bool tsv = false;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--quick") == 0) g_reps = 5;
+    if (std::strcmp(argv[i], "--tsv") == 0) tsv = true;
+  }
+  if (!tsv)
+    std::printf("aa_bench: median over %d repetitions of thread CPU time; Affine operands hold K terms "
+                "(2 inputs + derived symbols of their own: x and y share only the inputs)\n\n", g_reps);
 
   // ---- ns per operation -------------------------------------------------------------------------
   const int budgets[] = {8, 16, 32};
@@ -157,57 +163,75 @@ int main(int argc, char** argv) {
     ctxs.push_back(new AffineContext(k));
     ops.push_back(make_operands(*ctxs.back(), k));
   }
-  std::printf("%-14s %10s %10s %10s %10s %10s\n", "ns/operation", "double", "Interval", "Affine K=8", "K=16", "K=32");
+  if (!tsv) std::printf("%-14s %10s %10s %10s %10s %10s\n", "ns/operation", "double", "Interval", "Affine K=8", "K=16", "K=32");
   for (const Row& row : rows()) {
     const double td = median_ns(N, [&](int k) { row.d(k, ops[0]); });
     const double ti = median_ns(N, [&](int k) { row.i(k, ops[0]); });
     double ta[3];
     for (int b = 0; b < 3; ++b) ta[b] = median_ns(N, [&](int k) { row.a(k, ops[b]); });
-    std::printf("%-14s %10.1f %10.1f %10.1f %10.1f %10.1f\n", row.name, td, ti, ta[0], ta[1], ta[2]);
+    if (tsv) {
+      std::printf("%s\tdouble\t%.2f\n%s\tInterval\t%.2f\n", row.name, td, row.name, ti);
+      for (int b = 0; b < 3; ++b) std::printf("%s\tAffine K=%d\t%.2f\n", row.name, budgets[b], ta[b]);
+    } else {
+      std::printf("%-14s %10.1f %10.1f %10.1f %10.1f %10.1f\n", row.name, td, ti, ta[0], ta[1], ta[2]);
+    }
   }
 
-  // ---- the 20-operation expression over a box ---------------------------------------------------
+  // ---- the 21-operation expression over boxes of two sizes ---------------------------------------
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> U(0.05, 0.95);
   std::vector<double> pu(N), pv(N);
   for (int i = 0; i < N; ++i) pu[i] = U(rng), pv[i] = U(rng);
-  const double h = 1.0 / 64;  // box half-size: a 32 x 32 sampling of the unit square
-  const double t_point = median_ns(N, [&](int i) { consume(shader_expression(pu[i], pv[i])); });
-  const double t_interval = median_ns(N, [&](int i) {
-    consume(shader_expression(Interval(pu[i] - h, pu[i] + h), Interval(pv[i] - h, pv[i] + h)));
-  });
-  const double t_boost = median_ns(N, [&](int i) {
-    consume(shader_expression(BoostInterval(pu[i] - h, pu[i] + h), BoostInterval(pv[i] - h, pv[i] + h)).lower());
-  });
-  double t_affine[3], w_affine[3] = {0, 0, 0};
-  double w_interval = 0, w_boost = 0;
-  for (int b = 0; b < 3; ++b) {
-    t_affine[b] = median_ns(N, [&](int i) {
-      AffineContext ctx(budgets[b]);
-      const Affine u = ctx.input(pu[i], h, aa::Group::Surface), v = ctx.input(pv[i], h, aa::Group::Surface);
-      consume(shader_expression(u, v));
+  for (const int side : {32, 512}) {
+    const double h = 0.5 / side;  // box half-size: a side x side sampling of the unit square
+    const double t_point = median_ns(N, [&](int i) { consume(shader_expression(pu[i], pv[i])); });
+    const double t_interval = median_ns(N, [&](int i) {
+      consume(shader_expression(Interval(pu[i] - h, pu[i] + h), Interval(pv[i] - h, pv[i] + h)));
     });
-    for (int i = 0; i < N; ++i) {
-      AffineContext ctx(budgets[b]);
-      const Affine u = ctx.input(pu[i], h, aa::Group::Surface), v = ctx.input(pv[i], h, aa::Group::Surface);
-      w_affine[b] += shader_expression(u, v).range().width() / N;
+    const double t_boost = median_ns(N, [&](int i) {
+      consume(shader_expression(BoostInterval(pu[i] - h, pu[i] + h), BoostInterval(pv[i] - h, pv[i] + h)).lower());
+    });
+    double t_affine[3], w_affine[3] = {0, 0, 0};
+    double w_interval = 0, w_boost = 0;
+    for (int b = 0; b < 3; ++b) {
+      t_affine[b] = median_ns(N, [&](int i) {
+        AffineContext ctx(budgets[b]);
+        const Affine u = ctx.input(pu[i], h, aa::Group::Surface), v = ctx.input(pv[i], h, aa::Group::Surface);
+        consume(shader_expression(u, v));
+      });
+      for (int i = 0; i < N; ++i) {
+        AffineContext ctx(budgets[b]);
+        const Affine u = ctx.input(pu[i], h, aa::Group::Surface), v = ctx.input(pv[i], h, aa::Group::Surface);
+        w_affine[b] += shader_expression(u, v).range().width() / N;
+      }
     }
+    for (int i = 0; i < N; ++i) {
+      w_interval += shader_expression(Interval(pu[i] - h, pu[i] + h), Interval(pv[i] - h, pv[i] + h)).width() / N;
+      w_boost += boost::numeric::width(shader_expression(BoostInterval(pu[i] - h, pu[i] + h), BoostInterval(pv[i] - h, pv[i] + h))) / N;
+    }
+    char row[64];
+    std::snprintf(row, sizeof row, "expression 1/%d", side);
+    if (tsv) {
+      std::printf("%s\tdouble ns\t%.2f\n%s\tInterval ps\t%.3f\n%s\tInterval width\t%.5g\n", row, t_point, row,
+                  t_interval / t_point, row, w_interval);
+      for (int b = 0; b < 3; ++b)
+        std::printf("%s\tAffine K=%d ps\t%.3f\n%s\tAffine K=%d width\t%.5g\n", row, budgets[b], t_affine[b] / t_point,
+                    row, budgets[b], w_affine[b]);
+      std::printf("%s\tBoost ps\t%.3f\n", row, t_boost / t_point);
+      continue;
+    }
+    std::printf("\nshader-like expression (21 operations: sqrt, sin, exp, one division) over boxes of side 1/%d\n", side);
+    std::printf("%-26s %10s %16s %14s\n", "number type", "ns/eval", "point samples", "mean width");
+    std::printf("%-26s %10.1f %16.2f %14s\n", "double (point sample)", t_point, 1.0, "-");
+    std::printf("%-26s %10.1f %16.2f %14.4g\n", "aa::Interval", t_interval, t_interval / t_point, w_interval);
+    for (int b = 0; b < 3; ++b) {
+      char name[64];
+      std::snprintf(name, sizeof name, "aa::Affine K=%d", budgets[b]);
+      std::printf("%-26s %10.1f %16.2f %14.4g\n", name, t_affine[b], t_affine[b] / t_point, w_affine[b]);
+    }
+    std::printf("%-26s %10.1f %16.2f %14.4g\n", "Boost.Interval (transc_std)", t_boost, t_boost / t_point, w_boost);
   }
-  for (int i = 0; i < N; ++i) {
-    w_interval += shader_expression(Interval(pu[i] - h, pu[i] + h), Interval(pv[i] - h, pv[i] + h)).width() / N;
-    w_boost += boost::numeric::width(shader_expression(BoostInterval(pu[i] - h, pu[i] + h), BoostInterval(pv[i] - h, pv[i] + h))) / N;
-  }
-  std::printf("\nshader-like expression (21 operations: sqrt, sin, exp, one division) over boxes of side 1/32\n");
-  std::printf("%-26s %10s %16s %14s\n", "number type", "ns/eval", "point samples", "mean width");
-  std::printf("%-26s %10.1f %16.2f %14s\n", "double (point sample)", t_point, 1.0, "-");
-  std::printf("%-26s %10.1f %16.2f %14.4g\n", "aa::Interval", t_interval, t_interval / t_point, w_interval);
-  for (int b = 0; b < 3; ++b) {
-    char name[64];
-    std::snprintf(name, sizeof name, "aa::Affine K=%d", budgets[b]);
-    std::printf("%-26s %10.1f %16.2f %14.4g\n", name, t_affine[b], t_affine[b] / t_point, w_affine[b]);
-  }
-  std::printf("%-26s %10.1f %16.2f %14.4g\n", "Boost.Interval (transc_std)", t_boost, t_boost / t_point, w_boost);
-  std::printf("\ntargets (DESIGN.md): Affine <= 10 point samples, Interval <= 5\n");
+  if (!tsv) std::printf("\ntargets (DESIGN.md): Affine <= 10 point samples, Interval <= 5\n");
   for (auto* c : ctxs) delete c;
   return 0;
 }
