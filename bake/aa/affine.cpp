@@ -123,11 +123,16 @@ int condense_target(int budget) noexcept { return budget - std::max(1, budget / 
 
 namespace {
 // The r-th smallest of the m non-input keys (inputs carry ~0, never selected), with `keep` = m - r
-// of them to stay: a sorted insertion buffer of min(r, keep) + 1 keys, linear in n for the small
-// counts condensation has (nearly every key is rejected by one comparison with the buffer's end).
+// of them to stay: for few victims or few survivors a sorted insertion buffer of min(r, keep) keys
+// (nearly every key is rejected by one comparison with the buffer's end), else nth_element.
 std::uint64_t drop_threshold(const std::uint64_t* key, int n, int r, int keep) noexcept {
   constexpr std::uint64_t kNever = ~std::uint64_t{0};
   std::uint64_t buf[kScratchTerms + 1];
+  if (std::min(r, keep) > 6) {  // many on both sides: introselect (linear on average)
+    std::copy(key, key + n, buf);
+    std::nth_element(buf, buf + (r - 1), buf + n);
+    return buf[r - 1];
+  }
   if (r <= keep) {  // the r smallest: ascending buffer; the threshold is its largest
     int len = 0;
     for (int i = 0; i < n; ++i) {
@@ -219,7 +224,9 @@ Affine AffineOps::add(const Affine& x, const Affine& y, bool subtract) {
   const double sy = subtract ? -1.0 : 1.0;
   const double y0 = sy * y.centre_;
   z.centre_ = x.centre_ + y0;
-  if (x.has_bound_ || y.has_bound_) set_bound(z, subtract ? x.bound() - y.bound() : x.bound() + y.bound());
+  // The interval sum of the operands' bounds keeps exact ends exact (the affine radius carries
+  // rounding margins): a range that ends on a lattice plane must stay there (noise cells).
+  set_bound(z, subtract ? x.bound() - y.bound() : x.bound() + y.bound());
 
   TermBuffer scratch;
   const int nx = x.n_, ny = y.n_;

@@ -378,7 +378,7 @@ inline Affine Affine::shifted(bool negate, double c) const noexcept {
 
 // x c: each coefficient x_i c rounds with error <= u |fl(x_i c)| + eta; their sum is at most
 // u (1 + u) |c| radius(x) + n eta, so the error bound needs no pass over the terms, and neither
-// does the new radius: sum |fl(x_i c)| <= (1 + u) |c| sum |x_i| + n eta. c = +-1 is exact.
+// does the new radius: sum |fl(x_i c)| <= (1 + u) |c| sum |x_i| + n eta. c = +-2^k (k >= 0) is exact.
 inline Affine Affine::scaled(double c, Flags extra) const noexcept {
   Affine z;
   if (!(std::fabs(c) <= kMaxDouble)) {
@@ -406,16 +406,20 @@ inline Affine Affine::scaled(double c, Flags extra) const noexcept {
     id_bits |= xi[i];
   }
   const double ac = std::fabs(c);
-  if (ac == 1.0) {  // exact
-    z.err_ = err_;
-    z.rad_ = rad_;
+  // A power of two >= 1 scales every coefficient, err and the radius exactly (no underflow; an
+  // overflow shows in the checks below), so exact range ends stay exact.
+  const bool exact = ac >= 1.0 && (std::bit_cast<std::uint64_t>(ac) & 0x000fffffffffffffu) == 0;
+  if (exact) {
+    z.err_ = err_ * ac;
+    z.rad_ = rad_ * ac;
     z.err_mask_ = err_mask_;
   } else {
     // |c| err (1 rounding), u |fl(x0 c)| + u (1 + u) |c| radius (4 roundings); etas: each product,
     // the centre, |c| err, u (...)
     z.err_ = up_err(ac * err_ + kUnitRoundoff * (std::fabs(z.centre_) + ac * rad_), 2 * n + 4);
-    // (1 + u) |c| sum |x_i| <= (1 + u) |c| radius: 3 roundings, n etas; plus the new err, exact
-    z.rad_ = up_err(ac * rad_ + z.err_, n + 1);
+    // sum |fl(x_i c)| <= (1 + u) |c| (radius - err) + n eta (the difference, the product, (1 + u)
+    // and the sum with the new err, exact: 4 roundings)
+    z.rad_ = up_err(ac * (rad_ - err_) + z.err_, n + 1);
     z.err_mask_ = err_mask_ | mask_of_bits(id_bits);  // the roundings of the terms
   }
   if (has_bound_) {

@@ -497,7 +497,9 @@ Affine log(const Affine& x) {
 namespace {
 
 
-constexpr double kTrigNarrowWidth = 1.5;
+// Widest range taken by the one-sincos narrow form (wider: the interval range and a Taylor band).
+// 1.5 measured no faster on Table 1 than 1.0.
+constexpr double kTrigNarrowWidth = 1.0;
 Affine trig(const Affine& x, bool is_cos) {
   if (x.is_entire()) return AffineOps::apply_linear(Affine(0.0), 0.0, Interval(-1.0, 1.0), Interval(-1.0, 1.0), x.flags());
   const Interval r = x.range();

@@ -21,9 +21,11 @@ struct TermBuffer {
 };
 
 // How far a form's explicit bound must cut into its affine range (as a fraction of the affine
-// width, on either side) to be kept: a bound that does not narrow the range is dropped, so that
-// later linear operations need not carry it. Dropping a bound never affects rigour, only tightness.
-inline constexpr double kBoundKeepFraction = 1.0 / 64;
+// width, on either side) to be kept: a bound that does not narrow the range at all is dropped, so
+// that later scalings and shifts need not carry it. Dropping a bound never affects rigour, only
+// tightness; any fraction above 0 measurably loses exact range ends (a box ending on a noise
+// lattice plane then reaches into the next cell: 1.7x the noise cells for marble in Table 1).
+inline constexpr double kBoundKeepFraction = 0.0;
 
 // Upper bound on sum |c_i| + err for n terms: four partial sums (n - 1 roundings in all, in any
 // order), then the UpperSum margin.

@@ -25,6 +25,8 @@ target_compile_definitions(aa_stability_stress PRIVATE AA_TRIAL_SCALE=100)
 # Full forms with disjoint derived symbols through sum_of_products, linear_form and the binary
 # operations at K = 8, 16, 24, 32 (buffer bounds; also under the ASan/UBSan preset).
 shadebake_test(aa_full_forms_test SOURCES full_forms_test.cpp LIBS bake_aa mpfr_reference)
+shadebake_test(aa_full_forms_stress SOURCES full_forms_test.cpp LIBS bake_aa mpfr_reference LABELS stress TIMEOUT 3000)
+target_compile_definitions(aa_full_forms_stress PRIVATE AA_TRIAL_SCALE=100)
 
 # The floating-point guards fail where they should: -ffast-math and friends do not compile, and
 # the contraction check detects -ffp-contract=fast (fp_environment.hpp).

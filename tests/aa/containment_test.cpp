@@ -1,11 +1,13 @@
 // Must show 1: containment against MPFR (200 bits) for every operation, Affine and Interval.
 //
-// For each operation and trial: draw operand forms over a shared context (inputs and derived
-// symbols shared between operands; magnitudes from 1e-300 to 1e300; ranges at, near and touching
-// domain edges), draw a noise assignment (ends, near-ends, 0 and uniform values in [-1, 1]),
+// For each operation and trial: draw operand forms over a shared context of budget K = 4..8 (and
+// now and then 16 or 32): inputs and derived symbols shared between operands, and half of the
+// operands filled up to K with derived symbols of their own, so that operands are full and every
+// operation condenses; magnitudes from 1e-300 to 1e300, trigonometric arguments up to 1e15; ranges
+// at, near and touching domain edges), draw a noise assignment (ends, near-ends, 0 and uniform values in [-1, 1]),
 // evaluate the operands there exactly in MPFR, apply the operation in MPFR, and check that the
 // double result contains it: its range, and its value at that assignment widened by its new
-// symbols and error term. Interval trials draw operand intervals and points inside them
+// symbols and error term; and that its radius() bounds its terms and error term. Interval trials draw operand intervals and points inside them
 // (endpoints included). Zero escapes allowed. The default run does >= 1e5 trials in total (the
 // block operation sum_of_products 8 times as many as the others: >= 1e4 per variant); the
 // *_stress build (label stress) 100 times as many.

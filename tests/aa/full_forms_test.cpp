@@ -22,7 +22,7 @@ using aa_test::Noise;
 using aa_test::Rng;
 
 constexpr int kBudgets[] = {8, 16, 24, 32};
-constexpr int kTrials = 60;
+constexpr int kTrials = 60 * aa_test::kTrialScale;
 
 // A form of exactly K terms: two shared inputs and K - 2 derived symbols of its own (each sqr of
 // an input is a fresh symbol), so no two forms made here share a derived symbol.
@@ -58,7 +58,7 @@ void expect_contains(const Affine& z, const Case& c, const MpExact& truth, int b
   EXPECT_TRUE(check.radius_ok) << what << ": " << aa_test::describe(z);
 }
 
-TEST(FullForms, MadeFormsAreFullAndDisjoint) {
+TEST(AA_SUITE(FullForms), MadeFormsAreFullAndDisjoint) {
   for (int k : kBudgets) {
     AffineContext ctx(k);
     Rng rng(k);
@@ -71,7 +71,7 @@ TEST(FullForms, MadeFormsAreFullAndDisjoint) {
   }
 }
 
-TEST(FullForms, SumOfProductsWithOneToFourPairs) {
+TEST(AA_SUITE(FullForms), SumOfProductsWithOneToFourPairs) {
   for (int k : kBudgets)
     for (int pairs = 1; pairs <= aa::kMaxBlockInputs; ++pairs)
       for (int trial = 0; trial < kTrials; ++trial) {
@@ -95,7 +95,7 @@ TEST(FullForms, SumOfProductsWithOneToFourPairs) {
       }
 }
 
-TEST(FullForms, LinearFormWithOneToFourForms) {
+TEST(AA_SUITE(FullForms), LinearFormWithOneToFourForms) {
   for (int k : kBudgets)
     for (int count = 1; count <= aa::kMaxBlockInputs; ++count)
       for (int trial = 0; trial < kTrials; ++trial) {
@@ -119,7 +119,7 @@ TEST(FullForms, LinearFormWithOneToFourForms) {
       }
 }
 
-TEST(FullForms, BinaryOperationsAndJoin) {
+TEST(AA_SUITE(FullForms), BinaryOperationsAndJoin) {
   for (int k : kBudgets)
     for (int trial = 0; trial < kTrials; ++trial) {
       AffineContext ctx(k);
