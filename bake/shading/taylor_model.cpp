@@ -2,6 +2,7 @@
 #include "shading/taylor_model.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <span>
 
@@ -198,6 +199,22 @@ MonomialLine monomial_line(const int k[kMaxAxes]) {
   return l;
 }
 
+// monomial_line depends only on the exponents: a table of all 5^3 lines, made once (the noise
+// block asks for 54 per model, four models per cell, and this was 11% of an AA bake's work).
+const MonomialLine& monomial_line_of(const int k[kMaxAxes]) {
+  static const auto table = [] {
+    std::array<MonomialLine, 125> t{};
+    for (int p = 0; p < 5; ++p)
+      for (int q = 0; q < 5; ++q)
+        for (int r = 0; r < 5; ++r) {
+          const int e[kMaxAxes] = {p, q, r};
+          t[(p * 5 + q) * 5 + r] = monomial_line(e);
+        }
+    return t;
+  }();
+  return table[(k[0] * 5 + k[1]) * 5 + k[2]];
+}
+
 // Adds the term b d^k (|k| >= 3, b known within eb) to m: its monomial line's M into t0, S_a
 // into the slope of d_a (as b h^(k - e_a) S_a, no division), R into rest. The additions to t0
 // and t1 are rounded (one_rounding into e0, e1, with the products' own rounding).
@@ -206,7 +223,7 @@ void add_high_term(Model& m, const Frame& f, const int k[kMaxAxes], double b, do
   const double hp = power(f, 0, k[0]) * power(f, 1, k[1]) * power(f, 2, k[2]);
   m.rest += eb * hp;
   if (b == 0.0) return;
-  const MonomialLine l = monomial_line(k);
+  const MonomialLine& l = monomial_line_of(k);
   const double bh = b * hp;
   // bh = b h^k with h^k (and the lowered powers) computed by at most 7 roundings:
   // 8 one_rounding(bh) = 16 u |bh| covers their relative error in all three parts.
