@@ -55,7 +55,7 @@ std::optional<Literal> parse_literal(const std::string& tok) {
   Literal l;
   if (tok.empty()) return std::nullopt;
   if (tok[0] != '[') {
-    auto v = parse_number(tok, 0 > 1 ? 1 : -1);
+    auto v = parse_number(tok, -1);
     auto w = parse_number(tok, 1);
     if (!v || !w || *v != *w) return std::nullopt;  // exponents must be exact
     l.kind = Literal::Number;
@@ -170,6 +170,12 @@ double ulps_between(double a, double b) {
 
 }  // namespace
 
+std::optional<std::pair<double, double>> parse_interval(const std::string& literal) {
+  const auto l = parse_literal(trim(literal));
+  if (!l || l->kind == Literal::Empty || l->kind == Literal::NaI) return std::nullopt;
+  return std::pair{l->lo, l->hi};
+}
+
 void Summary::merge(const Summary& o) {
   cases_seen += o.cases_seen;
   cases_run += o.cases_run;
@@ -180,6 +186,7 @@ void Summary::merge(const Summary& o) {
   domain_flagged += o.domain_flagged;
   skipped_empty_input += o.skipped_empty_input;
   skipped_nai += o.skipped_nai;
+  skipped_boolean += o.skipped_boolean;
   for (auto& [k, v] : o.skipped_ops) skipped_ops[k] += v;
   for (auto& [k, v] : o.run_per_op) run_per_op[k] += v;
   for (auto& [k, v] : o.tight_per_op) tight_per_op[k] += v;
@@ -229,6 +236,13 @@ Summary run_file(const std::string& path) {
         empty_in |= l->kind == Literal::Empty;
         nai |= l->kind == Literal::NaI;
         in.push_back(*l);
+      }
+      // Boolean results (equal, subset, interior, isEmpty, ...): aa::Interval answers comparisons
+      // with Bool3 over its own ranges, not the set relations of IEEE 1788; skipped and counted.
+      if (rhs.size() == 1 && (rhs[0] == "true" || rhs[0] == "false")) {
+        ++s.skipped_boolean;
+        ++s.skipped_ops[op + " (boolean result)"];
+        continue;
       }
       auto expect = parse_literal(rhs[0]);
       if (bad || !expect || rhs.size() != 1) {
@@ -297,8 +311,8 @@ void print(const std::string& title, const Summary& s) {
     auto it = s.tight_per_op.find(op);
     std::printf(" %s %ld/%ld", op.c_str(), it == s.tight_per_op.end() ? 0L : it->second, n);
   }
-  std::printf("\nskipped: %ld with an [empty] input (aa::Interval has no empty set), %ld with [nai]\n",
-              s.skipped_empty_input, s.skipped_nai);
+  std::printf("\nskipped: %ld with an [empty] input (aa::Interval has no empty set), %ld with [nai], %ld with a "
+              "boolean result (set relations)\n", s.skipped_empty_input, s.skipped_nai, s.skipped_boolean);
   std::printf("skipped as unsupported:");
   for (auto& [op, n] : s.skipped_ops) std::printf(" %s (%ld)", op.c_str(), n);
   std::printf("\n");

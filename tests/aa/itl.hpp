@@ -5,7 +5,9 @@
 // as the tightest double intervals containing the written numbers (MPFR directed rounding).
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace aa_itl {
@@ -23,6 +25,7 @@ struct Summary {
   long domain_flagged = 0;
   long skipped_empty_input = 0;  // an input is [empty]
   long skipped_nai = 0;          // an input is [nai]
+  long skipped_boolean = 0;      // a boolean result (equal, subset, interior, ...): not run
   std::map<std::string, long> skipped_ops;   // unsupported operation -> cases
   std::map<std::string, long> run_per_op;
   std::map<std::string, long> tight_per_op;
@@ -34,6 +37,11 @@ struct Summary {
 
   void merge(const Summary& o);
 };
+
+// The bounds of a literal "[a, b]", "[a]", "[entire]" or a bare number as read by the runner: the
+// lower bound rounded down and the upper one rounded up where the decimal is not a double (MPFR
+// directed rounding). nullopt for [empty], [nai] or an unreadable literal.
+std::optional<std::pair<double, double>> parse_interval(const std::string& literal);
 
 // Runs every case of an .itl file. Throws std::runtime_error if the file cannot be read.
 Summary run_file(const std::string& path);

@@ -1,5 +1,6 @@
 // aa_itl_runner FILE.itl...: runs ITF1788 test files against aa::Interval and prints what ran, what
-// was tightest and what was skipped. Exit status 1 on a containment failure or parse error.
+// was tightest and what was skipped (boolean results, the set relations, are counted, not run). Exit
+// status 1 on a containment failure or parse error.
 #include <cstdio>
 #include <exception>
 
