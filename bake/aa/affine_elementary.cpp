@@ -606,6 +606,181 @@ Affine atan2(const Affine& y, const Affine& x) {
   return AffineOps::apply_linear(base_of(y, x), 0.0, iv, iv, f, x.mask() | y.mask());
 }
 
+// ---- functions added for the RenderMan shaders ---------------------------------------------------
+// asin, acos, sinh, cosh, tanh, exp2, log2, log10: the Chebyshev scheme of this file (secant slope,
+// band by convex_band / concave_band on each piece where f is convex or concave), with f and f' at
+// points from the interval enclosures of interval_elementary.cpp (asin_at, ..., log10_at: libm
+// widened by 2 ulps where libm is measured within 1 ulp, exp-based or series-based otherwise) and
+// everything else in interval arithmetic; apply_linear bounds the rounding of alpha x + beta. The
+// slope alpha and the tangent points are plain floating point (any value is rigorous, a good one
+// tight). Where the band is unbounded or the form's range would be wider than the interval
+// result, the interval result is used (slope 0, a new symbol). The interval result is the bound.
+// No narrow-range Taylor form (these are not on the hot paths measured in aa_bench).
+namespace {
+
+const Interval kLn2 = Interval::raw(0x1.62e42fefa39efp-1, 0x1.62e42fefa39fp-1);    // ln 2
+const Interval kLn10 = Interval::raw(0x1.26bb1bbb55515p+1, 0x1.26bb1bbb55516p+1);  // ln 10
+
+using PointFn = Interval (*)(double) noexcept;  // an enclosure of f or f' at a point
+
+// The band of g = f - alpha t over [p, q] where f is convex (convex) or concave there; t is the
+// tangent point (clamped into [p, q]; any point is rigorous).
+Interval curved_band(bool convex, double p, double q, double alpha, const Interval& fp, const Interval& fq, double t,
+                     PointFn f, PointFn df) {
+  t = clamp_t(t, p, q);
+  const Interval ft = f(t), dft = df(t);
+  return convex ? convex_band(p, q, alpha, fp, fq, t, ft, dft) : concave_band(p, q, alpha, fp, fq, t, ft, dft);
+}
+
+// alpha x + band, or the interval result iv on a new symbol where that is not narrower.
+Affine finish_curved(const Affine& x, double a, double b, double alpha, const Interval& band, const Interval& iv,
+                     Flags f) {
+  if (!std::isfinite(alpha) || !band.is_bounded() || !(form_width(a, b, alpha, band) <= iv.hi() - iv.lo()))
+    return AffineOps::apply_linear(x, 0.0, iv, iv, f);
+  return AffineOps::apply_linear(x, alpha, band, iv, f);
+}
+
+// f with f(0) = 0, convex on [0, b] and concave on [a, 0] (convex_right; the mirror image
+// otherwise): one secant slope over [a, b], the band of the piece on each side of 0 that the range
+// covers, their hull where it straddles 0 (as the odd powers). tangent(alpha, s): the point on the
+// side of sign s where f' = alpha (NaN where there is none: the midpoint is taken).
+Affine odd_inflection(const Affine& x, double a, double b, const Interval& iv, Flags f, PointFn fn, PointFn dfn,
+                      double (*tangent)(double, double), bool convex_right) {
+  const Interval fa = fn(a), fb = fn(b);
+  if (a == b) return AffineOps::apply_linear(x, 0.0, iv, iv, f);
+  const double alpha = (fb.mid() - fa.mid()) / (b - a);
+  const Interval zero(0.0);
+  Interval band;
+  if (a >= 0.0) {
+    band = curved_band(convex_right, a, b, alpha, fa, fb, tangent(alpha, 1.0), fn, dfn);
+  } else if (b <= 0.0) {
+    band = curved_band(!convex_right, a, b, alpha, fa, fb, tangent(alpha, -1.0), fn, dfn);
+  } else {
+    band = hull(curved_band(!convex_right, a, 0.0, alpha, fa, zero, tangent(alpha, -1.0), fn, dfn),
+                curved_band(convex_right, 0.0, b, alpha, zero, fb, tangent(alpha, 1.0), fn, dfn));
+  }
+  return finish_curved(x, a, b, alpha, band, iv, f);
+}
+
+// f'(t) enclosures.
+Interval asin_d(double t) noexcept {  // 1 / sqrt((1 - t)(1 + t)); unbounded at +-1
+  return Interval(1.0) / sqrt((Interval(1.0) - Interval(t)) * (Interval(1.0) + Interval(t)));
+}
+Interval tanh_d(double t) noexcept { return Interval(1.0) - sqr(tanh_at(t)); }
+Interval exp2_d(double t) noexcept { return exp2_at(t) * kLn2; }
+Interval log2_d(double t) noexcept { return Interval(1.0) / (Interval(t) * kLn2); }
+Interval log10_d(double t) noexcept { return Interval(1.0) / (Interval(t) * kLn10); }
+
+// log2, log10: concave on (0, inf); Chebyshev slope, tangent point 1/(alpha ln base). A range
+// reaching 0 or below gives the whole line (DivisionByZero for the pole, DomainClipped below 0),
+// as log.
+Affine log_base(const Affine& x, PointFn fn, PointFn dfn, const Interval& ln_base, Interval (*ivf)(const Interval&) noexcept) {
+  if (x.is_entire()) return x;
+  const Interval r = x.range();
+  const double a = r.lo(), b = r.hi();
+  if (a <= 0.0) {
+    Flags f = Flag::DivisionByZero;
+    if (a < 0.0) f |= Flag::DomainClipped;
+    return Affine::entire(x.flags() | f);
+  }
+  const Interval iv = ivf(r);
+  if (!iv.is_bounded()) return Affine::entire(x.flags() | Flag::Overflow);
+  if (a == b) return AffineOps::apply_linear(x, 0.0, iv, iv, {});
+  const Interval fa = fn(a), fb = fn(b);
+  const double alpha = (fb.mid() - fa.mid()) / (b - a);
+  const Interval band = curved_band(false, a, b, alpha, fa, fb, 1.0 / (alpha * ln_base.mid()), fn, dfn);
+  return finish_curved(x, a, b, alpha, band, iv, {});
+}
+
+}  // namespace
+
+// asin: the argument is clipped to [-1, 1] (DomainClipped; a range entirely outside gives the
+// value at the nearer end). Convex on [0, 1], concave on [-1, 0] (odd_inflection); tangent point
+// sqrt(1 - 1/alpha^2); f' = 1/sqrt(1 - t^2) is unbounded at +-1, where only the band's ends (the
+// values asin(+-1)) and the tangent point inside are used.
+Affine asin(const Affine& x) {
+  const Interval full = Interval::raw(-kHalfPiUp, kHalfPiUp);
+  if (x.is_entire()) return AffineOps::apply_linear(Affine(0.0), 0.0, full, full, x.flags() | Flag::DomainClipped);
+  const Interval r = x.range();
+  const Interval iv = asin(r);
+  double a = r.lo(), b = r.hi();
+  Flags f;
+  if (a < -1.0 || b > 1.0) f |= Flag::DomainClipped;
+  a = std::clamp(a, -1.0, 1.0);
+  b = std::clamp(b, -1.0, 1.0);
+  return odd_inflection(x, a, b, iv, f, asin_at, asin_d,
+                        [](double alpha, double s) { return s * std::sqrt(1.0 - 1.0 / (alpha * alpha)); }, true);
+}
+
+// acos = pi/2 - asin (exactly the same function); pi/2 enters as a constant form whose error covers
+// its rounding, and the interval acos of the range is the bound.
+Affine acos(const Affine& x) {
+  const Affine half_pi = Affine::from_interval(Interval(kHalfPi, kHalfPiUp));
+  Affine z = half_pi - asin(x);
+  return AffineOps::restrict(z, acos(x.is_entire() ? Interval::entire() : x.range()));
+}
+
+// sinh: convex on [0, inf), concave on (-inf, 0] (odd_inflection); tangent point +-acosh(alpha)
+// (none for alpha < 1: the midpoint); f' = cosh. Overflow of the range gives the whole line
+// (Overflow).
+Affine sinh(const Affine& x) {
+  if (x.is_entire()) return x;
+  const Interval r = x.range();
+  const Interval iv = sinh(r);
+  if (!iv.is_bounded()) return Affine::entire(x.flags() | Flag::Overflow);
+  return odd_inflection(x, r.lo(), r.hi(), iv, {}, sinh_at, cosh_at,
+                        [](double alpha, double s) { return s * std::acosh(alpha); }, true);
+}
+
+// cosh: convex; Chebyshev slope, tangent point asinh(alpha), f' = sinh. The form's range may dip
+// below 1; the bound (the interval cosh, >= 1) keeps range() above. Overflow: the whole line.
+Affine cosh(const Affine& x) {
+  if (x.is_entire()) return x;
+  const Interval r = x.range();
+  const Interval iv = cosh(r);
+  if (!iv.is_bounded()) return Affine::entire(x.flags() | Flag::Overflow);
+  const double a = r.lo(), b = r.hi();
+  if (a == b) return AffineOps::apply_linear(x, 0.0, iv, iv, {});
+  const Interval fa = cosh_at(a), fb = cosh_at(b);
+  const double alpha = (fb.mid() - fa.mid()) / (b - a);
+  const Interval band = curved_band(true, a, b, alpha, fa, fb, std::asinh(alpha), cosh_at, sinh_at);
+  return finish_curved(x, a, b, alpha, band, iv, {});
+}
+
+// tanh: concave on [0, inf), convex on (-inf, 0] (odd_inflection); tangent point
+// +-atanh(sqrt(1 - alpha)); f' = 1 - tanh^2 from the interval tanh at the point.
+Affine tanh(const Affine& x) {
+  const Interval unit = Interval::raw(-1.0, 1.0);
+  if (x.is_entire()) return AffineOps::apply_linear(Affine(0.0), 0.0, unit, unit, x.flags());
+  const Interval r = x.range();
+  const Interval iv = tanh(r);
+  return odd_inflection(x, r.lo(), r.hi(), iv, {}, tanh_at, tanh_d,
+                        [](double alpha, double s) { return s * std::atanh(std::sqrt(1.0 - alpha)); }, false);
+}
+
+// exp2: convex; Chebyshev slope, tangent point log2(alpha / ln 2), f' = 2^t ln 2; min-range (slope
+// f'(a) rounded down, so g is nondecreasing) when the form's range would go below 0, as exp.
+// Overflow of the range gives the whole line (Overflow).
+Affine exp2(const Affine& x) {
+  if (x.is_entire()) return x;
+  const Interval r = x.range();
+  const Interval iv = exp2(r);
+  if (!iv.is_bounded()) return Affine::entire(x.flags() | Flag::Overflow);
+  const double a = r.lo(), b = r.hi();
+  if (a == b) return AffineOps::apply_linear(x, 0.0, iv, iv, {});
+  const Interval fa = exp2_at(a), fb = exp2_at(b);
+  double alpha = (fb.mid() - fa.mid()) / (b - a);
+  Interval band = curved_band(true, a, b, alpha, fa, fb, std::log2(alpha / kLn2.mid()), exp2_at, exp2_d);
+  if (!std::isfinite(alpha) || form_lower(a, b, alpha, band) < 0.0) {
+    alpha = std::max((fa * kLn2).lo(), 0.0);
+    band = checked(g_at(fa, alpha, a).lo(), g_at(fb, alpha, b).hi());
+  }
+  return finish_curved(x, a, b, alpha, band, iv, {});
+}
+
+Affine log2(const Affine& x) { return log_base(x, log2_at, log2_d, kLn2, log2); }
+Affine log10(const Affine& x) { return log_base(x, log10_at, log10_d, kLn10, log10); }
+
 // ---- piecewise linear --------------------------------------------------------------------------
 // |t|: exact (x or -x) on one side of 0; straddling 0, Chebyshev (secant) slope (a + b)/(b - a),
 // band from the ends and the kink g(0) = 0. The range of the result may dip below 0 by up to the

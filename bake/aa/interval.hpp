@@ -213,6 +213,24 @@ Interval cos(const Interval& x) noexcept;
 Interval tan(const Interval& x) noexcept;
 Interval atan(const Interval& x) noexcept;
 Interval atan2(const Interval& y, const Interval& x) noexcept;
+// Added for the RenderMan shaders (interval_elementary.cpp states each method):
+Interval asin(const Interval& x) noexcept;   // x clipped to [-1, 1] (DomainClipped)
+Interval acos(const Interval& x) noexcept;   // x clipped to [-1, 1] (DomainClipped)
+Interval sinh(const Interval& x) noexcept;
+Interval cosh(const Interval& x) noexcept;
+Interval tanh(const Interval& x) noexcept;
+Interval exp2(const Interval& x) noexcept;   // 2^x
+Interval log2(const Interval& x) noexcept;   // as log: pole at 0, below 0 clipped
+Interval log10(const Interval& x) noexcept;  // as log: pole at 0, below 0 clipped
+// Enclosures of the functions at a point (the ends above; used by the Affine versions too).
+Interval asin_at(double t) noexcept;   // t in [-1, 1]
+Interval acos_at(double t) noexcept;   // t in [-1, 1]
+Interval sinh_at(double t) noexcept;
+Interval cosh_at(double t) noexcept;
+Interval tanh_at(double t) noexcept;
+Interval exp2_at(double t) noexcept;
+Interval log2_at(double t) noexcept;   // t > 0
+Interval log10_at(double t) noexcept;  // t > 0
 Interval floor(const Interval& x) noexcept;
 Interval ceil(const Interval& x) noexcept;
 Interval fract(const Interval& x) noexcept;                    // x - floor(x)

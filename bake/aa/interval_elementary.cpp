@@ -319,6 +319,205 @@ Interval atan2(const Interval& y, const Interval& x) noexcept {
   return Interval::raw(std::max(lo, -kPiUp), std::min(hi, kPiUp), f);
 }
 
+// ---- functions added for the RenderMan shaders -------------------------------------------------
+// asin, acos, exp2 and log2 take libm at the ends widened by 2 ulps (measured within 1 ulp by
+// LibmAccuracy). glibc's sinh, cosh, tanh and log10 are not within 1 ulp (measured up to 1.8, 1.0,
+// 2.2 and 1.6 ulps), so they are not used: sinh, cosh and tanh are built from exp (and a series
+// near 0), log10 from log2 times an outward-rounded log10(2). Exact cases stay exact where the
+// standard's vectors have them (asin(0), acos(1), 2^n, log2(2^n), log10(10^k)).
+namespace {
+
+const Interval kLn2 = Interval::raw(0x1.62e42fefa39efp-1, 0x1.62e42fefa39fp-1);        // ln 2
+const Interval kLog10Of2 = Interval::raw(0x1.34413509f79fep-2, 0x1.34413509f79ffp-2);  // log10(2)
+const double kHalfPiDown = std::numbers::pi / 2;  // the double below pi/2
+const double kPiDown = std::numbers::pi;          // the double below pi
+
+// e^t / 2 at a point: for |t| <= 700 the libm enclosure of e^t halved (exact: the halves are normal
+// numbers, >= e^-700 / 2 > 2^-1011); beyond, exp(t - ln 2) over the interval t - [ln 2], which stays
+// finite up to t = 710.47 (e^t itself overflows at 709.78).
+Interval half_exp_at(double t) {
+  if (std::fabs(t) <= 700.0) {
+    const Interval e = exp(Interval(t));
+    return Interval::raw(0.5 * e.lo(), 0.5 * e.hi());
+  }
+  return exp(Interval(t) - kLn2);
+}
+
+}  // namespace
+
+// sinh at a point (an enclosure). |t| < 1/2: sinh t = t + t^3/6 + R with the Lagrange remainder
+// R = cosh(xi) t^5 / 120, of the sign of t and |R| <= cosh(1/2) |t|^5 / 120 < 0.0095 |t|^5 (no
+// cancellation near 0). Elsewhere e^t/2 - e^-t/2 (the subtraction loses at most a factor
+// (e^t + e^-t)/(e^t - e^-t) < 2.2 of relative accuracy for |t| >= 1/2). Overflow gives an upper
+// bound of +inf (for t > 0) or a lower bound of -inf.
+Interval sinh_at(double t) noexcept {
+  if (t == 0.0) return Interval(0.0);
+  if (std::fabs(t) < 0.5) {
+    const Interval s(t);
+    const Interval base = s + sqr(s) * s / 6.0;
+    const double a = std::fabs(t);
+    const double r = mul_up(mul_up(mul_up(a, a), mul_up(a, a)), mul_up(a, 0.0095));
+    return base + (t > 0.0 ? Interval::raw(0.0, r) : Interval::raw(-r, 0.0));
+  }
+  return half_exp_at(t) - half_exp_at(-t);
+}
+
+// cosh at a point: e^t/2 + e^-t/2 (no cancellation), at least 1.
+Interval cosh_at(double t) noexcept {
+  if (t == 0.0) return Interval(1.0);
+  const Interval c = half_exp_at(t) + half_exp_at(-t);
+  return Interval::raw(std::max(c.lo(), 1.0), std::max(c.hi(), 1.0));
+}
+
+// tanh at a point: sinh / cosh in interval arithmetic, within [-1, 1]. For |t| >= 20,
+// 1 - |tanh t| = 2 / (e^{2|t|} + 1) < 2 e^-40 < 2^-57, so |tanh t| lies in (1 - 2^-53, 1): the
+// interval [next_down(1), 1] (signed).
+Interval tanh_at(double t) noexcept {
+  if (t == 0.0) return Interval(0.0);
+  if (std::fabs(t) >= 20.0) {
+    const double below_one = next_down(1.0);
+    return t > 0.0 ? Interval::raw(below_one, 1.0) : Interval::raw(-1.0, -below_one);
+  }
+  const Interval q = sinh_at(t) / cosh_at(t);
+  return Interval::raw(std::max(q.lo(), -1.0), std::min(q.hi(), 1.0));
+}
+
+// asin at a point of [-1, 1]: libm widened by 2 ulps, within [-pi/2, pi/2] rounded outward; exact at
+// 0, [pi/2] rounded outward at +-1.
+Interval asin_at(double t) noexcept {
+  if (t == 0.0) return Interval(0.0);
+  if (t == 1.0) return Interval::raw(kHalfPiDown, kHalfPiUp);
+  if (t == -1.0) return Interval::raw(-kHalfPiUp, -kHalfPiDown);
+  const double r = std::asin(t);
+  return Interval::raw(std::max(libm_down(r), -kHalfPiUp), std::min(libm_up(r), kHalfPiUp));
+}
+
+// acos at a point of [-1, 1]: libm widened by 2 ulps, within [0, pi] rounded up; exact at 1,
+// [pi/2] and [pi] rounded outward at 0 and -1.
+Interval acos_at(double t) noexcept {
+  if (t == 1.0) return Interval(0.0);
+  if (t == 0.0) return Interval::raw(kHalfPiDown, kHalfPiUp);
+  if (t == -1.0) return Interval::raw(kPiDown, kPiUp);
+  const double r = std::acos(t);
+  return Interval::raw(std::max(libm_down(r), 0.0), std::min(libm_up(r), kPiUp));
+}
+
+// 2^t at a point: exact for integers in [-1074, 1023], else libm widened by 2 ulps (at least 0).
+Interval exp2_at(double t) noexcept {
+  if (t == std::trunc(t) && t >= -1074.0 && t <= 1023.0) return Interval(std::ldexp(1.0, static_cast<int>(t)));
+  const double r = std::exp2(t);
+  return Interval::raw(std::max(libm_down(r), 0.0), libm_up(r));
+}
+
+// log2 at a point t > 0: exact for powers of two, else libm widened by 2 ulps.
+Interval log2_at(double t) noexcept {
+  if (std::isfinite(t)) {
+    int e = 0;
+    if (std::frexp(t, &e) == 0.5) return Interval(static_cast<double>(e - 1));
+  }
+  const double r = std::log2(t);
+  return Interval::raw(libm_down(r), libm_up(r));
+}
+
+// log10 at a point t > 0: exact for 10^k, k = 0..22 (the powers of ten that are doubles), else
+// log2(t) log10(2) in interval arithmetic.
+Interval log10_at(double t) noexcept {
+  double p = 1.0;
+  for (int k = 0; k <= 22 && p <= t; ++k, p *= 10.0)
+    if (p == t) return Interval(static_cast<double>(k));
+  return log2_at(t) * kLog10Of2;
+}
+
+namespace {
+// [-1, 1] clipping for asin and acos: DomainClipped where the range leaves it; a range entirely
+// outside becomes the nearest end (the value of f(clamp(x, -1, 1))).
+void clip_unit(double& a, double& b, Flags& f) {
+  if (a < -1.0 || b > 1.0) f |= Flag::DomainClipped;
+  a = std::clamp(a, -1.0, 1.0);
+  b = std::clamp(b, -1.0, 1.0);
+}
+
+// log2 / log10 over a range (increasing on (0, inf)): as log, a range reaching 0 has lower bound
+// -inf (DivisionByZero), one reaching below 0 is clipped (DomainClipped), one at or below 0 is the
+// whole line.
+Interval log_base(const Interval& x, Interval (*at)(double) noexcept) {
+  Flags f = x.flags();
+  const double a = x.lo(), b = x.hi();
+  if (a < 0.0) f |= Flag::DomainClipped;
+  if (b <= 0.0) return Interval::entire(f | Flag::DivisionByZero);
+  const double hi = (b == kInf) ? kInf : at(b).hi();
+  if (a <= 0.0) return Interval::raw(-kInf, hi, f | Flag::DivisionByZero);
+  return Interval::raw(at(a).lo(), hi, f);
+}
+}  // namespace
+
+// asin: increasing on [-1, 1]; the argument clipped (clip_unit), the ends by asin_at.
+Interval asin(const Interval& x) noexcept {
+  Flags f = x.flags();
+  double a = x.lo(), b = x.hi();
+  clip_unit(a, b, f);
+  return Interval::raw(asin_at(a).lo(), asin_at(b).hi(), f);
+}
+
+// acos: decreasing on [-1, 1]; the argument clipped (clip_unit), the ends by acos_at.
+Interval acos(const Interval& x) noexcept {
+  Flags f = x.flags();
+  double a = x.lo(), b = x.hi();
+  clip_unit(a, b, f);
+  return Interval::raw(acos_at(b).lo(), acos_at(a).hi(), f);
+}
+
+// sinh: increasing; the ends by sinh_at; an infinite end stays infinite; overflow of a finite end
+// gives an infinite bound and the Overflow flag.
+Interval sinh(const Interval& x) noexcept {
+  const double a = x.lo(), b = x.hi();
+  const double lo = (a == -kInf) ? -kInf : sinh_at(a).lo();
+  const double hi = (b == kInf) ? kInf : sinh_at(b).hi();
+  Interval r = Interval::raw(lo, hi, x.flags());
+  r.add_flags(overflow_flag(x, r));
+  return r;
+}
+
+// cosh: decreasing on t <= 0, increasing on t >= 0 (minimum 1 at 0); the ends by cosh_at.
+Interval cosh(const Interval& x) noexcept {
+  const double a = x.lo(), b = x.hi();
+  auto upper_at = [](double t) { return std::isinf(t) ? kInf : cosh_at(t).hi(); };
+  auto lower_at = [](double t) { return std::isinf(t) ? kInf : cosh_at(t).lo(); };
+  double lo, hi;
+  if (a >= 0.0) {
+    lo = lower_at(a), hi = upper_at(b);
+  } else if (b <= 0.0) {
+    lo = lower_at(b), hi = upper_at(a);
+  } else {
+    lo = 1.0, hi = std::max(upper_at(a), upper_at(b));
+  }
+  if (lo == kInf) lo = kMaxDouble;  // never lo = +inf (the point +-inf: [DBL_MAX, inf])
+  Interval r = Interval::raw(lo, hi, x.flags());
+  r.add_flags(overflow_flag(x, r));
+  return r;
+}
+
+// tanh: increasing, within [-1, 1]; the ends by tanh_at (+-1 at infinite ends).
+Interval tanh(const Interval& x) noexcept {
+  const double a = x.lo(), b = x.hi();
+  const double lo = (a == -kInf) ? -1.0 : tanh_at(a).lo();
+  const double hi = (b == kInf) ? 1.0 : tanh_at(b).hi();
+  return Interval::raw(lo, hi, x.flags());
+}
+
+// 2^x: increasing, at least 0; the ends by exp2_at; overflow of a finite end gives +inf (Overflow).
+Interval exp2(const Interval& x) noexcept {
+  const double a = x.lo(), b = x.hi();
+  const double lo = (a == -kInf) ? 0.0 : std::min(exp2_at(a).lo(), kMaxDouble);
+  const double hi = (b == kInf) ? kInf : exp2_at(b).hi();
+  Interval r = Interval::raw(lo, hi, x.flags());
+  r.add_flags(overflow_flag(x, r));
+  return r;
+}
+
+Interval log2(const Interval& x) noexcept { return log_base(x, log2_at); }
+Interval log10(const Interval& x) noexcept { return log_base(x, log10_at); }
+
 // ---- discontinuous -----------------------------------------------------------------------------
 // floor and ceil are exact on doubles and monotone; a range crossing an integer is flagged
 // Discontinuity (the result is then the join of the sides, [floor(lo), floor(hi)]).

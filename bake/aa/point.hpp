@@ -21,7 +21,8 @@
 // named variables: the templates deduce their type from the arguments, and an expression template
 // is not a number type.
 //
-// The libm functions for double (sqrt, exp, ..., floor, abs, pow, atan2) are std's, brought into
+// The libm functions for double (sqrt, exp, ..., floor, abs, pow, atan2; asin, acos, sinh, cosh, tanh,
+// exp2, log2, log10) are std's, brought into
 // namespace aa so that generic code finds one name set with `using namespace aa;`.
 #include <cmath>
 #include <concepts>
@@ -35,17 +36,25 @@ namespace aa {
 class Affine;
 
 using std::abs;
+using std::acos;
+using std::asin;
 using std::atan;
 using std::atan2;
 using std::ceil;
 using std::cos;
+using std::cosh;
 using std::exp;
+using std::exp2;
 using std::floor;
 using std::log;
+using std::log10;
+using std::log2;
 using std::pow;
 using std::sin;
+using std::sinh;
 using std::sqrt;
 using std::tan;
+using std::tanh;
 
 template <class T>
 concept RangeNumber = std::same_as<std::remove_cvref_t<T>, Interval> || std::same_as<std::remove_cvref_t<T>, Affine>;

@@ -30,7 +30,7 @@ using MX = aa_test::MpExact;
 using aa_test::Noise;
 using aa_test::Rng;
 
-enum class Domain { Any, ExpSafe, NonNeg, Pos, NonZero, Trig, Moderate, Unit };
+enum class Domain { Any, ExpSafe, NonNeg, Pos, NonZero, Trig, Moderate, Unit, UnitBall };
 
 constexpr long kTrialsPerOp = 1400 * aa_test::kTrialScale;  // per operation, for each of Affine and Interval
 
@@ -57,7 +57,7 @@ class FormMaker {
     if (d == Domain::ExpSafe) s = std::pow(10.0, rng_.uniform(-3.0, 2.4));
     if (d == Domain::Trig) s = std::pow(10.0, rng_.uniform(-3.0, 15.0));
     if (d == Domain::Moderate) s = std::pow(10.0, rng_.uniform(-2.0, 1.5));
-    if (d == Domain::Unit) s = 1.0;
+    if (d == Domain::Unit || d == Domain::UnitBall) s = 1.0;
     const double w = std::pow(10.0, rng_.uniform(-4.0, 0.0));  // relative width
     Affine x(rng_.uniform(-1.0, 1.0) * s);
     const int terms = rng_.integer(0, static_cast<int>(inputs_.size()));
@@ -76,6 +76,15 @@ class FormMaker {
         else target = s * rng_.uniform(0.0, 2.0);
         x = x + (target - r.lo());
         if (d == Domain::NonZero && rng_.chance(0.5)) x = -x;
+        break;
+      }
+      case Domain::UnitBall: {
+        // ranges in [-1, 1] (asin, acos): inside, touching an end, or reaching beyond it (clipped)
+        const Interval r = x.range();
+        const int k = rng_.integer(0, 5);
+        if (k == 0) x = x + (1.0 - r.hi());
+        else if (k == 1) x = x + (-1.0 - r.lo());
+        else if (k == 2) x = x * std::ldexp(1.0, -rng_.integer(0, 40));  // near 0
         break;
       }
       case Domain::Unit: {
@@ -212,6 +221,32 @@ std::vector<Op> make_ops() {
                  [](const I& a, double) { return atan2(a[0], a[1]); },
                  [](const M& v, double) { return MX(atan2(Mp(v[0]), Mp(v[1]))); },
                  [](const M& v, double) { return v[0] != 0 || v[1] != 0; }});
+  // Added for the shaders: asin, acos, sinh, cosh, tanh, exp2, log2, log10.
+  auto in_unit = [](const M& v, double) { return v[0] >= -1 && v[0] <= 1; };
+  ops.push_back({"asin", 1, {Domain::UnitBall}, no_param, [](const A& a, double) { return asin(a[0]); },
+                 [](const I& a, double) { return asin(a[0]); }, [](const M& v, double) { return MX(asin(Mp(v[0]))); },
+                 in_unit});
+  ops.push_back({"acos", 1, {Domain::UnitBall}, no_param, [](const A& a, double) { return acos(a[0]); },
+                 [](const I& a, double) { return acos(a[0]); }, [](const M& v, double) { return MX(acos(Mp(v[0]))); },
+                 in_unit});
+  ops.push_back({"sinh", 1, {Domain::ExpSafe}, no_param, [](const A& a, double) { return sinh(a[0]); },
+                 [](const I& a, double) { return sinh(a[0]); }, [](const M& v, double) { return MX(sinh(Mp(v[0]))); }});
+  ops.push_back({"sinh_any", 1, {D}, no_param, [](const A& a, double) { return sinh(a[0]); },
+                 [](const I& a, double) { return sinh(a[0]); }, [](const M& v, double) { return MX(sinh(Mp(v[0]))); }});
+  ops.push_back({"cosh", 1, {Domain::ExpSafe}, no_param, [](const A& a, double) { return cosh(a[0]); },
+                 [](const I& a, double) { return cosh(a[0]); }, [](const M& v, double) { return MX(cosh(Mp(v[0]))); }});
+  ops.push_back({"tanh", 1, {D}, no_param, [](const A& a, double) { return tanh(a[0]); },
+                 [](const I& a, double) { return tanh(a[0]); }, [](const M& v, double) { return MX(tanh(Mp(v[0]))); }});
+  ops.push_back({"tanh_moderate", 1, {Domain::Moderate}, no_param, [](const A& a, double) { return tanh(a[0]); },
+                 [](const I& a, double) { return tanh(a[0]); }, [](const M& v, double) { return MX(tanh(Mp(v[0]))); }});
+  ops.push_back({"exp2", 1, {Domain::ExpSafe}, no_param, [](const A& a, double) { return exp2(a[0]); },
+                 [](const I& a, double) { return exp2(a[0]); }, [](const M& v, double) { return MX(exp2(Mp(v[0]))); }});
+  ops.push_back({"log2", 1, {Domain::Pos}, no_param, [](const A& a, double) { return log2(a[0]); },
+                 [](const I& a, double) { return log2(a[0]); }, [](const M& v, double) { return MX(log2(Mp(v[0]))); },
+                 [](const M& v, double) { return v[0] > 0; }});
+  ops.push_back({"log10", 1, {Domain::Pos}, no_param, [](const A& a, double) { return log10(a[0]); },
+                 [](const I& a, double) { return log10(a[0]); }, [](const M& v, double) { return MX(log10(Mp(v[0]))); },
+                 [](const M& v, double) { return v[0] > 0; }});
   ops.push_back({"abs", 1, {D}, no_param, [](const A& a, double) { return abs(a[0]); },
                  [](const I& a, double) { return abs(a[0]); }, [](const M& v, double) { return MX(abs(v[0])); }});
   ops.push_back({"min", 2, {D, D}, no_param, [](const A& a, double) { return min(a[0], a[1]); },
@@ -445,6 +480,10 @@ TEST(AA_SUITE(LibmAccuracy), WithinDocumentedUlps) {
       {"tan", [](double x, double) { return std::tan(x); }, [](const Mp& x, const Mp&) { return Mp(tan(x)); }, -6, 8, false},
       {"atan", [](double x, double) { return std::atan(x); }, [](const Mp& x, const Mp&) { return Mp(atan(x)); }, -20, 20, false},
       {"atan2", [](double x, double y) { return std::atan2(x, y); }, [](const Mp& x, const Mp& y) { return Mp(atan2(x, y)); }, -20, 20, false},
+      {"asin", [](double x, double) { return std::asin(x); }, [](const Mp& x, const Mp&) { return Mp(asin(x)); }, -20, 0, false},
+      {"acos", [](double x, double) { return std::acos(x); }, [](const Mp& x, const Mp&) { return Mp(acos(x)); }, -20, 0, false},
+      {"exp2", [](double x, double) { return std::exp2(x); }, [](const Mp& x, const Mp&) { return Mp(exp2(x)); }, -6, 3.0, false},
+      {"log2", [](double x, double) { return std::log2(x); }, [](const Mp& x, const Mp&) { return Mp(log2(x)); }, -300, 300, true},
       {"pow", [](double x, double y) { return std::pow(x, y); }, [](const Mp& x, const Mp& y) { return Mp(pow(x, y)); }, -2, 2, true},
   };
   for (const Fn& fn : fns) {
@@ -452,6 +491,9 @@ TEST(AA_SUITE(LibmAccuracy), WithinDocumentedUlps) {
     long escapes = 0;
     for (long i = 0; i < n; ++i) {
       double x = std::pow(10.0, rng.uniform(fn.lo_exp, fn.hi_exp));
+      const std::string name = fn.name;
+      if ((name == "asin" || name == "acos") && rng.chance(0.5)) x = 1.0 - std::pow(10.0, rng.uniform(-16.0, 0.0));
+      if (name == "log2" && rng.chance(0.3)) x = 1.0 + std::pow(10.0, rng.uniform(-15.0, 0.0)) * rng.uniform(-0.5, 0.5);
       if (!fn.positive && rng.chance(0.5)) x = -x;
       double y = (rng.chance(0.5) ? 1.0 : -1.0) * std::pow(10.0, rng.uniform(-3.0, 1.0));
       if (std::string(fn.name) == "pow") y = rng.uniform(-20.0, 20.0);

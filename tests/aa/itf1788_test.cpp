@@ -24,6 +24,9 @@ TEST(Itf1788, BothFilesContainEveryExpectedResult) {
   EXPECT_EQ(total.failures, 0);
   EXPECT_TRUE(total.parse_errors.empty());
   EXPECT_EQ(total.domain_flagged, total.domain_cases);
+  // The functions added for the shaders run on their vectors.
+  for (const char* op : {"asin", "acos", "sinh", "cosh", "tanh", "exp2", "log2", "log10"})
+    EXPECT_GT(total.run_per_op[op], 30) << op;
 }
 
 // Compares a double with a decimal string exactly (MPFR at 400 bits holds these decimals closely

@@ -141,6 +141,14 @@ std::optional<Interval> evaluate(const std::string& op, const std::vector<Litera
     if (op == "cos") return cos(I(0));
     if (op == "tan") return tan(I(0));
     if (op == "atan") return atan(I(0));
+    if (op == "asin") return asin(I(0));
+    if (op == "acos") return acos(I(0));
+    if (op == "sinh") return sinh(I(0));
+    if (op == "cosh") return cosh(I(0));
+    if (op == "tanh") return tanh(I(0));
+    if (op == "exp2") return exp2(I(0));
+    if (op == "log2") return log2(I(0));
+    if (op == "log10") return log10(I(0));
     if (op == "floor") return floor(I(0));
     if (op == "ceil") return ceil(I(0));
     if (op == "abs") return abs(I(0));
