@@ -613,8 +613,8 @@ Affine atan2(const Affine& y, const Affine& x) {
 // widened by 2 ulps where libm is measured within 1 ulp, exp-based or series-based otherwise) and
 // everything else in interval arithmetic; apply_linear bounds the rounding of alpha x + beta. The
 // slope alpha and the tangent points are plain floating point (any value is rigorous, a good one
-// tight). Where the band is unbounded or the form's range would be wider than the interval
-// result, the interval result is used (slope 0, a new symbol). The interval result is the bound.
+// tight). Where the band is unbounded, the interval result is used (slope 0, a new symbol). The
+// interval result is the bound.
 // No narrow-range Taylor form (these are not on the hot paths measured in aa_bench).
 namespace {
 
@@ -632,11 +632,15 @@ Interval curved_band(bool convex, double p, double q, double alpha, const Interv
   return convex ? convex_band(p, q, alpha, fp, fq, t, ft, dft) : concave_band(p, q, alpha, fp, fq, t, ft, dft);
 }
 
-// alpha x + band, or the interval result iv on a new symbol where that is not narrower.
+// alpha x + band, or the interval result iv on a new symbol where the band is unbounded (an
+// infinite derivative at the tangent point) or alpha not finite. (The form's own range is never
+// narrower than iv for a monotone f: the bound iv keeps range() at the interval result, the form
+// keeps the correlation.)
 Affine finish_curved(const Affine& x, double a, double b, double alpha, const Interval& band, const Interval& iv,
                      Flags f) {
-  if (!std::isfinite(alpha) || !band.is_bounded() || !(form_width(a, b, alpha, band) <= iv.hi() - iv.lo()))
-    return AffineOps::apply_linear(x, 0.0, iv, iv, f);
+  (void)a;
+  (void)b;
+  if (!std::isfinite(alpha) || !band.is_bounded()) return AffineOps::apply_linear(x, 0.0, iv, iv, f);
   return AffineOps::apply_linear(x, alpha, band, iv, f);
 }
 

@@ -291,24 +291,49 @@ Interval atan(const Interval& x) noexcept {
   return Interval::raw(lo, hi, x.flags());
 }
 
-// The angle of the points of a box that neither contains the origin nor touches the negative
-// x axis is an arc whose ends are at corners: libm atan2 at the four corners, widened by 2 ulps.
-// A box that touches or crosses the negative x axis (the branch cut), or contains the origin, gets
-// [-pi, pi] (Discontinuity): on the axis itself atan2 is +pi for y = +0 but -pi for y = -0, and a
-// point evaluation can produce either zero, so both ends belong to the range.
+// The angle of the points of a box. A box that touches or crosses the negative x axis (the branch
+// cut: y's range contains 0 and x's reaches below 0) gets [-pi, pi] (Discontinuity): on the axis
+// itself atan2 is +pi for y = +0 but -pi for y = -0, and a point evaluation can produce either
+// zero, so both ends belong to the range. Otherwise the box lies in the half-plane x >= 0 or off
+// the x axis, where atan2 is continuous except at the origin and monotone along each edge, so its
+// extremes over the box are at corners: libm atan2 at the corners, widened by 2 ulps; exact 0 for
+// a corner on the positive x axis and [pi/2] rounded outward for one on the y axis (the signs of
+// zeros do not matter there: atan2(+-0, x > 0) = +-0, atan2(y != 0, +-0) = sign(y) pi/2; the same
+// for the limits at a finite corner coordinate beside an infinite one). The
+// origin is outside the domain (IEEE 1788): a box containing it (with x >= 0) is clipped to the
+// rest (DomainClipped) and its corner at the origin skipped; the limits towards the origin along
+// the edges are the values at the adjacent corners. A box that is only the origin has no value:
+// [-pi, pi] (DomainClipped, Discontinuity), as atan2(+-0, +-0) of libm is 0 or +-pi.
 Interval atan2(const Interval& y, const Interval& x) noexcept {
   Flags f = y.flags() | x.flags();
-  const double yl = (y.lo() == 0.0) ? 0.0 : y.lo(), yh = y.hi(), xl = x.lo(), xh = x.hi();
-  if (y.contains_zero() && xl < 0.0) return Interval::raw(-kPiUp, kPiUp, f | Flag::Discontinuity);
-  if (y.contains_zero() && x.contains_zero()) return Interval::raw(-kPiUp, kPiUp, f | Flag::Discontinuity);
+  const double yl = (y.lo() == 0.0) ? 0.0 : y.lo(), yh = (y.hi() == 0.0) ? 0.0 : y.hi();
+  const double xl = (x.lo() == 0.0) ? 0.0 : x.lo(), xh = (x.hi() == 0.0) ? 0.0 : x.hi();
+  const bool y_has_zero = yl <= 0.0 && 0.0 <= yh;
+  if (y_has_zero && xl < 0.0) return Interval::raw(-kPiUp, kPiUp, f | Flag::Discontinuity);
+  if (y_has_zero && xl == 0.0) {
+    f |= Flag::DomainClipped;
+    if (yl == 0.0 && yh == 0.0 && xh == 0.0) return Interval::raw(-kPiUp, kPiUp, f | Flag::Discontinuity);
+  }
+  const double half_pi_down = std::numbers::pi / 2;
   double lo = kInf, hi = -kInf;
   auto corner = [&](double yy, double xx) {
-    if (yy == 0.0 && xx > 0.0) {  // exact 0
+    if (yy == 0.0 && xx == 0.0) return;  // the origin: outside the domain
+    if (yy == 0.0) {                     // xx > 0 here: exact 0
       lo = std::min(lo, 0.0);
       hi = std::max(hi, 0.0);
       return;
     }
-    const double v = std::atan2(yy == 0.0 ? 0.0 : yy, xx);
+    if (xx == 0.0 || (std::isinf(yy) && std::isfinite(xx))) {  // on the y axis (or its limit): sign(yy) pi/2
+      lo = std::min(lo, yy > 0.0 ? half_pi_down : -kHalfPiUp);
+      hi = std::max(hi, yy > 0.0 ? kHalfPiUp : -half_pi_down);
+      return;
+    }
+    if (xx == kInf && std::isfinite(yy)) {  // the limit along the positive x axis: exact 0
+      lo = std::min(lo, 0.0);
+      hi = std::max(hi, 0.0);
+      return;
+    }
+    const double v = std::atan2(yy, xx);
     lo = std::min(lo, libm_down(v));
     hi = std::max(hi, libm_up(v));
   };

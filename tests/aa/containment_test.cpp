@@ -247,6 +247,12 @@ std::vector<Op> make_ops() {
   ops.push_back({"log10", 1, {Domain::Pos}, no_param, [](const A& a, double) { return log10(a[0]); },
                  [](const I& a, double) { return log10(a[0]); }, [](const M& v, double) { return MX(log10(Mp(v[0]))); },
                  [](const M& v, double) { return v[0] > 0; }});
+  // atan2 on boxes touching the axes: y touching 0 from either side, x >= 0 touching 0 (the origin
+  // in the box is outside the domain and skipped).
+  ops.push_back({"atan2_axes", 2, {Domain::NonZero, Domain::NonNeg}, no_param,
+                 [](const A& a, double) { return atan2(a[0], a[1]); }, [](const I& a, double) { return atan2(a[0], a[1]); },
+                 [](const M& v, double) { return MX(atan2(Mp(v[0]), Mp(v[1]))); },
+                 [](const M& v, double) { return v[0] != 0 || v[1] != 0; }});
   ops.push_back({"abs", 1, {D}, no_param, [](const A& a, double) { return abs(a[0]); },
                  [](const I& a, double) { return abs(a[0]); }, [](const M& v, double) { return MX(abs(v[0])); }});
   ops.push_back({"min", 2, {D, D}, no_param, [](const A& a, double) { return min(a[0], a[1]); },

@@ -202,9 +202,10 @@ void Summary::merge(const Summary& o) {
   widened_to_unbounded += o.widened_to_unbounded;
   failure_lines.insert(failure_lines.end(), o.failure_lines.begin(), o.failure_lines.end());
   parse_errors.insert(parse_errors.end(), o.parse_errors.begin(), o.parse_errors.end());
+  loose_lines.insert(loose_lines.end(), o.loose_lines.begin(), o.loose_lines.end());
 }
 
-Summary run_file(const std::string& path) {
+Summary run_file(const std::string& path, const std::string& list_loose) {
   std::ifstream f(path);
   if (!f) throw std::runtime_error("cannot read " + path);
   std::stringstream buf;
@@ -284,6 +285,11 @@ Summary run_file(const std::string& path) {
           ++s.tightest;
           ++s.tight_per_op[op];
         } else {
+          if (op == list_loose || list_loose == "all") {
+            char b[200];
+            std::snprintf(b, sizeof b, "   got [%a, %a] %s", got->lo(), got->hi(), aa::to_string(got->flags()).c_str());
+            s.loose_lines.push_back(stmt + b);
+          }
           for (auto [ours, theirs] : {std::pair{got->lo(), elo}, std::pair{got->hi(), ehi}}) {
             if (ours == theirs) continue;
             if (std::isinf(ours) && std::isfinite(theirs)) { ++s.widened_to_unbounded; continue; }
@@ -324,6 +330,7 @@ void print(const std::string& title, const Summary& s) {
   std::printf("skipped as unsupported:");
   for (auto& [op, n] : s.skipped_ops) std::printf(" %s (%ld)", op.c_str(), n);
   std::printf("\n");
+  for (const auto& l : s.loose_lines) std::printf("LOOSE: %s\n", l.c_str());
   for (const auto& l : s.failure_lines) std::printf("FAIL: %s\n", l.c_str());
   for (const auto& l : s.parse_errors) std::printf("PARSE ERROR: %s\n", l.c_str());
 }

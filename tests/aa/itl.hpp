@@ -34,6 +34,8 @@ struct Summary {
   long widened_to_unbounded = 0;  // a finite expected bound where ours is infinite
   std::vector<std::string> failure_lines;
   std::vector<std::string> parse_errors;
+  // Every non-tightest case ("stmt   got [lo, hi]") when run_file is asked for them.
+  std::vector<std::string> loose_lines;
 
   void merge(const Summary& o);
 };
@@ -44,7 +46,9 @@ struct Summary {
 std::optional<std::pair<double, double>> parse_interval(const std::string& literal);
 
 // Runs every case of an .itl file. Throws std::runtime_error if the file cannot be read.
-Summary run_file(const std::string& path);
+// With list_loose, the cases whose result contains the expected one but is not tightest go to
+// loose_lines (the runner's --loose OP).
+Summary run_file(const std::string& path, const std::string& list_loose = "");
 
 // Prints the summary (cases run, tightest, wider-by, skipped operations, failures).
 void print(const std::string& title, const Summary& s);

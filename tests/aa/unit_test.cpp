@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <thread>
 #include <vector>
 
@@ -348,3 +349,84 @@ TEST(Interval, EveryResultIsAValidInterval) {
   }
   EXPECT_GT(checked, 5000);
 }
+
+namespace {
+
+// The special cases of IEEE 1788 atan2 off the branch cut are tight; the cut keeps both ends.
+TEST(IntervalAtan2, AxesAndOriginTightCutConservative) {
+  using aa::Interval;
+  const double half_pi = std::numbers::pi / 2, pi = std::numbers::pi;
+  auto is = [](const Interval& r, double lo, double hi) { return r.lo() == lo && r.hi() == hi; };
+  const Interval zero(0.0), pos(0.0, aa::kInf), unit(0.0, 1.0);
+  EXPECT_TRUE(is(atan2(zero, pos), 0.0, 0.0));
+  EXPECT_TRUE(atan2(zero, pos).flags().has(aa::Flag::DomainClipped));  // the origin is in the box
+  EXPECT_TRUE(is(atan2(zero, Interval(0.1, 1.0)), 0.0, 0.0));
+  EXPECT_FALSE(atan2(zero, Interval(0.1, 1.0)).flags().has(aa::Flag::DomainClipped));
+  EXPECT_TRUE(is(atan2(Interval(-2.0, 0.0), unit), -aa::next_up(half_pi), 0.0));
+  EXPECT_TRUE(is(atan2(Interval(0.0, 1.0), zero), half_pi, aa::next_up(half_pi)));
+  EXPECT_TRUE(is(atan2(Interval::entire(), unit), -aa::next_up(half_pi), aa::next_up(half_pi)));
+  EXPECT_TRUE(is(atan2(Interval(0.1, 1.0), Interval::entire()), 0.0, aa::next_up(pi)));
+  // Only the origin: no value; flagged.
+  EXPECT_TRUE(atan2(zero, zero).flags().has(aa::Flag::DomainClipped));
+  // The cut: atan2(+0, x < 0) = pi but atan2(-0, x < 0) = -pi, so both stay.
+  const Interval cut = atan2(zero, Interval(-2.0, -0.1));
+  EXPECT_LE(cut.lo(), -pi);
+  EXPECT_GE(cut.hi(), pi);
+  EXPECT_TRUE(cut.flags().has(aa::Flag::Discontinuity));
+}
+
+// The added functions: exact cases, domain clipping, poles, and Affine forms that follow the
+// input (slope near f'(centre), range no wider than interval arithmetic's).
+TEST(ShaderFunctions, ExactCasesDomainsAndSlopes) {
+  using aa::Interval;
+  EXPECT_EQ(asin(Interval(0.0)).lo(), 0.0);
+  EXPECT_EQ(acos(Interval(1.0)).hi(), 0.0);
+  EXPECT_EQ(exp2(Interval(3.0)).lo(), 8.0);
+  EXPECT_EQ(exp2(Interval(3.0)).hi(), 8.0);
+  EXPECT_EQ(log2(Interval(0.125)).lo(), -3.0);
+  EXPECT_EQ(log10(Interval(1000.0)).hi(), 3.0);
+  EXPECT_EQ(sinh(Interval(0.0)).hi(), 0.0);
+  EXPECT_EQ(cosh(Interval(0.0)).lo(), 1.0);
+  EXPECT_EQ(tanh(Interval(0.0)).lo(), 0.0);
+  EXPECT_TRUE(asin(Interval(0.5, 2.0)).flags().has(aa::Flag::DomainClipped));
+  EXPECT_TRUE(acos(Interval(-3.0, -2.0)).flags().has(aa::Flag::DomainClipped));
+  EXPECT_LE(acos(Interval(-3.0, -2.0)).lo(), std::numbers::pi);
+  EXPECT_EQ(log2(Interval(0.0, 1.0)).lo(), -aa::kInf);
+  EXPECT_TRUE(log10(Interval(-1.0, 1.0)).flags().has(aa::Flag::DomainClipped));
+  EXPECT_TRUE(sinh(Interval(700.0, 800.0)).flags().has(aa::Flag::Overflow));
+  EXPECT_EQ(tanh(Interval(-aa::kInf, aa::kInf)).lo(), -1.0);
+  EXPECT_LE(cosh(Interval(-1.0, 2.0)).lo(), 1.0);
+
+  struct Case {
+    const char* name;
+    aa::Affine (*fa)(const aa::Affine&);
+    Interval (*fi)(const Interval&) noexcept;
+    double (*df)(double);
+    double centre, radius;
+  };
+  const Case cases[] = {
+      {"asin", aa::asin, aa::asin, [](double t) { return 1.0 / std::sqrt(1.0 - t * t); }, 0.3, 0.05},
+      {"acos", aa::acos, aa::acos, [](double t) { return -1.0 / std::sqrt(1.0 - t * t); }, -0.6, 0.05},
+      {"sinh", aa::sinh, aa::sinh, [](double t) { return std::cosh(t); }, 1.5, 0.05},
+      {"sinh0", aa::sinh, aa::sinh, [](double t) { return std::cosh(t); }, 0.01, 0.05},
+      {"cosh", aa::cosh, aa::cosh, [](double t) { return std::sinh(t); }, -2.0, 0.05},
+      {"tanh", aa::tanh, aa::tanh, [](double t) { return 1.0 - std::tanh(t) * std::tanh(t); }, 0.4, 0.05},
+      {"exp2", aa::exp2, aa::exp2, [](double t) { return std::exp2(t) * std::numbers::ln2; }, 3.0, 0.05},
+      {"log2", aa::log2, aa::log2, [](double t) { return 1.0 / (t * std::numbers::ln2); }, 5.0, 0.05},
+      {"log10", aa::log10, aa::log10, [](double t) { return 1.0 / (t * std::numbers::ln10); }, 0.2, 0.01},
+  };
+  for (const Case& c : cases) {
+    aa::AffineContext ctx(8);
+    const aa::Affine x = ctx.input(c.centre, c.radius, aa::Group::Surface);
+    const aa::Affine z = c.fa(x);
+    const double slope = z.coefficient(x.id(0)) / c.radius;
+    EXPECT_NEAR(slope, c.df(c.centre), 0.02 * std::fabs(c.df(c.centre))) << c.name;
+    const Interval iv = c.fi(Interval(c.centre - c.radius, c.centre + c.radius));
+    EXPECT_LE(z.range().hi() - z.range().lo(), (iv.hi() - iv.lo()) * (1.0 + 1e-9)) << c.name;
+    // The correlation is kept: f(x) - slope x is much narrower than f(x).
+    const aa::Affine d = z - x * slope;
+    EXPECT_LT(d.range().hi() - d.range().lo(), 0.1 * (iv.hi() - iv.lo())) << c.name;
+  }
+}
+
+}  // namespace
