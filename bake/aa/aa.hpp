@@ -4,8 +4,9 @@
 //   aa::Affine, AffineContext  affine arithmetic with provenance (affine.hpp, provenance.hpp)
 //   point-type functions    double / MPFR versions of the shading functions (point.hpp)
 // Every number type has the same free functions (+ - * /, recip, sqr, sqrt, pow, exp, log, sin,
-// cos, tan, atan, atan2, abs, min, max, floor, ceil, fract, mod, step, smoothstep, clamp, mix,
-// select, lower, upper, to_interval); comparisons give bool for points and Bool3 for ranges.
+// cos, tan, atan, atan2, asin, acos, sinh, cosh, tanh, exp2, log2, log10, abs, min, max, floor,
+// ceil, fract, mod, step, smoothstep, clamp, mix, select, lower, upper, to_interval); comparisons
+// give bool for points and Bool3 for ranges.
 #include "aa/affine.hpp"
 #include "aa/bool3.hpp"
 #include "aa/flags.hpp"

@@ -324,6 +324,14 @@ TEST(Interval, EveryResultIsAValidInterval) {
     check(cos(a), "cos", a, none);
     check(tan(a), "tan", a, none);
     check(atan(a), "atan", a, none);
+    check(asin(a), "asin", a, none);
+    check(acos(a), "acos", a, none);
+    check(sinh(a), "sinh", a, none);
+    check(cosh(a), "cosh", a, none);
+    check(tanh(a), "tanh", a, none);
+    check(exp2(a), "exp2", a, none);
+    check(log2(a), "log2", a, none);
+    check(log10(a), "log10", a, none);
     check(floor(a), "floor", a, none);
     check(ceil(a), "ceil", a, none);
     check(fract(a), "fract", a, none);
