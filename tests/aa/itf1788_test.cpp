@@ -74,14 +74,16 @@ TEST(Itf1788, BooleanCasesAreSkippedAndCounted) {
     std::ofstream f(path);
     f << "testcase minimal_equal_test {\n    equal [1.0,2.0] [1.0,2.0] = true;\n"
          "    subset [1.0,2.0] [0.0,3.0] = true;\n    interior [0.0,4.0] [0.0,4.0] = false;\n"
-         "    isEmpty [empty] = true;\n}\n"
-         "testcase minimal_add_test {\n    add [1.0,2.0] [1.0,2.0] = [2.0,4.0];\n}\n";
+         "    isEmpty [empty] = true;\n    overlap [1.0,2.0] [3.0,4.0] = before;\n}\n"
+         "testcase minimal_add_test {\n    add [1.0,2.0] [1.0,2.0] = [2.0,4.0];\n"
+         "    div [1.0,2.0] [3.0,3.0] = [0X1.5555555555555P-2,0X1.5555555555556P-1] signal Inexact;\n}\n";
   }
   const aa_itl::Summary s = aa_itl::run_file(path.string());
   std::filesystem::remove(path);
-  EXPECT_EQ(s.skipped_boolean, 4);
-  EXPECT_EQ(s.cases_run, 1);
-  EXPECT_EQ(s.tightest, 1);
+  EXPECT_EQ(s.skipped_boolean, 5);
+  EXPECT_EQ(s.cases_run, 2);
+  EXPECT_EQ(s.passed, 2);
+  EXPECT_GE(s.tightest, 1);
   EXPECT_EQ(s.failures, 0);
   EXPECT_TRUE(s.parse_errors.empty());
 }

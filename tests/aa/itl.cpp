@@ -246,11 +246,20 @@ Summary run_file(const std::string& path, const std::string& list_loose) {
         nai |= l->kind == Literal::NaI;
         in.push_back(*l);
       }
-      // Boolean results (equal, subset, interior, isEmpty, ...): aa::Interval answers comparisons
-      // with Bool3 over its own ranges, not the set relations of IEEE 1788; skipped and counted.
-      if (rhs.size() == 1 && (rhs[0] == "true" || rhs[0] == "false")) {
+      // A "signal EXCEPTION" clause after the result is not part of it.
+      for (size_t k = 0; k < rhs.size(); ++k)
+        if (rhs[k] == "signal") { rhs.resize(k); break; }
+      if (rhs.empty()) {
+        s.parse_errors.push_back(stmt);
+        continue;
+      }
+      // Boolean results (equal, subset, interior, isEmpty, ...) and other non-interval ones (the
+      // overlap states): aa::Interval answers comparisons with Bool3 over its own ranges, not the
+      // set relations of IEEE 1788; skipped and counted.
+      const bool word = std::isalpha(static_cast<unsigned char>(rhs[0][0])) && !parse_number(rhs[0], -1);
+      if (rhs.size() == 1 && word) {
         ++s.skipped_boolean;
-        ++s.skipped_ops[op + " (boolean result)"];
+        ++s.skipped_ops[op + (rhs[0] == "true" || rhs[0] == "false" ? " (boolean result)" : " (non-interval result)")];
         continue;
       }
       auto expect = parse_literal(rhs[0]);
