@@ -423,6 +423,17 @@ TEST(ShaderFunctions, ExactCasesDomainsAndSlopes) {
       {"log2", aa::log2, aa::log2, [](double t) { return 1.0 / (t * std::numbers::ln2); }, 5.0, 0.05},
       {"log10", aa::log10, aa::log10, [](double t) { return 1.0 / (t * std::numbers::ln10); }, 0.2, 0.01},
   };
+  {
+    aa::AffineContext ctx(8);
+    const aa::Affine x = ctx.input(0.8, 0.5, aa::Group::Surface);  // [0.3, 1.3]: clipped at 1
+    const aa::Affine z = aa::asin(x);
+    EXPECT_TRUE(z.flags().has(aa::Flag::DomainClipped));
+    EXPECT_LE(z.range().hi(), aa::next_up(std::numbers::pi / 2));
+    EXPECT_TRUE(aa::acos(x).flags().has(aa::Flag::DomainClipped));
+    EXPECT_TRUE(aa::log2(x - 1.0).is_entire());
+    const aa::Affine y = ctx.input(0.0, 1.0, aa::Group::Surface), w = ctx.input(0.5, 0.5, aa::Group::Surface);
+    EXPECT_TRUE(aa::atan2(y, w).flags().has(aa::Flag::DomainClipped));  // the origin is in the box
+  }
   for (const Case& c : cases) {
     aa::AffineContext ctx(8);
     const aa::Affine x = ctx.input(c.centre, c.radius, aa::Group::Surface);
