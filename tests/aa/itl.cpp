@@ -55,7 +55,7 @@ std::optional<Literal> parse_literal(const std::string& tok) {
   Literal l;
   if (tok.empty()) return std::nullopt;
   if (tok[0] != '[') {
-    auto v = parse_number(tok, 0 > 1 ? 1 : -1);
+    auto v = parse_number(tok, -1);
     auto w = parse_number(tok, 1);
     if (!v || !w || *v != *w) return std::nullopt;  // exponents must be exact
     l.kind = Literal::Number;
@@ -141,6 +141,14 @@ std::optional<Interval> evaluate(const std::string& op, const std::vector<Litera
     if (op == "cos") return cos(I(0));
     if (op == "tan") return tan(I(0));
     if (op == "atan") return atan(I(0));
+    if (op == "asin") return asin(I(0));
+    if (op == "acos") return acos(I(0));
+    if (op == "sinh") return sinh(I(0));
+    if (op == "cosh") return cosh(I(0));
+    if (op == "tanh") return tanh(I(0));
+    if (op == "exp2") return exp2(I(0));
+    if (op == "log2") return log2(I(0));
+    if (op == "log10") return log10(I(0));
     if (op == "floor") return floor(I(0));
     if (op == "ceil") return ceil(I(0));
     if (op == "abs") return abs(I(0));
@@ -170,6 +178,12 @@ double ulps_between(double a, double b) {
 
 }  // namespace
 
+std::optional<std::pair<double, double>> parse_interval(const std::string& literal) {
+  const auto l = parse_literal(trim(literal));
+  if (!l || l->kind == Literal::Empty || l->kind == Literal::NaI) return std::nullopt;
+  return std::pair{l->lo, l->hi};
+}
+
 void Summary::merge(const Summary& o) {
   cases_seen += o.cases_seen;
   cases_run += o.cases_run;
@@ -180,6 +194,7 @@ void Summary::merge(const Summary& o) {
   domain_flagged += o.domain_flagged;
   skipped_empty_input += o.skipped_empty_input;
   skipped_nai += o.skipped_nai;
+  skipped_boolean += o.skipped_boolean;
   for (auto& [k, v] : o.skipped_ops) skipped_ops[k] += v;
   for (auto& [k, v] : o.run_per_op) run_per_op[k] += v;
   for (auto& [k, v] : o.tight_per_op) tight_per_op[k] += v;
@@ -187,9 +202,10 @@ void Summary::merge(const Summary& o) {
   widened_to_unbounded += o.widened_to_unbounded;
   failure_lines.insert(failure_lines.end(), o.failure_lines.begin(), o.failure_lines.end());
   parse_errors.insert(parse_errors.end(), o.parse_errors.begin(), o.parse_errors.end());
+  loose_lines.insert(loose_lines.end(), o.loose_lines.begin(), o.loose_lines.end());
 }
 
-Summary run_file(const std::string& path) {
+Summary run_file(const std::string& path, const std::string& list_loose) {
   std::ifstream f(path);
   if (!f) throw std::runtime_error("cannot read " + path);
   std::stringstream buf;
@@ -230,6 +246,22 @@ Summary run_file(const std::string& path) {
         nai |= l->kind == Literal::NaI;
         in.push_back(*l);
       }
+      // A "signal EXCEPTION" clause after the result is not part of it.
+      for (size_t k = 0; k < rhs.size(); ++k)
+        if (rhs[k] == "signal") { rhs.resize(k); break; }
+      if (rhs.empty()) {
+        s.parse_errors.push_back(stmt);
+        continue;
+      }
+      // Boolean results (equal, subset, interior, isEmpty, ...) and other non-interval ones (the
+      // overlap states): aa::Interval answers comparisons with Bool3 over its own ranges, not the
+      // set relations of IEEE 1788; skipped and counted.
+      const bool word = std::isalpha(static_cast<unsigned char>(rhs[0][0])) && !parse_number(rhs[0], -1);
+      if (rhs.size() == 1 && word) {
+        ++s.skipped_boolean;
+        ++s.skipped_ops[op + (rhs[0] == "true" || rhs[0] == "false" ? " (boolean result)" : " (non-interval result)")];
+        continue;
+      }
       auto expect = parse_literal(rhs[0]);
       if (bad || !expect || rhs.size() != 1) {
         // several outputs (e.g. two-output division) or an unreadable literal
@@ -262,6 +294,11 @@ Summary run_file(const std::string& path) {
           ++s.tightest;
           ++s.tight_per_op[op];
         } else {
+          if (op == list_loose || list_loose == "all") {
+            char b[200];
+            std::snprintf(b, sizeof b, "   got [%a, %a] %s", got->lo(), got->hi(), aa::to_string(got->flags()).c_str());
+            s.loose_lines.push_back(stmt + b);
+          }
           for (auto [ours, theirs] : {std::pair{got->lo(), elo}, std::pair{got->hi(), ehi}}) {
             if (ours == theirs) continue;
             if (std::isinf(ours) && std::isfinite(theirs)) { ++s.widened_to_unbounded; continue; }
@@ -297,11 +334,12 @@ void print(const std::string& title, const Summary& s) {
     auto it = s.tight_per_op.find(op);
     std::printf(" %s %ld/%ld", op.c_str(), it == s.tight_per_op.end() ? 0L : it->second, n);
   }
-  std::printf("\nskipped: %ld with an [empty] input (aa::Interval has no empty set), %ld with [nai]\n",
-              s.skipped_empty_input, s.skipped_nai);
+  std::printf("\nskipped: %ld with an [empty] input (aa::Interval has no empty set), %ld with [nai], %ld with a "
+              "boolean result (set relations)\n", s.skipped_empty_input, s.skipped_nai, s.skipped_boolean);
   std::printf("skipped as unsupported:");
   for (auto& [op, n] : s.skipped_ops) std::printf(" %s (%ld)", op.c_str(), n);
   std::printf("\n");
+  for (const auto& l : s.loose_lines) std::printf("LOOSE: %s\n", l.c_str());
   for (const auto& l : s.failure_lines) std::printf("FAIL: %s\n", l.c_str());
   for (const auto& l : s.parse_errors) std::printf("PARSE ERROR: %s\n", l.c_str());
 }
