@@ -299,21 +299,19 @@ Interval atan(const Interval& x) noexcept {
 // extremes over the box are at corners: libm atan2 at the corners, widened by 2 ulps; exact 0 for
 // a corner on the positive x axis and [pi/2] rounded outward for one on the y axis (the signs of
 // zeros do not matter there: atan2(+-0, x > 0) = +-0, atan2(y != 0, +-0) = sign(y) pi/2; the same
-// for the limits at a finite corner coordinate beside an infinite one). The
-// origin is outside the domain (IEEE 1788): a box containing it (with x >= 0) is clipped to the
-// rest (DomainClipped) and its corner at the origin skipped; the limits towards the origin along
-// the edges are the values at the adjacent corners. A box that is only the origin has no value:
-// [-pi, pi] (DomainClipped, Discontinuity), as atan2(+-0, +-0) of libm is 0 or +-pi.
+// for the limits at a finite corner coordinate beside an infinite one). A box containing the
+// origin gets [-pi, pi] (Discontinuity), as atan2(+-0, +-0) of libm is 0 or +-pi.
 Interval atan2(const Interval& y, const Interval& x) noexcept {
   Flags f = y.flags() | x.flags();
   const double yl = (y.lo() == 0.0) ? 0.0 : y.lo(), yh = (y.hi() == 0.0) ? 0.0 : y.hi();
   const double xl = (x.lo() == 0.0) ? 0.0 : x.lo(), xh = (x.hi() == 0.0) ? 0.0 : x.hi();
   const bool y_has_zero = yl <= 0.0 && 0.0 <= yh;
   if (y_has_zero && xl < 0.0) return Interval::raw(-kPiUp, kPiUp, f | Flag::Discontinuity);
-  if (y_has_zero && xl == 0.0) {
-    f |= Flag::DomainClipped;
-    if (yl == 0.0 && yh == 0.0 && xh == 0.0) return Interval::raw(-kPiUp, kPiUp, f | Flag::Discontinuity);
-  }
+  // A box containing the origin: IEEE 1788 leaves atan2(0, 0) undefined, but the point evaluation
+  // the shaders make gives 0 for (+-0, +0) and +-pi for (+-0, -0), and an x range [0, ...] may hold
+  // -0: all of [-pi, pi] belongs to the range (measured: skipping the origin corner let the
+  // expression-tree stress test escape).
+  if (y_has_zero && xl == 0.0) return Interval::raw(-kPiUp, kPiUp, f | Flag::Discontinuity);
   const double half_pi_down = std::numbers::pi / 2;
   double lo = kInf, hi = -kInf;
   auto corner = [&](double yy, double xx) {

@@ -40,12 +40,24 @@ struct Case {
   std::vector<MpExact> values;
 };
 
-// `count` full forms of one context and their exact values at one random noise assignment.
+// `count` full forms of one context and their exact values at one random noise assignment. A
+// form stands for the values inside its interval bound (affine.hpp), so an assignment that puts
+// an operand outside its bound is no true value of it: such assignments are drawn again.
 Case make_case(AffineContext& ctx, int count, Rng& rng) {
   Case c;
   const Affine u = ctx.input(0.0, 1.0, aa::Group::Surface), v = ctx.input(0.0, 1.0, aa::Group::View);
   for (int i = 0; i < count; ++i) c.forms.push_back(full_form(u, v, rng));
-  for (const Affine& f : c.forms) c.values.push_back(aa_test::form_value(f, c.noise, rng, rng.noise()));
+  for (int attempt = 0; attempt < 1000; ++attempt) {
+    c.noise = Noise();
+    c.values.clear();
+    bool inside = true;
+    for (const Affine& f : c.forms) {
+      c.values.push_back(aa_test::form_value(f, c.noise, rng, rng.noise()));
+      inside = inside && aa_test::interval_contains(f.bound(), c.values.back());
+    }
+    if (inside) return c;
+  }
+  ADD_FAILURE() << "no noise assignment inside the operands' bounds";
   return c;
 }
 

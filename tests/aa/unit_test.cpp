@@ -360,22 +360,27 @@ TEST(Interval, EveryResultIsAValidInterval) {
 
 namespace {
 
-// The special cases of IEEE 1788 atan2 off the branch cut are tight; the cut keeps both ends.
-TEST(IntervalAtan2, AxesAndOriginTightCutConservative) {
+// The special cases of IEEE 1788 atan2 off the branch cut and the origin are tight; the cut and
+// a box containing the origin keep both ends (a point evaluation at (+-0, -0) gives +-pi, at
+// (+-0, +0) gives 0).
+TEST(IntervalAtan2, AxesTightCutAndOriginConservative) {
   using aa::Interval;
   const double half_pi = std::numbers::pi / 2, pi = std::numbers::pi;
   auto is = [](const Interval& r, double lo, double hi) { return r.lo() == lo && r.hi() == hi; };
+  auto whole = [&](const Interval& r) {
+    return r.lo() <= -pi && r.hi() >= pi && r.flags().has(aa::Flag::Discontinuity);
+  };
   const Interval zero(0.0), pos(0.0, aa::kInf), unit(0.0, 1.0);
-  EXPECT_TRUE(is(atan2(zero, pos), 0.0, 0.0));
-  EXPECT_TRUE(atan2(zero, pos).flags().has(aa::Flag::DomainClipped));  // the origin is in the box
   EXPECT_TRUE(is(atan2(zero, Interval(0.1, 1.0)), 0.0, 0.0));
-  EXPECT_FALSE(atan2(zero, Interval(0.1, 1.0)).flags().has(aa::Flag::DomainClipped));
-  EXPECT_TRUE(is(atan2(Interval(-2.0, 0.0), unit), -aa::next_up(half_pi), 0.0));
-  EXPECT_TRUE(is(atan2(Interval(0.0, 1.0), zero), half_pi, aa::next_up(half_pi)));
-  EXPECT_TRUE(is(atan2(Interval::entire(), unit), -aa::next_up(half_pi), aa::next_up(half_pi)));
+  EXPECT_TRUE(is(atan2(Interval(0.5, 1.0), zero), half_pi, aa::next_up(half_pi)));
+  EXPECT_TRUE(is(atan2(Interval(-2.0, -0.5), zero), -aa::next_up(half_pi), -half_pi));
   EXPECT_TRUE(is(atan2(Interval(0.1, 1.0), Interval::entire()), 0.0, aa::next_up(pi)));
-  // Only the origin: no value; flagged.
-  EXPECT_TRUE(atan2(zero, zero).flags().has(aa::Flag::DomainClipped));
+  // Boxes containing the origin.
+  EXPECT_TRUE(whole(atan2(zero, pos)));
+  EXPECT_TRUE(whole(atan2(Interval(-2.0, 0.0), unit)));
+  EXPECT_TRUE(whole(atan2(Interval(0.0, 1.0), zero)));
+  EXPECT_TRUE(whole(atan2(Interval::entire(), unit)));
+  EXPECT_TRUE(whole(atan2(zero, zero)));
   // The cut: atan2(+0, x < 0) = pi but atan2(-0, x < 0) = -pi, so both stay.
   const Interval cut = atan2(zero, Interval(-2.0, -0.1));
   EXPECT_LE(cut.lo(), -pi);
@@ -432,7 +437,7 @@ TEST(ShaderFunctions, ExactCasesDomainsAndSlopes) {
     EXPECT_TRUE(aa::acos(x).flags().has(aa::Flag::DomainClipped));
     EXPECT_TRUE(aa::log2(x - 1.0).is_entire());
     const aa::Affine y = ctx.input(0.0, 1.0, aa::Group::Surface), w = ctx.input(0.5, 0.5, aa::Group::Surface);
-    EXPECT_TRUE(aa::atan2(y, w).flags().has(aa::Flag::DomainClipped));  // the origin is in the box
+    EXPECT_TRUE(aa::atan2(y, w).flags().has(aa::Flag::Discontinuity));  // the origin is in the box
   }
   for (const Case& c : cases) {
     aa::AffineContext ctx(8);
