@@ -10,10 +10,13 @@
 // only (no TINYGLTF_IMPLEMENTATION). Images are decoded through OpenImageIO by our own callback.
 #include <tiny_gltf.h>
 
+#include "io/confined_gltf.hpp"
+
 #include <algorithm>
 #include <cstring>
 #include <functional>
 #include <limits>
+#include <optional>
 
 namespace render {
 namespace {
@@ -363,7 +366,9 @@ const Material& Model::material(int index) const {
   return index >= 0 && std::size_t(index) < materials.size() ? materials[std::size_t(index)] : kDefault;
 }
 
-Model load_gltf(const std::filesystem::path& path) {
+Model load_gltf(const std::filesystem::path& path) { return load_gltf(path, nullptr); }
+
+Model load_gltf(const std::filesystem::path& path, std::vector<std::filesystem::path>* opened) {
   const std::string file = path.string();
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw LoadError(file + ": file not found");
@@ -372,16 +377,28 @@ Model load_gltf(const std::filesystem::path& path) {
   tg::TinyGLTF loader;
   DecodedImages decoded;
   loader.SetImageLoader(&decode_image_callback, &decoded);
+  // Every buffer and image the file names must stay inside its folder (issue 12): the same rule
+  // and code as bake's reader; tinygltf alone opens `../`, absolute paths and symlinks out of it.
+  std::optional<bake::io::ConfinedFiles> files;
+  try {
+    files.emplace(path);
+  } catch (const bake::io::ConfinementError& e) {
+    throw LoadError(file + ": cannot resolve its folder: " + e.what());
+  }
+  loader.SetFsCallbacks(bake::io::confined_gltf_callbacks(*files));
   std::string err, warn;
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   bool ok;
   try {
-    ok = ext == ".glb" ? loader.LoadBinaryFromFile(&g, &err, &warn, file)
-                       : loader.LoadASCIIFromFile(&g, &err, &warn, file);
+    ok = ext == ".glb" ? loader.LoadBinaryFromFile(&g, &err, &warn, files->file())
+                       : loader.LoadASCIIFromFile(&g, &err, &warn, files->file());
   } catch (const std::exception& e) {  // nlohmann::json throws on some malformed input
     throw LoadError(file + ": malformed glTF: " + e.what());
   }
+  if (opened) *opened = files->opened();
+  // A refused image is only a warning to tinygltf: the refusal is an error whether or not it failed.
+  if (!files->first_refusal().empty()) throw LoadError(file + ": refused URI " + files->first_refusal());
   if (!ok) throw LoadError(file + ": malformed glTF: " + (err.empty() ? warn : err));
 
   Model model;

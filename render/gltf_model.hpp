@@ -104,8 +104,12 @@ struct Model {
 };
 
 // Loads a .gltf or .glb file. Throws LoadError (one line, naming the file) for a missing file,
-// malformed JSON, bad accessors, truncated buffers, out-of-range indices, missing textures, or a
-// file with nothing to draw.
+// malformed JSON, a URI outside the file's folder, bad accessors, truncated buffers, out-of-range
+// indices, missing textures, or a file with nothing to draw.
 Model load_gltf(const std::filesystem::path& path);
+// The same, also listing every file it opened (canonical paths), for tests of the confinement:
+// a buffer or image URI must resolve inside the folder of `path` (`..`, percent-encoding,
+// absolute paths and symlinks out of it are a LoadError naming the URI and the folder).
+Model load_gltf(const std::filesystem::path& path, std::vector<std::filesystem::path>* opened);
 
 }  // namespace render

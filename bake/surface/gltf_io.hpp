@@ -9,7 +9,9 @@
 //    with a baseColor texture URI, KHR_materials_unlit and alphaMode BLEND. Written to temporary
 //    files and renamed, so a failure never leaves a half-written model.
 // Errors throw std::runtime_error with a one-line message naming the file.
+#include <filesystem>
 #include <optional>
+#include <vector>
 #include <string>
 
 #include "surface/texture_surface.hpp"
@@ -17,6 +19,10 @@
 namespace surface {
 
 TriangleMesh load_gltf_mesh(const std::string& path);
+// The same, also listing every file it opened (canonical paths), for tests of the confinement:
+// a buffer or image URI must resolve inside the folder of `path` (`..`, percent-encoding,
+// absolute paths and symlinks out of it are refused with an error naming the URI and the folder).
+TriangleMesh load_gltf_mesh(const std::string& path, std::vector<std::filesystem::path>* opened);
 
 struct GltfWriteOptions {
   std::optional<std::string> base_color_uri;  // relative to the .gltf, e.g. "texture/preview.png"

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <optional>
 #include <stdexcept>
 
 #include <glm/glm.hpp>
@@ -9,6 +10,7 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <tiny_gltf.h>
 
+#include "io/confined_gltf.hpp"
 #include "surface/gltf_io.hpp"
 
 namespace surface {
@@ -210,13 +212,30 @@ void add_node(const std::string& path, const tinygltf::Model& m, int index, cons
 }  // namespace
 
 TriangleMesh load_gltf_mesh(const std::string& path) {
+  return load_gltf_mesh(path, nullptr);
+}
+
+TriangleMesh load_gltf_mesh(const std::string& path, std::vector<std::filesystem::path>* opened) {
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(skip_images, nullptr);
+  // Every buffer and image the file names must stay inside its folder (issue 12); tinygltf would
+  // otherwise open `../`, absolute paths and symlinks out of it (image bytes are read even though
+  // they are not decoded here).
+  std::optional<bake::io::ConfinedFiles> files;
+  try {
+    files.emplace(path);
+  } catch (const bake::io::ConfinementError& e) {
+    fail(path, std::string("cannot resolve its folder: ") + e.what());
+  }
+  loader.SetFsCallbacks(bake::io::confined_gltf_callbacks(*files));
   tinygltf::Model model;
   std::string err, warn;
   bool glb = path.size() >= 4 && (path.substr(path.size() - 4) == ".glb" || path.substr(path.size() - 4) == ".GLB");
-  bool ok = glb ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
-                : loader.LoadASCIIFromFile(&model, &err, &warn, path);
+  bool ok = glb ? loader.LoadBinaryFromFile(&model, &err, &warn, files->file())
+                : loader.LoadASCIIFromFile(&model, &err, &warn, files->file());
+  if (opened) *opened = files->opened();
+  // A refused image is only a warning to tinygltf: the refusal is an error whether or not it failed.
+  if (!files->first_refusal().empty()) fail(path, "refused URI " + files->first_refusal());
   if (!ok) {
     for (auto& c : err) if (c == '\n') c = ' ';
     fail(path, "cannot load: " + (err.empty() ? std::string("unknown error") : err));

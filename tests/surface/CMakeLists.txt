@@ -3,3 +3,5 @@ shadebake_test(surface_gltf_test SOURCES gltf_test.cpp LIBS shaders surface mpfr
 shadebake_test(surface_patch_block_test SOURCES patch_block_test.cpp LIBS surface mpfr_reference)
 shadebake_test(surface_patch_block_stress SOURCES patch_block_test.cpp LIBS surface mpfr_reference LABELS stress TIMEOUT 3000)
 target_compile_definitions(surface_patch_block_stress PRIVATE BLOCK_TRIAL_SCALE=100)
+# bake's glTF reader confined to the model's folder (issue 12; cases shared with the viewer's loader).
+shadebake_test(surface_gltf_confinement_test SOURCES gltf_confinement_test.cpp LIBS surface)

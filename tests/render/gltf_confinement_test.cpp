@@ -1,0 +1,36 @@
+// The viewer's glTF loader reads only files inside the model's folder (issue 12): the shared cases
+// of tests/io/gltf_confinement_cases.inc, on real files (the same ones bake's reader faces).
+#include "render/gltf_model.hpp"
+#include "render/load_error.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+#define CONFINEMENT_GROUP "render"
+
+std::string load_error(const fs::path& gltf) {
+  try {
+    render::load_gltf(gltf);
+    return "";
+  } catch (const render::LoadError& e) {
+    return e.what();
+  }
+}
+
+std::vector<fs::path> load_opened(const fs::path& gltf) {
+  std::vector<fs::path> opened;
+  render::load_gltf(gltf, &opened);
+  return opened;
+}
+
+#include "../io/gltf_confinement_cases.inc"
+
+}  // namespace

@@ -1,0 +1,36 @@
+// bake's glTF reader (bake texture --model X.gltf) reads only files inside the model's folder
+// (issue 12): the shared cases of tests/io/gltf_confinement_cases.inc, on real files.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "surface/gltf_io.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+#define CONFINEMENT_GROUP "bake"
+
+std::string load_error(const fs::path& gltf) {
+  try {
+    surface::load_gltf_mesh(gltf.string());
+    return "";
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+}
+
+std::vector<fs::path> load_opened(const fs::path& gltf) {
+  std::vector<fs::path> opened;
+  surface::load_gltf_mesh(gltf.string(), &opened);
+  return opened;
+}
+
+#include "../io/gltf_confinement_cases.inc"
+
+}  // namespace
