@@ -1,6 +1,7 @@
 #include "render/baked_lightfield.hpp"
 
 #include "render/load_error.hpp"
+#include "render/manifest_path.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -16,7 +17,7 @@ BakedLightField load_baked_lightfield(const nlohmann::json& entry, const std::fi
       return {};
     }
     if (!entry[key].is_string()) throw LoadError(prefix + " \"" + key + "\" must be a string");
-    return base / entry[key].get<std::string>();
+    return manifest_path(base, entry[key].get<std::string>(), prefix);
   };
   BakedLightField lf;
   lf.container_path = path_of("container", true);

@@ -2,6 +2,7 @@
 
 #include "render/baked_lightfield.hpp"
 #include "render/load_error.hpp"
+#include "render/manifest_path.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -96,8 +97,12 @@ std::string optional_string(const json& j, const std::string& key) {
 BakedTexture load_baked_texture(const json& t, const fs::path& base, const std::string& where,
                                 const fs::path& file) {
   if (!t.is_object()) throw LoadError(file.string() + ": " + where + " \"texture\" must be an object");
+  auto named = [&](const char* key) {
+    const std::string what = where + " texture";
+    return manifest_path(base, required_string(t, key, what, file), file.string() + ": " + what);
+  };
   BakedTexture bt;
-  bt.value_path = base / required_string(t, "value", where + " texture", file);
+  bt.value_path = named("value");
   bt.value = read_image(bt.value_path, 4);
   for (std::size_t i = 3; i < bt.value.pixels.size(); i += 4) {
     const float a = bt.value.pixels[i];
@@ -105,13 +110,13 @@ BakedTexture load_baked_texture(const json& t, const fs::path& base, const std::
     if (a > kAlphaEpsilon && a < 1.0f - kAlphaEpsilon) bt.has_partial_alpha = true;
   }
   if (t.contains("error")) {
-    bt.error_path = base / required_string(t, "error", where + " texture", file);
+    bt.error_path = named("error");
     bt.error = read_image(bt.error_path, 1);
     for (float e : bt.error.pixels)
       if (std::isfinite(e)) bt.max_error = std::max(bt.max_error, e);
   }
   if (t.contains("stats")) {
-    bt.stats_path = base / required_string(t, "stats", where + " texture", file);
+    bt.stats_path = named("stats");
     flatten("", read_json<nlohmann::ordered_json>(bt.stats_path, "statistics file"), bt.stats);
   }
   return bt;
@@ -253,7 +258,7 @@ ViewScene load_manifest(const fs::path& manifest_file) {
     const std::string here = "object '" + object.name + "'";
     object.material = optional_string(o, "material");
     object.shader = optional_string(o, "shader");
-    object.model = load_gltf(base / required_string(o, "gltf", here, f));
+    object.model = load_gltf(manifest_path(base, required_string(o, "gltf", here, f), f.string() + ": " + here));
     if (o.contains("texture")) object.texture = load_baked_texture(o["texture"], base, here, f);
     if (o.contains("lightfield")) {
       auto lf = std::make_shared<BakedLightField>(load_baked_lightfield(o["lightfield"], base, here, f));
@@ -263,7 +268,10 @@ ViewScene load_manifest(const fs::path& manifest_file) {
     if (o.contains("svbrdf")) {
       const json& s = o["svbrdf"];
       if (!s.is_object()) throw LoadError(f.string() + ": " + here + " \"svbrdf\" must be an object");
-      auto path = [&](const char* key) { return base / required_string(s, key, here + " svbrdf", f); };
+      auto path = [&](const char* key) {
+        const std::string what = here + " svbrdf";
+        return manifest_path(base, required_string(s, key, what, f), f.string() + ": " + what);
+      };
       object.svbrdf = load_baked_svbrdf(path("diffuse"), path("specular"), path("lobe"), path("normal"),
                                         path("ambient"), path("error"), path("stats"));
       flatten("", read_json<nlohmann::ordered_json>(object.svbrdf->stats_path, "statistics file"), object.svbrdf->stats);

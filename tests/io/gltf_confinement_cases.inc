@@ -68,8 +68,10 @@ inline fs::path write_model(const fs::path& dir, const std::string& buffer_uri, 
   std::string json = R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
   "nodes": [{"mesh": 0}],
   "buffers": [{"uri": )" + quoted(buffer_uri) + R"(, "byteLength": 60}],
-  "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 36, "byteLength": 24}],
-  "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]},
+  "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 36},
+                  {"buffer": 0, "byteOffset": 36, "byteLength": 24}],
+  "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+                 "min": [0, 0, 0], "max": [1, 1, 0]},
                 {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC2"}],
   "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1})";
   if (!image_uri.empty()) {
@@ -153,9 +155,9 @@ TEST(GltfConfinement, ImageSymlinkOutOfTheFolderIsRefused) {
 
 TEST(GltfConfinement, DataUrisStillLoadAndOpenNothingElse) {
   const fs::path dir = confinement::case_dir("data_uris");
-  const fs::path gltf =
-      confinement::write_model(dir, "data:application/octet-stream;base64," + confinement::base64(confinement::triangle_bin()),
-                               "data:image/png;base64," + confinement::base64(confinement::pixel_png()));
+  const fs::path gltf = confinement::write_model(
+      dir, "data:application/octet-stream;base64," + confinement::base64(confinement::triangle_bin()),
+      "data:image/png;base64," + confinement::base64(confinement::pixel_png()));
   EXPECT_EQ(load_error(gltf), "");
   const std::vector<fs::path> opened = load_opened(gltf);
   ASSERT_EQ(opened.size(), 1u);

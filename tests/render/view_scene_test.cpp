@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <functional>
 
 namespace {
 
@@ -107,6 +108,54 @@ TEST(ViewScene, MissingRequiredKeysAreOneLineErrors) {
     FAIL() << "no error";
   } catch (const render::LoadError& e) {
     EXPECT_NE(std::string(e.what()).find("\"gltf\""), std::string::npos) << e.what();
+  }
+}
+
+// Paths a manifest names stay inside its folder (issue 12), under the same rule as glTF URIs: a
+// valid bake folder beside it ("elsewhere") would load without the rule.
+TEST(ViewScene, ManifestPathsOutsideTheFolderAreRefused) {
+  struct Case {
+    std::string name;
+    std::function<void(json&, const fs::path&)> edit;
+    std::string shown;  // the refused path as the error names it
+  };
+  const std::vector<Case> cases = {
+      {"gltf-dotdot", [](json& o, const fs::path&) { o["gltf"] = "../elsewhere/b/model.gltf"; },
+       "../elsewhere/b/model.gltf"},
+      {"gltf-absolute",
+       [](json& o, const fs::path& dir) { o["gltf"] = (dir / "elsewhere" / "b" / "model.gltf").string(); },
+       "is an absolute path"},
+      {"gltf-symlink",
+       [](json& o, const fs::path& dir) {
+         fs::create_directory_symlink(dir / "elsewhere" / "b", dir / "scene" / "link");
+         o["gltf"] = "link/model.gltf";
+       },
+       "link/model.gltf"},
+      {"texture-dotdot", [](json& o, const fs::path&) { o["texture"]["value"] = "../elsewhere/b/texture/value.exr"; },
+       "../elsewhere/b/texture/value.exr"},
+      {"texture-stats", [](json& o, const fs::path&) { o["texture"]["stats"] = "../elsewhere/b/texture/stats.json"; },
+       "../elsewhere/b/texture/stats.json"},
+      {"lightfield-container",
+       [](json& o, const fs::path&) { o["lightfield"] = {{"container", "../elsewhere/lightfield.sblf"}}; },
+       "../elsewhere/lightfield.sblf"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const auto dir = fs::canonical(reftest::fresh_dir("manifest-confined-" + c.name));
+    const auto manifest = reftest::write_bake_folder(dir / "scene", {ball("b", false)});
+    reftest::write_bake_folder(dir / "elsewhere", {ball("b", false)});
+    json m = json::parse(std::ifstream(manifest));
+    c.edit(m["objects"][0], dir);
+    reftest::write_text(manifest, m.dump());
+    try {
+      render::load_view_scene(dir / "scene");
+      ADD_FAILURE() << "no error";
+    } catch (const render::LoadError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("refused path"), std::string::npos) << what;
+      EXPECT_NE(what.find(c.shown), std::string::npos) << what;
+      EXPECT_NE(what.find("the folder '" + (dir / "scene").string() + "'"), std::string::npos) << what;
+    }
   }
 }
 
