@@ -155,6 +155,15 @@ class Reader {
     if (a.count > (std::size_t{1} << 26))
       fail(what + ": accessor " + std::to_string(index) + " has " + std::to_string(a.count) +
            " elements, more than the viewer loads");
+    // The glTF specification asks every element to start on a multiple of its component size
+    // (accessor byteOffset + bufferView byteOffset); a misaligned one points at wrong bytes.
+    const std::size_t csize = std::size_t(tg::GetComponentSizeInBytes(std::uint32_t(a.componentType)));
+    if (a.bufferView >= 0 && std::size_t(a.bufferView) < g_.bufferViews.size()) {
+      const std::size_t start = g_.bufferViews[std::size_t(a.bufferView)].byteOffset + a.byteOffset;
+      if (start % csize != 0)
+        fail(what + ": accessor " + std::to_string(index) + " starts at byte " + std::to_string(start) +
+             " of its buffer, not a multiple of its component size " + std::to_string(csize));
+    }
     return a;
   }
 
@@ -403,6 +412,10 @@ Model load_gltf(const std::filesystem::path& path, std::vector<std::filesystem::
 
   Model model;
   model.source = path;
+  // A required extension changes what the data means (compressed or quantised geometry, ...):
+  // drawing the file without it would show something else.
+  for (const std::string& ext : g.extensionsRequired)
+    throw LoadError(file + ": requires the glTF extension " + ext + ", which the viewer does not support");
   Reader read(g, path);
   decoded.images.resize(g.images.size());
 
@@ -504,6 +517,11 @@ Model load_gltf(const std::filesystem::path& path, std::vector<std::filesystem::
           "TEXCOORD_" + std::to_string(texcoord), TINYGLTF_TYPE_VEC2,
           {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
            TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT});
+      // Non-finite normals or texture coordinates poison shading and sampling as much as positions.
+      for (float v : normals)
+        if (!std::isfinite(v)) read.fail(where + " NORMAL: not a finite number");
+      for (float v : uvs)
+        if (!std::isfinite(v)) read.fail(where + " TEXCOORD_" + std::to_string(texcoord) + ": not a finite number");
       for (std::size_t v = 0; v < n && !normals.empty(); ++v)
         prim.vertices[v].normal = glm::vec3(normals[3 * v], normals[3 * v + 1], normals[3 * v + 2]);
       for (std::size_t v = 0; v < n && !uvs.empty(); ++v)

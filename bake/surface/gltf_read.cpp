@@ -81,6 +81,15 @@ std::vector<double> read_accessor(const std::string& path, const tinygltf::Model
   constexpr size_t kMaxElements = size_t{1} << 26;
   if (acc.count > kMaxElements || (acc.sparse.isSparse && size_t(acc.sparse.count) > acc.count))
     fail(path, "accessor count " + std::to_string(acc.count) + " too large");
+  // The glTF specification asks every element to start on a multiple of its component size
+  // (accessor byteOffset + bufferView byteOffset); a misaligned one points at wrong bytes.
+  const size_t csize = size_t(std::max(tinygltf::GetComponentSizeInBytes(uint32_t(acc.componentType)), 1));
+  if (acc.bufferView >= 0 && size_t(acc.bufferView) < m.bufferViews.size()) {
+    const size_t start = m.bufferViews[size_t(acc.bufferView)].byteOffset + acc.byteOffset;
+    if (start % csize != 0)
+      fail(path, "accessor " + std::to_string(index) + " starts at byte " + std::to_string(start) +
+                     " of its buffer, not a multiple of its component size " + std::to_string(csize));
+  }
   std::vector<double> out(acc.count * size_t(ncomp), 0.0);
   if (acc.bufferView >= 0)
     read_view(path, m, acc.bufferView, acc.byteOffset, acc.componentType, ncomp, acc.normalized, acc.count, 0,
@@ -134,6 +143,14 @@ void add_primitive(const std::string& path, const tinygltf::Model& m, const tiny
     nrm = read_accessor(path, m, n_it->second, 3);
     if (nrm.size() / 3 != nv) fail(path, "NORMAL and POSITION counts differ");
   }
+  // A NaN or infinity would make the surface (and every bound over it) meaningless.
+  auto require_finite = [&](const std::vector<double>& values, const char* name) {
+    for (double v : values)
+      if (!std::isfinite(v)) fail(path, std::string(name) + ": not a finite number");
+  };
+  require_finite(pos, "POSITION");
+  require_finite(nrm, "NORMAL");
+  require_finite(uv, "TEXCOORD_0");
   std::vector<uint32_t> idx;
   if (prim.indices >= 0) {
     const auto& acc = m.accessors.at(size_t(prim.indices));
@@ -148,6 +165,9 @@ void add_primitive(const std::string& path, const tinygltf::Model& m, const tiny
   } else {
     for (size_t i = 0; i < nv; ++i) idx.push_back(uint32_t(i));
   }
+  // A left-over index or two means the file is not what its author meant: say so, do not drop it.
+  if (mode == TINYGLTF_MODE_TRIANGLES && idx.size() % 3 != 0)
+    fail(path, std::to_string(idx.size()) + " vertices do not make whole triangles");
   std::vector<std::array<uint32_t, 3>> tris;
   if (mode == TINYGLTF_MODE_TRIANGLES) {
     for (size_t i = 0; i + 2 < idx.size(); i += 3) tris.push_back({idx[i], idx[i + 1], idx[i + 2]});
@@ -240,6 +260,10 @@ TriangleMesh load_gltf_mesh(const std::string& path, std::vector<std::filesystem
     for (auto& c : err) if (c == '\n') c = ' ';
     fail(path, "cannot load: " + (err.empty() ? std::string("unknown error") : err));
   }
+  // A required extension changes what the data means (compressed or quantised geometry, ...):
+  // baking the file without it would bake another surface.
+  for (const std::string& ext : model.extensionsRequired)
+    fail(path, "requires the glTF extension " + ext + ", which bake does not support");
   TriangleMesh out;
   std::vector<int> roots;
   if (model.defaultScene >= 0 && size_t(model.defaultScene) < model.scenes.size()) {

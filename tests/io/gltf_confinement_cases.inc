@@ -89,13 +89,22 @@ inline fs::path write_model(const fs::path& dir, const std::string& buffer_uri, 
 
 inline bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
+// The error's way of naming a path: in single quotes (appended, not `"'" + s`, which GCC 12's
+// -Wrestrict misreads).
+inline std::string quoted_name(const std::string& s) {
+  std::string q(1, '\'');
+  q.append(s);
+  q.push_back('\'');
+  return q;
+}
+
 }  // namespace confinement
 
 // The refusal must be an error that says what was refused and why.
 #define EXPECT_REFUSED(error, uri_shown, why)                                           \
   do {                                                                                  \
     const std::string e_ = (error);                                                     \
-    EXPECT_TRUE(confinement::has(e_, "'" + std::string(uri_shown) + "'")) << e_;        \
+    EXPECT_TRUE(confinement::has(e_, confinement::quoted_name(uri_shown))) << e_;       \
     EXPECT_TRUE(confinement::has(e_, why)) << e_;                                       \
   } while (0)
 

@@ -4,7 +4,10 @@
 #include "render/load_error.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
+#include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -32,5 +35,6 @@ std::vector<fs::path> load_opened(const fs::path& gltf) {
 }
 
 #include "../io/gltf_confinement_cases.inc"
+#include "../io/gltf_validity_cases.inc"
 
 }  // namespace

@@ -1,12 +1,16 @@
 // bake's glTF reader (bake texture --model X.gltf) reads only files inside the model's folder
-// (issue 12): the shared cases of tests/io/gltf_confinement_cases.inc, on real files.
+// (issue 12) and checks what it reads: the shared cases of tests/io/gltf_confinement_cases.inc, on real files.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "surface/gltf_io.hpp"
 
@@ -32,5 +36,6 @@ std::vector<fs::path> load_opened(const fs::path& gltf) {
 }
 
 #include "../io/gltf_confinement_cases.inc"
+#include "../io/gltf_validity_cases.inc"
 
 }  // namespace
