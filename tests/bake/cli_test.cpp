@@ -158,6 +158,27 @@ TEST(Cli, BadInputIsRejectedAndOldOutputsStay) {
   EXPECT_EQ(snapshot(dir / "o"), before);
 }
 
+// `bake texture --model X.gltf` reads only files inside the model's folder (issue 12): a buffer
+// named `../secret.bin` (a valid buffer, so a reader without the rule would bake it) is refused.
+TEST(Cli, ModelBufferOutsideItsFolderIsRefused) {
+  const fs::path dir = scratch("confined");
+  fs::create_directories(dir / "model");
+  const float triangle[15] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 1};  // 3 positions, 3 texcoords
+  std::ofstream(dir / "secret.bin", std::ios::binary).write(reinterpret_cast<const char*>(triangle), sizeof triangle);
+  std::ofstream(dir / "model" / "m.gltf") << R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": [0]}],
+    "nodes": [{"mesh": 0}], "buffers": [{"uri": "../secret.bin", "byteLength": 60}],
+    "bufferViews": [{"buffer": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 36, "byteLength": 24}],
+    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
+                  {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC2"}],
+    "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1}}]}]})";
+  const std::string args = "texture --model model/m.gltf --shader checker --res 16 --quiet --out o --arith ";
+  const RunResult r = runBake(args + kArith, dir);
+  EXPECT_NE(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("'../secret.bin' resolves to"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("outside the folder"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "o")) << "nothing baked";  // (o/m-checker/ without the rule)
+}
+
 TEST(Cli, SceneFileBakesEveryModel) {
   const fs::path dir = scratch("scene");
   std::ofstream(dir / "two.json") << R"({"format": "shadebake-scene", "version": 1, "name": "two",
