@@ -81,7 +81,9 @@ fs::path resolve_uri(const fs::path& folder, const std::string& uri) {
 }
 
 ConfinedFiles::ConfinedFiles(const fs::path& file) {
-  file_ = fs::absolute(file).lexically_normal().string();
+  // Absolute but not normalised: `a/../m.gltf` with `a` a symlink is resolved by the file system,
+  // as the open would, when folder_ is made canonical below.
+  file_ = fs::absolute(file).string();
   // The folder string the way tinygltf's GetBaseDir cuts it, so joined names start with it.
   const std::size_t slash = file_.find_last_of("/\\");
   base_ = slash == std::string::npos ? std::string() : file_.substr(0, slash);
