@@ -10,10 +10,13 @@
 // only (no TINYGLTF_IMPLEMENTATION). Images are decoded through OpenImageIO by our own callback.
 #include <tiny_gltf.h>
 
+#include "io/confined_gltf.hpp"
+
 #include <algorithm>
 #include <cstring>
 #include <functional>
 #include <limits>
+#include <optional>
 
 namespace render {
 namespace {
@@ -152,6 +155,15 @@ class Reader {
     if (a.count > (std::size_t{1} << 26))
       fail(what + ": accessor " + std::to_string(index) + " has " + std::to_string(a.count) +
            " elements, more than the viewer loads");
+    // The glTF specification asks every element to start on a multiple of its component size
+    // (accessor byteOffset + bufferView byteOffset); a misaligned one points at wrong bytes.
+    const std::size_t csize = std::size_t(tg::GetComponentSizeInBytes(std::uint32_t(a.componentType)));
+    if (a.bufferView >= 0 && std::size_t(a.bufferView) < g_.bufferViews.size()) {
+      const std::size_t start = g_.bufferViews[std::size_t(a.bufferView)].byteOffset + a.byteOffset;
+      if (start % csize != 0)
+        fail(what + ": accessor " + std::to_string(index) + " starts at byte " + std::to_string(start) +
+             " of its buffer, not a multiple of its component size " + std::to_string(csize));
+    }
     return a;
   }
 
@@ -363,7 +375,9 @@ const Material& Model::material(int index) const {
   return index >= 0 && std::size_t(index) < materials.size() ? materials[std::size_t(index)] : kDefault;
 }
 
-Model load_gltf(const std::filesystem::path& path) {
+Model load_gltf(const std::filesystem::path& path) { return load_gltf(path, nullptr); }
+
+Model load_gltf(const std::filesystem::path& path, std::vector<std::filesystem::path>* opened) {
   const std::string file = path.string();
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw LoadError(file + ": file not found");
@@ -372,20 +386,36 @@ Model load_gltf(const std::filesystem::path& path) {
   tg::TinyGLTF loader;
   DecodedImages decoded;
   loader.SetImageLoader(&decode_image_callback, &decoded);
+  // Every buffer and image the file names must stay inside its folder (issue 12): the same rule
+  // and code as bake's reader; tinygltf alone opens `../`, absolute paths and symlinks out of it.
+  std::optional<bake::io::ConfinedFiles> files;
+  try {
+    files.emplace(path);
+  } catch (const bake::io::ConfinementError& e) {
+    throw LoadError(file + ": cannot resolve its folder: " + e.what());
+  }
+  loader.SetFsCallbacks(bake::io::confined_gltf_callbacks(*files));
   std::string err, warn;
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   bool ok;
   try {
-    ok = ext == ".glb" ? loader.LoadBinaryFromFile(&g, &err, &warn, file)
-                       : loader.LoadASCIIFromFile(&g, &err, &warn, file);
+    ok = ext == ".glb" ? loader.LoadBinaryFromFile(&g, &err, &warn, files->file())
+                       : loader.LoadASCIIFromFile(&g, &err, &warn, files->file());
   } catch (const std::exception& e) {  // nlohmann::json throws on some malformed input
     throw LoadError(file + ": malformed glTF: " + e.what());
   }
+  if (opened) *opened = files->opened();
+  // A refused image is only a warning to tinygltf: the refusal is an error whether or not it failed.
+  if (!files->first_refusal().empty()) throw LoadError(file + ": refused URI " + files->first_refusal());
   if (!ok) throw LoadError(file + ": malformed glTF: " + (err.empty() ? warn : err));
 
   Model model;
   model.source = path;
+  // A required extension changes what the data means (compressed or quantised geometry, ...):
+  // drawing the file without it would show something else.
+  for (const std::string& ext : g.extensionsRequired)
+    throw LoadError(file + ": requires the glTF extension " + ext + ", which the viewer does not support");
   Reader read(g, path);
   decoded.images.resize(g.images.size());
 
@@ -487,6 +517,11 @@ Model load_gltf(const std::filesystem::path& path) {
           "TEXCOORD_" + std::to_string(texcoord), TINYGLTF_TYPE_VEC2,
           {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
            TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT});
+      // Non-finite normals or texture coordinates poison shading and sampling as much as positions.
+      for (float v : normals)
+        if (!std::isfinite(v)) read.fail(where + " NORMAL: not a finite number");
+      for (float v : uvs)
+        if (!std::isfinite(v)) read.fail(where + " TEXCOORD_" + std::to_string(texcoord) + ": not a finite number");
       for (std::size_t v = 0; v < n && !normals.empty(); ++v)
         prim.vertices[v].normal = glm::vec3(normals[3 * v], normals[3 * v + 1], normals[3 * v + 2]);
       for (std::size_t v = 0; v < n && !uvs.empty(); ++v)
