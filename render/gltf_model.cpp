@@ -386,7 +386,7 @@ Model load_gltf(const std::filesystem::path& path, std::vector<std::filesystem::
   tg::TinyGLTF loader;
   DecodedImages decoded;
   loader.SetImageLoader(&decode_image_callback, &decoded);
-  // Every buffer and image the file names must stay inside its folder (issue 12): the same rule
+  // Every buffer and image the file names must stay inside its folder: the same rule
   // and code as bake's reader; tinygltf alone opens `../`, absolute paths and symlinks out of it.
   std::optional<bake::io::ConfinedFiles> files;
   try {

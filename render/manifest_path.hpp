@@ -1,5 +1,5 @@
 // A path a bake manifest names ("relative to the manifest"), read under the rule of
-// bake/io/confined_path.hpp: it must stay inside the manifest's folder (issue 12), like the URIs a
+// bake/io/confined_path.hpp: it must stay inside the manifest's folder, like the URIs a
 // glTF names. Only for render_scene's own sources (it links bake_confined_path privately).
 #pragma once
 

@@ -3,7 +3,7 @@
 // resolved relative to the folder of the file that names it (percent-decoding, `..`, symlinks) and
 // refused unless the result stays inside that folder. An input may be untrusted (a model from
 // elsewhere); without the rule `../`, `%2E%2E/`, `/etc/passwd` or a symlink pointing out of the
-// folder would make bake or the viewer read any file the user can read (issue 12).
+// folder would make bake or the viewer read any file the user can read.
 // std only, so that bake and the viewer (render_scene) link the same implementation.
 #include <filesystem>
 #include <stdexcept>

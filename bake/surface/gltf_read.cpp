@@ -238,7 +238,7 @@ TriangleMesh load_gltf_mesh(const std::string& path) {
 TriangleMesh load_gltf_mesh(const std::string& path, std::vector<std::filesystem::path>* opened) {
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(skip_images, nullptr);
-  // Every buffer and image the file names must stay inside its folder (issue 12); tinygltf would
+  // Every buffer and image the file names must stay inside its folder; tinygltf would
   // otherwise open `../`, absolute paths and symlinks out of it (image bytes are read even though
   // they are not decoded here).
   std::optional<bake::io::ConfinedFiles> files;

@@ -158,7 +158,7 @@ TEST(Cli, BadInputIsRejectedAndOldOutputsStay) {
   EXPECT_EQ(snapshot(dir / "o"), before);
 }
 
-// `bake texture --model X.gltf` reads only files inside the model's folder (issue 12): a buffer
+// `bake texture --model X.gltf` reads only files inside the model's folder: a buffer
 // named `../secret.bin` (a valid buffer, so a reader without the rule would bake it) is refused.
 TEST(Cli, ModelBufferOutsideItsFolderIsRefused) {
   const fs::path dir = scratch("confined");

@@ -24,7 +24,7 @@ shadebake_test(render_reference_test
   SOURCES camera_test.cpp reference_test.cpp image_compare_test.cpp flip_test.cpp gltf_model_test.cpp view_scene_test.cpp
   LIBS render_test_support render_scene)
 
-# The loader confined to the model's folder (issue 12; cases shared with bake's reader).
+# The loader confined to the model's folder (cases shared with bake's reader).
 shadebake_test(render_gltf_confinement_test
   SOURCES gltf_confinement_test.cpp
   LIBS render_scene)

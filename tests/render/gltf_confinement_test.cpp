@@ -1,4 +1,4 @@
-// The viewer's glTF loader reads only files inside the model's folder (issue 12): the shared cases
+// The viewer's glTF loader reads only files inside the model's folder: the shared cases
 // of tests/io/gltf_confinement_cases.inc, on real files (the same ones bake's reader faces).
 #include "render/gltf_model.hpp"
 #include "render/load_error.hpp"

@@ -111,7 +111,7 @@ TEST(ViewScene, MissingRequiredKeysAreOneLineErrors) {
   }
 }
 
-// Paths a manifest names stay inside its folder (issue 12), under the same rule as glTF URIs: a
+// Paths a manifest names stay inside its folder, under the same rule as glTF URIs: a
 // valid bake folder beside it ("elsewhere") would load without the rule.
 TEST(ViewScene, ManifestPathsOutsideTheFolderAreRefused) {
   struct Case {

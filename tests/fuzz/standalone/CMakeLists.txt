@@ -27,7 +27,7 @@ add_library(fuzz_loaders STATIC
   ${CMAKE_CURRENT_SOURCE_DIR}/../fuzz_entries.cpp
   ${ROOT}/bake/surface/gltf_read.cpp
   ${ROOT}/bake/io/scene.cpp ${ROOT}/bake/io/json_io.cpp ${ROOT}/bake/io/atomic_file.cpp
-  ${ROOT}/bake/io/confined_path.cpp  # the glTF loaders read URIs through it (issue 12)
+  ${ROOT}/bake/io/confined_path.cpp  # the glTF loaders read URIs through it
   ${ROOT}/render/gltf_model.cpp ${ROOT}/render/image.cpp)
 target_include_directories(fuzz_loaders PUBLIC ${ROOT}/bake ${ROOT} ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(fuzz_loaders PUBLIC nlohmann_json::nlohmann_json glm::glm TinyGLTF::TinyGLTF PkgConfig::OIIO)
