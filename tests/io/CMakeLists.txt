@@ -1,7 +1,7 @@
 shadebake_test(io_test
   SOURCES io_test.cpp
   LIBS bake_io)
-# The confinement rule for paths an input names (issue 12); the glTF loaders' cases are in
+# The confinement rule for paths an input names; the glTF loaders' cases are in
 # tests/surface and tests/render (gltf_confinement_cases.inc here, shared by both).
 shadebake_test(io_confined_path_test
   SOURCES confined_path_test.cpp

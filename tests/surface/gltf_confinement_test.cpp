@@ -1,5 +1,5 @@
 // bake's glTF reader (bake texture --model X.gltf) reads only files inside the model's folder
-// (issue 12) and checks what it reads: the shared cases of tests/io/gltf_confinement_cases.inc, on real files.
+// and checks what it reads: the shared cases of tests/io/gltf_confinement_cases.inc, on real files.
 #include <gtest/gtest.h>
 
 #include <cmath>
