@@ -427,11 +427,11 @@ Affine AffineOps::multiply(const Affine& x, const Affine& y) {
 
   // quadratic part: Rx Ry - M/2, rounded up (the radii bound sum |x_i| + ex and sum |y_i| + ey)
   const double t = above_rounded(x.rad_ * y.rad_);
-  // The interval product of the operands' ranges: often narrower than the affine product on wide
-  // ranges. (Skipping it where the quadratic part is below 1/8 of the linear part saved about 6 %
-  // of the shader-like expression's instructions but made Affine wider than Interval in a third
-  // more of the random expression trees, and 1 % wider on the expression: not kept.)
-  set_bound(z, x.bound() * y.bound());
+  // The interval product of the operands' ranges can be narrower than the affine product mostly
+  // where the quadratic part is a sizeable share of the width (or an operand carries a bound):
+  // skipping it elsewhere saves about 6 % of the shader-like expression's instructions for 1 % of
+  // its width on 1/32 boxes (0.02 % on 1/512).
+  if (x.has_bound_ || y.has_bound_ || !(8.0 * t <= linear)) set_bound(z, x.bound() * y.bound());
   const double half_m_low = std::max(below_rounded(0.5 * lower_bound_of_rounded(m, shared + 1, shared)), 0.0);
   const double q = t > half_m_low ? above_rounded(t - half_m_low) : 0.0;
   if (q != 0.0) {
