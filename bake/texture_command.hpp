@@ -1,6 +1,6 @@
 #pragma once
 // `bake texture`: bake every object of a scene (or one object given on the command line) into
-// textures with guaranteed per-texel bounds, and write the outputs of TEAM.md "Bake output".
+// textures with guaranteed per-texel bounds, and write the outputs of bake/io/README.md.
 #include <CLI/App.hpp>
 #include <optional>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// Writing one baked object's texture product (TEAM.md "Bake output"): value/lower/upper EXR,
+// Writing one baked object's texture product (bake/io/README.md): value/lower/upper EXR,
 // error EXR + heat-map PNG, sRGB preview PNG, statistics JSON (plus mean_lower/mean_upper EXR, the
 // guaranteed bounds of each texel's box-filtered value). Every file is written atomically.
 #include <filesystem>

@@ -1,7 +1,7 @@
 #pragma once
 // A surface placed in the world: wraps a surface given in object space and applies the model's
 // transform to its geometry (P by the affine map, N and Ng by the inverse transpose, orientation
-// flipped by a mirroring transform). Shaders see world space (TEAM.md: baked objects are in world
+// flipped by a mirroring transform). Shaders see world space (baked objects are in world
 // space). Texture space, pieces and charts are the wrapped surface's.
 #include <glm/mat4x4.hpp>
 #include <memory>

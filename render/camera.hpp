@@ -1,4 +1,4 @@
-// The viewer's orbit camera (TEAM.md, "World, camera and texture conventions"), GLM only so that the
+// The viewer's orbit camera, GLM only so that the
 // Vulkan renderer and the CPU references in tests use exactly the same view and projection.
 //
 //   eye = target + distance * (cos(el) sin(az), sin(el), cos(el) cos(az)),  up = +Y

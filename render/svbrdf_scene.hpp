@@ -15,7 +15,7 @@
 
 namespace render {
 
-// A light of the bake manifest (TEAM.md: RenderMan's ambient, distant and point lights).
+// A light of the bake manifest (RenderMan's ambient, distant and point lights).
 struct SceneLight {
   enum class Type { Ambient, Distant, Point };
   Type type = Type::Distant;

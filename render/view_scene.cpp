@@ -122,7 +122,7 @@ BakedTexture load_baked_texture(const json& t, const fs::path& base, const std::
   return bt;
 }
 
-// The manifest's lights (TEAM.md "Bake output"); unknown types are errors, like bake's reader.
+// The manifest's lights (bake/io/README.md); unknown types are errors, like bake's reader.
 std::vector<SceneLight> read_lights(const json& lights, const fs::path& file) {
   if (!lights.is_array()) throw LoadError(file.string() + ": \"lights\" must be an array");
   std::vector<SceneLight> out;

@@ -1,5 +1,5 @@
-// What the viewer shows, read from files only: a bake output folder (manifest.json, TEAM.md "Bake
-// output"), a scene file (whose bake output is looked up in out/<name>/), or a plain glTF file.
+// What the viewer shows, read from files only: a bake output folder (manifest.json, see
+// bake/io/README.md), a scene file (whose bake output is looked up in out/<name>/), or a plain glTF file.
 // Each object gets its display mode here, at load time. No Vulkan here.
 #pragma once
 
@@ -81,7 +81,7 @@ struct ViewScene {
 ViewScene load_view_scene(const std::filesystem::path& input,
                           const std::optional<std::filesystem::path>& bake_dir = std::nullopt);
 
-// Reads one bake manifest (TEAM.md "Bake output").
+// Reads one bake manifest (bake/io/README.md).
 ViewScene load_manifest(const std::filesystem::path& manifest_file);
 
 // A single glTF file shown in its own materials (display mode Gltf).

@@ -1,5 +1,5 @@
 #pragma once
-// out/<scene>/manifest.json: what the viewer loads (TEAM.md "Bake output").
+// out/<scene>/manifest.json: what the viewer loads (bake/io/README.md).
 #include <filesystem>
 #include <optional>
 #include <string>

@@ -1,6 +1,6 @@
 #pragma once
 // The number types shading code is written over, and the few generic helpers it needs on top of
-// the aa contract (TEAM.md): `S` is a point type (double, an MPFR float) or a range type
+// the aa contract (bake/aa/README.md): `S` is a point type (double, an MPFR float) or a range type
 // (aa::Interval, aa::Affine). Everything here is found by ADL or `using namespace aa`.
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// The `bake texture` command as a user meets it: help, the outputs of TEAM.md "Bake output",
+// The `bake texture` command as a user meets it: help, the outputs of bake/io/README.md,
 // and bad input rejected with one clear line and a non-zero exit, without touching old outputs.
 #include <gtest/gtest.h>
 #include <tiny_gltf.h>

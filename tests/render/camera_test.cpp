@@ -1,4 +1,4 @@
-// The orbit camera convention of TEAM.md, and agreement between the GPU's matrices and the CPU
+// The orbit camera convention of render/camera.hpp, and agreement between the GPU's matrices and the CPU
 // references' ray/projection functions.
 #include "render/camera.hpp"
 

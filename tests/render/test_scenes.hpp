@@ -1,6 +1,6 @@
 // Test inputs written from scratch: a UV sphere as glTF (JSON + .bin, written directly so that
 // malformed variants are easy to make), procedural textures as EXR, and bake output folders in
-// the format of TEAM.md ("Bake output").
+// the format of bake/io/README.md.
 #pragma once
 
 #include "cpu_reference.hpp"

@@ -1,4 +1,4 @@
-// Reading bake output folders, manifests and scene files (TEAM.md "Bake output").
+// Reading bake output folders, manifests and scene files (bake/io/README.md).
 #include "test_scenes.hpp"
 
 #include "render/load_error.hpp"
