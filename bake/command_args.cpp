@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <sstream>
 
+#include "io/temporaries.hpp"
+
 namespace fs = std::filesystem;
 
 namespace bake {
@@ -93,6 +95,7 @@ fs::path createSceneFolder(const std::string& out, const std::string& sceneName)
   std::error_code ec;
   fs::create_directories(folder, ec);
   if (ec) badArgument("--out: cannot create " + folder.string() + ": " + ec.message());
+  io::removeStaleTemporaries(folder);  // what a killed bake left behind
   return folder;
 }
 

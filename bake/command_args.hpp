@@ -38,8 +38,9 @@ io::Scene singleObjectScene(const SingleObjectArgs& args);
 // name the scene lacks is an error.
 std::vector<const io::Model*> selectModels(const io::Scene& scene, const std::vector<std::string>& only);
 
-// <out>/<scene name>, created; an error names --out when it cannot be.
-std::filesystem::path createSceneFolder(const std::string& out, const std::string& sceneName);
+// <out>/<scene name>, created (and cleared of temporaries that killed bakes left behind); an error
+// names --out when it cannot be.
+std::filesystem::path createSceneFolder(const std::string& out, const std::string& sceneName);  // and removes stale temporaries in it
 
 // The manifest a command adds its objects to: the one already in the folder (so that other objects
 // and other products stay), or an empty one when there is none or it cannot be read; then the

@@ -11,6 +11,7 @@
 #include "command_args.hpp"
 #include "io/manifest.hpp"
 #include "io/scene.hpp"
+#include "io/staged_folder.hpp"
 #include "lightfield/lightfield_bake.hpp"
 #include "lightfield_outputs.hpp"
 #include "scene_object.hpp"
@@ -212,8 +213,6 @@ int runLightField(const LightFieldOptions& o) {
     io::Manifest manifest = manifestToExtend(manifestPath, scene);  // keeps other objects and their textures
     for (const Job& job : jobs) {
       const auto start = std::chrono::steady_clock::now();
-      const fs::path objectFolder = sceneFolder / job.object.name;
-      fs::create_directories(objectFolder / "lightfield");
       // The mesh the slabs are cast against is the viewer's proxy (model.gltf).
       const surface::TriangleMesh mesh = job.object.surface->tessellate(o.meshResolution);
       lf::ShadingScene shading = lf::make_shading_scene(mesh, job.object.material, job.object.lights);
@@ -237,6 +236,10 @@ int runLightField(const LightFieldOptions& o) {
       info.meshResolution = o.meshResolution;
       info.triangles = mesh.triangle_count();
       info.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      // The object's folder is replaced whole: lightfield/ and the glTF copy new, the rest kept.
+      io::StagedFolder stage(sceneFolder / job.object.name, {"lightfield", "model.gltf", "model.bin"});
+      const fs::path objectFolder = stage.path();
+      fs::create_directories(objectFolder / "lightfield");
       writeLightFieldOutputs(objectFolder / "lightfield", info, jobOptions, result,
                              sheetSlab(result.field, scene.camera, o.sheetSlab));
 
@@ -246,6 +249,7 @@ int runLightField(const LightFieldOptions& o) {
       go.double_sided = true;
       go.name = job.object.materialName;
       surface::write_gltf(mesh, (objectFolder / "model.gltf").string(), go);
+      stage.commit();
 
       io::ManifestObject entry;
       auto it = std::find_if(manifest.objects.begin(), manifest.objects.end(),

@@ -3,11 +3,14 @@
 #include <cstdio>
 
 #include "auto_command.hpp"
+#include "io/temporaries.hpp"
 #include "lightfield_command.hpp"
 #include "svbrdf_command.hpp"
 #include "texture_command.hpp"
 
 int main(int argc, char** argv) {
+  // SIGINT/SIGTERM remove the outputs in progress.
+  bake::io::installInterruptCleanup();
   CLI::App app("bake: sample procedural shaders over areas with affine arithmetic into textures with guaranteed bounds");
   app.require_subcommand(1);
   // Bad input: one clear line and a non-zero exit.

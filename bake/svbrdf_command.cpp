@@ -15,6 +15,7 @@
 #include "io/image_io.hpp"
 #include "io/manifest.hpp"
 #include "io/scene.hpp"
+#include "io/staged_folder.hpp"
 #include "progress_bar.hpp"
 #include "scene_object.hpp"
 #include "shaders/registry.hpp"
@@ -208,7 +209,6 @@ int runSvbrdf(const SvbrdfOptions& o) {
     for (const Job& job : jobs) {
       const auto start = std::chrono::steady_clock::now();
       const std::string name = job.object.name;
-      const fs::path folder = sceneFolder / name / "svbrdf";
       const sample::ChartMask mask = chartMask(*job.object.surface, job.width, job.height);
       std::vector<std::uint8_t> covered(static_cast<std::size_t>(job.width) * job.height);
       for (int j = 0; j < job.height; ++j)
@@ -239,6 +239,9 @@ int runSvbrdf(const SvbrdfOptions& o) {
       const std::int64_t dilated = svbrdf::dilate(maps, job.dilate);
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       const nlohmann::json stats = statistics(job, maps, fs_stats, *acquisition, o, dilated, seconds);
+      // The object's folder is replaced whole: svbrdf/ new, the rest kept.
+      io::StagedFolder stage(sceneFolder / name, {"svbrdf"});
+      const fs::path folder = stage.path() / "svbrdf";
       svbrdf::write_svbrdf_maps(folder, maps, stats);
       svbrdf::write_gltf_textures(folder, maps);
       bake::io::writePng(folder / "fit_error.png", fitErrorPng(maps));
@@ -247,6 +250,7 @@ int runSvbrdf(const SvbrdfOptions& o) {
       go.blend = blend;
       go.double_sided = true;
       svbrdf::write_svbrdf_gltf(job.object.surface->tessellate(o.meshResolution), folder / "model.gltf", go);
+      stage.commit();
 
       io::ManifestSvbrdf entry{name + "/svbrdf/diffuse.exr", name + "/svbrdf/specular.exr",
                                name + "/svbrdf/lobe.exr",    name + "/svbrdf/normal.exr",

@@ -14,6 +14,7 @@
 #include "command_args.hpp"
 #include "io/manifest.hpp"
 #include "io/scene.hpp"
+#include "io/staged_folder.hpp"
 #include "progress_bar.hpp"
 #include "sample/texture_bake.hpp"
 #include "scene_object.hpp"
@@ -142,9 +143,40 @@ void printSummary(const std::string& name, const TextureRunInfo& info, const Res
 constexpr int kSurfaceGroup = 0;  // aa::Group::Surface
 
 struct Job {
+  const io::Model* model;
   SceneObject object;
   Resolved settings;
 };
+
+// Names what makes a bake's texels unbounded: the parameters given (by the scene or --param) that,
+// each reset to the shader's default on its own, make a small bake of the object bounded; empty
+// when none does (then the model's geometry or the shader itself is the cause).
+std::vector<std::string> unboundedCauses(const io::Scene& scene, const io::Model& model, const Resolved& r,
+                                         int symbols) {
+  auto unboundedTexels = [&](const io::Model& m) {
+    const SceneObject object = makeSceneObject(scene, m);
+    constexpr std::int64_t kSize = 16;
+    const sample::ChartMask mask = chartMask(*object.surface, kSize, kSize);
+    EvaluatorSettings es;
+    es.width = es.height = kSize;
+    es.symbols = symbols;
+    es.spp = r.spp;
+    const auto evaluator = makeAreaEvaluator(object, r.arith, es);
+    sample::TextureSettings ts;
+    ts.width = ts.height = kSize;
+    ts.sampler.tolerance = r.tolerance;
+    sample::TextureBuffers buffers(1, 1, 4);
+    return sample::bakeTexture(*evaluator, &mask, ts, kSurfaceGroup, buffers, nullptr).nonFiniteTexels;
+  };
+  std::vector<std::string> causes;
+  if (!model.material.params.is_object() || unboundedTexels(model) == 0) return causes;
+  for (const auto& [name, value] : model.material.params.items()) {
+    io::Model without = model;
+    without.material.params.erase(name);
+    if (unboundedTexels(without) == 0) causes.push_back(name + "=" + value.dump());
+  }
+  return causes;
+}
 
 }  // namespace
 
@@ -168,6 +200,8 @@ CLI::App* addTextureCommand(CLI::App& app, TextureOptions& o, int& exitCode) {
   cmd->add_option("--out", o.out, "Output folder (default out); writes <out>/<scene>/...");
   cmd->add_option("--only", o.only, "Bake only these objects of the scene (repeatable)")->allow_extra_args(false);
   cmd->add_flag("--quiet", o.quiet, "No progress bar");
+  cmd->add_flag("--keep-unbounded", o.keepUnbounded,
+                "Write the outputs even when texels have unbounded or non-finite bounds (counted in stats.json)");
   cmd->callback([&o, &exitCode] { exitCode = runTexture(o); });
   return cmd;
 }
@@ -188,7 +222,7 @@ int runTexture(const TextureOptions& o) {
     const io::BakeSettings cli = commandLineLayer(o);
     for (const io::Model* model : selectModels(scene, o.only)) {
       const io::Model& m = *model;
-      Job job{makeSceneObject(scene, m), resolve(cli.over(m.bake.over(scene.bake)))};
+      Job job{&m, makeSceneObject(scene, m), resolve(cli.over(m.bake.over(scene.bake)))};
       jobs.push_back(std::move(job));
     }
     sceneFolder = createSceneFolder(o.out, scene.name);
@@ -204,8 +238,6 @@ int runTexture(const TextureOptions& o) {
     io::Manifest manifest = manifestToExtend(manifestPath, scene, !o.only.empty());
     for (const Job& job : jobs) {
       const Resolved& r = job.settings;
-      const fs::path objectFolder = sceneFolder / job.object.name;
-      fs::create_directories(objectFolder / "texture");
       const auto start = std::chrono::steady_clock::now();
       const sample::ChartMask mask = chartMask(*job.object.surface, r.width, r.height);
       EvaluatorSettings es;
@@ -228,6 +260,23 @@ int runTexture(const TextureOptions& o) {
         ProgressBar bar(job.object.name, progress, !o.quiet);
         summary = sample::bakeTexture(*evaluator, &mask, ts, kSurfaceGroup, buffers, &progress);
       }
+      if (summary.nonFiniteTexels > 0 && !o.keepUnbounded) {
+        const std::vector<std::string> causes = unboundedCauses(scene, *job.model, r, o.symbols);
+        std::string why = causes.empty() ? "no single shader parameter explains it (the model's geometry or the shader itself)"
+                                         : "caused by the parameter";
+        if (causes.size() > 1) why += "s";
+        for (std::size_t k = 0; k < causes.size(); ++k) why += (k == 0 ? " " : ", ") + causes[k];
+        const std::vector<std::string> flags = flagNames(summary.sampler.flags);
+        std::string flagText;
+        for (const auto& f : flags) flagText += (flagText.empty() ? "" : ",") + f;
+        std::fprintf(stderr,
+                     "bake: error: %s: %llu of %llu texels have unbounded or non-finite bounds (shader %s; %s; flags: %s); "
+                     "nothing written (--keep-unbounded writes them anyway)\n",
+                     job.object.name.c_str(), static_cast<unsigned long long>(summary.nonFiniteTexels),
+                     static_cast<unsigned long long>(summary.coveredTexels),
+                     job.object.material->shader_name().c_str(), why.c_str(), flagText.empty() ? "none" : flagText.c_str());
+        return 3;
+      }
       TextureRunInfo info;
       info.object = job.object.name;
       info.material = job.object.materialName;
@@ -241,6 +290,10 @@ int runTexture(const TextureOptions& o) {
       info.flags = flagNames(summary.sampler.flags);
       info.inputs = shaders::inputs_to_string(job.object.material->inputs());
       const auto written = std::chrono::steady_clock::now();
+      // The object's folder is replaced whole: texture/ and the glTF copy new, the rest kept.
+      io::StagedFolder stage(sceneFolder / job.object.name, {"texture", "model.gltf", "model.bin"});
+      const fs::path objectFolder = stage.path();
+      fs::create_directories(objectFolder / "texture");
       writeTextureOutputs(objectFolder / "texture", info, summary, buffers);
       surface::GltfWriteOptions go;
       go.base_color_uri = "texture/preview.png";
@@ -249,6 +302,7 @@ int runTexture(const TextureOptions& o) {
       go.double_sided = true;
       go.name = job.object.materialName;
       surface::write_gltf(job.object.surface->tessellate(o.meshResolution), (objectFolder / "model.gltf").string(), go);
+      stage.commit();
       io::ManifestObject entry;
       entry.name = job.object.name;
       entry.material = job.object.materialName;

@@ -26,13 +26,15 @@ struct TextureOptions {
   std::string out = "out";
   std::vector<std::string> only;  // bake only these objects of the scene
   bool quiet = false;
+  bool keepUnbounded = false;  // write the outputs even when texels are unbounded or non-finite
 };
 
 // Adds the subcommand; the callback stores its exit code in *exitCode.
 CLI::App* addTextureCommand(CLI::App& app, TextureOptions& options, int& exitCode);
 
-// Runs it; returns the exit code (0 ok, 2 bad input, 1 failure while writing). Messages go to
-// stderr, one line each; the summary to stdout.
+// Runs it; returns the exit code (0 ok, 2 bad input, 1 failure while baking or writing, 3 texels
+// unbounded or non-finite: nothing is written then unless keepUnbounded). Messages go to stderr,
+// one line each; the summary to stdout.
 int runTexture(const TextureOptions& options);
 
 }  // namespace bake

@@ -1,13 +1,17 @@
 # bake_io: images through OpenImageIO, scene files, manifest and statistics JSON (the glTF copy
 # of a model is written by the surface module's write_gltf).
-# Every output goes through a temporary file and a rename (atomic_file).
+# Every output goes through a temporary file and a rename (atomic_file); an object's output folder
+# is replaced as a whole (staged_folder), and temporaries are removed on SIGINT/SIGTERM (temporaries).
 add_library(bake_io STATIC
   atomic_file.cpp
   colour.cpp
   image_io.cpp
   json_io.cpp
   manifest.cpp
-  scene.cpp)
+  scene.cpp
+  staged_folder.cpp
+  temporaries.cpp
+  write_faults.cpp)
 target_include_directories(bake_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(bake_io
   PUBLIC nlohmann_json::nlohmann_json glm::glm

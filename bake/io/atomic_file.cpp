@@ -10,6 +10,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "io/temporaries.hpp"
+#include "io/write_faults.hpp"
+
 namespace bake::io {
 
 namespace {
@@ -26,6 +29,7 @@ AtomicFile::AtomicFile(std::filesystem::path destination) : destination_(std::mo
   name += std::to_string(counter.fetch_add(1));
   name += destination_.extension().string();
   temporary_ = destination_.parent_path() / name;
+  registerTemporary(temporary_);
 }
 
 AtomicFile::~AtomicFile() {
@@ -33,9 +37,11 @@ AtomicFile::~AtomicFile() {
     std::error_code ignored;
     std::filesystem::remove(temporary_, ignored);
   }
+  unregisterTemporary(temporary_);
 }
 
 void AtomicFile::commit() {
+  checkInjectedWriteFault(destination_);
   std::error_code ec;
   std::filesystem::rename(temporary_, destination_, ec);
   if (ec) throw std::runtime_error("cannot write " + destination_.string() + ": " + ec.message());

@@ -244,7 +244,8 @@ TextureSummary bakeTexture(const AreaEvaluator& evaluator, const ChartMask* cove
       for (int c = 0; c < out.channels; ++c) {
         const std::size_t q = 4 * k + static_cast<std::size_t>(c);
         mw = std::max(mw, static_cast<double>(out.meanUpper[q]) - out.meanLower[q]);
-        finite = finite && std::isfinite(out.lower[q]) && std::isfinite(out.upper[q]);
+        finite = finite && std::isfinite(out.lower[q]) && std::isfinite(out.upper[q]) &&
+                 std::isfinite(out.meanLower[q]) && std::isfinite(out.meanUpper[q]);
       }
       if (!finite) ++summary.nonFiniteTexels;
       summary.largestBound = std::max(summary.largestBound, w);

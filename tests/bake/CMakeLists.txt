@@ -1,7 +1,7 @@
 # Tests of the bake command and its glue (need the shaders and surfaces).
 if(TARGET bake_lib)
   shadebake_test(bake_cli_test
-    SOURCES cli_test.cpp coverage_test.cpp
+    SOURCES cli_test.cpp coverage_test.cpp output_set_test.cpp
     LIBS bake_lib TinyGLTF::TinyGLTF)
   add_dependencies(bake_cli_test bake)
   get_property(_area GLOBAL PROPERTY SHADEBAKE_BAKE_AREA_SAMPLING)

@@ -30,7 +30,8 @@ inline std::string slurp(const fs::path& p) {
 }
 
 struct RunResult {
-  int code = -1;
+  int code = -1;    // the exit status; -1 when it did not exit
+  int signal = 0;   // the signal that ended it (also when the shell reports it as 128 + n)
   std::string out, err;
 };
 
@@ -42,6 +43,8 @@ inline RunResult runBake(const std::string& args, const fs::path& workdir) {
   const int status = std::system(cmd.c_str());
   RunResult r;
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
+  if (r.code > 128 && r.code < 160) r.signal = r.code - 128;
   r.out = slurp(outFile);
   r.err = slurp(errFile);
   fs::remove(outFile);

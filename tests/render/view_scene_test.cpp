@@ -160,3 +160,41 @@ TEST(ViewScene, ManifestPathsOutsideTheFolderAreRefused) {
 }
 
 }  // namespace
+
+// A texture's files from two different bakes (an interrupted copy, a hand-mixed folder) are
+// refused by name, not drawn.
+TEST(ViewScene, TextureFilesFromDifferentBakesAreRefused) {
+  struct Case {
+    std::string name;
+    std::function<void(const fs::path& texture)> mix;
+    std::string expected;
+  };
+  const std::vector<Case> cases = {
+      {"error-size", [](const fs::path& t) { reftest::write_exr(t / "error.exr", reftest::error_pattern(16, 8)); },
+       "error.exr is 16x8 but"},
+      {"stats-resolution",
+       [](const fs::path& t) {
+         reftest::write_text(t / "stats.json", json{{"resolution", {64, 32}}, {"tolerance", 0.001}}.dump());
+       },
+       "stats.json records 64x32 but"},
+      {"stats-resolution-malformed",
+       [](const fs::path& t) { reftest::write_text(t / "stats.json", json{{"resolution", "32x16"}}.dump()); },
+       "\"resolution\" must be [width, height]"}};
+  for (const Case& c : cases) {
+    const auto dir = reftest::fresh_dir("mixed-" + c.name);
+    reftest::write_bake_folder(dir, {ball("b", false)});
+    EXPECT_NO_THROW(render::load_view_scene(dir)) << c.name << ": the unmixed folder loads";
+    c.mix(dir / "b" / "texture");
+    try {
+      render::load_view_scene(dir);
+      ADD_FAILURE() << c.name << ": a mixed folder was accepted";
+    } catch (const render::LoadError& e) {
+      EXPECT_NE(std::string(e.what()).find(c.expected), std::string::npos) << c.name << ": " << e.what();
+    }
+  }
+  // The recorded resolution that matches is accepted.
+  const auto dir = reftest::fresh_dir("mixed-none");
+  reftest::write_bake_folder(dir, {ball("b", false)});
+  reftest::write_text(dir / "b" / "texture" / "stats.json", json{{"resolution", {32, 16}}}.dump());
+  EXPECT_NO_THROW(render::load_view_scene(dir));
+}

@@ -1,0 +1,143 @@
+#include "io/staged_folder.hpp"
+
+#include <fcntl.h>
+#include <stdio.h>  // renameat2 (glibc >= 2.28)
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+#include <system_error>
+
+#include "io/temporaries.hpp"
+
+namespace bake::io {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::atomic<unsigned> counter{0};
+
+[[noreturn]] void fail(const std::string& what, const fs::path& path, const std::string& why) {
+  throw std::runtime_error("cannot " + what + " " + path.string() + ": " + why);
+}
+
+// Carries `from` (a file, a link or a folder) over to `to` without copying bytes where it can.
+void carryOver(const fs::path& from, const fs::path& to) {
+  std::error_code ec;
+  const fs::file_status s = fs::symlink_status(from, ec);
+  if (ec) fail("read", from, ec.message());
+  if (fs::is_symlink(s)) {
+    fs::copy_symlink(from, to, ec);
+  } else if (fs::is_directory(s)) {
+    fs::create_directory(to, ec);
+    if (ec) fail("create", to, ec.message());
+    for (fs::directory_iterator it(from, ec), end; !ec && it != end; it.increment(ec))
+      carryOver(it->path(), to / it->path().filename());
+  } else {
+    fs::create_hard_link(from, to, ec);
+    if (ec) fs::copy_file(from, to, ec);  // another file system, or links not supported
+  }
+  if (ec) fail("carry over", from, ec.message());
+}
+
+void syncPath(const fs::path& p, bool directory) {
+  const int fd = ::open(p.c_str(), (directory ? O_DIRECTORY : 0) | O_RDONLY | O_CLOEXEC);
+  if (fd < 0) fail("open", p, std::strerror(errno));
+  const bool ok = ::fsync(fd) == 0;
+  const int e = errno;
+  ::close(fd);
+  if (!ok) fail("flush", p, std::strerror(e));
+}
+
+void syncTree(const fs::path& folder) {
+  std::error_code ec;
+  for (fs::recursive_directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    if (it->is_symlink()) continue;
+    syncPath(it->path(), it->is_directory());
+  }
+  if (ec) fail("read", folder, ec.message());
+  syncPath(folder, true);
+}
+
+}  // namespace
+
+StagedFolder::StagedFolder(fs::path target, std::vector<std::string> replaced) : target_(std::move(target)) {
+  const fs::path parent = target_.parent_path();
+  std::string name(1, '.');
+  name += target_.filename().string();
+  name += kStagingFolderMarker;
+  name += std::to_string(::getpid());
+  name += '-';
+  name += std::to_string(counter.fetch_add(1));
+  staging_ = parent / name;
+  registerTemporary(staging_);
+  std::error_code ec;
+  fs::remove_all(staging_, ec);
+  if (!fs::create_directory(staging_, ec)) fail("create", staging_, ec ? ec.message() : "it exists");
+  try {
+    const bool existing = fs::is_directory(fs::status(target_, ec));  // a missing target is no error
+    ec.clear();
+    if (existing)
+      for (fs::directory_iterator it(target_, ec), end; !ec && it != end; it.increment(ec)) {
+        const std::string entry = it->path().filename().string();
+        if (std::find(replaced.begin(), replaced.end(), entry) != replaced.end()) continue;
+        carryOver(it->path(), staging_ / entry);
+      }
+    if (ec) fail("read", target_, ec.message());
+  } catch (...) {
+    fs::remove_all(staging_, ec);
+    unregisterTemporary(staging_);
+    throw;
+  }
+}
+
+StagedFolder::~StagedFolder() {
+  if (committed_) return;
+  std::error_code ignored;
+  fs::remove_all(staging_, ignored);
+  unregisterTemporary(staging_);
+}
+
+void StagedFolder::commit() {
+  if (committed_) throw std::logic_error("StagedFolder: already committed");
+  syncTree(staging_);
+  bool exchanged = false;
+  withoutInterruption([&] {
+    std::error_code ec;
+    if (fs::exists(fs::symlink_status(target_, ec))) {
+      if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) != 0) {
+        if (errno != EINVAL && errno != ENOSYS && errno != ENOTSUP) fail("replace", target_, std::strerror(errno));
+        // A file system without the exchange: two renames, each atomic. In between the target is
+        // missing (never half-written); the old set waits under a temporary's name.
+        fs::path old = staging_;
+        old += "-old";
+        registerTemporary(old);
+        if (::rename(target_.c_str(), old.c_str()) != 0) fail("replace", target_, std::strerror(errno));
+        if (::rename(staging_.c_str(), target_.c_str()) != 0) {
+          const int e = errno;
+          ::rename(old.c_str(), target_.c_str());
+          fail("replace", target_, std::strerror(e));
+        }
+        unregisterTemporary(staging_);
+        staging_ = old;
+      }
+      exchanged = true;  // the staging name now holds the old set
+    } else if (::rename(staging_.c_str(), target_.c_str()) != 0) {
+      fail("create", target_, std::strerror(errno));
+    }
+    committed_ = true;
+    if (!exchanged) unregisterTemporary(staging_);
+  });
+  syncPath(target_.parent_path().empty() ? fs::path(".") : target_.parent_path(), true);
+  if (exchanged) {
+    std::error_code ignored;
+    fs::remove_all(staging_, ignored);
+    unregisterTemporary(staging_);
+  }
+}
+
+}  // namespace bake::io
