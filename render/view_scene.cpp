@@ -94,6 +94,28 @@ std::string optional_string(const json& j, const std::string& key) {
   return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : std::string();
 }
 
+// A product's files must come from one bake: its images agree in size with each other and with
+// the resolution its statistics record (a set mixed from two bakes is refused, not drawn).
+void check_same_size(const Image& image, const fs::path& image_path, const Image& first, const fs::path& first_path) {
+  if (image.width != first.width || image.height != first.height)
+    throw LoadError(image_path.string() + " is " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+                    " but " + first_path.string() + " is " + std::to_string(first.width) + "x" +
+                    std::to_string(first.height) + ": the files are from different bakes");
+}
+
+void check_recorded_resolution(const nlohmann::ordered_json& stats, const fs::path& stats_path, const Image& image,
+                               const fs::path& image_path) {
+  if (!stats.is_object() || !stats.contains("resolution")) return;
+  const auto& r = stats["resolution"];
+  if (!r.is_array() || r.size() != 2 || !r[0].is_number_integer() || !r[1].is_number_integer())
+    throw LoadError(stats_path.string() + ": \"resolution\" must be [width, height]");
+  if (r[0].get<std::int64_t>() != image.width || r[1].get<std::int64_t>() != image.height)
+    throw LoadError(stats_path.string() + " records " + std::to_string(r[0].get<std::int64_t>()) + "x" +
+                    std::to_string(r[1].get<std::int64_t>()) + " but " + image_path.string() + " is " +
+                    std::to_string(image.width) + "x" + std::to_string(image.height) +
+                    ": the files are from different bakes");
+}
+
 BakedTexture load_baked_texture(const json& t, const fs::path& base, const std::string& where,
                                 const fs::path& file) {
   if (!t.is_object()) throw LoadError(file.string() + ": " + where + " \"texture\" must be an object");
@@ -112,12 +134,15 @@ BakedTexture load_baked_texture(const json& t, const fs::path& base, const std::
   if (t.contains("error")) {
     bt.error_path = named("error");
     bt.error = read_image(bt.error_path, 1);
+    check_same_size(bt.error, bt.error_path, bt.value, bt.value_path);
     for (float e : bt.error.pixels)
       if (std::isfinite(e)) bt.max_error = std::max(bt.max_error, e);
   }
   if (t.contains("stats")) {
     bt.stats_path = named("stats");
-    flatten("", read_json<nlohmann::ordered_json>(bt.stats_path, "statistics file"), bt.stats);
+    const auto stats = read_json<nlohmann::ordered_json>(bt.stats_path, "statistics file");
+    check_recorded_resolution(stats, bt.stats_path, bt.value, bt.value_path);
+    flatten("", stats, bt.stats);
   }
   return bt;
 }
@@ -274,7 +299,9 @@ ViewScene load_manifest(const fs::path& manifest_file) {
       };
       object.svbrdf = load_baked_svbrdf(path("diffuse"), path("specular"), path("lobe"), path("normal"),
                                         path("ambient"), path("error"), path("stats"));
-      flatten("", read_json<nlohmann::ordered_json>(object.svbrdf->stats_path, "statistics file"), object.svbrdf->stats);
+      const auto stats = read_json<nlohmann::ordered_json>(object.svbrdf->stats_path, "statistics file");
+      check_recorded_resolution(stats, object.svbrdf->stats_path, object.svbrdf->diffuse, object.svbrdf->diffuse_path);
+      flatten("", stats, object.svbrdf->stats);
     }
 
     const std::string display = o.contains("display") ? required_string(o, "display", here, f) : "texture";
