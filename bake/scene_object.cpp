@@ -59,7 +59,8 @@ SceneObject makeSceneObject(const io::Scene& scene, const io::Model& model) {
     o.model = model.gltf.string();
     o.isMesh = true;
     try {
-      objectSurface = std::make_shared<surface::MeshSurface>(surface::load_gltf_mesh(model.gltf.string()));
+      objectSurface = std::make_shared<surface::MeshSurface>(
+          surface::load_gltf_mesh(model.gltf.string(), nullptr, &o.modelNotes));
     } catch (const std::exception& e) {
       fail(model.where + ".gltf", e.what());
     }

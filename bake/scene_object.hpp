@@ -18,6 +18,7 @@ struct SceneObject {
   std::string model;  // builtin surface name, or the glTF path
   std::shared_ptr<const surface::TextureSurface> surface;  // world space
   bool isMesh = false;
+  std::vector<std::string> modelNotes;  // how the glTF was read (a skinned mesh in its bind pose)
   std::string materialName;
   std::shared_ptr<const shaders::Material> material;
   std::vector<shading::LightSpec> lights;

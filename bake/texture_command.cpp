@@ -289,6 +289,7 @@ int runTexture(const TextureOptions& o) {
       info.dilate = r.dilate;
       info.flags = flagNames(summary.sampler.flags);
       info.inputs = shaders::inputs_to_string(job.object.material->inputs());
+      info.modelNotes = job.object.modelNotes;
       const auto written = std::chrono::steady_clock::now();
       // The object's folder is replaced whole: texture/ and the glTF copy new, the rest kept.
       io::StagedFolder stage(sceneFolder / job.object.name, {"texture", "model.gltf", "model.bin"});
@@ -317,6 +318,7 @@ int runTexture(const TextureOptions& o) {
       else
         manifest.objects.push_back(entry);
       printSummary(job.object.name, info, r, summary);
+      for (const std::string& note : info.modelNotes) std::printf("  note: %s\n", note.c_str());
       const auto end = std::chrono::steady_clock::now();
       std::printf("  %.2f s in all (%.2f s writing the outputs)\n", std::chrono::duration<double>(end - start).count(),
                   std::chrono::duration<double>(end - written).count());

@@ -56,6 +56,7 @@ io::OrderedJson textureStatsJson(const TextureRunInfo& info, const sample::Textu
   j["material"] = info.material;
   j["shader"] = info.shader;
   j["model"] = info.model;
+  if (!info.modelNotes.empty()) j["model_notes"] = info.modelNotes;
   j["shader_inputs"] = info.inputs;
   j["resolution"] = {b.width, b.height};
   j["arith"] = sample::arithmeticName(info.arith);

@@ -22,6 +22,7 @@ struct TextureRunInfo {
   int dilate = 0;
   std::vector<std::string> flags;  // names of the aa flags raised anywhere
   std::string inputs;              // which inputs the shader reads
+  std::vector<std::string> modelNotes;  // how the glTF was read (bake/io/gltf_checks.hpp)
 };
 
 // Fractions of baked texels whose bound width is below / within some thresholds (Must show 3).

@@ -11,6 +11,7 @@
 #include <tiny_gltf.h>
 
 #include "io/confined_gltf.hpp"
+#include "io/gltf_checks.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -398,6 +399,7 @@ Model load_gltf(const std::filesystem::path& path, std::vector<std::filesystem::
   std::string err, warn;
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (const std::string e = bake::io::check_gltf_sizes(files->file()); !e.empty()) throw LoadError(file + ": " + e);
   bool ok;
   try {
     ok = ext == ".glb" ? loader.LoadBinaryFromFile(&g, &err, &warn, files->file())
@@ -416,6 +418,11 @@ Model load_gltf(const std::filesystem::path& path, std::vector<std::filesystem::
   // drawing the file without it would show something else.
   for (const std::string& ext : g.extensionsRequired)
     throw LoadError(file + ": requires the glTF extension " + ext + ", which the viewer does not support");
+  {
+    bake::io::GltfReport report = bake::io::check_gltf_document(g);
+    if (!report.error.empty()) throw LoadError(file + ": " + report.error);
+    for (std::string& note : report.notes) model.warnings.push_back(std::move(note));
+  }
   Reader read(g, path);
   decoded.images.resize(g.images.size());
 
@@ -579,7 +586,8 @@ Model load_gltf(const std::filesystem::path& path, std::vector<std::filesystem::
       if (std::size_t(node.mesh) >= model.meshes.size())
         read.fail("node " + std::to_string(index) + " names mesh " + std::to_string(node.mesh) +
                   ", which does not exist");
-      model.instances.push_back({node.mesh, world});
+      // A skinned mesh in its bind pose: the node's own transform does not apply (gltf_checks.hpp).
+      model.instances.push_back({node.mesh, bake::io::is_skinned_node(g, index) ? glm::dmat4(1.0) : world});
     }
     for (int c : node.children) visit(c, world);
     on_path[std::size_t(index)] = false;

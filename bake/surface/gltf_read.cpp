@@ -11,6 +11,7 @@
 #include <tiny_gltf.h>
 
 #include "io/confined_gltf.hpp"
+#include "io/gltf_checks.hpp"
 #include "surface/gltf_io.hpp"
 
 namespace surface {
@@ -224,7 +225,9 @@ void add_node(const std::string& path, const tinygltf::Model& m, int index, cons
   glm::dmat4 world = parent * local_matrix(node);
   if (node.mesh >= 0) {
     if (size_t(node.mesh) >= m.meshes.size()) fail(path, "bad mesh index");
-    for (const auto& prim : m.meshes[size_t(node.mesh)].primitives) add_primitive(path, m, prim, world, out);
+    // A skinned mesh in its bind pose: the node's own transform does not apply (gltf_checks.hpp).
+    const glm::dmat4 mesh_world = bake::io::is_skinned_node(m, index) ? glm::dmat4(1.0) : world;
+    for (const auto& prim : m.meshes[size_t(node.mesh)].primitives) add_primitive(path, m, prim, mesh_world, out);
   }
   for (int child : node.children) add_node(path, m, child, world, out, depth + 1);
 }
@@ -235,7 +238,8 @@ TriangleMesh load_gltf_mesh(const std::string& path) {
   return load_gltf_mesh(path, nullptr);
 }
 
-TriangleMesh load_gltf_mesh(const std::string& path, std::vector<std::filesystem::path>* opened) {
+TriangleMesh load_gltf_mesh(const std::string& path, std::vector<std::filesystem::path>* opened,
+                            std::vector<std::string>* notes) {
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(skip_images, nullptr);
   // Every buffer and image the file names must stay inside its folder; tinygltf would
@@ -251,6 +255,7 @@ TriangleMesh load_gltf_mesh(const std::string& path, std::vector<std::filesystem
   tinygltf::Model model;
   std::string err, warn;
   bool glb = path.size() >= 4 && (path.substr(path.size() - 4) == ".glb" || path.substr(path.size() - 4) == ".GLB");
+  if (const std::string e = bake::io::check_gltf_sizes(files->file()); !e.empty()) fail(path, e);
   bool ok = glb ? loader.LoadBinaryFromFile(&model, &err, &warn, files->file())
                 : loader.LoadASCIIFromFile(&model, &err, &warn, files->file());
   if (opened) *opened = files->opened();
@@ -264,6 +269,9 @@ TriangleMesh load_gltf_mesh(const std::string& path, std::vector<std::filesystem
   // baking the file without it would bake another surface.
   for (const std::string& ext : model.extensionsRequired)
     fail(path, "requires the glTF extension " + ext + ", which bake does not support");
+  const bake::io::GltfReport report = bake::io::check_gltf_document(model);
+  if (!report.error.empty()) fail(path, report.error);
+  if (notes) *notes = report.notes;
   TriangleMesh out;
   std::vector<int> roots;
   if (model.defaultScene >= 0 && size_t(model.defaultScene) < model.scenes.size()) {

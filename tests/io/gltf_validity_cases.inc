@@ -1,6 +1,7 @@
-// glTF checks both loaders make (issue 12), shared by bake's reader (tests/surface) and the
+// glTF checks both loaders make, shared by bake's reader (tests/surface) and the
 // viewer's loader (tests/render). Included after gltf_confinement_cases.inc, with the same
-// load_error() and CONFINEMENT_GROUP; needs <nlohmann/json.hpp> and <cmath>.
+// load_error() and CONFINEMENT_GROUP, and load_notes() (the loader's notes and the largest x of
+// the loaded geometry); needs <nlohmann/json.hpp> and <cmath>.
 
 namespace validity {
 
@@ -117,4 +118,82 @@ TEST(GltfValidity, UnsupportedRequiredExtensionIsNamed) {
   doc["extensionsRequired"] = {"KHR_draco_mesh_compression"};
   const std::string e = load_error(validity::write("draco", doc));
   EXPECT_TRUE(confinement::has(e, "requires the glTF extension KHR_draco_mesh_compression")) << e;
+}
+
+// tinygltf 2.7 reads a negative size as 0: the file would be read from other bytes than meant.
+TEST(GltfValidity, NegativeOffsetsLengthsStridesAndCountsAreRefused) {
+  struct Case {
+    const char* name;
+    void (*edit)(nlohmann::json&);
+    const char* expected;
+  };
+  const Case cases[] = {
+      {"accessor_offset", [](nlohmann::json& d) { d["accessors"][2]["byteOffset"] = -8; },
+       "accessors[2].byteOffset is -8: a byte offset, length, stride or count cannot be negative"},
+      {"view_offset", [](nlohmann::json& d) { d["bufferViews"][1]["byteOffset"] = -36; },
+       "bufferViews[1].byteOffset is -36"},
+      {"view_length", [](nlohmann::json& d) { d["bufferViews"][0]["byteLength"] = -1; }, "bufferViews[0].byteLength is -1"},
+      {"view_stride", [](nlohmann::json& d) { d["bufferViews"][0]["byteStride"] = -12; }, "bufferViews[0].byteStride is -12"},
+      {"accessor_count", [](nlohmann::json& d) { d["accessors"][0]["count"] = -3; }, "accessors[0].count is -3"},
+      {"fractional_offset", [](nlohmann::json& d) { d["accessors"][0]["byteOffset"] = 0.5; },
+       "accessors[0].byteOffset is 0.5, not a non-negative integer"},
+      {"sparse_offset",
+       [](nlohmann::json& d) {
+         d["accessors"][0]["sparse"] = {{"count", 1},
+                                        {"indices", {{"bufferView", 3}, {"byteOffset", -2}, {"componentType", 5123}}},
+                                        {"values", {{"bufferView", 0}}}};
+       },
+       "accessors[0].sparse.indices.byteOffset is -2"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    nlohmann::json doc = validity::document();
+    c.edit(doc);
+    const std::string e = load_error(validity::write(std::string("negative_") + c.name, doc));
+    EXPECT_TRUE(confinement::has(e, c.expected)) << e;
+  }
+}
+
+// Neither program applies morph targets: a shape at non-zero default weights is refused by name.
+TEST(GltfValidity, NonZeroMorphTargetWeightsAreRefusedByName) {
+  auto with_target = [] {
+    nlohmann::json doc = validity::document();
+    doc["meshes"][0]["name"] = "blob";
+    doc["meshes"][0]["primitives"][0]["targets"] = nlohmann::json::array({{{"POSITION", 1}}});
+    return doc;
+  };
+  nlohmann::json mesh = with_target();
+  mesh["meshes"][0]["weights"] = {0.5};
+  std::string e = load_error(validity::write("morph_mesh", mesh));
+  EXPECT_TRUE(confinement::has(e, "meshes[0] ('blob') has morph target weights [0.5]: applying morph targets is not supported")) << e;
+  nlohmann::json node = with_target();
+  node["nodes"][0]["weights"] = {1.0};
+  node["nodes"][0]["name"] = "face";
+  e = load_error(validity::write("morph_node", node));
+  EXPECT_TRUE(confinement::has(e, "nodes[0] ('face') has morph target weights [1.0]")) << e;
+  // Zero weights are the base shape: loaded.
+  nlohmann::json zero = with_target();
+  zero["meshes"][0]["weights"] = {0.0};
+  EXPECT_EQ(load_error(validity::write("morph_zero", zero)), "");
+}
+
+// A skinned mesh is read in its bind pose (its node's translation is not applied), and said so.
+TEST(GltfValidity, SkinnedMeshIsReadInItsBindPoseWithANote) {
+  nlohmann::json doc = validity::document();
+  doc["nodes"] = nlohmann::json::array({{{"mesh", 0}, {"skin", 0}, {"name", "body"}, {"translation", {5, 0, 0}}},
+                                        {{"name", "root_joint"}}});
+  doc["scenes"][0]["nodes"] = {0, 1};
+  doc["skins"] = nlohmann::json::array({{{"joints", {1}}}});
+  const fs::path file = validity::write("skinned", doc);
+  ASSERT_EQ(load_error(file), "");
+  const auto loaded = load_notes(file);
+  ASSERT_EQ(loaded.notes.size(), 1u);
+  EXPECT_TRUE(confinement::has(loaded.notes[0], "nodes[0] ('body') is a skinned mesh: read in its bind pose")) << loaded.notes[0];
+  EXPECT_DOUBLE_EQ(loaded.max_x, 1.0);  // the stored positions, not moved by 5
+  // The same node without the skin is moved by its translation, and no note is given.
+  doc["nodes"][0].erase("skin");
+  doc.erase("skins");
+  const auto plain = load_notes(validity::write("unskinned", doc));
+  EXPECT_TRUE(plain.notes.empty());
+  EXPECT_DOUBLE_EQ(plain.max_x, 6.0);
 }

@@ -34,6 +34,16 @@ std::vector<fs::path> load_opened(const fs::path& gltf) {
   return opened;
 }
 
+// What the loader says about how it read the file, and where the geometry ended up.
+struct LoadedNotes {
+  std::vector<std::string> notes;
+  double max_x = 0;
+};
+LoadedNotes load_notes(const fs::path& gltf) {
+  const render::Model m = render::load_gltf(gltf);
+  return {m.warnings, m.bounds.max.x};
+}
+
 #include "../io/gltf_confinement_cases.inc"
 #include "../io/gltf_validity_cases.inc"
 

@@ -35,6 +35,19 @@ std::vector<fs::path> load_opened(const fs::path& gltf) {
   return opened;
 }
 
+// What the loader says about how it read the file, and where the geometry ended up.
+struct LoadedNotes {
+  std::vector<std::string> notes;
+  double max_x = 0;
+};
+LoadedNotes load_notes(const fs::path& gltf) {
+  LoadedNotes r;
+  const surface::TriangleMesh mesh = surface::load_gltf_mesh(gltf.string(), nullptr, &r.notes);
+  r.max_x = -1e300;
+  for (const auto& p : mesh.positions) r.max_x = std::max(r.max_x, p.x);
+  return r;
+}
+
 #include "../io/gltf_confinement_cases.inc"
 #include "../io/gltf_validity_cases.inc"
 
