@@ -15,7 +15,7 @@ add_library(bake_io STATIC
 target_include_directories(bake_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(bake_io
   PUBLIC nlohmann_json::nlohmann_json glm::glm
-  PRIVATE PkgConfig::OIIO project_options)
+  PRIVATE bake_confined_path PkgConfig::OIIO project_options)
 
 # bake_confined_path: the rule for paths an input file names (inside that file's folder only).
 # std only: the viewer's render_scene links it too (confined_gltf.hpp adapts it to tinygltf).

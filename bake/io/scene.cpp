@@ -1,5 +1,7 @@
 #include "io/scene.hpp"
 
+#include "io/confined_path.hpp"
+
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 #include <set>
@@ -165,11 +167,14 @@ Model parseModel(const JsonNode& n, const std::filesystem::path& folder) {
     if (m.surface.empty()) n.at("surface").fail("must not be empty");
   } else {
     const JsonNode g = n.at("gltf");
-    m.gltf = std::filesystem::path(g.string());
-    if (m.gltf.is_relative()) m.gltf = folder / m.gltf;
-    m.gltf = m.gltf.lexically_normal();
+    // The one rule for files an input names (confined_path.hpp): inside the scene file's folder.
+    try {
+      m.gltf = resolve_inside(folder.empty() ? std::filesystem::path(".") : folder, g.string(), g.string());
+    } catch (const ConfinementError& e) {
+      g.fail(e.what());
+    }
     std::error_code ec;
-    if (!std::filesystem::is_regular_file(m.gltf, ec)) g.fail("no such file: " + m.gltf.string());
+    if (!std::filesystem::is_regular_file(m.gltf, ec)) g.fail("no such file: " + g.string());
   }
   if (auto t = n.find("transform")) m.worldFromObject = parseTransform(*t);
   m.material = parseMaterial(n.at("material"));

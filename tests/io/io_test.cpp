@@ -182,6 +182,11 @@ TEST(Scene, RejectsBadInputWithOneLineMessages) {
        "scene.json: models[0]: give exactly one of"},
       {withModel(R"({"name": "a", "gltf": "nowhere.gltf", "material": {"shader": "matte"}})"),
        "scene.json: models[0].gltf: no such file: nowhere.gltf"},
+      // A model path stays inside the scene file's folder, like every path an input names.
+      {withModel(R"({"name": "a", "gltf": "../outside.gltf", "material": {"shader": "matte"}})"),
+       "scene.json: models[0].gltf: '../outside.gltf' resolves to"},
+      {withModel(R"({"name": "a", "gltf": "/etc/passwd", "material": {"shader": "matte"}})"),
+       "scene.json: models[0].gltf: '/etc/passwd' is an absolute path"},
       {withModel(R"({"name": "a/b", "surface": "sphere", "material": {"shader": "matte"}})"),
        "scene.json: models[0].name: names may use"},
       {withModel(R"({"name": "a", "surface": "sphere", "material": {"shader": 3}})"),
