@@ -23,6 +23,9 @@ class WorldSurface final : public surface::TextureSurface {
     object_->pieces_overlapping(r, out);
   }
   std::optional<surface::PieceId> piece_at(double s, double t) const override { return object_->piece_at(s, t); }
+  std::vector<std::array<double, 2>> piece_outline(surface::PieceId p) const override {
+    return object_->piece_outline(p);
+  }
 #define SHADEBAKE_X(S) \
   surface::Geometry<S> geometry(surface::PieceId piece, const S& s, const S& t) const override;
   SHADEBAKE_FOR_EACH_NUMBER_TYPE(SHADEBAKE_X)

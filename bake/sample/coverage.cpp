@@ -28,6 +28,23 @@ ChartMask ChartMask::fromTexels(std::int64_t width, std::int64_t height, std::ve
   return ChartMask(width, height, std::move(covered));
 }
 
+ChartMask ChartMask::fromStates(std::int64_t width, std::int64_t height, std::vector<std::uint8_t> states,
+                                std::shared_ptr<const ChartArea> area) {
+  states.resize(static_cast<std::size_t>(width * height), 0);
+  ChartMask m(width, height, std::move(states));
+  m.area_ = std::move(area);
+  return m;
+}
+
+ChartMask ChartMask::keepOnly(const std::vector<std::uint8_t>& keep) const {
+  std::vector<std::uint8_t> states = mask_;
+  for (std::size_t k = 0; k < states.size(); ++k)
+    if (k >= keep.size() || !keep[k]) states[k] = 0;
+  ChartMask m(width_, height_, std::move(states));
+  m.area_ = area_;
+  return m;
+}
+
 std::int64_t ChartMask::count(std::int64_t i0, std::int64_t j0, std::int64_t i1, std::int64_t j1) const {
   const std::int64_t w1 = width_ + 1;
   auto at = [&](std::int64_t i, std::int64_t j) { return sat_[static_cast<std::size_t>(j * w1 + i)]; };

@@ -1,7 +1,10 @@
 #pragma once
-// Which cells of the first two axes (s, t) belong to the object: texels inside its UV charts.
+// Which cells of the first two axes (s, t) belong to the object: texels inside its UV charts, and
+// for texels that a chart's edge crosses, how much of them lies on the charts (ChartArea).
 // The sampler skips regions that touch no covered cell, and the texture writes covered cells only.
+#include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "sample/domain.hpp"
@@ -13,6 +16,23 @@ enum class Overlap { Outside, Partial, Inside };
 struct UvTriangle {
   double s[3];
   double t[3];
+};
+
+// The part of a texture-space rectangle that lies on the charts: its area as a fraction of the
+// rectangle, and its centroid in the rectangle's own coordinates ([0, 1] on each side), with a
+// bound on the centroid's rounding error (same coordinates). The box-filtered value of a texel
+// that is only partly on a chart is the mean over that part; the linear part of an affine form
+// averages to its value at the centroid, so the centroid is all the bound on the mean needs.
+struct ChartMoments {
+  double area = 0.0;
+  std::array<double, 2> centroid{0.5, 0.5};
+  double centroidError = 0.0;
+};
+
+class ChartArea {
+ public:
+  virtual ~ChartArea() = default;
+  virtual ChartMoments moments(double s0, double t0, double s1, double t1) const = 0;
 };
 
 class ChartMask {
@@ -31,6 +51,19 @@ class ChartMask {
   bool covered(std::int64_t i, std::int64_t j) const {
     return mask_[static_cast<std::size_t>(j * width_ + i)] != 0;
   }
+  // Where a chart's edge may cross the texel, the texture is clipped to the charts with area()
+  // (null: every covered texel counts as wholly on its chart, as for fromTexels).
+  bool onChartEdge(std::int64_t i, std::int64_t j) const {
+    return area_ && mask_[static_cast<std::size_t>(j * width_ + i)] == kEdge;
+  }
+  const ChartArea* area() const { return area_.get(); }
+  // From per-texel states (0 outside, kEdge covered and crossed by a chart's edge, kInterior
+  // covered and wholly inside one piece) and the charts' geometry.
+  static constexpr std::uint8_t kEdge = 1, kInterior = 2;
+  static ChartMask fromStates(std::int64_t width, std::int64_t height, std::vector<std::uint8_t> states,
+                              std::shared_ptr<const ChartArea> area);
+  // The same charts with only the texels where keep is nonzero covered (tests bake a few windows).
+  ChartMask keepOnly(const std::vector<std::uint8_t>& keep) const;
   std::int64_t coveredCount() const { return count(0, 0, width_, height_); }
   // Covered cells in [i0, i1) x [j0, j1), in O(1) from a summed-area table.
   std::int64_t count(std::int64_t i0, std::int64_t j0, std::int64_t i1, std::int64_t j1) const;
@@ -42,6 +75,7 @@ class ChartMask {
   std::int64_t width_ = 0, height_ = 0;
   std::vector<std::uint8_t> mask_;
   std::vector<std::int64_t> sat_;  // (w+1) x (h+1) prefix sums
+  std::shared_ptr<const ChartArea> area_;
 };
 
 // Whether the closed axis-aligned box [s0, s1] x [t0, t1] meets the closed triangle (separating

@@ -73,6 +73,28 @@ CellBound reconstructCell(const Domain& domain, const ChannelForm& form, const C
   return c;
 }
 
+CellBound reconstructCell(const Domain& domain, const ChannelForm& form, const CellPlace& place, const MeanPoint& mean) {
+  CellBound c = reconstructCell(domain, form, place);
+  if (!std::isfinite(c.lower) || !std::isfinite(c.upper)) return c;
+  double value = form.centre, slack = 0.0;
+  for (int d = 0; d < domain.axes; ++d) {
+    value += form.slope[d] * mean.at[d];
+    slack += std::abs(form.slope[d]) * mean.error[d];
+  }
+  // The centroid lies inside the cell: the rounding bound of the cell's reconstruction covers
+  // this sum too; the slack's own rounding is a few ulps of it.
+  const Radius r = radius(domain, form, place);
+  slack = up(slack * (1.0 + 8.0 * kUnitRoundoff));
+  c.meanLower = std::max(down(value - form.rest - r.rounding - slack), form.lower);
+  c.meanUpper = std::min(up(value + form.rest + r.rounding + slack), form.upper);
+  // The mean over any part of the cell lies within the cell's range bound as well.
+  c.meanLower = std::max(c.meanLower, c.lower);
+  c.meanUpper = std::min(c.meanUpper, c.upper);
+  if (!(c.meanLower <= c.meanUpper)) c.meanLower = c.lower, c.meanUpper = c.upper;  // both hold the mean
+  c.value = std::isfinite(value) ? std::clamp(value, c.meanLower, c.meanUpper) : 0.0;
+  return c;
+}
+
 double cellBoundWidth(const Domain& domain, const Region& region, const ChannelForm& form) {
   // Width of value +- (slopes + rest + rounding), capped by the region's own bound. The rounding
   // term depends on the cell's position only through |c_d| <= 1; use the worst case.

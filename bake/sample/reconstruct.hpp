@@ -33,6 +33,16 @@ CellPlace cellPlace(const Domain& domain, const Region& region, const std::array
 
 CellBound reconstructCell(const Domain& domain, const ChannelForm& form, const CellPlace& place);
 
+// Where the mean is taken over only a part of the cell (a texel on a chart's edge): that part's
+// centroid in the region's normalised coordinates (inside the cell), and a bound on its error on
+// each axis. The linear part averages to its value at the centroid.
+struct MeanPoint {
+  std::array<double, kMaxAxes> at{};
+  std::array<double, kMaxAxes> error{};
+};
+// As above, with value and mean bounds taken at `mean` (lower/upper still bound the whole cell).
+CellBound reconstructCell(const Domain& domain, const ChannelForm& form, const CellPlace& place, const MeanPoint& mean);
+
 // Width (upper - lower) of the per-cell bound every cell of the region gets; the sampler's
 // acceptance test. All cells of a region have the same half-sizes, so this does not depend on
 // which cell. Used with the same rounding as reconstructCell.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "sample/reconstruct.hpp"
 
@@ -85,10 +86,13 @@ namespace {
 class TextureSink final : public RegionSink {
  public:
   TextureSink(TextureBuffers& out, const ChartMask* coverage)
-      : out_(out), coverage_(coverage), found_(out.state.size(), 0.0f) {}
+      : out_(out), coverage_(coverage), found_(out.state.size(), 0.0), edge_(out.state.size(), 0) {}
 
   // Divides the area-weighted sums of partly found texels by the area found (outward rounding
-  // for the mean bounds). Found areas are sums of power-of-two fractions: exact in float.
+  // for the mean bounds). Found areas are sums of power-of-two fractions (exact), except on a
+  // chart's edge, where the pieces' areas on the charts round: a relative error e in the weights
+  // moves a weighted mean by at most e / (area found) of the spread of the pieces' bounds, which
+  // the bounds are widened by (the range bound caps it).
   // Also keeps each value inside its bounds: the value of a pieced texel is a float sum of the
   // pieces' values, whose rounding can step a hair outside bounds that are tight.
   void normalise() {
@@ -97,10 +101,18 @@ class TextureSink final : public RegionSink {
       if (out_.state[k] != TexelState::Baked || !(a > 0.0)) continue;
       for (int c = 0; c < out_.channels; ++c) {
         const std::size_t q = 4 * k + static_cast<std::size_t>(c);
-        if (a < 1.0) {
+        if (a != 1.0 || edge_[k]) {
           out_.value[q] = floatValue(static_cast<double>(out_.value[q]) / a);
-          out_.meanLower[q] = floatDown(std::nextafter(out_.meanLower[q] / a, -std::numeric_limits<double>::infinity()));
-          out_.meanUpper[q] = floatUp(std::nextafter(out_.meanUpper[q] / a, std::numeric_limits<double>::infinity()));
+          double lo = std::nextafter(out_.meanLower[q] / a, -std::numeric_limits<double>::infinity());
+          double hi = std::nextafter(out_.meanUpper[q] / a, std::numeric_limits<double>::infinity());
+          if (edge_[k]) {
+            const double spread = static_cast<double>(out_.upper[q]) - out_.lower[q];
+            const double widen = spread * std::min(1.0, 1e-12 / a);
+            lo = std::max(lo - widen, static_cast<double>(out_.lower[q]));
+            hi = std::min(hi + widen, static_cast<double>(out_.upper[q]));
+          }
+          out_.meanLower[q] = floatDown(lo);
+          out_.meanUpper[q] = floatUp(hi);
         }
         // Both bounds hold the true mean, so their intersection is not empty.
         const float lo = std::max(out_.lower[q], out_.meanLower[q]), hi = std::min(out_.upper[q], out_.meanUpper[q]);
@@ -127,12 +139,37 @@ class TextureSink final : public RegionSink {
           const std::int64_t a = std::max(region.lo[d], c * upc), b = std::min(region.hi[d], (c + 1) * upc);
           return static_cast<double>(b - a) / static_cast<double>(upc);
         };
-        const double weight = piece(0, i) * piece(1, j);
-        const bool first = whole || out_.state[k] == TexelState::Empty;
+        double weight = piece(0, i) * piece(1, j);
+        // A texel on a chart's edge: the piece counts with its area on the charts, and its mean
+        // is taken at that area's centroid.
+        std::optional<MeanPoint> mean;
+        if (coverage_ && coverage_->onChartEdge(i, j)) {
+          std::array<double, 2> lo{}, hi{};
+          for (int d = 0; d < 2; ++d) {
+            const auto units = static_cast<double>(domain.units(d));
+            const std::int64_t a = std::max(region.lo[d], (d == 0 ? i : j) * upc);
+            const std::int64_t b = std::min(region.hi[d], ((d == 0 ? i : j) + 1) * upc);
+            lo[static_cast<std::size_t>(d)] = static_cast<double>(a) / units;
+            hi[static_cast<std::size_t>(d)] = static_cast<double>(b) / units;
+          }
+          const ChartMoments m = coverage_->area()->moments(lo[0], lo[1], hi[0], hi[1]);
+          if (!(m.area > 0.0)) continue;  // this part of the texel is off the charts
+          weight *= m.area;
+          mean.emplace();
+          for (int d = 0; d < 2; ++d) {
+            const auto q = static_cast<std::size_t>(d);
+            mean->at[q] = place.centre[q] + (2.0 * m.centroid[q] - 1.0) * place.halfSize[q];
+            mean->error[q] = 2.0 * m.centroidError * place.halfSize[q] + 4.0 * std::numeric_limits<double>::epsilon();
+          }
+          edge_[k] = 1;
+        }
+        const bool pieceWhole = whole && !mean;
+        const bool first = pieceWhole || out_.state[k] == TexelState::Empty;
         for (int c = 0; c < out_.channels; ++c) {
-          const CellBound b = reconstructCell(domain, sample.channel[static_cast<std::size_t>(c)], place);
+          const CellBound b = mean ? reconstructCell(domain, sample.channel[static_cast<std::size_t>(c)], place, *mean)
+                                   : reconstructCell(domain, sample.channel[static_cast<std::size_t>(c)], place);
           const std::size_t q = 4 * k + static_cast<std::size_t>(c);
-          if (whole) {
+          if (pieceWhole) {
             out_.value[q] = floatValue(b.value);
             out_.lower[q] = floatDown(b.lower);
             out_.upper[q] = floatUp(b.upper);
@@ -156,7 +193,7 @@ class TextureSink final : public RegionSink {
             out_.meanUpper[q] = floatUp(std::nextafter(hi, std::numeric_limits<double>::infinity()));
           }
         }
-        found_[k] = whole ? 1.0f : (first ? 0.0f : found_[k]) + static_cast<float>(weight);
+        found_[k] = pieceWhole ? 1.0 : (first ? 0.0 : found_[k]) + weight;
         out_.state[k] = TexelState::Baked;
         out_.depth[k] = std::max<std::uint8_t>(first ? 0 : out_.depth[k],
                                                static_cast<std::uint8_t>(std::min(region.depth, 255)));
@@ -166,7 +203,8 @@ class TextureSink final : public RegionSink {
  private:
   TextureBuffers& out_;
   const ChartMask* coverage_;
-  std::vector<float> found_;  // per texel: the share of its area where the object was found
+  std::vector<double> found_;       // per texel: the share of its area where the object was found
+  std::vector<std::uint8_t> edge_;  // per texel: clipped to the charts (its weights are not exact)
 };
 
 }  // namespace

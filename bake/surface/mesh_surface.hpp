@@ -31,6 +31,10 @@ class MeshSurface final : public TextureSurface {
   Rect piece_bounds(PieceId piece) const override { return tris_.at(piece).bounds; }
   void pieces_overlapping(const Rect& r, std::vector<PieceId>& out) const override;
   std::optional<PieceId> piece_at(double s, double t) const override;
+  std::vector<std::array<double, 2>> piece_outline(PieceId piece) const override {
+    const auto& uv = tris_.at(piece).uv;
+    return {uv[0], uv[1], uv[2]};
+  }
   using TextureSurface::geometry;
 #define SHADEBAKE_X(S) Geometry<S> geometry(PieceId piece, const S& s, const S& t) const override;
   SHADEBAKE_FOR_EACH_NUMBER_TYPE(SHADEBAKE_X)

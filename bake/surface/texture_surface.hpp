@@ -4,6 +4,7 @@
 // surface's patches, or the TEXCOORD_0 triangles of a glTF mesh. Inside one piece the geometry is
 // an exact function of (s, t) over any number type S; the sampler evaluates each piece that a
 // region overlaps and joins (or splits first), and skips regions outside every chart.
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -69,6 +70,14 @@ class TextureSurface {
   virtual void pieces_overlapping(const Rect& r, std::vector<PieceId>& out) const = 0;
   // The piece containing the point (s, t), if any (on shared edges, one of them).
   virtual std::optional<PieceId> piece_at(double s, double t) const = 0;
+
+  // The piece's domain in texture space as a convex polygon, counter-clockwise or clockwise
+  // (a chart's rectangle by default; a mesh's UV triangle). Texels are clipped to it, so that a
+  // texel's box-filtered value is the mean over the part of it that lies on the charts.
+  virtual std::vector<std::array<double, 2>> piece_outline(PieceId piece) const {
+    const Rect r = piece_bounds(piece);
+    return {{r.s0, r.t0}, {r.s1, r.t0}, {r.s1, r.t1}, {r.s0, r.t1}};
+  }
 
   bool outside_all_charts(const Rect& r) const {
     std::vector<PieceId> tmp;

@@ -60,7 +60,7 @@ void checkShader(const std::string& surfaceName, const std::string& shader, samp
     for (std::int64_t j = j0; j < j0 + kWindow; ++j)
       for (std::int64_t i = i0; i < i0 + kWindow; ++i)
         windows[static_cast<std::size_t>(j * kRes + i)] = charts.covered(i, j) ? 1 : 0;
-  const sample::ChartMask mask = sample::ChartMask::fromTexels(kRes, kRes, windows);
+  const sample::ChartMask mask = charts.keepOnly(windows);
   sample::TextureSettings ts;
   ts.width = ts.height = kRes;
   ts.dilate = 0;
