@@ -35,7 +35,9 @@ constexpr std::int64_t kRes = MEAN_CONTAINMENT_RES;
 
 struct Result {
   long texels = 0, edgeTexels = 0, failures = 0;
-  double worstMargin = -1e300;  // largest (distance outside the bounds - allowance); < 0 is inside
+  // The closest the reference comes to a bound, over channels whose bounds are not a point
+  // (negative: outside by that much, allowed up to the reference error).
+  double closest = 1e300;
   double largestReferenceError = 0;
   std::string example;
 };
@@ -106,7 +108,7 @@ Result check(const SceneObject& object, const std::string& label, int subLevels,
         r.largestReferenceError = std::max(r.largestReferenceError, refError);
         const double ref = 0.5 * (a[static_cast<std::size_t>(c)] + c2[static_cast<std::size_t>(c)]);
         const double outside = std::max(lo - ref, ref - hi);
-        r.worstMargin = std::max(r.worstMargin, outside - allowance);
+        if (hi - lo > 1e-9) r.closest = std::min(r.closest, -outside);
         if (outside > allowance) {
           ++r.failures;
           if (r.example.empty())
@@ -151,8 +153,9 @@ TEST(Guarantee, MeanBoundsHoldTheMeanOverTheTexelsChartArea) {
     for (const std::string surfaceName : {"teapot", "sphere", "plane", "gltf"}) {
       const SceneObject object = surfaceName == "gltf" ? gltfObject(info.name) : bake::testing::objectOn(surfaceName, info.name);
       const Result r = check(object, surfaceName + "/" + info.name, subLevels);
-      std::printf("%-7s %-8s sub %d: %ld texels (%ld on chart edges), worst margin %+.3g, reference error up to %.3g\n",
-                  surfaceName.c_str(), info.name.c_str(), subLevels, r.texels, r.edgeTexels, r.worstMargin,
+      std::printf("%-7s %-8s sub %d: %ld texels (%ld on chart edges), %ld outside; closest to a bound %+.3g, "
+                  "reference error up to %.3g\n",
+                  surfaceName.c_str(), info.name.c_str(), subLevels, r.texels, r.edgeTexels, r.failures, r.closest,
                   r.largestReferenceError);
       EXPECT_EQ(r.failures, 0) << r.example;
       EXPECT_GT(r.texels, 16) << surfaceName << "/" << info.name;
@@ -172,8 +175,8 @@ TEST(Guarantee, WithoutClippingToTheChartsTheMeanBoundsMissOnChartEdges) {
   long failures = 0;
   for (const std::string shader : {"wood", "marble", "plastic", "matte"}) {
     const Result r = check(bake::testing::objectOn("teapot", shader), "teapot/" + shader, 1, /*clip=*/false);
-    std::printf("unclipped teapot %-8s: %ld of %ld texels fail, worst margin %+.3g\n", shader.c_str(), r.failures, r.texels,
-                r.worstMargin);
+    std::printf("unclipped teapot %-8s: %ld of %ld texel channels outside, closest to a bound %+.3g\n", shader.c_str(),
+                r.failures, r.texels, r.closest);
     failures += r.failures;
   }
   EXPECT_GT(failures, 0);
