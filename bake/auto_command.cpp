@@ -186,6 +186,8 @@ CLI::App* addAutoCommand(CLI::App& app, AutoOptions& o, int& exitCode) {
       ->check(CLI::Range(1, 8192));
   cmd->add_flag("--no-cap", o.noCap, "Bake at the scene's resolution even where the camera cannot resolve it");
   cmd->add_flag("--quiet", o.quiet, "No progress bar");
+  cmd->add_flag("--keep-unbounded", o.keepUnbounded,
+                "Write textures even when texels have unbounded or non-finite bounds (counted in stats.json)");
   cmd->callback([&o, &exitCode] { exitCode = runAuto(o); });
   return cmd;
 }
@@ -255,6 +257,7 @@ int runAuto(const AutoOptions& o) {
     t.symbols = o.symbols;
     t.out = o.out;
     t.quiet = o.quiet;
+    t.keepUnbounded = o.keepUnbounded;
     const int rc = runTexture(t);
     if (rc != 0) return rc;
     const bool needLf = p.view.verdict != Verdict::Independent, needBrdf = p.light.verdict != Verdict::Independent;

@@ -40,6 +40,7 @@ struct AutoOptions {
   } lightField;
   std::int64_t svbrdfRes = 128;
   bool quiet = false;
+  bool keepUnbounded = false;  // as bake texture's --keep-unbounded
   DirectionAnalysisSettings analysis;
 };
 
