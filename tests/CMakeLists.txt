@@ -7,14 +7,16 @@ file(MAKE_DIRECTORY "${SHADEBAKE_TEST_RUNTIME_DIR}")
 file(CHMOD "${SHADEBAKE_TEST_RUNTIME_DIR}" DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
 
 # shadebake_test(<name> SOURCES ... [LIBS ...] [LABELS ...] [TIMEOUT s])
-# One GoogleTest executable; each TEST() becomes a ctest test carrying the labels.
+# One GoogleTest executable; each TEST() becomes a ctest test carrying the labels. Each test case
+# writes only into its own folder, <build>/test-output/<name>.<Suite>.<Test> (support/test_folder.hpp):
+# ctest runs them in parallel, in any order.
 function(shadebake_test name)
   cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 600)
   endif()
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main project_options)
+  target_link_libraries(${name} PRIVATE ${T_LIBS} test_folder GTest::gtest GTest::gtest_main project_options)
   target_compile_definitions(${name} PRIVATE
     SHADEBAKE_SHARED_DIR="${SHADEBAKE_SHARED_DIR}"
     SHADEBAKE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
@@ -30,7 +32,7 @@ function(shadebake_test name)
     PROPERTIES ${props})
 endfunction()
 
-foreach(sub aa shading shaders surface io sample bake lightfield svbrdf render app auto stress fuzz bench)
+foreach(sub support aa shading shaders surface io sample bake lightfield svbrdf render app auto stress fuzz bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()
