@@ -1,4 +1,5 @@
 // The viewer's command line and its failures: one line on stderr and a non-zero status.
+#include "test_folder.hpp"
 #include "viewer_checks.hpp"
 
 #include <gtest/gtest.h>
@@ -39,7 +40,7 @@ TEST(CommandLine, HelpExitsZero) {
 }
 
 TEST(CommandLine, HeadlessReportsTheDeviceAndFrameTimes) {
-  const auto out = output_dir("app") / "box.png";
+  const auto out = test_support::test_folder() / "box.png";
   const ProcessResult r = run_viewer({kBox, "--headless", "--validate", "--frames", "3", "--width", "64", "--height", "64",
                                       "--out", out.string()});
   ASSERT_TRUE(clean_run(r));

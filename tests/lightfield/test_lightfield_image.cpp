@@ -10,7 +10,9 @@
 // cameras' rays use), rgba16f; acquisition 32 x 32 (s, t) cells x 4 x 4 view cells per face, the
 // teapot tessellated with 4 x 4 quads per patch (the proxy the viewer draws and the reference
 // casts against). Small enough for about ten seconds of CPU time on two cores.
-// On failure: actual, reference, difference and FLIP images in <build>/test-output/.
+// On failure: actual, reference, difference and FLIP images in the test case's own folder,
+// <build>/test-output/<case>/ (the failure message names it).
+#include "test_folder.hpp"
 #include "test_scenes.hpp"
 #include "viewer_checks.hpp"
 
@@ -45,7 +47,8 @@ struct Baked {
   nlohmann::json stats;
 };
 
-// One bake for all cameras.
+// One bake for all cameras: in the folder of the case that asks first (under ctest each case is a
+// process of its own, so that is the case itself); the renderings go to each case's own folder.
 const Baked& baked() {
   static const Baked b = [] {
     Baked r;
@@ -112,7 +115,7 @@ Rgba8 light_field_image(const render::OrbitCamera& camera, const std::string& na
   std::vector<std::string> args = camera_args(camera);
   args.insert(args.end(), {"--mode", "lightfield", "--width", std::to_string(kSize), "--height", std::to_string(kSize),
                            "--samples", "1", "--background", "0.05,0.05,0.06,1"});
-  return headless(baked().folder, baked().folder / (name + ".png"), args);
+  return headless(baked().folder, test_support::test_case_folder() / (name + ".png"), args);
 }
 
 // An orbit camera at `eye` looking at the light field's box centre.

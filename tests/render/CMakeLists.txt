@@ -12,10 +12,9 @@ add_library(render_test_support STATIC
   viewer_checks.cpp)
 target_include_directories(render_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(render_test_support
-  PUBLIC render_scene nlohmann_json::nlohmann_json GTest::gtest
+  PUBLIC render_scene nlohmann_json::nlohmann_json GTest::gtest test_folder
   PRIVATE TinyGLTF::TinyGLTF PkgConfig::OIIO project_options)
 target_compile_definitions(render_test_support PRIVATE
-  SHADEBAKE_BINARY_DIR="${CMAKE_BINARY_DIR}"
   VIEWER_EXECUTABLE="$<TARGET_FILE:viewer>")
 # Tests use VIEWER_EXECUTABLE too (tests/app runs it under xvfb-run).
 target_compile_definitions(render_test_support INTERFACE VIEWER_EXECUTABLE="$<TARGET_FILE:viewer>")

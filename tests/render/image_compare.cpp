@@ -1,6 +1,7 @@
 #include "image_compare.hpp"
 
 #include "flip.hpp"
+#include "test_folder.hpp"
 
 #include "render/image.hpp"
 
@@ -57,14 +58,8 @@ std::size_t count(const std::vector<std::uint8_t>& mask) {
   return std::size_t(std::count_if(mask.begin(), mask.end(), [](std::uint8_t v) { return v != 0; }));
 }
 
-std::filesystem::path output_dir(const std::string& area) {
-  const std::filesystem::path dir = std::filesystem::path(SHADEBAKE_BINARY_DIR) / "test-output" / area;
-  std::filesystem::create_directories(dir);
-  return dir;
-}
-
 std::filesystem::path write_failure_images(const std::string& name, const Rgba8& actual, const Rgba8& reference) {
-  const std::filesystem::path dir = output_dir("render-failures");
+  const std::filesystem::path dir = test_support::test_case_folder();
   render::write_png_rgba8(dir / (name + "-actual.png"), actual.width, actual.height, actual.pixels);
   render::write_png_rgba8(dir / (name + "-reference.png"), reference.width, reference.height, reference.pixels);
   if (actual.width == reference.width && actual.height == reference.height) {

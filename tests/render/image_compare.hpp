@@ -35,7 +35,7 @@ std::size_t count(const std::vector<std::uint8_t>& mask);
 
 // Writes <dir>/<name>-actual.png, -reference.png, -difference.png (|a - b| x 4) and -flip.png
 // (the FLIP map as a heat map, black 0 to pale yellow 1) and returns the folder, for the failure
-// message.
+// message. <dir> is the running test case's own folder (test_support::test_case_folder()).
 std::filesystem::path write_failure_images(const std::string& name, const Rgba8& actual, const Rgba8& reference);
 
 // Mean LDR-FLIP of `actual` against `reference` for the default observer (67 pixels per degree):
@@ -46,8 +46,5 @@ double report_mean_flip(const std::string& name, const Rgba8& actual, const Rgba
 // where.
 ::testing::AssertionResult flip_at_most(const std::string& name, const Rgba8& actual, const Rgba8& reference,
                                         double threshold, double* flip_out = nullptr);
-
-// Folder for test outputs: <build>/test-output/<area>/, created.
-std::filesystem::path output_dir(const std::string& area);
 
 }  // namespace reftest

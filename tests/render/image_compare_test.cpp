@@ -1,5 +1,6 @@
 // The image comparison itself: PSNR values it must give, masks and IoU, failure images.
 #include "image_compare.hpp"
+#include "test_folder.hpp"
 
 #include <gtest/gtest.h>
 
@@ -36,6 +37,7 @@ TEST(ImageCompare, IouOfMasks) {
 
 TEST(ImageCompare, FailureImagesAreWritten) {
   const auto dir = reftest::write_failure_images("self-test", flat(4, 4, 10), flat(4, 4, 20));
+  EXPECT_EQ(dir, test_support::test_case_folder());
   for (const char* suffix : {"-actual.png", "-reference.png", "-difference.png", "-flip.png"}) {
     const auto path = dir / (std::string("self-test") + suffix);
     ASSERT_TRUE(std::filesystem::exists(path)) << path;
@@ -53,9 +55,13 @@ TEST(ImageCompare, FlipAssertionPassesAndFails) {
   double m = -1.0;
   EXPECT_TRUE(reftest::flip_at_most("flip-pass", a, a, 0.0, &m));
   EXPECT_EQ(m, 0.0);
-  EXPECT_FALSE(reftest::flip_at_most("flip-fail", a, b, 0.01, &m));
+  const ::testing::AssertionResult failed = reftest::flip_at_most("flip-fail", a, b, 0.01, &m);
+  EXPECT_FALSE(failed);
   EXPECT_GT(m, 0.01);
-  EXPECT_TRUE(std::filesystem::exists(reftest::output_dir("render-failures") / "flip-fail-flip.png"));
+  // The images are in the test case's own folder, and the failure message says where.
+  const auto dir = test_support::test_case_folder();
+  EXPECT_TRUE(std::filesystem::exists(dir / "flip-fail-flip.png"));
+  EXPECT_NE(std::string(failed.message()).find(dir.string()), std::string::npos) << failed.message();
 }
 
 }  // namespace

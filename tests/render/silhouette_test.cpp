@@ -3,6 +3,7 @@
 // camera: intersection over union at least 0.98, from two sides.
 #include "cpu_raster.hpp"
 #include "reference_gltf.hpp"
+#include "test_folder.hpp"
 #include "viewer_checks.hpp"
 
 #include <gtest/gtest.h>
@@ -33,7 +34,7 @@ TEST_P(Silhouette, MatchesTheCpuRasterisation) {
   const render::Bounds b = bounds_of(tris);
   std::string name = GetParam();
   std::replace(name.begin(), name.end(), '/', '_');
-  const fs::path dir = output_dir("silhouettes");
+  const fs::path dir = test_support::test_folder();
   const int size = 200;
   int views = 0;
   // Multisampled (the default) and single-sampled; the last view sees flat models from behind.

@@ -1,6 +1,7 @@
 #include "test_scenes.hpp"
 
 #include "image_compare.hpp"
+#include "test_folder.hpp"
 
 #include <OpenImageIO/imageio.h>
 
@@ -244,11 +245,6 @@ fs::path write_bake_folder(const fs::path& dir, const std::vector<BakeObject>& o
   return dir / "manifest.json";
 }
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = output_dir("render-inputs") / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path fresh_dir(const std::string& name) { return test_support::test_folder(name); }
 
 }  // namespace reftest

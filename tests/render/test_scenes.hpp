@@ -69,7 +69,8 @@ struct BakeObject {
 std::filesystem::path write_bake_folder(const std::filesystem::path& dir, const std::vector<BakeObject>& objects,
                                         const nlohmann::json& camera = nullptr);
 
-// A fresh, empty folder under the build's test-output folder.
+// A fresh, empty folder of the running test case, <build>/test-output/<case>/<name>
+// (test_support::test_folder): never shared with another case. Throws outside a running test.
 std::filesystem::path fresh_dir(const std::string& name);
 
 }  // namespace reftest

@@ -180,21 +180,23 @@ void compare(const std::string& shader) {
   cam.target = b.centre();
   cam.distance = 0.85 * b.radius() / std::sin(glm::radians(cam.fov_y_deg) * 0.5);
   const LightDir lights[3] = {{65, 40}, {-20, 25}, {120, 60}};
+  const fs::path images = fresh_dir("images");
   double worst = 0;
   for (const LightDir& l : lights) {
     const std::string name = "svbrdf-" + shader + "-light-" + std::to_string(int(l.azimuth)) + "-" + std::to_string(int(l.elevation));
     auto args = camera_args(cam);
     args.insert(args.end(), {"--width", std::to_string(kSize), "--height", std::to_string(kSize), "--mode", "svbrdf",
                              "--light", numbers({l.azimuth, l.elevation}), "--samples", "1", "--background", "0,0,0,0"});
-    const Rgba8 actual = headless(out, output_dir("svbrdf") / (name + ".png"), args);
+    const Rgba8 actual = headless(out, images / (name + ".png"), args);
     ASSERT_EQ(actual.width, kSize);
     const Rgba8 ref{kSize, kSize, encode_like_viewer(reference(tris, cam, shader, l))};
     double whole = 0;
     const double on_object = object_flip(actual, ref, &whole);
     std::printf("%s: mean FLIP %.4f over the teapot's pixels (%.4f over the whole image), PSNR %.2f dB\n", name.c_str(),
                 on_object, whole, psnr_rgb(actual, ref));
-    write_failure_images(name, actual, ref);  // kept for people to look at, pass or fail
-    EXPECT_LE(on_object, 0.1) << name << ": see " << output_dir("svbrdf");
+    // Kept for people to look at, pass or fail.
+    const fs::path compared = write_failure_images(name, actual, ref);
+    EXPECT_LE(on_object, 0.1) << name << ": actual, reference, difference and FLIP images in " << compared;
     worst = std::max(worst, on_object);
     // The comparison can fail: the same rendering against the reference under another light.
     if (&l == &lights[0]) {

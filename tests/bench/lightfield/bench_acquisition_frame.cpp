@@ -84,7 +84,10 @@ void acquisition_table(const Settings& s) {
 }
 
 void frame_time_table(const Settings& s) {
-  const fs::path out = fresh_dir("bench-lightfield-frame");
+  // Not a test case: a folder of its own beside the other benchmarks' inputs.
+  const fs::path out = fs::path(SHADEBAKE_BINARY_DIR) / "bench-inputs" / "lightfield-frame";
+  fs::remove_all(out);
+  fs::create_directories(out);
   const fs::path demo = fs::path(SHADEBAKE_SOURCE_DIR) / "assets" / "scenes" / "demo.json";
   const ProcessResult t = run_process({BAKE_EXECUTABLE, "texture", demo.string(), "--only", "teapot", "--out", out.string(),
                                        "--quiet", "--res", "256", "--arith", "ps", "--spp", "1"});
