@@ -8,6 +8,7 @@
 
 #include "aa/rounding.hpp"
 #include "itl.hpp"
+#include "test_folder.hpp"
 
 namespace {
 
@@ -69,7 +70,7 @@ TEST(Itf1788, ExpectedBoundsRoundOutward) {
 // A file with boolean operations (set relations) is read: those cases are skipped and counted,
 // not failures or parse errors, and the interval cases beside them run.
 TEST(Itf1788, BooleanCasesAreSkippedAndCounted) {
-  const auto path = std::filesystem::temp_directory_path() / "aa_itf1788_boolean_test.itl";
+  const auto path = test_support::test_folder() / "boolean_test.itl";
   {
     std::ofstream f(path);
     f << "testcase minimal_equal_test {\n    equal [1.0,2.0] [1.0,2.0] = true;\n"
@@ -79,7 +80,6 @@ TEST(Itf1788, BooleanCasesAreSkippedAndCounted) {
          "    div [1.0,2.0] [3.0,3.0] = [0X1.5555555555555P-2,0X1.5555555555556P-1] signal Inexact;\n}\n";
   }
   const aa_itl::Summary s = aa_itl::run_file(path.string());
-  std::filesystem::remove(path);
   EXPECT_EQ(s.skipped_boolean, 5);
   EXPECT_EQ(s.cases_run, 2);
   EXPECT_EQ(s.passed, 2);

@@ -5,15 +5,16 @@
 #include <fstream>
 
 #include "io/confined_path.hpp"
+#include "test_folder.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using namespace bake::io;
 
+// A fresh folder `name` of the running test case, with an empty folder/ in it.
 fs::path case_dir(const std::string& name) {
-  const fs::path dir = fs::path(SHADEBAKE_BINARY_DIR) / "test-output" / "confinement" / "rule" / name;
-  fs::remove_all(dir);
+  const fs::path dir = test_support::test_folder(name);
   fs::create_directories(dir / "folder");
   return fs::canonical(dir);
 }

@@ -1,12 +1,12 @@
 // The confinement cases of issue 12, shared by bake's glTF reader (tests/surface) and the viewer's
 // loader (tests/render) so that both programs face the same files. The including file defines,
 // before including this one:
-//   CONFINEMENT_GROUP            a folder name under test-output/confinement/ for its cases
 //   std::string load_error(const fs::path& gltf)       the loader's error message, "" if it loaded
 //   std::vector<fs::path> load_opened(const fs::path& gltf)  every file the loader opened
-// and has `namespace fs = std::filesystem;`, <gtest/gtest.h>, <fstream>, <string>, <vector>.
-// Each case writes only into its own folder: <case>/model/ (the model's folder) and <case>/outside/
-// (a valid copy of the same files, which a loader without the rule would happily read).
+// and has `namespace fs = std::filesystem;`, <gtest/gtest.h>, <fstream>, <string>, <vector> and
+// "test_folder.hpp". Each case writes only into its own folder (test_support::test_folder):
+// <case>/model/ (the model's folder) and <case>/outside/ (a valid copy of the same files, which a
+// loader without the rule would happily read).
 
 namespace confinement {
 
@@ -46,10 +46,10 @@ inline void write_file(const fs::path& p, const std::string& bytes) {
   std::ofstream(p, std::ios::binary) << bytes;
 }
 
-// A fresh folder for one case, with model/tri.bin, model/pixel.png and the same files in outside/.
+// A fresh folder `name` of the running test case, with model/tri.bin, model/pixel.png and the same
+// files in outside/.
 inline fs::path case_dir(const std::string& name) {
-  const fs::path dir = fs::path(SHADEBAKE_BINARY_DIR) / "test-output" / "confinement" / CONFINEMENT_GROUP / name;
-  fs::remove_all(dir);
+  const fs::path dir = test_support::test_folder(name);
   for (const char* sub : {"model", "outside"}) {
     write_file(dir / sub / "tri.bin", triangle_bin());
     write_file(dir / sub / "pixel.png", pixel_png());

@@ -1,6 +1,6 @@
 // glTF checks both loaders make (issue 12), shared by bake's reader (tests/surface) and the
 // viewer's loader (tests/render). Included after gltf_confinement_cases.inc, with the same
-// load_error() and CONFINEMENT_GROUP; needs <nlohmann/json.hpp> and <cmath>.
+// load_error(); needs <nlohmann/json.hpp> and <cmath>.
 
 namespace validity {
 

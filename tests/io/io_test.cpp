@@ -11,18 +11,14 @@
 #include "io/json_io.hpp"
 #include "io/manifest.hpp"
 #include "io/scene.hpp"
+#include "test_folder.hpp"
 
 namespace fs = std::filesystem;
 using namespace bake::io;
 
 namespace {
 
-fs::path scratch(const std::string& name) {
-  const fs::path p = fs::path(SHADEBAKE_BINARY_DIR) / "test-scratch" / "io" / name;
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
-}
+fs::path scratch(const std::string& name) { return test_support::test_folder(name); }
 
 std::size_t filesIn(const fs::path& dir) {
   return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));

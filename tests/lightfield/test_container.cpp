@@ -13,6 +13,7 @@
 #include <zlib.h>
 
 #include "lightfield/container.hpp"
+#include "test_folder.hpp"
 
 namespace lightfield {
 namespace {
@@ -20,13 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-fs::path temp_dir() {
-  const fs::path dir = fs::path(SHADEBAKE_BINARY_DIR) / "test-output" / "lightfield_container" /
-                       ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path temp_dir() { return test_support::test_folder(); }
 
 // A small field with random (quantized) samples on two slabs.
 LightField make_field(ValueFormat format, std::uint64_t seed = 1) {

@@ -16,6 +16,7 @@
 
 #include "lightfield/quadrilinear.hpp"
 #include "lightfield/resample.hpp"
+#include "test_folder.hpp"
 #include "test_meshes.hpp"
 
 namespace lightfield {
@@ -314,8 +315,7 @@ TEST(Resample, SavedFieldLooksUpTheSame) {
   options.grid = SlabGrid{3, 3, 16, 16};
   options.source = {{"shader", "analytic sphere"}};
   const LightField field = resample_into_slabs(bvh, SphereShading{}.source(), options);
-  const auto dir = std::filesystem::path(SHADEBAKE_BINARY_DIR) / "test-output" / "lightfield_resample";
-  std::filesystem::create_directories(dir);
+  const auto dir = test_support::test_folder();
   save_lightfield(dir / "sphere.sblf", field);
   const LightField loaded = load_lightfield(dir / "sphere.sblf");
   EXPECT_EQ(loaded.source["shader"], "analytic sphere");

@@ -2,6 +2,7 @@
 // of tests/io/gltf_confinement_cases.inc, on real files (the same ones bake's reader faces).
 #include "render/gltf_model.hpp"
 #include "render/load_error.hpp"
+#include "test_folder.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -16,8 +17,6 @@
 namespace {
 
 namespace fs = std::filesystem;
-
-#define CONFINEMENT_GROUP "render"
 
 std::string load_error(const fs::path& gltf) {
   try {

@@ -13,12 +13,11 @@
 #include <nlohmann/json.hpp>
 
 #include "surface/gltf_io.hpp"
+#include "test_folder.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-
-#define CONFINEMENT_GROUP "bake"
 
 std::string load_error(const fs::path& gltf) {
   try {

@@ -12,6 +12,7 @@
 #include "surface/gltf_io.hpp"
 #include "surface/mesh_surface.hpp"
 #include "surface/teapot.hpp"
+#include "test_folder.hpp"
 
 namespace {
 
@@ -21,11 +22,7 @@ namespace fs = std::filesystem;
 
 const std::string kSamples = std::string(SHADEBAKE_SHARED_DIR) + "/gltf-samples/";
 
-fs::path temp_dir(const std::string& name) {
-  fs::path p = fs::path(SHADEBAKE_BINARY_DIR) / "test-output" / "surface" / name;
-  fs::create_directories(p);
-  return p;
-}
+fs::path temp_dir(const std::string& name) { return test_support::test_folder(name); }
 
 TEST(GltfRead, BoxTexturedAllThreeContainers) {
   for (const char* f : {"BoxTextured/glTF/BoxTextured.gltf", "BoxTextured/glTF-Binary/BoxTextured.glb",

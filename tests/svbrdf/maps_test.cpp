@@ -7,6 +7,7 @@
 
 #include "io/atomic_file.hpp"
 #include "io/image_io.hpp"
+#include "test_folder.hpp"
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
@@ -22,12 +23,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path fresh_folder(const std::string &name) {
-  fs::path p = fs::path(SHADEBAKE_BINARY_DIR) / "test-output" / "svbrdf" / name;
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
-}
+fs::path fresh_folder(const std::string &name) { return test_support::test_folder(name); }
 
 std::set<std::string> listing(const fs::path &folder) {
   std::set<std::string> names;
