@@ -2,8 +2,6 @@
 // statistics (Must show of issue 7), and its handling of bad input.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <nlohmann/json.hpp>
 
 #include "../bake/bake_runner.hpp"
@@ -27,20 +25,17 @@ bool skippedListNames(const nlohmann::json& stats, const std::string& what) {
 
 class AutoCommand : public ::testing::Test {
  protected:
-  // One folder per process: ctest runs each test of this suite as its own process, in parallel,
-  // and each runs this set-up (a shared folder would be wiped under another's feet).
-  static void SetUpTestSuite() {
-    dir_ = scratch("auto-demo-like-" + std::to_string(::getpid()));
+  // Each test bakes into its own folder: ctest runs each test of this suite as its own process, in
+  // parallel, so a bake shared by the suite would be made once per test anyway.
+  void SetUp() override {
+    dir_ = scratch("demo-like");
     const fs::path scene = fs::path(SHADEBAKE_SOURCE_DIR) / "tests/auto/scenes/demo_like.json";
     result_ = runBake("auto '" + scene.string() + "' --out out --quiet --threads 2", dir_);
   }
-  static void TearDownTestSuite() { fs::remove_all(dir_); }
-  static fs::path dir_;
-  static RunResult result_;
+  fs::path dir_;
+  RunResult result_;
   fs::path scene() const { return dir_ / "out" / "demo_like"; }
 };
-fs::path AutoCommand::dir_;
-RunResult AutoCommand::result_;
 
 TEST_F(AutoCommand, SkipsTheLightFieldOfAViewIndependentMaterialAndTheBrdfFitOfALightIndependentOne) {
   ASSERT_EQ(result_.code, 0) << result_.err;
@@ -111,7 +106,7 @@ TEST_F(AutoCommand, CapsTheTextureOfAFarObjectAtWhatTheClosestCameraResolves) {
 }
 
 TEST(AutoCommandInput, BadInputIsOneClearLineAndANonZeroExitWithoutOutputs) {
-  const fs::path dir = scratch("auto-bad-input");
+  const fs::path dir = scratch("bad-input");
   RunResult r = runBake("auto no-such-scene.json --out out", dir);
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err.rfind("bake: error: ", 0), 0u) << r.err;

@@ -9,18 +9,17 @@
 #include <sstream>
 #include <string>
 
+#include "test_folder.hpp"
+
 namespace bake::testing {
 
 namespace fs = std::filesystem;
 
 inline fs::path bakeExecutable() { return fs::path(SHADEBAKE_BINARY_DIR) / "bake" / "bake"; }
 
-inline fs::path scratch(const std::string& name) {
-  const fs::path p = fs::path(SHADEBAKE_BINARY_DIR) / "test-scratch" / "bake" / name;
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
-}
+// A fresh folder `name` of the running test case (test_support::test_folder): never shared with
+// another case, which ctest may run at the same time. Throws outside a running test.
+inline fs::path scratch(const std::string& name) { return test_support::test_folder(name); }
 
 inline std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

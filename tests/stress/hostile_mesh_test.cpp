@@ -54,13 +54,13 @@ void checkTextureFolder(const fs::path& folder) {
   }
 }
 
-// Each test writes the catalogue into its own folder: ctest runs the tests as parallel processes,
-// and a shared folder would be wiped by one test's set-up under the other's feet.
+// Each test writes the catalogue into its own folder (bake::testing::scratch): ctest runs the tests
+// as parallel processes, and a shared folder would be wiped by one test's set-up under the other's
+// feet.
 class HostileMeshes : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = bake::testing::scratch(std::string("stress-hostile-meshes-") +
-                                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = bake::testing::scratch("meshes");
     for (const auto& m : shadebake::stress::hostileMeshes()) shadebake::stress::writeGltf(m, dir_ / (m.name + ".gltf"));
   }
   void TearDown() override {
