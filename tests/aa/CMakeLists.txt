@@ -29,7 +29,8 @@ shadebake_test(aa_full_forms_stress SOURCES full_forms_test.cpp LIBS bake_aa mpf
 target_compile_definitions(aa_full_forms_stress PRIVATE AA_TRIAL_SCALE=100)
 
 # The floating-point guards fail where they should: -ffast-math and friends do not compile, and
-# the contraction check detects -ffp-contract=fast (fp_environment.hpp).
+# the contraction check detects -ffp-contract=fast (fp_environment.hpp). It works in a folder of its
+# own, named after the test like those of the gtest cases (support/test_folder.hpp).
 add_test(NAME aa_fp_guard_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fp_guard_test.sh ${CMAKE_CXX_COMPILER} ${PROJECT_SOURCE_DIR}
-                 ${CMAKE_CURRENT_BINARY_DIR}/aa_fp_guard_test)
+                 ${CMAKE_BINARY_DIR}/test-output/aa_fp_guard_test)

@@ -2,10 +2,12 @@
 # The floating-point guards of bake/aa can fail (fp_environment.hpp): a translation unit that
 # includes the number types does not compile with -ffast-math (or -Ofast, or the unsafe-math
 # flags one by one), and on a CPU with FMA the contraction check reports a build with
-# -ffp-contract=fast. Usage: fp_guard_test.sh CXX SOURCE_DIR WORK_DIR
+# -ffp-contract=fast. Usage: fp_guard_test.sh CXX SOURCE_DIR WORK_DIR (the test's own folder,
+# emptied first: nothing else writes there).
 set -u
 cxx=$1 src=$2 work=$3
-mkdir -p "$work"
+[[ -n $work ]] || { echo "fp_guard_test.sh: no work folder"; exit 2; }
+rm -rf "$work" && mkdir -p "$work"
 printf '#include "aa/aa.hpp"\nint main() { return aa::Interval(1.0).lo() == 1.0 ? 0 : 1; }\n' > "$work/uses_aa.cpp"
 failures=0
 for flag in -ffast-math -Ofast -funsafe-math-optimizations -fassociative-math -freciprocal-math -ffinite-math-only; do
