@@ -22,6 +22,7 @@
 #include "shader_evaluator.hpp"
 #include "shaders/registry.hpp"
 #include "surface/gltf_io.hpp"
+#include "test_folder.hpp"
 
 using namespace bake;
 
@@ -123,10 +124,7 @@ Result check(const SceneObject& object, const std::string& label, int subLevels,
 
 // A glTF model: the teapot's tessellation (UV triangles with the atlas's gutters), written here.
 SceneObject gltfObject(const std::string& shader) {
-  const std::filesystem::path file =
-      std::filesystem::path(SHADEBAKE_BINARY_DIR) / "test-output" / ("mean-containment-" + std::to_string(kRes)) /
-      ("teapot-" + shader + ".gltf");
-  std::filesystem::create_directories(file.parent_path());
+  const std::filesystem::path file = test_support::test_folder("mesh-" + shader) / "teapot.gltf";
   const SceneObject teapot = bake::testing::objectOn("teapot", shader);
   surface::write_gltf(teapot.surface->tessellate(4), file.string());
   io::Scene scene;

@@ -1,7 +1,7 @@
 // glTF checks both loaders make, shared by bake's reader (tests/surface) and the
 // viewer's loader (tests/render). Included after gltf_confinement_cases.inc, with the same
-// load_error() and CONFINEMENT_GROUP, and load_notes() (the loader's notes and the largest x of
-// the loaded geometry); needs <nlohmann/json.hpp> and <cmath>.
+// load_error(), and load_notes() (the loader's notes and the largest x of the loaded geometry);
+// needs <nlohmann/json.hpp> and <cmath>.
 
 namespace validity {
 
