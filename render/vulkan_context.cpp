@@ -5,6 +5,19 @@
 #include <cstring>
 #include <stdexcept>
 
+// Sanitizer builds keep the Vulkan drivers mapped (see keep_drivers_mapped below).
+#if defined(__SANITIZE_ADDRESS__)
+#define SHADEBAKE_KEEP_DRIVERS_MAPPED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define SHADEBAKE_KEEP_DRIVERS_MAPPED 1
+#endif
+#endif
+#if SHADEBAKE_KEEP_DRIVERS_MAPPED
+#include <dlfcn.h>
+#include <link.h>
+#endif
+
 namespace render {
 namespace {
 
@@ -32,6 +45,32 @@ int device_rank(vk::PhysicalDeviceType type) {
     default: return 0;
   }
 }
+
+#if SHADEBAKE_KEEP_DRIVERS_MAPPED
+// The loader dlclose()s the drivers when the instance is destroyed, so LeakSanitizer's check at
+// exit cannot tell which library a leak inside a driver came from ("unknown module") and its
+// suppressions (tests/sanitizers/lsan.supp name the driver's library) cannot match. In sanitizer
+// builds only, every loaded Vulkan driver (a library that defines vk_icdGetInstanceProcAddr
+// itself) is marked RTLD_NODELETE while the instance holds it; nothing else is pinned.
+void keep_drivers_mapped() {
+  std::vector<std::string> loaded;
+  dl_iterate_phdr(
+      [](dl_phdr_info* info, std::size_t, void* out) {
+        if (info->dlpi_name && info->dlpi_name[0]) static_cast<std::vector<std::string>*>(out)->push_back(info->dlpi_name);
+        return 0;
+      },
+      &loaded);
+  for (const std::string& name : loaded) {
+    void* handle = dlopen(name.c_str(), RTLD_NOW | RTLD_NOLOAD);
+    if (!handle) continue;
+    Dl_info where{};
+    void* entry = dlsym(handle, "vk_icdGetInstanceProcAddr");
+    const bool is_driver = entry && dladdr(entry, &where) && where.dli_fname && name == where.dli_fname;
+    if (is_driver) dlopen(name.c_str(), RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);  // never closed: pinned
+    dlclose(handle);
+  }
+}
+#endif
 
 }  // namespace
 
@@ -79,6 +118,9 @@ VulkanContext::VulkanContext(const ContextOptions& options) {
   // Chained at creation too, so that messages from instance creation itself are counted.
   if (validation) instance_info.setPNext(&messenger_info);
   instance = vk::raii::Instance(context, instance_info);
+#if SHADEBAKE_KEEP_DRIVERS_MAPPED
+  keep_drivers_mapped();
+#endif
   if (validation) messenger = vk::raii::DebugUtilsMessengerEXT(instance, messenger_info);
 
   if (options.create_surface) {
