@@ -52,6 +52,7 @@ ProductBuild buildLightField(const Plan& p, const AutoOptions& o) {
   l.viewRes = o.lightField.viewRes;
   l.cameraRes = o.lightField.cameraRes;
   l.imageRes = o.lightField.imageRes;
+  l.meshResolution = o.lightField.meshResolution;
   if (o.tol) l.tol = *o.tol;
   if (o.arith && *o.arith == "ia") l.arith = "ia";  // point sampling has no light-field acquisition: AA
   l.symbols = std::max(o.symbols, 5);
@@ -182,6 +183,9 @@ CLI::App* addAutoCommand(CLI::App& app, AutoOptions& o, int& exitCode) {
       ->check(CLI::Range(1, 8192));
   cmd->add_option("--lightfield-view-res", o.lightField.viewRes, "Light field: acquisition cells per view axis of a cube face (default 4)")
       ->check(CLI::Range(1, 1024));
+  cmd->add_option("--lightfield-mesh-resolution", o.lightField.meshResolution,
+                  "Light field: quads per chart side when tessellating a parametric surface (default 16)")
+      ->check(CLI::Range(1, 256));
   cmd->add_option("--svbrdf-res", o.svbrdfRes, "BRDF maps: at most this many texels along each side (default 128, never more than the texture)")
       ->check(CLI::Range(1, 8192));
   cmd->add_flag("--no-cap", o.noCap, "Bake at the scene's resolution even where the camera cannot resolve it");

@@ -37,6 +37,7 @@ struct AutoOptions {
     int viewRes = 4;
     std::string cameraRes = "16";
     std::string imageRes = "64";
+    int meshResolution = 16;  // quads per chart side of the tessellated proxy (`bake lightfield`'s default)
   } lightField;
   std::int64_t svbrdfRes = 128;
   bool quiet = false;
