@@ -6,4 +6,7 @@ if(TARGET bake_lib AND _area)
     SOURCES analysis_test.cpp resolution_test.cpp command_test.cpp
     LIBS bake_lib)
   add_dependencies(auto_test bake)
+  if(SHADEBAKE_SANITIZE)
+    target_compile_definitions(auto_test PRIVATE SHADEBAKE_SANITIZE)  # smaller products (command_test.cpp)
+  endif()
 endif()

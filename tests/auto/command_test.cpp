@@ -25,6 +25,16 @@ bool skippedListNames(const nlohmann::json& stats, const std::string& what) {
   return false;
 }
 
+// The products the teapot needs are built at their defaults, except in sanitizer builds (minutes
+// each there): a light field and BRDF maps of a few samples still show that they were built.
+#ifdef SHADEBAKE_SANITIZE
+const std::string kProductSizes =
+    " --lightfield-camera-res 4 --lightfield-image-res 8 --lightfield-surface-res 4 --lightfield-view-res 1"
+    " --lightfield-mesh-resolution 2 --svbrdf-res 8";
+#else
+const std::string kProductSizes;
+#endif
+
 class AutoCommand : public ::testing::Test {
  protected:
   // One folder per process: ctest runs each test of this suite as its own process, in parallel,
@@ -32,7 +42,7 @@ class AutoCommand : public ::testing::Test {
   static void SetUpTestSuite() {
     dir_ = scratch("auto-demo-like-" + std::to_string(::getpid()));
     const fs::path scene = fs::path(SHADEBAKE_SOURCE_DIR) / "tests/auto/scenes/demo_like.json";
-    result_ = runBake("auto '" + scene.string() + "' --out out --quiet --threads 2", dir_);
+    result_ = runBake("auto '" + scene.string() + "' --out out --quiet --threads 2" + kProductSizes, dir_);
   }
   static void TearDownTestSuite() { fs::remove_all(dir_); }
   static fs::path dir_;
