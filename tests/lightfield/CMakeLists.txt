@@ -32,4 +32,7 @@ if(TARGET render AND TARGET bake)
     LIBS render_test_support bake_lib bake_lightfield_acquisition LABELS lightfield)
   target_compile_definitions(lightfield_image_test PRIVATE BAKE_EXECUTABLE="$<TARGET_FILE:bake>")
   add_dependencies(lightfield_image_test viewer bake)
+  if(SHADEBAKE_SANITIZE)
+    target_compile_definitions(lightfield_image_test PRIVATE SHADEBAKE_SANITIZE)  # smaller sizes
+  endif()
 endif()

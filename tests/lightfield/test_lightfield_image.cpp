@@ -34,9 +34,16 @@ namespace fs = std::filesystem;
 using namespace reftest;
 
 const fs::path kDemo = fs::path(SHADEBAKE_SOURCE_DIR) / "assets" / "scenes" / "demo.json";
+#ifdef SHADEBAKE_SANITIZE
+// Sanitizer builds (bake and reference about 30 times slower): a coarser acquisition and a smaller
+// image; the same cameras, slabs and FLIP bound.
+constexpr int kSurfaceRes = 16, kViewRes = 2, kMeshRes = 4;
+constexpr int kSize = 128;
+#else
 constexpr int kSurfaceRes = 32, kViewRes = 4, kMeshRes = 4;
-constexpr int kCameraRes = 16, kImageRes = 64;
 constexpr int kSize = 256;
+#endif
+constexpr int kCameraRes = 16, kImageRes = 64;
 const glm::dvec4 kBackground{0.05, 0.05, 0.06, 1.0};
 
 struct Baked {
