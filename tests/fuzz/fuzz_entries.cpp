@@ -2,13 +2,20 @@
 
 #include <unistd.h>
 
+#include <OpenImageIO/imageio.h>
+
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
+#include <vector>
 
 #include "io/json_io.hpp"
+#include "io/manifest.hpp"
 #include "io/scene.hpp"
+#include "lightfield/container.hpp"
 #include "render/gltf_model.hpp"
 #include "render/load_error.hpp"
+#include "render/view_scene.hpp"
 #include "surface/gltf_io.hpp"
 
 // LeakSanitizer: OpenImageIO 2.4 leaks a message string when libpng reports a corrupt PNG (libpng
@@ -19,58 +26,150 @@ extern "C" const char* __lsan_default_suppressions() { return "leak:libOpenImage
 
 namespace shadebake::fuzz {
 
+namespace fs = std::filesystem;
+
 namespace {
 
-// One scratch file per process and extension, in a folder of its own, so that relative URIs in a
-// fuzzed glTF resolve inside it (and parallel fuzzers or tests never share a file).
-std::filesystem::path scratchFile(const char* extension) {
-  static const std::filesystem::path dir = [] {
-    auto d = std::filesystem::temp_directory_path() / ("shadebake-fuzz-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(d);
-    return d;
-  }();
-  return dir / (std::string("input") + extension);
+// Created on first use, removed when the process exits normally (a crash leaves it, with the input).
+struct ScratchDir {
+  fs::path path = fs::temp_directory_path() / ("shadebake-fuzz-" + std::to_string(::getpid()));
+  ScratchDir() { fs::create_directories(path); }
+  ~ScratchDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+
+const fs::path& scratchDir() {
+  static const ScratchDir dir;
+  return dir.path;
 }
 
-std::filesystem::path writeInput(const std::uint8_t* data, std::size_t size, const char* extension) {
-  const std::filesystem::path p = scratchFile(extension);
-  std::ofstream(p, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data),
-                                                              static_cast<std::streamsize>(size));
-  return p;
+void writeBytes(const fs::path& p, const void* data, std::size_t size) {
+  std::ofstream(p, std::ios::binary | std::ios::trunc)
+      .write(static_cast<const char*>(data), static_cast<std::streamsize>(size));
+}
+
+// A 2x2 float EXR with `channels` channels (1 or 4), as bake writes its maps.
+void writeExr(const fs::path& p, int channels) {
+  const std::vector<float> pixels(static_cast<std::size_t>(2 * 2 * channels), 0.5f);
+  auto out = OIIO::ImageOutput::create(p.string());
+  if (!out || !out->open(p.string(), OIIO::ImageSpec(2, 2, channels, OIIO::TypeDesc::FLOAT)) ||
+      !out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) || !out->close())
+    throw std::runtime_error("fuzz fixture: cannot write " + p.string());
+}
+
+// A triangle with its buffer in a data URI.
+constexpr char kModel[] =
+    R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],)"
+    R"("meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],)"
+    R"("accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}],)"
+    R"("bufferViews":[{"buffer":0,"byteLength":36}],"buffers":[{"byteLength":36,)"
+    R"("uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}]})";
+
+// The bake output a fuzzed viewer manifest may name (fuzz_entries.hpp), written once per process.
+const fs::path& viewerFixture() {
+  static const fs::path dir = [] {
+    const fs::path d = scratchDir() / "bake", o = d / "sphere";
+    for (const char* sub : {"texture", "lightfield", "svbrdf"}) fs::create_directories(o / sub);
+    writeBytes(o / "model.gltf", kModel, sizeof kModel - 1);
+    constexpr char kStats[] = R"({"texels": {"covered": 4, "levels": [{"accepted": 4}]}, "largest_bound": null})";
+    for (const char* sub : {"texture", "lightfield", "svbrdf"}) writeBytes(o / sub / "stats.json", kStats, sizeof kStats - 1);
+    writeExr(o / "texture/value.exr", 4);
+    writeExr(o / "texture/error.exr", 1);
+    for (const char* map : {"diffuse", "specular", "lobe", "normal", "ambient"})
+      writeExr(o / "svbrdf" / (std::string(map) + ".exr"), 4);
+    writeExr(o / "svbrdf/error.exr", 1);
+    using namespace lightfield;
+    LightField f;
+    f.bounds = Box3{{-1, -1, -1}, {1, 1, 1}};
+    f.camera_distance = 4.0;
+    f.grid = SlabGrid{2, 2, 2, 2};
+    SlabSamples s;
+    s.geometry = default_slabs(f.bounds, f.camera_distance)[0];
+    for (std::size_t i = 0; i < f.grid.samples(); ++i) {
+      for (int c = 0; c < 4; ++c) s.value.push_back(quantize_value(0.25f * static_cast<float>(c), f.value_format));
+      s.error.push_back(0.01f);
+      s.error.push_back(0.02f);
+    }
+    f.slabs.push_back(std::move(s));
+    const std::vector<std::byte> lf = encode_lightfield(f);
+    writeBytes(o / "lightfield/lightfield.lf", lf.data(), lf.size());
+    return d;
+  }();
+  return dir;
 }
 
 }  // namespace
 
-Outcome loadGltf(const std::uint8_t* data, std::size_t size) {
-  const bool glb = size >= 4 && data[0] == 'g' && data[1] == 'l' && data[2] == 'T' && data[3] == 'F';
-  const std::filesystem::path p = writeInput(data, size, glb ? ".glb" : ".gltf");
+std::string writeScratch(const std::uint8_t* data, std::size_t size, const std::string& name) {
+  const fs::path p = scratchDir() / name;
+  writeBytes(p, data, size);
+  return p.string();
+}
+
+namespace {
+bool isGlb(const std::uint8_t* data, std::size_t size) {
+  return size >= 4 && data[0] == 'g' && data[1] == 'l' && data[2] == 'T' && data[3] == 'F';
+}
+}  // namespace
+
+Outcome loadGltfBake(const std::uint8_t* data, std::size_t size) {
+  const std::string p = writeScratch(data, size, isGlb(data, size) ? "input.glb" : "input.gltf");
   Outcome o;
-  o.loaded = true;
-  // Keeps the first rejection, unless a later one is not clean (then that one, to be reported).
-  auto rejected = [&o](const std::string& message) {
-    if (o.loaded || (cleanMessage(o.message) && !cleanMessage(message))) o.message = message;
-    o.loaded = false;
-  };
   try {
-    (void)surface::load_gltf_mesh(p.string());
+    (void)surface::load_gltf_mesh(p);
+    o.loaded = true;
   } catch (const std::runtime_error& e) {  // the documented error of the bake loader
-    rejected(e.what());
+    o.message = e.what();
   }
+  return o;
+}
+
+Outcome loadGltfViewer(const std::uint8_t* data, std::size_t size) {
+  const std::string p = writeScratch(data, size, isGlb(data, size) ? "input.glb" : "input.gltf");
+  Outcome o;
   try {
     (void)render::load_gltf(p);
+    o.loaded = true;
   } catch (const render::LoadError& e) {  // the documented error of the viewer's loader
-    rejected(e.what());
+    o.message = e.what();
   }
   return o;
 }
 
 Outcome loadScene(const std::uint8_t* data, std::size_t size) {
-  const std::filesystem::path p = writeInput(data, size, ".json");
+  const std::string p = writeScratch(data, size, "input.json");
   Outcome o;
   try {
     (void)bake::io::readScene(p);
     o.loaded = true;
   } catch (const bake::io::InputError& e) {  // the documented error of the scene reader
+    o.message = e.what();
+  }
+  return o;
+}
+
+Outcome loadManifestBake(const std::uint8_t* data, std::size_t size) {
+  const std::string p = writeScratch(data, size, "manifest.json");
+  Outcome o;
+  try {
+    (void)bake::io::readManifest(p);
+    o.loaded = true;
+  } catch (const bake::io::InputError& e) {  // the documented error of the manifest reader
+    o.message = e.what();
+  }
+  return o;
+}
+
+Outcome loadManifestViewer(const std::uint8_t* data, std::size_t size) {
+  const fs::path p = viewerFixture() / "manifest.json";
+  writeBytes(p, data, size);
+  Outcome o;
+  try {
+    (void)render::load_manifest(p);
+    o.loaded = true;
+  } catch (const render::LoadError& e) {  // the documented error of the viewer's loaders
     o.message = e.what();
   }
   return o;

@@ -62,9 +62,13 @@ int replay(const std::string& kind, const std::string& target, Loader load) {
   return n;
 }
 
+// Seeds and regressions are kept per format (seeds/gltf, regressions/manifest, ...): an input kept
+// for one loader of a format is replayed through every loader of that format.
 TEST(FuzzRegressions, GltfInputsLoadOrAreRejectedCleanly) {
-  EXPECT_GT(replay("seeds", "gltf", shadebake::fuzz::loadGltf), 0);
-  replay("regressions", "gltf", shadebake::fuzz::loadGltf);
+  for (Loader load : {Loader{shadebake::fuzz::loadGltfBake}, Loader{shadebake::fuzz::loadGltfViewer}}) {
+    EXPECT_GT(replay("seeds", "gltf", load), 0);
+    replay("regressions", "gltf", load);
+  }
 }
 
 TEST(FuzzRegressions, SceneInputsLoadOrAreRejectedCleanly) {
@@ -72,7 +76,13 @@ TEST(FuzzRegressions, SceneInputsLoadOrAreRejectedCleanly) {
   replay("regressions", "scene", shadebake::fuzz::loadScene);
 }
 
-#ifdef SHADEBAKE_FUZZ_LIGHTFIELD
+TEST(FuzzRegressions, ManifestInputsLoadOrAreRejectedCleanly) {
+  for (Loader load : {Loader{shadebake::fuzz::loadManifestBake}, Loader{shadebake::fuzz::loadManifestViewer}}) {
+    EXPECT_GT(replay("seeds", "manifest", load), 0);
+    replay("regressions", "manifest", load);
+  }
+}
+
 TEST(FuzzRegressions, LightFieldInputsLoadOrAreRejectedCleanly) {
   EXPECT_GT(replay("seeds", "lightfield", shadebake::fuzz::loadLightField), 0);
   replay("regressions", "lightfield", shadebake::fuzz::loadLightField);
@@ -81,17 +91,22 @@ TEST(FuzzRegressions, LightFieldInputsLoadOrAreRejectedCleanly) {
     EXPECT_TRUE(shadebake::fuzz::loadLightField(b.data(), b.size()).loaded) << p;
   }
 }
-#endif
 
 // The seeds hold good files too: the entry points really load them (the replay would pass
 // vacuously if every input were rejected).
 TEST(FuzzRegressions, GoodSeedsLoad) {
   const fs::path seeds = fs::path(SHADEBAKE_FUZZ_DIR) / "seeds", shared = fs::path(SHADEBAKE_SHARED_DIR) / "gltf-samples";
   for (const auto& [file, load] :
-       {std::pair{shared / "BoxTextured/glTF-Binary/BoxTextured.glb", Loader{shadebake::fuzz::loadGltf}},
-        std::pair{shared / "BoxTextured/glTF-Embedded/BoxTextured.gltf", Loader{shadebake::fuzz::loadGltf}},
-        std::pair{seeds / "gltf/quad.gltf", Loader{shadebake::fuzz::loadGltf}},
-        std::pair{seeds / "scene/demo.json", Loader{shadebake::fuzz::loadScene}}}) {
+       {std::pair{shared / "BoxTextured/glTF-Binary/BoxTextured.glb", Loader{shadebake::fuzz::loadGltfBake}},
+        std::pair{shared / "BoxTextured/glTF-Embedded/BoxTextured.gltf", Loader{shadebake::fuzz::loadGltfBake}},
+        std::pair{seeds / "gltf/quad.gltf", Loader{shadebake::fuzz::loadGltfBake}},
+        std::pair{seeds / "gltf/quad.gltf", Loader{shadebake::fuzz::loadGltfViewer}},
+        std::pair{shared / "BoxTextured/glTF-Binary/BoxTextured.glb", Loader{shadebake::fuzz::loadGltfViewer}},
+        std::pair{seeds / "scene/demo.json", Loader{shadebake::fuzz::loadScene}},
+        std::pair{seeds / "manifest/texture.json", Loader{shadebake::fuzz::loadManifestBake}},
+        std::pair{seeds / "manifest/texture.json", Loader{shadebake::fuzz::loadManifestViewer}},
+        std::pair{seeds / "manifest/all_modes.json", Loader{shadebake::fuzz::loadManifestBake}},
+        std::pair{seeds / "manifest/all_modes.json", Loader{shadebake::fuzz::loadManifestViewer}}}) {
     const std::vector<std::uint8_t> b = bytes(file);
     ASSERT_FALSE(b.empty()) << file;
     const shadebake::fuzz::Outcome o = load(b.data(), b.size());

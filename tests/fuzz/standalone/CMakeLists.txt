@@ -1,4 +1,4 @@
-# libFuzzer build of the loader fuzz targets (issue 7), configured by scripts/fuzz.sh with clang:
+# libFuzzer build of the loader fuzz targets, configured by scripts/fuzz.sh with clang:
 #   cmake -S tests/fuzz/standalone -B build/fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++-14
 # A project of its own, so that only the loaders' sources are compiled (instrumented, with ASan and
 # UBSan), not the whole of shadebake. The targets call the same loader functions as bake and the
@@ -22,35 +22,35 @@ set(SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-o
 add_compile_options(${SANITIZE} -fsanitize=fuzzer-no-link -ffp-contract=off)
 add_link_options(-fsanitize=address,undefined)
 
-# The loaders' own sources, compiled here.
-add_library(fuzz_loaders STATIC
-  ${CMAKE_CURRENT_SOURCE_DIR}/../fuzz_entries.cpp
-  ${ROOT}/bake/surface/gltf_read.cpp
-  ${ROOT}/bake/io/scene.cpp ${ROOT}/bake/io/json_io.cpp ${ROOT}/bake/io/atomic_file.cpp
-  ${ROOT}/bake/io/confined_path.cpp  # the glTF loaders read URIs through it
-  ${ROOT}/render/gltf_model.cpp ${ROOT}/render/image.cpp)
-target_include_directories(fuzz_loaders PUBLIC ${ROOT}/bake ${ROOT} ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(fuzz_loaders PUBLIC nlohmann_json::nlohmann_json glm::glm TinyGLTF::TinyGLTF PkgConfig::OIIO)
+find_package(Imath CONFIG REQUIRED)
+find_package(ZLIB REQUIRED)
 
-foreach(t gltf scene)
-  add_executable(fuzz_${t} ${CMAKE_CURRENT_SOURCE_DIR}/../fuzz_${t}.cpp)
+# The loaders' own sources, compiled here (the viewer's manifest reader needs the light-field
+# container, the viewer's images and its SVBRDF maps).
+add_library(fuzz_loaders STATIC
+  ${CMAKE_CURRENT_SOURCE_DIR}/../fuzz_entries.cpp ${CMAKE_CURRENT_SOURCE_DIR}/../lightfield_entry.cpp
+  ${ROOT}/bake/surface/gltf_read.cpp
+  ${ROOT}/bake/io/scene.cpp ${ROOT}/bake/io/manifest.cpp ${ROOT}/bake/io/json_io.cpp ${ROOT}/bake/io/atomic_file.cpp
+  ${ROOT}/bake/io/confined_path.cpp  # the glTF loaders and the viewer's manifest read paths through it
+  ${ROOT}/bake/lightfield/container.cpp ${ROOT}/bake/lightfield/slab_geometry.cpp
+  ${ROOT}/render/gltf_model.cpp ${ROOT}/render/image.cpp ${ROOT}/render/view_scene.cpp
+  ${ROOT}/render/baked_lightfield.cpp ${ROOT}/render/svbrdf_scene.cpp)
+target_include_directories(fuzz_loaders PUBLIC ${ROOT}/bake ${ROOT} ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(fuzz_loaders PUBLIC nlohmann_json::nlohmann_json glm::glm TinyGLTF::TinyGLTF PkgConfig::OIIO
+  Imath::Imath ZLIB::ZLIB)
+
+# One executable per loader entry (fuzz_entries.hpp): fuzz_<target>.
+foreach(pair gltf_bake:loadGltfBake gltf_viewer:loadGltfViewer scene:loadScene manifest_bake:loadManifestBake
+        manifest_viewer:loadManifestViewer lightfield:loadLightField)
+  string(REPLACE ":" ";" pair ${pair})
+  list(GET pair 0 t)
+  list(GET pair 1 entry)
+  add_executable(fuzz_${t} ${CMAKE_CURRENT_SOURCE_DIR}/../fuzz_target.cpp)
+  target_compile_definitions(fuzz_${t} PRIVATE SHADEBAKE_FUZZ_ENTRY=${entry})
   target_link_libraries(fuzz_${t} PRIVATE fuzz_loaders)
   target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
 endforeach()
 
-# The light-field container (bake/lightfield, from the lightfield branch): only where it exists.
-if(EXISTS ${ROOT}/bake/lightfield/container.cpp)
-  find_package(Imath CONFIG REQUIRED)
-  find_package(ZLIB REQUIRED)
-  add_library(fuzz_lightfield_format STATIC
-    ${CMAKE_CURRENT_SOURCE_DIR}/../lightfield_entry.cpp
-    ${ROOT}/bake/lightfield/container.cpp ${ROOT}/bake/lightfield/slab_geometry.cpp)
-  target_include_directories(fuzz_lightfield_format PUBLIC ${ROOT}/bake ${CMAKE_CURRENT_SOURCE_DIR}/..)
-  target_link_libraries(fuzz_lightfield_format PUBLIC nlohmann_json::nlohmann_json glm::glm Imath::Imath ZLIB::ZLIB)
-  add_executable(fuzz_lightfield ${CMAKE_CURRENT_SOURCE_DIR}/../fuzz_lightfield.cpp)
-  target_link_libraries(fuzz_lightfield PRIVATE fuzz_lightfield_format)
-  target_link_options(fuzz_lightfield PRIVATE -fsanitize=fuzzer)
-  add_executable(make_lightfield_seed ${CMAKE_CURRENT_SOURCE_DIR}/../make_lightfield_seed.cpp)
-  target_link_libraries(make_lightfield_seed PRIVATE fuzz_lightfield_format)
-  target_link_options(make_lightfield_seed PRIVATE -fsanitize=fuzzer-no-link)
-endif()
+add_executable(make_lightfield_seed ${CMAKE_CURRENT_SOURCE_DIR}/../make_lightfield_seed.cpp)
+target_link_libraries(make_lightfield_seed PRIVATE fuzz_loaders)
+target_link_options(make_lightfield_seed PRIVATE -fsanitize=fuzzer-no-link)
