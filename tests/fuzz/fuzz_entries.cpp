@@ -4,6 +4,7 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -30,9 +31,20 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// Where the scratch folders go: $SHADEBAKE_FUZZ_TMP, else /dev/shm (tmpfs) where it is a writable
+// folder, else the temporary folder. Not the disk when avoidable: each input is written once, and on
+// ext4 (mounted with discard, and with auto_da_alloc) truncating the previous input makes open()
+// wait for a discard and close() for a write-back; the scene fuzzer spent most of its time waiting
+// there (245 inputs/s), which is the harness's work, not the loader's.
+fs::path scratchRoot() {
+  if (const char* t = std::getenv("SHADEBAKE_FUZZ_TMP"); t && *t) return t;
+  if (::access("/dev/shm", W_OK | X_OK) == 0 && fs::is_directory("/dev/shm")) return "/dev/shm";
+  return fs::temp_directory_path();
+}
+
 // Created on first use, removed when the process exits normally (a crash leaves it, with the input).
 struct ScratchDir {
-  fs::path path = fs::temp_directory_path() / ("shadebake-fuzz-" + std::to_string(::getpid()));
+  fs::path path = scratchRoot() / ("shadebake-fuzz-" + std::to_string(::getpid()));
   ScratchDir() { fs::create_directories(path); }
   ~ScratchDir() {
     std::error_code ec;
