@@ -121,13 +121,19 @@ std::string writeScratch(const std::uint8_t* data, std::size_t size, const std::
 }
 
 namespace {
-bool isGlb(const std::uint8_t* data, std::size_t size) {
-  return size >= 4 && data[0] == 'g' && data[1] == 'l' && data[2] == 'T' && data[3] == 'F';
+// The input as input.glb (GLB magic) or input.gltf, the other one removed: a .gltf may name files
+// in its folder, and must not find the previous input there (each input stands alone, so that a
+// finding replays from its own bytes).
+std::string writeGltf(const std::uint8_t* data, std::size_t size) {
+  const bool glb = size >= 4 && data[0] == 'g' && data[1] == 'l' && data[2] == 'T' && data[3] == 'F';
+  std::error_code ec;
+  fs::remove(scratchDir() / (glb ? "input.gltf" : "input.glb"), ec);
+  return writeScratch(data, size, glb ? "input.glb" : "input.gltf");
 }
 }  // namespace
 
 Outcome loadGltfBake(const std::uint8_t* data, std::size_t size) {
-  const std::string p = writeScratch(data, size, isGlb(data, size) ? "input.glb" : "input.gltf");
+  const std::string p = writeGltf(data, size);
   Outcome o;
   try {
     (void)surface::load_gltf_mesh(p);
@@ -139,7 +145,7 @@ Outcome loadGltfBake(const std::uint8_t* data, std::size_t size) {
 }
 
 Outcome loadGltfViewer(const std::uint8_t* data, std::size_t size) {
-  const std::string p = writeScratch(data, size, isGlb(data, size) ? "input.glb" : "input.gltf");
+  const std::string p = writeGltf(data, size);
   Outcome o;
   try {
     (void)render::load_gltf(p);
