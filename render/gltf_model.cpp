@@ -25,6 +25,7 @@ namespace tg = tinygltf;
 
 // Everything the image callback produces, indexed like model.images.
 struct DecodedImages {
+  const tg::Model* model = nullptr;  // the model being loaded (its buffers and views come first)
   std::vector<Image> images;
 };
 
@@ -36,6 +37,21 @@ bool decode_image_callback(tg::Image* image, const int index, std::string* err, 
       "image " + std::to_string(index) + (image->uri.empty() || image->uri.rfind("data:", 0) == 0
                                                ? std::string()
                                                : " (" + image->uri + ")");
+  // An image in a bufferView: tinygltf hands over the view's bytes without checking that the view
+  // lies inside its buffer (it checks only the indices), so a view running past the end would be
+  // read beyond the buffer.
+  if (image->bufferView >= 0 && decoded->model) {
+    const tg::BufferView& view = decoded->model->bufferViews.at(std::size_t(image->bufferView));
+    const std::size_t have = decoded->model->buffers.at(std::size_t(view.buffer)).data.size();
+    if (view.byteOffset > have || view.byteLength > have - view.byteOffset) {
+      if (err)
+        *err += name + ": bufferView " + std::to_string(image->bufferView) + " (bytes " +
+                std::to_string(view.byteOffset) + " + " + std::to_string(view.byteLength) +
+                ") runs past the end of buffer " + std::to_string(view.buffer) + " (" +
+                std::to_string(have) + " bytes)";
+      return false;
+    }
+  }
   try {
     Image img = decode_image({bytes, std::size_t(std::max(size, 0))}, name, 4);
     image->width = img.width;
@@ -385,6 +401,7 @@ Model load_gltf(const std::filesystem::path& path, std::vector<std::filesystem::
   tg::Model g;
   tg::TinyGLTF loader;
   DecodedImages decoded;
+  decoded.model = &g;
   loader.SetImageLoader(&decode_image_callback, &decoded);
   // Every buffer and image the file names must stay inside its folder: the same rule
   // and code as bake's reader; tinygltf alone opens `../`, absolute paths and symlinks out of it.
