@@ -17,8 +17,13 @@ namespace surface {
 
 namespace {
 
+// Every error is one line: line breaks from tinygltf's messages, or inside a name the file gives
+// (a URI may hold an escaped newline), become spaces, as in the viewer's LoadError.
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
-  throw std::runtime_error("glTF '" + path + "': " + what);
+  std::string message = "glTF '" + path + "': " + what;
+  for (char& c : message)
+    if (c == '\n' || c == '\r') c = ' ';
+  throw std::runtime_error(message);
 }
 
 bool skip_images(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
