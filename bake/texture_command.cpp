@@ -34,7 +34,9 @@ struct Resolved {
   std::int64_t width = 256, height = 256;
   std::array<double, 4> tolerance{1.0 / 256, 1.0 / 256, 1.0 / 256, 1.0 / 256};
   sample::Arithmetic arith = sample::Arithmetic::Affine;
-  int spp = 16, subtexel = 0, dilate = 4;
+  // The tolerance bounds each texel's value (its box-filtered mean): texels are refined below
+  // themselves, up to subtexel halvings and texelBudget area samples each.
+  int spp = 16, subtexel = sample::kDefaultSubLevels, texelBudget = sample::kDefaultTexelBudget, dilate = 4;
 };
 
 [[noreturn]] void bad(const std::string& what) { throw io::InputError(what); }
@@ -82,6 +84,10 @@ io::BakeSettings commandLineLayer(const TextureOptions& o) {
     if (*o.subtexel < 0 || *o.subtexel > 8) bad("--subtexel: must be between 0 and 8");
     b.subtexel = *o.subtexel;
   }
+  if (o.texelBudget) {
+    if (*o.texelBudget < 1 || *o.texelBudget > 4096) bad("--texel-budget: must be between 1 and 4096");
+    b.texelBudget = *o.texelBudget;
+  }
   if (o.dilate) {
     if (*o.dilate < 0 || *o.dilate > 64) bad("--dilate: must be between 0 and 64");
     b.dilate = *o.dilate;
@@ -96,8 +102,21 @@ Resolved resolve(const io::BakeSettings& b) {
   if (b.arith) r.arith = arithmeticFrom(*b.arith);
   if (b.spp) r.spp = static_cast<int>(*b.spp);
   if (b.subtexel) r.subtexel = static_cast<int>(*b.subtexel);
+  if (b.texelBudget) r.texelBudget = static_cast<int>(*b.texelBudget);
   if (b.dilate) r.dilate = static_cast<int>(*b.dilate);
   return r;
+}
+
+sample::TextureSettings textureSettings(const Resolved& r) {
+  sample::TextureSettings ts;
+  ts.width = r.width;
+  ts.height = r.height;
+  ts.subLevels = r.subtexel;
+  ts.dilate = r.dilate;
+  ts.sampler.tolerance = r.tolerance;
+  ts.sampler.acceptance = sample::Acceptance::MeanBound;
+  ts.sampler.cellBudget = r.texelBudget;
+  return ts;
 }
 
 std::vector<std::string> flagNames(std::uint32_t bits) {
@@ -129,6 +148,11 @@ void printSummary(const std::string& name, const TextureRunInfo& info, const Res
   std::printf("  %llu area samples, %llu shader evaluations, %.3f s on %d threads\n",
               static_cast<unsigned long long>(s.sampler.areaSamples),
               static_cast<unsigned long long>(s.sampler.shaderEvaluations), s.sampler.seconds, s.sampler.threads);
+  if (r.arith != sample::Arithmetic::Point)
+    std::printf("  %lld of %lld texels certified (value within +-tolerance/2 of the box-filtered shader), %lld not; "
+                "largest value bound %.6g\n",
+                static_cast<long long>(s.certifiedTexels), static_cast<long long>(s.coveredTexels),
+                static_cast<long long>(s.uncertifiedTexels), s.largestMeanBound);
   std::printf("  largest bound %.6g, mean bound %.6g%s; %lld texels baked, %lld dilated; flags: %s\n", s.largestBound,
               s.meanBound, r.arith == sample::Arithmetic::Point ? " (sample range: an estimate)" : "",
               static_cast<long long>(s.coveredTexels), static_cast<long long>(s.dilatedTexels),
@@ -162,9 +186,8 @@ std::vector<std::string> unboundedCauses(const io::Scene& scene, const io::Model
     es.symbols = symbols;
     es.spp = r.spp;
     const auto evaluator = makeAreaEvaluator(object, r.arith, es);
-    sample::TextureSettings ts;
+    sample::TextureSettings ts = textureSettings(r);
     ts.width = ts.height = kSize;
-    ts.sampler.tolerance = r.tolerance;
     sample::TextureBuffers buffers(1, 1, 4);
     return sample::bakeTexture(*evaluator, &mask, ts, kSurfaceGroup, buffers, nullptr).nonFiniteTexels;
   };
@@ -188,10 +211,11 @@ CLI::App* addTextureCommand(CLI::App& app, TextureOptions& o, int& exitCode) {
   cmd->add_option("--param", o.params, "Shader parameter name=value (a number, r,g,b, or JSON); repeatable")->allow_extra_args(false);
   cmd->add_option("--material", o.material, "Material name of the single object (default: the shader's name)");
   cmd->add_option("--res", o.res, "Texture resolution N or WxH (default 256, or the scene's)");
-  cmd->add_option("--tol", o.tol, "Tolerance on each texel's bound width, x or r,g,b,a (default 1/256)");
+  cmd->add_option("--tol", o.tol, "Tolerance on each texel's value: width of its guaranteed bound on the box-filtered mean, x or r,g,b,a (default 1/256)");
   cmd->add_option("--arith", o.arith, "aa (affine), ia (interval) or ps (stratified point sampling)");
   cmd->add_option("--spp", o.spp, "Point samples per texel for --arith ps (default 16)");
-  cmd->add_option("--subtexel", o.subtexel, "Sub-texel levels for bounds on each texel's box-filtered value (default 0)");
+  cmd->add_option("--subtexel", o.subtexel, "Most halvings of a texel where its value needs them (default 6)");
+  cmd->add_option("--texel-budget", o.texelBudget, "Most area samples one texel's refinement may take (default 256)");
   cmd->add_option("--dilate", o.dilate, "Texels to dilate beyond the UV charts (default 4)");
   cmd->add_option("--threads", o.threads, "Worker threads (default: all cores)")->check(CLI::Range(0, 1024));
   cmd->add_option("--symbols", o.symbols, "Affine symbol budget K (default 16)")->check(CLI::Range(2, 32));
@@ -246,12 +270,7 @@ int runTexture(const TextureOptions& o) {
       es.symbols = o.symbols;
       es.spp = r.spp;
       const auto evaluator = makeAreaEvaluator(job.object, r.arith, es);
-      sample::TextureSettings ts;
-      ts.width = r.width;
-      ts.height = r.height;
-      ts.subLevels = r.subtexel;
-      ts.dilate = r.dilate;
-      ts.sampler.tolerance = r.tolerance;
+      sample::TextureSettings ts = textureSettings(r);
       ts.sampler.threads = o.threads;
       sample::TextureBuffers buffers(1, 1, 4);
       sample::Progress progress;
@@ -286,6 +305,7 @@ int runTexture(const TextureOptions& o) {
       info.spp = r.spp;
       info.tolerance = r.tolerance;
       info.subLevels = r.arith == sample::Arithmetic::Point ? 0 : r.subtexel;
+      info.texelBudget = r.arith == sample::Arithmetic::Point ? 0 : r.texelBudget;
       info.dilate = r.dilate;
       info.flags = flagNames(summary.sampler.flags);
       info.inputs = shaders::inputs_to_string(job.object.material->inputs());

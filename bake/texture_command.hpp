@@ -19,6 +19,7 @@ struct TextureOptions {
   std::optional<std::string> arith;
   std::optional<int> spp;
   std::optional<int> subtexel;
+  std::optional<int> texelBudget;
   std::optional<int> dilate;
   int threads = 0;
   int symbols = 16;

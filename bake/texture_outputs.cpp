@@ -21,6 +21,21 @@ io::Image plane(const sample::TextureBuffers& b, const std::vector<float>& data)
 
 }  // namespace
 
+io::Image8 uncertifiedMap(const sample::TextureBuffers& b, const std::array<double, 4>& tolerance) {
+  io::Image8 img(static_cast<int>(b.width), static_cast<int>(b.height), 4);
+  for (std::int64_t j = 0; j < b.height; ++j)
+    for (std::int64_t i = 0; i < b.width; ++i) {
+      const std::size_t k = b.index(i, j);
+      if (b.state[k] != sample::TexelState::Baked) continue;  // transparent outside the charts
+      const bool ok = b.certified(i, j, tolerance);
+      img.pixels[4 * k] = ok ? 0 : 255;
+      img.pixels[4 * k + 1] = ok ? 0 : 48;
+      img.pixels[4 * k + 2] = ok ? 0 : 48;
+      img.pixels[4 * k + 3] = 255;
+    }
+  return img;
+}
+
 WidthFractions widthFractions(const sample::TextureBuffers& b) {
   WidthFractions f;
   std::int64_t n = 0;
@@ -64,6 +79,7 @@ io::OrderedJson textureStatsJson(const TextureRunInfo& info, const sample::Textu
   j["bounds_guaranteed"] = info.arith != sample::Arithmetic::Point;
   j["tolerance"] = {info.tolerance[0], info.tolerance[1], info.tolerance[2], info.tolerance[3]};
   j["sub_levels"] = info.subLevels;
+  j["texel_budget"] = info.texelBudget;
   j["max_level"] = s.maxDepth;
   j["dilate"] = info.dilate;
   j["threads"] = s.sampler.threads;
@@ -85,7 +101,14 @@ io::OrderedJson textureStatsJson(const TextureRunInfo& info, const sample::Textu
                  {"baked", s.coveredTexels},
                  {"dilated", s.dilatedTexels},
                  {"empty", b.width * b.height - s.coveredTexels - s.dilatedTexels},
-                 {"non_finite", s.nonFiniteTexels}};
+                 {"non_finite", s.nonFiniteTexels},
+                 {"certified", s.certifiedTexels},
+                 {"uncertified", s.uncertifiedTexels}};
+  // The guarantee on each texel's value: [mean_lower, mean_upper] holds the box-filtered shader;
+  // certified texels have it within the tolerance (uncertified.png maps the others).
+  j["certified_fraction"] = s.coveredTexels > 0 ? static_cast<double>(s.certifiedTexels) / static_cast<double>(s.coveredTexels) : 1.0;
+  j["cells_refined"] = s.sampler.cellsRefined;
+  j["cells_over_budget"] = s.sampler.cellsOverBudget;
   j["unresolved_regions"] = unresolved;
   // JSON has no infinity: an unbounded texel makes these null (texels.non_finite counts them).
   j["largest_bound"] = s.largestBound;
@@ -108,7 +131,8 @@ io::OrderedJson textureStatsJson(const TextureRunInfo& info, const sample::Textu
 void writeTextureOutputs(const std::filesystem::path& folder, const TextureRunInfo& info,
                          const sample::TextureSummary& summary, const sample::TextureBuffers& b) {
   io::Image error(static_cast<int>(b.width), static_cast<int>(b.height), 1);
-  error.pixels = b.errorPlane();
+  // The error of each texel's value: the width of its guaranteed bound on the box-filtered mean.
+  error.pixels = b.meanWidthPlane();
   std::vector<std::uint8_t> inside(b.state.size());
   for (std::size_t k = 0; k < b.state.size(); ++k) inside[k] = b.state[k] == sample::TexelState::Baked;
   // The files are independent: compress and write them concurrently (EXR compression dominates).
@@ -120,6 +144,7 @@ void writeTextureOutputs(const std::filesystem::path& folder, const TextureRunIn
       [&] { io::writeExr(folder / "mean_upper.exr", plane(b, b.meanUpper)); },
       [&] { io::writeExr(folder / "error.exr", error); },
       [&] { io::writePng(folder / "error.png", io::heatMap(error, inside)); },
+      [&] { io::writePng(folder / "uncertified.png", uncertifiedMap(b, info.tolerance)); },
       [&] { io::writePng(folder / "preview.png", io::previewFromPremultiplied(plane(b, b.value))); },
       [&] { io::writeJsonAtomically(folder / "stats.json", textureStatsJson(info, summary, b)); }};
   std::vector<std::exception_ptr> failures(writes.size());

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "io/image_io.hpp"
 #include "io/json_io.hpp"
 #include "sample/area_evaluator.hpp"
 #include "sample/texture_bake.hpp"
@@ -19,6 +20,7 @@ struct TextureRunInfo {
   int spp = 1;
   std::array<double, 4> tolerance{};
   int subLevels = 0;
+  int texelBudget = 0;
   int dilate = 0;
   std::vector<std::string> flags;  // names of the aa flags raised anywhere
   std::string inputs;              // which inputs the shader reads
@@ -37,6 +39,10 @@ io::OrderedJson textureStatsJson(const TextureRunInfo& info, const sample::Textu
 // Writes <folder>/value.exr ... stats.json (the folder must exist).
 void writeTextureOutputs(const std::filesystem::path& folder, const TextureRunInfo& info,
                          const sample::TextureSummary& summary, const sample::TextureBuffers& buffers);
+
+// Baked texels whose value bound misses the tolerance in red, certified ones black, the rest
+// transparent (uncertified.png).
+io::Image8 uncertifiedMap(const sample::TextureBuffers& buffers, const std::array<double, 4>& tolerance);
 
 // Whether any baked or dilated texel has opacity below 1 (the glTF copy then blends).
 bool hasTransparency(const sample::TextureBuffers& buffers);

@@ -76,11 +76,6 @@ double form_lower(double a, double b, double alpha, const Interval& band) {
   return (Interval(alpha) * Interval::raw(a, b) + band).lo();
 }
 
-// Approximate range width of alpha t + band over [a, b] (to choose between forms).
-double form_width(double a, double b, double alpha, const Interval& band) {
-  return std::fabs(alpha) * (b - a) + (band.hi() - band.lo());
-}
-
 Affine constant(double v, Flags f) {
   Affine z(v);
   return AffineOps::set_flags(z, f);
@@ -162,11 +157,16 @@ Affine power_positive(const Affine& x, double a, double b, double p, Flags f) {
 }
 
 // Taylor band for the trigonometric-like functions, with the fallback to the interval result.
+// The two are compared by what they add that is not linear in x: the band against the interval.
+// Both results keep iv as their bound, so the Taylor form is never wider; comparing whole widths
+// instead (alpha (b - a) + band against iv) rejected it for every monotone function, whose exact
+// range iv is always a little narrower, and dropped the linear part where it mattered most
+// (smoothstep: a texel's mean could then not be bounded better than its range).
 Affine taylor_or_interval(const Affine& x, double a, double b, const Interval& iv, const Interval& fm,
                           const Interval& dfm, const Interval& d2f, double m, Flags f) {
   const double alpha = dfm.mid();
   const Interval band = taylor_band(a, b, alpha, m, fm, dfm, d2f);
-  if (!band.is_bounded() || !(form_width(a, b, alpha, band) <= iv.hi() - iv.lo()))
+  if (!band.is_bounded() || !(band.hi() - band.lo() < iv.hi() - iv.lo()))
     return AffineOps::apply_linear(x, 0.0, iv, iv, f);
   return AffineOps::apply_linear(x, alpha, band, iv, f);
 }

@@ -28,7 +28,7 @@ glm::dmat4 rotation(const JsonNode& n) {
 }
 
 BakeSettings parseBake(const JsonNode& n) {
-  n.requireObject({"resolution", "tolerance", "arith", "spp", "subtexel", "dilate"});
+  n.requireObject({"resolution", "tolerance", "arith", "spp", "subtexel", "texel_budget", "dilate"});
   BakeSettings b;
   if (auto r = n.find("resolution")) {
     std::array<std::int64_t, 2> res{};
@@ -63,6 +63,10 @@ BakeSettings parseBake(const JsonNode& n) {
   if (auto s = n.find("subtexel")) {
     b.subtexel = s->integer();
     if (*b.subtexel < 0 || *b.subtexel > 8) s->fail("subtexel must be between 0 and 8");
+  }
+  if (auto s = n.find("texel_budget")) {
+    b.texelBudget = s->integer();
+    if (*b.texelBudget < 1 || *b.texelBudget > 4096) s->fail("texel_budget must be between 1 and 4096");
   }
   if (auto s = n.find("dilate")) {
     b.dilate = s->integer();
@@ -238,6 +242,7 @@ BakeSettings BakeSettings::over(const BakeSettings& base) const {
   if (arith) r.arith = arith;
   if (spp) r.spp = spp;
   if (subtexel) r.subtexel = subtexel;
+  if (texelBudget) r.texelBudget = texelBudget;
   if (dilate) r.dilate = dilate;
   return r;
 }

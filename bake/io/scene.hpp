@@ -63,6 +63,7 @@ struct BakeSettings {
   std::optional<std::string> arith;
   std::optional<std::int64_t> spp;
   std::optional<std::int64_t> subtexel;
+  std::optional<std::int64_t> texelBudget;  // area samples one texel's refinement may take
   std::optional<std::int64_t> dilate;
 
   // Fields set here win over `base`.

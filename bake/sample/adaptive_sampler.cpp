@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "sample/reconstruct.hpp"
 
@@ -63,6 +64,11 @@ class Traversal {
           f.rest = std::numeric_limits<double>::infinity();
         }
       }
+      if (!within && mask != 0 && settings_.acceptance == Acceptance::MeanBound && isOneCell(region)) {
+        refineCell(region, std::move(sample));
+        finished(region);
+        return;
+      }
       if (within || mask == 0) {
         level(region).accepted.fetch_add(1, std::memory_order_relaxed);
         if (!within) level(region).unresolved.fetch_add(1, std::memory_order_relaxed);
@@ -102,12 +108,126 @@ class Traversal {
       s.areaSamples += l.evaluated - l.deferred;
     }
     s.shaderEvaluations = evaluations_;
+    s.cellsRefined = cellsRefined_;
+    s.cellsOverBudget = cellsOverBudget_;
     s.flags = flags_;
     return s;
   }
 
  private:
   AtomicLevel& level(const Region& r) { return levels_[std::min(r.depth, kMaxDepth - 1)]; }
+
+  bool isOneCell(const Region& r) const {
+    for (int d = 0; d < domain_.axes; ++d)
+      if (r.span(d) != domain_.unitsPerCell()) return false;
+    return true;
+  }
+
+  // A cell's share (of its own area) that a piece of it lies on, on the charts.
+  double chartWeight(const Region& piece, const std::array<std::int64_t, 2>& cell) const {
+    const std::int64_t upc = domain_.unitsPerCell();
+    double w = 1.0;
+    for (int d = 0; d < domain_.axes; ++d) w *= static_cast<double>(piece.span(d)) / static_cast<double>(upc);
+    if (coverage_ && coverage_->onChartEdge(cell[0], cell[1]))
+      w *= coverage_->pieceMoments(domain_, piece, cell[0], cell[1]).area;
+    return w;
+  }
+
+  // Best-first refinement of one cell against the bound on its mean (Acceptance::MeanBound).
+  // Deterministic: pieces are kept in a vector, ties go to the earlier one, and the leaves are
+  // delivered in the order of their position.
+  void refineCell(const Region& cell, AreaSample sample) {
+    struct Piece {
+      Region region;
+      AreaSample sample;
+      double weight = 0.0;                     // share of the cell's area on the charts
+      std::array<double, kMaxChannels> width{};  // mean-bound width per channel
+      bool splittable = false;
+    };
+    const std::array<std::int64_t, 2> index{cell.lo[0] / domain_.unitsPerCell(), cell.lo[1] / domain_.unitsPerCell()};
+    auto makePiece = [&](const Region& r, AreaSample&& s) {
+      Piece p{r, std::move(s)};
+      p.weight = p.sample.empty ? 0.0 : chartWeight(r, index);
+      for (int c = 0; c < channels_; ++c)
+        p.width[static_cast<std::size_t>(c)] =
+            p.sample.splitFirst ? std::numeric_limits<double>::infinity()
+                                : meanBoundWidth(domain_, r, p.sample.channel[static_cast<std::size_t>(c)]);
+      p.splittable = !isFinest(domain_, r);
+      return p;
+    };
+    std::vector<Piece> pieces;
+    pieces.push_back(makePiece(cell, std::move(sample)));
+    cellsRefined_.fetch_add(1, std::memory_order_relaxed);
+    int used = 1;
+    // The stored bounds are rounded outward to float afterwards: aim a little inside the tolerance.
+    constexpr double kAim = 1.0 - 1.0 / 1024;
+    bool met = false;
+    for (;;) {
+      std::array<double, kMaxChannels> sum{};
+      double area = 0.0;
+      for (const Piece& p : pieces) {
+        if (!(p.weight > 0.0)) continue;
+        area += p.weight;
+        for (int c = 0; c < channels_; ++c) sum[static_cast<std::size_t>(c)] += p.weight * p.width[static_cast<std::size_t>(c)];
+      }
+      met = true;
+      for (int c = 0; c < channels_; ++c)
+        met = met && sum[static_cast<std::size_t>(c)] <= kAim * settings_.tolerance[static_cast<std::size_t>(c)] * area;
+      if (met) break;
+      // The piece adding most to the cell's bound, relative to each channel's tolerance.
+      int worst = -1;
+      double worstScore = 0.0;
+      for (std::size_t k = 0; k < pieces.size(); ++k) {
+        const Piece& p = pieces[k];
+        if (!p.splittable || !(p.weight > 0.0 || p.sample.splitFirst)) continue;
+        double score = 0.0;
+        for (int c = 0; c < channels_; ++c)
+          score = std::max(score, p.weight * p.width[static_cast<std::size_t>(c)] / settings_.tolerance[static_cast<std::size_t>(c)]);
+        if (p.sample.splitFirst) score = std::numeric_limits<double>::infinity();
+        if (worst < 0 || score > worstScore) worst = static_cast<int>(k), worstScore = score;
+      }
+      if (worst < 0 || !(worstScore > 0.0)) break;
+      unsigned mask = 0;
+      for (int d = 0; d < domain_.axes; ++d)
+        if (pieces[static_cast<std::size_t>(worst)].region.span(d) > 1) mask |= 1u << d;
+      std::array<Region, 1 << kMaxAxes> children;
+      const int n = splitRegion(domain_, pieces[static_cast<std::size_t>(worst)].region, mask, children);
+      if (used + n > settings_.cellBudget) break;
+      pieces.erase(pieces.begin() + worst);
+      for (int i = 0; i < n; ++i) {
+        const Region& r = children[static_cast<std::size_t>(i)];
+        AreaSample s;
+        if (coverage_ && coverage_->onChartEdge(index[0], index[1]) && !(chartWeight(r, index) > 0.0)) {
+          s.empty = true;  // off the charts: nothing to evaluate
+          pieces.push_back(makePiece(r, std::move(s)));
+          continue;
+        }
+        evaluator_.evaluate(domain_, r, s);
+        ++used;
+        level(r).evaluated.fetch_add(1, std::memory_order_relaxed);
+        if (s.splitFirst) level(r).deferred.fetch_add(1, std::memory_order_relaxed);
+        evaluations_.fetch_add(s.evaluations, std::memory_order_relaxed);
+        flags_.fetch_or(s.flags, std::memory_order_relaxed);
+        pieces.push_back(makePiece(r, std::move(s)));
+      }
+    }
+    if (!met) cellsOverBudget_.fetch_add(1, std::memory_order_relaxed);
+    std::sort(pieces.begin(), pieces.end(), [](const Piece& a, const Piece& b) {
+      return a.region.lo[1] != b.region.lo[1] ? a.region.lo[1] < b.region.lo[1] : a.region.lo[0] < b.region.lo[0];
+    });
+    for (Piece& p : pieces) {
+      if (p.sample.splitFirst) {  // declined and never split: nothing is known of it
+        for (auto& f : p.sample.channel) {
+          f.lower = -std::numeric_limits<double>::infinity();
+          f.upper = std::numeric_limits<double>::infinity();
+          f.rest = std::numeric_limits<double>::infinity();
+        }
+      }
+      level(p.region).accepted.fetch_add(1, std::memory_order_relaxed);
+      if (!met) level(p.region).unresolved.fetch_add(1, std::memory_order_relaxed);
+      sink_.accept(domain_, p.region, p.sample);
+    }
+  }
 
   bool coversOneCellAtMost(const Region& r) const {
     for (int d = 0; d < domain_.axes; ++d)
@@ -142,6 +262,7 @@ class Traversal {
   int channels_;
   std::array<AtomicLevel, kMaxDepth> levels_{};
   std::atomic<std::uint64_t> evaluations_{0};
+  std::atomic<std::uint64_t> cellsRefined_{0}, cellsOverBudget_{0};
   std::atomic<std::uint32_t> flags_{0};
 };
 
@@ -149,6 +270,7 @@ class Traversal {
 
 double acceptanceWidth(const Domain& domain, const Region& region, const ChannelForm& form, Acceptance acceptance) {
   if (acceptance == Acceptance::PerCellBound) return cellBoundWidth(domain, region, form);
+  if (acceptance == Acceptance::MeanBound) return meanBoundWidth(domain, region, form);
   const double w = 2.0 * form.rest;  // exact doubling
   return std::isnan(w) ? std::numeric_limits<double>::infinity() : w;
 }

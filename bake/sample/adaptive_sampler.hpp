@@ -24,7 +24,13 @@ namespace bake::sample {
 //  LinearRemainder: the form's non-linear remainder, 2 * rest, is narrower than the tolerance,
 //    whatever the slopes: for products that read the linear part at sample points (the SVBRDF
 //    fit's samples) rather than bound whole cells, a linear stretch needs no splitting.
-enum class Acceptance { PerCellBound, LinearRemainder };
+//  MeanBound: the bound on every cell's box-filtered mean, value +- rest, is narrower than the
+//    tolerance (the texture product's guarantee on the texel's value). A single cell that misses it
+//    is refined below itself best first: the piece whose bound adds most to the cell's mean bound
+//    (area times width) is split, until the area-weighted sum of the pieces' widths is within the
+//    tolerance or the cell's budget of area samples is spent. A discontinuity inside a cell costs
+//    pieces along it only, whose share of the area halves with each level.
+enum class Acceptance { PerCellBound, LinearRemainder, MeanBound };
 
 struct SamplerSettings {
   std::array<double, kMaxChannels> tolerance{1.0 / 256, 1.0 / 256, 1.0 / 256, 1.0 / 256};
@@ -38,6 +44,8 @@ struct SamplerSettings {
   double splitGroupFraction = 0.5;
   // Regions touching at least this many cells hand their children to other threads.
   std::int64_t parallelGrainCells = 64;
+  // MeanBound: area samples one cell's refinement below cell size may take (its own included).
+  int cellBudget = 64;
 };
 
 struct LevelStats {
@@ -52,6 +60,10 @@ struct SamplerStats {
   std::vector<LevelStats> levels;  // index = depth (0 = the whole domain)
   std::uint64_t areaSamples = 0;  // regions actually evaluated (evaluated - deferred, all levels)
   std::uint64_t shaderEvaluations = 0;
+  // MeanBound: cells refined below cell size, and of those the ones whose pieces still missed the
+  // tolerance when the budget ran out or no piece could be split further.
+  std::uint64_t cellsRefined = 0;
+  std::uint64_t cellsOverBudget = 0;
   std::uint32_t flags = 0;
   double seconds = 0.0;
   int threads = 0;

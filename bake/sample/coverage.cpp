@@ -61,6 +61,21 @@ Overlap ChartMask::classify(const Domain& domain, const Region& region) const {
   return Overlap::Partial;
 }
 
+ChartMoments ChartMask::pieceMoments(const Domain& domain, const Region& region, std::int64_t i,
+                                     std::int64_t j) const {
+  const std::int64_t upc = domain.unitsPerCell();
+  std::array<double, 2> lo{}, hi{};
+  for (int d = 0; d < 2; ++d) {
+    const std::int64_t cell = d == 0 ? i : j;
+    const auto units = static_cast<double>(domain.units(d));
+    // Unit counts are exact integers and units a power of two times the cells: exact quotients
+    // for power-of-two sizes, one rounding otherwise (the centroid bound allows for it).
+    lo[static_cast<std::size_t>(d)] = static_cast<double>(std::max(region.lo[d], cell * upc)) / units;
+    hi[static_cast<std::size_t>(d)] = static_cast<double>(std::min(region.hi[d], (cell + 1) * upc)) / units;
+  }
+  return area_->moments(lo[0], lo[1], hi[0], hi[1]);
+}
+
 bool boxMeetsTriangle(const UvTriangle& tri, double s0, double t0, double s1, double t1) {
   // Widen the box a little so that rounding in the projections below can only keep a texel.
   const double pad = 1e-9 * std::max({1.0, std::abs(s0), std::abs(s1), std::abs(t0), std::abs(t1)});

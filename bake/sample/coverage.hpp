@@ -57,6 +57,10 @@ class ChartMask {
     return area_ && mask_[static_cast<std::size_t>(j * width_ + i)] == kEdge;
   }
   const ChartArea* area() const { return area_.get(); }
+  // The part of cell (i, j) that the region covers, clipped to the charts (the cell must be on a
+  // chart's edge): its area as a fraction of that part, and its centroid in the part's own
+  // coordinates. The texture sink weights a piece's mean with it, the sampler its error.
+  ChartMoments pieceMoments(const Domain& domain, const Region& region, std::int64_t i, std::int64_t j) const;
   // From per-texel states (0 outside, kEdge covered and crossed by a chart's edge, kInterior
   // covered and wholly inside one piece) and the charts' geometry.
   static constexpr std::uint8_t kEdge = 1, kInterior = 2;

@@ -110,6 +110,19 @@ double cellBoundWidth(const Domain& domain, const Region& region, const ChannelF
   return std::min(w, regionWidth);
 }
 
+double meanBoundWidth(const Domain& domain, const Region& region, const ChannelForm& form) {
+  CellPlace worst;
+  for (int d = 0; d < domain.axes; ++d) {
+    worst.halfSize[d] = halfSize(domain, region, d);
+    worst.centre[d] = 1.0;
+  }
+  const Radius r = radius(domain, form, worst);
+  const double w = 2.0 * (form.rest + r.rounding);
+  const double regionWidth = form.upper - form.lower;
+  if (std::isnan(w) || !(regionWidth >= 0.0)) return kInf;
+  return std::min(w, regionWidth);
+}
+
 ChannelForm joinForms(const ChannelForm& a, const ChannelForm& b, int axes) {
   ChannelForm j;
   j.centre = 0.5 * (a.centre + b.centre);

@@ -48,4 +48,9 @@ CellBound reconstructCell(const Domain& domain, const ChannelForm& form, const C
 // which cell. Used with the same rounding as reconstructCell.
 double cellBoundWidth(const Domain& domain, const Region& region, const ChannelForm& form);
 
+// Width (meanUpper - meanLower) of the bound every cell of the region gets on its box-filtered
+// mean (a piece of a cell: on the mean over that piece): value +- (rest + rounding), capped by the
+// region's own bound. Same rounding as reconstructCell; +infinity where a NaN is involved.
+double meanBoundWidth(const Domain& domain, const Region& region, const ChannelForm& form);
+
 }  // namespace bake::sample

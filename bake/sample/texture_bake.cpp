@@ -49,11 +49,39 @@ float TextureBuffers::boundWidth(std::int64_t i, std::int64_t j) const {
   return w;
 }
 
-std::vector<float> TextureBuffers::errorPlane() const {
+std::vector<float> TextureBuffers::rangeWidthPlane() const {
   std::vector<float> e(static_cast<std::size_t>(width * height));
   for (std::int64_t j = 0; j < height; ++j)
     for (std::int64_t i = 0; i < width; ++i) e[index(i, j)] = boundWidth(i, j);
   return e;
+}
+
+float TextureBuffers::meanWidth(std::int64_t i, std::int64_t j) const {
+  const std::size_t k = index(i, j);
+  if (state[k] != TexelState::Baked) return 0.0f;
+  float w = 0.0f;
+  for (int c = 0; c < channels; ++c) {
+    // In double (exact for float operands' difference up to one rounding), rounded up to float.
+    const float d = floatUp(static_cast<double>(meanUpper[4 * k + c]) - meanLower[4 * k + c]);
+    w = std::max(w, d);
+  }
+  return w;
+}
+
+std::vector<float> TextureBuffers::meanWidthPlane() const {
+  std::vector<float> e(static_cast<std::size_t>(width * height));
+  for (std::int64_t j = 0; j < height; ++j)
+    for (std::int64_t i = 0; i < width; ++i) e[index(i, j)] = meanWidth(i, j);
+  return e;
+}
+
+bool TextureBuffers::certified(std::int64_t i, std::int64_t j, const std::array<double, 4>& tolerance) const {
+  const std::size_t k = index(i, j);
+  if (state[k] != TexelState::Baked) return false;
+  for (int c = 0; c < channels; ++c)
+    if (!(static_cast<double>(meanUpper[4 * k + c]) - meanLower[4 * k + c] <= tolerance[static_cast<std::size_t>(c)]))
+      return false;
+  return true;
 }
 
 Domain textureDomain(std::int64_t width, std::int64_t height, int subLevels, int surfaceGroup) {
@@ -114,9 +142,15 @@ class TextureSink final : public RegionSink {
           out_.meanLower[q] = floatDown(lo);
           out_.meanUpper[q] = floatUp(hi);
         }
-        // Both bounds hold the true mean, so their intersection is not empty.
+        // Both bounds hold the true mean (every value of the texel lies in its range bound, so
+        // does their mean), so their intersection is not empty; the mean bound is kept inside
+        // the range bound (the outward steps of the sums above can take it a hair outside).
         const float lo = std::max(out_.lower[q], out_.meanLower[q]), hi = std::min(out_.upper[q], out_.meanUpper[q]);
-        if (lo <= hi) out_.value[q] = std::clamp(out_.value[q], lo, hi);
+        if (lo <= hi) {
+          out_.meanLower[q] = lo;
+          out_.meanUpper[q] = hi;
+          out_.value[q] = std::clamp(out_.value[q], lo, hi);
+        }
       }
     }
   }
@@ -144,15 +178,7 @@ class TextureSink final : public RegionSink {
         // is taken at that area's centroid.
         std::optional<MeanPoint> mean;
         if (coverage_ && coverage_->onChartEdge(i, j)) {
-          std::array<double, 2> lo{}, hi{};
-          for (int d = 0; d < 2; ++d) {
-            const auto units = static_cast<double>(domain.units(d));
-            const std::int64_t a = std::max(region.lo[d], (d == 0 ? i : j) * upc);
-            const std::int64_t b = std::min(region.hi[d], ((d == 0 ? i : j) + 1) * upc);
-            lo[static_cast<std::size_t>(d)] = static_cast<double>(a) / units;
-            hi[static_cast<std::size_t>(d)] = static_cast<double>(b) / units;
-          }
-          const ChartMoments m = coverage_->area()->moments(lo[0], lo[1], hi[0], hi[1]);
+          const ChartMoments m = coverage_->pieceMoments(domain, region, i, j);
           if (!(m.area > 0.0)) continue;  // this part of the texel is off the charts
           weight *= m.area;
           mean.emplace();
@@ -286,6 +312,7 @@ TextureSummary bakeTexture(const AreaEvaluator& evaluator, const ChartMask* cove
                  std::isfinite(out.meanLower[q]) && std::isfinite(out.meanUpper[q]);
       }
       if (!finite) ++summary.nonFiniteTexels;
+      ++(out.certified(i, j, sampler.tolerance) ? summary.certifiedTexels : summary.uncertifiedTexels);
       summary.largestBound = std::max(summary.largestBound, w);
       summary.largestMeanBound = std::max(summary.largestMeanBound, mw);
       sumBound += w;

@@ -3,6 +3,7 @@
 // per-texel bounds and box-filter bounds, then dilated a few texels beyond the charts.
 //
 // Texel (i, j) covers s in [i/W, (i+1)/W], t in [j/H, (j+1)/H] (t = 0 is the top row, glTF).
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -28,14 +29,28 @@ struct TextureBuffers {
 
   TextureBuffers(std::int64_t w, std::int64_t h, int channels);
   std::size_t index(std::int64_t i, std::int64_t j) const { return static_cast<std::size_t>(j * width + i); }
-  // max over channels of (upper - lower) at a baked texel; 0 elsewhere.
+  // max over channels of (upper - lower) at a baked texel (the range bound); 0 elsewhere.
   float boundWidth(std::int64_t i, std::int64_t j) const;
-  std::vector<float> errorPlane() const;
+  std::vector<float> rangeWidthPlane() const;
+  // max over channels of (meanUpper - meanLower) at a baked texel: the guaranteed error of the
+  // texel's value (error.exr); 0 elsewhere.
+  float meanWidth(std::int64_t i, std::int64_t j) const;
+  std::vector<float> meanWidthPlane() const;
+  // Whether a baked texel's mean bound is within the tolerance on every channel (certified).
+  bool certified(std::int64_t i, std::int64_t j, const std::array<double, 4>& tolerance) const;
 };
+
+// What `bake texture` uses: the tolerance bounds each texel's value (Acceptance::MeanBound),
+// texels are halved at most kDefaultSubLevels times and take at most kDefaultTexelBudget area
+// samples each below their own.
+inline constexpr int kDefaultSubLevels = 6;
+inline constexpr int kDefaultTexelBudget = 256;
 
 struct TextureSettings {
   std::int64_t width = 256, height = 256;
-  int subLevels = 0;  // sub-texel levels (box-filter bounds tighten with each)
+  // Sub-texel levels: how often a texel may be halved on each axis (box-filter bounds tighten
+  // with each). With Acceptance::MeanBound the sampler's cellBudget limits the pieces taken.
+  int subLevels = 0;
   int dilate = 4;     // texels to grow the result beyond the charts
   SamplerSettings sampler;
 };
@@ -50,6 +65,9 @@ struct TextureSummary {
   double largestMeanBound = 0.0;  // max over baked texels of the box-filter bound width
   int maxDepth = 0;               // the finest depth the sampler was allowed
   std::uint64_t nonFiniteTexels = 0;
+  // Baked texels whose mean bound is within the tolerance on every channel, and the others.
+  std::int64_t certifiedTexels = 0;
+  std::int64_t uncertifiedTexels = 0;
 };
 
 // The 2-D domain of a W x H texture: axes s and t, both in provenance group surfaceGroup.

@@ -34,8 +34,9 @@ struct Wood {
     PP = PP + point_noise(PP);
     S r = sqrt(PP.y * PP.y + PP.z * PP.z) * ringscale;
     r = r + abs(noise(r));
-    r = fract(r);
-    r = smoothstep(S(0.0), S(0.8), r) - smoothstep(S(0.83), S(1.0), r);
+    // r -= floor(r); r = smoothstep(0, 0.8, r) - smoothstep(0.83, 1, r), in one: the ring profile
+    // is continuous across the ring boundary (0 at both ends), which fract_profile keeps.
+    r = fract_profile(r, [](const S& u) { return S(smoothstep(S(0.0), S(0.8), u) - smoothstep(S(0.83), S(1.0), u)); });
     Color<S> Ci = mix(Color<S>(lightwood), Color<S>(darkwood), r);
     S Oi(g.Os);
     Vec3<S> Nf = front_normal(g), V = view_vector(g), P = g.Pv();

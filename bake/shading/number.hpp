@@ -94,4 +94,24 @@ S clamp_range(const S& x, double lo, double hi) {
   return c;
 }
 
+// profile(fract(x)) for a profile that is continuous across the integers (profile(0) = profile(1),
+// as a ring's). fract jumps by 1 at each integer: evaluated as written, a range that straddles an
+// integer makes fract [0, 1] on a fresh symbol and the profile of that the profile's whole range,
+// although the composition is continuous. Here a range that meets two unit cells k and k + 1
+// evaluates the profile on both branches, x - k and x - (k + 1), each over the whole range (the
+// profile's formula extends past [0, 1]), and joins them: at every point one branch is the value.
+// Ranges over more than two cells, unbounded ones and point types take profile(fract(x)).
+template <class S, class Profile>
+S fract_profile(const S& x, Profile&& profile) {
+  using namespace aa;
+  if constexpr (is_range_v<S>) {
+    const double lo = lower_of(x), hi = upper_of(x);
+    if (std::isfinite(lo) && std::isfinite(hi)) {
+      const double k = std::floor(lo);
+      if (std::floor(hi) == k + 1.0 && std::abs(k) < 0x1p52) return join(S(profile(S(x - k))), S(profile(S(x - (k + 1.0)))));
+    }
+  }
+  return profile(S(fract(x)));
+}
+
 }  // namespace shading

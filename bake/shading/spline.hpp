@@ -7,7 +7,8 @@
 //   b0 = -t (1-t)^2,  b1 = 3t^3 - 5t^2 + 2,  b2 = t (1 + 4t - 3t^2),  b3 = -t^2 (1-t).
 // The knots are doubles and are exact; the basis is evaluated in S, so range types bound the exact
 // polynomial. Over a range of x that spans several segments, each segment is evaluated on its
-// local parameter restricted to [0, 1] and the results are joined (at most n - 3 of them).
+// local parameter restricted to [0, 1] and the results are joined (at most n - 3 of them); affine
+// forms inside [0, 1] take the Taylor block of spline_block.hpp instead.
 
 #include <cstddef>
 #include <span>
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "shading/number.hpp"
+#include "shading/spline_block.hpp"
 #include "shading/vec.hpp"
 
 namespace shading {
@@ -75,6 +77,10 @@ auto for_spline_segments(const S& x, std::size_t n, F&& f) {
 
 template <class S>
 S spline(const S& x, std::span<const double> knots) {
+  if constexpr (std::is_same_v<S, aa::Affine>) {
+    aa::Affine out;
+    if (detail::spline_block(x, knots.data(), knots.size(), out)) return out;
+  }
   return detail::for_spline_segments(
       x, knots.size(), [&](const detail::SplineBasis<S>& b, int j) { return b.apply(knots.data() + j); });
 }
@@ -82,6 +88,19 @@ S spline(const S& x, std::span<const double> knots) {
 // Colour spline: per channel, sharing the basis. knots holds n colours.
 template <class S>
 Color<S> spline(const S& x, std::span<const Color<double>> knots) {
+  if constexpr (std::is_same_v<S, aa::Affine>) {
+    constexpr std::size_t kMaxKnots = 64;
+    if (knots.size() <= kMaxKnots) {
+      Color<S> c;
+      bool ok = true;
+      for (int ch = 0; ch < 3 && ok; ++ch) {
+        double k[kMaxKnots];
+        for (std::size_t i = 0; i < knots.size(); ++i) k[i] = knots[i][ch];
+        ok = detail::spline_block(x, k, knots.size(), c[ch]);
+      }
+      if (ok) return c;
+    }
+  }
   return detail::for_spline_segments(x, knots.size(), [&](const detail::SplineBasis<S>& b, int j) {
     Color<S> c;
     for (int ch = 0; ch < 3; ++ch) {

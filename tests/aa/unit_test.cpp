@@ -454,3 +454,44 @@ TEST(ShaderFunctions, ExactCasesDomainsAndSlopes) {
 }
 
 }  // namespace
+
+// Monotone functions keep the linear part of their argument: their exact range is always a little
+// narrower than a Taylor form's, and choosing between the two by whole width gave the interval
+// range on a fresh symbol every time (a smoothstep then had no slope at all, and a texel's mean
+// could be bounded no better than its range).
+TEST(ShaderFunctions, MonotoneFunctionsKeepTheirSlope) {
+  struct Case {
+    const char* name;
+    aa::Affine (*fa)(const aa::Affine&);
+    double (*f)(double);
+    double (*df)(double);
+    double centre, radius;
+  };
+  const Case cases[] = {
+      {"smoothstep", [](const aa::Affine& x) { return aa::smoothstep(aa::Affine(0.0), aa::Affine(0.8), x); },
+       [](double t) { return aa::smoothstep(0.0, 0.8, t); },
+       [](double t) { const double w = t / 0.8; return 6.0 * w * (1.0 - w) / 0.8; }, 0.2, 0.01},
+      {"smoothstep-falling-edge", [](const aa::Affine& x) { return aa::smoothstep(aa::Affine(0.83), aa::Affine(1.0), x); },
+       [](double t) { return aa::smoothstep(0.83, 1.0, t); },
+       [](double t) { const double w = (t - 0.83) / 0.17; return 6.0 * w * (1.0 - w) / 0.17; }, 0.9, 0.01},
+      {"atan", aa::atan, [](double t) { return std::atan(t); }, [](double t) { return 1.0 / (1.0 + t * t); }, 0.5, 0.05},
+      {"tan", aa::tan, [](double t) { return std::tan(t); }, [](double t) { return 1.0 + std::tan(t) * std::tan(t); }, 0.3, 0.05},
+  };
+  for (const Case& c : cases) {
+    aa::AffineContext ctx(8);
+    const aa::Affine x = ctx.input(c.centre, c.radius, aa::Group::Surface);
+    const aa::Affine z = c.fa(x);
+    const double slope = z.coefficient(x.id(0)) / c.radius;
+    EXPECT_NEAR(slope, c.df(c.centre), 0.02 * std::fabs(c.df(c.centre))) << c.name;
+    // What is not linear in x is second order: far below the range's width.
+    const double width = std::fabs(c.f(c.centre + c.radius) - c.f(c.centre - c.radius));
+    EXPECT_LT(z.radius() - std::fabs(z.coefficient(x.id(0))), 0.05 * width) << c.name;
+    // And the form still holds the function at every point, its range no wider than needed.
+    for (int k = 0; k <= 20; ++k) {
+      const double e = -1.0 + k / 10.0, v = c.f(c.centre + c.radius * e);
+      const double lin = z.centre() + z.coefficient(x.id(0)) * e, other = z.radius() - std::fabs(z.coefficient(x.id(0)));
+      EXPECT_LE(lin - other, v + 1e-15) << c.name << " at " << e;
+      EXPECT_GE(lin + other, v - 1e-15) << c.name << " at " << e;
+    }
+  }
+}

@@ -57,7 +57,8 @@ TEST(Cli, WritesTheBakeOutputs) {
   const fs::path scene = dir / "o" / "sphere-screen";
   for (const char* f : {"manifest.json", "sphere/model.gltf", "sphere/model.bin", "sphere/texture/value.exr",
                         "sphere/texture/lower.exr", "sphere/texture/upper.exr", "sphere/texture/error.exr",
-                        "sphere/texture/error.png", "sphere/texture/preview.png", "sphere/texture/stats.json"})
+                        "sphere/texture/error.png", "sphere/texture/preview.png", "sphere/texture/stats.json",
+                        "sphere/texture/mean_lower.exr", "sphere/texture/mean_upper.exr", "sphere/texture/uncertified.png"})
     EXPECT_TRUE(fs::is_regular_file(scene / f)) << f;
   // No temporary files left behind.
   for (const auto& e : fs::recursive_directory_iterator(scene))
@@ -74,6 +75,8 @@ TEST(Cli, WritesTheBakeOutputs) {
   const auto lower = bake::io::readImage(scene / "sphere/texture/lower.exr");
   const auto upper = bake::io::readImage(scene / "sphere/texture/upper.exr");
   const auto error = bake::io::readImage(scene / "sphere/texture/error.exr");
+  const auto meanLower = bake::io::readImage(scene / "sphere/texture/mean_lower.exr");
+  const auto meanUpper = bake::io::readImage(scene / "sphere/texture/mean_upper.exr");
   EXPECT_EQ(value.width, 128);
   EXPECT_EQ(value.channels, 4);
   EXPECT_EQ(error.channels, 1);
@@ -82,13 +85,17 @@ TEST(Cli, WritesTheBakeOutputs) {
   int transparent = 0;
   for (int y = 0; y < 128; ++y)
     for (int x = 0; x < 128; ++x) {
+      // error.exr: the guaranteed error of the texel's value, the width of its mean bound.
       float w = 0;
       for (int c = 0; c < 4; ++c) {
         EXPECT_LE(lower.at(x, y, c), value.at(x, y, c));
         EXPECT_GE(upper.at(x, y, c), value.at(x, y, c));
-        w = std::max(w, upper.at(x, y, c) - lower.at(x, y, c));
+        EXPECT_LE(meanLower.at(x, y, c), value.at(x, y, c));
+        EXPECT_GE(meanUpper.at(x, y, c), value.at(x, y, c));
+        EXPECT_LE(meanUpper.at(x, y, c) - meanLower.at(x, y, c), upper.at(x, y, c) - lower.at(x, y, c));
+        w = std::max(w, meanUpper.at(x, y, c) - meanLower.at(x, y, c));
       }
-      EXPECT_FLOAT_EQ(error.at(x, y, 0), w);
+      EXPECT_NEAR(error.at(x, y, 0), w, 1e-6f * (1.0f + w));
       transparent += value.at(x, y, 3) < 0.25f;
     }
   EXPECT_GT(transparent, 0);  // the screen has holes
@@ -96,9 +103,16 @@ TEST(Cli, WritesTheBakeOutputs) {
   const auto stats = nlohmann::json::parse(slurp(scene / "sphere/texture/stats.json"));
   EXPECT_EQ(stats["arith"], kArith);
   EXPECT_EQ(stats["resolution"][0], 128);
-  EXPECT_EQ(stats["max_level"], 7);
+  EXPECT_EQ(stats["max_level"], std::string(kArith) == "ps" ? 7 : 13);
   EXPECT_GT(stats["area_samples"].get<long>(), 0);
   EXPECT_FALSE(stats["levels"].empty());
+  if (stats["bounds_guaranteed"].get<bool>()) {
+    // Certified texels plus the others are the baked ones; the tolerance is the default 1/256.
+    EXPECT_EQ(stats["texels"]["certified"].get<long>() + stats["texels"]["uncertified"].get<long>(),
+              stats["texels"]["baked"].get<long>());
+    EXPECT_EQ(stats["texel_budget"], 256);
+    EXPECT_EQ(stats["sub_levels"], 6);
+  }
 
   tinygltf::TinyGLTF loader;
   tinygltf::Model model;

@@ -7,7 +7,9 @@
 // where a mean over the whole texel and the mean over its chart area differ; every such texel of
 // a sample is tested, with interior ones beside them. Nine shaders on the teapot (Bezier charts
 // with gutters), sphere, plane and a glTF mesh (the teapot's tessellation), at 32 x 32 (128 x 128
-// in the stress label).
+// in the stress label), baked as `bake texture` bakes (the tolerance on each texel's value,
+// refined below the texel within its budget) at two tolerances, and with the older acceptance
+// (the tolerance on the range, whole texels and one sub-texel level).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -61,8 +63,16 @@ std::array<double, 4> referenceMean(const ShaderPointFunction& f, std::int64_t i
   return sum;
 }
 
+// How a check bakes: as `bake texture` does (MeanBound, its sub-levels and budget) at a tolerance,
+// or with the range acceptance at a number of sub-levels.
+struct Mode {
+  bool meanTarget = true;
+  double tolerance = 1.0 / 64;
+  int subLevels = sample::kDefaultSubLevels;
+};
+
 // clip = false bakes with every covered texel counted as wholly on its chart (the control).
-Result check(const SceneObject& object, const std::string& label, int subLevels, bool clip = true) {
+Result check(const SceneObject& object, const std::string& label, const Mode& mode, bool clip = true) {
   EvaluatorSettings es;
   es.width = es.height = kRes;
   const auto evaluator = makeAreaEvaluator(object, sample::Arithmetic::Affine, es);
@@ -73,8 +83,12 @@ Result check(const SceneObject& object, const std::string& label, int subLevels,
   sample::TextureSettings ts;
   ts.width = ts.height = kRes;
   ts.dilate = 0;
-  ts.subLevels = subLevels;
-  ts.sampler.tolerance = {1.0 / 16, 1.0 / 16, 1.0 / 16, 1.0 / 16};
+  ts.subLevels = mode.subLevels;
+  ts.sampler.tolerance = {mode.tolerance, mode.tolerance, mode.tolerance, mode.tolerance};
+  if (mode.meanTarget) {
+    ts.sampler.acceptance = sample::Acceptance::MeanBound;
+    ts.sampler.cellBudget = sample::kDefaultTexelBudget;
+  }
   sample::TextureBuffers b(1, 1, 4);
   sample::bakeTexture(*evaluator, &mask, ts, 0, b);
   const ShaderPointFunction point(object, 1.0 / kRes, 1.0 / kRes);
@@ -146,15 +160,18 @@ SceneObject gltfObject(const std::string& shader) {
 TEST(Guarantee, MeanBoundsHoldTheMeanOverTheTexelsChartArea) {
   long texels = 0, edgeTexels = 0;
   int shaderIndex = 0;
+  // The command's acceptance at the demo's tolerance and at the default one, and the range
+  // acceptance on whole texels and with one sub-texel level (other code paths of the sink).
+  const Mode modes[] = {{true, 1.0 / 64}, {true, 1.0 / 256}, {false, 1.0 / 16, 0}, {false, 1.0 / 16, 1}};
   for (const auto& info : shaders::all_shaders()) {
-    const int subLevels = shaderIndex++ % 2;  // both the whole-texel and the pieced path
+    const Mode& mode = modes[shaderIndex++ % 4];
     for (const std::string surfaceName : {"teapot", "sphere", "plane", "gltf"}) {
       const SceneObject object = surfaceName == "gltf" ? gltfObject(info.name) : bake::testing::objectOn(surfaceName, info.name);
-      const Result r = check(object, surfaceName + "/" + info.name, subLevels);
-      std::printf("%-7s %-8s sub %d: %ld texels (%ld on chart edges), %ld outside; closest to a bound %+.3g, "
+      const Result r = check(object, surfaceName + "/" + info.name, mode);
+      std::printf("%-7s %-8s %s tol %.4g sub %d: %ld texels (%ld on chart edges), %ld outside; closest to a bound %+.3g, "
                   "reference error up to %.3g\n",
-                  surfaceName.c_str(), info.name.c_str(), subLevels, r.texels, r.edgeTexels, r.failures, r.closest,
-                  r.largestReferenceError);
+                  surfaceName.c_str(), info.name.c_str(), mode.meanTarget ? "mean " : "range", mode.tolerance,
+                  mode.subLevels, r.texels, r.edgeTexels, r.failures, r.closest, r.largestReferenceError);
       EXPECT_EQ(r.failures, 0) << r.example;
       EXPECT_GT(r.texels, 16) << surfaceName << "/" << info.name;
       texels += r.texels;
@@ -172,7 +189,7 @@ TEST(Guarantee, MeanBoundsHoldTheMeanOverTheTexelsChartArea) {
 TEST(Guarantee, WithoutClippingToTheChartsTheMeanBoundsMissOnChartEdges) {
   long failures = 0;
   for (const std::string shader : {"wood", "marble", "plastic", "matte"}) {
-    const Result r = check(bake::testing::objectOn("teapot", shader), "teapot/" + shader, 1, /*clip=*/false);
+    const Result r = check(bake::testing::objectOn("teapot", shader), "teapot/" + shader, Mode{false, 1.0 / 16, 1}, /*clip=*/false);
     std::printf("unclipped teapot %-8s: %ld of %ld texel channels outside, closest to a bound %+.3g\n", shader.c_str(),
                 r.failures, r.texels, r.closest);
     failures += r.failures;

@@ -171,7 +171,7 @@ TEST(Sampler, SkipsRegionsOutsideTheCharts) {
   EXPECT_EQ(s.coveredTexels, mask.coveredCount());
   std::uint64_t skipped = 0;
   for (const auto& l : s.sampler.levels) skipped += l.skipped;
-  const std::vector<float> error = out.errorPlane();
+  const std::vector<float> error = out.rangeWidthPlane();
   EXPECT_GT(skipped, 0u);
   for (std::int64_t j = 0; j < 64; ++j)
     for (std::int64_t i = 0; i < 64; ++i) {
@@ -264,4 +264,73 @@ TEST(Sampler, FloatRoundingIsOutward) {
   EXPECT_EQ(floatUp(0.5), 0.5f);
   EXPECT_EQ(floatDown(1e300), std::numeric_limits<float>::max());
   EXPECT_TRUE(std::isinf(floatUp(1e300)));
+}
+
+// Acceptance::MeanBound: the tolerance bounds each texel's box-filtered value. A disc's edge makes
+// every texel it crosses [0, 1] in range, however deep it is refined; its mean is still bounded
+// to the tolerance by refining below the texel along the edge only (the pieces straddling it
+// halve their share of the area with each level).
+TEST(Sampler, MeanBoundCertifiesTexelsAcrossAHardEdge) {
+  DiscEvaluator f;
+  constexpr std::int64_t n = 32;
+  auto bake = [&](double tol, int budget, TextureBuffers& out) {
+    TextureSettings ts = settings(n, n, tol);
+    ts.subLevels = 8;
+    ts.sampler.acceptance = Acceptance::MeanBound;
+    ts.sampler.cellBudget = budget;
+    return bakeTexture(f, nullptr, ts, 0, out);
+  };
+  TextureBuffers coarse(1, 1, 2), fine(1, 1, 2), starved(1, 1, 2);
+  const TextureSummary sc = bake(1.0 / 8, 512, coarse);
+  const TextureSummary sf = bake(1.0 / 32, 512, fine);
+  const TextureSummary ss = bake(1.0 / 32, 8, starved);
+  EXPECT_EQ(escapes(f, coarse, 8), 0);
+  EXPECT_EQ(escapes(f, fine, 8), 0);
+  // The circle crosses about 2 pi 0.3 32 / (4 / pi) ~ 47..80 texels; all are certified.
+  EXPECT_GT(sc.sampler.cellsRefined, 40u);
+  EXPECT_EQ(sc.uncertifiedTexels, 0);
+  EXPECT_EQ(sf.uncertifiedTexels, 0);
+  EXPECT_EQ(sc.certifiedTexels, n * n);
+  EXPECT_LE(sc.largestMeanBound, 1.0 / 8);
+  EXPECT_LE(sf.largestMeanBound, 1.0 / 32);
+  EXPECT_GT(sf.sampler.areaSamples, sc.sampler.areaSamples);  // the tolerance means something
+  // A budget too small to meet it: the texels are counted, and keep bounds that hold.
+  EXPECT_GT(ss.uncertifiedTexels, 20);
+  EXPECT_EQ(ss.uncertifiedTexels, static_cast<std::int64_t>(ss.sampler.cellsOverBudget));
+  EXPECT_EQ(escapes(f, starved, 8), 0);
+  // The reference mean: 512 x 512 strata per texel. The edge crosses at most 3 * 512 of them,
+  // each off by at most its area, so the reference is within 3 / 512 of the true mean.
+  constexpr int kStrata = 512;
+  const double refError = 3.0 / kStrata;
+  for (const TextureBuffers* b : {&coarse, &fine, &starved})
+    for (std::int64_t j = 0; j < n; ++j)
+      for (std::int64_t i = 0; i < n; ++i) {
+        const std::size_t q = 4 * b->index(i, j);
+        if (b->upper[q] - b->lower[q] < 0.5) continue;  // not on the edge: exact
+        double inside = 0;
+        std::array<double, kMaxAxes> x{};
+        std::array<double, kMaxChannels> v{};
+        for (int y = 0; y < kStrata; ++y)
+          for (int s = 0; s < kStrata; ++s) {
+            x[0] = (static_cast<double>(i) + (s + 0.5) / kStrata) / n;
+            x[1] = (static_cast<double>(j) + (y + 0.5) / kStrata) / n;
+            f.evaluate(x, v);
+            inside += v[0];
+          }
+        const double mean = inside / (kStrata * kStrata);
+        EXPECT_LE(b->meanLower[q], mean + refError) << i << "," << j;
+        EXPECT_GE(b->meanUpper[q], mean - refError) << i << "," << j;
+        EXPECT_LE(b->meanLower[q], b->value[q]);
+        EXPECT_GE(b->meanUpper[q], b->value[q]);
+      }
+  // Deterministic whatever the thread count.
+  TextureBuffers one(1, 1, 2);
+  TextureSettings ts = settings(n, n, 1.0 / 32, 1);
+  ts.subLevels = 8;
+  ts.sampler.acceptance = Acceptance::MeanBound;
+  ts.sampler.cellBudget = 512;
+  bakeTexture(f, nullptr, ts, 0, one);
+  EXPECT_EQ(one.value, fine.value);
+  EXPECT_EQ(one.meanLower, fine.meanLower);
+  EXPECT_EQ(one.meanUpper, fine.meanUpper);
 }

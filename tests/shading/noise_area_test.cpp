@@ -108,4 +108,87 @@ TEST(NoiseArea, SplineOverRangesContainsSamples) {
   }
 }
 
+// An affine form's value where its input symbol x is e and every other symbol is free: what must
+// contain the function at the point x(e).
+aa::Interval form_at(const aa::Affine& y, aa::SymbolId x, double e) {
+  double other = y.error();
+  for (int i = 0; i < y.size(); ++i)
+    if (y.id(i) != x) other += std::abs(y.coef(i));
+  const double lin = y.centre() + y.coefficient(x) * e;
+  return aa::Interval(lin - other * (1 + 1e-12) - 1e-300, lin + other * (1 + 1e-12) + 1e-300);
+}
+
+// The point an input form stands for at e (exactly, in MPFR; inputs carry no error term here).
+Mp point_of(const aa::Affine& x, double e) {
+  EXPECT_EQ(x.error(), 0.0);
+  return Mp(x.centre()) + Mp(x.coefficient(x.id(0))) * Mp(e);
+}
+
+// The spline as one block (shading/spline_block.hpp): the form, not only its range, holds the
+// spline at every point, and what is not linear in x is second order in the range's width (the
+// Catmull-Rom curvature of these knots is at most 350, so half of it times (w/2)^2, twice, is
+// below 100 w^2), where joining the segments operation by operation kept nothing linear.
+TEST(NoiseArea, SplineBlockKeepsTheLinearPart) {
+  std::vector<double> k = {.25, .25, .20, .20, .20, .25, .25, .15, .15, .10, .10, .25, .10};
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u01(0, 1);
+  int narrow = 0;
+  for (int b = 0; b < 1000; ++b) {
+    const double w = std::pow(10.0, -0.5 - 3 * u01(rng)), lo = (1 - w) * u01(rng);
+    aa::AffineContext ctx;
+    const aa::Affine x = ctx.input(aa::Interval(lo, lo + w), aa::Group::Surface);
+    const aa::Affine y = shading::spline(x, std::span<const double>(k));
+    const double nonlinear = y.radius() - std::abs(y.coefficient(x.id(0)));
+    EXPECT_LE(2 * nonlinear, 100 * w * w + 1e-12) << "[" << lo << ", " << lo + w << "]";
+    narrow += w < 0.01;
+    for (int i = 0; i <= 40; ++i) {
+      const double e = -1.0 + i / 20.0;
+      Mp v = shading::spline(point_of(x, e), std::span<const double>(k));
+      const aa::Interval at = form_at(y, x.id(0), e);
+      ASSERT_GE(v, Mp(at.lo())) << "[" << lo << ", " << lo + w << "] at " << e;
+      ASSERT_LE(v, Mp(at.hi())) << "[" << lo << ", " << lo + w << "] at " << e;
+      ASSERT_GE(v, Mp(aa::lower(y)));
+      ASSERT_LE(v, Mp(aa::upper(y)));
+    }
+  }
+  EXPECT_GT(narrow, 300);
+}
+
+// fract_profile: a ring profile of fract(x) over ranges that straddle an integer is bounded by the
+// join of its two branches, not by the profile's whole range; the result holds at every point.
+TEST(NoiseArea, FractProfileJoinsTheBranches) {
+  const auto profile = [](const auto& u) {
+    using S = std::decay_t<decltype(u)>;
+    using namespace aa;
+    return S(smoothstep(S(0.0), S(0.8), u) - smoothstep(S(0.83), S(1.0), u));
+  };
+  std::mt19937_64 rng(6);
+  std::uniform_real_distribution<double> u01(0, 1);
+  for (int b = 0; b < 1000; ++b) {
+    const double w = std::pow(10.0, -0.5 - 3 * u01(rng)), lo = 7 + u01(rng) - w * u01(rng);
+    aa::AffineContext ctx;
+    const aa::Affine x = ctx.input(aa::Interval(lo, lo + w), aa::Group::Surface);
+    const aa::Affine y = shading::fract_profile(x, profile);
+    const aa::Interval yi = shading::fract_profile(aa::Interval(lo, lo + w), profile);
+    if (std::floor(lo) != std::floor(lo + w) && w < 0.1) {
+      // Across the ring's boundary the profile rises from 0 by at most 3 (w / 0.8)^2 / ... and falls
+      // to 0 with slope at most 1.5 / 0.17: far below the [-1, 1] of fract-then-profile.
+      EXPECT_LT(aa::upper(y) - aa::lower(y), 10 * w) << lo;
+      EXPECT_LT(yi.hi() - yi.lo(), 10 * w) << lo;
+    }
+    for (int i = 0; i <= 40; ++i) {
+      const double e = -1.0 + i / 20.0;
+      Mp v = profile(Mp(aa::fract(point_of(x, e))));
+      const aa::Interval at = form_at(y, x.id(0), e);
+      ASSERT_GE(v, Mp(at.lo())) << lo << " " << w << " at " << e;
+      ASSERT_LE(v, Mp(at.hi())) << lo << " " << w << " at " << e;
+      // The interval's points are [lo, lo + w] itself (the affine input may round a hair outward).
+      Mp vi = profile(Mp(aa::fract(Mp(lo) + (Mp(lo + w) - Mp(lo)) * Mp(i) / 40)));
+      ASSERT_GE(vi, Mp(yi.lo()));
+      ASSERT_LE(vi, Mp(yi.hi()));
+    }
+  }
+}
+
 }  // namespace
+

@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
     hist[a] = bench::widthHistogram(w.buffers, step, bins);
     // The figure's panels: error plot and resulting texture for each arithmetic.
     io::Image error(static_cast<int>(n), static_cast<int>(n), 1), value(static_cast<int>(n), static_cast<int>(n), 4);
-    error.pixels = w.buffers.errorPlane();
+    error.pixels = w.buffers.rangeWidthPlane();
     value.pixels = w.buffers.value;
     std::vector<std::uint8_t> inside(w.buffers.state.size());
     for (std::size_t k = 0; k < inside.size(); ++k) inside[k] = w.buffers.state[k] == sample::TexelState::Baked;

@@ -46,7 +46,12 @@ struct Options {
   std::string model = "teapot";
   std::vector<std::string> shaders;  // empty: all
   std::int64_t res = 512;
-  int subtexel = 0;  // sub-texel levels of IA and AA (0, bake's default: tolerances steer only above texels)
+  // IA and AA bake as `bake texture` does: the tolerance bounds each texel's value, refined below
+  // the texel up to `subtexel` halvings and `budget` area samples ("--target range": the old
+  // acceptance, the tolerance on each texel's range, refining only down to `subtexel`).
+  int subtexel = sample::kDefaultSubLevels;
+  int budget = sample::kDefaultTexelBudget;
+  bool meanTarget = true;
   int refSpp = 1024;
   std::vector<int> spp{1, 4, 16, 64, 256};
   std::vector<double> tols{1.0 / 4, 1.0 / 16, 1.0 / 64, 1.0 / 256};
@@ -89,7 +94,9 @@ void usage(const char* argv0) {
       "  --model teapot                  builtin surface\n"
       "  --shaders a,b,...               shaders of the error benchmark (default: all)\n"
       "  --res 512                       texture resolution of the error benchmark\n"
-      "  --subtexel 0                    sub-texel levels of IA and AA in the error benchmark\n"
+      "  --subtexel 6                    most sub-texel levels of IA and AA in the error benchmark\n"
+      "  --texel-budget 256              most area samples per texel below it (IA and AA)\n"
+      "  --target mean                   mean: --tol bounds each texel's value (bake's); range: its range\n"
       "  --ref-spp 1024                  samples per texel of the stratified reference\n"
       "  --spp 1,4,16,64,256             uniform point sampling rates\n"
       "  --tols 1/4,1/16,1/64,1/256      tolerances of IA and AA\n"
@@ -112,15 +119,23 @@ struct BakeResult {
 };
 
 // One bake of the object's texture (no dilation: only baked texels are compared).
+struct Refinement {
+  int subtexel = 0;
+  int budget = sample::kDefaultTexelBudget;
+  bool meanTarget = false;
+};
+
 BakeResult bakeOnce(const SceneObject& o, const sample::AreaEvaluator& evaluator, std::int64_t res, double tol, int threads,
-                    int subtexel = 0) {
+                    const Refinement& refine = {}) {
   BakeResult r;
   const sample::ChartMask mask = chartMask(*o.surface, res, res);
   sample::TextureSettings ts;
   ts.width = ts.height = res;
-  ts.subLevels = subtexel;  // ignored for point sampling
+  ts.subLevels = refine.subtexel;  // ignored for point sampling
   ts.dilate = 0;
   ts.sampler.tolerance = {tol, tol, tol, tol};
+  if (refine.meanTarget) ts.sampler.acceptance = sample::Acceptance::MeanBound;
+  ts.sampler.cellBudget = refine.budget;
   ts.sampler.threads = threads;
   r.buffers = sample::TextureBuffers(1, 1, 4);
   const double c0 = cpuSeconds();
@@ -132,11 +147,11 @@ BakeResult bakeOnce(const SceneObject& o, const sample::AreaEvaluator& evaluator
 }
 
 BakeResult bakeRepeated(const SceneObject& o, const sample::AreaEvaluator& e, std::int64_t res, double tol, int threads,
-                        int repeat, int subtexel = 0) {
+                        int repeat, const Refinement& refine = {}) {
   std::vector<double> walls, cpus;
   BakeResult last;
   for (int k = 0; k < std::max(1, repeat); ++k) {
-    last = bakeOnce(o, e, res, tol, threads, subtexel);
+    last = bakeOnce(o, e, res, tol, threads, refine);
     walls.push_back(last.wall);
     cpus.push_back(last.cpu);
   }
@@ -204,7 +219,8 @@ std::string num(double x) {
 
 void errorBenchmark(const Options& o, std::ofstream& csv) {
   csv << "shader,method,param,resolution,subtexel,threads,symbols,seconds,cpu_seconds,shader_evaluations,area_samples,texels,"
-         "max_error,rms_error,p99_error,range_contains_ref,mean_contains_ref,mean_bound,unbounded_texels,max_error_bounded\n";
+         "max_error,rms_error,p99_error,range_contains_ref,mean_contains_ref,mean_bound,unbounded_texels,max_error_bounded,"
+         "target,texel_budget,certified_fraction,largest_value_bound\n";
   std::vector<std::string> names = o.shaders;
   if (names.empty())
     for (const auto& info : shaders::all_shaders()) names.push_back(info.name);
@@ -222,21 +238,28 @@ void errorBenchmark(const Options& o, std::ofstream& csv) {
     const BakeResult ref = bakeOnce(object, refEval, o.res, 1.0, o.threads);
     std::printf("  reference: %.1f s, %llu evaluations\n", ref.wall,
                 static_cast<unsigned long long>(ref.summary.sampler.shaderEvaluations));
-    std::printf("  %-6s %8s %9s %9s %14s %11s %11s %11s %8s %8s %9s %11s\n", "method", "param", "time s", "cpu s",
-                "evaluations", "max err", "rms err", "p99 err", "in range", "in mean", "unbounded", "max err b.");
+    std::printf("  %-6s %8s %9s %9s %14s %11s %11s %11s %8s %8s %9s %11s %9s\n", "method", "param", "time s", "cpu s",
+                "evaluations", "max err", "rms err", "p99 err", "in range", "in mean", "unbounded", "max err b.", "certified");
     auto row = [&](const std::string& method, double param, const BakeResult& r) {
       const ErrorStats e = compare(r.buffers, ref.buffers);
+      const double certified = method == "ia" || method == "aa"
+                                   ? static_cast<double>(r.summary.certifiedTexels) /
+                                         std::max<double>(1.0, static_cast<double>(r.summary.coveredTexels))
+                                   : 0.0;
       csv << shader << "," << method << "," << num(param) << "," << o.res << "," << (method == "ia" || method == "aa" ? o.subtexel : 0)
           << "," << o.threads << "," << o.symbols << ","
           << num(r.wall) << "," << num(r.cpu) << "," << r.summary.sampler.shaderEvaluations << ","
           << r.summary.sampler.areaSamples << "," << e.texels << "," << num(e.maxError) << "," << num(e.rmsError) << ","
           << num(e.p99Error) << "," << num(e.rangeContains) << "," << num(e.meanContains) << "," << num(e.meanBound)
-          << "," << e.unbounded << "," << num(e.maxErrorBounded) << "\n";
+          << "," << e.unbounded << "," << num(e.maxErrorBounded) << ","
+          << (method == "ia" || method == "aa" ? (o.meanTarget ? "mean" : "range") : "") << ","
+          << (method == "ia" || method == "aa" ? o.budget : 0) << ","
+          << num(certified) << "," << num(r.summary.largestMeanBound) << "\n";
       csv.flush();
-      std::printf("  %-6s %8.4g %9.3f %9.3f %14llu %11.4g %11.4g %11.4g %8.4f %8.4f %9lld %11.4g\n", method.c_str(), param,
-                  r.wall, r.cpu, static_cast<unsigned long long>(r.summary.sampler.shaderEvaluations), e.maxError,
+      std::printf("  %-6s %8.4g %9.3f %9.3f %14llu %11.4g %11.4g %11.4g %8.4f %8.4f %9lld %11.4g %9.4f\n", method.c_str(),
+                  param, r.wall, r.cpu, static_cast<unsigned long long>(r.summary.sampler.shaderEvaluations), e.maxError,
                   e.rmsError, e.p99Error, e.rangeContains, e.meanContains, static_cast<long long>(e.unbounded),
-                  e.maxErrorBounded);
+                  e.maxErrorBounded, certified);
       std::fflush(stdout);
     };
     row("ref", o.refSpp, ref);
@@ -248,7 +271,8 @@ void errorBenchmark(const Options& o, std::ofstream& csv) {
     for (const auto arith : {sample::Arithmetic::Interval, sample::Arithmetic::Affine}) {
       const auto ev = makeAreaEvaluator(object, arith, es);
       for (double tol : o.tols)
-        row(sample::arithmeticName(arith), tol, bakeRepeated(object, *ev, o.res, tol, o.threads, o.repeat, o.subtexel));
+        row(sample::arithmeticName(arith), tol,
+            bakeRepeated(object, *ev, o.res, tol, o.threads, o.repeat, Refinement{o.subtexel, o.budget, o.meanTarget}));
     }
   }
 }
@@ -388,6 +412,15 @@ int main(int argc, char** argv) {
       else if (a == "--shaders") o.shaders = parseList<std::string>(next());
       else if (a == "--res") o.res = std::stoll(next());
       else if (a == "--subtexel") o.subtexel = std::stoi(next());
+      else if (a == "--texel-budget") o.budget = std::stoi(next());
+      else if (a == "--target") {
+        const std::string t = next();
+        if (t != "mean" && t != "range") {
+          std::fprintf(stderr, "--target: expected mean or range, got %s\n", t.c_str());
+          return 2;
+        }
+        o.meanTarget = t == "mean";
+      }
       else if (a == "--ref-spp") o.refSpp = std::stoi(next());
       else if (a == "--spp") o.spp = parseList<int>(next());
       else if (a == "--tols") o.tols = parseList<double>(next());
