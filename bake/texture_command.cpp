@@ -214,8 +214,8 @@ CLI::App* addTextureCommand(CLI::App& app, TextureOptions& o, int& exitCode) {
   cmd->add_option("--tol", o.tol, "Tolerance on each texel's value: width of its guaranteed bound on the box-filtered mean, x or r,g,b,a (default 1/256)");
   cmd->add_option("--arith", o.arith, "aa (affine), ia (interval) or ps (stratified point sampling)");
   cmd->add_option("--spp", o.spp, "Point samples per texel for --arith ps (default 16)");
-  cmd->add_option("--subtexel", o.subtexel, "Most halvings of a texel where its value needs them (default 6)");
-  cmd->add_option("--texel-budget", o.texelBudget, "Most area samples one texel's refinement may take (default 256)");
+  cmd->add_option("--subtexel", o.subtexel, "Most halvings of a texel where its value needs them (default 8)");
+  cmd->add_option("--texel-budget", o.texelBudget, "Most area samples one texel's refinement may take (default 512)");
   cmd->add_option("--dilate", o.dilate, "Texels to dilate beyond the UV charts (default 4)");
   cmd->add_option("--threads", o.threads, "Worker threads (default: all cores)")->check(CLI::Range(0, 1024));
   cmd->add_option("--symbols", o.symbols, "Affine symbol budget K (default 16)")->check(CLI::Range(2, 32));

@@ -215,6 +215,10 @@ class Traversal {
     std::sort(pieces.begin(), pieces.end(), [](const Piece& a, const Piece& b) {
       return a.region.lo[1] != b.region.lo[1] ? a.region.lo[1] < b.region.lo[1] : a.region.lo[0] < b.region.lo[0];
     });
+    std::vector<Region> regions;
+    std::vector<AreaSample> samples;
+    regions.reserve(pieces.size());
+    samples.reserve(pieces.size());
     for (Piece& p : pieces) {
       if (p.sample.splitFirst) {  // declined and never split: nothing is known of it
         for (auto& f : p.sample.channel) {
@@ -225,8 +229,10 @@ class Traversal {
       }
       level(p.region).accepted.fetch_add(1, std::memory_order_relaxed);
       if (!met) level(p.region).unresolved.fetch_add(1, std::memory_order_relaxed);
-      sink_.accept(domain_, p.region, p.sample);
+      regions.push_back(p.region);
+      samples.push_back(p.sample);
     }
+    sink_.acceptPieces(domain_, regions, samples);
   }
 
   bool coversOneCellAtMost(const Region& r) const {

@@ -10,6 +10,7 @@
 #include <array>
 #include <atomic>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "sample/area_evaluator.hpp"
@@ -75,6 +76,11 @@ class RegionSink {
  public:
   virtual ~RegionSink() = default;
   virtual void accept(const Domain& domain, const Region& region, const AreaSample& sample) = 0;
+  // All the leaves of one cell that was refined below itself (Acceptance::MeanBound), at once, in
+  // a fixed order; the default hands them to accept() one by one.
+  virtual void acceptPieces(const Domain& domain, std::span<const Region> regions, std::span<const AreaSample> samples) {
+    for (std::size_t k = 0; k < regions.size(); ++k) accept(domain, regions[k], samples[k]);
+  }
 };
 
 // Cells finished so far, for a progress display running on another thread.

@@ -4,10 +4,16 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <span>
 
 #include "sample/reconstruct.hpp"
 
 namespace bake::sample {
+
+namespace {
+double down(double x) { return std::nextafter(x, -std::numeric_limits<double>::infinity()); }
+double up(double x) { return std::nextafter(x, std::numeric_limits<double>::infinity()); }
+}  // namespace
 
 float floatDown(double x) {
   if (std::isnan(x)) return -std::numeric_limits<float>::infinity();
@@ -123,6 +129,49 @@ class TextureSink final : public RegionSink {
   // the bounds are widened by (the range bound caps it).
   // Also keeps each value inside its bounds: the value of a pieced texel is a float sum of the
   // pieces' values, whose rounding can step a hair outside bounds that are tight.
+  // What one leaf gives one cell it touches: its weight (share of the cell's area, on the charts),
+  // each channel's reconstruction there, whether it covers the cell wholly (and unclipped), and
+  // whether it was clipped to a chart's edge. False when that part of the cell is off the charts.
+  struct Contribution {
+    double weight = 0.0;
+    std::array<CellBound, 4> bound{};
+    bool whole = false;
+    bool edge = false;
+  };
+  bool contribution(const Domain& domain, const Region& region, const AreaSample& sample, std::int64_t i, std::int64_t j,
+                    Contribution& p) const {
+    if (coverage_ && !coverage_->covered(i, j)) return false;
+    const std::int64_t upc = domain.unitsPerCell();
+    const CellPlace place = cellPlace(domain, region, {i, j});
+    // The piece's share of the texel's area (a power-of-two fraction: exact).
+    const auto piece = [&](int d, std::int64_t c) {
+      const std::int64_t a = std::max(region.lo[d], c * upc), b = std::min(region.hi[d], (c + 1) * upc);
+      return static_cast<double>(b - a) / static_cast<double>(upc);
+    };
+    p.weight = piece(0, i) * piece(1, j);
+    // A texel on a chart's edge: the piece counts with its area on the charts, and its mean is
+    // taken at that area's centroid.
+    std::optional<MeanPoint> mean;
+    if (coverage_ && coverage_->onChartEdge(i, j)) {
+      const ChartMoments m = coverage_->pieceMoments(domain, region, i, j);
+      if (!(m.area > 0.0)) return false;  // this part of the texel is off the charts
+      p.weight *= m.area;
+      mean.emplace();
+      for (int d = 0; d < 2; ++d) {
+        const auto q = static_cast<std::size_t>(d);
+        mean->at[q] = place.centre[q] + (2.0 * m.centroid[q] - 1.0) * place.halfSize[q];
+        mean->error[q] = 2.0 * m.centroidError * place.halfSize[q] + 4.0 * std::numeric_limits<double>::epsilon();
+      }
+      p.edge = true;
+    }
+    p.whole = coversWholeCells(domain, region) && !mean;
+    for (int c = 0; c < out_.channels; ++c) {
+      const ChannelForm& f = sample.channel[static_cast<std::size_t>(c)];
+      p.bound[static_cast<std::size_t>(c)] = mean ? reconstructCell(domain, f, place, *mean) : reconstructCell(domain, f, place);
+    }
+    return true;
+  }
+
   void normalise() {
     for (std::size_t k = 0; k < found_.size(); ++k) {
       const double a = found_[k];
@@ -160,70 +209,89 @@ class TextureSink final : public RegionSink {
     const std::int64_t upc = domain.unitsPerCell();
     const std::int64_t i0 = region.lo[0] / upc, i1 = (region.hi[0] - 1) / upc;
     const std::int64_t j0 = region.lo[1] / upc, j1 = (region.hi[1] - 1) / upc;
-    const bool whole = coversWholeCells(domain, region);
-    std::array<std::int64_t, kMaxAxes> cell{};
     for (std::int64_t j = j0; j <= j1; ++j)
       for (std::int64_t i = i0; i <= i1; ++i) {
-        if (coverage_ && !coverage_->covered(i, j)) continue;
-        cell[0] = i, cell[1] = j;
-        const CellPlace place = cellPlace(domain, region, cell);
+        Contribution p;
+        if (!contribution(domain, region, sample, i, j, p)) continue;
         const std::size_t k = out_.index(i, j);
-        // The piece's share of the texel's area (a power-of-two fraction: exact).
-        const auto piece = [&](int d, std::int64_t c) {
-          const std::int64_t a = std::max(region.lo[d], c * upc), b = std::min(region.hi[d], (c + 1) * upc);
-          return static_cast<double>(b - a) / static_cast<double>(upc);
-        };
-        double weight = piece(0, i) * piece(1, j);
-        // A texel on a chart's edge: the piece counts with its area on the charts, and its mean
-        // is taken at that area's centroid.
-        std::optional<MeanPoint> mean;
-        if (coverage_ && coverage_->onChartEdge(i, j)) {
-          const ChartMoments m = coverage_->pieceMoments(domain, region, i, j);
-          if (!(m.area > 0.0)) continue;  // this part of the texel is off the charts
-          weight *= m.area;
-          mean.emplace();
-          for (int d = 0; d < 2; ++d) {
-            const auto q = static_cast<std::size_t>(d);
-            mean->at[q] = place.centre[q] + (2.0 * m.centroid[q] - 1.0) * place.halfSize[q];
-            mean->error[q] = 2.0 * m.centroidError * place.halfSize[q] + 4.0 * std::numeric_limits<double>::epsilon();
-          }
-          edge_[k] = 1;
-        }
-        const bool pieceWhole = whole && !mean;
-        const bool first = pieceWhole || out_.state[k] == TexelState::Empty;
+        const bool first = p.whole || out_.state[k] == TexelState::Empty;
         for (int c = 0; c < out_.channels; ++c) {
-          const CellBound b = mean ? reconstructCell(domain, sample.channel[static_cast<std::size_t>(c)], place, *mean)
-                                   : reconstructCell(domain, sample.channel[static_cast<std::size_t>(c)], place);
+          const CellBound& b = p.bound[static_cast<std::size_t>(c)];
           const std::size_t q = 4 * k + static_cast<std::size_t>(c);
-          if (pieceWhole) {
+          if (p.whole) {
             out_.value[q] = floatValue(b.value);
             out_.lower[q] = floatDown(b.lower);
             out_.upper[q] = floatUp(b.upper);
             out_.meanLower[q] = floatDown(b.meanLower);
             out_.meanUpper[q] = floatUp(b.meanUpper);
           } else if (first) {
-            out_.value[q] = floatValue(weight * b.value);
+            out_.value[q] = floatValue(p.weight * b.value);
             out_.lower[q] = floatDown(b.lower);
             out_.upper[q] = floatUp(b.upper);
-            out_.meanLower[q] = floatDown(weight * b.meanLower);
-            out_.meanUpper[q] = floatUp(weight * b.meanUpper);
+            out_.meanLower[q] = floatDown(p.weight * b.meanLower);
+            out_.meanUpper[q] = floatUp(p.weight * b.meanUpper);
           } else {
-            out_.value[q] = floatValue(out_.value[q] + weight * b.value);
+            out_.value[q] = floatValue(out_.value[q] + p.weight * b.value);
             out_.lower[q] = std::min(out_.lower[q], floatDown(b.lower));
             out_.upper[q] = std::max(out_.upper[q], floatUp(b.upper));
             // The double sum rounds by at most one ulp of double: step once more outward before
             // rounding to float.
-            const double lo = static_cast<double>(out_.meanLower[q]) + weight * b.meanLower;
-            const double hi = static_cast<double>(out_.meanUpper[q]) + weight * b.meanUpper;
-            out_.meanLower[q] = floatDown(std::nextafter(lo, -std::numeric_limits<double>::infinity()));
-            out_.meanUpper[q] = floatUp(std::nextafter(hi, std::numeric_limits<double>::infinity()));
+            out_.meanLower[q] = floatDown(down(static_cast<double>(out_.meanLower[q]) + p.weight * b.meanLower));
+            out_.meanUpper[q] = floatUp(up(static_cast<double>(out_.meanUpper[q]) + p.weight * b.meanUpper));
           }
         }
-        found_[k] = pieceWhole ? 1.0 : (first ? 0.0 : found_[k]) + weight;
+        found_[k] = p.whole ? 1.0 : (first ? 0.0 : found_[k]) + p.weight;
+        edge_[k] = edge_[k] || p.edge;
         out_.state[k] = TexelState::Baked;
-        out_.depth[k] = std::max<std::uint8_t>(first ? 0 : out_.depth[k],
-                                               static_cast<std::uint8_t>(std::min(region.depth, 255)));
+        out_.depth[k] = std::max<std::uint8_t>(first ? 0 : out_.depth[k], static_cast<std::uint8_t>(std::min(region.depth, 255)));
       }
+  }
+
+  // The pieces of one cell at once (best-first refinement below a texel, up to thousands of them):
+  // summed in double and rounded to float once, where rounding the running sums to float after
+  // every piece would add an ulp per piece to the bound.
+  void acceptPieces(const Domain& domain, std::span<const Region> regions, std::span<const AreaSample> samples) override {
+    if (regions.empty()) return;
+    const std::int64_t upc = domain.unitsPerCell();
+    const std::int64_t i = regions[0].lo[0] / upc, j = regions[0].lo[1] / upc;
+    std::array<double, 4> value{}, meanLo{}, meanHi{}, lo{}, hi{};
+    double found = 0.0;
+    bool any = false, edge = false;
+    int depth = 0;
+    for (std::size_t n = 0; n < regions.size(); ++n) {
+      Contribution p;
+      if (samples[n].empty || !contribution(domain, regions[n], samples[n], i, j, p)) continue;
+      for (int c = 0; c < out_.channels; ++c) {
+        const auto q = static_cast<std::size_t>(c);
+        const CellBound& b = p.bound[q];
+        value[q] += p.weight * b.value;
+        meanLo[q] = any ? down(meanLo[q] + p.weight * b.meanLower) : p.weight * b.meanLower;
+        meanHi[q] = any ? up(meanHi[q] + p.weight * b.meanUpper) : p.weight * b.meanUpper;
+        lo[q] = any ? std::min(lo[q], b.lower) : b.lower;
+        hi[q] = any ? std::max(hi[q], b.upper) : b.upper;
+      }
+      found += p.weight;
+      edge = edge || p.edge;
+      depth = std::max(depth, regions[n].depth);
+      any = true;
+    }
+    if (!any) return;
+    const std::size_t k = out_.index(i, j);
+    for (int c = 0; c < out_.channels; ++c) {
+      const auto q = static_cast<std::size_t>(c);
+      const std::size_t o = 4 * k + q;
+      out_.value[o] = floatValue(value[q]);
+      out_.lower[o] = floatDown(lo[q]);
+      out_.upper[o] = floatUp(hi[q]);
+      out_.meanLower[o] = floatDown(meanLo[q]);
+      out_.meanUpper[o] = floatUp(meanHi[q]);
+    }
+    // normalise() divides by the area found: a whole texel without clipping has found = 1 exactly
+    // (a sum of power-of-two fractions) and needs nothing more.
+    found_[k] = found;
+    edge_[k] = edge;
+    out_.state[k] = TexelState::Baked;
+    out_.depth[k] = static_cast<std::uint8_t>(std::min(depth, 255));
   }
 
  private:

@@ -43,8 +43,8 @@ struct TextureBuffers {
 // What `bake texture` uses: the tolerance bounds each texel's value (Acceptance::MeanBound),
 // texels are halved at most kDefaultSubLevels times and take at most kDefaultTexelBudget area
 // samples each below their own.
-inline constexpr int kDefaultSubLevels = 6;
-inline constexpr int kDefaultTexelBudget = 256;
+inline constexpr int kDefaultSubLevels = 8;
+inline constexpr int kDefaultTexelBudget = 512;
 
 struct TextureSettings {
   std::int64_t width = 256, height = 256;

@@ -103,15 +103,15 @@ TEST(Cli, WritesTheBakeOutputs) {
   const auto stats = nlohmann::json::parse(slurp(scene / "sphere/texture/stats.json"));
   EXPECT_EQ(stats["arith"], kArith);
   EXPECT_EQ(stats["resolution"][0], 128);
-  EXPECT_EQ(stats["max_level"], std::string(kArith) == "ps" ? 7 : 13);
+  EXPECT_EQ(stats["max_level"], std::string(kArith) == "ps" ? 7 : 15);
   EXPECT_GT(stats["area_samples"].get<long>(), 0);
   EXPECT_FALSE(stats["levels"].empty());
   if (stats["bounds_guaranteed"].get<bool>()) {
     // Certified texels plus the others are the baked ones; the tolerance is the default 1/256.
     EXPECT_EQ(stats["texels"]["certified"].get<long>() + stats["texels"]["uncertified"].get<long>(),
               stats["texels"]["baked"].get<long>());
-    EXPECT_EQ(stats["texel_budget"], 256);
-    EXPECT_EQ(stats["sub_levels"], 6);
+    EXPECT_EQ(stats["texel_budget"], 512);
+    EXPECT_EQ(stats["sub_levels"], 8);
   }
 
   tinygltf::TinyGLTF loader;

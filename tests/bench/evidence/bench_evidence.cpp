@@ -56,6 +56,8 @@ struct Options {
   std::vector<int> spp{1, 4, 16, 64, 256};
   std::vector<double> tols{1.0 / 4, 1.0 / 16, 1.0 / 64, 1.0 / 256};
   int threads = 2;
+  int refThreads = 0;  // threads of the reference bake (0: --threads); its time is not reported
+  std::vector<std::string> ariths{"ia", "aa"};
   int symbols = 16;
   std::vector<std::int64_t> scalingRes{256, 512, 1024, 2048};
   std::vector<int> scalingThreads{1, 2};
@@ -94,13 +96,15 @@ void usage(const char* argv0) {
       "  --model teapot                  builtin surface\n"
       "  --shaders a,b,...               shaders of the error benchmark (default: all)\n"
       "  --res 512                       texture resolution of the error benchmark\n"
-      "  --subtexel 6                    most sub-texel levels of IA and AA in the error benchmark\n"
-      "  --texel-budget 256              most area samples per texel below it (IA and AA)\n"
+      "  --subtexel 8                    most sub-texel levels of IA and AA in the error benchmark\n"
+      "  --texel-budget 512              most area samples per texel below it (IA and AA)\n"
       "  --target mean                   mean: --tol bounds each texel's value (bake's); range: its range\n"
       "  --ref-spp 1024                  samples per texel of the stratified reference\n"
       "  --spp 1,4,16,64,256             uniform point sampling rates\n"
       "  --tols 1/4,1/16,1/64,1/256      tolerances of IA and AA\n"
       "  --threads 2                     threads of the error and symbol benchmarks\n"
+      "  --ref-threads N                 threads of the reference bake only (default: --threads)\n"
+      "  --ariths ia,aa                  area arithmetics of the error benchmark\n"
       "  --symbols 16                    affine symbol budget K of the error benchmark\n"
       "  --scaling-res 256,512,1024,2048 --scaling-threads 1,2 --scaling-shaders checker,wood --scaling-tol 1/64\n"
       "  --ks 2,4,8,12,16,24,32 --k-shader marble --k-res 128 --k-tol 1/64\n"
@@ -235,7 +239,7 @@ void errorBenchmark(const Options& o, std::ofstream& csv) {
     std::printf("%s on %s at %lld^2: reference (%d spp) ...\n", shader.c_str(), o.model.c_str(),
                 static_cast<long long>(o.res), o.refSpp);
     std::fflush(stdout);
-    const BakeResult ref = bakeOnce(object, refEval, o.res, 1.0, o.threads);
+    const BakeResult ref = bakeOnce(object, refEval, o.res, 1.0, o.refThreads > 0 ? o.refThreads : o.threads);
     std::printf("  reference: %.1f s, %llu evaluations\n", ref.wall,
                 static_cast<unsigned long long>(ref.summary.sampler.shaderEvaluations));
     std::printf("  %-6s %8s %9s %9s %14s %11s %11s %11s %8s %8s %9s %11s %9s\n", "method", "param", "time s", "cpu s",
@@ -269,6 +273,7 @@ void errorBenchmark(const Options& o, std::ofstream& csv) {
       row("ps", spp, bakeRepeated(object, *ev, o.res, 1.0, o.threads, o.repeat));
     }
     for (const auto arith : {sample::Arithmetic::Interval, sample::Arithmetic::Affine}) {
+      if (std::find(o.ariths.begin(), o.ariths.end(), sample::arithmeticName(arith)) == o.ariths.end()) continue;
       const auto ev = makeAreaEvaluator(object, arith, es);
       for (double tol : o.tols)
         row(sample::arithmeticName(arith), tol,
@@ -413,6 +418,8 @@ int main(int argc, char** argv) {
       else if (a == "--res") o.res = std::stoll(next());
       else if (a == "--subtexel") o.subtexel = std::stoi(next());
       else if (a == "--texel-budget") o.budget = std::stoi(next());
+      else if (a == "--ref-threads") o.refThreads = std::stoi(next());
+      else if (a == "--ariths") o.ariths = parseList<std::string>(next());
       else if (a == "--target") {
         const std::string t = next();
         if (t != "mean" && t != "range") {

@@ -27,7 +27,7 @@ STYLE = {"ps": ("tab:blue", "o", "point sampling (spp)"), "ia": ("tab:orange", "
 
 def error_panel(ax, shader, data):
     for method, (colour, marker, label) in STYLE.items():
-        pts = [(float(r["seconds"]), float(r["max_error"]), r["param"]) for r in data if r["method"] == method]
+        pts = [(float(r["cpu_seconds"]), float(r["max_error"]), r["param"]) for r in data if r["method"] == method]
         pts = [p for p in pts if p[0] > 0 and p[1] > 0]
         if not pts:
             continue
@@ -38,7 +38,7 @@ def error_panel(ax, shader, data):
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_title(shader, fontsize=9)
-    ax.set_xlabel("sampling time (s)", fontsize=8)
+    ax.set_xlabel("CPU time (s)", fontsize=8)
     ax.set_ylabel("max error vs reference", fontsize=8)
     ax.grid(True, which="both", alpha=0.3)
     ax.tick_params(labelsize=7)
