@@ -165,7 +165,7 @@ CLI::App* addAutoCommand(CLI::App& app, AutoOptions& o, int& exitCode) {
   cmd->add_option("scene", o.scene, "Scene file (assets/scenes/*.json)")->required();
   cmd->add_option("--out", o.out, "Output folder (default out); writes <out>/<scene>/...");
   cmd->add_option("--only", o.only, "Bake only these objects of the scene (repeatable)")->allow_extra_args(false);
-  cmd->add_option("--tol", o.tol, "Tolerance on each texel's bound width, x or r,g,b,a (default: the scene's)");
+  cmd->add_option("--tol", o.tol, "Tolerance on each texel's value (its bound on the box-filtered mean), x or r,g,b,a (default: the scene's)");
   cmd->add_option("--arith", o.arith, "aa, ia or ps for the texture (default: the scene's)");
   cmd->add_option("--threads", o.threads, "Worker threads (default: all cores)")->check(CLI::Range(0, 1024));
   cmd->add_option("--symbols", o.symbols, "Affine symbol budget K (default 16)")->check(CLI::Range(2, 32));

@@ -36,3 +36,16 @@ if(TARGET render AND TARGET bake)
     target_compile_definitions(lightfield_image_test PRIVATE SHADEBAKE_SANITIZE)  # smaller sizes
   endif()
 endif()
+
+# Texture mode against the procedural shader itself: `bake auto` of the demo's marble teapot and wood
+# sphere (textures only), the viewer's texture mode headless, against the same direct per-ray
+# shading as the light-field image test.
+if(TARGET render AND TARGET bake)
+  shadebake_test(texture_image_test SOURCES test_texture_image.cpp
+    LIBS render_test_support bake_lib bake_lightfield_acquisition)
+  target_compile_definitions(texture_image_test PRIVATE BAKE_EXECUTABLE="$<TARGET_FILE:bake>")
+  add_dependencies(texture_image_test viewer bake)
+  if(SHADEBAKE_SANITIZE)
+    target_compile_definitions(texture_image_test PRIVATE SHADEBAKE_SANITIZE)
+  endif()
+endif()
