@@ -21,11 +21,18 @@ class ShaderAreaEvaluator final : public sample::AreaEvaluator {
  public:
   ShaderAreaEvaluator(const SceneObject& object, const EvaluatorSettings& settings)
       : object_(object), settings_(settings), ds_(1.0 / static_cast<double>(settings.width)),
-        dt_(1.0 / static_cast<double>(settings.height)) {}
+        dt_(1.0 / static_cast<double>(settings.height)), point_(object, ds_, dt_) {}
 
   int channels() const override { return 4; }
   sample::Arithmetic arithmetic() const override {
     return std::is_same_v<S, aa::Affine> ? sample::Arithmetic::Affine : sample::Arithmetic::Interval;
+  }
+
+  bool estimateAt(const sample::Domain& domain, const sample::Region& region,
+                  std::array<double, sample::kMaxChannels>& value) const override {
+    std::array<double, sample::kMaxAxes> x{};
+    for (int d = 0; d < 2; ++d) x[static_cast<std::size_t>(d)] = sample::axisRange(domain, region, d).centre;
+    return point_.evaluate(x, value);
   }
 
   void evaluate(const sample::Domain& domain, const sample::Region& region, sample::AreaSample& out) const override {
@@ -66,6 +73,7 @@ class ShaderAreaEvaluator final : public sample::AreaEvaluator {
   const SceneObject& object_;
   EvaluatorSettings settings_;
   double ds_, dt_;
+  ShaderPointFunction point_;
 };
 
 #endif  // SHADEBAKE_WITH_AA

@@ -211,7 +211,20 @@ class Traversal {
         pieces.push_back(makePiece(r, std::move(s)));
       }
     }
-    if (!met) cellsOverBudget_.fetch_add(1, std::memory_order_relaxed);
+    if (!met) {
+      cellsOverBudget_.fetch_add(1, std::memory_order_relaxed);
+      // The pieces still wider than the tolerance get a point estimate for their value.
+      for (Piece& p : pieces) {
+        if (!(p.weight > 0.0) || p.sample.splitFirst) continue;
+        bool wide = false;
+        for (int c = 0; c < channels_; ++c)
+          wide = wide || !(p.width[static_cast<std::size_t>(c)] <= settings_.tolerance[static_cast<std::size_t>(c)]);
+        if (wide && evaluator_.estimateAt(domain_, p.region, p.sample.estimate)) {
+          p.sample.hasEstimate = true;
+          evaluations_.fetch_add(1, std::memory_order_relaxed);
+        }
+      }
+    }
     std::sort(pieces.begin(), pieces.end(), [](const Piece& a, const Piece& b) {
       return a.region.lo[1] != b.region.lo[1] ? a.region.lo[1] < b.region.lo[1] : a.region.lo[0] < b.region.lo[0];
     });

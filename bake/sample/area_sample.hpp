@@ -36,6 +36,10 @@ struct AreaSample {
   // Nothing of the object was found in the region (no surface piece; no point sample landed on
   // the surface): the texels get no value and are left to dilation.
   bool empty = false;
+  // A better value than the form's for a piece whose bound stayed wide (AreaEvaluator::estimateAt):
+  // the sink takes it, clamped into the piece's bound on the mean, as the piece's value.
+  bool hasEstimate = false;
+  std::array<double, kMaxChannels> estimate{};
 };
 
 // A form valid wherever either a or b is (used to join the forms of several surface pieces that

@@ -167,7 +167,10 @@ class TextureSink final : public RegionSink {
     p.whole = coversWholeCells(domain, region) && !mean;
     for (int c = 0; c < out_.channels; ++c) {
       const ChannelForm& f = sample.channel[static_cast<std::size_t>(c)];
-      p.bound[static_cast<std::size_t>(c)] = mean ? reconstructCell(domain, f, place, *mean) : reconstructCell(domain, f, place);
+      CellBound& b = p.bound[static_cast<std::size_t>(c)];
+      b = mean ? reconstructCell(domain, f, place, *mean) : reconstructCell(domain, f, place);
+      const double e = sample.estimate[static_cast<std::size_t>(c)];
+      if (sample.hasEstimate && std::isfinite(e) && b.meanLower <= b.meanUpper) b.value = std::clamp(e, b.meanLower, b.meanUpper);
     }
     return true;
   }

@@ -37,9 +37,14 @@ using namespace reftest;
 
 const fs::path kDemo = fs::path(SHADEBAKE_SOURCE_DIR) / "assets" / "scenes" / "demo.json";
 #ifdef SHADEBAKE_SANITIZE
-constexpr int kWidth = 320, kHeight = 180;  // sanitizer builds: a smaller image, the same bound
+// Sanitizer builds (bake about 30 times slower): textures of 128 x 128 refined with at most 16 area
+// samples per texel (the demo scene's bake settings changed in a copy of it) and a smaller image;
+// the same bounds.
+constexpr int kWidth = 320, kHeight = 180;
+constexpr int kTextureRes = 128, kTexelBudget = 16;
 #else
-constexpr int kWidth = 640, kHeight = 360;  // the demo viewport's aspect
+constexpr int kWidth = 640, kHeight = 360;        // the demo viewport's aspect
+constexpr int kTextureRes = 0, kTexelBudget = 0;  // the scene's
 #endif
 constexpr int kMeshResolution = 16;  // `bake texture`'s default tessellation of the glTF copy
 const glm::dvec4 kBackground{0.05, 0.05, 0.06, 1.0};
@@ -47,7 +52,15 @@ const glm::dvec4 kBackground{0.05, 0.05, 0.06, 1.0};
 const fs::path& baked() {
   static const fs::path folder = [] {
     const fs::path out = fresh_dir("texture-demo");
-    const ProcessResult p = run_process({BAKE_EXECUTABLE, "auto", kDemo.string(), "--only", "teapot", "--only", "sphere",
+    fs::path scene = kDemo;
+    if (kTextureRes > 0) {
+      nlohmann::json j = nlohmann::json::parse(std::ifstream(kDemo));
+      j["bake"]["resolution"] = kTextureRes;
+      j["bake"]["texel_budget"] = kTexelBudget;
+      scene = out / "demo.json";
+      std::ofstream(scene) << j.dump(2);
+    }
+    const ProcessResult p = run_process({BAKE_EXECUTABLE, "auto", scene.string(), "--only", "teapot", "--only", "sphere",
                                          "--no-lightfield", "--no-svbrdf", "--out", out.string(), "--quiet"});
     EXPECT_EQ(p.exit_code, 0) << p.describe();
     return out / "demo";
