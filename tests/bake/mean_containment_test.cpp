@@ -196,3 +196,18 @@ TEST(Guarantee, WithoutClippingToTheChartsTheMeanBoundsMissOnChartEdges) {
   }
   EXPECT_GT(failures, 0);
 }
+
+#if MEAN_CONTAINMENT_RES >= 128
+// Stress label only: the teapot with wood and marble at 128 x 128, baked as `bake texture` bakes by
+// default (tolerance 1/256 on each texel's value); the worst margin is printed.
+TEST(Guarantee, TeapotWoodAndMarbleAtTheDefaultTolerance) {
+  for (const std::string shader : {"wood", "marble"}) {
+    const Result r = check(bake::testing::objectOn("teapot", shader), "teapot/" + shader, Mode{true, 1.0 / 256});
+    std::printf("teapot %-7s at %lld^2, tolerance 1/256: %ld texels (%ld on chart edges), %ld outside; worst margin "
+                "%+.3g (reference error up to %.3g)\n",
+                shader.c_str(), static_cast<long long>(kRes), r.texels, r.edgeTexels, r.failures, r.closest,
+                r.largestReferenceError);
+    EXPECT_EQ(r.failures, 0) << r.example;
+  }
+}
+#endif
