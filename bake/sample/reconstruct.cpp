@@ -95,32 +95,30 @@ CellBound reconstructCell(const Domain& domain, const ChannelForm& form, const C
   return c;
 }
 
-double cellBoundWidth(const Domain& domain, const Region& region, const ChannelForm& form) {
-  // Width of value +- (slopes + rest + rounding), capped by the region's own bound. The rounding
-  // term depends on the cell's position only through |c_d| <= 1; use the worst case.
+namespace {
+// Width of value +- (slopes over a cell, if counted, + rest + rounding), capped by the region's own
+// bound; +infinity where a NaN is involved (nothing is known). The rounding term depends on the
+// cell's position only through |c_d| <= 1: the worst case is used.
+double boundWidth(const Domain& domain, const Region& region, const ChannelForm& form, bool withSlopes) {
   CellPlace worst;
   for (int d = 0; d < domain.axes; ++d) {
     worst.halfSize[d] = halfSize(domain, region, d);
     worst.centre[d] = 1.0;
   }
   const Radius r = radius(domain, form, worst);
-  const double w = 2.0 * (r.slopes + form.rest + r.rounding);
-  const double regionWidth = form.upper - form.lower;
-  if (std::isnan(w) || !(regionWidth >= 0.0)) return kInf;  // NaN anywhere: nothing is known
-  return std::min(w, regionWidth);
-}
-
-double meanBoundWidth(const Domain& domain, const Region& region, const ChannelForm& form) {
-  CellPlace worst;
-  for (int d = 0; d < domain.axes; ++d) {
-    worst.halfSize[d] = halfSize(domain, region, d);
-    worst.centre[d] = 1.0;
-  }
-  const Radius r = radius(domain, form, worst);
-  const double w = 2.0 * (form.rest + r.rounding);
+  const double w = 2.0 * ((withSlopes ? r.slopes : 0.0) + form.rest + r.rounding);
   const double regionWidth = form.upper - form.lower;
   if (std::isnan(w) || !(regionWidth >= 0.0)) return kInf;
   return std::min(w, regionWidth);
+}
+}  // namespace
+
+double cellBoundWidth(const Domain& domain, const Region& region, const ChannelForm& form) {
+  return boundWidth(domain, region, form, true);
+}
+
+double meanBoundWidth(const Domain& domain, const Region& region, const ChannelForm& form) {
+  return boundWidth(domain, region, form, false);
 }
 
 ChannelForm joinForms(const ChannelForm& a, const ChannelForm& b, int axes) {
