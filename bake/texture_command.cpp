@@ -188,6 +188,8 @@ std::vector<std::string> unboundedCauses(const io::Scene& scene, const io::Model
     const auto evaluator = makeAreaEvaluator(object, r.arith, es);
     sample::TextureSettings ts = textureSettings(r);
     ts.width = ts.height = kSize;
+    ts.subLevels = 0;  // finiteness is decided per texel: no refinement below it
+    ts.sampler.cellBudget = 1;
     sample::TextureBuffers buffers(1, 1, 4);
     return sample::bakeTexture(*evaluator, &mask, ts, kSurfaceGroup, buffers, nullptr).nonFiniteTexels;
   };

@@ -12,6 +12,9 @@ if(TARGET bake_lib)
       LIBS bake_lib mpfr_reference)
     # The guarantee on each texel's box-filtered value over its chart area (32^2; 128^2 in stress).
     shadebake_test(bake_mean_containment_test SOURCES mean_containment_test.cpp LIBS bake_lib)
+    if(SHADEBAKE_SANITIZE)
+      target_compile_definitions(bake_mean_containment_test PRIVATE SHADEBAKE_SANITIZE)  # a smaller budget
+    endif()
     shadebake_test(bake_mean_containment_stress SOURCES mean_containment_test.cpp LIBS bake_lib
       LABELS stress TIMEOUT 3600)
     target_compile_definitions(bake_mean_containment_stress PRIVATE MEAN_CONTAINMENT_RES=128)

@@ -48,8 +48,10 @@ TEST(Cli, ParamRepeats) {
 
 TEST(Cli, WritesTheBakeOutputs) {
   const fs::path dir = scratch("outputs");
+  // A small refinement budget: the screen's hole edges are jumps, which would take the default
+  // budget on every texel they cross (minutes under the sanitizers).
   const RunResult r = runBake(std::string("texture --model sphere --shader screen --res 128 --spp 4 --quiet --arith ") + kArith +
-                                  " --param density=0.5 --out o",
+                                  " --param density=0.5 --subtexel 4 --texel-budget 32 --out o",
                               dir);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("area samples"), std::string::npos);
@@ -103,15 +105,15 @@ TEST(Cli, WritesTheBakeOutputs) {
   const auto stats = nlohmann::json::parse(slurp(scene / "sphere/texture/stats.json"));
   EXPECT_EQ(stats["arith"], kArith);
   EXPECT_EQ(stats["resolution"][0], 128);
-  EXPECT_EQ(stats["max_level"], std::string(kArith) == "ps" ? 7 : 15);
+  EXPECT_EQ(stats["max_level"], std::string(kArith) == "ps" ? 7 : 11);
   EXPECT_GT(stats["area_samples"].get<long>(), 0);
   EXPECT_FALSE(stats["levels"].empty());
   if (stats["bounds_guaranteed"].get<bool>()) {
     // Certified texels plus the others are the baked ones; the tolerance is the default 1/256.
     EXPECT_EQ(stats["texels"]["certified"].get<long>() + stats["texels"]["uncertified"].get<long>(),
               stats["texels"]["baked"].get<long>());
-    EXPECT_EQ(stats["texel_budget"], 512);
-    EXPECT_EQ(stats["sub_levels"], 8);
+    EXPECT_EQ(stats["texel_budget"], 32);
+    EXPECT_EQ(stats["sub_levels"], 4);
   }
 
   tinygltf::TinyGLTF loader;

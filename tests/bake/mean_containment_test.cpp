@@ -35,6 +35,13 @@ namespace {
 #define MEAN_CONTAINMENT_RES 32
 #endif
 constexpr std::int64_t kRes = MEAN_CONTAINMENT_RES;
+#ifdef SHADEBAKE_SANITIZE
+// Sanitizer builds (about 30 times slower): at most 16 area samples per texel below it; the bounds
+// must hold whatever the budget.
+constexpr int kTexelBudget = 16;
+#else
+constexpr int kTexelBudget = sample::kDefaultTexelBudget;
+#endif
 
 struct Result {
   long texels = 0, edgeTexels = 0, failures = 0;
@@ -87,7 +94,7 @@ Result check(const SceneObject& object, const std::string& label, const Mode& mo
   ts.sampler.tolerance = {mode.tolerance, mode.tolerance, mode.tolerance, mode.tolerance};
   if (mode.meanTarget) {
     ts.sampler.acceptance = sample::Acceptance::MeanBound;
-    ts.sampler.cellBudget = sample::kDefaultTexelBudget;
+    ts.sampler.cellBudget = kTexelBudget;
   }
   sample::TextureBuffers b(1, 1, 4);
   sample::bakeTexture(*evaluator, &mask, ts, 0, b);
