@@ -44,26 +44,16 @@ class Traversal {
         if (splittable(domain_, region, d, true)) mask |= 1u << d;
     } else {
       AreaSample sample;
-      evaluator_.evaluate(domain_, region, sample);
-      level(region).evaluated.fetch_add(1, std::memory_order_relaxed);
-      evaluations_.fetch_add(sample.evaluations, std::memory_order_relaxed);
-      flags_.fetch_or(sample.flags, std::memory_order_relaxed);
+      evaluate(region, sample);
       bool within = false;
       if (sample.splitFirst) {
-        level(region).deferred.fetch_add(1, std::memory_order_relaxed);
         for (int d = 0; d < domain_.axes; ++d)
           if (splittable(domain_, region, d, uniform)) mask |= 1u << d;
       } else {
         within = uniform || withinTolerance(region, sample);
         if (!within) mask = chooseSplitAxes(domain_, region, sample, channels_, settings_);
       }
-      if (sample.splitFirst && mask == 0) {  // a broken evaluator contract: know nothing
-        for (auto& f : sample.channel) {
-          f.lower = -std::numeric_limits<double>::infinity();
-          f.upper = std::numeric_limits<double>::infinity();
-          f.rest = std::numeric_limits<double>::infinity();
-        }
-      }
+      if (sample.splitFirst && mask == 0) knowNothing(sample);  // a broken evaluator contract
       if (!within && mask != 0 && settings_.acceptance == Acceptance::MeanBound && isOneCell(region)) {
         refineCell(region, std::move(sample));
         finished(region);
@@ -116,6 +106,24 @@ class Traversal {
 
  private:
   AtomicLevel& level(const Region& r) { return levels_[std::min(r.depth, kMaxDepth - 1)]; }
+
+  // One area sample, counted in the statistics.
+  void evaluate(const Region& region, AreaSample& sample) {
+    evaluator_.evaluate(domain_, region, sample);
+    level(region).evaluated.fetch_add(1, std::memory_order_relaxed);
+    if (sample.splitFirst) level(region).deferred.fetch_add(1, std::memory_order_relaxed);
+    evaluations_.fetch_add(sample.evaluations, std::memory_order_relaxed);
+    flags_.fetch_or(sample.flags, std::memory_order_relaxed);
+  }
+
+  // A sample the evaluator declined and that cannot be split: nothing is known of the region.
+  static void knowNothing(AreaSample& sample) {
+    for (auto& f : sample.channel) {
+      f.lower = -std::numeric_limits<double>::infinity();
+      f.upper = std::numeric_limits<double>::infinity();
+      f.rest = std::numeric_limits<double>::infinity();
+    }
+  }
 
   bool isOneCell(const Region& r) const {
     for (int d = 0; d < domain_.axes; ++d)
@@ -202,12 +210,8 @@ class Traversal {
           pieces.push_back(makePiece(r, std::move(s)));
           continue;
         }
-        evaluator_.evaluate(domain_, r, s);
+        evaluate(r, s);
         ++used;
-        level(r).evaluated.fetch_add(1, std::memory_order_relaxed);
-        if (s.splitFirst) level(r).deferred.fetch_add(1, std::memory_order_relaxed);
-        evaluations_.fetch_add(s.evaluations, std::memory_order_relaxed);
-        flags_.fetch_or(s.flags, std::memory_order_relaxed);
         pieces.push_back(makePiece(r, std::move(s)));
       }
     }
@@ -233,17 +237,11 @@ class Traversal {
     regions.reserve(pieces.size());
     samples.reserve(pieces.size());
     for (Piece& p : pieces) {
-      if (p.sample.splitFirst) {  // declined and never split: nothing is known of it
-        for (auto& f : p.sample.channel) {
-          f.lower = -std::numeric_limits<double>::infinity();
-          f.upper = std::numeric_limits<double>::infinity();
-          f.rest = std::numeric_limits<double>::infinity();
-        }
-      }
+      if (p.sample.splitFirst) knowNothing(p.sample);  // declined and never split
       level(p.region).accepted.fetch_add(1, std::memory_order_relaxed);
       if (!met) level(p.region).unresolved.fetch_add(1, std::memory_order_relaxed);
       regions.push_back(p.region);
-      samples.push_back(p.sample);
+      samples.push_back(std::move(p.sample));
     }
     sink_.acceptPieces(domain_, regions, samples);
   }

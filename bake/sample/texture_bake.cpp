@@ -55,12 +55,7 @@ float TextureBuffers::boundWidth(std::int64_t i, std::int64_t j) const {
   return w;
 }
 
-std::vector<float> TextureBuffers::rangeWidthPlane() const {
-  std::vector<float> e(static_cast<std::size_t>(width * height));
-  for (std::int64_t j = 0; j < height; ++j)
-    for (std::int64_t i = 0; i < width; ++i) e[index(i, j)] = boundWidth(i, j);
-  return e;
-}
+std::vector<float> TextureBuffers::rangeWidthPlane() const { return plane(&TextureBuffers::boundWidth); }
 
 float TextureBuffers::meanWidth(std::int64_t i, std::int64_t j) const {
   const std::size_t k = index(i, j);
@@ -74,10 +69,12 @@ float TextureBuffers::meanWidth(std::int64_t i, std::int64_t j) const {
   return w;
 }
 
-std::vector<float> TextureBuffers::meanWidthPlane() const {
+std::vector<float> TextureBuffers::meanWidthPlane() const { return plane(&TextureBuffers::meanWidth); }
+
+std::vector<float> TextureBuffers::plane(float (TextureBuffers::*texel)(std::int64_t, std::int64_t) const) const {
   std::vector<float> e(static_cast<std::size_t>(width * height));
   for (std::int64_t j = 0; j < height; ++j)
-    for (std::int64_t i = 0; i < width; ++i) e[index(i, j)] = meanWidth(i, j);
+    for (std::int64_t i = 0; i < width; ++i) e[index(i, j)] = (this->*texel)(i, j);
   return e;
 }
 

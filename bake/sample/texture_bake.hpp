@@ -36,6 +36,8 @@ struct TextureBuffers {
   // texel's value (error.exr); 0 elsewhere.
   float meanWidth(std::int64_t i, std::int64_t j) const;
   std::vector<float> meanWidthPlane() const;
+  // One value per texel from a per-texel width above, row-major.
+  std::vector<float> plane(float (TextureBuffers::*texel)(std::int64_t, std::int64_t) const) const;
   // Whether a baked texel's mean bound is within the tolerance on every channel (certified).
   bool certified(std::int64_t i, std::int64_t j, const std::array<double, 4>& tolerance) const;
 };
