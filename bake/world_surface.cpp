@@ -25,6 +25,10 @@ WorldSurface::WorldSurface(std::shared_ptr<const surface::TextureSurface> object
 #define SHADEBAKE_X(S)                                                                                        \
   surface::Geometry<S> WorldSurface::geometry(surface::PieceId piece, const S& s, const S& t) const {         \
     return toWorld(object_->geometry(piece, s, t));                                                           \
+  }                                                                                                           \
+  surface::Geometry<S> WorldSurface::geometry(surface::PieceId piece, const S& s, const S& t,                 \
+                                              surface::Derivatives need) const {                              \
+    return toWorld(object_->geometry(piece, s, t, need));                                                     \
   }
 SHADEBAKE_FOR_EACH_NUMBER_TYPE(SHADEBAKE_X)
 #undef SHADEBAKE_X

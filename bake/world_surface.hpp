@@ -26,8 +26,11 @@ class WorldSurface final : public surface::TextureSurface {
   std::vector<std::array<double, 2>> piece_outline(surface::PieceId p) const override {
     return object_->piece_outline(p);
   }
-#define SHADEBAKE_X(S) \
-  surface::Geometry<S> geometry(surface::PieceId piece, const S& s, const S& t) const override;
+  // Both forms pass on to the wrapped surface, the second with the level of derivatives asked for
+  // (a wrapper that only overrode the first would make every shader pay for Derivatives::Normal).
+#define SHADEBAKE_X(S)                                                                            \
+  surface::Geometry<S> geometry(surface::PieceId piece, const S& s, const S& t) const override; \
+  surface::Geometry<S> geometry(surface::PieceId piece, const S& s, const S& t, surface::Derivatives need) const override;
   SHADEBAKE_FOR_EACH_NUMBER_TYPE(SHADEBAKE_X)
 #undef SHADEBAKE_X
   surface::TriangleMesh tessellate(int resolution) const override;

@@ -27,6 +27,20 @@ double noise_gradient(int64_t i, int64_t j, int64_t k, uint32_t axis, uint32_t c
   return double(noise_hash(i, j, k, axis, channel)) * 0x1p-31 - 1.0;
 }
 
+void noise_cell_gradients(int64_t i, int64_t j, int64_t k, uint32_t channel, double g[2][2][2][3]) {
+  const uint32_t h0 = mix32(channel * 0x9E3779B9u + 0x632BE5ABu);
+  for (int cx = 0; cx < 2; ++cx) {
+    const uint32_t hi = mix32(h0 ^ uint32_t(uint64_t(i + cx)));
+    for (int cy = 0; cy < 2; ++cy) {
+      const uint32_t hj = mix32(hi + uint32_t(uint64_t(j + cy)));
+      for (int cz = 0; cz < 2; ++cz) {
+        const uint32_t hk = mix32(hj ^ uint32_t(uint64_t(k + cz)));
+        for (uint32_t a = 0; a < 3; ++a) g[cx][cy][cz][a] = double(mix32(hk + 0x85EBCA6Bu * (a + 1u))) * 0x1p-31 - 1.0;
+      }
+    }
+  }
+}
+
 #define SHADEBAKE_NOISE_INSTANTIATE(T)            \
   template T noise<T>(const T&);                  \
   template T noise<T>(const Vec3<T>&);            \

@@ -66,6 +66,10 @@ inline constexpr int64_t kPointNoiseOffsets[3][3] = {{1013, -3217, 577}, {-2311,
 
 uint32_t noise_hash(int64_t i, int64_t j, int64_t k, uint32_t axis, uint32_t channel);
 double noise_gradient(int64_t i, int64_t j, int64_t k, uint32_t axis, uint32_t channel);
+// The gradients of the 8 corners of cell (i, j, k): g[cx][cy][cz][axis] =
+// noise_gradient(i + cx, j + cy, k + cz, axis, channel), with the hash's shared prefixes (channel,
+// i, j, k) mixed once instead of once per corner and axis (39 mixing rounds instead of 120).
+void noise_cell_gradients(int64_t i, int64_t j, int64_t k, uint32_t channel, double g[2][2][2][3]);
 
 template <class T> T noise(const T& x);                  // 1-D float noise in [0, 1]
 template <class T> T noise(const Vec3<T>& p);            // 3-D float noise in [0, 1]

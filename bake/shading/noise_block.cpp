@@ -64,10 +64,7 @@ Bases bases_at(double c) {
 
 void noise3_taylor(const double c[3], int64_t i, int64_t j, int64_t k, uint32_t channel, Noise3Taylor& t) {
   double g[2][2][2][3];
-  for (int cx = 0; cx < 2; ++cx)
-    for (int cy = 0; cy < 2; ++cy)
-      for (int cz = 0; cz < 2; ++cz)
-        for (int a = 0; a < 3; ++a) g[cx][cy][cz][a] = noise_gradient(i + cx, j + cy, k + cz, uint32_t(a), channel);
+  noise_cell_gradients(i, j, k, channel, g);
   const Bases bx = bases_at(c[0]), by = bases_at(c[1]), bz = bases_at(c[2]);
   // n3 = sum over the slope axis a and the corners of g_(corner, a) H1(c_a, d_a) prod H0(c_b, d_b).
   // The x- and y-slope terms are blended into G_cz(dx, dy) first (both end with the z weight of

@@ -95,11 +95,7 @@ T noise3_cell(const Vec3<T>& f, int64_t i, int64_t j, int64_t k, uint32_t channe
   HermiteAxis<T> hx(f.x), hy(f.y), hz(f.z);
   // Gradients of the 8 corners: grad[cx][cy][cz][axis].
   double grad[2][2][2][3];
-  for (int cx = 0; cx < 2; ++cx)
-    for (int cy = 0; cy < 2; ++cy)
-      for (int cz = 0; cz < 2; ++cz)
-        for (int a = 0; a < 3; ++a)
-          grad[cx][cy][cz][a] = noise_gradient(i + cx, j + cy, k + cz, uint32_t(a), channel);
+  noise_cell_gradients(i, j, k, channel, grad);
   T ex[2][2], ey[2][2], ez[2][2];
   for (int c1 = 0; c1 < 2; ++c1)
     for (int c2 = 0; c2 < 2; ++c2) {

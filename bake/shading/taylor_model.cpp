@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <span>
 
 namespace shading::taylor {
@@ -172,9 +173,10 @@ inline int degree_limit(const Frame& f, int a) { return a < f.axes ? 4 : 1; }
 struct MonomialLine {
   double M, S[kMaxAxes], R;
 };
-MonomialLine monomial_line(const int k[kMaxAxes]) {
+constexpr double magnitude(double v) { return v < 0.0 ? -v : v; }
+constexpr MonomialLine monomial_line(const int k[kMaxAxes]) {
   // powers up to 4 (products of two models); e^4 in [0, 1] like e^2
-  static constexpr double m_of[5] = {1.0, 0.0, 0.5, 0.0, 0.5}, s_of[5] = {0.0, 1.0, 0.0, 0.75, 0.0};
+  constexpr double m_of[5] = {1.0, 0.0, 0.5, 0.0, 0.5}, s_of[5] = {0.0, 1.0, 0.0, 0.75, 0.0};
   MonomialLine l{};
   bool all_even = true;
   l.M = 1.0;
@@ -187,43 +189,46 @@ MonomialLine monomial_line(const int k[kMaxAxes]) {
     l.R = 0.5;
     return l;
   }
-  double used = std::fabs(l.M);
+  double used = magnitude(l.M);
   for (int a = 0; a < kMaxAxes; ++a) {
     double v = s_of[k[a]];
     for (int b = 0; b < kMaxAxes; ++b)
       if (b != a) v *= m_of[k[b]];
     l.S[a] = v;
-    used += std::fabs(v);
+    used += magnitude(v);
   }
   l.R = 1.0 - used;  // exact: M, S_a and their sums are small dyadic fractions
   return l;
 }
 
-// monomial_line depends only on the exponents: a table of all 5^3 lines, made once (the noise
-// block asks for 54 per model, four models per cell, and this was 11% of an AA bake's work).
-const MonomialLine& monomial_line_of(const int k[kMaxAxes]) {
-  static const auto table = [] {
-    std::array<MonomialLine, 125> t{};
-    for (int p = 0; p < 5; ++p)
-      for (int q = 0; q < 5; ++q)
-        for (int r = 0; r < 5; ++r) {
-          const int e[kMaxAxes] = {p, q, r};
-          t[(p * 5 + q) * 5 + r] = monomial_line(e);
-        }
-    return t;
-  }();
-  return table[(k[0] * 5 + k[1]) * 5 + k[2]];
+// monomial_line depends only on the exponents: a table of all 5^3 lines, made at compile time
+// (the noise block asks for 54 per model, four models per cell, and this was 11% of an AA bake's
+// work; a table made on first use still cost a guard test and a call per look-up).
+constexpr std::array<MonomialLine, 125> kMonomialLines = [] {
+  std::array<MonomialLine, 125> t{};
+  for (int p = 0; p < 5; ++p)
+    for (int q = 0; q < 5; ++q)
+      for (int r = 0; r < 5; ++r) {
+        const int e[kMaxAxes] = {p, q, r};
+        t[static_cast<std::size_t>((p * 5 + q) * 5 + r)] = monomial_line(e);
+      }
+  return t;
+}();
+inline const MonomialLine& monomial_line_of(const int k[kMaxAxes]) {
+  return kMonomialLines[static_cast<std::size_t>((k[0] * 5 + k[1]) * 5 + k[2])];
 }
 
 // Adds the term b d^k (|k| >= 3, b known within eb) to m: its monomial line's M into t0, S_a
 // into the slope of d_a (as b h^(k - e_a) S_a, no division), R into rest. The additions to t0
-// and t1 are rounded (one_rounding into e0, e1, with the products' own rounding).
+// and t1 are rounded (one_rounding into e0, e1, with the products' own rounding). hp = h^k.
 double power(const Frame& f, int a, int k) { return k <= 3 ? f.hp[a][k] : f.hp[a][2] * f.hp[a][2]; }
-void add_high_term(Model& m, const Frame& f, const int k[kMaxAxes], double b, double eb) {
-  const double hp = power(f, 0, k[0]) * power(f, 1, k[1]) * power(f, 2, k[2]);
+inline double powers_of(const Frame& f, const int k[kMaxAxes]) {
+  return power(f, 0, k[0]) * power(f, 1, k[1]) * power(f, 2, k[2]);
+}
+inline void add_high_term(Model& m, const Frame& f, const int k[kMaxAxes], const MonomialLine& l, double hp, double b,
+                          double eb) {
   m.rest += eb * hp;
   if (b == 0.0) return;
-  const MonomialLine& l = monomial_line_of(k);
   const double bh = b * hp;
   // bh = b h^k with h^k (and the lowered powers) computed by at most 7 roundings:
   // 8 one_rounding(bh) = 16 u |bh| covers their relative error in all three parts.
@@ -241,6 +246,53 @@ void add_high_term(Model& m, const Frame& f, const int k[kMaxAxes], double b, do
     m.e1[a] += one_rounding(add) + one_rounding(m.t1[a]);
   }
 }
+void add_high_term(Model& m, const Frame& f, const int k[kMaxAxes], double b, double eb) {
+  add_high_term(m, f, k, monomial_line_of(k), powers_of(f, k), b, eb);
+}
+
+// The monomials of degree >= 3 of a polynomial of degree <= 3 in each used axis (unused axes
+// only have degree 0), in the order of the (p, q, r) loops, with their monomial lines: a table per
+// axis count, made once. Only four of them (even exponents) add to t0, and each of those with one
+// odd exponent adds to that axis's slope only (S_a != 0 needs k_a odd and the others even), so the
+// table also lists those two kinds apart: from_coefficients then runs three short loops without
+// tests instead of one loop with a test per monomial and axis.
+struct HighMonomial {
+  int k[kMaxAxes];
+  MonomialLine line;
+  int axis;  // the slope axis (one odd exponent), or -1
+};
+struct HighMonomials {
+  std::array<HighMonomial, 54> all;
+  std::array<int, 54> centre, slope;  // indices into all: M != 0, and S_axis != 0
+  int n = 0, n_centre = 0, n_slope = 0;
+};
+const HighMonomials& high_monomials(int axes) {
+  static const auto tables = [] {
+    std::array<HighMonomials, kMaxAxes + 1> t{};
+    for (int axes = 0; axes <= kMaxAxes; ++axes) {
+      HighMonomials& hm = t[static_cast<std::size_t>(axes)];
+      const int nq = axes > 1 ? 4 : 1, nr = axes > 2 ? 4 : 1;  // as degree_limit
+      for (int p = 0; p < 4; ++p)
+        for (int q = 0; q < nq; ++q)
+          for (int r = 0; r < nr; ++r) {
+            if (p + q + r < 3) continue;
+            const int i = hm.n++;
+            HighMonomial& h = hm.all[static_cast<std::size_t>(i)];
+            h.k[0] = p;
+            h.k[1] = q;
+            h.k[2] = r;
+            h.line = monomial_line(h.k);
+            h.axis = -1;
+            for (int a = 0; a < axes; ++a)
+              if (h.line.S[a] != 0.0) h.axis = a;
+            if (h.line.M != 0.0) hm.centre[static_cast<std::size_t>(hm.n_centre++)] = i;
+            if (h.axis >= 0) hm.slope[static_cast<std::size_t>(hm.n_slope++)] = i;
+          }
+    }
+    return t;
+  }();
+  return tables[static_cast<std::size_t>(axes)];
+}
 
 Model from_coefficients(const double coef[4][4][4], const double err[4][4][4], const Frame& f) {
   Model m;
@@ -256,15 +308,39 @@ Model from_coefficients(const double coef[4][4][4], const double err[4][4][4], c
       m.e2[a][b] = err[p][q][r];
     }
   }
-  // Terms of degree >= 3: b d^alpha = b h^alpha e^alpha with the monomial's line (add_high_term).
-  const int nq = degree_limit(f, 1), nr = degree_limit(f, 2);
-  for (int p = 0; p < 4; ++p)
-    for (int q = 0; q < nq; ++q)
-      for (int r = 0; r < nr; ++r) {
-        if (p + q + r < 3) continue;
-        const int k[3] = {p, q, r};
-        add_high_term(m, f, k, coef[p][q][r], err[p][q][r]);
-      }
+  // Terms of degree >= 3: b d^alpha = b h^alpha e^alpha with the monomial's line, as add_high_term
+  // adds them (the same products and sums, in the same order for t0 and each t1[a]; rest is a sum
+  // of nonnegative terms, here in two running sums).
+  const HighMonomials& high = high_monomials(f.axes);
+  auto hp_of = [&](const int k[kMaxAxes]) { return f.hp[0][k[0]] * f.hp[1][k[1]] * f.hp[2][k[2]]; };
+  double rest_err = 0.0, rest_line = 0.0;
+  for (int i = 0; i < high.n; ++i) {
+    const HighMonomial& h = high.all[static_cast<std::size_t>(i)];
+    const double b = coef[h.k[0]][h.k[1]][h.k[2]], hp = hp_of(h.k);
+    rest_err += err[h.k[0]][h.k[1]][h.k[2]] * hp;
+    const double bh = b * hp;
+    // bh = b h^k with h^k (and the lowered powers) computed by at most 7 roundings:
+    // 8 one_rounding(bh) = 16 u |bh| covers their relative error in all three parts.
+    rest_line += b != 0.0 ? std::fabs(bh) * h.line.R + 8.0 * one_rounding(bh) : 0.0;
+  }
+  m.rest = rest_err + rest_line;
+  for (int c = 0; c < high.n_centre; ++c) {
+    const HighMonomial& h = high.all[static_cast<std::size_t>(high.centre[static_cast<std::size_t>(c)])];
+    const double b = coef[h.k[0]][h.k[1]][h.k[2]];
+    if (b == 0.0) continue;
+    m.t0 += b * hp_of(h.k) * h.line.M;
+    m.e0 += one_rounding(m.t0);
+  }
+  for (int c = 0; c < high.n_slope; ++c) {
+    const HighMonomial& h = high.all[static_cast<std::size_t>(high.slope[static_cast<std::size_t>(c)])];
+    const double b = coef[h.k[0]][h.k[1]][h.k[2]];
+    if (b == 0.0) continue;
+    const int a = h.axis, b1 = (a + 1) % 3, b2 = (a + 2) % 3;
+    const double ha = f.hp[a][h.k[a] - 1] * f.hp[b1][h.k[b1]] * f.hp[b2][h.k[b2]];
+    const double add = b * ha * h.line.S[a];
+    m.t1[a] += add;
+    m.e1[a] += one_rounding(add) + one_rounding(m.t1[a]);
+  }
   return m;
 }
 
@@ -367,16 +443,20 @@ Model product(const Model& x, const Model& y, const Frame& f) {
   };
   Term tx[9], ty[9];
   const int nx = terms_of(x, tx), ny = terms_of(y, ty);
-  Term high[32];  // the distinct monomials of degree 3 and 4 (at most 25 for three axes)
+  Term high[32];  // the distinct monomials of degree 3 and 4 (at most 25 for three axes), first seen first
   int nh = 0;
+  std::int8_t slot[5][5][5];  // where each exponent's sum is in high (-1: not yet)
+  std::memset(slot, -1, sizeof slot);
   for (int i = 0; i < nx; ++i)
     for (int j = 0; j < ny; ++j) {
       const int k0 = tx[i].k[0] + ty[j].k[0], k1 = tx[i].k[1] + ty[j].k[1], k2 = tx[i].k[2] + ty[j].k[2];
       if (k0 + k1 + k2 < 3) continue;
       const VE c = mul(tx[i].v, tx[i].e, ty[j].v, ty[j].e);
-      int h = 0;
-      while (h < nh && !(high[h].k[0] == k0 && high[h].k[1] == k1 && high[h].k[2] == k2)) ++h;
-      if (h == nh) high[nh++] = Term{{k0, k1, k2}, 0.0, 0.0};
+      std::int8_t& h = slot[k0][k1][k2];
+      if (h < 0) {
+        h = static_cast<std::int8_t>(nh);
+        high[nh++] = Term{{k0, k1, k2}, 0.0, 0.0};
+      }
       high[h].v += c.v;
       high[h].e += c.e + one_rounding(high[h].v);
     }

@@ -5,6 +5,8 @@
 #include <cstring>
 
 #include "../bench/bake/wood_figures.hpp"
+#include "aa/aa.hpp"
+#include "world_surface.hpp"
 
 using namespace bake;
 
@@ -47,4 +49,29 @@ TEST(Threads, RealShaderBakeIsTheSameOnOneAndManyThreads) {
   for (auto plane : {&sample::TextureBuffers::value, &sample::TextureBuffers::lower, &sample::TextureBuffers::upper,
                             &sample::TextureBuffers::meanLower, &sample::TextureBuffers::meanUpper})
     EXPECT_EQ(std::memcmp((one.*plane).data(), (many.*plane).data(), (one.*plane).size() * sizeof(float)), 0);
+}
+
+// A shader that needs no derivatives must not pay for them: the world-space wrapper every scene
+// object has passes the material's level on to the surface (the teapot's patch block then skips
+// the derivative models), and its result is the wrapped surface's at that level.
+TEST(WorldSurface, PassesTheMaterialsDerivativeLevelOn) {
+  const SceneObject wood = bench::object("teapot", "wood");
+  ASSERT_EQ(wood.material->derivatives(), surface::Derivatives::None);
+  const auto* world = dynamic_cast<const WorldSurface*>(wood.surface.get());
+  ASSERT_NE(world, nullptr);
+  aa::AffineContext ctx(16);
+  const surface::Rect r = wood.surface->piece_bounds(0);
+  const aa::Affine s = ctx.input(0.5 * (r.s0 + r.s1), 0.01 * (r.s1 - r.s0), aa::Group::Surface);
+  const aa::Affine t = ctx.input(0.5 * (r.t0 + r.t1), 0.01 * (r.t1 - r.t0), aa::Group::Surface);
+  const surface::Geometry<aa::Affine> none = wood.surface->geometry(0, s, t, surface::Derivatives::None);
+  const surface::Geometry<aa::Affine> all = wood.surface->geometry(0, s, t, surface::Derivatives::Normal);
+  const surface::Geometry<aa::Affine> direct = world->object().geometry(0, s, t, surface::Derivatives::None);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_TRUE(none.P[k].du.is_exact_constant() && none.P[k].du.centre() == 0.0) << k;
+    EXPECT_TRUE(none.N[k].dv.is_exact_constant() && none.N[k].dv.centre() == 0.0) << k;
+    EXPECT_FALSE(all.N[k].du.is_exact_constant() && all.P[k].du.is_exact_constant()) << k;
+    EXPECT_EQ(none.P[k].v.centre(), direct.P[k].v.centre()) << k;
+    EXPECT_EQ(none.P[k].v.radius(), direct.P[k].v.radius()) << k;
+    EXPECT_EQ(none.N[k].v.centre(), direct.N[k].v.centre()) << k;
+  }
 }

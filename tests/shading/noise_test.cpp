@@ -27,6 +27,24 @@ TEST(Noise, HalfAtLatticePointsAndDeterministic) {
   }
 }
 
+// The per-cell gradients (shared hash prefixes) are the per-corner gradients, bit for bit.
+TEST(Noise, CellGradientsAreTheCornerGradients) {
+  std::mt19937_64 rng(3);
+  std::uniform_int_distribution<int64_t> cell(-100000, 100000);
+  for (int n = 0; n < 2000; ++n) {
+    const int64_t i = cell(rng), j = cell(rng), k = n % 7 == 0 ? -1 : cell(rng);
+    const uint32_t channel = uint32_t(n % 5);
+    double g[2][2][2][3];
+    shading::noise_cell_gradients(i, j, k, channel, g);
+    for (int cx = 0; cx < 2; ++cx)
+      for (int cy = 0; cy < 2; ++cy)
+        for (int cz = 0; cz < 2; ++cz)
+          for (int a = 0; a < 3; ++a)
+            ASSERT_EQ(g[cx][cy][cz][a], shading::noise_gradient(i + cx, j + cy, k + cz, uint32_t(a), channel))
+                << i << " " << j << " " << k << " corner " << cx << cy << cz << " axis " << a;
+  }
+}
+
 TEST(Noise, RangeLemmasHoldDensely) {
   // The range proof in noise.hpp rests on |A| + |B| = f (1 - f) <= 1/4 and, for the slope bound,
   // |A'| + |B'| <= 1 and |w'| = 6 f (1 - f) <= 3/2 on [0, 1]: checked densely in MPFR.

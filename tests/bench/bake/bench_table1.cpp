@@ -7,6 +7,8 @@
 // jittered point of a texel, each area sample covers a whole texel (the finest level of a bake).
 //
 //   build/release/tests/bench/bake/bench_bake_table1 [--surface plane] [--repeat 7] [--csv table1.csv]
+//                                                    [--shader NAME] (one row only, e.g. for a profile)
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -44,14 +46,15 @@ double timeAll(const sample::AreaEvaluator& e, const sample::Domain& d, std::uin
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string surface = "plane", csv;
+  std::string surface = "plane", csv, only;
   int repeat = 7;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--surface") && i + 1 < argc) surface = argv[++i];
     else if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc) repeat = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--csv") && i + 1 < argc) csv = argv[++i];
+    else if (!std::strcmp(argv[i], "--shader") && i + 1 < argc) only = argv[++i];
     else {
-      std::fprintf(stderr, "usage: %s [--surface plane|sphere|teapot] [--repeat N] [--csv FILE]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--surface plane|sphere|teapot] [--repeat N] [--csv FILE] [--shader NAME]\n", argv[0]);
       return 2;
     }
   }
@@ -61,6 +64,10 @@ int main(int argc, char** argv) {
     double ratio;  // Time(aa) / Time(ps) in the paper
   };
   const PaperRow paper[] = {{"screen", 7.32}, {"wood", 10.38}, {"marble", 9.36}, {"bumpmap", 5.43}, {"eroded", 10.27}};
+  if (!only.empty() && std::none_of(std::begin(paper), std::end(paper), [&](const PaperRow& r) { return only == r.shader; })) {
+    std::fprintf(stderr, "bench_bake_table1: --shader %s is not one of screen, wood, marble, bumpmap, eroded\n", only.c_str());
+    return 2;
+  }
   std::printf("Table 1 on %s: 4096 samples (64 x 64 texels), median of %d runs, 1 thread, thread CPU time\n", surface.c_str(), repeat);
   std::printf("%-8s %12s %12s %10s %12s %10s %12s\n", "shader", "ps (ms)", "aa (ms)", "ps:aa", "ia (ms)", "ps:ia", "paper ps:aa");
   std::ofstream out;
@@ -69,6 +76,7 @@ int main(int argc, char** argv) {
     out << "shader,surface,samples,ps_ms,aa_ms,ratio_aa,ia_ms,ratio_ia,paper_ratio\n";
   }
   for (const PaperRow& row : paper) {
+    if (!only.empty() && only != row.shader) continue;
     const SceneObject obj = bench::object(surface, row.shader);
     EvaluatorSettings es;
     es.width = es.height = 64;
