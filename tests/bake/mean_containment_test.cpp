@@ -1,19 +1,26 @@
 // The guarantee on the box-filtered value: every baked texel's [mean_lower, mean_upper] holds the
-// mean of the shader over the texel's area on the charts. The reference is the mean of 1024
-// stratified point samples over that area (samples off the charts are dropped), computed twice
-// with independent jitter; its own error is estimated as 3 times the two references' difference
-// (plus float rounding of the stored bounds), and a texel fails when the reference lies farther
-// outside its bounds than that. Texels that a chart's edge crosses (gutters, mesh triangles) are
-// where a mean over the whole texel and the mean over its chart area differ; every such texel of
-// a sample is tested, with interior ones beside them. Nine shaders on the teapot (Bezier charts
-// with gutters), sphere, plane and a glTF mesh (the teapot's tessellation), at 32 x 32 (128 x 128
-// in the stress label), baked as `bake texture` bakes (the tolerance on each texel's value,
-// refined below the texel within its budget) at two tolerances, and with the older acceptance
-// (the tolerance on the range, whole texels and one sub-texel level).
+// mean of the shader over the texel's area on the charts. Every baked texel is checked.
+//
+// The reference is the mean of 1024 stratified point samples (32 x 32) over that area; in a texel
+// that a chart's edge crosses each stratum is weighted with its area on the charts and sampled
+// there. Where it lies inside the baked bounds the texel passes. Where it lies outside, its own
+// error is bounded before the texel is judged: the true mean is the chart-area-weighted mean of
+// the means of the texel's pieces, each piece's mean lies in its interval-arithmetic range (not
+// the affine arithmetic under test), so the true mean lies in [sum a_k lo_k, sum a_k hi_k] /
+// sum a_k (the enclosure, tightened by halving its widest pieces); the texel fails when that
+// misses the baked bounds. The largest bound on the reference's error is printed.
+//
+// Texels that a chart's edge crosses (gutters, mesh triangles) are where a mean over the whole
+// texel and the mean over its chart area differ. Nine shaders on the teapot (Bezier charts with
+// gutters), sphere, plane and a glTF mesh (the teapot's tessellation), at 32 x 32 (128 x 128 in
+// the stress label), baked as `bake texture` bakes (the tolerance on each texel's value, refined
+// below the texel within its budget) at two tolerances, and with the older acceptance (the
+// tolerance on the range, whole texels and one sub-texel level).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "bench_objects.hpp"
 #include "chart_coverage.hpp"
@@ -45,29 +52,177 @@ constexpr int kTexelBudget = sample::kDefaultTexelBudget;
 
 struct Result {
   long texels = 0, edgeTexels = 0, failures = 0;
-  // The closest the reference comes to a bound, over channels whose bounds are not a point
-  // (negative: outside by that much, allowed up to the reference error).
-  double closest = 1e300;
+  // Texel channels whose point reference fell outside the baked bounds (their reference error was
+  // then bounded), and the largest such bound.
+  long referenceOutside = 0;
   double largestReferenceError = 0;
+  int enclosurePieces = 0;  // the most pieces one enclosure took
+  // The closest the reference comes to a bound, over channels whose bounds are not a point
+  // (negative: the point reference lies outside by that much, and its bounded error covers it).
+  double closest = 1e300;
   std::string example;
 };
 
-// Mean of 32 x 32 stratified samples over the texel's part on the charts; NaN when none lands.
-std::array<double, 4> referenceMean(const ShaderPointFunction& f, std::int64_t i, std::int64_t j, std::uint64_t seed) {
+constexpr int kStrataLevels = 5;  // 32 x 32 strata per texel
+constexpr int kStrataSide = 1 << kStrataLevels;
+
+// Mean of 32 x 32 stratified samples over the texel's part on the charts; NaN when none lands. In
+// a texel that a chart's edge crosses, each stratum is weighted with its area on the charts and its
+// sample is drawn on that part (the jitter is redrawn, up to 64 times, until it lands on a chart),
+// so that strata half off the chart neither count whole nor pull their sample towards the edge.
+std::array<double, 4> referenceMean(const ShaderPointFunction& f, const sample::ChartMask& mask, std::int64_t i,
+                                    std::int64_t j, std::uint64_t seed) {
+  const bool edge = mask.onChartEdge(i, j);
   std::array<double, 4> sum{};
-  long n = 0;
+  double weights = 0;
   std::array<double, sample::kMaxAxes> x{};
   std::array<double, sample::kMaxChannels> v{};
-  for (int k = 0; k < 1024; ++k) {
-    const auto p = sample::stratifiedPoint(k, sample::Strata{32, 32}, seed);
-    x[0] = (static_cast<double>(i) + p[0]) / kRes;
-    x[1] = (static_cast<double>(j) + p[1]) / kRes;
-    if (!f.evaluate(x, v)) continue;
-    for (int c = 0; c < 4; ++c) sum[static_cast<std::size_t>(c)] += v[static_cast<std::size_t>(c)];
-    ++n;
+  const double side = 1.0 / static_cast<double>(kRes * kStrataSide);
+  for (int k = 0; k < kStrataSide * kStrataSide; ++k) {
+    double w = 1.0;
+    if (edge) {
+      const double s0 = static_cast<double>(i * kStrataSide + k % kStrataSide) * side;
+      const double t0 = static_cast<double>(j * kStrataSide + k / kStrataSide) * side;
+      w = mask.area()->moments(s0, t0, s0 + side, t0 + side).area;
+      if (!(w > 0)) continue;
+    }
+    bool landed = false;
+    for (int attempt = 0; attempt < (edge ? 64 : 1) && !landed; ++attempt) {
+      const auto p = sample::stratifiedPoint(k, sample::Strata{kStrataSide, kStrataSide},
+                                             seed + static_cast<std::uint64_t>(attempt) * 0x9E3779B97F4A7C15ull);
+      x[0] = (static_cast<double>(i) + p[0]) / kRes;
+      x[1] = (static_cast<double>(j) + p[1]) / kRes;
+      landed = f.evaluate(x, v);
+    }
+    if (!landed) continue;
+    for (int c = 0; c < 4; ++c) sum[static_cast<std::size_t>(c)] += w * v[static_cast<std::size_t>(c)];
+    weights += w;
   }
-  for (double& s : sum) s = n > 0 ? s / static_cast<double>(n) : std::nan("");
+  for (double& s : sum) s = weights > 0 ? s / weights : std::nan("");
   return sum;
+}
+
+// A guaranteed enclosure of the texel's mean over its chart area: the interval range of each
+// piece of the texel weighted with the piece's area on the charts (1 inside a texel that no chart
+// edge crosses). It starts from the 32 x 32 strata and halves the piece that adds most to its width
+// until the width is within kEnclosureWidth, it misses [lower, upper] on a channel (a failure
+// whatever the pieces not yet halved), or kEnclosureBudget pieces were evaluated (checked after each
+// batch of 64 halvings, so one enclosure may take up to 256 more).
+constexpr double kEnclosureWidth = 1.0 / 512;
+constexpr int kEnclosureBudget = 8192;
+constexpr int kEnclosureLevels = 16;  // the finest piece: 2^-16 of a texel's side
+
+struct Enclosure {
+  std::array<double, 4> lower{}, upper{};
+  int pieces = 0;
+};
+using Channels = std::array<double, 4>;
+Enclosure meanEnclosure(const sample::AreaEvaluator& interval, const sample::ChartMask& mask, std::int64_t i,
+                        std::int64_t j, const Channels& bakedLower, const Channels& bakedUpper) {
+  const sample::Domain domain = sample::textureDomain(kRes, kRes, kEnclosureLevels, 0);
+  const bool edge = mask.onChartEdge(i, j);
+  const double unitSide = 1.0 / static_cast<double>(kRes << kEnclosureLevels);
+  struct Piece {
+    sample::Region region;
+    double weight = 0;  // its area on the charts, in units of the texel's area
+    std::array<double, 4> lo{}, hi{};
+    double width() const {
+      double w = 0;
+      for (int c = 0; c < 4; ++c) w = std::max(w, hi[static_cast<std::size_t>(c)] - lo[static_cast<std::size_t>(c)]);
+      return weight * w;
+    }
+    bool operator<(const Piece& o) const { return width() < o.width(); }
+  };
+  Enclosure e;
+  // Evaluates a piece; false when it lies off the charts.
+  auto evaluate = [&](const sample::Region& r, Piece& p) {
+    const double side = static_cast<double>(r.hi[0] - r.lo[0]) * unitSide;
+    const double texelArea = 1.0 / static_cast<double>(std::int64_t{1} << (2 * kEnclosureLevels));
+    const double relative = static_cast<double>((r.hi[0] - r.lo[0]) * (r.hi[1] - r.lo[1])) * texelArea;
+    p.region = r;
+    p.weight = relative;
+    if (edge) {
+      const double s0 = static_cast<double>(r.lo[0]) * unitSide, t0 = static_cast<double>(r.lo[1]) * unitSide;
+      p.weight *= mask.area()->moments(s0, t0, s0 + side, t0 + side).area;
+      if (!(p.weight > 0)) return false;
+    }
+    sample::AreaSample s;
+    interval.evaluate(domain, r, s);
+    ++e.pieces;
+    // No range (a piece over more surface pieces than the evaluator joins, or none found on a
+    // chart sliver): unbounded, so it is the first to be halved.
+    const bool none = s.empty || s.splitFirst;
+    for (int c = 0; c < 4; ++c) {
+      p.lo[static_cast<std::size_t>(c)] = none ? -HUGE_VAL : s.channel[static_cast<std::size_t>(c)].lower;
+      p.hi[static_cast<std::size_t>(c)] = none ? HUGE_VAL : s.channel[static_cast<std::size_t>(c)].upper;
+    }
+    return true;
+  };
+  std::vector<Piece> heap;
+  const std::int64_t strata = std::int64_t{1} << (kEnclosureLevels - kStrataLevels);
+  for (std::int64_t b = 0; b < kStrataSide; ++b)
+    for (std::int64_t a = 0; a < kStrataSide; ++a) {
+      sample::Region r;
+      r.lo[0] = (i << kEnclosureLevels) + a * strata;
+      r.lo[1] = (j << kEnclosureLevels) + b * strata;
+      r.hi[0] = r.lo[0] + strata;
+      r.hi[1] = r.lo[1] + strata;
+      Piece p;
+      if (evaluate(r, p)) heap.push_back(p);
+    }
+  // The enclosure from the pieces, summed afresh (no running sums to drift).
+  auto enclose = [&] {
+    std::array<double, 4> lo{}, hi{};
+    double area = 0;
+    for (const Piece& p : heap) {
+      area += p.weight;
+      for (std::size_t c = 0; c < 4; ++c) lo[c] += p.weight * p.lo[c], hi[c] += p.weight * p.hi[c];
+    }
+    for (std::size_t c = 0; c < 4; ++c) {
+      const bool ok = area > 0 && std::isfinite(lo[c]) && std::isfinite(hi[c]);
+      // The sums and the division round: widen by a relative 1e-12 (far above 10^4 roundings).
+      const double l = lo[c] / area, u = hi[c] / area;
+      e.lower[c] = ok ? l - 1e-12 * (1.0 + std::abs(l)) : -HUGE_VAL;
+      e.upper[c] = ok ? u + 1e-12 * (1.0 + std::abs(u)) : HUGE_VAL;
+    }
+  };
+  auto settled = [&] {
+    double width = 0;
+    for (std::size_t c = 0; c < 4; ++c) {
+      if (e.lower[c] > bakedUpper[c] || e.upper[c] < bakedLower[c]) return true;  // a failure
+      width = std::max(width, e.upper[c] - e.lower[c]);
+    }
+    return width <= kEnclosureWidth;
+  };
+  std::make_heap(heap.begin(), heap.end());
+  enclose();
+  for (int round = 0; !settled() && e.pieces < kEnclosureBudget && !heap.empty(); ++round) {
+    // Halve the widest pieces, a batch at a time (the sums are redone after each batch).
+    for (int k = 0; k < 64 && !heap.empty(); ++k) {
+      std::pop_heap(heap.begin(), heap.end());
+      const Piece p = heap.back();
+      if (p.region.hi[0] - p.region.lo[0] < 2) {  // finest: keep it
+        std::push_heap(heap.begin(), heap.end());
+        break;
+      }
+      heap.pop_back();
+      const std::int64_t h = (p.region.hi[0] - p.region.lo[0]) / 2;
+      for (int q = 0; q < 4; ++q) {
+        sample::Region r = p.region;
+        r.lo[0] += (q & 1) * h;
+        r.lo[1] += (q >> 1) * h;
+        r.hi[0] = r.lo[0] + h;
+        r.hi[1] = r.lo[1] + h;
+        Piece child;
+        if (evaluate(r, child)) {
+          heap.push_back(child);
+          std::push_heap(heap.begin(), heap.end());
+        }
+      }
+    }
+    enclose();
+  }
+  return e;
 }
 
 // How a check bakes: as `bake texture` does (MeanBound, its sub-levels and budget) at a tolerance,
@@ -83,6 +238,7 @@ Result check(const SceneObject& object, const std::string& label, const Mode& mo
   EvaluatorSettings es;
   es.width = es.height = kRes;
   const auto evaluator = makeAreaEvaluator(object, sample::Arithmetic::Affine, es);
+  const auto interval = makeAreaEvaluator(object, sample::Arithmetic::Interval, es);
   const sample::ChartMask clipped = chartMask(*object.surface, kRes, kRes);
   std::vector<std::uint8_t> covered(static_cast<std::size_t>(kRes * kRes));
   for (std::int64_t q = 0; q < kRes * kRes; ++q) covered[static_cast<std::size_t>(q)] = clipped.covered(q % kRes, q / kRes);
@@ -99,47 +255,46 @@ Result check(const SceneObject& object, const std::string& label, const Mode& mo
   sample::TextureBuffers b(1, 1, 4);
   sample::bakeTexture(*evaluator, &mask, ts, 0, b);
   const ShaderPointFunction point(object, 1.0 / kRes, 1.0 / kRes);
-  // Up to 64 edge texels and 24 interior ones, spread by a fixed hash.
-  std::vector<std::int64_t> edge, interior;
+  Result r;
   for (std::int64_t q = 0; q < kRes * kRes; ++q) {
     if (b.state[static_cast<std::size_t>(q)] != sample::TexelState::Baked) continue;
-    (clipped.onChartEdge(q % kRes, q / kRes) ? edge : interior).push_back(q);
-  }
-  auto spread = [](std::vector<std::int64_t>& v, std::size_t n) {
-    std::sort(v.begin(), v.end(), [](std::int64_t a, std::int64_t c) {
-      return sample::mixBits(static_cast<std::uint64_t>(a)) < sample::mixBits(static_cast<std::uint64_t>(c));
-    });
-    if (v.size() > n) v.resize(n);
-  };
-  spread(edge, 64);
-  spread(interior, 24);
-  Result r;
-  for (const auto* list : {&edge, &interior})
-    for (const std::int64_t q : *list) {
-      const std::int64_t i = q % kRes, j = q / kRes;
-      const auto a = referenceMean(point, i, j, static_cast<std::uint64_t>(q) * 7919u);
-      const auto c2 = referenceMean(point, i, j, static_cast<std::uint64_t>(q) * 7919u + 104729u);
-      if (std::isnan(a[0]) || std::isnan(c2[0])) continue;  // the samples missed a sliver of chart
-      ++r.texels;
-      r.edgeTexels += list == &edge;
-      for (int c = 0; c < 4; ++c) {
-        const std::size_t k = 4 * static_cast<std::size_t>(q) + static_cast<std::size_t>(c);
-        const double lo = b.meanLower[k], hi = b.meanUpper[k];
-        const double refError = 3.0 * std::abs(a[static_cast<std::size_t>(c)] - c2[static_cast<std::size_t>(c)]);
-        const double allowance = refError + 1e-6 * (1.0 + std::abs(a[static_cast<std::size_t>(c)]));
-        r.largestReferenceError = std::max(r.largestReferenceError, refError);
-        const double ref = 0.5 * (a[static_cast<std::size_t>(c)] + c2[static_cast<std::size_t>(c)]);
-        const double outside = std::max(lo - ref, ref - hi);
-        if (hi - lo > 1e-9) r.closest = std::min(r.closest, -outside);
-        if (outside > allowance) {
-          ++r.failures;
-          if (r.example.empty())
-            r.example = label + " texel " + std::to_string(i) + "," + std::to_string(j) + " channel " + std::to_string(c) +
-                        (list == &edge ? " (chart edge)" : "") + ": reference " + std::to_string(ref) + " (error " +
-                        std::to_string(refError) + ") not in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+    const std::int64_t i = q % kRes, j = q / kRes;
+    const bool edge = clipped.onChartEdge(i, j);
+    ++r.texels;
+    r.edgeTexels += edge;
+    const auto ref = referenceMean(point, clipped, i, j, static_cast<std::uint64_t>(q) * 7919u);
+    std::optional<Enclosure> enclosure;  // computed where the point reference is not enough
+    for (int c = 0; c < 4; ++c) {
+      const std::size_t k = 4 * static_cast<std::size_t>(q) + static_cast<std::size_t>(c);
+      const std::size_t ck = static_cast<std::size_t>(c);
+      const double lo = b.meanLower[k], hi = b.meanUpper[k];
+      // NaN when no sample landed on a sliver of chart: only the enclosure can judge it.
+      const double outside = std::isnan(ref[ck]) ? HUGE_VAL : std::max(lo - ref[ck], ref[ck] - hi);
+      if (hi - lo > 1e-9 && !std::isnan(ref[ck])) r.closest = std::min(r.closest, -outside);
+      if (outside <= 0) continue;
+      ++r.referenceOutside;
+      if (!enclosure) {
+        Channels bl{}, bu{};
+        for (std::size_t d = 0; d < 4; ++d) {
+          bl[d] = b.meanLower[4 * static_cast<std::size_t>(q) + d];
+          bu[d] = b.meanUpper[4 * static_cast<std::size_t>(q) + d];
         }
+        enclosure = meanEnclosure(*interval, clipped, i, j, bl, bu);
+        r.enclosurePieces = std::max(r.enclosurePieces, enclosure->pieces);
+      }
+      const double el = enclosure->lower[ck], eu = enclosure->upper[ck];
+      if (!std::isnan(ref[ck]))
+        r.largestReferenceError = std::max(r.largestReferenceError, std::max(ref[ck] - el, eu - ref[ck]));
+      if (el > hi || eu < lo) {
+        ++r.failures;
+        if (r.example.empty())
+          r.example = label + " texel " + std::to_string(i) + "," + std::to_string(j) + " channel " + std::to_string(c) +
+                      (edge ? " (chart edge)" : "") + ": the mean lies in [" + std::to_string(el) + ", " +
+                      std::to_string(eu) + "] (point reference " + std::to_string(ref[ck]) + "), not in [" +
+                      std::to_string(lo) + ", " + std::to_string(hi) + "]";
       }
     }
+  }
   return r;
 }
 
@@ -175,10 +330,12 @@ TEST(Guarantee, MeanBoundsHoldTheMeanOverTheTexelsChartArea) {
     for (const std::string surfaceName : {"teapot", "sphere", "plane", "gltf"}) {
       const SceneObject object = surfaceName == "gltf" ? gltfObject(info.name) : bake::testing::objectOn(surfaceName, info.name);
       const Result r = check(object, surfaceName + "/" + info.name, mode);
-      std::printf("%-7s %-8s %s tol %.4g sub %d: %ld texels (%ld on chart edges), %ld outside; closest to a bound %+.3g, "
-                  "reference error up to %.3g\n",
+      std::printf("%-7s %-8s %s tol %.4g sub %d: %ld texels (%ld on chart edges), %ld channels outside; point "
+                  "reference closest to a bound %+.3g, outside on %ld channels with its error bounded by %.3g (up "
+                  "to %d pieces)\n",
                   surfaceName.c_str(), info.name.c_str(), mode.meanTarget ? "mean " : "range", mode.tolerance,
-                  mode.subLevels, r.texels, r.edgeTexels, r.failures, r.closest, r.largestReferenceError);
+                  mode.subLevels, r.texels, r.edgeTexels, r.failures, r.closest, r.referenceOutside,
+                  r.largestReferenceError, r.enclosurePieces);
       EXPECT_EQ(r.failures, 0) << r.example;
       EXPECT_GT(r.texels, 16) << surfaceName << "/" << info.name;
       texels += r.texels;
@@ -197,8 +354,8 @@ TEST(Guarantee, WithoutClippingToTheChartsTheMeanBoundsMissOnChartEdges) {
   long failures = 0;
   for (const std::string shader : {"wood", "marble", "plastic", "matte"}) {
     const Result r = check(bake::testing::objectOn("teapot", shader), "teapot/" + shader, Mode{false, 1.0 / 16, 1}, /*clip=*/false);
-    std::printf("unclipped teapot %-8s: %ld of %ld texel channels outside, closest to a bound %+.3g\n", shader.c_str(),
-                r.failures, r.texels, r.closest);
+    std::printf("unclipped teapot %-8s: %ld channels outside in %ld texels, point reference closest to a bound %+.3g\n",
+                shader.c_str(), r.failures, r.texels, r.closest);
     failures += r.failures;
   }
   EXPECT_GT(failures, 0);
@@ -210,10 +367,10 @@ TEST(Guarantee, WithoutClippingToTheChartsTheMeanBoundsMissOnChartEdges) {
 TEST(Guarantee, TeapotWoodAndMarbleAtTheDefaultTolerance) {
   for (const std::string shader : {"wood", "marble"}) {
     const Result r = check(bake::testing::objectOn("teapot", shader), "teapot/" + shader, Mode{true, 1.0 / 256});
-    std::printf("teapot %-7s at %lld^2, tolerance 1/256: %ld texels (%ld on chart edges), %ld outside; worst margin "
-                "%+.3g (reference error up to %.3g)\n",
+    std::printf("teapot %-7s at %lld^2, tolerance 1/256: %ld texels (%ld on chart edges), %ld channels outside; "
+                "worst margin of the point reference %+.3g, outside on %ld channels with its error bounded by %.3g\n",
                 shader.c_str(), static_cast<long long>(kRes), r.texels, r.edgeTexels, r.failures, r.closest,
-                r.largestReferenceError);
+                r.referenceOutside, r.largestReferenceError);
     EXPECT_EQ(r.failures, 0) << r.example;
   }
 }
