@@ -2,7 +2,7 @@
 # and the teapot bake time. Need area sampling (aa and the shaders built over it).
 get_property(_area GLOBAL PROPERTY SHADEBAKE_BAKE_AREA_SAMPLING)
 if(TARGET bake_lib AND _area)
-  foreach(b table1 wood_figures teapot texel_rest)
+  foreach(b table1 wood_figures teapot texel_rest noise_width)
     add_executable(bench_bake_${b} bench_${b}.cpp)
     target_link_libraries(bench_bake_${b} PRIVATE bake_lib project_options)
   endforeach()

@@ -8,6 +8,7 @@
 // for a first-order (kink, clipped) remainder; not at all where a built-in loses the linear part.
 //
 //   bench_bake_texel_rest [shader=wood] [surface=teapot] [res=128] [texels=200] [levels=6] [symbols=16]
+//                         [params={}]   (shader parameters as JSON, e.g. '{"Ks":0,"Kd":0,"Ka":1}')
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -30,7 +31,8 @@ int main(int argc, char** argv) {
   const int texels = argc > 4 ? std::atoi(argv[4]) : 200;
   const int levels = argc > 5 ? std::atoi(argv[5]) : 6;
   const int symbols = argc > 6 ? std::atoi(argv[6]) : 16;
-  const SceneObject object = bench::object(surface, shader);
+  const io::Json params = argc > 7 ? io::Json::parse(argv[7]) : io::Json::object();
+  const SceneObject object = bench::object(surface, shader, params);
   const sample::ChartMask mask = chartMask(*object.surface, res, res);
   EvaluatorSettings es;
   es.width = es.height = res;
