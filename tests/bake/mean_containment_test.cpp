@@ -8,7 +8,8 @@
 // the means of the texel's pieces, each piece's mean lies in its interval-arithmetic range (not
 // the affine arithmetic under test), so the true mean lies in [sum a_k lo_k, sum a_k hi_k] /
 // sum a_k (the enclosure, tightened by halving its widest pieces); the texel fails when that
-// misses the baked bounds. The largest bound on the reference's error is printed.
+// misses the baked bounds or stays unbounded. The largest bound on the reference's error is
+// printed.
 //
 // Texels that a chart's edge crosses (gutters, mesh triangles) are where a mean over the whole
 // texel and the mean over its chart area differ. Nine shaders on the teapot (Bezier charts with
@@ -158,7 +159,7 @@ Enclosure meanEnclosure(const sample::AreaEvaluator& interval, const sample::Cha
     }
     return true;
   };
-  std::vector<Piece> heap;
+  std::vector<Piece> heap, finest;  // finest: pieces that cannot be halved any more
   const std::int64_t strata = std::int64_t{1} << (kEnclosureLevels - kStrataLevels);
   for (std::int64_t b = 0; b < kStrataSide; ++b)
     for (std::int64_t a = 0; a < kStrataSide; ++a) {
@@ -174,10 +175,11 @@ Enclosure meanEnclosure(const sample::AreaEvaluator& interval, const sample::Cha
   auto enclose = [&] {
     std::array<double, 4> lo{}, hi{};
     double area = 0;
-    for (const Piece& p : heap) {
-      area += p.weight;
-      for (std::size_t c = 0; c < 4; ++c) lo[c] += p.weight * p.lo[c], hi[c] += p.weight * p.hi[c];
-    }
+    for (const auto* pieces : {&heap, &finest})
+      for (const Piece& p : *pieces) {
+        area += p.weight;
+        for (std::size_t c = 0; c < 4; ++c) lo[c] += p.weight * p.lo[c], hi[c] += p.weight * p.hi[c];
+      }
     for (std::size_t c = 0; c < 4; ++c) {
       const bool ok = area > 0 && std::isfinite(lo[c]) && std::isfinite(hi[c]);
       // The sums and the division round: widen by a relative 1e-12 (far above 10^4 roundings).
@@ -201,11 +203,11 @@ Enclosure meanEnclosure(const sample::AreaEvaluator& interval, const sample::Cha
     for (int k = 0; k < 64 && !heap.empty(); ++k) {
       std::pop_heap(heap.begin(), heap.end());
       const Piece p = heap.back();
-      if (p.region.hi[0] - p.region.lo[0] < 2) {  // finest: keep it
-        std::push_heap(heap.begin(), heap.end());
-        break;
-      }
       heap.pop_back();
+      if (p.region.hi[0] - p.region.lo[0] < 2) {  // finest: it stays as it is
+        finest.push_back(p);
+        continue;
+      }
       const std::int64_t h = (p.region.hi[0] - p.region.lo[0]) / 2;
       for (int q = 0; q < 4; ++q) {
         sample::Region r = p.region;
@@ -285,7 +287,9 @@ Result check(const SceneObject& object, const std::string& label, const Mode& mo
       const double el = enclosure->lower[ck], eu = enclosure->upper[ck];
       if (!std::isnan(ref[ck]))
         r.largestReferenceError = std::max(r.largestReferenceError, std::max(ref[ck] - el, eu - ref[ck]));
-      if (el > hi || eu < lo) {
+      // An enclosure that stayed unbounded (pieces with no range down to the finest level) bounds
+      // nothing: the point reference outside the baked bounds then stands, a failure.
+      if (!std::isfinite(el) || !std::isfinite(eu) || el > hi || eu < lo) {
         ++r.failures;
         if (r.example.empty())
           r.example = label + " texel " + std::to_string(i) + "," + std::to_string(j) + " channel " + std::to_string(c) +
