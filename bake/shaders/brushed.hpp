@@ -61,9 +61,11 @@ struct Brushed {
       S cos_l = max(S(0.0), dot(Nf, Ln));
       Vec3<S> h = Ln + V;
       S hn = max(dot(h, Nf), S(1e-3));
-      S inv_hn2 = 1.0 / (hn * hn);
+      // Squares as sqr: a range type then knows they are >= 0 (hx * hx of a range around 0 reaches
+      // below 0, and the exponent's range then overflows exp to +inf).
+      S inv_hn2 = 1.0 / sqr(hn);
       S hx = dot(h, X) * inv_ax, hy = dot(h, Y) * inv_ay;
-      S ward = dot(h, h) * (inv_hn2 * inv_hn2) * lobe_scale * exp(-((hx * hx + hy * hy) * inv_hn2));
+      S ward = dot(h, h) * sqr(inv_hn2) * lobe_scale * exp(-((sqr(hx) + sqr(hy)) * inv_hn2));
       Color<S> brdf = diffuse_colour + specularcolor * (ward * Ks);
       sum = sum + Cl * brdf * cos_l;
     });

@@ -2,6 +2,7 @@
 // wood beat IA's at the same maximum level), and thread-count independence with a real shader.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 
 #include "../bench/bake/wood_figures.hpp"
@@ -73,5 +74,31 @@ TEST(WorldSurface, PassesTheMaterialsDerivativeLevelOn) {
     EXPECT_EQ(none.P[k].v.centre(), direct.P[k].v.centre()) << k;
     EXPECT_EQ(none.P[k].v.radius(), direct.P[k].v.radius()) << k;
     EXPECT_EQ(none.N[k].v.centre(), direct.N[k].v.centre()) << k;
+  }
+}
+
+// Brushed's Ward lobe squares h . X / ax and h . Y / ay. Written as products, the interval of a
+// square of a range around 0 reached below 0, so the exponent's range reached far above 0 and exp
+// overflowed to +inf: on a teapot texel away from the apexes (103, 61 at 128^2, where the point
+// values lie in [0.0100, 0.0141]) the interval range was [0.01, +inf] on every colour channel,
+// down to pieces of 2^-16 of the texel, and the mean containment test could not bound its
+// reference's error there. As squares the range is finite.
+TEST(BrushedRanges, FiniteAwayFromTheApexes) {
+  const SceneObject brushed = bench::object("teapot", "brushed");
+  EvaluatorSettings es;
+  es.width = es.height = 128;
+  for (const auto arith : {sample::Arithmetic::Interval, sample::Arithmetic::Affine}) {
+    const auto evaluator = makeAreaEvaluator(brushed, arith, es);
+    const sample::Domain domain = sample::textureDomain(128, 128, 2, 0);
+    for (std::int64_t q = 0; q < 16; ++q) {  // the texel's 4 x 4 quarter-side pieces
+      sample::Region r;
+      r.lo = {(103 << 2) + q % 4, (61 << 2) + q / 4};
+      r.hi = {r.lo[0] + 1, r.lo[1] + 1};
+      sample::AreaSample s;
+      evaluator->evaluate(domain, r, s);
+      ASSERT_FALSE(s.empty || s.splitFirst);
+      for (std::size_t c = 0; c < 3; ++c)
+        EXPECT_TRUE(std::isfinite(s.channel[c].upper)) << sample::arithmeticName(arith) << " piece " << q << " channel " << c;
+    }
   }
 }

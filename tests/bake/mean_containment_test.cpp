@@ -181,11 +181,10 @@ Enclosure meanEnclosure(const sample::AreaEvaluator& interval, const sample::Cha
         for (std::size_t c = 0; c < 4; ++c) lo[c] += p.weight * p.lo[c], hi[c] += p.weight * p.hi[c];
       }
     for (std::size_t c = 0; c < 4; ++c) {
-      const bool ok = area > 0 && std::isfinite(lo[c]) && std::isfinite(hi[c]);
       // The sums and the division round: widen by a relative 1e-12 (far above 10^4 roundings).
       const double l = lo[c] / area, u = hi[c] / area;
-      e.lower[c] = ok ? l - 1e-12 * (1.0 + std::abs(l)) : -HUGE_VAL;
-      e.upper[c] = ok ? u + 1e-12 * (1.0 + std::abs(u)) : HUGE_VAL;
+      e.lower[c] = area > 0 && std::isfinite(l) ? l - 1e-12 * (1.0 + std::abs(l)) : -HUGE_VAL;
+      e.upper[c] = area > 0 && std::isfinite(u) ? u + 1e-12 * (1.0 + std::abs(u)) : HUGE_VAL;
     }
   };
   auto settled = [&] {
