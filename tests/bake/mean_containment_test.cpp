@@ -1,5 +1,6 @@
 // The guarantee on the box-filtered value: every baked texel's [mean_lower, mean_upper] holds the
-// mean of the shader over the texel's area on the charts. Every baked texel is checked.
+// mean of the shader over the texel's area on the charts. Every baked texel is checked
+// (a spread eighth of them in sanitizer builds).
 //
 // The reference is the mean of 1024 stratified point samples (32 x 32) over that area; in a texel
 // that a chart's edge crosses each stratum is weighted with its area on the charts and sampled
@@ -44,10 +45,12 @@ namespace {
 #endif
 constexpr std::int64_t kRes = MEAN_CONTAINMENT_RES;
 #ifdef SHADEBAKE_SANITIZE
-// Sanitizer builds (about 30 times slower): at most 16 area samples per texel below it; the bounds
-// must hold whatever the budget.
+// Sanitizer builds (about 30 times slower): at most 16 area samples per texel below it (the bounds
+// must hold whatever the budget), and every 8th baked texel checked (edge and interior alike).
 constexpr int kTexelBudget = 16;
+constexpr std::uint64_t kTexelStride = 8;
 #else
+constexpr std::uint64_t kTexelStride = 1;
 constexpr int kTexelBudget = sample::kDefaultTexelBudget;
 #endif
 
@@ -235,7 +238,9 @@ struct Mode {
 };
 
 // clip = false bakes with every covered texel counted as wholly on its chart (the control).
-Result check(const SceneObject& object, const std::string& label, const Mode& mode, bool clip = true) {
+// Checks every stride-th baked texel (spread by a hash).
+Result check(const SceneObject& object, const std::string& label, const Mode& mode, bool clip = true,
+             std::uint64_t stride = kTexelStride) {
   EvaluatorSettings es;
   es.width = es.height = kRes;
   const auto evaluator = makeAreaEvaluator(object, sample::Arithmetic::Affine, es);
@@ -258,7 +263,9 @@ Result check(const SceneObject& object, const std::string& label, const Mode& mo
   const ShaderPointFunction point(object, 1.0 / kRes, 1.0 / kRes);
   Result r;
   for (std::int64_t q = 0; q < kRes * kRes; ++q) {
-    if (b.state[static_cast<std::size_t>(q)] != sample::TexelState::Baked) continue;
+    if (b.state[static_cast<std::size_t>(q)] != sample::TexelState::Baked ||
+        sample::mixBits(static_cast<std::uint64_t>(q)) % stride != 0)
+      continue;
     const std::int64_t i = q % kRes, j = q / kRes;
     const bool edge = clipped.onChartEdge(i, j);
     ++r.texels;
@@ -356,7 +363,9 @@ TEST(Guarantee, MeanBoundsHoldTheMeanOverTheTexelsChartArea) {
 TEST(Guarantee, WithoutClippingToTheChartsTheMeanBoundsMissOnChartEdges) {
   long failures = 0;
   for (const std::string shader : {"wood", "marble", "plastic", "matte"}) {
-    const Result r = check(bake::testing::objectOn("teapot", shader), "teapot/" + shader, Mode{false, 1.0 / 16, 1}, /*clip=*/false);
+    // Every texel even in sanitizer builds: the misses are a few texels on the charts' edges.
+    const Result r = check(bake::testing::objectOn("teapot", shader), "teapot/" + shader, Mode{false, 1.0 / 16, 1},
+                           /*clip=*/false, /*stride=*/1);
     std::printf("unclipped teapot %-8s: %ld channels outside in %ld texels, point reference closest to a bound %+.3g\n",
                 shader.c_str(), r.failures, r.texels, r.closest);
     failures += r.failures;
