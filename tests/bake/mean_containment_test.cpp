@@ -116,11 +116,11 @@ constexpr double kEnclosureWidth = 1.0 / 512;
 constexpr int kEnclosureBudget = 8192;
 constexpr int kEnclosureLevels = 16;  // the finest piece: 2^-16 of a texel's side
 
+using Channels = std::array<double, 4>;
 struct Enclosure {
-  std::array<double, 4> lower{}, upper{};
+  Channels lower{}, upper{};
   int pieces = 0;
 };
-using Channels = std::array<double, 4>;
 Enclosure meanEnclosure(const sample::AreaEvaluator& interval, const sample::ChartMask& mask, std::int64_t i,
                         std::int64_t j, const Channels& bakedLower, const Channels& bakedUpper) {
   const sample::Domain domain = sample::textureDomain(kRes, kRes, kEnclosureLevels, 0);
@@ -129,7 +129,7 @@ Enclosure meanEnclosure(const sample::AreaEvaluator& interval, const sample::Cha
   struct Piece {
     sample::Region region;
     double weight = 0;  // its area on the charts, in units of the texel's area
-    std::array<double, 4> lo{}, hi{};
+    Channels lo{}, hi{};
     double width() const {
       double w = 0;
       for (int c = 0; c < 4; ++c) w = std::max(w, hi[static_cast<std::size_t>(c)] - lo[static_cast<std::size_t>(c)]);
@@ -176,7 +176,7 @@ Enclosure meanEnclosure(const sample::AreaEvaluator& interval, const sample::Cha
     }
   // The enclosure from the pieces, summed afresh (no running sums to drift).
   auto enclose = [&] {
-    std::array<double, 4> lo{}, hi{};
+    Channels lo{}, hi{};
     double area = 0;
     for (const auto* pieces : {&heap, &finest})
       for (const Piece& p : *pieces) {
@@ -200,7 +200,7 @@ Enclosure meanEnclosure(const sample::AreaEvaluator& interval, const sample::Cha
   };
   std::make_heap(heap.begin(), heap.end());
   enclose();
-  for (int round = 0; !settled() && e.pieces < kEnclosureBudget && !heap.empty(); ++round) {
+  while (!settled() && e.pieces < kEnclosureBudget && !heap.empty()) {
     // Halve the widest pieces, a batch at a time (the sums are redone after each batch).
     for (int k = 0; k < 64 && !heap.empty(); ++k) {
       std::pop_heap(heap.begin(), heap.end());
