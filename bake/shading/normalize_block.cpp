@@ -54,9 +54,8 @@ aa::Affine unit_component(const aa::Affine& x) {
 
 Vec3<aa::Affine> normalize(const Vec3<aa::Affine>& v) {
   using aa::Interval;
-  // Constants (a plane's normal, a distant light's direction): nothing to expand, and the three
-  // operations on symbol-free forms cost a tenth of the block.
-  if (v.x.size() == 0 && v.y.size() == 0 && v.z.size() == 0) return normalize_operations(v);
+  // Constants (a plane's normal, a distant light's direction): nothing to expand; intervals.
+  if (symbol_free(v)) return normalize_symbol_free(v);
   const Interval box[3] = {v.x.range(), v.y.range(), v.z.range()};
   if (!box[0].is_bounded() || !box[1].is_bounded() || !box[2].is_bounded()) return normalize_operations(v);
   const double rmin = norm_lower(box);

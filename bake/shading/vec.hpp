@@ -113,7 +113,12 @@ auto cross(const Vec3<A>& a, const Vec3<B>& b) {
 // (aa::sum_of_products): the same linear part and errors as the products and sums one by one, one
 // new symbol for all the quadratic terms instead of one per product, and a vector dotted with
 // itself is a sum of squares (its quadratic part in [0, R^2]).
+// Symbol-free vectors go through intervals (symbol_free_vectors.cpp).
+bool symbol_free(const Vec3<aa::Affine>& v);
+aa::Affine dot_symbol_free(const Vec3<aa::Affine>& a, const Vec3<aa::Affine>& b);
+Vec3<aa::Affine> normalize_symbol_free(const Vec3<aa::Affine>& v);
 inline aa::Affine dot(const Vec3<aa::Affine>& a, const Vec3<aa::Affine>& b) {
+  if (symbol_free(a) && symbol_free(b)) return dot_symbol_free(a, b);
   const aa::Affine* const x[3] = {&a.x, &a.y, &a.z};
   const aa::Affine* const y[3] = {&b.x, &b.y, &b.z};
   const double w[3] = {1.0, 1.0, 1.0};
