@@ -21,7 +21,8 @@ class ShaderAreaEvaluator final : public sample::AreaEvaluator {
  public:
   ShaderAreaEvaluator(const SceneObject& object, const EvaluatorSettings& settings)
       : object_(object), settings_(settings), ds_(1.0 / static_cast<double>(settings.width)),
-        dt_(1.0 / static_cast<double>(settings.height)), point_(object, ds_, dt_) {}
+        dt_(1.0 / static_cast<double>(settings.height)), point_(object, ds_, dt_),
+        lights_(shading::make_lights<S>(object.lights)) {}
 
   int channels() const override { return 4; }
   sample::Arithmetic arithmetic() const override {
@@ -54,10 +55,9 @@ class ShaderAreaEvaluator final : public sample::AreaEvaluator {
     bool first = true;
     for (const surface::PieceId piece : pieces) {
       sample::RegionInputs<S> in(domain, region, settings_.symbols);
-      const std::vector<shading::Light<S>> lights = shading::make_lights<S>(object_.lights);
       const shaders::ShadeInput<S> shadeIn{in.x[0], in.x[1], S(ds_), S(dt_)};
       const shading::Shaded<S> r = shaders::evaluate<S>(*object_.material, *object_.surface, piece,
-                                                        std::span<const shading::Light<S>>(lights), object_.eye, shadeIn);
+                                                        std::span<const shading::Light<S>>(lights_), object_.eye, shadeIn);
       sample::AreaSample one;
       sample::fillSample(std::array<S, 4>{r.Ci.r, r.Ci.g, r.Ci.b, r.Oi}, 4, in.id, 2, one);
       one.evaluations = 1;
@@ -74,6 +74,9 @@ class ShaderAreaEvaluator final : public sample::AreaEvaluator {
   EvaluatorSettings settings_;
   double ds_, dt_;
   ShaderPointFunction point_;
+  // The scene's lights as constants: forms without symbols belong to no context, so one copy
+  // serves every region and every thread (made once instead of per region).
+  std::vector<shading::Light<S>> lights_;
 };
 
 #endif  // SHADEBAKE_WITH_AA

@@ -333,11 +333,10 @@ T noise3_channel(const Vec3<T>& p, uint32_t channel, const int64_t* offset) {
         result = first ? part : join_any(result, part);
         first = false;
       }
-  if constexpr (is_affine_based<T>()) {
-    using I = typename IntervalOf<T>::type;
-    Vec3<I> pi(I(to_interval_any(p.x)), I(to_interval_any(p.y)), I(to_interval_any(p.z)));
-    result = bounded_by(result, noise3_channel(pi, channel, offset));
-  }
+  // No interval pass over the same cells here (unlike noise1_channel): measured on the teapot
+  // at 128^2 and tolerance 1/256, dropping it left the texture bake's evaluations, errors and
+  // certified texels as they were (marble: 80 more area samples of 1.34 million) and took 27 %
+  // (wood) and 34 % (marble) off the AA bake's time.
   return within_certified(result, [&] { return noise3_global(p); });
 }
 
