@@ -154,11 +154,23 @@ TEST(NormalizeBlock, NarrowerOnAverageThanTheOperationLevelNormalize) {
 // ranges), and are never wider than the operation-level normalize and the products and sums on
 // the forms (the path they replace) beyond rounding: directed rounding of each interval product
 // can cost a few ulps of the value where the forms' error accounting cost fewer.
+// Sum over components of the largest |x_a| |y_a|: the magnitude of a dot product's terms.
+double magnitude(const Vec3<Affine>& x, const Vec3<Affine>& y) {
+  double m = 0.0;
+  for (int a = 0; a < 3; ++a) m += aa::abs(x[a]).range().hi() * aa::abs(y[a]).range().hi();
+  return m;
+}
+// now is no wider than before plus 16 ulps of the larger of before's ends and mag.
+bool no_wider(const Affine& now, const Affine& before, double mag) {
+  const Interval r = before.range();
+  const double ulps = 16.0 * 0x1p-52 * std::max({std::fabs(r.lo()), std::fabs(r.hi()), mag}) + 0x1p-1000;
+  return now.range().width() <= r.width() + ulps;
+}
+
 TEST(NormalizeBlock, SymbolFreeVectorsAreIntervalsContainedAndNoWider) {
   std::mt19937_64 rng(21);
   std::normal_distribution<double> g(0, 1);
   std::uniform_real_distribution<double> u01(0, 1);
-  int trials = 0;
   for (int trial = 0; trial < 2000; ++trial) {
     const double size = trial % 4 == 0 ? 0.0 : std::pow(10.0, -1.0 - 14.0 * u01(rng));  // some exact points
     double lo[2][3], hi[2][3];
@@ -175,17 +187,6 @@ TEST(NormalizeBlock, SymbolFreeVectorsAreIntervalsContainedAndNoWider) {
     const Affine d = shading::dot(v[0], v[1]), dd = shading::dot(v[0], v[0]);
     const Affine d_ops = v[0].x * v[1].x + v[0].y * v[1].y + v[0].z * v[1].z;
     const Affine dd_ops = aa::sqr(v[0].x) + aa::sqr(v[0].y) + aa::sqr(v[0].z);
-    // the old width plus 16 ulps of the magnitude of the terms (of the products, for a dot product)
-    auto magnitude = [](const Vec3<Affine>& x, const Vec3<Affine>& y) {
-      double m = 0.0;
-      for (int a = 0; a < 3; ++a) m += aa::abs(x[a]).range().hi() * aa::abs(y[a]).range().hi();
-      return m;
-    };
-    auto no_wider = [](const Affine& now, const Affine& before, double mag) {
-      const Interval r = before.range();
-      const double ulps = 16.0 * 0x1p-52 * std::max({std::fabs(r.lo()), std::fabs(r.hi()), mag}) + 0x1p-1000;
-      return now.range().width() <= r.width() + ulps;
-    };
     for (int a = 0; a < 3; ++a) {
       EXPECT_EQ(n[a].size(), 0);
       EXPECT_TRUE(no_wider(n[a], ops[a], 0.0)) << trial << " " << n[a].range().width() << " " << ops[a].range().width();
@@ -205,9 +206,7 @@ TEST(NormalizeBlock, SymbolFreeVectorsAreIntervalsContainedAndNoWider) {
       EXPECT_TRUE(contains(d.range(), x[0] * y[0] + x[1] * y[1] + x[2] * y[2])) << trial;
       EXPECT_TRUE(contains(dd.range(), x[0] * x[0] + x[1] * x[1] + x[2] * x[2])) << trial;
     }
-    ++trials;
   }
-  EXPECT_EQ(trials, 2000);
 }
 
 }  // namespace
