@@ -41,10 +41,11 @@
 // expansion at a point of the cell part of the box, computed in floating point with rounding
 // bounds, gives the first-order form (or the range) plus a rigorous remainder; the partial
 // derivatives (for dual numbers) come from the same expansion. A range that spans several cells
-// (at most kNoiseCellCap in all) is evaluated per cell on the part of the box inside that cell and
-// the cells are joined; for affine forms the same cells are also evaluated with intervals and the
-// affine result's bound intersected with theirs. Beyond the cap the certified global range is
-// used. A range result is never wider than the certified range: its value is clamped to [0, 1]
+// (at most kNoiseCellCap in all) is evaluated per cell on the part of the box inside that cell:
+// for affine forms of the 3-D noise as one form with one linear part for all the cells and the
+// hull of their rests (noise3_cells_block); otherwise the cells are joined, and for affine forms
+// of the 1-D noise the same cells are also evaluated with intervals and the affine result's
+// bound intersected with theirs. Beyond the cap the certified global range is used. A range result is never wider than the certified range: its value is clamped to [0, 1]
 // (the derivative parts to the slope bounds). Point types evaluate the Hermite polynomial.
 //
 // T is a number type S or a dual number Dual<S> (then derivatives follow by the chain rule).

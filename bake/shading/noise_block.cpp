@@ -134,13 +134,14 @@ aa::Affine noise3_cell_block(const Vec3<aa::Affine>& f, const aa::Interval box[3
   noise3_taylor(frame.c, i, j, k, channel, t);
   if (gradient) {
     const aa::Interval slope_bound(-kNoise3SlopeBound, kNoise3SlopeBound);
-    for (int a = 0; a < 3; ++a)
-      (*gradient)[a] = taylor::to_form(taylor::partial_from_coefficients(t.b, t.err, frame, a), frame, x, kNoise3Scale,
-                                       0.0, slope_bound);
+    double dc[4][4][4], de[4][4][4];
+    for (int a = 0; a < 3; ++a) {
+      taylor::partial_coefficients(t.b, t.err, frame, a, dc, de);
+      (*gradient)[a] = taylor::to_form(dc, de, frame, x, kNoise3Scale, 0.0, slope_bound);
+    }
   }
   // the value lies in [1/2 - 3K/4, 1/2 + 3K/4], inside [0, 1] (noise.hpp)
-  return taylor::to_form(taylor::from_coefficients(t.b, t.err, frame), frame, x, kNoise3Scale, 0.5,
-                         aa::Interval(0.0, 1.0));
+  return taylor::to_form(t.b, t.err, frame, x, kNoise3Scale, 0.5, aa::Interval(0.0, 1.0));
 }
 
 aa::Interval noise3_cell_range(const aa::Interval box[3], int64_t i, int64_t j, int64_t k, uint32_t channel,
@@ -150,11 +151,150 @@ aa::Interval noise3_cell_range(const aa::Interval box[3], int64_t i, int64_t j, 
   noise3_taylor(frame.c, i, j, k, channel, t);
   if (gradient) {
     const aa::Interval slope_bound(-kNoise3SlopeBound, kNoise3SlopeBound);
-    for (int a = 0; a < 3; ++a)
-      (*gradient)[a] =
-          taylor::to_range(taylor::partial_from_coefficients(t.b, t.err, frame, a), frame, kNoise3Scale, 0.0, slope_bound);
+    double dc[4][4][4], de[4][4][4];
+    for (int a = 0; a < 3; ++a) {
+      taylor::partial_coefficients(t.b, t.err, frame, a, dc, de);
+      (*gradient)[a] = taylor::to_range(dc, de, frame, kNoise3Scale, 0.0, slope_bound);
+    }
   }
-  return taylor::to_range(taylor::from_coefficients(t.b, t.err, frame), frame, kNoise3Scale, 0.5, aa::Interval(0.0, 1.0));
+  return taylor::to_range(t.b, t.err, frame, kNoise3Scale, 0.5, aa::Interval(0.0, 1.0));
+}
+
+namespace {
+
+// A cell that a piece meets: its lattice index, the frame of the piece's part of it (fractional
+// coordinates) and the Taylor expansion of its polynomial at the frame's point.
+struct CellPart {
+  int64_t at[3];
+  Frame frame;
+  Noise3Taylor t;
+};
+
+// The form  offset + scale (G . (p - p0) + [lo, hi])  containing offset + scale P_c(p - cell_c)
+// for every cell c and every true p in it, where P_c is the polynomial of coefficients coef_of(c)
+// (the cell polynomial or one of its partial derivatives), G the volume-weighted mean of the
+// cells' slopes at their frames' points, and [lo, hi] the hull of the cells' Bernstein rests.
+// The bound is the hull of the cells' Bernstein ranges, clipped to `clip` (a range known to hold
+// P_c everywhere).
+//
+// In cell c at p = cell + fc + d (fc the frame point, |d_a| <= h_a):
+//   P(fc + d) - G . (p - p0) = [P(fc + d) - t0 - G . d] + (t0 - G . D),  D = cell + fc - p0,
+// with t0 = fl(G . D): the bracket is what bernstein_rest bounds; the second term is the rounding
+// of t0 and of D (D_a: two roundings, at most 2 u (|cell_a + fc_a| + |p0_a|) (1 + u); t0: three
+// products and two sums, at most 3 u (|G| . |D|)): 8 u sum |G_a| (|cell_a| + |fc_a| + |p0_a|)
+// covers both with room. The form c0 + sum g_a (p_a - p0_a) + delta e then rounds c0 = offset +
+// scale mid (twice) and g_a = scale G_a (once each, over |p_a - p0_a| <= H_a).
+template <class CoefOf>
+aa::Affine common_linear_form(const aa::Affine* const x[3], const double p0[3], const double H[3], const CellPart* cells,
+                              int n, CoefOf&& coef_of, double scale, double offset, const aa::Interval& clip) {
+  using aa::Interval;
+  auto one_rounding = [](double v) { return std::fabs(v) * 0x1p-52 + 0x1p-1070; };
+  // the common slope only chooses the linear part (any choice is rigorous): plain arithmetic
+  double G[3] = {0.0, 0.0, 0.0}, volume = 0.0;
+  for (int c = 0; c < n; ++c) {
+    const double(*coef)[4][4] = coef_of(c).coef;
+    const Frame& f = cells[c].frame;
+    const double v = (2.0 * f.h[0]) * (2.0 * f.h[1]) * (2.0 * f.h[2]);
+    G[0] += v * coef[1][0][0];
+    G[1] += v * coef[0][1][0];
+    G[2] += v * coef[0][0][1];
+    volume += v;
+  }
+  if (volume > 0.0) {
+    for (double& g : G) g /= volume;
+  } else {
+    const double(*coef)[4][4] = coef_of(0).coef;
+    G[0] = coef[1][0][0];
+    G[1] = coef[0][1][0];
+    G[2] = coef[0][0][1];
+  }
+  double lo = aa::kInf, hi = -aa::kInf, rlo = aa::kInf, rhi = -aa::kInf;
+  for (int c = 0; c < n; ++c) {
+    const CellPart& cell = cells[c];
+    double D[3], slack = 0.0;
+    for (int a = 0; a < 3; ++a) {
+      D[a] = (double(cell.at[a]) + cell.frame.c[a]) - p0[a];
+      slack += std::fabs(G[a]) * (std::fabs(double(cell.at[a])) + std::fabs(cell.frame.c[a]) + std::fabs(p0[a]));
+    }
+    const double t0 = (G[0] * D[0] + G[1] * D[1]) + G[2] * D[2];
+    slack = (8.0 * aa::kUnitRoundoff * slack) * (1.0 + 0x1p-40) + 0x1p-1000;
+    const auto poly = coef_of(c);
+    taylor::Enclosure range;
+    const taylor::Enclosure rest = taylor::bernstein_rest(poly.coef, poly.err, cell.frame, t0, G, &range);
+    lo = std::min(lo, aa::sub_down(rest.lo, slack));
+    hi = std::max(hi, aa::add_up(rest.hi, slack));
+    rlo = std::min(rlo, range.lo);
+    rhi = std::max(rhi, range.hi);
+  }
+  const double mid = 0.5 * (lo + hi);
+  const double rad = std::max(hi - mid, mid - lo);
+  const double sv0 = scale * mid, c0 = offset + sv0;
+  double g[3], slack = one_rounding(sv0) + one_rounding(c0);
+  for (int a = 0; a < 3; ++a) {
+    g[a] = scale * G[a];
+    slack += one_rounding(g[a]) * H[a];
+  }
+  const double delta = (std::fabs(scale) * (rad + one_rounding(rad)) + slack) * (1.0 + 0x1p-40) + 0x1p-1000;
+  const Interval hull = Interval(offset) + Interval(rlo, rhi) * scale;
+  const double blo = std::max(hull.lo(), clip.lo()), bhi = std::min(hull.hi(), clip.hi());
+  const Interval bound = blo <= bhi ? Interval::raw(blo, bhi) : clip;
+  return aa::linear_form(c0, std::span<const double>(g, 3), std::span<const aa::Affine* const>(x, 3),
+                         std::span<const double>(p0, 3), delta, bound);
+}
+
+struct CoefRef {
+  const double (*coef)[4][4];
+  const double (*err)[4][4];
+};
+
+}  // namespace
+
+aa::Affine noise3_cells_block(const Vec3<aa::Affine>& p, const int64_t first[3], const int64_t last[3],
+                              const int64_t offset[3], uint32_t channel, Vec3<aa::Affine>* gradient) {
+  using aa::Interval;
+  const aa::Affine* const x[3] = {&p.x, &p.y, &p.z};
+  // p0: the forms' centres; H[a] >= |p_a - p0_a| at every true value
+  double p0[3], H[3];
+  Interval pr[3];
+  for (int a = 0; a < 3; ++a) {
+    pr[a] = x[a]->range();
+    p0[a] = x[a]->centre();
+    H[a] = std::max(aa::sub_up(pr[a].hi(), p0[a]), aa::sub_up(p0[a], pr[a].lo()));
+  }
+  CellPart cells[kNoiseCellCap];
+  int n = 0;
+  for (int64_t i = first[0]; i <= last[0]; ++i)
+    for (int64_t j = first[1]; j <= last[1]; ++j)
+      for (int64_t k = first[2]; k <= last[2]; ++k) {
+        if (n == kNoiseCellCap) return aa::Affine::from_interval(Interval(0.0, 1.0));  // the caller's cap
+        CellPart& c = cells[n++];
+        c.at[0] = i;
+        c.at[1] = j;
+        c.at[2] = k;
+        // the part of the box in this cell, in its fractional coordinates (outward rounded)
+        Interval box[3];
+        for (int a = 0; a < 3; ++a) {
+          const Interval local = pr[a] - Interval(double(c.at[a]));
+          const double lo = std::max(local.lo(), 0.0), hi = std::min(local.hi(), 1.0);
+          box[a] = lo <= hi ? Interval::raw(lo, hi) : Interval(std::clamp(local.lo(), 0.0, 1.0));
+        }
+        c.frame = taylor::frame_of(box, 3);
+        noise3_taylor(c.frame.c, i + offset[0], j + offset[1], k + offset[2], channel, c.t);
+      }
+  if (n == 0) return aa::Affine::from_interval(Interval(0.0, 1.0));  // (an empty span: not from noise3_channel)
+  if (gradient) {
+    const Interval slope_bound(-kNoise3SlopeBound, kNoise3SlopeBound);
+    double dc[kNoiseCellCap][4][4][4], de[kNoiseCellCap][4][4][4];
+    for (int a = 0; a < 3; ++a) {
+      for (int c = 0; c < n; ++c) taylor::partial_coefficients(cells[c].t.b, cells[c].t.err, cells[c].frame, a, dc[c], de[c]);
+      (*gradient)[a] = common_linear_form(
+          x, p0, H, cells, n, [&](int c) { return CoefRef{dc[c], de[c]}; }, kNoise3Scale, 0.0, slope_bound);
+    }
+  }
+  // the value lies in [1/2 - 3K/4, 1/2 + 3K/4], inside [0, 1] (noise.hpp)
+  return common_linear_form(
+      x, p0, H, cells, n, [&](int c) { return CoefRef{cells[c].t.b, cells[c].t.err}; }, kNoise3Scale, 0.5,
+      Interval(0.0, 1.0));
 }
 
 namespace {
@@ -179,20 +319,24 @@ aa::Affine noise1_cell_block(const aa::Affine& f, const aa::Interval& box, int64
   const Frame frame = taylor::frame_of(x, &box, 1);
   double coef[4][4][4], err[4][4][4];
   noise1_coefficients(frame.c[0], i, channel, coef, err);
-  if (slope)
-    *slope = taylor::to_form(taylor::partial_from_coefficients(coef, err, frame, 0), frame, x, 2.0, 0.0,
-                             aa::Interval(-kNoise1SlopeBound, kNoise1SlopeBound));
-  return taylor::to_form(taylor::from_coefficients(coef, err, frame), frame, x, 2.0, 0.5, aa::Interval(0.0, 1.0));
+  if (slope) {
+    double dc[4][4][4], de[4][4][4];
+    taylor::partial_coefficients(coef, err, frame, 0, dc, de);
+    *slope = taylor::to_form(dc, de, frame, x, 2.0, 0.0, aa::Interval(-kNoise1SlopeBound, kNoise1SlopeBound));
+  }
+  return taylor::to_form(coef, err, frame, x, 2.0, 0.5, aa::Interval(0.0, 1.0));
 }
 
 aa::Interval noise1_cell_range(const aa::Interval& box, int64_t i, uint32_t channel, aa::Interval* slope) {
   const Frame frame = taylor::frame_of(&box, 1);
   double coef[4][4][4], err[4][4][4];
   noise1_coefficients(frame.c[0], i, channel, coef, err);
-  if (slope)
-    *slope = taylor::to_range(taylor::partial_from_coefficients(coef, err, frame, 0), frame, 2.0, 0.0,
-                              aa::Interval(-kNoise1SlopeBound, kNoise1SlopeBound));
-  return taylor::to_range(taylor::from_coefficients(coef, err, frame), frame, 2.0, 0.5, aa::Interval(0.0, 1.0));
+  if (slope) {
+    double dc[4][4][4], de[4][4][4];
+    taylor::partial_coefficients(coef, err, frame, 0, dc, de);
+    *slope = taylor::to_range(dc, de, frame, 2.0, 0.0, aa::Interval(-kNoise1SlopeBound, kNoise1SlopeBound));
+  }
+  return taylor::to_range(coef, err, frame, 2.0, 0.5, aa::Interval(0.0, 1.0));
 }
 
 }  // namespace shading::detail

@@ -16,7 +16,11 @@
 //
 // which is rigorous for every f in the box (the expansion of a polynomial is finite, so this
 // remainder is exact up to the triangle inequality), costs one pass over 64 coefficients and adds
-// one symbol. Rounding: every coefficient is a sum of products of exact inputs (c, the corner
+// one symbol. On boxes wider than 2 taylor::kBernsteinSide the rest is also bounded by the
+// Bernstein coefficients of the polynomial less its linear part over the box, and the tighter
+// bound is kept (the triangle inequality over 60 terms is several times the true rest there:
+// measured by bench_bake_noise_width, the affine noise over pieces of 0.8 cells is 2.1x the true
+// range instead of 4.5x). Rounding: every coefficient is a sum of products of exact inputs (c, the corner
 // gradients, small integers) computed along at most 14 roundings, so its error is at most
 // gamma_14 times the same sum evaluated on absolute values (Higham, Accuracy and Stability of
 // Numerical Algorithms, 3.1), which is bounded alongside; 2^-49 relative covers gamma_14 with
@@ -60,6 +64,19 @@ aa::Affine noise3_cell_block(const Vec3<aa::Affine>& f, const aa::Interval box[3
 // The same as an interval (value and, when `gradient` is not null, the partial derivatives).
 aa::Interval noise3_cell_range(const aa::Interval box[3], int64_t i, int64_t j, int64_t k, uint32_t channel,
                                Vec3<aa::Interval>* gradient);
+
+// noise(p) over a piece that meets several cells (first[a]..last[a] per axis, at most
+// kNoiseCellCap in all; offset shifts the cells' lattice as in noise3_channel) as one form with
+// one linear part for all of them: the mean of the cells' slopes at the centres of their parts
+// of the box (weighted by the parts' volumes), with each cell's polynomial less that linear part
+// bounded by its Bernstein coefficients over the cell's part of the box (taylor::bernstein_rest),
+// and the hull of those rests on one new symbol. The noise is C1, so neighbouring cells'
+// linear parts differ only by second-order terms; the join of per-cell forms it replaces adds
+// half the difference of their linear parts on a new symbol instead. The bound is the hull of
+// the cells' Bernstein ranges. `gradient`, when not null, receives the partial derivatives
+// d noise / d p_a over the same piece, made the same way from the cells' derivative polynomials.
+aa::Affine noise3_cells_block(const Vec3<aa::Affine>& p, const int64_t first[3], const int64_t last[3],
+                              const int64_t offset[3], uint32_t channel, Vec3<aa::Affine>* gradient);
 
 // 1-D: noise(x) over the part box of cell i from f = x - i; `slope` receives d noise / d f.
 aa::Affine noise1_cell_block(const aa::Affine& f, const aa::Interval& box, int64_t i, uint32_t channel, aa::Affine* slope);

@@ -321,6 +321,21 @@ T noise3_channel(const Vec3<T>& p, uint32_t channel, const int64_t* offset) {
     return within_certified(noise3_cell_any(f, cx.first + offset[0], cy.first + offset[1], cz.first + offset[2], channel, false),
                             [&] { return noise3_global(p); });
   }
+  if constexpr (is_affine_based<T>()) {
+    // one linear part across the cells instead of a join of per-cell forms (noise_block.hpp)
+    const int64_t first[3] = {cx.first, cy.first, cz.first}, last[3] = {cx.last, cy.last, cz.last};
+    const Vec3<aa::Affine> pv(value_of(p.x), value_of(p.y), value_of(p.z));
+    if constexpr (is_dual<T>::value) {
+      Vec3<aa::Affine> grad;
+      aa::Affine v = noise3_cells_block(pv, first, last, offset, channel, &grad);
+      aa::Affine du = grad.x * p.x.du + grad.y * p.y.du + grad.z * p.z.du;
+      aa::Affine dv = grad.x * p.x.dv + grad.y * p.y.dv + grad.z * p.z.dv;
+      return within_certified(T(std::move(v), std::move(du), std::move(dv)), [&] { return noise3_global(p); });
+    } else {
+      return within_certified(noise3_cells_block(pv, first, last, offset, channel, nullptr),
+                              [&] { return noise3_global(p); });
+    }
+  }
   T result{};
   bool first = true;
   for (int64_t i = cx.first; i <= cx.last; ++i)

@@ -344,13 +344,14 @@ Model from_coefficients(const double coef[4][4][4], const double err[4][4][4], c
   return m;
 }
 
-Model partial_from_coefficients(const double coef[4][4][4], const double err[4][4][4], const Frame& f, int a) {
-  double dc[4][4][4], de[4][4][4];
+void partial_coefficients(const double coef[4][4][4], const double err[4][4][4], const Frame& f, int a,
+                          double dc[4][4][4], double de[4][4][4]) {
   const int nq = degree_limit(f, 1), nr = degree_limit(f, 2);
   for (int p = 0; p < 4; ++p)
-    for (int q = 0; q < nq; ++q)
-      for (int r = 0; r < nr; ++r) {
+    for (int q = 0; q < 4; ++q)
+      for (int r = 0; r < 4; ++r) {
         dc[p][q][r] = de[p][q][r] = 0.0;
+        if (q >= nq || r >= nr) continue;
         const int pp = p + (a == 0), qq = q + (a == 1), rr = r + (a == 2);
         if (pp > 3 || qq > 3 || rr > 3) continue;
         const double n = a == 0 ? pp : (a == 1 ? qq : rr);
@@ -358,6 +359,11 @@ Model partial_from_coefficients(const double coef[4][4][4], const double err[4][
         // the scaled error of the coefficient and the rounding of n * coef itself
         de[p][q][r] = n * err[pp][qq][rr] + one_rounding(dc[p][q][r]);
       }
+}
+
+Model partial_from_coefficients(const double coef[4][4][4], const double err[4][4][4], const Frame& f, int a) {
+  double dc[4][4][4], de[4][4][4];
+  partial_coefficients(coef, err, f, a, dc, de);
   return from_coefficients(dc, de, f);
 }
 
@@ -471,7 +477,9 @@ namespace {
 struct Linearized {
   double c0, slope[kMaxAxes], delta;
 };
-Linearized linearize(const Model& m, const Frame& f, double scale, double offset) {
+// rest, when given, is a second enclosure of the model's remainder P(c + d) - t0 - t1 . d
+// (bernstein_rest); the tighter of it and the model's own is kept.
+Linearized linearize(const Model& m, const Frame& f, double scale, double offset, const Enclosure* rest = nullptr) {
   // The quadratic part: over the box (d_a^2 in [0, h_a^2], d_a d_b in +-h_a h_b), and over the
   // symbols when the frame has them.
   double qneg = 0.0, qpos = 0.0, errs = m.e0;
@@ -498,10 +506,27 @@ Linearized linearize(const Model& m, const Frame& f, double scale, double offset
     qlo = std::max(qlo, q.lo);
     qhi = std::min(qhi, q.hi);
   }
-  const double qmid = 0.5 * (qlo + qhi);
-  const double qrad = std::max(qhi - qmid, qmid - qlo);
+  double qmid, inner;
+  if (rest == nullptr) {
+    qmid = 0.5 * (qlo + qhi);
+    const double qrad = std::max(qhi - qmid, qmid - qlo);
+    inner = m.rest + errs + qrad + one_rounding(qrad) + one_rounding(m.t0 + qmid);
+  } else {
+    // The model's whole remainder as an interval (its spread and the two sums rounded outward),
+    // intersected with the other enclosure: both contain every value of the remainder.
+    const double spread = (m.rest + errs) * kSumMargin + kSumAbs;
+    double lo = qlo - spread, hi = qhi + spread;
+    lo -= one_rounding(lo);
+    hi += one_rounding(hi);
+    if (rest->lo <= hi && rest->hi >= lo) {  // (they overlap whenever both enclose)
+      lo = std::max(lo, rest->lo);
+      hi = std::min(hi, rest->hi);
+    }
+    qmid = 0.5 * (lo + hi);
+    const double qrad = std::max(hi - qmid, qmid - lo);
+    inner = qrad + one_rounding(qrad) + one_rounding(m.t0 + qmid);
+  }
   const double v0 = m.t0 + qmid;
-  double inner = m.rest + errs + qrad + one_rounding(qrad) + one_rounding(v0);
   Linearized out;
   const double sv0 = scale * v0;
   out.c0 = offset + sv0;
@@ -560,6 +585,174 @@ aa::Interval separable_range(const Model& m, const Frame& f, double scale, doubl
 }
 
 }  // namespace
+
+namespace {
+
+// One axis of the conversion from the power basis of e in [-1, 1] to the Bernstein basis of
+// degree 3, times 3 (so that every factor is an integer): e^0 -> (3, 3, 3, 3),
+// e^1 -> (-3, -1, 1, 3), e^2 -> (3, -1, -1, 3), e^3 -> (-3, 3, -3, 3). Three roundings along
+// any path; on absolute values each output is at most 3 sum |c|.
+inline void to_bernstein3(double c[4]) {
+  const double s02 = c[0] + c[2], s13 = c[1] + c[3];
+  const double b0 = 3.0 * (s02 - s13), b3 = 3.0 * (s02 + s13);
+  const double b1 = 3.0 * (c[0] + c[3]) - (c[1] + c[2]);
+  const double b2 = 3.0 * (c[0] - c[3]) + (c[1] - c[2]);
+  c[0] = b0;
+  c[1] = b1;
+  c[2] = b2;
+  c[3] = b3;
+}
+
+// The Bernstein coefficients over the frame's box of P(c + h e) - t0 - sum_a t1_a h_a e_a,
+// times S = 3^axes, and a bound E on the distance of every true value of that polynomial (P
+// within err) from the exact polynomial of the computed coefficients, plus the conversion's
+// rounding (in units of the unscaled polynomial).
+//
+// Rounding: a_alpha = coef h^alpha takes at most 9 roundings (the powers, their product, the
+// coefficient), so it is within 10 u |a| of coef times the exact power; the linear part's
+// subtraction rounds twice more (at most 2 u (|coef h| + |T|) + u |a|, T = fl(t1 h)), the
+// coefficient errors add err h^alpha. With A = sum |a_alpha| and Lin = |t0| + sum |T|, the
+// conversion (9 roundings on any path; on absolute values at most S A) adds at most 10 u S A,
+// the division by S u A: E = margin (sum err h^alpha + 32 u (A + Lin)) + 2^-1000 bounds it all
+// (|e^alpha| <= 1 on the box, so a coefficient's error is at most its error on the range).
+struct Bernstein {
+  double b[4][4][4];
+  int n[kMaxAxes];
+  double scale;  // S
+  double error;  // E
+  double magnitude;  // A + Lin (as computed)
+};
+void bernstein_of(const double coef[4][4][4], const double err[4][4][4], const Frame& f, double t0,
+                  const double t1[kMaxAxes], Bernstein& out) {
+  for (int a = 0; a < kMaxAxes; ++a) out.n[a] = degree_limit(f, a);
+  const int n0 = out.n[0], n1 = out.n[1], n2 = out.n[2];
+  double abs_sum = 0.0, err_sum = 0.0, lin = std::fabs(t0);
+  for (int p = 0; p < n0; ++p)
+    for (int q = 0; q < n1; ++q)
+      for (int r = 0; r < n2; ++r) {
+        const double hp = f.hp[0][p] * f.hp[1][q] * f.hp[2][r];
+        out.b[p][q][r] = coef[p][q][r] * hp;
+        err_sum += err[p][q][r] * hp;
+      }
+  out.b[0][0][0] -= t0;
+  for (int a = 0; a < f.axes; ++a) {
+    const double T = t1[a] * f.h[a];
+    lin += std::fabs(T) + std::fabs(coef[a == 0][a == 1][a == 2] * f.h[a]);
+    out.b[a == 0][a == 1][a == 2] -= T;
+  }
+  for (int p = 0; p < n0; ++p)
+    for (int q = 0; q < n1; ++q)
+      for (int r = 0; r < n2; ++r) abs_sum += std::fabs(out.b[p][q][r]);
+  // the tensor conversion, one used axis at a time
+  double v[4];
+  if (n2 == 4)
+    for (int p = 0; p < n0; ++p)
+      for (int q = 0; q < n1; ++q) to_bernstein3(out.b[p][q]);
+  if (n1 == 4)
+    for (int p = 0; p < n0; ++p)
+      for (int r = 0; r < n2; ++r) {
+        for (int q = 0; q < 4; ++q) v[q] = out.b[p][q][r];
+        to_bernstein3(v);
+        for (int q = 0; q < 4; ++q) out.b[p][q][r] = v[q];
+      }
+  if (n0 == 4)
+    for (int q = 0; q < n1; ++q)
+      for (int r = 0; r < n2; ++r) {
+        for (int p = 0; p < 4; ++p) v[p] = out.b[p][q][r];
+        to_bernstein3(v);
+        for (int p = 0; p < 4; ++p) out.b[p][q][r] = v[p];
+      }
+  out.scale = f.axes == 3 ? 27.0 : (f.axes == 2 ? 9.0 : 3.0);
+  out.magnitude = abs_sum + lin;
+  out.error = (err_sum + 32.0 * aa::kUnitRoundoff * out.magnitude) * kSumMargin + kSumAbs;
+}
+
+// B with the linear part t0 + sum_a T_a e_a (T_a = fl(t1_a h_a)) added back: the Bernstein
+// coefficients of P itself. Per coefficient S t0 + (S / 3) sum_a k_a T_a (k_a in {-3, -1, 1, 3},
+// the linear monomial's scaled Bernstein coefficients; S / 3 k_a is an exact integer) and the
+// sum: at most 6 roundings on S (|t0| + sum |T|) and one on the result, at most S (A + Lin) in
+// magnitude: 8 u (A + Lin) more error in the unscaled polynomial (16 u with room).
+void add_linear_part(Bernstein& B, const Frame& f, double t0, const double t1[kMaxAxes]) {
+  constexpr double k[4] = {-3.0, -1.0, 1.0, 3.0};
+  const double third = B.scale / 3.0;  // 1, 3 or 9: exact
+  double T[kMaxAxes] = {0.0, 0.0, 0.0};
+  for (int a = 0; a < f.axes; ++a) T[a] = third * t1[a] * f.h[a];
+  const double c = B.scale * t0;
+  for (int p = 0; p < B.n[0]; ++p)
+    for (int q = 0; q < B.n[1]; ++q)
+      for (int r = 0; r < B.n[2]; ++r) {
+        double lin = c;
+        if (B.n[0] == 4) lin += k[p] * T[0];
+        if (B.n[1] == 4) lin += k[q] * T[1];
+        if (B.n[2] == 4) lin += k[r] * T[2];
+        B.b[p][q][r] += lin;
+      }
+  B.error += (16.0 * aa::kUnitRoundoff * B.magnitude) * kSumMargin;
+}
+
+Enclosure enclosure_of(const Bernstein& B) {
+  double lo = B.b[0][0][0], hi = lo;
+  for (int p = 0; p < B.n[0]; ++p)
+    for (int q = 0; q < B.n[1]; ++q)
+      for (int r = 0; r < B.n[2]; ++r) {
+        lo = std::min(lo, B.b[p][q][r]);
+        hi = std::max(hi, B.b[p][q][r]);
+      }
+  // the division by S and the subtraction of E round once each (2 u |v| + eta: one_rounding)
+  lo = lo / B.scale - B.error;
+  hi = hi / B.scale + B.error;
+  return {lo - one_rounding(lo), hi + one_rounding(hi)};
+}
+
+bool wants_bernstein(const Frame& f) {
+  for (int a = 0; a < f.axes; ++a)
+    if (f.h[a] >= kBernsteinSide) return true;
+  return false;
+}
+
+}  // namespace
+
+Enclosure bernstein_rest(const double coef[4][4][4], const double err[4][4][4], const Frame& f, double t0,
+                         const double t1[kMaxAxes], Enclosure* range) {
+  Bernstein B;
+  bernstein_of(coef, err, f, t0, t1, B);
+  const Enclosure rest = enclosure_of(B);
+  if (range != nullptr) {
+    add_linear_part(B, f, t0, t1);
+    *range = enclosure_of(B);
+  }
+  return rest;
+}
+
+aa::Affine to_form(const double coef[4][4][4], const double err[4][4][4], const Frame& f, const aa::Affine* const x[],
+                   double scale, double offset, const aa::Interval& bound) {
+  const Model m = from_coefficients(coef, err, f);
+  if (!wants_bernstein(f)) return to_form(m, f, x, scale, offset, bound);
+  Bernstein B;
+  bernstein_of(coef, err, f, m.t0, m.t1, B);
+  const Enclosure rest = enclosure_of(B);
+  add_linear_part(B, f, m.t0, m.t1);
+  const Enclosure whole = enclosure_of(B);
+  const Linearized l = linearize(m, f, scale, offset, &rest);
+  const aa::Interval own = aa::Interval(offset) + aa::Interval(whole.lo, whole.hi) * scale;
+  const aa::Interval range = range_of(l, f, separable_range(m, f, scale, offset, bound));
+  const double lo = std::max(range.lo(), own.lo()), hi = std::min(range.hi(), own.hi());
+  const aa::Interval r = lo <= hi ? aa::Interval::raw(lo, hi, range.flags()) : range;
+  return aa::linear_form(l.c0, std::span<const double>(l.slope, f.axes), std::span<const aa::Affine* const>(x, f.axes),
+                         std::span<const double>(f.c, f.axes), l.delta, r);
+}
+
+aa::Interval to_range(const double coef[4][4][4], const double err[4][4][4], const Frame& f, double scale, double offset,
+                      const aa::Interval& bound) {
+  const Model m = from_coefficients(coef, err, f);
+  const aa::Interval range = to_range(m, f, scale, offset, bound);
+  if (!wants_bernstein(f)) return range;
+  const double zero[kMaxAxes] = {0.0, 0.0, 0.0};
+  const Enclosure whole = bernstein_rest(coef, err, f, 0.0, zero);
+  const aa::Interval own = aa::Interval(offset) + aa::Interval(whole.lo, whole.hi) * scale;
+  const double lo = std::max(range.lo(), own.lo()), hi = std::min(range.hi(), own.hi());
+  return lo <= hi ? aa::Interval::raw(lo, hi, range.flags()) : range;
+}
 
 aa::Affine to_form(const Model& m, const Frame& f, const aa::Affine* const x[], double scale, double offset,
                    const aa::Interval& bound) {

@@ -89,6 +89,44 @@ aa::Affine to_form(const Model& m, const Frame& f, const aa::Affine* const x[], 
 // offset + scale * f as an interval (intersected with bound).
 aa::Interval to_range(const Model& m, const Frame& f, double scale, double offset, const aa::Interval& bound);
 
+// The same for the polynomial of coef (within err) itself, whose model is
+// from_coefficients(coef, err, f). Where the box's half-width on an axis is at least
+// kBernsteinSide, the polynomial less the model's linear part is also bounded by its Bernstein
+// coefficients over the frame's box (bernstein_rest), and the tighter of that and the model's
+// remainder is kept; the range is also
+// intersected with the polynomial's own Bernstein range. The model's remainder bounds every term
+// by itself (sum |b| h^alpha), which over a third of a noise cell is several times the true
+// variation; the Bernstein coefficients of a polynomial bound its range over the box, with an
+// excess that shrinks as the square of the box.
+aa::Affine to_form(const double coef[4][4][4], const double err[4][4][4], const Frame& f, const aa::Affine* const x[],
+                   double scale, double offset, const aa::Interval& bound);
+aa::Interval to_range(const double coef[4][4][4], const double err[4][4][4], const Frame& f, double scale, double offset,
+                      const aa::Interval& bound);
+// The coefficients of the partial derivative along axis a of the polynomial of coef:
+// dc[beta] = (beta_a + 1) coef[beta + e_a], with error bounds de (partial_from_coefficients is
+// from_coefficients of these).
+void partial_coefficients(const double coef[4][4][4], const double err[4][4][4], const Frame& f, int a,
+                          double dc[4][4][4], double de[4][4][4]);
+
+// Below this half-width on every used axis the Bernstein bound is not computed: on small boxes
+// the model's remainder is already close to the true one (the excess of both shrinks as h^2
+// against the linear part's h). Measured on marble (64^2 teapot, tolerance 1/256, three runs
+// each, CPU s): half-widths from 0.02 cost 7 % more time for 0.4 % fewer area samples; from 0.05
+// or 0.1 the time of no Bernstein bound at all (25.4, 25.2 and 25.7 s), while bench_bake_noise_width
+// reads the same widths from 0.05 as from 0.02 on pieces of 0.1 cells and more.
+inline constexpr double kBernsteinSide = 0.05;
+
+// An interval [lo, hi] containing P(c + d) - t0 - sum_a t1[a] d_a for every |d_a| <= h_a of the
+// frame, where P is the polynomial of coef within err (t0 = t1 = 0: P's range), from the
+// Bernstein coefficients of degree 3 per used axis over the box (the range of a polynomial over
+// a box lies between its smallest and largest Bernstein coefficient).
+struct Enclosure {
+  double lo, hi;
+};
+// range, when given, receives the Bernstein enclosure of P itself over the same box.
+Enclosure bernstein_rest(const double coef[4][4][4], const double err[4][4][4], const Frame& f, double t0,
+                         const double t1[kMaxAxes], Enclosure* range = nullptr);
+
 // The Taylor shift of a polynomial of degree <= 3 in each of two variables, sum a[i][j] x^j y^i
 // (i: power of y, j: power of x, as the patches store their power basis), to (cx, cy):
 // coef[p][q][0] = coefficient of dx^p dy^q, with error bounds (every other entry zero).

@@ -7,3 +7,6 @@ shadebake_test(shading_normalize_block_stress SOURCES normalize_block_test.cpp L
 target_compile_definitions(shading_normalize_block_stress PRIVATE NORMALIZE_TRIAL_SCALE=100)
 shadebake_test(shading_noise_block_stress SOURCES noise_block_test.cpp LIBS shading mpfr_reference LABELS stress TIMEOUT 3000)
 target_compile_definitions(shading_noise_block_stress PRIVATE BLOCK_TRIAL_SCALE=100)
+shadebake_test(shading_taylor_bernstein_test SOURCES taylor_bernstein_test.cpp LIBS shading mpfr_reference)
+shadebake_test(shading_taylor_bernstein_stress SOURCES taylor_bernstein_test.cpp LIBS shading mpfr_reference LABELS stress TIMEOUT 3000)
+target_compile_definitions(shading_taylor_bernstein_stress PRIVATE BERNSTEIN_TRIAL_SCALE=100)

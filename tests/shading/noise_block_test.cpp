@@ -174,6 +174,108 @@ TEST(NoiseBlock, AffineAndIntervalBlocksContainMpfrSamples) {
   std::printf("noise block containment: %ld points checked\n", checks);
 }
 
+// Pieces across several cells (one linear part for all of them, noise3_cells_block): the form at
+// each point of the piece, its other symbols free, contains the MPFR noise there, at the piece's
+// corners and inside, near the origin and at coordinates up to 1e6; and it is narrower than the
+// join of per-cell forms it replaced.
+TEST(NoiseBlock, CellsBlockContainsMpfrAtEveryPointOfItsForm) {
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> u01(0, 1);
+  long checks = 0;
+  for (double far : {10.0, 1e6}) {
+    for (double size : {0.05, 0.3, 1.0, 1.8}) {
+      double w_cells = 0, w_join = 0;
+      int multi = 0;
+      for (int trial = 0; trial < 100 * BLOCK_TRIAL_SCALE; ++trial) {
+        Box b;
+        b.centre = Vec3<double>(far * (2 * u01(rng) - 1), far * (2 * u01(rng) - 1), far * (2 * u01(rng) - 1));
+        b.a = Vec3<double>(size * (u01(rng) - 0.5), size * (u01(rng) - 0.5), size * u01(rng)) * 0.5;
+        b.e = Vec3<double>(size * u01(rng), size * (u01(rng) - 0.5), size * (u01(rng) - 0.5)) * 0.5;
+        aa::AffineContext ctx;
+        const Affine U = ctx.input(0.0, 1.0, aa::Group::Surface), V = ctx.input(0.0, 1.0, aa::Group::Surface);
+        const Vec3<Affine> p = forms_of(ctx, b, U, V);
+        const Affine n = shading::noise(p);
+        int64_t first[3], last[3];
+        bool several = false;
+        for (int a = 0; a < 3; ++a) {
+          first[a] = int64_t(std::floor(p[a].range().lo()));
+          last[a] = int64_t(std::floor(p[a].range().hi()));
+          several = several || last[a] > first[a];
+        }
+        const bool capped = (last[0] - first[0] + 1) * (last[1] - first[1] + 1) * (last[2] - first[2] + 1) <= 8;
+        Vec3<Affine> grad;
+        const int64_t zero[3] = {0, 0, 0};
+        const Affine direct = capped ? shading::detail::noise3_cells_block(p, first, last, zero, 0, &grad) : Affine();
+        if (several && capped) {
+          // the join it replaced: per-cell blocks over the cell parts, joined
+          Affine joined;
+          bool start = true;
+          for (int64_t i = first[0]; i <= last[0]; ++i)
+            for (int64_t j = first[1]; j <= last[1]; ++j)
+              for (int64_t k = first[2]; k <= last[2]; ++k) {
+                const Vec3<Affine> f(p.x - double(i), p.y - double(j), p.z - double(k));
+                auto part_of = [](const Interval& r) {
+                  return Interval(std::clamp(r.lo(), 0.0, 1.0), std::clamp(r.hi(), 0.0, 1.0));
+                };
+                const Interval box[3] = {part_of(f.x.range()), part_of(f.y.range()), part_of(f.z.range())};
+                const Affine part = shading::detail::noise3_cell_block(f, box, i, j, k, 0, nullptr);
+                joined = start ? part : aa::join(joined, part);
+                start = false;
+              }
+          w_cells += n.radius();
+          w_join += joined.radius();
+          ++multi;
+        }
+        for (int s = 0; s < 24; ++s) {
+          const double eu = s < 4 ? ((s & 1) ? 1.0 : -1.0) : 2 * u01(rng) - 1;
+          const double ev = s < 4 ? ((s & 2) ? 1.0 : -1.0) : 2 * u01(rng) - 1;
+          const Mp mu(eu), mv(ev);
+          const Vec3<Mp> q(Mp(b.centre.x) + mu * b.a.x + mv * b.e.x, Mp(b.centre.y) + mu * b.a.y + mv * b.e.y,
+                           Mp(b.centre.z) + mu * b.a.z + mv * b.e.z);
+          const Mp truth = shading::noise(q);
+          Mp at = Mp(n.centre()), other = Mp(n.error());
+          for (int t = 0; t < n.size(); ++t) {
+            if (n.id(t) == U.id(0)) at += Mp(n.coef(t)) * mu;
+            else if (n.id(t) == V.id(0)) at += Mp(n.coef(t)) * mv;
+            else other += Mp(std::fabs(n.coef(t)));
+          }
+          ASSERT_TRUE(abs(truth - at) <= other) << "far " << far << " size " << size << " trial " << trial;
+          ASSERT_TRUE(contains(n.range(), truth)) << "far " << far << " size " << size << " trial " << trial;
+          if (capped) {
+            // the block itself, and its partial derivatives against the cell polynomial's at q
+            auto value_at = [&](const Affine& z) {
+              Mp v = Mp(z.centre()), free = Mp(z.error());
+              for (int t = 0; t < z.size(); ++t) {
+                if (z.id(t) == U.id(0)) v += Mp(z.coef(t)) * mu;
+                else if (z.id(t) == V.id(0)) v += Mp(z.coef(t)) * mv;
+                else free += Mp(std::fabs(z.coef(t)));
+              }
+              return std::pair<Mp, Mp>(v, free);
+            };
+            const auto [dv, dfree] = value_at(direct);
+            ASSERT_TRUE(abs(truth - dv) <= dfree) << "block, far " << far << " size " << size << " trial " << trial;
+            const Vec3<Mp> cellf(q.x - floor(q.x), q.y - floor(q.y), q.z - floor(q.z));
+            const int64_t ci = int64_t(floor(q.x)), cj = int64_t(floor(q.y)), ck = int64_t(floor(q.z));
+            for (int a = 0; a < 3; ++a) {
+              const Mp d = cell_partial(cellf, ci, cj, ck, a);
+              const auto [gv, gfree] = value_at(grad[a]);
+              ASSERT_TRUE(abs(d - gv) <= gfree) << "axis " << a << ", far " << far << " size " << size << " trial " << trial;
+              ASSERT_TRUE(contains(grad[a].range(), d)) << "axis " << a;
+            }
+          }
+          ++checks;
+        }
+      }
+      if (multi > 0) {
+        std::printf("far %g, size %g: %d pieces across cells, radius one linear part / join %.3f\n", far, size, multi,
+                    w_cells / w_join);
+        EXPECT_LT(w_cells, w_join) << "far " << far << " size " << size;
+      }
+    }
+  }
+  std::printf("pieces across cells: %ld points checked\n", checks);
+}
+
 // On small boxes (the sampler refines down to texels, where the noise's argument spans a small
 // part of a cell) the block is at least as tight as the polynomial followed operation by
 // operation, for affine forms and for intervals.
