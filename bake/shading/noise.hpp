@@ -42,11 +42,11 @@
 // bounds, gives the first-order form (or the range) plus a rigorous remainder; the partial
 // derivatives (for dual numbers) come from the same expansion. A range that spans several cells
 // (at most kNoiseCellCap in all) is evaluated per cell on the part of the box inside that cell:
-// for affine forms of the 3-D noise as one form with one linear part for all the cells and the
-// hull of their rests (noise3_cells_block); otherwise the cells are joined, and for affine forms
-// of the 1-D noise the same cells are also evaluated with intervals and the affine result's
-// bound intersected with theirs. Beyond the cap the certified global range is used. A range result is never wider than the certified range: its value is clamped to [0, 1]
-// (the derivative parts to the slope bounds). Point types evaluate the Hermite polynomial.
+// for affine forms as one form with one linear part for all the cells and the hull of their
+// rests (noise3_cells_block, noise1_cells_block), for intervals as the hull of the cells' ranges.
+// Beyond the cap the certified global range is used. A range result is never wider than the
+// certified range: its value is clamped to [0, 1] (the derivative parts to the slope bounds).
+// Point types evaluate the Hermite polynomial.
 //
 // T is a number type S or a dual number Dual<S> (then derivatives follow by the chain rule).
 

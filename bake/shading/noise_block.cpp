@@ -185,38 +185,36 @@ struct CellPart {
 // covers both with room. The form c0 + sum g_a (p_a - p0_a) + delta e then rounds c0 = offset +
 // scale mid (twice) and g_a = scale G_a (once each, over |p_a - p0_a| <= H_a).
 template <class CoefOf>
-aa::Affine common_linear_form(const aa::Affine* const x[3], const double p0[3], const double H[3], const CellPart* cells,
-                              int n, CoefOf&& coef_of, double scale, double offset, const aa::Interval& clip) {
+aa::Affine common_linear_form(int axes, const aa::Affine* const x[], const double p0[], const double H[],
+                              const CellPart* cells, int n, CoefOf&& coef_of, double scale, double offset,
+                              const aa::Interval& clip) {
   using aa::Interval;
   auto one_rounding = [](double v) { return std::fabs(v) * 0x1p-52 + 0x1p-1070; };
+  auto slope_of = [](const double (*coef)[4][4], int a) { return coef[a == 0][a == 1][a == 2]; };
   // the common slope only chooses the linear part (any choice is rigorous): plain arithmetic
   double G[3] = {0.0, 0.0, 0.0}, volume = 0.0;
   for (int c = 0; c < n; ++c) {
     const double(*coef)[4][4] = coef_of(c).coef;
     const Frame& f = cells[c].frame;
-    const double v = (2.0 * f.h[0]) * (2.0 * f.h[1]) * (2.0 * f.h[2]);
-    G[0] += v * coef[1][0][0];
-    G[1] += v * coef[0][1][0];
-    G[2] += v * coef[0][0][1];
+    double v = 1.0;
+    for (int a = 0; a < axes; ++a) v *= 2.0 * f.h[a];
+    for (int a = 0; a < axes; ++a) G[a] += v * slope_of(coef, a);
     volume += v;
   }
   if (volume > 0.0) {
     for (double& g : G) g /= volume;
   } else {
-    const double(*coef)[4][4] = coef_of(0).coef;
-    G[0] = coef[1][0][0];
-    G[1] = coef[0][1][0];
-    G[2] = coef[0][0][1];
+    for (int a = 0; a < axes; ++a) G[a] = slope_of(coef_of(0).coef, a);
   }
   double lo = aa::kInf, hi = -aa::kInf, rlo = aa::kInf, rhi = -aa::kInf;
   for (int c = 0; c < n; ++c) {
     const CellPart& cell = cells[c];
-    double D[3], slack = 0.0;
-    for (int a = 0; a < 3; ++a) {
+    double D[3] = {0.0, 0.0, 0.0}, slack = 0.0;
+    for (int a = 0; a < axes; ++a) {
       D[a] = (double(cell.at[a]) + cell.frame.c[a]) - p0[a];
       slack += std::fabs(G[a]) * (std::fabs(double(cell.at[a])) + std::fabs(cell.frame.c[a]) + std::fabs(p0[a]));
     }
-    const double t0 = (G[0] * D[0] + G[1] * D[1]) + G[2] * D[2];
+    const double t0 = (G[0] * D[0] + G[1] * D[1]) + G[2] * D[2];  // (unused axes: exact zeros)
     slack = (8.0 * aa::kUnitRoundoff * slack) * (1.0 + 0x1p-40) + 0x1p-1000;
     const auto poly = coef_of(c);
     taylor::Enclosure range;
@@ -230,7 +228,7 @@ aa::Affine common_linear_form(const aa::Affine* const x[3], const double p0[3], 
   const double rad = std::max(hi - mid, mid - lo);
   const double sv0 = scale * mid, c0 = offset + sv0;
   double g[3], slack = one_rounding(sv0) + one_rounding(c0);
-  for (int a = 0; a < 3; ++a) {
+  for (int a = 0; a < axes; ++a) {
     g[a] = scale * G[a];
     slack += one_rounding(g[a]) * H[a];
   }
@@ -238,8 +236,9 @@ aa::Affine common_linear_form(const aa::Affine* const x[3], const double p0[3], 
   const Interval hull = Interval(offset) + Interval(rlo, rhi) * scale;
   const double blo = std::max(hull.lo(), clip.lo()), bhi = std::min(hull.hi(), clip.hi());
   const Interval bound = blo <= bhi ? Interval::raw(blo, bhi) : clip;
-  return aa::linear_form(c0, std::span<const double>(g, 3), std::span<const aa::Affine* const>(x, 3),
-                         std::span<const double>(p0, 3), delta, bound);
+  const auto k = static_cast<std::size_t>(axes);
+  return aa::linear_form(c0, std::span<const double>(g, k), std::span<const aa::Affine* const>(x, k),
+                         std::span<const double>(p0, k), delta, bound);
 }
 
 struct CoefRef {
@@ -288,12 +287,12 @@ aa::Affine noise3_cells_block(const Vec3<aa::Affine>& p, const int64_t first[3],
     for (int a = 0; a < 3; ++a) {
       for (int c = 0; c < n; ++c) taylor::partial_coefficients(cells[c].t.b, cells[c].t.err, cells[c].frame, a, dc[c], de[c]);
       (*gradient)[a] = common_linear_form(
-          x, p0, H, cells, n, [&](int c) { return CoefRef{dc[c], de[c]}; }, kNoise3Scale, 0.0, slope_bound);
+          3, x, p0, H, cells, n, [&](int c) { return CoefRef{dc[c], de[c]}; }, kNoise3Scale, 0.0, slope_bound);
     }
   }
   // the value lies in [1/2 - 3K/4, 1/2 + 3K/4], inside [0, 1] (noise.hpp)
   return common_linear_form(
-      x, p0, H, cells, n, [&](int c) { return CoefRef{cells[c].t.b, cells[c].t.err}; }, kNoise3Scale, 0.5,
+      3, x, p0, H, cells, n, [&](int c) { return CoefRef{cells[c].t.b, cells[c].t.err}; }, kNoise3Scale, 0.5,
       Interval(0.0, 1.0));
 }
 
@@ -337,6 +336,40 @@ aa::Interval noise1_cell_range(const aa::Interval& box, int64_t i, uint32_t chan
     *slope = taylor::to_range(dc, de, frame, 2.0, 0.0, aa::Interval(-kNoise1SlopeBound, kNoise1SlopeBound));
   }
   return taylor::to_range(coef, err, frame, 2.0, 0.5, aa::Interval(0.0, 1.0));
+}
+
+aa::Affine noise1_cells_block(const aa::Affine& x, int64_t first, int64_t last, int64_t offset, uint32_t channel,
+                              aa::Affine* slope) {
+  using aa::Interval;
+  const aa::Affine* const xs[1] = {&x};
+  const Interval pr = x.range();
+  const double p0[1] = {x.centre()};
+  const double H[1] = {std::max(aa::sub_up(pr.hi(), p0[0]), aa::sub_up(p0[0], pr.lo()))};
+  CellPart cells[kNoiseCellCap];
+  int n = 0;
+  for (int64_t i = first; i <= last; ++i) {
+    if (n == kNoiseCellCap) return aa::Affine::from_interval(Interval(0.0, 1.0));  // the caller's cap
+    CellPart& c = cells[n++];
+    c.at[0] = i;
+    c.at[1] = c.at[2] = 0;
+    const Interval local = pr - Interval(double(i));
+    const double lo = std::max(local.lo(), 0.0), hi = std::min(local.hi(), 1.0);
+    const Interval box = lo <= hi ? Interval::raw(lo, hi) : Interval(std::clamp(local.lo(), 0.0, 1.0));
+    c.frame = taylor::frame_of(&box, 1);
+    noise1_coefficients(c.frame.c[0], i + offset, channel, c.t.b, c.t.err);
+  }
+  if (n == 0) return aa::Affine::from_interval(Interval(0.0, 1.0));  // (an empty span: not from noise1_channel)
+  if (slope) {
+    double dc[kNoiseCellCap][4][4][4], de[kNoiseCellCap][4][4][4];
+    for (int c = 0; c < n; ++c) taylor::partial_coefficients(cells[c].t.b, cells[c].t.err, cells[c].frame, 0, dc[c], de[c]);
+    *slope = common_linear_form(
+        1, xs, p0, H, cells, n, [&](int c) { return CoefRef{dc[c], de[c]}; }, 2.0, 0.0,
+        Interval(-kNoise1SlopeBound, kNoise1SlopeBound));
+  }
+  // noise1 = 1/2 + 2 n1, inside [0, 1] (noise.hpp)
+  return common_linear_form(
+      1, xs, p0, H, cells, n, [&](int c) { return CoefRef{cells[c].t.b, cells[c].t.err}; }, 2.0, 0.5,
+      Interval(0.0, 1.0));
 }
 
 }  // namespace shading::detail

@@ -78,6 +78,10 @@ aa::Interval noise3_cell_range(const aa::Interval box[3], int64_t i, int64_t j, 
 aa::Affine noise3_cells_block(const Vec3<aa::Affine>& p, const int64_t first[3], const int64_t last[3],
                               const int64_t offset[3], uint32_t channel, Vec3<aa::Affine>* gradient);
 
+// 1-D: the same over cells first..last (lattice shifted by offset); `slope` receives d noise / dx.
+aa::Affine noise1_cells_block(const aa::Affine& x, int64_t first, int64_t last, int64_t offset, uint32_t channel,
+                              aa::Affine* slope);
+
 // 1-D: noise(x) over the part box of cell i from f = x - i; `slope` receives d noise / d f.
 aa::Affine noise1_cell_block(const aa::Affine& f, const aa::Interval& box, int64_t i, uint32_t channel, aa::Affine* slope);
 aa::Interval noise1_cell_range(const aa::Interval& box, int64_t i, uint32_t channel, aa::Interval* slope);

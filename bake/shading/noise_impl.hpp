@@ -171,37 +171,6 @@ T within_certified(const T& r, Global&& global_of) {
   }
 }
 
-// Across several cells the per-cell polynomials are evaluated on a restricted coordinate that
-// has lost its correlation with the inputs, where affine products only add error terms: for
-// affine forms the same cells are also evaluated with intervals and the narrower result is kept.
-template <class S> struct IntervalOf { using type = S; };
-template <> struct IntervalOf<aa::Affine> { using type = aa::Interval; };
-template <class S> struct IntervalOf<Dual<S>> { using type = Dual<typename IntervalOf<S>::type>; };
-
-template <class T>
-auto to_interval_any(const T& x) {
-  if constexpr (is_dual<T>::value) {
-    return Dual<aa::Interval>(aa::to_interval(x.v), aa::to_interval(x.du), aa::to_interval(x.dv));
-  } else {
-    return aa::to_interval(x);
-  }
-}
-template <class T, class I>
-T from_interval_any(const I& x) {
-  if constexpr (is_dual<T>::value) {
-    return T(aa::Affine::from_interval(x.v), aa::Affine::from_interval(x.du), aa::Affine::from_interval(x.dv));
-  } else {
-    return aa::Affine::from_interval(x);
-  }
-}
-// An affine result whose bound is intersected with the interval result of the same cells (both
-// contain the true values): the form keeps its correlations, its range is the tighter of the two.
-template <class T, class I>
-T bounded_by(const T& a, const I& b) {
-  if constexpr (is_dual<T>::value)
-    return T(aa::intersect_bound(a.v, b.v), aa::intersect_bound(a.du, b.du), aa::intersect_bound(a.dv, b.dv));
-  else return aa::intersect_bound(a, b);
-}
 template <class T>
 constexpr bool is_affine_based() {
   if constexpr (is_dual<T>::value) return std::is_same_v<decltype(std::declval<T>().v), aa::Affine>;
@@ -299,14 +268,21 @@ T noise1_channel(const T& x, uint32_t channel, int64_t offset) {
   if (c.count() == 1)
     return within_certified(noise1_cell_any(T(x - double(c.first)), c.first + offset, channel, false),
                             [&] { return noise1_global(x); });
+  if constexpr (is_affine_based<T>()) {
+    // one linear part across the cells instead of a join (noise_block.hpp)
+    if constexpr (is_dual<T>::value) {
+      aa::Affine slope;
+      aa::Affine v = noise1_cells_block(x.v, c.first, c.last, offset, channel, &slope);
+      return within_certified(T(std::move(v), slope * x.du, slope * x.dv), [&] { return noise1_global(x); });
+    } else {
+      return within_certified(noise1_cells_block(x, c.first, c.last, offset, channel, nullptr),
+                              [&] { return noise1_global(x); });
+    }
+  }
   T result{};
   for (int64_t i = c.first; i <= c.last; ++i) {
     T part = noise1_cell_any(T(x - double(i)), i + offset, channel, true);
     result = i == c.first ? part : join_any(result, part);
-  }
-  if constexpr (is_affine_based<T>()) {
-    using I = typename IntervalOf<T>::type;
-    result = bounded_by(result, noise1_channel(I(to_interval_any(x)), channel, offset));
   }
   return within_certified(result, [&] { return noise1_global(x); });
 }
@@ -348,10 +324,6 @@ T noise3_channel(const Vec3<T>& p, uint32_t channel, const int64_t* offset) {
         result = first ? part : join_any(result, part);
         first = false;
       }
-  // No interval pass over the same cells here (unlike noise1_channel): measured on the teapot
-  // at 128^2 and tolerance 1/256, dropping it left the texture bake's evaluations, errors and
-  // certified texels as they were (marble: 80 more area samples of 1.34 million) and took 27 %
-  // (wood) and 34 % (marble) off the AA bake's time.
   return within_certified(result, [&] { return noise3_global(p); });
 }
 

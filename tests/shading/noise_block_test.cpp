@@ -276,6 +276,53 @@ TEST(NoiseBlock, CellsBlockContainsMpfrAtEveryPointOfItsForm) {
   std::printf("pieces across cells: %ld points checked\n", checks);
 }
 
+// The 1-D noise across cells (noise1_cells_block): value and slope forms against MPFR at every
+// sample point, the ends included, near the origin and at 1e6.
+TEST(NoiseBlock, CellsBlock1ContainsMpfrAtEveryPointOfItsForm) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u01(0, 1);
+  long checks = 0;
+  for (double far : {10.0, 1e6}) {
+    for (double size : {0.05, 0.5, 2.0, 6.0}) {
+      for (int trial = 0; trial < 200 * BLOCK_TRIAL_SCALE; ++trial) {
+        const double c = far * (2 * u01(rng) - 1), a = 0.5 * size * u01(rng);
+        aa::AffineContext ctx;
+        const Affine U = ctx.input(0.0, 1.0, aa::Group::Surface);
+        const Affine x = U * a + c + Affine::from_interval(Interval(-1e-9, 1e-9));
+        const int64_t first = int64_t(std::floor(x.range().lo())), last = int64_t(std::floor(x.range().hi()));
+        if (last - first + 1 > 8) continue;
+        Affine slope;
+        const Affine n = shading::detail::noise1_cells_block(x, first, last, 0, 0, &slope);
+        // through noise() too (within_certified on top)
+        const Affine via = shading::noise(x);
+        for (int s = 0; s < 24; ++s) {
+          const double eu = s < 2 ? (s ? 1.0 : -1.0) : 2 * u01(rng) - 1;
+          for (double tiny : {-1e-9, 1e-9}) {
+            const Mp q = Mp(c) + Mp(eu) * a + Mp(tiny);
+            const int64_t i = int64_t(floor(q));
+            const Mp truth = noise1_cell(q - Mp(double(i)), i, 0);
+            const Mp dtruth = noise1_cell(Dual<Mp>(q - Mp(double(i)), Mp(1), Mp(0)), i, 0).du;
+            auto check = [&](const Affine& z, const Mp& v, const char* what) {
+              Mp at = Mp(z.centre()), free = Mp(z.error());
+              for (int t = 0; t < z.size(); ++t) {
+                if (z.id(t) == U.id(0)) at += Mp(z.coef(t)) * Mp(eu);
+                else free += Mp(std::fabs(z.coef(t)));
+              }
+              ASSERT_TRUE(abs(v - at) <= free) << what << ", far " << far << " size " << size << " trial " << trial;
+              ASSERT_TRUE(contains(z.range(), v)) << what << " range, far " << far << " size " << size;
+            };
+            check(n, truth, "value");
+            check(via, truth, "noise()");
+            check(slope, dtruth, "slope");
+            ++checks;
+          }
+        }
+      }
+    }
+  }
+  std::printf("1-D pieces across cells: %ld points checked\n", checks);
+}
+
 // On small boxes (the sampler refines down to texels, where the noise's argument spans a small
 // part of a cell) the block is at least as tight as the polynomial followed operation by
 // operation, for affine forms and for intervals.
