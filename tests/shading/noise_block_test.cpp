@@ -233,33 +233,17 @@ TEST(NoiseBlock, CellsBlockContainsMpfrAtEveryPointOfItsForm) {
           const Vec3<Mp> q(Mp(b.centre.x) + mu * b.a.x + mv * b.e.x, Mp(b.centre.y) + mu * b.a.y + mv * b.e.y,
                            Mp(b.centre.z) + mu * b.a.z + mv * b.e.z);
           const Mp truth = shading::noise(q);
-          Mp at = Mp(n.centre()), other = Mp(n.error());
-          for (int t = 0; t < n.size(); ++t) {
-            if (n.id(t) == U.id(0)) at += Mp(n.coef(t)) * mu;
-            else if (n.id(t) == V.id(0)) at += Mp(n.coef(t)) * mv;
-            else other += Mp(std::fabs(n.coef(t)));
-          }
-          ASSERT_TRUE(abs(truth - at) <= other) << "far " << far << " size " << size << " trial " << trial;
+          auto at = [&](const Affine& z) { return shadebake_test::form_at(z, {{U.id(0), mu}, {V.id(0), mv}}); };
+          ASSERT_TRUE(at(n).contains(truth)) << "far " << far << " size " << size << " trial " << trial;
           ASSERT_TRUE(contains(n.range(), truth)) << "far " << far << " size " << size << " trial " << trial;
           if (capped) {
             // the block itself, and its partial derivatives against the cell polynomial's at q
-            auto value_at = [&](const Affine& z) {
-              Mp v = Mp(z.centre()), free = Mp(z.error());
-              for (int t = 0; t < z.size(); ++t) {
-                if (z.id(t) == U.id(0)) v += Mp(z.coef(t)) * mu;
-                else if (z.id(t) == V.id(0)) v += Mp(z.coef(t)) * mv;
-                else free += Mp(std::fabs(z.coef(t)));
-              }
-              return std::pair<Mp, Mp>(v, free);
-            };
-            const auto [dv, dfree] = value_at(direct);
-            ASSERT_TRUE(abs(truth - dv) <= dfree) << "block, far " << far << " size " << size << " trial " << trial;
+            ASSERT_TRUE(at(direct).contains(truth)) << "block, far " << far << " size " << size << " trial " << trial;
             const Vec3<Mp> cellf(q.x - floor(q.x), q.y - floor(q.y), q.z - floor(q.z));
             const int64_t ci = int64_t(floor(q.x)), cj = int64_t(floor(q.y)), ck = int64_t(floor(q.z));
             for (int a = 0; a < 3; ++a) {
               const Mp d = cell_partial(cellf, ci, cj, ck, a);
-              const auto [gv, gfree] = value_at(grad[a]);
-              ASSERT_TRUE(abs(d - gv) <= gfree) << "axis " << a << ", far " << far << " size " << size << " trial " << trial;
+              ASSERT_TRUE(at(grad[a]).contains(d)) << "axis " << a << ", far " << far << " size " << size << " trial " << trial;
               ASSERT_TRUE(contains(grad[a].range(), d)) << "axis " << a;
             }
           }
@@ -303,12 +287,8 @@ TEST(NoiseBlock, CellsBlock1ContainsMpfrAtEveryPointOfItsForm) {
             const Mp truth = noise1_cell(q - Mp(double(i)), i, 0);
             const Mp dtruth = noise1_cell(Dual<Mp>(q - Mp(double(i)), Mp(1), Mp(0)), i, 0).du;
             auto check = [&](const Affine& z, const Mp& v, const char* what) {
-              Mp at = Mp(z.centre()), free = Mp(z.error());
-              for (int t = 0; t < z.size(); ++t) {
-                if (z.id(t) == U.id(0)) at += Mp(z.coef(t)) * Mp(eu);
-                else free += Mp(std::fabs(z.coef(t)));
-              }
-              ASSERT_TRUE(abs(v - at) <= free) << what << ", far " << far << " size " << size << " trial " << trial;
+              ASSERT_TRUE(shadebake_test::form_at(z, {{U.id(0), Mp(eu)}}).contains(v))
+                  << what << ", far " << far << " size " << size << " trial " << trial;
               ASSERT_TRUE(contains(z.range(), v)) << what << " range, far " << far << " size " << size;
             };
             check(n, truth, "value");

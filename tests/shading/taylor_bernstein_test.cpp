@@ -138,28 +138,22 @@ TEST(TaylorBernstein, RangesAndFormsOfThePolynomialContainMpfr) {
           const Mp v = remainder_at(p, f, 0.0, zero, e, shift);
           ASSERT_TRUE(Mp(r.lo()) <= v && v <= Mp(r.hi())) << "to_range, scale " << scale << " trial " << trial;
           ASSERT_TRUE(Mp(z.range().lo()) <= v && v <= Mp(z.range().hi())) << "to_form range, trial " << trial;
-          // the form at this point: its input symbols set to where the point is, the rest free
-          Mp at = Mp(z.centre()), free = Mp(z.error());
-          for (int t = 0; t < z.size(); ++t) {
-            int axis = -1;
-            for (int a = 0; a < axes; ++a)
-              if (z.id(t) == in[a].id(0)) axis = a;
-            if (axis < 0) {
-              free += Mp(std::fabs(z.coef(t)));
-            } else {
-              // the input's symbol value at c + h e (its own centre and radius)
-              const Mp xv = Mp(f.c[axis]) + Mp(f.h[axis]) * Mp(e[axis]);
-              at += Mp(z.coef(t)) * (xv - Mp(in[axis].centre())) / Mp(in[axis].coef(0));
-            }
-          }
-          // points of the frame's box outside an input's own range are not values of the form
+          // the form at this point: its input symbols set to where the point is (each input's
+          // symbol value at c + h e from its own centre and radius), the rest free; points of the
+          // frame's box outside an input's own range are not values of the form
           bool inside = true;
+          Mp sym[3];
           for (int a = 0; a < axes; ++a) {
             const Mp xv = Mp(f.c[a]) + Mp(f.h[a]) * Mp(e[a]);
             inside = inside && Mp(box[a].lo()) <= xv && xv <= Mp(box[a].hi());
+            sym[a] = (xv - Mp(in[a].centre())) / Mp(in[a].coef(0));
           }
+          const shadebake_test::FormAt at =
+              axes == 1   ? shadebake_test::form_at(z, {{in[0].id(0), sym[0]}})
+              : axes == 2 ? shadebake_test::form_at(z, {{in[0].id(0), sym[0]}, {in[1].id(0), sym[1]}})
+                          : shadebake_test::form_at(z, {{in[0].id(0), sym[0]}, {in[1].id(0), sym[1]}, {in[2].id(0), sym[2]}});
           if (inside) {
-            ASSERT_TRUE(abs(v - at) <= free) << "to_form, scale " << scale << " trial " << trial;
+            ASSERT_TRUE(at.contains(v)) << "to_form, scale " << scale << " trial " << trial;
           }
           ++checks;
         }
