@@ -95,7 +95,10 @@ fs::path bake(const std::string& shader) {
     std::string text = value.dump();
     if (value.is_array()) {
       text.clear();
-      for (const auto& c : value) text += (text.empty() ? "" : ",") + c.dump();
+      for (const auto& c : value) {
+        if (!text.empty()) text += ',';
+        text += c.dump();
+      }
     }
     argv.insert(argv.end(), {"--param", name + "=" + text});
   }
