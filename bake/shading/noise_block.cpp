@@ -272,11 +272,7 @@ aa::Affine noise3_cells_block(const Vec3<aa::Affine>& p, const int64_t first[3],
         c.at[2] = k;
         // the part of the box in this cell, in its fractional coordinates (outward rounded)
         Interval box[3];
-        for (int a = 0; a < 3; ++a) {
-          const Interval local = pr[a] - Interval(double(c.at[a]));
-          const double lo = std::max(local.lo(), 0.0), hi = std::min(local.hi(), 1.0);
-          box[a] = lo <= hi ? Interval::raw(lo, hi) : Interval(std::clamp(local.lo(), 0.0, 1.0));
-        }
+        for (int a = 0; a < 3; ++a) box[a] = cell_part(pr[a] - Interval(double(c.at[a])));
         c.frame = taylor::frame_of(box, 3);
         noise3_taylor(c.frame.c, i + offset[0], j + offset[1], k + offset[2], channel, c.t);
       }
@@ -352,9 +348,7 @@ aa::Affine noise1_cells_block(const aa::Affine& x, int64_t first, int64_t last, 
     CellPart& c = cells[n++];
     c.at[0] = i;
     c.at[1] = c.at[2] = 0;
-    const Interval local = pr - Interval(double(i));
-    const double lo = std::max(local.lo(), 0.0), hi = std::min(local.hi(), 1.0);
-    const Interval box = lo <= hi ? Interval::raw(lo, hi) : Interval(std::clamp(local.lo(), 0.0, 1.0));
+    const Interval box = cell_part(pr - Interval(double(i)));
     c.frame = taylor::frame_of(&box, 1);
     noise1_coefficients(c.frame.c[0], i + offset, channel, c.t.b, c.t.err);
   }

@@ -32,12 +32,20 @@
 //
 // The 1-D noise works the same way with 4 coefficients.
 
+#include <algorithm>
 #include <cstdint>
 
 #include "aa/aa.hpp"
 #include "shading/vec.hpp"
 
 namespace shading::detail {
+
+// The part of a fractional coordinate's range inside its cell ([0, 1]): it contains every true
+// coordinate of a point of that cell.
+inline aa::Interval cell_part(const aa::Interval& r) {
+  const double lo = std::max(r.lo(), 0.0), hi = std::min(r.hi(), 1.0);
+  return lo <= hi ? aa::Interval::raw(lo, hi) : aa::Interval(std::clamp(r.lo(), 0.0, 1.0));
+}
 
 // The Taylor expansion of the 3-D noise cell polynomial n3 of cell (i, j, k) at the point c of
 // the cell ([0, 1]^3): b[p][q][r] is the coefficient of dx^p dy^q dz^r, err[p][q][r] a bound on

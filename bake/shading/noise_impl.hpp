@@ -177,13 +177,6 @@ constexpr bool is_affine_based() {
   else return std::is_same_v<T, aa::Affine>;
 }
 
-// The part of a fractional coordinate's range inside its cell ([0, 1]): it contains every true
-// coordinate of a point of that cell.
-inline aa::Interval cell_part(const aa::Interval& r) {
-  const double lo = std::max(r.lo(), 0.0), hi = std::min(r.hi(), 1.0);
-  return lo <= hi ? aa::Interval::raw(lo, hi) : aa::Interval(std::clamp(r.lo(), 0.0, 1.0));
-}
-
 // One cell of affine-based T through the block approximation (noise_block.hpp): the cell's
 // polynomial as one first-order form over the cell part of the range, and for duals its
 // gradient forms for the chain rule. f holds the unrestricted fractional coordinates.

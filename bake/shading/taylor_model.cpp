@@ -592,15 +592,25 @@ namespace {
 // degree 3, times 3 (so that every factor is an integer): e^0 -> (3, 3, 3, 3),
 // e^1 -> (-3, -1, 1, 3), e^2 -> (3, -1, -1, 3), e^3 -> (-3, 3, -3, 3). Three roundings along
 // any path; on absolute values each output is at most 3 sum |c|.
-inline void to_bernstein3(double c[4]) {
-  const double s02 = c[0] + c[2], s13 = c[1] + c[3];
+// c[0], c[s], c[2 s], c[3 s] in place.
+inline void to_bernstein3(double* c, int s) {
+  const double s02 = c[0] + c[2 * s], s13 = c[s] + c[3 * s];
   const double b0 = 3.0 * (s02 - s13), b3 = 3.0 * (s02 + s13);
-  const double b1 = 3.0 * (c[0] + c[3]) - (c[1] + c[2]);
-  const double b2 = 3.0 * (c[0] - c[3]) + (c[1] - c[2]);
+  const double b1 = 3.0 * (c[0] + c[3 * s]) - (c[s] + c[2 * s]);
+  const double b2 = 3.0 * (c[0] - c[3 * s]) + (c[s] - c[2 * s]);
   c[0] = b0;
-  c[1] = b1;
-  c[2] = b2;
-  c[3] = b3;
+  c[s] = b1;
+  c[2 * s] = b2;
+  c[3 * s] = b3;
+}
+
+// to_bernstein3 along one used axis of b, for every used index of the other two.
+void to_bernstein_along(double b[4][4][4], const int n[kMaxAxes], int axis) {
+  constexpr int stride[kMaxAxes] = {16, 4, 1};
+  const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
+  double* flat = &b[0][0][0];
+  for (int i = 0; i < n[a1]; ++i)
+    for (int j = 0; j < n[a2]; ++j) to_bernstein3(flat + i * stride[a1] + j * stride[a2], stride[axis]);
 }
 
 // The Bernstein coefficients over the frame's box of P(c + h e) - t0 - sum_a t1_a h_a e_a,
@@ -644,24 +654,8 @@ void bernstein_of(const double coef[4][4][4], const double err[4][4][4], const F
     for (int q = 0; q < n1; ++q)
       for (int r = 0; r < n2; ++r) abs_sum += std::fabs(out.b[p][q][r]);
   // the tensor conversion, one used axis at a time
-  double v[4];
-  if (n2 == 4)
-    for (int p = 0; p < n0; ++p)
-      for (int q = 0; q < n1; ++q) to_bernstein3(out.b[p][q]);
-  if (n1 == 4)
-    for (int p = 0; p < n0; ++p)
-      for (int r = 0; r < n2; ++r) {
-        for (int q = 0; q < 4; ++q) v[q] = out.b[p][q][r];
-        to_bernstein3(v);
-        for (int q = 0; q < 4; ++q) out.b[p][q][r] = v[q];
-      }
-  if (n0 == 4)
-    for (int q = 0; q < n1; ++q)
-      for (int r = 0; r < n2; ++r) {
-        for (int p = 0; p < 4; ++p) v[p] = out.b[p][q][r];
-        to_bernstein3(v);
-        for (int p = 0; p < 4; ++p) out.b[p][q][r] = v[p];
-      }
+  for (int axis = kMaxAxes - 1; axis >= 0; --axis)
+    if (out.n[axis] == 4) to_bernstein_along(out.b, out.n, axis);
   out.scale = f.axes == 3 ? 27.0 : (f.axes == 2 ? 9.0 : 3.0);
   out.magnitude = abs_sum + lin;
   out.error = (err_sum + 32.0 * aa::kUnitRoundoff * out.magnitude) * kSumMargin + kSumAbs;
@@ -724,20 +718,23 @@ Enclosure bernstein_rest(const double coef[4][4][4], const double err[4][4][4], 
   return rest;
 }
 
+namespace {
+// range intersected with offset + scale [whole] (rounded outward); both contain the values.
+aa::Interval narrowed_by(const aa::Interval& range, const Enclosure& whole, double scale, double offset) {
+  const aa::Interval own = aa::Interval(offset) + aa::Interval(whole.lo, whole.hi) * scale;
+  const double lo = std::max(range.lo(), own.lo()), hi = std::min(range.hi(), own.hi());
+  return lo <= hi ? aa::Interval::raw(lo, hi, range.flags()) : range;
+}
+}  // namespace
+
 aa::Affine to_form(const double coef[4][4][4], const double err[4][4][4], const Frame& f, const aa::Affine* const x[],
                    double scale, double offset, const aa::Interval& bound) {
   const Model m = from_coefficients(coef, err, f);
   if (!wants_bernstein(f)) return to_form(m, f, x, scale, offset, bound);
-  Bernstein B;
-  bernstein_of(coef, err, f, m.t0, m.t1, B);
-  const Enclosure rest = enclosure_of(B);
-  add_linear_part(B, f, m.t0, m.t1);
-  const Enclosure whole = enclosure_of(B);
+  Enclosure whole;
+  const Enclosure rest = bernstein_rest(coef, err, f, m.t0, m.t1, &whole);
   const Linearized l = linearize(m, f, scale, offset, &rest);
-  const aa::Interval own = aa::Interval(offset) + aa::Interval(whole.lo, whole.hi) * scale;
-  const aa::Interval range = range_of(l, f, separable_range(m, f, scale, offset, bound));
-  const double lo = std::max(range.lo(), own.lo()), hi = std::min(range.hi(), own.hi());
-  const aa::Interval r = lo <= hi ? aa::Interval::raw(lo, hi, range.flags()) : range;
+  const aa::Interval r = narrowed_by(range_of(l, f, separable_range(m, f, scale, offset, bound)), whole, scale, offset);
   return aa::linear_form(l.c0, std::span<const double>(l.slope, f.axes), std::span<const aa::Affine* const>(x, f.axes),
                          std::span<const double>(f.c, f.axes), l.delta, r);
 }
@@ -748,10 +745,7 @@ aa::Interval to_range(const double coef[4][4][4], const double err[4][4][4], con
   const aa::Interval range = to_range(m, f, scale, offset, bound);
   if (!wants_bernstein(f)) return range;
   const double zero[kMaxAxes] = {0.0, 0.0, 0.0};
-  const Enclosure whole = bernstein_rest(coef, err, f, 0.0, zero);
-  const aa::Interval own = aa::Interval(offset) + aa::Interval(whole.lo, whole.hi) * scale;
-  const double lo = std::max(range.lo(), own.lo()), hi = std::min(range.hi(), own.hi());
-  return lo <= hi ? aa::Interval::raw(lo, hi, range.flags()) : range;
+  return narrowed_by(range, bernstein_rest(coef, err, f, 0.0, zero), scale, offset);  // t0 = t1 = 0: P's own
 }
 
 aa::Affine to_form(const Model& m, const Frame& f, const aa::Affine* const x[], double scale, double offset,
