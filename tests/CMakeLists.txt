@@ -32,7 +32,7 @@ function(shadebake_test name)
     PROPERTIES ${props})
 endfunction()
 
-foreach(sub support aa shading shaders surface io sample bake lightfield svbrdf render app auto stress fuzz bench)
+foreach(sub layout support aa shading shaders surface io sample bake lightfield svbrdf render app auto stress fuzz bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()
