@@ -16,7 +16,7 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(Dependencies)
 include(ProjectOptions)
 
-# The modules, in dependency order. A folder without a CMakeLists.txt is not built yet.
+# The modules, in dependency order.
 set(SHADEBAKE_MODULES
   bake/aa bake/shading bake/shaders bake/surface bake/io bake/sample
   bake/lightfield bake/svbrdf bake)
@@ -24,9 +24,7 @@ if(SHADEBAKE_BUILD_RENDER)
   list(APPEND SHADEBAKE_MODULES glsl render app)
 endif()
 foreach(module IN LISTS SHADEBAKE_MODULES)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
-    add_subdirectory(${module})
-  endif()
+  add_subdirectory(${module})
 endforeach()
 
 if(SHADEBAKE_BUILD_TESTS)

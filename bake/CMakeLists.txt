@@ -1,10 +1,6 @@
 # The bake command and its glue: scene objects -> area evaluators -> the sampler -> output files.
 # bake_lib holds everything but main() so tests can drive it. It needs the number types (aa) and
 # the shaders and surfaces (shaders, surface, shading).
-if(NOT (TARGET shaders AND TARGET surface))
-  message(STATUS "bake: the bake command needs the shaders and surface modules; not built")
-  return()
-endif()
 add_library(bake_lib STATIC
   auto_analysis.cpp auto_command.cpp auto_resolution.cpp  # bake auto (evidence)
   chart_coverage.cpp
@@ -20,18 +16,8 @@ add_library(bake_lib STATIC
   world_surface.cpp)
 target_include_directories(bake_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bake_lib
-  PUBLIC bake_sample bake_io bake_svbrdf shaders surface shading glm::glm
+  PUBLIC bake_sample bake_io bake_svbrdf bake_aa shaders surface shading glm::glm
   PRIVATE project_options)
-# Area sampling needs the shaders instantiated for aa's number types (shading links bake_aa);
-# until then only point sampling is available (temporary, while the branches come together).
-get_target_property(_shading_links shading INTERFACE_LINK_LIBRARIES)
-if(TARGET bake_aa AND "bake_aa" IN_LIST _shading_links)
-  target_link_libraries(bake_lib PUBLIC bake_aa)
-  target_compile_definitions(bake_lib PUBLIC SHADEBAKE_WITH_AA=1)
-  set_property(GLOBAL PROPERTY SHADEBAKE_BAKE_AREA_SAMPLING ON)
-else()
-  message(STATUS "bake: shading is not built over aa yet: point sampling only")
-endif()
 if(TARGET CLI11::CLI11)
   target_link_libraries(bake_lib PUBLIC CLI11::CLI11)
 endif()

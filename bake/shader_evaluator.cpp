@@ -2,12 +2,9 @@
 
 #include <cmath>
 #include <limits>
-#include <stdexcept>
 #include <vector>
 
-#if SHADEBAKE_WITH_AA
 #include "sample/aa_forms.hpp"
-#endif
 #include "sample/domain.hpp"
 #include "shaders/evaluate.hpp"
 
@@ -15,7 +12,6 @@ namespace bake {
 
 namespace {
 
-#if SHADEBAKE_WITH_AA
 template <class S>
 class ShaderAreaEvaluator final : public sample::AreaEvaluator {
  public:
@@ -79,8 +75,6 @@ class ShaderAreaEvaluator final : public sample::AreaEvaluator {
   std::vector<shading::Light<S>> lights_;
 };
 
-#endif  // SHADEBAKE_WITH_AA
-
 class PointSamplingEvaluator final : public sample::AreaEvaluator {
  public:
   PointSamplingEvaluator(const SceneObject& object, const EvaluatorSettings& settings)
@@ -121,13 +115,8 @@ bool ShaderPointFunction::evaluate(const std::array<double, sample::kMaxAxes>& x
 std::unique_ptr<sample::AreaEvaluator> makeAreaEvaluator(const SceneObject& object, sample::Arithmetic arith,
                                                           const EvaluatorSettings& settings) {
   switch (arith) {
-#if SHADEBAKE_WITH_AA
     case sample::Arithmetic::Affine: return std::make_unique<ShaderAreaEvaluator<aa::Affine>>(object, settings);
     case sample::Arithmetic::Interval: return std::make_unique<ShaderAreaEvaluator<aa::Interval>>(object, settings);
-#else
-    case sample::Arithmetic::Affine:
-    case sample::Arithmetic::Interval: throw std::runtime_error("this build has no aa number types (point sampling only)");
-#endif
     case sample::Arithmetic::Point: return std::make_unique<PointSamplingEvaluator>(object, settings);
   }
   return nullptr;

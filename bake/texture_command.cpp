@@ -7,9 +7,7 @@
 #include <iostream>
 #include <sstream>
 
-#if SHADEBAKE_WITH_AA
 #include "aa/flags.hpp"
-#endif
 #include "chart_coverage.hpp"
 #include "command_args.hpp"
 #include "io/manifest.hpp"
@@ -122,11 +120,7 @@ sample::TextureSettings textureSettings(const Resolved& r) {
 std::vector<std::string> flagNames(std::uint32_t bits) {
   std::vector<std::string> out;
   if (bits == 0) return out;
-#if SHADEBAKE_WITH_AA
   const std::string all = aa::to_string(aa::Flags::from_bits(static_cast<std::uint8_t>(bits)));
-#else
-  const std::string all = std::to_string(bits);
-#endif
   for (const std::string& f : splitOn(all, '|'))
     if (!f.empty() && f != "none") out.push_back(f);
   return out;

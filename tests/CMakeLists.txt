@@ -33,7 +33,5 @@ function(shadebake_test name)
 endfunction()
 
 foreach(sub layout support aa shading shaders surface io sample bake lightfield svbrdf render app auto stress fuzz bench)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
-    add_subdirectory(${sub})
-  endif()
+  add_subdirectory(${sub})
 endforeach()

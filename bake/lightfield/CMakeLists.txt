@@ -23,15 +23,13 @@ target_link_libraries(bake_lightfield
   PRIVATE TBB::tbb project_options)
 
 # The hierarchical acquisition over (s, t) x view direction with the shaders and the adaptive
-# sampler, and the whole product (bake_lightfield_acquisition). Needs the shaders over aa.
-if(TARGET shaders AND TARGET surface AND TARGET bake_sample AND TARGET bake_aa)
-  add_library(bake_lightfield_acquisition STATIC
-    view_directions.cpp
-    leaf_store.cpp
-    shading_scene.cpp
-    acquisition.cpp
-    lightfield_bake.cpp)
-  target_link_libraries(bake_lightfield_acquisition
-    PUBLIC bake_lightfield bake_sample bake_aa shaders surface shading
-    PRIVATE TBB::tbb project_options)
-endif()
+# sampler, and the whole product (bake_lightfield_acquisition).
+add_library(bake_lightfield_acquisition STATIC
+  view_directions.cpp
+  leaf_store.cpp
+  shading_scene.cpp
+  acquisition.cpp
+  lightfield_bake.cpp)
+target_link_libraries(bake_lightfield_acquisition
+  PUBLIC bake_lightfield bake_sample bake_aa shaders surface shading
+  PRIVATE TBB::tbb project_options)

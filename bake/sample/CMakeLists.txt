@@ -8,8 +8,5 @@ add_library(bake_sample STATIC
   reconstruct.cpp
   texture_bake.cpp)
 target_include_directories(bake_sample PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(bake_sample PUBLIC TBB::tbb PRIVATE project_options)
 # aa_forms.hpp (header only) turns aa's Interval and Affine into area samples.
-if(TARGET bake_aa)
-  target_link_libraries(bake_sample PUBLIC bake_aa)
-endif()
+target_link_libraries(bake_sample PUBLIC TBB::tbb bake_aa PRIVATE project_options)

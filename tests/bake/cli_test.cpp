@@ -12,11 +12,7 @@
 using namespace bake::testing;
 
 namespace {
-#if SHADEBAKE_WITH_AA
 const char* kArith = "aa";
-#else
-const char* kArith = "ps";
-#endif
 }  // namespace
 
 TEST(Cli, Help) {

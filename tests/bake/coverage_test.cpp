@@ -17,11 +17,7 @@ using namespace bake::testing;
 
 namespace {
 
-#if SHADEBAKE_WITH_AA
 const char* kArith = "aa";
-#else
-const char* kArith = "ps";
-#endif
 
 struct Tri {
   double s[3], t[3];

@@ -137,7 +137,6 @@ TEST(OutputSet, OtherProductsOfTheObjectAreKept) {
   EXPECT_EQ(temporariesUnder(dir / "o"), std::vector<std::string>{});
 }
 
-#if SHADEBAKE_WITH_AA
 // Unbounded texels are a failure that names the count and the parameter, and nothing is written;
 // --keep-unbounded writes them, counted in stats.json.
 TEST(OutputSet, UnboundedTexelsFailAndNameTheParameter) {
@@ -161,6 +160,5 @@ TEST(OutputSet, UnboundedTexelsFailAndNameTheParameter) {
   const auto stats = nlohmann::json::parse(slurp(dir / "o" / "sphere-plastic" / "sphere" / "texture" / "stats.json"));
   EXPECT_GT(stats["texels"]["non_finite"].get<int>(), 0);
 }
-#endif
 
 }  // namespace

@@ -2,7 +2,7 @@
 # own in standalone/). Here, in the main build and the default test run: every input the fuzzers
 # found a problem with (regressions/<format>/) and every seed (seeds/<format>/) replayed through
 # the same loader entry points (fuzz_entries.cpp), plain GoogleTest, no fuzzer.
-if(TARGET surface AND TARGET bake_io AND TARGET render_scene AND TARGET bake_lightfield_format)
+if(TARGET render_scene)  # the viewer's readers are replayed too
   shadebake_test(fuzz_regressions_test
     SOURCES replay_test.cpp fuzz_entries.cpp lightfield_entry.cpp
     LIBS surface bake_io render_scene bake_lightfield_format TinyGLTF::TinyGLTF PkgConfig::OIIO)

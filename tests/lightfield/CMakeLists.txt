@@ -12,12 +12,10 @@ shadebake_test(lightfield_bvh_test SOURCES test_bvh.cpp LIBS lightfield_test_mes
 shadebake_test(lightfield_lookup_test SOURCES test_quadrilinear.cpp LIBS bake_lightfield_format LABELS lightfield)
 shadebake_test(lightfield_resample_test SOURCES test_resample.cpp LIBS lightfield_test_meshes TBB::tbb LABELS lightfield)
 
-# Phase B: the acquisition and the product (need the shaders over aa).
-if(TARGET bake_lightfield_acquisition)
-  add_library(lightfield_test_scene STATIC lightfield_test_scene.cpp)
-  target_link_libraries(lightfield_test_scene PUBLIC bake_lightfield_acquisition PRIVATE project_options)
-  shadebake_test(lightfield_acquisition_test SOURCES test_acquisition.cpp LIBS lightfield_test_scene LABELS lightfield)
-endif()
+# The acquisition and the product.
+add_library(lightfield_test_scene STATIC lightfield_test_scene.cpp)
+target_link_libraries(lightfield_test_scene PUBLIC bake_lightfield_acquisition PRIVATE project_options)
+shadebake_test(lightfield_acquisition_test SOURCES test_acquisition.cpp LIBS lightfield_test_scene LABELS lightfield)
 
 # Must show 2: the GLSL lookup on lavapipe against the CPU lookup (needs the renderer).
 if(TARGET render)

@@ -1,8 +1,6 @@
 shadebake_test(sample_test
   SOURCES sampler_test.cpp domain_test.cpp
   LIBS bake_sample)
-if(TARGET bake_aa)
-  shadebake_test(sample_aa_test
-    SOURCES aa_sampler_test.cpp
-    LIBS bake_sample bake_aa mpfr_reference)
-endif()
+shadebake_test(sample_aa_test
+  SOURCES aa_sampler_test.cpp
+  LIBS bake_sample bake_aa mpfr_reference)
