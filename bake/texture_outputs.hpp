@@ -27,7 +27,7 @@ struct TextureRunInfo {
   std::vector<std::string> modelNotes;  // how the glTF was read (bake/io/gltf_checks.hpp)
 };
 
-// Fractions of baked texels whose bound width is below / within some thresholds (Must show 3).
+// Fractions of baked texels whose bound width is below / within some thresholds.
 struct WidthFractions {
   double below1over256 = 0, below3percent = 0, from5to10percent = 0, above10percent = 0;
 };

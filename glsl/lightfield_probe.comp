@@ -1,7 +1,7 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
 // The light-field lookup of given rays, written to a buffer: the test of the GLSL lookup against
-// the CPU one (Must show 2). One invocation per ray.
+// the CPU one. One invocation per ray.
 layout(local_size_x = 64) in;
 
 layout(set = 0, binding = 0) uniform sampler2DArray lf_values;

@@ -1,6 +1,6 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
-// Issue 6, Must show 3: ward.glsl on given inputs, for the comparison with bake/svbrdf/ward.hpp
+// ward.glsl on given inputs, for the comparison with bake/svbrdf/ward.hpp
 // (tests/svbrdf/glsl_ward_test.cpp). Per case 12 floats in: l (3), v (3), n (3, unit), psi,
 // alpha_t, alpha_b; out: the two terms of ward_terms().
 #include "ward.glsl"

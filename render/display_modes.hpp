@@ -1,7 +1,7 @@
 // Display modes: how an object's surface colour is computed. Each mode owns its pipelines (opaque
 // and translucent pass) and prepares per-object GPU state (textures, descriptor sets) at load
-// time. "texture" and "gltf" live here; "lightfield" and "svbrdf" (later issues) add a class
-// each and one line in create_display_modes(). Internal to render/.
+// time. "texture" and "gltf" live in display_modes.cpp, "lightfield" and "svbrdf" in a file each;
+// a new mode is a class and one line in create_display_modes(). Internal to render/.
 #pragma once
 
 #include "render/gpu_resources.hpp"

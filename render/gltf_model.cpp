@@ -168,7 +168,7 @@ class Reader {
       fail(what + ": accessor " + std::to_string(index) + " has an invalid type");
     // The count comes from the file and sizes an allocation before any buffer bounds it (an
     // accessor without a bufferView has none): refuse absurd ones (a crash
-    // found while fuzzing, issue 7).
+    // found while fuzzing).
     if (a.count > (std::size_t{1} << 26))
       fail(what + ": accessor " + std::to_string(index) + " has " + std::to_string(a.count) +
            " elements, more than the viewer loads");

@@ -1,6 +1,6 @@
 // Runs the GLSL Ward evaluation (glsl/include/ward.glsl, through glsl/svbrdf_ward_test.comp) on
-// the GPU for given inputs, so a test can compare it with the CPU formula (bake/svbrdf/ward.hpp):
-// issue 6, Must show 3. This header does not include Vulkan.
+// the GPU for given inputs, so a test can compare it with the CPU formula (bake/svbrdf/ward.hpp).
+// This header does not include Vulkan.
 #pragma once
 
 #include <cstddef>

@@ -16,9 +16,7 @@
 
 namespace render {
 
-// One pipeline per display mode in the renderer. Lightfield and Svbrdf are named by the manifest
-// format; their renderers come with later issues, and until then such objects fall back (with a
-// warning) to Texture or Gltf.
+// One pipeline per display mode in the renderer; the names are those of the manifest format.
 enum class DisplayMode { Gltf, Texture, Lightfield, Svbrdf };
 
 const char* display_mode_name(DisplayMode mode);

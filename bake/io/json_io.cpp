@@ -33,7 +33,7 @@ Json readJsonFile(const std::filesystem::path& path) {
                      ": invalid JSON: " + what);
   } catch (const Json::exception& e) {
     // The parser also throws out_of_range, for a number beyond double's range such as 1e400
-    // (found by fuzz_scene, issue 7; kept in tests/fuzz/regressions/scene/).
+    // (found by fuzz_scene; kept in tests/fuzz/regressions/scene/).
     throw InputError(path.string() + ": invalid JSON: " + e.what());
   }
 }

@@ -1,6 +1,6 @@
 #pragma once
 // brushed: brushed metal, an anisotropic Ward lobe plus a small Lambertian term. It is the ground
-// truth for the SVBRDF fit (issue 6), so its formula is exact and stated here in full.
+// truth for the SVBRDF fit, so its formula is exact and stated here in full.
 //
 //   Nf = faceforward(normalize(N), I),  V = -normalize(I)
 //   X  = normalize(dPdu - Nf (Nf . dPdu))   tangent: the brushing direction, following s

@@ -63,7 +63,7 @@ void read_view(const std::string& path, const tinygltf::Model& m, int view_index
   if (csize <= 0) fail(path, "unknown component type");
   size_t stride = view.byteStride ? view.byteStride : size_t(stride_hint > 0 ? stride_hint : csize * ncomp);
   const size_t element = size_t(csize * ncomp);
-  // Checked without overflow: offsets, strides and counts come from the file (issue 7 fuzzing).
+  // Checked without overflow: offsets, strides and counts come from the file (found by fuzzing).
   if (view.byteOffset > buf.size() || offset > buf.size() - view.byteOffset)
     fail(path, "accessor starts past the end of its buffer");
   size_t base = view.byteOffset + offset;
@@ -83,7 +83,7 @@ std::vector<double> read_accessor(const std::string& path, const tinygltf::Model
   if (ncomp != want_comp) fail(path, "accessor has " + std::to_string(ncomp) + " components, expected " +
                                          std::to_string(want_comp));
   // Counts come from the file: refuse absurd ones before allocating (an accessor without a
-  // bufferView, all zeros, has no buffer to bound it; a crash found while fuzzing, issue 7).
+  // bufferView, all zeros, has no buffer to bound it; a crash found while fuzzing).
   constexpr size_t kMaxElements = size_t{1} << 26;
   if (acc.count > kMaxElements || (acc.sparse.isSparse && size_t(acc.sparse.count) > acc.count))
     fail(path, "accessor count " + std::to_string(acc.count) + " too large");

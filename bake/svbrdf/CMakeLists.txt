@@ -1,4 +1,4 @@
-# bake_svbrdf: the space-variant BRDF product (issue 6): the Ward/GMD model, the per-texel fit,
+# bake_svbrdf: the space-variant BRDF product: the Ward/GMD model, the per-texel fit,
 # direction sampling and acquisition bookkeeping, parameter maps and their glTF approximation.
 add_library(bake_svbrdf STATIC
   ward.cpp

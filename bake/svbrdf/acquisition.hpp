@@ -133,7 +133,7 @@ class UniformAcquisition final : public DirectionAcquisition {
   std::vector<DirectionPair> pairs_;
 };
 
-// The comparison of issue 6's "Must show 4": samples and time, adaptive against uniform, at equal
+// The comparison behind the adaptive path: samples and time, adaptive against uniform, at equal
 // fit error. The fit error compared is not the error over each strategy's own samples (fewer,
 // cleverly placed samples are easier to fit and would flatter either side) but the validation
 // error: the relative RMS (sample.hpp) of each fitted texel against one common, dense, independent

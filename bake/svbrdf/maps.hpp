@@ -37,7 +37,7 @@
 // intensity * colour * ambient.rgb. Ci is premultiplied by Oi like RenderMan's (and the texture
 // product's): blend with ambient.a as premultiplied alpha.
 //
-// Manifest entry (bakeio's manifest.json, per object, paths relative to the manifest):
+// Manifest entry (manifest.json, bake/io/README.md, per object, paths relative to the manifest):
 //   "svbrdf": {"diffuse": "<object>/svbrdf/diffuse.exr", "specular": ".../specular.exr",
 //              "lobe": ".../lobe.exr", "normal": ".../normal.exr", "ambient": ".../ambient.exr",
 //              "error": ".../fit_error.exr", "stats": ".../stats.json"}

@@ -1,5 +1,5 @@
 // The light-field lookup of a ray, shared by the display mode's fragment shader and the probe
-// compute shader that tests it (Must show 2). It mirrors bake/lightfield/quadrilinear.hpp
+// compute shader that tests it. It mirrors bake/lightfield/quadrilinear.hpp
 // (lookup_ray) step by step: pick the slab by the direction's largest component (the lower axis
 // on a tie), cross its camera and image planes, and blend four bilinear taps on the layers of the
 // four camera samples around (s, t). The bilinear taps use the sampler's linear filtering at

@@ -1,4 +1,4 @@
-// Must show 1: containment against MPFR (200 bits) for every operation, Affine and Interval.
+// Containment against MPFR (200 bits) for every operation, Affine and Interval.
 //
 // For each operation and trial: draw operand forms over a shared context of budget K = 4..8 (and
 // now and then 16 or 32): inputs and derived symbols shared between operands, and half of the

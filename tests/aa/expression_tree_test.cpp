@@ -1,4 +1,4 @@
-// Must show 2: random expression trees of depth up to 30 over all operations, evaluated as
+// Random expression trees of depth up to 30 over all operations, evaluated as
 // Affine, Interval and MPFR at random points of a box; containment holds for both range types.
 // On correlated expressions Affine is tighter than Interval by the margins stated below.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Must show 3: the ITF1788 vectors in shared/itf1788 against aa::Interval in containment mode.
+// The ITF1788 vectors in shared/itf1788 against aa::Interval in containment mode.
 #include <gtest/gtest.h>
 #include <mpfr.h>
 

@@ -1,4 +1,4 @@
-// Must show 4: numerical stability. Chains of 10^4 operations (10^6 under the stress label) at
+// Numerical stability. Chains of 10^4 operations (10^6 under the stress label) at
 // magnitudes from 1e-300 to 1e300 and in the subnormal range, for Affine and Interval: no NaN, no
 // crash, bounds finite wherever the true value is (every intermediate stays representable by
 // construction), symbol counts never above K, and containment of the MPFR value of the same chain.

@@ -1,4 +1,4 @@
-// Must show 3: the windowed viewer under xvfb-run opens, presents 60 frames, saves a screenshot
+// The windowed viewer under xvfb-run opens, presents 60 frames, saves a screenshot
 // when its key arrives through the X server and GLFW's key callback (--screenshot-at sends the key
 // event), exits cleanly, with no validation message. The screenshot shows the same image as a
 // headless render of the same view (one code path), apart from the UI panel.

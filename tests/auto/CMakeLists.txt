@@ -1,4 +1,4 @@
-# `bake auto` (issue 7): which products a material needs, the resolution cap, the command's
+# `bake auto`: which products a material needs, the resolution cap, the command's
 # statistics. Needs area sampling (the proof evaluates shaders in affine arithmetic).
 shadebake_test(auto_test
   SOURCES analysis_test.cpp resolution_test.cpp command_test.cpp

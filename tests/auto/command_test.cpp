@@ -1,5 +1,5 @@
 // `bake auto` through the real executable on a demo-like scene: what it skips, and why, in its
-// statistics (Must show of issue 7), and its handling of bad input.
+// statistics, and its handling of bad input.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>

@@ -3,7 +3,7 @@ shadebake_test(bake_cli_test
   SOURCES cli_test.cpp coverage_test.cpp output_set_test.cpp
   LIBS bake_lib TinyGLTF::TinyGLTF)
 add_dependencies(bake_cli_test bake)
-# Area sampling with real shaders: Must show 2 (the guarantee, with MPFR), 3 (wood widths).
+# Area sampling with real shaders: the guarantee (with MPFR) and wood's widths.
 shadebake_test(bake_area_test
   SOURCES containment_test.cpp area_bake_test.cpp
   LIBS bake_lib mpfr_reference)

@@ -1,4 +1,4 @@
-// Must show 2: the guarantee. Every shader is baked on the teapot at 256^2 with AA and with IA at
+// The guarantee. Every shader is baked on the teapot at 256^2 with AA and with IA at
 // a loose tolerance, so that many texels are reconstructed from regions larger than themselves.
 // To keep the test fast, the chart mask is cut down to a few 8 x 8 windows (the sampler skips
 // everything else, as it skips texels outside charts), one of them across a gutter between two

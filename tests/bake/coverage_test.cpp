@@ -1,4 +1,4 @@
-// Must show 5 (coverage): a glTF model bakes with the right coverage. The UV triangles are read
+// A glTF model bakes with the right coverage. The UV triangles are read
 // with tinygltf directly and rasterised here by dense point tests, independently of the baker's
 // own overlap tests; the bake's files on disk are then checked texel by texel: every texel with
 // surface inside it is baked, every texel farther than the dilation from the charts stays empty

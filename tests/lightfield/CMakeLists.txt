@@ -17,12 +17,12 @@ add_library(lightfield_test_scene STATIC lightfield_test_scene.cpp)
 target_link_libraries(lightfield_test_scene PUBLIC bake_lightfield_acquisition PRIVATE project_options)
 shadebake_test(lightfield_acquisition_test SOURCES test_acquisition.cpp LIBS lightfield_test_scene LABELS lightfield)
 
-# Must show 2: the GLSL lookup on lavapipe against the CPU lookup (needs the renderer).
+# The GLSL lookup on lavapipe against the CPU lookup (needs the renderer).
 if(TARGET render)
   shadebake_test(lightfield_gpu_lookup_test SOURCES test_gpu_lookup.cpp LIBS render bake_lightfield_format LABELS lightfield)
 endif()
 
-# Must show 1: `bake lightfield` of the demo teapot, drawn by the viewer's light-field mode headless,
+# `bake lightfield` of the demo teapot, drawn by the viewer's light-field mode headless,
 # against a CPU reference that shades every pixel's ray directly (needs the bake command, the
 # viewer and the image-test support of tests/render).
 if(TARGET render AND TARGET bake)

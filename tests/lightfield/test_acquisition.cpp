@@ -1,6 +1,6 @@
 // The hierarchical acquisition over (s, t) x view direction:
 //  - the view parameterisation (faces of the cube, gnomonic (a, b)) and its AA form;
-//  - Must show 3: for view-independent shaders (matte, checker) the sampler never splits a view
+//  - for view-independent shaders (matte, checker) the sampler never splits a view
 //    axis (statistics of every face and side), while a view-dependent one (plastic) does;
 //  - every slab sample of the hierarchical result lies within its bound R of the shader evaluated
 //    directly for the sample's ray (brute force), on the teapot with wood and on a see-through

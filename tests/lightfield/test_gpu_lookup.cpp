@@ -1,4 +1,4 @@
-// Must show 2: the GLSL light-field lookup (glsl/include/lightfield_lookup.glsl, the code the
+// The GLSL light-field lookup (glsl/include/lightfield_lookup.glsl, the code the
 // display mode runs per fragment), run by a compute shader on lavapipe under the validation
 // layer, equals the CPU lookup (bake/lightfield/quadrilinear.hpp, lookup_ray) within 1/255 per
 // channel on random rays: a light field of random samples (a worst case for filtering: neighbours

@@ -1,4 +1,4 @@
-// Must show 1: the light-field rendering of the demo scene's marble teapot (view-dependent
+// The light-field rendering of the demo scene's marble teapot (view-dependent
 // highlights from the point light), made by `bake lightfield` and drawn by the viewer's light-field
 // mode headless on lavapipe under the validation layer, matches a CPU reference that ray-casts the
 // same mesh and shades each pixel's ray directly with the procedural shader (double precision, no

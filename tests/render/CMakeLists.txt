@@ -37,7 +37,7 @@ shadebake_test(render_vulkan_test
   SOURCES validation_test.cpp frame_paths_test.cpp
   LIBS render render_test_support)
 
-# Must show 1 on the real bake: needs the `bake` command (bakeio branch).
+# The demo teapot through the real bake (needs the `bake` command).
 if(TARGET bake)
   shadebake_test(render_teapot_test
     SOURCES teapot_test.cpp

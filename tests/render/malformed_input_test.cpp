@@ -1,4 +1,4 @@
-// Must show 2 (second half): malformed inputs are rejected with a clear one-line message and a
+// Malformed inputs are rejected with a clear one-line message and a
 // non-zero exit status, never a crash, and no output image is written.
 #include "test_scenes.hpp"
 #include "viewer_checks.hpp"

@@ -1,4 +1,4 @@
-// Must show 2 (first half): every model in shared/gltf-samples loads and renders headless, and its
+// Every model in shared/gltf-samples loads and renders headless, and its
 // silhouette matches a CPU rasterisation (of an independent reading of the file) with the same
 // camera: intersection over union at least 0.98, from two sides.
 #include "cpu_raster.hpp"

@@ -1,4 +1,4 @@
-// Must show 1: the demo teapot with its baked marble texture (`bake texture`, bakeio branch),
+// The demo teapot with its baked marble texture (`bake texture`),
 // rendered by the viewer headless at 256x256 on lavapipe, matches the CPU ray-cast reference of
 // the same camera (the mesh of the bake's glTF copy, value.exr with the same mip chain, bilinear /
 // trilinear) with PSNR >= 35 dB. On failure: actual, reference and difference PNGs.

@@ -1,4 +1,4 @@
-// Must show 1 (infrastructure): a baked texture on a mesh, rendered by the viewer headless on
+// A baked texture on a mesh, rendered by the viewer headless on
 // lavapipe, matches the CPU ray-cast reference of the same camera. Until `bake texture` exists the
 // model is a UV sphere written here with a procedural value.exr in a bake output folder.
 #include "test_scenes.hpp"

@@ -1,4 +1,4 @@
-// Must show 1: each shader's point sample equals an independent double-precision evaluation written
+// Each shader's point sample equals an independent double-precision evaluation written
 // from SHADERS.md (tests/shaders/reference_shaders.hpp), on 10^4 random inputs per shader: random
 // geometry with derivatives, texture coordinates, footprints, eye, shader-space transforms, lights,
 // and ten parameter sets per shader (the defaults and nine random ones).

@@ -1,4 +1,4 @@
-# Stress tests (issue 7), label "stress": not in the default run.
+# Stress tests, label "stress": not in the default run.
 #   ctest --preset stress-debug -R '^stress_'      (ASan + UBSan; the whole stress label also
 #                                                   runs the other modules' long stress tests)
 # The stress checks on ordinary bakes: quick, in the default run.

@@ -1,4 +1,4 @@
-// Stress (issue 7): every shader with extreme parameters (frequency 1e4, roughness 1e-4, txtscale
+// Stress: every shader with extreme parameters (frequency 1e4, roughness 1e-4, txtscale
 // 1e6, and their analogues), baked with AA, IA and point sampling on the teapot and the plane: the
 // texels stay sound (texel_checks.hpp), nothing crashes, and under the debug preset ASan and UBSan
 // see nothing. Label stress: ctest --preset stress-debug -L stress -R stress_

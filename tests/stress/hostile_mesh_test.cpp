@@ -1,4 +1,4 @@
-// Stress (issue 7): hostile glTF meshes (degenerate and zero-UV-area triangles, NaN and infinite
+// Stress: hostile glTF meshes (degenerate and zero-UV-area triangles, NaN and infinite
 // positions, texture coordinates and normals, indices out of range) through the real `bake
 // texture` command with several shaders and arithmetics, and through both glTF loaders (bake's
 // surface::load_gltf_mesh and the viewer's render::load_gltf). Each must give a clear one-line

@@ -1,5 +1,5 @@
 #pragma once
-// What every baked texture must satisfy, however hostile the input (issue 7, stress): no NaN in
+// What every baked texture must satisfy, however hostile the input (stress): no NaN in
 // any plane, a finite value wherever a texel was baked or dilated, the value inside its own
 // bounds, and unbounded (infinite) bounds only where the bake raised a flag.
 #include <gtest/gtest.h>

@@ -13,12 +13,12 @@ foreach(t svbrdf_model_test svbrdf_fit_test svbrdf_acquisition_test svbrdf_maps_
   target_compile_options(${t} PRIVATE $<$<CONFIG:Debug>:-O1>)
 endforeach()
 
-# Must show 3: the viewer's GLSL Ward evaluation against the CPU one, on the Vulkan device.
+# The viewer's GLSL Ward evaluation against the CPU one, on the Vulkan device.
 if(TARGET render)
   shadebake_test(svbrdf_glsl_test SOURCES glsl_ward_test.cpp LIBS bake_svbrdf render)
 endif()
 
-# Must show 2: BRDF-mode renderings of the bumpmap and wood teapots against a CPU reference that
+# BRDF-mode renderings of the bumpmap and wood teapots against a CPU reference that
 # shades every pixel with the procedural shader (the `bake` and `viewer` executables, lavapipe).
 if(TARGET render AND TARGET bake)
   shadebake_test(svbrdf_image_test SOURCES brdf_image_test.cpp LIBS render_test_support render_scene bake_lib)

@@ -1,4 +1,4 @@
-// Issue 6, Must show 2: under three light directions, the viewer's BRDF mode (headless, lavapipe,
+// Under three light directions, the viewer's BRDF mode (headless, lavapipe,
 // validation layer) shows the bumpmap and wood teapots close to a CPU reference that shades each
 // pixel directly with the procedural shader under that light: mean LDR-FLIP (tests/render/flip.hpp)
 // at most 0.1 over the teapot's pixels.
@@ -212,7 +212,7 @@ void compare(const std::string& shader) {
 }
 
 TEST(BrdfImage, BumpmapTeapotUnderThreeLights) { compare("bumpmap"); }
-// Known failure (issue 6 Must show 2 is unfinished for wood): worst mean FLIP 0.139 > 0.1, measured
+// Known failure (one Ward lobe does not fit wood's specular): worst mean FLIP 0.139 > 0.1, measured
 // as the Ward lobe's mismatch with RenderMan's specular() (see the top and bake/svbrdf/README.md).
 // Skipped in the default run so that the suite states what passes; SVBRDF_IMAGE_TEST_WOOD=1 runs
 // it with the same bound, and it fails until the model or the fit changes.

@@ -1,4 +1,4 @@
-// Issue 6, Must show 3: the GLSL Ward/GMD evaluation of the viewer's BRDF mode
+// The GLSL Ward/GMD evaluation of the viewer's BRDF mode
 // (glsl/include/ward.glsl, run as a compute shader on the Vulkan device, lavapipe here, under the
 // validation layer) equals the CPU formula (bake/svbrdf/ward.hpp) within 1e-3 relative on random
 // directions and parameters: |gpu - cpu| <= 1e-3 |cpu| + 1e-6 for both terms (the 1e-6 absolute

@@ -1,4 +1,4 @@
-// Issue 6, Must show 1: texels fitted from point samples of the brushed shader (itself a Ward/GMD
+// Texels fitted from point samples of the brushed shader (itself a Ward/GMD
 // lobe with known parameters) recover its parameters within 5 % each; for plastic, whose
 // RenderMan highlight no reciprocal lobe reproduces, the fit error stays below a stated bound.
 //

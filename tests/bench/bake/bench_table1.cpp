@@ -1,4 +1,4 @@
-// Must show 4: the seed paper's Table 1. For screen, wood, marble, bumpmap (our reconstruction)
+// The seed paper's Table 1. For screen, wood, marble, bumpmap (our reconstruction)
 // and eroded: the time of 4096 point samples against 4096 AA area samples (and, for context,
 // 4096 IA area samples), medians over repetitions of thread CPU time, on one thread, side by side
 // in one run.

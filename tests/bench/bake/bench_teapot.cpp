@@ -1,4 +1,4 @@
-// Must show 5 (speed): marble on the teapot at 1024^2, tolerance 1/64, on 2 threads, through the
+// Marble on the teapot at 1024^2, tolerance 1/64, on 2 threads, through the
 // real command (all outputs written). Target: under one minute.
 //
 //   build/release/tests/bench/bake/bench_bake_teapot [--repeat 1] [--threads 2] [--res 1024] [--tol 0.015625]

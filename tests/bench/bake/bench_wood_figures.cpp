@@ -1,4 +1,4 @@
-// Must show 3: the seed paper's figures 2 and 3. Wood at 512^2 baked with IA and with AA, the same
+// The seed paper's figures 2 and 3. Wood at 512^2 baked with IA and with AA, the same
 // resolution and the same maximum level (a tolerance nothing meets, so both refine every texel to
 // the finest level); per-texel bound widths as heat maps and histograms, and the fractions of
 // texels below 1/256, below 3 % and between 5 and 10 %. The paper: AA mostly below 3 %, IA mostly

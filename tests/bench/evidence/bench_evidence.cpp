@@ -1,4 +1,4 @@
-// Accuracy and speed evidence (issue 7, benchmarks 1-3), one command that writes CSV tables and
+// Accuracy and speed evidence (run time against error, scaling, symbol budget), one command that writes CSV tables and
 // PNG plots:
 //
 //   build/release/tests/bench/evidence/bench_evidence [options]        (--help lists them)

@@ -2,7 +2,7 @@
 add_executable(lightfield_bench bench_lightfield.cpp)
 target_link_libraries(lightfield_bench PRIVATE lightfield_test_meshes bake_lightfield TBB::tbb project_options)
 
-# Must show 4: acquisition (hierarchical against brute force, two shaders) and frame time
+# Acquisition (hierarchical against brute force, two shaders) and frame time
 # (light-field mode against baked-texture mode at 1280x720). Run on demand:
 #   cmake --build build/release --target lightfield_acquisition_bench bake viewer
 #   build/release/tests/bench/lightfield/lightfield_acquisition_bench

@@ -1,4 +1,4 @@
-// Must show 4, run on demand:
+// Acquisition and frame time of the light field, run on demand:
 //  1. Acquisition: the light field of the teapot (demo lights) for two shaders, hierarchical AA
 //     acquisition + resampling against brute force (the shader evaluated for every slab sample's
 //     ray), both in one run on the same slabs: seconds and shader evaluations of each, and the

@@ -8,7 +8,7 @@ target_link_libraries(svbrdf_grazing_bench PRIVATE bake_svbrdf project_options)
 add_executable(svbrdf_acquisition_bench acquisition_bench.cpp)
 target_link_libraries(svbrdf_acquisition_bench PRIVATE bake_svbrdf project_options)
 
-# Must show 4, viewer part: BRDF mode against baked-texture mode at 1280x720 (needs bake + viewer).
+# BRDF mode against baked-texture mode at 1280x720 (needs bake + viewer).
 #   cmake --build build/release --target svbrdf_frame_time_bench && build/release/tests/bench/svbrdf/svbrdf_frame_time_bench
 if(TARGET render AND TARGET bake)
   add_executable(svbrdf_frame_time_bench frame_time_bench.cpp)

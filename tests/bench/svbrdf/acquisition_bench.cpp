@@ -1,4 +1,4 @@
-// Issue 6, Must show 4 (acquisition part): adaptive against uniform direction sampling at equal fit
+// Adaptive against uniform direction sampling at equal fit
 // error. For a few texels of a shader on the teapot, each strategy acquires samples, the fit
 // (fit.hpp) runs on them, and the fitted texel is scored on one common, dense, independent
 // validation set (relative RMS, the same fit weighting): compare_at_equal_error (acquisition.hpp)

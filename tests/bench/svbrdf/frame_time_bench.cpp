@@ -1,4 +1,4 @@
-// Issue 6, Must show 4 (viewer part): frame time of the BRDF mode (per-pixel Ward from the maps,
+// Frame time of the BRDF mode (per-pixel Ward from the maps,
 // one distant light + ambient) against the baked-texture mode, for the same object, mesh, camera and
 // image size (1280x720), headless on the machine's Vulkan device (lavapipe here).
 //
