@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "io/temporaries.hpp"
+#include "shaders/registry.hpp"
 
 namespace fs = std::filesystem;
 
@@ -20,6 +21,12 @@ std::vector<std::string> splitOn(const std::string& s, char sep) {
   while (std::getline(in, piece, sep)) out.push_back(piece);
   if (!s.empty() && s.back() == sep) out.emplace_back();
   return out;
+}
+
+std::string shaderOptionHelp() {
+  std::string names;
+  for (const auto& s : shaders::all_shaders()) names += (names.empty() ? "" : ", ") + s.name;
+  return "Shader of the single object (" + names + ")";
 }
 
 double parseNumber(const std::string& option, const std::string& text) {

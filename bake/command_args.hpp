@@ -31,6 +31,9 @@ struct SingleObjectArgs {
   std::vector<std::string> params;     // name=value
 };
 
+// The help text of --shader: the registered shaders' names.
+std::string shaderOptionHelp();
+
 // A scene with that one object under the default camera and lights, named "<model>-<shader>".
 io::Scene singleObjectScene(const SingleObjectArgs& args);
 

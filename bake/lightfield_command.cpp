@@ -154,7 +154,7 @@ CLI::App* addLightFieldCommand(CLI::App& app, LightFieldOptions& o, int& exitCod
   CLI::App* cmd = app.add_subcommand("lightfield", "Bake objects into light-field slabs (hierarchical AA acquisition over UV x view direction)");
   cmd->add_option("scene", o.scene, "Scene file (assets/scenes/*.json)");
   cmd->add_option("--model", o.model, "One object instead of a scene: a builtin surface or a .gltf/.glb file");
-  cmd->add_option("--shader", o.shader, "Shader of the single object");
+  cmd->add_option("--shader", o.shader, shaderOptionHelp());
   cmd->add_option("--param", o.params, "Shader parameter name=value; repeatable")->allow_extra_args(false);
   cmd->add_option("--material", o.material, "Material name of the single object (default: the shader's name)");
   cmd->add_option("--only", o.only, "Bake only these objects of the scene (repeatable)")->allow_extra_args(false);

@@ -126,7 +126,7 @@ CLI::App* addSvbrdfCommand(CLI::App& app, SvbrdfOptions& o, int& exitCode) {
   CLI::App* cmd = app.add_subcommand("svbrdf", "Fit objects as space-variant BRDFs (Lambert + anisotropic Ward per texel)");
   cmd->add_option("scene", o.scene, "Scene file (assets/scenes/*.json)");
   cmd->add_option("--model", o.model, "One object instead of a scene: a builtin surface (teapot, sphere, plane, cylinder, torus) or a .gltf/.glb file");
-  cmd->add_option("--shader", o.shader, "Shader of the single object");
+  cmd->add_option("--shader", o.shader, shaderOptionHelp());
   // One value per occurrence, any number of occurrences (expected(1) would allow only one in all).
   cmd->add_option("--param", o.params, "Shader parameter name=value (a number, r,g,b, or JSON); repeatable")
       ->allow_extra_args(false);

@@ -203,7 +203,7 @@ CLI::App* addTextureCommand(CLI::App& app, TextureOptions& o, int& exitCode) {
   CLI::App* cmd = app.add_subcommand("texture", "Bake objects into textures with guaranteed per-texel bounds");
   cmd->add_option("scene", o.scene, "Scene file (assets/scenes/*.json)");
   cmd->add_option("--model", o.model, "One object instead of a scene: a builtin surface (teapot, sphere, plane, cylinder, torus) or a .gltf/.glb file");
-  cmd->add_option("--shader", o.shader, "Shader of the single object (screen, wood, marble, eroded, bumpmap, plastic, matte, checker, brushed)");
+  cmd->add_option("--shader", o.shader, shaderOptionHelp());
   cmd->add_option("--param", o.params, "Shader parameter name=value (a number, r,g,b, or JSON); repeatable")->allow_extra_args(false);
   cmd->add_option("--material", o.material, "Material name of the single object (default: the shader's name)");
   cmd->add_option("--res", o.res, "Texture resolution N or WxH (default 256, or the scene's)");

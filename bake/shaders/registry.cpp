@@ -3,23 +3,19 @@
 
 #include <stdexcept>
 
+#include "shaders/all_shaders.hpp"
+
 namespace shaders {
 
-// Each defined in the shader's own .cpp file.
-ShaderInfo screen_info();
-ShaderInfo wood_info();
-ShaderInfo marble_info();
-ShaderInfo eroded_info();
-ShaderInfo bumpmap_info();
-ShaderInfo plastic_info();
-ShaderInfo matte_info();
-ShaderInfo checker_info();
-ShaderInfo brushed_info();
+namespace {
+template <class... Sh>
+std::vector<ShaderInfo> infos_of(ShaderList<Sh...>) {
+  return {make_shader_info<Sh>()...};
+}
+}  // namespace
 
 std::span<const ShaderInfo> all_shaders() {
-  static const std::vector<ShaderInfo> table = {screen_info(),  wood_info(),  marble_info(),
-                                                eroded_info(),  bumpmap_info(), plastic_info(),
-                                                matte_info(),   checker_info(), brushed_info()};
+  static const std::vector<ShaderInfo> table = infos_of(AllShaders{});
   return table;
 }
 

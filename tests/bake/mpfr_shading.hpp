@@ -6,16 +6,8 @@
 
 #include "aa/aa.hpp"
 #include "scene_object.hpp"
-#include "shaders/brushed.hpp"
-#include "shaders/bumpmap.hpp"
-#include "shaders/checker.hpp"
-#include "shaders/eroded.hpp"
+#include "shaders/all_shaders.hpp"
 #include "shaders/evaluate.hpp"
-#include "shaders/marble.hpp"
-#include "shaders/matte.hpp"
-#include "shaders/plastic.hpp"
-#include "shaders/screen.hpp"
-#include "shaders/wood.hpp"
 #include "shading/noise_impl.hpp"
 #include "shading/spline.hpp"
 #include "surface/parametric_surface.hpp"
@@ -33,12 +25,15 @@ bool tryShade(const shaders::Material& m, const shading::ShadingGlobals<Mp>& g, 
   return true;
 }
 
+template <class... Sh>
+bool tryShadeAny(shaders::ShaderList<Sh...>, const shaders::Material& m, const shading::ShadingGlobals<Mp>& g,
+                 shading::Shaded<Mp>& out) {
+  return (tryShade<Sh>(m, g, out) || ...);
+}
+
 inline shading::Shaded<Mp> shadeMp(const shaders::Material& m, const shading::ShadingGlobals<Mp>& g) {
   shading::Shaded<Mp> r;
-  if (tryShade<shaders::Screen>(m, g, r) || tryShade<shaders::Wood>(m, g, r) || tryShade<shaders::Marble>(m, g, r) ||
-      tryShade<shaders::Eroded>(m, g, r) || tryShade<shaders::Bumpmap>(m, g, r) || tryShade<shaders::Plastic>(m, g, r) ||
-      tryShade<shaders::Matte>(m, g, r) || tryShade<shaders::Checker>(m, g, r) || tryShade<shaders::Brushed>(m, g, r))
-    return r;
+  if (tryShadeAny(shaders::AllShaders{}, m, g, r)) return r;
   throw std::runtime_error("shadeMp: unknown shader");
 }
 

@@ -6,17 +6,9 @@
 #include <random>
 
 #include "../shading/mpfr.hpp"
-#include "shaders/brushed.hpp"
-#include "shaders/bumpmap.hpp"
-#include "shaders/checker.hpp"
-#include "shaders/eroded.hpp"
+#include "shaders/all_shaders.hpp"
 #include "shaders/evaluate.hpp"
-#include "shaders/marble.hpp"
-#include "shaders/matte.hpp"
-#include "shaders/plastic.hpp"
 #include "shaders/registry.hpp"
-#include "shaders/screen.hpp"
-#include "shaders/wood.hpp"
 #include "shading/noise_impl.hpp"
 #include "shading/spline.hpp"
 #include "surface/gltf_io.hpp"
@@ -51,13 +43,14 @@ bool try_shade(const shaders::Material& m, const shading::ShadingGlobals<Mp>& g,
   out = inst->shader().template shade<Mp>(g);
   return true;
 }
+template <class... Sh>
+bool try_shade_any(shaders::ShaderList<Sh...>, const shaders::Material& m, const shading::ShadingGlobals<Mp>& g,
+                   shading::Shaded<Mp>& out) {
+  return (try_shade<Sh>(m, g, out) || ...);
+}
 shading::Shaded<Mp> shade_mp(const shaders::Material& m, const shading::ShadingGlobals<Mp>& g) {
   shading::Shaded<Mp> r;
-  if (try_shade<shaders::Screen>(m, g, r) || try_shade<shaders::Wood>(m, g, r) || try_shade<shaders::Marble>(m, g, r) ||
-      try_shade<shaders::Eroded>(m, g, r) || try_shade<shaders::Bumpmap>(m, g, r) ||
-      try_shade<shaders::Plastic>(m, g, r) || try_shade<shaders::Matte>(m, g, r) ||
-      try_shade<shaders::Checker>(m, g, r) || try_shade<shaders::Brushed>(m, g, r))
-    return r;
+  if (try_shade_any(shaders::AllShaders{}, m, g, r)) return r;
   throw std::runtime_error("shade_mp: unknown shader");
 }
 template <class Shape>
@@ -181,15 +174,17 @@ void check_both(const std::string& shader) {
               median(ia_counts.widths));
 }
 
-TEST(ShaderContainment, Screen) { check_both("screen"); }
-TEST(ShaderContainment, Wood) { check_both("wood"); }
-TEST(ShaderContainment, Marble) { check_both("marble"); }
-TEST(ShaderContainment, Eroded) { check_both("eroded"); }
-TEST(ShaderContainment, Bumpmap) { check_both("bumpmap"); }
-TEST(ShaderContainment, Plastic) { check_both("plastic"); }
-TEST(ShaderContainment, Matte) { check_both("matte"); }
-TEST(ShaderContainment, Checker) { check_both("checker"); }
-TEST(ShaderContainment, Brushed) { check_both("brushed"); }
+// One test per registered shader: a shader added to the list (bake/shaders/CMakeLists.txt) is
+// containment-tested without touching this file.
+class EveryShader : public ::testing::TestWithParam<std::string> {};
+TEST_P(EveryShader, ContainsPointSamplesAndMpfr) { check_both(GetParam()); }
+std::vector<std::string> shader_names() {
+  std::vector<std::string> names;
+  for (const auto& s : shaders::all_shaders()) names.push_back(s.name);
+  return names;
+}
+INSTANTIATE_TEST_SUITE_P(ShaderContainment, EveryShader, ::testing::ValuesIn(shader_names()),
+                         [](const ::testing::TestParamInfo<std::string>& p) { return p.param; });
 
 }  // namespace
 
