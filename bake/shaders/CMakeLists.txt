@@ -8,7 +8,7 @@
 # places: its header and one entry of this list.
 set(SHADEBAKE_SHADERS
   screen:Screen wood:Wood marble:Marble eroded:Eroded bumpmap:Bumpmap
-  plastic:Plastic matte:Matte checker:Checker brushed:Brushed)
+  plastic:Plastic matte:Matte checker:Checker brushed:Brushed stripes:Stripes)
 
 set(generated ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set(instantiations)
