@@ -23,6 +23,21 @@ std::vector<std::string> splitOn(const std::string& s, char sep) {
   return out;
 }
 
+std::array<std::int64_t, 2> parseSize(const std::string& option, const std::string& text, std::int64_t lo, std::int64_t hi) {
+  std::vector<std::string> parts = splitOn(text, 'x');
+  if (parts.size() == 1) parts.push_back(parts[0]);
+  if (parts.size() != 2) badArgument(option + ": expected N or WxH, got \"" + text + "\"");
+  std::array<std::int64_t, 2> r{};
+  for (std::size_t k = 0; k < 2; ++k) {
+    const double x = parseNumber(option, parts[k]);
+    if (x != std::floor(x) || x < static_cast<double>(lo) || x > static_cast<double>(hi))
+      badArgument(option + ": sizes must be whole numbers from " + std::to_string(lo) + " to " + std::to_string(hi) +
+                  ", got \"" + text + "\"");
+    r[k] = static_cast<std::int64_t>(x);
+  }
+  return r;
+}
+
 std::string shaderOptionHelp() {
   std::string names;
   for (const auto& s : shaders::all_shaders()) names += (names.empty() ? "" : ", ") + s.name;
@@ -85,6 +100,13 @@ io::Scene singleObjectScene(const SingleObjectArgs& o) {
   if (!io::isSafeName(scene.name)) scene.name = "object";
   scene.models.push_back(m);
   return scene;
+}
+
+io::Scene commandScene(const std::string& sceneFile, const SingleObjectArgs& args) {
+  if (sceneFile.empty()) return singleObjectScene(args);
+  if (!args.model.empty() || !args.shader.empty() || !args.params.empty())
+    badArgument("give either a scene file or --model/--shader/--param, not both");
+  return io::readScene(sceneFile);
 }
 
 std::vector<const io::Model*> selectModels(const io::Scene& scene, const std::vector<std::string>& only) {

@@ -2,6 +2,8 @@
 // Command-line pieces that `bake texture`, `bake lightfield` and `bake svbrdf` share: number and
 // list parsing with one-line errors, shader parameters given as name=value, and the one-object
 // scene that --model/--shader/--param stand for. Every error is an io::InputError (exit 2).
+#include <array>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -20,6 +22,10 @@ std::vector<std::string> splitOn(const std::string& s, char sep);
 // The whole text as a finite number, else "<option>: "<text>" is not a number".
 double parseNumber(const std::string& option, const std::string& text);
 
+// A size "N" (N x N) or "WxH", each a whole number in [lo, hi]; otherwise an InputError naming
+// the option. The one parser of --res, --camera-res and --image-res.
+std::array<std::int64_t, 2> parseSize(const std::string& option, const std::string& text, std::int64_t lo, std::int64_t hi);
+
 // A --param value: any JSON value, else a number or a comma list of numbers (r,g,b).
 io::Json parseParamValue(const std::string& name, const std::string& text);
 
@@ -36,6 +42,10 @@ std::string shaderOptionHelp();
 
 // A scene with that one object under the default camera and lights, named "<model>-<shader>".
 io::Scene singleObjectScene(const SingleObjectArgs& args);
+
+// What a product command bakes: the scene file when one is given, else the single object of
+// --model/--shader/--param (an InputError when both are given).
+io::Scene commandScene(const std::string& sceneFile, const SingleObjectArgs& args);
 
 // The scene's models that --only names (all of them when it names none), in the scene's order; a
 // name the scene lacks is an error.

@@ -27,20 +27,10 @@ namespace {
 
 [[noreturn]] void bad(const std::string& what) { throw io::InputError(what); }
 
-// N or AxB, each in [lo, hi].
+// N or WxH, each in [lo, hi].
 std::array<int, 2> parsePair(const std::string& option, const std::string& text, int lo, int hi) {
-  std::vector<std::string> parts = splitOn(text, 'x');
-  if (parts.size() == 1) parts.push_back(parts[0]);
-  if (parts.size() != 2) bad(option + ": expected N or AxB, got \"" + text + "\"");
-  std::array<int, 2> r{};
-  for (int k = 0; k < 2; ++k) {
-    const double x = parseNumber(option, parts[std::size_t(k)]);
-    if (x != std::floor(x) || x < lo || x > hi)
-      bad(option + ": sizes must be whole numbers from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got \"" +
-          text + "\"");
-    r[std::size_t(k)] = int(x);
-  }
-  return r;
+  const auto r = parseSize(option, text, lo, hi);
+  return {static_cast<int>(r[0]), static_cast<int>(r[1])};
 }
 
 std::optional<lf::SlabId> parseSlab(const std::string& name) {
@@ -190,13 +180,7 @@ int runLightField(const LightFieldOptions& o) {
   fs::path sceneFolder;
   lf::LightFieldBakeOptions options;
   try {
-    if (!o.scene.empty()) {
-      if (!o.model.empty() || !o.shader.empty() || !o.params.empty())
-        bad("give either a scene file or --model/--shader/--param, not both");
-      scene = io::readScene(o.scene);
-    } else {
-      scene = singleObjectScene({o.model, o.shader, o.material, o.params});
-    }
+    scene = commandScene(o.scene, {o.model, o.shader, o.material, o.params});
     options = bakeOptions(o);
     for (const io::Model* model : selectModels(scene, o.only)) {
       const io::Model& m = *model;
@@ -251,21 +235,13 @@ int runLightField(const LightFieldOptions& o) {
       surface::write_gltf(mesh, (objectFolder / "model.gltf").string(), go);
       stage.commit();
 
-      io::ManifestObject entry;
-      auto it = std::find_if(manifest.objects.begin(), manifest.objects.end(),
-                             [&](const io::ManifestObject& x) { return x.name == job.object.name; });
-      if (it != manifest.objects.end()) entry = *it;  // keeps its texture entry
-      entry.name = job.object.name;
+      io::ManifestObject& entry = io::objectEntry(manifest, job.object.name);  // keeps its texture entry
       entry.material = job.object.materialName;
       entry.shader = info.shader;
       entry.gltf = job.object.name + "/model.gltf";
       entry.display = "lightfield";
       entry.lightfield = {job.object.name + "/lightfield/lightfield.sblf", job.object.name + "/lightfield/stats.json",
                           job.object.name + "/lightfield/contact_sheet.png"};
-      if (it != manifest.objects.end())
-        *it = entry;
-      else
-        manifest.objects.push_back(entry);
       printSummary(info, jobOptions, result);
       std::printf("  %.2f s in all\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     }

@@ -35,16 +35,8 @@ namespace {
 [[noreturn]] void bad(const std::string& what) { throw io::InputError(what); }
 
 std::array<int, 2> resolution(const std::string& text) {
-  std::vector<std::string> parts = splitOn(text, 'x');
-  if (parts.size() == 1) parts.push_back(parts[0]);
-  if (parts.size() != 2) bad("--res: expected N or WxH, got \"" + text + "\"");
-  std::array<int, 2> r{};
-  for (int k = 0; k < 2; ++k) {
-    const double x = parseNumber("--res", parts[static_cast<std::size_t>(k)]);
-    if (x != std::floor(x) || x < 1 || x > 4096) bad("--res: sizes must be whole numbers from 1 to 4096, got \"" + text + "\"");
-    r[static_cast<std::size_t>(k)] = static_cast<int>(x);
-  }
-  return r;
+  const auto r = parseSize("--res", text, 1, 4096);
+  return {static_cast<int>(r[0]), static_cast<int>(r[1])};
 }
 
 struct Job {
@@ -176,13 +168,7 @@ int runSvbrdf(const SvbrdfOptions& o) {
   std::unique_ptr<svbrdf::DirectionAcquisition> acquisition;
   try {
     // 1. Everything is read and checked before any output is touched.
-    if (!o.scene.empty()) {
-      if (!o.model.empty() || !o.shader.empty() || !o.params.empty())
-        bad("give either a scene file or --model/--shader/--param, not both");
-      scene = io::readScene(o.scene);
-    } else {
-      scene = singleObjectScene({o.model, o.shader, o.material, o.params});
-    }
+    scene = commandScene(o.scene, {o.model, o.shader, o.material, o.params});
     acquisition = makeAcquisition(o);
     const std::optional<std::array<int, 2>> res = o.res ? std::optional(resolution(*o.res)) : std::nullopt;
     for (const io::Model* model : selectModels(scene, o.only)) {
@@ -256,19 +242,12 @@ int runSvbrdf(const SvbrdfOptions& o) {
                                name + "/svbrdf/lobe.exr",    name + "/svbrdf/normal.exr",
                                name + "/svbrdf/ambient.exr", name + "/svbrdf/fit_error.exr",
                                name + "/svbrdf/stats.json"};
-      auto it = std::find_if(manifest.objects.begin(), manifest.objects.end(),
-                             [&](const io::ManifestObject& x) { return x.name == name; });
-      if (it == manifest.objects.end()) {
-        io::ManifestObject obj;
-        obj.name = name;
-        obj.gltf = name + "/svbrdf/model.gltf";
-        manifest.objects.push_back(obj);
-        it = std::prev(manifest.objects.end());
-      }
-      it->material = job.object.materialName;
-      it->shader = job.object.material->shader_name();
-      it->display = "svbrdf";
-      it->svbrdf = entry;
+      io::ManifestObject& object = io::objectEntry(manifest, name);
+      if (object.gltf.empty()) object.gltf = name + "/svbrdf/model.gltf";  // an object baked only as an SVBRDF
+      object.material = job.object.materialName;
+      object.shader = job.object.material->shader_name();
+      object.display = "svbrdf";
+      object.svbrdf = entry;
 
       const auto& e = stats["fit_error"];
       std::printf("%s: %s on %s, %dx%d, %s acquisition (%s), %s\n", name.c_str(),

@@ -48,18 +48,7 @@ sample::Arithmetic arithmeticFrom(const std::string& s) {
 
 io::BakeSettings commandLineLayer(const TextureOptions& o) {
   io::BakeSettings b;
-  if (o.res) {
-    std::vector<std::string> parts = splitOn(*o.res, 'x');
-    if (parts.size() == 1) parts.push_back(parts[0]);
-    if (parts.size() != 2) bad("--res: expected N or WxH, got \"" + *o.res + "\"");
-    std::array<std::int64_t, 2> r{};
-    for (int k = 0; k < 2; ++k) {
-      const double x = parseNumber("--res", parts[static_cast<std::size_t>(k)]);
-      if (x != std::floor(x) || x < 1 || x > 16384) bad("--res: sizes must be whole numbers from 1 to 16384, got \"" + *o.res + "\"");
-      r[static_cast<std::size_t>(k)] = static_cast<std::int64_t>(x);
-    }
-    b.resolution = r;
-  }
+  if (o.res) b.resolution = parseSize("--res", *o.res, 1, 16384);
   if (o.tol) {
     const std::vector<std::string> parts = splitOn(*o.tol, ',');
     if (parts.size() != 1 && parts.size() != 4) bad("--tol: expected a number or r,g,b,a");
@@ -232,13 +221,7 @@ int runTexture(const TextureOptions& o) {
   fs::path sceneFolder;
   try {
     // 1. Everything is read and checked before any output is touched.
-    if (!o.scene.empty()) {
-      if (!o.model.empty() || !o.shader.empty() || !o.params.empty())
-        bad("give either a scene file or --model/--shader/--param, not both");
-      scene = io::readScene(o.scene);
-    } else {
-      scene = singleObjectScene({o.model, o.shader, o.material, o.params});
-    }
+    scene = commandScene(o.scene, {o.model, o.shader, o.material, o.params});
     const io::BakeSettings cli = commandLineLayer(o);
     for (const io::Model* model : selectModels(scene, o.only)) {
       const io::Model& m = *model;
@@ -327,12 +310,7 @@ int runTexture(const TextureOptions& o) {
       entry.gltf = job.object.name + "/model.gltf";
       entry.texture = {job.object.name + "/texture/value.exr", job.object.name + "/texture/error.exr",
                        job.object.name + "/texture/stats.json"};
-      auto it = std::find_if(manifest.objects.begin(), manifest.objects.end(),
-                             [&](const io::ManifestObject& x) { return x.name == entry.name; });
-      if (it != manifest.objects.end())
-        *it = entry;
-      else
-        manifest.objects.push_back(entry);
+      io::objectEntry(manifest, entry.name) = entry;  // the texture replaces the object's entry
       printSummary(job.object.name, info, r, summary);
       for (const std::string& note : info.modelNotes) std::printf("  note: %s\n", note.c_str());
       const auto end = std::chrono::steady_clock::now();

@@ -27,6 +27,13 @@ OrderedJson cameraJson(const Camera& c) {
   return j;
 }
 
+ManifestObject& objectEntry(Manifest& manifest, const std::string& name) {
+  for (ManifestObject& o : manifest.objects)
+    if (o.name == name) return o;
+  manifest.objects.emplace_back().name = name;
+  return manifest.objects.back();
+}
+
 OrderedJson manifestJson(const Manifest& m) {
   OrderedJson j;
   j["format"] = "shadebake-bake";

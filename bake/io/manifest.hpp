@@ -46,6 +46,10 @@ struct Manifest {
   std::vector<ManifestObject> objects;
 };
 
+// The manifest's entry of the named object, appended (with only its name set) if there is none:
+// how each product's command inserts or updates its object.
+ManifestObject& objectEntry(Manifest& manifest, const std::string& name);
+
 OrderedJson manifestJson(const Manifest& manifest);
 void writeManifest(const std::filesystem::path& path, const Manifest& manifest);
 // Reads and validates (missing required keys are errors; unknown keys are ignored).
