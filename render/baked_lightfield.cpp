@@ -7,22 +7,16 @@
 
 namespace render {
 
-BakedLightField load_baked_lightfield(const nlohmann::json& entry, const std::filesystem::path& base,
+BakedLightField load_baked_lightfield(const bake::io::ManifestLightField& entry, const std::filesystem::path& base,
                                       const std::string& where, const std::filesystem::path& manifest) {
   const std::string prefix = manifest.string() + ": " + where + " lightfield";
-  if (!entry.is_object()) throw LoadError(prefix + " must be an object");
-  auto path_of = [&](const char* key, bool required) -> std::filesystem::path {
-    if (!entry.contains(key)) {
-      if (required) throw LoadError(prefix + " has no \"" + key + "\"");
-      return {};
-    }
-    if (!entry[key].is_string()) throw LoadError(prefix + " \"" + key + "\" must be a string");
-    return manifest_path(base, entry[key].get<std::string>(), prefix);
+  auto path_of = [&](const std::string& name) -> std::filesystem::path {
+    return name.empty() ? std::filesystem::path() : manifest_path(base, name, prefix);
   };
   BakedLightField lf;
-  lf.container_path = path_of("container", true);
-  lf.stats_path = path_of("stats", false);
-  lf.contact_sheet_path = path_of("contact_sheet", false);
+  lf.container_path = path_of(entry.container);
+  lf.stats_path = path_of(entry.stats);
+  lf.contact_sheet_path = path_of(entry.contact_sheet);
   try {
     lf.file = lightfield::read_lightfield_file(lf.container_path);
   } catch (const std::exception& e) {

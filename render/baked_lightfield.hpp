@@ -2,9 +2,8 @@
 // header and raw blob, uploaded as it is) and its statistics for the panel. No Vulkan here.
 #pragma once
 
+#include "io/manifest.hpp"
 #include "lightfield/container.hpp"
-
-#include <nlohmann/json_fwd.hpp>
 
 #include <filesystem>
 #include <string>
@@ -20,10 +19,10 @@ struct BakedLightField {
   std::vector<std::pair<std::string, std::string>> stats;
 };
 
-// Reads a manifest object's "lightfield" entry ({"container", "stats", "contact_sheet"}, paths
-// relative to `base`). Throws LoadError ("<manifest>: <where>: ...") on a missing key, a missing
-// file or a container that fails validation.
-BakedLightField load_baked_lightfield(const nlohmann::json& entry, const std::filesystem::path& base,
+// Reads a manifest object's light field (io::readManifest's entry: container, and optionally
+// stats and contact sheet, paths relative to `base`). Throws LoadError ("<manifest>: <where>:
+// ...") on a path outside the folder, a missing file or a container that fails validation.
+BakedLightField load_baked_lightfield(const bake::io::ManifestLightField& entry, const std::filesystem::path& base,
                                       const std::string& where, const std::filesystem::path& manifest);
 
 }  // namespace render

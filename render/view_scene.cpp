@@ -4,6 +4,9 @@
 #include "render/load_error.hpp"
 #include "render/manifest_path.hpp"
 
+#include "io/json_io.hpp"
+#include "io/manifest.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -70,30 +73,6 @@ void flatten(const std::string& key, const nlohmann::ordered_json& v,
   out.emplace_back(key, text);
 }
 
-glm::dvec3 vec3_of(const json& j, const std::string& key, const fs::path& file) {
-  if (!j.contains(key) || !j[key].is_array() || j[key].size() != 3)
-    throw LoadError(file.string() + ": camera." + key + " must be an array of 3 numbers");
-  glm::dvec3 v;
-  for (int i = 0; i < 3; ++i) {
-    if (!j[key][std::size_t(i)].is_number())
-      throw LoadError(file.string() + ": camera." + key + " must be an array of 3 numbers");
-    v[i] = j[key][std::size_t(i)].get<double>();
-  }
-  return v;
-}
-
-std::string required_string(const json& j, const std::string& key, const std::string& where,
-                            const fs::path& file) {
-  if (!j.contains(key)) throw LoadError(file.string() + ": " + where + " has no \"" + key + "\"");
-  if (!j[key].is_string())
-    throw LoadError(file.string() + ": " + where + " \"" + key + "\" must be a string");
-  return j[key].get<std::string>();
-}
-
-std::string optional_string(const json& j, const std::string& key) {
-  return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : std::string();
-}
-
 // A product's files must come from one bake: its images agree in size with each other and with
 // the resolution its statistics record (a set mixed from two bakes is refused, not drawn).
 void check_same_size(const Image& image, const fs::path& image_path, const Image& first, const fs::path& first_path) {
@@ -116,30 +95,29 @@ void check_recorded_resolution(const nlohmann::ordered_json& stats, const fs::pa
                     ": the files are from different bakes");
 }
 
-BakedTexture load_baked_texture(const json& t, const fs::path& base, const std::string& where,
+BakedTexture load_baked_texture(const bake::io::ManifestTexture& t, const fs::path& base, const std::string& where,
                                 const fs::path& file) {
-  if (!t.is_object()) throw LoadError(file.string() + ": " + where + " \"texture\" must be an object");
-  auto named = [&](const char* key) {
+  auto named = [&](const std::string& name) {
     const std::string what = where + " texture";
-    return manifest_path(base, required_string(t, key, what, file), file.string() + ": " + what);
+    return manifest_path(base, name, file.string() + ": " + what);
   };
   BakedTexture bt;
-  bt.value_path = named("value");
+  bt.value_path = named(t.value);
   bt.value = read_image(bt.value_path, 4);
   for (std::size_t i = 3; i < bt.value.pixels.size(); i += 4) {
     const float a = bt.value.pixels[i];
     if (a < 1.0f - kAlphaEpsilon) bt.fully_opaque = false;
     if (a > kAlphaEpsilon && a < 1.0f - kAlphaEpsilon) bt.has_partial_alpha = true;
   }
-  if (t.contains("error")) {
-    bt.error_path = named("error");
+  if (!t.error.empty()) {
+    bt.error_path = named(t.error);
     bt.error = read_image(bt.error_path, 1);
     check_same_size(bt.error, bt.error_path, bt.value, bt.value_path);
     for (float e : bt.error.pixels)
       if (std::isfinite(e)) bt.max_error = std::max(bt.max_error, e);
   }
-  if (t.contains("stats")) {
-    bt.stats_path = named("stats");
+  if (!t.stats.empty()) {
+    bt.stats_path = named(t.stats);
     const auto stats = read_json<nlohmann::ordered_json>(bt.stats_path, "statistics file");
     check_recorded_resolution(stats, bt.stats_path, bt.value, bt.value_path);
     flatten("", stats, bt.stats);
@@ -147,39 +125,20 @@ BakedTexture load_baked_texture(const json& t, const fs::path& base, const std::
   return bt;
 }
 
-// The manifest's lights (bake/io/README.md); unknown types are errors, like bake's reader.
-std::vector<SceneLight> read_lights(const json& lights, const fs::path& file) {
-  if (!lights.is_array()) throw LoadError(file.string() + ": \"lights\" must be an array");
-  std::vector<SceneLight> out;
-  auto vec = [&](const json& l, const char* key, std::size_t i) {
-    const std::string where = "lights[" + std::to_string(i) + "]." + key;
-    if (!l.contains(key) || !l[key].is_array() || l[key].size() != 3)
-      throw LoadError(file.string() + ": " + where + " must be an array of 3 numbers");
-    glm::dvec3 v;
-    for (int c = 0; c < 3; ++c) {
-      if (!l[key][std::size_t(c)].is_number()) throw LoadError(file.string() + ": " + where + " must be an array of 3 numbers");
-      v[c] = l[key][std::size_t(c)].get<double>();
-    }
-    return v;
-  };
-  for (std::size_t i = 0; i < lights.size(); ++i) {
-    const json& l = lights[i];
-    const std::string where = "lights[" + std::to_string(i) + "]";
-    if (!l.is_object()) throw LoadError(file.string() + ": " + where + " must be an object");
-    SceneLight s;
-    const std::string type = required_string(l, "type", where, file);
-    if (type == "ambient") s.type = SceneLight::Type::Ambient;
-    else if (type == "distant") s.type = SceneLight::Type::Distant, s.direction = vec(l, "direction", i);
-    else if (type == "point") s.type = SceneLight::Type::Point, s.position = vec(l, "position", i);
-    else throw LoadError(file.string() + ": " + where + " has unknown type '" + type + "'");
-    if (l.contains("color")) s.color = glm::vec3(vec(l, "color", i));
-    if (l.contains("intensity")) {
-      if (!l["intensity"].is_number()) throw LoadError(file.string() + ": " + where + ".intensity must be a number");
-      s.intensity = l["intensity"].get<float>();
-    }
-    out.push_back(s);
+glm::dvec3 dvec3_of(const std::array<double, 3>& v) { return {v[0], v[1], v[2]}; }
+
+SceneLight scene_light(const bake::io::Light& l) {
+  SceneLight s;
+  switch (l.type) {
+    case bake::io::LightType::Ambient: s.type = SceneLight::Type::Ambient; break;
+    case bake::io::LightType::Distant: s.type = SceneLight::Type::Distant; break;
+    case bake::io::LightType::Point: s.type = SceneLight::Type::Point; break;
   }
-  return out;
+  s.direction = dvec3_of(l.direction);
+  s.position = dvec3_of(l.position);
+  s.color = glm::vec3(dvec3_of(l.color));
+  s.intensity = static_cast<float>(l.intensity);
+  return s;
 }
 
 void finish(ViewScene& scene) {
@@ -239,81 +198,48 @@ ViewScene load_gltf_scene(const fs::path& gltf_file) {
   return scene;
 }
 
+// The manifest through the format's one reader (bake/io/manifest.hpp), then every file it names.
 ViewScene load_manifest(const fs::path& manifest_file) {
-  const json m = read_json(manifest_file, "bake manifest");
   const fs::path& f = manifest_file;
-  if (!m.is_object()) throw LoadError(f.string() + ": a bake manifest must be a JSON object");
-  if (required_string(m, "format", "manifest", f) != "shadebake-bake")
-    throw LoadError(f.string() + ": not a shadebake bake manifest (format is not \"shadebake-bake\")");
-  if (!m.contains("version") || !m["version"].is_number_integer())
-    throw LoadError(f.string() + ": manifest has no integer \"version\"");
-  if (m["version"].get<int>() != 1)
-    throw LoadError(f.string() + ": manifest version " + std::to_string(m["version"].get<int>()) +
-                    " is not supported (this viewer reads version 1)");
-  if (!m.contains("objects") || !m["objects"].is_array() || m["objects"].empty())
-    throw LoadError(f.string() + ": manifest has no \"objects\" array (or it is empty)");
+  std::error_code ec;
+  if (!fs::is_regular_file(f, ec)) throw LoadError(f.string() + ": bake manifest not found");
+  bake::io::Manifest m;
+  try {
+    m = bake::io::readManifest(f);
+  } catch (const bake::io::InputError& e) {
+    throw LoadError(e.what());  // "<manifest>: <key>: <what is wrong>"
+  }
+  if (m.objects.empty()) throw LoadError(f.string() + ": manifest has no objects");
 
   ViewScene scene;
   scene.source = manifest_file;
-  scene.name = m.contains("scene") && m["scene"].is_string() ? m["scene"].get<std::string>()
-                                                             : manifest_file.parent_path().filename().string();
+  scene.name = m.scene;
   const fs::path base = manifest_file.parent_path();
-  if (m.contains("camera")) {
-    const json& c = m["camera"];
-    if (!c.is_object()) throw LoadError(f.string() + ": \"camera\" must be an object");
-    CameraHint hint;
-    hint.eye = vec3_of(c, "eye", f);
-    hint.target = vec3_of(c, "target", f);
-    if (c.contains("fov_y_deg")) {
-      if (!c["fov_y_deg"].is_number()) throw LoadError(f.string() + ": camera.fov_y_deg must be a number");
-      hint.fov_y_deg = c["fov_y_deg"].get<double>();
-      if (!(hint.fov_y_deg > 0.0 && hint.fov_y_deg < 180.0))
-        throw LoadError(f.string() + ": camera.fov_y_deg must be between 0 and 180 degrees");
-    }
-    scene.camera = hint;
-  }
-  if (m.contains("lights")) scene.lights = read_lights(m["lights"], f);
+  if (m.hasCamera) scene.camera = CameraHint{dvec3_of(m.camera.eye), dvec3_of(m.camera.target), m.camera.fovYDeg};
+  for (const bake::io::Light& l : m.lights) scene.lights.push_back(scene_light(l));
 
-  for (std::size_t i = 0; i < m["objects"].size(); ++i) {
-    const json& o = m["objects"][i];
-    const std::string where = "object " + std::to_string(i);
-    if (!o.is_object()) throw LoadError(f.string() + ": " + where + " must be an object");
+  for (const bake::io::ManifestObject& o : m.objects) {
     SceneObject object;
-    object.name = required_string(o, "name", where, f);
+    object.name = o.name;
     const std::string here = "object '" + object.name + "'";
-    object.material = optional_string(o, "material");
-    object.shader = optional_string(o, "shader");
-    object.model = load_gltf(manifest_path(base, required_string(o, "gltf", here, f), f.string() + ": " + here));
-    if (o.contains("texture")) object.texture = load_baked_texture(o["texture"], base, here, f);
-    if (o.contains("lightfield")) {
-      auto lf = std::make_shared<BakedLightField>(load_baked_lightfield(o["lightfield"], base, here, f));
+    object.material = o.material;
+    object.shader = o.shader;
+    object.model = load_gltf(manifest_path(base, o.gltf, f.string() + ": " + here));
+    if (!o.texture.value.empty()) object.texture = load_baked_texture(o.texture, base, here, f);
+    if (!o.lightfield.container.empty()) {
+      auto lf = std::make_shared<BakedLightField>(load_baked_lightfield(o.lightfield, base, here, f));
       if (!lf->stats_path.empty()) flatten("", read_json<nlohmann::ordered_json>(lf->stats_path, "statistics file"), lf->stats);
       object.lightfield = std::move(lf);
     }
-    if (o.contains("svbrdf")) {
-      const json& s = o["svbrdf"];
-      if (!s.is_object()) throw LoadError(f.string() + ": " + here + " \"svbrdf\" must be an object");
-      auto path = [&](const char* key) {
-        const std::string what = here + " svbrdf";
-        return manifest_path(base, required_string(s, key, what, f), f.string() + ": " + what);
-      };
-      object.svbrdf = load_baked_svbrdf(path("diffuse"), path("specular"), path("lobe"), path("normal"),
-                                        path("ambient"), path("error"), path("stats"));
+    if (const auto& s = o.svbrdf) {
+      auto path = [&](const std::string& name) { return manifest_path(base, name, f.string() + ": " + here + " svbrdf"); };
+      object.svbrdf = load_baked_svbrdf(path(s->diffuse), path(s->specular), path(s->lobe), path(s->normal),
+                                        path(s->ambient), path(s->error), path(s->stats));
       const auto stats = read_json<nlohmann::ordered_json>(object.svbrdf->stats_path, "statistics file");
       check_recorded_resolution(stats, object.svbrdf->stats_path, object.svbrdf->diffuse, object.svbrdf->diffuse_path);
       flatten("", stats, object.svbrdf->stats);
     }
-
-    const std::string display = o.contains("display") ? required_string(o, "display", here, f) : "texture";
-    const std::optional<DisplayMode> mode = parse_display_mode(display);
-    if (!mode) throw LoadError(f.string() + ": " + here + " has unknown display mode '" + display + "'");
-    object.display = *mode;
-    if (object.display == DisplayMode::Texture && !object.texture)
-      throw LoadError(f.string() + ": " + here + " is shown as \"texture\" but has no \"texture\" entry");
-    if (object.display == DisplayMode::Lightfield && !object.lightfield)
-      throw LoadError(f.string() + ": " + here + " is shown as \"lightfield\" but has no \"lightfield\" entry");
-    if (object.display == DisplayMode::Svbrdf && !object.svbrdf)
-      throw LoadError(f.string() + ": " + here + " is shown as \"svbrdf\" but has no \"svbrdf\" entry");
+    object.display = *parse_display_mode(o.display);  // the reader accepts known modes only
     scene.objects.push_back(std::move(object));
   }
   finish(scene);

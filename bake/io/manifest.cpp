@@ -50,8 +50,11 @@ OrderedJson manifestJson(const Manifest& m) {
     oj["shader"] = o.shader;
     oj["gltf"] = o.gltf;
     oj["display"] = o.display;
-    if (!o.texture.value.empty())
-      oj["texture"] = {{"value", o.texture.value}, {"error", o.texture.error}, {"stats", o.texture.stats}};
+    if (!o.texture.value.empty()) {
+      oj["texture"] = {{"value", o.texture.value}};
+      if (!o.texture.error.empty()) oj["texture"]["error"] = o.texture.error;
+      if (!o.texture.stats.empty()) oj["texture"]["stats"] = o.texture.stats;
+    }
     if (!o.lightfield.container.empty())
       oj["lightfield"] = {{"container", o.lightfield.container}, {"stats", o.lightfield.stats},
                           {"contact_sheet", o.lightfield.contact_sheet}};
@@ -68,36 +71,47 @@ void writeManifest(const std::filesystem::path& path, const Manifest& m) { write
 Manifest readManifest(const std::filesystem::path& path) {
   const Json doc = readJsonFile(path);
   const JsonNode root(doc, path.string(), "");
-  if (!root.isObject()) root.fail("expected an object");
-  if (root.at("format").string() != "shadebake-bake") root.at("format").fail("expected \"shadebake-bake\"");
-  if (root.at("version").integer() != 1) root.at("version").fail("unsupported version");
+  if (!root.isObject()) root.fail("a bake manifest must be a JSON object");
+  if (root.at("format").string() != "shadebake-bake")
+    root.at("format").fail("not a shadebake bake manifest (format is not \"shadebake-bake\")");
+  if (root.at("version").integer() != 1)
+    root.at("version").fail("version " + std::to_string(root.at("version").integer()) +
+                            " is not supported (version 1 is)");
   Manifest m;
-  m.scene = root.at("scene").string();
-  const JsonNode cam = root.at("camera");
-  m.camera.eye = cam.at("eye").vec3();
-  m.camera.target = cam.at("target").vec3();
-  m.camera.up = cam.at("up").vec3();
-  m.camera.fovYDeg = cam.at("fov_y_deg").number();
-  const JsonNode lights = root.at("lights");
-  lights.requireArray();
-  for (std::size_t i = 0; i < lights.size(); ++i) {
-    const JsonNode n = lights[i];
-    Light l;
-    const std::string type = n.at("type").string();
-    if (type == "ambient") {
-      l.type = LightType::Ambient;
-    } else if (type == "distant") {
-      l.type = LightType::Distant;
-      l.direction = n.at("direction").vec3();
-    } else if (type == "point") {
-      l.type = LightType::Point;
-      l.position = n.at("position").vec3();
-    } else {
-      n.at("type").fail("unknown light type \"" + type + "\"");
+  m.scene = root.has("scene") ? root.at("scene").string() : path.parent_path().filename().string();
+  m.hasCamera = root.has("camera");
+  if (m.hasCamera) {
+    const JsonNode cam = root.at("camera");
+    m.camera.eye = cam.at("eye").vec3();
+    m.camera.target = cam.at("target").vec3();
+    if (cam.has("up")) m.camera.up = cam.at("up").vec3();
+    if (cam.has("fov_y_deg")) {
+      m.camera.fovYDeg = cam.at("fov_y_deg").number();
+      if (!(m.camera.fovYDeg > 0.0 && m.camera.fovYDeg < 180.0))
+        cam.at("fov_y_deg").fail("must be between 0 and 180 degrees");
     }
-    l.color = n.at("color").vec3();
-    l.intensity = n.at("intensity").number();
-    m.lights.push_back(l);
+  }
+  if (const auto lights = root.find("lights")) {
+    lights->requireArray();
+    for (std::size_t i = 0; i < lights->size(); ++i) {
+      const JsonNode n = (*lights)[i];
+      Light l;
+      const std::string type = n.at("type").string();
+      if (type == "ambient") {
+        l.type = LightType::Ambient;
+      } else if (type == "distant") {
+        l.type = LightType::Distant;
+        l.direction = n.at("direction").vec3();
+      } else if (type == "point") {
+        l.type = LightType::Point;
+        l.position = n.at("position").vec3();
+      } else {
+        n.at("type").fail("unknown light type \"" + type + "\"");
+      }
+      if (n.has("color")) l.color = n.at("color").vec3();
+      if (n.has("intensity")) l.intensity = n.at("intensity").number();
+      m.lights.push_back(l);
+    }
   }
   const JsonNode objects = root.at("objects");
   objects.requireArray();
@@ -105,14 +119,14 @@ Manifest readManifest(const std::filesystem::path& path) {
     const JsonNode n = objects[i];
     ManifestObject o;
     o.name = n.at("name").string();
-    o.material = n.at("material").string();
-    o.shader = n.at("shader").string();
+    if (n.has("material")) o.material = n.at("material").string();
+    if (n.has("shader")) o.shader = n.at("shader").string();
     o.gltf = n.at("gltf").string();
-    o.display = n.at("display").string();
+    if (n.has("display")) o.display = n.at("display").string();
     if (auto t = n.find("texture")) {
       o.texture.value = t->at("value").string();
-      o.texture.error = t->at("error").string();
-      o.texture.stats = t->at("stats").string();
+      if (t->has("error")) o.texture.error = t->at("error").string();
+      if (t->has("stats")) o.texture.stats = t->at("stats").string();
     }
     if (auto l = n.find("lightfield")) {
       o.lightfield.container = l->at("container").string();
@@ -130,6 +144,11 @@ Manifest readManifest(const std::filesystem::path& path) {
       v.stats = s->at("stats").string();
       o.svbrdf = v;
     }
+    const bool known = o.display == "gltf" || o.display == "texture" || o.display == "lightfield" || o.display == "svbrdf";
+    if (!known) n.at("display").fail("unknown display mode '" + o.display + "'");
+    if ((o.display == "texture" && o.texture.value.empty()) || (o.display == "lightfield" && o.lightfield.container.empty()) ||
+        (o.display == "svbrdf" && !o.svbrdf))
+      n.fail("object '" + o.name + "' is shown as \"" + o.display + "\" but has no \"" + o.display + "\" entry");
     m.objects.push_back(o);
   }
   return m;

@@ -42,6 +42,7 @@ struct ManifestObject {
 struct Manifest {
   std::string scene;
   Camera camera;
+  bool hasCamera = true;  // false: the file gave none (the viewer then frames the scene itself)
   std::vector<Light> lights;
   std::vector<ManifestObject> objects;
 };
@@ -52,7 +53,13 @@ ManifestObject& objectEntry(Manifest& manifest, const std::string& name);
 
 OrderedJson manifestJson(const Manifest& manifest);
 void writeManifest(const std::filesystem::path& path, const Manifest& manifest);
-// Reads and validates (missing required keys are errors; unknown keys are ignored).
+// Reads and validates: the one reader of the format, for the bake (extending a manifest) and the
+// viewer. Required: format "shadebake-bake", version 1, objects (each with name and gltf; a
+// display mode other than "gltf" needs its product's entry). Optional, with the defaults of the
+// structs above: scene (the folder's name), camera and its up and fov_y_deg, lights and their
+// color and intensity, an object's material, shader and display ("texture"). Wrong types, unknown
+// light types or display modes and an out-of-range fov are InputErrors naming the file and key;
+// unknown keys are ignored.
 Manifest readManifest(const std::filesystem::path& path);
 
 OrderedJson lightJson(const Light& light);

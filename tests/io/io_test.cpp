@@ -263,11 +263,48 @@ TEST(Manifest, RoundTrip) {
   EXPECT_EQ(back.lights.at(1).direction, m.lights.at(1).direction);
   EXPECT_EQ(back.camera.eye, m.camera.eye);
   // A missing required key is an error naming it.
-  writeFileAtomically(dir / "broken.json", R"({"format": "shadebake-bake", "version": 1, "scene": "x", "lights": [], "objects": []})");
+  writeFileAtomically(dir / "broken.json", R"({"format": "shadebake-bake", "version": 1, "scene": "x", "lights": []})");
   try {
     readManifest(dir / "broken.json");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("missing required key 'camera'"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("missing required key 'objects'"), std::string::npos) << e.what();
   }
+}
+
+// The one reader of the format serves the viewer too: camera, lights, material, shader and
+// display are optional (the viewer frames the scene itself, "texture" is the default display),
+// and what the viewer could not show is an error naming the object.
+TEST(Manifest, OptionalKeysTakeTheirDefaultsAndDisplayModesNeedTheirEntries) {
+  const fs::path dir = scratch("manifest-optional");
+  writeFileAtomically(dir / "manifest.json",
+                      R"({"format": "shadebake-bake", "version": 1,
+                          "objects": [{"name": "a", "gltf": "a/model.gltf", "texture": {"value": "a/value.exr"}},
+                                      {"name": "b", "gltf": "b/model.gltf", "display": "gltf"}]})");
+  const Manifest m = readManifest(dir / "manifest.json");
+  EXPECT_FALSE(m.hasCamera);
+  EXPECT_TRUE(m.lights.empty());
+  EXPECT_EQ(m.scene, dir.filename().string());
+  ASSERT_EQ(m.objects.size(), 2u);
+  EXPECT_EQ(m.objects[0].display, "texture");
+  EXPECT_EQ(m.objects[0].texture.value, "a/value.exr");
+  EXPECT_TRUE(m.objects[0].texture.error.empty());
+  EXPECT_EQ(m.objects[1].display, "gltf");
+  const std::pair<const char*, const char*> bad[] = {
+      {R"({"name": "c", "gltf": "c.gltf"})", "object 'c' is shown as \"texture\" but has no \"texture\" entry"},
+      {R"({"name": "c", "gltf": "c.gltf", "display": "lightfield"})", "has no \"lightfield\" entry"},
+      {R"({"name": "c", "gltf": "c.gltf", "display": "hologram"})", "unknown display mode 'hologram'"},
+  };
+  for (const auto& [object, message] : bad) {
+    writeFileAtomically(dir / "bad.json", std::string(R"({"format": "shadebake-bake", "version": 1, "objects": [)") + object + "]}");
+    try {
+      readManifest(dir / "bad.json");
+      ADD_FAILURE() << object;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  }
+  writeFileAtomically(dir / "fov.json", R"({"format": "shadebake-bake", "version": 1, "camera": {"eye": [0, 0, 1],
+      "target": [0, 0, 0], "fov_y_deg": 180}, "objects": [{"name": "b", "gltf": "b.gltf", "display": "gltf"}]})");
+  EXPECT_THROW(readManifest(dir / "fov.json"), InputError);
 }

@@ -161,7 +161,7 @@ std::vector<Case> cases() {
          write_text(d / "manifest.json", m.dump());
          return d;
        },
-       "has no \"gltf\""},
+       "missing required key 'gltf'"},
       {"manifest_wrong_format",
        [](const fs::path& d) {
          bake_folder(d);

@@ -107,7 +107,7 @@ TEST(ViewScene, MissingRequiredKeysAreOneLineErrors) {
     render::load_view_scene(dir);
     FAIL() << "no error";
   } catch (const render::LoadError& e) {
-    EXPECT_NE(std::string(e.what()).find("\"gltf\""), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("missing required key 'gltf'"), std::string::npos) << e.what();
   }
 }
 
