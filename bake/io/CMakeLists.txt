@@ -23,7 +23,8 @@ add_library(bake_confined_path STATIC confined_path.cpp)
 target_include_directories(bake_confined_path PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(bake_confined_path PRIVATE project_options)
 
-# bake_gltf_checks: the glTF document checks both loaders share (gltf_checks.hpp).
-add_library(bake_gltf_checks STATIC gltf_checks.cpp)
+# bake_gltf_checks: what both glTF loaders share: the document checks (gltf_checks.hpp) and the
+# accessor decoder (gltf_accessors.hpp).
+add_library(bake_gltf_checks STATIC gltf_checks.cpp gltf_accessors.cpp)
 target_include_directories(bake_gltf_checks PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(bake_gltf_checks PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json project_options)
+target_link_libraries(bake_gltf_checks PUBLIC TinyGLTF::TinyGLTF PRIVATE nlohmann_json::nlohmann_json project_options)

@@ -11,6 +11,7 @@
 #include <tiny_gltf.h>
 
 #include "io/confined_gltf.hpp"
+#include "io/gltf_accessors.hpp"
 #include "io/gltf_checks.hpp"
 #include "surface/gltf_io.hpp"
 
@@ -30,90 +31,6 @@ namespace {
 bool skip_images(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
                  void*) {
   return true;  // the mesh is all we need; images are not decoded
-}
-
-double read_component(const unsigned char* p, int type, bool normalized) {
-  switch (type) {
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: { float f; std::memcpy(&f, p, 4); return f; }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: { double v = *p; return normalized ? v / 255.0 : v; }
-    case TINYGLTF_COMPONENT_TYPE_BYTE: {
-      double v = double(int8_t(*p));
-      return normalized ? std::max(v / 127.0, -1.0) : v;
-    }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-      uint16_t u; std::memcpy(&u, p, 2); return normalized ? u / 65535.0 : u;
-    }
-    case TINYGLTF_COMPONENT_TYPE_SHORT: {
-      int16_t s; std::memcpy(&s, p, 2); return normalized ? std::max(s / 32767.0, -1.0) : s;
-    }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: { uint32_t u; std::memcpy(&u, p, 4); return u; }
-    default: return std::nan("");
-  }
-}
-
-// Reads `count` elements of `ncomp` components from a buffer view region (any component type).
-void read_view(const std::string& path, const tinygltf::Model& m, int view_index, size_t offset, int ctype,
-               int ncomp, bool normalized, size_t count, int stride_hint, std::vector<double>& out,
-               size_t out_first) {
-  if (view_index < 0 || size_t(view_index) >= m.bufferViews.size()) fail(path, "accessor without a valid bufferView");
-  const auto& view = m.bufferViews[size_t(view_index)];
-  if (view.buffer < 0 || size_t(view.buffer) >= m.buffers.size()) fail(path, "bufferView without a valid buffer");
-  const auto& buf = m.buffers[size_t(view.buffer)].data;
-  int csize = tinygltf::GetComponentSizeInBytes(uint32_t(ctype));
-  if (csize <= 0) fail(path, "unknown component type");
-  size_t stride = view.byteStride ? view.byteStride : size_t(stride_hint > 0 ? stride_hint : csize * ncomp);
-  const size_t element = size_t(csize * ncomp);
-  // Checked without overflow: offsets, strides and counts come from the file (found by fuzzing).
-  if (view.byteOffset > buf.size() || offset > buf.size() - view.byteOffset)
-    fail(path, "accessor starts past the end of its buffer");
-  size_t base = view.byteOffset + offset;
-  const size_t available = buf.size() - base;
-  if (count > 0 && (element > available || (count - 1) > (available - element) / std::max<size_t>(stride, 1)))
-    fail(path, "accessor reads past the end of its buffer");
-  for (size_t i = 0; i < count; ++i)
-    for (int c = 0; c < ncomp; ++c)
-      out[(out_first + i) * size_t(ncomp) + size_t(c)] =
-          read_component(buf.data() + base + stride * i + size_t(c * csize), ctype, normalized);
-}
-
-std::vector<double> read_accessor(const std::string& path, const tinygltf::Model& m, int index, int want_comp) {
-  if (index < 0 || size_t(index) >= m.accessors.size()) fail(path, "bad accessor index");
-  const auto& acc = m.accessors[size_t(index)];
-  int ncomp = tinygltf::GetNumComponentsInType(uint32_t(acc.type));
-  if (ncomp != want_comp) fail(path, "accessor has " + std::to_string(ncomp) + " components, expected " +
-                                         std::to_string(want_comp));
-  // Counts come from the file: refuse absurd ones before allocating (an accessor without a
-  // bufferView, all zeros, has no buffer to bound it; a crash found while fuzzing).
-  constexpr size_t kMaxElements = size_t{1} << 26;
-  if (acc.count > kMaxElements || (acc.sparse.isSparse && size_t(acc.sparse.count) > acc.count))
-    fail(path, "accessor count " + std::to_string(acc.count) + " too large");
-  // The glTF specification asks every element to start on a multiple of its component size
-  // (accessor byteOffset + bufferView byteOffset); a misaligned one points at wrong bytes.
-  const size_t csize = size_t(std::max(tinygltf::GetComponentSizeInBytes(uint32_t(acc.componentType)), 1));
-  if (acc.bufferView >= 0 && size_t(acc.bufferView) < m.bufferViews.size()) {
-    const size_t start = m.bufferViews[size_t(acc.bufferView)].byteOffset + acc.byteOffset;
-    if (start % csize != 0)
-      fail(path, "accessor " + std::to_string(index) + " starts at byte " + std::to_string(start) +
-                     " of its buffer, not a multiple of its component size " + std::to_string(csize));
-  }
-  std::vector<double> out(acc.count * size_t(ncomp), 0.0);
-  if (acc.bufferView >= 0)
-    read_view(path, m, acc.bufferView, acc.byteOffset, acc.componentType, ncomp, acc.normalized, acc.count, 0,
-              out, 0);
-  if (acc.sparse.isSparse) {
-    size_t n = size_t(acc.sparse.count);
-    std::vector<double> idx(n), vals(n * size_t(ncomp));
-    read_view(path, m, acc.sparse.indices.bufferView, size_t(acc.sparse.indices.byteOffset),
-              acc.sparse.indices.componentType, 1, false, n, 0, idx, 0);
-    read_view(path, m, acc.sparse.values.bufferView, size_t(acc.sparse.values.byteOffset), acc.componentType, ncomp,
-              acc.normalized, n, 0, vals, 0);
-    for (size_t i = 0; i < n; ++i) {
-      size_t k = size_t(idx[i]);
-      if (k >= acc.count) fail(path, "sparse index out of range");
-      for (int c = 0; c < ncomp; ++c) out[k * size_t(ncomp) + size_t(c)] = vals[i * size_t(ncomp) + size_t(c)];
-    }
-  }
-  return out;
 }
 
 glm::dmat4 local_matrix(const tinygltf::Node& n) {
@@ -139,16 +56,34 @@ void add_primitive(const std::string& path, const tinygltf::Model& m, const tiny
   if (pos_it == prim.attributes.end()) fail(path, "primitive without POSITION");
   auto uv_it = prim.attributes.find("TEXCOORD_0");
   if (uv_it == prim.attributes.end()) fail(path, "primitive without TEXCOORD_0 cannot be baked in UV space");
-  std::vector<double> pos = read_accessor(path, m, pos_it->second, 3);
-  std::vector<double> uv = read_accessor(path, m, uv_it->second, 2);
-  size_t nv = pos.size() / 3;
-  if (uv.size() / 2 != nv) fail(path, "TEXCOORD_0 and POSITION counts differ");
-  std::vector<double> nrm;
-  auto n_it = prim.attributes.find("NORMAL");
-  if (n_it != prim.attributes.end()) {
-    nrm = read_accessor(path, m, n_it->second, 3);
-    if (nrm.size() / 3 != nv) fail(path, "NORMAL and POSITION counts differ");
+  // The shared decoder (io/gltf_accessors.hpp): the viewer refuses and accepts the same files.
+  const bake::io::GltfAccessors accessors(m);
+  std::vector<double> pos, uv, nrm;
+  std::vector<uint32_t> tri_ids;
+  try {
+    pos = accessors.components(pos_it->second, TINYGLTF_TYPE_VEC3, {TINYGLTF_COMPONENT_TYPE_FLOAT}, "POSITION");
+    uv = accessors.components(uv_it->second, TINYGLTF_TYPE_VEC2,
+                              {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+                               TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
+                              "TEXCOORD_0");
+    auto n_it = prim.attributes.find("NORMAL");
+    if (n_it != prim.attributes.end())
+      nrm = accessors.components(n_it->second, TINYGLTF_TYPE_VEC3, {TINYGLTF_COMPONENT_TYPE_FLOAT}, "NORMAL");
+    const size_t nv = pos.size() / 3;
+    if (uv.size() / 2 != nv) fail(path, "TEXCOORD_0 and POSITION counts differ");
+    if (!nrm.empty() && nrm.size() / 3 != nv) fail(path, "NORMAL and POSITION counts differ");
+    std::vector<uint32_t> idx;
+    if (prim.indices >= 0) {
+      int index_type = 0;
+      idx = accessors.indices(prim.indices, nv, index_type);
+    } else {
+      for (size_t i = 0; i < nv; ++i) idx.push_back(uint32_t(i));
+    }
+    tri_ids = bake::io::triangle_list(mode, idx);
+  } catch (const bake::io::GltfError& e) {
+    fail(path, e.what());
   }
+  const size_t nv = pos.size() / 3;
   // A NaN or infinity would make the surface (and every bound over it) meaningless.
   auto require_finite = [&](const std::vector<double>& values, const char* name) {
     for (double v : values)
@@ -157,32 +92,10 @@ void add_primitive(const std::string& path, const tinygltf::Model& m, const tiny
   require_finite(pos, "POSITION");
   require_finite(nrm, "NORMAL");
   require_finite(uv, "TEXCOORD_0");
-  std::vector<uint32_t> idx;
-  if (prim.indices >= 0) {
-    const auto& acc = m.accessors.at(size_t(prim.indices));
-    if (acc.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
-        acc.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
-        acc.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
-      fail(path, "indices must be unsigned integers");
-    for (double d : read_accessor(path, m, prim.indices, 1)) {
-      if (d >= double(nv)) fail(path, "index out of range");
-      idx.push_back(uint32_t(d));
-    }
-  } else {
-    for (size_t i = 0; i < nv; ++i) idx.push_back(uint32_t(i));
-  }
   // A left-over index or two means the file is not what its author meant: say so, do not drop it.
-  if (mode == TINYGLTF_MODE_TRIANGLES && idx.size() % 3 != 0)
-    fail(path, std::to_string(idx.size()) + " vertices do not make whole triangles");
+  if (tri_ids.size() % 3 != 0) fail(path, std::to_string(tri_ids.size()) + " vertices do not make whole triangles");
   std::vector<std::array<uint32_t, 3>> tris;
-  if (mode == TINYGLTF_MODE_TRIANGLES) {
-    for (size_t i = 0; i + 2 < idx.size(); i += 3) tris.push_back({idx[i], idx[i + 1], idx[i + 2]});
-  } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
-    for (size_t i = 0; i + 2 < idx.size(); ++i)
-      tris.push_back(i % 2 == 0 ? std::array{idx[i], idx[i + 1], idx[i + 2]} : std::array{idx[i + 1], idx[i], idx[i + 2]});
-  } else {
-    for (size_t i = 1; i + 1 < idx.size(); ++i) tris.push_back({idx[0], idx[i], idx[i + 1]});
-  }
+  for (size_t i = 0; i + 2 < tri_ids.size(); i += 3) tris.push_back({tri_ids[i], tri_ids[i + 1], tri_ids[i + 2]});
   glm::dmat3 normal_matrix = glm::transpose(glm::inverse(glm::dmat3(world)));
   bool mirrored = glm::determinant(glm::dmat3(world)) < 0;
   auto xf_point = [&](size_t i) {
