@@ -38,10 +38,19 @@ std::array<std::int64_t, 2> parseSize(const std::string& option, const std::stri
   return r;
 }
 
-std::string shaderOptionHelp() {
+void addObjectOptions(CLI::App& cmd, const ObjectOptionTargets& to) {
   std::string names;
   for (const auto& s : shaders::all_shaders()) names += (names.empty() ? "" : ", ") + s.name;
-  return "Shader of the single object (" + names + ")";
+  cmd.add_option("scene", to.scene, "Scene file (assets/scenes/*.json)");
+  cmd.add_option("--model", to.model,
+                 "One object instead of a scene: a builtin surface (teapot, sphere, plane, cylinder, torus) or a .gltf/.glb file");
+  cmd.add_option("--shader", to.shader, "Shader of the single object (" + names + ")");
+  // One value per occurrence, any number of occurrences (expected(1) would allow only one in all).
+  cmd.add_option("--param", to.params, "Shader parameter name=value (a number, r,g,b, or JSON); repeatable")
+      ->allow_extra_args(false);
+  cmd.add_option("--material", to.material, "Material name of the single object (default: the shader's name)");
+  cmd.add_option("--only", to.only, "Bake only these objects of the scene (repeatable)")->allow_extra_args(false);
+  cmd.add_option("--out", to.out, "Output folder (default out); writes <out>/<scene>/...");
 }
 
 double parseNumber(const std::string& option, const std::string& text) {

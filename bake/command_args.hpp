@@ -2,6 +2,8 @@
 // Command-line pieces that `bake texture`, `bake lightfield` and `bake svbrdf` share: number and
 // list parsing with one-line errors, shader parameters given as name=value, and the one-object
 // scene that --model/--shader/--param stand for. Every error is an io::InputError (exit 2).
+#include <CLI/App.hpp>
+
 #include <array>
 #include <cstdint>
 #include <filesystem>
@@ -37,8 +39,19 @@ struct SingleObjectArgs {
   std::vector<std::string> params;     // name=value
 };
 
-// The help text of --shader: the registered shaders' names.
-std::string shaderOptionHelp();
+// The options every product command shares, declared once: the scene file (positional) or one
+// object (--model, --shader with the registered shaders' names, --param, --material), --only
+// and --out.
+struct ObjectOptionTargets {
+  std::string& scene;
+  std::string& model;
+  std::string& shader;
+  std::vector<std::string>& params;
+  std::string& material;
+  std::vector<std::string>& only;
+  std::string& out;
+};
+void addObjectOptions(CLI::App& cmd, const ObjectOptionTargets& to);
 
 // A scene with that one object under the default camera and lights, named "<model>-<shader>".
 io::Scene singleObjectScene(const SingleObjectArgs& args);

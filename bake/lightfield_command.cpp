@@ -142,12 +142,7 @@ void printSummary(const LightFieldRunInfo& info, const lf::LightFieldBakeOptions
 
 CLI::App* addLightFieldCommand(CLI::App& app, LightFieldOptions& o, int& exitCode) {
   CLI::App* cmd = app.add_subcommand("lightfield", "Bake objects into light-field slabs (hierarchical AA acquisition over UV x view direction)");
-  cmd->add_option("scene", o.scene, "Scene file (assets/scenes/*.json)");
-  cmd->add_option("--model", o.model, "One object instead of a scene: a builtin surface or a .gltf/.glb file");
-  cmd->add_option("--shader", o.shader, shaderOptionHelp());
-  cmd->add_option("--param", o.params, "Shader parameter name=value; repeatable")->allow_extra_args(false);
-  cmd->add_option("--material", o.material, "Material name of the single object (default: the shader's name)");
-  cmd->add_option("--only", o.only, "Bake only these objects of the scene (repeatable)")->allow_extra_args(false);
+  addObjectOptions(*cmd, {o.scene, o.model, o.shader, o.params, o.material, o.only, o.out});
   cmd->add_option("--surface-res", o.surfaceRes, "Acquisition cells along s and t (default 128)");
   cmd->add_option("--view-res", o.viewRes, "Acquisition cells along each view axis of a cube face (default 8)");
   cmd->add_option("--tol", o.tol, "Tolerance on each acquisition cell's bound width, x or r,g,b,a (default 1/64)");
@@ -165,7 +160,6 @@ CLI::App* addLightFieldCommand(CLI::App& app, LightFieldOptions& o, int& exitCod
   cmd->add_flag("--no-interpolation-estimate", o.noInterpolationEstimate, "Skip the interpolation estimate G (stored as 0)");
   cmd->add_option("--sheet-slab", o.sheetSlab, "Slab shown in contact_sheet.png (default: the one the scene camera looks through)");
   cmd->add_option("--threads", o.threads, "Worker threads of the acquisition (default: all cores)")->check(CLI::Range(0, 1024));
-  cmd->add_option("--out", o.out, "Output folder (default out); writes <out>/<scene>/...");
   cmd->add_flag("--quiet", o.quiet, "Less output");
   cmd->callback([&o, &exitCode] { exitCode = runLightField(o); });
   return cmd;

@@ -116,13 +116,7 @@ nlohmann::json statistics(const Job& job, const svbrdf::SvbrdfMaps& maps, const 
 
 CLI::App* addSvbrdfCommand(CLI::App& app, SvbrdfOptions& o, int& exitCode) {
   CLI::App* cmd = app.add_subcommand("svbrdf", "Fit objects as space-variant BRDFs (Lambert + anisotropic Ward per texel)");
-  cmd->add_option("scene", o.scene, "Scene file (assets/scenes/*.json)");
-  cmd->add_option("--model", o.model, "One object instead of a scene: a builtin surface (teapot, sphere, plane, cylinder, torus) or a .gltf/.glb file");
-  cmd->add_option("--shader", o.shader, shaderOptionHelp());
-  // One value per occurrence, any number of occurrences (expected(1) would allow only one in all).
-  cmd->add_option("--param", o.params, "Shader parameter name=value (a number, r,g,b, or JSON); repeatable")
-      ->allow_extra_args(false);
-  cmd->add_option("--material", o.material, "Material name of the single object (default: the shader's name)");
+  addObjectOptions(*cmd, {o.scene, o.model, o.shader, o.params, o.material, o.only, o.out});
   cmd->add_option("--res", o.res, "Map resolution N or WxH (default 64; the scene's texture resolution is not used)");
   cmd->add_option("--dilate", o.dilate, "Texels to dilate beyond the UV charts (default: the scene's, else 4)")->check(CLI::Range(0, 64));
   cmd->add_option("--acquisition", o.acquisition,
@@ -154,8 +148,6 @@ CLI::App* addSvbrdfCommand(CLI::App& app, SvbrdfOptions& o, int& exitCode) {
   cmd->add_option("--symbols", o.symbols, "Affine symbol budget K (default 24)")->check(CLI::Range(8, 32));
   cmd->add_option("--mesh-resolution", o.meshResolution, "Quads per chart side in the glTF copy of a parametric surface (default 16)")
       ->check(CLI::Range(1, 256));
-  cmd->add_option("--out", o.out, "Output folder (default out); writes <out>/<scene>/...");
-  cmd->add_option("--only", o.only, "Fit only these objects of the scene (repeatable)")->allow_extra_args(false);
   cmd->add_flag("--quiet", o.quiet, "No progress bar");
   cmd->callback([&o, &exitCode] { exitCode = runSvbrdf(o); });
   return cmd;

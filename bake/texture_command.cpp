@@ -190,11 +190,7 @@ std::vector<std::string> unboundedCauses(const io::Scene& scene, const io::Model
 
 CLI::App* addTextureCommand(CLI::App& app, TextureOptions& o, int& exitCode) {
   CLI::App* cmd = app.add_subcommand("texture", "Bake objects into textures with guaranteed per-texel bounds");
-  cmd->add_option("scene", o.scene, "Scene file (assets/scenes/*.json)");
-  cmd->add_option("--model", o.model, "One object instead of a scene: a builtin surface (teapot, sphere, plane, cylinder, torus) or a .gltf/.glb file");
-  cmd->add_option("--shader", o.shader, shaderOptionHelp());
-  cmd->add_option("--param", o.params, "Shader parameter name=value (a number, r,g,b, or JSON); repeatable")->allow_extra_args(false);
-  cmd->add_option("--material", o.material, "Material name of the single object (default: the shader's name)");
+  addObjectOptions(*cmd, {o.scene, o.model, o.shader, o.params, o.material, o.only, o.out});
   cmd->add_option("--res", o.res, "Texture resolution N or WxH (default 256, or the scene's)");
   cmd->add_option("--tol", o.tol, "Tolerance on each texel's value: width of its guaranteed bound on the box-filtered mean, x or r,g,b,a (default 1/256)");
   cmd->add_option("--arith", o.arith, "aa (affine), ia (interval) or ps (stratified point sampling)");
@@ -206,8 +202,6 @@ CLI::App* addTextureCommand(CLI::App& app, TextureOptions& o, int& exitCode) {
   cmd->add_option("--symbols", o.symbols, "Affine symbol budget K (default 16)")->check(CLI::Range(2, 32));
   cmd->add_option("--mesh-resolution", o.meshResolution, "Quads per chart side in the glTF copy of a parametric surface (default 16)")
       ->check(CLI::Range(1, 256));
-  cmd->add_option("--out", o.out, "Output folder (default out); writes <out>/<scene>/...");
-  cmd->add_option("--only", o.only, "Bake only these objects of the scene (repeatable)")->allow_extra_args(false);
   cmd->add_flag("--quiet", o.quiet, "No progress bar");
   cmd->add_flag("--keep-unbounded", o.keepUnbounded,
                 "Write the outputs even when texels have unbounded or non-finite bounds (counted in stats.json)");
