@@ -1,6 +1,7 @@
 // viewer <scene.json | bake output folder | model.gltf/.glb> [--headless ...]
-// Exit status: 0 success, 1 bad input or command line, 2 Vulkan or window failure,
-// 3 validation messages (with --validate), 4 a requested screenshot was not saved.
+// Exit status, as bake's: 0 success, 2 bad input or command line, 1 a failure while running
+// (Vulkan, the window), 3 the result is not acceptable (validation messages with --validate),
+// 4 a requested screenshot was not saved.
 #include "headless.hpp"
 #include "viewer_options.hpp"
 #include "window_app.hpp"
@@ -20,9 +21,9 @@ int main(int argc, char** argv) {
     return options->headless ? viewer::run_headless(scene, *options) : viewer::run_window(scene, *options);
   } catch (const render::LoadError& e) {
     std::fprintf(stderr, "viewer: error: %s\n", e.what());
-    return 1;
+    return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "viewer: error: %s\n", render::LoadError::one_line(e.what()).c_str());
-    return 2;
+    return 1;
   }
 }

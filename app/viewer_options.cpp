@@ -70,12 +70,12 @@ std::optional<Options> parse_options(int argc, char** argv, int& exit_code) {
     return std::nullopt;
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "viewer: %s (see --help)\n", e.what());
-    exit_code = 1;
+    exit_code = 2;  // bad command line, as bake's status 2
     return std::nullopt;
   }
   auto bad = [&](const std::string& what) {
     std::fprintf(stderr, "viewer: %s (see --help)\n", what.c_str());
-    exit_code = 1;
+    exit_code = 2;  // bad command line, as bake's status 2
     return std::nullopt;
   };
   o.input = input;

@@ -19,17 +19,17 @@ void expect_one_line_error(const ProcessResult& r, int status, const std::string
 }
 
 TEST(CommandLine, BadArgumentsAreOneLineErrors) {
-  expect_one_line_error(run_viewer({}), 1, "input is required");
-  expect_one_line_error(run_viewer({kBox, "--headless", "--camera", "1,2"}), 1, "--camera wants AZIMUTH,ELEVATION,DISTANCE");
-  expect_one_line_error(run_viewer({kBox, "--headless", "--camera", "0,0,-1"}), 1, "distance must be positive");
-  expect_one_line_error(run_viewer({kBox, "--headless", "--width", "0"}), 1, "--width");
-  expect_one_line_error(run_viewer({kBox, "--headless", "--mode", "sparkly"}), 1, "unknown display mode 'sparkly'");
-  expect_one_line_error(run_viewer({kBox, "--headless", "--device", "no such device"}), 2, "no usable Vulkan 1.3 device");
-  expect_one_line_error(run_viewer({kBox, "--headless", "--out", "/nonexistent-folder/shot.png"}), 1, "/nonexistent-folder/shot.png");
+  expect_one_line_error(run_viewer({}), 2, "input is required");
+  expect_one_line_error(run_viewer({kBox, "--headless", "--camera", "1,2"}), 2, "--camera wants AZIMUTH,ELEVATION,DISTANCE");
+  expect_one_line_error(run_viewer({kBox, "--headless", "--camera", "0,0,-1"}), 2, "distance must be positive");
+  expect_one_line_error(run_viewer({kBox, "--headless", "--width", "0"}), 2, "--width");
+  expect_one_line_error(run_viewer({kBox, "--headless", "--mode", "sparkly"}), 2, "unknown display mode 'sparkly'");
+  expect_one_line_error(run_viewer({kBox, "--headless", "--device", "no such device"}), 1, "no usable Vulkan 1.3 device");
+  expect_one_line_error(run_viewer({kBox, "--headless", "--out", "/nonexistent-folder/shot.png"}), 2, "/nonexistent-folder/shot.png");
 }
 
 TEST(CommandLine, AWindowWithoutADisplayFailsClearly) {
-  expect_one_line_error(run_process({"env", "-u", "DISPLAY", "-u", "WAYLAND_DISPLAY", VIEWER_EXECUTABLE, kBox}), 2,
+  expect_one_line_error(run_process({"env", "-u", "DISPLAY", "-u", "WAYLAND_DISPLAY", VIEWER_EXECUTABLE, kBox}), 1,
                         "use --headless");
 }
 

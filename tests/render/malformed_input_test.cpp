@@ -198,7 +198,7 @@ TEST_P(MalformedInput, IsRejectedWithOneClearLine) {
   const fs::path out = dir / "never.png";
   const ProcessResult r = run_viewer({input.string(), "--headless", "--validate", "--out", out.string()});
   ASSERT_FALSE(r.signaled) << r.describe();
-  EXPECT_EQ(r.exit_code, 1) << r.describe();
+  EXPECT_EQ(r.exit_code, 2) << r.describe();  // bad input
   const auto err = lines(r.err);
   ASSERT_EQ(err.size(), 1u) << r.describe();
   EXPECT_EQ(err[0].rfind("viewer: error: ", 0), 0u) << err[0];
