@@ -29,8 +29,9 @@ int run_headless(const render::ViewScene& scene, const Options& options) {
     image = renderer.render_offscreen(view, options.width, options.height);
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     const render::PassTimes p = renderer.last_pass_times();
-    if (i > 0) opaque.push_back(p.opaque), translucent.push_back(p.translucent), output.push_back(p.output),
-        readback.push_back(p.readback);
+    if (i > 0)
+      opaque.push_back(p.opaque), translucent.push_back(p.translucent), output.push_back(p.output),
+          readback.push_back(p.readback);
   }
   render::write_png_rgba8(options.out, image.width, image.height, image.pixels);
 

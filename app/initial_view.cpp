@@ -9,9 +9,7 @@ namespace viewer {
 
 render::OrbitCamera initial_camera(const render::ViewScene& scene, const Options& options) {
   render::OrbitCamera cam;
-  cam.target = options.target ? *options.target
-               : scene.camera ? scene.camera->target
-                              : scene.bounds.centre();
+  cam.target = options.target ? *options.target : scene.camera ? scene.camera->target : scene.bounds.centre();
   cam.fov_y_deg = options.fov_y_deg ? *options.fov_y_deg : scene.camera ? scene.camera->fov_y_deg : 45.0;
   if (options.camera) {
     cam.azimuth_deg = options.camera->x;
@@ -49,7 +47,9 @@ render::FrameView initial_view(const render::ViewScene& scene, const render::Ren
   for (std::size_t i = 0; i < scene.objects.size(); ++i) view.modes.push_back(renderer.object_modes(i).front());
   if (options.mode) {
     const auto mode = render::parse_display_mode(*options.mode);
-    if (!mode) throw render::LoadError("--mode: unknown display mode '" + *options.mode + "' (texture, gltf, svbrdf, lightfield)");
+    if (!mode)
+      throw render::LoadError("--mode: unknown display mode '" + *options.mode +
+                              "' (texture, gltf, svbrdf, lightfield)");
     view.modes = modes_for(renderer, scene.objects.size(), *mode);
   }
   return view;

@@ -33,9 +33,10 @@ void draw_panel(PanelState& s) {
   ImGui::Separator();
   ImGui::TextUnformatted("display");
   for (render::DisplayMode m : {render::DisplayMode::Texture, render::DisplayMode::Gltf, render::DisplayMode::Svbrdf,
-                                 render::DisplayMode::Lightfield}) {
+                                render::DisplayMode::Lightfield}) {
     const bool all = std::all_of(s.view.modes.begin(), s.view.modes.end(), [&](auto x) { return x == m; });
-    if (ImGui::RadioButton(render::display_mode_name(m), all)) s.view.modes = modes_for(s.renderer, s.scene.objects.size(), m);
+    if (ImGui::RadioButton(render::display_mode_name(m), all))
+      s.view.modes = modes_for(s.renderer, s.scene.objects.size(), m);
     ImGui::SameLine();
   }
   ImGui::TextDisabled("(M, 1, 2, 3, 4)");
@@ -91,8 +92,8 @@ void draw_panel(PanelState& s) {
       if (!o.material.empty()) ImGui::Text("material %s, shader %s", o.material.c_str(), o.shader.c_str());
       if (o.lightfield) {
         const auto& g = o.lightfield->file.header.grid;
-        ImGui::Text("light field: %zu slabs, camera %dx%d, image %dx%d", o.lightfield->file.header.slabs.size(), g.ns, g.nt,
-                    g.nu, g.nv);
+        ImGui::Text("light field: %zu slabs, camera %dx%d, image %dx%d", o.lightfield->file.header.slabs.size(), g.ns,
+                    g.nt, g.nu, g.nv);
         if (!o.lightfield->stats.empty() && ImGui::TreeNodeEx("light-field statistics (stats.json)", 0)) {
           if (ImGui::BeginTable("lfstats", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
             ImGui::TableSetupColumn("key", ImGuiTableColumnFlags_WidthFixed);
@@ -112,7 +113,8 @@ void draw_panel(PanelState& s) {
       if (o.texture) {
         ImGui::Text("texture %dx%d, max error %.3e", o.texture->value.width, o.texture->value.height,
                     double(o.texture->max_error));
-        if (!o.texture->stats.empty() && ImGui::TreeNodeEx("bake statistics (stats.json)", i == 0 ? ImGuiTreeNodeFlags_DefaultOpen : 0)) {
+        if (!o.texture->stats.empty() &&
+            ImGui::TreeNodeEx("bake statistics (stats.json)", i == 0 ? ImGuiTreeNodeFlags_DefaultOpen : 0)) {
           if (ImGui::BeginTable("stats", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
             ImGui::TableSetupColumn("key", ImGuiTableColumnFlags_WidthFixed);
             ImGui::TableSetupColumn("value", ImGuiTableColumnFlags_WidthStretch);

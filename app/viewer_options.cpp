@@ -51,8 +51,9 @@ std::optional<Options> parse_options(int argc, char** argv, int& exit_code) {
       ->allow_extra_args(false);
   app.add_flag("--overlay", o.error_overlay, "show the baked error map as a heat map");
   app.add_option("--background", background, "R,G,B,A linear background (straight alpha)");
-  app.add_option("--samples", o.samples,
-                 "multisampling (1 = off; clamped to the device; default 4 on a GPU, 1 on a CPU device such as lavapipe)")
+  app.add_option(
+         "--samples", o.samples,
+         "multisampling (1 = off; clamped to the device; default 4 on a GPU, 1 on a CPU device such as lavapipe)")
       ->check(CLI::Range(1, 64));
   app.add_option("--oit-layers", o.oit_layers, "translucent fragments kept per pixel")->check(CLI::Range(1, 16));
   app.add_flag("--validate", validate, "Khronos validation layer on; any message makes the exit status 3");

@@ -24,8 +24,8 @@ struct Options {
   std::filesystem::path out = "shot.png";  // headless output
   std::optional<std::string> mode;         // display mode for every object that has it
   bool error_overlay = false;
-  std::optional<glm::vec4> background;     // linear RGBA, straight alpha
-  std::vector<LightSpec> lights;           // --light: replace the scene's distant and point lights
+  std::optional<glm::vec4> background;  // linear RGBA, straight alpha
+  std::vector<LightSpec> lights;        // --light: replace the scene's distant and point lights
 
   int samples = 0;  // 0: the renderer's default (4 on a GPU, 1 on a CPU device)
   int oit_layers = 8;

@@ -63,21 +63,48 @@ void on_key(GLFWwindow* w, int key, int, int action, int) {
   WindowState& s = state_of(w);
   switch (key) {
     case GLFW_KEY_F12:
-    case GLFW_KEY_P: s.screenshot_requested = true; break;
-    case GLFW_KEY_M: cycle_mode(s); break;
-    case GLFW_KEY_1: s.view->modes = modes_for(*s.renderer, s.scene->objects.size(), render::DisplayMode::Texture); break;
-    case GLFW_KEY_2: s.view->modes = modes_for(*s.renderer, s.scene->objects.size(), render::DisplayMode::Gltf); break;
-    case GLFW_KEY_3: s.view->modes = modes_for(*s.renderer, s.scene->objects.size(), render::DisplayMode::Svbrdf); break;
-    case GLFW_KEY_LEFT: turn_light(s, -5.0, 0.0); break;
-    case GLFW_KEY_RIGHT: turn_light(s, 5.0, 0.0); break;
-    case GLFW_KEY_UP: turn_light(s, 0.0, 5.0); break;
-    case GLFW_KEY_DOWN: turn_light(s, 0.0, -5.0); break;
-    case GLFW_KEY_4: s.view->modes = modes_for(*s.renderer, s.scene->objects.size(), render::DisplayMode::Lightfield); break;
-    case GLFW_KEY_E: s.view->error_overlay = !s.view->error_overlay; break;
-    case GLFW_KEY_R: s.view->camera = s.home; break;
+    case GLFW_KEY_P:
+      s.screenshot_requested = true;
+      break;
+    case GLFW_KEY_M:
+      cycle_mode(s);
+      break;
+    case GLFW_KEY_1:
+      s.view->modes = modes_for(*s.renderer, s.scene->objects.size(), render::DisplayMode::Texture);
+      break;
+    case GLFW_KEY_2:
+      s.view->modes = modes_for(*s.renderer, s.scene->objects.size(), render::DisplayMode::Gltf);
+      break;
+    case GLFW_KEY_3:
+      s.view->modes = modes_for(*s.renderer, s.scene->objects.size(), render::DisplayMode::Svbrdf);
+      break;
+    case GLFW_KEY_LEFT:
+      turn_light(s, -5.0, 0.0);
+      break;
+    case GLFW_KEY_RIGHT:
+      turn_light(s, 5.0, 0.0);
+      break;
+    case GLFW_KEY_UP:
+      turn_light(s, 0.0, 5.0);
+      break;
+    case GLFW_KEY_DOWN:
+      turn_light(s, 0.0, -5.0);
+      break;
+    case GLFW_KEY_4:
+      s.view->modes = modes_for(*s.renderer, s.scene->objects.size(), render::DisplayMode::Lightfield);
+      break;
+    case GLFW_KEY_E:
+      s.view->error_overlay = !s.view->error_overlay;
+      break;
+    case GLFW_KEY_R:
+      s.view->camera = s.home;
+      break;
     case GLFW_KEY_ESCAPE:
-    case GLFW_KEY_Q: glfwSetWindowShouldClose(w, GLFW_TRUE); break;
-    default: break;
+    case GLFW_KEY_Q:
+      glfwSetWindowShouldClose(w, GLFW_TRUE);
+      break;
+    default:
+      break;
   }
 }
 
@@ -189,7 +216,7 @@ int run_window(const render::ViewScene& scene, const Options& options) {
   }
 
   PanelState panel{scene, renderer, view, 0.0, 0, false, {}};
-  std::deque<double> recent;  // frame periods for the panel
+  std::deque<double> recent;   // frame periods for the panel
   std::vector<double> all_ms;  // every frame period (the exit summary)
   long presented = 0, screenshots = 0;
   bool injected = false;
@@ -247,9 +274,10 @@ int run_window(const render::ViewScene& scene, const Options& options) {
   ImGui::DestroyContext();
 
   const double med = median(all_ms);
-  std::printf("viewer: presented %ld frames at %dx%d on %s (%s), %d samples; window frame time median %.3f ms (%.1f fps)\n",
-              presented, int(options.width), int(options.height), renderer.device_name().c_str(),
-              renderer.device_type().c_str(), renderer.samples(), med, med > 0 ? 1000.0 / med : 0.0);
+  std::printf(
+      "viewer: presented %ld frames at %dx%d on %s (%s), %d samples; window frame time median %.3f ms (%.1f fps)\n",
+      presented, int(options.width), int(options.height), renderer.device_name().c_str(),
+      renderer.device_type().c_str(), renderer.samples(), med, med > 0 ? 1000.0 / med : 0.0);
   if (options.screenshot_at >= 0 && screenshots == 0) {
     std::fprintf(stderr, "viewer: the screenshot key was sent but no screenshot was saved\n");
     status = 4;

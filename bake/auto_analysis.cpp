@@ -52,8 +52,10 @@ std::optional<Frame> frameAround(Vec3<double> n) {
   n = n / len;
   // The world axis least aligned with n completes the frame.
   Vec3<double> axis(1, 0, 0);
-  if (std::abs(n.y) < std::abs(n.x) && std::abs(n.y) <= std::abs(n.z)) axis = Vec3<double>(0, 1, 0);
-  else if (std::abs(n.z) < std::abs(n.x) && std::abs(n.z) < std::abs(n.y)) axis = Vec3<double>(0, 0, 1);
+  if (std::abs(n.y) < std::abs(n.x) && std::abs(n.y) <= std::abs(n.z))
+    axis = Vec3<double>(0, 1, 0);
+  else if (std::abs(n.z) < std::abs(n.x) && std::abs(n.z) < std::abs(n.y))
+    axis = Vec3<double>(0, 0, 1);
   Vec3<double> t = shading::cross(n, axis);
   t = t / length(t);
   Frame f;
@@ -111,8 +113,8 @@ Vec3<double> diskDirection(const Frame& f, double x, double y, double A) {
 // half-width is widened by a few ulps so that centre +- half-width contains the range exactly.
 Affine inputOver(aa::AffineContext& ctx, double lo, double hi, aa::Group g) {
   const double c = 0.5 * lo + 0.5 * hi;
-  const double h = 0.5 * (hi - lo) + 4.0 * std::numeric_limits<double>::epsilon() *
-                                         std::max({std::abs(lo), std::abs(hi), std::abs(c)}) +
+  const double h = 0.5 * (hi - lo) +
+                   4.0 * std::numeric_limits<double>::epsilon() * std::max({std::abs(lo), std::abs(hi), std::abs(c)}) +
                    std::numeric_limits<double>::denorm_min();
   return ctx.input(c, h, g);
 }
@@ -138,8 +140,12 @@ struct TileOutcome {
 class Analyser {
  public:
   Analyser(const SceneObject& object, aa::Group group, const DirectionAnalysisSettings& settings)
-      : object_(object), group_(group), mask_(aa::mask_of(group)), settings_(settings),
-        eMin_(settings.minElevationDeg * kPi / 180.0), A_(1.0 / std::tan(eMin_)),
+      : object_(object),
+        group_(group),
+        mask_(aa::mask_of(group)),
+        settings_(settings),
+        eMin_(settings.minElevationDeg * kPi / 180.0),
+        A_(1.0 / std::tan(eMin_)),
         lightAnalysis_(group == aa::Group::Light) {}
 
   // Point samples of the shader at one point for two sets of directions; the channel values.
@@ -149,8 +155,8 @@ class Analyser {
     shaders::ShadeInput<double> in{s, t, settings_.footprint, settings_.footprint};
     in.view = &view;
     try {
-      const shading::Shaded<double> r = shaders::evaluate<double>(*object_.material, *object_.surface, piece,
-                                                                  std::span<const Light<double>>(lights), object_.eye, in);
+      const shading::Shaded<double> r = shaders::evaluate<double>(
+          *object_.material, *object_.surface, piece, std::span<const Light<double>>(lights), object_.eye, in);
       return std::array<double, 4>{r.Ci.r, r.Ci.g, r.Ci.b, r.Oi};
     } catch (const std::exception&) {
       return std::nullopt;
@@ -185,11 +191,11 @@ class Analyser {
           static const char* names[4] = {"Ci.r", "Ci.g", "Ci.b", "Oi"};
           const Vec3<double> d0 = firstDir / length(firstDir), d1 = d / length(d);  // shown as unit vectors
           char buf[320];
-          std::snprintf(buf, sizeof buf,
-                        "at (s, t) = (%.6g, %.6g), %s (%.4f, %.4f, %.4f) gives %s = %.9g, (%.4f, %.4f, %.4f) gives %.9g",
-                        s, t, lightAnalysis_ ? "light direction" : "view direction", d0.x, d0.y, d0.z, names[c],
-                        (*first)[static_cast<std::size_t>(c)], d1.x, d1.y, d1.z,
-                        (*v)[static_cast<std::size_t>(c)]);
+          std::snprintf(
+              buf, sizeof buf,
+              "at (s, t) = (%.6g, %.6g), %s (%.4f, %.4f, %.4f) gives %s = %.9g, (%.4f, %.4f, %.4f) gives %.9g", s, t,
+              lightAnalysis_ ? "light direction" : "view direction", d0.x, d0.y, d0.z, names[c],
+              (*first)[static_cast<std::size_t>(c)], d1.x, d1.y, d1.z, (*v)[static_cast<std::size_t>(c)]);
           return buf;
         }
     }
@@ -210,7 +216,8 @@ class Analyser {
                              sample::unitFromBits(sample::mixBits(h ^ (salt + 1))), A_);
       };
       std::array<Vec3<double>, 4> candidates;
-      for (int j = 0; j < 4; ++j) candidates[static_cast<std::size_t>(j)] = randomDirection(10 + 2 * static_cast<std::uint64_t>(j));
+      for (int j = 0; j < 4; ++j)
+        candidates[static_cast<std::size_t>(j)] = randomDirection(10 + 2 * static_cast<std::uint64_t>(j));
       const std::string w = witnessAt(*piece, s, t, candidates, randomDirection(100), pointSamples);
       if (!w.empty()) return w;
     }
@@ -262,8 +269,10 @@ class Analyser {
       }
       if (turn > kTurnFraction * eMin_ && tile.level < settings_.maxTileLevel) {
         const double sm = 0.5 * (tile.s0 + tile.s1), tm = 0.5 * (tile.t0 + tile.t1);
-        const surface::Rect quads[4] = {{sm, tm, tile.s1, tile.t1}, {tile.s0, tm, sm, tile.t1},
-                                        {sm, tile.t0, tile.s1, tm}, {tile.s0, tile.t0, sm, tm}};
+        const surface::Rect quads[4] = {{sm, tm, tile.s1, tile.t1},
+                                        {tile.s0, tm, sm, tile.t1},
+                                        {sm, tile.t0, tile.s1, tm},
+                                        {tile.s0, tile.t0, sm, tm}};
         for (const surface::Rect& q : quads)
           if (overlapsPiece(q, p)) stack.push_back({q.s0, q.t0, q.s1, q.t1, tile.level + 1, p});
         continue;
@@ -352,8 +361,10 @@ class Analyser {
       if (best.which == 0) {
         // A finer tile gets its own frame, so its directions start again from the whole domain.
         const double sm = 0.5 * (item.s0 + item.s1), tm = 0.5 * (item.t0 + item.t1);
-        const double box[4][4] = {{item.s0, item.t0, sm, tm}, {sm, item.t0, item.s1, tm},
-                                  {item.s0, tm, sm, item.t1}, {sm, tm, item.s1, item.t1}};
+        const double box[4][4] = {{item.s0, item.t0, sm, tm},
+                                  {sm, item.t0, item.s1, tm},
+                                  {item.s0, tm, sm, item.t1},
+                                  {sm, tm, item.s1, item.t1}};
         for (const auto& b : box) {
           if (!overlapsPiece(surface::Rect{b[0], b[1], b[2], b[3]}, item.piece)) continue;
           Item child;
@@ -364,10 +375,11 @@ class Analyser {
           // normal (its leaves then cover the tile times its own disk). Once a disk has been
           // split, the frame stays, so that the cells still tile the disk they came from.
           child.frame = item.frame;
-          const bool wholeDisks = item.view.level[0] + item.view.level[1] + item.light.level[0] + item.light.level[1] == 0;
+          const bool wholeDisks =
+              item.view.level[0] + item.view.level[1] + item.light.level[0] + item.light.level[1] == 0;
           if (wholeDisks)
-            if (const std::optional<Frame> f = frameAround(
-                    normalAt(*object_.surface, item.piece, 0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3]))))
+            if (const std::optional<Frame> f =
+                    frameAround(normalAt(*object_.surface, item.piece, 0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3]))))
               child.frame = *f;
           child.view = item.view;
           child.light = item.light;
@@ -381,8 +393,10 @@ class Analyser {
         for (int half = 1; half >= 0; --half) {
           Item child = item;
           Cell& cc = best.which == 1 ? child.view : child.light;
-          if (half == 0) cc.hi[axis] = mid;
-          else cc.lo[axis] = mid;
+          if (half == 0)
+            cc.hi[axis] = mid;
+          else
+            cc.lo[axis] = mid;
           ++cc.level[axis];
           if (!cc.outsideDisk()) stack.push_back(child);
         }
@@ -436,7 +450,8 @@ class Analyser {
         if (aa::depends_on(*c, mask_)) {
           e.dependent = true;
           const aa::GroupWidths w = aa::width_by_group(*c);
-          for (int g = 0; g < aa::kGroupCount; ++g) e.resultWidths.width[static_cast<std::size_t>(g)] += w.width[static_cast<std::size_t>(g)];
+          for (int g = 0; g < aa::kGroupCount; ++g)
+            e.resultWidths.width[static_cast<std::size_t>(g)] += w.width[static_cast<std::size_t>(g)];
         }
       if (!e.dependent) return e;
       // Are all the directions in front of the surface over the tile? If not, the cause may be
@@ -449,7 +464,8 @@ class Analyser {
         const Affine fl = shading::dot(lightDir, geo.Ng);
         e.frontCertain = e.frontCertain && aa::certainly(fl > 0.0);
         const aa::GroupWidths w = aa::width_by_group(fl);
-        for (int g = 0; g < aa::kGroupCount; ++g) e.frontWidths.width[static_cast<std::size_t>(g)] += w.width[static_cast<std::size_t>(g)];
+        for (int g = 0; g < aa::kGroupCount; ++g)
+          e.frontWidths.width[static_cast<std::size_t>(g)] += w.width[static_cast<std::size_t>(g)];
       }
     } catch (const std::exception&) {
       e.dependent = true;  // proves nothing; split (the witness search decides nothing either)
@@ -468,17 +484,19 @@ class Analyser {
     int k = 0;
     for (int a = 0; a < 2; ++a)
       for (int b = 0; b < 2; ++b)
-        candidates[static_cast<std::size_t>(k++)] = directionOf(item.frame, a ? mine.hi[0] : mine.lo[0], b ? mine.hi[1] : mine.lo[1], A_);
+        candidates[static_cast<std::size_t>(k++)] =
+            directionOf(item.frame, a ? mine.hi[0] : mine.lo[0], b ? mine.hi[1] : mine.lo[1], A_);
     candidates[4] = directionOf(item.frame, 0.5 * (mine.lo[0] + mine.hi[0]), 0.5 * (mine.lo[1] + mine.hi[1]), A_);
-    const Vec3<double> otherDir = lightAnalysis_
-        ? directionOf(item.frame, 0.5 * (other.lo[0] + other.hi[0]), 0.5 * (other.lo[1] + other.hi[1]), A_)
-        : Vec3<double>(0, 0, 1);
+    const Vec3<double> otherDir = lightAnalysis_ ? directionOf(item.frame, 0.5 * (other.lo[0] + other.hi[0]),
+                                                               0.5 * (other.lo[1] + other.hi[1]), A_)
+                                                 : Vec3<double>(0, 0, 1);
     const double points[3][2] = {{0.5, 0.5}, {0.25, 0.75}, {0.75, 0.25}};
     for (const auto& p : points) {
       const double s = item.s0 + p[0] * (item.s1 - item.s0), t = item.t0 + p[1] * (item.t1 - item.t0);
       const std::optional<PieceId> at = object_.surface->piece_at(s, t);
       if (!at || *at != item.piece) continue;
-      const std::string w = witnessAt(item.piece, s, t, candidates, lightAnalysis_ ? otherDir : candidates[4], pointSamples);
+      const std::string w =
+          witnessAt(item.piece, s, t, candidates, lightAnalysis_ ? otherDir : candidates[4], pointSamples);
       if (!w.empty()) return w;
     }
     return {};
@@ -497,9 +515,12 @@ class Analyser {
 
 const char* verdictName(Verdict v) {
   switch (v) {
-    case Verdict::Independent: return "independent";
-    case Verdict::Dependent: return "dependent";
-    case Verdict::Undecided: return "undecided";
+    case Verdict::Independent:
+      return "independent";
+    case Verdict::Dependent:
+      return "dependent";
+    case Verdict::Undecided:
+      return "undecided";
   }
   return "?";
 }
@@ -532,7 +553,8 @@ DirectionAnalysis analyseDirectionDependence(const SceneObject& object, aa::Grou
   const std::uint64_t perItem =
       std::max<std::uint64_t>(64, settings.maxAreaSamples / std::max<std::size_t>(1, items.size()));
   auto run = [&] {
-    tbb::parallel_for(std::size_t{0}, items.size(), [&](std::size_t k) { outcomes[k] = analyser.prove(items[k], perItem); });
+    tbb::parallel_for(std::size_t{0}, items.size(),
+                      [&](std::size_t k) { outcomes[k] = analyser.prove(items[k], perItem); });
   };
   if (settings.threads > 0) {
     tbb::task_arena arena(settings.threads);
@@ -561,13 +583,14 @@ DirectionAnalysis analyseDirectionDependence(const SceneObject& object, aa::Grou
     result.reason = "the surface has no charts: nothing depends on the " + what;
   } else if (result.unprovenFraction <= settings.maxUnprovenFraction) {
     result.verdict = Verdict::Independent;
-    std::snprintf(buf, sizeof buf,
-                  "%s-independent: proved by provenance (%llu affine samples over %zu tiles x %s directions at least "
-                  "%g deg above each tile's tangent plane: no result depends on the %s inputs)%s",
-                  what.c_str(), static_cast<unsigned long long>(result.areaSamples), items.size(),
-                  group == aa::Group::Light ? "light and view" : "view", settings.minElevationDeg,
-                  group == aa::Group::Light ? "Light" : "View",
-                  result.unprovenLeaves == 0 ? "" : "; an unproven remainder below the allowed fraction, see unproven_fraction");
+    std::snprintf(
+        buf, sizeof buf,
+        "%s-independent: proved by provenance (%llu affine samples over %zu tiles x %s directions at least "
+        "%g deg above each tile's tangent plane: no result depends on the %s inputs)%s",
+        what.c_str(), static_cast<unsigned long long>(result.areaSamples), items.size(),
+        group == aa::Group::Light ? "light and view" : "view", settings.minElevationDeg,
+        group == aa::Group::Light ? "Light" : "View",
+        result.unprovenLeaves == 0 ? "" : "; an unproven remainder below the allowed fraction, see unproven_fraction");
     result.reason = buf;
   } else {
     result.verdict = Verdict::Undecided;

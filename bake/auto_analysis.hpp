@@ -43,28 +43,28 @@ enum class Verdict { Independent, Dependent, Undecided };
 const char* verdictName(Verdict v);  // "independent", "dependent", "undecided"
 
 struct DirectionAnalysisSettings {
-  int symbols = 16;                 // affine symbol budget K
-  int initialGrid = 8;              // tiles per side of texture space to start from
-  double minElevationDeg = 10.0;    // directions closer to a tile's tangent plane are not analysed
-  int maxTileLevel = 9;             // finest tile: 1 / (initialGrid * 2^maxTileLevel) of texture space
-  int maxDirectionLevel = 6;        // finest direction cell: 2^-level of the disk's square along each axis
+  int symbols = 16;                       // affine symbol budget K
+  int initialGrid = 8;                    // tiles per side of texture space to start from
+  double minElevationDeg = 10.0;          // directions closer to a tile's tangent plane are not analysed
+  int maxTileLevel = 9;                   // finest tile: 1 / (initialGrid * 2^maxTileLevel) of texture space
+  int maxDirectionLevel = 6;              // finest direction cell: 2^-level of the disk's square along each axis
   std::uint64_t maxAreaSamples = 400000;  // budget of the proof (all tiles together)
   double maxUnprovenFraction = 1e-3;
-  int witnessPoints = 64;           // random surface points of the first witness search
-  double footprint = 1.0 / 256;     // ds, dt the shader sees
-  int threads = 0;                  // 0: all cores
+  int witnessPoints = 64;        // random surface points of the first witness search
+  double footprint = 1.0 / 256;  // ds, dt the shader sees
+  int threads = 0;               // 0: all cores
 };
 
 struct DirectionAnalysis {
   aa::Group group = aa::Group::View;
   Verdict verdict = Verdict::Undecided;
-  std::string reason;   // one line: why
-  std::string witness;  // Dependent: where and by how much
+  std::string reason;              // one line: why
+  std::string witness;             // Dependent: where and by how much
   std::uint64_t areaSamples = 0;   // affine evaluations of the shader
   std::uint64_t pointSamples = 0;  // double evaluations (witness search)
   std::uint64_t provenLeaves = 0;  // (tile, direction cell) leaves proven independent
   std::uint64_t unprovenLeaves = 0;
-  double unprovenFraction = 0;     // of the analysed (texture area x direction parameters) measure
+  double unprovenFraction = 0;  // of the analysed (texture area x direction parameters) measure
   bool budgetExhausted = false;
   double seconds = 0;
 };

@@ -25,8 +25,8 @@ namespace {
 // What one object gets.
 struct Plan {
   SceneObject object;
-  std::array<std::int64_t, 2> requested{256, 256};  // the scene's (or default) resolution
-  std::array<std::int64_t, 2> resolution{256, 256}; // after the cap
+  std::array<std::int64_t, 2> requested{256, 256};   // the scene's (or default) resolution
+  std::array<std::int64_t, 2> resolution{256, 256};  // after the cap
   ResolutionCap cap;
   DirectionAnalysis view, light;
 };
@@ -125,9 +125,13 @@ io::OrderedJson planJson(const Plan& p, const AutoOptions& o, const ProductBuild
   io::OrderedJson products;
   products["texture"] = texture;
   const bool needLf = p.view.verdict != Verdict::Independent, needBrdf = p.light.verdict != Verdict::Independent;
-  products["lightfield"] = {{"needed", needLf}, {"built", lf.built}, {"note", needLf ? lf.note : "skipped"},
+  products["lightfield"] = {{"needed", needLf},
+                            {"built", lf.built},
+                            {"note", needLf ? lf.note : "skipped"},
                             {"analysis", analysisJson(p.view, o.analysis, (inputs & shaders::kView) != 0)}};
-  products["svbrdf"] = {{"needed", needBrdf}, {"built", brdf.built}, {"note", needBrdf ? brdf.note : "skipped"},
+  products["svbrdf"] = {{"needed", needBrdf},
+                        {"built", brdf.built},
+                        {"note", needBrdf ? brdf.note : "skipped"},
                         {"analysis", analysisJson(p.light, o.analysis, (inputs & shaders::kLights) != 0)}};
   j["products"] = products;
   io::OrderedJson skipped = io::OrderedJson::array();
@@ -160,12 +164,15 @@ void printDecision(const char* product, bool needed, const std::string& reason, 
 
 CLI::App* addAutoCommand(CLI::App& app, AutoOptions& o, int& exitCode) {
   CLI::App* cmd = app.add_subcommand(
-      "auto", "Bake what each object of a scene needs: the texture always, a light field only for view-dependent "
-              "materials, a BRDF fit only for light-dependent ones, at the resolution the closest camera resolves");
+      "auto",
+      "Bake what each object of a scene needs: the texture always, a light field only for view-dependent "
+      "materials, a BRDF fit only for light-dependent ones, at the resolution the closest camera resolves");
   cmd->add_option("scene", o.scene, "Scene file (assets/scenes/*.json)")->required();
   cmd->add_option("--out", o.out, "Output folder (default out); writes <out>/<scene>/...");
   cmd->add_option("--only", o.only, "Bake only these objects of the scene (repeatable)")->allow_extra_args(false);
-  cmd->add_option("--tol", o.tol, "Tolerance on each texel's value (its bound on the box-filtered mean), x or r,g,b,a (default: the scene's)");
+  cmd->add_option(
+      "--tol", o.tol,
+      "Tolerance on each texel's value (its bound on the box-filtered mean), x or r,g,b,a (default: the scene's)");
   cmd->add_option("--arith", o.arith, "aa, ia or ps for the texture (default: the scene's)");
   cmd->add_option("--threads", o.threads, "Worker threads (default: all cores)")->check(CLI::Range(0, 1024));
   cmd->add_option("--symbols", o.symbols, "Affine symbol budget K (default 16)")->check(CLI::Range(2, 32));
@@ -177,16 +184,21 @@ CLI::App* addAutoCommand(CLI::App& app, AutoOptions& o, int& exitCode) {
       ->check(CLI::Range(std::uint64_t{64}, std::uint64_t{1} << 40));
   cmd->add_flag("--no-lightfield", o.noLightField, "Build no light field, even for view-dependent materials");
   cmd->add_flag("--no-svbrdf", o.noSvbrdf, "Fit no BRDF maps, even for light-dependent materials");
-  cmd->add_option("--lightfield-camera-res", o.lightField.cameraRes, "Light field: camera-plane samples N or NsxNt (default 16)");
-  cmd->add_option("--lightfield-image-res", o.lightField.imageRes, "Light field: image-plane samples N or NuxNv (default 64)");
-  cmd->add_option("--lightfield-surface-res", o.lightField.surfaceRes, "Light field: acquisition cells along s and t (default 32)")
+  cmd->add_option("--lightfield-camera-res", o.lightField.cameraRes,
+                  "Light field: camera-plane samples N or NsxNt (default 16)");
+  cmd->add_option("--lightfield-image-res", o.lightField.imageRes,
+                  "Light field: image-plane samples N or NuxNv (default 64)");
+  cmd->add_option("--lightfield-surface-res", o.lightField.surfaceRes,
+                  "Light field: acquisition cells along s and t (default 32)")
       ->check(CLI::Range(1, 8192));
-  cmd->add_option("--lightfield-view-res", o.lightField.viewRes, "Light field: acquisition cells per view axis of a cube face (default 4)")
+  cmd->add_option("--lightfield-view-res", o.lightField.viewRes,
+                  "Light field: acquisition cells per view axis of a cube face (default 4)")
       ->check(CLI::Range(1, 1024));
   cmd->add_option("--lightfield-mesh-resolution", o.lightField.meshResolution,
                   "Light field: quads per chart side when tessellating a parametric surface (default 16)")
       ->check(CLI::Range(1, 256));
-  cmd->add_option("--svbrdf-res", o.svbrdfRes, "BRDF maps: at most this many texels along each side (default 128, never more than the texture)")
+  cmd->add_option("--svbrdf-res", o.svbrdfRes,
+                  "BRDF maps: at most this many texels along each side (default 128, never more than the texture)")
       ->check(CLI::Range(1, 8192));
   cmd->add_flag("--no-cap", o.noCap, "Bake at the scene's resolution even where the camera cannot resolve it");
   cmd->add_flag("--quiet", o.quiet, "No progress bar");
@@ -238,9 +250,10 @@ int runAuto(const AutoOptions& o) {
       std::fprintf(stderr, "bake: warning: %s: shader %s declares no light input but depends on the light (%s)\n",
                    p.object.name.c_str(), p.object.material->shader_name().c_str(), p.light.witness.c_str());
     std::printf("  %-10s %s (%s)\n", "texture", resolutionText(p.resolution).c_str(),
-                p.resolution != p.requested ? ("capped from " + resolutionText(p.requested) + ": " + p.cap.reason).c_str()
-                : o.noCap                    ? "--no-cap"
-                                             : p.cap.reason.c_str());
+                p.resolution != p.requested
+                    ? ("capped from " + resolutionText(p.requested) + ": " + p.cap.reason).c_str()
+                : o.noCap ? "--no-cap"
+                          : p.cap.reason.c_str());
     std::fflush(stdout);
   }
 
@@ -284,8 +297,9 @@ int runAuto(const AutoOptions& o) {
       io::writeJsonAtomically(statsPath, stats);
       all["objects"].push_back(decisions);
       for (const auto& s : decisions["skipped"])
-        std::printf("  skipped %s%s\n", s["what"].get<std::string>().c_str(),
-                    s.contains("count") ? (": " + std::to_string(s["count"].get<std::int64_t>()) + " texels").c_str() : "");
+        std::printf(
+            "  skipped %s%s\n", s["what"].get<std::string>().c_str(),
+            s.contains("count") ? (": " + std::to_string(s["count"].get<std::int64_t>()) + " texels").c_str() : "");
     } catch (const std::exception& e) {
       std::fprintf(stderr, "bake: error: %s\n", e.what());
       return 1;

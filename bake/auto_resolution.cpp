@@ -57,8 +57,9 @@ ResolutionCap resolutionCap(const SceneObject& object, const io::Camera& camera,
   char buf[300];
   if (!(closest > 0) || !(h > 0) || !(fov > 0)) {
     cap.closestDistance = std::max(0.0, closest);
-    std::snprintf(buf, sizeof buf, "no cap: the camera (distance %g to %g from the target) can come within %g of the object",
-                  d0, d1, cap.closestDistance);
+    std::snprintf(buf, sizeof buf,
+                  "no cap: the camera (distance %g to %g from the target) can come within %g of the object", d0, d1,
+                  cap.closestDistance);
     cap.reason = buf;
     return cap;
   }

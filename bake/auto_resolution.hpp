@@ -20,10 +20,10 @@
 namespace bake {
 
 struct ResolutionCap {
-  bool applies = false;   // false: no distance/viewport in the scene, or the camera can reach the object
-  std::string reason;     // one line
-  double closestDistance = 0;   // lower bound of the eye-to-object distance
-  double pixelSize = 0;         // world size of a pixel there
+  bool applies = false;                 // false: no distance/viewport in the scene, or the camera can reach the object
+  std::string reason;                   // one line
+  double closestDistance = 0;           // lower bound of the eye-to-object distance
+  double pixelSize = 0;                 // world size of a pixel there
   double worldPerS = 0, worldPerT = 0;  // max |dP/ds|, |dP/dt| (world units per unit of s, t)
   std::int64_t width = 0, height = 0;   // the resolution the closest camera can resolve
 };

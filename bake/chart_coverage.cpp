@@ -67,7 +67,8 @@ class SurfaceChartArea final : public sample::ChartArea {
     double area = 0.0, mx = 0.0, my = 0.0;
     for (const surface::PieceId piece : pieces) {
       std::vector<Point> poly;
-      for (const Point& p : surface_.piece_outline(piece)) poly.push_back({(p[0] - s0) / (s1 - s0), (p[1] - t0) / (t1 - t0)});
+      for (const Point& p : surface_.piece_outline(piece))
+        poly.push_back({(p[0] - s0) / (s1 - s0), (p[1] - t0) / (t1 - t0)});
       for (int axis = 0; axis < 2; ++axis) {
         poly = clipSide(poly, axis, true);
         poly = clipSide(poly, axis, false);
@@ -122,7 +123,8 @@ sample::ChartMask chartMask(const surface::TextureSurface& surface, std::int64_t
         interior = std::all_of(std::begin(corners), std::end(corners),
                                [&](const Point& c) { return convexHolds(poly, orientation, c); });
       }
-      states[static_cast<std::size_t>(j * width + i)] = interior ? sample::ChartMask::kInterior : sample::ChartMask::kEdge;
+      states[static_cast<std::size_t>(j * width + i)] =
+          interior ? sample::ChartMask::kInterior : sample::ChartMask::kEdge;
     }
   return sample::ChartMask::fromStates(width, height, std::move(states), std::make_shared<SurfaceChartArea>(surface));
 }

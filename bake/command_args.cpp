@@ -23,7 +23,8 @@ std::vector<std::string> splitOn(const std::string& s, char sep) {
   return out;
 }
 
-std::array<std::int64_t, 2> parseSize(const std::string& option, const std::string& text, std::int64_t lo, std::int64_t hi) {
+std::array<std::int64_t, 2> parseSize(const std::string& option, const std::string& text, std::int64_t lo,
+                                      std::int64_t hi) {
   std::vector<std::string> parts = splitOn(text, 'x');
   if (parts.size() == 1) parts.push_back(parts[0]);
   if (parts.size() != 2) badArgument(option + ": expected N or WxH, got \"" + text + "\"");
@@ -42,8 +43,9 @@ void addObjectOptions(CLI::App& cmd, const ObjectOptionTargets& to) {
   std::string names;
   for (const auto& s : shaders::all_shaders()) names += (names.empty() ? "" : ", ") + s.name;
   cmd.add_option("scene", to.scene, "Scene file (assets/scenes/*.json)");
-  cmd.add_option("--model", to.model,
-                 "One object instead of a scene: a builtin surface (teapot, sphere, plane, cylinder, torus) or a .gltf/.glb file");
+  cmd.add_option(
+      "--model", to.model,
+      "One object instead of a scene: a builtin surface (teapot, sphere, plane, cylinder, torus) or a .gltf/.glb file");
   cmd.add_option("--shader", to.shader, "Shader of the single object (" + names + ")");
   // One value per occurrence, any number of occurrences (expected(1) would allow only one in all).
   cmd.add_option("--param", to.params, "Shader parameter name=value (a number, r,g,b, or JSON); repeatable")
@@ -61,7 +63,8 @@ double parseNumber(const std::string& option, const std::string& text) {
   } catch (const std::exception&) {
     used = 0;
   }
-  if (text.empty() || used != text.size() || !std::isfinite(x)) badArgument(option + ": \"" + text + "\" is not a number");
+  if (text.empty() || used != text.size() || !std::isfinite(x))
+    badArgument(option + ": \"" + text + "\" is not a number");
   return x;
 }
 

@@ -26,17 +26,18 @@ double parseNumber(const std::string& option, const std::string& text);
 
 // A size "N" (N x N) or "WxH", each a whole number in [lo, hi]; otherwise an InputError naming
 // the option. The one parser of --res, --camera-res and --image-res.
-std::array<std::int64_t, 2> parseSize(const std::string& option, const std::string& text, std::int64_t lo, std::int64_t hi);
+std::array<std::int64_t, 2> parseSize(const std::string& option, const std::string& text, std::int64_t lo,
+                                      std::int64_t hi);
 
 // A --param value: any JSON value, else a number or a comma list of numbers (r,g,b).
 io::Json parseParamValue(const std::string& name, const std::string& text);
 
 // What the command line says about a single object instead of a scene file.
 struct SingleObjectArgs {
-  std::string model;   // a builtin surface name, or a .gltf/.glb file
+  std::string model;  // a builtin surface name, or a .gltf/.glb file
   std::string shader;
-  std::string material;                // empty: the shader's name
-  std::vector<std::string> params;     // name=value
+  std::string material;             // empty: the shader's name
+  std::vector<std::string> params;  // name=value
 };
 
 // The options every product command shares, declared once: the scene file (positional) or one
@@ -66,11 +67,13 @@ std::vector<const io::Model*> selectModels(const io::Scene& scene, const std::ve
 
 // <out>/<scene name>, created (and cleared of temporaries that killed bakes left behind); an error
 // names --out when it cannot be.
-std::filesystem::path createSceneFolder(const std::string& out, const std::string& sceneName);  // and removes stale temporaries in it
+std::filesystem::path createSceneFolder(const std::string& out,
+                                        const std::string& sceneName);  // and removes stale temporaries in it
 
 // The manifest a command adds its objects to: the one already in the folder (so that other objects
 // and other products stay), or an empty one when there is none or it cannot be read; then the
 // scene's name, camera and lights.
-io::Manifest manifestToExtend(const std::filesystem::path& manifestPath, const io::Scene& scene, bool keepExisting = true);
+io::Manifest manifestToExtend(const std::filesystem::path& manifestPath, const io::Scene& scene,
+                              bool keepExisting = true);
 
 }  // namespace bake

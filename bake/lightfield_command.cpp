@@ -53,9 +53,12 @@ lf::LightFieldBakeOptions bakeOptions(const LightFieldOptions& o) {
     a.tolerance[c] = parseNumber("--tol", tol[tol.size() == 1 ? 0 : c]);
     if (!(a.tolerance[c] > 0)) bad("--tol: the tolerance must be > 0, got \"" + o.tol + "\"");
   }
-  if (o.arith == "aa") a.arithmetic = sample::Arithmetic::Affine;
-  else if (o.arith == "ia") a.arithmetic = sample::Arithmetic::Interval;
-  else bad("--arith: expected aa or ia, got \"" + o.arith + "\"");
+  if (o.arith == "aa")
+    a.arithmetic = sample::Arithmetic::Affine;
+  else if (o.arith == "ia")
+    a.arithmetic = sample::Arithmetic::Interval;
+  else
+    bad("--arith: expected aa or ia, got \"" + o.arith + "\"");
   a.symbols = o.symbols;
   if (!(o.maxPointBound > 0)) bad("--max-point-bound: must be > 0");
   a.max_point_bound = o.maxPointBound;
@@ -79,7 +82,8 @@ lf::LightFieldBakeOptions bakeOptions(const LightFieldOptions& o) {
   if (!o.sheetSlab.empty()) {
     const auto id = parseSlab(o.sheetSlab);
     if (!id) bad("--sheet-slab: unknown slab \"" + o.sheetSlab + "\"");
-    if (!b.resample.slabs.empty() && std::find(b.resample.slabs.begin(), b.resample.slabs.end(), *id) == b.resample.slabs.end())
+    if (!b.resample.slabs.empty() &&
+        std::find(b.resample.slabs.begin(), b.resample.slabs.end(), *id) == b.resample.slabs.end())
       bad("--sheet-slab: slab " + o.sheetSlab + " is not among --slabs");
   }
   b.resample.estimate_interpolation = !o.noInterpolationEstimate;
@@ -94,7 +98,8 @@ int sheetSlab(const lf::LightField& field, const io::Camera& camera, const std::
     if (k < 0) bad("--sheet-slab: the light field has no slab " + requested + " (see --slabs)");
     return k;
   }
-  const glm::dvec3 d(camera.target[0] - camera.eye[0], camera.target[1] - camera.eye[1], camera.target[2] - camera.eye[2]);
+  const glm::dvec3 d(camera.target[0] - camera.eye[0], camera.target[1] - camera.eye[1],
+                     camera.target[2] - camera.eye[2]);
   const int k = glm::length(d) > 0 ? field.find_slab(lf::slab_for_direction(d)) : -1;
   return k >= 0 ? k : 0;
 }
@@ -106,34 +111,40 @@ void printSummary(const LightFieldRunInfo& info, const lf::LightFieldBakeOptions
               info.object.c_str(), info.shader.c_str(), info.model.c_str(), info.meshResolution, info.triangles,
               b.field.slabs.size(), g.ns, g.nt, g.nu, g.nv, lf::to_string(b.field.value_format).c_str());
   const lf::AcquisitionSettings& a = o.acquisition;
-  std::printf("  acquisition: surface %dx%d, view %dx%d per face, %s, tolerance %.6g, points with bounds above %.4g shaded directly\n",
-              a.surface_resolution, a.surface_resolution, a.view_resolution, a.view_resolution,
-              a.arithmetic == sample::Arithmetic::Interval ? "ia" : "aa", a.tolerance[0], a.max_point_bound);
+  std::printf(
+      "  acquisition: surface %dx%d, view %dx%d per face, %s, tolerance %.6g, points with bounds above %.4g shaded "
+      "directly\n",
+      a.surface_resolution, a.surface_resolution, a.view_resolution, a.view_resolution,
+      a.arithmetic == sample::Arithmetic::Interval ? "ia" : "aa", a.tolerance[0], a.max_point_bound);
   std::printf("  %-4s %-5s %10s %12s %12s %9s %12s %9s %8s\n", "face", "side", "cells", "area samples", "evaluations",
               "leaves", "view-refined", "declined", "seconds");
   if (b.acquisition)
     for (const lf::FaceAcquisitionStats& f : b.acquisition->stats())
       std::printf("  %-4s %-5s %10llu %12llu %12llu %9llu %12llu %9llu %8.2f\n", lf::slab_name(f.face).c_str(),
                   f.front ? "front" : "back", static_cast<unsigned long long>(f.visible_cells),
-                  static_cast<unsigned long long>(f.area_samples), static_cast<unsigned long long>(f.sampler.shaderEvaluations),
+                  static_cast<unsigned long long>(f.area_samples),
+                  static_cast<unsigned long long>(f.sampler.shaderEvaluations),
                   static_cast<unsigned long long>(f.leaves), static_cast<unsigned long long>(f.view_refined_leaves),
                   static_cast<unsigned long long>(f.declined), f.sampler.seconds);
-  std::printf("  hierarchical: %.3f s in all: visibility %.3f s (%llu rays), acquisition %.3f s (%llu area samples, %llu shader "
-              "evaluations over regions), resampling %.3f s (%llu rays, %llu hits, %llu shaded directly)\n",
-              st.hierarchical_seconds(), st.visibility.seconds, static_cast<unsigned long long>(st.visibility.rays),
-              st.acquisition_seconds, static_cast<unsigned long long>(st.area_samples),
-              static_cast<unsigned long long>(st.acquisition_evaluations), st.resample.seconds,
-              static_cast<unsigned long long>(st.resample.rays), static_cast<unsigned long long>(st.resample.hits),
-              static_cast<unsigned long long>(st.direct_fallbacks));
+  std::printf(
+      "  hierarchical: %.3f s in all: visibility %.3f s (%llu rays), acquisition %.3f s (%llu area samples, %llu "
+      "shader "
+      "evaluations over regions), resampling %.3f s (%llu rays, %llu hits, %llu shaded directly)\n",
+      st.hierarchical_seconds(), st.visibility.seconds, static_cast<unsigned long long>(st.visibility.rays),
+      st.acquisition_seconds, static_cast<unsigned long long>(st.area_samples),
+      static_cast<unsigned long long>(st.acquisition_evaluations), st.resample.seconds,
+      static_cast<unsigned long long>(st.resample.rays), static_cast<unsigned long long>(st.resample.hits),
+      static_cast<unsigned long long>(st.direct_fallbacks));
   if (st.brute_force_run) {
     const lf::BruteForceComparison& c = st.comparison;
-    std::printf("  brute force: %.3f s, %llu shader evaluations (point samples) for %llu sample rays\n", st.brute_force.seconds,
-                static_cast<unsigned long long>(st.brute_force.source_evaluations),
+    std::printf("  brute force: %.3f s, %llu shader evaluations (point samples) for %llu sample rays\n",
+                st.brute_force.seconds, static_cast<unsigned long long>(st.brute_force.source_evaluations),
                 static_cast<unsigned long long>(st.brute_force.rays));
-    std::printf("  hierarchical against brute force over %llu covered samples: max |error| %.6g, mean %.6g, rms %.6g; "
-                "bound R max %.6g, mean %.6g; samples outside their bound: %llu\n",
-                static_cast<unsigned long long>(c.covered), c.max_abs_error, c.mean_abs_error, c.rms_error, c.max_bound,
-                c.mean_bound, static_cast<unsigned long long>(c.outside_bound));
+    std::printf(
+        "  hierarchical against brute force over %llu covered samples: max |error| %.6g, mean %.6g, rms %.6g; "
+        "bound R max %.6g, mean %.6g; samples outside their bound: %llu\n",
+        static_cast<unsigned long long>(c.covered), c.max_abs_error, c.mean_abs_error, c.rms_error, c.max_bound,
+        c.mean_bound, static_cast<unsigned long long>(c.outside_bound));
   }
   std::fflush(stdout);
 }
@@ -141,25 +152,31 @@ void printSummary(const LightFieldRunInfo& info, const lf::LightFieldBakeOptions
 }  // namespace
 
 CLI::App* addLightFieldCommand(CLI::App& app, LightFieldOptions& o, int& exitCode) {
-  CLI::App* cmd = app.add_subcommand("lightfield", "Bake objects into light-field slabs (hierarchical AA acquisition over UV x view direction)");
+  CLI::App* cmd = app.add_subcommand(
+      "lightfield", "Bake objects into light-field slabs (hierarchical AA acquisition over UV x view direction)");
   addObjectOptions(*cmd, {o.scene, o.model, o.shader, o.params, o.material, o.only, o.out});
   cmd->add_option("--surface-res", o.surfaceRes, "Acquisition cells along s and t (default 128)");
   cmd->add_option("--view-res", o.viewRes, "Acquisition cells along each view axis of a cube face (default 8)");
   cmd->add_option("--tol", o.tol, "Tolerance on each acquisition cell's bound width, x or r,g,b,a (default 1/64)");
   cmd->add_option("--arith", o.arith, "aa (affine, default) or ia (interval)");
   cmd->add_option("--symbols", o.symbols, "Affine symbol budget K (default 16)")->check(CLI::Range(5, 32));
-  cmd->add_option("--max-point-bound", o.maxPointBound, "Shade a slab sample directly where the acquired bound exceeds this (default 0.125)");
+  cmd->add_option("--max-point-bound", o.maxPointBound,
+                  "Shade a slab sample directly where the acquired bound exceeds this (default 0.125)");
   cmd->add_option("--camera-res", o.cameraRes, "Camera-plane samples per slab, N or NsxNt (default 16)");
   cmd->add_option("--image-res", o.imageRes, "Image-plane samples per slab, N or NuxNv (default 64)");
   cmd->add_option("--camera-distance", o.cameraDistance, "Image plane to camera plane (default: the box diagonal)");
   cmd->add_option("--slabs", o.slabs, "Slabs to build, comma list of +x,-x,+y,-y,+z,-z (default: all six)");
   cmd->add_option("--format", o.format, "Sample format: rgba16f (default) or rgba32f");
-  cmd->add_option("--mesh-resolution", o.meshResolution, "Quads per chart side when tessellating a parametric surface (default 16)")
+  cmd->add_option("--mesh-resolution", o.meshResolution,
+                  "Quads per chart side when tessellating a parametric surface (default 16)")
       ->check(CLI::Range(1, 256));
   cmd->add_flag("--no-brute-force", o.noBruteForce, "Skip brute-force shading of every sample (and the comparison)");
-  cmd->add_flag("--no-interpolation-estimate", o.noInterpolationEstimate, "Skip the interpolation estimate G (stored as 0)");
-  cmd->add_option("--sheet-slab", o.sheetSlab, "Slab shown in contact_sheet.png (default: the one the scene camera looks through)");
-  cmd->add_option("--threads", o.threads, "Worker threads of the acquisition (default: all cores)")->check(CLI::Range(0, 1024));
+  cmd->add_flag("--no-interpolation-estimate", o.noInterpolationEstimate,
+                "Skip the interpolation estimate G (stored as 0)");
+  cmd->add_option("--sheet-slab", o.sheetSlab,
+                  "Slab shown in contact_sheet.png (default: the one the scene camera looks through)");
+  cmd->add_option("--threads", o.threads, "Worker threads of the acquisition (default: all cores)")
+      ->check(CLI::Range(0, 1024));
   cmd->add_flag("--quiet", o.quiet, "Less output");
   cmd->callback([&o, &exitCode] { exitCode = runLightField(o); });
   return cmd;

@@ -12,14 +12,14 @@
 namespace bake {
 
 struct LightFieldOptions {
-  std::string scene;   // scene file, or empty
-  std::string model;   // builtin surface or glTF path (single object)
+  std::string scene;  // scene file, or empty
+  std::string model;  // builtin surface or glTF path (single object)
   std::string shader;
   std::vector<std::string> params;  // name=value
   std::string material;
   std::vector<std::string> only;
-  int surfaceRes = 128;    // acquisition cells along s and t
-  int viewRes = 8;         // acquisition cells along each view axis of a face
+  int surfaceRes = 128;          // acquisition cells along s and t
+  int viewRes = 8;               // acquisition cells along each view axis of a face
   std::string tol = "0.015625";  // x or r,g,b,a
   std::string arith = "aa";      // aa or ia
   int symbols = 16;
@@ -32,7 +32,7 @@ struct LightFieldOptions {
   int meshResolution = 16;
   bool noBruteForce = false;
   bool noInterpolationEstimate = false;
-  std::string sheetSlab;         // the slab of the contact sheet; default: the one facing the scene camera
+  std::string sheetSlab;  // the slab of the contact sheet; default: the one facing the scene camera
   int threads = 0;
   std::string out = "out";
   bool quiet = false;

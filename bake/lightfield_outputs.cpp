@@ -20,7 +20,8 @@ io::Image8 contactSheet(const lf::LightField& field, int slab) {
       for (int l = 0; l < g.nv; ++l)
         for (int k = 0; k < g.nu; ++k) {
           const std::size_t n = g.index(i, j, k, l);
-          for (int c = 0; c < 4; ++c) linear.at(i * (g.nu + 1) + k, j * (g.nv + 1) + l, c) = s.value[4 * n + std::size_t(c)];
+          for (int c = 0; c < 4; ++c)
+            linear.at(i * (g.nu + 1) + k, j * (g.nv + 1) + l, c) = s.value[4 * n + std::size_t(c)];
         }
   return io::previewFromPremultiplied(linear);
 }

@@ -11,7 +11,8 @@
 int main(int argc, char** argv) {
   // SIGINT/SIGTERM remove the outputs in progress.
   bake::io::installInterruptCleanup();
-  CLI::App app("bake: sample procedural shaders over areas with affine arithmetic into textures with guaranteed bounds");
+  CLI::App app(
+      "bake: sample procedural shaders over areas with affine arithmetic into textures with guaranteed bounds");
   app.require_subcommand(1);
   // Bad input: one clear line and a non-zero exit.
   app.failure_message([](const CLI::App*, const CLI::Error& e) {

@@ -8,7 +8,10 @@
 namespace bake {
 
 ProgressBar::ProgressBar(std::string label, const sample::Progress& progress, bool enabled)
-    : label_(std::move(label)), progress_(progress), enabled_(enabled), terminal_(::isatty(STDERR_FILENO) != 0),
+    : label_(std::move(label)),
+      progress_(progress),
+      enabled_(enabled),
+      terminal_(::isatty(STDERR_FILENO) != 0),
       start_(std::chrono::steady_clock::now()) {
   if (enabled_ && terminal_)
     thread_ = std::thread([this] {

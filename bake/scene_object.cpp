@@ -59,12 +59,13 @@ SceneObject makeSceneObject(const io::Scene& scene, const io::Model& model) {
     o.model = model.gltf.string();
     o.isMesh = true;
     try {
-      objectSurface = std::make_shared<surface::MeshSurface>(
-          surface::load_gltf_mesh(model.gltf.string(), nullptr, &o.modelNotes));
+      objectSurface =
+          std::make_shared<surface::MeshSurface>(surface::load_gltf_mesh(model.gltf.string(), nullptr, &o.modelNotes));
     } catch (const std::exception& e) {
       fail(model.where + ".gltf", e.what());
     }
-    if (objectSurface->piece_count() == 0) fail(model.where + ".gltf", "no triangle with a non-degenerate TEXCOORD_0 image");
+    if (objectSurface->piece_count() == 0)
+      fail(model.where + ".gltf", "no triangle with a non-degenerate TEXCOORD_0 image");
   }
   o.surface = std::make_shared<WorldSurface>(objectSurface, model.worldFromObject);
   // Shader space follows the object: shader_from_world = shader_from_object * object_from_world.

@@ -15,7 +15,7 @@ namespace bake {
 
 struct SceneObject {
   std::string name;
-  std::string model;  // builtin surface name, or the glTF path
+  std::string model;                                       // builtin surface name, or the glTF path
   std::shared_ptr<const surface::TextureSurface> surface;  // world space
   bool isMesh = false;
   std::vector<std::string> modelNotes;  // how the glTF was read (a skinned mesh in its bind pose)

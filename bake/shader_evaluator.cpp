@@ -16,8 +16,11 @@ template <class S>
 class ShaderAreaEvaluator final : public sample::AreaEvaluator {
  public:
   ShaderAreaEvaluator(const SceneObject& object, const EvaluatorSettings& settings)
-      : object_(object), settings_(settings), ds_(1.0 / static_cast<double>(settings.width)),
-        dt_(1.0 / static_cast<double>(settings.height)), point_(object, ds_, dt_),
+      : object_(object),
+        settings_(settings),
+        ds_(1.0 / static_cast<double>(settings.width)),
+        dt_(1.0 / static_cast<double>(settings.height)),
+        point_(object, ds_, dt_),
         lights_(shading::make_lights<S>(object.lights)) {}
 
   int channels() const override { return 4; }
@@ -52,8 +55,9 @@ class ShaderAreaEvaluator final : public sample::AreaEvaluator {
     for (const surface::PieceId piece : pieces) {
       sample::RegionInputs<S> in(domain, region, settings_.symbols);
       const shaders::ShadeInput<S> shadeIn{in.x[0], in.x[1], S(ds_), S(dt_)};
-      const shading::Shaded<S> r = shaders::evaluate<S>(*object_.material, *object_.surface, piece,
-                                                        std::span<const shading::Light<S>>(lights_), object_.eye, shadeIn);
+      const shading::Shaded<S> r =
+          shaders::evaluate<S>(*object_.material, *object_.surface, piece, std::span<const shading::Light<S>>(lights_),
+                               object_.eye, shadeIn);
       sample::AreaSample one;
       sample::fillSample(std::array<S, 4>{r.Ci.r, r.Ci.g, r.Ci.b, r.Oi}, 4, in.id, 2, one);
       one.evaluations = 1;
@@ -103,8 +107,8 @@ bool ShaderPointFunction::evaluate(const std::array<double, sample::kMaxAxes>& x
   thread_local std::vector<shading::Light<double>> lights;
   lights = shading::make_lights<double>(object_.lights);
   const shaders::ShadeInput<double> in{x[0], x[1], ds_, dt_};
-  const shading::Shaded<double> r = shaders::evaluate<double>(*object_.material, *object_.surface, *piece,
-                                                              std::span<const shading::Light<double>>(lights), object_.eye, in);
+  const shading::Shaded<double> r = shaders::evaluate<double>(
+      *object_.material, *object_.surface, *piece, std::span<const shading::Light<double>>(lights), object_.eye, in);
   out[0] = r.Ci.r;
   out[1] = r.Ci.g;
   out[2] = r.Ci.b;
@@ -113,11 +117,14 @@ bool ShaderPointFunction::evaluate(const std::array<double, sample::kMaxAxes>& x
 }
 
 std::unique_ptr<sample::AreaEvaluator> makeAreaEvaluator(const SceneObject& object, sample::Arithmetic arith,
-                                                          const EvaluatorSettings& settings) {
+                                                         const EvaluatorSettings& settings) {
   switch (arith) {
-    case sample::Arithmetic::Affine: return std::make_unique<ShaderAreaEvaluator<aa::Affine>>(object, settings);
-    case sample::Arithmetic::Interval: return std::make_unique<ShaderAreaEvaluator<aa::Interval>>(object, settings);
-    case sample::Arithmetic::Point: return std::make_unique<PointSamplingEvaluator>(object, settings);
+    case sample::Arithmetic::Affine:
+      return std::make_unique<ShaderAreaEvaluator<aa::Affine>>(object, settings);
+    case sample::Arithmetic::Interval:
+      return std::make_unique<ShaderAreaEvaluator<aa::Interval>>(object, settings);
+    case sample::Arithmetic::Point:
+      return std::make_unique<PointSamplingEvaluator>(object, settings);
   }
   return nullptr;
 }

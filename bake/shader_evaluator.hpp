@@ -21,11 +21,11 @@ struct EvaluatorSettings {
   std::int64_t width = 256, height = 256;  // the texture (for the footprint)
   int symbols = 16;                        // the affine symbol budget K
   int maxPiecesPerRegion = 4;
-  int spp = 16;                            // point sampling
+  int spp = 16;  // point sampling
 };
 
 std::unique_ptr<sample::AreaEvaluator> makeAreaEvaluator(const SceneObject& object, sample::Arithmetic arith,
-                                                          const EvaluatorSettings& settings);
+                                                         const EvaluatorSettings& settings);
 
 // The object's shader at a point (s, t) of texture space, in double precision; false off the surface.
 class ShaderPointFunction final : public sample::PointFunction {

@@ -79,8 +79,8 @@ bake::io::Image8 fitErrorPng(const svbrdf::SvbrdfMaps& maps) {
 }
 
 nlohmann::json statistics(const Job& job, const svbrdf::SvbrdfMaps& maps, const svbrdf::MapFitStats& s,
-                          const svbrdf::DirectionAcquisition& acquisition, const SvbrdfOptions& o,
-                          std::int64_t dilated, double seconds) {
+                          const svbrdf::DirectionAcquisition& acquisition, const SvbrdfOptions& o, std::int64_t dilated,
+                          double seconds) {
   nlohmann::json j = svbrdf::map_statistics(maps);
   j["object"] = job.object.name;
   j["material"] = job.object.materialName;
@@ -97,13 +97,14 @@ nlohmann::json statistics(const Job& job, const svbrdf::SvbrdfMaps& maps, const 
                       {"point_evaluations", s.acquisition.point_evaluations},
                       {"non_finite_samples_dropped", s.non_finite_samples},
                       {"thread_seconds", s.acquisition.seconds}};
-  j["fit"] = {{"solver", "box-constrained Levenberg-Marquardt (bounded_lm.hpp), Eigen LDLT, AutoDiff Jacobians"},
-              {"weighting", svbrdf::to_string(svbrdf::FitWeighting{o.weighting == "cos", o.fitCutDeg, o.relativeFloor})},
-              {"warm_start", true},
-              {"tile", o.tile},
-              {"lm_runs", s.lm_runs},
-              {"lm_iterations", s.lm_iterations},
-              {"thread_seconds", s.fit_seconds}};
+  j["fit"] = {
+      {"solver", "box-constrained Levenberg-Marquardt (bounded_lm.hpp), Eigen LDLT, AutoDiff Jacobians"},
+      {"weighting", svbrdf::to_string(svbrdf::FitWeighting{o.weighting == "cos", o.fitCutDeg, o.relativeFloor})},
+      {"warm_start", true},
+      {"tile", o.tile},
+      {"lm_runs", s.lm_runs},
+      {"lm_iterations", s.lm_iterations},
+      {"thread_seconds", s.fit_seconds}};
   j["texels"]["fitted"] = s.texels_fitted;
   j["texels"]["skipped"] = s.texels_skipped;
   j["texels"]["dilated"] = dilated;
@@ -115,38 +116,53 @@ nlohmann::json statistics(const Job& job, const svbrdf::SvbrdfMaps& maps, const 
 }  // namespace
 
 CLI::App* addSvbrdfCommand(CLI::App& app, SvbrdfOptions& o, int& exitCode) {
-  CLI::App* cmd = app.add_subcommand("svbrdf", "Fit objects as space-variant BRDFs (Lambert + anisotropic Ward per texel)");
+  CLI::App* cmd =
+      app.add_subcommand("svbrdf", "Fit objects as space-variant BRDFs (Lambert + anisotropic Ward per texel)");
   addObjectOptions(*cmd, {o.scene, o.model, o.shader, o.params, o.material, o.only, o.out});
   cmd->add_option("--res", o.res, "Map resolution N or WxH (default 64; the scene's texture resolution is not used)");
-  cmd->add_option("--dilate", o.dilate, "Texels to dilate beyond the UV charts (default: the scene's, else 4)")->check(CLI::Range(0, 64));
-  cmd->add_option("--acquisition", o.acquisition,
-                  "uniform (default: stratified point samples) or adaptive (affine area samples, refined at highlights). "
-                  "Uniform is the default because it wins at equal fit error: 1-11 % of the adaptive samples and "
-                  "under 1.2 % of its time (svbrdf_acquisition_bench, bake/svbrdf/README.md)")
+  cmd->add_option("--dilate", o.dilate, "Texels to dilate beyond the UV charts (default: the scene's, else 4)")
+      ->check(CLI::Range(0, 64));
+  cmd->add_option(
+         "--acquisition", o.acquisition,
+         "uniform (default: stratified point samples) or adaptive (affine area samples, refined at highlights). "
+         "Uniform is the default because it wins at equal fit error: 1-11 % of the adaptive samples and "
+         "under 1.2 % of its time (svbrdf_acquisition_bench, bake/svbrdf/README.md)")
       ->check(CLI::IsMember({"uniform", "adaptive"}));
-  cmd->add_option("--tol", o.tolerance, "Adaptive: largest non-linear remainder (x2) of an accepted region, per channel (default 0.125)")
+  cmd->add_option("--tol", o.tolerance,
+                  "Adaptive: largest non-linear remainder (x2) of an accepted region, per channel (default 0.125)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--cells", o.cells, "Adaptive: base grid of N x 2N light and view directions (default 4)")->check(CLI::Range(1, 16));
-  cmd->add_option("--sub-levels", o.subLevels, "Adaptive: halvings of a base cell where the shader needs them (default 1)")->check(CLI::Range(0, 6));
-  cmd->add_option("--texel-levels", o.texelLevels, "Adaptive: halvings of the texel where the shader needs them (default 1)")->check(CLI::Range(0, 6));
+  cmd->add_option("--cells", o.cells, "Adaptive: base grid of N x 2N light and view directions (default 4)")
+      ->check(CLI::Range(1, 16));
+  cmd->add_option("--sub-levels", o.subLevels,
+                  "Adaptive: halvings of a base cell where the shader needs them (default 1)")
+      ->check(CLI::Range(0, 6));
+  cmd->add_option("--texel-levels", o.texelLevels,
+                  "Adaptive: halvings of the texel where the shader needs them (default 1)")
+      ->check(CLI::Range(0, 6));
   cmd->add_flag("--texel-centre", o.texelCentre, "Sample each texel at its centre only (no sub-texel averaging)");
   cmd->add_option("--texel-grid", o.texelGrid,
                   "Uniform: each sample the mean over N x N jittered points of the texel, its box-filtered "
                   "response, the same points for every direction (default 2; with --texel-centre: the centre only)")
       ->check(CLI::Range(1, 8));
-  cmd->add_option("--uniform", o.uniform, "Uniform: N x 2N light and N x 2N view directions per texel (default 4)")->check(CLI::Range(1, 32));
-  cmd->add_option("--weighting", o.weighting, "Fit weights: cos (view cosine, as pictures weigh texels; default) or measure")
+  cmd->add_option("--uniform", o.uniform, "Uniform: N x 2N light and N x 2N view directions per texel (default 4)")
+      ->check(CLI::Range(1, 32));
+  cmd->add_option("--weighting", o.weighting,
+                  "Fit weights: cos (view cosine, as pictures weigh texels; default) or measure")
       ->check(CLI::IsMember({"cos", "measure"}));
   cmd->add_option("--relative", o.relativeFloor,
-                  "Fit relative errors: weights / (radiance + X)^2 (0 = absolute errors)")->check(CLI::NonNegativeNumber);
+                  "Fit relative errors: weights / (radiance + X)^2 (0 = absolute errors)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--fit-cut-deg", o.fitCutDeg,
                   "Fit only samples with light and view within this angle of the normal (default 90: all)")
       ->check(CLI::Range(1.0, 90.0));
-  cmd->add_option("--max-view-deg", o.maxViewDeg, "Largest view angle from the normal acquired (default 85)")->check(CLI::Range(1.0, 90.0));
-  cmd->add_option("--tile", o.tile, "Tile side for the parallel fit with warm starts (default 8)")->check(CLI::Range(1, 1024));
+  cmd->add_option("--max-view-deg", o.maxViewDeg, "Largest view angle from the normal acquired (default 85)")
+      ->check(CLI::Range(1.0, 90.0));
+  cmd->add_option("--tile", o.tile, "Tile side for the parallel fit with warm starts (default 8)")
+      ->check(CLI::Range(1, 1024));
   cmd->add_option("--threads", o.threads, "Worker threads (default: all cores)")->check(CLI::Range(0, 1024));
   cmd->add_option("--symbols", o.symbols, "Affine symbol budget K (default 24)")->check(CLI::Range(8, 32));
-  cmd->add_option("--mesh-resolution", o.meshResolution, "Quads per chart side in the glTF copy of a parametric surface (default 16)")
+  cmd->add_option("--mesh-resolution", o.meshResolution,
+                  "Quads per chart side in the glTF copy of a parametric surface (default 16)")
       ->check(CLI::Range(1, 256));
   cmd->add_flag("--quiet", o.quiet, "No progress bar");
   cmd->callback([&o, &exitCode] { exitCode = runSvbrdf(o); });
@@ -190,7 +206,8 @@ int runSvbrdf(const SvbrdfOptions& o) {
       const sample::ChartMask mask = chartMask(*job.object.surface, job.width, job.height);
       std::vector<std::uint8_t> covered(static_cast<std::size_t>(job.width) * job.height);
       for (int j = 0; j < job.height; ++j)
-        for (int i = 0; i < job.width; ++i) covered[static_cast<std::size_t>(j) * job.width + i] = mask.covered(i, j) ? 1 : 0;
+        for (int i = 0; i < job.width; ++i)
+          covered[static_cast<std::size_t>(j) * job.width + i] = mask.covered(i, j) ? 1 : 0;
       const double w = 1.0 / job.width, h = 1.0 / job.height;
       const svbrdf::TexelFactory texels = [&](int i, int j) {
         auto t = std::make_unique<svbrdf::MaterialTexel>(*job.object.material, *job.object.surface,
@@ -245,15 +262,19 @@ int runSvbrdf(const SvbrdfOptions& o) {
       std::printf("%s: %s on %s, %dx%d, %s acquisition (%s), %s\n", name.c_str(),
                   job.object.material->shader_name().c_str(), job.object.model.c_str(), job.width, job.height,
                   acquisition->name().c_str(), acquisition->setting().c_str(), svbrdf::to_string(mo.weighting).c_str());
-      std::printf("  %lld texels fitted, %lld skipped, %lld dilated; %.1f samples per texel, %llu area + %llu point evaluations\n",
-                  static_cast<long long>(fs_stats.texels_fitted), static_cast<long long>(fs_stats.texels_skipped),
-                  static_cast<long long>(dilated),
-                  static_cast<double>(fs_stats.acquisition.samples) / std::max<std::int64_t>(1, fs_stats.texels_fitted),
-                  static_cast<unsigned long long>(fs_stats.acquisition.area_evaluations),
-                  static_cast<unsigned long long>(fs_stats.acquisition.point_evaluations));
-      std::printf("  fit error mean %.4f median %.4f p95 %.4f max %.4f; acquisition %.2f s, fit %.2f s (thread time), %.2f s on %d threads\n",
-                  e["mean"].get<double>(), e["median"].get<double>(), e["p95"].get<double>(), e["max"].get<double>(),
-                  fs_stats.acquisition.seconds, fs_stats.fit_seconds, seconds, fs_stats.threads);
+      std::printf(
+          "  %lld texels fitted, %lld skipped, %lld dilated; %.1f samples per texel, %llu area + %llu point "
+          "evaluations\n",
+          static_cast<long long>(fs_stats.texels_fitted), static_cast<long long>(fs_stats.texels_skipped),
+          static_cast<long long>(dilated),
+          static_cast<double>(fs_stats.acquisition.samples) / std::max<std::int64_t>(1, fs_stats.texels_fitted),
+          static_cast<unsigned long long>(fs_stats.acquisition.area_evaluations),
+          static_cast<unsigned long long>(fs_stats.acquisition.point_evaluations));
+      std::printf(
+          "  fit error mean %.4f median %.4f p95 %.4f max %.4f; acquisition %.2f s, fit %.2f s (thread time), %.2f s "
+          "on %d threads\n",
+          e["mean"].get<double>(), e["median"].get<double>(), e["p95"].get<double>(), e["max"].get<double>(),
+          fs_stats.acquisition.seconds, fs_stats.fit_seconds, seconds, fs_stats.threads);
       std::fflush(stdout);
     }
     io::writeManifest(manifestPath, manifest);

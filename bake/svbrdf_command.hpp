@@ -21,19 +21,19 @@ struct SvbrdfOptions {
   std::string shader;
   std::vector<std::string> params;
   std::string material;
-  std::optional<std::string> res;  // N or WxH; default 64 (the scene's texture resolution is not used)
-  std::optional<int> dilate;       // default: the scene's, else 4
+  std::optional<std::string> res;       // N or WxH; default 64 (the scene's texture resolution is not used)
+  std::optional<int> dilate;            // default: the scene's, else 4
   std::string acquisition = "uniform";  // README "Acquisition": uniform wins at equal fit error
-  double tolerance = 0.125;        // adaptive: 2 x the non-linear remainder allowed
-  int cells = 4;                   // adaptive base grid: cells x 2 cells per hemisphere
+  double tolerance = 0.125;             // adaptive: 2 x the non-linear remainder allowed
+  int cells = 4;                        // adaptive base grid: cells x 2 cells per hemisphere
   int subLevels = 1;
   int texelLevels = 1;
   bool texelCentre = false;
-  int uniform = 4;                 // uniform: n x 2n lights x n x 2n views
-  int texelGrid = 2;               // uniform: each sample the mean of n x n points of the texel
+  int uniform = 4;    // uniform: n x 2n lights x n x 2n views
+  int texelGrid = 2;  // uniform: each sample the mean of n x n points of the texel
   std::string weighting = "cos";
-  double relativeFloor = 0.0;      // > 0: relative residuals (fit_weights.hpp)
-  double fitCutDeg = 90.0;         // samples with light or view beyond this angle get no weight
+  double relativeFloor = 0.0;  // > 0: relative residuals (fit_weights.hpp)
+  double fitCutDeg = 90.0;     // samples with light or view beyond this angle get no weight
   double maxViewDeg = 85.0;
   int tile = 8;
   int threads = 0;

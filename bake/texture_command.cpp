@@ -132,10 +132,11 @@ void printSummary(const std::string& name, const TextureRunInfo& info, const Res
               static_cast<unsigned long long>(s.sampler.areaSamples),
               static_cast<unsigned long long>(s.sampler.shaderEvaluations), s.sampler.seconds, s.sampler.threads);
   if (r.arith != sample::Arithmetic::Point)
-    std::printf("  %lld of %lld texels certified (value within +-tolerance/2 of the box-filtered shader), %lld not; "
-                "largest value bound %.6g\n",
-                static_cast<long long>(s.certifiedTexels), static_cast<long long>(s.coveredTexels),
-                static_cast<long long>(s.uncertifiedTexels), s.largestMeanBound);
+    std::printf(
+        "  %lld of %lld texels certified (value within +-tolerance/2 of the box-filtered shader), %lld not; "
+        "largest value bound %.6g\n",
+        static_cast<long long>(s.certifiedTexels), static_cast<long long>(s.coveredTexels),
+        static_cast<long long>(s.uncertifiedTexels), s.largestMeanBound);
   std::printf("  largest bound %.6g, mean bound %.6g%s; %lld texels baked, %lld dilated; flags: %s\n", s.largestBound,
               s.meanBound, r.arith == sample::Arithmetic::Point ? " (sample range: an estimate)" : "",
               static_cast<long long>(s.coveredTexels), static_cast<long long>(s.dilatedTexels),
@@ -192,7 +193,9 @@ CLI::App* addTextureCommand(CLI::App& app, TextureOptions& o, int& exitCode) {
   CLI::App* cmd = app.add_subcommand("texture", "Bake objects into textures with guaranteed per-texel bounds");
   addObjectOptions(*cmd, {o.scene, o.model, o.shader, o.params, o.material, o.only, o.out});
   cmd->add_option("--res", o.res, "Texture resolution N or WxH (default 256, or the scene's)");
-  cmd->add_option("--tol", o.tol, "Tolerance on each texel's value: width of its guaranteed bound on the box-filtered mean, x or r,g,b,a (default 1/256)");
+  cmd->add_option("--tol", o.tol,
+                  "Tolerance on each texel's value: width of its guaranteed bound on the box-filtered mean, x or "
+                  "r,g,b,a (default 1/256)");
   cmd->add_option("--arith", o.arith, "aa (affine), ia (interval) or ps (stratified point sampling)");
   cmd->add_option("--spp", o.spp, "Point samples per texel for --arith ps (default 16)");
   cmd->add_option("--subtexel", o.subtexel, "Most halvings of a texel where its value needs them (default 8)");
@@ -200,7 +203,8 @@ CLI::App* addTextureCommand(CLI::App& app, TextureOptions& o, int& exitCode) {
   cmd->add_option("--dilate", o.dilate, "Texels to dilate beyond the UV charts (default 4)");
   cmd->add_option("--threads", o.threads, "Worker threads (default: all cores)")->check(CLI::Range(0, 1024));
   cmd->add_option("--symbols", o.symbols, "Affine symbol budget K (default 16)")->check(CLI::Range(2, 32));
-  cmd->add_option("--mesh-resolution", o.meshResolution, "Quads per chart side in the glTF copy of a parametric surface (default 16)")
+  cmd->add_option("--mesh-resolution", o.meshResolution,
+                  "Quads per chart side in the glTF copy of a parametric surface (default 16)")
       ->check(CLI::Range(1, 256));
   cmd->add_flag("--quiet", o.quiet, "No progress bar");
   cmd->add_flag("--keep-unbounded", o.keepUnbounded,
@@ -254,19 +258,21 @@ int runTexture(const TextureOptions& o) {
       }
       if (summary.nonFiniteTexels > 0 && !o.keepUnbounded) {
         const std::vector<std::string> causes = unboundedCauses(scene, *job.model, r, o.symbols);
-        std::string why = causes.empty() ? "no single shader parameter explains it (the model's geometry or the shader itself)"
-                                         : "caused by the parameter";
+        std::string why = causes.empty()
+                              ? "no single shader parameter explains it (the model's geometry or the shader itself)"
+                              : "caused by the parameter";
         if (causes.size() > 1) why += "s";
         for (std::size_t k = 0; k < causes.size(); ++k) why += (k == 0 ? " " : ", ") + causes[k];
         const std::vector<std::string> flags = flagNames(summary.sampler.flags);
         std::string flagText;
         for (const auto& f : flags) flagText += (flagText.empty() ? "" : ",") + f;
-        std::fprintf(stderr,
-                     "bake: error: %s: %llu of %llu texels have unbounded or non-finite bounds (shader %s; %s; flags: %s); "
-                     "nothing written (--keep-unbounded writes them anyway)\n",
-                     job.object.name.c_str(), static_cast<unsigned long long>(summary.nonFiniteTexels),
-                     static_cast<unsigned long long>(summary.coveredTexels),
-                     job.object.material->shader_name().c_str(), why.c_str(), flagText.empty() ? "none" : flagText.c_str());
+        std::fprintf(
+            stderr,
+            "bake: error: %s: %llu of %llu texels have unbounded or non-finite bounds (shader %s; %s; flags: %s); "
+            "nothing written (--keep-unbounded writes them anyway)\n",
+            job.object.name.c_str(), static_cast<unsigned long long>(summary.nonFiniteTexels),
+            static_cast<unsigned long long>(summary.coveredTexels), job.object.material->shader_name().c_str(),
+            why.c_str(), flagText.empty() ? "none" : flagText.c_str());
         return 3;
       }
       TextureRunInfo info;

@@ -9,8 +9,8 @@
 namespace bake {
 
 struct TextureOptions {
-  std::string scene;   // scene file, or empty
-  std::string model;   // builtin surface or glTF path (single object)
+  std::string scene;  // scene file, or empty
+  std::string model;  // builtin surface or glTF path (single object)
   std::string shader;
   std::vector<std::string> params;  // name=value, value a number, r,g,b or JSON
   std::string material;             // single object: material name (defaults to the shader's)

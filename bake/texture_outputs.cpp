@@ -90,8 +90,12 @@ io::OrderedJson textureStatsJson(const TextureRunInfo& info, const sample::Textu
   std::uint64_t unresolved = 0, skipped = 0;
   for (std::size_t k = 0; k < s.sampler.levels.size(); ++k) {
     const auto& l = s.sampler.levels[k];
-    levels.push_back({{"level", k}, {"area_samples", l.evaluated - l.deferred}, {"accepted", l.accepted},
-                      {"unresolved", l.unresolved}, {"skipped", l.skipped}, {"split_first", l.deferred}});
+    levels.push_back({{"level", k},
+                      {"area_samples", l.evaluated - l.deferred},
+                      {"accepted", l.accepted},
+                      {"unresolved", l.unresolved},
+                      {"skipped", l.skipped},
+                      {"split_first", l.deferred}});
     unresolved += l.unresolved;
     skipped += l.skipped;
   }
@@ -106,7 +110,8 @@ io::OrderedJson textureStatsJson(const TextureRunInfo& info, const sample::Textu
                  {"uncertified", s.uncertifiedTexels}};
   // The guarantee on each texel's value: [mean_lower, mean_upper] holds the box-filtered shader;
   // certified texels have it within the tolerance (uncertified.png maps the others).
-  j["certified_fraction"] = s.coveredTexels > 0 ? static_cast<double>(s.certifiedTexels) / static_cast<double>(s.coveredTexels) : 1.0;
+  j["certified_fraction"] =
+      s.coveredTexels > 0 ? static_cast<double>(s.certifiedTexels) / static_cast<double>(s.coveredTexels) : 1.0;
   j["cells_refined"] = s.sampler.cellsRefined;
   j["cells_over_budget"] = s.sampler.cellsOverBudget;
   j["unresolved_regions"] = unresolved;
@@ -123,8 +128,10 @@ io::OrderedJson textureStatsJson(const TextureRunInfo& info, const sample::Textu
   j["skipped"] = io::OrderedJson::array(
       {{{"what", "regions outside the UV charts"}, {"count", skipped}},
        {{"what", "texels outside the UV charts"}, {"count", b.width * b.height - s.chartTexels}}});
-  j["error_png"] = {{"scale", "log2"}, {"darkest", std::ldexp(1.0, static_cast<int>(io::kHeatLowLog2))},
-                    {"brightest", 1.0}, {"transparent", "outside the charts"}};
+  j["error_png"] = {{"scale", "log2"},
+                    {"darkest", std::ldexp(1.0, static_cast<int>(io::kHeatLowLog2))},
+                    {"brightest", 1.0},
+                    {"transparent", "outside the charts"}};
   return j;
 }
 

@@ -22,8 +22,8 @@ struct TextureRunInfo {
   int subLevels = 0;
   int texelBudget = 0;
   int dilate = 0;
-  std::vector<std::string> flags;  // names of the aa flags raised anywhere
-  std::string inputs;              // which inputs the shader reads
+  std::vector<std::string> flags;       // names of the aa flags raised anywhere
+  std::string inputs;                   // which inputs the shader reads
   std::vector<std::string> modelNotes;  // how the glTF was read (bake/io/gltf_checks.hpp)
 };
 

@@ -9,7 +9,8 @@ namespace bake {
 shading::Transform toShadingTransform(const glm::dmat4& m) {
   shading::Transform t;
   for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 4; ++c) t.m[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)] = m[c][r];  // glm is column-major
+    for (int c = 0; c < 4; ++c)
+      t.m[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)] = m[c][r];  // glm is column-major
   return t;
 }
 
@@ -22,13 +23,13 @@ WorldSurface::WorldSurface(std::shared_ptr<const surface::TextureSurface> object
   orientationSign_ = glm::determinant(linear) < 0 ? -1.0 : 1.0;
 }
 
-#define SHADEBAKE_X(S)                                                                                        \
-  surface::Geometry<S> WorldSurface::geometry(surface::PieceId piece, const S& s, const S& t) const {         \
-    return toWorld(object_->geometry(piece, s, t));                                                           \
-  }                                                                                                           \
-  surface::Geometry<S> WorldSurface::geometry(surface::PieceId piece, const S& s, const S& t,                 \
-                                              surface::Derivatives need) const {                              \
-    return toWorld(object_->geometry(piece, s, t, need));                                                     \
+#define SHADEBAKE_X(S)                                                                                \
+  surface::Geometry<S> WorldSurface::geometry(surface::PieceId piece, const S& s, const S& t) const { \
+    return toWorld(object_->geometry(piece, s, t));                                                   \
+  }                                                                                                   \
+  surface::Geometry<S> WorldSurface::geometry(surface::PieceId piece, const S& s, const S& t,         \
+                                              surface::Derivatives need) const {                      \
+    return toWorld(object_->geometry(piece, s, t, need));                                             \
   }
 SHADEBAKE_FOR_EACH_NUMBER_TYPE(SHADEBAKE_X)
 #undef SHADEBAKE_X

@@ -28,9 +28,10 @@ class WorldSurface final : public surface::TextureSurface {
   }
   // Both forms pass on to the wrapped surface, the second with the level of derivatives asked for
   // (a wrapper that only overrode the first would make every shader pay for Derivatives::Normal).
-#define SHADEBAKE_X(S)                                                                            \
-  surface::Geometry<S> geometry(surface::PieceId piece, const S& s, const S& t) const override; \
-  surface::Geometry<S> geometry(surface::PieceId piece, const S& s, const S& t, surface::Derivatives need) const override;
+#define SHADEBAKE_X(S)                                                                                     \
+  surface::Geometry<S> geometry(surface::PieceId piece, const S& s, const S& t) const override;            \
+  surface::Geometry<S> geometry(surface::PieceId piece, const S& s, const S& t, surface::Derivatives need) \
+      const override;
   SHADEBAKE_FOR_EACH_NUMBER_TYPE(SHADEBAKE_X)
 #undef SHADEBAKE_X
   surface::TriangleMesh tessellate(int resolution) const override;

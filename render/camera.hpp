@@ -33,8 +33,7 @@ struct OrbitCamera {
 
   glm::dvec3 eye() const {
     const double az = glm::radians(azimuth_deg), el = glm::radians(elevation_deg);
-    return target + distance * glm::dvec3(std::cos(el) * std::sin(az), std::sin(el),
-                                          std::cos(el) * std::cos(az));
+    return target + distance * glm::dvec3(std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az));
   }
 
   // Orthonormal camera frame: forward points from the eye to the target.
@@ -54,8 +53,7 @@ struct OrbitCamera {
 
   // Near and far planes that enclose a bounding sphere (centre, radius) with some slack, keeping
   // the near plane in front of the eye.
-  void clip_planes(const glm::dvec3& centre, double radius, double& near_plane,
-                   double& far_plane) const {
+  void clip_planes(const glm::dvec3& centre, double radius, double& near_plane, double& far_plane) const {
     const double d = glm::length(centre - eye());
     radius = std::max(radius, 1e-6);
     far_plane = d + 1.5 * radius;
@@ -69,8 +67,7 @@ struct OrbitCamera {
     const double aspect = double(width) / double(height);
     const double ndc_x = 2.0 * px / width - 1.0;
     const double ndc_y = 2.0 * py / height - 1.0;  // +1 at the bottom row
-    const glm::dvec3 d =
-        forward() + (ndc_x * tan_half * aspect) * right() - (ndc_y * tan_half) * up();
+    const glm::dvec3 d = forward() + (ndc_x * tan_half * aspect) * right() - (ndc_y * tan_half) * up();
     return {eye(), glm::normalize(d)};
   }
 

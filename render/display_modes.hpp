@@ -48,9 +48,9 @@ struct DrawContext {
   std::uint32_t oit_layers = 0;  // fragment slots per pixel
   bool error_overlay = false;
   glm::vec2 error_range_log2{-12.0f, 0.0f};  // heat map scale (log2 of the bound width)
-  vk::DescriptorSet frame_set;   // set 0
+  vk::DescriptorSet frame_set;               // set 0
   vk::PipelineLayout layout;
-  glm::dvec3 eye{0.0};                           // camera position, world space
+  glm::dvec3 eye{0.0};                              // camera position, world space
   const std::vector<SceneLight>* lights = nullptr;  // FrameView::lights
 };
 

@@ -31,14 +31,13 @@ struct DecodedImages {
   std::vector<Image> images;
 };
 
-bool decode_image_callback(tg::Image* image, const int index, std::string* err, std::string*,
-                           int, int, const unsigned char* bytes, int size, void* user) {
+bool decode_image_callback(tg::Image* image, const int index, std::string* err, std::string*, int, int,
+                           const unsigned char* bytes, int size, void* user) {
   auto* decoded = static_cast<DecodedImages*>(user);
   if (decoded->images.size() <= std::size_t(index)) decoded->images.resize(std::size_t(index) + 1);
   const std::string name =
-      "image " + std::to_string(index) + (image->uri.empty() || image->uri.rfind("data:", 0) == 0
-                                               ? std::string()
-                                               : " (" + image->uri + ")");
+      "image " + std::to_string(index) +
+      (image->uri.empty() || image->uri.rfind("data:", 0) == 0 ? std::string() : " (" + image->uri + ")");
   // An image in a bufferView: tinygltf hands over the view's bytes without checking that the view
   // lies inside its buffer (it checks only the indices), so a view running past the end would be
   // read beyond the buffer.
@@ -49,8 +48,8 @@ bool decode_image_callback(tg::Image* image, const int index, std::string* err, 
       if (err)
         *err += name + ": bufferView " + std::to_string(image->bufferView) + " (bytes " +
                 std::to_string(view.byteOffset) + " + " + std::to_string(view.byteLength) +
-                ") runs past the end of buffer " + std::to_string(view.buffer) + " (" +
-                std::to_string(have) + " bytes)";
+                ") runs past the end of buffer " + std::to_string(view.buffer) + " (" + std::to_string(have) +
+                " bytes)";
       return false;
     }
   }
@@ -78,7 +77,8 @@ class Reader {
 
   std::vector<float> floats(int accessor_index, int type, std::initializer_list<int> allowed,
                             const std::string& what) const {
-    const std::vector<double> values = checked([&] { return accessors_.components(accessor_index, type, allowed, what); });
+    const std::vector<double> values =
+        checked([&] { return accessors_.components(accessor_index, type, allowed, what); });
     return std::vector<float>(values.begin(), values.end());
   }
   std::vector<std::uint32_t> indices(int accessor_index, std::size_t vertex_count, int& component_type) const {
@@ -108,26 +108,38 @@ Sampler convert_sampler(const tg::Sampler& s) {
     switch (f) {
       case TINYGLTF_TEXTURE_FILTER_NEAREST:
       case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST:
-      case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_LINEAR: return Filter::Nearest;
-      case -1: return fallback;
-      default: return Filter::Linear;
+      case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_LINEAR:
+        return Filter::Nearest;
+      case -1:
+        return fallback;
+      default:
+        return Filter::Linear;
     }
   };
   auto wrap = [](int w) {
     switch (w) {
-      case TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE: return Wrap::ClampToEdge;
-      case TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT: return Wrap::MirroredRepeat;
-      default: return Wrap::Repeat;
+      case TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE:
+        return Wrap::ClampToEdge;
+      case TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT:
+        return Wrap::MirroredRepeat;
+      default:
+        return Wrap::Repeat;
     }
   };
   out.mag = filter(s.magFilter, Filter::Linear);
   out.min = filter(s.minFilter, Filter::Linear);
   switch (s.minFilter) {
     case TINYGLTF_TEXTURE_FILTER_NEAREST:
-    case TINYGLTF_TEXTURE_FILTER_LINEAR: out.mip = MipFilter::None; break;
+    case TINYGLTF_TEXTURE_FILTER_LINEAR:
+      out.mip = MipFilter::None;
+      break;
     case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST:
-    case TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_NEAREST: out.mip = MipFilter::Nearest; break;
-    default: out.mip = MipFilter::Linear; break;  // includes "not given"
+    case TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_NEAREST:
+      out.mip = MipFilter::Nearest;
+      break;
+    default:
+      out.mip = MipFilter::Linear;
+      break;  // includes "not given"
   }
   out.wrap_s = wrap(s.wrapS);
   out.wrap_t = wrap(s.wrapT);
@@ -251,15 +263,14 @@ Model load_gltf(const std::filesystem::path& path, std::vector<std::filesystem::
     const int tex = m.pbrMetallicRoughness.baseColorTexture.index;
     if (tex >= 0) {
       if (std::size_t(tex) >= model.textures.size())
-        read.fail("material " + std::to_string(i) + " names texture " + std::to_string(tex) +
-                  ", which does not exist");
+        read.fail("material " + std::to_string(i) + " names texture " + std::to_string(tex) + ", which does not exist");
       const int image = model.textures[std::size_t(tex)].image;
       if (image < 0 || std::size_t(image) >= model.images.size())
         read.fail("texture " + std::to_string(tex) + " has no image source");
       if (model.images[std::size_t(image)].empty()) {
         const std::string uri = g.images[std::size_t(image)].uri;
-        read.fail("missing texture: image " + std::to_string(image) +
-                  (uri.empty() ? std::string() : " (" + uri + ")") + " could not be read");
+        read.fail("missing texture: image " + std::to_string(image) + (uri.empty() ? std::string() : " (" + uri + ")") +
+                  " could not be read");
       }
       mat.base_color_texture = tex;
       mat.base_color_texcoord = m.pbrMetallicRoughness.baseColorTexture.texCoord;
@@ -309,8 +320,8 @@ Model load_gltf(const std::filesystem::path& path, std::vector<std::filesystem::
         prim.vertices[v].normal = glm::vec3(0, 0, 1);
         prim.vertices[v].uv = glm::vec2(0);
       }
-      auto read_optional = [&](const std::string& name, int type, std::initializer_list<int> allowed)
-          -> std::vector<float> {
+      auto read_optional = [&](const std::string& name, int type,
+                               std::initializer_list<int> allowed) -> std::vector<float> {
         auto it = gp.attributes.find(name);
         if (it == gp.attributes.end()) return {};
         if (read.count(it->second, where + " " + name) != n)
@@ -320,10 +331,10 @@ Model load_gltf(const std::filesystem::path& path, std::vector<std::filesystem::
       };
       const std::vector<float> normals = read_optional("NORMAL", TINYGLTF_TYPE_VEC3, {TINYGLTF_COMPONENT_TYPE_FLOAT});
       const int texcoord = model.material(gp.material).base_color_texcoord;
-      const std::vector<float> uvs = read_optional(
-          "TEXCOORD_" + std::to_string(texcoord), TINYGLTF_TYPE_VEC2,
-          {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
-           TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT});
+      const std::vector<float> uvs =
+          read_optional("TEXCOORD_" + std::to_string(texcoord), TINYGLTF_TYPE_VEC2,
+                        {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+                         TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT});
       // Non-finite normals or texture coordinates poison shading and sampling as much as positions.
       for (float v : normals)
         if (!std::isfinite(v)) read.fail(where + " NORMAL: not a finite number");
@@ -331,8 +342,7 @@ Model load_gltf(const std::filesystem::path& path, std::vector<std::filesystem::
         if (!std::isfinite(v)) read.fail(where + " TEXCOORD_" + std::to_string(texcoord) + ": not a finite number");
       for (std::size_t v = 0; v < n && !normals.empty(); ++v)
         prim.vertices[v].normal = glm::vec3(normals[3 * v], normals[3 * v + 1], normals[3 * v + 2]);
-      for (std::size_t v = 0; v < n && !uvs.empty(); ++v)
-        prim.vertices[v].uv = glm::vec2(uvs[2 * v], uvs[2 * v + 1]);
+      for (std::size_t v = 0; v < n && !uvs.empty(); ++v) prim.vertices[v].uv = glm::vec2(uvs[2 * v], uvs[2 * v + 1]);
 
       std::vector<std::uint32_t> ids;
       int index_type = -1;
@@ -347,8 +357,8 @@ Model load_gltf(const std::filesystem::path& path, std::vector<std::filesystem::
         read.fail(where + ": " + std::to_string(ids.size()) + " vertices do not make whole triangles");
       if (gp.indices >= 0 || mode != TINYGLTF_MODE_TRIANGLES) {
         prim.indices = std::move(ids);
-        prim.index_width = (index_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT || n > 65535)
-                               ? IndexWidth::U32 : IndexWidth::U16;
+        prim.index_width =
+            (index_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT || n > 65535) ? IndexWidth::U32 : IndexWidth::U16;
       }
       if (normals.empty()) compute_flat_normals(prim);
       if (prim.triangle_count() == 0) {
@@ -398,7 +408,8 @@ Model load_gltf(const std::filesystem::path& path, std::vector<std::filesystem::
   for (const MeshInstance& inst : model.instances)
     for (const Primitive& p : model.meshes[std::size_t(inst.mesh)].primitives) {
       triangles += p.triangle_count();
-      for (const Vertex& v : p.vertices) model.bounds.add(glm::dvec3(inst.world * glm::dvec4(glm::dvec3(v.position), 1.0)));
+      for (const Vertex& v : p.vertices)
+        model.bounds.add(glm::dvec3(inst.world * glm::dvec4(glm::dvec3(v.position), 1.0)));
     }
   if (triangles == 0) read.fail("nothing to draw (no triangles in the scene's nodes)");
   return model;

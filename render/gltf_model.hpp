@@ -69,9 +69,9 @@ enum class IndexWidth { None, U16, U32 };
 
 struct Primitive {
   std::vector<Vertex> vertices;
-  std::vector<std::uint32_t> indices;  // empty for non-indexed draws
+  std::vector<std::uint32_t> indices;         // empty for non-indexed draws
   IndexWidth index_width = IndexWidth::None;  // what to upload: u8 and u16 both become U16
-  int material = -1;  // -1: the glTF default material
+  int material = -1;                          // -1: the glTF default material
   bool normals_computed = false;
 
   std::size_t triangle_count() const {
@@ -95,8 +95,8 @@ struct Model {
   std::vector<MeshInstance> instances;
   std::vector<Material> materials;
   std::vector<Texture> textures;
-  std::vector<Image> images;  // RGBA, values as stored (colour textures are sRGB-encoded)
-  Bounds bounds;              // world space, over all instances
+  std::vector<Image> images;          // RGBA, values as stored (colour textures are sRGB-encoded)
+  Bounds bounds;                      // world space, over all instances
   std::vector<std::string> warnings;  // things skipped (points, lines, ...), one line each
 
   // The material a primitive uses (the glTF default material for -1).

@@ -9,8 +9,7 @@
 
 namespace render {
 
-Buffer create_buffer(const VulkanContext& ctx, vk::DeviceSize size, vk::BufferUsageFlags usage,
-                     bool host_visible) {
+Buffer create_buffer(const VulkanContext& ctx, vk::DeviceSize size, vk::BufferUsageFlags usage, bool host_visible) {
   Buffer b;
   b.size = size;
   b.buffer = vk::raii::Buffer(ctx.device, vk::BufferCreateInfo({}, size, usage));
@@ -18,14 +17,14 @@ Buffer create_buffer(const VulkanContext& ctx, vk::DeviceSize size, vk::BufferUs
   const vk::MemoryPropertyFlags props =
       host_visible ? vk::MemoryPropertyFlagBits::eHostVisible | vk::MemoryPropertyFlagBits::eHostCoherent
                    : vk::MemoryPropertyFlagBits::eDeviceLocal;
-  b.memory = vk::raii::DeviceMemory(ctx.device, vk::MemoryAllocateInfo(req.size, ctx.memory_type(req.memoryTypeBits, props)));
+  b.memory =
+      vk::raii::DeviceMemory(ctx.device, vk::MemoryAllocateInfo(req.size, ctx.memory_type(req.memoryTypeBits, props)));
   b.buffer.bindMemory(*b.memory, 0);
   if (host_visible) b.mapped = b.memory.mapMemory(0, VK_WHOLE_SIZE);
   return b;
 }
 
-Buffer upload_buffer(const VulkanContext& ctx, const void* bytes, vk::DeviceSize size,
-                     vk::BufferUsageFlags usage) {
+Buffer upload_buffer(const VulkanContext& ctx, const void* bytes, vk::DeviceSize size, vk::BufferUsageFlags usage) {
   Buffer staging = create_buffer(ctx, size, vk::BufferUsageFlagBits::eTransferSrc, true);
   std::memcpy(staging.mapped, bytes, size);
   Buffer b = create_buffer(ctx, size, usage | vk::BufferUsageFlagBits::eTransferDst, false);
@@ -47,11 +46,12 @@ GpuImage create_image(const VulkanContext& ctx, const ImageDesc& d) {
                                       d.samples, vk::ImageTiling::eOptimal, d.usage, vk::SharingMode::eExclusive));
   const vk::MemoryRequirements req = img.image.getMemoryRequirements();
   img.memory = vk::raii::DeviceMemory(
-      ctx.device, vk::MemoryAllocateInfo(req.size, ctx.memory_type(req.memoryTypeBits, vk::MemoryPropertyFlagBits::eDeviceLocal)));
+      ctx.device,
+      vk::MemoryAllocateInfo(req.size, ctx.memory_type(req.memoryTypeBits, vk::MemoryPropertyFlagBits::eDeviceLocal)));
   img.image.bindMemory(*img.memory, 0);
-  img.view = vk::raii::ImageView(
-      ctx.device, vk::ImageViewCreateInfo({}, *img.image, vk::ImageViewType::e2D, d.format, {},
-                                          vk::ImageSubresourceRange(d.aspect, 0, d.mip_levels, 0, 1)));
+  img.view = vk::raii::ImageView(ctx.device,
+                                 vk::ImageViewCreateInfo({}, *img.image, vk::ImageViewType::e2D, d.format, {},
+                                                         vk::ImageSubresourceRange(d.aspect, 0, d.mip_levels, 0, 1)));
   return img;
 }
 
@@ -60,10 +60,14 @@ namespace {
 std::size_t texel_bytes(vk::Format format) {
   switch (format) {
     case vk::Format::eR8G8B8A8Unorm:
-    case vk::Format::eR8G8B8A8Srgb: return 4;
-    case vk::Format::eR16G16B16A16Sfloat: return 8;
-    case vk::Format::eR32Sfloat: return 4;
-    default: throw std::logic_error("upload_texture: unsupported format");
+    case vk::Format::eR8G8B8A8Srgb:
+      return 4;
+    case vk::Format::eR16G16B16A16Sfloat:
+      return 8;
+    case vk::Format::eR32Sfloat:
+      return 4;
+    default:
+      throw std::logic_error("upload_texture: unsupported format");
   }
 }
 
@@ -80,8 +84,11 @@ void convert_level(const Image& src, vk::Format format, unsigned char* dst) {
       for (std::size_t i = 0; i < n; ++i) h[i] = Imath::half(src.pixels[i]).bits();  // round to nearest
       break;
     }
-    case vk::Format::eR32Sfloat: std::memcpy(dst, src.pixels.data(), n * sizeof(float)); break;
-    default: throw std::logic_error("upload_texture: unsupported format");
+    case vk::Format::eR32Sfloat:
+      std::memcpy(dst, src.pixels.data(), n * sizeof(float));
+      break;
+    default:
+      throw std::logic_error("upload_texture: unsupported format");
   }
 }
 
@@ -128,14 +135,18 @@ vk::raii::Sampler create_sampler(const VulkanContext& ctx, const Sampler& s) {
   auto filter = [](Filter f) { return f == Filter::Nearest ? vk::Filter::eNearest : vk::Filter::eLinear; };
   auto wrap = [](Wrap w) {
     switch (w) {
-      case Wrap::ClampToEdge: return vk::SamplerAddressMode::eClampToEdge;
-      case Wrap::MirroredRepeat: return vk::SamplerAddressMode::eMirroredRepeat;
-      default: return vk::SamplerAddressMode::eRepeat;
+      case Wrap::ClampToEdge:
+        return vk::SamplerAddressMode::eClampToEdge;
+      case Wrap::MirroredRepeat:
+        return vk::SamplerAddressMode::eMirroredRepeat;
+      default:
+        return vk::SamplerAddressMode::eRepeat;
     }
   };
-  vk::SamplerCreateInfo info({}, filter(s.mag), filter(s.min),
-                             s.mip == MipFilter::Nearest ? vk::SamplerMipmapMode::eNearest : vk::SamplerMipmapMode::eLinear,
-                             wrap(s.wrap_s), wrap(s.wrap_t), vk::SamplerAddressMode::eRepeat);
+  vk::SamplerCreateInfo info(
+      {}, filter(s.mag), filter(s.min),
+      s.mip == MipFilter::Nearest ? vk::SamplerMipmapMode::eNearest : vk::SamplerMipmapMode::eLinear, wrap(s.wrap_s),
+      wrap(s.wrap_t), vk::SamplerAddressMode::eRepeat);
   info.minLod = 0.0f;
   // No mipmapping: the conventional maxLod of 0.25 keeps sampling on level 0 (with the
   // magnification/minification switch still working), as OpenGL's non-mipmapped filters do.
@@ -145,17 +156,15 @@ vk::raii::Sampler create_sampler(const VulkanContext& ctx, const Sampler& s) {
 
 void image_barrier(const vk::raii::CommandBuffer& cmd, vk::Image image, vk::ImageAspectFlags aspect,
                    vk::ImageLayout from, vk::ImageLayout to, vk::PipelineStageFlags2 src_stage,
-                   vk::AccessFlags2 src_access, vk::PipelineStageFlags2 dst_stage,
-                   vk::AccessFlags2 dst_access) {
+                   vk::AccessFlags2 src_access, vk::PipelineStageFlags2 dst_stage, vk::AccessFlags2 dst_access) {
   const vk::ImageMemoryBarrier2 b(src_stage, src_access, dst_stage, dst_access, from, to, VK_QUEUE_FAMILY_IGNORED,
                                   VK_QUEUE_FAMILY_IGNORED, image,
                                   vk::ImageSubresourceRange(aspect, 0, VK_REMAINING_MIP_LEVELS, 0, 1));
   cmd.pipelineBarrier2(vk::DependencyInfo({}, {}, {}, b));
 }
 
-void memory_barrier(const vk::raii::CommandBuffer& cmd, vk::PipelineStageFlags2 src_stage,
-                    vk::AccessFlags2 src_access, vk::PipelineStageFlags2 dst_stage,
-                    vk::AccessFlags2 dst_access) {
+void memory_barrier(const vk::raii::CommandBuffer& cmd, vk::PipelineStageFlags2 src_stage, vk::AccessFlags2 src_access,
+                    vk::PipelineStageFlags2 dst_stage, vk::AccessFlags2 dst_access) {
   const vk::MemoryBarrier2 b(src_stage, src_access, dst_stage, dst_access);
   cmd.pipelineBarrier2(vk::DependencyInfo({}, b, {}, {}));
 }

@@ -19,12 +19,10 @@ struct Buffer {
 };
 
 // A host-visible buffer is host-coherent and mapped; a device-local one is neither.
-Buffer create_buffer(const VulkanContext& ctx, vk::DeviceSize size, vk::BufferUsageFlags usage,
-                     bool host_visible);
+Buffer create_buffer(const VulkanContext& ctx, vk::DeviceSize size, vk::BufferUsageFlags usage, bool host_visible);
 
 // A device-local buffer filled with `bytes` through a staging buffer.
-Buffer upload_buffer(const VulkanContext& ctx, const void* bytes, vk::DeviceSize size,
-                     vk::BufferUsageFlags usage);
+Buffer upload_buffer(const VulkanContext& ctx, const void* bytes, vk::DeviceSize size, vk::BufferUsageFlags usage);
 
 struct GpuImage {
   vk::raii::Image image{nullptr};
@@ -58,12 +56,10 @@ vk::raii::Sampler create_sampler(const VulkanContext& ctx, const Sampler& desc);
 // One image layout transition with its synchronisation (synchronization2).
 void image_barrier(const vk::raii::CommandBuffer& cmd, vk::Image image, vk::ImageAspectFlags aspect,
                    vk::ImageLayout from, vk::ImageLayout to, vk::PipelineStageFlags2 src_stage,
-                   vk::AccessFlags2 src_access, vk::PipelineStageFlags2 dst_stage,
-                   vk::AccessFlags2 dst_access);
+                   vk::AccessFlags2 src_access, vk::PipelineStageFlags2 dst_stage, vk::AccessFlags2 dst_access);
 
 // A global memory barrier (buffers).
-void memory_barrier(const vk::raii::CommandBuffer& cmd, vk::PipelineStageFlags2 src_stage,
-                    vk::AccessFlags2 src_access, vk::PipelineStageFlags2 dst_stage,
-                    vk::AccessFlags2 dst_access);
+void memory_barrier(const vk::raii::CommandBuffer& cmd, vk::PipelineStageFlags2 src_stage, vk::AccessFlags2 src_access,
+                    vk::PipelineStageFlags2 dst_stage, vk::AccessFlags2 dst_access);
 
 }  // namespace render

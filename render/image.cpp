@@ -13,8 +13,7 @@ namespace render {
 namespace {
 
 // Converts whatever channel layout the file has into `channels` channels.
-Image to_channels(const std::vector<float>& data, int width, int height, int file_channels,
-                  int channels) {
+Image to_channels(const std::vector<float>& data, int width, int height, int file_channels, int channels) {
   Image out{width, height, channels, {}};
   out.pixels.resize(std::size_t(width) * height * channels);
   for (std::size_t i = 0; i < std::size_t(width) * height; ++i) {
@@ -36,8 +35,7 @@ Image to_channels(const std::vector<float>& data, int width, int height, int fil
 
 Image read_with(OIIO::ImageInput& in, const std::string& name, int channels) {
   const OIIO::ImageSpec& spec = in.spec();
-  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
-    throw LoadError(name + ": image has no pixels");
+  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) throw LoadError(name + ": image has no pixels");
   std::vector<float> data(std::size_t(spec.width) * spec.height * spec.nchannels);
   if (!in.read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, data.data()))
     throw LoadError(name + ": cannot decode image: " + in.geterror());
@@ -56,8 +54,7 @@ OIIO::ImageSpec read_config() {
 
 Image read_image(const std::filesystem::path& path, int channels) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw LoadError(path.string() + ": image file not found");
+  if (!std::filesystem::is_regular_file(path, ec)) throw LoadError(path.string() + ": image file not found");
   const OIIO::ImageSpec config = read_config();
   auto in = OIIO::ImageInput::open(path.string(), &config);
   if (!in) throw LoadError(path.string() + ": cannot open image: " + OIIO::geterror());
@@ -83,8 +80,7 @@ Image decode_image(std::span<const unsigned char> bytes, const std::string& name
   return read_with(*in, name, channels);
 }
 
-void write_png_rgba8(const std::filesystem::path& path, int width, int height,
-                     std::span<const std::uint8_t> rgba) {
+void write_png_rgba8(const std::filesystem::path& path, int width, int height, std::span<const std::uint8_t> rgba) {
   if (rgba.size() != std::size_t(width) * height * 4)
     throw LoadError(path.string() + ": image size does not match its pixel data");
   std::filesystem::path tmp = path;
@@ -94,8 +90,7 @@ void write_png_rgba8(const std::filesystem::path& path, int width, int height,
   OIIO::ImageSpec spec(width, height, 4, OIIO::TypeDesc::UINT8);
   spec.attribute("oiio:UnassociatedAlpha", 1);  // the data already has straight alpha
   spec.attribute("oiio:ColorSpace", "sRGB");
-  if (!out->open(tmp.string(), spec) || !out->write_image(OIIO::TypeDesc::UINT8, rgba.data()) ||
-      !out->close()) {
+  if (!out->open(tmp.string(), spec) || !out->write_image(OIIO::TypeDesc::UINT8, rgba.data()) || !out->close()) {
     std::error_code ec;
     std::filesystem::remove(tmp, ec);
     throw LoadError(path.string() + ": cannot write image: " + out->geterror());
@@ -120,13 +115,9 @@ void write_png_srgb(const std::filesystem::path& path, const Image& rgba_linear)
   write_png_rgba8(path, rgba_linear.width, rgba_linear.height, bytes);
 }
 
-float srgb_to_linear(float e) {
-  return e <= 0.04045f ? e / 12.92f : std::pow((e + 0.055f) / 1.055f, 2.4f);
-}
+float srgb_to_linear(float e) { return e <= 0.04045f ? e / 12.92f : std::pow((e + 0.055f) / 1.055f, 2.4f); }
 
-float linear_to_srgb(float l) {
-  return l <= 0.0031308f ? 12.92f * l : 1.055f * std::pow(l, 1.0f / 2.4f) - 0.055f;
-}
+float linear_to_srgb(float l) { return l <= 0.0031308f ? 12.92f * l : 1.055f * std::pow(l, 1.0f / 2.4f) - 0.055f; }
 
 std::vector<Image> build_mip_chain(const Image& base, ColorEncoding encoding) {
   const bool srgb = encoding == ColorEncoding::Srgb;
@@ -145,8 +136,8 @@ std::vector<Image> build_mip_chain(const Image& base, ColorEncoding encoding) {
       for (int x = 0; x < next.width; ++x) {
         const int x0 = std::min(2 * x, linear.width - 1), x1 = std::min(2 * x + 1, linear.width - 1);
         for (int c = 0; c < next.channels; ++c)
-          next.at(x, y, c) = 0.25f * (linear.at(x0, y0, c) + linear.at(x1, y0, c) +
-                                      linear.at(x0, y1, c) + linear.at(x1, y1, c));
+          next.at(x, y, c) =
+              0.25f * (linear.at(x0, y0, c) + linear.at(x1, y0, c) + linear.at(x0, y1, c) + linear.at(x1, y1, c));
       }
     }
     Image stored = next;

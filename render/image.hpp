@@ -24,12 +24,10 @@ struct Image {
 
   bool empty() const { return pixels.empty(); }
   float at(int x, int y, int c) const {
-    return pixels[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * std::size_t(channels) +
-                  std::size_t(c)];
+    return pixels[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * std::size_t(channels) + std::size_t(c)];
   }
   float& at(int x, int y, int c) {
-    return pixels[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * std::size_t(channels) +
-                  std::size_t(c)];
+    return pixels[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * std::size_t(channels) + std::size_t(c)];
   }
 };
 
@@ -43,8 +41,7 @@ Image decode_image(std::span<const unsigned char> bytes, const std::string& name
 
 // Writes 8-bit RGBA (straight alpha) as PNG through a temporary file and a rename, so a failed
 // write never leaves a corrupt file. Throws LoadError on failure.
-void write_png_rgba8(const std::filesystem::path& path, int width, int height,
-                     std::span<const std::uint8_t> rgba);
+void write_png_rgba8(const std::filesystem::path& path, int width, int height, std::span<const std::uint8_t> rgba);
 
 // Writes a float RGBA image as 8-bit sRGB PNG (straight alpha in, clamped to [0, 1]).
 void write_png_srgb(const std::filesystem::path& path, const Image& rgba_linear);

@@ -14,12 +14,12 @@ namespace render {
 struct LightFieldGpu {
   vk::raii::Image values{nullptr};
   vk::raii::DeviceMemory values_memory{nullptr};
-  vk::raii::ImageView values_view{nullptr};  // VK_IMAGE_VIEW_TYPE_2D_ARRAY
+  vk::raii::ImageView values_view{nullptr};   // VK_IMAGE_VIEW_TYPE_2D_ARRAY
   vk::raii::Sampler values_sampler{nullptr};  // bilinear, clamp to edge, no mips
-  GpuImage table;                              // RGBA32F, 2 + 7 * 6 texels wide, 1 high
+  GpuImage table;                             // RGBA32F, 2 + 7 * 6 texels wide, 1 high
   vk::raii::Sampler table_sampler{nullptr};   // nearest (read with texelFetch)
   std::uint32_t array_layers = 0;
-  std::uint32_t tiles_x = 1, tiles_y = 1;     // camera layers per array layer: tiles_x * tiles_y
+  std::uint32_t tiles_x = 1, tiles_y = 1;  // camera layers per array layer: tiles_x * tiles_y
 };
 
 // Uploads the value regions of a validated container (the blob as stored: rgba16f or rgba32f).

@@ -18,10 +18,9 @@ namespace {
 void array_barrier(const vk::raii::CommandBuffer& cmd, vk::Image image, vk::ImageLayout from, vk::ImageLayout to,
                    vk::PipelineStageFlags2 src_stage, vk::AccessFlags2 src_access, vk::PipelineStageFlags2 dst_stage,
                    vk::AccessFlags2 dst_access) {
-  const vk::ImageMemoryBarrier2 b(src_stage, src_access, dst_stage, dst_access, from, to, VK_QUEUE_FAMILY_IGNORED,
-                                  VK_QUEUE_FAMILY_IGNORED, image,
-                                  vk::ImageSubresourceRange(vk::ImageAspectFlagBits::eColor, 0, 1, 0,
-                                                            VK_REMAINING_ARRAY_LAYERS));
+  const vk::ImageMemoryBarrier2 b(
+      src_stage, src_access, dst_stage, dst_access, from, to, VK_QUEUE_FAMILY_IGNORED, VK_QUEUE_FAMILY_IGNORED, image,
+      vk::ImageSubresourceRange(vk::ImageAspectFlagBits::eColor, 0, 1, 0, VK_REMAINING_ARRAY_LAYERS));
   cmd.pipelineBarrier2(vk::DependencyInfo({}, {}, {}, b));
 }
 
@@ -42,7 +41,9 @@ std::vector<float> slab_table(const lightfield::LightFieldHeader& h, const Light
     t[4 * std::size_t(texel) + 2] = z;
     t[4 * std::size_t(texel) + 3] = w;
   };
-  auto put_vec = [&](int texel, const glm::dvec3& v, double w) { put(texel, float(v.x), float(v.y), float(v.z), float(w)); };
+  auto put_vec = [&](int texel, const glm::dvec3& v, double w) {
+    put(texel, float(v.x), float(v.y), float(v.z), float(w));
+  };
   put(0, float(g.ns), float(g.nt), float(g.nu), float(g.nv));
   put(1, float(gpu.tiles_x), float(gpu.tiles_y), float(gpu.tiles_x * gpu.tiles_y), 0.0f);
   for (std::size_t k = 0; k < h.slabs.size(); ++k) {
@@ -70,7 +71,8 @@ LightFieldGpu upload_lightfield(const VulkanContext& ctx, const lightfield::Ligh
                                                                                : vk::Format::eR32G32B32A32Sfloat;
   const vk::FormatProperties props = ctx.physical.getFormatProperties(format);
   if (!(props.optimalTilingFeatures & vk::FormatFeatureFlagBits::eSampledImageFilterLinear))
-    throw std::runtime_error("light field: the device cannot filter " + lightfield::to_string(h.value_format) + " textures");
+    throw std::runtime_error("light field: the device cannot filter " + lightfield::to_string(h.value_format) +
+                             " textures");
   const std::size_t texel = lightfield::value_texel_bytes(h.value_format);
   const std::uint64_t camera_layers = std::uint64_t(h.slabs.size()) * g.layers();
   const vk::PhysicalDeviceLimits& limits = ctx.properties.limits;
@@ -86,20 +88,23 @@ LightFieldGpu upload_lightfield(const VulkanContext& ctx, const lightfield::Ligh
   gpu.array_layers = std::uint32_t((camera_layers + tiles - 1) / tiles);
   const std::uint64_t width = std::uint64_t(g.nu) * gpu.tiles_x, height = std::uint64_t(g.nv) * gpu.tiles_y;
   if (width > limits.maxImageDimension2D || height > limits.maxImageDimension2D)
-    throw std::runtime_error("light field: " + std::to_string(camera_layers) + " layers of " + std::to_string(g.nu) + "x" +
-                             std::to_string(g.nv) + " do not fit the device's textures");
+    throw std::runtime_error("light field: " + std::to_string(camera_layers) + " layers of " + std::to_string(g.nu) +
+                             "x" + std::to_string(g.nv) + " do not fit the device's textures");
 
   gpu.values = vk::raii::Image(
-      ctx.device, vk::ImageCreateInfo({}, vk::ImageType::e2D, format, vk::Extent3D(std::uint32_t(width), std::uint32_t(height), 1),
-                                      1, gpu.array_layers, vk::SampleCountFlagBits::e1, vk::ImageTiling::eOptimal,
-                                      vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst));
+      ctx.device,
+      vk::ImageCreateInfo({}, vk::ImageType::e2D, format, vk::Extent3D(std::uint32_t(width), std::uint32_t(height), 1),
+                          1, gpu.array_layers, vk::SampleCountFlagBits::e1, vk::ImageTiling::eOptimal,
+                          vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst));
   const vk::MemoryRequirements req = gpu.values.getMemoryRequirements();
   gpu.values_memory = vk::raii::DeviceMemory(
-      ctx.device, vk::MemoryAllocateInfo(req.size, ctx.memory_type(req.memoryTypeBits, vk::MemoryPropertyFlagBits::eDeviceLocal)));
+      ctx.device,
+      vk::MemoryAllocateInfo(req.size, ctx.memory_type(req.memoryTypeBits, vk::MemoryPropertyFlagBits::eDeviceLocal)));
   gpu.values.bindMemory(*gpu.values_memory, 0);
   gpu.values_view = vk::raii::ImageView(
-      ctx.device, vk::ImageViewCreateInfo({}, *gpu.values, vk::ImageViewType::e2DArray, format, {},
-                                          vk::ImageSubresourceRange(vk::ImageAspectFlagBits::eColor, 0, 1, 0, gpu.array_layers)));
+      ctx.device,
+      vk::ImageViewCreateInfo({}, *gpu.values, vk::ImageViewType::e2DArray, format, {},
+                              vk::ImageSubresourceRange(vk::ImageAspectFlagBits::eColor, 0, 1, 0, gpu.array_layers)));
 
   // The blob goes up as stored; each camera layer is copied to its array layer and tile.
   Buffer staging = create_buffer(ctx, file.blob.size(), vk::BufferUsageFlagBits::eTransferSrc, true);
@@ -136,12 +141,13 @@ LightFieldGpu upload_lightfield(const VulkanContext& ctx, const lightfield::Ligh
   gpu.table = create_image(ctx, {vk::Extent2D(table_width, 1), vk::Format::eR32G32B32A32Sfloat,
                                  vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst});
   ctx.run_once([&](const vk::raii::CommandBuffer& cmd) {
-    image_barrier(cmd, *gpu.table.image, gpu.table.aspect, vk::ImageLayout::eUndefined, vk::ImageLayout::eTransferDstOptimal,
-                  vk::PipelineStageFlagBits2::eNone, vk::AccessFlagBits2::eNone, vk::PipelineStageFlagBits2::eCopy,
-                  vk::AccessFlagBits2::eTransferWrite);
-    cmd.copyBufferToImage(*table_staging.buffer, *gpu.table.image, vk::ImageLayout::eTransferDstOptimal,
-                          vk::BufferImageCopy(0, 0, 0, vk::ImageSubresourceLayers(vk::ImageAspectFlagBits::eColor, 0, 0, 1),
-                                              vk::Offset3D(0, 0, 0), vk::Extent3D(table_width, 1, 1)));
+    image_barrier(cmd, *gpu.table.image, gpu.table.aspect, vk::ImageLayout::eUndefined,
+                  vk::ImageLayout::eTransferDstOptimal, vk::PipelineStageFlagBits2::eNone, vk::AccessFlagBits2::eNone,
+                  vk::PipelineStageFlagBits2::eCopy, vk::AccessFlagBits2::eTransferWrite);
+    cmd.copyBufferToImage(
+        *table_staging.buffer, *gpu.table.image, vk::ImageLayout::eTransferDstOptimal,
+        vk::BufferImageCopy(0, 0, 0, vk::ImageSubresourceLayers(vk::ImageAspectFlagBits::eColor, 0, 0, 1),
+                            vk::Offset3D(0, 0, 0), vk::Extent3D(table_width, 1, 1)));
     image_barrier(cmd, *gpu.table.image, gpu.table.aspect, vk::ImageLayout::eTransferDstOptimal,
                   vk::ImageLayout::eShaderReadOnlyOptimal, vk::PipelineStageFlagBits2::eCopy,
                   vk::AccessFlagBits2::eTransferWrite,
@@ -167,8 +173,8 @@ class LightFieldMode : public DisplayModeRenderer {
       : r_(r),
         plain_(create_mesh_pipelines(r.ctx, r.layouts,
                                      {"lightfield.vert", "lightfield_opaque.frag", {}, r.depth_format, r.samples})),
-        overlay_(create_mesh_pipelines(r.ctx, r.layouts,
-                                       {"lightfield.vert", "lightfield_overlay_opaque.frag", {}, r.depth_format, r.samples})) {}
+        overlay_(create_mesh_pipelines(
+            r.ctx, r.layouts, {"lightfield.vert", "lightfield_overlay_opaque.frag", {}, r.depth_format, r.samples})) {}
 
   DisplayMode mode() const override { return DisplayMode::Lightfield; }
 

@@ -12,7 +12,8 @@ LightFieldProbeResult probe_lightfield_lookups(const lightfield::LightFieldFile&
                                                const std::vector<glm::vec3>& origins,
                                                const std::vector<glm::vec3>& directions,
                                                const LightFieldProbeOptions& options) {
-  if (origins.size() != directions.size()) throw std::invalid_argument("probe_lightfield_lookups: one direction per origin");
+  if (origins.size() != directions.size())
+    throw std::invalid_argument("probe_lightfield_lookups: one direction per origin");
   LightFieldProbeResult result;
   ContextOptions co;
   co.validation = options.validation;
@@ -23,8 +24,10 @@ LightFieldProbeResult probe_lightfield_lookups(const lightfield::LightFieldFile&
     const LightFieldGpu gpu = upload_lightfield(ctx, file, options.max_array_layers);
     result.tiles_per_layer = gpu.tiles_x * gpu.tiles_y;
     const std::size_t n = origins.size();
-    Buffer rays = create_buffer(ctx, std::max<std::size_t>(1, 2 * n) * sizeof(glm::vec4), vk::BufferUsageFlagBits::eStorageBuffer, true);
-    Buffer out = create_buffer(ctx, std::max<std::size_t>(1, n) * sizeof(glm::vec4), vk::BufferUsageFlagBits::eStorageBuffer, true);
+    Buffer rays = create_buffer(ctx, std::max<std::size_t>(1, 2 * n) * sizeof(glm::vec4),
+                                vk::BufferUsageFlagBits::eStorageBuffer, true);
+    Buffer out = create_buffer(ctx, std::max<std::size_t>(1, n) * sizeof(glm::vec4),
+                               vk::BufferUsageFlagBits::eStorageBuffer, true);
     auto* r = static_cast<glm::vec4*>(rays.mapped);
     for (std::size_t i = 0; i < n; ++i) {
       r[2 * i] = glm::vec4(origins[i], 1.0f);
@@ -41,12 +44,14 @@ LightFieldProbeResult probe_lightfield_lookups(const lightfield::LightFieldFile&
     const vk::DescriptorSetLayout raw_layout = *set_layout;
     const vk::raii::PipelineLayout layout(ctx.device, vk::PipelineLayoutCreateInfo({}, raw_layout, push));
     const std::span<const std::uint32_t> words = glsl::spirv("lightfield_probe.comp");
-    const vk::raii::ShaderModule module(ctx.device, vk::ShaderModuleCreateInfo({}, words.size() * sizeof(std::uint32_t), words.data()));
+    const vk::raii::ShaderModule module(
+        ctx.device, vk::ShaderModuleCreateInfo({}, words.size() * sizeof(std::uint32_t), words.data()));
     const vk::raii::Pipeline pipeline(
         ctx.device, nullptr,
         vk::ComputePipelineCreateInfo({}, vk::PipelineShaderStageCreateInfo({}, comp, *module, "main"), *layout));
-    const std::array<vk::DescriptorPoolSize, 2> sizes = {vk::DescriptorPoolSize(vk::DescriptorType::eCombinedImageSampler, 2),
-                                                         vk::DescriptorPoolSize(vk::DescriptorType::eStorageBuffer, 2)};
+    const std::array<vk::DescriptorPoolSize, 2> sizes = {
+        vk::DescriptorPoolSize(vk::DescriptorType::eCombinedImageSampler, 2),
+        vk::DescriptorPoolSize(vk::DescriptorType::eStorageBuffer, 2)};
     const vk::raii::DescriptorPool pool(
         ctx.device, vk::DescriptorPoolCreateInfo(vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, 1, sizes));
     vk::raii::DescriptorSets sets(ctx.device, vk::DescriptorSetAllocateInfo(*pool, raw_layout));

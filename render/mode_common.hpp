@@ -17,8 +17,7 @@ vk::raii::DescriptorPool create_set_pool(const VulkanContext& ctx, std::uint32_t
 
 vk::raii::DescriptorSet create_material_set(const VulkanContext& ctx, const PipelineLayouts& layouts,
                                             const vk::raii::DescriptorPool& pool, vk::ImageView colour,
-                                            vk::Sampler colour_sampler, vk::ImageView error,
-                                            vk::Sampler error_sampler);
+                                            vk::Sampler colour_sampler, vk::ImageView error, vk::Sampler error_sampler);
 
 std::unique_ptr<DisplayModeRenderer> create_texture_mode(const ModeResources& resources);
 std::unique_ptr<DisplayModeRenderer> create_gltf_mode(const ModeResources& resources);

@@ -88,12 +88,13 @@ MeshPipelines create_mesh_pipelines(const VulkanContext& ctx, const PipelineLayo
     const vk::PipelineColorBlendStateCreateInfo blending({}, VK_FALSE, vk::LogicOp::eCopy, blend);
     const vk::Format color = layouts.scene_color_format;
     vk::PipelineRenderingCreateInfo rendering(0, color, desc.depth_format);
-    vk::GraphicsPipelineCreateInfo info({}, stages, &vertex_input, &assembly, nullptr, &viewport, &raster,
-                                        &multisample, &depth, &blending, &dynamic, layout);
+    vk::GraphicsPipelineCreateInfo info({}, stages, &vertex_input, &assembly, nullptr, &viewport, &raster, &multisample,
+                                        &depth, &blending, &dynamic, layout);
     info.pNext = &rendering;
     out.opaque = vk::raii::Pipeline(ctx.device, nullptr, info);
   }
-  if (!desc.fragment_translucent.empty()) {  // Translucent pass: no attachments; the shader tests the opaque depth itself.
+  if (!desc.fragment_translucent
+           .empty()) {  // Translucent pass: no attachments; the shader tests the opaque depth itself.
     const vk::raii::ShaderModule frag = shader(ctx, desc.fragment_translucent);
     const std::array<vk::PipelineShaderStageCreateInfo, 2> stages = {
         vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eVertex, *vert, "main"),
@@ -102,8 +103,8 @@ MeshPipelines create_mesh_pipelines(const VulkanContext& ctx, const PipelineLayo
     const vk::PipelineDepthStencilStateCreateInfo depth({}, VK_FALSE, VK_FALSE, vk::CompareOp::eAlways);
     const vk::PipelineColorBlendStateCreateInfo blending({}, VK_FALSE, vk::LogicOp::eCopy, {});
     vk::PipelineRenderingCreateInfo rendering(0, {}, vk::Format::eUndefined);
-    vk::GraphicsPipelineCreateInfo info({}, stages, &vertex_input, &assembly, nullptr, &viewport, &raster,
-                                        &multisample, &depth, &blending, &dynamic, layout);
+    vk::GraphicsPipelineCreateInfo info({}, stages, &vertex_input, &assembly, nullptr, &viewport, &raster, &multisample,
+                                        &depth, &blending, &dynamic, layout);
     info.pNext = &rendering;
     out.translucent = vk::raii::Pipeline(ctx.device, nullptr, info);
   }
@@ -113,8 +114,9 @@ MeshPipelines create_mesh_pipelines(const VulkanContext& ctx, const PipelineLayo
 vk::raii::RenderPass create_output_render_pass(const VulkanContext& ctx, vk::Format format,
                                                vk::ImageLayout final_layout, bool keep_contents) {
   const vk::AttachmentDescription attachment(
-      {}, format, vk::SampleCountFlagBits::e1, keep_contents ? vk::AttachmentLoadOp::eLoad : vk::AttachmentLoadOp::eDontCare,
-      vk::AttachmentStoreOp::eStore, vk::AttachmentLoadOp::eDontCare, vk::AttachmentStoreOp::eDontCare,
+      {}, format, vk::SampleCountFlagBits::e1,
+      keep_contents ? vk::AttachmentLoadOp::eLoad : vk::AttachmentLoadOp::eDontCare, vk::AttachmentStoreOp::eStore,
+      vk::AttachmentLoadOp::eDontCare, vk::AttachmentStoreOp::eDontCare,
       keep_contents ? vk::ImageLayout::eColorAttachmentOptimal : vk::ImageLayout::eUndefined, final_layout);
   const vk::AttachmentReference ref(0, vk::ImageLayout::eColorAttachmentOptimal);
   const vk::SubpassDescription subpass({}, vk::PipelineBindPoint::eGraphics, {}, ref);

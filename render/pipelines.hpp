@@ -33,8 +33,8 @@ inline constexpr int kMaxOitLayers = 16;  // glsl/composite.frag kMaxLayers
 // mesh pipeline renders to: 8-bit sRGB (premultiplied; the output is 8-bit sRGB anyway), so that
 // a frame without translucent fragments can be copied out as it is (renderer README, A frame).
 struct PipelineLayouts {
-  vk::raii::DescriptorSetLayout frame{nullptr};      // mesh set 0: k-buffer buffers, opaque depth
-  vk::raii::DescriptorSetLayout material{nullptr};   // mesh set 1: two combined image samplers
+  vk::raii::DescriptorSetLayout frame{nullptr};     // mesh set 0: k-buffer buffers, opaque depth
+  vk::raii::DescriptorSetLayout material{nullptr};  // mesh set 1: two combined image samplers
   vk::raii::PipelineLayout mesh{nullptr};
   vk::raii::DescriptorSetLayout composite_set{nullptr};  // opaque image + k-buffer
   vk::raii::PipelineLayout composite{nullptr};

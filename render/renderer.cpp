@@ -24,7 +24,8 @@ vk::Format scene_color_format(const VulkanContext& ctx) {
     const vk::Format twin = srgb_twin(choose_surface_format(ctx).format);
     using F = vk::FormatFeatureFlagBits;
     const vk::FormatFeatureFlags needed = F::eColorAttachment | F::eSampledImage | F::eTransferSrc;
-    if (twin != vk::Format::eUndefined && (ctx.physical.getFormatProperties(twin).optimalTilingFeatures & needed) == needed)
+    if (twin != vk::Format::eUndefined &&
+        (ctx.physical.getFormatProperties(twin).optimalTilingFeatures & needed) == needed)
       return twin;
   }
   return vk::Format::eR8G8B8A8Srgb;
@@ -145,8 +146,8 @@ void Renderer::Impl::record_scene(const vk::raii::CommandBuffer& cmd, FrameTarge
   double near_plane = 0.01, far_plane = 100.0;
   if (!bounds.empty()) view.camera.clip_planes(bounds.centre(), bounds.radius(), near_plane, far_plane);
   DrawContext frame;
-  frame.clip_from_world = view.camera.projection(double(ext.width) / double(ext.height), near_plane, far_plane) *
-                          view.camera.view();
+  frame.clip_from_world =
+      view.camera.projection(double(ext.width) / double(ext.height), near_plane, far_plane) * view.camera.view();
   frame.width = ext.width;
   frame.oit_layers = t.oit_layers;
   frame.error_overlay = view.error_overlay;
@@ -174,23 +175,22 @@ void Renderer::Impl::record_scene(const vk::raii::CommandBuffer& cmd, FrameTarge
   // 3. Opaque pass: multisampled, resolved into the single-sampled colour (average) and depth
   // (sample 0) that the later passes read.
   const glm::vec4 bg = view.background;
-  const vk::ClearValue clear_color(vk::ClearColorValue(std::array<float, 4>{bg.r * bg.a, bg.g * bg.a, bg.b * bg.a, bg.a}));
+  const vk::ClearValue clear_color(
+      vk::ClearColorValue(std::array<float, 4>{bg.r * bg.a, bg.g * bg.a, bg.b * bg.a, bg.a}));
   const vk::ClearValue clear_depth(vk::ClearDepthStencilValue(1.0f, 0));
   const bool ms = t.multisampled();
-  vk::RenderingAttachmentInfo color_att(ms ? *t.color_ms.view : *t.color.view, L::eColorAttachmentOptimal,
-                                        ms ? vk::ResolveModeFlagBits::eAverage : vk::ResolveModeFlagBits::eNone,
-                                        ms ? *t.color.view : vk::ImageView(), L::eColorAttachmentOptimal,
-                                        vk::AttachmentLoadOp::eClear,
-                                        ms ? vk::AttachmentStoreOp::eDontCare : vk::AttachmentStoreOp::eStore,
-                                        clear_color);
+  vk::RenderingAttachmentInfo color_att(
+      ms ? *t.color_ms.view : *t.color.view, L::eColorAttachmentOptimal,
+      ms ? vk::ResolveModeFlagBits::eAverage : vk::ResolveModeFlagBits::eNone, ms ? *t.color.view : vk::ImageView(),
+      L::eColorAttachmentOptimal, vk::AttachmentLoadOp::eClear,
+      ms ? vk::AttachmentStoreOp::eDontCare : vk::AttachmentStoreOp::eStore, clear_color);
   // The single-sample depth is only read by the translucent pass: resolve or store it only then.
   const bool resolve_depth = ms && translucent;
-  vk::RenderingAttachmentInfo depth_att(ms ? *t.depth_ms.view : *t.depth.view, L::eDepthStencilAttachmentOptimal,
-                                        resolve_depth ? vk::ResolveModeFlagBits::eSampleZero : vk::ResolveModeFlagBits::eNone,
-                                        resolve_depth ? *t.depth.view : vk::ImageView(), L::eDepthStencilAttachmentOptimal,
-                                        vk::AttachmentLoadOp::eClear,
-                                        ms || !translucent ? vk::AttachmentStoreOp::eDontCare : vk::AttachmentStoreOp::eStore,
-                                        clear_depth);
+  vk::RenderingAttachmentInfo depth_att(
+      ms ? *t.depth_ms.view : *t.depth.view, L::eDepthStencilAttachmentOptimal,
+      resolve_depth ? vk::ResolveModeFlagBits::eSampleZero : vk::ResolveModeFlagBits::eNone,
+      resolve_depth ? *t.depth.view : vk::ImageView(), L::eDepthStencilAttachmentOptimal, vk::AttachmentLoadOp::eClear,
+      ms || !translucent ? vk::AttachmentStoreOp::eDontCare : vk::AttachmentStoreOp::eStore, clear_depth);
   cmd.beginRendering(vk::RenderingInfo({}, area, 1, 0, color_att, &depth_att));
   draw_all(Pass::Opaque);
   cmd.endRendering();
@@ -220,8 +220,7 @@ void Renderer::Impl::record_scene(const vk::raii::CommandBuffer& cmd, FrameTarge
 
 void Renderer::Impl::record_output(const vk::raii::CommandBuffer& cmd, const FrameTarget& t, vk::RenderPass pass,
                                    vk::Framebuffer framebuffer, const CompositePipelines& composite,
-                                   std::uint32_t output_flags,
-                                   bool translucent, bool with_ui) const {
+                                   std::uint32_t output_flags, bool translucent, bool with_ui) const {
   const vk::Rect2D area({0, 0}, t.extent);
   cmd.beginRenderPass(vk::RenderPassBeginInfo(pass, framebuffer, area, {}), vk::SubpassContents::eInline);
   cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, composite.get(translucent));
@@ -258,11 +257,16 @@ std::string Renderer::device_name() const { return impl_->ctx.properties.deviceN
 
 std::string Renderer::device_type() const {
   switch (impl_->ctx.properties.deviceType) {
-    case vk::PhysicalDeviceType::eDiscreteGpu: return "discrete GPU";
-    case vk::PhysicalDeviceType::eIntegratedGpu: return "integrated GPU";
-    case vk::PhysicalDeviceType::eVirtualGpu: return "virtual GPU";
-    case vk::PhysicalDeviceType::eCpu: return "CPU";
-    default: return "other";
+    case vk::PhysicalDeviceType::eDiscreteGpu:
+      return "discrete GPU";
+    case vk::PhysicalDeviceType::eIntegratedGpu:
+      return "integrated GPU";
+    case vk::PhysicalDeviceType::eVirtualGpu:
+      return "virtual GPU";
+    case vk::PhysicalDeviceType::eCpu:
+      return "CPU";
+    default:
+      return "other";
   }
 }
 
@@ -315,8 +319,8 @@ RgbaImage Renderer::render_offscreen(const FrameView& view, int width, int heigh
   const vk::Extent2D ext{std::uint32_t(width), std::uint32_t(height)};
   if (!r.offscreen_target || r.offscreen_target->extent != ext) {
     r.ctx.device.waitIdle();
-    r.offscreen_target = std::make_unique<FrameTarget>(r.ctx, r.layouts, ext, r.samples, r.depth_format,
-                                                       r.oit_layers_needed());
+    r.offscreen_target =
+        std::make_unique<FrameTarget>(r.ctx, r.layouts, ext, r.samples, r.depth_format, r.oit_layers_needed());
     r.offscreen_output = std::make_unique<OffscreenOutput>(r.ctx, ext, r.offscreen_pass);
   }
   FrameTarget& t = *r.offscreen_target;
@@ -354,8 +358,9 @@ RgbaImage Renderer::render_offscreen(const FrameView& view, int width, int heigh
     throw std::runtime_error("waiting for an offscreen frame failed");
   if (translucent) r.collect_overflow(t);
   if (timestamps) {
-    const auto [result, ticks] = r.timestamps.getResults<std::uint64_t>(
-        0, 5, 5 * sizeof(std::uint64_t), sizeof(std::uint64_t), vk::QueryResultFlagBits::e64 | vk::QueryResultFlagBits::eWait);
+    const auto [result, ticks] =
+        r.timestamps.getResults<std::uint64_t>(0, 5, 5 * sizeof(std::uint64_t), sizeof(std::uint64_t),
+                                               vk::QueryResultFlagBits::e64 | vk::QueryResultFlagBits::eWait);
     const double ms_per_tick = double(r.ctx.properties.limits.timestampPeriod) * 1e-6;
     auto span = [&](int a, int b) { return double(ticks[std::size_t(b)] - ticks[std::size_t(a)]) * ms_per_tick; };
     r.pass_times = PassTimes{span(0, 1), span(1, 2), span(2, 3), span(3, 4)};

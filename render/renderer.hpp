@@ -24,7 +24,7 @@ struct RendererOptions {
   // Multisampling wanted (clamped to what the device supports; 1 = off). 0: the default, 4 on a
   // GPU and 1 on a CPU device such as lavapipe, where 4x costs about 3x the frame time.
   int samples = 0;
-  int oit_layers = 8;       // translucent fragments kept per pixel (1..16)
+  int oit_layers = 8;         // translucent fragments kept per pixel (1..16)
   std::string device_filter;  // use the first device whose name contains this
 
   // Window only: the instance extensions the window system needs and a function that creates the
@@ -37,8 +37,8 @@ struct RendererOptions {
 struct FrameView {
   OrbitCamera camera;
   glm::vec4 background{0.05f, 0.05f, 0.06f, 1.0f};  // linear RGB, straight alpha
-  std::vector<DisplayMode> modes;  // per object; missing or unavailable: the object's own mode
-  bool error_overlay = false;      // texture mode: the baked error map as a heat map
+  std::vector<DisplayMode> modes;                   // per object; missing or unavailable: the object's own mode
+  bool error_overlay = false;                       // texture mode: the baked error map as a heat map
   // Its scale, log2 of the bound width at the darkest and brightest colour; the default is
   // error.png's (bake/io/colour.hpp): 2^-12 .. 1.
   glm::vec2 error_range_log2{-12.0f, 0.0f};
@@ -64,7 +64,7 @@ struct PassTimes {
 };
 
 struct WindowFrameResult {
-  bool presented = false;           // false when the window is minimised or the swapchain was rebuilt
+  bool presented = false;  // false when the window is minimised or the swapchain was rebuilt
   bool screenshot_written = false;
 };
 

@@ -72,8 +72,8 @@ class Renderer::Impl {
   // Everything up to the output pass: k-buffer reset (only with translucency), opaque pass,
   // translucent pass, and the barrier that hands the colour image to `output` (SHADER_READ_ONLY
   // for the composite shader, TRANSFER_SRC for a copy).
-  void record_scene(const vk::raii::CommandBuffer& cmd, FrameTarget& target, const FrameView& view,
-                    bool translucent, SceneOutput output, const vk::raii::QueryPool* timestamps = nullptr) const;
+  void record_scene(const vk::raii::CommandBuffer& cmd, FrameTarget& target, const FrameView& view, bool translucent,
+                    SceneOutput output, const vk::raii::QueryPool* timestamps = nullptr) const;
 
   // The output pass into `framebuffer`: composite, then (optionally) the UI.
   void record_output(const vk::raii::CommandBuffer& cmd, const FrameTarget& target, vk::RenderPass pass,

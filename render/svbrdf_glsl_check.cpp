@@ -32,8 +32,8 @@ WardGlslResult run_ward_glsl(const std::vector<float>& cases, bool validation) {
     const vk::DescriptorSetLayout raw_layout = *set_layout;
     const vk::raii::PipelineLayout layout(ctx.device, vk::PipelineLayoutCreateInfo({}, raw_layout, push));
     const std::span<const std::uint32_t> words = glsl::spirv("svbrdf_ward_test.comp");
-    const vk::raii::ShaderModule module(ctx.device,
-                                        vk::ShaderModuleCreateInfo({}, words.size() * sizeof(std::uint32_t), words.data()));
+    const vk::raii::ShaderModule module(
+        ctx.device, vk::ShaderModuleCreateInfo({}, words.size() * sizeof(std::uint32_t), words.data()));
     const vk::raii::Pipeline pipeline(
         ctx.device, nullptr,
         vk::ComputePipelineCreateInfo({}, vk::PipelineShaderStageCreateInfo({}, stage, *module, "main"), *layout));

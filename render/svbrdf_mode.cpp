@@ -51,8 +51,7 @@ class SvbrdfBinding : public ModeBinding {
 vk::raii::DescriptorSetLayout create_set_layout(const VulkanContext& ctx) {
   const auto frag = vk::ShaderStageFlagBits::eFragment;
   std::vector<vk::DescriptorSetLayoutBinding> b;
-  for (std::uint32_t i = 0; i < kMaps + 1; ++i)
-    b.emplace_back(i, vk::DescriptorType::eCombinedImageSampler, 1, frag);
+  for (std::uint32_t i = 0; i < kMaps + 1; ++i) b.emplace_back(i, vk::DescriptorType::eCombinedImageSampler, 1, frag);
   b.emplace_back(6, vk::DescriptorType::eUniformBuffer, 1, frag);
   b.emplace_back(7, vk::DescriptorType::eUniformBuffer, 1, vk::ShaderStageFlagBits::eVertex);
   return vk::raii::DescriptorSetLayout(ctx.device, vk::DescriptorSetLayoutCreateInfo({}, b));
@@ -115,14 +114,14 @@ class SvbrdfMode : public DisplayModeRenderer {
     b->see_through = !s.fully_opaque || object.translucent(DisplayMode::Svbrdf);
     const Image* images[kMaps] = {&s.diffuse, &s.specular, &s.lobe, &s.normal, &s.ambient};
     for (int k = 0; k < kMaps; ++k)
-      b->maps[k] = upload_texture(r_.ctx, build_mip_chain(*images[k], ColorEncoding::Linear),
-                                  vk::Format::eR16G16B16A16Sfloat);
+      b->maps[k] =
+          upload_texture(r_.ctx, build_mip_chain(*images[k], ColorEncoding::Linear), vk::Format::eR16G16B16A16Sfloat);
     b->error = upload_texture(r_.ctx, {s.error}, vk::Format::eR32Sfloat);
     // The maps hold a chart layout: clamp, trilinear (like the glTF copy's sampler).
-    b->map_sampler = create_sampler(r_.ctx, Sampler{Filter::Linear, Filter::Linear, MipFilter::Linear,
-                                                    Wrap::ClampToEdge, Wrap::ClampToEdge});
-    b->error_sampler = create_sampler(r_.ctx, Sampler{Filter::Nearest, Filter::Nearest, MipFilter::None,
-                                                      Wrap::ClampToEdge, Wrap::ClampToEdge});
+    b->map_sampler = create_sampler(
+        r_.ctx, Sampler{Filter::Linear, Filter::Linear, MipFilter::Linear, Wrap::ClampToEdge, Wrap::ClampToEdge});
+    b->error_sampler = create_sampler(
+        r_.ctx, Sampler{Filter::Nearest, Filter::Nearest, MipFilter::None, Wrap::ClampToEdge, Wrap::ClampToEdge});
     InstanceUniforms inst{};
     for (std::size_t i = 0; i < object.model.instances.size(); ++i) {
       const glm::dmat4& w = object.model.instances[i].world;
@@ -142,7 +141,8 @@ class SvbrdfMode : public DisplayModeRenderer {
     for (int k = 0; k < kMaps; ++k)
       images_info[std::size_t(k)] =
           vk::DescriptorImageInfo(*b->map_sampler, *b->maps[k].view, vk::ImageLayout::eShaderReadOnlyOptimal);
-    images_info[kMaps] = vk::DescriptorImageInfo(*b->error_sampler, *b->error.view, vk::ImageLayout::eShaderReadOnlyOptimal);
+    images_info[kMaps] =
+        vk::DescriptorImageInfo(*b->error_sampler, *b->error.view, vk::ImageLayout::eShaderReadOnlyOptimal);
     const vk::DescriptorBufferInfo frame_info(*frame_.buffer, 0, sizeof(FrameUniforms));
     const vk::DescriptorBufferInfo instance_info(*b->instances.buffer, 0, sizeof(InstanceUniforms));
     std::vector<vk::WriteDescriptorSet> writes;
@@ -168,16 +168,19 @@ class SvbrdfMode : public DisplayModeRenderer {
             const DrawContext& frame) const override {
     if (pass == Pass::Translucent && !object.translucent) return;
     const auto& b = static_cast<const SvbrdfBinding&>(object.binding);
-    cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, pass == Pass::Opaque ? *pipelines_.opaque : *pipelines_.translucent);
+    cmd.bindPipeline(vk::PipelineBindPoint::eGraphics,
+                     pass == Pass::Opaque ? *pipelines_.opaque : *pipelines_.translucent);
     cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *layout_, 1, *b.set, {});
     for (std::size_t i = 0; i < object.model.instances.size(); ++i) {
       const MeshInstance& inst = object.model.instances[i];
       MeshPush push = base_push(frame, inst);
       push.alpha = object.translucent ? glm::vec4(1.0f - kAlphaEpsilon, kAlphaEpsilon, 1.0f, 0.0f)
                                       : glm::vec4(0.5f, 0.5f, 1.0f, 0.0f);
-      push.overlay = glm::vec4(frame.error_overlay ? 1.0f : 0.0f, frame.error_range_log2.x, frame.error_range_log2.y, 0.0f);
+      push.overlay =
+          glm::vec4(frame.error_overlay ? 1.0f : 0.0f, frame.error_range_log2.x, frame.error_range_log2.y, 0.0f);
       push.target.z = std::uint32_t(i);
-      cmd.pushConstants<MeshPush>(*layout_, vk::ShaderStageFlagBits::eVertex | vk::ShaderStageFlagBits::eFragment, 0, push);
+      cmd.pushConstants<MeshPush>(*layout_, vk::ShaderStageFlagBits::eVertex | vk::ShaderStageFlagBits::eFragment, 0,
+                                  push);
       for (const GpuPrimitive& p : object.model.meshes[std::size_t(inst.mesh)])
         draw_primitive(cmd, p, b.see_through || object.model.material(p.material).double_sided);
     }

@@ -4,10 +4,10 @@
 
 namespace render {
 
-BakedSvbrdf load_baked_svbrdf(const std::filesystem::path &diffuse, const std::filesystem::path &specular,
-                              const std::filesystem::path &lobe, const std::filesystem::path &normal,
-                              const std::filesystem::path &ambient, const std::filesystem::path &error,
-                              const std::filesystem::path &stats) {
+BakedSvbrdf load_baked_svbrdf(const std::filesystem::path& diffuse, const std::filesystem::path& specular,
+                              const std::filesystem::path& lobe, const std::filesystem::path& normal,
+                              const std::filesystem::path& ambient, const std::filesystem::path& error,
+                              const std::filesystem::path& stats) {
   BakedSvbrdf b;
   b.diffuse_path = diffuse, b.specular_path = specular, b.lobe_path = lobe, b.normal_path = normal;
   b.ambient_path = ambient, b.error_path = error, b.stats_path = stats;
@@ -17,7 +17,7 @@ BakedSvbrdf load_baked_svbrdf(const std::filesystem::path &diffuse, const std::f
   b.normal = read_image(normal, 4);
   b.ambient = read_image(ambient, 4);
   b.error = read_image(error, 1);
-  for (const auto *p : {&b.specular, &b.lobe, &b.normal, &b.ambient, &b.error})
+  for (const auto* p : {&b.specular, &b.lobe, &b.normal, &b.ambient, &b.error})
     if (p->width != b.diffuse.width || p->height != b.diffuse.height)
       throw LoadError(diffuse.parent_path().string() + ": the SVBRDF maps differ in size");
   for (std::size_t k = 0; k < b.error.pixels.size(); ++k) {

@@ -30,16 +30,16 @@ struct BakedSvbrdf {
   Image diffuse, specular, lobe, normal, ambient;  // RGBA each (missing alpha read as 1)
   Image error;                                     // 1 channel: the fit error (relative RMS)
   float max_error = 0.0f;
-  bool has_partial_alpha = false;  // some covered texel has 0 < opacity < 1
-  bool fully_opaque = true;        // every covered texel has opacity 1
+  bool has_partial_alpha = false;                          // some covered texel has 0 < opacity < 1
+  bool fully_opaque = true;                                // every covered texel has opacity 1
   std::vector<std::pair<std::string, std::string>> stats;  // stats.json flattened for display
 };
 
 // Reads the maps named by a manifest's "svbrdf" entry (paths relative to `base`); checks that
 // all maps have one size. Throws LoadError with a one-line message.
-BakedSvbrdf load_baked_svbrdf(const std::filesystem::path &diffuse, const std::filesystem::path &specular,
-                              const std::filesystem::path &lobe, const std::filesystem::path &normal,
-                              const std::filesystem::path &ambient, const std::filesystem::path &error,
-                              const std::filesystem::path &stats);
+BakedSvbrdf load_baked_svbrdf(const std::filesystem::path& diffuse, const std::filesystem::path& specular,
+                              const std::filesystem::path& lobe, const std::filesystem::path& normal,
+                              const std::filesystem::path& ambient, const std::filesystem::path& error,
+                              const std::filesystem::path& stats);
 
 }  // namespace render

@@ -30,13 +30,13 @@ struct TexturePipelines {
 
 TexturePipelines create_texture_pipelines(const ModeResources& r, bool overlay) {
   const std::string_view vert = "mesh.vert";
-  return {create_mesh_pipelines(r.ctx, r.layouts,
-                                {vert, overlay ? "texture_overlay_opaque.frag" : "texture_opaque.frag",
-                                 overlay ? "texture_overlay_translucent.frag" : "texture_translucent.frag",
-                                 r.depth_format, r.samples}),
-          create_mesh_pipelines(r.ctx, r.layouts,
-                                {vert, overlay ? "texture_overlay_solid.frag" : "texture_solid.frag", {},
-                                 r.depth_format, r.samples})};
+  return {create_mesh_pipelines(
+              r.ctx, r.layouts,
+              {vert, overlay ? "texture_overlay_opaque.frag" : "texture_opaque.frag",
+               overlay ? "texture_overlay_translucent.frag" : "texture_translucent.frag", r.depth_format, r.samples}),
+          create_mesh_pipelines(
+              r.ctx, r.layouts,
+              {vert, overlay ? "texture_overlay_solid.frag" : "texture_solid.frag", {}, r.depth_format, r.samples})};
 }
 
 class TextureMode : public DisplayModeRenderer {
@@ -52,8 +52,7 @@ class TextureMode : public DisplayModeRenderer {
     const BakedTexture& t = *object.texture;
     b->see_through = !t.fully_opaque || object.translucent(DisplayMode::Texture);
     b->solid = !b->see_through;
-    b->value = upload_texture(r_.ctx, build_mip_chain(t.value, ColorEncoding::Linear),
-                              vk::Format::eR16G16B16A16Sfloat);
+    b->value = upload_texture(r_.ctx, build_mip_chain(t.value, ColorEncoding::Linear), vk::Format::eR16G16B16A16Sfloat);
     // The baked texture replaces the model's base colour texture: sample it the same way.
     Sampler sampler;
     for (const Material& m : object.model.materials)
@@ -65,8 +64,8 @@ class TextureMode : public DisplayModeRenderer {
       }
     b->value_sampler = create_sampler(r_.ctx, sampler);
     // Error values are shown per texel, unfiltered (R32 float need not be filterable).
-    b->error_sampler = create_sampler(r_.ctx, Sampler{Filter::Nearest, Filter::Nearest, MipFilter::None,
-                                                      Wrap::ClampToEdge, Wrap::ClampToEdge});
+    b->error_sampler = create_sampler(
+        r_.ctx, Sampler{Filter::Nearest, Filter::Nearest, MipFilter::None, Wrap::ClampToEdge, Wrap::ClampToEdge});
     vk::ImageView error_view = *r_.zero.view;
     if (!t.error.empty()) {
       b->error = upload_texture(r_.ctx, {t.error}, vk::Format::eR32Sfloat);
@@ -93,7 +92,8 @@ class TextureMode : public DisplayModeRenderer {
       // so that a stray partial alpha (filtering at a chart border) never leaves a hole.
       push.alpha = object.translucent ? glm::vec4(1.0f - kAlphaEpsilon, kAlphaEpsilon, 1.0f, 0.0f)
                                       : glm::vec4(0.5f, 0.5f, 1.0f, 0.0f);
-      push.overlay = glm::vec4(frame.error_overlay ? 1.0f : 0.0f, frame.error_range_log2.x, frame.error_range_log2.y, 0.0f);
+      push.overlay =
+          glm::vec4(frame.error_overlay ? 1.0f : 0.0f, frame.error_range_log2.x, frame.error_range_log2.y, 0.0f);
       cmd.pushConstants<MeshPush>(frame.layout, vk::ShaderStageFlagBits::eVertex | vk::ShaderStageFlagBits::eFragment,
                                   0, push);
       for (const GpuPrimitive& p : object.model.meshes[std::size_t(inst.mesh)])

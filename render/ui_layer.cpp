@@ -19,7 +19,8 @@ void check_vk_result(VkResult result) {
 UiLayer::UiLayer(const VulkanContext& ctx, vk::RenderPass render_pass, std::uint32_t image_count) {
   if (!ImGui::GetCurrentContext()) throw std::logic_error("UiLayer needs an ImGui context");
   // The backend allocates one combined-image-sampler set (the font); leave room for a few more.
-  const std::array<vk::DescriptorPoolSize, 1> sizes = {vk::DescriptorPoolSize(vk::DescriptorType::eCombinedImageSampler, 16)};
+  const std::array<vk::DescriptorPoolSize, 1> sizes = {
+      vk::DescriptorPoolSize(vk::DescriptorType::eCombinedImageSampler, 16)};
   pool_ = vk::raii::DescriptorPool(
       ctx.device, vk::DescriptorPoolCreateInfo(vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, 16, sizes));
 
@@ -46,7 +47,9 @@ UiLayer::UiLayer(const VulkanContext& ctx, vk::RenderPass render_pass, std::uint
 
 UiLayer::~UiLayer() { ImGui_ImplVulkan_Shutdown(); }
 
-void UiLayer::set_image_count(std::uint32_t image_count) { ImGui_ImplVulkan_SetMinImageCount(std::max(image_count, 2u)); }
+void UiLayer::set_image_count(std::uint32_t image_count) {
+  ImGui_ImplVulkan_SetMinImageCount(std::max(image_count, 2u));
+}
 
 void UiLayer::new_frame() const { ImGui_ImplVulkan_NewFrame(); }
 

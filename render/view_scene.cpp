@@ -130,9 +130,15 @@ glm::dvec3 dvec3_of(const std::array<double, 3>& v) { return {v[0], v[1], v[2]};
 SceneLight scene_light(const bake::io::Light& l) {
   SceneLight s;
   switch (l.type) {
-    case bake::io::LightType::Ambient: s.type = SceneLight::Type::Ambient; break;
-    case bake::io::LightType::Distant: s.type = SceneLight::Type::Distant; break;
-    case bake::io::LightType::Point: s.type = SceneLight::Type::Point; break;
+    case bake::io::LightType::Ambient:
+      s.type = SceneLight::Type::Ambient;
+      break;
+    case bake::io::LightType::Distant:
+      s.type = SceneLight::Type::Distant;
+      break;
+    case bake::io::LightType::Point:
+      s.type = SceneLight::Type::Point;
+      break;
   }
   s.direction = dvec3_of(l.direction);
   s.position = dvec3_of(l.position);
@@ -151,10 +157,14 @@ void finish(ViewScene& scene) {
 
 const char* display_mode_name(DisplayMode mode) {
   switch (mode) {
-    case DisplayMode::Gltf: return "gltf";
-    case DisplayMode::Texture: return "texture";
-    case DisplayMode::Lightfield: return "lightfield";
-    case DisplayMode::Svbrdf: return "svbrdf";
+    case DisplayMode::Gltf:
+      return "gltf";
+    case DisplayMode::Texture:
+      return "texture";
+    case DisplayMode::Lightfield:
+      return "lightfield";
+    case DisplayMode::Svbrdf:
+      return "svbrdf";
   }
   return "?";
 }
@@ -228,11 +238,14 @@ ViewScene load_manifest(const fs::path& manifest_file) {
     if (!o.texture.value.empty()) object.texture = load_baked_texture(o.texture, base, here, f);
     if (!o.lightfield.container.empty()) {
       auto lf = std::make_shared<BakedLightField>(load_baked_lightfield(o.lightfield, base, here, f));
-      if (!lf->stats_path.empty()) flatten("", read_json<nlohmann::ordered_json>(lf->stats_path, "statistics file"), lf->stats);
+      if (!lf->stats_path.empty())
+        flatten("", read_json<nlohmann::ordered_json>(lf->stats_path, "statistics file"), lf->stats);
       object.lightfield = std::move(lf);
     }
     if (const auto& s = o.svbrdf) {
-      auto path = [&](const std::string& name) { return manifest_path(base, name, f.string() + ": " + here + " svbrdf"); };
+      auto path = [&](const std::string& name) {
+        return manifest_path(base, name, f.string() + ": " + here + " svbrdf");
+      };
       object.svbrdf = load_baked_svbrdf(path(s->diffuse), path(s->specular), path(s->lobe), path(s->normal),
                                         path(s->ambient), path(s->error), path(s->stats));
       const auto stats = read_json<nlohmann::ordered_json>(object.svbrdf->stats_path, "statistics file");
@@ -272,8 +285,8 @@ ViewScene load_view_scene(const fs::path& input, const std::optional<fs::path>& 
     candidates.push_back(*bake_dir / name / "manifest.json");
   } else {
     candidates.push_back(fs::path("out") / name / "manifest.json");
-    candidates.push_back(fs::absolute(input, ec).parent_path().parent_path().parent_path() / "out" /
-                         name / "manifest.json");
+    candidates.push_back(fs::absolute(input, ec).parent_path().parent_path().parent_path() / "out" / name /
+                         "manifest.json");
   }
   for (const fs::path& c : candidates)
     if (fs::is_regular_file(c, ec)) return load_manifest(c);

@@ -47,7 +47,7 @@ struct SceneObject {
   DisplayMode display = DisplayMode::Gltf;  // chosen at load time
   std::optional<BakedTexture> texture;
   std::shared_ptr<const BakedLightField> lightfield;  // `bake lightfield` output, if any
-  std::optional<BakedSvbrdf> svbrdf;  // the manifest's "svbrdf" entry (BRDF mode)
+  std::optional<BakedSvbrdf> svbrdf;                  // the manifest's "svbrdf" entry (BRDF mode)
 
   // The modes this object can be shown in (what its files provide), the load-time choice first.
   std::vector<DisplayMode> available_modes() const;

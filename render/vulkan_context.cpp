@@ -38,11 +38,16 @@ bool has_instance_extension(const vk::raii::Context& context, const char* name) 
 // Discrete GPUs first, lavapipe (a CPU device) last.
 int device_rank(vk::PhysicalDeviceType type) {
   switch (type) {
-    case vk::PhysicalDeviceType::eDiscreteGpu: return 4;
-    case vk::PhysicalDeviceType::eIntegratedGpu: return 3;
-    case vk::PhysicalDeviceType::eVirtualGpu: return 2;
-    case vk::PhysicalDeviceType::eCpu: return 1;
-    default: return 0;
+    case vk::PhysicalDeviceType::eDiscreteGpu:
+      return 4;
+    case vk::PhysicalDeviceType::eIntegratedGpu:
+      return 3;
+    case vk::PhysicalDeviceType::eVirtualGpu:
+      return 2;
+    case vk::PhysicalDeviceType::eCpu:
+      return 1;
+    default:
+      return 0;
   }
 }
 
@@ -56,7 +61,8 @@ void keep_drivers_mapped() {
   std::vector<std::string> loaded;
   dl_iterate_phdr(
       [](dl_phdr_info* info, std::size_t, void* out) {
-        if (info->dlpi_name && info->dlpi_name[0]) static_cast<std::vector<std::string>*>(out)->push_back(info->dlpi_name);
+        if (info->dlpi_name && info->dlpi_name[0])
+          static_cast<std::vector<std::string>*>(out)->push_back(info->dlpi_name);
         return 0;
       },
       &loaded);
@@ -74,9 +80,9 @@ void keep_drivers_mapped() {
 
 }  // namespace
 
-VKAPI_ATTR VkBool32 VKAPI_CALL VulkanContext::on_message(
-    VkDebugUtilsMessageSeverityFlagBitsEXT severity, VkDebugUtilsMessageTypeFlagsEXT,
-    const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
+VKAPI_ATTR VkBool32 VKAPI_CALL VulkanContext::on_message(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
+                                                         VkDebugUtilsMessageTypeFlagsEXT,
+                                                         const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
   auto* self = static_cast<VulkanContext*>(user);
   self->messages_.fetch_add(1);
   const char* level = (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) ? "error" : "warning";
@@ -107,8 +113,7 @@ VulkanContext::VulkanContext(const ContextOptions& options) {
   }
 
   const vk::DebugUtilsMessengerCreateInfoEXT messenger_info(
-      {},
-      vk::DebugUtilsMessageSeverityFlagBitsEXT::eWarning | vk::DebugUtilsMessageSeverityFlagBitsEXT::eError,
+      {}, vk::DebugUtilsMessageSeverityFlagBitsEXT::eWarning | vk::DebugUtilsMessageSeverityFlagBitsEXT::eError,
       vk::DebugUtilsMessageTypeFlagBitsEXT::eGeneral | vk::DebugUtilsMessageTypeFlagBitsEXT::eValidation |
           vk::DebugUtilsMessageTypeFlagBitsEXT::ePerformance,
       &VulkanContext::on_message, this);
@@ -170,9 +175,10 @@ VulkanContext::VulkanContext(const ContextOptions& options) {
     }
   }
   if (best_rank < 0)
-    throw std::runtime_error("no usable Vulkan 1.3 device" +
-                             (options.device_filter.empty() ? std::string() : " matching '" + options.device_filter + "'") +
-                             (rejected.empty() ? std::string() : " (" + rejected.substr(1) + ")"));
+    throw std::runtime_error(
+        "no usable Vulkan 1.3 device" +
+        (options.device_filter.empty() ? std::string() : " matching '" + options.device_filter + "'") +
+        (rejected.empty() ? std::string() : " (" + rejected.substr(1) + ")"));
 
   const float priority = 1.0f;
   const vk::DeviceQueueCreateInfo queue_info({}, queue_family, 1, &priority);
@@ -203,7 +209,8 @@ std::uint32_t VulkanContext::memory_type(std::uint32_t type_bits, vk::MemoryProp
 }
 
 void VulkanContext::run_once(const std::function<void(const vk::raii::CommandBuffer&)>& record) const {
-  vk::raii::CommandBuffers buffers(device, vk::CommandBufferAllocateInfo(*command_pool, vk::CommandBufferLevel::ePrimary, 1));
+  vk::raii::CommandBuffers buffers(device,
+                                   vk::CommandBufferAllocateInfo(*command_pool, vk::CommandBufferLevel::ePrimary, 1));
   const vk::raii::CommandBuffer& cmd = buffers.front();
   cmd.begin(vk::CommandBufferBeginInfo(vk::CommandBufferUsageFlagBits::eOneTimeSubmit));
   record(cmd);

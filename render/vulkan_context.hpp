@@ -12,8 +12,8 @@
 namespace render {
 
 struct ContextOptions {
-  bool validation = false;                       // enable VK_LAYER_KHRONOS_validation + messenger
-  std::vector<std::string> instance_extensions;  // e.g. the window system's surface extensions
+  bool validation = false;                                 // enable VK_LAYER_KHRONOS_validation + messenger
+  std::vector<std::string> instance_extensions;            // e.g. the window system's surface extensions
   std::function<VkSurfaceKHR(VkInstance)> create_surface;  // set for a window: queue must present
   std::string device_filter;  // pick the first device whose name contains this (empty: best)
 };
@@ -59,8 +59,7 @@ class VulkanContext {
  private:
   static VKAPI_ATTR VkBool32 VKAPI_CALL on_message(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                                    VkDebugUtilsMessageTypeFlagsEXT types,
-                                                   const VkDebugUtilsMessengerCallbackDataEXT* data,
-                                                   void* user);
+                                                   const VkDebugUtilsMessengerCallbackDataEXT* data, void* user);
   std::atomic<std::size_t> messages_{0};
 };
 

@@ -25,9 +25,12 @@ vk::SurfaceFormatKHR choose_surface_format(const VulkanContext& ctx) {
 
 vk::Format srgb_twin(vk::Format unorm) {
   switch (unorm) {
-    case vk::Format::eB8G8R8A8Unorm: return vk::Format::eB8G8R8A8Srgb;
-    case vk::Format::eR8G8B8A8Unorm: return vk::Format::eR8G8B8A8Srgb;
-    default: return vk::Format::eUndefined;
+    case vk::Format::eB8G8R8A8Unorm:
+      return vk::Format::eB8G8R8A8Srgb;
+    case vk::Format::eR8G8B8A8Unorm:
+      return vk::Format::eR8G8B8A8Srgb;
+    default:
+      return vk::Format::eUndefined;
   }
 }
 
@@ -47,8 +50,8 @@ WindowTarget::WindowTarget(Renderer::Impl& r, vk::Extent2D size) : r_(r) {
   ui_pass_ = create_output_render_pass(ctx, format_.format, vk::ImageLayout::ePresentSrcKHR, true);
   composite_ = create_composite_pipelines(ctx, r_.layouts, render_pass_);
   for (InFlight& f : frames_) {
-    vk::raii::CommandBuffers buffers(ctx.device,
-                                     vk::CommandBufferAllocateInfo(*ctx.command_pool, vk::CommandBufferLevel::ePrimary, 1));
+    vk::raii::CommandBuffers buffers(
+        ctx.device, vk::CommandBufferAllocateInfo(*ctx.command_pool, vk::CommandBufferLevel::ePrimary, 1));
     f.cmd = std::move(buffers.front());
     f.fence = vk::raii::Fence(ctx.device, vk::FenceCreateInfo(vk::FenceCreateFlagBits::eSignaled));
     f.acquired = vk::raii::Semaphore(ctx.device, vk::SemaphoreCreateInfo());
@@ -97,8 +100,9 @@ void WindowTarget::create_swapchain(vk::Extent2D size) {
   extent_ = extent;
   images_ = swapchain_.getImages();
   for (vk::Image image : images_) {
-    views_.emplace_back(ctx.device, vk::ImageViewCreateInfo({}, image, vk::ImageViewType::e2D, format_.format, {},
-                                                            vk::ImageSubresourceRange(vk::ImageAspectFlagBits::eColor, 0, 1, 0, 1)));
+    views_.emplace_back(
+        ctx.device, vk::ImageViewCreateInfo({}, image, vk::ImageViewType::e2D, format_.format, {},
+                                            vk::ImageSubresourceRange(vk::ImageAspectFlagBits::eColor, 0, 1, 0, 1)));
     const vk::ImageView view = *views_.back();
     framebuffers_.emplace_back(ctx.device,
                                vk::FramebufferCreateInfo({}, *render_pass_, view, extent.width, extent.height, 1));
@@ -106,8 +110,8 @@ void WindowTarget::create_swapchain(vk::Extent2D size) {
   rendered_.clear();
   for (std::size_t i = 0; i < images_.size(); ++i) rendered_.emplace_back(ctx.device, vk::SemaphoreCreateInfo());
   if (!target_ || target_->extent != extent)
-    target_ = std::make_unique<FrameTarget>(ctx, r_.layouts, extent, r_.samples, r_.depth_format,
-                                            r_.oit_layers_needed());
+    target_ =
+        std::make_unique<FrameTarget>(ctx, r_.layouts, extent, r_.samples, r_.depth_format, r_.oit_layers_needed());
   if (can_copy_)
     screenshot_buffer_ = create_buffer(ctx, vk::DeviceSize(extent.width) * extent.height * 4,
                                        vk::BufferUsageFlagBits::eTransferDst, true);
@@ -115,7 +119,8 @@ void WindowTarget::create_swapchain(vk::Extent2D size) {
   rebuild_ = false;
 }
 
-WindowFrameResult WindowTarget::draw(const FrameView& view, vk::Extent2D size, const std::filesystem::path* screenshot) {
+WindowFrameResult WindowTarget::draw(const FrameView& view, vk::Extent2D size,
+                                     const std::filesystem::path* screenshot) {
   const VulkanContext& ctx = r_.ctx;
   if (size.width == 0 || size.height == 0) return {};  // minimised
   if (rebuild_ || size != extent_) create_swapchain(size);
@@ -151,7 +156,8 @@ WindowFrameResult WindowTarget::draw(const FrameView& view, vk::Extent2D size, c
                   vk::PipelineStageFlagBits2::eColorAttachmentOutput | vk::PipelineStageFlagBits2::eCopy,
                   vk::AccessFlagBits2::eNone, vk::PipelineStageFlagBits2::eCopy, vk::AccessFlagBits2::eTransferWrite);
     const vk::ImageSubresourceLayers layers(aspect, 0, 0, 1);
-    cmd.copyImage(*target_->color.image, vk::ImageLayout::eTransferSrcOptimal, image, vk::ImageLayout::eTransferDstOptimal,
+    cmd.copyImage(*target_->color.image, vk::ImageLayout::eTransferSrcOptimal, image,
+                  vk::ImageLayout::eTransferDstOptimal,
                   vk::ImageCopy(layers, {0, 0, 0}, layers, {0, 0, 0}, vk::Extent3D(extent_, 1)));
     image_barrier(cmd, image, aspect, vk::ImageLayout::eTransferDstOptimal, vk::ImageLayout::eColorAttachmentOptimal,
                   vk::PipelineStageFlagBits2::eCopy, vk::AccessFlagBits2::eTransferWrite,

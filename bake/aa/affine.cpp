@@ -32,8 +32,7 @@ void AffineContext::set_max_symbols(int k) {
 Affine AffineContext::input(double centre, double radius, Group g) {
   if (inputs_ >= max_symbols_)
     throw std::length_error("aa::AffineContext: more input symbols than the symbol budget K");
-  if (!std::isfinite(centre) || !std::isfinite(radius) || radius < 0.0)
-    return Affine::entire(Flag::NonFiniteInput);
+  if (!std::isfinite(centre) || !std::isfinite(radius) || radius < 0.0) return Affine::entire(Flag::NonFiniteInput);
   ++inputs_;
   Affine x;
   x.ctx_ = this;
@@ -294,9 +293,18 @@ Affine AffineOps::add(const Affine& x, const Affine& y, bool subtract) {
 
 Affine AffineOps::divide(const Affine& x, double c) {
   Affine z;
-  if (c == 0.0) { set_entire(z, x.flags_ | Flag::DivisionByZero); return z; }
-  if (!std::isfinite(c)) { set_entire(z, x.flags_ | Flag::NonFiniteInput); return z; }
-  if (x.is_entire()) { set_entire(z, x.flags_); return z; }
+  if (c == 0.0) {
+    set_entire(z, x.flags_ | Flag::DivisionByZero);
+    return z;
+  }
+  if (!std::isfinite(c)) {
+    set_entire(z, x.flags_ | Flag::NonFiniteInput);
+    return z;
+  }
+  if (x.is_entire()) {
+    set_entire(z, x.flags_);
+    return z;
+  }
   z.ctx_ = x.ctx_;
   z.flags_ = x.flags_;
   z.err_mask_ = x.err_mask_;
@@ -477,7 +485,10 @@ Affine AffineOps::sum_of_products(std::span<const Affine* const> x, std::span<co
       }
     }
   }
-  if (entire) { set_entire(z, f); return z; }
+  if (entire) {
+    set_entire(z, f);
+    return z;
+  }
   z.ctx_ = ctx;
   z.flags_ = f;
   UpperSum err;
@@ -618,7 +629,10 @@ Affine AffineOps::sum_of_products(std::span<const Affine* const> x, std::span<co
 // rounding analysis: whatever was rounded, the radius is computed from the rounded z.
 Affine AffineOps::join(const Affine& a, const Affine& b, GroupMask extra_mask) {
   Affine z;
-  if (a.is_entire() || b.is_entire()) { set_entire(z, a.flags_ | b.flags_); return z; }
+  if (a.is_entire() || b.is_entire()) {
+    set_entire(z, a.flags_ | b.flags_);
+    return z;
+  }
   z.ctx_ = context_of(a, b);
   z.flags_ = a.flags_ | b.flags_;
   z.centre_ = 0.5 * a.centre_ + 0.5 * b.centre_;
@@ -742,7 +756,10 @@ Affine AffineOps::apply_linear(const Affine& x, double alpha, const Interval& ba
 Affine AffineOps::apply_taylor(const Affine& x, const Taylor& t, Flags flags) {
   Affine z;
   const Flags f = x.flags_ | flags;
-  if (x.is_entire()) { set_entire(z, f); return z; }
+  if (x.is_entire()) {
+    set_entire(z, f);
+    return z;
+  }
   const double alpha = t.d1;
   const double qlo = std::min(0.0, t.c_lo), qhi = std::max(0.0, t.c_hi);
   // H >= hmax^2 / 2: one rounding, then a margin of 2^-48 relative and 2^-900 absolute, then an
@@ -772,9 +789,10 @@ Affine AffineOps::apply_taylor(const Affine& x, const Taylor& t, Flags flags) {
   const double beta = g + shift;
   z.centre_ = p + beta;
   UpperSum err;
-  err.add_exact(up_err(std::fabs(alpha) * x.err_ + kUnitRoundoff * (terms_rad + std::fabs(p) + std::fabs(q) +
-                                                                   std::fabs(g) + std::fabs(beta) + std::fabs(z.centre_)),
-                       n + 6));
+  err.add_exact(
+      up_err(std::fabs(alpha) * x.err_ + kUnitRoundoff * (terms_rad + std::fabs(p) + std::fabs(q) + std::fabs(g) +
+                                                          std::fabs(beta) + std::fabs(z.centre_)),
+             n + 6));
   z.err_mask_ = mask;
   int k = n;
   if (d != 0.0) {
@@ -820,7 +838,10 @@ Affine AffineOps::linear_form(double c0, std::span<const double> g, std::span<co
       ctx = xk.ctx_;
     }
   }
-  if (!finite) { set_entire(z, f | Flag::Overflow); return z; }
+  if (!finite) {
+    set_entire(z, f | Flag::Overflow);
+    return z;
+  }
   z.ctx_ = ctx;
   z.flags_ = f;
   set_bound(z, bound);

@@ -214,13 +214,13 @@ Affine tan(const Affine& x);
 Affine atan(const Affine& x);
 Affine atan2(const Affine& y, const Affine& x);
 // Added for the RenderMan shaders (affine_elementary.cpp states each method and domain edge):
-Affine asin(const Affine& x);   // x clipped to [-1, 1] (DomainClipped)
-Affine acos(const Affine& x);   // x clipped to [-1, 1] (DomainClipped)
+Affine asin(const Affine& x);  // x clipped to [-1, 1] (DomainClipped)
+Affine acos(const Affine& x);  // x clipped to [-1, 1] (DomainClipped)
 Affine sinh(const Affine& x);
 Affine cosh(const Affine& x);
 Affine tanh(const Affine& x);
 Affine exp2(const Affine& x);
-Affine log2(const Affine& x);   // as log: a range reaching 0 or below gives the whole line
+Affine log2(const Affine& x);  // as log: a range reaching 0 or below gives the whole line
 Affine log10(const Affine& x);
 Affine abs(const Affine& x);
 Affine min(const Affine& x, const Affine& y);

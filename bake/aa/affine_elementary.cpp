@@ -31,7 +31,7 @@ using detail::AffineOps;
 
 namespace {
 
-const double kHalfPi = std::numbers::pi / 2;           // below pi/2
+const double kHalfPi = std::numbers::pi / 2;             // below pi/2
 const double kHalfPiUp = next_up(std::numbers::pi / 2);  // above pi/2
 
 Interval g_at(const Interval& ft, double alpha, double t) { return ft - Interval(alpha) * Interval(t); }
@@ -148,12 +148,13 @@ Affine power_positive(const Affine& x, double a, double b, double p, Flags f) {
     if (p > 1.0) {  // alpha <= f'(a) <= f'(t): g nondecreasing
       alpha = (a == 0.0) ? 0.0 : std::max((Interval(p) * fa / Interval(a)).lo(), 0.0);
       band = checked(g_at(fa, alpha, a).lo(), g_at(fb, alpha, b).hi());
-    } else {        // alpha >= f'(b) >= f'(t): g nonincreasing
+    } else {  // alpha >= f'(b) >= f'(t): g nonincreasing
       alpha = (Interval(p) * fb / Interval(b)).hi();
       band = checked(g_at(fb, alpha, b).lo(), g_at(fa, alpha, a).hi());
     }
   }
-  return AffineOps::apply_linear(x, alpha, band, p > 0.0 ? Interval::raw(fa.lo(), fb.hi()) : Interval::raw(fb.lo(), fa.hi()), f);
+  return AffineOps::apply_linear(x, alpha, band,
+                                 p > 0.0 ? Interval::raw(fa.lo(), fb.hi()) : Interval::raw(fb.lo(), fa.hi()), f);
 }
 
 // Taylor band for the trigonometric-like functions, with the fallback to the interval result.
@@ -496,12 +497,12 @@ Affine log(const Affine& x) {
 // [-1, 1] or close to it there.
 namespace {
 
-
 // Widest range taken by the one-sincos narrow form (wider: the interval range and a Taylor band).
 // 1.5 measured no faster on Table 1 than 1.0.
 constexpr double kTrigNarrowWidth = 1.0;
 Affine trig(const Affine& x, bool is_cos) {
-  if (x.is_entire()) return AffineOps::apply_linear(Affine(0.0), 0.0, Interval(-1.0, 1.0), Interval(-1.0, 1.0), x.flags());
+  if (x.is_entire())
+    return AffineOps::apply_linear(Affine(0.0), 0.0, Interval(-1.0, 1.0), Interval(-1.0, 1.0), x.flags());
   const Interval r = x.range();
   const double a = r.lo(), b = r.hi();
   // Narrow (b - a <= 1): one sincos at m. With d = t - m in [-h, h]:
@@ -516,7 +517,7 @@ Affine trig(const Affine& x, bool is_cos) {
     const double fm = is_cos ? cm : sm, d1 = is_cos ? -sm : cm;
     if (normal_or_zero(fm) && normal_or_zero(d1)) {
       const double fm_err = rel_err(fm, kLib), d1_err = rel_err(d1, kLib);
-      const double shrink = fm * (1.0 - 0.5 * h * h);                // fm cos d at |d| = h
+      const double shrink = fm * (1.0 - 0.5 * h * h);  // fm cos d at |d| = h
       const double p_lo = std::min(fm, shrink), p_hi = std::max(fm, shrink);
       const double q = up4(up4(std::fabs(d1) * h) + fm_err + d1_err * h);  // |f'(m) sin d| + errors
       const double lo = std::max(-1.0, down4(down4(p_lo) - q)), hi = std::min(1.0, up4(up4(p_hi) + q));
@@ -561,7 +562,9 @@ Affine tan(const Affine& x) {
 // atan: slope f'(m) = 1/(1 + m^2); Taylor band with f''(t) = -2t/(1 + t^2)^2, whose range over
 // [a, b] is the hull of its values at a, b and, inside, its extremes -+3 sqrt(3)/8 at +-1/sqrt(3).
 Affine atan(const Affine& x) {
-  if (x.is_entire()) return AffineOps::apply_linear(Affine(0.0), 0.0, Interval(-kHalfPiUp, kHalfPiUp), Interval(-kHalfPiUp, kHalfPiUp), x.flags());
+  if (x.is_entire())
+    return AffineOps::apply_linear(Affine(0.0), 0.0, Interval(-kHalfPiUp, kHalfPiUp), Interval(-kHalfPiUp, kHalfPiUp),
+                                   x.flags());
   const Interval r = x.range();
   const Interval iv = atan(r);
   const double a = r.lo(), b = r.hi();
@@ -576,7 +579,7 @@ Affine atan(const Affine& x) {
   };
   Interval d2f = hull(d2(a), d2(b));
   const double kCrit = 0.57735026918962573, kCritUp = 0.57735026918962585;  // bracket 1/sqrt(3)
-  const double kExtreme = 0.64951905283833;                               // > 3 sqrt(3)/8
+  const double kExtreme = 0.64951905283833;                                 // > 3 sqrt(3)/8
   if (a <= kCritUp && b >= kCrit) d2f = hull(d2f, Interval(-kExtreme));
   if (a <= -kCrit && b >= -kCritUp) d2f = hull(d2f, Interval(kExtreme));
   return taylor_or_interval(x, a, b, iv, fm, dfm, d2f, m, {});
@@ -678,7 +681,8 @@ Interval log10_d(double t) noexcept { return Interval(1.0) / (Interval(t) * kLn1
 // log2, log10: concave on (0, inf); Chebyshev slope, tangent point 1/(alpha ln base). A range
 // reaching 0 or below gives the whole line (DivisionByZero for the pole, DomainClipped below 0),
 // as log.
-Affine log_base(const Affine& x, PointFn fn, PointFn dfn, const Interval& ln_base, Interval (*ivf)(const Interval&) noexcept) {
+Affine log_base(const Affine& x, PointFn fn, PointFn dfn, const Interval& ln_base,
+                Interval (*ivf)(const Interval&) noexcept) {
   if (x.is_entire()) return x;
   const Interval r = x.range();
   const double a = r.lo(), b = r.hi();
@@ -712,8 +716,9 @@ Affine asin(const Affine& x) {
   if (a < -1.0 || b > 1.0) f |= Flag::DomainClipped;
   a = std::clamp(a, -1.0, 1.0);
   b = std::clamp(b, -1.0, 1.0);
-  return odd_inflection(x, a, b, iv, f, asin_at, asin_d,
-                        [](double alpha, double s) { return s * std::sqrt(1.0 - 1.0 / (alpha * alpha)); }, true);
+  return odd_inflection(
+      x, a, b, iv, f, asin_at, asin_d,
+      [](double alpha, double s) { return s * std::sqrt(1.0 - 1.0 / (alpha * alpha)); }, true);
 }
 
 // acos = pi/2 - asin (exactly the same function); pi/2 enters as a constant form whose error covers
@@ -732,8 +737,8 @@ Affine sinh(const Affine& x) {
   const Interval r = x.range();
   const Interval iv = sinh(r);
   if (!iv.is_bounded()) return Affine::entire(x.flags() | Flag::Overflow);
-  return odd_inflection(x, r.lo(), r.hi(), iv, {}, sinh_at, cosh_at,
-                        [](double alpha, double s) { return s * std::acosh(alpha); }, true);
+  return odd_inflection(
+      x, r.lo(), r.hi(), iv, {}, sinh_at, cosh_at, [](double alpha, double s) { return s * std::acosh(alpha); }, true);
 }
 
 // cosh: convex; Chebyshev slope, tangent point asinh(alpha), f' = sinh. The form's range may dip
@@ -758,8 +763,9 @@ Affine tanh(const Affine& x) {
   if (x.is_entire()) return AffineOps::apply_linear(Affine(0.0), 0.0, unit, unit, x.flags());
   const Interval r = x.range();
   const Interval iv = tanh(r);
-  return odd_inflection(x, r.lo(), r.hi(), iv, {}, tanh_at, tanh_d,
-                        [](double alpha, double s) { return s * std::atanh(std::sqrt(1.0 - alpha)); }, false);
+  return odd_inflection(
+      x, r.lo(), r.hi(), iv, {}, tanh_at, tanh_d,
+      [](double alpha, double s) { return s * std::atanh(std::sqrt(1.0 - alpha)); }, false);
 }
 
 // exp2: convex; Chebyshev slope, tangent point log2(alpha / ln 2), f' = 2^t ln 2; min-range (slope
@@ -807,8 +813,16 @@ Affine max(const Affine& x, const Affine& y) {
   if (x.is_entire() || y.is_entire()) return Affine::entire(x.flags() | y.flags());
   const Affine d = x - y;
   const Interval r = d.range();
-  if (r.lo() >= 0.0) { Affine z = x; z.add_flags(y.flags()); return z; }
-  if (r.hi() <= 0.0) { Affine z = y; z.add_flags(x.flags()); return z; }
+  if (r.lo() >= 0.0) {
+    Affine z = x;
+    z.add_flags(y.flags());
+    return z;
+  }
+  if (r.hi() <= 0.0) {
+    Affine z = y;
+    z.add_flags(x.flags());
+    return z;
+  }
   Affine z = y + max0_straddling(d, r.lo(), r.hi());
   return AffineOps::restrict(z, max(x.range(), y.range()));
 }
@@ -817,8 +831,16 @@ Affine min(const Affine& x, const Affine& y) {
   if (x.is_entire() || y.is_entire()) return Affine::entire(x.flags() | y.flags());
   const Affine d = x - y;
   const Interval r = d.range();
-  if (r.lo() >= 0.0) { Affine z = y; z.add_flags(x.flags()); return z; }
-  if (r.hi() <= 0.0) { Affine z = x; z.add_flags(y.flags()); return z; }
+  if (r.lo() >= 0.0) {
+    Affine z = y;
+    z.add_flags(x.flags());
+    return z;
+  }
+  if (r.hi() <= 0.0) {
+    Affine z = x;
+    z.add_flags(y.flags());
+    return z;
+  }
   Affine z = x - max0_straddling(d, r.lo(), r.hi());
   return AffineOps::restrict(z, min(x.range(), y.range()));
 }
@@ -855,7 +877,8 @@ Affine ceil(const Affine& x) {
 // fract = x - floor(x): exactly x - k inside one unit cell k; otherwise the join [0, 1] on a new
 // symbol (Discontinuity).
 Affine fract(const Affine& x) {
-  if (x.is_entire()) return AffineOps::apply_linear(Affine(0.0), 0.0, Interval(0.0, 1.0), Interval(0.0, 1.0), x.flags());
+  if (x.is_entire())
+    return AffineOps::apply_linear(Affine(0.0), 0.0, Interval(0.0, 1.0), Interval(0.0, 1.0), x.flags());
   const Interval r = x.range();
   const double k = std::floor(r.lo());
   if (std::floor(r.hi()) == k) {
@@ -901,7 +924,8 @@ Affine step(const Affine& edge, const Affine& x) {
 // e1 <= e0 is the step at e0. Otherwise the interval smoothstep on a new symbol.
 Affine smoothstep(const Affine& e0, const Affine& e1, const Affine& x) {
   const Flags f = e0.flags() | e1.flags() | x.flags();
-  if (e0.is_entire() || e1.is_entire() || x.is_entire()) return AffineOps::apply_linear(Affine(0.0), 0.0, Interval(0.0, 1.0), Interval(0.0, 1.0), f);
+  if (e0.is_entire() || e1.is_entire() || x.is_entire())
+    return AffineOps::apply_linear(Affine(0.0), 0.0, Interval(0.0, 1.0), Interval(0.0, 1.0), f);
   const Affine den = e1 - e0;
   const Interval rden = den.range();
   if (rden.lo() > 0.0) {

@@ -42,8 +42,10 @@ inline double radius_of(const double* c, int n, double err) noexcept {
   const double s = (s0 + s1) + (s2 + s3);
   UpperSum r;
   r.add_exact(err);
-  if (n > 1) r.add(s, n);  // a rounded sum of exact values (no underflow in sums)
-  else r.add_exact(s);
+  if (n > 1)
+    r.add(s, n);  // a rounded sum of exact values (no underflow in sums)
+  else
+    r.add_exact(s);
   return r.value();
 }
 
@@ -135,8 +137,8 @@ struct AffineOps {
   // extra_mask) when x has a context, else part of err. This is how every univariate non-affine
   // operation ends: f(t) lies in alpha * t + band for all t in the range of x.
   // f_range: an interval containing f over the range of x (the result's bound).
-  static Affine apply_linear(const Affine& x, double alpha, const Interval& band, const Interval& f_range,
-                             Flags flags, GroupMask extra_mask = 0);
+  static Affine apply_linear(const Affine& x, double alpha, const Interval& band, const Interval& f_range, Flags flags,
+                             GroupMask extra_mask = 0);
 
   // x / c with c a double.
   static Affine divide(const Affine& x, double c);

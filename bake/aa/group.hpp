@@ -9,6 +9,8 @@ namespace aa {
 // Input groups. An input symbol is created with one group; every derived symbol carries the OR
 // of the groups of the operands it came from. Values up to 15 are free for later products
 // (a sampler that wants per-axis attribution may give u and v groups of their own, e.g. User0).
+// clang-format off
+// a table: kept as written
 enum class Group : std::uint8_t {
   Surface = 0,    // surface position: s, t / u, v
   Footprint = 1,  // size of the sampled area: du, dv
@@ -19,15 +21,14 @@ enum class Group : std::uint8_t {
   User0 = 6, User1 = 7, User2 = 8, User3 = 9, User4 = 10, User5 = 11,
   User6 = 12, User7 = 13, User8 = 14, User9 = 15,
 };
+// clang-format on
 inline constexpr int kGroupCount = 16;
 
 std::string_view group_name(Group g) noexcept;
 
 // A set of groups, one bit per group.
 using GroupMask = std::uint16_t;
-constexpr GroupMask mask_of(Group g) noexcept {
-  return static_cast<GroupMask>(1u << static_cast<unsigned>(g));
-}
+constexpr GroupMask mask_of(Group g) noexcept { return static_cast<GroupMask>(1u << static_cast<unsigned>(g)); }
 
 // Symbol id: 64 bits, unique within one AffineContext.
 //   bits 63..17  serial number (creation order, so sorting by id sorts by age)
@@ -51,9 +52,7 @@ class SymbolId {
   std::uint64_t bits_ = 0;
 };
 
-constexpr GroupMask mask_of_bits(std::uint64_t id_bits) noexcept {
-  return static_cast<GroupMask>(id_bits & 0xffffu);
-}
+constexpr GroupMask mask_of_bits(std::uint64_t id_bits) noexcept { return static_cast<GroupMask>(id_bits & 0xffffu); }
 constexpr bool is_input_bits(std::uint64_t id_bits) noexcept { return (id_bits >> 16) & 1u; }
 
 }  // namespace aa

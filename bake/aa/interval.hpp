@@ -74,9 +74,7 @@ class Interval {
 };
 
 // Same bounds (flags ignored).
-inline bool identical(const Interval& a, const Interval& b) noexcept {
-  return a.lo() == b.lo() && a.hi() == b.hi();
-}
+inline bool identical(const Interval& a, const Interval& b) noexcept { return a.lo() == b.lo() && a.hi() == b.hi(); }
 
 // Smallest interval containing both (the join), flags OR-ed.
 inline Interval hull(const Interval& a, const Interval& b) noexcept {
@@ -99,17 +97,35 @@ inline Interval operator*(const Interval& a, const Interval& b) noexcept {
   const double al = a.lo(), ah = a.hi(), bl = b.lo(), bh = b.hi();
   double lo, hi;
   if (al >= 0.0) {
-    if (bl >= 0.0) { lo = mul_down(al, bl); hi = mul_up(ah, bh); }
-    else if (bh <= 0.0) { lo = mul_down(ah, bl); hi = mul_up(al, bh); }
-    else { lo = mul_down(ah, bl); hi = mul_up(ah, bh); }
+    if (bl >= 0.0) {
+      lo = mul_down(al, bl);
+      hi = mul_up(ah, bh);
+    } else if (bh <= 0.0) {
+      lo = mul_down(ah, bl);
+      hi = mul_up(al, bh);
+    } else {
+      lo = mul_down(ah, bl);
+      hi = mul_up(ah, bh);
+    }
   } else if (ah <= 0.0) {
-    if (bl >= 0.0) { lo = mul_down(al, bh); hi = mul_up(ah, bl); }
-    else if (bh <= 0.0) { lo = mul_down(ah, bh); hi = mul_up(al, bl); }
-    else { lo = mul_down(al, bh); hi = mul_up(al, bl); }
+    if (bl >= 0.0) {
+      lo = mul_down(al, bh);
+      hi = mul_up(ah, bl);
+    } else if (bh <= 0.0) {
+      lo = mul_down(ah, bh);
+      hi = mul_up(al, bl);
+    } else {
+      lo = mul_down(al, bh);
+      hi = mul_up(al, bl);
+    }
   } else {
-    if (bl >= 0.0) { lo = mul_down(al, bh); hi = mul_up(ah, bh); }
-    else if (bh <= 0.0) { lo = mul_down(ah, bl); hi = mul_up(al, bl); }
-    else {
+    if (bl >= 0.0) {
+      lo = mul_down(al, bh);
+      hi = mul_up(ah, bh);
+    } else if (bh <= 0.0) {
+      lo = mul_down(ah, bl);
+      hi = mul_up(al, bl);
+    } else {
       lo = std::min(mul_down(al, bh), mul_down(ah, bl));
       hi = std::max(mul_up(al, bl), mul_up(ah, bh));
     }
@@ -124,13 +140,27 @@ inline Interval operator/(const Interval& a, const Interval& b) noexcept {
   if (bl <= 0.0 && bh >= 0.0) return Interval::entire(f | Flag::DivisionByZero);
   double lo, hi;
   if (bl > 0.0) {
-    if (al >= 0.0) { lo = div_down(al, bh); hi = div_up(ah, bl); }
-    else if (ah <= 0.0) { lo = div_down(al, bl); hi = div_up(ah, bh); }
-    else { lo = div_down(al, bl); hi = div_up(ah, bl); }
+    if (al >= 0.0) {
+      lo = div_down(al, bh);
+      hi = div_up(ah, bl);
+    } else if (ah <= 0.0) {
+      lo = div_down(al, bl);
+      hi = div_up(ah, bh);
+    } else {
+      lo = div_down(al, bl);
+      hi = div_up(ah, bl);
+    }
   } else {
-    if (al >= 0.0) { lo = div_down(ah, bh); hi = div_up(al, bl); }
-    else if (ah <= 0.0) { lo = div_down(ah, bl); hi = div_up(al, bh); }
-    else { lo = div_down(ah, bh); hi = div_up(al, bh); }
+    if (al >= 0.0) {
+      lo = div_down(ah, bh);
+      hi = div_up(al, bl);
+    } else if (ah <= 0.0) {
+      lo = div_down(ah, bl);
+      hi = div_up(al, bh);
+    } else {
+      lo = div_down(ah, bh);
+      hi = div_up(al, bh);
+    }
   }
   return Interval::raw(lo, hi, f);
 }
@@ -214,8 +244,8 @@ Interval tan(const Interval& x) noexcept;
 Interval atan(const Interval& x) noexcept;
 Interval atan2(const Interval& y, const Interval& x) noexcept;
 // Added for the RenderMan shaders (interval_elementary.cpp states each method):
-Interval asin(const Interval& x) noexcept;   // x clipped to [-1, 1] (DomainClipped)
-Interval acos(const Interval& x) noexcept;   // x clipped to [-1, 1] (DomainClipped)
+Interval asin(const Interval& x) noexcept;  // x clipped to [-1, 1] (DomainClipped)
+Interval acos(const Interval& x) noexcept;  // x clipped to [-1, 1] (DomainClipped)
 Interval sinh(const Interval& x) noexcept;
 Interval cosh(const Interval& x) noexcept;
 Interval tanh(const Interval& x) noexcept;
@@ -223,8 +253,8 @@ Interval exp2(const Interval& x) noexcept;   // 2^x
 Interval log2(const Interval& x) noexcept;   // as log: pole at 0, below 0 clipped
 Interval log10(const Interval& x) noexcept;  // as log: pole at 0, below 0 clipped
 // Enclosures of the functions at a point (the ends above; used by the Affine versions too).
-Interval asin_at(double t) noexcept;   // t in [-1, 1]
-Interval acos_at(double t) noexcept;   // t in [-1, 1]
+Interval asin_at(double t) noexcept;  // t in [-1, 1]
+Interval acos_at(double t) noexcept;  // t in [-1, 1]
 Interval sinh_at(double t) noexcept;
 Interval cosh_at(double t) noexcept;
 Interval tanh_at(double t) noexcept;
@@ -233,8 +263,8 @@ Interval log2_at(double t) noexcept;   // t > 0
 Interval log10_at(double t) noexcept;  // t > 0
 Interval floor(const Interval& x) noexcept;
 Interval ceil(const Interval& x) noexcept;
-Interval fract(const Interval& x) noexcept;                    // x - floor(x)
-Interval mod(const Interval& a, const Interval& b) noexcept;    // a - b floor(a / b)
+Interval fract(const Interval& x) noexcept;                       // x - floor(x)
+Interval mod(const Interval& a, const Interval& b) noexcept;      // a - b floor(a / b)
 Interval step(const Interval& edge, const Interval& x) noexcept;  // 0 if x < edge else 1
 Interval smoothstep(const Interval& e0, const Interval& e1, const Interval& x) noexcept;
 Interval clamp(const Interval& x, const Interval& lo, const Interval& hi) noexcept;

@@ -352,8 +352,8 @@ namespace {
 
 const Interval kLn2 = Interval::raw(0x1.62e42fefa39efp-1, 0x1.62e42fefa39fp-1);        // ln 2
 const Interval kLog10Of2 = Interval::raw(0x1.34413509f79fep-2, 0x1.34413509f79ffp-2);  // log10(2)
-const double kHalfPiDown = std::numbers::pi / 2;  // the double below pi/2
-const double kPiDown = std::numbers::pi;          // the double below pi
+const double kHalfPiDown = std::numbers::pi / 2;                                       // the double below pi/2
+const double kPiDown = std::numbers::pi;                                               // the double below pi
 
 // e^t / 2 at a point: for |t| <= 700 the libm enclosure of e^t halved (exact: the halves are normal
 // numbers, >= e^-700 / 2 > 2^-1011); beyond, exp(t - ln 2) over the interval t - [ln 2], which stays
@@ -604,13 +604,9 @@ Interval smoothstep(const Interval& e0, const Interval& e1, const Interval& x) n
   return Interval::raw(lo.lo(), std::max(lo.lo(), hi.hi()), f);
 }
 
-Interval clamp(const Interval& x, const Interval& lo, const Interval& hi) noexcept {
-  return min(max(x, lo), hi);
-}
+Interval clamp(const Interval& x, const Interval& lo, const Interval& hi) noexcept { return min(max(x, lo), hi); }
 
 // a + t (b - a): the same function as (1 - t) a + t b, with t once (tighter in interval arithmetic).
-Interval mix(const Interval& a, const Interval& b, const Interval& t) noexcept {
-  return a + t * (b - a);
-}
+Interval mix(const Interval& a, const Interval& b, const Interval& t) noexcept { return a + t * (b - a); }
 
 }  // namespace aa

@@ -72,14 +72,18 @@ concept PointNumber = !RangeNumber<T> && !std::same_as<std::remove_cvref_t<T>, b
 
 // The common type of two point arguments: an arithmetic argument adopts the other's type.
 template <class A, class B>
-using point_common_t = std::conditional_t<
-    std::is_arithmetic_v<A>, std::conditional_t<std::is_arithmetic_v<B>, std::common_type_t<A, B>, B>, A>;
+using point_common_t = std::conditional_t<std::is_arithmetic_v<A>,
+                                          std::conditional_t<std::is_arithmetic_v<B>, std::common_type_t<A, B>, B>, A>;
 
 template <PointNumber T>
-constexpr T sqr(const T& x) { return T(x * x); }
+constexpr T sqr(const T& x) {
+  return T(x * x);
+}
 
 template <PointNumber T>
-constexpr T recip(const T& x) { return T(T(1) / x); }
+constexpr T recip(const T& x) {
+  return T(T(1) / x);
+}
 
 template <PointNumber A, PointNumber B>
 constexpr point_common_t<A, B> min(const A& a, const B& b) {
@@ -148,9 +152,13 @@ point_common_t<A, B> select(bool cond, const A& a, const B& b) {
 }
 
 template <PointNumber T>
-constexpr T lower(const T& x) { return x; }
+constexpr T lower(const T& x) {
+  return x;
+}
 template <PointNumber T>
-constexpr T upper(const T& x) { return x; }
+constexpr T upper(const T& x) {
+  return x;
+}
 
 // The smallest double interval containing x (x converted to the nearest double, then widened
 // by one ulp on a side where the conversion moved).

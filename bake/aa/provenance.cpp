@@ -47,13 +47,20 @@ bool depends_on(const Affine& x, GroupMask groups) { return (x.mask() & groups) 
 
 std::string_view group_name(Group g) noexcept {
   switch (g) {
-    case Group::Surface: return "Surface";
-    case Group::Footprint: return "Footprint";
-    case Group::View: return "View";
-    case Group::Light: return "Light";
-    case Group::Time: return "Time";
-    case Group::Parameter: return "Parameter";
-    default: return "User";
+    case Group::Surface:
+      return "Surface";
+    case Group::Footprint:
+      return "Footprint";
+    case Group::View:
+      return "View";
+    case Group::Light:
+      return "Light";
+    case Group::Time:
+      return "Time";
+    case Group::Parameter:
+      return "Parameter";
+    default:
+      return "User";
   }
 }
 

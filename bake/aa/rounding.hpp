@@ -35,10 +35,10 @@ inline constexpr double kMinSubnormal = 0x1p-1074;
 // Smallest double above x (IEEE 754 nextUp): +inf and NaN stay, next_up(-inf) = -DBL_MAX.
 // Bit manipulation instead of std::nextafter: no library call, same result.
 inline double next_up(double x) noexcept {
-  if (!(x < kInf)) return x;            // +inf or NaN
-  if (x == 0.0) return kMinSubnormal;   // +0 and -0
+  if (!(x < kInf)) return x;           // +inf or NaN
+  if (x == 0.0) return kMinSubnormal;  // +0 and -0
   auto bits = std::bit_cast<std::uint64_t>(x);
-  bits += (x > 0.0) ? 1u : ~std::uint64_t{0};   // towards larger magnitude if positive, else smaller
+  bits += (x > 0.0) ? 1u : ~std::uint64_t{0};  // towards larger magnitude if positive, else smaller
   return std::bit_cast<double>(bits);
 }
 
@@ -86,7 +86,7 @@ inline double two_sum_error(double x, double y, double s) noexcept {
 // no slower in interval expressions than one-ulp widening.)
 inline double add_down(double x, double y) noexcept {
   const double s = x + y;
-  if (s == kInf) return (x == kInf || y == kInf) ? kInf : kMaxDouble;   // finite overflow
+  if (s == kInf) return (x == kInf || y == kInf) ? kInf : kMaxDouble;  // finite overflow
   if (s == -kInf) return -kInf;
   return two_sum_error(x, y, s) < 0.0 ? next_down(s) : s;
 }

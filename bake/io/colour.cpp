@@ -32,8 +32,7 @@ Image8 previewFromPremultiplied(const Image& rgba) {
 }
 
 void heatColour(double width, std::uint8_t rgb[3]) {
-  static constexpr double ramp[5][3] = {
-      {0, 0, 4}, {87, 16, 110}, {188, 55, 84}, {249, 142, 9}, {252, 255, 164}};
+  static constexpr double ramp[5][3] = {{0, 0, 4}, {87, 16, 110}, {188, 55, 84}, {249, 142, 9}, {252, 255, 164}};
   double t = 0.0;
   if (std::isnan(width) || width >= 1.0) {
     t = 1.0;

@@ -122,8 +122,7 @@ std::array<double, 3> JsonNode::vec3() const {
 
 std::vector<double> JsonNode::numbers() const {
   if (value_->is_number()) return {number()};
-  if (!value_->is_array() || value_->empty())
-    fail("expected a number or an array of numbers, got " + value_->dump());
+  if (!value_->is_array() || value_->empty()) fail("expected a number or an array of numbers, got " + value_->dump());
   std::vector<double> v;
   for (std::size_t i = 0; i < value_->size(); ++i) v.push_back((*this)[i].number());
   return v;

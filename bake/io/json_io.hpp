@@ -47,8 +47,8 @@ class JsonNode {
   void requireObject(std::initializer_list<const char*> known) const;
   void requireArray() const;
   std::string string() const;
-  double number() const;          // finite
-  std::int64_t integer() const;   // whole number
+  double number() const;         // finite
+  std::int64_t integer() const;  // whole number
   bool boolean() const;
   std::array<double, 3> vec3() const;
   std::vector<double> numbers() const;  // a number or an array of numbers

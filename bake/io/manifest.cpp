@@ -56,11 +56,12 @@ OrderedJson manifestJson(const Manifest& m) {
       if (!o.texture.stats.empty()) oj["texture"]["stats"] = o.texture.stats;
     }
     if (!o.lightfield.container.empty())
-      oj["lightfield"] = {{"container", o.lightfield.container}, {"stats", o.lightfield.stats},
+      oj["lightfield"] = {{"container", o.lightfield.container},
+                          {"stats", o.lightfield.stats},
                           {"contact_sheet", o.lightfield.contact_sheet}};
     if (const auto& s = o.svbrdf)
-      oj["svbrdf"] = {{"diffuse", s->diffuse}, {"specular", s->specular}, {"lobe", s->lobe}, {"normal", s->normal},
-                      {"ambient", s->ambient}, {"error", s->error},     {"stats", s->stats}};
+      oj["svbrdf"] = {{"diffuse", s->diffuse}, {"specular", s->specular}, {"lobe", s->lobe},  {"normal", s->normal},
+                      {"ambient", s->ambient}, {"error", s->error},       {"stats", s->stats}};
     j["objects"].push_back(oj);
   }
   return j;
@@ -144,10 +145,11 @@ Manifest readManifest(const std::filesystem::path& path) {
       v.stats = s->at("stats").string();
       o.svbrdf = v;
     }
-    const bool known = o.display == "gltf" || o.display == "texture" || o.display == "lightfield" || o.display == "svbrdf";
+    const bool known =
+        o.display == "gltf" || o.display == "texture" || o.display == "lightfield" || o.display == "svbrdf";
     if (!known) n.at("display").fail("unknown display mode '" + o.display + "'");
-    if ((o.display == "texture" && o.texture.value.empty()) || (o.display == "lightfield" && o.lightfield.container.empty()) ||
-        (o.display == "svbrdf" && !o.svbrdf))
+    if ((o.display == "texture" && o.texture.value.empty()) ||
+        (o.display == "lightfield" && o.lightfield.container.empty()) || (o.display == "svbrdf" && !o.svbrdf))
       n.fail("object '" + o.name + "' is shown as \"" + o.display + "\" but has no \"" + o.display + "\" entry");
     m.objects.push_back(o);
   }

@@ -34,7 +34,7 @@ struct ManifestObject {
   std::string shader;
   std::string gltf;
   std::string display = "texture";
-  ManifestTexture texture;       // empty value: no "texture" entry (an object baked only as an SVBRDF has none)
+  ManifestTexture texture;        // empty value: no "texture" entry (an object baked only as an SVBRDF has none)
   ManifestLightField lightfield;  // empty container: no light field
   std::optional<ManifestSvbrdf> svbrdf;
 };

@@ -46,7 +46,8 @@ BakeSettings parseBake(const JsonNode& n) {
     const std::vector<double> v = t->numbers();
     if (v.size() != 1 && v.size() != 4) t->fail("expected a number or [r, g, b, a]");
     std::array<double, 4> tol{};
-    for (int c = 0; c < 4; ++c) tol[static_cast<std::size_t>(c)] = v.size() == 1 ? v[0] : v[static_cast<std::size_t>(c)];
+    for (int c = 0; c < 4; ++c)
+      tol[static_cast<std::size_t>(c)] = v.size() == 1 ? v[0] : v[static_cast<std::size_t>(c)];
     for (double x : tol)
       if (!(x > 0)) t->fail("tolerance must be > 0");
     b.tolerance = tol;
@@ -95,7 +96,8 @@ Camera parseCamera(const JsonNode& n) {
   }
   if (auto d = n.find("distance")) {
     const std::vector<double> v = d->numbers();
-    if (v.size() != 2 || !(v[0] > 0) || !(v[1] >= v[0])) d->fail("expected [closest, farthest] with 0 < closest <= farthest");
+    if (v.size() != 2 || !(v[0] > 0) || !(v[1] >= v[0]))
+      d->fail("expected [closest, farthest] with 0 < closest <= farthest");
     c.distance = std::array<double, 2>{v[0], v[1]};
   }
   if (auto v = n.find("viewport")) {
@@ -163,7 +165,8 @@ Model parseModel(const JsonNode& n, const std::filesystem::path& folder) {
   Model m;
   m.where = n.where();
   m.name = n.at("name").string();
-  if (!isSafeName(m.name)) n.at("name").fail("names may use letters, digits, '_', '-' and '.' only, not starting with '.'");
+  if (!isSafeName(m.name))
+    n.at("name").fail("names may use letters, digits, '_', '-' and '.' only, not starting with '.'");
   const bool hasSurface = n.has("surface"), hasGltf = n.has("gltf");
   if (hasSurface == hasGltf) n.fail("give exactly one of \"surface\" (a builtin surface) or \"gltf\" (a file)");
   if (hasSurface) {
@@ -197,7 +200,8 @@ glm::dmat4 parseTransform(const JsonNode& n) {
     glm::dmat4 r(1.0);
     for (int c = 0; c < 4; ++c)
       for (int row = 0; row < 4; ++row) r[c][row] = v[static_cast<std::size_t>(4 * c + row)];
-    if (r[0][3] != 0 || r[1][3] != 0 || r[2][3] != 0 || r[3][3] != 1) m.fail("expected an affine matrix (last row 0, 0, 0, 1)");
+    if (r[0][3] != 0 || r[1][3] != 0 || r[2][3] != 0 || r[3][3] != 1)
+      m.fail("expected an affine matrix (last row 0, 0, 0, 1)");
     if (!(std::abs(glm::determinant(r)) > 0)) m.fail("matrix is singular");
     return r;
   }
@@ -228,8 +232,8 @@ glm::dmat4 parseTransform(const JsonNode& n) {
 bool isSafeName(const std::string& name) {
   if (name.empty() || name.size() > 100 || name[0] == '.') return false;
   for (char c : name) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
-                    c == '-' || c == '.';
+    const bool ok =
+        (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-' || c == '.';
     if (!ok) return false;
   }
   return true;
@@ -250,13 +254,13 @@ BakeSettings BakeSettings::over(const BakeSettings& base) const {
 Scene parseScene(const Json& document, const std::filesystem::path& file) {
   const JsonNode root(document, file.string(), "");
   root.requireObject({"format", "version", "name", "camera", "lights", "bake", "models"});
-  if (root.at("format").string() != "shadebake-scene")
-    root.at("format").fail("expected \"shadebake-scene\"");
+  if (root.at("format").string() != "shadebake-scene") root.at("format").fail("expected \"shadebake-scene\"");
   if (root.at("version").integer() != 1) root.at("version").fail("unsupported version (this bake reads version 1)");
   Scene scene;
   scene.file = file;
   scene.name = root.at("name").string();
-  if (!isSafeName(scene.name)) root.at("name").fail("names may use letters, digits, '_', '-' and '.' only, not starting with '.'");
+  if (!isSafeName(scene.name))
+    root.at("name").fail("names may use letters, digits, '_', '-' and '.' only, not starting with '.'");
   scene.camera = parseCamera(root.at("camera"));
   const JsonNode lights = root.at("lights");
   lights.requireArray();
@@ -296,9 +300,12 @@ Camera defaultCamera() {
 
 const char* lightTypeName(LightType t) {
   switch (t) {
-    case LightType::Ambient: return "ambient";
-    case LightType::Distant: return "distant";
-    case LightType::Point: return "point";
+    case LightType::Ambient:
+      return "ambient";
+    case LightType::Distant:
+      return "distant";
+    case LightType::Point:
+      return "point";
   }
   return "?";
 }

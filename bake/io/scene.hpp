@@ -52,7 +52,7 @@ struct Camera {
   std::array<double, 3> target{0, 0, 0};
   std::array<double, 3> up{0, 1, 0};
   double fovYDeg = 45.0;
-  std::optional<std::array<double, 2>> distance;   // closest and farthest eye distance
+  std::optional<std::array<double, 2>> distance;  // closest and farthest eye distance
   std::optional<std::array<std::int64_t, 2>> viewport;
 };
 
@@ -71,7 +71,7 @@ struct BakeSettings {
 };
 
 struct Material {
-  std::string name;    // defaults to the shader's name
+  std::string name;  // defaults to the shader's name
   std::string shader;
   Json params = Json::object();  // name -> number or array of numbers (comments removed)
   glm::dmat4 shaderFromObject{1.0};
@@ -80,8 +80,8 @@ struct Material {
 
 struct Model {
   std::string name;
-  std::string surface;                // builtin parametric surface, or empty
-  std::filesystem::path gltf;         // glTF file (absolute), or empty
+  std::string surface;         // builtin parametric surface, or empty
+  std::filesystem::path gltf;  // glTF file (absolute), or empty
   glm::dmat4 worldFromObject{1.0};
   Material material;
   BakeSettings bake;

@@ -134,7 +134,8 @@ class FaceEvaluator final : public FaceAreaEvaluator {
     si.view = &view;
     const shaders::Material& m = *scene_.material;
     const surface::Geometry<S> geo = scene_.surface->geometry(piece, si.s, si.t, m.derivatives());
-    shading::ShadingGlobals<S> g = shaders::make_globals(m, geo, std::span<const shading::Light<S>>(lights), scene_.eye, si);
+    shading::ShadingGlobals<S> g =
+        shaders::make_globals(m, geo, std::span<const shading::Light<S>>(lights), scene_.eye, si);
     g.Ng = reference_normal_;
     const shading::Shaded<S> r = m.shade(g);
     sample::fillSample(std::array<S, 4>{r.Ci.r, r.Ci.g, r.Ci.b, r.Oi}, 4, in.id, kAcquisitionAxes, out);
@@ -150,8 +151,8 @@ class FaceEvaluator final : public FaceAreaEvaluator {
   // The forms were computed with x_d = c' + h' e' over a part of the region, where the region has
   // x_d = c + h e (+- error). With e' = (c - c') / h' + (h / h') e: slope_e = B h / h', centre +=
   // B (c - c') / h'; the rounding of these steps and the region's own input error go into rest.
-  static void to_region_coordinates(sample::AreaSample& out, int d, const sample::AxisRange& region,
-                                    double sub_centre, double sub_half) {
+  static void to_region_coordinates(sample::AreaSample& out, int d, const sample::AxisRange& region, double sub_centre,
+                                    double sub_half) {
     constexpr double u = std::numeric_limits<double>::epsilon();
     for (sample::ChannelForm& f : out.channel) {
       const double B = f.slope[std::size_t(d)];
@@ -161,7 +162,8 @@ class FaceEvaluator final : public FaceAreaEvaluator {
         const double k = region.halfWidth / sub_half, m = (region.centre - sub_centre) / sub_half;
         slope = B * k;
         centre = f.centre + B * m;
-        extra = 4.0 * u * (std::abs(f.centre) + std::abs(B * m) + std::abs(slope)) + std::abs(B) * region.error / sub_half;
+        extra =
+            4.0 * u * (std::abs(f.centre) + std::abs(B * m) + std::abs(slope)) + std::abs(B) * region.error / sub_half;
       } else {  // the part is a line: the form does not vary along this axis there
         extra = std::abs(B);
       }
@@ -254,15 +256,16 @@ sample::Domain acquisition_domain(const AcquisitionSettings& s) {
 }
 
 std::unique_ptr<FaceAreaEvaluator> make_face_evaluator(const ShadingScene& scene, SlabId face, bool front,
-                                                           const AcquisitionSettings& settings,
-                                                           std::atomic<std::uint64_t>& declined,
-                                                           std::atomic<std::uint64_t>& unknown) {
+                                                       const AcquisitionSettings& settings,
+                                                       std::atomic<std::uint64_t>& declined,
+                                                       std::atomic<std::uint64_t>& unknown) {
   switch (settings.arithmetic) {
     case sample::Arithmetic::Affine:
       return std::make_unique<FaceEvaluator<aa::Affine>>(scene, face, front, settings, declined, unknown);
     case sample::Arithmetic::Interval:
       return std::make_unique<FaceEvaluator<aa::Interval>>(scene, face, front, settings, declined, unknown);
-    case sample::Arithmetic::Point: break;
+    case sample::Arithmetic::Point:
+      break;
   }
   throw std::invalid_argument("light-field acquisition: arithmetic must be aa or ia");
 }
@@ -277,7 +280,8 @@ Acquisition::Acquisition(const ShadingScene& scene, const AcquisitionSettings& s
     for (const bool front : {true, false}) {
       const std::vector<std::uint8_t>& m = masks[std::size_t(face_side_index(face, front))];
       if (m.empty()) continue;
-      if (m.size() != std::size_t(n * n)) throw std::invalid_argument("light-field acquisition: mask of the wrong size");
+      if (m.size() != std::size_t(n * n))
+        throw std::invalid_argument("light-field acquisition: mask of the wrong size");
       const sample::ChartMask mask = sample::ChartMask::fromTexels(n, n, m);
       if (mask.coveredCount() == 0) continue;
       FaceAcquisitionStats st;
@@ -300,8 +304,9 @@ Acquisition::Acquisition(const ShadingScene& scene, const AcquisitionSettings& s
       for (const LeafRecord& record : leaves) {
         const Leaf& l = record.leaf;
         for (int d = 0; d < kAcquisitionAxes; ++d)
-          st.max_split_level[std::size_t(d)] = std::max(
-              st.max_split_level[std::size_t(d)], split_level(domain.units(d), l.hi[std::size_t(d)] - l.lo[std::size_t(d)]));
+          st.max_split_level[std::size_t(d)] =
+              std::max(st.max_split_level[std::size_t(d)],
+                       split_level(domain.units(d), l.hi[std::size_t(d)] - l.lo[std::size_t(d)]));
         if (l.hi[2] - l.lo[2] < domain.units(2) || l.hi[3] - l.lo[3] < domain.units(3)) ++st.view_refined_leaves;
       }
       stores_[std::size_t(face_side_index(face, front))] = LeafStore(domain, std::move(leaves));

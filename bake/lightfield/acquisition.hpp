@@ -59,13 +59,13 @@
 namespace lightfield {
 
 struct AcquisitionSettings {
-  int surface_resolution = 128;  // cells along s and along t
-  int view_resolution = 8;       // cells along a and along b on each face
+  int surface_resolution = 128;                                             // cells along s and along t
+  int view_resolution = 8;                                                  // cells along a and along b on each face
   std::array<double, 4> tolerance{1.0 / 64, 1.0 / 64, 1.0 / 64, 1.0 / 64};  // per-cell bound width
-  bake::sample::Arithmetic arithmetic = bake::sample::Arithmetic::Affine;  // Affine or Interval
-  int symbols = 16;              // affine symbol budget K
+  bake::sample::Arithmetic arithmetic = bake::sample::Arithmetic::Affine;   // Affine or Interval
+  int symbols = 16;                                                         // affine symbol budget K
   int max_pieces_per_region = 4;
-  int threads = 0;               // 0: all cores
+  int threads = 0;  // 0: all cores
   // A point whose acquired bound exceeds this (on some channel) is shaded directly instead: where
   // affine arithmetic stays too wide even at the finest level, its value is no use.
   double max_point_bound = 0.125;
@@ -78,15 +78,15 @@ inline int side_index(bool front) { return front ? 0 : 1; }
 struct FaceAcquisitionStats {
   SlabId face;
   bool front = true;
-  std::uint64_t visible_cells = 0;      // (s, t) cells some ray sees here (the sampler's mask)
-  bake::sample::SamplerStats sampler;   // per-level counts, time, flags
-  std::uint64_t declined = 0;           // regions over too many triangles (no evaluation)
-  std::uint64_t unknown_provenance = 0;  // area samples with a channel of unattributed width (see above)
-  std::uint64_t area_samples = 0;       // regions actually shaded
-  std::uint64_t leaves = 0;             // non-empty leaves kept
-  std::uint64_t view_refined_leaves = 0;  // leaves narrower than the whole face on a view axis
+  std::uint64_t visible_cells = 0;                      // (s, t) cells some ray sees here (the sampler's mask)
+  bake::sample::SamplerStats sampler;                   // per-level counts, time, flags
+  std::uint64_t declined = 0;                           // regions over too many triangles (no evaluation)
+  std::uint64_t unknown_provenance = 0;                 // area samples with a channel of unattributed width (see above)
+  std::uint64_t area_samples = 0;                       // regions actually shaded
+  std::uint64_t leaves = 0;                             // non-empty leaves kept
+  std::uint64_t view_refined_leaves = 0;                // leaves narrower than the whole face on a view axis
   std::array<int, kAcquisitionAxes> max_split_level{};  // deepest halving per axis (log2 of whole / leaf)
-  std::uint64_t unresolved = 0;         // leaves at the finest level still wider than the tolerance
+  std::uint64_t unresolved = 0;                         // leaves at the finest level still wider than the tolerance
 };
 
 // The domain of one face-and-side acquisition.
@@ -105,9 +105,9 @@ class FaceAreaEvaluator : public bake::sample::AreaEvaluator {
 // Exposed for tests. `declined` counts regions over too many triangles, `unknown` area samples
 // with unattributed width; both must outlive the evaluator.
 std::unique_ptr<FaceAreaEvaluator> make_face_evaluator(const ShadingScene& scene, SlabId face, bool front,
-                                                                 const AcquisitionSettings& settings,
-                                                                 std::atomic<std::uint64_t>& declined,
-                                                                 std::atomic<std::uint64_t>& unknown);
+                                                       const AcquisitionSettings& settings,
+                                                       std::atomic<std::uint64_t>& declined,
+                                                       std::atomic<std::uint64_t>& unknown);
 
 // Which (s, t) cells to acquire, per face and side: index face_side_index(face, front).
 inline int face_side_index(SlabId face, bool front) { return default_slab_index(face) * kSides + side_index(front); }

@@ -15,10 +15,10 @@ namespace {
 
 constexpr std::uint32_t kNoTriangle = std::numeric_limits<std::uint32_t>::max();
 constexpr int kBins = 16;
-constexpr std::size_t kMaxLeafSize = 4;    // a leaf holds at most this many triangles unless they cannot be split
+constexpr std::size_t kMaxLeafSize = 4;      // a leaf holds at most this many triangles unless they cannot be split
 constexpr std::size_t kMaxSahLeafSize = 16;  // SAH may keep up to this many in a leaf when splitting does not pay
-constexpr int kMaxSahDepth = 64;           // beyond this depth, split in halves so the stack stays bounded
-constexpr int kStackSize = 128;            // >= kMaxSahDepth + log2(2^32 triangles)
+constexpr int kMaxSahDepth = 64;             // beyond this depth, split in halves so the stack stays bounded
+constexpr int kStackSize = 128;              // >= kMaxSahDepth + log2(2^32 triangles)
 
 // Relative bound on the rounding of a few double operations (pbrt's gamma(n) = n eps / (1 - n eps)).
 constexpr double gamma(int n) {
@@ -49,8 +49,7 @@ struct Bounds {
 // is decided exactly (inside the slab or not): the infinities of 1/0 would give NaN for a ray that
 // runs in the plane of a face, and such rays (through a shared edge on a coordinate plane) must not
 // slip past both boxes that touch the plane.
-bool hit_box(const glm::dvec3& bmin, const glm::dvec3& bmax, const Ray& ray, const glm::dvec3& inv_dir,
-             double t_max) {
+bool hit_box(const glm::dvec3& bmin, const glm::dvec3& bmax, const Ray& ray, const glm::dvec3& inv_dir, double t_max) {
   double t0 = 0.0, t1 = t_max;
   for (int i = 0; i < 3; ++i) {
     if (ray.direction[i] == 0.0) {
@@ -124,8 +123,8 @@ SurfaceHit make_surface_hit(const TriangleMesh& mesh, std::uint32_t triangle, co
   s.geometric_normal = glm::normalize(glm::cross(p1 - p0, p2 - p0));
   s.normal = s.geometric_normal;
   if (!mesh.normals.empty()) {
-    const glm::dvec3 n = b.x * glm::dvec3(mesh.normals[i0]) + b.y * glm::dvec3(mesh.normals[i1]) +
-                         b.z * glm::dvec3(mesh.normals[i2]);
+    const glm::dvec3 n =
+        b.x * glm::dvec3(mesh.normals[i0]) + b.y * glm::dvec3(mesh.normals[i1]) + b.z * glm::dvec3(mesh.normals[i2]);
     const double len = glm::length(n);
     if (len > 0.0 && std::isfinite(len)) s.normal = n / len;
   }
@@ -159,9 +158,10 @@ Bvh::Bvh(TriangleMesh mesh) : mesh_(std::move(mesh)) {
   const std::size_t n = mesh_.triangle_count();
   std::vector<glm::dvec3> centroids(n);
   for (std::size_t tri = 0; tri < n; ++tri) {
-    centroids[tri] = (glm::dvec3(mesh_.positions[mesh_.indices[3 * tri]]) +
-                      glm::dvec3(mesh_.positions[mesh_.indices[3 * tri + 1]]) +
-                      glm::dvec3(mesh_.positions[mesh_.indices[3 * tri + 2]])) / 3.0;
+    centroids[tri] =
+        (glm::dvec3(mesh_.positions[mesh_.indices[3 * tri]]) + glm::dvec3(mesh_.positions[mesh_.indices[3 * tri + 1]]) +
+         glm::dvec3(mesh_.positions[mesh_.indices[3 * tri + 2]])) /
+        3.0;
   }
   std::vector<std::uint32_t> tris(n);
   std::iota(tris.begin(), tris.end(), 0u);

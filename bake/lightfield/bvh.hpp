@@ -30,12 +30,12 @@ std::optional<TriangleHit> intersect_triangle(const Ray& ray, const glm::dvec3& 
 // What a ray sees on the mesh: the nearest hit and the vertex attributes interpolated there.
 struct SurfaceHit {
   std::uint32_t triangle = 0;
-  double t = 0;                       // hit = ray.origin + t * ray.direction
-  glm::dvec3 barycentric{0.0};        // weights of the triangle's vertices 0, 1, 2
-  glm::dvec3 position{0.0};           // interpolated from the vertices (lies on the triangle)
-  glm::dvec3 normal{0.0};             // interpolated vertex normal, unit (geometric if the mesh has none)
-  glm::dvec3 geometric_normal{0.0};   // unit, cross(p1 - p0, p2 - p0) normalised
-  glm::dvec2 texcoord{0.0};           // interpolated TEXCOORD_0; (0, 0) if the mesh has none
+  double t = 0;                      // hit = ray.origin + t * ray.direction
+  glm::dvec3 barycentric{0.0};       // weights of the triangle's vertices 0, 1, 2
+  glm::dvec3 position{0.0};          // interpolated from the vertices (lies on the triangle)
+  glm::dvec3 normal{0.0};            // interpolated vertex normal, unit (geometric if the mesh has none)
+  glm::dvec3 geometric_normal{0.0};  // unit, cross(p1 - p0, p2 - p0) normalised
+  glm::dvec2 texcoord{0.0};          // interpolated TEXCOORD_0; (0, 0) if the mesh has none
 };
 
 // The attributes of `mesh` at a triangle hit.

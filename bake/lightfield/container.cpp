@@ -236,7 +236,8 @@ LightFieldHeader parse_header(const json& h) {
     if (slab.value.offset % value_texel_bytes(header.value_format) != 0)
       fail(where + ".value.offset is not a multiple of the texel size");
     if (slab.error.offset % kErrorTexelBytes != 0) fail(where + ".error.offset is not a multiple of the texel size");
-    for (const auto& [range, label] : {std::pair{slab.value, where + ".value"}, std::pair{slab.error, where + ".error"}}) {
+    for (const auto& [range, label] :
+         {std::pair{slab.value, where + ".value"}, std::pair{slab.error, where + ".error"}}) {
       if (range.offset > header.blob_size || range.size > header.blob_size - range.offset)
         fail(label + " [" + std::to_string(range.offset) + ", +" + std::to_string(range.size) +
              ") lies outside the blob of " + std::to_string(header.blob_size) + " bytes");
@@ -326,8 +327,7 @@ std::vector<std::byte> encode_lightfield(const LightField& field) {
   if (g.ns < 2 || g.nt < 2 || g.nu < 2 || g.nv < 2 || g.ns > kMaxResolution || g.nt > kMaxResolution ||
       g.nu > kMaxResolution || g.nv > kMaxResolution)
     throw std::invalid_argument("light field: every resolution must lie in 2.." + std::to_string(kMaxResolution));
-  if (field.slabs.empty() || field.slabs.size() > 6)
-    throw std::invalid_argument("light field: needs 1 to 6 slabs");
+  if (field.slabs.empty() || field.slabs.size() > 6) throw std::invalid_argument("light field: needs 1 to 6 slabs");
   if (!field.bounds.valid() || !(field.camera_distance > 0.0) || !std::isfinite(field.camera_distance))
     throw std::invalid_argument("light field: invalid bounds or camera distance");
   const std::size_t n = g.samples();
@@ -342,7 +342,8 @@ std::vector<std::byte> encode_lightfield(const LightField& field) {
         throw std::invalid_argument(name + ": a value is not finite or not representable in " +
                                     to_string(field.value_format) + " (quantize_value first)");
     for (float e : slab.error)
-      if (!std::isfinite(e) || e < 0.0f) throw std::invalid_argument(name + ": an error bound is negative or not finite");
+      if (!std::isfinite(e) || e < 0.0f)
+        throw std::invalid_argument(name + ": an error bound is negative or not finite");
     if (field.find_slab(slab.geometry.id) != &slab - field.slabs.data())
       throw std::invalid_argument(name + " appears twice");
     try {
@@ -371,17 +372,20 @@ std::vector<std::byte> encode_lightfield(const LightField& field) {
     }
     std::memcpy(blob.data() + error_offset, slab.error.data(), error_bytes);
     const Slab& geo = slab.geometry;
-    slabs.push_back(json{
-        {"name", slab_name(geo.id)},
-        {"axis", geo.id.axis},
-        {"sign", geo.id.sign},
-        {"camera_plane",
-         {{"origin", to_json(geo.camera.origin)}, {"edge_s", to_json(geo.camera.edge_a)}, {"edge_t", to_json(geo.camera.edge_b)}}},
-        {"image_plane",
-         {{"origin", to_json(geo.image.origin)}, {"edge_u", to_json(geo.image.edge_a)}, {"edge_v", to_json(geo.image.edge_b)}}},
-        {"value", {{"offset", value_offset}, {"size", value_bytes}}},
-        {"error", {{"offset", error_offset}, {"size", error_bytes}}},
-        {"stats", to_json(error_stats(slab))}});
+    slabs.push_back(json{{"name", slab_name(geo.id)},
+                         {"axis", geo.id.axis},
+                         {"sign", geo.id.sign},
+                         {"camera_plane",
+                          {{"origin", to_json(geo.camera.origin)},
+                           {"edge_s", to_json(geo.camera.edge_a)},
+                           {"edge_t", to_json(geo.camera.edge_b)}}},
+                         {"image_plane",
+                          {{"origin", to_json(geo.image.origin)},
+                           {"edge_u", to_json(geo.image.edge_a)},
+                           {"edge_v", to_json(geo.image.edge_b)}}},
+                         {"value", {{"offset", value_offset}, {"size", value_bytes}}},
+                         {"error", {{"offset", error_offset}, {"size", error_bytes}}},
+                         {"stats", to_json(error_stats(slab))}});
   }
 
   const json header{{"format", kFormatName},
@@ -413,12 +417,13 @@ std::vector<std::byte> encode_lightfield(const LightField& field) {
 LightFieldFile parse_lightfield(std::span<const std::byte> file, const std::string& name) {
   try {
     if (file.size() < kPreambleBytes)
-      fail("truncated: " + std::to_string(file.size()) + " bytes, shorter than the " +
-           std::to_string(kPreambleBytes) + "-byte preamble");
+      fail("truncated: " + std::to_string(file.size()) + " bytes, shorter than the " + std::to_string(kPreambleBytes) +
+           "-byte preamble");
     if (std::memcmp(file.data(), kMagic, 8) != 0) fail("not a shadebake light field (bad magic)");
     std::uint64_t text_bytes = 0;
     std::memcpy(&text_bytes, file.data() + 8, 8);
-    if (text_bytes == 0 || text_bytes > kMaxHeaderBytes) fail("implausible header length " + std::to_string(text_bytes));
+    if (text_bytes == 0 || text_bytes > kMaxHeaderBytes)
+      fail("implausible header length " + std::to_string(text_bytes));
     if (text_bytes > file.size() - kPreambleBytes)
       fail("truncated: the header needs " + std::to_string(text_bytes) + " bytes, the file has " +
            std::to_string(file.size() - kPreambleBytes) + " after the preamble");
@@ -493,8 +498,8 @@ void save_lightfield(const std::filesystem::path& path, const LightField& field)
   temp += ".tmp." + std::to_string(::getpid());
   std::FILE* f = std::fopen(temp.c_str(), "wb");
   if (!f) throw std::runtime_error(temp.string() + ": cannot create (" + std::strerror(errno) + ")");
-  const bool written = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size() && std::fflush(f) == 0 &&
-                       ::fsync(::fileno(f)) == 0;
+  const bool written =
+      std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size() && std::fflush(f) == 0 && ::fsync(::fileno(f)) == 0;
   const int write_errno = errno;
   const bool closed = std::fclose(f) == 0;
   if (!written || !closed) {

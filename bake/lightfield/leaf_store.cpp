@@ -26,7 +26,8 @@ LeafForms leaf_forms(const sample::AreaSample& s) {
   return out;
 }
 
-LeafRecord LeafRecord::from(const sample::Region& region, const sample::AreaSample& joined, std::vector<PieceForms> pieces) {
+LeafRecord LeafRecord::from(const sample::Region& region, const sample::AreaSample& joined,
+                            std::vector<PieceForms> pieces) {
   LeafRecord r;
   for (int d = 0; d < kAcquisitionAxes; ++d) {
     r.leaf.lo[std::size_t(d)] = region.lo[std::size_t(d)];
@@ -51,8 +52,7 @@ LeafStore::LeafStore(const sample::Domain& domain, std::vector<LeafRecord> recor
     pieces_.insert(pieces_.end(), r.pieces.begin(), r.pieces.end());
     leaves_.push_back(r.leaf);
   }
-  if (leaves_.size() > std::numeric_limits<std::uint32_t>::max())
-    throw std::length_error("LeafStore: too many leaves");
+  if (leaves_.size() > std::numeric_limits<std::uint32_t>::max()) throw std::length_error("LeafStore: too many leaves");
   const std::int64_t w = domain.axis[0].cells, h = domain.axis[1].cells;
   row_begin_.assign(std::size_t(w * h) + 1, 0);
   for (const Leaf& l : leaves_)
@@ -96,7 +96,8 @@ const Leaf* LeafStore::find(const std::array<double, kAcquisitionAxes>& x) const
   return nullptr;
 }
 
-std::optional<PointValue> LeafStore::evaluate(const std::array<double, kAcquisitionAxes>& x, std::uint32_t piece) const {
+std::optional<PointValue> LeafStore::evaluate(const std::array<double, kAcquisitionAxes>& x,
+                                              std::uint32_t piece) const {
   const Leaf* leaf = find(x);
   if (!leaf) return std::nullopt;
   const LeafForms* forms = &leaf->channel;

@@ -46,7 +46,7 @@ struct PieceForms {
 
 struct Leaf {
   std::array<std::int64_t, kAcquisitionAxes> lo{}, hi{};  // units (= cells: no sub-cell levels)
-  LeafForms channel{};  // valid for every piece the leaf overlaps (their join)
+  LeafForms channel{};                                    // valid for every piece the leaf overlaps (their join)
   // Where the leaf overlaps several pieces, each piece's own forms (tighter than the join), in
   // LeafStore::piece_forms(); empty for a single piece.
   std::uint32_t pieces_begin = 0, pieces_count = 0;

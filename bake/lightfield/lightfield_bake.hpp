@@ -30,12 +30,12 @@ struct LightFieldBakeOptions {
 // Hierarchical against brute force, over every slab sample (both with the same rays).
 struct BruteForceComparison {
   std::uint64_t samples = 0;
-  std::uint64_t covered = 0;            // samples whose ray hits the mesh
-  double max_abs_error = 0;             // max over samples and channels of |hierarchical - brute|
-  double mean_abs_error = 0;            // mean over covered samples of the max over channels
-  double rms_error = 0;                 // over covered samples and the four channels
-  std::uint64_t outside_bound = 0;      // samples with |hier - brute| > R_hier + R_brute (must be 0)
-  double max_bound = 0, mean_bound = 0; // R of the hierarchical samples (covered)
+  std::uint64_t covered = 0;             // samples whose ray hits the mesh
+  double max_abs_error = 0;              // max over samples and channels of |hierarchical - brute|
+  double mean_abs_error = 0;             // mean over covered samples of the max over channels
+  double rms_error = 0;                  // over covered samples and the four channels
+  std::uint64_t outside_bound = 0;       // samples with |hier - brute| > R_hier + R_brute (must be 0)
+  double max_bound = 0, mean_bound = 0;  // R of the hierarchical samples (covered)
 };
 
 struct LightFieldBakeStats {

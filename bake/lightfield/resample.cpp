@@ -51,7 +51,8 @@ void sample_nodes(const Bvh& bvh, const RadianceSource& source, const SlabGrid& 
       const auto layer = row / g.nv;
       const int l = int(row % g.nv), i = int(layer % g.ns), j = int(layer / g.ns);
       for (int k = 0; k < g.nu; ++k) {
-        const Ray ray = slab_to_ray(slab.geometry, SlabCoord{node(i, g.ns), node(j, g.nt), node(k, g.nu), node(l, g.nv)});
+        const Ray ray =
+            slab_to_ray(slab.geometry, SlabCoord{node(i, g.ns), node(j, g.nt), node(k, g.nu), node(l, g.nv)});
         ++rays;
         const Radiance r = trace(bvh, source, ray, hits, evaluations);
         const std::size_t n = g.index(i, j, k, l);

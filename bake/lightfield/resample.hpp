@@ -37,10 +37,10 @@ using RadianceSource = std::function<Radiance(const SurfaceHit& hit, const glm::
 
 struct ResampleOptions {
   SlabGrid grid{8, 8, 64, 64};
-  double camera_distance = 0;   // <= 0: default_camera_distance of the padded box
-  std::optional<Box3> bounds;   // box the slabs surround (then padded); default: the mesh's bounds
+  double camera_distance = 0;  // <= 0: default_camera_distance of the padded box
+  std::optional<Box3> bounds;  // box the slabs surround (then padded); default: the mesh's bounds
   ValueFormat value_format = ValueFormat::Rgba16f;
-  std::vector<SlabId> slabs;    // which slabs to build, in this order; empty: all six
+  std::vector<SlabId> slabs;  // which slabs to build, in this order; empty: all six
   bool estimate_interpolation = true;
   nlohmann::json source = nlohmann::json::object();  // description stored in the container
 };

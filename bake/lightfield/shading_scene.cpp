@@ -31,7 +31,8 @@ ShadingScene make_shading_scene(const surface::TriangleMesh& mesh, std::shared_p
   return scene;
 }
 
-std::optional<ShadingPoint> shading_point(const ShadingScene& scene, const SurfaceHit& hit, const glm::dvec3& incident) {
+std::optional<ShadingPoint> shading_point(const ShadingScene& scene, const SurfaceHit& hit,
+                                          const glm::dvec3& incident) {
   if (hit.triangle >= scene.piece_of_triangle.size()) return std::nullopt;
   const std::int32_t piece = scene.piece_of_triangle[hit.triangle];
   if (piece < 0) return std::nullopt;

@@ -38,7 +38,7 @@ struct ShadingScene {
   std::shared_ptr<const shaders::Material> material;
   std::vector<shading::LightSpec> lights;
   shading::Vec3<double> eye{0.0, 0.0, 0.0};  // the shaders' E (unused when a view is given)
-  double ds = 1.0 / 128, dt = 1.0 / 128;      // footprint in texture space (the acquisition's cell)
+  double ds = 1.0 / 128, dt = 1.0 / 128;     // footprint in texture space (the acquisition's cell)
 };
 
 // Builds the surface and the ray-casting mesh from one triangle mesh (world space, with normals

@@ -80,8 +80,7 @@ Slab make_slab(const Box3& box, SlabId id, double camera_distance) {
   if (!(camera_distance > ha) || !std::isfinite(camera_distance))
     throw std::invalid_argument("light-field slab " + slab_name(id) +
                                 ": the camera plane must lie outside the box (distance " +
-                                std::to_string(camera_distance) + " <= half extent " +
-                                std::to_string(ha) + ")");
+                                std::to_string(camera_distance) + " <= half extent " + std::to_string(ha) + ")");
   glm::dvec3 right, down;
   slab_frame(id, right, down);
   // Half sizes of the image window: the box's half extent along the edge plus its half extent along

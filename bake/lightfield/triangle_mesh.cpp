@@ -10,8 +10,7 @@
 namespace lightfield {
 
 Box3 TriangleMesh::bounds() const {
-  Box3 box{glm::dvec3(std::numeric_limits<double>::infinity()),
-           glm::dvec3(-std::numeric_limits<double>::infinity())};
+  Box3 box{glm::dvec3(std::numeric_limits<double>::infinity()), glm::dvec3(-std::numeric_limits<double>::infinity())};
   for (std::uint32_t index : indices) {
     const glm::dvec3& p = positions.at(index);
     box.min = glm::min(box.min, p);

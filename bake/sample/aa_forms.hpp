@@ -97,8 +97,8 @@ inline std::uint32_t flagsOf(const aa::Affine& v) { return v.flags().bits(); }
 // Fills one area sample from the channel values of a computation over the region's inputs:
 // values[c] for c < channels.
 template <class S, std::size_t N>
-void fillSample(const std::array<S, N>& values, int channels, const std::array<aa::SymbolId, kMaxAxes>& ids,
-                int axes, AreaSample& out) {
+void fillSample(const std::array<S, N>& values, int channels, const std::array<aa::SymbolId, kMaxAxes>& ids, int axes,
+                AreaSample& out) {
   out = AreaSample{};
   for (int c = 0; c < channels; ++c) {
     out.channel[static_cast<std::size_t>(c)] = formOf(values[static_cast<std::size_t>(c)], ids, axes);

@@ -26,10 +26,15 @@ struct AtomicLevel {
 
 class Traversal {
  public:
-  Traversal(const Domain& domain, const AreaEvaluator& evaluator, const ChartMask* coverage,
-            RegionSink& sink, const SamplerSettings& settings, Progress* progress)
-      : domain_(domain), evaluator_(evaluator), coverage_(coverage), sink_(sink),
-        settings_(settings), progress_(progress), channels_(evaluator.channels()) {}
+  Traversal(const Domain& domain, const AreaEvaluator& evaluator, const ChartMask* coverage, RegionSink& sink,
+            const SamplerSettings& settings, Progress* progress)
+      : domain_(domain),
+        evaluator_(evaluator),
+        coverage_(coverage),
+        sink_(sink),
+        settings_(settings),
+        progress_(progress),
+        channels_(evaluator.channels()) {}
 
   void visit(const Region& region) {
     if (coverage_ && coverage_->classify(domain_, region) == Overlap::Outside) {
@@ -148,7 +153,7 @@ class Traversal {
     struct Piece {
       Region region;
       AreaSample sample;
-      double weight = 0.0;                     // share of the cell's area on the charts
+      double weight = 0.0;                       // share of the cell's area on the charts
       std::array<double, kMaxChannels> width{};  // mean-bound width per channel
       bool splittable = false;
     };
@@ -176,7 +181,8 @@ class Traversal {
       for (const Piece& p : pieces) {
         if (!(p.weight > 0.0)) continue;
         area += p.weight;
-        for (int c = 0; c < channels_; ++c) sum[static_cast<std::size_t>(c)] += p.weight * p.width[static_cast<std::size_t>(c)];
+        for (int c = 0; c < channels_; ++c)
+          sum[static_cast<std::size_t>(c)] += p.weight * p.width[static_cast<std::size_t>(c)];
       }
       met = true;
       for (int c = 0; c < channels_; ++c)
@@ -190,7 +196,8 @@ class Traversal {
         if (!p.splittable || !(p.weight > 0.0 || p.sample.splitFirst)) continue;
         double score = 0.0;
         for (int c = 0; c < channels_; ++c)
-          score = std::max(score, p.weight * p.width[static_cast<std::size_t>(c)] / settings_.tolerance[static_cast<std::size_t>(c)]);
+          score = std::max(score, p.weight * p.width[static_cast<std::size_t>(c)] /
+                                      settings_.tolerance[static_cast<std::size_t>(c)]);
         if (p.sample.splitFirst) score = std::numeric_limits<double>::infinity();
         if (worst < 0 || score > worstScore) worst = static_cast<int>(k), worstScore = score;
       }
@@ -292,8 +299,8 @@ double acceptanceWidth(const Domain& domain, const Region& region, const Channel
   return std::isnan(w) ? std::numeric_limits<double>::infinity() : w;
 }
 
-unsigned chooseSplitAxes(const Domain& domain, const Region& region, const AreaSample& sample,
-                         int channels, const SamplerSettings& settings) {
+unsigned chooseSplitAxes(const Domain& domain, const Region& region, const AreaSample& sample, int channels,
+                         const SamplerSettings& settings) {
   unsigned splittableAxes = 0;
   std::array<bool, kMaxGroups> groupHasAxis{};
   for (int d = 0; d < domain.axes; ++d)
@@ -318,7 +325,7 @@ unsigned chooseSplitAxes(const Domain& domain, const Region& region, const AreaS
     if (groupHasAxis[static_cast<std::size_t>(g)]) best = std::max(best, score[static_cast<std::size_t>(g)]);
   }
   if (!(bestAnywhere > 0.0)) return splittableAxes;  // no provenance (intervals, points): split everything
-  if (!(best > 0.0)) return 0;  // the width comes from inputs that can no longer be split
+  if (!(best > 0.0)) return 0;                       // the width comes from inputs that can no longer be split
   unsigned mask = 0;
   for (int d = 0; d < domain.axes; ++d) {
     const auto g = static_cast<std::size_t>(domain.axis[d].group);
@@ -357,9 +364,8 @@ int splitRegion(const Domain& domain, const Region& region, unsigned mask,
   return n;
 }
 
-SamplerStats sampleAdaptively(const Domain& domain, const AreaEvaluator& evaluator,
-                              const ChartMask* coverage, RegionSink& sink,
-                              const SamplerSettings& settings, Progress* progress) {
+SamplerStats sampleAdaptively(const Domain& domain, const AreaEvaluator& evaluator, const ChartMask* coverage,
+                              RegionSink& sink, const SamplerSettings& settings, Progress* progress) {
   const int threads = settings.threads > 0 ? settings.threads : tbb::this_task_arena::max_concurrency();
   if (progress) progress->cellsTotal = static_cast<std::uint64_t>(domain.cellCount());
   Traversal traversal(domain, evaluator, coverage, sink, settings, progress);

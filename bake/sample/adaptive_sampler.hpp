@@ -59,7 +59,7 @@ struct LevelStats {
 
 struct SamplerStats {
   std::vector<LevelStats> levels;  // index = depth (0 = the whole domain)
-  std::uint64_t areaSamples = 0;  // regions actually evaluated (evaluated - deferred, all levels)
+  std::uint64_t areaSamples = 0;   // regions actually evaluated (evaluated - deferred, all levels)
   std::uint64_t shaderEvaluations = 0;
   // MeanBound: cells refined below cell size, and of those the ones whose pieces still missed the
   // tolerance when the budget ran out or no piece could be split further.
@@ -78,7 +78,8 @@ class RegionSink {
   virtual void accept(const Domain& domain, const Region& region, const AreaSample& sample) = 0;
   // All the leaves of one cell that was refined below itself (Acceptance::MeanBound), at once, in
   // a fixed order; the default hands them to accept() one by one.
-  virtual void acceptPieces(const Domain& domain, std::span<const Region> regions, std::span<const AreaSample> samples) {
+  virtual void acceptPieces(const Domain& domain, std::span<const Region> regions,
+                            std::span<const AreaSample> samples) {
     for (std::size_t k = 0; k < regions.size(); ++k) accept(domain, regions[k], samples[k]);
   }
 };
@@ -90,9 +91,8 @@ struct Progress {
 };
 
 // coverage may be null (every cell belongs to the object). It applies to axes 0 and 1.
-SamplerStats sampleAdaptively(const Domain& domain, const AreaEvaluator& evaluator,
-                              const ChartMask* coverage, RegionSink& sink,
-                              const SamplerSettings& settings, Progress* progress = nullptr);
+SamplerStats sampleAdaptively(const Domain& domain, const AreaEvaluator& evaluator, const ChartMask* coverage,
+                              RegionSink& sink, const SamplerSettings& settings, Progress* progress = nullptr);
 
 // The width the acceptance test compares with the tolerance (+infinity for a NaN form).
 double acceptanceWidth(const Domain& domain, const Region& region, const ChannelForm& form, Acceptance acceptance);
@@ -100,11 +100,10 @@ double acceptanceWidth(const Domain& domain, const Region& region, const Channel
 // Which axes to split a region along (bit d = axis d), given its sample: the splittable axes of the
 // groups that contribute most to the width of the channels that miss their tolerance. Exposed for
 // tests.
-unsigned chooseSplitAxes(const Domain& domain, const Region& region, const AreaSample& sample,
-                         int channels, const SamplerSettings& settings);
+unsigned chooseSplitAxes(const Domain& domain, const Region& region, const AreaSample& sample, int channels,
+                         const SamplerSettings& settings);
 
 // The children of a region split along the axes in mask, in a fixed order.
-int splitRegion(const Domain& domain, const Region& region, unsigned mask,
-                std::array<Region, 1 << kMaxAxes>& children);
+int splitRegion(const Domain& domain, const Region& region, unsigned mask, std::array<Region, 1 << kMaxAxes>& children);
 
 }  // namespace bake::sample

@@ -61,8 +61,7 @@ Overlap ChartMask::classify(const Domain& domain, const Region& region) const {
   return Overlap::Partial;
 }
 
-ChartMoments ChartMask::pieceMoments(const Domain& domain, const Region& region, std::int64_t i,
-                                     std::int64_t j) const {
+ChartMoments ChartMask::pieceMoments(const Domain& domain, const Region& region, std::int64_t i, std::int64_t j) const {
   const std::int64_t upc = domain.unitsPerCell();
   std::array<double, 2> lo{}, hi{};
   for (int d = 0; d < 2; ++d) {
@@ -81,10 +80,8 @@ bool boxMeetsTriangle(const UvTriangle& tri, double s0, double t0, double s1, do
   const double pad = 1e-9 * std::max({1.0, std::abs(s0), std::abs(s1), std::abs(t0), std::abs(t1)});
   s0 -= pad, t0 -= pad, s1 += pad, t1 += pad;
   // Box axes.
-  if (std::max({tri.s[0], tri.s[1], tri.s[2]}) < s0 || std::min({tri.s[0], tri.s[1], tri.s[2]}) > s1)
-    return false;
-  if (std::max({tri.t[0], tri.t[1], tri.t[2]}) < t0 || std::min({tri.t[0], tri.t[1], tri.t[2]}) > t1)
-    return false;
+  if (std::max({tri.s[0], tri.s[1], tri.s[2]}) < s0 || std::min({tri.s[0], tri.s[1], tri.s[2]}) > s1) return false;
+  if (std::max({tri.t[0], tri.t[1], tri.t[2]}) < t0 || std::min({tri.t[0], tri.t[1], tri.t[2]}) > t1) return false;
   // Edge normals.
   const double cs[4] = {s0, s1, s1, s0};
   const double ct[4] = {t0, t0, t1, t1};
@@ -110,20 +107,17 @@ bool boxMeetsTriangle(const UvTriangle& tri, double s0, double t0, double s1, do
   return true;
 }
 
-ChartMask ChartMask::fromTriangles(const std::vector<UvTriangle>& triangles, std::int64_t width,
-                                   std::int64_t height) {
+ChartMask ChartMask::fromTriangles(const std::vector<UvTriangle>& triangles, std::int64_t width, std::int64_t height) {
   std::vector<std::uint8_t> mask(static_cast<std::size_t>(width * height), 0);
   const auto w = static_cast<double>(width), h = static_cast<double>(height);
   for (const UvTriangle& tri : triangles) {
-    const double area2 = (tri.s[1] - tri.s[0]) * (tri.t[2] - tri.t[0]) -
-                         (tri.t[1] - tri.t[0]) * (tri.s[2] - tri.s[0]);
+    const double area2 = (tri.s[1] - tri.s[0]) * (tri.t[2] - tri.t[0]) - (tri.t[1] - tri.t[0]) * (tri.s[2] - tri.s[0]);
     if (!(std::abs(area2) > 0.0)) continue;  // zero area, or NaN coordinates
     const double smin = std::min({tri.s[0], tri.s[1], tri.s[2]});
     const double smax = std::max({tri.s[0], tri.s[1], tri.s[2]});
     const double tmin = std::min({tri.t[0], tri.t[1], tri.t[2]});
     const double tmax = std::max({tri.t[0], tri.t[1], tri.t[2]});
-    if (!std::isfinite(smin) || !std::isfinite(smax) || !std::isfinite(tmin) || !std::isfinite(tmax))
-      continue;
+    if (!std::isfinite(smin) || !std::isfinite(smax) || !std::isfinite(tmin) || !std::isfinite(tmax)) continue;
     // Texels whose closed box may meet the bounding box (one texel of slack each way).
     const auto i0 = static_cast<std::int64_t>(std::clamp(std::floor(smin * w) - 1, 0.0, w - 1));
     const auto i1 = static_cast<std::int64_t>(std::clamp(std::floor(smax * w) + 1, 0.0, w - 1));

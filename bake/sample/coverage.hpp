@@ -43,14 +43,11 @@ class ChartMask {
   // Triangles with zero UV area cover nothing (they have no texels to shade).
   // From one byte per texel (row-major, nonzero = covered).
   static ChartMask fromTexels(std::int64_t width, std::int64_t height, std::vector<std::uint8_t> covered);
-  static ChartMask fromTriangles(const std::vector<UvTriangle>& triangles, std::int64_t width,
-                                 std::int64_t height);
+  static ChartMask fromTriangles(const std::vector<UvTriangle>& triangles, std::int64_t width, std::int64_t height);
 
   std::int64_t width() const { return width_; }
   std::int64_t height() const { return height_; }
-  bool covered(std::int64_t i, std::int64_t j) const {
-    return mask_[static_cast<std::size_t>(j * width_ + i)] != 0;
-  }
+  bool covered(std::int64_t i, std::int64_t j) const { return mask_[static_cast<std::size_t>(j * width_ + i)] != 0; }
   // Where a chart's edge may cross the texel, the texture is clipped to the charts with area()
   // (null: every covered texel counts as wholly on its chart, as for fromTexels).
   bool onChartEdge(std::int64_t i, std::int64_t j) const {

@@ -21,7 +21,7 @@ struct Axis {
   std::int64_t cells = 1;  // output cells along this axis (texels along s, ...)
   double lo = 0.0;         // the real input range the axis covers
   double hi = 1.0;
-  int group = 0;           // provenance group of the axis's input symbol (splitting follows it)
+  int group = 0;  // provenance group of the axis's input symbol (splitting follows it)
 };
 
 struct Domain {

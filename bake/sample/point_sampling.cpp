@@ -7,9 +7,12 @@ namespace bake::sample {
 
 const char* arithmeticName(Arithmetic a) {
   switch (a) {
-    case Arithmetic::Affine: return "aa";
-    case Arithmetic::Interval: return "ia";
-    case Arithmetic::Point: return "ps";
+    case Arithmetic::Affine:
+      return "aa";
+    case Arithmetic::Interval:
+      return "ia";
+    case Arithmetic::Point:
+      return "ps";
   }
   return "?";
 }
@@ -38,7 +41,9 @@ std::array<double, 2> stratifiedPoint(int k, Strata strata, std::uint64_t seed) 
 }
 
 StratifiedEvaluator::StratifiedEvaluator(const PointFunction& function, int samplesPerCell, std::uint64_t seed)
-    : function_(function), spp_(std::max(1, samplesPerCell)), strata_(strataFor(std::max(1, samplesPerCell))),
+    : function_(function),
+      spp_(std::max(1, samplesPerCell)),
+      strata_(strataFor(std::max(1, samplesPerCell))),
       seed_(seed) {}
 
 void StratifiedEvaluator::evaluate(const Domain& domain, const Region& region, AreaSample& out) const {

@@ -35,14 +35,12 @@ Radius radius(const Domain& domain, const ChannelForm& form, const CellPlace& pl
     r.slopes += std::abs(form.slope[d]) * place.halfSize[d];
     magnitude += std::abs(form.slope[d]) * (std::abs(place.centre[d]) + place.halfSize[d]);
   }
-  r.rounding = 4.0 * (domain.axes + 4) * kUnitRoundoff * magnitude +
-               std::numeric_limits<double>::denorm_min();
+  r.rounding = 4.0 * (domain.axes + 4) * kUnitRoundoff * magnitude + std::numeric_limits<double>::denorm_min();
   return r;
 }
 }  // namespace
 
-CellPlace cellPlace(const Domain& domain, const Region& region,
-                    const std::array<std::int64_t, kMaxAxes>& cell) {
+CellPlace cellPlace(const Domain& domain, const Region& region, const std::array<std::int64_t, kMaxAxes>& cell) {
   CellPlace p;
   const std::int64_t upc = domain.unitsPerCell();
   for (int d = 0; d < domain.axes; ++d) {
@@ -73,7 +71,8 @@ CellBound reconstructCell(const Domain& domain, const ChannelForm& form, const C
   return c;
 }
 
-CellBound reconstructCell(const Domain& domain, const ChannelForm& form, const CellPlace& place, const MeanPoint& mean) {
+CellBound reconstructCell(const Domain& domain, const ChannelForm& form, const CellPlace& place,
+                          const MeanPoint& mean) {
   CellBound c = reconstructCell(domain, form, place);
   if (!std::isfinite(c.lower) || !std::isfinite(c.upper)) return c;
   double value = form.centre, slack = 0.0;
@@ -133,7 +132,8 @@ ChannelForm joinForms(const ChannelForm& a, const ChannelForm& b, int axes) {
     magnitude += std::abs(a.slope[d]) + std::abs(b.slope[d]);
   }
   // Each of the ~3(axes + 2) operations above rounds by at most u of the magnitudes involved.
-  j.rest = up(std::max(ra, rb) + 4.0 * (axes + 3) * kUnitRoundoff * magnitude) + std::numeric_limits<double>::denorm_min();
+  j.rest =
+      up(std::max(ra, rb) + 4.0 * (axes + 3) * kUnitRoundoff * magnitude) + std::numeric_limits<double>::denorm_min();
   if (std::isnan(j.rest)) j.rest = kInf;
   j.lower = std::min(a.lower, b.lower);
   j.upper = std::max(a.upper, b.upper);

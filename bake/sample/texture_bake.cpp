@@ -135,8 +135,8 @@ class TextureSink final : public RegionSink {
     bool whole = false;
     bool edge = false;
   };
-  bool contribution(const Domain& domain, const Region& region, const AreaSample& sample, std::int64_t i, std::int64_t j,
-                    Contribution& p) const {
+  bool contribution(const Domain& domain, const Region& region, const AreaSample& sample, std::int64_t i,
+                    std::int64_t j, Contribution& p) const {
     if (coverage_ && !coverage_->covered(i, j)) return false;
     const std::int64_t upc = domain.unitsPerCell();
     const CellPlace place = cellPlace(domain, region, {i, j});
@@ -167,7 +167,8 @@ class TextureSink final : public RegionSink {
       CellBound& b = p.bound[static_cast<std::size_t>(c)];
       b = mean ? reconstructCell(domain, f, place, *mean) : reconstructCell(domain, f, place);
       const double e = sample.estimate[static_cast<std::size_t>(c)];
-      if (sample.hasEstimate && std::isfinite(e) && b.meanLower <= b.meanUpper) b.value = std::clamp(e, b.meanLower, b.meanUpper);
+      if (sample.hasEstimate && std::isfinite(e) && b.meanLower <= b.meanUpper)
+        b.value = std::clamp(e, b.meanLower, b.meanUpper);
     }
     return true;
   }
@@ -243,14 +244,16 @@ class TextureSink final : public RegionSink {
         found_[k] = p.whole ? 1.0 : (first ? 0.0 : found_[k]) + p.weight;
         edge_[k] = edge_[k] || p.edge;
         out_.state[k] = TexelState::Baked;
-        out_.depth[k] = std::max<std::uint8_t>(first ? 0 : out_.depth[k], static_cast<std::uint8_t>(std::min(region.depth, 255)));
+        out_.depth[k] =
+            std::max<std::uint8_t>(first ? 0 : out_.depth[k], static_cast<std::uint8_t>(std::min(region.depth, 255)));
       }
   }
 
   // The pieces of one cell at once (best-first refinement below a texel, up to thousands of them):
   // summed in double and rounded to float once, where rounding the running sums to float after
   // every piece would add an ulp per piece to the bound.
-  void acceptPieces(const Domain& domain, std::span<const Region> regions, std::span<const AreaSample> samples) override {
+  void acceptPieces(const Domain& domain, std::span<const Region> regions,
+                    std::span<const AreaSample> samples) override {
     if (regions.empty()) return;
     const std::int64_t upc = domain.unitsPerCell();
     const std::int64_t i = regions[0].lo[0] / upc, j = regions[0].lo[1] / upc;
@@ -350,9 +353,8 @@ std::int64_t dilate(TextureBuffers& b, int rings) {
   return filled;
 }
 
-TextureSummary bakeTexture(const AreaEvaluator& evaluator, const ChartMask* coverage,
-                           const TextureSettings& settings, int surfaceGroup, TextureBuffers& out,
-                           Progress* progress) {
+TextureSummary bakeTexture(const AreaEvaluator& evaluator, const ChartMask* coverage, const TextureSettings& settings,
+                           int surfaceGroup, TextureBuffers& out, Progress* progress) {
   const int subLevels = evaluator.arithmetic() == Arithmetic::Point ? 0 : settings.subLevels;
   const Domain domain = textureDomain(settings.width, settings.height, subLevels, surfaceGroup);
   SamplerSettings sampler = settings.sampler;

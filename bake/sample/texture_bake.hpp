@@ -53,7 +53,7 @@ struct TextureSettings {
   // Sub-texel levels: how often a texel may be halved on each axis (box-filter bounds tighten
   // with each). With Acceptance::MeanBound the sampler's cellBudget limits the pieces taken.
   int subLevels = 0;
-  int dilate = 4;     // texels to grow the result beyond the charts
+  int dilate = 4;  // texels to grow the result beyond the charts
   SamplerSettings sampler;
 };
 
@@ -62,7 +62,7 @@ struct TextureSummary {
   std::int64_t chartTexels = 0;    // texels the chart mask covers (what the sampler may bake)
   std::int64_t coveredTexels = 0;  // texels baked (chart texels where the object was found)
   std::int64_t dilatedTexels = 0;
-  double largestBound = 0.0;      // max over baked texels of the bound width
+  double largestBound = 0.0;  // max over baked texels of the bound width
   double meanBound = 0.0;
   double largestMeanBound = 0.0;  // max over baked texels of the box-filter bound width
   int maxDepth = 0;               // the finest depth the sampler was allowed
@@ -79,9 +79,8 @@ Domain textureDomain(std::int64_t width, std::int64_t height, int subLevels, int
 int maxDepth(const Domain& domain);
 
 // Bakes the evaluator into buffers; coverage null means the whole square is one chart.
-TextureSummary bakeTexture(const AreaEvaluator& evaluator, const ChartMask* coverage,
-                           const TextureSettings& settings, int surfaceGroup, TextureBuffers& out,
-                           Progress* progress = nullptr);
+TextureSummary bakeTexture(const AreaEvaluator& evaluator, const ChartMask* coverage, const TextureSettings& settings,
+                           int surfaceGroup, TextureBuffers& out, Progress* progress = nullptr);
 
 // Grows the baked texels `rings` times into empty neighbours (8-neighbourhood, mean of the
 // neighbours' values, join of their bounds). Deterministic. Returns the texels filled.

@@ -36,8 +36,12 @@ struct Brushed {
 
   template <class Self, class F>
   static void params(Self& self, F&& f) {
-    f("Ka", self.Ka); f("Kd", self.Kd); f("Ks", self.Ks); f("alpha_along", self.alpha_along);
-    f("alpha_across", self.alpha_across); f("specularcolor", self.specularcolor);
+    f("Ka", self.Ka);
+    f("Kd", self.Kd);
+    f("Ks", self.Ks);
+    f("alpha_along", self.alpha_along);
+    f("alpha_across", self.alpha_across);
+    f("specularcolor", self.specularcolor);
   }
   std::string validate() const {
     if (!(alpha_along > 0.0) || !(alpha_across > 0.0)) return "alpha_along and alpha_across must be > 0";

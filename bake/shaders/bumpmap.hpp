@@ -21,8 +21,12 @@ struct Bumpmap {
 
   template <class Self, class F>
   static void params(Self& self, F&& f) {
-    f("Km", self.Km); f("frequency", self.frequency); f("Ka", self.Ka); f("Kd", self.Kd);
-    f("Ks", self.Ks); f("roughness", self.roughness);
+    f("Km", self.Km);
+    f("frequency", self.frequency);
+    f("Ka", self.Ka);
+    f("Kd", self.Kd);
+    f("Ks", self.Ks);
+    f("roughness", self.roughness);
   }
   std::string validate() const { return check_roughness(roughness); }
 
@@ -37,8 +41,8 @@ struct Bumpmap {
     Vec3<S> Nb = calculatenormal(Pd, g);
     Vec3<S> Nf = faceforward(normalize(Nb), g.I, g.Ng);
     Vec3<S> V = view_vector(g), P = g.Pv();
-    Color<S> Ci = g.Cs * (ambient(g.lights) * Ka + diffuse(g.lights, P, Nf) * Kd) +
-                  specular(g.lights, P, Nf, V, roughness) * Ks;
+    Color<S> Ci =
+        g.Cs * (ambient(g.lights) * Ka + diffuse(g.lights, P, Nf) * Kd) + specular(g.lights, P, Nf, V, roughness) * Ks;
     S Oi(g.Os);
     return {Ci * Oi, Oi};
   }

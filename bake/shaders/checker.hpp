@@ -19,7 +19,9 @@ struct Checker {
 
   template <class Self, class F>
   static void params(Self& self, F&& f) {
-    f("frequency", self.frequency); f("color0", self.color0); f("color1", self.color1);
+    f("frequency", self.frequency);
+    f("color0", self.color0);
+    f("color1", self.color1);
   }
   std::string validate() const { return {}; }
 

@@ -22,7 +22,10 @@ struct Eroded {
 
   template <class Self, class F>
   static void params(Self& self, F&& f) {
-    f("Ks", self.Ks); f("Ka", self.Ka); f("Km", self.Km); f("roughness", self.roughness);
+    f("Ks", self.Ks);
+    f("Ka", self.Ka);
+    f("Km", self.Km);
+    f("roughness", self.roughness);
   }
   std::string validate() const { return check_roughness(roughness); }
 

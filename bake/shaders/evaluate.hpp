@@ -30,8 +30,8 @@ namespace shaders {
 
 template <class S>
 struct ShadeInput {
-  S s, t;    // texture coordinates
-  S ds, dt;  // footprint in texture space
+  S s, t;                         // texture coordinates
+  S ds, dt;                       // footprint in texture space
   const Vec3<S>* view = nullptr;  // optional view direction (surface -> eye), unit length
 };
 
@@ -51,8 +51,10 @@ ShadingGlobals<S> make_globals(const Material& material, const surface::Geometry
   g.du = in.ds * geo.du_per_ds;
   g.dv = in.dt * geo.dv_per_dt;
   g.E = eye;
-  if (in.view) g.I = -*in.view;
-  else g.I = shading::value_of(geo.P) - Vec3<S>(S(eye.x), S(eye.y), S(eye.z));
+  if (in.view)
+    g.I = -*in.view;
+  else
+    g.I = shading::value_of(geo.P) - Vec3<S>(S(eye.x), S(eye.y), S(eye.z));
   g.orientation = geo.orientation;
   g.lights = lights;
   material.apply(g);
@@ -60,9 +62,8 @@ ShadingGlobals<S> make_globals(const Material& material, const surface::Geometry
 }
 
 template <class S>
-Shaded<S> evaluate(const Material& material, const surface::TextureSurface& surf,
-                   surface::PieceId piece, std::span<const shading::Light<S>> lights,
-                   const Vec3<double>& eye, const ShadeInput<S>& in) {
+Shaded<S> evaluate(const Material& material, const surface::TextureSurface& surf, surface::PieceId piece,
+                   std::span<const shading::Light<S>> lights, const Vec3<double>& eye, const ShadeInput<S>& in) {
   surface::Geometry<S> geo = surf.geometry(piece, in.s, in.t, material.derivatives());
   return material.shade(make_globals(material, geo, lights, eye, in));
 }

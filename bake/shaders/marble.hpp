@@ -14,10 +14,13 @@
 
 namespace shaders {
 
+// clang-format off
+// a table: kept as written
 inline constexpr std::array<Color<double>, 13> kMarbleKnots = {{
     {.25, .25, .35}, {.25, .25, .35}, {.20, .20, .30}, {.20, .20, .30}, {.20, .20, .30},
     {.25, .25, .35}, {.25, .25, .35}, {.15, .15, .26}, {.15, .15, .26}, {.10, .10, .20},
     {.10, .10, .20}, {.25, .25, .35}, {.10, .10, .20}}};
+// clang-format on
 
 struct Marble {
   static constexpr const char* kName = "marble";
@@ -29,8 +32,12 @@ struct Marble {
 
   template <class Self, class F>
   static void params(Self& self, F&& f) {
-    f("Ks", self.Ks); f("Kd", self.Kd); f("Ka", self.Ka); f("roughness", self.roughness);
-    f("txtscale", self.txtscale); f("specularcolor", self.specularcolor);
+    f("Ks", self.Ks);
+    f("Kd", self.Kd);
+    f("Ka", self.Ka);
+    f("roughness", self.roughness);
+    f("txtscale", self.txtscale);
+    f("specularcolor", self.specularcolor);
   }
   std::string validate() const { return check_roughness(roughness); }
 

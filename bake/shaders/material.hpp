@@ -9,8 +9,8 @@ namespace shaders {
 
 class Material {
  public:
-  Material(const ShaderInfo& info, std::shared_ptr<const ShaderInstance> impl, Color<double> Cs,
-           double Os, const shading::Transform& shader_from_world)
+  Material(const ShaderInfo& info, std::shared_ptr<const ShaderInstance> impl, Color<double> Cs, double Os,
+           const shading::Transform& shader_from_world)
       : info_(&info), impl_(std::move(impl)), Cs_(Cs), Os_(Os), xf_(shader_from_world) {}
 
   const ShaderInfo& shader() const { return *info_; }
@@ -31,7 +31,9 @@ class Material {
   }
   // Runs the shader on globals that apply() has completed.
   template <class S>
-  Shaded<S> shade(const ShadingGlobals<S>& g) const { return impl_->shade(g); }
+  Shaded<S> shade(const ShadingGlobals<S>& g) const {
+    return impl_->shade(g);
+  }
 
  private:
   const ShaderInfo* info_;

@@ -16,7 +16,8 @@ struct Matte {
 
   template <class Self, class F>
   static void params(Self& self, F&& f) {
-    f("Ka", self.Ka); f("Kd", self.Kd);
+    f("Ka", self.Ka);
+    f("Kd", self.Kd);
   }
   std::string validate() const { return {}; }
 

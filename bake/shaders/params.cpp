@@ -9,9 +9,9 @@
 namespace shaders {
 
 std::string inputs_to_string(Inputs inputs) {
-  static const std::pair<Input, const char*> names[] = {
-      {kPosition, "position"}, {kNormal, "normal"}, {kTexcoord, "texcoord"},
-      {kFootprint, "footprint"}, {kView, "view"}, {kLights, "lights"}};
+  static const std::pair<Input, const char*> names[] = {{kPosition, "position"}, {kNormal, "normal"},
+                                                        {kTexcoord, "texcoord"}, {kFootprint, "footprint"},
+                                                        {kView, "view"},         {kLights, "lights"}};
   std::string out;
   for (const auto& [bit, name] : names)
     if (inputs & bit) {
@@ -24,22 +24,18 @@ std::string inputs_to_string(Inputs inputs) {
 namespace {
 double finite_number(const std::string& shader, const std::string& name, const nlohmann::json& v) {
   if (!v.is_number())
-    throw std::invalid_argument("shader '" + shader + "': parameter '" + name +
-                                "' must be a number, got " + v.dump());
+    throw std::invalid_argument("shader '" + shader + "': parameter '" + name + "' must be a number, got " + v.dump());
   double d = v.get<double>();
-  if (!std::isfinite(d))
-    throw std::invalid_argument("shader '" + shader + "': parameter '" + name + "' is not finite");
+  if (!std::isfinite(d)) throw std::invalid_argument("shader '" + shader + "': parameter '" + name + "' is not finite");
   return d;
 }
 }  // namespace
 
-void set_param(const std::string& shader, const std::string& name, const nlohmann::json& value,
-               double& out) {
+void set_param(const std::string& shader, const std::string& name, const nlohmann::json& value, double& out) {
   out = finite_number(shader, name, value);
 }
 
-void set_param(const std::string& shader, const std::string& name, const nlohmann::json& value,
-               Color<double>& out) {
+void set_param(const std::string& shader, const std::string& name, const nlohmann::json& value, Color<double>& out) {
   if (value.is_number()) {
     out = Color<double>(finite_number(shader, name, value));
     return;
@@ -50,21 +46,19 @@ void set_param(const std::string& shader, const std::string& name, const nlohman
   for (int i = 0; i < 3; ++i) out[i] = finite_number(shader, name, value[i]);
 }
 
-void unknown_param(const std::string& shader, const std::string& name,
-                   const std::vector<ParamInfo>& known) {
+void unknown_param(const std::string& shader, const std::string& name, const std::vector<ParamInfo>& known) {
   std::string list;
   for (const auto& p : known) {
     if (!list.empty()) list += ", ";
     list += p.name;
   }
-  throw std::invalid_argument("shader '" + shader + "': unknown parameter '" + name + "' (known: " +
-                              list + ", Cs, Os)");
+  throw std::invalid_argument("shader '" + shader + "': unknown parameter '" + name + "' (known: " + list +
+                              ", Cs, Os)");
 }
 
 void require_object(const std::string& shader, const nlohmann::json& params) {
   if (!params.is_object() && !params.is_null())
-    throw std::invalid_argument("shader '" + shader + "': parameters must be a JSON object, got " +
-                                params.dump());
+    throw std::invalid_argument("shader '" + shader + "': parameters must be a JSON object, got " + params.dump());
 }
 
 std::vector<std::string> json_keys(const nlohmann::json& params) {

@@ -16,7 +16,10 @@ struct Plastic {
 
   template <class Self, class F>
   static void params(Self& self, F&& f) {
-    f("Ka", self.Ka); f("Kd", self.Kd); f("Ks", self.Ks); f("roughness", self.roughness);
+    f("Ka", self.Ka);
+    f("Kd", self.Kd);
+    f("Ks", self.Ks);
+    f("roughness", self.roughness);
     f("specularcolor", self.specularcolor);
   }
   std::string validate() const { return check_roughness(roughness); }

@@ -42,13 +42,15 @@ Material make_material(std::string_view shader, const nlohmann::json& params,
   double Os = 1.0;
   if (params.is_object()) {
     for (auto it = params.begin(); it != params.end(); ++it) {
-      if (it.key() == "Cs") set_param(info->name, "Cs", it.value(), Cs);
-      else if (it.key() == "Os") set_param(info->name, "Os", it.value(), Os);
-      else own[it.key()] = it.value();
+      if (it.key() == "Cs")
+        set_param(info->name, "Cs", it.value(), Cs);
+      else if (it.key() == "Os")
+        set_param(info->name, "Os", it.value(), Os);
+      else
+        own[it.key()] = it.value();
     }
   }
-  if (Os < 0.0 || Os > 1.0)
-    throw std::invalid_argument("shader '" + info->name + "': Os must be in [0, 1]");
+  if (Os < 0.0 || Os > 1.0) throw std::invalid_argument("shader '" + info->name + "': Os must be in [0, 1]");
   return Material(*info, info->make(own), Cs, Os, shader_from_world);
 }
 

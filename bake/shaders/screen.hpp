@@ -19,8 +19,12 @@ struct Screen {
 
   template <class Self, class F>
   static void params(Self& self, F&& f) {
-    f("Ks", self.Ks); f("Kd", self.Kd); f("Ka", self.Ka); f("roughness", self.roughness);
-    f("density", self.density); f("frequency", self.frequency);
+    f("Ks", self.Ks);
+    f("Kd", self.Kd);
+    f("Ka", self.Ka);
+    f("roughness", self.roughness);
+    f("density", self.density);
+    f("frequency", self.frequency);
     f("specularcolor", self.specularcolor);
   }
   std::string validate() const { return check_roughness(roughness); }

@@ -87,10 +87,8 @@ class ShaderInstanceOf final : public ShaderInstance {
 
 // Parameter binding shared by every shader (defined in params.cpp). set_* throw
 // std::invalid_argument naming the shader and the parameter.
-void set_param(const std::string& shader, const std::string& name, const nlohmann::json& value,
-               double& out);
-void set_param(const std::string& shader, const std::string& name, const nlohmann::json& value,
-               Color<double>& out);
+void set_param(const std::string& shader, const std::string& name, const nlohmann::json& value, double& out);
+void set_param(const std::string& shader, const std::string& name, const nlohmann::json& value, Color<double>& out);
 [[noreturn]] void unknown_param(const std::string& shader, const std::string& name,
                                 const std::vector<ParamInfo>& known);
 void require_object(const std::string& shader, const nlohmann::json& params);
@@ -103,8 +101,10 @@ std::vector<ParamInfo> param_infos() {
   Sh defaults;
   Sh::params(defaults, [&](const char* name, auto& member) {
     using M = std::remove_cvref_t<decltype(member)>;
-    if constexpr (std::is_same_v<M, double>) out.push_back({name, false, Color<double>(member)});
-    else out.push_back({name, true, member});
+    if constexpr (std::is_same_v<M, double>)
+      out.push_back({name, false, Color<double>(member)});
+    else
+      out.push_back({name, true, member});
   });
   return out;
 }

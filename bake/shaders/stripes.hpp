@@ -23,8 +23,12 @@ struct Stripes {
 
   template <class Self, class F>
   static void params(Self& self, F&& f) {
-    f("Ka", self.Ka); f("Kd", self.Kd); f("frequency", self.frequency); f("fuzz", self.fuzz);
-    f("color0", self.color0); f("color1", self.color1);
+    f("Ka", self.Ka);
+    f("Kd", self.Kd);
+    f("frequency", self.frequency);
+    f("fuzz", self.fuzz);
+    f("color0", self.color0);
+    f("color1", self.color1);
   }
   std::string validate() const {
     if (!(fuzz > 0.0 && fuzz <= 0.5)) return "fuzz must be in (0, 0.5]";

@@ -21,8 +21,13 @@ struct Wood {
 
   template <class Self, class F>
   static void params(Self& self, F&& f) {
-    f("ringscale", self.ringscale); f("lightwood", self.lightwood); f("darkwood", self.darkwood);
-    f("Ka", self.Ka); f("Kd", self.Kd); f("Ks", self.Ks); f("roughness", self.roughness);
+    f("ringscale", self.ringscale);
+    f("lightwood", self.lightwood);
+    f("darkwood", self.darkwood);
+    f("Ka", self.Ka);
+    f("Kd", self.Kd);
+    f("Ks", self.Ks);
+    f("roughness", self.roughness);
   }
   std::string validate() const { return check_roughness(roughness); }
 

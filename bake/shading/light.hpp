@@ -105,8 +105,8 @@ S specular_power(const S& x, double roughness) {
 // specular(N, V, roughness) = sum over non-ambient lights of
 //   Cl * pow(max(0, N . normalize(normalize(L) + V)), 1/roughness).   N, V unit length.
 template <class S>
-Color<S> specular(std::span<const Light<S>> lights, const Vec3<S>& P, const Vec3<S>& N,
-                  const Vec3<S>& V, double roughness) {
+Color<S> specular(std::span<const Light<S>> lights, const Vec3<S>& P, const Vec3<S>& N, const Vec3<S>& V,
+                  double roughness) {
   using namespace aa;
   Color<S> sum(S(0.0), S(0.0), S(0.0));
   illuminance(lights, P, [&](const Vec3<S>& L, const Color<S>& Cl) {

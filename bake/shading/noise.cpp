@@ -41,10 +41,10 @@ void noise_cell_gradients(int64_t i, int64_t j, int64_t k, uint32_t channel, dou
   }
 }
 
-#define SHADEBAKE_NOISE_INSTANTIATE(T)            \
-  template T noise<T>(const T&);                  \
-  template T noise<T>(const Vec3<T>&);            \
-  template Vec3<T> point_noise<T>(const T&);      \
+#define SHADEBAKE_NOISE_INSTANTIATE(T)       \
+  template T noise<T>(const T&);             \
+  template T noise<T>(const Vec3<T>&);       \
+  template Vec3<T> point_noise<T>(const T&); \
   template Vec3<T> point_noise<T>(const Vec3<T>&);
 SHADEBAKE_NOISE_INSTANTIATE(double)
 SHADEBAKE_NOISE_INSTANTIATE(Dual<double>)

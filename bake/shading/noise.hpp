@@ -72,18 +72,25 @@ double noise_gradient(int64_t i, int64_t j, int64_t k, uint32_t axis, uint32_t c
 // i, j, k) mixed once instead of once per corner and axis (39 mixing rounds instead of 120).
 void noise_cell_gradients(int64_t i, int64_t j, int64_t k, uint32_t channel, double g[2][2][2][3]);
 
-template <class T> T noise(const T& x);                  // 1-D float noise in [0, 1]
-template <class T> T noise(const Vec3<T>& p);            // 3-D float noise in [0, 1]
-template <class T> Vec3<T> point_noise(const T& x);      // 1-D point-valued noise
-template <class T> Vec3<T> point_noise(const Vec3<T>& p);  // 3-D point-valued noise
+template <class T>
+T noise(const T& x);  // 1-D float noise in [0, 1]
+template <class T>
+T noise(const Vec3<T>& p);  // 3-D float noise in [0, 1]
+template <class T>
+Vec3<T> point_noise(const T& x);  // 1-D point-valued noise
+template <class T>
+Vec3<T> point_noise(const Vec3<T>& p);  // 3-D point-valued noise
 
 // Signed variant: 2 noise - 1.
-template <class T> T snoise(const Vec3<T>& p) { return 2.0 * noise(p) - 1.0; }
+template <class T>
+T snoise(const Vec3<T>& p) {
+  return 2.0 * noise(p) - 1.0;
+}
 
-#define SHADEBAKE_NOISE_EXTERN(T)                        \
-  extern template T noise<T>(const T&);                  \
-  extern template T noise<T>(const Vec3<T>&);            \
-  extern template Vec3<T> point_noise<T>(const T&);      \
+#define SHADEBAKE_NOISE_EXTERN(T)                   \
+  extern template T noise<T>(const T&);             \
+  extern template T noise<T>(const Vec3<T>&);       \
+  extern template Vec3<T> point_noise<T>(const T&); \
   extern template Vec3<T> point_noise<T>(const Vec3<T>&);
 SHADEBAKE_NOISE_EXTERN(double)
 SHADEBAKE_NOISE_EXTERN(Dual<double>)

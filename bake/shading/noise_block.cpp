@@ -108,8 +108,8 @@ void noise3_taylor(const double c[3], int64_t i, int64_t j, int64_t k, uint32_t 
   for (int p = 0; p < 4; ++p)
     for (int q = 0; q < 4; ++q)
       for (int r = 0; r < 4; ++r) {
-        const double abs_sum = s1[0][p] * s0[1][q] * s0[2][r] + s0[0][p] * s1[1][q] * s0[2][r] +
-                               s0[0][p] * s0[1][q] * s1[2][r];
+        const double abs_sum =
+            s1[0][p] * s0[1][q] * s0[2][r] + s0[0][p] * s1[1][q] * s0[2][r] + s0[0][p] * s0[1][q] * s1[2][r];
         t.err[p][q][r] = abs_sum * kCoefRel + kCoefAbs;
       }
 }
@@ -190,7 +190,7 @@ aa::Affine common_linear_form(int axes, const aa::Affine* const x[], const doubl
                               const aa::Interval& clip) {
   using aa::Interval;
   auto one_rounding = [](double v) { return std::fabs(v) * 0x1p-52 + 0x1p-1070; };
-  auto slope_of = [](const double (*coef)[4][4], int a) { return coef[a == 0][a == 1][a == 2]; };
+  auto slope_of = [](const double(*coef)[4][4], int a) { return coef[a == 0][a == 1][a == 2]; };
   // the common slope only chooses the linear part (any choice is rigorous): plain arithmetic
   double G[3] = {0.0, 0.0, 0.0}, volume = 0.0;
   for (int c = 0; c < n; ++c) {
@@ -281,15 +281,23 @@ aa::Affine noise3_cells_block(const Vec3<aa::Affine>& p, const int64_t first[3],
     const Interval slope_bound(-kNoise3SlopeBound, kNoise3SlopeBound);
     double dc[kNoiseCellCap][4][4][4], de[kNoiseCellCap][4][4][4];
     for (int a = 0; a < 3; ++a) {
-      for (int c = 0; c < n; ++c) taylor::partial_coefficients(cells[c].t.b, cells[c].t.err, cells[c].frame, a, dc[c], de[c]);
+      for (int c = 0; c < n; ++c)
+        taylor::partial_coefficients(cells[c].t.b, cells[c].t.err, cells[c].frame, a, dc[c], de[c]);
       (*gradient)[a] = common_linear_form(
-          3, x, p0, H, cells, n, [&](int c) { return CoefRef{dc[c], de[c]}; }, kNoise3Scale, 0.0, slope_bound);
+          3, x, p0, H, cells, n,
+          [&](int c) {
+            return CoefRef{dc[c], de[c]};
+          },
+          kNoise3Scale, 0.0, slope_bound);
     }
   }
   // the value lies in [1/2 - 3K/4, 1/2 + 3K/4], inside [0, 1] (noise.hpp)
   return common_linear_form(
-      3, x, p0, H, cells, n, [&](int c) { return CoefRef{cells[c].t.b, cells[c].t.err}; }, kNoise3Scale, 0.5,
-      Interval(0.0, 1.0));
+      3, x, p0, H, cells, n,
+      [&](int c) {
+        return CoefRef{cells[c].t.b, cells[c].t.err};
+      },
+      kNoise3Scale, 0.5, Interval(0.0, 1.0));
 }
 
 namespace {
@@ -309,7 +317,8 @@ void noise1_coefficients(double c, int64_t i, uint32_t channel, double coef[4][4
 }  // namespace
 
 // noise1 = 1/2 + 2 n1; d noise1 / df = 2 n1'.
-aa::Affine noise1_cell_block(const aa::Affine& f, const aa::Interval& box, int64_t i, uint32_t channel, aa::Affine* slope) {
+aa::Affine noise1_cell_block(const aa::Affine& f, const aa::Interval& box, int64_t i, uint32_t channel,
+                             aa::Affine* slope) {
   const aa::Affine* const x[1] = {&f};
   const Frame frame = taylor::frame_of(x, &box, 1);
   double coef[4][4][4], err[4][4][4];
@@ -355,15 +364,22 @@ aa::Affine noise1_cells_block(const aa::Affine& x, int64_t first, int64_t last, 
   if (n == 0) return aa::Affine::from_interval(Interval(0.0, 1.0));  // (an empty span: not from noise1_channel)
   if (slope) {
     double dc[kNoiseCellCap][4][4][4], de[kNoiseCellCap][4][4][4];
-    for (int c = 0; c < n; ++c) taylor::partial_coefficients(cells[c].t.b, cells[c].t.err, cells[c].frame, 0, dc[c], de[c]);
+    for (int c = 0; c < n; ++c)
+      taylor::partial_coefficients(cells[c].t.b, cells[c].t.err, cells[c].frame, 0, dc[c], de[c]);
     *slope = common_linear_form(
-        1, xs, p0, H, cells, n, [&](int c) { return CoefRef{dc[c], de[c]}; }, 2.0, 0.0,
-        Interval(-kNoise1SlopeBound, kNoise1SlopeBound));
+        1, xs, p0, H, cells, n,
+        [&](int c) {
+          return CoefRef{dc[c], de[c]};
+        },
+        2.0, 0.0, Interval(-kNoise1SlopeBound, kNoise1SlopeBound));
   }
   // noise1 = 1/2 + 2 n1, inside [0, 1] (noise.hpp)
   return common_linear_form(
-      1, xs, p0, H, cells, n, [&](int c) { return CoefRef{cells[c].t.b, cells[c].t.err}; }, 2.0, 0.5,
-      Interval(0.0, 1.0));
+      1, xs, p0, H, cells, n,
+      [&](int c) {
+        return CoefRef{cells[c].t.b, cells[c].t.err};
+      },
+      2.0, 0.5, Interval(0.0, 1.0));
 }
 
 }  // namespace shading::detail

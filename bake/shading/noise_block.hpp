@@ -91,7 +91,8 @@ aa::Affine noise1_cells_block(const aa::Affine& x, int64_t first, int64_t last, 
                               aa::Affine* slope);
 
 // 1-D: noise(x) over the part box of cell i from f = x - i; `slope` receives d noise / d f.
-aa::Affine noise1_cell_block(const aa::Affine& f, const aa::Interval& box, int64_t i, uint32_t channel, aa::Affine* slope);
+aa::Affine noise1_cell_block(const aa::Affine& f, const aa::Interval& box, int64_t i, uint32_t channel,
+                             aa::Affine* slope);
 aa::Interval noise1_cell_range(const aa::Interval& box, int64_t i, uint32_t channel, aa::Interval* slope);
 
 }  // namespace shading::detail

@@ -27,8 +27,10 @@ T restrict_unit(const T& f) {
 
 template <class T>
 T join_any(const T& a, const T& b) {
-  if constexpr (is_dual<T>::value) return T(join(a.v, b.v), join(a.du, b.du), join(a.dv, b.dv));
-  else return join(a, b);
+  if constexpr (is_dual<T>::value)
+    return T(join(a.v, b.v), join(a.du, b.du), join(a.dv, b.dv));
+  else
+    return join(a, b);
 }
 
 // The cells [first, last] that a coordinate can lie in; `ok` false when there are too many or the
@@ -46,7 +48,10 @@ CellSpan cell_span(const T& x) {
   CellSpan c;
   if constexpr (!is_range_v<std::remove_cvref_t<decltype(xv)>>) {
     double fl = double(floor(xv));
-    if (!std::isfinite(fl) || std::abs(fl) > 0x1p52) { c.ok = false; return c; }
+    if (!std::isfinite(fl) || std::abs(fl) > 0x1p52) {
+      c.ok = false;
+      return c;
+    }
     c.first = c.last = int64_t(fl);
   } else {
     double lo = lower_of(xv), hi = upper_of(xv);
@@ -79,7 +84,9 @@ struct HermiteAxis {
 };
 
 template <class T>
-T lerp_w(const T& a, const T& b, const T& w) { return a + w * (b - a); }
+T lerp_w(const T& a, const T& b, const T& w) {
+  return a + w * (b - a);
+}
 
 template <class T>
 T noise1_cell(const T& f, int64_t i, uint32_t channel) {
@@ -127,8 +134,8 @@ T noise3_global(const Vec3<T>& p) {
     S sx = certified_range<S>(-kNoise3SlopeBound, kNoise3SlopeBound);
     S sy = certified_range<S>(-kNoise3SlopeBound, kNoise3SlopeBound);
     S sz = certified_range<S>(-kNoise3SlopeBound, kNoise3SlopeBound);
-    return T(certified_range<S>(0.0, 1.0),
-             sx * p.x.du + sy * p.y.du + sz * p.z.du, sx * p.x.dv + sy * p.y.dv + sz * p.z.dv);
+    return T(certified_range<S>(0.0, 1.0), sx * p.x.du + sy * p.y.du + sz * p.z.du,
+             sx * p.x.dv + sy * p.y.dv + sz * p.z.dv);
   } else {
     return certified_range<T>(0.0, 1.0);  // contains [1/2 - 3K/4, 1/2 + 3K/4]
   }
@@ -137,8 +144,10 @@ T noise3_global(const Vec3<T>& p) {
 // Width of a value (0 for point types).
 template <class S>
 double width_of(const S& x) {
-  if constexpr (is_range_v<S>) return upper_of(x) - lower_of(x);
-  else return 0.0;
+  if constexpr (is_range_v<S>)
+    return upper_of(x) - lower_of(x);
+  else
+    return 0.0;
 }
 template <class S>
 const S& narrower(const S& a, const S& b) {
@@ -173,8 +182,10 @@ T within_certified(const T& r, Global&& global_of) {
 
 template <class T>
 constexpr bool is_affine_based() {
-  if constexpr (is_dual<T>::value) return std::is_same_v<decltype(std::declval<T>().v), aa::Affine>;
-  else return std::is_same_v<T, aa::Affine>;
+  if constexpr (is_dual<T>::value)
+    return std::is_same_v<decltype(std::declval<T>().v), aa::Affine>;
+  else
+    return std::is_same_v<T, aa::Affine>;
 }
 
 // One cell of affine-based T through the block approximation (noise_block.hpp): the cell's
@@ -211,8 +222,10 @@ T noise1_cell_affine(const T& f, int64_t i, uint32_t channel) {
 // tighter than interval arithmetic on the Hermite polynomials on all but cell-sized boxes.
 template <class T>
 constexpr bool is_interval_based() {
-  if constexpr (is_dual<T>::value) return std::is_same_v<decltype(std::declval<T>().v), aa::Interval>;
-  else return std::is_same_v<T, aa::Interval>;
+  if constexpr (is_dual<T>::value)
+    return std::is_same_v<decltype(std::declval<T>().v), aa::Interval>;
+  else
+    return std::is_same_v<T, aa::Interval>;
 }
 template <class T>
 T noise3_cell_interval(const Vec3<T>& f, int64_t i, int64_t j, int64_t k, uint32_t channel) {
@@ -220,7 +233,8 @@ T noise3_cell_interval(const Vec3<T>& f, int64_t i, int64_t j, int64_t k, uint32
   if constexpr (is_dual<T>::value) {
     Vec3<aa::Interval> grad;
     aa::Interval v = noise3_cell_range(box, i, j, k, channel, &grad);
-    return T(v, grad.x * f.x.du + grad.y * f.y.du + grad.z * f.z.du, grad.x * f.x.dv + grad.y * f.y.dv + grad.z * f.z.dv);
+    return T(v, grad.x * f.x.du + grad.y * f.y.du + grad.z * f.z.du,
+             grad.x * f.x.dv + grad.y * f.y.dv + grad.z * f.z.dv);
   } else {
     return noise3_cell_range(box, i, j, k, channel, nullptr);
   }
@@ -242,16 +256,23 @@ T noise1_cell_interval(const T& f, int64_t i, uint32_t channel) {
 // coordinates restricted to the cell otherwise (point types need no restriction).
 template <class T>
 T noise3_cell_any(const Vec3<T>& f, int64_t i, int64_t j, int64_t k, uint32_t channel, bool restrict) {
-  if constexpr (is_affine_based<T>()) return noise3_cell_affine(f, i, j, k, channel);
-  else if constexpr (is_interval_based<T>()) return noise3_cell_interval(f, i, j, k, channel);
-  else if (!restrict) return noise3_cell(f, i, j, k, channel);
-  else return noise3_cell(Vec3<T>(restrict_unit(f.x), restrict_unit(f.y), restrict_unit(f.z)), i, j, k, channel);
+  if constexpr (is_affine_based<T>())
+    return noise3_cell_affine(f, i, j, k, channel);
+  else if constexpr (is_interval_based<T>())
+    return noise3_cell_interval(f, i, j, k, channel);
+  else if (!restrict)
+    return noise3_cell(f, i, j, k, channel);
+  else
+    return noise3_cell(Vec3<T>(restrict_unit(f.x), restrict_unit(f.y), restrict_unit(f.z)), i, j, k, channel);
 }
 template <class T>
 T noise1_cell_any(const T& f, int64_t i, uint32_t channel, bool restrict) {
-  if constexpr (is_affine_based<T>()) return noise1_cell_affine(f, i, channel);
-  else if constexpr (is_interval_based<T>()) return noise1_cell_interval(f, i, channel);
-  else return noise1_cell(restrict ? restrict_unit(f) : f, i, channel);
+  if constexpr (is_affine_based<T>())
+    return noise1_cell_affine(f, i, channel);
+  else if constexpr (is_interval_based<T>())
+    return noise1_cell_interval(f, i, channel);
+  else
+    return noise1_cell(restrict ? restrict_unit(f) : f, i, channel);
 }
 
 template <class T>
@@ -283,12 +304,12 @@ T noise1_channel(const T& x, uint32_t channel, int64_t offset) {
 template <class T>
 T noise3_channel(const Vec3<T>& p, uint32_t channel, const int64_t* offset) {
   CellSpan cx = cell_span(p.x), cy = cell_span(p.y), cz = cell_span(p.z);
-  if (!cx.ok || !cy.ok || !cz.ok || cx.count() * cy.count() * cz.count() > kNoiseCellCap)
-    return noise3_global(p);
+  if (!cx.ok || !cy.ok || !cz.ok || cx.count() * cy.count() * cz.count() > kNoiseCellCap) return noise3_global(p);
   if (cx.count() == 1 && cy.count() == 1 && cz.count() == 1) {
     Vec3<T> f(T(p.x - double(cx.first)), T(p.y - double(cy.first)), T(p.z - double(cz.first)));
-    return within_certified(noise3_cell_any(f, cx.first + offset[0], cy.first + offset[1], cz.first + offset[2], channel, false),
-                            [&] { return noise3_global(p); });
+    return within_certified(
+        noise3_cell_any(f, cx.first + offset[0], cy.first + offset[1], cz.first + offset[2], channel, false),
+        [&] { return noise3_global(p); });
   }
   if constexpr (is_affine_based<T>()) {
     // one linear part across the cells instead of a join of per-cell forms (noise_block.hpp)

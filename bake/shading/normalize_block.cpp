@@ -109,8 +109,8 @@ Vec3<aa::Affine> normalize(const Vec3<aa::Affine>& v) {
       }
     }
     m.rest = remainder;
-    out[i] = aa::intersect_bound(taylor::to_form(m, f, x, 1.0, 0.0, Interval(-1.0, 1.0)),
-                                 unit_component(box[i] * inv_norm));
+    out[i] =
+        aa::intersect_bound(taylor::to_form(m, f, x, 1.0, 0.0, Interval(-1.0, 1.0)), unit_component(box[i] * inv_norm));
   }
   return out;
 }

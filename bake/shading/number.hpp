@@ -13,6 +13,17 @@ namespace shading {
 
 // Point types (double) use std's functions and aa's point helpers; bring both into this
 // namespace so that unqualified calls here see them next to the dual-number overloads.
+using aa::clamp;
+using aa::fract;
+using aa::lower;
+using aa::mix;
+using aa::mod;
+using aa::recip;
+using aa::select;
+using aa::smoothstep;
+using aa::sqr;
+using aa::step;
+using aa::upper;
 using std::abs;
 using std::atan2;
 using std::ceil;
@@ -26,23 +37,11 @@ using std::pow;
 using std::sin;
 using std::sqrt;
 using std::tan;
-using aa::clamp;
-using aa::fract;
-using aa::lower;
-using aa::mix;
-using aa::mod;
-using aa::recip;
-using aa::select;
-using aa::smoothstep;
-using aa::sqr;
-using aa::step;
-using aa::upper;
 
 // True for types whose values are ranges (their comparisons are three-valued). Point types give a
 // plain bool from `<`, so the test is exactly the contract's distinction.
 template <class S>
-inline constexpr bool is_range_v =
-    !std::is_same_v<decltype(std::declval<const S&>() < std::declval<const S&>()), bool>;
+inline constexpr bool is_range_v = !std::is_same_v<decltype(std::declval<const S&>() < std::declval<const S&>()), bool>;
 
 // Lower and upper bound of a value as doubles (degenerate for double, outward for the others).
 template <class S>
@@ -76,8 +75,10 @@ S join(const S& a, const S& b) {
 // A value of S that is only known to lie in [lo, hi] (a certified range, no dependence on inputs).
 template <class S>
 S certified_range(double lo, double hi) {
-  if constexpr (is_range_v<S>) return join(S(lo), S(hi));
-  else return S(0.5 * (lo + hi));
+  if constexpr (is_range_v<S>)
+    return join(S(lo), S(hi));
+  else
+    return S(0.5 * (lo + hi));
 }
 
 // clamp(x, lo, hi) whose result is never wider than [lo, hi]: for range types a clamp whose
@@ -108,7 +109,8 @@ S fract_profile(const S& x, Profile&& profile) {
     const double lo = lower_of(x), hi = upper_of(x);
     if (std::isfinite(lo) && std::isfinite(hi)) {
       const double k = std::floor(lo);
-      if (std::floor(hi) == k + 1.0 && std::abs(k) < 0x1p52) return join(S(profile(S(x - k))), S(profile(S(x - (k + 1.0)))));
+      if (std::floor(hi) == k + 1.0 && std::abs(k) < 0x1p52)
+        return join(S(profile(S(x - k))), S(profile(S(x - (k + 1.0)))));
     }
   }
   return profile(S(fract(x)));

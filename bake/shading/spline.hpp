@@ -37,8 +37,12 @@ struct SplineBasis {
   S apply(const double* k) const { return 0.5 * (k[0] * b0 + k[1] * b1 + k[2] * b2 + k[3] * b3); }
 };
 
-template <class S> S join_values(const S& a, const S& b) { return join(a, b); }
-template <class S> Color<S> join_values(const Color<S>& a, const Color<S>& b) {
+template <class S>
+S join_values(const S& a, const S& b) {
+  return join(a, b);
+}
+template <class S>
+Color<S> join_values(const Color<S>& a, const Color<S>& b) {
   return Color<S>(join(a.r, b.r), join(a.g, b.g), join(a.b, b.b));
 }
 
@@ -81,8 +85,8 @@ S spline(const S& x, std::span<const double> knots) {
     aa::Affine out;
     if (detail::spline_block(x, knots.data(), knots.size(), out)) return out;
   }
-  return detail::for_spline_segments(
-      x, knots.size(), [&](const detail::SplineBasis<S>& b, int j) { return b.apply(knots.data() + j); });
+  return detail::for_spline_segments(x, knots.size(),
+                                     [&](const detail::SplineBasis<S>& b, int j) { return b.apply(knots.data() + j); });
 }
 
 // Colour spline: per channel, sharing the basis. knots holds n colours.

@@ -29,7 +29,8 @@ Basis curvature(const Interval& t) {  // linear in t: exact ranges
            Interval(6.0) * t - Interval(2.0)}};
 }
 Interval apply(const Basis& b, const double* k) {
-  return Interval(0.5) * (Interval(k[0]) * b.b[0] + Interval(k[1]) * b.b[1] + Interval(k[2]) * b.b[2] + Interval(k[3]) * b.b[3]);
+  return Interval(0.5) *
+         (Interval(k[0]) * b.b[0] + Interval(k[1]) * b.b[1] + Interval(k[2]) * b.b[2] + Interval(k[3]) * b.b[3]);
 }
 
 // f(T) on the segments that the local coordinate y in Y (segment j covers y in [j, j + 1]) may lie

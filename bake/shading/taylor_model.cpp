@@ -413,8 +413,10 @@ Model product(const Model& x, const Model& y, const Frame& f) {
     z.e1[a] = c1.e;
     for (int b = a; b < f.axes; ++b) {
       VE c2 = mul(x.t0, x.e0, y.t2[a][b], y.e2[a][b]) + mul(x.t2[a][b], x.e2[a][b], y.t0, y.e0);
-      if (a == b) c2 = c2 + mul(x.t1[a], x.e1[a], y.t1[a], y.e1[a]);
-      else c2 = c2 + (mul(x.t1[a], x.e1[a], y.t1[b], y.e1[b]) + mul(x.t1[b], x.e1[b], y.t1[a], y.e1[a]));
+      if (a == b)
+        c2 = c2 + mul(x.t1[a], x.e1[a], y.t1[a], y.e1[a]);
+      else
+        c2 = c2 + (mul(x.t1[a], x.e1[a], y.t1[b], y.e1[b]) + mul(x.t1[b], x.e1[b], y.t1[a], y.e1[a]));
       z.t2[a][b] = c2.v;
       z.e2[a][b] = c2.e;
     }
@@ -628,8 +630,8 @@ void to_bernstein_along(double b[4][4][4], const int n[kMaxAxes], int axis) {
 struct Bernstein {
   double b[4][4][4];
   int n[kMaxAxes];
-  double scale;  // S
-  double error;  // E
+  double scale;      // S
+  double error;      // E
   double magnitude;  // A + Lin (as computed)
 };
 void bernstein_of(const double coef[4][4][4], const double err[4][4][4], const Frame& f, double t0,
@@ -739,8 +741,8 @@ aa::Affine to_form(const double coef[4][4][4], const double err[4][4][4], const 
                          std::span<const double>(f.c, f.axes), l.delta, r);
 }
 
-aa::Interval to_range(const double coef[4][4][4], const double err[4][4][4], const Frame& f, double scale, double offset,
-                      const aa::Interval& bound) {
+aa::Interval to_range(const double coef[4][4][4], const double err[4][4][4], const Frame& f, double scale,
+                      double offset, const aa::Interval& bound) {
   const Model m = from_coefficients(coef, err, f);
   const aa::Interval range = to_range(m, f, scale, offset, bound);
   if (!wants_bernstein(f)) return range;

@@ -100,8 +100,8 @@ aa::Interval to_range(const Model& m, const Frame& f, double scale, double offse
 // excess that shrinks as the square of the box.
 aa::Affine to_form(const double coef[4][4][4], const double err[4][4][4], const Frame& f, const aa::Affine* const x[],
                    double scale, double offset, const aa::Interval& bound);
-aa::Interval to_range(const double coef[4][4][4], const double err[4][4][4], const Frame& f, double scale, double offset,
-                      const aa::Interval& bound);
+aa::Interval to_range(const double coef[4][4][4], const double err[4][4][4], const Frame& f, double scale,
+                      double offset, const aa::Interval& bound);
 // The coefficients of the partial derivative along axis a of the polynomial of coef:
 // dc[beta] = (beta_a + 1) coef[beta + e_a], with error bounds de (partial_from_coefficients is
 // from_coefficients of these).

@@ -17,9 +17,12 @@ struct Vec3 {
   constexpr Vec3() = default;
   constexpr Vec3(T x_, T y_, T z_) : x(std::move(x_)), y(std::move(y_)), z(std::move(z_)) {}
   // Widening from another scalar type (double -> S, S -> Dual<S>).
+  // clang-format off
+  // clang-format 14 mangles requires clauses: kept as written
   template <class U>
     requires(!std::is_same_v<U, T> && std::is_constructible_v<T, const U&>)
   explicit Vec3(const Vec3<U>& o) : x(T(o.x)), y(T(o.y)), z(T(o.z)) {}
+  // clang-format on
   const T& operator[](int i) const { return i == 0 ? x : (i == 1 ? y : z); }
   T& operator[](int i) { return i == 0 ? x : (i == 1 ? y : z); }
 };
@@ -30,16 +33,22 @@ struct Color {
   constexpr Color() = default;
   constexpr Color(T r_, T g_, T b_) : r(std::move(r_)), g(std::move(g_)), b(std::move(b_)) {}
   constexpr explicit Color(const T& grey) : r(grey), g(grey), b(grey) {}
+  // clang-format off
+  // clang-format 14 mangles requires clauses: kept as written
   template <class U>
     requires(!std::is_same_v<U, T> && std::is_constructible_v<T, const U&>)
   explicit Color(const Color<U>& o) : r(T(o.r)), g(T(o.g)), b(T(o.b)) {}
+  // clang-format on
   const T& operator[](int i) const { return i == 0 ? r : (i == 1 ? g : b); }
   T& operator[](int i) { return i == 0 ? r : (i == 1 ? g : b); }
 };
 
-template <class T> struct is_triple : std::false_type {};
-template <class T> struct is_triple<Vec3<T>> : std::true_type {};
-template <class T> struct is_triple<Color<T>> : std::true_type {};
+template <class T>
+struct is_triple : std::false_type {};
+template <class T>
+struct is_triple<Vec3<T>> : std::true_type {};
+template <class T>
+struct is_triple<Color<T>> : std::true_type {};
 template <class K>
 concept Scalarish = !is_triple<std::remove_cvref_t<K>>::value;
 
@@ -55,7 +64,9 @@ auto operator-(const Vec3<A>& a, const Vec3<B>& b) {
   return Vec3<R>(a.x - b.x, a.y - b.y, a.z - b.z);
 }
 template <class T>
-Vec3<T> operator-(const Vec3<T>& a) { return Vec3<T>(-a.x, -a.y, -a.z); }
+Vec3<T> operator-(const Vec3<T>& a) {
+  return Vec3<T>(-a.x, -a.y, -a.z);
+}
 template <class T, Scalarish K>
 auto operator*(const Vec3<T>& a, const K& k) {
   using R = decltype(a.x * k);
@@ -101,7 +112,9 @@ auto operator*(const K& k, const Color<T>& a) {
 
 // --- Built-ins -------------------------------------------------------------------------------------
 template <class A, class B>
-auto dot(const Vec3<A>& a, const Vec3<B>& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+auto dot(const Vec3<A>& a, const Vec3<B>& b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
 
 template <class A, class B>
 auto cross(const Vec3<A>& a, const Vec3<B>& b) {
@@ -222,8 +235,7 @@ struct Transform {
   template <class T>
   Vec3<T> vector(const Vec3<T>& p) const {
     if (is_identity()) return p;
-    return Vec3<T>(p.x * m[0][0] + p.y * m[0][1] + p.z * m[0][2],
-                   p.x * m[1][0] + p.y * m[1][1] + p.z * m[1][2],
+    return Vec3<T>(p.x * m[0][0] + p.y * m[0][1] + p.z * m[0][2], p.x * m[1][0] + p.y * m[1][1] + p.z * m[1][2],
                    p.x * m[2][0] + p.y * m[2][1] + p.z * m[2][2]);
   }
 };

@@ -40,7 +40,8 @@ void shift(const Coefs& c, int k, double cu, double cv, Shifted& out) {
 using ModelVec = std::array<tm::Model, 3>;
 
 ModelVec cross(const ModelVec& x, const ModelVec& y, const tm::Frame& f) {
-  return {tm::product(x[1], y[2], f) - tm::product(x[2], y[1], f), tm::product(x[2], y[0], f) - tm::product(x[0], y[2], f),
+  return {tm::product(x[1], y[2], f) - tm::product(x[2], y[1], f),
+          tm::product(x[2], y[0], f) - tm::product(x[0], y[2], f),
           tm::product(x[0], y[1], f) - tm::product(x[1], y[0], f)};
 }
 ModelVec operator+(const ModelVec& x, const ModelVec& y) { return {x[0] + y[0], x[1] + y[1], x[2] + y[2]}; }
@@ -92,7 +93,8 @@ PatchPoint<aa::Affine> block(const BezierShape& shape, const aa::Affine& u, cons
 // Intervals: each polynomial's range from its expansion (tight: the centred form), the normal
 // and its derivatives from those ranges by interval arithmetic (products of models would be
 // tighter still but cost more than the whole interval shader).
-PatchPoint<aa::Interval> block(const BezierShape& shape, const aa::Interval& u, const aa::Interval& v, Derivatives need) {
+PatchPoint<aa::Interval> block(const BezierShape& shape, const aa::Interval& u, const aa::Interval& v,
+                               Derivatives need) {
   using I = aa::Interval;
   const I box[2] = {u, v};
   const tm::Frame f = tm::frame_of(box, 2);
@@ -107,7 +109,8 @@ PatchPoint<aa::Interval> block(const BezierShape& shape, const aa::Interval& u, 
   const Vec3<I> N = shading::cross(a, b) * shape.flip;
   PatchPoint<I> r;
   for (int k = 0; k < 3; ++k)
-    r.P[k] = position_derivatives ? Dual<I>(range(P.value[k]), range(P.du[k]), range(P.dv[k])) : Dual<I>(range(P.value[k]));
+    r.P[k] =
+        position_derivatives ? Dual<I>(range(P.value[k]), range(P.du[k]), range(P.dv[k])) : Dual<I>(range(P.value[k]));
   if (normal_derivatives) {
     const Vec3<I> au = ranges(A.du), av = ranges(A.dv), bu = ranges(B.du), bv = ranges(B.dv);
     const Vec3<I> Nu = (shading::cross(au, b) + shading::cross(a, bu)) * shape.flip;
@@ -121,7 +124,8 @@ PatchPoint<aa::Interval> block(const BezierShape& shape, const aa::Interval& u, 
 
 }  // namespace
 
-PatchPoint<aa::Affine> bezier_block(const BezierShape& shape, const aa::Affine& u, const aa::Affine& v, Derivatives need) {
+PatchPoint<aa::Affine> bezier_block(const BezierShape& shape, const aa::Affine& u, const aa::Affine& v,
+                                    Derivatives need) {
   return block(shape, u, v, need);
 }
 PatchPoint<aa::Interval> bezier_block(const BezierShape& shape, const aa::Interval& u, const aa::Interval& v,

@@ -28,8 +28,7 @@ namespace {
   throw std::runtime_error(message);
 }
 
-bool skip_images(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
-                 void*) {
+bool skip_images(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
   return true;  // the mesh is all we need; images are not decoded
 }
 
@@ -62,10 +61,10 @@ void add_primitive(const std::string& path, const tinygltf::Model& m, const tiny
   std::vector<uint32_t> tri_ids;
   try {
     pos = accessors.components(pos_it->second, TINYGLTF_TYPE_VEC3, {TINYGLTF_COMPONENT_TYPE_FLOAT}, "POSITION");
-    uv = accessors.components(uv_it->second, TINYGLTF_TYPE_VEC2,
-                              {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
-                               TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
-                              "TEXCOORD_0");
+    uv = accessors.components(
+        uv_it->second, TINYGLTF_TYPE_VEC2,
+        {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
+        "TEXCOORD_0");
     auto n_it = prim.attributes.find("NORMAL");
     if (n_it != prim.attributes.end())
       nrm = accessors.components(n_it->second, TINYGLTF_TYPE_VEC3, {TINYGLTF_COMPONENT_TYPE_FLOAT}, "NORMAL");
@@ -135,8 +134,8 @@ void add_primitive(const std::string& path, const tinygltf::Model& m, const tiny
   }
 }
 
-void add_node(const std::string& path, const tinygltf::Model& m, int index, const glm::dmat4& parent,
-              TriangleMesh& out, int depth) {
+void add_node(const std::string& path, const tinygltf::Model& m, int index, const glm::dmat4& parent, TriangleMesh& out,
+              int depth) {
   if (index < 0 || size_t(index) >= m.nodes.size()) fail(path, "bad node index");
   if (depth > 64) fail(path, "node hierarchy too deep (a cycle?)");
   const auto& node = m.nodes[size_t(index)];
@@ -152,9 +151,7 @@ void add_node(const std::string& path, const tinygltf::Model& m, int index, cons
 
 }  // namespace
 
-TriangleMesh load_gltf_mesh(const std::string& path) {
-  return load_gltf_mesh(path, nullptr);
-}
+TriangleMesh load_gltf_mesh(const std::string& path) { return load_gltf_mesh(path, nullptr); }
 
 TriangleMesh load_gltf_mesh(const std::string& path, std::vector<std::filesystem::path>* opened,
                             std::vector<std::string>* notes) {
@@ -180,7 +177,8 @@ TriangleMesh load_gltf_mesh(const std::string& path, std::vector<std::filesystem
   // A refused image is only a warning to tinygltf: the refusal is an error whether or not it failed.
   if (!files->first_refusal().empty()) fail(path, "refused URI " + files->first_refusal());
   if (!ok) {
-    for (auto& c : err) if (c == '\n') c = ' ';
+    for (auto& c : err)
+      if (c == '\n') c = ' ';
     fail(path, "cannot load: " + (err.empty() ? std::string("unknown error") : err));
   }
   // A required extension changes what the data means (compressed or quantised geometry, ...):
@@ -199,8 +197,10 @@ TriangleMesh load_gltf_mesh(const std::string& path, std::vector<std::filesystem
   } else {
     std::vector<bool> is_child(model.nodes.size(), false);
     for (const auto& n : model.nodes)
-      for (int c : n.children) if (c >= 0 && size_t(c) < is_child.size()) is_child[size_t(c)] = true;
-    for (size_t i = 0; i < model.nodes.size(); ++i) if (!is_child[i]) roots.push_back(int(i));
+      for (int c : n.children)
+        if (c >= 0 && size_t(c) < is_child.size()) is_child[size_t(c)] = true;
+    for (size_t i = 0; i < model.nodes.size(); ++i)
+      if (!is_child[i]) roots.push_back(int(i));
   }
   for (int r : roots) add_node(path, model, r, glm::dmat4(1.0), out, 0);
   if (out.indices.empty()) fail(path, "no triangles with TEXCOORD_0 in the scene");

@@ -44,9 +44,18 @@ void write_gltf(const TriangleMesh& mesh, const std::string& gltf_path, const Gl
   bpath.replace_extension(".bin");
 
   std::vector<unsigned char> bin;
-  auto put_f = [&](float f) { unsigned char b[4]; std::memcpy(b, &f, 4); bin.insert(bin.end(), b, b + 4); };
-  auto put_u = [&](uint32_t u) { unsigned char b[4]; std::memcpy(b, &u, 4); bin.insert(bin.end(), b, b + 4); };
-  double lo[3] = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
+  auto put_f = [&](float f) {
+    unsigned char b[4];
+    std::memcpy(b, &f, 4);
+    bin.insert(bin.end(), b, b + 4);
+  };
+  auto put_u = [&](uint32_t u) {
+    unsigned char b[4];
+    std::memcpy(b, &u, 4);
+    bin.insert(bin.end(), b, b + 4);
+  };
+  double lo[3] = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
+                  std::numeric_limits<double>::max()};
   double hi[3] = {-lo[0], -lo[1], -lo[2]};
   for (const auto& p : mesh.positions) {
     for (int k = 0; k < 3; ++k) {
@@ -57,9 +66,13 @@ void write_gltf(const TriangleMesh& mesh, const std::string& gltf_path, const Gl
     }
   }
   const size_t nrm_off = bin.size();
-  for (const auto& n : mesh.normals) for (int k = 0; k < 3; ++k) put_f(float(n[k]));
+  for (const auto& n : mesh.normals)
+    for (int k = 0; k < 3; ++k) put_f(float(n[k]));
   const size_t uv_off = bin.size();
-  for (const auto& t : mesh.texcoords) { put_f(float(t[0])); put_f(float(t[1])); }
+  for (const auto& t : mesh.texcoords) {
+    put_f(float(t[0]));
+    put_f(float(t[1]));
+  }
   const size_t idx_off = bin.size();
   for (uint32_t i : mesh.indices) {
     if (i >= nv) throw std::runtime_error("write_gltf: index out of range");
@@ -90,17 +103,21 @@ void write_gltf(const TriangleMesh& mesh, const std::string& gltf_path, const Gl
   prim["material"] = 0;
   j["meshes"] = json::array({{{"name", options.name}, {"primitives", json::array({prim})}}});
   j["buffers"] = json::array({{{"uri", bpath.filename().string()}, {"byteLength", bin.size()}}});
-  j["bufferViews"] = json::array({
-      {{"buffer", 0}, {"byteOffset", 0}, {"byteLength", nrm_off}, {"target", 34962}},
-      {{"buffer", 0}, {"byteOffset", nrm_off}, {"byteLength", uv_off - nrm_off}, {"target", 34962}},
-      {{"buffer", 0}, {"byteOffset", uv_off}, {"byteLength", idx_off - uv_off}, {"target", 34962}},
-      {{"buffer", 0}, {"byteOffset", idx_off}, {"byteLength", bin.size() - idx_off}, {"target", 34963}}});
-  j["accessors"] = json::array({
-      {{"bufferView", 0}, {"componentType", 5126}, {"count", nv}, {"type", "VEC3"},
-       {"min", {lo[0], lo[1], lo[2]}}, {"max", {hi[0], hi[1], hi[2]}}},
-      {{"bufferView", 1}, {"componentType", 5126}, {"count", nv}, {"type", "VEC3"}},
-      {{"bufferView", 2}, {"componentType", 5126}, {"count", nv}, {"type", "VEC2"}},
-      {{"bufferView", 3}, {"componentType", 5125}, {"count", mesh.indices.size()}, {"type", "SCALAR"}}});
+  j["bufferViews"] =
+      json::array({{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", nrm_off}, {"target", 34962}},
+                   {{"buffer", 0}, {"byteOffset", nrm_off}, {"byteLength", uv_off - nrm_off}, {"target", 34962}},
+                   {{"buffer", 0}, {"byteOffset", uv_off}, {"byteLength", idx_off - uv_off}, {"target", 34962}},
+                   {{"buffer", 0}, {"byteOffset", idx_off}, {"byteLength", bin.size() - idx_off}, {"target", 34963}}});
+  j["accessors"] =
+      json::array({{{"bufferView", 0},
+                    {"componentType", 5126},
+                    {"count", nv},
+                    {"type", "VEC3"},
+                    {"min", {lo[0], lo[1], lo[2]}},
+                    {"max", {hi[0], hi[1], hi[2]}}},
+                   {{"bufferView", 1}, {"componentType", 5126}, {"count", nv}, {"type", "VEC3"}},
+                   {{"bufferView", 2}, {"componentType", 5126}, {"count", nv}, {"type", "VEC2"}},
+                   {{"bufferView", 3}, {"componentType", 5125}, {"count", mesh.indices.size()}, {"type", "SCALAR"}}});
 
   write_file_atomically(bpath, bin.data(), bin.size());
   std::string text = j.dump(1);

@@ -13,9 +13,8 @@ double orient2d(const std::array<double, 2>& a, const std::array<double, 2>& b, 
 }  // namespace
 
 bool triangle_contains(const std::array<std::array<double, 2>, 3>& tri, double s, double t) {
-  double d0 = orient2d(tri[0], tri[1], s, t), d1 = orient2d(tri[1], tri[2], s, t),
-         d2 = orient2d(tri[2], tri[0], s, t);
-  bool has_neg = d0 < 0 || d1 < 0 || d2 < 0, has_pos = d0 > 0 || d1 > 0 || d2 > 0;
+  double d0 = orient2d(tri[0], tri[1], s, t), d1 = orient2d(tri[1], tri[2], s, t), d2 = orient2d(tri[2], tri[0], s, t);
+  bool has_neg = d0 < 0 || d1 < 0 || d2<0, has_pos = d0> 0 || d1 > 0 || d2 > 0;
   return !(has_neg && has_pos);
 }
 
@@ -87,8 +86,10 @@ MeshSurface::MeshSurface(TriangleMesh mesh) : mesh_(std::move(mesh)) {
   if (tris_.empty()) return;
   double ls = tris_[0].bounds.s0, lt = tris_[0].bounds.t0, hs = tris_[0].bounds.s1, ht = tris_[0].bounds.t1;
   for (const auto& T : tris_) {
-    ls = std::min(ls, T.bounds.s0); lt = std::min(lt, T.bounds.t0);
-    hs = std::max(hs, T.bounds.s1); ht = std::max(ht, T.bounds.t1);
+    ls = std::min(ls, T.bounds.s0);
+    lt = std::min(lt, T.bounds.t0);
+    hs = std::max(hs, T.bounds.s1);
+    ht = std::max(ht, T.bounds.t1);
   }
   grid_n_ = std::clamp(int(std::sqrt(double(tris_.size()))), 1, 512);
   lo_s_ = ls;
@@ -137,10 +138,8 @@ std::optional<PieceId> MeshSurface::piece_at(double s, double t) const {
   return std::nullopt;
 }
 
-#define SHADEBAKE_X(S)                                                                  \
-  Geometry<S> MeshSurface::geometry(PieceId piece, const S& s, const S& t) const {     \
-    return geometry_any(piece, s, t);                                                   \
-  }
+#define SHADEBAKE_X(S) \
+  Geometry<S> MeshSurface::geometry(PieceId piece, const S& s, const S& t) const { return geometry_any(piece, s, t); }
 SHADEBAKE_FOR_EACH_NUMBER_TYPE(SHADEBAKE_X)
 #undef SHADEBAKE_X
 

@@ -20,7 +20,7 @@ struct UvTriangle {
   Vec3<double> Ng;                          // unit face normal
   double orientation = 1.0;                 // sign of (Pa x Pb) . Ng
   Rect bounds;
-  uint32_t source_triangle = 0;             // index in the input mesh
+  uint32_t source_triangle = 0;  // index in the input mesh
 };
 
 class MeshSurface final : public TextureSurface {
@@ -50,10 +50,8 @@ class MeshSurface final : public TextureSurface {
     const UvTriangle& T = tris_.at(piece);
     auto affine = [&](double c, double a, double b) { return Dual<S>(s * a + t * b + c, S(a), S(b)); };
     Geometry<S> g;
-    g.P = Vec3<Dual<S>>(affine(T.Pc.x, T.Pa.x, T.Pb.x), affine(T.Pc.y, T.Pa.y, T.Pb.y),
-                        affine(T.Pc.z, T.Pa.z, T.Pb.z));
-    g.N = Vec3<Dual<S>>(affine(T.Nc.x, T.Na.x, T.Nb.x), affine(T.Nc.y, T.Na.y, T.Nb.y),
-                        affine(T.Nc.z, T.Na.z, T.Nb.z));
+    g.P = Vec3<Dual<S>>(affine(T.Pc.x, T.Pa.x, T.Pb.x), affine(T.Pc.y, T.Pa.y, T.Pb.y), affine(T.Pc.z, T.Pa.z, T.Pb.z));
+    g.N = Vec3<Dual<S>>(affine(T.Nc.x, T.Na.x, T.Nb.x), affine(T.Nc.y, T.Na.y, T.Nb.y), affine(T.Nc.z, T.Na.z, T.Nb.z));
     g.Ng = Vec3<S>(S(T.Ng.x), S(T.Ng.y), S(T.Ng.z));
     g.s = Dual<S>(s, S(1.0), S(0.0));
     g.t = Dual<S>(t, S(0.0), S(1.0));

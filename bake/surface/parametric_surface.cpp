@@ -23,11 +23,9 @@ std::vector<Rect> grid_atlas(std::size_t n, double gutter) {
 ParametricSurface::ParametricSurface(std::vector<std::shared_ptr<const Patch>> patches, double gutter)
     : patches_(std::move(patches)), charts_(grid_atlas(patches_.size(), gutter)) {}
 
-ParametricSurface::ParametricSurface(std::vector<std::shared_ptr<const Patch>> patches,
-                                     std::vector<Rect> charts)
+ParametricSurface::ParametricSurface(std::vector<std::shared_ptr<const Patch>> patches, std::vector<Rect> charts)
     : patches_(std::move(patches)), charts_(std::move(charts)) {
-  if (patches_.size() != charts_.size())
-    throw std::invalid_argument("ParametricSurface: one chart per patch");
+  if (patches_.size() != charts_.size()) throw std::invalid_argument("ParametricSurface: one chart per patch");
 }
 
 void ParametricSurface::pieces_overlapping(const Rect& r, std::vector<PieceId>& out) const {
@@ -41,10 +39,10 @@ std::optional<PieceId> ParametricSurface::piece_at(double s, double t) const {
   return std::nullopt;
 }
 
-#define SHADEBAKE_X(S)                                                                        \
+#define SHADEBAKE_X(S)                                                                                     \
   Geometry<S> ParametricSurface::geometry(PieceId piece, const S& s, const S& t, Derivatives need) const { \
     const Patch& p = *patches_.at(piece);                                                                  \
-    return geometry_with(piece, s, t, [&](const S& u, const S& v) { return p.eval(u, v, need); });        \
+    return geometry_with(piece, s, t, [&](const S& u, const S& v) { return p.eval(u, v, need); });         \
   }
 SHADEBAKE_FOR_EACH_NUMBER_TYPE(SHADEBAKE_X)
 #undef SHADEBAKE_X

@@ -17,8 +17,7 @@ std::vector<Rect> grid_atlas(std::size_t n, double gutter);
 class ParametricSurface final : public TextureSurface {
  public:
   // One chart per patch. gutter defaults to 1/256 of texture space.
-  explicit ParametricSurface(std::vector<std::shared_ptr<const Patch>> patches,
-                             double gutter = 1.0 / 256.0);
+  explicit ParametricSurface(std::vector<std::shared_ptr<const Patch>> patches, double gutter = 1.0 / 256.0);
   ParametricSurface(std::vector<std::shared_ptr<const Patch>> patches, std::vector<Rect> charts);
 
   std::size_t piece_count() const override { return patches_.size(); }
@@ -26,10 +25,10 @@ class ParametricSurface final : public TextureSurface {
   void pieces_overlapping(const Rect& r, std::vector<PieceId>& out) const override;
   std::optional<PieceId> piece_at(double s, double t) const override;
   using TextureSurface::geometry;
-#define SHADEBAKE_X(S)                                                                    \
-  Geometry<S> geometry(PieceId piece, const S& s, const S& t) const override {           \
-    return geometry(piece, s, t, Derivatives::Normal);                                    \
-  }                                                                                       \
+#define SHADEBAKE_X(S)                                                         \
+  Geometry<S> geometry(PieceId piece, const S& s, const S& t) const override { \
+    return geometry(piece, s, t, Derivatives::Normal);                         \
+  }                                                                            \
   Geometry<S> geometry(PieceId piece, const S& s, const S& t, Derivatives need) const override;
   SHADEBAKE_FOR_EACH_NUMBER_TYPE(SHADEBAKE_X)
 #undef SHADEBAKE_X

@@ -13,8 +13,8 @@ ShapePatch<Shape>::ShapePatch(const Shape& shape) : shape_(shape) {
   orientation_ = d < 0.0 ? -1.0 : 1.0;
 }
 
-#define SHADEBAKE_X(S)                                                               \
-  template <class Shape>                                                             \
+#define SHADEBAKE_X(S)                                                                    \
+  template <class Shape>                                                                  \
   PatchPoint<S> ShapePatch<Shape>::eval(const S& u, const S& v, Derivatives need) const { \
     return evaluate(u, v, need);                                                          \
   }
@@ -27,7 +27,7 @@ template class ShapePatch<CylinderShape>;
 template class ShapePatch<TorusShape>;
 template class ShapePatch<BezierShape>;
 
-#define SHADEBAKE_X(S)                                                                    \
+#define SHADEBAKE_X(S)                                                                                  \
   template PatchPoint<S> ShapePatch<PlaneShape>::evaluate<S>(const S&, const S&, Derivatives) const;    \
   template PatchPoint<S> ShapePatch<SphereShape>::evaluate<S>(const S&, const S&, Derivatives) const;   \
   template PatchPoint<S> ShapePatch<CylinderShape>::evaluate<S>(const S&, const S&, Derivatives) const; \

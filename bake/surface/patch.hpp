@@ -43,34 +43,47 @@ inline constexpr double kPi = 3.141592653589793;
 // Shapes: position<T>(u, v) and normal<T>(u, v) over any scalar T.
 struct PlaneShape {  // size_x by size_z in the y = 0 plane, centred at the origin, facing +Y
   double size_x = 2.0, size_z = 2.0;
-  template <class T> Vec3<T> position(const T& u, const T& v) const {
+  template <class T>
+  Vec3<T> position(const T& u, const T& v) const {
     return Vec3<T>((u - 0.5) * size_x, T(0.0), (v - 0.5) * size_z);
   }
-  template <class T> Vec3<T> normal(const T&, const T&) const { return Vec3<T>(T(0.0), T(1.0), T(0.0)); }
+  template <class T>
+  Vec3<T> normal(const T&, const T&) const {
+    return Vec3<T>(T(0.0), T(1.0), T(0.0));
+  }
 };
 
 struct SphereShape {  // radius r at the origin; u = longitude 2 pi u, v = polar angle pi v from +Y
   double radius = 1.0;
-  template <class T> Vec3<T> unit(const T& u, const T& v) const {
+  template <class T>
+  Vec3<T> unit(const T& u, const T& v) const {
     using namespace aa;
     using namespace shading;
     T phi = u * kTwoPi, theta = v * kPi;
     T st = sin(theta);
     return Vec3<T>(st * sin(phi), cos(theta), st * cos(phi));
   }
-  template <class T> Vec3<T> position(const T& u, const T& v) const { return unit(u, v) * radius; }
-  template <class T> Vec3<T> normal(const T& u, const T& v) const { return unit(u, v); }
+  template <class T>
+  Vec3<T> position(const T& u, const T& v) const {
+    return unit(u, v) * radius;
+  }
+  template <class T>
+  Vec3<T> normal(const T& u, const T& v) const {
+    return unit(u, v);
+  }
 };
 
 struct CylinderShape {  // radius r around +Y, height h centred at the origin, no caps
   double radius = 1.0, height = 2.0;
-  template <class T> Vec3<T> normal(const T& u, const T&) const {
+  template <class T>
+  Vec3<T> normal(const T& u, const T&) const {
     using namespace aa;
     using namespace shading;
     T phi = u * kTwoPi;
     return Vec3<T>(sin(phi), T(0.0), cos(phi));
   }
-  template <class T> Vec3<T> position(const T& u, const T& v) const {
+  template <class T>
+  Vec3<T> position(const T& u, const T& v) const {
     Vec3<T> n = normal(u, v);
     return Vec3<T>(n.x * radius, (0.5 - v) * height, n.z * radius);
   }
@@ -78,14 +91,16 @@ struct CylinderShape {  // radius r around +Y, height h centred at the origin, n
 
 struct TorusShape {  // around +Y: major radius R, minor radius r; v runs round the tube from outside
   double major = 1.0, minor = 0.35;
-  template <class T> Vec3<T> normal(const T& u, const T& v) const {
+  template <class T>
+  Vec3<T> normal(const T& u, const T& v) const {
     using namespace aa;
     using namespace shading;
     T phi = u * kTwoPi, theta = v * kTwoPi;
     T ct = cos(theta);
     return Vec3<T>(ct * sin(phi), -sin(theta), ct * cos(phi));
   }
-  template <class T> Vec3<T> position(const T& u, const T& v) const {
+  template <class T>
+  Vec3<T> position(const T& u, const T& v) const {
     using namespace aa;
     using namespace shading;
     T phi = u * kTwoPi, theta = v * kTwoPi;
@@ -152,8 +167,7 @@ struct BezierShape {
     }
   };
   template <class T>
-  static Vec3<T> combine(const std::array<std::array<Vec3<double>, 4>, 4>& c, const Monomials<T>& m, int nu,
-                         int nv) {
+  static Vec3<T> combine(const std::array<std::array<Vec3<double>, 4>, 4>& c, const Monomials<T>& m, int nu, int nv) {
     Vec3<T> out;
     for (int k = 0; k < 3; ++k) {
       T acc = T(c[0][0][k]);
@@ -164,10 +178,20 @@ struct BezierShape {
     }
     return out;
   }
-  template <class T> Vec3<T> position(const T& u, const T& v) const { return combine(a, Monomials<T>(u, v), 3, 3); }
-  template <class T> Vec3<T> dpdu(const T& u, const T& v) const { return combine(au, Monomials<T>(u, v), 2, 3); }
-  template <class T> Vec3<T> dpdv(const T& u, const T& v) const { return combine(av, Monomials<T>(u, v), 3, 2); }
-  template <class T> Vec3<T> normal(const T& u, const T& v) const {
+  template <class T>
+  Vec3<T> position(const T& u, const T& v) const {
+    return combine(a, Monomials<T>(u, v), 3, 3);
+  }
+  template <class T>
+  Vec3<T> dpdu(const T& u, const T& v) const {
+    return combine(au, Monomials<T>(u, v), 2, 3);
+  }
+  template <class T>
+  Vec3<T> dpdv(const T& u, const T& v) const {
+    return combine(av, Monomials<T>(u, v), 3, 2);
+  }
+  template <class T>
+  Vec3<T> normal(const T& u, const T& v) const {
     Monomials<T> m(u, v);
     if (apex_v0) return shading::cross(combine(aq, m, 2, 2), combine(av, m, 3, 2)) * flip;
     return shading::cross(combine(au, m, 2, 3), combine(av, m, 3, 2)) * flip;
@@ -178,7 +202,8 @@ struct BezierShape {
 // every output polynomial is shifted to the centre of (u, v) exactly in floating point and
 // becomes one form with the input symbols and one new symbol (or an interval), instead of some
 // hundred operations. (u, v) must be bounded.
-PatchPoint<aa::Affine> bezier_block(const BezierShape& shape, const aa::Affine& u, const aa::Affine& v, Derivatives need);
+PatchPoint<aa::Affine> bezier_block(const BezierShape& shape, const aa::Affine& u, const aa::Affine& v,
+                                    Derivatives need);
 PatchPoint<aa::Interval> bezier_block(const BezierShape& shape, const aa::Interval& u, const aa::Interval& v,
                                       Derivatives need);
 
@@ -226,10 +251,9 @@ std::shared_ptr<const Patch> make_plane(double size_x = 2.0, double size_z = 2.0
 std::shared_ptr<const Patch> make_sphere(double radius = 1.0);
 std::shared_ptr<const Patch> make_cylinder(double radius = 1.0, double height = 2.0);
 std::shared_ptr<const Patch> make_torus(double major = 1.0, double minor = 0.35);
-std::shared_ptr<const Patch> make_bezier(const std::array<std::array<Vec3<double>, 4>, 4>& cp,
-                                         double flip = 1.0);
+std::shared_ptr<const Patch> make_bezier(const std::array<std::array<Vec3<double>, 4>, 4>& cp, double flip = 1.0);
 
-#define SHADEBAKE_X(S)                                                                   \
+#define SHADEBAKE_X(S)                                                                                         \
   extern template PatchPoint<S> ShapePatch<PlaneShape>::evaluate<S>(const S&, const S&, Derivatives) const;    \
   extern template PatchPoint<S> ShapePatch<SphereShape>::evaluate<S>(const S&, const S&, Derivatives) const;   \
   extern template PatchPoint<S> ShapePatch<CylinderShape>::evaluate<S>(const S&, const S&, Derivatives) const; \

@@ -38,11 +38,11 @@ enum class Derivatives : uint8_t { TexcoordsOnly = 0, None = 1, Position = 2, No
 // surface parameters (u, v) of that piece.
 template <class S>
 struct Geometry {
-  Vec3<Dual<S>> P;        // position
-  Vec3<Dual<S>> N;        // shading normal (outward, not necessarily unit)
-  Vec3<S> Ng;             // geometric normal (outward, not necessarily unit)
-  Dual<S> s, t;           // texture coordinates as functions of (u, v)
-  S u, v;                 // the piece's surface parameters
+  Vec3<Dual<S>> P;         // position
+  Vec3<Dual<S>> N;         // shading normal (outward, not necessarily unit)
+  Vec3<S> Ng;              // geometric normal (outward, not necessarily unit)
+  Dual<S> s, t;            // texture coordinates as functions of (u, v)
+  S u, v;                  // the piece's surface parameters
   double du_per_ds = 1.0;  // du = ds * du_per_ds (the chart's scale)
   double dv_per_dt = 1.0;
   double orientation = 1.0;  // sign of (dPdu x dPdv) . N
@@ -52,9 +52,9 @@ struct Geometry {
 // glTF loading and writing exchange.
 struct TriangleMesh {
   std::vector<Vec3<double>> positions;
-  std::vector<Vec3<double>> normals;      // one per position (unit)
+  std::vector<Vec3<double>> normals;             // one per position (unit)
   std::vector<std::array<double, 2>> texcoords;  // one per position (TEXCOORD_0)
-  std::vector<uint32_t> indices;          // three per triangle, counter-clockwise = front
+  std::vector<uint32_t> indices;                 // three per triangle, counter-clockwise = front
   std::size_t triangle_count() const { return indices.size() / 3; }
 };
 

@@ -58,16 +58,15 @@ class TexelShader {
   // directions are relative to the frame where it is taken. On a curved surface a fixed world
   // direction is a different local direction at each point of a texel; taking every sample in its
   // own frame keeps the surface's curvature out of the texel's BRDF.
-  virtual Rgb point(const Eigen::Vector2d &texel_offset, const Vec3 &light_local,
-                    const Vec3 &view_local) const = 0;
+  virtual Rgb point(const Eigen::Vector2d& texel_offset, const Vec3& light_local, const Vec3& view_local) const = 0;
   // An area sample of Ci (channels 0..2) over a region of a domain laid out as above (the domain's
   // axis ranges may be narrower than [0, 1]; the region's inputs are domain.axis[d] ranges), by
   // affine arithmetic over the region's inputs: slopes along the six axes, a guaranteed bound,
   // width per provenance group. The directions are relative to the frame at the centre of the
   // region's texel part (the point where the acquisition reads the region's linear part), so the
   // value there means what point() means. Returns false where the shader has no area evaluation.
-  virtual bool area(const bake::sample::Domain &domain, const bake::sample::Region &region,
-                    bake::sample::AreaSample &out) const = 0;
+  virtual bool area(const bake::sample::Domain& domain, const bake::sample::Region& region,
+                    bake::sample::AreaSample& out) const = 0;
 };
 
 // One texel as a whole map needs it: its response (TexelShader) and the parts the fit cannot hold.
@@ -83,7 +82,7 @@ struct AcquisitionCounters {
   std::uint64_t point_evaluations = 0;  // TexelShader::point calls
   std::uint64_t area_evaluations = 0;   // TexelShader::area calls
   double seconds = 0.0;                 // wall time inside acquire()
-  AcquisitionCounters &operator+=(const AcquisitionCounters &o);
+  AcquisitionCounters& operator+=(const AcquisitionCounters& o);
 };
 
 // A strategy for one texel: the uniform one below, the adaptive one in adaptive_acquisition.hpp
@@ -93,10 +92,9 @@ struct AcquisitionCounters {
 class DirectionAcquisition {
  public:
   virtual ~DirectionAcquisition() = default;
-  virtual std::string name() const = 0;      // "uniform", "adaptive"
-  virtual std::string setting() const = 0;   // its parameters in words, for tables
-  virtual std::vector<BrdfSample> acquire(const TexelShader &shader,
-                                          AcquisitionCounters &counters) const = 0;
+  virtual std::string name() const = 0;     // "uniform", "adaptive"
+  virtual std::string setting() const = 0;  // its parameters in words, for tables
+  virtual std::vector<BrdfSample> acquire(const TexelShader& shader, AcquisitionCounters& counters) const = 0;
 };
 
 struct UniformAcquisitionOptions {
@@ -104,7 +102,7 @@ struct UniformAcquisitionOptions {
   int view_z = 6, view_phi = 12;    // stratified view set
   DirectionRange range;             // cells of equal solid angle within it
   std::uint64_t seed = 1;
-  bool jitter_in_texel = true;      // each sample at a random point of the texel (else the centre)
+  bool jitter_in_texel = true;  // each sample at a random point of the texel (else the centre)
   // With jitter: each sample is the mean of texel_grid x texel_grid points, one at a random place
   // in each cell of a regular grid over the texel, so that it estimates the texel's mean response
   // (its box-filtered BRDF) for that light and view. One point per sample (texel_grid 1) makes
@@ -121,11 +119,10 @@ struct UniformAcquisitionOptions {
 // of the reference frame cannot occur (both sets are upper-hemisphere sets).
 class UniformAcquisition final : public DirectionAcquisition {
  public:
-  explicit UniformAcquisition(const UniformAcquisitionOptions &options);
+  explicit UniformAcquisition(const UniformAcquisitionOptions& options);
   std::string name() const override { return "uniform"; }
   std::string setting() const override;
-  std::vector<BrdfSample> acquire(const TexelShader &shader,
-                                  AcquisitionCounters &counters) const override;
+  std::vector<BrdfSample> acquire(const TexelShader& shader, AcquisitionCounters& counters) const override;
   std::size_t samples_per_texel() const { return pairs_.size(); }
 
  private:
@@ -139,12 +136,12 @@ class UniformAcquisition final : public DirectionAcquisition {
 // error: the relative RMS (sample.hpp) of each fitted texel against one common, dense, independent
 // validation set of the shader, averaged over the texels.
 struct AcquisitionRun {
-  std::string strategy;        // DirectionAcquisition::name()
-  std::string setting;         // DirectionAcquisition::setting()
+  std::string strategy;             // DirectionAcquisition::name()
+  std::string setting;              // DirectionAcquisition::setting()
   AcquisitionCounters acquisition;  // summed over texels
-  double fit_seconds = 0.0;    // summed over texels
-  double fit_error = 0.0;      // mean over texels of the error over the texel's own samples
-  double validation_error = 0.0;  // mean over texels of the error over the validation set
+  double fit_seconds = 0.0;         // summed over texels
+  double fit_error = 0.0;           // mean over texels of the error over the texel's own samples
+  double validation_error = 0.0;    // mean over texels of the error over the validation set
   int texels = 0;
 };
 
@@ -155,7 +152,7 @@ enum class Bracket {
 };
 
 struct EqualErrorComparison {
-  double target_error = 0.0;     // the adaptive run's validation error
+  double target_error = 0.0;  // the adaptive run's validation error
   Bracket bracket = Bracket::inside;
   double uniform_samples = 0.0;  // samples uniform needs for target_error (log-log interpolation)
   double uniform_seconds = 0.0;  // acquisition + fit time uniform needs for it (same interpolation)
@@ -167,7 +164,7 @@ struct EqualErrorComparison {
 // sweep runs whose validation errors enclose the target, log(samples) and log(seconds) are
 // interpolated linearly in log(error). Throws std::invalid_argument on an empty sweep or
 // non-positive errors.
-EqualErrorComparison compare_at_equal_error(const AcquisitionRun &adaptive,
+EqualErrorComparison compare_at_equal_error(const AcquisitionRun& adaptive,
                                             std::span<const AcquisitionRun> uniform_sweep);
 
 std::string to_string(Bracket b);

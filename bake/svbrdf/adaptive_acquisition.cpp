@@ -23,27 +23,26 @@ constexpr sample::Acceptance kAcceptance = sample::Acceptance::LinearRemainder;
 // The sampler's view of the texel: channels R, G, B of TexelShader::area.
 class TexelAreaEvaluator final : public sample::AreaEvaluator {
  public:
-  explicit TexelAreaEvaluator(const TexelShader &shader) : shader_(shader) {}
+  explicit TexelAreaEvaluator(const TexelShader& shader) : shader_(shader) {}
   int channels() const override { return 3; }
   sample::Arithmetic arithmetic() const override { return sample::Arithmetic::Affine; }
-  void evaluate(const sample::Domain &domain, const sample::Region &region,
-                sample::AreaSample &out) const override {
+  void evaluate(const sample::Domain& domain, const sample::Region& region, sample::AreaSample& out) const override {
     if (!shader_.area(domain, region, out))
       throw std::runtime_error("adaptive svbrdf acquisition: the shader has no area evaluation");
     // Acceptance looks at the non-linear remainder only (LinearRemainder), so splitting should
     // follow the groups that remainder comes from: take each axis's own linear term (its input
     // symbol, 2 |slope| wide, all of it in the axis's group) out of the group widths.
     for (int c = 0; c < 3; ++c) {
-      sample::ChannelForm &f = out.channel[c];
+      sample::ChannelForm& f = out.channel[c];
       for (int d = 0; d < domain.axes; ++d) {
-        double &w = f.groupWidth[static_cast<std::size_t>(domain.axis[d].group)];
+        double& w = f.groupWidth[static_cast<std::size_t>(domain.axis[d].group)];
         w = std::max(0.0, w - 2.0 * std::abs(f.slope[d]));
       }
     }
   }
 
  private:
-  const TexelShader &shader_;
+  const TexelShader& shader_;
 };
 
 // Turns leaves into fit samples (see the header). The sampler runs on one thread per texel, so
@@ -51,12 +50,11 @@ class TexelAreaEvaluator final : public sample::AreaEvaluator {
 class SampleSink final : public sample::RegionSink {
  public:
   // base[d]: fine cells per base cell on axis d.
-  SampleSink(const TexelShader &shader, double tolerance, const std::array<std::int64_t, sample::kMaxAxes> &base,
-             std::vector<BrdfSample> &out)
+  SampleSink(const TexelShader& shader, double tolerance, const std::array<std::int64_t, sample::kMaxAxes>& base,
+             std::vector<BrdfSample>& out)
       : shader_(shader), tolerance_(tolerance), base_(base), out_(out) {}
 
-  void accept(const sample::Domain &domain, const sample::Region &region,
-              const sample::AreaSample &s) override {
+  void accept(const sample::Domain& domain, const sample::Region& region, const sample::AreaSample& s) override {
     if (s.empty) return;
     bool within = true;
     for (int c = 0; c < 3; ++c)
@@ -81,9 +79,9 @@ class SampleSink final : public sample::RegionSink {
   std::uint64_t point_evaluations = 0;
 
  private:
-  void emit(const sample::Domain &domain, const sample::Region &region, const sample::AreaSample &s,
-            bool within, const std::array<sample::AxisRange, sample::kMaxAxes> &range,
-            const std::array<std::int64_t, sample::kMaxAxes> &cell) {
+  void emit(const sample::Domain& domain, const sample::Region& region, const sample::AreaSample& s, bool within,
+            const std::array<sample::AxisRange, sample::kMaxAxes>& range,
+            const std::array<std::int64_t, sample::kMaxAxes>& cell) {
     // The piece's normalised (e) and real (x) centre, and its ends on each axis.
     std::array<double, sample::kMaxAxes> e{}, x{}, x0{}, x1{};
     for (int d = 0; d < domain.axes; ++d) {
@@ -105,7 +103,7 @@ class SampleSink final : public sample::RegionSink {
                direction_measure(x0[kViewTheta], x1[kViewTheta], x0[kViewPhi], x1[kViewPhi]);
     if (within) {
       for (int c = 0; c < 3; ++c) {
-        const sample::ChannelForm &f = s.channel[c];
+        const sample::ChannelForm& f = s.channel[c];
         double v = f.centre;
         for (int d = 0; d < domain.axes; ++d) v += f.slope[d] * e[d];
         b.radiance[c] = std::clamp(v, f.lower, f.upper);
@@ -117,17 +115,17 @@ class SampleSink final : public sample::RegionSink {
     out_.push_back(b);
   }
 
-  const TexelShader &shader_;
+  const TexelShader& shader_;
   double tolerance_;
   std::array<std::int64_t, sample::kMaxAxes> base_;
-  std::vector<BrdfSample> &out_;
+  std::vector<BrdfSample>& out_;
 };
 
 thread_local sample::SamplerStats t_last_stats;
 
 }  // namespace
 
-AdaptiveAcquisition::AdaptiveAcquisition(const AdaptiveAcquisitionOptions &o) : options_(o) {
+AdaptiveAcquisition::AdaptiveAcquisition(const AdaptiveAcquisitionOptions& o) : options_(o) {
   if (o.light_z_cells < 1 || o.light_w_cells < 1 || o.view_z_cells < 1 || o.view_w_cells < 1)
     throw std::invalid_argument("adaptive acquisition: cell counts must be at least 1");
   if (o.sub_levels < 0 || o.sub_levels > 6 || o.texel_levels < 0 || o.texel_levels > 6)
@@ -140,11 +138,10 @@ AdaptiveAcquisition::AdaptiveAcquisition(const AdaptiveAcquisitionOptions &o) : 
 
 std::string AdaptiveAcquisition::setting() const {
   char text[200];
-  std::snprintf(text, sizeof text, "%dx%d lights x %dx%d views, %d sub-levels, tol %.4g, %s",
-                options_.light_z_cells, options_.light_w_cells, options_.view_z_cells,
-                options_.view_w_cells, options_.sub_levels, options_.tolerance,
-                options_.texel_area ? ("texel " + std::to_string(1 << options_.texel_levels) + "^2").c_str()
-                                    : "texel centre");
+  std::snprintf(
+      text, sizeof text, "%dx%d lights x %dx%d views, %d sub-levels, tol %.4g, %s", options_.light_z_cells,
+      options_.light_w_cells, options_.view_z_cells, options_.view_w_cells, options_.sub_levels, options_.tolerance,
+      options_.texel_area ? ("texel " + std::to_string(1 << options_.texel_levels) + "^2").c_str() : "texel centre");
   return text;
 }
 
@@ -173,10 +170,9 @@ sample::Domain AdaptiveAcquisition::domain() const {
   return d;
 }
 
-const sample::SamplerStats &AdaptiveAcquisition::last_stats() { return t_last_stats; }
+const sample::SamplerStats& AdaptiveAcquisition::last_stats() { return t_last_stats; }
 
-std::vector<BrdfSample> AdaptiveAcquisition::acquire(const TexelShader &shader,
-                                                     AcquisitionCounters &counters) const {
+std::vector<BrdfSample> AdaptiveAcquisition::acquire(const TexelShader& shader, AcquisitionCounters& counters) const {
   const auto start = std::chrono::steady_clock::now();
   const sample::Domain domain = this->domain();
   TexelAreaEvaluator evaluator(shader);

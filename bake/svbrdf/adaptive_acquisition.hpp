@@ -43,23 +43,22 @@ struct AdaptiveAcquisitionOptions {
   double tolerance = 1.0 / 32;               // 2 x the non-linear remainder, on each of R, G, B
   bool texel_area = true;                    // the texel axes span the texel (else its centre)
   int texel_levels = 1;                      // fine cells of the texel: 2^texel_levels per side
-  DirectionRange range;  // the directions acquired (acquisition.hpp)
+  DirectionRange range;                      // the directions acquired (acquisition.hpp)
 };
 
 class AdaptiveAcquisition final : public DirectionAcquisition {
  public:
-  explicit AdaptiveAcquisition(const AdaptiveAcquisitionOptions &options);
+  explicit AdaptiveAcquisition(const AdaptiveAcquisitionOptions& options);
   std::string name() const override { return "adaptive"; }
   std::string setting() const override;
   // Throws std::runtime_error when the shader has no area evaluation.
-  std::vector<BrdfSample> acquire(const TexelShader &shader,
-                                  AcquisitionCounters &counters) const override;
+  std::vector<BrdfSample> acquire(const TexelShader& shader, AcquisitionCounters& counters) const override;
 
   // The domain acquire() samples (exposed for tests).
   bake::sample::Domain domain() const;
-  const AdaptiveAcquisitionOptions &options() const { return options_; }
+  const AdaptiveAcquisitionOptions& options() const { return options_; }
   // The sampler's statistics of the last acquire() on this thread (levels, area samples).
-  static const bake::sample::SamplerStats &last_stats();
+  static const bake::sample::SamplerStats& last_stats();
 
  private:
   AdaptiveAcquisitionOptions options_;

@@ -12,13 +12,13 @@ namespace fs = std::filesystem;
 
 AtomicFileSet::~AtomicFileSet() {
   if (committed_) return;
-  for (const Entry &e : entries_) {
+  for (const Entry& e : entries_) {
     std::error_code ignored;
     if (fs::is_regular_file(e.temporary, ignored)) fs::remove(e.temporary, ignored);
   }
 }
 
-fs::path AtomicFileSet::stage(const fs::path &final_path) {
+fs::path AtomicFileSet::stage(const fs::path& final_path) {
   if (committed_) throw std::logic_error("AtomicFileSet: already committed");
   fs::path folder = final_path.parent_path();
   if (!folder.empty()) {
@@ -34,16 +34,17 @@ fs::path AtomicFileSet::stage(const fs::path &final_path) {
 }
 
 void AtomicFileSet::commit() {
-  for (const Entry &e : entries_) {
+  for (const Entry& e : entries_) {
     std::error_code ec;
     if (!fs::is_regular_file(e.temporary, ec))
       throw std::runtime_error("staged file " + e.temporary.string() + " was never written");
   }
-  for (const Entry &e : entries_) {
+  for (const Entry& e : entries_) {
     std::error_code ec;
     fs::rename(e.temporary, e.final_path, ec);
-    if (ec) throw std::runtime_error("cannot rename " + e.temporary.string() + " to " +
-                                     e.final_path.string() + ": " + ec.message());
+    if (ec)
+      throw std::runtime_error("cannot rename " + e.temporary.string() + " to " + e.final_path.string() + ": " +
+                               ec.message());
   }
   committed_ = true;
 }

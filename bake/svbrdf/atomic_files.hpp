@@ -12,13 +12,13 @@ namespace svbrdf {
 class AtomicFileSet {
  public:
   AtomicFileSet() = default;
-  AtomicFileSet(const AtomicFileSet &) = delete;
-  AtomicFileSet &operator=(const AtomicFileSet &) = delete;
+  AtomicFileSet(const AtomicFileSet&) = delete;
+  AtomicFileSet& operator=(const AtomicFileSet&) = delete;
   ~AtomicFileSet();  // removes the temporary files of an uncommitted set
 
   // The temporary path to write `final_path` to: `<stem>.set<pid>-<n><extension>` in the same
   // folder, keeping the extension for writers that pick a format by it. Creates the folder.
-  std::filesystem::path stage(const std::filesystem::path &final_path);
+  std::filesystem::path stage(const std::filesystem::path& final_path);
 
   // Renames every staged file over its final path. Throws std::runtime_error when a staged file
   // was never written or a rename fails.

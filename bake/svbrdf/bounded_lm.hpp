@@ -19,10 +19,10 @@
 namespace svbrdf {
 
 struct BoundedLmOptions {
-  int max_iterations = 200;         // accepted or rejected steps together
-  double step_tolerance = 1e-10;    // stop when max |dx_i| <= tol * (1 + max |x_i|)
-  double cost_tolerance = 1e-9;     // ... or when 3 accepted steps in a row lower the cost by less
-  double initial_lambda = 1e-3;     //     than this fraction
+  int max_iterations = 200;       // accepted or rejected steps together
+  double step_tolerance = 1e-10;  // stop when max |dx_i| <= tol * (1 + max |x_i|)
+  double cost_tolerance = 1e-9;   // ... or when 3 accepted steps in a row lower the cost by less
+  double initial_lambda = 1e-3;   //     than this fraction
 };
 
 struct BoundedLmReport {
@@ -35,10 +35,9 @@ struct BoundedLmReport {
 // Problem: double cost(const Vec &x) const;  (1/2 sum of squared residuals)
 //          double linearize(const Vec &x, Mat &jtj, Vec &jtr) const;  (returns the cost at x)
 template <int N, class Problem>
-BoundedLmReport bounded_lm(const Problem &problem, Eigen::Matrix<double, N, 1> &x,
-                           const Eigen::Matrix<double, N, 1> &lower,
-                           const Eigen::Matrix<double, N, 1> &upper,
-                           const BoundedLmOptions &options = {}) {
+BoundedLmReport bounded_lm(const Problem& problem, Eigen::Matrix<double, N, 1>& x,
+                           const Eigen::Matrix<double, N, 1>& lower, const Eigen::Matrix<double, N, 1>& upper,
+                           const BoundedLmOptions& options = {}) {
   using Vec = Eigen::Matrix<double, N, 1>;
   using Mat = Eigen::Matrix<double, N, N>;
   x = x.cwiseMax(lower).cwiseMin(upper);

@@ -30,8 +30,8 @@ Vec3 hemisphere_direction(double u, double w);
 
 // count_z * count_phi stratified uniform directions (reference frame, z up). jitter = false puts
 // each direction at its cell centre.
-std::vector<Vec3> stratified_hemisphere(int count_z, int count_phi, Random &random,
-                                        bool jitter = true, double min_z = 0.0);
+std::vector<Vec3> stratified_hemisphere(int count_z, int count_phi, Random& random, bool jitter = true,
+                                        double min_z = 0.0);
 
 struct DirectionPair {
   Vec3 light;  // towards the light
@@ -41,8 +41,8 @@ struct DirectionPair {
 // The uniform acquisition's sample pattern: every light of one stratified set with every view of
 // an independent one, (lz * lphi) * (vz * vphi) pairs.
 // min_z: the sets cover z = cos(theta) in [min_z, 1] (equal solid angle cells there).
-std::vector<DirectionPair> uniform_direction_pairs(int light_z, int light_phi, int view_z,
-                                                   int view_phi, std::uint64_t seed,
-                                                   double light_min_z = 0.0, double view_min_z = 0.0);
+std::vector<DirectionPair> uniform_direction_pairs(int light_z, int light_phi, int view_z, int view_phi,
+                                                   std::uint64_t seed, double light_min_z = 0.0,
+                                                   double view_min_z = 0.0);
 
 }  // namespace svbrdf

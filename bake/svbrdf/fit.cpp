@@ -18,14 +18,14 @@ using Grad = Eigen::Matrix<double, 5, 1>;
 using AD = Eigen::AutoDiffScalar<Grad>;
 
 // Layout of the unknown vector.
-constexpr int kD0 = 0;      // d_c, c = 0..2: diffuse share, rho_d = d (1 - s)
-constexpr int kS0 = 3;      // s_c = rho_s
-constexpr int kLogAt = 6;   // log a_t
-constexpr int kLogAb = 7;   // log a_b
-constexpr int kP = 8;       // normal slope along x
-constexpr int kQ = 9;       // normal slope along y
-constexpr int kPsi = 10;    // tangent angle
-constexpr int kLobe0 = 6;   // first of the 5 lobe unknowns (the AutoDiff derivatives)
+constexpr int kD0 = 0;     // d_c, c = 0..2: diffuse share, rho_d = d (1 - s)
+constexpr int kS0 = 3;     // s_c = rho_s
+constexpr int kLogAt = 6;  // log a_t
+constexpr int kLogAb = 7;  // log a_b
+constexpr int kP = 8;      // normal slope along x
+constexpr int kQ = 9;      // normal slope along y
+constexpr int kPsi = 10;   // tangent angle
+constexpr int kLobe0 = 6;  // first of the 5 lobe unknowns (the AutoDiff derivatives)
 
 struct Packed {
   V3<double> l, v;
@@ -37,9 +37,9 @@ std::vector<Packed> pack(std::span<const BrdfSample> samples) {
   if (samples.empty()) throw std::invalid_argument("svbrdf fit: no samples");
   std::vector<Packed> out;
   out.reserve(samples.size());
-  for (const BrdfSample &s : samples) {
-    if (!s.light.allFinite() || !s.view.allFinite() || !s.radiance.allFinite() ||
-        !std::isfinite(s.weight) || s.weight < 0.0)
+  for (const BrdfSample& s : samples) {
+    if (!s.light.allFinite() || !s.view.allFinite() || !s.radiance.allFinite() || !std::isfinite(s.weight) ||
+        s.weight < 0.0)
       throw std::invalid_argument("svbrdf fit: a sample holds a non-finite value or a negative weight");
     out.push_back({to_v3(s.light), to_v3(s.view), s.radiance, s.weight});
   }
@@ -48,7 +48,7 @@ std::vector<Packed> pack(std::span<const BrdfSample> samples) {
 
 V3<double> slope_normal(double p, double q) { return normalized(V3<double>{p, q, 1.0}); }
 
-WardParams params_from_x(const XVec &x) {
+WardParams params_from_x(const XVec& x) {
   WardParams p;
   for (int c = 0; c < 3; ++c) {
     p.specular[c] = x[kS0 + c];
@@ -66,7 +66,7 @@ struct Lobe {
   double alpha_t, alpha_b, p, q, psi;
 };
 
-XVec x_from(const Lobe &lobe, const Rgb &rho_d, const Rgb &rho_s) {
+XVec x_from(const Lobe& lobe, const Rgb& rho_d, const Rgb& rho_s) {
   XVec x;
   for (int c = 0; c < 3; ++c) {
     double s = std::clamp(rho_s[c], 0.0, 1.0);
@@ -83,14 +83,14 @@ XVec x_from(const Lobe &lobe, const Rgb &rho_d, const Rgb &rho_s) {
 
 class TexelProblem {
  public:
-  explicit TexelProblem(const std::vector<Packed> &samples) : samples_(samples) {}
+  explicit TexelProblem(const std::vector<Packed>& samples) : samples_(samples) {}
 
-  double cost(const XVec &x) const {
+  double cost(const XVec& x) const {
     LobeFrame<double> f = lobe_frame(slope_normal(x[kP], x[kQ]), x[kPsi]);
     double at = std::exp(x[kLogAt]), ab = std::exp(x[kLogAb]);
     WardParams p = params_from_x(x);
     double sum = 0.0;
-    for (const Packed &k : samples_) {
+    for (const Packed& k : samples_) {
       WardTerms<double> t = ward_terms(k.l, k.v, f, at, ab);
       Rgb r = p.diffuse * t.diffuse + p.specular * t.specular - k.y;
       sum += k.w * r.square().sum();
@@ -98,7 +98,7 @@ class TexelProblem {
     return 0.5 * sum;
   }
 
-  double linearize(const XVec &x, XMat &jtj, XVec &jtr) const {
+  double linearize(const XVec& x, XMat& jtj, XVec& jtr) const {
     AD log_at(x[kLogAt], 5, 0), log_ab(x[kLogAb], 5, 1);
     AD p(x[kP], 5, 2), q(x[kQ], 5, 3), psi(x[kPsi], 5, 4);
     AD at = exp(log_at), ab = exp(log_ab);
@@ -108,7 +108,7 @@ class TexelProblem {
     jtr.setZero();
     double sum = 0.0;
     XVec row;
-    for (const Packed &k : samples_) {
+    for (const Packed& k : samples_) {
       WardTerms<AD> t = ward_terms(k.l, k.v, f, at, ab);
       double d = t.diffuse.value(), s = t.specular.value();
       double sw = std::sqrt(k.w);
@@ -117,8 +117,7 @@ class TexelProblem {
         row.setZero();
         row[kD0 + c] = (1.0 - rho_s) * d;
         row[kS0 + c] = s - share * d;
-        row.segment<5>(kLobe0) =
-            params.diffuse[c] * t.diffuse.derivatives() + rho_s * t.specular.derivatives();
+        row.segment<5>(kLobe0) = params.diffuse[c] * t.diffuse.derivatives() + rho_s * t.specular.derivatives();
         row *= sw;
         double r = sw * (params.diffuse[c] * d + rho_s * s - k.y[c]);
         jtj.noalias() += row * row.transpose();
@@ -130,7 +129,7 @@ class TexelProblem {
   }
 
  private:
-  const std::vector<Packed> &samples_;
+  const std::vector<Packed>& samples_;
 };
 
 // Exact minimiser of sum w (a D + b S - y)^2 over the triangle a, b >= 0, a + b <= 1, from the
@@ -143,7 +142,7 @@ struct Gram {
   }
 };
 
-std::array<double, 2> solve_triangle(const Gram &g, double *cost_out) {
+std::array<double, 2> solve_triangle(const Gram& g, double* cost_out) {
   std::array<std::array<double, 2>, 4> trial;
   int n = 0;
   double det = g.dd * g.ss - g.ds * g.ds;
@@ -172,13 +171,13 @@ std::array<double, 2> solve_triangle(const Gram &g, double *cost_out) {
 }
 
 // Optimal albedos for a fixed lobe; returns 1/2 the weighted squared residual.
-double albedos_for(const std::vector<Packed> &samples, const LobeFrame<double> &f, double at,
-                   double ab, Rgb &rho_d, Rgb &rho_s) {
+double albedos_for(const std::vector<Packed>& samples, const LobeFrame<double>& f, double at, double ab, Rgb& rho_d,
+                   Rgb& rho_s) {
   std::array<Gram, 3> gram;
-  for (const Packed &k : samples) {
+  for (const Packed& k : samples) {
     WardTerms<double> t = ward_terms(k.l, k.v, f, at, ab);
     for (int c = 0; c < 3; ++c) {
-      Gram &g = gram[c];
+      Gram& g = gram[c];
       g.dd += k.w * t.diffuse * t.diffuse;
       g.ds += k.w * t.diffuse * t.specular;
       g.ss += k.w * t.specular * t.specular;
@@ -206,14 +205,14 @@ double median(std::vector<double> v) {
 }
 
 // Robust diffuse-only linear fit Y ~ a . l (Huber IRLS); returns a (rho_d * n for a Lambertian).
-Vec3 robust_diffuse_fit(const std::vector<Packed> &samples) {
+Vec3 robust_diffuse_fit(const std::vector<Packed>& samples) {
   std::vector<double> robust(samples.size(), 1.0), residual(samples.size());
   Vec3 a = Vec3::Zero();
   for (int round = 0; round < 5; ++round) {
     Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
     Vec3 rhs = Vec3::Zero();
     for (size_t k = 0; k < samples.size(); ++k) {
-      const Packed &s = samples[k];
+      const Packed& s = samples[k];
       if (!(s.l.z > 0.0)) continue;
       Vec3 l(s.l.x, s.l.y, s.l.z);
       double w = s.w * robust[k];
@@ -225,7 +224,7 @@ Vec3 robust_diffuse_fit(const std::vector<Packed> &samples) {
     a = ldlt.solve(rhs);
     if (!a.allFinite()) return Vec3::Zero();
     for (size_t k = 0; k < samples.size(); ++k) {
-      const Packed &s = samples[k];
+      const Packed& s = samples[k];
       residual[k] = s.y.mean() - (a.x() * s.l.x + a.y() * s.l.y + a.z() * s.l.z);
     }
     std::vector<double> abs_res(residual.size());
@@ -242,7 +241,7 @@ Vec3 robust_diffuse_fit(const std::vector<Packed> &samples) {
 }
 
 // Slopes (p, q) of a normal guess, inside the box; nullopt-like flag for guesses below the horizon.
-bool slopes_of(const Vec3 &n, double max_slope, double &p, double &q) {
+bool slopes_of(const Vec3& n, double max_slope, double& p, double& q) {
   if (!(n.z() > 1e-3) || !n.allFinite()) return false;
   p = std::clamp(n.x() / n.z(), -max_slope, max_slope);
   q = std::clamp(n.y() / n.z(), -max_slope, max_slope);
@@ -251,14 +250,14 @@ bool slopes_of(const Vec3 &n, double max_slope, double &p, double &q) {
 
 }  // namespace
 
-WardParams best_albedos(const WardParams &p, std::span<const BrdfSample> samples) {
+WardParams best_albedos(const WardParams& p, std::span<const BrdfSample> samples) {
   std::vector<Packed> packed = pack(samples);
   WardParams out = p;
   albedos_for(packed, lobe_frame(p), p.alpha_t, p.alpha_b, out.diffuse, out.specular);
   return out;
 }
 
-FitResult fit_texel(std::span<const BrdfSample> samples, const FitOptions &options) {
+FitResult fit_texel(std::span<const BrdfSample> samples, const FitOptions& options) {
   std::vector<Packed> packed = pack(samples);
   if (!(options.min_roughness > 0.0) || !(options.max_roughness >= options.min_roughness) ||
       !(options.max_slope > 0.0) || options.lm_starts < 1 || options.warm_lm_starts < 0)
@@ -266,11 +265,11 @@ FitResult fit_texel(std::span<const BrdfSample> samples, const FitOptions &optio
 
   // 1.-2. Normal guesses.
   std::vector<std::array<double, 2>> normals;
-  auto add_normal = [&](const Vec3 &n) {
+  auto add_normal = [&](const Vec3& n) {
     double p, q;
     if (!slopes_of(n, options.max_slope, p, q)) return;
     Vec3 m = Vec3(p, q, 1.0).normalized();
-    for (const auto &e : normals)
+    for (const auto& e : normals)
       if (Vec3(e[0], e[1], 1.0).normalized().dot(m) > std::cos(1e-2)) return;  // same guess
     normals.push_back({p, q});
   };
@@ -282,7 +281,7 @@ FitResult fit_texel(std::span<const BrdfSample> samples, const FitOptions &optio
     size_t brightest = 0, most_above = 0;
     double best_y = -INFINITY, best_excess = -INFINITY;
     for (size_t k = 0; k < packed.size(); ++k) {
-      const Packed &s = packed[k];
+      const Packed& s = packed[k];
       double y = s.y.mean();
       double nl = std::max(0.0, n_diffuse.x() * s.l.x + n_diffuse.y() * s.l.y + n_diffuse.z() * s.l.z);
       double excess = y - rho_guess * nl;
@@ -290,7 +289,7 @@ FitResult fit_texel(std::span<const BrdfSample> samples, const FitOptions &optio
       if (excess > best_excess) best_excess = excess, most_above = k;
     }
     for (size_t k : {most_above, brightest}) {
-      const Packed &s = packed[k];
+      const Packed& s = packed[k];
       Vec3 h(s.l.x + s.v.x, s.l.y + s.v.y, s.l.z + s.v.z);
       if (h.norm() > 1e-9) add_normal(h.normalized());
     }
@@ -314,8 +313,7 @@ FitResult fit_texel(std::span<const BrdfSample> samples, const FitOptions &optio
           if (at == ab && psi != 0.0) continue;  // isotropic: the angle does not matter
           Candidate c;
           c.lobe = {std::clamp(at, options.min_roughness, options.max_roughness),
-                    std::clamp(ab, options.min_roughness, options.max_roughness), normals[ni][0],
-                    normals[ni][1], psi};
+                    std::clamp(ab, options.min_roughness, options.max_roughness), normals[ni][0], normals[ni][1], psi};
           LobeFrame<double> f = lobe_frame(slope_normal(c.lobe.p, c.lobe.q), psi);
           c.cost = albedos_for(packed, f, c.lobe.alpha_t, c.lobe.alpha_b, c.rho_d, c.rho_s);
           c.normal = ni;
@@ -323,20 +321,20 @@ FitResult fit_texel(std::span<const BrdfSample> samples, const FitOptions &optio
         }
   }
   std::sort(candidates.begin(), candidates.end(),
-            [](const Candidate &x, const Candidate &y) { return x.cost < y.cost; });
+            [](const Candidate& x, const Candidate& y) { return x.cost < y.cost; });
   // The best candidate of each normal guess first, then the next best overall (fewer besides a
   // warm start).
   const int grid_starts = options.warm_start ? options.warm_lm_starts : options.lm_starts;
-  std::vector<const Candidate *> starts;
+  std::vector<const Candidate*> starts;
   std::vector<bool> normal_used(normals.size(), false);
-  for (const Candidate &c : candidates) {
+  for (const Candidate& c : candidates) {
     if (static_cast<int>(starts.size()) >= grid_starts) break;
     if (!normal_used[c.normal]) {
       normal_used[c.normal] = true;
       starts.push_back(&c);
     }
   }
-  for (const Candidate &c : candidates) {
+  for (const Candidate& c : candidates) {
     if (static_cast<int>(starts.size()) >= grid_starts) break;
     if (std::find(starts.begin(), starts.end(), &c) == starts.end()) starts.push_back(&c);
   }
@@ -357,17 +355,16 @@ FitResult fit_texel(std::span<const BrdfSample> samples, const FitOptions &optio
   double best_cost = INFINITY;
   XVec best_x;
   std::vector<XVec> initial;
-  if (const WardParams *w = options.warm_start) {
+  if (const WardParams* w = options.warm_start) {
     double p = 0.0, q = 0.0;
     slopes_of(w->normal, options.max_slope, p, q);
     Lobe lobe{std::clamp(w->alpha_t, options.min_roughness, options.max_roughness),
-              std::clamp(w->alpha_b, options.min_roughness, options.max_roughness), p, q,
-              w->tangent_angle};
+              std::clamp(w->alpha_b, options.min_roughness, options.max_roughness), p, q, w->tangent_angle};
     Rgb rho_d, rho_s;
     albedos_for(packed, lobe_frame(slope_normal(p, q), lobe.psi), lobe.alpha_t, lobe.alpha_b, rho_d, rho_s);
     initial.push_back(x_from(lobe, rho_d, rho_s));
   }
-  for (const Candidate *c : starts) initial.push_back(x_from(c->lobe, c->rho_d, c->rho_s));
+  for (const Candidate* c : starts) initial.push_back(x_from(c->lobe, c->rho_d, c->rho_s));
   for (XVec x : initial) {
     BoundedLmReport report = bounded_lm<kUnknowns>(problem, x, lower, upper, options.lm);
     ++result.lm_runs;

@@ -40,25 +40,25 @@ struct FitOptions {
   // Warm start (a neighbouring texel's fit): Levenberg-Marquardt runs from it first, then from
   // only the best `warm_lm_starts` grid candidates (neighbours are usually alike, and when they are
   // not the grid still offers its best guess). Null: the cold start above.
-  const WardParams *warm_start = nullptr;
+  const WardParams* warm_start = nullptr;
   int warm_lm_starts = 1;
 };
 
 struct FitResult {
-  WardParams params;         // canonical() form
-  double fit_error = 0.0;    // relative_rms(params, samples)
-  double cost = 0.0;         // 1/2 sum_k w_k sum_c r_kc^2 at params
-  int candidates = 0;        // starting candidates scored
+  WardParams params;       // canonical() form
+  double fit_error = 0.0;  // relative_rms(params, samples)
+  double cost = 0.0;       // 1/2 sum_k w_k sum_c r_kc^2 at params
+  int candidates = 0;      // starting candidates scored
   int lm_runs = 0;
-  int lm_iterations = 0;     // over all runs
-  bool converged = false;    // the winning run met a stopping test
+  int lm_iterations = 0;   // over all runs
+  bool converged = false;  // the winning run met a stopping test
 };
 
 // Fits one texel. Throws std::invalid_argument when samples is empty or holds a non-finite value.
-FitResult fit_texel(std::span<const BrdfSample> samples, const FitOptions &options = {});
+FitResult fit_texel(std::span<const BrdfSample> samples, const FitOptions& options = {});
 
 // The optimal albedos for a fixed lobe (frame and roughness in p): exact weighted least squares
 // per channel under rho_d, rho_s >= 0, rho_d + rho_s <= 1. Returns p with the albedos replaced.
-WardParams best_albedos(const WardParams &p, std::span<const BrdfSample> samples);
+WardParams best_albedos(const WardParams& p, std::span<const BrdfSample> samples);
 
 }  // namespace svbrdf

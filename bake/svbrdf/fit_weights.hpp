@@ -34,11 +34,11 @@ struct FitWeighting {
 };
 
 // Applies the weighting in place (samples dropped by the cut are removed).
-void apply_fit_weighting(std::vector<BrdfSample> &samples, const FitWeighting &weighting);
+void apply_fit_weighting(std::vector<BrdfSample>& samples, const FitWeighting& weighting);
 
 // The weighting of the maps' fit error: the same view-cosine choice, no cut, absolute residuals.
-FitWeighting error_weighting(const FitWeighting &fit_weighting);
+FitWeighting error_weighting(const FitWeighting& fit_weighting);
 
-std::string to_string(const FitWeighting &weighting);
+std::string to_string(const FitWeighting& weighting);
 
 }  // namespace svbrdf

@@ -4,10 +4,9 @@
 
 namespace svbrdf {
 
-TexelFrame TexelFrame::from_normal_tangent(const Vec3 &normal, const Vec3 &dp_ds) {
+TexelFrame TexelFrame::from_normal_tangent(const Vec3& normal, const Vec3& dp_ds) {
   double nn = normal.norm();
-  if (!(nn > 0.0) || !std::isfinite(nn))
-    throw std::invalid_argument("texel frame: the normal is zero or not finite");
+  if (!(nn > 0.0) || !std::isfinite(nn)) throw std::invalid_argument("texel frame: the normal is zero or not finite");
   TexelFrame f;
   f.n_ = normal / nn;
   Vec3 t = dp_ds - dp_ds.dot(f.n_) * f.n_;

@@ -22,22 +22,21 @@ class TexelFrame {
 
   // From the shading normal and dP/ds (any length, not parallel to the normal). Throws
   // std::invalid_argument on a degenerate pair.
-  static TexelFrame from_normal_tangent(const Vec3 &normal, const Vec3 &dp_ds);
+  static TexelFrame from_normal_tangent(const Vec3& normal, const Vec3& dp_ds);
 
-  const Vec3 &tangent() const { return t_; }
-  const Vec3 &bitangent() const { return b_; }
-  const Vec3 &normal() const { return n_; }
+  const Vec3& tangent() const { return t_; }
+  const Vec3& bitangent() const { return b_; }
+  const Vec3& normal() const { return n_; }
 
-  Vec3 to_local(const Vec3 &world) const { return {t_.dot(world), b_.dot(world), n_.dot(world)}; }
-  Vec3 to_world(const Vec3 &local) const { return local.x() * t_ + local.y() * b_ + local.z() * n_; }
+  Vec3 to_local(const Vec3& world) const { return {t_.dot(world), b_.dot(world), n_.dot(world)}; }
+  Vec3 to_world(const Vec3& local) const { return local.x() * t_ + local.y() * b_ + local.z() * n_; }
 
  private:
   Vec3 t_ = Vec3::UnitX(), b_ = Vec3::UnitY(), n_ = Vec3::UnitZ();
 };
 
 // Ci for world-space directions (l towards the light, v towards the eye).
-inline Rgb radiance_world(const WardParams &p, const TexelFrame &frame, const Vec3 &l_world,
-                          const Vec3 &v_world) {
+inline Rgb radiance_world(const WardParams& p, const TexelFrame& frame, const Vec3& l_world, const Vec3& v_world) {
   return radiance(p, frame.to_local(l_world), frame.to_local(v_world));
 }
 

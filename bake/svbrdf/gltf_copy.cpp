@@ -19,28 +19,28 @@ namespace {
 
 using V = Eigen::Vector3d;
 
-V vec(const shading::Vec3<double> &p) { return {p.x, p.y, p.z}; }
+V vec(const shading::Vec3<double>& p) { return {p.x, p.y, p.z}; }
 
 // Any unit vector orthogonal to n.
-V orthogonal_to(const V &n) {
+V orthogonal_to(const V& n) {
   const V a = std::abs(n.x()) < 0.9 ? V::UnitX() : V::UnitY();
   return (a - a.dot(n) * n).normalized();
 }
 
 template <class T>
-void append(std::string &bin, const T &value) {
+void append(std::string& bin, const T& value) {
   const std::size_t at = bin.size();
   bin.resize(at + sizeof(T));
   std::memcpy(bin.data() + at, &value, sizeof(T));
 }
 
-void pad4(std::string &bin) {
+void pad4(std::string& bin) {
   while (bin.size() % 4) bin.push_back('\0');
 }
 
 }  // namespace
 
-std::vector<std::array<double, 4>> mesh_tangents(const surface::TriangleMesh &mesh) {
+std::vector<std::array<double, 4>> mesh_tangents(const surface::TriangleMesh& mesh) {
   const std::size_t n = mesh.positions.size();
   std::vector<V> sum(n, V::Zero());
   for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
@@ -68,8 +68,8 @@ std::vector<std::array<double, 4>> mesh_tangents(const surface::TriangleMesh &me
   return out;
 }
 
-void write_svbrdf_gltf(const surface::TriangleMesh &mesh, const std::filesystem::path &gltf_path,
-                       const GltfCopyOptions &options) {
+void write_svbrdf_gltf(const surface::TriangleMesh& mesh, const std::filesystem::path& gltf_path,
+                       const GltfCopyOptions& options) {
   using nlohmann::json;
   const std::size_t n = mesh.positions.size();
   if (n == 0 || mesh.normals.size() != n || mesh.texcoords.size() != n || mesh.indices.empty())
@@ -83,14 +83,14 @@ void write_svbrdf_gltf(const surface::TriangleMesh &mesh, const std::filesystem:
     views.push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", length}, {"target", target}});
     return static_cast<int>(views.size()) - 1;
   };
-  auto add_accessor = [&](int view, int component, std::size_t count, const char *type) {
+  auto add_accessor = [&](int view, int component, std::size_t count, const char* type) {
     accessors.push_back({{"bufferView", view}, {"componentType", component}, {"count", count}, {"type", type}});
     return static_cast<int>(accessors.size()) - 1;
   };
   constexpr int kFloat = 5126, kUint = 5125, kArray = 34962, kElements = 34963;
 
   std::size_t at = bin.size();
-  for (const auto &p : mesh.positions) {
+  for (const auto& p : mesh.positions) {
     const float f[3] = {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)};
     for (int c = 0; c < 3; ++c) lo[c] = std::min(lo[c], f[c]), hi[c] = std::max(hi[c], f[c]), append(bin, f[c]);
   }
@@ -98,18 +98,18 @@ void write_svbrdf_gltf(const surface::TriangleMesh &mesh, const std::filesystem:
   accessors[position]["min"] = {lo[0], lo[1], lo[2]};
   accessors[position]["max"] = {hi[0], hi[1], hi[2]};
   at = bin.size();
-  for (const auto &v : mesh.normals) {
+  for (const auto& v : mesh.normals) {
     V u = vec(v);
     u = u.norm() > 0 ? V(u.normalized()) : V::UnitZ();
     for (int c = 0; c < 3; ++c) append(bin, static_cast<float>(u[c]));
   }
   const int normal = add_accessor(add_view(at, bin.size() - at, kArray), kFloat, n, "VEC3");
   at = bin.size();
-  for (const auto &t : tangents)
+  for (const auto& t : tangents)
     for (int c = 0; c < 4; ++c) append(bin, static_cast<float>(t[static_cast<std::size_t>(c)]));
   const int tangent = add_accessor(add_view(at, bin.size() - at, kArray), kFloat, n, "VEC4");
   at = bin.size();
-  for (const auto &uv : mesh.texcoords) append(bin, static_cast<float>(uv[0])), append(bin, static_cast<float>(uv[1]));
+  for (const auto& uv : mesh.texcoords) append(bin, static_cast<float>(uv[0])), append(bin, static_cast<float>(uv[1]));
   const int texcoord = add_accessor(add_view(at, bin.size() - at, kArray), kFloat, n, "VEC2");
   at = bin.size();
   for (std::uint32_t i : mesh.indices) {
@@ -126,17 +126,18 @@ void write_svbrdf_gltf(const surface::TriangleMesh &mesh, const std::filesystem:
   doc["scene"] = 0;
   doc["scenes"] = {{{"nodes", {0}}}};
   doc["nodes"] = {{{"mesh", 0}, {"name", options.material_name}}};
-  doc["meshes"] = {{{"name", options.material_name},
-                    {"primitives",
-                     {{{"attributes", {{"POSITION", position}, {"NORMAL", normal}, {"TANGENT", tangent}, {"TEXCOORD_0", texcoord}}},
-                       {"indices", indices},
-                       {"material", 0},
-                       {"mode", 4}}}}}};
+  doc["meshes"] = {
+      {{"name", options.material_name},
+       {"primitives",
+        {{{"attributes", {{"POSITION", position}, {"NORMAL", normal}, {"TANGENT", tangent}, {"TEXCOORD_0", texcoord}}},
+          {"indices", indices},
+          {"material", 0},
+          {"mode", 4}}}}}};
   json material = gltf_material(options.material_name, GltfTextureIndices{}, options.blend);
   if (options.double_sided) material["doubleSided"] = true;
   doc["materials"] = {material};
   // Textures in GltfTextureIndices' order; colour textures are sRGB-encoded PNGs, the others linear.
-  const char *files[5] = {GltfTextureFiles::base_color, GltfTextureFiles::metallic_roughness, GltfTextureFiles::normal,
+  const char* files[5] = {GltfTextureFiles::base_color, GltfTextureFiles::metallic_roughness, GltfTextureFiles::normal,
                           GltfTextureFiles::anisotropy, GltfTextureFiles::specular_color};
   doc["images"] = json::array();
   doc["textures"] = json::array();

@@ -19,17 +19,17 @@
 namespace svbrdf {
 
 // Per-vertex tangents (x, y, z, w = +1) of a mesh, as above.
-std::vector<std::array<double, 4>> mesh_tangents(const surface::TriangleMesh &mesh);
+std::vector<std::array<double, 4>> mesh_tangents(const surface::TriangleMesh& mesh);
 
 struct GltfCopyOptions {
   std::string material_name = "svbrdf";
-  bool blend = false;         // alphaMode BLEND (some texel has opacity < 1)
+  bool blend = false;  // alphaMode BLEND (some texel has opacity < 1)
   bool double_sided = false;
 };
 
 // Writes `gltf_path` (and the .bin of the same stem beside it), both atomically. The textures are
 // referenced by their file names (gltf_material.hpp's GltfTextureFiles) relative to the .gltf.
-void write_svbrdf_gltf(const surface::TriangleMesh &mesh, const std::filesystem::path &gltf_path,
-                       const GltfCopyOptions &options);
+void write_svbrdf_gltf(const surface::TriangleMesh& mesh, const std::filesystem::path& gltf_path,
+                       const GltfCopyOptions& options);
 
 }  // namespace svbrdf

@@ -10,7 +10,7 @@
 
 namespace svbrdf {
 
-GltfTexel to_gltf(const WardParams &p) {
+GltfTexel to_gltf(const WardParams& p) {
   GltfTexel g;
   double a_min = std::min(p.alpha_t, p.alpha_b), a_max = std::max(p.alpha_t, p.alpha_b);
   a_min = std::clamp(a_min, 0.0, 1.0);
@@ -20,13 +20,12 @@ GltfTexel to_gltf(const WardParams &p) {
   g.anisotropy_angle = p.alpha_t >= p.alpha_b ? p.tangent_angle : p.tangent_angle + kPi / 2;
   g.specular_color = p.specular.cwiseMax(0.0).cwiseMin(1.0);
   double diffuse_weight = 1.0 - g.specular_color.maxCoeff();
-  g.base_color = diffuse_weight > 0.0 ? Rgb((p.diffuse / diffuse_weight).cwiseMax(0.0).cwiseMin(1.0))
-                                      : Rgb::Zero();
+  g.base_color = diffuse_weight > 0.0 ? Rgb((p.diffuse / diffuse_weight).cwiseMax(0.0).cwiseMin(1.0)) : Rgb::Zero();
   g.normal = p.normal.normalized();
   return g;
 }
 
-std::pair<double, double> gltf_alphas(const GltfTexel &g) {
+std::pair<double, double> gltf_alphas(const GltfTexel& g) {
   double alpha = g.roughness * g.roughness;
   double s2 = g.anisotropy_strength * g.anisotropy_strength;
   return {alpha + s2 * (1.0 - alpha), alpha};
@@ -36,10 +35,9 @@ std::uint8_t encode_unorm8(double value) { return bake::io::to8bit(value); }
 
 std::uint8_t encode_srgb8(double linear) { return bake::io::to8bit(bake::io::srgbFromLinear(linear)); }
 
-void write_gltf_textures(const std::filesystem::path &folder, const SvbrdfMaps &maps) {
+void write_gltf_textures(const std::filesystem::path& folder, const SvbrdfMaps& maps) {
   std::size_t n = maps.params.size();
-  if (n != static_cast<std::size_t>(maps.width) * static_cast<std::size_t>(maps.height) ||
-      maps.opacity.size() != n)
+  if (n != static_cast<std::size_t>(maps.width) * static_cast<std::size_t>(maps.height) || maps.opacity.size() != n)
     throw std::invalid_argument("write_gltf_textures: inconsistent maps");
   const int w = maps.width, h = maps.height;
   bake::io::Image8 base(w, h, 4), mr(w, h, 3), normal(w, h, 3), aniso(w, h, 3), spec(w, h, 3);
@@ -69,7 +67,7 @@ void write_gltf_textures(const std::filesystem::path &folder, const SvbrdfMaps &
   files.commit();
 }
 
-nlohmann::json gltf_material(const std::string &name, const GltfTextureIndices &t, bool blend) {
+nlohmann::json gltf_material(const std::string& name, const GltfTextureIndices& t, bool blend) {
   using nlohmann::json;
   json m;
   m["name"] = name;

@@ -50,22 +50,22 @@ struct GltfTexel {
   Vec3 normal = Vec3::UnitZ();       // tangent space
 };
 
-GltfTexel to_gltf(const WardParams &p);
+GltfTexel to_gltf(const WardParams& p);
 
 // glTF's anisotropic GGX roughness pair (along the anisotropy direction, across it) for a texel,
 // from the glTF parameters (KHR_materials_anisotropy: a_t = mix(r^2, 1, s^2), a_b = r^2).
-std::pair<double, double> gltf_alphas(const GltfTexel &g);
+std::pair<double, double> gltf_alphas(const GltfTexel& g);
 
 struct GltfTextureFiles {
-  static constexpr const char *base_color = "gltf_base_color.png";
-  static constexpr const char *metallic_roughness = "gltf_metallic_roughness.png";
-  static constexpr const char *normal = "gltf_normal.png";
-  static constexpr const char *anisotropy = "gltf_anisotropy.png";
-  static constexpr const char *specular_color = "gltf_specular_color.png";
+  static constexpr const char* base_color = "gltf_base_color.png";
+  static constexpr const char* metallic_roughness = "gltf_metallic_roughness.png";
+  static constexpr const char* normal = "gltf_normal.png";
+  static constexpr const char* anisotropy = "gltf_anisotropy.png";
+  static constexpr const char* specular_color = "gltf_specular_color.png";
 };
 
 // Writes the five PNGs into `folder` atomically (all or none replaced).
-void write_gltf_textures(const std::filesystem::path &folder, const SvbrdfMaps &maps);
+void write_gltf_textures(const std::filesystem::path& folder, const SvbrdfMaps& maps);
 
 // Where the glTF document keeps the five textures (indices into its "textures" array).
 struct GltfTextureIndices {
@@ -75,7 +75,7 @@ struct GltfTextureIndices {
 // The material object for the glTF copy's "materials" array; the document must also list
 // "KHR_materials_anisotropy" and "KHR_materials_specular" in extensionsUsed. alphaMode BLEND when
 // `blend` (some texel has opacity < 1), else OPAQUE.
-nlohmann::json gltf_material(const std::string &name, const GltfTextureIndices &textures, bool blend);
+nlohmann::json gltf_material(const std::string& name, const GltfTextureIndices& textures, bool blend);
 
 // 8-bit encodings used by the textures (bake/io's sRGB transfer and rounding; exposed for tests).
 std::uint8_t encode_srgb8(double linear);

@@ -28,9 +28,9 @@ struct TileStats {
   std::uint64_t non_finite = 0;
 };
 
-void fit_tile(int i0, int j0, int i1, int j1, const std::vector<std::uint8_t> &covered,
-              const TexelFactory &texels, const DirectionAcquisition &acquisition,
-              const MapFitOptions &options, SvbrdfMaps &maps, TileStats &ts, MapFitProgress *progress) {
+void fit_tile(int i0, int j0, int i1, int j1, const std::vector<std::uint8_t>& covered, const TexelFactory& texels,
+              const DirectionAcquisition& acquisition, const MapFitOptions& options, SvbrdfMaps& maps, TileStats& ts,
+              MapFitProgress* progress) {
   bool have_previous = false;
   WardParams previous;
   for (int j = j0; j < j1; ++j)
@@ -40,7 +40,7 @@ void fit_tile(int i0, int j0, int i1, int j1, const std::vector<std::uint8_t> &c
       std::unique_ptr<TexelProbe> probe;
       try {
         probe = texels(i, j);
-      } catch (const std::invalid_argument &) {
+      } catch (const std::invalid_argument&) {
         ++ts.skipped;
         continue;
       }
@@ -49,7 +49,7 @@ void fit_tile(int i0, int j0, int i1, int j1, const std::vector<std::uint8_t> &c
       ts.acquisition += counters;
       ts.area_max = std::max(ts.area_max, counters.area_evaluations);
       const std::size_t before = samples.size();
-      std::erase_if(samples, [](const BrdfSample &s) { return !s.radiance.allFinite(); });
+      std::erase_if(samples, [](const BrdfSample& s) { return !s.radiance.allFinite(); });
       ts.non_finite += before - samples.size();
       // The map's fit error is the relative RMS over all acquired samples (with the view cosine
       // when chosen), whatever the fit itself emphasised (cut, relative residuals): one meaning
@@ -82,16 +82,17 @@ void fit_tile(int i0, int j0, int i1, int j1, const std::vector<std::uint8_t> &c
 
 }  // namespace
 
-SvbrdfMaps fit_map(int width, int height, const std::vector<std::uint8_t> &covered,
-                   const TexelFactory &texels, const DirectionAcquisition &acquisition,
-                   const MapFitOptions &options, MapFitStats &stats, MapFitProgress *progress) {
+SvbrdfMaps fit_map(int width, int height, const std::vector<std::uint8_t>& covered, const TexelFactory& texels,
+                   const DirectionAcquisition& acquisition, const MapFitOptions& options, MapFitStats& stats,
+                   MapFitProgress* progress) {
   if (width < 1 || height < 1 || covered.size() != static_cast<std::size_t>(width) * height)
     throw std::invalid_argument("fit_map: the chart mask does not match the map size");
   if (options.tile < 1) throw std::invalid_argument("fit_map: the tile size must be at least 1");
   const auto start = Clock::now();
   SvbrdfMaps maps(width, height);
   if (progress)
-    progress->cellsTotal = static_cast<std::uint64_t>(std::count_if(covered.begin(), covered.end(), [](auto c) { return c != 0; }));
+    progress->cellsTotal =
+        static_cast<std::uint64_t>(std::count_if(covered.begin(), covered.end(), [](auto c) { return c != 0; }));
   const int tiles_x = (width + options.tile - 1) / options.tile;
   const int tiles_y = (height + options.tile - 1) / options.tile;
   const int threads = options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
@@ -104,8 +105,8 @@ SvbrdfMaps fit_map(int width, int height, const std::vector<std::uint8_t> &cover
     tbb::parallel_for(0, tiles_x * tiles_y, [&](int t) {
       const int i0 = (t % tiles_x) * options.tile, j0 = (t / tiles_x) * options.tile;
       TileStats ts;
-      fit_tile(i0, j0, std::min(i0 + options.tile, width), std::min(j0 + options.tile, height), covered,
-               texels, acquisition, options, maps, ts, progress);
+      fit_tile(i0, j0, std::min(i0 + options.tile, width), std::min(j0 + options.tile, height), covered, texels,
+               acquisition, options, maps, ts, progress);
       std::lock_guard<std::mutex> lock(merge);
       stats.acquisition += ts.acquisition;
       stats.area_samples_max = std::max(stats.area_samples_max, ts.area_max);
@@ -122,7 +123,7 @@ SvbrdfMaps fit_map(int width, int height, const std::vector<std::uint8_t> &cover
   return maps;
 }
 
-std::int64_t dilate(SvbrdfMaps &maps, int rings) {
+std::int64_t dilate(SvbrdfMaps& maps, int rings) {
   const int w = maps.width, h = maps.height;
   std::vector<std::uint8_t> filled(maps.covered);
   std::vector<float> rank(maps.fit_error);  // a filled texel's source's fit error
@@ -135,13 +136,12 @@ std::int64_t dilate(SvbrdfMaps &maps, int rings) {
         const std::size_t k = maps.index(i, j);
         if (filled[k]) continue;
         std::ptrdiff_t best = -1;
-        for (const auto &d : kNeighbours) {
+        for (const auto& d : kNeighbours) {
           const int x = i + d[0], y = j + d[1];
           if (x < 0 || y < 0 || x >= w || y >= h) continue;
           const std::size_t n = maps.index(x, y);
           if (!filled[n]) continue;
-          if (best < 0 || rank[n] < rank[static_cast<std::size_t>(best)])
-            best = static_cast<std::ptrdiff_t>(n);
+          if (best < 0 || rank[n] < rank[static_cast<std::size_t>(best)]) best = static_cast<std::ptrdiff_t>(n);
         }
         if (best < 0) continue;
         const auto b = static_cast<std::size_t>(best);

@@ -33,20 +33,20 @@ namespace svbrdf {
 using TexelFactory = std::function<std::unique_ptr<TexelProbe>(int i, int j)>;
 
 struct MapFitOptions {
-  int tile = 8;          // tile side in texels
-  int threads = 0;       // 0: all cores
+  int tile = 8;     // tile side in texels
+  int threads = 0;  // 0: all cores
   bool warm_start = true;
   FitWeighting weighting;
-  FitOptions fit;        // its warm_start is set per texel
+  FitOptions fit;  // its warm_start is set per texel
 };
 
 struct MapFitStats {
-  AcquisitionCounters acquisition;   // summed over texels (seconds: summed thread time)
+  AcquisitionCounters acquisition;     // summed over texels (seconds: summed thread time)
   std::uint64_t area_samples_max = 0;  // the most area evaluations one texel needed
-  double fit_seconds = 0.0;          // summed thread time
+  double fit_seconds = 0.0;            // summed thread time
   std::uint64_t lm_runs = 0, lm_iterations = 0;
   std::int64_t texels_fitted = 0;
-  std::int64_t texels_skipped = 0;   // covered by the chart mask but not fittable (see above)
+  std::int64_t texels_skipped = 0;  // covered by the chart mask but not fittable (see above)
   std::uint64_t non_finite_samples = 0;
   double wall_seconds = 0.0;
   int threads = 0;
@@ -56,15 +56,15 @@ struct MapFitStats {
 using MapFitProgress = bake::sample::Progress;
 
 // covered: width x height bytes, row-major (row 0 = t = 0), nonzero = inside a chart.
-SvbrdfMaps fit_map(int width, int height, const std::vector<std::uint8_t> &covered,
-                   const TexelFactory &texels, const DirectionAcquisition &acquisition,
-                   const MapFitOptions &options, MapFitStats &stats, MapFitProgress *progress = nullptr);
+SvbrdfMaps fit_map(int width, int height, const std::vector<std::uint8_t>& covered, const TexelFactory& texels,
+                   const DirectionAcquisition& acquisition, const MapFitOptions& options, MapFitStats& stats,
+                   MapFitProgress* progress = nullptr);
 
 // Grows the maps `rings` texels beyond the fitted texels: an unfilled texel next to filled ones
 // (8-neighbourhood) takes all parameters, ambient and opacity of the filled neighbour with the
 // lowest fit error (ties: the first in a fixed neighbour order). Parameters are copied, not
 // averaged: an average of two lobes (tangent angles across the canonical wrap, say) is not a lobe
 // of either. Coverage stays 0 there. Returns the number of texels filled.
-std::int64_t dilate(SvbrdfMaps &maps, int rings);
+std::int64_t dilate(SvbrdfMaps& maps, int rings);
 
 }  // namespace svbrdf

@@ -31,10 +31,10 @@ SvbrdfMaps::SvbrdfMaps(int w, int h) : width(w), height(h) {
 
 namespace {
 
-void check_consistent(const SvbrdfMaps &m) {
+void check_consistent(const SvbrdfMaps& m) {
   std::size_t n = static_cast<std::size_t>(m.width) * static_cast<std::size_t>(m.height);
-  if (m.width < 1 || m.height < 1 || m.params.size() != n || m.ambient.size() != n ||
-      m.opacity.size() != n || m.fit_error.size() != n || m.covered.size() != n)
+  if (m.width < 1 || m.height < 1 || m.params.size() != n || m.ambient.size() != n || m.opacity.size() != n ||
+      m.fit_error.size() != n || m.covered.size() != n)
     throw std::invalid_argument("svbrdf maps: the per-texel arrays do not match the size");
 }
 
@@ -49,14 +49,14 @@ double percentile(std::vector<double> v, double q) {
 
 }  // namespace
 
-nlohmann::json map_statistics(const SvbrdfMaps &maps) {
+nlohmann::json map_statistics(const SvbrdfMaps& maps) {
   check_consistent(maps);
   std::vector<double> errors;
   double rho_d_max = 0, rho_s_max = 0, alpha_min = INFINITY, alpha_max = 0, tilt_max = 0;
   double energy_max = 0;
   for (std::size_t k = 0; k < maps.params.size(); ++k) {
     if (!maps.covered[k]) continue;
-    const WardParams &p = maps.params[k];
+    const WardParams& p = maps.params[k];
     errors.push_back(maps.fit_error[k]);
     rho_d_max = std::max(rho_d_max, p.diffuse.maxCoeff());
     rho_s_max = std::max(rho_s_max, p.specular.maxCoeff());
@@ -84,24 +84,20 @@ nlohmann::json map_statistics(const SvbrdfMaps &maps) {
                     {"p95", percentile(errors, 0.95)},
                     {"max", errors.empty() ? 0.0 : *std::max_element(errors.begin(), errors.end())}};
   if (errors.empty()) alpha_min = 0;
-  j["parameters"] = {{"rho_d_max", rho_d_max},
-                     {"rho_s_max", rho_s_max},
-                     {"rho_d_plus_rho_s_max", energy_max},
-                     {"alpha_min", alpha_min},
-                     {"alpha_max", alpha_max},
-                     {"normal_tilt_max_deg", tilt_max * 180.0 / kPi}};
+  j["parameters"] = {
+      {"rho_d_max", rho_d_max}, {"rho_s_max", rho_s_max}, {"rho_d_plus_rho_s_max", energy_max},
+      {"alpha_min", alpha_min}, {"alpha_max", alpha_max}, {"normal_tilt_max_deg", tilt_max * 180.0 / kPi}};
   return j;
 }
 
-void write_svbrdf_maps(const fs::path &folder, const SvbrdfMaps &maps, const nlohmann::json &stats) {
+void write_svbrdf_maps(const fs::path& folder, const SvbrdfMaps& maps, const nlohmann::json& stats) {
   check_consistent(maps);
   const int w = maps.width, h = maps.height;
-  bake::io::Image diffuse(w, h, 4), specular(w, h, 3), lobe(w, h, 3), normal(w, h, 3),
-      ambient(w, h, 4), error(w, h, 1);
+  bake::io::Image diffuse(w, h, 4), specular(w, h, 3), lobe(w, h, 3), normal(w, h, 3), ambient(w, h, 4), error(w, h, 1);
   for (int j = 0; j < h; ++j)
     for (int i = 0; i < w; ++i) {
       std::size_t k = maps.index(i, j);
-      const WardParams &p = maps.params[k];
+      const WardParams& p = maps.params[k];
       for (int c = 0; c < 3; ++c) {
         diffuse.at(i, j, c) = static_cast<float>(p.diffuse[c]);
         specular.at(i, j, c) = static_cast<float>(p.specular[c]);
@@ -128,21 +124,21 @@ void write_svbrdf_maps(const fs::path &folder, const SvbrdfMaps &maps, const nlo
 
 namespace {
 
-bake::io::Image read_checked(const fs::path &path, int channels, int width, int height) {
+bake::io::Image read_checked(const fs::path& path, int channels, int width, int height) {
   bake::io::Image image = bake::io::readImage(path);
   if (image.channels != channels)
-    throw std::runtime_error(path.string() + ": expected " + std::to_string(channels) +
-                             " channels, found " + std::to_string(image.channels));
+    throw std::runtime_error(path.string() + ": expected " + std::to_string(channels) + " channels, found " +
+                             std::to_string(image.channels));
   if (width > 0 && (image.width != width || image.height != height))
     throw std::runtime_error(path.string() + ": size " + std::to_string(image.width) + "x" +
-                             std::to_string(image.height) + " differs from diffuse.exr's " +
-                             std::to_string(width) + "x" + std::to_string(height));
+                             std::to_string(image.height) + " differs from diffuse.exr's " + std::to_string(width) +
+                             "x" + std::to_string(height));
   return image;
 }
 
 }  // namespace
 
-SvbrdfMaps read_svbrdf_maps(const fs::path &folder) {
+SvbrdfMaps read_svbrdf_maps(const fs::path& folder) {
   bake::io::Image diffuse = read_checked(folder / SvbrdfFiles::diffuse, 4, 0, 0);
   const int w = diffuse.width, h = diffuse.height;
   bake::io::Image specular = read_checked(folder / SvbrdfFiles::specular, 3, w, h);
@@ -154,7 +150,7 @@ SvbrdfMaps read_svbrdf_maps(const fs::path &folder) {
   for (int j = 0; j < h; ++j)
     for (int i = 0; i < w; ++i) {
       std::size_t k = maps.index(i, j);
-      WardParams &p = maps.params[k];
+      WardParams& p = maps.params[k];
       for (int c = 0; c < 3; ++c) {
         p.diffuse[c] = diffuse.at(i, j, c);
         p.specular[c] = specular.at(i, j, c);

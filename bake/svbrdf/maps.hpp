@@ -54,47 +54,46 @@
 
 namespace svbrdf {
 
-inline constexpr const char *kSvbrdfFormat = "shadebake-svbrdf";
+inline constexpr const char* kSvbrdfFormat = "shadebake-svbrdf";
 inline constexpr int kSvbrdfVersion = 1;
 
 struct SvbrdfMaps {
   int width = 0, height = 0;
-  std::vector<WardParams> params;      // row-major, row 0 = top (t = 0)
-  std::vector<Rgb> ambient;            // Ci under an ambient light of intensity 1 alone
-  std::vector<float> opacity;          // Oi
-  std::vector<float> fit_error;        // per texel, 0 where not covered
-  std::vector<std::uint8_t> covered;   // 1 = fitted texel inside a chart
+  std::vector<WardParams> params;     // row-major, row 0 = top (t = 0)
+  std::vector<Rgb> ambient;           // Ci under an ambient light of intensity 1 alone
+  std::vector<float> opacity;         // Oi
+  std::vector<float> fit_error;       // per texel, 0 where not covered
+  std::vector<std::uint8_t> covered;  // 1 = fitted texel inside a chart
 
   SvbrdfMaps() = default;
-  SvbrdfMaps(int width, int height);   // all texels neutral and uncovered
+  SvbrdfMaps(int width, int height);  // all texels neutral and uncovered
   std::size_t index(int i, int j) const { return static_cast<std::size_t>(j) * width + i; }
   static WardParams neutral();
 };
 
 // The file names inside the svbrdf/ folder.
 struct SvbrdfFiles {
-  static constexpr const char *diffuse = "diffuse.exr";
-  static constexpr const char *specular = "specular.exr";
-  static constexpr const char *lobe = "lobe.exr";
-  static constexpr const char *normal = "normal.exr";
-  static constexpr const char *ambient = "ambient.exr";
-  static constexpr const char *fit_error = "fit_error.exr";
-  static constexpr const char *stats = "stats.json";
+  static constexpr const char* diffuse = "diffuse.exr";
+  static constexpr const char* specular = "specular.exr";
+  static constexpr const char* lobe = "lobe.exr";
+  static constexpr const char* normal = "normal.exr";
+  static constexpr const char* ambient = "ambient.exr";
+  static constexpr const char* fit_error = "fit_error.exr";
+  static constexpr const char* stats = "stats.json";
 };
 
 // Statistics of the maps themselves: format, version, model and conventions, resolution, the
 // files, covered texels, the fit error over covered texels (mean, median, p95, max) and parameter
 // ranges. The bake adds "acquisition" and "fit" objects (counters, times) before writing.
-nlohmann::json map_statistics(const SvbrdfMaps &maps);
+nlohmann::json map_statistics(const SvbrdfMaps& maps);
 
 // Writes the six EXR files and stats.json into `folder` (created if needed) atomically: nothing
 // is replaced unless every file was written. `stats` is written as given (start from
 // map_statistics()). Throws std::runtime_error with a one-line message on failure and
 // std::invalid_argument on inconsistent maps.
-void write_svbrdf_maps(const std::filesystem::path &folder, const SvbrdfMaps &maps,
-                       const nlohmann::json &stats);
+void write_svbrdf_maps(const std::filesystem::path& folder, const SvbrdfMaps& maps, const nlohmann::json& stats);
 
 // Reads the six EXR files back, checking sizes and channels (std::runtime_error on a mismatch).
-SvbrdfMaps read_svbrdf_maps(const std::filesystem::path &folder);
+SvbrdfMaps read_svbrdf_maps(const std::filesystem::path& folder);
 
 }  // namespace svbrdf

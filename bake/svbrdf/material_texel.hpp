@@ -21,25 +21,22 @@ class MaterialTexel final : public TexelProbe {
  public:
   // texel: the texel's rectangle in texture space. Throws std::invalid_argument when the texel's
   // centre lies outside every chart of the surface.
-  MaterialTexel(const shaders::Material &material, const surface::TextureSurface &surface,
-                const surface::Rect &texel);
+  MaterialTexel(const shaders::Material& material, const surface::TextureSurface& surface, const surface::Rect& texel);
 
-  Rgb point(const Eigen::Vector2d &texel_offset, const Vec3 &light_local,
-            const Vec3 &view_local) const override;
+  Rgb point(const Eigen::Vector2d& texel_offset, const Vec3& light_local, const Vec3& view_local) const override;
   // Affine arithmetic over the region (acquisition.hpp's axes): s, t of the texel part, the light
   // and view directions from their (z, w) ranges through the reference frame, one distant light
   // of intensity 1; a region over several surface pieces is the join of their forms.
-  bool area(const bake::sample::Domain &domain, const bake::sample::Region &region,
-            bake::sample::AreaSample &out) const override;
+  bool area(const bake::sample::Domain& domain, const bake::sample::Region& region,
+            bake::sample::AreaSample& out) const override;
   // The affine symbol budget K of area() (default 24: six inputs and what the shader derives).
   void set_symbols(int k) { symbols_ = k; }
 
   // The reference frame at the texel's centre, and at any point of the texel.
-  const TexelFrame &frame() const { return frame_; }
-  TexelFrame frame_at(const Eigen::Vector2d &texel_offset) const;
+  const TexelFrame& frame() const { return frame_; }
+  TexelFrame frame_at(const Eigen::Vector2d& texel_offset) const;
   // Ci for world-space directions at a point of the texel (tests, references).
-  Rgb point_world(const Eigen::Vector2d &texel_offset, const Vec3 &light_world,
-                  const Vec3 &view_world) const;
+  Rgb point_world(const Eigen::Vector2d& texel_offset, const Vec3& light_world, const Vec3& view_world) const;
 
   // Ci under an ambient light of intensity 1 alone, and Oi, at the texel's centre with the view
   // along N0 (maps.hpp: ambient.exr).
@@ -51,13 +48,13 @@ class MaterialTexel final : public TexelProbe {
     Rgb ci;
     double oi;
   };
-  Evaluation shade(const Eigen::Vector2d &texel_offset, const std::vector<shading::LightSpec> &lights,
-                   const Vec3 &view_world) const;
+  Evaluation shade(const Eigen::Vector2d& texel_offset, const std::vector<shading::LightSpec>& lights,
+                   const Vec3& view_world) const;
   // The piece under a point of the texel (near a chart border, the centre's piece extended).
   surface::PieceId piece_at(double s, double t) const;
 
-  const shaders::Material &material_;
-  const surface::TextureSurface &surface_;
+  const shaders::Material& material_;
+  const surface::TextureSurface& surface_;
   surface::Rect texel_;
   surface::PieceId centre_piece_;
   TexelFrame frame_;

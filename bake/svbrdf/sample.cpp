@@ -4,9 +4,9 @@
 
 namespace svbrdf {
 
-double relative_rms(const WardParams &p, std::span<const BrdfSample> samples) {
+double relative_rms(const WardParams& p, std::span<const BrdfSample> samples) {
   double residual = 0.0, signal = 0.0;
-  for (const BrdfSample &s : samples) {
+  for (const BrdfSample& s : samples) {
     Rgb r = radiance(p, s.light, s.view) - s.radiance;
     residual += s.weight * r.square().sum();
     signal += s.weight * s.radiance.square().sum();

@@ -2,11 +2,9 @@
 
 namespace svbrdf {
 
-LobeFrame<double> lobe_frame(const WardParams &p) {
-  return lobe_frame(normalized(to_v3(p.normal)), p.tangent_angle);
-}
+LobeFrame<double> lobe_frame(const WardParams& p) { return lobe_frame(normalized(to_v3(p.normal)), p.tangent_angle); }
 
-double gmd_lobe(const WardParams &p, const Vec3 &l, const Vec3 &v) {
+double gmd_lobe(const WardParams& p, const Vec3& l, const Vec3& v) {
   LobeFrame<double> f = lobe_frame(p);
   V3<double> lv = to_v3(l);
   double cos_i = dot(f.n, lv);
@@ -15,11 +13,9 @@ double gmd_lobe(const WardParams &p, const Vec3 &l, const Vec3 &v) {
   return w.specular / (kPi * cos_i);
 }
 
-Rgb brdf(const WardParams &p, const Vec3 &l, const Vec3 &v) {
-  return p.diffuse / kPi + p.specular * gmd_lobe(p, l, v);
-}
+Rgb brdf(const WardParams& p, const Vec3& l, const Vec3& v) { return p.diffuse / kPi + p.specular * gmd_lobe(p, l, v); }
 
-Rgb radiance(const WardParams &p, const Vec3 &l, const Vec3 &v) {
+Rgb radiance(const WardParams& p, const Vec3& l, const Vec3& v) {
   WardTerms<double> w = ward_terms(to_v3(l), to_v3(v), lobe_frame(p), p.alpha_t, p.alpha_b);
   return p.diffuse * w.diffuse + p.specular * w.specular;
 }

@@ -65,13 +65,13 @@ inline constexpr double kMaxRoughness = 1.0;
 
 // One texel's parameters. The frame is relative to the texel's reference frame.
 struct WardParams {
-  Rgb diffuse = Rgb::Zero();   // rho_d per channel, in [0, 1]
-  Rgb specular = Rgb::Zero();  // rho_s per channel, in [0, 1], rho_d + rho_s <= 1
-  double alpha_t = 0.1;        // roughness along the lobe tangent t
-  double alpha_b = 0.1;        // roughness along b = n x t
-  Vec3 normal = Vec3::UnitZ(); // lobe normal n, unit, in the reference frame
-  double tangent_angle = 0.0;  // psi: t is the reference tangent x projected into n's tangent
-                               // plane, then turned by psi about n (counter-clockwise seen from n)
+  Rgb diffuse = Rgb::Zero();    // rho_d per channel, in [0, 1]
+  Rgb specular = Rgb::Zero();   // rho_s per channel, in [0, 1], rho_d + rho_s <= 1
+  double alpha_t = 0.1;         // roughness along the lobe tangent t
+  double alpha_b = 0.1;         // roughness along b = n x t
+  Vec3 normal = Vec3::UnitZ();  // lobe normal n, unit, in the reference frame
+  double tangent_angle = 0.0;   // psi: t is the reference tangent x projected into n's tangent
+                                // plane, then turned by psi about n (counter-clockwise seen from n)
 };
 
 // A tiny 3-vector over any scalar (double, Eigen::AutoDiffScalar) so the same formula gives values
@@ -82,27 +82,27 @@ struct V3 {
 };
 
 template <class T>
-T dot(const V3<T> &a, const V3<T> &b) {
+T dot(const V3<T>& a, const V3<T>& b) {
   return a.x * b.x + a.y * b.y + a.z * b.z;
 }
 // A dot product of a T vector with a vector of plain directions D, returned as T (the explicit
 // result type keeps AutoDiffScalar expression templates from outliving their operands).
 template <class T, class D>
-T mixed_dot(const V3<T> &a, const V3<D> &b) {
+T mixed_dot(const V3<T>& a, const V3<D>& b) {
   return T(a.x * b.x + a.y * b.y + a.z * b.z);
 }
 template <class T>
-V3<T> cross(const V3<T> &a, const V3<T> &b) {
+V3<T> cross(const V3<T>& a, const V3<T>& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 template <class T>
-V3<T> normalized(const V3<T> &a) {
+V3<T> normalized(const V3<T>& a) {
   using std::sqrt;
   T inv = T(1) / sqrt(dot(a, a));
   return {a.x * inv, a.y * inv, a.z * inv};
 }
-inline V3<double> to_v3(const Vec3 &v) { return {v.x(), v.y(), v.z()}; }
-inline Vec3 to_vec3(const V3<double> &v) { return {v.x, v.y, v.z}; }
+inline V3<double> to_v3(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+inline Vec3 to_vec3(const V3<double>& v) { return {v.x, v.y, v.z}; }
 
 // Orthonormal lobe frame in reference-frame coordinates.
 template <class T>
@@ -114,7 +114,7 @@ struct LobeFrame {
 // b0 = n x t0, t = cos(psi) t0 + sin(psi) b0, b = n x t. Needs n.x < 1 (the fit keeps the normal's
 // tilt below about 71 degrees, so n never reaches the x axis).
 template <class T>
-LobeFrame<T> lobe_frame(const V3<T> &n, const T &psi) {
+LobeFrame<T> lobe_frame(const V3<T>& n, const T& psi) {
   using std::cos;
   using std::sin;
   V3<T> x{T(1), T(0), T(0)};
@@ -136,8 +136,7 @@ struct WardTerms {
 // The directions l, v have their own type D (plain doubles while the fit differentiates only with
 // respect to the lobe's frame and roughness).
 template <class T, class D>
-WardTerms<T> ward_terms(const V3<D> &l, const V3<D> &v, const LobeFrame<T> &f, const T &alpha_t,
-                        const T &alpha_b) {
+WardTerms<T> ward_terms(const V3<D>& l, const V3<D>& v, const LobeFrame<T>& f, const T& alpha_t, const T& alpha_b) {
   using std::exp;
   T cos_i = mixed_dot(f.n, l);
   if (!(cos_i > 0.0)) return {T(0), T(0)};
@@ -154,16 +153,16 @@ WardTerms<T> ward_terms(const V3<D> &l, const V3<D> &v, const LobeFrame<T> &f, c
 }
 
 // f_GMD(l, v) alone (rho_s = 1), without the cosine and without pi: the BRDF lobe itself.
-double gmd_lobe(const WardParams &p, const Vec3 &l, const Vec3 &v);
+double gmd_lobe(const WardParams& p, const Vec3& l, const Vec3& v);
 
 // The full BRDF f_r(l, v) per channel (1/sr).
-Rgb brdf(const WardParams &p, const Vec3 &l, const Vec3 &v);
+Rgb brdf(const WardParams& p, const Vec3& l, const Vec3& v);
 
 // Ci(l, v) per channel for a distant light of intensity 1 (see the header comment).
-Rgb radiance(const WardParams &p, const Vec3 &l, const Vec3 &v);
+Rgb radiance(const WardParams& p, const Vec3& l, const Vec3& v);
 
 // The lobe frame of p as unit vectors in the reference frame.
-LobeFrame<double> lobe_frame(const WardParams &p);
+LobeFrame<double> lobe_frame(const WardParams& p);
 
 // The same lobe written with the other tangent: (a_t, a_b, psi) and (a_b, a_t, psi + pi/2) are one
 // lobe, and psi is periodic with period pi. canonical() picks psi in (-pi/4, pi/4], swapping the

@@ -71,9 +71,12 @@ class FormMaker {
         const Interval r = x.range();
         double target;
         const int k = rng_.integer(0, 3);
-        if (k == 0 && d != Domain::Pos) target = 0.0;                                   // touching 0
-        else if (k <= 1) target = s * std::ldexp(1.0, -rng_.integer(10, 60));           // near 0
-        else target = s * rng_.uniform(0.0, 2.0);
+        if (k == 0 && d != Domain::Pos)
+          target = 0.0;  // touching 0
+        else if (k <= 1)
+          target = s * std::ldexp(1.0, -rng_.integer(10, 60));  // near 0
+        else
+          target = s * rng_.uniform(0.0, 2.0);
         x = x + (target - r.lo());
         if (d == Domain::NonZero && rng_.chance(0.5)) x = -x;
         break;
@@ -82,9 +85,12 @@ class FormMaker {
         // ranges in [-1, 1] (asin, acos): inside, touching an end, or reaching beyond it (clipped)
         const Interval r = x.range();
         const int k = rng_.integer(0, 5);
-        if (k == 0) x = x + (1.0 - r.hi());
-        else if (k == 1) x = x + (-1.0 - r.lo());
-        else if (k == 2) x = x * std::ldexp(1.0, -rng_.integer(0, 40));  // near 0
+        if (k == 0)
+          x = x + (1.0 - r.hi());
+        else if (k == 1)
+          x = x + (-1.0 - r.lo());
+        else if (k == 2)
+          x = x * std::ldexp(1.0, -rng_.integer(0, 40));  // near 0
         break;
       }
       case Domain::Unit: {
@@ -155,6 +161,8 @@ struct Op {
 double no_param(Rng&) { return 0.0; }
 double scalar_param(Rng& rng) { return (rng.chance(0.5) ? 1.0 : -1.0) * rng.scale(); }
 
+// clang-format off
+// a table, one operation per entry: kept as written
 std::vector<Op> make_ops() {
   using A = std::array<Affine, 3>;
   using I = std::array<Interval, 3>;
@@ -329,6 +337,7 @@ std::vector<Op> make_ops() {
   ops.push_back({"less_equal", 2, {D, D}, no_param, [=](const A& a, double) { return encode_a(a[0] <= a[1]); },
                  [=](const I& a, double) { return encode(a[0] <= a[1]); },
                  [](const M& v, double) { return MX(v[0] <= v[1] ? 1 : 0); }});
+  // clang-format on
   return ops;
 }
 
@@ -337,9 +346,10 @@ struct Tally {
 };
 
 void report(const char* kind, const Op& op, const Tally& t) {
-  std::printf("%-8s %-13s trials %7ld  skipped: outside domain %5ld, outside operand bound %5ld;  "
-              "whole-line results %5ld  escapes %ld\n", kind, op.name, t.trials, t.skipped, t.outside_bound, t.entire,
-              t.failures);
+  std::printf(
+      "%-8s %-13s trials %7ld  skipped: outside domain %5ld, outside operand bound %5ld;  "
+      "whole-line results %5ld  escapes %ld\n",
+      kind, op.name, t.trials, t.skipped, t.outside_bound, t.entire, t.failures);
 }
 
 Tally run_affine(const Op& op, std::uint64_t seed) {
@@ -384,7 +394,8 @@ Tally run_affine(const Op& op, std::uint64_t seed) {
         std::printf("ESCAPE affine %s (param %.17g) %s%s%s\n", op.name, p, c.range_ok ? "" : "range ",
                     c.value_ok ? "" : "value ", c.radius_ok ? "" : "radius");
         for (int i = 0; i < op.arity; ++i)
-          std::printf("  operand %d: %s\n  value %s\n", i, aa_test::describe(a[i]).c_str(), aa_test::to_string(v[i]).c_str());
+          std::printf("  operand %d: %s\n  value %s\n", i, aa_test::describe(a[i]).c_str(),
+                      aa_test::to_string(v[i]).c_str());
         std::printf("  result: %s\n  truth %s\n", aa_test::describe(z).c_str(), aa_test::to_string(truth).c_str());
       }
     }
@@ -421,7 +432,8 @@ Tally run_interval(const Op& op, std::uint64_t seed) {
       if (++t.failures <= 5) {
         std::printf("ESCAPE interval %s (param %.17g)\n", op.name, p);
         for (int i = 0; i < op.arity; ++i)
-          std::printf("  operand %d: [%.17g, %.17g] point %s\n", i, iv[i].lo(), iv[i].hi(), aa_test::to_string(v[i]).c_str());
+          std::printf("  operand %d: [%.17g, %.17g] point %s\n", i, iv[i].lo(), iv[i].hi(),
+                      aa_test::to_string(v[i]).c_str());
         std::printf("  result [%.17g, %.17g] flags %s\n  truth %s\n", z.lo(), z.hi(), aa::to_string(z.flags()).c_str(),
                     aa_test::to_string(truth).c_str());
       }
@@ -479,18 +491,30 @@ TEST(AA_SUITE(LibmAccuracy), WithinDocumentedUlps) {
     bool positive;
   };
   const std::vector<Fn> fns = {
-      {"exp", [](double x, double) { return std::exp(x); }, [](const Mp& x, const Mp&) { return Mp(exp(x)); }, -6, 2.85, false},
-      {"log", [](double x, double) { return std::log(x); }, [](const Mp& x, const Mp&) { return Mp(log(x)); }, -300, 300, true},
-      {"sin", [](double x, double) { return std::sin(x); }, [](const Mp& x, const Mp&) { return Mp(sin(x)); }, -6, 8, false},
-      {"cos", [](double x, double) { return std::cos(x); }, [](const Mp& x, const Mp&) { return Mp(cos(x)); }, -6, 8, false},
-      {"tan", [](double x, double) { return std::tan(x); }, [](const Mp& x, const Mp&) { return Mp(tan(x)); }, -6, 8, false},
-      {"atan", [](double x, double) { return std::atan(x); }, [](const Mp& x, const Mp&) { return Mp(atan(x)); }, -20, 20, false},
-      {"atan2", [](double x, double y) { return std::atan2(x, y); }, [](const Mp& x, const Mp& y) { return Mp(atan2(x, y)); }, -20, 20, false},
-      {"asin", [](double x, double) { return std::asin(x); }, [](const Mp& x, const Mp&) { return Mp(asin(x)); }, -20, 0, false},
-      {"acos", [](double x, double) { return std::acos(x); }, [](const Mp& x, const Mp&) { return Mp(acos(x)); }, -20, 0, false},
-      {"exp2", [](double x, double) { return std::exp2(x); }, [](const Mp& x, const Mp&) { return Mp(exp2(x)); }, -6, 3.0, false},
-      {"log2", [](double x, double) { return std::log2(x); }, [](const Mp& x, const Mp&) { return Mp(log2(x)); }, -300, 300, true},
-      {"pow", [](double x, double y) { return std::pow(x, y); }, [](const Mp& x, const Mp& y) { return Mp(pow(x, y)); }, -2, 2, true},
+      {"exp", [](double x, double) { return std::exp(x); }, [](const Mp& x, const Mp&) { return Mp(exp(x)); }, -6, 2.85,
+       false},
+      {"log", [](double x, double) { return std::log(x); }, [](const Mp& x, const Mp&) { return Mp(log(x)); }, -300,
+       300, true},
+      {"sin", [](double x, double) { return std::sin(x); }, [](const Mp& x, const Mp&) { return Mp(sin(x)); }, -6, 8,
+       false},
+      {"cos", [](double x, double) { return std::cos(x); }, [](const Mp& x, const Mp&) { return Mp(cos(x)); }, -6, 8,
+       false},
+      {"tan", [](double x, double) { return std::tan(x); }, [](const Mp& x, const Mp&) { return Mp(tan(x)); }, -6, 8,
+       false},
+      {"atan", [](double x, double) { return std::atan(x); }, [](const Mp& x, const Mp&) { return Mp(atan(x)); }, -20,
+       20, false},
+      {"atan2", [](double x, double y) { return std::atan2(x, y); },
+       [](const Mp& x, const Mp& y) { return Mp(atan2(x, y)); }, -20, 20, false},
+      {"asin", [](double x, double) { return std::asin(x); }, [](const Mp& x, const Mp&) { return Mp(asin(x)); }, -20,
+       0, false},
+      {"acos", [](double x, double) { return std::acos(x); }, [](const Mp& x, const Mp&) { return Mp(acos(x)); }, -20,
+       0, false},
+      {"exp2", [](double x, double) { return std::exp2(x); }, [](const Mp& x, const Mp&) { return Mp(exp2(x)); }, -6,
+       3.0, false},
+      {"log2", [](double x, double) { return std::log2(x); }, [](const Mp& x, const Mp&) { return Mp(log2(x)); }, -300,
+       300, true},
+      {"pow", [](double x, double y) { return std::pow(x, y); }, [](const Mp& x, const Mp& y) { return Mp(pow(x, y)); },
+       -2, 2, true},
   };
   for (const Fn& fn : fns) {
     double worst = 0.0;
@@ -509,8 +533,8 @@ TEST(AA_SUITE(LibmAccuracy), WithinDocumentedUlps) {
       worst = std::max(worst, ulp_error(r, exact));
       if (!(Mp(aa::libm_down(r)) <= exact && exact <= Mp(aa::libm_up(r)))) ++escapes;
     }
-    std::printf("libm %-6s max error %.3f ulp over %ld arguments (documented <= 1, widened by %d)\n", fn.name, worst,
-                n, aa::kLibmUlps);
+    std::printf("libm %-6s max error %.3f ulp over %ld arguments (documented <= 1, widened by %d)\n", fn.name, worst, n,
+                aa::kLibmUlps);
     EXPECT_LE(worst, 1.0) << fn.name;
     EXPECT_EQ(escapes, 0) << fn.name;
   }

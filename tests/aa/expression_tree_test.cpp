@@ -21,12 +21,15 @@ using aa_test::Rng;
 
 // Operations of the trees. Domain-restricted functions appear with guards built from other
 // operations (sqrt(|a|), log(a^2 + 1/2), ...) so that every point of every box is in the domain.
+// clang-format off
+// a list: kept as written
 enum class Op {
   Var, Const, Neg, Add, Sub, Mul, Div, AddC, MulC, Recip, Sqr, Sqrt, PowInt, PowReal, Exp, Log, Sin, Cos, Tan,
   Atan, Atan2, Abs, Min, Max, Floor, Ceil, Fract, Mod, Step, Smoothstep, Clamp, Mix, Select, Count
 };
-constexpr int kArity[] = {0, 0, 1, 2, 2, 2, 2, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1,
-                          1, 2, 1, 2, 2, 1, 1, 1, 2, 2, 2, 1, 3, 2};
+// clang-format on
+constexpr int kArity[] = {0, 0, 1, 2, 2, 2, 2, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1,
+                          1, 1, 1, 2, 1, 2, 2, 1, 1, 1, 2, 2, 2, 1, 3, 2};
 static_assert(sizeof(kArity) / sizeof(int) == static_cast<int>(Op::Count));
 
 struct Node {
@@ -51,7 +54,8 @@ S eval_node(const Tree& t, int i, const std::array<S, 3>& vars);
 template <class S>
 S eval(const Tree& t, int i, const std::array<S, 3>& vars) {
   S v = eval_node<S>(t, i, vars);
-  if constexpr (std::is_same_v<S, Mp>) g_reference_magnitude = std::max(g_reference_magnitude, std::fabs(static_cast<double>(v)));
+  if constexpr (std::is_same_v<S, Mp>)
+    g_reference_magnitude = std::max(g_reference_magnitude, std::fabs(static_cast<double>(v)));
   return v;
 }
 
@@ -62,47 +66,86 @@ S eval_node(const Tree& t, int i, const std::array<S, 3>& vars) {
   const Node& n = t.nodes[i];
   auto c = [&](int k) { return eval<S>(t, n.child[k], vars); };
   switch (n.op) {
-    case Op::Var: return vars[static_cast<int>(n.param)];
-    case Op::Const: return S(n.param);
-    case Op::Neg: return S(-c(0));
-    case Op::Add: return S(c(0) + c(1));
-    case Op::Sub: return S(c(0) - c(1));
-    case Op::Mul: return S(c(0) * c(1));
-    case Op::Div: return S(c(0) / S(sqr(c(1)) + 0.5));
-    case Op::AddC: return S(c(0) + n.param);
-    case Op::MulC: return S(c(0) * n.param);
-    case Op::Recip: return recip(S(sqr(c(0)) + 0.25));
-    case Op::Sqr: return sqr(c(0));
-    case Op::Sqrt: return S(sqrt(S(abs(c(0)))));
-    case Op::PowInt: return S(pow(c(0), static_cast<int>(n.param)));
-    case Op::PowReal: return S(pow(S(abs(c(0))), n.param));
-    case Op::Exp: return S(exp(clamp(c(0), S(-6.0), S(6.0))));
-    case Op::Log: return S(log(S(sqr(c(0)) + 0.5)));
-    case Op::Sin: return S(sin(c(0)));
-    case Op::Cos: return S(cos(c(0)));
-    case Op::Tan: return S(tan(clamp(c(0), S(-1.3), S(1.3))));
-    case Op::Atan: return S(atan(c(0)));
-    case Op::Atan2: return S(atan2(c(0), c(1)));
-    case Op::Abs: return S(abs(c(0)));
-    case Op::Min: return S(min(c(0), c(1)));
-    case Op::Max: return S(max(c(0), c(1)));
-    case Op::Floor: return S(floor(c(0)));
-    case Op::Ceil: return S(ceil(c(0)));
-    case Op::Fract: return S(fract(c(0)));
-    case Op::Mod: return S(mod(c(0), S(sqr(c(1)) + 0.5)));
-    case Op::Step: return S(step(c(1), c(0)));
-    case Op::Smoothstep: { const S e0 = c(1); return S(smoothstep(e0, S(e0 + 1.0), c(0))); }
-    case Op::Clamp: return S(clamp(c(0), S(-1.0), S(1.0)));
+    case Op::Var:
+      return vars[static_cast<int>(n.param)];
+    case Op::Const:
+      return S(n.param);
+    case Op::Neg:
+      return S(-c(0));
+    case Op::Add:
+      return S(c(0) + c(1));
+    case Op::Sub:
+      return S(c(0) - c(1));
+    case Op::Mul:
+      return S(c(0) * c(1));
+    case Op::Div:
+      return S(c(0) / S(sqr(c(1)) + 0.5));
+    case Op::AddC:
+      return S(c(0) + n.param);
+    case Op::MulC:
+      return S(c(0) * n.param);
+    case Op::Recip:
+      return recip(S(sqr(c(0)) + 0.25));
+    case Op::Sqr:
+      return sqr(c(0));
+    case Op::Sqrt:
+      return S(sqrt(S(abs(c(0)))));
+    case Op::PowInt:
+      return S(pow(c(0), static_cast<int>(n.param)));
+    case Op::PowReal:
+      return S(pow(S(abs(c(0))), n.param));
+    case Op::Exp:
+      return S(exp(clamp(c(0), S(-6.0), S(6.0))));
+    case Op::Log:
+      return S(log(S(sqr(c(0)) + 0.5)));
+    case Op::Sin:
+      return S(sin(c(0)));
+    case Op::Cos:
+      return S(cos(c(0)));
+    case Op::Tan:
+      return S(tan(clamp(c(0), S(-1.3), S(1.3))));
+    case Op::Atan:
+      return S(atan(c(0)));
+    case Op::Atan2:
+      return S(atan2(c(0), c(1)));
+    case Op::Abs:
+      return S(abs(c(0)));
+    case Op::Min:
+      return S(min(c(0), c(1)));
+    case Op::Max:
+      return S(max(c(0), c(1)));
+    case Op::Floor:
+      return S(floor(c(0)));
+    case Op::Ceil:
+      return S(ceil(c(0)));
+    case Op::Fract:
+      return S(fract(c(0)));
+    case Op::Mod:
+      return S(mod(c(0), S(sqr(c(1)) + 0.5)));
+    case Op::Step:
+      return S(step(c(1), c(0)));
+    case Op::Smoothstep: {
+      const S e0 = c(1);
+      return S(smoothstep(e0, S(e0 + 1.0), c(0)));
+    }
+    case Op::Clamp:
+      return S(clamp(c(0), S(-1.0), S(1.0)));
     case Op::Mix: {
       // The reference computes mix as a + t (b - a): the same real function as (1 - t) a + t b,
       // but exact when a == b, as Affine's mix is. Otherwise its 200-bit rounding can flip a
       // comparison that mix(x, x, t) == x feeds into (step(x, mix(x, x, t)) is exactly 1).
       const S a = c(0), b = c(1), t = S(sqr(S(sin(c(2)))));
-      if constexpr (std::is_same_v<S, Mp>) return S(a + t * (b - a));
-      else return S(mix(a, b, t));
+      if constexpr (std::is_same_v<S, Mp>)
+        return S(a + t * (b - a));
+      else
+        return S(mix(a, b, t));
     }
-    case Op::Select: { const S a = c(0), b = c(1); return S(select(a < b, a, S(b * 0.5))); }
-    case Op::Count: break;
+    case Op::Select: {
+      const S a = c(0), b = c(1);
+      return S(select(a < b, a, S(b * 0.5)));
+    }
+    case Op::Count:
+      break;
   }
   return S(0.0);
 }
@@ -232,9 +275,10 @@ TEST(AA_SUITE(ExpressionTrees), ContainmentAffineAndInterval) {
                     aa_test::to_string(truth).c_str());
     }
   }
-  std::printf("trees %ld (depth 30: %ld), point checks %ld per type, escapes affine %ld interval %ld, "
-              "whole-line results affine %ld interval %ld; affine narrower in %ld trees, wider in %ld\n",
-              trees, deep, checks, escapes_aa, escapes_ia, entire_aa, entire_ia, tighter, wider);
+  std::printf(
+      "trees %ld (depth 30: %ld), point checks %ld per type, escapes affine %ld interval %ld, "
+      "whole-line results affine %ld interval %ld; affine narrower in %ld trees, wider in %ld\n",
+      trees, deep, checks, escapes_aa, escapes_ia, entire_aa, entire_ia, tighter, wider);
   EXPECT_EQ(escapes_aa, 0);
   EXPECT_EQ(escapes_ia, 0);
   EXPECT_LT(entire_aa, trees / 10);
@@ -308,7 +352,8 @@ TEST(AA_SUITE(ExpressionTrees), AffineTighterOnCorrelatedExpressions) {
   std::printf("width Affine / Interval over %d boxes (radius 1e-3 .. 1e-1):\n", boxes);
   std::printf("  x - x          mean %.3g  worst %.3g  (margin: worst <= 1e-12)\n", self.mean(), self.worst);
   std::printf("  x (1 - x)      mean %.3f  worst %.3f  (margin: worst <= 0.5)\n", logistic.mean(), logistic.worst);
-  std::printf("  (x + y)(x - y) mean %.3f  worst %.3f  (margin: worst <= 0.75)\n", diff_squares.mean(), diff_squares.worst);
+  std::printf("  (x + y)(x - y) mean %.3f  worst %.3f  (margin: worst <= 0.75)\n", diff_squares.mean(),
+              diff_squares.worst);
   std::printf("  (x-1)^3 monomial mean %.3f  worst %.3f  (margin: worst <= 0.4)\n", poly.mean(), poly.worst);
   std::printf("  (x-1)^3 Horner   mean %.3f  worst %.3f  (reported only)\n", horner.mean(), horner.worst);
   EXPECT_LE(self.worst, 1e-12);

@@ -77,8 +77,7 @@ TEST(AA_SUITE(FullForms), MadeFormsAreFullAndDisjoint) {
     const Case c = make_case(ctx, 2, rng);
     for (const Affine& f : c.forms) EXPECT_EQ(f.size(), k);
     int shared = 0;
-    for (int i = 0; i < c.forms[0].size(); ++i)
-      shared += c.forms[1].coefficient(c.forms[0].id(i)) != 0.0;
+    for (int i = 0; i < c.forms[0].size(); ++i) shared += c.forms[1].coefficient(c.forms[0].id(i)) != 0.0;
     EXPECT_EQ(shared, 2) << "only the two inputs are shared";
   }
 }
@@ -101,8 +100,8 @@ TEST(AA_SUITE(FullForms), SumOfProductsWithOneToFourPairs) {
           w[p] = rng.chance(0.5) ? 1.0 : -1.0;
           truth += MpExact(w[p]) * c.values[a] * c.values[b];
         }
-        const Affine z = aa::sum_of_products(std::span(x.data(), pairs), std::span(y.data(), pairs),
-                                             std::span(w.data(), pairs));
+        const Affine z =
+            aa::sum_of_products(std::span(x.data(), pairs), std::span(y.data(), pairs), std::span(w.data(), pairs));
         expect_contains(z, c, truth, k, "sum_of_products");
       }
 }

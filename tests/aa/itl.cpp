@@ -67,9 +67,20 @@ std::optional<Literal> parse_literal(const std::string& tok) {
   std::string body = trim(tok.substr(1, close - 1));
   std::string lower = body;
   std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
-  if (lower == "empty") { l.kind = Literal::Empty; return l; }
-  if (lower == "entire") { l.kind = Literal::Entire; l.lo = -aa::kInf; l.hi = aa::kInf; return l; }
-  if (lower == "nai") { l.kind = Literal::NaI; return l; }
+  if (lower == "empty") {
+    l.kind = Literal::Empty;
+    return l;
+  }
+  if (lower == "entire") {
+    l.kind = Literal::Entire;
+    l.lo = -aa::kInf;
+    l.hi = aa::kInf;
+    return l;
+  }
+  if (lower == "nai") {
+    l.kind = Literal::NaI;
+    return l;
+  }
   const size_t comma = body.find(',');
   const std::string a = trim(comma == std::string::npos ? body : body.substr(0, comma));
   const std::string b = trim(comma == std::string::npos ? body : body.substr(comma + 1));
@@ -87,11 +98,17 @@ std::vector<std::string> tokens(const std::string& stmt) {
   std::vector<std::string> out;
   size_t i = 0;
   while (i < stmt.size()) {
-    if (std::isspace(static_cast<unsigned char>(stmt[i]))) { ++i; continue; }
+    if (std::isspace(static_cast<unsigned char>(stmt[i]))) {
+      ++i;
+      continue;
+    }
     size_t j = i;
     if (stmt[i] == '[') {
       j = stmt.find(']', i);
-      if (j == std::string::npos) { out.push_back(stmt.substr(i)); break; }
+      if (j == std::string::npos) {
+        out.push_back(stmt.substr(i));
+        break;
+      }
       ++j;
       while (j < stmt.size() && !std::isspace(static_cast<unsigned char>(stmt[j]))) ++j;  // decoration
     } else {
@@ -241,14 +258,20 @@ Summary run_file(const std::string& path, const std::string& list_loose) {
       bool bad = false, empty_in = false, nai = false;
       for (size_t k = 1; k < lhs.size(); ++k) {
         auto l = parse_literal(lhs[k]);
-        if (!l) { bad = true; break; }
+        if (!l) {
+          bad = true;
+          break;
+        }
         empty_in |= l->kind == Literal::Empty;
         nai |= l->kind == Literal::NaI;
         in.push_back(*l);
       }
       // A "signal EXCEPTION" clause after the result is not part of it.
       for (size_t k = 0; k < rhs.size(); ++k)
-        if (rhs[k] == "signal") { rhs.resize(k); break; }
+        if (rhs[k] == "signal") {
+          rhs.resize(k);
+          break;
+        }
       if (rhs.empty()) {
         s.parse_errors.push_back(stmt);
         continue;
@@ -265,14 +288,26 @@ Summary run_file(const std::string& path, const std::string& list_loose) {
       auto expect = parse_literal(rhs[0]);
       if (bad || !expect || rhs.size() != 1) {
         // several outputs (e.g. two-output division) or an unreadable literal
-        if (rhs.size() != 1) { ++s.skipped_ops[op + " (two outputs)"]; continue; }
+        if (rhs.size() != 1) {
+          ++s.skipped_ops[op + " (two outputs)"];
+          continue;
+        }
         s.parse_errors.push_back(stmt);
         continue;
       }
-      if (nai || expect->kind == Literal::NaI) { ++s.skipped_nai; continue; }
-      if (empty_in) { ++s.skipped_empty_input; continue; }
+      if (nai || expect->kind == Literal::NaI) {
+        ++s.skipped_nai;
+        continue;
+      }
+      if (empty_in) {
+        ++s.skipped_empty_input;
+        continue;
+      }
       const std::optional<Interval> got = evaluate(op, in);
-      if (!got) { ++s.skipped_ops[op]; continue; }
+      if (!got) {
+        ++s.skipped_ops[op];
+        continue;
+      }
       ++s.cases_run;
       ++s.run_per_op[op];
       if (expect->kind == Literal::Empty) {
@@ -301,7 +336,10 @@ Summary run_file(const std::string& path, const std::string& list_loose) {
           }
           for (auto [ours, theirs] : {std::pair{got->lo(), elo}, std::pair{got->hi(), ehi}}) {
             if (ours == theirs) continue;
-            if (std::isinf(ours) && std::isfinite(theirs)) { ++s.widened_to_unbounded; continue; }
+            if (std::isinf(ours) && std::isfinite(theirs)) {
+              ++s.widened_to_unbounded;
+              continue;
+            }
             if (std::isfinite(ours) && std::isfinite(theirs))
               s.widening_ulps.push_back(ulps_between(std::min(ours, theirs), std::max(ours, theirs)));
           }
@@ -319,23 +357,28 @@ Summary run_file(const std::string& path, const std::string& list_loose) {
 
 void print(const std::string& title, const Summary& s) {
   std::printf("== %s\n", title.c_str());
-  std::printf("cases in file %ld, run %ld, passed (contain the expected result) %ld, also tightest %ld, "
-              "containment failures %ld\n", s.cases_seen, s.cases_run, s.passed, s.tightest, s.failures);
+  std::printf(
+      "cases in file %ld, run %ld, passed (contain the expected result) %ld, also tightest %ld, "
+      "containment failures %ld\n",
+      s.cases_seen, s.cases_run, s.passed, s.tightest, s.failures);
   std::printf("outside the domain (expected [empty]): %ld, all flagged by us: %ld\n", s.domain_cases, s.domain_flagged);
   if (!s.widening_ulps.empty()) {
     std::vector<double> w = s.widening_ulps;
     std::sort(w.begin(), w.end());
-    std::printf("non-tightest bounds: %zu, wider by median %.0f ulp, 90th percentile %.0f ulp, max %.3g ulp; "
-                "%ld more bounds infinite where the expected one is finite\n", w.size(), w[w.size() / 2],
-                w[w.size() * 9 / 10], w.back(), s.widened_to_unbounded);
+    std::printf(
+        "non-tightest bounds: %zu, wider by median %.0f ulp, 90th percentile %.0f ulp, max %.3g ulp; "
+        "%ld more bounds infinite where the expected one is finite\n",
+        w.size(), w[w.size() / 2], w[w.size() * 9 / 10], w.back(), s.widened_to_unbounded);
   }
   std::printf("run per operation (tightest/run):");
   for (auto& [op, n] : s.run_per_op) {
     auto it = s.tight_per_op.find(op);
     std::printf(" %s %ld/%ld", op.c_str(), it == s.tight_per_op.end() ? 0L : it->second, n);
   }
-  std::printf("\nskipped: %ld with an [empty] input (aa::Interval has no empty set), %ld with [nai], %ld with a "
-              "boolean result (set relations)\n", s.skipped_empty_input, s.skipped_nai, s.skipped_boolean);
+  std::printf(
+      "\nskipped: %ld with an [empty] input (aa::Interval has no empty set), %ld with [nai], %ld with a "
+      "boolean result (set relations)\n",
+      s.skipped_empty_input, s.skipped_nai, s.skipped_boolean);
   std::printf("skipped as unsupported:");
   for (auto& [op, n] : s.skipped_ops) std::printf(" %s (%ld)", op.c_str(), n);
   std::printf("\n");

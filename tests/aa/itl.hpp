@@ -23,10 +23,10 @@ struct Summary {
   // Discontinuity).
   long domain_cases = 0;
   long domain_flagged = 0;
-  long skipped_empty_input = 0;  // an input is [empty]
-  long skipped_nai = 0;          // an input is [nai]
-  long skipped_boolean = 0;      // a boolean result (equal, subset, interior, ...): not run
-  std::map<std::string, long> skipped_ops;   // unsupported operation -> cases
+  long skipped_empty_input = 0;             // an input is [empty]
+  long skipped_nai = 0;                     // an input is [nai]
+  long skipped_boolean = 0;                 // a boolean result (equal, subset, interior, ...): not run
+  std::map<std::string, long> skipped_ops;  // unsupported operation -> cases
   std::map<std::string, long> run_per_op;
   std::map<std::string, long> tight_per_op;
   // Widening of non-tightest results, in ulps per bound (bounded expected bounds only).

@@ -14,8 +14,10 @@ int main(int argc, char** argv) {
   std::string loose;
   std::vector<const char*> files;
   for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--loose") == 0 && i + 1 < argc) loose = argv[++i];
-    else files.push_back(argv[i]);
+    if (std::strcmp(argv[i], "--loose") == 0 && i + 1 < argc)
+      loose = argv[++i];
+    else
+      files.push_back(argv[i]);
   }
   if (files.empty()) {
     std::fprintf(stderr, "usage: %s [--loose OP|all] FILE.itl...\n", argv[0]);

@@ -19,10 +19,9 @@ namespace aa_test {
 // noise values are >= 2^-60 or 0 and at most a few dozen terms are summed), so form values and the
 // containment checks themselves are exact; only transcendental references round (to 200 bits,
 // far below the ulp-level slack of every bound they are compared with).
-using Mp = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<200>,
-                                         boost::multiprecision::et_off>;
-using MpExact = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<2400>,
-                                              boost::multiprecision::et_off>;
+using Mp = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<200>, boost::multiprecision::et_off>;
+using MpExact =
+    boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<2400>, boost::multiprecision::et_off>;
 
 #ifndef AA_TRIAL_SCALE
 #define AA_TRIAL_SCALE 1

@@ -27,12 +27,18 @@ S step_chain(int kind, long i, const S& x, const S& y, double m) {
   using namespace aa;
   if (kind == 6) kind = static_cast<int>((i * 7919) % 6);
   switch (kind) {
-    case 0: return S(x * 0.75 + y * 0.25);
-    case 1: return S(S(x * 3.0) / 3.0);
-    case 2: return S(S(sin(S(x / m))) * m + y * 0.2);  // x/m in [0.5, 2]: sin in (0.47, 1]
-    case 3: return S(S(exp(S(log(S(x / m))))) * m);
-    case 4: return S(S(sqrt(sqr(S(x / m)))) * m);
-    case 5: return S(m / S(m / x));
+    case 0:
+      return S(x * 0.75 + y * 0.25);
+    case 1:
+      return S(S(x * 3.0) / 3.0);
+    case 2:
+      return S(S(sin(S(x / m))) * m + y * 0.2);  // x/m in [0.5, 2]: sin in (0.47, 1]
+    case 3:
+      return S(S(exp(S(log(S(x / m))))) * m);
+    case 4:
+      return S(S(sqrt(sqr(S(x / m)))) * m);
+    case 5:
+      return S(m / S(m / x));
     case 7: {
       const long phase = i % 120;
       return phase < 30 || phase >= 90 ? S(x * 1e10) : S(x / 1e10);
@@ -89,10 +95,11 @@ void run_chain(int kind, double m, int budget, const char* label) {
     }
   }
   const Interval fr = x.range();
-  std::printf("%-15s m=%-8.0e K=%-2d  affine range [%.6e, %.6e] width/|x| %.2e  interval width/|x| %.2e  "
-              "(nan %ld+%ld, unbounded %ld+%ld, over K %ld, escapes %ld+%ld of %ld)\n",
-              label, m, budget, fr.lo(), fr.hi(), fr.width() / std::fabs(fr.mid()), ix.width() / std::fabs(ix.mid()),
-              ra.nan, ri.nan, ra.not_finite, ri.not_finite, ra.over_budget, ra.escapes, ri.escapes, ra.checked);
+  std::printf(
+      "%-15s m=%-8.0e K=%-2d  affine range [%.6e, %.6e] width/|x| %.2e  interval width/|x| %.2e  "
+      "(nan %ld+%ld, unbounded %ld+%ld, over K %ld, escapes %ld+%ld of %ld)\n",
+      label, m, budget, fr.lo(), fr.hi(), fr.width() / std::fabs(fr.mid()), ix.width() / std::fabs(ix.mid()), ra.nan,
+      ri.nan, ra.not_finite, ri.not_finite, ra.over_budget, ra.escapes, ri.escapes, ra.checked);
   EXPECT_EQ(ra.nan + ri.nan, 0) << label << " m=" << m;
   EXPECT_EQ(ra.not_finite + ri.not_finite, 0) << label << " m=" << m;
   EXPECT_EQ(ra.over_budget, 0) << label;
@@ -125,14 +132,15 @@ TEST(AA_SUITE(Subnormals), ArithmeticStaysEnclosed) {
   const double d = std::numeric_limits<double>::denorm_min();
   const Affine x = ctx.input(1000 * d, 10 * d, aa::Group::Surface);
   const Affine y = ctx.input(-300 * d, 7 * d, aa::Group::View);
-  const Affine ops[] = {x + y, x - y, x * y, x * 0.5, x / 3.0, sqr(x), sqrt(x), x * 1e300, x / 1e-10, max(x, y), abs(y)};
+  const Affine ops[] = {x + y,   x - y,     x * y,     x * 0.5,   x / 3.0, sqr(x),
+                        sqrt(x), x * 1e300, x / 1e-10, max(x, y), abs(y)};
   aa_test::Noise noise;
   noise.value[x.id(0).bits()] = 0.5;
   noise.value[y.id(0).bits()] = -1.0;
   const MpExact X = MpExact(1000 * d) + MpExact(10 * d) * MpExact(0.5);
   const MpExact Y = MpExact(-300 * d) - MpExact(7 * d);
-  const MpExact truths[] = {X + Y, X - Y, X * Y, X * 0.5, X / 3, X * X, MpExact(sqrt(Mp(X))), X * MpExact(1e300),
-                            X / MpExact(1e-10), X, -Y};
+  const MpExact truths[] = {
+      X + Y, X - Y, X * Y, X * 0.5, X / 3, X * X, MpExact(sqrt(Mp(X))), X * MpExact(1e300), X / MpExact(1e-10), X, -Y};
   for (size_t k = 0; k < std::size(ops); ++k) {
     Result r;
     check_affine(ops[k], 8, r);

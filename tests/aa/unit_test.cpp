@@ -254,8 +254,7 @@ TEST(PointTypes, SameDefinitions) {
   EXPECT_TRUE(aa::to_interval(0.1).contains(0.1));
 }
 
-using Mp = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<200>,
-                                         boost::multiprecision::et_off>;
+using Mp = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<200>, boost::multiprecision::et_off>;
 using MpEt = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<200>>;
 
 TEST(PointTypes, WorkWithMpfr) {
@@ -293,12 +292,25 @@ TEST(Interval, EveryResultIsAValidInterval) {
   using aa::kInf;
   using aa::kMaxDouble;
   const double tiny = std::numeric_limits<double>::denorm_min();
-  const std::vector<Interval> edges = {
-      Interval(0.0),          Interval(-0.0),          Interval(-0.0, 0.0),     Interval(tiny),
-      Interval(-tiny, tiny),  Interval(kMaxDouble),    Interval(-kMaxDouble),   Interval(kMaxDouble, kInf),
-      Interval(-kInf, -kMaxDouble), Interval(-kInf, kInf), Interval(0.0, kInf), Interval(-kInf, 0.0),
-      Interval(-1.0, 0.0),    Interval(0.0, 1.0),      Interval(1e308, kMaxDouble), Interval(-2.0, 3.0),
-      Interval(709.0, 710.0), Interval(-1e300, 1e300), Interval(1e15, 1e15 + 2.0)};
+  const std::vector<Interval> edges = {Interval(0.0),
+                                       Interval(-0.0),
+                                       Interval(-0.0, 0.0),
+                                       Interval(tiny),
+                                       Interval(-tiny, tiny),
+                                       Interval(kMaxDouble),
+                                       Interval(-kMaxDouble),
+                                       Interval(kMaxDouble, kInf),
+                                       Interval(-kInf, -kMaxDouble),
+                                       Interval(-kInf, kInf),
+                                       Interval(0.0, kInf),
+                                       Interval(-kInf, 0.0),
+                                       Interval(-1.0, 0.0),
+                                       Interval(0.0, 1.0),
+                                       Interval(1e308, kMaxDouble),
+                                       Interval(-2.0, 3.0),
+                                       Interval(709.0, 710.0),
+                                       Interval(-1e300, 1e300),
+                                       Interval(1e15, 1e15 + 2.0)};
   auto valid = [](const Interval& r) {
     return !std::isnan(r.lo()) && !std::isnan(r.hi()) && r.lo() <= r.hi() && r.lo() != kInf && r.hi() != -kInf;
   };
@@ -470,12 +482,23 @@ TEST(ShaderFunctions, MonotoneFunctionsKeepTheirSlope) {
   const Case cases[] = {
       {"smoothstep", [](const aa::Affine& x) { return aa::smoothstep(aa::Affine(0.0), aa::Affine(0.8), x); },
        [](double t) { return aa::smoothstep(0.0, 0.8, t); },
-       [](double t) { const double w = t / 0.8; return 6.0 * w * (1.0 - w) / 0.8; }, 0.2, 0.01},
-      {"smoothstep-falling-edge", [](const aa::Affine& x) { return aa::smoothstep(aa::Affine(0.83), aa::Affine(1.0), x); },
+       [](double t) {
+         const double w = t / 0.8;
+         return 6.0 * w * (1.0 - w) / 0.8;
+       },
+       0.2, 0.01},
+      {"smoothstep-falling-edge",
+       [](const aa::Affine& x) { return aa::smoothstep(aa::Affine(0.83), aa::Affine(1.0), x); },
        [](double t) { return aa::smoothstep(0.83, 1.0, t); },
-       [](double t) { const double w = (t - 0.83) / 0.17; return 6.0 * w * (1.0 - w) / 0.17; }, 0.9, 0.01},
-      {"atan", aa::atan, [](double t) { return std::atan(t); }, [](double t) { return 1.0 / (1.0 + t * t); }, 0.5, 0.05},
-      {"tan", aa::tan, [](double t) { return std::tan(t); }, [](double t) { return 1.0 + std::tan(t) * std::tan(t); }, 0.3, 0.05},
+       [](double t) {
+         const double w = (t - 0.83) / 0.17;
+         return 6.0 * w * (1.0 - w) / 0.17;
+       },
+       0.9, 0.01},
+      {"atan", aa::atan, [](double t) { return std::atan(t); }, [](double t) { return 1.0 / (1.0 + t * t); }, 0.5,
+       0.05},
+      {"tan", aa::tan, [](double t) { return std::tan(t); }, [](double t) { return 1.0 + std::tan(t) * std::tan(t); },
+       0.3, 0.05},
   };
   for (const Case& c : cases) {
     aa::AffineContext ctx(8);
@@ -489,7 +512,8 @@ TEST(ShaderFunctions, MonotoneFunctionsKeepTheirSlope) {
     // And the form still holds the function at every point, its range no wider than needed.
     for (int k = 0; k <= 20; ++k) {
       const double e = -1.0 + k / 10.0, v = c.f(c.centre + c.radius * e);
-      const double lin = z.centre() + z.coefficient(x.id(0)) * e, other = z.radius() - std::fabs(z.coefficient(x.id(0)));
+      const double lin = z.centre() + z.coefficient(x.id(0)) * e,
+                   other = z.radius() - std::fabs(z.coefficient(x.id(0)));
       EXPECT_LE(lin - other, v + 1e-15) << c.name << " at " << e;
       EXPECT_GE(lin + other, v - 1e-15) << c.name << " at " << e;
     }

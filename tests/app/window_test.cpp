@@ -24,9 +24,20 @@ TEST(Window, PresentsSixtyFramesAndSavesAScreenshotOnItsKey) {
   cam.elevation_deg = 20;
   cam.distance = 3.0;
   const fs::path shot = dir / "screenshot.png";
-  std::vector<std::string> argv{"xvfb-run", "-a", "-s", "-screen 0 1280x720x24", VIEWER_EXECUTABLE, dir.string(),
-                                "--validate", "--frames", "60", "--screenshot-at", "30", "--screenshot-path",
-                                shot.string(), "--no-vsync"};
+  std::vector<std::string> argv{"xvfb-run",
+                                "-a",
+                                "-s",
+                                "-screen 0 1280x720x24",
+                                VIEWER_EXECUTABLE,
+                                dir.string(),
+                                "--validate",
+                                "--frames",
+                                "60",
+                                "--screenshot-at",
+                                "30",
+                                "--screenshot-path",
+                                shot.string(),
+                                "--no-vsync"};
   for (const auto& a : camera_args(cam)) argv.push_back(a);
   const ProcessResult r = run_process(argv);
   ASSERT_TRUE(clean_run(r));

@@ -96,7 +96,7 @@ TEST(AutoAnalysis, TooSmallABudgetLeavesTheVerdictUndecidedNotIndependent) {
   DirectionAnalysisSettings s = quick();
   s.maxAreaSamples = 64;  // 64 per starting tile at least, but the sphere needs thousands of tiles
   s.initialGrid = 1;
-  s.maxTileLevel = 1;     // too coarse for the sphere's normal to stay within half the elevation
+  s.maxTileLevel = 1;  // too coarse for the sphere's normal to stay within half the elevation
   const DirectionAnalysis v = analyseDirectionDependence(bench::object("sphere", "matte"), aa::Group::View, s);
   EXPECT_EQ(v.verdict, Verdict::Undecided) << v.reason;
   EXPECT_GT(v.unprovenFraction, s.maxUnprovenFraction);
@@ -163,7 +163,8 @@ TEST(AutoAnalysis, ProvedIndependenceHoldsAtRandomPointSamples) {
       const double len = std::sqrt(shading::dot(n, n));
       if (!(len > 1e-9)) continue;
       n = n / len;
-      shading::Vec3<double> t = shading::cross(n, std::abs(n.x) < 0.9 ? shading::Vec3<double>(1, 0, 0) : shading::Vec3<double>(0, 1, 0));
+      shading::Vec3<double> t =
+          shading::cross(n, std::abs(n.x) < 0.9 ? shading::Vec3<double>(1, 0, 0) : shading::Vec3<double>(0, 1, 0));
       t = t / std::sqrt(shading::dot(t, t));
       const shading::Vec3<double> b = shading::cross(n, t);
       double first[4] = {0, 0, 0, 0};
@@ -177,8 +178,10 @@ TEST(AutoAnalysis, ProvedIndependenceHoldsAtRandomPointSamples) {
                                                    std::span<const shading::Light<double>>(lights), o.eye, in);
         const double now[4] = {res.Ci.r, res.Ci.g, res.Ci.b, res.Oi};
         for (int c = 0; c < 4; ++c) {
-          if (j == 0) first[c] = now[c];
-          else ASSERT_EQ(now[c], first[c]) << "(s, t) = (" << ss << ", " << tt << ") channel " << c;
+          if (j == 0)
+            first[c] = now[c];
+          else
+            ASSERT_EQ(now[c], first[c]) << "(s, t) = (" << ss << ", " << tt << ") channel " << c;
         }
       }
       ++points;

@@ -19,10 +19,12 @@ TEST(WoodWidths, AffineBeatsIntervalAtTheSameMaximumLevel) {
   EXPECT_EQ(ia.summary.sampler.levels.size(), aa.summary.sampler.levels.size());
   EXPECT_EQ(ia.summary.sampler.levels.back().evaluated, 128u * 128u);
   EXPECT_EQ(aa.summary.sampler.levels.back().evaluated, 128u * 128u);
-  std::printf("wood 128^2  <1/256  <3%%  5-10%%  >10%%\n  IA  %5.1f%% %5.1f%% %5.1f%% %5.1f%%\n  AA  %5.1f%% %5.1f%% %5.1f%% %5.1f%%\n",
-              100 * ia.fractions.below1over256, 100 * ia.fractions.below3percent, 100 * ia.fractions.from5to10percent,
-              100 * ia.fractions.above10percent, 100 * aa.fractions.below1over256, 100 * aa.fractions.below3percent,
-              100 * aa.fractions.from5to10percent, 100 * aa.fractions.above10percent);
+  std::printf(
+      "wood 128^2  <1/256  <3%%  5-10%%  >10%%\n  IA  %5.1f%% %5.1f%% %5.1f%% %5.1f%%\n  AA  %5.1f%% %5.1f%% %5.1f%% "
+      "%5.1f%%\n",
+      100 * ia.fractions.below1over256, 100 * ia.fractions.below3percent, 100 * ia.fractions.from5to10percent,
+      100 * ia.fractions.above10percent, 100 * aa.fractions.below1over256, 100 * aa.fractions.below3percent,
+      100 * aa.fractions.from5to10percent, 100 * aa.fractions.above10percent);
   EXPECT_GT(aa.fractions.below3percent, ia.fractions.below3percent);
   EXPECT_GE(aa.fractions.below1over256, ia.fractions.below1over256);
   EXPECT_LT(aa.fractions.above10percent, ia.fractions.above10percent);
@@ -48,7 +50,7 @@ TEST(Threads, RealShaderBakeIsTheSameOnOneAndManyThreads) {
   EXPECT_EQ(a.sampler.areaSamples, b.sampler.areaSamples);
   EXPECT_GT(a.sampler.levels.size(), 3u);
   for (auto plane : {&sample::TextureBuffers::value, &sample::TextureBuffers::lower, &sample::TextureBuffers::upper,
-                            &sample::TextureBuffers::meanLower, &sample::TextureBuffers::meanUpper})
+                     &sample::TextureBuffers::meanLower, &sample::TextureBuffers::meanUpper})
     EXPECT_EQ(std::memcmp((one.*plane).data(), (many.*plane).data(), (one.*plane).size() * sizeof(float)), 0);
 }
 
@@ -98,7 +100,8 @@ TEST(BrushedRanges, FiniteAwayFromTheApexes) {
       evaluator->evaluate(domain, r, s);
       ASSERT_FALSE(s.empty || s.splitFirst);
       for (std::size_t c = 0; c < 3; ++c)
-        EXPECT_TRUE(std::isfinite(s.channel[c].upper)) << sample::arithmeticName(arith) << " piece " << q << " channel " << c;
+        EXPECT_TRUE(std::isfinite(s.channel[c].upper))
+            << sample::arithmeticName(arith) << " piece " << q << " channel " << c;
     }
   }
 }

@@ -29,8 +29,8 @@ inline std::string slurp(const fs::path& p) {
 }
 
 struct RunResult {
-  int code = -1;    // the exit status; -1 when it did not exit
-  int signal = 0;   // the signal that ended it (also when the shell reports it as 128 + n)
+  int code = -1;   // the exit status; -1 when it did not exit
+  int signal = 0;  // the signal that ended it (also when the shell reports it as 128 + n)
   std::string out, err;
 };
 

@@ -22,7 +22,8 @@ TEST(Cli, Help) {
   EXPECT_NE(top.out.find("texture"), std::string::npos);
   const RunResult sub = runBake("texture --help", dir);
   EXPECT_EQ(sub.code, 0);
-  for (const char* option : {"--model", "--shader", "--param", "--res", "--tol", "--arith", "--spp", "--threads", "--out"})
+  for (const char* option :
+       {"--model", "--shader", "--param", "--res", "--tol", "--arith", "--spp", "--threads", "--out"})
     EXPECT_NE(sub.out.find(option), std::string::npos) << option;
 }
 
@@ -32,13 +33,15 @@ TEST(Cli, Help) {
 // occurrence must have reached the shader for that.
 TEST(Cli, ParamRepeats) {
   const fs::path dir = scratch("params");
-  const RunResult r = runBake("texture --model sphere --shader matte --res 16 --quiet --param Ka=0.5 --param Kd=0 --out o", dir);
+  const RunResult r =
+      runBake("texture --model sphere --shader matte --res 16 --quiet --param Ka=0.5 --param Kd=0 --out o", dir);
   ASSERT_EQ(r.code, 0) << r.err;
   const auto stats = nlohmann::json::parse(slurp(dir / "o" / "sphere-matte" / "sphere" / "texture" / "stats.json"));
   EXPECT_LT(stats["largest_bound"].get<double>(), 1e-6);
   const RunResult lit = runBake("texture --model sphere --shader matte --res 16 --quiet --param Ka=0.5 --out lit", dir);
   ASSERT_EQ(lit.code, 0) << lit.err;
-  const auto litStats = nlohmann::json::parse(slurp(dir / "lit" / "sphere-matte" / "sphere" / "texture" / "stats.json"));
+  const auto litStats =
+      nlohmann::json::parse(slurp(dir / "lit" / "sphere-matte" / "sphere" / "texture" / "stats.json"));
   EXPECT_GT(litStats["largest_bound"].get<double>(), 1e-3);  // the diffuse term varies: the test can tell
 }
 
@@ -46,17 +49,18 @@ TEST(Cli, WritesTheBakeOutputs) {
   const fs::path dir = scratch("outputs");
   // A small refinement budget: the screen's hole edges are jumps, which would take the default
   // budget on every texel they cross (minutes under the sanitizers).
-  const RunResult r = runBake(std::string("texture --model sphere --shader screen --res 128 --spp 4 --quiet --arith ") + kArith +
-                                  " --param density=0.5 --subtexel 4 --texel-budget 32 --out o",
+  const RunResult r = runBake(std::string("texture --model sphere --shader screen --res 128 --spp 4 --quiet --arith ") +
+                                  kArith + " --param density=0.5 --subtexel 4 --texel-budget 32 --out o",
                               dir);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("area samples"), std::string::npos);
   EXPECT_NE(r.out.find("largest bound"), std::string::npos);
   const fs::path scene = dir / "o" / "sphere-screen";
-  for (const char* f : {"manifest.json", "sphere/model.gltf", "sphere/model.bin", "sphere/texture/value.exr",
-                        "sphere/texture/lower.exr", "sphere/texture/upper.exr", "sphere/texture/error.exr",
-                        "sphere/texture/error.png", "sphere/texture/preview.png", "sphere/texture/stats.json",
-                        "sphere/texture/mean_lower.exr", "sphere/texture/mean_upper.exr", "sphere/texture/uncertified.png"})
+  for (const char* f :
+       {"manifest.json", "sphere/model.gltf", "sphere/model.bin", "sphere/texture/value.exr",
+        "sphere/texture/lower.exr", "sphere/texture/upper.exr", "sphere/texture/error.exr", "sphere/texture/error.png",
+        "sphere/texture/preview.png", "sphere/texture/stats.json", "sphere/texture/mean_lower.exr",
+        "sphere/texture/mean_upper.exr", "sphere/texture/uncertified.png"})
     EXPECT_TRUE(fs::is_regular_file(scene / f)) << f;
   // No temporary files left behind.
   for (const auto& e : fs::recursive_directory_iterator(scene))
@@ -126,7 +130,8 @@ TEST(Cli, WritesTheBakeOutputs) {
 
 TEST(Cli, BadInputIsRejectedAndOldOutputsStay) {
   const fs::path dir = scratch("bad");
-  const std::string good = std::string("texture --model plane --shader checker --res 16 --quiet --out o --arith ") + kArith;
+  const std::string good =
+      std::string("texture --model plane --shader checker --res 16 --quiet --out o --arith ") + kArith;
   ASSERT_EQ(runBake(good, dir).code, 0);
   const auto before = snapshot(dir / "o");
   ASSERT_FALSE(before.empty());
@@ -210,7 +215,8 @@ TEST(Cli, SceneFileBakesEveryModel) {
   EXPECT_EQ(bake::io::readImage(dir / "o/two/ground/texture/value.exr").height, 4);
   EXPECT_EQ(bake::io::readImage(dir / "o/two/ball/texture/value.exr").width, 16);
   // --only re-bakes one object and keeps the other in the manifest.
-  const RunResult again = runBake(std::string("texture two.json --only ball --res 8 --quiet --out o --arith ") + kArith, dir);
+  const RunResult again =
+      runBake(std::string("texture two.json --only ball --res 8 --quiet --out o --arith ") + kArith, dir);
   ASSERT_EQ(again.code, 0) << again.err;
   EXPECT_EQ(bake::io::readManifest(dir / "o/two/manifest.json").objects.size(), 2u);
   EXPECT_EQ(bake::io::readImage(dir / "o/two/ball/texture/value.exr").width, 8);

@@ -46,15 +46,18 @@ void checkShader(const std::string& surfaceName, const std::string& shader, samp
   for (const surface::PieceId piece : {0u, 9u % pieces, 20u % pieces}) {
     const surface::Rect r = object.surface->piece_bounds(piece);
     if (piece != 0 && corners.size() == 1 && pieces == 1) {  // one chart: spread the windows over it
-      corners.emplace_back(static_cast<std::int64_t>((0.2 * r.s0 + 0.8 * r.s1) * kRes), static_cast<std::int64_t>((0.7 * r.t0 + 0.3 * r.t1) * kRes));
-      corners.emplace_back(static_cast<std::int64_t>((0.8 * r.s0 + 0.2 * r.s1) * kRes), static_cast<std::int64_t>((0.3 * r.t0 + 0.7 * r.t1) * kRes));
+      corners.emplace_back(static_cast<std::int64_t>((0.2 * r.s0 + 0.8 * r.s1) * kRes),
+                           static_cast<std::int64_t>((0.7 * r.t0 + 0.3 * r.t1) * kRes));
+      corners.emplace_back(static_cast<std::int64_t>((0.8 * r.s0 + 0.2 * r.s1) * kRes),
+                           static_cast<std::int64_t>((0.3 * r.t0 + 0.7 * r.t1) * kRes));
       break;
     }
     corners.emplace_back(static_cast<std::int64_t>((r.s0 + r.s1) / 2 * kRes) - kWindow / 2,
                          static_cast<std::int64_t>((r.t0 + r.t1) / 2 * kRes) - kWindow / 2);
   }
-  corners.emplace_back(static_cast<std::int64_t>(object.surface->piece_bounds(0).s1 * kRes) - kWindow / 2,
-                       static_cast<std::int64_t>((object.surface->piece_bounds(0).t0 + object.surface->piece_bounds(0).t1) / 2 * kRes));
+  corners.emplace_back(
+      static_cast<std::int64_t>(object.surface->piece_bounds(0).s1 * kRes) - kWindow / 2,
+      static_cast<std::int64_t>((object.surface->piece_bounds(0).t0 + object.surface->piece_bounds(0).t1) / 2 * kRes));
   std::vector<std::uint8_t> windows(static_cast<std::size_t>(kRes * kRes), 0);
   for (const auto& [i0, j0] : corners)
     for (std::int64_t j = j0; j < j0 + kWindow; ++j)
@@ -77,13 +80,15 @@ void checkShader(const std::string& surfaceName, const std::string& shader, samp
   for (std::uint64_t k = 0; texels.size() < 12 && k < 100000; ++k) {
     const auto& [i0, j0] = corners[k % corners.size()];
     const std::uint64_t h = sample::mixBits(k + std::hash<std::string>{}(shader));
-    const std::int64_t q = (j0 + static_cast<std::int64_t>(h % kWindow)) * kRes + i0 + static_cast<std::int64_t>((h >> 20) % kWindow);
+    const std::int64_t q =
+        (j0 + static_cast<std::int64_t>(h % kWindow)) * kRes + i0 + static_cast<std::int64_t>((h >> 20) % kWindow);
     if (b.state[static_cast<std::size_t>(q)] == sample::TexelState::Baked &&
         std::find(texels.begin(), texels.end(), q) == texels.end())
       texels.push_back(q);
   }
   for (std::int64_t q = 0; q < kRes * kRes; ++q)
-    if (b.state[static_cast<std::size_t>(q)] == sample::TexelState::Baked && b.depth[static_cast<std::size_t>(q)] < coarsestDepth) {
+    if (b.state[static_cast<std::size_t>(q)] == sample::TexelState::Baked &&
+        b.depth[static_cast<std::size_t>(q)] < coarsestDepth) {
       coarsestDepth = b.depth[static_cast<std::size_t>(q)];
       coarsest = q;
     }
@@ -107,15 +112,17 @@ void checkShader(const std::string& surfaceName, const std::string& shader, samp
       x[1] = (static_cast<double>(j) + p[1]) / kRes;
       if (!point.evaluate(x, v)) continue;  // off the surface (a gutter)
       for (int c = 0; c < 4; ++c) {
-        const float lo = b.lower[4 * static_cast<std::size_t>(q) + c], hi = b.upper[4 * static_cast<std::size_t>(q) + c];
+        const float lo = b.lower[4 * static_cast<std::size_t>(q) + c],
+                    hi = b.upper[4 * static_cast<std::size_t>(q) + c];
         ++tally.points;
         tally.escapesFromValue += v[c] != b.value[4 * static_cast<std::size_t>(q) + c];
         if (!(v[c] >= lo && v[c] <= hi)) {
           ++tally.escapes;
           if (tally.examples.size() < 10)
-            tally.examples.push_back(shader + "/" + sample::arithmeticName(arith) + " texel " + std::to_string(i) + "," +
-                                     std::to_string(j) + " channel " + std::to_string(c) + ": " + std::to_string(v[c]) +
-                                     " not in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+            tally.examples.push_back(shader + "/" + sample::arithmeticName(arith) + " texel " + std::to_string(i) +
+                                     "," + std::to_string(j) + " channel " + std::to_string(c) + ": " +
+                                     std::to_string(v[c]) + " not in [" + std::to_string(lo) + ", " +
+                                     std::to_string(hi) + "]");
         }
       }
       if (k % 97 == 0 && mpfrLeft > 0) {  // the MPFR subset
@@ -150,10 +157,12 @@ TEST(Guarantee, PointSamplesOfEveryShaderLieWithinTheBakedBounds) {
     for (const auto& info : shaders::all_shaders()) {
       Tally t;
       checkShader(run.surface, info.name, arith, t);
-      std::printf("%-6s %-8s %s: %ld point samples (%ld MPFR) in %ld texels (coarsest leaf at level %d), %ld escapes;"
-                  " finite bounds at %ld texels, mean width %.4f\n",
-                  run.surface, info.name.c_str(), sample::arithmeticName(arith), t.points, t.mpfrPoints, t.texels, t.coarsestDepth,
-                  t.escapes + t.mpfrEscapes, t.finiteTexels, t.finiteTexels ? t.widthSum / t.finiteTexels : 0.0);
+      std::printf(
+          "%-6s %-8s %s: %ld point samples (%ld MPFR) in %ld texels (coarsest leaf at level %d), %ld escapes;"
+          " finite bounds at %ld texels, mean width %.4f\n",
+          run.surface, info.name.c_str(), sample::arithmeticName(arith), t.points, t.mpfrPoints, t.texels,
+          t.coarsestDepth, t.escapes + t.mpfrEscapes, t.finiteTexels,
+          t.finiteTexels ? t.widthSum / t.finiteTexels : 0.0);
       EXPECT_GT(t.escapesFromValue, 0) << info.name << ": the samples do vary, so a zero-width bound would fail";
       EXPECT_GT(t.points, 12L * 1024 * 4 / 2) << info.name;  // most samples land on the surface
       finite += t.finiteTexels;
@@ -161,7 +170,8 @@ TEST(Guarantee, PointSamplesOfEveryShaderLieWithinTheBakedBounds) {
       EXPECT_GE(t.mpfrPoints, 4L * 24);
       EXPECT_EQ(t.escapes, 0) << run.surface << " " << info.name << " " << sample::arithmeticName(arith) << ": "
                               << (t.examples.empty() ? "" : t.examples.front());
-      EXPECT_EQ(t.mpfrEscapes, 0) << run.surface << " " << info.name << " " << sample::arithmeticName(arith) << " (MPFR)";
+      EXPECT_EQ(t.mpfrEscapes, 0) << run.surface << " " << info.name << " " << sample::arithmeticName(arith)
+                                  << " (MPFR)";
     }
   }
   // Containment of unbounded bounds proves nothing: most tested texels must have finite bounds.

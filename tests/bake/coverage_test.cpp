@@ -58,7 +58,8 @@ std::vector<Tri> uvTriangles(const fs::path& file) {
       if (prim.indices >= 0) {
         const auto& ia = model.accessors.at(static_cast<std::size_t>(prim.indices));
         const auto& iv = model.bufferViews.at(static_cast<std::size_t>(ia.bufferView));
-        const unsigned char* base = model.buffers.at(static_cast<std::size_t>(iv.buffer)).data.data() + iv.byteOffset + ia.byteOffset;
+        const unsigned char* base =
+            model.buffers.at(static_cast<std::size_t>(iv.buffer)).data.data() + iv.byteOffset + ia.byteOffset;
         for (std::size_t k = 0; k < ia.count; ++k) {
           if (ia.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) {
             std::uint16_t v;
@@ -78,7 +79,8 @@ std::vector<Tri> uvTriangles(const fs::path& file) {
         const auto& b = pos[idx[k + 1]];
         const auto& c = pos[idx[k + 2]];
         const double e1[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, e2[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-        const double n[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
+        const double n[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+                             e1[0] * e2[1] - e1[1] * e2[0]};
         if (n[0] == 0 && n[1] == 0 && n[2] == 0) continue;
         Tri t;
         for (int q = 0; q < 3; ++q) {
@@ -103,8 +105,10 @@ std::vector<std::uint8_t> rasterise(const std::vector<Tri>& tris, int n) {
   for (const Tri& t : tris) {
     const double smin = std::min({t.s[0], t.s[1], t.s[2]}), smax = std::max({t.s[0], t.s[1], t.s[2]});
     const double tmin = std::min({t.t[0], t.t[1], t.t[2]}), tmax = std::max({t.t[0], t.t[1], t.t[2]});
-    const int i0 = std::max(0, static_cast<int>(std::floor(smin * n))), i1 = std::min(n - 1, static_cast<int>(std::floor(smax * n)));
-    const int j0 = std::max(0, static_cast<int>(std::floor(tmin * n))), j1 = std::min(n - 1, static_cast<int>(std::floor(tmax * n)));
+    const int i0 = std::max(0, static_cast<int>(std::floor(smin * n))),
+              i1 = std::min(n - 1, static_cast<int>(std::floor(smax * n)));
+    const int j0 = std::max(0, static_cast<int>(std::floor(tmin * n))),
+              j1 = std::min(n - 1, static_cast<int>(std::floor(tmax * n)));
     for (int j = j0; j <= j1; ++j)
       for (int i = i0; i <= i1; ++i)
         for (int k = 0; k < 256 && !covered[static_cast<std::size_t>(j * n + i)]; ++k) {
@@ -176,7 +180,8 @@ void checkCoverage(const fs::path& model, const std::string& name, int n, int di
 
 TEST(Coverage, BoxTexturedFromTheSampleModels) {
   // Its UVs run over [0, 6] x [0, 1]: only the triangles inside the texture's square are baked.
-  checkCoverage(fs::path(SHADEBAKE_SHARED_DIR) / "gltf-samples/BoxTextured/glTF/BoxTextured.gltf", "BoxTextured", 32, 2, false);
+  checkCoverage(fs::path(SHADEBAKE_SHARED_DIR) / "gltf-samples/BoxTextured/glTF/BoxTextured.gltf", "BoxTextured", 32, 2,
+                false);
 }
 
 TEST(Coverage, TeapotMeshWithGuttersAndEmptyAtlasCells) {

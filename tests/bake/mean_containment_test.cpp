@@ -247,7 +247,8 @@ Result check(const SceneObject& object, const std::string& label, const Mode& mo
   const auto interval = makeAreaEvaluator(object, sample::Arithmetic::Interval, es);
   const sample::ChartMask clipped = chartMask(*object.surface, kRes, kRes);
   std::vector<std::uint8_t> covered(static_cast<std::size_t>(kRes * kRes));
-  for (std::int64_t q = 0; q < kRes * kRes; ++q) covered[static_cast<std::size_t>(q)] = clipped.covered(q % kRes, q / kRes);
+  for (std::int64_t q = 0; q < kRes * kRes; ++q)
+    covered[static_cast<std::size_t>(q)] = clipped.covered(q % kRes, q / kRes);
   const sample::ChartMask mask = clip ? clipped : sample::ChartMask::fromTexels(kRes, kRes, covered);
   sample::TextureSettings ts;
   ts.width = ts.height = kRes;
@@ -298,9 +299,9 @@ Result check(const SceneObject& object, const std::string& label, const Mode& mo
       if (!std::isfinite(el) || !std::isfinite(eu) || el > hi || eu < lo) {
         ++r.failures;
         if (r.example.empty())
-          r.example = label + " texel " + std::to_string(i) + "," + std::to_string(j) + " channel " + std::to_string(c) +
-                      (edge ? " (chart edge)" : "") + ": the mean lies in [" + std::to_string(el) + ", " +
-                      std::to_string(eu) + "] (point reference " + std::to_string(ref[ck]) + "), not in [" +
+          r.example = label + " texel " + std::to_string(i) + "," + std::to_string(j) + " channel " +
+                      std::to_string(c) + (edge ? " (chart edge)" : "") + ": the mean lies in [" + std::to_string(el) +
+                      ", " + std::to_string(eu) + "] (point reference " + std::to_string(ref[ck]) + "), not in [" +
                       std::to_string(lo) + ", " + std::to_string(hi) + "]";
       }
     }
@@ -338,14 +339,16 @@ TEST(Guarantee, MeanBoundsHoldTheMeanOverTheTexelsChartArea) {
   for (const auto& info : shaders::all_shaders()) {
     const Mode& mode = modes[shaderIndex++ % 4];
     for (const std::string surfaceName : {"teapot", "sphere", "plane", "gltf"}) {
-      const SceneObject object = surfaceName == "gltf" ? gltfObject(info.name) : bake::testing::objectOn(surfaceName, info.name);
+      const SceneObject object =
+          surfaceName == "gltf" ? gltfObject(info.name) : bake::testing::objectOn(surfaceName, info.name);
       const Result r = check(object, surfaceName + "/" + info.name, mode);
-      std::printf("%-7s %-8s %s tol %.4g sub %d: %ld texels (%ld on chart edges), %ld channels outside; point "
-                  "reference closest to a bound %+.3g, outside on %ld channels with its error bounded by %.3g (up "
-                  "to %d pieces)\n",
-                  surfaceName.c_str(), info.name.c_str(), mode.meanTarget ? "mean " : "range", mode.tolerance,
-                  mode.subLevels, r.texels, r.edgeTexels, r.failures, r.closest, r.referenceOutside,
-                  r.largestReferenceError, r.enclosurePieces);
+      std::printf(
+          "%-7s %-8s %s tol %.4g sub %d: %ld texels (%ld on chart edges), %ld channels outside; point "
+          "reference closest to a bound %+.3g, outside on %ld channels with its error bounded by %.3g (up "
+          "to %d pieces)\n",
+          surfaceName.c_str(), info.name.c_str(), mode.meanTarget ? "mean " : "range", mode.tolerance, mode.subLevels,
+          r.texels, r.edgeTexels, r.failures, r.closest, r.referenceOutside, r.largestReferenceError,
+          r.enclosurePieces);
       EXPECT_EQ(r.failures, 0) << r.example;
       EXPECT_GT(r.texels, 16) << surfaceName << "/" << info.name;
       texels += r.texels;
@@ -379,10 +382,11 @@ TEST(Guarantee, WithoutClippingToTheChartsTheMeanBoundsMissOnChartEdges) {
 TEST(Guarantee, TeapotWoodAndMarbleAtTheDefaultTolerance) {
   for (const std::string shader : {"wood", "marble"}) {
     const Result r = check(bake::testing::objectOn("teapot", shader), "teapot/" + shader, Mode{true, 1.0 / 256});
-    std::printf("teapot %-7s at %lld^2, tolerance 1/256: %ld texels (%ld on chart edges), %ld channels outside; "
-                "worst margin of the point reference %+.3g, outside on %ld channels with its error bounded by %.3g\n",
-                shader.c_str(), static_cast<long long>(kRes), r.texels, r.edgeTexels, r.failures, r.closest,
-                r.referenceOutside, r.largestReferenceError);
+    std::printf(
+        "teapot %-7s at %lld^2, tolerance 1/256: %ld texels (%ld on chart edges), %ld channels outside; "
+        "worst margin of the point reference %+.3g, outside on %ld channels with its error bounded by %.3g\n",
+        shader.c_str(), static_cast<long long>(kRes), r.texels, r.edgeTexels, r.failures, r.closest, r.referenceOutside,
+        r.largestReferenceError);
     EXPECT_EQ(r.failures, 0) << r.example;
   }
 }

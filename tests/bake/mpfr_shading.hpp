@@ -47,7 +47,8 @@ bool tryPatch(const surface::Patch& p, const Mp& u, const Mp& v, surface::PatchP
 
 // The object's channels (Ci premultiplied, Oi) at (s, t) on `piece` with MPFR; parametric
 // surfaces only.
-inline std::array<Mp, 4> shadeObjectMp(const SceneObject& o, surface::PieceId piece, double s, double t, double ds, double dt) {
+inline std::array<Mp, 4> shadeObjectMp(const SceneObject& o, surface::PieceId piece, double s, double t, double ds,
+                                       double dt) {
   const auto* world = dynamic_cast<const WorldSurface*>(o.surface.get());
   const auto* surf = world ? dynamic_cast<const surface::ParametricSurface*>(&world->object()) : nullptr;
   if (!surf) throw std::runtime_error("shadeObjectMp: parametric surfaces only");

@@ -86,7 +86,8 @@ const fs::path& viewerFixture() {
     for (const char* sub : {"texture", "lightfield", "svbrdf"}) fs::create_directories(o / sub);
     writeBytes(o / "model.gltf", kModel, sizeof kModel - 1);
     constexpr char kStats[] = R"({"texels": {"covered": 4, "levels": [{"accepted": 4}]}, "largest_bound": null})";
-    for (const char* sub : {"texture", "lightfield", "svbrdf"}) writeBytes(o / sub / "stats.json", kStats, sizeof kStats - 1);
+    for (const char* sub : {"texture", "lightfield", "svbrdf"})
+      writeBytes(o / sub / "stats.json", kStats, sizeof kStats - 1);
     writeExr(o / "texture/value.exr", 4);
     writeExr(o / "texture/error.exr", 1);
     for (const char* map : {"diffuse", "specular", "lobe", "normal", "ambient"})

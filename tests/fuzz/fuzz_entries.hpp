@@ -12,8 +12,8 @@
 namespace shadebake::fuzz {
 
 struct Outcome {
-  bool loaded = false;   // the loader accepted the input
-  std::string message;   // the rejection's message (one line expected)
+  bool loaded = false;  // the loader accepted the input
+  std::string message;  // the rejection's message (one line expected)
 };
 
 // A glTF file (.glb when the bytes start with the GLB magic, .gltf otherwise) through bake's

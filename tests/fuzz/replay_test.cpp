@@ -95,7 +95,8 @@ TEST(FuzzRegressions, LightFieldInputsLoadOrAreRejectedCleanly) {
 // The seeds hold good files too: the entry points really load them (the replay would pass
 // vacuously if every input were rejected).
 TEST(FuzzRegressions, GoodSeedsLoad) {
-  const fs::path seeds = fs::path(SHADEBAKE_FUZZ_DIR) / "seeds", shared = fs::path(SHADEBAKE_SHARED_DIR) / "gltf-samples";
+  const fs::path seeds = fs::path(SHADEBAKE_FUZZ_DIR) / "seeds",
+                 shared = fs::path(SHADEBAKE_SHARED_DIR) / "gltf-samples";
   for (const auto& [file, load] :
        {std::pair{shared / "BoxTextured/glTF-Binary/BoxTextured.glb", Loader{shadebake::fuzz::loadGltfBake}},
         std::pair{shared / "BoxTextured/glTF-Embedded/BoxTextured.gltf", Loader{shadebake::fuzz::loadGltfBake}},

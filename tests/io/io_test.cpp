@@ -40,7 +40,8 @@ const char* kMinimal = R"({"format": "shadebake-scene", "version": 1, "name": "t
 
 std::string withModel(const std::string& model) {
   return R"({"format": "shadebake-scene", "version": 1, "name": "t",
-    "camera": {"eye": [0, 0, 5], "target": [0, 0, 0]}, "lights": [], "models": [)" + model + "]}";
+    "camera": {"eye": [0, 0, 5], "target": [0, 0, 0]}, "lights": [], "models": [)" +
+         model + "]}";
 }
 
 }  // namespace
@@ -98,7 +99,7 @@ TEST(Images, PreviewIsStraightAlphaSrgb) {
   // premultiplied: colour 0.5 at alpha 0.5 is straight colour 1.0
   v.at(0, 0, 0) = 0.5f, v.at(0, 0, 3) = 0.5f;
   v.at(1, 0, 1) = 0.21586f, v.at(1, 0, 3) = 1.0f;  // linear 0.21586 is sRGB 128/255
-  v.at(2, 0, 2) = 0.3f;                             // alpha 0: colour dropped
+  v.at(2, 0, 2) = 0.3f;                            // alpha 0: colour dropped
   const Image8 p = previewFromPremultiplied(v);
   EXPECT_EQ(p.pixels[0], 255);
   EXPECT_EQ(p.pixels[3], 128);
@@ -171,7 +172,8 @@ TEST(Scene, RejectsBadInputWithOneLineMessages) {
       {R"({"format": "other", "version": 1})", "scene.json: format: expected \"shadebake-scene\""},
       {R"({"format": "shadebake-scene", "version": 2})", "scene.json: version: unsupported version"},
       {withModel(R"({"name": "a", "surface": "sphere", "material": {"shader": "matte"}, "transfrom": {}})"),
-       "scene.json: models[0].transfrom: unknown key (expected one of: name, surface, gltf, transform, material, bake)"},
+       "scene.json: models[0].transfrom: unknown key (expected one of: name, surface, gltf, transform, material, "
+       "bake)"},
       {withModel(R"({"name": "a", "material": {"shader": "matte"}})"),
        "scene.json: models[0]: give exactly one of \"surface\""},
       {withModel(R"({"name": "a", "surface": "sphere", "gltf": "x.gltf", "material": {"shader": "matte"}})"),
@@ -199,7 +201,8 @@ TEST(Scene, RejectsBadInputWithOneLineMessages) {
        "scene.json: models[0].bake.tolerance: tolerance must be > 0"},
       {withModel(R"({"name": "a", "surface": "s", "material": {"shader": "m"}, "transform": {"scale": 0}})"),
        "scene.json: models[0].transform.scale: scale factors must not be zero"},
-      {withModel(R"({"name": "a", "surface": "s", "material": {"shader": "m"}}, {"name": "a", "surface": "s", "material": {"shader": "m"}})"),
+      {withModel(
+           R"({"name": "a", "surface": "s", "material": {"shader": "m"}}, {"name": "a", "surface": "s", "material": {"shader": "m"}})"),
        "scene.json: models[1].name: duplicate model name \"a\""},
       {withModel(""), "scene.json: models: a scene needs at least one model"},
       {R"({"format": "shadebake-scene", "version": 1, "name": "t", "camera": {"eye": [0, 0, 5], "target": [0, 0, 5]}, "lights": [], "models": []})",
@@ -296,7 +299,8 @@ TEST(Manifest, OptionalKeysTakeTheirDefaultsAndDisplayModesNeedTheirEntries) {
       {R"({"name": "c", "gltf": "c.gltf", "display": "hologram"})", "unknown display mode 'hologram'"},
   };
   for (const auto& [object, message] : bad) {
-    writeFileAtomically(dir / "bad.json", std::string(R"({"format": "shadebake-bake", "version": 1, "objects": [)") + object + "]}");
+    writeFileAtomically(dir / "bad.json",
+                        std::string(R"({"format": "shadebake-bake", "version": 1, "objects": [)") + object + "]}");
     try {
       readManifest(dir / "bad.json");
       ADD_FAILURE() << object;

@@ -34,7 +34,8 @@ ShadingScene square_scene(const std::string& shader, double footprint) {
   m.normals.assign(4, shading::Vec3<double>(0, 0, 1));
   m.texcoords = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
   m.indices = {0, 1, 2, 0, 2, 3};
-  ShadingScene s = make_shading_scene(m, std::make_shared<shaders::Material>(shaders::make_material(shader)), demo_lights());
+  ShadingScene s =
+      make_shading_scene(m, std::make_shared<shaders::Material>(shaders::make_material(shader)), demo_lights());
   s.ds = s.dt = footprint;
   return s;
 }

@@ -61,8 +61,10 @@ TEST(ViewDirections, AffineFormContainsEveryDirectionOfTheRegion) {
         EXPECT_LE(aa::lower(*comps[c]), p[c]);
         EXPECT_GE(aa::upper(*comps[c]), p[c]);
         // The linear part at the point, +- its radius minus the linear terms, also holds p.
-        const double lin = comps[c]->centre() + comps[c]->coefficient(a.id(0)) * ea + comps[c]->coefficient(b.id(0)) * eb;
-        const double rest = comps[c]->radius() - std::abs(comps[c]->coefficient(a.id(0))) - std::abs(comps[c]->coefficient(b.id(0)));
+        const double lin =
+            comps[c]->centre() + comps[c]->coefficient(a.id(0)) * ea + comps[c]->coefficient(b.id(0)) * eb;
+        const double rest =
+            comps[c]->radius() - std::abs(comps[c]->coefficient(a.id(0))) - std::abs(comps[c]->coefficient(b.id(0)));
         EXPECT_LE(std::abs(lin - p[c]), rest + 1e-12);
       }
     }
@@ -98,11 +100,12 @@ void expect_no_view_refinement(const char* shader) {
     evaluations += s.sampler.shaderEvaluations;
   }
   EXPECT_GT(evaluations, 0u);
-  std::printf("%s: %llu leaves, %llu shader evaluations over %zu faces and sides, none split over the view; "
-              "%llu of %llu hits shaded directly\n",
-              shader, static_cast<unsigned long long>(leaves), static_cast<unsigned long long>(evaluations),
-              bake.acquisition->stats().size(), static_cast<unsigned long long>(bake.stats.direct_fallbacks),
-              static_cast<unsigned long long>(bake.stats.resample.hits));
+  std::printf(
+      "%s: %llu leaves, %llu shader evaluations over %zu faces and sides, none split over the view; "
+      "%llu of %llu hits shaded directly\n",
+      shader, static_cast<unsigned long long>(leaves), static_cast<unsigned long long>(evaluations),
+      bake.acquisition->stats().size(), static_cast<unsigned long long>(bake.stats.direct_fallbacks),
+      static_cast<unsigned long long>(bake.stats.resample.hits));
 }
 
 TEST(MustShow3, MatteIsNeverRefinedOverTheView) { expect_no_view_refinement("matte"); }
@@ -134,11 +137,12 @@ void expect_within_bounds(const ShadingScene& scene, LightFieldBakeOptions o) {
   std::printf("acquisition %.2f s (%llu area samples), resampling %.2f s, brute force %.2f s\n",
               bake.stats.acquisition_seconds, static_cast<unsigned long long>(bake.stats.area_samples),
               bake.stats.resample.seconds, bake.stats.brute_force.seconds);
-  std::printf("covered %llu of %llu samples: max |hier - brute| %.4g, mean %.4g; R max %.4g, mean %.4g; "
-              "%llu of %llu hits shaded directly\n",
-              static_cast<unsigned long long>(c.covered), static_cast<unsigned long long>(c.samples), c.max_abs_error,
-              c.mean_abs_error, c.max_bound, c.mean_bound, static_cast<unsigned long long>(bake.stats.direct_fallbacks),
-              static_cast<unsigned long long>(bake.stats.resample.hits));
+  std::printf(
+      "covered %llu of %llu samples: max |hier - brute| %.4g, mean %.4g; R max %.4g, mean %.4g; "
+      "%llu of %llu hits shaded directly\n",
+      static_cast<unsigned long long>(c.covered), static_cast<unsigned long long>(c.samples), c.max_abs_error,
+      c.mean_abs_error, c.max_bound, c.mean_bound, static_cast<unsigned long long>(bake.stats.direct_fallbacks),
+      static_cast<unsigned long long>(bake.stats.resample.hits));
 }
 
 TEST(Acquisition, PlasticTeapotSamplesLieWithinTheirBounds) {

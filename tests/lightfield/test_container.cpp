@@ -66,14 +66,16 @@ Parts split(const std::vector<std::byte>& file) {
   std::uint64_t n = 0;
   std::memcpy(&n, file.data() + 8, 8);
   Parts p;
-  p.header = json::parse(reinterpret_cast<const char*>(file.data() + 16), reinterpret_cast<const char*>(file.data() + 16 + n));
+  p.header =
+      json::parse(reinterpret_cast<const char*>(file.data() + 16), reinterpret_cast<const char*>(file.data() + 16 + n));
   const std::size_t blob_start = (16 + n + 63) / 64 * 64;
   p.blob.assign(file.begin() + static_cast<std::ptrdiff_t>(blob_start), file.end());
   return p;
 }
 
 std::uint32_t crc_of(const std::vector<std::byte>& blob) {
-  return static_cast<std::uint32_t>(crc32(crc32(0L, Z_NULL, 0), reinterpret_cast<const Bytef*>(blob.data()), uInt(blob.size())));
+  return static_cast<std::uint32_t>(
+      crc32(crc32(0L, Z_NULL, 0), reinterpret_cast<const Bytef*>(blob.data()), uInt(blob.size())));
 }
 
 std::vector<std::byte> join(const Parts& p, bool fix_crc = true) {
@@ -279,36 +281,59 @@ TEST(LightFieldContainer, RejectsInconsistentHeaders) {
       {"slabs[0].value.size is", [=](Parts& p) { p.header["slabs"][0]["value"]["size"] = 8 * n - 8; }},
       {"slabs[1].error.size is", [=](Parts& p) { p.header["slabs"][1]["error"]["size"] = 8 * n + 8; }},
       // The resolutions changed but not the sizes.
-      {"the resolutions need", [](Parts& p) { p.header["camera_resolution"] = {3, 3}; }},
-      {"lies outside the blob", [&](Parts& p) { p.header["slabs"][1]["error"]["offset"] = good.blob.size() - 8 * n + 8; }},
+      {"the resolutions need",
+       [](Parts& p) {
+         p.header["camera_resolution"] = {3, 3};
+       }},
+      {"lies outside the blob",
+       [&](Parts& p) { p.header["slabs"][1]["error"]["offset"] = good.blob.size() - 8 * n + 8; }},
       {"overlaps", [=](Parts& p) { p.header["slabs"][1]["value"]["offset"] = 8 * n - 8; }},
       {"not a multiple of the texel size", [=](Parts& p) { p.header["slabs"][0]["error"]["offset"] = 16 * n + 4; }},
-      {"blob of", [](Parts& p) { p.header["blob"]["size"] = 16; p.blob.resize(16); }},
+      {"blob of",
+       [](Parts& p) {
+         p.header["blob"]["size"] = 16;
+         p.blob.resize(16);
+       }},
       {"64 unexpected bytes after the blob", [](Parts& p) { p.blob.resize(p.blob.size() + 64); }},
       {"truncated: the blob needs", [](Parts& p) { p.blob.resize(p.blob.size() - 8); }},
       {"must be a non-negative integer", [](Parts& p) { p.header["slabs"][0]["value"]["offset"] = -8; }},
-      {"appears twice", [](Parts& p) { p.header["slabs"][1]["axis"] = 2; p.header["slabs"][1]["sign"] = 1; p.header["slabs"][1]["name"] = "+z"; }},
+      {"appears twice",
+       [](Parts& p) {
+         p.header["slabs"][1]["axis"] = 2;
+         p.header["slabs"][1]["sign"] = 1;
+         p.header["slabs"][1]["name"] = "+z";
+       }},
       {"does not match its axis and sign", [](Parts& p) { p.header["slabs"][0]["name"] = "+y"; }},
       {"sign must be 1 or -1", [](Parts& p) { p.header["slabs"][0]["sign"] = 0; }},
       {"edges are not orthogonal", [](Parts& p) { p.header["slabs"][0]["image_plane"]["edge_v"][0] = 0.5; }},
-      {"zero-length edge", [](Parts& p) { p.header["slabs"][0]["camera_plane"]["edge_s"] = {0, 0, 0}; }},
-      {"not perpendicular to the slab's axis", [](Parts& p) {
+      {"zero-length edge",
+       [](Parts& p) {
+         p.header["slabs"][0]["camera_plane"]["edge_s"] = {0, 0, 0};
+       }},
+      {"not perpendicular to the slab's axis",
+       [](Parts& p) {
          p.header["slabs"][0]["axis"] = 1;
          p.header["slabs"][0]["name"] = "+y";
        }},
-      {"camera plane does not lie on the slab's side", [](Parts& p) { p.header["slabs"][0]["camera_plane"]["origin"][2] = -10.0; }},
+      {"camera plane does not lie on the slab's side",
+       [](Parts& p) { p.header["slabs"][0]["camera_plane"]["origin"][2] = -10.0; }},
       {"must be an array of 3 finite numbers", [](Parts& p) { p.header["bounds"]["min"][1] = "a"; }},
       {"bounds: min exceeds max", [](Parts& p) { p.header["bounds"]["min"][0] = 5.0; }},
       {"camera_distance must be positive", [](Parts& p) { p.header["camera_distance"] = 0.0; }},
       {"missing key \"total_max\"", [](Parts& p) { p.header["slabs"][1]["stats"].erase("total_max"); }},
       {"slabs must be an array of 1 to 6 slabs", [](Parts& p) { p.header["slabs"] = json::array(); }},
-      {"header is not a JSON object", [](Parts& p) { p.header = json::array({1, 2}); }},
+      {"header is not a JSON object",
+       [](Parts& p) {
+         p.header = json::array({1, 2});
+       }},
       // Samples that are not finite or bounds that are negative (with a valid checksum).
-      {"non-finite value", [](Parts& p) {
+      {"non-finite value",
+       [](Parts& p) {
          const std::uint16_t nan_bits = 0x7e00;
          std::memcpy(p.blob.data() + 8, &nan_bits, 2);
        }},
-      {"negative or non-finite error bound", [=](Parts& p) {
+      {"negative or non-finite error bound",
+       [=](Parts& p) {
          const float negative = -1.0f;
          std::memcpy(p.blob.data() + 16 * n + 8 * 3, &negative, 4);
        }},

@@ -73,7 +73,8 @@ RaySet random_rays(const Box3& box, int count, std::uint64_t seed) {
   return r;
 }
 
-void expect_gpu_matches_cpu(const LightField& field, int rays, std::uint32_t max_array_layers, std::uint32_t tiles_expected) {
+void expect_gpu_matches_cpu(const LightField& field, int rays, std::uint32_t max_array_layers,
+                            std::uint32_t tiles_expected) {
   const std::vector<std::byte> bytes = encode_lightfield(field);
   const LightFieldFile file = parse_lightfield(bytes, "random light field");
   const LightField decoded = decode_lightfield(file, "random light field");
@@ -99,9 +100,10 @@ void expect_gpu_matches_cpu(const LightField& field, int rays, std::uint32_t max
   }
   EXPECT_EQ(outside, 0) << "largest difference " << worst;
   EXPECT_GT(covered, rays / 4);  // most rays see non-zero samples: the comparison has teeth
-  std::printf("%d rays (%d on non-zero samples) on %s, %u camera layers per array layer: largest |GLSL - CPU| %.3g "
-              "(1/255 = %.3g), mean %.3g\n",
-              rays, covered, gpu.device.c_str(), gpu.tiles_per_layer, worst, 1.0 / 255.0, sum / (4.0 * rays));
+  std::printf(
+      "%d rays (%d on non-zero samples) on %s, %u camera layers per array layer: largest |GLSL - CPU| %.3g "
+      "(1/255 = %.3g), mean %.3g\n",
+      rays, covered, gpu.device.c_str(), gpu.tiles_per_layer, worst, 1.0 / 255.0, sum / (4.0 * rays));
 }
 
 TEST(MustShow2, GlslLookupEqualsCpuLookupOnRandomRays) {

@@ -60,11 +60,26 @@ const Baked& baked() {
   static const Baked b = [] {
     Baked r;
     const fs::path out = fresh_dir("lightfield-teapot");
-    const ProcessResult p = run_process({BAKE_EXECUTABLE, "lightfield", kDemo.string(), "--only", "teapot", "--out",
-                                         out.string(), "--quiet", "--no-brute-force", "--surface-res",
-                                         std::to_string(kSurfaceRes), "--view-res", std::to_string(kViewRes),
-                                         "--mesh-resolution", std::to_string(kMeshRes), "--camera-res",
-                                         std::to_string(kCameraRes), "--image-res", std::to_string(kImageRes), "--slabs",
+    const ProcessResult p = run_process({BAKE_EXECUTABLE,
+                                         "lightfield",
+                                         kDemo.string(),
+                                         "--only",
+                                         "teapot",
+                                         "--out",
+                                         out.string(),
+                                         "--quiet",
+                                         "--no-brute-force",
+                                         "--surface-res",
+                                         std::to_string(kSurfaceRes),
+                                         "--view-res",
+                                         std::to_string(kViewRes),
+                                         "--mesh-resolution",
+                                         std::to_string(kMeshRes),
+                                         "--camera-res",
+                                         std::to_string(kCameraRes),
+                                         "--image-res",
+                                         std::to_string(kImageRes),
+                                         "--slabs",
                                          "+x,+y,+z"});
     EXPECT_EQ(p.exit_code, 0) << p.describe();
     r.folder = out / "demo";

@@ -19,8 +19,7 @@ namespace lightfield::test {
 namespace {
 
 // Images are not needed for ray casting: accept them without decoding.
-bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
-                void*) {
+bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
   return true;
 }
 
@@ -31,7 +30,8 @@ double read_component(const unsigned char* p, int type, bool normalized) {
       std::memcpy(&f, p, 4);
       return f;
     }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? *p / 255.0 : *p;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+      return normalized ? *p / 255.0 : *p;
     case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
       std::uint16_t v;
       std::memcpy(&v, p, 2);
@@ -42,7 +42,8 @@ double read_component(const unsigned char* p, int type, bool normalized) {
       std::memcpy(&v, p, 4);
       return v;
     }
-    default: throw std::runtime_error("unsupported accessor component type " + std::to_string(type));
+    default:
+      throw std::runtime_error("unsupported accessor component type " + std::to_string(type));
   }
 }
 
@@ -63,7 +64,8 @@ std::vector<double> read_accessor(const tinygltf::Model& model, int index) {
       throw std::runtime_error("accessor runs past its buffer");
     for (std::size_t e = 0; e < a.count; ++e)
       for (int c = 0; c < components; ++c)
-        out[e * components + c] = read_component(&buffer.data[begin + e * stride + c * size], a.componentType, a.normalized);
+        out[e * components + c] =
+            read_component(&buffer.data[begin + e * stride + c * size], a.componentType, a.normalized);
   }
   if (a.sparse.isSparse) {
     const auto& sp = a.sparse;
@@ -78,9 +80,9 @@ std::vector<double> read_accessor(const tinygltf::Model& model, int index) {
                          sp.indices.componentType, false));
       if (target >= a.count) throw std::runtime_error("sparse index out of range");
       for (int c = 0; c < components; ++c)
-        out[target * components + c] = read_component(
-            &vbuf.at(vview.byteOffset + sp.values.byteOffset + (std::size_t(s) * components + c) * size),
-            a.componentType, a.normalized);
+        out[target * components + c] =
+            read_component(&vbuf.at(vview.byteOffset + sp.values.byteOffset + (std::size_t(s) * components + c) * size),
+                           a.componentType, a.normalized);
     }
   }
   return out;
@@ -89,7 +91,8 @@ std::vector<double> read_accessor(const tinygltf::Model& model, int index) {
 glm::dmat4 local_transform(const tinygltf::Node& node) {
   if (node.matrix.size() == 16) return glm::make_mat4(node.matrix.data());  // column-major, as glTF
   glm::dmat4 m(1.0);
-  if (node.translation.size() == 3) m = glm::translate(m, glm::dvec3(node.translation[0], node.translation[1], node.translation[2]));
+  if (node.translation.size() == 3)
+    m = glm::translate(m, glm::dvec3(node.translation[0], node.translation[1], node.translation[2]));
   if (node.rotation.size() == 4)
     m = m * glm::mat4_cast(glm::dquat(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]));
   if (node.scale.size() == 3) m = glm::scale(m, glm::dvec3(node.scale[0], node.scale[1], node.scale[2]));
@@ -110,7 +113,8 @@ void add_node(const tinygltf::Model& model, int node_index, const glm::dmat4& pa
       const std::size_t count = pos.size() / 3;
       std::vector<double> nrm, uv;
       if (auto it = prim.attributes.find("NORMAL"); it != prim.attributes.end()) nrm = read_accessor(model, it->second);
-      if (auto it = prim.attributes.find("TEXCOORD_0"); it != prim.attributes.end()) uv = read_accessor(model, it->second);
+      if (auto it = prim.attributes.find("TEXCOORD_0"); it != prim.attributes.end())
+        uv = read_accessor(model, it->second);
       // Either every primitive has normals (texcoords) or the mesh has none.
       const bool first = mesh.positions.empty();
       const bool with_normals = !nrm.empty() && (first || !mesh.normals.empty());
@@ -121,7 +125,9 @@ void add_node(const tinygltf::Model& model, int node_index, const glm::dmat4& pa
       for (std::size_t v = 0; v < count; ++v) {
         const glm::dvec4 p = world * glm::dvec4(pos[3 * v], pos[3 * v + 1], pos[3 * v + 2], 1.0);
         mesh.positions.emplace_back(p);
-        if (with_normals) mesh.normals.emplace_back(glm::normalize(normal_matrix * glm::dvec3(nrm[3 * v], nrm[3 * v + 1], nrm[3 * v + 2])));
+        if (with_normals)
+          mesh.normals.emplace_back(
+              glm::normalize(normal_matrix * glm::dvec3(nrm[3 * v], nrm[3 * v + 1], nrm[3 * v + 2])));
         if (with_uv) mesh.texcoords.emplace_back(uv[2 * v], uv[2 * v + 1]);
       }
       if (prim.indices >= 0) {

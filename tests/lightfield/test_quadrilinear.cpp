@@ -107,7 +107,8 @@ TEST(QuadrilinearLookup, ReproducesMultilinearData) {
     for (int i = 0; i < g.ns; ++i)
       for (int l = 0; l < g.nv; ++l)
         for (int k = 0; k < g.nu; ++k) {
-          const glm::dvec4 x = fn(double(i) / (g.ns - 1), double(j) / (g.nt - 1), double(k) / (g.nu - 1), double(l) / (g.nv - 1));
+          const glm::dvec4 x =
+              fn(double(i) / (g.ns - 1), double(j) / (g.nt - 1), double(k) / (g.nu - 1), double(l) / (g.nv - 1));
           for (int c = 0; c < 4; ++c) f.slabs[4].value[4 * g.index(i, j, k, l) + c] = float(x[c]);
         }
   std::mt19937_64 rng(5);
@@ -127,10 +128,10 @@ TEST(QuadrilinearLookup, ErrorIsTheLargestOverTheSixteenSamples) {
   // One large error at sample (1, 2, 1, 1); lookups in the cells around it see it, others do not.
   f.slabs[0].error[2 * g.index(1, 2, 1, 1)] = 0.25f;
   f.slabs[0].error[2 * g.index(1, 2, 1, 1) + 1] = 0.5f;
-  EXPECT_EQ(lookup_error(f, 0, 0.4f, 0.6f, 0.4f, 0.4f), 0.75f);   // cell (1, 1, 1, 1)
-  EXPECT_EQ(lookup_error(f, 0, 0.2f, 0.7f, 0.2f, 0.2f), 0.75f);   // cell (0, 2, 0, 0)
-  EXPECT_EQ(lookup_error(f, 0, 0.9f, 0.6f, 0.4f, 0.4f), 0.0f);    // cell (2, 1, 1, 1)
-  EXPECT_EQ(lookup_error(f, 0, 0.4f, 0.1f, 0.4f, 0.4f), 0.0f);    // cell (1, 0, 1, 1)
+  EXPECT_EQ(lookup_error(f, 0, 0.4f, 0.6f, 0.4f, 0.4f), 0.75f);  // cell (1, 1, 1, 1)
+  EXPECT_EQ(lookup_error(f, 0, 0.2f, 0.7f, 0.2f, 0.2f), 0.75f);  // cell (0, 2, 0, 0)
+  EXPECT_EQ(lookup_error(f, 0, 0.9f, 0.6f, 0.4f, 0.4f), 0.0f);   // cell (2, 1, 1, 1)
+  EXPECT_EQ(lookup_error(f, 0, 0.4f, 0.1f, 0.4f, 0.4f), 0.0f);   // cell (1, 0, 1, 1)
 }
 
 TEST(QuadrilinearLookup, RaysPickTheirSlab) {

@@ -62,8 +62,8 @@ TEST(Resample, MultilinearRadianceIsExact) {
                       0.1 + 0.2 * c.s * c.u + 0.1 * c.t, 1.0 - 0.3 * c.t * c.v);
   };
   ResampleStats stats;
-  const LightField field = resample_into_slabs(setup.bvh, slab_function_source(setup.slab, f),
-                                               setup.options(SlabGrid{4, 3, 6, 5}), &stats);
+  const LightField field =
+      resample_into_slabs(setup.bvh, slab_function_source(setup.slab, f), setup.options(SlabGrid{4, 3, 6, 5}), &stats);
   ASSERT_EQ(field.slabs.size(), 1u);
   EXPECT_EQ(field.slabs[0].geometry.camera.origin, setup.slab.camera.origin);
   // Every ray of the window hits the square.
@@ -122,7 +122,8 @@ struct SphereShading {
   glm::dvec3 light = glm::normalize(glm::dvec3(0.4, 0.7, 0.6));  // towards the light
   double reported_bound = 0.01;
   glm::dvec4 operator()(const glm::dvec3& n, const glm::dvec2& st, const glm::dvec3& incident) const {
-    const glm::dvec3 albedo(0.5 + 0.3 * std::sin(6.0 * std::numbers::pi * st.x), 0.5 + 0.3 * std::cos(4.0 * std::numbers::pi * st.y), 0.6);
+    const glm::dvec3 albedo(0.5 + 0.3 * std::sin(6.0 * std::numbers::pi * st.x),
+                            0.5 + 0.3 * std::cos(4.0 * std::numbers::pi * st.y), 0.6);
     const double diffuse = 0.2 + 0.7 * std::max(0.0, glm::dot(n, light));
     const glm::dvec3 r = glm::reflect(incident, n);
     const double spec = 0.5 * std::pow(std::max(0.0, glm::dot(r, light)), 20.0);
@@ -159,10 +160,12 @@ TEST(Resample, SphereSamplesMissesAndBounds) {
       for (int i = 0; i < g.ns; ++i)
         for (int l = 0; l < g.nv; ++l)
           for (int k = 0; k < g.nu; ++k) {
-            const SlabCoord c{double(i) / (g.ns - 1), double(j) / (g.nt - 1), double(k) / (g.nu - 1), double(l) / (g.nv - 1)};
+            const SlabCoord c{double(i) / (g.ns - 1), double(j) / (g.nt - 1), double(k) / (g.nu - 1),
+                              double(l) / (g.nv - 1)};
             const Ray ray = slab_to_ray(slab.geometry, c);
             const std::size_t n = g.index(i, j, k, l);
-            const glm::vec4 stored(slab.value[4 * n], slab.value[4 * n + 1], slab.value[4 * n + 2], slab.value[4 * n + 3]);
+            const glm::vec4 stored(slab.value[4 * n], slab.value[4 * n + 1], slab.value[4 * n + 2],
+                                   slab.value[4 * n + 3]);
             const auto hit = bvh.intersect(ray);
             if (!hit) {
               ++misses;
@@ -240,7 +243,8 @@ Measured measure(const LightField& field, const Bvh& bvh, const SphereShading& s
     bool opaque = true;
     for (int d = 0; d < 16; ++d)
       opaque = opaque && slab_texel(field, got.slab, ts.i0 + (d & 1), tt.i0 + (d >> 1 & 1), tu.i0 + (d >> 2 & 1),
-                                    tv.i0 + (d >> 3 & 1)).a == 1.0f;
+                                    tv.i0 + (d >> 3 & 1))
+                                 .a == 1.0f;
     // The stored error includes the source's reported acquisition bound, which this analytic source
     // does not actually have: compare with the interpolation part only.
     const double estimate = double(got.error) - shading.reported_bound;
@@ -270,11 +274,13 @@ TEST(Resample, SphereInterpolationErrorAgainstEstimate) {
   const LightField fine = resample_into_slabs(bvh, shading.source(), fine_options, &fine_stats);
   const Measured mc = measure(coarse, bvh, shading, 4000, 3, SlabId{2, 1});
   const Measured mf = measure(fine, bvh, shading, 4000, 3, SlabId{2, 1});
-  for (const auto& [name, m, s] : {std::tuple{"coarse 8x8x32x32", mc, coarse_stats}, std::tuple{"fine 15x15x63x63", mf, fine_stats}}) {
+  for (const auto& [name, m, s] :
+       {std::tuple{"coarse 8x8x32x32", mc, coarse_stats}, std::tuple{"fine 15x15x63x63", mf, fine_stats}}) {
     std::printf("%s: %.2f s, %llu rays\n", name, s.seconds, static_cast<unsigned long long>(s.rays));
-    for (const auto& [cname, c] : {std::pair{"frontal", m.frontal}, std::pair{"grazing", m.grazing}, std::pair{"silhouette", m.silhouette}})
-      std::printf("  %-10s %5d rays: mean error %.5f, max %.4f, mean estimate %.5f, error <= estimate for %.1f%%\n", cname,
-                  c.rays, c.mean_error(), c.max_error, c.mean_estimate(), 100.0 * c.covered_fraction());
+    for (const auto& [cname, c] :
+         {std::pair{"frontal", m.frontal}, std::pair{"grazing", m.grazing}, std::pair{"silhouette", m.silhouette}})
+      std::printf("  %-10s %5d rays: mean error %.5f, max %.4f, mean estimate %.5f, error <= estimate for %.1f%%\n",
+                  cname, c.rays, c.mean_error(), c.max_error, c.mean_estimate(), 100.0 * c.covered_fraction());
   }
   // Second-order convergence where the radiance is smooth in the ray: half the spacing, about a
   // quarter of the error.

@@ -60,8 +60,8 @@ const fs::path& baked() {
       scene = out / "demo.json";
       std::ofstream(scene) << j.dump(2);
     }
-    const ProcessResult p = run_process({BAKE_EXECUTABLE, "auto", scene.string(), "--only", "teapot", "--only", "sphere",
-                                         "--no-lightfield", "--no-svbrdf", "--out", out.string(), "--quiet"});
+    const ProcessResult p = run_process({BAKE_EXECUTABLE, "auto", scene.string(), "--only", "teapot", "--only",
+                                         "sphere", "--no-lightfield", "--no-svbrdf", "--out", out.string(), "--quiet"});
     EXPECT_EQ(p.exit_code, 0) << p.describe();
     return out / "demo";
   }();
@@ -89,7 +89,8 @@ const std::vector<Shaded>& objects() {
       std::ifstream in(baked() / m.name / "texture" / "stats.json");
       const nlohmann::json stats = nlohmann::json::parse(in);
       const bake::SceneObject& object = *s.object;
-      s.scene = lightfield::make_shading_scene(object.surface->tessellate(kMeshResolution), object.material, object.lights);
+      s.scene =
+          lightfield::make_shading_scene(object.surface->tessellate(kMeshResolution), object.material, object.lights);
       s.bvh = std::make_unique<lightfield::Bvh>(s.scene.mesh);
       s.shader = std::make_unique<bake::ShaderPointFunction>(object, 1.0 / stats["resolution"][0].get<double>(),
                                                              1.0 / stats["resolution"][1].get<double>());

@@ -48,13 +48,15 @@ glm::dvec2 uv_at(const RefTriangle& tri, glm::dvec2 b) {
 
 int wrap_index(int i, int n, render::Wrap w) {
   switch (w) {
-    case render::Wrap::ClampToEdge: return std::clamp(i, 0, n - 1);
+    case render::Wrap::ClampToEdge:
+      return std::clamp(i, 0, n - 1);
     case render::Wrap::MirroredRepeat: {
       const int period = 2 * n;
       int m = ((i % period) + period) % period;
       return m < n ? m : period - 1 - m;
     }
-    default: return ((i % n) + n) % n;
+    default:
+      return ((i % n) + n) % n;
   }
 }
 
@@ -213,7 +215,8 @@ std::vector<std::uint8_t> encode_like_viewer(const render::Image& img) {
     const float a = img.pixels[4 * i + 3];
     for (int c = 0; c < 3; ++c) {
       const float straight = a > 0.0f ? img.pixels[4 * i + c] / a : 0.0f;
-      out[4 * i + c] = std::uint8_t(std::lround(std::clamp(render::linear_to_srgb(std::clamp(straight, 0.0f, 1.0f)), 0.0f, 1.0f) * 255.0f));
+      out[4 * i + c] = std::uint8_t(
+          std::lround(std::clamp(render::linear_to_srgb(std::clamp(straight, 0.0f, 1.0f)), 0.0f, 1.0f) * 255.0f));
     }
     out[4 * i + 3] = std::uint8_t(std::lround(std::clamp(a, 0.0f, 1.0f) * 255.0f));
   }

@@ -89,9 +89,7 @@ Vec3 ycxcz_to_xyz(Vec3 c) {
 
 Vec3 xyz_to_lab(Vec3 c) {
   constexpr double delta = 6.0 / 29.0;
-  auto f = [](double t) {
-    return t > delta * delta * delta ? std::cbrt(t) : t / (3.0 * delta * delta) + 4.0 / 29.0;
-  };
+  auto f = [](double t) { return t > delta * delta * delta ? std::cbrt(t) : t / (3.0 * delta * delta) + 4.0 / 29.0; };
   const double fx = f(c.x / kWhite.x), fy = f(c.y / kWhite.y), fz = f(c.z / kWhite.z);
   return {116.0 * fy - 16.0, 500.0 * (fx - fy), 200.0 * (fy - fz)};
 }
@@ -309,7 +307,8 @@ FlipResult flip(const Rgba8& reference, const Rgba8& test, double ppd) {
   const Features fr = detect_features(achromatic(ref.y), k), ft = detect_features(achromatic(tst.y), k);
   double sum = 0.0;
   for (std::size_t i = 0; i < r.flip.values.size(); ++i) {
-    const double d = std::max(std::abs(double(fr.edge.v[i]) - ft.edge.v[i]), std::abs(double(fr.point.v[i]) - ft.point.v[i]));
+    const double d =
+        std::max(std::abs(double(fr.edge.v[i]) - ft.edge.v[i]), std::abs(double(fr.point.v[i]) - ft.point.v[i]));
     const double feature = std::pow(d / std::sqrt(2.0), kQf);
     r.feature.values[i] = float(feature);
     r.flip.values[i] = float(std::pow(double(r.color.values[i]), 1.0 - feature));

@@ -38,9 +38,9 @@ struct FlipMap {
 };
 
 struct FlipResult {
-  FlipMap color;    // colour error after the remapping, in [0, 1]
-  FlipMap feature;  // feature error, in [0, 1]
-  FlipMap flip;     // colour ^ (1 - feature)
+  FlipMap color;      // colour error after the remapping, in [0, 1]
+  FlipMap feature;    // feature error, in [0, 1]
+  FlipMap flip;       // colour ^ (1 - feature)
   double mean = 0.0;  // mean of `flip`
 };
 

@@ -50,7 +50,8 @@ Rgba8 noisy(Rgba8 img, int amplitude, std::uint32_t seed) {
       for (int c = 0; c < 3; ++c) {
         std::uint8_t& v = img.pixels[(std::size_t(y) * std::size_t(img.width) + std::size_t(x)) * 4 + std::size_t(c)];
         const int n = int(hash32(std::uint32_t(x), std::uint32_t(y), seed * 3 + std::uint32_t(c)) %
-                          std::uint32_t(2 * amplitude + 1)) - amplitude;
+                          std::uint32_t(2 * amplitude + 1)) -
+                      amplitude;
         v = std::uint8_t(std::clamp(int(v) + n, 0, 255));
       }
   return img;
@@ -169,7 +170,10 @@ constexpr ReferenceCase kReference[] = {
     {"bar-shift", 0.0, 0.159521, {0.000000, 0.944412, 0.694308, 0.000000, 0.825400, 0.136456, 0.000000, 0.000000}},
     {"dot-moved", 0.0, 0.013898, {0.000000, 0.000000, 0.362272, 0.000000, 0.000000, 0.000000, 0.000000, 0.000000}},
     {"red-green-swap", 0.0, 0.737187, {0.009948, 0.385435, 0.185633, 0.059796, 0.687529, 0.242042, 0.085119, 0.978668}},
-    {"noise-40-20ppd", 20.0, 0.403593, {0.032662, 0.231668, 0.486218, 0.637367, 0.565801, 0.463616, 0.523104, 0.319107}},
+    {"noise-40-20ppd",
+     20.0,
+     0.403593,
+     {0.032662, 0.231668, 0.486218, 0.637367, 0.565801, 0.463616, 0.523104, 0.319107}},
 };
 
 std::pair<Rgba8, Rgba8> synthetic_pair(const std::string& name) {

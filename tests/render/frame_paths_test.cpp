@@ -11,7 +11,6 @@
 #include <cmath>
 #include <cstdlib>
 
-
 namespace {
 
 using namespace reftest;

@@ -95,7 +95,8 @@ TEST(GltfModel, SparseAccessorSubstitutesPositions) {
 }
 
 TEST(GltfModel, MissingNormalsAreFlat) {
-  const render::Model m = render::load_gltf(samples() / "TriangleWithoutIndices/glTF-Embedded/TriangleWithoutIndices.gltf");
+  const render::Model m =
+      render::load_gltf(samples() / "TriangleWithoutIndices/glTF-Embedded/TriangleWithoutIndices.gltf");
   const auto& p = m.meshes[0].primitives[0];
   ASSERT_TRUE(p.normals_computed);
   ASSERT_EQ(p.vertices.size(), 3u);
@@ -106,7 +107,8 @@ TEST(GltfModel, MissingNormalsAreFlat) {
 TEST(GltfModel, GlbAndEmbeddedAndSeparateFilesLoadTheSameBox) {
   const auto a = loaded_triangles(render::load_gltf(samples() / "BoxTextured/glTF/BoxTextured.gltf"));
   expect_same_triangles(a, loaded_triangles(render::load_gltf(samples() / "BoxTextured/glTF-Binary/BoxTextured.glb")));
-  expect_same_triangles(a, loaded_triangles(render::load_gltf(samples() / "BoxTextured/glTF-Embedded/BoxTextured.gltf")));
+  expect_same_triangles(a,
+                        loaded_triangles(render::load_gltf(samples() / "BoxTextured/glTF-Embedded/BoxTextured.gltf")));
   const render::Model m = render::load_gltf(samples() / "BoxTextured/glTF-Binary/BoxTextured.glb");
   ASSERT_EQ(m.images.size(), 1u);
   EXPECT_EQ(m.images[0].width, 211);  // decoded through OpenImageIO from the GLB's buffer view

@@ -65,8 +65,9 @@ std::filesystem::path write_failure_images(const std::string& name, const Rgba8&
   if (actual.width == reference.width && actual.height == reference.height) {
     std::vector<std::uint8_t> diff(actual.pixels.size());
     for (std::size_t i = 0; i < diff.size(); ++i)
-      diff[i] = (i % 4 == 3) ? 255
-                             : std::uint8_t(std::min(255, 4 * std::abs(int(actual.pixels[i]) - int(reference.pixels[i]))));
+      diff[i] = (i % 4 == 3)
+                    ? 255
+                    : std::uint8_t(std::min(255, 4 * std::abs(int(actual.pixels[i]) - int(reference.pixels[i]))));
     render::write_png_rgba8(dir / (name + "-difference.png"), actual.width, actual.height, diff);
     const Rgba8 heat = flip_heat_map(flip(reference, actual).flip);
     render::write_png_rgba8(dir / (name + "-flip.png"), heat.width, heat.height, heat.pixels);

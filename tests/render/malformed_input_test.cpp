@@ -20,7 +20,7 @@ fs::path samples() { return fs::path(SHADEBAKE_SHARED_DIR) / "gltf-samples"; }
 struct Case {
   std::string name;
   std::function<fs::path(const fs::path& dir)> make;  // builds the input in `dir`, returns what to open
-  std::string expected;                                // a phrase the message must contain
+  std::string expected;                               // a phrase the message must contain
 };
 
 // A small valid glTF, broken by `edit` (JSON and/or the .bin).
@@ -121,7 +121,9 @@ std::vector<Case> cases() {
        },
        "sparse index"},
       {"position_wrong_type",
-       [](const fs::path& d) { return broken_gltf(d, [](json& g, std::vector<std::uint8_t>&) { g["accessors"][0]["type"] = "VEC2"; }); },
+       [](const fs::path& d) {
+         return broken_gltf(d, [](json& g, std::vector<std::uint8_t>&) { g["accessors"][0]["type"] = "VEC2"; });
+       },
        "expected VEC3"},
       {"position_wrong_component_type",
        [](const fs::path& d) {
@@ -136,7 +138,9 @@ std::vector<Case> cases() {
        },
        "runs past the end"},
       {"missing_buffer_view",
-       [](const fs::path& d) { return broken_gltf(d, [](json& g, std::vector<std::uint8_t>&) { g["accessors"][0]["bufferView"] = 42; }); },
+       [](const fs::path& d) {
+         return broken_gltf(d, [](json& g, std::vector<std::uint8_t>&) { g["accessors"][0]["bufferView"] = 42; });
+       },
        "does not exist"},
       {"missing_texture",
        [](const fs::path& d) {

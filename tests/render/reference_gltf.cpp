@@ -14,11 +14,25 @@ namespace {
 
 double component(const unsigned char* p, int type, bool normalized) {
   switch (type) {
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: { float f; std::memcpy(&f, p, 4); return f; }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? p[0] / 255.0 : p[0];
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { std::uint16_t v; std::memcpy(&v, p, 2); return normalized ? v / 65535.0 : v; }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: { std::uint32_t v; std::memcpy(&v, p, 4); return v; }
-    default: throw std::runtime_error("reference reader: unsupported component type");
+    case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+      float f;
+      std::memcpy(&f, p, 4);
+      return f;
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+      return normalized ? p[0] / 255.0 : p[0];
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+      std::uint16_t v;
+      std::memcpy(&v, p, 2);
+      return normalized ? v / 65535.0 : v;
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
+      std::uint32_t v;
+      std::memcpy(&v, p, 4);
+      return v;
+    }
+    default:
+      throw std::runtime_error("reference reader: unsupported component type");
   }
 }
 
@@ -39,8 +53,10 @@ std::vector<glm::dvec4> read(const tinygltf::Model& m, int index) {
   if (a.sparse.isSparse) {
     const auto& iv = m.bufferViews.at(std::size_t(a.sparse.indices.bufferView));
     const auto& vv = m.bufferViews.at(std::size_t(a.sparse.values.bufferView));
-    const unsigned char* ib = m.buffers.at(std::size_t(iv.buffer)).data.data() + iv.byteOffset + a.sparse.indices.byteOffset;
-    const unsigned char* vb = m.buffers.at(std::size_t(vv.buffer)).data.data() + vv.byteOffset + a.sparse.values.byteOffset;
+    const unsigned char* ib =
+        m.buffers.at(std::size_t(iv.buffer)).data.data() + iv.byteOffset + a.sparse.indices.byteOffset;
+    const unsigned char* vb =
+        m.buffers.at(std::size_t(vv.buffer)).data.data() + vv.byteOffset + a.sparse.values.byteOffset;
     const int isize = tinygltf::GetComponentSizeInBytes(std::uint32_t(a.sparse.indices.componentType));
     for (int k = 0; k < a.sparse.count; ++k) {
       const auto target = std::size_t(component(ib + k * isize, a.sparse.indices.componentType, false));
@@ -54,7 +70,8 @@ glm::dmat4 local(const tinygltf::Node& n) {
   if (n.matrix.size() == 16) return glm::make_mat4(n.matrix.data());
   glm::dmat4 t(1.0), r(1.0), s(1.0);
   if (n.translation.size() == 3) t = glm::translate(t, glm::make_vec3(n.translation.data()));
-  if (n.rotation.size() == 4) r = glm::mat4_cast(glm::dquat(n.rotation[3], n.rotation[0], n.rotation[1], n.rotation[2]));
+  if (n.rotation.size() == 4)
+    r = glm::mat4_cast(glm::dquat(n.rotation[3], n.rotation[0], n.rotation[1], n.rotation[2]));
   if (n.scale.size() == 3) s = glm::scale(s, glm::make_vec3(n.scale.data()));
   return t * r * s;
 }
@@ -75,7 +92,8 @@ std::vector<RefTriangle> reference_triangles(const std::filesystem::path& path) 
     const glm::dmat4 world = parent * local(node);
     if (node.mesh >= 0)
       for (const tinygltf::Primitive& p : m.meshes.at(std::size_t(node.mesh)).primitives) {
-        if (p.mode != -1 && p.mode != TINYGLTF_MODE_TRIANGLES) throw std::runtime_error("reference reader: triangles only");
+        if (p.mode != -1 && p.mode != TINYGLTF_MODE_TRIANGLES)
+          throw std::runtime_error("reference reader: triangles only");
         const auto pos = read(m, p.attributes.at("POSITION"));
         std::vector<glm::dvec4> uv(pos.size(), glm::dvec4(0.0));
         if (p.attributes.count("TEXCOORD_0")) uv = read(m, p.attributes.at("TEXCOORD_0"));

@@ -81,7 +81,8 @@ TEST(CoverageRaster, AgreesWithTheRayCaster) {
   const reftest::RayCaster caster(tris);
   std::vector<std::uint8_t> cast(raster.size());
   for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) cast[std::size_t(y) * w + x] = caster.hits(cam.ray(x + 0.5, y + 0.5, w, h)).empty() ? 0 : 1;
+    for (int x = 0; x < w; ++x)
+      cast[std::size_t(y) * w + x] = caster.hits(cam.ray(x + 0.5, y + 0.5, w, h)).empty() ? 0 : 1;
   EXPECT_GT(reftest::count(raster), 500u);
   EXPECT_GE(reftest::iou(raster, cast), 0.995);
 }
@@ -89,7 +90,8 @@ TEST(CoverageRaster, AgreesWithTheRayCaster) {
 TEST(Reference, FlatTextureGivesItsColourAndBackgroundAround) {
   auto mesh = reftest::uv_sphere(24, 12, 0.5f);
   RefTexture tex;
-  tex.levels = render::build_mip_chain(render::Image{1, 1, 4, {0.25f, 0.5f, 0.125f, 1.0f}}, render::ColorEncoding::Linear);
+  tex.levels =
+      render::build_mip_chain(render::Image{1, 1, 4, {0.25f, 0.5f, 0.125f, 1.0f}}, render::ColorEncoding::Linear);
   reftest::ReferenceOptions o;
   o.width = o.height = 32;
   o.camera.distance = 3.0;

@@ -45,8 +45,8 @@ TEST_P(Silhouette, MatchesTheCpuRasterisation) {
     cam.target = b.centre();
     cam.distance = 1.3 * std::max(b.radius(), 1e-3) / std::sin(glm::radians(cam.fov_y_deg) * 0.5);
     auto args = camera_args(cam);
-    args.insert(args.end(), {"--width", std::to_string(size), "--height", std::to_string(size), "--background", "0,0,0,0",
-                             "--samples", std::to_string(samples)});
+    args.insert(args.end(), {"--width", std::to_string(size), "--height", std::to_string(size), "--background",
+                             "0,0,0,0", "--samples", std::to_string(samples)});
     const fs::path out = dir / (name + "-" + std::to_string(views) + ".png");
     const Rgba8 img = headless(file, out, args);
     ASSERT_EQ(img.width, size);

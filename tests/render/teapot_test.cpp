@@ -27,7 +27,8 @@ const fs::path kDemo = fs::path(SHADEBAKE_SOURCE_DIR) / "assets" / "scenes" / "d
 // Bakes the demo scene's teapot into `out` and returns the bake output folder.
 fs::path bake_teapot(const std::string& name, const std::vector<std::string>& extra) {
   const fs::path out = fresh_dir(name);
-  std::vector<std::string> argv{BAKE_EXECUTABLE, "texture", kDemo.string(), "--only", "teapot", "--out", out.string(), "--quiet"};
+  std::vector<std::string> argv{BAKE_EXECUTABLE, "texture", kDemo.string(), "--only",
+                                "teapot",        "--out",   out.string(),   "--quiet"};
   argv.insert(argv.end(), extra.begin(), extra.end());
   const ProcessResult r = run_process(argv);
   EXPECT_EQ(r.exit_code, 0) << r.describe();
@@ -88,7 +89,8 @@ void compare_teapot(const fs::path& bake, const std::string& name) {
 
 #ifndef TEAPOT_STRESS
 TEST(MarbleTeapot, MatchesTheCpuReference) {
-  compare_teapot(bake_teapot("teapot-bake-128", {"--res", "128", "--arith", "ps", "--spp", "4"}), "marble-teapot-ps128");
+  compare_teapot(bake_teapot("teapot-bake-128", {"--res", "128", "--arith", "ps", "--spp", "4"}),
+                 "marble-teapot-ps128");
 }
 #else
 TEST(MarbleTeapotStress, DemoResolutionMatchesTheCpuReference) {

@@ -69,16 +69,24 @@ json gltf_json(const fs::path& file, const TestMesh& in, const GltfOptions& o, s
   glm::vec3 lo(1e30f), hi(-1e30f);
   for (const auto& p : mesh.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
   const std::size_t n = mesh.positions.size();
-  accessors.push_back({{"bufferView", add_view(mesh.positions.data(), n * 12, 34962)}, {"componentType", 5126},
-                       {"count", n}, {"type", "VEC3"}, {"min", {lo.x, lo.y, lo.z}}, {"max", {hi.x, hi.y, hi.z}}});
+  accessors.push_back({{"bufferView", add_view(mesh.positions.data(), n * 12, 34962)},
+                       {"componentType", 5126},
+                       {"count", n},
+                       {"type", "VEC3"},
+                       {"min", {lo.x, lo.y, lo.z}},
+                       {"max", {hi.x, hi.y, hi.z}}});
   json attributes = {{"POSITION", 0}};
   if (o.normals) {
-    accessors.push_back({{"bufferView", add_view(mesh.normals.data(), n * 12, 34962)}, {"componentType", 5126},
-                         {"count", n}, {"type", "VEC3"}});
+    accessors.push_back({{"bufferView", add_view(mesh.normals.data(), n * 12, 34962)},
+                         {"componentType", 5126},
+                         {"count", n},
+                         {"type", "VEC3"}});
     attributes["NORMAL"] = accessors.size() - 1;
   }
-  accessors.push_back({{"bufferView", add_view(mesh.uvs.data(), n * 8, 34962)}, {"componentType", 5126},
-                       {"count", n}, {"type", "VEC2"}});
+  accessors.push_back({{"bufferView", add_view(mesh.uvs.data(), n * 8, 34962)},
+                       {"componentType", 5126},
+                       {"count", n},
+                       {"type", "VEC2"}});
   attributes["TEXCOORD_0"] = accessors.size() - 1;
   json primitive = {{"attributes", attributes}, {"mode", 4}, {"material", 0}};
   if (o.indices != Indices::None) {
@@ -96,7 +104,8 @@ json gltf_json(const fs::path& file, const TestMesh& in, const GltfOptions& o, s
     } else {
       view = add_view(mesh.indices.data(), mesh.indices.size() * 4, 34963), type = 5125;
     }
-    accessors.push_back({{"bufferView", view}, {"componentType", type}, {"count", mesh.indices.size()}, {"type", "SCALAR"}});
+    accessors.push_back(
+        {{"bufferView", view}, {"componentType", type}, {"count", mesh.indices.size()}, {"type", "SCALAR"}});
     primitive["indices"] = accessors.size() - 1;
   }
   while (bin.size() % 4) bin.push_back(0);
@@ -179,7 +188,10 @@ render::Image holes_pattern(int w, int h) {
       const double u = (x + 0.5) / w, v = (y + 0.5) / h;
       // Eight bands around: opaque, ramp down, hole, ramp up (each a quarter of the period).
       const double phase = std::fmod(u * 8.0, 1.0);
-      double a = phase < 0.25 ? 1.0 : phase < 0.5 ? 1.0 - (phase - 0.25) * 4.0 : phase < 0.75 ? 0.0 : (phase - 0.75) * 4.0;
+      double a = phase < 0.25   ? 1.0
+                 : phase < 0.5  ? 1.0 - (phase - 0.25) * 4.0
+                 : phase < 0.75 ? 0.0
+                                : (phase - 0.75) * 4.0;
       if (v < 0.15 || v > 0.85) a = 1.0;  // opaque caps
       const glm::dvec3 c(0.2 + 0.7 * u, 0.3 + 0.5 * v, 0.8 - 0.6 * u);
       img.at(x, y, 0) = float(c.r * a);
@@ -218,26 +230,32 @@ fs::path write_bake_folder(const fs::path& dir, const std::vector<BakeObject>& o
     // The preview: sRGB 8-bit, straight alpha.
     render::Image straight = o.value;
     for (std::size_t i = 0; i < straight.pixels.size(); i += 4)
-      for (int c = 0; c < 3; ++c) straight.pixels[i + c] = straight.pixels[i + 3] > 0 ? straight.pixels[i + c] / straight.pixels[i + 3] : 0.0f;
+      for (int c = 0; c < 3; ++c)
+        straight.pixels[i + c] = straight.pixels[i + 3] > 0 ? straight.pixels[i + c] / straight.pixels[i + 3] : 0.0f;
     render::write_png_srgb(obj_dir / "texture" / "preview.png", straight);
     json texture = {{"value", o.name + "/texture/value.exr"}, {"stats", o.name + "/texture/stats.json"}};
     if (!o.error.empty()) {
       write_exr(obj_dir / "texture" / "error.exr", o.error);
       texture["error"] = o.name + "/texture/error.exr";
     }
-    write_text(obj_dir / "texture" / "stats.json",
-               nlohmann::ordered_json{{"tolerance", 0.001},
-                    {"time_s", 1.5},
-                    {"area_samples_per_level", {1, 4, 16, 40}},
-                    {"levels", {{{"level", 0}, {"area_samples", 1}}, {{"level", 1}, {"area_samples", 4}}}},
-                    {"flags", json::array()}}
-                   .dump(1));
+    write_text(
+        obj_dir / "texture" / "stats.json",
+        nlohmann::ordered_json{{"tolerance", 0.001},
+                               {"time_s", 1.5},
+                               {"area_samples_per_level", {1, 4, 16, 40}},
+                               {"levels", {{{"level", 0}, {"area_samples", 1}}, {{"level", 1}, {"area_samples", 4}}}},
+                               {"flags", json::array()}}
+            .dump(1));
     GltfOptions g = o.gltf;
     g.base_color_uri = "texture/preview.png";
     g.blend = o.blend;
     write_gltf(obj_dir / "model.gltf", o.mesh, g);
-    list.push_back({{"name", o.name}, {"material", "test"}, {"shader", "pattern"}, {"gltf", o.name + "/model.gltf"},
-                    {"display", "texture"}, {"texture", texture}});
+    list.push_back({{"name", o.name},
+                    {"material", "test"},
+                    {"shader", "pattern"},
+                    {"gltf", o.name + "/model.gltf"},
+                    {"display", "texture"},
+                    {"texture", texture}});
   }
   json manifest = {{"format", "shadebake-bake"}, {"version", 1}, {"scene", dir.filename().string()}, {"objects", list}};
   if (!camera.is_null()) manifest["camera"] = camera;

@@ -44,7 +44,8 @@ void write_gltf(const std::filesystem::path& file, const TestMesh& mesh, const G
 void write_text(const std::filesystem::path& file, const std::string& text);
 void write_bytes(const std::filesystem::path& file, const std::vector<std::uint8_t>& bytes);
 
-std::vector<RefTriangle> triangles_of(const TestMesh& mesh, bool double_sided, glm::dvec3 translation = glm::dvec3(0.0));
+std::vector<RefTriangle> triangles_of(const TestMesh& mesh, bool double_sided,
+                                      glm::dvec3 translation = glm::dvec3(0.0));
 
 // Opaque, colourful, with detail from a few texels (so mip levels matter) to the whole texture.
 render::Image test_pattern(int width, int height);
@@ -61,7 +62,7 @@ struct BakeObject {
   render::Image value;  // RGBA premultiplied
   render::Image error;  // optional
   bool blend = false;
-  GltfOptions gltf;     // base_color_uri and blend are filled in
+  GltfOptions gltf;  // base_color_uri and blend are filled in
 };
 
 // <dir>/manifest.json and one folder per object (model.gltf + model.bin, texture/value.exr,

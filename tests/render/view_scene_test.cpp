@@ -136,7 +136,9 @@ TEST(ViewScene, ManifestPathsOutsideTheFolderAreRefused) {
       {"texture-stats", [](json& o, const fs::path&) { o["texture"]["stats"] = "../elsewhere/b/texture/stats.json"; },
        "../elsewhere/b/texture/stats.json"},
       {"lightfield-container",
-       [](json& o, const fs::path&) { o["lightfield"] = {{"container", "../elsewhere/lightfield.sblf"}}; },
+       [](json& o, const fs::path&) {
+         o["lightfield"] = {{"container", "../elsewhere/lightfield.sblf"}};
+       },
        "../elsewhere/lightfield.sblf"},
   };
   for (const Case& c : cases) {
@@ -178,7 +180,9 @@ TEST(ViewScene, TextureFilesFromDifferentBakesAreRefused) {
        },
        "stats.json records 64x32 but"},
       {"stats-resolution-malformed",
-       [](const fs::path& t) { reftest::write_text(t / "stats.json", json{{"resolution", "32x16"}}.dump()); },
+       [](const fs::path& t) {
+         reftest::write_text(t / "stats.json", json{{"resolution", "32x16"}}.dump());
+       },
        "\"resolution\" must be [width, height]"}};
   for (const Case& c : cases) {
     const auto dir = reftest::fresh_dir("mixed-" + c.name);

@@ -14,7 +14,8 @@ namespace reftest {
   return ::testing::AssertionSuccess();
 }
 
-Rgba8 headless(const std::filesystem::path& input, const std::filesystem::path& out, const std::vector<std::string>& extra) {
+Rgba8 headless(const std::filesystem::path& input, const std::filesystem::path& out,
+               const std::vector<std::string>& extra) {
   std::vector<std::string> args{input.string(), "--headless", "--validate", "--out", out.string()};
   args.insert(args.end(), extra.begin(), extra.end());
   const ProcessResult r = run_viewer(args);
@@ -39,8 +40,9 @@ std::string numbers(std::initializer_list<double> values) {
 }
 
 std::vector<std::string> camera_args(const render::OrbitCamera& c) {
-  return {"--camera", numbers({c.azimuth_deg, c.elevation_deg, c.distance}), "--target",
-          numbers({c.target.x, c.target.y, c.target.z}), "--fov", numbers({c.fov_y_deg})};
+  return {"--camera", numbers({c.azimuth_deg, c.elevation_deg, c.distance}),
+          "--target", numbers({c.target.x, c.target.y, c.target.z}),
+          "--fov",    numbers({c.fov_y_deg})};
 }
 
 ::testing::AssertionResult psnr_at_least(const std::string& name, const Rgba8& actual, const Rgba8& reference,

@@ -19,7 +19,8 @@ namespace reftest {
 
 // `viewer <input> --headless --validate --out <out> <extra...>`; fails the test unless clean;
 // returns the image.
-Rgba8 headless(const std::filesystem::path& input, const std::filesystem::path& out, const std::vector<std::string>& extra);
+Rgba8 headless(const std::filesystem::path& input, const std::filesystem::path& out,
+               const std::vector<std::string>& extra);
 
 std::string numbers(std::initializer_list<double> values);  // "a,b,c"
 

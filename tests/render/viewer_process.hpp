@@ -12,7 +12,7 @@ struct ProcessResult {
   bool signaled = false;  // killed by a signal (a crash)
   int signal = 0;
   std::string out, err;
-  double cpu_seconds = 0.0;  // user + system time of the child (and its children)
+  double cpu_seconds = 0.0;      // user + system time of the child (and its children)
   std::string describe() const;  // status and output, for failure messages
 };
 

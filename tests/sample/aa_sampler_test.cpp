@@ -12,8 +12,8 @@
 #include "sample/texture_bake.hpp"
 
 using namespace bake::sample;
-using Mpfr = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<200>,
-                                           boost::multiprecision::et_off>;
+using Mpfr =
+    boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<200>, boost::multiprecision::et_off>;
 
 namespace {
 
@@ -41,8 +41,8 @@ struct Dependent {
   std::array<S, 4> operator()(const std::array<S, kMaxAxes>& x) const {
     using namespace aa;
     const S w = x[0] * 0.8 + x[1] * 0.1;
-    const S a = w * w * (3.0 - 2.0 * w);           // smoothstep's polynomial written out
-    const S b = x[0] * (1.0 - x[0]) + x[1] * 0.5;  // x (1 - x)
+    const S a = w * w * (3.0 - 2.0 * w);                            // smoothstep's polynomial written out
+    const S b = x[0] * (1.0 - x[0]) + x[1] * 0.5;                   // x (1 - x)
     const S c = (x[0] + x[1]) * (x[0] - x[1]) - x[0] * x[0] + 0.5;  // = 0.5 - t^2
     const S d = (x[0] - x[1]) * (x[0] - x[1]) - x[0] * x[0] + 2.0 * x[0] * x[1] + 0.2;  // = t^2 + 0.2
     return {a, b, c, d};

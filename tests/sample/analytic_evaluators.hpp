@@ -55,12 +55,13 @@ class QuadraticEvaluator : public AreaEvaluator, public PointFunction {
     const AxisRange s = axisRange(domain, region, 0), t = axisRange(domain, region, 1);
     out = AreaSample{};
     ChannelForm& f = out.channel[0];
-    f.centre = s.centre * s.centre + s.halfWidth * s.halfWidth / 2 + t.centre * t.centre + t.halfWidth * t.halfWidth / 2;
+    f.centre =
+        s.centre * s.centre + s.halfWidth * s.halfWidth / 2 + t.centre * t.centre + t.halfWidth * t.halfWidth / 2;
     f.slope[0] = 2 * s.centre * s.halfWidth;
     f.slope[1] = 2 * t.centre * t.halfWidth;
     f.rest = s.halfWidth * s.halfWidth / 2 + t.halfWidth * t.halfWidth / 2;
-    f.rest += outward(std::abs(f.centre) + std::abs(f.slope[0]) + std::abs(f.slope[1]) + f.rest) +
-              4 * (s.error + t.error);
+    f.rest +=
+        outward(std::abs(f.centre) + std::abs(f.slope[0]) + std::abs(f.slope[1]) + f.rest) + 4 * (s.error + t.error);
     // The exact range of a sum of squares over the box.
     auto sq = [](double lo, double hi) {
       const double m = lo <= 0 && hi >= 0 ? 0.0 : std::min(lo * lo, hi * hi);

@@ -156,9 +156,7 @@ TEST(ChartMask, ConservativeAgainstDensePointTest) {
                                         UvTriangle{{0.5, 0.5, 0.5}, {0.1, 0.2, 0.3}}};  // zero area
   const ChartMask m = ChartMask::fromTriangles(tris, 40, 30);
   auto inside = [](const UvTriangle& t, double s, double u) {
-    auto edge = [&](int a, int b) {
-      return (t.s[b] - t.s[a]) * (u - t.t[a]) - (t.t[b] - t.t[a]) * (s - t.s[a]);
-    };
+    auto edge = [&](int a, int b) { return (t.s[b] - t.s[a]) * (u - t.t[a]) - (t.t[b] - t.t[a]) * (s - t.s[a]); };
     const double e0 = edge(0, 1), e1 = edge(1, 2), e2 = edge(2, 0);
     return (e0 >= 0 && e1 >= 0 && e2 >= 0) || (e0 <= 0 && e1 <= 0 && e2 <= 0);
   };

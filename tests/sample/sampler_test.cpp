@@ -246,7 +246,8 @@ TEST(Sampler, PointSamplingIsUniformAndDeterministic) {
   for (int j = 0; j < 16; ++j)
     for (int i = 0; i < 32; ++i) {
       const double s0 = i / 32.0, s1 = (i + 1) / 32.0, t0 = j / 16.0, t1 = (j + 1) / 16.0;
-      const double mean = (s1 * s1 * s1 - s0 * s0 * s0) / (3 * (s1 - s0)) + (t1 * t1 * t1 - t0 * t0 * t0) / (3 * (t1 - t0));
+      const double mean =
+          (s1 * s1 * s1 - s0 * s0 * s0) / (3 * (s1 - s0)) + (t1 * t1 * t1 - t0 * t0 * t0) / (3 * (t1 - t0));
       const std::size_t q = 4 * a.index(i, j);
       EXPECT_NEAR(a.value[q], mean, 0.015);  // about 4 standard deviations of the estimate
       EXPECT_LE(a.lower[q], a.value[q]);

@@ -82,8 +82,10 @@ struct Counts {
 
 template <class S>
 S make_input(aa::AffineContext& ctx, double lo, double hi) {
-  if constexpr (std::is_same_v<S, aa::Affine>) return ctx.input(aa::Interval(lo, hi), aa::Group::Surface);
-  else return S(lo, hi);
+  if constexpr (std::is_same_v<S, aa::Affine>)
+    return ctx.input(aa::Interval(lo, hi), aa::Group::Surface);
+  else
+    return S(lo, hi);
 }
 
 template <class S>
@@ -97,7 +99,8 @@ void check(const std::string& shader, Counts& counts, int regions_per_surface) {
   auto lights_m = shading::make_lights<Mp>(specs);
   std::vector<std::shared_ptr<TextureSurface>> surfaces = {
       make_sphere_surface(1.0), make_teapot(1.0 / 3.0), make_plane_surface(3.0, 3.0),
-      std::make_shared<MeshSurface>(load_gltf_mesh(std::string(SHADEBAKE_SHARED_DIR) + "/gltf-samples/Cube/Cube.gltf"))};
+      std::make_shared<MeshSurface>(
+          load_gltf_mesh(std::string(SHADEBAKE_SHARED_DIR) + "/gltf-samples/Cube/Cube.gltf"))};
   for (const auto& surf : surfaces)
     for (int r = 0; r < regions_per_surface; ++r) {
       PieceId piece = PieceId(rng() % surf->piece_count());
@@ -217,8 +220,9 @@ TEST(ShaderContainment, ViewAndLightDirectionsAsAffineInputs) {
       lights[0].type = shading::LightType::Ambient;
       lights[0].intensity = 0.1;
       lights[1].type = shading::LightType::Distant;
-      lights[1].direction = Vec3<aa::Affine>(ctx.input(lc.x, dr, aa::Group::Light), ctx.input(lc.y, dr, aa::Group::Light),
-                                             ctx.input(lc.z, dr, aa::Group::Light));
+      lights[1].direction =
+          Vec3<aa::Affine>(ctx.input(lc.x, dr, aa::Group::Light), ctx.input(lc.y, dr, aa::Group::Light),
+                           ctx.input(lc.z, dr, aa::Group::Light));
       shaders::ShadeInput<aa::Affine> in{s, t, aa::Affine(w), aa::Affine(w), &view};
       auto area = shaders::evaluate<aa::Affine>(m, *sphere, 0, lights, Vec3<double>(0, 0, 0), in);
       depends_on_view = depends_on_view || (area.Ci.r.mask() & aa::mask_of(aa::Group::View));
@@ -232,7 +236,8 @@ TEST(ShaderContainment, ViewAndLightDirectionsAsAffineInputs) {
       }
       for (int k = 0; k < 60; ++k) {
         auto pick = [&](double c0, double d) { return c0 + d * (2 * u01(rng) - 1); };
-        Vec3<double> v(pick(vc.x, dr), pick(vc.y, dr), pick(vc.z, dr)), l(pick(lc.x, dr), pick(lc.y, dr), pick(lc.z, dr));
+        Vec3<double> v(pick(vc.x, dr), pick(vc.y, dr), pick(vc.z, dr)),
+            l(pick(lc.x, dr), pick(lc.y, dr), pick(lc.z, dr));
         std::vector<shading::Light<double>> pl(2);
         pl[0].type = shading::LightType::Ambient;
         pl[0].intensity = 0.1;
@@ -277,8 +282,9 @@ TEST(ShaderContainment, TeapotApexRegionsAreBounded) {
       const Rect& c = teapot->charts()[p];
       double w = 1.0 / 1024;
       aa::AffineContext ctx;
-      shaders::ShadeInput<aa::Affine> in{ctx.input(aa::Interval(c.s0 + 0.3 * (c.s1 - c.s0), c.s0 + 0.3 * (c.s1 - c.s0) + w), aa::Group::Surface),
-                                         ctx.input(aa::Interval(c.t0, c.t0 + w), aa::Group::Surface), aa::Affine(w), aa::Affine(w)};
+      shaders::ShadeInput<aa::Affine> in{
+          ctx.input(aa::Interval(c.s0 + 0.3 * (c.s1 - c.s0), c.s0 + 0.3 * (c.s1 - c.s0) + w), aa::Group::Surface),
+          ctx.input(aa::Interval(c.t0, c.t0 + w), aa::Group::Surface), aa::Affine(w), aa::Affine(w)};
       auto r = shaders::evaluate<aa::Affine>(m, *teapot, p, lights, kEye, in);
       for (int ch = 0; ch < 3; ++ch) {
         EXPECT_TRUE(std::isfinite(aa::lower(r.Ci[ch])) && std::isfinite(aa::upper(r.Ci[ch]))) << name << " patch " << p;

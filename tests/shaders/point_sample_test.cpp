@@ -141,12 +141,11 @@ void check_shader(const std::string& name) {
       ref::Out want = ref::shade(name, params, c.in);
       auto close = [](double a, double b) { return std::abs(a - b) <= 1e-9 * (1.0 + std::abs(b)); };
       ASSERT_TRUE(std::isfinite(got.Oi)) << name << " case " << i;
-      EXPECT_TRUE(close(got.Oi, want.Oi)) << name << " set " << set << " case " << i << ": Oi " << got.Oi
-                                          << " vs " << want.Oi;
+      EXPECT_TRUE(close(got.Oi, want.Oi))
+          << name << " set " << set << " case " << i << ": Oi " << got.Oi << " vs " << want.Oi;
       for (int ch = 0; ch < 3; ++ch) {
-        EXPECT_TRUE(close(got.Ci[ch], want.Ci[ch]))
-            << name << " set " << set << " case " << i << " channel " << ch << ": " << got.Ci[ch] << " vs "
-            << want.Ci[ch];
+        EXPECT_TRUE(close(got.Ci[ch], want.Ci[ch])) << name << " set " << set << " case " << i << " channel " << ch
+                                                    << ": " << got.Ci[ch] << " vs " << want.Ci[ch];
         worst = std::max(worst, std::abs(got.Ci[ch] - want.Ci[ch]));
       }
       opaque_differs += got.Oi != want.Oi;
@@ -172,7 +171,8 @@ TEST(PointSample, Brushed) { check_shader("brushed"); }
 // above; a shader added later is covered by the tests that run over every registered shader
 // (containment, bakes, extreme parameters) and is named here if it has no reference.
 TEST(PointSample, TheShadersOfShadersMdHaveAReference) {
-  const char* documented[] = {"screen", "wood", "marble", "eroded", "bumpmap", "plastic", "matte", "checker", "brushed"};
+  const char* documented[] = {"screen",  "wood",  "marble",  "eroded", "bumpmap",
+                              "plastic", "matte", "checker", "brushed"};
   std::mt19937_64 rng(1);
   const Case c = random_case(rng, false);
   for (const char* name : documented) {

@@ -34,7 +34,11 @@ inline RGB operator+(RGB a, RGB b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[
 
 // ---- noise, from its stated definition ------------------------------------------------------------
 inline uint32_t mix(uint32_t x) {
-  x ^= x >> 16; x *= 0x7FEB352Du; x ^= x >> 15; x *= 0x846CA68Bu; x ^= x >> 16;
+  x ^= x >> 16;
+  x *= 0x7FEB352Du;
+  x ^= x >> 15;
+  x *= 0x846CA68Bu;
+  x ^= x >> 16;
   return x;
 }
 inline double grad(int64_t i, int64_t j, int64_t k, uint32_t a) {
@@ -45,9 +49,15 @@ inline double grad(int64_t i, int64_t j, int64_t k, uint32_t a) {
   h = mix(h + 0x85EBCA6Bu * (a + 1));
   return double(h) / 2147483648.0 - 1.0;
 }
-inline double H0(int c, double f) { double w = 3 * f * f - 2 * f * f * f; return c ? w : 1 - w; }
+inline double H0(int c, double f) {
+  double w = 3 * f * f - 2 * f * f * f;
+  return c ? w : 1 - w;
+}
 inline double H1(int c, double f) { return c ? -f * f * (1 - f) : f * (1 - f) * (1 - f); }
-inline double dH0(int c, double f) { double dw = 6 * f - 6 * f * f; return c ? dw : -dw; }
+inline double dH0(int c, double f) {
+  double dw = 6 * f - 6 * f * f;
+  return c ? dw : -dw;
+}
 inline double dH1(int c, double f) { return c ? 3 * f * f - 2 * f : (1 - f) * (1 - 3 * f); }
 constexpr double K3 = 0.66666666666666663;  // the double nearest 2/3 (below it)
 
@@ -68,8 +78,10 @@ inline double noise3(V3 p, const int64_t* o = nullptr, V3* gradient = nullptr) {
       for (int d = 0; d < 3; ++d) {  // d/d f_d
         double t = ga;
         for (int b = 0; b < 3; ++b) {
-          if (b == d) t *= (b == a) ? dH1(cc[b], f[b]) : dH0(cc[b], f[b]);
-          else t *= (b == a) ? H1(cc[b], f[b]) : H0(cc[b], f[b]);
+          if (b == d)
+            t *= (b == a) ? dH1(cc[b], f[b]) : dH0(cc[b], f[b]);
+          else
+            t *= (b == a) ? H1(cc[b], f[b]) : H0(cc[b], f[b]);
         }
         g[d] += t;
       }
@@ -114,14 +126,18 @@ struct Light {
 };
 inline RGB ambient(const std::vector<Light>& ls) {
   RGB s{0, 0, 0};
-  for (auto& l : ls) if (l.type == 0) s = s + l.color * l.intensity;
+  for (auto& l : ls)
+    if (l.type == 0) s = s + l.color * l.intensity;
   return s;
 }
 template <class F>
 void each_light(const std::vector<Light>& ls, V3 P, F f) {
   for (auto& l : ls) {
     if (l.type == 1) f(-l.dir, l.color * l.intensity);
-    if (l.type == 2) { V3 L = l.pos - P; f(L, l.color * (l.intensity / dot(L, L))); }
+    if (l.type == 2) {
+      V3 L = l.pos - P;
+      f(L, l.color * (l.intensity / dot(L, L)));
+    }
   }
 }
 inline RGB diffuse(const std::vector<Light>& ls, V3 P, V3 N) {
@@ -147,7 +163,8 @@ struct Inputs {
   double Os = 1;
   std::vector<Light> lights;
   V3 xf(V3 p) const {
-    return {M[0][0] * p.x + M[0][1] * p.y + M[0][2] * p.z + M[0][3], M[1][0] * p.x + M[1][1] * p.y + M[1][2] * p.z + M[1][3],
+    return {M[0][0] * p.x + M[0][1] * p.y + M[0][2] * p.z + M[0][3],
+            M[1][0] * p.x + M[1][1] * p.y + M[1][2] * p.z + M[1][3],
             M[2][0] * p.x + M[2][1] * p.y + M[2][2] * p.z + M[2][3]};
   }
   V3 xv(V3 p) const {
@@ -163,7 +180,10 @@ struct Out {
 inline double num(const nlohmann::json& p, const char* k, double d) { return p.contains(k) ? p[k].get<double>() : d; }
 inline RGB col(const nlohmann::json& p, const char* k, RGB d) {
   if (!p.contains(k)) return d;
-  if (p[k].is_number()) { double g = p[k].get<double>(); return {g, g, g}; }
+  if (p[k].is_number()) {
+    double g = p[k].get<double>();
+    return {g, g, g};
+  }
   return {p[k][0].get<double>(), p[k][1].get<double>(), p[k][2].get<double>()};
 }
 inline V3 faceforward(V3 N, V3 I, V3 Ng) { return dot(I, Ng) > 0 ? -N : N; }
@@ -262,7 +282,8 @@ inline Out shade(const std::string& name, const nlohmann::json& p, const Inputs&
            Ks = num(p, "Ks", .4), ro = num(p, "roughness", .1);
     const double w = 2 * M_PI * f;
     double h = Km * std::sin(w * in.s) * std::sin(w * in.t);
-    double dhs = Km * w * std::cos(w * in.s) * std::sin(w * in.t), dht = Km * w * std::sin(w * in.s) * std::cos(w * in.t);
+    double dhs = Km * w * std::cos(w * in.s) * std::sin(w * in.t),
+           dht = Km * w * std::sin(w * in.s) * std::cos(w * in.t);
     double dhu = dhs * in.dsdu + dht * in.dtdu, dhv = dhs * in.dsdv + dht * in.dtdv;
     V3 n = unit(in.N), dnu = d_unit(in.N, in.dNdu), dnv = d_unit(in.N, in.dNdv);
     V3 dPu = in.dPdu + n * dhu + dnu * h, dPv = in.dPdv + n * dhv + dnv * h;

@@ -38,7 +38,8 @@ TEST(Registry, InputsSaySkippableThings) {
 TEST(Registry, DefaultsAreSHADERSmd) {
   const auto* s = shaders::find_shader("screen");
   auto get = [&](const std::string& n) {
-    for (const auto& p : s->params) if (p.name == n) return p.default_value.r;
+    for (const auto& p : s->params)
+      if (p.name == n) return p.default_value.r;
     return -1.0;
   };
   EXPECT_EQ(get("density"), 0.25);

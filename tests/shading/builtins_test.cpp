@@ -37,7 +37,7 @@ TEST(Vectors, BasicBuiltins) {
 }
 
 TEST(Spline, RenderManEndRuleAndKnots) {
-  std::vector<double> k = {9, 1, 2, 7, 3, -4, 8};  // n = 7: 4 segments
+  std::vector<double> k = {9, 1, 2, 7, 3, -4, 8};                            // n = 7: 4 segments
   EXPECT_DOUBLE_EQ(shading::spline(0.0, std::span<const double>(k)), 1.0);   // k1
   EXPECT_DOUBLE_EQ(shading::spline(1.0, std::span<const double>(k)), -4.0);  // k(n-2)
   EXPECT_DOUBLE_EQ(shading::spline(-3.0, std::span<const double>(k)), 1.0);  // clamped
@@ -46,8 +46,10 @@ TEST(Spline, RenderManEndRuleAndKnots) {
   // C1 at the breakpoints; the Catmull-Rom tangent (k(j+2) - k(j)) / 2 per segment.
   for (int j = 1; j < 4; ++j) {
     double x = j / 4.0, h = 1e-7;
-    double left = (shading::spline(x, std::span<const double>(k)) - shading::spline(x - h, std::span<const double>(k))) / h;
-    double right = (shading::spline(x + h, std::span<const double>(k)) - shading::spline(x, std::span<const double>(k))) / h;
+    double left =
+        (shading::spline(x, std::span<const double>(k)) - shading::spline(x - h, std::span<const double>(k))) / h;
+    double right =
+        (shading::spline(x + h, std::span<const double>(k)) - shading::spline(x, std::span<const double>(k))) / h;
     EXPECT_NEAR(left, right, 1e-4);
     EXPECT_NEAR(left / 4.0, 0.5 * (k[j + 2] - k[j]), 1e-4);
   }

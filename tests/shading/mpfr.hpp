@@ -11,8 +11,7 @@
 #include "aa/aa.hpp"
 
 namespace shadebake_test {
-using Mp = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<120>,
-                                         boost::multiprecision::et_off>;
+using Mp = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<120>, boost::multiprecision::et_off>;
 
 // An affine form where some of its symbols take given values: the value of the centre and those
 // terms, and `spread`, the magnitudes of every other term and of the error term. Every value the

@@ -17,8 +17,10 @@ using shading::Vec3;
 
 template <class S>
 S input(aa::AffineContext& ctx, double lo, double hi) {
-  if constexpr (std::is_same_v<S, aa::Affine>) return ctx.input(aa::Interval(lo, hi), aa::Group::Surface);
-  else return S(lo, hi);
+  if constexpr (std::is_same_v<S, aa::Affine>)
+    return ctx.input(aa::Interval(lo, hi), aa::Group::Surface);
+  else
+    return S(lo, hi);
 }
 
 template <class S>
@@ -191,4 +193,3 @@ TEST(NoiseArea, FractProfileJoinsTheBranches) {
 }
 
 }  // namespace
-

@@ -31,7 +31,8 @@ using shading::detail::noise3_cell;
 // derivative along axis a through a dual number.
 Mp cell_value(const Vec3<Mp>& f, int64_t i, int64_t j, int64_t k) { return noise3_cell(f, i, j, k, 0); }
 Mp cell_partial(const Vec3<Mp>& f, int64_t i, int64_t j, int64_t k, int a) {
-  Vec3<Dual<Mp>> fd(Dual<Mp>(f.x, Mp(a == 0), Mp(0)), Dual<Mp>(f.y, Mp(a == 1), Mp(0)), Dual<Mp>(f.z, Mp(a == 2), Mp(0)));
+  Vec3<Dual<Mp>> fd(Dual<Mp>(f.x, Mp(a == 0), Mp(0)), Dual<Mp>(f.y, Mp(a == 1), Mp(0)),
+                    Dual<Mp>(f.z, Mp(a == 2), Mp(0)));
   return noise3_cell(fd, i, j, k, 0).du;
 }
 
@@ -85,7 +86,9 @@ struct Box {
 // Fractional coordinate forms of a box (inside cell 0 of each axis after shifting by the cell),
 // with a small error term so that the forms are not pure inputs.
 Vec3<Affine> forms_of(aa::AffineContext& ctx, const Box& b, const Affine& U, const Affine& V) {
-  auto one = [&](double c, double a, double e) { return U * a + V * e + c + Affine::from_interval(Interval(-1e-9, 1e-9)); };
+  auto one = [&](double c, double a, double e) {
+    return U * a + V * e + c + Affine::from_interval(Interval(-1e-9, 1e-9));
+  };
   return Vec3<Affine>(one(b.centre.x, b.a.x, b.e.x), one(b.centre.y, b.a.y, b.e.y), one(b.centre.z, b.a.z, b.e.z));
 }
 
@@ -243,7 +246,8 @@ TEST(NoiseBlock, CellsBlockContainsMpfrAtEveryPointOfItsForm) {
             const int64_t ci = int64_t(floor(q.x)), cj = int64_t(floor(q.y)), ck = int64_t(floor(q.z));
             for (int a = 0; a < 3; ++a) {
               const Mp d = cell_partial(cellf, ci, cj, ck, a);
-              ASSERT_TRUE(at(grad[a]).contains(d)) << "axis " << a << ", far " << far << " size " << size << " trial " << trial;
+              ASSERT_TRUE(at(grad[a]).contains(d))
+                  << "axis " << a << ", far " << far << " size " << size << " trial " << trial;
               ASSERT_TRUE(contains(grad[a].range(), d)) << "axis " << a;
             }
           }
@@ -329,8 +333,8 @@ TEST(NoiseBlock, AtLeastAsTightAsTheOperationLevelPolynomialOnSmallBoxes) {
       worst_aa = std::max(worst_aa, w_block / w_ops);
       worst_ia = std::max(worst_ia, wi_block / wi_ops);
     }
-    std::printf("box size %-6g block / operation-level width: AA mean %.3f worst %.3f, IA mean %.3f worst %.3f\n",
-                size, ratio_aa, worst_aa, ratio_ia, worst_ia);
+    std::printf("box size %-6g block / operation-level width: AA mean %.3f worst %.3f, IA mean %.3f worst %.3f\n", size,
+                ratio_aa, worst_aa, ratio_ia, worst_ia);
   }
 }
 

@@ -138,7 +138,8 @@ TEST(Noise, DualDerivativesMatchMpfrDifferencesAndSlopeBound) {
     Vec3<Dual<double>> pd = shading::make_dual(p, a, b);
     Dual<double> n = shading::noise(pd);
     auto at = [&](const Mp& u, const Mp& v) {
-      return shading::noise(Vec3<Mp>(Mp(p.x) + a.x * u + b.x * v, Mp(p.y) + a.y * u + b.y * v, Mp(p.z) + a.z * u + b.z * v));
+      return shading::noise(
+          Vec3<Mp>(Mp(p.x) + a.x * u + b.x * v, Mp(p.y) + a.y * u + b.y * v, Mp(p.z) + a.z * u + b.z * v));
     };
     double fd_u = ((at(h, 0) - at(-h, 0)) / (2 * h)).convert_to<double>();
     double fd_v = ((at(0, h) - at(0, -h)) / (2 * h)).convert_to<double>();

@@ -37,7 +37,8 @@ struct Definition {
     const Mp w = (u + Mp(0.5)) * (v - Mp(0.25));
     Vec3<Mp> x;
     for (int a = 0; a < 3; ++a)
-      x[a] = Mp(alpha[a]) * u + Mp(beta[a]) * v + Mp(gamma[a]) * w + Mp(c[a]) - Mp(elo[a]) + Mp(t[a]) * (Mp(elo[a]) + Mp(ehi[a]));
+      x[a] = Mp(alpha[a]) * u + Mp(beta[a]) * v + Mp(gamma[a]) * w + Mp(c[a]) - Mp(elo[a]) +
+             Mp(t[a]) * (Mp(elo[a]) + Mp(ehi[a]));
     return x;
   }
 };
@@ -57,7 +58,8 @@ Vec3<Affine> random_forms(std::mt19937_64& rng, const Affine& U, const Affine& V
     d.gamma[a] = 0.3 * size * g(rng);
     d.elo[a] = 0.05 * size * u01(rng);
     d.ehi[a] = 0.05 * size * u01(rng);
-    v[a] = U * d.alpha[a] + V * d.beta[a] + W * d.gamma[a] + d.c[a] + Affine::from_interval(Interval(-d.elo[a], d.ehi[a]));
+    v[a] =
+        U * d.alpha[a] + V * d.beta[a] + W * d.gamma[a] + d.c[a] + Affine::from_interval(Interval(-d.elo[a], d.ehi[a]));
   }
   return v;
 }
@@ -122,7 +124,8 @@ TEST(NormalizeBlock, AffineAndIntervalContainMpfrSamples) {
       }
     }
   }
-  std::printf("normalize containment: %ld points x 3 components (%ld boxes with |v| possibly 0: DivisionByZero)\n", checks, zero_boxes);
+  std::printf("normalize containment: %ld points x 3 components (%ld boxes with |v| possibly 0: DivisionByZero)\n",
+              checks, zero_boxes);
   EXPECT_GE(checks, 10000L * NORMALIZE_TRIAL_SCALE);
   EXPECT_GT(zero_boxes, 0);
 }
@@ -192,8 +195,10 @@ TEST(NormalizeBlock, SymbolFreeVectorsAreIntervalsContainedAndNoWider) {
       EXPECT_TRUE(no_wider(n[a], ops[a], 0.0)) << trial << " " << n[a].range().width() << " " << ops[a].range().width();
     }
     EXPECT_EQ(d.size(), 0);
-    EXPECT_TRUE(no_wider(d, d_ops, magnitude(v[0], v[1]))) << trial << " " << d.range().width() << " " << d_ops.range().width();
-    EXPECT_TRUE(no_wider(dd, dd_ops, magnitude(v[0], v[0]))) << trial << " " << dd.range().width() << " " << dd_ops.range().width();
+    EXPECT_TRUE(no_wider(d, d_ops, magnitude(v[0], v[1])))
+        << trial << " " << d.range().width() << " " << d_ops.range().width();
+    EXPECT_TRUE(no_wider(dd, dd_ops, magnitude(v[0], v[0])))
+        << trial << " " << dd.range().width() << " " << dd_ops.range().width();
     EXPECT_GE(dd.range().lo(), 0.0);
     for (int corner = 0; corner < 64; ++corner) {
       Vec3<Mp> x, y;

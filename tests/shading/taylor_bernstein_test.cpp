@@ -95,8 +95,8 @@ TEST(TaylorBernstein, RestContainsMpfrAtCornersAndInside) {
         for (double shift : {-1.0, 1.0}) {
           const Mp v = remainder_at(p, f, t0, t1, e, shift);
           ASSERT_TRUE(Mp(r.lo) <= v && v <= Mp(r.hi))
-              << "scale " << scale << " trial " << trial << " axes " << axes << " point " << s << ": ["
-              << r.lo << ", " << r.hi << "] misses " << static_cast<double>(v);
+              << "scale " << scale << " trial " << trial << " axes " << axes << " point " << s << ": [" << r.lo << ", "
+              << r.hi << "] misses " << static_cast<double>(v);
           ++checks;
         }
       }
@@ -149,9 +149,10 @@ TEST(TaylorBernstein, RangesAndFormsOfThePolynomialContainMpfr) {
             sym[a] = (xv - Mp(in[a].centre())) / Mp(in[a].coef(0));
           }
           const shadebake_test::FormAt at =
-              axes == 1   ? shadebake_test::form_at(z, {{in[0].id(0), sym[0]}})
-              : axes == 2 ? shadebake_test::form_at(z, {{in[0].id(0), sym[0]}, {in[1].id(0), sym[1]}})
-                          : shadebake_test::form_at(z, {{in[0].id(0), sym[0]}, {in[1].id(0), sym[1]}, {in[2].id(0), sym[2]}});
+              axes == 1 ? shadebake_test::form_at(z, {{in[0].id(0), sym[0]}})
+              : axes == 2
+                  ? shadebake_test::form_at(z, {{in[0].id(0), sym[0]}, {in[1].id(0), sym[1]}})
+                  : shadebake_test::form_at(z, {{in[0].id(0), sym[0]}, {in[1].id(0), sym[1]}, {in[2].id(0), sym[2]}});
           if (inside) {
             ASSERT_TRUE(at.contains(v)) << "to_form, scale " << scale << " trial " << trial;
           }
@@ -182,7 +183,8 @@ TEST(TaylorBernstein, NeverWiderThanTheTermByTermBound) {
     double terms = 0;
     for (int i = 0; i < 4; ++i)
       for (int j = 0; j < 4; ++j)
-        for (int k = 0; k < 4; ++k) terms += (std::fabs(p.coef[i][j][k]) + p.err[i][j][k]) * f.hp[0][i] * f.hp[1][j] * f.hp[2][k];
+        for (int k = 0; k < 4; ++k)
+          terms += (std::fabs(p.coef[i][j][k]) + p.err[i][j][k]) * f.hp[0][i] * f.hp[1][j] * f.hp[2][k];
     EXPECT_LE(r.hi - r.lo, 2.0 * terms * (1 + 1e-12) + 1e-300) << "trial " << trial;
   }
 }
@@ -209,7 +211,8 @@ TEST(TaylorBernstein, NarrowsTheNoiseBlockOnLargeBoxes) {
       shading::detail::Noise3Taylor t;
       shading::detail::noise3_taylor(f.c, i, j, k, 0, t);
       const double w_with = tm::to_form(t.b, t.err, f, x, 1.0, 0.0, Interval::entire()).radius();
-      const double w_without = tm::to_form(tm::from_coefficients(t.b, t.err, f), f, x, 1.0, 0.0, Interval::entire()).radius();
+      const double w_without =
+          tm::to_form(tm::from_coefficients(t.b, t.err, f), f, x, 1.0, 0.0, Interval::entire()).radius();
       EXPECT_LE(w_with, w_without * (1 + 1e-12)) << "side " << side << " trial " << trial;
       with += w_with;
       without += w_without;
@@ -217,8 +220,10 @@ TEST(TaylorBernstein, NarrowsTheNoiseBlockOnLargeBoxes) {
     std::printf("noise cell, side %.2f: affine radius with / without the Bernstein enclosure %.3f\n", side,
                 with / without);
     // measured: 0.825 at a third of the cell, 0.331 at 0.8
-    if (side < 2 * tm::kBernsteinSide) EXPECT_EQ(with, without);
-    else EXPECT_LT(with, (side < 0.5 ? 0.9 : 0.5) * without) << "side " << side;
+    if (side < 2 * tm::kBernsteinSide)
+      EXPECT_EQ(with, without);
+    else
+      EXPECT_LT(with, (side < 0.5 ? 0.9 : 0.5) * without) << "side " << side;
   }
 }
 

@@ -18,9 +18,9 @@ namespace {
 // The extreme value of each parameter that has one (the three, and the parameters that
 // play the same part in the other shaders).
 const std::map<std::string, double>& extremes() {
-  static const std::map<std::string, double> e = {
-      {"frequency", 1e4}, {"roughness", 1e-4}, {"txtscale", 1e6}, {"ringscale", 1e4},
-      {"alpha_along", 1e-4}, {"alpha_across", 1e-4}, {"density", 1.0}, {"Km", 1e3}, {"Ks", 1e3}};
+  static const std::map<std::string, double> e = {{"frequency", 1e4}, {"roughness", 1e-4},   {"txtscale", 1e6},
+                                                  {"ringscale", 1e4}, {"alpha_along", 1e-4}, {"alpha_across", 1e-4},
+                                                  {"density", 1.0},   {"Km", 1e3},           {"Ks", 1e3}};
   return e;
 }
 

@@ -17,9 +17,9 @@ namespace shadebake::stress {
 
 struct HostileMesh {
   std::string name;
-  std::vector<float> positions;   // 3 per vertex
-  std::vector<float> normals;     // 3 per vertex, or empty
-  std::vector<float> texcoords;   // 2 per vertex
+  std::vector<float> positions;  // 3 per vertex
+  std::vector<float> normals;    // 3 per vertex, or empty
+  std::vector<float> texcoords;  // 2 per vertex
   std::vector<std::uint32_t> indices;
 };
 
@@ -57,35 +57,35 @@ inline std::string gltfText(const HostileMesh& m) {
   append(m.texcoords.data(), m.texcoords.size() * 4);
   const std::size_t idxOff = bin.size();
   append(m.indices.data(), m.indices.size() * 4);
-  std::string views = "{\"buffer\":0,\"byteOffset\":" + std::to_string(posOff) + ",\"byteLength\":" +
-                      std::to_string(m.positions.size() * 4) + "}";
-  std::string accessors = "{\"bufferView\":0,\"componentType\":5126,\"count\":" + std::to_string(vertices) +
-                          ",\"type\":\"VEC3\"}";
+  std::string views = "{\"buffer\":0,\"byteOffset\":" + std::to_string(posOff) +
+                      ",\"byteLength\":" + std::to_string(m.positions.size() * 4) + "}";
+  std::string accessors =
+      "{\"bufferView\":0,\"componentType\":5126,\"count\":" + std::to_string(vertices) + ",\"type\":\"VEC3\"}";
   std::string attributes = "\"POSITION\":0";
   int next = 1;
   if (!m.normals.empty()) {
-    views += ",{\"buffer\":0,\"byteOffset\":" + std::to_string(nrmOff) + ",\"byteLength\":" +
-             std::to_string(m.normals.size() * 4) + "}";
-    accessors += ",{\"bufferView\":" + std::to_string(next) + ",\"componentType\":5126,\"count\":" +
-                 std::to_string(vertices) + ",\"type\":\"VEC3\"}";
+    views += ",{\"buffer\":0,\"byteOffset\":" + std::to_string(nrmOff) +
+             ",\"byteLength\":" + std::to_string(m.normals.size() * 4) + "}";
+    accessors += ",{\"bufferView\":" + std::to_string(next) +
+                 ",\"componentType\":5126,\"count\":" + std::to_string(vertices) + ",\"type\":\"VEC3\"}";
     attributes += ",\"NORMAL\":" + std::to_string(next);
     ++next;
   }
-  views += ",{\"buffer\":0,\"byteOffset\":" + std::to_string(uvOff) + ",\"byteLength\":" +
-           std::to_string(m.texcoords.size() * 4) + "}";
-  accessors += ",{\"bufferView\":" + std::to_string(next) + ",\"componentType\":5126,\"count\":" +
-               std::to_string(m.texcoords.size() / 2) + ",\"type\":\"VEC2\"}";
+  views += ",{\"buffer\":0,\"byteOffset\":" + std::to_string(uvOff) +
+           ",\"byteLength\":" + std::to_string(m.texcoords.size() * 4) + "}";
+  accessors += ",{\"bufferView\":" + std::to_string(next) +
+               ",\"componentType\":5126,\"count\":" + std::to_string(m.texcoords.size() / 2) + ",\"type\":\"VEC2\"}";
   attributes += ",\"TEXCOORD_0\":" + std::to_string(next);
   ++next;
-  views += ",{\"buffer\":0,\"byteOffset\":" + std::to_string(idxOff) + ",\"byteLength\":" +
-           std::to_string(m.indices.size() * 4) + "}";
-  accessors += ",{\"bufferView\":" + std::to_string(next) + ",\"componentType\":5125,\"count\":" +
-               std::to_string(m.indices.size()) + ",\"type\":\"SCALAR\"}";
+  views += ",{\"buffer\":0,\"byteOffset\":" + std::to_string(idxOff) +
+           ",\"byteLength\":" + std::to_string(m.indices.size() * 4) + "}";
+  accessors += ",{\"bufferView\":" + std::to_string(next) +
+               ",\"componentType\":5125,\"count\":" + std::to_string(m.indices.size()) + ",\"type\":\"SCALAR\"}";
   const int indexAccessor = next;
   return "{\"asset\":{\"version\":\"2.0\"},\"scene\":0,\"scenes\":[{\"nodes\":[0]}],\"nodes\":[{\"mesh\":0}],"
-         "\"meshes\":[{\"primitives\":[{\"attributes\":{" + attributes + "},\"indices\":" +
-         std::to_string(indexAccessor) + "}]}],\"accessors\":[" + accessors + "],\"bufferViews\":[" + views +
-         "],\"buffers\":[{\"byteLength\":" + std::to_string(bin.size()) +
+         "\"meshes\":[{\"primitives\":[{\"attributes\":{" +
+         attributes + "},\"indices\":" + std::to_string(indexAccessor) + "}]}],\"accessors\":[" + accessors +
+         "],\"bufferViews\":[" + views + "],\"buffers\":[{\"byteLength\":" + std::to_string(bin.size()) +
          ",\"uri\":\"data:application/octet-stream;base64," + base64(bin) + "\"}]}";
 }
 

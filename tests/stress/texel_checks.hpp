@@ -20,15 +20,21 @@ inline ::testing::AssertionResult texelsSound(const bake::sample::TextureBuffers
       for (int c = 0; c < 4; ++c) {
         const std::size_t q = 4 * k + static_cast<std::size_t>(c);
         const float v = b.value[q], lo = b.lower[q], hi = b.upper[q], mlo = b.meanLower[q], mhi = b.meanUpper[q];
-        auto where = [&] { return " at texel (" + std::to_string(i) + ", " + std::to_string(j) + ") channel " + std::to_string(c); };
+        auto where = [&] {
+          return " at texel (" + std::to_string(i) + ", " + std::to_string(j) + ") channel " + std::to_string(c);
+        };
         if (std::isnan(v) || std::isnan(lo) || std::isnan(hi) || std::isnan(mlo) || std::isnan(mhi))
           return ::testing::AssertionFailure() << "NaN" << where();
         if (b.state[k] == TexelState::Empty) continue;
-        if (!std::isfinite(v)) return ::testing::AssertionFailure() << "non-finite value " << v << " (bounds [" << lo << ", " << hi << "], mean bounds [" << mlo << ", " << mhi << "], flags " << flags << ")" << where();
+        if (!std::isfinite(v))
+          return ::testing::AssertionFailure()
+                 << "non-finite value " << v << " (bounds [" << lo << ", " << hi << "], mean bounds [" << mlo << ", "
+                 << mhi << "], flags " << flags << ")" << where();
         if (!(lo <= v && v <= hi))
           return ::testing::AssertionFailure() << "value " << v << " outside [" << lo << ", " << hi << "]" << where();
         if (!(mlo <= v && v <= mhi))
-          return ::testing::AssertionFailure() << "value " << v << " outside the mean bound [" << mlo << ", " << mhi << "]" << where();
+          return ::testing::AssertionFailure()
+                 << "value " << v << " outside the mean bound [" << mlo << ", " << mhi << "]" << where();
         if (!std::isfinite(lo) || !std::isfinite(hi)) ++unbounded;
       }
     }

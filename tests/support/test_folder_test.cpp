@@ -68,10 +68,10 @@ TEST(TestFolder, SubFoldersAreOneLevelBelowAndFresh) {
   std::ofstream(a / "stale") << "x";
   const fs::path b = test_folder("b");
   std::ofstream(b / "kept") << "y";
-  EXPECT_TRUE(is_empty_folder(test_folder("a/b c")));    // asked again: emptied
-  EXPECT_TRUE(fs::exists(b / "kept"));                   // its sibling is left alone
+  EXPECT_TRUE(is_empty_folder(test_folder("a/b c")));          // asked again: emptied
+  EXPECT_TRUE(fs::exists(b / "kept"));                         // its sibling is left alone
   EXPECT_TRUE(fs::exists(test_case_folder() / "b" / "kept"));  // and so by test_case_folder()
-  EXPECT_TRUE(is_empty_folder(test_folder()));           // the whole folder of the case: emptied
+  EXPECT_TRUE(is_empty_folder(test_folder()));                 // the whole folder of the case: emptied
   EXPECT_THROW(test_folder(".."), std::invalid_argument);
 }
 

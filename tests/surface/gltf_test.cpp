@@ -42,7 +42,8 @@ TEST(GltfRead, BoxTexturedAllThreeContainers) {
     EXPECT_NEAR(hi, 0.5, 1e-6);
     // Winding agrees with the normals after the node matrix.
     for (size_t t = 0; t < m.triangle_count(); ++t) {
-      auto a = m.positions[m.indices[3 * t]], b = m.positions[m.indices[3 * t + 1]], c = m.positions[m.indices[3 * t + 2]];
+      auto a = m.positions[m.indices[3 * t]], b = m.positions[m.indices[3 * t + 1]],
+           c = m.positions[m.indices[3 * t + 2]];
       EXPECT_GT(shading::dot(shading::cross(b - a, c - a), m.normals[m.indices[3 * t]]), 0) << f << " tri " << t;
     }
   }
@@ -74,27 +75,44 @@ fs::path write_custom_model() {
   uint8_t idx[] = {0, 1, 2, 3};
   uint8_t sparse_idx[] = {3};
   float sparse_val[] = {2, 1, 0};  // moves vertex 3 to (2, 1, 0)
-  size_t o_pos = bin.size(); put(pos, sizeof pos);
-  size_t o_uv = bin.size(); put(uv, sizeof uv);
-  size_t o_idx = bin.size(); put(idx, sizeof idx);
-  size_t o_si = bin.size(); put(sparse_idx, sizeof sparse_idx);
-  size_t o_sv = bin.size(); put(sparse_val, sizeof sparse_val);
-  std::ofstream(dir / "custom.bin", std::ios::binary).write(reinterpret_cast<const char*>(bin.data()), std::streamsize(bin.size()));
+  size_t o_pos = bin.size();
+  put(pos, sizeof pos);
+  size_t o_uv = bin.size();
+  put(uv, sizeof uv);
+  size_t o_idx = bin.size();
+  put(idx, sizeof idx);
+  size_t o_si = bin.size();
+  put(sparse_idx, sizeof sparse_idx);
+  size_t o_sv = bin.size();
+  put(sparse_val, sizeof sparse_val);
+  std::ofstream(dir / "custom.bin", std::ios::binary)
+      .write(reinterpret_cast<const char*>(bin.data()), std::streamsize(bin.size()));
   using nlohmann::json;
   json j = {
-      {"asset", {{"version", "2.0"}}}, {"scene", 0}, {"scenes", {{{"nodes", {0}}}}},
-      {"nodes", {{{"children", {1}}, {"translation", {0, 0, 5}}, {"scale", {2, 2, 2}}},
-                 {{"mesh", 0}, {"rotation", {0, 0.7071067811865476, 0, 0.7071067811865476}}}}},
-      {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}, {"TEXCOORD_0", 1}}}, {"indices", 2}, {"mode", 5}}}}}}},
+      {"asset", {{"version", "2.0"}}},
+      {"scene", 0},
+      {"scenes", {{{"nodes", {0}}}}},
+      {"nodes",
+       {{{"children", {1}}, {"translation", {0, 0, 5}}, {"scale", {2, 2, 2}}},
+        {{"mesh", 0}, {"rotation", {0, 0.7071067811865476, 0, 0.7071067811865476}}}}},
+      {"meshes",
+       {{{"primitives", {{{"attributes", {{"POSITION", 0}, {"TEXCOORD_0", 1}}}, {"indices", 2}, {"mode", 5}}}}}}},
       {"buffers", {{{"uri", "custom.bin"}, {"byteLength", bin.size()}}}},
-      {"bufferViews", {{{"buffer", 0}, {"byteOffset", o_pos}, {"byteLength", sizeof pos}},
-                       {{"buffer", 0}, {"byteOffset", o_uv}, {"byteLength", sizeof uv}},
-                       {{"buffer", 0}, {"byteOffset", o_idx}, {"byteLength", sizeof idx}},
-                       {{"buffer", 0}, {"byteOffset", o_si}, {"byteLength", sizeof sparse_idx}},
-                       {{"buffer", 0}, {"byteOffset", o_sv}, {"byteLength", sizeof sparse_val}}}},
+      {"bufferViews",
+       {{{"buffer", 0}, {"byteOffset", o_pos}, {"byteLength", sizeof pos}},
+        {{"buffer", 0}, {"byteOffset", o_uv}, {"byteLength", sizeof uv}},
+        {{"buffer", 0}, {"byteOffset", o_idx}, {"byteLength", sizeof idx}},
+        {{"buffer", 0}, {"byteOffset", o_si}, {"byteLength", sizeof sparse_idx}},
+        {{"buffer", 0}, {"byteOffset", o_sv}, {"byteLength", sizeof sparse_val}}}},
       {"accessors",
-       {{{"bufferView", 0}, {"componentType", 5126}, {"count", 4}, {"type", "VEC3"}, {"min", {0, 0, 0}}, {"max", {2, 1, 0}},
-         {"sparse", {{"count", 1}, {"indices", {{"bufferView", 3}, {"componentType", 5121}}}, {"values", {{"bufferView", 4}}}}}},
+       {{{"bufferView", 0},
+         {"componentType", 5126},
+         {"count", 4},
+         {"type", "VEC3"},
+         {"min", {0, 0, 0}},
+         {"max", {2, 1, 0}},
+         {"sparse",
+          {{"count", 1}, {"indices", {{"bufferView", 3}, {"componentType", 5121}}}, {"values", {{"bufferView", 4}}}}}},
         {{"bufferView", 1}, {"componentType", 5123}, {"normalized", true}, {"count", 4}, {"type", "VEC2"}},
         {{"bufferView", 2}, {"componentType", 5121}, {"count", 4}, {"type", "SCALAR"}}}}};
   std::ofstream(dir / "custom.gltf") << j.dump(1);
@@ -117,7 +135,8 @@ TEST(GltfRead, StripsU8IndicesSparseTransformsAndFlatNormals) {
   EXPECT_TRUE(found) << "the sparse accessor's moved vertex";
   // Strip winding keeps both triangles facing the same way.
   auto face = [&](size_t t) {
-    auto a = m.positions[m.indices[3 * t]], b = m.positions[m.indices[3 * t + 1]], c = m.positions[m.indices[3 * t + 2]];
+    auto a = m.positions[m.indices[3 * t]], b = m.positions[m.indices[3 * t + 1]],
+         c = m.positions[m.indices[3 * t + 2]];
     return shading::cross(b - a, c - a);
   };
   EXPECT_GT(shading::dot(face(0), face(1)), 0);
@@ -177,7 +196,7 @@ TEST(MeshSurface, QueriesMatchBruteForce) {
 TEST(TriangleRect, OverlapCases) {
   std::array<std::array<double, 2>, 3> tri = {{{0, 0}, {1, 0}, {0, 1}}};
   EXPECT_TRUE(triangle_overlaps_rect(tri, {0.1, 0.1, 0.2, 0.2}));
-  EXPECT_TRUE(triangle_overlaps_rect(tri, {-1, -1, 2, 2}));      // contains the triangle
+  EXPECT_TRUE(triangle_overlaps_rect(tri, {-1, -1, 2, 2}));         // contains the triangle
   EXPECT_FALSE(triangle_overlaps_rect(tri, {0.6, 0.6, 0.9, 0.9}));  // beyond the hypotenuse
   EXPECT_TRUE(triangle_overlaps_rect(tri, {0.5, 0.5, 0.9, 0.9}));   // touches it
   EXPECT_FALSE(triangle_overlaps_rect(tri, {1.1, 0, 1.2, 0.1}));

@@ -74,7 +74,8 @@ TEST(BezierBlock, ContainsMpfrEvaluationsAtEveryLevel) {
             std::vector<Mp> t(18);
             for_outputs(truth, [&](int i, const Mp& x) { t[i] = x; });
             for_outputs(a, [&](int i, const Affine& x) {
-              Interval at = x.evaluate([&](aa::SymbolId id) { return id == U.id(0) ? eu : (id == V.id(0) ? ev : 0.0); });
+              Interval at =
+                  x.evaluate([&](aa::SymbolId id) { return id == U.id(0) ? eu : (id == V.id(0) ? ev : 0.0); });
               double other = 0;
               for (int k = 0; k < x.size(); ++k)
                 if (x.id(k) != U.id(0) && x.id(k) != V.id(0)) other += std::fabs(x.coef(k));
@@ -112,8 +113,14 @@ TEST(BezierBlock, AtLeastAsTightAsOperationsOnSmallRegions) {
         const PatchPoint<Affine> block = patch.evaluate(U, V, Derivatives::Normal);
         const PatchPoint<Affine> ops = patch.evaluate_operations(U, V, Derivatives::Normal);
         std::vector<double> wb(18), wo(18), rb(18), ro(18);
-        for_outputs(block, [&](int i, const Affine& x) { wb[i] = x.range().width(); rb[i] = x.radius(); });
-        for_outputs(ops, [&](int i, const Affine& x) { wo[i] = x.range().width(); ro[i] = x.radius(); });
+        for_outputs(block, [&](int i, const Affine& x) {
+          wb[i] = x.range().width();
+          rb[i] = x.radius();
+        });
+        for_outputs(ops, [&](int i, const Affine& x) {
+          wo[i] = x.range().width();
+          ro[i] = x.radius();
+        });
         for (int i = 0; i < 18; ++i) {
           // Outputs that are zero up to the rounding of the patch coefficients (widths below
           // 1e-12 on a teapot of height 1: a symmetric patch's y component of dPdu, an apex
@@ -123,8 +130,8 @@ TEST(BezierBlock, AtLeastAsTightAsOperationsOnSmallRegions) {
           // (Up to rounding-level differences: the block's rounding bounds are a priori, some
           // 1e-15 of the coordinates, the operations' a posteriori.)
           const double ulps = 1e-13;
-          EXPECT_LE(rb[i], ro[i] * (1 + 1e-9) + ulps) << output_name(i) << " component " << i % 3 << " patch " << p
-                                                << " size " << size;
+          EXPECT_LE(rb[i], ro[i] * (1 + 1e-9) + ulps)
+              << output_name(i) << " component " << i % 3 << " patch " << p << " size " << size;
           // Its range: the operations intersect their form with an interval bound of their own,
           // the block with two enclosures of its own; on texel-sized regions (a texel of a
           // 1024^2 texture is about 1/170 of a teapot patch) and below, not wider either, up to
@@ -133,8 +140,8 @@ TEST(BezierBlock, AtLeastAsTightAsOperationsOnSmallRegions) {
           // a little narrower than the block's (measured: at most 5.4e-4 relative, on 8 of the
           // 162 components at that size; the block's form above is still never wider).
           if (size <= 1e-3) {
-            EXPECT_LE(wb[i], wo[i] * (1 + 1e-3) + ulps) << output_name(i) << " component " << i % 3 << " patch " << p
-                                                         << " size " << size;
+            EXPECT_LE(wb[i], wo[i] * (1 + 1e-3) + ulps)
+                << output_name(i) << " component " << i % 3 << " patch " << p << " size " << size;
           }
           const double r = wb[i] / wo[i];
           sum_ratio[i / 3] += r;

@@ -16,7 +16,6 @@ using Mp = boost::multiprecision::number<boost::multiprecision::mpfr_float_backe
 using namespace surface;
 using shading::Vec3;
 
-
 TEST(Atlas, GridChartsAreDisjointAndInside) {
   auto charts = grid_atlas(32, 1.0 / 256);
   ASSERT_EQ(charts.size(), 32u);
@@ -133,7 +132,7 @@ TEST(Teapot, ThirtyTwoPatchesOutwardAndYUp) {
           auto end0 = teapot->patch(PieceId(p)).eval(0.0, j / 8.0), end1 = teapot->patch(PieceId(p)).eval(1.0, j / 8.0);
           c = (shading::value_of(end0.P) + shading::value_of(end1.P)) * 0.5;
         }
-        if (p >= 28) c = Vec3<double>(0, 1.0, 0);  // bottom: away from the inside
+        if (p >= 28) c = Vec3<double>(0, 1.0, 0);   // bottom: away from the inside
         if (p < 4 || p == 18 || p == 19) continue;  // the rim's and spout tip's lips curl over: see below
         total++;
         outward += shading::dot(N, P - c) > 0;
@@ -198,7 +197,8 @@ TEST(Surfaces, TessellationIsCounterClockwiseOutward) {
     ASSERT_GT(m.triangle_count(), 0u);
     int agree = 0, total = 0;
     for (size_t f = 0; f < m.triangle_count(); ++f) {
-      auto a = m.positions[m.indices[3 * f]], b = m.positions[m.indices[3 * f + 1]], c = m.positions[m.indices[3 * f + 2]];
+      auto a = m.positions[m.indices[3 * f]], b = m.positions[m.indices[3 * f + 1]],
+           c = m.positions[m.indices[3 * f + 2]];
       Vec3<double> face = shading::cross(b - a, c - a);
       if (shading::length(face) < 1e-12) continue;
       Vec3<double> n = m.normals[m.indices[3 * f]] + m.normals[m.indices[3 * f + 1]] + m.normals[m.indices[3 * f + 2]];
@@ -252,7 +252,7 @@ TEST(Teapot, ApexNormalsAreDefined) {
       ASSERT_GT(shading::length(n0), 1e-6) << p;
       double up = shading::normalize(n0).y;
       EXPECT_GT(std::abs(up), 0.99) << p;  // vertical at the tip and at the base centre
-      EXPECT_EQ(up > 0, p < 28) << p;       // up on the lid, down under the base
+      EXPECT_EQ(up > 0, p < 28) << p;      // up on the lid, down under the base
       // away from the apex: same direction as the cross product of the derivatives
       BezierShape b(cps[p], 1.0);
       Vec3<double> c = shading::cross(b.dpdu(u, 0.3), b.dpdv(u, 0.3));

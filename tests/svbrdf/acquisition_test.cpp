@@ -18,7 +18,7 @@ TEST(Directions, OneUnitDirectionPerStratum) {
   std::vector<Vec3> d = stratified_hemisphere(nz, nphi, r);
   ASSERT_EQ(d.size(), static_cast<size_t>(nz * nphi));
   std::vector<int> hits(nz * nphi, 0);
-  for (const Vec3 &v : d) {
+  for (const Vec3& v : d) {
     ASSERT_NEAR(v.norm(), 1.0, 1e-12);
     ASSERT_GE(v.z(), 0.0);
     double phi = std::atan2(v.y(), v.x());
@@ -51,7 +51,7 @@ TEST(Directions, UniformInSolidAngle) {
   Random r(17);
   std::vector<Vec3> d = stratified_hemisphere(32, 64, r);
   double c1 = 0, c2 = 0, x2 = 0;
-  for (const Vec3 &v : d) c1 += v.z(), c2 += v.z() * v.z(), x2 += v.x() * v.x();
+  for (const Vec3& v : d) c1 += v.z(), c2 += v.z() * v.z(), x2 += v.x() * v.x();
   double w = 2 * kPi / static_cast<double>(d.size());
   EXPECT_NEAR(c1 * w, kPi, 5e-3);
   EXPECT_NEAR(c2 * w, 2 * kPi / 3, 5e-3);
@@ -73,15 +73,14 @@ TEST(Directions, PairsAreTheProductOfTwoSets) {
 // variation across the texel (rho_d grows with the s offset).
 class WardShader : public TexelShader {
  public:
-  explicit WardShader(const WardParams &p) : p_(p) {}
-  Rgb point(const Eigen::Vector2d &offset, const Vec3 &l, const Vec3 &v) const override {
+  explicit WardShader(const WardParams& p) : p_(p) {}
+  Rgb point(const Eigen::Vector2d& offset, const Vec3& l, const Vec3& v) const override {
     ++calls;
     WardParams q = p_;
     q.diffuse *= 0.9 + 0.2 * offset.x();  // mean over the texel: p_.diffuse
     return radiance(q, l, v);
   }
-  bool area(const bake::sample::Domain &, const bake::sample::Region &,
-            bake::sample::AreaSample &) const override {
+  bool area(const bake::sample::Domain&, const bake::sample::Region&, bake::sample::AreaSample&) const override {
     return false;
   }
   mutable int calls = 0;
@@ -139,11 +138,10 @@ TEST(UniformAcquisition, SamplesTheTexelAndRecoversIt) {
 // A texel whose response depends only on where in the texel it is sampled.
 class PositionShader : public TexelShader {
  public:
-  Rgb point(const Eigen::Vector2d &offset, const Vec3 &, const Vec3 &) const override {
+  Rgb point(const Eigen::Vector2d& offset, const Vec3&, const Vec3&) const override {
     return Rgb(offset.x(), offset.y(), 0.0);
   }
-  bool area(const bake::sample::Domain &, const bake::sample::Region &,
-            bake::sample::AreaSample &) const override {
+  bool area(const bake::sample::Domain&, const bake::sample::Region&, bake::sample::AreaSample&) const override {
     return false;
   }
 };
@@ -160,7 +158,7 @@ TEST(UniformAcquisition, SameTexelPointsForEveryDirection) {
     const std::vector<BrdfSample> s = UniformAcquisition(o).acquire(PositionShader(), counters);
     ASSERT_EQ(s.size(), 64u);
     EXPECT_EQ(counters.point_evaluations, 64u * grid * grid);
-    for (const BrdfSample &x : s)
+    for (const BrdfSample& x : s)
       for (int c = 0; c < 3; ++c) ASSERT_EQ(x.radiance[c], s.front().radiance[c]) << "grid " << grid;
     // One point in each cell of the grid: the mean lies within half a cell of the texel's centre.
     for (int c = 0; c < 2; ++c) EXPECT_NEAR(s.front().radiance[c], 0.5, 0.5 / grid) << "grid " << grid;
@@ -183,7 +181,7 @@ TEST(UniformAcquisition, SameTexelPointsForEveryDirection) {
   EXPECT_NE(v[0].radiance[0], v[1].radiance[0]);
 }
 
-AcquisitionRun run(const std::string &strategy, std::uint64_t samples, double seconds, double error) {
+AcquisitionRun run(const std::string& strategy, std::uint64_t samples, double seconds, double error) {
   AcquisitionRun r;
   r.strategy = strategy;
   r.acquisition.samples = samples;

@@ -62,10 +62,12 @@ constexpr int kSize = 256;
 const char* const kMapRes = std::getenv("SVBRDF_IMAGE_TEST_RES") ? std::getenv("SVBRDF_IMAGE_TEST_RES") : "128";
 const char* const kUniform = std::getenv("SVBRDF_IMAGE_TEST_UNIFORM") ? std::getenv("SVBRDF_IMAGE_TEST_UNIFORM") : "2";
 // The fit's weighting (bake/svbrdf/fit_weights.hpp): relative-residual floor and cut angle.
-const char* const kRelative = std::getenv("SVBRDF_IMAGE_TEST_RELATIVE") ? std::getenv("SVBRDF_IMAGE_TEST_RELATIVE") : "0.05";
+const char* const kRelative =
+    std::getenv("SVBRDF_IMAGE_TEST_RELATIVE") ? std::getenv("SVBRDF_IMAGE_TEST_RELATIVE") : "0.05";
 const char* const kCutDeg = std::getenv("SVBRDF_IMAGE_TEST_CUT_DEG") ? std::getenv("SVBRDF_IMAGE_TEST_CUT_DEG") : "60";
 // Reference rays per pixel: N x N at the centres of a regular grid over the pixel, averaged.
-const int kReferenceSamples = std::getenv("SVBRDF_IMAGE_TEST_REF_SS") ? std::atoi(std::getenv("SVBRDF_IMAGE_TEST_REF_SS")) : 1;
+const int kReferenceSamples =
+    std::getenv("SVBRDF_IMAGE_TEST_REF_SS") ? std::atoi(std::getenv("SVBRDF_IMAGE_TEST_REF_SS")) : 1;
 constexpr double kAmbient = 0.2;  // the single-object scene's ambient light (io::defaultLights)
 
 struct LightDir {
@@ -86,9 +88,10 @@ nlohmann::json diagnostic_params() {
 
 fs::path bake(const std::string& shader) {
   const fs::path out = fresh_dir("svbrdf-" + shader);
-  std::vector<std::string> argv{BAKE_EXECUTABLE, "svbrdf", "--model", "teapot", "--shader", shader, "--res", kMapRes,
-                                "--acquisition", "uniform", "--uniform", kUniform, "--relative", kRelative, "--fit-cut-deg", kCutDeg,
-                                "--out", out.string(), "--quiet"};
+  std::vector<std::string> argv{BAKE_EXECUTABLE, "svbrdf", "--model",    "teapot",        "--shader",
+                                shader,          "--res",  kMapRes,      "--acquisition", "uniform",
+                                "--uniform",     kUniform, "--relative", kRelative,       "--fit-cut-deg",
+                                kCutDeg,         "--out",  out.string(), "--quiet"};
   const nlohmann::json params = diagnostic_params();
   for (const auto& [name, value] : params.items()) {
     // Colours as r,g,b: CLI11 would read a bracketed JSON array as a list of values.
@@ -186,10 +189,12 @@ void compare(const std::string& shader) {
   const fs::path images = fresh_dir("images");
   double worst = 0;
   for (const LightDir& l : lights) {
-    const std::string name = "svbrdf-" + shader + "-light-" + std::to_string(int(l.azimuth)) + "-" + std::to_string(int(l.elevation));
+    const std::string name =
+        "svbrdf-" + shader + "-light-" + std::to_string(int(l.azimuth)) + "-" + std::to_string(int(l.elevation));
     auto args = camera_args(cam);
-    args.insert(args.end(), {"--width", std::to_string(kSize), "--height", std::to_string(kSize), "--mode", "svbrdf",
-                             "--light", numbers({l.azimuth, l.elevation}), "--samples", "1", "--background", "0,0,0,0"});
+    args.insert(args.end(),
+                {"--width", std::to_string(kSize), "--height", std::to_string(kSize), "--mode", "svbrdf", "--light",
+                 numbers({l.azimuth, l.elevation}), "--samples", "1", "--background", "0,0,0,0"});
     const Rgba8 actual = headless(out, images / (name + ".png"), args);
     ASSERT_EQ(actual.width, kSize);
     const Rgba8 ref{kSize, kSize, encode_like_viewer(reference(tris, cam, shader, l))};

@@ -21,8 +21,8 @@ using namespace reftest;
 nlohmann::json bake_sphere(const std::string& name, const std::string& res, std::vector<std::string> args,
                            ProcessResult* result = nullptr) {
   const fs::path out = fresh_dir("svbrdf-command-" + name);
-  std::vector<std::string> argv{BAKE_EXECUTABLE, "svbrdf", "--model", "sphere", "--shader", "matte",
-                                "--res", res, "--out", out.string(), "--quiet"};
+  std::vector<std::string> argv{BAKE_EXECUTABLE, "svbrdf", "--model", "sphere",     "--shader", "matte",
+                                "--res",         res,      "--out",   out.string(), "--quiet"};
   argv.insert(argv.end(), args.begin(), args.end());
   const ProcessResult r = run_process(argv);
   if (result) *result = r;
@@ -41,7 +41,7 @@ TEST(SvbrdfCommand, DefaultAcquisitionIsUniform) {
   EXPECT_DOUBLE_EQ(s["acquisition"]["samples_per_texel"].get<double>(), 64.0);  // 2x4 lights x 2x4 views
   // Default --texel-grid 2: each sample the mean of 2 x 2 points of its texel.
   EXPECT_EQ(s["acquisition"]["point_evaluations"].get<long long>(), 4 * s["acquisition"]["samples"].get<long long>());
-  EXPECT_LT(s["fit_error"]["max"].get<double>(), 1e-6);                          // matte is Lambertian
+  EXPECT_LT(s["fit_error"]["max"].get<double>(), 1e-6);  // matte is Lambertian
 }
 
 TEST(SvbrdfCommand, AdaptiveAcquisitionStillRuns) {
@@ -56,7 +56,8 @@ TEST(SvbrdfCommand, AdaptiveAcquisitionStillRuns) {
 
 TEST(SvbrdfCommand, ParamRepeats) {
   ProcessResult r;
-  const nlohmann::json s = bake_sphere("params", "8", {"--uniform", "2", "--param", "Kd=0.25", "--param", "Ka=0.5"}, &r);
+  const nlohmann::json s =
+      bake_sphere("params", "8", {"--uniform", "2", "--param", "Kd=0.25", "--param", "Ka=0.5"}, &r);
   ASSERT_EQ(r.exit_code, 0) << r.describe();
   EXPECT_NEAR(s["parameters"]["rho_d_max"].get<double>(), 0.25, 1e-6);  // Kd reached the shader
 }

@@ -13,14 +13,14 @@
 namespace svbrdf {
 namespace {
 
-std::vector<BrdfSample> synthesize(const WardParams &p, int n, std::uint64_t seed,
-                                   double relative_noise = 0.0, double absolute_noise = 0.0) {
+std::vector<BrdfSample> synthesize(const WardParams& p, int n, std::uint64_t seed, double relative_noise = 0.0,
+                                   double absolute_noise = 0.0) {
   std::vector<DirectionPair> pairs = uniform_direction_pairs(n, 2 * n, n, 2 * n, seed);
   std::mt19937_64 engine(seed + 1);
   std::normal_distribution<double> gauss;
   std::vector<BrdfSample> out;
   out.reserve(pairs.size());
-  for (const DirectionPair &d : pairs) {
+  for (const DirectionPair& d : pairs) {
     Rgb y = radiance(p, d.light, d.view);
     for (int c = 0; c < 3; ++c) y[c] = y[c] * (1 + relative_noise * gauss(engine)) + absolute_noise * gauss(engine);
     out.push_back({d.light, d.view, y, 1.0});
@@ -30,7 +30,7 @@ std::vector<BrdfSample> synthesize(const WardParams &p, int n, std::uint64_t see
 
 // Identifiable random parameters: a visible lobe (rho_s >= 0.1), a clearly anisotropic one
 // (ratio >= 1.6) so the tangent angle is defined, a normal tilted by up to about 25 degrees.
-WardParams random_truth(Random &r) {
+WardParams random_truth(Random& r) {
   WardParams p;
   for (int c = 0; c < 3; ++c) {
     p.specular[c] = 0.1 + 0.3 * r.uniform();
@@ -47,14 +47,11 @@ WardParams random_truth(Random &r) {
   return canonical(p);
 }
 
-double angle_between(const Vec3 &a, const Vec3 &b) {
-  return std::atan2(a.cross(b).norm(), a.dot(b));
-}
+double angle_between(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
 
 // "Within 5 % per parameter": albedos and roughnesses relative; the normal's direction and the
 // tangent angle (which have no natural scale) within 0.05 rad.
-void expect_recovered(const WardParams &truth, const WardParams &fit, double tolerance,
-                      const std::string &what) {
+void expect_recovered(const WardParams& truth, const WardParams& fit, double tolerance, const std::string& what) {
   for (int c = 0; c < 3; ++c) {
     EXPECT_NEAR(fit.diffuse[c], truth.diffuse[c], tolerance * truth.diffuse[c]) << what << " rho_d " << c;
     EXPECT_NEAR(fit.specular[c], truth.specular[c], tolerance * truth.specular[c]) << what << " rho_s " << c;
@@ -65,7 +62,7 @@ void expect_recovered(const WardParams &truth, const WardParams &fit, double tol
   EXPECT_NEAR(fit.tangent_angle, truth.tangent_angle, tolerance) << what << " tangent angle";
 }
 
-double worst_relative(const WardParams &truth, const WardParams &fit) {
+double worst_relative(const WardParams& truth, const WardParams& fit) {
   double w = 0;
   for (int c = 0; c < 3; ++c) {
     w = std::max(w, std::abs(fit.diffuse[c] / truth.diffuse[c] - 1));
@@ -159,13 +156,13 @@ TEST(WardFit, ConstraintsHoldOnDataOutsideTheModel) {
   std::vector<std::vector<BrdfSample>> cases;
   cases.push_back(synthesize(sharp, 6, 3));
   std::vector<BrdfSample> bright = synthesize(WardParams{}, 5, 4), glow = bright;
-  for (BrdfSample &b : bright) b.radiance = Rgb(1.6, 1.2, 0.9) * std::max(0.0, b.light.z());
-  for (BrdfSample &g : glow) g.radiance = Rgb::Constant(0.7);
+  for (BrdfSample& b : bright) b.radiance = Rgb(1.6, 1.2, 0.9) * std::max(0.0, b.light.z());
+  for (BrdfSample& g : glow) g.radiance = Rgb::Constant(0.7);
   cases.push_back(bright);
   cases.push_back(glow);
   for (size_t i = 0; i < cases.size(); ++i) {
     FitResult fit = fit_texel(cases[i]);
-    const WardParams &p = fit.params;
+    const WardParams& p = fit.params;
     for (int c = 0; c < 3; ++c) {
       EXPECT_GE(p.diffuse[c], 0.0) << i;
       EXPECT_GE(p.specular[c], 0.0) << i;
@@ -216,7 +213,7 @@ TEST(WardFit, BestAlbedosSolveTheConstrainedLinearProblem) {
     WardParams truth = random_truth(r);
     std::vector<BrdfSample> samples = synthesize(truth, 3, 40 + trial);
     double scale = trial < 3 ? 1.0 : 2.5;  // the last three are too bright for the constraint
-    for (BrdfSample &s : samples) s.radiance *= scale;
+    for (BrdfSample& s : samples) s.radiance *= scale;
     WardParams lobe = truth;
     lobe.alpha_t *= 1.3;  // a lobe that is not quite right, so the optimum is not exact
     WardParams best = best_albedos(lobe, samples);
@@ -227,7 +224,7 @@ TEST(WardFit, BestAlbedosSolveTheConstrainedLinearProblem) {
     unit_s.diffuse = Rgb::Zero();
     unit_s.specular = Rgb::Ones();
     std::vector<double> d, sp;
-    for (const BrdfSample &x : samples) {
+    for (const BrdfSample& x : samples) {
       d.push_back(radiance(unit_d, x.light, x.view)[0]);
       sp.push_back(radiance(unit_s, x.light, x.view)[0]);
     }
@@ -259,7 +256,7 @@ TEST(WardFit, BestAlbedosSolveTheConstrainedLinearProblem) {
 // is no worse than the best isotropic lobe on a roughness grid with optimal albedos.
 TEST(WardFit, ReportsTheErrorOfAnInexactFit) {
   std::vector<BrdfSample> samples = synthesize(WardParams{}, 6, 21);
-  for (BrdfSample &s : samples) {
+  for (BrdfSample& s : samples) {
     double cos_i = std::max(0.0, s.light.z());
     Vec3 h = (s.light + s.view).normalized();
     double spec = cos_i > 0 ? std::pow(std::max(0.0, h.z()), 1.0 / 0.1) : 0.0;
@@ -272,7 +269,7 @@ TEST(WardFit, ReportsTheErrorOfAnInexactFit) {
   WardParams lambert;
   for (int c = 0; c < 3; ++c) {
     double dy = 0, dd = 0;
-    for (const BrdfSample &s : samples) {
+    for (const BrdfSample& s : samples) {
       double d = std::max(0.0, s.light.z());
       dy += d * s.radiance[c], dd += d * d;
     }
@@ -287,8 +284,8 @@ TEST(WardFit, ReportsTheErrorOfAnInexactFit) {
     grid_error = std::min(grid_error, relative_rms(best_albedos(q, samples), samples));
   }
   EXPECT_LE(fit.fit_error, grid_error * (1 + 1e-9));
-  std::printf("plastic-like target: fit error %.4f (best Lambertian %.4f, best grid lobe %.4f)\n",
-              fit.fit_error, lambert_error, grid_error);
+  std::printf("plastic-like target: fit error %.4f (best Lambertian %.4f, best grid lobe %.4f)\n", fit.fit_error,
+              lambert_error, grid_error);
 }
 
 }  // namespace

@@ -19,12 +19,12 @@ using namespace svbrdf;
 // Ward lobe matches exactly (so the fit error is real and depends on the weighting).
 class RenderManLikeTexel final : public TexelProbe {
  public:
-  Rgb point(const Eigen::Vector2d &, const Vec3 &l, const Vec3 &v) const override {
+  Rgb point(const Eigen::Vector2d&, const Vec3& l, const Vec3& v) const override {
     const double nl = std::max(0.0, l.z());
     const Vec3 h = (l + v).normalized();
     return Rgb(0.5, 0.4, 0.3) * nl + Rgb::Constant(0.4 * std::pow(std::max(0.0, h.z()), 10.0));
   }
-  bool area(const bake::sample::Domain &, const bake::sample::Region &, bake::sample::AreaSample &) const override {
+  bool area(const bake::sample::Domain&, const bake::sample::Region&, bake::sample::AreaSample&) const override {
     return false;
   }
   Rgb ambient_response() const override { return Rgb::Zero(); }

@@ -28,9 +28,9 @@ struct Case {
   float l[3], v[3], n[3], psi, at, ab;
 };
 
-V3<double> v3(const float *p) { return {p[0], p[1], p[2]}; }
+V3<double> v3(const float* p) { return {p[0], p[1], p[2]}; }
 
-svbrdf::WardTerms<double> cpu_terms(const Case &c, double scale_at = 1.0) {
+svbrdf::WardTerms<double> cpu_terms(const Case& c, double scale_at = 1.0) {
   const svbrdf::LobeFrame<double> f = svbrdf::lobe_frame(v3(c.n), double(c.psi));
   return svbrdf::ward_terms(v3(c.l), v3(c.v), f, double(c.at) * scale_at, double(c.ab));
 }
@@ -70,9 +70,10 @@ std::vector<Case> random_cases(int count) {
   return out;
 }
 
-std::vector<float> flatten(const std::vector<Case> &cases) {
+std::vector<float> flatten(const std::vector<Case>& cases) {
   std::vector<float> f;
-  for (const Case &c : cases) f.insert(f.end(), {c.l[0], c.l[1], c.l[2], c.v[0], c.v[1], c.v[2], c.n[0], c.n[1], c.n[2], c.psi, c.at, c.ab});
+  for (const Case& c : cases)
+    f.insert(f.end(), {c.l[0], c.l[1], c.l[2], c.v[0], c.v[1], c.v[2], c.n[0], c.n[1], c.n[2], c.psi, c.at, c.ab});
   return f;
 }
 
@@ -88,13 +89,17 @@ TEST(GlslWard, EqualsTheCpuFormulaWithinOneThousandth) {
   for (std::size_t k = 0; k < cases.size(); ++k) {
     const svbrdf::WardTerms<double> c = cpu_terms(cases[k]);
     const double gd = r.terms[2 * k], gs = r.terms[2 * k + 1];
-    if (c.diffuse == 0) ++zero;
-    else if (c.specular == 0) ++diffuse_only;
-    else ++lobe;
+    if (c.diffuse == 0)
+      ++zero;
+    else if (c.specular == 0)
+      ++diffuse_only;
+    else
+      ++lobe;
     if (c.specular > 1e-3) ++lobe_large;
     if (!close(gd, c.diffuse) || !close(gs, c.specular)) {
       if (++bad <= 5)
-        ADD_FAILURE() << "case " << k << ": gpu (" << gd << ", " << gs << ") cpu (" << c.diffuse << ", " << c.specular << ")";
+        ADD_FAILURE() << "case " << k << ": gpu (" << gd << ", " << gs << ") cpu (" << c.diffuse << ", " << c.specular
+                      << ")";
     }
     if (c.specular > 1e-3) worst = std::max(worst, std::abs(gs - c.specular) / c.specular);
     // The comparison can fail: a 1 % change of one roughness is caught.
@@ -108,9 +113,10 @@ TEST(GlslWard, EqualsTheCpuFormulaWithinOneThousandth) {
   EXPECT_GT(lobe, 5000);
   EXPECT_GT(lobe_large, 3000);
   EXPECT_GT(bad_perturbed, lobe_large / 2);
-  std::printf("%zu cases on %s: %d with n.l <= 0, %d diffuse only, %d with the lobe (%d above 1e-3); largest "
-              "relative lobe difference %.3g; a 1%% roughness change fails %d cases\n",
-              cases.size(), r.device.c_str(), zero, diffuse_only, lobe, lobe_large, worst, bad_perturbed);
+  std::printf(
+      "%zu cases on %s: %d with n.l <= 0, %d diffuse only, %d with the lobe (%d above 1e-3); largest "
+      "relative lobe difference %.3g; a 1%% roughness change fails %d cases\n",
+      cases.size(), r.device.c_str(), zero, diffuse_only, lobe, lobe_large, worst, bad_perturbed);
 }
 
 }  // namespace

@@ -23,15 +23,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path fresh_folder(const std::string &name) { return test_support::test_folder(name); }
+fs::path fresh_folder(const std::string& name) { return test_support::test_folder(name); }
 
-std::set<std::string> listing(const fs::path &folder) {
+std::set<std::string> listing(const fs::path& folder) {
   std::set<std::string> names;
-  for (const auto &e : fs::directory_iterator(folder)) names.insert(e.path().filename().string());
+  for (const auto& e : fs::directory_iterator(folder)) names.insert(e.path().filename().string());
   return names;
 }
 
-std::string slurp(const fs::path &p) {
+std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
@@ -41,7 +41,7 @@ SvbrdfMaps random_maps(int w, int h, std::uint64_t seed) {
   SvbrdfMaps m(w, h);
   for (std::size_t k = 0; k < m.params.size(); ++k) {
     if (r.uniform() < 0.25) continue;  // outside the charts
-    WardParams &p = m.params[k];
+    WardParams& p = m.params[k];
     for (int c = 0; c < 3; ++c) {
       p.specular[c] = 0.5 * r.uniform();
       p.diffuse[c] = (1 - p.specular[c]) * r.uniform();
@@ -62,9 +62,8 @@ TEST(SvbrdfMaps, WriteReadRoundTrip) {
   fs::path folder = fresh_folder("roundtrip");
   SvbrdfMaps m = random_maps(17, 9, 4);
   write_svbrdf_maps(folder, m, map_statistics(m));
-  EXPECT_EQ(listing(folder), (std::set<std::string>{"ambient.exr", "diffuse.exr", "fit_error.exr",
-                                                    "lobe.exr", "normal.exr", "specular.exr",
-                                                    "stats.json"}));
+  EXPECT_EQ(listing(folder), (std::set<std::string>{"ambient.exr", "diffuse.exr", "fit_error.exr", "lobe.exr",
+                                                    "normal.exr", "specular.exr", "stats.json"}));
   SvbrdfMaps back = read_svbrdf_maps(folder);
   ASSERT_EQ(back.width, 17);
   ASSERT_EQ(back.height, 9);
@@ -90,10 +89,10 @@ TEST(SvbrdfMaps, FilesHaveTheDocumentedChannels) {
   SvbrdfMaps m = random_maps(4, 3, 5);
   write_svbrdf_maps(folder, m, map_statistics(m));
   struct Expect {
-    const char *file;
+    const char* file;
     std::vector<std::string> channels;
   };
-  for (const Expect &e : {Expect{"diffuse.exr", {"R", "G", "B", "A"}}, Expect{"specular.exr", {"R", "G", "B"}},
+  for (const Expect& e : {Expect{"diffuse.exr", {"R", "G", "B", "A"}}, Expect{"specular.exr", {"R", "G", "B"}},
                           Expect{"lobe.exr", {"R", "G", "B"}}, Expect{"normal.exr", {"R", "G", "B"}},
                           Expect{"ambient.exr", {"R", "G", "B", "A"}}, Expect{"fit_error.exr", {"Y"}}}) {
     auto in = OIIO::ImageInput::open((folder / e.file).string());
@@ -193,7 +192,7 @@ TEST(SvbrdfMaps, ReadingRejectsWrongFiles) {
   try {
     read_svbrdf_maps(folder);
     FAIL() << "a wrong-sized lobe map was accepted";
-  } catch (const std::runtime_error &e) {
+  } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("lobe.exr"), std::string::npos) << e.what();
   }
   // A specular map with one channel.
@@ -244,8 +243,8 @@ TEST(GltfMapping, ColoursAndNormal) {
 TEST(GltfMapping, Encodings) {
   EXPECT_EQ(encode_srgb8(0.0), 0);
   EXPECT_EQ(encode_srgb8(1.0), 255);
-  EXPECT_EQ(encode_srgb8(0.5), 188);        // 1.055 * 0.5^(1/2.4) - 0.055 = 0.7354
-  EXPECT_EQ(encode_srgb8(0.0031308), 10);   // the linear segment's end: 0.04045
+  EXPECT_EQ(encode_srgb8(0.5), 188);       // 1.055 * 0.5^(1/2.4) - 0.055 = 0.7354
+  EXPECT_EQ(encode_srgb8(0.0031308), 10);  // the linear segment's end: 0.04045
   EXPECT_EQ(encode_srgb8(-1.0), 0);
   EXPECT_EQ(encode_unorm8(0.5), 128);
   EXPECT_EQ(encode_unorm8(2.0), 255);
@@ -273,10 +272,10 @@ TEST(GltfMapping, TexturesHoldTheEncodedTexels) {
   fs::path folder = fresh_folder("gltf");
   SvbrdfMaps m = random_maps(5, 4, 9);
   write_gltf_textures(folder, m);
-  EXPECT_EQ(listing(folder), (std::set<std::string>{"gltf_anisotropy.png", "gltf_base_color.png",
-                                                    "gltf_metallic_roughness.png", "gltf_normal.png",
-                                                    "gltf_specular_color.png"}));
-  auto read8 = [&](const char *name, int channels) {
+  EXPECT_EQ(listing(folder),
+            (std::set<std::string>{"gltf_anisotropy.png", "gltf_base_color.png", "gltf_metallic_roughness.png",
+                                   "gltf_normal.png", "gltf_specular_color.png"}));
+  auto read8 = [&](const char* name, int channels) {
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);  // read alpha as stored (straight)
     auto in = OIIO::ImageInput::open((folder / name).string(), &config);

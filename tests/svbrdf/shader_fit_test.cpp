@@ -25,9 +25,8 @@ surface::Rect texel_rect(int i, int j, int res) {
   return {double(i) / res, double(j) / res, double(i + 1) / res, double(j + 1) / res};
 }
 
-FitResult fit_shader_texel(const shaders::Material &m, const surface::TextureSurface &surf,
-                           const surface::Rect &texel, bool jitter,
-                           std::vector<BrdfSample> *samples_out = nullptr) {
+FitResult fit_shader_texel(const shaders::Material& m, const surface::TextureSurface& surf, const surface::Rect& texel,
+                           bool jitter, std::vector<BrdfSample>* samples_out = nullptr) {
   MaterialTexel shader(m, surf, texel);
   UniformAcquisitionOptions options;
   options.jitter_in_texel = jitter;
@@ -47,9 +46,14 @@ struct BrushedTruth {
   double Ka = 0.05, Kd = 0.1, Ks = 0.8, along = 0.08, across = 0.3, Os = 1.0;
   Rgb Cs = Rgb::Ones(), specularcolor = Rgb(0.95, 0.93, 0.88);
   json params() const {
-    return {{"Ka", Ka}, {"Kd", Kd}, {"Ks", Ks}, {"alpha_along", along}, {"alpha_across", across},
+    return {{"Ka", Ka},
+            {"Kd", Kd},
+            {"Ks", Ks},
+            {"alpha_along", along},
+            {"alpha_across", across},
             {"specularcolor", {specularcolor[0], specularcolor[1], specularcolor[2]}},
-            {"Cs", {Cs[0], Cs[1], Cs[2]}}, {"Os", Os}};
+            {"Cs", {Cs[0], Cs[1], Cs[2]}},
+            {"Os", Os}};
   }
   WardParams expected() const {
     WardParams p;
@@ -61,10 +65,10 @@ struct BrushedTruth {
   }
 };
 
-double angle_between(const Vec3 &a, const Vec3 &b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
+double angle_between(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
 
 // Within 5 %: albedos and roughnesses relative, the normal and the tangent angle within 0.05 rad.
-void expect_within_5_percent(const WardParams &want, const WardParams &got, const std::string &what) {
+void expect_within_5_percent(const WardParams& want, const WardParams& got, const std::string& what) {
   for (int c = 0; c < 3; ++c) {
     EXPECT_NEAR(got.diffuse[c], want.diffuse[c], 0.05 * want.diffuse[c]) << what << " rho_d " << c;
     EXPECT_NEAR(got.specular[c], want.specular[c], 0.05 * want.specular[c]) << what << " rho_s " << c;
@@ -75,11 +79,10 @@ void expect_within_5_percent(const WardParams &want, const WardParams &got, cons
   EXPECT_NEAR(got.tangent_angle, want.tangent_angle, 0.05) << what << " tangent angle";
 }
 
-double worst_deviation(const WardParams &want, const WardParams &got) {
+double worst_deviation(const WardParams& want, const WardParams& got) {
   double w = 0;
   for (int c = 0; c < 3; ++c)
-    w = std::max({w, std::abs(got.diffuse[c] / want.diffuse[c] - 1),
-                  std::abs(got.specular[c] / want.specular[c] - 1)});
+    w = std::max({w, std::abs(got.diffuse[c] / want.diffuse[c] - 1), std::abs(got.specular[c] / want.specular[c] - 1)});
   return std::max({w, std::abs(got.alpha_t / want.alpha_t - 1), std::abs(got.alpha_b / want.alpha_b - 1),
                    angle_between(got.normal, want.normal), std::abs(got.tangent_angle - want.tangent_angle)});
 }
@@ -120,8 +123,7 @@ TEST(ShaderFit, BrushedParameterSetsOnASphere) {
       worst_error = std::max(worst_error, fit.fit_error);
     }
   }
-  std::printf("brushed on a sphere: worst parameter deviation %.3g, worst fit error %.3g\n", worst,
-              worst_error);
+  std::printf("brushed on a sphere: worst parameter deviation %.3g, worst fit error %.3g\n", worst, worst_error);
 }
 
 // Plastic at its defaults (Kd 0.5, Ks 0.5, roughness 0.1: a (n.h)^10 highlight without the light's
@@ -138,7 +140,7 @@ TEST(ShaderFit, PlasticStaysBelowTheStatedBound) {
   WardParams lambert;
   for (int c = 0; c < 3; ++c) {
     double dy = 0, dd = 0;
-    for (const BrdfSample &x : samples) {
+    for (const BrdfSample& x : samples) {
       double d = std::max(0.0, x.light.z());
       dy += d * x.radiance[c], dd += d * d;
     }
@@ -150,8 +152,8 @@ TEST(ShaderFit, PlasticStaysBelowTheStatedBound) {
   EXPECT_GT(fit.fit_error, 0.01);  // a real mismatch, not an exact fit
   EXPECT_GT(fit.params.specular.minCoeff(), 0.0);
   std::printf("plastic defaults: fit error %.4f, best Lambertian %.4f (rho_d %.3f, rho_s %.3f, a %.3f/%.3f)\n",
-              fit.fit_error, lambert_error, fit.params.diffuse[0], fit.params.specular[0],
-              fit.params.alpha_t, fit.params.alpha_b);
+              fit.fit_error, lambert_error, fit.params.diffuse[0], fit.params.specular[0], fit.params.alpha_t,
+              fit.params.alpha_b);
 
   shaders::Material matte_plastic = shaders::make_material("plastic", {{"Ks", 0.0}});
   FitResult exact = fit_shader_texel(matte_plastic, *plane, texel_rect(20, 30, 64), true);
@@ -170,7 +172,7 @@ TEST(ShaderFit, AmbientResponseAndOpacity) {
   EXPECT_NEAR(a[2], 0.5 * 0.25 * 0.7, 1e-15);
   EXPECT_EQ(texel.opacity(), 0.5);
   // The frame: T0 along dP/ds, orthonormal.
-  const TexelFrame &f = texel.frame();
+  const TexelFrame& f = texel.frame();
   EXPECT_NEAR(f.tangent().dot(f.normal()), 0.0, 1e-12);
   EXPECT_THROW(MaterialTexel(plastic, *surface::make_sphere_surface(), surface::Rect{2, 2, 3, 3}),
                std::invalid_argument);

@@ -20,7 +20,7 @@ WardParams lobe_only(double at, double ab, double psi = 0.0, Vec3 n = Vec3::Unit
   return p;
 }
 
-WardParams random_params(Random &r) {
+WardParams random_params(Random& r) {
   WardParams p;
   for (int c = 0; c < 3; ++c) {
     p.specular[c] = 0.6 * r.uniform();
@@ -33,7 +33,7 @@ WardParams random_params(Random &r) {
   return p;
 }
 
-Vec3 random_upper(Random &r) { return hemisphere_direction(r.uniform(), r.uniform()); }
+Vec3 random_upper(Random& r) { return hemisphere_direction(r.uniform(), r.uniform()); }
 
 TEST(WardModel, ReciprocityOnRandomDirections) {
   Random r(11);
@@ -48,8 +48,7 @@ TEST(WardModel, ReciprocityOnRandomDirections) {
     // Ci is f times pi times the light's cosine, so swapping the roles changes it by that ratio.
     Rgb ci_lv = radiance(p, l, v), ci_vl = radiance(p, v, l);
     double cl = dot(f.n, to_v3(l)), cv = dot(f.n, to_v3(v));
-    for (int c = 0; c < 3; ++c)
-      ASSERT_NEAR(ci_lv[c] * cv, ci_vl[c] * cl, 1e-12 * std::max(1.0, ci_lv[c]));
+    for (int c = 0; c < 3; ++c) ASSERT_NEAR(ci_lv[c] * cv, ci_vl[c] * cl, 1e-12 * std::max(1.0, ci_lv[c]));
     ++checked;
   }
   EXPECT_GT(checked, 10000);
@@ -59,7 +58,7 @@ TEST(WardModel, ReciprocityOnRandomDirections) {
 // in slope space: the half vector m = normalize(s_x, s_y, 1) with (s_x, s_y) = (a_t r cos phi,
 // a_b r sin phi) turns the exponent into r^2, so r in [0, 6] holds all but exp(-36) of the lobe.
 // Change of variables: dw_v = 4 (l.m) dw_m, dw_m = m_z^3 ds_x ds_y, ds_x ds_y = a_t a_b r dr dphi.
-double albedo_slope_quadrature(double at, double ab, const Vec3 &l, int nr, int nphi) {
+double albedo_slope_quadrature(double at, double ab, const Vec3& l, int nr, int nphi) {
   WardParams p = lobe_only(at, ab);
   LobeFrame<double> frame = lobe_frame(p);  // once: gmd_lobe() would rebuild it per call
   V3<double> lv = to_v3(l);
@@ -84,7 +83,7 @@ double albedo_slope_quadrature(double at, double ab, const Vec3 &l, int nr, int 
 }
 
 // The same albedo by plain quadrature over the view hemisphere (fine for wide lobes only).
-double albedo_hemisphere_quadrature(double at, double ab, const Vec3 &l, int nz, int nphi) {
+double albedo_hemisphere_quadrature(double at, double ab, const Vec3& l, int nz, int nphi) {
   WardParams p = lobe_only(at, ab);
   double sum = 0.0;
   for (int i = 0; i < nz; ++i)
@@ -241,7 +240,7 @@ TEST(WardModel, AnisotropyStretchesAlongTheTangent) {
   // along b.
   WardParams p = lobe_only(0.3, 0.05);
   Vec3 l = Vec3::UnitZ();
-  Vec3 along_t = Vec3(std::sin(0.3), 0, std::cos(0.3));   // v tilted towards +x (= t at psi 0)
+  Vec3 along_t = Vec3(std::sin(0.3), 0, std::cos(0.3));  // v tilted towards +x (= t at psi 0)
   Vec3 along_b = Vec3(0, std::sin(0.3), std::cos(0.3));
   EXPECT_GT(gmd_lobe(p, l, along_t), 100 * gmd_lobe(p, l, along_b));
   p.tangent_angle = kPi / 2;  // t is now +y

@@ -19,20 +19,30 @@ template <class S>
 S eval(int which, const S& x, const S& y) {
   using namespace aa;
   switch (which) {
-    case 0: return S(x * (1.0 - x));
-    case 1: return S((x + y) * (x - y));
-    case 2: return S(sin(S(x * 6.0)) - x * 0.8);
-    case 3: return S(x / sqrt(S(sqr(x) + sqr(y))));                           // normalize(x, y).x
-    case 4: return S((x - y) / (x + y));
-    case 5: return S(smoothstep(0.3, 0.7, S(x - y * 0.5)) * (1.0 - x));
-    case 6: return S(pow(S(max(0.0, S(1.0 - sqr(S(x - 0.5)) - sqr(S(y - 0.2))))), 10));  // a highlight
-    case 7: { const S r = S(sqrt(S(sqr(x) + sqr(y))) * 10.0); return S(r - floor(r)); }  // wood rings
+    case 0:
+      return S(x * (1.0 - x));
+    case 1:
+      return S((x + y) * (x - y));
+    case 2:
+      return S(sin(S(x * 6.0)) - x * 0.8);
+    case 3:
+      return S(x / sqrt(S(sqr(x) + sqr(y))));  // normalize(x, y).x
+    case 4:
+      return S((x - y) / (x + y));
+    case 5:
+      return S(smoothstep(0.3, 0.7, S(x - y * 0.5)) * (1.0 - x));
+    case 6:
+      return S(pow(S(max(0.0, S(1.0 - sqr(S(x - 0.5)) - sqr(S(y - 0.2))))), 10));  // a highlight
+    case 7: {
+      const S r = S(sqrt(S(sqr(x) + sqr(y))) * 10.0);
+      return S(r - floor(r));
+    }  // wood rings
   }
   return x;
 }
 
-const char* kNames[] = {"x (1 - x)",         "(x + y)(x - y)",         "sin(6x) - 0.8x",       "x / |(x, y)|",
-                        "(x - y) / (x + y)", "smoothstep(x-y/2) (1-x)", "max(0,1-r^2)^10",      "fract(10 |(x,y)|)"};
+const char* kNames[] = {"x (1 - x)",         "(x + y)(x - y)",          "sin(6x) - 0.8x",  "x / |(x, y)|",
+                        "(x - y) / (x + y)", "smoothstep(x-y/2) (1-x)", "max(0,1-r^2)^10", "fract(10 |(x,y)|)"};
 
 }  // namespace
 
@@ -57,8 +67,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: aa_demo [x_lo x_hi y_lo y_hi]\n");
     return 1;
   }
-  std::printf("box x in [%g, %g], y in [%g, %g]; sampled = 401 x 401 grid (inner estimate of the true range)\n\n",
-              xl, xh, yl, yh);
+  std::printf("box x in [%g, %g], y in [%g, %g]; sampled = 401 x 401 grid (inner estimate of the true range)\n\n", xl,
+              xh, yl, yh);
   std::printf("%-24s %-23s %-23s %-23s %9s %9s %7s\n", "expression", "sampled range", "interval (IA)",
               "affine (AA, K=16)", "IA width", "AA width", "AA/IA");
   bool all_contained = true;

@@ -50,11 +50,16 @@ int main(int argc, char** argv) {
   bool aa_only = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "teapot" || a == "sphere") which = a;
-    else if (a == "--aa-only") aa_only = true;
-    else if (a == "--reps" && i + 1 < argc) g_reps = std::max(1, std::atoi(argv[++i]));
-    else if (a == "--k" && i + 1 < argc) g_k = std::atoi(argv[++i]);
-    else only.push_back(a);
+    if (a == "teapot" || a == "sphere")
+      which = a;
+    else if (a == "--aa-only")
+      aa_only = true;
+    else if (a == "--reps" && i + 1 < argc)
+      g_reps = std::max(1, std::atoi(argv[++i]));
+    else if (a == "--k" && i + 1 < argc)
+      g_k = std::atoi(argv[++i]);
+    else
+      only.push_back(a);
   }
   std::shared_ptr<surface::ParametricSurface> surf =
       which == "sphere" ? surface::make_sphere_surface(1.0) : surface::make_teapot(1.0 / 3.0);
@@ -70,7 +75,10 @@ int main(int argc, char** argv) {
   auto la = shading::make_lights<aa::Affine>(specs);
   auto li = shading::make_lights<aa::Interval>(specs);
   const shading::Vec3<double> eye(0.5, 1.5, 6);
-  struct Region { surface::PieceId piece; double s, t; };
+  struct Region {
+    surface::PieceId piece;
+    double s, t;
+  };
   const double w = 1.0 / 1024;
   std::mt19937_64 rng(1);
   std::uniform_real_distribution<double> u01(0, 1);
@@ -80,8 +88,8 @@ int main(int argc, char** argv) {
     const auto& c = surf->charts()[p];
     regions.push_back({p, c.s0 + (c.s1 - c.s0 - w) * u01(rng), c.t0 + (c.t1 - c.t0 - w) * u01(rng)});
   }
-  std::printf("%s, 4096 samples per run, median of %d runs (thread CPU time), region size %g, K = %d\n",
-              which.c_str(), g_reps, w, g_k);
+  std::printf("%s, 4096 samples per run, median of %d runs (thread CPU time), region size %g, K = %d\n", which.c_str(),
+              g_reps, w, g_k);
   std::printf("%-8s %9s %9s %9s %8s %8s %10s %10s\n", "shader", "ps us", "aa us", "ia us", "aa/ps", "ia/ps", "aa w med",
               "aa w p90");
   volatile double sink = 0;
@@ -102,7 +110,8 @@ int main(int argc, char** argv) {
       for (const auto& r : regions) {
         aa::AffineContext ctx(g_k);
         shaders::ShadeInput<aa::Affine> in{ctx.input(r.s + w / 2, w / 2, aa::Group::Surface),
-                                           ctx.input(r.t + w / 2, w / 2, aa::Group::Surface), aa::Affine(w), aa::Affine(w)};
+                                           ctx.input(r.t + w / 2, w / 2, aa::Group::Surface), aa::Affine(w),
+                                           aa::Affine(w)};
         const auto res = shaders::evaluate<aa::Affine>(m, *surf, r.piece, la, eye, in);
         double wmax = res.Oi.range().width();
         for (int ch = 0; ch < 3; ++ch) wmax = std::max(wmax, res.Ci[ch].range().width());

@@ -90,13 +90,29 @@ struct Row {
 std::vector<Row> rows() {
   using O = const Operands&;
   std::vector<Row> r;
-#define ROW(NAME, EXPR)                                                                          \
-  r.push_back({NAME, [](int k, O o) { const auto& x = o.d1[k]; const auto& y = o.d2[k]; (void)y; \
-                 using namespace aa; consume(EXPR); },                                           \
-               [](int k, O o) { const auto& x = o.i1[k]; const auto& y = o.i2[k]; (void)y;       \
-                 using namespace aa; consume(EXPR); },                                           \
-               [](int k, O o) { const auto& x = o.a1[k]; const auto& y = o.a2[k]; (void)y;       \
-                 using namespace aa; consume(EXPR); }})
+#define ROW(NAME, EXPR)                   \
+  r.push_back({NAME,                      \
+               [](int k, O o) {           \
+                 const auto& x = o.d1[k]; \
+                 const auto& y = o.d2[k]; \
+                 (void)y;                 \
+                 using namespace aa;      \
+                 consume(EXPR);           \
+               },                         \
+               [](int k, O o) {           \
+                 const auto& x = o.i1[k]; \
+                 const auto& y = o.i2[k]; \
+                 (void)y;                 \
+                 using namespace aa;      \
+                 consume(EXPR);           \
+               },                         \
+               [](int k, O o) {           \
+                 const auto& x = o.a1[k]; \
+                 const auto& y = o.a2[k]; \
+                 (void)y;                 \
+                 using namespace aa;      \
+                 consume(EXPR);           \
+               }})
   ROW("x + y", x + y);
   ROW("x * 1.5", x * 1.5);
   ROW("x * y", x * y);
@@ -152,8 +168,10 @@ int main(int argc, char** argv) {
     if (std::strcmp(argv[i], "--tsv") == 0) tsv = true;
   }
   if (!tsv)
-    std::printf("aa_bench: median over %d repetitions of thread CPU time; Affine operands hold K terms "
-                "(2 inputs + derived symbols of their own: x and y share only the inputs)\n\n", g_reps);
+    std::printf(
+        "aa_bench: median over %d repetitions of thread CPU time; Affine operands hold K terms "
+        "(2 inputs + derived symbols of their own: x and y share only the inputs)\n\n",
+        g_reps);
 
   // ---- ns per operation -------------------------------------------------------------------------
   const int budgets[] = {8, 16, 32};
@@ -163,7 +181,8 @@ int main(int argc, char** argv) {
     ctxs.push_back(new AffineContext(k));
     ops.push_back(make_operands(*ctxs.back(), k));
   }
-  if (!tsv) std::printf("%-14s %10s %10s %10s %10s %10s\n", "ns/operation", "double", "Interval", "Affine K=8", "K=16", "K=32");
+  if (!tsv)
+    std::printf("%-14s %10s %10s %10s %10s %10s\n", "ns/operation", "double", "Interval", "Affine K=8", "K=16", "K=32");
   for (const Row& row : rows()) {
     const double td = median_ns(N, [&](int k) { row.d(k, ops[0]); });
     const double ti = median_ns(N, [&](int k) { row.i(k, ops[0]); });
@@ -185,9 +204,8 @@ int main(int argc, char** argv) {
   for (const int side : {32, 512}) {
     const double h = 0.5 / side;  // box half-size: a side x side sampling of the unit square
     const double t_point = median_ns(N, [&](int i) { consume(shader_expression(pu[i], pv[i])); });
-    const double t_interval = median_ns(N, [&](int i) {
-      consume(shader_expression(Interval(pu[i] - h, pu[i] + h), Interval(pv[i] - h, pv[i] + h)));
-    });
+    const double t_interval = median_ns(
+        N, [&](int i) { consume(shader_expression(Interval(pu[i] - h, pu[i] + h), Interval(pv[i] - h, pv[i] + h))); });
     const double t_boost = median_ns(N, [&](int i) {
       consume(shader_expression(BoostInterval(pu[i] - h, pu[i] + h), BoostInterval(pv[i] - h, pv[i] + h)).lower());
     });
@@ -207,7 +225,9 @@ int main(int argc, char** argv) {
     }
     for (int i = 0; i < N; ++i) {
       w_interval += shader_expression(Interval(pu[i] - h, pu[i] + h), Interval(pv[i] - h, pv[i] + h)).width() / N;
-      w_boost += boost::numeric::width(shader_expression(BoostInterval(pu[i] - h, pu[i] + h), BoostInterval(pv[i] - h, pv[i] + h))) / N;
+      w_boost += boost::numeric::width(
+                     shader_expression(BoostInterval(pu[i] - h, pu[i] + h), BoostInterval(pv[i] - h, pv[i] + h))) /
+                 N;
     }
     char row[64];
     std::snprintf(row, sizeof row, "expression 1/%d", side);
@@ -220,7 +240,8 @@ int main(int argc, char** argv) {
       std::printf("%s\tBoost ps\t%.3f\n", row, t_boost / t_point);
       continue;
     }
-    std::printf("\nshader-like expression (21 operations: sqrt, sin, exp, one division) over boxes of side 1/%d\n", side);
+    std::printf("\nshader-like expression (21 operations: sqrt, sin, exp, one division) over boxes of side 1/%d\n",
+                side);
     std::printf("%-26s %10s %16s %14s\n", "number type", "ns/eval", "point samples", "mean width");
     std::printf("%-26s %10.1f %16.2f %14s\n", "double (point sample)", t_point, 1.0, "-");
     std::printf("%-26s %10.1f %16.2f %14.4g\n", "aa::Interval", t_interval, t_interval / t_point, w_interval);

@@ -13,7 +13,8 @@ namespace bake::bench {
 
 // One object: a builtin surface (object space = world space unless transform given) with a
 // shader, under the default lights and camera of a single-object bake.
-inline SceneObject object(const std::string& surface, const std::string& shader, const io::Json& params = io::Json::object(),
+inline SceneObject object(const std::string& surface, const std::string& shader,
+                          const io::Json& params = io::Json::object(),
                           const glm::dmat4& shaderFromObject = glm::dmat4(1.0)) {
   io::Scene scene;
   scene.name = "bench";

@@ -49,12 +49,17 @@ int main(int argc, char** argv) {
   std::string surface = "plane", csv, only;
   int repeat = 7;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--surface") && i + 1 < argc) surface = argv[++i];
-    else if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc) repeat = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--csv") && i + 1 < argc) csv = argv[++i];
-    else if (!std::strcmp(argv[i], "--shader") && i + 1 < argc) only = argv[++i];
+    if (!std::strcmp(argv[i], "--surface") && i + 1 < argc)
+      surface = argv[++i];
+    else if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc)
+      repeat = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--csv") && i + 1 < argc)
+      csv = argv[++i];
+    else if (!std::strcmp(argv[i], "--shader") && i + 1 < argc)
+      only = argv[++i];
     else {
-      std::fprintf(stderr, "usage: %s [--surface plane|sphere|teapot] [--repeat N] [--csv FILE] [--shader NAME]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--surface plane|sphere|teapot] [--repeat N] [--csv FILE] [--shader NAME]\n",
+                   argv[0]);
       return 2;
     }
   }
@@ -64,12 +69,16 @@ int main(int argc, char** argv) {
     double ratio;  // Time(aa) / Time(ps) in the paper
   };
   const PaperRow paper[] = {{"screen", 7.32}, {"wood", 10.38}, {"marble", 9.36}, {"bumpmap", 5.43}, {"eroded", 10.27}};
-  if (!only.empty() && std::none_of(std::begin(paper), std::end(paper), [&](const PaperRow& r) { return only == r.shader; })) {
-    std::fprintf(stderr, "bench_bake_table1: --shader %s is not one of screen, wood, marble, bumpmap, eroded\n", only.c_str());
+  if (!only.empty() &&
+      std::none_of(std::begin(paper), std::end(paper), [&](const PaperRow& r) { return only == r.shader; })) {
+    std::fprintf(stderr, "bench_bake_table1: --shader %s is not one of screen, wood, marble, bumpmap, eroded\n",
+                 only.c_str());
     return 2;
   }
-  std::printf("Table 1 on %s: 4096 samples (64 x 64 texels), median of %d runs, 1 thread, thread CPU time\n", surface.c_str(), repeat);
-  std::printf("%-8s %12s %12s %10s %12s %10s %12s\n", "shader", "ps (ms)", "aa (ms)", "ps:aa", "ia (ms)", "ps:ia", "paper ps:aa");
+  std::printf("Table 1 on %s: 4096 samples (64 x 64 texels), median of %d runs, 1 thread, thread CPU time\n",
+              surface.c_str(), repeat);
+  std::printf("%-8s %12s %12s %10s %12s %10s %12s\n", "shader", "ps (ms)", "aa (ms)", "ps:aa", "ia (ms)", "ps:ia",
+              "paper ps:aa");
   std::ofstream out;
   if (!csv.empty()) {
     out.open(csv);
@@ -92,12 +101,14 @@ int main(int argc, char** argv) {
       ti.push_back(timeAll(*ia, domain, ni));
     }
     const double p = bench::median(tp) * 1e3, a = bench::median(ta) * 1e3, i = bench::median(ti) * 1e3;
-    std::printf("%-8s %12.2f %12.2f %7s%.2f %12.2f %7s%.2f %9s%.2f\n", row.shader, p, a, "1:", a / p, i, "1:", i / p, "1:",
-                row.ratio);
-    if (out) out << row.shader << "," << surface << ",4096," << p << "," << a << "," << a / p << "," << i << "," << i / p << ","
-                 << row.ratio << "\n";
-    if (np != 4096 || na != 4096 || ni != 4096) std::fprintf(stderr, "warning: %s took %llu/%llu/%llu evaluations\n", row.shader,
-                                                              (unsigned long long)np, (unsigned long long)na, (unsigned long long)ni);
+    std::printf("%-8s %12.2f %12.2f %7s%.2f %12.2f %7s%.2f %9s%.2f\n", row.shader, p, a, "1:", a / p, i, "1:", i / p,
+                "1:", row.ratio);
+    if (out)
+      out << row.shader << "," << surface << ",4096," << p << "," << a << "," << a / p << "," << i << "," << i / p
+          << "," << row.ratio << "\n";
+    if (np != 4096 || na != 4096 || ni != 4096)
+      std::fprintf(stderr, "warning: %s took %llu/%llu/%llu evaluations\n", row.shader, (unsigned long long)np,
+                   (unsigned long long)na, (unsigned long long)ni);
   }
   return 0;
 }

@@ -50,8 +50,8 @@ int main(int argc, char** argv) {
         picked.push_back({i, j});
   std::printf("%s on %s, %lldx%lld, %zu texels; medians over the texels of the widest channel\n", shader.c_str(),
               surface.c_str(), static_cast<long long>(res), static_cast<long long>(res), picked.size());
-  std::printf("%5s %12s %12s %12s %12s %12s %12s\n", "level", "AA 2 rest", "p90 2 rest", "AA range", "IA range", "sampled",
-              "AA/sampled");
+  std::printf("%5s %12s %12s %12s %12s %12s %12s\n", "level", "AA 2 rest", "p90 2 rest", "AA range", "IA range",
+              "sampled", "AA/sampled");
   for (int k = 0; k <= levels; ++k) {
     const sample::Domain domain = sample::textureDomain(res, res, k, 0);
     std::vector<double> rest, range, iaRange, sampled, ratio;

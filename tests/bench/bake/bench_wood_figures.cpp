@@ -23,10 +23,14 @@ int main(int argc, char** argv) {
   int threads = 0;
   std::string out = "out/bench/wood";
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--res") && i + 1 < argc) n = std::atol(argv[++i]);
-    else if (!std::strcmp(argv[i], "--tol") && i + 1 < argc) tol = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) threads = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--out") && i + 1 < argc) out = argv[++i];
+    if (!std::strcmp(argv[i], "--res") && i + 1 < argc)
+      n = std::atol(argv[++i]);
+    else if (!std::strcmp(argv[i], "--tol") && i + 1 < argc)
+      tol = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc)
+      threads = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--out") && i + 1 < argc)
+      out = argv[++i];
     else {
       std::fprintf(stderr, "usage: %s [--res N] [--tol T] [--threads N] [--out DIR]\n", argv[0]);
       return 2;
@@ -50,9 +54,9 @@ int main(int argc, char** argv) {
     for (std::size_t k = 0; k < w.summary.sampler.levels.size(); ++k)
       if (w.summary.sampler.levels[k].evaluated) deepest = static_cast<int>(k);
     std::printf("%-3s %10.2f %12llu %9d %9.1f%% %9.1f%% %9.1f%% %9.1f%% %10.4f\n", names[a], w.summary.sampler.seconds,
-                static_cast<unsigned long long>(w.summary.sampler.areaSamples), deepest, 100 * w.fractions.below1over256,
-                100 * w.fractions.below3percent, 100 * w.fractions.from5to10percent, 100 * w.fractions.above10percent,
-                w.summary.largestBound);
+                static_cast<unsigned long long>(w.summary.sampler.areaSamples), deepest,
+                100 * w.fractions.below1over256, 100 * w.fractions.below3percent, 100 * w.fractions.from5to10percent,
+                100 * w.fractions.above10percent, w.summary.largestBound);
     hist[a] = bench::widthHistogram(w.buffers, step, bins);
     // The figure's panels: error plot and resulting texture for each arithmetic.
     io::Image error(static_cast<int>(n), static_cast<int>(n), 1), value(static_cast<int>(n), static_cast<int>(n), 4);
@@ -61,7 +65,8 @@ int main(int argc, char** argv) {
     std::vector<std::uint8_t> inside(w.buffers.state.size());
     for (std::size_t k = 0; k < inside.size(); ++k) inside[k] = w.buffers.state[k] == sample::TexelState::Baked;
     io::writePng(std::filesystem::path(out) / (std::string(names[a]) + "_error.png"), io::heatMap(error, inside));
-    io::writePng(std::filesystem::path(out) / (std::string(names[a]) + "_texture.png"), io::previewFromPremultiplied(value));
+    io::writePng(std::filesystem::path(out) / (std::string(names[a]) + "_texture.png"),
+                 io::previewFromPremultiplied(value));
     io::writeExr(std::filesystem::path(out) / (std::string(names[a]) + "_error.exr"), error);
     std::ofstream f(std::filesystem::path(out) / (std::string(names[a]) + "_fractions.txt"));
     f << "below_1/256 " << w.fractions.below1over256 << "\nbelow_3% " << w.fractions.below3percent << "\n5%_to_10% "
@@ -69,8 +74,8 @@ int main(int argc, char** argv) {
       << w.summary.sampler.areaSamples << "\ntime_s " << w.summary.sampler.seconds << "\nmax_level " << deepest << "\n";
   }
   for (int k = 0; k < bins; ++k)
-    csv << k * step << "," << (k + 1 < bins ? (k + 1) * step : 1e9) << "," << hist[0][static_cast<std::size_t>(k)] << ","
-        << hist[1][static_cast<std::size_t>(k)] << "\n";
+    csv << k * step << "," << (k + 1 < bins ? (k + 1) * step : 1e9) << "," << hist[0][static_cast<std::size_t>(k)]
+        << "," << hist[1][static_cast<std::size_t>(k)] << "\n";
   std::printf("wrote %s/{ia,aa}_{error,texture}.png, histogram.csv\n", out.c_str());
   return 0;
 }

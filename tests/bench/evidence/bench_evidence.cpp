@@ -79,10 +79,12 @@ std::vector<T> parseList(const std::string& s) {
   std::string item;
   while (std::getline(in, item, ',')) {
     if (item.empty()) continue;
-    if constexpr (std::is_same_v<T, std::string>) v.push_back(item);
+    if constexpr (std::is_same_v<T, std::string>)
+      v.push_back(item);
     else {
       const auto slash = item.find('/');
-      double x = slash == std::string::npos ? std::stod(item) : std::stod(item.substr(0, slash)) / std::stod(item.substr(slash + 1));
+      double x = slash == std::string::npos ? std::stod(item)
+                                            : std::stod(item.substr(0, slash)) / std::stod(item.substr(slash + 1));
       v.push_back(static_cast<T>(x));
     }
   }
@@ -129,8 +131,8 @@ struct Refinement {
   bool meanTarget = false;
 };
 
-BakeResult bakeOnce(const SceneObject& o, const sample::AreaEvaluator& evaluator, std::int64_t res, double tol, int threads,
-                    const Refinement& refine = {}) {
+BakeResult bakeOnce(const SceneObject& o, const sample::AreaEvaluator& evaluator, std::int64_t res, double tol,
+                    int threads, const Refinement& refine = {}) {
   BakeResult r;
   const sample::ChartMask mask = chartMask(*o.surface, res, res);
   sample::TextureSettings ts;
@@ -168,9 +170,9 @@ struct ErrorStats {
   std::int64_t texels = 0;
   double maxError = 0, rmsError = 0, p99Error = 0;
   double rangeContains = 0, meanContains = 0;
-  double meanBound = 0;          // over texels with finite bounds
-  std::int64_t unbounded = 0;    // texels with a non-finite bound (singular points, divisions by ranges with 0)
-  double maxErrorBounded = 0;    // the maximum error over the texels with finite bounds
+  double meanBound = 0;        // over texels with finite bounds
+  std::int64_t unbounded = 0;  // texels with a non-finite bound (singular points, divisions by ranges with 0)
+  double maxErrorBounded = 0;  // the maximum error over the texels with finite bounds
 };
 
 ErrorStats compare(const sample::TextureBuffers& b, const sample::TextureBuffers& ref) {
@@ -222,8 +224,10 @@ std::string num(double x) {
 }
 
 void errorBenchmark(const Options& o, std::ofstream& csv) {
-  csv << "shader,method,param,resolution,subtexel,threads,symbols,seconds,cpu_seconds,shader_evaluations,area_samples,texels,"
-         "max_error,rms_error,p99_error,range_contains_ref,mean_contains_ref,mean_bound,unbounded_texels,max_error_bounded,"
+  csv << "shader,method,param,resolution,subtexel,threads,symbols,seconds,cpu_seconds,shader_evaluations,area_samples,"
+         "texels,"
+         "max_error,rms_error,p99_error,range_contains_ref,mean_contains_ref,mean_bound,unbounded_texels,max_error_"
+         "bounded,"
          "target,texel_budget,certified_fraction,largest_value_bound\n";
   std::vector<std::string> names = o.shaders;
   if (names.empty())
@@ -243,27 +247,29 @@ void errorBenchmark(const Options& o, std::ofstream& csv) {
     std::printf("  reference: %.1f s, %llu evaluations\n", ref.wall,
                 static_cast<unsigned long long>(ref.summary.sampler.shaderEvaluations));
     std::printf("  %-6s %8s %9s %9s %14s %11s %11s %11s %8s %8s %9s %11s %9s\n", "method", "param", "time s", "cpu s",
-                "evaluations", "max err", "rms err", "p99 err", "in range", "in mean", "unbounded", "max err b.", "certified");
+                "evaluations", "max err", "rms err", "p99 err", "in range", "in mean", "unbounded", "max err b.",
+                "certified");
     auto row = [&](const std::string& method, double param, const BakeResult& r) {
       const ErrorStats e = compare(r.buffers, ref.buffers);
       const double certified = method == "ia" || method == "aa"
                                    ? static_cast<double>(r.summary.certifiedTexels) /
                                          std::max<double>(1.0, static_cast<double>(r.summary.coveredTexels))
                                    : 0.0;
-      csv << shader << "," << method << "," << num(param) << "," << o.res << "," << (method == "ia" || method == "aa" ? o.subtexel : 0)
-          << "," << o.threads << "," << o.symbols << ","
+      csv << shader << "," << method << "," << num(param) << "," << o.res << ","
+          << (method == "ia" || method == "aa" ? o.subtexel : 0) << "," << o.threads << "," << o.symbols << ","
           << num(r.wall) << "," << num(r.cpu) << "," << r.summary.sampler.shaderEvaluations << ","
           << r.summary.sampler.areaSamples << "," << e.texels << "," << num(e.maxError) << "," << num(e.rmsError) << ","
           << num(e.p99Error) << "," << num(e.rangeContains) << "," << num(e.meanContains) << "," << num(e.meanBound)
           << "," << e.unbounded << "," << num(e.maxErrorBounded) << ","
           << (method == "ia" || method == "aa" ? (o.meanTarget ? "mean" : "range") : "") << ","
-          << (method == "ia" || method == "aa" ? o.budget : 0) << ","
-          << num(certified) << "," << num(r.summary.largestMeanBound) << "\n";
+          << (method == "ia" || method == "aa" ? o.budget : 0) << "," << num(certified) << ","
+          << num(r.summary.largestMeanBound) << "\n";
       csv.flush();
-      std::printf("  %-6s %8.4g %9.3f %9.3f %14llu %11.4g %11.4g %11.4g %8.4f %8.4f %9lld %11.4g %9.4f\n", method.c_str(),
-                  param, r.wall, r.cpu, static_cast<unsigned long long>(r.summary.sampler.shaderEvaluations), e.maxError,
-                  e.rmsError, e.p99Error, e.rangeContains, e.meanContains, static_cast<long long>(e.unbounded),
-                  e.maxErrorBounded, certified);
+      std::printf("  %-6s %8.4g %9.3f %9.3f %14llu %11.4g %11.4g %11.4g %8.4f %8.4f %9lld %11.4g %9.4f\n",
+                  method.c_str(), param, r.wall, r.cpu,
+                  static_cast<unsigned long long>(r.summary.sampler.shaderEvaluations), e.maxError, e.rmsError,
+                  e.p99Error, e.rangeContains, e.meanContains, static_cast<long long>(e.unbounded), e.maxErrorBounded,
+                  certified);
       std::fflush(stdout);
     };
     row("ref", o.refSpp, ref);
@@ -300,8 +306,8 @@ void scalingBenchmark(const Options& o, std::ofstream& csv) {
             << num(r.cpu) << "," << r.summary.sampler.areaSamples << "," << r.summary.sampler.shaderEvaluations << ","
             << num(r.summary.largestBound) << "\n";
         csv.flush();
-        std::printf("  %-8s %6lld %7d %9.3f %9.3f %13llu\n", shader.c_str(), static_cast<long long>(res), threads, r.wall,
-                    r.cpu, static_cast<unsigned long long>(r.summary.sampler.areaSamples));
+        std::printf("  %-8s %6lld %7d %9.3f %9.3f %13llu\n", shader.c_str(), static_cast<long long>(res), threads,
+                    r.wall, r.cpu, static_cast<unsigned long long>(r.summary.sampler.areaSamples));
         std::fflush(stdout);
       }
   }
@@ -320,8 +326,10 @@ WidthSummary summarize(std::vector<double> w, double tol) {
   std::int64_t in = 0;
   for (double x : w) {
     in += x <= tol;
-    if (std::isfinite(x)) finite.push_back(x);
-    else ++r.unbounded;
+    if (std::isfinite(x))
+      finite.push_back(x);
+    else
+      ++r.unbounded;
   }
   if (!w.empty()) r.within = static_cast<double>(in) / static_cast<double>(w.size());
   if (!finite.empty()) {
@@ -338,9 +346,10 @@ void symbolsBenchmark(const Options& o, std::ofstream& csv) {
   csv << "shader,mode,symbols,resolution,tolerance,seconds,cpu_seconds,area_samples,mean_width,median_width,max_width,"
          "unbounded,fraction_within_tolerance\n";
   const SceneObject object = bench::object(o.model, o.kShader);
-  std::printf("symbols: %s on %s, K against bound width and time (%lld^2; fixed: every chart texel once on one thread; "
-              "adaptive: bakes at tolerance %g on %d threads)\n",
-              o.kShader.c_str(), o.model.c_str(), static_cast<long long>(o.kRes), o.kTol, o.threads);
+  std::printf(
+      "symbols: %s on %s, K against bound width and time (%lld^2; fixed: every chart texel once on one thread; "
+      "adaptive: bakes at tolerance %g on %d threads)\n",
+      o.kShader.c_str(), o.model.c_str(), static_cast<long long>(o.kRes), o.kTol, o.threads);
   std::printf("  %-9s %4s %9s %13s %11s %11s %11s %9s %8s\n", "mode", "K", "time s", "area samples", "mean width",
               "median", "max width", "unbounded", "within");
   const sample::ChartMask mask = chartMask(*object.surface, o.kRes, o.kRes);
@@ -378,7 +387,8 @@ void symbolsBenchmark(const Options& o, std::ofstream& csv) {
           if (a.empty || a.splitFirst) continue;
           double w = 0;
           for (int c = 0; c < 4; ++c)
-            w = std::max(w, a.channel[static_cast<std::size_t>(c)].upper - a.channel[static_cast<std::size_t>(c)].lower);
+            w = std::max(w,
+                         a.channel[static_cast<std::size_t>(c)].upper - a.channel[static_cast<std::size_t>(c)].lower);
           widths.push_back(std::isnan(w) ? std::numeric_limits<double>::infinity() : w);
         }
       walls.push_back(bench::seconds(t0));
@@ -412,14 +422,22 @@ int main(int argc, char** argv) {
       if (a == "--help" || a == "-h") {
         usage(argv[0]);
         return 0;
-      } else if (a == "--parts") o.parts = parseList<std::string>(next());
-      else if (a == "--model") o.model = next();
-      else if (a == "--shaders") o.shaders = parseList<std::string>(next());
-      else if (a == "--res") o.res = std::stoll(next());
-      else if (a == "--subtexel") o.subtexel = std::stoi(next());
-      else if (a == "--texel-budget") o.budget = std::stoi(next());
-      else if (a == "--ref-threads") o.refThreads = std::stoi(next());
-      else if (a == "--ariths") o.ariths = parseList<std::string>(next());
+      } else if (a == "--parts")
+        o.parts = parseList<std::string>(next());
+      else if (a == "--model")
+        o.model = next();
+      else if (a == "--shaders")
+        o.shaders = parseList<std::string>(next());
+      else if (a == "--res")
+        o.res = std::stoll(next());
+      else if (a == "--subtexel")
+        o.subtexel = std::stoi(next());
+      else if (a == "--texel-budget")
+        o.budget = std::stoi(next());
+      else if (a == "--ref-threads")
+        o.refThreads = std::stoi(next());
+      else if (a == "--ariths")
+        o.ariths = parseList<std::string>(next());
       else if (a == "--target") {
         const std::string t = next();
         if (t != "mean" && t != "range") {
@@ -427,24 +445,40 @@ int main(int argc, char** argv) {
           return 2;
         }
         o.meanTarget = t == "mean";
-      }
-      else if (a == "--ref-spp") o.refSpp = std::stoi(next());
-      else if (a == "--spp") o.spp = parseList<int>(next());
-      else if (a == "--tols") o.tols = parseList<double>(next());
-      else if (a == "--threads") o.threads = std::stoi(next());
-      else if (a == "--symbols") o.symbols = std::stoi(next());
-      else if (a == "--scaling-res") o.scalingRes = parseList<std::int64_t>(next());
-      else if (a == "--scaling-threads") o.scalingThreads = parseList<int>(next());
-      else if (a == "--scaling-shaders") o.scalingShaders = parseList<std::string>(next());
-      else if (a == "--scaling-tol") o.scalingTol = parseList<double>(next()).at(0);
-      else if (a == "--ks") o.ks = parseList<int>(next());
-      else if (a == "--k-shader") o.kShader = next();
-      else if (a == "--k-res") o.kRes = std::stoll(next());
-      else if (a == "--k-tol") o.kTol = parseList<double>(next()).at(0);
-      else if (a == "--repeat") o.repeat = std::stoi(next());
-      else if (a == "--out") o.out = next();
-      else if (a == "--no-plots") o.plots = false;
-      else throw std::invalid_argument("unknown option " + a);
+      } else if (a == "--ref-spp")
+        o.refSpp = std::stoi(next());
+      else if (a == "--spp")
+        o.spp = parseList<int>(next());
+      else if (a == "--tols")
+        o.tols = parseList<double>(next());
+      else if (a == "--threads")
+        o.threads = std::stoi(next());
+      else if (a == "--symbols")
+        o.symbols = std::stoi(next());
+      else if (a == "--scaling-res")
+        o.scalingRes = parseList<std::int64_t>(next());
+      else if (a == "--scaling-threads")
+        o.scalingThreads = parseList<int>(next());
+      else if (a == "--scaling-shaders")
+        o.scalingShaders = parseList<std::string>(next());
+      else if (a == "--scaling-tol")
+        o.scalingTol = parseList<double>(next()).at(0);
+      else if (a == "--ks")
+        o.ks = parseList<int>(next());
+      else if (a == "--k-shader")
+        o.kShader = next();
+      else if (a == "--k-res")
+        o.kRes = std::stoll(next());
+      else if (a == "--k-tol")
+        o.kTol = parseList<double>(next()).at(0);
+      else if (a == "--repeat")
+        o.repeat = std::stoi(next());
+      else if (a == "--out")
+        o.out = next();
+      else if (a == "--no-plots")
+        o.plots = false;
+      else
+        throw std::invalid_argument("unknown option " + a);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_evidence: %s (see --help)\n", e.what());
@@ -459,10 +493,14 @@ int main(int argc, char** argv) {
   try {
     for (const std::string& part : o.parts) {
       std::ofstream csv(fs::path(o.out) / (part + ".csv"));
-      if (part == "error") errorBenchmark(o, csv);
-      else if (part == "scaling") scalingBenchmark(o, csv);
-      else if (part == "symbols") symbolsBenchmark(o, csv);
-      else throw std::invalid_argument("unknown part " + part);
+      if (part == "error")
+        errorBenchmark(o, csv);
+      else if (part == "scaling")
+        scalingBenchmark(o, csv);
+      else if (part == "symbols")
+        symbolsBenchmark(o, csv);
+      else
+        throw std::invalid_argument("unknown part " + part);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_evidence: %s\n", e.what());

@@ -51,9 +51,10 @@ struct Settings {
 };
 
 void acquisition_table(const Settings& s) {
-  std::printf("acquisition: teapot (4 x 4 quads per patch), surface %dx%d, view %dx%d per face, tolerance 1/64, "
-              "slab +z, camera %dx%d, image %dx%d; one run each\n",
-              s.surface_res, s.surface_res, s.view_res, s.view_res, s.camera_res, s.camera_res, s.image_res, s.image_res);
+  std::printf(
+      "acquisition: teapot (4 x 4 quads per patch), surface %dx%d, view %dx%d per face, tolerance 1/64, "
+      "slab +z, camera %dx%d, image %dx%d; one run each\n",
+      s.surface_res, s.surface_res, s.view_res, s.view_res, s.camera_res, s.camera_res, s.image_res, s.image_res);
   std::printf("%-8s %12s %14s %12s %12s %14s %10s %12s %12s %10s\n", "shader", "hier. s", "hier. evals", "area samples",
               "direct", "brute s", "brute evals", "max |err|", "mean |err|", "outside R");
   for (const std::string& shader : s.shaders) {
@@ -76,9 +77,10 @@ void acquisition_table(const Settings& s) {
                 static_cast<unsigned long long>(st.direct_fallbacks), st.brute_force.seconds,
                 static_cast<unsigned long long>(st.brute_force.source_evaluations), st.comparison.max_abs_error,
                 st.comparison.mean_abs_error, static_cast<unsigned long long>(st.comparison.outside_bound));
-    std::printf("%-8s   (hierarchical: visibility %.3f s, acquisition %.3f s, resampling %.3f s; %llu covered samples)\n",
-                "", st.visibility.seconds, st.acquisition_seconds, st.resample.seconds,
-                static_cast<unsigned long long>(st.comparison.covered));
+    std::printf(
+        "%-8s   (hierarchical: visibility %.3f s, acquisition %.3f s, resampling %.3f s; %llu covered samples)\n", "",
+        st.visibility.seconds, st.acquisition_seconds, st.resample.seconds,
+        static_cast<unsigned long long>(st.comparison.covered));
     std::fflush(stdout);
   }
 }
@@ -89,22 +91,23 @@ void frame_time_table(const Settings& s) {
   fs::remove_all(out);
   fs::create_directories(out);
   const fs::path demo = fs::path(SHADEBAKE_SOURCE_DIR) / "assets" / "scenes" / "demo.json";
-  const ProcessResult t = run_process({BAKE_EXECUTABLE, "texture", demo.string(), "--only", "teapot", "--out", out.string(),
-                                       "--quiet", "--res", "256", "--arith", "ps", "--spp", "1"});
+  const ProcessResult t = run_process({BAKE_EXECUTABLE, "texture", demo.string(), "--only", "teapot", "--out",
+                                       out.string(), "--quiet", "--res", "256", "--arith", "ps", "--spp", "1"});
   const ProcessResult l = run_process({BAKE_EXECUTABLE, "lightfield", demo.string(), "--only", "teapot", "--out",
-                                       out.string(), "--quiet", "--no-brute-force", "--surface-res", "8", "--view-res", "1",
-                                       "--camera-res", std::to_string(s.frame_camera_res), "--image-res",
+                                       out.string(), "--quiet", "--no-brute-force", "--surface-res", "8", "--view-res",
+                                       "1", "--camera-res", std::to_string(s.frame_camera_res), "--image-res",
                                        std::to_string(s.frame_image_res), "--mesh-resolution", "8"});
   if (t.exit_code != 0 || l.exit_code != 0) {
     std::fprintf(stderr, "bake failed:\n%s\n%s\n", t.describe().c_str(), l.describe().c_str());
     return;
   }
   const fs::path scene = out / "demo";
-  std::printf("\nframe time at 1280x720, headless, 1 sample, demo camera, teapot only (texture 256x256 point-sampled; light "
-              "field: 6 slabs, camera %dx%d, image %dx%d, proxy mesh 8 x 8 quads per patch, acquired coarsely: frame time "
-              "depends on the slab sizes, not on how the samples were computed); median over %d frames, "
-              "median of %d repeats, modes alternating\n",
-              s.frame_camera_res, s.frame_camera_res, s.frame_image_res, s.frame_image_res, s.frames, s.repeats);
+  std::printf(
+      "\nframe time at 1280x720, headless, 1 sample, demo camera, teapot only (texture 256x256 point-sampled; light "
+      "field: 6 slabs, camera %dx%d, image %dx%d, proxy mesh 8 x 8 quads per patch, acquired coarsely: frame time "
+      "depends on the slab sizes, not on how the samples were computed); median over %d frames, "
+      "median of %d repeats, modes alternating\n",
+      s.frame_camera_res, s.frame_camera_res, s.frame_image_res, s.frame_image_res, s.frames, s.repeats);
   std::vector<double> ms[2], cpu[2];
   std::string device;
   const char* modes[2] = {"texture", "lightfield"};
@@ -149,21 +152,34 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const bool has = i + 1 < argc;
-    if (a == "--shaders" && has) s.shaders = split(argv[++i]);
-    else if (a == "--surface-res" && has) s.surface_res = std::atoi(argv[++i]);
-    else if (a == "--view-res" && has) s.view_res = std::atoi(argv[++i]);
-    else if (a == "--camera-res" && has) s.camera_res = std::atoi(argv[++i]);
-    else if (a == "--image-res" && has) s.image_res = std::atoi(argv[++i]);
-    else if (a == "--frame-camera-res" && has) s.frame_camera_res = std::atoi(argv[++i]);
-    else if (a == "--frame-image-res" && has) s.frame_image_res = std::atoi(argv[++i]);
-    else if (a == "--frames" && has) s.frames = std::max(1, std::atoi(argv[++i]));
-    else if (a == "--repeats" && has) s.repeats = std::max(1, std::atoi(argv[++i]));
-    else if (a == "--only-acquisition") frame = false;
-    else if (a == "--only-frame") acquisition = false;
+    if (a == "--shaders" && has)
+      s.shaders = split(argv[++i]);
+    else if (a == "--surface-res" && has)
+      s.surface_res = std::atoi(argv[++i]);
+    else if (a == "--view-res" && has)
+      s.view_res = std::atoi(argv[++i]);
+    else if (a == "--camera-res" && has)
+      s.camera_res = std::atoi(argv[++i]);
+    else if (a == "--image-res" && has)
+      s.image_res = std::atoi(argv[++i]);
+    else if (a == "--frame-camera-res" && has)
+      s.frame_camera_res = std::atoi(argv[++i]);
+    else if (a == "--frame-image-res" && has)
+      s.frame_image_res = std::atoi(argv[++i]);
+    else if (a == "--frames" && has)
+      s.frames = std::max(1, std::atoi(argv[++i]));
+    else if (a == "--repeats" && has)
+      s.repeats = std::max(1, std::atoi(argv[++i]));
+    else if (a == "--only-acquisition")
+      frame = false;
+    else if (a == "--only-frame")
+      acquisition = false;
     else {
-      std::fprintf(stderr,
-                   "usage: lightfield_acquisition_bench [--shaders a,b] [--surface-res N] [--view-res N] [--camera-res N] "
-                   "[--image-res N] [--frame-camera-res N] [--frame-image-res N] [--frames N] [--repeats N] [--only-acquisition | --only-frame]\n");
+      std::fprintf(
+          stderr,
+          "usage: lightfield_acquisition_bench [--shaders a,b] [--surface-res N] [--view-res N] [--camera-res N] "
+          "[--image-res N] [--frame-camera-res N] [--frame-image-res N] [--frames N] [--repeats N] [--only-acquisition "
+          "| --only-frame]\n");
       return 1;
     }
   }

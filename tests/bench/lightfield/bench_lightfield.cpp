@@ -54,7 +54,8 @@ int main(int argc, char** argv) {
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
   const int runs = 5;
   std::printf("ray casting (sphere meshes, random rays aimed at the unit box; medians of %d runs)\n", runs);
-  std::printf("%10s %10s %8s %14s %14s %8s\n", "triangles", "build ms", "depth", "BVH Mrays/s", "brute Mrays/s", "ratio");
+  std::printf("%10s %10s %8s %14s %14s %8s\n", "triangles", "build ms", "depth", "BVH Mrays/s", "brute Mrays/s",
+              "ratio");
   const std::vector<Ray> rays = random_rays(quick ? 20000 : 200000);
   for (int segments : {32, 128, 512}) {
     const TriangleMesh mesh = test::make_sphere({0, 0, 0}, 1.0, segments, segments / 2);

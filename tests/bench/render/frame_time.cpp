@@ -51,7 +51,8 @@ fs::path generated_scene(const std::string& name, bool holes) {
   o.value = holes ? holes_pattern(1024, 512) : test_pattern(1024, 512);
   o.error = error_pattern(1024, 512);
   o.blend = holes;
-  write_bake_folder(dir, {o}, nlohmann::json{{"eye", {1.2, 0.9, 2.4}}, {"target", {0, 0, 0}}, {"up", {0, 1, 0}}, {"fov_y_deg", 45}});
+  write_bake_folder(
+      dir, {o}, nlohmann::json{{"eye", {1.2, 0.9, 2.4}}, {"target", {0, 0, 0}}, {"up", {0, 1, 0}}, {"fov_y_deg", 45}});
   return dir;
 }
 
@@ -109,12 +110,17 @@ int main(int argc, char** argv) {
   std::string scene_arg, baseline;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
-    if (a == "--frames") frames = std::max(1, std::atoi(argv[i + 1]));
-    else if (a == "--repeats") repeats = std::max(1, std::atoi(argv[i + 1]));
-    else if (a == "--scene") scene_arg = argv[i + 1];
-    else if (a == "--baseline") baseline = argv[i + 1];
+    if (a == "--frames")
+      frames = std::max(1, std::atoi(argv[i + 1]));
+    else if (a == "--repeats")
+      repeats = std::max(1, std::atoi(argv[i + 1]));
+    else if (a == "--scene")
+      scene_arg = argv[i + 1];
+    else if (a == "--baseline")
+      baseline = argv[i + 1];
     else {
-      std::fprintf(stderr, "usage: bench_render_frame_time [--frames N] [--repeats R] [--scene DIR] [--baseline VIEWER]\n");
+      std::fprintf(stderr,
+                   "usage: bench_render_frame_time [--frames N] [--repeats R] [--scene DIR] [--baseline VIEWER]\n");
       return 1;
     }
   }
@@ -135,8 +141,8 @@ int main(int argc, char** argv) {
   std::printf("viewer frame time at 1280x720: median over %d frames (first excluded), median of %d repeats%s\n", frames,
               repeats, baseline.empty() ? "" : ", viewers alternating");
   if (!baseline.empty()) std::printf("baseline: %s\nthis:     %s\n", baseline.c_str(), VIEWER_EXECUTABLE);
-  std::printf("%-31s %-8s %-8s %-8s %4s %10s %8s %10s  %s\n", "scene", "target", "samples", "viewer", "used", "median ms",
-              "fps", "CPU ms/fr", "device ms: opaque/translucent/output/readback (last repeat)");
+  std::printf("%-31s %-8s %-8s %-8s %4s %10s %8s %10s  %s\n", "scene", "target", "samples", "viewer", "used",
+              "median ms", "fps", "CPU ms/fr", "device ms: opaque/translucent/output/readback (last repeat)");
   std::ofstream csv(fs::path(SHADEBAKE_BINARY_DIR) / "bench-render-frame-time.csv");
   csv << "scene,target,samples,viewer,samples_used,median_ms,cpu_ms_per_frame\n";
   for (const auto& [name, dir] : scenes)
@@ -155,21 +161,23 @@ int main(int argc, char** argv) {
           fm[v] = median(frame[v]);
           cm[v] = median(cpu[v]);
           const std::string s = samples == 0 ? "default" : std::to_string(samples);
-          std::printf("%-31s %-8s %-8s %-8s %4d %10s %8s %10s  %s\n", name.c_str(), window ? "window" : "headless", s.c_str(),
-                      viewers[v].first.c_str(), last[v].samples, format(fm[v], "%.3f").c_str(),
+          std::printf("%-31s %-8s %-8s %-8s %4d %10s %8s %10s  %s\n", name.c_str(), window ? "window" : "headless",
+                      s.c_str(), viewers[v].first.c_str(), last[v].samples, format(fm[v], "%.3f").c_str(),
                       format(fm[v] > 0 ? 1000.0 / fm[v] : -1.0, "%.1f").c_str(), format(cm[v], "%.1f").c_str(),
                       last[v].passes.c_str());
           csv << name << "," << (window ? "window" : "headless") << "," << s << "," << viewers[v].first << ","
               << last[v].samples << "," << fm[v] << "," << cm[v] << "\n";
         }
         if (viewers.size() == 2 && fm[0] > 0 && fm[1] > 0)
-          std::printf("%-31s %-8s %-8s %-8s %4s %10s %8s %10s\n", "", "", "", "ratio", "", format(fm[1] / fm[0], "%.3f").c_str(),
-                      "", cm[0] > 0 && cm[1] > 0 ? format(cm[1] / cm[0], "%.3f").c_str() : "-");
+          std::printf("%-31s %-8s %-8s %-8s %4s %10s %8s %10s\n", "", "", "", "ratio", "",
+                      format(fm[1] / fm[0], "%.3f").c_str(), "",
+                      cm[0] > 0 && cm[1] > 0 ? format(cm[1] / cm[0], "%.3f").c_str() : "-");
         std::fflush(stdout);
       }
   const std::string device = [] {
-    const ProcessResult r = run_viewer({std::string(SHADEBAKE_SHARED_DIR) + "/gltf-samples/Box/glTF-Embedded/Box.gltf",
-                                        "--headless", "--width", "8", "--height", "8", "--out", "/tmp/shadebake-bench-device.png"});
+    const ProcessResult r =
+        run_viewer({std::string(SHADEBAKE_SHARED_DIR) + "/gltf-samples/Box/glTF-Embedded/Box.gltf", "--headless",
+                    "--width", "8", "--height", "8", "--out", "/tmp/shadebake-bench-device.png"});
     std::smatch m;
     return std::regex_search(r.out, m, std::regex(R"( on (.*), \d+ samples)")) ? m[1].str() : std::string("?");
   }();

@@ -34,7 +34,7 @@ struct Texel {
 };
 
 // `count` texels of a res x res map inside the teapot's charts, chosen with a fixed seed.
-std::vector<Texel> pick_texels(const surface::TextureSurface &surf, int res, int count) {
+std::vector<Texel> pick_texels(const surface::TextureSurface& surf, int res, int count) {
   std::mt19937_64 rng(7);
   std::vector<Texel> out;
   while (static_cast<int>(out.size()) < count) {
@@ -47,7 +47,7 @@ std::vector<Texel> pick_texels(const surface::TextureSurface &surf, int res, int
 }
 
 // The validation set of one texel: stratified jittered pairs at random points of the texel.
-std::vector<BrdfSample> validation_set(const MaterialTexel &t, const FitWeighting &weighting) {
+std::vector<BrdfSample> validation_set(const MaterialTexel& t, const FitWeighting& weighting) {
   UniformAcquisitionOptions o;
   o.light_z = o.view_z = 8;
   o.light_phi = o.view_phi = 16;
@@ -60,10 +60,10 @@ std::vector<BrdfSample> validation_set(const MaterialTexel &t, const FitWeightin
   return v;
 }
 
-AcquisitionRun run(const DirectionAcquisition &strategy, const shaders::Material &m,
-                   const surface::TextureSurface &surf, const std::vector<Texel> &texels,
-                   const std::vector<std::vector<BrdfSample>> &validation, const FitWeighting &weighting,
-                   std::uint64_t *area_evaluations) {
+AcquisitionRun run(const DirectionAcquisition& strategy, const shaders::Material& m,
+                   const surface::TextureSurface& surf, const std::vector<Texel>& texels,
+                   const std::vector<std::vector<BrdfSample>>& validation, const FitWeighting& weighting,
+                   std::uint64_t* area_evaluations) {
   AcquisitionRun r;
   r.strategy = strategy.name();
   r.setting = strategy.setting();
@@ -84,7 +84,7 @@ AcquisitionRun run(const DirectionAcquisition &strategy, const shaders::Material
   return r;
 }
 
-void print_row(const AcquisitionRun &r) {
+void print_row(const AcquisitionRun& r) {
   std::printf("%-9s %-58s %9.0f %9.0f %9.0f %9.3f %8.3f %8.4f %8.4f\n", r.strategy.c_str(), r.setting.c_str(),
               double(r.acquisition.samples) / r.texels, double(r.acquisition.area_evaluations) / r.texels,
               double(r.acquisition.point_evaluations) / r.texels, 1e3 * r.acquisition.seconds / r.texels,
@@ -94,7 +94,7 @@ void print_row(const AcquisitionRun &r) {
 
 }  // namespace
 
-int main(int argc, char **argv) {
+int main(int argc, char** argv) {
   const std::string shader = argc > 1 ? argv[1] : "bumpmap";
   const int count = argc > 2 ? std::atoi(argv[2]) : 6;
   const double tolerance = argc > 3 ? std::atof(argv[3]) : 1.0 / 32;
@@ -105,18 +105,21 @@ int main(int argc, char **argv) {
   const int cells = argc > 8 ? std::atoi(argv[8]) : 2;  // z cells; w gets twice as many
   try {
     FitWeighting weighting;
-    if (weighting_name == "measure") weighting.view_cosine = false;
-    else if (weighting_name == "cut75") weighting.view_cosine = false, weighting.max_angle_deg = 75;
-    else if (weighting_name != "cos") throw std::invalid_argument("weighting: cos, measure or cut75");
+    if (weighting_name == "measure")
+      weighting.view_cosine = false;
+    else if (weighting_name == "cut75")
+      weighting.view_cosine = false, weighting.max_angle_deg = 75;
+    else if (weighting_name != "cos")
+      throw std::invalid_argument("weighting: cos, measure or cut75");
     const shaders::Material m = shaders::make_material(shader);
     const std::shared_ptr<surface::TextureSurface> teapot = surface::make_teapot();
     const std::vector<Texel> texels = pick_texels(*teapot, res, count);
     std::vector<std::vector<BrdfSample>> validation;
-    for (const Texel &t : texels) validation.push_back(validation_set(MaterialTexel(m, *teapot, t.rect), weighting));
-    std::printf("%s on the teapot, %d texels of a %dx%d map, %s; validation %zu samples per texel\n",
-                shader.c_str(), count, res, res, to_string(weighting).c_str(), validation.front().size());
-    std::printf("%-9s %-58s %9s %9s %9s %9s %8s %8s %8s\n", "strategy", "setting", "samples", "area ev",
-                "point ev", "acq ms", "fit ms", "fit err", "valid err");
+    for (const Texel& t : texels) validation.push_back(validation_set(MaterialTexel(m, *teapot, t.rect), weighting));
+    std::printf("%s on the teapot, %d texels of a %dx%d map, %s; validation %zu samples per texel\n", shader.c_str(),
+                count, res, res, to_string(weighting).c_str(), validation.front().size());
+    std::printf("%-9s %-58s %9s %9s %9s %9s %8s %8s %8s\n", "strategy", "setting", "samples", "area ev", "point ev",
+                "acq ms", "fit ms", "fit err", "valid err");
 
     AdaptiveAcquisitionOptions ao;
     ao.tolerance = tolerance;
@@ -138,11 +141,12 @@ int main(int argc, char **argv) {
       print_row(sweep.back());
     }
     const EqualErrorComparison c = compare_at_equal_error(a, sweep);
-    std::printf("at the adaptive validation error %.4f (%s the sweep): uniform needs %.0f samples per texel "
-                "(%.2fx adaptive's) and %.3f s per texel (%.3fx adaptive's acquisition + fit time)\n",
-                c.target_error, to_string(c.bracket).c_str(), c.uniform_samples / a.texels, c.sample_ratio,
-                c.uniform_seconds / a.texels, c.time_ratio);
-  } catch (const std::exception &e) {
+    std::printf(
+        "at the adaptive validation error %.4f (%s the sweep): uniform needs %.0f samples per texel "
+        "(%.2fx adaptive's) and %.3f s per texel (%.3fx adaptive's acquisition + fit time)\n",
+        c.target_error, to_string(c.bracket).c_str(), c.uniform_samples / a.texels, c.sample_ratio,
+        c.uniform_seconds / a.texels, c.time_ratio);
+  } catch (const std::exception& e) {
     std::fprintf(stderr, "svbrdf_acquisition_bench: %s\n", e.what());
     return 1;
   }

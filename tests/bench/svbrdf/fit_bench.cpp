@@ -21,7 +21,7 @@ using namespace svbrdf;
 
 namespace {
 
-WardParams random_truth(Random &r) {
+WardParams random_truth(Random& r) {
   WardParams p;
   for (int c = 0; c < 3; ++c) {
     p.specular[c] = 0.1 + 0.3 * r.uniform();
@@ -37,13 +37,12 @@ WardParams random_truth(Random &r) {
   return canonical(p);
 }
 
-std::vector<BrdfSample> synthesize(const WardParams &p, int lz, int vz, std::uint64_t seed,
-                                   double noise) {
+std::vector<BrdfSample> synthesize(const WardParams& p, int lz, int vz, std::uint64_t seed, double noise) {
   std::vector<DirectionPair> pairs = uniform_direction_pairs(lz, 2 * lz, vz, 2 * vz, seed);
   std::mt19937_64 engine(seed + 7);
   std::normal_distribution<double> gauss;
   std::vector<BrdfSample> out;
-  for (const DirectionPair &d : pairs) {
+  for (const DirectionPair& d : pairs) {
     Rgb y = radiance(p, d.light, d.view);
     for (int c = 0; c < 3; ++c) y[c] *= 1 + noise * gauss(engine);
     out.push_back({d.light, d.view, y, 1.0});
@@ -51,7 +50,7 @@ std::vector<BrdfSample> synthesize(const WardParams &p, int lz, int vz, std::uin
   return out;
 }
 
-double deviation(const WardParams &t, const WardParams &f) {
+double deviation(const WardParams& t, const WardParams& f) {
   double w = 0;
   for (int c = 0; c < 3; ++c) {
     w = std::max(w, std::abs(f.diffuse[c] / t.diffuse[c] - 1));
@@ -70,12 +69,12 @@ double median(std::vector<double> v) {
 
 }  // namespace
 
-int main(int argc, char **argv) {
+int main(int argc, char** argv) {
   int texels = argc > 1 ? std::atoi(argv[1]) : 24;
   double noise = argc > 2 ? std::atof(argv[2]) : 0.02;
   std::printf("random Ward/GMD texels: %d, multiplicative noise %.3g\n", texels, noise);
-  std::printf("%8s %10s %12s %12s %12s %12s\n", "samples", "fit_ms", "dev_median", "dev_worst",
-              "valid_med", "lm_iters");
+  std::printf("%8s %10s %12s %12s %12s %12s\n", "samples", "fit_ms", "dev_median", "dev_worst", "valid_med",
+              "lm_iters");
   for (int n : {2, 3, 4, 6, 8}) {
     Random r(42);
     std::vector<double> ms, dev, val, iters;
@@ -91,7 +90,7 @@ int main(int argc, char **argv) {
       iters.push_back(fit.lm_iterations);
     }
     std::printf("%8zu %10.2f %12.4g %12.4g %12.4g %12.0f\n",
-                static_cast<size_t>(2 * n * n) * static_cast<size_t>(2 * n * n), median(ms),
-                median(dev), *std::max_element(dev.begin(), dev.end()), median(val), median(iters));
+                static_cast<size_t>(2 * n * n) * static_cast<size_t>(2 * n * n), median(ms), median(dev),
+                *std::max_element(dev.begin(), dev.end()), median(val), median(iters));
   }
 }

@@ -37,7 +37,7 @@ std::uint8_t heat(double e, int channel) {
 
 }  // namespace
 
-int main(int argc, char **argv) {
+int main(int argc, char** argv) {
   std::string shader = argc > 1 ? argv[1] : "brushed";
   int res = argc > 2 ? std::atoi(argv[2]) : 32;
   int lz = argc > 3 ? std::atoi(argv[3]) : 4;
@@ -84,8 +84,10 @@ int main(int argc, char **argv) {
         }
       }
     nlohmann::json stats = map_statistics(maps);
-    stats["acquisition"] = {{"strategy", uniform.name()},        {"setting", uniform.setting()},
-                            {"samples", counters.samples},       {"point_evaluations", counters.point_evaluations},
+    stats["acquisition"] = {{"strategy", uniform.name()},
+                            {"setting", uniform.setting()},
+                            {"samples", counters.samples},
+                            {"point_evaluations", counters.point_evaluations},
                             {"seconds", counters.seconds}};
     stats["fit"] = {{"seconds", fit_seconds}, {"lm_iterations", lm_iterations}};
     write_svbrdf_maps(out, maps, stats);
@@ -95,17 +97,16 @@ int main(int argc, char **argv) {
     bake::io::writePng(pictures.stage(out / "look_fitted.png"), fitted_px);
     bake::io::writePng(pictures.stage(out / "look_fit_error.png"), error_px);
     pictures.commit();
-    const auto &e = stats["fit_error"];
-    std::printf("%s on the sphere, %dx%d texels (%d covered), %s per texel, %s\n", shader.c_str(), res,
-                res, stats["texels"]["covered"].get<int>(), uniform.setting().c_str(),
+    const auto& e = stats["fit_error"];
+    std::printf("%s on the sphere, %dx%d texels (%d covered), %s per texel, %s\n", shader.c_str(), res, res,
+                stats["texels"]["covered"].get<int>(), uniform.setting().c_str(),
                 jitter ? "jittered in the texel" : "at texel centres");
-    std::printf("acquire %.2f s, fit %.2f s (%.2f ms per texel), LM iterations %d\n", counters.seconds,
-                fit_seconds, 1e3 * fit_seconds / std::max(1, stats["texels"]["covered"].get<int>()),
-                lm_iterations);
+    std::printf("acquire %.2f s, fit %.2f s (%.2f ms per texel), LM iterations %d\n", counters.seconds, fit_seconds,
+                1e3 * fit_seconds / std::max(1, stats["texels"]["covered"].get<int>()), lm_iterations);
     std::printf("fit error: mean %.4f median %.4f p95 %.4f max %.4f\n", e["mean"].get<double>(),
                 e["median"].get<double>(), e["p95"].get<double>(), e["max"].get<double>());
     std::printf("written to %s\n", out.string().c_str());
-  } catch (const std::exception &ex) {
+  } catch (const std::exception& ex) {
     std::fprintf(stderr, "svbrdf_fit_map_bench: %s\n", ex.what());
     return 1;
   }

@@ -55,8 +55,8 @@ fs::path scene() {
     return dir;
   std::printf("baking the bumpmap teapot (texture, then svbrdf) into %s\n", out.string().c_str());
   std::fflush(stdout);
-  must(run_process({BAKE_EXECUTABLE, "texture", "--model", "teapot", "--shader", "bumpmap", "--res", "256", "--arith", "ps",
-                    "--spp", "1", "--out", out.string(), "--quiet"}),
+  must(run_process({BAKE_EXECUTABLE, "texture", "--model", "teapot", "--shader", "bumpmap", "--res", "256", "--arith",
+                    "ps", "--spp", "1", "--out", out.string(), "--quiet"}),
        "bake texture");
   must(run_process({BAKE_EXECUTABLE, "svbrdf", "--model", "teapot", "--shader", "bumpmap", "--res", "256",
                     "--acquisition", "uniform", "--uniform", "2", "--relative", "0.05", "--fit-cut-deg", "60", "--out",
@@ -91,9 +91,12 @@ int main(int argc, char** argv) {
   int frames = 100, rounds = 3, samples = 1;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
-    if (a == "--frames") frames = std::atoi(argv[i + 1]);
-    else if (a == "--rounds") rounds = std::atoi(argv[i + 1]);
-    else if (a == "--samples") samples = std::atoi(argv[i + 1]);
+    if (a == "--frames")
+      frames = std::atoi(argv[i + 1]);
+    else if (a == "--rounds")
+      rounds = std::atoi(argv[i + 1]);
+    else if (a == "--samples")
+      samples = std::atoi(argv[i + 1]);
     else {
       std::fprintf(stderr, "svbrdf_frame_time_bench: unknown option %s\n", a.c_str());
       return 2;
@@ -118,8 +121,9 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
     }
   const double t = median(ms[0]), s = median(ms[1]), tc = median(cpu[0]), sc = median(cpu[1]);
-  std::printf("median over rounds: texture %.3f ms (CPU %.2f ms/frame), svbrdf %.3f ms (CPU %.2f ms/frame); "
-              "svbrdf / texture = %.2f (frame time), %.2f (CPU time)\n",
-              t, tc, s, sc, s / t, sc / tc);
+  std::printf(
+      "median over rounds: texture %.3f ms (CPU %.2f ms/frame), svbrdf %.3f ms (CPU %.2f ms/frame); "
+      "svbrdf / texture = %.2f (frame time), %.2f (CPU time)\n",
+      t, tc, s, sc, s / t, sc / tc);
   return 0;
 }

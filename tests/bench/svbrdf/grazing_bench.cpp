@@ -21,9 +21,9 @@ using namespace svbrdf;
 
 int main() {
   auto plane = surface::make_plane_surface();
-  std::printf("%-9s %9s %12s %12s %8s %8s %7s %7s\n", "shader", "cutoff", "fit_error", "common_rel",
-              "rho_d", "rho_s", "a_t", "a_b");
-  for (const char *name : {"plastic", "wood", "bumpmap", "marble", "brushed"}) {
+  std::printf("%-9s %9s %12s %12s %8s %8s %7s %7s\n", "shader", "cutoff", "fit_error", "common_rel", "rho_d", "rho_s",
+              "a_t", "a_b");
+  for (const char* name : {"plastic", "wood", "bumpmap", "marble", "brushed"}) {
     shaders::Material m = shaders::make_material(name);
     MaterialTexel texel(m, *plane, {20 / 64., 30 / 64., 21 / 64., 31 / 64.});
     UniformAcquisitionOptions options;
@@ -34,7 +34,7 @@ int main() {
     for (double cutoff_deg : {90.0, 75.0, 60.0}) {
       double zmin = std::cos(cutoff_deg * kPi / 180);
       std::vector<BrdfSample> weighted = samples;
-      for (BrdfSample &s : weighted) s.weight = (s.light.z() < zmin || s.view.z() < zmin) ? 0.0 : 1.0;
+      for (BrdfSample& s : weighted) s.weight = (s.light.z() < zmin || s.view.z() < zmin) ? 0.0 : 1.0;
       FitResult fit = fit_texel(weighted);
       double num = 0, den = 0;
       for (double lt : {0.0, 20.0, 40.0, 60.0})
