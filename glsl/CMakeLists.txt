@@ -7,6 +7,15 @@ file(GLOB GLSL_INCLUDES CONFIGURE_DEPENDS ${GLSL_INCLUDE_DIR}/*.glsl)
 set(GLSL_OUT ${CMAKE_CURRENT_BINARY_DIR}/spirv)
 file(MAKE_DIRECTORY ${GLSL_OUT})
 
+# Sizes the GLSL and the renderer's C++ share, defined once here: every GLSL variant is compiled
+# with them as macros, and the renderer reads the same values from the generated
+# glsl/shared_constants.hpp (shared_constants.hpp.in), so the two cannot fall out of step.
+set(SHADEBAKE_SVBRDF_MAX_LIGHTS 8)      # distant and point lights of the BRDF mode
+set(SHADEBAKE_SVBRDF_MAX_INSTANCES 64)  # instances of one object in the BRDF mode
+set(GLSL_SHARED_DEFINES SVBRDF_MAX_LIGHTS=${SHADEBAKE_SVBRDF_MAX_LIGHTS}
+                        SVBRDF_MAX_INSTANCES=${SHADEBAKE_SVBRDF_MAX_INSTANCES})
+configure_file(shared_constants.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/glsl/shared_constants.hpp @ONLY)
+
 set(GLSL_HEADERS "")
 set(GLSL_TABLE "")
 # shadebake_glsl(<variant name> <source> [defines...])
@@ -14,7 +23,7 @@ function(shadebake_glsl variant source)
   string(MAKE_C_IDENTIFIER "spirv_${variant}" symbol)
   set(header ${GLSL_OUT}/${symbol}.h)
   set(defines "")
-  foreach(d IN LISTS ARGN)
+  foreach(d IN LISTS GLSL_SHARED_DEFINES ARGN)
     list(APPEND defines "-D${d}")
   endforeach()
   add_custom_command(
@@ -53,6 +62,6 @@ shadebake_glsl(composite_translucent.frag composite.frag TRANSLUCENT)
 configure_file(spirv_table.cpp.in ${GLSL_OUT}/spirv_table.cpp @ONLY)
 
 add_library(glsl STATIC ${GLSL_OUT}/spirv_table.cpp ${GLSL_HEADERS})
-target_include_directories(glsl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(glsl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.. ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_include_directories(glsl PRIVATE ${GLSL_OUT})
 target_link_libraries(glsl PRIVATE project_options)

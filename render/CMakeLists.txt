@@ -9,7 +9,7 @@ add_library(render_scene STATIC
 target_include_directories(render_scene PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(render_scene
   PUBLIC glm::glm bake_lightfield_format bake_io
-  PRIVATE bake_confined_path bake_gltf_checks TinyGLTF::TinyGLTF PkgConfig::OIIO nlohmann_json::nlohmann_json project_options)
+  PRIVATE glsl bake_confined_path bake_gltf_checks TinyGLTF::TinyGLTF PkgConfig::OIIO nlohmann_json::nlohmann_json project_options)
 
 # render: the Vulkan renderer. The only place that includes vulkan_raii.hpp, through a
 # precompiled header; keep the number of translation units small.

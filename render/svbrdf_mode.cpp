@@ -9,6 +9,7 @@
 // frame's passes) and the object's instance transforms (a uniform buffer per object, written once;
 // the instance index travels in MeshPush::target.z). Set 0 and the push constants are the mesh
 // layout's, so the frame's set 0 stays bound across modes.
+#include "glsl/shared_constants.hpp"
 #include "render/mode_common.hpp"
 
 #include <stdexcept>
@@ -16,8 +17,8 @@
 namespace render {
 namespace {
 
-constexpr int kMaxLights = 8;      // glsl/include/svbrdf_bindings.glsl kSvbrdfMaxLights
-constexpr int kMaxInstances = 64;  // kSvbrdfMaxInstances
+constexpr int kMaxLights = glsl::kSvbrdfMaxLights;  // the size svbrdf_bindings.glsl is compiled with
+constexpr int kMaxInstances = glsl::kSvbrdfMaxInstances;
 
 // std140 mirrors of the shader's uniform blocks.
 struct FrameUniforms {

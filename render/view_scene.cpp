@@ -5,6 +5,7 @@
 #include "render/manifest_path.hpp"
 
 #include "io/json_io.hpp"
+#include "glsl/shared_constants.hpp"
 #include "io/manifest.hpp"
 
 #include <nlohmann/json.hpp>
@@ -227,6 +228,13 @@ ViewScene load_manifest(const fs::path& manifest_file) {
   const fs::path base = manifest_file.parent_path();
   if (m.hasCamera) scene.camera = CameraHint{dvec3_of(m.camera.eye), dvec3_of(m.camera.target), m.camera.fovYDeg};
   for (const bake::io::Light& l : m.lights) scene.lights.push_back(scene_light(l));
+  // The BRDF mode's uniform holds glsl::kSvbrdfMaxLights distant and point lights; say so rather
+  // than drop the others silently.
+  const auto lit = std::count_if(scene.lights.begin(), scene.lights.end(),
+                                 [](const SceneLight& l) { return l.type != SceneLight::Type::Ambient; });
+  if (lit > glsl::kSvbrdfMaxLights)
+    scene.warnings.push_back(std::to_string(lit) + " distant and point lights: the svbrdf mode shows the first " +
+                             std::to_string(glsl::kSvbrdfMaxLights) + " and ignores the others");
 
   for (const bake::io::ManifestObject& o : m.objects) {
     SceneObject object;

@@ -7,8 +7,12 @@ layout(set = 1, binding = 3) uniform sampler2D normal_map;    // lobe normal in 
 layout(set = 1, binding = 4) uniform sampler2D ambient_map;   // Ci under ambient light 1, A = Oi
 layout(set = 1, binding = 5) uniform sampler2D error_map;     // fit error (relative RMS)
 
-const int kSvbrdfMaxLights = 8;
-const int kSvbrdfMaxInstances = 64;
+// Both sizes come from glsl/CMakeLists.txt (glsl::kSvbrdfMaxLights and kSvbrdfMaxInstances in C++).
+#if !defined(SVBRDF_MAX_LIGHTS) || !defined(SVBRDF_MAX_INSTANCES)
+#error "compile with -DSVBRDF_MAX_LIGHTS and -DSVBRDF_MAX_INSTANCES (glsl/CMakeLists.txt)"
+#endif
+const int kSvbrdfMaxLights = SVBRDF_MAX_LIGHTS;
+const int kSvbrdfMaxInstances = SVBRDF_MAX_INSTANCES;
 
 layout(std140, set = 1, binding = 6) uniform SvbrdfFrame {
   vec4 eye;      // xyz: camera position (world)

@@ -97,6 +97,24 @@ TEST(ViewScene, UnknownKeysAreIgnored) {
   EXPECT_TRUE(s.warnings.empty());
 }
 
+// The BRDF mode shows a fixed number of distant and point lights (glsl::kSvbrdfMaxLights, the
+// size the GLSL is compiled with): a scene with more loads with a warning that says so.
+TEST(ViewScene, LightsBeyondWhatTheBrdfModeShowsAreAWarning) {
+  const auto dir = reftest::fresh_dir("scene-many-lights");
+  const auto manifest = reftest::write_bake_folder(dir, {ball("b", false)});
+  json m = json::parse(std::ifstream(manifest));
+  m["lights"] = json::array({{{"type", "ambient"}, {"intensity", 0.2}}});
+  for (int i = 0; i < 9; ++i) m["lights"].push_back({{"type", "distant"}, {"direction", {0.0, -1.0, -0.1 * i}}});
+  reftest::write_text(manifest, m.dump());
+  const render::ViewScene nine = render::load_view_scene(dir);
+  ASSERT_EQ(nine.warnings.size(), 1u);
+  EXPECT_NE(nine.warnings[0].find("9 distant and point lights: the svbrdf mode shows the first 8"), std::string::npos)
+      << nine.warnings[0];
+  m["lights"].erase(9);  // eight distant lights and the ambient one: all shown
+  reftest::write_text(manifest, m.dump());
+  EXPECT_TRUE(render::load_view_scene(dir).warnings.empty());
+}
+
 TEST(ViewScene, MissingRequiredKeysAreOneLineErrors) {
   const auto dir = reftest::fresh_dir("scene-bad");
   const auto manifest = reftest::write_bake_folder(dir, {ball("b", false)});
