@@ -108,10 +108,10 @@ void expect_no_view_refinement(const char* shader) {
       static_cast<unsigned long long>(bake.stats.resample.hits));
 }
 
-TEST(MustShow3, MatteIsNeverRefinedOverTheView) { expect_no_view_refinement("matte"); }
-TEST(MustShow3, CheckerIsNeverRefinedOverTheView) { expect_no_view_refinement("checker"); }
+TEST(ViewRefinement, MatteIsNeverRefinedOverTheView) { expect_no_view_refinement("matte"); }
+TEST(ViewRefinement, CheckerIsNeverRefinedOverTheView) { expect_no_view_refinement("checker"); }
 
-TEST(MustShow3, PlasticIsRefinedOverTheView) {  // the statistics can tell the difference
+TEST(ViewRefinement, PlasticIsRefinedOverTheView) {  // the statistics can tell the difference
   const ShadingScene scene = test::teapot_scene("plastic", 4, 1.0 / 16);
   LightFieldBakeOptions o = small_options(16, 4, false);
   o.resample.slabs = {SlabId{2, 1}};

@@ -106,19 +106,19 @@ void expect_gpu_matches_cpu(const LightField& field, int rays, std::uint32_t max
       rays, covered, gpu.device.c_str(), gpu.tiles_per_layer, worst, 1.0 / 255.0, sum / (4.0 * rays));
 }
 
-TEST(MustShow2, GlslLookupEqualsCpuLookupOnRandomRays) {
+TEST(GlslLookup, GlslLookupEqualsCpuLookupOnRandomRays) {
   const std::array<SlabId, 6> ids = all_slab_ids();  // one array: begin and end of the same object
   const std::vector<SlabId> all(ids.begin(), ids.end());
   expect_gpu_matches_cpu(random_field(all, SlabGrid{5, 4, 9, 7}, ValueFormat::Rgba16f, 1), 20000, 0, 1);
 }
 
-TEST(MustShow2, GlslLookupEqualsCpuLookupWithTiledLayersAndFloatSamples) {
+TEST(GlslLookup, GlslLookupEqualsCpuLookupWithTiledLayersAndFloatSamples) {
   // Three slabs of 5 x 4 camera layers = 60 layers, at most 16 per array: 4 tiles per layer.
   const std::vector<SlabId> some = {SlabId{0, -1}, SlabId{2, 1}, SlabId{1, 1}};
   expect_gpu_matches_cpu(random_field(some, SlabGrid{5, 4, 9, 7}, ValueFormat::Rgba32f, 2), 20000, 16, 4);
 }
 
-TEST(MustShow2, TheComparisonDetectsAWrongLookup) {
+TEST(GlslLookup, TheComparisonDetectsAWrongLookup) {
   // The same rays against a field whose samples differ: far beyond 1/255.
   const std::array<SlabId, 6> ids = all_slab_ids();  // one array: begin and end of the same object
   const std::vector<SlabId> all(ids.begin(), ids.end());

@@ -172,7 +172,7 @@ void expect_matches(const render::OrbitCamera& camera, const std::string& name) 
 
 // One test, one bake: ctest runs every test case in a process of its own, and the bake is the
 // expensive part.
-TEST(MustShow1, LightFieldRenderingMatchesDirectShadingFromThreeCameras) {
+TEST(LightFieldImage, LightFieldRenderingMatchesDirectShadingFromThreeCameras) {
   const Baked& b = baked();
   ASSERT_EQ(b.field.grid, (lightfield::SlabGrid{kCameraRes, kCameraRes, kImageRes, kImageRes}));
   ASSERT_EQ(b.field.slabs.size(), 3u);
