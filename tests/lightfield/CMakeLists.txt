@@ -4,7 +4,7 @@ find_package(ZLIB REQUIRED)          # the container test recomputes CRCs of edi
 find_package(Imath CONFIG REQUIRED)  # and reads half floats
 
 add_library(lightfield_test_meshes STATIC test_meshes.cpp)
-target_link_libraries(lightfield_test_meshes PUBLIC bake_lightfield TinyGLTF::TinyGLTF PRIVATE project_options)
+target_link_libraries(lightfield_test_meshes PUBLIC bake_lightfield TinyGLTF::TinyGLTF PRIVATE bake_gltf_checks project_options)
 
 shadebake_test(lightfield_geometry_test SOURCES test_slab_geometry.cpp LIBS bake_lightfield_format LABELS lightfield)
 shadebake_test(lightfield_container_test SOURCES test_container.cpp LIBS bake_lightfield_format ZLIB::ZLIB Imath::Imath LABELS lightfield)

@@ -1,7 +1,6 @@
 #include "test_meshes.hpp"
 
 #include <cmath>
-#include <cstring>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -14,6 +13,8 @@
 #include <glm/mat4x4.hpp>
 #include <tiny_gltf.h>
 
+#include "io/gltf_accessors.hpp"
+
 namespace lightfield::test {
 
 namespace {
@@ -23,69 +24,14 @@ bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, in
   return true;
 }
 
-double read_component(const unsigned char* p, int type, bool normalized) {
-  switch (type) {
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: {
-      float f;
-      std::memcpy(&f, p, 4);
-      return f;
-    }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
-      return normalized ? *p / 255.0 : *p;
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-      std::uint16_t v;
-      std::memcpy(&v, p, 2);
-      return normalized ? v / 65535.0 : v;
-    }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
-      std::uint32_t v;
-      std::memcpy(&v, p, 4);
-      return v;
-    }
-    default:
-      throw std::runtime_error("unsupported accessor component type " + std::to_string(type));
+// Accessors through bake's shared glTF decoder (io/gltf_accessors.hpp), as bake and the viewer read them.
+std::vector<double> read_accessor(const tinygltf::Model& model, int index, int type, std::initializer_list<int> allowed,
+                                  const char* what) {
+  try {
+    return bake::io::GltfAccessors(model).components(index, type, allowed, what);
+  } catch (const bake::io::GltfError& e) {
+    throw std::runtime_error(e.what());
   }
-}
-
-// Elements of an accessor as doubles, `components` per element, sparse substitution applied.
-std::vector<double> read_accessor(const tinygltf::Model& model, int index) {
-  const tinygltf::Accessor& a = model.accessors.at(index);
-  const int components = tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(a.type));
-  const int size = tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(a.componentType));
-  if (components <= 0 || size <= 0) throw std::runtime_error("bad accessor type");
-  std::vector<double> out(a.count * components, 0.0);
-  if (a.bufferView >= 0) {
-    const tinygltf::BufferView& view = model.bufferViews.at(a.bufferView);
-    const tinygltf::Buffer& buffer = model.buffers.at(view.buffer);
-    const int stride = a.ByteStride(view);
-    if (stride <= 0) throw std::runtime_error("bad byte stride");
-    const std::size_t begin = view.byteOffset + a.byteOffset;
-    if (a.count > 0 && begin + (a.count - 1) * stride + components * size > buffer.data.size())
-      throw std::runtime_error("accessor runs past its buffer");
-    for (std::size_t e = 0; e < a.count; ++e)
-      for (int c = 0; c < components; ++c)
-        out[e * components + c] =
-            read_component(&buffer.data[begin + e * stride + c * size], a.componentType, a.normalized);
-  }
-  if (a.sparse.isSparse) {
-    const auto& sp = a.sparse;
-    const tinygltf::BufferView& iview = model.bufferViews.at(sp.indices.bufferView);
-    const tinygltf::BufferView& vview = model.bufferViews.at(sp.values.bufferView);
-    const auto& ibuf = model.buffers.at(iview.buffer).data;
-    const auto& vbuf = model.buffers.at(vview.buffer).data;
-    const int isize = tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(sp.indices.componentType));
-    for (int s = 0; s < sp.count; ++s) {
-      const auto target = static_cast<std::size_t>(
-          read_component(&ibuf.at(iview.byteOffset + sp.indices.byteOffset + std::size_t(s) * isize),
-                         sp.indices.componentType, false));
-      if (target >= a.count) throw std::runtime_error("sparse index out of range");
-      for (int c = 0; c < components; ++c)
-        out[target * components + c] =
-            read_component(&vbuf.at(vview.byteOffset + sp.values.byteOffset + (std::size_t(s) * components + c) * size),
-                           a.componentType, a.normalized);
-    }
-  }
-  return out;
 }
 
 glm::dmat4 local_transform(const tinygltf::Node& node) {
@@ -109,12 +55,17 @@ void add_node(const tinygltf::Model& model, int node_index, const glm::dmat4& pa
       if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != -1) continue;
       const auto pos_it = prim.attributes.find("POSITION");
       if (pos_it == prim.attributes.end()) throw std::runtime_error("primitive without POSITION");
-      const std::vector<double> pos = read_accessor(model, pos_it->second);
+      const std::vector<double> pos =
+          read_accessor(model, pos_it->second, TINYGLTF_TYPE_VEC3, {TINYGLTF_COMPONENT_TYPE_FLOAT}, "POSITION");
       const std::size_t count = pos.size() / 3;
       std::vector<double> nrm, uv;
-      if (auto it = prim.attributes.find("NORMAL"); it != prim.attributes.end()) nrm = read_accessor(model, it->second);
+      if (auto it = prim.attributes.find("NORMAL"); it != prim.attributes.end())
+        nrm = read_accessor(model, it->second, TINYGLTF_TYPE_VEC3, {TINYGLTF_COMPONENT_TYPE_FLOAT}, "NORMAL");
       if (auto it = prim.attributes.find("TEXCOORD_0"); it != prim.attributes.end())
-        uv = read_accessor(model, it->second);
+        uv = read_accessor(model, it->second, TINYGLTF_TYPE_VEC2,
+                           {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+                            TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
+                           "TEXCOORD_0");
       // Either every primitive has normals (texcoords) or the mesh has none.
       const bool first = mesh.positions.empty();
       const bool with_normals = !nrm.empty() && (first || !mesh.normals.empty());
@@ -131,9 +82,12 @@ void add_node(const tinygltf::Model& model, int node_index, const glm::dmat4& pa
         if (with_uv) mesh.texcoords.emplace_back(uv[2 * v], uv[2 * v + 1]);
       }
       if (prim.indices >= 0) {
-        for (double i : read_accessor(model, prim.indices)) {
-          if (i >= double(count)) throw std::runtime_error("index out of range");
-          mesh.indices.push_back(base + static_cast<std::uint32_t>(i));
+        int index_type = 0;
+        try {
+          for (std::uint32_t i : bake::io::GltfAccessors(model).indices(prim.indices, count, index_type))
+            mesh.indices.push_back(base + i);
+        } catch (const bake::io::GltfError& e) {
+          throw std::runtime_error(e.what());
         }
       } else {
         for (std::size_t v = 0; v < count; ++v) mesh.indices.push_back(base + static_cast<std::uint32_t>(v));
