@@ -5,6 +5,8 @@ add_library(bake_lib STATIC
   auto_analysis.cpp auto_command.cpp auto_resolution.cpp  # bake auto (evidence)
   chart_coverage.cpp
   command_args.cpp  # shared by the texture, lightfield and svbrdf commands
+  fanout_commands.cpp  # bake plan, run, merge
+  job.cpp plan.cpp  # typed jobs: what every command plans, runs and merges
   lightfield_command.cpp
   lightfield_outputs.cpp
   progress_bar.cpp

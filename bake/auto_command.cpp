@@ -22,8 +22,8 @@ namespace bake {
 
 namespace {
 
-// What one object gets.
-struct Plan {
+// What one object gets, and why.
+struct ObjectDecisions {
   SceneObject object;
   std::array<std::int64_t, 2> requested{256, 256};   // the scene's (or default) resolution
   std::array<std::int64_t, 2> resolution{256, 256};  // after the cap
@@ -35,53 +35,11 @@ std::string resolutionText(const std::array<std::int64_t, 2>& r) {
   return std::to_string(r[0]) + "x" + std::to_string(r[1]);
 }
 
-// A product that was needed: built through its own command's code (`bake lightfield`,
-// `bake svbrdf`), with the auto command's settings, or left out on request.
+// Whether a needed product is planned, and what the decisions say about it.
 struct ProductBuild {
   bool built = false;
   std::string note;
-  int exitCode = 0;
 };
-
-ProductBuild buildLightField(const Plan& p, const AutoOptions& o) {
-  if (o.noLightField) return {false, "not built: --no-lightfield"};
-  LightFieldOptions l;
-  l.scene = o.scene;
-  l.only = {p.object.name};
-  l.surfaceRes = o.lightField.surfaceRes;
-  l.viewRes = o.lightField.viewRes;
-  l.cameraRes = o.lightField.cameraRes;
-  l.imageRes = o.lightField.imageRes;
-  l.meshResolution = o.lightField.meshResolution;
-  if (o.tol) l.tol = *o.tol;
-  if (o.arith && *o.arith == "ia") l.arith = "ia";  // point sampling has no light-field acquisition: AA
-  l.symbols = std::max(o.symbols, 5);
-  l.threads = o.threads;
-  l.noBruteForce = true;  // the comparison with brute force is `bake lightfield`'s diagnostic, not a product
-  l.out = o.out;
-  l.quiet = o.quiet;
-  const int rc = runLightField(l);
-  if (rc != 0) return {false, "failed: `bake lightfield` exited with " + std::to_string(rc), rc};
-  return {true, "built: " + p.object.name + "/lightfield/lightfield.sblf (camera plane " + l.cameraRes +
-                    ", image plane " + l.imageRes + ")"};
-}
-
-ProductBuild buildSvbrdf(const Plan& p, const AutoOptions& o) {
-  if (o.noSvbrdf) return {false, "not built: --no-svbrdf"};
-  SvbrdfOptions b;
-  b.scene = o.scene;
-  b.only = {p.object.name};
-  // The maps need no more texels than the texture the camera resolves.
-  const std::int64_t w = std::min<std::int64_t>(o.svbrdfRes, p.resolution[0]);
-  const std::int64_t h = std::min<std::int64_t>(o.svbrdfRes, p.resolution[1]);
-  b.res = resolutionText({w, h});
-  b.threads = o.threads;
-  b.out = o.out;
-  b.quiet = o.quiet;
-  const int rc = runSvbrdf(b);
-  if (rc != 0) return {false, "failed: `bake svbrdf` exited with " + std::to_string(rc), rc};
-  return {true, "built: " + p.object.name + "/svbrdf/ (" + *b.res + " parameter maps)"};
-}
 
 io::OrderedJson analysisJson(const DirectionAnalysis& a, const DirectionAnalysisSettings& s, bool declared) {
   io::OrderedJson j;
@@ -100,9 +58,10 @@ io::OrderedJson analysisJson(const DirectionAnalysis& a, const DirectionAnalysis
   return j;
 }
 
-// The decisions of one object as JSON (stats.json "auto" and auto.json), with the products built.
-io::OrderedJson planJson(const Plan& p, const AutoOptions& o, const ProductBuild& lf, const ProductBuild& brdf,
-                         const io::OrderedJson* textureStats) {
+// The decisions of one object as JSON (stats.json "auto" and auto.json), with the products planned
+// (the texture job adds the count of texels outside the charts).
+io::OrderedJson planJson(const ObjectDecisions& p, const AutoOptions& o, const ProductBuild& lf,
+                         const ProductBuild& brdf) {
   const shaders::Inputs inputs = p.object.material->inputs();
   io::OrderedJson j;
   j["object"] = p.object.name;
@@ -141,12 +100,6 @@ io::OrderedJson planJson(const Plan& p, const AutoOptions& o, const ProductBuild
     skipped.push_back({{"what", "texture levels finer than " + resolutionText(p.resolution) + " (asked " +
                                     resolutionText(p.requested) + ")"},
                        {"why", p.cap.reason}});
-  if (textureStats && textureStats->contains("texels")) {
-    const auto& t = (*textureStats)["texels"];
-    skipped.push_back({{"what", "texels outside the UV charts"},
-                       {"count", t["total"].get<std::int64_t>() - t["in_charts"].get<std::int64_t>()},
-                       {"why", "no surface there: the sampler's chart mask never evaluates them"}});
-  }
   j["skipped"] = skipped;
   return j;
 }
@@ -162,11 +115,7 @@ void printDecision(const char* product, bool needed, const std::string& reason, 
 
 }  // namespace
 
-CLI::App* addAutoCommand(CLI::App& app, AutoOptions& o, int& exitCode) {
-  CLI::App* cmd = app.add_subcommand(
-      "auto",
-      "Bake what each object of a scene needs: the texture always, a light field only for view-dependent "
-      "materials, a BRDF fit only for light-dependent ones, at the resolution the closest camera resolves");
+void addAutoOptions(CLI::App* cmd, AutoOptions& o) {
   cmd->add_option("scene", o.scene, "Scene file (assets/scenes/*.json)")->required();
   cmd->add_option("--out", o.out, "Output folder (default out); writes <out>/<scene>/...");
   cmd->add_option("--only", o.only, "Bake only these objects of the scene (repeatable)")->allow_extra_args(false);
@@ -204,34 +153,62 @@ CLI::App* addAutoCommand(CLI::App& app, AutoOptions& o, int& exitCode) {
   cmd->add_flag("--quiet", o.quiet, "No progress bar");
   cmd->add_flag("--keep-unbounded", o.keepUnbounded,
                 "Write textures even when texels have unbounded or non-finite bounds (counted in stats.json)");
+}
+
+CLI::App* addAutoCommand(CLI::App& app, AutoOptions& o, int& exitCode) {
+  CLI::App* cmd = app.add_subcommand(
+      "auto",
+      "Bake what each object of a scene needs: the texture always, a light field only for view-dependent "
+      "materials, a BRDF fit only for light-dependent ones, at the resolution the closest camera resolves");
+  addAutoOptions(cmd, o);
   cmd->callback([&o, &exitCode] { exitCode = runAuto(o); });
   return cmd;
 }
 
-int runAuto(const AutoOptions& o) {
-  std::vector<Plan> plans;
-  io::Scene scene;
-  fs::path sceneFolder;
+bake::Plan planAuto(const AutoOptions& o) {
+  bake::Plan plan;
+  std::vector<ObjectDecisions> objects;
   // 1. Read and check everything, and decide, before anything is written.
-  try {
-    scene = io::readScene(o.scene);
-    for (const io::Model* model : selectModels(scene, o.only)) {
-      const io::Model& m = *model;
-      Plan p{makeSceneObject(scene, m), {}, {}, {}, {}, {}};
-      const io::BakeSettings b = m.bake.over(scene.bake);
-      if (b.resolution) p.requested = *b.resolution;
-      plans.push_back(std::move(p));
-    }
-    sceneFolder = fs::path(o.out) / scene.name;
-  } catch (const io::InputError& e) {
-    std::fprintf(stderr, "bake: error: %s\n", e.what());
-    return 2;
+  plan.scene = io::readScene(o.scene);
+  plan.out = o.out;
+  plan.keepOtherObjects = !o.only.empty();
+  plan.fromAuto = true;
+  const io::Scene& scene = plan.scene;
+  std::vector<const io::Model*> models = selectModels(scene, o.only);
+  for (const io::Model* m : models) {
+    ObjectDecisions p{makeSceneObject(scene, *m), {}, {}, {}, {}, {}};
+    const io::BakeSettings b = m->bake.over(scene.bake);
+    if (b.resolution) p.requested = *b.resolution;
+    objects.push_back(std::move(p));
   }
+  io::BakeSettings autoLayer;  // the command line's settings of the texture
+  if (o.tol) autoLayer.tolerance = parseTolerance("--tol", *o.tol);
+  if (o.arith) {
+    if (*o.arith != "aa" && *o.arith != "ia" && *o.arith != "ps")
+      badArgument("--arith: expected aa, ia or ps, got \"" + *o.arith + "\"");
+    autoLayer.arith = *o.arith;
+  }
+  LightFieldJob lightField;  // the light fields' settings, the same for every object
+  lightField.surfaceRes = o.lightField.surfaceRes;
+  lightField.viewRes = o.lightField.viewRes;
+  const auto cam = parseSize("--lightfield-camera-res", o.lightField.cameraRes, 2, 4096);
+  const auto img = parseSize("--lightfield-image-res", o.lightField.imageRes, 2, 16384);
+  lightField.cameraRes = {static_cast<int>(cam[0]), static_cast<int>(cam[1])};
+  lightField.imageRes = {static_cast<int>(img[0]), static_cast<int>(img[1])};
+  lightField.meshResolution = o.lightField.meshResolution;
+  if (autoLayer.tolerance) lightField.tolerance = *autoLayer.tolerance;
+  if (o.arith && *o.arith == "ia") lightField.arith = "ia";  // point sampling has no light-field acquisition: AA
+  lightField.symbols = std::max(o.symbols, 5);
+  lightField.bruteForce = false;   // the comparison with brute force is `bake lightfield`'s diagnostic
+  lightField.writesModel = false;  // the texture job writes the proxy, at the light field's mesh resolution
+  checkSettings(lightField);
 
   DirectionAnalysisSettings analysis = o.analysis;
   analysis.symbols = o.symbols;
   analysis.threads = o.threads;
-  for (Plan& p : plans) {
+  for (std::size_t k = 0; k < objects.size(); ++k) {
+    ObjectDecisions& p = objects[k];
+    const io::Model& model = *models[k];
     p.view = analyseDirectionDependence(p.object, aa::Group::View, analysis);
     p.light = analyseDirectionDependence(p.object, aa::Group::Light, analysis);
     p.cap = resolutionCap(p.object, scene.camera);
@@ -254,65 +231,56 @@ int runAuto(const AutoOptions& o) {
                     ? ("capped from " + resolutionText(p.requested) + ": " + p.cap.reason).c_str()
                 : o.noCap ? "--no-cap"
                           : p.cap.reason.c_str());
-    std::fflush(stdout);
-  }
 
-  // 2. Bake: the texture of every object through `bake texture`'s code, then the other products.
-  io::OrderedJson all;
-  all["format"] = "shadebake-auto";
-  all["version"] = 1;
-  all["scene"] = scene.name;
-  all["objects"] = io::OrderedJson::array();
-  for (const Plan& p : plans) {
-    TextureOptions t;
-    t.scene = o.scene;
-    t.only = {p.object.name};
-    t.res = resolutionText(p.resolution);
-    t.tol = o.tol;
-    t.arith = o.arith;
-    t.threads = o.threads;
-    t.symbols = o.symbols;
-    t.out = o.out;
-    t.quiet = o.quiet;
-    t.keepUnbounded = o.keepUnbounded;
-    const int rc = runTexture(t);
-    if (rc != 0) return rc;
+    // 2. The jobs: the texture always, then the products the object needs.
     const bool needLf = p.view.verdict != Verdict::Independent, needBrdf = p.light.verdict != Verdict::Independent;
-    const ProductBuild lf = needLf ? buildLightField(p, o) : ProductBuild{};
-    if (lf.exitCode != 0) return lf.exitCode;
-    const ProductBuild brdf = needBrdf ? buildSvbrdf(p, o) : ProductBuild{};
-    if (brdf.exitCode != 0) return brdf.exitCode;
-    std::printf("%s: products\n", p.object.name.c_str());
+    ProductBuild lf, brdf;
+    if (needLf) {
+      lf = o.noLightField
+               ? ProductBuild{false, "not built: --no-lightfield"}
+               : ProductBuild{true, "built: " + p.object.name + "/lightfield/lightfield.sblf (camera plane " +
+                                        o.lightField.cameraRes + ", image plane " + o.lightField.imageRes + ")"};
+    }
+    SvbrdfJob svbrdf;
+    // The maps need no more texels than the texture the camera resolves.
+    svbrdf.width = static_cast<int>(std::min<std::int64_t>(o.svbrdfRes, p.resolution[0]));
+    svbrdf.height = static_cast<int>(std::min<std::int64_t>(o.svbrdfRes, p.resolution[1]));
+    const io::BakeSettings layers = model.bake.over(scene.bake);
+    svbrdf.dilate = layers.dilate ? static_cast<int>(*layers.dilate) : 4;
+    if (needBrdf) {
+      brdf = o.noSvbrdf ? ProductBuild{false, "not built: --no-svbrdf"}
+                        : ProductBuild{true, "built: " + p.object.name + "/svbrdf/ (" +
+                                                 resolutionText({svbrdf.width, svbrdf.height}) + " parameter maps)"};
+    }
+    io::BakeSettings textureLayer = autoLayer;
+    textureLayer.resolution = p.resolution;
+    TextureJob texture = textureJob(textureLayer.over(layers));
+    texture.symbols = o.symbols;
+    texture.keepUnbounded = o.keepUnbounded;
+    if (lf.built) texture.meshResolution = lightField.meshResolution;  // model.gltf is the light field's proxy
+    checkSettings(texture);
+    const io::OrderedJson decisions = planJson(p, o, lf, brdf);
+    Job textureJob = planJob(scene, model, o.out, texture);
+    textureJob.decisions = decisions;
+    plan.jobs.push_back(std::move(textureJob));
+    if (lf.built) plan.jobs.push_back(planJob(scene, model, o.out, lightField));
+    if (brdf.built) {
+      checkSettings(svbrdf);
+      plan.jobs.push_back(planJob(scene, model, o.out, svbrdf));
+    }
     printDecision("lightfield", needLf, p.view.reason, &lf);
     printDecision("svbrdf", needBrdf, p.light.reason, &brdf);
-    try {
-      // The texture's statistics gain the decisions (stats.json "auto", and its "skipped" list).
-      const fs::path statsPath = sceneFolder / p.object.name / "texture" / "stats.json";
-      std::ifstream in(statsPath);
-      io::OrderedJson stats = io::OrderedJson::parse(in);  // keeps the file's key order
-      const io::OrderedJson decisions = planJson(p, o, lf, brdf, &stats);
-      for (const auto& s : decisions["skipped"])
-        if (!s.contains("count")) stats["skipped"].push_back(s);  // chart texels are there already
-      stats["auto"] = decisions;
-      io::writeJsonAtomically(statsPath, stats);
-      all["objects"].push_back(decisions);
-      for (const auto& s : decisions["skipped"])
-        std::printf(
-            "  skipped %s%s\n", s["what"].get<std::string>().c_str(),
-            s.contains("count") ? (": " + std::to_string(s["count"].get<std::int64_t>()) + " texels").c_str() : "");
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "bake: error: %s\n", e.what());
-      return 1;
-    }
+    for (const auto& s : decisions["skipped"]) std::printf("  skipped %s\n", s["what"].get<std::string>().c_str());
+    std::fflush(stdout);
   }
-  try {
-    io::writeJsonAtomically(sceneFolder / "auto.json", all);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "bake: error: %s\n", e.what());
-    return 1;
-  }
-  std::printf("wrote %s\n", (sceneFolder / "auto.json").string().c_str());
-  return 0;
+  return plan;
+}
+
+int runAuto(const AutoOptions& o) {
+  bake::Plan plan;
+  const int rc = withExitCode([&] { plan = planAuto(o); });
+  if (rc != 0) return rc;
+  return runPlan(plan, {o.threads, o.quiet});
 }
 
 }  // namespace bake

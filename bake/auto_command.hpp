@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "auto_analysis.hpp"
+#include "plan.hpp"
 
 namespace bake {
 
@@ -46,8 +47,14 @@ struct AutoOptions {
 };
 
 CLI::App* addAutoCommand(CLI::App& app, AutoOptions& options, int& exitCode);
+// The options of `bake auto`, which `bake plan` takes too.
+void addAutoOptions(CLI::App* cmd, AutoOptions& options);
 
-// 0 ok, 2 bad input, 1 failure while baking or writing.
+// Reads the scene, analyses each object, prints the decisions and returns the jobs: per object its
+// texture (with the decisions), then the light field and BRDF maps it needs. Throws io::InputError.
+Plan planAuto(const AutoOptions& options);
+
+// planAuto, then runPlan: 0 ok, 2 bad input, 3 unbounded texels, 1 failure while baking or writing.
 int runAuto(const AutoOptions& options);
 
 }  // namespace bake

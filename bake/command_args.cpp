@@ -39,6 +39,17 @@ std::array<std::int64_t, 2> parseSize(const std::string& option, const std::stri
   return r;
 }
 
+std::array<double, 4> parseTolerance(const std::string& option, const std::string& text) {
+  const std::vector<std::string> parts = splitOn(text, ',');
+  if (parts.size() != 1 && parts.size() != 4) badArgument(option + ": expected a number or r,g,b,a");
+  std::array<double, 4> t{};
+  for (std::size_t c = 0; c < 4; ++c) {
+    t[c] = parseNumber(option, parts[parts.size() == 1 ? 0 : c]);
+    if (!(t[c] > 0)) badArgument(option + ": the tolerance must be > 0, got \"" + text + "\"");
+  }
+  return t;
+}
+
 void addObjectOptions(CLI::App& cmd, const ObjectOptionTargets& to) {
   std::string names;
   for (const auto& s : shaders::all_shaders()) names += (names.empty() ? "" : ", ") + s.name;

@@ -29,6 +29,9 @@ double parseNumber(const std::string& option, const std::string& text);
 std::array<std::int64_t, 2> parseSize(const std::string& option, const std::string& text, std::int64_t lo,
                                       std::int64_t hi);
 
+// A tolerance "x" (all four channels) or "r,g,b,a", each > 0; the one parser of every --tol.
+std::array<double, 4> parseTolerance(const std::string& option, const std::string& text);
+
 // A --param value: any JSON value, else a number or a comma list of numbers (r,g,b).
 io::Json parseParamValue(const std::string& name, const std::string& text);
 

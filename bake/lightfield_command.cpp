@@ -39,55 +39,23 @@ std::optional<lf::SlabId> parseSlab(const std::string& name) {
   return std::nullopt;
 }
 
-// Everything from the command line that does not depend on the object, checked before any work.
-lf::LightFieldBakeOptions bakeOptions(const LightFieldOptions& o) {
+// The acquisition and resampling options of a job (checkSettings has checked it).
+lf::LightFieldBakeOptions bakeOptions(const LightFieldJob& s, int threads) {
   lf::LightFieldBakeOptions b;
   lf::AcquisitionSettings& a = b.acquisition;
-  if (o.surfaceRes < 1 || o.surfaceRes > 8192) bad("--surface-res: must be between 1 and 8192");
-  if (o.viewRes < 1 || o.viewRes > 1024) bad("--view-res: must be between 1 and 1024");
-  a.surface_resolution = o.surfaceRes;
-  a.view_resolution = o.viewRes;
-  const std::vector<std::string> tol = splitOn(o.tol, ',');
-  if (tol.size() != 1 && tol.size() != 4) bad("--tol: expected a number or r,g,b,a");
-  for (std::size_t c = 0; c < 4; ++c) {
-    a.tolerance[c] = parseNumber("--tol", tol[tol.size() == 1 ? 0 : c]);
-    if (!(a.tolerance[c] > 0)) bad("--tol: the tolerance must be > 0, got \"" + o.tol + "\"");
-  }
-  if (o.arith == "aa")
-    a.arithmetic = sample::Arithmetic::Affine;
-  else if (o.arith == "ia")
-    a.arithmetic = sample::Arithmetic::Interval;
-  else
-    bad("--arith: expected aa or ia, got \"" + o.arith + "\"");
-  a.symbols = o.symbols;
-  if (!(o.maxPointBound > 0)) bad("--max-point-bound: must be > 0");
-  a.max_point_bound = o.maxPointBound;
-  a.threads = o.threads;
-  const auto cam = parsePair("--camera-res", o.cameraRes, 2, 4096);
-  const auto img = parsePair("--image-res", o.imageRes, 2, 16384);
-  b.resample.grid = lf::SlabGrid{cam[0], cam[1], img[0], img[1]};
-  if (o.cameraDistance < 0 || !std::isfinite(o.cameraDistance)) bad("--camera-distance: must be >= 0");
-  b.resample.camera_distance = o.cameraDistance;
-  const auto format = lf::parse_value_format(o.format);
-  if (!format) bad("--format: expected rgba16f or rgba32f, got \"" + o.format + "\"");
-  b.resample.value_format = *format;
-  if (!o.slabs.empty())
-    for (const std::string& name : splitOn(o.slabs, ',')) {
-      const auto id = parseSlab(name);
-      if (!id) bad("--slabs: unknown slab \"" + name + "\" (known: +x,-x,+y,-y,+z,-z)");
-      if (std::find(b.resample.slabs.begin(), b.resample.slabs.end(), *id) != b.resample.slabs.end())
-        bad("--slabs: slab " + name + " given twice");
-      b.resample.slabs.push_back(*id);
-    }
-  if (!o.sheetSlab.empty()) {
-    const auto id = parseSlab(o.sheetSlab);
-    if (!id) bad("--sheet-slab: unknown slab \"" + o.sheetSlab + "\"");
-    if (!b.resample.slabs.empty() &&
-        std::find(b.resample.slabs.begin(), b.resample.slabs.end(), *id) == b.resample.slabs.end())
-      bad("--sheet-slab: slab " + o.sheetSlab + " is not among --slabs");
-  }
-  b.resample.estimate_interpolation = !o.noInterpolationEstimate;
-  b.brute_force = !o.noBruteForce;
+  a.surface_resolution = s.surfaceRes;
+  a.view_resolution = s.viewRes;
+  a.tolerance = s.tolerance;
+  a.arithmetic = s.arith == "ia" ? sample::Arithmetic::Interval : sample::Arithmetic::Affine;
+  a.symbols = s.symbols;
+  a.max_point_bound = s.maxPointBound;
+  a.threads = threads;
+  b.resample.grid = lf::SlabGrid{s.cameraRes[0], s.cameraRes[1], s.imageRes[0], s.imageRes[1]};
+  b.resample.camera_distance = s.cameraDistance;
+  b.resample.value_format = *lf::parse_value_format(s.format);
+  for (const std::string& name : s.slabs) b.resample.slabs.push_back(*parseSlab(name));
+  b.resample.estimate_interpolation = s.interpolationEstimate;
+  b.brute_force = s.bruteForce;
   return b;
 }
 
@@ -182,90 +150,108 @@ CLI::App* addLightFieldCommand(CLI::App& app, LightFieldOptions& o, int& exitCod
   return cmd;
 }
 
+LightFieldJob lightFieldJob(const LightFieldOptions& o) {
+  LightFieldJob s;
+  if (o.surfaceRes < 1 || o.surfaceRes > 8192) bad("--surface-res: must be between 1 and 8192");
+  if (o.viewRes < 1 || o.viewRes > 1024) bad("--view-res: must be between 1 and 1024");
+  s.surfaceRes = o.surfaceRes;
+  s.viewRes = o.viewRes;
+  s.tolerance = parseTolerance("--tol", o.tol);
+  if (o.arith != "aa" && o.arith != "ia") bad("--arith: expected aa or ia, got \"" + o.arith + "\"");
+  s.arith = o.arith;
+  s.symbols = o.symbols;
+  if (!(o.maxPointBound > 0)) bad("--max-point-bound: must be > 0");
+  s.maxPointBound = o.maxPointBound;
+  s.cameraRes = parsePair("--camera-res", o.cameraRes, 2, 4096);
+  s.imageRes = parsePair("--image-res", o.imageRes, 2, 16384);
+  if (o.cameraDistance < 0 || !std::isfinite(o.cameraDistance)) bad("--camera-distance: must be >= 0");
+  s.cameraDistance = o.cameraDistance;
+  if (!lf::parse_value_format(o.format)) bad("--format: expected rgba16f or rgba32f, got \"" + o.format + "\"");
+  s.format = o.format;
+  if (!o.slabs.empty())
+    for (const std::string& name : splitOn(o.slabs, ',')) {
+      if (!parseSlab(name)) bad("--slabs: unknown slab \"" + name + "\" (known: +x,-x,+y,-y,+z,-z)");
+      if (std::find(s.slabs.begin(), s.slabs.end(), name) != s.slabs.end())
+        bad("--slabs: slab " + name + " given twice");
+      s.slabs.push_back(name);
+    }
+  if (!o.sheetSlab.empty()) {
+    if (!parseSlab(o.sheetSlab)) bad("--sheet-slab: unknown slab \"" + o.sheetSlab + "\"");
+    if (!s.slabs.empty() && std::find(s.slabs.begin(), s.slabs.end(), o.sheetSlab) == s.slabs.end())
+      bad("--sheet-slab: slab " + o.sheetSlab + " is not among --slabs");
+  }
+  s.sheetSlab = o.sheetSlab;
+  s.meshResolution = o.meshResolution;
+  s.interpolationEstimate = !o.noInterpolationEstimate;
+  s.bruteForce = !o.noBruteForce;
+  checkSettings(s);
+  return s;
+}
+
+void runLightFieldJob(const Job& job, const LightFieldJob& s, const io::Scene& scene, const SceneObject& object,
+                      const fs::path& sceneFolder, const RunSettings& run) {
+  const auto start = std::chrono::steady_clock::now();
+  // The mesh the slabs are cast against is the viewer's proxy (model.gltf).
+  const surface::TriangleMesh mesh = object.surface->tessellate(s.meshResolution);
+  lf::ShadingScene shading = lf::make_shading_scene(mesh, object.material, object.lights);
+  shading.eye = object.eye;
+  shading.ds = 1.0 / s.surfaceRes;
+  shading.dt = 1.0 / s.surfaceRes;
+  lf::LightFieldBakeOptions options = bakeOptions(s, run.threads);
+  options.resample.source = {{"object", object.name},
+                             {"material", object.materialName},
+                             {"shader", object.material->shader_name()},
+                             {"model", object.model}};
+  if (!run.quiet) std::fprintf(stderr, "%s: baking the light field...\n", object.name.c_str());
+  const lf::LightFieldBake result = lf::bake_light_field(shading, options);
+
+  LightFieldRunInfo info;
+  info.object = object.name;
+  info.material = object.materialName;
+  info.shader = object.material->shader_name();
+  info.model = object.model;
+  info.inputs = shaders::inputs_to_string(object.material->inputs());
+  info.meshResolution = s.meshResolution;
+  info.triangles = mesh.triangle_count();
+  info.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // The object's folder is replaced whole: lightfield/ (and the glTF copy, unless the object's
+  // texture job writes it) new, the rest kept.
+  std::vector<std::string> replaced = {"lightfield"};
+  if (s.writesModel) replaced.insert(replaced.end(), {"model.gltf", "model.bin"});
+  io::StagedFolder stage(sceneFolder / object.name, replaced);
+  const fs::path objectFolder = stage.path();
+  fs::create_directories(objectFolder / "lightfield");
+  writeLightFieldOutputs(objectFolder / "lightfield", info, options, result,
+                         sheetSlab(result.field, scene.camera, s.sheetSlab));
+  io::writeJsonAtomically(objectFolder / "lightfield" / "job.json", jobJson(job));
+  if (s.writesModel) {
+    surface::GltfWriteOptions go;
+    if (fs::exists(objectFolder / "texture" / "preview.png")) go.base_color_uri = "texture/preview.png";
+    go.unlit = true;
+    go.double_sided = true;
+    go.name = object.materialName;
+    surface::write_gltf(mesh, (objectFolder / "model.gltf").string(), go);
+  }
+  stage.commit();
+  printSummary(info, options, result);
+  std::printf("  %.2f s in all\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  std::fflush(stdout);
+}
+
 int runLightField(const LightFieldOptions& o) {
-  struct Job {
-    SceneObject object;
-  };
-  std::vector<Job> jobs;
-  io::Scene scene;
-  fs::path sceneFolder;
-  lf::LightFieldBakeOptions options;
-  try {
-    scene = commandScene(o.scene, {o.model, o.shader, o.material, o.params});
-    options = bakeOptions(o);
-    for (const io::Model* model : selectModels(scene, o.only)) {
-      const io::Model& m = *model;
-      jobs.push_back(Job{makeSceneObject(scene, m)});
+  Plan plan;
+  const int rc = withExitCode([&] {
+    plan.scene = commandScene(o.scene, {o.model, o.shader, o.material, o.params});
+    plan.out = o.out;
+    plan.keepOtherObjects = true;  // other objects and this one's texture stay
+    const LightFieldJob settings = lightFieldJob(o);
+    for (const io::Model* model : selectModels(plan.scene, o.only)) {
+      makeSceneObject(plan.scene, *model);  // checks the shader, its parameters and the surface
+      plan.jobs.push_back(planJob(plan.scene, *model, o.out, settings));
     }
-    sceneFolder = createSceneFolder(o.out, scene.name);
-  } catch (const io::InputError& e) {
-    std::fprintf(stderr, "bake: error: %s\n", e.what());
-    return 2;
-  }
-
-  try {
-    const fs::path manifestPath = sceneFolder / "manifest.json";
-    io::Manifest manifest = manifestToExtend(manifestPath, scene);  // keeps other objects and their textures
-    for (const Job& job : jobs) {
-      const auto start = std::chrono::steady_clock::now();
-      // The mesh the slabs are cast against is the viewer's proxy (model.gltf).
-      const surface::TriangleMesh mesh = job.object.surface->tessellate(o.meshResolution);
-      lf::ShadingScene shading = lf::make_shading_scene(mesh, job.object.material, job.object.lights);
-      shading.eye = job.object.eye;
-      shading.ds = 1.0 / options.acquisition.surface_resolution;
-      shading.dt = 1.0 / options.acquisition.surface_resolution;
-      lf::LightFieldBakeOptions jobOptions = options;
-      jobOptions.resample.source = {{"object", job.object.name},
-                                    {"material", job.object.materialName},
-                                    {"shader", job.object.material->shader_name()},
-                                    {"model", job.object.model}};
-      if (!o.quiet) std::fprintf(stderr, "%s: baking the light field...\n", job.object.name.c_str());
-      const lf::LightFieldBake result = lf::bake_light_field(shading, jobOptions);
-
-      LightFieldRunInfo info;
-      info.object = job.object.name;
-      info.material = job.object.materialName;
-      info.shader = job.object.material->shader_name();
-      info.model = job.object.model;
-      info.inputs = shaders::inputs_to_string(job.object.material->inputs());
-      info.meshResolution = o.meshResolution;
-      info.triangles = mesh.triangle_count();
-      info.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      // The object's folder is replaced whole: lightfield/ and the glTF copy new, the rest kept.
-      io::StagedFolder stage(sceneFolder / job.object.name, {"lightfield", "model.gltf", "model.bin"});
-      const fs::path objectFolder = stage.path();
-      fs::create_directories(objectFolder / "lightfield");
-      writeLightFieldOutputs(objectFolder / "lightfield", info, jobOptions, result,
-                             sheetSlab(result.field, scene.camera, o.sheetSlab));
-
-      surface::GltfWriteOptions go;
-      if (fs::exists(objectFolder / "texture" / "preview.png")) go.base_color_uri = "texture/preview.png";
-      go.unlit = true;
-      go.double_sided = true;
-      go.name = job.object.materialName;
-      surface::write_gltf(mesh, (objectFolder / "model.gltf").string(), go);
-      stage.commit();
-
-      io::ManifestObject& entry = io::objectEntry(manifest, job.object.name);  // keeps its texture entry
-      entry.material = job.object.materialName;
-      entry.shader = info.shader;
-      entry.gltf = job.object.name + "/model.gltf";
-      entry.display = "lightfield";
-      entry.lightfield = {job.object.name + "/lightfield/lightfield.sblf", job.object.name + "/lightfield/stats.json",
-                          job.object.name + "/lightfield/contact_sheet.png"};
-      printSummary(info, jobOptions, result);
-      std::printf("  %.2f s in all\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-    }
-    io::writeManifest(manifestPath, manifest);
-    std::printf("wrote %s\n", manifestPath.string().c_str());
-  } catch (const io::InputError& e) {
-    std::fprintf(stderr, "bake: error: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "bake: error: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+  });
+  if (rc != 0) return rc;
+  return runPlan(plan, {o.threads, o.quiet});
 }
 
 }  // namespace bake

@@ -5,9 +5,15 @@
 // for comparison. Writes <out>/<scene>/<object>/lightfield/{lightfield.sblf, stats.json,
 // contact_sheet.png}, the model's glTF copy (the viewer's proxy) and the manifest entry.
 #include <CLI/App.hpp>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "io/scene.hpp"
+#include "job.hpp"
+#include "plan.hpp"
+#include "scene_object.hpp"
 
 namespace bake {
 
@@ -39,6 +45,14 @@ struct LightFieldOptions {
 };
 
 CLI::App* addLightFieldCommand(CLI::App& app, LightFieldOptions& options, int& exitCode);
+
+// The command line's settings, checked (InputError naming the option).
+LightFieldJob lightFieldJob(const LightFieldOptions& options);
+
+// Bakes one light-field job into <sceneFolder>/<object>/lightfield/ (with job.json), and the glTF
+// copy when the job writes it, replaced together.
+void runLightFieldJob(const Job& job, const LightFieldJob& settings, const io::Scene& scene, const SceneObject& object,
+                      const std::filesystem::path& sceneFolder, const RunSettings& run);
 
 // Returns the exit code (0 ok, 2 bad input, 1 failure while baking or writing).
 int runLightField(const LightFieldOptions& options);

@@ -1,8 +1,10 @@
-// The bake command: `bake texture`, `bake lightfield`, `bake svbrdf` and `bake auto` (one *_command.cpp each).
+// The bake command: `bake texture`, `bake lightfield`, `bake svbrdf` and `bake auto` (one *_command.cpp
+// each), and `bake plan`, `bake run` and `bake merge` (fanout_commands.cpp).
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
 #include "auto_command.hpp"
+#include "fanout_commands.hpp"
 #include "io/temporaries.hpp"
 #include "lightfield_command.hpp"
 #include "svbrdf_command.hpp"
@@ -27,6 +29,12 @@ int main(int argc, char** argv) {
   bake::addLightFieldCommand(app, lightfield, exitCode);
   bake::SvbrdfOptions svbrdf;
   bake::addSvbrdfCommand(app, svbrdf, exitCode);
+  bake::AutoOptions plan;
+  bake::addPlanCommand(app, plan, exitCode);
+  bake::RunOptions run;
+  bake::addRunCommand(app, run, exitCode);
+  std::string planFolder;
+  bake::addMergeCommand(app, planFolder, exitCode);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

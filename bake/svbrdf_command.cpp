@@ -34,17 +34,7 @@ namespace {
 
 [[noreturn]] void bad(const std::string& what) { throw io::InputError(what); }
 
-std::array<int, 2> resolution(const std::string& text) {
-  const auto r = parseSize("--res", text, 1, 4096);
-  return {static_cast<int>(r[0]), static_cast<int>(r[1])};
-}
-
-struct Job {
-  SceneObject object;
-  int width = 64, height = 64, dilate = 4;
-};
-
-std::unique_ptr<svbrdf::DirectionAcquisition> makeAcquisition(const SvbrdfOptions& o) {
+std::unique_ptr<svbrdf::DirectionAcquisition> makeAcquisition(const SvbrdfJob& o) {
   svbrdf::DirectionRange range;
   range.max_view_deg = o.maxViewDeg;
   if (o.acquisition == "adaptive") {
@@ -78,14 +68,14 @@ bake::io::Image8 fitErrorPng(const svbrdf::SvbrdfMaps& maps) {
   return bake::io::heatMap(error, maps.covered);
 }
 
-nlohmann::json statistics(const Job& job, const svbrdf::SvbrdfMaps& maps, const svbrdf::MapFitStats& s,
-                          const svbrdf::DirectionAcquisition& acquisition, const SvbrdfOptions& o, std::int64_t dilated,
+nlohmann::json statistics(const SceneObject& object, const svbrdf::SvbrdfMaps& maps, const svbrdf::MapFitStats& s,
+                          const svbrdf::DirectionAcquisition& acquisition, const SvbrdfJob& o, std::int64_t dilated,
                           double seconds) {
   nlohmann::json j = svbrdf::map_statistics(maps);
-  j["object"] = job.object.name;
-  j["material"] = job.object.materialName;
-  j["shader"] = job.object.material->shader_name();
-  j["model"] = job.object.model;
+  j["object"] = object.name;
+  j["material"] = object.materialName;
+  j["shader"] = object.material->shader_name();
+  j["model"] = object.model;
   const double texels = static_cast<double>(std::max<std::int64_t>(1, s.texels_fitted));
   j["acquisition"] = {{"strategy", acquisition.name()},
                       {"setting", acquisition.setting()},
@@ -123,45 +113,45 @@ CLI::App* addSvbrdfCommand(CLI::App& app, SvbrdfOptions& o, int& exitCode) {
   cmd->add_option("--dilate", o.dilate, "Texels to dilate beyond the UV charts (default: the scene's, else 4)")
       ->check(CLI::Range(0, 64));
   cmd->add_option(
-         "--acquisition", o.acquisition,
+         "--acquisition", o.fit.acquisition,
          "uniform (default: stratified point samples) or adaptive (affine area samples, refined at highlights). "
          "Uniform is the default because it wins at equal fit error: 1-11 % of the adaptive samples and "
          "under 1.2 % of its time (svbrdf_acquisition_bench, bake/svbrdf/README.md)")
       ->check(CLI::IsMember({"uniform", "adaptive"}));
-  cmd->add_option("--tol", o.tolerance,
+  cmd->add_option("--tol", o.fit.tolerance,
                   "Adaptive: largest non-linear remainder (x2) of an accepted region, per channel (default 0.125)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--cells", o.cells, "Adaptive: base grid of N x 2N light and view directions (default 4)")
+  cmd->add_option("--cells", o.fit.cells, "Adaptive: base grid of N x 2N light and view directions (default 4)")
       ->check(CLI::Range(1, 16));
-  cmd->add_option("--sub-levels", o.subLevels,
+  cmd->add_option("--sub-levels", o.fit.subLevels,
                   "Adaptive: halvings of a base cell where the shader needs them (default 1)")
       ->check(CLI::Range(0, 6));
-  cmd->add_option("--texel-levels", o.texelLevels,
+  cmd->add_option("--texel-levels", o.fit.texelLevels,
                   "Adaptive: halvings of the texel where the shader needs them (default 1)")
       ->check(CLI::Range(0, 6));
-  cmd->add_flag("--texel-centre", o.texelCentre, "Sample each texel at its centre only (no sub-texel averaging)");
-  cmd->add_option("--texel-grid", o.texelGrid,
+  cmd->add_flag("--texel-centre", o.fit.texelCentre, "Sample each texel at its centre only (no sub-texel averaging)");
+  cmd->add_option("--texel-grid", o.fit.texelGrid,
                   "Uniform: each sample the mean over N x N jittered points of the texel, its box-filtered "
                   "response, the same points for every direction (default 2; with --texel-centre: the centre only)")
       ->check(CLI::Range(1, 8));
-  cmd->add_option("--uniform", o.uniform, "Uniform: N x 2N light and N x 2N view directions per texel (default 4)")
+  cmd->add_option("--uniform", o.fit.uniform, "Uniform: N x 2N light and N x 2N view directions per texel (default 4)")
       ->check(CLI::Range(1, 32));
-  cmd->add_option("--weighting", o.weighting,
+  cmd->add_option("--weighting", o.fit.weighting,
                   "Fit weights: cos (view cosine, as pictures weigh texels; default) or measure")
       ->check(CLI::IsMember({"cos", "measure"}));
-  cmd->add_option("--relative", o.relativeFloor,
+  cmd->add_option("--relative", o.fit.relativeFloor,
                   "Fit relative errors: weights / (radiance + X)^2 (0 = absolute errors)")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--fit-cut-deg", o.fitCutDeg,
+  cmd->add_option("--fit-cut-deg", o.fit.fitCutDeg,
                   "Fit only samples with light and view within this angle of the normal (default 90: all)")
       ->check(CLI::Range(1.0, 90.0));
-  cmd->add_option("--max-view-deg", o.maxViewDeg, "Largest view angle from the normal acquired (default 85)")
+  cmd->add_option("--max-view-deg", o.fit.maxViewDeg, "Largest view angle from the normal acquired (default 85)")
       ->check(CLI::Range(1.0, 90.0));
-  cmd->add_option("--tile", o.tile, "Tile side for the parallel fit with warm starts (default 8)")
+  cmd->add_option("--tile", o.fit.tile, "Tile side for the parallel fit with warm starts (default 8)")
       ->check(CLI::Range(1, 1024));
   cmd->add_option("--threads", o.threads, "Worker threads (default: all cores)")->check(CLI::Range(0, 1024));
-  cmd->add_option("--symbols", o.symbols, "Affine symbol budget K (default 24)")->check(CLI::Range(8, 32));
-  cmd->add_option("--mesh-resolution", o.meshResolution,
+  cmd->add_option("--symbols", o.fit.symbols, "Affine symbol budget K (default 24)")->check(CLI::Range(8, 32));
+  cmd->add_option("--mesh-resolution", o.fit.meshResolution,
                   "Quads per chart side in the glTF copy of a parametric surface (default 16)")
       ->check(CLI::Range(1, 256));
   cmd->add_flag("--quiet", o.quiet, "No progress bar");
@@ -169,121 +159,98 @@ CLI::App* addSvbrdfCommand(CLI::App& app, SvbrdfOptions& o, int& exitCode) {
   return cmd;
 }
 
+void runSvbrdfJob(const Job& job, const SvbrdfJob& s, const SceneObject& object, const fs::path& sceneFolder,
+                  const RunSettings& run) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::unique_ptr<svbrdf::DirectionAcquisition> acquisition = makeAcquisition(s);
+  const std::string& name = object.name;
+  const sample::ChartMask mask = chartMask(*object.surface, s.width, s.height);
+  std::vector<std::uint8_t> covered(static_cast<std::size_t>(s.width) * s.height);
+  for (int j = 0; j < s.height; ++j)
+    for (int i = 0; i < s.width; ++i) covered[static_cast<std::size_t>(j) * s.width + i] = mask.covered(i, j) ? 1 : 0;
+  const double w = 1.0 / s.width, h = 1.0 / s.height;
+  const svbrdf::TexelFactory texels = [&](int i, int j) {
+    auto t = std::make_unique<svbrdf::MaterialTexel>(*object.material, *object.surface,
+                                                     surface::Rect{i * w, j * h, (i + 1) * w, (j + 1) * h});
+    t->set_symbols(s.symbols);
+    return t;
+  };
+  svbrdf::MapFitOptions mo;
+  mo.tile = s.tile;
+  mo.threads = run.threads;
+  mo.weighting.view_cosine = s.weighting == "cos";
+  mo.weighting.relative_floor = s.relativeFloor;
+  mo.weighting.max_angle_deg = s.fitCutDeg;
+  svbrdf::MapFitStats fitStats;
+  svbrdf::MapFitProgress progress;
+  svbrdf::SvbrdfMaps maps;
+  {
+    ProgressBar bar(name, progress, !run.quiet);
+    maps = svbrdf::fit_map(s.width, s.height, covered, texels, *acquisition, mo, fitStats, &progress);
+  }
+  bool blend = false;
+  for (std::size_t k = 0; k < maps.params.size(); ++k)
+    blend = blend || (maps.covered[k] && maps.opacity[k] < 1.0f - 1.0f / 1024.0f);
+  const std::int64_t dilated = svbrdf::dilate(maps, s.dilate);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const nlohmann::json stats = statistics(object, maps, fitStats, *acquisition, s, dilated, seconds);
+  // The object's folder is replaced whole: svbrdf/ new, the rest kept.
+  io::StagedFolder stage(sceneFolder / name, {"svbrdf"});
+  const fs::path folder = stage.path() / "svbrdf";
+  svbrdf::write_svbrdf_maps(folder, maps, stats);
+  svbrdf::write_gltf_textures(folder, maps);
+  bake::io::writePng(folder / "fit_error.png", fitErrorPng(maps));
+  io::writeJsonAtomically(folder / "job.json", jobJson(job));
+  svbrdf::GltfCopyOptions go;
+  go.material_name = object.materialName;
+  go.blend = blend;
+  go.double_sided = true;
+  svbrdf::write_svbrdf_gltf(object.surface->tessellate(s.meshResolution), folder / "model.gltf", go);
+  stage.commit();
+
+  const auto& e = stats["fit_error"];
+  std::printf("%s: %s on %s, %dx%d, %s acquisition (%s), %s\n", name.c_str(), object.material->shader_name().c_str(),
+              object.model.c_str(), s.width, s.height, acquisition->name().c_str(), acquisition->setting().c_str(),
+              svbrdf::to_string(mo.weighting).c_str());
+  std::printf(
+      "  %lld texels fitted, %lld skipped, %lld dilated; %.1f samples per texel, %llu area + %llu point "
+      "evaluations\n",
+      static_cast<long long>(fitStats.texels_fitted), static_cast<long long>(fitStats.texels_skipped),
+      static_cast<long long>(dilated),
+      static_cast<double>(fitStats.acquisition.samples) / std::max<std::int64_t>(1, fitStats.texels_fitted),
+      static_cast<unsigned long long>(fitStats.acquisition.area_evaluations),
+      static_cast<unsigned long long>(fitStats.acquisition.point_evaluations));
+  std::printf(
+      "  fit error mean %.4f median %.4f p95 %.4f max %.4f; acquisition %.2f s, fit %.2f s (thread time), %.2f s "
+      "on %d threads\n",
+      e["mean"].get<double>(), e["median"].get<double>(), e["p95"].get<double>(), e["max"].get<double>(),
+      fitStats.acquisition.seconds, fitStats.fit_seconds, seconds, fitStats.threads);
+  std::fflush(stdout);
+}
+
 int runSvbrdf(const SvbrdfOptions& o) {
-  std::vector<Job> jobs;
-  io::Scene scene;
-  fs::path sceneFolder;
-  std::unique_ptr<svbrdf::DirectionAcquisition> acquisition;
-  try {
-    // 1. Everything is read and checked before any output is touched.
-    scene = commandScene(o.scene, {o.model, o.shader, o.material, o.params});
-    acquisition = makeAcquisition(o);
-    const std::optional<std::array<int, 2>> res = o.res ? std::optional(resolution(*o.res)) : std::nullopt;
-    for (const io::Model* model : selectModels(scene, o.only)) {
-      const io::Model& m = *model;
-      Job job{makeSceneObject(scene, m)};
-      if (res) job.width = (*res)[0], job.height = (*res)[1];
-      const io::BakeSettings b = m.bake.over(scene.bake);
-      job.dilate = o.dilate ? *o.dilate : (b.dilate ? static_cast<int>(*b.dilate) : 4);
-      jobs.push_back(std::move(job));
+  Plan plan;
+  // Everything is read and checked before any output is touched.
+  const int rc = withExitCode([&] {
+    plan.scene = commandScene(o.scene, {o.model, o.shader, o.material, o.params});
+    plan.out = o.out;
+    plan.keepOtherObjects = true;  // other objects and this one's other products stay
+    SvbrdfJob settings = o.fit;
+    if (o.res) {
+      const auto r = parseSize("--res", *o.res, 1, 4096);
+      settings.width = static_cast<int>(r[0]);
+      settings.height = static_cast<int>(r[1]);
     }
-    sceneFolder = createSceneFolder(o.out, scene.name);
-  } catch (const io::InputError& e) {
-    std::fprintf(stderr, "bake: error: %s\n", e.what());
-    return 2;
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "bake: error: %s\n", e.what());
-    return 2;
-  }
-
-  // 2. Fit and write each object.
-  try {
-    const fs::path manifestPath = sceneFolder / "manifest.json";
-    io::Manifest manifest = manifestToExtend(manifestPath, scene);  // keeps other objects and products
-    for (const Job& job : jobs) {
-      const auto start = std::chrono::steady_clock::now();
-      const std::string name = job.object.name;
-      const sample::ChartMask mask = chartMask(*job.object.surface, job.width, job.height);
-      std::vector<std::uint8_t> covered(static_cast<std::size_t>(job.width) * job.height);
-      for (int j = 0; j < job.height; ++j)
-        for (int i = 0; i < job.width; ++i)
-          covered[static_cast<std::size_t>(j) * job.width + i] = mask.covered(i, j) ? 1 : 0;
-      const double w = 1.0 / job.width, h = 1.0 / job.height;
-      const svbrdf::TexelFactory texels = [&](int i, int j) {
-        auto t = std::make_unique<svbrdf::MaterialTexel>(*job.object.material, *job.object.surface,
-                                                         surface::Rect{i * w, j * h, (i + 1) * w, (j + 1) * h});
-        t->set_symbols(o.symbols);
-        return t;
-      };
-      svbrdf::MapFitOptions mo;
-      mo.tile = o.tile;
-      mo.threads = o.threads;
-      mo.weighting.view_cosine = o.weighting == "cos";
-      mo.weighting.relative_floor = o.relativeFloor;
-      mo.weighting.max_angle_deg = o.fitCutDeg;
-      svbrdf::MapFitStats fs_stats;
-      svbrdf::MapFitProgress progress;
-      svbrdf::SvbrdfMaps maps;
-      {
-        ProgressBar bar(name, progress, !o.quiet);
-        maps = svbrdf::fit_map(job.width, job.height, covered, texels, *acquisition, mo, fs_stats, &progress);
-      }
-      bool blend = false;
-      for (std::size_t k = 0; k < maps.params.size(); ++k)
-        blend = blend || (maps.covered[k] && maps.opacity[k] < 1.0f - 1.0f / 1024.0f);
-      const std::int64_t dilated = svbrdf::dilate(maps, job.dilate);
-      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      const nlohmann::json stats = statistics(job, maps, fs_stats, *acquisition, o, dilated, seconds);
-      // The object's folder is replaced whole: svbrdf/ new, the rest kept.
-      io::StagedFolder stage(sceneFolder / name, {"svbrdf"});
-      const fs::path folder = stage.path() / "svbrdf";
-      svbrdf::write_svbrdf_maps(folder, maps, stats);
-      svbrdf::write_gltf_textures(folder, maps);
-      bake::io::writePng(folder / "fit_error.png", fitErrorPng(maps));
-      svbrdf::GltfCopyOptions go;
-      go.material_name = job.object.materialName;
-      go.blend = blend;
-      go.double_sided = true;
-      svbrdf::write_svbrdf_gltf(job.object.surface->tessellate(o.meshResolution), folder / "model.gltf", go);
-      stage.commit();
-
-      io::ManifestSvbrdf entry{name + "/svbrdf/diffuse.exr", name + "/svbrdf/specular.exr",
-                               name + "/svbrdf/lobe.exr",    name + "/svbrdf/normal.exr",
-                               name + "/svbrdf/ambient.exr", name + "/svbrdf/fit_error.exr",
-                               name + "/svbrdf/stats.json"};
-      io::ManifestObject& object = io::objectEntry(manifest, name);
-      if (object.gltf.empty()) object.gltf = name + "/svbrdf/model.gltf";  // an object baked only as an SVBRDF
-      object.material = job.object.materialName;
-      object.shader = job.object.material->shader_name();
-      object.display = "svbrdf";
-      object.svbrdf = entry;
-
-      const auto& e = stats["fit_error"];
-      std::printf("%s: %s on %s, %dx%d, %s acquisition (%s), %s\n", name.c_str(),
-                  job.object.material->shader_name().c_str(), job.object.model.c_str(), job.width, job.height,
-                  acquisition->name().c_str(), acquisition->setting().c_str(), svbrdf::to_string(mo.weighting).c_str());
-      std::printf(
-          "  %lld texels fitted, %lld skipped, %lld dilated; %.1f samples per texel, %llu area + %llu point "
-          "evaluations\n",
-          static_cast<long long>(fs_stats.texels_fitted), static_cast<long long>(fs_stats.texels_skipped),
-          static_cast<long long>(dilated),
-          static_cast<double>(fs_stats.acquisition.samples) / std::max<std::int64_t>(1, fs_stats.texels_fitted),
-          static_cast<unsigned long long>(fs_stats.acquisition.area_evaluations),
-          static_cast<unsigned long long>(fs_stats.acquisition.point_evaluations));
-      std::printf(
-          "  fit error mean %.4f median %.4f p95 %.4f max %.4f; acquisition %.2f s, fit %.2f s (thread time), %.2f s "
-          "on %d threads\n",
-          e["mean"].get<double>(), e["median"].get<double>(), e["p95"].get<double>(), e["max"].get<double>(),
-          fs_stats.acquisition.seconds, fs_stats.fit_seconds, seconds, fs_stats.threads);
-      std::fflush(stdout);
+    for (const io::Model* model : selectModels(plan.scene, o.only)) {
+      makeSceneObject(plan.scene, *model);  // checks the shader, its parameters and the surface
+      const io::BakeSettings b = model->bake.over(plan.scene.bake);
+      settings.dilate = o.dilate ? *o.dilate : (b.dilate ? static_cast<int>(*b.dilate) : 4);
+      checkSettings(settings);
+      plan.jobs.push_back(planJob(plan.scene, *model, o.out, settings));
     }
-    io::writeManifest(manifestPath, manifest);
-    std::printf("wrote %s\n", manifestPath.string().c_str());
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "bake: error: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+  });
+  if (rc != 0) return rc;
+  return runPlan(plan, {o.threads, o.quiet});
 }
 
 }  // namespace bake

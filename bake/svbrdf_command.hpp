@@ -9,9 +9,14 @@
 // and the object's "svbrdf" entry in <out>/<scene>/manifest.json (display "svbrdf"; an existing
 // entry keeps its texture and glTF).
 #include <CLI/App.hpp>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "job.hpp"
+#include "plan.hpp"
+#include "scene_object.hpp"
 
 namespace bake {
 
@@ -21,30 +26,20 @@ struct SvbrdfOptions {
   std::string shader;
   std::vector<std::string> params;
   std::string material;
-  std::optional<std::string> res;       // N or WxH; default 64 (the scene's texture resolution is not used)
-  std::optional<int> dilate;            // default: the scene's, else 4
-  std::string acquisition = "uniform";  // README "Acquisition": uniform wins at equal fit error
-  double tolerance = 0.125;             // adaptive: 2 x the non-linear remainder allowed
-  int cells = 4;                        // adaptive base grid: cells x 2 cells per hemisphere
-  int subLevels = 1;
-  int texelLevels = 1;
-  bool texelCentre = false;
-  int uniform = 4;    // uniform: n x 2n lights x n x 2n views
-  int texelGrid = 2;  // uniform: each sample the mean of n x n points of the texel
-  std::string weighting = "cos";
-  double relativeFloor = 0.0;  // > 0: relative residuals (fit_weights.hpp)
-  double fitCutDeg = 90.0;     // samples with light or view beyond this angle get no weight
-  double maxViewDeg = 85.0;
-  int tile = 8;
+  std::optional<std::string> res;  // N or WxH; default 64 (the scene's texture resolution is not used)
+  std::optional<int> dilate;       // default: the scene's, else 4
+  SvbrdfJob fit;                   // every other setting (width, height and dilate come from the two above)
   int threads = 0;
-  int symbols = 24;
-  int meshResolution = 16;
   std::string out = "out";
   std::vector<std::string> only;
   bool quiet = false;
 };
 
 CLI::App* addSvbrdfCommand(CLI::App& app, SvbrdfOptions& options, int& exitCode);
+
+// Fits one BRDF job into <sceneFolder>/<object>/svbrdf/ (with job.json), replaced as a whole.
+void runSvbrdfJob(const Job& job, const SvbrdfJob& settings, const SceneObject& object,
+                  const std::filesystem::path& sceneFolder, const RunSettings& run);
 
 // 0 ok, 2 bad input, 1 failure while fitting or writing. Messages on stderr, one line each.
 int runSvbrdf(const SvbrdfOptions& options);

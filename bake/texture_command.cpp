@@ -27,16 +27,6 @@ namespace bake {
 
 namespace {
 
-// Resolved settings of one object: command line over model over scene over defaults.
-struct Resolved {
-  std::int64_t width = 256, height = 256;
-  std::array<double, 4> tolerance{1.0 / 256, 1.0 / 256, 1.0 / 256, 1.0 / 256};
-  sample::Arithmetic arith = sample::Arithmetic::Affine;
-  // The tolerance bounds each texel's value (its box-filtered mean): texels are refined below
-  // themselves, up to subtexel halvings and texelBudget area samples each.
-  int spp = 16, subtexel = sample::kDefaultSubLevels, texelBudget = sample::kDefaultTexelBudget, dilate = 4;
-};
-
 [[noreturn]] void bad(const std::string& what) { throw io::InputError(what); }
 
 sample::Arithmetic arithmeticFrom(const std::string& s) {
@@ -49,16 +39,7 @@ sample::Arithmetic arithmeticFrom(const std::string& s) {
 io::BakeSettings commandLineLayer(const TextureOptions& o) {
   io::BakeSettings b;
   if (o.res) b.resolution = parseSize("--res", *o.res, 1, 16384);
-  if (o.tol) {
-    const std::vector<std::string> parts = splitOn(*o.tol, ',');
-    if (parts.size() != 1 && parts.size() != 4) bad("--tol: expected a number or r,g,b,a");
-    std::array<double, 4> t{};
-    for (int c = 0; c < 4; ++c) {
-      t[static_cast<std::size_t>(c)] = parseNumber("--tol", parts[parts.size() == 1 ? 0 : static_cast<std::size_t>(c)]);
-      if (!(t[static_cast<std::size_t>(c)] > 0)) bad("--tol: the tolerance must be > 0, got \"" + *o.tol + "\"");
-    }
-    b.tolerance = t;
-  }
+  if (o.tol) b.tolerance = parseTolerance("--tol", *o.tol);
   if (o.arith) {
     arithmeticFrom(*o.arith);
     b.arith = *o.arith;
@@ -82,19 +63,7 @@ io::BakeSettings commandLineLayer(const TextureOptions& o) {
   return b;
 }
 
-Resolved resolve(const io::BakeSettings& b) {
-  Resolved r;
-  if (b.resolution) r.width = (*b.resolution)[0], r.height = (*b.resolution)[1];
-  if (b.tolerance) r.tolerance = *b.tolerance;
-  if (b.arith) r.arith = arithmeticFrom(*b.arith);
-  if (b.spp) r.spp = static_cast<int>(*b.spp);
-  if (b.subtexel) r.subtexel = static_cast<int>(*b.subtexel);
-  if (b.texelBudget) r.texelBudget = static_cast<int>(*b.texelBudget);
-  if (b.dilate) r.dilate = static_cast<int>(*b.dilate);
-  return r;
-}
-
-sample::TextureSettings textureSettings(const Resolved& r) {
+sample::TextureSettings textureSettings(const TextureJob& r) {
   sample::TextureSettings ts;
   ts.width = r.width;
   ts.height = r.height;
@@ -115,11 +84,11 @@ std::vector<std::string> flagNames(std::uint32_t bits) {
   return out;
 }
 
-void printSummary(const std::string& name, const TextureRunInfo& info, const Resolved& r,
+void printSummary(const std::string& name, const TextureRunInfo& info, const TextureJob& r,
                   const sample::TextureSummary& s) {
   std::printf("%s: %s on %s, %s, %lldx%lld, tolerance %.6g, max level %d\n", name.c_str(), info.shader.c_str(),
-              info.model.c_str(), sample::arithmeticName(r.arith), static_cast<long long>(r.width),
-              static_cast<long long>(r.height), r.tolerance[0], s.maxDepth);
+              info.model.c_str(), sample::arithmeticName(info.arith), static_cast<long long>(r.width),
+              static_cast<long long>(r.height), info.tolerance[0], s.maxDepth);
   std::printf("  %-5s %14s %10s %10s %10s\n", "level", "area samples", "accepted", "unresolved", "skipped");
   for (std::size_t k = 0; k < s.sampler.levels.size(); ++k) {
     const auto& l = s.sampler.levels[k];
@@ -131,14 +100,14 @@ void printSummary(const std::string& name, const TextureRunInfo& info, const Res
   std::printf("  %llu area samples, %llu shader evaluations, %.3f s on %d threads\n",
               static_cast<unsigned long long>(s.sampler.areaSamples),
               static_cast<unsigned long long>(s.sampler.shaderEvaluations), s.sampler.seconds, s.sampler.threads);
-  if (r.arith != sample::Arithmetic::Point)
+  if (info.arith != sample::Arithmetic::Point)
     std::printf(
         "  %lld of %lld texels certified (value within +-tolerance/2 of the box-filtered shader), %lld not; "
         "largest value bound %.6g\n",
         static_cast<long long>(s.certifiedTexels), static_cast<long long>(s.coveredTexels),
         static_cast<long long>(s.uncertifiedTexels), s.largestMeanBound);
   std::printf("  largest bound %.6g, mean bound %.6g%s; %lld texels baked, %lld dilated; flags: %s\n", s.largestBound,
-              s.meanBound, r.arith == sample::Arithmetic::Point ? " (sample range: an estimate)" : "",
+              s.meanBound, info.arith == sample::Arithmetic::Point ? " (sample range: an estimate)" : "",
               static_cast<long long>(s.coveredTexels), static_cast<long long>(s.dilatedTexels),
               info.flags.empty() ? "none" : [&] {
                 std::string j;
@@ -150,26 +119,19 @@ void printSummary(const std::string& name, const TextureRunInfo& info, const Res
 
 constexpr int kSurfaceGroup = 0;  // aa::Group::Surface
 
-struct Job {
-  const io::Model* model;
-  SceneObject object;
-  Resolved settings;
-};
-
 // Names what makes a bake's texels unbounded: the parameters given (by the scene or --param) that,
 // each reset to the shader's default on its own, make a small bake of the object bounded; empty
 // when none does (then the model's geometry or the shader itself is the cause).
-std::vector<std::string> unboundedCauses(const io::Scene& scene, const io::Model& model, const Resolved& r,
-                                         int symbols) {
+std::vector<std::string> unboundedCauses(const io::Scene& scene, const io::Model& model, const TextureJob& r) {
   auto unboundedTexels = [&](const io::Model& m) {
     const SceneObject object = makeSceneObject(scene, m);
     constexpr std::int64_t kSize = 16;
     const sample::ChartMask mask = chartMask(*object.surface, kSize, kSize);
     EvaluatorSettings es;
     es.width = es.height = kSize;
-    es.symbols = symbols;
+    es.symbols = r.symbols;
     es.spp = r.spp;
-    const auto evaluator = makeAreaEvaluator(object, r.arith, es);
+    const auto evaluator = makeAreaEvaluator(object, arithmeticFrom(r.arith), es);
     sample::TextureSettings ts = textureSettings(r);
     ts.width = ts.height = kSize;
     ts.subLevels = 0;  // finiteness is decided per texel: no refinement below it
@@ -213,117 +175,111 @@ CLI::App* addTextureCommand(CLI::App& app, TextureOptions& o, int& exitCode) {
   return cmd;
 }
 
-int runTexture(const TextureOptions& o) {
-  std::vector<Job> jobs;
-  io::Scene scene;
-  fs::path sceneFolder;
-  try {
-    // 1. Everything is read and checked before any output is touched.
-    scene = commandScene(o.scene, {o.model, o.shader, o.material, o.params});
-    const io::BakeSettings cli = commandLineLayer(o);
-    for (const io::Model* model : selectModels(scene, o.only)) {
-      const io::Model& m = *model;
-      Job job{&m, makeSceneObject(scene, m), resolve(cli.over(m.bake.over(scene.bake)))};
-      jobs.push_back(std::move(job));
-    }
-    sceneFolder = createSceneFolder(o.out, scene.name);
-  } catch (const io::InputError& e) {
-    std::fprintf(stderr, "bake: error: %s\n", e.what());
-    return 2;
-  }
+TextureJob textureJob(const io::BakeSettings& layers) {
+  TextureJob r;
+  if (layers.resolution) r.width = (*layers.resolution)[0], r.height = (*layers.resolution)[1];
+  if (layers.tolerance) r.tolerance = *layers.tolerance;
+  if (layers.arith) r.arith = *layers.arith;
+  if (layers.spp) r.spp = static_cast<int>(*layers.spp);
+  if (layers.subtexel) r.subtexel = static_cast<int>(*layers.subtexel);
+  if (layers.texelBudget) r.texelBudget = static_cast<int>(*layers.texelBudget);
+  if (layers.dilate) r.dilate = static_cast<int>(*layers.dilate);
+  return r;
+}
 
-  // 2. Bake and write each object.
-  try {
-    const fs::path manifestPath = sceneFolder / "manifest.json";
-    // A whole-scene bake starts a fresh manifest; --only keeps the objects not baked this time.
-    io::Manifest manifest = manifestToExtend(manifestPath, scene, !o.only.empty());
-    for (const Job& job : jobs) {
-      const Resolved& r = job.settings;
-      const auto start = std::chrono::steady_clock::now();
-      const sample::ChartMask mask = chartMask(*job.object.surface, r.width, r.height);
-      EvaluatorSettings es;
-      es.width = r.width;
-      es.height = r.height;
-      es.symbols = o.symbols;
-      es.spp = r.spp;
-      const auto evaluator = makeAreaEvaluator(job.object, r.arith, es);
-      sample::TextureSettings ts = textureSettings(r);
-      ts.sampler.threads = o.threads;
-      sample::TextureBuffers buffers(1, 1, 4);
-      sample::Progress progress;
-      sample::TextureSummary summary;
-      {
-        ProgressBar bar(job.object.name, progress, !o.quiet);
-        summary = sample::bakeTexture(*evaluator, &mask, ts, kSurfaceGroup, buffers, &progress);
-      }
-      if (summary.nonFiniteTexels > 0 && !o.keepUnbounded) {
-        const std::vector<std::string> causes = unboundedCauses(scene, *job.model, r, o.symbols);
-        std::string why = causes.empty()
-                              ? "no single shader parameter explains it (the model's geometry or the shader itself)"
-                              : "caused by the parameter";
-        if (causes.size() > 1) why += "s";
-        for (std::size_t k = 0; k < causes.size(); ++k) why += (k == 0 ? " " : ", ") + causes[k];
-        const std::vector<std::string> flags = flagNames(summary.sampler.flags);
-        std::string flagText;
-        for (const auto& f : flags) flagText += (flagText.empty() ? "" : ",") + f;
-        std::fprintf(
-            stderr,
-            "bake: error: %s: %llu of %llu texels have unbounded or non-finite bounds (shader %s; %s; flags: %s); "
-            "nothing written (--keep-unbounded writes them anyway)\n",
-            job.object.name.c_str(), static_cast<unsigned long long>(summary.nonFiniteTexels),
-            static_cast<unsigned long long>(summary.coveredTexels), job.object.material->shader_name().c_str(),
-            why.c_str(), flagText.empty() ? "none" : flagText.c_str());
-        return 3;
-      }
-      TextureRunInfo info;
-      info.object = job.object.name;
-      info.material = job.object.materialName;
-      info.shader = job.object.material->shader_name();
-      info.model = job.object.model;
-      info.arith = r.arith;
-      info.spp = r.spp;
-      info.tolerance = r.tolerance;
-      info.subLevels = r.arith == sample::Arithmetic::Point ? 0 : r.subtexel;
-      info.texelBudget = r.arith == sample::Arithmetic::Point ? 0 : r.texelBudget;
-      info.dilate = r.dilate;
-      info.flags = flagNames(summary.sampler.flags);
-      info.inputs = shaders::inputs_to_string(job.object.material->inputs());
-      info.modelNotes = job.object.modelNotes;
-      const auto written = std::chrono::steady_clock::now();
-      // The object's folder is replaced whole: texture/ and the glTF copy new, the rest kept.
-      io::StagedFolder stage(sceneFolder / job.object.name, {"texture", "model.gltf", "model.bin"});
-      const fs::path objectFolder = stage.path();
-      fs::create_directories(objectFolder / "texture");
-      writeTextureOutputs(objectFolder / "texture", info, summary, buffers);
-      surface::GltfWriteOptions go;
-      go.base_color_uri = "texture/preview.png";
-      go.unlit = true;
-      go.blend = hasTransparency(buffers);
-      go.double_sided = true;
-      go.name = job.object.materialName;
-      surface::write_gltf(job.object.surface->tessellate(o.meshResolution), (objectFolder / "model.gltf").string(), go);
-      stage.commit();
-      io::ManifestObject entry;
-      entry.name = job.object.name;
-      entry.material = job.object.materialName;
-      entry.shader = info.shader;
-      entry.gltf = job.object.name + "/model.gltf";
-      entry.texture = {job.object.name + "/texture/value.exr", job.object.name + "/texture/error.exr",
-                       job.object.name + "/texture/stats.json"};
-      io::objectEntry(manifest, entry.name) = entry;  // the texture replaces the object's entry
-      printSummary(job.object.name, info, r, summary);
-      for (const std::string& note : info.modelNotes) std::printf("  note: %s\n", note.c_str());
-      const auto end = std::chrono::steady_clock::now();
-      std::printf("  %.2f s in all (%.2f s writing the outputs)\n", std::chrono::duration<double>(end - start).count(),
-                  std::chrono::duration<double>(end - written).count());
-    }
-    io::writeManifest(manifestPath, manifest);
-    std::printf("wrote %s\n", manifestPath.string().c_str());
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "bake: error: %s\n", e.what());
-    return 1;
+void runTextureJob(const Job& job, const TextureJob& r, const io::Scene& scene, const SceneObject& object,
+                   const fs::path& sceneFolder, const RunSettings& run) {
+  const auto start = std::chrono::steady_clock::now();
+  const sample::Arithmetic arith = arithmeticFrom(r.arith);
+  const sample::ChartMask mask = chartMask(*object.surface, r.width, r.height);
+  EvaluatorSettings es;
+  es.width = r.width;
+  es.height = r.height;
+  es.symbols = r.symbols;
+  es.spp = r.spp;
+  const auto evaluator = makeAreaEvaluator(object, arith, es);
+  sample::TextureSettings ts = textureSettings(r);
+  ts.sampler.threads = run.threads;
+  sample::TextureBuffers buffers(1, 1, 4);
+  sample::Progress progress;
+  sample::TextureSummary summary;
+  {
+    ProgressBar bar(object.name, progress, !run.quiet);
+    summary = sample::bakeTexture(*evaluator, &mask, ts, kSurfaceGroup, buffers, &progress);
   }
-  return 0;
+  if (summary.nonFiniteTexels > 0 && !r.keepUnbounded) {
+    const std::vector<std::string> causes = unboundedCauses(scene, jobModel(scene, job), r);
+    std::string why = causes.empty()
+                          ? "no single shader parameter explains it (the model's geometry or the shader itself)"
+                          : "caused by the parameter";
+    if (causes.size() > 1) why += "s";
+    for (std::size_t k = 0; k < causes.size(); ++k) why += (k == 0 ? " " : ", ") + causes[k];
+    std::string flagText;
+    for (const auto& f : flagNames(summary.sampler.flags)) flagText += (flagText.empty() ? "" : ",") + f;
+    throw UnboundedTexels(object.name + ": " + std::to_string(summary.nonFiniteTexels) + " of " +
+                          std::to_string(summary.coveredTexels) +
+                          " texels have unbounded or non-finite bounds (shader " + object.material->shader_name() +
+                          "; " + why + "; flags: " + (flagText.empty() ? "none" : flagText) +
+                          "); nothing written (--keep-unbounded writes them anyway)");
+  }
+  TextureRunInfo info;
+  info.object = object.name;
+  info.material = object.materialName;
+  info.shader = object.material->shader_name();
+  info.model = object.model;
+  info.arith = arith;
+  info.spp = r.spp;
+  info.tolerance = r.tolerance;
+  info.subLevels = arith == sample::Arithmetic::Point ? 0 : r.subtexel;
+  info.texelBudget = arith == sample::Arithmetic::Point ? 0 : r.texelBudget;
+  info.dilate = r.dilate;
+  info.flags = flagNames(summary.sampler.flags);
+  info.inputs = shaders::inputs_to_string(object.material->inputs());
+  info.modelNotes = object.modelNotes;
+  info.decisions = job.decisions;
+  const auto written = std::chrono::steady_clock::now();
+  // The object's folder is replaced whole: texture/ and the glTF copy new, the rest kept.
+  io::StagedFolder stage(sceneFolder / object.name, {"texture", "model.gltf", "model.bin"});
+  const fs::path objectFolder = stage.path();
+  fs::create_directories(objectFolder / "texture");
+  writeTextureOutputs(objectFolder / "texture", info, summary, buffers);
+  io::writeJsonAtomically(objectFolder / "texture" / "job.json", jobJson(job));
+  surface::GltfWriteOptions go;
+  go.base_color_uri = "texture/preview.png";
+  go.unlit = true;
+  go.blend = hasTransparency(buffers);
+  go.double_sided = true;
+  go.name = object.materialName;
+  surface::write_gltf(object.surface->tessellate(r.meshResolution), (objectFolder / "model.gltf").string(), go);
+  stage.commit();
+  printSummary(object.name, info, r, summary);
+  for (const std::string& note : info.modelNotes) std::printf("  note: %s\n", note.c_str());
+  const auto end = std::chrono::steady_clock::now();
+  std::printf("  %.2f s in all (%.2f s writing the outputs)\n", std::chrono::duration<double>(end - start).count(),
+              std::chrono::duration<double>(end - written).count());
+  std::fflush(stdout);
+}
+
+int runTexture(const TextureOptions& o) {
+  Plan plan;
+  // Everything is read and checked before any output is touched.
+  const int rc = withExitCode([&] {
+    plan.scene = commandScene(o.scene, {o.model, o.shader, o.material, o.params});
+    plan.out = o.out;
+    plan.keepOtherObjects = !o.only.empty();  // a whole-scene bake starts a fresh manifest
+    const io::BakeSettings cli = commandLineLayer(o);
+    for (const io::Model* model : selectModels(plan.scene, o.only)) {
+      makeSceneObject(plan.scene, *model);  // checks the shader, its parameters and the surface
+      TextureJob settings = textureJob(cli.over(model->bake.over(plan.scene.bake)));
+      settings.symbols = o.symbols;
+      settings.meshResolution = o.meshResolution;
+      settings.keepUnbounded = o.keepUnbounded;
+      checkSettings(settings);
+      plan.jobs.push_back(planJob(plan.scene, *model, o.out, settings));
+    }
+  });
+  if (rc != 0) return rc;
+  return runPlan(plan, {o.threads, o.quiet});
 }
 
 }  // namespace bake

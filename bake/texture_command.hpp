@@ -2,9 +2,15 @@
 // `bake texture`: bake every object of a scene (or one object given on the command line) into
 // textures with guaranteed per-texel bounds, and write the outputs of bake/io/README.md.
 #include <CLI/App.hpp>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "io/scene.hpp"
+#include "job.hpp"
+#include "plan.hpp"
+#include "scene_object.hpp"
 
 namespace bake {
 
@@ -32,6 +38,15 @@ struct TextureOptions {
 
 // Adds the subcommand; the callback stores its exit code in *exitCode.
 CLI::App* addTextureCommand(CLI::App& app, TextureOptions& options, int& exitCode);
+
+// The texture settings of one model: `layers` (command line over model over scene) over the
+// defaults; symbols, meshResolution and keepUnbounded keep TextureJob's defaults.
+TextureJob textureJob(const io::BakeSettings& layers);
+
+// Bakes one texture job into <sceneFolder>/<object>/: texture/ (with job.json) and the glTF copy
+// model.gltf/.bin, replaced together. Throws UnboundedTexels (nothing written) unless the job keeps them.
+void runTextureJob(const Job& job, const TextureJob& settings, const io::Scene& scene, const SceneObject& object,
+                   const std::filesystem::path& sceneFolder, const RunSettings& run);
 
 // Runs it; returns the exit code (0 ok, 2 bad input, 1 failure while baking or writing, 3 texels
 // unbounded or non-finite: nothing is written then unless keepUnbounded). Messages go to stderr,

@@ -132,6 +132,14 @@ io::OrderedJson textureStatsJson(const TextureRunInfo& info, const sample::Textu
                     {"darkest", std::ldexp(1.0, static_cast<int>(io::kHeatLowLog2))},
                     {"brightest", 1.0},
                     {"transparent", "outside the charts"}};
+  if (!info.decisions.is_null()) {
+    io::OrderedJson decisions = info.decisions;
+    for (const auto& skipped : decisions["skipped"]) j["skipped"].push_back(skipped);
+    decisions["skipped"].push_back({{"what", "texels outside the UV charts"},
+                                    {"count", b.width * b.height - s.chartTexels},
+                                    {"why", "no surface there: the sampler's chart mask never evaluates them"}});
+    j["auto"] = decisions;
+  }
   return j;
 }
 

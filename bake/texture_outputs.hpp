@@ -25,6 +25,9 @@ struct TextureRunInfo {
   std::vector<std::string> flags;       // names of the aa flags raised anywhere
   std::string inputs;                   // which inputs the shader reads
   std::vector<std::string> modelNotes;  // how the glTF was read (bake/io/gltf_checks.hpp)
+  // bake auto's decisions for the object, or null: then stats.json has them as "auto", and its
+  // "skipped" list names the products and levels skipped.
+  io::OrderedJson decisions;
 };
 
 // Fractions of baked texels whose bound width is below / within some thresholds.

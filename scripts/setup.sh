@@ -16,6 +16,7 @@ packages=(
   xvfb xauth
   python3-numpy python3-matplotlib python3-openimageio
   clang-14 libclang-rt-14-dev clang-format
+  parallel
 )
 
 missing=()

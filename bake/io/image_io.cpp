@@ -33,6 +33,9 @@ void writeExr(const std::filesystem::path& path, const Image& image) {
   if (image.channels == 4) spec.alpha_channel = 3;
   spec.attribute("compression", "zip");
   spec.attribute("oiio:ColorSpace", "Linear");
+  // A fixed date instead of the writer's clock: the same bake gives the same bytes, whenever and
+  // wherever it runs (a fanned-out bake is compared with one run here, file by file).
+  spec.attribute("DateTime", "1970:01:01 00:00:00");
   writeWithOiio(path, spec, image.pixels.data());
 }
 

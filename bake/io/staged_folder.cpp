@@ -1,10 +1,12 @@
 #include "io/staged_folder.hpp"
 
 #include <fcntl.h>
-#include <stdio.h>  // renameat2 (glibc >= 2.28)
+#include <stdio.h>
+#include <sys/file.h>  // renameat2 (glibc >= 2.28)
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <atomic>
 #include <cerrno>
 #include <cstring>
@@ -63,10 +65,45 @@ void syncTree(const fs::path& folder) {
   syncPath(folder, true);
 }
 
+// Waits for the exclusive lock of `target` (`.<name>.lock` beside it) and returns its descriptor.
+int lockTarget(const fs::path& target) {
+  std::string name(1, '.');  // built piecewise: GCC 12 warns (-Wrestrict) about "." + string + ".lock"
+  name += target.filename().string();
+  name += ".lock";
+  const fs::path file = target.parent_path() / name;
+  const int fd = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) fail("create", file, std::strerror(errno));
+  while (::flock(fd, LOCK_EX) != 0)
+    if (errno != EINTR) {
+      const int e = errno;
+      ::close(fd);
+      fail("lock", file, std::strerror(e));
+    }
+  return fd;
+}
+
+// The staging folders of `target` that killed processes left (called with the target's lock held).
+void removeLeftStagingFolders(const fs::path& target) {
+  std::string prefix(1, '.');
+  prefix += target.filename().string();
+  prefix += kStagingFolderMarker;
+  std::error_code ec;
+  std::vector<fs::path> left;
+  for (fs::directory_iterator it(target.parent_path(), ec), end; !ec && it != end; it.increment(ec))
+    if (it->path().filename().string().rfind(prefix, 0) == 0) left.push_back(it->path());
+  for (const fs::path& p : left) {
+    std::error_code failed;
+    fs::remove_all(p, failed);
+    if (!failed) std::fprintf(stderr, "bake: removed %s, left behind by a bake that did not finish\n", p.c_str());
+  }
+}
+
 }  // namespace
 
 StagedFolder::StagedFolder(fs::path target, std::vector<std::string> replaced) : target_(std::move(target)) {
   const fs::path parent = target_.parent_path();
+  lock_ = lockTarget(target_);
+  removeLeftStagingFolders(target_);
   std::string name(1, '.');
   name += target_.filename().string();
   name += kStagingFolderMarker;
@@ -77,7 +114,11 @@ StagedFolder::StagedFolder(fs::path target, std::vector<std::string> replaced) :
   registerTemporary(staging_);
   std::error_code ec;
   fs::remove_all(staging_, ec);
-  if (!fs::create_directory(staging_, ec)) fail("create", staging_, ec ? ec.message() : "it exists");
+  if (!fs::create_directory(staging_, ec)) {
+    unregisterTemporary(staging_);
+    ::close(lock_);
+    fail("create", staging_, ec ? ec.message() : "it exists");
+  }
   try {
     const bool existing = fs::is_directory(fs::status(target_, ec));  // a missing target is no error
     ec.clear();
@@ -91,15 +132,18 @@ StagedFolder::StagedFolder(fs::path target, std::vector<std::string> replaced) :
   } catch (...) {
     fs::remove_all(staging_, ec);
     unregisterTemporary(staging_);
+    ::close(lock_);
     throw;
   }
 }
 
 StagedFolder::~StagedFolder() {
-  if (committed_) return;
-  std::error_code ignored;
-  fs::remove_all(staging_, ignored);
-  unregisterTemporary(staging_);
+  if (!committed_) {
+    std::error_code ignored;
+    fs::remove_all(staging_, ignored);
+    unregisterTemporary(staging_);
+  }
+  ::close(lock_);  // releases the lock
 }
 
 void StagedFolder::commit() {

@@ -5,6 +5,12 @@
 // staging folder is the complete new set. commit() flushes it and swaps it in with one
 // renameat2(RENAME_EXCHANGE); the old set is then removed. Until then the old folder is untouched,
 // and an exception or a signal (temporaries.hpp) removes the staging folder.
+//
+// Several processes may stage the same target (jobs of one plan write different products of one
+// object, possibly on different machines sharing the folder): each holds an exclusive flock on
+// `.<name>.lock` beside the target from construction to destruction, so they take turns and none
+// carries over a set that another is about to replace. Under that lock a staging folder of the
+// target is never anyone else's: the ones found are left by killed processes and removed.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -31,6 +37,7 @@ class StagedFolder {
 
  private:
   std::filesystem::path target_, staging_;
+  int lock_ = -1;  // the flock'ed file descriptor
   bool committed_ = false;
 };
 

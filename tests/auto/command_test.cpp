@@ -68,15 +68,20 @@ TEST_F(AutoCommand, SkipsTheLightFieldOfAViewIndependentMaterialAndTheBrdfFitOfA
   EXPECT_FALSE(ball["svbrdf"]["needed"].get<bool>());
   EXPECT_EQ(ball["svbrdf"]["analysis"]["verdict"], "independent");
 
-  // marble: both, and this build says honestly that it did not build them.
+  // marble: both, built.
   const auto& teapot = objectIn(all, "teapot")["products"];
   for (const char* product : {"lightfield", "svbrdf"}) {
     EXPECT_TRUE(teapot[product]["needed"].get<bool>()) << product;
     EXPECT_EQ(teapot[product]["analysis"]["verdict"], "dependent") << product;
-    if (!teapot[product]["built"].get<bool>()) {
-      EXPECT_NE(teapot[product]["note"].get<std::string>().find("not built in this build"), std::string::npos);
-    }
+    EXPECT_TRUE(teapot[product]["built"].get<bool>()) << product;
+    EXPECT_TRUE(fs::exists(scene() / "teapot" / product / "job.json")) << product;
   }
+  const nlohmann::json manifest = readJson(scene() / "manifest.json");
+  for (const auto& o : manifest["objects"])
+    if (o["name"] == "teapot") {
+      EXPECT_TRUE(o.contains("lightfield"));
+      EXPECT_TRUE(o.contains("svbrdf"));
+    }
 
   // The texture statistics record the same, in their "skipped" list and an "auto" section.
   const nlohmann::json floorStats = readJson(scene() / "floor/texture/stats.json");

@@ -34,11 +34,11 @@ struct RunResult {
   std::string out, err;
 };
 
-// Runs `bake <args>` (args are passed through the shell: quote as needed).
-inline RunResult runBake(const std::string& args, const fs::path& workdir) {
+// Runs a shell command line in `workdir`, its output captured.
+inline RunResult runShell(const std::string& command, const fs::path& workdir) {
   const fs::path outFile = workdir / ".stdout", errFile = workdir / ".stderr";
-  const std::string cmd = "cd '" + workdir.string() + "' && '" + bakeExecutable().string() + "' " + args + " >'" +
-                          outFile.string() + "' 2>'" + errFile.string() + "'";
+  const std::string cmd =
+      "cd '" + workdir.string() + "' && " + command + " >'" + outFile.string() + "' 2>'" + errFile.string() + "'";
   const int status = std::system(cmd.c_str());
   RunResult r;
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -49,6 +49,11 @@ inline RunResult runBake(const std::string& args, const fs::path& workdir) {
   fs::remove(outFile);
   fs::remove(errFile);
   return r;
+}
+
+// Runs `bake <args>` (args are passed through the shell: quote as needed).
+inline RunResult runBake(const std::string& args, const fs::path& workdir) {
+  return runShell("'" + bakeExecutable().string() + "' " + args, workdir);
 }
 
 // Every file under a folder with its bytes (to prove a failed run touched nothing).

@@ -108,11 +108,17 @@ TEST(OutputSet, StaleTemporariesAreRemovedByTheNextRun) {
   std::ofstream(stale[0] / "texture" / "value.exr") << "half";
   std::ofstream(stale[1]) << "{";
   std::ofstream(stale[2]) << "half";
-  // A running process's temporary (this test's) is not stale.
-  const fs::path running = scene / (".sphere.staging-" + live + "-7");
+  // A running process's temporary (this test's) is not stale: not even when its object's lock is
+  // free (a process stages an object only with its lock held, so one of the bake's own object,
+  // found under that lock, is stale whatever its process id).
+  const fs::path running = scene / (".other.staging-" + live + "-7");
   fs::create_directories(running);
+  const fs::path unlocked = scene / (".sphere.staging-" + live + "-8");
+  fs::create_directories(unlocked);
   const RunResult r = runBake(bake, dir);
   ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_FALSE(fs::exists(unlocked));
+  EXPECT_NE(r.err.find(unlocked.filename().string()), std::string::npos) << r.err;
   for (const fs::path& p : stale) {
     EXPECT_FALSE(fs::exists(p)) << p;
     EXPECT_NE(r.err.find(p.filename().string()), std::string::npos) << r.err;

@@ -1,0 +1,49 @@
+// Replacing an object's folder as a whole while another process or thread replaces other parts of
+// it: each holds the object's lock, so neither loses what the other wrote.
+#include "io/staged_folder.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <fstream>
+#include <thread>
+
+#include "test_folder.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+void writeFile(const fs::path& p, const std::string& text) {
+  fs::create_directories(p.parent_path());
+  std::ofstream(p) << text;
+}
+
+TEST(StagedFolder, TwoStagersOfOneFolderTakeTurnsAndKeepEachOthersParts) {
+  const fs::path dir = test_support::test_folder();
+  const fs::path target = dir / "teapot";
+  writeFile(target / "old" / "kept.txt", "old");
+  std::atomic<bool> firstStaged{false};
+  std::thread first([&] {
+    bake::io::StagedFolder stage(target, {"texture"});
+    firstStaged = true;
+    // Long enough that the second stager, without the lock, would carry over the set without
+    // texture/ and commit after this one.
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    writeFile(stage.path() / "texture" / "value.txt", "texture");
+    stage.commit();
+  });
+  while (!firstStaged) std::this_thread::yield();
+  {
+    bake::io::StagedFolder stage(target, {"lightfield"});  // waits for the first
+    writeFile(stage.path() / "lightfield" / "slabs.txt", "slabs");
+    stage.commit();
+  }
+  first.join();
+  EXPECT_TRUE(fs::exists(target / "texture" / "value.txt"));
+  EXPECT_TRUE(fs::exists(target / "lightfield" / "slabs.txt"));
+  EXPECT_TRUE(fs::exists(target / "old" / "kept.txt"));
+}
+
+}  // namespace
