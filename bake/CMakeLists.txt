@@ -1,30 +1,37 @@
-# The bake command and its glue: scene objects -> area evaluators -> the sampler -> output files.
-# bake_lib holds everything but main() so tests can drive it. It needs the number types (aa) and
-# the shaders and surfaces (shaders, surface, shading).
-add_library(bake_lib STATIC
-  auto_analysis.cpp auto_command.cpp auto_resolution.cpp  # bake auto (evidence)
-  chart_coverage.cpp
-  command_args.cpp  # shared by the texture, lightfield and svbrdf commands
-  fanout_commands.cpp  # bake plan, run, merge
-  job.cpp plan.cpp  # typed jobs: what every command plans, runs and merges
-  lightfield_command.cpp
-  lightfield_outputs.cpp
-  progress_bar.cpp
-  scene_object.cpp
-  shader_evaluator.cpp
-  svbrdf_command.cpp
-  texture_command.cpp
-  texture_outputs.cpp
-  world_surface.cpp)
-target_include_directories(bake_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(bake_lib
-  PUBLIC bake_sample bake_io bake_svbrdf bake_aa shaders surface shading glm::glm
+# The bake command in four libraries, one per folder, each depending only on those before it:
+#   scene/  scene objects in world space, their shader evaluators and chart coverage (the glue
+#           between the scene file and the sampler);
+#   auto/   bake auto's analyses: which products a material needs, the resolution a camera resolves;
+#   jobs/   typed jobs, plans and the merge into the manifest, and one runner per product with
+#           its output writers;
+#   cmd/    the command lines (one *_command per subcommand) and main().
+# bake_lib is all of them, for the tests.
+add_library(bake_scene STATIC
+  scene/chart_coverage.cpp scene/scene_object.cpp scene/shader_evaluator.cpp scene/world_surface.cpp)
+target_include_directories(bake_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bake_scene
+  PUBLIC bake_sample bake_io bake_aa shaders surface shading glm::glm
   PRIVATE project_options)
-if(TARGET CLI11::CLI11)
-  target_link_libraries(bake_lib PUBLIC CLI11::CLI11)
-endif()
 
-target_link_libraries(bake_lib PUBLIC bake_lightfield_acquisition)  # `bake lightfield`
+add_library(bake_auto STATIC auto/auto_analysis.cpp auto/auto_resolution.cpp)
+target_link_libraries(bake_auto PUBLIC bake_scene PRIVATE project_options)
 
-add_executable(bake main.cpp)
-target_link_libraries(bake PRIVATE bake_lib project_options)
+add_library(bake_jobs STATIC
+  jobs/job.cpp jobs/plan.cpp jobs/progress_bar.cpp
+  jobs/texture_job.cpp jobs/texture_outputs.cpp
+  jobs/lightfield_job.cpp jobs/lightfield_outputs.cpp
+  jobs/svbrdf_job.cpp)
+target_link_libraries(bake_jobs
+  PUBLIC bake_scene bake_svbrdf bake_lightfield_acquisition
+  PRIVATE project_options)
+
+add_library(bake_cmd STATIC
+  cmd/auto_command.cpp cmd/command_args.cpp cmd/fanout_commands.cpp cmd/lightfield_command.cpp
+  cmd/svbrdf_command.cpp cmd/texture_command.cpp)
+target_link_libraries(bake_cmd PUBLIC bake_jobs bake_auto CLI11::CLI11 PRIVATE project_options)
+
+add_library(bake_lib INTERFACE)
+target_link_libraries(bake_lib INTERFACE bake_cmd)
+
+add_executable(bake cmd/main.cpp)
+target_link_libraries(bake PRIVATE bake_cmd project_options)

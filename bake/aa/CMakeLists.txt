@@ -13,6 +13,7 @@ endforeach()
 add_library(bake_aa STATIC
   fp_environment.cpp
   interval_elementary.cpp
+  taylor_model.cpp  # Taylor models over boxes, turned into affine forms (noise, normalize, Bezier blocks)
   affine.cpp
   affine_elementary.cpp
   provenance.cpp)

@@ -6,7 +6,7 @@
 #include <span>
 
 #include "shading/noise.hpp"
-#include "shading/taylor_model.hpp"
+#include "aa/taylor_model.hpp"
 
 namespace shading::detail {
 
@@ -124,40 +124,40 @@ void noise1_taylor(double c, int64_t i, uint32_t channel, Noise1Taylor& t) {
   }
 }
 
-using taylor::Frame;
+using aa::taylor::Frame;
 
 aa::Affine noise3_cell_block(const Vec3<aa::Affine>& f, const aa::Interval box[3], int64_t i, int64_t j, int64_t k,
                              uint32_t channel, Vec3<aa::Affine>* gradient) {
   const aa::Affine* const x[3] = {&f.x, &f.y, &f.z};
-  const Frame frame = taylor::frame_of(x, box, 3);
+  const Frame frame = aa::taylor::frame_of(x, box, 3);
   Noise3Taylor t;
   noise3_taylor(frame.c, i, j, k, channel, t);
   if (gradient) {
     const aa::Interval slope_bound(-kNoise3SlopeBound, kNoise3SlopeBound);
     double dc[4][4][4], de[4][4][4];
     for (int a = 0; a < 3; ++a) {
-      taylor::partial_coefficients(t.b, t.err, frame, a, dc, de);
-      (*gradient)[a] = taylor::to_form(dc, de, frame, x, kNoise3Scale, 0.0, slope_bound);
+      aa::taylor::partial_coefficients(t.b, t.err, frame, a, dc, de);
+      (*gradient)[a] = aa::taylor::to_form(dc, de, frame, x, kNoise3Scale, 0.0, slope_bound);
     }
   }
   // the value lies in [1/2 - 3K/4, 1/2 + 3K/4], inside [0, 1] (noise.hpp)
-  return taylor::to_form(t.b, t.err, frame, x, kNoise3Scale, 0.5, aa::Interval(0.0, 1.0));
+  return aa::taylor::to_form(t.b, t.err, frame, x, kNoise3Scale, 0.5, aa::Interval(0.0, 1.0));
 }
 
 aa::Interval noise3_cell_range(const aa::Interval box[3], int64_t i, int64_t j, int64_t k, uint32_t channel,
                                Vec3<aa::Interval>* gradient) {
-  const Frame frame = taylor::frame_of(box, 3);
+  const Frame frame = aa::taylor::frame_of(box, 3);
   Noise3Taylor t;
   noise3_taylor(frame.c, i, j, k, channel, t);
   if (gradient) {
     const aa::Interval slope_bound(-kNoise3SlopeBound, kNoise3SlopeBound);
     double dc[4][4][4], de[4][4][4];
     for (int a = 0; a < 3; ++a) {
-      taylor::partial_coefficients(t.b, t.err, frame, a, dc, de);
-      (*gradient)[a] = taylor::to_range(dc, de, frame, kNoise3Scale, 0.0, slope_bound);
+      aa::taylor::partial_coefficients(t.b, t.err, frame, a, dc, de);
+      (*gradient)[a] = aa::taylor::to_range(dc, de, frame, kNoise3Scale, 0.0, slope_bound);
     }
   }
-  return taylor::to_range(t.b, t.err, frame, kNoise3Scale, 0.5, aa::Interval(0.0, 1.0));
+  return aa::taylor::to_range(t.b, t.err, frame, kNoise3Scale, 0.5, aa::Interval(0.0, 1.0));
 }
 
 namespace {
@@ -217,8 +217,8 @@ aa::Affine common_linear_form(int axes, const aa::Affine* const x[], const doubl
     const double t0 = (G[0] * D[0] + G[1] * D[1]) + G[2] * D[2];  // (unused axes: exact zeros)
     slack = (8.0 * aa::kUnitRoundoff * slack) * (1.0 + 0x1p-40) + 0x1p-1000;
     const auto poly = coef_of(c);
-    taylor::Enclosure range;
-    const taylor::Enclosure rest = taylor::bernstein_rest(poly.coef, poly.err, cell.frame, t0, G, &range);
+    aa::taylor::Enclosure range;
+    const aa::taylor::Enclosure rest = aa::taylor::bernstein_rest(poly.coef, poly.err, cell.frame, t0, G, &range);
     lo = std::min(lo, aa::sub_down(rest.lo, slack));
     hi = std::max(hi, aa::add_up(rest.hi, slack));
     rlo = std::min(rlo, range.lo);
@@ -273,7 +273,7 @@ aa::Affine noise3_cells_block(const Vec3<aa::Affine>& p, const int64_t first[3],
         // the part of the box in this cell, in its fractional coordinates (outward rounded)
         Interval box[3];
         for (int a = 0; a < 3; ++a) box[a] = cell_part(pr[a] - Interval(double(c.at[a])));
-        c.frame = taylor::frame_of(box, 3);
+        c.frame = aa::taylor::frame_of(box, 3);
         noise3_taylor(c.frame.c, i + offset[0], j + offset[1], k + offset[2], channel, c.t);
       }
   if (n == 0) return aa::Affine::from_interval(Interval(0.0, 1.0));  // (an empty span: not from noise3_channel)
@@ -282,7 +282,7 @@ aa::Affine noise3_cells_block(const Vec3<aa::Affine>& p, const int64_t first[3],
     double dc[kNoiseCellCap][4][4][4], de[kNoiseCellCap][4][4][4];
     for (int a = 0; a < 3; ++a) {
       for (int c = 0; c < n; ++c)
-        taylor::partial_coefficients(cells[c].t.b, cells[c].t.err, cells[c].frame, a, dc[c], de[c]);
+        aa::taylor::partial_coefficients(cells[c].t.b, cells[c].t.err, cells[c].frame, a, dc[c], de[c]);
       (*gradient)[a] = common_linear_form(
           3, x, p0, H, cells, n,
           [&](int c) {
@@ -320,27 +320,27 @@ void noise1_coefficients(double c, int64_t i, uint32_t channel, double coef[4][4
 aa::Affine noise1_cell_block(const aa::Affine& f, const aa::Interval& box, int64_t i, uint32_t channel,
                              aa::Affine* slope) {
   const aa::Affine* const x[1] = {&f};
-  const Frame frame = taylor::frame_of(x, &box, 1);
+  const Frame frame = aa::taylor::frame_of(x, &box, 1);
   double coef[4][4][4], err[4][4][4];
   noise1_coefficients(frame.c[0], i, channel, coef, err);
   if (slope) {
     double dc[4][4][4], de[4][4][4];
-    taylor::partial_coefficients(coef, err, frame, 0, dc, de);
-    *slope = taylor::to_form(dc, de, frame, x, 2.0, 0.0, aa::Interval(-kNoise1SlopeBound, kNoise1SlopeBound));
+    aa::taylor::partial_coefficients(coef, err, frame, 0, dc, de);
+    *slope = aa::taylor::to_form(dc, de, frame, x, 2.0, 0.0, aa::Interval(-kNoise1SlopeBound, kNoise1SlopeBound));
   }
-  return taylor::to_form(coef, err, frame, x, 2.0, 0.5, aa::Interval(0.0, 1.0));
+  return aa::taylor::to_form(coef, err, frame, x, 2.0, 0.5, aa::Interval(0.0, 1.0));
 }
 
 aa::Interval noise1_cell_range(const aa::Interval& box, int64_t i, uint32_t channel, aa::Interval* slope) {
-  const Frame frame = taylor::frame_of(&box, 1);
+  const Frame frame = aa::taylor::frame_of(&box, 1);
   double coef[4][4][4], err[4][4][4];
   noise1_coefficients(frame.c[0], i, channel, coef, err);
   if (slope) {
     double dc[4][4][4], de[4][4][4];
-    taylor::partial_coefficients(coef, err, frame, 0, dc, de);
-    *slope = taylor::to_range(dc, de, frame, 2.0, 0.0, aa::Interval(-kNoise1SlopeBound, kNoise1SlopeBound));
+    aa::taylor::partial_coefficients(coef, err, frame, 0, dc, de);
+    *slope = aa::taylor::to_range(dc, de, frame, 2.0, 0.0, aa::Interval(-kNoise1SlopeBound, kNoise1SlopeBound));
   }
-  return taylor::to_range(coef, err, frame, 2.0, 0.5, aa::Interval(0.0, 1.0));
+  return aa::taylor::to_range(coef, err, frame, 2.0, 0.5, aa::Interval(0.0, 1.0));
 }
 
 aa::Affine noise1_cells_block(const aa::Affine& x, int64_t first, int64_t last, int64_t offset, uint32_t channel,
@@ -358,14 +358,14 @@ aa::Affine noise1_cells_block(const aa::Affine& x, int64_t first, int64_t last, 
     c.at[0] = i;
     c.at[1] = c.at[2] = 0;
     const Interval box = cell_part(pr - Interval(double(i)));
-    c.frame = taylor::frame_of(&box, 1);
+    c.frame = aa::taylor::frame_of(&box, 1);
     noise1_coefficients(c.frame.c[0], i + offset, channel, c.t.b, c.t.err);
   }
   if (n == 0) return aa::Affine::from_interval(Interval(0.0, 1.0));  // (an empty span: not from noise1_channel)
   if (slope) {
     double dc[kNoiseCellCap][4][4][4], de[kNoiseCellCap][4][4][4];
     for (int c = 0; c < n; ++c)
-      taylor::partial_coefficients(cells[c].t.b, cells[c].t.err, cells[c].frame, 0, dc[c], de[c]);
+      aa::taylor::partial_coefficients(cells[c].t.b, cells[c].t.err, cells[c].frame, 0, dc[c], de[c]);
     *slope = common_linear_form(
         1, xs, p0, H, cells, n,
         [&](int c) {

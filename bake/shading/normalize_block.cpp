@@ -10,12 +10,12 @@
 // and |n'''|^2 = D^6 (36 t - 72 t^2 + 45 t^3) / r^6 with t = |p|^2 / D^2 in [0, 1], at most 9 D^6 / r^6;
 // so each component's remainder is at most (1/6) 3 D^3 / r_min^3 = D^3 / (2 r_min^3), r_min the
 // smallest |v| over the box (which must stay away from 0). The quadratic part is then bounded
-// over the input forms' symbols (shading/taylor_model.hpp), so the result is at least as tight
+// over the input forms' symbols (aa/taylor_model.hpp), so the result is at least as tight
 // as dividing by the norm operation by operation to second order, with one new symbol per
 // component instead of some seven.
 #include <cmath>
 
-#include "shading/taylor_model.hpp"
+#include "aa/taylor_model.hpp"
 #include "shading/vec.hpp"
 
 namespace shading {
@@ -60,7 +60,7 @@ Vec3<aa::Affine> normalize(const Vec3<aa::Affine>& v) {
   if (!box[0].is_bounded() || !box[1].is_bounded() || !box[2].is_bounded()) return normalize_operations(v);
   const double rmin = norm_lower(box);
   const aa::Affine* const x[3] = {&v.x, &v.y, &v.z};
-  const taylor::Frame f = taylor::frame_of(x, box, 3);
+  const aa::taylor::Frame f = aa::taylor::frame_of(x, box, 3);
   // D^2 >= sum h_a^2, D^3 and r_min^3 rounded up and down; the remainder D^3 / (2 r_min^3) is
   // only worth it (and only finite) well away from the origin: D <= r_min / 2.
   double d2 = 0.0;
@@ -91,7 +91,7 @@ Vec3<aa::Affine> normalize(const Vec3<aa::Affine>& v) {
   const Interval inv_norm = Interval(1.0) / sqrt(Interval(std::max(norm2.lo(), aa::mul_down(rmin, rmin)), norm2.hi()));
   Vec3<aa::Affine> out;
   for (int i = 0; i < 3; ++i) {
-    taylor::Model m;
+    aa::taylor::Model m;
     m.t0 = n[i];
     m.e0 = e0;
     for (int a = 0; a < 3; ++a) {
@@ -109,8 +109,8 @@ Vec3<aa::Affine> normalize(const Vec3<aa::Affine>& v) {
       }
     }
     m.rest = remainder;
-    out[i] =
-        aa::intersect_bound(taylor::to_form(m, f, x, 1.0, 0.0, Interval(-1.0, 1.0)), unit_component(box[i] * inv_norm));
+    out[i] = aa::intersect_bound(aa::taylor::to_form(m, f, x, 1.0, 0.0, Interval(-1.0, 1.0)),
+                                 unit_component(box[i] * inv_norm));
   }
   return out;
 }

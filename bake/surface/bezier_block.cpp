@@ -4,7 +4,7 @@
 // with a new symbol) and some 90 linear operations per evaluation, and hands the shader forms
 // with 15 symbols. Instead, each polynomial (P from the coefficients a, and the factors of the
 // normal from au or aq and av) is shifted to the centre of (u, v) exactly in floating point
-// (shading/taylor_model.hpp: Taylor coefficients with rounding bounds), turned into a second-
+// (aa/taylor_model.hpp: Taylor coefficients with rounding bounds), turned into a second-
 // order Taylor model, and the normal and its derivatives are built from those models by the
 // product rule (cross products of models). Each output then becomes one form with the two
 // input symbols and one new symbol: its Taylor polynomial of degree 2, the quadratic part
@@ -15,14 +15,14 @@
 // partial derivatives, N = flip (Pu' x Pv') with Pu' = sum au v^i u^j (or, at an apex row,
 // Q = sum aq v^i u^j) and Pv' = sum av v^i u^j, and for Derivatives::Normal the partial
 // derivatives of that N.
-#include "shading/taylor_model.hpp"
+#include "aa/taylor_model.hpp"
 #include "surface/patch.hpp"
 
 namespace surface {
 
 namespace {
 
-namespace tm = shading::taylor;
+namespace tm = aa::taylor;
 
 using Coefs = std::array<std::array<Vec3<double>, 4>, 4>;
 

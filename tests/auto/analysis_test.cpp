@@ -9,7 +9,7 @@
 #include <span>
 
 #include "../bench/bake/bench_common.hpp"
-#include "auto_analysis.hpp"
+#include "auto/auto_analysis.hpp"
 #include "shaders/evaluate.hpp"
 #include "shaders/registry.hpp"
 

@@ -65,9 +65,9 @@ TEST(FanOut, PlanThenParallelRunsThenMergeGiveWhatBakeAutoGives) {
   EXPECT_FALSE(fs::exists(dir / "plan" / "demo" / "manifest.json"));
 
   // One process per job, in parallel, one thread each.
-  const RunResult run = runShell("parallel --halt now,fail=1 '" + bakeExecutable().string() +
-                                     "' run --quiet --threads 1 ::: plan/jobs/*.json",
-                                 dir);
+  const RunResult run = runShell(
+      "parallel --halt now,fail=1 '" + bakeExecutable().string() + "' run --quiet --threads 1 ::: plan/jobs/*.json",
+      dir);
   ASSERT_EQ(run.code, 0) << "GNU parallel (scripts/setup.sh installs it): " << run.err;
   const RunResult merge = runBake("merge plan", dir);
   ASSERT_EQ(merge.code, 0) << merge.err;

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "../bench/bake/bench_common.hpp"
-#include "auto_resolution.hpp"
+#include "auto/auto_resolution.hpp"
 
 namespace bake {
 namespace {

@@ -7,7 +7,7 @@
 
 #include "../bench/bake/wood_figures.hpp"
 #include "aa/aa.hpp"
-#include "world_surface.hpp"
+#include "scene/world_surface.hpp"
 
 using namespace bake;
 

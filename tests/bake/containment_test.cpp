@@ -8,11 +8,11 @@
 #include <gtest/gtest.h>
 
 #include "bench_objects.hpp"
-#include "chart_coverage.hpp"
+#include "scene/chart_coverage.hpp"
 #include "mpfr_shading.hpp"
 #include "sample/point_sampling.hpp"
 #include "sample/texture_bake.hpp"
-#include "shader_evaluator.hpp"
+#include "scene/shader_evaluator.hpp"
 #include "shaders/registry.hpp"
 
 using namespace bake;

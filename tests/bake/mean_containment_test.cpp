@@ -25,12 +25,12 @@
 #include <optional>
 
 #include "bench_objects.hpp"
-#include "chart_coverage.hpp"
+#include "scene/chart_coverage.hpp"
 #include "io/scene.hpp"
 #include "sample/point_sampling.hpp"
 #include "sample/texture_bake.hpp"
-#include "scene_object.hpp"
-#include "shader_evaluator.hpp"
+#include "scene/scene_object.hpp"
+#include "scene/shader_evaluator.hpp"
 #include "shaders/registry.hpp"
 #include "surface/gltf_io.hpp"
 #include "test_folder.hpp"

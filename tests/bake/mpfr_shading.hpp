@@ -5,13 +5,13 @@
 #include <stdexcept>
 
 #include "aa/aa.hpp"
-#include "scene_object.hpp"
+#include "scene/scene_object.hpp"
 #include "shaders/all_shaders.hpp"
 #include "shaders/evaluate.hpp"
 #include "shading/noise_impl.hpp"
 #include "shading/spline.hpp"
 #include "surface/parametric_surface.hpp"
-#include "world_surface.hpp"
+#include "scene/world_surface.hpp"
 
 namespace bake::testing {
 

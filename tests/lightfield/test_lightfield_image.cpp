@@ -22,7 +22,7 @@
 #include "lightfield/shading_scene.hpp"
 #include "render/camera.hpp"
 #include "render/image.hpp"
-#include "scene_object.hpp"
+#include "scene/scene_object.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

@@ -21,8 +21,8 @@
 #include "lightfield/shading_scene.hpp"
 #include "render/camera.hpp"
 #include "render/image.hpp"
-#include "scene_object.hpp"
-#include "shader_evaluator.hpp"
+#include "scene/scene_object.hpp"
+#include "scene/shader_evaluator.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

@@ -1,4 +1,4 @@
-// The Bernstein enclosure of a polynomial's remainder over a box (shading/taylor_model.hpp,
+// The Bernstein enclosure of a polynomial's remainder over a box (aa/taylor_model.hpp,
 // bernstein_rest): it contains P(c + d) - t0 - t1 . d, evaluated in MPFR with the coefficients
 // anywhere within their error bounds, at the box's corners (where the enclosure is exact up to
 // its rounding margin, so the margin is what is tested) and inside, for 1 to 3 axes, magnitudes
@@ -13,7 +13,7 @@
 
 #include "mpfr.hpp"
 #include "shading/noise_block.hpp"
-#include "shading/taylor_model.hpp"
+#include "aa/taylor_model.hpp"
 
 #ifndef BERNSTEIN_TRIAL_SCALE
 #define BERNSTEIN_TRIAL_SCALE 1  // the stress variant runs 100x the trials
@@ -24,7 +24,7 @@ namespace {
 using aa::Affine;
 using aa::Interval;
 using shadebake_test::Mp;
-namespace tm = shading::taylor;
+namespace tm = aa::taylor;
 
 struct Poly {
   double coef[4][4][4] = {};

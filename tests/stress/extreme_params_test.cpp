@@ -7,8 +7,8 @@
 #include <map>
 
 #include "../bench/bake/bench_common.hpp"
-#include "chart_coverage.hpp"
-#include "shader_evaluator.hpp"
+#include "scene/chart_coverage.hpp"
+#include "scene/shader_evaluator.hpp"
 #include "shaders/registry.hpp"
 #include "texel_checks.hpp"
 

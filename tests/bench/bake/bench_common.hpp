@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "io/scene.hpp"
-#include "scene_object.hpp"
+#include "scene/scene_object.hpp"
 
 namespace bake::bench {
 

@@ -16,7 +16,7 @@
 #include "bench_common.hpp"
 #include "sample/domain.hpp"
 #include "sample/texture_bake.hpp"
-#include "shader_evaluator.hpp"
+#include "scene/shader_evaluator.hpp"
 
 using namespace bake;
 

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "bench_common.hpp"
-#include "texture_command.hpp"
+#include "cmd/texture_command.hpp"
 
 int main(int argc, char** argv) {
   int repeat = 1, threads = 2;
@@ -34,12 +34,12 @@ int main(int argc, char** argv) {
   std::vector<double> times;
   for (int k = 0; k < repeat; ++k) {
     bake::TextureOptions o;
-    o.model = model;
-    o.shader = shader;
+    o.objects.model = model;
+    o.objects.shader = shader;
     o.res = res;
     o.tol = tol;
     o.threads = threads;
-    o.out = "out/bench/teapot";
+    o.objects.out = "out/bench/teapot";
     const auto t0 = std::chrono::steady_clock::now();
     const int rc = bake::runTexture(o);
     times.push_back(bake::bench::seconds(t0));

@@ -8,10 +8,10 @@
 #include <vector>
 
 #include "bench_common.hpp"
-#include "chart_coverage.hpp"
+#include "scene/chart_coverage.hpp"
 #include "sample/texture_bake.hpp"
-#include "shader_evaluator.hpp"
-#include "texture_outputs.hpp"
+#include "scene/shader_evaluator.hpp"
+#include "jobs/texture_outputs.hpp"
 
 namespace bake::bench {
 

@@ -30,10 +30,10 @@
 #include <vector>
 
 #include "../bake/bench_common.hpp"
-#include "chart_coverage.hpp"
+#include "scene/chart_coverage.hpp"
 #include "sample/point_sampling.hpp"
 #include "sample/texture_bake.hpp"
-#include "shader_evaluator.hpp"
+#include "scene/shader_evaluator.hpp"
 #include "shaders/registry.hpp"
 
 namespace fs = std::filesystem;

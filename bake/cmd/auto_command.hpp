@@ -1,0 +1,60 @@
+#pragma once
+// `bake auto`: bake what each object of a scene needs, and nothing else.
+//  - texture: always (through `bake texture`'s code, at the capped resolution);
+//  - light field: only when the material is view-dependent (auto_analysis.hpp: a witness, or no
+//    proof of independence);
+//  - BRDF fit: only when it is light-dependent;
+//  - the texture's finest level (its resolution) capped at what the scene's closest camera can
+//    resolve (auto_resolution.hpp);
+//  - texels outside the UV charts are never sampled (the sampler's chart mask).
+// Every decision is printed with its reason and recorded in the object's stats.json ("auto") and
+// in <out>/<scene>/auto.json.
+#include <CLI/App.hpp>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "auto/auto_analysis.hpp"
+#include "jobs/plan.hpp"
+
+namespace bake {
+
+struct AutoOptions {
+  std::string scene;
+  std::string out = "out";
+  std::vector<std::string> only;
+  std::optional<std::string> tol;
+  std::optional<std::string> arith;
+  int threads = 0;
+  int symbols = 16;
+  bool noCap = false;
+  bool noLightField = false;  // needed light fields are built unless this is set
+  bool noSvbrdf = false;      // needed BRDF fits likewise
+  // The light field's settings: those the light-field image test shows within mean FLIP 0.1 of
+  // direct shading on the demo's marble teapot (tests/lightfield/test_lightfield_image.cpp).
+  struct LightFieldSettings {
+    int surfaceRes = 32;
+    int viewRes = 4;
+    std::string cameraRes = "16";
+    std::string imageRes = "64";
+    int meshResolution = 16;  // quads per chart side of the tessellated proxy (`bake lightfield`'s default)
+  } lightField;
+  std::int64_t svbrdfRes = 128;
+  bool quiet = false;
+  bool keepUnbounded = false;  // as bake texture's --keep-unbounded
+  DirectionAnalysisSettings analysis;
+};
+
+CLI::App* addAutoCommand(CLI::App& app, AutoOptions& options, int& exitCode);
+// The options of `bake auto`, which `bake plan` takes too.
+void addAutoOptions(CLI::App* cmd, AutoOptions& options);
+
+// Reads the scene, analyses each object, prints the decisions and returns the jobs: per object its
+// texture (with the decisions), then the light field and BRDF maps it needs. Throws io::InputError.
+Plan planAuto(const AutoOptions& options);
+
+// planAuto, then runPlan: 0 ok, 2 bad input, 3 unbounded texels, 1 failure while baking or writing.
+int runAuto(const AutoOptions& options);
+
+}  // namespace bake

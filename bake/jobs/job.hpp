@@ -1,0 +1,116 @@
+#pragma once
+// A bake job: one product of one object of a scene file, every setting resolved. It is the unit of
+// work of every bake command: `bake texture|lightfield|svbrdf|auto` plan jobs and run them in this
+// process; `bake plan` writes them as files instead, `bake run JOB.json` runs one anywhere (a batch
+// engine's task), and `bake merge` collects what they made into the manifest (plan.hpp).
+//
+// Job files (<plan>/jobs/<object>.<product>.json) are JSON:
+//   {"format": "shadebake-job", "version": 1,
+//    "scene": "/abs/scene.json", "object": "teapot", "product": "texture" | "lightfield" | "svbrdf",
+//    "settings": {... the product's fields below, all of them ...},
+//    "decisions": {... bake auto's decisions for the object (texture jobs of an auto plan), else null},
+//    "out": ".."}      // the output folder, relative to the job file's folder (or absolute)
+// The product's folder keeps the job that made it as <object>/<product>/job.json (without "out"),
+// which is how `bake merge` knows that a job has run and that its outputs are this plan's.
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "io/json_io.hpp"
+#include "sample/texture_bake.hpp"
+
+namespace bake {
+
+enum class Product { Texture, LightField, Svbrdf };
+// "texture", "lightfield", "svbrdf": the name in job files and of the product's folder.
+const char* productName(Product product);
+
+// `bake texture`'s settings of one object: command line over model over scene over defaults.
+struct TextureJob {
+  std::int64_t width = 256, height = 256;
+  std::array<double, 4> tolerance{1.0 / 256, 1.0 / 256, 1.0 / 256, 1.0 / 256};  // on each texel's value
+  std::string arith = "aa";                                                     // aa, ia or ps
+  int spp = 16;                                                                 // point samples per texel (ps)
+  int subtexel = sample::kDefaultSubLevels;                                     // most halvings of a texel
+  int texelBudget = sample::kDefaultTexelBudget;  // most area samples one texel's refinement may take
+  int dilate = 4;
+  int symbols = 16;         // affine symbol budget K
+  int meshResolution = 16;  // quads per chart side of model.gltf (a parametric surface)
+  bool keepUnbounded = false;
+};
+
+// `bake lightfield`'s settings.
+struct LightFieldJob {
+  int surfaceRes = 128;  // acquisition cells along s and t
+  int viewRes = 8;       // acquisition cells along each view axis of a cube face
+  std::array<double, 4> tolerance{1.0 / 64, 1.0 / 64, 1.0 / 64, 1.0 / 64};
+  std::string arith = "aa";  // aa or ia
+  int symbols = 16;
+  double maxPointBound = 0.125;
+  std::array<int, 2> cameraRes{16, 16};  // camera-plane samples per slab
+  std::array<int, 2> imageRes{64, 64};   // image-plane samples per slab
+  double cameraDistance = 0;             // <= 0: the box diagonal
+  std::vector<std::string> slabs;        // of +x,-x,+y,-y,+z,-z; empty: all six
+  std::string format = "rgba16f";
+  int meshResolution = 16;
+  bool bruteForce = true;
+  bool interpolationEstimate = true;
+  std::string sheetSlab;  // empty: the one facing the scene camera
+  // Whether this job writes the object's model.gltf (the viewer's proxy). False when the object's
+  // texture job of the same plan writes it, so that two jobs never write the same file.
+  bool writesModel = true;
+};
+
+// `bake svbrdf`'s settings.
+struct SvbrdfJob {
+  int width = 64, height = 64;
+  int dilate = 4;
+  std::string acquisition = "uniform";  // uniform or adaptive (bake/svbrdf/README.md "Acquisition")
+  double tolerance = 0.125;             // adaptive: 2 x the non-linear remainder allowed
+  int cells = 4;                        // adaptive base grid: cells x 2 cells per hemisphere
+  int subLevels = 1;
+  int texelLevels = 1;
+  bool texelCentre = false;
+  int uniform = 4;    // uniform: n x 2n lights x n x 2n views
+  int texelGrid = 2;  // uniform: each sample the mean of n x n points of the texel
+  std::string weighting = "cos";
+  double relativeFloor = 0.0;  // > 0: relative residuals (fit_weights.hpp)
+  double fitCutDeg = 90.0;     // samples with light or view beyond this angle get no weight
+  double maxViewDeg = 85.0;
+  int tile = 8;
+  int symbols = 24;
+  int meshResolution = 16;
+};
+
+using JobSettings = std::variant<TextureJob, LightFieldJob, SvbrdfJob>;
+
+struct Job {
+  std::filesystem::path scene;  // the scene file (absolute); empty for a scene given on the command line
+  std::string object;           // the scene's model
+  std::filesystem::path out;    // the output folder: the product goes to <out>/<scene name>/<object>/<product>/
+  JobSettings settings;
+  io::OrderedJson decisions;  // bake auto's decisions for the object (its texture's stats.json "auto"), or null
+
+  Product product() const { return static_cast<Product>(settings.index()); }
+};
+
+// Throws io::InputError naming the setting when one is out of its range; the one check of a job's
+// settings, whether they come from a command line, a scene file or a job file.
+void checkSettings(const TextureJob& settings);
+void checkSettings(const LightFieldJob& settings);
+void checkSettings(const SvbrdfJob& settings);
+
+// The job as JSON, without "out": what a product folder's job.json holds.
+io::OrderedJson jobJson(const Job& job);
+// <object>.<product>.json
+std::string jobFileName(const Job& job);
+// A job file: jobJson plus "out" written relative to the file's folder when `out` lies below it.
+void writeJobFile(const std::filesystem::path& file, const Job& job);
+// Reads and checks a job file (format, version, product, every setting); InputError naming the
+// file and the key otherwise. A relative "out" is resolved against the file's folder.
+Job readJobFile(const std::filesystem::path& file);
+
+}  // namespace bake

@@ -1,0 +1,158 @@
+#include "jobs/lightfield_job.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <optional>
+
+#include "io/staged_folder.hpp"
+#include "jobs/lightfield_outputs.hpp"
+#include "lightfield/lightfield_bake.hpp"
+#include "shaders/registry.hpp"
+#include "surface/gltf_io.hpp"
+
+namespace fs = std::filesystem;
+namespace lf = lightfield;
+
+namespace bake {
+
+namespace {
+
+[[noreturn]] void bad(const std::string& what) { throw io::InputError(what); }
+
+std::optional<lf::SlabId> parseSlab(const std::string& name) {
+  for (const lf::SlabId id : lf::all_slab_ids())
+    if (lf::slab_name(id) == name) return id;
+  return std::nullopt;
+}
+
+// The acquisition and resampling options of a job (checkSettings has checked it).
+lf::LightFieldBakeOptions bakeOptions(const LightFieldJob& s, int threads) {
+  lf::LightFieldBakeOptions b;
+  lf::AcquisitionSettings& a = b.acquisition;
+  a.surface_resolution = s.surfaceRes;
+  a.view_resolution = s.viewRes;
+  a.tolerance = s.tolerance;
+  a.arithmetic = s.arith == "ia" ? sample::Arithmetic::Interval : sample::Arithmetic::Affine;
+  a.symbols = s.symbols;
+  a.max_point_bound = s.maxPointBound;
+  a.threads = threads;
+  b.resample.grid = lf::SlabGrid{s.cameraRes[0], s.cameraRes[1], s.imageRes[0], s.imageRes[1]};
+  b.resample.camera_distance = s.cameraDistance;
+  b.resample.value_format = *lf::parse_value_format(s.format);
+  for (const std::string& name : s.slabs) b.resample.slabs.push_back(*parseSlab(name));
+  b.resample.estimate_interpolation = s.interpolationEstimate;
+  b.brute_force = s.bruteForce;
+  return b;
+}
+
+// The slab whose rays the scene camera sends, if the field has it; else the first.
+int sheetSlab(const lf::LightField& field, const io::Camera& camera, const std::string& requested) {
+  if (!requested.empty()) {
+    const int k = field.find_slab(*parseSlab(requested));
+    if (k < 0) bad("--sheet-slab: the light field has no slab " + requested + " (see --slabs)");
+    return k;
+  }
+  const glm::dvec3 d(camera.target[0] - camera.eye[0], camera.target[1] - camera.eye[1],
+                     camera.target[2] - camera.eye[2]);
+  const int k = glm::length(d) > 0 ? field.find_slab(lf::slab_for_direction(d)) : -1;
+  return k >= 0 ? k : 0;
+}
+
+void printSummary(const LightFieldRunInfo& info, const lf::LightFieldBakeOptions& o, const lf::LightFieldBake& b) {
+  const lf::LightFieldBakeStats& st = b.stats;
+  const lf::SlabGrid& g = b.field.grid;
+  std::printf("%s: light field of %s on %s (mesh %d: %zu triangles), %zu slabs, camera %dx%d, image %dx%d, %s\n",
+              info.object.c_str(), info.shader.c_str(), info.model.c_str(), info.meshResolution, info.triangles,
+              b.field.slabs.size(), g.ns, g.nt, g.nu, g.nv, lf::to_string(b.field.value_format).c_str());
+  const lf::AcquisitionSettings& a = o.acquisition;
+  std::printf(
+      "  acquisition: surface %dx%d, view %dx%d per face, %s, tolerance %.6g, points with bounds above %.4g shaded "
+      "directly\n",
+      a.surface_resolution, a.surface_resolution, a.view_resolution, a.view_resolution,
+      a.arithmetic == sample::Arithmetic::Interval ? "ia" : "aa", a.tolerance[0], a.max_point_bound);
+  std::printf("  %-4s %-5s %10s %12s %12s %9s %12s %9s %8s\n", "face", "side", "cells", "area samples", "evaluations",
+              "leaves", "view-refined", "declined", "seconds");
+  if (b.acquisition)
+    for (const lf::FaceAcquisitionStats& f : b.acquisition->stats())
+      std::printf("  %-4s %-5s %10llu %12llu %12llu %9llu %12llu %9llu %8.2f\n", lf::slab_name(f.face).c_str(),
+                  f.front ? "front" : "back", static_cast<unsigned long long>(f.visible_cells),
+                  static_cast<unsigned long long>(f.area_samples),
+                  static_cast<unsigned long long>(f.sampler.shaderEvaluations),
+                  static_cast<unsigned long long>(f.leaves), static_cast<unsigned long long>(f.view_refined_leaves),
+                  static_cast<unsigned long long>(f.declined), f.sampler.seconds);
+  std::printf(
+      "  hierarchical: %.3f s in all: visibility %.3f s (%llu rays), acquisition %.3f s (%llu area samples, %llu "
+      "shader "
+      "evaluations over regions), resampling %.3f s (%llu rays, %llu hits, %llu shaded directly)\n",
+      st.hierarchical_seconds(), st.visibility.seconds, static_cast<unsigned long long>(st.visibility.rays),
+      st.acquisition_seconds, static_cast<unsigned long long>(st.area_samples),
+      static_cast<unsigned long long>(st.acquisition_evaluations), st.resample.seconds,
+      static_cast<unsigned long long>(st.resample.rays), static_cast<unsigned long long>(st.resample.hits),
+      static_cast<unsigned long long>(st.direct_fallbacks));
+  if (st.brute_force_run) {
+    const lf::BruteForceComparison& c = st.comparison;
+    std::printf("  brute force: %.3f s, %llu shader evaluations (point samples) for %llu sample rays\n",
+                st.brute_force.seconds, static_cast<unsigned long long>(st.brute_force.source_evaluations),
+                static_cast<unsigned long long>(st.brute_force.rays));
+    std::printf(
+        "  hierarchical against brute force over %llu covered samples: max |error| %.6g, mean %.6g, rms %.6g; "
+        "bound R max %.6g, mean %.6g; samples outside their bound: %llu\n",
+        static_cast<unsigned long long>(c.covered), c.max_abs_error, c.mean_abs_error, c.rms_error, c.max_bound,
+        c.mean_bound, static_cast<unsigned long long>(c.outside_bound));
+  }
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+void runLightFieldJob(const Job& job, const LightFieldJob& s, const io::Scene& scene, const SceneObject& object,
+                      const fs::path& sceneFolder, const RunSettings& run) {
+  const auto start = std::chrono::steady_clock::now();
+  // The mesh the slabs are cast against is the viewer's proxy (model.gltf).
+  const surface::TriangleMesh mesh = object.surface->tessellate(s.meshResolution);
+  lf::ShadingScene shading = lf::make_shading_scene(mesh, object.material, object.lights);
+  shading.eye = object.eye;
+  shading.ds = 1.0 / s.surfaceRes;
+  shading.dt = 1.0 / s.surfaceRes;
+  lf::LightFieldBakeOptions options = bakeOptions(s, run.threads);
+  options.resample.source = {{"object", object.name},
+                             {"material", object.materialName},
+                             {"shader", object.material->shader_name()},
+                             {"model", object.model}};
+  if (!run.quiet) std::fprintf(stderr, "%s: baking the light field...\n", object.name.c_str());
+  const lf::LightFieldBake result = lf::bake_light_field(shading, options);
+
+  LightFieldRunInfo info;
+  info.object = object.name;
+  info.material = object.materialName;
+  info.shader = object.material->shader_name();
+  info.model = object.model;
+  info.inputs = shaders::inputs_to_string(object.material->inputs());
+  info.meshResolution = s.meshResolution;
+  info.triangles = mesh.triangle_count();
+  info.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // The object's folder is replaced whole: lightfield/ (and the glTF copy, unless the object's
+  // texture job writes it) new, the rest kept.
+  std::vector<std::string> replaced = {"lightfield"};
+  if (s.writesModel) replaced.insert(replaced.end(), {"model.gltf", "model.bin"});
+  io::StagedFolder stage(sceneFolder / object.name, replaced);
+  const fs::path objectFolder = stage.path();
+  fs::create_directories(objectFolder / "lightfield");
+  writeLightFieldOutputs(objectFolder / "lightfield", info, options, result,
+                         sheetSlab(result.field, scene.camera, s.sheetSlab));
+  io::writeJsonAtomically(objectFolder / "lightfield" / "job.json", jobJson(job));
+  if (s.writesModel) {
+    surface::GltfWriteOptions go;
+    if (fs::exists(objectFolder / "texture" / "preview.png")) go.base_color_uri = "texture/preview.png";
+    go.unlit = true;
+    go.double_sided = true;
+    go.name = object.materialName;
+    surface::write_gltf(mesh, (objectFolder / "model.gltf").string(), go);
+  }
+  stage.commit();
+  printSummary(info, options, result);
+  std::printf("  %.2f s in all\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  std::fflush(stdout);
+}
+
+}  // namespace bake

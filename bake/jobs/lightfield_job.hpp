@@ -1,0 +1,19 @@
+#pragma once
+// The light-field product of one object: the job that acquires it (bake/lightfield), resamples it
+// into slabs and writes lightfield/ (lightfield_outputs.hpp) and, when it is the proxy's writer,
+// the glTF copy.
+#include <filesystem>
+
+#include "io/scene.hpp"
+#include "jobs/job.hpp"
+#include "jobs/plan.hpp"
+#include "scene/scene_object.hpp"
+
+namespace bake {
+
+// Bakes one light-field job into <sceneFolder>/<object>/lightfield/ (with job.json), and the glTF
+// copy when the job writes it, replaced together.
+void runLightFieldJob(const Job& job, const LightFieldJob& settings, const io::Scene& scene, const SceneObject& object,
+                      const std::filesystem::path& sceneFolder, const RunSettings& run);
+
+}  // namespace bake

@@ -1,0 +1,153 @@
+#include "jobs/lightfield_outputs.hpp"
+
+#include <cmath>
+
+#include "aa/flags.hpp"
+#include "io/colour.hpp"
+#include "lightfield/container.hpp"
+
+namespace bake {
+
+namespace lf = lightfield;
+
+io::Image8 contactSheet(const lf::LightField& field, int slab) {
+  const lf::SlabGrid& g = field.grid;
+  const int w = g.ns * (g.nu + 1) - 1, h = g.nt * (g.nv + 1) - 1;
+  io::Image linear(w, h, 4);
+  const lf::SlabSamples& s = field.slabs.at(std::size_t(slab));
+  for (int j = 0; j < g.nt; ++j)
+    for (int i = 0; i < g.ns; ++i)
+      for (int l = 0; l < g.nv; ++l)
+        for (int k = 0; k < g.nu; ++k) {
+          const std::size_t n = g.index(i, j, k, l);
+          for (int c = 0; c < 4; ++c)
+            linear.at(i * (g.nu + 1) + k, j * (g.nv + 1) + l, c) = s.value[4 * n + std::size_t(c)];
+        }
+  return io::previewFromPremultiplied(linear);
+}
+
+namespace {
+
+io::OrderedJson resampleJson(const lf::ResampleStats& s) {
+  io::OrderedJson j;
+  j["rays"] = s.rays;
+  j["hits"] = s.hits;
+  j["source_evaluations"] = s.source_evaluations;
+  j["seconds"] = s.seconds;
+  return j;
+}
+
+// JSON has no infinity: unbounded numbers are null.
+io::OrderedJson number(double x) { return std::isfinite(x) ? io::OrderedJson(x) : io::OrderedJson(nullptr); }
+
+std::string flagText(std::uint32_t bits) {
+  return aa::to_string(aa::Flags::from_bits(static_cast<std::uint8_t>(bits)));
+}
+
+}  // namespace
+
+io::OrderedJson lightFieldStatsJson(const LightFieldRunInfo& info, const lf::LightFieldBakeOptions& o,
+                                    const lf::LightFieldBake& bake) {
+  const lf::LightFieldBakeStats& st = bake.stats;
+  const lf::AcquisitionSettings& a = o.acquisition;
+  io::OrderedJson j;
+  j["object"] = info.object;
+  j["material"] = info.material;
+  j["shader"] = info.shader;
+  j["inputs"] = info.inputs;
+  j["model"] = info.model;
+  j["mesh"] = {{"resolution", info.meshResolution}, {"triangles", info.triangles}};
+  const lf::SlabGrid& g = bake.field.grid;
+  j["slabs"] = io::OrderedJson::array();
+  for (const auto& s : bake.field.slabs) j["slabs"].push_back(lf::slab_name(s.geometry.id));
+  j["camera_resolution"] = {g.ns, g.nt};
+  j["image_resolution"] = {g.nu, g.nv};
+  j["camera_distance"] = bake.field.camera_distance;
+  j["value_format"] = lf::to_string(bake.field.value_format);
+
+  io::OrderedJson acq;
+  acq["surface_resolution"] = a.surface_resolution;
+  acq["view_resolution"] = a.view_resolution;
+  acq["view_parameterisation"] = "cube faces, gnomonic (a, b) in [-1, 1]^2 (bake/lightfield/view_directions.hpp)";
+  acq["arith"] = a.arithmetic == bake::sample::Arithmetic::Interval ? "ia" : "aa";
+  acq["tolerance"] = a.tolerance;
+  acq["symbols"] = a.symbols;
+  acq["max_point_bound"] = a.max_point_bound;
+  acq["seconds"] = st.acquisition_seconds;
+  acq["area_samples"] = st.area_samples;
+  acq["shader_evaluations"] = st.acquisition_evaluations;
+  acq["flags"] = flagText(st.flags);
+  std::uint64_t refined = 0, leaves = 0;
+  acq["faces"] = io::OrderedJson::array();
+  if (bake.acquisition)
+    for (const lf::FaceAcquisitionStats& f : bake.acquisition->stats()) {
+      io::OrderedJson fj;
+      fj["face"] = lf::slab_name(f.face);
+      fj["side"] = f.front ? "front" : "back";
+      fj["visible_cells"] = f.visible_cells;
+      fj["area_samples"] = f.area_samples;
+      fj["shader_evaluations"] = f.sampler.shaderEvaluations;
+      fj["leaves"] = f.leaves;
+      fj["view_refined_leaves"] = f.view_refined_leaves;
+      fj["max_split_level"] = f.max_split_level;
+      fj["declined"] = f.declined;
+      fj["unknown_provenance"] = f.unknown_provenance;
+      fj["unresolved"] = f.unresolved;
+      fj["seconds"] = f.sampler.seconds;
+      acq["faces"].push_back(fj);
+      refined += f.view_refined_leaves;
+      leaves += f.leaves;
+    }
+  acq["leaves"] = leaves;
+  acq["view_refined_leaves"] = refined;
+  j["acquisition"] = acq;
+
+  j["visibility"] = resampleJson(st.visibility);
+  io::OrderedJson rs = resampleJson(st.resample);
+  rs["direct_fallbacks"] = st.direct_fallbacks;
+  rs["unshaded_hits"] = st.unshaded_hits;
+  j["resample"] = rs;
+  j["hierarchical_seconds"] = st.hierarchical_seconds();
+  j["hierarchical_shader_evaluations"] = st.acquisition_evaluations + st.direct_fallbacks;
+
+  io::OrderedJson bf;
+  bf["run"] = st.brute_force_run;
+  if (st.brute_force_run) {
+    bf["rays"] = st.brute_force.rays;
+    bf["hits"] = st.brute_force.hits;
+    bf["shader_evaluations"] = st.brute_force.source_evaluations;
+    bf["seconds"] = st.brute_force.seconds;
+    const lf::BruteForceComparison& c = st.comparison;
+    io::OrderedJson cj;
+    cj["samples"] = c.samples;
+    cj["covered"] = c.covered;
+    cj["max_abs_error"] = number(c.max_abs_error);
+    cj["mean_abs_error"] = number(c.mean_abs_error);
+    cj["rms_error"] = number(c.rms_error);
+    cj["outside_bound"] = c.outside_bound;
+    cj["max_bound"] = number(c.max_bound);
+    cj["mean_bound"] = number(c.mean_bound);
+    bf["comparison"] = cj;
+  }
+  j["brute_force"] = bf;
+
+  const lf::ErrorStats e = lf::error_stats(bake.field);
+  j["container"] = {{"samples", e.samples},
+                    {"covered", e.covered},
+                    {"acquisition_bound_max", number(e.acquisition_max)},
+                    {"acquisition_bound_mean", number(e.acquisition_mean)},
+                    {"interpolation_estimate_max", number(e.interpolation_max)},
+                    {"interpolation_estimate_mean", number(e.interpolation_mean)},
+                    {"total_max", number(e.total_max)}};
+  j["seconds"] = info.seconds;
+  return j;
+}
+
+void writeLightFieldOutputs(const std::filesystem::path& folder, const LightFieldRunInfo& info,
+                            const lf::LightFieldBakeOptions& options, const lf::LightFieldBake& bake, int sheet_slab) {
+  lf::save_lightfield(folder / "lightfield.sblf", bake.field);
+  io::writePng(folder / "contact_sheet.png", contactSheet(bake.field, sheet_slab));
+  io::writeJsonAtomically(folder / "stats.json", lightFieldStatsJson(info, options, bake));
+}
+
+}  // namespace bake

@@ -1,0 +1,170 @@
+#include "jobs/svbrdf_job.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+
+#include "scene/chart_coverage.hpp"
+#include "io/colour.hpp"
+#include "io/image_io.hpp"
+#include "io/manifest.hpp"
+#include "io/scene.hpp"
+#include "io/staged_folder.hpp"
+#include "jobs/progress_bar.hpp"
+#include "shaders/registry.hpp"
+#include "svbrdf/adaptive_acquisition.hpp"
+#include "svbrdf/gltf_copy.hpp"
+#include "svbrdf/gltf_material.hpp"
+#include "svbrdf/map_fit.hpp"
+#include "svbrdf/maps.hpp"
+#include "svbrdf/material_texel.hpp"
+
+namespace fs = std::filesystem;
+
+namespace bake {
+
+namespace {
+
+[[noreturn]] void bad(const std::string& what) { throw io::InputError(what); }
+
+std::unique_ptr<svbrdf::DirectionAcquisition> makeAcquisition(const SvbrdfJob& o) {
+  svbrdf::DirectionRange range;
+  range.max_view_deg = o.maxViewDeg;
+  if (o.acquisition == "adaptive") {
+    svbrdf::AdaptiveAcquisitionOptions a;
+    a.light_z_cells = a.view_z_cells = o.cells;
+    a.light_w_cells = a.view_w_cells = 2 * o.cells;
+    a.sub_levels = o.subLevels;
+    a.tolerance = o.tolerance;
+    a.texel_area = !o.texelCentre;
+    a.texel_levels = o.texelLevels;
+    a.range = range;
+    return std::make_unique<svbrdf::AdaptiveAcquisition>(a);
+  }
+  if (o.acquisition == "uniform") {
+    svbrdf::UniformAcquisitionOptions u;
+    u.light_z = u.view_z = o.uniform;
+    u.light_phi = u.view_phi = 2 * o.uniform;
+    u.jitter_in_texel = !o.texelCentre;
+    u.texel_grid = o.texelGrid;
+    u.range = range;
+    return std::make_unique<svbrdf::UniformAcquisition>(u);
+  }
+  bad("--acquisition: expected adaptive or uniform, got \"" + o.acquisition + "\"");
+}
+
+// The error map for people: bake/io's heat map of the relative RMS (log scale, 2^-12 .. 1).
+bake::io::Image8 fitErrorPng(const svbrdf::SvbrdfMaps& maps) {
+  bake::io::Image error(maps.width, maps.height, 1);
+  for (int j = 0; j < maps.height; ++j)
+    for (int i = 0; i < maps.width; ++i) error.at(i, j, 0) = maps.fit_error[maps.index(i, j)];
+  return bake::io::heatMap(error, maps.covered);
+}
+
+nlohmann::json statistics(const SceneObject& object, const svbrdf::SvbrdfMaps& maps, const svbrdf::MapFitStats& s,
+                          const svbrdf::DirectionAcquisition& acquisition, const SvbrdfJob& o, std::int64_t dilated,
+                          double seconds) {
+  nlohmann::json j = svbrdf::map_statistics(maps);
+  j["object"] = object.name;
+  j["material"] = object.materialName;
+  j["shader"] = object.material->shader_name();
+  j["model"] = object.model;
+  const double texels = static_cast<double>(std::max<std::int64_t>(1, s.texels_fitted));
+  j["acquisition"] = {{"strategy", acquisition.name()},
+                      {"setting", acquisition.setting()},
+                      {"max_view_deg", o.maxViewDeg},
+                      {"samples", s.acquisition.samples},
+                      {"samples_per_texel", static_cast<double>(s.acquisition.samples) / texels},
+                      {"area_evaluations", s.acquisition.area_evaluations},
+                      {"area_evaluations_per_texel_max", s.area_samples_max},
+                      {"point_evaluations", s.acquisition.point_evaluations},
+                      {"non_finite_samples_dropped", s.non_finite_samples},
+                      {"thread_seconds", s.acquisition.seconds}};
+  j["fit"] = {
+      {"solver", "box-constrained Levenberg-Marquardt (bounded_lm.hpp), Eigen LDLT, AutoDiff Jacobians"},
+      {"weighting", svbrdf::to_string(svbrdf::FitWeighting{o.weighting == "cos", o.fitCutDeg, o.relativeFloor})},
+      {"warm_start", true},
+      {"tile", o.tile},
+      {"lm_runs", s.lm_runs},
+      {"lm_iterations", s.lm_iterations},
+      {"thread_seconds", s.fit_seconds}};
+  j["texels"]["fitted"] = s.texels_fitted;
+  j["texels"]["skipped"] = s.texels_skipped;
+  j["texels"]["dilated"] = dilated;
+  j["threads"] = s.threads;
+  j["seconds"] = seconds;
+  return j;
+}
+
+}  // namespace
+
+void runSvbrdfJob(const Job& job, const SvbrdfJob& s, const SceneObject& object, const fs::path& sceneFolder,
+                  const RunSettings& run) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::unique_ptr<svbrdf::DirectionAcquisition> acquisition = makeAcquisition(s);
+  const std::string& name = object.name;
+  const sample::ChartMask mask = chartMask(*object.surface, s.width, s.height);
+  std::vector<std::uint8_t> covered(static_cast<std::size_t>(s.width) * s.height);
+  for (int j = 0; j < s.height; ++j)
+    for (int i = 0; i < s.width; ++i) covered[static_cast<std::size_t>(j) * s.width + i] = mask.covered(i, j) ? 1 : 0;
+  const double w = 1.0 / s.width, h = 1.0 / s.height;
+  const svbrdf::TexelFactory texels = [&](int i, int j) {
+    auto t = std::make_unique<svbrdf::MaterialTexel>(*object.material, *object.surface,
+                                                     surface::Rect{i * w, j * h, (i + 1) * w, (j + 1) * h});
+    t->set_symbols(s.symbols);
+    return t;
+  };
+  svbrdf::MapFitOptions mo;
+  mo.tile = s.tile;
+  mo.threads = run.threads;
+  mo.weighting.view_cosine = s.weighting == "cos";
+  mo.weighting.relative_floor = s.relativeFloor;
+  mo.weighting.max_angle_deg = s.fitCutDeg;
+  svbrdf::MapFitStats fitStats;
+  svbrdf::MapFitProgress progress;
+  svbrdf::SvbrdfMaps maps;
+  {
+    ProgressBar bar(name, progress, !run.quiet);
+    maps = svbrdf::fit_map(s.width, s.height, covered, texels, *acquisition, mo, fitStats, &progress);
+  }
+  bool blend = false;
+  for (std::size_t k = 0; k < maps.params.size(); ++k)
+    blend = blend || (maps.covered[k] && maps.opacity[k] < 1.0f - 1.0f / 1024.0f);
+  const std::int64_t dilated = svbrdf::dilate(maps, s.dilate);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const nlohmann::json stats = statistics(object, maps, fitStats, *acquisition, s, dilated, seconds);
+  // The object's folder is replaced whole: svbrdf/ new, the rest kept.
+  io::StagedFolder stage(sceneFolder / name, {"svbrdf"});
+  const fs::path folder = stage.path() / "svbrdf";
+  svbrdf::write_svbrdf_maps(folder, maps, stats);
+  svbrdf::write_gltf_textures(folder, maps);
+  bake::io::writePng(folder / "fit_error.png", fitErrorPng(maps));
+  io::writeJsonAtomically(folder / "job.json", jobJson(job));
+  svbrdf::GltfCopyOptions go;
+  go.material_name = object.materialName;
+  go.blend = blend;
+  go.double_sided = true;
+  svbrdf::write_svbrdf_gltf(object.surface->tessellate(s.meshResolution), folder / "model.gltf", go);
+  stage.commit();
+
+  const auto& e = stats["fit_error"];
+  std::printf("%s: %s on %s, %dx%d, %s acquisition (%s), %s\n", name.c_str(), object.material->shader_name().c_str(),
+              object.model.c_str(), s.width, s.height, acquisition->name().c_str(), acquisition->setting().c_str(),
+              svbrdf::to_string(mo.weighting).c_str());
+  std::printf(
+      "  %lld texels fitted, %lld skipped, %lld dilated; %.1f samples per texel, %llu area + %llu point "
+      "evaluations\n",
+      static_cast<long long>(fitStats.texels_fitted), static_cast<long long>(fitStats.texels_skipped),
+      static_cast<long long>(dilated),
+      static_cast<double>(fitStats.acquisition.samples) / std::max<std::int64_t>(1, fitStats.texels_fitted),
+      static_cast<unsigned long long>(fitStats.acquisition.area_evaluations),
+      static_cast<unsigned long long>(fitStats.acquisition.point_evaluations));
+  std::printf(
+      "  fit error mean %.4f median %.4f p95 %.4f max %.4f; acquisition %.2f s, fit %.2f s (thread time), %.2f s "
+      "on %d threads\n",
+      e["mean"].get<double>(), e["median"].get<double>(), e["p95"].get<double>(), e["max"].get<double>(),
+      fitStats.acquisition.seconds, fitStats.fit_seconds, seconds, fitStats.threads);
+  std::fflush(stdout);
+}
+
+}  // namespace bake

@@ -1,0 +1,16 @@
+#pragma once
+// The BRDF-map product of one object: the job that acquires and fits it (bake/svbrdf) and writes
+// svbrdf/ (maps, statistics, glTF copy with the KHR material extensions).
+#include <filesystem>
+
+#include "jobs/job.hpp"
+#include "jobs/plan.hpp"
+#include "scene/scene_object.hpp"
+
+namespace bake {
+
+// Fits one BRDF job into <sceneFolder>/<object>/svbrdf/ (with job.json), replaced as a whole.
+void runSvbrdfJob(const Job& job, const SvbrdfJob& settings, const SceneObject& object,
+                  const std::filesystem::path& sceneFolder, const RunSettings& run);
+
+}  // namespace bake

@@ -1,0 +1,22 @@
+#pragma once
+// The texture product of one object: its settings from the scene's layers, and the job that bakes
+// it (sample/texture_bake.hpp) and writes texture/ (texture_outputs.hpp) and the glTF copy.
+#include <filesystem>
+
+#include "io/scene.hpp"
+#include "jobs/job.hpp"
+#include "jobs/plan.hpp"
+#include "scene/scene_object.hpp"
+
+namespace bake {
+
+// The texture settings of one model: `layers` (command line over model over scene) over the
+// defaults; symbols, meshResolution and keepUnbounded keep TextureJob's defaults.
+TextureJob textureJob(const io::BakeSettings& layers);
+
+// Bakes one texture job into <sceneFolder>/<object>/: texture/ (with job.json) and the glTF copy
+// model.gltf/.bin, replaced together. Throws UnboundedTexels (nothing written) unless the job keeps them.
+void runTextureJob(const Job& job, const TextureJob& settings, const io::Scene& scene, const SceneObject& object,
+                   const std::filesystem::path& sceneFolder, const RunSettings& run);
+
+}  // namespace bake
