@@ -48,6 +48,26 @@ void AtomicFile::commit() {
   committed_ = true;
 }
 
+std::filesystem::path AtomicFileSet::stage(const std::filesystem::path& destination) {
+  const std::filesystem::path folder = destination.parent_path();
+  if (!folder.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(folder, ec);
+    if (ec) throw std::runtime_error("cannot create folder " + folder.string() + ": " + ec.message());
+  }
+  files_.push_back(std::make_unique<AtomicFile>(destination));
+  return files_.back()->temporary();
+}
+
+void AtomicFileSet::commit() {
+  for (const auto& f : files_) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(f->temporary(), ec))
+      throw std::runtime_error("cannot write " + f->destination().string() + ": its staged file was never written");
+  }
+  for (const auto& f : files_) f->commit();
+}
+
 void writeFileAtomically(const std::filesystem::path& destination, std::string_view bytes) {
   AtomicFile file(destination);
   {

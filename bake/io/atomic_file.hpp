@@ -3,7 +3,9 @@
 // once complete, so a failed or interrupted bake never leaves a corrupt or half-written file and
 // an existing output stays untouched until its replacement is ready.
 #include <filesystem>
+#include <memory>
 #include <string_view>
+#include <vector>
 
 namespace bake::io {
 
@@ -25,6 +27,22 @@ class AtomicFile {
   std::filesystem::path destination_;
   std::filesystem::path temporary_;
   bool committed_ = false;
+};
+
+// Files replaced together: each is written to the temporary that stage() returns (by any of the
+// single-file writers, which write it atomically in turn), and commit() renames them all over
+// their destinations only once every one is complete. A set destroyed uncommitted removes its
+// temporaries, so a failure halfway leaves every old file as it was.
+class AtomicFileSet {
+ public:
+  // The temporary to write `destination` to (creating its folder).
+  std::filesystem::path stage(const std::filesystem::path& destination);
+  // Throws std::runtime_error when a staged file was never written (then nothing is renamed) or
+  // a rename fails.
+  void commit();
+
+ private:
+  std::vector<std::unique_ptr<AtomicFile>> files_;
 };
 
 // Writes bytes to a file atomically (throws std::runtime_error on failure).

@@ -7,7 +7,6 @@ add_library(bake_svbrdf STATIC
   fit.cpp
   directions.cpp
   acquisition.cpp
-  atomic_files.cpp
   maps.cpp
   gltf_material.cpp
   material_texel.cpp

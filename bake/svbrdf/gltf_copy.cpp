@@ -1,6 +1,5 @@
 #include "svbrdf/gltf_copy.hpp"
 
-#include "svbrdf/atomic_files.hpp"
 #include "svbrdf/gltf_material.hpp"
 
 #include "io/atomic_file.hpp"
@@ -151,7 +150,7 @@ void write_svbrdf_gltf(const surface::TriangleMesh& mesh, const std::filesystem:
   doc["bufferViews"] = views;
   doc["accessors"] = accessors;
 
-  AtomicFileSet files_out;
+  bake::io::AtomicFileSet files_out;
   bake::io::writeFileAtomically(files_out.stage(gltf_path.parent_path() / bin_name), bin);
   bake::io::writeFileAtomically(files_out.stage(gltf_path), doc.dump(1) + "\n");
   files_out.commit();

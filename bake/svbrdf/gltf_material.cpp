@@ -1,6 +1,5 @@
 #include "svbrdf/gltf_material.hpp"
-
-#include "svbrdf/atomic_files.hpp"
+#include "io/atomic_file.hpp"
 
 #include "io/colour.hpp"
 #include "io/image_io.hpp"
@@ -58,7 +57,7 @@ void write_gltf_textures(const std::filesystem::path& folder, const SvbrdfMaps& 
       aniso.at(i, j, 1) = encode_unorm8(std::sin(g.anisotropy_angle) * 0.5 + 0.5);
       aniso.at(i, j, 2) = encode_unorm8(g.anisotropy_strength);
     }
-  AtomicFileSet files;
+  bake::io::AtomicFileSet files;
   bake::io::writePng(files.stage(folder / GltfTextureFiles::base_color), base);
   bake::io::writePng(files.stage(folder / GltfTextureFiles::metallic_roughness), mr);
   bake::io::writePng(files.stage(folder / GltfTextureFiles::normal), normal);

@@ -1,7 +1,5 @@
 #include "svbrdf/maps.hpp"
 
-#include "svbrdf/atomic_files.hpp"
-
 #include "io/atomic_file.hpp"
 #include "io/image_io.hpp"
 
@@ -111,7 +109,7 @@ void write_svbrdf_maps(const fs::path& folder, const SvbrdfMaps& maps, const nlo
       lobe.at(i, j, 2) = static_cast<float>(p.tangent_angle);
       error.at(i, j, 0) = maps.covered[k] ? maps.fit_error[k] : 0.0f;
     }
-  AtomicFileSet files;
+  bake::io::AtomicFileSet files;
   bake::io::writeExr(files.stage(folder / SvbrdfFiles::diffuse), diffuse);
   bake::io::writeExr(files.stage(folder / SvbrdfFiles::specular), specular);
   bake::io::writeExr(files.stage(folder / SvbrdfFiles::lobe), lobe);

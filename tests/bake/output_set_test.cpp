@@ -20,8 +20,7 @@ std::vector<std::string> temporariesUnder(const fs::path& dir) {
   std::vector<std::string> found;
   for (const auto& e : fs::recursive_directory_iterator(dir)) {
     const std::string name = e.path().filename().string();
-    if (name.find(".staging-") != std::string::npos || name.find(".tmp") != std::string::npos ||
-        name.find(".set") != std::string::npos)
+    if (name.find(".staging-") != std::string::npos || name.find(".tmp") != std::string::npos)
       found.push_back(fs::relative(e.path(), dir).string());
   }
   return found;

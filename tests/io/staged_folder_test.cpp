@@ -1,6 +1,9 @@
-// Replacing an object's folder as a whole while another process or thread replaces other parts of
-// it: each holds the object's lock, so neither loses what the other wrote.
+// Replacing outputs as a whole: an object's folder while another process or thread replaces other
+// parts of it (each holds the object's lock, so neither loses what the other wrote), and a set of
+// files together.
 #include "io/staged_folder.hpp"
+
+#include "io/atomic_file.hpp"
 
 #include <gtest/gtest.h>
 
@@ -44,6 +47,25 @@ TEST(StagedFolder, TwoStagersOfOneFolderTakeTurnsAndKeepEachOthersParts) {
   EXPECT_TRUE(fs::exists(target / "texture" / "value.txt"));
   EXPECT_TRUE(fs::exists(target / "lightfield" / "slabs.txt"));
   EXPECT_TRUE(fs::exists(target / "old" / "kept.txt"));
+}
+
+// Files replaced together: one never written fails the commit, and nothing is replaced.
+TEST(AtomicFileSet, UnwrittenStagedFileFailsTheCommitAndReplacesNothing) {
+  const fs::path folder = test_support::test_folder();
+  bake::io::writeFileAtomically(folder / "a.txt", "old");
+  {
+    bake::io::AtomicFileSet files;
+    bake::io::writeFileAtomically(files.stage(folder / "a.txt"), "new");
+    files.stage(folder / "b.txt");  // never written
+    EXPECT_THROW(files.commit(), std::runtime_error);
+  }
+  std::ifstream in(folder / "a.txt");
+  std::string text;
+  in >> text;
+  EXPECT_EQ(text, "old");
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(folder)) names.push_back(e.path().filename().string());
+  EXPECT_EQ(names, std::vector<std::string>{"a.txt"});
 }
 
 }  // namespace

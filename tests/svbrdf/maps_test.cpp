@@ -1,6 +1,5 @@
 // Parameter maps on disk (EXR through OpenImageIO), statistics, atomic replacement, and the glTF
 // approximation with its textures.
-#include "svbrdf/atomic_files.hpp"
 #include "svbrdf/directions.hpp"
 #include "svbrdf/gltf_material.hpp"
 #include "svbrdf/maps.hpp"
@@ -146,14 +145,13 @@ TEST(SvbrdfMaps, FailedWriteLeavesOldFilesUntouched) {
   broken.fit_error.pop_back();
   EXPECT_THROW(write_svbrdf_maps(folder, broken, nlohmann::json::object()), std::invalid_argument);
 
-  // A failure after six of the seven files were written: stats.json's temporary name is taken
-  // by a folder, so writing it fails. The six finished temporaries must be removed, the old
+  // A failure after six of the seven files were written: statistics that cannot be written as
+  // JSON (a string that is not UTF-8). The six finished temporaries must be removed, the old
   // outputs kept.
   SvbrdfMaps new_maps = random_maps(6, 5, 3);
-  fs::path blocker = folder / ("stats.set" + std::to_string(::getpid()) + "-6.json");
-  fs::create_directory(blocker);
-  EXPECT_THROW(write_svbrdf_maps(folder, new_maps, map_statistics(new_maps)), std::runtime_error);
-  fs::remove(blocker);
+  nlohmann::json unwritable = map_statistics(new_maps);
+  unwritable["note"] = std::string("\xff\xfe");
+  EXPECT_ANY_THROW(write_svbrdf_maps(folder, new_maps, unwritable));
   EXPECT_EQ(listing(folder), before);
   EXPECT_EQ(slurp(folder / "diffuse.exr"), old_diffuse);
   EXPECT_EQ(slurp(folder / "stats.json"), old_stats);
@@ -162,19 +160,6 @@ TEST(SvbrdfMaps, FailedWriteLeavesOldFilesUntouched) {
   write_svbrdf_maps(folder, new_maps, map_statistics(new_maps));
   EXPECT_NE(slurp(folder / "diffuse.exr"), old_diffuse);
   EXPECT_EQ(listing(folder), before);
-}
-
-TEST(AtomicFileSet, UnwrittenStagedFileFailsTheCommit) {
-  fs::path folder = fresh_folder("staged");
-  bake::io::writeFileAtomically(folder / "a.txt", "old");
-  {
-    AtomicFileSet files;
-    bake::io::writeFileAtomically(files.stage(folder / "a.txt"), "new");
-    files.stage(folder / "b.txt");  // never written
-    EXPECT_THROW(files.commit(), std::runtime_error);
-  }
-  EXPECT_EQ(slurp(folder / "a.txt"), "old");
-  EXPECT_EQ(listing(folder), std::set<std::string>{"a.txt"});
 }
 
 TEST(SvbrdfMaps, ReadingRejectsWrongFiles) {

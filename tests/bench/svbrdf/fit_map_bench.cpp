@@ -9,8 +9,8 @@
 // light_z = n gives n x 2n lights x n x 2n views per texel. jitter = 1 draws each sample at a
 // random point of the texel (the texel's mean BRDF, with the spatial variation as noise), 0 takes
 // all at the texel centre.
-#include "svbrdf/atomic_files.hpp"
 #include "svbrdf/fit.hpp"
+#include "io/atomic_file.hpp"
 #include "svbrdf/gltf_material.hpp"
 #include "svbrdf/maps.hpp"
 #include "svbrdf/material_texel.hpp"
@@ -92,7 +92,7 @@ int main(int argc, char** argv) {
     stats["fit"] = {{"seconds", fit_seconds}, {"lm_iterations", lm_iterations}};
     write_svbrdf_maps(out, maps, stats);
     write_gltf_textures(out, maps);
-    AtomicFileSet pictures;
+    bake::io::AtomicFileSet pictures;
     bake::io::writePng(pictures.stage(out / "look_shader.png"), shader_px);
     bake::io::writePng(pictures.stage(out / "look_fitted.png"), fitted_px);
     bake::io::writePng(pictures.stage(out / "look_fit_error.png"), error_px);
