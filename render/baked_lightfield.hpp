@@ -19,7 +19,7 @@ struct BakedLightField {
   std::vector<std::pair<std::string, std::string>> stats;
 };
 
-// Reads a manifest object's light field (io::readManifest's entry: container, and optionally
+// Reads a manifest object's light field (io::read_manifest's entry: container, and optionally
 // stats and contact sheet, paths relative to `base`). Throws LoadError ("<manifest>: <where>:
 // ...") on a path outside the folder, a missing file or a container that fails validation.
 BakedLightField load_baked_lightfield(const bake::io::ManifestLightField& entry, const std::filesystem::path& base,

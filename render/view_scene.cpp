@@ -216,7 +216,7 @@ ViewScene load_manifest(const fs::path& manifest_file) {
   if (!fs::is_regular_file(f, ec)) throw LoadError(f.string() + ": bake manifest not found");
   bake::io::Manifest m;
   try {
-    m = bake::io::readManifest(f);
+    m = bake::io::read_manifest(f);
   } catch (const bake::io::InputError& e) {
     throw LoadError(e.what());  // "<manifest>: <key>: <what is wrong>"
   }
@@ -226,7 +226,7 @@ ViewScene load_manifest(const fs::path& manifest_file) {
   scene.source = manifest_file;
   scene.name = m.scene;
   const fs::path base = manifest_file.parent_path();
-  if (m.hasCamera) scene.camera = CameraHint{dvec3_of(m.camera.eye), dvec3_of(m.camera.target), m.camera.fovYDeg};
+  if (m.has_camera) scene.camera = CameraHint{dvec3_of(m.camera.eye), dvec3_of(m.camera.target), m.camera.fov_y_deg};
   for (const bake::io::Light& l : m.lights) scene.lights.push_back(scene_light(l));
   // The BRDF mode's uniform holds glsl::kSvbrdfMaxLights distant and point lights; say so rather
   // than drop the others silently.

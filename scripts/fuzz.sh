@@ -5,8 +5,8 @@
 # Targets, one loader each (tests/fuzz/fuzz_entries.hpp):
 #   gltf_bake        bake's surface::load_gltf_mesh (.gltf / .glb)
 #   gltf_viewer      the viewer's render::load_gltf
-#   scene            bake::io::readScene (scene files)
-#   manifest_bake    bake::io::readManifest (manifest.json, as bake reads it back)
+#   scene            bake::io::read_scene (scene files)
+#   manifest_bake    bake::io::read_manifest (manifest.json, as bake reads it back)
 #   manifest_viewer  the viewer's render::load_manifest, in a folder holding a small bake output the
 #                    manifest may name (glTF, texture EXRs, light-field container, SVBRDF maps)
 #   lightfield       lightfield::load_lightfield (the light-field container)

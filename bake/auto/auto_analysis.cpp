@@ -46,7 +46,7 @@ struct Frame {
 
 double length(const Vec3<double>& v) { return std::sqrt(shading::dot(v, v)); }
 
-std::optional<Frame> frameAround(Vec3<double> n) {
+std::optional<Frame> frame_around(Vec3<double> n) {
   const double len = length(n);
   if (!(len > 1e-300) || !std::isfinite(len)) return std::nullopt;
   n = n / len;
@@ -66,7 +66,7 @@ std::optional<Frame> frameAround(Vec3<double> n) {
 }
 
 // The geometric normal of a piece at a point (the shading normal where Ng vanishes).
-Vec3<double> normalAt(const surface::TextureSurface& surf, PieceId piece, double s, double t) {
+Vec3<double> normal_at(const surface::TextureSurface& surf, PieceId piece, double s, double t) {
   const surface::Geometry<double> g = surf.geometry(piece, s, t, surface::Derivatives::None);
   if (length(g.Ng) > 1e-300) return g.Ng;
   return shading::value_of(g.N);
@@ -85,7 +85,7 @@ struct Cell {
   double lo[2] = {0, 0}, hi[2] = {1, 1};
   int level[2] = {0, 0};
   double measure() const { return (hi[0] - lo[0]) * (hi[1] - lo[1]); }
-  bool outsideDisk() const {
+  bool outside_disk() const {
     double d2 = 0;
     for (int k = 0; k < 2; ++k) {
       const double a = 2 * lo[k] - 1, b = 2 * hi[k] - 1;  // in units of A
@@ -97,21 +97,21 @@ struct Cell {
 };
 
 template <class S>
-Vec3<S> directionOf(const Frame& f, const S& ua, const S& ub, double A) {
+Vec3<S> direction_of(const Frame& f, const S& ua, const S& ub, double A) {
   const S a = ua * (2.0 * A) - A;
   const S b = ub * (2.0 * A) - A;
   return f.n + (f.t * a + f.b * b);
 }
 
 // A direction of the disk from two uniform numbers (area-uniform over the disk).
-Vec3<double> diskDirection(const Frame& f, double x, double y, double A) {
+Vec3<double> disk_direction(const Frame& f, double x, double y, double A) {
   const double r = A * std::sqrt(x), phi = 2.0 * kPi * y;
   return f.n + f.t * (r * std::cos(phi)) + f.b * (r * std::sin(phi));
 }
 
 // An input symbol covering [lo, hi] (bounds clipped to a chart need not be dyadic): the
 // half-width is widened by a few ulps so that centre +- half-width contains the range exactly.
-Affine inputOver(aa::AffineContext& ctx, double lo, double hi, aa::Group g) {
+Affine input_over(aa::AffineContext& ctx, double lo, double hi, aa::Group g) {
   const double c = 0.5 * lo + 0.5 * hi;
   const double h = 0.5 * (hi - lo) +
                    4.0 * std::numeric_limits<double>::epsilon() * std::max({std::abs(lo), std::abs(hi), std::abs(c)}) +
@@ -123,7 +123,7 @@ Affine inputOver(aa::AffineContext& ctx, double lo, double hi, aa::Group g) {
 // the view (always) and the light (light analysis only).
 struct Item {
   double s0 = 0, t0 = 0, s1 = 1, t1 = 1;
-  int tileLevel = 0;
+  int tile_level = 0;
   PieceId piece = 0;
   Frame frame;
   Cell view, light;
@@ -131,9 +131,9 @@ struct Item {
 };
 
 struct TileOutcome {
-  std::uint64_t areaSamples = 0, pointSamples = 0, proven = 0, unproven = 0;
-  double measure = 0, unprovenMeasure = 0;
-  bool budgetExhausted = false;
+  std::uint64_t area_samples = 0, point_samples = 0, proven = 0, unproven = 0;
+  double measure = 0, unproven_measure = 0;
+  bool budget_exhausted = false;
   std::string witness;  // non-empty: a witness found here
 };
 
@@ -144,14 +144,14 @@ class Analyser {
         group_(group),
         mask_(aa::mask_of(group)),
         settings_(settings),
-        eMin_(settings.minElevationDeg * kPi / 180.0),
+        eMin_(settings.min_elevation_deg * kPi / 180.0),
         A_(1.0 / std::tan(eMin_)),
         lightAnalysis_(group == aa::Group::Light) {}
 
   // Point samples of the shader at one point for two sets of directions; the channel values.
-  std::optional<std::array<double, 4>> pointValue(PieceId piece, double s, double t, const Vec3<double>& view,
-                                                  const Vec3<double>& light) const {
-    std::vector<Light<double>> lights = lightsFor<double>(light);
+  std::optional<std::array<double, 4>> point_value(PieceId piece, double s, double t, const Vec3<double>& view,
+                                                   const Vec3<double>& light) const {
+    std::vector<Light<double>> lights = lights_for<double>(light);
     shaders::ShadeInput<double> in{s, t, settings_.footprint, settings_.footprint};
     in.view = &view;
     try {
@@ -166,30 +166,30 @@ class Analyser {
   // A witness at point (s, t) of the piece: the analysed group's direction takes each of
   // `candidates`, the other group's stays at `other`; every direction must face the front of the
   // surface at the point. Returns a description when two results differ.
-  std::string witnessAt(PieceId piece, double s, double t, std::span<const Vec3<double>> candidates,
-                        const Vec3<double>& other, std::uint64_t& pointSamples) const {
-    const Vec3<double> ng = normalAt(*object_.surface, piece, s, t);
+  std::string witness_at(PieceId piece, double s, double t, std::span<const Vec3<double>> candidates,
+                         const Vec3<double>& other, std::uint64_t& point_samples) const {
+    const Vec3<double> ng = normal_at(*object_.surface, piece, s, t);
     if (!(length(ng) > 0)) return {};
     auto front = [&](const Vec3<double>& d) { return shading::dot(d, ng) > 1e-9 * length(ng); };
     if (!front(other)) return {};
     std::optional<std::array<double, 4>> first;
-    Vec3<double> firstDir;
+    Vec3<double> first_dir;
     for (const Vec3<double>& d : candidates) {
       if (!front(d)) continue;
       const Vec3<double>& view = lightAnalysis_ ? other : d;
       const Vec3<double>& light = lightAnalysis_ ? d : other;
-      const auto v = pointValue(piece, s, t, view, light);
-      ++pointSamples;
+      const auto v = point_value(piece, s, t, view, light);
+      ++point_samples;
       if (!v) continue;
       if (!first) {
         first = v;
-        firstDir = d;
+        first_dir = d;
         continue;
       }
       for (int c = 0; c < 4; ++c)
         if (differs((*first)[static_cast<std::size_t>(c)], (*v)[static_cast<std::size_t>(c)])) {
           static const char* names[4] = {"Ci.r", "Ci.g", "Ci.b", "Oi"};
-          const Vec3<double> d0 = firstDir / length(firstDir), d1 = d / length(d);  // shown as unit vectors
+          const Vec3<double> d0 = first_dir / length(first_dir), d1 = d / length(d);  // shown as unit vectors
           char buf[320];
           std::snprintf(
               buf, sizeof buf,
@@ -203,22 +203,23 @@ class Analyser {
   }
 
   // The first, cheap search: random points and random front-facing directions.
-  std::string randomWitness(std::uint64_t& pointSamples) const {
-    for (int k = 0; k < settings_.witnessPoints; ++k) {
-      const std::uint64_t h = sample::mixBits(0x5eedULL * 1315423911ULL + static_cast<std::uint64_t>(k));
-      const double s = sample::unitFromBits(sample::mixBits(h ^ 1)), t = sample::unitFromBits(sample::mixBits(h ^ 2));
+  std::string random_witness(std::uint64_t& point_samples) const {
+    for (int k = 0; k < settings_.witness_points; ++k) {
+      const std::uint64_t h = sample::mix_bits(0x5eedULL * 1315423911ULL + static_cast<std::uint64_t>(k));
+      const double s = sample::unit_from_bits(sample::mix_bits(h ^ 1)),
+                   t = sample::unit_from_bits(sample::mix_bits(h ^ 2));
       const std::optional<PieceId> piece = object_.surface->piece_at(s, t);
       if (!piece) continue;
-      const std::optional<Frame> f = frameAround(normalAt(*object_.surface, *piece, s, t));
+      const std::optional<Frame> f = frame_around(normal_at(*object_.surface, *piece, s, t));
       if (!f) continue;
-      auto randomDirection = [&](std::uint64_t salt) {
-        return diskDirection(*f, sample::unitFromBits(sample::mixBits(h ^ salt)),
-                             sample::unitFromBits(sample::mixBits(h ^ (salt + 1))), A_);
+      auto random_direction = [&](std::uint64_t salt) {
+        return disk_direction(*f, sample::unit_from_bits(sample::mix_bits(h ^ salt)),
+                              sample::unit_from_bits(sample::mix_bits(h ^ (salt + 1))), A_);
       };
       std::array<Vec3<double>, 4> candidates;
       for (int j = 0; j < 4; ++j)
-        candidates[static_cast<std::size_t>(j)] = randomDirection(10 + 2 * static_cast<std::uint64_t>(j));
-      const std::string w = witnessAt(*piece, s, t, candidates, randomDirection(100), pointSamples);
+        candidates[static_cast<std::size_t>(j)] = random_direction(10 + 2 * static_cast<std::uint64_t>(j));
+      const std::string w = witness_at(*piece, s, t, candidates, random_direction(100), point_samples);
       if (!w.empty()) return w;
     }
     return {};
@@ -228,9 +229,9 @@ class Analyser {
   // (a piece's formula extends beyond its chart, but only the chart matters), refined where the
   // geometric normal turns by more than kTurnFraction of the minimum elevation inside a tile (a
   // tile's frame would otherwise leave some of its directions behind the surface).
-  std::vector<Item> startingItems() const {
+  std::vector<Item> starting_items() const {
     std::vector<Item> items;
-    const int n = std::max(1, settings_.initialGrid);
+    const int n = std::max(1, settings_.initial_grid);
     struct Tile {
       double s0, t0, s1, t1;
       int level;
@@ -254,32 +255,32 @@ class Analyser {
       stack.pop_back();
       const PieceId p = tile.piece;
       const double sc = 0.5 * (tile.s0 + tile.s1), tc = 0.5 * (tile.t0 + tile.t1);
-      const std::optional<Frame> f = frameAround(normalAt(*object_.surface, p, sc, tc));
+      const std::optional<Frame> f = frame_around(normal_at(*object_.surface, p, sc, tc));
       double turn = kPi;
       if (f) {
         turn = 0;
         for (int a = 0; a <= 2; ++a)
           for (int b = 0; b <= 2; ++b) {
             const double s = tile.s0 + 0.5 * a * (tile.s1 - tile.s0), t = tile.t0 + 0.5 * b * (tile.t1 - tile.t0);
-            const Vec3<double> m = normalAt(*object_.surface, p, s, t);
+            const Vec3<double> m = normal_at(*object_.surface, p, s, t);
             const double len = length(m);
             const double c = len > 0 ? std::clamp(shading::dot(m, f->n) / len, -1.0, 1.0) : -1.0;
             turn = std::max(turn, std::acos(c));
           }
       }
-      if (turn > kTurnFraction * eMin_ && tile.level < settings_.maxTileLevel) {
+      if (turn > kTurnFraction * eMin_ && tile.level < settings_.max_tile_level) {
         const double sm = 0.5 * (tile.s0 + tile.s1), tm = 0.5 * (tile.t0 + tile.t1);
         const surface::Rect quads[4] = {{sm, tm, tile.s1, tile.t1},
                                         {tile.s0, tm, sm, tile.t1},
                                         {sm, tile.t0, tile.s1, tm},
                                         {tile.s0, tile.t0, sm, tm}};
         for (const surface::Rect& q : quads)
-          if (overlapsPiece(q, p)) stack.push_back({q.s0, q.t0, q.s1, q.t1, tile.level + 1, p});
+          if (overlaps_piece(q, p)) stack.push_back({q.s0, q.t0, q.s1, q.t1, tile.level + 1, p});
         continue;
       }
       Item item;
       item.s0 = tile.s0, item.t0 = tile.t0, item.s1 = tile.s1, item.t1 = tile.t1;
-      item.tileLevel = tile.level;
+      item.tile_level = tile.level;
       item.piece = p;
       if (f) item.frame = *f;
       // Still turning too fast at the finest tile (a singular point of the parametrisation,
@@ -297,7 +298,7 @@ class Analyser {
     if (!(c.s0 < c.s1 && c.t0 < c.t1)) return std::nullopt;
     return c;
   }
-  bool overlapsPiece(const surface::Rect& r, PieceId p) const {
+  bool overlaps_piece(const surface::Rect& r, PieceId p) const {
     thread_local std::vector<PieceId> pieces;
     pieces.clear();
     object_.surface->pieces_overlapping(r, pieces);
@@ -312,48 +313,48 @@ class Analyser {
     std::vector<Item> stack{start};
     if (start.hopeless) {
       ++out.unproven;
-      out.unprovenMeasure = out.measure;
+      out.unproven_measure = out.measure;
       return out;
     }
     while (!stack.empty()) {
       const Item item = stack.back();
       stack.pop_back();
-      const double itemMeasure = (item.s1 - item.s0) * (item.t1 - item.t0) * item.view.measure() *
-                                 (lightAnalysis_ ? item.light.measure() : 1.0);
-      if (out.areaSamples >= budget) {
-        out.budgetExhausted = true;
+      const double item_measure = (item.s1 - item.s0) * (item.t1 - item.t0) * item.view.measure() *
+                                  (lightAnalysis_ ? item.light.measure() : 1.0);
+      if (out.area_samples >= budget) {
+        out.budget_exhausted = true;
         ++out.unproven;
-        out.unprovenMeasure += itemMeasure;
+        out.unproven_measure += item_measure;
         continue;
       }
-      ++out.areaSamples;
+      ++out.area_samples;
       const Evaluation e = evaluate(item);
       if (!e.dependent) {
         ++out.proven;
         continue;
       }
-      if (e.frontCertain) {
-        const std::string w = witnessIn(item, out.pointSamples);
+      if (e.front_certain) {
+        const std::string w = witness_in(item, out.point_samples);
         if (!w.empty()) {
           out.witness = w;
           return out;
         }
       }
       // Split the group that contributes most to the width that kept the proof from closing.
-      const aa::GroupWidths& w = e.frontCertain ? e.resultWidths : e.frontWidths;
+      const aa::GroupWidths& w = e.front_certain ? e.result_widths : e.front_widths;
       struct Option {
         double width;
         int which;  // 0 surface, 1 view, 2 light
       };
       std::vector<Option> options;
-      if (item.tileLevel < settings_.maxTileLevel) options.push_back({w[aa::Group::Surface], 0});
-      if (std::min(item.view.level[0], item.view.level[1]) < settings_.maxDirectionLevel)
+      if (item.tile_level < settings_.max_tile_level) options.push_back({w[aa::Group::Surface], 0});
+      if (std::min(item.view.level[0], item.view.level[1]) < settings_.max_direction_level)
         options.push_back({w[aa::Group::View], 1});
-      if (lightAnalysis_ && std::min(item.light.level[0], item.light.level[1]) < settings_.maxDirectionLevel)
+      if (lightAnalysis_ && std::min(item.light.level[0], item.light.level[1]) < settings_.max_direction_level)
         options.push_back({w[aa::Group::Light], 2});
       if (options.empty()) {
         ++out.unproven;
-        out.unprovenMeasure += itemMeasure;
+        out.unproven_measure += item_measure;
         continue;
       }
       const Option best = *std::max_element(options.begin(), options.end(),
@@ -366,20 +367,20 @@ class Analyser {
                                   {item.s0, tm, sm, item.t1},
                                   {sm, tm, item.s1, item.t1}};
         for (const auto& b : box) {
-          if (!overlapsPiece(surface::Rect{b[0], b[1], b[2], b[3]}, item.piece)) continue;
+          if (!overlaps_piece(surface::Rect{b[0], b[1], b[2], b[3]}, item.piece)) continue;
           Item child;
           child.s0 = b[0], child.t0 = b[1], child.s1 = b[2], child.t1 = b[3];
-          child.tileLevel = item.tileLevel + 1;
+          child.tile_level = item.tile_level + 1;
           child.piece = item.piece;
           // While the directions are still whole disks, a finer tile takes the frame of its own
           // normal (its leaves then cover the tile times its own disk). Once a disk has been
           // split, the frame stays, so that the cells still tile the disk they came from.
           child.frame = item.frame;
-          const bool wholeDisks =
+          const bool whole_disks =
               item.view.level[0] + item.view.level[1] + item.light.level[0] + item.light.level[1] == 0;
-          if (wholeDisks)
+          if (whole_disks)
             if (const std::optional<Frame> f =
-                    frameAround(normalAt(*object_.surface, item.piece, 0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3]))))
+                    frame_around(normal_at(*object_.surface, item.piece, 0.5 * (b[0] + b[2]), 0.5 * (b[1] + b[3]))))
               child.frame = *f;
           child.view = item.view;
           child.light = item.light;
@@ -398,7 +399,7 @@ class Analyser {
           else
             cc.lo[axis] = mid;
           ++cc.level[axis];
-          if (!cc.outsideDisk()) stack.push_back(child);
+          if (!cc.outside_disk()) stack.push_back(child);
         }
       }
     }
@@ -408,19 +409,19 @@ class Analyser {
  private:
   struct Evaluation {
     bool dependent = true;
-    bool frontCertain = false;
-    aa::GroupWidths frontWidths, resultWidths;
+    bool front_certain = false;
+    aa::GroupWidths front_widths, result_widths;
   };
 
   template <class S>
-  std::vector<Light<S>> lightsFor(const Vec3<S>& lightDirection) const {
+  std::vector<Light<S>> lights_for(const Vec3<S>& light_direction) const {
     if (!lightAnalysis_) return shading::make_lights<S>(object_.lights);
-    // The BRDF fit's light: one distant light of unit intensity arriving from lightDirection.
+    // The BRDF fit's light: one distant light of unit intensity arriving from light_direction.
     Light<S> l;
     l.type = shading::LightType::Distant;
     l.color = shading::Color<double>(1.0, 1.0, 1.0);
     l.intensity = 1.0;
-    l.direction = -lightDirection;
+    l.direction = -light_direction;
     l.position = Vec3<S>(S(0.0), S(0.0), S(0.0));
     return {l};
   }
@@ -429,17 +430,17 @@ class Analyser {
     Evaluation e;
     try {
       aa::AffineContext ctx(settings_.symbols);
-      const Affine s = inputOver(ctx, item.s0, item.s1, aa::Group::Surface);
-      const Affine t = inputOver(ctx, item.t0, item.t1, aa::Group::Surface);
-      auto inputsOf = [&](const Cell& c, aa::Group g) {
+      const Affine s = input_over(ctx, item.s0, item.s1, aa::Group::Surface);
+      const Affine t = input_over(ctx, item.t0, item.t1, aa::Group::Surface);
+      auto inputs_of = [&](const Cell& c, aa::Group g) {
         const Affine ue = ctx.input(0.5 * (c.lo[0] + c.hi[0]), 0.5 * (c.hi[0] - c.lo[0]), g);
         const Affine up = ctx.input(0.5 * (c.lo[1] + c.hi[1]), 0.5 * (c.hi[1] - c.lo[1]), g);
-        return directionOf(item.frame, ue, up, A_);
+        return direction_of(item.frame, ue, up, A_);
       };
-      const Vec3<Affine> view = inputsOf(item.view, aa::Group::View);
-      const Vec3<Affine> lightDir =
-          lightAnalysis_ ? inputsOf(item.light, aa::Group::Light) : Vec3<Affine>(Affine(0.0), Affine(0.0), Affine(1.0));
-      const std::vector<Light<Affine>> lights = lightsFor<Affine>(lightDir);
+      const Vec3<Affine> view = inputs_of(item.view, aa::Group::View);
+      const Vec3<Affine> light_dir = lightAnalysis_ ? inputs_of(item.light, aa::Group::Light)
+                                                    : Vec3<Affine>(Affine(0.0), Affine(0.0), Affine(1.0));
+      const std::vector<Light<Affine>> lights = lights_for<Affine>(light_dir);
       shaders::ShadeInput<Affine> in{s, t, Affine(settings_.footprint), Affine(settings_.footprint)};
       in.view = &view;
       const shading::Shaded<Affine> r = shaders::evaluate<Affine>(
@@ -451,33 +452,33 @@ class Analyser {
           e.dependent = true;
           const aa::GroupWidths w = aa::width_by_group(*c);
           for (int g = 0; g < aa::kGroupCount; ++g)
-            e.resultWidths.width[static_cast<std::size_t>(g)] += w.width[static_cast<std::size_t>(g)];
+            e.result_widths.width[static_cast<std::size_t>(g)] += w.width[static_cast<std::size_t>(g)];
         }
       if (!e.dependent) return e;
       // Are all the directions in front of the surface over the tile? If not, the cause may be
       // the side faceforward picks, and a finer tile or cell is what helps.
       const surface::Geometry<Affine> geo = object_.surface->geometry(item.piece, s, t, surface::Derivatives::None);
       const Affine fv = shading::dot(view, geo.Ng);
-      e.frontCertain = aa::certainly(fv > 0.0);
-      e.frontWidths = aa::width_by_group(fv);
+      e.front_certain = aa::certainly(fv > 0.0);
+      e.front_widths = aa::width_by_group(fv);
       if (lightAnalysis_) {
-        const Affine fl = shading::dot(lightDir, geo.Ng);
-        e.frontCertain = e.frontCertain && aa::certainly(fl > 0.0);
+        const Affine fl = shading::dot(light_dir, geo.Ng);
+        e.front_certain = e.front_certain && aa::certainly(fl > 0.0);
         const aa::GroupWidths w = aa::width_by_group(fl);
         for (int g = 0; g < aa::kGroupCount; ++g)
-          e.frontWidths.width[static_cast<std::size_t>(g)] += w.width[static_cast<std::size_t>(g)];
+          e.front_widths.width[static_cast<std::size_t>(g)] += w.width[static_cast<std::size_t>(g)];
       }
     } catch (const std::exception&) {
       e.dependent = true;  // proves nothing; split (the witness search decides nothing either)
-      e.frontCertain = false;
-      e.frontWidths.width[static_cast<std::size_t>(aa::Group::Surface)] = 1.0;
+      e.front_certain = false;
+      e.front_widths.width[static_cast<std::size_t>(aa::Group::Surface)] = 1.0;
     }
     return e;
   }
 
   // A witness inside an item: a few points of the tile on its piece, the analysed group's
   // direction at the cell's corners and centre, the other group's at its cell's centre.
-  std::string witnessIn(const Item& item, std::uint64_t& pointSamples) const {
+  std::string witness_in(const Item& item, std::uint64_t& point_samples) const {
     const Cell& mine = lightAnalysis_ ? item.light : item.view;
     const Cell& other = lightAnalysis_ ? item.view : item.light;
     std::array<Vec3<double>, 5> candidates;
@@ -485,18 +486,18 @@ class Analyser {
     for (int a = 0; a < 2; ++a)
       for (int b = 0; b < 2; ++b)
         candidates[static_cast<std::size_t>(k++)] =
-            directionOf(item.frame, a ? mine.hi[0] : mine.lo[0], b ? mine.hi[1] : mine.lo[1], A_);
-    candidates[4] = directionOf(item.frame, 0.5 * (mine.lo[0] + mine.hi[0]), 0.5 * (mine.lo[1] + mine.hi[1]), A_);
-    const Vec3<double> otherDir = lightAnalysis_ ? directionOf(item.frame, 0.5 * (other.lo[0] + other.hi[0]),
-                                                               0.5 * (other.lo[1] + other.hi[1]), A_)
-                                                 : Vec3<double>(0, 0, 1);
+            direction_of(item.frame, a ? mine.hi[0] : mine.lo[0], b ? mine.hi[1] : mine.lo[1], A_);
+    candidates[4] = direction_of(item.frame, 0.5 * (mine.lo[0] + mine.hi[0]), 0.5 * (mine.lo[1] + mine.hi[1]), A_);
+    const Vec3<double> other_dir = lightAnalysis_ ? direction_of(item.frame, 0.5 * (other.lo[0] + other.hi[0]),
+                                                                 0.5 * (other.lo[1] + other.hi[1]), A_)
+                                                  : Vec3<double>(0, 0, 1);
     const double points[3][2] = {{0.5, 0.5}, {0.25, 0.75}, {0.75, 0.25}};
     for (const auto& p : points) {
       const double s = item.s0 + p[0] * (item.s1 - item.s0), t = item.t0 + p[1] * (item.t1 - item.t0);
       const std::optional<PieceId> at = object_.surface->piece_at(s, t);
       if (!at || *at != item.piece) continue;
       const std::string w =
-          witnessAt(item.piece, s, t, candidates, lightAnalysis_ ? otherDir : candidates[4], pointSamples);
+          witness_at(item.piece, s, t, candidates, lightAnalysis_ ? other_dir : candidates[4], point_samples);
       if (!w.empty()) return w;
     }
     return {};
@@ -513,7 +514,7 @@ class Analyser {
 
 }  // namespace
 
-const char* verdictName(Verdict v) {
+const char* verdict_name(Verdict v) {
   switch (v) {
     case Verdict::Independent:
       return "independent";
@@ -525,8 +526,8 @@ const char* verdictName(Verdict v) {
   return "?";
 }
 
-DirectionAnalysis analyseDirectionDependence(const SceneObject& object, aa::Group group,
-                                             const DirectionAnalysisSettings& settings) {
+DirectionAnalysis analyse_direction_dependence(const SceneObject& object, aa::Group group,
+                                               const DirectionAnalysisSettings& settings) {
   const auto start = std::chrono::steady_clock::now();
   DirectionAnalysis result;
   result.group = group;
@@ -538,7 +539,7 @@ DirectionAnalysis analyseDirectionDependence(const SceneObject& object, aa::Grou
   const Analyser analyser(object, group, settings);
 
   // 1. A witness at random points settles most shaders at once.
-  const std::string w = analyser.randomWitness(result.pointSamples);
+  const std::string w = analyser.random_witness(result.point_samples);
   if (!w.empty()) {
     result.verdict = Verdict::Dependent;
     result.witness = w;
@@ -548,13 +549,13 @@ DirectionAnalysis analyseDirectionDependence(const SceneObject& object, aa::Grou
 
   // 2. The proof over tiles x direction cells (parallel over the starting tiles; each tile's work
   //    and budget depend only on the tile, so the outcome does not depend on the thread count).
-  const std::vector<Item> items = analyser.startingItems();
+  const std::vector<Item> items = analyser.starting_items();
   std::vector<TileOutcome> outcomes(items.size());
-  const std::uint64_t perItem =
-      std::max<std::uint64_t>(64, settings.maxAreaSamples / std::max<std::size_t>(1, items.size()));
+  const std::uint64_t per_item =
+      std::max<std::uint64_t>(64, settings.max_area_samples / std::max<std::size_t>(1, items.size()));
   auto run = [&] {
     tbb::parallel_for(std::size_t{0}, items.size(),
-                      [&](std::size_t k) { outcomes[k] = analyser.prove(items[k], perItem); });
+                      [&](std::size_t k) { outcomes[k] = analyser.prove(items[k], per_item); });
   };
   if (settings.threads > 0) {
     tbb::task_arena arena(settings.threads);
@@ -564,16 +565,16 @@ DirectionAnalysis analyseDirectionDependence(const SceneObject& object, aa::Grou
   }
   double measure = 0, unproven = 0;
   for (const TileOutcome& o : outcomes) {
-    result.areaSamples += o.areaSamples;
-    result.pointSamples += o.pointSamples;
-    result.provenLeaves += o.proven;
-    result.unprovenLeaves += o.unproven;
-    result.budgetExhausted = result.budgetExhausted || o.budgetExhausted;
+    result.area_samples += o.area_samples;
+    result.point_samples += o.point_samples;
+    result.proven_leaves += o.proven;
+    result.unproven_leaves += o.unproven;
+    result.budget_exhausted = result.budget_exhausted || o.budget_exhausted;
     measure += o.measure;
-    unproven += o.unprovenMeasure;
+    unproven += o.unproven_measure;
     if (result.witness.empty() && !o.witness.empty()) result.witness = o.witness;
   }
-  result.unprovenFraction = measure > 0 ? unproven / measure : 0.0;
+  result.unproven_fraction = measure > 0 ? unproven / measure : 0.0;
   char buf[400];
   if (!result.witness.empty()) {
     result.verdict = Verdict::Dependent;
@@ -581,23 +582,23 @@ DirectionAnalysis analyseDirectionDependence(const SceneObject& object, aa::Grou
   } else if (items.empty()) {
     result.verdict = Verdict::Independent;
     result.reason = "the surface has no charts: nothing depends on the " + what;
-  } else if (result.unprovenFraction <= settings.maxUnprovenFraction) {
+  } else if (result.unproven_fraction <= settings.max_unproven_fraction) {
     result.verdict = Verdict::Independent;
     std::snprintf(
         buf, sizeof buf,
         "%s-independent: proved by provenance (%llu affine samples over %zu tiles x %s directions at least "
         "%g deg above each tile's tangent plane: no result depends on the %s inputs)%s",
-        what.c_str(), static_cast<unsigned long long>(result.areaSamples), items.size(),
-        group == aa::Group::Light ? "light and view" : "view", settings.minElevationDeg,
+        what.c_str(), static_cast<unsigned long long>(result.area_samples), items.size(),
+        group == aa::Group::Light ? "light and view" : "view", settings.min_elevation_deg,
         group == aa::Group::Light ? "Light" : "View",
-        result.unprovenLeaves == 0 ? "" : "; an unproven remainder below the allowed fraction, see unproven_fraction");
+        result.unproven_leaves == 0 ? "" : "; an unproven remainder below the allowed fraction, see unproven_fraction");
     result.reason = buf;
   } else {
     result.verdict = Verdict::Undecided;
     std::snprintf(buf, sizeof buf,
                   "undecided: no witness of %s dependence, but %.3g%% of the domain is not proven (%s)", what.c_str(),
-                  100.0 * result.unprovenFraction,
-                  result.budgetExhausted ? "the analysis budget ran out" : "finest tiles and cells reached");
+                  100.0 * result.unproven_fraction,
+                  result.budget_exhausted ? "the analysis budget ran out" : "finest tiles and cells reached");
     result.reason = buf;
   }
   return finish();

@@ -27,7 +27,7 @@
 // intensity, as the BRDF fit sees it) and the view direction together; the view analysis keeps the
 // scene's lights.
 //
-// A verdict "independent" allows an unproven remainder of at most maxUnprovenFraction of the
+// A verdict "independent" allows an unproven remainder of at most max_unproven_fraction of the
 // analysed domain (tiles at the finest level around points where the parametrisation is singular,
 // such as a sphere's poles, in which the witness search found nothing); the fraction is reported.
 // Otherwise, without a witness, the verdict is "undecided" and the product is built.
@@ -40,17 +40,17 @@
 namespace bake {
 
 enum class Verdict { Independent, Dependent, Undecided };
-const char* verdictName(Verdict v);  // "independent", "dependent", "undecided"
+const char* verdict_name(Verdict v);  // "independent", "dependent", "undecided"
 
 struct DirectionAnalysisSettings {
-  int symbols = 16;                       // affine symbol budget K
-  int initialGrid = 8;                    // tiles per side of texture space to start from
-  double minElevationDeg = 10.0;          // directions closer to a tile's tangent plane are not analysed
-  int maxTileLevel = 9;                   // finest tile: 1 / (initialGrid * 2^maxTileLevel) of texture space
-  int maxDirectionLevel = 6;              // finest direction cell: 2^-level of the disk's square along each axis
-  std::uint64_t maxAreaSamples = 400000;  // budget of the proof (all tiles together)
-  double maxUnprovenFraction = 1e-3;
-  int witnessPoints = 64;        // random surface points of the first witness search
+  int symbols = 16;                         // affine symbol budget K
+  int initial_grid = 8;                     // tiles per side of texture space to start from
+  double min_elevation_deg = 10.0;          // directions closer to a tile's tangent plane are not analysed
+  int max_tile_level = 9;                   // finest tile: 1 / (initial_grid * 2^max_tile_level) of texture space
+  int max_direction_level = 6;              // finest direction cell: 2^-level of the disk's square along each axis
+  std::uint64_t max_area_samples = 400000;  // budget of the proof (all tiles together)
+  double max_unproven_fraction = 1e-3;
+  int witness_points = 64;       // random surface points of the first witness search
   double footprint = 1.0 / 256;  // ds, dt the shader sees
   int threads = 0;               // 0: all cores
 };
@@ -58,19 +58,19 @@ struct DirectionAnalysisSettings {
 struct DirectionAnalysis {
   aa::Group group = aa::Group::View;
   Verdict verdict = Verdict::Undecided;
-  std::string reason;              // one line: why
-  std::string witness;             // Dependent: where and by how much
-  std::uint64_t areaSamples = 0;   // affine evaluations of the shader
-  std::uint64_t pointSamples = 0;  // double evaluations (witness search)
-  std::uint64_t provenLeaves = 0;  // (tile, direction cell) leaves proven independent
-  std::uint64_t unprovenLeaves = 0;
-  double unprovenFraction = 0;  // of the analysed (texture area x direction parameters) measure
-  bool budgetExhausted = false;
+  std::string reason;               // one line: why
+  std::string witness;              // Dependent: where and by how much
+  std::uint64_t area_samples = 0;   // affine evaluations of the shader
+  std::uint64_t point_samples = 0;  // double evaluations (witness search)
+  std::uint64_t proven_leaves = 0;  // (tile, direction cell) leaves proven independent
+  std::uint64_t unproven_leaves = 0;
+  double unproven_fraction = 0;  // of the analysed (texture area x direction parameters) measure
+  bool budget_exhausted = false;
   double seconds = 0;
 };
 
 // Throws nothing for shader trouble: non-finite or flagged results simply do not prove anything.
-DirectionAnalysis analyseDirectionDependence(const SceneObject& object, aa::Group group,
-                                             const DirectionAnalysisSettings& settings);
+DirectionAnalysis analyse_direction_dependence(const SceneObject& object, aa::Group group,
+                                               const DirectionAnalysisSettings& settings);
 
 }  // namespace bake

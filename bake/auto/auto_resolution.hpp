@@ -20,15 +20,15 @@
 namespace bake {
 
 struct ResolutionCap {
-  bool applies = false;                 // false: no distance/viewport in the scene, or the camera can reach the object
-  std::string reason;                   // one line
-  double closestDistance = 0;           // lower bound of the eye-to-object distance
-  double pixelSize = 0;                 // world size of a pixel there
-  double worldPerS = 0, worldPerT = 0;  // max |dP/ds|, |dP/dt| (world units per unit of s, t)
-  std::int64_t width = 0, height = 0;   // the resolution the closest camera can resolve
+  bool applies = false;         // false: no distance/viewport in the scene, or the camera can reach the object
+  std::string reason;           // one line
+  double closest_distance = 0;  // lower bound of the eye-to-object distance
+  double pixel_size = 0;        // world size of a pixel there
+  double world_per_s = 0, world_per_t = 0;  // max |dP/ds|, |dP/dt| (world units per unit of s, t)
+  std::int64_t width = 0, height = 0;       // the resolution the closest camera can resolve
 };
 
-ResolutionCap resolutionCap(const SceneObject& object, const io::Camera& camera, int tessellation = 32);
+ResolutionCap resolution_cap(const SceneObject& object, const io::Camera& camera, int tessellation = 32);
 
 // The next power of two >= x (x >= 1), at most 2^30.
 std::int64_t nextPowerOfTwo(double x);

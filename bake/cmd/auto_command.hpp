@@ -28,33 +28,33 @@ struct AutoOptions {
   std::optional<std::string> arith;
   int threads = 0;
   int symbols = 16;
-  bool noCap = false;
-  bool noLightField = false;  // needed light fields are built unless this is set
-  bool noSvbrdf = false;      // needed BRDF fits likewise
+  bool no_cap = false;
+  bool no_light_field = false;  // needed light fields are built unless this is set
+  bool no_svbrdf = false;       // needed BRDF fits likewise
   // The light field's settings: those the light-field image test shows within mean FLIP 0.1 of
   // direct shading on the demo's marble teapot (tests/lightfield/test_lightfield_image.cpp).
   struct LightFieldSettings {
-    int surfaceRes = 32;
-    int viewRes = 4;
-    std::string cameraRes = "16";
-    std::string imageRes = "64";
-    int meshResolution = 16;  // quads per chart side of the tessellated proxy (`bake lightfield`'s default)
-  } lightField;
-  std::int64_t svbrdfRes = 128;
+    int surface_res = 32;
+    int view_res = 4;
+    std::string camera_res = "16";
+    std::string image_res = "64";
+    int mesh_resolution = 16;  // quads per chart side of the tessellated proxy (`bake lightfield`'s default)
+  } light_field;
+  std::int64_t svbrdf_res = 128;
   bool quiet = false;
-  bool keepUnbounded = false;  // as bake texture's --keep-unbounded
+  bool keep_unbounded = false;  // as bake texture's --keep-unbounded
   DirectionAnalysisSettings analysis;
 };
 
-CLI::App* addAutoCommand(CLI::App& app, AutoOptions& options, int& exitCode);
+CLI::App* add_auto_command(CLI::App& app, AutoOptions& options, int& exit_code);
 // The options of `bake auto`, which `bake plan` takes too.
-void addAutoOptions(CLI::App* cmd, AutoOptions& options);
+void add_auto_options(CLI::App* cmd, AutoOptions& options);
 
 // Reads the scene, analyses each object, prints the decisions and returns the jobs: per object its
 // texture (with the decisions), then the light field and BRDF maps it needs. Throws io::InputError.
-Plan planAuto(const AutoOptions& options);
+Plan plan_auto(const AutoOptions& options);
 
-// planAuto, then runPlan: 0 ok, 2 bad input, 3 unbounded texels, 1 failure while baking or writing.
-int runAuto(const AutoOptions& options);
+// plan_auto, then run_plan: 0 ok, 2 bad input, 3 unbounded texels, 1 failure while baking or writing.
+int run_auto(const AutoOptions& options);
 
 }  // namespace bake

@@ -12,9 +12,9 @@ namespace fs = std::filesystem;
 
 namespace bake {
 
-void badArgument(const std::string& what) { throw io::InputError(what); }
+void bad_argument(const std::string& what) { throw io::InputError(what); }
 
-std::vector<std::string> splitOn(const std::string& s, char sep) {
+std::vector<std::string> split_on(const std::string& s, char sep) {
   std::vector<std::string> out;
   std::string piece;
   std::istringstream in(s);
@@ -23,34 +23,34 @@ std::vector<std::string> splitOn(const std::string& s, char sep) {
   return out;
 }
 
-std::array<std::int64_t, 2> parseSize(const std::string& option, const std::string& text, std::int64_t lo,
-                                      std::int64_t hi) {
-  std::vector<std::string> parts = splitOn(text, 'x');
+std::array<std::int64_t, 2> parse_size(const std::string& option, const std::string& text, std::int64_t lo,
+                                       std::int64_t hi) {
+  std::vector<std::string> parts = split_on(text, 'x');
   if (parts.size() == 1) parts.push_back(parts[0]);
-  if (parts.size() != 2) badArgument(option + ": expected N or WxH, got \"" + text + "\"");
+  if (parts.size() != 2) bad_argument(option + ": expected N or WxH, got \"" + text + "\"");
   std::array<std::int64_t, 2> r{};
   for (std::size_t k = 0; k < 2; ++k) {
-    const double x = parseNumber(option, parts[k]);
+    const double x = parse_number(option, parts[k]);
     if (x != std::floor(x) || x < static_cast<double>(lo) || x > static_cast<double>(hi))
-      badArgument(option + ": sizes must be whole numbers from " + std::to_string(lo) + " to " + std::to_string(hi) +
-                  ", got \"" + text + "\"");
+      bad_argument(option + ": sizes must be whole numbers from " + std::to_string(lo) + " to " + std::to_string(hi) +
+                   ", got \"" + text + "\"");
     r[k] = static_cast<std::int64_t>(x);
   }
   return r;
 }
 
-std::array<double, 4> parseTolerance(const std::string& option, const std::string& text) {
-  const std::vector<std::string> parts = splitOn(text, ',');
-  if (parts.size() != 1 && parts.size() != 4) badArgument(option + ": expected a number or r,g,b,a");
+std::array<double, 4> parse_tolerance(const std::string& option, const std::string& text) {
+  const std::vector<std::string> parts = split_on(text, ',');
+  if (parts.size() != 1 && parts.size() != 4) bad_argument(option + ": expected a number or r,g,b,a");
   std::array<double, 4> t{};
   for (std::size_t c = 0; c < 4; ++c) {
-    t[c] = parseNumber(option, parts[parts.size() == 1 ? 0 : c]);
-    if (!(t[c] > 0)) badArgument(option + ": the tolerance must be > 0, got \"" + text + "\"");
+    t[c] = parse_number(option, parts[parts.size() == 1 ? 0 : c]);
+    if (!(t[c] > 0)) bad_argument(option + ": the tolerance must be > 0, got \"" + text + "\"");
   }
   return t;
 }
 
-void addObjectOptions(CLI::App& cmd, ObjectOptions& to) {
+void add_object_options(CLI::App& cmd, ObjectOptions& to) {
   std::string names;
   for (const auto& s : shaders::all_shaders()) names += (names.empty() ? "" : ", ") + s.name;
   cmd.add_option("scene", to.scene, "Scene file (assets/scenes/*.json)");
@@ -66,7 +66,7 @@ void addObjectOptions(CLI::App& cmd, ObjectOptions& to) {
   cmd.add_option("--out", to.out, "Output folder (default out); writes <out>/<scene>/...");
 }
 
-double parseNumber(const std::string& option, const std::string& text) {
+double parse_number(const std::string& option, const std::string& text) {
   std::size_t used = 0;
   double x = 0;
   try {
@@ -75,89 +75,90 @@ double parseNumber(const std::string& option, const std::string& text) {
     used = 0;
   }
   if (text.empty() || used != text.size() || !std::isfinite(x))
-    badArgument(option + ": \"" + text + "\" is not a number");
+    bad_argument(option + ": \"" + text + "\" is not a number");
   return x;
 }
 
-io::Json parseParamValue(const std::string& name, const std::string& text) {
+io::Json parse_param_value(const std::string& name, const std::string& text) {
   try {
     return io::Json::parse(text);
   } catch (const std::exception&) {
   }
-  const std::vector<std::string> parts = splitOn(text, ',');
+  const std::vector<std::string> parts = split_on(text, ',');
   io::Json a = io::Json::array();
-  for (const std::string& p : parts) a.push_back(parseNumber("--param " + name, p));
+  for (const std::string& p : parts) a.push_back(parse_number("--param " + name, p));
   return parts.size() == 1 ? a[0] : a;
 }
 
-io::Scene singleObjectScene(const ObjectOptions& o) {
+io::Scene single_object_scene(const ObjectOptions& o) {
   if (o.model.empty() || o.shader.empty())
-    badArgument("give a scene file, or --model and --shader for one object (see --help)");
+    bad_argument("give a scene file, or --model and --shader for one object (see --help)");
   io::Scene scene;
-  scene.camera = io::defaultCamera();
-  scene.lights = io::defaultLights();
+  scene.camera = io::default_camera();
+  scene.lights = io::default_lights();
   io::Model m;
   m.where = "--model";
   const fs::path p(o.model);
   if (p.extension() == ".gltf" || p.extension() == ".glb") {
     std::error_code ec;
-    if (!fs::is_regular_file(p, ec)) badArgument("--model: no such file: " + o.model);
+    if (!fs::is_regular_file(p, ec)) bad_argument("--model: no such file: " + o.model);
     m.gltf = fs::absolute(p);
     m.name = p.stem().string();
   } else {
     m.surface = o.model;
     m.name = o.model;
   }
-  if (!io::isSafeName(m.name)) m.name = "object";
+  if (!io::is_safe_name(m.name)) m.name = "object";
   m.material.where = "--shader/--param";
   m.material.shader = o.shader;
   m.material.name = o.material.empty() ? o.shader : o.material;
-  if (!io::isSafeName(m.material.name)) badArgument("--material: names may use letters, digits, '_', '-' and '.' only");
+  if (!io::is_safe_name(m.material.name))
+    bad_argument("--material: names may use letters, digits, '_', '-' and '.' only");
   for (const std::string& kv : o.params) {
     const auto eq = kv.find('=');
-    if (eq == std::string::npos || eq == 0) badArgument("--param: expected name=value, got \"" + kv + "\"");
+    if (eq == std::string::npos || eq == 0) bad_argument("--param: expected name=value, got \"" + kv + "\"");
     const std::string name = kv.substr(0, eq);
-    m.material.params[name] = parseParamValue(name, kv.substr(eq + 1));
+    m.material.params[name] = parse_param_value(name, kv.substr(eq + 1));
   }
   scene.name = m.name + "-" + o.shader;
-  if (!io::isSafeName(scene.name)) scene.name = "object";
+  if (!io::is_safe_name(scene.name)) scene.name = "object";
   scene.models.push_back(m);
   return scene;
 }
 
-io::Scene commandScene(const ObjectOptions& o) {
-  if (o.scene.empty()) return singleObjectScene(o);
+io::Scene command_scene(const ObjectOptions& o) {
+  if (o.scene.empty()) return single_object_scene(o);
   if (!o.model.empty() || !o.shader.empty() || !o.params.empty())
-    badArgument("give either a scene file or --model/--shader/--param, not both");
-  return io::readScene(o.scene);
+    bad_argument("give either a scene file or --model/--shader/--param, not both");
+  return io::read_scene(o.scene);
 }
 
-std::vector<const io::Model*> selectModels(const io::Scene& scene, const std::vector<std::string>& only) {
+std::vector<const io::Model*> select_models(const io::Scene& scene, const std::vector<std::string>& only) {
   for (const std::string& name : only)
     if (std::none_of(scene.models.begin(), scene.models.end(), [&](const io::Model& m) { return m.name == name; }))
-      badArgument("--only: the scene has no object \"" + name + "\"");
+      bad_argument("--only: the scene has no object \"" + name + "\"");
   std::vector<const io::Model*> selected;
   for (const io::Model& m : scene.models)
     if (only.empty() || std::find(only.begin(), only.end(), m.name) != only.end()) selected.push_back(&m);
   return selected;
 }
 
-int runProductCommand(const ObjectOptions& o, bool keepOtherObjects, const RunSettings& run,
-                      const std::function<JobSettings(const io::Scene&, const io::Model&)>& settingsOf) {
+int run_product_command(const ObjectOptions& o, bool keep_other_objects, const RunSettings& run,
+                        const std::function<JobSettings(const io::Scene&, const io::Model&)>& settings_of) {
   Plan plan;
-  const int rc = withExitCode([&] {
-    plan.scene = commandScene(o);
+  const int rc = with_exit_code([&] {
+    plan.scene = command_scene(o);
     plan.out = o.out;
-    plan.keepOtherObjects = keepOtherObjects;
-    for (const io::Model* model : selectModels(plan.scene, o.only)) {
-      makeSceneObject(plan.scene, *model);  // checks the shader, its parameters and the surface
-      const JobSettings settings = settingsOf(plan.scene, *model);
-      std::visit([](const auto& s) { checkSettings(s); }, settings);
-      plan.jobs.push_back(planJob(plan.scene, *model, o.out, settings));
+    plan.keep_other_objects = keep_other_objects;
+    for (const io::Model* model : select_models(plan.scene, o.only)) {
+      make_scene_object(plan.scene, *model);  // checks the shader, its parameters and the surface
+      const JobSettings settings = settings_of(plan.scene, *model);
+      std::visit([](const auto& s) { check_settings(s); }, settings);
+      plan.jobs.push_back(plan_job(plan.scene, *model, o.out, settings));
     }
   });
   if (rc != 0) return rc;
-  return runPlan(plan, run);
+  return run_plan(plan, run);
 }
 
 }  // namespace bake

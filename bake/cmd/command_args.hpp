@@ -18,24 +18,24 @@
 
 namespace bake {
 
-[[noreturn]] void badArgument(const std::string& what);
+[[noreturn]] void bad_argument(const std::string& what);
 
 // Splits on sep, keeping empty pieces (a trailing separator gives a last empty piece).
-std::vector<std::string> splitOn(const std::string& s, char sep);
+std::vector<std::string> split_on(const std::string& s, char sep);
 
 // The whole text as a finite number, else "<option>: "<text>" is not a number".
-double parseNumber(const std::string& option, const std::string& text);
+double parse_number(const std::string& option, const std::string& text);
 
 // A size "N" (N x N) or "WxH", each a whole number in [lo, hi]; otherwise an InputError naming
 // the option. The one parser of --res, --camera-res and --image-res.
-std::array<std::int64_t, 2> parseSize(const std::string& option, const std::string& text, std::int64_t lo,
-                                      std::int64_t hi);
+std::array<std::int64_t, 2> parse_size(const std::string& option, const std::string& text, std::int64_t lo,
+                                       std::int64_t hi);
 
 // A tolerance "x" (all four channels) or "r,g,b,a", each > 0; the one parser of every --tol.
-std::array<double, 4> parseTolerance(const std::string& option, const std::string& text);
+std::array<double, 4> parse_tolerance(const std::string& option, const std::string& text);
 
 // A --param value: any JSON value, else a number or a comma list of numbers (r,g,b).
-io::Json parseParamValue(const std::string& name, const std::string& text);
+io::Json parse_param_value(const std::string& name, const std::string& text);
 
 // The options every product command shares, declared once: the scene file (positional) or one
 // object (--model, --shader with the registered shaders' names, --param, --material), --only
@@ -49,24 +49,24 @@ struct ObjectOptions {
   std::vector<std::string> only;    // bake only these objects of the scene
   std::string out = "out";
 };
-void addObjectOptions(CLI::App& cmd, ObjectOptions& options);
+void add_object_options(CLI::App& cmd, ObjectOptions& options);
 
 // A scene with that one object under the default camera and lights, named "<model>-<shader>".
-io::Scene singleObjectScene(const ObjectOptions& options);
+io::Scene single_object_scene(const ObjectOptions& options);
 
 // What a product command bakes: the scene file when one is given, else the single object of
 // --model/--shader/--param (an InputError when both are given).
-io::Scene commandScene(const ObjectOptions& options);
+io::Scene command_scene(const ObjectOptions& options);
 
 // The scene's models that --only names (all of them when it names none), in the scene's order; a
 // name the scene lacks is an error.
-std::vector<const io::Model*> selectModels(const io::Scene& scene, const std::vector<std::string>& only);
+std::vector<const io::Model*> select_models(const io::Scene& scene, const std::vector<std::string>& only);
 
-// What `bake texture`, `bake lightfield` and `bake svbrdf` do: read the scene (commandScene) and
-// check every model that --only names (makeSceneObject) before anything is written, plan one job
-// per model with the settings `settingsOf(scene, model)` gives (checked), and run the plan here.
-// `keepOtherObjects`: the manifest keeps what the plan does not make. Returns the exit code.
-int runProductCommand(const ObjectOptions& options, bool keepOtherObjects, const RunSettings& run,
-                      const std::function<JobSettings(const io::Scene&, const io::Model&)>& settingsOf);
+// What `bake texture`, `bake lightfield` and `bake svbrdf` do: read the scene (command_scene) and
+// check every model that --only names (make_scene_object) before anything is written, plan one job
+// per model with the settings `settings_of(scene, model)` gives (checked), and run the plan here.
+// `keep_other_objects`: the manifest keeps what the plan does not make. Returns the exit code.
+int run_product_command(const ObjectOptions& options, bool keep_other_objects, const RunSettings& run,
+                        const std::function<JobSettings(const io::Scene&, const io::Model&)>& settings_of);
 
 }  // namespace bake

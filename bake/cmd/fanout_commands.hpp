@@ -15,10 +15,10 @@ struct RunOptions {
 };
 
 // `bake plan SCENE --out DIR [auto's options]`: DIR/plan.json and DIR/jobs/*.json.
-CLI::App* addPlanCommand(CLI::App& app, AutoOptions& options, int& exitCode);
+CLI::App* add_plan_command(CLI::App& app, AutoOptions& options, int& exit_code);
 // `bake run JOB.json`: bakes one job (its outputs under the plan folder the job names).
-CLI::App* addRunCommand(CLI::App& app, RunOptions& options, int& exitCode);
+CLI::App* add_run_command(CLI::App& app, RunOptions& options, int& exit_code);
 // `bake merge DIR`: the manifest (and auto.json) of a plan whose jobs have all run.
-CLI::App* addMergeCommand(CLI::App& app, std::string& planFolder, int& exitCode);
+CLI::App* add_merge_command(CLI::App& app, std::string& plan_folder, int& exit_code);
 
 }  // namespace bake

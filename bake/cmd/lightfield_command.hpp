@@ -17,31 +17,31 @@ namespace bake {
 
 struct LightFieldOptions {
   ObjectOptions objects;         // the scene file or one object, --only, --out
-  int surfaceRes = 128;          // acquisition cells along s and t
-  int viewRes = 8;               // acquisition cells along each view axis of a face
+  int surface_res = 128;         // acquisition cells along s and t
+  int view_res = 8;              // acquisition cells along each view axis of a face
   std::string tol = "0.015625";  // x or r,g,b,a
   std::string arith = "aa";      // aa or ia
   int symbols = 16;
-  double maxPointBound = 0.125;
-  std::string cameraRes = "16";  // N or NsxNt
-  std::string imageRes = "64";   // N or NuxNv
-  double cameraDistance = 0;     // <= 0: the box diagonal
-  std::string slabs;             // comma list of +x,-x,+y,-y,+z,-z; empty: all six
+  double max_point_bound = 0.125;
+  std::string camera_res = "16";  // N or NsxNt
+  std::string image_res = "64";   // N or NuxNv
+  double camera_distance = 0;     // <= 0: the box diagonal
+  std::string slabs;              // comma list of +x,-x,+y,-y,+z,-z; empty: all six
   std::string format = "rgba16f";
-  int meshResolution = 16;
-  bool noBruteForce = false;
-  bool noInterpolationEstimate = false;
-  std::string sheetSlab;  // the slab of the contact sheet; default: the one facing the scene camera
+  int mesh_resolution = 16;
+  bool no_brute_force = false;
+  bool no_interpolation_estimate = false;
+  std::string sheet_slab;  // the slab of the contact sheet; default: the one facing the scene camera
   int threads = 0;
   bool quiet = false;
 };
 
-CLI::App* addLightFieldCommand(CLI::App& app, LightFieldOptions& options, int& exitCode);
+CLI::App* add_light_field_command(CLI::App& app, LightFieldOptions& options, int& exit_code);
 
 // The command line's settings, checked (InputError naming the option).
-LightFieldJob lightFieldJob(const LightFieldOptions& options);
+LightFieldJob light_field_job(const LightFieldOptions& options);
 
 // Returns the exit code (0 ok, 2 bad input, 1 failure while baking or writing).
-int runLightField(const LightFieldOptions& options);
+int run_light_field(const LightFieldOptions& options);
 
 }  // namespace bake

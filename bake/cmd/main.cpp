@@ -12,7 +12,7 @@
 
 int main(int argc, char** argv) {
   // SIGINT/SIGTERM remove the outputs in progress.
-  bake::io::installInterruptCleanup();
+  bake::io::install_interrupt_cleanup();
   CLI::App app(
       "bake: sample procedural shaders over areas with affine arithmetic into textures with guaranteed bounds");
   app.require_subcommand(1);
@@ -20,26 +20,26 @@ int main(int argc, char** argv) {
   app.failure_message([](const CLI::App*, const CLI::Error& e) {
     return std::string("bake: error: ") + e.what() + " (see bake --help)\n";
   });
-  int exitCode = 0;
+  int exit_code = 0;
   bake::TextureOptions texture;
-  bake::addTextureCommand(app, texture, exitCode);
+  bake::add_texture_command(app, texture, exit_code);
   bake::AutoOptions automatic;
-  bake::addAutoCommand(app, automatic, exitCode);
+  bake::add_auto_command(app, automatic, exit_code);
   bake::LightFieldOptions lightfield;
-  bake::addLightFieldCommand(app, lightfield, exitCode);
+  bake::add_light_field_command(app, lightfield, exit_code);
   bake::SvbrdfOptions svbrdf;
-  bake::addSvbrdfCommand(app, svbrdf, exitCode);
+  bake::add_svbrdf_command(app, svbrdf, exit_code);
   bake::AutoOptions plan;
-  bake::addPlanCommand(app, plan, exitCode);
+  bake::add_plan_command(app, plan, exit_code);
   bake::RunOptions run;
-  bake::addRunCommand(app, run, exitCode);
-  std::string planFolder;
-  bake::addMergeCommand(app, planFolder, exitCode);
+  bake::add_run_command(app, run, exit_code);
+  std::string plan_folder;
+  bake::add_merge_command(app, plan_folder, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
-  return exitCode;
+  return exit_code;
 }

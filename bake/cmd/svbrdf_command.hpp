@@ -28,9 +28,9 @@ struct SvbrdfOptions {
   bool quiet = false;
 };
 
-CLI::App* addSvbrdfCommand(CLI::App& app, SvbrdfOptions& options, int& exitCode);
+CLI::App* add_svbrdf_command(CLI::App& app, SvbrdfOptions& options, int& exit_code);
 
 // 0 ok, 2 bad input, 1 failure while fitting or writing. Messages on stderr, one line each.
-int runSvbrdf(const SvbrdfOptions& options);
+int run_svbrdf(const SvbrdfOptions& options);
 
 }  // namespace bake

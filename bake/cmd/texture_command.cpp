@@ -13,10 +13,10 @@ namespace {
 
 [[noreturn]] void bad(const std::string& what) { throw io::InputError(what); }
 
-io::BakeSettings commandLineLayer(const TextureOptions& o) {
+io::BakeSettings command_line_layer(const TextureOptions& o) {
   io::BakeSettings b;
-  if (o.res) b.resolution = parseSize("--res", *o.res, 1, 16384);
-  if (o.tol) b.tolerance = parseTolerance("--tol", *o.tol);
+  if (o.res) b.resolution = parse_size("--res", *o.res, 1, 16384);
+  if (o.tol) b.tolerance = parse_tolerance("--tol", *o.tol);
   if (o.arith) {
     if (*o.arith != "aa" && *o.arith != "ia" && *o.arith != "ps")
       bad("--arith: expected aa, ia or ps, got \"" + *o.arith + "\"");
@@ -30,9 +30,9 @@ io::BakeSettings commandLineLayer(const TextureOptions& o) {
     if (*o.subtexel < 0 || *o.subtexel > 8) bad("--subtexel: must be between 0 and 8");
     b.subtexel = *o.subtexel;
   }
-  if (o.texelBudget) {
-    if (*o.texelBudget < 1 || *o.texelBudget > 4096) bad("--texel-budget: must be between 1 and 4096");
-    b.texelBudget = *o.texelBudget;
+  if (o.texel_budget) {
+    if (*o.texel_budget < 1 || *o.texel_budget > 4096) bad("--texel-budget: must be between 1 and 4096");
+    b.texel_budget = *o.texel_budget;
   }
   if (o.dilate) {
     if (*o.dilate < 0 || *o.dilate > 64) bad("--dilate: must be between 0 and 64");
@@ -43,9 +43,9 @@ io::BakeSettings commandLineLayer(const TextureOptions& o) {
 
 }  // namespace
 
-CLI::App* addTextureCommand(CLI::App& app, TextureOptions& o, int& exitCode) {
+CLI::App* add_texture_command(CLI::App& app, TextureOptions& o, int& exit_code) {
   CLI::App* cmd = app.add_subcommand("texture", "Bake objects into textures with guaranteed per-texel bounds");
-  addObjectOptions(*cmd, o.objects);
+  add_object_options(*cmd, o.objects);
   cmd->add_option("--res", o.res, "Texture resolution N or WxH (default 256, or the scene's)");
   cmd->add_option("--tol", o.tol,
                   "Tolerance on each texel's value: width of its guaranteed bound on the box-filtered mean, x or "
@@ -53,32 +53,32 @@ CLI::App* addTextureCommand(CLI::App& app, TextureOptions& o, int& exitCode) {
   cmd->add_option("--arith", o.arith, "aa (affine), ia (interval) or ps (stratified point sampling)");
   cmd->add_option("--spp", o.spp, "Point samples per texel for --arith ps (default 16)");
   cmd->add_option("--subtexel", o.subtexel, "Most halvings of a texel where its value needs them (default 8)");
-  cmd->add_option("--texel-budget", o.texelBudget, "Most area samples one texel's refinement may take (default 512)");
+  cmd->add_option("--texel-budget", o.texel_budget, "Most area samples one texel's refinement may take (default 512)");
   cmd->add_option("--dilate", o.dilate, "Texels to dilate beyond the UV charts (default 4)");
   cmd->add_option("--threads", o.threads, "Worker threads (default: all cores)")->check(CLI::Range(0, 1024));
   cmd->add_option("--symbols", o.symbols, "Affine symbol budget K (default 16)")->check(CLI::Range(2, 32));
-  cmd->add_option("--mesh-resolution", o.meshResolution,
+  cmd->add_option("--mesh-resolution", o.mesh_resolution,
                   "Quads per chart side in the glTF copy of a parametric surface (default 16)")
       ->check(CLI::Range(1, 256));
   cmd->add_flag("--quiet", o.quiet, "No progress bar");
-  cmd->add_flag("--keep-unbounded", o.keepUnbounded,
+  cmd->add_flag("--keep-unbounded", o.keep_unbounded,
                 "Write the outputs even when texels have unbounded or non-finite bounds (counted in stats.json)");
-  cmd->callback([&o, &exitCode] { exitCode = runTexture(o); });
+  cmd->callback([&o, &exit_code] { exit_code = run_texture(o); });
   return cmd;
 }
 
-int runTexture(const TextureOptions& o) {
+int run_texture(const TextureOptions& o) {
   io::BakeSettings cli;
-  if (const int rc = withExitCode([&] { cli = commandLineLayer(o); }); rc != 0) return rc;
+  if (const int rc = with_exit_code([&] { cli = command_line_layer(o); }); rc != 0) return rc;
   // A whole-scene bake starts a fresh manifest; --only keeps the other objects.
-  return runProductCommand(o.objects, !o.objects.only.empty(), {o.threads, o.quiet},
-                           [&](const io::Scene& scene, const io::Model& model) {
-                             TextureJob settings = textureJob(cli.over(model.bake.over(scene.bake)));
-                             settings.symbols = o.symbols;
-                             settings.meshResolution = o.meshResolution;
-                             settings.keepUnbounded = o.keepUnbounded;
-                             return settings;
-                           });
+  return run_product_command(o.objects, !o.objects.only.empty(), {o.threads, o.quiet},
+                             [&](const io::Scene& scene, const io::Model& model) {
+                               TextureJob settings = texture_job(cli.over(model.bake.over(scene.bake)));
+                               settings.symbols = o.symbols;
+                               settings.mesh_resolution = o.mesh_resolution;
+                               settings.keep_unbounded = o.keep_unbounded;
+                               return settings;
+                             });
 }
 
 }  // namespace bake

@@ -18,21 +18,21 @@ struct TextureOptions {
   std::optional<std::string> arith;
   std::optional<int> spp;
   std::optional<int> subtexel;
-  std::optional<int> texelBudget;
+  std::optional<int> texel_budget;
   std::optional<int> dilate;
   int threads = 0;
   int symbols = 16;
-  int meshResolution = 16;  // quads per chart side in the glTF copy of a parametric surface
+  int mesh_resolution = 16;  // quads per chart side in the glTF copy of a parametric surface
   bool quiet = false;
-  bool keepUnbounded = false;  // write the outputs even when texels are unbounded or non-finite
+  bool keep_unbounded = false;  // write the outputs even when texels are unbounded or non-finite
 };
 
-// Adds the subcommand; the callback stores its exit code in *exitCode.
-CLI::App* addTextureCommand(CLI::App& app, TextureOptions& options, int& exitCode);
+// Adds the subcommand; the callback stores its exit code in *exit_code.
+CLI::App* add_texture_command(CLI::App& app, TextureOptions& options, int& exit_code);
 
 // Runs it; returns the exit code (0 ok, 2 bad input, 1 failure while baking or writing, 3 texels
-// unbounded or non-finite: nothing is written then unless keepUnbounded). Messages go to stderr,
+// unbounded or non-finite: nothing is written then unless keep_unbounded). Messages go to stderr,
 // one line each; the summary to stdout.
-int runTexture(const TextureOptions& options);
+int run_texture(const TextureOptions& options);
 
 }  // namespace bake

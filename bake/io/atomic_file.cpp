@@ -29,7 +29,7 @@ AtomicFile::AtomicFile(std::filesystem::path destination) : destination_(std::mo
   name += std::to_string(counter.fetch_add(1));
   name += destination_.extension().string();
   temporary_ = destination_.parent_path() / name;
-  registerTemporary(temporary_);
+  register_temporary(temporary_);
 }
 
 AtomicFile::~AtomicFile() {
@@ -37,11 +37,11 @@ AtomicFile::~AtomicFile() {
     std::error_code ignored;
     std::filesystem::remove(temporary_, ignored);
   }
-  unregisterTemporary(temporary_);
+  unregister_temporary(temporary_);
 }
 
 void AtomicFile::commit() {
-  checkInjectedWriteFault(destination_);
+  check_injected_write_fault(destination_);
   std::error_code ec;
   std::filesystem::rename(temporary_, destination_, ec);
   if (ec) throw std::runtime_error("cannot write " + destination_.string() + ": " + ec.message());
@@ -68,7 +68,7 @@ void AtomicFileSet::commit() {
   for (const auto& f : files_) f->commit();
 }
 
-void writeFileAtomically(const std::filesystem::path& destination, std::string_view bytes) {
+void write_file_atomically(const std::filesystem::path& destination, std::string_view bytes) {
   AtomicFile file(destination);
   {
     std::ofstream out(file.temporary(), std::ios::binary | std::ios::trunc);
@@ -80,7 +80,7 @@ void writeFileAtomically(const std::filesystem::path& destination, std::string_v
   file.commit();
 }
 
-std::string readFile(const std::filesystem::path& path) {
+std::string read_file(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read " + path.string() + ": " + std::strerror(errno));
   std::ostringstream s;

@@ -46,8 +46,8 @@ class AtomicFileSet {
 };
 
 // Writes bytes to a file atomically (throws std::runtime_error on failure).
-void writeFileAtomically(const std::filesystem::path& destination, std::string_view bytes);
+void write_file_atomically(const std::filesystem::path& destination, std::string_view bytes);
 
-std::string readFile(const std::filesystem::path& path);
+std::string read_file(const std::filesystem::path& path);
 
 }  // namespace bake::io

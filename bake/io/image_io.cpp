@@ -11,7 +11,7 @@ namespace bake::io {
 
 namespace {
 
-void writeWithOiio(const std::filesystem::path& path, OIIO::ImageSpec spec, const void* pixels) {
+void write_with_oiio(const std::filesystem::path& path, OIIO::ImageSpec spec, const void* pixels) {
   AtomicFile file(path);
   auto out = OIIO::ImageOutput::create(file.temporary().string());
   if (!out) throw std::runtime_error("cannot write " + path.string() + ": " + OIIO::geterror());
@@ -27,7 +27,7 @@ void writeWithOiio(const std::filesystem::path& path, OIIO::ImageSpec spec, cons
 
 }  // namespace
 
-void writeExr(const std::filesystem::path& path, const Image& image) {
+void write_exr(const std::filesystem::path& path, const Image& image) {
   OIIO::ImageSpec spec(image.width, image.height, image.channels, OIIO::TypeDesc::FLOAT);
   if (image.channels == 1) spec.channelnames = {"Y"};
   if (image.channels == 4) spec.alpha_channel = 3;
@@ -36,21 +36,21 @@ void writeExr(const std::filesystem::path& path, const Image& image) {
   // A fixed date instead of the writer's clock: the same bake gives the same bytes, whenever and
   // wherever it runs (a fanned-out bake is compared with one run here, file by file).
   spec.attribute("DateTime", "1970:01:01 00:00:00");
-  writeWithOiio(path, spec, image.pixels.data());
+  write_with_oiio(path, spec, image.pixels.data());
 }
 
-void writePng(const std::filesystem::path& path, const Image8& image) {
+void write_png(const std::filesystem::path& path, const Image8& image) {
   OIIO::ImageSpec spec(image.width, image.height, image.channels, OIIO::TypeDesc::UINT8);
   if (image.channels == 4) spec.alpha_channel = 3;
   spec.attribute("oiio:ColorSpace", "sRGB");
   // The preview's alpha is straight: tell the writer not to un-premultiply it again.
   spec.attribute("oiio:UnassociatedAlpha", 1);
-  writeWithOiio(path, spec, image.pixels.data());
+  write_with_oiio(path, spec, image.pixels.data());
 }
 
-Image readImage(const std::filesystem::path& path, bool rawAlpha) {
+Image read_image(const std::filesystem::path& path, bool raw_alpha) {
   OIIO::ImageSpec config;
-  if (rawAlpha) config.attribute("oiio:UnassociatedAlpha", 1);
+  if (raw_alpha) config.attribute("oiio:UnassociatedAlpha", 1);
   auto in = OIIO::ImageInput::open(path.string(), &config);
   if (!in) throw std::runtime_error("cannot read " + path.string() + ": " + OIIO::geterror());
   const OIIO::ImageSpec& spec = in->spec();

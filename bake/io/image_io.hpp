@@ -30,11 +30,11 @@ struct Image8 {
 
 // Writes a float EXR (full 32-bit float channels, ZIP compression); channel names R,G,B,A for 4
 // channels, Y for 1. Throws std::runtime_error with the path on failure.
-void writeExr(const std::filesystem::path& path, const Image& image);
-void writePng(const std::filesystem::path& path, const Image8& image);
+void write_exr(const std::filesystem::path& path, const Image& image);
+void write_png(const std::filesystem::path& path, const Image8& image);
 
-// Reads any image OIIO knows as float pixels. rawAlpha keeps PNG colour as stored (straight);
+// Reads any image OIIO knows as float pixels. raw_alpha keeps PNG colour as stored (straight);
 // otherwise OIIO premultiplies it on read.
-Image readImage(const std::filesystem::path& path, bool rawAlpha = true);
+Image read_image(const std::filesystem::path& path, bool raw_alpha = true);
 
 }  // namespace bake::io

@@ -7,10 +7,10 @@
 
 namespace bake::io {
 
-Json readJsonFile(const std::filesystem::path& path) {
+Json read_json_file(const std::filesystem::path& path) {
   std::string text;
   try {
-    text = readFile(path);
+    text = read_file(path);
   } catch (const std::exception& e) {
     throw InputError(e.what());
   }
@@ -38,8 +38,8 @@ Json readJsonFile(const std::filesystem::path& path) {
   }
 }
 
-void writeJsonAtomically(const std::filesystem::path& path, const OrderedJson& json) {
-  writeFileAtomically(path, json.dump(2) + "\n");
+void write_json_atomically(const std::filesystem::path& path, const OrderedJson& json) {
+  write_file_atomically(path, json.dump(2) + "\n");
 }
 
 void JsonNode::fail(const std::string& what) const {
@@ -50,7 +50,7 @@ namespace {
 std::string join(const std::string& where, const char* key) {
   return where.empty() ? std::string(key) : where + "." + key;
 }
-const char* typeName(const Json& j) { return j.type_name(); }
+const char* type_name(const Json& j) { return j.type_name(); }
 }  // namespace
 
 JsonNode JsonNode::at(const char* key) const {
@@ -73,8 +73,8 @@ JsonNode JsonNode::operator[](std::size_t i) const {
 
 std::size_t JsonNode::size() const { return value_->size(); }
 
-void JsonNode::requireObject(std::initializer_list<const char*> known) const {
-  if (!value_->is_object()) fail(std::string("expected an object, got ") + typeName(*value_));
+void JsonNode::require_object(std::initializer_list<const char*> known) const {
+  if (!value_->is_object()) fail(std::string("expected an object, got ") + type_name(*value_));
   for (auto it = value_->begin(); it != value_->end(); ++it) {
     const std::string& key = it.key();
     if (!key.empty() && key[0] == '_') continue;
@@ -88,17 +88,17 @@ void JsonNode::requireObject(std::initializer_list<const char*> known) const {
   }
 }
 
-void JsonNode::requireArray() const {
-  if (!value_->is_array()) fail(std::string("expected an array, got ") + typeName(*value_));
+void JsonNode::require_array() const {
+  if (!value_->is_array()) fail(std::string("expected an array, got ") + type_name(*value_));
 }
 
 std::string JsonNode::string() const {
-  if (!value_->is_string()) fail(std::string("expected a string, got ") + typeName(*value_));
+  if (!value_->is_string()) fail(std::string("expected a string, got ") + type_name(*value_));
   return value_->get<std::string>();
 }
 
 double JsonNode::number() const {
-  if (!value_->is_number()) fail(std::string("expected a number, got ") + typeName(*value_));
+  if (!value_->is_number()) fail(std::string("expected a number, got ") + type_name(*value_));
   const double x = value_->get<double>();
   if (!std::isfinite(x)) fail("expected a finite number");
   return x;
@@ -111,7 +111,7 @@ std::int64_t JsonNode::integer() const {
 }
 
 bool JsonNode::boolean() const {
-  if (!value_->is_boolean()) fail(std::string("expected true or false, got ") + typeName(*value_));
+  if (!value_->is_boolean()) fail(std::string("expected true or false, got ") + type_name(*value_));
   return value_->get<bool>();
 }
 

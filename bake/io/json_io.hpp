@@ -21,8 +21,8 @@ struct InputError : std::runtime_error {
 };
 
 // Reads and parses a JSON file; syntax errors name the line and column.
-Json readJsonFile(const std::filesystem::path& path);
-void writeJsonAtomically(const std::filesystem::path& path, const OrderedJson& json);
+Json read_json_file(const std::filesystem::path& path);
+void write_json_atomically(const std::filesystem::path& path, const OrderedJson& json);
 
 // A value inside a document being validated, with its location for messages.
 class JsonNode {
@@ -34,7 +34,7 @@ class JsonNode {
   const std::string& where() const { return where_; }
   [[noreturn]] void fail(const std::string& what) const;
 
-  bool isObject() const { return value_->is_object(); }
+  bool is_object() const { return value_->is_object(); }
   bool has(const char* key) const { return value_->is_object() && value_->contains(key); }
   // Object member; fails when missing.
   JsonNode at(const char* key) const;
@@ -44,8 +44,8 @@ class JsonNode {
   std::size_t size() const;
 
   // Fails unless an object whose keys are all among `known` (keys starting with '_' are comments).
-  void requireObject(std::initializer_list<const char*> known) const;
-  void requireArray() const;
+  void require_object(std::initializer_list<const char*> known) const;
+  void require_array() const;
   std::string string() const;
   double number() const;         // finite
   std::int64_t integer() const;  // whole number

@@ -6,9 +6,9 @@ namespace {
 OrderedJson vec(const std::array<double, 3>& v) { return OrderedJson::array({v[0], v[1], v[2]}); }
 }  // namespace
 
-OrderedJson lightJson(const Light& l) {
+OrderedJson light_json(const Light& l) {
   OrderedJson j;
-  j["type"] = lightTypeName(l.type);
+  j["type"] = light_type_name(l.type);
   j["color"] = vec(l.color);
   j["intensity"] = l.intensity;
   if (l.type == LightType::Distant) j["direction"] = vec(l.direction);
@@ -16,32 +16,32 @@ OrderedJson lightJson(const Light& l) {
   return j;
 }
 
-OrderedJson cameraJson(const Camera& c) {
+OrderedJson camera_json(const Camera& c) {
   OrderedJson j;
   j["eye"] = vec(c.eye);
   j["target"] = vec(c.target);
   j["up"] = vec(c.up);
-  j["fov_y_deg"] = c.fovYDeg;
+  j["fov_y_deg"] = c.fov_y_deg;
   if (c.distance) j["distance"] = {(*c.distance)[0], (*c.distance)[1]};
   if (c.viewport) j["viewport"] = {(*c.viewport)[0], (*c.viewport)[1]};
   return j;
 }
 
-ManifestObject& objectEntry(Manifest& manifest, const std::string& name) {
+ManifestObject& object_entry(Manifest& manifest, const std::string& name) {
   for (ManifestObject& o : manifest.objects)
     if (o.name == name) return o;
   manifest.objects.emplace_back().name = name;
   return manifest.objects.back();
 }
 
-OrderedJson manifestJson(const Manifest& m) {
+OrderedJson manifest_json(const Manifest& m) {
   OrderedJson j;
   j["format"] = "shadebake-bake";
   j["version"] = 1;
   j["scene"] = m.scene;
-  j["camera"] = cameraJson(m.camera);
+  j["camera"] = camera_json(m.camera);
   j["lights"] = OrderedJson::array();
-  for (const Light& l : m.lights) j["lights"].push_back(lightJson(l));
+  for (const Light& l : m.lights) j["lights"].push_back(light_json(l));
   j["objects"] = OrderedJson::array();
   for (const ManifestObject& o : m.objects) {
     OrderedJson oj;
@@ -67,12 +67,14 @@ OrderedJson manifestJson(const Manifest& m) {
   return j;
 }
 
-void writeManifest(const std::filesystem::path& path, const Manifest& m) { writeJsonAtomically(path, manifestJson(m)); }
+void write_manifest(const std::filesystem::path& path, const Manifest& m) {
+  write_json_atomically(path, manifest_json(m));
+}
 
-Manifest readManifest(const std::filesystem::path& path) {
-  const Json doc = readJsonFile(path);
+Manifest read_manifest(const std::filesystem::path& path) {
+  const Json doc = read_json_file(path);
   const JsonNode root(doc, path.string(), "");
-  if (!root.isObject()) root.fail("a bake manifest must be a JSON object");
+  if (!root.is_object()) root.fail("a bake manifest must be a JSON object");
   if (root.at("format").string() != "shadebake-bake")
     root.at("format").fail("not a shadebake bake manifest (format is not \"shadebake-bake\")");
   if (root.at("version").integer() != 1)
@@ -80,20 +82,20 @@ Manifest readManifest(const std::filesystem::path& path) {
                             " is not supported (version 1 is)");
   Manifest m;
   m.scene = root.has("scene") ? root.at("scene").string() : path.parent_path().filename().string();
-  m.hasCamera = root.has("camera");
-  if (m.hasCamera) {
+  m.has_camera = root.has("camera");
+  if (m.has_camera) {
     const JsonNode cam = root.at("camera");
     m.camera.eye = cam.at("eye").vec3();
     m.camera.target = cam.at("target").vec3();
     if (cam.has("up")) m.camera.up = cam.at("up").vec3();
     if (cam.has("fov_y_deg")) {
-      m.camera.fovYDeg = cam.at("fov_y_deg").number();
-      if (!(m.camera.fovYDeg > 0.0 && m.camera.fovYDeg < 180.0))
+      m.camera.fov_y_deg = cam.at("fov_y_deg").number();
+      if (!(m.camera.fov_y_deg > 0.0 && m.camera.fov_y_deg < 180.0))
         cam.at("fov_y_deg").fail("must be between 0 and 180 degrees");
     }
   }
   if (const auto lights = root.find("lights")) {
-    lights->requireArray();
+    lights->require_array();
     for (std::size_t i = 0; i < lights->size(); ++i) {
       const JsonNode n = (*lights)[i];
       Light l;
@@ -115,7 +117,7 @@ Manifest readManifest(const std::filesystem::path& path) {
     }
   }
   const JsonNode objects = root.at("objects");
-  objects.requireArray();
+  objects.require_array();
   for (std::size_t i = 0; i < objects.size(); ++i) {
     const JsonNode n = objects[i];
     ManifestObject o;

@@ -42,17 +42,17 @@ struct ManifestObject {
 struct Manifest {
   std::string scene;
   Camera camera;
-  bool hasCamera = true;  // false: the file gave none (the viewer then frames the scene itself)
+  bool has_camera = true;  // false: the file gave none (the viewer then frames the scene itself)
   std::vector<Light> lights;
   std::vector<ManifestObject> objects;
 };
 
 // The manifest's entry of the named object, appended (with only its name set) if there is none:
 // how each product's command inserts or updates its object.
-ManifestObject& objectEntry(Manifest& manifest, const std::string& name);
+ManifestObject& object_entry(Manifest& manifest, const std::string& name);
 
-OrderedJson manifestJson(const Manifest& manifest);
-void writeManifest(const std::filesystem::path& path, const Manifest& manifest);
+OrderedJson manifest_json(const Manifest& manifest);
+void write_manifest(const std::filesystem::path& path, const Manifest& manifest);
 // Reads and validates: the one reader of the format, for the bake (extending a manifest) and the
 // viewer. Required: format "shadebake-bake", version 1, objects (each with name and gltf; a
 // display mode other than "gltf" needs its product's entry). Optional, with the defaults of the
@@ -60,9 +60,9 @@ void writeManifest(const std::filesystem::path& path, const Manifest& manifest);
 // color and intensity, an object's material, shader and display ("texture"). Wrong types, unknown
 // light types or display modes and an out-of-range fov are InputErrors naming the file and key;
 // unknown keys are ignored.
-Manifest readManifest(const std::filesystem::path& path);
+Manifest read_manifest(const std::filesystem::path& path);
 
-OrderedJson lightJson(const Light& light);
-OrderedJson cameraJson(const Camera& camera);
+OrderedJson light_json(const Light& light);
+OrderedJson camera_json(const Camera& camera);
 
 }  // namespace bake::io

@@ -12,7 +12,7 @@ namespace {
 
 double length(const std::array<double, 3>& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
 
-std::array<double, 3> nonNegativeColour(const JsonNode& n) {
+std::array<double, 3> non_negative_colour(const JsonNode& n) {
   const auto c = n.vec3();
   for (double x : c)
     if (x < 0) n.fail("colour components must be >= 0");
@@ -27,8 +27,8 @@ glm::dmat4 rotation(const JsonNode& n) {
   return glm::rotate(glm::dmat4(1.0), glm::radians(r[0]), glm::normalize(axis));
 }
 
-BakeSettings parseBake(const JsonNode& n) {
-  n.requireObject({"resolution", "tolerance", "arith", "spp", "subtexel", "texel_budget", "dilate"});
+BakeSettings parse_bake(const JsonNode& n) {
+  n.require_object({"resolution", "tolerance", "arith", "spp", "subtexel", "texel_budget", "dilate"});
   BakeSettings b;
   if (auto r = n.find("resolution")) {
     std::array<std::int64_t, 2> res{};
@@ -66,8 +66,8 @@ BakeSettings parseBake(const JsonNode& n) {
     if (*b.subtexel < 0 || *b.subtexel > 8) s->fail("subtexel must be between 0 and 8");
   }
   if (auto s = n.find("texel_budget")) {
-    b.texelBudget = s->integer();
-    if (*b.texelBudget < 1 || *b.texelBudget > 4096) s->fail("texel_budget must be between 1 and 4096");
+    b.texel_budget = s->integer();
+    if (*b.texel_budget < 1 || *b.texel_budget > 4096) s->fail("texel_budget must be between 1 and 4096");
   }
   if (auto s = n.find("dilate")) {
     b.dilate = s->integer();
@@ -76,15 +76,15 @@ BakeSettings parseBake(const JsonNode& n) {
   return b;
 }
 
-Camera parseCamera(const JsonNode& n) {
-  n.requireObject({"eye", "target", "up", "fov_y_deg", "distance", "viewport"});
+Camera parse_camera(const JsonNode& n) {
+  n.require_object({"eye", "target", "up", "fov_y_deg", "distance", "viewport"});
   Camera c;
   c.eye = n.at("eye").vec3();
   c.target = n.at("target").vec3();
   if (auto u = n.find("up")) c.up = u->vec3();
   if (auto f = n.find("fov_y_deg")) {
-    c.fovYDeg = f->number();
-    if (!(c.fovYDeg > 0 && c.fovYDeg < 180)) f->fail("fov_y_deg must be between 0 and 180");
+    c.fov_y_deg = f->number();
+    if (!(c.fov_y_deg > 0 && c.fov_y_deg < 180)) f->fail("fov_y_deg must be between 0 and 180");
   }
   const std::array<double, 3> view{c.target[0] - c.eye[0], c.target[1] - c.eye[1], c.target[2] - c.eye[2]};
   if (length(view) == 0) n.fail("eye and target must differ");
@@ -101,7 +101,7 @@ Camera parseCamera(const JsonNode& n) {
     c.distance = std::array<double, 2>{v[0], v[1]};
   }
   if (auto v = n.find("viewport")) {
-    v->requireArray();
+    v->require_array();
     if (v->size() != 2) v->fail("expected [width, height]");
     const std::array<std::int64_t, 2> vp{(*v)[0].integer(), (*v)[1].integer()};
     if (vp[0] < 1 || vp[1] < 1 || vp[0] > 65536 || vp[1] > 65536) v->fail("viewport sizes must be between 1 and 65536");
@@ -110,26 +110,26 @@ Camera parseCamera(const JsonNode& n) {
   return c;
 }
 
-Light parseLight(const JsonNode& n) {
-  if (!n.isObject()) n.fail("expected an object");
+Light parse_light(const JsonNode& n) {
+  if (!n.is_object()) n.fail("expected an object");
   const std::string type = n.at("type").string();
   Light l;
   if (type == "ambient") {
-    n.requireObject({"type", "color", "intensity"});
+    n.require_object({"type", "color", "intensity"});
     l.type = LightType::Ambient;
   } else if (type == "distant") {
-    n.requireObject({"type", "color", "intensity", "direction"});
+    n.require_object({"type", "color", "intensity", "direction"});
     l.type = LightType::Distant;
     l.direction = n.at("direction").vec3();
     if (length(l.direction) == 0) n.at("direction").fail("direction must not be zero");
   } else if (type == "point") {
-    n.requireObject({"type", "color", "intensity", "position"});
+    n.require_object({"type", "color", "intensity", "position"});
     l.type = LightType::Point;
     l.position = n.at("position").vec3();
   } else {
     n.at("type").fail("unknown light type \"" + type + "\" (expected ambient, distant or point)");
   }
-  if (auto c = n.find("color")) l.color = nonNegativeColour(*c);
+  if (auto c = n.find("color")) l.color = non_negative_colour(*c);
   if (auto i = n.find("intensity")) {
     l.intensity = i->number();
     if (l.intensity < 0) i->fail("intensity must be >= 0");
@@ -137,8 +137,8 @@ Light parseLight(const JsonNode& n) {
   return l;
 }
 
-Material parseMaterial(const JsonNode& n) {
-  n.requireObject({"name", "shader", "params", "shader_transform"});
+Material parse_material(const JsonNode& n) {
+  n.require_object({"name", "shader", "params", "shader_transform"});
   Material m;
   m.where = n.where();
   m.shader = n.at("shader").string();
@@ -146,30 +146,30 @@ Material parseMaterial(const JsonNode& n) {
   m.name = m.shader;
   if (auto nm = n.find("name")) {
     m.name = nm->string();
-    if (!isSafeName(m.name)) nm->fail("names may use letters, digits, '_', '-' and '.' only");
+    if (!is_safe_name(m.name)) nm->fail("names may use letters, digits, '_', '-' and '.' only");
   }
   if (auto p = n.find("params")) {
-    if (!p->isObject()) p->fail("expected an object of parameter values");
+    if (!p->is_object()) p->fail("expected an object of parameter values");
     for (auto it = p->raw().begin(); it != p->raw().end(); ++it) {
       if (!it.key().empty() && it.key()[0] == '_') continue;
       p->at(it.key().c_str()).numbers();  // a number or an array of numbers
       m.params[it.key()] = it.value();
     }
   }
-  if (auto t = n.find("shader_transform")) m.shaderFromObject = parseTransform(*t);
+  if (auto t = n.find("shader_transform")) m.shader_from_object = parse_transform(*t);
   return m;
 }
 
-Model parseModel(const JsonNode& n, const std::filesystem::path& folder) {
-  n.requireObject({"name", "surface", "gltf", "transform", "material", "bake"});
+Model parse_model(const JsonNode& n, const std::filesystem::path& folder) {
+  n.require_object({"name", "surface", "gltf", "transform", "material", "bake"});
   Model m;
   m.where = n.where();
   m.name = n.at("name").string();
-  if (!isSafeName(m.name))
+  if (!is_safe_name(m.name))
     n.at("name").fail("names may use letters, digits, '_', '-' and '.' only, not starting with '.'");
-  const bool hasSurface = n.has("surface"), hasGltf = n.has("gltf");
-  if (hasSurface == hasGltf) n.fail("give exactly one of \"surface\" (a builtin surface) or \"gltf\" (a file)");
-  if (hasSurface) {
+  const bool has_surface = n.has("surface"), has_gltf = n.has("gltf");
+  if (has_surface == has_gltf) n.fail("give exactly one of \"surface\" (a builtin surface) or \"gltf\" (a file)");
+  if (has_surface) {
     m.surface = n.at("surface").string();
     if (m.surface.empty()) n.at("surface").fail("must not be empty");
   } else {
@@ -183,17 +183,17 @@ Model parseModel(const JsonNode& n, const std::filesystem::path& folder) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(m.gltf, ec)) g.fail("no such file: " + g.string());
   }
-  if (auto t = n.find("transform")) m.worldFromObject = parseTransform(*t);
-  m.material = parseMaterial(n.at("material"));
-  if (auto b = n.find("bake")) m.bake = parseBake(*b);
+  if (auto t = n.find("transform")) m.world_from_object = parse_transform(*t);
+  m.material = parse_material(n.at("material"));
+  if (auto b = n.find("bake")) m.bake = parse_bake(*b);
   return m;
 }
 
 }  // namespace
 
-glm::dmat4 parseTransform(const JsonNode& n) {
+glm::dmat4 parse_transform(const JsonNode& n) {
   if (n.has("matrix")) {
-    n.requireObject({"matrix"});
+    n.require_object({"matrix"});
     const JsonNode m = n.at("matrix");
     const std::vector<double> v = m.numbers();
     if (v.size() != 16) m.fail("expected 16 numbers (column-major, as glTF)");
@@ -205,14 +205,14 @@ glm::dmat4 parseTransform(const JsonNode& n) {
     if (!(std::abs(glm::determinant(r)) > 0)) m.fail("matrix is singular");
     return r;
   }
-  n.requireObject({"translate", "rotate", "scale"});
+  n.require_object({"translate", "rotate", "scale"});
   glm::dmat4 t(1.0), r(1.0), s(1.0);
   if (auto tr = n.find("translate")) {
     const auto v = tr->vec3();
     t = glm::translate(glm::dmat4(1.0), glm::dvec3(v[0], v[1], v[2]));
   }
   if (auto ro = n.find("rotate")) {
-    ro->requireArray();
+    ro->require_array();
     if (ro->size() > 0 && (*ro)[0].raw().is_array()) {
       for (std::size_t i = 0; i < ro->size(); ++i) r = rotation((*ro)[i]) * r;
     } else {
@@ -229,7 +229,7 @@ glm::dmat4 parseTransform(const JsonNode& n) {
   return t * r * s;
 }
 
-bool isSafeName(const std::string& name) {
+bool is_safe_name(const std::string& name) {
   if (name.empty() || name.size() > 100 || name[0] == '.') return false;
   for (char c : name) {
     const bool ok =
@@ -246,41 +246,41 @@ BakeSettings BakeSettings::over(const BakeSettings& base) const {
   if (arith) r.arith = arith;
   if (spp) r.spp = spp;
   if (subtexel) r.subtexel = subtexel;
-  if (texelBudget) r.texelBudget = texelBudget;
+  if (texel_budget) r.texel_budget = texel_budget;
   if (dilate) r.dilate = dilate;
   return r;
 }
 
-Scene parseScene(const Json& document, const std::filesystem::path& file) {
+Scene parse_scene(const Json& document, const std::filesystem::path& file) {
   const JsonNode root(document, file.string(), "");
-  root.requireObject({"format", "version", "name", "camera", "lights", "bake", "models"});
+  root.require_object({"format", "version", "name", "camera", "lights", "bake", "models"});
   if (root.at("format").string() != "shadebake-scene") root.at("format").fail("expected \"shadebake-scene\"");
   if (root.at("version").integer() != 1) root.at("version").fail("unsupported version (this bake reads version 1)");
   Scene scene;
   scene.file = file;
   scene.name = root.at("name").string();
-  if (!isSafeName(scene.name))
+  if (!is_safe_name(scene.name))
     root.at("name").fail("names may use letters, digits, '_', '-' and '.' only, not starting with '.'");
-  scene.camera = parseCamera(root.at("camera"));
+  scene.camera = parse_camera(root.at("camera"));
   const JsonNode lights = root.at("lights");
-  lights.requireArray();
-  for (std::size_t i = 0; i < lights.size(); ++i) scene.lights.push_back(parseLight(lights[i]));
-  if (auto b = root.find("bake")) scene.bake = parseBake(*b);
+  lights.require_array();
+  for (std::size_t i = 0; i < lights.size(); ++i) scene.lights.push_back(parse_light(lights[i]));
+  if (auto b = root.find("bake")) scene.bake = parse_bake(*b);
   const JsonNode models = root.at("models");
-  models.requireArray();
+  models.require_array();
   if (models.size() == 0) models.fail("a scene needs at least one model");
   std::set<std::string> names;
   for (std::size_t i = 0; i < models.size(); ++i) {
-    scene.models.push_back(parseModel(models[i], file.parent_path()));
+    scene.models.push_back(parse_model(models[i], file.parent_path()));
     if (!names.insert(scene.models.back().name).second)
       models[i].at("name").fail("duplicate model name \"" + scene.models.back().name + "\"");
   }
   return scene;
 }
 
-Scene readScene(const std::filesystem::path& path) { return parseScene(readJsonFile(path), path); }
+Scene read_scene(const std::filesystem::path& path) { return parse_scene(read_json_file(path), path); }
 
-std::vector<Light> defaultLights() {
+std::vector<Light> default_lights() {
   Light ambient;
   ambient.type = LightType::Ambient;
   ambient.intensity = 0.2;
@@ -291,14 +291,14 @@ std::vector<Light> defaultLights() {
   return {ambient, key};
 }
 
-Camera defaultCamera() {
+Camera default_camera() {
   Camera c;
   c.eye = {0.0, 2.0, 6.0};
   c.target = {0.0, 0.5, 0.0};
   return c;
 }
 
-const char* lightTypeName(LightType t) {
+const char* light_type_name(LightType t) {
   switch (t) {
     case LightType::Ambient:
       return "ambient";

@@ -51,7 +51,7 @@ struct Camera {
   std::array<double, 3> eye{0, 0, 5};
   std::array<double, 3> target{0, 0, 0};
   std::array<double, 3> up{0, 1, 0};
-  double fovYDeg = 45.0;
+  double fov_y_deg = 45.0;
   std::optional<std::array<double, 2>> distance;  // closest and farthest eye distance
   std::optional<std::array<std::int64_t, 2>> viewport;
 };
@@ -63,7 +63,7 @@ struct BakeSettings {
   std::optional<std::string> arith;
   std::optional<std::int64_t> spp;
   std::optional<std::int64_t> subtexel;
-  std::optional<std::int64_t> texelBudget;  // area samples one texel's refinement may take
+  std::optional<std::int64_t> texel_budget;  // area samples one texel's refinement may take
   std::optional<std::int64_t> dilate;
 
   // Fields set here win over `base`.
@@ -74,7 +74,7 @@ struct Material {
   std::string name;  // defaults to the shader's name
   std::string shader;
   Json params = Json::object();  // name -> number or array of numbers (comments removed)
-  glm::dmat4 shaderFromObject{1.0};
+  glm::dmat4 shader_from_object{1.0};
   std::string where;  // "models[i].material", for messages
 };
 
@@ -82,7 +82,7 @@ struct Model {
   std::string name;
   std::string surface;         // builtin parametric surface, or empty
   std::filesystem::path gltf;  // glTF file (absolute), or empty
-  glm::dmat4 worldFromObject{1.0};
+  glm::dmat4 world_from_object{1.0};
   Material material;
   BakeSettings bake;
   std::string where;  // "models[i]"
@@ -98,20 +98,20 @@ struct Scene {
 };
 
 // Reads and validates a scene file; throws InputError with a one-line message.
-Scene readScene(const std::filesystem::path& path);
+Scene read_scene(const std::filesystem::path& path);
 // Same from an already parsed document (`file` names it in messages and anchors relative paths).
-Scene parseScene(const Json& document, const std::filesystem::path& file);
+Scene parse_scene(const Json& document, const std::filesystem::path& file);
 
 // Names used as folder names: letters, digits, '_', '-', '.', not starting with '.'.
-bool isSafeName(const std::string& name);
+bool is_safe_name(const std::string& name);
 
 // The lights and camera used when a single object is baked from the command line.
-std::vector<Light> defaultLights();
-Camera defaultCamera();
+std::vector<Light> default_lights();
+Camera default_camera();
 
-const char* lightTypeName(LightType t);
+const char* light_type_name(LightType t);
 
 // Parses a transform object (exposed for tests).
-glm::dmat4 parseTransform(const JsonNode& node);
+glm::dmat4 parse_transform(const JsonNode& node);
 
 }  // namespace bake::io

@@ -28,7 +28,7 @@ std::atomic<unsigned> counter{0};
 }
 
 // Carries `from` (a file, a link or a folder) over to `to` without copying bytes where it can.
-void carryOver(const fs::path& from, const fs::path& to) {
+void carry_over(const fs::path& from, const fs::path& to) {
   std::error_code ec;
   const fs::file_status s = fs::symlink_status(from, ec);
   if (ec) fail("read", from, ec.message());
@@ -38,7 +38,7 @@ void carryOver(const fs::path& from, const fs::path& to) {
     fs::create_directory(to, ec);
     if (ec) fail("create", to, ec.message());
     for (fs::directory_iterator it(from, ec), end; !ec && it != end; it.increment(ec))
-      carryOver(it->path(), to / it->path().filename());
+      carry_over(it->path(), to / it->path().filename());
   } else {
     fs::create_hard_link(from, to, ec);
     if (ec) fs::copy_file(from, to, ec);  // another file system, or links not supported
@@ -46,7 +46,7 @@ void carryOver(const fs::path& from, const fs::path& to) {
   if (ec) fail("carry over", from, ec.message());
 }
 
-void syncPath(const fs::path& p, bool directory) {
+void sync_path(const fs::path& p, bool directory) {
   const int fd = ::open(p.c_str(), (directory ? O_DIRECTORY : 0) | O_RDONLY | O_CLOEXEC);
   if (fd < 0) fail("open", p, std::strerror(errno));
   const bool ok = ::fsync(fd) == 0;
@@ -55,18 +55,18 @@ void syncPath(const fs::path& p, bool directory) {
   if (!ok) fail("flush", p, std::strerror(e));
 }
 
-void syncTree(const fs::path& folder) {
+void sync_tree(const fs::path& folder) {
   std::error_code ec;
   for (fs::recursive_directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
     if (it->is_symlink()) continue;
-    syncPath(it->path(), it->is_directory());
+    sync_path(it->path(), it->is_directory());
   }
   if (ec) fail("read", folder, ec.message());
-  syncPath(folder, true);
+  sync_path(folder, true);
 }
 
 // Waits for the exclusive lock of `target` (`.<name>.lock` beside it) and returns its descriptor.
-int lockTarget(const fs::path& target) {
+int lock_target(const fs::path& target) {
   std::string name(1, '.');  // built piecewise: GCC 12 warns (-Wrestrict) about "." + string + ".lock"
   name += target.filename().string();
   name += ".lock";
@@ -83,7 +83,7 @@ int lockTarget(const fs::path& target) {
 }
 
 // The staging folders of `target` that killed processes left (called with the target's lock held).
-void removeLeftStagingFolders(const fs::path& target) {
+void remove_left_staging_folders(const fs::path& target) {
   std::string prefix(1, '.');
   prefix += target.filename().string();
   prefix += kStagingFolderMarker;
@@ -102,8 +102,8 @@ void removeLeftStagingFolders(const fs::path& target) {
 
 StagedFolder::StagedFolder(fs::path target, std::vector<std::string> replaced) : target_(std::move(target)) {
   const fs::path parent = target_.parent_path();
-  lock_ = lockTarget(target_);
-  removeLeftStagingFolders(target_);
+  lock_ = lock_target(target_);
+  remove_left_staging_folders(target_);
   std::string name(1, '.');
   name += target_.filename().string();
   name += kStagingFolderMarker;
@@ -111,11 +111,11 @@ StagedFolder::StagedFolder(fs::path target, std::vector<std::string> replaced) :
   name += '-';
   name += std::to_string(counter.fetch_add(1));
   staging_ = parent / name;
-  registerTemporary(staging_);
+  register_temporary(staging_);
   std::error_code ec;
   fs::remove_all(staging_, ec);
   if (!fs::create_directory(staging_, ec)) {
-    unregisterTemporary(staging_);
+    unregister_temporary(staging_);
     ::close(lock_);
     fail("create", staging_, ec ? ec.message() : "it exists");
   }
@@ -126,12 +126,12 @@ StagedFolder::StagedFolder(fs::path target, std::vector<std::string> replaced) :
       for (fs::directory_iterator it(target_, ec), end; !ec && it != end; it.increment(ec)) {
         const std::string entry = it->path().filename().string();
         if (std::find(replaced.begin(), replaced.end(), entry) != replaced.end()) continue;
-        carryOver(it->path(), staging_ / entry);
+        carry_over(it->path(), staging_ / entry);
       }
     if (ec) fail("read", target_, ec.message());
   } catch (...) {
     fs::remove_all(staging_, ec);
-    unregisterTemporary(staging_);
+    unregister_temporary(staging_);
     ::close(lock_);
     throw;
   }
@@ -141,16 +141,16 @@ StagedFolder::~StagedFolder() {
   if (!committed_) {
     std::error_code ignored;
     fs::remove_all(staging_, ignored);
-    unregisterTemporary(staging_);
+    unregister_temporary(staging_);
   }
   ::close(lock_);  // releases the lock
 }
 
 void StagedFolder::commit() {
   if (committed_) throw std::logic_error("StagedFolder: already committed");
-  syncTree(staging_);
+  sync_tree(staging_);
   bool exchanged = false;
-  withoutInterruption([&] {
+  without_interruption([&] {
     std::error_code ec;
     if (fs::exists(fs::symlink_status(target_, ec))) {
       if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) != 0) {
@@ -159,14 +159,14 @@ void StagedFolder::commit() {
         // missing (never half-written); the old set waits under a temporary's name.
         fs::path old = staging_;
         old += "-old";
-        registerTemporary(old);
+        register_temporary(old);
         if (::rename(target_.c_str(), old.c_str()) != 0) fail("replace", target_, std::strerror(errno));
         if (::rename(staging_.c_str(), target_.c_str()) != 0) {
           const int e = errno;
           ::rename(old.c_str(), target_.c_str());
           fail("replace", target_, std::strerror(e));
         }
-        unregisterTemporary(staging_);
+        unregister_temporary(staging_);
         staging_ = old;
       }
       exchanged = true;  // the staging name now holds the old set
@@ -174,13 +174,13 @@ void StagedFolder::commit() {
       fail("create", target_, std::strerror(errno));
     }
     committed_ = true;
-    if (!exchanged) unregisterTemporary(staging_);
+    if (!exchanged) unregister_temporary(staging_);
   });
-  syncPath(target_.parent_path().empty() ? fs::path(".") : target_.parent_path(), true);
+  sync_path(target_.parent_path().empty() ? fs::path(".") : target_.parent_path(), true);
   if (exchanged) {
     std::error_code ignored;
     fs::remove_all(staging_, ignored);
-    unregisterTemporary(staging_);
+    unregister_temporary(staging_);
   }
 }
 

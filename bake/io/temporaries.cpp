@@ -23,7 +23,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // Never destroyed: the cleanup thread may still use them while the process exits.
-std::recursive_mutex& registryMutex() {
+std::recursive_mutex& registry_mutex() {
   static auto* m = new std::recursive_mutex;
   return *m;
 }
@@ -32,17 +32,17 @@ std::set<std::string>& registry() {
   return *r;
 }
 
-int wakePipe[2] = {-1, -1};
+int wake_pipe[2] = {-1, -1};
 
 // The handler only passes the signal on (write is async-signal-safe); the cleanup thread does the
 // rest. Any thread may receive it: libraries start threads before main.
-extern "C" void passSignalOn(int sig) {
+extern "C" void pass_signal_on(int sig) {
   const unsigned char byte = static_cast<unsigned char>(sig);
-  [[maybe_unused]] const ssize_t n = ::write(wakePipe[1], &byte, 1);
+  [[maybe_unused]] const ssize_t n = ::write(wake_pipe[1], &byte, 1);
 }
 
-[[noreturn]] void cleanUpAndDie(int sig) {
-  registryMutex().lock();  // held to the end: no temporary is registered or swapped in after this
+[[noreturn]] void clean_up_and_die(int sig) {
+  registry_mutex().lock();  // held to the end: no temporary is registered or swapped in after this
   std::size_t removed = 0;
   for (const std::string& p : registry()) {
     // A writer that is not registered (glTF copy, light-field container) may still be adding a
@@ -69,7 +69,7 @@ extern "C" void passSignalOn(int sig) {
 }
 
 // The pid in a temporary's name (`...<marker><pid>-...`), or 0 when the name has none.
-pid_t pidInName(const std::string& name) {
+pid_t pid_in_name(const std::string& name) {
   for (const char* marker : {kTemporaryFileMarker, kStagingFolderMarker}) {
     const std::size_t at = name.find(marker);
     if (at == std::string::npos) continue;
@@ -82,46 +82,46 @@ pid_t pidInName(const std::string& name) {
   return 0;
 }
 
-bool processGone(pid_t pid) { return pid != ::getpid() && ::kill(pid, 0) == -1 && errno == ESRCH; }
+bool process_gone(pid_t pid) { return pid != ::getpid() && ::kill(pid, 0) == -1 && errno == ESRCH; }
 
 }  // namespace
 
-void installInterruptCleanup() {
+void install_interrupt_cleanup() {
   static std::once_flag once;
   std::call_once(once, [] {
-    if (::pipe2(wakePipe, O_CLOEXEC) != 0) throw std::runtime_error("cannot create a pipe for the signal handler");
+    if (::pipe2(wake_pipe, O_CLOEXEC) != 0) throw std::runtime_error("cannot create a pipe for the signal handler");
     std::thread([] {
       unsigned char byte = 0;
-      while (::read(wakePipe[0], &byte, 1) != 1) {
+      while (::read(wake_pipe[0], &byte, 1) != 1) {
       }
-      cleanUpAndDie(byte);
+      clean_up_and_die(byte);
     }).detach();
     struct sigaction action {};
-    action.sa_handler = passSignalOn;
+    action.sa_handler = pass_signal_on;
     sigemptyset(&action.sa_mask);
     action.sa_flags = SA_RESTART;
     for (int sig : {SIGINT, SIGTERM, SIGHUP}) ::sigaction(sig, &action, nullptr);
   });
 }
 
-void registerTemporary(const fs::path& path) {
-  std::lock_guard lock(registryMutex());
+void register_temporary(const fs::path& path) {
+  std::lock_guard lock(registry_mutex());
   registry().insert(path.string());
 }
 
-void unregisterTemporary(const fs::path& path) {
-  std::lock_guard lock(registryMutex());
+void unregister_temporary(const fs::path& path) {
+  std::lock_guard lock(registry_mutex());
   registry().erase(path.string());
 }
 
-int removeStaleTemporaries(const fs::path& folder, int depth) {
+int remove_stale_temporaries(const fs::path& folder, int depth) {
   int removed = 0;
   std::error_code ec;
   for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
     const fs::path p = it->path();
-    const pid_t pid = pidInName(p.filename().string());
+    const pid_t pid = pid_in_name(p.filename().string());
     if (pid > 0) {
-      if (processGone(pid)) {
+      if (process_gone(pid)) {
         std::error_code ignored;
         fs::remove_all(p, ignored);
         if (!ignored) {
@@ -132,14 +132,14 @@ int removeStaleTemporaries(const fs::path& folder, int depth) {
       continue;  // a live process's temporary is its own business
     }
     std::error_code type;
-    if (depth > 1 && it->is_directory(type) && !it->is_symlink(type)) removed += removeStaleTemporaries(p, depth - 1);
+    if (depth > 1 && it->is_directory(type) && !it->is_symlink(type)) removed += remove_stale_temporaries(p, depth - 1);
   }
   return removed;
 }
 
 namespace detail {
-void lockInterruptCleanup() { registryMutex().lock(); }
-void unlockInterruptCleanup() { registryMutex().unlock(); }
+void lock_interrupt_cleanup() { registry_mutex().lock(); }
+void unlock_interrupt_cleanup() { registry_mutex().unlock(); }
 }  // namespace detail
 
 }  // namespace bake::io

@@ -8,16 +8,16 @@ namespace bake::io {
 
 // Catches SIGINT/SIGTERM/SIGHUP: a cleanup thread then removes every registered temporary and
 // the process dies by the same signal (the exit status a shell expects). Call it early in main.
-void installInterruptCleanup();
+void install_interrupt_cleanup();
 
 // A temporary that the interrupt cleanup removes (a file, or a folder and all it holds).
-void registerTemporary(const std::filesystem::path& path);
-void unregisterTemporary(const std::filesystem::path& path);
+void register_temporary(const std::filesystem::path& path);
+void unregister_temporary(const std::filesystem::path& path);
 
 // Runs `swap` with the interrupt cleanup held off: a signal that arrives meanwhile is handled
 // after it, so the cleanup sees the state before the swap or after it, never half of it.
 template <class F>
-void withoutInterruption(F&& swap);
+void without_interruption(F&& swap);
 
 // The marker in every temporary's name: `<...>.tmp-<pid>-<n><...>` (files) and
 // `.<name>.staging-<pid>-<n>` (folders).
@@ -26,23 +26,23 @@ constexpr const char* kStagingFolderMarker = ".staging-";
 
 // Removes the temporaries under `folder` (searched `depth` levels deep) whose process no longer
 // runs. Returns how many it removed; prints each to stderr.
-int removeStaleTemporaries(const std::filesystem::path& folder, int depth = 3);
+int remove_stale_temporaries(const std::filesystem::path& folder, int depth = 3);
 
 namespace detail {
-void lockInterruptCleanup();
-void unlockInterruptCleanup();
+void lock_interrupt_cleanup();
+void unlock_interrupt_cleanup();
 }  // namespace detail
 
 template <class F>
-void withoutInterruption(F&& swap) {
-  detail::lockInterruptCleanup();
+void without_interruption(F&& swap) {
+  detail::lock_interrupt_cleanup();
   try {
     swap();
   } catch (...) {
-    detail::unlockInterruptCleanup();
+    detail::unlock_interrupt_cleanup();
     throw;
   }
-  detail::unlockInterruptCleanup();
+  detail::unlock_interrupt_cleanup();
 }
 
 }  // namespace bake::io

@@ -17,7 +17,7 @@ struct Fault {
   long after = 0;
 };
 
-Fault parseFault() {
+Fault parse_fault() {
   const char* v = std::getenv("SHADEBAKE_TEST_WRITE_FAULT");
   if (!v || !*v) return {};
   const std::string s(v);
@@ -38,8 +38,8 @@ std::atomic<long> written{0};
 
 }  // namespace
 
-void checkInjectedWriteFault(const std::filesystem::path& destination) {
-  static const Fault fault = parseFault();
+void check_injected_write_fault(const std::filesystem::path& destination) {
+  static const Fault fault = parse_fault();
   if (fault.kind == Fault::Kind::None) return;
   if (written.fetch_add(1) != fault.after) return;
   if (fault.kind == Fault::Kind::Fail)

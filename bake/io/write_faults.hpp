@@ -7,6 +7,6 @@
 namespace bake::io {
 
 // Called by every output file's writer just before the file is put in place.
-void checkInjectedWriteFault(const std::filesystem::path& destination);
+void check_injected_write_fault(const std::filesystem::path& destination);
 
 }  // namespace bake::io

@@ -26,7 +26,7 @@ namespace bake {
 
 enum class Product { Texture, LightField, Svbrdf };
 // "texture", "lightfield", "svbrdf": the name in job files and of the product's folder.
-const char* productName(Product product);
+const char* product_name(Product product);
 
 // `bake texture`'s settings of one object: command line over model over scene over defaults.
 struct TextureJob {
@@ -35,33 +35,33 @@ struct TextureJob {
   std::string arith = "aa";                                                     // aa, ia or ps
   int spp = 16;                                                                 // point samples per texel (ps)
   int subtexel = sample::kDefaultSubLevels;                                     // most halvings of a texel
-  int texelBudget = sample::kDefaultTexelBudget;  // most area samples one texel's refinement may take
+  int texel_budget = sample::kDefaultTexelBudget;  // most area samples one texel's refinement may take
   int dilate = 4;
-  int symbols = 16;         // affine symbol budget K
-  int meshResolution = 16;  // quads per chart side of model.gltf (a parametric surface)
-  bool keepUnbounded = false;
+  int symbols = 16;          // affine symbol budget K
+  int mesh_resolution = 16;  // quads per chart side of model.gltf (a parametric surface)
+  bool keep_unbounded = false;
 };
 
 // `bake lightfield`'s settings.
 struct LightFieldJob {
-  int surfaceRes = 128;  // acquisition cells along s and t
-  int viewRes = 8;       // acquisition cells along each view axis of a cube face
+  int surface_res = 128;  // acquisition cells along s and t
+  int view_res = 8;       // acquisition cells along each view axis of a cube face
   std::array<double, 4> tolerance{1.0 / 64, 1.0 / 64, 1.0 / 64, 1.0 / 64};
   std::string arith = "aa";  // aa or ia
   int symbols = 16;
-  double maxPointBound = 0.125;
-  std::array<int, 2> cameraRes{16, 16};  // camera-plane samples per slab
-  std::array<int, 2> imageRes{64, 64};   // image-plane samples per slab
-  double cameraDistance = 0;             // <= 0: the box diagonal
-  std::vector<std::string> slabs;        // of +x,-x,+y,-y,+z,-z; empty: all six
+  double max_point_bound = 0.125;
+  std::array<int, 2> camera_res{16, 16};  // camera-plane samples per slab
+  std::array<int, 2> image_res{64, 64};   // image-plane samples per slab
+  double camera_distance = 0;             // <= 0: the box diagonal
+  std::vector<std::string> slabs;         // of +x,-x,+y,-y,+z,-z; empty: all six
   std::string format = "rgba16f";
-  int meshResolution = 16;
-  bool bruteForce = true;
-  bool interpolationEstimate = true;
-  std::string sheetSlab;  // empty: the one facing the scene camera
+  int mesh_resolution = 16;
+  bool brute_force = true;
+  bool interpolation_estimate = true;
+  std::string sheet_slab;  // empty: the one facing the scene camera
   // Whether this job writes the object's model.gltf (the viewer's proxy). False when the object's
   // texture job of the same plan writes it, so that two jobs never write the same file.
-  bool writesModel = true;
+  bool writes_model = true;
 };
 
 // `bake svbrdf`'s settings.
@@ -71,18 +71,18 @@ struct SvbrdfJob {
   std::string acquisition = "uniform";  // uniform or adaptive (bake/svbrdf/README.md "Acquisition")
   double tolerance = 0.125;             // adaptive: 2 x the non-linear remainder allowed
   int cells = 4;                        // adaptive base grid: cells x 2 cells per hemisphere
-  int subLevels = 1;
-  int texelLevels = 1;
-  bool texelCentre = false;
-  int uniform = 4;    // uniform: n x 2n lights x n x 2n views
-  int texelGrid = 2;  // uniform: each sample the mean of n x n points of the texel
+  int sub_levels = 1;
+  int texel_levels = 1;
+  bool texel_centre = false;
+  int uniform = 4;     // uniform: n x 2n lights x n x 2n views
+  int texel_grid = 2;  // uniform: each sample the mean of n x n points of the texel
   std::string weighting = "cos";
-  double relativeFloor = 0.0;  // > 0: relative residuals (fit_weights.hpp)
-  double fitCutDeg = 90.0;     // samples with light or view beyond this angle get no weight
-  double maxViewDeg = 85.0;
+  double relative_floor = 0.0;  // > 0: relative residuals (fit_weights.hpp)
+  double fit_cut_deg = 90.0;    // samples with light or view beyond this angle get no weight
+  double max_view_deg = 85.0;
   int tile = 8;
   int symbols = 24;
-  int meshResolution = 16;
+  int mesh_resolution = 16;
 };
 
 using JobSettings = std::variant<TextureJob, LightFieldJob, SvbrdfJob>;
@@ -99,18 +99,18 @@ struct Job {
 
 // Throws io::InputError naming the setting when one is out of its range; the one check of a job's
 // settings, whether they come from a command line, a scene file or a job file.
-void checkSettings(const TextureJob& settings);
-void checkSettings(const LightFieldJob& settings);
-void checkSettings(const SvbrdfJob& settings);
+void check_settings(const TextureJob& settings);
+void check_settings(const LightFieldJob& settings);
+void check_settings(const SvbrdfJob& settings);
 
 // The job as JSON, without "out": what a product folder's job.json holds.
-io::OrderedJson jobJson(const Job& job);
+io::OrderedJson job_json(const Job& job);
 // <object>.<product>.json
-std::string jobFileName(const Job& job);
-// A job file: jobJson plus "out" written relative to the file's folder when `out` lies below it.
-void writeJobFile(const std::filesystem::path& file, const Job& job);
+std::string job_file_name(const Job& job);
+// A job file: job_json plus "out" written relative to the file's folder when `out` lies below it.
+void write_job_file(const std::filesystem::path& file, const Job& job);
 // Reads and checks a job file (format, version, product, every setting); InputError naming the
 // file and the key otherwise. A relative "out" is resolved against the file's folder.
-Job readJobFile(const std::filesystem::path& file);
+Job read_job_file(const std::filesystem::path& file);
 
 }  // namespace bake

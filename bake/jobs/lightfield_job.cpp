@@ -19,36 +19,36 @@ namespace {
 
 [[noreturn]] void bad(const std::string& what) { throw io::InputError(what); }
 
-std::optional<lf::SlabId> parseSlab(const std::string& name) {
+std::optional<lf::SlabId> parse_slab(const std::string& name) {
   for (const lf::SlabId id : lf::all_slab_ids())
     if (lf::slab_name(id) == name) return id;
   return std::nullopt;
 }
 
-// The acquisition and resampling options of a job (checkSettings has checked it).
-lf::LightFieldBakeOptions bakeOptions(const LightFieldJob& s, int threads) {
+// The acquisition and resampling options of a job (check_settings has checked it).
+lf::LightFieldBakeOptions bake_options(const LightFieldJob& s, int threads) {
   lf::LightFieldBakeOptions b;
   lf::AcquisitionSettings& a = b.acquisition;
-  a.surface_resolution = s.surfaceRes;
-  a.view_resolution = s.viewRes;
+  a.surface_resolution = s.surface_res;
+  a.view_resolution = s.view_res;
   a.tolerance = s.tolerance;
   a.arithmetic = s.arith == "ia" ? sample::Arithmetic::Interval : sample::Arithmetic::Affine;
   a.symbols = s.symbols;
-  a.max_point_bound = s.maxPointBound;
+  a.max_point_bound = s.max_point_bound;
   a.threads = threads;
-  b.resample.grid = lf::SlabGrid{s.cameraRes[0], s.cameraRes[1], s.imageRes[0], s.imageRes[1]};
-  b.resample.camera_distance = s.cameraDistance;
+  b.resample.grid = lf::SlabGrid{s.camera_res[0], s.camera_res[1], s.image_res[0], s.image_res[1]};
+  b.resample.camera_distance = s.camera_distance;
   b.resample.value_format = *lf::parse_value_format(s.format);
-  for (const std::string& name : s.slabs) b.resample.slabs.push_back(*parseSlab(name));
-  b.resample.estimate_interpolation = s.interpolationEstimate;
-  b.brute_force = s.bruteForce;
+  for (const std::string& name : s.slabs) b.resample.slabs.push_back(*parse_slab(name));
+  b.resample.estimate_interpolation = s.interpolation_estimate;
+  b.brute_force = s.brute_force;
   return b;
 }
 
 // The slab whose rays the scene camera sends, if the field has it; else the first.
-int sheetSlab(const lf::LightField& field, const io::Camera& camera, const std::string& requested) {
+int sheet_slab(const lf::LightField& field, const io::Camera& camera, const std::string& requested) {
   if (!requested.empty()) {
-    const int k = field.find_slab(*parseSlab(requested));
+    const int k = field.find_slab(*parse_slab(requested));
     if (k < 0) bad("--sheet-slab: the light field has no slab " + requested + " (see --slabs)");
     return k;
   }
@@ -58,11 +58,11 @@ int sheetSlab(const lf::LightField& field, const io::Camera& camera, const std::
   return k >= 0 ? k : 0;
 }
 
-void printSummary(const LightFieldRunInfo& info, const lf::LightFieldBakeOptions& o, const lf::LightFieldBake& b) {
+void print_summary(const LightFieldRunInfo& info, const lf::LightFieldBakeOptions& o, const lf::LightFieldBake& b) {
   const lf::LightFieldBakeStats& st = b.stats;
   const lf::SlabGrid& g = b.field.grid;
   std::printf("%s: light field of %s on %s (mesh %d: %zu triangles), %zu slabs, camera %dx%d, image %dx%d, %s\n",
-              info.object.c_str(), info.shader.c_str(), info.model.c_str(), info.meshResolution, info.triangles,
+              info.object.c_str(), info.shader.c_str(), info.model.c_str(), info.mesh_resolution, info.triangles,
               b.field.slabs.size(), g.ns, g.nt, g.nu, g.nv, lf::to_string(b.field.value_format).c_str());
   const lf::AcquisitionSettings& a = o.acquisition;
   std::printf(
@@ -77,7 +77,7 @@ void printSummary(const LightFieldRunInfo& info, const lf::LightFieldBakeOptions
       std::printf("  %-4s %-5s %10llu %12llu %12llu %9llu %12llu %9llu %8.2f\n", lf::slab_name(f.face).c_str(),
                   f.front ? "front" : "back", static_cast<unsigned long long>(f.visible_cells),
                   static_cast<unsigned long long>(f.area_samples),
-                  static_cast<unsigned long long>(f.sampler.shaderEvaluations),
+                  static_cast<unsigned long long>(f.sampler.shader_evaluations),
                   static_cast<unsigned long long>(f.leaves), static_cast<unsigned long long>(f.view_refined_leaves),
                   static_cast<unsigned long long>(f.declined), f.sampler.seconds);
   std::printf(
@@ -105,18 +105,18 @@ void printSummary(const LightFieldRunInfo& info, const lf::LightFieldBakeOptions
 
 }  // namespace
 
-void runLightFieldJob(const Job& job, const LightFieldJob& s, const io::Scene& scene, const SceneObject& object,
-                      const fs::path& sceneFolder, const RunSettings& run) {
+void run_light_field_job(const Job& job, const LightFieldJob& s, const io::Scene& scene, const SceneObject& object,
+                         const fs::path& scene_folder, const RunSettings& run) {
   const auto start = std::chrono::steady_clock::now();
   // The mesh the slabs are cast against is the viewer's proxy (model.gltf).
-  const surface::TriangleMesh mesh = object.surface->tessellate(s.meshResolution);
+  const surface::TriangleMesh mesh = object.surface->tessellate(s.mesh_resolution);
   lf::ShadingScene shading = lf::make_shading_scene(mesh, object.material, object.lights);
   shading.eye = object.eye;
-  shading.ds = 1.0 / s.surfaceRes;
-  shading.dt = 1.0 / s.surfaceRes;
-  lf::LightFieldBakeOptions options = bakeOptions(s, run.threads);
+  shading.ds = 1.0 / s.surface_res;
+  shading.dt = 1.0 / s.surface_res;
+  lf::LightFieldBakeOptions options = bake_options(s, run.threads);
   options.resample.source = {{"object", object.name},
-                             {"material", object.materialName},
+                             {"material", object.material_name},
                              {"shader", object.material->shader_name()},
                              {"model", object.model}};
   if (!run.quiet) std::fprintf(stderr, "%s: baking the light field...\n", object.name.c_str());
@@ -124,33 +124,33 @@ void runLightFieldJob(const Job& job, const LightFieldJob& s, const io::Scene& s
 
   LightFieldRunInfo info;
   info.object = object.name;
-  info.material = object.materialName;
+  info.material = object.material_name;
   info.shader = object.material->shader_name();
   info.model = object.model;
   info.inputs = shaders::inputs_to_string(object.material->inputs());
-  info.meshResolution = s.meshResolution;
+  info.mesh_resolution = s.mesh_resolution;
   info.triangles = mesh.triangle_count();
   info.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   // The object's folder is replaced whole: lightfield/ (and the glTF copy, unless the object's
   // texture job writes it) new, the rest kept.
   std::vector<std::string> replaced = {"lightfield"};
-  if (s.writesModel) replaced.insert(replaced.end(), {"model.gltf", "model.bin"});
-  io::StagedFolder stage(sceneFolder / object.name, replaced);
-  const fs::path objectFolder = stage.path();
-  fs::create_directories(objectFolder / "lightfield");
-  writeLightFieldOutputs(objectFolder / "lightfield", info, options, result,
-                         sheetSlab(result.field, scene.camera, s.sheetSlab));
-  io::writeJsonAtomically(objectFolder / "lightfield" / "job.json", jobJson(job));
-  if (s.writesModel) {
+  if (s.writes_model) replaced.insert(replaced.end(), {"model.gltf", "model.bin"});
+  io::StagedFolder stage(scene_folder / object.name, replaced);
+  const fs::path object_folder = stage.path();
+  fs::create_directories(object_folder / "lightfield");
+  write_light_field_outputs(object_folder / "lightfield", info, options, result,
+                            sheet_slab(result.field, scene.camera, s.sheet_slab));
+  io::write_json_atomically(object_folder / "lightfield" / "job.json", job_json(job));
+  if (s.writes_model) {
     surface::GltfWriteOptions go;
-    if (fs::exists(objectFolder / "texture" / "preview.png")) go.base_color_uri = "texture/preview.png";
+    if (fs::exists(object_folder / "texture" / "preview.png")) go.base_color_uri = "texture/preview.png";
     go.unlit = true;
     go.double_sided = true;
-    go.name = object.materialName;
-    surface::write_gltf(mesh, (objectFolder / "model.gltf").string(), go);
+    go.name = object.material_name;
+    surface::write_gltf(mesh, (object_folder / "model.gltf").string(), go);
   }
   stage.commit();
-  printSummary(info, options, result);
+  print_summary(info, options, result);
   std::printf("  %.2f s in all\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   std::fflush(stdout);
 }

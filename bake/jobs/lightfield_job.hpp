@@ -11,9 +11,9 @@
 
 namespace bake {
 
-// Bakes one light-field job into <sceneFolder>/<object>/lightfield/ (with job.json), and the glTF
+// Bakes one light-field job into <scene_folder>/<object>/lightfield/ (with job.json), and the glTF
 // copy when the job writes it, replaced together.
-void runLightFieldJob(const Job& job, const LightFieldJob& settings, const io::Scene& scene, const SceneObject& object,
-                      const std::filesystem::path& sceneFolder, const RunSettings& run);
+void run_light_field_job(const Job& job, const LightFieldJob& settings, const io::Scene& scene,
+                         const SceneObject& object, const std::filesystem::path& scene_folder, const RunSettings& run);
 
 }  // namespace bake

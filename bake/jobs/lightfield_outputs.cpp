@@ -10,7 +10,7 @@ namespace bake {
 
 namespace lf = lightfield;
 
-io::Image8 contactSheet(const lf::LightField& field, int slab) {
+io::Image8 contact_sheet(const lf::LightField& field, int slab) {
   const lf::SlabGrid& g = field.grid;
   const int w = g.ns * (g.nu + 1) - 1, h = g.nt * (g.nv + 1) - 1;
   io::Image linear(w, h, 4);
@@ -23,12 +23,12 @@ io::Image8 contactSheet(const lf::LightField& field, int slab) {
           for (int c = 0; c < 4; ++c)
             linear.at(i * (g.nu + 1) + k, j * (g.nv + 1) + l, c) = s.value[4 * n + std::size_t(c)];
         }
-  return io::previewFromPremultiplied(linear);
+  return io::preview_from_premultiplied(linear);
 }
 
 namespace {
 
-io::OrderedJson resampleJson(const lf::ResampleStats& s) {
+io::OrderedJson resample_json(const lf::ResampleStats& s) {
   io::OrderedJson j;
   j["rays"] = s.rays;
   j["hits"] = s.hits;
@@ -40,14 +40,14 @@ io::OrderedJson resampleJson(const lf::ResampleStats& s) {
 // JSON has no infinity: unbounded numbers are null.
 io::OrderedJson number(double x) { return std::isfinite(x) ? io::OrderedJson(x) : io::OrderedJson(nullptr); }
 
-std::string flagText(std::uint32_t bits) {
+std::string flag_text(std::uint32_t bits) {
   return aa::to_string(aa::Flags::from_bits(static_cast<std::uint8_t>(bits)));
 }
 
 }  // namespace
 
-io::OrderedJson lightFieldStatsJson(const LightFieldRunInfo& info, const lf::LightFieldBakeOptions& o,
-                                    const lf::LightFieldBake& bake) {
+io::OrderedJson light_field_stats_json(const LightFieldRunInfo& info, const lf::LightFieldBakeOptions& o,
+                                       const lf::LightFieldBake& bake) {
   const lf::LightFieldBakeStats& st = bake.stats;
   const lf::AcquisitionSettings& a = o.acquisition;
   io::OrderedJson j;
@@ -56,7 +56,7 @@ io::OrderedJson lightFieldStatsJson(const LightFieldRunInfo& info, const lf::Lig
   j["shader"] = info.shader;
   j["inputs"] = info.inputs;
   j["model"] = info.model;
-  j["mesh"] = {{"resolution", info.meshResolution}, {"triangles", info.triangles}};
+  j["mesh"] = {{"resolution", info.mesh_resolution}, {"triangles", info.triangles}};
   const lf::SlabGrid& g = bake.field.grid;
   j["slabs"] = io::OrderedJson::array();
   for (const auto& s : bake.field.slabs) j["slabs"].push_back(lf::slab_name(s.geometry.id));
@@ -76,7 +76,7 @@ io::OrderedJson lightFieldStatsJson(const LightFieldRunInfo& info, const lf::Lig
   acq["seconds"] = st.acquisition_seconds;
   acq["area_samples"] = st.area_samples;
   acq["shader_evaluations"] = st.acquisition_evaluations;
-  acq["flags"] = flagText(st.flags);
+  acq["flags"] = flag_text(st.flags);
   std::uint64_t refined = 0, leaves = 0;
   acq["faces"] = io::OrderedJson::array();
   if (bake.acquisition)
@@ -86,7 +86,7 @@ io::OrderedJson lightFieldStatsJson(const LightFieldRunInfo& info, const lf::Lig
       fj["side"] = f.front ? "front" : "back";
       fj["visible_cells"] = f.visible_cells;
       fj["area_samples"] = f.area_samples;
-      fj["shader_evaluations"] = f.sampler.shaderEvaluations;
+      fj["shader_evaluations"] = f.sampler.shader_evaluations;
       fj["leaves"] = f.leaves;
       fj["view_refined_leaves"] = f.view_refined_leaves;
       fj["max_split_level"] = f.max_split_level;
@@ -102,8 +102,8 @@ io::OrderedJson lightFieldStatsJson(const LightFieldRunInfo& info, const lf::Lig
   acq["view_refined_leaves"] = refined;
   j["acquisition"] = acq;
 
-  j["visibility"] = resampleJson(st.visibility);
-  io::OrderedJson rs = resampleJson(st.resample);
+  j["visibility"] = resample_json(st.visibility);
+  io::OrderedJson rs = resample_json(st.resample);
   rs["direct_fallbacks"] = st.direct_fallbacks;
   rs["unshaded_hits"] = st.unshaded_hits;
   j["resample"] = rs;
@@ -143,11 +143,12 @@ io::OrderedJson lightFieldStatsJson(const LightFieldRunInfo& info, const lf::Lig
   return j;
 }
 
-void writeLightFieldOutputs(const std::filesystem::path& folder, const LightFieldRunInfo& info,
-                            const lf::LightFieldBakeOptions& options, const lf::LightFieldBake& bake, int sheet_slab) {
+void write_light_field_outputs(const std::filesystem::path& folder, const LightFieldRunInfo& info,
+                               const lf::LightFieldBakeOptions& options, const lf::LightFieldBake& bake,
+                               int sheet_slab) {
   lf::save_lightfield(folder / "lightfield.sblf", bake.field);
-  io::writePng(folder / "contact_sheet.png", contactSheet(bake.field, sheet_slab));
-  io::writeJsonAtomically(folder / "stats.json", lightFieldStatsJson(info, options, bake));
+  io::write_png(folder / "contact_sheet.png", contact_sheet(bake.field, sheet_slab));
+  io::write_json_atomically(folder / "stats.json", light_field_stats_json(info, options, bake));
 }
 
 }  // namespace bake

@@ -17,25 +17,25 @@ namespace {
 
 constexpr const char* kPlanFormat = "shadebake-plan";
 
-fs::path sceneFolderOf(const fs::path& out, const io::Scene& scene) { return out / scene.name; }
+fs::path scene_folder_of(const fs::path& out, const io::Scene& scene) { return out / scene.name; }
 
 // <out>/<scene name>, created, and cleared of the temporaries that killed bakes left behind.
-void createSceneFolder(const fs::path& out, const io::Scene& scene) {
-  const fs::path folder = sceneFolderOf(out, scene);
+void create_scene_folder(const fs::path& out, const io::Scene& scene) {
+  const fs::path folder = scene_folder_of(out, scene);
   std::error_code ec;
   fs::create_directories(folder, ec);
   if (ec) throw io::InputError("--out: cannot create " + folder.string() + ": " + ec.message());
-  io::removeStaleTemporaries(folder);
+  io::remove_stale_temporaries(folder);
 }
 
 // The manifest the results go into: the one already in the folder (so that what no job of the plan
-// makes stays) or an empty one when there is none, it cannot be read or `keepExisting` is false;
+// makes stays) or an empty one when there is none, it cannot be read or `keep_existing` is false;
 // then the scene's name, camera and lights.
-io::Manifest manifestToExtend(const fs::path& manifestPath, const io::Scene& scene, bool keepExisting) {
+io::Manifest manifest_to_extend(const fs::path& manifest_path, const io::Scene& scene, bool keep_existing) {
   io::Manifest manifest;
-  if (keepExisting && fs::exists(manifestPath)) {
+  if (keep_existing && fs::exists(manifest_path)) {
     try {
-      manifest = io::readManifest(manifestPath);
+      manifest = io::read_manifest(manifest_path);
     } catch (const io::InputError&) {
       manifest = io::Manifest{};
     }
@@ -47,8 +47,8 @@ io::Manifest manifestToExtend(const fs::path& manifestPath, const io::Scene& sce
 }
 
 // Reads an OrderedJson file (key order kept), or InputError naming it.
-io::OrderedJson readOrdered(const fs::path& path) {
-  io::readJsonFile(path);  // syntax errors with line and column
+io::OrderedJson read_ordered(const fs::path& path) {
+  io::read_json_file(path);  // syntax errors with line and column
   std::ifstream in(path);
   return io::OrderedJson::parse(in);
 }
@@ -56,7 +56,7 @@ io::OrderedJson readOrdered(const fs::path& path) {
 }  // namespace
 
 namespace detail {
-int reportException(std::exception_ptr e) {
+int report_exception(std::exception_ptr e) {
   try {
     std::rethrow_exception(e);
   } catch (const io::InputError& x) {
@@ -72,7 +72,7 @@ int reportException(std::exception_ptr e) {
 }
 }  // namespace detail
 
-ObjectResult resultOf(const Job& job, const io::Model& model) {
+ObjectResult result_of(const Job& job, const io::Model& model) {
   ObjectResult r;
   r.product = job.product();
   io::ManifestObject& e = r.entry;
@@ -102,8 +102,8 @@ ObjectResult resultOf(const Job& job, const io::Model& model) {
   return r;
 }
 
-void mergeResult(io::Manifest& manifest, const ObjectResult& r) {
-  io::ManifestObject& e = io::objectEntry(manifest, r.entry.name);
+void merge_result(io::Manifest& manifest, const ObjectResult& r) {
+  io::ManifestObject& e = io::object_entry(manifest, r.entry.name);
   if (r.product == Product::Texture) {
     e = r.entry;
     return;
@@ -116,35 +116,35 @@ void mergeResult(io::Manifest& manifest, const ObjectResult& r) {
   if (r.product == Product::Svbrdf) e.svbrdf = r.entry.svbrdf;
 }
 
-const io::Model& jobModel(const io::Scene& scene, const Job& job) {
+const io::Model& job_model(const io::Scene& scene, const Job& job) {
   for (const io::Model& m : scene.models)
     if (m.name == job.object) return m;
   throw io::InputError((job.scene.empty() ? std::string("the scene") : job.scene.string()) + ": has no object \"" +
                        job.object + "\"");
 }
 
-ObjectResult runJob(const Job& job, const io::Scene& scene, const RunSettings& run) {
-  const io::Model& model = jobModel(scene, job);
-  const SceneObject object = makeSceneObject(scene, model);
-  const fs::path sceneFolder = sceneFolderOf(job.out, scene);
+ObjectResult run_job(const Job& job, const io::Scene& scene, const RunSettings& run) {
+  const io::Model& model = job_model(scene, job);
+  const SceneObject object = make_scene_object(scene, model);
+  const fs::path scene_folder = scene_folder_of(job.out, scene);
   std::error_code ec;
-  fs::create_directories(sceneFolder, ec);
-  if (ec) throw io::InputError("cannot create " + sceneFolder.string() + ": " + ec.message());
+  fs::create_directories(scene_folder, ec);
+  if (ec) throw io::InputError("cannot create " + scene_folder.string() + ": " + ec.message());
   std::visit(
       [&](const auto& settings) {
         using S = std::decay_t<decltype(settings)>;
         if constexpr (std::is_same_v<S, TextureJob>)
-          runTextureJob(job, settings, scene, object, sceneFolder, run);
+          run_texture_job(job, settings, scene, object, scene_folder, run);
         else if constexpr (std::is_same_v<S, LightFieldJob>)
-          runLightFieldJob(job, settings, scene, object, sceneFolder, run);
+          run_light_field_job(job, settings, scene, object, scene_folder, run);
         else
-          runSvbrdfJob(job, settings, object, sceneFolder, run);
+          run_svbrdf_job(job, settings, object, scene_folder, run);
       },
       job.settings);
-  return resultOf(job, model);
+  return result_of(job, model);
 }
 
-Job planJob(const io::Scene& scene, const io::Model& model, const fs::path& out, JobSettings settings) {
+Job plan_job(const io::Scene& scene, const io::Model& model, const fs::path& out, JobSettings settings) {
   Job job;
   if (!scene.file.empty()) job.scene = fs::absolute(scene.file).lexically_normal();
   job.object = model.name;
@@ -156,14 +156,14 @@ Job planJob(const io::Scene& scene, const io::Model& model, const fs::path& out,
 namespace {
 
 // The manifest and auto.json from the results, in the plan's order.
-void writeMerged(const Plan& plan, const std::vector<ObjectResult>& results) {
-  const fs::path sceneFolder = sceneFolderOf(plan.out, plan.scene);
-  const fs::path manifestPath = sceneFolder / "manifest.json";
-  io::Manifest manifest = manifestToExtend(manifestPath, plan.scene, plan.keepOtherObjects);
-  for (const ObjectResult& r : results) mergeResult(manifest, r);
-  io::writeManifest(manifestPath, manifest);
-  std::printf("wrote %s\n", manifestPath.string().c_str());
-  if (!plan.fromAuto) return;
+void write_merged(const Plan& plan, const std::vector<ObjectResult>& results) {
+  const fs::path scene_folder = scene_folder_of(plan.out, plan.scene);
+  const fs::path manifest_path = scene_folder / "manifest.json";
+  io::Manifest manifest = manifest_to_extend(manifest_path, plan.scene, plan.keep_other_objects);
+  for (const ObjectResult& r : results) merge_result(manifest, r);
+  io::write_manifest(manifest_path, manifest);
+  std::printf("wrote %s\n", manifest_path.string().c_str());
+  if (!plan.from_auto) return;
   // auto.json: each object's decisions as its texture job recorded them (with the texel counts).
   io::OrderedJson all;
   all["format"] = "shadebake-auto";
@@ -172,23 +172,23 @@ void writeMerged(const Plan& plan, const std::vector<ObjectResult>& results) {
   all["objects"] = io::OrderedJson::array();
   for (const Job& job : plan.jobs)
     if (job.product() == Product::Texture)
-      all["objects"].push_back(readOrdered(sceneFolder / job.object / "texture" / "stats.json")["auto"]);
-  io::writeJsonAtomically(sceneFolder / "auto.json", all);
-  std::printf("wrote %s\n", (sceneFolder / "auto.json").string().c_str());
+      all["objects"].push_back(read_ordered(scene_folder / job.object / "texture" / "stats.json")["auto"]);
+  io::write_json_atomically(scene_folder / "auto.json", all);
+  std::printf("wrote %s\n", (scene_folder / "auto.json").string().c_str());
 }
 
 }  // namespace
 
-int runPlan(const Plan& plan, const RunSettings& run) {
-  return withExitCode([&] {
-    createSceneFolder(plan.out, plan.scene);
+int run_plan(const Plan& plan, const RunSettings& run) {
+  return with_exit_code([&] {
+    create_scene_folder(plan.out, plan.scene);
     std::vector<ObjectResult> results;
-    for (const Job& job : plan.jobs) results.push_back(runJob(job, plan.scene, run));
-    writeMerged(plan, results);
+    for (const Job& job : plan.jobs) results.push_back(run_job(job, plan.scene, run));
+    write_merged(plan, results);
   });
 }
 
-void writePlan(const fs::path& dir, const Plan& plan) {
+void write_plan(const fs::path& dir, const Plan& plan) {
   if (plan.scene.file.empty()) throw io::InputError("bake plan: the scene must be a file");
   std::error_code ec;
   fs::create_directories(dir / "jobs", ec);
@@ -197,53 +197,53 @@ void writePlan(const fs::path& dir, const Plan& plan) {
   p["format"] = kPlanFormat;
   p["version"] = 1;
   p["scene"] = fs::absolute(plan.scene.file).lexically_normal().string();
-  p["keep_other_objects"] = plan.keepOtherObjects;
-  p["auto"] = plan.fromAuto;
+  p["keep_other_objects"] = plan.keep_other_objects;
+  p["auto"] = plan.from_auto;
   p["jobs"] = io::OrderedJson::array();
   for (const Job& job : plan.jobs) {
     Job j = job;
     j.out = dir;
-    writeJobFile(dir / "jobs" / jobFileName(job), j);
-    p["jobs"].push_back("jobs/" + jobFileName(job));
+    write_job_file(dir / "jobs" / job_file_name(job), j);
+    p["jobs"].push_back("jobs/" + job_file_name(job));
   }
-  io::writeJsonAtomically(dir / "plan.json", p);
+  io::write_json_atomically(dir / "plan.json", p);
 }
 
-void mergePlan(const fs::path& dir) {
-  const fs::path planFile = dir / "plan.json";
-  const io::Json p = io::readJsonFile(planFile);
-  const io::JsonNode root(p, planFile.string(), "");
-  root.requireObject({"format", "version", "scene", "keep_other_objects", "auto", "jobs"});
+void merge_plan(const fs::path& dir) {
+  const fs::path plan_file = dir / "plan.json";
+  const io::Json p = io::read_json_file(plan_file);
+  const io::JsonNode root(p, plan_file.string(), "");
+  root.require_object({"format", "version", "scene", "keep_other_objects", "auto", "jobs"});
   if (root.at("format").string() != kPlanFormat)
     root.at("format").fail("expected \"" + std::string(kPlanFormat) + "\"");
   if (root.at("version").integer() != 1) root.at("version").fail("expected 1");
   Plan plan;
-  plan.scene = io::readScene(root.at("scene").string());
+  plan.scene = io::read_scene(root.at("scene").string());
   plan.out = dir;
-  plan.keepOtherObjects = root.at("keep_other_objects").boolean();
-  plan.fromAuto = root.at("auto").boolean();
+  plan.keep_other_objects = root.at("keep_other_objects").boolean();
+  plan.from_auto = root.at("auto").boolean();
   const io::JsonNode jobs = root.at("jobs");
-  jobs.requireArray();
+  jobs.require_array();
   std::vector<ObjectResult> results;
   for (std::size_t k = 0; k < jobs.size(); ++k) {
     const std::string name = jobs[k].string();
     if (name.find('/') != name.rfind('/') || name.rfind("jobs/", 0) != 0 || name.find("..") != std::string::npos)
       jobs[k].fail("expected jobs/<file>");
-    const fs::path jobFile = dir / name;
-    Job job = readJobFile(jobFile);
+    const fs::path job_file = dir / name;
+    Job job = read_job_file(job_file);
     std::error_code ec;
-    if (!fs::equivalent(job.out, dir, ec)) throw io::InputError(jobFile.string() + ": out: not this plan's folder");
-    const fs::path record = sceneFolderOf(dir, plan.scene) / job.object / productName(job.product()) / "job.json";
+    if (!fs::equivalent(job.out, dir, ec)) throw io::InputError(job_file.string() + ": out: not this plan's folder");
+    const fs::path record = scene_folder_of(dir, plan.scene) / job.object / product_name(job.product()) / "job.json";
     if (!fs::exists(record))
       throw io::InputError("job " + name + " has not run (no " + record.string() + "); run it with `bake run " +
-                           jobFile.string() + "`");
-    if (io::readJsonFile(record) != io::Json::parse(jobJson(job).dump()))
+                           job_file.string() + "`");
+    if (io::read_json_file(record) != io::Json::parse(job_json(job).dump()))
       throw io::InputError("job " + name + ": " + record.string() +
                            " was made by another job (an earlier plan?); run this one again");
-    results.push_back(resultOf(job, jobModel(plan.scene, job)));
+    results.push_back(result_of(job, job_model(plan.scene, job)));
     plan.jobs.push_back(std::move(job));
   }
-  writeMerged(plan, results);
+  write_merged(plan, results);
 }
 
 }  // namespace bake

@@ -1,10 +1,10 @@
 #pragma once
 // Plans: the jobs one command makes (job.hpp), run in this process or written out as files, and
 // the one step that writes the manifest. Every bake command is plan + run + merge:
-//   bake texture|lightfield|svbrdf|auto SCENE  = plan, runPlan (each job here, then the merge);
-//   bake plan SCENE --out DIR                  = plan (auto's), writePlan: DIR/plan.json, DIR/jobs/*.json;
-//   bake run DIR/jobs/X.json                   = runJob, anywhere, in any order, in parallel;
-//   bake merge DIR                             = mergePlan: DIR/<scene>/manifest.json (and auto.json).
+//   bake texture|lightfield|svbrdf|auto SCENE  = plan, run_plan (each job here, then the merge);
+//   bake plan SCENE --out DIR                  = plan (auto's), write_plan: DIR/plan.json, DIR/jobs/*.json;
+//   bake run DIR/jobs/X.json                   = run_job, anywhere, in any order, in parallel;
+//   bake merge DIR                             = merge_plan: DIR/<scene>/manifest.json (and auto.json).
 // Jobs of a plan never write the same file: each writes its product's folder (and a texture job
 // the object's model.gltf), under the object's lock (io/staged_folder.hpp).
 #include <filesystem>
@@ -36,56 +36,56 @@ struct UnboundedTexels : std::runtime_error {
 
 // The result of a job, from the job and its model alone: the same whether the job ran in this
 // process or on another machine.
-ObjectResult resultOf(const Job& job, const io::Model& model);
+ObjectResult result_of(const Job& job, const io::Model& model);
 // A texture replaces the object's entry; a light field or BRDF maps update it (keeping its texture).
-void mergeResult(io::Manifest& manifest, const ObjectResult& result);
+void merge_result(io::Manifest& manifest, const ObjectResult& result);
 
 // The scene's model that the job names; InputError otherwise.
-const io::Model& jobModel(const io::Scene& scene, const Job& job);
+const io::Model& job_model(const io::Scene& scene, const Job& job);
 
 // Bakes the job's product and writes <out>/<scene>/<object>/<product>/ (job.json included) as a
 // whole. Throws io::InputError (bad input), UnboundedTexels, or another exception (a failure).
-ObjectResult runJob(const Job& job, const io::Scene& scene, const RunSettings& run);
+ObjectResult run_job(const Job& job, const io::Scene& scene, const RunSettings& run);
 
 struct Plan {
   io::Scene scene;
-  std::filesystem::path out;      // the outputs go to <out>/<scene name>/
-  std::vector<Job> jobs;          // in the order their results merge: per object texture, lightfield, svbrdf
-  bool keepOtherObjects = false;  // the manifest keeps what no job of the plan makes (--only, one product)
-  bool fromAuto = false;          // the merge also writes auto.json (the texture jobs carry the decisions)
+  std::filesystem::path out;        // the outputs go to <out>/<scene name>/
+  std::vector<Job> jobs;            // in the order their results merge: per object texture, lightfield, svbrdf
+  bool keep_other_objects = false;  // the manifest keeps what no job of the plan makes (--only, one product)
+  bool from_auto = false;           // the merge also writes auto.json (the texture jobs carry the decisions)
 };
 
 // A job of the plan: the model's product with these settings, its outputs under `out`.
-Job planJob(const io::Scene& scene, const io::Model& model, const std::filesystem::path& out, JobSettings settings);
+Job plan_job(const io::Scene& scene, const io::Model& model, const std::filesystem::path& out, JobSettings settings);
 
-// Runs every job in this process, then merges. Returns the exit code (withExitCode).
-int runPlan(const Plan& plan, const RunSettings& run);
+// Runs every job in this process, then merges. Returns the exit code (with_exit_code).
+int run_plan(const Plan& plan, const RunSettings& run);
 
 // `bake plan`: <dir>/plan.json and one file per job in <dir>/jobs/; the outputs go to
 // <dir>/<scene name>/. The plan's scene must be a file (jobs name it by its absolute path).
-void writePlan(const std::filesystem::path& dir, const Plan& plan);
+void write_plan(const std::filesystem::path& dir, const Plan& plan);
 
 // `bake merge`: reads <dir>/plan.json, checks that every job has run (its product folder holds
 // its job.json, equal to the job file), and writes the manifest (and auto.json) from their
 // results. Throws io::InputError naming the first job that has not run.
-void mergePlan(const std::filesystem::path& dir);
+void merge_plan(const std::filesystem::path& dir);
 
 // Runs `f`, printing what it throws as one "bake: error: ..." line, and returns the exit code:
 // 0 ok, 2 bad input (io::InputError), 3 unbounded texels, 1 any other failure.
 template <class F>
-int withExitCode(F&& f);
+int with_exit_code(F&& f);
 
 namespace detail {
-int reportException(std::exception_ptr e);
+int report_exception(std::exception_ptr e);
 }
 
 template <class F>
-int withExitCode(F&& f) {
+int with_exit_code(F&& f) {
   try {
     f();
     return 0;
   } catch (...) {
-    return detail::reportException(std::current_exception());
+    return detail::report_exception(std::current_exception());
   }
 }
 

@@ -40,8 +40,8 @@ std::string ProgressBar::render(const std::string& label, double fraction, doubl
 
 void ProgressBar::draw(bool final) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  const double total = static_cast<double>(std::max<std::uint64_t>(1, progress_.cellsTotal));
-  const double fraction = final ? 1.0 : static_cast<double>(progress_.cellsDone.load()) / total;
+  const double total = static_cast<double>(std::max<std::uint64_t>(1, progress_.cells_total));
+  const double fraction = final ? 1.0 : static_cast<double>(progress_.cells_done.load()) / total;
   const std::string line = render(label_, fraction, seconds);
   if (terminal_)
     std::fprintf(stderr, "\r%s%s", line.c_str(), final ? "\n" : "");

@@ -27,17 +27,17 @@ namespace {
 
 [[noreturn]] void bad(const std::string& what) { throw io::InputError(what); }
 
-std::unique_ptr<svbrdf::DirectionAcquisition> makeAcquisition(const SvbrdfJob& o) {
+std::unique_ptr<svbrdf::DirectionAcquisition> make_acquisition(const SvbrdfJob& o) {
   svbrdf::DirectionRange range;
-  range.max_view_deg = o.maxViewDeg;
+  range.max_view_deg = o.max_view_deg;
   if (o.acquisition == "adaptive") {
     svbrdf::AdaptiveAcquisitionOptions a;
     a.light_z_cells = a.view_z_cells = o.cells;
     a.light_w_cells = a.view_w_cells = 2 * o.cells;
-    a.sub_levels = o.subLevels;
+    a.sub_levels = o.sub_levels;
     a.tolerance = o.tolerance;
-    a.texel_area = !o.texelCentre;
-    a.texel_levels = o.texelLevels;
+    a.texel_area = !o.texel_centre;
+    a.texel_levels = o.texel_levels;
     a.range = range;
     return std::make_unique<svbrdf::AdaptiveAcquisition>(a);
   }
@@ -45,8 +45,8 @@ std::unique_ptr<svbrdf::DirectionAcquisition> makeAcquisition(const SvbrdfJob& o
     svbrdf::UniformAcquisitionOptions u;
     u.light_z = u.view_z = o.uniform;
     u.light_phi = u.view_phi = 2 * o.uniform;
-    u.jitter_in_texel = !o.texelCentre;
-    u.texel_grid = o.texelGrid;
+    u.jitter_in_texel = !o.texel_centre;
+    u.texel_grid = o.texel_grid;
     u.range = range;
     return std::make_unique<svbrdf::UniformAcquisition>(u);
   }
@@ -54,11 +54,11 @@ std::unique_ptr<svbrdf::DirectionAcquisition> makeAcquisition(const SvbrdfJob& o
 }
 
 // The error map for people: bake/io's heat map of the relative RMS (log scale, 2^-12 .. 1).
-bake::io::Image8 fitErrorPng(const svbrdf::SvbrdfMaps& maps) {
+bake::io::Image8 fit_error_png(const svbrdf::SvbrdfMaps& maps) {
   bake::io::Image error(maps.width, maps.height, 1);
   for (int j = 0; j < maps.height; ++j)
     for (int i = 0; i < maps.width; ++i) error.at(i, j, 0) = maps.fit_error[maps.index(i, j)];
-  return bake::io::heatMap(error, maps.covered);
+  return bake::io::heat_map(error, maps.covered);
 }
 
 nlohmann::json statistics(const SceneObject& object, const svbrdf::SvbrdfMaps& maps, const svbrdf::MapFitStats& s,
@@ -66,13 +66,13 @@ nlohmann::json statistics(const SceneObject& object, const svbrdf::SvbrdfMaps& m
                           double seconds) {
   nlohmann::json j = svbrdf::map_statistics(maps);
   j["object"] = object.name;
-  j["material"] = object.materialName;
+  j["material"] = object.material_name;
   j["shader"] = object.material->shader_name();
   j["model"] = object.model;
   const double texels = static_cast<double>(std::max<std::int64_t>(1, s.texels_fitted));
   j["acquisition"] = {{"strategy", acquisition.name()},
                       {"setting", acquisition.setting()},
-                      {"max_view_deg", o.maxViewDeg},
+                      {"max_view_deg", o.max_view_deg},
                       {"samples", s.acquisition.samples},
                       {"samples_per_texel", static_cast<double>(s.acquisition.samples) / texels},
                       {"area_evaluations", s.acquisition.area_evaluations},
@@ -82,7 +82,7 @@ nlohmann::json statistics(const SceneObject& object, const svbrdf::SvbrdfMaps& m
                       {"thread_seconds", s.acquisition.seconds}};
   j["fit"] = {
       {"solver", "box-constrained Levenberg-Marquardt (bounded_lm.hpp), Eigen LDLT, AutoDiff Jacobians"},
-      {"weighting", svbrdf::to_string(svbrdf::FitWeighting{o.weighting == "cos", o.fitCutDeg, o.relativeFloor})},
+      {"weighting", svbrdf::to_string(svbrdf::FitWeighting{o.weighting == "cos", o.fit_cut_deg, o.relative_floor})},
       {"warm_start", true},
       {"tile", o.tile},
       {"lm_runs", s.lm_runs},
@@ -98,12 +98,12 @@ nlohmann::json statistics(const SceneObject& object, const svbrdf::SvbrdfMaps& m
 
 }  // namespace
 
-void runSvbrdfJob(const Job& job, const SvbrdfJob& s, const SceneObject& object, const fs::path& sceneFolder,
-                  const RunSettings& run) {
+void run_svbrdf_job(const Job& job, const SvbrdfJob& s, const SceneObject& object, const fs::path& scene_folder,
+                    const RunSettings& run) {
   const auto start = std::chrono::steady_clock::now();
-  const std::unique_ptr<svbrdf::DirectionAcquisition> acquisition = makeAcquisition(s);
+  const std::unique_ptr<svbrdf::DirectionAcquisition> acquisition = make_acquisition(s);
   const std::string& name = object.name;
-  const sample::ChartMask mask = chartMask(*object.surface, s.width, s.height);
+  const sample::ChartMask mask = chart_mask(*object.surface, s.width, s.height);
   std::vector<std::uint8_t> covered(static_cast<std::size_t>(s.width) * s.height);
   for (int j = 0; j < s.height; ++j)
     for (int i = 0; i < s.width; ++i) covered[static_cast<std::size_t>(j) * s.width + i] = mask.covered(i, j) ? 1 : 0;
@@ -118,33 +118,33 @@ void runSvbrdfJob(const Job& job, const SvbrdfJob& s, const SceneObject& object,
   mo.tile = s.tile;
   mo.threads = run.threads;
   mo.weighting.view_cosine = s.weighting == "cos";
-  mo.weighting.relative_floor = s.relativeFloor;
-  mo.weighting.max_angle_deg = s.fitCutDeg;
-  svbrdf::MapFitStats fitStats;
+  mo.weighting.relative_floor = s.relative_floor;
+  mo.weighting.max_angle_deg = s.fit_cut_deg;
+  svbrdf::MapFitStats fit_stats;
   svbrdf::MapFitProgress progress;
   svbrdf::SvbrdfMaps maps;
   {
     ProgressBar bar(name, progress, !run.quiet);
-    maps = svbrdf::fit_map(s.width, s.height, covered, texels, *acquisition, mo, fitStats, &progress);
+    maps = svbrdf::fit_map(s.width, s.height, covered, texels, *acquisition, mo, fit_stats, &progress);
   }
   bool blend = false;
   for (std::size_t k = 0; k < maps.params.size(); ++k)
     blend = blend || (maps.covered[k] && maps.opacity[k] < 1.0f - 1.0f / 1024.0f);
   const std::int64_t dilated = svbrdf::dilate(maps, s.dilate);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const nlohmann::json stats = statistics(object, maps, fitStats, *acquisition, s, dilated, seconds);
+  const nlohmann::json stats = statistics(object, maps, fit_stats, *acquisition, s, dilated, seconds);
   // The object's folder is replaced whole: svbrdf/ new, the rest kept.
-  io::StagedFolder stage(sceneFolder / name, {"svbrdf"});
+  io::StagedFolder stage(scene_folder / name, {"svbrdf"});
   const fs::path folder = stage.path() / "svbrdf";
   svbrdf::write_svbrdf_maps(folder, maps, stats);
   svbrdf::write_gltf_textures(folder, maps);
-  bake::io::writePng(folder / "fit_error.png", fitErrorPng(maps));
-  io::writeJsonAtomically(folder / "job.json", jobJson(job));
+  bake::io::write_png(folder / "fit_error.png", fit_error_png(maps));
+  io::write_json_atomically(folder / "job.json", job_json(job));
   svbrdf::GltfCopyOptions go;
-  go.material_name = object.materialName;
+  go.material_name = object.material_name;
   go.blend = blend;
   go.double_sided = true;
-  svbrdf::write_svbrdf_gltf(object.surface->tessellate(s.meshResolution), folder / "model.gltf", go);
+  svbrdf::write_svbrdf_gltf(object.surface->tessellate(s.mesh_resolution), folder / "model.gltf", go);
   stage.commit();
 
   const auto& e = stats["fit_error"];
@@ -154,16 +154,16 @@ void runSvbrdfJob(const Job& job, const SvbrdfJob& s, const SceneObject& object,
   std::printf(
       "  %lld texels fitted, %lld skipped, %lld dilated; %.1f samples per texel, %llu area + %llu point "
       "evaluations\n",
-      static_cast<long long>(fitStats.texels_fitted), static_cast<long long>(fitStats.texels_skipped),
+      static_cast<long long>(fit_stats.texels_fitted), static_cast<long long>(fit_stats.texels_skipped),
       static_cast<long long>(dilated),
-      static_cast<double>(fitStats.acquisition.samples) / std::max<std::int64_t>(1, fitStats.texels_fitted),
-      static_cast<unsigned long long>(fitStats.acquisition.area_evaluations),
-      static_cast<unsigned long long>(fitStats.acquisition.point_evaluations));
+      static_cast<double>(fit_stats.acquisition.samples) / std::max<std::int64_t>(1, fit_stats.texels_fitted),
+      static_cast<unsigned long long>(fit_stats.acquisition.area_evaluations),
+      static_cast<unsigned long long>(fit_stats.acquisition.point_evaluations));
   std::printf(
       "  fit error mean %.4f median %.4f p95 %.4f max %.4f; acquisition %.2f s, fit %.2f s (thread time), %.2f s "
       "on %d threads\n",
       e["mean"].get<double>(), e["median"].get<double>(), e["p95"].get<double>(), e["max"].get<double>(),
-      fitStats.acquisition.seconds, fitStats.fit_seconds, seconds, fitStats.threads);
+      fit_stats.acquisition.seconds, fit_stats.fit_seconds, seconds, fit_stats.threads);
   std::fflush(stdout);
 }
 

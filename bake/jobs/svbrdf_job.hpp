@@ -9,8 +9,8 @@
 
 namespace bake {
 
-// Fits one BRDF job into <sceneFolder>/<object>/svbrdf/ (with job.json), replaced as a whole.
-void runSvbrdfJob(const Job& job, const SvbrdfJob& settings, const SceneObject& object,
-                  const std::filesystem::path& sceneFolder, const RunSettings& run);
+// Fits one BRDF job into <scene_folder>/<object>/svbrdf/ (with job.json), replaced as a whole.
+void run_svbrdf_job(const Job& job, const SvbrdfJob& settings, const SceneObject& object,
+                    const std::filesystem::path& scene_folder, const RunSettings& run);
 
 }  // namespace bake

@@ -20,26 +20,26 @@ namespace {
 
 [[noreturn]] void bad(const std::string& what) { throw io::InputError(what); }
 
-sample::Arithmetic arithmeticFrom(const std::string& s) {
+sample::Arithmetic arithmetic_from(const std::string& s) {
   if (s == "aa") return sample::Arithmetic::Affine;
   if (s == "ia") return sample::Arithmetic::Interval;
   if (s == "ps") return sample::Arithmetic::Point;
   bad("--arith: expected aa, ia or ps, got \"" + s + "\"");
 }
 
-sample::TextureSettings textureSettings(const TextureJob& r) {
+sample::TextureSettings texture_settings(const TextureJob& r) {
   sample::TextureSettings ts;
   ts.width = r.width;
   ts.height = r.height;
-  ts.subLevels = r.subtexel;
+  ts.sub_levels = r.subtexel;
   ts.dilate = r.dilate;
   ts.sampler.tolerance = r.tolerance;
   ts.sampler.acceptance = sample::Acceptance::MeanBound;
-  ts.sampler.cellBudget = r.texelBudget;
+  ts.sampler.cell_budget = r.texel_budget;
   return ts;
 }
 
-std::vector<std::string> flagNames(std::uint32_t bits) {
+std::vector<std::string> flag_names(std::uint32_t bits) {
   std::vector<std::string> out;
   if (bits == 0) return out;
   const std::string all = aa::to_string(aa::Flags::from_bits(static_cast<std::uint8_t>(bits)));
@@ -53,11 +53,11 @@ std::vector<std::string> flagNames(std::uint32_t bits) {
   return out;
 }
 
-void printSummary(const std::string& name, const TextureRunInfo& info, const TextureJob& r,
-                  const sample::TextureSummary& s) {
+void print_summary(const std::string& name, const TextureRunInfo& info, const TextureJob& r,
+                   const sample::TextureSummary& s) {
   std::printf("%s: %s on %s, %s, %lldx%lld, tolerance %.6g, max level %d\n", name.c_str(), info.shader.c_str(),
-              info.model.c_str(), sample::arithmeticName(info.arith), static_cast<long long>(r.width),
-              static_cast<long long>(r.height), info.tolerance[0], s.maxDepth);
+              info.model.c_str(), sample::arithmetic_name(info.arith), static_cast<long long>(r.width),
+              static_cast<long long>(r.height), info.tolerance[0], s.max_depth);
   std::printf("  %-5s %14s %10s %10s %10s\n", "level", "area samples", "accepted", "unresolved", "skipped");
   for (std::size_t k = 0; k < s.sampler.levels.size(); ++k) {
     const auto& l = s.sampler.levels[k];
@@ -67,17 +67,17 @@ void printSummary(const std::string& name, const TextureRunInfo& info, const Tex
                 static_cast<unsigned long long>(l.skipped));
   }
   std::printf("  %llu area samples, %llu shader evaluations, %.3f s on %d threads\n",
-              static_cast<unsigned long long>(s.sampler.areaSamples),
-              static_cast<unsigned long long>(s.sampler.shaderEvaluations), s.sampler.seconds, s.sampler.threads);
+              static_cast<unsigned long long>(s.sampler.area_samples),
+              static_cast<unsigned long long>(s.sampler.shader_evaluations), s.sampler.seconds, s.sampler.threads);
   if (info.arith != sample::Arithmetic::Point)
     std::printf(
         "  %lld of %lld texels certified (value within +-tolerance/2 of the box-filtered shader), %lld not; "
         "largest value bound %.6g\n",
-        static_cast<long long>(s.certifiedTexels), static_cast<long long>(s.coveredTexels),
-        static_cast<long long>(s.uncertifiedTexels), s.largestMeanBound);
-  std::printf("  largest bound %.6g, mean bound %.6g%s; %lld texels baked, %lld dilated; flags: %s\n", s.largestBound,
-              s.meanBound, info.arith == sample::Arithmetic::Point ? " (sample range: an estimate)" : "",
-              static_cast<long long>(s.coveredTexels), static_cast<long long>(s.dilatedTexels),
+        static_cast<long long>(s.certified_texels), static_cast<long long>(s.covered_texels),
+        static_cast<long long>(s.uncertified_texels), s.largest_mean_bound);
+  std::printf("  largest bound %.6g, mean bound %.6g%s; %lld texels baked, %lld dilated; flags: %s\n", s.largest_bound,
+              s.mean_bound, info.arith == sample::Arithmetic::Point ? " (sample range: an estimate)" : "",
+              static_cast<long long>(s.covered_texels), static_cast<long long>(s.dilated_texels),
               info.flags.empty() ? "none" : [&] {
                 std::string j;
                 for (const auto& f : info.flags) j += (j.empty() ? "" : ",") + f;
@@ -91,114 +91,114 @@ constexpr int kSurfaceGroup = 0;  // aa::Group::Surface
 // Names what makes a bake's texels unbounded: the parameters given (by the scene or --param) that,
 // each reset to the shader's default on its own, make a small bake of the object bounded; empty
 // when none does (then the model's geometry or the shader itself is the cause).
-std::vector<std::string> unboundedCauses(const io::Scene& scene, const io::Model& model, const TextureJob& r) {
-  auto unboundedTexels = [&](const io::Model& m) {
-    const SceneObject object = makeSceneObject(scene, m);
+std::vector<std::string> unbounded_causes(const io::Scene& scene, const io::Model& model, const TextureJob& r) {
+  auto unbounded_texels = [&](const io::Model& m) {
+    const SceneObject object = make_scene_object(scene, m);
     constexpr std::int64_t kSize = 16;
-    const sample::ChartMask mask = chartMask(*object.surface, kSize, kSize);
+    const sample::ChartMask mask = chart_mask(*object.surface, kSize, kSize);
     EvaluatorSettings es;
     es.width = es.height = kSize;
     es.symbols = r.symbols;
     es.spp = r.spp;
-    const auto evaluator = makeAreaEvaluator(object, arithmeticFrom(r.arith), es);
-    sample::TextureSettings ts = textureSettings(r);
+    const auto evaluator = make_area_evaluator(object, arithmetic_from(r.arith), es);
+    sample::TextureSettings ts = texture_settings(r);
     ts.width = ts.height = kSize;
-    ts.subLevels = 0;  // finiteness is decided per texel: no refinement below it
-    ts.sampler.cellBudget = 1;
+    ts.sub_levels = 0;  // finiteness is decided per texel: no refinement below it
+    ts.sampler.cell_budget = 1;
     sample::TextureBuffers buffers(1, 1, 4);
-    return sample::bakeTexture(*evaluator, &mask, ts, kSurfaceGroup, buffers, nullptr).nonFiniteTexels;
+    return sample::bake_texture(*evaluator, &mask, ts, kSurfaceGroup, buffers, nullptr).non_finite_texels;
   };
   std::vector<std::string> causes;
-  if (!model.material.params.is_object() || unboundedTexels(model) == 0) return causes;
+  if (!model.material.params.is_object() || unbounded_texels(model) == 0) return causes;
   for (const auto& [name, value] : model.material.params.items()) {
     io::Model without = model;
     without.material.params.erase(name);
-    if (unboundedTexels(without) == 0) causes.push_back(name + "=" + value.dump());
+    if (unbounded_texels(without) == 0) causes.push_back(name + "=" + value.dump());
   }
   return causes;
 }
 
 }  // namespace
 
-TextureJob textureJob(const io::BakeSettings& layers) {
+TextureJob texture_job(const io::BakeSettings& layers) {
   TextureJob r;
   if (layers.resolution) r.width = (*layers.resolution)[0], r.height = (*layers.resolution)[1];
   if (layers.tolerance) r.tolerance = *layers.tolerance;
   if (layers.arith) r.arith = *layers.arith;
   if (layers.spp) r.spp = static_cast<int>(*layers.spp);
   if (layers.subtexel) r.subtexel = static_cast<int>(*layers.subtexel);
-  if (layers.texelBudget) r.texelBudget = static_cast<int>(*layers.texelBudget);
+  if (layers.texel_budget) r.texel_budget = static_cast<int>(*layers.texel_budget);
   if (layers.dilate) r.dilate = static_cast<int>(*layers.dilate);
   return r;
 }
 
-void runTextureJob(const Job& job, const TextureJob& r, const io::Scene& scene, const SceneObject& object,
-                   const fs::path& sceneFolder, const RunSettings& run) {
+void run_texture_job(const Job& job, const TextureJob& r, const io::Scene& scene, const SceneObject& object,
+                     const fs::path& scene_folder, const RunSettings& run) {
   const auto start = std::chrono::steady_clock::now();
-  const sample::Arithmetic arith = arithmeticFrom(r.arith);
-  const sample::ChartMask mask = chartMask(*object.surface, r.width, r.height);
+  const sample::Arithmetic arith = arithmetic_from(r.arith);
+  const sample::ChartMask mask = chart_mask(*object.surface, r.width, r.height);
   EvaluatorSettings es;
   es.width = r.width;
   es.height = r.height;
   es.symbols = r.symbols;
   es.spp = r.spp;
-  const auto evaluator = makeAreaEvaluator(object, arith, es);
-  sample::TextureSettings ts = textureSettings(r);
+  const auto evaluator = make_area_evaluator(object, arith, es);
+  sample::TextureSettings ts = texture_settings(r);
   ts.sampler.threads = run.threads;
   sample::TextureBuffers buffers(1, 1, 4);
   sample::Progress progress;
   sample::TextureSummary summary;
   {
     ProgressBar bar(object.name, progress, !run.quiet);
-    summary = sample::bakeTexture(*evaluator, &mask, ts, kSurfaceGroup, buffers, &progress);
+    summary = sample::bake_texture(*evaluator, &mask, ts, kSurfaceGroup, buffers, &progress);
   }
-  if (summary.nonFiniteTexels > 0 && !r.keepUnbounded) {
-    const std::vector<std::string> causes = unboundedCauses(scene, jobModel(scene, job), r);
+  if (summary.non_finite_texels > 0 && !r.keep_unbounded) {
+    const std::vector<std::string> causes = unbounded_causes(scene, job_model(scene, job), r);
     std::string why = causes.empty()
                           ? "no single shader parameter explains it (the model's geometry or the shader itself)"
                           : "caused by the parameter";
     if (causes.size() > 1) why += "s";
     for (std::size_t k = 0; k < causes.size(); ++k) why += (k == 0 ? " " : ", ") + causes[k];
-    std::string flagText;
-    for (const auto& f : flagNames(summary.sampler.flags)) flagText += (flagText.empty() ? "" : ",") + f;
-    throw UnboundedTexels(object.name + ": " + std::to_string(summary.nonFiniteTexels) + " of " +
-                          std::to_string(summary.coveredTexels) +
+    std::string flag_text;
+    for (const auto& f : flag_names(summary.sampler.flags)) flag_text += (flag_text.empty() ? "" : ",") + f;
+    throw UnboundedTexels(object.name + ": " + std::to_string(summary.non_finite_texels) + " of " +
+                          std::to_string(summary.covered_texels) +
                           " texels have unbounded or non-finite bounds (shader " + object.material->shader_name() +
-                          "; " + why + "; flags: " + (flagText.empty() ? "none" : flagText) +
+                          "; " + why + "; flags: " + (flag_text.empty() ? "none" : flag_text) +
                           "); nothing written (--keep-unbounded writes them anyway)");
   }
   TextureRunInfo info;
   info.object = object.name;
-  info.material = object.materialName;
+  info.material = object.material_name;
   info.shader = object.material->shader_name();
   info.model = object.model;
   info.arith = arith;
   info.spp = r.spp;
   info.tolerance = r.tolerance;
-  info.subLevels = arith == sample::Arithmetic::Point ? 0 : r.subtexel;
-  info.texelBudget = arith == sample::Arithmetic::Point ? 0 : r.texelBudget;
+  info.sub_levels = arith == sample::Arithmetic::Point ? 0 : r.subtexel;
+  info.texel_budget = arith == sample::Arithmetic::Point ? 0 : r.texel_budget;
   info.dilate = r.dilate;
-  info.flags = flagNames(summary.sampler.flags);
+  info.flags = flag_names(summary.sampler.flags);
   info.inputs = shaders::inputs_to_string(object.material->inputs());
-  info.modelNotes = object.modelNotes;
+  info.model_notes = object.model_notes;
   info.decisions = job.decisions;
   const auto written = std::chrono::steady_clock::now();
   // The object's folder is replaced whole: texture/ and the glTF copy new, the rest kept.
-  io::StagedFolder stage(sceneFolder / object.name, {"texture", "model.gltf", "model.bin"});
-  const fs::path objectFolder = stage.path();
-  fs::create_directories(objectFolder / "texture");
-  writeTextureOutputs(objectFolder / "texture", info, summary, buffers);
-  io::writeJsonAtomically(objectFolder / "texture" / "job.json", jobJson(job));
+  io::StagedFolder stage(scene_folder / object.name, {"texture", "model.gltf", "model.bin"});
+  const fs::path object_folder = stage.path();
+  fs::create_directories(object_folder / "texture");
+  write_texture_outputs(object_folder / "texture", info, summary, buffers);
+  io::write_json_atomically(object_folder / "texture" / "job.json", job_json(job));
   surface::GltfWriteOptions go;
   go.base_color_uri = "texture/preview.png";
   go.unlit = true;
-  go.blend = hasTransparency(buffers);
+  go.blend = has_transparency(buffers);
   go.double_sided = true;
-  go.name = object.materialName;
-  surface::write_gltf(object.surface->tessellate(r.meshResolution), (objectFolder / "model.gltf").string(), go);
+  go.name = object.material_name;
+  surface::write_gltf(object.surface->tessellate(r.mesh_resolution), (object_folder / "model.gltf").string(), go);
   stage.commit();
-  printSummary(object.name, info, r, summary);
-  for (const std::string& note : info.modelNotes) std::printf("  note: %s\n", note.c_str());
+  print_summary(object.name, info, r, summary);
+  for (const std::string& note : info.model_notes) std::printf("  note: %s\n", note.c_str());
   const auto end = std::chrono::steady_clock::now();
   std::printf("  %.2f s in all (%.2f s writing the outputs)\n", std::chrono::duration<double>(end - start).count(),
               std::chrono::duration<double>(end - written).count());

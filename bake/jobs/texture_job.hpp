@@ -11,12 +11,12 @@
 namespace bake {
 
 // The texture settings of one model: `layers` (command line over model over scene) over the
-// defaults; symbols, meshResolution and keepUnbounded keep TextureJob's defaults.
-TextureJob textureJob(const io::BakeSettings& layers);
+// defaults; symbols, mesh_resolution and keep_unbounded keep TextureJob's defaults.
+TextureJob texture_job(const io::BakeSettings& layers);
 
-// Bakes one texture job into <sceneFolder>/<object>/: texture/ (with job.json) and the glTF copy
+// Bakes one texture job into <scene_folder>/<object>/: texture/ (with job.json) and the glTF copy
 // model.gltf/.bin, replaced together. Throws UnboundedTexels (nothing written) unless the job keeps them.
-void runTextureJob(const Job& job, const TextureJob& settings, const io::Scene& scene, const SceneObject& object,
-                   const std::filesystem::path& sceneFolder, const RunSettings& run);
+void run_texture_job(const Job& job, const TextureJob& settings, const io::Scene& scene, const SceneObject& object,
+                     const std::filesystem::path& scene_folder, const RunSettings& run);
 
 }  // namespace bake

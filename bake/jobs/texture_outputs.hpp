@@ -19,12 +19,12 @@ struct TextureRunInfo {
   sample::Arithmetic arith = sample::Arithmetic::Affine;
   int spp = 1;
   std::array<double, 4> tolerance{};
-  int subLevels = 0;
-  int texelBudget = 0;
+  int sub_levels = 0;
+  int texel_budget = 0;
   int dilate = 0;
-  std::vector<std::string> flags;       // names of the aa flags raised anywhere
-  std::string inputs;                   // which inputs the shader reads
-  std::vector<std::string> modelNotes;  // how the glTF was read (bake/io/gltf_checks.hpp)
+  std::vector<std::string> flags;        // names of the aa flags raised anywhere
+  std::string inputs;                    // which inputs the shader reads
+  std::vector<std::string> model_notes;  // how the glTF was read (bake/io/gltf_checks.hpp)
   // bake auto's decisions for the object, or null: then stats.json has them as "auto", and its
   // "skipped" list names the products and levels skipped.
   io::OrderedJson decisions;
@@ -34,20 +34,20 @@ struct TextureRunInfo {
 struct WidthFractions {
   double below1over256 = 0, below3percent = 0, from5to10percent = 0, above10percent = 0;
 };
-WidthFractions widthFractions(const sample::TextureBuffers& buffers);
+WidthFractions width_fractions(const sample::TextureBuffers& buffers);
 
-io::OrderedJson textureStatsJson(const TextureRunInfo& info, const sample::TextureSummary& summary,
-                                 const sample::TextureBuffers& buffers);
+io::OrderedJson texture_stats_json(const TextureRunInfo& info, const sample::TextureSummary& summary,
+                                   const sample::TextureBuffers& buffers);
 
 // Writes <folder>/value.exr ... stats.json (the folder must exist).
-void writeTextureOutputs(const std::filesystem::path& folder, const TextureRunInfo& info,
-                         const sample::TextureSummary& summary, const sample::TextureBuffers& buffers);
+void write_texture_outputs(const std::filesystem::path& folder, const TextureRunInfo& info,
+                           const sample::TextureSummary& summary, const sample::TextureBuffers& buffers);
 
 // Baked texels whose value bound misses the tolerance in red, certified ones black, the rest
 // transparent (uncertified.png).
-io::Image8 uncertifiedMap(const sample::TextureBuffers& buffers, const std::array<double, 4>& tolerance);
+io::Image8 uncertified_map(const sample::TextureBuffers& buffers, const std::array<double, 4>& tolerance);
 
 // Whether any baked or dilated texel has opacity below 1 (the glTF copy then blends).
-bool hasTransparency(const sample::TextureBuffers& buffers);
+bool has_transparency(const sample::TextureBuffers& buffers);
 
 }  // namespace bake

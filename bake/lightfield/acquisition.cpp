@@ -55,8 +55,8 @@ class FaceEvaluator final : public FaceAreaEvaluator {
   void evaluate(const sample::Domain& domain, const sample::Region& region, sample::AreaSample& out) const override {
     out = sample::AreaSample{};
     out.evaluations = 0;
-    const sample::AxisRange rs = sample::axisRange(domain, region, 0);
-    const sample::AxisRange rt = sample::axisRange(domain, region, 1);
+    const sample::AxisRange rs = sample::axis_range(domain, region, 0);
+    const sample::AxisRange rt = sample::axis_range(domain, region, 1);
     thread_local std::vector<surface::PieceId> pieces;
     pieces.clear();
     scene_.surface->pieces_overlapping(surface::Rect{rs.lo, rt.lo, rs.hi, rt.hi}, pieces);
@@ -85,7 +85,7 @@ class FaceEvaluator final : public FaceAreaEvaluator {
       if (first)
         out = one;
       else
-        sample::joinInto(out, one, 4, kAcquisitionAxes);
+        sample::join_into(out, one, 4, kAcquisitionAxes);
       first = false;
     }
     if constexpr (std::is_same_v<S, aa::Affine>) attribute_unknown_width(out);
@@ -107,7 +107,7 @@ class FaceEvaluator final : public FaceAreaEvaluator {
   void shade_piece(const sample::Domain& domain, const sample::Region& region, surface::PieceId piece, bool whole,
                    sample::AreaSample& out) const {
     sample::RegionInputs<S> in(domain, region, settings_.symbols);
-    std::array<sample::AxisRange, 2> full{sample::axisRange(domain, region, 0), sample::axisRange(domain, region, 1)};
+    std::array<sample::AxisRange, 2> full{sample::axis_range(domain, region, 0), sample::axis_range(domain, region, 1)};
     std::array<double, 2> sub_centre{}, sub_half{};
     bool clipped = false;
     if (!whole) {
@@ -138,7 +138,7 @@ class FaceEvaluator final : public FaceAreaEvaluator {
         shaders::make_globals(m, geo, std::span<const shading::Light<S>>(lights), scene_.eye, si);
     g.Ng = reference_normal_;
     const shading::Shaded<S> r = m.shade(g);
-    sample::fillSample(std::array<S, 4>{r.Ci.r, r.Ci.g, r.Ci.b, r.Oi}, 4, in.id, kAcquisitionAxes, out);
+    sample::fill_sample(std::array<S, 4>{r.Ci.r, r.Ci.g, r.Ci.b, r.Oi}, 4, in.id, kAcquisitionAxes, out);
     out.evaluations = 1;
     if constexpr (std::is_same_v<S, aa::Affine>) {
       if (clipped)
@@ -159,7 +159,7 @@ class FaceEvaluator final : public FaceAreaEvaluator {
       if (!std::isfinite(f.rest) || !std::isfinite(f.centre)) continue;
       double centre = f.centre, slope = 0.0, extra = 0.0;
       if (sub_half > 0.0) {
-        const double k = region.halfWidth / sub_half, m = (region.centre - sub_centre) / sub_half;
+        const double k = region.half_width / sub_half, m = (region.centre - sub_centre) / sub_half;
         slope = B * k;
         centre = f.centre + B * m;
         extra =
@@ -182,7 +182,7 @@ class FaceEvaluator final : public FaceAreaEvaluator {
       f.lower = -kInf;
       f.upper = kInf;
       f.rest = kInf;
-      f.groupWidth[std::size_t(kSurfaceGroup)] = kInf;
+      f.group_width[std::size_t(kSurfaceGroup)] = kInf;
     }
   }
 
@@ -194,13 +194,13 @@ class FaceEvaluator final : public FaceAreaEvaluator {
     bool counted = false;
     for (sample::ChannelForm& f : out.channel) {
       double known = 0.0;
-      for (double w : f.groupWidth) known += w;
+      for (double w : f.group_width) known += w;
       const double width = std::isfinite(f.rest) ? 2.0 * f.rest : std::numeric_limits<double>::infinity();
       // A channel whose range is one number (Oi = 1, say) is exact: its rest is only the rounding
       // guard, not width to attribute.
       if (known > 0.0 || !(width > 0.0) || f.lower == f.upper) continue;
-      f.groupWidth[std::size_t(kSurfaceGroup)] = width;
-      if (scene_.material->inputs() & shaders::kView) f.groupWidth[std::size_t(kViewGroup)] = width;
+      f.group_width[std::size_t(kSurfaceGroup)] = width;
+      if (scene_.material->inputs() & shaders::kView) f.group_width[std::size_t(kViewGroup)] = width;
       if (!counted) unknown_.fetch_add(1, std::memory_order_relaxed);
       counted = true;
     }
@@ -251,7 +251,7 @@ sample::Domain acquisition_domain(const AcquisitionSettings& s) {
   d.axis[1] = sample::Axis{s.surface_resolution, 0.0, 1.0, kSurfaceGroup};
   d.axis[2] = sample::Axis{s.view_resolution, -1.0, 1.0, kViewGroup};
   d.axis[3] = sample::Axis{s.view_resolution, -1.0, 1.0, kViewGroup};
-  d.subLevels = 0;
+  d.sub_levels = 0;
   return d;
 }
 
@@ -282,22 +282,22 @@ Acquisition::Acquisition(const ShadingScene& scene, const AcquisitionSettings& s
       if (m.empty()) continue;
       if (m.size() != std::size_t(n * n))
         throw std::invalid_argument("light-field acquisition: mask of the wrong size");
-      const sample::ChartMask mask = sample::ChartMask::fromTexels(n, n, m);
-      if (mask.coveredCount() == 0) continue;
+      const sample::ChartMask mask = sample::ChartMask::from_texels(n, n, m);
+      if (mask.covered_count() == 0) continue;
       FaceAcquisitionStats st;
       st.face = face;
       st.front = front;
-      st.visible_cells = std::uint64_t(mask.coveredCount());
+      st.visible_cells = std::uint64_t(mask.covered_count());
       std::atomic<std::uint64_t> declined{0}, unknown{0};
       const auto evaluator = make_face_evaluator(scene, face, front, settings, declined, unknown);
       sample::SamplerSettings ss;
       ss.tolerance = settings.tolerance;
       ss.threads = settings.threads;
       LeafSink sink(*evaluator);
-      st.sampler = sample::sampleAdaptively(domain, *evaluator, &mask, sink, ss);
+      st.sampler = sample::sample_adaptively(domain, *evaluator, &mask, sink, ss);
       st.declined = declined.load();
       st.unknown_provenance = unknown.load();
-      st.area_samples = st.sampler.areaSamples - st.declined;
+      st.area_samples = st.sampler.area_samples - st.declined;
       for (const auto& l : st.sampler.levels) st.unresolved += l.unresolved;
       std::vector<LeafRecord> leaves = sink.take();
       st.leaves = leaves.size();
@@ -331,7 +331,7 @@ std::uint64_t Acquisition::area_samples() const {
 
 std::uint64_t Acquisition::shader_evaluations() const {
   std::uint64_t n = 0;
-  for (const auto& s : stats_) n += s.sampler.shaderEvaluations;
+  for (const auto& s : stats_) n += s.sampler.shader_evaluations;
   return n;
 }
 

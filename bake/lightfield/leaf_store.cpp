@@ -39,7 +39,7 @@ LeafRecord LeafRecord::from(const sample::Region& region, const sample::AreaSamp
 }
 
 LeafStore::LeafStore(const sample::Domain& domain, std::vector<LeafRecord> records) : domain_(domain) {
-  if (domain.axes != kAcquisitionAxes || domain.subLevels != 0)
+  if (domain.axes != kAcquisitionAxes || domain.sub_levels != 0)
     throw std::invalid_argument("LeafStore: expects a 4-axis domain without sub-cell levels");
   std::sort(records.begin(), records.end(), [](const LeafRecord& ra, const LeafRecord& rb) {
     const Leaf &a = ra.leaf, &b = rb.leaf;
@@ -109,7 +109,7 @@ std::optional<PointValue> LeafStore::evaluate(const std::array<double, kAcquisit
     const auto lo = double(leaf->lo[std::size_t(d)]), hi = double(leaf->hi[std::size_t(d)]);
     const double u = std::clamp(unit_coordinate(domain_, d, x[std::size_t(d)]), lo, hi);
     place.centre[std::size_t(d)] = std::clamp((2.0 * u - lo - hi) / (hi - lo), -1.0, 1.0);
-    place.halfSize[std::size_t(d)] = 1e-9;
+    place.half_size[std::size_t(d)] = 1e-9;
   }
   PointValue out;
   for (std::size_t c = 0; c < 4; ++c) {
@@ -120,7 +120,7 @@ std::optional<PointValue> LeafStore::evaluate(const std::array<double, kAcquisit
     f.rest = l.rest;
     f.lower = l.lower;
     f.upper = l.upper;
-    const sample::CellBound b = sample::reconstructCell(domain_, f, place);
+    const sample::CellBound b = sample::reconstruct_cell(domain_, f, place);
     out.value[c] = b.value;
     out.bound[c] = std::max(b.upper - b.value, b.value - b.lower);
     if (!(out.bound[c] >= 0.0)) out.bound[c] = std::numeric_limits<double>::infinity();

@@ -13,7 +13,7 @@
 // triangles differ, and the join's rest covers the difference); a query names its piece.
 //
 // Value at a point: the leaf's linear part at the point's normalised coordinates, bounded by
-// reconstructCell (bake/sample/reconstruct.hpp) over a box of half-size 1e-9 (normalised) around
+// reconstruct_cell (bake/sample/reconstruct.hpp) over a box of half-size 1e-9 (normalised) around
 // it, which covers the rounding of the point's coordinates; the bound is intersected with the
 // leaf's own range.
 #include <array>

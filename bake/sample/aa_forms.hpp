@@ -2,8 +2,8 @@
 // Area samples from aa's number types: the input symbols of a region, and the conversion of
 // Interval and Affine results into the sampler's channel forms.
 //
-// Region inputs: axis d gets x_d = centre + halfWidth * e_d, an input symbol of the axis's group,
-// so e_d is exactly the region's normalised coordinate (see axisRange); when the range is not
+// Region inputs: axis d gets x_d = centre + half_width * e_d, an input symbol of the axis's group,
+// so e_d is exactly the region's normalised coordinate (see axis_range); when the range is not
 // exactly representable, its rounding is added as an error term (not part of the input symbol).
 #include <array>
 #include <cmath>
@@ -25,7 +25,7 @@ struct IntervalInputs {
   std::array<aa::SymbolId, kMaxAxes> id{};
   IntervalInputs(const Domain& domain, const Region& region, int /*symbols*/) {
     for (int d = 0; d < domain.axes; ++d) {
-      const AxisRange r = axisRange(domain, region, d);
+      const AxisRange r = axis_range(domain, region, d);
       x[static_cast<std::size_t>(d)] = aa::Interval(r.lo, r.hi);
     }
   }
@@ -38,9 +38,9 @@ struct AffineInputs {
   std::array<aa::SymbolId, kMaxAxes> id{};
   AffineInputs(const Domain& domain, const Region& region, int symbols) : context(symbols) {
     for (int d = 0; d < domain.axes; ++d) {
-      const AxisRange r = axisRange(domain, region, d);
+      const AxisRange r = axis_range(domain, region, d);
       auto& xd = x[static_cast<std::size_t>(d)];
-      xd = context.input(r.centre, r.halfWidth, static_cast<aa::Group>(domain.axis[d].group));
+      xd = context.input(r.centre, r.half_width, static_cast<aa::Group>(domain.axis[d].group));
       id[static_cast<std::size_t>(d)] = xd.id(0);
       if (r.error > 0) xd += aa::Affine::from_interval(aa::Interval(-r.error, r.error));
     }
@@ -51,7 +51,7 @@ struct AffineInputs {
 template <class S>
 using RegionInputs = std::conditional_t<std::is_same_v<S, aa::Affine>, AffineInputs, IntervalInputs>;
 
-inline ChannelForm formOf(const aa::Interval& v, const std::array<aa::SymbolId, kMaxAxes>&, int) {
+inline ChannelForm form_of(const aa::Interval& v, const std::array<aa::SymbolId, kMaxAxes>&, int) {
   ChannelForm f;
   f.lower = v.lo();
   f.upper = v.hi();
@@ -62,7 +62,7 @@ inline ChannelForm formOf(const aa::Interval& v, const std::array<aa::SymbolId, 
 
 // centre, the coefficients of the axes' input symbols as slopes, everything else (other symbols
 // and the error term, summed and rounded up) as rest; the range; width per provenance group.
-inline ChannelForm formOf(const aa::Affine& v, const std::array<aa::SymbolId, kMaxAxes>& ids, int axes) {
+inline ChannelForm form_of(const aa::Affine& v, const std::array<aa::SymbolId, kMaxAxes>& ids, int axes) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   ChannelForm f;
   const aa::Interval range = v.range();
@@ -75,34 +75,34 @@ inline ChannelForm formOf(const aa::Affine& v, const std::array<aa::SymbolId, kM
   f.centre = v.centre();
   double rest = v.error();
   for (int i = 0; i < v.size(); ++i) {
-    bool isAxis = false;
+    bool is_axis = false;
     for (int d = 0; d < axes; ++d)
       if (v.id(i) == ids[static_cast<std::size_t>(d)]) {
         f.slope[static_cast<std::size_t>(d)] = v.coef(i);
-        isAxis = true;
+        is_axis = true;
       }
-    if (!isAxis) rest += std::abs(v.coef(i));
+    if (!is_axis) rest += std::abs(v.coef(i));
   }
   // n additions, each rounding by at most u of the running sum.
   f.rest = std::nextafter(rest * (1.0 + (v.size() + 2) * std::numeric_limits<double>::epsilon()), kInf);
   const aa::GroupWidths widths = aa::width_by_group(v);
   for (int g = 0; g < aa::kGroupCount && g < kMaxGroups; ++g)
-    f.groupWidth[static_cast<std::size_t>(g)] = widths.width[static_cast<std::size_t>(g)];
+    f.group_width[static_cast<std::size_t>(g)] = widths.width[static_cast<std::size_t>(g)];
   return f;
 }
 
-inline std::uint32_t flagsOf(const aa::Interval& v) { return v.flags().bits(); }
-inline std::uint32_t flagsOf(const aa::Affine& v) { return v.flags().bits(); }
+inline std::uint32_t flags_of(const aa::Interval& v) { return v.flags().bits(); }
+inline std::uint32_t flags_of(const aa::Affine& v) { return v.flags().bits(); }
 
 // Fills one area sample from the channel values of a computation over the region's inputs:
 // values[c] for c < channels.
 template <class S, std::size_t N>
-void fillSample(const std::array<S, N>& values, int channels, const std::array<aa::SymbolId, kMaxAxes>& ids, int axes,
-                AreaSample& out) {
+void fill_sample(const std::array<S, N>& values, int channels, const std::array<aa::SymbolId, kMaxAxes>& ids, int axes,
+                 AreaSample& out) {
   out = AreaSample{};
   for (int c = 0; c < channels; ++c) {
-    out.channel[static_cast<std::size_t>(c)] = formOf(values[static_cast<std::size_t>(c)], ids, axes);
-    out.flags |= flagsOf(values[static_cast<std::size_t>(c)]);
+    out.channel[static_cast<std::size_t>(c)] = form_of(values[static_cast<std::size_t>(c)], ids, axes);
+    out.flags |= flags_of(values[static_cast<std::size_t>(c)]);
   }
 }
 
@@ -121,7 +121,7 @@ class FunctionAreaEvaluator final : public AreaEvaluator {
   void evaluate(const Domain& domain, const Region& region, AreaSample& out) const override {
     RegionInputs<S> in(domain, region, symbols_);
     const std::array<S, C> v = f_(in.x);
-    fillSample(v, C, in.id, domain.axes, out);
+    fill_sample(v, C, in.id, domain.axes, out);
   }
 
  private:

@@ -17,7 +17,7 @@ namespace bake::sample {
 namespace {
 
 bool splittable(const Domain& domain, const Region& region, int d, bool uniform) {
-  return uniform ? region.span(d) > domain.unitsPerCell() : region.span(d) > 1;
+  return uniform ? region.span(d) > domain.units_per_cell() : region.span(d) > 1;
 }
 
 struct AtomicLevel {
@@ -44,23 +44,23 @@ class Traversal {
     }
     const bool uniform = settings_.uniform;
     unsigned mask = 0;
-    if (uniform && !coversOneCellAtMost(region)) {
+    if (uniform && !covers_one_cell_at_most(region)) {
       for (int d = 0; d < domain_.axes; ++d)
         if (splittable(domain_, region, d, true)) mask |= 1u << d;
     } else {
       AreaSample sample;
       evaluate(region, sample);
       bool within = false;
-      if (sample.splitFirst) {
+      if (sample.split_first) {
         for (int d = 0; d < domain_.axes; ++d)
           if (splittable(domain_, region, d, uniform)) mask |= 1u << d;
       } else {
-        within = uniform || withinTolerance(region, sample);
-        if (!within) mask = chooseSplitAxes(domain_, region, sample, channels_, settings_);
+        within = uniform || within_tolerance(region, sample);
+        if (!within) mask = choose_split_axes(domain_, region, sample, channels_, settings_);
       }
-      if (sample.splitFirst && mask == 0) knowNothing(sample);  // a broken evaluator contract
-      if (!within && mask != 0 && settings_.acceptance == Acceptance::MeanBound && isOneCell(region)) {
-        refineCell(region, std::move(sample));
+      if (sample.split_first && mask == 0) know_nothing(sample);  // a broken evaluator contract
+      if (!within && mask != 0 && settings_.acceptance == Acceptance::MeanBound && is_one_cell(region)) {
+        refine_cell(region, std::move(sample));
         finished(region);
         return;
       }
@@ -73,18 +73,18 @@ class Traversal {
       }
     }
     std::array<Region, 1 << kMaxAxes> children;
-    const int n = splitRegion(domain_, region, mask, children);
+    const int n = split_region(domain_, region, mask, children);
     // Children that split a cell share it with their siblings: keep them on this thread, in order.
-    bool cellAligned = true;
+    bool cell_aligned = true;
     for (int d = 0; d < domain_.axes; ++d)
-      if ((mask >> d & 1u) && region.span(d) <= domain_.unitsPerCell()) cellAligned = false;
-    if (cellAligned && cellsTouched(domain_, region) >= settings_.parallelGrainCells) {
+      if ((mask >> d & 1u) && region.span(d) <= domain_.units_per_cell()) cell_aligned = false;
+    if (cell_aligned && cells_touched(domain_, region) >= settings_.parallel_grain_cells) {
       tbb::parallel_for(0, n, [&](int i) { visit(children[static_cast<std::size_t>(i)]); });
     } else {
       for (int i = 0; i < n; ++i) visit(children[static_cast<std::size_t>(i)]);
     }
     // A whole-cell region split below cell size reports its cells once its pieces are done.
-    if (!cellAligned && coversWholeCells(domain_, region)) addProgress(region);
+    if (!cell_aligned && covers_whole_cells(domain_, region)) add_progress(region);
   }
 
   SamplerStats stats() const {
@@ -100,11 +100,11 @@ class Traversal {
       l.unresolved = levels_[k].unresolved;
       l.skipped = levels_[k].skipped;
       l.deferred = levels_[k].deferred;
-      s.areaSamples += l.evaluated - l.deferred;
+      s.area_samples += l.evaluated - l.deferred;
     }
-    s.shaderEvaluations = evaluations_;
-    s.cellsRefined = cellsRefined_;
-    s.cellsOverBudget = cellsOverBudget_;
+    s.shader_evaluations = evaluations_;
+    s.cells_refined = cellsRefined_;
+    s.cells_over_budget = cellsOverBudget_;
     s.flags = flags_;
     return s;
   }
@@ -116,13 +116,13 @@ class Traversal {
   void evaluate(const Region& region, AreaSample& sample) {
     evaluator_.evaluate(domain_, region, sample);
     level(region).evaluated.fetch_add(1, std::memory_order_relaxed);
-    if (sample.splitFirst) level(region).deferred.fetch_add(1, std::memory_order_relaxed);
+    if (sample.split_first) level(region).deferred.fetch_add(1, std::memory_order_relaxed);
     evaluations_.fetch_add(sample.evaluations, std::memory_order_relaxed);
     flags_.fetch_or(sample.flags, std::memory_order_relaxed);
   }
 
   // A sample the evaluator declined and that cannot be split: nothing is known of the region.
-  static void knowNothing(AreaSample& sample) {
+  static void know_nothing(AreaSample& sample) {
     for (auto& f : sample.channel) {
       f.lower = -std::numeric_limits<double>::infinity();
       f.upper = std::numeric_limits<double>::infinity();
@@ -130,26 +130,26 @@ class Traversal {
     }
   }
 
-  bool isOneCell(const Region& r) const {
+  bool is_one_cell(const Region& r) const {
     for (int d = 0; d < domain_.axes; ++d)
-      if (r.span(d) != domain_.unitsPerCell()) return false;
+      if (r.span(d) != domain_.units_per_cell()) return false;
     return true;
   }
 
   // A cell's share (of its own area) that a piece of it lies on, on the charts.
-  double chartWeight(const Region& piece, const std::array<std::int64_t, 2>& cell) const {
-    const std::int64_t upc = domain_.unitsPerCell();
+  double chart_weight(const Region& piece, const std::array<std::int64_t, 2>& cell) const {
+    const std::int64_t upc = domain_.units_per_cell();
     double w = 1.0;
     for (int d = 0; d < domain_.axes; ++d) w *= static_cast<double>(piece.span(d)) / static_cast<double>(upc);
-    if (coverage_ && coverage_->onChartEdge(cell[0], cell[1]))
-      w *= coverage_->pieceMoments(domain_, piece, cell[0], cell[1]).area;
+    if (coverage_ && coverage_->on_chart_edge(cell[0], cell[1]))
+      w *= coverage_->piece_moments(domain_, piece, cell[0], cell[1]).area;
     return w;
   }
 
   // Best-first refinement of one cell against the bound on its mean (Acceptance::MeanBound).
   // Deterministic: pieces are kept in a vector, ties go to the earlier one, and the leaves are
   // delivered in the order of their position.
-  void refineCell(const Region& cell, AreaSample sample) {
+  void refine_cell(const Region& cell, AreaSample sample) {
     struct Piece {
       Region region;
       AreaSample sample;
@@ -157,19 +157,20 @@ class Traversal {
       std::array<double, kMaxChannels> width{};  // mean-bound width per channel
       bool splittable = false;
     };
-    const std::array<std::int64_t, 2> index{cell.lo[0] / domain_.unitsPerCell(), cell.lo[1] / domain_.unitsPerCell()};
-    auto makePiece = [&](const Region& r, AreaSample&& s) {
+    const std::array<std::int64_t, 2> index{cell.lo[0] / domain_.units_per_cell(),
+                                            cell.lo[1] / domain_.units_per_cell()};
+    auto make_piece = [&](const Region& r, AreaSample&& s) {
       Piece p{r, std::move(s)};
-      p.weight = p.sample.empty ? 0.0 : chartWeight(r, index);
+      p.weight = p.sample.empty ? 0.0 : chart_weight(r, index);
       for (int c = 0; c < channels_; ++c)
         p.width[static_cast<std::size_t>(c)] =
-            p.sample.splitFirst ? std::numeric_limits<double>::infinity()
-                                : meanBoundWidth(domain_, r, p.sample.channel[static_cast<std::size_t>(c)]);
-      p.splittable = !isFinest(domain_, r);
+            p.sample.split_first ? std::numeric_limits<double>::infinity()
+                                 : mean_bound_width(domain_, r, p.sample.channel[static_cast<std::size_t>(c)]);
+      p.splittable = !is_finest(domain_, r);
       return p;
     };
     std::vector<Piece> pieces;
-    pieces.push_back(makePiece(cell, std::move(sample)));
+    pieces.push_back(make_piece(cell, std::move(sample)));
     cellsRefined_.fetch_add(1, std::memory_order_relaxed);
     int used = 1;
     // The stored bounds are rounded outward to float afterwards: aim a little inside the tolerance.
@@ -190,48 +191,48 @@ class Traversal {
       if (met) break;
       // The piece adding most to the cell's bound, relative to each channel's tolerance.
       int worst = -1;
-      double worstScore = 0.0;
+      double worst_score = 0.0;
       for (std::size_t k = 0; k < pieces.size(); ++k) {
         const Piece& p = pieces[k];
-        if (!p.splittable || !(p.weight > 0.0 || p.sample.splitFirst)) continue;
+        if (!p.splittable || !(p.weight > 0.0 || p.sample.split_first)) continue;
         double score = 0.0;
         for (int c = 0; c < channels_; ++c)
           score = std::max(score, p.weight * p.width[static_cast<std::size_t>(c)] /
                                       settings_.tolerance[static_cast<std::size_t>(c)]);
-        if (p.sample.splitFirst) score = std::numeric_limits<double>::infinity();
-        if (worst < 0 || score > worstScore) worst = static_cast<int>(k), worstScore = score;
+        if (p.sample.split_first) score = std::numeric_limits<double>::infinity();
+        if (worst < 0 || score > worst_score) worst = static_cast<int>(k), worst_score = score;
       }
-      if (worst < 0 || !(worstScore > 0.0)) break;
+      if (worst < 0 || !(worst_score > 0.0)) break;
       unsigned mask = 0;
       for (int d = 0; d < domain_.axes; ++d)
         if (pieces[static_cast<std::size_t>(worst)].region.span(d) > 1) mask |= 1u << d;
       std::array<Region, 1 << kMaxAxes> children;
-      const int n = splitRegion(domain_, pieces[static_cast<std::size_t>(worst)].region, mask, children);
-      if (used + n > settings_.cellBudget) break;
+      const int n = split_region(domain_, pieces[static_cast<std::size_t>(worst)].region, mask, children);
+      if (used + n > settings_.cell_budget) break;
       pieces.erase(pieces.begin() + worst);
       for (int i = 0; i < n; ++i) {
         const Region& r = children[static_cast<std::size_t>(i)];
         AreaSample s;
-        if (coverage_ && coverage_->onChartEdge(index[0], index[1]) && !(chartWeight(r, index) > 0.0)) {
+        if (coverage_ && coverage_->on_chart_edge(index[0], index[1]) && !(chart_weight(r, index) > 0.0)) {
           s.empty = true;  // off the charts: nothing to evaluate
-          pieces.push_back(makePiece(r, std::move(s)));
+          pieces.push_back(make_piece(r, std::move(s)));
           continue;
         }
         evaluate(r, s);
         ++used;
-        pieces.push_back(makePiece(r, std::move(s)));
+        pieces.push_back(make_piece(r, std::move(s)));
       }
     }
     if (!met) {
       cellsOverBudget_.fetch_add(1, std::memory_order_relaxed);
       // The pieces still wider than the tolerance get a point estimate for their value.
       for (Piece& p : pieces) {
-        if (!(p.weight > 0.0) || p.sample.splitFirst) continue;
+        if (!(p.weight > 0.0) || p.sample.split_first) continue;
         bool wide = false;
         for (int c = 0; c < channels_; ++c)
           wide = wide || !(p.width[static_cast<std::size_t>(c)] <= settings_.tolerance[static_cast<std::size_t>(c)]);
-        if (wide && evaluator_.estimateAt(domain_, p.region, p.sample.estimate)) {
-          p.sample.hasEstimate = true;
+        if (wide && evaluator_.estimate_at(domain_, p.region, p.sample.estimate)) {
+          p.sample.has_estimate = true;
           evaluations_.fetch_add(1, std::memory_order_relaxed);
         }
       }
@@ -244,24 +245,24 @@ class Traversal {
     regions.reserve(pieces.size());
     samples.reserve(pieces.size());
     for (Piece& p : pieces) {
-      if (p.sample.splitFirst) knowNothing(p.sample);  // declined and never split
+      if (p.sample.split_first) know_nothing(p.sample);  // declined and never split
       level(p.region).accepted.fetch_add(1, std::memory_order_relaxed);
       if (!met) level(p.region).unresolved.fetch_add(1, std::memory_order_relaxed);
       regions.push_back(p.region);
       samples.push_back(std::move(p.sample));
     }
-    sink_.acceptPieces(domain_, regions, samples);
+    sink_.accept_pieces(domain_, regions, samples);
   }
 
-  bool coversOneCellAtMost(const Region& r) const {
+  bool covers_one_cell_at_most(const Region& r) const {
     for (int d = 0; d < domain_.axes; ++d)
-      if (r.span(d) > domain_.unitsPerCell()) return false;
+      if (r.span(d) > domain_.units_per_cell()) return false;
     return true;
   }
 
-  bool withinTolerance(const Region& region, const AreaSample& sample) const {
+  bool within_tolerance(const Region& region, const AreaSample& sample) const {
     for (int c = 0; c < channels_; ++c)
-      if (!(acceptanceWidth(domain_, region, sample.channel[static_cast<std::size_t>(c)], settings_.acceptance) <=
+      if (!(acceptance_width(domain_, region, sample.channel[static_cast<std::size_t>(c)], settings_.acceptance) <=
             settings_.tolerance[static_cast<std::size_t>(c)]))
         return false;
     return true;
@@ -269,12 +270,12 @@ class Traversal {
 
   // Progress counts whole cells; pieces of a cell are counted by the whole-cell region above them.
   void finished(const Region& region) {
-    if (coversWholeCells(domain_, region)) addProgress(region);
+    if (covers_whole_cells(domain_, region)) add_progress(region);
   }
-  void addProgress(const Region& region) {
+  void add_progress(const Region& region) {
     if (progress_)
-      progress_->cellsDone.fetch_add(static_cast<std::uint64_t>(cellsTouched(domain_, region)),
-                                     std::memory_order_relaxed);
+      progress_->cells_done.fetch_add(static_cast<std::uint64_t>(cells_touched(domain_, region)),
+                                      std::memory_order_relaxed);
   }
 
   const Domain& domain_;
@@ -292,51 +293,51 @@ class Traversal {
 
 }  // namespace
 
-double acceptanceWidth(const Domain& domain, const Region& region, const ChannelForm& form, Acceptance acceptance) {
-  if (acceptance == Acceptance::PerCellBound) return cellBoundWidth(domain, region, form);
-  if (acceptance == Acceptance::MeanBound) return meanBoundWidth(domain, region, form);
+double acceptance_width(const Domain& domain, const Region& region, const ChannelForm& form, Acceptance acceptance) {
+  if (acceptance == Acceptance::PerCellBound) return cell_bound_width(domain, region, form);
+  if (acceptance == Acceptance::MeanBound) return mean_bound_width(domain, region, form);
   const double w = 2.0 * form.rest;  // exact doubling
   return std::isnan(w) ? std::numeric_limits<double>::infinity() : w;
 }
 
-unsigned chooseSplitAxes(const Domain& domain, const Region& region, const AreaSample& sample, int channels,
-                         const SamplerSettings& settings) {
-  unsigned splittableAxes = 0;
-  std::array<bool, kMaxGroups> groupHasAxis{};
+unsigned choose_split_axes(const Domain& domain, const Region& region, const AreaSample& sample, int channels,
+                           const SamplerSettings& settings) {
+  unsigned splittable_axes = 0;
+  std::array<bool, kMaxGroups> group_has_axis{};
   for (int d = 0; d < domain.axes; ++d)
     if (splittable(domain, region, d, settings.uniform)) {
-      splittableAxes |= 1u << d;
-      groupHasAxis[static_cast<std::size_t>(domain.axis[d].group)] = true;
+      splittable_axes |= 1u << d;
+      group_has_axis[static_cast<std::size_t>(domain.axis[d].group)] = true;
     }
-  if (splittableAxes == 0) return 0;
+  if (splittable_axes == 0) return 0;
   // Each group's width relative to the tolerance, worst over the channels that miss it.
   std::array<double, kMaxGroups> score{};
   for (int c = 0; c < channels; ++c) {
     const ChannelForm& f = sample.channel[static_cast<std::size_t>(c)];
     const double tol = settings.tolerance[static_cast<std::size_t>(c)];
-    if (acceptanceWidth(domain, region, f, settings.acceptance) <= tol) continue;
+    if (acceptance_width(domain, region, f, settings.acceptance) <= tol) continue;
     for (int g = 0; g < kMaxGroups; ++g)
       score[static_cast<std::size_t>(g)] =
-          std::max(score[static_cast<std::size_t>(g)], f.groupWidth[static_cast<std::size_t>(g)] / tol);
+          std::max(score[static_cast<std::size_t>(g)], f.group_width[static_cast<std::size_t>(g)] / tol);
   }
-  double best = 0.0, bestAnywhere = 0.0;
+  double best = 0.0, best_anywhere = 0.0;
   for (int g = 0; g < kMaxGroups; ++g) {
-    bestAnywhere = std::max(bestAnywhere, score[static_cast<std::size_t>(g)]);
-    if (groupHasAxis[static_cast<std::size_t>(g)]) best = std::max(best, score[static_cast<std::size_t>(g)]);
+    best_anywhere = std::max(best_anywhere, score[static_cast<std::size_t>(g)]);
+    if (group_has_axis[static_cast<std::size_t>(g)]) best = std::max(best, score[static_cast<std::size_t>(g)]);
   }
-  if (!(bestAnywhere > 0.0)) return splittableAxes;  // no provenance (intervals, points): split everything
-  if (!(best > 0.0)) return 0;                       // the width comes from inputs that can no longer be split
+  if (!(best_anywhere > 0.0)) return splittable_axes;  // no provenance (intervals, points): split everything
+  if (!(best > 0.0)) return 0;                         // the width comes from inputs that can no longer be split
   unsigned mask = 0;
   for (int d = 0; d < domain.axes; ++d) {
     const auto g = static_cast<std::size_t>(domain.axis[d].group);
-    if ((splittableAxes >> d & 1u) && score[g] >= settings.splitGroupFraction * best) mask |= 1u << d;
+    if ((splittable_axes >> d & 1u) && score[g] >= settings.split_group_fraction * best) mask |= 1u << d;
   }
   return mask;
 }
 
-int splitRegion(const Domain& domain, const Region& region, unsigned mask,
-                std::array<Region, 1 << kMaxAxes>& children) {
-  const std::int64_t upc = domain.unitsPerCell();
+int split_region(const Domain& domain, const Region& region, unsigned mask,
+                 std::array<Region, 1 << kMaxAxes>& children) {
+  const std::int64_t upc = domain.units_per_cell();
   std::array<std::int64_t, kMaxAxes> mid{};
   std::array<int, kMaxAxes> axes{};
   int k = 0;
@@ -364,17 +365,17 @@ int splitRegion(const Domain& domain, const Region& region, unsigned mask,
   return n;
 }
 
-SamplerStats sampleAdaptively(const Domain& domain, const AreaEvaluator& evaluator, const ChartMask* coverage,
-                              RegionSink& sink, const SamplerSettings& settings, Progress* progress) {
+SamplerStats sample_adaptively(const Domain& domain, const AreaEvaluator& evaluator, const ChartMask* coverage,
+                               RegionSink& sink, const SamplerSettings& settings, Progress* progress) {
   const int threads = settings.threads > 0 ? settings.threads : tbb::this_task_arena::max_concurrency();
-  if (progress) progress->cellsTotal = static_cast<std::uint64_t>(domain.cellCount());
+  if (progress) progress->cells_total = static_cast<std::uint64_t>(domain.cell_count());
   Traversal traversal(domain, evaluator, coverage, sink, settings, progress);
   const auto start = std::chrono::steady_clock::now();
   // Allow more threads than cores when asked (TBB caps workers at the core count otherwise).
   tbb::global_control allow(tbb::global_control::max_allowed_parallelism,
                             static_cast<std::size_t>(std::max(threads, tbb::this_task_arena::max_concurrency())));
   tbb::task_arena arena(threads);
-  arena.execute([&] { traversal.visit(rootRegion(domain)); });
+  arena.execute([&] { traversal.visit(root_region(domain)); });
   SamplerStats stats = traversal.stats();
   stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   stats.threads = threads;

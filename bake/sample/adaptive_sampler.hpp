@@ -42,11 +42,11 @@ struct SamplerSettings {
   int threads = 0;  // 0: all cores
   // A group is split when its width, relative to the tolerance, is at least this fraction of the
   // largest group's. 1 would split only the single worst group; 0 every group.
-  double splitGroupFraction = 0.5;
+  double split_group_fraction = 0.5;
   // Regions touching at least this many cells hand their children to other threads.
-  std::int64_t parallelGrainCells = 64;
+  std::int64_t parallel_grain_cells = 64;
   // MeanBound: area samples one cell's refinement below cell size may take (its own included).
-  int cellBudget = 64;
+  int cell_budget = 64;
 };
 
 struct LevelStats {
@@ -59,12 +59,12 @@ struct LevelStats {
 
 struct SamplerStats {
   std::vector<LevelStats> levels;  // index = depth (0 = the whole domain)
-  std::uint64_t areaSamples = 0;   // regions actually evaluated (evaluated - deferred, all levels)
-  std::uint64_t shaderEvaluations = 0;
+  std::uint64_t area_samples = 0;  // regions actually evaluated (evaluated - deferred, all levels)
+  std::uint64_t shader_evaluations = 0;
   // MeanBound: cells refined below cell size, and of those the ones whose pieces still missed the
   // tolerance when the budget ran out or no piece could be split further.
-  std::uint64_t cellsRefined = 0;
-  std::uint64_t cellsOverBudget = 0;
+  std::uint64_t cells_refined = 0;
+  std::uint64_t cells_over_budget = 0;
   std::uint32_t flags = 0;
   double seconds = 0.0;
   int threads = 0;
@@ -78,32 +78,33 @@ class RegionSink {
   virtual void accept(const Domain& domain, const Region& region, const AreaSample& sample) = 0;
   // All the leaves of one cell that was refined below itself (Acceptance::MeanBound), at once, in
   // a fixed order; the default hands them to accept() one by one.
-  virtual void acceptPieces(const Domain& domain, std::span<const Region> regions,
-                            std::span<const AreaSample> samples) {
+  virtual void accept_pieces(const Domain& domain, std::span<const Region> regions,
+                             std::span<const AreaSample> samples) {
     for (std::size_t k = 0; k < regions.size(); ++k) accept(domain, regions[k], samples[k]);
   }
 };
 
 // Cells finished so far, for a progress display running on another thread.
 struct Progress {
-  std::atomic<std::uint64_t> cellsDone{0};
-  std::uint64_t cellsTotal = 0;
+  std::atomic<std::uint64_t> cells_done{0};
+  std::uint64_t cells_total = 0;
 };
 
 // coverage may be null (every cell belongs to the object). It applies to axes 0 and 1.
-SamplerStats sampleAdaptively(const Domain& domain, const AreaEvaluator& evaluator, const ChartMask* coverage,
-                              RegionSink& sink, const SamplerSettings& settings, Progress* progress = nullptr);
+SamplerStats sample_adaptively(const Domain& domain, const AreaEvaluator& evaluator, const ChartMask* coverage,
+                               RegionSink& sink, const SamplerSettings& settings, Progress* progress = nullptr);
 
 // The width the acceptance test compares with the tolerance (+infinity for a NaN form).
-double acceptanceWidth(const Domain& domain, const Region& region, const ChannelForm& form, Acceptance acceptance);
+double acceptance_width(const Domain& domain, const Region& region, const ChannelForm& form, Acceptance acceptance);
 
 // Which axes to split a region along (bit d = axis d), given its sample: the splittable axes of the
 // groups that contribute most to the width of the channels that miss their tolerance. Exposed for
 // tests.
-unsigned chooseSplitAxes(const Domain& domain, const Region& region, const AreaSample& sample, int channels,
-                         const SamplerSettings& settings);
+unsigned choose_split_axes(const Domain& domain, const Region& region, const AreaSample& sample, int channels,
+                           const SamplerSettings& settings);
 
 // The children of a region split along the axes in mask, in a fixed order.
-int splitRegion(const Domain& domain, const Region& region, unsigned mask, std::array<Region, 1 << kMaxAxes>& children);
+int split_region(const Domain& domain, const Region& region, unsigned mask,
+                 std::array<Region, 1 << kMaxAxes>& children);
 
 }  // namespace bake::sample

@@ -7,7 +7,7 @@ namespace bake::sample {
 
 enum class Arithmetic { Affine, Interval, Point };
 
-const char* arithmeticName(Arithmetic a);  // "aa", "ia", "ps"
+const char* arithmetic_name(Arithmetic a);  // "aa", "ia", "ps"
 
 class AreaEvaluator {
  public:
@@ -22,7 +22,7 @@ class AreaEvaluator {
   // bound stayed wide when a texel's budget ran out: the centre of a wide form says little about
   // the mean, a point inside the piece much more. False where there is no such point (off the
   // surface) or the evaluator cannot give one.
-  virtual bool estimateAt(const Domain& domain, const Region& region, std::array<double, kMaxChannels>& value) const {
+  virtual bool estimate_at(const Domain& domain, const Region& region, std::array<double, kMaxChannels>& value) const {
     (void)domain, (void)region, (void)value;
     return false;
   }

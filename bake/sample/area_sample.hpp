@@ -13,7 +13,7 @@ namespace bake::sample {
 struct ChannelForm {
   // Over the region, the channel's value lies within
   //   centre + sum_d slope[d] * e_d  +-  rest,
-  // where e_d in [-1, 1] is the normalised coordinate of axis d (see normalisedCoordinate).
+  // where e_d in [-1, 1] is the normalised coordinate of axis d (see normalised_coordinate).
   double centre = 0.0;
   std::array<double, kMaxAxes> slope{};
   double rest = 0.0;  // >= 0: everything that is not linear in the axes
@@ -23,7 +23,7 @@ struct ChannelForm {
   double upper = 0.0;
   // The form's width attributed to each provenance group (the aa provenance query). All zero when
   // the number type carries no provenance: the sampler then splits every axis.
-  std::array<double, kMaxGroups> groupWidth{};
+  std::array<double, kMaxGroups> group_width{};
 };
 
 struct AreaSample {
@@ -32,20 +32,20 @@ struct AreaSample {
   std::uint32_t evaluations = 1;  // shader evaluations this sample cost (spp for point sampling)
   // The evaluator declined to evaluate (the region overlaps too many surface pieces to be worth
   // joining): the sampler splits it without looking at the channels.
-  bool splitFirst = false;
+  bool split_first = false;
   // Nothing of the object was found in the region (no surface piece; no point sample landed on
   // the surface): the texels get no value and are left to dilation.
   bool empty = false;
-  // A better value than the form's for a piece whose bound stayed wide (AreaEvaluator::estimateAt):
+  // A better value than the form's for a piece whose bound stayed wide (AreaEvaluator::estimate_at):
   // the sink takes it, clamped into the piece's bound on the mean, as the piece's value.
-  bool hasEstimate = false;
+  bool has_estimate = false;
   std::array<double, kMaxChannels> estimate{};
 };
 
 // A form valid wherever either a or b is (used to join the forms of several surface pieces that
 // a region overlaps): the midpoint of their linear parts, with a rest that covers both.
-ChannelForm joinForms(const ChannelForm& a, const ChannelForm& b, int axes);
+ChannelForm join_forms(const ChannelForm& a, const ChannelForm& b, int axes);
 // Joins every channel of b into a (flags OR-ed, evaluations added).
-void joinInto(AreaSample& a, const AreaSample& b, int channels, int axes);
+void join_into(AreaSample& a, const AreaSample& b, int channels, int axes);
 
 }  // namespace bake::sample

@@ -23,20 +23,20 @@ ChartMask ChartMask::full(std::int64_t width, std::int64_t height) {
   return ChartMask(width, height, std::vector<std::uint8_t>(static_cast<std::size_t>(width * height), 1));
 }
 
-ChartMask ChartMask::fromTexels(std::int64_t width, std::int64_t height, std::vector<std::uint8_t> covered) {
+ChartMask ChartMask::from_texels(std::int64_t width, std::int64_t height, std::vector<std::uint8_t> covered) {
   covered.resize(static_cast<std::size_t>(width * height), 0);
   return ChartMask(width, height, std::move(covered));
 }
 
-ChartMask ChartMask::fromStates(std::int64_t width, std::int64_t height, std::vector<std::uint8_t> states,
-                                std::shared_ptr<const ChartArea> area) {
+ChartMask ChartMask::from_states(std::int64_t width, std::int64_t height, std::vector<std::uint8_t> states,
+                                 std::shared_ptr<const ChartArea> area) {
   states.resize(static_cast<std::size_t>(width * height), 0);
   ChartMask m(width, height, std::move(states));
   m.area_ = std::move(area);
   return m;
 }
 
-ChartMask ChartMask::keepOnly(const std::vector<std::uint8_t>& keep) const {
+ChartMask ChartMask::keep_only(const std::vector<std::uint8_t>& keep) const {
   std::vector<std::uint8_t> states = mask_;
   for (std::size_t k = 0; k < states.size(); ++k)
     if (k >= keep.size() || !keep[k]) states[k] = 0;
@@ -52,7 +52,7 @@ std::int64_t ChartMask::count(std::int64_t i0, std::int64_t j0, std::int64_t i1,
 }
 
 Overlap ChartMask::classify(const Domain& domain, const Region& region) const {
-  const std::int64_t upc = domain.unitsPerCell();
+  const std::int64_t upc = domain.units_per_cell();
   const std::int64_t i0 = region.lo[0] / upc, i1 = (region.hi[0] - 1) / upc + 1;
   const std::int64_t j0 = region.lo[1] / upc, j1 = (region.hi[1] - 1) / upc + 1;
   const std::int64_t n = count(i0, j0, i1, j1);
@@ -61,8 +61,9 @@ Overlap ChartMask::classify(const Domain& domain, const Region& region) const {
   return Overlap::Partial;
 }
 
-ChartMoments ChartMask::pieceMoments(const Domain& domain, const Region& region, std::int64_t i, std::int64_t j) const {
-  const std::int64_t upc = domain.unitsPerCell();
+ChartMoments ChartMask::piece_moments(const Domain& domain, const Region& region, std::int64_t i,
+                                      std::int64_t j) const {
+  const std::int64_t upc = domain.units_per_cell();
   std::array<double, 2> lo{}, hi{};
   for (int d = 0; d < 2; ++d) {
     const std::int64_t cell = d == 0 ? i : j;
@@ -75,7 +76,7 @@ ChartMoments ChartMask::pieceMoments(const Domain& domain, const Region& region,
   return area_->moments(lo[0], lo[1], hi[0], hi[1]);
 }
 
-bool boxMeetsTriangle(const UvTriangle& tri, double s0, double t0, double s1, double t1) {
+bool box_meets_triangle(const UvTriangle& tri, double s0, double t0, double s1, double t1) {
   // Widen the box a little so that rounding in the projections below can only keep a texel.
   const double pad = 1e-9 * std::max({1.0, std::abs(s0), std::abs(s1), std::abs(t0), std::abs(t1)});
   s0 -= pad, t0 -= pad, s1 += pad, t1 += pad;
@@ -107,7 +108,7 @@ bool boxMeetsTriangle(const UvTriangle& tri, double s0, double t0, double s1, do
   return true;
 }
 
-ChartMask ChartMask::fromTriangles(const std::vector<UvTriangle>& triangles, std::int64_t width, std::int64_t height) {
+ChartMask ChartMask::from_triangles(const std::vector<UvTriangle>& triangles, std::int64_t width, std::int64_t height) {
   std::vector<std::uint8_t> mask(static_cast<std::size_t>(width * height), 0);
   const auto w = static_cast<double>(width), h = static_cast<double>(height);
   for (const UvTriangle& tri : triangles) {
@@ -128,8 +129,8 @@ ChartMask ChartMask::fromTriangles(const std::vector<UvTriangle>& triangles, std
       for (std::int64_t i = i0; i <= i1; ++i) {
         auto& m = mask[static_cast<std::size_t>(j * width + i)];
         if (m) continue;
-        if (boxMeetsTriangle(tri, static_cast<double>(i) / w, static_cast<double>(j) / h,
-                             static_cast<double>(i + 1) / w, static_cast<double>(j + 1) / h))
+        if (box_meets_triangle(tri, static_cast<double>(i) / w, static_cast<double>(j) / h,
+                               static_cast<double>(i + 1) / w, static_cast<double>(j + 1) / h))
           m = 1;
       }
   }

@@ -24,19 +24,19 @@ struct Strata {
   int nx = 1, ny = 1;
 };
 // The most square nx x ny grid with nx * ny == n.
-Strata strataFor(int n);
+Strata strata_for(int n);
 
 // Stratum k (row-major over ny rows of nx) of a unit square, jittered by the hash seed: a point
 // in [0, 1)^2.
-std::array<double, 2> stratifiedPoint(int k, Strata strata, std::uint64_t seed);
+std::array<double, 2> stratified_point(int k, Strata strata, std::uint64_t seed);
 
 // A 64-bit mix (splitmix64 finaliser) used for deterministic jitter.
-std::uint64_t mixBits(std::uint64_t x);
-double unitFromBits(std::uint64_t bits);  // [0, 1)
+std::uint64_t mix_bits(std::uint64_t x);
+double unit_from_bits(std::uint64_t bits);  // [0, 1)
 
 class StratifiedEvaluator final : public AreaEvaluator {
  public:
-  StratifiedEvaluator(const PointFunction& function, int samplesPerCell, std::uint64_t seed = 0);
+  StratifiedEvaluator(const PointFunction& function, int samples_per_cell, std::uint64_t seed = 0);
   int channels() const override { return function_.channels(); }
   Arithmetic arithmetic() const override { return Arithmetic::Point; }
   void evaluate(const Domain& domain, const Region& region, AreaSample& out) const override;

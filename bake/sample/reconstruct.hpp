@@ -14,24 +14,24 @@
 namespace bake::sample {
 
 struct CellBound {
-  double value = 0.0;      // the reconstruction at the cell centre (the box-filtered estimate)
-  double lower = 0.0;      // every value inside the cell is >= lower
-  double upper = 0.0;      // ... and <= upper
-  double meanLower = 0.0;  // the box-filtered mean over the part of the cell inside the region
-  double meanUpper = 0.0;
+  double value = 0.0;       // the reconstruction at the cell centre (the box-filtered estimate)
+  double lower = 0.0;       // every value inside the cell is >= lower
+  double upper = 0.0;       // ... and <= upper
+  double mean_lower = 0.0;  // the box-filtered mean over the part of the cell inside the region
+  double mean_upper = 0.0;
 };
 
 // Where one cell (or the region's part of it, when the region is smaller than a cell) lies in the
 // region's normalised coordinates: centre c_d and half-size h_d on each axis.
 struct CellPlace {
   std::array<double, kMaxAxes> centre{};
-  std::array<double, kMaxAxes> halfSize{};
+  std::array<double, kMaxAxes> half_size{};
 };
 
 // cell: the cell's index on each axis; the region must touch it.
-CellPlace cellPlace(const Domain& domain, const Region& region, const std::array<std::int64_t, kMaxAxes>& cell);
+CellPlace cell_place(const Domain& domain, const Region& region, const std::array<std::int64_t, kMaxAxes>& cell);
 
-CellBound reconstructCell(const Domain& domain, const ChannelForm& form, const CellPlace& place);
+CellBound reconstruct_cell(const Domain& domain, const ChannelForm& form, const CellPlace& place);
 
 // Where the mean is taken over only a part of the cell (a texel on a chart's edge): that part's
 // centroid in the region's normalised coordinates (inside the cell), and a bound on its error on
@@ -41,16 +41,17 @@ struct MeanPoint {
   std::array<double, kMaxAxes> error{};
 };
 // As above, with value and mean bounds taken at `mean` (lower/upper still bound the whole cell).
-CellBound reconstructCell(const Domain& domain, const ChannelForm& form, const CellPlace& place, const MeanPoint& mean);
+CellBound reconstruct_cell(const Domain& domain, const ChannelForm& form, const CellPlace& place,
+                           const MeanPoint& mean);
 
 // Width (upper - lower) of the per-cell bound every cell of the region gets; the sampler's
 // acceptance test. All cells of a region have the same half-sizes, so this does not depend on
-// which cell. Used with the same rounding as reconstructCell.
-double cellBoundWidth(const Domain& domain, const Region& region, const ChannelForm& form);
+// which cell. Used with the same rounding as reconstruct_cell.
+double cell_bound_width(const Domain& domain, const Region& region, const ChannelForm& form);
 
-// Width (meanUpper - meanLower) of the bound every cell of the region gets on its box-filtered
+// Width (mean_upper - mean_lower) of the bound every cell of the region gets on its box-filtered
 // mean (a piece of a cell: on the mean over that piece): value +- (rest + rounding), capped by the
-// region's own bound. Same rounding as reconstructCell; +infinity where a NaN is involved.
-double meanBoundWidth(const Domain& domain, const Region& region, const ChannelForm& form);
+// region's own bound. Same rounding as reconstruct_cell; +infinity where a NaN is involved.
+double mean_bound_width(const Domain& domain, const Region& region, const ChannelForm& form);
 
 }  // namespace bake::sample

@@ -15,14 +15,14 @@ double down(double x) { return std::nextafter(x, -std::numeric_limits<double>::i
 double up(double x) { return std::nextafter(x, std::numeric_limits<double>::infinity()); }
 }  // namespace
 
-float floatDown(double x) {
+float float_down(double x) {
   if (std::isnan(x)) return -std::numeric_limits<float>::infinity();
   auto f = static_cast<float>(x);
   if (static_cast<double>(f) > x) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
   return f;
 }
 
-float floatUp(double x) {
+float float_up(double x) {
   if (std::isnan(x)) return std::numeric_limits<float>::infinity();
   auto f = static_cast<float>(x);
   if (static_cast<double>(f) < x) f = std::nextafter(f, std::numeric_limits<float>::infinity());
@@ -31,7 +31,7 @@ float floatUp(double x) {
 
 // A value estimate as float: saturated at the largest finite float, so an estimate beyond float's
 // range (only where the bound is unbounded and flagged) never turns into an infinite texel.
-float floatValue(double x) {
+float float_value(double x) {
   constexpr double kMax = std::numeric_limits<float>::max();
   return static_cast<float>(std::clamp(x, -kMax, kMax));
 }
@@ -41,13 +41,13 @@ TextureBuffers::TextureBuffers(std::int64_t w, std::int64_t h, int c) : width(w)
   value.assign(4 * n, 0.0f);
   lower.assign(4 * n, 0.0f);
   upper.assign(4 * n, 0.0f);
-  meanLower.assign(4 * n, 0.0f);
-  meanUpper.assign(4 * n, 0.0f);
+  mean_lower.assign(4 * n, 0.0f);
+  mean_upper.assign(4 * n, 0.0f);
   state.assign(n, TexelState::Empty);
   depth.assign(n, 0);
 }
 
-float TextureBuffers::boundWidth(std::int64_t i, std::int64_t j) const {
+float TextureBuffers::bound_width(std::int64_t i, std::int64_t j) const {
   const std::size_t k = index(i, j);
   if (state[k] != TexelState::Baked) return 0.0f;
   float w = 0.0f;
@@ -55,21 +55,21 @@ float TextureBuffers::boundWidth(std::int64_t i, std::int64_t j) const {
   return w;
 }
 
-std::vector<float> TextureBuffers::rangeWidthPlane() const { return plane(&TextureBuffers::boundWidth); }
+std::vector<float> TextureBuffers::range_width_plane() const { return plane(&TextureBuffers::bound_width); }
 
-float TextureBuffers::meanWidth(std::int64_t i, std::int64_t j) const {
+float TextureBuffers::mean_width(std::int64_t i, std::int64_t j) const {
   const std::size_t k = index(i, j);
   if (state[k] != TexelState::Baked) return 0.0f;
   float w = 0.0f;
   for (int c = 0; c < channels; ++c) {
     // In double (exact for float operands' difference up to one rounding), rounded up to float.
-    const float d = floatUp(static_cast<double>(meanUpper[4 * k + c]) - meanLower[4 * k + c]);
+    const float d = float_up(static_cast<double>(mean_upper[4 * k + c]) - mean_lower[4 * k + c]);
     w = std::max(w, d);
   }
   return w;
 }
 
-std::vector<float> TextureBuffers::meanWidthPlane() const { return plane(&TextureBuffers::meanWidth); }
+std::vector<float> TextureBuffers::mean_width_plane() const { return plane(&TextureBuffers::mean_width); }
 
 std::vector<float> TextureBuffers::plane(float (TextureBuffers::*texel)(std::int64_t, std::int64_t) const) const {
   std::vector<float> e(static_cast<std::size_t>(width * height));
@@ -82,21 +82,21 @@ bool TextureBuffers::certified(std::int64_t i, std::int64_t j, const std::array<
   const std::size_t k = index(i, j);
   if (state[k] != TexelState::Baked) return false;
   for (int c = 0; c < channels; ++c)
-    if (!(static_cast<double>(meanUpper[4 * k + c]) - meanLower[4 * k + c] <= tolerance[static_cast<std::size_t>(c)]))
+    if (!(static_cast<double>(mean_upper[4 * k + c]) - mean_lower[4 * k + c] <= tolerance[static_cast<std::size_t>(c)]))
       return false;
   return true;
 }
 
-Domain textureDomain(std::int64_t width, std::int64_t height, int subLevels, int surfaceGroup) {
+Domain texture_domain(std::int64_t width, std::int64_t height, int sub_levels, int surface_group) {
   Domain d;
   d.axes = 2;
-  d.axis[0] = Axis{width, 0.0, 1.0, surfaceGroup};
-  d.axis[1] = Axis{height, 0.0, 1.0, surfaceGroup};
-  d.subLevels = subLevels;
+  d.axis[0] = Axis{width, 0.0, 1.0, surface_group};
+  d.axis[1] = Axis{height, 0.0, 1.0, surface_group};
+  d.sub_levels = sub_levels;
   return d;
 }
 
-int maxDepth(const Domain& domain) {
+int max_depth(const Domain& domain) {
   // Every split halves (at least) each split axis; the deepest leaf is one unit on every axis.
   int depth = 0;
   for (int a = 0; a < domain.axes; ++a) {
@@ -138,8 +138,8 @@ class TextureSink final : public RegionSink {
   bool contribution(const Domain& domain, const Region& region, const AreaSample& sample, std::int64_t i,
                     std::int64_t j, Contribution& p) const {
     if (coverage_ && !coverage_->covered(i, j)) return false;
-    const std::int64_t upc = domain.unitsPerCell();
-    const CellPlace place = cellPlace(domain, region, {i, j});
+    const std::int64_t upc = domain.units_per_cell();
+    const CellPlace place = cell_place(domain, region, {i, j});
     // The piece's share of the texel's area (a power-of-two fraction: exact).
     const auto piece = [&](int d, std::int64_t c) {
       const std::int64_t a = std::max(region.lo[d], c * upc), b = std::min(region.hi[d], (c + 1) * upc);
@@ -149,26 +149,26 @@ class TextureSink final : public RegionSink {
     // A texel on a chart's edge: the piece counts with its area on the charts, and its mean is
     // taken at that area's centroid.
     std::optional<MeanPoint> mean;
-    if (coverage_ && coverage_->onChartEdge(i, j)) {
-      const ChartMoments m = coverage_->pieceMoments(domain, region, i, j);
+    if (coverage_ && coverage_->on_chart_edge(i, j)) {
+      const ChartMoments m = coverage_->piece_moments(domain, region, i, j);
       if (!(m.area > 0.0)) return false;  // this part of the texel is off the charts
       p.weight *= m.area;
       mean.emplace();
       for (int d = 0; d < 2; ++d) {
         const auto q = static_cast<std::size_t>(d);
-        mean->at[q] = place.centre[q] + (2.0 * m.centroid[q] - 1.0) * place.halfSize[q];
-        mean->error[q] = 2.0 * m.centroidError * place.halfSize[q] + 4.0 * std::numeric_limits<double>::epsilon();
+        mean->at[q] = place.centre[q] + (2.0 * m.centroid[q] - 1.0) * place.half_size[q];
+        mean->error[q] = 2.0 * m.centroid_error * place.half_size[q] + 4.0 * std::numeric_limits<double>::epsilon();
       }
       p.edge = true;
     }
-    p.whole = coversWholeCells(domain, region) && !mean;
+    p.whole = covers_whole_cells(domain, region) && !mean;
     for (int c = 0; c < out_.channels; ++c) {
       const ChannelForm& f = sample.channel[static_cast<std::size_t>(c)];
       CellBound& b = p.bound[static_cast<std::size_t>(c)];
-      b = mean ? reconstructCell(domain, f, place, *mean) : reconstructCell(domain, f, place);
+      b = mean ? reconstruct_cell(domain, f, place, *mean) : reconstruct_cell(domain, f, place);
       const double e = sample.estimate[static_cast<std::size_t>(c)];
-      if (sample.hasEstimate && std::isfinite(e) && b.meanLower <= b.meanUpper)
-        b.value = std::clamp(e, b.meanLower, b.meanUpper);
+      if (sample.has_estimate && std::isfinite(e) && b.mean_lower <= b.mean_upper)
+        b.value = std::clamp(e, b.mean_lower, b.mean_upper);
     }
     return true;
   }
@@ -180,25 +180,25 @@ class TextureSink final : public RegionSink {
       for (int c = 0; c < out_.channels; ++c) {
         const std::size_t q = 4 * k + static_cast<std::size_t>(c);
         if (a != 1.0 || edge_[k]) {
-          out_.value[q] = floatValue(static_cast<double>(out_.value[q]) / a);
-          double lo = std::nextafter(out_.meanLower[q] / a, -std::numeric_limits<double>::infinity());
-          double hi = std::nextafter(out_.meanUpper[q] / a, std::numeric_limits<double>::infinity());
+          out_.value[q] = float_value(static_cast<double>(out_.value[q]) / a);
+          double lo = std::nextafter(out_.mean_lower[q] / a, -std::numeric_limits<double>::infinity());
+          double hi = std::nextafter(out_.mean_upper[q] / a, std::numeric_limits<double>::infinity());
           if (edge_[k]) {
             const double spread = static_cast<double>(out_.upper[q]) - out_.lower[q];
             const double widen = spread * std::min(1.0, 1e-12 / a);
             lo = std::max(lo - widen, static_cast<double>(out_.lower[q]));
             hi = std::min(hi + widen, static_cast<double>(out_.upper[q]));
           }
-          out_.meanLower[q] = floatDown(lo);
-          out_.meanUpper[q] = floatUp(hi);
+          out_.mean_lower[q] = float_down(lo);
+          out_.mean_upper[q] = float_up(hi);
         }
         // Both bounds hold the true mean (every value of the texel lies in its range bound, so
         // does their mean), so their intersection is not empty; the mean bound is kept inside
         // the range bound (the outward steps of the sums above can take it a hair outside).
-        const float lo = std::max(out_.lower[q], out_.meanLower[q]), hi = std::min(out_.upper[q], out_.meanUpper[q]);
+        const float lo = std::max(out_.lower[q], out_.mean_lower[q]), hi = std::min(out_.upper[q], out_.mean_upper[q]);
         if (lo <= hi) {
-          out_.meanLower[q] = lo;
-          out_.meanUpper[q] = hi;
+          out_.mean_lower[q] = lo;
+          out_.mean_upper[q] = hi;
           out_.value[q] = std::clamp(out_.value[q], lo, hi);
         }
       }
@@ -207,7 +207,7 @@ class TextureSink final : public RegionSink {
 
   void accept(const Domain& domain, const Region& region, const AreaSample& sample) override {
     if (sample.empty) return;
-    const std::int64_t upc = domain.unitsPerCell();
+    const std::int64_t upc = domain.units_per_cell();
     const std::int64_t i0 = region.lo[0] / upc, i1 = (region.hi[0] - 1) / upc;
     const std::int64_t j0 = region.lo[1] / upc, j1 = (region.hi[1] - 1) / upc;
     for (std::int64_t j = j0; j <= j1; ++j)
@@ -220,25 +220,25 @@ class TextureSink final : public RegionSink {
           const CellBound& b = p.bound[static_cast<std::size_t>(c)];
           const std::size_t q = 4 * k + static_cast<std::size_t>(c);
           if (p.whole) {
-            out_.value[q] = floatValue(b.value);
-            out_.lower[q] = floatDown(b.lower);
-            out_.upper[q] = floatUp(b.upper);
-            out_.meanLower[q] = floatDown(b.meanLower);
-            out_.meanUpper[q] = floatUp(b.meanUpper);
+            out_.value[q] = float_value(b.value);
+            out_.lower[q] = float_down(b.lower);
+            out_.upper[q] = float_up(b.upper);
+            out_.mean_lower[q] = float_down(b.mean_lower);
+            out_.mean_upper[q] = float_up(b.mean_upper);
           } else if (first) {
-            out_.value[q] = floatValue(p.weight * b.value);
-            out_.lower[q] = floatDown(b.lower);
-            out_.upper[q] = floatUp(b.upper);
-            out_.meanLower[q] = floatDown(p.weight * b.meanLower);
-            out_.meanUpper[q] = floatUp(p.weight * b.meanUpper);
+            out_.value[q] = float_value(p.weight * b.value);
+            out_.lower[q] = float_down(b.lower);
+            out_.upper[q] = float_up(b.upper);
+            out_.mean_lower[q] = float_down(p.weight * b.mean_lower);
+            out_.mean_upper[q] = float_up(p.weight * b.mean_upper);
           } else {
-            out_.value[q] = floatValue(out_.value[q] + p.weight * b.value);
-            out_.lower[q] = std::min(out_.lower[q], floatDown(b.lower));
-            out_.upper[q] = std::max(out_.upper[q], floatUp(b.upper));
+            out_.value[q] = float_value(out_.value[q] + p.weight * b.value);
+            out_.lower[q] = std::min(out_.lower[q], float_down(b.lower));
+            out_.upper[q] = std::max(out_.upper[q], float_up(b.upper));
             // The double sum rounds by at most one ulp of double: step once more outward before
             // rounding to float.
-            out_.meanLower[q] = floatDown(down(static_cast<double>(out_.meanLower[q]) + p.weight * b.meanLower));
-            out_.meanUpper[q] = floatUp(up(static_cast<double>(out_.meanUpper[q]) + p.weight * b.meanUpper));
+            out_.mean_lower[q] = float_down(down(static_cast<double>(out_.mean_lower[q]) + p.weight * b.mean_lower));
+            out_.mean_upper[q] = float_up(up(static_cast<double>(out_.mean_upper[q]) + p.weight * b.mean_upper));
           }
         }
         found_[k] = p.whole ? 1.0 : (first ? 0.0 : found_[k]) + p.weight;
@@ -252,12 +252,12 @@ class TextureSink final : public RegionSink {
   // The pieces of one cell at once (best-first refinement below a texel, up to thousands of them):
   // summed in double and rounded to float once, where rounding the running sums to float after
   // every piece would add an ulp per piece to the bound.
-  void acceptPieces(const Domain& domain, std::span<const Region> regions,
-                    std::span<const AreaSample> samples) override {
+  void accept_pieces(const Domain& domain, std::span<const Region> regions,
+                     std::span<const AreaSample> samples) override {
     if (regions.empty()) return;
-    const std::int64_t upc = domain.unitsPerCell();
+    const std::int64_t upc = domain.units_per_cell();
     const std::int64_t i = regions[0].lo[0] / upc, j = regions[0].lo[1] / upc;
-    std::array<double, 4> value{}, meanLo{}, meanHi{}, lo{}, hi{};
+    std::array<double, 4> value{}, mean_lo{}, mean_hi{}, lo{}, hi{};
     double found = 0.0;
     bool any = false, edge = false;
     int depth = 0;
@@ -268,8 +268,8 @@ class TextureSink final : public RegionSink {
         const auto q = static_cast<std::size_t>(c);
         const CellBound& b = p.bound[q];
         value[q] += p.weight * b.value;
-        meanLo[q] = any ? down(meanLo[q] + p.weight * b.meanLower) : p.weight * b.meanLower;
-        meanHi[q] = any ? up(meanHi[q] + p.weight * b.meanUpper) : p.weight * b.meanUpper;
+        mean_lo[q] = any ? down(mean_lo[q] + p.weight * b.mean_lower) : p.weight * b.mean_lower;
+        mean_hi[q] = any ? up(mean_hi[q] + p.weight * b.mean_upper) : p.weight * b.mean_upper;
         lo[q] = any ? std::min(lo[q], b.lower) : b.lower;
         hi[q] = any ? std::max(hi[q], b.upper) : b.upper;
       }
@@ -283,11 +283,11 @@ class TextureSink final : public RegionSink {
     for (int c = 0; c < out_.channels; ++c) {
       const auto q = static_cast<std::size_t>(c);
       const std::size_t o = 4 * k + q;
-      out_.value[o] = floatValue(value[q]);
-      out_.lower[o] = floatDown(lo[q]);
-      out_.upper[o] = floatUp(hi[q]);
-      out_.meanLower[o] = floatDown(meanLo[q]);
-      out_.meanUpper[o] = floatUp(meanHi[q]);
+      out_.value[o] = float_value(value[q]);
+      out_.lower[o] = float_down(lo[q]);
+      out_.upper[o] = float_up(hi[q]);
+      out_.mean_lower[o] = float_down(mean_lo[q]);
+      out_.mean_upper[o] = float_up(mean_hi[q]);
     }
     // normalise() divides by the area found: a whole texel without clipping has found = 1 exactly
     // (a sum of power-of-two fractions) and needs nothing more.
@@ -311,7 +311,7 @@ std::int64_t dilate(TextureBuffers& b, int rings) {
   const std::int64_t w = b.width, h = b.height;
   for (int ring = 0; ring < rings; ++ring) {
     const std::vector<TexelState> before = b.state;
-    std::int64_t filledThisRing = 0;
+    std::int64_t filled_this_ring = 0;
     for (std::int64_t j = 0; j < h; ++j)
       for (std::int64_t i = 0; i < w; ++i) {
         const std::size_t k = b.index(i, j);
@@ -330,8 +330,8 @@ std::int64_t dilate(TextureBuffers& b, int rings) {
               sum[c] += b.value[p];
               lo[c] = n == 0 ? b.lower[p] : std::min(lo[c], b.lower[p]);
               hi[c] = n == 0 ? b.upper[p] : std::max(hi[c], b.upper[p]);
-              mlo[c] = n == 0 ? b.meanLower[p] : std::min(mlo[c], b.meanLower[p]);
-              mhi[c] = n == 0 ? b.meanUpper[p] : std::max(mhi[c], b.meanUpper[p]);
+              mlo[c] = n == 0 ? b.mean_lower[p] : std::min(mlo[c], b.mean_lower[p]);
+              mhi[c] = n == 0 ? b.mean_upper[p] : std::max(mhi[c], b.mean_upper[p]);
             }
             ++n;
           }
@@ -341,54 +341,54 @@ std::int64_t dilate(TextureBuffers& b, int rings) {
           b.value[p] = static_cast<float>(sum[c] / n);
           b.lower[p] = lo[c];
           b.upper[p] = hi[c];
-          b.meanLower[p] = mlo[c];
-          b.meanUpper[p] = mhi[c];
+          b.mean_lower[p] = mlo[c];
+          b.mean_upper[p] = mhi[c];
         }
         b.state[k] = TexelState::Dilated;
-        ++filledThisRing;
+        ++filled_this_ring;
       }
-    filled += filledThisRing;
-    if (filledThisRing == 0) break;
+    filled += filled_this_ring;
+    if (filled_this_ring == 0) break;
   }
   return filled;
 }
 
-TextureSummary bakeTexture(const AreaEvaluator& evaluator, const ChartMask* coverage, const TextureSettings& settings,
-                           int surfaceGroup, TextureBuffers& out, Progress* progress) {
-  const int subLevels = evaluator.arithmetic() == Arithmetic::Point ? 0 : settings.subLevels;
-  const Domain domain = textureDomain(settings.width, settings.height, subLevels, surfaceGroup);
+TextureSummary bake_texture(const AreaEvaluator& evaluator, const ChartMask* coverage, const TextureSettings& settings,
+                            int surface_group, TextureBuffers& out, Progress* progress) {
+  const int sub_levels = evaluator.arithmetic() == Arithmetic::Point ? 0 : settings.sub_levels;
+  const Domain domain = texture_domain(settings.width, settings.height, sub_levels, surface_group);
   SamplerSettings sampler = settings.sampler;
   sampler.uniform = evaluator.arithmetic() == Arithmetic::Point;
   out = TextureBuffers(settings.width, settings.height, evaluator.channels());
   TextureSink sink(out, coverage);
   TextureSummary summary;
-  summary.sampler = sampleAdaptively(domain, evaluator, coverage, sink, sampler, progress);
+  summary.sampler = sample_adaptively(domain, evaluator, coverage, sink, sampler, progress);
   sink.normalise();
-  summary.maxDepth = maxDepth(domain);
-  summary.chartTexels = coverage ? coverage->coveredCount() : settings.width * settings.height;
-  double sumBound = 0.0;
+  summary.max_depth = max_depth(domain);
+  summary.chart_texels = coverage ? coverage->covered_count() : settings.width * settings.height;
+  double sum_bound = 0.0;
   for (std::int64_t j = 0; j < out.height; ++j)
     for (std::int64_t i = 0; i < out.width; ++i) {
       const std::size_t k = out.index(i, j);
       if (out.state[k] != TexelState::Baked) continue;
-      ++summary.coveredTexels;
-      const double w = out.boundWidth(i, j);
+      ++summary.covered_texels;
+      const double w = out.bound_width(i, j);
       double mw = 0.0;
       bool finite = true;
       for (int c = 0; c < out.channels; ++c) {
         const std::size_t q = 4 * k + static_cast<std::size_t>(c);
-        mw = std::max(mw, static_cast<double>(out.meanUpper[q]) - out.meanLower[q]);
+        mw = std::max(mw, static_cast<double>(out.mean_upper[q]) - out.mean_lower[q]);
         finite = finite && std::isfinite(out.lower[q]) && std::isfinite(out.upper[q]) &&
-                 std::isfinite(out.meanLower[q]) && std::isfinite(out.meanUpper[q]);
+                 std::isfinite(out.mean_lower[q]) && std::isfinite(out.mean_upper[q]);
       }
-      if (!finite) ++summary.nonFiniteTexels;
-      ++(out.certified(i, j, sampler.tolerance) ? summary.certifiedTexels : summary.uncertifiedTexels);
-      summary.largestBound = std::max(summary.largestBound, w);
-      summary.largestMeanBound = std::max(summary.largestMeanBound, mw);
-      sumBound += w;
+      if (!finite) ++summary.non_finite_texels;
+      ++(out.certified(i, j, sampler.tolerance) ? summary.certified_texels : summary.uncertified_texels);
+      summary.largest_bound = std::max(summary.largest_bound, w);
+      summary.largest_mean_bound = std::max(summary.largest_mean_bound, mw);
+      sum_bound += w;
     }
-  if (summary.coveredTexels > 0) summary.meanBound = sumBound / static_cast<double>(summary.coveredTexels);
-  summary.dilatedTexels = dilate(out, settings.dilate);
+  if (summary.covered_texels > 0) summary.mean_bound = sum_bound / static_cast<double>(summary.covered_texels);
+  summary.dilated_texels = dilate(out, settings.dilate);
   return summary;
 }
 

@@ -17,7 +17,7 @@ double cross(const Point& o, const Point& a, const Point& b) {
 }
 
 // Twice the signed area of a polygon.
-double signedArea2(const std::vector<Point>& p) {
+double signed_area2(const std::vector<Point>& p) {
   double a = 0.0;
   for (std::size_t k = 0; k < p.size(); ++k) {
     const Point &u = p[k], &v = p[(k + 1) % p.size()];
@@ -27,19 +27,19 @@ double signedArea2(const std::vector<Point>& p) {
 }
 
 // Whether the convex polygon holds the point (on its edge counts as inside).
-bool convexHolds(const std::vector<Point>& poly, double orientation, const Point& q) {
+bool convex_holds(const std::vector<Point>& poly, double orientation, const Point& q) {
   for (std::size_t k = 0; k < poly.size(); ++k)
     if (orientation * cross(poly[k], poly[(k + 1) % poly.size()], q) < 0.0) return false;
   return true;
 }
 
 // Sutherland-Hodgman against one side of the unit square: keep where coordinate `axis` is >= 0
-// (keepAbove) or <= 1.
-std::vector<Point> clipSide(const std::vector<Point>& in, int axis, bool keepAbove) {
+// (keep_above) or <= 1.
+std::vector<Point> clip_side(const std::vector<Point>& in, int axis, bool keep_above) {
   std::vector<Point> out;
   if (in.empty()) return out;
-  auto inside = [&](const Point& p) { return keepAbove ? p[axis] >= 0.0 : p[axis] <= 1.0; };
-  const double edge = keepAbove ? 0.0 : 1.0;
+  auto inside = [&](const Point& p) { return keep_above ? p[axis] >= 0.0 : p[axis] <= 1.0; };
+  const double edge = keep_above ? 0.0 : 1.0;
   for (std::size_t k = 0; k < in.size(); ++k) {
     const Point &a = in[k], &b = in[(k + 1) % in.size()];
     const bool ia = inside(a), ib = inside(b);
@@ -70,11 +70,11 @@ class SurfaceChartArea final : public sample::ChartArea {
       for (const Point& p : surface_.piece_outline(piece))
         poly.push_back({(p[0] - s0) / (s1 - s0), (p[1] - t0) / (t1 - t0)});
       for (int axis = 0; axis < 2; ++axis) {
-        poly = clipSide(poly, axis, true);
-        poly = clipSide(poly, axis, false);
+        poly = clip_side(poly, axis, true);
+        poly = clip_side(poly, axis, false);
       }
       if (poly.size() < 3) continue;
-      const double a2 = signedArea2(poly);
+      const double a2 = signed_area2(poly);
       const double sign = a2 < 0.0 ? -1.0 : 1.0;
       double px = 0.0, py = 0.0;
       for (std::size_t k = 0; k < poly.size(); ++k) {
@@ -93,7 +93,7 @@ class SurfaceChartArea final : public sample::ChartArea {
     m.centroid = {std::clamp(mx / area, 0.0, 1.0), std::clamp(my / area, 0.0, 1.0)};
     // Each piece's area and moments round by at most ~20 ulps of numbers of order one; the
     // centroid's error is then below 4e-15 per piece divided by the area: 25 times that here.
-    m.centroidError = std::min(1.0, 1e-13 * static_cast<double>(pieces.size()) / area);
+    m.centroid_error = std::min(1.0, 1e-13 * static_cast<double>(pieces.size()) / area);
     return m;
   }
 
@@ -103,7 +103,7 @@ class SurfaceChartArea final : public sample::ChartArea {
 
 }  // namespace
 
-sample::ChartMask chartMask(const surface::TextureSurface& surface, std::int64_t width, std::int64_t height) {
+sample::ChartMask chart_mask(const surface::TextureSurface& surface, std::int64_t width, std::int64_t height) {
   std::vector<std::uint8_t> states(static_cast<std::size_t>(width * height), 0);
   std::vector<surface::PieceId> pieces;
   const auto w = static_cast<double>(width), h = static_cast<double>(height);
@@ -119,14 +119,14 @@ sample::ChartMask chartMask(const surface::TextureSurface& surface, std::int64_t
       bool interior = false;
       for (std::size_t k = 0; k < pieces.size() && !interior; ++k) {
         const std::vector<Point> poly = surface.piece_outline(pieces[k]);
-        const double orientation = signedArea2(poly) < 0.0 ? -1.0 : 1.0;
+        const double orientation = signed_area2(poly) < 0.0 ? -1.0 : 1.0;
         interior = std::all_of(std::begin(corners), std::end(corners),
-                               [&](const Point& c) { return convexHolds(poly, orientation, c); });
+                               [&](const Point& c) { return convex_holds(poly, orientation, c); });
       }
       states[static_cast<std::size_t>(j * width + i)] =
           interior ? sample::ChartMask::kInterior : sample::ChartMask::kEdge;
     }
-  return sample::ChartMask::fromStates(width, height, std::move(states), std::make_shared<SurfaceChartArea>(surface));
+  return sample::ChartMask::from_states(width, height, std::move(states), std::make_shared<SurfaceChartArea>(surface));
 }
 
 }  // namespace bake

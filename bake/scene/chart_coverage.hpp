@@ -9,6 +9,6 @@
 
 namespace bake {
 
-sample::ChartMask chartMask(const surface::TextureSurface& surface, std::int64_t width, std::int64_t height);
+sample::ChartMask chart_mask(const surface::TextureSurface& surface, std::int64_t width, std::int64_t height);
 
 }  // namespace bake

@@ -12,9 +12,9 @@
 
 namespace bake {
 
-std::vector<std::string> builtinSurfaceNames() { return {"teapot", "sphere", "plane", "cylinder", "torus"}; }
+std::vector<std::string> builtin_surface_names() { return {"teapot", "sphere", "plane", "cylinder", "torus"}; }
 
-std::shared_ptr<const surface::TextureSurface> makeBuiltinSurface(const std::string& name) {
+std::shared_ptr<const surface::TextureSurface> make_builtin_surface(const std::string& name) {
   if (name == "teapot") return surface::make_teapot();
   if (name == "sphere") return surface::make_sphere_surface();
   if (name == "plane") return surface::make_plane_surface();
@@ -23,7 +23,7 @@ std::shared_ptr<const surface::TextureSurface> makeBuiltinSurface(const std::str
   return nullptr;
 }
 
-std::vector<shading::LightSpec> toLightSpecs(const std::vector<io::Light>& lights) {
+std::vector<shading::LightSpec> to_light_specs(const std::vector<io::Light>& lights) {
   std::vector<shading::LightSpec> out;
   for (const io::Light& l : lights) {
     shading::LightSpec s;
@@ -39,45 +39,45 @@ std::vector<shading::LightSpec> toLightSpecs(const std::vector<io::Light>& light
   return out;
 }
 
-SceneObject makeSceneObject(const io::Scene& scene, const io::Model& model) {
+SceneObject make_scene_object(const io::Scene& scene, const io::Model& model) {
   const std::string file = scene.file.empty() ? std::string("command line") : scene.file.string();
   auto fail = [&](const std::string& where, const std::string& what) -> void {
     throw io::InputError(file + ": " + where + ": " + what);
   };
   SceneObject o;
   o.name = model.name;
-  std::shared_ptr<const surface::TextureSurface> objectSurface;
+  std::shared_ptr<const surface::TextureSurface> object_surface;
   if (!model.surface.empty()) {
     o.model = model.surface;
-    objectSurface = makeBuiltinSurface(model.surface);
-    if (!objectSurface) {
+    object_surface = make_builtin_surface(model.surface);
+    if (!object_surface) {
       std::string list;
-      for (const auto& n : builtinSurfaceNames()) list += (list.empty() ? "" : ", ") + n;
+      for (const auto& n : builtin_surface_names()) list += (list.empty() ? "" : ", ") + n;
       fail(model.where + ".surface", "unknown builtin surface \"" + model.surface + "\" (known: " + list + ")");
     }
   } else {
     o.model = model.gltf.string();
-    o.isMesh = true;
+    o.is_mesh = true;
     try {
-      objectSurface =
-          std::make_shared<surface::MeshSurface>(surface::load_gltf_mesh(model.gltf.string(), nullptr, &o.modelNotes));
+      object_surface =
+          std::make_shared<surface::MeshSurface>(surface::load_gltf_mesh(model.gltf.string(), nullptr, &o.model_notes));
     } catch (const std::exception& e) {
       fail(model.where + ".gltf", e.what());
     }
-    if (objectSurface->piece_count() == 0)
+    if (object_surface->piece_count() == 0)
       fail(model.where + ".gltf", "no triangle with a non-degenerate TEXCOORD_0 image");
   }
-  o.surface = std::make_shared<WorldSurface>(objectSurface, model.worldFromObject);
+  o.surface = std::make_shared<WorldSurface>(object_surface, model.world_from_object);
   // Shader space follows the object: shader_from_world = shader_from_object * object_from_world.
-  const glm::dmat4 shaderFromWorld = model.material.shaderFromObject * glm::inverse(model.worldFromObject);
+  const glm::dmat4 shader_from_world = model.material.shader_from_object * glm::inverse(model.world_from_object);
   try {
     o.material = std::make_shared<shaders::Material>(
-        shaders::make_material(model.material.shader, model.material.params, toShadingTransform(shaderFromWorld)));
+        shaders::make_material(model.material.shader, model.material.params, to_shading_transform(shader_from_world)));
   } catch (const std::exception& e) {
     fail(model.material.where, e.what());
   }
-  o.materialName = model.material.name;
-  o.lights = toLightSpecs(scene.lights);
+  o.material_name = model.material.name;
+  o.lights = to_light_specs(scene.lights);
   o.eye = shading::Vec3<double>(scene.camera.eye[0], scene.camera.eye[1], scene.camera.eye[2]);
   return o;
 }

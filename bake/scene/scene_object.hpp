@@ -17,23 +17,23 @@ struct SceneObject {
   std::string name;
   std::string model;                                       // builtin surface name, or the glTF path
   std::shared_ptr<const surface::TextureSurface> surface;  // world space
-  bool isMesh = false;
-  std::vector<std::string> modelNotes;  // how the glTF was read (a skinned mesh in its bind pose)
-  std::string materialName;
+  bool is_mesh = false;
+  std::vector<std::string> model_notes;  // how the glTF was read (a skinned mesh in its bind pose)
+  std::string material_name;
   std::shared_ptr<const shaders::Material> material;
   std::vector<shading::LightSpec> lights;
   shading::Vec3<double> eye;
 };
 
 // The builtin parametric surfaces by name: teapot, sphere, plane, cylinder, torus.
-std::vector<std::string> builtinSurfaceNames();
+std::vector<std::string> builtin_surface_names();
 // nullptr when unknown.
-std::shared_ptr<const surface::TextureSurface> makeBuiltinSurface(const std::string& name);
+std::shared_ptr<const surface::TextureSurface> make_builtin_surface(const std::string& name);
 
 // Throws io::InputError ("<scene file>: models[i].material: ...") for unknown shaders, bad
 // parameters, unknown surfaces or unreadable glTF files.
-SceneObject makeSceneObject(const io::Scene& scene, const io::Model& model);
+SceneObject make_scene_object(const io::Scene& scene, const io::Model& model);
 
-std::vector<shading::LightSpec> toLightSpecs(const std::vector<io::Light>& lights);
+std::vector<shading::LightSpec> to_light_specs(const std::vector<io::Light>& lights);
 
 }  // namespace bake

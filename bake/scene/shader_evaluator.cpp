@@ -28,17 +28,17 @@ class ShaderAreaEvaluator final : public sample::AreaEvaluator {
     return std::is_same_v<S, aa::Affine> ? sample::Arithmetic::Affine : sample::Arithmetic::Interval;
   }
 
-  bool estimateAt(const sample::Domain& domain, const sample::Region& region,
-                  std::array<double, sample::kMaxChannels>& value) const override {
+  bool estimate_at(const sample::Domain& domain, const sample::Region& region,
+                   std::array<double, sample::kMaxChannels>& value) const override {
     std::array<double, sample::kMaxAxes> x{};
-    for (int d = 0; d < 2; ++d) x[static_cast<std::size_t>(d)] = sample::axisRange(domain, region, d).centre;
+    for (int d = 0; d < 2; ++d) x[static_cast<std::size_t>(d)] = sample::axis_range(domain, region, d).centre;
     return point_.evaluate(x, value);
   }
 
   void evaluate(const sample::Domain& domain, const sample::Region& region, sample::AreaSample& out) const override {
     out = sample::AreaSample{};
-    const sample::AxisRange rs = sample::axisRange(domain, region, 0);
-    const sample::AxisRange rt = sample::axisRange(domain, region, 1);
+    const sample::AxisRange rs = sample::axis_range(domain, region, 0);
+    const sample::AxisRange rt = sample::axis_range(domain, region, 1);
     thread_local std::vector<surface::PieceId> pieces;
     pieces.clear();
     object_.surface->pieces_overlapping(surface::Rect{rs.lo, rt.lo, rs.hi, rt.hi}, pieces);
@@ -47,24 +47,24 @@ class ShaderAreaEvaluator final : public sample::AreaEvaluator {
       out.empty = true;
       return;
     }
-    if (static_cast<int>(pieces.size()) > settings_.maxPiecesPerRegion && !sample::isFinest(domain, region)) {
-      out.splitFirst = true;
+    if (static_cast<int>(pieces.size()) > settings_.max_pieces_per_region && !sample::is_finest(domain, region)) {
+      out.split_first = true;
       return;
     }
     bool first = true;
     for (const surface::PieceId piece : pieces) {
       sample::RegionInputs<S> in(domain, region, settings_.symbols);
-      const shaders::ShadeInput<S> shadeIn{in.x[0], in.x[1], S(ds_), S(dt_)};
+      const shaders::ShadeInput<S> shade_in{in.x[0], in.x[1], S(ds_), S(dt_)};
       const shading::Shaded<S> r =
           shaders::evaluate<S>(*object_.material, *object_.surface, piece, std::span<const shading::Light<S>>(lights_),
-                               object_.eye, shadeIn);
+                               object_.eye, shade_in);
       sample::AreaSample one;
-      sample::fillSample(std::array<S, 4>{r.Ci.r, r.Ci.g, r.Ci.b, r.Oi}, 4, in.id, 2, one);
+      sample::fill_sample(std::array<S, 4>{r.Ci.r, r.Ci.g, r.Ci.b, r.Oi}, 4, in.id, 2, one);
       one.evaluations = 1;
       if (first)
         out = one;
       else
-        sample::joinInto(out, one, 4, 2);
+        sample::join_into(out, one, 4, 2);
       first = false;
     }
   }
@@ -116,8 +116,8 @@ bool ShaderPointFunction::evaluate(const std::array<double, sample::kMaxAxes>& x
   return true;
 }
 
-std::unique_ptr<sample::AreaEvaluator> makeAreaEvaluator(const SceneObject& object, sample::Arithmetic arith,
-                                                         const EvaluatorSettings& settings) {
+std::unique_ptr<sample::AreaEvaluator> make_area_evaluator(const SceneObject& object, sample::Arithmetic arith,
+                                                           const EvaluatorSettings& settings) {
   switch (arith) {
     case sample::Arithmetic::Affine:
       return std::make_unique<ShaderAreaEvaluator<aa::Affine>>(object, settings);

@@ -8,7 +8,7 @@
 // region's unit coordinates); ds, dt = the texel size (the footprint is that of the output texel
 // at every level, so the function sampled is the same at every level and coarse bounds hold for
 // the fine texels). A region overlapping several surface pieces evaluates each and joins them;
-// one overlapping more than maxPiecesPerRegion is split first, unless it is a single unit.
+// one overlapping more than max_pieces_per_region is split first, unless it is a single unit.
 #include <memory>
 
 #include "sample/area_evaluator.hpp"
@@ -20,12 +20,12 @@ namespace bake {
 struct EvaluatorSettings {
   std::int64_t width = 256, height = 256;  // the texture (for the footprint)
   int symbols = 16;                        // the affine symbol budget K
-  int maxPiecesPerRegion = 4;
+  int max_pieces_per_region = 4;
   int spp = 16;  // point sampling
 };
 
-std::unique_ptr<sample::AreaEvaluator> makeAreaEvaluator(const SceneObject& object, sample::Arithmetic arith,
-                                                         const EvaluatorSettings& settings);
+std::unique_ptr<sample::AreaEvaluator> make_area_evaluator(const SceneObject& object, sample::Arithmetic arith,
+                                                           const EvaluatorSettings& settings);
 
 // The object's shader at a point (s, t) of texture space, in double precision; false off the surface.
 class ShaderPointFunction final : public sample::PointFunction {

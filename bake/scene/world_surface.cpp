@@ -6,7 +6,7 @@
 
 namespace bake {
 
-shading::Transform toShadingTransform(const glm::dmat4& m) {
+shading::Transform to_shading_transform(const glm::dmat4& m) {
   shading::Transform t;
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 4; ++c)
@@ -14,22 +14,22 @@ shading::Transform toShadingTransform(const glm::dmat4& m) {
   return t;
 }
 
-WorldSurface::WorldSurface(std::shared_ptr<const surface::TextureSurface> object, const glm::dmat4& worldFromObject)
+WorldSurface::WorldSurface(std::shared_ptr<const surface::TextureSurface> object, const glm::dmat4& world_from_object)
     : object_(std::move(object)) {
-  point_ = toShadingTransform(worldFromObject);
+  point_ = to_shading_transform(world_from_object);
   identity_ = point_.is_identity();
-  const glm::dmat3 linear(worldFromObject);
-  normal_ = toShadingTransform(glm::dmat4(glm::inverseTranspose(linear)));
+  const glm::dmat3 linear(world_from_object);
+  normal_ = to_shading_transform(glm::dmat4(glm::inverseTranspose(linear)));
   orientationSign_ = glm::determinant(linear) < 0 ? -1.0 : 1.0;
 }
 
 #define SHADEBAKE_X(S)                                                                                \
   surface::Geometry<S> WorldSurface::geometry(surface::PieceId piece, const S& s, const S& t) const { \
-    return toWorld(object_->geometry(piece, s, t));                                                   \
+    return to_world(object_->geometry(piece, s, t));                                                  \
   }                                                                                                   \
   surface::Geometry<S> WorldSurface::geometry(surface::PieceId piece, const S& s, const S& t,         \
                                               surface::Derivatives need) const {                      \
-    return toWorld(object_->geometry(piece, s, t, need));                                             \
+    return to_world(object_->geometry(piece, s, t, need));                                            \
   }
 SHADEBAKE_FOR_EACH_NUMBER_TYPE(SHADEBAKE_X)
 #undef SHADEBAKE_X

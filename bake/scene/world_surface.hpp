@@ -11,11 +11,11 @@
 
 namespace bake {
 
-shading::Transform toShadingTransform(const glm::dmat4& m);  // the 3x4 part
+shading::Transform to_shading_transform(const glm::dmat4& m);  // the 3x4 part
 
 class WorldSurface final : public surface::TextureSurface {
  public:
-  WorldSurface(std::shared_ptr<const surface::TextureSurface> object, const glm::dmat4& worldFromObject);
+  WorldSurface(std::shared_ptr<const surface::TextureSurface> object, const glm::dmat4& world_from_object);
 
   std::size_t piece_count() const override { return object_->piece_count(); }
   surface::Rect piece_bounds(surface::PieceId p) const override { return object_->piece_bounds(p); }
@@ -39,7 +39,7 @@ class WorldSurface final : public surface::TextureSurface {
   const surface::TextureSurface& object() const { return *object_; }
   // Transforms object-space geometry (any number type; used by the overrides and by tests).
   template <class S>
-  surface::Geometry<S> toWorld(surface::Geometry<S> g) const {
+  surface::Geometry<S> to_world(surface::Geometry<S> g) const {
     if (identity_) return g;
     g.P = point_.point(g.P);
     g.N = normal_.vector(g.N);

@@ -35,7 +35,7 @@ class TexelAreaEvaluator final : public sample::AreaEvaluator {
     for (int c = 0; c < 3; ++c) {
       sample::ChannelForm& f = out.channel[c];
       for (int d = 0; d < domain.axes; ++d) {
-        double& w = f.groupWidth[static_cast<std::size_t>(domain.axis[d].group)];
+        double& w = f.group_width[static_cast<std::size_t>(domain.axis[d].group)];
         w = std::max(0.0, w - 2.0 * std::abs(f.slope[d]));
       }
     }
@@ -58,7 +58,7 @@ class SampleSink final : public sample::RegionSink {
     if (s.empty) return;
     bool within = true;
     for (int c = 0; c < 3; ++c)
-      within = within && sample::acceptanceWidth(domain, region, s.channel[c], kAcceptance) <= tolerance_;
+      within = within && sample::acceptance_width(domain, region, s.channel[c], kAcceptance) <= tolerance_;
     // Every base cell the leaf touches, in a fixed order; the piece of it inside the leaf.
     std::array<std::int64_t, sample::kMaxAxes> first{}, last{}, cell{};
     for (int d = 0; d < domain.axes; ++d) {
@@ -67,7 +67,7 @@ class SampleSink final : public sample::RegionSink {
       cell[d] = first[d];
     }
     std::array<sample::AxisRange, sample::kMaxAxes> range{};
-    for (int d = 0; d < domain.axes; ++d) range[d] = sample::axisRange(domain, region, d);
+    for (int d = 0; d < domain.axes; ++d) range[d] = sample::axis_range(domain, region, d);
     while (true) {
       emit(domain, region, s, within, range, cell);
       int d = 0;
@@ -89,9 +89,9 @@ class SampleSink final : public sample::RegionSink {
       const std::int64_t b = std::min(region.hi[d], (cell[d] + 1) * base_[d]);
       const auto span = static_cast<double>(region.span(d));
       e[d] = static_cast<double>(a + b - region.lo[d] - region.hi[d]) / span;
-      x[d] = range[d].centre + range[d].halfWidth * e[d];
-      x0[d] = range[d].centre + range[d].halfWidth * (static_cast<double>(2 * a - region.lo[d] - region.hi[d]) / span);
-      x1[d] = range[d].centre + range[d].halfWidth * (static_cast<double>(2 * b - region.lo[d] - region.hi[d]) / span);
+      x[d] = range[d].centre + range[d].half_width * e[d];
+      x0[d] = range[d].centre + range[d].half_width * (static_cast<double>(2 * a - region.lo[d] - region.hi[d]) / span);
+      x1[d] = range[d].centre + range[d].half_width * (static_cast<double>(2 * b - region.lo[d] - region.hi[d]) / span);
     }
     BrdfSample b;
     b.light = direction_from_angles(x[kLightTheta], x[kLightPhi]);
@@ -148,7 +148,7 @@ std::string AdaptiveAcquisition::setting() const {
 sample::Domain AdaptiveAcquisition::domain() const {
   sample::Domain d;
   d.axes = kAcquisitionAxes;
-  d.subLevels = 0;  // the fine cells are the sampler's cells (see the header)
+  d.sub_levels = 0;  // the fine cells are the sampler's cells (see the header)
   auto axis = [](std::int64_t cells, double lo, double hi, aa::Group g) {
     sample::Axis a;
     a.cells = cells;
@@ -186,10 +186,10 @@ std::vector<BrdfSample> AdaptiveAcquisition::acquire(const TexelShader& shader, 
   settings.tolerance = {options_.tolerance, options_.tolerance, options_.tolerance, options_.tolerance};
   settings.acceptance = kAcceptance;
   settings.threads = 1;  // texels run in parallel; one texel's tree on one thread
-  settings.parallelGrainCells = std::numeric_limits<std::int64_t>::max();  // never spawn tasks
-  t_last_stats = sample::sampleAdaptively(domain, evaluator, nullptr, sink, settings);
+  settings.parallel_grain_cells = std::numeric_limits<std::int64_t>::max();  // never spawn tasks
+  t_last_stats = sample::sample_adaptively(domain, evaluator, nullptr, sink, settings);
   counters.samples += out.size();
-  counters.area_evaluations += t_last_stats.areaSamples;
+  counters.area_evaluations += t_last_stats.area_samples;
   counters.point_evaluations += sink.point_evaluations;
   counters.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;

@@ -32,7 +32,7 @@ std::pair<double, double> gltf_alphas(const GltfTexel& g) {
 
 std::uint8_t encode_unorm8(double value) { return bake::io::to8bit(value); }
 
-std::uint8_t encode_srgb8(double linear) { return bake::io::to8bit(bake::io::srgbFromLinear(linear)); }
+std::uint8_t encode_srgb8(double linear) { return bake::io::to8bit(bake::io::srgb_from_linear(linear)); }
 
 void write_gltf_textures(const std::filesystem::path& folder, const SvbrdfMaps& maps) {
   std::size_t n = maps.params.size();
@@ -58,11 +58,11 @@ void write_gltf_textures(const std::filesystem::path& folder, const SvbrdfMaps& 
       aniso.at(i, j, 2) = encode_unorm8(g.anisotropy_strength);
     }
   bake::io::AtomicFileSet files;
-  bake::io::writePng(files.stage(folder / GltfTextureFiles::base_color), base);
-  bake::io::writePng(files.stage(folder / GltfTextureFiles::metallic_roughness), mr);
-  bake::io::writePng(files.stage(folder / GltfTextureFiles::normal), normal);
-  bake::io::writePng(files.stage(folder / GltfTextureFiles::anisotropy), aniso);
-  bake::io::writePng(files.stage(folder / GltfTextureFiles::specular_color), spec);
+  bake::io::write_png(files.stage(folder / GltfTextureFiles::base_color), base);
+  bake::io::write_png(files.stage(folder / GltfTextureFiles::metallic_roughness), mr);
+  bake::io::write_png(files.stage(folder / GltfTextureFiles::normal), normal);
+  bake::io::write_png(files.stage(folder / GltfTextureFiles::anisotropy), aniso);
+  bake::io::write_png(files.stage(folder / GltfTextureFiles::specular_color), spec);
   files.commit();
 }
 

@@ -76,7 +76,7 @@ void fit_tile(int i0, int j0, int i1, int j1, const std::vector<std::uint8_t>& c
       previous = fit.params;
       have_previous = true;
       ++ts.fitted;
-      if (progress) progress->cellsDone.fetch_add(1, std::memory_order_relaxed);
+      if (progress) progress->cells_done.fetch_add(1, std::memory_order_relaxed);
     }
 }
 
@@ -91,7 +91,7 @@ SvbrdfMaps fit_map(int width, int height, const std::vector<std::uint8_t>& cover
   const auto start = Clock::now();
   SvbrdfMaps maps(width, height);
   if (progress)
-    progress->cellsTotal =
+    progress->cells_total =
         static_cast<std::uint64_t>(std::count_if(covered.begin(), covered.end(), [](auto c) { return c != 0; }));
   const int tiles_x = (width + options.tile - 1) / options.tile;
   const int tiles_y = (height + options.tile - 1) / options.tile;

@@ -110,20 +110,20 @@ void write_svbrdf_maps(const fs::path& folder, const SvbrdfMaps& maps, const nlo
       error.at(i, j, 0) = maps.covered[k] ? maps.fit_error[k] : 0.0f;
     }
   bake::io::AtomicFileSet files;
-  bake::io::writeExr(files.stage(folder / SvbrdfFiles::diffuse), diffuse);
-  bake::io::writeExr(files.stage(folder / SvbrdfFiles::specular), specular);
-  bake::io::writeExr(files.stage(folder / SvbrdfFiles::lobe), lobe);
-  bake::io::writeExr(files.stage(folder / SvbrdfFiles::normal), normal);
-  bake::io::writeExr(files.stage(folder / SvbrdfFiles::ambient), ambient);
-  bake::io::writeExr(files.stage(folder / SvbrdfFiles::fit_error), error);
-  bake::io::writeFileAtomically(files.stage(folder / SvbrdfFiles::stats), stats.dump(2) + "\n");
+  bake::io::write_exr(files.stage(folder / SvbrdfFiles::diffuse), diffuse);
+  bake::io::write_exr(files.stage(folder / SvbrdfFiles::specular), specular);
+  bake::io::write_exr(files.stage(folder / SvbrdfFiles::lobe), lobe);
+  bake::io::write_exr(files.stage(folder / SvbrdfFiles::normal), normal);
+  bake::io::write_exr(files.stage(folder / SvbrdfFiles::ambient), ambient);
+  bake::io::write_exr(files.stage(folder / SvbrdfFiles::fit_error), error);
+  bake::io::write_file_atomically(files.stage(folder / SvbrdfFiles::stats), stats.dump(2) + "\n");
   files.commit();
 }
 
 namespace {
 
 bake::io::Image read_checked(const fs::path& path, int channels, int width, int height) {
-  bake::io::Image image = bake::io::readImage(path);
+  bake::io::Image image = bake::io::read_image(path);
   if (image.channels != channels)
     throw std::runtime_error(path.string() + ": expected " + std::to_string(channels) + " channels, found " +
                              std::to_string(image.channels));

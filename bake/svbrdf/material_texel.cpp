@@ -85,8 +85,8 @@ bool MaterialTexel::area(const bake::sample::Domain& domain, const bake::sample:
   using namespace aa;
   out = sample::AreaSample{};
   const double w = texel_.s1 - texel_.s0, h = texel_.t1 - texel_.t0;
-  const sample::AxisRange ru = sample::axisRange(domain, region, kTexelU);
-  const sample::AxisRange rv = sample::axisRange(domain, region, kTexelV);
+  const sample::AxisRange ru = sample::axis_range(domain, region, kTexelU);
+  const sample::AxisRange rv = sample::axis_range(domain, region, kTexelV);
   thread_local std::vector<surface::PieceId> pieces;
   pieces.clear();
   surface_.pieces_overlapping(
@@ -123,12 +123,12 @@ bool MaterialTexel::area(const bake::sample::Domain& domain, const bake::sample:
     const shading::Shaded<Affine> r = shaders::evaluate<Affine>(
         material_, surface_, piece, std::span<const shading::Light<Affine>>(lights), eye, input);
     sample::AreaSample one;
-    sample::fillSample(std::array<Affine, 3>{r.Ci.r, r.Ci.g, r.Ci.b}, 3, in.id, domain.axes, one);
+    sample::fill_sample(std::array<Affine, 3>{r.Ci.r, r.Ci.g, r.Ci.b}, 3, in.id, domain.axes, one);
     one.evaluations = 1;
     if (first)
       out = one;
     else
-      sample::joinInto(out, one, 3, domain.axes);
+      sample::join_into(out, one, 3, domain.axes);
     first = false;
   }
   return true;

@@ -44,14 +44,14 @@ TEST(AutoAnalysis, EveryShaderOnThePlaneGetsTheProductsItsFormulaNeeds) {
   for (const shaders::ShaderInfo& info : shaders::all_shaders()) {
     SCOPED_TRACE(info.name);
     const SceneObject o = bench::object("plane", info.name);
-    const DirectionAnalysis v = analyseDirectionDependence(o, aa::Group::View, quick());
-    const DirectionAnalysis l = analyseDirectionDependence(o, aa::Group::Light, quick());
+    const DirectionAnalysis v = analyse_direction_dependence(o, aa::Group::View, quick());
+    const DirectionAnalysis l = analyse_direction_dependence(o, aa::Group::Light, quick());
     if (const auto want = expectedVerdicts().find(info.name); want != expectedVerdicts().end()) {
       EXPECT_EQ(v.verdict, want->second.view) << v.reason;
       EXPECT_EQ(l.verdict, want->second.light) << l.reason;
     } else {
       std::printf("%s: no expected verdicts written; checked by its declared inputs (view %s, light %s)\n",
-                  info.name.c_str(), verdictName(v.verdict), verdictName(l.verdict));
+                  info.name.c_str(), verdict_name(v.verdict), verdict_name(l.verdict));
     }
     // A dependence is shown by a witness; an independence by a proof with area samples.
     for (const DirectionAnalysis* a : {&v, &l}) {
@@ -59,8 +59,8 @@ TEST(AutoAnalysis, EveryShaderOnThePlaneGetsTheProductsItsFormulaNeeds) {
         EXPECT_FALSE(a->witness.empty());
       }
       if (a->verdict == Verdict::Independent) {
-        EXPECT_GT(a->areaSamples, 0u);
-        EXPECT_EQ(a->unprovenLeaves, 0u);
+        EXPECT_GT(a->area_samples, 0u);
+        EXPECT_EQ(a->unproven_leaves, 0u);
       }
     }
     // The shader's declared inputs agree: no witness of a dependence the shader does not declare.
@@ -75,12 +75,13 @@ TEST(AutoAnalysis, EveryShaderOnThePlaneGetsTheProductsItsFormulaNeeds) {
 
 TEST(AutoAnalysis, MatteOnTheSphereIsProvedViewIndependentDespiteItsCurvature) {
   const SceneObject o = bench::object("sphere", "matte");
-  const DirectionAnalysis v = analyseDirectionDependence(o, aa::Group::View, quick());
+  const DirectionAnalysis v = analyse_direction_dependence(o, aa::Group::View, quick());
   EXPECT_EQ(v.verdict, Verdict::Independent) << v.reason;
-  EXPECT_GT(v.areaSamples, 1000u);  // the tiles were refined until their normals turn little
-  EXPECT_EQ(v.unprovenFraction, 0.0);
+  EXPECT_GT(v.area_samples, 1000u);  // the tiles were refined until their normals turn little
+  EXPECT_EQ(v.unproven_fraction, 0.0);
   // Plastic on the same sphere is view-dependent: its highlight moves.
-  const DirectionAnalysis p = analyseDirectionDependence(bench::object("sphere", "plastic"), aa::Group::View, quick());
+  const DirectionAnalysis p =
+      analyse_direction_dependence(bench::object("sphere", "plastic"), aa::Group::View, quick());
   EXPECT_EQ(p.verdict, Verdict::Dependent);
 }
 
@@ -88,18 +89,18 @@ TEST(AutoAnalysis, AShaderWithoutSpecularLobeIsProvedViewIndependentWhateverItsD
   // plastic declares the view; with Ks = 0 its formula no longer reads it (0 * specular is
   // exactly 0 for every view), and the proof finds that.
   const SceneObject o = bench::object("plane", "plastic", {{"Ks", 0.0}});
-  const DirectionAnalysis v = analyseDirectionDependence(o, aa::Group::View, quick());
+  const DirectionAnalysis v = analyse_direction_dependence(o, aa::Group::View, quick());
   EXPECT_EQ(v.verdict, Verdict::Independent) << v.reason;
 }
 
 TEST(AutoAnalysis, TooSmallABudgetLeavesTheVerdictUndecidedNotIndependent) {
   DirectionAnalysisSettings s = quick();
-  s.maxAreaSamples = 64;  // 64 per starting tile at least, but the sphere needs thousands of tiles
-  s.initialGrid = 1;
-  s.maxTileLevel = 1;  // too coarse for the sphere's normal to stay within half the elevation
-  const DirectionAnalysis v = analyseDirectionDependence(bench::object("sphere", "matte"), aa::Group::View, s);
+  s.max_area_samples = 64;  // 64 per starting tile at least, but the sphere needs thousands of tiles
+  s.initial_grid = 1;
+  s.max_tile_level = 1;  // too coarse for the sphere's normal to stay within half the elevation
+  const DirectionAnalysis v = analyse_direction_dependence(bench::object("sphere", "matte"), aa::Group::View, s);
   EXPECT_EQ(v.verdict, Verdict::Undecided) << v.reason;
-  EXPECT_GT(v.unprovenFraction, s.maxUnprovenFraction);
+  EXPECT_GT(v.unproven_fraction, s.max_unproven_fraction);
 }
 
 // The analysis passes unnormalised directions (w = n + a t + b b) as I and as the light's
@@ -147,11 +148,11 @@ TEST(AutoAnalysis, ProvedIndependenceHoldsAtRandomPointSamples) {
     SCOPED_TRACE(surfaceName);
     const SceneObject o = bench::object(surfaceName, "matte");
     if (std::string(surfaceName) == "sphere") {
-      ASSERT_EQ(analyseDirectionDependence(o, aa::Group::View, s).verdict, Verdict::Independent);
+      ASSERT_EQ(analyse_direction_dependence(o, aa::Group::View, s).verdict, Verdict::Independent);
     }
     std::mt19937_64 rng(11);
     std::uniform_real_distribution<double> u(0.0, 1.0);
-    const double A = 1.0 / std::tan(s.minElevationDeg * 3.14159265358979323846 / 180.0);
+    const double A = 1.0 / std::tan(s.min_elevation_deg * 3.14159265358979323846 / 180.0);
     const auto lights = shading::make_lights<double>(o.lights);
     int points = 0;
     for (int k = 0; k < 2000 && points < 400; ++k) {

@@ -25,22 +25,22 @@ TEST(AutoResolution, AFarSphereNeedsOnlyTheTexelsItsClosestViewResolves) {
   const SceneObject o = bench::object("sphere", "matte");
   io::Camera camera;
   camera.target = {0, 0, 0};
-  camera.fovYDeg = 45;
+  camera.fov_y_deg = 45;
   camera.distance = std::array<double, 2>{20, 40};
   camera.viewport = std::array<std::int64_t, 2>{1280, 720};
-  const ResolutionCap cap = resolutionCap(o, camera);
+  const ResolutionCap cap = resolution_cap(o, camera);
   ASSERT_TRUE(cap.applies) << cap.reason;
   // Closest distance: 20 - 1, less the tessellation's longest edge (a small margin).
-  EXPECT_LT(cap.closestDistance, 19.0);
-  EXPECT_GT(cap.closestDistance, 18.5);
-  const double pixel = 2 * cap.closestDistance * std::tan(22.5 * kPi / 180) / 720;
-  EXPECT_NEAR(cap.pixelSize, pixel, 1e-12);
+  EXPECT_LT(cap.closest_distance, 19.0);
+  EXPECT_GT(cap.closest_distance, 18.5);
+  const double pixel = 2 * cap.closest_distance * std::tan(22.5 * kPi / 180) / 720;
+  EXPECT_NEAR(cap.pixel_size, pixel, 1e-12);
   // |dP/ds| = 2 pi r on the equator, |dP/dt| = pi r (chords of 32 segments per chart: within 1 %).
-  EXPECT_NEAR(cap.worldPerS, 2 * kPi, 0.01 * 2 * kPi);
-  EXPECT_NEAR(cap.worldPerT, kPi, 0.01 * kPi);
+  EXPECT_NEAR(cap.world_per_s, 2 * kPi, 0.01 * 2 * kPi);
+  EXPECT_NEAR(cap.world_per_t, kPi, 0.01 * kPi);
   // pixel = 2 * 18.97 * tan(22.5 deg) / 720 = 0.0218: 2 pi / pixel = 288 texels around -> 512;
   // pi / pixel = 144 from pole to pole -> 256.
-  EXPECT_EQ(cap.width, nextPowerOfTwo(cap.worldPerS / pixel));
+  EXPECT_EQ(cap.width, nextPowerOfTwo(cap.world_per_s / pixel));
   EXPECT_EQ(cap.width, 512);
   EXPECT_EQ(cap.height, 256);
 }
@@ -48,10 +48,10 @@ TEST(AutoResolution, AFarSphereNeedsOnlyTheTexelsItsClosestViewResolves) {
 TEST(AutoResolution, NoCapWhereTheCameraCanReachTheObjectOrTheSceneSaysNothing) {
   const SceneObject o = bench::object("plane", "matte");
   io::Camera camera;
-  EXPECT_FALSE(resolutionCap(o, camera).applies);  // no distance range, no viewport
+  EXPECT_FALSE(resolution_cap(o, camera).applies);  // no distance range, no viewport
   camera.distance = std::array<double, 2>{0.5, 10};
   camera.viewport = std::array<std::int64_t, 2>{1280, 720};
-  const ResolutionCap cap = resolutionCap(o, camera);
+  const ResolutionCap cap = resolution_cap(o, camera);
   EXPECT_FALSE(cap.applies);
   EXPECT_NE(cap.reason.find("no cap"), std::string::npos) << cap.reason;
 }

@@ -28,7 +28,7 @@ TEST(WoodWidths, AffineBeatsIntervalAtTheSameMaximumLevel) {
   EXPECT_GT(aa.fractions.below3percent, ia.fractions.below3percent);
   EXPECT_GE(aa.fractions.below1over256, ia.fractions.below1over256);
   EXPECT_LT(aa.fractions.above10percent, ia.fractions.above10percent);
-  EXPECT_LT(aa.summary.meanBound, ia.summary.meanBound);
+  EXPECT_LT(aa.summary.mean_bound, ia.summary.mean_bound);
 }
 
 TEST(Threads, RealShaderBakeIsTheSameOnOneAndManyThreads) {
@@ -36,21 +36,21 @@ TEST(Threads, RealShaderBakeIsTheSameOnOneAndManyThreads) {
   const SceneObject wood = bench::object("teapot", "wood");
   EvaluatorSettings es;
   es.width = es.height = 24;
-  const auto evaluator = makeAreaEvaluator(wood, sample::Arithmetic::Affine, es);
-  const sample::ChartMask mask = chartMask(*wood.surface, 24, 24);
+  const auto evaluator = make_area_evaluator(wood, sample::Arithmetic::Affine, es);
+  const sample::ChartMask mask = chart_mask(*wood.surface, 24, 24);
   sample::TextureSettings ts;
   ts.width = ts.height = 24;
   ts.sampler.tolerance = {1.0 / 8, 1.0 / 8, 1.0 / 8, 1.0 / 8};
   sample::TextureBuffers one(1, 1, 4), many(1, 1, 4);
   ts.sampler.threads = 1;
-  const auto a = sample::bakeTexture(*evaluator, &mask, ts, 0, one);
+  const auto a = sample::bake_texture(*evaluator, &mask, ts, 0, one);
   ts.sampler.threads = 4;
-  ts.sampler.parallelGrainCells = 4;
-  const auto b = sample::bakeTexture(*evaluator, &mask, ts, 0, many);
-  EXPECT_EQ(a.sampler.areaSamples, b.sampler.areaSamples);
+  ts.sampler.parallel_grain_cells = 4;
+  const auto b = sample::bake_texture(*evaluator, &mask, ts, 0, many);
+  EXPECT_EQ(a.sampler.area_samples, b.sampler.area_samples);
   EXPECT_GT(a.sampler.levels.size(), 3u);
   for (auto plane : {&sample::TextureBuffers::value, &sample::TextureBuffers::lower, &sample::TextureBuffers::upper,
-                     &sample::TextureBuffers::meanLower, &sample::TextureBuffers::meanUpper})
+                     &sample::TextureBuffers::mean_lower, &sample::TextureBuffers::mean_upper})
     EXPECT_EQ(std::memcmp((one.*plane).data(), (many.*plane).data(), (one.*plane).size() * sizeof(float)), 0);
 }
 
@@ -90,18 +90,18 @@ TEST(BrushedRanges, FiniteAwayFromTheApexes) {
   EvaluatorSettings es;
   es.width = es.height = 128;
   for (const auto arith : {sample::Arithmetic::Interval, sample::Arithmetic::Affine}) {
-    const auto evaluator = makeAreaEvaluator(brushed, arith, es);
-    const sample::Domain domain = sample::textureDomain(128, 128, 2, 0);
+    const auto evaluator = make_area_evaluator(brushed, arith, es);
+    const sample::Domain domain = sample::texture_domain(128, 128, 2, 0);
     for (std::int64_t q = 0; q < 16; ++q) {  // the texel's 4 x 4 quarter-side pieces
       sample::Region r;
       r.lo = {(103 << 2) + q % 4, (61 << 2) + q / 4};
       r.hi = {r.lo[0] + 1, r.lo[1] + 1};
       sample::AreaSample s;
       evaluator->evaluate(domain, r, s);
-      ASSERT_FALSE(s.empty || s.splitFirst);
+      ASSERT_FALSE(s.empty || s.split_first);
       for (std::size_t c = 0; c < 3; ++c)
         EXPECT_TRUE(std::isfinite(s.channel[c].upper))
-            << sample::arithmeticName(arith) << " piece " << q << " channel " << c;
+            << sample::arithmetic_name(arith) << " piece " << q << " channel " << c;
     }
   }
 }

@@ -37,8 +37,16 @@ struct RunResult {
 // Runs a shell command line in `workdir`, its output captured.
 inline RunResult runShell(const std::string& command, const fs::path& workdir) {
   const fs::path outFile = workdir / ".stdout", errFile = workdir / ".stderr";
-  const std::string cmd =
-      "cd '" + workdir.string() + "' && " + command + " >'" + outFile.string() + "' 2>'" + errFile.string() + "'";
+  // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) about "literal" + std::string.
+  std::string cmd = "cd '";
+  cmd += workdir.string();
+  cmd += "' && ";
+  cmd += command;
+  cmd += " >'";
+  cmd += outFile.string();
+  cmd += "' 2>'";
+  cmd += errFile.string();
+  cmd += "'";
   const int status = std::system(cmd.c_str());
   RunResult r;
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -53,7 +61,11 @@ inline RunResult runShell(const std::string& command, const fs::path& workdir) {
 
 // Runs `bake <args>` (args are passed through the shell: quote as needed).
 inline RunResult runBake(const std::string& args, const fs::path& workdir) {
-  return runShell("'" + bakeExecutable().string() + "' " + args, workdir);
+  std::string command = "'";
+  command += bakeExecutable().string();
+  command += "' ";
+  command += args;
+  return runShell(command, workdir);
 }
 
 // Every file under a folder with its bytes (to prove a failed run touched nothing).

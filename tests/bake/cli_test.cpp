@@ -66,23 +66,23 @@ TEST(Cli, WritesTheBakeOutputs) {
   for (const auto& e : fs::recursive_directory_iterator(scene))
     EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
 
-  const bake::io::Manifest m = bake::io::readManifest(scene / "manifest.json");
+  const bake::io::Manifest m = bake::io::read_manifest(scene / "manifest.json");
   ASSERT_EQ(m.objects.size(), 1u);
   EXPECT_EQ(m.objects[0].shader, "screen");
   EXPECT_EQ(m.objects[0].gltf, "sphere/model.gltf");
   EXPECT_EQ(m.objects[0].texture.value, "sphere/texture/value.exr");
   EXPECT_EQ(m.lights.size(), 2u);
 
-  const auto value = bake::io::readImage(scene / "sphere/texture/value.exr");
-  const auto lower = bake::io::readImage(scene / "sphere/texture/lower.exr");
-  const auto upper = bake::io::readImage(scene / "sphere/texture/upper.exr");
-  const auto error = bake::io::readImage(scene / "sphere/texture/error.exr");
-  const auto meanLower = bake::io::readImage(scene / "sphere/texture/mean_lower.exr");
-  const auto meanUpper = bake::io::readImage(scene / "sphere/texture/mean_upper.exr");
+  const auto value = bake::io::read_image(scene / "sphere/texture/value.exr");
+  const auto lower = bake::io::read_image(scene / "sphere/texture/lower.exr");
+  const auto upper = bake::io::read_image(scene / "sphere/texture/upper.exr");
+  const auto error = bake::io::read_image(scene / "sphere/texture/error.exr");
+  const auto mean_lower = bake::io::read_image(scene / "sphere/texture/mean_lower.exr");
+  const auto mean_upper = bake::io::read_image(scene / "sphere/texture/mean_upper.exr");
   EXPECT_EQ(value.width, 128);
   EXPECT_EQ(value.channels, 4);
   EXPECT_EQ(error.channels, 1);
-  const auto preview = bake::io::readImage(scene / "sphere/texture/preview.png");
+  const auto preview = bake::io::read_image(scene / "sphere/texture/preview.png");
   EXPECT_EQ(preview.channels, 4);
   int transparent = 0;
   for (int y = 0; y < 128; ++y)
@@ -92,10 +92,10 @@ TEST(Cli, WritesTheBakeOutputs) {
       for (int c = 0; c < 4; ++c) {
         EXPECT_LE(lower.at(x, y, c), value.at(x, y, c));
         EXPECT_GE(upper.at(x, y, c), value.at(x, y, c));
-        EXPECT_LE(meanLower.at(x, y, c), value.at(x, y, c));
-        EXPECT_GE(meanUpper.at(x, y, c), value.at(x, y, c));
-        EXPECT_LE(meanUpper.at(x, y, c) - meanLower.at(x, y, c), upper.at(x, y, c) - lower.at(x, y, c));
-        w = std::max(w, meanUpper.at(x, y, c) - meanLower.at(x, y, c));
+        EXPECT_LE(mean_lower.at(x, y, c), value.at(x, y, c));
+        EXPECT_GE(mean_upper.at(x, y, c), value.at(x, y, c));
+        EXPECT_LE(mean_upper.at(x, y, c) - mean_lower.at(x, y, c), upper.at(x, y, c) - lower.at(x, y, c));
+        w = std::max(w, mean_upper.at(x, y, c) - mean_lower.at(x, y, c));
       }
       EXPECT_NEAR(error.at(x, y, 0), w, 1e-6f * (1.0f + w));
       transparent += value.at(x, y, 3) < 0.25f;
@@ -207,17 +207,17 @@ TEST(Cli, SceneFileBakesEveryModel) {
                   "bake": {"resolution": [8, 4]}}]})";
   const RunResult r = runBake(std::string("texture two.json --quiet --out o --arith ") + kArith, dir);
   ASSERT_EQ(r.code, 0) << r.err;
-  const bake::io::Manifest m = bake::io::readManifest(dir / "o/two/manifest.json");
+  const bake::io::Manifest m = bake::io::read_manifest(dir / "o/two/manifest.json");
   ASSERT_EQ(m.objects.size(), 2u);
   EXPECT_EQ(m.objects[1].material, "tiles");
   EXPECT_EQ(m.lights.size(), 2u);
-  EXPECT_EQ(bake::io::readImage(dir / "o/two/ground/texture/value.exr").width, 8);
-  EXPECT_EQ(bake::io::readImage(dir / "o/two/ground/texture/value.exr").height, 4);
-  EXPECT_EQ(bake::io::readImage(dir / "o/two/ball/texture/value.exr").width, 16);
+  EXPECT_EQ(bake::io::read_image(dir / "o/two/ground/texture/value.exr").width, 8);
+  EXPECT_EQ(bake::io::read_image(dir / "o/two/ground/texture/value.exr").height, 4);
+  EXPECT_EQ(bake::io::read_image(dir / "o/two/ball/texture/value.exr").width, 16);
   // --only re-bakes one object and keeps the other in the manifest.
   const RunResult again =
       runBake(std::string("texture two.json --only ball --res 8 --quiet --out o --arith ") + kArith, dir);
   ASSERT_EQ(again.code, 0) << again.err;
-  EXPECT_EQ(bake::io::readManifest(dir / "o/two/manifest.json").objects.size(), 2u);
-  EXPECT_EQ(bake::io::readImage(dir / "o/two/ball/texture/value.exr").width, 8);
+  EXPECT_EQ(bake::io::read_manifest(dir / "o/two/manifest.json").objects.size(), 2u);
+  EXPECT_EQ(bake::io::read_image(dir / "o/two/ball/texture/value.exr").width, 8);
 }

@@ -38,9 +38,9 @@ void checkShader(const std::string& surfaceName, const std::string& shader, samp
   const SceneObject object = objectOn(surfaceName, shader);
   EvaluatorSettings es;
   es.width = es.height = kRes;
-  const auto evaluator = makeAreaEvaluator(object, arith, es);
+  const auto evaluator = make_area_evaluator(object, arith, es);
   // Windows: the middles of three charts and one straddling the gutter between charts 0 and 1.
-  const sample::ChartMask charts = chartMask(*object.surface, kRes, kRes);
+  const sample::ChartMask charts = chart_mask(*object.surface, kRes, kRes);
   std::vector<std::pair<std::int64_t, std::int64_t>> corners;
   const auto pieces = static_cast<surface::PieceId>(object.surface->piece_count());
   for (const surface::PieceId piece : {0u, 9u % pieces, 20u % pieces}) {
@@ -63,13 +63,13 @@ void checkShader(const std::string& surfaceName, const std::string& shader, samp
     for (std::int64_t j = j0; j < j0 + kWindow; ++j)
       for (std::int64_t i = i0; i < i0 + kWindow; ++i)
         windows[static_cast<std::size_t>(j * kRes + i)] = charts.covered(i, j) ? 1 : 0;
-  const sample::ChartMask mask = charts.keepOnly(windows);
+  const sample::ChartMask mask = charts.keep_only(windows);
   sample::TextureSettings ts;
   ts.width = ts.height = kRes;
   ts.dilate = 0;
   ts.sampler.tolerance = {1.0 / 16, 1.0 / 16, 1.0 / 16, 1.0 / 16};
   sample::TextureBuffers b(1, 1, 4);
-  bakeTexture(*evaluator, &mask, ts, 0, b);
+  bake_texture(*evaluator, &mask, ts, 0, b);
   const double ds = 1.0 / kRes, dt = 1.0 / kRes;
   const ShaderPointFunction point(object, ds, dt);
   // 12 random baked texels of the windows, and the 4 texels after the coarsest leaf (reconstructed
@@ -79,7 +79,7 @@ void checkShader(const std::string& surfaceName, const std::string& shader, samp
   int coarsestDepth = 1 << 20;
   for (std::uint64_t k = 0; texels.size() < 12 && k < 100000; ++k) {
     const auto& [i0, j0] = corners[k % corners.size()];
-    const std::uint64_t h = sample::mixBits(k + std::hash<std::string>{}(shader));
+    const std::uint64_t h = sample::mix_bits(k + std::hash<std::string>{}(shader));
     const std::int64_t q =
         (j0 + static_cast<std::int64_t>(h % kWindow)) * kRes + i0 + static_cast<std::int64_t>((h >> 20) % kWindow);
     if (b.state[static_cast<std::size_t>(q)] == sample::TexelState::Baked &&
@@ -101,13 +101,13 @@ void checkShader(const std::string& surfaceName, const std::string& shader, samp
     if (b.state[static_cast<std::size_t>(q)] != sample::TexelState::Baked) continue;
     const std::int64_t i = q % kRes, j = q / kRes;
     ++tally.texels;
-    const double w = b.boundWidth(i, j);
+    const double w = b.bound_width(i, j);
     if (std::isfinite(w)) {
       ++tally.finiteTexels;
       tally.widthSum += w;
     }
     for (int k = 0; k < 1024; ++k) {
-      const auto p = sample::stratifiedPoint(k, sample::Strata{32, 32}, static_cast<std::uint64_t>(q) * 7919u);
+      const auto p = sample::stratified_point(k, sample::Strata{32, 32}, static_cast<std::uint64_t>(q) * 7919u);
       x[0] = (static_cast<double>(i) + p[0]) / kRes;
       x[1] = (static_cast<double>(j) + p[1]) / kRes;
       if (!point.evaluate(x, v)) continue;  // off the surface (a gutter)
@@ -119,7 +119,7 @@ void checkShader(const std::string& surfaceName, const std::string& shader, samp
         if (!(v[c] >= lo && v[c] <= hi)) {
           ++tally.escapes;
           if (tally.examples.size() < 10)
-            tally.examples.push_back(shader + "/" + sample::arithmeticName(arith) + " texel " + std::to_string(i) +
+            tally.examples.push_back(shader + "/" + sample::arithmetic_name(arith) + " texel " + std::to_string(i) +
                                      "," + std::to_string(j) + " channel " + std::to_string(c) + ": " +
                                      std::to_string(v[c]) + " not in [" + std::to_string(lo) + ", " +
                                      std::to_string(hi) + "]");
@@ -160,7 +160,7 @@ TEST(Guarantee, PointSamplesOfEveryShaderLieWithinTheBakedBounds) {
       std::printf(
           "%-6s %-8s %s: %ld point samples (%ld MPFR) in %ld texels (coarsest leaf at level %d), %ld escapes;"
           " finite bounds at %ld texels, mean width %.4f\n",
-          run.surface, info.name.c_str(), sample::arithmeticName(arith), t.points, t.mpfrPoints, t.texels,
+          run.surface, info.name.c_str(), sample::arithmetic_name(arith), t.points, t.mpfrPoints, t.texels,
           t.coarsestDepth, t.escapes + t.mpfrEscapes, t.finiteTexels,
           t.finiteTexels ? t.widthSum / t.finiteTexels : 0.0);
       EXPECT_GT(t.escapesFromValue, 0) << info.name << ": the samples do vary, so a zero-width bound would fail";
@@ -168,9 +168,9 @@ TEST(Guarantee, PointSamplesOfEveryShaderLieWithinTheBakedBounds) {
       finite += t.finiteTexels;
       tested += t.texels;
       EXPECT_GE(t.mpfrPoints, 4L * 24);
-      EXPECT_EQ(t.escapes, 0) << run.surface << " " << info.name << " " << sample::arithmeticName(arith) << ": "
+      EXPECT_EQ(t.escapes, 0) << run.surface << " " << info.name << " " << sample::arithmetic_name(arith) << ": "
                               << (t.examples.empty() ? "" : t.examples.front());
-      EXPECT_EQ(t.mpfrEscapes, 0) << run.surface << " " << info.name << " " << sample::arithmeticName(arith)
+      EXPECT_EQ(t.mpfrEscapes, 0) << run.surface << " " << info.name << " " << sample::arithmetic_name(arith)
                                   << " (MPFR)";
     }
   }

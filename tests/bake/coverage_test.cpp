@@ -140,19 +140,19 @@ void checkCoverage(const fs::path& model, const std::string& name, int n, int di
                               dir);
   ASSERT_EQ(r.code, 0) << r.err;
   const fs::path tex = dir / "o" / (model.stem().string() + "-matte") / model.stem() / "texture";
-  const auto value = bake::io::readImage(tex / "value.exr");
-  const auto error = bake::io::readImage(tex / "error.exr");
+  const auto value = bake::io::read_image(tex / "value.exr");
+  const auto error = bake::io::read_image(tex / "error.exr");
   const auto stats = nlohmann::json::parse(slurp(tex / "stats.json"));
   const std::vector<Tri> tris = uvTriangles(model);
   ASSERT_FALSE(tris.empty());
   const auto covered = rasterise(tris, n);
   const auto dist = distanceTo(covered, n);
-  int coveredCount = 0, empty = 0;
+  int covered_count = 0, empty = 0;
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
       const std::size_t k = static_cast<std::size_t>(j * n + i);
       if (covered[k]) {
-        ++coveredCount;
+        ++covered_count;
         EXPECT_EQ(value.at(i, j, 3), 1.0f) << name << " texel " << i << "," << j << " holds surface but is not baked";
       } else if (dist[k] > dilate + 1) {
         // Beyond the dilation (one texel of slack: a texel that only touches a chart is baked).
@@ -165,15 +165,15 @@ void checkCoverage(const fs::path& model, const std::string& name, int n, int di
     }
   // The baker's own count of chart texels: the interior ones plus at most the ring that touches.
   const long bakedCount = stats["texels"]["in_charts"].get<long>();
-  EXPECT_GE(bakedCount, coveredCount);
+  EXPECT_GE(bakedCount, covered_count);
   long ring = 0;
   for (std::size_t k = 0; k < dist.size(); ++k) ring += dist[k] == 1;
-  EXPECT_LE(bakedCount, coveredCount + ring);
+  EXPECT_LE(bakedCount, covered_count + ring);
   if (expectEmpty) {
     EXPECT_GT(empty, n * n / 20) << name << ": expected texels outside the charts";
   }
   std::printf("%s at %d^2: %d texels hold surface, %ld baked, %d empty beyond the dilation\n", name.c_str(), n,
-              coveredCount, bakedCount, empty);
+              covered_count, bakedCount, empty);
 }
 
 }  // namespace

@@ -76,7 +76,7 @@ constexpr int kStrataSide = 1 << kStrataLevels;
 // so that strata half off the chart neither count whole nor pull their sample towards the edge.
 std::array<double, 4> referenceMean(const ShaderPointFunction& f, const sample::ChartMask& mask, std::int64_t i,
                                     std::int64_t j, std::uint64_t seed) {
-  const bool edge = mask.onChartEdge(i, j);
+  const bool edge = mask.on_chart_edge(i, j);
   std::array<double, 4> sum{};
   double weights = 0;
   std::array<double, sample::kMaxAxes> x{};
@@ -92,8 +92,8 @@ std::array<double, 4> referenceMean(const ShaderPointFunction& f, const sample::
     }
     bool landed = false;
     for (int attempt = 0; attempt < (edge ? 64 : 1) && !landed; ++attempt) {
-      const auto p = sample::stratifiedPoint(k, sample::Strata{kStrataSide, kStrataSide},
-                                             seed + static_cast<std::uint64_t>(attempt) * 0x9E3779B97F4A7C15ull);
+      const auto p = sample::stratified_point(k, sample::Strata{kStrataSide, kStrataSide},
+                                              seed + static_cast<std::uint64_t>(attempt) * 0x9E3779B97F4A7C15ull);
       x[0] = (static_cast<double>(i) + p[0]) / kRes;
       x[1] = (static_cast<double>(j) + p[1]) / kRes;
       landed = f.evaluate(x, v);
@@ -123,8 +123,8 @@ struct Enclosure {
 };
 Enclosure meanEnclosure(const sample::AreaEvaluator& interval, const sample::ChartMask& mask, std::int64_t i,
                         std::int64_t j, const Channels& bakedLower, const Channels& bakedUpper) {
-  const sample::Domain domain = sample::textureDomain(kRes, kRes, kEnclosureLevels, 0);
-  const bool edge = mask.onChartEdge(i, j);
+  const sample::Domain domain = sample::texture_domain(kRes, kRes, kEnclosureLevels, 0);
+  const bool edge = mask.on_chart_edge(i, j);
   const double unitSide = 1.0 / static_cast<double>(kRes << kEnclosureLevels);
   struct Piece {
     sample::Region region;
@@ -155,7 +155,7 @@ Enclosure meanEnclosure(const sample::AreaEvaluator& interval, const sample::Cha
     ++e.pieces;
     // No range (a piece over more surface pieces than the evaluator joins, or none found on a
     // chart sliver): unbounded, so it is the first to be halved.
-    const bool none = s.empty || s.splitFirst;
+    const bool none = s.empty || s.split_first;
     for (int c = 0; c < 4; ++c) {
       p.lo[static_cast<std::size_t>(c)] = none ? -HUGE_VAL : s.channel[static_cast<std::size_t>(c)].lower;
       p.hi[static_cast<std::size_t>(c)] = none ? HUGE_VAL : s.channel[static_cast<std::size_t>(c)].upper;
@@ -234,7 +234,7 @@ Enclosure meanEnclosure(const sample::AreaEvaluator& interval, const sample::Cha
 struct Mode {
   bool meanTarget = true;
   double tolerance = 1.0 / 64;
-  int subLevels = sample::kDefaultSubLevels;
+  int sub_levels = sample::kDefaultSubLevels;
 };
 
 // clip = false bakes with every covered texel counted as wholly on its chart (the control).
@@ -243,32 +243,32 @@ Result check(const SceneObject& object, const std::string& label, const Mode& mo
              std::uint64_t stride = kTexelStride) {
   EvaluatorSettings es;
   es.width = es.height = kRes;
-  const auto evaluator = makeAreaEvaluator(object, sample::Arithmetic::Affine, es);
-  const auto interval = makeAreaEvaluator(object, sample::Arithmetic::Interval, es);
-  const sample::ChartMask clipped = chartMask(*object.surface, kRes, kRes);
+  const auto evaluator = make_area_evaluator(object, sample::Arithmetic::Affine, es);
+  const auto interval = make_area_evaluator(object, sample::Arithmetic::Interval, es);
+  const sample::ChartMask clipped = chart_mask(*object.surface, kRes, kRes);
   std::vector<std::uint8_t> covered(static_cast<std::size_t>(kRes * kRes));
   for (std::int64_t q = 0; q < kRes * kRes; ++q)
     covered[static_cast<std::size_t>(q)] = clipped.covered(q % kRes, q / kRes);
-  const sample::ChartMask mask = clip ? clipped : sample::ChartMask::fromTexels(kRes, kRes, covered);
+  const sample::ChartMask mask = clip ? clipped : sample::ChartMask::from_texels(kRes, kRes, covered);
   sample::TextureSettings ts;
   ts.width = ts.height = kRes;
   ts.dilate = 0;
-  ts.subLevels = mode.subLevels;
+  ts.sub_levels = mode.sub_levels;
   ts.sampler.tolerance = {mode.tolerance, mode.tolerance, mode.tolerance, mode.tolerance};
   if (mode.meanTarget) {
     ts.sampler.acceptance = sample::Acceptance::MeanBound;
-    ts.sampler.cellBudget = kTexelBudget;
+    ts.sampler.cell_budget = kTexelBudget;
   }
   sample::TextureBuffers b(1, 1, 4);
-  sample::bakeTexture(*evaluator, &mask, ts, 0, b);
+  sample::bake_texture(*evaluator, &mask, ts, 0, b);
   const ShaderPointFunction point(object, 1.0 / kRes, 1.0 / kRes);
   Result r;
   for (std::int64_t q = 0; q < kRes * kRes; ++q) {
     if (b.state[static_cast<std::size_t>(q)] != sample::TexelState::Baked ||
-        sample::mixBits(static_cast<std::uint64_t>(q)) % stride != 0)
+        sample::mix_bits(static_cast<std::uint64_t>(q)) % stride != 0)
       continue;
     const std::int64_t i = q % kRes, j = q / kRes;
-    const bool edge = clipped.onChartEdge(i, j);
+    const bool edge = clipped.on_chart_edge(i, j);
     ++r.texels;
     r.edgeTexels += edge;
     const auto ref = referenceMean(point, clipped, i, j, static_cast<std::uint64_t>(q) * 7919u);
@@ -276,7 +276,7 @@ Result check(const SceneObject& object, const std::string& label, const Mode& mo
     for (int c = 0; c < 4; ++c) {
       const std::size_t k = 4 * static_cast<std::size_t>(q) + static_cast<std::size_t>(c);
       const std::size_t ck = static_cast<std::size_t>(c);
-      const double lo = b.meanLower[k], hi = b.meanUpper[k];
+      const double lo = b.mean_lower[k], hi = b.mean_upper[k];
       // NaN when no sample landed on a sliver of chart: only the enclosure can judge it.
       const double outside = std::isnan(ref[ck]) ? HUGE_VAL : std::max(lo - ref[ck], ref[ck] - hi);
       if (hi - lo > 1e-9 && !std::isnan(ref[ck])) r.closest = std::min(r.closest, -outside);
@@ -285,8 +285,8 @@ Result check(const SceneObject& object, const std::string& label, const Mode& mo
       if (!enclosure) {
         Channels bl{}, bu{};
         for (std::size_t d = 0; d < 4; ++d) {
-          bl[d] = b.meanLower[4 * static_cast<std::size_t>(q) + d];
-          bu[d] = b.meanUpper[4 * static_cast<std::size_t>(q) + d];
+          bl[d] = b.mean_lower[4 * static_cast<std::size_t>(q) + d];
+          bu[d] = b.mean_upper[4 * static_cast<std::size_t>(q) + d];
         }
         enclosure = meanEnclosure(*interval, clipped, i, j, bl, bu);
         r.enclosurePieces = std::max(r.enclosurePieces, enclosure->pieces);
@@ -316,8 +316,8 @@ SceneObject gltfObject(const std::string& shader) {
   surface::write_gltf(teapot.surface->tessellate(4), file.string());
   io::Scene scene;
   scene.name = "mean";
-  scene.camera = io::defaultCamera();
-  scene.lights = io::defaultLights();
+  scene.camera = io::default_camera();
+  scene.lights = io::default_lights();
   io::Model m;
   m.name = "mesh";
   m.gltf = file;
@@ -325,7 +325,7 @@ SceneObject gltfObject(const std::string& shader) {
   m.material.shader = shader;
   m.material.name = shader;
   m.material.where = "test";
-  return makeSceneObject(scene, m);
+  return make_scene_object(scene, m);
 }
 
 }  // namespace
@@ -346,7 +346,7 @@ TEST(Guarantee, MeanBoundsHoldTheMeanOverTheTexelsChartArea) {
           "%-7s %-8s %s tol %.4g sub %d: %ld texels (%ld on chart edges), %ld channels outside; point "
           "reference closest to a bound %+.3g, outside on %ld channels with its error bounded by %.3g (up "
           "to %d pieces)\n",
-          surfaceName.c_str(), info.name.c_str(), mode.meanTarget ? "mean " : "range", mode.tolerance, mode.subLevels,
+          surfaceName.c_str(), info.name.c_str(), mode.meanTarget ? "mean " : "range", mode.tolerance, mode.sub_levels,
           r.texels, r.edgeTexels, r.failures, r.closest, r.referenceOutside, r.largestReferenceError,
           r.enclosurePieces);
       EXPECT_EQ(r.failures, 0) << r.example;

@@ -62,7 +62,7 @@ inline std::array<Mp, 4> shadeObjectMp(const SceneObject& o, surface::PieceId pi
       return r;
     throw std::runtime_error("shadeObjectMp: unknown patch");
   });
-  const surface::Geometry<Mp> geo = world->toWorld(object);
+  const surface::Geometry<Mp> geo = world->to_world(object);
   const std::vector<shading::Light<Mp>> lights = shading::make_lights<Mp>(o.lights);
   const shaders::ShadeInput<Mp> in{ms, mt, Mp(ds), Mp(dt)};
   const shading::ShadingGlobals<Mp> g =

@@ -63,7 +63,7 @@ void writeBytes(const fs::path& p, const void* data, std::size_t size) {
 }
 
 // A 2x2 float EXR with `channels` channels (1 or 4), as bake writes its maps.
-void writeExr(const fs::path& p, int channels) {
+void write_exr(const fs::path& p, int channels) {
   const std::vector<float> pixels(static_cast<std::size_t>(2 * 2 * channels), 0.5f);
   auto out = OIIO::ImageOutput::create(p.string());
   if (!out || !out->open(p.string(), OIIO::ImageSpec(2, 2, channels, OIIO::TypeDesc::FLOAT)) ||
@@ -88,11 +88,11 @@ const fs::path& viewerFixture() {
     constexpr char kStats[] = R"({"texels": {"covered": 4, "levels": [{"accepted": 4}]}, "largest_bound": null})";
     for (const char* sub : {"texture", "lightfield", "svbrdf"})
       writeBytes(o / sub / "stats.json", kStats, sizeof kStats - 1);
-    writeExr(o / "texture/value.exr", 4);
-    writeExr(o / "texture/error.exr", 1);
+    write_exr(o / "texture/value.exr", 4);
+    write_exr(o / "texture/error.exr", 1);
     for (const char* map : {"diffuse", "specular", "lobe", "normal", "ambient"})
-      writeExr(o / "svbrdf" / (std::string(map) + ".exr"), 4);
-    writeExr(o / "svbrdf/error.exr", 1);
+      write_exr(o / "svbrdf" / (std::string(map) + ".exr"), 4);
+    write_exr(o / "svbrdf/error.exr", 1);
     using namespace lightfield;
     LightField f;
     f.bounds = Box3{{-1, -1, -1}, {1, 1, 1}};
@@ -161,7 +161,7 @@ Outcome loadScene(const std::uint8_t* data, std::size_t size) {
   const std::string p = writeScratch(data, size, "input.json");
   Outcome o;
   try {
-    (void)bake::io::readScene(p);
+    (void)bake::io::read_scene(p);
     o.loaded = true;
   } catch (const bake::io::InputError& e) {  // the documented error of the scene reader
     o.message = e.what();
@@ -173,7 +173,7 @@ Outcome loadManifestBake(const std::uint8_t* data, std::size_t size) {
   const std::string p = writeScratch(data, size, "manifest.json");
   Outcome o;
   try {
-    (void)bake::io::readManifest(p);
+    (void)bake::io::read_manifest(p);
     o.loaded = true;
   } catch (const bake::io::InputError& e) {  // the documented error of the manifest reader
     o.message = e.what();

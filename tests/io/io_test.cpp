@@ -27,7 +27,7 @@ std::size_t filesIn(const fs::path& dir) {
 // The message a scene document is rejected with ("" when it is accepted).
 std::string rejection(const std::string& text, const fs::path& file = "scene.json") {
   try {
-    parseScene(Json::parse(text), file);
+    parse_scene(Json::parse(text), file);
   } catch (const InputError& e) {
     return e.what();
   }
@@ -49,17 +49,17 @@ std::string withModel(const std::string& model) {
 TEST(AtomicFile, ReplacesOnlyWhenComplete) {
   const fs::path dir = scratch("atomic");
   const fs::path f = dir / "out.json";
-  writeFileAtomically(f, "old");
-  EXPECT_EQ(readFile(f), "old");
+  write_file_atomically(f, "old");
+  EXPECT_EQ(read_file(f), "old");
   {
     AtomicFile pending(f);
     std::ofstream(pending.temporary()) << "half";
-    EXPECT_EQ(readFile(f), "old");  // not committed: the old file is intact
+    EXPECT_EQ(read_file(f), "old");  // not committed: the old file is intact
   }
-  EXPECT_EQ(readFile(f), "old");
+  EXPECT_EQ(read_file(f), "old");
   EXPECT_EQ(filesIn(dir), 1u);  // and the temporary file is gone
-  writeFileAtomically(f, "new");
-  EXPECT_EQ(readFile(f), "new");
+  write_file_atomically(f, "new");
+  EXPECT_EQ(read_file(f), "new");
   EXPECT_EQ(filesIn(dir), 1u);
 }
 
@@ -68,16 +68,16 @@ TEST(Images, ExrRoundTripKeepsFloatsExactly) {
   Image img(5, 3, 4);
   for (std::size_t k = 0; k < img.pixels.size(); ++k) img.pixels[k] = 0.1f * static_cast<float>(k) - 2.5f + 1e-7f;
   img.at(4, 2, 3) = -std::numeric_limits<float>::infinity();
-  writeExr(dir / "a.exr", img);
-  const Image back = readImage(dir / "a.exr");
+  write_exr(dir / "a.exr", img);
+  const Image back = read_image(dir / "a.exr");
   ASSERT_EQ(back.width, 5);
   ASSERT_EQ(back.height, 3);
   ASSERT_EQ(back.channels, 4);
   EXPECT_EQ(back.pixels, img.pixels);
   Image one(4, 4, 1);
   one.at(1, 2, 0) = 0.25f;
-  writeExr(dir / "e.exr", one);
-  EXPECT_EQ(readImage(dir / "e.exr").at(1, 2, 0), 0.25f);
+  write_exr(dir / "e.exr", one);
+  EXPECT_EQ(read_image(dir / "e.exr").at(1, 2, 0), 0.25f);
   EXPECT_EQ(filesIn(dir), 2u);
 }
 
@@ -85,12 +85,12 @@ TEST(Images, FailedWriteLeavesTheOldFile) {
   const fs::path dir = scratch("fail");
   Image img(2, 2, 4);
   img.at(0, 0, 0) = 0.5f;
-  writeExr(dir / "v.exr", img);
+  write_exr(dir / "v.exr", img);
   Image bad;  // zero size: the writer refuses it
-  EXPECT_THROW(writeExr(dir / "v.exr", bad), std::runtime_error);
-  EXPECT_EQ(readImage(dir / "v.exr").at(0, 0, 0), 0.5f);
+  EXPECT_THROW(write_exr(dir / "v.exr", bad), std::runtime_error);
+  EXPECT_EQ(read_image(dir / "v.exr").at(0, 0, 0), 0.5f);
   EXPECT_EQ(filesIn(dir), 1u);
-  EXPECT_THROW(writeExr(dir / "missing-folder" / "v.exr", img), std::runtime_error);
+  EXPECT_THROW(write_exr(dir / "missing-folder" / "v.exr", img), std::runtime_error);
 }
 
 TEST(Images, PreviewIsStraightAlphaSrgb) {
@@ -100,15 +100,15 @@ TEST(Images, PreviewIsStraightAlphaSrgb) {
   v.at(0, 0, 0) = 0.5f, v.at(0, 0, 3) = 0.5f;
   v.at(1, 0, 1) = 0.21586f, v.at(1, 0, 3) = 1.0f;  // linear 0.21586 is sRGB 128/255
   v.at(2, 0, 2) = 0.3f;                            // alpha 0: colour dropped
-  const Image8 p = previewFromPremultiplied(v);
+  const Image8 p = preview_from_premultiplied(v);
   EXPECT_EQ(p.pixels[0], 255);
   EXPECT_EQ(p.pixels[3], 128);
   EXPECT_EQ(p.pixels[5], 128);
   EXPECT_EQ(p.pixels[7], 255);
   EXPECT_EQ(p.pixels[10], 0);
   EXPECT_EQ(p.pixels[11], 0);
-  writePng(dir / "p.png", p);
-  const Image back = readImage(dir / "p.png");  // stored straight, read back raw
+  write_png(dir / "p.png", p);
+  const Image back = read_image(dir / "p.png");  // stored straight, read back raw
   EXPECT_NEAR(back.at(0, 0, 0), 1.0f, 1e-6);
   EXPECT_NEAR(back.at(0, 0, 3), 128 / 255.0f, 1e-6);
   EXPECT_NEAR(back.at(1, 0, 1), 128 / 255.0f, 1e-6);
@@ -119,7 +119,7 @@ TEST(Images, HeatMapIsMonotoneAndTransparentOutside) {
   int brighter = 0;
   for (int e = -14; e <= 1; ++e) {
     std::uint8_t rgb[3];
-    heatColour(std::ldexp(1.0, e), rgb);
+    heat_colour(std::ldexp(1.0, e), rgb);
     const int sum = rgb[0] + rgb[1] + rgb[2], prevSum = prev[0] + prev[1] + prev[2];
     EXPECT_GE(sum, prevSum);
     brighter += sum > prevSum;
@@ -128,13 +128,13 @@ TEST(Images, HeatMapIsMonotoneAndTransparentOutside) {
   EXPECT_GE(brighter, 10);
   Image err(2, 1, 1);
   err.at(0, 0, 0) = 0.1f;
-  const Image8 h = heatMap(err, {1, 0});
+  const Image8 h = heat_map(err, {1, 0});
   EXPECT_EQ(h.pixels[3], 255);
   EXPECT_EQ(h.pixels[7], 0);
 }
 
 TEST(Scene, DemoSceneParses) {
-  const Scene s = readScene(fs::path(SHADEBAKE_SOURCE_DIR) / "assets/scenes/demo.json");
+  const Scene s = read_scene(fs::path(SHADEBAKE_SOURCE_DIR) / "assets/scenes/demo.json");
   EXPECT_EQ(s.name, "demo");
   ASSERT_EQ(s.models.size(), 4u);
   EXPECT_EQ(s.models[0].surface, "teapot");
@@ -149,13 +149,13 @@ TEST(Scene, DemoSceneParses) {
   EXPECT_EQ((*floor.resolution)[0], 512);
   EXPECT_EQ(*floor.arith, "aa");
   // translate(-1.2, 0, 0) * scale(0.5)
-  EXPECT_DOUBLE_EQ(s.models[0].worldFromObject[0][0], 0.5);
-  EXPECT_DOUBLE_EQ(s.models[0].worldFromObject[3][0], -1.2);
+  EXPECT_DOUBLE_EQ(s.models[0].world_from_object[0][0], 0.5);
+  EXPECT_DOUBLE_EQ(s.models[0].world_from_object[3][0], -1.2);
 }
 
 TEST(Scene, TransformsComposeTranslateRotateScale) {
   const Json j = Json::parse(R"({"translate": [1, 2, 3], "rotate": [90, 0, 0, 1], "scale": [2, 1, 1]})");
-  const glm::dmat4 m = parseTransform(JsonNode(j, "f", "t"));
+  const glm::dmat4 m = parse_transform(JsonNode(j, "f", "t"));
   const glm::dvec4 p = m * glm::dvec4(1, 0, 0, 1);  // scaled to (2,0,0), rotated to (0,2,0), moved
   EXPECT_NEAR(p.x, 1, 1e-12);
   EXPECT_NEAR(p.y, 4, 1e-12);
@@ -228,24 +228,24 @@ TEST(Scene, RejectsBadInputWithOneLineMessages) {
 
 TEST(Scene, SyntaxErrorsNameLineAndColumn) {
   const fs::path dir = scratch("syntax");
-  writeFileAtomically(dir / "bad.json", "{\n  \"name\": \"x\",\n  \"version\" 1\n}\n");
+  write_file_atomically(dir / "bad.json", "{\n  \"name\": \"x\",\n  \"version\" 1\n}\n");
   try {
-    readScene(dir / "bad.json");
+    read_scene(dir / "bad.json");
     FAIL() << "accepted a broken file";
   } catch (const InputError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("bad.json:3:"), std::string::npos) << m;
     EXPECT_NE(m.find("invalid JSON"), std::string::npos) << m;
   }
-  EXPECT_THROW(readScene(dir / "absent.json"), InputError);
+  EXPECT_THROW(read_scene(dir / "absent.json"), InputError);
 }
 
 TEST(Manifest, RoundTrip) {
   const fs::path dir = scratch("manifest");
   Manifest m;
   m.scene = "demo";
-  m.camera = defaultCamera();
-  m.lights = defaultLights();
+  m.camera = default_camera();
+  m.lights = default_lights();
   ManifestObject o;
   o.name = "teapot";
   o.material = "blue_marble";
@@ -253,22 +253,23 @@ TEST(Manifest, RoundTrip) {
   o.gltf = "teapot/model.gltf";
   o.texture = {"teapot/texture/value.exr", "teapot/texture/error.exr", "teapot/texture/stats.json"};
   m.objects.push_back(o);
-  writeManifest(dir / "manifest.json", m);
-  const Json j = readJsonFile(dir / "manifest.json");
+  write_manifest(dir / "manifest.json", m);
+  const Json j = read_json_file(dir / "manifest.json");
   EXPECT_EQ(j["format"], "shadebake-bake");
   EXPECT_EQ(j["version"], 1);
   EXPECT_EQ(j["lights"][1]["type"], "distant");
   EXPECT_EQ(j["lights"][1]["direction"].size(), 3u);
   EXPECT_FALSE(j["lights"][0].contains("direction"));
   EXPECT_EQ(j["objects"][0]["display"], "texture");
-  const Manifest back = readManifest(dir / "manifest.json");
+  const Manifest back = read_manifest(dir / "manifest.json");
   EXPECT_EQ(back.objects.at(0).texture.error, "teapot/texture/error.exr");
   EXPECT_EQ(back.lights.at(1).direction, m.lights.at(1).direction);
   EXPECT_EQ(back.camera.eye, m.camera.eye);
   // A missing required key is an error naming it.
-  writeFileAtomically(dir / "broken.json", R"({"format": "shadebake-bake", "version": 1, "scene": "x", "lights": []})");
+  write_file_atomically(dir / "broken.json",
+                        R"({"format": "shadebake-bake", "version": 1, "scene": "x", "lights": []})");
   try {
-    readManifest(dir / "broken.json");
+    read_manifest(dir / "broken.json");
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("missing required key 'objects'"), std::string::npos) << e.what();
@@ -280,12 +281,12 @@ TEST(Manifest, RoundTrip) {
 // and what the viewer could not show is an error naming the object.
 TEST(Manifest, OptionalKeysTakeTheirDefaultsAndDisplayModesNeedTheirEntries) {
   const fs::path dir = scratch("manifest-optional");
-  writeFileAtomically(dir / "manifest.json",
-                      R"({"format": "shadebake-bake", "version": 1,
+  write_file_atomically(dir / "manifest.json",
+                        R"({"format": "shadebake-bake", "version": 1,
                           "objects": [{"name": "a", "gltf": "a/model.gltf", "texture": {"value": "a/value.exr"}},
                                       {"name": "b", "gltf": "b/model.gltf", "display": "gltf"}]})");
-  const Manifest m = readManifest(dir / "manifest.json");
-  EXPECT_FALSE(m.hasCamera);
+  const Manifest m = read_manifest(dir / "manifest.json");
+  EXPECT_FALSE(m.has_camera);
   EXPECT_TRUE(m.lights.empty());
   EXPECT_EQ(m.scene, dir.filename().string());
   ASSERT_EQ(m.objects.size(), 2u);
@@ -299,16 +300,16 @@ TEST(Manifest, OptionalKeysTakeTheirDefaultsAndDisplayModesNeedTheirEntries) {
       {R"({"name": "c", "gltf": "c.gltf", "display": "hologram"})", "unknown display mode 'hologram'"},
   };
   for (const auto& [object, message] : bad) {
-    writeFileAtomically(dir / "bad.json",
-                        std::string(R"({"format": "shadebake-bake", "version": 1, "objects": [)") + object + "]}");
+    write_file_atomically(dir / "bad.json",
+                          std::string(R"({"format": "shadebake-bake", "version": 1, "objects": [)") + object + "]}");
     try {
-      readManifest(dir / "bad.json");
+      read_manifest(dir / "bad.json");
       ADD_FAILURE() << object;
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
     }
   }
-  writeFileAtomically(dir / "fov.json", R"({"format": "shadebake-bake", "version": 1, "camera": {"eye": [0, 0, 1],
+  write_file_atomically(dir / "fov.json", R"({"format": "shadebake-bake", "version": 1, "camera": {"eye": [0, 0, 1],
       "target": [0, 0, 0], "fov_y_deg": 180}, "objects": [{"name": "b", "gltf": "b.gltf", "display": "gltf"}]})");
-  EXPECT_THROW(readManifest(dir / "fov.json"), InputError);
+  EXPECT_THROW(read_manifest(dir / "fov.json"), InputError);
 }

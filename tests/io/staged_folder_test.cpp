@@ -52,10 +52,10 @@ TEST(StagedFolder, TwoStagersOfOneFolderTakeTurnsAndKeepEachOthersParts) {
 // Files replaced together: one never written fails the commit, and nothing is replaced.
 TEST(AtomicFileSet, UnwrittenStagedFileFailsTheCommitAndReplacesNothing) {
   const fs::path folder = test_support::test_folder();
-  bake::io::writeFileAtomically(folder / "a.txt", "old");
+  bake::io::write_file_atomically(folder / "a.txt", "old");
   {
     bake::io::AtomicFileSet files;
-    bake::io::writeFileAtomically(files.stage(folder / "a.txt"), "new");
+    bake::io::write_file_atomically(files.stage(folder / "a.txt"), "new");
     files.stage(folder / "b.txt");  // never written
     EXPECT_THROW(files.commit(), std::runtime_error);
   }

@@ -97,7 +97,7 @@ void expect_no_view_refinement(const char* shader) {
     EXPECT_EQ(s.max_split_level[3], 0);
     EXPECT_GT(s.max_split_level[0], 0);  // while the surface was refined
     leaves += s.leaves;
-    evaluations += s.sampler.shaderEvaluations;
+    evaluations += s.sampler.shader_evaluations;
   }
   EXPECT_GT(evaluations, 0u);
   std::printf(

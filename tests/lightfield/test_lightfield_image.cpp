@@ -95,12 +95,12 @@ const Baked& baked() {
 // scene file (same mesh, material, lights and footprint), but shaded directly per ray.
 const lightfield::ShadingScene& shading_scene() {
   static const lightfield::ShadingScene s = [] {
-    const bake::io::Scene scene = bake::io::readScene(kDemo);
+    const bake::io::Scene scene = bake::io::read_scene(kDemo);
     const bake::io::Model* teapot = nullptr;
     for (const bake::io::Model& m : scene.models)
       if (m.name == "teapot") teapot = &m;
     if (!teapot) throw std::runtime_error("demo scene without a teapot");
-    const bake::SceneObject object = bake::makeSceneObject(scene, *teapot);
+    const bake::SceneObject object = bake::make_scene_object(scene, *teapot);
     lightfield::ShadingScene r =
         lightfield::make_shading_scene(object.surface->tessellate(kMeshRes), object.material, object.lights);
     r.eye = object.eye;

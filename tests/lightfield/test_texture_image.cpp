@@ -81,11 +81,11 @@ struct Shaded {
 const std::vector<Shaded>& objects() {
   static const std::vector<Shaded> all = [] {
     std::vector<Shaded> r;
-    const bake::io::Scene scene = bake::io::readScene(kDemo);
+    const bake::io::Scene scene = bake::io::read_scene(kDemo);
     for (const bake::io::Model& m : scene.models) {
       if (m.name != "teapot" && m.name != "sphere") continue;
       Shaded s;
-      s.object = std::make_unique<bake::SceneObject>(bake::makeSceneObject(scene, m));
+      s.object = std::make_unique<bake::SceneObject>(bake::make_scene_object(scene, m));
       std::ifstream in(baked() / m.name / "texture" / "stats.json");
       const nlohmann::json stats = nlohmann::json::parse(in);
       const bake::SceneObject& object = *s.object;
@@ -154,10 +154,10 @@ Rgba8 reference_image(const render::OrbitCamera& camera, std::vector<std::uint8_
 
 // The demo scene's camera as an orbit camera.
 render::OrbitCamera demo_camera() {
-  const bake::io::Scene scene = bake::io::readScene(kDemo);
+  const bake::io::Scene scene = bake::io::read_scene(kDemo);
   render::OrbitCamera c;
   c.target = glm::dvec3(scene.camera.target[0], scene.camera.target[1], scene.camera.target[2]);
-  c.fov_y_deg = scene.camera.fovYDeg;
+  c.fov_y_deg = scene.camera.fov_y_deg;
   c.look_from(glm::dvec3(scene.camera.eye[0], scene.camera.eye[1], scene.camera.eye[2]));
   return c;
 }

@@ -73,12 +73,12 @@ struct Escapes {
 Escapes check(const TextureBuffers& b, int texels, int pointsPerSide, bool mpfr, std::uint64_t seed) {
   Escapes e;
   for (int k = 0; k < texels; ++k) {
-    const std::uint64_t h = mixBits(seed + static_cast<std::uint64_t>(k));
+    const std::uint64_t h = mix_bits(seed + static_cast<std::uint64_t>(k));
     const std::int64_t i = static_cast<std::int64_t>(h % static_cast<std::uint64_t>(b.width));
     const std::int64_t j = static_cast<std::int64_t>((h >> 32) % static_cast<std::uint64_t>(b.height));
     const std::size_t q = 4 * b.index(i, j);
     for (int p = 0; p < pointsPerSide * pointsPerSide; ++p) {
-      const auto u = stratifiedPoint(p, Strata{pointsPerSide, pointsPerSide}, h);
+      const auto u = stratified_point(p, Strata{pointsPerSide, pointsPerSide}, h);
       const double s = (static_cast<double>(i) + u[0]) / static_cast<double>(b.width);
       const double t = (static_cast<double>(j) + u[1]) / static_cast<double>(b.height);
       for (int c = 0; c < 4; ++c) {
@@ -98,7 +98,7 @@ Escapes check(const TextureBuffers& b, int texels, int pointsPerSide, bool mpfr,
   return e;
 }
 
-double meanWidth(const TextureBuffers& b, int c) {
+double mean_width(const TextureBuffers& b, int c) {
   double sum = 0;
   for (std::size_t k = 0; k < b.state.size(); ++k) sum += b.upper[4 * k + c] - b.lower[4 * k + c];
   return sum / static_cast<double>(b.state.size());
@@ -113,13 +113,13 @@ TEST(AaSampler, PointSamplesStayInsideTheBounds) {
     const AreaEvaluator& f = arith == Arithmetic::Affine ? static_cast<const AreaEvaluator&>(affine) : interval;
     TextureBuffers b(1, 1, 4);
     // A loose tolerance so that many texels are reconstructed from regions larger than a texel.
-    const TextureSummary s = bakeTexture(f, nullptr, settings(64, 0.05), 0, b);
-    EXPECT_GT(s.sampler.areaSamples, 100u);
+    const TextureSummary s = bake_texture(f, nullptr, settings(64, 0.05), 0, b);
+    EXPECT_GT(s.sampler.area_samples, 100u);
     const Escapes d = check(b, 200, 32, false, 1);
     EXPECT_EQ(d.tested, 200L * 1024 * 4);
-    EXPECT_EQ(d.escaped, 0) << arithmeticName(arith);
+    EXPECT_EQ(d.escaped, 0) << arithmetic_name(arith);
     const Escapes m = check(b, 8, 16, true, 2);
-    EXPECT_EQ(m.escaped, 0) << arithmeticName(arith) << " (mpfr)";
+    EXPECT_EQ(m.escaped, 0) << arithmetic_name(arith) << " (mpfr)";
   }
 }
 
@@ -129,13 +129,13 @@ TEST(AaSampler, AffineKeepsDependenciesThatIntervalsLose) {
   TextureBuffers a(1, 1, 4), i(1, 1, 4);
   // A tolerance nothing meets: both refine every texel to the finest level. Texels are large
   // (8 x 8 texture) so that the dependency problem of intervals shows.
-  const TextureSummary sa = bakeTexture(affine, nullptr, settings(8, 1e-9), 0, a);
-  const TextureSummary si = bakeTexture(interval, nullptr, settings(8, 1e-9), 0, i);
+  const TextureSummary sa = bake_texture(affine, nullptr, settings(8, 1e-9), 0, a);
+  const TextureSummary si = bake_texture(interval, nullptr, settings(8, 1e-9), 0, i);
   EXPECT_EQ(sa.sampler.levels.back().evaluated, 8u * 8u);
   EXPECT_EQ(si.sampler.levels.back().evaluated, 8u * 8u);
   for (int c = 0; c < 4; ++c) {
-    std::printf("channel %d: mean texel bound width AA %.4f IA %.4f\n", c, meanWidth(a, c), meanWidth(i, c));
-    EXPECT_LT(meanWidth(a, c), 0.9 * meanWidth(i, c)) << "channel " << c;
+    std::printf("channel %d: mean texel bound width AA %.4f IA %.4f\n", c, mean_width(a, c), mean_width(i, c));
+    EXPECT_LT(mean_width(a, c), 0.9 * mean_width(i, c)) << "channel " << c;
   }
 }
 
@@ -145,22 +145,22 @@ TEST(AaSampler, AffineReconstructsGradientsInsideCoarseRegions) {
   FunctionAreaEvaluator<aa::Affine, Analytic, 4> affine(Analytic{});
   FunctionAreaEvaluator<aa::Interval, Analytic, 4> interval(Analytic{});
   TextureBuffers a(1, 1, 4), i(1, 1, 4);
-  const TextureSummary sa = bakeTexture(affine, nullptr, settings(128, 0.1), 0, a);
-  const TextureSummary si = bakeTexture(interval, nullptr, settings(128, 0.1), 0, i);
-  EXPECT_LT(sa.sampler.areaSamples * 2, si.sampler.areaSamples);
+  const TextureSummary sa = bake_texture(affine, nullptr, settings(128, 0.1), 0, a);
+  const TextureSummary si = bake_texture(interval, nullptr, settings(128, 0.1), 0, i);
+  EXPECT_LT(sa.sampler.area_samples * 2, si.sampler.area_samples);
 }
 
 TEST(AaSampler, SameOutputForOneAndManyThreads) {
   FunctionAreaEvaluator<aa::Affine, Analytic, 4> affine(Analytic{});
   TextureSettings ts = settings(80, 0.02, 1);
-  ts.subLevels = 1;
+  ts.sub_levels = 1;
   TextureBuffers one(1, 1, 4), many(1, 1, 4);
-  bakeTexture(affine, nullptr, ts, 0, one);
+  bake_texture(affine, nullptr, ts, 0, one);
   ts.sampler.threads = 3;
-  ts.sampler.parallelGrainCells = 4;
-  bakeTexture(affine, nullptr, ts, 0, many);
+  ts.sampler.parallel_grain_cells = 4;
+  bake_texture(affine, nullptr, ts, 0, many);
   EXPECT_EQ(std::memcmp(one.lower.data(), many.lower.data(), one.lower.size() * 4), 0);
   EXPECT_EQ(std::memcmp(one.upper.data(), many.upper.data(), one.upper.size() * 4), 0);
   EXPECT_EQ(std::memcmp(one.value.data(), many.value.data(), one.value.size() * 4), 0);
-  EXPECT_EQ(std::memcmp(one.meanLower.data(), many.meanLower.data(), one.meanLower.size() * 4), 0);
+  EXPECT_EQ(std::memcmp(one.mean_lower.data(), many.mean_lower.data(), one.mean_lower.size() * 4), 0);
 }

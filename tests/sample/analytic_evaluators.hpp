@@ -23,20 +23,20 @@ class LinearEvaluator : public AreaEvaluator, public PointFunction {
   mutable std::atomic<int> calls{0};
   void evaluate(const Domain& domain, const Region& region, AreaSample& out) const override {
     ++calls;
-    const AxisRange s = axisRange(domain, region, 0), t = axisRange(domain, region, 1);
+    const AxisRange s = axis_range(domain, region, 0), t = axis_range(domain, region, 1);
     out = AreaSample{};
     for (int k = 0; k < 4; ++k) {
       ChannelForm& f = out.channel[k];
       f.centre = a[k] + b[k] * s.centre + c[k] * t.centre;
-      f.slope[0] = b[k] * s.halfWidth;
-      f.slope[1] = c[k] * t.halfWidth;
+      f.slope[0] = b[k] * s.half_width;
+      f.slope[1] = c[k] * t.half_width;
       f.rest = outward(std::abs(a[k]) + std::abs(b[k] * s.centre) + std::abs(c[k] * t.centre) + std::abs(f.slope[0]) +
                        std::abs(f.slope[1])) +
                std::abs(b[k]) * s.error + std::abs(c[k]) * t.error;
       const double r = std::abs(f.slope[0]) + std::abs(f.slope[1]) + f.rest;
       f.lower = f.centre - 2 * r;  // deliberately loose: the form's reconstruction must do better
       f.upper = f.centre + 2 * r;
-      f.groupWidth[0] = 2 * r;
+      f.group_width[0] = 2 * r;
     }
   }
   bool evaluate(const std::array<double, kMaxAxes>& x, std::array<double, kMaxChannels>& v) const override {
@@ -52,14 +52,14 @@ class QuadraticEvaluator : public AreaEvaluator, public PointFunction {
   int channels() const override { return 1; }
   Arithmetic arithmetic() const override { return Arithmetic::Affine; }
   void evaluate(const Domain& domain, const Region& region, AreaSample& out) const override {
-    const AxisRange s = axisRange(domain, region, 0), t = axisRange(domain, region, 1);
+    const AxisRange s = axis_range(domain, region, 0), t = axis_range(domain, region, 1);
     out = AreaSample{};
     ChannelForm& f = out.channel[0];
     f.centre =
-        s.centre * s.centre + s.halfWidth * s.halfWidth / 2 + t.centre * t.centre + t.halfWidth * t.halfWidth / 2;
-    f.slope[0] = 2 * s.centre * s.halfWidth;
-    f.slope[1] = 2 * t.centre * t.halfWidth;
-    f.rest = s.halfWidth * s.halfWidth / 2 + t.halfWidth * t.halfWidth / 2;
+        s.centre * s.centre + s.half_width * s.half_width / 2 + t.centre * t.centre + t.half_width * t.half_width / 2;
+    f.slope[0] = 2 * s.centre * s.half_width;
+    f.slope[1] = 2 * t.centre * t.half_width;
+    f.rest = s.half_width * s.half_width / 2 + t.half_width * t.half_width / 2;
     f.rest +=
         outward(std::abs(f.centre) + std::abs(f.slope[0]) + std::abs(f.slope[1]) + f.rest) + 4 * (s.error + t.error);
     // The exact range of a sum of squares over the box.
@@ -71,7 +71,7 @@ class QuadraticEvaluator : public AreaEvaluator, public PointFunction {
     const auto [tl, tu] = sq(t.lo, t.hi);
     f.lower = (sl + tl) * (1 - 4 * std::numeric_limits<double>::epsilon());
     f.upper = (su + tu) * (1 + 4 * std::numeric_limits<double>::epsilon());
-    f.groupWidth[0] = 2 * (std::abs(f.slope[0]) + std::abs(f.slope[1]) + f.rest);
+    f.group_width[0] = 2 * (std::abs(f.slope[0]) + std::abs(f.slope[1]) + f.rest);
   }
   bool evaluate(const std::array<double, kMaxAxes>& x, std::array<double, kMaxChannels>& v) const override {
     v[0] = x[0] * x[0] + x[1] * x[1];
@@ -89,7 +89,7 @@ class DiscEvaluator : public AreaEvaluator, public PointFunction {
   mutable std::atomic<long> calls{0};
   void evaluate(const Domain& domain, const Region& region, AreaSample& out) const override {
     ++calls;
-    const AxisRange s = axisRange(domain, region, 0), t = axisRange(domain, region, 1);
+    const AxisRange s = axis_range(domain, region, 0), t = axis_range(domain, region, 1);
     // nearest and farthest squared distance of the box from the centre
     auto near = [](double lo, double hi) { return lo > 0.5 ? lo - 0.5 : hi < 0.5 ? 0.5 - hi : 0.0; };
     auto far = [](double lo, double hi) { return std::max(std::abs(lo - 0.5), std::abs(hi - 0.5)); };

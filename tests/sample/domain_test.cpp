@@ -20,13 +20,13 @@ TEST(Domain, AxisRangeIsExactForPowerOfTwoAndBoundedOtherwise) {
   Region r;
   r.lo = {8, 3};
   r.hi = {16, 4};
-  const AxisRange s = axisRange(d, r, 0);
+  const AxisRange s = axis_range(d, r, 0);
   EXPECT_EQ(s.centre, 12.0 / 64);
-  EXPECT_EQ(s.halfWidth, 4.0 / 64);
+  EXPECT_EQ(s.half_width, 4.0 / 64);
   EXPECT_EQ(s.error, 0.0);
-  const AxisRange t = axisRange(d, r, 1);
+  const AxisRange t = axis_range(d, r, 1);
   EXPECT_NEAR(t.centre, -1.0 + 3.5 * 0.3, 1e-15);
-  EXPECT_NEAR(t.halfWidth, 0.15, 1e-15);
+  EXPECT_NEAR(t.half_width, 0.15, 1e-15);
   EXPECT_GT(t.error, 0.0);
   EXPECT_LT(t.error, 1e-13);
   EXPECT_LE(t.lo, -1.0 + 0.9);
@@ -38,11 +38,11 @@ TEST(Domain, SplitsStayCellAlignedThenHalveCells) {
   d.axes = 2;
   d.axis[0] = Axis{5, 0, 1, 0};
   d.axis[1] = Axis{1, 0, 1, 0};
-  d.subLevels = 2;  // 4 units per cell
-  Region root = rootRegion(d);
+  d.sub_levels = 2;  // 4 units per cell
+  Region root = root_region(d);
   EXPECT_EQ(root.hi[0], 20);
   std::array<Region, 1 << kMaxAxes> c;
-  ASSERT_EQ(splitRegion(d, root, 0b11, c), 4);
+  ASSERT_EQ(split_region(d, root, 0b11, c), 4);
   // Axis 0 (5 cells) splits at a cell boundary: 2 + 3 cells; axis 1 (one cell) halves the cell.
   EXPECT_EQ(c[0].lo[0], 0);
   EXPECT_EQ(c[0].hi[0], 8);
@@ -51,12 +51,12 @@ TEST(Domain, SplitsStayCellAlignedThenHalveCells) {
   EXPECT_EQ(c[0].hi[1], 2);
   EXPECT_EQ(c[2].lo[1], 2);
   EXPECT_EQ(c[3].depth, 1);
-  EXPECT_EQ(cellsTouched(d, c[1]), 3);
-  EXPECT_FALSE(coversWholeCells(d, c[1]));
+  EXPECT_EQ(cells_touched(d, c[1]), 3);
+  EXPECT_FALSE(covers_whole_cells(d, c[1]));
   // Cell placement inside a region in normalised coordinates.
-  const CellPlace p = cellPlace(d, c[1], {3, 0});
+  const CellPlace p = cell_place(d, c[1], {3, 0});
   EXPECT_DOUBLE_EQ(p.centre[0], (2.0 * 14 - 8 - 20) / 12);
-  EXPECT_DOUBLE_EQ(p.halfSize[0], 4.0 / 12);
+  EXPECT_DOUBLE_EQ(p.half_size[0], 4.0 / 12);
 }
 
 namespace {
@@ -67,16 +67,16 @@ class OneAxisEvaluator : public AreaEvaluator {
   int channels() const override { return 1; }
   Arithmetic arithmetic() const override { return Arithmetic::Affine; }
   void evaluate(const Domain& domain, const Region& region, AreaSample& out) const override {
-    const AxisRange x = axisRange(domain, region, axis_);
+    const AxisRange x = axis_range(domain, region, axis_);
     // f = x^2: exact affine form plus remainder (see QuadraticEvaluator).
     out = AreaSample{};
     ChannelForm& f = out.channel[0];
-    f.centre = x.centre * x.centre + x.halfWidth * x.halfWidth / 2;
-    f.slope[axis_] = 2 * x.centre * x.halfWidth;
-    f.rest = x.halfWidth * x.halfWidth / 2 * (1 + 1e-12) + 1e-300;
+    f.centre = x.centre * x.centre + x.half_width * x.half_width / 2;
+    f.slope[axis_] = 2 * x.centre * x.half_width;
+    f.rest = x.half_width * x.half_width / 2 * (1 + 1e-12) + 1e-300;
     f.lower = -1e9;
     f.upper = 1e9;
-    f.groupWidth[static_cast<std::size_t>(domain.axis[axis_].group)] = 2 * (std::abs(f.slope[axis_]) + f.rest);
+    f.group_width[static_cast<std::size_t>(domain.axis[axis_].group)] = 2 * (std::abs(f.slope[axis_]) + f.rest);
     std::lock_guard lock(mutex);
     leaves.push_back(region);
   }
@@ -111,15 +111,15 @@ TEST(Provenance, SplitsOnlyTheGroupThatContributes) {
     // Depends on the surface only: no region is ever split along the view axis.
     OneAxisEvaluator f(0);
     NullSink sink;
-    const SamplerStats st = sampleAdaptively(d, f, nullptr, sink, s);
-    EXPECT_GT(st.areaSamples, 1u);
+    const SamplerStats st = sample_adaptively(d, f, nullptr, sink, s);
+    EXPECT_GT(st.area_samples, 1u);
     for (const Region& r : f.leaves) EXPECT_EQ(r.span(2), 32);
   }
   {
     // Depends on the third axis only: the surface axes stay whole.
     OneAxisEvaluator f(2);
     NullSink sink;
-    sampleAdaptively(d, f, nullptr, sink, s);
+    sample_adaptively(d, f, nullptr, sink, s);
     bool splitThird = false;
     for (const Region& r : f.leaves) {
       EXPECT_EQ(r.span(0), 32);
@@ -137,24 +137,24 @@ TEST(Provenance, WithoutAttributionEverySplittableAxisSplits) {
   sample.channel[0].upper = 1;
   sample.channel[0].rest = 0.5;
   SamplerSettings s;
-  Region r = rootRegion(d);
-  EXPECT_EQ(chooseSplitAxes(d, r, sample, 1, s), 0b111u);
+  Region r = root_region(d);
+  EXPECT_EQ(choose_split_axes(d, r, sample, 1, s), 0b111u);
   r.hi[2] = 1;  // a single unit on axis 2: not splittable
-  EXPECT_EQ(chooseSplitAxes(d, r, sample, 1, s), 0b011u);
+  EXPECT_EQ(choose_split_axes(d, r, sample, 1, s), 0b011u);
   // Attribution to group 2 only.
-  sample.channel[0].groupWidth[2] = 1.0;
-  r = rootRegion(d);
-  EXPECT_EQ(chooseSplitAxes(d, r, sample, 1, s), 0b100u);
+  sample.channel[0].group_width[2] = 1.0;
+  r = root_region(d);
+  EXPECT_EQ(choose_split_axes(d, r, sample, 1, s), 0b100u);
   // Both groups within half of each other: both split.
-  sample.channel[0].groupWidth[1] = 0.6;
-  EXPECT_EQ(chooseSplitAxes(d, r, sample, 1, s), 0b111u);
+  sample.channel[0].group_width[1] = 0.6;
+  EXPECT_EQ(choose_split_axes(d, r, sample, 1, s), 0b111u);
 }
 
 TEST(ChartMask, ConservativeAgainstDensePointTest) {
   const std::vector<UvTriangle> tris = {UvTriangle{{0.1, 0.8, 0.3}, {0.2, 0.35, 0.9}},
                                         UvTriangle{{0.6, 0.95, 0.95}, {0.6, 0.6, 0.95}},
                                         UvTriangle{{0.5, 0.5, 0.5}, {0.1, 0.2, 0.3}}};  // zero area
-  const ChartMask m = ChartMask::fromTriangles(tris, 40, 30);
+  const ChartMask m = ChartMask::from_triangles(tris, 40, 30);
   auto inside = [](const UvTriangle& t, double s, double u) {
     auto edge = [&](int a, int b) { return (t.s[b] - t.s[a]) * (u - t.t[a]) - (t.t[b] - t.t[a]) * (s - t.s[a]); };
     const double e0 = edge(0, 1), e1 = edge(1, 2), e2 = edge(2, 0);
@@ -165,7 +165,7 @@ TEST(ChartMask, ConservativeAgainstDensePointTest) {
     for (int i = 0; i < 40; ++i) {
       bool hit = false;
       for (int k = 0; k < 256 && !hit; ++k) {
-        const auto p = stratifiedPoint(k, Strata{16, 16}, 7);
+        const auto p = stratified_point(k, Strata{16, 16}, 7);
         const double s = (i + p[0]) / 40, t = (j + p[1]) / 30;
         for (int q = 0; q < 2; ++q) hit = hit || inside(tris[q], s, t);
       }
@@ -175,10 +175,10 @@ TEST(ChartMask, ConservativeAgainstDensePointTest) {
       }
     }
   // Conservative, but not wildly so: at most the texels that the edges pass through are added.
-  EXPECT_GE(m.coveredCount(), coveredByPoints);
-  EXPECT_LT(m.coveredCount(), coveredByPoints + 150);
+  EXPECT_GE(m.covered_count(), coveredByPoints);
+  EXPECT_LT(m.covered_count(), coveredByPoints + 150);
   // The zero-area triangle alone covers nothing.
-  EXPECT_EQ(ChartMask::fromTriangles({tris[2]}, 40, 30).coveredCount(), 0);
+  EXPECT_EQ(ChartMask::from_triangles({tris[2]}, 40, 30).covered_count(), 0);
   // Classification of regions.
   Domain d;
   d.axis[0] = Axis{40, 0, 1, 0};
@@ -198,12 +198,12 @@ TEST(Join, JoinedFormContainsBothForms) {
   ChannelForm a, b;
   a.centre = 0.3, a.slope[0] = 0.1, a.slope[1] = -0.05, a.rest = 0.01, a.lower = 0.1, a.upper = 0.5;
   b.centre = 0.6, b.slope[0] = -0.2, b.slope[1] = 0.02, b.rest = 0.03, b.lower = 0.3, b.upper = 0.9;
-  const ChannelForm j = joinForms(a, b, 2);
+  const ChannelForm j = join_forms(a, b, 2);
   EXPECT_EQ(j.lower, 0.1);
   EXPECT_EQ(j.upper, 0.9);
   for (int k = 0; k < 1000; ++k) {
-    const double e0 = 2 * unitFromBits(mixBits(static_cast<std::uint64_t>(k))) - 1;
-    const double e1 = 2 * unitFromBits(mixBits(static_cast<std::uint64_t>(k) + 99999)) - 1;
+    const double e0 = 2 * unit_from_bits(mix_bits(static_cast<std::uint64_t>(k))) - 1;
+    const double e1 = 2 * unit_from_bits(mix_bits(static_cast<std::uint64_t>(k) + 99999)) - 1;
     const double jv = j.centre + j.slope[0] * e0 + j.slope[1] * e1;
     for (const ChannelForm* f : {&a, &b}) {
       const double v = f->centre + f->slope[0] * e0 + f->slope[1] * e1;

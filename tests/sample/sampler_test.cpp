@@ -37,7 +37,7 @@ int escapes(const PointFunction& f, const TextureBuffers& b, int n) {
     for (std::int64_t i = 0; i < b.width; ++i) {
       if (b.state[b.index(i, j)] != TexelState::Baked) continue;
       for (int k = 0; k < n * n; ++k) {
-        const auto p = stratifiedPoint(k, Strata{n, n}, static_cast<std::uint64_t>(j * b.width + i));
+        const auto p = stratified_point(k, Strata{n, n}, static_cast<std::uint64_t>(j * b.width + i));
         x[0] = (static_cast<double>(i) + p[0]) / static_cast<double>(b.width);
         x[1] = (static_cast<double>(j) + p[1]) / static_cast<double>(b.height);
         f.evaluate(x, v);
@@ -56,9 +56,9 @@ TEST(Sampler, LinearFunctionIsOneAreaSampleWithExactTexels) {
   LinearEvaluator f;
   TextureBuffers out(1, 1, 4);
   // Per-texel width of a linear function is |b|/W + |c|/H <= 0.7/32: within tolerance 1/32.
-  const TextureSummary s = bakeTexture(f, nullptr, settings(32, 32, 1.0 / 32), 0, out);
-  EXPECT_EQ(s.sampler.areaSamples, 1u);
-  EXPECT_EQ(s.coveredTexels, 32 * 32);
+  const TextureSummary s = bake_texture(f, nullptr, settings(32, 32, 1.0 / 32), 0, out);
+  EXPECT_EQ(s.sampler.area_samples, 1u);
+  EXPECT_EQ(s.covered_texels, 32 * 32);
   EXPECT_EQ(escapes(f, out, 8), 0);
   // The value at each texel is the function at the texel centre (the linear part, not the mean of
   // the region), and the bound is as wide as the function's range over the texel.
@@ -79,13 +79,13 @@ TEST(Sampler, LinearFunctionIsOneAreaSampleWithExactTexels) {
 TEST(Sampler, TighterToleranceRefinesAndStaysGuaranteed) {
   QuadraticEvaluator f;
   TextureBuffers coarse(1, 1, 1), fine(1, 1, 1);
-  const TextureSummary a = bakeTexture(f, nullptr, settings(64, 64, 0.2), 0, coarse);
+  const TextureSummary a = bake_texture(f, nullptr, settings(64, 64, 0.2), 0, coarse);
   // s^2 + t^2 varies by up to 2/64 + 2/64 across a texel: 0.07 is reachable, barely.
-  const TextureSummary b = bakeTexture(f, nullptr, settings(64, 64, 0.07), 0, fine);
-  EXPECT_LT(a.sampler.areaSamples, b.sampler.areaSamples);
-  EXPECT_LE(a.largestBound, 0.2);
-  EXPECT_LE(b.largestBound, 0.07);
-  EXPECT_GT(b.largestBound, 0.06);
+  const TextureSummary b = bake_texture(f, nullptr, settings(64, 64, 0.07), 0, fine);
+  EXPECT_LT(a.sampler.area_samples, b.sampler.area_samples);
+  EXPECT_LE(a.largest_bound, 0.2);
+  EXPECT_LE(b.largest_bound, 0.07);
+  EXPECT_GT(b.largest_bound, 0.06);
   for (const auto& l : b.sampler.levels) EXPECT_EQ(l.unresolved, 0u);
   EXPECT_EQ(escapes(f, coarse, 6), 0);
   EXPECT_EQ(escapes(f, fine, 6), 0);
@@ -98,31 +98,31 @@ TEST(Sampler, TighterToleranceRefinesAndStaysGuaranteed) {
       EXPECT_EQ(b.sampler.levels[k].evaluated, 4 * (parent.evaluated - parent.accepted));
     }
   }
-  EXPECT_EQ(evaluated, b.sampler.areaSamples);
+  EXPECT_EQ(evaluated, b.sampler.area_samples);
 }
 
 TEST(Sampler, NonPowerOfTwoResolution) {
   QuadraticEvaluator f;
   TextureBuffers out(1, 1, 1);
   // Across a texel the function varies by up to 2/37 + 2/11 = 0.236.
-  const TextureSummary s = bakeTexture(f, nullptr, settings(37, 11, 0.25), 0, out);
-  EXPECT_EQ(s.coveredTexels, 37 * 11);
+  const TextureSummary s = bake_texture(f, nullptr, settings(37, 11, 0.25), 0, out);
+  EXPECT_EQ(s.covered_texels, 37 * 11);
   EXPECT_EQ(escapes(f, out, 6), 0);
-  EXPECT_LE(s.largestBound, 0.25);
-  EXPECT_GT(s.sampler.areaSamples, 1u);
+  EXPECT_LE(s.largest_bound, 0.25);
+  EXPECT_GT(s.sampler.area_samples, 1u);
 }
 
 TEST(Sampler, HardEdgeRefinesOnlyAlongTheEdge) {
   DiscEvaluator f;
   TextureBuffers out(1, 1, 2);
-  const TextureSummary s = bakeTexture(f, nullptr, settings(128, 128, 0.5), 0, out);
+  const TextureSummary s = bake_texture(f, nullptr, settings(128, 128, 0.5), 0, out);
   EXPECT_EQ(escapes(f, out, 8), 0);
   // The circle of radius 0.3 crosses about 2 pi 0.3 128 ~ 240 texels per row of texels it meets;
   // uniform refinement would take 4^7 = 16384 texel samples. The edge texels are [0, 1].
   const std::uint64_t finest = s.sampler.levels.back().evaluated;
   EXPECT_LT(finest, 2000u);
   EXPECT_GT(finest, 400u);
-  EXPECT_LT(s.sampler.areaSamples, 5000u);
+  EXPECT_LT(s.sampler.area_samples, 5000u);
   int edge = 0;
   for (std::size_t k = 0; k < out.state.size(); ++k)
     if (out.upper[4 * k] - out.lower[4 * k] > 0.5) ++edge;
@@ -140,22 +140,22 @@ TEST(Sampler, SubTexelLevelsBoundTheBoxFilteredValue) {
   double widest[2] = {0, 0};
   for (int sub = 0; sub <= 2; sub += 2) {
     TextureSettings ts = settings(16, 16, 1e-6);  // never met: refine to the finest level
-    ts.subLevels = sub;
+    ts.sub_levels = sub;
     TextureBuffers out(1, 1, 1);
-    const TextureSummary s = bakeTexture(f, nullptr, ts, 0, out);
-    EXPECT_EQ(s.maxDepth, 4 + sub);
+    const TextureSummary s = bake_texture(f, nullptr, ts, 0, out);
+    EXPECT_EQ(s.max_depth, 4 + sub);
     EXPECT_EQ(escapes(f, out, 6), 0);
     for (int j = 0; j < 16; ++j)
       for (int i = 0; i < 16; ++i) {
         const double m = exactMean(i / 16.0, (i + 1) / 16.0) + exactMean(j / 16.0, (j + 1) / 16.0);
         const std::size_t q = 4 * out.index(i, j);
-        EXPECT_LE(out.meanLower[q], m);
-        EXPECT_GE(out.meanUpper[q], m);
-        EXPECT_LE(out.meanLower[q], out.value[q]);
-        EXPECT_GE(out.meanUpper[q], out.value[q]);
+        EXPECT_LE(out.mean_lower[q], m);
+        EXPECT_GE(out.mean_upper[q], m);
+        EXPECT_LE(out.mean_lower[q], out.value[q]);
+        EXPECT_GE(out.mean_upper[q], out.value[q]);
         EXPECT_NEAR(out.value[q], m, 1e-3);
       }
-    widest[sub / 2] = s.largestMeanBound;
+    widest[sub / 2] = s.largest_mean_bound;
   }
   EXPECT_LT(widest[1], widest[0] / 8);  // rest shrinks as (1/4)^levels
 }
@@ -163,15 +163,15 @@ TEST(Sampler, SubTexelLevelsBoundTheBoxFilteredValue) {
 TEST(Sampler, SkipsRegionsOutsideTheCharts) {
   DiscEvaluator f;
   // One triangle in the lower-left corner of a 64 x 64 texture.
-  const ChartMask mask = ChartMask::fromTriangles({UvTriangle{{0.05, 0.45, 0.05}, {0.05, 0.05, 0.45}}}, 64, 64);
+  const ChartMask mask = ChartMask::from_triangles({UvTriangle{{0.05, 0.45, 0.05}, {0.05, 0.05, 0.45}}}, 64, 64);
   TextureSettings ts = settings(64, 64, 0.5);
   ts.dilate = 2;
   TextureBuffers out(1, 1, 2);
-  const TextureSummary s = bakeTexture(f, &mask, ts, 0, out);
-  EXPECT_EQ(s.coveredTexels, mask.coveredCount());
+  const TextureSummary s = bake_texture(f, &mask, ts, 0, out);
+  EXPECT_EQ(s.covered_texels, mask.covered_count());
   std::uint64_t skipped = 0;
   for (const auto& l : s.sampler.levels) skipped += l.skipped;
-  const std::vector<float> error = out.rangeWidthPlane();
+  const std::vector<float> error = out.range_width_plane();
   EXPECT_GT(skipped, 0u);
   for (std::int64_t j = 0; j < 64; ++j)
     for (std::int64_t i = 0; i < 64; ++i) {
@@ -200,17 +200,17 @@ TEST(Sampler, OutputDoesNotDependOnThreadCount) {
   QuadraticEvaluator quad;
   for (const AreaEvaluator* f : {static_cast<const AreaEvaluator*>(&disc), static_cast<const AreaEvaluator*>(&quad)}) {
     TextureSettings ts = settings(96, 80, 0.01);
-    ts.subLevels = 1;
+    ts.sub_levels = 1;
     ts.dilate = 1;
     TextureBuffers one(1, 1, 1), many(1, 1, 1);
     ts.sampler.threads = 1;
-    const TextureSummary a = bakeTexture(*f, nullptr, ts, 0, one);
+    const TextureSummary a = bake_texture(*f, nullptr, ts, 0, one);
     ts.sampler.threads = 4;
-    ts.sampler.parallelGrainCells = 2;  // as much task splitting as possible
-    const TextureSummary b = bakeTexture(*f, nullptr, ts, 0, many);
+    ts.sampler.parallel_grain_cells = 2;  // as much task splitting as possible
+    const TextureSummary b = bake_texture(*f, nullptr, ts, 0, many);
     EXPECT_EQ(a.sampler.threads, 1);
     EXPECT_EQ(b.sampler.threads, 4);
-    EXPECT_EQ(a.sampler.areaSamples, b.sampler.areaSamples);
+    EXPECT_EQ(a.sampler.area_samples, b.sampler.area_samples);
     ASSERT_EQ(a.sampler.levels.size(), b.sampler.levels.size());
     for (std::size_t k = 0; k < a.sampler.levels.size(); ++k) {
       EXPECT_EQ(a.sampler.levels[k].evaluated, b.sampler.levels[k].evaluated);
@@ -222,8 +222,8 @@ TEST(Sampler, OutputDoesNotDependOnThreadCount) {
     EXPECT_TRUE(same(one.value, many.value));
     EXPECT_TRUE(same(one.lower, many.lower));
     EXPECT_TRUE(same(one.upper, many.upper));
-    EXPECT_TRUE(same(one.meanLower, many.meanLower));
-    EXPECT_TRUE(same(one.meanUpper, many.meanUpper));
+    EXPECT_TRUE(same(one.mean_lower, many.mean_lower));
+    EXPECT_TRUE(same(one.mean_upper, many.mean_upper));
     EXPECT_TRUE(same(one.state, many.state));
     EXPECT_TRUE(same(one.depth, many.depth));
   }
@@ -234,13 +234,13 @@ TEST(Sampler, PointSamplingIsUniformAndDeterministic) {
   StratifiedEvaluator ps(quad, 16);
   TextureSettings ts = settings(32, 16, 1e-9);
   TextureBuffers a(1, 1, 1), b(1, 1, 1);
-  const TextureSummary sa = bakeTexture(ps, nullptr, ts, 0, a);
+  const TextureSummary sa = bake_texture(ps, nullptr, ts, 0, a);
   ts.sampler.threads = 1;
-  const TextureSummary sb = bakeTexture(ps, nullptr, ts, 0, b);
+  const TextureSummary sb = bake_texture(ps, nullptr, ts, 0, b);
   // Only texel-sized regions are evaluated, each with 16 point samples.
-  EXPECT_EQ(sa.sampler.areaSamples, 32u * 16u);
+  EXPECT_EQ(sa.sampler.area_samples, 32u * 16u);
   EXPECT_EQ(sa.sampler.levels.back().evaluated, 32u * 16u);
-  EXPECT_EQ(sa.sampler.shaderEvaluations, 32u * 16u * 16u);
+  EXPECT_EQ(sa.sampler.shader_evaluations, 32u * 16u * 16u);
   EXPECT_EQ(std::memcmp(a.value.data(), b.value.data(), a.value.size() * 4), 0);
   // The mean of 16 stratified samples of s^2 + t^2 is close to the texel's mean.
   for (int j = 0; j < 16; ++j)
@@ -259,12 +259,12 @@ TEST(Sampler, PointSamplingIsUniformAndDeterministic) {
 
 TEST(Sampler, FloatRoundingIsOutward) {
   const double x = 0.1;  // not a float
-  EXPECT_LT(static_cast<double>(floatDown(x)), x);
-  EXPECT_GT(static_cast<double>(floatUp(x)), x);
-  EXPECT_EQ(floatDown(0.5), 0.5f);
-  EXPECT_EQ(floatUp(0.5), 0.5f);
-  EXPECT_EQ(floatDown(1e300), std::numeric_limits<float>::max());
-  EXPECT_TRUE(std::isinf(floatUp(1e300)));
+  EXPECT_LT(static_cast<double>(float_down(x)), x);
+  EXPECT_GT(static_cast<double>(float_up(x)), x);
+  EXPECT_EQ(float_down(0.5), 0.5f);
+  EXPECT_EQ(float_up(0.5), 0.5f);
+  EXPECT_EQ(float_down(1e300), std::numeric_limits<float>::max());
+  EXPECT_TRUE(std::isinf(float_up(1e300)));
 }
 
 // Acceptance::MeanBound: the tolerance bounds each texel's box-filtered value. A disc's edge makes
@@ -276,10 +276,10 @@ TEST(Sampler, MeanBoundCertifiesTexelsAcrossAHardEdge) {
   constexpr std::int64_t n = 32;
   auto bake = [&](double tol, int budget, TextureBuffers& out) {
     TextureSettings ts = settings(n, n, tol);
-    ts.subLevels = 8;
+    ts.sub_levels = 8;
     ts.sampler.acceptance = Acceptance::MeanBound;
-    ts.sampler.cellBudget = budget;
-    return bakeTexture(f, nullptr, ts, 0, out);
+    ts.sampler.cell_budget = budget;
+    return bake_texture(f, nullptr, ts, 0, out);
   };
   TextureBuffers coarse(1, 1, 2), fine(1, 1, 2), starved(1, 1, 2);
   const TextureSummary sc = bake(1.0 / 8, 512, coarse);
@@ -288,16 +288,16 @@ TEST(Sampler, MeanBoundCertifiesTexelsAcrossAHardEdge) {
   EXPECT_EQ(escapes(f, coarse, 8), 0);
   EXPECT_EQ(escapes(f, fine, 8), 0);
   // The circle crosses about 2 pi 0.3 32 / (4 / pi) ~ 47..80 texels; all are certified.
-  EXPECT_GT(sc.sampler.cellsRefined, 40u);
-  EXPECT_EQ(sc.uncertifiedTexels, 0);
-  EXPECT_EQ(sf.uncertifiedTexels, 0);
-  EXPECT_EQ(sc.certifiedTexels, n * n);
-  EXPECT_LE(sc.largestMeanBound, 1.0 / 8);
-  EXPECT_LE(sf.largestMeanBound, 1.0 / 32);
-  EXPECT_GT(sf.sampler.areaSamples, sc.sampler.areaSamples);  // the tolerance means something
+  EXPECT_GT(sc.sampler.cells_refined, 40u);
+  EXPECT_EQ(sc.uncertified_texels, 0);
+  EXPECT_EQ(sf.uncertified_texels, 0);
+  EXPECT_EQ(sc.certified_texels, n * n);
+  EXPECT_LE(sc.largest_mean_bound, 1.0 / 8);
+  EXPECT_LE(sf.largest_mean_bound, 1.0 / 32);
+  EXPECT_GT(sf.sampler.area_samples, sc.sampler.area_samples);  // the tolerance means something
   // A budget too small to meet it: the texels are counted, and keep bounds that hold.
-  EXPECT_GT(ss.uncertifiedTexels, 20);
-  EXPECT_EQ(ss.uncertifiedTexels, static_cast<std::int64_t>(ss.sampler.cellsOverBudget));
+  EXPECT_GT(ss.uncertified_texels, 20);
+  EXPECT_EQ(ss.uncertified_texels, static_cast<std::int64_t>(ss.sampler.cells_over_budget));
   EXPECT_EQ(escapes(f, starved, 8), 0);
   // The reference mean: 512 x 512 strata per texel. The edge crosses at most 3 * 512 of them,
   // each off by at most its area, so the reference is within 3 / 512 of the true mean.
@@ -319,19 +319,19 @@ TEST(Sampler, MeanBoundCertifiesTexelsAcrossAHardEdge) {
             inside += v[0];
           }
         const double mean = inside / (kStrata * kStrata);
-        EXPECT_LE(b->meanLower[q], mean + refError) << i << "," << j;
-        EXPECT_GE(b->meanUpper[q], mean - refError) << i << "," << j;
-        EXPECT_LE(b->meanLower[q], b->value[q]);
-        EXPECT_GE(b->meanUpper[q], b->value[q]);
+        EXPECT_LE(b->mean_lower[q], mean + refError) << i << "," << j;
+        EXPECT_GE(b->mean_upper[q], mean - refError) << i << "," << j;
+        EXPECT_LE(b->mean_lower[q], b->value[q]);
+        EXPECT_GE(b->mean_upper[q], b->value[q]);
       }
   // Deterministic whatever the thread count.
   TextureBuffers one(1, 1, 2);
   TextureSettings ts = settings(n, n, 1.0 / 32, 1);
-  ts.subLevels = 8;
+  ts.sub_levels = 8;
   ts.sampler.acceptance = Acceptance::MeanBound;
-  ts.sampler.cellBudget = 512;
-  bakeTexture(f, nullptr, ts, 0, one);
+  ts.sampler.cell_budget = 512;
+  bake_texture(f, nullptr, ts, 0, one);
   EXPECT_EQ(one.value, fine.value);
-  EXPECT_EQ(one.meanLower, fine.meanLower);
-  EXPECT_EQ(one.meanUpper, fine.meanUpper);
+  EXPECT_EQ(one.mean_lower, fine.mean_lower);
+  EXPECT_EQ(one.mean_upper, fine.mean_upper);
 }

@@ -14,20 +14,20 @@
 namespace bake {
 namespace {
 
-sample::TextureBuffers bake16(const SceneObject& object, sample::Arithmetic arith, int subLevels) {
+sample::TextureBuffers bake16(const SceneObject& object, sample::Arithmetic arith, int sub_levels) {
   EvaluatorSettings es;
   es.width = es.height = 16;
   es.spp = 4;
-  const auto evaluator = makeAreaEvaluator(object, arith, es);
-  const sample::ChartMask mask = chartMask(*object.surface, 16, 16);
+  const auto evaluator = make_area_evaluator(object, arith, es);
+  const sample::ChartMask mask = chart_mask(*object.surface, 16, 16);
   sample::TextureSettings ts;
   ts.width = ts.height = 16;
-  ts.subLevels = subLevels;
+  ts.sub_levels = sub_levels;
   ts.dilate = 2;
   ts.sampler.tolerance = {1.0 / 64, 1.0 / 64, 1.0 / 64, 1.0 / 64};
   ts.sampler.threads = 1;
   sample::TextureBuffers buffers(1, 1, 4);
-  const sample::TextureSummary s = sample::bakeTexture(*evaluator, &mask, ts, 0, buffers, nullptr);
+  const sample::TextureSummary s = sample::bake_texture(*evaluator, &mask, ts, 0, buffers, nullptr);
   EXPECT_TRUE(shadebake::stress::texelsSound(buffers, s.sampler.flags));
   return buffers;
 }
@@ -36,24 +36,24 @@ TEST(ChartEdges, OpaqueMaterialGivesAlphaOneOnEveryBakedTexel) {
   // The teapot's charts have edges inside texels at 16 x 16; matte with Os = 1 is opaque everywhere.
   const SceneObject object = bench::object("teapot", "matte");
   for (const auto arith : {sample::Arithmetic::Affine, sample::Arithmetic::Interval}) {
-    SCOPED_TRACE(sample::arithmeticName(arith));
+    SCOPED_TRACE(sample::arithmetic_name(arith));
     const sample::TextureBuffers b = bake16(object, arith, 2);
     int baked = 0;
     for (std::size_t k = 0; k < b.state.size(); ++k) {
       if (b.state[k] != sample::TexelState::Baked) continue;
       ++baked;
       ASSERT_EQ(b.value[4 * k + 3], 1.0f) << "texel " << k;
-      ASSERT_LE(b.meanLower[4 * k + 3], 1.0f) << "texel " << k;
-      ASSERT_GE(b.meanUpper[4 * k + 3], 1.0f) << "texel " << k;
+      ASSERT_LE(b.mean_lower[4 * k + 3], 1.0f) << "texel " << k;
+      ASSERT_GE(b.mean_upper[4 * k + 3], 1.0f) << "texel " << k;
     }
     EXPECT_GT(baked, 50);
   }
 }
 
 TEST(ChartEdges, FloatValueSaturates) {
-  EXPECT_EQ(sample::floatValue(1e300), std::numeric_limits<float>::max());
-  EXPECT_EQ(sample::floatValue(-1e300), -std::numeric_limits<float>::max());
-  EXPECT_EQ(sample::floatValue(0.5), 0.5f);
+  EXPECT_EQ(sample::float_value(1e300), std::numeric_limits<float>::max());
+  EXPECT_EQ(sample::float_value(-1e300), -std::numeric_limits<float>::max());
+  EXPECT_EQ(sample::float_value(0.5), 0.5f);
 }
 
 }  // namespace

@@ -44,18 +44,18 @@ void bakeAndCheck(const SceneObject& object, sample::Arithmetic arith, std::int6
   EvaluatorSettings es;
   es.width = es.height = res;
   es.spp = 4;
-  const auto evaluator = makeAreaEvaluator(object, arith, es);
-  const sample::ChartMask mask = chartMask(*object.surface, res, res);
+  const auto evaluator = make_area_evaluator(object, arith, es);
+  const sample::ChartMask mask = chart_mask(*object.surface, res, res);
   sample::TextureSettings ts;
   ts.width = ts.height = res;
-  ts.subLevels = arith == sample::Arithmetic::Point ? 0 : subtexel;
+  ts.sub_levels = arith == sample::Arithmetic::Point ? 0 : subtexel;
   ts.dilate = 2;
   ts.sampler.tolerance = {1.0 / 64, 1.0 / 64, 1.0 / 64, 1.0 / 64};
   ts.sampler.threads = 2;
   sample::TextureBuffers buffers(1, 1, 4);
-  const sample::TextureSummary s = sample::bakeTexture(*evaluator, &mask, ts, 0, buffers, nullptr);
-  EXPECT_TRUE(shadebake::stress::texelsSound(buffers, s.sampler.flags)) << sample::arithmeticName(arith);
-  EXPECT_GT(s.coveredTexels, 0) << sample::arithmeticName(arith);
+  const sample::TextureSummary s = sample::bake_texture(*evaluator, &mask, ts, 0, buffers, nullptr);
+  EXPECT_TRUE(shadebake::stress::texelsSound(buffers, s.sampler.flags)) << sample::arithmetic_name(arith);
+  EXPECT_GT(s.covered_texels, 0) << sample::arithmetic_name(arith);
 }
 
 class ExtremeParameters : public ::testing::TestWithParam<std::string> {};

@@ -19,7 +19,7 @@ inline ::testing::AssertionResult texelsSound(const bake::sample::TextureBuffers
       const std::size_t k = b.index(i, j);
       for (int c = 0; c < 4; ++c) {
         const std::size_t q = 4 * k + static_cast<std::size_t>(c);
-        const float v = b.value[q], lo = b.lower[q], hi = b.upper[q], mlo = b.meanLower[q], mhi = b.meanUpper[q];
+        const float v = b.value[q], lo = b.lower[q], hi = b.upper[q], mlo = b.mean_lower[q], mhi = b.mean_upper[q];
         auto where = [&] {
           return " at texel (" + std::to_string(i) + ", " + std::to_string(j) + ") channel " + std::to_string(c);
         };

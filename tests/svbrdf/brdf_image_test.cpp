@@ -68,7 +68,7 @@ const char* const kCutDeg = std::getenv("SVBRDF_IMAGE_TEST_CUT_DEG") ? std::gete
 // Reference rays per pixel: N x N at the centres of a regular grid over the pixel, averaged.
 const int kReferenceSamples =
     std::getenv("SVBRDF_IMAGE_TEST_REF_SS") ? std::atoi(std::getenv("SVBRDF_IMAGE_TEST_REF_SS")) : 1;
-constexpr double kAmbient = 0.2;  // the single-object scene's ambient light (io::defaultLights)
+constexpr double kAmbient = 0.2;  // the single-object scene's ambient light (io::default_lights)
 
 struct LightDir {
   double azimuth, elevation;
@@ -119,7 +119,7 @@ fs::path bake(const std::string& shader) {
 render::Image reference(const std::vector<RefTriangle>& tris, const render::OrbitCamera& cam, const std::string& shader,
                         const LightDir& light) {
   const RayCaster caster(tris);
-  const std::shared_ptr<const surface::TextureSurface> teapot = bake::makeBuiltinSurface("teapot");
+  const std::shared_ptr<const surface::TextureSurface> teapot = bake::make_builtin_surface("teapot");
   const shaders::Material material = shaders::make_material(shader, diagnostic_params());
   std::vector<shading::LightSpec> specs(2);
   specs[0].type = shading::LightType::Ambient;

@@ -15,11 +15,11 @@ namespace bake::bench {
 // shader, under the default lights and camera of a single-object bake.
 inline SceneObject object(const std::string& surface, const std::string& shader,
                           const io::Json& params = io::Json::object(),
-                          const glm::dmat4& shaderFromObject = glm::dmat4(1.0)) {
+                          const glm::dmat4& shader_from_object = glm::dmat4(1.0)) {
   io::Scene scene;
   scene.name = "bench";
-  scene.camera = io::defaultCamera();
-  scene.lights = io::defaultLights();
+  scene.camera = io::default_camera();
+  scene.lights = io::default_lights();
   io::Model m;
   m.name = surface;
   m.surface = surface;
@@ -27,9 +27,9 @@ inline SceneObject object(const std::string& surface, const std::string& shader,
   m.material.shader = shader;
   m.material.name = shader;
   m.material.params = params;
-  m.material.shaderFromObject = shaderFromObject;
+  m.material.shader_from_object = shader_from_object;
   m.material.where = "bench";
-  return makeSceneObject(scene, m);
+  return make_scene_object(scene, m);
 }
 
 inline double seconds(std::chrono::steady_clock::time_point a) {

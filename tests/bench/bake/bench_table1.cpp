@@ -63,7 +63,7 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  const sample::Domain domain = sample::textureDomain(64, 64, 0, 0);
+  const sample::Domain domain = sample::texture_domain(64, 64, 0, 0);
   struct PaperRow {
     const char* shader;
     double ratio;  // Time(aa) / Time(ps) in the paper
@@ -90,9 +90,9 @@ int main(int argc, char** argv) {
     EvaluatorSettings es;
     es.width = es.height = 64;
     es.spp = 1;
-    const auto ps = makeAreaEvaluator(obj, sample::Arithmetic::Point, es);
-    const auto aa = makeAreaEvaluator(obj, sample::Arithmetic::Affine, es);
-    const auto ia = makeAreaEvaluator(obj, sample::Arithmetic::Interval, es);
+    const auto ps = make_area_evaluator(obj, sample::Arithmetic::Point, es);
+    const auto aa = make_area_evaluator(obj, sample::Arithmetic::Affine, es);
+    const auto ia = make_area_evaluator(obj, sample::Arithmetic::Interval, es);
     std::vector<double> tp, ta, ti;
     std::uint64_t np = 0, na = 0, ni = 0;
     for (int k = 0; k < repeat; ++k) {  // interleaved, so drifts of the machine hit all three

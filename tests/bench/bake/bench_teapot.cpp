@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
     o.threads = threads;
     o.objects.out = "out/bench/teapot";
     const auto t0 = std::chrono::steady_clock::now();
-    const int rc = bake::runTexture(o);
+    const int rc = bake::run_texture(o);
     times.push_back(bake::bench::seconds(t0));
     if (rc != 0) return rc;
   }

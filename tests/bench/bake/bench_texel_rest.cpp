@@ -33,27 +33,27 @@ int main(int argc, char** argv) {
   const int symbols = argc > 6 ? std::atoi(argv[6]) : 16;
   const io::Json params = argc > 7 ? io::Json::parse(argv[7]) : io::Json::object();
   const SceneObject object = bench::object(surface, shader, params);
-  const sample::ChartMask mask = chartMask(*object.surface, res, res);
+  const sample::ChartMask mask = chart_mask(*object.surface, res, res);
   EvaluatorSettings es;
   es.width = es.height = res;
   es.symbols = symbols;
-  const auto aa = makeAreaEvaluator(object, sample::Arithmetic::Affine, es);
-  const auto ia = makeAreaEvaluator(object, sample::Arithmetic::Interval, es);
+  const auto aa = make_area_evaluator(object, sample::Arithmetic::Affine, es);
+  const auto ia = make_area_evaluator(object, sample::Arithmetic::Interval, es);
   const ShaderPointFunction point(object, 1.0 / static_cast<double>(res), 1.0 / static_cast<double>(res));
   // Texels wholly inside a chart, spread evenly.
   std::vector<std::array<std::int64_t, 2>> picked;
-  const std::int64_t inside = mask.coveredCount();
+  const std::int64_t inside = mask.covered_count();
   std::int64_t seen = 0;
   for (std::int64_t j = 0; j < res; ++j)
     for (std::int64_t i = 0; i < res; ++i)
-      if (mask.covered(i, j) && !mask.onChartEdge(i, j) && seen++ % std::max<std::int64_t>(1, inside / texels) == 0)
+      if (mask.covered(i, j) && !mask.on_chart_edge(i, j) && seen++ % std::max<std::int64_t>(1, inside / texels) == 0)
         picked.push_back({i, j});
   std::printf("%s on %s, %lldx%lld, %zu texels; medians over the texels of the widest channel\n", shader.c_str(),
               surface.c_str(), static_cast<long long>(res), static_cast<long long>(res), picked.size());
   std::printf("%5s %12s %12s %12s %12s %12s %12s\n", "level", "AA 2 rest", "p90 2 rest", "AA range", "IA range",
               "sampled", "AA/sampled");
   for (int k = 0; k <= levels; ++k) {
-    const sample::Domain domain = sample::textureDomain(res, res, k, 0);
+    const sample::Domain domain = sample::texture_domain(res, res, k, 0);
     std::vector<double> rest, range, iaRange, sampled, ratio;
     for (const auto& [i, j] : picked) {
       sample::Region r;
@@ -62,10 +62,10 @@ int main(int argc, char** argv) {
       sample::AreaSample a, b;
       aa->evaluate(domain, r, a);
       ia->evaluate(domain, r, b);
-      if (a.empty || a.splitFirst) continue;
+      if (a.empty || a.split_first) continue;
       double wr = 0, wa = 0, wi = 0, ws = 0;
       std::array<double, 4> lo{1e300, 1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300, -1e300};
-      const sample::AxisRange sr = sample::axisRange(domain, r, 0), tr = sample::axisRange(domain, r, 1);
+      const sample::AxisRange sr = sample::axis_range(domain, r, 0), tr = sample::axis_range(domain, r, 1);
       for (int q = 0; q < 64; ++q) {
         std::array<double, sample::kMaxAxes> x{};
         x[0] = sr.lo + (sr.hi - sr.lo) * ((q % 8) + 0.5) / 8;

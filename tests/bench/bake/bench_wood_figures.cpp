@@ -54,24 +54,25 @@ int main(int argc, char** argv) {
     for (std::size_t k = 0; k < w.summary.sampler.levels.size(); ++k)
       if (w.summary.sampler.levels[k].evaluated) deepest = static_cast<int>(k);
     std::printf("%-3s %10.2f %12llu %9d %9.1f%% %9.1f%% %9.1f%% %9.1f%% %10.4f\n", names[a], w.summary.sampler.seconds,
-                static_cast<unsigned long long>(w.summary.sampler.areaSamples), deepest,
+                static_cast<unsigned long long>(w.summary.sampler.area_samples), deepest,
                 100 * w.fractions.below1over256, 100 * w.fractions.below3percent, 100 * w.fractions.from5to10percent,
-                100 * w.fractions.above10percent, w.summary.largestBound);
+                100 * w.fractions.above10percent, w.summary.largest_bound);
     hist[a] = bench::widthHistogram(w.buffers, step, bins);
     // The figure's panels: error plot and resulting texture for each arithmetic.
     io::Image error(static_cast<int>(n), static_cast<int>(n), 1), value(static_cast<int>(n), static_cast<int>(n), 4);
-    error.pixels = w.buffers.rangeWidthPlane();
+    error.pixels = w.buffers.range_width_plane();
     value.pixels = w.buffers.value;
     std::vector<std::uint8_t> inside(w.buffers.state.size());
     for (std::size_t k = 0; k < inside.size(); ++k) inside[k] = w.buffers.state[k] == sample::TexelState::Baked;
-    io::writePng(std::filesystem::path(out) / (std::string(names[a]) + "_error.png"), io::heatMap(error, inside));
-    io::writePng(std::filesystem::path(out) / (std::string(names[a]) + "_texture.png"),
-                 io::previewFromPremultiplied(value));
-    io::writeExr(std::filesystem::path(out) / (std::string(names[a]) + "_error.exr"), error);
+    io::write_png(std::filesystem::path(out) / (std::string(names[a]) + "_error.png"), io::heat_map(error, inside));
+    io::write_png(std::filesystem::path(out) / (std::string(names[a]) + "_texture.png"),
+                  io::preview_from_premultiplied(value));
+    io::write_exr(std::filesystem::path(out) / (std::string(names[a]) + "_error.exr"), error);
     std::ofstream f(std::filesystem::path(out) / (std::string(names[a]) + "_fractions.txt"));
     f << "below_1/256 " << w.fractions.below1over256 << "\nbelow_3% " << w.fractions.below3percent << "\n5%_to_10% "
       << w.fractions.from5to10percent << "\nabove_10% " << w.fractions.above10percent << "\narea_samples "
-      << w.summary.sampler.areaSamples << "\ntime_s " << w.summary.sampler.seconds << "\nmax_level " << deepest << "\n";
+      << w.summary.sampler.area_samples << "\ntime_s " << w.summary.sampler.seconds << "\nmax_level " << deepest
+      << "\n";
   }
   for (int k = 0; k < bins; ++k)
     csv << k * step << "," << (k + 1 < bins ? (k + 1) * step : 1e9) << "," << hist[0][static_cast<std::size_t>(k)]

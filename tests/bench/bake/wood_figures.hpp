@@ -32,15 +32,15 @@ inline WoodBake bakeWood(const SceneObject& wood, sample::Arithmetic arith, std:
   WoodBake w;
   EvaluatorSettings es;
   es.width = es.height = n;
-  const auto evaluator = makeAreaEvaluator(wood, arith, es);
-  const sample::ChartMask mask = chartMask(*wood.surface, n, n);
+  const auto evaluator = make_area_evaluator(wood, arith, es);
+  const sample::ChartMask mask = chart_mask(*wood.surface, n, n);
   sample::TextureSettings ts;
   ts.width = ts.height = n;
   ts.dilate = 0;
   ts.sampler.tolerance = {tol, tol, tol, tol};
   ts.sampler.threads = threads;
-  w.summary = sample::bakeTexture(*evaluator, &mask, ts, 0, w.buffers);
-  w.fractions = widthFractions(w.buffers);
+  w.summary = sample::bake_texture(*evaluator, &mask, ts, 0, w.buffers);
+  w.fractions = width_fractions(w.buffers);
   return w;
 }
 
@@ -51,7 +51,7 @@ inline std::vector<std::int64_t> widthHistogram(const sample::TextureBuffers& b,
   for (std::int64_t j = 0; j < b.height; ++j)
     for (std::int64_t i = 0; i < b.width; ++i) {
       if (b.state[b.index(i, j)] != sample::TexelState::Baked) continue;
-      const double w = b.boundWidth(i, j);
+      const double w = b.bound_width(i, j);
       const int k = std::min(bins - 1, static_cast<int>(w / step));
       ++h[static_cast<std::size_t>(k)];
     }

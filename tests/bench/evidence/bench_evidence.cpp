@@ -134,19 +134,19 @@ struct Refinement {
 BakeResult bakeOnce(const SceneObject& o, const sample::AreaEvaluator& evaluator, std::int64_t res, double tol,
                     int threads, const Refinement& refine = {}) {
   BakeResult r;
-  const sample::ChartMask mask = chartMask(*o.surface, res, res);
+  const sample::ChartMask mask = chart_mask(*o.surface, res, res);
   sample::TextureSettings ts;
   ts.width = ts.height = res;
-  ts.subLevels = refine.subtexel;  // ignored for point sampling
+  ts.sub_levels = refine.subtexel;  // ignored for point sampling
   ts.dilate = 0;
   ts.sampler.tolerance = {tol, tol, tol, tol};
   if (refine.meanTarget) ts.sampler.acceptance = sample::Acceptance::MeanBound;
-  ts.sampler.cellBudget = refine.budget;
+  ts.sampler.cell_budget = refine.budget;
   ts.sampler.threads = threads;
   r.buffers = sample::TextureBuffers(1, 1, 4);
   const double c0 = cpuSeconds();
   const auto t0 = std::chrono::steady_clock::now();
-  r.summary = sample::bakeTexture(evaluator, &mask, ts, 0, r.buffers, nullptr);
+  r.summary = sample::bake_texture(evaluator, &mask, ts, 0, r.buffers, nullptr);
   r.wall = bench::seconds(t0);
   r.cpu = cpuSeconds() - c0;
   return r;
@@ -170,7 +170,7 @@ struct ErrorStats {
   std::int64_t texels = 0;
   double maxError = 0, rmsError = 0, p99Error = 0;
   double rangeContains = 0, meanContains = 0;
-  double meanBound = 0;        // over texels with finite bounds
+  double mean_bound = 0;       // over texels with finite bounds
   std::int64_t unbounded = 0;  // texels with a non-finite bound (singular points, divisions by ranges with 0)
   double maxErrorBounded = 0;  // the maximum error over the texels with finite bounds
 };
@@ -179,7 +179,7 @@ ErrorStats compare(const sample::TextureBuffers& b, const sample::TextureBuffers
   ErrorStats s;
   std::vector<double> errors;
   double sumSq = 0, bound = 0;
-  std::int64_t inRange = 0, inMean = 0;
+  std::int64_t in_range = 0, inMean = 0;
   for (std::size_t k = 0; k < b.state.size(); ++k) {
     if (b.state[k] != sample::TexelState::Baked || ref.state[k] != sample::TexelState::Baked) continue;
     double e = 0, w = 0;
@@ -190,7 +190,7 @@ ErrorStats compare(const sample::TextureBuffers& b, const sample::TextureBuffers
       e = std::max(e, std::abs(static_cast<double>(b.value[q]) - r));
       w = std::max(w, static_cast<double>(b.upper[q]) - b.lower[q]);
       range = range && b.lower[q] <= r && r <= b.upper[q];
-      mean = mean && b.meanLower[q] <= r && r <= b.meanUpper[q];
+      mean = mean && b.mean_lower[q] <= r && r <= b.mean_upper[q];
     }
     errors.push_back(e);
     sumSq += e * e;
@@ -200,7 +200,7 @@ ErrorStats compare(const sample::TextureBuffers& b, const sample::TextureBuffers
     } else {
       ++s.unbounded;
     }
-    inRange += range;
+    in_range += range;
     inMean += mean;
   }
   s.texels = static_cast<std::int64_t>(errors.size());
@@ -211,9 +211,9 @@ ErrorStats compare(const sample::TextureBuffers& b, const sample::TextureBuffers
   const std::size_t p = std::min(errors.size() - 1, static_cast<std::size_t>(std::ceil(0.99 * n)) - 1);
   std::nth_element(errors.begin(), errors.begin() + static_cast<std::ptrdiff_t>(p), errors.end());
   s.p99Error = errors[p];
-  s.rangeContains = static_cast<double>(inRange) / n;
+  s.rangeContains = static_cast<double>(in_range) / n;
   s.meanContains = static_cast<double>(inMean) / n;
-  s.meanBound = s.texels > s.unbounded ? bound / static_cast<double>(s.texels - s.unbounded) : 0.0;
+  s.mean_bound = s.texels > s.unbounded ? bound / static_cast<double>(s.texels - s.unbounded) : 0.0;
   return s;
 }
 
@@ -245,29 +245,29 @@ void errorBenchmark(const Options& o, std::ofstream& csv) {
     std::fflush(stdout);
     const BakeResult ref = bakeOnce(object, refEval, o.res, 1.0, o.refThreads > 0 ? o.refThreads : o.threads);
     std::printf("  reference: %.1f s, %llu evaluations\n", ref.wall,
-                static_cast<unsigned long long>(ref.summary.sampler.shaderEvaluations));
+                static_cast<unsigned long long>(ref.summary.sampler.shader_evaluations));
     std::printf("  %-6s %8s %9s %9s %14s %11s %11s %11s %8s %8s %9s %11s %9s\n", "method", "param", "time s", "cpu s",
                 "evaluations", "max err", "rms err", "p99 err", "in range", "in mean", "unbounded", "max err b.",
                 "certified");
     auto row = [&](const std::string& method, double param, const BakeResult& r) {
       const ErrorStats e = compare(r.buffers, ref.buffers);
       const double certified = method == "ia" || method == "aa"
-                                   ? static_cast<double>(r.summary.certifiedTexels) /
-                                         std::max<double>(1.0, static_cast<double>(r.summary.coveredTexels))
+                                   ? static_cast<double>(r.summary.certified_texels) /
+                                         std::max<double>(1.0, static_cast<double>(r.summary.covered_texels))
                                    : 0.0;
       csv << shader << "," << method << "," << num(param) << "," << o.res << ","
           << (method == "ia" || method == "aa" ? o.subtexel : 0) << "," << o.threads << "," << o.symbols << ","
-          << num(r.wall) << "," << num(r.cpu) << "," << r.summary.sampler.shaderEvaluations << ","
-          << r.summary.sampler.areaSamples << "," << e.texels << "," << num(e.maxError) << "," << num(e.rmsError) << ","
-          << num(e.p99Error) << "," << num(e.rangeContains) << "," << num(e.meanContains) << "," << num(e.meanBound)
-          << "," << e.unbounded << "," << num(e.maxErrorBounded) << ","
+          << num(r.wall) << "," << num(r.cpu) << "," << r.summary.sampler.shader_evaluations << ","
+          << r.summary.sampler.area_samples << "," << e.texels << "," << num(e.maxError) << "," << num(e.rmsError)
+          << "," << num(e.p99Error) << "," << num(e.rangeContains) << "," << num(e.meanContains) << ","
+          << num(e.mean_bound) << "," << e.unbounded << "," << num(e.maxErrorBounded) << ","
           << (method == "ia" || method == "aa" ? (o.meanTarget ? "mean" : "range") : "") << ","
           << (method == "ia" || method == "aa" ? o.budget : 0) << "," << num(certified) << ","
-          << num(r.summary.largestMeanBound) << "\n";
+          << num(r.summary.largest_mean_bound) << "\n";
       csv.flush();
       std::printf("  %-6s %8.4g %9.3f %9.3f %14llu %11.4g %11.4g %11.4g %8.4f %8.4f %9lld %11.4g %9.4f\n",
                   method.c_str(), param, r.wall, r.cpu,
-                  static_cast<unsigned long long>(r.summary.sampler.shaderEvaluations), e.maxError, e.rmsError,
+                  static_cast<unsigned long long>(r.summary.sampler.shader_evaluations), e.maxError, e.rmsError,
                   e.p99Error, e.rangeContains, e.meanContains, static_cast<long long>(e.unbounded), e.maxErrorBounded,
                   certified);
       std::fflush(stdout);
@@ -275,14 +275,14 @@ void errorBenchmark(const Options& o, std::ofstream& csv) {
     row("ref", o.refSpp, ref);
     for (int spp : o.spp) {
       es.spp = spp;
-      const auto ev = makeAreaEvaluator(object, sample::Arithmetic::Point, es);
+      const auto ev = make_area_evaluator(object, sample::Arithmetic::Point, es);
       row("ps", spp, bakeRepeated(object, *ev, o.res, 1.0, o.threads, o.repeat));
     }
     for (const auto arith : {sample::Arithmetic::Interval, sample::Arithmetic::Affine}) {
-      if (std::find(o.ariths.begin(), o.ariths.end(), sample::arithmeticName(arith)) == o.ariths.end()) continue;
-      const auto ev = makeAreaEvaluator(object, arith, es);
+      if (std::find(o.ariths.begin(), o.ariths.end(), sample::arithmetic_name(arith)) == o.ariths.end()) continue;
+      const auto ev = make_area_evaluator(object, arith, es);
       for (double tol : o.tols)
-        row(sample::arithmeticName(arith), tol,
+        row(sample::arithmetic_name(arith), tol,
             bakeRepeated(object, *ev, o.res, tol, o.threads, o.repeat, Refinement{o.subtexel, o.budget, o.meanTarget}));
     }
   }
@@ -300,14 +300,14 @@ void scalingBenchmark(const Options& o, std::ofstream& csv) {
         EvaluatorSettings es;
         es.width = es.height = res;
         es.symbols = o.symbols;
-        const auto ev = makeAreaEvaluator(object, sample::Arithmetic::Affine, es);
+        const auto ev = make_area_evaluator(object, sample::Arithmetic::Affine, es);
         const BakeResult r = bakeRepeated(object, *ev, res, o.scalingTol, threads, o.repeat);
         csv << shader << "," << res << "," << threads << "," << num(o.scalingTol) << "," << num(r.wall) << ","
-            << num(r.cpu) << "," << r.summary.sampler.areaSamples << "," << r.summary.sampler.shaderEvaluations << ","
-            << num(r.summary.largestBound) << "\n";
+            << num(r.cpu) << "," << r.summary.sampler.area_samples << "," << r.summary.sampler.shader_evaluations << ","
+            << num(r.summary.largest_bound) << "\n";
         csv.flush();
         std::printf("  %-8s %6lld %7d %9.3f %9.3f %13llu\n", shader.c_str(), static_cast<long long>(res), threads,
-                    r.wall, r.cpu, static_cast<unsigned long long>(r.summary.sampler.areaSamples));
+                    r.wall, r.cpu, static_cast<unsigned long long>(r.summary.sampler.area_samples));
         std::fflush(stdout);
       }
   }
@@ -352,8 +352,8 @@ void symbolsBenchmark(const Options& o, std::ofstream& csv) {
       o.kShader.c_str(), o.model.c_str(), static_cast<long long>(o.kRes), o.kTol, o.threads);
   std::printf("  %-9s %4s %9s %13s %11s %11s %11s %9s %8s\n", "mode", "K", "time s", "area samples", "mean width",
               "median", "max width", "unbounded", "within");
-  const sample::ChartMask mask = chartMask(*object.surface, o.kRes, o.kRes);
-  const sample::Domain domain = sample::textureDomain(o.kRes, o.kRes, 0, 0);
+  const sample::ChartMask mask = chart_mask(*object.surface, o.kRes, o.kRes);
+  const sample::Domain domain = sample::texture_domain(o.kRes, o.kRes, 0, 0);
   auto emit = [&](const char* mode, int k, double wall, double cpu, std::uint64_t samples, const WidthSummary& w) {
     csv << o.kShader << "," << mode << "," << k << "," << o.kRes << "," << num(o.kTol) << "," << num(wall) << ","
         << num(cpu) << "," << samples << "," << num(w.mean) << "," << num(w.median) << "," << num(w.max) << ","
@@ -368,7 +368,7 @@ void symbolsBenchmark(const Options& o, std::ofstream& csv) {
     EvaluatorSettings es;
     es.width = es.height = o.kRes;
     es.symbols = k;
-    const auto ev = makeAreaEvaluator(object, sample::Arithmetic::Affine, es);
+    const auto ev = make_area_evaluator(object, sample::Arithmetic::Affine, es);
     // Fixed regions: every chart texel once, one thread (per-sample cost and width only).
     std::vector<double> walls, widths;
     std::uint64_t n = 0;
@@ -384,7 +384,7 @@ void symbolsBenchmark(const Options& o, std::ofstream& csv) {
           sample::AreaSample a;
           ev->evaluate(domain, r, a);
           ++n;
-          if (a.empty || a.splitFirst) continue;
+          if (a.empty || a.split_first) continue;
           double w = 0;
           for (int c = 0; c < 4; ++c)
             w = std::max(w,
@@ -401,10 +401,10 @@ void symbolsBenchmark(const Options& o, std::ofstream& csv) {
     for (std::int64_t j = 0; j < o.kRes; ++j)
       for (std::int64_t i = 0; i < o.kRes; ++i) {
         if (r.buffers.state[r.buffers.index(i, j)] != sample::TexelState::Baked) continue;
-        const double w = r.buffers.boundWidth(i, j);
+        const double w = r.buffers.bound_width(i, j);
         widths.push_back(std::isnan(w) ? std::numeric_limits<double>::infinity() : w);
       }
-    emit("adaptive", k, r.wall, r.cpu, r.summary.sampler.areaSamples, summarize(widths, o.kTol));
+    emit("adaptive", k, r.wall, r.cpu, r.summary.sampler.area_samples, summarize(widths, o.kTol));
   }
 }
 

@@ -93,9 +93,9 @@ int main(int argc, char** argv) {
     write_svbrdf_maps(out, maps, stats);
     write_gltf_textures(out, maps);
     bake::io::AtomicFileSet pictures;
-    bake::io::writePng(pictures.stage(out / "look_shader.png"), shader_px);
-    bake::io::writePng(pictures.stage(out / "look_fitted.png"), fitted_px);
-    bake::io::writePng(pictures.stage(out / "look_fit_error.png"), error_px);
+    bake::io::write_png(pictures.stage(out / "look_shader.png"), shader_px);
+    bake::io::write_png(pictures.stage(out / "look_fitted.png"), fitted_px);
+    bake::io::write_png(pictures.stage(out / "look_fit_error.png"), error_px);
     pictures.commit();
     const auto& e = stats["fit_error"];
     std::printf("%s on the sphere, %dx%d texels (%d covered), %s per texel, %s\n", shader.c_str(), res, res,
