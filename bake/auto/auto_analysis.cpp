@@ -72,9 +72,9 @@ Vec3<double> normal_at(const surface::TextureSurface& surf, PieceId piece, doubl
   return shading::value_of(g.N);
 }
 
-// Directions: w = n + a t + b b with (a, b) in [-A, A]^2, A = cot(minElevation): gnomonic
+// Directions: w = n + a t + b b with (a, b) in [-A, A]^2, A = cot(min_elevation): gnomonic
 // coordinates on the tile's tangent plane. The disk a^2 + b^2 <= A^2 is exactly the set of
-// directions at least minElevation above the tangent plane, and w . Ng is affine in (a, b), so the
+// directions at least min_elevation above the tangent plane, and w . Ng is affine in (a, b), so the
 // affine forms see "in front of the surface" without approximation. w is not normalised: every
 // shader normalises I and L or uses only their sign (RenderMan's I has any length; a test holds
 // the shaders to it).
@@ -144,9 +144,9 @@ class Analyser {
         group_(group),
         mask_(aa::mask_of(group)),
         settings_(settings),
-        eMin_(settings.min_elevation_deg * kPi / 180.0),
-        A_(1.0 / std::tan(eMin_)),
-        lightAnalysis_(group == aa::Group::Light) {}
+        e_min_(settings.min_elevation_deg * kPi / 180.0),
+        A_(1.0 / std::tan(e_min_)),
+        light_analysis_(group == aa::Group::Light) {}
 
   // Point samples of the shader at one point for two sets of directions; the channel values.
   std::optional<std::array<double, 4>> point_value(PieceId piece, double s, double t, const Vec3<double>& view,
@@ -176,8 +176,8 @@ class Analyser {
     Vec3<double> first_dir;
     for (const Vec3<double>& d : candidates) {
       if (!front(d)) continue;
-      const Vec3<double>& view = lightAnalysis_ ? other : d;
-      const Vec3<double>& light = lightAnalysis_ ? d : other;
+      const Vec3<double>& view = light_analysis_ ? other : d;
+      const Vec3<double>& light = light_analysis_ ? d : other;
       const auto v = point_value(piece, s, t, view, light);
       ++point_samples;
       if (!v) continue;
@@ -194,7 +194,7 @@ class Analyser {
           std::snprintf(
               buf, sizeof buf,
               "at (s, t) = (%.6g, %.6g), %s (%.4f, %.4f, %.4f) gives %s = %.9g, (%.4f, %.4f, %.4f) gives %.9g", s, t,
-              lightAnalysis_ ? "light direction" : "view direction", d0.x, d0.y, d0.z, names[c],
+              light_analysis_ ? "light direction" : "view direction", d0.x, d0.y, d0.z, names[c],
               (*first)[static_cast<std::size_t>(c)], d1.x, d1.y, d1.z, (*v)[static_cast<std::size_t>(c)]);
           return buf;
         }
@@ -268,7 +268,7 @@ class Analyser {
             turn = std::max(turn, std::acos(c));
           }
       }
-      if (turn > kTurnFraction * eMin_ && tile.level < settings_.max_tile_level) {
+      if (turn > kTurnFraction * e_min_ && tile.level < settings_.max_tile_level) {
         const double sm = 0.5 * (tile.s0 + tile.s1), tm = 0.5 * (tile.t0 + tile.t1);
         const surface::Rect quads[4] = {{sm, tm, tile.s1, tile.t1},
                                         {tile.s0, tm, sm, tile.t1},
@@ -285,7 +285,7 @@ class Analyser {
       if (f) item.frame = *f;
       // Still turning too fast at the finest tile (a singular point of the parametrisation,
       // where Ng vanishes): the proof cannot close here; count it unproven, spend nothing.
-      item.hopeless = turn > kTurnFraction * eMin_;
+      item.hopeless = turn > kTurnFraction * e_min_;
       items.push_back(item);
     }
     return items;
@@ -309,7 +309,7 @@ class Analyser {
   TileOutcome prove(const Item& start, std::uint64_t budget) const {
     TileOutcome out;
     // The domain: the tile times the direction disk(s) (pi/4 of the unit square each).
-    out.measure = (start.s1 - start.s0) * (start.t1 - start.t0) * (0.25 * kPi) * (lightAnalysis_ ? 0.25 * kPi : 1.0);
+    out.measure = (start.s1 - start.s0) * (start.t1 - start.t0) * (0.25 * kPi) * (light_analysis_ ? 0.25 * kPi : 1.0);
     std::vector<Item> stack{start};
     if (start.hopeless) {
       ++out.unproven;
@@ -320,7 +320,7 @@ class Analyser {
       const Item item = stack.back();
       stack.pop_back();
       const double item_measure = (item.s1 - item.s0) * (item.t1 - item.t0) * item.view.measure() *
-                                  (lightAnalysis_ ? item.light.measure() : 1.0);
+                                  (light_analysis_ ? item.light.measure() : 1.0);
       if (out.area_samples >= budget) {
         out.budget_exhausted = true;
         ++out.unproven;
@@ -350,7 +350,7 @@ class Analyser {
       if (item.tile_level < settings_.max_tile_level) options.push_back({w[aa::Group::Surface], 0});
       if (std::min(item.view.level[0], item.view.level[1]) < settings_.max_direction_level)
         options.push_back({w[aa::Group::View], 1});
-      if (lightAnalysis_ && std::min(item.light.level[0], item.light.level[1]) < settings_.max_direction_level)
+      if (light_analysis_ && std::min(item.light.level[0], item.light.level[1]) < settings_.max_direction_level)
         options.push_back({w[aa::Group::Light], 2});
       if (options.empty()) {
         ++out.unproven;
@@ -415,7 +415,7 @@ class Analyser {
 
   template <class S>
   std::vector<Light<S>> lights_for(const Vec3<S>& light_direction) const {
-    if (!lightAnalysis_) return shading::make_lights<S>(object_.lights);
+    if (!light_analysis_) return shading::make_lights<S>(object_.lights);
     // The BRDF fit's light: one distant light of unit intensity arriving from light_direction.
     Light<S> l;
     l.type = shading::LightType::Distant;
@@ -438,8 +438,8 @@ class Analyser {
         return direction_of(item.frame, ue, up, A_);
       };
       const Vec3<Affine> view = inputs_of(item.view, aa::Group::View);
-      const Vec3<Affine> light_dir = lightAnalysis_ ? inputs_of(item.light, aa::Group::Light)
-                                                    : Vec3<Affine>(Affine(0.0), Affine(0.0), Affine(1.0));
+      const Vec3<Affine> light_dir = light_analysis_ ? inputs_of(item.light, aa::Group::Light)
+                                                     : Vec3<Affine>(Affine(0.0), Affine(0.0), Affine(1.0));
       const std::vector<Light<Affine>> lights = lights_for<Affine>(light_dir);
       shaders::ShadeInput<Affine> in{s, t, Affine(settings_.footprint), Affine(settings_.footprint)};
       in.view = &view;
@@ -461,7 +461,7 @@ class Analyser {
       const Affine fv = shading::dot(view, geo.Ng);
       e.front_certain = aa::certainly(fv > 0.0);
       e.front_widths = aa::width_by_group(fv);
-      if (lightAnalysis_) {
+      if (light_analysis_) {
         const Affine fl = shading::dot(light_dir, geo.Ng);
         e.front_certain = e.front_certain && aa::certainly(fl > 0.0);
         const aa::GroupWidths w = aa::width_by_group(fl);
@@ -479,8 +479,8 @@ class Analyser {
   // A witness inside an item: a few points of the tile on its piece, the analysed group's
   // direction at the cell's corners and centre, the other group's at its cell's centre.
   std::string witness_in(const Item& item, std::uint64_t& point_samples) const {
-    const Cell& mine = lightAnalysis_ ? item.light : item.view;
-    const Cell& other = lightAnalysis_ ? item.view : item.light;
+    const Cell& mine = light_analysis_ ? item.light : item.view;
+    const Cell& other = light_analysis_ ? item.view : item.light;
     std::array<Vec3<double>, 5> candidates;
     int k = 0;
     for (int a = 0; a < 2; ++a)
@@ -488,16 +488,16 @@ class Analyser {
         candidates[static_cast<std::size_t>(k++)] =
             direction_of(item.frame, a ? mine.hi[0] : mine.lo[0], b ? mine.hi[1] : mine.lo[1], A_);
     candidates[4] = direction_of(item.frame, 0.5 * (mine.lo[0] + mine.hi[0]), 0.5 * (mine.lo[1] + mine.hi[1]), A_);
-    const Vec3<double> other_dir = lightAnalysis_ ? direction_of(item.frame, 0.5 * (other.lo[0] + other.hi[0]),
-                                                                 0.5 * (other.lo[1] + other.hi[1]), A_)
-                                                  : Vec3<double>(0, 0, 1);
+    const Vec3<double> other_dir = light_analysis_ ? direction_of(item.frame, 0.5 * (other.lo[0] + other.hi[0]),
+                                                                  0.5 * (other.lo[1] + other.hi[1]), A_)
+                                                   : Vec3<double>(0, 0, 1);
     const double points[3][2] = {{0.5, 0.5}, {0.25, 0.75}, {0.75, 0.25}};
     for (const auto& p : points) {
       const double s = item.s0 + p[0] * (item.s1 - item.s0), t = item.t0 + p[1] * (item.t1 - item.t0);
       const std::optional<PieceId> at = object_.surface->piece_at(s, t);
       if (!at || *at != item.piece) continue;
       const std::string w =
-          witness_at(item.piece, s, t, candidates, lightAnalysis_ ? other_dir : candidates[4], point_samples);
+          witness_at(item.piece, s, t, candidates, light_analysis_ ? other_dir : candidates[4], point_samples);
       if (!w.empty()) return w;
     }
     return {};
@@ -507,9 +507,9 @@ class Analyser {
   aa::Group group_;
   aa::GroupMask mask_;
   DirectionAnalysisSettings settings_;
-  double eMin_;
-  double A_;  // cot(minElevation): the radius of the direction disk
-  bool lightAnalysis_;
+  double e_min_;
+  double A_;  // cot(min_elevation): the radius of the direction disk
+  bool light_analysis_;
 };
 
 }  // namespace

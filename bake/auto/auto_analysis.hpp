@@ -16,8 +16,8 @@
 //    is proven, a witness turns up, or the finest level is reached.
 //
 // The direction domain. A tile's directions are given in the frame of its geometric normal n at
-// the tile's centre, as w = n + a t + b b over the disk a^2 + b^2 <= cot^2(minElevation): every
-// direction at least minElevation above the tile's tangent plane (gnomonic coordinates: w . Ng is
+// the tile's centre, as w = n + a t + b b over the disk a^2 + b^2 <= cot^2(min_elevation): every
+// direction at least min_elevation above the tile's tangent plane (gnomonic coordinates: w . Ng is
 // affine in a, b, so "in front of the surface" costs the affine forms nothing). Starting tiles are
 // refined until the normal turns by at most half the minimum elevation inside them, so every
 // direction of the disk lies in front of every point of the tile. Directions closer to the tangent

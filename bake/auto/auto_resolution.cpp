@@ -13,7 +13,7 @@ double norm(const Vec3<double>& v) { return std::sqrt(shading::dot(v, v)); }
 constexpr double kPi = 3.14159265358979323846;
 }  // namespace
 
-std::int64_t nextPowerOfTwo(double x) {
+std::int64_t next_power_of_two(double x) {
   std::int64_t p = 1;
   while (static_cast<double>(p) < x && p < (std::int64_t{1} << 30)) p *= 2;
   return p;
@@ -65,8 +65,8 @@ ResolutionCap resolution_cap(const SceneObject& object, const io::Camera& camera
   }
   cap.closest_distance = closest;
   cap.pixel_size = 2.0 * closest * std::tan(0.5 * fov) / h;
-  cap.width = nextPowerOfTwo(std::max(1.0, cap.world_per_s / cap.pixel_size));
-  cap.height = nextPowerOfTwo(std::max(1.0, cap.world_per_t / cap.pixel_size));
+  cap.width = next_power_of_two(std::max(1.0, cap.world_per_s / cap.pixel_size));
+  cap.height = next_power_of_two(std::max(1.0, cap.world_per_t / cap.pixel_size));
   cap.applies = true;
   std::snprintf(buf, sizeof buf,
                 "closest eye distance %.4g, one pixel = %.4g world units (viewport height %lld, fov %g deg); "

@@ -31,6 +31,6 @@ struct ResolutionCap {
 ResolutionCap resolution_cap(const SceneObject& object, const io::Camera& camera, int tessellation = 32);
 
 // The next power of two >= x (x >= 1), at most 2^30.
-std::int64_t nextPowerOfTwo(double x);
+std::int64_t next_power_of_two(double x);
 
 }  // namespace bake

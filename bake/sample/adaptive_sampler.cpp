@@ -103,8 +103,8 @@ class Traversal {
       s.area_samples += l.evaluated - l.deferred;
     }
     s.shader_evaluations = evaluations_;
-    s.cells_refined = cellsRefined_;
-    s.cells_over_budget = cellsOverBudget_;
+    s.cells_refined = cells_refined_;
+    s.cells_over_budget = cells_over_budget_;
     s.flags = flags_;
     return s;
   }
@@ -171,7 +171,7 @@ class Traversal {
     };
     std::vector<Piece> pieces;
     pieces.push_back(make_piece(cell, std::move(sample)));
-    cellsRefined_.fetch_add(1, std::memory_order_relaxed);
+    cells_refined_.fetch_add(1, std::memory_order_relaxed);
     int used = 1;
     // The stored bounds are rounded outward to float afterwards: aim a little inside the tolerance.
     constexpr double kAim = 1.0 - 1.0 / 1024;
@@ -224,7 +224,7 @@ class Traversal {
       }
     }
     if (!met) {
-      cellsOverBudget_.fetch_add(1, std::memory_order_relaxed);
+      cells_over_budget_.fetch_add(1, std::memory_order_relaxed);
       // The pieces still wider than the tolerance get a point estimate for their value.
       for (Piece& p : pieces) {
         if (!(p.weight > 0.0) || p.sample.split_first) continue;
@@ -287,7 +287,7 @@ class Traversal {
   int channels_;
   std::array<AtomicLevel, kMaxDepth> levels_{};
   std::atomic<std::uint64_t> evaluations_{0};
-  std::atomic<std::uint64_t> cellsRefined_{0}, cellsOverBudget_{0};
+  std::atomic<std::uint64_t> cells_refined_{0}, cells_over_budget_{0};
   std::atomic<std::uint32_t> flags_{0};
 };
 

@@ -38,7 +38,7 @@ bool covers_whole_cells(const Domain& domain, const Region& region) {
 }
 
 namespace {
-bool isPowerOfTwo(std::int64_t n) { return n > 0 && (n & (n - 1)) == 0; }
+bool is_power_of_two(std::int64_t n) { return n > 0 && (n & (n - 1)) == 0; }
 }  // namespace
 
 AxisRange axis_range(const Domain& domain, const Region& region, int d) {
@@ -53,7 +53,7 @@ AxisRange axis_range(const Domain& domain, const Region& region, int d) {
   r.half_width = ((hi - lo) * 0.5 / units) * width;
   // Exact when the axis is [0, 1] (or any range whose ends and width are exact powers-of-two
   // multiples) and units is a power of two: every step above is then a scaling by 2^k.
-  const bool exact = isPowerOfTwo(domain.units(d)) && axis.lo == 0.0 && axis.hi == 1.0;
+  const bool exact = is_power_of_two(domain.units(d)) && axis.lo == 0.0 && axis.hi == 1.0;
   if (!exact) {
     // Each of the few operations above rounds once with relative error <= 2^-53; 16 ulps of the
     // magnitudes involved is a generous bound for all of them together.

@@ -20,7 +20,7 @@ WorldSurface::WorldSurface(std::shared_ptr<const surface::TextureSurface> object
   identity_ = point_.is_identity();
   const glm::dmat3 linear(world_from_object);
   normal_ = to_shading_transform(glm::dmat4(glm::inverseTranspose(linear)));
-  orientationSign_ = glm::determinant(linear) < 0 ? -1.0 : 1.0;
+  orientation_sign_ = glm::determinant(linear) < 0 ? -1.0 : 1.0;
 }
 
 #define SHADEBAKE_X(S)                                                                                \
@@ -43,7 +43,7 @@ surface::TriangleMesh WorldSurface::tessellate(int resolution) const {
     const double l = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
     if (l > 0) n = shading::Vec3<double>(n.x / l, n.y / l, n.z / l);
   }
-  if (orientationSign_ < 0)  // a mirror turns the winding inside out: keep counter-clockwise = front
+  if (orientation_sign_ < 0)  // a mirror turns the winding inside out: keep counter-clockwise = front
     for (std::size_t k = 0; k + 2 < m.indices.size(); k += 3) std::swap(m.indices[k + 1], m.indices[k + 2]);
   return m;
 }

@@ -44,7 +44,7 @@ class WorldSurface final : public surface::TextureSurface {
     g.P = point_.point(g.P);
     g.N = normal_.vector(g.N);
     g.Ng = normal_.vector(g.Ng);
-    g.orientation *= orientationSign_;
+    g.orientation *= orientation_sign_;
     return g;
   }
 
@@ -52,7 +52,7 @@ class WorldSurface final : public surface::TextureSurface {
   std::shared_ptr<const surface::TextureSurface> object_;
   shading::Transform point_;
   shading::Transform normal_;  // inverse transpose of the linear part
-  double orientationSign_ = 1.0;
+  double orientation_sign_ = 1.0;
   bool identity_ = true;
 };
 

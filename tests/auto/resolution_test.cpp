@@ -13,10 +13,10 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 TEST(AutoResolution, NextPowerOfTwo) {
-  EXPECT_EQ(nextPowerOfTwo(1.0), 1);
-  EXPECT_EQ(nextPowerOfTwo(1.5), 2);
-  EXPECT_EQ(nextPowerOfTwo(256.0), 256);
-  EXPECT_EQ(nextPowerOfTwo(257.0), 512);
+  EXPECT_EQ(next_power_of_two(1.0), 1);
+  EXPECT_EQ(next_power_of_two(1.5), 2);
+  EXPECT_EQ(next_power_of_two(256.0), 256);
+  EXPECT_EQ(next_power_of_two(257.0), 512);
 }
 
 TEST(AutoResolution, AFarSphereNeedsOnlyTheTexelsItsClosestViewResolves) {
@@ -40,7 +40,7 @@ TEST(AutoResolution, AFarSphereNeedsOnlyTheTexelsItsClosestViewResolves) {
   EXPECT_NEAR(cap.world_per_t, kPi, 0.01 * kPi);
   // pixel = 2 * 18.97 * tan(22.5 deg) / 720 = 0.0218: 2 pi / pixel = 288 texels around -> 512;
   // pi / pixel = 144 from pole to pole -> 256.
-  EXPECT_EQ(cap.width, nextPowerOfTwo(cap.world_per_s / pixel));
+  EXPECT_EQ(cap.width, next_power_of_two(cap.world_per_s / pixel));
   EXPECT_EQ(cap.width, 512);
   EXPECT_EQ(cap.height, 256);
 }
