@@ -233,6 +233,9 @@ void merge_plan(const fs::path& dir) {
     Job job = read_job_file(job_file);
     std::error_code ec;
     if (!fs::equivalent(job.out, dir, ec)) throw io::InputError(job_file.string() + ": out: not this plan's folder");
+    if (job.scene != fs::path(root.at("scene").string()))
+      throw io::InputError(job_file.string() + ": scene: " + job.scene.string() + " is not this plan's scene (" +
+                           root.at("scene").string() + ")");
     const fs::path record = scene_folder_of(dir, plan.scene) / job.object / product_name(job.product()) / "job.json";
     if (!fs::exists(record))
       throw io::InputError("job " + name + " has not run (no " + record.string() + "); run it with `bake run " +

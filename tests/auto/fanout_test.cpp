@@ -120,6 +120,22 @@ TEST(FanOut, ABadJobFileIsOneClearLineAndExitTwo) {
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_FALSE(fs::exists(dir / "plan" / "demo" / "floor" / "texture")) << what;
   }
+
+  // A job of another scene, outputs and all, is not this plan's: the merge names its scene.
+  std::ofstream(file) << good.dump();
+  ASSERT_EQ(runBake("run --quiet plan/jobs/floor.texture.json", dir).code, 0);
+  ASSERT_EQ(runBake("merge plan", dir).code, 0);
+  const std::string other = (fs::path(SHADEBAKE_SOURCE_DIR) / "tests/auto/scenes/demo_like.json").string();
+  nlohmann::json foreign = good;
+  foreign["scene"] = other;
+  std::ofstream(file) << foreign.dump();
+  const fs::path record = dir / "plan" / "demo" / "floor" / "texture" / "job.json";
+  nlohmann::json foreign_record = nlohmann::json::parse(slurp(record));
+  foreign_record["scene"] = other;
+  std::ofstream(record) << foreign_record.dump();
+  const RunResult merge = runBake("merge plan", dir);
+  EXPECT_EQ(merge.code, 2);
+  EXPECT_NE(merge.err.find("is not this plan's scene"), std::string::npos) << merge.err;
 }
 
 }  // namespace
