@@ -66,8 +66,8 @@ int run_plan(const Plan& plan, const RunSettings& run);
 void write_plan(const std::filesystem::path& dir, const Plan& plan);
 
 // `bake merge`: reads <dir>/plan.json, checks that every job has run (its product folder holds
-// its job.json, equal to the job file, whose scene is the plan's), and writes the manifest (and auto.json) from their
-// results. Throws io::InputError naming the first job that has not run.
+// its job.json, equal to the job file, whose scene is the plan's), and writes the manifest (and
+// auto.json) from their results. Throws io::InputError naming the first job that has not run.
 void merge_plan(const std::filesystem::path& dir);
 
 // Runs `f`, printing what it throws as one "bake: error: ..." line, and returns the exit code:
