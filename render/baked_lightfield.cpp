@@ -7,7 +7,7 @@
 
 namespace render {
 
-BakedLightField load_baked_lightfield(const bake::io::ManifestLightField& entry, const std::filesystem::path& base,
+BakedLightField load_baked_lightfield(const io::ManifestLightField& entry, const std::filesystem::path& base,
                                       const std::string& where, const std::filesystem::path& manifest) {
   const std::string prefix = manifest.string() + ": " + where + " lightfield";
   auto path_of = [&](const std::string& name) -> std::filesystem::path {

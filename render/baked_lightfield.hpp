@@ -22,7 +22,7 @@ struct BakedLightField {
 // Reads a manifest object's light field (io::read_manifest's entry: container, and optionally
 // stats and contact sheet, paths relative to `base`). Throws LoadError ("<manifest>: <where>:
 // ...") on a path outside the folder, a missing file or a container that fails validation.
-BakedLightField load_baked_lightfield(const bake::io::ManifestLightField& entry, const std::filesystem::path& base,
+BakedLightField load_baked_lightfield(const io::ManifestLightField& entry, const std::filesystem::path& base,
                                       const std::string& where, const std::filesystem::path& manifest);
 
 }  // namespace render

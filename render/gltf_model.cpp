@@ -93,12 +93,12 @@ class Reader {
   auto checked(F&& f) const -> decltype(f()) {
     try {
       return f();
-    } catch (const bake::io::GltfError& e) {
+    } catch (const io::GltfError& e) {
       fail(e.what());
     }
   }
 
-  bake::io::GltfAccessors accessors_;
+  io::GltfAccessors accessors_;
   std::string file_;
 };
 
@@ -201,17 +201,17 @@ Model load_gltf(const std::filesystem::path& path, std::vector<std::filesystem::
   loader.SetImageLoader(&decode_image_callback, &decoded);
   // Every buffer and image the file names must stay inside its folder: the same rule
   // and code as bake's reader; tinygltf alone opens `../`, absolute paths and symlinks out of it.
-  std::optional<bake::io::ConfinedFiles> files;
+  std::optional<io::ConfinedFiles> files;
   try {
     files.emplace(path);
-  } catch (const bake::io::ConfinementError& e) {
+  } catch (const io::ConfinementError& e) {
     throw LoadError(file + ": cannot resolve its folder: " + e.what());
   }
-  loader.SetFsCallbacks(bake::io::confined_gltf_callbacks(*files));
+  loader.SetFsCallbacks(io::confined_gltf_callbacks(*files));
   std::string err, warn;
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  if (const std::string e = bake::io::check_gltf_sizes(files->file()); !e.empty()) throw LoadError(file + ": " + e);
+  if (const std::string e = io::check_gltf_sizes(files->file()); !e.empty()) throw LoadError(file + ": " + e);
   bool ok;
   try {
     ok = ext == ".glb" ? loader.LoadBinaryFromFile(&g, &err, &warn, files->file())
@@ -231,7 +231,7 @@ Model load_gltf(const std::filesystem::path& path, std::vector<std::filesystem::
   for (const std::string& ext : g.extensionsRequired)
     throw LoadError(file + ": requires the glTF extension " + ext + ", which the viewer does not support");
   {
-    bake::io::GltfReport report = bake::io::check_gltf_document(g);
+    io::GltfReport report = io::check_gltf_document(g);
     if (!report.error.empty()) throw LoadError(file + ": " + report.error);
     for (std::string& note : report.notes) model.warnings.push_back(std::move(note));
   }
@@ -352,7 +352,7 @@ Model load_gltf(const std::filesystem::path& path, std::vector<std::filesystem::
         ids.resize(n);
         for (std::size_t v = 0; v < n; ++v) ids[v] = std::uint32_t(v);
       }
-      ids = bake::io::triangle_list(mode, ids);
+      ids = io::triangle_list(mode, ids);
       if (ids.size() % 3 != 0)
         read.fail(where + ": " + std::to_string(ids.size()) + " vertices do not make whole triangles");
       if (gp.indices >= 0 || mode != TINYGLTF_MODE_TRIANGLES) {
@@ -397,7 +397,7 @@ Model load_gltf(const std::filesystem::path& path, std::vector<std::filesystem::
         read.fail("node " + std::to_string(index) + " names mesh " + std::to_string(node.mesh) +
                   ", which does not exist");
       // A skinned mesh in its bind pose: the node's own transform does not apply (gltf_checks.hpp).
-      model.instances.push_back({node.mesh, bake::io::is_skinned_node(g, index) ? glm::dmat4(1.0) : world});
+      model.instances.push_back({node.mesh, io::is_skinned_node(g, index) ? glm::dmat4(1.0) : world});
     }
     for (int c : node.children) visit(c, world);
     on_path[std::size_t(index)] = false;

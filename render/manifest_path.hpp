@@ -16,8 +16,8 @@ namespace render {
 inline std::filesystem::path manifest_path(const std::filesystem::path& folder, const std::string& name,
                                            const std::string& where) {
   try {
-    return bake::io::resolve_inside(folder, name, name);
-  } catch (const bake::io::ConfinementError& e) {
+    return io::resolve_inside(folder, name, name);
+  } catch (const io::ConfinementError& e) {
     throw LoadError(where + ": refused path " + e.what());
   }
 }

@@ -96,7 +96,7 @@ void check_recorded_resolution(const nlohmann::ordered_json& stats, const fs::pa
                     ": the files are from different bakes");
 }
 
-BakedTexture load_baked_texture(const bake::io::ManifestTexture& t, const fs::path& base, const std::string& where,
+BakedTexture load_baked_texture(const io::ManifestTexture& t, const fs::path& base, const std::string& where,
                                 const fs::path& file) {
   auto named = [&](const std::string& name) {
     const std::string what = where + " texture";
@@ -128,16 +128,16 @@ BakedTexture load_baked_texture(const bake::io::ManifestTexture& t, const fs::pa
 
 glm::dvec3 dvec3_of(const std::array<double, 3>& v) { return {v[0], v[1], v[2]}; }
 
-SceneLight scene_light(const bake::io::Light& l) {
+SceneLight scene_light(const io::Light& l) {
   SceneLight s;
   switch (l.type) {
-    case bake::io::LightType::Ambient:
+    case io::LightType::Ambient:
       s.type = SceneLight::Type::Ambient;
       break;
-    case bake::io::LightType::Distant:
+    case io::LightType::Distant:
       s.type = SceneLight::Type::Distant;
       break;
-    case bake::io::LightType::Point:
+    case io::LightType::Point:
       s.type = SceneLight::Type::Point;
       break;
   }
@@ -214,10 +214,10 @@ ViewScene load_manifest(const fs::path& manifest_file) {
   const fs::path& f = manifest_file;
   std::error_code ec;
   if (!fs::is_regular_file(f, ec)) throw LoadError(f.string() + ": bake manifest not found");
-  bake::io::Manifest m;
+  io::Manifest m;
   try {
-    m = bake::io::read_manifest(f);
-  } catch (const bake::io::InputError& e) {
+    m = io::read_manifest(f);
+  } catch (const io::InputError& e) {
     throw LoadError(e.what());  // "<manifest>: <key>: <what is wrong>"
   }
   if (m.objects.empty()) throw LoadError(f.string() + ": manifest has no objects");
@@ -227,7 +227,7 @@ ViewScene load_manifest(const fs::path& manifest_file) {
   scene.name = m.scene;
   const fs::path base = manifest_file.parent_path();
   if (m.has_camera) scene.camera = CameraHint{dvec3_of(m.camera.eye), dvec3_of(m.camera.target), m.camera.fov_y_deg};
-  for (const bake::io::Light& l : m.lights) scene.lights.push_back(scene_light(l));
+  for (const io::Light& l : m.lights) scene.lights.push_back(scene_light(l));
   // The BRDF mode's uniform holds glsl::kSvbrdfMaxLights distant and point lights; say so rather
   // than drop the others silently.
   const auto lit = std::count_if(scene.lights.begin(), scene.lights.end(),
@@ -236,7 +236,7 @@ ViewScene load_manifest(const fs::path& manifest_file) {
     scene.warnings.push_back(std::to_string(lit) + " distant and point lights: the svbrdf mode shows the first " +
                              std::to_string(glsl::kSvbrdfMaxLights) + " and ignores the others");
 
-  for (const bake::io::ManifestObject& o : m.objects) {
+  for (const io::ManifestObject& o : m.objects) {
     SceneObject object;
     object.name = o.name;
     const std::string here = "object '" + object.name + "'";

@@ -12,7 +12,7 @@
 
 int main(int argc, char** argv) {
   // SIGINT/SIGTERM remove the outputs in progress.
-  bake::io::install_interrupt_cleanup();
+  io::install_interrupt_cleanup();
   CLI::App app(
       "bake: sample procedural shaders over areas with affine arithmetic into textures with guaranteed bounds");
   app.require_subcommand(1);

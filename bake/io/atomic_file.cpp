@@ -13,7 +13,7 @@
 #include "io/temporaries.hpp"
 #include "io/write_faults.hpp"
 
-namespace bake::io {
+namespace io {
 
 namespace {
 std::atomic<unsigned> counter{0};
@@ -88,4 +88,4 @@ std::string read_file(const std::filesystem::path& path) {
   return s.str();
 }
 
-}  // namespace bake::io
+}  // namespace io

@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-namespace bake::io {
+namespace io {
 
 class AtomicFile {
  public:
@@ -50,4 +50,4 @@ void write_file_atomically(const std::filesystem::path& destination, std::string
 
 std::string read_file(const std::filesystem::path& path);
 
-}  // namespace bake::io
+}  // namespace io

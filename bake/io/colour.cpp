@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace bake::io {
+namespace io {
 
 double srgb_from_linear(double x) {
   if (!(x > 0.0)) return 0.0;  // also NaN
@@ -59,4 +59,4 @@ Image8 heat_map(const Image& error, const std::vector<std::uint8_t>& inside) {
   return out;
 }
 
-}  // namespace bake::io
+}  // namespace io

@@ -5,7 +5,7 @@
 
 #include "io/image_io.hpp"
 
-namespace bake::io {
+namespace io {
 
 double srgb_from_linear(double linear);  // the sRGB transfer function, input clamped to [0, 1]
 std::uint8_t to8bit(double unit);        // round to nearest of [0, 255]
@@ -21,4 +21,4 @@ void heat_colour(double width, std::uint8_t rgb[3]);
 // Error plane (1 channel) -> RGBA heat map; texels with inside[k] == 0 are transparent.
 Image8 heat_map(const Image& error, const std::vector<std::uint8_t>& inside);
 
-}  // namespace bake::io
+}  // namespace io

@@ -9,7 +9,7 @@
 
 #include "io/confined_path.hpp"
 
-namespace bake::io {
+namespace io {
 
 inline tinygltf::FsCallbacks confined_gltf_callbacks(ConfinedFiles& files) {
   tinygltf::FsCallbacks fs{};
@@ -30,4 +30,4 @@ inline tinygltf::FsCallbacks confined_gltf_callbacks(ConfinedFiles& files) {
   return fs;
 }
 
-}  // namespace bake::io
+}  // namespace io

@@ -4,7 +4,7 @@
 #include <iterator>
 #include <system_error>
 
-namespace bake::io {
+namespace io {
 
 namespace fs = std::filesystem;
 
@@ -133,4 +133,4 @@ bool ConfinedFiles::read(const std::string& joined, std::vector<unsigned char>& 
   return true;
 }
 
-}  // namespace bake::io
+}  // namespace io

@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-namespace bake::io {
+namespace io {
 
 // A named path that leaves its folder; the message names the path as written and the folder.
 class ConfinementError : public std::runtime_error {
@@ -73,4 +73,4 @@ class ConfinedFiles {
   std::string first_refusal_;
 };
 
-}  // namespace bake::io
+}  // namespace io

@@ -6,7 +6,7 @@
 #include <cstring>
 #include <limits>
 
-namespace bake::io {
+namespace io {
 
 namespace tg = tinygltf;
 
@@ -244,4 +244,4 @@ std::vector<std::uint32_t> triangle_list(int mode, const std::vector<std::uint32
   return out;
 }
 
-}  // namespace bake::io
+}  // namespace io

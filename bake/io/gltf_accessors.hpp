@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-namespace bake::io {
+namespace io {
 
 struct GltfError : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -61,4 +61,4 @@ class GltfAccessors {
 // multiple of three is returned as it is: the caller refuses it.
 std::vector<std::uint32_t> triangle_list(int mode, const std::vector<std::uint32_t>& ids);
 
-}  // namespace bake::io
+}  // namespace io

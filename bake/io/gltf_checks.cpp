@@ -8,7 +8,7 @@
 #include <iterator>
 #include <nlohmann/json.hpp>
 
-namespace bake::io {
+namespace io {
 
 namespace {
 
@@ -116,4 +116,4 @@ GltfReport check_gltf_document(const tinygltf::Model& model) {
   return r;
 }
 
-}  // namespace bake::io
+}  // namespace io

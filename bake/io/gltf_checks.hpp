@@ -16,7 +16,7 @@ namespace tinygltf {
 class Model;
 }
 
-namespace bake::io {
+namespace io {
 
 struct GltfReport {
   std::string error;               // empty when the document passes; one line otherwise
@@ -33,4 +33,4 @@ GltfReport check_gltf_document(const tinygltf::Model& model);
 // Whether a node's mesh is skinned: then its own transform is not applied (bind pose).
 bool is_skinned_node(const tinygltf::Model& model, int node);
 
-}  // namespace bake::io
+}  // namespace io

@@ -7,7 +7,7 @@
 
 #include "io/atomic_file.hpp"
 
-namespace bake::io {
+namespace io {
 
 namespace {
 
@@ -61,4 +61,4 @@ Image read_image(const std::filesystem::path& path, bool raw_alpha) {
   return image;
 }
 
-}  // namespace bake::io
+}  // namespace io

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <vector>
 
-namespace bake::io {
+namespace io {
 
 // Interleaved float pixels, row 0 at the top (glTF t = 0).
 struct Image {
@@ -37,4 +37,4 @@ void write_png(const std::filesystem::path& path, const Image8& image);
 // otherwise OIIO premultiplies it on read.
 Image read_image(const std::filesystem::path& path, bool raw_alpha = true);
 
-}  // namespace bake::io
+}  // namespace io

@@ -5,7 +5,7 @@
 
 #include "io/atomic_file.hpp"
 
-namespace bake::io {
+namespace io {
 
 Json read_json_file(const std::filesystem::path& path) {
   std::string text;
@@ -128,4 +128,4 @@ std::vector<double> JsonNode::numbers() const {
   return v;
 }
 
-}  // namespace bake::io
+}  // namespace io

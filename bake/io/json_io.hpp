@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace bake::io {
+namespace io {
 
 using Json = nlohmann::json;
 using OrderedJson = nlohmann::ordered_json;
@@ -59,4 +59,4 @@ class JsonNode {
   std::string where_;
 };
 
-}  // namespace bake::io
+}  // namespace io

@@ -1,6 +1,6 @@
 #include "io/manifest.hpp"
 
-namespace bake::io {
+namespace io {
 
 namespace {
 OrderedJson vec(const std::array<double, 3>& v) { return OrderedJson::array({v[0], v[1], v[2]}); }
@@ -158,4 +158,4 @@ Manifest read_manifest(const std::filesystem::path& path) {
   return m;
 }
 
-}  // namespace bake::io
+}  // namespace io

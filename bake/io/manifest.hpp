@@ -8,7 +8,7 @@
 #include "io/json_io.hpp"
 #include "io/scene.hpp"
 
-namespace bake::io {
+namespace io {
 
 struct ManifestTexture {
   std::string value;  // paths relative to the manifest
@@ -65,4 +65,4 @@ Manifest read_manifest(const std::filesystem::path& path);
 OrderedJson light_json(const Light& light);
 OrderedJson camera_json(const Camera& camera);
 
-}  // namespace bake::io
+}  // namespace io

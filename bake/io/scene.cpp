@@ -6,7 +6,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <set>
 
-namespace bake::io {
+namespace io {
 
 namespace {
 
@@ -310,4 +310,4 @@ const char* light_type_name(LightType t) {
   return "?";
 }
 
-}  // namespace bake::io
+}  // namespace io

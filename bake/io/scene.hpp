@@ -35,7 +35,7 @@
 
 #include "io/json_io.hpp"
 
-namespace bake::io {
+namespace io {
 
 enum class LightType { Ambient, Distant, Point };
 
@@ -114,4 +114,4 @@ const char* light_type_name(LightType t);
 // Parses a transform object (exposed for tests).
 glm::dmat4 parse_transform(const JsonNode& node);
 
-}  // namespace bake::io
+}  // namespace io

@@ -15,7 +15,7 @@
 
 #include "io/temporaries.hpp"
 
-namespace bake::io {
+namespace io {
 
 namespace fs = std::filesystem;
 
@@ -184,4 +184,4 @@ void StagedFolder::commit() {
   }
 }
 
-}  // namespace bake::io
+}  // namespace io

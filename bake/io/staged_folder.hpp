@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-namespace bake::io {
+namespace io {
 
 class StagedFolder {
  public:
@@ -41,4 +41,4 @@ class StagedFolder {
   bool committed_ = false;
 };
 
-}  // namespace bake::io
+}  // namespace io

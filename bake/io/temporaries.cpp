@@ -16,7 +16,7 @@
 #include <system_error>
 #include <thread>
 
-namespace bake::io {
+namespace io {
 
 namespace fs = std::filesystem;
 
@@ -142,4 +142,4 @@ void lock_interrupt_cleanup() { registry_mutex().lock(); }
 void unlock_interrupt_cleanup() { registry_mutex().unlock(); }
 }  // namespace detail
 
-}  // namespace bake::io
+}  // namespace io

@@ -4,7 +4,7 @@
 // process id, so that a later run can recognise and remove the ones a killed process left behind.
 #include <filesystem>
 
-namespace bake::io {
+namespace io {
 
 // Catches SIGINT/SIGTERM/SIGHUP: a cleanup thread then removes every registered temporary and
 // the process dies by the same signal (the exit status a shell expects). Call it early in main.
@@ -45,4 +45,4 @@ void without_interruption(F&& swap) {
   detail::unlock_interrupt_cleanup();
 }
 
-}  // namespace bake::io
+}  // namespace io

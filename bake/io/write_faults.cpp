@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace bake::io {
+namespace io {
 
 namespace {
 
@@ -48,4 +48,4 @@ void check_injected_write_fault(const std::filesystem::path& destination) {
   ::pause();                   // wait here for the end instead of writing on
 }
 
-}  // namespace bake::io
+}  // namespace io

@@ -4,9 +4,9 @@
 // disk); with `signal:N` the process sends itself SIGINT there instead. Unset, it does nothing.
 #include <filesystem>
 
-namespace bake::io {
+namespace io {
 
 // Called by every output file's writer just before the file is put in place.
 void check_injected_write_fault(const std::filesystem::path& destination);
 
-}  // namespace bake::io
+}  // namespace io

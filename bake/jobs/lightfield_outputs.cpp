@@ -69,7 +69,7 @@ io::OrderedJson light_field_stats_json(const LightFieldRunInfo& info, const lf::
   acq["surface_resolution"] = a.surface_resolution;
   acq["view_resolution"] = a.view_resolution;
   acq["view_parameterisation"] = "cube faces, gnomonic (a, b) in [-1, 1]^2 (bake/lightfield/view_directions.hpp)";
-  acq["arith"] = a.arithmetic == bake::sample::Arithmetic::Interval ? "ia" : "aa";
+  acq["arith"] = a.arithmetic == sample::Arithmetic::Interval ? "ia" : "aa";
   acq["tolerance"] = a.tolerance;
   acq["symbols"] = a.symbols;
   acq["max_point_bound"] = a.max_point_bound;

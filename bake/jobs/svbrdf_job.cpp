@@ -54,11 +54,11 @@ std::unique_ptr<svbrdf::DirectionAcquisition> make_acquisition(const SvbrdfJob& 
 }
 
 // The error map for people: bake/io's heat map of the relative RMS (log scale, 2^-12 .. 1).
-bake::io::Image8 fit_error_png(const svbrdf::SvbrdfMaps& maps) {
-  bake::io::Image error(maps.width, maps.height, 1);
+io::Image8 fit_error_png(const svbrdf::SvbrdfMaps& maps) {
+  io::Image error(maps.width, maps.height, 1);
   for (int j = 0; j < maps.height; ++j)
     for (int i = 0; i < maps.width; ++i) error.at(i, j, 0) = maps.fit_error[maps.index(i, j)];
-  return bake::io::heat_map(error, maps.covered);
+  return io::heat_map(error, maps.covered);
 }
 
 nlohmann::json statistics(const SceneObject& object, const svbrdf::SvbrdfMaps& maps, const svbrdf::MapFitStats& s,
@@ -138,7 +138,7 @@ void run_svbrdf_job(const Job& job, const SvbrdfJob& s, const SceneObject& objec
   const fs::path folder = stage.path() / "svbrdf";
   svbrdf::write_svbrdf_maps(folder, maps, stats);
   svbrdf::write_gltf_textures(folder, maps);
-  bake::io::write_png(folder / "fit_error.png", fit_error_png(maps));
+  io::write_png(folder / "fit_error.png", fit_error_png(maps));
   io::write_json_atomically(folder / "job.json", job_json(job));
   svbrdf::GltfCopyOptions go;
   go.material_name = object.material_name;

@@ -13,7 +13,6 @@
 
 namespace lightfield {
 
-namespace sample = bake::sample;
 
 namespace {
 

@@ -10,7 +10,6 @@
 
 namespace lightfield {
 
-namespace sample = bake::sample;
 
 LeafForms leaf_forms(const sample::AreaSample& s) {
   LeafForms out;

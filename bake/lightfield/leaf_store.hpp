@@ -36,7 +36,7 @@ struct LeafChannel {
 };
 
 using LeafForms = std::array<LeafChannel, 4>;
-LeafForms leaf_forms(const bake::sample::AreaSample& sample);
+LeafForms leaf_forms(const sample::AreaSample& sample);
 
 // The form of one surface piece over a leaf (where the leaf overlaps several pieces).
 struct PieceForms {
@@ -56,7 +56,7 @@ struct Leaf {
 struct LeafRecord {
   Leaf leaf;
   std::vector<PieceForms> pieces;
-  static LeafRecord from(const bake::sample::Region& region, const bake::sample::AreaSample& joined,
+  static LeafRecord from(const sample::Region& region, const sample::AreaSample& joined,
                          std::vector<PieceForms> pieces);
 };
 
@@ -71,9 +71,9 @@ class LeafStore {
   LeafStore() = default;
   // `leaves` in any order; they must partition the covered part of the domain. Sorts them (so the
   // store does not depend on the order the sampler's threads delivered them in) and builds the index.
-  LeafStore(const bake::sample::Domain& domain, std::vector<LeafRecord> leaves);
+  LeafStore(const sample::Domain& domain, std::vector<LeafRecord> leaves);
 
-  const bake::sample::Domain& domain() const { return domain_; }
+  const sample::Domain& domain() const { return domain_; }
   const std::vector<Leaf>& leaves() const { return leaves_; }
 
   // The leaf holding the point x (domain coordinates: s, t in [0, 1], a, b in [-1, 1]), or null.
@@ -84,7 +84,7 @@ class LeafStore {
   const std::vector<PieceForms>& piece_forms() const { return pieces_; }
 
  private:
-  bake::sample::Domain domain_;
+  sample::Domain domain_;
   std::vector<Leaf> leaves_;
   std::vector<PieceForms> pieces_;
   std::vector<std::uint32_t> row_begin_;  // per (s, t) cell, into entries_; size cells + 1

@@ -17,7 +17,7 @@
 #include "sample/area_sample.hpp"
 #include "sample/domain.hpp"
 
-namespace bake::sample {
+namespace sample {
 
 // The inputs of a region as Interval (no symbols).
 struct IntervalInputs {
@@ -129,4 +129,4 @@ class FunctionAreaEvaluator final : public AreaEvaluator {
   int symbols_;
 };
 
-}  // namespace bake::sample
+}  // namespace sample

@@ -12,7 +12,7 @@
 
 #include "sample/reconstruct.hpp"
 
-namespace bake::sample {
+namespace sample {
 
 namespace {
 
@@ -382,4 +382,4 @@ SamplerStats sample_adaptively(const Domain& domain, const AreaEvaluator& evalua
   return stats;
 }
 
-}  // namespace bake::sample
+}  // namespace sample

@@ -17,7 +17,7 @@
 #include "sample/coverage.hpp"
 #include "sample/domain.hpp"
 
-namespace bake::sample {
+namespace sample {
 
 // What a region must meet to be a leaf (per channel, against the tolerance).
 //  PerCellBound: the bound every cell of the region gets, value +- (slopes over a cell + rest),
@@ -107,4 +107,4 @@ unsigned choose_split_axes(const Domain& domain, const Region& region, const Are
 int split_region(const Domain& domain, const Region& region, unsigned mask,
                  std::array<Region, 1 << kMaxAxes>& children);
 
-}  // namespace bake::sample
+}  // namespace sample

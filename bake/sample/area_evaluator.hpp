@@ -3,7 +3,7 @@
 #include "sample/area_sample.hpp"
 #include "sample/domain.hpp"
 
-namespace bake::sample {
+namespace sample {
 
 enum class Arithmetic { Affine, Interval, Point };
 
@@ -30,4 +30,4 @@ class AreaEvaluator {
   bool guaranteed() const { return arithmetic() != Arithmetic::Point; }
 };
 
-}  // namespace bake::sample
+}  // namespace sample

@@ -8,7 +8,7 @@
 
 #include "sample/domain.hpp"
 
-namespace bake::sample {
+namespace sample {
 
 struct ChannelForm {
   // Over the region, the channel's value lies within
@@ -48,4 +48,4 @@ ChannelForm join_forms(const ChannelForm& a, const ChannelForm& b, int axes);
 // Joins every channel of b into a (flags OR-ed, evaluations added).
 void join_into(AreaSample& a, const AreaSample& b, int channels, int axes);
 
-}  // namespace bake::sample
+}  // namespace sample

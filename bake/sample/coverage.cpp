@@ -4,7 +4,7 @@
 #include <cmath>
 #include <utility>
 
-namespace bake::sample {
+namespace sample {
 
 ChartMask::ChartMask(std::int64_t w, std::int64_t h, std::vector<std::uint8_t> mask)
     : width_(w), height_(h), mask_(std::move(mask)) {
@@ -137,4 +137,4 @@ ChartMask ChartMask::from_triangles(const std::vector<UvTriangle>& triangles, st
   return ChartMask(width, height, std::move(mask));
 }
 
-}  // namespace bake::sample
+}  // namespace sample

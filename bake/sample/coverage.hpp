@@ -9,7 +9,7 @@
 
 #include "sample/domain.hpp"
 
-namespace bake::sample {
+namespace sample {
 
 enum class Overlap { Outside, Partial, Inside };
 
@@ -83,4 +83,4 @@ class ChartMask {
 // axis test, widened by a relative epsilon so that rounding can only add texels, never drop one).
 bool box_meets_triangle(const UvTriangle& tri, double s0, double t0, double s1, double t1);
 
-}  // namespace bake::sample
+}  // namespace sample

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-namespace bake::sample {
+namespace sample {
 
 Region root_region(const Domain& domain) {
   Region r;
@@ -76,4 +76,4 @@ double normalised_coordinate(const Region& region, int d, double unit_coordinate
   return (2.0 * unit_coordinate - lo - hi) / (hi - lo);
 }
 
-}  // namespace bake::sample
+}  // namespace sample

@@ -9,7 +9,7 @@
 #include <array>
 #include <cstdint>
 
-namespace bake::sample {
+namespace sample {
 
 inline constexpr int kMaxAxes = 6;      // UV x light direction x view direction
 inline constexpr int kMaxGroups = 16;   // provenance groups (aa::kGroupCount)
@@ -75,4 +75,4 @@ AxisRange axis_range(const Domain& domain, const Region& region, int d);
 // Position of a unit coordinate in the region's normalised coordinate e in [-1, 1].
 double normalised_coordinate(const Region& region, int d, double unit_coordinate);
 
-}  // namespace bake::sample
+}  // namespace sample

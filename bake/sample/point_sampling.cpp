@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace bake::sample {
+namespace sample {
 
 const char* arithmetic_name(Arithmetic a) {
   switch (a) {
@@ -87,4 +87,4 @@ void StratifiedEvaluator::evaluate(const Domain& domain, const Region& region, A
   }
 }
 
-}  // namespace bake::sample
+}  // namespace sample

@@ -9,7 +9,7 @@
 
 #include "sample/area_evaluator.hpp"
 
-namespace bake::sample {
+namespace sample {
 
 // A function evaluated at single points of the domain (real coordinates, one per axis).
 class PointFunction {
@@ -48,4 +48,4 @@ class StratifiedEvaluator final : public AreaEvaluator {
   std::uint64_t seed_;
 };
 
-}  // namespace bake::sample
+}  // namespace sample

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-namespace bake::sample {
+namespace sample {
 
 namespace {
 constexpr double kUnitRoundoff = std::numeric_limits<double>::epsilon() * 0.5;
@@ -150,4 +150,4 @@ void join_into(AreaSample& a, const AreaSample& b, int channels, int axes) {
   a.evaluations += b.evaluations;
 }
 
-}  // namespace bake::sample
+}  // namespace sample

@@ -11,7 +11,7 @@
 #include "sample/area_sample.hpp"
 #include "sample/domain.hpp"
 
-namespace bake::sample {
+namespace sample {
 
 struct CellBound {
   double value = 0.0;       // the reconstruction at the cell centre (the box-filtered estimate)
@@ -54,4 +54,4 @@ double cell_bound_width(const Domain& domain, const Region& region, const Channe
 // region's own bound. Same rounding as reconstruct_cell; +infinity where a NaN is involved.
 double mean_bound_width(const Domain& domain, const Region& region, const ChannelForm& form);
 
-}  // namespace bake::sample
+}  // namespace sample

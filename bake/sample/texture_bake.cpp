@@ -8,7 +8,7 @@
 
 #include "sample/reconstruct.hpp"
 
-namespace bake::sample {
+namespace sample {
 
 namespace {
 double down(double x) { return std::nextafter(x, -std::numeric_limits<double>::infinity()); }
@@ -392,4 +392,4 @@ TextureSummary bake_texture(const AreaEvaluator& evaluator, const ChartMask* cov
   return summary;
 }
 
-}  // namespace bake::sample
+}  // namespace sample

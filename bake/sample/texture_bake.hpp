@@ -11,7 +11,7 @@
 #include "sample/area_evaluator.hpp"
 #include "sample/coverage.hpp"
 
-namespace bake::sample {
+namespace sample {
 
 enum class TexelState : std::uint8_t { Empty = 0, Baked = 1, Dilated = 2 };
 
@@ -92,4 +92,4 @@ float float_up(double x);
 // A value estimate to float, saturated at the largest finite float (never infinite).
 float float_value(double x);
 
-}  // namespace bake::sample
+}  // namespace sample

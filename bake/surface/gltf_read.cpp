@@ -56,7 +56,7 @@ void add_primitive(const std::string& path, const tinygltf::Model& m, const tiny
   auto uv_it = prim.attributes.find("TEXCOORD_0");
   if (uv_it == prim.attributes.end()) fail(path, "primitive without TEXCOORD_0 cannot be baked in UV space");
   // The shared decoder (io/gltf_accessors.hpp): the viewer refuses and accepts the same files.
-  const bake::io::GltfAccessors accessors(m);
+  const io::GltfAccessors accessors(m);
   std::vector<double> pos, uv, nrm;
   std::vector<uint32_t> tri_ids;
   try {
@@ -78,8 +78,8 @@ void add_primitive(const std::string& path, const tinygltf::Model& m, const tiny
     } else {
       for (size_t i = 0; i < nv; ++i) idx.push_back(uint32_t(i));
     }
-    tri_ids = bake::io::triangle_list(mode, idx);
-  } catch (const bake::io::GltfError& e) {
+    tri_ids = io::triangle_list(mode, idx);
+  } catch (const io::GltfError& e) {
     fail(path, e.what());
   }
   const size_t nv = pos.size() / 3;
@@ -143,7 +143,7 @@ void add_node(const std::string& path, const tinygltf::Model& m, int index, cons
   if (node.mesh >= 0) {
     if (size_t(node.mesh) >= m.meshes.size()) fail(path, "bad mesh index");
     // A skinned mesh in its bind pose: the node's own transform does not apply (gltf_checks.hpp).
-    const glm::dmat4 mesh_world = bake::io::is_skinned_node(m, index) ? glm::dmat4(1.0) : world;
+    const glm::dmat4 mesh_world = io::is_skinned_node(m, index) ? glm::dmat4(1.0) : world;
     for (const auto& prim : m.meshes[size_t(node.mesh)].primitives) add_primitive(path, m, prim, mesh_world, out);
   }
   for (int child : node.children) add_node(path, m, child, world, out, depth + 1);
@@ -160,17 +160,17 @@ TriangleMesh load_gltf_mesh(const std::string& path, std::vector<std::filesystem
   // Every buffer and image the file names must stay inside its folder; tinygltf would
   // otherwise open `../`, absolute paths and symlinks out of it (image bytes are read even though
   // they are not decoded here).
-  std::optional<bake::io::ConfinedFiles> files;
+  std::optional<io::ConfinedFiles> files;
   try {
     files.emplace(path);
-  } catch (const bake::io::ConfinementError& e) {
+  } catch (const io::ConfinementError& e) {
     fail(path, std::string("cannot resolve its folder: ") + e.what());
   }
-  loader.SetFsCallbacks(bake::io::confined_gltf_callbacks(*files));
+  loader.SetFsCallbacks(io::confined_gltf_callbacks(*files));
   tinygltf::Model model;
   std::string err, warn;
   bool glb = path.size() >= 4 && (path.substr(path.size() - 4) == ".glb" || path.substr(path.size() - 4) == ".GLB");
-  if (const std::string e = bake::io::check_gltf_sizes(files->file()); !e.empty()) fail(path, e);
+  if (const std::string e = io::check_gltf_sizes(files->file()); !e.empty()) fail(path, e);
   bool ok = glb ? loader.LoadBinaryFromFile(&model, &err, &warn, files->file())
                 : loader.LoadASCIIFromFile(&model, &err, &warn, files->file());
   if (opened) *opened = files->opened();
@@ -185,7 +185,7 @@ TriangleMesh load_gltf_mesh(const std::string& path, std::vector<std::filesystem
   // baking the file without it would bake another surface.
   for (const std::string& ext : model.extensionsRequired)
     fail(path, "requires the glTF extension " + ext + ", which bake does not support");
-  const bake::io::GltfReport report = bake::io::check_gltf_document(model);
+  const io::GltfReport report = io::check_gltf_document(model);
   if (!report.error.empty()) fail(path, report.error);
   if (notes) *notes = report.notes;
   TriangleMesh out;

@@ -14,7 +14,6 @@
 
 namespace svbrdf {
 
-namespace sample = bake::sample;
 
 namespace {
 

@@ -55,10 +55,10 @@ class AdaptiveAcquisition final : public DirectionAcquisition {
   std::vector<BrdfSample> acquire(const TexelShader& shader, AcquisitionCounters& counters) const override;
 
   // The domain acquire() samples (exposed for tests).
-  bake::sample::Domain domain() const;
+  sample::Domain domain() const;
   const AdaptiveAcquisitionOptions& options() const { return options_; }
   // The sampler's statistics of the last acquire() on this thread (levels, area samples).
-  static const bake::sample::SamplerStats& last_stats();
+  static const sample::SamplerStats& last_stats();
 
  private:
   AdaptiveAcquisitionOptions options_;

@@ -150,9 +150,9 @@ void write_svbrdf_gltf(const surface::TriangleMesh& mesh, const std::filesystem:
   doc["bufferViews"] = views;
   doc["accessors"] = accessors;
 
-  bake::io::AtomicFileSet files_out;
-  bake::io::write_file_atomically(files_out.stage(gltf_path.parent_path() / bin_name), bin);
-  bake::io::write_file_atomically(files_out.stage(gltf_path), doc.dump(1) + "\n");
+  io::AtomicFileSet files_out;
+  io::write_file_atomically(files_out.stage(gltf_path.parent_path() / bin_name), bin);
+  io::write_file_atomically(files_out.stage(gltf_path), doc.dump(1) + "\n");
   files_out.commit();
 }
 

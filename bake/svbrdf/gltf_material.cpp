@@ -30,16 +30,16 @@ std::pair<double, double> gltf_alphas(const GltfTexel& g) {
   return {alpha + s2 * (1.0 - alpha), alpha};
 }
 
-std::uint8_t encode_unorm8(double value) { return bake::io::to8bit(value); }
+std::uint8_t encode_unorm8(double value) { return io::to8bit(value); }
 
-std::uint8_t encode_srgb8(double linear) { return bake::io::to8bit(bake::io::srgb_from_linear(linear)); }
+std::uint8_t encode_srgb8(double linear) { return io::to8bit(io::srgb_from_linear(linear)); }
 
 void write_gltf_textures(const std::filesystem::path& folder, const SvbrdfMaps& maps) {
   std::size_t n = maps.params.size();
   if (n != static_cast<std::size_t>(maps.width) * static_cast<std::size_t>(maps.height) || maps.opacity.size() != n)
     throw std::invalid_argument("write_gltf_textures: inconsistent maps");
   const int w = maps.width, h = maps.height;
-  bake::io::Image8 base(w, h, 4), mr(w, h, 3), normal(w, h, 3), aniso(w, h, 3), spec(w, h, 3);
+  io::Image8 base(w, h, 4), mr(w, h, 3), normal(w, h, 3), aniso(w, h, 3), spec(w, h, 3);
   for (int j = 0; j < h; ++j)
     for (int i = 0; i < w; ++i) {
       std::size_t k = maps.index(i, j);
@@ -57,12 +57,12 @@ void write_gltf_textures(const std::filesystem::path& folder, const SvbrdfMaps& 
       aniso.at(i, j, 1) = encode_unorm8(std::sin(g.anisotropy_angle) * 0.5 + 0.5);
       aniso.at(i, j, 2) = encode_unorm8(g.anisotropy_strength);
     }
-  bake::io::AtomicFileSet files;
-  bake::io::write_png(files.stage(folder / GltfTextureFiles::base_color), base);
-  bake::io::write_png(files.stage(folder / GltfTextureFiles::metallic_roughness), mr);
-  bake::io::write_png(files.stage(folder / GltfTextureFiles::normal), normal);
-  bake::io::write_png(files.stage(folder / GltfTextureFiles::anisotropy), aniso);
-  bake::io::write_png(files.stage(folder / GltfTextureFiles::specular_color), spec);
+  io::AtomicFileSet files;
+  io::write_png(files.stage(folder / GltfTextureFiles::base_color), base);
+  io::write_png(files.stage(folder / GltfTextureFiles::metallic_roughness), mr);
+  io::write_png(files.stage(folder / GltfTextureFiles::normal), normal);
+  io::write_png(files.stage(folder / GltfTextureFiles::anisotropy), aniso);
+  io::write_png(files.stage(folder / GltfTextureFiles::specular_color), spec);
   files.commit();
 }
 

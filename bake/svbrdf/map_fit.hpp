@@ -53,7 +53,7 @@ struct MapFitStats {
 };
 
 // Progress: the sampler's counter type (cells = texels here), for bake's progress bar.
-using MapFitProgress = bake::sample::Progress;
+using MapFitProgress = sample::Progress;
 
 // covered: width x height bytes, row-major (row 0 = t = 0), nonzero = inside a chart.
 SvbrdfMaps fit_map(int width, int height, const std::vector<std::uint8_t>& covered, const TexelFactory& texels,

@@ -91,7 +91,7 @@ nlohmann::json map_statistics(const SvbrdfMaps& maps) {
 void write_svbrdf_maps(const fs::path& folder, const SvbrdfMaps& maps, const nlohmann::json& stats) {
   check_consistent(maps);
   const int w = maps.width, h = maps.height;
-  bake::io::Image diffuse(w, h, 4), specular(w, h, 3), lobe(w, h, 3), normal(w, h, 3), ambient(w, h, 4), error(w, h, 1);
+  io::Image diffuse(w, h, 4), specular(w, h, 3), lobe(w, h, 3), normal(w, h, 3), ambient(w, h, 4), error(w, h, 1);
   for (int j = 0; j < h; ++j)
     for (int i = 0; i < w; ++i) {
       std::size_t k = maps.index(i, j);
@@ -109,21 +109,21 @@ void write_svbrdf_maps(const fs::path& folder, const SvbrdfMaps& maps, const nlo
       lobe.at(i, j, 2) = static_cast<float>(p.tangent_angle);
       error.at(i, j, 0) = maps.covered[k] ? maps.fit_error[k] : 0.0f;
     }
-  bake::io::AtomicFileSet files;
-  bake::io::write_exr(files.stage(folder / SvbrdfFiles::diffuse), diffuse);
-  bake::io::write_exr(files.stage(folder / SvbrdfFiles::specular), specular);
-  bake::io::write_exr(files.stage(folder / SvbrdfFiles::lobe), lobe);
-  bake::io::write_exr(files.stage(folder / SvbrdfFiles::normal), normal);
-  bake::io::write_exr(files.stage(folder / SvbrdfFiles::ambient), ambient);
-  bake::io::write_exr(files.stage(folder / SvbrdfFiles::fit_error), error);
-  bake::io::write_file_atomically(files.stage(folder / SvbrdfFiles::stats), stats.dump(2) + "\n");
+  io::AtomicFileSet files;
+  io::write_exr(files.stage(folder / SvbrdfFiles::diffuse), diffuse);
+  io::write_exr(files.stage(folder / SvbrdfFiles::specular), specular);
+  io::write_exr(files.stage(folder / SvbrdfFiles::lobe), lobe);
+  io::write_exr(files.stage(folder / SvbrdfFiles::normal), normal);
+  io::write_exr(files.stage(folder / SvbrdfFiles::ambient), ambient);
+  io::write_exr(files.stage(folder / SvbrdfFiles::fit_error), error);
+  io::write_file_atomically(files.stage(folder / SvbrdfFiles::stats), stats.dump(2) + "\n");
   files.commit();
 }
 
 namespace {
 
-bake::io::Image read_checked(const fs::path& path, int channels, int width, int height) {
-  bake::io::Image image = bake::io::read_image(path);
+io::Image read_checked(const fs::path& path, int channels, int width, int height) {
+  io::Image image = io::read_image(path);
   if (image.channels != channels)
     throw std::runtime_error(path.string() + ": expected " + std::to_string(channels) + " channels, found " +
                              std::to_string(image.channels));
@@ -137,13 +137,13 @@ bake::io::Image read_checked(const fs::path& path, int channels, int width, int 
 }  // namespace
 
 SvbrdfMaps read_svbrdf_maps(const fs::path& folder) {
-  bake::io::Image diffuse = read_checked(folder / SvbrdfFiles::diffuse, 4, 0, 0);
+  io::Image diffuse = read_checked(folder / SvbrdfFiles::diffuse, 4, 0, 0);
   const int w = diffuse.width, h = diffuse.height;
-  bake::io::Image specular = read_checked(folder / SvbrdfFiles::specular, 3, w, h);
-  bake::io::Image lobe = read_checked(folder / SvbrdfFiles::lobe, 3, w, h);
-  bake::io::Image normal = read_checked(folder / SvbrdfFiles::normal, 3, w, h);
-  bake::io::Image ambient = read_checked(folder / SvbrdfFiles::ambient, 4, w, h);
-  bake::io::Image error = read_checked(folder / SvbrdfFiles::fit_error, 1, w, h);
+  io::Image specular = read_checked(folder / SvbrdfFiles::specular, 3, w, h);
+  io::Image lobe = read_checked(folder / SvbrdfFiles::lobe, 3, w, h);
+  io::Image normal = read_checked(folder / SvbrdfFiles::normal, 3, w, h);
+  io::Image ambient = read_checked(folder / SvbrdfFiles::ambient, 4, w, h);
+  io::Image error = read_checked(folder / SvbrdfFiles::fit_error, 1, w, h);
   SvbrdfMaps maps(w, h);
   for (int j = 0; j < h; ++j)
     for (int i = 0; i < w; ++i) {

@@ -66,23 +66,23 @@ TEST(Cli, WritesTheBakeOutputs) {
   for (const auto& e : fs::recursive_directory_iterator(scene))
     EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
 
-  const bake::io::Manifest m = bake::io::read_manifest(scene / "manifest.json");
+  const io::Manifest m = io::read_manifest(scene / "manifest.json");
   ASSERT_EQ(m.objects.size(), 1u);
   EXPECT_EQ(m.objects[0].shader, "screen");
   EXPECT_EQ(m.objects[0].gltf, "sphere/model.gltf");
   EXPECT_EQ(m.objects[0].texture.value, "sphere/texture/value.exr");
   EXPECT_EQ(m.lights.size(), 2u);
 
-  const auto value = bake::io::read_image(scene / "sphere/texture/value.exr");
-  const auto lower = bake::io::read_image(scene / "sphere/texture/lower.exr");
-  const auto upper = bake::io::read_image(scene / "sphere/texture/upper.exr");
-  const auto error = bake::io::read_image(scene / "sphere/texture/error.exr");
-  const auto mean_lower = bake::io::read_image(scene / "sphere/texture/mean_lower.exr");
-  const auto mean_upper = bake::io::read_image(scene / "sphere/texture/mean_upper.exr");
+  const auto value = io::read_image(scene / "sphere/texture/value.exr");
+  const auto lower = io::read_image(scene / "sphere/texture/lower.exr");
+  const auto upper = io::read_image(scene / "sphere/texture/upper.exr");
+  const auto error = io::read_image(scene / "sphere/texture/error.exr");
+  const auto mean_lower = io::read_image(scene / "sphere/texture/mean_lower.exr");
+  const auto mean_upper = io::read_image(scene / "sphere/texture/mean_upper.exr");
   EXPECT_EQ(value.width, 128);
   EXPECT_EQ(value.channels, 4);
   EXPECT_EQ(error.channels, 1);
-  const auto preview = bake::io::read_image(scene / "sphere/texture/preview.png");
+  const auto preview = io::read_image(scene / "sphere/texture/preview.png");
   EXPECT_EQ(preview.channels, 4);
   int transparent = 0;
   for (int y = 0; y < 128; ++y)
@@ -207,17 +207,17 @@ TEST(Cli, SceneFileBakesEveryModel) {
                   "bake": {"resolution": [8, 4]}}]})";
   const RunResult r = runBake(std::string("texture two.json --quiet --out o --arith ") + kArith, dir);
   ASSERT_EQ(r.code, 0) << r.err;
-  const bake::io::Manifest m = bake::io::read_manifest(dir / "o/two/manifest.json");
+  const io::Manifest m = io::read_manifest(dir / "o/two/manifest.json");
   ASSERT_EQ(m.objects.size(), 2u);
   EXPECT_EQ(m.objects[1].material, "tiles");
   EXPECT_EQ(m.lights.size(), 2u);
-  EXPECT_EQ(bake::io::read_image(dir / "o/two/ground/texture/value.exr").width, 8);
-  EXPECT_EQ(bake::io::read_image(dir / "o/two/ground/texture/value.exr").height, 4);
-  EXPECT_EQ(bake::io::read_image(dir / "o/two/ball/texture/value.exr").width, 16);
+  EXPECT_EQ(io::read_image(dir / "o/two/ground/texture/value.exr").width, 8);
+  EXPECT_EQ(io::read_image(dir / "o/two/ground/texture/value.exr").height, 4);
+  EXPECT_EQ(io::read_image(dir / "o/two/ball/texture/value.exr").width, 16);
   // --only re-bakes one object and keeps the other in the manifest.
   const RunResult again =
       runBake(std::string("texture two.json --only ball --res 8 --quiet --out o --arith ") + kArith, dir);
   ASSERT_EQ(again.code, 0) << again.err;
-  EXPECT_EQ(bake::io::read_manifest(dir / "o/two/manifest.json").objects.size(), 2u);
-  EXPECT_EQ(bake::io::read_image(dir / "o/two/ball/texture/value.exr").width, 8);
+  EXPECT_EQ(io::read_manifest(dir / "o/two/manifest.json").objects.size(), 2u);
+  EXPECT_EQ(io::read_image(dir / "o/two/ball/texture/value.exr").width, 8);
 }

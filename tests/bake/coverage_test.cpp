@@ -140,8 +140,8 @@ void checkCoverage(const fs::path& model, const std::string& name, int n, int di
                               dir);
   ASSERT_EQ(r.code, 0) << r.err;
   const fs::path tex = dir / "o" / (model.stem().string() + "-matte") / model.stem() / "texture";
-  const auto value = bake::io::read_image(tex / "value.exr");
-  const auto error = bake::io::read_image(tex / "error.exr");
+  const auto value = io::read_image(tex / "value.exr");
+  const auto error = io::read_image(tex / "error.exr");
   const auto stats = nlohmann::json::parse(slurp(tex / "stats.json"));
   const std::vector<Tri> tris = uvTriangles(model);
   ASSERT_FALSE(tris.empty());

@@ -161,9 +161,9 @@ Outcome loadScene(const std::uint8_t* data, std::size_t size) {
   const std::string p = writeScratch(data, size, "input.json");
   Outcome o;
   try {
-    (void)bake::io::read_scene(p);
+    (void)io::read_scene(p);
     o.loaded = true;
-  } catch (const bake::io::InputError& e) {  // the documented error of the scene reader
+  } catch (const io::InputError& e) {  // the documented error of the scene reader
     o.message = e.what();
   }
   return o;
@@ -173,9 +173,9 @@ Outcome loadManifestBake(const std::uint8_t* data, std::size_t size) {
   const std::string p = writeScratch(data, size, "manifest.json");
   Outcome o;
   try {
-    (void)bake::io::read_manifest(p);
+    (void)io::read_manifest(p);
     o.loaded = true;
-  } catch (const bake::io::InputError& e) {  // the documented error of the manifest reader
+  } catch (const io::InputError& e) {  // the documented error of the manifest reader
     o.message = e.what();
   }
   return o;

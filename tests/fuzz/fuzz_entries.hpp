@@ -22,10 +22,10 @@ Outcome loadGltfBake(const std::uint8_t* data, std::size_t size);
 // The same file through the viewer's render::load_gltf.
 Outcome loadGltfViewer(const std::uint8_t* data, std::size_t size);
 
-// A scene file through bake::io::read_scene.
+// A scene file through io::read_scene.
 Outcome loadScene(const std::uint8_t* data, std::size_t size);
 
-// A bake manifest (manifest.json) through bake::io::read_manifest (what `bake` reads back).
+// A bake manifest (manifest.json) through io::read_manifest (what `bake` reads back).
 Outcome loadManifestBake(const std::uint8_t* data, std::size_t size);
 // A bake manifest through the viewer's render::load_manifest, in a folder that also holds a small
 // valid bake output for it to name (see viewerFixture in fuzz_entries.cpp): sphere/model.gltf,

@@ -10,7 +10,7 @@
 namespace {
 
 namespace fs = std::filesystem;
-using namespace bake::io;
+using namespace io;
 
 // A fresh folder `name` of the running test case, with an empty folder/ in it.
 fs::path case_dir(const std::string& name) {

@@ -14,7 +14,7 @@
 #include "test_folder.hpp"
 
 namespace fs = std::filesystem;
-using namespace bake::io;
+using namespace io;
 
 namespace {
 

@@ -29,7 +29,7 @@ TEST(StagedFolder, TwoStagersOfOneFolderTakeTurnsAndKeepEachOthersParts) {
   writeFile(target / "old" / "kept.txt", "old");
   std::atomic<bool> firstStaged{false};
   std::thread first([&] {
-    bake::io::StagedFolder stage(target, {"texture"});
+    io::StagedFolder stage(target, {"texture"});
     firstStaged = true;
     // Long enough that the second stager, without the lock, would carry over the set without
     // texture/ and commit after this one.
@@ -39,7 +39,7 @@ TEST(StagedFolder, TwoStagersOfOneFolderTakeTurnsAndKeepEachOthersParts) {
   });
   while (!firstStaged) std::this_thread::yield();
   {
-    bake::io::StagedFolder stage(target, {"lightfield"});  // waits for the first
+    io::StagedFolder stage(target, {"lightfield"});  // waits for the first
     writeFile(stage.path() / "lightfield" / "slabs.txt", "slabs");
     stage.commit();
   }
@@ -52,10 +52,10 @@ TEST(StagedFolder, TwoStagersOfOneFolderTakeTurnsAndKeepEachOthersParts) {
 // Files replaced together: one never written fails the commit, and nothing is replaced.
 TEST(AtomicFileSet, UnwrittenStagedFileFailsTheCommitAndReplacesNothing) {
   const fs::path folder = test_support::test_folder();
-  bake::io::write_file_atomically(folder / "a.txt", "old");
+  io::write_file_atomically(folder / "a.txt", "old");
   {
-    bake::io::AtomicFileSet files;
-    bake::io::write_file_atomically(files.stage(folder / "a.txt"), "new");
+    io::AtomicFileSet files;
+    io::write_file_atomically(files.stage(folder / "a.txt"), "new");
     files.stage(folder / "b.txt");  // never written
     EXPECT_THROW(files.commit(), std::runtime_error);
   }

@@ -95,9 +95,9 @@ const Baked& baked() {
 // scene file (same mesh, material, lights and footprint), but shaded directly per ray.
 const lightfield::ShadingScene& shading_scene() {
   static const lightfield::ShadingScene s = [] {
-    const bake::io::Scene scene = bake::io::read_scene(kDemo);
-    const bake::io::Model* teapot = nullptr;
-    for (const bake::io::Model& m : scene.models)
+    const io::Scene scene = io::read_scene(kDemo);
+    const io::Model* teapot = nullptr;
+    for (const io::Model& m : scene.models)
       if (m.name == "teapot") teapot = &m;
     if (!teapot) throw std::runtime_error("demo scene without a teapot");
     const bake::SceneObject object = bake::make_scene_object(scene, *teapot);

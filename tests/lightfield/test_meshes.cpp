@@ -28,8 +28,8 @@ bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, in
 std::vector<double> read_accessor(const tinygltf::Model& model, int index, int type, std::initializer_list<int> allowed,
                                   const char* what) {
   try {
-    return bake::io::GltfAccessors(model).components(index, type, allowed, what);
-  } catch (const bake::io::GltfError& e) {
+    return io::GltfAccessors(model).components(index, type, allowed, what);
+  } catch (const io::GltfError& e) {
     throw std::runtime_error(e.what());
   }
 }
@@ -84,9 +84,9 @@ void add_node(const tinygltf::Model& model, int node_index, const glm::dmat4& pa
       if (prim.indices >= 0) {
         int index_type = 0;
         try {
-          for (std::uint32_t i : bake::io::GltfAccessors(model).indices(prim.indices, count, index_type))
+          for (std::uint32_t i : io::GltfAccessors(model).indices(prim.indices, count, index_type))
             mesh.indices.push_back(base + i);
-        } catch (const bake::io::GltfError& e) {
+        } catch (const io::GltfError& e) {
           throw std::runtime_error(e.what());
         }
       } else {

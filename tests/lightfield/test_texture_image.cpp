@@ -81,8 +81,8 @@ struct Shaded {
 const std::vector<Shaded>& objects() {
   static const std::vector<Shaded> all = [] {
     std::vector<Shaded> r;
-    const bake::io::Scene scene = bake::io::read_scene(kDemo);
-    for (const bake::io::Model& m : scene.models) {
+    const io::Scene scene = io::read_scene(kDemo);
+    for (const io::Model& m : scene.models) {
       if (m.name != "teapot" && m.name != "sphere") continue;
       Shaded s;
       s.object = std::make_unique<bake::SceneObject>(bake::make_scene_object(scene, m));
@@ -139,8 +139,8 @@ Rgba8 reference_image(const render::OrbitCamera& camera, std::vector<std::uint8_
           for (int i = 0; i < kRays; ++i) {
             const render::Ray r = camera.ray(x + (i + 0.5) / kRays, y + (j + 0.5) / kRays, kWidth, kHeight);
             if (nearest_hit(r, hit) != object) continue;
-            std::array<double, bake::sample::kMaxAxes> st{hit.texcoord.x, hit.texcoord.y};
-            std::array<double, bake::sample::kMaxChannels> v{};
+            std::array<double, sample::kMaxAxes> st{hit.texcoord.x, hit.texcoord.y};
+            std::array<double, sample::kMaxChannels> v{};
             if (!objects()[std::size_t(object)].shader->evaluate(st, v) || !(v[3] > 0.0)) continue;
             sum += glm::dvec3(v[0], v[1], v[2]) / v[3], ++n;
           }
@@ -154,7 +154,7 @@ Rgba8 reference_image(const render::OrbitCamera& camera, std::vector<std::uint8_
 
 // The demo scene's camera as an orbit camera.
 render::OrbitCamera demo_camera() {
-  const bake::io::Scene scene = bake::io::read_scene(kDemo);
+  const io::Scene scene = io::read_scene(kDemo);
   render::OrbitCamera c;
   c.target = glm::dvec3(scene.camera.target[0], scene.camera.target[1], scene.camera.target[2]);
   c.fov_y_deg = scene.camera.fov_y_deg;

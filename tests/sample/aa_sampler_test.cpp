@@ -11,7 +11,7 @@
 #include "sample/point_sampling.hpp"
 #include "sample/texture_bake.hpp"
 
-using namespace bake::sample;
+using namespace sample;
 using Mpfr =
     boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<200>, boost::multiprecision::et_off>;
 

@@ -10,7 +10,7 @@
 #include "sample/area_evaluator.hpp"
 #include "sample/point_sampling.hpp"
 
-namespace bake::sample::testing {
+namespace sample::testing {
 
 inline double outward(double x) { return std::abs(x) * 8 * std::numeric_limits<double>::epsilon(); }
 
@@ -114,4 +114,4 @@ class DiscEvaluator : public AreaEvaluator, public PointFunction {
   }
 };
 
-}  // namespace bake::sample::testing
+}  // namespace sample::testing

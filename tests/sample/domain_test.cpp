@@ -10,7 +10,7 @@
 #include "sample/point_sampling.hpp"
 #include "sample/reconstruct.hpp"
 
-using namespace bake::sample;
+using namespace sample;
 
 TEST(Domain, AxisRangeIsExactForPowerOfTwoAndBoundedOtherwise) {
   Domain d;

@@ -13,8 +13,8 @@
 #include "sample/reconstruct.hpp"
 #include "sample/texture_bake.hpp"
 
-using namespace bake::sample;
-using namespace bake::sample::testing;
+using namespace sample;
+using namespace sample::testing;
 
 namespace {
 

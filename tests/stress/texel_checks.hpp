@@ -11,8 +11,8 @@
 
 namespace shadebake::stress {
 
-inline ::testing::AssertionResult texelsSound(const bake::sample::TextureBuffers& b, std::uint32_t flags) {
-  using bake::sample::TexelState;
+inline ::testing::AssertionResult texelsSound(const sample::TextureBuffers& b, std::uint32_t flags) {
+  using sample::TexelState;
   std::int64_t unbounded = 0;
   for (std::int64_t j = 0; j < b.height; ++j)
     for (std::int64_t i = 0; i < b.width; ++i) {

@@ -80,7 +80,7 @@ class WardShader : public TexelShader {
     q.diffuse *= 0.9 + 0.2 * offset.x();  // mean over the texel: p_.diffuse
     return radiance(q, l, v);
   }
-  bool area(const bake::sample::Domain&, const bake::sample::Region&, bake::sample::AreaSample&) const override {
+  bool area(const sample::Domain&, const sample::Region&, sample::AreaSample&) const override {
     return false;
   }
   mutable int calls = 0;
@@ -141,7 +141,7 @@ class PositionShader : public TexelShader {
   Rgb point(const Eigen::Vector2d& offset, const Vec3&, const Vec3&) const override {
     return Rgb(offset.x(), offset.y(), 0.0);
   }
-  bool area(const bake::sample::Domain&, const bake::sample::Region&, bake::sample::AreaSample&) const override {
+  bool area(const sample::Domain&, const sample::Region&, sample::AreaSample&) const override {
     return false;
   }
 };

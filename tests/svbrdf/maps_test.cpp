@@ -102,7 +102,7 @@ TEST(SvbrdfMaps, FilesHaveTheDocumentedChannels) {
     EXPECT_EQ(in->spec().height, 3);
   }
   // Row 0 is the top row: texel (i, j) = (2, 0) is pixel (2, 0) of the file.
-  bake::io::Image lobe = bake::io::read_image(folder / "lobe.exr");
+  io::Image lobe = io::read_image(folder / "lobe.exr");
   EXPECT_EQ(lobe.pixels[3 * 2 + 0], static_cast<float>(m.params[m.index(2, 0)].alpha_t));
 }
 
@@ -169,11 +169,11 @@ TEST(SvbrdfMaps, ReadingRejectsWrongFiles) {
   write_svbrdf_maps(folder, m, map_statistics(m));
   // A lobe map with the wrong size.
   auto constant = [](int w, int h, int c) {
-    bake::io::Image image(w, h, c);
+    io::Image image(w, h, c);
     std::fill(image.pixels.begin(), image.pixels.end(), 0.5f);
     return image;
   };
-  bake::io::write_exr(folder / "lobe.exr", constant(2, 3, 3));
+  io::write_exr(folder / "lobe.exr", constant(2, 3, 3));
   try {
     read_svbrdf_maps(folder);
     FAIL() << "a wrong-sized lobe map was accepted";
@@ -181,8 +181,8 @@ TEST(SvbrdfMaps, ReadingRejectsWrongFiles) {
     EXPECT_NE(std::string(e.what()).find("lobe.exr"), std::string::npos) << e.what();
   }
   // A specular map with one channel.
-  bake::io::write_exr(folder / "lobe.exr", constant(3, 3, 3));
-  bake::io::write_exr(folder / "specular.exr", constant(3, 3, 1));
+  io::write_exr(folder / "lobe.exr", constant(3, 3, 3));
+  io::write_exr(folder / "specular.exr", constant(3, 3, 1));
   EXPECT_THROW(read_svbrdf_maps(folder), std::runtime_error);
 }
 

@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
     int lm_iterations = 0;
     // One light for the pictures: from above-left-front in the texel frame.
     Vec3 light_local = Vec3(-0.4, 0.3, 0.87).normalized();
-    bake::io::Image8 shader_px(res, res, 3), fitted_px(res, res, 3), error_px(res, res, 3);
+    io::Image8 shader_px(res, res, 3), fitted_px(res, res, 3), error_px(res, res, 3);
     for (int j = 0; j < res; ++j)
       for (int i = 0; i < res; ++i) {
         surface::Rect texel{double(i) / res, double(j) / res, double(i + 1) / res, double(j + 1) / res};
@@ -92,10 +92,10 @@ int main(int argc, char** argv) {
     stats["fit"] = {{"seconds", fit_seconds}, {"lm_iterations", lm_iterations}};
     write_svbrdf_maps(out, maps, stats);
     write_gltf_textures(out, maps);
-    bake::io::AtomicFileSet pictures;
-    bake::io::write_png(pictures.stage(out / "look_shader.png"), shader_px);
-    bake::io::write_png(pictures.stage(out / "look_fitted.png"), fitted_px);
-    bake::io::write_png(pictures.stage(out / "look_fit_error.png"), error_px);
+    io::AtomicFileSet pictures;
+    io::write_png(pictures.stage(out / "look_shader.png"), shader_px);
+    io::write_png(pictures.stage(out / "look_fitted.png"), fitted_px);
+    io::write_png(pictures.stage(out / "look_fit_error.png"), error_px);
     pictures.commit();
     const auto& e = stats["fit_error"];
     std::printf("%s on the sphere, %dx%d texels (%d covered), %s per texel, %s\n", shader.c_str(), res, res,
