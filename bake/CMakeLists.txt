@@ -7,7 +7,7 @@
 #   cmd/    the command lines (one *_command per subcommand) and main().
 # bake_lib is all of them, for the tests.
 add_library(bake_scene STATIC
-  scene/chart_coverage.cpp scene/scene_object.cpp scene/shader_evaluator.cpp scene/world_surface.cpp)
+  scene/chart_coverage.cpp scene/bake_object.cpp scene/shader_evaluator.cpp scene/world_surface.cpp)
 target_include_directories(bake_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bake_scene
   PUBLIC bake_sample bake_io bake_aa shaders surface shading glm::glm

@@ -139,7 +139,7 @@ struct TileOutcome {
 
 class Analyser {
  public:
-  Analyser(const SceneObject& object, aa::Group group, const DirectionAnalysisSettings& settings)
+  Analyser(const BakeObject& object, aa::Group group, const DirectionAnalysisSettings& settings)
       : object_(object),
         group_(group),
         mask_(aa::mask_of(group)),
@@ -503,7 +503,7 @@ class Analyser {
     return {};
   }
 
-  const SceneObject& object_;
+  const BakeObject& object_;
   aa::Group group_;
   aa::GroupMask mask_;
   DirectionAnalysisSettings settings_;
@@ -526,7 +526,7 @@ const char* verdict_name(Verdict v) {
   return "?";
 }
 
-DirectionAnalysis analyse_direction_dependence(const SceneObject& object, aa::Group group,
+DirectionAnalysis analyse_direction_dependence(const BakeObject& object, aa::Group group,
                                                const DirectionAnalysisSettings& settings) {
   const auto start = std::chrono::steady_clock::now();
   DirectionAnalysis result;

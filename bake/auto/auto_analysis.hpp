@@ -35,7 +35,7 @@
 #include <string>
 
 #include "aa/group.hpp"
-#include "scene/scene_object.hpp"
+#include "scene/bake_object.hpp"
 
 namespace bake {
 
@@ -70,7 +70,7 @@ struct DirectionAnalysis {
 };
 
 // Throws nothing for shader trouble: non-finite or flagged results simply do not prove anything.
-DirectionAnalysis analyse_direction_dependence(const SceneObject& object, aa::Group group,
+DirectionAnalysis analyse_direction_dependence(const BakeObject& object, aa::Group group,
                                                const DirectionAnalysisSettings& settings);
 
 }  // namespace bake

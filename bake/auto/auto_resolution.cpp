@@ -19,7 +19,7 @@ std::int64_t next_power_of_two(double x) {
   return p;
 }
 
-ResolutionCap resolution_cap(const SceneObject& object, const io::Camera& camera, int tessellation) {
+ResolutionCap resolution_cap(const BakeObject& object, const io::Camera& camera, int tessellation) {
   ResolutionCap cap;
   if (!camera.distance || !camera.viewport) {
     cap.reason = "the scene's camera gives no distance range and viewport";

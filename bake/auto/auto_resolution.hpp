@@ -15,7 +15,7 @@
 #include <string>
 
 #include "io/scene.hpp"
-#include "scene/scene_object.hpp"
+#include "scene/bake_object.hpp"
 
 namespace bake {
 
@@ -28,7 +28,7 @@ struct ResolutionCap {
   std::int64_t width = 0, height = 0;       // the resolution the closest camera can resolve
 };
 
-ResolutionCap resolution_cap(const SceneObject& object, const io::Camera& camera, int tessellation = 32);
+ResolutionCap resolution_cap(const BakeObject& object, const io::Camera& camera, int tessellation = 32);
 
 // The next power of two >= x (x >= 1), at most 2^30.
 std::int64_t next_power_of_two(double x);

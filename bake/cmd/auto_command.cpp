@@ -10,7 +10,7 @@
 #include "cmd/command_args.hpp"
 #include "io/json_io.hpp"
 #include "io/scene.hpp"
-#include "scene/scene_object.hpp"
+#include "scene/bake_object.hpp"
 #include "shaders/shader.hpp"
 #include "jobs/texture_job.hpp"
 
@@ -22,7 +22,7 @@ namespace {
 
 // What one object gets, and why.
 struct ObjectDecisions {
-  SceneObject object;
+  BakeObject object;
   std::array<std::int64_t, 2> requested{256, 256};   // the scene's (or default) resolution
   std::array<std::int64_t, 2> resolution{256, 256};  // after the cap
   ResolutionCap cap;
@@ -174,7 +174,7 @@ bake::Plan plan_auto(const AutoOptions& o) {
   const io::Scene& scene = plan.scene;
   std::vector<const io::Model*> models = select_models(scene, o.only);
   for (const io::Model* m : models) {
-    ObjectDecisions p{make_scene_object(scene, *m), {}, {}, {}, {}, {}};
+    ObjectDecisions p{make_bake_object(scene, *m), {}, {}, {}, {}, {}};
     const io::BakeSettings b = m->bake.over(scene.bake);
     if (b.resolution) p.requested = *b.resolution;
     objects.push_back(std::move(p));

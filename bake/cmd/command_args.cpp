@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "scene/scene_object.hpp"
+#include "scene/bake_object.hpp"
 #include "shaders/registry.hpp"
 
 namespace fs = std::filesystem;
@@ -151,7 +151,7 @@ int run_product_command(const ObjectOptions& o, bool keep_other_objects, const R
     plan.out = o.out;
     plan.keep_other_objects = keep_other_objects;
     for (const io::Model* model : select_models(plan.scene, o.only)) {
-      make_scene_object(plan.scene, *model);  // checks the shader, its parameters and the surface
+      make_bake_object(plan.scene, *model);  // checks the shader, its parameters and the surface
       const JobSettings settings = settings_of(plan.scene, *model);
       std::visit([](const auto& s) { check_settings(s); }, settings);
       plan.jobs.push_back(plan_job(plan.scene, *model, o.out, settings));

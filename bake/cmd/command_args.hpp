@@ -63,7 +63,7 @@ io::Scene command_scene(const ObjectOptions& options);
 std::vector<const io::Model*> select_models(const io::Scene& scene, const std::vector<std::string>& only);
 
 // What `bake texture`, `bake lightfield` and `bake svbrdf` do: read the scene (command_scene) and
-// check every model that --only names (make_scene_object) before anything is written, plan one job
+// check every model that --only names (make_bake_object) before anything is written, plan one job
 // per model with the settings `settings_of(scene, model)` gives (checked), and run the plan here.
 // `keep_other_objects`: the manifest keeps what the plan does not make. Returns the exit code.
 int run_product_command(const ObjectOptions& options, bool keep_other_objects, const RunSettings& run,

@@ -7,7 +7,7 @@
 #include "cmd/command_args.hpp"
 #include "jobs/plan.hpp"
 #include "lightfield/lightfield_bake.hpp"
-#include "scene/scene_object.hpp"
+#include "scene/bake_object.hpp"
 
 namespace lf = lightfield;
 

@@ -4,7 +4,7 @@
 
 #include "cmd/command_args.hpp"
 #include "jobs/plan.hpp"
-#include "scene/scene_object.hpp"
+#include "scene/bake_object.hpp"
 
 namespace bake {
 

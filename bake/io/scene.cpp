@@ -137,9 +137,9 @@ Light parse_light(const JsonNode& n) {
   return l;
 }
 
-Material parse_material(const JsonNode& n) {
+MaterialSpec parse_material(const JsonNode& n) {
   n.require_object({"name", "shader", "params", "shader_transform"});
-  Material m;
+  MaterialSpec m;
   m.where = n.where();
   m.shader = n.at("shader").string();
   if (m.shader.empty()) n.at("shader").fail("must not be empty");

@@ -70,7 +70,8 @@ struct BakeSettings {
   BakeSettings over(const BakeSettings& base) const;
 };
 
-struct Material {
+// What the scene file says of a material; shaders::Material is the shader bound to it.
+struct MaterialSpec {
   std::string name;  // defaults to the shader's name
   std::string shader;
   Json params = Json::object();  // name -> number or array of numbers (comments removed)
@@ -83,7 +84,7 @@ struct Model {
   std::string surface;         // builtin parametric surface, or empty
   std::filesystem::path gltf;  // glTF file (absolute), or empty
   glm::dmat4 world_from_object{1.0};
-  Material material;
+  MaterialSpec material;
   BakeSettings bake;
   std::string where;  // "models[i]"
 };

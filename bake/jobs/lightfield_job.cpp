@@ -105,7 +105,7 @@ void print_summary(const LightFieldRunInfo& info, const lf::LightFieldBakeOption
 
 }  // namespace
 
-void run_light_field_job(const Job& job, const LightFieldJob& s, const io::Scene& scene, const SceneObject& object,
+void run_light_field_job(const Job& job, const LightFieldJob& s, const io::Scene& scene, const BakeObject& object,
                          const fs::path& scene_folder, const RunSettings& run) {
   const auto start = std::chrono::steady_clock::now();
   // The mesh the slabs are cast against is the viewer's proxy (model.gltf).

@@ -7,13 +7,13 @@
 #include "io/scene.hpp"
 #include "jobs/job.hpp"
 #include "jobs/plan.hpp"
-#include "scene/scene_object.hpp"
+#include "scene/bake_object.hpp"
 
 namespace bake {
 
 // Bakes one light-field job into <scene_folder>/<object>/lightfield/ (with job.json), and the glTF
 // copy when the job writes it, replaced together.
 void run_light_field_job(const Job& job, const LightFieldJob& settings, const io::Scene& scene,
-                         const SceneObject& object, const std::filesystem::path& scene_folder, const RunSettings& run);
+                         const BakeObject& object, const std::filesystem::path& scene_folder, const RunSettings& run);
 
 }  // namespace bake

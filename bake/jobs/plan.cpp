@@ -125,7 +125,7 @@ const io::Model& job_model(const io::Scene& scene, const Job& job) {
 
 ObjectResult run_job(const Job& job, const io::Scene& scene, const RunSettings& run) {
   const io::Model& model = job_model(scene, job);
-  const SceneObject object = make_scene_object(scene, model);
+  const BakeObject object = make_bake_object(scene, model);
   const fs::path scene_folder = scene_folder_of(job.out, scene);
   std::error_code ec;
   fs::create_directories(scene_folder, ec);

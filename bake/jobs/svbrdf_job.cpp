@@ -61,7 +61,7 @@ io::Image8 fit_error_png(const svbrdf::SvbrdfMaps& maps) {
   return io::heat_map(error, maps.covered);
 }
 
-nlohmann::json statistics(const SceneObject& object, const svbrdf::SvbrdfMaps& maps, const svbrdf::MapFitStats& s,
+nlohmann::json statistics(const BakeObject& object, const svbrdf::SvbrdfMaps& maps, const svbrdf::MapFitStats& s,
                           const svbrdf::DirectionAcquisition& acquisition, const SvbrdfJob& o, std::int64_t dilated,
                           double seconds) {
   nlohmann::json j = svbrdf::map_statistics(maps);
@@ -98,7 +98,7 @@ nlohmann::json statistics(const SceneObject& object, const svbrdf::SvbrdfMaps& m
 
 }  // namespace
 
-void run_svbrdf_job(const Job& job, const SvbrdfJob& s, const SceneObject& object, const fs::path& scene_folder,
+void run_svbrdf_job(const Job& job, const SvbrdfJob& s, const BakeObject& object, const fs::path& scene_folder,
                     const RunSettings& run) {
   const auto start = std::chrono::steady_clock::now();
   const std::unique_ptr<svbrdf::DirectionAcquisition> acquisition = make_acquisition(s);

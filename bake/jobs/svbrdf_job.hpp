@@ -5,12 +5,12 @@
 
 #include "jobs/job.hpp"
 #include "jobs/plan.hpp"
-#include "scene/scene_object.hpp"
+#include "scene/bake_object.hpp"
 
 namespace bake {
 
 // Fits one BRDF job into <scene_folder>/<object>/svbrdf/ (with job.json), replaced as a whole.
-void run_svbrdf_job(const Job& job, const SvbrdfJob& settings, const SceneObject& object,
+void run_svbrdf_job(const Job& job, const SvbrdfJob& settings, const BakeObject& object,
                     const std::filesystem::path& scene_folder, const RunSettings& run);
 
 }  // namespace bake

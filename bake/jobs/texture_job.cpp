@@ -93,7 +93,7 @@ constexpr int kSurfaceGroup = 0;  // aa::Group::Surface
 // when none does (then the model's geometry or the shader itself is the cause).
 std::vector<std::string> unbounded_causes(const io::Scene& scene, const io::Model& model, const TextureJob& r) {
   auto unbounded_texels = [&](const io::Model& m) {
-    const SceneObject object = make_scene_object(scene, m);
+    const BakeObject object = make_bake_object(scene, m);
     constexpr std::int64_t kSize = 16;
     const sample::ChartMask mask = chart_mask(*object.surface, kSize, kSize);
     EvaluatorSettings es;
@@ -132,7 +132,7 @@ TextureJob texture_job(const io::BakeSettings& layers) {
   return r;
 }
 
-void run_texture_job(const Job& job, const TextureJob& r, const io::Scene& scene, const SceneObject& object,
+void run_texture_job(const Job& job, const TextureJob& r, const io::Scene& scene, const BakeObject& object,
                      const fs::path& scene_folder, const RunSettings& run) {
   const auto start = std::chrono::steady_clock::now();
   const sample::Arithmetic arith = arithmetic_from(r.arith);

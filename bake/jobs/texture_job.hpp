@@ -6,7 +6,7 @@
 #include "io/scene.hpp"
 #include "jobs/job.hpp"
 #include "jobs/plan.hpp"
-#include "scene/scene_object.hpp"
+#include "scene/bake_object.hpp"
 
 namespace bake {
 
@@ -16,7 +16,7 @@ TextureJob texture_job(const io::BakeSettings& layers);
 
 // Bakes one texture job into <scene_folder>/<object>/: texture/ (with job.json) and the glTF copy
 // model.gltf/.bin, replaced together. Throws UnboundedTexels (nothing written) unless the job keeps them.
-void run_texture_job(const Job& job, const TextureJob& settings, const io::Scene& scene, const SceneObject& object,
+void run_texture_job(const Job& job, const TextureJob& settings, const io::Scene& scene, const BakeObject& object,
                      const std::filesystem::path& scene_folder, const RunSettings& run);
 
 }  // namespace bake

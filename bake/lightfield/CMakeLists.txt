@@ -19,7 +19,7 @@ add_library(bake_lightfield STATIC
   bvh.cpp
   resample.cpp)
 target_link_libraries(bake_lightfield
-  PUBLIC bake_lightfield_format
+  PUBLIC bake_lightfield_format surface
   PRIVATE TBB::tbb project_options)
 
 # The hierarchical acquisition over (s, t) x view direction with the shaders and the adaptive

@@ -13,7 +13,6 @@
 
 namespace lightfield {
 
-
 namespace {
 
 constexpr int kSurfaceGroup = static_cast<int>(aa::Group::Surface);

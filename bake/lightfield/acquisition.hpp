@@ -62,7 +62,7 @@ struct AcquisitionSettings {
   int surface_resolution = 128;                                             // cells along s and along t
   int view_resolution = 8;                                                  // cells along a and along b on each face
   std::array<double, 4> tolerance{1.0 / 64, 1.0 / 64, 1.0 / 64, 1.0 / 64};  // per-cell bound width
-  sample::Arithmetic arithmetic = sample::Arithmetic::Affine;   // Affine or Interval
+  sample::Arithmetic arithmetic = sample::Arithmetic::Affine;               // Affine or Interval
   int symbols = 16;                                                         // affine symbol budget K
   int max_pieces_per_region = 4;
   int threads = 0;  // 0: all cores
@@ -79,7 +79,7 @@ struct FaceAcquisitionStats {
   SlabId face;
   bool front = true;
   std::uint64_t visible_cells = 0;                      // (s, t) cells some ray sees here (the sampler's mask)
-  sample::SamplerStats sampler;                   // per-level counts, time, flags
+  sample::SamplerStats sampler;                         // per-level counts, time, flags
   std::uint64_t declined = 0;                           // regions over too many triangles (no evaluation)
   std::uint64_t unknown_provenance = 0;                 // area samples with a channel of unattributed width (see above)
   std::uint64_t area_samples = 0;                       // regions actually shaded
@@ -98,8 +98,7 @@ class FaceAreaEvaluator : public sample::AreaEvaluator {
   // The forms of each piece a region overlaps, where it overlaps several (empty for one piece),
   // from this thread's last evaluate() of the region (the sampler hands a leaf to its sink right
   // after evaluating it), or evaluated again.
-  virtual std::vector<PieceForms> piece_forms(const sample::Domain& domain,
-                                              const sample::Region& region) const = 0;
+  virtual std::vector<PieceForms> piece_forms(const sample::Domain& domain, const sample::Region& region) const = 0;
 };
 
 // Exposed for tests. `declined` counts regions over too many triangles, `unknown` area samples

@@ -113,7 +113,7 @@ std::optional<TriangleHit> intersect_triangle(const Ray& ray, const glm::dvec3& 
 SurfaceHit make_surface_hit(const TriangleMesh& mesh, std::uint32_t triangle, const TriangleHit& hit) {
   const std::uint32_t i0 = mesh.indices[3 * triangle], i1 = mesh.indices[3 * triangle + 1],
                       i2 = mesh.indices[3 * triangle + 2];
-  const glm::dvec3 p0(mesh.positions[i0]), p1(mesh.positions[i1]), p2(mesh.positions[i2]);
+  const glm::dvec3 p0 = to_glm(mesh.positions[i0]), p1 = to_glm(mesh.positions[i1]), p2 = to_glm(mesh.positions[i2]);
   const glm::dvec3& b = hit.barycentric;
   SurfaceHit s;
   s.triangle = triangle;
@@ -124,13 +124,12 @@ SurfaceHit make_surface_hit(const TriangleMesh& mesh, std::uint32_t triangle, co
   s.normal = s.geometric_normal;
   if (!mesh.normals.empty()) {
     const glm::dvec3 n =
-        b.x * glm::dvec3(mesh.normals[i0]) + b.y * glm::dvec3(mesh.normals[i1]) + b.z * glm::dvec3(mesh.normals[i2]);
+        b.x * to_glm(mesh.normals[i0]) + b.y * to_glm(mesh.normals[i1]) + b.z * to_glm(mesh.normals[i2]);
     const double len = glm::length(n);
     if (len > 0.0 && std::isfinite(len)) s.normal = n / len;
   }
   if (!mesh.texcoords.empty()) {
-    s.texcoord = b.x * glm::dvec2(mesh.texcoords[i0]) + b.y * glm::dvec2(mesh.texcoords[i1]) +
-                 b.z * glm::dvec2(mesh.texcoords[i2]);
+    s.texcoord = b.x * to_glm(mesh.texcoords[i0]) + b.y * to_glm(mesh.texcoords[i1]) + b.z * to_glm(mesh.texcoords[i2]);
   }
   return s;
 }
@@ -140,9 +139,9 @@ std::optional<SurfaceHit> intersect_brute_force(const TriangleMesh& mesh, const 
   std::uint32_t best_index = kNoTriangle;
   TriangleHit best;
   for (std::uint32_t tri = 0; tri < mesh.triangle_count(); ++tri) {
-    const glm::dvec3 p0(mesh.positions[mesh.indices[3 * tri]]);
-    const glm::dvec3 p1(mesh.positions[mesh.indices[3 * tri + 1]]);
-    const glm::dvec3 p2(mesh.positions[mesh.indices[3 * tri + 2]]);
+    const glm::dvec3 p0 = to_glm(mesh.positions[mesh.indices[3 * tri]]);
+    const glm::dvec3 p1 = to_glm(mesh.positions[mesh.indices[3 * tri + 1]]);
+    const glm::dvec3 p2 = to_glm(mesh.positions[mesh.indices[3 * tri + 2]]);
     if (auto hit = intersect_triangle(ray, p0, p1, p2, best_t); hit && better(*hit, tri, best_t, best_index)) {
       best = *hit;
       best_t = hit->t;
@@ -159,8 +158,8 @@ Bvh::Bvh(TriangleMesh mesh) : mesh_(std::move(mesh)) {
   std::vector<glm::dvec3> centroids(n);
   for (std::size_t tri = 0; tri < n; ++tri) {
     centroids[tri] =
-        (glm::dvec3(mesh_.positions[mesh_.indices[3 * tri]]) + glm::dvec3(mesh_.positions[mesh_.indices[3 * tri + 1]]) +
-         glm::dvec3(mesh_.positions[mesh_.indices[3 * tri + 2]])) /
+        (to_glm(mesh_.positions[mesh_.indices[3 * tri]]) + to_glm(mesh_.positions[mesh_.indices[3 * tri + 1]]) +
+         to_glm(mesh_.positions[mesh_.indices[3 * tri + 2]])) /
         3.0;
   }
   std::vector<std::uint32_t> tris(n);
@@ -176,7 +175,7 @@ std::uint32_t Bvh::build(std::vector<std::uint32_t>& tris, std::size_t begin, st
   const auto node_index = static_cast<std::uint32_t>(nodes_.size());
   nodes_.emplace_back();
 
-  auto vertex = [&](std::uint32_t tri, int k) { return glm::dvec3(mesh_.positions[mesh_.indices[3 * tri + k]]); };
+  auto vertex = [&](std::uint32_t tri, int k) { return to_glm(mesh_.positions[mesh_.indices[3 * tri + k]]); };
   Bounds bounds, centroid_bounds;
   for (std::size_t i = begin; i < end; ++i) {
     for (int k = 0; k < 3; ++k) bounds.grow(vertex(tris[i], k));

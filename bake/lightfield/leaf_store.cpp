@@ -10,7 +10,6 @@
 
 namespace lightfield {
 
-
 LeafForms leaf_forms(const sample::AreaSample& s) {
   LeafForms out;
   for (std::size_t c = 0; c < 4; ++c) {

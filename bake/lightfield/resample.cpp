@@ -125,7 +125,7 @@ LightField resample_into_slabs(const Bvh& bvh, const RadianceSource& source, con
   if (g.ns < 2 || g.nt < 2 || g.nu < 2 || g.nv < 2)
     throw std::invalid_argument("light-field resolutions must be at least 2 on every axis");
   if (!source) throw std::invalid_argument("light-field resampling needs a radiance source");
-  const Box3 box = options.bounds ? *options.bounds : bvh.mesh().bounds();
+  const Box3 box = options.bounds ? *options.bounds : bounds(bvh.mesh());
   if (!box.valid()) throw std::invalid_argument("light-field resampling: invalid bounding box");
 
   LightField field;

@@ -18,16 +18,11 @@ ShadingScene make_shading_scene(const surface::TriangleMesh& mesh, std::shared_p
     throw std::invalid_argument("light field: the mesh has no triangle with a non-degenerate texture image");
   scene.piece_of_triangle.assign(mesh.triangle_count(), -1);
   for (std::size_t p = 0; p < surf->piece_count(); ++p)
-    scene.piece_of_triangle[surf->triangle(surface::PieceId(p)).source_triangle] = std::int32_t(p);
+    scene.piece_of_triangle[surf->piece(surface::PieceId(p)).source_triangle] = std::int32_t(p);
   scene.surface = std::move(surf);
 
-  TriangleMesh& m = scene.mesh;
-  m.positions.reserve(mesh.positions.size());
-  for (const auto& p : mesh.positions) m.positions.emplace_back(p.x, p.y, p.z);
-  for (const auto& n : mesh.normals) m.normals.emplace_back(n.x, n.y, n.z);
-  for (const auto& t : mesh.texcoords) m.texcoords.emplace_back(t[0], t[1]);
-  m.indices = mesh.indices;
-  m.validate();
+  scene.mesh = mesh;
+  scene.mesh.validate();
   return scene;
 }
 
@@ -43,7 +38,7 @@ std::optional<ShadingPoint> shading_point(const ShadingScene& scene, const Surfa
   p.view = -incident / std::sqrt(incident.x * incident.x + incident.y * incident.y + incident.z * incident.z);
   // faceforward(N, I, Ng) keeps N where dot(I, Ng) <= 0, with I = -view (shaders/evaluate.hpp).
   const shading::Vec3<double> I(-p.view.x, -p.view.y, -p.view.z);
-  p.front = !(shading::dot(I, scene.surface->triangle(p.piece).Ng) > 0.0);
+  p.front = !(shading::dot(I, scene.surface->piece(p.piece).Ng) > 0.0);
   return p;
 }
 

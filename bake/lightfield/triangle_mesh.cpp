@@ -1,43 +1,19 @@
 #include "lightfield/triangle_mesh.hpp"
 
-#include <cmath>
 #include <limits>
-#include <stdexcept>
-#include <string>
 
 #include <glm/common.hpp>
 
 namespace lightfield {
 
-Box3 TriangleMesh::bounds() const {
+Box3 bounds(const TriangleMesh& mesh) {
   Box3 box{glm::dvec3(std::numeric_limits<double>::infinity()), glm::dvec3(-std::numeric_limits<double>::infinity())};
-  for (std::uint32_t index : indices) {
-    const glm::dvec3& p = positions.at(index);
+  for (std::uint32_t index : mesh.indices) {
+    const glm::dvec3 p = to_glm(mesh.positions.at(index));
     box.min = glm::min(box.min, p);
     box.max = glm::max(box.max, p);
   }
   return box;
-}
-
-void TriangleMesh::validate() const {
-  if (indices.empty()) throw std::invalid_argument("mesh has no triangles");
-  if (indices.size() % 3 != 0)
-    throw std::invalid_argument("mesh index count " + std::to_string(indices.size()) + " is not a multiple of 3");
-  if (!normals.empty() && normals.size() != positions.size())
-    throw std::invalid_argument("mesh has " + std::to_string(normals.size()) + " normals for " +
-                                std::to_string(positions.size()) + " positions");
-  if (!texcoords.empty() && texcoords.size() != positions.size())
-    throw std::invalid_argument("mesh has " + std::to_string(texcoords.size()) + " texcoords for " +
-                                std::to_string(positions.size()) + " positions");
-  for (std::uint32_t index : indices) {
-    if (index >= positions.size())
-      throw std::invalid_argument("mesh index " + std::to_string(index) + " out of range (" +
-                                  std::to_string(positions.size()) + " vertices)");
-  }
-  for (const glm::dvec3& p : positions) {
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-      throw std::invalid_argument("mesh has a non-finite vertex position");
-  }
 }
 
 }  // namespace lightfield

@@ -1,31 +1,23 @@
 #pragma once
-// A triangle mesh in world space, the geometry the light-field resampler casts rays against.
-// Loaders (glTF, parametric surfaces) fill it; it has no opinion on where the data came from.
-// Double precision, like surface::TriangleMesh (what the surfaces tessellate into), so that an
-// adapter copies without rounding.
-#include <cstdint>
-#include <vector>
+// The light field casts rays against the surfaces' own mesh type (surface::TriangleMesh); these
+// are the glm views of it that the ray caster's arithmetic uses.
+#include <array>
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "lightfield/slab_geometry.hpp"
+#include "surface/triangle_mesh.hpp"
 
 namespace lightfield {
 
-struct TriangleMesh {
-  std::vector<glm::dvec3> positions;   // world space
-  std::vector<glm::dvec3> normals;     // per vertex; empty: the geometric normal is used
-  std::vector<glm::dvec2> texcoords;   // per vertex TEXCOORD_0; empty: (0, 0)
-  std::vector<std::uint32_t> indices;  // three per triangle
+using surface::TriangleMesh;
 
-  std::size_t triangle_count() const { return indices.size() / 3; }
-  // The bounding box of the vertices that triangles use.
-  Box3 bounds() const;
-  // Throws std::invalid_argument with a one-line reason when the arrays do not fit together:
-  // indices not a multiple of 3 or out of range, attribute arrays of the wrong length, non-finite
-  // positions, no triangles.
-  void validate() const;
-};
+inline glm::dvec3 to_glm(const shading::Vec3<double>& v) { return {v.x, v.y, v.z}; }
+inline glm::dvec2 to_glm(const std::array<double, 2>& v) { return {v[0], v[1]}; }
+inline shading::Vec3<double> from_glm(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
+
+// The bounding box of the vertices that triangles use.
+Box3 bounds(const TriangleMesh& mesh);
 
 }  // namespace lightfield

@@ -15,7 +15,7 @@ namespace {
 template <class S>
 class ShaderAreaEvaluator final : public sample::AreaEvaluator {
  public:
-  ShaderAreaEvaluator(const SceneObject& object, const EvaluatorSettings& settings)
+  ShaderAreaEvaluator(const BakeObject& object, const EvaluatorSettings& settings)
       : object_(object),
         settings_(settings),
         ds_(1.0 / static_cast<double>(settings.width)),
@@ -70,7 +70,7 @@ class ShaderAreaEvaluator final : public sample::AreaEvaluator {
   }
 
  private:
-  const SceneObject& object_;
+  const BakeObject& object_;
   EvaluatorSettings settings_;
   double ds_, dt_;
   ShaderPointFunction point_;
@@ -81,7 +81,7 @@ class ShaderAreaEvaluator final : public sample::AreaEvaluator {
 
 class PointSamplingEvaluator final : public sample::AreaEvaluator {
  public:
-  PointSamplingEvaluator(const SceneObject& object, const EvaluatorSettings& settings)
+  PointSamplingEvaluator(const BakeObject& object, const EvaluatorSettings& settings)
       : function_(object, 1.0 / static_cast<double>(settings.width), 1.0 / static_cast<double>(settings.height)),
         stratified_(function_, settings.spp) {}
   int channels() const override { return 4; }
@@ -97,7 +97,7 @@ class PointSamplingEvaluator final : public sample::AreaEvaluator {
 
 }  // namespace
 
-ShaderPointFunction::ShaderPointFunction(const SceneObject& object, double ds, double dt)
+ShaderPointFunction::ShaderPointFunction(const BakeObject& object, double ds, double dt)
     : object_(object), ds_(ds), dt_(dt) {}
 
 bool ShaderPointFunction::evaluate(const std::array<double, sample::kMaxAxes>& x,
@@ -116,7 +116,7 @@ bool ShaderPointFunction::evaluate(const std::array<double, sample::kMaxAxes>& x
   return true;
 }
 
-std::unique_ptr<sample::AreaEvaluator> make_area_evaluator(const SceneObject& object, sample::Arithmetic arith,
+std::unique_ptr<sample::AreaEvaluator> make_area_evaluator(const BakeObject& object, sample::Arithmetic arith,
                                                            const EvaluatorSettings& settings) {
   switch (arith) {
     case sample::Arithmetic::Affine:

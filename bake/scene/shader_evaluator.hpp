@@ -13,7 +13,7 @@
 
 #include "sample/area_evaluator.hpp"
 #include "sample/point_sampling.hpp"
-#include "scene/scene_object.hpp"
+#include "scene/bake_object.hpp"
 
 namespace bake {
 
@@ -24,19 +24,19 @@ struct EvaluatorSettings {
   int spp = 16;  // point sampling
 };
 
-std::unique_ptr<sample::AreaEvaluator> make_area_evaluator(const SceneObject& object, sample::Arithmetic arith,
+std::unique_ptr<sample::AreaEvaluator> make_area_evaluator(const BakeObject& object, sample::Arithmetic arith,
                                                            const EvaluatorSettings& settings);
 
 // The object's shader at a point (s, t) of texture space, in double precision; false off the surface.
 class ShaderPointFunction final : public sample::PointFunction {
  public:
-  ShaderPointFunction(const SceneObject& object, double ds, double dt);
+  ShaderPointFunction(const BakeObject& object, double ds, double dt);
   int channels() const override { return 4; }
   bool evaluate(const std::array<double, sample::kMaxAxes>& x,
                 std::array<double, sample::kMaxChannels>& out) const override;
 
  private:
-  const SceneObject& object_;
+  const BakeObject& object_;
   double ds_, dt_;
 };
 

@@ -51,7 +51,7 @@ MeshSurface::MeshSurface(TriangleMesh mesh) : mesh_(std::move(mesh)) {
     uint32_t i0 = mesh_.indices[3 * f], i1 = mesh_.indices[3 * f + 1], i2 = mesh_.indices[3 * f + 2];
     if (i0 >= P.size() || i1 >= P.size() || i2 >= P.size())
       throw std::invalid_argument("MeshSurface: index out of range");
-    UvTriangle T;
+    MeshPiece T;
     T.uv = {UV[i0], UV[i1], UV[i2]};
     double s0 = UV[i0][0], t0 = UV[i0][1];
     double e1s = UV[i1][0] - s0, e1t = UV[i1][1] - t0, e2s = UV[i2][0] - s0, e2t = UV[i2][1] - t0;

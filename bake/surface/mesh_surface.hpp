@@ -13,7 +13,9 @@
 
 namespace surface {
 
-struct UvTriangle {
+// One piece of a MeshSurface: a triangle with a non-degenerate UV image, with position and normal
+// as affine functions of (s, t).
+struct MeshPiece {
   std::array<std::array<double, 2>, 3> uv;  // texture coordinates of the corners
   Vec3<double> Pc, Pa, Pb;                  // P = Pc + Pa s + Pb t
   Vec3<double> Nc, Na, Nb;                  // N = Nc + Na s + Nb t
@@ -41,13 +43,13 @@ class MeshSurface final : public TextureSurface {
 #undef SHADEBAKE_X
   TriangleMesh tessellate(int resolution) const override { return mesh_; }
 
-  const UvTriangle& triangle(PieceId piece) const { return tris_.at(piece); }
+  const MeshPiece& piece(PieceId piece) const { return tris_.at(piece); }
   const TriangleMesh& mesh() const { return mesh_; }
   std::size_t skipped_degenerate() const { return skipped_; }
 
   template <class S>
   Geometry<S> geometry_any(PieceId piece, const S& s, const S& t) const {
-    const UvTriangle& T = tris_.at(piece);
+    const MeshPiece& T = tris_.at(piece);
     auto affine = [&](double c, double a, double b) { return Dual<S>(s * a + t * b + c, S(a), S(b)); };
     Geometry<S> g;
     g.P = Vec3<Dual<S>>(affine(T.Pc.x, T.Pa.x, T.Pb.x), affine(T.Pc.y, T.Pa.y, T.Pb.y), affine(T.Pc.z, T.Pa.z, T.Pb.z));
@@ -64,7 +66,7 @@ class MeshSurface final : public TextureSurface {
  private:
   void cells_of(const Rect& r, int& i0, int& j0, int& i1, int& j1) const;
   TriangleMesh mesh_;
-  std::vector<UvTriangle> tris_;
+  std::vector<MeshPiece> tris_;
   std::size_t skipped_ = 0;
   // Grid over [lo, hi] of the UV bounds, grid_n x grid_n cells of triangle lists.
   double lo_s_ = 0, lo_t_ = 0, cell_s_ = 1, cell_t_ = 1;

@@ -12,6 +12,7 @@
 #include "shading/dual.hpp"
 #include "shading/number_types.hpp"
 #include "shading/vec.hpp"
+#include "surface/triangle_mesh.hpp"
 
 namespace surface {
 
@@ -46,16 +47,6 @@ struct Geometry {
   double du_per_ds = 1.0;  // du = ds * du_per_ds (the chart's scale)
   double dv_per_dt = 1.0;
   double orientation = 1.0;  // sign of (dPdu x dPdv) . N
-};
-
-// A triangle mesh with texture coordinates, in world space: what tessellation produces and what
-// glTF loading and writing exchange.
-struct TriangleMesh {
-  std::vector<Vec3<double>> positions;
-  std::vector<Vec3<double>> normals;             // one per position (unit)
-  std::vector<std::array<double, 2>> texcoords;  // one per position (TEXCOORD_0)
-  std::vector<uint32_t> indices;                 // three per triangle, counter-clockwise = front
-  std::size_t triangle_count() const { return indices.size() / 3; }
 };
 
 class TextureSurface {

@@ -65,8 +65,7 @@ class TexelShader {
   // width per provenance group. The directions are relative to the frame at the centre of the
   // region's texel part (the point where the acquisition reads the region's linear part), so the
   // value there means what point() means. Returns false where the shader has no area evaluation.
-  virtual bool area(const sample::Domain& domain, const sample::Region& region,
-                    sample::AreaSample& out) const = 0;
+  virtual bool area(const sample::Domain& domain, const sample::Region& region, sample::AreaSample& out) const = 0;
 };
 
 // One texel as a whole map needs it: its response (TexelShader) and the parts the fit cannot hold.

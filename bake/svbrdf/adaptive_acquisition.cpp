@@ -14,7 +14,6 @@
 
 namespace svbrdf {
 
-
 namespace {
 
 constexpr sample::Acceptance kAcceptance = sample::Acceptance::LinearRemainder;

@@ -78,8 +78,7 @@ Rgb MaterialTexel::ambient_response() const {
   return shade({0.5, 0.5}, {ambient}, frame_.normal()).ci;
 }
 
-bool MaterialTexel::area(const sample::Domain& domain, const sample::Region& region,
-                         sample::AreaSample& out) const {
+bool MaterialTexel::area(const sample::Domain& domain, const sample::Region& region, sample::AreaSample& out) const {
   using aa::Affine;
   using namespace aa;
   out = sample::AreaSample{};

@@ -27,8 +27,7 @@ class MaterialTexel final : public TexelProbe {
   // Affine arithmetic over the region (acquisition.hpp's axes): s, t of the texel part, the light
   // and view directions from their (z, w) ranges through the reference frame, one distant light
   // of intensity 1; a region over several surface pieces is the join of their forms.
-  bool area(const sample::Domain& domain, const sample::Region& region,
-            sample::AreaSample& out) const override;
+  bool area(const sample::Domain& domain, const sample::Region& region, sample::AreaSample& out) const override;
   // The affine symbol budget K of area() (default 24: six inputs and what the shader derives).
   void set_symbols(int k) { symbols_ = k; }
 

@@ -43,7 +43,7 @@ TEST(AutoAnalysis, EveryShaderOnThePlaneGetsTheProductsItsFormulaNeeds) {
   for (const auto& [name, want] : expectedVerdicts()) EXPECT_NE(shaders::find_shader(name), nullptr) << name;
   for (const shaders::ShaderInfo& info : shaders::all_shaders()) {
     SCOPED_TRACE(info.name);
-    const SceneObject o = bench::object("plane", info.name);
+    const BakeObject o = bench::object("plane", info.name);
     const DirectionAnalysis v = analyse_direction_dependence(o, aa::Group::View, quick());
     const DirectionAnalysis l = analyse_direction_dependence(o, aa::Group::Light, quick());
     if (const auto want = expectedVerdicts().find(info.name); want != expectedVerdicts().end()) {
@@ -74,7 +74,7 @@ TEST(AutoAnalysis, EveryShaderOnThePlaneGetsTheProductsItsFormulaNeeds) {
 }
 
 TEST(AutoAnalysis, MatteOnTheSphereIsProvedViewIndependentDespiteItsCurvature) {
-  const SceneObject o = bench::object("sphere", "matte");
+  const BakeObject o = bench::object("sphere", "matte");
   const DirectionAnalysis v = analyse_direction_dependence(o, aa::Group::View, quick());
   EXPECT_EQ(v.verdict, Verdict::Independent) << v.reason;
   EXPECT_GT(v.area_samples, 1000u);  // the tiles were refined until their normals turn little
@@ -88,7 +88,7 @@ TEST(AutoAnalysis, MatteOnTheSphereIsProvedViewIndependentDespiteItsCurvature) {
 TEST(AutoAnalysis, AShaderWithoutSpecularLobeIsProvedViewIndependentWhateverItsDeclaredInputs) {
   // plastic declares the view; with Ks = 0 its formula no longer reads it (0 * specular is
   // exactly 0 for every view), and the proof finds that.
-  const SceneObject o = bench::object("plane", "plastic", {{"Ks", 0.0}});
+  const BakeObject o = bench::object("plane", "plastic", {{"Ks", 0.0}});
   const DirectionAnalysis v = analyse_direction_dependence(o, aa::Group::View, quick());
   EXPECT_EQ(v.verdict, Verdict::Independent) << v.reason;
 }
@@ -110,7 +110,7 @@ TEST(AutoAnalysis, EveryShaderIgnoresTheLengthOfTheViewAndLightDirections) {
   std::uniform_real_distribution<double> u(0.05, 0.95), d(-1.0, 1.0), scale(0.1, 12.0);
   for (const shaders::ShaderInfo& info : shaders::all_shaders()) {
     SCOPED_TRACE(info.name);
-    const SceneObject o = bench::object("teapot", info.name);
+    const BakeObject o = bench::object("teapot", info.name);
     int compared = 0;
     for (int k = 0; k < 300; ++k) {
       const double s = u(rng), t = u(rng);
@@ -146,7 +146,7 @@ TEST(AutoAnalysis, ProvedIndependenceHoldsAtRandomPointSamples) {
   const DirectionAnalysisSettings s = quick();
   for (const char* surfaceName : {"sphere", "teapot"}) {
     SCOPED_TRACE(surfaceName);
-    const SceneObject o = bench::object(surfaceName, "matte");
+    const BakeObject o = bench::object(surfaceName, "matte");
     if (std::string(surfaceName) == "sphere") {
       ASSERT_EQ(analyse_direction_dependence(o, aa::Group::View, s).verdict, Verdict::Independent);
     }

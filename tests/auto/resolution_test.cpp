@@ -22,7 +22,7 @@ TEST(AutoResolution, NextPowerOfTwo) {
 TEST(AutoResolution, AFarSphereNeedsOnlyTheTexelsItsClosestViewResolves) {
   // The unit sphere (radius 1, s around the equator, t pole to pole) at the target; the eye
   // stays 20..40 away: the closest surface point is 19 away.
-  const SceneObject o = bench::object("sphere", "matte");
+  const BakeObject o = bench::object("sphere", "matte");
   io::Camera camera;
   camera.target = {0, 0, 0};
   camera.fov_y_deg = 45;
@@ -46,7 +46,7 @@ TEST(AutoResolution, AFarSphereNeedsOnlyTheTexelsItsClosestViewResolves) {
 }
 
 TEST(AutoResolution, NoCapWhereTheCameraCanReachTheObjectOrTheSceneSaysNothing) {
-  const SceneObject o = bench::object("plane", "matte");
+  const BakeObject o = bench::object("plane", "matte");
   io::Camera camera;
   EXPECT_FALSE(resolution_cap(o, camera).applies);  // no distance range, no viewport
   camera.distance = std::array<double, 2>{0.5, 10};

@@ -12,7 +12,7 @@
 using namespace bake;
 
 TEST(WoodWidths, AffineBeatsIntervalAtTheSameMaximumLevel) {
-  const SceneObject wood = bench::woodOnPlane();
+  const BakeObject wood = bench::woodOnPlane();
   // A tolerance nothing meets: every texel refined to the finest level with both.
   const bench::WoodBake ia = bench::bakeWood(wood, sample::Arithmetic::Interval, 128, 1e-9, 0);
   const bench::WoodBake aa = bench::bakeWood(wood, sample::Arithmetic::Affine, 128, 1e-9, 0);
@@ -33,7 +33,7 @@ TEST(WoodWidths, AffineBeatsIntervalAtTheSameMaximumLevel) {
 
 TEST(Threads, RealShaderBakeIsTheSameOnOneAndManyThreads) {
   // Wood on the teapot: regions joined across charts, gutters skipped, uneven refinement.
-  const SceneObject wood = bench::object("teapot", "wood");
+  const BakeObject wood = bench::object("teapot", "wood");
   EvaluatorSettings es;
   es.width = es.height = 24;
   const auto evaluator = make_area_evaluator(wood, sample::Arithmetic::Affine, es);
@@ -58,7 +58,7 @@ TEST(Threads, RealShaderBakeIsTheSameOnOneAndManyThreads) {
 // object has passes the material's level on to the surface (the teapot's patch block then skips
 // the derivative models), and its result is the wrapped surface's at that level.
 TEST(WorldSurface, PassesTheMaterialsDerivativeLevelOn) {
-  const SceneObject wood = bench::object("teapot", "wood");
+  const BakeObject wood = bench::object("teapot", "wood");
   ASSERT_EQ(wood.material->derivatives(), surface::Derivatives::None);
   const auto* world = dynamic_cast<const WorldSurface*>(wood.surface.get());
   ASSERT_NE(world, nullptr);
@@ -86,7 +86,7 @@ TEST(WorldSurface, PassesTheMaterialsDerivativeLevelOn) {
 // down to pieces of 2^-16 of the texel, and the mean containment test could not bound its
 // reference's error there. As squares the range is finite.
 TEST(BrushedRanges, FiniteAwayFromTheApexes) {
-  const SceneObject brushed = bench::object("teapot", "brushed");
+  const BakeObject brushed = bench::object("teapot", "brushed");
   EvaluatorSettings es;
   es.width = es.height = 128;
   for (const auto arith : {sample::Arithmetic::Interval, sample::Arithmetic::Affine}) {

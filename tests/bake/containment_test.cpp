@@ -35,7 +35,7 @@ struct Tally {
 };
 
 void checkShader(const std::string& surfaceName, const std::string& shader, sample::Arithmetic arith, Tally& tally) {
-  const SceneObject object = objectOn(surfaceName, shader);
+  const BakeObject object = objectOn(surfaceName, shader);
   EvaluatorSettings es;
   es.width = es.height = kRes;
   const auto evaluator = make_area_evaluator(object, arith, es);

@@ -29,7 +29,7 @@
 #include "io/scene.hpp"
 #include "sample/point_sampling.hpp"
 #include "sample/texture_bake.hpp"
-#include "scene/scene_object.hpp"
+#include "scene/bake_object.hpp"
 #include "scene/shader_evaluator.hpp"
 #include "shaders/registry.hpp"
 #include "surface/gltf_io.hpp"
@@ -239,7 +239,7 @@ struct Mode {
 
 // clip = false bakes with every covered texel counted as wholly on its chart (the control).
 // Checks every stride-th baked texel (spread by a hash).
-Result check(const SceneObject& object, const std::string& label, const Mode& mode, bool clip = true,
+Result check(const BakeObject& object, const std::string& label, const Mode& mode, bool clip = true,
              std::uint64_t stride = kTexelStride) {
   EvaluatorSettings es;
   es.width = es.height = kRes;
@@ -310,9 +310,9 @@ Result check(const SceneObject& object, const std::string& label, const Mode& mo
 }
 
 // A glTF model: the teapot's tessellation (UV triangles with the atlas's gutters), written here.
-SceneObject gltfObject(const std::string& shader) {
+BakeObject gltfObject(const std::string& shader) {
   const std::filesystem::path file = test_support::test_folder("mesh-" + shader) / "teapot.gltf";
-  const SceneObject teapot = bake::testing::objectOn("teapot", shader);
+  const BakeObject teapot = bake::testing::objectOn("teapot", shader);
   surface::write_gltf(teapot.surface->tessellate(4), file.string());
   io::Scene scene;
   scene.name = "mean";
@@ -325,7 +325,7 @@ SceneObject gltfObject(const std::string& shader) {
   m.material.shader = shader;
   m.material.name = shader;
   m.material.where = "test";
-  return make_scene_object(scene, m);
+  return make_bake_object(scene, m);
 }
 
 }  // namespace
@@ -339,7 +339,7 @@ TEST(Guarantee, MeanBoundsHoldTheMeanOverTheTexelsChartArea) {
   for (const auto& info : shaders::all_shaders()) {
     const Mode& mode = modes[shaderIndex++ % 4];
     for (const std::string surfaceName : {"teapot", "sphere", "plane", "gltf"}) {
-      const SceneObject object =
+      const BakeObject object =
           surfaceName == "gltf" ? gltfObject(info.name) : bake::testing::objectOn(surfaceName, info.name);
       const Result r = check(object, surfaceName + "/" + info.name, mode);
       std::printf(

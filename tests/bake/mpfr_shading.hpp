@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "aa/aa.hpp"
-#include "scene/scene_object.hpp"
+#include "scene/bake_object.hpp"
 #include "shaders/all_shaders.hpp"
 #include "shaders/evaluate.hpp"
 #include "shading/noise_impl.hpp"
@@ -47,7 +47,7 @@ bool tryPatch(const surface::Patch& p, const Mp& u, const Mp& v, surface::PatchP
 
 // The object's channels (Ci premultiplied, Oi) at (s, t) on `piece` with MPFR; parametric
 // surfaces only.
-inline std::array<Mp, 4> shadeObjectMp(const SceneObject& o, surface::PieceId piece, double s, double t, double ds,
+inline std::array<Mp, 4> shadeObjectMp(const BakeObject& o, surface::PieceId piece, double s, double t, double ds,
                                        double dt) {
   const auto* world = dynamic_cast<const WorldSurface*>(o.surface.get());
   const auto* surf = world ? dynamic_cast<const surface::ParametricSurface*>(&world->object()) : nullptr;

@@ -71,7 +71,7 @@ TEST(Bvh, SphereMatchesBruteForce) {
   const TriangleMesh sphere = test::make_sphere({0.3, -0.2, 0.1}, 1.5, 48, 24);
   const Bvh bvh(sphere);
   EXPECT_GT(bvh.node_count(), 100u);
-  const int hits = expect_same_as_brute_force(sphere, random_rays(sphere.bounds(), 0.5, 6000, 1));
+  const int hits = expect_same_as_brute_force(sphere, random_rays(bounds(sphere), 0.5, 6000, 1));
   EXPECT_GT(hits, 2000);
   EXPECT_LT(hits, 6000);
 }
@@ -85,11 +85,11 @@ TEST(Bvh, TriangleSoupMatchesBruteForce) {
     const glm::dvec3 c(uni(rng), uni(rng), uni(rng));
     const double size = i % 10 == 0 ? 0.8 : 0.05;
     for (int k = 0; k < 3; ++k) {
-      soup.positions.emplace_back(c + size * glm::dvec3(uni(rng), uni(rng), uni(rng)));
+      soup.positions.push_back(from_glm(c + size * glm::dvec3(uni(rng), uni(rng), uni(rng))));
       soup.indices.push_back(static_cast<std::uint32_t>(soup.positions.size() - 1));
     }
   }
-  const int hits = expect_same_as_brute_force(soup, random_rays(soup.bounds(), 0.2, 3000, 2));
+  const int hits = expect_same_as_brute_force(soup, random_rays(bounds(soup), 0.2, 3000, 2));
   EXPECT_GT(hits, 1000);
 }
 
@@ -152,8 +152,8 @@ TEST(Bvh, WatertightAtSharedEdgesAndVertices) {
   int tested = 0;
   for (std::size_t tri = 0; tri < sphere.triangle_count(); ++tri) {
     for (int e = 0; e < 3; ++e) {
-      const glm::dvec3 a(sphere.positions[sphere.indices[3 * tri + e]]);
-      const glm::dvec3 b(sphere.positions[sphere.indices[3 * tri + (e + 1) % 3]]);
+      const glm::dvec3 a = to_glm(sphere.positions[sphere.indices[3 * tri + e]]);
+      const glm::dvec3 b = to_glm(sphere.positions[sphere.indices[3 * tri + (e + 1) % 3]]);
       for (const glm::dvec3& target : {a, 0.5 * (a + b), 0.25 * a + 0.75 * b}) {
         // From outside, towards the centre through the target.
         const glm::dvec3 dir = glm::normalize(-target);
@@ -220,7 +220,7 @@ TEST_P(BvhOnGltfSamples, MatchesBruteForceInWorldSpace) {
   const GltfCase& c = GetParam();
   const TriangleMesh mesh = test::load_gltf_mesh(kSamples / c.file);
   EXPECT_EQ(mesh.triangle_count(), c.triangles);
-  const Box3 b = mesh.bounds();
+  const Box3 b = bounds(mesh);
   for (int i = 0; i < 3; ++i) {
     EXPECT_NEAR(b.min[i], c.bounds.min[i], 1e-5) << c.file << " axis " << i;
     EXPECT_NEAR(b.max[i], c.bounds.max[i], 1e-5) << c.file << " axis " << i;

@@ -22,7 +22,7 @@
 #include "lightfield/shading_scene.hpp"
 #include "render/camera.hpp"
 #include "render/image.hpp"
-#include "scene/scene_object.hpp"
+#include "scene/bake_object.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -100,7 +100,7 @@ const lightfield::ShadingScene& shading_scene() {
     for (const io::Model& m : scene.models)
       if (m.name == "teapot") teapot = &m;
     if (!teapot) throw std::runtime_error("demo scene without a teapot");
-    const bake::SceneObject object = bake::make_scene_object(scene, *teapot);
+    const bake::BakeObject object = bake::make_bake_object(scene, *teapot);
     lightfield::ShadingScene r =
         lightfield::make_shading_scene(object.surface->tessellate(kMeshRes), object.material, object.lights);
     r.eye = object.eye;

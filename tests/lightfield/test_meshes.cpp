@@ -75,11 +75,11 @@ void add_node(const tinygltf::Model& model, int node_index, const glm::dmat4& pa
       const auto base = static_cast<std::uint32_t>(mesh.positions.size());
       for (std::size_t v = 0; v < count; ++v) {
         const glm::dvec4 p = world * glm::dvec4(pos[3 * v], pos[3 * v + 1], pos[3 * v + 2], 1.0);
-        mesh.positions.emplace_back(p);
+        mesh.positions.push_back(from_glm(glm::dvec3(p)));
         if (with_normals)
-          mesh.normals.emplace_back(
-              glm::normalize(normal_matrix * glm::dvec3(nrm[3 * v], nrm[3 * v + 1], nrm[3 * v + 2])));
-        if (with_uv) mesh.texcoords.emplace_back(uv[2 * v], uv[2 * v + 1]);
+          mesh.normals.push_back(
+              from_glm(glm::normalize(normal_matrix * glm::dvec3(nrm[3 * v], nrm[3 * v + 1], nrm[3 * v + 2]))));
+        if (with_uv) mesh.texcoords.push_back({uv[2 * v], uv[2 * v + 1]});
       }
       if (prim.indices >= 0) {
         int index_type = 0;
@@ -127,9 +127,9 @@ TriangleMesh make_sphere(const glm::dvec3& center, double radius, int segments, 
       // the mesh has no crack there.
       const double phi = 2.0 * std::numbers::pi * (s % segments) / segments;
       const glm::dvec3 n(std::sin(theta) * std::sin(phi), std::cos(theta), std::sin(theta) * std::cos(phi));
-      mesh.positions.push_back(center + radius * n);
-      mesh.normals.push_back(n);
-      mesh.texcoords.emplace_back(double(s) / segments, double(r) / rings);
+      mesh.positions.push_back(from_glm(center + radius * n));
+      mesh.normals.push_back(from_glm(n));
+      mesh.texcoords.push_back({double(s) / segments, double(r) / rings});
     }
   }
   const auto vertex = [&](int r, int s) { return static_cast<std::uint32_t>(r * (segments + 1) + s); };
@@ -146,7 +146,7 @@ TriangleMesh make_sphere(const glm::dvec3& center, double radius, int segments, 
 TriangleMesh make_square(double half, double z) {
   TriangleMesh mesh;
   mesh.positions = {{-half, -half, z}, {half, -half, z}, {half, half, z}, {-half, half, z}};
-  mesh.normals.assign(4, glm::dvec3(0, 0, 1));
+  mesh.normals.assign(4, shading::Vec3<double>(0, 0, 1));
   mesh.texcoords = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
   mesh.indices = {0, 1, 2, 0, 2, 3};
   return mesh;

@@ -21,7 +21,7 @@
 #include "lightfield/shading_scene.hpp"
 #include "render/camera.hpp"
 #include "render/image.hpp"
-#include "scene/scene_object.hpp"
+#include "scene/bake_object.hpp"
 #include "scene/shader_evaluator.hpp"
 
 #include <gtest/gtest.h>
@@ -69,7 +69,7 @@ const fs::path& baked() {
 }
 
 struct Shaded {
-  std::unique_ptr<bake::SceneObject> object;
+  std::unique_ptr<bake::BakeObject> object;
   lightfield::ShadingScene scene;  // the glTF copy's triangles, to cast rays against
   std::unique_ptr<lightfield::Bvh> bvh;
   std::unique_ptr<bake::ShaderPointFunction> shader;  // the shader on the true surface at (s, t)
@@ -85,10 +85,10 @@ const std::vector<Shaded>& objects() {
     for (const io::Model& m : scene.models) {
       if (m.name != "teapot" && m.name != "sphere") continue;
       Shaded s;
-      s.object = std::make_unique<bake::SceneObject>(bake::make_scene_object(scene, m));
+      s.object = std::make_unique<bake::BakeObject>(bake::make_bake_object(scene, m));
       std::ifstream in(baked() / m.name / "texture" / "stats.json");
       const nlohmann::json stats = nlohmann::json::parse(in);
-      const bake::SceneObject& object = *s.object;
+      const bake::BakeObject& object = *s.object;
       s.scene =
           lightfield::make_shading_scene(object.surface->tessellate(kMeshResolution), object.material, object.lights);
       s.bvh = std::make_unique<lightfield::Bvh>(s.scene.mesh);

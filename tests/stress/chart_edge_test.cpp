@@ -14,7 +14,7 @@
 namespace bake {
 namespace {
 
-sample::TextureBuffers bake16(const SceneObject& object, sample::Arithmetic arith, int sub_levels) {
+sample::TextureBuffers bake16(const BakeObject& object, sample::Arithmetic arith, int sub_levels) {
   EvaluatorSettings es;
   es.width = es.height = 16;
   es.spp = 4;
@@ -34,7 +34,7 @@ sample::TextureBuffers bake16(const SceneObject& object, sample::Arithmetic arit
 
 TEST(ChartEdges, OpaqueMaterialGivesAlphaOneOnEveryBakedTexel) {
   // The teapot's charts have edges inside texels at 16 x 16; matte with Os = 1 is opaque everywhere.
-  const SceneObject object = bench::object("teapot", "matte");
+  const BakeObject object = bench::object("teapot", "matte");
   for (const auto arith : {sample::Arithmetic::Affine, sample::Arithmetic::Interval}) {
     SCOPED_TRACE(sample::arithmetic_name(arith));
     const sample::TextureBuffers b = bake16(object, arith, 2);

@@ -40,7 +40,7 @@ std::vector<io::Json> parameterSets(const shaders::ShaderInfo& info) {
   return sets;
 }
 
-void bakeAndCheck(const SceneObject& object, sample::Arithmetic arith, std::int64_t res, int subtexel) {
+void bakeAndCheck(const BakeObject& object, sample::Arithmetic arith, std::int64_t res, int subtexel) {
   EvaluatorSettings es;
   es.width = es.height = res;
   es.spp = 4;
@@ -67,7 +67,7 @@ TEST_P(ExtremeParameters, BakeSoundlyWithEveryArithmeticOnTheTeapotAndThePlane) 
     SCOPED_TRACE(params.dump());
     for (const char* surface : {"teapot", "plane"}) {
       SCOPED_TRACE(surface);
-      const SceneObject object = bench::object(surface, info->name, params);
+      const BakeObject object = bench::object(surface, info->name, params);
       for (const auto arith : {sample::Arithmetic::Affine, sample::Arithmetic::Interval, sample::Arithmetic::Point})
         bakeAndCheck(object, arith, 16, arith == sample::Arithmetic::Affine ? 1 : 0);
     }

@@ -147,7 +147,7 @@ TEST(MeshSurface, AffineInsideTrianglesReproducesVertices) {
   ASSERT_GT(surf.piece_count(), 0u);
   const TriangleMesh& m = surf.mesh();
   for (PieceId p = 0; p < surf.piece_count(); ++p) {
-    const UvTriangle& T = surf.triangle(p);
+    const MeshPiece& T = surf.piece(p);
     for (int k = 0; k < 3; ++k) {
       uint32_t vi = m.indices[3 * T.source_triangle + k];
       Geometry<double> g = surf.geometry(p, T.uv[k][0], T.uv[k][1]);
@@ -174,10 +174,10 @@ TEST(MeshSurface, QueriesMatchBruteForce) {
     double s = d(rng), t = d(rng);
     std::optional<PieceId> hit = surf.piece_at(s, t);
     bool brute = false;
-    for (PieceId p = 0; p < surf.piece_count(); ++p) brute = brute || triangle_contains(surf.triangle(p).uv, s, t);
+    for (PieceId p = 0; p < surf.piece_count(); ++p) brute = brute || triangle_contains(surf.piece(p).uv, s, t);
     EXPECT_EQ(hit.has_value(), brute) << s << " " << t;
     if (hit) {
-      EXPECT_TRUE(triangle_contains(surf.triangle(*hit).uv, s, t));
+      EXPECT_TRUE(triangle_contains(surf.piece(*hit).uv, s, t));
     }
     (brute ? inside : outside)++;
     Rect r{s, t, s + w(rng), t + w(rng)};
@@ -185,7 +185,7 @@ TEST(MeshSurface, QueriesMatchBruteForce) {
     surf.pieces_overlapping(r, got);
     std::vector<PieceId> want;
     for (PieceId p = 0; p < surf.piece_count(); ++p)
-      if (triangle_overlaps_rect(surf.triangle(p).uv, r)) want.push_back(p);
+      if (triangle_overlaps_rect(surf.piece(p).uv, r)) want.push_back(p);
     EXPECT_EQ(got, want);
     EXPECT_EQ(surf.outside_all_charts(r), want.empty());
   }

@@ -80,9 +80,7 @@ class WardShader : public TexelShader {
     q.diffuse *= 0.9 + 0.2 * offset.x();  // mean over the texel: p_.diffuse
     return radiance(q, l, v);
   }
-  bool area(const sample::Domain&, const sample::Region&, sample::AreaSample&) const override {
-    return false;
-  }
+  bool area(const sample::Domain&, const sample::Region&, sample::AreaSample&) const override { return false; }
   mutable int calls = 0;
 
  private:
@@ -141,9 +139,7 @@ class PositionShader : public TexelShader {
   Rgb point(const Eigen::Vector2d& offset, const Vec3&, const Vec3&) const override {
     return Rgb(offset.x(), offset.y(), 0.0);
   }
-  bool area(const sample::Domain&, const sample::Region&, sample::AreaSample&) const override {
-    return false;
-  }
+  bool area(const sample::Domain&, const sample::Region&, sample::AreaSample&) const override { return false; }
 };
 
 // Every direction pair sees the same texel points: the texel's variation must not turn into noise

@@ -38,7 +38,7 @@
 #include "test_scenes.hpp"
 #include "viewer_checks.hpp"
 
-#include "scene/scene_object.hpp"
+#include "scene/bake_object.hpp"
 #include "shaders/evaluate.hpp"
 #include "shaders/registry.hpp"
 

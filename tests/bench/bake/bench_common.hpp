@@ -7,15 +7,15 @@
 #include <vector>
 
 #include "io/scene.hpp"
-#include "scene/scene_object.hpp"
+#include "scene/bake_object.hpp"
 
 namespace bake::bench {
 
 // One object: a builtin surface (object space = world space unless transform given) with a
 // shader, under the default lights and camera of a single-object bake.
-inline SceneObject object(const std::string& surface, const std::string& shader,
-                          const io::Json& params = io::Json::object(),
-                          const glm::dmat4& shader_from_object = glm::dmat4(1.0)) {
+inline BakeObject object(const std::string& surface, const std::string& shader,
+                         const io::Json& params = io::Json::object(),
+                         const glm::dmat4& shader_from_object = glm::dmat4(1.0)) {
   io::Scene scene;
   scene.name = "bench";
   scene.camera = io::default_camera();
@@ -29,7 +29,7 @@ inline SceneObject object(const std::string& surface, const std::string& shader,
   m.material.params = params;
   m.material.shader_from_object = shader_from_object;
   m.material.where = "bench";
-  return make_scene_object(scene, m);
+  return make_bake_object(scene, m);
 }
 
 inline double seconds(std::chrono::steady_clock::time_point a) {

@@ -86,7 +86,7 @@ int main(int argc, char** argv) {
   }
   for (const PaperRow& row : paper) {
     if (!only.empty() && only != row.shader) continue;
-    const SceneObject obj = bench::object(surface, row.shader);
+    const BakeObject obj = bench::object(surface, row.shader);
     EvaluatorSettings es;
     es.width = es.height = 64;
     es.spp = 1;

@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
   const int levels = argc > 5 ? std::atoi(argv[5]) : 6;
   const int symbols = argc > 6 ? std::atoi(argv[6]) : 16;
   const io::Json params = argc > 7 ? io::Json::parse(argv[7]) : io::Json::object();
-  const SceneObject object = bench::object(surface, shader, params);
+  const BakeObject object = bench::object(surface, shader, params);
   const sample::ChartMask mask = chart_mask(*object.surface, res, res);
   EvaluatorSettings es;
   es.width = es.height = res;

@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
     }
   }
   std::filesystem::create_directories(out);
-  const SceneObject wood = bench::woodOnPlane();
+  const BakeObject wood = bench::woodOnPlane();
   std::ofstream csv(std::filesystem::path(out) / "histogram.csv");
   csv << "width_lo,width_hi,ia_texels,aa_texels\n";
   const double step = 0.005;

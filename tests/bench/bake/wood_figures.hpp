@@ -17,7 +17,7 @@ namespace bake::bench {
 
 // Wood on the plane with its ring axis turned to the plane's normal, so that the texture shows
 // the rings as a cross-section (the look of the paper's figure 2).
-inline SceneObject woodOnPlane() {
+inline BakeObject woodOnPlane() {
   const glm::dmat4 ringsAroundY = glm::rotate(glm::dmat4(1.0), glm::radians(90.0), glm::dvec3(0, 0, 1));
   return object("plane", "wood", io::Json::object(), ringsAroundY);
 }
@@ -28,7 +28,7 @@ struct WoodBake {
   WidthFractions fractions;
 };
 
-inline WoodBake bakeWood(const SceneObject& wood, sample::Arithmetic arith, std::int64_t n, double tol, int threads) {
+inline WoodBake bakeWood(const BakeObject& wood, sample::Arithmetic arith, std::int64_t n, double tol, int threads) {
   WoodBake w;
   EvaluatorSettings es;
   es.width = es.height = n;

@@ -131,7 +131,7 @@ struct Refinement {
   bool meanTarget = false;
 };
 
-BakeResult bakeOnce(const SceneObject& o, const sample::AreaEvaluator& evaluator, std::int64_t res, double tol,
+BakeResult bakeOnce(const BakeObject& o, const sample::AreaEvaluator& evaluator, std::int64_t res, double tol,
                     int threads, const Refinement& refine = {}) {
   BakeResult r;
   const sample::ChartMask mask = chart_mask(*o.surface, res, res);
@@ -152,7 +152,7 @@ BakeResult bakeOnce(const SceneObject& o, const sample::AreaEvaluator& evaluator
   return r;
 }
 
-BakeResult bakeRepeated(const SceneObject& o, const sample::AreaEvaluator& e, std::int64_t res, double tol, int threads,
+BakeResult bakeRepeated(const BakeObject& o, const sample::AreaEvaluator& e, std::int64_t res, double tol, int threads,
                         int repeat, const Refinement& refine = {}) {
   std::vector<double> walls, cpus;
   BakeResult last;
@@ -233,7 +233,7 @@ void errorBenchmark(const Options& o, std::ofstream& csv) {
   if (names.empty())
     for (const auto& info : shaders::all_shaders()) names.push_back(info.name);
   for (const std::string& shader : names) {
-    const SceneObject object = bench::object(o.model, shader);
+    const BakeObject object = bench::object(o.model, shader);
     EvaluatorSettings es;
     es.width = es.height = o.res;
     es.symbols = o.symbols;
@@ -294,7 +294,7 @@ void scalingBenchmark(const Options& o, std::ofstream& csv) {
               o.scalingTol, o.symbols, o.repeat);
   std::printf("  %-8s %6s %7s %9s %9s %13s\n", "shader", "res", "threads", "time s", "cpu s", "area samples");
   for (const std::string& shader : o.scalingShaders) {
-    const SceneObject object = bench::object(o.model, shader);
+    const BakeObject object = bench::object(o.model, shader);
     for (std::int64_t res : o.scalingRes)
       for (int threads : o.scalingThreads) {
         EvaluatorSettings es;
@@ -345,7 +345,7 @@ WidthSummary summarize(std::vector<double> w, double tol) {
 void symbolsBenchmark(const Options& o, std::ofstream& csv) {
   csv << "shader,mode,symbols,resolution,tolerance,seconds,cpu_seconds,area_samples,mean_width,median_width,max_width,"
          "unbounded,fraction_within_tolerance\n";
-  const SceneObject object = bench::object(o.model, o.kShader);
+  const BakeObject object = bench::object(o.model, o.kShader);
   std::printf(
       "symbols: %s on %s, K against bound width and time (%lld^2; fixed: every chart texel once on one thread; "
       "adaptive: bakes at tolerance %g on %d threads)\n",

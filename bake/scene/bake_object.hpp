@@ -13,7 +13,7 @@
 
 namespace bake {
 
-struct SceneObject {
+struct BakeObject {
   std::string name;
   std::string model;                                       // builtin surface name, or the glTF path
   std::shared_ptr<const surface::TextureSurface> surface;  // world space
@@ -32,7 +32,7 @@ std::shared_ptr<const surface::TextureSurface> make_builtin_surface(const std::s
 
 // Throws io::InputError ("<scene file>: models[i].material: ...") for unknown shaders, bad
 // parameters, unknown surfaces or unreadable glTF files.
-SceneObject make_scene_object(const io::Scene& scene, const io::Model& model);
+BakeObject make_bake_object(const io::Scene& scene, const io::Model& model);
 
 std::vector<shading::LightSpec> to_light_specs(const std::vector<io::Light>& lights);
 

@@ -1,4 +1,4 @@
-#include "scene/scene_object.hpp"
+#include "scene/bake_object.hpp"
 
 #include <glm/gtc/matrix_inverse.hpp>
 #include <stdexcept>
@@ -39,12 +39,12 @@ std::vector<shading::LightSpec> to_light_specs(const std::vector<io::Light>& lig
   return out;
 }
 
-SceneObject make_scene_object(const io::Scene& scene, const io::Model& model) {
+BakeObject make_bake_object(const io::Scene& scene, const io::Model& model) {
   const std::string file = scene.file.empty() ? std::string("command line") : scene.file.string();
   auto fail = [&](const std::string& where, const std::string& what) -> void {
     throw io::InputError(file + ": " + where + ": " + what);
   };
-  SceneObject o;
+  BakeObject o;
   o.name = model.name;
   std::shared_ptr<const surface::TextureSurface> object_surface;
   if (!model.surface.empty()) {
