@@ -31,18 +31,15 @@ struct Brushed {
   static constexpr const char* kSummary = "brushed metal: anisotropic Ward lobe along s + small diffuse";
   static constexpr Inputs kInputs = kPosition | kNormal | kTexcoord | kView | kLights;
   static constexpr Derivatives kDerivatives = Derivatives::Position;
-  double Ka = 0.05, Kd = 0.1, Ks = 0.8, alpha_along = 0.08, alpha_across = 0.3;
-  Color<double> specularcolor{0.95, 0.93, 0.88};
-
-  template <class Self, class F>
-  static void params(Self& self, F&& f) {
-    f("Ka", self.Ka);
-    f("Kd", self.Kd);
-    f("Ks", self.Ks);
-    f("alpha_along", self.alpha_along);
-    f("alpha_across", self.alpha_across);
-    f("specularcolor", self.specularcolor);
-  }
+#define SHADEBAKE_BRUSHED_PARAMS(P) \
+  P(double, Ka, 0.05)               \
+  P(double, Kd, 0.1)                \
+  P(double, Ks, 0.8)                \
+  P(double, alpha_along, 0.08)      \
+  P(double, alpha_across, 0.3)      \
+  P(Color<double>, specularcolor, {0.95, 0.93, 0.88})
+  SHADEBAKE_PARAMETERS(SHADEBAKE_BRUSHED_PARAMS)
+#undef SHADEBAKE_BRUSHED_PARAMS
   std::string validate() const {
     if (!(alpha_along > 0.0) || !(alpha_across > 0.0)) return "alpha_along and alpha_across must be > 0";
     return {};
@@ -59,19 +56,19 @@ struct Brushed {
     const double lobe_scale = 1.0 / (kPi * alpha_along * alpha_across);
     const double inv_ax = 1.0 / alpha_along, inv_ay = 1.0 / alpha_across;
     Color<S> diffuse_colour = Color<S>(g.Cs * (Kd / kPi));
-    Color<S> sum(S(0.0), S(0.0), S(0.0));
+    Color<S> sum(0.0);
     illuminance(g.lights, P, [&](const Vec3<S>& L, const Color<S>& Cl) {
       Vec3<S> Ln = normalize(L);
-      S cos_l = max(S(0.0), dot(Nf, Ln));
+      S cos_l = max(0.0, dot(Nf, Ln));
       Vec3<S> h = Ln + V;
-      S hn = max(dot(h, Nf), S(1e-3));
+      S hn = max(dot(h, Nf), 1e-3);
       // Squares as sqr: a range type then knows they are >= 0 (hx * hx of a range around 0 reaches
       // below 0, and the exponent's range then overflows exp to +inf).
       S inv_hn2 = 1.0 / sqr(hn);
       S hx = dot(h, X) * inv_ax, hy = dot(h, Y) * inv_ay;
       S ward = dot(h, h) * sqr(inv_hn2) * lobe_scale * exp(-((sqr(hx) + sqr(hy)) * inv_hn2));
       Color<S> brdf = diffuse_colour + specularcolor * (ward * Ks);
-      sum = sum + Cl * brdf * cos_l;
+      sum += Cl * brdf * cos_l;
     });
     Color<S> Ci = sum + g.Cs * (ambient(g.lights) * Ka);
     S Oi(g.Os);

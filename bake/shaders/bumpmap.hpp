@@ -17,17 +17,15 @@ struct Bumpmap {
   static constexpr const char* kSummary = "analytic sine bumps, plastic shading (Table 1, reconstruction)";
   static constexpr Inputs kInputs = kPosition | kNormal | kTexcoord | kView | kLights;
   static constexpr Derivatives kDerivatives = Derivatives::Normal;
-  double Km = 0.02, frequency = 8, Ka = 0.1, Kd = 0.6, Ks = 0.4, roughness = 0.1;
-
-  template <class Self, class F>
-  static void params(Self& self, F&& f) {
-    f("Km", self.Km);
-    f("frequency", self.frequency);
-    f("Ka", self.Ka);
-    f("Kd", self.Kd);
-    f("Ks", self.Ks);
-    f("roughness", self.roughness);
-  }
+#define SHADEBAKE_BUMPMAP_PARAMS(P) \
+  P(double, Km, 0.02)               \
+  P(double, frequency, 8)           \
+  P(double, Ka, 0.1)                \
+  P(double, Kd, 0.6)                \
+  P(double, Ks, 0.4)                \
+  P(double, roughness, 0.1)
+  SHADEBAKE_PARAMETERS(SHADEBAKE_BUMPMAP_PARAMS)
+#undef SHADEBAKE_BUMPMAP_PARAMS
   std::string validate() const { return check_roughness(roughness); }
 
   template <class S>

@@ -14,15 +14,12 @@ struct Checker {
   static constexpr const char* kSummary = "unlit hard-edged checkerboard in (s, t)";
   static constexpr Inputs kInputs = kTexcoord;
   static constexpr Derivatives kDerivatives = Derivatives::TexcoordsOnly;
-  double frequency = 8;
-  Color<double> color0{0.9, 0.9, 0.85}, color1{0.1, 0.1, 0.15};
-
-  template <class Self, class F>
-  static void params(Self& self, F&& f) {
-    f("frequency", self.frequency);
-    f("color0", self.color0);
-    f("color1", self.color1);
-  }
+#define SHADEBAKE_CHECKER_PARAMS(P)          \
+  P(double, frequency, 8)                    \
+  P(Color<double>, color0, {0.9, 0.9, 0.85}) \
+  P(Color<double>, color1, {0.1, 0.1, 0.15})
+  SHADEBAKE_PARAMETERS(SHADEBAKE_CHECKER_PARAMS)
+#undef SHADEBAKE_CHECKER_PARAMS
   std::string validate() const { return {}; }
 
   template <class S>
@@ -30,11 +27,11 @@ struct Checker {
     using namespace aa;
     using namespace shading;
     const double half = 0.5 * frequency;
-    S cs = step(S(0.5), fract(g.s.v * half));
-    S ct = step(S(0.5), fract(g.t.v * half));
+    S cs = step(0.5, fract(g.s.v * half));
+    S ct = step(0.5, fract(g.t.v * half));
     S c = abs(cs - ct);
     S Oi(g.Os);
-    Color<S> Ci = mix(Color<S>(color0), Color<S>(color1), c);
+    Color<S> Ci = mix(color0, color1, c);
     return {Ci * Oi, Oi};
   }
 };

@@ -18,15 +18,13 @@ struct Eroded {
   static constexpr const char* kSummary = "acid-eroded metal with holes, bump from noise (Table 1)";
   static constexpr Inputs kInputs = kPosition | kNormal | kView | kLights;
   static constexpr Derivatives kDerivatives = Derivatives::Normal;
-  double Ks = 0.4, Ka = 0.1, Km = 0.3, roughness = 0.25;
-
-  template <class Self, class F>
-  static void params(Self& self, F&& f) {
-    f("Ks", self.Ks);
-    f("Ka", self.Ka);
-    f("Km", self.Km);
-    f("roughness", self.roughness);
-  }
+#define SHADEBAKE_ERODED_PARAMS(P) \
+  P(double, Ks, 0.4)               \
+  P(double, Ka, 0.1)               \
+  P(double, Km, 0.3)               \
+  P(double, roughness, 0.25)
+  SHADEBAKE_PARAMETERS(SHADEBAKE_ERODED_PARAMS)
+#undef SHADEBAKE_ERODED_PARAMS
   std::string validate() const { return check_roughness(roughness); }
 
   template <class S>
@@ -36,14 +34,13 @@ struct Eroded {
     using D = Dual<S>;
     const Vec3<D>& W = g.P;
     D magnitude(0.0);
-    for (double size = 4.0; size <= 128.0; size *= 2.0)
-      magnitude = magnitude + abs(0.5 - noise(W * size)) * (4.0 / size);
+    for (double size = 4.0; size <= 128.0; size *= 2.0) magnitude += abs(0.5 - noise(W * size)) * (4.0 / size);
     magnitude = pow(magnitude, 3) * Km;
     Vec3<S> V = view_vector(g);
     Vec3<D> Pd = g.P - normalize(g.N) * magnitude;
     Vec3<S> Nb = calculatenormal(Pd, g);
     Vec3<S> Nf = faceforward(normalize(Nb), g.I, g.Ng);
-    S Oi = smoothstep(S(0.0001), S(0.003), magnitude.v) * g.Os;
+    S Oi = smoothstep(0.0001, 0.003, magnitude.v) * g.Os;
     Color<S> Ci = g.Cs * (ambient(g.lights) * Ka + specular(g.lights, g.Pv(), Nf, V, roughness) * Ks);
     return {Ci * Oi, Oi};
   }

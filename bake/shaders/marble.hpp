@@ -27,18 +27,15 @@ struct Marble {
   static constexpr const char* kSummary = "blue marble: spline of footprint-limited turbulence (Table 1)";
   static constexpr Inputs kInputs = kPosition | kNormal | kFootprint | kView | kLights;
   static constexpr Derivatives kDerivatives = Derivatives::Position;
-  double Ks = 0.4, Kd = 0.6, Ka = 0.1, roughness = 0.1, txtscale = 1;
-  Color<double> specularcolor{1.0, 1.0, 1.0};
-
-  template <class Self, class F>
-  static void params(Self& self, F&& f) {
-    f("Ks", self.Ks);
-    f("Kd", self.Kd);
-    f("Ka", self.Ka);
-    f("roughness", self.roughness);
-    f("txtscale", self.txtscale);
-    f("specularcolor", self.specularcolor);
-  }
+#define SHADEBAKE_MARBLE_PARAMS(P) \
+  P(double, Ks, 0.4)               \
+  P(double, Kd, 0.6)               \
+  P(double, Ka, 0.1)               \
+  P(double, roughness, 0.1)        \
+  P(double, txtscale, 1)           \
+  P(Color<double>, specularcolor, {1.0, 1.0, 1.0})
+  SHADEBAKE_PARAMETERS(SHADEBAKE_MARBLE_PARAMS)
+#undef SHADEBAKE_MARBLE_PARAMS
   std::string validate() const { return check_roughness(roughness); }
 
   template <class S>
@@ -51,9 +48,10 @@ struct Marble {
     S csp = clamp_range(4.0 * turb - 3.0, 0.0, 1.0);
     Color<S> Ci = spline(csp, std::span<const Color<double>>(kMarbleKnots));
     Vec3<S> Nf = front_normal(g), V = view_vector(g), P = g.Pv();
-    Ci = Ci * (ambient(g.lights) * Ka + diffuse(g.lights, P, Nf) * Kd);
+    Ci *= ambient(g.lights) * Ka + diffuse(g.lights, P, Nf) * Kd;
     S Oi(g.Os);
-    Ci = Ci * Oi + specularcolor * (specular(g.lights, P, Nf, V, roughness) * Ks);
+    Ci *= Oi;
+    Ci += specularcolor * (specular(g.lights, P, Nf, V, roughness) * Ks);
     return {Ci, Oi};
   }
 };

@@ -12,13 +12,11 @@ struct Matte {
   static constexpr const char* kSummary = "Lambertian matte (view-independent)";
   static constexpr Inputs kInputs = kPosition | kNormal | kLights;
   static constexpr Derivatives kDerivatives = Derivatives::None;
-  double Ka = 1, Kd = 1;
-
-  template <class Self, class F>
-  static void params(Self& self, F&& f) {
-    f("Ka", self.Ka);
-    f("Kd", self.Kd);
-  }
+#define SHADEBAKE_MATTE_PARAMS(P) \
+  P(double, Ka, 1)                \
+  P(double, Kd, 1)
+  SHADEBAKE_PARAMETERS(SHADEBAKE_MATTE_PARAMS)
+#undef SHADEBAKE_MATTE_PARAMS
   std::string validate() const { return {}; }
 
   template <class S>

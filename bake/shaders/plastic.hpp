@@ -11,17 +11,14 @@ struct Plastic {
   static constexpr const char* kSummary = "RenderMan standard plastic";
   static constexpr Inputs kInputs = kPosition | kNormal | kView | kLights;
   static constexpr Derivatives kDerivatives = Derivatives::None;
-  double Ka = 1, Kd = 0.5, Ks = 0.5, roughness = 0.1;
-  Color<double> specularcolor{1.0, 1.0, 1.0};
-
-  template <class Self, class F>
-  static void params(Self& self, F&& f) {
-    f("Ka", self.Ka);
-    f("Kd", self.Kd);
-    f("Ks", self.Ks);
-    f("roughness", self.roughness);
-    f("specularcolor", self.specularcolor);
-  }
+#define SHADEBAKE_PLASTIC_PARAMS(P) \
+  P(double, Ka, 1)                  \
+  P(double, Kd, 0.5)                \
+  P(double, Ks, 0.5)                \
+  P(double, roughness, 0.1)         \
+  P(Color<double>, specularcolor, {1.0, 1.0, 1.0})
+  SHADEBAKE_PARAMETERS(SHADEBAKE_PLASTIC_PARAMS)
+#undef SHADEBAKE_PLASTIC_PARAMS
   std::string validate() const { return check_roughness(roughness); }
 
   template <class S>

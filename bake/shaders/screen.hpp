@@ -14,19 +14,16 @@ struct Screen {
   static constexpr const char* kSummary = "metal wire mesh with hard-edged holes (Table 1)";
   static constexpr Inputs kInputs = kPosition | kNormal | kTexcoord | kView | kLights;
   static constexpr Derivatives kDerivatives = Derivatives::None;
-  double Ks = 0.5, Kd = 0.5, Ka = 0.1, roughness = 0.1, density = 0.25, frequency = 20;
-  Color<double> specularcolor{1.0, 1.0, 1.0};
-
-  template <class Self, class F>
-  static void params(Self& self, F&& f) {
-    f("Ks", self.Ks);
-    f("Kd", self.Kd);
-    f("Ka", self.Ka);
-    f("roughness", self.roughness);
-    f("density", self.density);
-    f("frequency", self.frequency);
-    f("specularcolor", self.specularcolor);
-  }
+#define SHADEBAKE_SCREEN_PARAMS(P) \
+  P(double, Ks, 0.5)               \
+  P(double, Kd, 0.5)               \
+  P(double, Ka, 0.1)               \
+  P(double, roughness, 0.1)        \
+  P(double, density, 0.25)         \
+  P(double, frequency, 20)         \
+  P(Color<double>, specularcolor, {1.0, 1.0, 1.0})
+  SHADEBAKE_PARAMETERS(SHADEBAKE_SCREEN_PARAMS)
+#undef SHADEBAKE_SCREEN_PARAMS
   std::string validate() const { return check_roughness(roughness); }
 
   template <class S>
@@ -35,7 +32,7 @@ struct Screen {
     using namespace shading;
     S ss = fract(g.s.v * frequency);
     S tt = fract(g.t.v * frequency);
-    S opaque = max(1.0 - step(S(density), ss), 1.0 - step(S(density), tt));
+    S opaque = max(1.0 - step(density, ss), 1.0 - step(density, tt));
     Vec3<S> Nf = front_normal(g), V = view_vector(g), P = g.Pv();
     Color<S> lit = g.Cs * (ambient(g.lights) * Ka + diffuse(g.lights, P, Nf) * Kd) +
                    specularcolor * (specular(g.lights, P, Nf, V, roughness) * Ks);

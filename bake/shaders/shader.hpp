@@ -68,7 +68,8 @@ struct ShaderInfo {
 // A shader struct Sh provides:
 //   static constexpr const char* kName, kSummary;  static constexpr Inputs kInputs;
 //   static constexpr Derivatives kDerivatives;  // TexcoordsOnly, None, Position (dPdu, dPdv), Normal
-//   template <class Self, class F> static void params(Self& self, F&& f);  // f(name, member)
+//   SHADEBAKE_PARAMETERS(LIST): the parameters, each declared once (shader_macros.hpp), which
+//     gives the members and template <class Self, class F> static void params(Self&, F&&);
 //   std::string validate() const;     // empty when the values are usable
 //   template <class S> Shaded<S> shade(const ShadingGlobals<S>&) const;
 template <class Sh>

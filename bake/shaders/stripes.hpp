@@ -18,18 +18,15 @@ struct Stripes {
   static constexpr const char* kSummary = "soft lit bands along s (the example of a minimal shader)";
   static constexpr Inputs kInputs = kPosition | kNormal | kTexcoord | kLights;
   static constexpr Derivatives kDerivatives = Derivatives::None;
-  double Ka = 0.2, Kd = 0.8, frequency = 6, fuzz = 0.2;
-  Color<double> color0{0.85, 0.8, 0.6}, color1{0.2, 0.3, 0.5};
-
-  template <class Self, class F>
-  static void params(Self& self, F&& f) {
-    f("Ka", self.Ka);
-    f("Kd", self.Kd);
-    f("frequency", self.frequency);
-    f("fuzz", self.fuzz);
-    f("color0", self.color0);
-    f("color1", self.color1);
-  }
+#define SHADEBAKE_STRIPES_PARAMS(P)          \
+  P(double, Ka, 0.2)                         \
+  P(double, Kd, 0.8)                         \
+  P(double, frequency, 6)                    \
+  P(double, fuzz, 0.2)                       \
+  P(Color<double>, color0, {0.85, 0.8, 0.6}) \
+  P(Color<double>, color1, {0.2, 0.3, 0.5})
+  SHADEBAKE_PARAMETERS(SHADEBAKE_STRIPES_PARAMS)
+#undef SHADEBAKE_STRIPES_PARAMS
   std::string validate() const {
     if (!(fuzz > 0.0 && fuzz <= 0.5)) return "fuzz must be in (0, 0.5]";
     if (!std::isfinite(frequency)) return "frequency must be finite";
@@ -42,8 +39,8 @@ struct Stripes {
     using namespace shading;
     using std::sin;
     S f = sin(g.s.v * (2.0 * std::numbers::pi * frequency)) * 0.5 + 0.5;
-    S band = smoothstep(S(0.5 - fuzz), S(0.5 + fuzz), f);
-    Color<S> C = mix(Color<S>(color0), Color<S>(color1), band);
+    S band = smoothstep(0.5 - fuzz, 0.5 + fuzz, f);
+    Color<S> C = mix(color0, color1, band);
     Vec3<S> Nf = front_normal(g);
     Color<S> Ci = g.Cs * C * (ambient(g.lights) * Ka + diffuse(g.lights, g.Pv(), Nf) * Kd);
     S Oi(g.Os);

@@ -16,19 +16,16 @@ struct Wood {
   static constexpr const char* kSummary = "solid wood rings with noise (Table 1)";
   static constexpr Inputs kInputs = kPosition | kNormal | kView | kLights;
   static constexpr Derivatives kDerivatives = Derivatives::None;
-  double ringscale = 10, Ka = 0.2, Kd = 0.4, Ks = 0.6, roughness = 0.1;
-  Color<double> lightwood{0.3, 0.12, 0.03}, darkwood{0.05, 0.01, 0.005};
-
-  template <class Self, class F>
-  static void params(Self& self, F&& f) {
-    f("ringscale", self.ringscale);
-    f("lightwood", self.lightwood);
-    f("darkwood", self.darkwood);
-    f("Ka", self.Ka);
-    f("Kd", self.Kd);
-    f("Ks", self.Ks);
-    f("roughness", self.roughness);
-  }
+#define SHADEBAKE_WOOD_PARAMS(P)                  \
+  P(double, ringscale, 10)                        \
+  P(Color<double>, lightwood, {0.3, 0.12, 0.03})  \
+  P(Color<double>, darkwood, {0.05, 0.01, 0.005}) \
+  P(double, Ka, 0.2)                              \
+  P(double, Kd, 0.4)                              \
+  P(double, Ks, 0.6)                              \
+  P(double, roughness, 0.1)
+  SHADEBAKE_PARAMETERS(SHADEBAKE_WOOD_PARAMS)
+#undef SHADEBAKE_WOOD_PARAMS
   std::string validate() const { return check_roughness(roughness); }
 
   template <class S>
@@ -36,13 +33,13 @@ struct Wood {
     using namespace aa;
     using namespace shading;
     Vec3<S> PP = g.shader_from_world.point(g.Pv());
-    PP = PP + point_noise(PP);
+    PP += point_noise(PP);
     S r = sqrt(PP.y * PP.y + PP.z * PP.z) * ringscale;
-    r = r + abs(noise(r));
+    r += abs(noise(r));
     // r -= floor(r); r = smoothstep(0, 0.8, r) - smoothstep(0.83, 1, r), in one: the ring profile
     // is continuous across the ring boundary (0 at both ends), which fract_profile keeps.
-    r = fract_profile(r, [](const S& u) { return S(smoothstep(S(0.0), S(0.8), u) - smoothstep(S(0.83), S(1.0), u)); });
-    Color<S> Ci = mix(Color<S>(lightwood), Color<S>(darkwood), r);
+    r = fract_profile(r, [](const S& u) { return S(smoothstep(0.0, 0.8, u) - smoothstep(0.83, 1.0, u)); });
+    Color<S> Ci = mix(lightwood, darkwood, r);
     S Oi(g.Os);
     Vec3<S> Nf = front_normal(g), V = view_vector(g), P = g.Pv();
     Ci = Ci * Oi * (ambient(g.lights) * Ka + diffuse(g.lights, P, Nf) * Kd) +

@@ -108,6 +108,19 @@ Dual<S> operator/(const K& k, const Dual<S>& b) {
   return {q, dq * b.du, dq * b.dv};
 }
 // clang-format on
+// Compound assignment: the plain operator followed by assignment.
+template <class S, class B>
+Dual<S>& operator+=(Dual<S>& a, const B& b) {
+  return a = a + b;
+}
+template <class S, class B>
+Dual<S>& operator-=(Dual<S>& a, const B& b) {
+  return a = a - b;
+}
+template <class S, class B>
+Dual<S>& operator*=(Dual<S>& a, const B& b) {
+  return a = a * b;
+}
 // Comparisons look at the value only.
 template <class S, class K>
 auto operator<(const Dual<S>& a, const K& k) {

@@ -110,6 +110,41 @@ auto operator*(const K& k, const Color<T>& a) {
   return Color<R>(k * a.r, k * a.g, k * a.b);
 }
 
+// --- Compound assignment, so that shaders read like their .sl (Ci *= Oi; Ci += ...) -------------------
+// Each is the plain operator followed by assignment, so it rounds exactly as `a = a op b` does.
+template <class T, class B>
+Vec3<T>& operator+=(Vec3<T>& a, const Vec3<B>& b) {
+  return a = a + b;
+}
+template <class T, class B>
+Vec3<T>& operator-=(Vec3<T>& a, const Vec3<B>& b) {
+  return a = a - b;
+}
+template <class T, Scalarish K>
+Vec3<T>& operator*=(Vec3<T>& a, const K& k) {
+  return a = a * k;
+}
+template <class T, Scalarish K>
+Vec3<T>& operator/=(Vec3<T>& a, const K& k) {
+  return a = a / k;
+}
+template <class T, class B>
+Color<T>& operator+=(Color<T>& a, const Color<B>& b) {
+  return a = a + b;
+}
+template <class T, class B>
+Color<T>& operator-=(Color<T>& a, const Color<B>& b) {
+  return a = a - b;
+}
+template <class T, class B>
+Color<T>& operator*=(Color<T>& a, const Color<B>& b) {
+  return a = a * b;
+}
+template <class T, Scalarish K>
+Color<T>& operator*=(Color<T>& a, const K& k) {
+  return a = a * k;
+}
+
 // --- Built-ins -------------------------------------------------------------------------------------
 template <class A, class B>
 auto dot(const Vec3<A>& a, const Vec3<B>& b) {
@@ -213,6 +248,13 @@ Color<T> mix(const Color<T>& a, const Color<T>& b, const T& t) {
   T omt = 1.0 - t;
   return a * omt + b * t;
 }
+// Constant colours (a shader's parameters) mixed by a varying t, as in mix(lightwood, darkwood, r).
+// clang-format off
+// clang-format 14 mangles requires clauses: kept as written
+template <class T>
+  requires(!std::is_same_v<T, double>)
+Color<T> mix(const Color<double>& a, const Color<double>& b, const T& t) { return mix(Color<T>(a), Color<T>(b), t); }
+// clang-format on
 
 // --- Affine transforms (double coefficients) --------------------------------------------------------
 // y = M x + c, row-major 3x4. Used for the per-material shader-space transform.
