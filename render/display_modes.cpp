@@ -53,7 +53,7 @@ MeshPush base_push(const DrawContext& frame, const MeshInstance& instance) {
 
 void draw_primitive(const vk::raii::CommandBuffer& cmd, const GpuPrimitive& p, bool double_sided) {
   cmd.setCullMode(double_sided ? vk::CullModeFlagBits::eNone : vk::CullModeFlagBits::eBack);
-  cmd.bindVertexBuffers(0, *p.vertices.buffer, vk::DeviceSize(0));
+  cmd.bindVertexBuffers(0, *p.vertices.buffer, vk::DeviceSize{0});
   if (p.indexed) {
     cmd.bindIndexBuffer(*p.indices.buffer, 0, p.index_type);
     cmd.drawIndexed(p.count, 1, 0, 0, 0);
@@ -63,9 +63,12 @@ void draw_primitive(const vk::raii::CommandBuffer& cmd, const GpuPrimitive& p, b
 }
 
 vk::raii::DescriptorPool create_set_pool(const VulkanContext& ctx, std::uint32_t sets) {
-  const vk::DescriptorPoolSize size(vk::DescriptorType::eCombinedImageSampler, 2 * sets);
+  const vk::DescriptorPoolSize size{.type = vk::DescriptorType::eCombinedImageSampler, .descriptorCount = 2 * sets};
   return vk::raii::DescriptorPool(
-      ctx.device, vk::DescriptorPoolCreateInfo(vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, sets, size));
+      ctx.device, vk::DescriptorPoolCreateInfo{.flags = vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet,
+                                               .maxSets = sets,
+                                               .poolSizeCount = 1,
+                                               .pPoolSizes = &size});
 }
 
 vk::raii::DescriptorSet create_material_set(const VulkanContext& ctx, const PipelineLayouts& layouts,
@@ -73,14 +76,26 @@ vk::raii::DescriptorSet create_material_set(const VulkanContext& ctx, const Pipe
                                             vk::Sampler colour_sampler, vk::ImageView error,
                                             vk::Sampler error_sampler) {
   const vk::DescriptorSetLayout layout = *layouts.material;
-  vk::raii::DescriptorSets sets(ctx.device, vk::DescriptorSetAllocateInfo(*pool, layout));
+  vk::raii::DescriptorSets sets(
+      ctx.device,
+      vk::DescriptorSetAllocateInfo{.descriptorPool = *pool, .descriptorSetCount = 1, .pSetLayouts = &layout});
   vk::raii::DescriptorSet set = std::move(sets.front());
   const vk::DescriptorImageInfo images[2] = {
-      vk::DescriptorImageInfo(colour_sampler, colour, vk::ImageLayout::eShaderReadOnlyOptimal),
-      vk::DescriptorImageInfo(error_sampler, error, vk::ImageLayout::eShaderReadOnlyOptimal)};
+      vk::DescriptorImageInfo{
+          .sampler = colour_sampler, .imageView = colour, .imageLayout = vk::ImageLayout::eShaderReadOnlyOptimal},
+      vk::DescriptorImageInfo{
+          .sampler = error_sampler, .imageView = error, .imageLayout = vk::ImageLayout::eShaderReadOnlyOptimal}};
   const std::array<vk::WriteDescriptorSet, 2> writes = {
-      vk::WriteDescriptorSet(*set, 0, 0, vk::DescriptorType::eCombinedImageSampler, images[0]),
-      vk::WriteDescriptorSet(*set, 1, 0, vk::DescriptorType::eCombinedImageSampler, images[1])};
+      vk::WriteDescriptorSet{.dstSet = *set,
+                             .dstBinding = 0,
+                             .descriptorCount = 1,
+                             .descriptorType = vk::DescriptorType::eCombinedImageSampler,
+                             .pImageInfo = &images[0]},
+      vk::WriteDescriptorSet{.dstSet = *set,
+                             .dstBinding = 1,
+                             .descriptorCount = 1,
+                             .descriptorType = vk::DescriptorType::eCombinedImageSampler,
+                             .pImageInfo = &images[1]}};
   ctx.device.updateDescriptorSets(writes, {});
   return set;
 }

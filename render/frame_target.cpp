@@ -32,35 +32,52 @@ FrameTarget::FrameTarget(const VulkanContext& ctx, const PipelineLayouts& layout
   oit_overflow = create_buffer(ctx, sizeof(std::uint32_t),
                                vk::BufferUsageFlagBits::eStorageBuffer | vk::BufferUsageFlagBits::eTransferDst, true);
 
-  vk::SamplerCreateInfo nearest_info({}, vk::Filter::eNearest, vk::Filter::eNearest, vk::SamplerMipmapMode::eNearest,
-                                     vk::SamplerAddressMode::eClampToEdge, vk::SamplerAddressMode::eClampToEdge,
-                                     vk::SamplerAddressMode::eClampToEdge);
-  nearest = vk::raii::Sampler(ctx.device, nearest_info);
+  const auto clamp = vk::SamplerAddressMode::eClampToEdge;
+  nearest = vk::raii::Sampler(ctx.device, vk::SamplerCreateInfo{.magFilter = vk::Filter::eNearest,
+                                                                .minFilter = vk::Filter::eNearest,
+                                                                .mipmapMode = vk::SamplerMipmapMode::eNearest,
+                                                                .addressModeU = clamp,
+                                                                .addressModeV = clamp,
+                                                                .addressModeW = clamp});
 
   const std::array<vk::DescriptorPoolSize, 2> sizes = {
-      vk::DescriptorPoolSize(vk::DescriptorType::eStorageBuffer, 5),
-      vk::DescriptorPoolSize(vk::DescriptorType::eCombinedImageSampler, 2)};
+      vk::DescriptorPoolSize{.type = vk::DescriptorType::eStorageBuffer, .descriptorCount = 5},
+      vk::DescriptorPoolSize{.type = vk::DescriptorType::eCombinedImageSampler, .descriptorCount = 2}};
   pool = vk::raii::DescriptorPool(
-      ctx.device, vk::DescriptorPoolCreateInfo(vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, 2, sizes));
+      ctx.device, vk::DescriptorPoolCreateInfo{.flags = vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet,
+                                               .maxSets = 2,
+                                               .poolSizeCount = std::uint32_t(sizes.size()),
+                                               .pPoolSizes = sizes.data()});
   const std::array<vk::DescriptorSetLayout, 2> set_layouts = {*layouts.frame, *layouts.composite_set};
-  vk::raii::DescriptorSets sets(ctx.device, vk::DescriptorSetAllocateInfo(*pool, set_layouts));
+  vk::raii::DescriptorSets sets(ctx.device,
+                                vk::DescriptorSetAllocateInfo{.descriptorPool = *pool,
+                                                              .descriptorSetCount = std::uint32_t(set_layouts.size()),
+                                                              .pSetLayouts = set_layouts.data()});
   frame_set = std::move(sets[0]);
   composite_set = std::move(sets[1]);
 
-  const vk::DescriptorBufferInfo counts(*oit_counts.buffer, 0, VK_WHOLE_SIZE);
-  const vk::DescriptorBufferInfo fragments(*oit_fragments.buffer, 0, VK_WHOLE_SIZE);
-  const vk::DescriptorBufferInfo overflow(*oit_overflow.buffer, 0, VK_WHOLE_SIZE);
-  const vk::DescriptorImageInfo opaque(*nearest, *color.view, vk::ImageLayout::eShaderReadOnlyOptimal);
-  const vk::DescriptorImageInfo opaque_depth(*nearest, *depth.view, vk::ImageLayout::eDepthStencilReadOnlyOptimal);
+  const vk::DescriptorBufferInfo counts{.buffer = *oit_counts.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
+  const vk::DescriptorBufferInfo fragments{.buffer = *oit_fragments.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
+  const vk::DescriptorBufferInfo overflow{.buffer = *oit_overflow.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
+  const vk::DescriptorImageInfo opaque{
+      .sampler = *nearest, .imageView = *color.view, .imageLayout = vk::ImageLayout::eShaderReadOnlyOptimal};
+  const vk::DescriptorImageInfo opaque_depth{
+      .sampler = *nearest, .imageView = *depth.view, .imageLayout = vk::ImageLayout::eDepthStencilReadOnlyOptimal};
   const auto storage = vk::DescriptorType::eStorageBuffer;
+  const auto sampled = vk::DescriptorType::eCombinedImageSampler;
+  auto buffer_write = [&](vk::DescriptorSet set, std::uint32_t binding, const vk::DescriptorBufferInfo& info) {
+    return vk::WriteDescriptorSet{
+        .dstSet = set, .dstBinding = binding, .descriptorCount = 1, .descriptorType = storage, .pBufferInfo = &info};
+  };
+  auto image_write = [&](vk::DescriptorSet set, std::uint32_t binding, const vk::DescriptorImageInfo& info) {
+    return vk::WriteDescriptorSet{
+        .dstSet = set, .dstBinding = binding, .descriptorCount = 1, .descriptorType = sampled, .pImageInfo = &info};
+  };
   const std::array<vk::WriteDescriptorSet, 7> writes = {
-      vk::WriteDescriptorSet(*frame_set, 0, 0, storage, {}, counts),
-      vk::WriteDescriptorSet(*frame_set, 1, 0, storage, {}, fragments),
-      vk::WriteDescriptorSet(*frame_set, 2, 0, storage, {}, overflow),
-      vk::WriteDescriptorSet(*frame_set, 3, 0, vk::DescriptorType::eCombinedImageSampler, opaque_depth),
-      vk::WriteDescriptorSet(*composite_set, 0, 0, vk::DescriptorType::eCombinedImageSampler, opaque),
-      vk::WriteDescriptorSet(*composite_set, 1, 0, storage, {}, counts),
-      vk::WriteDescriptorSet(*composite_set, 2, 0, storage, {}, fragments)};
+      buffer_write(*frame_set, 0, counts),       buffer_write(*frame_set, 1, fragments),
+      buffer_write(*frame_set, 2, overflow),     image_write(*frame_set, 3, opaque_depth),
+      image_write(*composite_set, 0, opaque),    buffer_write(*composite_set, 1, counts),
+      buffer_write(*composite_set, 2, fragments)};
   ctx.device.updateDescriptorSets(writes, {});
 }
 
@@ -68,8 +85,12 @@ OffscreenOutput::OffscreenOutput(const VulkanContext& ctx, vk::Extent2D extent, 
   image = create_image(ctx, {extent, vk::Format::eR8G8B8A8Unorm,
                              vk::ImageUsageFlagBits::eColorAttachment | vk::ImageUsageFlagBits::eTransferSrc});
   const vk::ImageView view = *image.view;
-  framebuffer =
-      vk::raii::Framebuffer(ctx.device, vk::FramebufferCreateInfo({}, *pass, view, extent.width, extent.height, 1));
+  framebuffer = vk::raii::Framebuffer(ctx.device, vk::FramebufferCreateInfo{.renderPass = *pass,
+                                                                            .attachmentCount = 1,
+                                                                            .pAttachments = &view,
+                                                                            .width = extent.width,
+                                                                            .height = extent.height,
+                                                                            .layers = 1});
   readback =
       create_buffer(ctx, vk::DeviceSize(extent.width) * extent.height * 4, vk::BufferUsageFlagBits::eTransferDst, true);
 }

@@ -12,13 +12,14 @@ namespace render {
 Buffer create_buffer(const VulkanContext& ctx, vk::DeviceSize size, vk::BufferUsageFlags usage, bool host_visible) {
   Buffer b;
   b.size = size;
-  b.buffer = vk::raii::Buffer(ctx.device, vk::BufferCreateInfo({}, size, usage));
+  b.buffer = vk::raii::Buffer(ctx.device, vk::BufferCreateInfo{.size = size, .usage = usage});
   const vk::MemoryRequirements req = b.buffer.getMemoryRequirements();
   const vk::MemoryPropertyFlags props =
       host_visible ? vk::MemoryPropertyFlagBits::eHostVisible | vk::MemoryPropertyFlagBits::eHostCoherent
                    : vk::MemoryPropertyFlagBits::eDeviceLocal;
-  b.memory =
-      vk::raii::DeviceMemory(ctx.device, vk::MemoryAllocateInfo(req.size, ctx.memory_type(req.memoryTypeBits, props)));
+  b.memory = vk::raii::DeviceMemory(
+      ctx.device, vk::MemoryAllocateInfo{.allocationSize = req.size,
+                                         .memoryTypeIndex = ctx.memory_type(req.memoryTypeBits, props)});
   b.buffer.bindMemory(*b.memory, 0);
   if (host_visible) b.mapped = b.memory.mapMemory(0, VK_WHOLE_SIZE);
   return b;
@@ -29,7 +30,7 @@ Buffer upload_buffer(const VulkanContext& ctx, const void* bytes, vk::DeviceSize
   std::memcpy(staging.mapped, bytes, size);
   Buffer b = create_buffer(ctx, size, usage | vk::BufferUsageFlagBits::eTransferDst, false);
   ctx.run_once([&](const vk::raii::CommandBuffer& cmd) {
-    cmd.copyBuffer(*staging.buffer, *b.buffer, vk::BufferCopy(0, 0, size));
+    cmd.copyBuffer(*staging.buffer, *b.buffer, vk::BufferCopy{.srcOffset = 0, .dstOffset = 0, .size = size});
   });
   return b;
 }
@@ -41,17 +42,29 @@ GpuImage create_image(const VulkanContext& ctx, const ImageDesc& d) {
   img.mip_levels = d.mip_levels;
   img.samples = d.samples;
   img.aspect = d.aspect;
-  img.image = vk::raii::Image(
-      ctx.device, vk::ImageCreateInfo({}, vk::ImageType::e2D, d.format, vk::Extent3D(d.extent, 1), d.mip_levels, 1,
-                                      d.samples, vk::ImageTiling::eOptimal, d.usage, vk::SharingMode::eExclusive));
+  img.image = vk::raii::Image(ctx.device, vk::ImageCreateInfo{.imageType = vk::ImageType::e2D,
+                                                              .format = d.format,
+                                                              .extent = {d.extent.width, d.extent.height, 1},
+                                                              .mipLevels = d.mip_levels,
+                                                              .arrayLayers = 1,
+                                                              .samples = d.samples,
+                                                              .tiling = vk::ImageTiling::eOptimal,
+                                                              .usage = d.usage,
+                                                              .sharingMode = vk::SharingMode::eExclusive});
   const vk::MemoryRequirements req = img.image.getMemoryRequirements();
   img.memory = vk::raii::DeviceMemory(
-      ctx.device,
-      vk::MemoryAllocateInfo(req.size, ctx.memory_type(req.memoryTypeBits, vk::MemoryPropertyFlagBits::eDeviceLocal)));
+      ctx.device, vk::MemoryAllocateInfo{.allocationSize = req.size,
+                                         .memoryTypeIndex = ctx.memory_type(req.memoryTypeBits,
+                                                                            vk::MemoryPropertyFlagBits::eDeviceLocal)});
   img.image.bindMemory(*img.memory, 0);
-  img.view = vk::raii::ImageView(ctx.device,
-                                 vk::ImageViewCreateInfo({}, *img.image, vk::ImageViewType::e2D, d.format, {},
-                                                         vk::ImageSubresourceRange(d.aspect, 0, d.mip_levels, 0, 1)));
+  img.view = vk::raii::ImageView(ctx.device, vk::ImageViewCreateInfo{.image = *img.image,
+                                                                     .viewType = vk::ImageViewType::e2D,
+                                                                     .format = d.format,
+                                                                     .subresourceRange = {.aspectMask = d.aspect,
+                                                                                          .baseMipLevel = 0,
+                                                                                          .levelCount = d.mip_levels,
+                                                                                          .baseArrayLayer = 0,
+                                                                                          .layerCount = 1}});
   return img;
 }
 
@@ -111,7 +124,7 @@ GpuImage upload_texture(const VulkanContext& ctx, const std::vector<Image>& leve
     convert_level(levels[i], format, static_cast<unsigned char*>(staging.mapped) + offsets[i]);
 
   GpuImage img = create_image(
-      ctx, {vk::Extent2D(std::uint32_t(levels[0].width), std::uint32_t(levels[0].height)), format,
+      ctx, {vk::Extent2D{std::uint32_t(levels[0].width), std::uint32_t(levels[0].height)}, format,
             vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst, std::uint32_t(levels.size())});
   ctx.run_once([&](const vk::raii::CommandBuffer& cmd) {
     image_barrier(cmd, *img.image, img.aspect, vk::ImageLayout::eUndefined, vk::ImageLayout::eTransferDstOptimal,
@@ -119,9 +132,11 @@ GpuImage upload_texture(const VulkanContext& ctx, const std::vector<Image>& leve
                   vk::AccessFlagBits2::eTransferWrite);
     std::vector<vk::BufferImageCopy> copies;
     for (std::size_t i = 0; i < levels.size(); ++i)
-      copies.emplace_back(offsets[i], 0, 0, vk::ImageSubresourceLayers(img.aspect, std::uint32_t(i), 0, 1),
-                          vk::Offset3D(0, 0, 0),
-                          vk::Extent3D(std::uint32_t(levels[i].width), std::uint32_t(levels[i].height), 1));
+      copies.push_back(vk::BufferImageCopy{
+          .bufferOffset = offsets[i],
+          .imageSubresource =
+              {.aspectMask = img.aspect, .mipLevel = std::uint32_t(i), .baseArrayLayer = 0, .layerCount = 1},
+          .imageExtent = {std::uint32_t(levels[i].width), std::uint32_t(levels[i].height), 1}});
     cmd.copyBufferToImage(*staging.buffer, *img.image, vk::ImageLayout::eTransferDstOptimal, copies);
     image_barrier(cmd, *img.image, img.aspect, vk::ImageLayout::eTransferDstOptimal,
                   vk::ImageLayout::eShaderReadOnlyOptimal, vk::PipelineStageFlagBits2::eCopy,
@@ -143,30 +158,45 @@ vk::raii::Sampler create_sampler(const VulkanContext& ctx, const Sampler& s) {
         return vk::SamplerAddressMode::eRepeat;
     }
   };
-  vk::SamplerCreateInfo info(
-      {}, filter(s.mag), filter(s.min),
-      s.mip == MipFilter::Nearest ? vk::SamplerMipmapMode::eNearest : vk::SamplerMipmapMode::eLinear, wrap(s.wrap_s),
-      wrap(s.wrap_t), vk::SamplerAddressMode::eRepeat);
-  info.minLod = 0.0f;
-  // No mipmapping: the conventional maxLod of 0.25 keeps sampling on level 0 (with the
-  // magnification/minification switch still working), as OpenGL's non-mipmapped filters do.
-  info.maxLod = s.mip == MipFilter::None ? 0.25f : VK_LOD_CLAMP_NONE;
+  const vk::SamplerCreateInfo info{
+      .magFilter = filter(s.mag),
+      .minFilter = filter(s.min),
+      .mipmapMode = s.mip == MipFilter::Nearest ? vk::SamplerMipmapMode::eNearest : vk::SamplerMipmapMode::eLinear,
+      .addressModeU = wrap(s.wrap_s),
+      .addressModeV = wrap(s.wrap_t),
+      .addressModeW = vk::SamplerAddressMode::eRepeat,
+      .minLod = 0.0f,
+      // No mipmapping: the conventional maxLod of 0.25 keeps sampling on level 0 (with the
+      // magnification/minification switch still working), as OpenGL's non-mipmapped filters do.
+      .maxLod = s.mip == MipFilter::None ? 0.25f : VK_LOD_CLAMP_NONE};
   return vk::raii::Sampler(ctx.device, info);
 }
 
 void image_barrier(const vk::raii::CommandBuffer& cmd, vk::Image image, vk::ImageAspectFlags aspect,
                    vk::ImageLayout from, vk::ImageLayout to, vk::PipelineStageFlags2 src_stage,
                    vk::AccessFlags2 src_access, vk::PipelineStageFlags2 dst_stage, vk::AccessFlags2 dst_access) {
-  const vk::ImageMemoryBarrier2 b(src_stage, src_access, dst_stage, dst_access, from, to, VK_QUEUE_FAMILY_IGNORED,
-                                  VK_QUEUE_FAMILY_IGNORED, image,
-                                  vk::ImageSubresourceRange(aspect, 0, VK_REMAINING_MIP_LEVELS, 0, 1));
-  cmd.pipelineBarrier2(vk::DependencyInfo({}, {}, {}, b));
+  const vk::ImageMemoryBarrier2 b{.srcStageMask = src_stage,
+                                  .srcAccessMask = src_access,
+                                  .dstStageMask = dst_stage,
+                                  .dstAccessMask = dst_access,
+                                  .oldLayout = from,
+                                  .newLayout = to,
+                                  .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+                                  .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+                                  .image = image,
+                                  .subresourceRange = {.aspectMask = aspect,
+                                                       .baseMipLevel = 0,
+                                                       .levelCount = VK_REMAINING_MIP_LEVELS,
+                                                       .baseArrayLayer = 0,
+                                                       .layerCount = 1}};
+  cmd.pipelineBarrier2(vk::DependencyInfo{.imageMemoryBarrierCount = 1, .pImageMemoryBarriers = &b});
 }
 
 void memory_barrier(const vk::raii::CommandBuffer& cmd, vk::PipelineStageFlags2 src_stage, vk::AccessFlags2 src_access,
                     vk::PipelineStageFlags2 dst_stage, vk::AccessFlags2 dst_access) {
-  const vk::MemoryBarrier2 b(src_stage, src_access, dst_stage, dst_access);
-  cmd.pipelineBarrier2(vk::DependencyInfo({}, b, {}, {}));
+  const vk::MemoryBarrier2 b{
+      .srcStageMask = src_stage, .srcAccessMask = src_access, .dstStageMask = dst_stage, .dstAccessMask = dst_access};
+  cmd.pipelineBarrier2(vk::DependencyInfo{.memoryBarrierCount = 1, .pMemoryBarriers = &b});
 }
 
 }  // namespace render

@@ -18,17 +18,32 @@ namespace {
 void array_barrier(const vk::raii::CommandBuffer& cmd, vk::Image image, vk::ImageLayout from, vk::ImageLayout to,
                    vk::PipelineStageFlags2 src_stage, vk::AccessFlags2 src_access, vk::PipelineStageFlags2 dst_stage,
                    vk::AccessFlags2 dst_access) {
-  const vk::ImageMemoryBarrier2 b(
-      src_stage, src_access, dst_stage, dst_access, from, to, VK_QUEUE_FAMILY_IGNORED, VK_QUEUE_FAMILY_IGNORED, image,
-      vk::ImageSubresourceRange(vk::ImageAspectFlagBits::eColor, 0, 1, 0, VK_REMAINING_ARRAY_LAYERS));
-  cmd.pipelineBarrier2(vk::DependencyInfo({}, {}, {}, b));
+  const vk::ImageMemoryBarrier2 b{.srcStageMask = src_stage,
+                                  .srcAccessMask = src_access,
+                                  .dstStageMask = dst_stage,
+                                  .dstAccessMask = dst_access,
+                                  .oldLayout = from,
+                                  .newLayout = to,
+                                  .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+                                  .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+                                  .image = image,
+                                  .subresourceRange = {.aspectMask = vk::ImageAspectFlagBits::eColor,
+                                                       .baseMipLevel = 0,
+                                                       .levelCount = 1,
+                                                       .baseArrayLayer = 0,
+                                                       .layerCount = VK_REMAINING_ARRAY_LAYERS}};
+  cmd.pipelineBarrier2(vk::DependencyInfo{.imageMemoryBarrierCount = 1, .pImageMemoryBarriers = &b});
 }
 
 vk::raii::Sampler make_sampler(const VulkanContext& ctx, vk::Filter filter) {
-  vk::SamplerCreateInfo info({}, filter, filter, vk::SamplerMipmapMode::eNearest, vk::SamplerAddressMode::eClampToEdge,
-                             vk::SamplerAddressMode::eClampToEdge, vk::SamplerAddressMode::eClampToEdge);
-  info.maxLod = 0.25f;
-  return vk::raii::Sampler(ctx.device, info);
+  const auto clamp = vk::SamplerAddressMode::eClampToEdge;
+  return vk::raii::Sampler(ctx.device, vk::SamplerCreateInfo{.magFilter = filter,
+                                                             .minFilter = filter,
+                                                             .mipmapMode = vk::SamplerMipmapMode::eNearest,
+                                                             .addressModeU = clamp,
+                                                             .addressModeV = clamp,
+                                                             .addressModeW = clamp,
+                                                             .maxLod = 0.25f});
 }
 
 // The slab table of lightfield_lookup.glsl.
@@ -93,18 +108,29 @@ LightFieldGpu upload_lightfield(const VulkanContext& ctx, const lightfield::Ligh
 
   gpu.values = vk::raii::Image(
       ctx.device,
-      vk::ImageCreateInfo({}, vk::ImageType::e2D, format, vk::Extent3D(std::uint32_t(width), std::uint32_t(height), 1),
-                          1, gpu.array_layers, vk::SampleCountFlagBits::e1, vk::ImageTiling::eOptimal,
-                          vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst));
+      vk::ImageCreateInfo{.imageType = vk::ImageType::e2D,
+                          .format = format,
+                          .extent = {std::uint32_t(width), std::uint32_t(height), 1},
+                          .mipLevels = 1,
+                          .arrayLayers = gpu.array_layers,
+                          .samples = vk::SampleCountFlagBits::e1,
+                          .tiling = vk::ImageTiling::eOptimal,
+                          .usage = vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst});
   const vk::MemoryRequirements req = gpu.values.getMemoryRequirements();
   gpu.values_memory = vk::raii::DeviceMemory(
-      ctx.device,
-      vk::MemoryAllocateInfo(req.size, ctx.memory_type(req.memoryTypeBits, vk::MemoryPropertyFlagBits::eDeviceLocal)));
+      ctx.device, vk::MemoryAllocateInfo{.allocationSize = req.size,
+                                         .memoryTypeIndex = ctx.memory_type(req.memoryTypeBits,
+                                                                            vk::MemoryPropertyFlagBits::eDeviceLocal)});
   gpu.values.bindMemory(*gpu.values_memory, 0);
   gpu.values_view = vk::raii::ImageView(
-      ctx.device,
-      vk::ImageViewCreateInfo({}, *gpu.values, vk::ImageViewType::e2DArray, format, {},
-                              vk::ImageSubresourceRange(vk::ImageAspectFlagBits::eColor, 0, 1, 0, gpu.array_layers)));
+      ctx.device, vk::ImageViewCreateInfo{.image = *gpu.values,
+                                          .viewType = vk::ImageViewType::e2DArray,
+                                          .format = format,
+                                          .subresourceRange = {.aspectMask = vk::ImageAspectFlagBits::eColor,
+                                                               .baseMipLevel = 0,
+                                                               .levelCount = 1,
+                                                               .baseArrayLayer = 0,
+                                                               .layerCount = gpu.array_layers}});
 
   // The blob goes up as stored; each camera layer is copied to its array layer and tile.
   Buffer staging = create_buffer(ctx, file.blob.size(), vk::BufferUsageFlagBits::eTransferSrc, true);
@@ -115,11 +141,14 @@ LightFieldGpu upload_lightfield(const VulkanContext& ctx, const lightfield::Ligh
     for (std::uint64_t l = 0; l < g.layers(); ++l) {
       const std::uint64_t camera_layer = k * g.layers() + l;
       const std::uint32_t array_layer = std::uint32_t(camera_layer / tiles), tile = std::uint32_t(camera_layer % tiles);
-      copies.emplace_back(h.slabs[k].value.offset + l * layer_bytes, 0, 0,
-                          vk::ImageSubresourceLayers(vk::ImageAspectFlagBits::eColor, 0, array_layer, 1),
-                          vk::Offset3D(std::int32_t((tile % gpu.tiles_x) * std::uint32_t(g.nu)),
-                                       std::int32_t((tile / gpu.tiles_x) * std::uint32_t(g.nv)), 0),
-                          vk::Extent3D(std::uint32_t(g.nu), std::uint32_t(g.nv), 1));
+      copies.push_back(vk::BufferImageCopy{.bufferOffset = h.slabs[k].value.offset + l * layer_bytes,
+                                           .imageSubresource = {.aspectMask = vk::ImageAspectFlagBits::eColor,
+                                                                .mipLevel = 0,
+                                                                .baseArrayLayer = array_layer,
+                                                                .layerCount = 1},
+                                           .imageOffset = {std::int32_t((tile % gpu.tiles_x) * std::uint32_t(g.nu)),
+                                                           std::int32_t((tile / gpu.tiles_x) * std::uint32_t(g.nv)), 0},
+                                           .imageExtent = {std::uint32_t(g.nu), std::uint32_t(g.nv), 1}});
     }
   ctx.run_once([&](const vk::raii::CommandBuffer& cmd) {
     array_barrier(cmd, *gpu.values, vk::ImageLayout::eUndefined, vk::ImageLayout::eTransferDstOptimal,
@@ -138,16 +167,18 @@ LightFieldGpu upload_lightfield(const VulkanContext& ctx, const lightfield::Ligh
   const std::uint32_t table_width = std::uint32_t(table.size() / 4);
   Buffer table_staging = create_buffer(ctx, table.size() * sizeof(float), vk::BufferUsageFlagBits::eTransferSrc, true);
   std::memcpy(table_staging.mapped, table.data(), table.size() * sizeof(float));
-  gpu.table = create_image(ctx, {vk::Extent2D(table_width, 1), vk::Format::eR32G32B32A32Sfloat,
+  gpu.table = create_image(ctx, {vk::Extent2D{table_width, 1}, vk::Format::eR32G32B32A32Sfloat,
                                  vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst});
   ctx.run_once([&](const vk::raii::CommandBuffer& cmd) {
     image_barrier(cmd, *gpu.table.image, gpu.table.aspect, vk::ImageLayout::eUndefined,
                   vk::ImageLayout::eTransferDstOptimal, vk::PipelineStageFlagBits2::eNone, vk::AccessFlagBits2::eNone,
                   vk::PipelineStageFlagBits2::eCopy, vk::AccessFlagBits2::eTransferWrite);
-    cmd.copyBufferToImage(
-        *table_staging.buffer, *gpu.table.image, vk::ImageLayout::eTransferDstOptimal,
-        vk::BufferImageCopy(0, 0, 0, vk::ImageSubresourceLayers(vk::ImageAspectFlagBits::eColor, 0, 0, 1),
-                            vk::Offset3D(0, 0, 0), vk::Extent3D(table_width, 1, 1)));
+    cmd.copyBufferToImage(*table_staging.buffer, *gpu.table.image, vk::ImageLayout::eTransferDstOptimal,
+                          vk::BufferImageCopy{.imageSubresource = {.aspectMask = vk::ImageAspectFlagBits::eColor,
+                                                                   .mipLevel = 0,
+                                                                   .baseArrayLayer = 0,
+                                                                   .layerCount = 1},
+                                              .imageExtent = {table_width, 1, 1}});
     image_barrier(cmd, *gpu.table.image, gpu.table.aspect, vk::ImageLayout::eTransferDstOptimal,
                   vk::ImageLayout::eShaderReadOnlyOptimal, vk::PipelineStageFlagBits2::eCopy,
                   vk::AccessFlagBits2::eTransferWrite,

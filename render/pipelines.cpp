@@ -10,14 +10,40 @@ namespace {
 
 vk::raii::ShaderModule shader(const VulkanContext& ctx, std::string_view name) {
   const std::span<const std::uint32_t> words = glsl::spirv(name);
-  return vk::raii::ShaderModule(ctx.device,
-                                vk::ShaderModuleCreateInfo({}, words.size() * sizeof(std::uint32_t), words.data()));
+  return vk::raii::ShaderModule(
+      ctx.device, vk::ShaderModuleCreateInfo{.codeSize = words.size() * sizeof(std::uint32_t), .pCode = words.data()});
 }
 
 const std::array<vk::DynamicState, 3> kMeshDynamicState = {vk::DynamicState::eViewport, vk::DynamicState::eScissor,
                                                            vk::DynamicState::eCullMode};
 const std::array<vk::DynamicState, 2> kFullscreenDynamicState = {vk::DynamicState::eViewport,
                                                                  vk::DynamicState::eScissor};
+
+constexpr vk::ColorComponentFlags kRgba = vk::ColorComponentFlagBits::eR | vk::ColorComponentFlagBits::eG |
+                                          vk::ColorComponentFlagBits::eB | vk::ColorComponentFlagBits::eA;
+
+vk::DescriptorSetLayoutBinding fragment_binding(std::uint32_t binding, vk::DescriptorType type) {
+  return {.binding = binding,
+          .descriptorType = type,
+          .descriptorCount = 1,
+          .stageFlags = vk::ShaderStageFlagBits::eFragment};
+}
+
+template <std::size_t N>
+vk::raii::DescriptorSetLayout set_layout(const VulkanContext& ctx,
+                                         const std::array<vk::DescriptorSetLayoutBinding, N>& bindings) {
+  return vk::raii::DescriptorSetLayout(
+      ctx.device, vk::DescriptorSetLayoutCreateInfo{.bindingCount = std::uint32_t(N), .pBindings = bindings.data()});
+}
+
+template <std::size_t N>
+vk::raii::PipelineLayout pipeline_layout(const VulkanContext& ctx, const std::array<vk::DescriptorSetLayout, N>& sets,
+                                         const vk::PushConstantRange& push) {
+  return vk::raii::PipelineLayout(ctx.device, vk::PipelineLayoutCreateInfo{.setLayoutCount = std::uint32_t(N),
+                                                                           .pSetLayouts = sets.data(),
+                                                                           .pushConstantRangeCount = 1,
+                                                                           .pPushConstantRanges = &push});
+}
 
 }  // namespace
 
@@ -28,84 +54,105 @@ PipelineLayouts create_pipeline_layouts(const VulkanContext& ctx, vk::Format sce
   PipelineLayouts l;
   l.scene_color_format = scene_color_format;
   const auto frag = vk::ShaderStageFlagBits::eFragment;
-  const std::array<vk::DescriptorSetLayoutBinding, 4> frame = {
-      vk::DescriptorSetLayoutBinding(0, vk::DescriptorType::eStorageBuffer, 1, frag),
-      vk::DescriptorSetLayoutBinding(1, vk::DescriptorType::eStorageBuffer, 1, frag),
-      vk::DescriptorSetLayoutBinding(2, vk::DescriptorType::eStorageBuffer, 1, frag),
-      vk::DescriptorSetLayoutBinding(3, vk::DescriptorType::eCombinedImageSampler, 1, frag)};
-  l.frame = vk::raii::DescriptorSetLayout(ctx.device, vk::DescriptorSetLayoutCreateInfo({}, frame));
-  const std::array<vk::DescriptorSetLayoutBinding, 2> material = {
-      vk::DescriptorSetLayoutBinding(0, vk::DescriptorType::eCombinedImageSampler, 1, frag),
-      vk::DescriptorSetLayoutBinding(1, vk::DescriptorType::eCombinedImageSampler, 1, frag)};
-  l.material = vk::raii::DescriptorSetLayout(ctx.device, vk::DescriptorSetLayoutCreateInfo({}, material));
-  const std::array<vk::DescriptorSetLayout, 2> mesh_sets = {*l.frame, *l.material};
-  const vk::PushConstantRange mesh_push(vk::ShaderStageFlagBits::eVertex | frag, 0, sizeof(MeshPush));
-  l.mesh = vk::raii::PipelineLayout(ctx.device, vk::PipelineLayoutCreateInfo({}, mesh_sets, mesh_push));
+  const auto storage = vk::DescriptorType::eStorageBuffer;
+  const auto sampled = vk::DescriptorType::eCombinedImageSampler;
+  l.frame = set_layout<4>(ctx, {fragment_binding(0, storage), fragment_binding(1, storage),
+                                fragment_binding(2, storage), fragment_binding(3, sampled)});
+  l.material = set_layout<2>(ctx, {fragment_binding(0, sampled), fragment_binding(1, sampled)});
+  l.mesh = pipeline_layout<2>(
+      ctx, {*l.frame, *l.material},
+      {.stageFlags = vk::ShaderStageFlagBits::eVertex | frag, .offset = 0, .size = sizeof(MeshPush)});
 
-  const std::array<vk::DescriptorSetLayoutBinding, 3> composite = {
-      vk::DescriptorSetLayoutBinding(0, vk::DescriptorType::eCombinedImageSampler, 1, frag),
-      vk::DescriptorSetLayoutBinding(1, vk::DescriptorType::eStorageBuffer, 1, frag),
-      vk::DescriptorSetLayoutBinding(2, vk::DescriptorType::eStorageBuffer, 1, frag)};
-  l.composite_set = vk::raii::DescriptorSetLayout(ctx.device, vk::DescriptorSetLayoutCreateInfo({}, composite));
-  const vk::DescriptorSetLayout composite_sets = *l.composite_set;
-  const vk::PushConstantRange composite_push(frag, 0, sizeof(CompositePush));
-  l.composite = vk::raii::PipelineLayout(ctx.device, vk::PipelineLayoutCreateInfo({}, composite_sets, composite_push));
+  l.composite_set =
+      set_layout<3>(ctx, {fragment_binding(0, sampled), fragment_binding(1, storage), fragment_binding(2, storage)});
+  l.composite =
+      pipeline_layout<1>(ctx, {*l.composite_set}, {.stageFlags = frag, .offset = 0, .size = sizeof(CompositePush)});
   return l;
 }
 
 MeshPipelines create_mesh_pipelines(const VulkanContext& ctx, const PipelineLayouts& layouts,
                                     const MeshPipelineDesc& desc) {
   const vk::raii::ShaderModule vert = shader(ctx, desc.vertex);
-  const vk::VertexInputBindingDescription binding(0, sizeof(Vertex), vk::VertexInputRate::eVertex);
+  const vk::VertexInputBindingDescription binding{
+      .binding = 0, .stride = sizeof(Vertex), .inputRate = vk::VertexInputRate::eVertex};
   // Only the attributes the vertex shader reads (a declared but unread attribute is a warning).
   const std::array<vk::VertexInputAttributeDescription, 3> attributes = {
-      vk::VertexInputAttributeDescription(0, 0, vk::Format::eR32G32B32Sfloat, offsetof(Vertex, position)),
-      vk::VertexInputAttributeDescription(1, 0, vk::Format::eR32G32Sfloat, offsetof(Vertex, uv)),
-      vk::VertexInputAttributeDescription(2, 0, vk::Format::eR32G32B32Sfloat, offsetof(Vertex, normal))};
-  vk::PipelineVertexInputStateCreateInfo vertex_input({}, binding, attributes);
-  vertex_input.vertexAttributeDescriptionCount = desc.normals ? 3u : 2u;
+      vk::VertexInputAttributeDescription{
+          .location = 0, .binding = 0, .format = vk::Format::eR32G32B32Sfloat, .offset = offsetof(Vertex, position)},
+      vk::VertexInputAttributeDescription{
+          .location = 1, .binding = 0, .format = vk::Format::eR32G32Sfloat, .offset = offsetof(Vertex, uv)},
+      vk::VertexInputAttributeDescription{
+          .location = 2, .binding = 0, .format = vk::Format::eR32G32B32Sfloat, .offset = offsetof(Vertex, normal)}};
+  const vk::PipelineVertexInputStateCreateInfo vertex_input{.vertexBindingDescriptionCount = 1,
+                                                            .pVertexBindingDescriptions = &binding,
+                                                            .vertexAttributeDescriptionCount = desc.normals ? 3u : 2u,
+                                                            .pVertexAttributeDescriptions = attributes.data()};
   const vk::PipelineLayout layout = desc.layout ? desc.layout : *layouts.mesh;
-  const vk::PipelineInputAssemblyStateCreateInfo assembly({}, vk::PrimitiveTopology::eTriangleList);
-  const vk::PipelineViewportStateCreateInfo viewport({}, 1, nullptr, 1, nullptr);
+  const vk::PipelineInputAssemblyStateCreateInfo assembly{.topology = vk::PrimitiveTopology::eTriangleList};
+  const vk::PipelineViewportStateCreateInfo viewport{.viewportCount = 1, .scissorCount = 1};
   // The projection flips y (camera.hpp), which keeps glTF's counter-clockwise front faces
   // counter-clockwise in Vulkan's framebuffer coordinates.
-  const vk::PipelineRasterizationStateCreateInfo raster({}, VK_FALSE, VK_FALSE, vk::PolygonMode::eFill,
-                                                        vk::CullModeFlagBits::eBack, vk::FrontFace::eCounterClockwise,
-                                                        VK_FALSE, 0, 0, 0, 1.0f);
-  const vk::PipelineDynamicStateCreateInfo dynamic({}, kMeshDynamicState);
+  const vk::PipelineRasterizationStateCreateInfo raster{.polygonMode = vk::PolygonMode::eFill,
+                                                        .cullMode = vk::CullModeFlagBits::eBack,
+                                                        .frontFace = vk::FrontFace::eCounterClockwise,
+                                                        .lineWidth = 1.0f};
+  const vk::PipelineDynamicStateCreateInfo dynamic{.dynamicStateCount = std::uint32_t(kMeshDynamicState.size()),
+                                                   .pDynamicStates = kMeshDynamicState.data()};
 
   MeshPipelines out;
   {  // Opaque pass.
     const vk::raii::ShaderModule frag = shader(ctx, desc.fragment_opaque);
     const std::array<vk::PipelineShaderStageCreateInfo, 2> stages = {
-        vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eVertex, *vert, "main"),
-        vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eFragment, *frag, "main")};
-    const vk::PipelineMultisampleStateCreateInfo multisample({}, desc.samples);
-    const vk::PipelineDepthStencilStateCreateInfo depth({}, VK_TRUE, VK_TRUE, vk::CompareOp::eLess);
-    vk::PipelineColorBlendAttachmentState blend;
-    blend.colorWriteMask = vk::ColorComponentFlagBits::eR | vk::ColorComponentFlagBits::eG |
-                           vk::ColorComponentFlagBits::eB | vk::ColorComponentFlagBits::eA;
-    const vk::PipelineColorBlendStateCreateInfo blending({}, VK_FALSE, vk::LogicOp::eCopy, blend);
+        vk::PipelineShaderStageCreateInfo{.stage = vk::ShaderStageFlagBits::eVertex, .module = *vert, .pName = "main"},
+        vk::PipelineShaderStageCreateInfo{
+            .stage = vk::ShaderStageFlagBits::eFragment, .module = *frag, .pName = "main"}};
+    const vk::PipelineMultisampleStateCreateInfo multisample{.rasterizationSamples = desc.samples};
+    const vk::PipelineDepthStencilStateCreateInfo depth{
+        .depthTestEnable = VK_TRUE, .depthWriteEnable = VK_TRUE, .depthCompareOp = vk::CompareOp::eLess};
+    const vk::PipelineColorBlendAttachmentState blend{.colorWriteMask = kRgba};
+    const vk::PipelineColorBlendStateCreateInfo blending{
+        .logicOp = vk::LogicOp::eCopy, .attachmentCount = 1, .pAttachments = &blend};
     const vk::Format color = layouts.scene_color_format;
-    vk::PipelineRenderingCreateInfo rendering(0, color, desc.depth_format);
-    vk::GraphicsPipelineCreateInfo info({}, stages, &vertex_input, &assembly, nullptr, &viewport, &raster, &multisample,
-                                        &depth, &blending, &dynamic, layout);
-    info.pNext = &rendering;
+    const vk::PipelineRenderingCreateInfo rendering{
+        .colorAttachmentCount = 1, .pColorAttachmentFormats = &color, .depthAttachmentFormat = desc.depth_format};
+    const vk::GraphicsPipelineCreateInfo info{.pNext = &rendering,
+                                              .stageCount = std::uint32_t(stages.size()),
+                                              .pStages = stages.data(),
+                                              .pVertexInputState = &vertex_input,
+                                              .pInputAssemblyState = &assembly,
+                                              .pViewportState = &viewport,
+                                              .pRasterizationState = &raster,
+                                              .pMultisampleState = &multisample,
+                                              .pDepthStencilState = &depth,
+                                              .pColorBlendState = &blending,
+                                              .pDynamicState = &dynamic,
+                                              .layout = layout};
     out.opaque = vk::raii::Pipeline(ctx.device, nullptr, info);
   }
   if (!desc.fragment_translucent
            .empty()) {  // Translucent pass: no attachments; the shader tests the opaque depth itself.
     const vk::raii::ShaderModule frag = shader(ctx, desc.fragment_translucent);
     const std::array<vk::PipelineShaderStageCreateInfo, 2> stages = {
-        vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eVertex, *vert, "main"),
-        vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eFragment, *frag, "main")};
-    const vk::PipelineMultisampleStateCreateInfo multisample({}, vk::SampleCountFlagBits::e1);
-    const vk::PipelineDepthStencilStateCreateInfo depth({}, VK_FALSE, VK_FALSE, vk::CompareOp::eAlways);
-    const vk::PipelineColorBlendStateCreateInfo blending({}, VK_FALSE, vk::LogicOp::eCopy, {});
-    vk::PipelineRenderingCreateInfo rendering(0, {}, vk::Format::eUndefined);
-    vk::GraphicsPipelineCreateInfo info({}, stages, &vertex_input, &assembly, nullptr, &viewport, &raster, &multisample,
-                                        &depth, &blending, &dynamic, layout);
-    info.pNext = &rendering;
+        vk::PipelineShaderStageCreateInfo{.stage = vk::ShaderStageFlagBits::eVertex, .module = *vert, .pName = "main"},
+        vk::PipelineShaderStageCreateInfo{
+            .stage = vk::ShaderStageFlagBits::eFragment, .module = *frag, .pName = "main"}};
+    const vk::PipelineMultisampleStateCreateInfo multisample{.rasterizationSamples = vk::SampleCountFlagBits::e1};
+    const vk::PipelineDepthStencilStateCreateInfo depth{
+        .depthTestEnable = VK_FALSE, .depthWriteEnable = VK_FALSE, .depthCompareOp = vk::CompareOp::eAlways};
+    const vk::PipelineColorBlendStateCreateInfo blending{.logicOp = vk::LogicOp::eCopy};
+    const vk::PipelineRenderingCreateInfo rendering{.depthAttachmentFormat = vk::Format::eUndefined};
+    const vk::GraphicsPipelineCreateInfo info{.pNext = &rendering,
+                                              .stageCount = std::uint32_t(stages.size()),
+                                              .pStages = stages.data(),
+                                              .pVertexInputState = &vertex_input,
+                                              .pInputAssemblyState = &assembly,
+                                              .pViewportState = &viewport,
+                                              .pRasterizationState = &raster,
+                                              .pMultisampleState = &multisample,
+                                              .pDepthStencilState = &depth,
+                                              .pColorBlendState = &blending,
+                                              .pDynamicState = &dynamic,
+                                              .layout = layout};
     out.translucent = vk::raii::Pipeline(ctx.device, nullptr, info);
   }
   return out;
@@ -113,26 +160,42 @@ MeshPipelines create_mesh_pipelines(const VulkanContext& ctx, const PipelineLayo
 
 vk::raii::RenderPass create_output_render_pass(const VulkanContext& ctx, vk::Format format,
                                                vk::ImageLayout final_layout, bool keep_contents) {
-  const vk::AttachmentDescription attachment(
-      {}, format, vk::SampleCountFlagBits::e1,
-      keep_contents ? vk::AttachmentLoadOp::eLoad : vk::AttachmentLoadOp::eDontCare, vk::AttachmentStoreOp::eStore,
-      vk::AttachmentLoadOp::eDontCare, vk::AttachmentStoreOp::eDontCare,
-      keep_contents ? vk::ImageLayout::eColorAttachmentOptimal : vk::ImageLayout::eUndefined, final_layout);
-  const vk::AttachmentReference ref(0, vk::ImageLayout::eColorAttachmentOptimal);
-  const vk::SubpassDescription subpass({}, vk::PipelineBindPoint::eGraphics, {}, ref);
+  const vk::AttachmentDescription attachment{
+      .format = format,
+      .samples = vk::SampleCountFlagBits::e1,
+      .loadOp = keep_contents ? vk::AttachmentLoadOp::eLoad : vk::AttachmentLoadOp::eDontCare,
+      .storeOp = vk::AttachmentStoreOp::eStore,
+      .stencilLoadOp = vk::AttachmentLoadOp::eDontCare,
+      .stencilStoreOp = vk::AttachmentStoreOp::eDontCare,
+      .initialLayout = keep_contents ? vk::ImageLayout::eColorAttachmentOptimal : vk::ImageLayout::eUndefined,
+      .finalLayout = final_layout};
+  const vk::AttachmentReference ref{.attachment = 0, .layout = vk::ImageLayout::eColorAttachmentOptimal};
+  const vk::SubpassDescription subpass{
+      .pipelineBindPoint = vk::PipelineBindPoint::eGraphics, .colorAttachmentCount = 1, .pColorAttachments = &ref};
   const std::array<vk::SubpassDependency, 2> dependencies = {
       // The previous use of the image (a copy out or in, or presentation through the acquire
       // semaphore, which waits at colour output) finishes before this pass reads or writes it.
-      vk::SubpassDependency(VK_SUBPASS_EXTERNAL, 0,
-                            vk::PipelineStageFlagBits::eColorAttachmentOutput | vk::PipelineStageFlagBits::eTransfer,
-                            vk::PipelineStageFlagBits::eColorAttachmentOutput,
-                            vk::AccessFlagBits::eTransferRead | vk::AccessFlagBits::eTransferWrite,
-                            vk::AccessFlagBits::eColorAttachmentRead | vk::AccessFlagBits::eColorAttachmentWrite),
+      vk::SubpassDependency{
+          .srcSubpass = VK_SUBPASS_EXTERNAL,
+          .dstSubpass = 0,
+          .srcStageMask = vk::PipelineStageFlagBits::eColorAttachmentOutput | vk::PipelineStageFlagBits::eTransfer,
+          .dstStageMask = vk::PipelineStageFlagBits::eColorAttachmentOutput,
+          .srcAccessMask = vk::AccessFlagBits::eTransferRead | vk::AccessFlagBits::eTransferWrite,
+          .dstAccessMask = vk::AccessFlagBits::eColorAttachmentRead | vk::AccessFlagBits::eColorAttachmentWrite},
       // A copy of the finished image (offscreen readback, screenshots) waits for the pass.
-      vk::SubpassDependency(0, VK_SUBPASS_EXTERNAL, vk::PipelineStageFlagBits::eColorAttachmentOutput,
-                            vk::PipelineStageFlagBits::eTransfer, vk::AccessFlagBits::eColorAttachmentWrite,
-                            vk::AccessFlagBits::eTransferRead)};
-  return vk::raii::RenderPass(ctx.device, vk::RenderPassCreateInfo({}, attachment, subpass, dependencies));
+      vk::SubpassDependency{.srcSubpass = 0,
+                            .dstSubpass = VK_SUBPASS_EXTERNAL,
+                            .srcStageMask = vk::PipelineStageFlagBits::eColorAttachmentOutput,
+                            .dstStageMask = vk::PipelineStageFlagBits::eTransfer,
+                            .srcAccessMask = vk::AccessFlagBits::eColorAttachmentWrite,
+                            .dstAccessMask = vk::AccessFlagBits::eTransferRead}};
+  return vk::raii::RenderPass(ctx.device,
+                              vk::RenderPassCreateInfo{.attachmentCount = 1,
+                                                       .pAttachments = &attachment,
+                                                       .subpassCount = 1,
+                                                       .pSubpasses = &subpass,
+                                                       .dependencyCount = std::uint32_t(dependencies.size()),
+                                                       .pDependencies = dependencies.data()});
 }
 
 CompositePipelines create_composite_pipelines(const VulkanContext& ctx, const PipelineLayouts& layouts,
@@ -148,23 +211,33 @@ vk::raii::Pipeline create_composite_pipeline(const VulkanContext& ctx, const Pip
   const vk::raii::ShaderModule vert = shader(ctx, "composite.vert");
   const vk::raii::ShaderModule frag = shader(ctx, fragment);
   const std::array<vk::PipelineShaderStageCreateInfo, 2> stages = {
-      vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eVertex, *vert, "main"),
-      vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eFragment, *frag, "main")};
-  const vk::PipelineVertexInputStateCreateInfo vertex_input;
-  const vk::PipelineInputAssemblyStateCreateInfo assembly({}, vk::PrimitiveTopology::eTriangleList);
-  const vk::PipelineViewportStateCreateInfo viewport({}, 1, nullptr, 1, nullptr);
-  const vk::PipelineRasterizationStateCreateInfo raster({}, VK_FALSE, VK_FALSE, vk::PolygonMode::eFill,
-                                                        vk::CullModeFlagBits::eNone, vk::FrontFace::eCounterClockwise,
-                                                        VK_FALSE, 0, 0, 0, 1.0f);
-  const vk::PipelineMultisampleStateCreateInfo multisample({}, vk::SampleCountFlagBits::e1);
-  vk::PipelineColorBlendAttachmentState blend;
-  blend.colorWriteMask = vk::ColorComponentFlagBits::eR | vk::ColorComponentFlagBits::eG |
-                         vk::ColorComponentFlagBits::eB | vk::ColorComponentFlagBits::eA;
-  const vk::PipelineColorBlendStateCreateInfo blending({}, VK_FALSE, vk::LogicOp::eCopy, blend);
-  const vk::PipelineDynamicStateCreateInfo dynamic({}, kFullscreenDynamicState);
-  const vk::GraphicsPipelineCreateInfo info({}, stages, &vertex_input, &assembly, nullptr, &viewport, &raster,
-                                            &multisample, nullptr, &blending, &dynamic, *layouts.composite,
-                                            *render_pass, 0);
+      vk::PipelineShaderStageCreateInfo{.stage = vk::ShaderStageFlagBits::eVertex, .module = *vert, .pName = "main"},
+      vk::PipelineShaderStageCreateInfo{.stage = vk::ShaderStageFlagBits::eFragment, .module = *frag, .pName = "main"}};
+  const vk::PipelineVertexInputStateCreateInfo vertex_input{};
+  const vk::PipelineInputAssemblyStateCreateInfo assembly{.topology = vk::PrimitiveTopology::eTriangleList};
+  const vk::PipelineViewportStateCreateInfo viewport{.viewportCount = 1, .scissorCount = 1};
+  const vk::PipelineRasterizationStateCreateInfo raster{.polygonMode = vk::PolygonMode::eFill,
+                                                        .cullMode = vk::CullModeFlagBits::eNone,
+                                                        .frontFace = vk::FrontFace::eCounterClockwise,
+                                                        .lineWidth = 1.0f};
+  const vk::PipelineMultisampleStateCreateInfo multisample{.rasterizationSamples = vk::SampleCountFlagBits::e1};
+  const vk::PipelineColorBlendAttachmentState blend{.colorWriteMask = kRgba};
+  const vk::PipelineColorBlendStateCreateInfo blending{
+      .logicOp = vk::LogicOp::eCopy, .attachmentCount = 1, .pAttachments = &blend};
+  const vk::PipelineDynamicStateCreateInfo dynamic{.dynamicStateCount = std::uint32_t(kFullscreenDynamicState.size()),
+                                                   .pDynamicStates = kFullscreenDynamicState.data()};
+  const vk::GraphicsPipelineCreateInfo info{.stageCount = std::uint32_t(stages.size()),
+                                            .pStages = stages.data(),
+                                            .pVertexInputState = &vertex_input,
+                                            .pInputAssemblyState = &assembly,
+                                            .pViewportState = &viewport,
+                                            .pRasterizationState = &raster,
+                                            .pMultisampleState = &multisample,
+                                            .pColorBlendState = &blending,
+                                            .pDynamicState = &dynamic,
+                                            .layout = *layouts.composite,
+                                            .renderPass = *render_pass,
+                                            .subpass = 0};
   return vk::raii::Pipeline(ctx.device, nullptr, info);
 }
 

@@ -12,8 +12,9 @@ namespace render {
 namespace {
 
 vk::raii::CommandBuffer allocate_command_buffer(const VulkanContext& ctx) {
-  vk::raii::CommandBuffers buffers(
-      ctx.device, vk::CommandBufferAllocateInfo(*ctx.command_pool, vk::CommandBufferLevel::ePrimary, 1));
+  vk::raii::CommandBuffers buffers(ctx.device, vk::CommandBufferAllocateInfo{.commandPool = *ctx.command_pool,
+                                                                             .level = vk::CommandBufferLevel::ePrimary,
+                                                                             .commandBufferCount = 1});
   return std::move(buffers.front());
 }
 
@@ -67,9 +68,10 @@ Renderer::Impl::Impl(const RendererOptions& o)
   offscreen_pass = create_output_render_pass(ctx, vk::Format::eR8G8B8A8Unorm, vk::ImageLayout::eTransferSrcOptimal);
   offscreen_composite = create_composite_pipelines(ctx, layouts, offscreen_pass);
   offscreen_cmd = allocate_command_buffer(ctx);
-  offscreen_fence = vk::raii::Fence(ctx.device, vk::FenceCreateInfo());
+  offscreen_fence = vk::raii::Fence(ctx.device, vk::FenceCreateInfo{});
   if (ctx.properties.limits.timestampComputeAndGraphics)
-    timestamps = vk::raii::QueryPool(ctx.device, vk::QueryPoolCreateInfo({}, vk::QueryType::eTimestamp, 5));
+    timestamps = vk::raii::QueryPool(ctx.device,
+                                     vk::QueryPoolCreateInfo{.queryType = vk::QueryType::eTimestamp, .queryCount = 5});
 }
 
 Renderer::Impl::~Impl() {
@@ -158,8 +160,9 @@ void Renderer::Impl::record_scene(const vk::raii::CommandBuffer& cmd, FrameTarge
   frame.lights = &view.lights;
   for (const auto& m : modes) m->record_frame_setup(cmd, frame);
 
-  const vk::Viewport viewport(0.0f, 0.0f, float(ext.width), float(ext.height), 0.0f, 1.0f);
-  const vk::Rect2D area({0, 0}, ext);
+  const vk::Viewport viewport{
+      .x = 0.0f, .y = 0.0f, .width = float(ext.width), .height = float(ext.height), .minDepth = 0.0f, .maxDepth = 1.0f};
+  const vk::Rect2D area{.offset = {0, 0}, .extent = ext};
   auto draw_all = [&](Pass pass) {
     cmd.setViewport(0, viewport);
     cmd.setScissor(0, area);
@@ -175,23 +178,36 @@ void Renderer::Impl::record_scene(const vk::raii::CommandBuffer& cmd, FrameTarge
   // 3. Opaque pass: multisampled, resolved into the single-sampled colour (average) and depth
   // (sample 0) that the later passes read.
   const glm::vec4 bg = view.background;
-  const vk::ClearValue clear_color(
-      vk::ClearColorValue(std::array<float, 4>{bg.r * bg.a, bg.g * bg.a, bg.b * bg.a, bg.a}));
-  const vk::ClearValue clear_depth(vk::ClearDepthStencilValue(1.0f, 0));
+  const vk::ClearValue clear_color{
+      .color = {.float32 = std::array<float, 4>{bg.r * bg.a, bg.g * bg.a, bg.b * bg.a, bg.a}}};
+  const vk::ClearValue clear_depth{.depthStencil = {.depth = 1.0f, .stencil = 0}};
   const bool ms = t.multisampled();
-  vk::RenderingAttachmentInfo color_att(
-      ms ? *t.color_ms.view : *t.color.view, L::eColorAttachmentOptimal,
-      ms ? vk::ResolveModeFlagBits::eAverage : vk::ResolveModeFlagBits::eNone, ms ? *t.color.view : vk::ImageView(),
-      L::eColorAttachmentOptimal, vk::AttachmentLoadOp::eClear,
-      ms ? vk::AttachmentStoreOp::eDontCare : vk::AttachmentStoreOp::eStore, clear_color);
+  const vk::RenderingAttachmentInfo color_att{
+      .imageView = ms ? *t.color_ms.view : *t.color.view,
+      .imageLayout = L::eColorAttachmentOptimal,
+      .resolveMode = ms ? vk::ResolveModeFlagBits::eAverage : vk::ResolveModeFlagBits::eNone,
+      .resolveImageView = ms ? *t.color.view : vk::ImageView{},
+      .resolveImageLayout = L::eColorAttachmentOptimal,
+      .loadOp = vk::AttachmentLoadOp::eClear,
+      .storeOp = ms ? vk::AttachmentStoreOp::eDontCare : vk::AttachmentStoreOp::eStore,
+      .clearValue = clear_color};
   // The single-sample depth is only read by the translucent pass: resolve or store it only then.
   const bool resolve_depth = ms && translucent;
-  vk::RenderingAttachmentInfo depth_att(
-      ms ? *t.depth_ms.view : *t.depth.view, L::eDepthStencilAttachmentOptimal,
-      resolve_depth ? vk::ResolveModeFlagBits::eSampleZero : vk::ResolveModeFlagBits::eNone,
-      resolve_depth ? *t.depth.view : vk::ImageView(), L::eDepthStencilAttachmentOptimal, vk::AttachmentLoadOp::eClear,
-      ms || !translucent ? vk::AttachmentStoreOp::eDontCare : vk::AttachmentStoreOp::eStore, clear_depth);
-  cmd.beginRendering(vk::RenderingInfo({}, area, 1, 0, color_att, &depth_att));
+  const vk::RenderingAttachmentInfo depth_att{
+      .imageView = ms ? *t.depth_ms.view : *t.depth.view,
+      .imageLayout = L::eDepthStencilAttachmentOptimal,
+      .resolveMode = resolve_depth ? vk::ResolveModeFlagBits::eSampleZero : vk::ResolveModeFlagBits::eNone,
+      .resolveImageView = resolve_depth ? *t.depth.view : vk::ImageView{},
+      .resolveImageLayout = L::eDepthStencilAttachmentOptimal,
+      .loadOp = vk::AttachmentLoadOp::eClear,
+      .storeOp = ms || !translucent ? vk::AttachmentStoreOp::eDontCare : vk::AttachmentStoreOp::eStore,
+      .clearValue = clear_depth};
+  cmd.beginRendering(vk::RenderingInfo{.renderArea = area,
+                                       .layerCount = 1,
+                                       .viewMask = 0,
+                                       .colorAttachmentCount = 1,
+                                       .pColorAttachments = &color_att,
+                                       .pDepthAttachment = &depth_att});
   draw_all(Pass::Opaque);
   cmd.endRendering();
   if (timestamps) cmd.writeTimestamp2(S::eAllCommands, **timestamps, 1);
@@ -201,7 +217,7 @@ void Renderer::Impl::record_scene(const vk::raii::CommandBuffer& cmd, FrameTarge
   if (translucent) {
     image_barrier(cmd, *t.depth.image, depth_aspect, L::eDepthStencilAttachmentOptimal, L::eDepthStencilReadOnlyOptimal,
                   depth_write_stages, depth_write_access, S::eFragmentShader, A::eShaderSampledRead);
-    cmd.beginRendering(vk::RenderingInfo({}, area, 1, 0, {}, nullptr));
+    cmd.beginRendering(vk::RenderingInfo{.renderArea = area, .layerCount = 1, .viewMask = 0});
     draw_all(Pass::Translucent);
     cmd.endRendering();
     memory_barrier(cmd, S::eFragmentShader, A::eShaderStorageWrite, S::eFragmentShader, A::eShaderStorageRead);
@@ -221,10 +237,16 @@ void Renderer::Impl::record_scene(const vk::raii::CommandBuffer& cmd, FrameTarge
 void Renderer::Impl::record_output(const vk::raii::CommandBuffer& cmd, const FrameTarget& t, vk::RenderPass pass,
                                    vk::Framebuffer framebuffer, const CompositePipelines& composite,
                                    std::uint32_t output_flags, bool translucent, bool with_ui) const {
-  const vk::Rect2D area({0, 0}, t.extent);
-  cmd.beginRenderPass(vk::RenderPassBeginInfo(pass, framebuffer, area, {}), vk::SubpassContents::eInline);
+  const vk::Rect2D area{.offset = {0, 0}, .extent = t.extent};
+  cmd.beginRenderPass(vk::RenderPassBeginInfo{.renderPass = pass, .framebuffer = framebuffer, .renderArea = area},
+                      vk::SubpassContents::eInline);
   cmd.bindPipeline(vk::PipelineBindPoint::eGraphics, composite.get(translucent));
-  cmd.setViewport(0, vk::Viewport(0.0f, 0.0f, float(t.extent.width), float(t.extent.height), 0.0f, 1.0f));
+  cmd.setViewport(0, vk::Viewport{.x = 0.0f,
+                                  .y = 0.0f,
+                                  .width = float(t.extent.width),
+                                  .height = float(t.extent.height),
+                                  .minDepth = 0.0f,
+                                  .maxDepth = 1.0f});
   cmd.setScissor(0, area);
   cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *layouts.composite, 0, *t.composite_set, {});
   const CompositePush push{glm::uvec4(t.extent.width, t.oit_layers, 0u, output_flags)};
@@ -236,8 +258,10 @@ void Renderer::Impl::record_output(const vk::raii::CommandBuffer& cmd, const Fra
 
 void Renderer::Impl::record_ui_pass(const vk::raii::CommandBuffer& cmd, vk::RenderPass pass,
                                     vk::Framebuffer framebuffer, vk::Extent2D extent) const {
-  cmd.beginRenderPass(vk::RenderPassBeginInfo(pass, framebuffer, vk::Rect2D({0, 0}, extent), {}),
-                      vk::SubpassContents::eInline);
+  cmd.beginRenderPass(
+      vk::RenderPassBeginInfo{
+          .renderPass = pass, .framebuffer = framebuffer, .renderArea = {.offset = {0, 0}, .extent = extent}},
+      vk::SubpassContents::eInline);
   if (ui) ui->record(cmd);
   cmd.endRenderPass();
 }
@@ -331,7 +355,7 @@ RgbaImage Renderer::render_offscreen(const FrameView& view, int width, int heigh
 
   const vk::raii::CommandBuffer& cmd = r.offscreen_cmd;
   cmd.reset();
-  cmd.begin(vk::CommandBufferBeginInfo(vk::CommandBufferUsageFlagBits::eOneTimeSubmit));
+  cmd.begin(vk::CommandBufferBeginInfo{.flags = vk::CommandBufferUsageFlagBits::eOneTimeSubmit});
   const vk::raii::QueryPool* timestamps = *r.timestamps ? &r.timestamps : nullptr;
   if (timestamps) {
     cmd.resetQueryPool(*r.timestamps, 0, 5);
@@ -343,8 +367,11 @@ RgbaImage Renderer::render_offscreen(const FrameView& view, int width, int heigh
                     translucent, false);
   if (timestamps) cmd.writeTimestamp2(vk::PipelineStageFlagBits2::eAllCommands, *r.timestamps, 3);
   // Without the composite pass the frame's colour image is the output (8-bit sRGB, opaque).
-  const vk::BufferImageCopy copy(0, 0, 0, vk::ImageSubresourceLayers(vk::ImageAspectFlagBits::eColor, 0, 0, 1),
-                                 vk::Offset3D(0, 0, 0), vk::Extent3D(ext, 1));
+  const vk::BufferImageCopy copy{.imageSubresource = {.aspectMask = vk::ImageAspectFlagBits::eColor,
+                                                      .mipLevel = 0,
+                                                      .baseArrayLayer = 0,
+                                                      .layerCount = 1},
+                                 .imageExtent = {ext.width, ext.height, 1}};
   cmd.copyImageToBuffer(composite ? *out.image.image : *t.color.image, vk::ImageLayout::eTransferSrcOptimal,
                         *out.readback.buffer, copy);
   memory_barrier(cmd, vk::PipelineStageFlagBits2::eCopy, vk::AccessFlagBits2::eTransferWrite,
@@ -353,7 +380,7 @@ RgbaImage Renderer::render_offscreen(const FrameView& view, int width, int heigh
   cmd.end();
   r.ctx.device.resetFences(*r.offscreen_fence);
   const vk::CommandBuffer raw = *cmd;
-  r.ctx.queue.submit(vk::SubmitInfo({}, {}, raw), *r.offscreen_fence);
+  r.ctx.queue.submit(vk::SubmitInfo{.commandBufferCount = 1, .pCommandBuffers = &raw}, *r.offscreen_fence);
   if (r.ctx.device.waitForFences(*r.offscreen_fence, VK_TRUE, UINT64_MAX) != vk::Result::eSuccess)
     throw std::runtime_error("waiting for an offscreen frame failed");
   if (translucent) r.collect_overflow(t);
@@ -401,7 +428,7 @@ WindowFrameResult Renderer::draw_window_frame(const FrameView& view, int width, 
                                               const std::filesystem::path* screenshot) {
   Impl& r = *impl_;
   if (!*r.ctx.surface) throw std::logic_error("draw_window_frame needs RendererOptions::create_surface");
-  const vk::Extent2D size(std::uint32_t(std::max(width, 0)), std::uint32_t(std::max(height, 0)));
+  const vk::Extent2D size{std::uint32_t(std::max(width, 0)), std::uint32_t(std::max(height, 0))};
   if (!r.window) {
     if (size.width == 0 || size.height == 0) return {};
     r.window = std::make_unique<WindowTarget>(r, size);
@@ -414,9 +441,7 @@ void Renderer::wait_idle() { impl_->ctx.device.waitIdle(); }
 void Renderer::provoke_validation_message_for_test() {
   // samplerAnisotropy was not enabled at device creation, so anisotropyEnable = VK_TRUE is
   // invalid usage (VUID-VkSamplerCreateInfo-anisotropyEnable-01070); drivers accept it harmlessly.
-  vk::SamplerCreateInfo info;
-  info.anisotropyEnable = VK_TRUE;
-  info.maxAnisotropy = 2.0f;
+  const vk::SamplerCreateInfo info{.anisotropyEnable = VK_TRUE, .maxAnisotropy = 2.0f};
   vk::raii::Sampler sampler(impl_->ctx.device, info);
 }
 

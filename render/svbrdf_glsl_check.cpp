@@ -24,27 +24,50 @@ WardGlslResult run_ward_glsl(const std::vector<float>& cases, bool validation) {
     std::memcpy(in.mapped, cases.data(), in_bytes);
 
     const auto stage = vk::ShaderStageFlagBits::eCompute;
+    const auto storage = vk::DescriptorType::eStorageBuffer;
     const std::array<vk::DescriptorSetLayoutBinding, 2> bindings = {
-        vk::DescriptorSetLayoutBinding(0, vk::DescriptorType::eStorageBuffer, 1, stage),
-        vk::DescriptorSetLayoutBinding(1, vk::DescriptorType::eStorageBuffer, 1, stage)};
-    const vk::raii::DescriptorSetLayout set_layout(ctx.device, vk::DescriptorSetLayoutCreateInfo({}, bindings));
-    const vk::PushConstantRange push(stage, 0, sizeof(std::uint32_t));
+        vk::DescriptorSetLayoutBinding{
+            .binding = 0, .descriptorType = storage, .descriptorCount = 1, .stageFlags = stage},
+        vk::DescriptorSetLayoutBinding{
+            .binding = 1, .descriptorType = storage, .descriptorCount = 1, .stageFlags = stage}};
+    const vk::raii::DescriptorSetLayout set_layout(
+        ctx.device, vk::DescriptorSetLayoutCreateInfo{.bindingCount = std::uint32_t(bindings.size()),
+                                                      .pBindings = bindings.data()});
+    const vk::PushConstantRange push{.stageFlags = stage, .offset = 0, .size = sizeof(std::uint32_t)};
     const vk::DescriptorSetLayout raw_layout = *set_layout;
-    const vk::raii::PipelineLayout layout(ctx.device, vk::PipelineLayoutCreateInfo({}, raw_layout, push));
+    const vk::raii::PipelineLayout layout(ctx.device, vk::PipelineLayoutCreateInfo{.setLayoutCount = 1,
+                                                                                   .pSetLayouts = &raw_layout,
+                                                                                   .pushConstantRangeCount = 1,
+                                                                                   .pPushConstantRanges = &push});
     const std::span<const std::uint32_t> words = glsl::spirv("svbrdf_ward_test.comp");
     const vk::raii::ShaderModule module(
-        ctx.device, vk::ShaderModuleCreateInfo({}, words.size() * sizeof(std::uint32_t), words.data()));
+        ctx.device,
+        vk::ShaderModuleCreateInfo{.codeSize = words.size() * sizeof(std::uint32_t), .pCode = words.data()});
     const vk::raii::Pipeline pipeline(
         ctx.device, nullptr,
-        vk::ComputePipelineCreateInfo({}, vk::PipelineShaderStageCreateInfo({}, stage, *module, "main"), *layout));
-    const vk::DescriptorPoolSize size(vk::DescriptorType::eStorageBuffer, 2);
+        vk::ComputePipelineCreateInfo{.stage = {.stage = stage, .module = *module, .pName = "main"},
+                                      .layout = *layout});
+    const vk::DescriptorPoolSize size{.type = storage, .descriptorCount = 2};
     const vk::raii::DescriptorPool pool(
-        ctx.device, vk::DescriptorPoolCreateInfo(vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, 1, size));
-    vk::raii::DescriptorSets sets(ctx.device, vk::DescriptorSetAllocateInfo(*pool, raw_layout));
-    const vk::DescriptorBufferInfo in_info(*in.buffer, 0, in_bytes), out_info(*out.buffer, 0, out_bytes);
-    const std::array<vk::WriteDescriptorSet, 2> writes = {
-        vk::WriteDescriptorSet(*sets.front(), 0, 0, vk::DescriptorType::eStorageBuffer, {}, in_info),
-        vk::WriteDescriptorSet(*sets.front(), 1, 0, vk::DescriptorType::eStorageBuffer, {}, out_info)};
+        ctx.device, vk::DescriptorPoolCreateInfo{.flags = vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet,
+                                                 .maxSets = 1,
+                                                 .poolSizeCount = 1,
+                                                 .pPoolSizes = &size});
+    vk::raii::DescriptorSets sets(
+        ctx.device,
+        vk::DescriptorSetAllocateInfo{.descriptorPool = *pool, .descriptorSetCount = 1, .pSetLayouts = &raw_layout});
+    const vk::DescriptorBufferInfo in_info{.buffer = *in.buffer, .offset = 0, .range = in_bytes};
+    const vk::DescriptorBufferInfo out_info{.buffer = *out.buffer, .offset = 0, .range = out_bytes};
+    const std::array<vk::WriteDescriptorSet, 2> writes = {vk::WriteDescriptorSet{.dstSet = *sets.front(),
+                                                                                 .dstBinding = 0,
+                                                                                 .descriptorCount = 1,
+                                                                                 .descriptorType = storage,
+                                                                                 .pBufferInfo = &in_info},
+                                                          vk::WriteDescriptorSet{.dstSet = *sets.front(),
+                                                                                 .dstBinding = 1,
+                                                                                 .descriptorCount = 1,
+                                                                                 .descriptorType = storage,
+                                                                                 .pBufferInfo = &out_info}};
     ctx.device.updateDescriptorSets(writes, {});
     ctx.run_once([&](const vk::raii::CommandBuffer& cmd) {
       cmd.bindPipeline(vk::PipelineBindPoint::eCompute, *pipeline);

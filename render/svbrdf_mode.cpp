@@ -52,18 +52,31 @@ class SvbrdfBinding : public ModeBinding {
 vk::raii::DescriptorSetLayout create_set_layout(const VulkanContext& ctx) {
   const auto frag = vk::ShaderStageFlagBits::eFragment;
   std::vector<vk::DescriptorSetLayoutBinding> b;
-  for (std::uint32_t i = 0; i < kMaps + 1; ++i) b.emplace_back(i, vk::DescriptorType::eCombinedImageSampler, 1, frag);
-  b.emplace_back(6, vk::DescriptorType::eUniformBuffer, 1, frag);
-  b.emplace_back(7, vk::DescriptorType::eUniformBuffer, 1, vk::ShaderStageFlagBits::eVertex);
-  return vk::raii::DescriptorSetLayout(ctx.device, vk::DescriptorSetLayoutCreateInfo({}, b));
+  for (std::uint32_t i = 0; i < kMaps + 1; ++i)
+    b.push_back({.binding = i,
+                 .descriptorType = vk::DescriptorType::eCombinedImageSampler,
+                 .descriptorCount = 1,
+                 .stageFlags = frag});
+  b.push_back(
+      {.binding = 6, .descriptorType = vk::DescriptorType::eUniformBuffer, .descriptorCount = 1, .stageFlags = frag});
+  b.push_back({.binding = 7,
+               .descriptorType = vk::DescriptorType::eUniformBuffer,
+               .descriptorCount = 1,
+               .stageFlags = vk::ShaderStageFlagBits::eVertex});
+  return vk::raii::DescriptorSetLayout(
+      ctx.device, vk::DescriptorSetLayoutCreateInfo{.bindingCount = std::uint32_t(b.size()), .pBindings = b.data()});
 }
 
 vk::raii::PipelineLayout create_layout(const VulkanContext& ctx, const PipelineLayouts& layouts,
                                        const vk::raii::DescriptorSetLayout& material) {
   const std::array<vk::DescriptorSetLayout, 2> sets = {*layouts.frame, *material};
-  const vk::PushConstantRange push(vk::ShaderStageFlagBits::eVertex | vk::ShaderStageFlagBits::eFragment, 0,
-                                   sizeof(MeshPush));
-  return vk::raii::PipelineLayout(ctx.device, vk::PipelineLayoutCreateInfo({}, sets, push));
+  const vk::PushConstantRange push{.stageFlags = vk::ShaderStageFlagBits::eVertex | vk::ShaderStageFlagBits::eFragment,
+                                   .offset = 0,
+                                   .size = sizeof(MeshPush)};
+  return vk::raii::PipelineLayout(ctx.device, vk::PipelineLayoutCreateInfo{.setLayoutCount = std::uint32_t(sets.size()),
+                                                                           .pSetLayouts = sets.data(),
+                                                                           .pushConstantRangeCount = 1,
+                                                                           .pPushConstantRanges = &push});
 }
 
 FrameUniforms frame_uniforms(const DrawContext& frame) {
@@ -132,25 +145,46 @@ class SvbrdfMode : public DisplayModeRenderer {
     b->instances = upload_buffer(r_.ctx, &inst, sizeof inst, vk::BufferUsageFlagBits::eUniformBuffer);
 
     const std::array<vk::DescriptorPoolSize, 2> sizes = {
-        vk::DescriptorPoolSize(vk::DescriptorType::eCombinedImageSampler, kMaps + 1),
-        vk::DescriptorPoolSize(vk::DescriptorType::eUniformBuffer, 2)};
+        vk::DescriptorPoolSize{.type = vk::DescriptorType::eCombinedImageSampler, .descriptorCount = kMaps + 1},
+        vk::DescriptorPoolSize{.type = vk::DescriptorType::eUniformBuffer, .descriptorCount = 2}};
     b->pool = vk::raii::DescriptorPool(
-        r_.ctx.device, vk::DescriptorPoolCreateInfo(vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, 1, sizes));
-    vk::raii::DescriptorSets sets(r_.ctx.device, vk::DescriptorSetAllocateInfo(*b->pool, *set_layout_));
+        r_.ctx.device, vk::DescriptorPoolCreateInfo{.flags = vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet,
+                                                    .maxSets = 1,
+                                                    .poolSizeCount = std::uint32_t(sizes.size()),
+                                                    .pPoolSizes = sizes.data()});
+    const vk::DescriptorSetLayout set_layout = *set_layout_;
+    vk::raii::DescriptorSets sets(
+        r_.ctx.device,
+        vk::DescriptorSetAllocateInfo{.descriptorPool = *b->pool, .descriptorSetCount = 1, .pSetLayouts = &set_layout});
     b->set = std::move(sets.front());
     std::array<vk::DescriptorImageInfo, kMaps + 1> images_info;
     for (int k = 0; k < kMaps; ++k)
-      images_info[std::size_t(k)] =
-          vk::DescriptorImageInfo(*b->map_sampler, *b->maps[k].view, vk::ImageLayout::eShaderReadOnlyOptimal);
-    images_info[kMaps] =
-        vk::DescriptorImageInfo(*b->error_sampler, *b->error.view, vk::ImageLayout::eShaderReadOnlyOptimal);
-    const vk::DescriptorBufferInfo frame_info(*frame_.buffer, 0, sizeof(FrameUniforms));
-    const vk::DescriptorBufferInfo instance_info(*b->instances.buffer, 0, sizeof(InstanceUniforms));
+      images_info[std::size_t(k)] = vk::DescriptorImageInfo{.sampler = *b->map_sampler,
+                                                            .imageView = *b->maps[k].view,
+                                                            .imageLayout = vk::ImageLayout::eShaderReadOnlyOptimal};
+    images_info[kMaps] = vk::DescriptorImageInfo{.sampler = *b->error_sampler,
+                                                 .imageView = *b->error.view,
+                                                 .imageLayout = vk::ImageLayout::eShaderReadOnlyOptimal};
+    const vk::DescriptorBufferInfo frame_info{.buffer = *frame_.buffer, .offset = 0, .range = sizeof(FrameUniforms)};
+    const vk::DescriptorBufferInfo instance_info{
+        .buffer = *b->instances.buffer, .offset = 0, .range = sizeof(InstanceUniforms)};
     std::vector<vk::WriteDescriptorSet> writes;
     for (std::uint32_t k = 0; k < kMaps + 1; ++k)
-      writes.emplace_back(*b->set, k, 0, vk::DescriptorType::eCombinedImageSampler, images_info[k]);
-    writes.push_back(vk::WriteDescriptorSet(*b->set, 6, 0, vk::DescriptorType::eUniformBuffer, {}, frame_info));
-    writes.push_back(vk::WriteDescriptorSet(*b->set, 7, 0, vk::DescriptorType::eUniformBuffer, {}, instance_info));
+      writes.push_back(vk::WriteDescriptorSet{.dstSet = *b->set,
+                                              .dstBinding = k,
+                                              .descriptorCount = 1,
+                                              .descriptorType = vk::DescriptorType::eCombinedImageSampler,
+                                              .pImageInfo = &images_info[k]});
+    writes.push_back(vk::WriteDescriptorSet{.dstSet = *b->set,
+                                            .dstBinding = 6,
+                                            .descriptorCount = 1,
+                                            .descriptorType = vk::DescriptorType::eUniformBuffer,
+                                            .pBufferInfo = &frame_info});
+    writes.push_back(vk::WriteDescriptorSet{.dstSet = *b->set,
+                                            .dstBinding = 7,
+                                            .descriptorCount = 1,
+                                            .descriptorType = vk::DescriptorType::eUniformBuffer,
+                                            .pBufferInfo = &instance_info});
     r_.ctx.device.updateDescriptorSets(writes, {});
     return b;
   }

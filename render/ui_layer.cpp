@@ -19,10 +19,12 @@ void check_vk_result(VkResult result) {
 UiLayer::UiLayer(const VulkanContext& ctx, vk::RenderPass render_pass, std::uint32_t image_count) {
   if (!ImGui::GetCurrentContext()) throw std::logic_error("UiLayer needs an ImGui context");
   // The backend allocates one combined-image-sampler set (the font); leave room for a few more.
-  const std::array<vk::DescriptorPoolSize, 1> sizes = {
-      vk::DescriptorPoolSize(vk::DescriptorType::eCombinedImageSampler, 16)};
+  const vk::DescriptorPoolSize size{.type = vk::DescriptorType::eCombinedImageSampler, .descriptorCount = 16};
   pool_ = vk::raii::DescriptorPool(
-      ctx.device, vk::DescriptorPoolCreateInfo(vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, 16, sizes));
+      ctx.device, vk::DescriptorPoolCreateInfo{.flags = vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet,
+                                               .maxSets = 16,
+                                               .poolSizeCount = 1,
+                                               .pPoolSizes = &size});
 
   ImGui_ImplVulkan_InitInfo info{};
   info.Instance = static_cast<VkInstance>(*ctx.instance);

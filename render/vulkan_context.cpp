@@ -112,16 +112,25 @@ VulkanContext::VulkanContext(const ContextOptions& options) {
     enabled_layers.emplace_back(kValidationLayer);
   }
 
-  const vk::DebugUtilsMessengerCreateInfoEXT messenger_info(
-      {}, vk::DebugUtilsMessageSeverityFlagBitsEXT::eWarning | vk::DebugUtilsMessageSeverityFlagBitsEXT::eError,
-      vk::DebugUtilsMessageTypeFlagBitsEXT::eGeneral | vk::DebugUtilsMessageTypeFlagBitsEXT::eValidation |
-          vk::DebugUtilsMessageTypeFlagBitsEXT::ePerformance,
-      &VulkanContext::on_message, this);
+  const vk::DebugUtilsMessengerCreateInfoEXT messenger_info{
+      .messageSeverity =
+          vk::DebugUtilsMessageSeverityFlagBitsEXT::eWarning | vk::DebugUtilsMessageSeverityFlagBitsEXT::eError,
+      .messageType = vk::DebugUtilsMessageTypeFlagBitsEXT::eGeneral |
+                     vk::DebugUtilsMessageTypeFlagBitsEXT::eValidation |
+                     vk::DebugUtilsMessageTypeFlagBitsEXT::ePerformance,
+      .pfnUserCallback = &VulkanContext::on_message,
+      .pUserData = this};
 
-  const vk::ApplicationInfo app("shadebake viewer", 1, "shadebake", 1, VK_API_VERSION_1_3);
-  vk::InstanceCreateInfo instance_info({}, &app, layers, extensions);
-  // Chained at creation too, so that messages from instance creation itself are counted.
-  if (validation) instance_info.setPNext(&messenger_info);
+  const vk::ApplicationInfo app{.pApplicationName = "shadebake viewer",
+                                .applicationVersion = 1,
+                                .pEngineName = "shadebake",
+                                .engineVersion = 1,
+                                .apiVersion = VK_API_VERSION_1_3};
+  const vk::InstanceCreateInfo instance_info{
+      // Chained at creation too, so that messages from instance creation itself are counted.
+      .pNext = validation ? &messenger_info : nullptr,           .pApplicationInfo = &app,
+      .enabledLayerCount = std::uint32_t(layers.size()),         .ppEnabledLayerNames = layers.data(),
+      .enabledExtensionCount = std::uint32_t(extensions.size()), .ppEnabledExtensionNames = extensions.data()};
   instance = vk::raii::Instance(context, instance_info);
 #if SHADEBAKE_KEEP_DRIVERS_MAPPED
   keep_drivers_mapped();
@@ -181,24 +190,27 @@ VulkanContext::VulkanContext(const ContextOptions& options) {
         (rejected.empty() ? std::string() : " (" + rejected.substr(1) + ")"));
 
   const float priority = 1.0f;
-  const vk::DeviceQueueCreateInfo queue_info({}, queue_family, 1, &priority);
+  const vk::DeviceQueueCreateInfo queue_info{
+      .queueFamilyIndex = queue_family, .queueCount = 1, .pQueuePriorities = &priority};
   std::vector<const char*> device_extensions;
   if (*surface) device_extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
-  vk::PhysicalDeviceFeatures2 features;
-  features.features.fragmentStoresAndAtomics = VK_TRUE;
-  vk::PhysicalDeviceVulkan13Features features13;
-  features13.dynamicRendering = VK_TRUE;
-  features13.synchronization2 = VK_TRUE;
-  // Mandatory in Vulkan 1.3; glslang's SPIR-V 1.6 compute shaders (svbrdf_ward_test.comp) declare
-  // their workgroup size with LocalSizeId, which needs it enabled.
-  features13.maintenance4 = VK_TRUE;
-  features.pNext = &features13;
-  vk::DeviceCreateInfo device_info({}, queue_info, {}, device_extensions);
-  device_info.pNext = &features;
+  vk::PhysicalDeviceVulkan13Features features13{
+      .synchronization2 = VK_TRUE,
+      .dynamicRendering = VK_TRUE,
+      // Mandatory in Vulkan 1.3; glslang's SPIR-V 1.6 compute shaders (svbrdf_ward_test.comp)
+      // declare their workgroup size with LocalSizeId, which needs it enabled.
+      .maintenance4 = VK_TRUE};
+  const vk::PhysicalDeviceFeatures2 features{.pNext = &features13, .features = {.fragmentStoresAndAtomics = VK_TRUE}};
+  const vk::DeviceCreateInfo device_info{.pNext = &features,
+                                         .queueCreateInfoCount = 1,
+                                         .pQueueCreateInfos = &queue_info,
+                                         .enabledExtensionCount = std::uint32_t(device_extensions.size()),
+                                         .ppEnabledExtensionNames = device_extensions.data()};
   device = vk::raii::Device(physical, device_info);
   queue = vk::raii::Queue(device, queue_family, 0);
   command_pool = vk::raii::CommandPool(
-      device, vk::CommandPoolCreateInfo(vk::CommandPoolCreateFlagBits::eResetCommandBuffer, queue_family));
+      device, vk::CommandPoolCreateInfo{.flags = vk::CommandPoolCreateFlagBits::eResetCommandBuffer,
+                                        .queueFamilyIndex = queue_family});
 }
 
 std::uint32_t VulkanContext::memory_type(std::uint32_t type_bits, vk::MemoryPropertyFlags wanted) const {
@@ -209,15 +221,16 @@ std::uint32_t VulkanContext::memory_type(std::uint32_t type_bits, vk::MemoryProp
 }
 
 void VulkanContext::run_once(const std::function<void(const vk::raii::CommandBuffer&)>& record) const {
-  vk::raii::CommandBuffers buffers(device,
-                                   vk::CommandBufferAllocateInfo(*command_pool, vk::CommandBufferLevel::ePrimary, 1));
+  vk::raii::CommandBuffers buffers(
+      device, vk::CommandBufferAllocateInfo{
+                  .commandPool = *command_pool, .level = vk::CommandBufferLevel::ePrimary, .commandBufferCount = 1});
   const vk::raii::CommandBuffer& cmd = buffers.front();
-  cmd.begin(vk::CommandBufferBeginInfo(vk::CommandBufferUsageFlagBits::eOneTimeSubmit));
+  cmd.begin(vk::CommandBufferBeginInfo{.flags = vk::CommandBufferUsageFlagBits::eOneTimeSubmit});
   record(cmd);
   cmd.end();
-  vk::raii::Fence fence(device, vk::FenceCreateInfo());
+  vk::raii::Fence fence(device, vk::FenceCreateInfo{});
   const vk::CommandBuffer raw = *cmd;
-  queue.submit(vk::SubmitInfo({}, {}, raw), *fence);
+  queue.submit(vk::SubmitInfo{.commandBufferCount = 1, .pCommandBuffers = &raw}, *fence);
   if (device.waitForFences(*fence, VK_TRUE, UINT64_MAX) != vk::Result::eSuccess)
     throw std::runtime_error("waiting for an upload to finish failed");
 }
@@ -242,8 +255,7 @@ vk::Format VulkanContext::depth_format() const {
 
 void VulkanContext::inject_test_message(const char* text) const {
   if (!validation) return;
-  vk::DebugUtilsMessengerCallbackDataEXT data;
-  data.pMessage = text;
+  const vk::DebugUtilsMessengerCallbackDataEXT data{.pMessage = text};
   instance.submitDebugUtilsMessageEXT(vk::DebugUtilsMessageSeverityFlagBitsEXT::eWarning,
                                       vk::DebugUtilsMessageTypeFlagBitsEXT::eGeneral, data);
 }

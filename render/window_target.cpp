@@ -51,10 +51,12 @@ WindowTarget::WindowTarget(Renderer::Impl& r, vk::Extent2D size) : r_(r) {
   composite_ = create_composite_pipelines(ctx, r_.layouts, render_pass_);
   for (InFlight& f : frames_) {
     vk::raii::CommandBuffers buffers(
-        ctx.device, vk::CommandBufferAllocateInfo(*ctx.command_pool, vk::CommandBufferLevel::ePrimary, 1));
+        ctx.device,
+        vk::CommandBufferAllocateInfo{
+            .commandPool = *ctx.command_pool, .level = vk::CommandBufferLevel::ePrimary, .commandBufferCount = 1});
     f.cmd = std::move(buffers.front());
-    f.fence = vk::raii::Fence(ctx.device, vk::FenceCreateInfo(vk::FenceCreateFlagBits::eSignaled));
-    f.acquired = vk::raii::Semaphore(ctx.device, vk::SemaphoreCreateInfo());
+    f.fence = vk::raii::Fence(ctx.device, vk::FenceCreateInfo{.flags = vk::FenceCreateFlagBits::eSignaled});
+    f.acquired = vk::raii::Semaphore(ctx.device, vk::SemaphoreCreateInfo{});
   }
   create_swapchain(size);
 }
@@ -90,9 +92,19 @@ void WindowTarget::create_swapchain(vk::Extent2D size) {
         alpha = a;
         break;
       }
-  vk::SwapchainCreateInfoKHR info({}, *ctx.surface, count, format_.format, format_.colorSpace, extent, 1, usage,
-                                  vk::SharingMode::eExclusive, {}, caps.currentTransform, alpha, present_mode_, VK_TRUE,
-                                  *swapchain_);
+  const vk::SwapchainCreateInfoKHR info{.surface = *ctx.surface,
+                                        .minImageCount = count,
+                                        .imageFormat = format_.format,
+                                        .imageColorSpace = format_.colorSpace,
+                                        .imageExtent = extent,
+                                        .imageArrayLayers = 1,
+                                        .imageUsage = usage,
+                                        .imageSharingMode = vk::SharingMode::eExclusive,
+                                        .preTransform = caps.currentTransform,
+                                        .compositeAlpha = alpha,
+                                        .presentMode = present_mode_,
+                                        .clipped = VK_TRUE,
+                                        .oldSwapchain = *swapchain_};
   framebuffers_.clear();
   views_.clear();
   vk::raii::SwapchainKHR next(ctx.device, info);
@@ -100,15 +112,25 @@ void WindowTarget::create_swapchain(vk::Extent2D size) {
   extent_ = extent;
   images_ = swapchain_.getImages();
   for (vk::Image image : images_) {
-    views_.emplace_back(
-        ctx.device, vk::ImageViewCreateInfo({}, image, vk::ImageViewType::e2D, format_.format, {},
-                                            vk::ImageSubresourceRange(vk::ImageAspectFlagBits::eColor, 0, 1, 0, 1)));
+    views_.emplace_back(ctx.device,
+                        vk::ImageViewCreateInfo{.image = image,
+                                                .viewType = vk::ImageViewType::e2D,
+                                                .format = format_.format,
+                                                .subresourceRange = {.aspectMask = vk::ImageAspectFlagBits::eColor,
+                                                                     .baseMipLevel = 0,
+                                                                     .levelCount = 1,
+                                                                     .baseArrayLayer = 0,
+                                                                     .layerCount = 1}});
     const vk::ImageView view = *views_.back();
-    framebuffers_.emplace_back(ctx.device,
-                               vk::FramebufferCreateInfo({}, *render_pass_, view, extent.width, extent.height, 1));
+    framebuffers_.emplace_back(ctx.device, vk::FramebufferCreateInfo{.renderPass = *render_pass_,
+                                                                     .attachmentCount = 1,
+                                                                     .pAttachments = &view,
+                                                                     .width = extent.width,
+                                                                     .height = extent.height,
+                                                                     .layers = 1});
   }
   rendered_.clear();
-  for (std::size_t i = 0; i < images_.size(); ++i) rendered_.emplace_back(ctx.device, vk::SemaphoreCreateInfo());
+  for (std::size_t i = 0; i < images_.size(); ++i) rendered_.emplace_back(ctx.device, vk::SemaphoreCreateInfo{});
   if (!target_ || target_->extent != extent)
     target_ =
         std::make_unique<FrameTarget>(ctx, r_.layouts, extent, r_.samples, r_.depth_format, r_.oit_layers_needed());
@@ -146,7 +168,7 @@ WindowFrameResult WindowTarget::draw(const FrameView& view, vk::Extent2D size,
   const bool shoot = screenshot && can_copy_;
   const vk::raii::CommandBuffer& cmd = f.cmd;
   cmd.reset();
-  cmd.begin(vk::CommandBufferBeginInfo(vk::CommandBufferUsageFlagBits::eOneTimeSubmit));
+  cmd.begin(vk::CommandBufferBeginInfo{.flags = vk::CommandBufferUsageFlagBits::eOneTimeSubmit});
   r_.record_scene(cmd, *target_, view, translucent, copy ? SceneOutput::Copy : SceneOutput::Composite);
   if (copy) {
     const vk::Image image = images_[index];
@@ -155,10 +177,14 @@ WindowFrameResult WindowTarget::draw(const FrameView& view, vk::Extent2D size,
     image_barrier(cmd, image, aspect, vk::ImageLayout::eUndefined, vk::ImageLayout::eTransferDstOptimal,
                   vk::PipelineStageFlagBits2::eColorAttachmentOutput | vk::PipelineStageFlagBits2::eCopy,
                   vk::AccessFlagBits2::eNone, vk::PipelineStageFlagBits2::eCopy, vk::AccessFlagBits2::eTransferWrite);
-    const vk::ImageSubresourceLayers layers(aspect, 0, 0, 1);
+    const vk::ImageSubresourceLayers layers{.aspectMask = aspect, .mipLevel = 0, .baseArrayLayer = 0, .layerCount = 1};
     cmd.copyImage(*target_->color.image, vk::ImageLayout::eTransferSrcOptimal, image,
                   vk::ImageLayout::eTransferDstOptimal,
-                  vk::ImageCopy(layers, {0, 0, 0}, layers, {0, 0, 0}, vk::Extent3D(extent_, 1)));
+                  vk::ImageCopy{.srcSubresource = layers,
+                                .srcOffset = {0, 0, 0},
+                                .dstSubresource = layers,
+                                .dstOffset = {0, 0, 0},
+                                .extent = {extent_.width, extent_.height, 1}});
     image_barrier(cmd, image, aspect, vk::ImageLayout::eTransferDstOptimal, vk::ImageLayout::eColorAttachmentOptimal,
                   vk::PipelineStageFlagBits2::eCopy, vk::AccessFlagBits2::eTransferWrite,
                   vk::PipelineStageFlagBits2::eColorAttachmentOutput,
@@ -174,8 +200,9 @@ WindowFrameResult WindowTarget::draw(const FrameView& view, vk::Extent2D size,
     image_barrier(cmd, image, aspect, vk::ImageLayout::ePresentSrcKHR, vk::ImageLayout::eTransferSrcOptimal,
                   vk::PipelineStageFlagBits2::eColorAttachmentOutput, vk::AccessFlagBits2::eColorAttachmentWrite,
                   vk::PipelineStageFlagBits2::eCopy, vk::AccessFlagBits2::eTransferRead);
-    const vk::BufferImageCopy copy(0, 0, 0, vk::ImageSubresourceLayers(aspect, 0, 0, 1), vk::Offset3D(0, 0, 0),
-                                   vk::Extent3D(extent_, 1));
+    const vk::BufferImageCopy copy{
+        .imageSubresource = {.aspectMask = aspect, .mipLevel = 0, .baseArrayLayer = 0, .layerCount = 1},
+        .imageExtent = {extent_.width, extent_.height, 1}};
     cmd.copyImageToBuffer(image, vk::ImageLayout::eTransferSrcOptimal, *screenshot_buffer_.buffer, copy);
     image_barrier(cmd, image, aspect, vk::ImageLayout::eTransferSrcOptimal, vk::ImageLayout::ePresentSrcKHR,
                   vk::PipelineStageFlagBits2::eCopy, vk::AccessFlagBits2::eNone,
@@ -190,12 +217,23 @@ WindowFrameResult WindowTarget::draw(const FrameView& view, vk::Extent2D size,
   const vk::Semaphore wait = *f.acquired;
   const vk::Semaphore signal = *rendered_[index];
   const vk::CommandBuffer raw = *cmd;
-  ctx.queue.submit(vk::SubmitInfo(wait, wait_stage, raw, signal), *f.fence);
+  ctx.queue.submit(vk::SubmitInfo{.waitSemaphoreCount = 1,
+                                  .pWaitSemaphores = &wait,
+                                  .pWaitDstStageMask = &wait_stage,
+                                  .commandBufferCount = 1,
+                                  .pCommandBuffers = &raw,
+                                  .signalSemaphoreCount = 1,
+                                  .pSignalSemaphores = &signal},
+                   *f.fence);
 
   WindowFrameResult result;
   try {
     const vk::SwapchainKHR sc = *swapchain_;
-    const vk::Result present = ctx.queue.presentKHR(vk::PresentInfoKHR(signal, sc, index));
+    const vk::Result present = ctx.queue.presentKHR(vk::PresentInfoKHR{.waitSemaphoreCount = 1,
+                                                                       .pWaitSemaphores = &signal,
+                                                                       .swapchainCount = 1,
+                                                                       .pSwapchains = &sc,
+                                                                       .pImageIndices = &index});
     if (present == vk::Result::eSuboptimalKHR) rebuild_ = true;
     result.presented = true;
   } catch (const vk::OutOfDateKHRError&) {
