@@ -17,6 +17,7 @@ add_library(render STATIC
   vulkan_context.cpp
   gpu_resources.cpp
   pipelines.cpp
+  pipeline_builder.cpp
   display_modes.cpp
   texture_mode.cpp
   lightfield_mode.cpp

@@ -1,27 +1,15 @@
 #include "render/pipelines.hpp"
 
-#include "glsl/spirv.hpp"
 #include "render/gltf_model.hpp"
+#include "render/pipeline_builder.hpp"
 
 #include <array>
 
 namespace render {
 namespace {
 
-vk::raii::ShaderModule shader(const VulkanContext& ctx, std::string_view name) {
-  const std::span<const std::uint32_t> words = glsl::spirv(name);
-  return vk::raii::ShaderModule(
-      ctx.device, vk::ShaderModuleCreateInfo{.codeSize = words.size() * sizeof(std::uint32_t), .pCode = words.data()});
-}
-
 const std::array<vk::DynamicState, 3> kMeshDynamicState = {vk::DynamicState::eViewport, vk::DynamicState::eScissor,
                                                            vk::DynamicState::eCullMode};
-const std::array<vk::DynamicState, 2> kFullscreenDynamicState = {vk::DynamicState::eViewport,
-                                                                 vk::DynamicState::eScissor};
-
-constexpr vk::ColorComponentFlags kRgba = vk::ColorComponentFlagBits::eR | vk::ColorComponentFlagBits::eG |
-                                          vk::ColorComponentFlagBits::eB | vk::ColorComponentFlagBits::eA;
-
 vk::DescriptorSetLayoutBinding fragment_binding(std::uint32_t binding, vk::DescriptorType type) {
   return {.binding = binding,
           .descriptorType = type,
@@ -72,9 +60,8 @@ PipelineLayouts create_pipeline_layouts(const VulkanContext& ctx, vk::Format sce
 
 MeshPipelines create_mesh_pipelines(const VulkanContext& ctx, const PipelineLayouts& layouts,
                                     const MeshPipelineDesc& desc) {
-  const vk::raii::ShaderModule vert = shader(ctx, desc.vertex);
-  const vk::VertexInputBindingDescription binding{
-      .binding = 0, .stride = sizeof(Vertex), .inputRate = vk::VertexInputRate::eVertex};
+  const std::array<vk::VertexInputBindingDescription, 1> binding = {vk::VertexInputBindingDescription{
+      .binding = 0, .stride = sizeof(Vertex), .inputRate = vk::VertexInputRate::eVertex}};
   // Only the attributes the vertex shader reads (a declared but unread attribute is a warning).
   const std::array<vk::VertexInputAttributeDescription, 3> attributes = {
       vk::VertexInputAttributeDescription{
@@ -83,78 +70,24 @@ MeshPipelines create_mesh_pipelines(const VulkanContext& ctx, const PipelineLayo
           .location = 1, .binding = 0, .format = vk::Format::eR32G32Sfloat, .offset = offsetof(Vertex, uv)},
       vk::VertexInputAttributeDescription{
           .location = 2, .binding = 0, .format = vk::Format::eR32G32B32Sfloat, .offset = offsetof(Vertex, normal)}};
-  const vk::PipelineVertexInputStateCreateInfo vertex_input{.vertexBindingDescriptionCount = 1,
-                                                            .pVertexBindingDescriptions = &binding,
-                                                            .vertexAttributeDescriptionCount = desc.normals ? 3u : 2u,
-                                                            .pVertexAttributeDescriptions = attributes.data()};
   const vk::PipelineLayout layout = desc.layout ? desc.layout : *layouts.mesh;
-  const vk::PipelineInputAssemblyStateCreateInfo assembly{.topology = vk::PrimitiveTopology::eTriangleList};
-  const vk::PipelineViewportStateCreateInfo viewport{.viewportCount = 1, .scissorCount = 1};
-  // The projection flips y (camera.hpp), which keeps glTF's counter-clockwise front faces
-  // counter-clockwise in Vulkan's framebuffer coordinates.
-  const vk::PipelineRasterizationStateCreateInfo raster{.polygonMode = vk::PolygonMode::eFill,
-                                                        .cullMode = vk::CullModeFlagBits::eBack,
-                                                        .frontFace = vk::FrontFace::eCounterClockwise,
-                                                        .lineWidth = 1.0f};
-  const vk::PipelineDynamicStateCreateInfo dynamic{.dynamicStateCount = std::uint32_t(kMeshDynamicState.size()),
-                                                   .pDynamicStates = kMeshDynamicState.data()};
-
+  // What both passes share; the cull mode is dynamic (per material), back faces by default.
+  auto mesh = [&](std::string_view fragment) {
+    return PipelineBuilder(layout, desc.vertex, fragment)
+        .vertex_input(binding, std::span(attributes).first(desc.normals ? 3 : 2))
+        .cull(vk::CullModeFlagBits::eBack)
+        .dynamic_state(kMeshDynamicState);
+  };
   MeshPipelines out;
-  {  // Opaque pass.
-    const vk::raii::ShaderModule frag = shader(ctx, desc.fragment_opaque);
-    const std::array<vk::PipelineShaderStageCreateInfo, 2> stages = {
-        vk::PipelineShaderStageCreateInfo{.stage = vk::ShaderStageFlagBits::eVertex, .module = *vert, .pName = "main"},
-        vk::PipelineShaderStageCreateInfo{
-            .stage = vk::ShaderStageFlagBits::eFragment, .module = *frag, .pName = "main"}};
-    const vk::PipelineMultisampleStateCreateInfo multisample{.rasterizationSamples = desc.samples};
-    const vk::PipelineDepthStencilStateCreateInfo depth{
-        .depthTestEnable = VK_TRUE, .depthWriteEnable = VK_TRUE, .depthCompareOp = vk::CompareOp::eLess};
-    const vk::PipelineColorBlendAttachmentState blend{.colorWriteMask = kRgba};
-    const vk::PipelineColorBlendStateCreateInfo blending{
-        .logicOp = vk::LogicOp::eCopy, .attachmentCount = 1, .pAttachments = &blend};
-    const vk::Format color = layouts.scene_color_format;
-    const vk::PipelineRenderingCreateInfo rendering{
-        .colorAttachmentCount = 1, .pColorAttachmentFormats = &color, .depthAttachmentFormat = desc.depth_format};
-    const vk::GraphicsPipelineCreateInfo info{.pNext = &rendering,
-                                              .stageCount = std::uint32_t(stages.size()),
-                                              .pStages = stages.data(),
-                                              .pVertexInputState = &vertex_input,
-                                              .pInputAssemblyState = &assembly,
-                                              .pViewportState = &viewport,
-                                              .pRasterizationState = &raster,
-                                              .pMultisampleState = &multisample,
-                                              .pDepthStencilState = &depth,
-                                              .pColorBlendState = &blending,
-                                              .pDynamicState = &dynamic,
-                                              .layout = layout};
-    out.opaque = vk::raii::Pipeline(ctx.device, nullptr, info);
-  }
-  if (!desc.fragment_translucent
-           .empty()) {  // Translucent pass: no attachments; the shader tests the opaque depth itself.
-    const vk::raii::ShaderModule frag = shader(ctx, desc.fragment_translucent);
-    const std::array<vk::PipelineShaderStageCreateInfo, 2> stages = {
-        vk::PipelineShaderStageCreateInfo{.stage = vk::ShaderStageFlagBits::eVertex, .module = *vert, .pName = "main"},
-        vk::PipelineShaderStageCreateInfo{
-            .stage = vk::ShaderStageFlagBits::eFragment, .module = *frag, .pName = "main"}};
-    const vk::PipelineMultisampleStateCreateInfo multisample{.rasterizationSamples = vk::SampleCountFlagBits::e1};
-    const vk::PipelineDepthStencilStateCreateInfo depth{
-        .depthTestEnable = VK_FALSE, .depthWriteEnable = VK_FALSE, .depthCompareOp = vk::CompareOp::eAlways};
-    const vk::PipelineColorBlendStateCreateInfo blending{.logicOp = vk::LogicOp::eCopy};
-    const vk::PipelineRenderingCreateInfo rendering{.depthAttachmentFormat = vk::Format::eUndefined};
-    const vk::GraphicsPipelineCreateInfo info{.pNext = &rendering,
-                                              .stageCount = std::uint32_t(stages.size()),
-                                              .pStages = stages.data(),
-                                              .pVertexInputState = &vertex_input,
-                                              .pInputAssemblyState = &assembly,
-                                              .pViewportState = &viewport,
-                                              .pRasterizationState = &raster,
-                                              .pMultisampleState = &multisample,
-                                              .pDepthStencilState = &depth,
-                                              .pColorBlendState = &blending,
-                                              .pDynamicState = &dynamic,
-                                              .layout = layout};
-    out.translucent = vk::raii::Pipeline(ctx.device, nullptr, info);
-  }
+  // Opaque pass: multisampled colour and depth, depth tested and written.
+  out.opaque = mesh(desc.fragment_opaque)
+                   .samples(desc.samples)
+                   .depth_test(vk::CompareOp::eLess, true)
+                   .colour_target(layouts.scene_color_format)
+                   .depth_target(desc.depth_format)
+                   .build(ctx);
+  // Translucent pass: single-sampled, no attachments; the shader tests the opaque depth itself.
+  if (!desc.fragment_translucent.empty()) out.translucent = mesh(desc.fragment_translucent).build(ctx);
   return out;
 }
 
@@ -208,37 +141,8 @@ CompositePipelines create_composite_pipelines(const VulkanContext& ctx, const Pi
 
 vk::raii::Pipeline create_composite_pipeline(const VulkanContext& ctx, const PipelineLayouts& layouts,
                                              const vk::raii::RenderPass& render_pass, std::string_view fragment) {
-  const vk::raii::ShaderModule vert = shader(ctx, "composite.vert");
-  const vk::raii::ShaderModule frag = shader(ctx, fragment);
-  const std::array<vk::PipelineShaderStageCreateInfo, 2> stages = {
-      vk::PipelineShaderStageCreateInfo{.stage = vk::ShaderStageFlagBits::eVertex, .module = *vert, .pName = "main"},
-      vk::PipelineShaderStageCreateInfo{.stage = vk::ShaderStageFlagBits::eFragment, .module = *frag, .pName = "main"}};
-  const vk::PipelineVertexInputStateCreateInfo vertex_input{};
-  const vk::PipelineInputAssemblyStateCreateInfo assembly{.topology = vk::PrimitiveTopology::eTriangleList};
-  const vk::PipelineViewportStateCreateInfo viewport{.viewportCount = 1, .scissorCount = 1};
-  const vk::PipelineRasterizationStateCreateInfo raster{.polygonMode = vk::PolygonMode::eFill,
-                                                        .cullMode = vk::CullModeFlagBits::eNone,
-                                                        .frontFace = vk::FrontFace::eCounterClockwise,
-                                                        .lineWidth = 1.0f};
-  const vk::PipelineMultisampleStateCreateInfo multisample{.rasterizationSamples = vk::SampleCountFlagBits::e1};
-  const vk::PipelineColorBlendAttachmentState blend{.colorWriteMask = kRgba};
-  const vk::PipelineColorBlendStateCreateInfo blending{
-      .logicOp = vk::LogicOp::eCopy, .attachmentCount = 1, .pAttachments = &blend};
-  const vk::PipelineDynamicStateCreateInfo dynamic{.dynamicStateCount = std::uint32_t(kFullscreenDynamicState.size()),
-                                                   .pDynamicStates = kFullscreenDynamicState.data()};
-  const vk::GraphicsPipelineCreateInfo info{.stageCount = std::uint32_t(stages.size()),
-                                            .pStages = stages.data(),
-                                            .pVertexInputState = &vertex_input,
-                                            .pInputAssemblyState = &assembly,
-                                            .pViewportState = &viewport,
-                                            .pRasterizationState = &raster,
-                                            .pMultisampleState = &multisample,
-                                            .pColorBlendState = &blending,
-                                            .pDynamicState = &dynamic,
-                                            .layout = *layouts.composite,
-                                            .renderPass = *render_pass,
-                                            .subpass = 0};
-  return vk::raii::Pipeline(ctx.device, nullptr, info);
+  // A full-screen triangle made in the vertex shader: no vertex input, no culling.
+  return PipelineBuilder(*layouts.composite, "composite.vert", fragment).render_pass(*render_pass).build(ctx);
 }
 
 }  // namespace render
