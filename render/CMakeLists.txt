@@ -18,6 +18,7 @@ add_library(render STATIC
   gpu_resources.cpp
   pipelines.cpp
   pipeline_builder.cpp
+  descriptor_writer.cpp
   display_modes.cpp
   texture_mode.cpp
   lightfield_mode.cpp

@@ -63,40 +63,15 @@ void draw_primitive(const vk::raii::CommandBuffer& cmd, const GpuPrimitive& p, b
 }
 
 vk::raii::DescriptorPool create_set_pool(const VulkanContext& ctx, std::uint32_t sets) {
-  const vk::DescriptorPoolSize size{.type = vk::DescriptorType::eCombinedImageSampler, .descriptorCount = 2 * sets};
-  return vk::raii::DescriptorPool(
-      ctx.device, vk::DescriptorPoolCreateInfo{.flags = vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet,
-                                               .maxSets = sets,
-                                               .poolSizeCount = 1,
-                                               .pPoolSizes = &size});
+  return create_descriptor_pool(ctx, {set_bindings::kMaterial}, sets);
 }
 
 vk::raii::DescriptorSet create_material_set(const VulkanContext& ctx, const PipelineLayouts& layouts,
                                             const vk::raii::DescriptorPool& pool, vk::ImageView colour,
                                             vk::Sampler colour_sampler, vk::ImageView error,
                                             vk::Sampler error_sampler) {
-  const vk::DescriptorSetLayout layout = *layouts.material;
-  vk::raii::DescriptorSets sets(
-      ctx.device,
-      vk::DescriptorSetAllocateInfo{.descriptorPool = *pool, .descriptorSetCount = 1, .pSetLayouts = &layout});
-  vk::raii::DescriptorSet set = std::move(sets.front());
-  const vk::DescriptorImageInfo images[2] = {
-      vk::DescriptorImageInfo{
-          .sampler = colour_sampler, .imageView = colour, .imageLayout = vk::ImageLayout::eShaderReadOnlyOptimal},
-      vk::DescriptorImageInfo{
-          .sampler = error_sampler, .imageView = error, .imageLayout = vk::ImageLayout::eShaderReadOnlyOptimal}};
-  const std::array<vk::WriteDescriptorSet, 2> writes = {
-      vk::WriteDescriptorSet{.dstSet = *set,
-                             .dstBinding = 0,
-                             .descriptorCount = 1,
-                             .descriptorType = vk::DescriptorType::eCombinedImageSampler,
-                             .pImageInfo = &images[0]},
-      vk::WriteDescriptorSet{.dstSet = *set,
-                             .dstBinding = 1,
-                             .descriptorCount = 1,
-                             .descriptorType = vk::DescriptorType::eCombinedImageSampler,
-                             .pImageInfo = &images[1]}};
-  ctx.device.updateDescriptorSets(writes, {});
+  vk::raii::DescriptorSet set = allocate_set(ctx, pool, layouts.material);
+  DescriptorWriter(set_bindings::kMaterial, *set).image(colour_sampler, colour).image(error_sampler, error).update(ctx);
   return set;
 }
 

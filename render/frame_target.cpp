@@ -40,45 +40,20 @@ FrameTarget::FrameTarget(const VulkanContext& ctx, const PipelineLayouts& layout
                                                                 .addressModeV = clamp,
                                                                 .addressModeW = clamp});
 
-  const std::array<vk::DescriptorPoolSize, 2> sizes = {
-      vk::DescriptorPoolSize{.type = vk::DescriptorType::eStorageBuffer, .descriptorCount = 5},
-      vk::DescriptorPoolSize{.type = vk::DescriptorType::eCombinedImageSampler, .descriptorCount = 2}};
-  pool = vk::raii::DescriptorPool(
-      ctx.device, vk::DescriptorPoolCreateInfo{.flags = vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet,
-                                               .maxSets = 2,
-                                               .poolSizeCount = std::uint32_t(sizes.size()),
-                                               .pPoolSizes = sizes.data()});
-  const std::array<vk::DescriptorSetLayout, 2> set_layouts = {*layouts.frame, *layouts.composite_set};
-  vk::raii::DescriptorSets sets(ctx.device,
-                                vk::DescriptorSetAllocateInfo{.descriptorPool = *pool,
-                                                              .descriptorSetCount = std::uint32_t(set_layouts.size()),
-                                                              .pSetLayouts = set_layouts.data()});
-  frame_set = std::move(sets[0]);
-  composite_set = std::move(sets[1]);
-
-  const vk::DescriptorBufferInfo counts{.buffer = *oit_counts.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
-  const vk::DescriptorBufferInfo fragments{.buffer = *oit_fragments.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
-  const vk::DescriptorBufferInfo overflow{.buffer = *oit_overflow.buffer, .offset = 0, .range = VK_WHOLE_SIZE};
-  const vk::DescriptorImageInfo opaque{
-      .sampler = *nearest, .imageView = *color.view, .imageLayout = vk::ImageLayout::eShaderReadOnlyOptimal};
-  const vk::DescriptorImageInfo opaque_depth{
-      .sampler = *nearest, .imageView = *depth.view, .imageLayout = vk::ImageLayout::eDepthStencilReadOnlyOptimal};
-  const auto storage = vk::DescriptorType::eStorageBuffer;
-  const auto sampled = vk::DescriptorType::eCombinedImageSampler;
-  auto buffer_write = [&](vk::DescriptorSet set, std::uint32_t binding, const vk::DescriptorBufferInfo& info) {
-    return vk::WriteDescriptorSet{
-        .dstSet = set, .dstBinding = binding, .descriptorCount = 1, .descriptorType = storage, .pBufferInfo = &info};
-  };
-  auto image_write = [&](vk::DescriptorSet set, std::uint32_t binding, const vk::DescriptorImageInfo& info) {
-    return vk::WriteDescriptorSet{
-        .dstSet = set, .dstBinding = binding, .descriptorCount = 1, .descriptorType = sampled, .pImageInfo = &info};
-  };
-  const std::array<vk::WriteDescriptorSet, 7> writes = {
-      buffer_write(*frame_set, 0, counts),       buffer_write(*frame_set, 1, fragments),
-      buffer_write(*frame_set, 2, overflow),     image_write(*frame_set, 3, opaque_depth),
-      image_write(*composite_set, 0, opaque),    buffer_write(*composite_set, 1, counts),
-      buffer_write(*composite_set, 2, fragments)};
-  ctx.device.updateDescriptorSets(writes, {});
+  pool = create_descriptor_pool(ctx, {set_bindings::kFrame, set_bindings::kComposite});
+  frame_set = allocate_set(ctx, pool, layouts.frame);
+  composite_set = allocate_set(ctx, pool, layouts.composite_set);
+  DescriptorWriter(set_bindings::kFrame, *frame_set)
+      .buffer(*oit_counts.buffer)
+      .buffer(*oit_fragments.buffer)
+      .buffer(*oit_overflow.buffer)
+      .image(*nearest, *depth.view, vk::ImageLayout::eDepthStencilReadOnlyOptimal)
+      .update(ctx);
+  DescriptorWriter(set_bindings::kComposite, *composite_set)
+      .image(*nearest, *color.view)
+      .buffer(*oit_counts.buffer)
+      .buffer(*oit_fragments.buffer)
+      .update(ctx);
 }
 
 OffscreenOutput::OffscreenOutput(const VulkanContext& ctx, vk::Extent2D extent, const vk::raii::RenderPass& pass) {

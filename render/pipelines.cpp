@@ -10,19 +10,6 @@ namespace {
 
 const std::array<vk::DynamicState, 3> kMeshDynamicState = {vk::DynamicState::eViewport, vk::DynamicState::eScissor,
                                                            vk::DynamicState::eCullMode};
-vk::DescriptorSetLayoutBinding fragment_binding(std::uint32_t binding, vk::DescriptorType type) {
-  return {.binding = binding,
-          .descriptorType = type,
-          .descriptorCount = 1,
-          .stageFlags = vk::ShaderStageFlagBits::eFragment};
-}
-
-template <std::size_t N>
-vk::raii::DescriptorSetLayout set_layout(const VulkanContext& ctx,
-                                         const std::array<vk::DescriptorSetLayoutBinding, N>& bindings) {
-  return vk::raii::DescriptorSetLayout(
-      ctx.device, vk::DescriptorSetLayoutCreateInfo{.bindingCount = std::uint32_t(N), .pBindings = bindings.data()});
-}
 
 template <std::size_t N>
 vk::raii::PipelineLayout pipeline_layout(const VulkanContext& ctx, const std::array<vk::DescriptorSetLayout, N>& sets,
@@ -41,21 +28,20 @@ vk::raii::Pipeline create_composite_pipeline(const VulkanContext& ctx, const Pip
 PipelineLayouts create_pipeline_layouts(const VulkanContext& ctx, vk::Format scene_color_format) {
   PipelineLayouts l;
   l.scene_color_format = scene_color_format;
-  const auto frag = vk::ShaderStageFlagBits::eFragment;
-  const auto storage = vk::DescriptorType::eStorageBuffer;
-  const auto sampled = vk::DescriptorType::eCombinedImageSampler;
-  l.frame = set_layout<4>(ctx, {fragment_binding(0, storage), fragment_binding(1, storage),
-                                fragment_binding(2, storage), fragment_binding(3, sampled)});
-  l.material = set_layout<2>(ctx, {fragment_binding(0, sampled), fragment_binding(1, sampled)});
-  l.mesh = pipeline_layout<2>(
-      ctx, {*l.frame, *l.material},
-      {.stageFlags = vk::ShaderStageFlagBits::eVertex | frag, .offset = 0, .size = sizeof(MeshPush)});
-
-  l.composite_set =
-      set_layout<3>(ctx, {fragment_binding(0, sampled), fragment_binding(1, storage), fragment_binding(2, storage)});
-  l.composite =
-      pipeline_layout<1>(ctx, {*l.composite_set}, {.stageFlags = frag, .offset = 0, .size = sizeof(CompositePush)});
+  l.frame = create_set_layout(ctx, set_bindings::kFrame);
+  l.material = create_set_layout(ctx, set_bindings::kMaterial);
+  l.mesh = create_mesh_layout(ctx, l, *l.material);
+  l.composite_set = create_set_layout(ctx, set_bindings::kComposite);
+  l.composite = pipeline_layout<1>(
+      ctx, {*l.composite_set},
+      {.stageFlags = vk::ShaderStageFlagBits::eFragment, .offset = 0, .size = sizeof(CompositePush)});
   return l;
+}
+
+vk::raii::PipelineLayout create_mesh_layout(const VulkanContext& ctx, const PipelineLayouts& layouts,
+                                            vk::DescriptorSetLayout material) {
+  return pipeline_layout<2>(ctx, {*layouts.frame, material},
+                            {.stageFlags = kMeshPushStages, .offset = 0, .size = sizeof(MeshPush)});
 }
 
 MeshPipelines create_mesh_pipelines(const VulkanContext& ctx, const PipelineLayouts& layouts,

@@ -2,6 +2,7 @@
 // output (composite) pass. Internal to render/.
 #pragma once
 
+#include "render/descriptor_writer.hpp"
 #include "render/vulkan_context.hpp"
 
 #include <vulkan/vulkan_raii.hpp>
@@ -22,12 +23,29 @@ struct MeshPush {
 };
 static_assert(sizeof(MeshPush) == 128, "push constants must fit the guaranteed 128 bytes");
 
+// The stages every mesh pipeline's push constants (MeshPush) are visible to.
+inline constexpr vk::ShaderStageFlags kMeshPushStages =
+    vk::ShaderStageFlagBits::eVertex | vk::ShaderStageFlagBits::eFragment;
+
 // Mirrors the push constants of glsl/composite.frag.
 struct CompositePush {
   glm::uvec4 target;  // x: width, y: slots per pixel, z: unused, w: output flags (renderer_impl.hpp)
 };
 
 inline constexpr int kMaxOitLayers = 16;  // glsl/composite.frag kMaxLayers
+
+// The descriptor sets of the mesh and composite pipelines, binding 0 first (descriptor_writer.hpp).
+namespace set_bindings {
+inline constexpr vk::ShaderStageFlags kFragment = vk::ShaderStageFlagBits::eFragment;
+inline constexpr DescriptorBinding kStorage{vk::DescriptorType::eStorageBuffer, kFragment};
+inline constexpr DescriptorBinding kSampled{vk::DescriptorType::eCombinedImageSampler, kFragment};
+// Mesh set 0: the k-buffer's fragment counts, fragments and overflow count, the opaque depth.
+inline constexpr DescriptorBinding kFrame[] = {kStorage, kStorage, kStorage, kSampled};
+// Mesh set 1: a mode's two images (colour and error map, or a light field's values and table).
+inline constexpr DescriptorBinding kMaterial[] = {kSampled, kSampled};
+// Composite set 0: the opaque image, the k-buffer's counts and fragments.
+inline constexpr DescriptorBinding kComposite[] = {kSampled, kStorage, kStorage};
+}  // namespace set_bindings
 
 // Descriptor and pipeline layouts, and the colour format of the frame's opaque image, which every
 // mesh pipeline renders to: 8-bit sRGB (premultiplied; the output is 8-bit sRGB anyway), so that
@@ -42,6 +60,11 @@ struct PipelineLayouts {
 };
 
 PipelineLayouts create_pipeline_layouts(const VulkanContext& ctx, vk::Format scene_color_format);
+
+// A mesh pipeline layout: set 0 the frame's (layouts.frame), set 1 `material`, push constants
+// MeshPush. Modes with a set 1 of their own use it, so that the frame's set 0 stays bound.
+vk::raii::PipelineLayout create_mesh_layout(const VulkanContext& ctx, const PipelineLayouts& layouts,
+                                            vk::DescriptorSetLayout material);
 
 struct MeshPipelineDesc {
   std::string_view vertex = "mesh.vert";

@@ -49,35 +49,17 @@ class SvbrdfBinding : public ModeBinding {
   bool see_through = false;
 };
 
-vk::raii::DescriptorSetLayout create_set_layout(const VulkanContext& ctx) {
-  const auto frag = vk::ShaderStageFlagBits::eFragment;
-  std::vector<vk::DescriptorSetLayoutBinding> b;
-  for (std::uint32_t i = 0; i < kMaps + 1; ++i)
-    b.push_back({.binding = i,
-                 .descriptorType = vk::DescriptorType::eCombinedImageSampler,
-                 .descriptorCount = 1,
-                 .stageFlags = frag});
-  b.push_back(
-      {.binding = 6, .descriptorType = vk::DescriptorType::eUniformBuffer, .descriptorCount = 1, .stageFlags = frag});
-  b.push_back({.binding = 7,
-               .descriptorType = vk::DescriptorType::eUniformBuffer,
-               .descriptorCount = 1,
-               .stageFlags = vk::ShaderStageFlagBits::eVertex});
-  return vk::raii::DescriptorSetLayout(
-      ctx.device, vk::DescriptorSetLayoutCreateInfo{.bindingCount = std::uint32_t(b.size()), .pBindings = b.data()});
-}
-
-vk::raii::PipelineLayout create_layout(const VulkanContext& ctx, const PipelineLayouts& layouts,
-                                       const vk::raii::DescriptorSetLayout& material) {
-  const std::array<vk::DescriptorSetLayout, 2> sets = {*layouts.frame, *material};
-  const vk::PushConstantRange push{.stageFlags = vk::ShaderStageFlagBits::eVertex | vk::ShaderStageFlagBits::eFragment,
-                                   .offset = 0,
-                                   .size = sizeof(MeshPush)};
-  return vk::raii::PipelineLayout(ctx.device, vk::PipelineLayoutCreateInfo{.setLayoutCount = std::uint32_t(sets.size()),
-                                                                           .pSetLayouts = sets.data(),
-                                                                           .pushConstantRangeCount = 1,
-                                                                           .pPushConstantRanges = &push});
-}
+// Set 1, binding 0 first: the maps, the error map, the frame's lights, the instance transforms.
+constexpr DescriptorBinding kMap{vk::DescriptorType::eCombinedImageSampler, vk::ShaderStageFlagBits::eFragment};
+constexpr DescriptorBinding kSetBindings[] = {kMap,
+                                              kMap,
+                                              kMap,
+                                              kMap,
+                                              kMap,
+                                              kMap,
+                                              {vk::DescriptorType::eUniformBuffer, vk::ShaderStageFlagBits::eFragment},
+                                              {vk::DescriptorType::eUniformBuffer, vk::ShaderStageFlagBits::eVertex}};
+static_assert(std::size(kSetBindings) == kMaps + 3);
 
 FrameUniforms frame_uniforms(const DrawContext& frame) {
   FrameUniforms u;
@@ -107,7 +89,9 @@ FrameUniforms frame_uniforms(const DrawContext& frame) {
 class SvbrdfMode : public DisplayModeRenderer {
  public:
   explicit SvbrdfMode(const ModeResources& r)
-      : r_(r), set_layout_(create_set_layout(r.ctx)), layout_(create_layout(r.ctx, r.layouts, set_layout_)) {
+      : r_(r),
+        set_layout_(create_set_layout(r.ctx, kSetBindings)),
+        layout_(create_mesh_layout(r.ctx, r.layouts, *set_layout_)) {
     MeshPipelineDesc d{"svbrdf.vert", "svbrdf_opaque.frag", "svbrdf_translucent.frag", r.depth_format, r.samples};
     d.layout = *layout_;
     d.normals = true;
@@ -144,48 +128,14 @@ class SvbrdfMode : public DisplayModeRenderer {
     }
     b->instances = upload_buffer(r_.ctx, &inst, sizeof inst, vk::BufferUsageFlagBits::eUniformBuffer);
 
-    const std::array<vk::DescriptorPoolSize, 2> sizes = {
-        vk::DescriptorPoolSize{.type = vk::DescriptorType::eCombinedImageSampler, .descriptorCount = kMaps + 1},
-        vk::DescriptorPoolSize{.type = vk::DescriptorType::eUniformBuffer, .descriptorCount = 2}};
-    b->pool = vk::raii::DescriptorPool(
-        r_.ctx.device, vk::DescriptorPoolCreateInfo{.flags = vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet,
-                                                    .maxSets = 1,
-                                                    .poolSizeCount = std::uint32_t(sizes.size()),
-                                                    .pPoolSizes = sizes.data()});
-    const vk::DescriptorSetLayout set_layout = *set_layout_;
-    vk::raii::DescriptorSets sets(
-        r_.ctx.device,
-        vk::DescriptorSetAllocateInfo{.descriptorPool = *b->pool, .descriptorSetCount = 1, .pSetLayouts = &set_layout});
-    b->set = std::move(sets.front());
-    std::array<vk::DescriptorImageInfo, kMaps + 1> images_info;
-    for (int k = 0; k < kMaps; ++k)
-      images_info[std::size_t(k)] = vk::DescriptorImageInfo{.sampler = *b->map_sampler,
-                                                            .imageView = *b->maps[k].view,
-                                                            .imageLayout = vk::ImageLayout::eShaderReadOnlyOptimal};
-    images_info[kMaps] = vk::DescriptorImageInfo{.sampler = *b->error_sampler,
-                                                 .imageView = *b->error.view,
-                                                 .imageLayout = vk::ImageLayout::eShaderReadOnlyOptimal};
-    const vk::DescriptorBufferInfo frame_info{.buffer = *frame_.buffer, .offset = 0, .range = sizeof(FrameUniforms)};
-    const vk::DescriptorBufferInfo instance_info{
-        .buffer = *b->instances.buffer, .offset = 0, .range = sizeof(InstanceUniforms)};
-    std::vector<vk::WriteDescriptorSet> writes;
-    for (std::uint32_t k = 0; k < kMaps + 1; ++k)
-      writes.push_back(vk::WriteDescriptorSet{.dstSet = *b->set,
-                                              .dstBinding = k,
-                                              .descriptorCount = 1,
-                                              .descriptorType = vk::DescriptorType::eCombinedImageSampler,
-                                              .pImageInfo = &images_info[k]});
-    writes.push_back(vk::WriteDescriptorSet{.dstSet = *b->set,
-                                            .dstBinding = 6,
-                                            .descriptorCount = 1,
-                                            .descriptorType = vk::DescriptorType::eUniformBuffer,
-                                            .pBufferInfo = &frame_info});
-    writes.push_back(vk::WriteDescriptorSet{.dstSet = *b->set,
-                                            .dstBinding = 7,
-                                            .descriptorCount = 1,
-                                            .descriptorType = vk::DescriptorType::eUniformBuffer,
-                                            .pBufferInfo = &instance_info});
-    r_.ctx.device.updateDescriptorSets(writes, {});
+    b->pool = create_descriptor_pool(r_.ctx, {kSetBindings});
+    b->set = allocate_set(r_.ctx, b->pool, set_layout_);
+    DescriptorWriter writer(kSetBindings, *b->set);
+    for (const GpuImage& map : b->maps) writer.image(*b->map_sampler, *map.view);
+    writer.image(*b->error_sampler, *b->error.view)
+        .buffer(*frame_.buffer, sizeof(FrameUniforms))
+        .buffer(*b->instances.buffer, sizeof(InstanceUniforms))
+        .update(r_.ctx);
     return b;
   }
 
