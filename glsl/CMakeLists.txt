@@ -3,7 +3,7 @@
 # library `glsl` looks them up by name: glsl::spirv("texture_translucent.frag").
 
 set(GLSL_INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/include)
-file(GLOB GLSL_INCLUDES CONFIGURE_DEPENDS ${GLSL_INCLUDE_DIR}/*.glsl)
+file(GLOB GLSL_INCLUDES CONFIGURE_DEPENDS ${GLSL_INCLUDE_DIR}/*.glsl ${GLSL_INCLUDE_DIR}/*.inc)
 set(GLSL_OUT ${CMAKE_CURRENT_BINARY_DIR}/spirv)
 file(MAKE_DIRECTORY ${GLSL_OUT})
 
@@ -12,8 +12,10 @@ file(MAKE_DIRECTORY ${GLSL_OUT})
 # glsl/shared_constants.hpp (shared_constants.hpp.in), so the two cannot fall out of step.
 set(SHADEBAKE_SVBRDF_MAX_LIGHTS 8)      # distant and point lights of the BRDF mode
 set(SHADEBAKE_SVBRDF_MAX_INSTANCES 64)  # instances of one object in the BRDF mode
+set(SHADEBAKE_MAX_OIT_LAYERS 16)        # translucent fragments kept per pixel (k-buffer slots)
 set(GLSL_SHARED_DEFINES SVBRDF_MAX_LIGHTS=${SHADEBAKE_SVBRDF_MAX_LIGHTS}
-                        SVBRDF_MAX_INSTANCES=${SHADEBAKE_SVBRDF_MAX_INSTANCES})
+                        SVBRDF_MAX_INSTANCES=${SHADEBAKE_SVBRDF_MAX_INSTANCES}
+                        MAX_OIT_LAYERS=${SHADEBAKE_MAX_OIT_LAYERS})
 configure_file(shared_constants.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/glsl/shared_constants.hpp @ONLY)
 
 set(GLSL_HEADERS "")

@@ -10,7 +10,9 @@
 
 #include <vulkan/vulkan_raii.hpp>
 
+#include <functional>
 #include <memory>
+#include <string>
 
 namespace render {
 
@@ -71,6 +73,8 @@ struct ModeResources {
   const GpuImage& white;  // 1x1 RGBA8 sRGB (1, 1, 1, 1): no base colour texture
   const GpuImage& zero;   // 1x1 R32 float 0: no error map
   vk::Sampler default_sampler;
+  // Reports a problem that does not stop the frame (Renderer::warnings(); printed once).
+  std::function<void(const std::string&)> warn;
 };
 
 class DisplayModeRenderer {

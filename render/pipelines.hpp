@@ -3,7 +3,10 @@
 #pragma once
 
 #include "render/descriptor_writer.hpp"
+#include "render/mesh_push.hpp"
 #include "render/vulkan_context.hpp"
+
+#include "glsl/shared_constants.hpp"
 
 #include <vulkan/vulkan_raii.hpp>
 
@@ -12,16 +15,6 @@
 #include <string_view>
 
 namespace render {
-
-// Mirrors glsl/include/mesh_push.glsl.
-struct MeshPush {
-  glm::mat4 clip_from_object;
-  glm::vec4 base_color;
-  glm::vec4 alpha;    // x: opaque threshold, y: hole threshold, z: 1 = use alpha
-  glm::vec4 overlay;  // x: error heat map on, y, z: log2 of the bottom and top of its scale
-  glm::uvec4 target;  // x: framebuffer width, y: fragment slots per pixel
-};
-static_assert(sizeof(MeshPush) == 128, "push constants must fit the guaranteed 128 bytes");
 
 // The stages every mesh pipeline's push constants (MeshPush) are visible to.
 inline constexpr vk::ShaderStageFlags kMeshPushStages =
@@ -32,7 +25,9 @@ struct CompositePush {
   glm::uvec4 target;  // x: width, y: slots per pixel, z: unused, w: output flags (renderer_impl.hpp)
 };
 
-inline constexpr int kMaxOitLayers = 16;  // glsl/composite.frag kMaxLayers
+// Translucent fragments kept per pixel at most (RendererOptions::oit_layers); defined once, in
+// glsl/CMakeLists.txt.
+inline constexpr int kMaxOitLayers = glsl::kMaxOitLayers;
 
 // The descriptor sets of the mesh and composite pipelines, binding 0 first (descriptor_writer.hpp).
 namespace set_bindings {

@@ -5,6 +5,7 @@
 #include "render/window_target.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 
@@ -61,8 +62,9 @@ Renderer::Impl::Impl(const RendererOptions& o)
   Image one_zero{1, 1, 1, {0.0f}};
   zero = upload_texture(ctx, {one_zero}, vk::Format::eR32Sfloat);
   default_sampler = create_sampler(ctx, Sampler{});
-  mode_resources = std::make_unique<ModeResources>(
-      ModeResources{ctx, layouts, depth_format, samples, white, zero, *default_sampler});
+  mode_resources =
+      std::make_unique<ModeResources>(ModeResources{ctx, layouts, depth_format, samples, white, zero, *default_sampler,
+                                                    [this](const std::string& text) { warn(text); }});
   modes = create_display_modes(*mode_resources);
 
   offscreen_pass = create_output_render_pass(ctx, vk::Format::eR8G8B8A8Unorm, vk::ImageLayout::eTransferSrcOptimal);
@@ -76,6 +78,11 @@ Renderer::Impl::Impl(const RendererOptions& o)
 
 Renderer::Impl::~Impl() {
   if (*ctx.device) ctx.device.waitIdle();
+}
+
+void Renderer::Impl::warn(const std::string& text) {
+  warnings.push_back(text);
+  std::fprintf(stderr, "render: warning: %s\n", text.c_str());
 }
 
 DisplayModeRenderer* Renderer::Impl::mode_renderer(DisplayMode mode) const {
@@ -298,6 +305,7 @@ int Renderer::samples() const { return int(impl_->samples); }
 bool Renderer::validation_enabled() const { return impl_->ctx.validation; }
 std::size_t Renderer::validation_messages() const { return impl_->ctx.message_count(); }
 std::uint64_t Renderer::oit_overflow() const { return impl_->overflow_total; }
+std::vector<std::string> Renderer::warnings() const { return impl_->warnings; }
 
 void Renderer::load(const ViewScene& scene) {
   Impl& r = *impl_;

@@ -81,6 +81,9 @@ class Renderer {
   bool validation_enabled() const;
   std::size_t validation_messages() const;  // warnings and errors from the messenger so far
   std::uint64_t oit_overflow() const;       // translucent fragments dropped (slots full), all frames
+  // Problems that did not stop a frame, each reported once (and printed to stderr), e.g. more
+  // distant and point lights in a frame than the svbrdf mode shows.
+  std::vector<std::string> warnings() const;
 
   // Uploads the scene (geometry, textures, one binding per object and display mode). Replaces
   // what was loaded before.

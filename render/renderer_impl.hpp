@@ -44,6 +44,7 @@ class Renderer::Impl {
   std::vector<GpuObject> objects;
   Bounds bounds;
   std::uint64_t overflow_total = 0;
+  std::vector<std::string> warnings;  // Renderer::warnings()
 
   // Offscreen frames.
   vk::raii::RenderPass offscreen_pass{nullptr};
@@ -59,6 +60,8 @@ class Renderer::Impl {
   std::unique_ptr<WindowTarget> window;
   std::unique_ptr<UiLayer> ui;
 
+  // Records a warning and prints it (ModeResources::warn).
+  void warn(const std::string& text);
   DisplayModeRenderer* mode_renderer(DisplayMode mode) const;
   DisplayMode shown_mode(std::size_t object, const FrameView& view) const;
   bool any_translucent(const FrameView& view) const;

@@ -9,8 +9,8 @@
 // frame's passes) and the object's instance transforms (a uniform buffer per object, written once;
 // the instance index travels in MeshPush::target.z). Set 0 and the push constants are the mesh
 // layout's, so the frame's set 0 stays bound across modes.
-#include "glsl/shared_constants.hpp"
 #include "render/mode_common.hpp"
+#include "render/svbrdf_uniforms.hpp"
 
 #include <stdexcept>
 
@@ -19,21 +19,8 @@ namespace {
 
 constexpr int kMaxLights = glsl::kSvbrdfMaxLights;  // the size svbrdf_bindings.glsl is compiled with
 constexpr int kMaxInstances = glsl::kSvbrdfMaxInstances;
-
-// std140 mirrors of the shader's uniform blocks.
-struct FrameUniforms {
-  glm::vec4 eye{0.0f};
-  glm::vec4 ambient{0.0f};
-  glm::uvec4 count{0u};
-  glm::vec4 light_vector[kMaxLights]{};
-  glm::vec4 light_color[kMaxLights]{};
-};
-static_assert(sizeof(FrameUniforms) == 48 + 32 * kMaxLights);
-
-struct InstanceUniforms {
-  glm::mat4 world[kMaxInstances];
-  glm::mat4 normal[kMaxInstances];
-};
+using FrameUniforms = SvbrdfFrameUniforms;
+using InstanceUniforms = SvbrdfInstanceUniforms;
 
 constexpr int kMaps = 5;  // diffuse, specular, lobe, normal, ambient
 
@@ -61,8 +48,11 @@ constexpr DescriptorBinding kSetBindings[] = {kMap,
                                               {vk::DescriptorType::eUniformBuffer, vk::ShaderStageFlagBits::eVertex}};
 static_assert(std::size(kSetBindings) == kMaps + 3);
 
-FrameUniforms frame_uniforms(const DrawContext& frame) {
+// The frame's lights as the shader takes them; `dropped`: the distant and point lights beyond
+// the shader's kMaxLights, which it cannot show.
+FrameUniforms frame_uniforms(const DrawContext& frame, std::size_t& dropped) {
   FrameUniforms u;
+  dropped = 0;
   u.eye = glm::vec4(glm::vec3(frame.eye), 1.0f);
   std::uint32_t n = 0;
   if (frame.lights)
@@ -72,7 +62,10 @@ FrameUniforms frame_uniforms(const DrawContext& frame) {
         u.ambient += glm::vec4(c, 0.0f);
         continue;
       }
-      if (n >= std::uint32_t(kMaxLights)) continue;  // beyond the shader's array
+      if (n >= std::uint32_t(kMaxLights)) {
+        ++dropped;
+        continue;
+      }
       if (l.type == SceneLight::Type::Distant) {
         const glm::dvec3 d = glm::length(l.direction) > 0.0 ? glm::normalize(-l.direction) : glm::dvec3(0, 0, 1);
         u.light_vector[n] = glm::vec4(glm::vec3(d), 0.0f);
@@ -142,7 +135,13 @@ class SvbrdfMode : public DisplayModeRenderer {
   void record_frame_setup(const vk::raii::CommandBuffer& cmd, const DrawContext& frame) const override {
     using S = vk::PipelineStageFlagBits2;
     using A = vk::AccessFlagBits2;
-    const FrameUniforms u = frame_uniforms(frame);
+    std::size_t dropped = 0;
+    const FrameUniforms u = frame_uniforms(frame, dropped);
+    if (dropped > 0 && !warned_dropped_lights_) {
+      warned_dropped_lights_ = true;  // once: the viewer's lights change every frame
+      r_.warn("the svbrdf mode shows at most " + std::to_string(kMaxLights) + " distant and point lights; " +
+              std::to_string(dropped) + " of the frame's " + std::to_string(dropped + kMaxLights) + " are not shown");
+    }
     // The frames still in flight read the buffer before this update overwrites it (same queue).
     memory_barrier(cmd, S::eFragmentShader, A::eUniformRead, S::eCopy, A::eTransferWrite);
     cmd.updateBuffer<FrameUniforms>(*frame_.buffer, 0, u);
@@ -177,6 +176,7 @@ class SvbrdfMode : public DisplayModeRenderer {
   vk::raii::PipelineLayout layout_;
   MeshPipelines pipelines_;
   Buffer frame_;
+  mutable bool warned_dropped_lights_ = false;  // set while recording a frame (a const method)
 };
 
 }  // namespace

@@ -34,8 +34,14 @@ shadebake_test(render_image_test
 add_dependencies(render_image_test viewer)
 
 shadebake_test(render_vulkan_test
-  SOURCES validation_test.cpp frame_paths_test.cpp
-  LIBS render render_test_support)
+  SOURCES validation_test.cpp frame_paths_test.cpp svbrdf_lights_test.cpp
+  LIBS render render_test_support glsl)
+
+# The interfaces the C++ and the GLSL share (push constants, uniform blocks, array sizes), read
+# back from the compiled SPIR-V.
+shadebake_test(render_shader_interface_test
+  SOURCES shader_interface_test.cpp spirv_blocks.cpp
+  LIBS glsl glm::glm)
 
 # The demo teapot through the real bake (needs the `bake` command).
 if(TARGET bake)
