@@ -18,9 +18,11 @@ set(GLSL_SHARED_DEFINES SVBRDF_MAX_LIGHTS=${SHADEBAKE_SVBRDF_MAX_LIGHTS}
                         MAX_OIT_LAYERS=${SHADEBAKE_MAX_OIT_LAYERS})
 configure_file(shared_constants.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/glsl/shared_constants.hpp @ONLY)
 
-set(GLSL_HEADERS "")
-set(GLSL_TABLE "")
-# shadebake_glsl(<variant name> <source> [defines...])
+# Two tables: the viewer's shaders (library `glsl`, glsl::spirv) and the compute shaders that
+# only tests run to check GLSL code against its C++ twin (library `glsl_checks`,
+# glsl::check_spirv), so the viewer does not carry the latter.
+set(GLSL_TABLE PRODUCT)
+# shadebake_glsl(<variant name> <source> [defines...]): into the table named by GLSL_TABLE.
 function(shadebake_glsl variant source)
   string(MAKE_C_IDENTIFIER "spirv_${variant}" symbol)
   set(header ${GLSL_OUT}/${symbol}.h)
@@ -35,9 +37,10 @@ function(shadebake_glsl variant source)
     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${source} ${GLSL_INCLUDES}
     COMMENT "glslang: ${source} -> ${variant}"
     VERBATIM)
-  set(GLSL_HEADERS ${GLSL_HEADERS} ${header} PARENT_SCOPE)
-  set(GLSL_TABLE "${GLSL_TABLE}#include \"${symbol}.h\"\n" PARENT_SCOPE)
-  set(GLSL_ENTRIES "${GLSL_ENTRIES}    {\"${variant}\", {${symbol}, sizeof(${symbol}) / sizeof(std::uint32_t)}},\n" PARENT_SCOPE)
+  set(t ${GLSL_TABLE})
+  set(GLSL_${t}_HEADERS ${GLSL_${t}_HEADERS} ${header} PARENT_SCOPE)
+  set(GLSL_${t}_INCLUDES "${GLSL_${t}_INCLUDES}#include \"${symbol}.h\"\n" PARENT_SCOPE)
+  set(GLSL_${t}_ENTRIES "${GLSL_${t}_ENTRIES}    {\"${variant}\", {${symbol}, sizeof(${symbol}) / sizeof(std::uint32_t)}},\n" PARENT_SCOPE)
 endfunction()
 
 shadebake_glsl(mesh.vert mesh.vert)
@@ -52,18 +55,33 @@ shadebake_glsl(gltf_translucent.frag gltf.frag TRANSLUCENT)
 shadebake_glsl(lightfield.vert lightfield.vert)
 shadebake_glsl(lightfield_opaque.frag lightfield.frag)
 shadebake_glsl(lightfield_overlay_opaque.frag lightfield.frag OVERLAY)
-shadebake_glsl(lightfield_probe.comp lightfield_probe.comp)
 shadebake_glsl(svbrdf.vert svbrdf.vert)
 shadebake_glsl(svbrdf_opaque.frag svbrdf.frag)
 shadebake_glsl(svbrdf_translucent.frag svbrdf.frag TRANSLUCENT)
-shadebake_glsl(svbrdf_ward_test.comp svbrdf_ward_test.comp)
 shadebake_glsl(composite.vert composite.vert)
 shadebake_glsl(composite_opaque.frag composite.frag)
 shadebake_glsl(composite_translucent.frag composite.frag TRANSLUCENT)
 
-configure_file(spirv_table.cpp.in ${GLSL_OUT}/spirv_table.cpp @ONLY)
+set(GLSL_TABLE CHECKS)
+shadebake_glsl(lightfield_probe.comp lightfield_probe.comp)
+shadebake_glsl(svbrdf_ward_test.comp svbrdf_ward_test.comp)
 
-add_library(glsl STATIC ${GLSL_OUT}/spirv_table.cpp ${GLSL_HEADERS})
+# spirv_table.cpp.in reads GLSL_FUNCTION, GLSL_TABLE_INCLUDES and GLSL_TABLE_ENTRIES.
+set(GLSL_FUNCTION spirv)
+set(GLSL_TABLE_INCLUDES "${GLSL_PRODUCT_INCLUDES}")
+set(GLSL_TABLE_ENTRIES "${GLSL_PRODUCT_ENTRIES}")
+configure_file(spirv_table.cpp.in ${GLSL_OUT}/spirv_table.cpp @ONLY)
+set(GLSL_FUNCTION check_spirv)
+set(GLSL_TABLE_INCLUDES "${GLSL_CHECKS_INCLUDES}")
+set(GLSL_TABLE_ENTRIES "${GLSL_CHECKS_ENTRIES}")
+configure_file(spirv_table.cpp.in ${GLSL_OUT}/check_spirv_table.cpp @ONLY)
+
+add_library(glsl STATIC ${GLSL_OUT}/spirv_table.cpp ${GLSL_PRODUCT_HEADERS})
 target_include_directories(glsl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.. ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_include_directories(glsl PRIVATE ${GLSL_OUT})
 target_link_libraries(glsl PRIVATE project_options)
+
+# Not linked to `glsl`: it only shares glsl/spirv.hpp.
+add_library(glsl_checks STATIC ${GLSL_OUT}/check_spirv_table.cpp ${GLSL_CHECKS_HEADERS})
+target_include_directories(glsl_checks PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.. PRIVATE ${GLSL_OUT})
+target_link_libraries(glsl_checks PRIVATE project_options)

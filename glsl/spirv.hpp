@@ -11,4 +11,8 @@ namespace glsl {
 // std::out_of_range for an unknown name.
 std::span<const std::uint32_t> spirv(std::string_view variant);
 
+// The SPIR-V of the compute shaders that only tests run (library glsl_checks, not in the viewer):
+// "lightfield_probe.comp", "svbrdf_ward_test.comp".
+std::span<const std::uint32_t> check_spirv(std::string_view variant);
+
 }  // namespace glsl

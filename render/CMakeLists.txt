@@ -22,18 +22,17 @@ add_library(render STATIC
   display_modes.cpp
   texture_mode.cpp
   lightfield_mode.cpp
-  lightfield_probe.cpp
   gltf_mode.cpp
   svbrdf_mode.cpp
-  svbrdf_glsl_check.cpp
   frame_target.cpp
   renderer.cpp
   window_target.cpp
   ui_layer.cpp)
 target_precompile_headers(render PRIVATE pch.hpp)
 # Vulkan-Hpp's structs as plain aggregates, built with C++20 designated initialisers (the field
-# names say what each value is); every translation unit of the library sees the same definition.
-target_compile_definitions(render PRIVATE VULKAN_HPP_NO_CONSTRUCTORS)
+# names say what each value is). PUBLIC: every file that includes the library's internal headers
+# (tests/render_hooks does) must see the same structs.
+target_compile_definitions(render PUBLIC VULKAN_HPP_NO_CONSTRUCTORS)
 target_link_libraries(render
   PUBLIC render_scene Vulkan::Headers
   PRIVATE glsl PkgConfig::OIIO PkgConfig::IMGUI Vulkan::Vulkan project_options)  # libimgui.a needs libvulkan after it

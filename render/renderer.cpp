@@ -446,11 +446,4 @@ WindowFrameResult Renderer::draw_window_frame(const FrameView& view, int width, 
 
 void Renderer::wait_idle() { impl_->ctx.device.waitIdle(); }
 
-void Renderer::provoke_validation_message_for_test() {
-  // samplerAnisotropy was not enabled at device creation, so anisotropyEnable = VK_TRUE is
-  // invalid usage (VUID-VkSamplerCreateInfo-anisotropyEnable-01070); drivers accept it harmlessly.
-  const vk::SamplerCreateInfo info{.anisotropyEnable = VK_TRUE, .maxAnisotropy = 2.0f};
-  vk::raii::Sampler sampler(impl_->ctx.device, info);
-}
-
 }  // namespace render

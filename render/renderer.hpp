@@ -112,13 +112,10 @@ class Renderer {
                                       const std::filesystem::path* screenshot = nullptr);
   void wait_idle();
 
-  // Makes one deliberate invalid Vulkan call (a sampler with anisotropy while the feature is
-  // off), so tests can prove that the validation layer is active and its messages are counted.
-  void provoke_validation_message_for_test();
-
   class Impl;
 
  private:
+  friend struct RendererTestHooks;  // tests/render_hooks: calls on the device no product code makes
   std::unique_ptr<Impl> impl_;
 };
 

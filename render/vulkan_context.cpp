@@ -253,11 +253,4 @@ vk::Format VulkanContext::depth_format() const {
   throw std::runtime_error("the device supports no depth attachment format");
 }
 
-void VulkanContext::inject_test_message(const char* text) const {
-  if (!validation) return;
-  const vk::DebugUtilsMessengerCallbackDataEXT data{.pMessage = text};
-  instance.submitDebugUtilsMessageEXT(vk::DebugUtilsMessageSeverityFlagBitsEXT::eWarning,
-                                      vk::DebugUtilsMessageTypeFlagBitsEXT::eGeneral, data);
-}
-
 }  // namespace render

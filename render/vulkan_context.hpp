@@ -52,10 +52,6 @@ class VulkanContext {
   // A depth format usable as a depth attachment.
   vk::Format depth_format() const;
 
-  // Sends a message through the messenger, as the validation layer would (tests use it to prove
-  // that messages are counted).
-  void inject_test_message(const char* text) const;
-
  private:
   static VKAPI_ATTR VkBool32 VKAPI_CALL on_message(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                                    VkDebugUtilsMessageTypeFlagsEXT types,

@@ -15,7 +15,7 @@
 
 #include "lightfield/container.hpp"
 #include "lightfield/quadrilinear.hpp"
-#include "render/lightfield_probe.hpp"
+#include "lightfield_probe.hpp"
 
 namespace lightfield {
 namespace {

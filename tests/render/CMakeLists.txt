@@ -35,7 +35,7 @@ add_dependencies(render_image_test viewer)
 
 shadebake_test(render_vulkan_test
   SOURCES validation_test.cpp frame_paths_test.cpp svbrdf_lights_test.cpp
-  LIBS render render_test_support glsl)
+  LIBS render render_test_hooks render_test_support glsl)
 
 # The interfaces the C++ and the GLSL share (push constants, uniform blocks, array sizes), read
 # back from the compiled SPIR-V.

@@ -3,6 +3,7 @@
 #include "test_scenes.hpp"
 
 #include "render/renderer.hpp"
+#include "renderer_hooks.hpp"
 #include "render/view_scene.hpp"
 
 #include <gtest/gtest.h>
@@ -37,7 +38,7 @@ TEST(Validation, CleanFramesCountNothingAndInvalidCallsCount) {
     EXPECT_EQ(img.pixels.size(), 64u * 48u * 4u);
   }
   EXPECT_EQ(renderer.validation_messages(), 0u);
-  renderer.provoke_validation_message_for_test();
+  render::RendererTestHooks::provoke_validation_message(renderer);
   EXPECT_GE(renderer.validation_messages(), 1u);
 }
 

@@ -15,7 +15,7 @@ endforeach()
 
 # The viewer's GLSL Ward evaluation against the CPU one, on the Vulkan device.
 if(TARGET render)
-  shadebake_test(svbrdf_glsl_test SOURCES glsl_ward_test.cpp LIBS bake_svbrdf render)
+  shadebake_test(svbrdf_glsl_test SOURCES glsl_ward_test.cpp LIBS bake_svbrdf render_test_hooks)
 endif()
 
 # BRDF-mode renderings of the bumpmap and wood teapots against a CPU reference that

@@ -12,7 +12,7 @@
 // legitimately fall on different sides there.
 #include "svbrdf/ward.hpp"
 
-#include "render/svbrdf_glsl_check.hpp"
+#include "svbrdf_glsl_check.hpp"
 
 #include <gtest/gtest.h>
 

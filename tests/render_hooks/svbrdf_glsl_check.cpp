@@ -1,10 +1,12 @@
-#include "render/svbrdf_glsl_check.hpp"
+#include "svbrdf_glsl_check.hpp"
 
 #include "glsl/spirv.hpp"
 #include "render/gpu_resources.hpp"
 #include "render/vulkan_context.hpp"
 
+#include <array>
 #include <cstring>
+#include <span>
 #include <stdexcept>
 
 namespace render {
@@ -39,7 +41,7 @@ WardGlslResult run_ward_glsl(const std::vector<float>& cases, bool validation) {
                                                                                    .pSetLayouts = &raw_layout,
                                                                                    .pushConstantRangeCount = 1,
                                                                                    .pPushConstantRanges = &push});
-    const std::span<const std::uint32_t> words = glsl::spirv("svbrdf_ward_test.comp");
+    const std::span<const std::uint32_t> words = glsl::check_spirv("svbrdf_ward_test.comp");
     const vk::raii::ShaderModule module(
         ctx.device,
         vk::ShaderModuleCreateInfo{.codeSize = words.size() * sizeof(std::uint32_t), .pCode = words.data()});

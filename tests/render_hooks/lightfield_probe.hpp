@@ -1,6 +1,7 @@
 // The GLSL light-field lookup (glsl/include/lightfield_lookup.glsl, the same code the display mode
 // runs per fragment) applied to given rays in a compute shader, headless: how the tests compare it
-// with the CPU lookup (bake/lightfield/quadrilinear.hpp). No Vulkan in this header.
+// with the CPU lookup (bake/lightfield/quadrilinear.hpp). No Vulkan in this header. Test support
+// (tests/render_hooks), not in the viewer.
 #pragma once
 
 #include "lightfield/container.hpp"

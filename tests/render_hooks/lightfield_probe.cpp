@@ -1,10 +1,14 @@
-#include "render/lightfield_probe.hpp"
+#include "lightfield_probe.hpp"
 
 #include "render/lightfield_gpu.hpp"
 
 #include "glsl/spirv.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cstring>
+#include <span>
+#include <stdexcept>
 
 namespace render {
 
@@ -51,7 +55,7 @@ LightFieldProbeResult probe_lightfield_lookups(const lightfield::LightFieldFile&
                                                                                    .pSetLayouts = &raw_layout,
                                                                                    .pushConstantRangeCount = 1,
                                                                                    .pPushConstantRanges = &push});
-    const std::span<const std::uint32_t> words = glsl::spirv("lightfield_probe.comp");
+    const std::span<const std::uint32_t> words = glsl::check_spirv("lightfield_probe.comp");
     const vk::raii::ShaderModule module(
         ctx.device,
         vk::ShaderModuleCreateInfo{.codeSize = words.size() * sizeof(std::uint32_t), .pCode = words.data()});

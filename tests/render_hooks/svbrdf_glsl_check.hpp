@@ -1,6 +1,6 @@
 // Runs the GLSL Ward evaluation (glsl/include/ward.glsl, through glsl/svbrdf_ward_test.comp) on
 // the GPU for given inputs, so a test can compare it with the CPU formula (bake/svbrdf/ward.hpp).
-// This header does not include Vulkan.
+// This header does not include Vulkan. Test support (tests/render_hooks), not in the viewer.
 #pragma once
 
 #include <cstddef>
