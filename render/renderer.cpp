@@ -52,7 +52,7 @@ ContextOptions context_options(const RendererOptions& o) {
 }  // namespace
 
 Renderer::Impl::Impl(const RendererOptions& o)
-    : options(o), ctx(context_options(o)), layouts(create_pipeline_layouts(ctx, scene_color_format(ctx))) {
+    : options(o), ctx(context_options(o)), layouts_(create_pipeline_layouts(ctx, scene_color_format(ctx))) {
   if (o.oit_layers < 1 || o.oit_layers > kMaxOitLayers)
     throw std::invalid_argument("translucent layers must be between 1 and " + std::to_string(kMaxOitLayers));
   depth_format = ctx.depth_format();
@@ -63,12 +63,12 @@ Renderer::Impl::Impl(const RendererOptions& o)
   zero = upload_texture(ctx, {one_zero}, vk::Format::eR32Sfloat);
   default_sampler = create_sampler(ctx, Sampler{});
   mode_resources =
-      std::make_unique<ModeResources>(ModeResources{ctx, layouts, depth_format, samples, white, zero, *default_sampler,
+      std::make_unique<ModeResources>(ModeResources{ctx, layouts_, depth_format, samples, white, zero, *default_sampler,
                                                     [this](const std::string& text) { warn(text); }});
   modes = create_display_modes(*mode_resources);
 
   offscreen_pass = create_output_render_pass(ctx, vk::Format::eR8G8B8A8Unorm, vk::ImageLayout::eTransferSrcOptimal);
-  offscreen_composite = create_composite_pipelines(ctx, layouts, offscreen_pass);
+  offscreen_composite = create_composite_pipelines(ctx, layouts_, offscreen_pass);
   offscreen_cmd = allocate_command_buffer(ctx);
   offscreen_fence = vk::raii::Fence(ctx.device, vk::FenceCreateInfo{});
   if (ctx.properties.limits.timestampComputeAndGraphics)
@@ -162,7 +162,7 @@ void Renderer::Impl::record_scene(const vk::raii::CommandBuffer& cmd, FrameTarge
   frame.error_overlay = view.error_overlay;
   frame.error_range_log2 = view.error_range_log2;
   frame.frame_set = *t.frame_set;
-  frame.layout = *layouts.mesh;
+  frame.layout = *layouts_.mesh;
   frame.eye = view.camera.eye();
   frame.lights = &view.lights;
   for (const auto& m : modes) m->record_frame_setup(cmd, frame);
@@ -173,7 +173,7 @@ void Renderer::Impl::record_scene(const vk::raii::CommandBuffer& cmd, FrameTarge
   auto draw_all = [&](Pass pass) {
     cmd.setViewport(0, viewport);
     cmd.setScissor(0, area);
-    cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *layouts.mesh, 0, *t.frame_set, {});
+    cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *layouts_.mesh, 0, *t.frame_set, {});
     for (std::size_t i = 0; i < objects.size(); ++i) {
       const GpuObject& o = objects[i];
       const DisplayMode mode = shown_mode(i, view);
@@ -255,9 +255,9 @@ void Renderer::Impl::record_output(const vk::raii::CommandBuffer& cmd, const Fra
                                   .minDepth = 0.0f,
                                   .maxDepth = 1.0f});
   cmd.setScissor(0, area);
-  cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *layouts.composite, 0, *t.composite_set, {});
+  cmd.bindDescriptorSets(vk::PipelineBindPoint::eGraphics, *layouts_.composite, 0, *t.composite_set, {});
   const CompositePush push{glm::uvec4(t.extent.width, t.oit_layers, 0u, output_flags)};
-  cmd.pushConstants<CompositePush>(*layouts.composite, vk::ShaderStageFlagBits::eFragment, 0, push);
+  cmd.pushConstants<CompositePush>(*layouts_.composite, vk::ShaderStageFlagBits::eFragment, 0, push);
   cmd.draw(3, 1, 0, 0);
   if (with_ui && ui) ui->record(cmd);
   cmd.endRenderPass();
@@ -271,6 +271,14 @@ void Renderer::Impl::record_ui_pass(const vk::raii::CommandBuffer& cmd, vk::Rend
       vk::SubpassContents::eInline);
   if (ui) ui->record(cmd);
   cmd.endRenderPass();
+}
+
+std::unique_ptr<FrameTarget> Renderer::Impl::create_frame_target(vk::Extent2D extent) const {
+  return std::make_unique<FrameTarget>(ctx, layouts_, extent, samples, depth_format, oit_layers_needed());
+}
+
+void Renderer::Impl::set_ui_image_count(std::uint32_t count) {
+  if (ui) ui->set_image_count(count);
 }
 
 void Renderer::Impl::collect_overflow(FrameTarget& t) {
@@ -351,8 +359,7 @@ RgbaImage Renderer::render_offscreen(const FrameView& view, int width, int heigh
   const vk::Extent2D ext{std::uint32_t(width), std::uint32_t(height)};
   if (!r.offscreen_target || r.offscreen_target->extent != ext) {
     r.ctx.device.waitIdle();
-    r.offscreen_target =
-        std::make_unique<FrameTarget>(r.ctx, r.layouts, ext, r.samples, r.depth_format, r.oit_layers_needed());
+    r.offscreen_target = r.create_frame_target(ext);
     r.offscreen_output = std::make_unique<OffscreenOutput>(r.ctx, ext, r.offscreen_pass);
   }
   FrameTarget& t = *r.offscreen_target;
@@ -406,7 +413,7 @@ RgbaImage Renderer::render_offscreen(const FrameView& view, int width, int heigh
   image.height = height;
   const auto* mapped = static_cast<const std::uint8_t*>(out.readback.mapped);
   image.pixels.assign(mapped, mapped + std::size_t(width) * std::size_t(height) * 4);  // one pass, no zero fill
-  if (!composite && r.layouts.scene_color_format == vk::Format::eB8G8R8A8Srgb)
+  if (!composite && r.layouts_.scene_color_format == vk::Format::eB8G8R8A8Srgb)
     for (std::size_t i = 0; i < image.pixels.size(); i += 4) std::swap(image.pixels[i], image.pixels[i + 2]);
   return image;
 }
@@ -419,7 +426,7 @@ void Renderer::init_ui(int width, int height) {
   if (!*r.ctx.surface) throw std::logic_error("init_ui needs a window (RendererOptions::create_surface)");
   if (!r.window)
     r.window = std::make_unique<WindowTarget>(
-        r, vk::Extent2D{std::uint32_t(std::max(width, 1)), std::uint32_t(std::max(height, 1))});
+        r, r.options.vsync, vk::Extent2D{std::uint32_t(std::max(width, 1)), std::uint32_t(std::max(height, 1))});
   r.ui = std::make_unique<UiLayer>(r.ctx, r.window->render_pass(), r.window->image_count());
 }
 
@@ -439,7 +446,7 @@ WindowFrameResult Renderer::draw_window_frame(const FrameView& view, int width, 
   const vk::Extent2D size{std::uint32_t(std::max(width, 0)), std::uint32_t(std::max(height, 0))};
   if (!r.window) {
     if (size.width == 0 || size.height == 0) return {};
-    r.window = std::make_unique<WindowTarget>(r, size);
+    r.window = std::make_unique<WindowTarget>(r, r.options.vsync, size);
   }
   return r.window->draw(view, size, screenshot);
 }

@@ -1,7 +1,6 @@
 #include "render/window_target.hpp"
 
 #include "render/image.hpp"
-#include "render/ui_layer.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -34,13 +33,13 @@ vk::Format srgb_twin(vk::Format unorm) {
   }
 }
 
-WindowTarget::WindowTarget(Renderer::Impl& r, vk::Extent2D size) : r_(r) {
-  const VulkanContext& ctx = r_.ctx;
+WindowTarget::WindowTarget(FrameRecorder& r, bool vsync, vk::Extent2D size) : r_(r) {
+  const VulkanContext& ctx = r_.context();
   format_ = choose_surface_format(ctx);
   const auto modes = ctx.physical.getSurfacePresentModesKHR(*ctx.surface);
   auto has = [&](vk::PresentModeKHR m) { return std::find(modes.begin(), modes.end(), m) != modes.end(); };
   present_mode_ = vk::PresentModeKHR::eFifo;  // always available
-  if (!r_.options.vsync) {
+  if (!vsync) {
     if (has(vk::PresentModeKHR::eMailbox))
       present_mode_ = vk::PresentModeKHR::eMailbox;
     else if (has(vk::PresentModeKHR::eImmediate))
@@ -48,7 +47,7 @@ WindowTarget::WindowTarget(Renderer::Impl& r, vk::Extent2D size) : r_(r) {
   }
   render_pass_ = create_output_render_pass(ctx, format_.format, vk::ImageLayout::ePresentSrcKHR);
   ui_pass_ = create_output_render_pass(ctx, format_.format, vk::ImageLayout::ePresentSrcKHR, true);
-  composite_ = create_composite_pipelines(ctx, r_.layouts, render_pass_);
+  composite_ = create_composite_pipelines(ctx, r_.layouts(), render_pass_);
   for (InFlight& f : frames_) {
     vk::raii::CommandBuffers buffers(
         ctx.device,
@@ -62,11 +61,11 @@ WindowTarget::WindowTarget(Renderer::Impl& r, vk::Extent2D size) : r_(r) {
 }
 
 WindowTarget::~WindowTarget() {
-  if (*r_.ctx.device) r_.ctx.device.waitIdle();
+  if (*r_.context().device) r_.context().device.waitIdle();
 }
 
 void WindowTarget::create_swapchain(vk::Extent2D size) {
-  const VulkanContext& ctx = r_.ctx;
+  const VulkanContext& ctx = r_.context();
   ctx.device.waitIdle();
   const vk::SurfaceCapabilitiesKHR caps = ctx.physical.getSurfaceCapabilitiesKHR(*ctx.surface);
   vk::Extent2D extent = caps.currentExtent;
@@ -80,7 +79,7 @@ void WindowTarget::create_swapchain(vk::Extent2D size) {
   // The frame's colour image has the swapchain's bytes in sRGB encoding (renderer.cpp), so a copy
   // is the whole output pass when nothing translucent is shown.
   can_copy_in_ = bool(caps.supportedUsageFlags & vk::ImageUsageFlagBits::eTransferDst) &&
-                 srgb_twin(format_.format) == r_.layouts.scene_color_format;
+                 srgb_twin(format_.format) == r_.layouts().scene_color_format;
   vk::ImageUsageFlags usage = vk::ImageUsageFlagBits::eColorAttachment;
   if (can_copy_) usage |= vk::ImageUsageFlagBits::eTransferSrc;
   if (can_copy_in_) usage |= vk::ImageUsageFlagBits::eTransferDst;
@@ -131,19 +130,17 @@ void WindowTarget::create_swapchain(vk::Extent2D size) {
   }
   rendered_.clear();
   for (std::size_t i = 0; i < images_.size(); ++i) rendered_.emplace_back(ctx.device, vk::SemaphoreCreateInfo{});
-  if (!target_ || target_->extent != extent)
-    target_ =
-        std::make_unique<FrameTarget>(ctx, r_.layouts, extent, r_.samples, r_.depth_format, r_.oit_layers_needed());
+  if (!target_ || target_->extent != extent) target_ = r_.create_frame_target(extent);
   if (can_copy_)
     screenshot_buffer_ = create_buffer(ctx, vk::DeviceSize(extent.width) * extent.height * 4,
                                        vk::BufferUsageFlagBits::eTransferDst, true);
-  if (r_.ui) r_.ui->set_image_count(std::uint32_t(images_.size()));
+  r_.set_ui_image_count(std::uint32_t(images_.size()));
   rebuild_ = false;
 }
 
 WindowFrameResult WindowTarget::draw(const FrameView& view, vk::Extent2D size,
                                      const std::filesystem::path* screenshot) {
-  const VulkanContext& ctx = r_.ctx;
+  const VulkanContext& ctx = r_.context();
   if (size.width == 0 || size.height == 0) return {};  // minimised
   if (rebuild_ || size != extent_) create_swapchain(size);
 

@@ -2,7 +2,9 @@
 // the acquired swapchain image, Dear ImGui on top, two frames in flight. Internal to render/.
 #pragma once
 
-#include "render/renderer_impl.hpp"
+#include "render/frame_recorder.hpp"
+
+#include <array>
 
 namespace render {
 
@@ -16,7 +18,8 @@ vk::Format srgb_twin(vk::Format unorm);
 
 class WindowTarget {
  public:
-  WindowTarget(Renderer::Impl& renderer, vk::Extent2D size);
+  // vsync: present in FIFO order (else mailbox or immediate where the surface offers them).
+  WindowTarget(FrameRecorder& renderer, bool vsync, vk::Extent2D size);
   ~WindowTarget();
 
   WindowFrameResult draw(const FrameView& view, vk::Extent2D size, const std::filesystem::path* screenshot);
@@ -32,7 +35,7 @@ class WindowTarget {
 
   static constexpr std::size_t kFramesInFlight = 2;
 
-  Renderer::Impl& r_;
+  FrameRecorder& r_;
   vk::SurfaceFormatKHR format_;
   vk::PresentModeKHR present_mode_ = vk::PresentModeKHR::eFifo;
   bool can_copy_ = false;  // swapchain images can be copied from (screenshots)
