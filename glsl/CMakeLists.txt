@@ -1,6 +1,7 @@
 # GLSL compiled to SPIR-V at build time by glslang (glslangValidator), so a shader error fails the
 # build. Each variant becomes a C header with a uint32_t array (glslangValidator --vn), and the
-# library `glsl` looks them up by name: glsl::spirv("texture_translucent.frag").
+# library `glsl` looks them up by name: glsl::spirv("texture_translucent.frag") (the tests' compute
+# checks: glsl_checks, glsl::check_spirv).
 
 set(GLSL_INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/include)
 file(GLOB GLSL_INCLUDES CONFIGURE_DEPENDS ${GLSL_INCLUDE_DIR}/*.glsl ${GLSL_INCLUDE_DIR}/*.inc)

@@ -1,5 +1,6 @@
-// Set 1 of display mode "svbrdf" (render/svbrdf_mode.cpp mirrors it): the object's parameter maps,
-// its fit-error map, the frame's lights and the object's instance transforms.
+// Set 1 of display mode "svbrdf" (its bindings listed in render/svbrdf_mode.cpp, its uniform blocks
+// in render/svbrdf_uniforms.hpp): the object's parameter maps, its fit-error map, the frame's lights
+// and the object's instance transforms.
 layout(set = 1, binding = 0) uniform sampler2D diffuse_map;   // rho_d, A = coverage
 layout(set = 1, binding = 1) uniform sampler2D specular_map;  // rho_s
 layout(set = 1, binding = 2) uniform sampler2D lobe_map;      // a_t, a_b, psi
