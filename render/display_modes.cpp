@@ -53,7 +53,7 @@ MeshPush base_push(const DrawContext& frame, const MeshInstance& instance) {
 
 void draw_primitive(const vk::raii::CommandBuffer& cmd, const GpuPrimitive& p, bool double_sided) {
   cmd.setCullMode(double_sided ? vk::CullModeFlagBits::eNone : vk::CullModeFlagBits::eBack);
-  cmd.bindVertexBuffers(0, *p.vertices.buffer, vk::DeviceSize(0));
+  cmd.bindVertexBuffers(0, *p.vertices.buffer, vk::DeviceSize{0});
   if (p.indexed) {
     cmd.bindIndexBuffer(*p.indices.buffer, 0, p.index_type);
     cmd.drawIndexed(p.count, 1, 0, 0, 0);
@@ -63,25 +63,15 @@ void draw_primitive(const vk::raii::CommandBuffer& cmd, const GpuPrimitive& p, b
 }
 
 vk::raii::DescriptorPool create_set_pool(const VulkanContext& ctx, std::uint32_t sets) {
-  const vk::DescriptorPoolSize size(vk::DescriptorType::eCombinedImageSampler, 2 * sets);
-  return vk::raii::DescriptorPool(
-      ctx.device, vk::DescriptorPoolCreateInfo(vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, sets, size));
+  return create_descriptor_pool(ctx, {set_bindings::kMaterial}, sets);
 }
 
 vk::raii::DescriptorSet create_material_set(const VulkanContext& ctx, const PipelineLayouts& layouts,
                                             const vk::raii::DescriptorPool& pool, vk::ImageView colour,
                                             vk::Sampler colour_sampler, vk::ImageView error,
                                             vk::Sampler error_sampler) {
-  const vk::DescriptorSetLayout layout = *layouts.material;
-  vk::raii::DescriptorSets sets(ctx.device, vk::DescriptorSetAllocateInfo(*pool, layout));
-  vk::raii::DescriptorSet set = std::move(sets.front());
-  const vk::DescriptorImageInfo images[2] = {
-      vk::DescriptorImageInfo(colour_sampler, colour, vk::ImageLayout::eShaderReadOnlyOptimal),
-      vk::DescriptorImageInfo(error_sampler, error, vk::ImageLayout::eShaderReadOnlyOptimal)};
-  const std::array<vk::WriteDescriptorSet, 2> writes = {
-      vk::WriteDescriptorSet(*set, 0, 0, vk::DescriptorType::eCombinedImageSampler, images[0]),
-      vk::WriteDescriptorSet(*set, 1, 0, vk::DescriptorType::eCombinedImageSampler, images[1])};
-  ctx.device.updateDescriptorSets(writes, {});
+  vk::raii::DescriptorSet set = allocate_set(ctx, pool, layouts.material);
+  DescriptorWriter(set_bindings::kMaterial, *set).image(colour_sampler, colour).image(error_sampler, error).update(ctx);
   return set;
 }
 

@@ -81,6 +81,9 @@ class Renderer {
   bool validation_enabled() const;
   std::size_t validation_messages() const;  // warnings and errors from the messenger so far
   std::uint64_t oit_overflow() const;       // translucent fragments dropped (slots full), all frames
+  // Problems that did not stop a frame, each reported once (and printed to stderr), e.g. more
+  // distant and point lights in a frame than the svbrdf mode shows.
+  std::vector<std::string> warnings() const;
 
   // Uploads the scene (geometry, textures, one binding per object and display mode). Replaces
   // what was loaded before.
@@ -109,13 +112,10 @@ class Renderer {
                                       const std::filesystem::path* screenshot = nullptr);
   void wait_idle();
 
-  // Makes one deliberate invalid Vulkan call (a sampler with anisotropy while the feature is
-  // off), so tests can prove that the validation layer is active and its messages are counted.
-  void provoke_validation_message_for_test();
-
   class Impl;
 
  private:
+  friend struct RendererTestHooks;  // tests/render_hooks: calls on the device no product code makes
   std::unique_ptr<Impl> impl_;
 };
 

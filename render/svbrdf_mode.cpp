@@ -9,8 +9,8 @@
 // frame's passes) and the object's instance transforms (a uniform buffer per object, written once;
 // the instance index travels in MeshPush::target.z). Set 0 and the push constants are the mesh
 // layout's, so the frame's set 0 stays bound across modes.
-#include "glsl/shared_constants.hpp"
 #include "render/mode_common.hpp"
+#include "render/svbrdf_uniforms.hpp"
 
 #include <stdexcept>
 
@@ -19,21 +19,8 @@ namespace {
 
 constexpr int kMaxLights = glsl::kSvbrdfMaxLights;  // the size svbrdf_bindings.glsl is compiled with
 constexpr int kMaxInstances = glsl::kSvbrdfMaxInstances;
-
-// std140 mirrors of the shader's uniform blocks.
-struct FrameUniforms {
-  glm::vec4 eye{0.0f};
-  glm::vec4 ambient{0.0f};
-  glm::uvec4 count{0u};
-  glm::vec4 light_vector[kMaxLights]{};
-  glm::vec4 light_color[kMaxLights]{};
-};
-static_assert(sizeof(FrameUniforms) == 48 + 32 * kMaxLights);
-
-struct InstanceUniforms {
-  glm::mat4 world[kMaxInstances];
-  glm::mat4 normal[kMaxInstances];
-};
+using FrameUniforms = SvbrdfFrameUniforms;
+using InstanceUniforms = SvbrdfInstanceUniforms;
 
 constexpr int kMaps = 5;  // diffuse, specular, lobe, normal, ambient
 
@@ -49,25 +36,23 @@ class SvbrdfBinding : public ModeBinding {
   bool see_through = false;
 };
 
-vk::raii::DescriptorSetLayout create_set_layout(const VulkanContext& ctx) {
-  const auto frag = vk::ShaderStageFlagBits::eFragment;
-  std::vector<vk::DescriptorSetLayoutBinding> b;
-  for (std::uint32_t i = 0; i < kMaps + 1; ++i) b.emplace_back(i, vk::DescriptorType::eCombinedImageSampler, 1, frag);
-  b.emplace_back(6, vk::DescriptorType::eUniformBuffer, 1, frag);
-  b.emplace_back(7, vk::DescriptorType::eUniformBuffer, 1, vk::ShaderStageFlagBits::eVertex);
-  return vk::raii::DescriptorSetLayout(ctx.device, vk::DescriptorSetLayoutCreateInfo({}, b));
-}
+// Set 1, binding 0 first: the maps, the error map, the frame's lights, the instance transforms.
+constexpr DescriptorBinding kMap{vk::DescriptorType::eCombinedImageSampler, vk::ShaderStageFlagBits::eFragment};
+constexpr DescriptorBinding kSetBindings[] = {kMap,
+                                              kMap,
+                                              kMap,
+                                              kMap,
+                                              kMap,
+                                              kMap,
+                                              {vk::DescriptorType::eUniformBuffer, vk::ShaderStageFlagBits::eFragment},
+                                              {vk::DescriptorType::eUniformBuffer, vk::ShaderStageFlagBits::eVertex}};
+static_assert(std::size(kSetBindings) == kMaps + 3);
 
-vk::raii::PipelineLayout create_layout(const VulkanContext& ctx, const PipelineLayouts& layouts,
-                                       const vk::raii::DescriptorSetLayout& material) {
-  const std::array<vk::DescriptorSetLayout, 2> sets = {*layouts.frame, *material};
-  const vk::PushConstantRange push(vk::ShaderStageFlagBits::eVertex | vk::ShaderStageFlagBits::eFragment, 0,
-                                   sizeof(MeshPush));
-  return vk::raii::PipelineLayout(ctx.device, vk::PipelineLayoutCreateInfo({}, sets, push));
-}
-
-FrameUniforms frame_uniforms(const DrawContext& frame) {
+// The frame's lights as the shader takes them; `dropped`: the distant and point lights beyond
+// the shader's kMaxLights, which it cannot show.
+FrameUniforms frame_uniforms(const DrawContext& frame, std::size_t& dropped) {
   FrameUniforms u;
+  dropped = 0;
   u.eye = glm::vec4(glm::vec3(frame.eye), 1.0f);
   std::uint32_t n = 0;
   if (frame.lights)
@@ -77,7 +62,10 @@ FrameUniforms frame_uniforms(const DrawContext& frame) {
         u.ambient += glm::vec4(c, 0.0f);
         continue;
       }
-      if (n >= std::uint32_t(kMaxLights)) continue;  // beyond the shader's array
+      if (n >= std::uint32_t(kMaxLights)) {
+        ++dropped;
+        continue;
+      }
       if (l.type == SceneLight::Type::Distant) {
         const glm::dvec3 d = glm::length(l.direction) > 0.0 ? glm::normalize(-l.direction) : glm::dvec3(0, 0, 1);
         u.light_vector[n] = glm::vec4(glm::vec3(d), 0.0f);
@@ -94,7 +82,9 @@ FrameUniforms frame_uniforms(const DrawContext& frame) {
 class SvbrdfMode : public DisplayModeRenderer {
  public:
   explicit SvbrdfMode(const ModeResources& r)
-      : r_(r), set_layout_(create_set_layout(r.ctx)), layout_(create_layout(r.ctx, r.layouts, set_layout_)) {
+      : r_(r),
+        set_layout_(create_set_layout(r.ctx, kSetBindings)),
+        layout_(create_mesh_layout(r.ctx, r.layouts, *set_layout_)) {
     MeshPipelineDesc d{"svbrdf.vert", "svbrdf_opaque.frag", "svbrdf_translucent.frag", r.depth_format, r.samples};
     d.layout = *layout_;
     d.normals = true;
@@ -131,34 +121,27 @@ class SvbrdfMode : public DisplayModeRenderer {
     }
     b->instances = upload_buffer(r_.ctx, &inst, sizeof inst, vk::BufferUsageFlagBits::eUniformBuffer);
 
-    const std::array<vk::DescriptorPoolSize, 2> sizes = {
-        vk::DescriptorPoolSize(vk::DescriptorType::eCombinedImageSampler, kMaps + 1),
-        vk::DescriptorPoolSize(vk::DescriptorType::eUniformBuffer, 2)};
-    b->pool = vk::raii::DescriptorPool(
-        r_.ctx.device, vk::DescriptorPoolCreateInfo(vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, 1, sizes));
-    vk::raii::DescriptorSets sets(r_.ctx.device, vk::DescriptorSetAllocateInfo(*b->pool, *set_layout_));
-    b->set = std::move(sets.front());
-    std::array<vk::DescriptorImageInfo, kMaps + 1> images_info;
-    for (int k = 0; k < kMaps; ++k)
-      images_info[std::size_t(k)] =
-          vk::DescriptorImageInfo(*b->map_sampler, *b->maps[k].view, vk::ImageLayout::eShaderReadOnlyOptimal);
-    images_info[kMaps] =
-        vk::DescriptorImageInfo(*b->error_sampler, *b->error.view, vk::ImageLayout::eShaderReadOnlyOptimal);
-    const vk::DescriptorBufferInfo frame_info(*frame_.buffer, 0, sizeof(FrameUniforms));
-    const vk::DescriptorBufferInfo instance_info(*b->instances.buffer, 0, sizeof(InstanceUniforms));
-    std::vector<vk::WriteDescriptorSet> writes;
-    for (std::uint32_t k = 0; k < kMaps + 1; ++k)
-      writes.emplace_back(*b->set, k, 0, vk::DescriptorType::eCombinedImageSampler, images_info[k]);
-    writes.push_back(vk::WriteDescriptorSet(*b->set, 6, 0, vk::DescriptorType::eUniformBuffer, {}, frame_info));
-    writes.push_back(vk::WriteDescriptorSet(*b->set, 7, 0, vk::DescriptorType::eUniformBuffer, {}, instance_info));
-    r_.ctx.device.updateDescriptorSets(writes, {});
+    b->pool = create_descriptor_pool(r_.ctx, {kSetBindings});
+    b->set = allocate_set(r_.ctx, b->pool, set_layout_);
+    DescriptorWriter writer(kSetBindings, *b->set);
+    for (const GpuImage& map : b->maps) writer.image(*b->map_sampler, *map.view);
+    writer.image(*b->error_sampler, *b->error.view)
+        .buffer(*frame_.buffer, sizeof(FrameUniforms))
+        .buffer(*b->instances.buffer, sizeof(InstanceUniforms))
+        .update(r_.ctx);
     return b;
   }
 
   void record_frame_setup(const vk::raii::CommandBuffer& cmd, const DrawContext& frame) const override {
     using S = vk::PipelineStageFlagBits2;
     using A = vk::AccessFlagBits2;
-    const FrameUniforms u = frame_uniforms(frame);
+    std::size_t dropped = 0;
+    const FrameUniforms u = frame_uniforms(frame, dropped);
+    if (dropped > 0 && !warned_dropped_lights_) {
+      warned_dropped_lights_ = true;  // once: the viewer's lights change every frame
+      r_.warn("the svbrdf mode shows at most " + std::to_string(kMaxLights) + " distant and point lights; " +
+              std::to_string(dropped) + " of the frame's " + std::to_string(dropped + kMaxLights) + " are not shown");
+    }
     // The frames still in flight read the buffer before this update overwrites it (same queue).
     memory_barrier(cmd, S::eFragmentShader, A::eUniformRead, S::eCopy, A::eTransferWrite);
     cmd.updateBuffer<FrameUniforms>(*frame_.buffer, 0, u);
@@ -193,6 +176,7 @@ class SvbrdfMode : public DisplayModeRenderer {
   vk::raii::PipelineLayout layout_;
   MeshPipelines pipelines_;
   Buffer frame_;
+  mutable bool warned_dropped_lights_ = false;  // set while recording a frame (a const method)
 };
 
 }  // namespace

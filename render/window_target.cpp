@@ -1,7 +1,6 @@
 #include "render/window_target.hpp"
 
 #include "render/image.hpp"
-#include "render/ui_layer.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -34,13 +33,13 @@ vk::Format srgb_twin(vk::Format unorm) {
   }
 }
 
-WindowTarget::WindowTarget(Renderer::Impl& r, vk::Extent2D size) : r_(r) {
-  const VulkanContext& ctx = r_.ctx;
+WindowTarget::WindowTarget(FrameRecorder& r, bool vsync, vk::Extent2D size) : r_(r) {
+  const VulkanContext& ctx = r_.context();
   format_ = choose_surface_format(ctx);
   const auto modes = ctx.physical.getSurfacePresentModesKHR(*ctx.surface);
   auto has = [&](vk::PresentModeKHR m) { return std::find(modes.begin(), modes.end(), m) != modes.end(); };
   present_mode_ = vk::PresentModeKHR::eFifo;  // always available
-  if (!r_.options.vsync) {
+  if (!vsync) {
     if (has(vk::PresentModeKHR::eMailbox))
       present_mode_ = vk::PresentModeKHR::eMailbox;
     else if (has(vk::PresentModeKHR::eImmediate))
@@ -48,23 +47,25 @@ WindowTarget::WindowTarget(Renderer::Impl& r, vk::Extent2D size) : r_(r) {
   }
   render_pass_ = create_output_render_pass(ctx, format_.format, vk::ImageLayout::ePresentSrcKHR);
   ui_pass_ = create_output_render_pass(ctx, format_.format, vk::ImageLayout::ePresentSrcKHR, true);
-  composite_ = create_composite_pipelines(ctx, r_.layouts, render_pass_);
+  composite_ = create_composite_pipelines(ctx, r_.layouts(), render_pass_);
   for (InFlight& f : frames_) {
     vk::raii::CommandBuffers buffers(
-        ctx.device, vk::CommandBufferAllocateInfo(*ctx.command_pool, vk::CommandBufferLevel::ePrimary, 1));
+        ctx.device,
+        vk::CommandBufferAllocateInfo{
+            .commandPool = *ctx.command_pool, .level = vk::CommandBufferLevel::ePrimary, .commandBufferCount = 1});
     f.cmd = std::move(buffers.front());
-    f.fence = vk::raii::Fence(ctx.device, vk::FenceCreateInfo(vk::FenceCreateFlagBits::eSignaled));
-    f.acquired = vk::raii::Semaphore(ctx.device, vk::SemaphoreCreateInfo());
+    f.fence = vk::raii::Fence(ctx.device, vk::FenceCreateInfo{.flags = vk::FenceCreateFlagBits::eSignaled});
+    f.acquired = vk::raii::Semaphore(ctx.device, vk::SemaphoreCreateInfo{});
   }
   create_swapchain(size);
 }
 
 WindowTarget::~WindowTarget() {
-  if (*r_.ctx.device) r_.ctx.device.waitIdle();
+  if (*r_.context().device) r_.context().device.waitIdle();
 }
 
 void WindowTarget::create_swapchain(vk::Extent2D size) {
-  const VulkanContext& ctx = r_.ctx;
+  const VulkanContext& ctx = r_.context();
   ctx.device.waitIdle();
   const vk::SurfaceCapabilitiesKHR caps = ctx.physical.getSurfaceCapabilitiesKHR(*ctx.surface);
   vk::Extent2D extent = caps.currentExtent;
@@ -78,7 +79,7 @@ void WindowTarget::create_swapchain(vk::Extent2D size) {
   // The frame's colour image has the swapchain's bytes in sRGB encoding (renderer.cpp), so a copy
   // is the whole output pass when nothing translucent is shown.
   can_copy_in_ = bool(caps.supportedUsageFlags & vk::ImageUsageFlagBits::eTransferDst) &&
-                 srgb_twin(format_.format) == r_.layouts.scene_color_format;
+                 srgb_twin(format_.format) == r_.layouts().scene_color_format;
   vk::ImageUsageFlags usage = vk::ImageUsageFlagBits::eColorAttachment;
   if (can_copy_) usage |= vk::ImageUsageFlagBits::eTransferSrc;
   if (can_copy_in_) usage |= vk::ImageUsageFlagBits::eTransferDst;
@@ -90,9 +91,19 @@ void WindowTarget::create_swapchain(vk::Extent2D size) {
         alpha = a;
         break;
       }
-  vk::SwapchainCreateInfoKHR info({}, *ctx.surface, count, format_.format, format_.colorSpace, extent, 1, usage,
-                                  vk::SharingMode::eExclusive, {}, caps.currentTransform, alpha, present_mode_, VK_TRUE,
-                                  *swapchain_);
+  const vk::SwapchainCreateInfoKHR info{.surface = *ctx.surface,
+                                        .minImageCount = count,
+                                        .imageFormat = format_.format,
+                                        .imageColorSpace = format_.colorSpace,
+                                        .imageExtent = extent,
+                                        .imageArrayLayers = 1,
+                                        .imageUsage = usage,
+                                        .imageSharingMode = vk::SharingMode::eExclusive,
+                                        .preTransform = caps.currentTransform,
+                                        .compositeAlpha = alpha,
+                                        .presentMode = present_mode_,
+                                        .clipped = VK_TRUE,
+                                        .oldSwapchain = *swapchain_};
   framebuffers_.clear();
   views_.clear();
   vk::raii::SwapchainKHR next(ctx.device, info);
@@ -100,28 +111,36 @@ void WindowTarget::create_swapchain(vk::Extent2D size) {
   extent_ = extent;
   images_ = swapchain_.getImages();
   for (vk::Image image : images_) {
-    views_.emplace_back(
-        ctx.device, vk::ImageViewCreateInfo({}, image, vk::ImageViewType::e2D, format_.format, {},
-                                            vk::ImageSubresourceRange(vk::ImageAspectFlagBits::eColor, 0, 1, 0, 1)));
+    views_.emplace_back(ctx.device,
+                        vk::ImageViewCreateInfo{.image = image,
+                                                .viewType = vk::ImageViewType::e2D,
+                                                .format = format_.format,
+                                                .subresourceRange = {.aspectMask = vk::ImageAspectFlagBits::eColor,
+                                                                     .baseMipLevel = 0,
+                                                                     .levelCount = 1,
+                                                                     .baseArrayLayer = 0,
+                                                                     .layerCount = 1}});
     const vk::ImageView view = *views_.back();
-    framebuffers_.emplace_back(ctx.device,
-                               vk::FramebufferCreateInfo({}, *render_pass_, view, extent.width, extent.height, 1));
+    framebuffers_.emplace_back(ctx.device, vk::FramebufferCreateInfo{.renderPass = *render_pass_,
+                                                                     .attachmentCount = 1,
+                                                                     .pAttachments = &view,
+                                                                     .width = extent.width,
+                                                                     .height = extent.height,
+                                                                     .layers = 1});
   }
   rendered_.clear();
-  for (std::size_t i = 0; i < images_.size(); ++i) rendered_.emplace_back(ctx.device, vk::SemaphoreCreateInfo());
-  if (!target_ || target_->extent != extent)
-    target_ =
-        std::make_unique<FrameTarget>(ctx, r_.layouts, extent, r_.samples, r_.depth_format, r_.oit_layers_needed());
+  for (std::size_t i = 0; i < images_.size(); ++i) rendered_.emplace_back(ctx.device, vk::SemaphoreCreateInfo{});
+  if (!target_ || target_->extent != extent) target_ = r_.create_frame_target(extent);
   if (can_copy_)
     screenshot_buffer_ = create_buffer(ctx, vk::DeviceSize(extent.width) * extent.height * 4,
                                        vk::BufferUsageFlagBits::eTransferDst, true);
-  if (r_.ui) r_.ui->set_image_count(std::uint32_t(images_.size()));
+  r_.set_ui_image_count(std::uint32_t(images_.size()));
   rebuild_ = false;
 }
 
 WindowFrameResult WindowTarget::draw(const FrameView& view, vk::Extent2D size,
                                      const std::filesystem::path* screenshot) {
-  const VulkanContext& ctx = r_.ctx;
+  const VulkanContext& ctx = r_.context();
   if (size.width == 0 || size.height == 0) return {};  // minimised
   if (rebuild_ || size != extent_) create_swapchain(size);
 
@@ -146,7 +165,7 @@ WindowFrameResult WindowTarget::draw(const FrameView& view, vk::Extent2D size,
   const bool shoot = screenshot && can_copy_;
   const vk::raii::CommandBuffer& cmd = f.cmd;
   cmd.reset();
-  cmd.begin(vk::CommandBufferBeginInfo(vk::CommandBufferUsageFlagBits::eOneTimeSubmit));
+  cmd.begin(vk::CommandBufferBeginInfo{.flags = vk::CommandBufferUsageFlagBits::eOneTimeSubmit});
   r_.record_scene(cmd, *target_, view, translucent, copy ? SceneOutput::Copy : SceneOutput::Composite);
   if (copy) {
     const vk::Image image = images_[index];
@@ -155,10 +174,14 @@ WindowFrameResult WindowTarget::draw(const FrameView& view, vk::Extent2D size,
     image_barrier(cmd, image, aspect, vk::ImageLayout::eUndefined, vk::ImageLayout::eTransferDstOptimal,
                   vk::PipelineStageFlagBits2::eColorAttachmentOutput | vk::PipelineStageFlagBits2::eCopy,
                   vk::AccessFlagBits2::eNone, vk::PipelineStageFlagBits2::eCopy, vk::AccessFlagBits2::eTransferWrite);
-    const vk::ImageSubresourceLayers layers(aspect, 0, 0, 1);
+    const vk::ImageSubresourceLayers layers{.aspectMask = aspect, .mipLevel = 0, .baseArrayLayer = 0, .layerCount = 1};
     cmd.copyImage(*target_->color.image, vk::ImageLayout::eTransferSrcOptimal, image,
                   vk::ImageLayout::eTransferDstOptimal,
-                  vk::ImageCopy(layers, {0, 0, 0}, layers, {0, 0, 0}, vk::Extent3D(extent_, 1)));
+                  vk::ImageCopy{.srcSubresource = layers,
+                                .srcOffset = {0, 0, 0},
+                                .dstSubresource = layers,
+                                .dstOffset = {0, 0, 0},
+                                .extent = {extent_.width, extent_.height, 1}});
     image_barrier(cmd, image, aspect, vk::ImageLayout::eTransferDstOptimal, vk::ImageLayout::eColorAttachmentOptimal,
                   vk::PipelineStageFlagBits2::eCopy, vk::AccessFlagBits2::eTransferWrite,
                   vk::PipelineStageFlagBits2::eColorAttachmentOutput,
@@ -174,8 +197,9 @@ WindowFrameResult WindowTarget::draw(const FrameView& view, vk::Extent2D size,
     image_barrier(cmd, image, aspect, vk::ImageLayout::ePresentSrcKHR, vk::ImageLayout::eTransferSrcOptimal,
                   vk::PipelineStageFlagBits2::eColorAttachmentOutput, vk::AccessFlagBits2::eColorAttachmentWrite,
                   vk::PipelineStageFlagBits2::eCopy, vk::AccessFlagBits2::eTransferRead);
-    const vk::BufferImageCopy copy(0, 0, 0, vk::ImageSubresourceLayers(aspect, 0, 0, 1), vk::Offset3D(0, 0, 0),
-                                   vk::Extent3D(extent_, 1));
+    const vk::BufferImageCopy copy{
+        .imageSubresource = {.aspectMask = aspect, .mipLevel = 0, .baseArrayLayer = 0, .layerCount = 1},
+        .imageExtent = {extent_.width, extent_.height, 1}};
     cmd.copyImageToBuffer(image, vk::ImageLayout::eTransferSrcOptimal, *screenshot_buffer_.buffer, copy);
     image_barrier(cmd, image, aspect, vk::ImageLayout::eTransferSrcOptimal, vk::ImageLayout::ePresentSrcKHR,
                   vk::PipelineStageFlagBits2::eCopy, vk::AccessFlagBits2::eNone,
@@ -190,12 +214,23 @@ WindowFrameResult WindowTarget::draw(const FrameView& view, vk::Extent2D size,
   const vk::Semaphore wait = *f.acquired;
   const vk::Semaphore signal = *rendered_[index];
   const vk::CommandBuffer raw = *cmd;
-  ctx.queue.submit(vk::SubmitInfo(wait, wait_stage, raw, signal), *f.fence);
+  ctx.queue.submit(vk::SubmitInfo{.waitSemaphoreCount = 1,
+                                  .pWaitSemaphores = &wait,
+                                  .pWaitDstStageMask = &wait_stage,
+                                  .commandBufferCount = 1,
+                                  .pCommandBuffers = &raw,
+                                  .signalSemaphoreCount = 1,
+                                  .pSignalSemaphores = &signal},
+                   *f.fence);
 
   WindowFrameResult result;
   try {
     const vk::SwapchainKHR sc = *swapchain_;
-    const vk::Result present = ctx.queue.presentKHR(vk::PresentInfoKHR(signal, sc, index));
+    const vk::Result present = ctx.queue.presentKHR(vk::PresentInfoKHR{.waitSemaphoreCount = 1,
+                                                                       .pWaitSemaphores = &signal,
+                                                                       .swapchainCount = 1,
+                                                                       .pSwapchains = &sc,
+                                                                       .pImageIndices = &index});
     if (present == vk::Result::eSuboptimalKHR) rebuild_ = true;
     result.presented = true;
   } catch (const vk::OutOfDateKHRError&) {
