@@ -4,8 +4,8 @@
 
 namespace render {
 
-const Material& GpuModel::material(int index) const {
-  static const Material kDefault{};
+const GltfMaterial& GpuModel::material(int index) const {
+  static const GltfMaterial kDefault{};
   return index >= 0 && std::size_t(index) < materials.size() ? materials[std::size_t(index)] : kDefault;
 }
 

@@ -31,8 +31,8 @@ struct GpuPrimitive {
 struct GpuModel {
   std::vector<std::vector<GpuPrimitive>> meshes;  // [mesh][primitive]
   std::vector<MeshInstance> instances;
-  std::vector<Material> materials;
-  const Material& material(int index) const;
+  std::vector<GltfMaterial> materials;
+  const GltfMaterial& material(int index) const;
 };
 
 GpuModel upload_model(const VulkanContext& ctx, const Model& model);

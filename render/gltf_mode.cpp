@@ -32,7 +32,7 @@ class GltfMode : public DisplayModeRenderer {
     b->error_sampler = create_sampler(
         r_.ctx, Sampler{Filter::Nearest, Filter::Nearest, MipFilter::None, Wrap::ClampToEdge, Wrap::ClampToEdge});
     b->pool = create_set_pool(r_.ctx, std::uint32_t(m.materials.size() + 1));
-    auto set_for = [&](const Material& mat) {
+    auto set_for = [&](const GltfMaterial& mat) {
       vk::ImageView view = *r_.white.view;
       vk::Sampler sampler = r_.default_sampler;
       if (mat.base_color_texture >= 0) {
@@ -50,8 +50,8 @@ class GltfMode : public DisplayModeRenderer {
       b->sets.push_back(
           create_material_set(r_.ctx, r_.layouts, b->pool, view, sampler, *r_.zero.view, *b->error_sampler));
     };
-    for (const Material& mat : m.materials) set_for(mat);
-    set_for(Material{});
+    for (const GltfMaterial& mat : m.materials) set_for(mat);
+    set_for(GltfMaterial{});
     return b;
   }
 
@@ -63,7 +63,7 @@ class GltfMode : public DisplayModeRenderer {
                      pass == Pass::Opaque ? *pipelines_.opaque : *pipelines_.translucent);
     for (const MeshInstance& inst : object.model.instances) {
       for (const GpuPrimitive& p : object.model.meshes[std::size_t(inst.mesh)]) {
-        const Material& mat = object.model.material(p.material);
+        const GltfMaterial& mat = object.model.material(p.material);
         if (pass == Pass::Translucent && mat.alpha_mode != AlphaMode::Blend) continue;
         MeshPush push = base_push(frame, inst);
         push.base_color = mat.base_color_factor;

@@ -182,8 +182,8 @@ void compute_flat_normals(Primitive& p) {
 
 }  // namespace
 
-const Material& Model::material(int index) const {
-  static const Material kDefault{};
+const GltfMaterial& Model::material(int index) const {
+  static const GltfMaterial kDefault{};
   return index >= 0 && std::size_t(index) < materials.size() ? materials[std::size_t(index)] : kDefault;
 }
 
@@ -256,7 +256,7 @@ Model load_gltf(const std::filesystem::path& path, std::vector<std::filesystem::
 
   for (std::size_t i = 0; i < g.materials.size(); ++i) {
     const tg::Material& m = g.materials[i];
-    Material mat;
+    GltfMaterial mat;
     mat.name = m.name;
     const auto& f = m.pbrMetallicRoughness.baseColorFactor;
     if (f.size() == 4) mat.base_color_factor = glm::vec4(float(f[0]), float(f[1]), float(f[2]), float(f[3]));

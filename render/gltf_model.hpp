@@ -55,7 +55,8 @@ struct Texture {
   Sampler sampler;
 };
 
-struct Material {
+// A glTF material as the viewer shows it (the bake's shaders::Material is a bound shader).
+struct GltfMaterial {
   std::string name;
   glm::vec4 base_color_factor{1.0f};
   int base_color_texture = -1;  // index into Model::textures
@@ -93,14 +94,14 @@ struct Model {
   std::filesystem::path source;
   std::vector<Mesh> meshes;
   std::vector<MeshInstance> instances;
-  std::vector<Material> materials;
+  std::vector<GltfMaterial> materials;
   std::vector<Texture> textures;
   std::vector<Image> images;          // RGBA, values as stored (colour textures are sRGB-encoded)
   Bounds bounds;                      // world space, over all instances
   std::vector<std::string> warnings;  // things skipped (points, lines, ...), one line each
 
   // The material a primitive uses (the glTF default material for -1).
-  const Material& material(int index) const;
+  const GltfMaterial& material(int index) const;
 };
 
 // Loads a .gltf or .glb file. Throws LoadError (one line, naming the file) for a missing file,

@@ -55,7 +55,7 @@ class TextureMode : public DisplayModeRenderer {
     b->value = upload_texture(r_.ctx, build_mip_chain(t.value, ColorEncoding::Linear), vk::Format::eR16G16B16A16Sfloat);
     // The baked texture replaces the model's base colour texture: sample it the same way.
     Sampler sampler;
-    for (const Material& m : object.model.materials)
+    for (const GltfMaterial& m : object.model.materials)
       if (m.base_color_texture >= 0) {
         sampler = object.model.textures[std::size_t(m.base_color_texture)].sampler;
         sampler.mip = MipFilter::Linear;  // the bake's mip chain is always used

@@ -190,7 +190,7 @@ std::vector<DisplayMode> SceneObject::available_modes() const {
 
 bool SceneObject::translucent(DisplayMode mode) const {
   bool blend = false;
-  for (const Material& m : model.materials) blend = blend || m.alpha_mode == AlphaMode::Blend;
+  for (const GltfMaterial& m : model.materials) blend = blend || m.alpha_mode == AlphaMode::Blend;
   if (mode == DisplayMode::Texture && texture) return blend || texture->has_partial_alpha;
   if (mode == DisplayMode::Svbrdf && svbrdf) return blend || svbrdf->has_partial_alpha;
   return blend;
