@@ -102,12 +102,12 @@ io::OrderedJson plan_json(const ObjectDecisions& p, const AutoOptions& o, const 
   return j;
 }
 
-void print_decision(const char* product, bool needed, const std::string& reason, const ProductBuild* build) {
+void print_decision(const char* product, bool needed, const std::string& reason, const ProductBuild& build) {
   if (!needed) {
     std::printf("  %-10s skipped: %s\n", product, reason.c_str());
   } else {
     std::printf("  %-10s needed: %s\n", product, reason.c_str());
-    if (build) std::printf("  %-10s %s\n", "", build->note.c_str());
+    std::printf("  %-10s %s\n", "", build.note.c_str());
   }
 }
 
@@ -266,8 +266,8 @@ bake::Plan plan_auto(const AutoOptions& o) {
       check_settings(svbrdf);
       plan.jobs.push_back(plan_job(scene, model, o.out, svbrdf));
     }
-    print_decision("lightfield", need_lf, p.view.reason, &lf);
-    print_decision("svbrdf", need_brdf, p.light.reason, &brdf);
+    print_decision("lightfield", need_lf, p.view.reason, lf);
+    print_decision("svbrdf", need_brdf, p.light.reason, brdf);
     for (const auto& s : decisions["skipped"]) std::printf("  skipped %s\n", s["what"].get<std::string>().c_str());
     std::fflush(stdout);
   }
