@@ -188,7 +188,7 @@ void image_barrier(const vk::raii::CommandBuffer& cmd, vk::Image image, vk::Imag
                                                        .baseMipLevel = 0,
                                                        .levelCount = VK_REMAINING_MIP_LEVELS,
                                                        .baseArrayLayer = 0,
-                                                       .layerCount = 1}};
+                                                       .layerCount = VK_REMAINING_ARRAY_LAYERS}};
   cmd.pipelineBarrier2(vk::DependencyInfo{.imageMemoryBarrierCount = 1, .pImageMemoryBarriers = &b});
 }
 

@@ -53,7 +53,8 @@ GpuImage upload_texture(const VulkanContext& ctx, const std::vector<Image>& leve
 
 vk::raii::Sampler create_sampler(const VulkanContext& ctx, const Sampler& desc);
 
-// One image layout transition with its synchronisation (synchronization2).
+// One layout transition of a whole image (every mip level and array layer) with its
+// synchronisation (synchronization2).
 void image_barrier(const vk::raii::CommandBuffer& cmd, vk::Image image, vk::ImageAspectFlags aspect,
                    vk::ImageLayout from, vk::ImageLayout to, vk::PipelineStageFlags2 src_stage,
                    vk::AccessFlags2 src_access, vk::PipelineStageFlags2 dst_stage, vk::AccessFlags2 dst_access);

@@ -15,26 +15,6 @@ namespace render {
 
 namespace {
 
-void array_barrier(const vk::raii::CommandBuffer& cmd, vk::Image image, vk::ImageLayout from, vk::ImageLayout to,
-                   vk::PipelineStageFlags2 src_stage, vk::AccessFlags2 src_access, vk::PipelineStageFlags2 dst_stage,
-                   vk::AccessFlags2 dst_access) {
-  const vk::ImageMemoryBarrier2 b{.srcStageMask = src_stage,
-                                  .srcAccessMask = src_access,
-                                  .dstStageMask = dst_stage,
-                                  .dstAccessMask = dst_access,
-                                  .oldLayout = from,
-                                  .newLayout = to,
-                                  .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
-                                  .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
-                                  .image = image,
-                                  .subresourceRange = {.aspectMask = vk::ImageAspectFlagBits::eColor,
-                                                       .baseMipLevel = 0,
-                                                       .levelCount = 1,
-                                                       .baseArrayLayer = 0,
-                                                       .layerCount = VK_REMAINING_ARRAY_LAYERS}};
-  cmd.pipelineBarrier2(vk::DependencyInfo{.imageMemoryBarrierCount = 1, .pImageMemoryBarriers = &b});
-}
-
 vk::raii::Sampler make_sampler(const VulkanContext& ctx, vk::Filter filter) {
   const auto clamp = vk::SamplerAddressMode::eClampToEdge;
   return vk::raii::Sampler(ctx.device, vk::SamplerCreateInfo{.magFilter = filter,
@@ -151,12 +131,13 @@ LightFieldGpu upload_lightfield(const VulkanContext& ctx, const lightfield::Ligh
                                            .imageExtent = {std::uint32_t(g.nu), std::uint32_t(g.nv), 1}});
     }
   ctx.run_once([&](const vk::raii::CommandBuffer& cmd) {
-    array_barrier(cmd, *gpu.values, vk::ImageLayout::eUndefined, vk::ImageLayout::eTransferDstOptimal,
-                  vk::PipelineStageFlagBits2::eNone, vk::AccessFlagBits2::eNone, vk::PipelineStageFlagBits2::eCopy,
-                  vk::AccessFlagBits2::eTransferWrite);
+    image_barrier(cmd, *gpu.values, vk::ImageAspectFlagBits::eColor, vk::ImageLayout::eUndefined,
+                  vk::ImageLayout::eTransferDstOptimal, vk::PipelineStageFlagBits2::eNone, vk::AccessFlagBits2::eNone,
+                  vk::PipelineStageFlagBits2::eCopy, vk::AccessFlagBits2::eTransferWrite);
     cmd.copyBufferToImage(*staging.buffer, *gpu.values, vk::ImageLayout::eTransferDstOptimal, copies);
-    array_barrier(cmd, *gpu.values, vk::ImageLayout::eTransferDstOptimal, vk::ImageLayout::eShaderReadOnlyOptimal,
-                  vk::PipelineStageFlagBits2::eCopy, vk::AccessFlagBits2::eTransferWrite,
+    image_barrier(cmd, *gpu.values, vk::ImageAspectFlagBits::eColor, vk::ImageLayout::eTransferDstOptimal,
+                  vk::ImageLayout::eShaderReadOnlyOptimal, vk::PipelineStageFlagBits2::eCopy,
+                  vk::AccessFlagBits2::eTransferWrite,
                   vk::PipelineStageFlagBits2::eFragmentShader | vk::PipelineStageFlagBits2::eComputeShader,
                   vk::AccessFlagBits2::eShaderSampledRead);
   });
