@@ -1,5 +1,6 @@
 // Precompiled header of the Vulkan half of the render library. vulkan_raii.hpp is by far the
-// heaviest header in the project; only render/*.cpp files see it, through this header.
+// heaviest header in the project; only render/*.cpp files (and the tests' render hooks, which
+// reach into the renderer) see it, through this header.
 #pragma once
 
 // Structs without constructors, so that they are built with designated initialisers; defined for
