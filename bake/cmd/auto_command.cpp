@@ -122,7 +122,7 @@ void add_auto_options(CLI::App* cmd, AutoOptions& o) {
       "Tolerance on each texel's value (its bound on the box-filtered mean), x or r,g,b,a (default: the scene's)");
   cmd->add_option("--arith", o.arith, "aa, ia or ps for the texture (default: the scene's)");
   cmd->add_option("--threads", o.threads, "Worker threads (default: all cores)")->check(CLI::Range(0, 1024));
-  cmd->add_option("--symbols", o.symbols, "Affine symbol budget K (default 16)")->check(CLI::Range(2, 32));
+  cmd->add_option("--symbols", o.symbols, "Affine symbol budget K (default 16)")->check(range_of(kSymbolsRange));
   cmd->add_option("--min-elevation", o.analysis.min_elevation_deg,
                   "Directions closer than this to the tangent plane are not analysed (degrees, default 10)")
       ->check(CLI::Range(0.5, 45.0));

@@ -3,6 +3,7 @@
 // list parsing with one-line errors, shader parameters given as name=value, and the one-object
 // scene that --model/--shader/--param stand for. Every error is an io::InputError (exit 2).
 #include <CLI/App.hpp>
+#include <CLI/Validators.hpp>
 
 #include <array>
 #include <cstdint>
@@ -25,6 +26,9 @@ std::vector<std::string> split_on(const std::string& s, char sep);
 
 // The whole text as a finite number, else "<option>: "<text>" is not a number".
 double parse_number(const std::string& option, const std::string& text);
+
+// The check of an option whose job setting has a range (jobs/job.hpp).
+inline CLI::Range range_of(SettingRange r) { return CLI::Range(r.lo, r.hi); }
 
 // A size "N" (N x N) or "WxH", each a whole number in [lo, hi]; otherwise an InputError naming
 // the option. The one parser of --res, --camera-res and --image-res.

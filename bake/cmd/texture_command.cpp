@@ -22,22 +22,11 @@ io::BakeSettings command_line_layer(const TextureOptions& o) {
       bad("--arith: expected aa, ia or ps, got \"" + *o.arith + "\"");
     b.arith = *o.arith;
   }
-  if (o.spp) {
-    if (*o.spp < 1 || *o.spp > 65536) bad("--spp: must be between 1 and 65536");
-    b.spp = *o.spp;
-  }
-  if (o.subtexel) {
-    if (*o.subtexel < 0 || *o.subtexel > 8) bad("--subtexel: must be between 0 and 8");
-    b.subtexel = *o.subtexel;
-  }
-  if (o.texel_budget) {
-    if (*o.texel_budget < 1 || *o.texel_budget > 4096) bad("--texel-budget: must be between 1 and 4096");
-    b.texel_budget = *o.texel_budget;
-  }
-  if (o.dilate) {
-    if (*o.dilate < 0 || *o.dilate > 64) bad("--dilate: must be between 0 and 64");
-    b.dilate = *o.dilate;
-  }
+  // Their ranges are checked by the options themselves (CLI::Range).
+  b.spp = o.spp;
+  b.subtexel = o.subtexel;
+  b.texel_budget = o.texel_budget;
+  b.dilate = o.dilate;
   return b;
 }
 
@@ -51,15 +40,18 @@ CLI::App* add_texture_command(CLI::App& app, TextureOptions& o, int& exit_code) 
                   "Tolerance on each texel's value: width of its guaranteed bound on the box-filtered mean, x or "
                   "r,g,b,a (default 1/256)");
   cmd->add_option("--arith", o.arith, "aa (affine), ia (interval) or ps (stratified point sampling)");
-  cmd->add_option("--spp", o.spp, "Point samples per texel for --arith ps (default 16)");
-  cmd->add_option("--subtexel", o.subtexel, "Most halvings of a texel where its value needs them (default 8)");
-  cmd->add_option("--texel-budget", o.texel_budget, "Most area samples one texel's refinement may take (default 512)");
-  cmd->add_option("--dilate", o.dilate, "Texels to dilate beyond the UV charts (default 4)");
+  cmd->add_option("--spp", o.spp, "Point samples per texel for --arith ps (default 16)")->check(range_of(kSppRange));
+  cmd->add_option("--subtexel", o.subtexel, "Most halvings of a texel where its value needs them (default 8)")
+      ->check(range_of(kSubtexelRange));
+  cmd->add_option("--texel-budget", o.texel_budget, "Most area samples one texel's refinement may take (default 512)")
+      ->check(range_of(kTexelBudgetRange));
+  cmd->add_option("--dilate", o.dilate, "Texels to dilate beyond the UV charts (default 4)")
+      ->check(range_of(kDilateRange));
   cmd->add_option("--threads", o.threads, "Worker threads (default: all cores)")->check(CLI::Range(0, 1024));
-  cmd->add_option("--symbols", o.symbols, "Affine symbol budget K (default 16)")->check(CLI::Range(2, 32));
+  cmd->add_option("--symbols", o.symbols, "Affine symbol budget K (default 16)")->check(range_of(kSymbolsRange));
   cmd->add_option("--mesh-resolution", o.mesh_resolution,
                   "Quads per chart side in the glTF copy of a parametric surface (default 16)")
-      ->check(CLI::Range(1, 256));
+      ->check(range_of(kMeshResolutionRange));
   cmd->add_flag("--quiet", o.quiet, "No progress bar");
   cmd->add_flag("--keep-unbounded", o.keep_unbounded,
                 "Write the outputs even when texels have unbounded or non-finite bounds (counted in stats.json)");

@@ -33,6 +33,8 @@ void in_range(const char* name, double value, double lo, double hi) {
         io::Json(value).dump());
 }
 
+void in_range(const char* name, int value, SettingRange range) { in_range(name, value, range.lo, range.hi); }
+
 void positive(const char* name, const std::array<double, 4>& tolerance) {
   for (const double t : tolerance)
     if (!(t > 0) || !std::isfinite(t)) bad(std::string(name) + ": the tolerance must be > 0 and finite");
@@ -94,12 +96,12 @@ void check_settings(const TextureJob& s) {
   in_range("height", static_cast<double>(s.height), 1, 16384);
   positive("tolerance", s.tolerance);
   one_of("arith", s.arith, {"aa", "ia", "ps"});
-  in_range("spp", s.spp, 1, 65536);
-  in_range("subtexel", s.subtexel, 0, 8);
-  in_range("texel_budget", s.texel_budget, 1, 4096);
-  in_range("dilate", s.dilate, 0, 64);
-  in_range("symbols", s.symbols, 2, 32);
-  in_range("mesh_resolution", s.mesh_resolution, 1, 256);
+  in_range("spp", s.spp, kSppRange);
+  in_range("subtexel", s.subtexel, kSubtexelRange);
+  in_range("texel_budget", s.texel_budget, kTexelBudgetRange);
+  in_range("dilate", s.dilate, kDilateRange);
+  in_range("symbols", s.symbols, kSymbolsRange);
+  in_range("mesh_resolution", s.mesh_resolution, kMeshResolutionRange);
 }
 
 void check_settings(const LightFieldJob& s) {

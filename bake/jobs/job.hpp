@@ -28,6 +28,14 @@ enum class Product { Texture, LightField, Svbrdf };
 // "texture", "lightfield", "svbrdf": the name in job files and of the product's folder.
 const char* product_name(Product product);
 
+// The accepted range of an integer setting: check_settings and the command-line options use the
+// same ones.
+struct SettingRange {
+  int lo, hi;
+};
+inline constexpr SettingRange kSppRange{1, 65536}, kSubtexelRange{0, 8}, kTexelBudgetRange{1, 4096},
+    kDilateRange{0, 64}, kSymbolsRange{2, 32}, kMeshResolutionRange{1, 256};
+
 // `bake texture`'s settings of one object: command line over model over scene over defaults.
 struct TextureJob {
   std::int64_t width = 256, height = 256;
