@@ -52,13 +52,18 @@ OIIO::ImageSpec read_config() {
 
 }  // namespace
 
+Image with_channels(const io::Image& image, int channels) {
+  return to_channels(image.pixels, image.width, image.height, image.channels, channels);
+}
+
 Image read_image(const std::filesystem::path& path, int channels) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw LoadError(path.string() + ": image file not found");
-  const OIIO::ImageSpec config = read_config();
-  auto in = OIIO::ImageInput::open(path.string(), &config);
-  if (!in) throw LoadError(path.string() + ": cannot open image: " + OIIO::geterror());
-  return read_with(*in, path.string(), channels);
+  try {
+    return with_channels(io::read_image(path), channels);  // straight alpha, as stored
+  } catch (const std::runtime_error& e) {
+    throw LoadError(e.what());
+  }
 }
 
 Image decode_image(std::span<const unsigned char> bytes, const std::string& name, int channels) {

@@ -3,6 +3,8 @@
 // that the tests' reference renderer can sample exactly the same levels).
 #pragma once
 
+#include "io/image_io.hpp"
+
 #include <cstdint>
 #include <filesystem>
 #include <span>
@@ -35,6 +37,10 @@ struct Image {
 // 1: the first channel). Throws LoadError with a one-line message when the file is missing or
 // cannot be decoded.
 Image read_image(const std::filesystem::path& path, int channels);
+
+// The bake's image (io::Image, as io::read_image gives it) in `channels` channels, as read_image
+// converts them.
+Image with_channels(const io::Image& image, int channels);
 
 // Decodes an encoded image held in memory (PNG, JPEG, ...); `name` is used in messages.
 Image decode_image(std::span<const unsigned char> bytes, const std::string& name, int channels);

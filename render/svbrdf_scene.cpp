@@ -2,6 +2,9 @@
 
 #include "render/load_error.hpp"
 
+#include "io/json_io.hpp"
+#include "io/svbrdf_files.hpp"
+
 namespace render {
 
 BakedSvbrdf load_baked_svbrdf(const std::filesystem::path& diffuse, const std::filesystem::path& specular,
@@ -11,15 +14,18 @@ BakedSvbrdf load_baked_svbrdf(const std::filesystem::path& diffuse, const std::f
   BakedSvbrdf b;
   b.diffuse_path = diffuse, b.specular_path = specular, b.lobe_path = lobe, b.normal_path = normal;
   b.ambient_path = ambient, b.error_path = error, b.stats_path = stats;
-  b.diffuse = read_image(diffuse, 4);
-  b.specular = read_image(specular, 4);
-  b.lobe = read_image(lobe, 4);
-  b.normal = read_image(normal, 4);
-  b.ambient = read_image(ambient, 4);
-  b.error = read_image(error, 1);
-  for (const auto* p : {&b.specular, &b.lobe, &b.normal, &b.ambient, &b.error})
-    if (p->width != b.diffuse.width || p->height != b.diffuse.height)
-      throw LoadError(diffuse.parent_path().string() + ": the SVBRDF maps differ in size");
+  io::SvbrdfImages maps;
+  try {
+    maps = io::read_svbrdf_images({diffuse, specular, lobe, normal, ambient, error});
+  } catch (const io::InputError& e) {
+    throw LoadError(e.what());
+  }
+  b.diffuse = with_channels(maps.diffuse, 4);
+  b.specular = with_channels(maps.specular, 4);
+  b.lobe = with_channels(maps.lobe, 4);
+  b.normal = with_channels(maps.normal, 4);
+  b.ambient = with_channels(maps.ambient, 4);
+  b.error = with_channels(maps.fit_error, 1);
   for (std::size_t k = 0; k < b.error.pixels.size(); ++k) {
     if (b.diffuse.pixels[4 * k + 3] < 0.5f) continue;  // not a fitted texel
     const float a = b.ambient.pixels[4 * k + 3];

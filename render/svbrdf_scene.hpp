@@ -35,8 +35,8 @@ struct BakedSvbrdf {
   std::vector<std::pair<std::string, std::string>> stats;  // stats.json flattened for display
 };
 
-// Reads the maps named by a manifest's "svbrdf" entry (paths relative to `base`); checks that
-// all maps have one size. Throws LoadError with a one-line message.
+// Reads the maps named by a manifest's "svbrdf" entry through the bake's one reader
+// (io::read_svbrdf_images: channel counts and one size). Throws LoadError with a one-line message.
 BakedSvbrdf load_baked_svbrdf(const std::filesystem::path& diffuse, const std::filesystem::path& specular,
                               const std::filesystem::path& lobe, const std::filesystem::path& normal,
                               const std::filesystem::path& ambient, const std::filesystem::path& error,

@@ -9,6 +9,7 @@ add_library(bake_io STATIC
   json_io.cpp
   manifest.cpp
   scene.cpp
+  svbrdf_files.cpp
   staged_folder.cpp
   temporaries.cpp
   write_faults.cpp)

@@ -54,6 +54,8 @@ Image read_image(const std::filesystem::path& path, bool raw_alpha) {
   auto in = OIIO::ImageInput::open(path.string(), &config);
   if (!in) throw std::runtime_error("cannot read " + path.string() + ": " + OIIO::geterror());
   const OIIO::ImageSpec& spec = in->spec();
+  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
+    throw std::runtime_error("cannot read " + path.string() + ": image has no pixels");
   Image image(spec.width, spec.height, spec.nchannels);
   if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.pixels.data()))
     throw std::runtime_error("cannot read " + path.string() + ": " + in->geterror());

@@ -16,8 +16,8 @@ add_library(bake_svbrdf STATIC
   gltf_copy.cpp)
 target_include_directories(bake_svbrdf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(bake_svbrdf
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json shaders surface bake_sample
-  PRIVATE bake_io project_options)
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json shaders surface bake_sample bake_io
+  PRIVATE project_options)
 # The fit is Eigen expression templates and AutoDiffScalar: unoptimised they run about 500 times
 # slower, which makes the sanitizer (debug) test run take many minutes. -O1 keeps ASan and UBSan
 # fully active and the debug run in seconds.

@@ -2,6 +2,7 @@
 
 #include "io/atomic_file.hpp"
 #include "io/image_io.hpp"
+#include "io/svbrdf_files.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -120,30 +121,11 @@ void write_svbrdf_maps(const fs::path& folder, const SvbrdfMaps& maps, const nlo
   files.commit();
 }
 
-namespace {
-
-io::Image read_checked(const fs::path& path, int channels, int width, int height) {
-  io::Image image = io::read_image(path);
-  if (image.channels != channels)
-    throw std::runtime_error(path.string() + ": expected " + std::to_string(channels) + " channels, found " +
-                             std::to_string(image.channels));
-  if (width > 0 && (image.width != width || image.height != height))
-    throw std::runtime_error(path.string() + ": size " + std::to_string(image.width) + "x" +
-                             std::to_string(image.height) + " differs from diffuse.exr's " + std::to_string(width) +
-                             "x" + std::to_string(height));
-  return image;
-}
-
-}  // namespace
-
 SvbrdfMaps read_svbrdf_maps(const fs::path& folder) {
-  io::Image diffuse = read_checked(folder / SvbrdfFiles::diffuse, 4, 0, 0);
+  const io::SvbrdfImages m = io::read_svbrdf_images(io::SvbrdfPaths::in(folder));
+  const io::Image &diffuse = m.diffuse, &specular = m.specular, &lobe = m.lobe, &normal = m.normal,
+                  &ambient = m.ambient, &error = m.fit_error;
   const int w = diffuse.width, h = diffuse.height;
-  io::Image specular = read_checked(folder / SvbrdfFiles::specular, 3, w, h);
-  io::Image lobe = read_checked(folder / SvbrdfFiles::lobe, 3, w, h);
-  io::Image normal = read_checked(folder / SvbrdfFiles::normal, 3, w, h);
-  io::Image ambient = read_checked(folder / SvbrdfFiles::ambient, 4, w, h);
-  io::Image error = read_checked(folder / SvbrdfFiles::fit_error, 1, w, h);
   SvbrdfMaps maps(w, h);
   for (int j = 0; j < h; ++j)
     for (int i = 0; i < w; ++i) {

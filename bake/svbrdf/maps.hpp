@@ -44,6 +44,7 @@
 // with "display": "svbrdf" selecting the viewer's BRDF mode.
 #pragma once
 
+#include "io/svbrdf_files.hpp"
 #include "svbrdf/ward.hpp"
 
 #include <nlohmann/json.hpp>
@@ -71,16 +72,8 @@ struct SvbrdfMaps {
   static WardParams neutral();
 };
 
-// The file names inside the svbrdf/ folder.
-struct SvbrdfFiles {
-  static constexpr const char* diffuse = "diffuse.exr";
-  static constexpr const char* specular = "specular.exr";
-  static constexpr const char* lobe = "lobe.exr";
-  static constexpr const char* normal = "normal.exr";
-  static constexpr const char* ambient = "ambient.exr";
-  static constexpr const char* fit_error = "fit_error.exr";
-  static constexpr const char* stats = "stats.json";
-};
+// The file names inside the svbrdf/ folder (the format, with its reader, is in bake/io).
+using io::SvbrdfFiles;
 
 // Statistics of the maps themselves: format, version, model and conventions, resolution, the
 // files, covered texels, the fit error over covered texels (mean, median, p95, max) and parameter
@@ -93,7 +86,8 @@ nlohmann::json map_statistics(const SvbrdfMaps& maps);
 // std::invalid_argument on inconsistent maps.
 void write_svbrdf_maps(const std::filesystem::path& folder, const SvbrdfMaps& maps, const nlohmann::json& stats);
 
-// Reads the six EXR files back, checking sizes and channels (std::runtime_error on a mismatch).
+// Reads the six EXR files back (io::read_svbrdf_images: sizes and channels checked, io::InputError
+// on a mismatch).
 SvbrdfMaps read_svbrdf_maps(const std::filesystem::path& folder);
 
 }  // namespace svbrdf

@@ -90,8 +90,9 @@ const fs::path& viewerFixture() {
       writeBytes(o / sub / "stats.json", kStats, sizeof kStats - 1);
     write_exr(o / "texture/value.exr", 4);
     write_exr(o / "texture/error.exr", 1);
-    for (const char* map : {"diffuse", "specular", "lobe", "normal", "ambient"})
-      write_exr(o / "svbrdf" / (std::string(map) + ".exr"), 4);
+    // The channel counts the bake writes and its one reader checks (io::read_svbrdf_images).
+    for (const char* map : {"diffuse", "ambient"}) write_exr(o / "svbrdf" / (std::string(map) + ".exr"), 4);
+    for (const char* map : {"specular", "lobe", "normal"}) write_exr(o / "svbrdf" / (std::string(map) + ".exr"), 3);
     write_exr(o / "svbrdf/error.exr", 1);
     using namespace lightfield;
     LightField f;

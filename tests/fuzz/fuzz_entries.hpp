@@ -30,7 +30,8 @@ Outcome loadManifestBake(const std::uint8_t* data, std::size_t size);
 // A bake manifest through the viewer's render::load_manifest, in a folder that also holds a small
 // valid bake output for it to name (see viewerFixture in fuzz_entries.cpp): sphere/model.gltf,
 // sphere/texture/{value,error}.exr and stats.json, sphere/lightfield/{lightfield.lf,stats.json},
-// sphere/svbrdf/{diffuse,specular,lobe,normal,ambient,error}.exr and stats.json.
+// sphere/svbrdf/{diffuse,specular,lobe,normal,ambient,error}.exr (4, 3, 3, 3, 4 and 1 channels, as the
+// bake writes them) and stats.json.
 Outcome loadManifestViewer(const std::uint8_t* data, std::size_t size);
 
 // A light-field container through lightfield::load_lightfield (lightfield_entry.cpp).
