@@ -27,7 +27,7 @@ DirectionAnalysisSettings quick() {
 struct Expected {
   Verdict view, light;
 };
-const std::map<std::string, Expected>& expectedVerdicts() {
+const std::map<std::string, Expected>& expected_verdicts() {
   static const std::map<std::string, Expected> e = {
       {"checker", {Verdict::Independent, Verdict::Independent}}, {"matte", {Verdict::Independent, Verdict::Dependent}},
       {"plastic", {Verdict::Dependent, Verdict::Dependent}},     {"marble", {Verdict::Dependent, Verdict::Dependent}},
@@ -40,13 +40,13 @@ const std::map<std::string, Expected>& expectedVerdicts() {
 // Every registered shader: the verdicts its formula gives where they are written down above (a
 // shader without an entry is checked against its declared inputs, witnesses and proofs only).
 TEST(AutoAnalysis, EveryShaderOnThePlaneGetsTheProductsItsFormulaNeeds) {
-  for (const auto& [name, want] : expectedVerdicts()) EXPECT_NE(shaders::find_shader(name), nullptr) << name;
+  for (const auto& [name, want] : expected_verdicts()) EXPECT_NE(shaders::find_shader(name), nullptr) << name;
   for (const shaders::ShaderInfo& info : shaders::all_shaders()) {
     SCOPED_TRACE(info.name);
     const BakeObject o = bench::object("plane", info.name);
     const DirectionAnalysis v = analyse_direction_dependence(o, aa::Group::View, quick());
     const DirectionAnalysis l = analyse_direction_dependence(o, aa::Group::Light, quick());
-    if (const auto want = expectedVerdicts().find(info.name); want != expectedVerdicts().end()) {
+    if (const auto want = expected_verdicts().find(info.name); want != expected_verdicts().end()) {
       EXPECT_EQ(v.verdict, want->second.view) << v.reason;
       EXPECT_EQ(l.verdict, want->second.light) << l.reason;
     } else {

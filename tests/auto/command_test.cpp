@@ -9,15 +9,15 @@
 namespace bake::testing {
 namespace {
 
-nlohmann::json readJson(const fs::path& p) { return nlohmann::json::parse(slurp(p)); }
+nlohmann::json read_json(const fs::path& p) { return nlohmann::json::parse(slurp(p)); }
 
-const nlohmann::json& objectIn(const nlohmann::json& autoJson, const std::string& name) {
+const nlohmann::json& object_in(const nlohmann::json& autoJson, const std::string& name) {
   for (const auto& o : autoJson["objects"])
     if (o["object"] == name) return o;
   throw std::runtime_error("no object " + name + " in auto.json");
 }
 
-bool skippedListNames(const nlohmann::json& stats, const std::string& what) {
+bool skipped_list_names(const nlohmann::json& stats, const std::string& what) {
   for (const auto& s : stats["skipped"])
     if (s["what"].get<std::string>().rfind(what, 0) == 0) return true;
   return false;
@@ -40,7 +40,7 @@ class AutoCommand : public ::testing::Test {
   void SetUp() override {
     dir_ = scratch("demo-like");
     const fs::path scene = fs::path(SHADEBAKE_SOURCE_DIR) / "tests/auto/scenes/demo_like.json";
-    result_ = runBake("auto '" + scene.string() + "' --out out --quiet --threads 2" + kProductSizes, dir_);
+    result_ = run_bake("auto '" + scene.string() + "' --out out --quiet --threads 2" + kProductSizes, dir_);
   }
   fs::path dir_;
   RunResult result_;
@@ -49,12 +49,12 @@ class AutoCommand : public ::testing::Test {
 
 TEST_F(AutoCommand, SkipsTheLightFieldOfAViewIndependentMaterialAndTheBrdfFitOfALightIndependentOne) {
   ASSERT_EQ(result_.code, 0) << result_.err;
-  const nlohmann::json all = readJson(scene() / "auto.json");
+  const nlohmann::json all = read_json(scene() / "auto.json");
   EXPECT_EQ(all["format"], "shadebake-auto");
   ASSERT_EQ(all["objects"].size(), 4u);
 
   // matte: no light field (proved view-independent), but a BRDF fit (it is lit).
-  const auto& floor = objectIn(all, "floor")["products"];
+  const auto& floor = object_in(all, "floor")["products"];
   EXPECT_FALSE(floor["lightfield"]["needed"].get<bool>());
   EXPECT_EQ(floor["lightfield"]["analysis"]["verdict"], "independent");
   EXPECT_GT(floor["lightfield"]["analysis"]["area_samples"].get<int>(), 0);
@@ -63,20 +63,20 @@ TEST_F(AutoCommand, SkipsTheLightFieldOfAViewIndependentMaterialAndTheBrdfFitOfA
   EXPECT_FALSE(floor["svbrdf"]["analysis"]["witness"].get<std::string>().empty());
 
   // checker: neither.
-  const auto& ball = objectIn(all, "ball")["products"];
+  const auto& ball = object_in(all, "ball")["products"];
   EXPECT_FALSE(ball["lightfield"]["needed"].get<bool>());
   EXPECT_FALSE(ball["svbrdf"]["needed"].get<bool>());
   EXPECT_EQ(ball["svbrdf"]["analysis"]["verdict"], "independent");
 
   // marble: both, built.
-  const auto& teapot = objectIn(all, "teapot")["products"];
+  const auto& teapot = object_in(all, "teapot")["products"];
   for (const char* product : {"lightfield", "svbrdf"}) {
     EXPECT_TRUE(teapot[product]["needed"].get<bool>()) << product;
     EXPECT_EQ(teapot[product]["analysis"]["verdict"], "dependent") << product;
     EXPECT_TRUE(teapot[product]["built"].get<bool>()) << product;
     EXPECT_TRUE(fs::exists(scene() / "teapot" / product / "job.json")) << product;
   }
-  const nlohmann::json manifest = readJson(scene() / "manifest.json");
+  const nlohmann::json manifest = read_json(scene() / "manifest.json");
   for (const auto& o : manifest["objects"])
     if (o["name"] == "teapot") {
       EXPECT_TRUE(o.contains("lightfield"));
@@ -84,16 +84,16 @@ TEST_F(AutoCommand, SkipsTheLightFieldOfAViewIndependentMaterialAndTheBrdfFitOfA
     }
 
   // The texture statistics record the same, in their "skipped" list and an "auto" section.
-  const nlohmann::json floorStats = readJson(scene() / "floor/texture/stats.json");
-  EXPECT_TRUE(skippedListNames(floorStats, "light field"));
-  EXPECT_FALSE(skippedListNames(floorStats, "BRDF fit"));
+  const nlohmann::json floorStats = read_json(scene() / "floor/texture/stats.json");
+  EXPECT_TRUE(skipped_list_names(floorStats, "light field"));
+  EXPECT_FALSE(skipped_list_names(floorStats, "BRDF fit"));
   EXPECT_FALSE(floorStats["auto"]["products"]["lightfield"]["needed"].get<bool>());
-  const nlohmann::json ballStats = readJson(scene() / "ball/texture/stats.json");
-  EXPECT_TRUE(skippedListNames(ballStats, "light field"));
-  EXPECT_TRUE(skippedListNames(ballStats, "BRDF fit"));
-  const nlohmann::json teapotStats = readJson(scene() / "teapot/texture/stats.json");
-  EXPECT_FALSE(skippedListNames(teapotStats, "light field"));
-  EXPECT_TRUE(skippedListNames(teapotStats, "texels outside the UV charts"));
+  const nlohmann::json ballStats = read_json(scene() / "ball/texture/stats.json");
+  EXPECT_TRUE(skipped_list_names(ballStats, "light field"));
+  EXPECT_TRUE(skipped_list_names(ballStats, "BRDF fit"));
+  const nlohmann::json teapotStats = read_json(scene() / "teapot/texture/stats.json");
+  EXPECT_FALSE(skipped_list_names(teapotStats, "light field"));
+  EXPECT_TRUE(skipped_list_names(teapotStats, "texels outside the UV charts"));
 
   // And says so on stdout.
   EXPECT_NE(result_.out.find("skipped: view-independent"), std::string::npos) << result_.out;
@@ -105,30 +105,30 @@ TEST_F(AutoCommand, CapsTheTextureOfAFarObjectAtWhatTheClosestCameraResolves) {
   // moon: a sphere of radius 0.3, 30 from the target; the eye stays within 12 of the target, so
   // it is at least 17.7 away: a pixel is 2 * 17.7 * tan(22.5 deg) / 720 = 0.0204; 2 pi 0.3 / 0.0204
   // = 93 texels around (128), pi 0.3 / 0.0204 = 46 from pole to pole (64). It asked for 512.
-  const nlohmann::json all = readJson(scene() / "auto.json");
-  const auto& texture = objectIn(all, "moon")["products"]["texture"];
+  const nlohmann::json all = read_json(scene() / "auto.json");
+  const auto& texture = object_in(all, "moon")["products"]["texture"];
   EXPECT_EQ(texture["requested_resolution"], nlohmann::json::array({512, 512}));
   EXPECT_EQ(texture["resolution"], nlohmann::json::array({128, 64}));
   EXPECT_TRUE(texture["cap"]["applies"].get<bool>());
-  const nlohmann::json stats = readJson(scene() / "moon/texture/stats.json");
+  const nlohmann::json stats = read_json(scene() / "moon/texture/stats.json");
   EXPECT_EQ(stats["resolution"], nlohmann::json::array({128, 64}));
-  EXPECT_TRUE(skippedListNames(stats, "texture levels finer than 128x64"));
+  EXPECT_TRUE(skipped_list_names(stats, "texture levels finer than 128x64"));
   // Objects the camera can come close to keep their resolution.
-  EXPECT_EQ(objectIn(all, "floor")["products"]["texture"]["resolution"], nlohmann::json::array({32, 32}));
+  EXPECT_EQ(object_in(all, "floor")["products"]["texture"]["resolution"], nlohmann::json::array({32, 32}));
   // Every object is in the manifest, shown as a texture.
-  const nlohmann::json manifest = readJson(scene() / "manifest.json");
+  const nlohmann::json manifest = read_json(scene() / "manifest.json");
   EXPECT_EQ(manifest["objects"].size(), 4u);
 }
 
 TEST(AutoCommandInput, BadInputIsOneClearLineAndANonZeroExitWithoutOutputs) {
   const fs::path dir = scratch("bad-input");
-  RunResult r = runBake("auto no-such-scene.json --out out", dir);
+  RunResult r = run_bake("auto no-such-scene.json --out out", dir);
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err.rfind("bake: error: ", 0), 0u) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_FALSE(fs::exists(dir / "out"));
   const fs::path scene = fs::path(SHADEBAKE_SOURCE_DIR) / "tests/auto/scenes/demo_like.json";
-  r = runBake("auto '" + scene.string() + "' --only nobody --out out", dir);
+  r = run_bake("auto '" + scene.string() + "' --only nobody --out out", dir);
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("nobody"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "out"));

@@ -12,10 +12,10 @@
 using namespace bake;
 
 TEST(WoodWidths, AffineBeatsIntervalAtTheSameMaximumLevel) {
-  const BakeObject wood = bench::woodOnPlane();
+  const BakeObject wood = bench::wood_on_plane();
   // A tolerance nothing meets: every texel refined to the finest level with both.
-  const bench::WoodBake ia = bench::bakeWood(wood, sample::Arithmetic::Interval, 128, 1e-9, 0);
-  const bench::WoodBake aa = bench::bakeWood(wood, sample::Arithmetic::Affine, 128, 1e-9, 0);
+  const bench::WoodBake ia = bench::bake_wood(wood, sample::Arithmetic::Interval, 128, 1e-9, 0);
+  const bench::WoodBake aa = bench::bake_wood(wood, sample::Arithmetic::Affine, 128, 1e-9, 0);
   EXPECT_EQ(ia.summary.sampler.levels.size(), aa.summary.sampler.levels.size());
   EXPECT_EQ(ia.summary.sampler.levels.back().evaluated, 128u * 128u);
   EXPECT_EQ(aa.summary.sampler.levels.back().evaluated, 128u * 128u);

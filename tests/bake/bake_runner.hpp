@@ -15,7 +15,7 @@ namespace bake::testing {
 
 namespace fs = std::filesystem;
 
-inline fs::path bakeExecutable() { return fs::path(SHADEBAKE_BINARY_DIR) / "bake" / "bake"; }
+inline fs::path bake_executable() { return fs::path(SHADEBAKE_BINARY_DIR) / "bake" / "bake"; }
 
 // A fresh folder `name` of the running test case (test_support::test_folder): never shared with
 // another case, which ctest may run at the same time. Throws outside a running test.
@@ -35,15 +35,15 @@ struct RunResult {
 };
 
 // Runs a shell command line in `workdir`, its output captured.
-inline RunResult runShell(const std::string& command, const fs::path& workdir) {
-  const fs::path outFile = workdir / ".stdout", errFile = workdir / ".stderr";
+inline RunResult run_shell(const std::string& command, const fs::path& workdir) {
+  const fs::path out_file = workdir / ".stdout", errFile = workdir / ".stderr";
   // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) about "literal" + std::string.
   std::string cmd = "cd '";
   cmd += workdir.string();
   cmd += "' && ";
   cmd += command;
   cmd += " >'";
-  cmd += outFile.string();
+  cmd += out_file.string();
   cmd += "' 2>'";
   cmd += errFile.string();
   cmd += "'";
@@ -52,20 +52,20 @@ inline RunResult runShell(const std::string& command, const fs::path& workdir) {
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
   if (r.code > 128 && r.code < 160) r.signal = r.code - 128;
-  r.out = slurp(outFile);
+  r.out = slurp(out_file);
   r.err = slurp(errFile);
-  fs::remove(outFile);
+  fs::remove(out_file);
   fs::remove(errFile);
   return r;
 }
 
 // Runs `bake <args>` (args are passed through the shell: quote as needed).
-inline RunResult runBake(const std::string& args, const fs::path& workdir) {
+inline RunResult run_bake(const std::string& args, const fs::path& workdir) {
   std::string command = "'";
-  command += bakeExecutable().string();
+  command += bake_executable().string();
   command += "' ";
   command += args;
-  return runShell(command, workdir);
+  return run_shell(command, workdir);
 }
 
 // Every file under a folder with its bytes (to prove a failed run touched nothing).

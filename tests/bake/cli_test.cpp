@@ -17,10 +17,10 @@ const char* kArith = "aa";
 
 TEST(Cli, Help) {
   const fs::path dir = scratch("help");
-  const RunResult top = runBake("--help", dir);
+  const RunResult top = run_bake("--help", dir);
   EXPECT_EQ(top.code, 0);
   EXPECT_NE(top.out.find("texture"), std::string::npos);
-  const RunResult sub = runBake("texture --help", dir);
+  const RunResult sub = run_bake("texture --help", dir);
   EXPECT_EQ(sub.code, 0);
   for (const char* option :
        {"--model", "--shader", "--param", "--res", "--tol", "--arith", "--spp", "--threads", "--out"})
@@ -34,24 +34,26 @@ TEST(Cli, Help) {
 TEST(Cli, ParamRepeats) {
   const fs::path dir = scratch("params");
   const RunResult r =
-      runBake("texture --model sphere --shader matte --res 16 --quiet --param Ka=0.5 --param Kd=0 --out o", dir);
+      run_bake("texture --model sphere --shader matte --res 16 --quiet --param Ka=0.5 --param Kd=0 --out o", dir);
   ASSERT_EQ(r.code, 0) << r.err;
   const auto stats = nlohmann::json::parse(slurp(dir / "o" / "sphere-matte" / "sphere" / "texture" / "stats.json"));
   EXPECT_LT(stats["largest_bound"].get<double>(), 1e-6);
-  const RunResult lit = runBake("texture --model sphere --shader matte --res 16 --quiet --param Ka=0.5 --out lit", dir);
+  const RunResult lit =
+      run_bake("texture --model sphere --shader matte --res 16 --quiet --param Ka=0.5 --out lit", dir);
   ASSERT_EQ(lit.code, 0) << lit.err;
-  const auto litStats =
+  const auto lit_stats =
       nlohmann::json::parse(slurp(dir / "lit" / "sphere-matte" / "sphere" / "texture" / "stats.json"));
-  EXPECT_GT(litStats["largest_bound"].get<double>(), 1e-3);  // the diffuse term varies: the test can tell
+  EXPECT_GT(lit_stats["largest_bound"].get<double>(), 1e-3);  // the diffuse term varies: the test can tell
 }
 
 TEST(Cli, WritesTheBakeOutputs) {
   const fs::path dir = scratch("outputs");
   // A small refinement budget: the screen's hole edges are jumps, which would take the default
   // budget on every texel they cross (minutes under the sanitizers).
-  const RunResult r = runBake(std::string("texture --model sphere --shader screen --res 128 --spp 4 --quiet --arith ") +
-                                  kArith + " --param density=0.5 --subtexel 4 --texel-budget 32 --out o",
-                              dir);
+  const RunResult r =
+      run_bake(std::string("texture --model sphere --shader screen --res 128 --spp 4 --quiet --arith ") + kArith +
+                   " --param density=0.5 --subtexel 4 --texel-budget 32 --out o",
+               dir);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("area samples"), std::string::npos);
   EXPECT_NE(r.out.find("largest bound"), std::string::npos);
@@ -132,7 +134,7 @@ TEST(Cli, BadInputIsRejectedAndOldOutputsStay) {
   const fs::path dir = scratch("bad");
   const std::string good =
       std::string("texture --model plane --shader checker --res 16 --quiet --out o --arith ") + kArith;
-  ASSERT_EQ(runBake(good, dir).code, 0);
+  ASSERT_EQ(run_bake(good, dir).code, 0);
   const auto before = snapshot(dir / "o");
   ASSERT_FALSE(before.empty());
   fs::create_directories(dir / "scenes");
@@ -165,7 +167,7 @@ TEST(Cli, BadInputIsRejectedAndOldOutputsStay) {
       {"texture scenes/typo.json --model plane --out o", "not both"},
   };
   for (const Case& c : cases) {
-    const RunResult r = runBake(c.args, dir);
+    const RunResult r = run_bake(c.args, dir);
     EXPECT_EQ(r.code, 2) << c.args << "\n" << r.err;
     EXPECT_EQ(r.err.rfind("bake: error: ", 0), 0u) << c.args << ": " << r.err;
     EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << ": " << r.err;
@@ -189,7 +191,7 @@ TEST(Cli, ModelBufferOutsideItsFolderIsRefused) {
                   {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC2"}],
     "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1}}]}]})";
   const std::string args = "texture --model model/m.gltf --shader checker --res 16 --quiet --out o --arith ";
-  const RunResult r = runBake(args + kArith, dir);
+  const RunResult r = run_bake(args + kArith, dir);
   EXPECT_NE(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("'../secret.bin' resolves to"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("outside the folder"), std::string::npos) << r.err;
@@ -205,7 +207,7 @@ TEST(Cli, SceneFileBakesEveryModel) {
       "models": [{"name": "ball", "surface": "sphere", "material": {"shader": "matte"}},
                  {"name": "ground", "surface": "plane", "material": {"name": "tiles", "shader": "checker"},
                   "bake": {"resolution": [8, 4]}}]})";
-  const RunResult r = runBake(std::string("texture two.json --quiet --out o --arith ") + kArith, dir);
+  const RunResult r = run_bake(std::string("texture two.json --quiet --out o --arith ") + kArith, dir);
   ASSERT_EQ(r.code, 0) << r.err;
   const io::Manifest m = io::read_manifest(dir / "o/two/manifest.json");
   ASSERT_EQ(m.objects.size(), 2u);
@@ -216,7 +218,7 @@ TEST(Cli, SceneFileBakesEveryModel) {
   EXPECT_EQ(io::read_image(dir / "o/two/ball/texture/value.exr").width, 16);
   // --only re-bakes one object and keeps the other in the manifest.
   const RunResult again =
-      runBake(std::string("texture two.json --only ball --res 8 --quiet --out o --arith ") + kArith, dir);
+      run_bake(std::string("texture two.json --only ball --res 8 --quiet --out o --arith ") + kArith, dir);
   ASSERT_EQ(again.code, 0) << again.err;
   EXPECT_EQ(io::read_manifest(dir / "o/two/manifest.json").objects.size(), 2u);
   EXPECT_EQ(io::read_image(dir / "o/two/ball/texture/value.exr").width, 8);

@@ -30,12 +30,12 @@ struct Tally {
   // the detector sees an escape when there is one.
   long escapesFromValue = 0;
   double widthSum = 0;
-  int coarsestDepth = 0;
+  int coarsest_depth = 0;
   std::vector<std::string> examples;
 };
 
 void checkShader(const std::string& surfaceName, const std::string& shader, sample::Arithmetic arith, Tally& tally) {
-  const BakeObject object = objectOn(surfaceName, shader);
+  const BakeObject object = object_on(surfaceName, shader);
   EvaluatorSettings es;
   es.width = es.height = kRes;
   const auto evaluator = make_area_evaluator(object, arith, es);
@@ -76,7 +76,7 @@ void checkShader(const std::string& surfaceName, const std::string& shader, samp
   // from the largest region), in a fixed pseudo-random order.
   std::vector<std::int64_t> texels;
   std::int64_t coarsest = -1;
-  int coarsestDepth = 1 << 20;
+  int coarsest_depth = 1 << 20;
   for (std::uint64_t k = 0; texels.size() < 12 && k < 100000; ++k) {
     const auto& [i0, j0] = corners[k % corners.size()];
     const std::uint64_t h = sample::mix_bits(k + std::hash<std::string>{}(shader));
@@ -88,15 +88,15 @@ void checkShader(const std::string& surfaceName, const std::string& shader, samp
   }
   for (std::int64_t q = 0; q < kRes * kRes; ++q)
     if (b.state[static_cast<std::size_t>(q)] == sample::TexelState::Baked &&
-        b.depth[static_cast<std::size_t>(q)] < coarsestDepth) {
-      coarsestDepth = b.depth[static_cast<std::size_t>(q)];
+        b.depth[static_cast<std::size_t>(q)] < coarsest_depth) {
+      coarsest_depth = b.depth[static_cast<std::size_t>(q)];
       coarsest = q;
     }
   for (std::int64_t d = 0; d < 4 && coarsest >= 0; ++d) texels.push_back(coarsest + d);
   std::array<double, sample::kMaxAxes> x{};
   std::array<double, sample::kMaxChannels> v{};
-  int mpfrLeft = 48;
-  tally.coarsestDepth = coarsestDepth;
+  int mpfr_left = 48;
+  tally.coarsest_depth = coarsest_depth;
   for (const std::int64_t q : texels) {
     if (b.state[static_cast<std::size_t>(q)] != sample::TexelState::Baked) continue;
     const std::int64_t i = q % kRes, j = q / kRes;
@@ -125,10 +125,10 @@ void checkShader(const std::string& surfaceName, const std::string& shader, samp
                                      std::to_string(hi) + "]");
         }
       }
-      if (k % 97 == 0 && mpfrLeft > 0) {  // the MPFR subset
-        --mpfrLeft;
+      if (k % 97 == 0 && mpfr_left > 0) {  // the MPFR subset
+        --mpfr_left;
         const auto piece = object.surface->piece_at(x[0], x[1]);
-        const std::array<Mp, 4> m = shadeObjectMp(object, *piece, x[0], x[1], ds, dt);
+        const std::array<Mp, 4> m = shade_object_mp(object, *piece, x[0], x[1], ds, dt);
         for (int c = 0; c < 4; ++c) {
           ++tally.mpfrPoints;
           if (!(m[static_cast<std::size_t>(c)] >= Mp(b.lower[4 * static_cast<std::size_t>(q) + c]) &&
@@ -161,7 +161,7 @@ TEST(Guarantee, PointSamplesOfEveryShaderLieWithinTheBakedBounds) {
           "%-6s %-8s %s: %ld point samples (%ld MPFR) in %ld texels (coarsest leaf at level %d), %ld escapes;"
           " finite bounds at %ld texels, mean width %.4f\n",
           run.surface, info.name.c_str(), sample::arithmetic_name(arith), t.points, t.mpfrPoints, t.texels,
-          t.coarsestDepth, t.escapes + t.mpfrEscapes, t.finiteTexels,
+          t.coarsest_depth, t.escapes + t.mpfrEscapes, t.finiteTexels,
           t.finiteTexels ? t.widthSum / t.finiteTexels : 0.0);
       EXPECT_GT(t.escapesFromValue, 0) << info.name << ": the samples do vary, so a zero-width bound would fail";
       EXPECT_GT(t.points, 12L * 1024 * 4 / 2) << info.name;  // most samples land on the surface

@@ -24,7 +24,7 @@ struct Tri {
 };
 
 // Reads vector attribute i (float, n components) of an accessor.
-std::vector<std::array<double, 3>> readFloats(const tinygltf::Model& model, int accessor, int n) {
+std::vector<std::array<double, 3>> read_floats(const tinygltf::Model& model, int accessor, int n) {
   const auto& acc = model.accessors.at(static_cast<std::size_t>(accessor));
   EXPECT_EQ(acc.componentType, TINYGLTF_COMPONENT_TYPE_FLOAT);
   const auto& view = model.bufferViews.at(static_cast<std::size_t>(acc.bufferView));
@@ -42,7 +42,7 @@ std::vector<std::array<double, 3>> readFloats(const tinygltf::Model& model, int 
 // Every TEXCOORD_0 triangle of every mesh primitive that is a real piece of surface (nonzero
 // area in space: triangles collapsed to a line or a point, such as the teapot's poles, hold no
 // surface). Node transforms do not move texture space.
-std::vector<Tri> uvTriangles(const fs::path& file) {
+std::vector<Tri> uv_triangles(const fs::path& file) {
   tinygltf::TinyGLTF loader;
   tinygltf::Model model;
   std::string err, warn;
@@ -52,8 +52,8 @@ std::vector<Tri> uvTriangles(const fs::path& file) {
   std::vector<Tri> tris;
   for (const auto& mesh : model.meshes)
     for (const auto& prim : mesh.primitives) {
-      const auto uv = readFloats(model, prim.attributes.at("TEXCOORD_0"), 2);
-      const auto pos = readFloats(model, prim.attributes.at("POSITION"), 3);
+      const auto uv = read_floats(model, prim.attributes.at("TEXCOORD_0"), 2);
+      const auto pos = read_floats(model, prim.attributes.at("POSITION"), 3);
       std::vector<std::size_t> idx;
       if (prim.indices >= 0) {
         const auto& ia = model.accessors.at(static_cast<std::size_t>(prim.indices));
@@ -120,7 +120,7 @@ std::vector<std::uint8_t> rasterise(const std::vector<Tri>& tris, int n) {
 }
 
 // Chebyshev distance in texels to the nearest covered texel (large where none).
-std::vector<int> distanceTo(const std::vector<std::uint8_t>& covered, int n) {
+std::vector<int> distance_to(const std::vector<std::uint8_t>& covered, int n) {
   std::vector<int> d(covered.size(), 1 << 20);
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i)
@@ -133,20 +133,20 @@ std::vector<int> distanceTo(const std::vector<std::uint8_t>& covered, int n) {
   return d;
 }
 
-void checkCoverage(const fs::path& model, const std::string& name, int n, int dilate, bool expectEmpty) {
+void check_coverage(const fs::path& model, const std::string& name, int n, int dilate, bool expectEmpty) {
   const fs::path dir = scratch("coverage-" + name);
-  const RunResult r = runBake("texture --model '" + model.string() + "' --shader matte --res " + std::to_string(n) +
-                                  " --dilate " + std::to_string(dilate) + " --quiet --out o --arith " + kArith,
-                              dir);
+  const RunResult r = run_bake("texture --model '" + model.string() + "' --shader matte --res " + std::to_string(n) +
+                                   " --dilate " + std::to_string(dilate) + " --quiet --out o --arith " + kArith,
+                               dir);
   ASSERT_EQ(r.code, 0) << r.err;
   const fs::path tex = dir / "o" / (model.stem().string() + "-matte") / model.stem() / "texture";
   const auto value = io::read_image(tex / "value.exr");
   const auto error = io::read_image(tex / "error.exr");
   const auto stats = nlohmann::json::parse(slurp(tex / "stats.json"));
-  const std::vector<Tri> tris = uvTriangles(model);
+  const std::vector<Tri> tris = uv_triangles(model);
   ASSERT_FALSE(tris.empty());
   const auto covered = rasterise(tris, n);
-  const auto dist = distanceTo(covered, n);
+  const auto dist = distance_to(covered, n);
   int covered_count = 0, empty = 0;
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
@@ -180,8 +180,8 @@ void checkCoverage(const fs::path& model, const std::string& name, int n, int di
 
 TEST(Coverage, BoxTexturedFromTheSampleModels) {
   // Its UVs run over [0, 6] x [0, 1]: only the triangles inside the texture's square are baked.
-  checkCoverage(fs::path(SHADEBAKE_SHARED_DIR) / "gltf-samples/BoxTextured/glTF/BoxTextured.gltf", "BoxTextured", 32, 2,
-                false);
+  check_coverage(fs::path(SHADEBAKE_SHARED_DIR) / "gltf-samples/BoxTextured/glTF/BoxTextured.gltf", "BoxTextured", 32,
+                 2, false);
 }
 
 TEST(Coverage, TeapotMeshWithGuttersAndEmptyAtlasCells) {
@@ -191,5 +191,5 @@ TEST(Coverage, TeapotMeshWithGuttersAndEmptyAtlasCells) {
   surface::GltfWriteOptions o;
   o.name = "teapot";
   surface::write_gltf(surface::make_teapot()->tessellate(6), (dir / "teapot_mesh.gltf").string(), o);
-  checkCoverage(dir / "teapot_mesh.gltf", "teapot_mesh", 96, 2, true);
+  check_coverage(dir / "teapot_mesh.gltf", "teapot_mesh", 96, 2, true);
 }

@@ -59,8 +59,8 @@ struct Result {
   // Texel channels whose point reference fell outside the baked bounds (their reference error was
   // then bounded), and the largest such bound.
   long referenceOutside = 0;
-  double largestReferenceError = 0;
-  int enclosurePieces = 0;  // the most pieces one enclosure took
+  double largest_reference_error = 0;
+  int enclosure_pieces = 0;  // the most pieces one enclosure took
   // The closest the reference comes to a bound, over channels whose bounds are not a point
   // (negative: the point reference lies outside by that much, and its bounded error covers it).
   double closest = 1e300;
@@ -74,8 +74,8 @@ constexpr int kStrataSide = 1 << kStrataLevels;
 // a texel that a chart's edge crosses, each stratum is weighted with its area on the charts and its
 // sample is drawn on that part (the jitter is redrawn, up to 64 times, until it lands on a chart),
 // so that strata half off the chart neither count whole nor pull their sample towards the edge.
-std::array<double, 4> referenceMean(const ShaderPointFunction& f, const sample::ChartMask& mask, std::int64_t i,
-                                    std::int64_t j, std::uint64_t seed) {
+std::array<double, 4> reference_mean(const ShaderPointFunction& f, const sample::ChartMask& mask, std::int64_t i,
+                                     std::int64_t j, std::uint64_t seed) {
   const bool edge = mask.on_chart_edge(i, j);
   std::array<double, 4> sum{};
   double weights = 0;
@@ -121,11 +121,11 @@ struct Enclosure {
   Channels lower{}, upper{};
   int pieces = 0;
 };
-Enclosure meanEnclosure(const sample::AreaEvaluator& interval, const sample::ChartMask& mask, std::int64_t i,
-                        std::int64_t j, const Channels& bakedLower, const Channels& bakedUpper) {
+Enclosure mean_enclosure(const sample::AreaEvaluator& interval, const sample::ChartMask& mask, std::int64_t i,
+                         std::int64_t j, const Channels& bakedLower, const Channels& bakedUpper) {
   const sample::Domain domain = sample::texture_domain(kRes, kRes, kEnclosureLevels, 0);
   const bool edge = mask.on_chart_edge(i, j);
-  const double unitSide = 1.0 / static_cast<double>(kRes << kEnclosureLevels);
+  const double unit_side = 1.0 / static_cast<double>(kRes << kEnclosureLevels);
   struct Piece {
     sample::Region region;
     double weight = 0;  // its area on the charts, in units of the texel's area
@@ -140,13 +140,13 @@ Enclosure meanEnclosure(const sample::AreaEvaluator& interval, const sample::Cha
   Enclosure e;
   // Evaluates a piece; false when it lies off the charts.
   auto evaluate = [&](const sample::Region& r, Piece& p) {
-    const double side = static_cast<double>(r.hi[0] - r.lo[0]) * unitSide;
+    const double side = static_cast<double>(r.hi[0] - r.lo[0]) * unit_side;
     const double texelArea = 1.0 / static_cast<double>(std::int64_t{1} << (2 * kEnclosureLevels));
     const double relative = static_cast<double>((r.hi[0] - r.lo[0]) * (r.hi[1] - r.lo[1])) * texelArea;
     p.region = r;
     p.weight = relative;
     if (edge) {
-      const double s0 = static_cast<double>(r.lo[0]) * unitSide, t0 = static_cast<double>(r.lo[1]) * unitSide;
+      const double s0 = static_cast<double>(r.lo[0]) * unit_side, t0 = static_cast<double>(r.lo[1]) * unit_side;
       p.weight *= mask.area()->moments(s0, t0, s0 + side, t0 + side).area;
       if (!(p.weight > 0)) return false;
     }
@@ -232,7 +232,7 @@ Enclosure meanEnclosure(const sample::AreaEvaluator& interval, const sample::Cha
 // How a check bakes: as `bake texture` does (MeanBound, its sub-levels and budget) at a tolerance,
 // or with the range acceptance at a number of sub-levels.
 struct Mode {
-  bool meanTarget = true;
+  bool mean_target = true;
   double tolerance = 1.0 / 64;
   int sub_levels = sample::kDefaultSubLevels;
 };
@@ -255,7 +255,7 @@ Result check(const BakeObject& object, const std::string& label, const Mode& mod
   ts.dilate = 0;
   ts.sub_levels = mode.sub_levels;
   ts.sampler.tolerance = {mode.tolerance, mode.tolerance, mode.tolerance, mode.tolerance};
-  if (mode.meanTarget) {
+  if (mode.mean_target) {
     ts.sampler.acceptance = sample::Acceptance::MeanBound;
     ts.sampler.cell_budget = kTexelBudget;
   }
@@ -271,7 +271,7 @@ Result check(const BakeObject& object, const std::string& label, const Mode& mod
     const bool edge = clipped.on_chart_edge(i, j);
     ++r.texels;
     r.edgeTexels += edge;
-    const auto ref = referenceMean(point, clipped, i, j, static_cast<std::uint64_t>(q) * 7919u);
+    const auto ref = reference_mean(point, clipped, i, j, static_cast<std::uint64_t>(q) * 7919u);
     std::optional<Enclosure> enclosure;  // computed where the point reference is not enough
     for (int c = 0; c < 4; ++c) {
       const std::size_t k = 4 * static_cast<std::size_t>(q) + static_cast<std::size_t>(c);
@@ -288,12 +288,12 @@ Result check(const BakeObject& object, const std::string& label, const Mode& mod
           bl[d] = b.mean_lower[4 * static_cast<std::size_t>(q) + d];
           bu[d] = b.mean_upper[4 * static_cast<std::size_t>(q) + d];
         }
-        enclosure = meanEnclosure(*interval, clipped, i, j, bl, bu);
-        r.enclosurePieces = std::max(r.enclosurePieces, enclosure->pieces);
+        enclosure = mean_enclosure(*interval, clipped, i, j, bl, bu);
+        r.enclosure_pieces = std::max(r.enclosure_pieces, enclosure->pieces);
       }
       const double el = enclosure->lower[ck], eu = enclosure->upper[ck];
       if (!std::isnan(ref[ck]))
-        r.largestReferenceError = std::max(r.largestReferenceError, std::max(ref[ck] - el, eu - ref[ck]));
+        r.largest_reference_error = std::max(r.largest_reference_error, std::max(ref[ck] - el, eu - ref[ck]));
       // An enclosure that stayed unbounded (pieces with no range down to the finest level) bounds
       // nothing: the point reference outside the baked bounds then stands, a failure.
       if (!std::isfinite(el) || !std::isfinite(eu) || el > hi || eu < lo) {
@@ -310,9 +310,9 @@ Result check(const BakeObject& object, const std::string& label, const Mode& mod
 }
 
 // A glTF model: the teapot's tessellation (UV triangles with the atlas's gutters), written here.
-BakeObject gltfObject(const std::string& shader) {
+BakeObject gltf_object(const std::string& shader) {
   const std::filesystem::path file = test_support::test_folder("mesh-" + shader) / "teapot.gltf";
-  const BakeObject teapot = bake::testing::objectOn("teapot", shader);
+  const BakeObject teapot = bake::testing::object_on("teapot", shader);
   surface::write_gltf(teapot.surface->tessellate(4), file.string());
   io::Scene scene;
   scene.name = "mean";
@@ -332,23 +332,23 @@ BakeObject gltfObject(const std::string& shader) {
 
 TEST(Guarantee, MeanBoundsHoldTheMeanOverTheTexelsChartArea) {
   long texels = 0, edgeTexels = 0;
-  int shaderIndex = 0;
+  int shader_index = 0;
   // The command's acceptance at the demo's tolerance and at the default one, and the range
   // acceptance on whole texels and with one sub-texel level (other code paths of the sink).
   const Mode modes[] = {{true, 1.0 / 64}, {true, 1.0 / 256}, {false, 1.0 / 16, 0}, {false, 1.0 / 16, 1}};
   for (const auto& info : shaders::all_shaders()) {
-    const Mode& mode = modes[shaderIndex++ % 4];
+    const Mode& mode = modes[shader_index++ % 4];
     for (const std::string surfaceName : {"teapot", "sphere", "plane", "gltf"}) {
       const BakeObject object =
-          surfaceName == "gltf" ? gltfObject(info.name) : bake::testing::objectOn(surfaceName, info.name);
+          surfaceName == "gltf" ? gltf_object(info.name) : bake::testing::object_on(surfaceName, info.name);
       const Result r = check(object, surfaceName + "/" + info.name, mode);
       std::printf(
           "%-7s %-8s %s tol %.4g sub %d: %ld texels (%ld on chart edges), %ld channels outside; point "
           "reference closest to a bound %+.3g, outside on %ld channels with its error bounded by %.3g (up "
           "to %d pieces)\n",
-          surfaceName.c_str(), info.name.c_str(), mode.meanTarget ? "mean " : "range", mode.tolerance, mode.sub_levels,
-          r.texels, r.edgeTexels, r.failures, r.closest, r.referenceOutside, r.largestReferenceError,
-          r.enclosurePieces);
+          surfaceName.c_str(), info.name.c_str(), mode.mean_target ? "mean " : "range", mode.tolerance, mode.sub_levels,
+          r.texels, r.edgeTexels, r.failures, r.closest, r.referenceOutside, r.largest_reference_error,
+          r.enclosure_pieces);
       EXPECT_EQ(r.failures, 0) << r.example;
       EXPECT_GT(r.texels, 16) << surfaceName << "/" << info.name;
       texels += r.texels;
@@ -367,7 +367,7 @@ TEST(Guarantee, WithoutClippingToTheChartsTheMeanBoundsMissOnChartEdges) {
   long failures = 0;
   for (const std::string shader : {"wood", "marble", "plastic", "matte"}) {
     // Every texel even in sanitizer builds: the misses are a few texels on the charts' edges.
-    const Result r = check(bake::testing::objectOn("teapot", shader), "teapot/" + shader, Mode{false, 1.0 / 16, 1},
+    const Result r = check(bake::testing::object_on("teapot", shader), "teapot/" + shader, Mode{false, 1.0 / 16, 1},
                            /*clip=*/false, /*stride=*/1);
     std::printf("unclipped teapot %-8s: %ld channels outside in %ld texels, point reference closest to a bound %+.3g\n",
                 shader.c_str(), r.failures, r.texels, r.closest);
@@ -381,12 +381,12 @@ TEST(Guarantee, WithoutClippingToTheChartsTheMeanBoundsMissOnChartEdges) {
 // default (tolerance 1/256 on each texel's value); the worst margin is printed.
 TEST(Guarantee, TeapotWoodAndMarbleAtTheDefaultTolerance) {
   for (const std::string shader : {"wood", "marble"}) {
-    const Result r = check(bake::testing::objectOn("teapot", shader), "teapot/" + shader, Mode{true, 1.0 / 256});
+    const Result r = check(bake::testing::object_on("teapot", shader), "teapot/" + shader, Mode{true, 1.0 / 256});
     std::printf(
         "teapot %-7s at %lld^2, tolerance 1/256: %ld texels (%ld on chart edges), %ld channels outside; "
         "worst margin of the point reference %+.3g, outside on %ld channels with its error bounded by %.3g\n",
         shader.c_str(), static_cast<long long>(kRes), r.texels, r.edgeTexels, r.failures, r.closest, r.referenceOutside,
-        r.largestReferenceError);
+        r.largest_reference_error);
     EXPECT_EQ(r.failures, 0) << r.example;
   }
 }

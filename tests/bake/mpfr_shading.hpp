@@ -47,11 +47,11 @@ bool tryPatch(const surface::Patch& p, const Mp& u, const Mp& v, surface::PatchP
 
 // The object's channels (Ci premultiplied, Oi) at (s, t) on `piece` with MPFR; parametric
 // surfaces only.
-inline std::array<Mp, 4> shadeObjectMp(const BakeObject& o, surface::PieceId piece, double s, double t, double ds,
-                                       double dt) {
+inline std::array<Mp, 4> shade_object_mp(const BakeObject& o, surface::PieceId piece, double s, double t, double ds,
+                                         double dt) {
   const auto* world = dynamic_cast<const WorldSurface*>(o.surface.get());
   const auto* surf = world ? dynamic_cast<const surface::ParametricSurface*>(&world->object()) : nullptr;
-  if (!surf) throw std::runtime_error("shadeObjectMp: parametric surfaces only");
+  if (!surf) throw std::runtime_error("shade_object_mp: parametric surfaces only");
   const Mp ms(s), mt(t);
   const surface::Geometry<Mp> object = surf->geometry_with(piece, ms, mt, [&](const Mp& u, const Mp& v) {
     surface::PatchPoint<Mp> r;
@@ -60,7 +60,7 @@ inline std::array<Mp, 4> shadeObjectMp(const BakeObject& o, surface::PieceId pie
         tryPatch<surface::PlaneShape>(p, u, v, r) || tryPatch<surface::TorusShape>(p, u, v, r) ||
         tryPatch<surface::CylinderShape>(p, u, v, r))
       return r;
-    throw std::runtime_error("shadeObjectMp: unknown patch");
+    throw std::runtime_error("shade_object_mp: unknown patch");
   });
   const surface::Geometry<Mp> geo = world->to_world(object);
   const std::vector<shading::Light<Mp>> lights = shading::make_lights<Mp>(o.lights);

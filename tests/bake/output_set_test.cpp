@@ -16,7 +16,7 @@ using namespace bake::testing;
 namespace {
 
 // Temporaries and staging folders anywhere under `dir`.
-std::vector<std::string> temporariesUnder(const fs::path& dir) {
+std::vector<std::string> temporaries_under(const fs::path& dir) {
   std::vector<std::string> found;
   for (const auto& e : fs::recursive_directory_iterator(dir)) {
     const std::string name = e.path().filename().string();
@@ -29,7 +29,7 @@ std::vector<std::string> temporariesUnder(const fs::path& dir) {
 struct Command {
   std::string name;
   std::string previous, next;  // two bakes of the same object with different results
-  int failAfter;               // output files written before the injected fault (about half)
+  int fail_after;              // output files written before the injected fault (about half)
 };
 
 const std::vector<Command>& commands() {
@@ -50,9 +50,9 @@ const std::vector<Command>& commands() {
 void PrintTo(const Command& c, std::ostream* os) { *os << c.name; }
 
 // Runs a bake with a fault injected (the variable set for the child only).
-RunResult runWithFault(const std::string& fault, const std::string& args, const fs::path& dir) {
+RunResult run_with_fault(const std::string& fault, const std::string& args, const fs::path& dir) {
   ::setenv("SHADEBAKE_TEST_WRITE_FAULT", fault.c_str(), 1);
-  RunResult r = runBake(args, dir);
+  RunResult r = run_bake(args, dir);
   ::unsetenv("SHADEBAKE_TEST_WRITE_FAULT");
   return r;
 }
@@ -62,30 +62,30 @@ class OutputSet : public ::testing::TestWithParam<Command> {};
 TEST_P(OutputSet, AWriteFailureHalfwayLeavesThePreviousSetByteIdentical) {
   const Command& c = GetParam();
   const fs::path dir = scratch("output-set-fail-" + c.name);
-  ASSERT_EQ(runBake(c.previous, dir).code, 0);
+  ASSERT_EQ(run_bake(c.previous, dir).code, 0);
   const auto before = snapshot(dir / "o");
   ASSERT_GT(before.size(), 4u);
-  const RunResult r = runWithFault("fail:" + std::to_string(c.failAfter), c.next, dir);
+  const RunResult r = run_with_fault("fail:" + std::to_string(c.fail_after), c.next, dir);
   EXPECT_EQ(r.code, 1) << r.err;
   EXPECT_NE(r.err.find("injected write failure"), std::string::npos) << r.err;
   EXPECT_EQ(snapshot(dir / "o"), before);
-  EXPECT_EQ(temporariesUnder(dir / "o"), std::vector<std::string>{});
+  EXPECT_EQ(temporaries_under(dir / "o"), std::vector<std::string>{});
   // Without the fault the same bake replaces the set.
-  ASSERT_EQ(runBake(c.next, dir).code, 0);
+  ASSERT_EQ(run_bake(c.next, dir).code, 0);
   EXPECT_NE(snapshot(dir / "o"), before);
-  EXPECT_EQ(temporariesUnder(dir / "o"), std::vector<std::string>{});
+  EXPECT_EQ(temporaries_under(dir / "o"), std::vector<std::string>{});
 }
 
 TEST_P(OutputSet, SigintWhileWritingLeavesThePreviousSetAndNoTemporaries) {
   const Command& c = GetParam();
   const fs::path dir = scratch("output-set-sigint-" + c.name);
-  ASSERT_EQ(runBake(c.previous, dir).code, 0);
+  ASSERT_EQ(run_bake(c.previous, dir).code, 0);
   const auto before = snapshot(dir / "o");
-  const RunResult r = runWithFault("signal:" + std::to_string(c.failAfter), c.next, dir);
+  const RunResult r = run_with_fault("signal:" + std::to_string(c.fail_after), c.next, dir);
   EXPECT_EQ(r.signal, SIGINT) << "exit " << r.code << ": " << r.err;
   EXPECT_NE(r.err.find("bake: interrupted"), std::string::npos) << r.err;
   EXPECT_EQ(snapshot(dir / "o"), before);
-  EXPECT_EQ(temporariesUnder(dir / "o"), std::vector<std::string>{});
+  EXPECT_EQ(temporaries_under(dir / "o"), std::vector<std::string>{});
 }
 
 INSTANTIATE_TEST_SUITE_P(Commands, OutputSet, ::testing::ValuesIn(commands()),
@@ -97,7 +97,7 @@ constexpr const char* kDeadPid = "4194305";
 TEST(OutputSet, StaleTemporariesAreRemovedByTheNextRun) {
   const fs::path dir = scratch("output-set-stale");
   const std::string bake = "texture --model sphere --shader matte --res 16 --quiet --out o";
-  ASSERT_EQ(runBake(bake, dir).code, 0);
+  ASSERT_EQ(run_bake(bake, dir).code, 0);
   const fs::path scene = dir / "o" / "sphere-matte";
   const std::string dead = kDeadPid, live = std::to_string(::getpid());
   const std::vector<fs::path> stale = {scene / (".sphere.staging-" + dead + "-0"),
@@ -114,7 +114,7 @@ TEST(OutputSet, StaleTemporariesAreRemovedByTheNextRun) {
   fs::create_directories(running);
   const fs::path unlocked = scene / (".sphere.staging-" + live + "-8");
   fs::create_directories(unlocked);
-  const RunResult r = runBake(bake, dir);
+  const RunResult r = run_bake(bake, dir);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_FALSE(fs::exists(unlocked));
   EXPECT_NE(r.err.find(unlocked.filename().string()), std::string::npos) << r.err;
@@ -129,27 +129,27 @@ TEST(OutputSet, StaleTemporariesAreRemovedByTheNextRun) {
 // What another command made in the object's folder survives a bake that does not make it, unchanged.
 TEST(OutputSet, OtherProductsOfTheObjectAreKept) {
   const fs::path dir = scratch("output-set-keep");
-  ASSERT_EQ(runBake(commands()[2].previous, dir).code, 0);  // the light field
-  ASSERT_EQ(runBake(commands()[1].previous, dir).code, 0);  // the BRDF maps
+  ASSERT_EQ(run_bake(commands()[2].previous, dir).code, 0);  // the light field
+  ASSERT_EQ(run_bake(commands()[1].previous, dir).code, 0);  // the BRDF maps
   const fs::path object = dir / "o" / "sphere-plastic" / "sphere";
   const auto lightfield = snapshot(object / "lightfield"), svbrdf = snapshot(object / "svbrdf");
   ASSERT_FALSE(lightfield.empty());
   ASSERT_FALSE(svbrdf.empty());
-  ASSERT_EQ(runBake("texture --model sphere --shader plastic --res 16 --quiet --out o", dir).code, 0);
+  ASSERT_EQ(run_bake("texture --model sphere --shader plastic --res 16 --quiet --out o", dir).code, 0);
   EXPECT_EQ(snapshot(object / "lightfield"), lightfield);
   EXPECT_EQ(snapshot(object / "svbrdf"), svbrdf);
   EXPECT_TRUE(fs::exists(object / "texture" / "value.exr"));
-  EXPECT_EQ(temporariesUnder(dir / "o"), std::vector<std::string>{});
+  EXPECT_EQ(temporaries_under(dir / "o"), std::vector<std::string>{});
 }
 
 // Unbounded texels are a failure that names the count and the parameter, and nothing is written;
 // --keep-unbounded writes them, counted in stats.json.
 TEST(OutputSet, UnboundedTexelsFailAndNameTheParameter) {
   const fs::path dir = scratch("output-set-unbounded");
-  ASSERT_EQ(runBake("texture --model sphere --shader plastic --res 16 --quiet --out o", dir).code, 0);
+  ASSERT_EQ(run_bake("texture --model sphere --shader plastic --res 16 --quiet --out o", dir).code, 0);
   const auto before = snapshot(dir / "o");
   const std::string huge = "texture --model sphere --shader plastic --param Ks=1e308 --res 16 --quiet --out o";
-  const RunResult r = runBake(huge, dir);
+  const RunResult r = run_bake(huge, dir);
   EXPECT_EQ(r.code, 3) << r.err;
   EXPECT_NE(r.err.find("texels have unbounded or non-finite bounds"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("caused by the parameter Ks=1e+308"), std::string::npos) << r.err;
@@ -157,10 +157,10 @@ TEST(OutputSet, UnboundedTexelsFailAndNameTheParameter) {
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_EQ(snapshot(dir / "o"), before);
   // A parameter that is not the cause is not named.
-  const RunResult two = runBake(huge + " --param roughness=0.2", dir);
+  const RunResult two = run_bake(huge + " --param roughness=0.2", dir);
   EXPECT_EQ(two.code, 3);
   EXPECT_EQ(two.err.find("roughness"), std::string::npos) << two.err;
-  const RunResult kept = runBake(huge + " --keep-unbounded", dir);
+  const RunResult kept = run_bake(huge + " --keep-unbounded", dir);
   ASSERT_EQ(kept.code, 0) << kept.err;
   const auto stats = nlohmann::json::parse(slurp(dir / "o" / "sphere-plastic" / "sphere" / "texture" / "stats.json"));
   EXPECT_GT(stats["texels"]["non_finite"].get<int>(), 0);

@@ -36,7 +36,7 @@ namespace {
 // ext4 (mounted with discard, and with auto_da_alloc) truncating the previous input makes open()
 // wait for a discard and close() for a write-back; the scene fuzzer spent most of its time waiting
 // there (245 inputs/s), which is the harness's work, not the loader's.
-fs::path scratchRoot() {
+fs::path scratch_root() {
   if (const char* t = std::getenv("SHADEBAKE_FUZZ_TMP"); t && *t) return t;
   if (::access("/dev/shm", W_OK | X_OK) == 0 && fs::is_directory("/dev/shm")) return "/dev/shm";
   return fs::temp_directory_path();
@@ -44,7 +44,7 @@ fs::path scratchRoot() {
 
 // Created on first use, removed when the process exits normally (a crash leaves it, with the input).
 struct ScratchDir {
-  fs::path path = scratchRoot() / ("shadebake-fuzz-" + std::to_string(::getpid()));
+  fs::path path = scratch_root() / ("shadebake-fuzz-" + std::to_string(::getpid()));
   ScratchDir() { fs::create_directories(path); }
   ~ScratchDir() {
     std::error_code ec;
@@ -52,7 +52,7 @@ struct ScratchDir {
   }
 };
 
-const fs::path& scratchDir() {
+const fs::path& scratch_dir() {
   static const ScratchDir dir;
   return dir.path;
 }
@@ -80,9 +80,9 @@ constexpr char kModel[] =
     R"("uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}]})";
 
 // The bake output a fuzzed viewer manifest may name (fuzz_entries.hpp), written once per process.
-const fs::path& viewerFixture() {
+const fs::path& viewer_fixture() {
   static const fs::path dir = [] {
-    const fs::path d = scratchDir() / "bake", o = d / "sphere";
+    const fs::path d = scratch_dir() / "bake", o = d / "sphere";
     for (const char* sub : {"texture", "lightfield", "svbrdf"}) fs::create_directories(o / sub);
     writeBytes(o / "model.gltf", kModel, sizeof kModel - 1);
     constexpr char kStats[] = R"({"texels": {"covered": 4, "levels": [{"accepted": 4}]}, "largest_bound": null})";
@@ -116,8 +116,8 @@ const fs::path& viewerFixture() {
 
 }  // namespace
 
-std::string writeScratch(const std::uint8_t* data, std::size_t size, const std::string& name) {
-  const fs::path p = scratchDir() / name;
+std::string write_scratch(const std::uint8_t* data, std::size_t size, const std::string& name) {
+  const fs::path p = scratch_dir() / name;
   writeBytes(p, data, size);
   return p.string();
 }
@@ -129,12 +129,12 @@ namespace {
 std::string writeGltf(const std::uint8_t* data, std::size_t size) {
   const bool glb = size >= 4 && data[0] == 'g' && data[1] == 'l' && data[2] == 'T' && data[3] == 'F';
   std::error_code ec;
-  fs::remove(scratchDir() / (glb ? "input.gltf" : "input.glb"), ec);
-  return writeScratch(data, size, glb ? "input.glb" : "input.gltf");
+  fs::remove(scratch_dir() / (glb ? "input.gltf" : "input.glb"), ec);
+  return write_scratch(data, size, glb ? "input.glb" : "input.gltf");
 }
 }  // namespace
 
-Outcome loadGltfBake(const std::uint8_t* data, std::size_t size) {
+Outcome load_gltf_bake(const std::uint8_t* data, std::size_t size) {
   const std::string p = writeGltf(data, size);
   Outcome o;
   try {
@@ -146,7 +146,7 @@ Outcome loadGltfBake(const std::uint8_t* data, std::size_t size) {
   return o;
 }
 
-Outcome loadGltfViewer(const std::uint8_t* data, std::size_t size) {
+Outcome load_gltf_viewer(const std::uint8_t* data, std::size_t size) {
   const std::string p = writeGltf(data, size);
   Outcome o;
   try {
@@ -158,8 +158,8 @@ Outcome loadGltfViewer(const std::uint8_t* data, std::size_t size) {
   return o;
 }
 
-Outcome loadScene(const std::uint8_t* data, std::size_t size) {
-  const std::string p = writeScratch(data, size, "input.json");
+Outcome load_scene(const std::uint8_t* data, std::size_t size) {
+  const std::string p = write_scratch(data, size, "input.json");
   Outcome o;
   try {
     (void)io::read_scene(p);
@@ -170,8 +170,8 @@ Outcome loadScene(const std::uint8_t* data, std::size_t size) {
   return o;
 }
 
-Outcome loadManifestBake(const std::uint8_t* data, std::size_t size) {
-  const std::string p = writeScratch(data, size, "manifest.json");
+Outcome load_manifest_bake(const std::uint8_t* data, std::size_t size) {
+  const std::string p = write_scratch(data, size, "manifest.json");
   Outcome o;
   try {
     (void)io::read_manifest(p);
@@ -182,8 +182,8 @@ Outcome loadManifestBake(const std::uint8_t* data, std::size_t size) {
   return o;
 }
 
-Outcome loadManifestViewer(const std::uint8_t* data, std::size_t size) {
-  const fs::path p = viewerFixture() / "manifest.json";
+Outcome load_manifest_viewer(const std::uint8_t* data, std::size_t size) {
+  const fs::path p = viewer_fixture() / "manifest.json";
   writeBytes(p, data, size);
   Outcome o;
   try {

@@ -18,30 +18,30 @@ struct Outcome {
 
 // A glTF file (.glb when the bytes start with the GLB magic, .gltf otherwise) through bake's
 // surface::load_gltf_mesh.
-Outcome loadGltfBake(const std::uint8_t* data, std::size_t size);
+Outcome load_gltf_bake(const std::uint8_t* data, std::size_t size);
 // The same file through the viewer's render::load_gltf.
-Outcome loadGltfViewer(const std::uint8_t* data, std::size_t size);
+Outcome load_gltf_viewer(const std::uint8_t* data, std::size_t size);
 
 // A scene file through io::read_scene.
-Outcome loadScene(const std::uint8_t* data, std::size_t size);
+Outcome load_scene(const std::uint8_t* data, std::size_t size);
 
 // A bake manifest (manifest.json) through io::read_manifest (what `bake` reads back).
-Outcome loadManifestBake(const std::uint8_t* data, std::size_t size);
+Outcome load_manifest_bake(const std::uint8_t* data, std::size_t size);
 // A bake manifest through the viewer's render::load_manifest, in a folder that also holds a small
-// valid bake output for it to name (see viewerFixture in fuzz_entries.cpp): sphere/model.gltf,
+// valid bake output for it to name (see viewer_fixture in fuzz_entries.cpp): sphere/model.gltf,
 // sphere/texture/{value,error}.exr and stats.json, sphere/lightfield/{lightfield.lf,stats.json},
 // sphere/svbrdf/{diffuse,specular,lobe,normal,ambient,error}.exr (4, 3, 3, 3, 4 and 1 channels, as the
 // bake writes them) and stats.json.
-Outcome loadManifestViewer(const std::uint8_t* data, std::size_t size);
+Outcome load_manifest_viewer(const std::uint8_t* data, std::size_t size);
 
 // A light-field container through lightfield::load_lightfield (lightfield_entry.cpp).
-Outcome loadLightField(const std::uint8_t* data, std::size_t size);
+Outcome load_light_field(const std::uint8_t* data, std::size_t size);
 
 // True when a rejection's message is a clean error: not empty, one line.
-inline bool cleanMessage(const std::string& m) { return !m.empty() && m.find('\n') == std::string::npos; }
+inline bool clean_message(const std::string& m) { return !m.empty() && m.find('\n') == std::string::npos; }
 
 // The input written to `name` in this process's scratch folder (created once per process, so that
 // relative paths in an input resolve inside it and parallel fuzzers or tests never share a file).
-std::string writeScratch(const std::uint8_t* data, std::size_t size, const std::string& name);
+std::string write_scratch(const std::uint8_t* data, std::size_t size, const std::string& name);
 
 }  // namespace shadebake::fuzz

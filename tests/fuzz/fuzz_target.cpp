@@ -12,6 +12,6 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const shadebake::fuzz::Outcome o = shadebake::fuzz::SHADEBAKE_FUZZ_ENTRY(data, size);
   // A rejection must be a clean one-line error: anything else counts as a finding.
-  if (!o.loaded && !shadebake::fuzz::cleanMessage(o.message)) std::abort();
+  if (!o.loaded && !shadebake::fuzz::clean_message(o.message)) std::abort();
   return 0;
 }

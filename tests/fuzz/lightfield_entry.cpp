@@ -4,8 +4,8 @@
 
 namespace shadebake::fuzz {
 
-Outcome loadLightField(const std::uint8_t* data, std::size_t size) {
-  const std::string p = writeScratch(data, size, "input.lightfield");
+Outcome load_light_field(const std::uint8_t* data, std::size_t size) {
+  const std::string p = write_scratch(data, size, "input.lightfield");
   Outcome o;
   try {
     (void)lightfield::load_lightfield(p);  // read, validate, decode: what the viewer does

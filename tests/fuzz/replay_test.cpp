@@ -16,7 +16,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<fs::path> filesIn(const fs::path& dir, bool recursive) {
+std::vector<fs::path> files_in(const fs::path& dir, bool recursive) {
   std::vector<fs::path> files;
   if (!fs::is_directory(dir)) return files;
   auto keep = [&](const fs::directory_entry& e) {
@@ -33,9 +33,9 @@ std::vector<fs::path> filesIn(const fs::path& dir, bool recursive) {
 // Kept inputs of a kind ("seeds", "regressions") for a target. The glTF seeds also take the shared
 // Khronos samples (test inputs read where they are, as the fuzz script's corpus does).
 std::vector<fs::path> inputs(const std::string& kind, const std::string& target) {
-  std::vector<fs::path> files = filesIn(fs::path(SHADEBAKE_FUZZ_DIR) / kind / target, false);
+  std::vector<fs::path> files = files_in(fs::path(SHADEBAKE_FUZZ_DIR) / kind / target, false);
   if (kind == "seeds" && target == "gltf")
-    for (const fs::path& p : filesIn(fs::path(SHADEBAKE_SHARED_DIR) / "gltf-samples", true))
+    for (const fs::path& p : files_in(fs::path(SHADEBAKE_SHARED_DIR) / "gltf-samples", true))
       if (p.extension() == ".gltf" || p.extension() == ".glb") files.push_back(p);
   return files;
 }
@@ -55,7 +55,7 @@ int replay(const std::string& kind, const std::string& target, Loader load) {
     shadebake::fuzz::Outcome o;
     EXPECT_NO_THROW(o = load(b.data(), b.size()));
     if (!o.loaded) {
-      EXPECT_TRUE(shadebake::fuzz::cleanMessage(o.message)) << "unclean rejection: '" << o.message << "'";
+      EXPECT_TRUE(shadebake::fuzz::clean_message(o.message)) << "unclean rejection: '" << o.message << "'";
     }
     ++n;
   }
@@ -65,30 +65,30 @@ int replay(const std::string& kind, const std::string& target, Loader load) {
 // Seeds and regressions are kept per format (seeds/gltf, regressions/manifest, ...): an input kept
 // for one loader of a format is replayed through every loader of that format.
 TEST(FuzzRegressions, GltfInputsLoadOrAreRejectedCleanly) {
-  for (Loader load : {Loader{shadebake::fuzz::loadGltfBake}, Loader{shadebake::fuzz::loadGltfViewer}}) {
+  for (Loader load : {Loader{shadebake::fuzz::load_gltf_bake}, Loader{shadebake::fuzz::load_gltf_viewer}}) {
     EXPECT_GT(replay("seeds", "gltf", load), 0);
     replay("regressions", "gltf", load);
   }
 }
 
 TEST(FuzzRegressions, SceneInputsLoadOrAreRejectedCleanly) {
-  EXPECT_GT(replay("seeds", "scene", shadebake::fuzz::loadScene), 0);
-  replay("regressions", "scene", shadebake::fuzz::loadScene);
+  EXPECT_GT(replay("seeds", "scene", shadebake::fuzz::load_scene), 0);
+  replay("regressions", "scene", shadebake::fuzz::load_scene);
 }
 
 TEST(FuzzRegressions, ManifestInputsLoadOrAreRejectedCleanly) {
-  for (Loader load : {Loader{shadebake::fuzz::loadManifestBake}, Loader{shadebake::fuzz::loadManifestViewer}}) {
+  for (Loader load : {Loader{shadebake::fuzz::load_manifest_bake}, Loader{shadebake::fuzz::load_manifest_viewer}}) {
     EXPECT_GT(replay("seeds", "manifest", load), 0);
     replay("regressions", "manifest", load);
   }
 }
 
 TEST(FuzzRegressions, LightFieldInputsLoadOrAreRejectedCleanly) {
-  EXPECT_GT(replay("seeds", "lightfield", shadebake::fuzz::loadLightField), 0);
-  replay("regressions", "lightfield", shadebake::fuzz::loadLightField);
+  EXPECT_GT(replay("seeds", "lightfield", shadebake::fuzz::load_light_field), 0);
+  replay("regressions", "lightfield", shadebake::fuzz::load_light_field);
   for (const fs::path& p : inputs("seeds", "lightfield")) {  // the seeds are valid containers
     const std::vector<std::uint8_t> b = bytes(p);
-    EXPECT_TRUE(shadebake::fuzz::loadLightField(b.data(), b.size()).loaded) << p;
+    EXPECT_TRUE(shadebake::fuzz::load_light_field(b.data(), b.size()).loaded) << p;
   }
 }
 
@@ -98,16 +98,16 @@ TEST(FuzzRegressions, GoodSeedsLoad) {
   const fs::path seeds = fs::path(SHADEBAKE_FUZZ_DIR) / "seeds",
                  shared = fs::path(SHADEBAKE_SHARED_DIR) / "gltf-samples";
   for (const auto& [file, load] :
-       {std::pair{shared / "BoxTextured/glTF-Binary/BoxTextured.glb", Loader{shadebake::fuzz::loadGltfBake}},
-        std::pair{shared / "BoxTextured/glTF-Embedded/BoxTextured.gltf", Loader{shadebake::fuzz::loadGltfBake}},
-        std::pair{seeds / "gltf/quad.gltf", Loader{shadebake::fuzz::loadGltfBake}},
-        std::pair{seeds / "gltf/quad.gltf", Loader{shadebake::fuzz::loadGltfViewer}},
-        std::pair{shared / "BoxTextured/glTF-Binary/BoxTextured.glb", Loader{shadebake::fuzz::loadGltfViewer}},
-        std::pair{seeds / "scene/demo.json", Loader{shadebake::fuzz::loadScene}},
-        std::pair{seeds / "manifest/texture.json", Loader{shadebake::fuzz::loadManifestBake}},
-        std::pair{seeds / "manifest/texture.json", Loader{shadebake::fuzz::loadManifestViewer}},
-        std::pair{seeds / "manifest/all_modes.json", Loader{shadebake::fuzz::loadManifestBake}},
-        std::pair{seeds / "manifest/all_modes.json", Loader{shadebake::fuzz::loadManifestViewer}}}) {
+       {std::pair{shared / "BoxTextured/glTF-Binary/BoxTextured.glb", Loader{shadebake::fuzz::load_gltf_bake}},
+        std::pair{shared / "BoxTextured/glTF-Embedded/BoxTextured.gltf", Loader{shadebake::fuzz::load_gltf_bake}},
+        std::pair{seeds / "gltf/quad.gltf", Loader{shadebake::fuzz::load_gltf_bake}},
+        std::pair{seeds / "gltf/quad.gltf", Loader{shadebake::fuzz::load_gltf_viewer}},
+        std::pair{shared / "BoxTextured/glTF-Binary/BoxTextured.glb", Loader{shadebake::fuzz::load_gltf_viewer}},
+        std::pair{seeds / "scene/demo.json", Loader{shadebake::fuzz::load_scene}},
+        std::pair{seeds / "manifest/texture.json", Loader{shadebake::fuzz::load_manifest_bake}},
+        std::pair{seeds / "manifest/texture.json", Loader{shadebake::fuzz::load_manifest_viewer}},
+        std::pair{seeds / "manifest/all_modes.json", Loader{shadebake::fuzz::load_manifest_bake}},
+        std::pair{seeds / "manifest/all_modes.json", Loader{shadebake::fuzz::load_manifest_viewer}}}) {
     const std::vector<std::uint8_t> b = bytes(file);
     ASSERT_FALSE(b.empty()) << file;
     const shadebake::fuzz::Outcome o = load(b.data(), b.size());

@@ -20,7 +20,7 @@ namespace {
 
 fs::path scratch(const std::string& name) { return test_support::test_folder(name); }
 
-std::size_t filesIn(const fs::path& dir) {
+std::size_t files_in(const fs::path& dir) {
   return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
 }
 
@@ -38,7 +38,7 @@ const char* kMinimal = R"({"format": "shadebake-scene", "version": 1, "name": "t
   "camera": {"eye": [0, 0, 5], "target": [0, 0, 0]}, "lights": [],
   "models": [{"name": "a", "surface": "sphere", "material": {"shader": "matte"}}]})";
 
-std::string withModel(const std::string& model) {
+std::string with_model(const std::string& model) {
   return R"({"format": "shadebake-scene", "version": 1, "name": "t",
     "camera": {"eye": [0, 0, 5], "target": [0, 0, 0]}, "lights": [], "models": [)" +
          model + "]}";
@@ -57,10 +57,10 @@ TEST(AtomicFile, ReplacesOnlyWhenComplete) {
     EXPECT_EQ(read_file(f), "old");  // not committed: the old file is intact
   }
   EXPECT_EQ(read_file(f), "old");
-  EXPECT_EQ(filesIn(dir), 1u);  // and the temporary file is gone
+  EXPECT_EQ(files_in(dir), 1u);  // and the temporary file is gone
   write_file_atomically(f, "new");
   EXPECT_EQ(read_file(f), "new");
-  EXPECT_EQ(filesIn(dir), 1u);
+  EXPECT_EQ(files_in(dir), 1u);
 }
 
 TEST(Images, ExrRoundTripKeepsFloatsExactly) {
@@ -78,7 +78,7 @@ TEST(Images, ExrRoundTripKeepsFloatsExactly) {
   one.at(1, 2, 0) = 0.25f;
   write_exr(dir / "e.exr", one);
   EXPECT_EQ(read_image(dir / "e.exr").at(1, 2, 0), 0.25f);
-  EXPECT_EQ(filesIn(dir), 2u);
+  EXPECT_EQ(files_in(dir), 2u);
 }
 
 TEST(Images, FailedWriteLeavesTheOldFile) {
@@ -89,7 +89,7 @@ TEST(Images, FailedWriteLeavesTheOldFile) {
   Image bad;  // zero size: the writer refuses it
   EXPECT_THROW(write_exr(dir / "v.exr", bad), std::runtime_error);
   EXPECT_EQ(read_image(dir / "v.exr").at(0, 0, 0), 0.5f);
-  EXPECT_EQ(filesIn(dir), 1u);
+  EXPECT_EQ(files_in(dir), 1u);
   EXPECT_THROW(write_exr(dir / "missing-folder" / "v.exr", img), std::runtime_error);
 }
 
@@ -171,40 +171,40 @@ TEST(Scene, RejectsBadInputWithOneLineMessages) {
       {R"({"format": "shadebake-scene", "version": 1})", "scene.json: (top level): missing required key 'name'"},
       {R"({"format": "other", "version": 1})", "scene.json: format: expected \"shadebake-scene\""},
       {R"({"format": "shadebake-scene", "version": 2})", "scene.json: version: unsupported version"},
-      {withModel(R"({"name": "a", "surface": "sphere", "material": {"shader": "matte"}, "transfrom": {}})"),
+      {with_model(R"({"name": "a", "surface": "sphere", "material": {"shader": "matte"}, "transfrom": {}})"),
        "scene.json: models[0].transfrom: unknown key (expected one of: name, surface, gltf, transform, material, "
        "bake)"},
-      {withModel(R"({"name": "a", "material": {"shader": "matte"}})"),
+      {with_model(R"({"name": "a", "material": {"shader": "matte"}})"),
        "scene.json: models[0]: give exactly one of \"surface\""},
-      {withModel(R"({"name": "a", "surface": "sphere", "gltf": "x.gltf", "material": {"shader": "matte"}})"),
+      {with_model(R"({"name": "a", "surface": "sphere", "gltf": "x.gltf", "material": {"shader": "matte"}})"),
        "scene.json: models[0]: give exactly one of"},
-      {withModel(R"({"name": "a", "gltf": "nowhere.gltf", "material": {"shader": "matte"}})"),
+      {with_model(R"({"name": "a", "gltf": "nowhere.gltf", "material": {"shader": "matte"}})"),
        "scene.json: models[0].gltf: no such file: nowhere.gltf"},
       // A model path stays inside the scene file's folder, like every path an input names.
-      {withModel(R"({"name": "a", "gltf": "../outside.gltf", "material": {"shader": "matte"}})"),
+      {with_model(R"({"name": "a", "gltf": "../outside.gltf", "material": {"shader": "matte"}})"),
        "scene.json: models[0].gltf: '../outside.gltf' resolves to"},
-      {withModel(R"({"name": "a", "gltf": "/etc/passwd", "material": {"shader": "matte"}})"),
+      {with_model(R"({"name": "a", "gltf": "/etc/passwd", "material": {"shader": "matte"}})"),
        "scene.json: models[0].gltf: '/etc/passwd' is an absolute path"},
-      {withModel(R"({"name": "a/b", "surface": "sphere", "material": {"shader": "matte"}})"),
+      {with_model(R"({"name": "a/b", "surface": "sphere", "material": {"shader": "matte"}})"),
        "scene.json: models[0].name: names may use"},
-      {withModel(R"({"name": "a", "surface": "sphere", "material": {"shader": 3}})"),
+      {with_model(R"({"name": "a", "surface": "sphere", "material": {"shader": 3}})"),
        "scene.json: models[0].material.shader: expected a string, got number"},
-      {withModel(R"({"name": "a", "surface": "sphere", "material": {"shader": "m", "params": {"Kd": "x"}}})"),
+      {with_model(R"({"name": "a", "surface": "sphere", "material": {"shader": "m", "params": {"Kd": "x"}}})"),
        "scene.json: models[0].material.params.Kd: expected a number or an array of numbers"},
-      {withModel(R"({"name": "a", "surface": "sphere", "material": {"shader": "m", "opacity": [1, 2, 1]}})"),
+      {with_model(R"({"name": "a", "surface": "sphere", "material": {"shader": "m", "opacity": [1, 2, 1]}})"),
        "scene.json: models[0].material.opacity: unknown key (expected one of: name, shader, params, shader_transform)"},
-      {withModel(R"({"name": "a", "surface": "s", "material": {"shader": "m"}, "bake": {"resolution": 0}})"),
+      {with_model(R"({"name": "a", "surface": "s", "material": {"shader": "m"}, "bake": {"resolution": 0}})"),
        "scene.json: models[0].bake.resolution: resolution must be between 1 and 16384 texels"},
-      {withModel(R"({"name": "a", "surface": "s", "material": {"shader": "m"}, "bake": {"arith": "fp"}})"),
+      {with_model(R"({"name": "a", "surface": "s", "material": {"shader": "m"}, "bake": {"arith": "fp"}})"),
        "scene.json: models[0].bake.arith: expected \"aa\", \"ia\" or \"ps\", got \"fp\""},
-      {withModel(R"({"name": "a", "surface": "s", "material": {"shader": "m"}, "bake": {"tolerance": -1}})"),
+      {with_model(R"({"name": "a", "surface": "s", "material": {"shader": "m"}, "bake": {"tolerance": -1}})"),
        "scene.json: models[0].bake.tolerance: tolerance must be > 0"},
-      {withModel(R"({"name": "a", "surface": "s", "material": {"shader": "m"}, "transform": {"scale": 0}})"),
+      {with_model(R"({"name": "a", "surface": "s", "material": {"shader": "m"}, "transform": {"scale": 0}})"),
        "scene.json: models[0].transform.scale: scale factors must not be zero"},
-      {withModel(
+      {with_model(
            R"({"name": "a", "surface": "s", "material": {"shader": "m"}}, {"name": "a", "surface": "s", "material": {"shader": "m"}})"),
        "scene.json: models[1].name: duplicate model name \"a\""},
-      {withModel(""), "scene.json: models: a scene needs at least one model"},
+      {with_model(""), "scene.json: models: a scene needs at least one model"},
       {R"({"format": "shadebake-scene", "version": 1, "name": "t", "camera": {"eye": [0, 0, 5], "target": [0, 0, 5]}, "lights": [], "models": []})",
        "scene.json: camera: eye and target must differ"},
       {R"({"format": "shadebake-scene", "version": 1, "name": "t", "camera": {"eye": [0, 5, 0], "target": [0, 0, 0]}, "lights": [], "models": []})",

@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-void writeFile(const fs::path& p, const std::string& text) {
+void write_file(const fs::path& p, const std::string& text) {
   fs::create_directories(p.parent_path());
   std::ofstream(p) << text;
 }
@@ -26,7 +26,7 @@ void writeFile(const fs::path& p, const std::string& text) {
 TEST(StagedFolder, TwoStagersOfOneFolderTakeTurnsAndKeepEachOthersParts) {
   const fs::path dir = test_support::test_folder();
   const fs::path target = dir / "teapot";
-  writeFile(target / "old" / "kept.txt", "old");
+  write_file(target / "old" / "kept.txt", "old");
   std::atomic<bool> firstStaged{false};
   std::thread first([&] {
     io::StagedFolder stage(target, {"texture"});
@@ -34,13 +34,13 @@ TEST(StagedFolder, TwoStagersOfOneFolderTakeTurnsAndKeepEachOthersParts) {
     // Long enough that the second stager, without the lock, would carry over the set without
     // texture/ and commit after this one.
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
-    writeFile(stage.path() / "texture" / "value.txt", "texture");
+    write_file(stage.path() / "texture" / "value.txt", "texture");
     stage.commit();
   });
   while (!firstStaged) std::this_thread::yield();
   {
     io::StagedFolder stage(target, {"lightfield"});  // waits for the first
-    writeFile(stage.path() / "lightfield" / "slabs.txt", "slabs");
+    write_file(stage.path() / "lightfield" / "slabs.txt", "slabs");
     stage.commit();
   }
   first.join();

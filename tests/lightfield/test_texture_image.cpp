@@ -174,9 +174,9 @@ TEST(TextureMode, MatchesDirectShadingOfTheProceduralShaders) {
   double flip = 0;
   EXPECT_TRUE(flip_at_most("texture-demo", actual, reference, 0.05, &flip));
   // Most of the frame is background: the mean over the objects' pixels alone must hold too.
-  const double onObjects = reftest::flip(reference, actual).flip.mean(&covered);
-  std::printf("texture-demo: mean FLIP over the %zu pixels of the objects %.4f\n", count(covered), onObjects);
-  EXPECT_LE(onObjects, 0.05) << "images in " << write_failure_images("texture-demo-objects", actual, reference);
+  const double on_objects = reftest::flip(reference, actual).flip.mean(&covered);
+  std::printf("texture-demo: mean FLIP over the %zu pixels of the objects %.4f\n", count(covered), on_objects);
+  EXPECT_LE(on_objects, 0.05) << "images in " << write_failure_images("texture-demo-objects", actual, reference);
   EXPECT_GT(count(covered), std::size_t(kWidth) * kHeight / 20);
   render::OrbitCamera turned = camera;
   turned.azimuth_deg += 3.0;

@@ -93,7 +93,7 @@ class NullSink : public RegionSink {
   std::atomic<int> count{0};
 };
 
-Domain threeAxes() {
+Domain three_axes() {
   Domain d;
   d.axes = 3;
   d.axis[0] = Axis{32, 0, 1, 1};
@@ -104,7 +104,7 @@ Domain threeAxes() {
 }  // namespace
 
 TEST(Provenance, SplitsOnlyTheGroupThatContributes) {
-  const Domain d = threeAxes();
+  const Domain d = three_axes();
   SamplerSettings s;
   s.tolerance = {0.01, 0.01, 0.01, 0.01};
   {
@@ -120,18 +120,18 @@ TEST(Provenance, SplitsOnlyTheGroupThatContributes) {
     OneAxisEvaluator f(2);
     NullSink sink;
     sample_adaptively(d, f, nullptr, sink, s);
-    bool splitThird = false;
+    bool split_third = false;
     for (const Region& r : f.leaves) {
       EXPECT_EQ(r.span(0), 32);
       EXPECT_EQ(r.span(1), 32);
-      splitThird = splitThird || r.span(2) < 32;
+      split_third = split_third || r.span(2) < 32;
     }
-    EXPECT_TRUE(splitThird);
+    EXPECT_TRUE(split_third);
   }
 }
 
 TEST(Provenance, WithoutAttributionEverySplittableAxisSplits) {
-  const Domain d = threeAxes();
+  const Domain d = three_axes();
   AreaSample sample;
   sample.channel[0].lower = 0;
   sample.channel[0].upper = 1;
@@ -160,7 +160,7 @@ TEST(ChartMask, ConservativeAgainstDensePointTest) {
     const double e0 = edge(0, 1), e1 = edge(1, 2), e2 = edge(2, 0);
     return (e0 >= 0 && e1 >= 0 && e2 >= 0) || (e0 <= 0 && e1 <= 0 && e2 <= 0);
   };
-  int coveredByPoints = 0;
+  int covered_by_points = 0;
   for (int j = 0; j < 30; ++j)
     for (int i = 0; i < 40; ++i) {
       bool hit = false;
@@ -170,13 +170,13 @@ TEST(ChartMask, ConservativeAgainstDensePointTest) {
         for (int q = 0; q < 2; ++q) hit = hit || inside(tris[q], s, t);
       }
       if (hit) {
-        ++coveredByPoints;
+        ++covered_by_points;
         EXPECT_TRUE(m.covered(i, j)) << i << "," << j;
       }
     }
   // Conservative, but not wildly so: at most the texels that the edges pass through are added.
-  EXPECT_GE(m.covered_count(), coveredByPoints);
-  EXPECT_LT(m.covered_count(), coveredByPoints + 150);
+  EXPECT_GE(m.covered_count(), covered_by_points);
+  EXPECT_LT(m.covered_count(), covered_by_points + 150);
   // The zero-area triangle alone covers nothing.
   EXPECT_EQ(ChartMask::from_triangles({tris[2]}, 40, 30).covered_count(), 0);
   // Classification of regions.

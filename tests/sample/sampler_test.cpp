@@ -136,7 +136,7 @@ TEST(Sampler, SubTexelLevelsBoundTheBoxFilteredValue) {
   // The exact mean of s^2 + t^2 over a texel lies within the box-filter bound, and sub-texel levels
   // make that bound tighter; the range bound stays guaranteed.
   QuadraticEvaluator f;
-  auto exactMean = [](double a, double b) { return (b * b * b - a * a * a) / (3 * (b - a)); };
+  auto exact_mean = [](double a, double b) { return (b * b * b - a * a * a) / (3 * (b - a)); };
   double widest[2] = {0, 0};
   for (int sub = 0; sub <= 2; sub += 2) {
     TextureSettings ts = settings(16, 16, 1e-6);  // never met: refine to the finest level
@@ -147,7 +147,7 @@ TEST(Sampler, SubTexelLevelsBoundTheBoxFilteredValue) {
     EXPECT_EQ(escapes(f, out, 6), 0);
     for (int j = 0; j < 16; ++j)
       for (int i = 0; i < 16; ++i) {
-        const double m = exactMean(i / 16.0, (i + 1) / 16.0) + exactMean(j / 16.0, (j + 1) / 16.0);
+        const double m = exact_mean(i / 16.0, (i + 1) / 16.0) + exact_mean(j / 16.0, (j + 1) / 16.0);
         const std::size_t q = 4 * out.index(i, j);
         EXPECT_LE(out.mean_lower[q], m);
         EXPECT_GE(out.mean_upper[q], m);
@@ -302,7 +302,7 @@ TEST(Sampler, MeanBoundCertifiesTexelsAcrossAHardEdge) {
   // The reference mean: 512 x 512 strata per texel. The edge crosses at most 3 * 512 of them,
   // each off by at most its area, so the reference is within 3 / 512 of the true mean.
   constexpr int kStrata = 512;
-  const double refError = 3.0 / kStrata;
+  const double ref_error = 3.0 / kStrata;
   for (const TextureBuffers* b : {&coarse, &fine, &starved})
     for (std::int64_t j = 0; j < n; ++j)
       for (std::int64_t i = 0; i < n; ++i) {
@@ -319,8 +319,8 @@ TEST(Sampler, MeanBoundCertifiesTexelsAcrossAHardEdge) {
             inside += v[0];
           }
         const double mean = inside / (kStrata * kStrata);
-        EXPECT_LE(b->mean_lower[q], mean + refError) << i << "," << j;
-        EXPECT_GE(b->mean_upper[q], mean - refError) << i << "," << j;
+        EXPECT_LE(b->mean_lower[q], mean + ref_error) << i << "," << j;
+        EXPECT_GE(b->mean_upper[q], mean - ref_error) << i << "," << j;
         EXPECT_LE(b->mean_lower[q], b->value[q]);
         EXPECT_GE(b->mean_upper[q], b->value[q]);
       }

@@ -28,7 +28,7 @@ sample::TextureBuffers bake16(const BakeObject& object, sample::Arithmetic arith
   ts.sampler.threads = 1;
   sample::TextureBuffers buffers(1, 1, 4);
   const sample::TextureSummary s = sample::bake_texture(*evaluator, &mask, ts, 0, buffers, nullptr);
-  EXPECT_TRUE(shadebake::stress::texelsSound(buffers, s.sampler.flags));
+  EXPECT_TRUE(shadebake::stress::texels_sound(buffers, s.sampler.flags));
   return buffers;
 }
 

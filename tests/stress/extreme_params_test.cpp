@@ -24,7 +24,7 @@ const std::map<std::string, double>& extremes() {
   return e;
 }
 
-std::vector<io::Json> parameterSets(const shaders::ShaderInfo& info) {
+std::vector<io::Json> parameter_sets(const shaders::ShaderInfo& info) {
   std::vector<io::Json> sets;
   io::Json all = io::Json::object();
   for (const auto& p : info.params) {
@@ -40,7 +40,7 @@ std::vector<io::Json> parameterSets(const shaders::ShaderInfo& info) {
   return sets;
 }
 
-void bakeAndCheck(const BakeObject& object, sample::Arithmetic arith, std::int64_t res, int subtexel) {
+void bake_and_check(const BakeObject& object, sample::Arithmetic arith, std::int64_t res, int subtexel) {
   EvaluatorSettings es;
   es.width = es.height = res;
   es.spp = 4;
@@ -54,7 +54,7 @@ void bakeAndCheck(const BakeObject& object, sample::Arithmetic arith, std::int64
   ts.sampler.threads = 2;
   sample::TextureBuffers buffers(1, 1, 4);
   const sample::TextureSummary s = sample::bake_texture(*evaluator, &mask, ts, 0, buffers, nullptr);
-  EXPECT_TRUE(shadebake::stress::texelsSound(buffers, s.sampler.flags)) << sample::arithmetic_name(arith);
+  EXPECT_TRUE(shadebake::stress::texels_sound(buffers, s.sampler.flags)) << sample::arithmetic_name(arith);
   EXPECT_GT(s.covered_texels, 0) << sample::arithmetic_name(arith);
 }
 
@@ -63,13 +63,13 @@ class ExtremeParameters : public ::testing::TestWithParam<std::string> {};
 TEST_P(ExtremeParameters, BakeSoundlyWithEveryArithmeticOnTheTeapotAndThePlane) {
   const shaders::ShaderInfo* info = shaders::find_shader(GetParam());
   ASSERT_NE(info, nullptr);
-  for (const io::Json& params : parameterSets(*info)) {
+  for (const io::Json& params : parameter_sets(*info)) {
     SCOPED_TRACE(params.dump());
     for (const char* surface : {"teapot", "plane"}) {
       SCOPED_TRACE(surface);
       const BakeObject object = bench::object(surface, info->name, params);
       for (const auto arith : {sample::Arithmetic::Affine, sample::Arithmetic::Interval, sample::Arithmetic::Point})
-        bakeAndCheck(object, arith, 16, arith == sample::Arithmetic::Affine ? 1 : 0);
+        bake_and_check(object, arith, 16, arith == sample::Arithmetic::Affine ? 1 : 0);
     }
   }
 }

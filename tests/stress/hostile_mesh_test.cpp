@@ -23,7 +23,7 @@ namespace fs = std::filesystem;
 
 // The four planes of a texture folder back in TextureBuffers form (states from the error map is
 // not possible, so a texel counts as baked where its value or bounds are not all zero).
-std::vector<float> readRgba(const fs::path& p, int& w, int& h) {
+std::vector<float> read_rgba(const fs::path& p, int& w, int& h) {
   auto in = OIIO::ImageInput::open(p.string());
   if (!in) throw std::runtime_error("cannot open " + p.string());
   const OIIO::ImageSpec& spec = in->spec();
@@ -34,11 +34,11 @@ std::vector<float> readRgba(const fs::path& p, int& w, int& h) {
   return px;
 }
 
-void checkTextureFolder(const fs::path& folder) {
+void check_texture_folder(const fs::path& folder) {
   int w = 0, h = 0;
-  const std::vector<float> value = readRgba(folder / "value.exr", w, h);
-  const std::vector<float> lower = readRgba(folder / "lower.exr", w, h);
-  const std::vector<float> upper = readRgba(folder / "upper.exr", w, h);
+  const std::vector<float> value = read_rgba(folder / "value.exr", w, h);
+  const std::vector<float> lower = read_rgba(folder / "lower.exr", w, h);
+  const std::vector<float> upper = read_rgba(folder / "upper.exr", w, h);
   const nlohmann::json stats = nlohmann::json::parse(bake::testing::slurp(folder / "stats.json"));
   std::int64_t unbounded = 0;
   for (std::size_t q = 0; q < value.size(); ++q) {
@@ -61,7 +61,8 @@ class HostileMeshes : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = bake::testing::scratch("meshes");
-    for (const auto& m : shadebake::stress::hostileMeshes()) shadebake::stress::writeGltf(m, dir_ / (m.name + ".gltf"));
+    for (const auto& m : shadebake::stress::hostile_meshes())
+      shadebake::stress::writeGltf(m, dir_ / (m.name + ".gltf"));
   }
   void TearDown() override {
     if (!HasFailure()) fs::remove_all(dir_);
@@ -71,7 +72,7 @@ class HostileMeshes : public ::testing::Test {
 
 TEST_F(HostileMeshes, BakeRejectsWithOneLineOrBakesSoundTexels) {
   int rejected = 0, baked = 0;
-  for (const auto& m : shadebake::stress::hostileMeshes()) {
+  for (const auto& m : shadebake::stress::hostile_meshes()) {
     // bumpmap (normals and their derivatives: the most exposed to bad geometry) with every
     // arithmetic, and one arithmetic each for the other shaders (each run is a bake process).
     const std::pair<const char*, const char*> runs[] = {{"bumpmap", "aa"}, {"bumpmap", "ia"}, {"bumpmap", "ps"},
@@ -79,9 +80,9 @@ TEST_F(HostileMeshes, BakeRejectsWithOneLineOrBakesSoundTexels) {
     for (const auto& [shader, arith] : runs) {
       SCOPED_TRACE(m.name + " " + shader + " " + arith);
       const std::string out = std::string("out-") + m.name + "-" + shader + "-" + arith;
-      const auto r = bake::testing::runBake("texture --model " + m.name + ".gltf --shader " + shader + " --arith " +
-                                                arith + " --res 16 --spp 4 --quiet --out " + out,
-                                            dir_);
+      const auto r = bake::testing::run_bake("texture --model " + m.name + ".gltf --shader " + shader + " --arith " +
+                                                 arith + " --res 16 --spp 4 --quiet --out " + out,
+                                             dir_);
       ASSERT_TRUE(r.code == 0 || r.code == 2) << "exit " << r.code << "\n" << r.err;
       if (r.code == 2) {
         EXPECT_EQ(r.err.rfind("bake: error: ", 0), 0u) << r.err;
@@ -90,7 +91,7 @@ TEST_F(HostileMeshes, BakeRejectsWithOneLineOrBakesSoundTexels) {
         continue;
       }
       ++baked;
-      checkTextureFolder(dir_ / out / (m.name + "-" + shader) / m.name / "texture");
+      check_texture_folder(dir_ / out / (m.name + "-" + shader) / m.name / "texture");
       fs::remove_all(dir_ / out);
     }
   }
@@ -101,7 +102,7 @@ TEST_F(HostileMeshes, BakeRejectsWithOneLineOrBakesSoundTexels) {
 }
 
 TEST_F(HostileMeshes, BothLoadersRejectWithOneLineOrLoad) {
-  for (const auto& m : shadebake::stress::hostileMeshes()) {
+  for (const auto& m : shadebake::stress::hostile_meshes()) {
     SCOPED_TRACE(m.name);
     const fs::path p = dir_ / (m.name + ".gltf");
     try {

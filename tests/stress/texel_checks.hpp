@@ -11,7 +11,7 @@
 
 namespace shadebake::stress {
 
-inline ::testing::AssertionResult texelsSound(const sample::TextureBuffers& b, std::uint32_t flags) {
+inline ::testing::AssertionResult texels_sound(const sample::TextureBuffers& b, std::uint32_t flags) {
   using sample::TexelState;
   std::int64_t unbounded = 0;
   for (std::int64_t j = 0; j < b.height; ++j)

@@ -80,14 +80,14 @@ int main(int argc, char** argv) {
         const double v = pointNoise(x);
         blo = std::min(blo, v), bhi = std::max(bhi, v);
       }
-      bool inOneCell = true;
-      for (int k = 0; k < 3; ++k) inOneCell = inOneCell && std::floor(pi[k].lo()) == std::floor(pi[k].hi());
+      bool in_one_cell = true;
+      for (int k = 0; k < 3; ++k) in_one_cell = in_one_cell && std::floor(pi[k].lo()) == std::floor(pi[k].hi());
       truth.push_back(hi - lo);
       affine.push_back(ra.hi() - ra.lo());
       interval.push_back(ri.hi() - ri.lo());
       box.push_back((bhi - blo) - (hi - lo));
       ratio.push_back((ra.hi() - ra.lo()) / (hi - lo));
-      (inOneCell ? oneCell : across).push_back((ra.hi() - ra.lo()) - (hi - lo));
+      (in_one_cell ? oneCell : across).push_back((ra.hi() - ra.lo()) - (hi - lo));
     }
     std::printf("%6.2f %8.4f %8.4f %8.4f %8.4f %8.2f | %5.1f %% of pieces %6.4f  %5.1f %% of pieces %6.4f\n", side,
                 median(truth), median(affine), median(interval), median(box), median(ratio),

@@ -23,7 +23,7 @@ using namespace bake;
 namespace {
 
 // Time to evaluate every texel region of a 64 x 64 domain once.
-double timeAll(const sample::AreaEvaluator& e, const sample::Domain& d, std::uint64_t& evaluations) {
+double time_all(const sample::AreaEvaluator& e, const sample::Domain& d, std::uint64_t& evaluations) {
   sample::AreaSample s;
   evaluations = 0;
   double checksum = 0;
@@ -96,9 +96,9 @@ int main(int argc, char** argv) {
     std::vector<double> tp, ta, ti;
     std::uint64_t np = 0, na = 0, ni = 0;
     for (int k = 0; k < repeat; ++k) {  // interleaved, so drifts of the machine hit all three
-      tp.push_back(timeAll(*ps, domain, np));
-      ta.push_back(timeAll(*aa, domain, na));
-      ti.push_back(timeAll(*ia, domain, ni));
+      tp.push_back(time_all(*ps, domain, np));
+      ta.push_back(time_all(*aa, domain, na));
+      ti.push_back(time_all(*ia, domain, ni));
     }
     const double p = bench::median(tp) * 1e3, a = bench::median(ta) * 1e3, i = bench::median(ti) * 1e3;
     std::printf("%-8s %12.2f %12.2f %7s%.2f %12.2f %7s%.2f %9s%.2f\n", row.shader, p, a, "1:", a / p, i, "1:", i / p,

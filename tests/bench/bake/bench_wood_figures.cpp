@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
     }
   }
   std::filesystem::create_directories(out);
-  const BakeObject wood = bench::woodOnPlane();
+  const BakeObject wood = bench::wood_on_plane();
   std::ofstream csv(std::filesystem::path(out) / "histogram.csv");
   csv << "width_lo,width_hi,ia_texels,aa_texels\n";
   const double step = 0.005;
@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
               "<3%", "5-10%", ">10%", "largest");
   for (int a = 0; a < 2; ++a) {
     const bench::WoodBake w =
-        bench::bakeWood(wood, a == 0 ? sample::Arithmetic::Interval : sample::Arithmetic::Affine, n, tol, threads);
+        bench::bake_wood(wood, a == 0 ? sample::Arithmetic::Interval : sample::Arithmetic::Affine, n, tol, threads);
     int deepest = 0;
     for (std::size_t k = 0; k < w.summary.sampler.levels.size(); ++k)
       if (w.summary.sampler.levels[k].evaluated) deepest = static_cast<int>(k);
@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
                 static_cast<unsigned long long>(w.summary.sampler.area_samples), deepest,
                 100 * w.fractions.below1over256, 100 * w.fractions.below3percent, 100 * w.fractions.from5to10percent,
                 100 * w.fractions.above10percent, w.summary.largest_bound);
-    hist[a] = bench::widthHistogram(w.buffers, step, bins);
+    hist[a] = bench::width_histogram(w.buffers, step, bins);
     // The figure's panels: error plot and resulting texture for each arithmetic.
     io::Image error(static_cast<int>(n), static_cast<int>(n), 1), value(static_cast<int>(n), static_cast<int>(n), 4);
     error.pixels = w.buffers.range_width_plane();

@@ -17,7 +17,7 @@ namespace bake::bench {
 
 // Wood on the plane with its ring axis turned to the plane's normal, so that the texture shows
 // the rings as a cross-section (the look of the paper's figure 2).
-inline BakeObject woodOnPlane() {
+inline BakeObject wood_on_plane() {
   const glm::dmat4 ringsAroundY = glm::rotate(glm::dmat4(1.0), glm::radians(90.0), glm::dvec3(0, 0, 1));
   return object("plane", "wood", io::Json::object(), ringsAroundY);
 }
@@ -28,7 +28,7 @@ struct WoodBake {
   WidthFractions fractions;
 };
 
-inline WoodBake bakeWood(const BakeObject& wood, sample::Arithmetic arith, std::int64_t n, double tol, int threads) {
+inline WoodBake bake_wood(const BakeObject& wood, sample::Arithmetic arith, std::int64_t n, double tol, int threads) {
   WoodBake w;
   EvaluatorSettings es;
   es.width = es.height = n;
@@ -46,7 +46,7 @@ inline WoodBake bakeWood(const BakeObject& wood, sample::Arithmetic arith, std::
 
 // Histogram of per-texel bound widths (max over channels): bins of `step` from 0, the last bin
 // holding everything above.
-inline std::vector<std::int64_t> widthHistogram(const sample::TextureBuffers& b, double step, int bins) {
+inline std::vector<std::int64_t> width_histogram(const sample::TextureBuffers& b, double step, int bins) {
   std::vector<std::int64_t> h(static_cast<std::size_t>(bins), 0);
   for (std::int64_t j = 0; j < b.height; ++j)
     for (std::int64_t i = 0; i < b.width; ++i) {

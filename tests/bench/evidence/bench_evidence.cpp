@@ -51,18 +51,18 @@ struct Options {
   // acceptance, the tolerance on each texel's range, refining only down to `subtexel`).
   int subtexel = sample::kDefaultSubLevels;
   int budget = sample::kDefaultTexelBudget;
-  bool meanTarget = true;
-  int refSpp = 1024;
+  bool mean_target = true;
+  int ref_spp = 1024;
   std::vector<int> spp{1, 4, 16, 64, 256};
   std::vector<double> tols{1.0 / 4, 1.0 / 16, 1.0 / 64, 1.0 / 256};
   int threads = 2;
-  int refThreads = 0;  // threads of the reference bake (0: --threads); its time is not reported
+  int ref_threads = 0;  // threads of the reference bake (0: --threads); its time is not reported
   std::vector<std::string> ariths{"ia", "aa"};
   int symbols = 16;
   std::vector<std::int64_t> scalingRes{256, 512, 1024, 2048};
   std::vector<int> scalingThreads{1, 2};
   std::vector<std::string> scalingShaders{"checker", "wood"};
-  double scalingTol = 1.0 / 64;
+  double scaling_tol = 1.0 / 64;
   std::vector<int> ks{2, 4, 8, 12, 16, 24, 32};
   std::string kShader = "marble";
   std::int64_t kRes = 128;
@@ -73,7 +73,7 @@ struct Options {
 };
 
 template <class T>
-std::vector<T> parseList(const std::string& s) {
+std::vector<T> parse_list(const std::string& s) {
   std::vector<T> v;
   std::stringstream in(s);
   std::string item;
@@ -128,11 +128,11 @@ struct BakeResult {
 struct Refinement {
   int subtexel = 0;
   int budget = sample::kDefaultTexelBudget;
-  bool meanTarget = false;
+  bool mean_target = false;
 };
 
-BakeResult bakeOnce(const BakeObject& o, const sample::AreaEvaluator& evaluator, std::int64_t res, double tol,
-                    int threads, const Refinement& refine = {}) {
+BakeResult bake_once(const BakeObject& o, const sample::AreaEvaluator& evaluator, std::int64_t res, double tol,
+                     int threads, const Refinement& refine = {}) {
   BakeResult r;
   const sample::ChartMask mask = chart_mask(*o.surface, res, res);
   sample::TextureSettings ts;
@@ -140,7 +140,7 @@ BakeResult bakeOnce(const BakeObject& o, const sample::AreaEvaluator& evaluator,
   ts.sub_levels = refine.subtexel;  // ignored for point sampling
   ts.dilate = 0;
   ts.sampler.tolerance = {tol, tol, tol, tol};
-  if (refine.meanTarget) ts.sampler.acceptance = sample::Acceptance::MeanBound;
+  if (refine.mean_target) ts.sampler.acceptance = sample::Acceptance::MeanBound;
   ts.sampler.cell_budget = refine.budget;
   ts.sampler.threads = threads;
   r.buffers = sample::TextureBuffers(1, 1, 4);
@@ -152,12 +152,12 @@ BakeResult bakeOnce(const BakeObject& o, const sample::AreaEvaluator& evaluator,
   return r;
 }
 
-BakeResult bakeRepeated(const BakeObject& o, const sample::AreaEvaluator& e, std::int64_t res, double tol, int threads,
-                        int repeat, const Refinement& refine = {}) {
+BakeResult bake_repeated(const BakeObject& o, const sample::AreaEvaluator& e, std::int64_t res, double tol, int threads,
+                         int repeat, const Refinement& refine = {}) {
   std::vector<double> walls, cpus;
   BakeResult last;
   for (int k = 0; k < std::max(1, repeat); ++k) {
-    last = bakeOnce(o, e, res, tol, threads, refine);
+    last = bake_once(o, e, res, tol, threads, refine);
     walls.push_back(last.wall);
     cpus.push_back(last.cpu);
   }
@@ -169,16 +169,16 @@ BakeResult bakeRepeated(const BakeObject& o, const sample::AreaEvaluator& e, std
 struct ErrorStats {
   std::int64_t texels = 0;
   double maxError = 0, rmsError = 0, p99Error = 0;
-  double rangeContains = 0, meanContains = 0;
-  double mean_bound = 0;       // over texels with finite bounds
-  std::int64_t unbounded = 0;  // texels with a non-finite bound (singular points, divisions by ranges with 0)
-  double maxErrorBounded = 0;  // the maximum error over the texels with finite bounds
+  double range_contains = 0, meanContains = 0;
+  double mean_bound = 0;         // over texels with finite bounds
+  std::int64_t unbounded = 0;    // texels with a non-finite bound (singular points, divisions by ranges with 0)
+  double max_error_bounded = 0;  // the maximum error over the texels with finite bounds
 };
 
 ErrorStats compare(const sample::TextureBuffers& b, const sample::TextureBuffers& ref) {
   ErrorStats s;
   std::vector<double> errors;
-  double sumSq = 0, bound = 0;
+  double sum_sq = 0, bound = 0;
   std::int64_t in_range = 0, inMean = 0;
   for (std::size_t k = 0; k < b.state.size(); ++k) {
     if (b.state[k] != sample::TexelState::Baked || ref.state[k] != sample::TexelState::Baked) continue;
@@ -193,10 +193,10 @@ ErrorStats compare(const sample::TextureBuffers& b, const sample::TextureBuffers
       mean = mean && b.mean_lower[q] <= r && r <= b.mean_upper[q];
     }
     errors.push_back(e);
-    sumSq += e * e;
+    sum_sq += e * e;
     if (std::isfinite(w)) {
       bound += w;
-      s.maxErrorBounded = std::max(s.maxErrorBounded, e);
+      s.max_error_bounded = std::max(s.max_error_bounded, e);
     } else {
       ++s.unbounded;
     }
@@ -207,11 +207,11 @@ ErrorStats compare(const sample::TextureBuffers& b, const sample::TextureBuffers
   if (errors.empty()) return s;
   const auto n = static_cast<double>(errors.size());
   s.maxError = *std::max_element(errors.begin(), errors.end());
-  s.rmsError = std::sqrt(sumSq / n);
+  s.rmsError = std::sqrt(sum_sq / n);
   const std::size_t p = std::min(errors.size() - 1, static_cast<std::size_t>(std::ceil(0.99 * n)) - 1);
   std::nth_element(errors.begin(), errors.begin() + static_cast<std::ptrdiff_t>(p), errors.end());
   s.p99Error = errors[p];
-  s.rangeContains = static_cast<double>(in_range) / n;
+  s.range_contains = static_cast<double>(in_range) / n;
   s.meanContains = static_cast<double>(inMean) / n;
   s.mean_bound = s.texels > s.unbounded ? bound / static_cast<double>(s.texels - s.unbounded) : 0.0;
   return s;
@@ -223,7 +223,7 @@ std::string num(double x) {
   return b;
 }
 
-void errorBenchmark(const Options& o, std::ofstream& csv) {
+void error_benchmark(const Options& o, std::ofstream& csv) {
   csv << "shader,method,param,resolution,subtexel,threads,symbols,seconds,cpu_seconds,shader_evaluations,area_samples,"
          "texels,"
          "max_error,rms_error,p99_error,range_contains_ref,mean_contains_ref,mean_bound,unbounded_texels,max_error_"
@@ -239,11 +239,11 @@ void errorBenchmark(const Options& o, std::ofstream& csv) {
     es.symbols = o.symbols;
     // The reference: --ref-spp stratified samples per texel, jittered with another seed.
     const ShaderPointFunction fn(object, 1.0 / static_cast<double>(o.res), 1.0 / static_cast<double>(o.res));
-    const sample::StratifiedEvaluator refEval(fn, o.refSpp, 0x9e3779b97f4a7c15ULL);
+    const sample::StratifiedEvaluator refEval(fn, o.ref_spp, 0x9e3779b97f4a7c15ULL);
     std::printf("%s on %s at %lld^2: reference (%d spp) ...\n", shader.c_str(), o.model.c_str(),
-                static_cast<long long>(o.res), o.refSpp);
+                static_cast<long long>(o.res), o.ref_spp);
     std::fflush(stdout);
-    const BakeResult ref = bakeOnce(object, refEval, o.res, 1.0, o.refThreads > 0 ? o.refThreads : o.threads);
+    const BakeResult ref = bake_once(object, refEval, o.res, 1.0, o.ref_threads > 0 ? o.ref_threads : o.threads);
     std::printf("  reference: %.1f s, %llu evaluations\n", ref.wall,
                 static_cast<unsigned long long>(ref.summary.sampler.shader_evaluations));
     std::printf("  %-6s %8s %9s %9s %14s %11s %11s %11s %8s %8s %9s %11s %9s\n", "method", "param", "time s", "cpu s",
@@ -259,39 +259,40 @@ void errorBenchmark(const Options& o, std::ofstream& csv) {
           << (method == "ia" || method == "aa" ? o.subtexel : 0) << "," << o.threads << "," << o.symbols << ","
           << num(r.wall) << "," << num(r.cpu) << "," << r.summary.sampler.shader_evaluations << ","
           << r.summary.sampler.area_samples << "," << e.texels << "," << num(e.maxError) << "," << num(e.rmsError)
-          << "," << num(e.p99Error) << "," << num(e.rangeContains) << "," << num(e.meanContains) << ","
-          << num(e.mean_bound) << "," << e.unbounded << "," << num(e.maxErrorBounded) << ","
-          << (method == "ia" || method == "aa" ? (o.meanTarget ? "mean" : "range") : "") << ","
+          << "," << num(e.p99Error) << "," << num(e.range_contains) << "," << num(e.meanContains) << ","
+          << num(e.mean_bound) << "," << e.unbounded << "," << num(e.max_error_bounded) << ","
+          << (method == "ia" || method == "aa" ? (o.mean_target ? "mean" : "range") : "") << ","
           << (method == "ia" || method == "aa" ? o.budget : 0) << "," << num(certified) << ","
           << num(r.summary.largest_mean_bound) << "\n";
       csv.flush();
       std::printf("  %-6s %8.4g %9.3f %9.3f %14llu %11.4g %11.4g %11.4g %8.4f %8.4f %9lld %11.4g %9.4f\n",
                   method.c_str(), param, r.wall, r.cpu,
                   static_cast<unsigned long long>(r.summary.sampler.shader_evaluations), e.maxError, e.rmsError,
-                  e.p99Error, e.rangeContains, e.meanContains, static_cast<long long>(e.unbounded), e.maxErrorBounded,
-                  certified);
+                  e.p99Error, e.range_contains, e.meanContains, static_cast<long long>(e.unbounded),
+                  e.max_error_bounded, certified);
       std::fflush(stdout);
     };
-    row("ref", o.refSpp, ref);
+    row("ref", o.ref_spp, ref);
     for (int spp : o.spp) {
       es.spp = spp;
       const auto ev = make_area_evaluator(object, sample::Arithmetic::Point, es);
-      row("ps", spp, bakeRepeated(object, *ev, o.res, 1.0, o.threads, o.repeat));
+      row("ps", spp, bake_repeated(object, *ev, o.res, 1.0, o.threads, o.repeat));
     }
     for (const auto arith : {sample::Arithmetic::Interval, sample::Arithmetic::Affine}) {
       if (std::find(o.ariths.begin(), o.ariths.end(), sample::arithmetic_name(arith)) == o.ariths.end()) continue;
       const auto ev = make_area_evaluator(object, arith, es);
       for (double tol : o.tols)
         row(sample::arithmetic_name(arith), tol,
-            bakeRepeated(object, *ev, o.res, tol, o.threads, o.repeat, Refinement{o.subtexel, o.budget, o.meanTarget}));
+            bake_repeated(object, *ev, o.res, tol, o.threads, o.repeat,
+                          Refinement{o.subtexel, o.budget, o.mean_target}));
     }
   }
 }
 
-void scalingBenchmark(const Options& o, std::ofstream& csv) {
+void scaling_benchmark(const Options& o, std::ofstream& csv) {
   csv << "shader,resolution,threads,tolerance,seconds,cpu_seconds,area_samples,shader_evaluations,largest_bound\n";
   std::printf("scaling: AA bake time against resolution and threads (tolerance %g, K %d, %d repetition(s))\n",
-              o.scalingTol, o.symbols, o.repeat);
+              o.scaling_tol, o.symbols, o.repeat);
   std::printf("  %-8s %6s %7s %9s %9s %13s\n", "shader", "res", "threads", "time s", "cpu s", "area samples");
   for (const std::string& shader : o.scalingShaders) {
     const BakeObject object = bench::object(o.model, shader);
@@ -301,8 +302,8 @@ void scalingBenchmark(const Options& o, std::ofstream& csv) {
         es.width = es.height = res;
         es.symbols = o.symbols;
         const auto ev = make_area_evaluator(object, sample::Arithmetic::Affine, es);
-        const BakeResult r = bakeRepeated(object, *ev, res, o.scalingTol, threads, o.repeat);
-        csv << shader << "," << res << "," << threads << "," << num(o.scalingTol) << "," << num(r.wall) << ","
+        const BakeResult r = bake_repeated(object, *ev, res, o.scaling_tol, threads, o.repeat);
+        csv << shader << "," << res << "," << threads << "," << num(o.scaling_tol) << "," << num(r.wall) << ","
             << num(r.cpu) << "," << r.summary.sampler.area_samples << "," << r.summary.sampler.shader_evaluations << ","
             << num(r.summary.largest_bound) << "\n";
         csv.flush();
@@ -342,7 +343,7 @@ WidthSummary summarize(std::vector<double> w, double tol) {
   return r;
 }
 
-void symbolsBenchmark(const Options& o, std::ofstream& csv) {
+void symbols_benchmark(const Options& o, std::ofstream& csv) {
   csv << "shader,mode,symbols,resolution,tolerance,seconds,cpu_seconds,area_samples,mean_width,median_width,max_width,"
          "unbounded,fraction_within_tolerance\n";
   const BakeObject object = bench::object(o.model, o.kShader);
@@ -396,7 +397,7 @@ void symbolsBenchmark(const Options& o, std::ofstream& csv) {
     const double wall = bench::median(walls);
     emit("fixed", k, wall, wall, n, summarize(widths, o.kTol));
     // The adaptive bake at the tolerance.
-    const BakeResult r = bakeRepeated(object, *ev, o.kRes, o.kTol, o.threads, o.repeat);
+    const BakeResult r = bake_repeated(object, *ev, o.kRes, o.kTol, o.threads, o.repeat);
     widths.clear();
     for (std::int64_t j = 0; j < o.kRes; ++j)
       for (std::int64_t i = 0; i < o.kRes; ++i) {
@@ -423,11 +424,11 @@ int main(int argc, char** argv) {
         usage(argv[0]);
         return 0;
       } else if (a == "--parts")
-        o.parts = parseList<std::string>(next());
+        o.parts = parse_list<std::string>(next());
       else if (a == "--model")
         o.model = next();
       else if (a == "--shaders")
-        o.shaders = parseList<std::string>(next());
+        o.shaders = parse_list<std::string>(next());
       else if (a == "--res")
         o.res = std::stoll(next());
       else if (a == "--subtexel")
@@ -435,42 +436,42 @@ int main(int argc, char** argv) {
       else if (a == "--texel-budget")
         o.budget = std::stoi(next());
       else if (a == "--ref-threads")
-        o.refThreads = std::stoi(next());
+        o.ref_threads = std::stoi(next());
       else if (a == "--ariths")
-        o.ariths = parseList<std::string>(next());
+        o.ariths = parse_list<std::string>(next());
       else if (a == "--target") {
         const std::string t = next();
         if (t != "mean" && t != "range") {
           std::fprintf(stderr, "--target: expected mean or range, got %s\n", t.c_str());
           return 2;
         }
-        o.meanTarget = t == "mean";
+        o.mean_target = t == "mean";
       } else if (a == "--ref-spp")
-        o.refSpp = std::stoi(next());
+        o.ref_spp = std::stoi(next());
       else if (a == "--spp")
-        o.spp = parseList<int>(next());
+        o.spp = parse_list<int>(next());
       else if (a == "--tols")
-        o.tols = parseList<double>(next());
+        o.tols = parse_list<double>(next());
       else if (a == "--threads")
         o.threads = std::stoi(next());
       else if (a == "--symbols")
         o.symbols = std::stoi(next());
       else if (a == "--scaling-res")
-        o.scalingRes = parseList<std::int64_t>(next());
+        o.scalingRes = parse_list<std::int64_t>(next());
       else if (a == "--scaling-threads")
-        o.scalingThreads = parseList<int>(next());
+        o.scalingThreads = parse_list<int>(next());
       else if (a == "--scaling-shaders")
-        o.scalingShaders = parseList<std::string>(next());
+        o.scalingShaders = parse_list<std::string>(next());
       else if (a == "--scaling-tol")
-        o.scalingTol = parseList<double>(next()).at(0);
+        o.scaling_tol = parse_list<double>(next()).at(0);
       else if (a == "--ks")
-        o.ks = parseList<int>(next());
+        o.ks = parse_list<int>(next());
       else if (a == "--k-shader")
         o.kShader = next();
       else if (a == "--k-res")
         o.kRes = std::stoll(next());
       else if (a == "--k-tol")
-        o.kTol = parseList<double>(next()).at(0);
+        o.kTol = parse_list<double>(next()).at(0);
       else if (a == "--repeat")
         o.repeat = std::stoi(next());
       else if (a == "--out")
@@ -494,11 +495,11 @@ int main(int argc, char** argv) {
     for (const std::string& part : o.parts) {
       std::ofstream csv(fs::path(o.out) / (part + ".csv"));
       if (part == "error")
-        errorBenchmark(o, csv);
+        error_benchmark(o, csv);
       else if (part == "scaling")
-        scalingBenchmark(o, csv);
+        scaling_benchmark(o, csv);
       else if (part == "symbols")
-        symbolsBenchmark(o, csv);
+        symbols_benchmark(o, csv);
       else
         throw std::invalid_argument("unknown part " + part);
     }
