@@ -1,7 +1,6 @@
 // viewer <scene.json | bake output folder | model.gltf/.glb> [--headless ...]
 // Exit status, as bake's: 0 success, 2 bad input or command line, 1 a failure while running
-// (Vulkan, the window), 3 the result is not acceptable (validation messages with --validate),
-// 4 a requested screenshot was not saved.
+// (Vulkan, the window), 3 the result is not acceptable (validation messages with --validate).
 #include "headless.hpp"
 #include "viewer_options.hpp"
 #include "window_app.hpp"

@@ -40,7 +40,6 @@ struct Options {
   // Headless: frames rendered (the last is written; several give a frame-time median).
   // Window: stop after this many presented frames (0 = run until closed).
   int frames = 0;
-  int screenshot_at = -1;  // window: press the screenshot key before presenting frame N (tests)
   std::optional<std::filesystem::path> screenshot_path;
 };
 

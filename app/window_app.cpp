@@ -5,7 +5,6 @@
 #include "light_controls.hpp"
 #include "orbit_controls.hpp"
 #include "ui_panel.hpp"
-#include "x11_key.hpp"
 
 #include "render/renderer.hpp"
 
@@ -219,16 +218,10 @@ int run_window(const render::ViewScene& scene, const Options& options) {
   std::deque<double> recent;   // frame periods for the panel
   std::vector<double> all_ms;  // every frame period (the exit summary)
   long presented = 0, screenshots = 0;
-  bool injected = false;
   int status = 0;
   auto last = std::chrono::steady_clock::now();
   while (!glfwWindowShouldClose(window)) {
     glfwPollEvents();
-    if (options.screenshot_at >= 0 && !injected && presented >= options.screenshot_at) {
-      if (!send_screenshot_key(window)) throw std::runtime_error("--screenshot-at: cannot send a key to this window");
-      glfwPollEvents();  // delivers the key through GLFW's callback
-      injected = true;
-    }
     int fb_width = 0, fb_height = 0;
     glfwGetFramebufferSize(window, &fb_width, &fb_height);
     state.height = fb_height;
@@ -278,10 +271,6 @@ int run_window(const render::ViewScene& scene, const Options& options) {
       "viewer: presented %ld frames at %dx%d on %s (%s), %d samples; window frame time median %.3f ms (%.1f fps)\n",
       presented, int(options.width), int(options.height), renderer.device_name().c_str(),
       renderer.device_type().c_str(), renderer.samples(), med, med > 0 ? 1000.0 / med : 0.0);
-  if (options.screenshot_at >= 0 && screenshots == 0) {
-    std::fprintf(stderr, "viewer: the screenshot key was sent but no screenshot was saved\n");
-    status = 4;
-  }
   for (const std::string& w : scene.warnings) std::fprintf(stderr, "viewer: warning: %s\n", w.c_str());
   if (renderer.validation_enabled()) {
     std::printf("viewer: validation messages: %zu\n", renderer.validation_messages());

@@ -1,7 +1,7 @@
-// The windowed viewer under xvfb-run opens, presents 60 frames, saves a screenshot
-// when its key arrives through the X server and GLFW's key callback (--screenshot-at sends the key
-// event), exits cleanly, with no validation message. The screenshot shows the same image as a
-// headless render of the same view (one code path), apart from the UI panel.
+// The windowed viewer under xvfb-run opens, saves a screenshot when its key (F12) arrives through
+// the X server and GLFW's key callback, closes on Escape, exits cleanly, with no validation message.
+// The keys come from outside, from x11_window_driver, as a user's would. The screenshot shows the
+// same image as a headless render of the same view (one code path), apart from the UI panel.
 #include "test_scenes.hpp"
 #include "viewer_checks.hpp"
 
@@ -12,7 +12,7 @@ namespace {
 namespace fs = std::filesystem;
 using namespace reftest;
 
-TEST(Window, PresentsSixtyFramesAndSavesAScreenshotOnItsKey) {
+TEST(Window, SavesAScreenshotOnItsKeyAndClosesOnEscape) {
   const fs::path dir = fresh_dir("window");
   BakeObject o;
   o.mesh = uv_sphere(64, 32, 1.0f);
@@ -24,25 +24,25 @@ TEST(Window, PresentsSixtyFramesAndSavesAScreenshotOnItsKey) {
   cam.elevation_deg = 20;
   cam.distance = 3.0;
   const fs::path shot = dir / "screenshot.png";
-  std::vector<std::string> argv{"xvfb-run",
-                                "-a",
-                                "-s",
-                                "-screen 0 1280x720x24",
-                                VIEWER_EXECUTABLE,
-                                dir.string(),
-                                "--validate",
-                                "--frames",
-                                "60",
-                                "--screenshot-at",
-                                "30",
-                                "--screenshot-path",
-                                shot.string(),
-                                "--no-vsync"};
+  // Two screenshots: the second is taken frames after the first, when the panel is surely drawn
+  // (ImGui hides a window that sizes itself on its first frame).
+  std::vector<std::string> argv{"xvfb-run",        "-a",           "-s",          "-screen 0 1280x720x24",
+                                X11_WINDOW_DRIVER, "--screenshot", shot.string(), "--screenshot",
+                                shot.string(),     "--key",        "Escape",      "--",
+                                VIEWER_EXECUTABLE, dir.string(),   "--validate",  "--screenshot-path",
+                                shot.string(),     "--no-vsync"};
   for (const auto& a : camera_args(cam)) argv.push_back(a);
   const ProcessResult r = run_process(argv);
   ASSERT_TRUE(clean_run(r));
-  EXPECT_NE(r.out.find("presented 60 frames"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("saved screenshot " + shot.string() + " at frame 30"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("x11_window_driver: pressed Escape"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("viewer: presented "), std::string::npos) << r.out;
+  // The viewer saw both keys: two screenshots, on two different frames.
+  const std::string saved = "saved screenshot " + shot.string() + " at frame ";
+  const std::size_t first = r.out.find(saved);
+  ASSERT_NE(first, std::string::npos) << r.out;
+  const std::size_t second = r.out.find(saved, first + 1);
+  ASSERT_NE(second, std::string::npos) << r.out;
+  EXPECT_LT(std::stol(r.out.substr(first + saved.size())), std::stol(r.out.substr(second + saved.size())));
   ASSERT_TRUE(fs::exists(shot)) << r.describe();
   const Rgba8 window = read_png(shot);
   ASSERT_EQ(window.width, 1280);
