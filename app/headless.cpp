@@ -3,7 +3,7 @@
 #include "frame_stats.hpp"
 #include "initial_view.hpp"
 
-#include "render/image.hpp"
+#include "io/image_io.hpp"
 #include "render/renderer.hpp"
 
 #include <chrono>
@@ -33,7 +33,7 @@ int run_headless(const render::ViewScene& scene, const Options& options) {
       opaque.push_back(p.opaque), translucent.push_back(p.translucent), output.push_back(p.output),
           readback.push_back(p.readback);
   }
-  render::write_png_rgba8(options.out, image.width, image.height, image.pixels);
+  io::write_png(options.out, image.width, image.height, 4, image.pixels);
 
   std::printf("viewer: wrote %s (%dx%d) on %s (%s), %d samples\n", options.out.string().c_str(), image.width,
               image.height, renderer.device_name().c_str(), renderer.device_type().c_str(), renderer.samples());

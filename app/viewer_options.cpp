@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
 #include <vector>
 
@@ -62,7 +63,6 @@ std::optional<Options> parse_options(int argc, char** argv, int& exit_code) {
   app.add_flag("--no-vsync", no_vsync, "present without waiting for vertical blank (mailbox/immediate)");
   app.add_option("--frames", o.frames, "headless: frames to render; window: exit after N presented frames")
       ->check(CLI::Range(0, 1000000));
-  app.add_option("--screenshot-at", o.screenshot_at, "window: press the screenshot key before frame N (tests)");
   app.add_option("--screenshot-path", screenshot, "where the screenshot key saves (default screenshot-N.png)");
   try {
     app.parse(argc, argv);
@@ -105,6 +105,12 @@ std::optional<Options> parse_options(int argc, char** argv, int& exit_code) {
   }
   if (fov > 0.0) o.fov_y_deg = fov;
   if (!mode.empty()) o.mode = mode;
+  // An image goes into a folder that exists: say so now, not after rendering.
+  for (const auto& [option, path] : {std::pair{"--out", out}, std::pair{"--screenshot-path", screenshot}}) {
+    const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+    if (!path.empty() && !folder.empty() && !std::filesystem::is_directory(folder))
+      return bad(std::string(option) + " " + path + ": the folder " + folder.string() + " does not exist");
+  }
   if (!out.empty()) o.out = out;
   if (!screenshot.empty()) o.screenshot_path = screenshot;
   if (validate) o.validate = true;

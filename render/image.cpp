@@ -2,6 +2,8 @@
 
 #include "render/load_error.hpp"
 
+#include "io/image_io.hpp"
+
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
@@ -85,29 +87,6 @@ Image decode_image(std::span<const unsigned char> bytes, const std::string& name
   return read_with(*in, name, channels);
 }
 
-void write_png_rgba8(const std::filesystem::path& path, int width, int height, std::span<const std::uint8_t> rgba) {
-  if (rgba.size() != std::size_t(width) * height * 4)
-    throw LoadError(path.string() + ": image size does not match its pixel data");
-  std::filesystem::path tmp = path;
-  tmp += ".tmp.png";  // keeps the extension, so OIIO still writes PNG
-  auto out = OIIO::ImageOutput::create(tmp.string());
-  if (!out) throw LoadError(path.string() + ": cannot create image writer: " + OIIO::geterror());
-  OIIO::ImageSpec spec(width, height, 4, OIIO::TypeDesc::UINT8);
-  spec.attribute("oiio:UnassociatedAlpha", 1);  // the data already has straight alpha
-  spec.attribute("oiio:ColorSpace", "sRGB");
-  if (!out->open(tmp.string(), spec) || !out->write_image(OIIO::TypeDesc::UINT8, rgba.data()) || !out->close()) {
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    throw LoadError(path.string() + ": cannot write image: " + out->geterror());
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw LoadError(path.string() + ": cannot write image: " + ec.message());
-  }
-}
-
 void write_png_srgb(const std::filesystem::path& path, const Image& rgba_linear) {
   std::vector<std::uint8_t> bytes(std::size_t(rgba_linear.width) * rgba_linear.height * 4);
   for (std::size_t i = 0; i < std::size_t(rgba_linear.width) * rgba_linear.height; ++i)
@@ -117,7 +96,7 @@ void write_png_srgb(const std::filesystem::path& path, const Image& rgba_linear)
       if (rgba_linear.channels == 1 && c < 3) v = linear_to_srgb(rgba_linear.pixels[i]);
       bytes[i * 4 + c] = std::uint8_t(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
     }
-  write_png_rgba8(path, rgba_linear.width, rgba_linear.height, bytes);
+  io::write_png(path, rgba_linear.width, rgba_linear.height, 4, bytes);
 }
 
 float srgb_to_linear(float e) { return e <= 0.04045f ? e / 12.92f : std::pow((e + 0.055f) / 1.055f, 2.4f); }

@@ -45,10 +45,6 @@ Image with_channels(const io::Image& image, int channels);
 // Decodes an encoded image held in memory (PNG, JPEG, ...); `name` is used in messages.
 Image decode_image(std::span<const unsigned char> bytes, const std::string& name, int channels);
 
-// Writes 8-bit RGBA (straight alpha) as PNG through a temporary file and a rename, so a failed
-// write never leaves a corrupt file. Throws LoadError on failure.
-void write_png_rgba8(const std::filesystem::path& path, int width, int height, std::span<const std::uint8_t> rgba);
-
 // Writes a float RGBA image as 8-bit sRGB PNG (straight alpha in, clamped to [0, 1]).
 void write_png_srgb(const std::filesystem::path& path, const Image& rgba_linear);
 

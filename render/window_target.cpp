@@ -1,6 +1,6 @@
 #include "render/window_target.hpp"
 
-#include "render/image.hpp"
+#include "io/image_io.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -257,7 +257,7 @@ void WindowTarget::save_screenshot(const std::filesystem::path& path) const {
     if (bgra) std::swap(rgba[i], rgba[i + 2]);
     rgba[i + 3] = 255;  // what the window shows is opaque
   }
-  write_png_rgba8(path, int(extent_.width), int(extent_.height), rgba);
+  io::write_png(path, int(extent_.width), int(extent_.height), 4, rgba);
 }
 
 }  // namespace render

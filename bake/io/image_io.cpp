@@ -40,12 +40,19 @@ void write_exr(const std::filesystem::path& path, const Image& image) {
 }
 
 void write_png(const std::filesystem::path& path, const Image8& image) {
-  OIIO::ImageSpec spec(image.width, image.height, image.channels, OIIO::TypeDesc::UINT8);
-  if (image.channels == 4) spec.alpha_channel = 3;
+  write_png(path, image.width, image.height, image.channels, image.pixels);
+}
+
+void write_png(const std::filesystem::path& path, int width, int height, int channels,
+               std::span<const std::uint8_t> pixels) {
+  if (width <= 0 || height <= 0 || channels <= 0 || pixels.size() != std::size_t(width) * height * channels)
+    throw std::runtime_error("cannot write " + path.string() + ": image size does not match its pixel data");
+  OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::UINT8);
+  if (channels == 4) spec.alpha_channel = 3;
   spec.attribute("oiio:ColorSpace", "sRGB");
-  // The preview's alpha is straight: tell the writer not to un-premultiply it again.
+  // The alpha is straight: tell the writer not to un-premultiply it again.
   spec.attribute("oiio:UnassociatedAlpha", 1);
-  write_with_oiio(path, spec, image.pixels.data());
+  write_with_oiio(path, spec, pixels.data());
 }
 
 Image read_image(const std::filesystem::path& path, bool raw_alpha) {

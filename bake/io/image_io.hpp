@@ -3,6 +3,7 @@
 // atomically.
 #include <cstdint>
 #include <filesystem>
+#include <span>
 #include <vector>
 
 namespace io {
@@ -31,7 +32,11 @@ struct Image8 {
 // Writes a float EXR (full 32-bit float channels, ZIP compression); channel names R,G,B,A for 4
 // channels, Y for 1. Throws std::runtime_error with the path on failure.
 void write_exr(const std::filesystem::path& path, const Image& image);
+// Writes 8-bit PNG (straight alpha when there are 4 channels). Throws std::runtime_error with the
+// path on failure; an existing file is replaced only by a complete one.
 void write_png(const std::filesystem::path& path, const Image8& image);
+void write_png(const std::filesystem::path& path, int width, int height, int channels,
+               std::span<const std::uint8_t> pixels);
 
 // Reads any image OIIO knows as float pixels. raw_alpha keeps PNG colour as stored (straight);
 // otherwise OIIO premultiplies it on read.

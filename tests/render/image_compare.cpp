@@ -5,6 +5,8 @@
 
 #include "render/image.hpp"
 
+#include "io/image_io.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -60,17 +62,17 @@ std::size_t count(const std::vector<std::uint8_t>& mask) {
 
 std::filesystem::path write_failure_images(const std::string& name, const Rgba8& actual, const Rgba8& reference) {
   const std::filesystem::path dir = test_support::test_case_folder();
-  render::write_png_rgba8(dir / (name + "-actual.png"), actual.width, actual.height, actual.pixels);
-  render::write_png_rgba8(dir / (name + "-reference.png"), reference.width, reference.height, reference.pixels);
+  io::write_png(dir / (name + "-actual.png"), actual.width, actual.height, 4, actual.pixels);
+  io::write_png(dir / (name + "-reference.png"), reference.width, reference.height, 4, reference.pixels);
   if (actual.width == reference.width && actual.height == reference.height) {
     std::vector<std::uint8_t> diff(actual.pixels.size());
     for (std::size_t i = 0; i < diff.size(); ++i)
       diff[i] = (i % 4 == 3)
                     ? 255
                     : std::uint8_t(std::min(255, 4 * std::abs(int(actual.pixels[i]) - int(reference.pixels[i]))));
-    render::write_png_rgba8(dir / (name + "-difference.png"), actual.width, actual.height, diff);
+    io::write_png(dir / (name + "-difference.png"), actual.width, actual.height, 4, diff);
     const Rgba8 heat = flip_heat_map(flip(reference, actual).flip);
-    render::write_png_rgba8(dir / (name + "-flip.png"), heat.width, heat.height, heat.pixels);
+    io::write_png(dir / (name + "-flip.png"), heat.width, heat.height, 4, heat.pixels);
   }
   return dir;
 }
