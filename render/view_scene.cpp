@@ -5,7 +5,6 @@
 #include "render/manifest_path.hpp"
 
 #include "io/json_io.hpp"
-#include "glsl/shared_constants.hpp"
 #include "io/manifest.hpp"
 
 #include <nlohmann/json.hpp>
@@ -228,14 +227,8 @@ ViewScene load_manifest(const fs::path& manifest_file) {
   const fs::path base = manifest_file.parent_path();
   if (m.has_camera) scene.camera = CameraHint{dvec3_of(m.camera.eye), dvec3_of(m.camera.target), m.camera.fov_y_deg};
   for (const io::Light& l : m.lights) scene.lights.push_back(scene_light(l));
-  // The BRDF mode's uniform holds glsl::kSvbrdfMaxLights distant and point lights; say so rather
-  // than drop the others silently.
-  const auto lit = std::count_if(scene.lights.begin(), scene.lights.end(),
-                                 [](const SceneLight& l) { return l.type != SceneLight::Type::Ambient; });
-  if (lit > glsl::kSvbrdfMaxLights)
-    scene.warnings.push_back(std::to_string(lit) + " distant and point lights: the svbrdf mode shows the first " +
-                             std::to_string(glsl::kSvbrdfMaxLights) + " and ignores the others");
-
+  // More distant and point lights than the BRDF mode holds (glsl::kSvbrdfMaxLights) are kept: the
+  // renderer says so once, when it draws a frame that has them (the viewer's --light may change them).
   for (const io::ManifestObject& o : m.objects) {
     SceneObject object;
     object.name = o.name;

@@ -8,6 +8,9 @@
 #include "render/view_scene.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <fstream>
 
 namespace {
 
@@ -60,6 +63,33 @@ TEST(SvbrdfLights, LightsBeyondTheShadersLimitAreAWarningOnce) {
   EXPECT_NE(warnings[0].find("2 of the frame's " + std::to_string(lights) + " are not shown"), std::string::npos)
       << warnings[0];
   EXPECT_NE(warnings[0].find("at most " + std::to_string(glsl::kSvbrdfMaxLights)), std::string::npos) << warnings[0];
+  EXPECT_EQ(renderer.validation_messages(), 0u);
+}
+
+// A scene whose manifest has too many lights, drawn with them: one warning in all (not one from
+// loading and another from drawing).
+TEST(SvbrdfLights, TooManySceneLightsAreOneWarning) {
+  const std::filesystem::path dir = fresh_dir("svbrdf-scene-lights");
+  render::ViewScene scene = lit_ball(dir);
+  const std::filesystem::path manifest = dir / "manifest.json";
+  nlohmann::json m = nlohmann::json::parse(std::ifstream(manifest));
+  m["lights"] = nlohmann::json::array();
+  for (int i = 0; i < glsl::kSvbrdfMaxLights + 1; ++i)
+    m["lights"].push_back({{"type", "distant"}, {"direction", {0.1 * i, -1.0, -1.0}}});
+  write_text(manifest, m.dump());
+  const render::ViewScene reloaded = render::load_view_scene(dir);
+  scene.lights = reloaded.lights;
+  ASSERT_EQ(scene.lights.size(), std::size_t(glsl::kSvbrdfMaxLights + 1));
+  render::RendererOptions options;
+  options.validation = true;
+  render::Renderer renderer(options);
+  renderer.load(scene);
+  render::FrameView view;
+  view.camera.distance = 3.0;
+  view.modes = {render::DisplayMode::Svbrdf};
+  view.lights = scene.lights;  // what the viewer starts with
+  renderer.render_offscreen(view, 32, 32);
+  EXPECT_EQ(reloaded.warnings.size() + renderer.warnings().size(), 1u);
   EXPECT_EQ(renderer.validation_messages(), 0u);
 }
 

@@ -98,8 +98,9 @@ TEST(ViewScene, UnknownKeysAreIgnored) {
 }
 
 // The BRDF mode shows a fixed number of distant and point lights (glsl::kSvbrdfMaxLights, the
-// size the GLSL is compiled with): a scene with more loads with a warning that says so.
-TEST(ViewScene, LightsBeyondWhatTheBrdfModeShowsAreAWarning) {
+// size the GLSL is compiled with): a scene with more loads them all, without a warning of its own
+// (the renderer warns once when it draws them: svbrdf_lights_test).
+TEST(ViewScene, LightsBeyondWhatTheBrdfModeShowsAreAllLoaded) {
   const auto dir = reftest::fresh_dir("scene-many-lights");
   const auto manifest = reftest::write_bake_folder(dir, {ball("b", false)});
   json m = json::parse(std::ifstream(manifest));
@@ -107,12 +108,10 @@ TEST(ViewScene, LightsBeyondWhatTheBrdfModeShowsAreAWarning) {
   for (int i = 0; i < 9; ++i) m["lights"].push_back({{"type", "distant"}, {"direction", {0.0, -1.0, -0.1 * i}}});
   reftest::write_text(manifest, m.dump());
   const render::ViewScene nine = render::load_view_scene(dir);
-  ASSERT_EQ(nine.warnings.size(), 1u);
-  EXPECT_NE(nine.warnings[0].find("9 distant and point lights: the svbrdf mode shows the first 8"), std::string::npos)
-      << nine.warnings[0];
-  m["lights"].erase(9);  // eight distant lights and the ambient one: all shown
-  reftest::write_text(manifest, m.dump());
-  EXPECT_TRUE(render::load_view_scene(dir).warnings.empty());
+  EXPECT_TRUE(nine.warnings.empty());
+  ASSERT_EQ(nine.lights.size(), 10u);
+  EXPECT_EQ(nine.lights[0].type, render::SceneLight::Type::Ambient);
+  EXPECT_EQ(nine.lights[9].type, render::SceneLight::Type::Distant);
 }
 
 TEST(ViewScene, MissingRequiredKeysAreOneLineErrors) {
