@@ -35,7 +35,7 @@ std::string resolution_text(const std::array<std::int64_t, 2>& r) {
 
 // Whether a needed product is planned, and what the decisions say about it.
 struct ProductBuild {
-  bool built = false;
+  bool planned = false;
   std::string note;
 };
 
@@ -67,7 +67,7 @@ io::OrderedJson plan_json(const ObjectDecisions& p, const AutoOptions& o, const 
   j["shader"] = p.object.material->shader_name();
   j["shader_inputs"] = shaders::inputs_to_string(inputs);
   io::OrderedJson texture;
-  texture["built"] = true;
+  texture["planned"] = true;
   texture["requested_resolution"] = {p.requested[0], p.requested[1]};
   texture["resolution"] = {p.resolution[0], p.resolution[1]};
   io::OrderedJson cap;
@@ -83,11 +83,11 @@ io::OrderedJson plan_json(const ObjectDecisions& p, const AutoOptions& o, const 
   products["texture"] = texture;
   const bool need_lf = p.view.verdict != Verdict::Independent, need_brdf = p.light.verdict != Verdict::Independent;
   products["lightfield"] = {{"needed", need_lf},
-                            {"built", lf.built},
+                            {"planned", lf.planned},
                             {"note", need_lf ? lf.note : "skipped"},
                             {"analysis", analysis_json(p.view, o.analysis, (inputs & shaders::kView) != 0)}};
   products["svbrdf"] = {{"needed", need_brdf},
-                        {"built", brdf.built},
+                        {"planned", brdf.planned},
                         {"note", need_brdf ? brdf.note : "skipped"},
                         {"analysis", analysis_json(p.light, o.analysis, (inputs & shaders::kLights) != 0)}};
   j["products"] = products;
@@ -255,14 +255,14 @@ bake::Plan plan_auto(const AutoOptions& o) {
     TextureJob texture = texture_job(texture_layer.over(layers));
     texture.symbols = o.symbols;
     texture.keep_unbounded = o.keep_unbounded;
-    if (lf.built) texture.mesh_resolution = light_field.mesh_resolution;  // model.gltf is the light field's proxy
+    if (lf.planned) texture.mesh_resolution = light_field.mesh_resolution;  // model.gltf is the light field's proxy
     check_settings(texture);
     const io::OrderedJson decisions = plan_json(p, o, lf, brdf);
     Job texture_job = plan_job(scene, model, o.out, texture);
     texture_job.decisions = decisions;
     plan.jobs.push_back(std::move(texture_job));
-    if (lf.built) plan.jobs.push_back(plan_job(scene, model, o.out, light_field));
-    if (brdf.built) {
+    if (lf.planned) plan.jobs.push_back(plan_job(scene, model, o.out, light_field));
+    if (brdf.planned) {
       check_settings(svbrdf);
       plan.jobs.push_back(plan_job(scene, model, o.out, svbrdf));
     }

@@ -11,8 +11,8 @@ namespace {
 
 nlohmann::json read_json(const fs::path& p) { return nlohmann::json::parse(slurp(p)); }
 
-const nlohmann::json& object_in(const nlohmann::json& autoJson, const std::string& name) {
-  for (const auto& o : autoJson["objects"])
+const nlohmann::json& object_in(const nlohmann::json& auto_json, const std::string& name) {
+  for (const auto& o : auto_json["objects"])
     if (o["object"] == name) return o;
   throw std::runtime_error("no object " + name + " in auto.json");
 }
@@ -73,7 +73,7 @@ TEST_F(AutoCommand, SkipsTheLightFieldOfAViewIndependentMaterialAndTheBrdfFitOfA
   for (const char* product : {"lightfield", "svbrdf"}) {
     EXPECT_TRUE(teapot[product]["needed"].get<bool>()) << product;
     EXPECT_EQ(teapot[product]["analysis"]["verdict"], "dependent") << product;
-    EXPECT_TRUE(teapot[product]["built"].get<bool>()) << product;
+    EXPECT_TRUE(teapot[product]["planned"].get<bool>()) << product;
     EXPECT_TRUE(fs::exists(scene() / "teapot" / product / "job.json")) << product;
   }
   const nlohmann::json manifest = read_json(scene() / "manifest.json");
@@ -84,16 +84,16 @@ TEST_F(AutoCommand, SkipsTheLightFieldOfAViewIndependentMaterialAndTheBrdfFitOfA
     }
 
   // The texture statistics record the same, in their "skipped" list and an "auto" section.
-  const nlohmann::json floorStats = read_json(scene() / "floor/texture/stats.json");
-  EXPECT_TRUE(skipped_list_names(floorStats, "light field"));
-  EXPECT_FALSE(skipped_list_names(floorStats, "BRDF fit"));
-  EXPECT_FALSE(floorStats["auto"]["products"]["lightfield"]["needed"].get<bool>());
-  const nlohmann::json ballStats = read_json(scene() / "ball/texture/stats.json");
-  EXPECT_TRUE(skipped_list_names(ballStats, "light field"));
-  EXPECT_TRUE(skipped_list_names(ballStats, "BRDF fit"));
-  const nlohmann::json teapotStats = read_json(scene() / "teapot/texture/stats.json");
-  EXPECT_FALSE(skipped_list_names(teapotStats, "light field"));
-  EXPECT_TRUE(skipped_list_names(teapotStats, "texels outside the UV charts"));
+  const nlohmann::json floor_stats = read_json(scene() / "floor/texture/stats.json");
+  EXPECT_TRUE(skipped_list_names(floor_stats, "light field"));
+  EXPECT_FALSE(skipped_list_names(floor_stats, "BRDF fit"));
+  EXPECT_FALSE(floor_stats["auto"]["products"]["lightfield"]["needed"].get<bool>());
+  const nlohmann::json ball_stats = read_json(scene() / "ball/texture/stats.json");
+  EXPECT_TRUE(skipped_list_names(ball_stats, "light field"));
+  EXPECT_TRUE(skipped_list_names(ball_stats, "BRDF fit"));
+  const nlohmann::json teapot_stats = read_json(scene() / "teapot/texture/stats.json");
+  EXPECT_FALSE(skipped_list_names(teapot_stats, "light field"));
+  EXPECT_TRUE(skipped_list_names(teapot_stats, "texels outside the UV charts"));
 
   // And says so on stdout.
   EXPECT_NE(result_.out.find("skipped: view-independent"), std::string::npos) << result_.out;
