@@ -7,7 +7,10 @@
 
 namespace io {
 
-Json read_json_file(const std::filesystem::path& path) {
+namespace {
+
+template <class J>
+J parse_json_file(const std::filesystem::path& path) {
   std::string text;
   try {
     text = read_file(path);
@@ -15,8 +18,8 @@ Json read_json_file(const std::filesystem::path& path) {
     throw InputError(e.what());
   }
   try {
-    return Json::parse(text);
-  } catch (const Json::parse_error& e) {
+    return J::parse(text);
+  } catch (const typename J::parse_error& e) {
     // Turn the byte offset into a line and column.
     std::size_t line = 1, column = 1;
     for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
@@ -31,12 +34,18 @@ Json read_json_file(const std::filesystem::path& path) {
     if (auto p = what.find("syntax error"); p != std::string::npos) what = what.substr(p);
     throw InputError(path.string() + ":" + std::to_string(line) + ":" + std::to_string(column) +
                      ": invalid JSON: " + what);
-  } catch (const Json::exception& e) {
+  } catch (const typename J::exception& e) {
     // The parser also throws out_of_range, for a number beyond double's range such as 1e400
     // (found by fuzz_scene; kept in tests/fuzz/regressions/scene/).
     throw InputError(path.string() + ": invalid JSON: " + e.what());
   }
 }
+
+}  // namespace
+
+Json read_json_file(const std::filesystem::path& path) { return parse_json_file<Json>(path); }
+
+OrderedJson read_ordered_json_file(const std::filesystem::path& path) { return parse_json_file<OrderedJson>(path); }
 
 void write_json_atomically(const std::filesystem::path& path, const OrderedJson& json) {
   write_file_atomically(path, json.dump(2) + "\n");

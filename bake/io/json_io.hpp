@@ -22,6 +22,8 @@ struct InputError : std::runtime_error {
 
 // Reads and parses a JSON file; syntax errors name the line and column.
 Json read_json_file(const std::filesystem::path& path);
+// The same, keeping the file's key order.
+OrderedJson read_ordered_json_file(const std::filesystem::path& path);
 void write_json_atomically(const std::filesystem::path& path, const OrderedJson& json);
 
 // A value inside a document being validated, with its location for messages.

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 
 #include "io/scene.hpp"
 
@@ -172,7 +171,10 @@ void write_job_file(const fs::path& file, const Job& job) {
 }
 
 Job read_job_file(const fs::path& file) {
-  const io::Json j = io::read_json_file(file);
+  // Read once, in the file's key order (the texture's stats.json shows the decisions as `bake auto`
+  // wrote them); validated through a copy in the reader's type.
+  const io::OrderedJson ordered = io::read_ordered_json_file(file);
+  const io::Json j(ordered);
   const std::string where = file.string();
   const io::JsonNode root(j, where, "");
   root.require_object({"format", "version", "scene", "object", "product", "settings", "decisions", "out"});
@@ -197,9 +199,7 @@ Job read_job_file(const fs::path& file) {
     root.at("product").fail("expected texture, lightfield or svbrdf");
   const io::Json& decisions = root.at("decisions").raw();
   if (!decisions.is_null() && !decisions.is_object()) root.at("decisions").fail("expected an object or null");
-  // Again in the file's key order: the texture's stats.json shows them as `bake auto` wrote them.
-  std::ifstream in(file);
-  job.decisions = io::OrderedJson::parse(in)["decisions"];
+  job.decisions = ordered.at("decisions");
   return job;
 }
 
