@@ -23,7 +23,9 @@ void main() {
   vec4 result = texelFetch(opaque_color, p, 0);
 #ifdef TRANSLUCENT
   const uint pixel = uint(p.y) * pc.target.x + uint(p.x);
-  const uint n = min(oit_counts[pixel], pc.target.y);
+  // The renderer never asks for more slots than MAX_OIT_LAYERS (glsl/CMakeLists.txt); the constant
+  // also gives the quadratic selection below a bound known when the shader is compiled.
+  const uint n = min(oit_counts[pixel], min(pc.target.y, uint(MAX_OIT_LAYERS)));
   const uint first = pixel * pc.target.y;
   // Visit the fragments in (depth, slot) order by repeated selection of the next one: no local
   // arrays (slow on CPU devices), exact order, ties broken by slot.
