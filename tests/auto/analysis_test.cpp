@@ -144,10 +144,10 @@ TEST(AutoAnalysis, EveryShaderIgnoresTheLengthOfTheViewAndLightDirections) {
 // minimum elevation above the surface give the same value.
 TEST(AutoAnalysis, ProvedIndependenceHoldsAtRandomPointSamples) {
   const DirectionAnalysisSettings s = quick();
-  for (const char* surfaceName : {"sphere", "teapot"}) {
-    SCOPED_TRACE(surfaceName);
-    const BakeObject o = bench::object(surfaceName, "matte");
-    if (std::string(surfaceName) == "sphere") {
+  for (const char* surface_name : {"sphere", "teapot"}) {
+    SCOPED_TRACE(surface_name);
+    const BakeObject o = bench::object(surface_name, "matte");
+    if (std::string(surface_name) == "sphere") {
       ASSERT_EQ(analyse_direction_dependence(o, aa::Group::View, s).verdict, Verdict::Independent);
     }
     std::mt19937_64 rng(11);

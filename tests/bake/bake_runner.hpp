@@ -36,7 +36,7 @@ struct RunResult {
 
 // Runs a shell command line in `workdir`, its output captured.
 inline RunResult run_shell(const std::string& command, const fs::path& workdir) {
-  const fs::path out_file = workdir / ".stdout", errFile = workdir / ".stderr";
+  const fs::path out_file = workdir / ".stdout", err_file = workdir / ".stderr";
   // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) about "literal" + std::string.
   std::string cmd = "cd '";
   cmd += workdir.string();
@@ -45,7 +45,7 @@ inline RunResult run_shell(const std::string& command, const fs::path& workdir) 
   cmd += " >'";
   cmd += out_file.string();
   cmd += "' 2>'";
-  cmd += errFile.string();
+  cmd += err_file.string();
   cmd += "'";
   const int status = std::system(cmd.c_str());
   RunResult r;
@@ -53,9 +53,9 @@ inline RunResult run_shell(const std::string& command, const fs::path& workdir) 
   if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
   if (r.code > 128 && r.code < 160) r.signal = r.code - 128;
   r.out = slurp(out_file);
-  r.err = slurp(errFile);
+  r.err = slurp(err_file);
   fs::remove(out_file);
-  fs::remove(errFile);
+  fs::remove(err_file);
   return r;
 }
 

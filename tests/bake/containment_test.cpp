@@ -24,18 +24,18 @@ constexpr std::int64_t kRes = 256;
 constexpr std::int64_t kWindow = 8;
 
 struct Tally {
-  long points = 0, escapes = 0, mpfrPoints = 0, mpfrEscapes = 0;
-  long texels = 0, finiteTexels = 0;
+  long points = 0, escapes = 0, mpfr_points = 0, mpfr_escapes = 0;
+  long texels = 0, finite_texels = 0;
   // Escapes the same samples would make from the degenerate bound [value, value]: proves that
   // the detector sees an escape when there is one.
-  long escapesFromValue = 0;
-  double widthSum = 0;
+  long escapes_from_value = 0;
+  double width_sum = 0;
   int coarsest_depth = 0;
   std::vector<std::string> examples;
 };
 
-void checkShader(const std::string& surfaceName, const std::string& shader, sample::Arithmetic arith, Tally& tally) {
-  const BakeObject object = object_on(surfaceName, shader);
+void check_shader(const std::string& surface_name, const std::string& shader, sample::Arithmetic arith, Tally& tally) {
+  const BakeObject object = object_on(surface_name, shader);
   EvaluatorSettings es;
   es.width = es.height = kRes;
   const auto evaluator = make_area_evaluator(object, arith, es);
@@ -103,8 +103,8 @@ void checkShader(const std::string& surfaceName, const std::string& shader, samp
     ++tally.texels;
     const double w = b.bound_width(i, j);
     if (std::isfinite(w)) {
-      ++tally.finiteTexels;
-      tally.widthSum += w;
+      ++tally.finite_texels;
+      tally.width_sum += w;
     }
     for (int k = 0; k < 1024; ++k) {
       const auto p = sample::stratified_point(k, sample::Strata{32, 32}, static_cast<std::uint64_t>(q) * 7919u);
@@ -115,7 +115,7 @@ void checkShader(const std::string& surfaceName, const std::string& shader, samp
         const float lo = b.lower[4 * static_cast<std::size_t>(q) + c],
                     hi = b.upper[4 * static_cast<std::size_t>(q) + c];
         ++tally.points;
-        tally.escapesFromValue += v[c] != b.value[4 * static_cast<std::size_t>(q) + c];
+        tally.escapes_from_value += v[c] != b.value[4 * static_cast<std::size_t>(q) + c];
         if (!(v[c] >= lo && v[c] <= hi)) {
           ++tally.escapes;
           if (tally.examples.size() < 10)
@@ -130,10 +130,10 @@ void checkShader(const std::string& surfaceName, const std::string& shader, samp
         const auto piece = object.surface->piece_at(x[0], x[1]);
         const std::array<Mp, 4> m = shade_object_mp(object, *piece, x[0], x[1], ds, dt);
         for (int c = 0; c < 4; ++c) {
-          ++tally.mpfrPoints;
+          ++tally.mpfr_points;
           if (!(m[static_cast<std::size_t>(c)] >= Mp(b.lower[4 * static_cast<std::size_t>(q) + c]) &&
                 m[static_cast<std::size_t>(c)] <= Mp(b.upper[4 * static_cast<std::size_t>(q) + c])))
-            ++tally.mpfrEscapes;
+            ++tally.mpfr_escapes;
         }
       }
     }
@@ -156,22 +156,22 @@ TEST(Guarantee, PointSamplesOfEveryShaderLieWithinTheBakedBounds) {
     const sample::Arithmetic arith = run.arith;
     for (const auto& info : shaders::all_shaders()) {
       Tally t;
-      checkShader(run.surface, info.name, arith, t);
+      check_shader(run.surface, info.name, arith, t);
       std::printf(
           "%-6s %-8s %s: %ld point samples (%ld MPFR) in %ld texels (coarsest leaf at level %d), %ld escapes;"
           " finite bounds at %ld texels, mean width %.4f\n",
-          run.surface, info.name.c_str(), sample::arithmetic_name(arith), t.points, t.mpfrPoints, t.texels,
-          t.coarsest_depth, t.escapes + t.mpfrEscapes, t.finiteTexels,
-          t.finiteTexels ? t.widthSum / t.finiteTexels : 0.0);
-      EXPECT_GT(t.escapesFromValue, 0) << info.name << ": the samples do vary, so a zero-width bound would fail";
+          run.surface, info.name.c_str(), sample::arithmetic_name(arith), t.points, t.mpfr_points, t.texels,
+          t.coarsest_depth, t.escapes + t.mpfr_escapes, t.finite_texels,
+          t.finite_texels ? t.width_sum / t.finite_texels : 0.0);
+      EXPECT_GT(t.escapes_from_value, 0) << info.name << ": the samples do vary, so a zero-width bound would fail";
       EXPECT_GT(t.points, 12L * 1024 * 4 / 2) << info.name;  // most samples land on the surface
-      finite += t.finiteTexels;
+      finite += t.finite_texels;
       tested += t.texels;
-      EXPECT_GE(t.mpfrPoints, 4L * 24);
+      EXPECT_GE(t.mpfr_points, 4L * 24);
       EXPECT_EQ(t.escapes, 0) << run.surface << " " << info.name << " " << sample::arithmetic_name(arith) << ": "
                               << (t.examples.empty() ? "" : t.examples.front());
-      EXPECT_EQ(t.mpfrEscapes, 0) << run.surface << " " << info.name << " " << sample::arithmetic_name(arith)
-                                  << " (MPFR)";
+      EXPECT_EQ(t.mpfr_escapes, 0) << run.surface << " " << info.name << " " << sample::arithmetic_name(arith)
+                                   << " (MPFR)";
     }
   }
   // Containment of unbounded bounds proves nothing: most tested texels must have finite bounds.

@@ -133,7 +133,7 @@ std::vector<int> distance_to(const std::vector<std::uint8_t>& covered, int n) {
   return d;
 }
 
-void check_coverage(const fs::path& model, const std::string& name, int n, int dilate, bool expectEmpty) {
+void check_coverage(const fs::path& model, const std::string& name, int n, int dilate, bool expect_empty) {
   const fs::path dir = scratch("coverage-" + name);
   const RunResult r = run_bake("texture --model '" + model.string() + "' --shader matte --res " + std::to_string(n) +
                                    " --dilate " + std::to_string(dilate) + " --quiet --out o --arith " + kArith,
@@ -164,16 +164,16 @@ void check_coverage(const fs::path& model, const std::string& name, int n, int d
       }
     }
   // The baker's own count of chart texels: the interior ones plus at most the ring that touches.
-  const long bakedCount = stats["texels"]["in_charts"].get<long>();
-  EXPECT_GE(bakedCount, covered_count);
+  const long baked_count = stats["texels"]["in_charts"].get<long>();
+  EXPECT_GE(baked_count, covered_count);
   long ring = 0;
   for (std::size_t k = 0; k < dist.size(); ++k) ring += dist[k] == 1;
-  EXPECT_LE(bakedCount, covered_count + ring);
-  if (expectEmpty) {
+  EXPECT_LE(baked_count, covered_count + ring);
+  if (expect_empty) {
     EXPECT_GT(empty, n * n / 20) << name << ": expected texels outside the charts";
   }
   std::printf("%s at %d^2: %d texels hold surface, %ld baked, %d empty beyond the dilation\n", name.c_str(), n,
-              covered_count, bakedCount, empty);
+              covered_count, baked_count, empty);
 }
 
 }  // namespace

@@ -55,10 +55,10 @@ constexpr int kTexelBudget = sample::kDefaultTexelBudget;
 #endif
 
 struct Result {
-  long texels = 0, edgeTexels = 0, failures = 0;
+  long texels = 0, edge_texels = 0, failures = 0;
   // Texel channels whose point reference fell outside the baked bounds (their reference error was
   // then bounded), and the largest such bound.
-  long referenceOutside = 0;
+  long reference_outside = 0;
   double largest_reference_error = 0;
   int enclosure_pieces = 0;  // the most pieces one enclosure took
   // The closest the reference comes to a bound, over channels whose bounds are not a point
@@ -122,7 +122,7 @@ struct Enclosure {
   int pieces = 0;
 };
 Enclosure mean_enclosure(const sample::AreaEvaluator& interval, const sample::ChartMask& mask, std::int64_t i,
-                         std::int64_t j, const Channels& bakedLower, const Channels& bakedUpper) {
+                         std::int64_t j, const Channels& baked_lower, const Channels& baked_upper) {
   const sample::Domain domain = sample::texture_domain(kRes, kRes, kEnclosureLevels, 0);
   const bool edge = mask.on_chart_edge(i, j);
   const double unit_side = 1.0 / static_cast<double>(kRes << kEnclosureLevels);
@@ -141,8 +141,8 @@ Enclosure mean_enclosure(const sample::AreaEvaluator& interval, const sample::Ch
   // Evaluates a piece; false when it lies off the charts.
   auto evaluate = [&](const sample::Region& r, Piece& p) {
     const double side = static_cast<double>(r.hi[0] - r.lo[0]) * unit_side;
-    const double texelArea = 1.0 / static_cast<double>(std::int64_t{1} << (2 * kEnclosureLevels));
-    const double relative = static_cast<double>((r.hi[0] - r.lo[0]) * (r.hi[1] - r.lo[1])) * texelArea;
+    const double texel_area = 1.0 / static_cast<double>(std::int64_t{1} << (2 * kEnclosureLevels));
+    const double relative = static_cast<double>((r.hi[0] - r.lo[0]) * (r.hi[1] - r.lo[1])) * texel_area;
     p.region = r;
     p.weight = relative;
     if (edge) {
@@ -193,7 +193,7 @@ Enclosure mean_enclosure(const sample::AreaEvaluator& interval, const sample::Ch
   auto settled = [&] {
     double width = 0;
     for (std::size_t c = 0; c < 4; ++c) {
-      if (e.lower[c] > bakedUpper[c] || e.upper[c] < bakedLower[c]) return true;  // a failure
+      if (e.lower[c] > baked_upper[c] || e.upper[c] < baked_lower[c]) return true;  // a failure
       width = std::max(width, e.upper[c] - e.lower[c]);
     }
     return width <= kEnclosureWidth;
@@ -270,7 +270,7 @@ Result check(const BakeObject& object, const std::string& label, const Mode& mod
     const std::int64_t i = q % kRes, j = q / kRes;
     const bool edge = clipped.on_chart_edge(i, j);
     ++r.texels;
-    r.edgeTexels += edge;
+    r.edge_texels += edge;
     const auto ref = reference_mean(point, clipped, i, j, static_cast<std::uint64_t>(q) * 7919u);
     std::optional<Enclosure> enclosure;  // computed where the point reference is not enough
     for (int c = 0; c < 4; ++c) {
@@ -281,7 +281,7 @@ Result check(const BakeObject& object, const std::string& label, const Mode& mod
       const double outside = std::isnan(ref[ck]) ? HUGE_VAL : std::max(lo - ref[ck], ref[ck] - hi);
       if (hi - lo > 1e-9 && !std::isnan(ref[ck])) r.closest = std::min(r.closest, -outside);
       if (outside <= 0) continue;
-      ++r.referenceOutside;
+      ++r.reference_outside;
       if (!enclosure) {
         Channels bl{}, bu{};
         for (std::size_t d = 0; d < 4; ++d) {
@@ -331,33 +331,33 @@ BakeObject gltf_object(const std::string& shader) {
 }  // namespace
 
 TEST(Guarantee, MeanBoundsHoldTheMeanOverTheTexelsChartArea) {
-  long texels = 0, edgeTexels = 0;
+  long texels = 0, edge_texels = 0;
   int shader_index = 0;
   // The command's acceptance at the demo's tolerance and at the default one, and the range
   // acceptance on whole texels and with one sub-texel level (other code paths of the sink).
   const Mode modes[] = {{true, 1.0 / 64}, {true, 1.0 / 256}, {false, 1.0 / 16, 0}, {false, 1.0 / 16, 1}};
   for (const auto& info : shaders::all_shaders()) {
     const Mode& mode = modes[shader_index++ % 4];
-    for (const std::string surfaceName : {"teapot", "sphere", "plane", "gltf"}) {
+    for (const std::string surface_name : {"teapot", "sphere", "plane", "gltf"}) {
       const BakeObject object =
-          surfaceName == "gltf" ? gltf_object(info.name) : bake::testing::object_on(surfaceName, info.name);
-      const Result r = check(object, surfaceName + "/" + info.name, mode);
+          surface_name == "gltf" ? gltf_object(info.name) : bake::testing::object_on(surface_name, info.name);
+      const Result r = check(object, surface_name + "/" + info.name, mode);
       std::printf(
           "%-7s %-8s %s tol %.4g sub %d: %ld texels (%ld on chart edges), %ld channels outside; point "
           "reference closest to a bound %+.3g, outside on %ld channels with its error bounded by %.3g (up "
           "to %d pieces)\n",
-          surfaceName.c_str(), info.name.c_str(), mode.mean_target ? "mean " : "range", mode.tolerance, mode.sub_levels,
-          r.texels, r.edgeTexels, r.failures, r.closest, r.referenceOutside, r.largest_reference_error,
-          r.enclosure_pieces);
+          surface_name.c_str(), info.name.c_str(), mode.mean_target ? "mean " : "range", mode.tolerance,
+          mode.sub_levels, r.texels, r.edge_texels, r.failures, r.closest, r.reference_outside,
+          r.largest_reference_error, r.enclosure_pieces);
       EXPECT_EQ(r.failures, 0) << r.example;
-      EXPECT_GT(r.texels, 16) << surfaceName << "/" << info.name;
+      EXPECT_GT(r.texels, 16) << surface_name << "/" << info.name;
       texels += r.texels;
-      edgeTexels += r.edgeTexels;
+      edge_texels += r.edge_texels;
     }
   }
   // The chart edges are there to be tested: the teapot's gutters and the mesh's triangles.
-  EXPECT_GT(edgeTexels, 9 * 64);
-  std::printf("%ld texels, %ld on chart edges\n", texels, edgeTexels);
+  EXPECT_GT(edge_texels, 9 * 64);
+  std::printf("%ld texels, %ld on chart edges\n", texels, edge_texels);
 }
 
 // The control: the same check on a bake that treats every covered texel as wholly on its chart
@@ -385,8 +385,8 @@ TEST(Guarantee, TeapotWoodAndMarbleAtTheDefaultTolerance) {
     std::printf(
         "teapot %-7s at %lld^2, tolerance 1/256: %ld texels (%ld on chart edges), %ld channels outside; "
         "worst margin of the point reference %+.3g, outside on %ld channels with its error bounded by %.3g\n",
-        shader.c_str(), static_cast<long long>(kRes), r.texels, r.edgeTexels, r.failures, r.closest, r.referenceOutside,
-        r.largest_reference_error);
+        shader.c_str(), static_cast<long long>(kRes), r.texels, r.edge_texels, r.failures, r.closest,
+        r.reference_outside, r.largest_reference_error);
     EXPECT_EQ(r.failures, 0) << r.example;
   }
 }

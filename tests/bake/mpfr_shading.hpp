@@ -18,7 +18,7 @@ namespace bake::testing {
 using Mp = boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<200>, boost::multiprecision::et_off>;
 
 template <class Sh>
-bool tryShade(const shaders::Material& m, const shading::ShadingGlobals<Mp>& g, shading::Shaded<Mp>& out) {
+bool try_shade(const shaders::Material& m, const shading::ShadingGlobals<Mp>& g, shading::Shaded<Mp>& out) {
   const auto* inst = dynamic_cast<const shaders::ShaderInstanceOf<Sh>*>(&m.instance());
   if (!inst) return false;
   out = inst->shader().template shade<Mp>(g);
@@ -26,19 +26,19 @@ bool tryShade(const shaders::Material& m, const shading::ShadingGlobals<Mp>& g, 
 }
 
 template <class... Sh>
-bool tryShadeAny(shaders::ShaderList<Sh...>, const shaders::Material& m, const shading::ShadingGlobals<Mp>& g,
-                 shading::Shaded<Mp>& out) {
-  return (tryShade<Sh>(m, g, out) || ...);
+bool try_shade_any(shaders::ShaderList<Sh...>, const shaders::Material& m, const shading::ShadingGlobals<Mp>& g,
+                   shading::Shaded<Mp>& out) {
+  return (try_shade<Sh>(m, g, out) || ...);
 }
 
-inline shading::Shaded<Mp> shadeMp(const shaders::Material& m, const shading::ShadingGlobals<Mp>& g) {
+inline shading::Shaded<Mp> shade_mp(const shaders::Material& m, const shading::ShadingGlobals<Mp>& g) {
   shading::Shaded<Mp> r;
-  if (tryShadeAny(shaders::AllShaders{}, m, g, r)) return r;
-  throw std::runtime_error("shadeMp: unknown shader");
+  if (try_shade_any(shaders::AllShaders{}, m, g, r)) return r;
+  throw std::runtime_error("shade_mp: unknown shader");
 }
 
 template <class Shape>
-bool tryPatch(const surface::Patch& p, const Mp& u, const Mp& v, surface::PatchPoint<Mp>& out) {
+bool try_patch(const surface::Patch& p, const Mp& u, const Mp& v, surface::PatchPoint<Mp>& out) {
   const auto* sp = dynamic_cast<const surface::ShapePatch<Shape>*>(&p);
   if (!sp) return false;
   out = sp->template evaluate<Mp>(u, v);
@@ -56,9 +56,9 @@ inline std::array<Mp, 4> shade_object_mp(const BakeObject& o, surface::PieceId p
   const surface::Geometry<Mp> object = surf->geometry_with(piece, ms, mt, [&](const Mp& u, const Mp& v) {
     surface::PatchPoint<Mp> r;
     const surface::Patch& p = surf->patch(piece);
-    if (tryPatch<surface::SphereShape>(p, u, v, r) || tryPatch<surface::BezierShape>(p, u, v, r) ||
-        tryPatch<surface::PlaneShape>(p, u, v, r) || tryPatch<surface::TorusShape>(p, u, v, r) ||
-        tryPatch<surface::CylinderShape>(p, u, v, r))
+    if (try_patch<surface::SphereShape>(p, u, v, r) || try_patch<surface::BezierShape>(p, u, v, r) ||
+        try_patch<surface::PlaneShape>(p, u, v, r) || try_patch<surface::TorusShape>(p, u, v, r) ||
+        try_patch<surface::CylinderShape>(p, u, v, r))
       return r;
     throw std::runtime_error("shade_object_mp: unknown patch");
   });
@@ -67,7 +67,7 @@ inline std::array<Mp, 4> shade_object_mp(const BakeObject& o, surface::PieceId p
   const shaders::ShadeInput<Mp> in{ms, mt, Mp(ds), Mp(dt)};
   const shading::ShadingGlobals<Mp> g =
       shaders::make_globals<Mp>(*o.material, geo, std::span<const shading::Light<Mp>>(lights), o.eye, in);
-  const shading::Shaded<Mp> r = shadeMp(*o.material, g);
+  const shading::Shaded<Mp> r = shade_mp(*o.material, g);
   return {r.Ci.r, r.Ci.g, r.Ci.b, r.Oi};
 }
 

@@ -57,7 +57,7 @@ const fs::path& scratch_dir() {
   return dir.path;
 }
 
-void writeBytes(const fs::path& p, const void* data, std::size_t size) {
+void write_bytes(const fs::path& p, const void* data, std::size_t size) {
   std::ofstream(p, std::ios::binary | std::ios::trunc)
       .write(static_cast<const char*>(data), static_cast<std::streamsize>(size));
 }
@@ -84,10 +84,10 @@ const fs::path& viewer_fixture() {
   static const fs::path dir = [] {
     const fs::path d = scratch_dir() / "bake", o = d / "sphere";
     for (const char* sub : {"texture", "lightfield", "svbrdf"}) fs::create_directories(o / sub);
-    writeBytes(o / "model.gltf", kModel, sizeof kModel - 1);
+    write_bytes(o / "model.gltf", kModel, sizeof kModel - 1);
     constexpr char kStats[] = R"({"texels": {"covered": 4, "levels": [{"accepted": 4}]}, "largest_bound": null})";
     for (const char* sub : {"texture", "lightfield", "svbrdf"})
-      writeBytes(o / sub / "stats.json", kStats, sizeof kStats - 1);
+      write_bytes(o / sub / "stats.json", kStats, sizeof kStats - 1);
     write_exr(o / "texture/value.exr", 4);
     write_exr(o / "texture/error.exr", 1);
     // The channel counts the bake writes and its one reader checks (io::read_svbrdf_images).
@@ -108,7 +108,7 @@ const fs::path& viewer_fixture() {
     }
     f.slabs.push_back(std::move(s));
     const std::vector<std::byte> lf = encode_lightfield(f);
-    writeBytes(o / "lightfield/lightfield.lf", lf.data(), lf.size());
+    write_bytes(o / "lightfield/lightfield.lf", lf.data(), lf.size());
     return d;
   }();
   return dir;
@@ -118,7 +118,7 @@ const fs::path& viewer_fixture() {
 
 std::string write_scratch(const std::uint8_t* data, std::size_t size, const std::string& name) {
   const fs::path p = scratch_dir() / name;
-  writeBytes(p, data, size);
+  write_bytes(p, data, size);
   return p.string();
 }
 
@@ -126,7 +126,7 @@ namespace {
 // The input as input.glb (GLB magic) or input.gltf, the other one removed: a .gltf may name files
 // in its folder, and must not find the previous input there (each input stands alone, so that a
 // finding replays from its own bytes).
-std::string writeGltf(const std::uint8_t* data, std::size_t size) {
+std::string write_gltf(const std::uint8_t* data, std::size_t size) {
   const bool glb = size >= 4 && data[0] == 'g' && data[1] == 'l' && data[2] == 'T' && data[3] == 'F';
   std::error_code ec;
   fs::remove(scratch_dir() / (glb ? "input.gltf" : "input.glb"), ec);
@@ -135,7 +135,7 @@ std::string writeGltf(const std::uint8_t* data, std::size_t size) {
 }  // namespace
 
 Outcome load_gltf_bake(const std::uint8_t* data, std::size_t size) {
-  const std::string p = writeGltf(data, size);
+  const std::string p = write_gltf(data, size);
   Outcome o;
   try {
     (void)surface::load_gltf_mesh(p);
@@ -147,7 +147,7 @@ Outcome load_gltf_bake(const std::uint8_t* data, std::size_t size) {
 }
 
 Outcome load_gltf_viewer(const std::uint8_t* data, std::size_t size) {
-  const std::string p = writeGltf(data, size);
+  const std::string p = write_gltf(data, size);
   Outcome o;
   try {
     (void)render::load_gltf(p);
@@ -184,7 +184,7 @@ Outcome load_manifest_bake(const std::uint8_t* data, std::size_t size) {
 
 Outcome load_manifest_viewer(const std::uint8_t* data, std::size_t size) {
   const fs::path p = viewer_fixture() / "manifest.json";
-  writeBytes(p, data, size);
+  write_bytes(p, data, size);
   Outcome o;
   try {
     (void)render::load_manifest(p);

@@ -120,9 +120,9 @@ TEST(Images, HeatMapIsMonotoneAndTransparentOutside) {
   for (int e = -14; e <= 1; ++e) {
     std::uint8_t rgb[3];
     heat_colour(std::ldexp(1.0, e), rgb);
-    const int sum = rgb[0] + rgb[1] + rgb[2], prevSum = prev[0] + prev[1] + prev[2];
-    EXPECT_GE(sum, prevSum);
-    brighter += sum > prevSum;
+    const int sum = rgb[0] + rgb[1] + rgb[2], prev_sum = prev[0] + prev[1] + prev[2];
+    EXPECT_GE(sum, prev_sum);
+    brighter += sum > prev_sum;
     std::copy(rgb, rgb + 3, prev);
   }
   EXPECT_GE(brighter, 10);

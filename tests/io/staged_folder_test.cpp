@@ -27,17 +27,17 @@ TEST(StagedFolder, TwoStagersOfOneFolderTakeTurnsAndKeepEachOthersParts) {
   const fs::path dir = test_support::test_folder();
   const fs::path target = dir / "teapot";
   write_file(target / "old" / "kept.txt", "old");
-  std::atomic<bool> firstStaged{false};
+  std::atomic<bool> first_staged{false};
   std::thread first([&] {
     io::StagedFolder stage(target, {"texture"});
-    firstStaged = true;
+    first_staged = true;
     // Long enough that the second stager, without the lock, would carry over the set without
     // texture/ and commit after this one.
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
     write_file(stage.path() / "texture" / "value.txt", "texture");
     stage.commit();
   });
-  while (!firstStaged) std::this_thread::yield();
+  while (!first_staged) std::this_thread::yield();
   {
     io::StagedFolder stage(target, {"lightfield"});  // waits for the first
     write_file(stage.path() / "lightfield" / "slabs.txt", "slabs");

@@ -70,15 +70,15 @@ struct Escapes {
 };
 
 // 1024 stratified points in each of `texels` random texels: every value within [lower, upper].
-Escapes check(const TextureBuffers& b, int texels, int pointsPerSide, bool mpfr, std::uint64_t seed) {
+Escapes check(const TextureBuffers& b, int texels, int points_per_side, bool mpfr, std::uint64_t seed) {
   Escapes e;
   for (int k = 0; k < texels; ++k) {
     const std::uint64_t h = mix_bits(seed + static_cast<std::uint64_t>(k));
     const std::int64_t i = static_cast<std::int64_t>(h % static_cast<std::uint64_t>(b.width));
     const std::int64_t j = static_cast<std::int64_t>((h >> 32) % static_cast<std::uint64_t>(b.height));
     const std::size_t q = 4 * b.index(i, j);
-    for (int p = 0; p < pointsPerSide * pointsPerSide; ++p) {
-      const auto u = stratified_point(p, Strata{pointsPerSide, pointsPerSide}, h);
+    for (int p = 0; p < points_per_side * points_per_side; ++p) {
+      const auto u = stratified_point(p, Strata{points_per_side, points_per_side}, h);
       const double s = (static_cast<double>(i) + u[0]) / static_cast<double>(b.width);
       const double t = (static_cast<double>(j) + u[1]) / static_cast<double>(b.height);
       for (int c = 0; c < 4; ++c) {

@@ -74,12 +74,12 @@ TEST_P(ExtremeParameters, BakeSoundlyWithEveryArithmeticOnTheTeapotAndThePlane) 
   }
 }
 
-std::vector<std::string> shaderNames() {
+std::vector<std::string> shader_names() {
   std::vector<std::string> v;
   for (const auto& s : shaders::all_shaders()) v.push_back(s.name);
   return v;
 }
-INSTANTIATE_TEST_SUITE_P(EveryShader, ExtremeParameters, ::testing::ValuesIn(shaderNames()),
+INSTANTIATE_TEST_SUITE_P(EveryShader, ExtremeParameters, ::testing::ValuesIn(shader_names()),
                          [](const auto& i) { return i.param; });
 
 // Shader parameters that make no sense are rejected with one line, before any bake.

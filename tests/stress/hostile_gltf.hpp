@@ -89,7 +89,7 @@ inline std::string gltf_text(const HostileMesh& m) {
          ",\"uri\":\"data:application/octet-stream;base64," + base64(bin) + "\"}]}";
 }
 
-inline void writeGltf(const HostileMesh& m, const std::filesystem::path& path) {
+inline void write_gltf(const HostileMesh& m, const std::filesystem::path& path) {
   std::ofstream(path, std::ios::binary) << gltf_text(m);
 }
 
@@ -117,85 +117,85 @@ inline void add_triangle(HostileMesh& m, const float p[9], const float uv[6], co
 // The catalogue: each case names what is wrong with it.
 inline std::vector<HostileMesh> hostile_meshes() {
   const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
-  const float goodUv[6] = {0.6f, 0.1f, 0.9f, 0.1f, 0.9f, 0.4f};
-  const float goodP[9] = {2, 0, 0, 3, 0, 0, 3, 1, 0};
+  const float good_uv[6] = {0.6f, 0.1f, 0.9f, 0.1f, 0.9f, 0.4f};
+  const float good_p[9] = {2, 0, 0, 3, 0, 0, 3, 1, 0};
   std::vector<HostileMesh> out;
   {
     HostileMesh m = with_good_quad("degenerate_3d");  // all three corners at one point
     const float p[9] = {2, 2, 2, 2, 2, 2, 2, 2, 2};
-    add_triangle(m, p, goodUv);
+    add_triangle(m, p, good_uv);
     out.push_back(m);
   }
   {
     HostileMesh m = with_good_quad("collinear_3d");
     const float p[9] = {0, 0, 0, 1, 1, 1, 2, 2, 2};
-    add_triangle(m, p, goodUv);
+    add_triangle(m, p, good_uv);
     out.push_back(m);
   }
   {
     HostileMesh m = with_good_quad("zero_uv_area");  // a real triangle whose UVs coincide
     const float uv[6] = {0.7f, 0.2f, 0.7f, 0.2f, 0.7f, 0.2f};
-    add_triangle(m, goodP, uv);
+    add_triangle(m, good_p, uv);
     out.push_back(m);
   }
   {
     HostileMesh m = with_good_quad("collinear_uv");
     const float uv[6] = {0.6f, 0.6f, 0.7f, 0.7f, 0.8f, 0.8f};
-    add_triangle(m, goodP, uv);
+    add_triangle(m, good_p, uv);
     out.push_back(m);
   }
   {
     HostileMesh m = with_good_quad("sliver_uv");  // UV area ~1e-12
     const float uv[6] = {0.6f, 0.6f, 0.9f, 0.6f, 0.75f, 0.6000001f};
-    add_triangle(m, goodP, uv);
+    add_triangle(m, good_p, uv);
     out.push_back(m);
   }
   {
     HostileMesh m = with_good_quad("nan_position");
     const float p[9] = {2, 0, 0, nan, 0, 0, 3, 1, 0};
-    add_triangle(m, p, goodUv);
+    add_triangle(m, p, good_uv);
     out.push_back(m);
   }
   {
     HostileMesh m = with_good_quad("inf_position");
     const float p[9] = {2, 0, 0, inf, 0, 0, 3, -inf, 0};
-    add_triangle(m, p, goodUv);
+    add_triangle(m, p, good_uv);
     out.push_back(m);
   }
   {
     HostileMesh m = with_good_quad("huge_position");  // near float's largest
     const float p[9] = {3e38f, 0, 0, -3e38f, 1, 0, 0, 3e38f, 0};
-    add_triangle(m, p, goodUv);
+    add_triangle(m, p, good_uv);
     out.push_back(m);
   }
   {
     HostileMesh m = with_good_quad("nan_texcoord");
     const float uv[6] = {0.6f, 0.1f, nan, 0.1f, 0.9f, 0.4f};
-    add_triangle(m, goodP, uv);
+    add_triangle(m, good_p, uv);
     out.push_back(m);
   }
   {
     HostileMesh m = with_good_quad("inf_texcoord");
     const float uv[6] = {0.6f, 0.1f, inf, 0.1f, 0.9f, -inf};
-    add_triangle(m, goodP, uv);
+    add_triangle(m, good_p, uv);
     out.push_back(m);
   }
   {
     HostileMesh m = with_good_quad("uv_far_outside");  // legal, but far off the unit square
     const float uv[6] = {-1e6f, -3.0f, 7.0f, 1e6f, 0.5f, 0.5f};
-    add_triangle(m, goodP, uv);
+    add_triangle(m, good_p, uv);
     out.push_back(m);
   }
   {
     HostileMesh m = with_good_quad("nan_normal");
     const float n[3] = {nan, nan, nan};
-    add_triangle(m, goodP, goodUv, n);
+    add_triangle(m, good_p, good_uv, n);
     out.push_back(m);
   }
   {
     HostileMesh m = with_good_quad("zero_normal");
     const float n[3] = {0, 0, 0};
-    add_triangle(m, goodP, goodUv, n);
+    add_triangle(m, good_p, good_uv, n);
     out.push_back(m);
   }
   {

@@ -62,7 +62,7 @@ class HostileMeshes : public ::testing::Test {
   void SetUp() override {
     dir_ = bake::testing::scratch("meshes");
     for (const auto& m : shadebake::stress::hostile_meshes())
-      shadebake::stress::writeGltf(m, dir_ / (m.name + ".gltf"));
+      shadebake::stress::write_gltf(m, dir_ / (m.name + ".gltf"));
   }
   void TearDown() override {
     if (!HasFailure()) fs::remove_all(dir_);

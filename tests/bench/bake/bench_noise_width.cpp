@@ -38,24 +38,24 @@ struct Piece {
   }
 };
 
-double pointNoise(const Point& p) { return shading::noise(shading::Vec3<double>(p[0], p[1], p[2])); }
+double point_noise(const Point& p) { return shading::noise(shading::Vec3<double>(p[0], p[1], p[2])); }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   const int pieces = argc > 1 ? std::atoi(argv[1]) : 2000;
   std::mt19937_64 rng(1);
-  std::uniform_real_distribution<double> unit(0.0, 1.0), signedUnit(-1.0, 1.0);
-  auto direction = [&](double halfLength) {
-    Point d{signedUnit(rng), signedUnit(rng), signedUnit(rng)};
+  std::uniform_real_distribution<double> unit(0.0, 1.0), signed_unit(-1.0, 1.0);
+  auto direction = [&](double half_length) {
+    Point d{signed_unit(rng), signed_unit(rng), signed_unit(rng)};
     const double n = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-    for (double& x : d) x *= halfLength / n;
+    for (double& x : d) x *= half_length / n;
     return d;
   };
   std::printf("%6s %8s %8s %8s %8s %8s | %-22s %-22s\n", "side", "true", "AA", "IA", "box", "AA/true",
               "AA excess in one cell", "AA excess across cells");
   for (const double side : {0.05, 0.1, 0.2, 0.3, 0.45, 0.6, 0.8}) {
-    std::vector<double> truth, affine, interval, box, ratio, oneCell, across;
+    std::vector<double> truth, affine, interval, box, ratio, one_cell, across;
     for (int n = 0; n < pieces; ++n) {
       const Piece piece{{10 * unit(rng), 10 * unit(rng), 10 * unit(rng)}, direction(side / 2), direction(side / 2)};
       aa::AffineContext ctx;
@@ -69,7 +69,7 @@ int main(int argc, char** argv) {
       const aa::Interval ra = shading::noise(p).range(), ri = shading::noise(pi);
       double lo = HUGE_VAL, hi = -HUGE_VAL;
       for (int q = 0; q < 33 * 33; ++q) {
-        const double v = pointNoise(piece.at(-1 + (q % 33) / 16.0, -1 + (q / 33) / 16.0));
+        const double v = point_noise(piece.at(-1 + (q % 33) / 16.0, -1 + (q / 33) / 16.0));
         lo = std::min(lo, v), hi = std::max(hi, v);
       }
       double blo = HUGE_VAL, bhi = -HUGE_VAL;
@@ -77,7 +77,7 @@ int main(int argc, char** argv) {
         const int step[3] = {q % 17, (q / 17) % 17, q / 289};
         Point x;
         for (int k = 0; k < 3; ++k) x[k] = pi[k].lo() + (pi[k].hi() - pi[k].lo()) * step[k] / 16.0;
-        const double v = pointNoise(x);
+        const double v = point_noise(x);
         blo = std::min(blo, v), bhi = std::max(bhi, v);
       }
       bool in_one_cell = true;
@@ -87,11 +87,11 @@ int main(int argc, char** argv) {
       interval.push_back(ri.hi() - ri.lo());
       box.push_back((bhi - blo) - (hi - lo));
       ratio.push_back((ra.hi() - ra.lo()) / (hi - lo));
-      (in_one_cell ? oneCell : across).push_back((ra.hi() - ra.lo()) - (hi - lo));
+      (in_one_cell ? one_cell : across).push_back((ra.hi() - ra.lo()) - (hi - lo));
     }
     std::printf("%6.2f %8.4f %8.4f %8.4f %8.4f %8.2f | %5.1f %% of pieces %6.4f  %5.1f %% of pieces %6.4f\n", side,
                 median(truth), median(affine), median(interval), median(box), median(ratio),
-                100.0 * static_cast<double>(oneCell.size()) / pieces, median(oneCell),
+                100.0 * static_cast<double>(one_cell.size()) / pieces, median(one_cell),
                 100.0 * static_cast<double>(across.size()) / pieces, median(across));
   }
   return 0;

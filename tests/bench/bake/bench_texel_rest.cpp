@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
               "sampled", "AA/sampled");
   for (int k = 0; k <= levels; ++k) {
     const sample::Domain domain = sample::texture_domain(res, res, k, 0);
-    std::vector<double> rest, range, iaRange, sampled, ratio;
+    std::vector<double> rest, range, ia_range, sampled, ratio;
     for (const auto& [i, j] : picked) {
       sample::Region r;
       r.lo = {i << k, j << k};
@@ -80,14 +80,14 @@ int main(int argc, char** argv) {
         wi = std::max(wi, b.channel[c].upper - b.channel[c].lower);
         ws = std::max(ws, hi[c] - lo[c]);
       }
-      rest.push_back(wr), range.push_back(wa), iaRange.push_back(wi), sampled.push_back(ws);
+      rest.push_back(wr), range.push_back(wa), ia_range.push_back(wi), sampled.push_back(ws);
       if (ws > 0) ratio.push_back(wa / ws);
     }
     std::vector<double> sorted = rest;
     std::sort(sorted.begin(), sorted.end());
     const double p90 = sorted.empty() ? 0.0 : sorted[sorted.size() * 9 / 10];
     std::printf("%5d %12.4g %12.4g %12.4g %12.4g %12.4g %12.4g\n", k, bench::median(rest), p90, bench::median(range),
-                bench::median(iaRange), bench::median(sampled), ratio.empty() ? 0.0 : bench::median(ratio));
+                bench::median(ia_range), bench::median(sampled), ratio.empty() ? 0.0 : bench::median(ratio));
   }
   return 0;
 }

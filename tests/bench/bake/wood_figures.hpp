@@ -18,8 +18,8 @@ namespace bake::bench {
 // Wood on the plane with its ring axis turned to the plane's normal, so that the texture shows
 // the rings as a cross-section (the look of the paper's figure 2).
 inline BakeObject wood_on_plane() {
-  const glm::dmat4 ringsAroundY = glm::rotate(glm::dmat4(1.0), glm::radians(90.0), glm::dvec3(0, 0, 1));
-  return object("plane", "wood", io::Json::object(), ringsAroundY);
+  const glm::dmat4 rings_around_y = glm::rotate(glm::dmat4(1.0), glm::radians(90.0), glm::dvec3(0, 0, 1));
+  return object("plane", "wood", io::Json::object(), rings_around_y);
 }
 
 struct WoodBake {

@@ -59,9 +59,9 @@ struct Options {
   int ref_threads = 0;  // threads of the reference bake (0: --threads); its time is not reported
   std::vector<std::string> ariths{"ia", "aa"};
   int symbols = 16;
-  std::vector<std::int64_t> scalingRes{256, 512, 1024, 2048};
-  std::vector<int> scalingThreads{1, 2};
-  std::vector<std::string> scalingShaders{"checker", "wood"};
+  std::vector<std::int64_t> scaling_res{256, 512, 1024, 2048};
+  std::vector<int> scaling_threads{1, 2};
+  std::vector<std::string> scaling_shaders{"checker", "wood"};
   double scaling_tol = 1.0 / 64;
   std::vector<int> ks{2, 4, 8, 12, 16, 24, 32};
   std::string kShader = "marble";
@@ -116,7 +116,7 @@ void usage(const char* argv0) {
       argv0);
 }
 
-double cpuSeconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
 struct BakeResult {
   sample::TextureBuffers buffers{1, 1, 4};
@@ -144,11 +144,11 @@ BakeResult bake_once(const BakeObject& o, const sample::AreaEvaluator& evaluator
   ts.sampler.cell_budget = refine.budget;
   ts.sampler.threads = threads;
   r.buffers = sample::TextureBuffers(1, 1, 4);
-  const double c0 = cpuSeconds();
+  const double c0 = cpu_seconds();
   const auto t0 = std::chrono::steady_clock::now();
   r.summary = sample::bake_texture(evaluator, &mask, ts, 0, r.buffers, nullptr);
   r.wall = bench::seconds(t0);
-  r.cpu = cpuSeconds() - c0;
+  r.cpu = cpu_seconds() - c0;
   return r;
 }
 
@@ -168,8 +168,8 @@ BakeResult bake_repeated(const BakeObject& o, const sample::AreaEvaluator& e, st
 
 struct ErrorStats {
   std::int64_t texels = 0;
-  double maxError = 0, rmsError = 0, p99Error = 0;
-  double range_contains = 0, meanContains = 0;
+  double max_error = 0, rms_error = 0, p99_error = 0;
+  double range_contains = 0, mean_contains = 0;
   double mean_bound = 0;         // over texels with finite bounds
   std::int64_t unbounded = 0;    // texels with a non-finite bound (singular points, divisions by ranges with 0)
   double max_error_bounded = 0;  // the maximum error over the texels with finite bounds
@@ -179,7 +179,7 @@ ErrorStats compare(const sample::TextureBuffers& b, const sample::TextureBuffers
   ErrorStats s;
   std::vector<double> errors;
   double sum_sq = 0, bound = 0;
-  std::int64_t in_range = 0, inMean = 0;
+  std::int64_t in_range = 0, in_mean = 0;
   for (std::size_t k = 0; k < b.state.size(); ++k) {
     if (b.state[k] != sample::TexelState::Baked || ref.state[k] != sample::TexelState::Baked) continue;
     double e = 0, w = 0;
@@ -201,18 +201,18 @@ ErrorStats compare(const sample::TextureBuffers& b, const sample::TextureBuffers
       ++s.unbounded;
     }
     in_range += range;
-    inMean += mean;
+    in_mean += mean;
   }
   s.texels = static_cast<std::int64_t>(errors.size());
   if (errors.empty()) return s;
   const auto n = static_cast<double>(errors.size());
-  s.maxError = *std::max_element(errors.begin(), errors.end());
-  s.rmsError = std::sqrt(sum_sq / n);
+  s.max_error = *std::max_element(errors.begin(), errors.end());
+  s.rms_error = std::sqrt(sum_sq / n);
   const std::size_t p = std::min(errors.size() - 1, static_cast<std::size_t>(std::ceil(0.99 * n)) - 1);
   std::nth_element(errors.begin(), errors.begin() + static_cast<std::ptrdiff_t>(p), errors.end());
-  s.p99Error = errors[p];
+  s.p99_error = errors[p];
   s.range_contains = static_cast<double>(in_range) / n;
-  s.meanContains = static_cast<double>(inMean) / n;
+  s.mean_contains = static_cast<double>(in_mean) / n;
   s.mean_bound = s.texels > s.unbounded ? bound / static_cast<double>(s.texels - s.unbounded) : 0.0;
   return s;
 }
@@ -239,11 +239,11 @@ void error_benchmark(const Options& o, std::ofstream& csv) {
     es.symbols = o.symbols;
     // The reference: --ref-spp stratified samples per texel, jittered with another seed.
     const ShaderPointFunction fn(object, 1.0 / static_cast<double>(o.res), 1.0 / static_cast<double>(o.res));
-    const sample::StratifiedEvaluator refEval(fn, o.ref_spp, 0x9e3779b97f4a7c15ULL);
+    const sample::StratifiedEvaluator ref_eval(fn, o.ref_spp, 0x9e3779b97f4a7c15ULL);
     std::printf("%s on %s at %lld^2: reference (%d spp) ...\n", shader.c_str(), o.model.c_str(),
                 static_cast<long long>(o.res), o.ref_spp);
     std::fflush(stdout);
-    const BakeResult ref = bake_once(object, refEval, o.res, 1.0, o.ref_threads > 0 ? o.ref_threads : o.threads);
+    const BakeResult ref = bake_once(object, ref_eval, o.res, 1.0, o.ref_threads > 0 ? o.ref_threads : o.threads);
     std::printf("  reference: %.1f s, %llu evaluations\n", ref.wall,
                 static_cast<unsigned long long>(ref.summary.sampler.shader_evaluations));
     std::printf("  %-6s %8s %9s %9s %14s %11s %11s %11s %8s %8s %9s %11s %9s\n", "method", "param", "time s", "cpu s",
@@ -258,8 +258,8 @@ void error_benchmark(const Options& o, std::ofstream& csv) {
       csv << shader << "," << method << "," << num(param) << "," << o.res << ","
           << (method == "ia" || method == "aa" ? o.subtexel : 0) << "," << o.threads << "," << o.symbols << ","
           << num(r.wall) << "," << num(r.cpu) << "," << r.summary.sampler.shader_evaluations << ","
-          << r.summary.sampler.area_samples << "," << e.texels << "," << num(e.maxError) << "," << num(e.rmsError)
-          << "," << num(e.p99Error) << "," << num(e.range_contains) << "," << num(e.meanContains) << ","
+          << r.summary.sampler.area_samples << "," << e.texels << "," << num(e.max_error) << "," << num(e.rms_error)
+          << "," << num(e.p99_error) << "," << num(e.range_contains) << "," << num(e.mean_contains) << ","
           << num(e.mean_bound) << "," << e.unbounded << "," << num(e.max_error_bounded) << ","
           << (method == "ia" || method == "aa" ? (o.mean_target ? "mean" : "range") : "") << ","
           << (method == "ia" || method == "aa" ? o.budget : 0) << "," << num(certified) << ","
@@ -267,8 +267,8 @@ void error_benchmark(const Options& o, std::ofstream& csv) {
       csv.flush();
       std::printf("  %-6s %8.4g %9.3f %9.3f %14llu %11.4g %11.4g %11.4g %8.4f %8.4f %9lld %11.4g %9.4f\n",
                   method.c_str(), param, r.wall, r.cpu,
-                  static_cast<unsigned long long>(r.summary.sampler.shader_evaluations), e.maxError, e.rmsError,
-                  e.p99Error, e.range_contains, e.meanContains, static_cast<long long>(e.unbounded),
+                  static_cast<unsigned long long>(r.summary.sampler.shader_evaluations), e.max_error, e.rms_error,
+                  e.p99_error, e.range_contains, e.mean_contains, static_cast<long long>(e.unbounded),
                   e.max_error_bounded, certified);
       std::fflush(stdout);
     };
@@ -294,10 +294,10 @@ void scaling_benchmark(const Options& o, std::ofstream& csv) {
   std::printf("scaling: AA bake time against resolution and threads (tolerance %g, K %d, %d repetition(s))\n",
               o.scaling_tol, o.symbols, o.repeat);
   std::printf("  %-8s %6s %7s %9s %9s %13s\n", "shader", "res", "threads", "time s", "cpu s", "area samples");
-  for (const std::string& shader : o.scalingShaders) {
+  for (const std::string& shader : o.scaling_shaders) {
     const BakeObject object = bench::object(o.model, shader);
-    for (std::int64_t res : o.scalingRes)
-      for (int threads : o.scalingThreads) {
+    for (std::int64_t res : o.scaling_res)
+      for (int threads : o.scaling_threads) {
         EvaluatorSettings es;
         es.width = es.height = res;
         es.symbols = o.symbols;
@@ -457,11 +457,11 @@ int main(int argc, char** argv) {
       else if (a == "--symbols")
         o.symbols = std::stoi(next());
       else if (a == "--scaling-res")
-        o.scalingRes = parse_list<std::int64_t>(next());
+        o.scaling_res = parse_list<std::int64_t>(next());
       else if (a == "--scaling-threads")
-        o.scalingThreads = parse_list<int>(next());
+        o.scaling_threads = parse_list<int>(next());
       else if (a == "--scaling-shaders")
-        o.scalingShaders = parse_list<std::string>(next());
+        o.scaling_shaders = parse_list<std::string>(next());
       else if (a == "--scaling-tol")
         o.scaling_tol = parse_list<double>(next()).at(0);
       else if (a == "--ks")
