@@ -1,14 +1,16 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
-// Display mode "lightfield": the eye ray through this fragment of the proxy, looked up in the
-// light field's slabs (lightfield_lookup.glsl). The eye's object-space position arrives in
-// pc.base_color.xyz (render/lightfield_mode.cpp). The OVERLAY variant (error overlay on) tints
+// Display mode "lightfield": this fragment of the proxy (the mesh the slabs were cast against) seen
+// from the eye, looked up in the light field's slabs with depth correction (lightfield_lookup.glsl):
+// the proxy gives the silhouette and the point every camera sample looks at. The eye's
+// object-space position arrives in pc.base_color.xyz (render/lightfield_mode.cpp). The OVERLAY variant (error overlay on) tints
 // each fragment by the slab its ray used (+x red, -x dark red, +y green, ...) over a checker of
 // the texture coordinates. Variants rather than a uniform branch: llvmpipe runs both sides.
 #include "mesh_push.glsl"
 
 layout(set = 1, binding = 0) uniform sampler2DArray lf_values;
 layout(set = 1, binding = 1) uniform sampler2D lf_table;
+layout(set = 1, binding = 2) uniform sampler2DArray lf_depths;
 
 layout(location = 0) in vec3 object_position;
 layout(location = 1) in vec2 uv;
@@ -19,7 +21,7 @@ layout(location = 1) in vec2 uv;
 void main() {
   const vec3 eye = pc.base_color.xyz;
   const vec3 direction = object_position - eye;
-  vec4 c = lf_lookup(lf_values, lf_table, eye, direction);
+  vec4 c = lf_lookup_point(lf_values, lf_depths, lf_table, eye, object_position);
 #ifdef OVERLAY
   {
     const vec3 ad = abs(direction);

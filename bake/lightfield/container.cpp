@@ -193,6 +193,8 @@ LightFieldHeader parse_header(const json& h) {
   header.value_format = *vf;
   const std::string error_format = get_string(h, "error_format", "header");
   if (error_format != "rg32f") fail("unknown error_format \"" + error_format + "\" (expected rg32f)");
+  const std::string depth_format = get_string(h, "depth_format", "header");
+  if (depth_format != "r16f") fail("unknown depth_format \"" + depth_format + "\" (expected r16f)");
 
   const json& blob = member(h, "blob", "header");
   header.blob_size = get_u64(blob, "size", "blob");
@@ -206,6 +208,7 @@ LightFieldHeader parse_header(const json& h) {
   if (!slabs.is_array() || slabs.empty() || slabs.size() > 6) fail("slabs must be an array of 1 to 6 slabs");
   const std::uint64_t value_bytes = header.grid.samples() * value_texel_bytes(header.value_format);
   const std::uint64_t error_bytes = header.grid.samples() * kErrorTexelBytes;
+  const std::uint64_t depth_bytes = header.grid.samples() * kDepthTexelBytes;
   std::vector<std::pair<ByteRange, std::string>> ranges;
   for (std::size_t i = 0; i < slabs.size(); ++i) {
     const std::string where = "slabs[" + std::to_string(i) + "]";
@@ -227,17 +230,22 @@ LightFieldHeader parse_header(const json& h) {
     check_slab_geometry(slab.geometry, where);
     slab.value = get_range(s, "value", where);
     slab.error = get_range(s, "error", where);
+    slab.depth = get_range(s, "depth", where);
     if (slab.value.size != value_bytes)
       fail(where + ".value.size is " + std::to_string(slab.value.size) + ", the resolutions need " +
            std::to_string(value_bytes));
     if (slab.error.size != error_bytes)
       fail(where + ".error.size is " + std::to_string(slab.error.size) + ", the resolutions need " +
            std::to_string(error_bytes));
+    if (slab.depth.size != depth_bytes)
+      fail(where + ".depth.size is " + std::to_string(slab.depth.size) + ", the resolutions need " +
+           std::to_string(depth_bytes));
     if (slab.value.offset % value_texel_bytes(header.value_format) != 0)
       fail(where + ".value.offset is not a multiple of the texel size");
     if (slab.error.offset % kErrorTexelBytes != 0) fail(where + ".error.offset is not a multiple of the texel size");
-    for (const auto& [range, label] :
-         {std::pair{slab.value, where + ".value"}, std::pair{slab.error, where + ".error"}}) {
+    if (slab.depth.offset % kDepthTexelBytes != 0) fail(where + ".depth.offset is not a multiple of the texel size");
+    for (const auto& [range, label] : {std::pair{slab.value, where + ".value"}, std::pair{slab.error, where + ".error"},
+                                       std::pair{slab.depth, where + ".depth"}}) {
       if (range.offset > header.blob_size || range.size > header.blob_size - range.offset)
         fail(label + " [" + std::to_string(range.offset) + ", +" + std::to_string(range.size) +
              ") lies outside the blob of " + std::to_string(header.blob_size) + " bytes");
@@ -275,6 +283,20 @@ float round_up_to_float(double x) {
   if (double(f) < x) f = std::nextafter(f, std::numeric_limits<float>::infinity());
   return f;
 }
+
+float depth_of(const Box3& bounds, int axis, const glm::dvec3& point) {
+  const double extent = bounds.max[axis] - bounds.min[axis];
+  const double d = extent > 0.0 ? (point[axis] - bounds.min[axis]) / extent : 0.0;
+  return imath_half_to_float(imath_float_to_half(float(std::clamp(d, 0.0, 1.0))));
+}
+
+namespace {
+
+bool valid_depth(float d) {
+  return d == kMissDepth || (d >= 0.0f && d <= 1.0f && imath_half_to_float(imath_float_to_half(d)) == d);
+}
+
+}  // namespace
 
 int LightField::find_slab(SlabId id) const {
   for (std::size_t i = 0; i < slabs.size(); ++i)
@@ -333,10 +355,14 @@ std::vector<std::byte> encode_lightfield(const LightField& field) {
   const std::size_t n = g.samples();
   const std::size_t value_bytes = n * value_texel_bytes(field.value_format);
   const std::size_t error_bytes = n * kErrorTexelBytes;
+  const std::size_t depth_bytes = n * kDepthTexelBytes;
   for (const SlabSamples& slab : field.slabs) {
     const std::string name = "light field slab " + slab_name(slab.geometry.id);
-    if (slab.value.size() != 4 * n || slab.error.size() != 2 * n)
+    if (slab.value.size() != 4 * n || slab.error.size() != 2 * n || slab.depth.size() != n)
       throw std::invalid_argument(name + ": sample arrays do not match the resolutions");
+    for (float d : slab.depth)
+      if (!valid_depth(d))
+        throw std::invalid_argument(name + ": a depth is neither -1 nor a half in [0, 1] (depth_of first)");
     for (float x : slab.value)
       if (!std::isfinite(x) || quantize_value(x, field.value_format) != x)
         throw std::invalid_argument(name + ": a value is not finite or not representable in " +
@@ -353,14 +379,15 @@ std::vector<std::byte> encode_lightfield(const LightField& field) {
     }
   }
 
-  // The blob: every value region, then every error region, back to back.
+  // The blob: every value region, then every error region, then every depth region, back to back.
   const std::size_t slab_count = field.slabs.size();
-  std::vector<std::byte> blob(slab_count * (value_bytes + error_bytes));
+  std::vector<std::byte> blob(slab_count * (value_bytes + error_bytes + depth_bytes));
   json slabs = json::array();
   for (std::size_t si = 0; si < slab_count; ++si) {
     const SlabSamples& slab = field.slabs[si];
     const std::size_t value_offset = si * value_bytes;
     const std::size_t error_offset = slab_count * value_bytes + si * error_bytes;
+    const std::size_t depth_offset = slab_count * (value_bytes + error_bytes) + si * depth_bytes;
     std::byte* out = blob.data() + value_offset;
     if (field.value_format == ValueFormat::Rgba16f) {
       for (std::size_t i = 0; i < slab.value.size(); ++i) {
@@ -371,6 +398,10 @@ std::vector<std::byte> encode_lightfield(const LightField& field) {
       std::memcpy(out, slab.value.data(), value_bytes);
     }
     std::memcpy(blob.data() + error_offset, slab.error.data(), error_bytes);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::uint16_t h = imath_float_to_half(slab.depth[i]);
+      std::memcpy(blob.data() + depth_offset + 2 * i, &h, 2);
+    }
     const Slab& geo = slab.geometry;
     slabs.push_back(json{{"name", slab_name(geo.id)},
                          {"axis", geo.id.axis},
@@ -385,6 +416,7 @@ std::vector<std::byte> encode_lightfield(const LightField& field) {
                            {"edge_v", to_json(geo.image.edge_b)}}},
                          {"value", {{"offset", value_offset}, {"size", value_bytes}}},
                          {"error", {{"offset", error_offset}, {"size", error_bytes}}},
+                         {"depth", {{"offset", depth_offset}, {"size", depth_bytes}}},
                          {"stats", to_json(error_stats(slab))}});
   }
 
@@ -398,6 +430,7 @@ std::vector<std::byte> encode_lightfield(const LightField& field) {
                     {"layer_order", "t_major"},
                     {"value_format", to_string(field.value_format)},
                     {"error_format", "rg32f"},
+                    {"depth_format", "r16f"},
                     {"slabs", slabs},
                     {"blob", {{"size", blob.size()}, {"crc32", crc32_of(blob)}}},
                     {"stats", to_json(error_stats(field))},
@@ -468,6 +501,7 @@ LightField decode_lightfield(const LightFieldFile& file, const std::string& name
     slab.geometry = sh.geometry;
     slab.value.resize(4 * n);
     slab.error.resize(2 * n);
+    slab.depth.resize(n);
     const auto values = file.bytes(sh.value);
     if (h.value_format == ValueFormat::Rgba16f) {
       for (std::size_t i = 0; i < 4 * n; ++i) {
@@ -486,6 +520,14 @@ LightField decode_lightfield(const LightFieldFile& file, const std::string& name
     for (std::size_t i = 0; i < 2 * n; ++i)
       if (!std::isfinite(slab.error[i]) || slab.error[i] < 0.0f)
         throw FormatError(where + ": sample " + std::to_string(i / 2) + " has a negative or non-finite error bound");
+    const auto depths = file.bytes(sh.depth);
+    for (std::size_t i = 0; i < n; ++i) {
+      std::uint16_t bits;
+      std::memcpy(&bits, depths.data() + 2 * i, 2);
+      slab.depth[i] = imath_half_to_float(bits);
+      if (!valid_depth(slab.depth[i]))
+        throw FormatError(where + ": sample " + std::to_string(i) + " has a depth that is neither -1 nor in [0, 1]");
+    }
     field.slabs.push_back(std::move(slab));
   }
   return field;

@@ -1,7 +1,7 @@
 #pragma once
 // The light-field container: slabs of radiance samples with their error bounds, in one file.
 //
-// Format "shadebake-lightfield", version 1 (little endian throughout):
+// Format "shadebake-lightfield", version 2 (little endian throughout):
 //
 //   bytes [0, 8)            magic "SBLFIELD"
 //   bytes [8, 16)           n, the length of the JSON header in bytes (unsigned 64-bit)
@@ -10,7 +10,7 @@
 //   bytes [blob_start, end) the binary blob; the file ends exactly at blob_start + blob.size
 //
 // The JSON header:
-//   "format": "shadebake-lightfield", "version": 1
+//   "format": "shadebake-lightfield", "version": 2
 //   "bounds": {"min": [x, y, z], "max": [x, y, z]}   world-space box the slabs were built around
 //   "camera_distance": D                             image plane to camera plane (world units)
 //   "camera_resolution": [Ns, Nt]   samples along s and t on every slab's camera plane (each >= 2)
@@ -22,12 +22,16 @@
 //   "value_format": "rgba16f" or "rgba32f"   linear, premultiplied RGBA (A = opacity; 0 = transparent,
 //                                   what a ray that misses the model sees)
 //   "error_format": "rg32f"         per sample R = acquisition bound, G = interpolation estimate
+//   "depth_format": "r16f"          per sample where its ray first meets the mesh: the hit's
+//                                   coordinate along the slab's axis as a fraction of the box
+//                                   (0 at bounds.min, 1 at bounds.max), or -1 where it misses
 //   "slabs": [ one object per slab, at most one per (axis, sign):
 //     {"name": "+x", "axis": 0, "sign": 1,
 //      "camera_plane": {"origin": [..], "edge_s": [..], "edge_t": [..]},
 //      "image_plane":  {"origin": [..], "edge_u": [..], "edge_v": [..]},
 //      "value": {"offset": o, "size": n},   byte range in the blob (offset from blob_start)
 //      "error": {"offset": o, "size": n},
+//      "depth": {"offset": o, "size": n},
 //      "stats": error statistics of this slab (below)} ]
 //   "blob": {"size": n, "crc32": c}   c = zlib CRC-32 of the blob
 //   "stats": error statistics of all slabs together
@@ -43,9 +47,11 @@
 // half or float). It uploads unchanged as a 2-D array texture (VK_FORMAT_R16G16B16A16_SFLOAT or
 // R32G32B32A32_SFLOAT, Nu x Nv, Ns * Nt layers); the quadrilinear lookup is four bilinear taps on the
 // layers of the four camera samples around (s, t), blended (quadrilinear.hpp). The error region has
-// the same layout with two float components per texel (R32G32_SFLOAT). The writer stores all value
-// regions back to back in slab order, then all error regions, so the values of every slab also
-// upload as one array texture with slab_index * Ns * Nt + layer layers.
+// the same layout with two float components per texel (R32G32_SFLOAT), the depth region with one half
+// (R16_SFLOAT). The writer stores all value regions back to back in slab order, then all error
+// regions, then all depth regions, so the values (and the depths) of every slab also upload as one
+// array texture with slab_index * Ns * Nt + layer layers. The depths let a lookup that knows where
+// its ray meets the surface use only the samples that see that surface (quadrilinear.hpp).
 //
 // Meaning of the numbers. For the ray of a sample (from its camera-plane point towards its image-plane
 // point), |true radiance - stored value| <= R per channel: the acquisition bound reported by the
@@ -53,12 +59,12 @@
 // quadrilinear lookup in the 4-D cells around the sample (the largest deviation, over those cells,
 // of the lookup at the cell centre from the source there). An error estimate for an arbitrary ray is
 // the largest R + G over the 16 samples its lookup uses. R is a guarantee when the source's bound is;
-// G is an estimate, not a guarantee.
+// G is an estimate, not a guarantee. A depth is rounded to half precision (2^-11 of the box at most).
 //
 // Validation on load: magic, version, every required key and its type, resolutions, formats, slab
 // geometry (non-degenerate, orthogonal edges, planes parallel and perpendicular to the axis), byte
 // ranges (exact sizes, aligned, inside the blob, not overlapping), the file's length (truncation,
-// trailing bytes), the CRC and finite, non-negative samples. Any failure throws FormatError with a
+// trailing bytes), the CRC, finite, non-negative samples and depths in [0, 1] or -1. Any failure throws FormatError with a
 // one-line reason.
 #include <cstddef>
 #include <cstdint>
@@ -76,18 +82,23 @@
 namespace lightfield {
 
 inline constexpr const char* kFormatName = "shadebake-lightfield";
-inline constexpr int kFormatVersion = 1;
+inline constexpr int kFormatVersion = 2;
 
 enum class ValueFormat { Rgba16f, Rgba32f };
 std::string to_string(ValueFormat format);
 std::optional<ValueFormat> parse_value_format(const std::string& name);
 std::size_t value_texel_bytes(ValueFormat format);
 inline constexpr std::size_t kErrorTexelBytes = 8;  // rg32f
+inline constexpr std::size_t kDepthTexelBytes = 2;  // r16f
+inline constexpr float kMissDepth = -1.0f;          // the depth of a ray that misses the mesh
 
 // The nearest number representable in `format` (round to nearest even), as stored in the file.
 float quantize_value(float x, ValueFormat format);
 // The smallest float >= x (error bounds are rounded up when they are stored as float).
 float round_up_to_float(double x);
+// The depth of a hit at `point` on a slab of axis `axis`, as stored: the point's coordinate along
+// the axis as a fraction of `bounds` (clamped to [0, 1]), rounded to half.
+float depth_of(const Box3& bounds, int axis, const glm::dvec3& point);
 
 // Samples per slab: Ns x Nt on the camera plane, Nu x Nv on the image plane.
 struct SlabGrid {
@@ -114,6 +125,7 @@ struct SlabSamples {
   Slab geometry;
   std::vector<float> value;  // 4 per sample: RGBA, linear, premultiplied
   std::vector<float> error;  // 2 per sample: acquisition bound, interpolation estimate
+  std::vector<float> depth;  // 1 per sample: depth_of its ray's first hit, or kMissDepth
 
   float acquisition(std::size_t sample) const { return error[2 * sample]; }
   float interpolation(std::size_t sample) const { return error[2 * sample + 1]; }
@@ -147,7 +159,7 @@ struct ByteRange {
 
 struct SlabHeader {
   Slab geometry;
-  ByteRange value, error;
+  ByteRange value, error, depth;
   ErrorStats stats;
 };
 

@@ -53,4 +53,22 @@ struct RayLookup {
 // box and are transparent; (s, t) is clamped to the camera window.
 RayLookup lookup_ray(const LightField& field, const Ray& ray);
 
+// The depth-corrected lookup (the Lumigraph's, with the mesh as the proxy): what the light field
+// shows at `point`, a point of the surface the slabs were cast against, seen from `eye`. The eye
+// ray picks the slab and the four camera samples around (s, t), as in lookup_ray; then each camera
+// sample looks along its own ray towards `point` (so the four see the same surface point, which
+// removes the ghosting of the plain lookup), and of the 16 samples only those whose depth lies
+// within depth_tolerance of the closest sample's distance from the point's depth count, their
+// weights renormalised: samples that see another surface (in front of the point, behind its
+// silhouette, or nothing) are left out, and where no sample sees the point itself (it is hidden
+// from all four camera samples) the ones that come closest stand in. In float, in the order
+// glsl/include/lightfield_lookup.glsl computes it.
+RayLookup lookup_surface_point(const LightField& field, const glm::dvec3& eye, const glm::dvec3& point);
+
+// How far a sample's depth (container.hpp: a fraction of the box along the slab's axis) may lie
+// from the surface point's for the sample to count as seeing it: kDepthToleranceSpacings
+// image-plane sample spacings (the larger of u and v), in those units.
+inline constexpr double kDepthToleranceSpacings = 3.0;
+float depth_tolerance(const Slab& slab, const SlabGrid& grid, const Box3& bounds);
+
 }  // namespace lightfield

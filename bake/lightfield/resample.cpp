@@ -20,11 +20,13 @@ struct Counters {
   std::atomic<std::uint64_t> rays{0}, hits{0}, evaluations{0};
 };
 
-// The source's radiance along a ray; transparent where the ray misses.
+// The source's radiance along a ray; transparent where the ray misses. `position`, when given,
+// receives the first hit (unchanged on a miss).
 Radiance trace(const Bvh& bvh, const RadianceSource& source, const Ray& ray, std::uint64_t& hits,
-               std::uint64_t& evaluations) {
+               std::uint64_t& evaluations, glm::dvec3* position = nullptr) {
   const auto hit = bvh.intersect(ray);
   if (!hit) return {};
+  if (position) *position = hit->position;
   ++hits;
   ++evaluations;
   const Radiance r = source(*hit, ray.direction);
@@ -43,8 +45,9 @@ double cell_center(int i, int n) { return (double(i) + 0.5) / double(n - 1); }
 // Upper bound, as float, of a non-negative double sum computed with one rounding.
 float sum_up(double a, double b) { return round_up_to_float((a + b) * (1.0 + 0x1p-52)); }
 
-void sample_nodes(const Bvh& bvh, const RadianceSource& source, const SlabGrid& g, ValueFormat format,
-                  SlabSamples& slab, Counters& counters) {
+void sample_nodes(const Bvh& bvh, const RadianceSource& source, const LightField& field, SlabSamples& slab,
+                  Counters& counters) {
+  const SlabGrid& g = field.grid;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, g.layers() * g.nv), [&](const auto& rows) {
     std::uint64_t rays = 0, hits = 0, evaluations = 0;
     for (std::size_t row = rows.begin(); row != rows.end(); ++row) {
@@ -54,11 +57,14 @@ void sample_nodes(const Bvh& bvh, const RadianceSource& source, const SlabGrid& 
         const Ray ray =
             slab_to_ray(slab.geometry, SlabCoord{node(i, g.ns), node(j, g.nt), node(k, g.nu), node(l, g.nv)});
         ++rays;
-        const Radiance r = trace(bvh, source, ray, hits, evaluations);
+        const std::uint64_t hits_before = hits;
+        glm::dvec3 position{0.0};
+        const Radiance r = trace(bvh, source, ray, hits, evaluations, &position);
         const std::size_t n = g.index(i, j, k, l);
+        slab.depth[n] = hits > hits_before ? depth_of(field.bounds, slab.geometry.id.axis, position) : kMissDepth;
         double rounding = 0.0;
         for (int c = 0; c < 4; ++c) {
-          const float q = quantize_value(static_cast<float>(r.rgba[c]), format);
+          const float q = quantize_value(static_cast<float>(r.rgba[c]), field.value_format);
           slab.value[4 * n + c] = q;
           rounding = std::max(rounding, std::abs(double(q) - r.rgba[c]));
         }
@@ -151,7 +157,8 @@ LightField resample_into_slabs(const Bvh& bvh, const RadianceSource& source, con
     slab.geometry = all[default_slab_index(id)];
     slab.value.assign(4 * g.samples(), 0.0f);
     slab.error.assign(2 * g.samples(), 0.0f);
-    sample_nodes(bvh, source, g, field.value_format, slab, counters);
+    slab.depth.assign(g.samples(), kMissDepth);
+    sample_nodes(bvh, source, field, slab, counters);
     field.slabs.push_back(std::move(slab));
     if (options.estimate_interpolation) {
       const int index = static_cast<int>(field.slabs.size()) - 1;

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
       for (int c = 0; c < 4; ++c) s.value.push_back(quantize_value(0.25f * static_cast<float>(c), format));
       s.error.push_back(0.01f);
       s.error.push_back(0.02f);
+      s.depth.push_back(i % 3 == 0 ? kMissDepth : 0.5f);
     }
     f.slabs.push_back(std::move(s));
     const std::vector<std::byte> bytes = encode_lightfield(f);

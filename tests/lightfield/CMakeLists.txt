@@ -19,7 +19,7 @@ shadebake_test(lightfield_acquisition_test SOURCES test_acquisition.cpp LIBS lig
 
 # The GLSL lookup on lavapipe against the CPU lookup (needs the renderer).
 if(TARGET render)
-  shadebake_test(lightfield_gpu_lookup_test SOURCES test_gpu_lookup.cpp LIBS render_test_hooks LABELS lightfield)
+  shadebake_test(lightfield_gpu_lookup_test SOURCES test_gpu_lookup.cpp LIBS render_test_hooks lightfield_test_meshes LABELS lightfield)
 endif()
 
 # `bake lightfield` of the demo teapot, drawn by the viewer's light-field mode headless,

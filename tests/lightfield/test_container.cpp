@@ -41,6 +41,8 @@ LightField make_field(ValueFormat format, std::uint64_t seed = 1) {
       for (int c = 0; c < 4; ++c) s.value.push_back(quantize_value(uni(rng), format));
       s.error.push_back(uni(rng) * 0.01f);
       s.error.push_back(uni(rng) * 0.1f);
+      s.depth.push_back(i % 5 == 0 ? kMissDepth
+                                   : depth_of(f.bounds, s.geometry.id.axis, glm::dvec3(uni(rng) * 3.0f - 1.0f)));
     }
     f.slabs.push_back(std::move(s));
   }
@@ -120,6 +122,7 @@ void expect_equal(const LightField& a, const LightField& b) {
     EXPECT_EQ(a.slabs[i].geometry.image.edge_b, b.slabs[i].geometry.image.edge_b);
     EXPECT_EQ(a.slabs[i].value, b.slabs[i].value);
     EXPECT_EQ(a.slabs[i].error, b.slabs[i].error);
+    EXPECT_EQ(a.slabs[i].depth, b.slabs[i].depth);
   }
 }
 
@@ -150,7 +153,8 @@ TEST(LightFieldContainer, BlobLayoutIsAsDocumented) {
   const Parts parts = split(file);
   const json& h = parts.header;
   EXPECT_EQ(h["format"], "shadebake-lightfield");
-  EXPECT_EQ(h["version"], 1);
+  EXPECT_EQ(h["version"], 2);
+  EXPECT_EQ(h["depth_format"], "r16f");
   EXPECT_EQ(h["camera_resolution"], json::array({3, 2}));
   EXPECT_EQ(h["image_resolution"], json::array({5, 4}));
   EXPECT_EQ(h["value_format"], "rgba16f");
@@ -268,8 +272,11 @@ TEST(LightFieldContainer, RejectsInconsistentHeaders) {
     std::function<void(Parts&)> edit;
   };
   const std::vector<Case> cases = {
-      {"unsupported version 2", [](Parts& p) { p.header["version"] = 2; }},
-      {"version must be an integer", [](Parts& p) { p.header["version"] = "1"; }},
+      {"unsupported version 1", [](Parts& p) { p.header["version"] = 1; }},
+      {"version must be an integer", [](Parts& p) { p.header["version"] = "2"; }},
+      {"unknown depth_format", [](Parts& p) { p.header["depth_format"] = "r32f"; }},
+      {"slabs[1].depth.size is", [=](Parts& p) { p.header["slabs"][1]["depth"]["size"] = 2 * n + 2; }},
+      {"missing key \"depth\"", [](Parts& p) { p.header["slabs"][0].erase("depth"); }},
       {"expected \"shadebake-lightfield\"", [](Parts& p) { p.header["format"] = "shadebake-bake"; }},
       {"missing key \"slabs\"", [](Parts& p) { p.header.erase("slabs"); }},
       {"missing key \"camera_resolution\"", [](Parts& p) { p.header.erase("camera_resolution"); }},
@@ -336,6 +343,12 @@ TEST(LightFieldContainer, RejectsInconsistentHeaders) {
        [=](Parts& p) {
          const float negative = -1.0f;
          std::memcpy(p.blob.data() + 16 * n + 8 * 3, &negative, 4);
+       }},
+      // Depths after the values (8 bytes) and errors (8 bytes) of both slabs: 1.5 is neither -1 nor in [0, 1].
+      {"has a depth that is neither",
+       [=](Parts& p) {
+         const std::uint16_t one_and_a_half = 0x3e00;
+         std::memcpy(p.blob.data() + 32 * n + 2 * 5, &one_and_a_half, 2);
        }},
   };
   for (const Case& c : cases) {

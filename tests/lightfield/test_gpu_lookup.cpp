@@ -1,9 +1,11 @@
-// The GLSL light-field lookup (glsl/include/lightfield_lookup.glsl, the code the
-// display mode runs per fragment), run by a compute shader on lavapipe under the validation
-// layer, equals the CPU lookup (bake/lightfield/quadrilinear.hpp, lookup_ray) within 1/255 per
-// channel on random rays: a light field of random samples (a worst case for filtering: neighbours
-// differ by up to 1), rays from random points outside the box through random points inside it.
-// Also with the camera layers tiled (more layers than the device allows in one array).
+// The GLSL light-field lookup (glsl/include/lightfield_lookup.glsl, the code the display mode runs
+// per fragment), run by a compute shader on lavapipe under the validation layer, equals the CPU
+// lookup (bake/lightfield/quadrilinear.hpp, lookup_surface_point) within 1/255 per channel at
+// random surface points seen from random eyes: a light field resampled from two spheres, one
+// partly in front of the other (so that many lookups leave out samples that see the other sphere
+// or miss), whose radiance is a random colour per triangle (a worst case for filtering: neighbours
+// differ by up to 1). Also with the camera layers tiled (more layers than the device allows in one
+// array).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,84 +15,78 @@
 
 #include <glm/geometric.hpp>
 
+#include "lightfield/bvh.hpp"
 #include "lightfield/container.hpp"
 #include "lightfield/quadrilinear.hpp"
+#include "lightfield/resample.hpp"
 #include "lightfield_probe.hpp"
+#include "test_meshes.hpp"
 
 namespace lightfield {
 namespace {
 
-// Random premultiplied samples; the image windows' border samples are transparent, as in a real
-// light field (rays along the border miss the padded box), so that a ray that float and double
-// classify differently at the very edge of the window sees zero either way.
-LightField random_field(const std::vector<SlabId>& ids, SlabGrid grid, ValueFormat format, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<float> uni(0.0f, 1.0f);
-  LightField f;
-  f.bounds = Box3{{-1.0, -0.5, -0.75}, {1.0, 0.7, 0.8}};
-  f.camera_distance = 3.0;
-  f.grid = grid;
-  f.value_format = format;
-  const std::vector<Slab> all = default_slabs(f.bounds, f.camera_distance);
-  for (const SlabId id : ids) {
-    SlabSamples s;
-    s.geometry = all[std::size_t(default_slab_index(id))];
-    s.value.assign(4 * grid.samples(), 0.0f);
-    s.error.assign(2 * grid.samples(), 0.0f);
-    for (int j = 0; j < grid.nt; ++j)
-      for (int i = 0; i < grid.ns; ++i)
-        for (int l = 1; l + 1 < grid.nv; ++l)
-          for (int k = 1; k + 1 < grid.nu; ++k) {
-            const std::size_t n = grid.index(i, j, k, l);
-            const float a = uni(rng);
-            for (int c = 0; c < 3; ++c) s.value[4 * n + std::size_t(c)] = quantize_value(a * uni(rng), format);
-            s.value[4 * n + 3] = quantize_value(a, format);
-          }
-    f.slabs.push_back(std::move(s));
-  }
-  return f;
+// Random opaque colour per triangle, the same whatever the view.
+RadianceSource random_colours(std::uint64_t seed) {
+  return [seed](const SurfaceHit& hit, const glm::dvec3&) {
+    std::mt19937_64 rng(seed * 1000003u + hit.triangle);
+    std::uniform_real_distribution<double> uni(0.0, 1.0);
+    return Radiance{glm::dvec4(uni(rng), uni(rng), uni(rng), 1.0), 0.0};
+  };
 }
 
-struct RaySet {
-  std::vector<glm::vec3> origins, directions;
+LightField field_of(const Bvh& bvh, const std::vector<SlabId>& ids, ValueFormat format, std::uint64_t seed) {
+  ResampleOptions o;
+  o.grid = SlabGrid{5, 4, 33, 29};
+  o.value_format = format;
+  o.slabs = ids;
+  o.estimate_interpolation = false;
+  return resample_into_slabs(bvh, random_colours(seed), o);
+}
+
+struct PointSet {
+  std::vector<glm::vec3> eyes, points;
 };
 
-// Rays from points on a sphere around the box through points inside it (so they hit every slab
-// and every part of the windows), stored in float as the GPU gets them.
-RaySet random_rays(const Box3& box, int count, std::uint64_t seed) {
+// Eyes on a sphere around the box, each looking at the first hit of a ray through a random point
+// of the box (so every slab and every part of the windows is used), in float as the GPU gets them.
+PointSet random_points(const Bvh& bvh, const Box3& box, int count, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> n;
   std::uniform_real_distribution<double> uni(0.0, 1.0);
-  RaySet r;
-  for (int i = 0; i < count; ++i) {
-    glm::dvec3 d(n(rng), n(rng), n(rng));
-    d = glm::normalize(d);
+  PointSet r;
+  while (int(r.eyes.size()) < count) {
+    const glm::dvec3 d = glm::normalize(glm::dvec3(n(rng), n(rng), n(rng)));
     const glm::dvec3 target = box.min + glm::dvec3(uni(rng), uni(rng), uni(rng)) * (box.max - box.min);
-    const glm::dvec3 origin = target - 4.0 * d;
-    r.origins.emplace_back(origin);
-    r.directions.emplace_back(target - origin);
+    const glm::dvec3 eye = target - 4.0 * d;
+    if (const auto hit = bvh.intersect(Ray{eye, d})) {
+      r.eyes.emplace_back(eye);
+      r.points.emplace_back(hit->position);
+    }
   }
   return r;
 }
 
-void expect_gpu_matches_cpu(const LightField& field, int rays, std::uint32_t max_array_layers,
+void expect_gpu_matches_cpu(const Bvh& bvh, const LightField& field, int count, std::uint32_t max_array_layers,
                             std::uint32_t tiles_expected) {
   const std::vector<std::byte> bytes = encode_lightfield(field);
-  const LightFieldFile file = parse_lightfield(bytes, "random light field");
-  const LightField decoded = decode_lightfield(file, "random light field");
-  const RaySet set = random_rays(field.bounds, rays, 11);
+  const LightFieldFile file = parse_lightfield(bytes, "two spheres");
+  const LightField decoded = decode_lightfield(file, "two spheres");
+  const PointSet set = random_points(bvh, field.bounds, count, 11);
   render::LightFieldProbeOptions o;
   o.max_array_layers = max_array_layers;
-  const render::LightFieldProbeResult gpu = render::probe_lightfield_lookups(file, set.origins, set.directions, o);
+  const render::LightFieldProbeResult gpu = render::probe_lightfield_lookups(file, set.eyes, set.points, o);
   EXPECT_EQ(gpu.validation_messages, 0u);
   EXPECT_EQ(gpu.tiles_per_layer, tiles_expected);
-  ASSERT_EQ(gpu.values.size(), set.origins.size());
+  ASSERT_EQ(gpu.values.size(), set.eyes.size());
   double worst = 0.0, sum = 0.0;
-  int covered = 0, outside = 0;
-  for (std::size_t i = 0; i < set.origins.size(); ++i) {
-    // The CPU gets exactly the float ray the GPU got.
-    const RayLookup cpu = lookup_ray(decoded, Ray{glm::dvec3(set.origins[i]), glm::dvec3(set.directions[i])});
+  int covered = 0, outside = 0, partial = 0;
+  for (std::size_t i = 0; i < set.eyes.size(); ++i) {
+    // The CPU gets exactly the float eye and point the GPU got.
+    const RayLookup cpu = lookup_surface_point(decoded, glm::dvec3(set.eyes[i]), glm::dvec3(set.points[i]));
     covered += cpu.covered && cpu.value.a > 0.0f;
+    // How many lookups left samples out: the plain lookup differs.
+    const RayLookup plain = lookup_ray(decoded, Ray{glm::dvec3(set.eyes[i]), glm::dvec3(set.points[i] - set.eyes[i])});
+    partial += std::abs(plain.value.a - cpu.value.a) > 1e-3f;
     for (int c = 0; c < 4; ++c) {
       const double d = std::abs(double(gpu.values[i][c]) - double(cpu.value[c]));
       worst = std::max(worst, d);
@@ -99,37 +95,40 @@ void expect_gpu_matches_cpu(const LightField& field, int rays, std::uint32_t max
     }
   }
   EXPECT_EQ(outside, 0) << "largest difference " << worst;
-  EXPECT_GT(covered, rays / 4);  // most rays see non-zero samples: the comparison has teeth
+  // The points are on the surface: nearly all whose slab is in the field see it.
+  EXPECT_GT(covered, int(0.9 * count * double(field.slabs.size()) / 6.0));
+  EXPECT_GT(partial, count / 20);  // and many lookups leave samples out: both paths are compared
   std::printf(
-      "%d rays (%d on non-zero samples) on %s, %u camera layers per array layer: largest |GLSL - CPU| %.3g "
-      "(1/255 = %.3g), mean %.3g\n",
-      rays, covered, gpu.device.c_str(), gpu.tiles_per_layer, worst, 1.0 / 255.0, sum / (4.0 * rays));
+      "%d points (%d seen, %d leaving samples out) on %s, %u camera layers per array layer: largest |GLSL - CPU| "
+      "%.3g (1/255 = %.3g), mean %.3g\n",
+      count, covered, partial, gpu.device.c_str(), gpu.tiles_per_layer, worst, 1.0 / 255.0, sum / (4.0 * count));
 }
 
-TEST(GlslLookup, GlslLookupEqualsCpuLookupOnRandomRays) {
+TEST(GlslLookup, GlslLookupEqualsCpuLookupAtRandomSurfacePoints) {
+  const Bvh bvh(test::make_two_spheres());
   const std::array<SlabId, 6> ids = all_slab_ids();  // one array: begin and end of the same object
-  const std::vector<SlabId> all(ids.begin(), ids.end());
-  expect_gpu_matches_cpu(random_field(all, SlabGrid{5, 4, 9, 7}, ValueFormat::Rgba16f, 1), 20000, 0, 1);
+  expect_gpu_matches_cpu(bvh, field_of(bvh, {ids.begin(), ids.end()}, ValueFormat::Rgba16f, 1), 20000, 0, 1);
 }
 
 TEST(GlslLookup, GlslLookupEqualsCpuLookupWithTiledLayersAndFloatSamples) {
   // Three slabs of 5 x 4 camera layers = 60 layers, at most 16 per array: 4 tiles per layer.
+  const Bvh bvh(test::make_two_spheres());
   const std::vector<SlabId> some = {SlabId{0, -1}, SlabId{2, 1}, SlabId{1, 1}};
-  expect_gpu_matches_cpu(random_field(some, SlabGrid{5, 4, 9, 7}, ValueFormat::Rgba32f, 2), 20000, 16, 4);
+  expect_gpu_matches_cpu(bvh, field_of(bvh, some, ValueFormat::Rgba32f, 2), 20000, 16, 4);
 }
 
 TEST(GlslLookup, TheComparisonDetectsAWrongLookup) {
-  // The same rays against a field whose samples differ: far beyond 1/255.
-  const std::array<SlabId, 6> ids = all_slab_ids();  // one array: begin and end of the same object
-  const std::vector<SlabId> all(ids.begin(), ids.end());
-  const LightField a = random_field(all, SlabGrid{5, 4, 9, 7}, ValueFormat::Rgba16f, 1);
-  const LightField b = random_field(all, SlabGrid{5, 4, 9, 7}, ValueFormat::Rgba16f, 99);
+  // The same points against a field whose colours differ: far beyond 1/255.
+  const Bvh bvh(test::make_two_spheres());
+  const std::array<SlabId, 6> ids = all_slab_ids();
+  const LightField a = field_of(bvh, {ids.begin(), ids.end()}, ValueFormat::Rgba16f, 1);
+  const LightField b = field_of(bvh, {ids.begin(), ids.end()}, ValueFormat::Rgba16f, 99);
   const LightFieldFile fb = parse_lightfield(encode_lightfield(b), "b");
-  const RaySet set = random_rays(a.bounds, 2000, 11);
-  const render::LightFieldProbeResult gpu = render::probe_lightfield_lookups(fb, set.origins, set.directions);
+  const PointSet set = random_points(bvh, a.bounds, 2000, 11);
+  const render::LightFieldProbeResult gpu = render::probe_lightfield_lookups(fb, set.eyes, set.points);
   double worst = 0.0;
-  for (std::size_t i = 0; i < set.origins.size(); ++i) {
-    const RayLookup cpu = lookup_ray(a, Ray{glm::dvec3(set.origins[i]), glm::dvec3(set.directions[i])});
+  for (std::size_t i = 0; i < set.eyes.size(); ++i) {
+    const RayLookup cpu = lookup_surface_point(a, glm::dvec3(set.eyes[i]), glm::dvec3(set.points[i]));
     for (int c = 0; c < 4; ++c) worst = std::max(worst, std::abs(double(gpu.values[i][c]) - double(cpu.value[c])));
   }
   EXPECT_GT(worst, 0.1);

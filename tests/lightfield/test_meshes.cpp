@@ -152,4 +152,15 @@ TriangleMesh make_square(double half, double z) {
   return mesh;
 }
 
+TriangleMesh make_two_spheres() {
+  TriangleMesh m = make_sphere({0.0, 0.0, 0.0}, 1.0, 24, 12);
+  const TriangleMesh small = make_sphere({0.7, 0.6, 0.8}, 0.5, 16, 8);
+  const auto offset = std::uint32_t(m.positions.size());
+  m.positions.insert(m.positions.end(), small.positions.begin(), small.positions.end());
+  m.normals.insert(m.normals.end(), small.normals.begin(), small.normals.end());
+  m.texcoords.insert(m.texcoords.end(), small.texcoords.begin(), small.texcoords.end());
+  for (std::uint32_t i : small.indices) m.indices.push_back(i + offset);
+  return m;
+}
+
 }  // namespace lightfield::test

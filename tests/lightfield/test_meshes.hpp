@@ -20,4 +20,8 @@ TriangleMesh make_sphere(const glm::dvec3& center, double radius, int segments, 
 // texcoords (x, y) mapped to [0, 1]^2.
 TriangleMesh make_square(double half, double z);
 
+// A unit sphere at the origin and a sphere of radius 1/2 at (0.7, 0.6, 0.8), partly in front of it
+// seen along every axis: a scene with occlusion edges.
+TriangleMesh make_two_spheres();
+
 }  // namespace lightfield::test

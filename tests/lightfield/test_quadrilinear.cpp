@@ -25,6 +25,7 @@ LightField make_field(const SlabGrid& grid, std::uint64_t seed) {
       for (int c = 0; c < 4; ++c) s.value.push_back(uni(rng));
       s.error.push_back(uni(rng) * 0.01f);
       s.error.push_back(uni(rng) * 0.01f);
+      s.depth.push_back(kMissDepth);
     }
     f.slabs.push_back(std::move(s));
   }

@@ -331,6 +331,74 @@ TEST(Resample, SavedFieldLooksUpTheSame) {
   }
 }
 
+// The depth-corrected lookup against the plain one on a scene with occlusion (two spheres) and a
+// smooth view-independent radiance: at random visible points from random eyes, the plain lookup
+// blends in what the camera samples see elsewhere (ghosting, the other sphere, the background
+// behind the silhouette), the depth-corrected one only samples of the surface at the point. Every
+// sample stores its ray's first hit as its depth.
+TEST(Resample, DepthCorrectedLookupRemovesGhosting) {
+  const Bvh bvh(test::make_two_spheres());
+  auto radiance = [](const glm::dvec3& p) {
+    return glm::dvec4(0.5 + 0.4 * std::sin(3.0 * p.x), 0.5 + 0.4 * std::sin(2.0 * p.y + 1.0),
+                      0.5 + 0.4 * std::cos(2.5 * p.z), 1.0);
+  };
+  ResampleOptions o;
+  o.grid = SlabGrid{8, 8, 48, 48};
+  o.estimate_interpolation = false;
+  const LightField field = resample_into_slabs(
+      bvh,
+      [&](const SurfaceHit& h, const glm::dvec3&) {
+        return Radiance{radiance(h.position), 0.0};
+      },
+      o);
+  // Depths of camera sample (4, 4) of slab +z: a miss is -1, a hit its first hit's depth_of.
+  const SlabSamples& plus_z = field.slabs[std::size_t(field.find_slab({2, 1}))];
+  std::size_t misses = 0;
+  for (int l = 0; l < o.grid.nv; ++l)
+    for (int k = 0; k < o.grid.nu; ++k) {
+      const SlabCoord c{4.0 / 7.0, 4.0 / 7.0, double(k) / (o.grid.nu - 1), double(l) / (o.grid.nv - 1)};
+      const std::size_t n = o.grid.index(4, 4, k, l);
+      const auto hit = bvh.intersect(slab_to_ray(plus_z.geometry, c));
+      if (!hit) {
+        EXPECT_EQ(plus_z.depth[n], kMissDepth);
+        ++misses;
+      } else {
+        EXPECT_EQ(plus_z.depth[n], depth_of(field.bounds, 2, hit->position));
+      }
+    }
+  EXPECT_GT(misses, 0u);
+
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  double corrected_sum = 0, plain_sum = 0, corrected_max = 0;
+  int points = 0;
+  while (points < 4000) {
+    const glm::dvec3 d = random_unit(rng);
+    const glm::dvec3 target =
+        field.bounds.min + glm::dvec3(uni(rng), uni(rng), uni(rng)) * (field.bounds.max - field.bounds.min);
+    const glm::dvec3 eye = target - 5.0 * d;
+    const auto hit = bvh.intersect(Ray{eye, d});
+    if (!hit) continue;
+    ++points;
+    const glm::dvec4 truth = radiance(hit->position);
+    const RayLookup corrected = lookup_surface_point(field, eye, hit->position);
+    const RayLookup plain = lookup_ray(field, Ray{eye, d});
+    double ec = 0, ep = 0;
+    for (int c = 0; c < 4; ++c) {
+      ec = std::max(ec, std::abs(double(corrected.value[c]) - truth[c]));
+      ep = std::max(ep, std::abs(double(plain.value[c]) - truth[c]));
+    }
+    corrected_sum += ec;
+    plain_sum += ep;
+    corrected_max = std::max(corrected_max, ec);
+  }
+  const double corrected_mean = corrected_sum / points, plain_mean = plain_sum / points;
+  std::printf("%d visible points: mean max-channel error %.4f depth-corrected, %.4f plain (largest %.4f)\n", points,
+              corrected_mean, plain_mean, corrected_max);
+  EXPECT_LT(corrected_mean, 0.5 * plain_mean);
+  EXPECT_LT(corrected_mean, 0.02);
+}
+
 TEST(Resample, RejectsBadSourcesAndOptions) {
   const Bvh bvh(sphere_mesh());
   ResampleOptions options;

@@ -13,11 +13,9 @@
 namespace render {
 
 LightFieldProbeResult probe_lightfield_lookups(const lightfield::LightFieldFile& file,
-                                               const std::vector<glm::vec3>& origins,
-                                               const std::vector<glm::vec3>& directions,
+                                               const std::vector<glm::vec3>& eyes, const std::vector<glm::vec3>& points,
                                                const LightFieldProbeOptions& options) {
-  if (origins.size() != directions.size())
-    throw std::invalid_argument("probe_lightfield_lookups: one direction per origin");
+  if (eyes.size() != points.size()) throw std::invalid_argument("probe_lightfield_lookups: one point per eye");
   LightFieldProbeResult result;
   ContextOptions co;
   co.validation = options.validation;
@@ -27,26 +25,27 @@ LightFieldProbeResult probe_lightfield_lookups(const lightfield::LightFieldFile&
   {
     const LightFieldGpu gpu = upload_lightfield(ctx, file, options.max_array_layers);
     result.tiles_per_layer = gpu.tiles_x * gpu.tiles_y;
-    const std::size_t n = origins.size();
-    Buffer rays = create_buffer(ctx, std::max<std::size_t>(1, 2 * n) * sizeof(glm::vec4),
-                                vk::BufferUsageFlagBits::eStorageBuffer, true);
+    const std::size_t n = eyes.size();
+    Buffer pairs = create_buffer(ctx, std::max<std::size_t>(1, 2 * n) * sizeof(glm::vec4),
+                                 vk::BufferUsageFlagBits::eStorageBuffer, true);
     Buffer out = create_buffer(ctx, std::max<std::size_t>(1, n) * sizeof(glm::vec4),
                                vk::BufferUsageFlagBits::eStorageBuffer, true);
-    auto* r = static_cast<glm::vec4*>(rays.mapped);
+    auto* p = static_cast<glm::vec4*>(pairs.mapped);
     for (std::size_t i = 0; i < n; ++i) {
-      r[2 * i] = glm::vec4(origins[i], 1.0f);
-      r[2 * i + 1] = glm::vec4(directions[i], 0.0f);
+      p[2 * i] = glm::vec4(eyes[i], 1.0f);
+      p[2 * i + 1] = glm::vec4(points[i], 1.0f);
     }
     constexpr auto kSampled = vk::DescriptorType::eCombinedImageSampler;
     constexpr auto kStorage = vk::DescriptorType::eStorageBuffer;
     constexpr vk::ShaderStageFlags kCompute = vk::ShaderStageFlagBits::eCompute;
-    static constexpr std::array<DescriptorBinding, 4> kBindings = {
-        {{kSampled, kCompute}, {kSampled, kCompute}, {kStorage, kCompute}, {kStorage, kCompute}}};
+    static constexpr std::array<DescriptorBinding, 5> kBindings = {
+        {{kSampled, kCompute}, {kSampled, kCompute}, {kSampled, kCompute}, {kStorage, kCompute}, {kStorage, kCompute}}};
     const ComputeCheck check(ctx, "lightfield_probe.comp", kBindings);
     check.writer()
-        .image(*gpu.values_sampler, *gpu.values_view)
+        .image(*gpu.values_sampler, *gpu.values.view)
         .image(*gpu.table_sampler, *gpu.table.view)
-        .buffer(*rays.buffer)
+        .image(*gpu.values_sampler, *gpu.depths.view)
+        .buffer(*pairs.buffer)
         .buffer(*out.buffer)
         .update(ctx);
     check.run(ctx, std::uint32_t(n));
