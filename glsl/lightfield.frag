@@ -9,8 +9,9 @@
 #include "mesh_push.glsl"
 
 layout(set = 1, binding = 0) uniform sampler2DArray lf_values;
-layout(set = 1, binding = 1) uniform sampler2D lf_table;
 layout(set = 1, binding = 2) uniform sampler2DArray lf_depths;
+#define LF_SET 1
+#define LF_TABLE_BINDING 1
 
 layout(location = 0) in vec3 object_position;
 layout(location = 1) in vec2 uv;
@@ -21,7 +22,7 @@ layout(location = 1) in vec2 uv;
 void main() {
   const vec3 eye = pc.base_color.xyz;
   const vec3 direction = object_position - eye;
-  vec4 c = lf_lookup_point(lf_values, lf_depths, lf_table, eye, object_position);
+  vec4 c = lf_lookup_point(lf_values, lf_depths, eye, object_position);
 #ifdef OVERLAY
   {
     const vec3 ad = abs(direction);

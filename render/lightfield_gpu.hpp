@@ -1,7 +1,7 @@
 // A light field on the GPU: the slabs' samples as one 2-D array texture (camera layers, tiled
 // several to an array layer when there are more layers than the device allows), their depths as a
-// second one laid out the same way, and the slab table that glsl/include/lightfield_lookup.glsl
-// reads. Internal to render/.
+// second one laid out the same way, and the slab table (a uniform buffer) that
+// glsl/include/lightfield_lookup.glsl reads. Internal to render/.
 #pragma once
 
 #include "render/gpu_resources.hpp"
@@ -23,8 +23,7 @@ struct LightFieldGpu {
   LayeredImage values;                        // rgba16f or rgba32f, as stored
   LayeredImage depths;                        // r16f
   vk::raii::Sampler values_sampler{nullptr};  // bilinear, clamp to edge, no mips (the depths' too: gathered)
-  GpuImage table;                             // RGBA32F, 2 + 7 * 6 texels wide, 1 high
-  vk::raii::Sampler table_sampler{nullptr};   // nearest (read with texelFetch)
+  Buffer table;                               // uniform: 2 + 7 * 6 vec4s
   std::uint32_t array_layers = 0;
   std::uint32_t tiles_x = 1, tiles_y = 1;  // camera layers per array layer: tiles_x * tiles_y
 };

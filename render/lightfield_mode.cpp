@@ -165,30 +165,9 @@ LightFieldGpu upload_lightfield(const VulkanContext& ctx, const lightfield::Ligh
                              [](const lightfield::SlabHeader& s) { return s.depth; });
   gpu.values_sampler = make_sampler(ctx, vk::Filter::eLinear);
 
-  // The slab table: one row of RGBA32F texels.
+  // The slab table: a uniform buffer of vec4s (std140: 16 bytes each, as written).
   const std::vector<float> table = slab_table(h, gpu);
-  const std::uint32_t table_width = std::uint32_t(table.size() / 4);
-  Buffer table_staging = create_buffer(ctx, table.size() * sizeof(float), vk::BufferUsageFlagBits::eTransferSrc, true);
-  std::memcpy(table_staging.mapped, table.data(), table.size() * sizeof(float));
-  gpu.table = create_image(ctx, {vk::Extent2D{table_width, 1}, vk::Format::eR32G32B32A32Sfloat,
-                                 vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst});
-  ctx.run_once([&](const vk::raii::CommandBuffer& cmd) {
-    image_barrier(cmd, *gpu.table.image, gpu.table.aspect, vk::ImageLayout::eUndefined,
-                  vk::ImageLayout::eTransferDstOptimal, vk::PipelineStageFlagBits2::eNone, vk::AccessFlagBits2::eNone,
-                  vk::PipelineStageFlagBits2::eCopy, vk::AccessFlagBits2::eTransferWrite);
-    cmd.copyBufferToImage(*table_staging.buffer, *gpu.table.image, vk::ImageLayout::eTransferDstOptimal,
-                          vk::BufferImageCopy{.imageSubresource = {.aspectMask = vk::ImageAspectFlagBits::eColor,
-                                                                   .mipLevel = 0,
-                                                                   .baseArrayLayer = 0,
-                                                                   .layerCount = 1},
-                                              .imageExtent = {table_width, 1, 1}});
-    image_barrier(cmd, *gpu.table.image, gpu.table.aspect, vk::ImageLayout::eTransferDstOptimal,
-                  vk::ImageLayout::eShaderReadOnlyOptimal, vk::PipelineStageFlagBits2::eCopy,
-                  vk::AccessFlagBits2::eTransferWrite,
-                  vk::PipelineStageFlagBits2::eFragmentShader | vk::PipelineStageFlagBits2::eComputeShader,
-                  vk::AccessFlagBits2::eShaderSampledRead);
-  });
-  gpu.table_sampler = make_sampler(ctx, vk::Filter::eNearest);
+  gpu.table = upload_buffer(ctx, table.data(), table.size() * sizeof(float), vk::BufferUsageFlagBits::eUniformBuffer);
   return gpu;
 }
 
@@ -196,7 +175,8 @@ namespace {
 
 // Set 1: the values, the slab table, the depths (glsl/lightfield.frag).
 constexpr DescriptorBinding kSampled{vk::DescriptorType::eCombinedImageSampler, vk::ShaderStageFlagBits::eFragment};
-constexpr DescriptorBinding kSetBindings[] = {kSampled, kSampled, kSampled};
+constexpr DescriptorBinding kSetBindings[] = {
+    kSampled, {vk::DescriptorType::eUniformBuffer, vk::ShaderStageFlagBits::eFragment}, kSampled};
 
 class LightFieldBinding : public ModeBinding {
  public:
@@ -224,7 +204,7 @@ class LightFieldMode : public DisplayModeRenderer {
     b->set = allocate_set(r_.ctx, b->pool, set_layout_);
     DescriptorWriter(kSetBindings, *b->set)
         .image(*b->gpu.values_sampler, *b->gpu.values.view)
-        .image(*b->gpu.table_sampler, *b->gpu.table.view)
+        .buffer(*b->gpu.table.buffer)
         .image(*b->gpu.values_sampler, *b->gpu.depths.view)
         .update(r_.ctx);
     return b;

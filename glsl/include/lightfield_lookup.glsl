@@ -8,7 +8,7 @@
 // sampler's bilinear filter at ((x * (n - 1) + 0.5) / n), between texel centres only, so taps never
 // read a neighbouring tile; otherwise its four texels are fetched and weighted here.
 //
-// The slab table (a small RGBA32F texture read with texelFetch, written by
+// The slab table (a uniform block of vec4s, LF_TABLE_BINDING of the includer's set LF_SET, written by
 // render/lightfield_mode.cpp):
 //   texel 0: (Ns, Nt, Nu, Nv)
 //   texel 1: (tiles along x, tiles along y, camera layers per array layer, 0)
@@ -22,6 +22,8 @@
 // column (tile % tiles_x), row (tile / tiles_x), each tile Nu x Nv texels; the depths (R16F) are laid
 // out the same way in their own array texture.
 
+layout(std140, set = LF_SET, binding = LF_TABLE_BINDING) uniform LightFieldTable { vec4 lf_table[2 + 7 * 6]; };
+
 // One axis of the lookup: the node below x (clamped to [0, 1]) and the weight of the one above.
 void lf_axis_tap(float x, int n, out int i0, out float w) {
   const float c = x >= 0.0 ? min(x, 1.0) : 0.0;  // NaN maps to 0, as on the CPU
@@ -32,9 +34,9 @@ void lf_axis_tap(float x, int n, out int i0, out float w) {
 
 // Premultiplied RGBA at `point` (on the surface the slabs were cast against) seen from `eye`;
 // transparent when the ray's slab is missing or the ray passes outside its image window.
-vec4 lf_lookup_point(sampler2DArray values, sampler2DArray depths, sampler2D table, vec3 eye, vec3 point) {
-  const ivec4 grid = ivec4(texelFetch(table, ivec2(0, 0), 0));
-  const ivec4 tiling = ivec4(texelFetch(table, ivec2(1, 0), 0));
+vec4 lf_lookup_point(sampler2DArray values, sampler2DArray depths, vec3 eye, vec3 point) {
+  const ivec4 grid = ivec4(lf_table[0]);
+  const ivec4 tiling = ivec4(lf_table[1]);
   const vec3 direction = point - eye;
   const vec3 ad = abs(direction);
   int axis = 0;
@@ -42,14 +44,14 @@ vec4 lf_lookup_point(sampler2DArray values, sampler2DArray depths, sampler2D tab
   if (ad.z > ad[axis]) axis = 2;
   const int slab = 2 * axis + (direction[axis] < 0.0 ? 0 : 1);
   const int base = 2 + 7 * slab;
-  const vec4 head = texelFetch(table, ivec2(base, 0), 0);
+  const vec4 head = lf_table[base];
   if (head.x == 0.0) return vec4(0.0);
-  const vec4 cam_o = texelFetch(table, ivec2(base + 1, 0), 0);
-  const vec4 edge_s = texelFetch(table, ivec2(base + 2, 0), 0);
-  const vec4 edge_t = texelFetch(table, ivec2(base + 3, 0), 0);
-  const vec4 img_o = texelFetch(table, ivec2(base + 4, 0), 0);
-  const vec4 edge_u = texelFetch(table, ivec2(base + 5, 0), 0);
-  const vec4 edge_v = texelFetch(table, ivec2(base + 6, 0), 0);
+  const vec4 cam_o = lf_table[base + 1];
+  const vec4 edge_s = lf_table[base + 2];
+  const vec4 edge_t = lf_table[base + 3];
+  const vec4 img_o = lf_table[base + 4];
+  const vec4 edge_u = lf_table[base + 5];
+  const vec4 edge_v = lf_table[base + 6];
   // Both planes are perpendicular to the slab's axis.
   const vec3 pc = eye + ((cam_o[axis] - eye[axis]) / direction[axis]) * direction;
   const vec3 pi = eye + ((img_o[axis] - eye[axis]) / direction[axis]) * direction;

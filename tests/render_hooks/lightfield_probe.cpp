@@ -38,12 +38,13 @@ LightFieldProbeResult probe_lightfield_lookups(const lightfield::LightFieldFile&
     constexpr auto kSampled = vk::DescriptorType::eCombinedImageSampler;
     constexpr auto kStorage = vk::DescriptorType::eStorageBuffer;
     constexpr vk::ShaderStageFlags kCompute = vk::ShaderStageFlagBits::eCompute;
+    constexpr auto kUniform = vk::DescriptorType::eUniformBuffer;
     static constexpr std::array<DescriptorBinding, 5> kBindings = {
-        {{kSampled, kCompute}, {kSampled, kCompute}, {kSampled, kCompute}, {kStorage, kCompute}, {kStorage, kCompute}}};
+        {{kSampled, kCompute}, {kUniform, kCompute}, {kSampled, kCompute}, {kStorage, kCompute}, {kStorage, kCompute}}};
     const ComputeCheck check(ctx, "lightfield_probe.comp", kBindings);
     check.writer()
         .image(*gpu.values_sampler, *gpu.values.view)
-        .image(*gpu.table_sampler, *gpu.table.view)
+        .buffer(*gpu.table.buffer)
         .image(*gpu.values_sampler, *gpu.depths.view)
         .buffer(*pairs.buffer)
         .buffer(*out.buffer)
