@@ -13,8 +13,8 @@ target_link_libraries(bake_scene
   PUBLIC bake_sample bake_io bake_aa shaders surface shading glm::glm
   PRIVATE project_options)
 
-add_library(bake_auto STATIC auto/auto_analysis.cpp auto/auto_resolution.cpp)
-target_link_libraries(bake_auto PUBLIC bake_scene PRIVATE project_options)
+add_library(bake_auto STATIC auto/auto_analysis.cpp auto/auto_resolution.cpp auto/lightfield_resolution.cpp)
+target_link_libraries(bake_auto PUBLIC bake_scene PRIVATE bake_lightfield project_options)
 
 add_library(bake_jobs STATIC
   jobs/job.cpp jobs/plan.cpp jobs/progress_bar.cpp

@@ -7,12 +7,14 @@
 #include <fstream>
 
 #include "auto/auto_resolution.hpp"
+#include "auto/lightfield_resolution.hpp"
 #include "cmd/command_args.hpp"
 #include "io/json_io.hpp"
 #include "io/scene.hpp"
 #include "scene/bake_object.hpp"
 #include "shaders/shader.hpp"
 #include "jobs/texture_job.hpp"
+#include "lightfield/container.hpp"
 
 namespace fs = std::filesystem;
 
@@ -26,6 +28,7 @@ struct ObjectDecisions {
   std::array<std::int64_t, 2> requested{256, 256};   // the scene's (or default) resolution
   std::array<std::int64_t, 2> resolution{256, 256};  // after the cap
   ResolutionCap cap;
+  LightFieldResolution light_field;  // when a light field is planned
   DirectionAnalysis view, light;
 };
 
@@ -86,6 +89,17 @@ io::OrderedJson plan_json(const ObjectDecisions& p, const AutoOptions& o, const 
                             {"planned", lf.planned},
                             {"note", need_lf ? lf.note : "skipped"},
                             {"analysis", analysis_json(p.view, o.analysis, (inputs & shaders::kView) != 0)}};
+  if (lf.planned) {
+    const LightFieldResolution& r = p.light_field;
+    products["lightfield"]["arith"] = o.light_field.arith;
+    products["lightfield"]["camera_resolution"] = {r.camera[0], r.camera[1]};
+    products["lightfield"]["image_resolution"] = {r.image[0], r.image[1]};
+    products["lightfield"]["resolvable_image_resolution"] = r.resolvable;
+    products["lightfield"]["gpu_bytes"] = r.gpu_bytes;
+    products["lightfield"]["budget_bytes"] = std::uint64_t(o.light_field.budget_mib * double(1 << 20));
+    products["lightfield"]["budget_binds"] = r.budget_binds;
+    products["lightfield"]["resolution_reason"] = r.reason;
+  }
   products["svbrdf"] = {{"needed", need_brdf},
                         {"planned", brdf.planned},
                         {"note", need_brdf ? brdf.note : "skipped"},
@@ -131,10 +145,17 @@ void add_auto_options(CLI::App* cmd, AutoOptions& o) {
       ->check(CLI::Range(std::uint64_t{64}, std::uint64_t{1} << 40));
   cmd->add_flag("--no-lightfield", o.no_light_field, "Build no light field, even for view-dependent materials");
   cmd->add_flag("--no-svbrdf", o.no_svbrdf, "Fit no BRDF maps, even for light-dependent materials");
+  cmd->add_option("--lightfield-arith", o.light_field.arith,
+                  "Light field: ps (every slab sample shaded directly, default), aa or ia (the hierarchical "
+                  "acquisition)");
   cmd->add_option("--lightfield-camera-res", o.light_field.camera_res,
-                  "Light field: camera-plane samples N or NsxNt (default 16)");
+                  "Light field: camera-plane samples N or NsxNt (default 16; the budget may halve it, down to 8)");
   cmd->add_option("--lightfield-image-res", o.light_field.image_res,
-                  "Light field: image-plane samples N or NuxNv (default 64)");
+                  "Light field: image-plane samples N or NuxNv, or auto (default: one per pixel of the closest "
+                  "camera, within the budget)");
+  cmd->add_option("--lightfield-budget", o.light_field.budget_mib,
+                  "Light field: most MiB of values and depths on the GPU per object (default 128)")
+      ->check(CLI::Range(1.0, 65536.0));
   cmd->add_option("--lightfield-surface-res", o.light_field.surface_res,
                   "Light field: acquisition cells along s and t (default 32)")
       ->check(CLI::Range(1, 8192));
@@ -174,7 +195,7 @@ bake::Plan plan_auto(const AutoOptions& o) {
   const io::Scene& scene = plan.scene;
   std::vector<const io::Model*> models = select_models(scene, o.only);
   for (const io::Model* m : models) {
-    ObjectDecisions p{make_bake_object(scene, *m), {}, {}, {}, {}, {}};
+    ObjectDecisions p{make_bake_object(scene, *m), {}, {}, {}, {}, {}, {}};
     const io::BakeSettings b = m->bake.over(scene.bake);
     if (b.resolution) p.requested = *b.resolution;
     objects.push_back(std::move(p));
@@ -186,16 +207,26 @@ bake::Plan plan_auto(const AutoOptions& o) {
       bad_argument("--arith: expected aa, ia or ps, got \"" + *o.arith + "\"");
     auto_layer.arith = *o.arith;
   }
-  LightFieldJob light_field;  // the light fields' settings, the same for every object
+  LightFieldJob light_field;  // the light fields' settings; the resolutions are each object's
+  if (o.light_field.arith != "ps" && o.light_field.arith != "aa" && o.light_field.arith != "ia")
+    bad_argument("--lightfield-arith: expected ps, aa or ia, got \"" + o.light_field.arith + "\"");
+  light_field.arith = o.light_field.arith;
   light_field.surface_res = o.light_field.surface_res;
   light_field.view_res = o.light_field.view_res;
+  LightFieldResolutionSettings lf_resolution;
   const auto cam = parse_size("--lightfield-camera-res", o.light_field.camera_res, 2, 4096);
-  const auto img = parse_size("--lightfield-image-res", o.light_field.image_res, 2, 16384);
-  light_field.camera_res = {static_cast<int>(cam[0]), static_cast<int>(cam[1])};
-  light_field.image_res = {static_cast<int>(img[0]), static_cast<int>(img[1])};
+  lf_resolution.camera = {static_cast<int>(cam[0]), static_cast<int>(cam[1])};
+  lf_resolution.min_camera = std::min({8, lf_resolution.camera[0], lf_resolution.camera[1]});
+  if (o.light_field.image_res != "auto") {
+    const auto img = parse_size("--lightfield-image-res", o.light_field.image_res, 2, 16384);
+    lf_resolution.image = {static_cast<int>(img[0]), static_cast<int>(img[1])};
+  }
+  lf_resolution.budget_bytes = std::uint64_t(o.light_field.budget_mib * double(1 << 20));
+  lf_resolution.value_bytes = lightfield::value_texel_bytes(*lightfield::parse_value_format(light_field.format));
+  lf_resolution.slabs = 6;
+  lf_resolution.mesh_resolution = o.light_field.mesh_resolution;
   light_field.mesh_resolution = o.light_field.mesh_resolution;
   if (auto_layer.tolerance) light_field.tolerance = *auto_layer.tolerance;
-  if (o.arith && *o.arith == "ia") light_field.arith = "ia";  // point sampling has no light-field acquisition: AA
   light_field.symbols = std::max(o.symbols, 5);
   light_field.brute_force = false;   // the comparison with brute force is `bake lightfield`'s diagnostic
   light_field.writes_model = false;  // the texture job writes the proxy, at the light field's mesh resolution
@@ -233,11 +264,17 @@ bake::Plan plan_auto(const AutoOptions& o) {
     // 2. The jobs: the texture always, then the products the object needs.
     const bool need_lf = p.view.verdict != Verdict::Independent, need_brdf = p.light.verdict != Verdict::Independent;
     ProductBuild lf, brdf;
+    LightFieldJob object_light_field = light_field;
+    if (need_lf && !o.no_light_field) {
+      p.light_field = light_field_resolution(p.object, p.cap, lf_resolution);
+      object_light_field.camera_res = p.light_field.camera;
+      object_light_field.image_res = p.light_field.image;
+      check_settings(object_light_field);
+    }
     if (need_lf) {
-      lf = o.no_light_field
-               ? ProductBuild{false, "not built: --no-lightfield"}
-               : ProductBuild{true, "built: " + p.object.name + "/lightfield/lightfield.sblf (camera plane " +
-                                        o.light_field.camera_res + ", image plane " + o.light_field.image_res + ")"};
+      lf = o.no_light_field ? ProductBuild{false, "not built: --no-lightfield"}
+                            : ProductBuild{true, "built: " + p.object.name + "/lightfield/lightfield.sblf (" +
+                                                     o.light_field.arith + "; " + p.light_field.reason + ")"};
     }
     SvbrdfJob svbrdf;
     // The maps need no more texels than the texture the camera resolves.
@@ -261,7 +298,7 @@ bake::Plan plan_auto(const AutoOptions& o) {
     Job texture_job = plan_job(scene, model, o.out, texture);
     texture_job.decisions = decisions;
     plan.jobs.push_back(std::move(texture_job));
-    if (lf.planned) plan.jobs.push_back(plan_job(scene, model, o.out, light_field));
+    if (lf.planned) plan.jobs.push_back(plan_job(scene, model, o.out, object_light_field));
     if (brdf.planned) {
       check_settings(svbrdf);
       plan.jobs.push_back(plan_job(scene, model, o.out, svbrdf));

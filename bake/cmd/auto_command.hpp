@@ -31,14 +31,17 @@ struct AutoOptions {
   bool no_cap = false;
   bool no_light_field = false;  // needed light fields are built unless this is set
   bool no_svbrdf = false;       // needed BRDF fits likewise
-  // The light field's settings: those the light-field image test shows within mean FLIP 0.1 of
-  // direct shading on the demo's marble teapot (tests/lightfield/test_lightfield_image.cpp).
+  // The light field's settings. The image plane follows the closest camera, both planes fit the
+  // budget (auto/lightfield_resolution.hpp). Point sampling by default: the affine acquisition costs
+  // more than it saves at these sizes (bake/lightfield/README.md, "Measured").
   struct LightFieldSettings {
-    int surface_res = 32;
+    std::string arith = "ps";  // ps: every slab sample shaded directly; aa or ia: the acquisition
+    int surface_res = 32;      // the acquisition's (aa, ia)
     int view_res = 4;
     std::string camera_res = "16";
-    std::string image_res = "64";
-    int mesh_resolution = 16;  // quads per chart side of the tessellated proxy (`bake lightfield`'s default)
+    std::string image_res = "auto";  // auto: one sample per pixel of the closest camera, within the budget
+    double budget_mib = 128;         // values and depths on the GPU, per object
+    int mesh_resolution = 16;        // quads per chart side of the tessellated proxy (`bake lightfield`'s default)
   } light_field;
   std::int64_t svbrdf_res = 128;
   bool quiet = false;

@@ -38,7 +38,9 @@ CLI::App* add_light_field_command(CLI::App& app, LightFieldOptions& o, int& exit
   cmd->add_option("--surface-res", o.surface_res, "Acquisition cells along s and t (default 128)");
   cmd->add_option("--view-res", o.view_res, "Acquisition cells along each view axis of a cube face (default 8)");
   cmd->add_option("--tol", o.tol, "Tolerance on each acquisition cell's bound width, x or r,g,b,a (default 1/64)");
-  cmd->add_option("--arith", o.arith, "aa (affine, default) or ia (interval)");
+  cmd->add_option("--arith", o.arith,
+                  "aa (affine acquisition, default), ia (interval) or ps (no acquisition: every slab sample shaded "
+                  "directly)");
   cmd->add_option("--symbols", o.symbols, "Affine symbol budget K (default 16)")->check(CLI::Range(5, 32));
   cmd->add_option("--max-point-bound", o.max_point_bound,
                   "Shade a slab sample directly where the acquired bound exceeds this (default 0.125)");
@@ -69,7 +71,8 @@ LightFieldJob light_field_job(const LightFieldOptions& o) {
   s.surface_res = o.surface_res;
   s.view_res = o.view_res;
   s.tolerance = parse_tolerance("--tol", o.tol);
-  if (o.arith != "aa" && o.arith != "ia") bad("--arith: expected aa or ia, got \"" + o.arith + "\"");
+  if (o.arith != "aa" && o.arith != "ia" && o.arith != "ps")
+    bad("--arith: expected aa, ia or ps, got \"" + o.arith + "\"");
   s.arith = o.arith;
   s.symbols = o.symbols;
   if (!(o.max_point_bound > 0)) bad("--max-point-bound: must be > 0");

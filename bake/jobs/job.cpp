@@ -107,7 +107,7 @@ void check_settings(const LightFieldJob& s) {
   in_range("surface_res", s.surface_res, 1, 8192);
   in_range("view_res", s.view_res, 1, 1024);
   positive("tolerance", s.tolerance);
-  one_of("arith", s.arith, {"aa", "ia"});
+  one_of("arith", s.arith, {"aa", "ia", "ps"});
   in_range("symbols", s.symbols, 5, 32);
   if (!(s.max_point_bound > 0) || !std::isfinite(s.max_point_bound)) bad("max_point_bound: must be > 0");
   for (const int n : s.camera_res) in_range("camera_res", n, 2, 4096);

@@ -55,7 +55,7 @@ struct LightFieldJob {
   int surface_res = 128;  // acquisition cells along s and t
   int view_res = 8;       // acquisition cells along each view axis of a cube face
   std::array<double, 4> tolerance{1.0 / 64, 1.0 / 64, 1.0 / 64, 1.0 / 64};
-  std::string arith = "aa";  // aa or ia
+  std::string arith = "aa";  // aa or ia (the acquisition's), or ps: no acquisition, every slab sample shaded
   int symbols = 16;
   double max_point_bound = 0.125;
   std::array<int, 2> camera_res{16, 16};  // camera-plane samples per slab

@@ -41,7 +41,8 @@ lf::LightFieldBakeOptions bake_options(const LightFieldJob& s, int threads) {
   b.resample.value_format = *lf::parse_value_format(s.format);
   for (const std::string& name : s.slabs) b.resample.slabs.push_back(*parse_slab(name));
   b.resample.estimate_interpolation = s.interpolation_estimate;
-  b.brute_force = s.brute_force;
+  b.acquire = s.arith != "ps";
+  b.brute_force = s.brute_force && b.acquire;  // without an acquisition the slabs are the brute force
   return b;
 }
 
@@ -64,6 +65,13 @@ void print_summary(const LightFieldRunInfo& info, const lf::LightFieldBakeOption
   std::printf("%s: light field of %s on %s (mesh %d: %zu triangles), %zu slabs, camera %dx%d, image %dx%d, %s\n",
               info.object.c_str(), info.shader.c_str(), info.model.c_str(), info.mesh_resolution, info.triangles,
               b.field.slabs.size(), g.ns, g.nt, g.nu, g.nv, lf::to_string(b.field.value_format).c_str());
+  if (!o.acquire) {
+    std::printf("  no acquisition (--arith ps): every slab sample shaded directly, %.3f s (%llu rays, %llu hits)\n",
+                st.resample.seconds, static_cast<unsigned long long>(st.resample.rays),
+                static_cast<unsigned long long>(st.resample.hits));
+    std::fflush(stdout);
+    return;
+  }
   const lf::AcquisitionSettings& a = o.acquisition;
   std::printf(
       "  acquisition: surface %dx%d, view %dx%d per face, %s, tolerance %.6g, points with bounds above %.4g shaded "

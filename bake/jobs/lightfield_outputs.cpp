@@ -69,7 +69,8 @@ io::OrderedJson light_field_stats_json(const LightFieldRunInfo& info, const lf::
   acq["surface_resolution"] = a.surface_resolution;
   acq["view_resolution"] = a.view_resolution;
   acq["view_parameterisation"] = "cube faces, gnomonic (a, b) in [-1, 1]^2 (bake/lightfield/view_directions.hpp)";
-  acq["arith"] = a.arithmetic == sample::Arithmetic::Interval ? "ia" : "aa";
+  acq["arith"] = !o.acquire ? "ps" : a.arithmetic == sample::Arithmetic::Interval ? "ia" : "aa";
+  acq["acquired"] = o.acquire;  // false: no acquisition, every slab sample shaded directly
   acq["tolerance"] = a.tolerance;
   acq["symbols"] = a.symbols;
   acq["max_point_bound"] = a.max_point_bound;

@@ -90,6 +90,21 @@ LightFieldBake bake_light_field(const ShadingScene& scene, const LightFieldBakeO
   LightFieldBake out;
   LightFieldBakeStats& st = out.stats;
   const Bvh bvh(scene.mesh);
+  if (!options.acquire) {
+    std::atomic<std::uint64_t> unshaded{0};
+    const RadianceSource direct = [&](const SurfaceHit& hit, const glm::dvec3& incident) -> Radiance {
+      const auto p = shading_point(scene, hit, incident);
+      if (!p) {
+        unshaded.fetch_add(1, std::memory_order_relaxed);
+        return {};
+      }
+      return shade_point(scene, *p);
+    };
+    out.field = resample_into_slabs(bvh, direct, options.resample, &st.resample);
+    st.unshaded_hits = unshaded.load();
+    st.direct_fallbacks = st.resample.hits - st.unshaded_hits;
+    return out;
+  }
   const int n = options.acquisition.surface_resolution;
   if (n < 1) throw std::invalid_argument("light-field acquisition: surface resolution must be >= 1");
 

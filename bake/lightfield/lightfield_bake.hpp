@@ -9,6 +9,8 @@
 //      the rounding to the value format; G estimates the interpolation error;
 //   4. brute force (optional): the same slabs with the shader evaluated directly for every
 //      sample's ray, and the error of the hierarchical result against it.
+// Without the acquisition (`acquire` false) the slabs are that brute force itself: every sample's
+// ray shaded directly (point samples, R = the rounding only), no visibility pass, no comparison.
 // A hit that the acquisition does not hold (texture coordinates outside [0, 1]^2) is shaded
 // directly and counted (`direct_fallbacks`).
 #include <cstdint>
@@ -24,7 +26,8 @@ namespace lightfield {
 struct LightFieldBakeOptions {
   AcquisitionSettings acquisition;
   ResampleOptions resample;  // grid, camera distance, value format, which slabs
-  bool brute_force = true;
+  bool acquire = true;       // false: no acquisition, every slab sample shaded directly
+  bool brute_force = true;   // with the acquisition: also shade every sample directly and compare
 };
 
 // Hierarchical against brute force, over every slab sample (both with the same rays).

@@ -24,13 +24,15 @@ bool skipped_list_names(const nlohmann::json& stats, const std::string& what) {
 }
 
 // The products the teapot needs are built at their defaults, except in sanitizer builds (minutes
-// each there): a light field and BRDF maps of a few samples still show that they were built.
+// each there): a light field and BRDF maps of a few samples still show that they were built. The
+// light field's budget is small (8 MiB instead of 128) so that the five bakes of this suite stay
+// quick: it binds, which is what the resolution test below checks.
 #ifdef SHADEBAKE_SANITIZE
 const std::string kProductSizes =
     " --lightfield-camera-res 4 --lightfield-image-res 8 --lightfield-surface-res 4 --lightfield-view-res 1"
     " --lightfield-mesh-resolution 2 --svbrdf-res 8";
 #else
-const std::string kProductSizes;
+const std::string kProductSizes = " --lightfield-budget 8";
 #endif
 
 class AutoCommand : public ::testing::Test {
@@ -76,6 +78,24 @@ TEST_F(AutoCommand, SkipsTheLightFieldOfAViewIndependentMaterialAndTheBrdfFitOfA
     EXPECT_TRUE(teapot[product]["planned"].get<bool>()) << product;
     EXPECT_TRUE(fs::exists(scene() / "teapot" / product / "job.json")) << product;
   }
+#ifndef SHADEBAKE_SANITIZE
+  // The light field's resolution: the image plane from the closest camera (one sample per pixel),
+  // thinned with the camera plane to the budget; the bake has those sizes.
+  const auto& lf = teapot["lightfield"];
+  EXPECT_EQ(lf["arith"], "ps");
+  EXPECT_TRUE(lf["budget_binds"].get<bool>()) << lf.dump();
+  EXPECT_EQ(lf["budget_bytes"].get<std::uint64_t>(), 8u << 20);
+  EXPECT_LE(lf["gpu_bytes"].get<std::uint64_t>(), 8u << 20);
+  EXPECT_EQ(lf["camera_resolution"], nlohmann::json::array({8, 8}));
+  const int image = lf["image_resolution"][0].get<int>();
+  EXPECT_GT(lf["resolvable_image_resolution"].get<int>(), image);
+  EXPECT_EQ(6ull * 8 * 8 * image * image * (8 + 2), lf["gpu_bytes"].get<std::uint64_t>());
+  EXPECT_GT(6ull * 8 * 8 * (image + 1) * (image + 1) * (8 + 2), 8u << 20);  // the largest that fits
+  const nlohmann::json lf_stats = read_json(scene() / "teapot/lightfield/stats.json");
+  EXPECT_EQ(lf_stats["camera_resolution"], lf["camera_resolution"]);
+  EXPECT_EQ(lf_stats["image_resolution"], lf["image_resolution"]);
+  EXPECT_EQ(lf_stats["acquisition"]["acquired"], false);
+#endif
   const nlohmann::json manifest = read_json(scene() / "manifest.json");
   for (const auto& o : manifest["objects"])
     if (o["name"] == "teapot") {
