@@ -1,12 +1,18 @@
 #include "jobs/lightfield_job.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <optional>
+
+#include <glm/geometric.hpp>
 
 #include "io/staged_folder.hpp"
 #include "jobs/lightfield_outputs.hpp"
 #include "lightfield/lightfield_bake.hpp"
+#include "lightfield/slab_geometry.hpp"
+#include "lightfield/triangle_mesh.hpp"
 #include "shaders/registry.hpp"
 #include "surface/gltf_io.hpp"
 
@@ -46,6 +52,30 @@ lf::LightFieldBakeOptions bake_options(const LightFieldJob& s, int threads) {
   return b;
 }
 
+// The image plane's sample spacing (the largest over the slabs of the padded box) in texture space,
+// through the mesh's mean speed sqrt(world area / texture area); 1/64 without texture area.
+double sample_footprint(const surface::TriangleMesh& mesh, const lf::ResampleOptions& o) {
+  double world_area = 0, uv_area = 0;
+  for (std::size_t k = 0; k + 2 < mesh.indices.size(); k += 3) {
+    const auto& p0 = mesh.positions[mesh.indices[k]];
+    const auto& p1 = mesh.positions[mesh.indices[k + 1]];
+    const auto& p2 = mesh.positions[mesh.indices[k + 2]];
+    const shading::Vec3<double> n = shading::cross(p1 - p0, p2 - p0);
+    world_area += 0.5 * std::sqrt(shading::dot(n, n));
+    if (mesh.texcoords.empty()) continue;
+    const auto& t0 = mesh.texcoords[mesh.indices[k]];
+    const auto& t1 = mesh.texcoords[mesh.indices[k + 1]];
+    const auto& t2 = mesh.texcoords[mesh.indices[k + 2]];
+    uv_area += 0.5 * std::abs((t1[0] - t0[0]) * (t2[1] - t0[1]) - (t2[0] - t0[0]) * (t1[1] - t0[1]));
+  }
+  if (!(uv_area > 0) || !(world_area > 0)) return 1.0 / 64;
+  double spacing = 0;
+  for (const lf::Slab& slab : lf::default_slabs(lf::bounds(mesh), o.camera_distance))
+    spacing = std::max(
+        {spacing, glm::length(slab.image.edge_a) / (o.grid.nu - 1), glm::length(slab.image.edge_b) / (o.grid.nv - 1)});
+  return std::min(1.0, spacing / std::sqrt(world_area / uv_area));
+}
+
 // The slab whose rays the scene camera sends, if the field has it; else the first.
 int sheet_slab(const lf::LightField& field, const io::Camera& camera, const std::string& requested) {
   if (!requested.empty()) {
@@ -66,9 +96,11 @@ void print_summary(const LightFieldRunInfo& info, const lf::LightFieldBakeOption
               info.object.c_str(), info.shader.c_str(), info.model.c_str(), info.mesh_resolution, info.triangles,
               b.field.slabs.size(), g.ns, g.nt, g.nu, g.nv, lf::to_string(b.field.value_format).c_str());
   if (!o.acquire) {
-    std::printf("  no acquisition (--arith ps): every slab sample shaded directly, %.3f s (%llu rays, %llu hits)\n",
-                st.resample.seconds, static_cast<unsigned long long>(st.resample.rays),
-                static_cast<unsigned long long>(st.resample.hits));
+    std::printf(
+        "  no acquisition (--arith ps): every slab sample shaded directly (footprint %.4g), %.3f s (%llu rays, %llu "
+        "hits)\n",
+        info.footprint, st.resample.seconds, static_cast<unsigned long long>(st.resample.rays),
+        static_cast<unsigned long long>(st.resample.hits));
     std::fflush(stdout);
     return;
   }
@@ -120,9 +152,10 @@ void run_light_field_job(const Job& job, const LightFieldJob& s, const io::Scene
   const surface::TriangleMesh mesh = object.surface->tessellate(s.mesh_resolution);
   lf::ShadingScene shading = lf::make_shading_scene(mesh, object.material, object.lights);
   shading.eye = object.eye;
-  shading.ds = 1.0 / s.surface_res;
-  shading.dt = 1.0 / s.surface_res;
   lf::LightFieldBakeOptions options = bake_options(s, run.threads);
+  // The shader's footprint (what it filters over): the acquisition's cell, or without one the
+  // image plane's sample spacing on the surface.
+  shading.ds = shading.dt = options.acquire ? 1.0 / s.surface_res : sample_footprint(mesh, options.resample);
   options.resample.source = {{"object", object.name},
                              {"material", object.material_name},
                              {"shader", object.material->shader_name()},
@@ -138,6 +171,7 @@ void run_light_field_job(const Job& job, const LightFieldJob& s, const io::Scene
   info.inputs = shaders::inputs_to_string(object.material->inputs());
   info.mesh_resolution = s.mesh_resolution;
   info.triangles = mesh.triangle_count();
+  info.footprint = shading.ds;
   info.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   // The object's folder is replaced whole: lightfield/ (and the glTF copy, unless the object's
   // texture job writes it) new, the rest kept.

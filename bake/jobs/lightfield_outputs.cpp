@@ -57,6 +57,7 @@ io::OrderedJson light_field_stats_json(const LightFieldRunInfo& info, const lf::
   j["inputs"] = info.inputs;
   j["model"] = info.model;
   j["mesh"] = {{"resolution", info.mesh_resolution}, {"triangles", info.triangles}};
+  j["footprint"] = info.footprint;
   const lf::SlabGrid& g = bake.field.grid;
   j["slabs"] = io::OrderedJson::array();
   for (const auto& s : bake.field.slabs) j["slabs"].push_back(lf::slab_name(s.geometry.id));

@@ -15,7 +15,8 @@ struct LightFieldRunInfo {
   std::string object, material, shader, model, inputs;
   int mesh_resolution = 0;
   std::size_t triangles = 0;
-  double seconds = 0;  // wall time of the whole object
+  double footprint = 0;  // the shader's (ds = dt): what it filters over
+  double seconds = 0;    // wall time of the whole object
 };
 
 // One slab's layers side by side: Ns columns by Nt rows of Nu x Nv images (layer (i, j) at column
