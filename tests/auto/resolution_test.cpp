@@ -14,6 +14,16 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
+// A camera that stays 20..40 from the origin, 1280 x 720, 45 degrees.
+io::Camera far_camera() {
+  io::Camera camera;
+  camera.target = {0, 0, 0};
+  camera.fov_y_deg = 45;
+  camera.distance = std::array<double, 2>{20, 40};
+  camera.viewport = std::array<std::int64_t, 2>{1280, 720};
+  return camera;
+}
+
 TEST(AutoResolution, NextPowerOfTwo) {
   EXPECT_EQ(next_power_of_two(1.0), 1);
   EXPECT_EQ(next_power_of_two(1.5), 2);
@@ -25,11 +35,7 @@ TEST(AutoResolution, AFarSphereNeedsOnlyTheTexelsItsClosestViewResolves) {
   // The unit sphere (radius 1, s around the equator, t pole to pole) at the target; the eye
   // stays 20..40 away: the closest surface point is 19 away.
   const BakeObject o = bench::object("sphere", "matte");
-  io::Camera camera;
-  camera.target = {0, 0, 0};
-  camera.fov_y_deg = 45;
-  camera.distance = std::array<double, 2>{20, 40};
-  camera.viewport = std::array<std::int64_t, 2>{1280, 720};
+  const io::Camera camera = far_camera();
   const ResolutionCap cap = resolution_cap(o, camera);
   ASSERT_TRUE(cap.applies) << cap.reason;
   // Closest distance: 20 - 1, less the tessellation's longest edge (a small margin).
@@ -62,11 +68,7 @@ TEST(AutoResolution, NoCapWhereTheCameraCanReachTheObjectOrTheSceneSaysNothing) 
 // spans the box's width plus its depth, about 4.014. One sample per pixel of 0.0218: 185 nodes.
 TEST(LightFieldResolution, OneImageSamplePerPixelOfTheClosestCamera) {
   const BakeObject o = bench::object("sphere", "matte");
-  io::Camera camera;
-  camera.target = {0, 0, 0};
-  camera.fov_y_deg = 45;
-  camera.distance = std::array<double, 2>{20, 40};
-  camera.viewport = std::array<std::int64_t, 2>{1280, 720};
+  const io::Camera camera = far_camera();
   const ResolutionCap cap = resolution_cap(o, camera);
   LightFieldResolutionSettings s;
   s.budget_bytes = 1ull << 40;  // no budget
@@ -89,11 +91,7 @@ TEST(LightFieldResolution, OneImageSamplePerPixelOfTheClosestCamera) {
 // The budget thins the camera plane to 8 first, then the image plane, and the result fits it.
 TEST(LightFieldResolution, TheBudgetThinsTheCameraPlaneFirstThenTheImagePlane) {
   const BakeObject o = bench::object("sphere", "matte");
-  io::Camera camera;
-  camera.target = {0, 0, 0};
-  camera.fov_y_deg = 45;
-  camera.distance = std::array<double, 2>{20, 40};
-  camera.viewport = std::array<std::int64_t, 2>{1280, 720};
+  const io::Camera camera = far_camera();
   const ResolutionCap cap = resolution_cap(o, camera);
   LightFieldResolutionSettings s;
   s.budget_bytes = 1ull << 40;

@@ -28,11 +28,17 @@ endif()
 if(TARGET render AND TARGET bake)
   shadebake_test(lightfield_image_test SOURCES test_lightfield_image.cpp
     LIBS render_test_support bake_lib bake_lightfield_acquisition LABELS lightfield)
-  target_compile_definitions(lightfield_image_test PRIVATE BAKE_EXECUTABLE="$<TARGET_FILE:bake>")
-  add_dependencies(lightfield_image_test viewer bake)
-  if(SHADEBAKE_SANITIZE)
-    target_compile_definitions(lightfield_image_test PRIVATE SHADEBAKE_SANITIZE)  # smaller sizes
-  endif()
+  # The same at 1280 x 720 (a few minutes): on demand.
+  shadebake_test(lightfield_image_stress_test SOURCES test_lightfield_image.cpp
+    LIBS render_test_support bake_lib bake_lightfield_acquisition LABELS "lightfield;stress" TIMEOUT 1800)
+  target_compile_definitions(lightfield_image_stress_test PRIVATE SHADEBAKE_LIGHTFIELD_FULL_VIEWPORT)
+  foreach(t lightfield_image_test lightfield_image_stress_test)
+    target_compile_definitions(${t} PRIVATE BAKE_EXECUTABLE="$<TARGET_FILE:bake>")
+    add_dependencies(${t} viewer bake)
+    if(SHADEBAKE_SANITIZE)
+      target_compile_definitions(${t} PRIVATE SHADEBAKE_SANITIZE)  # smaller sizes
+    endif()
+  endforeach()
 endif()
 
 # Texture mode against the procedural shader itself: `bake auto` of the demo's marble teapot and wood

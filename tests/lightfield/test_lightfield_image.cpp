@@ -1,15 +1,22 @@
-// The light-field rendering of the demo scene's marble teapot (view-dependent
-// highlights from the point light), made by `bake lightfield` and drawn by the viewer's light-field
-// mode headless on lavapipe under the validation layer, matches a CPU reference that ray-casts the
-// same mesh and shades each pixel's ray directly with the procedural shader (double precision, no
-// light field involved), with mean FLIP <= 0.1, from three cameras:
-//   A: the eye on the +z slab's camera plane exactly at a camera sample (8/15, 5/15): one layer,
-//   B: the eye on that plane midway between four camera samples (s = t = 1/2): four layers blended,
-//   C: a free orbit camera off every camera plane, whose rays use the +x, +y and +z slabs.
-// Slab resolution: camera plane 16 x 16, image plane 64 x 64, slabs +x, +y, +z (the ones the three
-// cameras' rays use), rgba16f; acquisition 32 x 32 (s, t) cells x 4 x 4 view cells per face, the
-// teapot tessellated with 4 x 4 quads per patch (the proxy the viewer draws and the reference
-// casts against). Small enough for about ten seconds of CPU time on two cores.
+// The light-field mode against the procedural shader itself: the demo scene's marble teapot and wood
+// sphere, each baked by `bake lightfield` as `bake auto` bakes them (--arith ps: every slab sample
+// shaded directly, the shader's footprint the image plane's spacing), drawn by the viewer's
+// light-field mode (the depth-corrected lookup) headless on lavapipe under the validation layer,
+// against a CPU reference that ray-casts the same mesh and shades each pixel's ray directly with
+// the shader (double precision, no light field involved). From five cameras:
+//   A: the eye on the +z slab's camera plane exactly at camera sample (N/2, N/4): one layer;
+//   B: the eye on that plane midway between four camera samples (1/2, 1/2): four layers blended;
+//   C: the closest the scene allows: the orbit camera at its smallest distance from the scene's
+//      target, on the side of the object;
+//   D: a grazing view, 2 degrees above the object's equator;
+//   E: a free orbit camera off every camera plane (azimuth 35, elevation 25).
+// Each: silhouette IoU >= 0.98 (object pixels of the two images: the silhouette is the rasterised
+// proxy's) and a mean FLIP bound; a camera turned by 3 degrees is the control that the comparison
+// can fail. Slabs: all six, rgba16f, the teapot and the sphere tessellated with kMeshRes quads per
+// chart side (the proxy the viewer draws and the reference casts against). The default run renders
+// 256 x 256 from slabs of 16 x 16 x 128 x 128, mean FLIP <= 0.1; the `stress` test
+// (lightfield_image_stress_test) 1280 x 720 from 8 x 8 x 256 x 256 (what `bake auto` picks for the
+// demo within its budget), against the target mean FLIP <= 0.05.
 // On failure: actual, reference, difference and FLIP images in the test case's own folder,
 // <build>/test-output/<case>/ (the failure message names it).
 #include "test_folder.hpp"
@@ -36,168 +43,192 @@ namespace fs = std::filesystem;
 using namespace reftest;
 
 const fs::path kDemo = fs::path(SHADEBAKE_SOURCE_DIR) / "assets" / "scenes" / "demo.json";
-#ifdef SHADEBAKE_SANITIZE
-// Sanitizer builds (bake and reference about 30 times slower): a coarser acquisition and a smaller
-// image; the same cameras, slabs and FLIP bound.
-constexpr int kSurfaceRes = 16, kViewRes = 2, kMeshRes = 4;
-constexpr int kSize = 128;
-#else
-constexpr int kSurfaceRes = 32, kViewRes = 4, kMeshRes = 4;
-constexpr int kSize = 256;
-#endif
-constexpr int kCameraRes = 16, kImageRes = 64;
 const glm::dvec4 kBackground{0.05, 0.05, 0.06, 1.0};
+constexpr int kMeshRes = 8;
+
+// The viewport, the slabs' planes and the largest mean FLIP allowed.
+struct Size {
+  int width, height, camera_res, image_res;
+  double max_flip;
+};
+#ifdef SHADEBAKE_SANITIZE
+// Sanitizer builds (bake and reference about 30 times slower): a smaller image and image plane.
+constexpr Size kDefault{128, 128, 16, 64, 0.1};
+#else
+constexpr Size kDefault{256, 256, 16, 128, 0.1};
+#endif
+// The target at the viewport, with the planes `bake auto` picks for the demo (8 x 8 camera
+// samples): not met yet at the closest camera (bake/lightfield/README.md, "Measured").
+constexpr Size kFull{1280, 720, 8, 256, 0.05};
 
 struct Baked {
-  fs::path folder;  // out/demo
+  fs::path folder;  // <case>/demo
   lightfield::LightField field;
   nlohmann::json stats;
 };
 
-// One bake for all cameras: in the folder of the case that asks first (under ctest each case is a
-// process of its own, so that is the case itself); the renderings go to each case's own folder.
-const Baked& baked() {
-  static const Baked b = [] {
-    Baked r;
-    const fs::path out = fresh_dir("lightfield-teapot");
-    const ProcessResult p = run_process({BAKE_EXECUTABLE,
-                                         "lightfield",
-                                         kDemo.string(),
-                                         "--only",
-                                         "teapot",
-                                         "--out",
-                                         out.string(),
-                                         "--quiet",
-                                         "--no-brute-force",
-                                         "--surface-res",
-                                         std::to_string(kSurfaceRes),
-                                         "--view-res",
-                                         std::to_string(kViewRes),
-                                         "--mesh-resolution",
-                                         std::to_string(kMeshRes),
-                                         "--camera-res",
-                                         std::to_string(kCameraRes),
-                                         "--image-res",
-                                         std::to_string(kImageRes),
-                                         "--slabs",
-                                         "+x,+y,+z"});
-    EXPECT_EQ(p.exit_code, 0) << p.describe();
-    r.folder = out / "demo";
-    r.field = lightfield::load_lightfield(r.folder / "teapot" / "lightfield" / "lightfield.sblf");
-    std::ifstream in(r.folder / "teapot" / "lightfield" / "stats.json");
-    r.stats = nlohmann::json::parse(in);
-    return r;
-  }();
-  return b;
+Baked bake(const std::string& object, const Size& size) {
+  Baked r;
+  const fs::path out = test_support::test_case_folder() / "bake";
+  const ProcessResult p =
+      run_process({BAKE_EXECUTABLE, "lightfield", kDemo.string(), "--only", object, "--out", out.string(), "--quiet",
+                   "--arith", "ps", "--no-interpolation-estimate", "--mesh-resolution", std::to_string(kMeshRes),
+                   "--camera-res", std::to_string(size.camera_res), "--image-res", std::to_string(size.image_res)});
+  EXPECT_EQ(p.exit_code, 0) << p.describe();
+  r.folder = out / "demo";
+  r.field = lightfield::load_lightfield(r.folder / object / "lightfield" / "lightfield.sblf");
+  std::ifstream in(r.folder / object / "lightfield" / "stats.json");
+  r.stats = nlohmann::json::parse(in);
+  return r;
 }
 
 // The radiance function the light field samples, built the way `bake lightfield` builds it from the
 // scene file (same mesh, material, lights and footprint), but shaded directly per ray.
-const lightfield::ShadingScene& shading_scene() {
-  static const lightfield::ShadingScene s = [] {
-    const io::Scene scene = io::read_scene(kDemo);
-    const io::Model* teapot = nullptr;
-    for (const io::Model& m : scene.models)
-      if (m.name == "teapot") teapot = &m;
-    if (!teapot) throw std::runtime_error("demo scene without a teapot");
-    const bake::BakeObject object = bake::make_bake_object(scene, *teapot);
-    lightfield::ShadingScene r =
-        lightfield::make_shading_scene(object.surface->tessellate(kMeshRes), object.material, object.lights);
-    r.eye = object.eye;
-    r.ds = r.dt = 1.0 / kSurfaceRes;
-    return r;
-  }();
-  return s;
+lightfield::ShadingScene shading_scene(const std::string& object, double footprint) {
+  const io::Scene scene = io::read_scene(kDemo);
+  const io::Model* model = nullptr;
+  for (const io::Model& m : scene.models)
+    if (m.name == object) model = &m;
+  if (!model) throw std::runtime_error("demo scene without " + object);
+  const bake::BakeObject o = bake::make_bake_object(scene, *model);
+  lightfield::ShadingScene r = lightfield::make_shading_scene(o.surface->tessellate(kMeshRes), o.material, o.lights);
+  r.eye = o.eye;
+  r.ds = r.dt = footprint;
+  return r;
 }
 
-// The reference: one ray per pixel centre (the viewer renders without multisampling here), the
-// nearest hit shaded directly; opaque where alpha >= 1/2, as the light-field mode decides.
-Rgba8 reference_image(const render::OrbitCamera& camera) {
-  const lightfield::ShadingScene& scene = shading_scene();
-  static const lightfield::Bvh bvh(scene.mesh);
+struct Reference {
+  Rgba8 image;
+  std::vector<std::uint8_t> covered;  // 1 where the pixel's ray meets the object
+};
+
+// One ray per pixel centre (the viewer renders without multisampling here), the nearest hit shaded
+// directly; opaque where alpha >= 1/2, as the light-field mode decides.
+Reference reference_image(const lightfield::ShadingScene& scene, const lightfield::Bvh& bvh,
+                          const render::OrbitCamera& camera, const Size& size) {
   const lightfield::RadianceSource shade = lightfield::point_shading_source(scene);
   render::Image img;
-  img.width = img.height = kSize;
+  img.width = size.width;
+  img.height = size.height;
   img.channels = 4;
-  img.pixels.assign(std::size_t(kSize) * kSize * 4, 0.0f);
-  for (int y = 0; y < kSize; ++y)
-    for (int x = 0; x < kSize; ++x) {
-      const render::Ray r = camera.ray(x + 0.5, y + 0.5, kSize, kSize);
+  img.pixels.assign(std::size_t(size.width) * size.height * 4, 0.0f);
+  Reference r;
+  r.covered.assign(std::size_t(size.width) * size.height, 0);
+  for (int y = 0; y < size.height; ++y)
+    for (int x = 0; x < size.width; ++x) {
+      const render::Ray ray = camera.ray(x + 0.5, y + 0.5, size.width, size.height);
       glm::dvec4 c = kBackground;
-      if (const auto hit = bvh.intersect(lightfield::Ray{r.origin, r.direction})) {
-        const lightfield::Radiance rad = shade(*hit, r.direction);
-        if (rad.rgba.a >= 0.5) c = glm::dvec4(glm::dvec3(rad.rgba) / rad.rgba.a, 1.0);
+      if (const auto hit = bvh.intersect(lightfield::Ray{ray.origin, ray.direction})) {
+        const lightfield::Radiance rad = shade(*hit, ray.direction);
+        if (rad.rgba.a >= 0.5) {
+          c = glm::dvec4(glm::dvec3(rad.rgba) / rad.rgba.a, 1.0);
+          r.covered[std::size_t(y) * size.width + x] = 1;
+        }
       }
       for (int k = 0; k < 4; ++k) img.at(x, y, k) = float(c[k]);
     }
-  return Rgba8{kSize, kSize, encode_like_viewer(img)};
+  r.image = Rgba8{size.width, size.height, encode_like_viewer(img)};
+  return r;
 }
 
-Rgba8 light_field_image(const render::OrbitCamera& camera, const std::string& name) {
-  std::vector<std::string> args = camera_args(camera);
-  args.insert(args.end(), {"--mode", "lightfield", "--width", std::to_string(kSize), "--height", std::to_string(kSize),
-                           "--samples", "1", "--background", "0.05,0.05,0.06,1"});
-  return headless(baked().folder, test_support::test_case_folder() / (name + ".png"), args);
+// Object pixels of a viewer image: those that differ from the background.
+std::vector<std::uint8_t> object_pixels(const Rgba8& image) {
+  const Rgba8 background{1, 1, encode_like_viewer(render::Image{1, 1, 4, {0.05f, 0.05f, 0.06f, 1.0f}})};
+  std::vector<std::uint8_t> mask(std::size_t(image.width) * image.height, 0);
+  for (std::size_t i = 0; i < mask.size(); ++i)
+    for (int c = 0; c < 3; ++c)
+      if (std::abs(int(image.pixels[4 * i + c]) - int(background.pixels[c])) > 1) mask[i] = 1;
+  return mask;
 }
 
-// An orbit camera at `eye` looking at the light field's box centre.
-render::OrbitCamera camera_at(const glm::dvec3& eye) {
+double iou(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
+  std::size_t both = 0, either = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    both += a[i] && b[i];
+    either += a[i] || b[i];
+  }
+  return either ? double(both) / double(either) : 1.0;
+}
+
+// An orbit camera at `eye` looking at `target`.
+render::OrbitCamera camera_at(const glm::dvec3& eye, const glm::dvec3& target) {
   render::OrbitCamera c;
-  c.target = baked().field.bounds.center();
+  c.target = target;
   c.look_from(eye);
   return c;
 }
 
-glm::dvec3 on_camera_plane(lightfield::SlabId id, double s, double t) {
-  const lightfield::LightField& f = baked().field;
-  const int k = f.find_slab(id);
-  EXPECT_GE(k, 0);
-  return f.slabs[std::size_t(std::max(k, 0))].geometry.camera.point(s, t);
+void check_object(const std::string& object, const Size& size) {
+  const Baked b = bake(object, size);
+  ASSERT_EQ(b.field.grid, (lightfield::SlabGrid{size.camera_res, size.camera_res, size.image_res, size.image_res}));
+  ASSERT_EQ(b.field.slabs.size(), 6u);
+  ASSERT_EQ(b.stats["acquisition"]["acquired"], false);
+  const lightfield::ShadingScene scene = shading_scene(object, b.stats["footprint"].get<double>());
+  const lightfield::Bvh bvh(scene.mesh);
+  const glm::dvec3 centre = b.field.bounds.center();
+
+  const io::Scene demo = io::read_scene(kDemo);
+  const glm::dvec3 scene_target(demo.camera.target[0], demo.camera.target[1], demo.camera.target[2]);
+  const double closest = (*demo.camera.distance)[0];
+  auto on_camera_plane = [&](double s, double t) {
+    return b.field.slabs[std::size_t(b.field.find_slab({2, 1}))].geometry.camera.point(s, t);
+  };
+  struct View {
+    std::string name;
+    render::OrbitCamera camera;
+  };
+  std::vector<View> views = {
+      // Camera sample (N/2, N/4) of N: (4/7, 2/7) of 8, (8/15, 4/15) of 16.
+      {"at-sample", camera_at(on_camera_plane(double(size.camera_res / 2) / (size.camera_res - 1),
+                                              double(size.camera_res / 4) / (size.camera_res - 1)),
+                              centre)},
+      {"between-samples", camera_at(on_camera_plane(0.5, 0.5), centre)},
+      {"closest", camera_at(scene_target + closest * glm::normalize(centre - scene_target), centre)},
+  };
+  render::OrbitCamera grazing;
+  grazing.target = centre;
+  grazing.azimuth_deg = 60;
+  grazing.elevation_deg = 2;
+  grazing.distance = 3.2;
+  views.push_back({"grazing", grazing});
+  render::OrbitCamera orbit = grazing;
+  orbit.azimuth_deg = 35;
+  orbit.elevation_deg = 25;
+  views.push_back({"orbit", orbit});
+
+  for (const View& v : views) {
+    SCOPED_TRACE(object + ", camera " + v.name);
+    const std::string name = "lightfield-" + object + "-" + v.name;
+    std::vector<std::string> args = camera_args(v.camera);
+    args.insert(args.end(), {"--mode", "lightfield", "--width", std::to_string(size.width), "--height",
+                             std::to_string(size.height), "--samples", "1", "--background", "0.05,0.05,0.06,1"});
+    const Rgba8 actual = headless(b.folder, test_support::test_case_folder() / (name + ".png"), args);
+    ASSERT_EQ(actual.width, size.width);
+    const Reference reference = reference_image(scene, bvh, v.camera, size);
+    double flip = 0;
+    EXPECT_TRUE(flip_at_most(name, actual, reference.image, size.max_flip, &flip));
+    const double silhouette = iou(object_pixels(actual), reference.covered);
+    EXPECT_GE(silhouette, 0.98);
+    // The comparison can fail: the same image against the reference of a camera turned by 3 degrees.
+    render::OrbitCamera turned = v.camera;
+    turned.azimuth_deg += 3.0;
+    const Reference wrong = reference_image(scene, bvh, turned, size);
+    const double wrong_flip = report_mean_flip(name + "-turned", actual, wrong.image);
+    EXPECT_GT(wrong_flip, flip);
+    std::printf("%s: mean FLIP %.4f, silhouette IoU %.4f (turned camera: FLIP %.4f, IoU %.4f)\n", name.c_str(), flip,
+                silhouette, wrong_flip, iou(object_pixels(actual), wrong.covered));
+  }
 }
 
-void expect_matches(const render::OrbitCamera& camera, const std::string& name) {
-  const Rgba8 actual = light_field_image(camera, name);
-  ASSERT_EQ(actual.width, kSize);
-  const Rgba8 reference = reference_image(camera);
-  double flip = 0;
-  EXPECT_TRUE(flip_at_most(name, actual, reference, 0.1, &flip));
-  // The comparison can fail: the same light-field image against the reference of a camera turned
-  // by 3 degrees.
-  render::OrbitCamera turned = camera;
-  turned.azimuth_deg += 3.0;
-  const double wrong = report_mean_flip(name + "-turned", actual, reference_image(turned));
-  EXPECT_GT(wrong, flip);
-  std::printf("%s: mean FLIP %.4f (turned camera: %.4f)\n", name.c_str(), flip, wrong);
-}
+#ifndef SHADEBAKE_LIGHTFIELD_FULL_VIEWPORT
+TEST(LightFieldImage, MarbleTeapotMatchesDirectShadingFromFiveCameras) { check_object("teapot", kDefault); }
 
-// One test, one bake: ctest runs every test case in a process of its own, and the bake is the
-// expensive part.
-TEST(LightFieldImage, LightFieldRenderingMatchesDirectShadingFromThreeCameras) {
-  const Baked& b = baked();
-  ASSERT_EQ(b.field.grid, (lightfield::SlabGrid{kCameraRes, kCameraRes, kImageRes, kImageRes}));
-  ASSERT_EQ(b.field.slabs.size(), 3u);
-  // How much of the slabs' values came from the acquisition and how much was shaded directly
-  // (points whose acquired bound exceeds --max-point-bound), for the report.
-  if (b.stats.contains("resample")) std::printf("resample: %s\n", b.stats["resample"].dump().c_str());
-  {
-    SCOPED_TRACE("A: eye on the +z camera plane at the camera sample (8/15, 5/15)");
-    const double s = 8.0 / (kCameraRes - 1), t = 5.0 / (kCameraRes - 1);
-    expect_matches(camera_at(on_camera_plane({2, 1}, s, t)), "lightfield-teapot-at-sample");
-  }
-  {
-    // s = t = 1/2 lies midway between nodes 7/15 and 8/15 on both axes: the lookup blends four layers.
-    SCOPED_TRACE("B: eye on the +z camera plane between four camera samples (1/2, 1/2)");
-    expect_matches(camera_at(on_camera_plane({2, 1}, 0.5, 0.5)), "lightfield-teapot-between-samples");
-  }
-  {
-    SCOPED_TRACE("C: free orbit camera (azimuth 35, elevation 25, distance 3.2), slabs +x, +y, +z");
-    render::OrbitCamera c;
-    c.target = b.field.bounds.center();
-    c.azimuth_deg = 35;
-    c.elevation_deg = 25;
-    c.distance = 3.2;
-    expect_matches(c, "lightfield-teapot-orbit");
-  }
-}
+TEST(LightFieldImage, WoodSphereMatchesDirectShadingFromFiveCameras) { check_object("sphere", kDefault); }
+#else
+// 1280 x 720 viewports (lightfield_image_stress_test, label stress: `ctest --preset stress`).
+TEST(LightFieldImage, MarbleTeapotAt1280x720) { check_object("teapot", kFull); }
+
+TEST(LightFieldImage, WoodSphereAt1280x720) { check_object("sphere", kFull); }
+#endif
 
 }  // namespace

@@ -34,6 +34,20 @@ render::ViewScene lit_ball(const std::filesystem::path& dir) {
   return scene;
 }
 
+// A view of the ball in the BRDF mode.
+render::FrameView svbrdf_view() {
+  render::FrameView view;
+  view.camera.distance = 3.0;
+  view.modes = {render::DisplayMode::Svbrdf};
+  return view;
+}
+
+render::RendererOptions validated() {
+  render::RendererOptions options;
+  options.validation = true;
+  return options;
+}
+
 std::vector<render::SceneLight> distant_lights(int n) {
   std::vector<render::SceneLight> lights(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) lights[std::size_t(i)].direction = {0.1 * i, -1.0, -1.0};
@@ -42,13 +56,9 @@ std::vector<render::SceneLight> distant_lights(int n) {
 
 TEST(SvbrdfLights, LightsBeyondTheShadersLimitAreAWarningOnce) {
   const render::ViewScene scene = lit_ball(fresh_dir("svbrdf-lights"));
-  render::RendererOptions options;
-  options.validation = true;
-  render::Renderer renderer(options);
+  render::Renderer renderer(validated());
   renderer.load(scene);
-  render::FrameView view;
-  view.camera.distance = 3.0;
-  view.modes = {render::DisplayMode::Svbrdf};
+  render::FrameView view = svbrdf_view();
   ASSERT_EQ(renderer.shown_mode(0, view), render::DisplayMode::Svbrdf);
 
   view.lights = distant_lights(glsl::kSvbrdfMaxLights);  // all shown
@@ -80,13 +90,9 @@ TEST(SvbrdfLights, TooManySceneLightsAreOneWarning) {
   const render::ViewScene reloaded = render::load_view_scene(dir);
   scene.lights = reloaded.lights;
   ASSERT_EQ(scene.lights.size(), std::size_t(glsl::kSvbrdfMaxLights + 1));
-  render::RendererOptions options;
-  options.validation = true;
-  render::Renderer renderer(options);
+  render::Renderer renderer(validated());
   renderer.load(scene);
-  render::FrameView view;
-  view.camera.distance = 3.0;
-  view.modes = {render::DisplayMode::Svbrdf};
+  render::FrameView view = svbrdf_view();
   view.lights = scene.lights;  // what the viewer starts with
   renderer.render_offscreen(view, 32, 32);
   EXPECT_EQ(reloaded.warnings.size() + renderer.warnings().size(), 1u);
