@@ -30,7 +30,7 @@ if(TARGET render AND TARGET bake)
     LIBS render_test_support bake_lib bake_lightfield_acquisition LABELS lightfield)
   # The same at 1280 x 720 (a few minutes): on demand.
   shadebake_test(lightfield_image_stress_test SOURCES test_lightfield_image.cpp
-    LIBS render_test_support bake_lib bake_lightfield_acquisition LABELS "lightfield;stress" TIMEOUT 1800)
+    LIBS render_test_support bake_lib bake_lightfield_acquisition LABELS stress TIMEOUT 1800)
   target_compile_definitions(lightfield_image_stress_test PRIVATE SHADEBAKE_LIGHTFIELD_FULL_VIEWPORT)
   foreach(t lightfield_image_test lightfield_image_stress_test)
     target_compile_definitions(${t} PRIVATE BAKE_EXECUTABLE="$<TARGET_FILE:bake>")
