@@ -1,5 +1,5 @@
 #pragma once
-// Parametric patches over (u, v) in [0, 1]^2 and the surfaces of DESIGN.md: plane, sphere,
+// Parametric patches over (u, v) in [0, 1]^2 and the built-in surfaces: plane, sphere,
 // cylinder, torus and bicubic Bezier patches. Each gives P(u, v) (and its own exact N where a
 // closed form exists, else N = dPdu x dPdv oriented outward) as templates over the scalar type,
 // so a dual-number evaluation yields dPdu, dPdv and the derivatives of N exactly.

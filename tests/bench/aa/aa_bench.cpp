@@ -1,5 +1,5 @@
 // aa_bench: nanoseconds per operation for double, Interval and Affine at K = 8, 16, 32, and the
-// DESIGN.md target: a shader-like expression of about 20 operations (sqrt, sin, exp, a division)
+// project's target: a shader-like expression of about 20 operations (sqrt, sin, exp, a division)
 // evaluated over a box, in units of point samples, beside Boost.Interval, all in one run.
 // Every number is the median over repetitions of the thread's CPU time (CLOCK_THREAD_CPUTIME_ID:
 // robust against other processes on a shared machine). Usage: aa_bench [--quick] [--tsv]
@@ -252,7 +252,7 @@ int main(int argc, char** argv) {
     }
     std::printf("%-26s %10.1f %16.2f %14.4g\n", "Boost.Interval (transc_std)", t_boost, t_boost / t_point, w_boost);
   }
-  if (!tsv) std::printf("\ntargets (DESIGN.md): Affine <= 10 point samples, Interval <= 5\n");
+  if (!tsv) std::printf("\ntargets: Affine <= 10 point samples (the seed paper: 5-10), Interval <= 5\n");
   for (auto* c : ctxs) delete c;
   return 0;
 }
