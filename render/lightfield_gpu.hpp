@@ -20,8 +20,8 @@ struct LayeredImage {
 };
 
 struct LightFieldGpu {
-  LayeredImage values;                        // rgba16f or rgba32f, as stored
-  LayeredImage depths;                        // r16f
+  LayeredImage values;                        // rgba16f, rgba32f, BC1 or BC3 (sRGB), as stored
+  LayeredImage depths;                        // r16f, or BC4 with block-compressed values
   vk::raii::Sampler values_sampler{nullptr};  // bilinear, clamp to edge, no mips (the depths' too: gathered)
   Buffer table;                               // uniform: 2 + 7 * 6 vec4s
   std::uint32_t array_layers = 0;

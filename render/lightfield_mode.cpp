@@ -29,6 +29,22 @@ vk::raii::Sampler make_sampler(const VulkanContext& ctx, vk::Filter filter) {
                                                              .maxLod = 0.25f});
 }
 
+// The texture format of a container's values (BC layers upload as stored: tiles stay on block
+// boundaries because the image resolutions of a block-compressed container are multiples of 4).
+vk::Format value_format(lightfield::ValueFormat f) {
+  switch (f) {
+    case lightfield::ValueFormat::Rgba16f:
+      return vk::Format::eR16G16B16A16Sfloat;
+    case lightfield::ValueFormat::Rgba32f:
+      return vk::Format::eR32G32B32A32Sfloat;
+    case lightfield::ValueFormat::Bc1Srgb:
+      return vk::Format::eBc1RgbaSrgbBlock;
+    case lightfield::ValueFormat::Bc3Srgb:
+      return vk::Format::eBc3SrgbBlock;
+  }
+  throw std::runtime_error("light field: unknown value format");
+}
+
 // The slab table of lightfield_lookup.glsl.
 std::vector<float> slab_table(const lightfield::LightFieldHeader& h, const LightFieldGpu& gpu) {
   std::vector<float> t(4 * (2 + 7 * 6), 0.0f);
@@ -43,7 +59,9 @@ std::vector<float> slab_table(const lightfield::LightFieldHeader& h, const Light
     put(texel, float(v.x), float(v.y), float(v.z), float(w));
   };
   put(0, float(g.ns), float(g.nt), float(g.nu), float(g.nv));
-  put(1, float(gpu.tiles_x), float(gpu.tiles_y), float(gpu.tiles_x * gpu.tiles_y), 0.0f);
+  // w: 1 where the depths are BC4 codes (lf_decode_depth), 0 where they are stored as they are.
+  put(1, float(gpu.tiles_x), float(gpu.tiles_y), float(gpu.tiles_x * gpu.tiles_y),
+      lightfield::is_block_compressed(h.value_format) ? 1.0f : 0.0f);
   for (std::size_t k = 0; k < h.slabs.size(); ++k) {
     const lightfield::Slab& s = h.slabs[k].geometry;
     const int base = 2 + 7 * lightfield::default_slab_index(s.id);
@@ -68,7 +86,7 @@ namespace {
 // the blob as stored.
 template <class RegionOf>
 LayeredImage upload_layers(const VulkanContext& ctx, const lightfield::LightFieldFile& file, const LightFieldGpu& gpu,
-                           vk::Format format, std::size_t texel_bytes, RegionOf region_of) {
+                           vk::Format format, std::uint64_t layer_bytes, RegionOf region_of) {
   const lightfield::LightFieldHeader& h = file.header;
   const lightfield::SlabGrid& g = h.grid;
   const std::uint32_t tiles = gpu.tiles_x * gpu.tiles_y;
@@ -103,7 +121,6 @@ LayeredImage upload_layers(const VulkanContext& ctx, const lightfield::LightFiel
   Buffer staging = create_buffer(ctx, file.blob.size(), vk::BufferUsageFlagBits::eTransferSrc, true);
   std::memcpy(staging.mapped, file.blob.data(), file.blob.size());
   std::vector<vk::BufferImageCopy> copies;
-  const std::uint64_t layer_bytes = std::uint64_t(g.layer_texels()) * texel_bytes;
   for (std::size_t k = 0; k < h.slabs.size(); ++k)
     for (std::uint64_t l = 0; l < g.layers(); ++l) {
       const std::uint64_t camera_layer = k * g.layers() + l;
@@ -137,12 +154,19 @@ LightFieldGpu upload_lightfield(const VulkanContext& ctx, const lightfield::Ligh
                                 std::uint32_t max_array_layers) {
   const lightfield::LightFieldHeader& h = file.header;
   const lightfield::SlabGrid& g = h.grid;
-  const vk::Format format = h.value_format == lightfield::ValueFormat::Rgba16f ? vk::Format::eR16G16B16A16Sfloat
-                                                                               : vk::Format::eR32G32B32A32Sfloat;
-  const vk::FormatProperties props = ctx.physical.getFormatProperties(format);
-  if (!(props.optimalTilingFeatures & vk::FormatFeatureFlagBits::eSampledImageFilterLinear))
-    throw std::runtime_error("light field: the device cannot filter " + lightfield::to_string(h.value_format) +
-                             " textures");
+  const bool blocks = lightfield::is_block_compressed(h.value_format);
+  const vk::Format format = value_format(h.value_format);
+  const vk::Format depth_format = blocks ? vk::Format::eBc4UnormBlock : vk::Format::eR16Sfloat;
+  if (blocks && !ctx.block_compression)
+    throw std::runtime_error(
+        "light field: the device cannot sample block-compressed (BC) textures; bake with "
+        "--format rgba16f");
+  for (const vk::Format f : {format, depth_format}) {
+    const vk::FormatProperties props = ctx.physical.getFormatProperties(f);
+    if (!(props.optimalTilingFeatures & vk::FormatFeatureFlagBits::eSampledImageFilterLinear))
+      throw std::runtime_error("light field: the device cannot filter " + lightfield::to_string(h.value_format) +
+                               " textures");
+  }
   const std::uint64_t camera_layers = std::uint64_t(h.slabs.size()) * g.layers();
   const vk::PhysicalDeviceLimits& limits = ctx.properties.limits;
 
@@ -159,9 +183,9 @@ LightFieldGpu upload_lightfield(const VulkanContext& ctx, const lightfield::Ligh
   if (width > limits.maxImageDimension2D || height > limits.maxImageDimension2D)
     throw std::runtime_error("light field: " + std::to_string(camera_layers) + " layers of " + std::to_string(g.nu) +
                              "x" + std::to_string(g.nv) + " do not fit the device's textures");
-  gpu.values = upload_layers(ctx, file, gpu, format, lightfield::value_texel_bytes(h.value_format),
+  gpu.values = upload_layers(ctx, file, gpu, format, lightfield::value_layer_bytes(h.value_format, g),
                              [](const lightfield::SlabHeader& s) { return s.value; });
-  gpu.depths = upload_layers(ctx, file, gpu, vk::Format::eR16Sfloat, lightfield::kDepthTexelBytes,
+  gpu.depths = upload_layers(ctx, file, gpu, depth_format, lightfield::depth_layer_bytes(h.value_format, g),
                              [](const lightfield::SlabHeader& s) { return s.depth; });
   gpu.values_sampler = make_sampler(ctx, vk::Filter::eLinear);
 

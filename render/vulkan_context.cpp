@@ -181,6 +181,7 @@ VulkanContext::VulkanContext(const ContextOptions& options) {
       physical = d;
       queue_family = *family;
       properties = p;
+      block_compression = f10.textureCompressionBC == VK_TRUE;
     }
   }
   if (best_rank < 0)
@@ -200,7 +201,10 @@ VulkanContext::VulkanContext(const ContextOptions& options) {
       // Mandatory in Vulkan 1.3; glslang's SPIR-V 1.6 compute shaders (svbrdf_ward_test.comp)
       // declare their workgroup size with LocalSizeId, which needs it enabled.
       .maintenance4 = VK_TRUE};
-  const vk::PhysicalDeviceFeatures2 features{.pNext = &features13, .features = {.fragmentStoresAndAtomics = VK_TRUE}};
+  const vk::PhysicalDeviceFeatures2 features{
+      .pNext = &features13,
+      .features = {.textureCompressionBC = block_compression ? VK_TRUE : VK_FALSE,
+                   .fragmentStoresAndAtomics = VK_TRUE}};
   const vk::DeviceCreateInfo device_info{.pNext = &features,
                                          .queueCreateInfoCount = 1,
                                          .pQueueCreateInfos = &queue_info,

@@ -35,6 +35,7 @@ class VulkanContext {
   vk::raii::CommandPool command_pool{nullptr};
 
   vk::PhysicalDeviceProperties properties;
+  bool block_compression = false;  // textureCompressionBC enabled (the device has it): BC light fields
   std::vector<std::string> enabled_layers;
   bool validation = false;
 

@@ -8,7 +8,7 @@ packages=(
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
   glslang-tools glslang-dev spirv-tools
   libglfw3-dev libglm-dev
-  libopenimageio-dev openimageio-tools libimath-dev zlib1g-dev
+  libopenimageio-dev openimageio-tools libimath-dev zlib1g-dev libsquish-dev
   libtinygltf-dev
   libcli11-dev libeigen3-dev libtbb-dev nlohmann-json3-dev libimgui-dev
   libboost-dev libmpfr-dev libgmp-dev

@@ -17,7 +17,7 @@ namespace {
 std::uint64_t gpu_bytes(const LightFieldResolutionSettings& s, const std::array<int, 2>& camera,
                         const std::array<int, 2>& image) {
   return std::uint64_t(s.slabs) * std::uint64_t(camera[0]) * std::uint64_t(camera[1]) * std::uint64_t(image[0]) *
-         std::uint64_t(image[1]) * (s.value_bytes + lightfield::kDepthTexelBytes);
+         std::uint64_t(image[1]) * s.sample_bits / 8;
 }
 
 std::string mib(std::uint64_t bytes) {
@@ -44,7 +44,8 @@ LightFieldResolution light_field_resolution(const BakeObject& object, const Reso
     for (const lightfield::Slab& slab : lightfield::default_slabs(box))
       window = std::max({window, glm::length(slab.image.edge_a), glm::length(slab.image.edge_b)});
     r.resolvable = std::int64_t(std::ceil(window / cap.pixel_size)) + 1;
-    const int n = int(std::clamp<std::int64_t>(r.resolvable, 2, 16384));
+    const int m = std::max(1, s.image_multiple);
+    const int n = int(std::clamp<std::int64_t>((r.resolvable + m - 1) / m * m, std::max(2, m), 16384));
     r.image = {n, n};
     char buf[160];
     std::snprintf(buf, sizeof buf, "image plane %lld: windows up to %.4g wide, one sample per pixel of %.4g",
@@ -63,7 +64,9 @@ LightFieldResolution light_field_resolution(const BakeObject& object, const Reso
     r.budget_binds = true;
     const double per_image = double(s.budget_bytes) / double(gpu_bytes(s, r.camera, {1, 1}));
     const double scale = std::sqrt(per_image / (double(r.image[0]) * double(r.image[1])));
-    r.image = {std::max(2, int(std::floor(r.image[0] * scale))), std::max(2, int(std::floor(r.image[1] * scale)))};
+    const int m = std::max(1, s.image_multiple), least = std::max(2, m);
+    r.image = {std::max(least, int(std::floor(r.image[0] * scale)) / m * m),
+               std::max(least, int(std::floor(r.image[1] * scale)) / m * m)};
   }
   r.gpu_bytes = gpu_bytes(s, r.camera, r.image);
   r.reason = why + "; camera plane " + size_text(r.camera) + ", image plane " + size_text(r.image) + ", " +

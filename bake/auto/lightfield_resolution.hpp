@@ -8,7 +8,7 @@
 // one pixel there (the surface lies within the box, near the image plane; the depth-corrected lookup
 // reads the samples around where each camera sample's ray meets the surface).
 // The budget: the viewer holds a light field's values and depths on the GPU, slabs x Ns Nt x Nu Nv
-// samples of value_bytes + 2 bytes. When that exceeds the budget the camera plane is halved first,
+// samples of sample_bits (lightfield::gpu_bits_per_sample). When that exceeds the budget the camera plane is halved first,
 // down to min_camera (the lookup's depth correction makes the camera plane the cheaper one to
 // thin: measured on the demo teapot in bake/lightfield/README.md), then the image plane shrinks to
 // fit.
@@ -26,9 +26,10 @@ struct LightFieldResolutionSettings {
   std::array<int, 2> image{0, 0};     // the image plane wanted; 0: from the closest camera (else 64)
   int min_camera = 8;                 // the budget thins the camera plane down to this
   int slabs = 6;
-  std::uint64_t value_bytes = 8;              // per sample (rgba16f)
-  std::uint64_t budget_bytes = 128ull << 20;  // values and depths on the GPU, per object
-  int mesh_resolution = 16;                   // the proxy's tessellation (its box)
+  std::uint64_t sample_bits = 80;            // per sample on the GPU, values and depths (rgba16f + r16f)
+  int image_multiple = 1;                    // image resolutions a multiple of this (4: block compression)
+  std::uint64_t budget_bytes = 32ull << 20;  // values and depths on the GPU, per object
+  int mesh_resolution = 16;                  // the proxy's tessellation (its box)
 };
 
 struct LightFieldResolution {

@@ -154,8 +154,10 @@ void add_auto_options(CLI::App* cmd, AutoOptions& o) {
                   "Light field: image-plane samples N or NuxNv, or auto (default: one per pixel of the closest "
                   "camera, within the budget)");
   cmd->add_option("--lightfield-budget", o.light_field.budget_mib,
-                  "Light field: most MiB of values and depths on the GPU per object (default 128)")
+                  "Light field: most MiB of values and depths on the GPU per object (default 32)")
       ->check(CLI::Range(1.0, 65536.0));
+  cmd->add_option("--lightfield-format", o.light_field.format,
+                  "Light field: bc (block-compressed as the GPU decodes it, default), rgba16f or rgba32f");
   cmd->add_option("--lightfield-surface-res", o.light_field.surface_res,
                   "Light field: acquisition cells along s and t (default 32)")
       ->check(CLI::Range(1, 8192));
@@ -222,7 +224,14 @@ bake::Plan plan_auto(const AutoOptions& o) {
     lf_resolution.image = {static_cast<int>(img[0]), static_cast<int>(img[1])};
   }
   lf_resolution.budget_bytes = std::uint64_t(o.light_field.budget_mib * double(1 << 20));
-  lf_resolution.value_bytes = lightfield::value_texel_bytes(*lightfield::parse_value_format(light_field.format));
+  if (o.light_field.format != "bc" && o.light_field.format != "rgba16f" && o.light_field.format != "rgba32f")
+    bad_argument("--lightfield-format: expected bc, rgba16f or rgba32f, got \"" + o.light_field.format + "\"");
+  light_field.format = o.light_field.format;
+  // Block compression picks BC1 or BC3 after the acquisition: the budget counts BC3's 12 bits.
+  lf_resolution.sample_bits =
+      lightfield::gpu_bits_per_sample(light_field.format == "bc" ? lightfield::ValueFormat::Bc3Srgb
+                                                                 : *lightfield::parse_value_format(light_field.format));
+  lf_resolution.image_multiple = light_field.format == "bc" ? 4 : 1;
   lf_resolution.slabs = 6;
   lf_resolution.mesh_resolution = o.light_field.mesh_resolution;
   light_field.mesh_resolution = o.light_field.mesh_resolution;

@@ -40,8 +40,12 @@ struct AutoOptions {
     int view_res = 4;
     std::string camera_res = "16";
     std::string image_res = "auto";  // auto: one sample per pixel of the closest camera, within the budget
-    double budget_mib = 128;         // values and depths on the GPU, per object
-    int mesh_resolution = 16;        // quads per chart side of the tessellated proxy (`bake lightfield`'s default)
+    // Values and depths on the GPU, per object. 32 MiB: 8 x 8 x 240 x 240 block-compressed for the
+    // demo, as good as 128 MiB's 480 x 480 there and a quarter of the bake time
+    // (bake/lightfield/README.md, "Measured").
+    double budget_mib = 32;
+    std::string format = "bc";  // the container's sample format (bc: block-compressed)
+    int mesh_resolution = 16;   // quads per chart side of the tessellated proxy (`bake lightfield`'s default)
   } light_field;
   std::int64_t svbrdf_res = 128;
   bool quiet = false;

@@ -48,7 +48,9 @@ CLI::App* add_light_field_command(CLI::App& app, LightFieldOptions& o, int& exit
   cmd->add_option("--image-res", o.image_res, "Image-plane samples per slab, N or NuxNv (default 64)");
   cmd->add_option("--camera-distance", o.camera_distance, "Image plane to camera plane (default: the box diagonal)");
   cmd->add_option("--slabs", o.slabs, "Slabs to build, comma list of +x,-x,+y,-y,+z,-z (default: all six)");
-  cmd->add_option("--format", o.format, "Sample format: rgba16f (default) or rgba32f");
+  cmd->add_option("--format", o.format,
+                  "Sample format: rgba16f (default), rgba32f, or bc (block-compressed as the GPU decodes it: BC1 or "
+                  "BC3 values, BC4 depths; image resolutions multiples of 4)");
   cmd->add_option("--mesh-resolution", o.mesh_resolution,
                   "Quads per chart side when tessellating a parametric surface (default 16)")
       ->check(CLI::Range(1, 256));
@@ -81,7 +83,11 @@ LightFieldJob light_field_job(const LightFieldOptions& o) {
   s.image_res = parse_pair("--image-res", o.image_res, 2, 16384);
   if (o.camera_distance < 0 || !std::isfinite(o.camera_distance)) bad("--camera-distance: must be >= 0");
   s.camera_distance = o.camera_distance;
-  if (!lf::parse_value_format(o.format)) bad("--format: expected rgba16f or rgba32f, got \"" + o.format + "\"");
+  if (o.format != "bc" && o.format != "rgba16f" && o.format != "rgba32f")
+    bad("--format: expected rgba16f, rgba32f or bc, got \"" + o.format + "\"");
+  if (o.format == "bc" && (s.image_res[0] % 4 != 0 || s.image_res[1] % 4 != 0))
+    bad("--image-res: must be a multiple of 4 with --format bc (4x4 blocks), got " + std::to_string(s.image_res[0]) +
+        "x" + std::to_string(s.image_res[1]));
   s.format = o.format;
   if (!o.slabs.empty())
     for (const std::string& name : split_on(o.slabs, ',')) {

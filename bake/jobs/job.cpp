@@ -117,7 +117,9 @@ void check_settings(const LightFieldJob& s) {
   for (std::size_t k = 0; k < s.slabs.size(); ++k)
     if (std::find(s.slabs.begin() + static_cast<std::ptrdiff_t>(k) + 1, s.slabs.end(), s.slabs[k]) != s.slabs.end())
       bad("slabs: slab " + s.slabs[k] + " given twice");
-  one_of("format", s.format, {"rgba16f", "rgba32f"});
+  one_of("format", s.format, {"rgba16f", "rgba32f", "bc"});
+  if (s.format == "bc" && (s.image_res[0] % 4 != 0 || s.image_res[1] % 4 != 0))
+    bad("image_res: must be multiples of 4 with format bc (4x4 blocks)");
   in_range("mesh_resolution", s.mesh_resolution, 1, 256);
   if (!s.sheet_slab.empty()) {
     one_of("sheet_slab", s.sheet_slab, {"+x", "-x", "+y", "-y", "+z", "-z"});

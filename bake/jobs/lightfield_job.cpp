@@ -44,7 +44,9 @@ lf::LightFieldBakeOptions bake_options(const LightFieldJob& s, int threads) {
   a.threads = threads;
   b.resample.grid = lf::SlabGrid{s.camera_res[0], s.camera_res[1], s.image_res[0], s.image_res[1]};
   b.resample.camera_distance = s.camera_distance;
-  b.resample.value_format = *lf::parse_value_format(s.format);
+  // Block compression starts from exact floats: its change to each value is then all that R gains.
+  b.compress = s.format == "bc";
+  b.resample.value_format = b.compress ? lf::ValueFormat::Rgba32f : *lf::parse_value_format(s.format);
   for (const std::string& name : s.slabs) b.resample.slabs.push_back(*parse_slab(name));
   b.resample.estimate_interpolation = s.interpolation_estimate;
   b.acquire = s.arith != "ps";
@@ -89,6 +91,16 @@ int sheet_slab(const lf::LightField& field, const io::Camera& camera, const std:
   return k >= 0 ? k : 0;
 }
 
+void print_compression(const lf::LightFieldBake& b) {
+  if (const auto& c = b.stats.compression)
+    std::printf(
+        "  block compression: %s, %.1f MiB -> %.1f MiB on the GPU (%.1f:1), value change max %.4g, mean "
+        "%.4g (added to R), %.3f s\n",
+        lf::to_string(c->format).c_str(), double(c->bytes_before) / double(1 << 20),
+        double(c->bytes_after) / double(1 << 20), double(c->bytes_before) / double(c->bytes_after), c->max_value_change,
+        c->mean_value_change, c->seconds);
+}
+
 void print_summary(const LightFieldRunInfo& info, const lf::LightFieldBakeOptions& o, const lf::LightFieldBake& b) {
   const lf::LightFieldBakeStats& st = b.stats;
   const lf::SlabGrid& g = b.field.grid;
@@ -101,6 +113,7 @@ void print_summary(const LightFieldRunInfo& info, const lf::LightFieldBakeOption
         "hits)\n",
         info.footprint, st.resample.seconds, static_cast<unsigned long long>(st.resample.rays),
         static_cast<unsigned long long>(st.resample.hits));
+    print_compression(b);
     std::fflush(stdout);
     return;
   }
@@ -140,6 +153,7 @@ void print_summary(const LightFieldRunInfo& info, const lf::LightFieldBakeOption
         static_cast<unsigned long long>(c.covered), c.max_abs_error, c.mean_abs_error, c.rms_error, c.max_bound,
         c.mean_bound, static_cast<unsigned long long>(c.outside_bound));
   }
+  print_compression(b);
   std::fflush(stdout);
 }
 

@@ -65,6 +65,17 @@ io::OrderedJson light_field_stats_json(const LightFieldRunInfo& info, const lf::
   j["image_resolution"] = {g.nu, g.nv};
   j["camera_distance"] = bake.field.camera_distance;
   j["value_format"] = lf::to_string(bake.field.value_format);
+  if (const auto& c = bake.stats.compression) {
+    // The values and depths on the GPU before and after block compression, and what it changed.
+    j["compression"] = {{"format", lf::to_string(c->format)},
+                        {"blocks", c->blocks},
+                        {"gpu_bytes_before", c->bytes_before},
+                        {"gpu_bytes_after", c->bytes_after},
+                        {"ratio", c->bytes_after > 0 ? double(c->bytes_before) / double(c->bytes_after) : 0.0},
+                        {"max_value_change", c->max_value_change},
+                        {"mean_value_change", c->mean_value_change},
+                        {"seconds", c->seconds}};
+  }
 
   io::OrderedJson acq;
   acq["surface_resolution"] = a.surface_resolution;

@@ -3,21 +3,27 @@
 # fill slabs (bake_lightfield).
 find_package(Imath CONFIG REQUIRED)  # half floats (comes with libopenimageio-dev)
 find_package(ZLIB REQUIRED)          # CRC-32 of the container's blob
+# BC1/BC3 block compression (libsquish-dev; its pkg-config file names a wrong include folder).
+find_path(SQUISH_INCLUDE_DIR squish.h REQUIRED)
+find_library(SQUISH_LIBRARY squish REQUIRED)
 
 add_library(bake_lightfield_format STATIC
   slab_geometry.cpp
   container.cpp
+  block_compression.cpp
   quadrilinear.cpp)
 # Included as "lightfield/...", like the other bake modules (include root bake/).
 target_include_directories(bake_lightfield_format PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(bake_lightfield_format
   PUBLIC glm::glm nlohmann_json::nlohmann_json
-  PRIVATE Imath::Imath ZLIB::ZLIB project_options)
+  PRIVATE Imath::Imath ZLIB::ZLIB ${SQUISH_LIBRARY} project_options)
+target_include_directories(bake_lightfield_format PRIVATE ${SQUISH_INCLUDE_DIR})
 
 add_library(bake_lightfield STATIC
   triangle_mesh.cpp
   bvh.cpp
-  resample.cpp)
+  resample.cpp
+  compress_lightfield.cpp)
 target_link_libraries(bake_lightfield
   PUBLIC bake_lightfield_format surface
   PRIVATE TBB::tbb project_options)

@@ -1,5 +1,7 @@
 #include "lightfield/container.hpp"
 
+#include "lightfield/block_compression.hpp"
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -29,6 +31,16 @@ constexpr int kMaxResolution = 1 << 16;
 constexpr std::uint64_t kMaxSamplesPerSlab = 1ull << 36;
 
 std::uint64_t align_up(std::uint64_t x, std::uint64_t a) { return (x + a - 1) / a * a; }
+
+std::string error_format_of(ValueFormat f) { return is_block_compressed(f) ? "rg32f_block4" : "rg32f"; }
+std::string depth_format_of(ValueFormat f) { return is_block_compressed(f) ? "bc4" : "r16f"; }
+
+// Index of the block that holds sample (layer, k, l) in a block-compressed region, and of the
+// sample in its block.
+std::size_t block_of(const SlabGrid& g, std::size_t layer, int k, int l) {
+  return (layer * std::size_t(g.nv / kBlockSide) + std::size_t(l / kBlockSide)) * std::size_t(g.nu / kBlockSide) +
+         std::size_t(k / kBlockSide);
+}
 
 std::uint32_t crc32_of(std::span<const std::byte> data) {
   uLong crc = crc32(0L, Z_NULL, 0);
@@ -189,12 +201,19 @@ LightFieldHeader parse_header(const json& h) {
   if (get_string(h, "layer_order", "header") != "t_major") fail("layer_order must be \"t_major\"");
   const std::string value_format = get_string(h, "value_format", "header");
   const auto vf = parse_value_format(value_format);
-  if (!vf) fail("unknown value_format \"" + value_format + "\" (expected rgba16f or rgba32f)");
+  if (!vf) fail("unknown value_format \"" + value_format + "\" (expected rgba16f, rgba32f, bc1_srgb or bc3_srgb)");
   header.value_format = *vf;
+  const bool blocks = is_block_compressed(header.value_format);
+  if (blocks && (header.grid.nu % 4 != 0 || header.grid.nv % 4 != 0))
+    fail("image_resolution must be a multiple of 4 for " + value_format);
   const std::string error_format = get_string(h, "error_format", "header");
-  if (error_format != "rg32f") fail("unknown error_format \"" + error_format + "\" (expected rg32f)");
+  if (error_format != error_format_of(header.value_format))
+    fail("unknown error_format \"" + error_format + "\" (expected " + error_format_of(header.value_format) + " with " +
+         value_format + ")");
   const std::string depth_format = get_string(h, "depth_format", "header");
-  if (depth_format != "r16f") fail("unknown depth_format \"" + depth_format + "\" (expected r16f)");
+  if (depth_format != depth_format_of(header.value_format))
+    fail("unknown depth_format \"" + depth_format + "\" (expected " + depth_format_of(header.value_format) + " with " +
+         value_format + ")");
 
   const json& blob = member(h, "blob", "header");
   header.blob_size = get_u64(blob, "size", "blob");
@@ -206,9 +225,13 @@ LightFieldHeader parse_header(const json& h) {
 
   const json& slabs = member(h, "slabs", "header");
   if (!slabs.is_array() || slabs.empty() || slabs.size() > 6) fail("slabs must be an array of 1 to 6 slabs");
-  const std::uint64_t value_bytes = header.grid.samples() * value_texel_bytes(header.value_format);
-  const std::uint64_t error_bytes = header.grid.samples() * kErrorTexelBytes;
-  const std::uint64_t depth_bytes = header.grid.samples() * kDepthTexelBytes;
+  const std::uint64_t layers = header.grid.layers();
+  const std::uint64_t value_bytes = layers * value_layer_bytes(header.value_format, header.grid);
+  const std::uint64_t error_bytes = layers * error_layer_bytes(header.value_format, header.grid);
+  const std::uint64_t depth_bytes = layers * depth_layer_bytes(header.value_format, header.grid);
+  const std::uint64_t value_unit =
+      blocks ? value_block_bytes(header.value_format) : value_texel_bytes(header.value_format);
+  const std::uint64_t depth_unit = blocks ? kDepthBlockBytes : kDepthTexelBytes;
   std::vector<std::pair<ByteRange, std::string>> ranges;
   for (std::size_t i = 0; i < slabs.size(); ++i) {
     const std::string where = "slabs[" + std::to_string(i) + "]";
@@ -240,10 +263,9 @@ LightFieldHeader parse_header(const json& h) {
     if (slab.depth.size != depth_bytes)
       fail(where + ".depth.size is " + std::to_string(slab.depth.size) + ", the resolutions need " +
            std::to_string(depth_bytes));
-    if (slab.value.offset % value_texel_bytes(header.value_format) != 0)
-      fail(where + ".value.offset is not a multiple of the texel size");
+    if (slab.value.offset % value_unit != 0) fail(where + ".value.offset is not a multiple of the texel size");
     if (slab.error.offset % kErrorTexelBytes != 0) fail(where + ".error.offset is not a multiple of the texel size");
-    if (slab.depth.offset % kDepthTexelBytes != 0) fail(where + ".depth.offset is not a multiple of the texel size");
+    if (slab.depth.offset % depth_unit != 0) fail(where + ".depth.offset is not a multiple of the texel size");
     for (const auto& [range, label] : {std::pair{slab.value, where + ".value"}, std::pair{slab.error, where + ".error"},
                                        std::pair{slab.depth, where + ".depth"}}) {
       if (range.offset > header.blob_size || range.size > header.blob_size - range.offset)
@@ -263,15 +285,50 @@ LightFieldHeader parse_header(const json& h) {
 
 }  // namespace
 
-std::string to_string(ValueFormat format) { return format == ValueFormat::Rgba16f ? "rgba16f" : "rgba32f"; }
+std::string to_string(ValueFormat format) {
+  switch (format) {
+    case ValueFormat::Rgba16f:
+      return "rgba16f";
+    case ValueFormat::Rgba32f:
+      return "rgba32f";
+    case ValueFormat::Bc1Srgb:
+      return "bc1_srgb";
+    case ValueFormat::Bc3Srgb:
+      return "bc3_srgb";
+  }
+  return "?";
+}
 
 std::optional<ValueFormat> parse_value_format(const std::string& name) {
-  if (name == "rgba16f") return ValueFormat::Rgba16f;
-  if (name == "rgba32f") return ValueFormat::Rgba32f;
+  for (const ValueFormat f : {ValueFormat::Rgba16f, ValueFormat::Rgba32f, ValueFormat::Bc1Srgb, ValueFormat::Bc3Srgb})
+    if (name == to_string(f)) return f;
   return std::nullopt;
 }
 
+bool is_block_compressed(ValueFormat format) {
+  return format == ValueFormat::Bc1Srgb || format == ValueFormat::Bc3Srgb;
+}
+
 std::size_t value_texel_bytes(ValueFormat format) { return format == ValueFormat::Rgba16f ? 8 : 16; }
+
+std::size_t value_layer_bytes(ValueFormat format, const SlabGrid& g) {
+  if (is_block_compressed(format)) return g.layer_texels() / kBlockTexels * value_block_bytes(format);
+  return g.layer_texels() * value_texel_bytes(format);
+}
+std::size_t error_layer_bytes(ValueFormat format, const SlabGrid& g) {
+  return (is_block_compressed(format) ? g.layer_texels() / kBlockTexels : g.layer_texels()) * kErrorTexelBytes;
+}
+std::size_t depth_layer_bytes(ValueFormat format, const SlabGrid& g) {
+  if (is_block_compressed(format)) return g.layer_texels() / kBlockTexels * kDepthBlockBytes;
+  return g.layer_texels() * kDepthTexelBytes;
+}
+std::size_t gpu_bits_per_sample(ValueFormat format) {
+  const std::size_t depth_bits =
+      is_block_compressed(format) ? 8 * kDepthBlockBytes / kBlockTexels : 8 * kDepthTexelBytes;
+  const std::size_t value_bits =
+      is_block_compressed(format) ? 8 * value_block_bytes(format) / kBlockTexels : 8 * value_texel_bytes(format);
+  return value_bits + depth_bits;
+}
 
 float quantize_value(float x, ValueFormat format) {
   if (format == ValueFormat::Rgba32f) return x;
@@ -353,20 +410,31 @@ std::vector<std::byte> encode_lightfield(const LightField& field) {
   if (!field.bounds.valid() || !(field.camera_distance > 0.0) || !std::isfinite(field.camera_distance))
     throw std::invalid_argument("light field: invalid bounds or camera distance");
   const std::size_t n = g.samples();
-  const std::size_t value_bytes = n * value_texel_bytes(field.value_format);
-  const std::size_t error_bytes = n * kErrorTexelBytes;
-  const std::size_t depth_bytes = n * kDepthTexelBytes;
+  const bool blocks = is_block_compressed(field.value_format);
+  if (blocks && (g.nu % kBlockSide != 0 || g.nv % kBlockSide != 0))
+    throw std::invalid_argument("light field: " + to_string(field.value_format) +
+                                " needs image resolutions that are multiples of 4");
+  const std::size_t value_bytes = g.layers() * value_layer_bytes(field.value_format, g);
+  const std::size_t error_bytes = g.layers() * error_layer_bytes(field.value_format, g);
+  const std::size_t depth_bytes = g.layers() * depth_layer_bytes(field.value_format, g);
   for (const SlabSamples& slab : field.slabs) {
     const std::string name = "light field slab " + slab_name(slab.geometry.id);
     if (slab.value.size() != 4 * n || slab.error.size() != 2 * n || slab.depth.size() != n)
       throw std::invalid_argument(name + ": sample arrays do not match the resolutions");
-    for (float d : slab.depth)
-      if (!valid_depth(d))
-        throw std::invalid_argument(name + ": a depth is neither -1 nor a half in [0, 1] (depth_of first)");
-    for (float x : slab.value)
-      if (!std::isfinite(x) || quantize_value(x, field.value_format) != x)
-        throw std::invalid_argument(name + ": a value is not finite or not representable in " +
-                                    to_string(field.value_format) + " (quantize_value first)");
+    if (blocks) {
+      if (slab.value_blocks.size() != value_bytes || slab.depth_blocks.size() != depth_bytes)
+        throw std::invalid_argument(name +
+                                    ": the blocks do not match the resolutions "
+                                    "(compress_lightfield first)");
+    } else {
+      for (float d : slab.depth)
+        if (!valid_depth(d))
+          throw std::invalid_argument(name + ": a depth is neither -1 nor a half in [0, 1] (depth_of first)");
+      for (float x : slab.value)
+        if (!std::isfinite(x) || quantize_value(x, field.value_format) != x)
+          throw std::invalid_argument(name + ": a value is not finite or not representable in " +
+                                      to_string(field.value_format) + " (quantize_value first)");
+    }
     for (float e : slab.error)
       if (!std::isfinite(e) || e < 0.0f)
         throw std::invalid_argument(name + ": an error bound is negative or not finite");
@@ -389,18 +457,33 @@ std::vector<std::byte> encode_lightfield(const LightField& field) {
     const std::size_t error_offset = slab_count * value_bytes + si * error_bytes;
     const std::size_t depth_offset = slab_count * (value_bytes + error_bytes) + si * depth_bytes;
     std::byte* out = blob.data() + value_offset;
-    if (field.value_format == ValueFormat::Rgba16f) {
-      for (std::size_t i = 0; i < slab.value.size(); ++i) {
-        const std::uint16_t h = imath_float_to_half(slab.value[i]);
-        std::memcpy(out + 2 * i, &h, 2);
-      }
+    if (blocks) {
+      std::memcpy(out, slab.value_blocks.data(), value_bytes);
+      std::memcpy(blob.data() + depth_offset, slab.depth_blocks.data(), depth_bytes);
+      // One (R, G) pair per block: the largest of its samples.
+      std::vector<float> block_error(error_bytes / sizeof(float), 0.0f);
+      for (std::size_t layer = 0; layer < g.layers(); ++layer)
+        for (int l = 0; l < g.nv; ++l)
+          for (int k = 0; k < g.nu; ++k) {
+            const std::size_t b = block_of(g, layer, k, l), i = (layer * g.nv + l) * std::size_t(g.nu) + k;
+            block_error[2 * b] = std::max(block_error[2 * b], slab.error[2 * i]);
+            block_error[2 * b + 1] = std::max(block_error[2 * b + 1], slab.error[2 * i + 1]);
+          }
+      std::memcpy(blob.data() + error_offset, block_error.data(), error_bytes);
     } else {
-      std::memcpy(out, slab.value.data(), value_bytes);
-    }
-    std::memcpy(blob.data() + error_offset, slab.error.data(), error_bytes);
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::uint16_t h = imath_float_to_half(slab.depth[i]);
-      std::memcpy(blob.data() + depth_offset + 2 * i, &h, 2);
+      if (field.value_format == ValueFormat::Rgba16f) {
+        for (std::size_t i = 0; i < slab.value.size(); ++i) {
+          const std::uint16_t h = imath_float_to_half(slab.value[i]);
+          std::memcpy(out + 2 * i, &h, 2);
+        }
+      } else {
+        std::memcpy(out, slab.value.data(), value_bytes);
+      }
+      std::memcpy(blob.data() + error_offset, slab.error.data(), error_bytes);
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::uint16_t h = imath_float_to_half(slab.depth[i]);
+        std::memcpy(blob.data() + depth_offset + 2 * i, &h, 2);
+      }
     }
     const Slab& geo = slab.geometry;
     slabs.push_back(json{{"name", slab_name(geo.id)},
@@ -429,8 +512,8 @@ std::vector<std::byte> encode_lightfield(const LightField& field) {
                     {"sample_grid", "nodes"},
                     {"layer_order", "t_major"},
                     {"value_format", to_string(field.value_format)},
-                    {"error_format", "rg32f"},
-                    {"depth_format", "r16f"},
+                    {"error_format", error_format_of(field.value_format)},
+                    {"depth_format", depth_format_of(field.value_format)},
                     {"slabs", slabs},
                     {"blob", {{"size", blob.size()}, {"crc32", crc32_of(blob)}}},
                     {"stats", to_json(error_stats(field))},
@@ -486,6 +569,42 @@ LightFieldFile parse_lightfield(std::span<const std::byte> file, const std::stri
   }
 }
 
+namespace {
+
+// decode_lightfield's part for block-compressed slabs: the blocks kept, decoded into the samples,
+// each block's error pair repeated at its samples.
+void decode_blocks(const LightFieldFile& file, const SlabHeader& sh, ValueFormat format, const SlabGrid& g,
+                   const std::string& where, SlabSamples& slab) {
+  const auto values = file.bytes(sh.value), depths = file.bytes(sh.depth), errors = file.bytes(sh.error);
+  slab.value_blocks.assign(values.begin(), values.end());
+  slab.depth_blocks.assign(depths.begin(), depths.end());
+  std::vector<float> block_error(errors.size() / sizeof(float));
+  std::memcpy(block_error.data(), errors.data(), errors.size());
+  for (std::size_t b = 0; b < block_error.size(); ++b)
+    if (!std::isfinite(block_error[b]) || block_error[b] < 0.0f)
+      throw FormatError(where + ": block " + std::to_string(b / 2) + " has a negative or non-finite error bound");
+  const std::size_t vb = value_block_bytes(format), bx = std::size_t(g.nu / kBlockSide);
+  const std::size_t blocks = values.size() / vb;
+  for (std::size_t b = 0; b < blocks; ++b) {
+    float rgba[kBlockTexels][4], depth[kBlockTexels];
+    decode_value_block(values.data() + b * vb, format, rgba);
+    decode_depth_block(depths.data() + b * kDepthBlockBytes, depth);
+    const std::size_t per_layer = bx * std::size_t(g.nv / kBlockSide);
+    const std::size_t layer = b / per_layer, row = (b % per_layer) / bx, col = b % bx;
+    for (int y = 0; y < kBlockSide; ++y)
+      for (int x = 0; x < kBlockSide; ++x) {
+        const std::size_t i = (layer * g.nv + row * kBlockSide + y) * std::size_t(g.nu) + col * kBlockSide + x;
+        const int t = kBlockSide * y + x;
+        for (int c = 0; c < 4; ++c) slab.value[4 * i + c] = rgba[t][c];
+        slab.depth[i] = depth[t];
+        slab.error[2 * i] = block_error[2 * b];
+        slab.error[2 * i + 1] = block_error[2 * b + 1];
+      }
+  }
+}
+
+}  // namespace
+
 LightField decode_lightfield(const LightFieldFile& file, const std::string& name) {
   const LightFieldHeader& h = file.header;
   LightField field;
@@ -503,6 +622,11 @@ LightField decode_lightfield(const LightFieldFile& file, const std::string& name
     slab.error.resize(2 * n);
     slab.depth.resize(n);
     const auto values = file.bytes(sh.value);
+    if (is_block_compressed(h.value_format)) {
+      decode_blocks(file, sh, h.value_format, h.grid, where, slab);
+      field.slabs.push_back(std::move(slab));
+      continue;
+    }
     if (h.value_format == ValueFormat::Rgba16f) {
       for (std::size_t i = 0; i < 4 * n; ++i) {
         std::uint16_t bits;

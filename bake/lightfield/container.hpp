@@ -20,11 +20,15 @@
 //                                   interpolation covers the whole window
 //   "layer_order": "t_major"        layer of camera sample (i, j) = j * Ns + i
 //   "value_format": "rgba16f" or "rgba32f"   linear, premultiplied RGBA (A = opacity; 0 = transparent,
-//                                   what a ray that misses the model sees)
-//   "error_format": "rg32f"         per sample R = acquisition bound, G = interpolation estimate
+//                                   what a ray that misses the model sees); or block-compressed
+//                                   (block_compression.hpp): "bc1_srgb" or "bc3_srgb"
+//   "error_format": "rg32f"         per sample R = acquisition bound, G = interpolation estimate;
+//                   "rg32f_block4"  with block-compressed values: the largest R and G of each 4x4 block
 //   "depth_format": "r16f"          per sample where its ray first meets the mesh: the hit's
 //                                   coordinate along the slab's axis as a fraction of the box
-//                                   (0 at bounds.min, 1 at bounds.max), or -1 where it misses
+//                                   (0 at bounds.min, 1 at bounds.max), or -1 where it misses;
+//                   "bc4"           with block-compressed values (block_compression.hpp)
+//   The three go together: (rgba16f or rgba32f, rg32f, r16f) or (bc1_srgb or bc3_srgb, rg32f_block4, bc4).
 //   "slabs": [ one object per slab, at most one per (axis, sign):
 //     {"name": "+x", "axis": 0, "sign": 1,
 //      "camera_plane": {"origin": [..], "edge_s": [..], "edge_t": [..]},
@@ -48,7 +52,9 @@
 // R32G32B32A32_SFLOAT, Nu x Nv, Ns * Nt layers); the quadrilinear lookup is four bilinear taps on the
 // layers of the four camera samples around (s, t), blended (quadrilinear.hpp). The error region has
 // the same layout with two float components per texel (R32G32_SFLOAT), the depth region with one half
-// (R16_SFLOAT). The writer stores all value regions back to back in slab order, then all error
+// (R16_SFLOAT). Block-compressed light fields (Nu and Nv multiples of 4) store each layer as Nv / 4
+// rows of Nu / 4 blocks instead: values as BC1 or BC3 blocks, depths as BC4 blocks (both upload
+// unchanged), errors as one (R, G) float pair per block, the largest of its 16 samples. The writer stores all value regions back to back in slab order, then all error
 // regions, then all depth regions, so the values (and the depths) of every slab also upload as one
 // array texture with slab_index * Ns * Nt + layer layers. The depths let a lookup that knows where
 // its ray meets the surface use only the samples that see that surface (quadrilinear.hpp).
@@ -84,13 +90,23 @@ namespace lightfield {
 inline constexpr const char* kFormatName = "shadebake-lightfield";
 inline constexpr int kFormatVersion = 2;
 
-enum class ValueFormat { Rgba16f, Rgba32f };
+enum class ValueFormat { Rgba16f, Rgba32f, Bc1Srgb, Bc3Srgb };
 std::string to_string(ValueFormat format);
 std::optional<ValueFormat> parse_value_format(const std::string& name);
-std::size_t value_texel_bytes(ValueFormat format);
+bool is_block_compressed(ValueFormat format);
+std::size_t value_texel_bytes(ValueFormat format);  // rgba16f and rgba32f only
 inline constexpr std::size_t kErrorTexelBytes = 8;  // rg32f
 inline constexpr std::size_t kDepthTexelBytes = 2;  // r16f
 inline constexpr float kMissDepth = -1.0f;          // the depth of a ray that misses the mesh
+
+struct SlabGrid;
+// Bytes of one camera layer's region of each kind, as stored (and, values and depths, uploaded).
+std::size_t value_layer_bytes(ValueFormat format, const SlabGrid& grid);
+std::size_t error_layer_bytes(ValueFormat format, const SlabGrid& grid);
+std::size_t depth_layer_bytes(ValueFormat format, const SlabGrid& grid);
+// Bits per sample that the viewer holds on the GPU (values and depths): 80 or 144 uncompressed,
+// 8 (BC1 + BC4) or 12 (BC3 + BC4) compressed.
+std::size_t gpu_bits_per_sample(ValueFormat format);
 
 // The nearest number representable in `format` (round to nearest even), as stored in the file.
 float quantize_value(float x, ValueFormat format);
@@ -126,6 +142,10 @@ struct SlabSamples {
   std::vector<float> value;  // 4 per sample: RGBA, linear, premultiplied
   std::vector<float> error;  // 2 per sample: acquisition bound, interpolation estimate
   std::vector<float> depth;  // 1 per sample: depth_of its ray's first hit, or kMissDepth
+  // Block-compressed light fields only: the blocks as stored (value and depth regions); `value`
+  // and `depth` are then their decoding, and `error` holds each block's largest R and G at each
+  // of its samples (compress_lightfield makes them so; the file keeps one pair per block).
+  std::vector<std::byte> value_blocks, depth_blocks;
 
   float acquisition(std::size_t sample) const { return error[2 * sample]; }
   float interpolation(std::size_t sample) const { return error[2 * sample + 1]; }

@@ -103,6 +103,7 @@ LightFieldBake bake_light_field(const ShadingScene& scene, const LightFieldBakeO
     out.field = resample_into_slabs(bvh, direct, options.resample, &st.resample);
     st.unshaded_hits = unshaded.load();
     st.direct_fallbacks = st.resample.hits - st.unshaded_hits;
+    if (options.compress) st.compression = compress_lightfield(out.field);
     return out;
   }
   const int n = options.acquisition.surface_resolution;
@@ -155,8 +156,10 @@ LightFieldBake bake_light_field(const ShadingScene& scene, const LightFieldBakeO
   out.field = resample_into_slabs(bvh, hierarchical, ro, &st.resample);
   st.direct_fallbacks = fallbacks.load();
   st.unshaded_hits = unshaded.load();
+  // Compressed before the comparison below, which so also checks the raised bounds.
+  if (options.compress) st.compression = compress_lightfield(out.field);
 
-  // 4. Brute force on the same sample rays (no interpolation estimate: only the samples).
+  // 5. Brute force on the same sample rays (no interpolation estimate: only the samples).
   if (options.brute_force) {
     ResampleOptions bo = options.resample;
     bo.estimate_interpolation = false;

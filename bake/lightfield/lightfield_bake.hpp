@@ -7,7 +7,8 @@
 //   3. resampling into slabs (resample.hpp) with the acquisition as the radiance source: each
 //      sample gets the acquired value at (hit piece, s, t, view direction) and R = its bound plus
 //      the rounding to the value format; G estimates the interpolation error;
-//   4. brute force (optional): the same slabs with the shader evaluated directly for every
+//   4. block compression (optional, compress_lightfield.hpp);
+//   5. brute force (optional): the same slabs with the shader evaluated directly for every
 //      sample's ray, and the error of the hierarchical result against it.
 // Without the acquisition (`acquire` false) the slabs are that brute force itself: every sample's
 // ray shaded directly (point samples, R = the rounding only), no visibility pass, no comparison.
@@ -17,6 +18,7 @@
 #include <optional>
 
 #include "lightfield/acquisition.hpp"
+#include "lightfield/compress_lightfield.hpp"
 #include "lightfield/container.hpp"
 #include "lightfield/resample.hpp"
 #include "lightfield/shading_scene.hpp"
@@ -28,6 +30,7 @@ struct LightFieldBakeOptions {
   ResampleOptions resample;  // grid, camera distance, value format, which slabs
   bool acquire = true;       // false: no acquisition, every slab sample shaded directly
   bool brute_force = true;   // with the acquisition: also shade every sample directly and compare
+  bool compress = false;     // block-compress the slabs (resample.value_format should then be rgba32f)
 };
 
 // Hierarchical against brute force, over every slab sample (both with the same rays).
@@ -57,6 +60,7 @@ struct LightFieldBakeStats {
   bool brute_force_run = false;
   ResampleStats brute_force;
   BruteForceComparison comparison;
+  std::optional<CompressionStats> compression;
 
   double hierarchical_seconds() const { return visibility.seconds + acquisition_seconds + resample.seconds; }
 };

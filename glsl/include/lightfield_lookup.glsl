@@ -11,7 +11,8 @@
 // The slab table (a uniform block of vec4s, LF_TABLE_BINDING of the includer's set LF_SET, written by
 // render/lightfield_mode.cpp):
 //   texel 0: (Ns, Nt, Nu, Nv)
-//   texel 1: (tiles along x, tiles along y, camera layers per array layer, 0)
+//   texel 1: (tiles along x, tiles along y, camera layers per array layer, 1 if the depths are
+//            BC4 codes, else 0)
 //   per slab k in the order +x, -x, +y, -y, +z, -z, at 2 + 7 k:
 //     +0: (present (0 or 1), index of its first camera layer, depth tolerance, 0)
 //     +1: camera origin (w: the box's minimum along the slab's axis, where depth 0 lies)
@@ -19,10 +20,18 @@
 //     +4: image origin (w: 1 / the box's extent along the slab's axis)
 //     +5: edge_u (w: 1 / |edge_u|^2), +6: edge_v (w: 1 / |edge_v|^2)
 // Camera layer L = first + t_j * Ns + s_i lives in array layer L / T, tile L % T, the tile at
-// column (tile % tiles_x), row (tile / tiles_x), each tile Nu x Nv texels; the depths (R16F) are laid
-// out the same way in their own array texture.
+// column (tile % tiles_x), row (tile / tiles_x), each tile Nu x Nv texels; the depths (R16F, or BC4
+// beside block-compressed values) are laid out the same way in their own array texture.
 
 layout(std140, set = LF_SET, binding = LF_TABLE_BINDING) uniform LightFieldTable { vec4 lf_table[2 + 7 * 6]; };
+
+// Depths as stored to depths (bake/lightfield/block_compression.cpp, depth_from_unorm): a code
+// below half a step is a miss (-1), else 1 + 254 d.
+vec4 lf_decode_depth(vec4 stored, float coded) {
+  if (coded == 0.0) return stored;
+  const vec4 d = clamp((255.0 * stored - 1.0) / 254.0, 0.0, 1.0);
+  return mix(vec4(-1.0), d, greaterThanEqual(stored, vec4(0.5 / 255.0)));
+}
 
 // One axis of the lookup: the node below x (clamped to [0, 1]) and the weight of the one above.
 void lf_axis_tap(float x, int n, out int i0, out float w) {
@@ -91,7 +100,8 @@ vec4 lf_lookup_point(sampler2DArray values, sampler2DArray depths, vec3 eye, vec
       lf_axis_tap(q_uv.y, grid.w, l0, wv);
       corner[i] = ivec3(origin + ivec2(k0, l0), array_layer);
       filtered[i] = vec2(origin) + clamp(q_uv, 0.0, 1.0) * vec2(grid.zw - 1) + 0.5;
-      depth[i] = textureGather(depths, vec3((vec2(corner[i].xy) + 1.0) / size, float(array_layer)));
+      depth[i] = lf_decode_depth(textureGather(depths, vec3((vec2(corner[i].xy) + 1.0) / size, float(array_layer))),
+                                 lf_table[1].w);
       const float w_st = (di == 1 ? ws : 1.0 - ws) * (dj == 1 ? wt : 1.0 - wt);
       weight[i] = w_st * vec4((1.0 - wu) * wv, wu * wv, wu * (1.0 - wv), (1.0 - wu) * (1.0 - wv));
       const vec4 off = mix(vec4(1e30), abs(depth[i] - point_depth), greaterThan(weight[i], vec4(0.0)));

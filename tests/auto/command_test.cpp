@@ -89,12 +89,17 @@ TEST_F(AutoCommand, SkipsTheLightFieldOfAViewIndependentMaterialAndTheBrdfFitOfA
   EXPECT_EQ(lf["camera_resolution"], nlohmann::json::array({8, 8}));
   const int image = lf["image_resolution"][0].get<int>();
   EXPECT_GT(lf["resolvable_image_resolution"].get<int>(), image);
-  EXPECT_EQ(6ull * 8 * 8 * image * image * (8 + 2), lf["gpu_bytes"].get<std::uint64_t>());
-  EXPECT_GT(6ull * 8 * 8 * (image + 1) * (image + 1) * (8 + 2), 8u << 20);  // the largest that fits
+  // Block-compressed (the default): budgeted at BC3 + BC4's 12 bits a sample, image planes whole
+  // blocks; the largest multiple of 4 that fits.
+  EXPECT_EQ(image % 4, 0);
+  EXPECT_EQ(6ull * 8 * 8 * image * image * 12 / 8, lf["gpu_bytes"].get<std::uint64_t>());
+  EXPECT_GT(6ull * 8 * 8 * (image + 4) * (image + 4) * 12 / 8, 8u << 20);
   const nlohmann::json lf_stats = read_json(scene() / "teapot/lightfield/stats.json");
   EXPECT_EQ(lf_stats["camera_resolution"], lf["camera_resolution"]);
   EXPECT_EQ(lf_stats["image_resolution"], lf["image_resolution"]);
   EXPECT_EQ(lf_stats["acquisition"]["acquired"], false);
+  EXPECT_EQ(lf_stats["value_format"], "bc1_srgb");  // marble is opaque
+  EXPECT_EQ(lf_stats["compression"]["format"], "bc1_srgb");
 #endif
   const nlohmann::json manifest = read_json(scene() / "manifest.json");
   for (const auto& o : manifest["objects"])

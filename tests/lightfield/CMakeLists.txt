@@ -8,6 +8,7 @@ target_link_libraries(lightfield_test_meshes PUBLIC bake_lightfield TinyGLTF::Ti
 
 shadebake_test(lightfield_geometry_test SOURCES test_slab_geometry.cpp LIBS bake_lightfield_format LABELS lightfield)
 shadebake_test(lightfield_container_test SOURCES test_container.cpp LIBS bake_lightfield_format ZLIB::ZLIB Imath::Imath LABELS lightfield)
+shadebake_test(lightfield_block_compression_test SOURCES test_block_compression.cpp LIBS bake_lightfield LABELS lightfield)
 shadebake_test(lightfield_bvh_test SOURCES test_bvh.cpp LIBS lightfield_test_meshes LABELS lightfield)
 shadebake_test(lightfield_lookup_test SOURCES test_quadrilinear.cpp LIBS bake_lightfield_format LABELS lightfield)
 shadebake_test(lightfield_resample_test SOURCES test_resample.cpp LIBS lightfield_test_meshes TBB::tbb LABELS lightfield)

@@ -5,7 +5,9 @@
 // partly in front of the other (so that many lookups leave out samples that see the other sphere
 // or miss), whose radiance is a random colour per triangle (a worst case for filtering: neighbours
 // differ by up to 1). Also with the camera layers tiled (more layers than the device allows in one
-// array).
+// array), and block-compressed (BC1 values and BC4 depths, decoded by the texture unit against the
+// CPU's decoding of the same blocks: block_compression.hpp rounds the interpolated colours and
+// depths as llvmpipe does).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -16,6 +18,7 @@
 #include <glm/geometric.hpp>
 
 #include "lightfield/bvh.hpp"
+#include "lightfield/compress_lightfield.hpp"
 #include "lightfield/container.hpp"
 #include "lightfield/quadrilinear.hpp"
 #include "lightfield/resample.hpp"
@@ -34,9 +37,10 @@ RadianceSource random_colours(std::uint64_t seed) {
   };
 }
 
-LightField field_of(const Bvh& bvh, const std::vector<SlabId>& ids, ValueFormat format, std::uint64_t seed) {
+LightField field_of(const Bvh& bvh, const std::vector<SlabId>& ids, ValueFormat format, std::uint64_t seed,
+                    SlabGrid grid = SlabGrid{5, 4, 33, 29}) {
   ResampleOptions o;
-  o.grid = SlabGrid{5, 4, 33, 29};
+  o.grid = grid;
   o.value_format = format;
   o.slabs = ids;
   o.estimate_interpolation = false;
@@ -115,6 +119,16 @@ TEST(GlslLookup, GlslLookupEqualsCpuLookupWithTiledLayersAndFloatSamples) {
   const Bvh bvh(test::make_two_spheres());
   const std::vector<SlabId> some = {SlabId{0, -1}, SlabId{2, 1}, SlabId{1, 1}};
   expect_gpu_matches_cpu(bvh, field_of(bvh, some, ValueFormat::Rgba32f, 2), 20000, 16, 4);
+}
+
+TEST(GlslLookup, GlslLookupEqualsCpuLookupWithBlockCompressedSamples) {
+  const Bvh bvh(test::make_two_spheres());
+  const std::array<SlabId, 6> ids = all_slab_ids();
+  LightField field = field_of(bvh, {ids.begin(), ids.end()}, ValueFormat::Rgba32f, 3, SlabGrid{5, 4, 32, 28});
+  ASSERT_EQ(compress_lightfield(field).format, ValueFormat::Bc1Srgb);
+  expect_gpu_matches_cpu(bvh, field, 20000, 0, 1);
+  // And tiled: 120 layers, at most 32 per array.
+  expect_gpu_matches_cpu(bvh, field, 5000, 32, 4);
 }
 
 TEST(GlslLookup, TheComparisonDetectsAWrongLookup) {

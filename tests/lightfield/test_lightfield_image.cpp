@@ -12,11 +12,14 @@
 //   E: a free orbit camera off every camera plane (azimuth 35, elevation 25).
 // Each: silhouette IoU >= 0.98 (object pixels of the two images: the silhouette is the rasterised
 // proxy's) and a mean FLIP bound; a camera turned by 3 degrees is the control that the comparison
-// can fail. Slabs: all six, rgba16f, the teapot and the sphere tessellated with kMeshRes quads per
-// chart side (the proxy the viewer draws and the reference casts against). The default run renders
-// 256 x 256 from slabs of 16 x 16 x 128 x 128, mean FLIP <= 0.1; the `stress` test
-// (lightfield_image_stress_test) 1280 x 720 from 8 x 8 x 256 x 256 (what `bake auto` picks for the
-// demo within its budget), against the target mean FLIP <= 0.05.
+// can fail. Slabs: all six, block-compressed (--format bc, as `bake auto` bakes them), the teapot and
+// the sphere tessellated with kMeshRes quads per chart side (the proxy the viewer draws and the
+// reference casts against). What compression costs: the same planes in rgba16f, drawn from the same
+// cameras, and the compressed image's mean FLIP at most 0.01 above theirs (stress test only, at
+// 1280 x 720). The default run renders 256 x 256 from slabs of 16 x 16 x 128 x 128, mean FLIP
+// <= 0.1; the `stress` test (lightfield_image_stress_test) 1280 x 720 from 8 x 8 x 240 x 240 (what
+// `bake auto` picks for the demo within its default budget of 32 MiB), against the target mean
+// FLIP <= 0.05.
 // On failure: actual, reference, difference and FLIP images in the test case's own folder,
 // <build>/test-output/<case>/ (the failure message names it).
 #include "test_folder.hpp"
@@ -50,6 +53,9 @@ constexpr int kMeshRes = 8;
 struct Size {
   int width, height, camera_res, image_res;
   double max_flip;
+  // > 0: also bake the same planes in rgba16f and hold the compressed image's mean FLIP to at most
+  // this much above the rgba16f one's (what compression costs); 0: bc only.
+  double max_added_flip = 0;
 };
 #ifdef SHADEBAKE_SANITIZE
 // Sanitizer builds (bake and reference about 30 times slower): a smaller image and image plane.
@@ -57,9 +63,12 @@ constexpr Size kDefault{128, 128, 16, 64, 0.1};
 #else
 constexpr Size kDefault{256, 256, 16, 128, 0.1};
 #endif
+// The target for what compression may cost, at 1280 x 720 with the default run's planes
+// (stress: not met yet at every camera, bake/lightfield/README.md).
+constexpr Size kCompressionCost{1280, 720, 16, 128, 0.1, 0.01};
 // The target at the viewport, with the planes `bake auto` picks for the demo (8 x 8 camera
-// samples): not met yet at the closest camera (bake/lightfield/README.md, "Measured").
-constexpr Size kFull{1280, 720, 8, 256, 0.05};
+// samples; bake/lightfield/README.md, "Measured").
+constexpr Size kFull{1280, 720, 8, 240, 0.05};
 
 struct Baked {
   fs::path folder;  // <case>/demo
@@ -67,13 +76,13 @@ struct Baked {
   nlohmann::json stats;
 };
 
-Baked bake(const std::string& object, const Size& size) {
+Baked bake(const std::string& object, const Size& size, const std::string& format) {
   Baked r;
-  const fs::path out = test_support::test_case_folder() / "bake";
-  const ProcessResult p =
-      run_process({BAKE_EXECUTABLE, "lightfield", kDemo.string(), "--only", object, "--out", out.string(), "--quiet",
-                   "--arith", "ps", "--no-interpolation-estimate", "--mesh-resolution", std::to_string(kMeshRes),
-                   "--camera-res", std::to_string(size.camera_res), "--image-res", std::to_string(size.image_res)});
+  const fs::path out = test_support::test_case_folder() / ("bake-" + format);
+  const ProcessResult p = run_process(
+      {BAKE_EXECUTABLE, "lightfield", kDemo.string(), "--only", object, "--out", out.string(), "--quiet", "--arith",
+       "ps", "--no-interpolation-estimate", "--mesh-resolution", std::to_string(kMeshRes), "--camera-res",
+       std::to_string(size.camera_res), "--image-res", std::to_string(size.image_res), "--format", format});
   EXPECT_EQ(p.exit_code, 0) << p.describe();
   r.folder = out / "demo";
   r.field = lightfield::load_lightfield(r.folder / object / "lightfield" / "lightfield.sblf");
@@ -159,10 +168,19 @@ render::OrbitCamera camera_at(const glm::dvec3& eye, const glm::dvec3& target) {
 }
 
 void check_object(const std::string& object, const Size& size) {
-  const Baked b = bake(object, size);
+  const Baked b = bake(object, size, "bc");
+  const bool compare = size.max_added_flip > 0;
+  const Baked plain = compare ? bake(object, size, "rgba16f") : Baked{};
   ASSERT_EQ(b.field.grid, (lightfield::SlabGrid{size.camera_res, size.camera_res, size.image_res, size.image_res}));
   ASSERT_EQ(b.field.slabs.size(), 6u);
   ASSERT_EQ(b.stats["acquisition"]["acquired"], false);
+  ASSERT_EQ(b.field.value_format, lightfield::ValueFormat::Bc1Srgb);  // both materials are opaque
+  if (compare) ASSERT_EQ(plain.field.value_format, lightfield::ValueFormat::Rgba16f);
+  std::printf("%s: block compression %s, GPU bytes %.1f MiB -> %.1f MiB (%.1f:1)\n", object.c_str(),
+              b.stats["compression"]["format"].get<std::string>().c_str(),
+              b.stats["compression"]["gpu_bytes_before"].get<double>() / double(1 << 20),
+              b.stats["compression"]["gpu_bytes_after"].get<double>() / double(1 << 20),
+              b.stats["compression"]["ratio"].get<double>());
   const lightfield::ShadingScene scene = shading_scene(object, b.stats["footprint"].get<double>());
   const lightfield::Bvh bvh(scene.mesh);
   const glm::dvec3 centre = b.field.bounds.center();
@@ -217,6 +235,12 @@ void check_object(const std::string& object, const Size& size) {
     EXPECT_GT(wrong_flip, flip);
     std::printf("%s: mean FLIP %.4f, silhouette IoU %.4f (turned camera: FLIP %.4f, IoU %.4f)\n", name.c_str(), flip,
                 silhouette, wrong_flip, iou(object_pixels(actual), wrong.covered));
+    if (!compare) continue;
+    // What compression costs: the rgba16f light field of the same planes from the same camera.
+    const Rgba8 uncompressed = headless(plain.folder, test_support::test_case_folder() / (name + "-rgba16f.png"), args);
+    const double plain_flip = report_mean_flip(name + "-rgba16f", uncompressed, reference.image);
+    EXPECT_LE(flip, plain_flip + size.max_added_flip);
+    std::printf("%s: compressed %.4f, rgba16f %.4f, added %.4f\n", name.c_str(), flip, plain_flip, flip - plain_flip);
   }
 }
 
@@ -229,6 +253,10 @@ TEST(LightFieldImage, WoodSphereMatchesDirectShadingFromFiveCameras) { check_obj
 TEST(LightFieldImage, MarbleTeapotAt1280x720) { check_object("teapot", kFull); }
 
 TEST(LightFieldImage, WoodSphereAt1280x720) { check_object("sphere", kFull); }
+
+TEST(LightFieldImage, CompressionCostsTheMarbleTeapotAtMost001) { check_object("teapot", kCompressionCost); }
+
+TEST(LightFieldImage, CompressionCostsTheWoodSphereAtMost001) { check_object("sphere", kCompressionCost); }
 #endif
 
 }  // namespace

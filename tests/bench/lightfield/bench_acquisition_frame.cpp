@@ -10,7 +10,8 @@
 //
 //   lightfield_acquisition_bench [--shaders marble,wood] [--surface-res 32] [--view-res 4]
 //                                [--camera-res 8] [--image-res 48] [--frames 30] [--repeats 3]
-//                                [--frame-camera-res 16] [--frame-image-res 64] [--only-acquisition | --only-frame]
+//                                [--frame-camera-res 16] [--frame-image-res 64] [--frame-format bc]
+//                                [--only-acquisition | --only-frame]
 #include "lightfield_test_scene.hpp"
 #include "test_scenes.hpp"
 #include "viewer_process.hpp"
@@ -48,6 +49,7 @@ struct Settings {
   std::vector<std::string> shaders{"marble", "wood"};
   int surface_res = 32, view_res = 4, camera_res = 8, image_res = 48, frames = 30, repeats = 3;
   int frame_camera_res = 16, frame_image_res = 64;  // the light field of the frame-time runs
+  std::string frame_format = "bc";                  // its sample format (bake lightfield --format)
 };
 
 void acquisition_table(const Settings& s) {
@@ -93,10 +95,27 @@ void frame_time_table(const Settings& s) {
   const fs::path demo = fs::path(SHADEBAKE_SOURCE_DIR) / "assets" / "scenes" / "demo.json";
   const ProcessResult t = run_process({BAKE_EXECUTABLE, "texture", demo.string(), "--only", "teapot", "--out",
                                        out.string(), "--quiet", "--res", "256", "--arith", "ps", "--spp", "1"});
-  const ProcessResult l = run_process({BAKE_EXECUTABLE, "lightfield", demo.string(), "--only", "teapot", "--out",
-                                       out.string(), "--quiet", "--no-brute-force", "--surface-res", "8", "--view-res",
-                                       "1", "--camera-res", std::to_string(s.frame_camera_res), "--image-res",
-                                       std::to_string(s.frame_image_res), "--mesh-resolution", "8"});
+  const ProcessResult l = run_process({BAKE_EXECUTABLE,
+                                       "lightfield",
+                                       demo.string(),
+                                       "--only",
+                                       "teapot",
+                                       "--out",
+                                       out.string(),
+                                       "--quiet",
+                                       "--no-brute-force",
+                                       "--surface-res",
+                                       "8",
+                                       "--view-res",
+                                       "1",
+                                       "--camera-res",
+                                       std::to_string(s.frame_camera_res),
+                                       "--image-res",
+                                       std::to_string(s.frame_image_res),
+                                       "--mesh-resolution",
+                                       "8",
+                                       "--format",
+                                       s.frame_format});
   if (t.exit_code != 0 || l.exit_code != 0) {
     std::fprintf(stderr, "bake failed:\n%s\n%s\n", t.describe().c_str(), l.describe().c_str());
     return;
@@ -104,10 +123,11 @@ void frame_time_table(const Settings& s) {
   const fs::path scene = out / "demo";
   std::printf(
       "\nframe time at 1280x720, headless, 1 sample, demo camera, teapot only (texture 256x256 point-sampled; light "
-      "field: 6 slabs, camera %dx%d, image %dx%d, proxy mesh 8 x 8 quads per patch, acquired coarsely: frame time "
-      "depends on the slab sizes, not on how the samples were computed); median over %d frames, "
+      "field: 6 slabs, camera %dx%d, image %dx%d, %s, proxy mesh 8 x 8 quads per patch, acquired coarsely: frame "
+      "time depends on the slab sizes and format, not on how the samples were computed); median over %d frames, "
       "median of %d repeats, modes alternating\n",
-      s.frame_camera_res, s.frame_camera_res, s.frame_image_res, s.frame_image_res, s.frames, s.repeats);
+      s.frame_camera_res, s.frame_camera_res, s.frame_image_res, s.frame_image_res, s.frame_format.c_str(), s.frames,
+      s.repeats);
   std::vector<double> ms[2], cpu[2];
   std::string device;
   const char* modes[2] = {"texture", "lightfield"};
@@ -166,6 +186,8 @@ int main(int argc, char** argv) {
       s.frame_camera_res = std::atoi(argv[++i]);
     else if (a == "--frame-image-res" && has)
       s.frame_image_res = std::atoi(argv[++i]);
+    else if (a == "--frame-format" && has)
+      s.frame_format = argv[++i];
     else if (a == "--frames" && has)
       s.frames = std::max(1, std::atoi(argv[++i]));
     else if (a == "--repeats" && has)
@@ -178,8 +200,9 @@ int main(int argc, char** argv) {
       std::fprintf(
           stderr,
           "usage: lightfield_acquisition_bench [--shaders a,b] [--surface-res N] [--view-res N] [--camera-res N] "
-          "[--image-res N] [--frame-camera-res N] [--frame-image-res N] [--frames N] [--repeats N] [--only-acquisition "
-          "| --only-frame]\n");
+          "[--image-res N] [--frame-camera-res N] [--frame-image-res N] [--frame-format bc|rgba16f|rgba32f] [--frames "
+          "N] "
+          "[--repeats N] [--only-acquisition | --only-frame]\n");
       return 1;
     }
   }

@@ -24,6 +24,9 @@ add_link_options(-fsanitize=address,undefined)
 
 find_package(Imath CONFIG REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(TBB REQUIRED)  # make_lightfield_seed compresses a light field
+find_path(SQUISH_INCLUDE_DIR squish.h REQUIRED)
+find_library(SQUISH_LIBRARY squish REQUIRED)
 
 # The loaders' own sources, compiled here (the viewer's manifest reader needs the light-field
 # container, the viewer's images and its SVBRDF maps).
@@ -33,11 +36,13 @@ add_library(fuzz_loaders STATIC
   ${ROOT}/bake/io/scene.cpp ${ROOT}/bake/io/manifest.cpp ${ROOT}/bake/io/json_io.cpp ${ROOT}/bake/io/atomic_file.cpp
   ${ROOT}/bake/io/confined_path.cpp  # the glTF loaders and the viewer's manifest read paths through it
   ${ROOT}/bake/lightfield/container.cpp ${ROOT}/bake/lightfield/slab_geometry.cpp
+  ${ROOT}/bake/lightfield/block_compression.cpp
   ${ROOT}/render/gltf_model.cpp ${ROOT}/render/image.cpp ${ROOT}/render/view_scene.cpp
   ${ROOT}/render/baked_lightfield.cpp ${ROOT}/render/svbrdf_scene.cpp)
 target_include_directories(fuzz_loaders PUBLIC ${ROOT}/bake ${ROOT} ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(fuzz_loaders PUBLIC nlohmann_json::nlohmann_json glm::glm TinyGLTF::TinyGLTF PkgConfig::OIIO
-  Imath::Imath ZLIB::ZLIB)
+  Imath::Imath ZLIB::ZLIB ${SQUISH_LIBRARY})
+target_include_directories(fuzz_loaders PUBLIC ${SQUISH_INCLUDE_DIR})
 
 # One executable per loader entry (fuzz_entries.hpp): fuzz_<target>.
 foreach(pair gltf_bake:loadGltfBake gltf_viewer:loadGltfViewer scene:loadScene manifest_bake:loadManifestBake
@@ -51,6 +56,7 @@ foreach(pair gltf_bake:loadGltfBake gltf_viewer:loadGltfViewer scene:loadScene m
   target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
 endforeach()
 
-add_executable(make_lightfield_seed ${CMAKE_CURRENT_SOURCE_DIR}/../make_lightfield_seed.cpp)
-target_link_libraries(make_lightfield_seed PRIVATE fuzz_loaders)
+add_executable(make_lightfield_seed ${CMAKE_CURRENT_SOURCE_DIR}/../make_lightfield_seed.cpp
+  ${ROOT}/bake/lightfield/compress_lightfield.cpp)
+target_link_libraries(make_lightfield_seed PRIVATE fuzz_loaders TBB::tbb)
 target_link_options(make_lightfield_seed PRIVATE -fsanitize=fuzzer-no-link)
