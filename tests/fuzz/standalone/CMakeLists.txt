@@ -35,6 +35,8 @@ add_library(fuzz_loaders STATIC
   ${ROOT}/bake/surface/gltf_read.cpp
   ${ROOT}/bake/io/scene.cpp ${ROOT}/bake/io/manifest.cpp ${ROOT}/bake/io/json_io.cpp ${ROOT}/bake/io/atomic_file.cpp
   ${ROOT}/bake/io/confined_path.cpp  # the glTF loaders and the viewer's manifest read paths through it
+  ${ROOT}/bake/io/svbrdf_files.cpp ${ROOT}/bake/io/image_io.cpp ${ROOT}/bake/io/gltf_checks.cpp
+  ${ROOT}/bake/io/gltf_accessors.cpp ${ROOT}/bake/io/temporaries.cpp ${ROOT}/bake/io/write_faults.cpp
   ${ROOT}/bake/lightfield/container.cpp ${ROOT}/bake/lightfield/slab_geometry.cpp
   ${ROOT}/bake/lightfield/block_compression.cpp
   ${ROOT}/render/gltf_model.cpp ${ROOT}/render/image.cpp ${ROOT}/render/view_scene.cpp
@@ -45,8 +47,8 @@ target_link_libraries(fuzz_loaders PUBLIC nlohmann_json::nlohmann_json glm::glm 
 target_include_directories(fuzz_loaders PUBLIC ${SQUISH_INCLUDE_DIR})
 
 # One executable per loader entry (fuzz_entries.hpp): fuzz_<target>.
-foreach(pair gltf_bake:loadGltfBake gltf_viewer:loadGltfViewer scene:loadScene manifest_bake:loadManifestBake
-        manifest_viewer:loadManifestViewer lightfield:loadLightField)
+foreach(pair gltf_bake:load_gltf_bake gltf_viewer:load_gltf_viewer scene:load_scene manifest_bake:load_manifest_bake
+        manifest_viewer:load_manifest_viewer lightfield:load_light_field)
   string(REPLACE ":" ";" pair ${pair})
   list(GET pair 0 t)
   list(GET pair 1 entry)
