@@ -66,6 +66,7 @@ shadebake_glsl(composite_translucent.frag composite.frag TRANSLUCENT)
 set(GLSL_TABLE CHECKS)
 shadebake_glsl(lightfield_probe.comp lightfield_probe.comp)
 shadebake_glsl(svbrdf_ward_test.comp svbrdf_ward_test.comp)
+shadebake_glsl(svbrdf_renderman_test.comp svbrdf_ward_test.comp RENDERMAN)
 
 # spirv_table.cpp.in reads GLSL_FUNCTION, GLSL_TABLE_INCLUDES and GLSL_TABLE_ENTRIES.
 set(GLSL_FUNCTION spirv)

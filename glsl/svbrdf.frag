@@ -1,13 +1,14 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
-// Display mode "svbrdf": per pixel, the Ward/GMD texel of the parameter maps (bake/svbrdf/maps.hpp
-// "Evaluating a texel") under the frame's distant and point lights plus the ambient term.
+// Display mode "svbrdf": per pixel, the texel of the parameter maps (bake/svbrdf/maps.hpp
+// "Evaluating a texel"; its lobe model in the lobe map's alpha: Ward/GMD or RenderMan) under the frame's distant and point lights plus the ambient term.
 // The texel frame: N0 = the interpolated vertex normal, T0 = dP/ds from the screen-space
 // derivatives of position and texture coordinates (exact per triangle: both are affine over it),
 // made orthogonal to N0; B0 = N0 x T0. With the overlay on, the fit-error map as a heat map.
 #include "mesh_push.glsl"
 #include "svbrdf_bindings.glsl"
 #include "color.glsl"
+#include "renderman_lobe.glsl"
 #include "ward.glsl"
 
 layout(location = 0) in vec2 uv;
@@ -32,7 +33,8 @@ void main() {
   const vec4 ambient = texture(ambient_map, uv);
   const vec3 rho_d = texture(diffuse_map, uv).rgb;
   const vec3 rho_s = texture(specular_map, uv).rgb;
-  const vec3 lobe = texture(lobe_map, uv).xyz;
+  const vec4 lobe = texture(lobe_map, uv);
+  const bool renderman = lobe.w > 0.5;  // one model per material, so this branch is coherent
   vec3 n = texture(normal_map, uv).xyz;
   n = dot(n, n) > 0.0 ? normalize(n) : vec3(0.0, 0.0, 1.0);
   const WardFrame f = ward_frame(n, lobe.z);
@@ -50,7 +52,7 @@ void main() {
       l_world = normalize(l_world);
     }
     const vec3 l = vec3(dot(l_world, t0), dot(l_world, b0), dot(l_world, n0));
-    const vec2 terms = ward_terms(l, v, f, alpha_t, alpha_b);
+    const vec2 terms = renderman ? renderman_terms(l, v, n, alpha_t) : ward_terms(l, v, f, alpha_t, alpha_b);
     ci += colour * (rho_d * terms.x + rho_s * terms.y);
   }
   vec4 c = vec4(ci, ambient.a);  // Ci is premultiplied by Oi, like the shader's

@@ -9,8 +9,8 @@
 namespace bake {
 
 CLI::App* add_svbrdf_command(CLI::App& app, SvbrdfOptions& o, int& exit_code) {
-  CLI::App* cmd =
-      app.add_subcommand("svbrdf", "Fit objects as space-variant BRDFs (Lambert + anisotropic Ward per texel)");
+  CLI::App* cmd = app.add_subcommand(
+      "svbrdf", "Fit objects as space-variant BRDFs (Lambert + a RenderMan or anisotropic Ward lobe per texel)");
   add_object_options(*cmd, o.objects);
   cmd->add_option("--res", o.res, "Map resolution N or WxH (default 64; the scene's texture resolution is not used)");
   cmd->add_option("--dilate", o.dilate, "Texels to dilate beyond the UV charts (default: the scene's, else 4)")
@@ -50,6 +50,10 @@ CLI::App* add_svbrdf_command(CLI::App& app, SvbrdfOptions& o, int& exit_code) {
       ->check(CLI::Range(1.0, 90.0));
   cmd->add_option("--max-view-deg", o.fit.max_view_deg, "Largest view angle from the normal acquired (default 85)")
       ->check(CLI::Range(1.0, 90.0));
+  cmd->add_option("--lobe", o.fit.lobe,
+                  "Lobe model: renderman (RenderMan's specular() itself), ward (anisotropic Ward), or auto "
+                  "(default: whichever fits a sample of the texels better; bake/svbrdf/README.md)")
+      ->check(CLI::IsMember({"auto", "ward", "renderman"}));
   cmd->add_option("--tile", o.fit.tile, "Tile side for the parallel fit with warm starts (default 8)")
       ->check(CLI::Range(1, 1024));
   cmd->add_option("--threads", o.threads, "Worker threads (default: all cores)")->check(CLI::Range(0, 1024));

@@ -41,7 +41,7 @@ SvbrdfImages read_svbrdf_images(const SvbrdfPaths& paths) {
   SvbrdfImages maps;
   maps.diffuse = read_checked(paths.diffuse, 4, nullptr);
   maps.specular = read_checked(paths.specular, 3, &maps.diffuse);
-  maps.lobe = read_checked(paths.lobe, 3, &maps.diffuse);
+  maps.lobe = read_checked(paths.lobe, 4, &maps.diffuse);  // A: the lobe model (maps of version 2)
   maps.normal = read_checked(paths.normal, 3, &maps.diffuse);
   maps.ambient = read_checked(paths.ambient, 4, &maps.diffuse);
   maps.fit_error = read_checked(paths.fit_error, 1, &maps.diffuse);

@@ -24,13 +24,13 @@ struct SvbrdfPaths {
   static SvbrdfPaths in(const std::filesystem::path& folder);
 };
 
-// The maps as stored: diffuse RGBA (A: 1 = a fitted texel), specular RGB, lobe (alpha_t, alpha_b,
-// tangent angle), normal RGB, ambient RGBA (A: opacity), fit error Y.
+// The maps as stored: diffuse RGBA (A: 1 = a fitted texel), specular RGB, lobe RGBA (alpha_t,
+// alpha_b, tangent angle, lobe model), normal RGB, ambient RGBA (A: opacity), fit error Y.
 struct SvbrdfImages {
   Image diffuse, specular, lobe, normal, ambient, fit_error;
 };
 
-// Reads the six maps and checks that each is a file with its channel count (4, 3, 3, 3, 4, 1) and
+// Reads the six maps and checks that each is a file with its channel count (4, 3, 4, 3, 4, 1) and
 // that all have diffuse's size. Throws InputError with a one-line message naming the file.
 SvbrdfImages read_svbrdf_images(const SvbrdfPaths& paths);
 

@@ -18,7 +18,7 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(LightFieldJob, surface_res, view_res, toleran
                                    interpolation_estimate, sheet_slab, writes_model)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(SvbrdfJob, width, height, dilate, acquisition, tolerance, cells, sub_levels,
                                    texel_levels, texel_centre, uniform, texel_grid, weighting, relative_floor,
-                                   fit_cut_deg, max_view_deg, tile, symbols, mesh_resolution)
+                                   fit_cut_deg, max_view_deg, tile, symbols, mesh_resolution, lobe)
 
 namespace {
 
@@ -146,6 +146,7 @@ void check_settings(const SvbrdfJob& s) {
   in_range("tile", s.tile, 1, 1024);
   in_range("symbols", s.symbols, 8, 32);
   in_range("mesh_resolution", s.mesh_resolution, 1, 256);
+  one_of("lobe", s.lobe, {"auto", "ward", "renderman"});
 }
 
 io::OrderedJson job_json(const Job& job) {

@@ -91,6 +91,7 @@ struct SvbrdfJob {
   int tile = 8;
   int symbols = 24;
   int mesh_resolution = 16;
+  std::string lobe = "auto";  // ward, renderman, or auto: the model that fits a sample of texels better
 };
 
 using JobSettings = std::variant<TextureJob, LightFieldJob, SvbrdfJob>;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <optional>
 
 #include "scene/chart_coverage.hpp"
 #include "io/colour.hpp"
@@ -62,7 +63,8 @@ io::Image8 fit_error_png(const svbrdf::SvbrdfMaps& maps) {
 }
 
 nlohmann::json statistics(const BakeObject& object, const svbrdf::SvbrdfMaps& maps, const svbrdf::MapFitStats& s,
-                          const svbrdf::DirectionAcquisition& acquisition, const SvbrdfJob& o, std::int64_t dilated,
+                          const svbrdf::DirectionAcquisition& acquisition, const SvbrdfJob& o,
+                          const std::optional<svbrdf::LobeTrial>& trial, svbrdf::LobeModel lobe, std::int64_t dilated,
                           double seconds) {
   nlohmann::json j = svbrdf::map_statistics(maps);
   j["object"] = object.name;
@@ -84,6 +86,13 @@ nlohmann::json statistics(const BakeObject& object, const svbrdf::SvbrdfMaps& ma
       {"solver", "box-constrained Levenberg-Marquardt (bounded_lm.hpp), Eigen LDLT, AutoDiff Jacobians"},
       {"weighting", svbrdf::to_string(svbrdf::FitWeighting{o.weighting == "cos", o.fit_cut_deg, o.relative_floor})},
       {"warm_start", true},
+      {"lobe", svbrdf::lobe_model_name(lobe)},
+      {"lobe_choice", trial ? nlohmann::json{{"setting", "auto"},
+                                             {"texels", trial->texels},
+                                             {"ward_error", trial->ward_error},
+                                             {"renderman_error", trial->renderman_error},
+                                             {"seconds", trial->seconds}}
+                            : nlohmann::json{{"setting", o.lobe}}},
       {"tile", o.tile},
       {"lm_runs", s.lm_runs},
       {"lm_iterations", s.lm_iterations},
@@ -120,6 +129,13 @@ void run_svbrdf_job(const Job& job, const SvbrdfJob& s, const BakeObject& object
   mo.weighting.view_cosine = s.weighting == "cos";
   mo.weighting.relative_floor = s.relative_floor;
   mo.weighting.max_angle_deg = s.fit_cut_deg;
+  std::optional<svbrdf::LobeTrial> trial;
+  if (s.lobe == "auto") {
+    trial = svbrdf::choose_lobe_model(s.width, s.height, covered, texels, *acquisition, mo);
+    mo.fit.lobe = trial->chosen;
+  } else {
+    mo.fit.lobe = s.lobe == "ward" ? svbrdf::LobeModel::Ward : svbrdf::LobeModel::RenderMan;
+  }
   svbrdf::MapFitStats fit_stats;
   svbrdf::MapFitProgress progress;
   svbrdf::SvbrdfMaps maps;
@@ -132,7 +148,8 @@ void run_svbrdf_job(const Job& job, const SvbrdfJob& s, const BakeObject& object
     blend = blend || (maps.covered[k] && maps.opacity[k] < 1.0f - 1.0f / 1024.0f);
   const std::int64_t dilated = svbrdf::dilate(maps, s.dilate);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const nlohmann::json stats = statistics(object, maps, fit_stats, *acquisition, s, dilated, seconds);
+  const nlohmann::json stats =
+      statistics(object, maps, fit_stats, *acquisition, s, trial, mo.fit.lobe, dilated, seconds);
   // The object's folder is replaced whole: svbrdf/ new, the rest kept.
   io::StagedFolder stage(scene_folder / name, {"svbrdf"});
   const fs::path folder = stage.path() / "svbrdf";
@@ -148,9 +165,13 @@ void run_svbrdf_job(const Job& job, const SvbrdfJob& s, const BakeObject& object
   stage.commit();
 
   const auto& e = stats["fit_error"];
-  std::printf("%s: %s on %s, %dx%d, %s acquisition (%s), %s\n", name.c_str(), object.material->shader_name().c_str(),
-              object.model.c_str(), s.width, s.height, acquisition->name().c_str(), acquisition->setting().c_str(),
-              svbrdf::to_string(mo.weighting).c_str());
+  std::printf("%s: %s on %s, %dx%d, %s acquisition (%s), %s, %s lobe\n", name.c_str(),
+              object.material->shader_name().c_str(), object.model.c_str(), s.width, s.height,
+              acquisition->name().c_str(), acquisition->setting().c_str(), svbrdf::to_string(mo.weighting).c_str(),
+              svbrdf::lobe_model_name(mo.fit.lobe));
+  if (trial)
+    std::printf("  lobe chosen on %d texels: fit error ward %.4f, renderman %.4f (%.2f s)\n", trial->texels,
+                trial->ward_error, trial->renderman_error, trial->seconds);
   std::printf(
       "  %lld texels fitted, %lld skipped, %lld dilated; %.1f samples per texel, %llu area + %llu point "
       "evaluations\n",

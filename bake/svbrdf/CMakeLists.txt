@@ -1,10 +1,12 @@
 # bake_svbrdf: the space-variant BRDF product: the Ward/GMD model, the per-texel fit,
 # direction sampling and acquisition bookkeeping, parameter maps and their glTF approximation.
 add_library(bake_svbrdf STATIC
-  ward.cpp
+  brdf_params.cpp
   frame.cpp
   sample.cpp
   fit.cpp
+  fit_support.cpp
+  fit_renderman.cpp
   directions.cpp
   acquisition.cpp
   maps.cpp

@@ -1,5 +1,8 @@
 #include "svbrdf/fit.hpp"
 
+#include "svbrdf/fit_renderman.hpp"
+#include "svbrdf/fit_support.hpp"
+
 #include <unsupported/Eigen/AutoDiff>
 
 #include <algorithm>
@@ -27,29 +30,8 @@ constexpr int kQ = 9;      // normal slope along y
 constexpr int kPsi = 10;   // tangent angle
 constexpr int kLobe0 = 6;  // first of the 5 lobe unknowns (the AutoDiff derivatives)
 
-struct Packed {
-  V3<double> l, v;
-  Rgb y;
-  double w;
-};
-
-std::vector<Packed> pack(std::span<const BrdfSample> samples) {
-  if (samples.empty()) throw std::invalid_argument("svbrdf fit: no samples");
-  std::vector<Packed> out;
-  out.reserve(samples.size());
-  for (const BrdfSample& s : samples) {
-    if (!s.light.allFinite() || !s.view.allFinite() || !s.radiance.allFinite() || !std::isfinite(s.weight) ||
-        s.weight < 0.0)
-      throw std::invalid_argument("svbrdf fit: a sample holds a non-finite value or a negative weight");
-    out.push_back({to_v3(s.light), to_v3(s.view), s.radiance, s.weight});
-  }
-  return out;
-}
-
-V3<double> slope_normal(double p, double q) { return normalized(V3<double>{p, q, 1.0}); }
-
-WardParams params_from_x(const XVec& x) {
-  WardParams p;
+BrdfParams params_from_x(const XVec& x) {
+  BrdfParams p;
   for (int c = 0; c < 3; ++c) {
     p.specular[c] = x[kS0 + c];
     p.diffuse[c] = x[kD0 + c] * (1.0 - x[kS0 + c]);
@@ -83,14 +65,14 @@ XVec x_from(const Lobe& lobe, const Rgb& rho_d, const Rgb& rho_s) {
 
 class TexelProblem {
  public:
-  explicit TexelProblem(const std::vector<Packed>& samples) : samples_(samples) {}
+  explicit TexelProblem(const std::vector<PackedSample>& samples) : samples_(samples) {}
 
   double cost(const XVec& x) const {
     LobeFrame<double> f = lobe_frame(slope_normal(x[kP], x[kQ]), x[kPsi]);
     double at = std::exp(x[kLogAt]), ab = std::exp(x[kLogAb]);
-    WardParams p = params_from_x(x);
+    BrdfParams p = params_from_x(x);
     double sum = 0.0;
-    for (const Packed& k : samples_) {
+    for (const PackedSample& k : samples_) {
       WardTerms<double> t = ward_terms(k.l, k.v, f, at, ab);
       Rgb r = p.diffuse * t.diffuse + p.specular * t.specular - k.y;
       sum += k.w * r.square().sum();
@@ -103,12 +85,12 @@ class TexelProblem {
     AD p(x[kP], 5, 2), q(x[kQ], 5, 3), psi(x[kPsi], 5, 4);
     AD at = exp(log_at), ab = exp(log_ab);
     LobeFrame<AD> f = lobe_frame(normalized(V3<AD>{p, q, AD(1.0)}), psi);
-    WardParams params = params_from_x(x);
+    BrdfParams params = params_from_x(x);
     jtj.setZero();
     jtr.setZero();
     double sum = 0.0;
     XVec row;
-    for (const Packed& k : samples_) {
+    for (const PackedSample& k : samples_) {
       WardTerms<AD> t = ward_terms(k.l, k.v, f, at, ab);
       double d = t.diffuse.value(), s = t.specular.value();
       double sw = std::sqrt(k.w);
@@ -129,7 +111,7 @@ class TexelProblem {
   }
 
  private:
-  const std::vector<Packed>& samples_;
+  const std::vector<PackedSample>& samples_;
 };
 
 // Exact minimiser of sum w (a D + b S - y)^2 over the triangle a, b >= 0, a + b <= 1, from the
@@ -171,10 +153,10 @@ std::array<double, 2> solve_triangle(const Gram& g, double* cost_out) {
 }
 
 // Optimal albedos for a fixed lobe; returns 1/2 the weighted squared residual.
-double albedos_for(const std::vector<Packed>& samples, const LobeFrame<double>& f, double at, double ab, Rgb& rho_d,
-                   Rgb& rho_s) {
+double albedos_for(const std::vector<PackedSample>& samples, const LobeFrame<double>& f, double at, double ab,
+                   Rgb& rho_d, Rgb& rho_s) {
   std::array<Gram, 3> gram;
-  for (const Packed& k : samples) {
+  for (const PackedSample& k : samples) {
     WardTerms<double> t = ward_terms(k.l, k.v, f, at, ab);
     for (int c = 0; c < 3; ++c) {
       Gram& g = gram[c];
@@ -197,71 +179,21 @@ double albedos_for(const std::vector<Packed>& samples, const LobeFrame<double>& 
   return 0.5 * total;
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  return *mid;
-}
-
-// Robust diffuse-only linear fit Y ~ a . l (Huber IRLS); returns a (rho_d * n for a Lambertian).
-Vec3 robust_diffuse_fit(const std::vector<Packed>& samples) {
-  std::vector<double> robust(samples.size(), 1.0), residual(samples.size());
-  Vec3 a = Vec3::Zero();
-  for (int round = 0; round < 5; ++round) {
-    Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
-    Vec3 rhs = Vec3::Zero();
-    for (size_t k = 0; k < samples.size(); ++k) {
-      const Packed& s = samples[k];
-      if (!(s.l.z > 0.0)) continue;
-      Vec3 l(s.l.x, s.l.y, s.l.z);
-      double w = s.w * robust[k];
-      m += w * l * l.transpose();
-      rhs += w * l * s.y.mean();
-    }
-    Eigen::LDLT<Eigen::Matrix3d> ldlt(m);
-    if (ldlt.info() != Eigen::Success) break;
-    a = ldlt.solve(rhs);
-    if (!a.allFinite()) return Vec3::Zero();
-    for (size_t k = 0; k < samples.size(); ++k) {
-      const Packed& s = samples[k];
-      residual[k] = s.y.mean() - (a.x() * s.l.x + a.y() * s.l.y + a.z() * s.l.z);
-    }
-    std::vector<double> abs_res(residual.size());
-    for (size_t k = 0; k < residual.size(); ++k) abs_res[k] = std::abs(residual[k]);
-    double sigma = 1.4826 * median(abs_res);
-    if (!(sigma > 0.0)) break;
-    constexpr double kHuber = 1.345;
-    for (size_t k = 0; k < residual.size(); ++k) {
-      double r = std::abs(residual[k]) / sigma;
-      robust[k] = r <= kHuber ? 1.0 : kHuber / r;
-    }
-  }
-  return a;
-}
-
-// Slopes (p, q) of a normal guess, inside the box; nullopt-like flag for guesses below the horizon.
-bool slopes_of(const Vec3& n, double max_slope, double& p, double& q) {
-  if (!(n.z() > 1e-3) || !n.allFinite()) return false;
-  p = std::clamp(n.x() / n.z(), -max_slope, max_slope);
-  q = std::clamp(n.y() / n.z(), -max_slope, max_slope);
-  return true;
-}
-
 }  // namespace
 
-WardParams best_albedos(const WardParams& p, std::span<const BrdfSample> samples) {
-  std::vector<Packed> packed = pack(samples);
-  WardParams out = p;
+BrdfParams best_albedos(const BrdfParams& p, std::span<const BrdfSample> samples) {
+  std::vector<PackedSample> packed = pack_samples(samples);
+  BrdfParams out = p;
   albedos_for(packed, lobe_frame(p), p.alpha_t, p.alpha_b, out.diffuse, out.specular);
   return out;
 }
 
 FitResult fit_texel(std::span<const BrdfSample> samples, const FitOptions& options) {
-  std::vector<Packed> packed = pack(samples);
+  std::vector<PackedSample> packed = pack_samples(samples);
   if (!(options.min_roughness > 0.0) || !(options.max_roughness >= options.min_roughness) ||
       !(options.max_slope > 0.0) || options.lm_starts < 1 || options.warm_lm_starts < 0)
     throw std::invalid_argument("svbrdf fit: invalid options");
+  if (options.lobe == LobeModel::RenderMan) return fit_renderman_texel(packed, samples, options);
 
   // 1.-2. Normal guesses.
   std::vector<std::array<double, 2>> normals;
@@ -281,7 +213,7 @@ FitResult fit_texel(std::span<const BrdfSample> samples, const FitOptions& optio
     size_t brightest = 0, most_above = 0;
     double best_y = -INFINITY, best_excess = -INFINITY;
     for (size_t k = 0; k < packed.size(); ++k) {
-      const Packed& s = packed[k];
+      const PackedSample& s = packed[k];
       double y = s.y.mean();
       double nl = std::max(0.0, n_diffuse.x() * s.l.x + n_diffuse.y() * s.l.y + n_diffuse.z() * s.l.z);
       double excess = y - rho_guess * nl;
@@ -289,7 +221,7 @@ FitResult fit_texel(std::span<const BrdfSample> samples, const FitOptions& optio
       if (excess > best_excess) best_excess = excess, most_above = k;
     }
     for (size_t k : {most_above, brightest}) {
-      const Packed& s = packed[k];
+      const PackedSample& s = packed[k];
       Vec3 h(s.l.x + s.v.x, s.l.y + s.v.y, s.l.z + s.v.z);
       if (h.norm() > 1e-9) add_normal(h.normalized());
     }
@@ -355,7 +287,7 @@ FitResult fit_texel(std::span<const BrdfSample> samples, const FitOptions& optio
   double best_cost = INFINITY;
   XVec best_x;
   std::vector<XVec> initial;
-  if (const WardParams* w = options.warm_start) {
+  if (const BrdfParams* w = options.warm_start) {
     double p = 0.0, q = 0.0;
     slopes_of(w->normal, options.max_slope, p, q);
     Lobe lobe{std::clamp(w->alpha_t, options.min_roughness, options.max_roughness),

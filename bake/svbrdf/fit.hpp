@@ -1,4 +1,5 @@
-// The per-texel fit: weighted nonlinear least squares of the Ward model (ward.hpp) to samples.
+// The per-texel fit: weighted nonlinear least squares of one lobe model (brdf_params.hpp) to
+// samples. What follows is the Ward model's fit; the RenderMan model's is in fit_renderman.hpp.
 //
 // Unknowns (11): per channel c a diffuse share d_c and the specular albedo s_c = rho_s_c, both in
 // [0, 1], with rho_d_c = d_c * (1 - s_c). This reparameterisation turns "albedos in [0, 1] and
@@ -32,6 +33,7 @@
 namespace svbrdf {
 
 struct FitOptions {
+  LobeModel lobe = LobeModel::Ward;  // the model fitted
   double min_roughness = kMinRoughness;
   double max_roughness = kMaxRoughness;
   double max_slope = 2.0;  // |p|, |q| of the normal (p, q, 1)
@@ -40,12 +42,14 @@ struct FitOptions {
   // Warm start (a neighbouring texel's fit): Levenberg-Marquardt runs from it first, then from
   // only the best `warm_lm_starts` grid candidates (neighbours are usually alike, and when they are
   // not the grid still offers its best guess). Null: the cold start above.
-  const WardParams* warm_start = nullptr;
+  const BrdfParams* warm_start = nullptr;
   int warm_lm_starts = 1;
+  // RenderMan model: a warm start whose fit is within this relative RMS ends the texel's fit.
+  double good_enough = 1e-3;
 };
 
 struct FitResult {
-  WardParams params;       // canonical() form
+  BrdfParams params;       // canonical() form
   double fit_error = 0.0;  // relative_rms(params, samples)
   double cost = 0.0;       // 1/2 sum_k w_k sum_c r_kc^2 at params
   int candidates = 0;      // starting candidates scored
@@ -59,6 +63,6 @@ FitResult fit_texel(std::span<const BrdfSample> samples, const FitOptions& optio
 
 // The optimal albedos for a fixed lobe (frame and roughness in p): exact weighted least squares
 // per channel under rho_d, rho_s >= 0, rho_d + rho_s <= 1. Returns p with the albedos replaced.
-WardParams best_albedos(const WardParams& p, std::span<const BrdfSample> samples);
+BrdfParams best_albedos(const BrdfParams& p, std::span<const BrdfSample> samples);
 
 }  // namespace svbrdf

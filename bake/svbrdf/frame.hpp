@@ -9,7 +9,7 @@
 // N x T * w equals B0).
 #pragma once
 
-#include "svbrdf/ward.hpp"
+#include "svbrdf/brdf_params.hpp"
 
 #include <Eigen/Geometry>
 
@@ -36,7 +36,7 @@ class TexelFrame {
 };
 
 // Ci for world-space directions (l towards the light, v towards the eye).
-inline Rgb radiance_world(const WardParams& p, const TexelFrame& frame, const Vec3& l_world, const Vec3& v_world) {
+inline Rgb radiance_world(const BrdfParams& p, const TexelFrame& frame, const Vec3& l_world, const Vec3& v_world) {
   return radiance(p, frame.to_local(l_world), frame.to_local(v_world));
 }
 

@@ -9,9 +9,13 @@
 
 namespace svbrdf {
 
-GltfTexel to_gltf(const WardParams& p) {
+GltfTexel to_gltf(const BrdfParams& p) {
   GltfTexel g;
   double a_min = std::min(p.alpha_t, p.alpha_b), a_max = std::max(p.alpha_t, p.alpha_b);
+  if (p.lobe == LobeModel::RenderMan) {
+    // The usual match of a Blinn-Phong exponent e to a microfacet width: alpha = sqrt(2 / (e + 2)).
+    a_min = a_max = std::sqrt(2.0 / (1.0 / std::max(p.alpha_t, 1e-6) + 2.0));
+  }
   a_min = std::clamp(a_min, 0.0, 1.0);
   a_max = std::clamp(a_max, a_min, 1.0);
   g.roughness = std::sqrt(a_min);

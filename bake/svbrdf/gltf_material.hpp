@@ -2,7 +2,7 @@
 // metallic-roughness model with KHR_materials_anisotropy and KHR_materials_specular, so that any
 // glTF viewer shows something close to the BRDF maps.
 //
-// Per texel (ward.hpp parameters -> glTF):
+// Per texel (brdf_params.hpp parameters -> glTF):
 //   - metallic = 0: every texel is the dielectric BRDF, whose specular layer carries the lobe.
 //   - Roughness. The Ward exponent tan^2(th_h) (cos^2 / a_t^2 + sin^2 / a_b^2) is the Beckmann
 //     distribution's; glTF's GGX with the same alpha has the same peak density 1 / (pi alpha^2)
@@ -12,6 +12,10 @@
 //     a_max = max(a_t, a_b): roughness = sqrt(a_min), strength = sqrt((a_max - a_min) / (1 - a_min)),
 //     and the anisotropy direction is the Ward axis of the larger roughness: angle psi if
 //     a_t >= a_b, else psi + pi/2 (from the mesh tangent, counter-clockwise about the normal).
+//     RenderMan texels (brdf_params.hpp): isotropic, alpha = sqrt(2 / (e + 2)) for the exponent
+//     e = 1 / roughness (the usual Blinn-Phong to microfacet match); their rho_s is taken as F0
+//     like Ward's, which is rough: the RenderMan lobe is not normalised. Only approximate, as
+//     the copy is meant to be; the viewer's BRDF mode shows the model itself.
 //   - Specular colour. The lobe's albedo is close to rho_s for every incidence (the GMD bound);
 //     glTF's specular layer reflects about F0 at normal incidence, rising to 1 at grazing
 //     (Schlick; the Ward lobe has no Fresnel rise: the largest deviation, at grazing angles).
@@ -50,7 +54,7 @@ struct GltfTexel {
   Vec3 normal = Vec3::UnitZ();       // tangent space
 };
 
-GltfTexel to_gltf(const WardParams& p);
+GltfTexel to_gltf(const BrdfParams& p);
 
 // glTF's anisotropic GGX roughness pair (along the anisotropy direction, across it) for a texel,
 // from the glTF parameters (KHR_materials_anisotropy: a_t = mix(r^2, 1, s^2), a_b = r^2).

@@ -28,36 +28,45 @@ struct TileStats {
   std::uint64_t non_finite = 0;
 };
 
+// A texel's samples as the fit weighs them and as the fit error weighs them (dropping non-finite
+// ones); false where the texel cannot be fitted.
+bool texel_samples(const TexelFactory& texels, int i, int j, const DirectionAcquisition& acquisition,
+                   const MapFitOptions& options, std::unique_ptr<TexelProbe>& probe, std::vector<BrdfSample>& fit,
+                   std::vector<BrdfSample>& all, AcquisitionCounters& counters, std::uint64_t& non_finite) {
+  try {
+    probe = texels(i, j);
+  } catch (const std::invalid_argument&) {
+    return false;
+  }
+  fit = acquisition.acquire(*probe, counters);
+  const std::size_t before = fit.size();
+  std::erase_if(fit, [](const BrdfSample& s) { return !s.radiance.allFinite(); });
+  non_finite += before - fit.size();
+  // The map's fit error is the relative RMS over all acquired samples (with the view cosine when
+  // chosen), whatever the fit itself emphasised (cut, relative residuals): one meaning for every map.
+  all = fit;
+  apply_fit_weighting(all, error_weighting(options.weighting));
+  apply_fit_weighting(fit, options.weighting);
+  return !fit.empty();
+}
+
 void fit_tile(int i0, int j0, int i1, int j1, const std::vector<std::uint8_t>& covered, const TexelFactory& texels,
               const DirectionAcquisition& acquisition, const MapFitOptions& options, SvbrdfMaps& maps, TileStats& ts,
               MapFitProgress* progress) {
   bool have_previous = false;
-  WardParams previous;
+  BrdfParams previous;
   for (int j = j0; j < j1; ++j)
     for (int i = i0; i < i1; ++i) {
       const std::size_t k = maps.index(i, j);
       if (!covered[k]) continue;
       std::unique_ptr<TexelProbe> probe;
-      try {
-        probe = texels(i, j);
-      } catch (const std::invalid_argument&) {
-        ++ts.skipped;
-        continue;
-      }
+      std::vector<BrdfSample> samples, all;
       AcquisitionCounters counters;
-      std::vector<BrdfSample> samples = acquisition.acquire(*probe, counters);
+      const bool usable =
+          texel_samples(texels, i, j, acquisition, options, probe, samples, all, counters, ts.non_finite);
       ts.acquisition += counters;
       ts.area_max = std::max(ts.area_max, counters.area_evaluations);
-      const std::size_t before = samples.size();
-      std::erase_if(samples, [](const BrdfSample& s) { return !s.radiance.allFinite(); });
-      ts.non_finite += before - samples.size();
-      // The map's fit error is the relative RMS over all acquired samples (with the view cosine
-      // when chosen), whatever the fit itself emphasised (cut, relative residuals): one meaning
-      // for every map.
-      std::vector<BrdfSample> all = samples;
-      apply_fit_weighting(all, error_weighting(options.weighting));
-      apply_fit_weighting(samples, options.weighting);
-      if (samples.empty()) {
+      if (!usable) {
         ++ts.skipped;
         continue;
       }
@@ -81,6 +90,53 @@ void fit_tile(int i0, int j0, int i1, int j1, const std::vector<std::uint8_t>& c
 }
 
 }  // namespace
+
+LobeTrial choose_lobe_model(int width, int height, const std::vector<std::uint8_t>& covered, const TexelFactory& texels,
+                            const DirectionAcquisition& acquisition, const MapFitOptions& options, int trial_texels) {
+  const auto start = Clock::now();
+  std::vector<std::pair<int, int>> cells;
+  for (int j = 0; j < height; ++j)
+    for (int i = 0; i < width; ++i)
+      if (covered[static_cast<std::size_t>(j) * width + i]) cells.emplace_back(i, j);
+  std::vector<std::pair<int, int>> picked;
+  const std::size_t n = std::min<std::size_t>(cells.size(), static_cast<std::size_t>(std::max(trial_texels, 1)));
+  for (std::size_t k = 0; k < n; ++k) picked.push_back(cells[(2 * k + 1) * cells.size() / (2 * n)]);
+  std::vector<double> ward(picked.size(), -1.0), renderman(picked.size(), -1.0);
+  const int threads = options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
+  tbb::task_arena arena(threads);
+  arena.execute([&] {
+    tbb::parallel_for(std::size_t(0), picked.size(), [&](std::size_t k) {
+      std::unique_ptr<TexelProbe> probe;
+      std::vector<BrdfSample> fit, all;
+      AcquisitionCounters counters;
+      std::uint64_t non_finite = 0;
+      if (!texel_samples(texels, picked[k].first, picked[k].second, acquisition, options, probe, fit, all, counters,
+                         non_finite))
+        return;
+      for (const LobeModel m : {LobeModel::Ward, LobeModel::RenderMan}) {
+        FitOptions fo = options.fit;
+        fo.lobe = m;
+        fo.warm_start = nullptr;
+        const FitResult r = fit_texel(fit, fo);
+        (m == LobeModel::Ward ? ward : renderman)[k] = relative_rms(r.params, all);
+      }
+    });
+  });
+  LobeTrial trial;
+  for (std::size_t k = 0; k < picked.size(); ++k) {
+    if (ward[k] < 0.0 || !std::isfinite(ward[k]) || !std::isfinite(renderman[k])) continue;
+    trial.ward_error += ward[k];
+    trial.renderman_error += renderman[k];
+    ++trial.texels;
+  }
+  if (trial.texels > 0) {
+    trial.ward_error /= trial.texels;
+    trial.renderman_error /= trial.texels;
+  }
+  trial.chosen = trial.renderman_error <= trial.ward_error ? LobeModel::RenderMan : LobeModel::Ward;
+  trial.seconds = since(start);
+  return trial;
+}
 
 SvbrdfMaps fit_map(int width, int height, const std::vector<std::uint8_t>& covered, const TexelFactory& texels,
                    const DirectionAcquisition& acquisition, const MapFitOptions& options, MapFitStats& stats,

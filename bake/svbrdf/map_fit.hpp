@@ -60,6 +60,20 @@ SvbrdfMaps fit_map(int width, int height, const std::vector<std::uint8_t>& cover
                    const DirectionAcquisition& acquisition, const MapFitOptions& options, MapFitStats& stats,
                    MapFitProgress* progress = nullptr);
 
+// The lobe model for a whole map (`--lobe auto`): a sample of covered texels (up to `texels`,
+// evenly spread over the covered ones in row order) is acquired and fitted with each model, cold
+// started; the model whose mean fit error (maps' definition: over all acquired samples) is lower
+// wins, RenderMan on a tie (it is cheaper to fit and to display). Deterministic.
+struct LobeTrial {
+  LobeModel chosen = LobeModel::RenderMan;
+  int texels = 0;
+  double ward_error = 0.0, renderman_error = 0.0;  // mean fit error over the sampled texels
+  double seconds = 0.0;                            // wall time of the trial
+};
+LobeTrial choose_lobe_model(int width, int height, const std::vector<std::uint8_t>& covered, const TexelFactory& texels,
+                            const DirectionAcquisition& acquisition, const MapFitOptions& options,
+                            int trial_texels = 48);
+
 // Grows the maps `rings` texels beyond the fitted texels: an unfilled texel next to filled ones
 // (8-neighbourhood) takes all parameters, ambient and opacity of the filled neighbour with the
 // lowest fit error (ties: the first in a fixed neighbour order). Parameters are copied, not

@@ -1,14 +1,16 @@
 // The SVBRDF product on disk: per-texel Ward/GMD parameter maps, the fit-error map, statistics.
 //
-// Format (version 1). One folder per object, beside its texture/ folder:
+// Format (version 2; version 1 had no lobe model and a 3-channel lobe.exr). One folder per object, beside its texture/ folder:
 //
 //   out/<scene>/<object>/svbrdf/
 //     diffuse.exr    RGBA float32  RGB = rho_d (diffuse albedo, linear), A = coverage: 1 where the
 //                                  texel lies in a UV chart and was fitted, 0 elsewhere
 //     specular.exr   RGB  float32  rho_s (specular albedo of the lobe, linear)
-//     lobe.exr       RGB  float32  R = a_t (roughness along the lobe tangent), G = a_b (along
+//     lobe.exr       RGBA float32  A = the lobe model (brdf_params.hpp: 0 = Ward, 1 = RenderMan).
+//                                  Ward: R = a_t (roughness along the lobe tangent), G = a_b (along
 //                                  the bitangent), B = psi, the tangent angle in radians, in the
-//                                  canonical range (-pi/4, pi/4] (ward.hpp: canonical())
+//                                  canonical range (-pi/4, pi/4] (canonical()). RenderMan: R = G =
+//                                  the roughness (lobe pow(n.h, 1 / roughness)), B = 0
 //     normal.exr     RGB  float32  the lobe normal n, unit, in the texel reference frame
 //                                  (T0, B0, N0) of frame.hpp (z > 0; not encoded to [0, 1])
 //     ambient.exr    RGBA float32  RGB = the shader's Ci under an ambient light of intensity 1
@@ -32,8 +34,8 @@
 //
 // Evaluating a texel (the viewer's BRDF mode does the same per pixel): rebuild the reference frame
 // from the mesh's interpolated normal N0 and tangent T0 = dP/ds (B0 = N0 x T0), turn n into world
-// space, build t from psi as ward.hpp's lobe_frame() does, and evaluate ward.hpp's Ci for each
-// distant light (Ci scales with the light's intensity and colour); add the ambient light's
+// space, build t from psi as ward.hpp's lobe_frame() does (Ward texels), and evaluate the texel's
+// model's Ci (brdf_params.hpp: radiance) for each distant light (Ci scales with the light's intensity and colour); add the ambient light's
 // intensity * colour * ambient.rgb. Ci is premultiplied by Oi like RenderMan's (and the texture
 // product's): blend with ambient.a as premultiplied alpha.
 //
@@ -45,7 +47,7 @@
 #pragma once
 
 #include "io/svbrdf_files.hpp"
-#include "svbrdf/ward.hpp"
+#include "svbrdf/brdf_params.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -56,11 +58,11 @@
 namespace svbrdf {
 
 inline constexpr const char* kSvbrdfFormat = "shadebake-svbrdf";
-inline constexpr int kSvbrdfVersion = 1;
+inline constexpr int kSvbrdfVersion = 2;
 
 struct SvbrdfMaps {
   int width = 0, height = 0;
-  std::vector<WardParams> params;     // row-major, row 0 = top (t = 0)
+  std::vector<BrdfParams> params;     // row-major, row 0 = top (t = 0)
   std::vector<Rgb> ambient;           // Ci under an ambient light of intensity 1 alone
   std::vector<float> opacity;         // Oi
   std::vector<float> fit_error;       // per texel, 0 where not covered
@@ -69,7 +71,7 @@ struct SvbrdfMaps {
   SvbrdfMaps() = default;
   SvbrdfMaps(int width, int height);  // all texels neutral and uncovered
   std::size_t index(int i, int j) const { return static_cast<std::size_t>(j) * width + i; }
-  static WardParams neutral();
+  static BrdfParams neutral();
 };
 
 // The file names inside the svbrdf/ folder (the format, with its reader, is in bake/io).

@@ -4,7 +4,7 @@
 
 namespace svbrdf {
 
-double relative_rms(const WardParams& p, std::span<const BrdfSample> samples) {
+double relative_rms(const BrdfParams& p, std::span<const BrdfSample> samples) {
   double residual = 0.0, signal = 0.0;
   for (const BrdfSample& s : samples) {
     Rgb r = radiance(p, s.light, s.view) - s.radiance;

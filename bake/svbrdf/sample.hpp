@@ -1,7 +1,7 @@
 // One observation of a texel's response and the fit error over a set of them.
 #pragma once
 
-#include "svbrdf/ward.hpp"
+#include "svbrdf/brdf_params.hpp"
 
 #include <span>
 
@@ -20,6 +20,6 @@ struct BrdfSample {
 // The fit error: relative RMS over the samples and channels,
 //   e = sqrt( sum_k w_k sum_c (Ci_c(l_k, v_k) - y_kc)^2 / sum_k w_k sum_c y_kc^2 ).
 // A set whose radiance is all zero gives 0 when the model is zero there too, and +inf otherwise.
-double relative_rms(const WardParams& p, std::span<const BrdfSample> samples);
+double relative_rms(const BrdfParams& p, std::span<const BrdfSample> samples);
 
 }  // namespace svbrdf

@@ -63,17 +63,6 @@ inline constexpr double kMinHn = 1e-6;
 inline constexpr double kMinRoughness = 0.01;
 inline constexpr double kMaxRoughness = 1.0;
 
-// One texel's parameters. The frame is relative to the texel's reference frame.
-struct WardParams {
-  Rgb diffuse = Rgb::Zero();    // rho_d per channel, in [0, 1]
-  Rgb specular = Rgb::Zero();   // rho_s per channel, in [0, 1], rho_d + rho_s <= 1
-  double alpha_t = 0.1;         // roughness along the lobe tangent t
-  double alpha_b = 0.1;         // roughness along b = n x t
-  Vec3 normal = Vec3::UnitZ();  // lobe normal n, unit, in the reference frame
-  double tangent_angle = 0.0;   // psi: t is the reference tangent x projected into n's tangent
-                                // plane, then turned by psi about n (counter-clockwise seen from n)
-};
-
 // A tiny 3-vector over any scalar (double, Eigen::AutoDiffScalar) so the same formula gives values
 // and derivatives; Eigen's own vectors of AutoDiffScalar are clumsy and slower here.
 template <class T>
@@ -151,22 +140,5 @@ WardTerms<T> ward_terms(const V3<D>& l, const V3<D>& v, const LobeFrame<T>& f, c
   T specular = cos_i * exp(-exponent) * hh / (alpha_t * alpha_b * hn2 * hn2);
   return {cos_i, specular};
 }
-
-// f_GMD(l, v) alone (rho_s = 1), without the cosine and without pi: the BRDF lobe itself.
-double gmd_lobe(const WardParams& p, const Vec3& l, const Vec3& v);
-
-// The full BRDF f_r(l, v) per channel (1/sr).
-Rgb brdf(const WardParams& p, const Vec3& l, const Vec3& v);
-
-// Ci(l, v) per channel for a distant light of intensity 1 (see the header comment).
-Rgb radiance(const WardParams& p, const Vec3& l, const Vec3& v);
-
-// The lobe frame of p as unit vectors in the reference frame.
-LobeFrame<double> lobe_frame(const WardParams& p);
-
-// The same lobe written with the other tangent: (a_t, a_b, psi) and (a_b, a_t, psi + pi/2) are one
-// lobe, and psi is periodic with period pi. canonical() picks psi in (-pi/4, pi/4], swapping the
-// roughnesses where needed, so maps and comparisons see one representation.
-WardParams canonical(WardParams p);
 
 }  // namespace svbrdf

@@ -91,8 +91,8 @@ const fs::path& viewer_fixture() {
     write_exr(o / "texture/value.exr", 4);
     write_exr(o / "texture/error.exr", 1);
     // The channel counts the bake writes and its one reader checks (io::read_svbrdf_images).
-    for (const char* map : {"diffuse", "ambient"}) write_exr(o / "svbrdf" / (std::string(map) + ".exr"), 4);
-    for (const char* map : {"specular", "lobe", "normal"}) write_exr(o / "svbrdf" / (std::string(map) + ".exr"), 3);
+    for (const char* map : {"diffuse", "lobe", "ambient"}) write_exr(o / "svbrdf" / (std::string(map) + ".exr"), 4);
+    for (const char* map : {"specular", "normal"}) write_exr(o / "svbrdf" / (std::string(map) + ".exr"), 3);
     write_exr(o / "svbrdf/error.exr", 1);
     using namespace lightfield;
     LightField f;

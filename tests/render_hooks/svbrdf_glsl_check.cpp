@@ -12,12 +12,12 @@
 
 namespace render {
 
-WardGlslResult run_ward_glsl(const std::vector<float>& cases, bool validation) {
-  if (cases.empty() || cases.size() % 12) throw std::invalid_argument("run_ward_glsl: 12 floats per case");
+LobeGlslResult run_lobe_glsl(const std::vector<float>& cases, bool validation, bool renderman) {
+  if (cases.empty() || cases.size() % 12) throw std::invalid_argument("run_lobe_glsl: 12 floats per case");
   const std::uint32_t count = std::uint32_t(cases.size() / 12);
   ContextOptions co;
   co.validation = validation;
-  WardGlslResult result;
+  LobeGlslResult result;
   {
     VulkanContext ctx(co);
     result.device = ctx.properties.deviceName.data();
@@ -29,7 +29,7 @@ WardGlslResult run_ward_glsl(const std::vector<float>& cases, bool validation) {
     constexpr auto kStorage = vk::DescriptorType::eStorageBuffer;
     constexpr vk::ShaderStageFlags kCompute = vk::ShaderStageFlagBits::eCompute;
     static constexpr std::array<DescriptorBinding, 2> kBindings = {{{kStorage, kCompute}, {kStorage, kCompute}}};
-    const ComputeCheck check(ctx, "svbrdf_ward_test.comp", kBindings);
+    const ComputeCheck check(ctx, renderman ? "svbrdf_renderman_test.comp" : "svbrdf_ward_test.comp", kBindings);
     check.writer().buffer(*in.buffer, in_bytes).buffer(*out.buffer, out_bytes).update(ctx);
     check.run(ctx, count);
     result.terms.resize(2ull * count);

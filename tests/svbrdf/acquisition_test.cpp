@@ -73,10 +73,10 @@ TEST(Directions, PairsAreTheProductOfTwoSets) {
 // variation across the texel (rho_d grows with the s offset).
 class WardShader : public TexelShader {
  public:
-  explicit WardShader(const WardParams& p) : p_(p) {}
+  explicit WardShader(const BrdfParams& p) : p_(p) {}
   Rgb point(const Eigen::Vector2d& offset, const Vec3& l, const Vec3& v) const override {
     ++calls;
-    WardParams q = p_;
+    BrdfParams q = p_;
     q.diffuse *= 0.9 + 0.2 * offset.x();  // mean over the texel: p_.diffuse
     return radiance(q, l, v);
   }
@@ -84,11 +84,11 @@ class WardShader : public TexelShader {
   mutable int calls = 0;
 
  private:
-  WardParams p_;
+  BrdfParams p_;
 };
 
 TEST(UniformAcquisition, SamplesTheTexelAndRecoversIt) {
-  WardParams truth;
+  BrdfParams truth;
   truth.diffuse = Rgb(0.4, 0.3, 0.2);
   truth.specular = Rgb(0.3, 0.3, 0.35);
   truth.alpha_t = 0.08;

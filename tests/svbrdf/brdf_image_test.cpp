@@ -1,36 +1,31 @@
-// Under three light directions, the viewer's BRDF mode (headless, lavapipe,
-// validation layer) shows the bumpmap and wood teapots close to a CPU reference that shades each
-// pixel directly with the procedural shader under that light: mean LDR-FLIP (tests/render/flip.hpp)
-// at most 0.1 over the teapot's pixels.
+// Under three light directions, the viewer's BRDF mode (headless, lavapipe, validation layer)
+// shows bumpmap, wood, marble and plastic teapots and a brushed sphere close to a CPU reference
+// that shades each pixel directly with the procedural shader under that light: mean LDR-FLIP
+// (tests/render/flip.hpp) at most 0.08 over the object's pixels.
 //
-// Pipeline: `bake svbrdf --model teapot --shader S` (the real command; 128 x 128 maps with the
-// uniform acquisition, 2 x 4 lights x 2 x 4 views, each sample the mean of the shader at the
-// texel's 2 x 2 points, the default --texel-grid; each bake takes some seconds on 2 cores), then
-// `viewer <bake> --headless --mode svbrdf --light AZ,EL` with one sample per pixel. The reference
-// casts each pixel centre's ray against the bake's glTF copy (the same triangles the viewer draws),
-// takes the hit's texture coordinates (s, t) and evaluates the shader there on the exact teapot
-// surface (point sample) with the same camera position and lights: the manifest's ambient light and
-// the distant light of --light. Both images are sRGB-encoded 8-bit like the viewer's PNGs.
+// Pipeline: `bake svbrdf --model M --shader S` (the real command with its defaults, so `--lobe
+// auto` picks the lobe model: RenderMan's specular() for the four teapots, Ward for brushed;
+// 128 x 128 maps, the uniform acquisition at 2 x 4 lights x 2 x 4 views, each sample the mean of
+// the shader at the texel's 2 x 2 points; a few seconds each on 2 cores), then `viewer <bake>
+// --headless --mode svbrdf --light AZ,EL` with one sample per pixel. The reference casts each
+// pixel centre's ray against the bake's glTF copy (the same triangles the viewer draws), takes the
+// hit's texture coordinates (s, t) and evaluates the shader there on the exact surface (point
+// sample, with the maps' texel size as footprint, as the bake shaded) with the same camera position
+// and lights: the manifest's ambient light and the distant light of --light. Both images are
+// sRGB-encoded 8-bit like the viewer's PNGs.
 //
-// The fit settings are the ones pictures need (bake/svbrdf/fit_weights.hpp): relative residuals
-// (--relative 0.05) and no weight for samples with light or view beyond 60 degrees
-// (--fit-cut-deg 60), because RenderMan's specular() has no light cosine: its highlight stays
-// bright at grazing light, which the Ward lobe (with its cosine) cannot follow, and with all
-// samples weighted alike those grazing samples pull the lobe away from what the camera sees.
-//
-// What can still differ: the model (the lobe against specular(), which has no light cosine; the
-// fit error map says how much per texel), the maps' resolution (bumps and rings reconstructed
-// bilinearly from 128 x 128 texels), and the tessellation (the viewer's normal and tangent come from
-// the glTF copy, the reference's from the exact surface). Measured (bake/svbrdf/README.md, "Tests"):
-// a one-colour diffuse wood gives mean FLIP 0.01 (mesh, normals, frame, light, sRGB, ambient agree);
-// the diffuse rings 0.085 at 128 maps (2 x 2 points), 0.064 at 256 and 0.049 at 512 (texel
-// centres): the maps' resolution; the bumpmap teapot passes; the wood teapot with its highlight does not (worst about 0.14, the lobe).
+// What can still differ: the maps' resolution (rings, veins and bumps reconstructed bilinearly
+// from 128 x 128 texels: wood's diffuse rings alone measured 0.085 at 128 maps, 0.064 at 256,
+// bake/svbrdf/README.md), the model where it is not exact (the fit error map says how much per
+// texel), and the tessellation (the viewer's normal and tangent come from the glTF copy, the
+// reference's from the exact surface; a one-colour diffuse wood measured 0.01).
 //
 // Knobs for measurements by hand (defaults are the test): SVBRDF_IMAGE_TEST_RES,
-// SVBRDF_IMAGE_TEST_UNIFORM, SVBRDF_IMAGE_TEST_BAKE_ARGS (more `bake svbrdf` options),
-// SVBRDF_IMAGE_TEST_PARAMS (shader parameters as JSON, given to both the bake and the reference),
-// SVBRDF_IMAGE_TEST_RELATIVE and SVBRDF_IMAGE_TEST_CUT_DEG (the fit weighting),
-// SVBRDF_IMAGE_TEST_REF_SS (N: the reference averages N x N rays per pixel, default 1).
+// SVBRDF_IMAGE_TEST_UNIFORM, SVBRDF_IMAGE_TEST_BAKE_ARGS (more `bake svbrdf` options, e.g.
+// `--lobe ward`), SVBRDF_IMAGE_TEST_PARAMS (shader parameters as JSON, given to both the bake and
+// the reference), SVBRDF_IMAGE_TEST_RELATIVE and SVBRDF_IMAGE_TEST_CUT_DEG (the fit weighting,
+// fit_weights.hpp; default none), SVBRDF_IMAGE_TEST_REF_SS (N: the reference averages N x N rays
+// per pixel, default 1).
 #include "cpu_reference.hpp"
 #include "flip.hpp"
 #include "image_compare.hpp"
@@ -58,13 +53,15 @@ namespace fs = std::filesystem;
 using namespace reftest;
 
 constexpr int kSize = 256;
+constexpr double kMaxMeanFlip = 0.08;
 // The bake: map resolution and uniform acquisition (N x 2N lights x N x 2N views per texel).
 const char* const kMapRes = std::getenv("SVBRDF_IMAGE_TEST_RES") ? std::getenv("SVBRDF_IMAGE_TEST_RES") : "128";
 const char* const kUniform = std::getenv("SVBRDF_IMAGE_TEST_UNIFORM") ? std::getenv("SVBRDF_IMAGE_TEST_UNIFORM") : "2";
-// The fit's weighting (bake/svbrdf/fit_weights.hpp): relative-residual floor and cut angle.
+// The fit's weighting (bake/svbrdf/fit_weights.hpp): relative-residual floor and cut angle (the
+// bake's defaults: absolute residuals, every sample).
 const char* const kRelative =
-    std::getenv("SVBRDF_IMAGE_TEST_RELATIVE") ? std::getenv("SVBRDF_IMAGE_TEST_RELATIVE") : "0.05";
-const char* const kCutDeg = std::getenv("SVBRDF_IMAGE_TEST_CUT_DEG") ? std::getenv("SVBRDF_IMAGE_TEST_CUT_DEG") : "60";
+    std::getenv("SVBRDF_IMAGE_TEST_RELATIVE") ? std::getenv("SVBRDF_IMAGE_TEST_RELATIVE") : "0";
+const char* const kCutDeg = std::getenv("SVBRDF_IMAGE_TEST_CUT_DEG") ? std::getenv("SVBRDF_IMAGE_TEST_CUT_DEG") : "90";
 // Reference rays per pixel: N x N at the centres of a regular grid over the pixel, averaged.
 const int kReferenceSamples =
     std::getenv("SVBRDF_IMAGE_TEST_REF_SS") ? std::atoi(std::getenv("SVBRDF_IMAGE_TEST_REF_SS")) : 1;
@@ -86,9 +83,9 @@ nlohmann::json diagnostic_params() {
   return text ? nlohmann::json::parse(text) : nlohmann::json::object();
 }
 
-fs::path bake(const std::string& shader) {
-  const fs::path out = fresh_dir("svbrdf-" + shader);
-  std::vector<std::string> argv{BAKE_EXECUTABLE, "svbrdf", "--model",    "teapot",        "--shader",
+fs::path bake(const std::string& model, const std::string& shader) {
+  const fs::path out = fresh_dir("svbrdf-" + model + "-" + shader);
+  std::vector<std::string> argv{BAKE_EXECUTABLE, "svbrdf", "--model",    model,           "--shader",
                                 shader,          "--res",  kMapRes,      "--acquisition", "uniform",
                                 "--uniform",     kUniform, "--relative", kRelative,       "--fit-cut-deg",
                                 kCutDeg,         "--out",  out.string(), "--quiet"};
@@ -112,14 +109,14 @@ fs::path bake(const std::string& shader) {
   const ProcessResult r = run_process(argv);
   EXPECT_EQ(r.exit_code, 0) << r.describe();
   std::printf("%s", r.out.c_str());
-  return out / ("teapot-" + shader);
+  return out / (model + "-" + shader);
 }
 
 // Per pixel: the shader at the hit's (s, t) under ambient + one distant light.
-render::Image reference(const std::vector<RefTriangle>& tris, const render::OrbitCamera& cam, const std::string& shader,
-                        const LightDir& light) {
+render::Image reference(const std::vector<RefTriangle>& tris, const render::OrbitCamera& cam, const std::string& model,
+                        const std::string& shader, const LightDir& light) {
   const RayCaster caster(tris);
-  const std::shared_ptr<const surface::TextureSurface> teapot = bake::make_builtin_surface("teapot");
+  const std::shared_ptr<const surface::TextureSurface> surface = bake::make_builtin_surface(model);
   const shaders::Material material = shaders::make_material(shader, diagnostic_params());
   std::vector<shading::LightSpec> specs(2);
   specs[0].type = shading::LightType::Ambient;
@@ -142,11 +139,15 @@ render::Image reference(const std::vector<RefTriangle>& tris, const render::Orbi
     const double q1 = glm::dot(q, e1), q2 = glm::dot(q, e2), det = d11 * d22 - d12 * d12;
     const double b1 = (d22 * q1 - d12 * q2) / det, b2 = (d11 * q2 - d12 * q1) / det;
     const glm::dvec2 uv = t.uv[0] + b1 * (t.uv[1] - t.uv[0]) + b2 * (t.uv[2] - t.uv[0]);
-    const std::optional<surface::PieceId> piece = teapot->piece_at(uv.x, uv.y);
+    const std::optional<surface::PieceId> piece = surface->piece_at(uv.x, uv.y);
     if (!piece) return {0, 0, 0, 0};  // in a gutter between charts: leave it empty (rare)
-    const shaders::ShadeInput<double> in{uv.x, uv.y, 0.0, 0.0};
+    // The footprint of the maps' texels, which the bake shaded with (as the texture and light-field
+    // image tests do): marble's turbulence adds octaves down to the footprint, and each octave
+    // raises its mean, so the footprint changes the colour, not only the detail.
+    const double footprint = 1.0 / std::atof(kMapRes);
+    const shaders::ShadeInput<double> in{uv.x, uv.y, footprint, footprint};
     const shading::Shaded<double> r =
-        shaders::evaluate<double>(material, *teapot, *piece, std::span<const shading::Light<double>>(lights), eye, in);
+        shaders::evaluate<double>(material, *surface, *piece, std::span<const shading::Light<double>>(lights), eye, in);
     return {r.Ci.r, r.Ci.g, r.Ci.b, r.Oi};
   };
   const int n = kReferenceSamples;
@@ -175,10 +176,10 @@ double object_flip(const Rgba8& actual, const Rgba8& ref, double* whole) {
   return f.flip.mean(&mask);
 }
 
-void compare(const std::string& shader) {
-  const fs::path out = bake(shader);
+void compare(const std::string& model, const std::string& shader) {
+  const fs::path out = bake(model, shader);
   ASSERT_TRUE(fs::exists(out / "manifest.json"));
-  std::vector<RefTriangle> tris = reference_triangles(out / "teapot" / "svbrdf" / "model.gltf");
+  std::vector<RefTriangle> tris = reference_triangles(out / model / "svbrdf" / "model.gltf");
   const render::Bounds b = bounds_of(tris);
   render::OrbitCamera cam;
   cam.azimuth_deg = 35;
@@ -189,43 +190,38 @@ void compare(const std::string& shader) {
   const fs::path images = fresh_dir("images");
   double worst = 0;
   for (const LightDir& l : lights) {
-    const std::string name =
-        "svbrdf-" + shader + "-light-" + std::to_string(int(l.azimuth)) + "-" + std::to_string(int(l.elevation));
+    const std::string name = "svbrdf-" + model + "-" + shader + "-light-" + std::to_string(int(l.azimuth)) + "-" +
+                             std::to_string(int(l.elevation));
     auto args = camera_args(cam);
     args.insert(args.end(),
                 {"--width", std::to_string(kSize), "--height", std::to_string(kSize), "--mode", "svbrdf", "--light",
                  numbers({l.azimuth, l.elevation}), "--samples", "1", "--background", "0,0,0,0"});
     const Rgba8 actual = headless(out, images / (name + ".png"), args);
     ASSERT_EQ(actual.width, kSize);
-    const Rgba8 ref{kSize, kSize, encode_like_viewer(reference(tris, cam, shader, l))};
+    const Rgba8 ref{kSize, kSize, encode_like_viewer(reference(tris, cam, model, shader, l))};
     double whole = 0;
     const double on_object = object_flip(actual, ref, &whole);
-    std::printf("%s: mean FLIP %.4f over the teapot's pixels (%.4f over the whole image), PSNR %.2f dB\n", name.c_str(),
+    std::printf("%s: mean FLIP %.4f over the object's pixels (%.4f over the whole image), PSNR %.2f dB\n", name.c_str(),
                 on_object, whole, psnr_rgb(actual, ref));
     // Kept for people to look at, pass or fail.
     const fs::path compared = write_failure_images(name, actual, ref);
-    EXPECT_LE(on_object, 0.1) << name << ": actual, reference, difference and FLIP images in " << compared;
+    EXPECT_LE(on_object, kMaxMeanFlip) << name << ": actual, reference, difference and FLIP images in " << compared;
     worst = std::max(worst, on_object);
     // The comparison can fail: the same rendering against the reference under another light.
     if (&l == &lights[0]) {
-      const Rgba8 other{kSize, kSize, encode_like_viewer(reference(tris, cam, shader, lights[2]))};
+      const Rgba8 other{kSize, kSize, encode_like_viewer(reference(tris, cam, model, shader, lights[2]))};
       double w2 = 0;
       EXPECT_GT(object_flip(actual, other, &w2), on_object) << name;
     }
   }
-  std::printf("%s teapot: worst mean FLIP %.4f (bound 0.1)\n", shader.c_str(), worst);
+  std::printf("%s %s: worst mean FLIP %.4f (bound %.2f)\n", shader.c_str(), model.c_str(), worst, kMaxMeanFlip);
 }
 
-TEST(BrdfImage, BumpmapTeapotUnderThreeLights) { compare("bumpmap"); }
-// Known failure (one Ward lobe does not fit wood's specular): worst mean FLIP 0.139 > 0.1, measured
-// as the Ward lobe's mismatch with RenderMan's specular() (see the top and bake/svbrdf/README.md).
-// Skipped in the default run so that the suite states what passes; SVBRDF_IMAGE_TEST_WOOD=1 runs
-// it with the same bound, and it fails until the model or the fit changes.
-TEST(BrdfImage, WoodTeapotUnderThreeLights) {
-  if (!std::getenv("SVBRDF_IMAGE_TEST_WOOD"))
-    GTEST_SKIP() << "known failure: wood teapot worst mean FLIP about 0.14 > 0.1 (Ward lobe vs specular(), "
-                    "bake/svbrdf/README.md); SVBRDF_IMAGE_TEST_WOOD=1 runs it";
-  compare("wood");
-}
+TEST(BrdfImage, BumpmapTeapotUnderThreeLights) { compare("teapot", "bumpmap"); }
+TEST(BrdfImage, WoodTeapotUnderThreeLights) { compare("teapot", "wood"); }
+TEST(BrdfImage, MarbleTeapotUnderThreeLights) { compare("teapot", "marble"); }
+TEST(BrdfImage, PlasticTeapotUnderThreeLights) { compare("teapot", "plastic"); }
+// brushed is itself a Ward lobe: `--lobe auto` picks the Ward model for it.
+TEST(BrdfImage, BrushedSphereUnderThreeLights) { compare("sphere", "brushed"); }
 
 }  // namespace

@@ -13,7 +13,7 @@
 namespace svbrdf {
 namespace {
 
-std::vector<BrdfSample> synthesize(const WardParams& p, int n, std::uint64_t seed, double relative_noise = 0.0,
+std::vector<BrdfSample> synthesize(const BrdfParams& p, int n, std::uint64_t seed, double relative_noise = 0.0,
                                    double absolute_noise = 0.0) {
   std::vector<DirectionPair> pairs = uniform_direction_pairs(n, 2 * n, n, 2 * n, seed);
   std::mt19937_64 engine(seed + 1);
@@ -30,8 +30,8 @@ std::vector<BrdfSample> synthesize(const WardParams& p, int n, std::uint64_t see
 
 // Identifiable random parameters: a visible lobe (rho_s >= 0.1), a clearly anisotropic one
 // (ratio >= 1.6) so the tangent angle is defined, a normal tilted by up to about 25 degrees.
-WardParams random_truth(Random& r) {
-  WardParams p;
+BrdfParams random_truth(Random& r) {
+  BrdfParams p;
   for (int c = 0; c < 3; ++c) {
     p.specular[c] = 0.1 + 0.3 * r.uniform();
     p.diffuse[c] = 0.05 + 0.5 * r.uniform();
@@ -51,7 +51,7 @@ double angle_between(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b
 
 // "Within 5 % per parameter": albedos and roughnesses relative; the normal's direction and the
 // tangent angle (which have no natural scale) within 0.05 rad.
-void expect_recovered(const WardParams& truth, const WardParams& fit, double tolerance, const std::string& what) {
+void expect_recovered(const BrdfParams& truth, const BrdfParams& fit, double tolerance, const std::string& what) {
   for (int c = 0; c < 3; ++c) {
     EXPECT_NEAR(fit.diffuse[c], truth.diffuse[c], tolerance * truth.diffuse[c]) << what << " rho_d " << c;
     EXPECT_NEAR(fit.specular[c], truth.specular[c], tolerance * truth.specular[c]) << what << " rho_s " << c;
@@ -62,7 +62,7 @@ void expect_recovered(const WardParams& truth, const WardParams& fit, double tol
   EXPECT_NEAR(fit.tangent_angle, truth.tangent_angle, tolerance) << what << " tangent angle";
 }
 
-double worst_relative(const WardParams& truth, const WardParams& fit) {
+double worst_relative(const BrdfParams& truth, const BrdfParams& fit) {
   double w = 0;
   for (int c = 0; c < 3; ++c) {
     w = std::max(w, std::abs(fit.diffuse[c] / truth.diffuse[c] - 1));
@@ -79,7 +79,7 @@ TEST(WardFit, RecoversRandomParametersWithoutNoise) {
   Random r(2024);
   double worst = 0, worst_error = 0;
   for (int i = 0; i < 8; ++i) {
-    WardParams truth = random_truth(r);
+    BrdfParams truth = random_truth(r);
     std::vector<BrdfSample> samples = synthesize(truth, 6, 100 + i);  // 72 lights x 72 views
     FitResult fit = fit_texel(samples);
     expect_recovered(truth, fit.params, 0.05, "set " + std::to_string(i));
@@ -95,7 +95,7 @@ TEST(WardFit, RecoversRandomParametersWithNoise) {
   Random r(77);
   double worst = 0;
   for (int i = 0; i < 8; ++i) {
-    WardParams truth = random_truth(r);
+    BrdfParams truth = random_truth(r);
     std::vector<BrdfSample> samples = synthesize(truth, 6, 300 + i, 0.02, 0.002);
     FitResult fit = fit_texel(samples);
     expect_recovered(truth, fit.params, 0.05, "set " + std::to_string(i));
@@ -109,7 +109,7 @@ TEST(WardFit, RecoversRandomParametersWithNoise) {
 }
 
 TEST(WardFit, RecoversAnIsotropicLobe) {
-  WardParams truth;
+  BrdfParams truth;
   truth.diffuse = Rgb(0.3, 0.2, 0.1);
   truth.specular = Rgb(0.2, 0.25, 0.3);
   truth.alpha_t = truth.alpha_b = 0.15;
@@ -126,7 +126,7 @@ TEST(WardFit, RecoversAnIsotropicLobe) {
 }
 
 TEST(WardFit, DiffuseOnlyDataGivesNoLobe) {
-  WardParams truth;
+  BrdfParams truth;
   truth.diffuse = Rgb(0.6, 0.4, 0.2);
   truth.normal = Vec3(-0.2, 0.1, 1.0).normalized();
   FitResult fit = fit_texel(synthesize(truth, 5, 9));
@@ -139,7 +139,7 @@ TEST(WardFit, DiffuseOnlyDataGivesNoLobe) {
 }
 
 TEST(WardFit, BlackTexelFitsToZero) {
-  std::vector<BrdfSample> samples = synthesize(WardParams{}, 3, 1);
+  std::vector<BrdfSample> samples = synthesize(BrdfParams{}, 3, 1);
   FitResult fit = fit_texel(samples);
   EXPECT_EQ(fit.params.diffuse.maxCoeff(), 0.0);
   EXPECT_EQ(fit.params.specular.maxCoeff(), 0.0);
@@ -149,20 +149,20 @@ TEST(WardFit, BlackTexelFitsToZero) {
 TEST(WardFit, ConstraintsHoldOnDataOutsideTheModel) {
   // Brighter than any energy-conserving texel can be, a lobe sharper than the roughness range,
   // and a view- and light-independent glow: the fit stays inside its box in all three cases.
-  WardParams sharp;
+  BrdfParams sharp;
   sharp.diffuse = Rgb::Constant(0.3);
   sharp.specular = Rgb::Constant(0.5);
   sharp.alpha_t = sharp.alpha_b = 0.004;
   std::vector<std::vector<BrdfSample>> cases;
   cases.push_back(synthesize(sharp, 6, 3));
-  std::vector<BrdfSample> bright = synthesize(WardParams{}, 5, 4), glow = bright;
+  std::vector<BrdfSample> bright = synthesize(BrdfParams{}, 5, 4), glow = bright;
   for (BrdfSample& b : bright) b.radiance = Rgb(1.6, 1.2, 0.9) * std::max(0.0, b.light.z());
   for (BrdfSample& g : glow) g.radiance = Rgb::Constant(0.7);
   cases.push_back(bright);
   cases.push_back(glow);
   for (size_t i = 0; i < cases.size(); ++i) {
     FitResult fit = fit_texel(cases[i]);
-    const WardParams& p = fit.params;
+    const BrdfParams& p = fit.params;
     for (int c = 0; c < 3; ++c) {
       EXPECT_GE(p.diffuse[c], 0.0) << i;
       EXPECT_GE(p.specular[c], 0.0) << i;
@@ -181,7 +181,7 @@ TEST(WardFit, ConstraintsHoldOnDataOutsideTheModel) {
 
 TEST(WardFit, ZeroWeightSamplesAreIgnored) {
   Random r(31);
-  WardParams truth = random_truth(r);
+  BrdfParams truth = random_truth(r);
   std::vector<BrdfSample> samples = synthesize(truth, 5, 8);
   FitResult clean = fit_texel(samples);
   std::vector<BrdfSample> polluted = samples;
@@ -195,12 +195,62 @@ TEST(WardFit, ZeroWeightSamplesAreIgnored) {
   expect_recovered(clean.params, fit.params, 1e-6, "polluted");
 }
 
+// The RenderMan lobe model (renderman_lobe.hpp): random parameters come back from noise-free and
+// from noisy samples of the model itself; the roughness range covers exponents 2 to 50.
+BrdfParams random_renderman(Random& r) {
+  BrdfParams p;
+  p.lobe = LobeModel::RenderMan;
+  for (int c = 0; c < 3; ++c) {
+    p.specular[c] = 0.1 + 0.6 * r.uniform();
+    p.diffuse[c] = 0.05 + 0.6 * r.uniform();
+  }
+  p.alpha_t = p.alpha_b = std::exp(std::log(0.02) + (std::log(0.5) - std::log(0.02)) * r.uniform());
+  const double tilt = 0.45 * r.uniform(), az = 2 * kPi * r.uniform();
+  p.normal = Vec3(std::sin(tilt) * std::cos(az), std::sin(tilt) * std::sin(az), std::cos(tilt));
+  return canonical(p);
+}
+
+TEST(RenderManFit, RecoversRandomParameters) {
+  Random r(77);
+  FitOptions options;
+  options.lobe = LobeModel::RenderMan;
+  double worst = 0, worst_noisy = 0;
+  for (int i = 0; i < 8; ++i) {
+    const BrdfParams truth = random_renderman(r);
+    const FitResult fit = fit_texel(synthesize(truth, 6, 300 + i), options);
+    EXPECT_EQ(fit.params.lobe, LobeModel::RenderMan);
+    expect_recovered(truth, fit.params, 0.01, "set " + std::to_string(i));
+    EXPECT_LT(fit.fit_error, 1e-6) << "set " << i;
+    worst = std::max(worst, worst_relative(truth, fit.params));
+    const FitResult noisy = fit_texel(synthesize(truth, 6, 400 + i, 0.02, 0.002), options);
+    expect_recovered(truth, noisy.params, 0.05, "noisy set " + std::to_string(i));
+    worst_noisy = std::max(worst_noisy, worst_relative(truth, noisy.params));
+  }
+  std::printf("RenderMan lobe: worst parameter deviation %.3g noise-free, %.3g with 2 %% noise\n", worst, worst_noisy);
+}
+
+// A warm start at the answer ends the fit after one run; a cold start scores its candidates.
+TEST(RenderManFit, AWarmStartAtTheAnswerRunsOnce) {
+  Random r(5);
+  const BrdfParams truth = random_renderman(r);
+  const std::vector<BrdfSample> samples = synthesize(truth, 5, 9);
+  FitOptions options;
+  options.lobe = LobeModel::RenderMan;
+  const FitResult cold = fit_texel(samples, options);
+  EXPECT_GT(cold.candidates, 0);
+  options.warm_start = &cold.params;
+  const FitResult warm = fit_texel(samples, options);
+  EXPECT_EQ(warm.lm_runs, 1);
+  EXPECT_EQ(warm.candidates, 0);
+  EXPECT_LT(warm.fit_error, 1e-6);
+}
+
 TEST(WardFit, RejectsBadInput) {
   EXPECT_THROW(fit_texel({}), std::invalid_argument);
-  std::vector<BrdfSample> samples = synthesize(WardParams{}, 2, 1);
+  std::vector<BrdfSample> samples = synthesize(BrdfParams{}, 2, 1);
   samples[3].radiance[1] = std::nan("");
   EXPECT_THROW(fit_texel(samples), std::invalid_argument);
-  samples = synthesize(WardParams{}, 2, 1);
+  samples = synthesize(BrdfParams{}, 2, 1);
   samples[2].weight = -1.0;
   EXPECT_THROW(fit_texel(samples), std::invalid_argument);
 }
@@ -210,15 +260,15 @@ TEST(WardFit, BestAlbedosSolveTheConstrainedLinearProblem) {
   // the feasible set.
   Random r(12);
   for (int trial = 0; trial < 6; ++trial) {
-    WardParams truth = random_truth(r);
+    BrdfParams truth = random_truth(r);
     std::vector<BrdfSample> samples = synthesize(truth, 3, 40 + trial);
     double scale = trial < 3 ? 1.0 : 2.5;  // the last three are too bright for the constraint
     for (BrdfSample& s : samples) s.radiance *= scale;
-    WardParams lobe = truth;
+    BrdfParams lobe = truth;
     lobe.alpha_t *= 1.3;  // a lobe that is not quite right, so the optimum is not exact
-    WardParams best = best_albedos(lobe, samples);
+    BrdfParams best = best_albedos(lobe, samples);
     // The basis responses of the lobe, from the model itself: Ci = a * D + b * S per channel.
-    WardParams unit_d = lobe, unit_s = lobe;
+    BrdfParams unit_d = lobe, unit_s = lobe;
     unit_d.diffuse = Rgb::Ones();
     unit_d.specular = Rgb::Zero();
     unit_s.diffuse = Rgb::Zero();
@@ -255,7 +305,7 @@ TEST(WardFit, BestAlbedosSolveTheConstrainedLinearProblem) {
 // reported (it equals relative_rms of the returned parameters), beats every Lambertian fit, and
 // is no worse than the best isotropic lobe on a roughness grid with optimal albedos.
 TEST(WardFit, ReportsTheErrorOfAnInexactFit) {
-  std::vector<BrdfSample> samples = synthesize(WardParams{}, 6, 21);
+  std::vector<BrdfSample> samples = synthesize(BrdfParams{}, 6, 21);
   for (BrdfSample& s : samples) {
     double cos_i = std::max(0.0, s.light.z());
     Vec3 h = (s.light + s.view).normalized();
@@ -266,7 +316,7 @@ TEST(WardFit, ReportsTheErrorOfAnInexactFit) {
   EXPECT_NEAR(fit.fit_error, relative_rms(fit.params, samples), 1e-12);
   EXPECT_GT(fit.fit_error, 1e-2);  // not exact: the error is real
   // Best Lambertian: rho_d per channel by linear least squares, rho_s = 0.
-  WardParams lambert;
+  BrdfParams lambert;
   for (int c = 0; c < 3; ++c) {
     double dy = 0, dd = 0;
     for (const BrdfSample& s : samples) {
@@ -279,7 +329,7 @@ TEST(WardFit, ReportsTheErrorOfAnInexactFit) {
   EXPECT_LT(fit.fit_error, 0.8 * lambert_error);
   double grid_error = INFINITY;
   for (double a = 0.05; a <= 1.0; a += 0.05) {
-    WardParams q;
+    BrdfParams q;
     q.alpha_t = q.alpha_b = a;
     grid_error = std::min(grid_error, relative_rms(best_albedos(q, samples), samples));
   }

@@ -10,7 +10,7 @@
 // [-pi/4, pi/4], roughnesses log-uniform in the fit's range [0.01, 1]. Cases within 1e-4 of a
 // branch of the evaluation rules (n.l = 0, h.n = kMinHn) are left out: float and double may
 // legitimately fall on different sides there.
-#include "svbrdf/ward.hpp"
+#include "svbrdf/renderman_lobe.hpp"
 
 #include "svbrdf_glsl_check.hpp"
 
@@ -81,7 +81,7 @@ bool close(double gpu, double cpu) { return std::abs(gpu - cpu) <= 1e-3 * std::a
 
 TEST(GlslWard, EqualsTheCpuFormulaWithinOneThousandth) {
   const std::vector<Case> cases = random_cases(20000);
-  const render::WardGlslResult r = render::run_ward_glsl(flatten(cases), true);
+  const render::LobeGlslResult r = render::run_lobe_glsl(flatten(cases), true);
   ASSERT_EQ(r.terms.size(), 2 * cases.size());
   EXPECT_EQ(r.validation_messages, 0u);
   int zero = 0, diffuse_only = 0, lobe = 0, lobe_large = 0, bad = 0, bad_perturbed = 0;
@@ -117,6 +117,52 @@ TEST(GlslWard, EqualsTheCpuFormulaWithinOneThousandth) {
       "%zu cases on %s: %d with n.l <= 0, %d diffuse only, %d with the lobe (%d above 1e-3); largest "
       "relative lobe difference %.3g; a 1%% roughness change fails %d cases\n",
       cases.size(), r.device.c_str(), zero, diffuse_only, lobe, lobe_large, worst, bad_perturbed);
+}
+
+// The RenderMan lobe (glsl/include/renderman_lobe.glsl against renderman_lobe.hpp), on the same
+// kind of cases (the roughness is alpha_t), within the same 1e-3 relative + 1e-6; cases within
+// 1e-4 of its branches (n.h = 0) are left out.
+svbrdf::RenderManTerms<double> cpu_renderman(const Case& c, double scale_roughness = 1.0) {
+  return svbrdf::renderman_terms(v3(c.l), v3(c.v), v3(c.n), 1.0 / (double(c.at) * scale_roughness));
+}
+
+TEST(GlslRenderManLobe, EqualsTheCpuFormulaWithinOneThousandth) {
+  std::vector<Case> cases;
+  for (const Case& c : random_cases(24000)) {
+    const V3<double> n = v3(c.n), l = v3(c.l), v = v3(c.v);
+    const V3<double> h{l.x + v.x, l.y + v.y, l.z + v.z};
+    const double length = std::sqrt(svbrdf::dot(h, h));
+    if (length < 1e-3 || std::abs(svbrdf::dot(n, h) / length) < 1e-4) continue;
+    if (cases.size() < 20000) cases.push_back(c);
+  }
+  const render::LobeGlslResult r = render::run_lobe_glsl(flatten(cases), true, true);
+  ASSERT_EQ(r.terms.size(), 2 * cases.size());
+  EXPECT_EQ(r.validation_messages, 0u);
+  int behind = 0, lobe_large = 0, no_lobe = 0, bad = 0, bad_perturbed = 0;
+  double worst = 0;
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    const svbrdf::RenderManTerms<double> c = cpu_renderman(cases[k]);
+    const double gd = r.terms[2 * k], gs = r.terms[2 * k + 1];
+    if (c.diffuse == 0 && c.specular > 0) ++behind;  // the lobe is not cut at n.l <= 0
+    if (c.specular == 0) ++no_lobe;
+    if (c.specular > 1e-3) ++lobe_large;
+    if (!close(gd, c.diffuse) || !close(gs, c.specular)) {
+      if (++bad <= 5)
+        ADD_FAILURE() << "case " << k << ": gpu (" << gd << ", " << gs << ") cpu (" << c.diffuse << ", " << c.specular
+                      << ")";
+    }
+    if (c.specular > 1e-3) worst = std::max(worst, std::abs(gs - c.specular) / c.specular);
+    if (!close(gs, cpu_renderman(cases[k], 1.01).specular)) ++bad_perturbed;
+  }
+  EXPECT_EQ(bad, 0);
+  EXPECT_GT(behind, 1000);
+  EXPECT_GT(no_lobe, 1000);
+  EXPECT_GT(lobe_large, 3000);
+  EXPECT_GT(bad_perturbed, lobe_large / 2);
+  std::printf(
+      "%zu cases on %s: %d lobes behind the normal's horizon, %d without lobe, %d above 1e-3; largest relative "
+      "lobe difference %.3g; a 1%% roughness change fails %d cases\n",
+      cases.size(), r.device.c_str(), behind, no_lobe, lobe_large, worst, bad_perturbed);
 }
 
 }  // namespace

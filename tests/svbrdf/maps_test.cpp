@@ -40,7 +40,8 @@ SvbrdfMaps random_maps(int w, int h, std::uint64_t seed) {
   SvbrdfMaps m(w, h);
   for (std::size_t k = 0; k < m.params.size(); ++k) {
     if (r.uniform() < 0.25) continue;  // outside the charts
-    WardParams& p = m.params[k];
+    BrdfParams& p = m.params[k];
+    p.lobe = r.uniform() < 0.5 ? LobeModel::Ward : LobeModel::RenderMan;  // both models round-trip
     for (int c = 0; c < 3; ++c) {
       p.specular[c] = 0.5 * r.uniform();
       p.diffuse[c] = (1 - p.specular[c]) * r.uniform();
@@ -67,7 +68,7 @@ TEST(SvbrdfMaps, WriteReadRoundTrip) {
   ASSERT_EQ(back.width, 17);
   ASSERT_EQ(back.height, 9);
   for (std::size_t k = 0; k < m.params.size(); ++k) {
-    const WardParams &a = m.params[k], &b = back.params[k];
+    const BrdfParams &a = m.params[k], &b = back.params[k];
     auto same = [](double x, double y) { return static_cast<float>(x) == static_cast<float>(y); };
     for (int c = 0; c < 3; ++c) {
       ASSERT_TRUE(same(a.diffuse[c], b.diffuse[c])) << k;
@@ -77,6 +78,7 @@ TEST(SvbrdfMaps, WriteReadRoundTrip) {
     }
     ASSERT_TRUE(same(a.alpha_t, b.alpha_t) && same(a.alpha_b, b.alpha_b)) << k;
     ASSERT_TRUE(same(a.tangent_angle, b.tangent_angle)) << k;
+    ASSERT_EQ(a.lobe, b.lobe) << k;
     ASSERT_EQ(m.covered[k], back.covered[k]) << k;
     ASSERT_EQ(m.opacity[k], back.opacity[k]) << k;
     ASSERT_EQ(m.covered[k] ? m.fit_error[k] : 0.0f, back.fit_error[k]) << k;
@@ -92,7 +94,7 @@ TEST(SvbrdfMaps, FilesHaveTheDocumentedChannels) {
     std::vector<std::string> channels;
   };
   for (const Expect& e : {Expect{"diffuse.exr", {"R", "G", "B", "A"}}, Expect{"specular.exr", {"R", "G", "B"}},
-                          Expect{"lobe.exr", {"R", "G", "B"}}, Expect{"normal.exr", {"R", "G", "B"}},
+                          Expect{"lobe.exr", {"R", "G", "B", "A"}}, Expect{"normal.exr", {"R", "G", "B"}},
                           Expect{"ambient.exr", {"R", "G", "B", "A"}}, Expect{"fit_error.exr", {"Y"}}}) {
     auto in = OIIO::ImageInput::open((folder / e.file).string());
     ASSERT_TRUE(in) << e.file;
@@ -103,7 +105,8 @@ TEST(SvbrdfMaps, FilesHaveTheDocumentedChannels) {
   }
   // Row 0 is the top row: texel (i, j) = (2, 0) is pixel (2, 0) of the file.
   io::Image lobe = io::read_image(folder / "lobe.exr");
-  EXPECT_EQ(lobe.pixels[3 * 2 + 0], static_cast<float>(m.params[m.index(2, 0)].alpha_t));
+  EXPECT_EQ(lobe.pixels[4 * 2 + 0], static_cast<float>(m.params[m.index(2, 0)].alpha_t));
+  EXPECT_EQ(lobe.pixels[4 * 2 + 3], static_cast<float>(static_cast<int>(m.params[m.index(2, 0)].lobe)));
 }
 
 TEST(SvbrdfMaps, StatisticsDescribeTheMaps) {
@@ -120,7 +123,9 @@ TEST(SvbrdfMaps, StatisticsDescribeTheMaps) {
   m.fit_error[3] = errors[3];
   nlohmann::json s = map_statistics(m);
   EXPECT_EQ(s["format"], "shadebake-svbrdf");
-  EXPECT_EQ(s["version"], 1);
+  EXPECT_EQ(s["version"], 2);
+  EXPECT_EQ(s["lobes"]["ward"], 3);  // the covered texels' models
+  EXPECT_EQ(s["lobes"]["renderman"], 0);
   EXPECT_EQ(s["resolution"], nlohmann::json::array({4, 1}));
   EXPECT_EQ(s["texels"]["covered"], 3);
   EXPECT_EQ(s["texels"]["total"], 4);
@@ -189,7 +194,7 @@ TEST(SvbrdfMaps, ReadingRejectsWrongFiles) {
 TEST(GltfMapping, RoughnessAndAnisotropyReproduceTheWardPair) {
   Random r(8);
   for (int i = 0; i < 1000; ++i) {
-    WardParams p;
+    BrdfParams p;
     p.alpha_t = kMinRoughness + (kMaxRoughness - kMinRoughness) * r.uniform();
     p.alpha_b = kMinRoughness + (kMaxRoughness - kMinRoughness) * r.uniform();
     p.tangent_angle = (r.uniform() - 0.5) * kPi / 2;
@@ -203,7 +208,7 @@ TEST(GltfMapping, RoughnessAndAnisotropyReproduceTheWardPair) {
     double expected = p.alpha_t >= p.alpha_b ? p.tangent_angle : p.tangent_angle + kPi / 2;
     EXPECT_NEAR(g.anisotropy_angle, expected, 1e-15);
   }
-  WardParams iso;
+  BrdfParams iso;
   iso.alpha_t = iso.alpha_b = 0.09;
   GltfTexel g = to_gltf(iso);
   EXPECT_NEAR(g.roughness, 0.3, 1e-12);
@@ -211,7 +216,7 @@ TEST(GltfMapping, RoughnessAndAnisotropyReproduceTheWardPair) {
 }
 
 TEST(GltfMapping, ColoursAndNormal) {
-  WardParams p;
+  BrdfParams p;
   p.diffuse = Rgb(0.4, 0.2, 0.1);
   p.specular = Rgb(0.2, 0.5, 0.3);
   p.normal = Vec3(0.2, -0.1, 1.0);

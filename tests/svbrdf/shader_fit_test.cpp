@@ -26,14 +26,14 @@ surface::Rect texel_rect(int i, int j, int res) {
 }
 
 FitResult fit_shader_texel(const shaders::Material& m, const surface::TextureSurface& surf, const surface::Rect& texel,
-                           bool jitter, std::vector<BrdfSample>* samples_out = nullptr) {
+                           bool jitter, std::vector<BrdfSample>* samples_out = nullptr, FitOptions fit_options = {}) {
   MaterialTexel shader(m, surf, texel);
   UniformAcquisitionOptions options;
   options.jitter_in_texel = jitter;
   UniformAcquisition uniform(options);
   AcquisitionCounters counters;
   std::vector<BrdfSample> samples = uniform.acquire(shader, counters);
-  FitResult fit = fit_texel(samples);
+  FitResult fit = fit_texel(samples, fit_options);
   if (samples_out) *samples_out = std::move(samples);
   return fit;
 }
@@ -55,8 +55,8 @@ struct BrushedTruth {
             {"Cs", {Cs[0], Cs[1], Cs[2]}},
             {"Os", Os}};
   }
-  WardParams expected() const {
-    WardParams p;
+  BrdfParams expected() const {
+    BrdfParams p;
     p.diffuse = Os * Kd * Cs / kPi;
     p.specular = Os * Ks * specularcolor / kPi;
     p.alpha_t = along;
@@ -68,7 +68,7 @@ struct BrushedTruth {
 double angle_between(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
 
 // Within 5 %: albedos and roughnesses relative, the normal and the tangent angle within 0.05 rad.
-void expect_within_5_percent(const WardParams& want, const WardParams& got, const std::string& what) {
+void expect_within_5_percent(const BrdfParams& want, const BrdfParams& got, const std::string& what) {
   for (int c = 0; c < 3; ++c) {
     EXPECT_NEAR(got.diffuse[c], want.diffuse[c], 0.05 * want.diffuse[c]) << what << " rho_d " << c;
     EXPECT_NEAR(got.specular[c], want.specular[c], 0.05 * want.specular[c]) << what << " rho_s " << c;
@@ -79,7 +79,7 @@ void expect_within_5_percent(const WardParams& want, const WardParams& got, cons
   EXPECT_NEAR(got.tangent_angle, want.tangent_angle, 0.05) << what << " tangent angle";
 }
 
-double worst_deviation(const WardParams& want, const WardParams& got) {
+double worst_deviation(const BrdfParams& want, const BrdfParams& got) {
   double w = 0;
   for (int c = 0; c < 3; ++c)
     w = std::max({w, std::abs(got.diffuse[c] / want.diffuse[c] - 1), std::abs(got.specular[c] / want.specular[c] - 1)});
@@ -137,7 +137,7 @@ TEST(ShaderFit, PlasticStaysBelowTheStatedBound) {
   shaders::Material plastic = shaders::make_material("plastic");
   std::vector<BrdfSample> samples;
   FitResult fit = fit_shader_texel(plastic, *plane, texel_rect(20, 30, 64), true, &samples);
-  WardParams lambert;
+  BrdfParams lambert;
   for (int c = 0; c < 3; ++c) {
     double dy = 0, dd = 0;
     for (const BrdfSample& x : samples) {
@@ -159,6 +159,38 @@ TEST(ShaderFit, PlasticStaysBelowTheStatedBound) {
   FitResult exact = fit_shader_texel(matte_plastic, *plane, texel_rect(20, 30, 64), true);
   EXPECT_LT(exact.fit_error, 1e-6);
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(exact.params.diffuse[c], 0.5, 0.5e-6);
+}
+
+// The RenderMan lobe model is plastic's own formula: the fit is exact (to rounding) and gives back
+// the shader's parameters: rho_d = Os Cs Kd, rho_s = Os Ks specularcolor, its roughness, the
+// surface normal. With a bump (bumpmap on a plane, one texel), the fitted normal is the bumped one.
+TEST(ShaderFit, PlasticWithTheRenderManLobeIsExact) {
+  auto plane = surface::make_plane_surface();
+  FitOptions options;
+  options.lobe = LobeModel::RenderMan;
+  const shaders::Material plastic =
+      shaders::make_material("plastic", {{"Cs", {0.9, 0.5, 0.2}}, {"Ks", 0.35}, {"roughness", 0.07}});
+  const FitResult fit = fit_shader_texel(plastic, *plane, texel_rect(20, 30, 64), false, nullptr, options);
+  EXPECT_LT(fit.fit_error, 1e-6);
+  EXPECT_EQ(fit.params.lobe, LobeModel::RenderMan);
+  const Rgb cs(0.9, 0.5, 0.2);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(fit.params.diffuse[c], 0.5 * cs[c], 1e-6) << c;
+    EXPECT_NEAR(fit.params.specular[c], 0.35, 1e-6) << c;
+  }
+  EXPECT_NEAR(fit.params.alpha_t, 0.07, 1e-6);
+  EXPECT_NEAR(fit.params.normal.z(), 1.0, 1e-9);
+  // The Ward model cannot be exact here (its lobe has a light cosine).
+  const FitResult ward = fit_shader_texel(plastic, *plane, texel_rect(20, 30, 64), false);
+  EXPECT_GT(ward.fit_error, 0.05);
+  std::printf("plastic, one texel centre: fit error RenderMan %.3g, Ward %.4f\n", fit.fit_error, ward.fit_error);
+
+  const shaders::Material bumpmap = shaders::make_material("bumpmap");
+  const FitResult bumped = fit_shader_texel(bumpmap, *plane, texel_rect(3, 5, 64), false, nullptr, options);
+  EXPECT_LT(bumped.fit_error, 1e-6);
+  EXPECT_GT(std::acos(bumped.params.normal.z()), 0.05);  // tilted by the bump
+  std::printf("bumpmap, one texel centre: fit error %.3g, normal tilt %.3f rad\n", bumped.fit_error,
+              std::acos(bumped.params.normal.z()));
 }
 
 TEST(ShaderFit, AmbientResponseAndOpacity) {

@@ -1,7 +1,7 @@
 // The Ward/GMD model: reciprocity, energy (quadrature over the hemisphere), limits, frames.
 #include "svbrdf/directions.hpp"
 #include "svbrdf/frame.hpp"
-#include "svbrdf/ward.hpp"
+#include "svbrdf/brdf_params.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,8 +10,8 @@
 namespace svbrdf {
 namespace {
 
-WardParams lobe_only(double at, double ab, double psi = 0.0, Vec3 n = Vec3::UnitZ()) {
-  WardParams p;
+BrdfParams lobe_only(double at, double ab, double psi = 0.0, Vec3 n = Vec3::UnitZ()) {
+  BrdfParams p;
   p.specular = Rgb::Ones();
   p.alpha_t = at;
   p.alpha_b = ab;
@@ -20,8 +20,8 @@ WardParams lobe_only(double at, double ab, double psi = 0.0, Vec3 n = Vec3::Unit
   return p;
 }
 
-WardParams random_params(Random& r) {
-  WardParams p;
+BrdfParams random_params(Random& r) {
+  BrdfParams p;
   for (int c = 0; c < 3; ++c) {
     p.specular[c] = 0.6 * r.uniform();
     p.diffuse[c] = (1.0 - p.specular[c]) * r.uniform();
@@ -39,7 +39,7 @@ TEST(WardModel, ReciprocityOnRandomDirections) {
   Random r(11);
   int checked = 0;
   for (int i = 0; i < 20000; ++i) {
-    WardParams p = random_params(r);
+    BrdfParams p = random_params(r);
     Vec3 l = random_upper(r), v = random_upper(r);
     Rgb f_lv = brdf(p, l, v), f_vl = brdf(p, v, l);
     LobeFrame<double> f = lobe_frame(p);
@@ -59,7 +59,7 @@ TEST(WardModel, ReciprocityOnRandomDirections) {
 // a_b r sin phi) turns the exponent into r^2, so r in [0, 6] holds all but exp(-36) of the lobe.
 // Change of variables: dw_v = 4 (l.m) dw_m, dw_m = m_z^3 ds_x ds_y, ds_x ds_y = a_t a_b r dr dphi.
 double albedo_slope_quadrature(double at, double ab, const Vec3& l, int nr, int nphi) {
-  WardParams p = lobe_only(at, ab);
+  BrdfParams p = lobe_only(at, ab);
   LobeFrame<double> frame = lobe_frame(p);  // once: gmd_lobe() would rebuild it per call
   V3<double> lv = to_v3(l);
   double cos_i = l.z();
@@ -84,7 +84,7 @@ double albedo_slope_quadrature(double at, double ab, const Vec3& l, int nr, int 
 
 // The same albedo by plain quadrature over the view hemisphere (fine for wide lobes only).
 double albedo_hemisphere_quadrature(double at, double ab, const Vec3& l, int nz, int nphi) {
-  WardParams p = lobe_only(at, ab);
+  BrdfParams p = lobe_only(at, ab);
   double sum = 0.0;
   for (int i = 0; i < nz; ++i)
     for (int j = 0; j < nphi; ++j) {
@@ -146,14 +146,14 @@ TEST(WardModel, PeakValueAtNormalIncidence) {
   // l = v = n: h = 2n, (h.h)/(h.n)^4 = 1/4, exponent 0: f = 1/(4 pi a_t a_b), Ward's value.
   for (double at : {0.01, 0.1, 0.7})
     for (double ab : {0.02, 0.3}) {
-      WardParams p = lobe_only(at, ab, 0.3);
+      BrdfParams p = lobe_only(at, ab, 0.3);
       EXPECT_NEAR(gmd_lobe(p, Vec3::UnitZ(), Vec3::UnitZ()) * 4 * kPi * at * ab, 1.0, 1e-12);
     }
 }
 
 TEST(WardModel, DiffuseOnlyIsLambertAndIgnoresTheView) {
   Random r(5);
-  WardParams p;
+  BrdfParams p;
   p.diffuse = Rgb(0.2, 0.5, 0.8);
   p.normal = Vec3(0.1, -0.2, 1.0).normalized();
   for (int i = 0; i < 1000; ++i) {
@@ -171,7 +171,7 @@ TEST(WardModel, DiffuseOnlyIsLambertAndIgnoresTheView) {
 TEST(WardModel, LightBehindTheNormalGivesZero) {
   Random r(6);
   for (int i = 0; i < 1000; ++i) {
-    WardParams p = random_params(r);
+    BrdfParams p = random_params(r);
     Vec3 l = random_upper(r), v = random_upper(r);
     l = l - 2 * l.dot(p.normal) * p.normal;  // mirror below the lobe's normal
     if (l.dot(p.normal) >= 0) continue;
@@ -180,7 +180,7 @@ TEST(WardModel, LightBehindTheNormalGivesZero) {
 }
 
 TEST(WardModel, GrazingDirectionsStayFinite) {
-  WardParams p = lobe_only(0.01, 0.01);
+  BrdfParams p = lobe_only(0.01, 0.01);
   p.diffuse = Rgb::Constant(0.1);
   for (double eps : {1e-3, 1e-6, 1e-9, 1e-12, 0.0}) {
     Vec3 l = Vec3(1.0, 0.0, eps).normalized(), v = Vec3(-1.0, 1e-9, eps).normalized();
@@ -193,7 +193,7 @@ TEST(WardModel, GrazingDirectionsStayFinite) {
 TEST(WardModel, NarrowLobeConcentratesAtTheMirrorDirection) {
   // 5 degrees off the mirror direction the half vector is 2.5 degrees (0.0436 rad) off the
   // normal: with a = 0.01 the exponent is about (0.0436 / 0.01)^2 = 19, a factor e^-19.
-  WardParams p = lobe_only(0.01, 0.01);
+  BrdfParams p = lobe_only(0.01, 0.01);
   Vec3 l = incident(40, 0), mirror = incident(40, 180);
   double peak = gmd_lobe(p, l, mirror);
   double off = gmd_lobe(p, l, incident(45, 180));
@@ -204,9 +204,9 @@ TEST(WardModel, NarrowLobeConcentratesAtTheMirrorDirection) {
 TEST(WardModel, IsotropicLobeIgnoresTheTangentAngle) {
   Random r(7);
   for (int i = 0; i < 500; ++i) {
-    WardParams p = random_params(r);
+    BrdfParams p = random_params(r);
     p.alpha_b = p.alpha_t;
-    WardParams q = p;
+    BrdfParams q = p;
     q.tangent_angle += 2 * kPi * r.uniform();
     Vec3 l = random_upper(r), v = random_upper(r);
     Rgb a = radiance(p, l, v), b = radiance(q, l, v);
@@ -217,9 +217,9 @@ TEST(WardModel, IsotropicLobeIgnoresTheTangentAngle) {
 TEST(WardModel, CanonicalFormIsTheSameLobe) {
   Random r(8);
   for (int i = 0; i < 2000; ++i) {
-    WardParams p = random_params(r);
+    BrdfParams p = random_params(r);
     p.tangent_angle = 20 * (r.uniform() - 0.5);
-    WardParams q = canonical(p);
+    BrdfParams q = canonical(p);
     EXPECT_GT(q.tangent_angle, -kPi / 4 - 1e-15);
     EXPECT_LE(q.tangent_angle, kPi / 4 + 1e-15);
     Vec3 l = random_upper(r), v = random_upper(r);
@@ -227,8 +227,8 @@ TEST(WardModel, CanonicalFormIsTheSameLobe) {
     for (int c = 0; c < 3; ++c) ASSERT_NEAR(a[c], b[c], 1e-10 * std::max(1.0, a[c]));
   }
   // The tangent really matters: an anisotropic lobe turned by 90 degrees differs.
-  WardParams p = lobe_only(0.05, 0.4);
-  WardParams q = p;
+  BrdfParams p = lobe_only(0.05, 0.4);
+  BrdfParams q = p;
   q.tangent_angle = kPi / 2;
   Vec3 l = incident(30, 0), v = incident(40, 180);
   EXPECT_GT(std::abs(gmd_lobe(p, l, v) - gmd_lobe(q, l, v)), 0.1 * gmd_lobe(p, l, v));
@@ -238,7 +238,7 @@ TEST(WardModel, AnisotropyStretchesAlongTheTangent) {
   // a_t > a_b: moving the half vector along t costs less than along b. v tilted by 0.3 rad
   // tilts the half vector by 0.15 rad: exponent (0.15/0.3)^2 = 0.25 along t, (0.15/0.05)^2 = 9
   // along b.
-  WardParams p = lobe_only(0.3, 0.05);
+  BrdfParams p = lobe_only(0.3, 0.05);
   Vec3 l = Vec3::UnitZ();
   Vec3 along_t = Vec3(std::sin(0.3), 0, std::cos(0.3));  // v tilted towards +x (= t at psi 0)
   Vec3 along_b = Vec3(0, std::sin(0.3), std::cos(0.3));
@@ -268,7 +268,7 @@ TEST(TexelFrame, OrthonormalRightHandedAndRoundTrips) {
 
 TEST(TexelFrame, WorldRadianceMatchesLocal) {
   TexelFrame f = TexelFrame::from_normal_tangent(Vec3(0, 1, 0), Vec3(1, 0, 0.2));
-  WardParams p = lobe_only(0.1, 0.3, 0.2, Vec3(0.1, 0.0, 1.0));
+  BrdfParams p = lobe_only(0.1, 0.3, 0.2, Vec3(0.1, 0.0, 1.0));
   Vec3 l_local = incident(30, 10), v_local = incident(35, 190);
   Rgb a = radiance(p, l_local, v_local);
   Rgb b = radiance_world(p, f, f.to_world(l_local), f.to_world(v_local));

@@ -21,8 +21,8 @@ using namespace svbrdf;
 
 namespace {
 
-WardParams random_truth(Random& r) {
-  WardParams p;
+BrdfParams random_truth(Random& r) {
+  BrdfParams p;
   for (int c = 0; c < 3; ++c) {
     p.specular[c] = 0.1 + 0.3 * r.uniform();
     p.diffuse[c] = 0.05 + 0.5 * r.uniform();
@@ -37,7 +37,7 @@ WardParams random_truth(Random& r) {
   return canonical(p);
 }
 
-std::vector<BrdfSample> synthesize(const WardParams& p, int lz, int vz, std::uint64_t seed, double noise) {
+std::vector<BrdfSample> synthesize(const BrdfParams& p, int lz, int vz, std::uint64_t seed, double noise) {
   std::vector<DirectionPair> pairs = uniform_direction_pairs(lz, 2 * lz, vz, 2 * vz, seed);
   std::mt19937_64 engine(seed + 7);
   std::normal_distribution<double> gauss;
@@ -50,7 +50,7 @@ std::vector<BrdfSample> synthesize(const WardParams& p, int lz, int vz, std::uin
   return out;
 }
 
-double deviation(const WardParams& t, const WardParams& f) {
+double deviation(const BrdfParams& t, const BrdfParams& f) {
   double w = 0;
   for (int c = 0; c < 3; ++c) {
     w = std::max(w, std::abs(f.diffuse[c] / t.diffuse[c] - 1));
@@ -79,7 +79,7 @@ int main(int argc, char** argv) {
     Random r(42);
     std::vector<double> ms, dev, val, iters;
     for (int i = 0; i < texels; ++i) {
-      WardParams truth = random_truth(r);
+      BrdfParams truth = random_truth(r);
       std::vector<BrdfSample> s = synthesize(truth, n, n, 1000 + i, noise);
       std::vector<BrdfSample> v = synthesize(truth, 10, 10, 5000 + i, 0.0);
       auto t0 = std::chrono::steady_clock::now();
