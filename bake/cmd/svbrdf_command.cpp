@@ -15,29 +15,12 @@ CLI::App* add_svbrdf_command(CLI::App& app, SvbrdfOptions& o, int& exit_code) {
   cmd->add_option("--res", o.res, "Map resolution N or WxH (default 64; the scene's texture resolution is not used)");
   cmd->add_option("--dilate", o.dilate, "Texels to dilate beyond the UV charts (default: the scene's, else 4)")
       ->check(CLI::Range(0, 64));
-  cmd->add_option(
-         "--acquisition", o.fit.acquisition,
-         "uniform (default: stratified point samples) or adaptive (affine area samples, refined at highlights). "
-         "Uniform is the default because it wins at equal fit error: 1-11 % of the adaptive samples and "
-         "under 1.2 % of its time (svbrdf_acquisition_bench, bake/svbrdf/README.md)")
-      ->check(CLI::IsMember({"uniform", "adaptive"}));
-  cmd->add_option("--tol", o.fit.tolerance,
-                  "Adaptive: largest non-linear remainder (x2) of an accepted region, per channel (default 0.125)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--cells", o.fit.cells, "Adaptive: base grid of N x 2N light and view directions (default 4)")
-      ->check(CLI::Range(1, 16));
-  cmd->add_option("--sub-levels", o.fit.sub_levels,
-                  "Adaptive: halvings of a base cell where the shader needs them (default 1)")
-      ->check(CLI::Range(0, 6));
-  cmd->add_option("--texel-levels", o.fit.texel_levels,
-                  "Adaptive: halvings of the texel where the shader needs them (default 1)")
-      ->check(CLI::Range(0, 6));
   cmd->add_flag("--texel-centre", o.fit.texel_centre, "Sample each texel at its centre only (no sub-texel averaging)");
   cmd->add_option("--texel-grid", o.fit.texel_grid,
-                  "Uniform: each sample the mean over N x N jittered points of the texel, its box-filtered "
+                  "Each sample the mean over N x N jittered points of the texel, its box-filtered "
                   "response, the same points for every direction (default 2; with --texel-centre: the centre only)")
       ->check(CLI::Range(1, 8));
-  cmd->add_option("--uniform", o.fit.uniform, "Uniform: N x 2N light and N x 2N view directions per texel (default 4)")
+  cmd->add_option("--uniform", o.fit.uniform, "N x 2N light and N x 2N view directions per texel (default 2)")
       ->check(CLI::Range(1, 32));
   cmd->add_option("--weighting", o.fit.weighting,
                   "Fit weights: cos (view cosine, as pictures weigh texels; default) or measure")
@@ -57,7 +40,6 @@ CLI::App* add_svbrdf_command(CLI::App& app, SvbrdfOptions& o, int& exit_code) {
   cmd->add_option("--tile", o.fit.tile, "Tile side for the parallel fit with warm starts (default 8)")
       ->check(CLI::Range(1, 1024));
   cmd->add_option("--threads", o.threads, "Worker threads (default: all cores)")->check(CLI::Range(0, 1024));
-  cmd->add_option("--symbols", o.fit.symbols, "Affine symbol budget K (default 24)")->check(CLI::Range(8, 32));
   cmd->add_option("--mesh-resolution", o.fit.mesh_resolution,
                   "Quads per chart side in the glTF copy of a parametric surface (default 16)")
       ->check(CLI::Range(1, 256));

@@ -1,8 +1,8 @@
 #pragma once
 // `bake svbrdf`: fit every object of a scene (or one object given on the command line) as a
-// space-variant BRDF (bake/svbrdf): per texel a Lambertian + anisotropic Ward lobe fitted to the
-// shader's response to one distant light, acquired adaptively (affine area samples over texel x
-// light x view, refined where the highlights are) or uniformly. Writes per object
+// space-variant BRDF (bake/svbrdf): per texel a Lambertian term and one lobe (RenderMan's
+// specular() or an anisotropic Ward lobe, one model per material) fitted to the shader's response
+// to one distant light, sampled at stratified light and view directions. Writes per object
 //   <out>/<scene>/<object>/svbrdf/{diffuse,specular,lobe,normal,ambient,fit_error}.exr, stats.json,
 //   fit_error.png, gltf_*.png and model.gltf/.bin (the glTF copy with KHR_materials_anisotropy,
 //   KHR_materials_specular and TANGENT),

@@ -16,9 +16,8 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TextureJob, width, height, tolerance, arith, 
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(LightFieldJob, surface_res, view_res, tolerance, arith, symbols, max_point_bound,
                                    camera_res, image_res, camera_distance, slabs, format, mesh_resolution, brute_force,
                                    interpolation_estimate, sheet_slab, writes_model)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(SvbrdfJob, width, height, dilate, acquisition, tolerance, cells, sub_levels,
-                                   texel_levels, texel_centre, uniform, texel_grid, weighting, relative_floor,
-                                   fit_cut_deg, max_view_deg, tile, symbols, mesh_resolution, lobe)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(SvbrdfJob, width, height, dilate, texel_centre, uniform, texel_grid, weighting,
+                                   relative_floor, fit_cut_deg, max_view_deg, tile, mesh_resolution, lobe)
 
 namespace {
 
@@ -132,11 +131,6 @@ void check_settings(const SvbrdfJob& s) {
   in_range("width", s.width, 1, 4096);
   in_range("height", s.height, 1, 4096);
   in_range("dilate", s.dilate, 0, 64);
-  one_of("acquisition", s.acquisition, {"uniform", "adaptive"});
-  if (!(s.tolerance > 0) || !std::isfinite(s.tolerance)) bad("tolerance: must be > 0");
-  in_range("cells", s.cells, 1, 16);
-  in_range("sub_levels", s.sub_levels, 0, 6);
-  in_range("texel_levels", s.texel_levels, 0, 6);
   in_range("uniform", s.uniform, 1, 32);
   in_range("texel_grid", s.texel_grid, 1, 8);
   one_of("weighting", s.weighting, {"cos", "measure"});
@@ -144,7 +138,6 @@ void check_settings(const SvbrdfJob& s) {
   in_range("fit_cut_deg", s.fit_cut_deg, 1, 90);
   in_range("max_view_deg", s.max_view_deg, 1, 90);
   in_range("tile", s.tile, 1, 1024);
-  in_range("symbols", s.symbols, 8, 32);
   in_range("mesh_resolution", s.mesh_resolution, 1, 256);
   one_of("lobe", s.lobe, {"auto", "ward", "renderman"});
 }

@@ -76,20 +76,14 @@ struct LightFieldJob {
 struct SvbrdfJob {
   int width = 64, height = 64;
   int dilate = 4;
-  std::string acquisition = "uniform";  // uniform or adaptive (bake/svbrdf/README.md "Acquisition")
-  double tolerance = 0.125;             // adaptive: 2 x the non-linear remainder allowed
-  int cells = 4;                        // adaptive base grid: cells x 2 cells per hemisphere
-  int sub_levels = 1;
-  int texel_levels = 1;
   bool texel_centre = false;
-  int uniform = 4;     // uniform: n x 2n lights x n x 2n views
+  int uniform = 2;     // n x 2n lights x n x 2n views (bake/svbrdf/README.md "Acquisition")
   int texel_grid = 2;  // uniform: each sample the mean of n x n points of the texel
   std::string weighting = "cos";
   double relative_floor = 0.0;  // > 0: relative residuals (fit_weights.hpp)
   double fit_cut_deg = 90.0;    // samples with light or view beyond this angle get no weight
   double max_view_deg = 85.0;
   int tile = 8;
-  int symbols = 24;
   int mesh_resolution = 16;
   std::string lobe = "auto";  // ward, renderman, or auto: the model that fits a sample of texels better
 };

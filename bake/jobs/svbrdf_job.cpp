@@ -13,7 +13,6 @@
 #include "io/staged_folder.hpp"
 #include "jobs/progress_bar.hpp"
 #include "shaders/registry.hpp"
-#include "svbrdf/adaptive_acquisition.hpp"
 #include "svbrdf/gltf_copy.hpp"
 #include "svbrdf/gltf_material.hpp"
 #include "svbrdf/map_fit.hpp"
@@ -26,32 +25,16 @@ namespace bake {
 
 namespace {
 
-[[noreturn]] void bad(const std::string& what) { throw io::InputError(what); }
-
 std::unique_ptr<svbrdf::DirectionAcquisition> make_acquisition(const SvbrdfJob& o) {
   svbrdf::DirectionRange range;
   range.max_view_deg = o.max_view_deg;
-  if (o.acquisition == "adaptive") {
-    svbrdf::AdaptiveAcquisitionOptions a;
-    a.light_z_cells = a.view_z_cells = o.cells;
-    a.light_w_cells = a.view_w_cells = 2 * o.cells;
-    a.sub_levels = o.sub_levels;
-    a.tolerance = o.tolerance;
-    a.texel_area = !o.texel_centre;
-    a.texel_levels = o.texel_levels;
-    a.range = range;
-    return std::make_unique<svbrdf::AdaptiveAcquisition>(a);
-  }
-  if (o.acquisition == "uniform") {
-    svbrdf::UniformAcquisitionOptions u;
-    u.light_z = u.view_z = o.uniform;
-    u.light_phi = u.view_phi = 2 * o.uniform;
-    u.jitter_in_texel = !o.texel_centre;
-    u.texel_grid = o.texel_grid;
-    u.range = range;
-    return std::make_unique<svbrdf::UniformAcquisition>(u);
-  }
-  bad("--acquisition: expected adaptive or uniform, got \"" + o.acquisition + "\"");
+  svbrdf::UniformAcquisitionOptions u;
+  u.light_z = u.view_z = o.uniform;
+  u.light_phi = u.view_phi = 2 * o.uniform;
+  u.jitter_in_texel = !o.texel_centre;
+  u.texel_grid = o.texel_grid;
+  u.range = range;
+  return std::make_unique<svbrdf::UniformAcquisition>(u);
 }
 
 // The error map for people: bake/io's heat map of the relative RMS (log scale, 2^-12 .. 1).
@@ -77,8 +60,6 @@ nlohmann::json statistics(const BakeObject& object, const svbrdf::SvbrdfMaps& ma
                       {"max_view_deg", o.max_view_deg},
                       {"samples", s.acquisition.samples},
                       {"samples_per_texel", static_cast<double>(s.acquisition.samples) / texels},
-                      {"area_evaluations", s.acquisition.area_evaluations},
-                      {"area_evaluations_per_texel_max", s.area_samples_max},
                       {"point_evaluations", s.acquisition.point_evaluations},
                       {"non_finite_samples_dropped", s.non_finite_samples},
                       {"thread_seconds", s.acquisition.seconds}};
@@ -118,10 +99,8 @@ void run_svbrdf_job(const Job& job, const SvbrdfJob& s, const BakeObject& object
     for (int i = 0; i < s.width; ++i) covered[static_cast<std::size_t>(j) * s.width + i] = mask.covered(i, j) ? 1 : 0;
   const double w = 1.0 / s.width, h = 1.0 / s.height;
   const svbrdf::TexelFactory texels = [&](int i, int j) {
-    auto t = std::make_unique<svbrdf::MaterialTexel>(*object.material, *object.surface,
-                                                     surface::Rect{i * w, j * h, (i + 1) * w, (j + 1) * h});
-    t->set_symbols(s.symbols);
-    return t;
+    return std::make_unique<svbrdf::MaterialTexel>(*object.material, *object.surface,
+                                                   surface::Rect{i * w, j * h, (i + 1) * w, (j + 1) * h});
   };
   svbrdf::MapFitOptions mo;
   mo.tile = s.tile;
@@ -173,12 +152,11 @@ void run_svbrdf_job(const Job& job, const SvbrdfJob& s, const BakeObject& object
     std::printf("  lobe chosen on %d texels: fit error ward %.4f, renderman %.4f (%.2f s)\n", trial->texels,
                 trial->ward_error, trial->renderman_error, trial->seconds);
   std::printf(
-      "  %lld texels fitted, %lld skipped, %lld dilated; %.1f samples per texel, %llu area + %llu point "
+      "  %lld texels fitted, %lld skipped, %lld dilated; %.1f samples per texel, %llu shader "
       "evaluations\n",
       static_cast<long long>(fit_stats.texels_fitted), static_cast<long long>(fit_stats.texels_skipped),
       static_cast<long long>(dilated),
       static_cast<double>(fit_stats.acquisition.samples) / std::max<std::int64_t>(1, fit_stats.texels_fitted),
-      static_cast<unsigned long long>(fit_stats.acquisition.area_evaluations),
       static_cast<unsigned long long>(fit_stats.acquisition.point_evaluations));
   std::printf(
       "  fit error mean %.4f median %.4f p95 %.4f max %.4f; acquisition %.2f s, fit %.2f s (thread time), %.2f s "

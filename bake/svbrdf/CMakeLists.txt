@@ -12,7 +12,6 @@ add_library(bake_svbrdf STATIC
   maps.cpp
   gltf_material.cpp
   material_texel.cpp
-  adaptive_acquisition.cpp
   fit_weights.cpp
   map_fit.cpp
   gltf_copy.cpp)

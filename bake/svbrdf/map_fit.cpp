@@ -21,7 +21,6 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 // What one tile adds to the statistics (merged under a lock when the tile is done).
 struct TileStats {
   AcquisitionCounters acquisition;
-  std::uint64_t area_max = 0;
   double fit_seconds = 0.0;
   std::uint64_t lm_runs = 0, lm_iterations = 0;
   std::int64_t fitted = 0, skipped = 0;
@@ -65,7 +64,6 @@ void fit_tile(int i0, int j0, int i1, int j1, const std::vector<std::uint8_t>& c
       const bool usable =
           texel_samples(texels, i, j, acquisition, options, probe, samples, all, counters, ts.non_finite);
       ts.acquisition += counters;
-      ts.area_max = std::max(ts.area_max, counters.area_evaluations);
       if (!usable) {
         ++ts.skipped;
         continue;
@@ -165,7 +163,6 @@ SvbrdfMaps fit_map(int width, int height, const std::vector<std::uint8_t>& cover
                acquisition, options, maps, ts, progress);
       std::lock_guard<std::mutex> lock(merge);
       stats.acquisition += ts.acquisition;
-      stats.area_samples_max = std::max(stats.area_samples_max, ts.area_max);
       stats.fit_seconds += ts.fit_seconds;
       stats.lm_runs += ts.lm_runs;
       stats.lm_iterations += ts.lm_iterations;

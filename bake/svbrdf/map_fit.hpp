@@ -41,9 +41,8 @@ struct MapFitOptions {
 };
 
 struct MapFitStats {
-  AcquisitionCounters acquisition;     // summed over texels (seconds: summed thread time)
-  std::uint64_t area_samples_max = 0;  // the most area evaluations one texel needed
-  double fit_seconds = 0.0;            // summed thread time
+  AcquisitionCounters acquisition;  // summed over texels (seconds: summed thread time)
+  double fit_seconds = 0.0;         // summed thread time
   std::uint64_t lm_runs = 0, lm_iterations = 0;
   std::int64_t texels_fitted = 0;
   std::int64_t texels_skipped = 0;  // covered by the chart mask but not fittable (see above)

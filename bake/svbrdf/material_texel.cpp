@@ -2,8 +2,6 @@
 
 #include "shaders/evaluate.hpp"
 
-#include "sample/aa_forms.hpp"
-
 #include <stdexcept>
 
 namespace svbrdf {
@@ -76,60 +74,6 @@ Rgb MaterialTexel::ambient_response() const {
   ambient.type = shading::LightType::Ambient;
   ambient.intensity = 1.0;
   return shade({0.5, 0.5}, {ambient}, frame_.normal()).ci;
-}
-
-bool MaterialTexel::area(const sample::Domain& domain, const sample::Region& region, sample::AreaSample& out) const {
-  using aa::Affine;
-  using namespace aa;
-  out = sample::AreaSample{};
-  const double w = texel_.s1 - texel_.s0, h = texel_.t1 - texel_.t0;
-  const sample::AxisRange ru = sample::axis_range(domain, region, kTexelU);
-  const sample::AxisRange rv = sample::axis_range(domain, region, kTexelV);
-  thread_local std::vector<surface::PieceId> pieces;
-  pieces.clear();
-  surface_.pieces_overlapping(
-      surface::Rect{texel_.s0 + ru.lo * w, texel_.t0 + rv.lo * h, texel_.s0 + ru.hi * w, texel_.t0 + rv.hi * h},
-      pieces);
-  // Near a chart border the part of the texel outside every chart is shaded by the centre's
-  // piece extended smoothly (as point() does).
-  if (pieces.empty()) pieces.push_back(centre_piece_);
-  out.evaluations = 0;
-  // Directions are relative to the frame at the centre of the region's texel part.
-  const TexelFrame frame = frame_at({ru.centre, rv.centre});
-  bool first = true;
-  for (const surface::PieceId piece : pieces) {
-    sample::AffineInputs in(domain, region, symbols_);
-    const Affine s = texel_.s0 + in.x[kTexelU] * w;
-    const Affine t = texel_.t0 + in.x[kTexelV] * h;
-    // A (theta, phi) box of directions through the reference frame into world space.
-    auto direction = [&](const Affine& theta, const Affine& phi) {
-      const Affine r = sin(theta), z = cos(theta);
-      const Affine x = r * cos(phi), y = r * sin(phi);
-      const Vec3 &T = frame.tangent(), &B = frame.bitangent(), &N = frame.normal();
-      return shading::Vec3<Affine>(x * T.x() + y * B.x() + z * N.x(), x * T.y() + y * B.y() + z * N.y(),
-                                   x * T.z() + y * B.z() + z * N.z());
-    };
-    const shading::Vec3<Affine> light = direction(in.x[kLightTheta], in.x[kLightPhi]);
-    const shading::Vec3<Affine> view = direction(in.x[kViewTheta], in.x[kViewPhi]);
-    shading::Light<Affine> distant;
-    distant.type = shading::LightType::Distant;
-    distant.intensity = 1.0;
-    distant.direction = -light;  // where the light travels
-    const std::vector<shading::Light<Affine>> lights{distant};
-    const shaders::ShadeInput<Affine> input{s, t, Affine(w), Affine(h), &view};
-    const shading::Vec3<double> eye(0.0, 0.0, 0.0);  // unused: the view is given
-    const shading::Shaded<Affine> r = shaders::evaluate<Affine>(
-        material_, surface_, piece, std::span<const shading::Light<Affine>>(lights), eye, input);
-    sample::AreaSample one;
-    sample::fill_sample(std::array<Affine, 3>{r.Ci.r, r.Ci.g, r.Ci.b}, 3, in.id, domain.axes, one);
-    one.evaluations = 1;
-    if (first)
-      out = one;
-    else
-      sample::join_into(out, one, 3, domain.axes);
-    first = false;
-  }
-  return true;
 }
 
 double MaterialTexel::opacity() const { return shade({0.5, 0.5}, {}, frame_.normal()).oi; }

@@ -1,12 +1,11 @@
 // One texel of a material on a surface, seen as a TexelShader (acquisition.hpp): the shader's
 // point sample under one distant light of intensity 1 and colour (1, 1, 1) and no ambient light,
-// with the view direction given as an input (I = -view), as the SVBRDF fit needs it; and its
-// affine area sample over a region of acquisition.hpp's texel x light x view domain.
+// with the view direction given as an input (I = -view), as the SVBRDF fit needs it.
 //
 // The reference frame (frame.hpp) at a point of the texel: N0 = the surface's shading normal
 // there (normalised, before any bump the shader applies; the fit's normal then carries the bump),
 // T0 = dP/du, which runs along s on every surface (parametric charts map u to s with a positive
-// scale, meshes use u = s). Directions handed to point() and area() are in the frame of the
+// scale, meshes use u = s). Directions handed to point() are in the frame of the
 // point sampled (acquisition.hpp), and turned into world space here.
 #pragma once
 
@@ -24,12 +23,6 @@ class MaterialTexel final : public TexelProbe {
   MaterialTexel(const shaders::Material& material, const surface::TextureSurface& surface, const surface::Rect& texel);
 
   Rgb point(const Eigen::Vector2d& texel_offset, const Vec3& light_local, const Vec3& view_local) const override;
-  // Affine arithmetic over the region (acquisition.hpp's axes): s, t of the texel part, the light
-  // and view directions from their (z, w) ranges through the reference frame, one distant light
-  // of intensity 1; a region over several surface pieces is the join of their forms.
-  bool area(const sample::Domain& domain, const sample::Region& region, sample::AreaSample& out) const override;
-  // The affine symbol budget K of area() (default 24: six inputs and what the shader derives).
-  void set_symbols(int k) { symbols_ = k; }
 
   // The reference frame at the texel's centre, and at any point of the texel.
   const TexelFrame& frame() const { return frame_; }
@@ -57,7 +50,6 @@ class MaterialTexel final : public TexelProbe {
   surface::Rect texel_;
   surface::PieceId centre_piece_;
   TexelFrame frame_;
-  int symbols_ = 24;
 };
 
 }  // namespace svbrdf

@@ -1,5 +1,4 @@
-// Direction sampling, the uniform acquisition through a shader interface, and the bookkeeping
-// that compares strategies at equal error.
+// Direction sampling, the uniform acquisition through a shader interface, and its counters.
 #include "svbrdf/acquisition.hpp"
 #include "svbrdf/fit.hpp"
 
@@ -80,7 +79,6 @@ class WardShader : public TexelShader {
     q.diffuse *= 0.9 + 0.2 * offset.x();  // mean over the texel: p_.diffuse
     return radiance(q, l, v);
   }
-  bool area(const sample::Domain&, const sample::Region&, sample::AreaSample&) const override { return false; }
   mutable int calls = 0;
 
  private:
@@ -106,7 +104,6 @@ TEST(UniformAcquisition, SamplesTheTexelAndRecoversIt) {
   EXPECT_EQ(counters.samples, samples.size());
   EXPECT_EQ(counters.point_evaluations, samples.size());
   EXPECT_EQ(shader.calls, static_cast<int>(samples.size()));
-  EXPECT_EQ(counters.area_evaluations, 0u);
   EXPECT_GE(counters.seconds, 0.0);
   for (size_t k = 0; k < samples.size(); k += 97) {
     Rgb local = radiance(truth, samples[k].light, samples[k].view);
@@ -139,7 +136,6 @@ class PositionShader : public TexelShader {
   Rgb point(const Eigen::Vector2d& offset, const Vec3&, const Vec3&) const override {
     return Rgb(offset.x(), offset.y(), 0.0);
   }
-  bool area(const sample::Domain&, const sample::Region&, sample::AreaSample&) const override { return false; }
 };
 
 // Every direction pair sees the same texel points: the texel's variation must not turn into noise
@@ -177,51 +173,11 @@ TEST(UniformAcquisition, SameTexelPointsForEveryDirection) {
   EXPECT_NE(v[0].radiance[0], v[1].radiance[0]);
 }
 
-AcquisitionRun run(const std::string& strategy, std::uint64_t samples, double seconds, double error) {
-  AcquisitionRun r;
-  r.strategy = strategy;
-  r.acquisition.samples = samples;
-  r.acquisition.seconds = seconds;
-  r.fit_seconds = 0.0;
-  r.validation_error = error;
-  return r;
-}
-
-TEST(EqualErrorComparison, InterpolatesLogLogInsideTheSweep) {
-  // Uniform error = 1 / sqrt(samples), time proportional to samples: exact in log-log.
-  std::vector<AcquisitionRun> sweep;
-  for (std::uint64_t n : {64u, 256u, 4096u, 1024u})  // deliberately unsorted
-    sweep.push_back(run("uniform", n, 1e-3 * static_cast<double>(n), 1.0 / std::sqrt(static_cast<double>(n))));
-  AcquisitionRun adaptive = run("adaptive", 300, 0.2, 1.0 / std::sqrt(2000.0));
-  EqualErrorComparison c = compare_at_equal_error(adaptive, sweep);
-  EXPECT_EQ(c.bracket, Bracket::inside);
-  EXPECT_NEAR(c.uniform_samples, 2000.0, 1e-6);
-  EXPECT_NEAR(c.uniform_seconds, 2.0, 1e-9);
-  EXPECT_NEAR(c.sample_ratio, 2000.0 / 300.0, 1e-9);
-  EXPECT_NEAR(c.time_ratio, 10.0, 1e-9);
-  EXPECT_NEAR(c.target_error, adaptive.validation_error, 0.0);
-}
-
-TEST(EqualErrorComparison, SaysWhenTheSweepDoesNotReach) {
-  std::vector<AcquisitionRun> sweep = {run("uniform", 100, 1.0, 0.1), run("uniform", 400, 4.0, 0.05)};
-  EqualErrorComparison below = compare_at_equal_error(run("adaptive", 50, 0.5, 0.01), sweep);
-  EXPECT_EQ(below.bracket, Bracket::below_sweep);
-  EXPECT_EQ(below.uniform_samples, 400.0);  // uniform needs more than this: a lower bound
-  EXPECT_EQ(below.sample_ratio, 8.0);
-  EqualErrorComparison above = compare_at_equal_error(run("adaptive", 50, 0.5, 0.5), sweep);
-  EXPECT_EQ(above.bracket, Bracket::above_sweep);
-  EXPECT_EQ(above.uniform_samples, 100.0);  // uniform needs at most this: an upper bound
-  EXPECT_EQ(to_string(Bracket::below_sweep), "below_sweep");
-  EXPECT_THROW(compare_at_equal_error(run("adaptive", 1, 1, 0.1), {}), std::invalid_argument);
-  EXPECT_THROW(compare_at_equal_error(run("adaptive", 1, 1, 0.0), sweep), std::invalid_argument);
-}
-
 TEST(AcquisitionCounters, Accumulate) {
-  AcquisitionCounters a{10, 20, 3, 1.5}, b{1, 2, 3, 0.5};
+  AcquisitionCounters a{10, 20, 1.5}, b{1, 2, 0.5};
   a += b;
   EXPECT_EQ(a.samples, 11u);
   EXPECT_EQ(a.point_evaluations, 22u);
-  EXPECT_EQ(a.area_evaluations, 6u);
   EXPECT_DOUBLE_EQ(a.seconds, 2.0);
 }
 

@@ -85,10 +85,9 @@ nlohmann::json diagnostic_params() {
 
 fs::path bake(const std::string& model, const std::string& shader) {
   const fs::path out = fresh_dir("svbrdf-" + model + "-" + shader);
-  std::vector<std::string> argv{BAKE_EXECUTABLE, "svbrdf", "--model",    model,           "--shader",
-                                shader,          "--res",  kMapRes,      "--acquisition", "uniform",
-                                "--uniform",     kUniform, "--relative", kRelative,       "--fit-cut-deg",
-                                kCutDeg,         "--out",  out.string(), "--quiet"};
+  std::vector<std::string> argv{BAKE_EXECUTABLE, "svbrdf", "--model",   model,        "--shader",   shader,
+                                "--res",         kMapRes,  "--uniform", kUniform,     "--relative", kRelative,
+                                "--fit-cut-deg", kCutDeg,  "--out",     out.string(), "--quiet"};
   const nlohmann::json params = diagnostic_params();
   for (const auto& [name, value] : params.items()) {
     // Colours as r,g,b: CLI11 would read a bracketed JSON array as a list of values.

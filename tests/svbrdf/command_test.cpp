@@ -1,7 +1,7 @@
-// `bake svbrdf` as a command: the default acquisition is the uniform one (bake/svbrdf/README.md,
-// "Acquisition": it wins at equal fit error) with 2 x 2 texel points per sample, `--acquisition
-// adaptive` still runs, `--param`
-// repeats, and a wrong acquisition name is a one-line error with a non-zero exit.
+// `bake svbrdf` as a command: the acquisition is uniform (2 x 4 lights x 2 x 4 views by default)
+// with 2 x 2 texel points per sample, `--lobe auto` (default) chooses the lobe model by a trial
+// and `--lobe ward` forces one, `--param` repeats, and a wrong lobe name is a one-line error with
+// a non-zero exit.
 #include "test_scenes.hpp"
 #include "viewer_process.hpp"
 
@@ -37,21 +37,26 @@ TEST(SvbrdfCommand, DefaultAcquisitionIsUniform) {
   const nlohmann::json s = bake_sphere("default", "8", {"--uniform", "2"}, &r);
   ASSERT_EQ(r.exit_code, 0) << r.describe();
   EXPECT_EQ(s["acquisition"]["strategy"], "uniform");
-  EXPECT_EQ(s["acquisition"]["area_evaluations"], 0);
   EXPECT_DOUBLE_EQ(s["acquisition"]["samples_per_texel"].get<double>(), 64.0);  // 2x4 lights x 2x4 views
   // Default --texel-grid 2: each sample the mean of 2 x 2 points of its texel.
   EXPECT_EQ(s["acquisition"]["point_evaluations"].get<long long>(), 4 * s["acquisition"]["samples"].get<long long>());
   EXPECT_LT(s["fit_error"]["max"].get<double>(), 1e-6);  // matte is Lambertian
 }
 
-TEST(SvbrdfCommand, AdaptiveAcquisitionStillRuns) {
+TEST(SvbrdfCommand, DefaultsAreTwoByFourDirectionsAndTheLobeChosenByTrial) {
   ProcessResult r;
-  const nlohmann::json s = bake_sphere(
-      "adaptive", "4", {"--acquisition", "adaptive", "--cells", "1", "--sub-levels", "0", "--texel-levels", "0"}, &r);
+  const nlohmann::json s = bake_sphere("defaults", "8", {}, &r);
   ASSERT_EQ(r.exit_code, 0) << r.describe();
-  EXPECT_EQ(s["acquisition"]["strategy"], "adaptive");
-  EXPECT_GT(s["acquisition"]["area_evaluations"].get<long long>(), 0);  // affine area samples were taken
-  EXPECT_LT(s["fit_error"]["max"].get<double>(), 1e-6);
+  EXPECT_DOUBLE_EQ(s["acquisition"]["samples_per_texel"].get<double>(), 64.0);
+  EXPECT_EQ(s["fit"]["lobe_choice"]["setting"], "auto");
+  EXPECT_GT(s["fit"]["lobe_choice"]["texels"].get<int>(), 0);
+  // matte is Lambertian: both models are exact, and a tie goes to the RenderMan lobe.
+  EXPECT_EQ(s["fit"]["lobe"], "renderman");
+  const nlohmann::json ward = bake_sphere("ward", "8", {"--lobe", "ward"}, &r);
+  ASSERT_EQ(r.exit_code, 0) << r.describe();
+  EXPECT_EQ(ward["fit"]["lobe"], "ward");
+  EXPECT_EQ(ward["fit"]["lobe_choice"]["setting"], "ward");
+  EXPECT_EQ(ward["lobes"]["ward"], ward["texels"]["covered"]);
 }
 
 TEST(SvbrdfCommand, ParamRepeats) {
@@ -62,11 +67,11 @@ TEST(SvbrdfCommand, ParamRepeats) {
   EXPECT_NEAR(s["parameters"]["rho_d_max"].get<double>(), 0.25, 1e-6);  // Kd reached the shader
 }
 
-TEST(SvbrdfCommand, UnknownAcquisitionIsAnError) {
+TEST(SvbrdfCommand, UnknownLobeModelIsAnError) {
   ProcessResult r;
-  bake_sphere("bad", "4", {"--acquisition", "random"}, &r);
+  bake_sphere("bad", "4", {"--lobe", "phong"}, &r);
   EXPECT_NE(r.exit_code, 0);
-  EXPECT_NE(r.err.find("--acquisition"), std::string::npos) << r.describe();
+  EXPECT_NE(r.err.find("--lobe"), std::string::npos) << r.describe();
 }
 
 }  // namespace

@@ -24,7 +24,6 @@ class RenderManLikeTexel final : public TexelProbe {
     const Vec3 h = (l + v).normalized();
     return Rgb(0.5, 0.4, 0.3) * nl + Rgb::Constant(0.4 * std::pow(std::max(0.0, h.z()), 10.0));
   }
-  bool area(const sample::Domain&, const sample::Region&, sample::AreaSample&) const override { return false; }
   Rgb ambient_response() const override { return Rgb::Zero(); }
   double opacity() const override { return 1.0; }
 };

@@ -58,8 +58,7 @@ fs::path scene() {
   must(run_process({BAKE_EXECUTABLE, "texture", "--model", "teapot", "--shader", "bumpmap", "--res", "256", "--arith",
                     "ps", "--spp", "1", "--out", out.string(), "--quiet"}),
        "bake texture");
-  must(run_process({BAKE_EXECUTABLE, "svbrdf", "--model", "teapot", "--shader", "bumpmap", "--res", "256",
-                    "--acquisition", "uniform", "--uniform", "2", "--relative", "0.05", "--fit-cut-deg", "60", "--out",
+  must(run_process({BAKE_EXECUTABLE, "svbrdf", "--model", "teapot", "--shader", "bumpmap", "--res", "256", "--out",
                     out.string(), "--quiet"}),
        "bake svbrdf");
   return dir;
