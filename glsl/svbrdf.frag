@@ -37,7 +37,8 @@ void main() {
   const bool renderman = lobe.w > 0.5;  // one model per material, so this branch is coherent
   vec3 n = texture(normal_map, uv).xyz;
   n = dot(n, n) > 0.0 ? normalize(n) : vec3(0.0, 0.0, 1.0);
-  const WardFrame f = ward_frame(n, lobe.z);
+  // The Ward frame (a cos, a sin, a normalisation) only where the texel's model needs it.
+  const WardFrame f = renderman ? WardFrame(n, vec3(0.0), vec3(0.0)) : ward_frame(n, lobe.z);
   const float alpha_t = clamp(lobe.x, 0.01, 1.0), alpha_b = clamp(lobe.y, 0.01, 1.0);
 
   const vec3 v_world = normalize(frame.eye.xyz - world_position);

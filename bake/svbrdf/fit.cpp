@@ -117,14 +117,7 @@ class TexelProblem {
 // Exact minimiser of sum w (a D + b S - y)^2 over the triangle a, b >= 0, a + b <= 1, from the
 // Gram sums. A convex quadratic on a polygon: the optimum is the unconstrained one when feasible,
 // else on an edge, so the interior point and the three clamped edge optima are compared.
-struct Gram {
-  double dd = 0, ds = 0, ss = 0, dy = 0, sy = 0, yy = 0;
-  double cost(double a, double b) const {
-    return a * a * dd + 2 * a * b * ds + b * b * ss - 2 * a * dy - 2 * b * sy + yy;
-  }
-};
-
-std::array<double, 2> solve_triangle(const Gram& g, double* cost_out) {
+std::array<double, 2> solve_triangle(const ColourGram& g, double& cost_out) {
   std::array<std::array<double, 2>, 4> trial;
   int n = 0;
   double det = g.dd * g.ss - g.ds * g.ds;
@@ -148,35 +141,20 @@ std::array<double, 2> solve_triangle(const Gram& g, double* cost_out) {
       best = trial[i];
     }
   }
-  *cost_out = best_cost;
+  cost_out = best_cost;
   return best;
 }
 
 // Optimal albedos for a fixed lobe; returns 1/2 the weighted squared residual.
 double albedos_for(const std::vector<PackedSample>& samples, const LobeFrame<double>& f, double at, double ab,
                    Rgb& rho_d, Rgb& rho_s) {
-  std::array<Gram, 3> gram;
-  for (const PackedSample& k : samples) {
-    WardTerms<double> t = ward_terms(k.l, k.v, f, at, ab);
-    for (int c = 0; c < 3; ++c) {
-      Gram& g = gram[c];
-      g.dd += k.w * t.diffuse * t.diffuse;
-      g.ds += k.w * t.diffuse * t.specular;
-      g.ss += k.w * t.specular * t.specular;
-      g.dy += k.w * t.diffuse * k.y[c];
-      g.sy += k.w * t.specular * k.y[c];
-      g.yy += k.w * k.y[c] * k.y[c];
-    }
-  }
-  double total = 0.0;
-  for (int c = 0; c < 3; ++c) {
-    double cost;
-    std::array<double, 2> ab_c = solve_triangle(gram[c], &cost);
-    rho_d[c] = ab_c[0];
-    rho_s[c] = ab_c[1];
-    total += std::max(cost, 0.0);
-  }
-  return 0.5 * total;
+  return best_colours(
+      samples,
+      [&](const PackedSample& k) {
+        const WardTerms<double> t = ward_terms(k.l, k.v, f, at, ab);
+        return std::array<double, 2>{t.diffuse, t.specular};
+      },
+      solve_triangle, rho_d, rho_s);
 }
 
 }  // namespace

@@ -104,14 +104,7 @@ class RenderManProblem {
 
 // Exact minimiser of sum w (a D + b S - y)^2 over a, b >= 0 from the Gram sums: the unconstrained
 // optimum when it is feasible, else the better of the two edges' clamped optima.
-struct Gram {
-  double dd = 0, ds = 0, ss = 0, dy = 0, sy = 0, yy = 0;
-  double cost(double a, double b) const {
-    return a * a * dd + 2 * a * b * ds + b * b * ss - 2 * a * dy - 2 * b * sy + yy;
-  }
-};
-
-std::array<double, 2> solve_quadrant(const Gram& g, double& cost) {
+std::array<double, 2> solve_quadrant(const ColourGram& g, double& cost) {
   const double det = g.dd * g.ss - g.ds * g.ds;
   if (det > 1e-14 * std::max(1e-300, g.dd * g.ss)) {
     const double a = (g.dy * g.ss - g.sy * g.ds) / det, b = (g.sy * g.dd - g.dy * g.ds) / det;
@@ -131,29 +124,13 @@ std::array<double, 2> solve_quadrant(const Gram& g, double& cost) {
 double colours_for(const std::vector<PackedSample>& samples, const Shape& shape, Rgb& rho_d, Rgb& rho_s) {
   const V3<double> n = slope_normal(shape.p, shape.q);
   const double exponent = 1.0 / shape.roughness;
-  std::array<Gram, 3> gram;
-  for (const PackedSample& k : samples) {
-    const RenderManTerms<double> t = renderman_terms(k.l, k.v, n, exponent);
-    const double wd = k.w * t.diffuse, ws = k.w * t.specular;
-    for (int c = 0; c < 3; ++c) {
-      Gram& g = gram[std::size_t(c)];
-      g.dd += wd * t.diffuse;
-      g.ds += wd * t.specular;
-      g.ss += ws * t.specular;
-      g.dy += wd * k.y[c];
-      g.sy += ws * k.y[c];
-      g.yy += k.w * k.y[c] * k.y[c];
-    }
-  }
-  double total = 0.0;
-  for (int c = 0; c < 3; ++c) {
-    double cost = 0.0;
-    const std::array<double, 2> ab = solve_quadrant(gram[std::size_t(c)], cost);
-    rho_d[c] = ab[0];
-    rho_s[c] = ab[1];
-    total += std::max(cost, 0.0);
-  }
-  return 0.5 * total;
+  return best_colours(
+      samples,
+      [&](const PackedSample& k) {
+        const RenderManTerms<double> t = renderman_terms(k.l, k.v, n, exponent);
+        return std::array<double, 2>{t.diffuse, t.specular};
+      },
+      solve_quadrant, rho_d, rho_s);
 }
 
 }  // namespace

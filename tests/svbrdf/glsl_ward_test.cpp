@@ -79,6 +79,16 @@ std::vector<float> flatten(const std::vector<Case>& cases) {
 
 bool close(double gpu, double cpu) { return std::abs(gpu - cpu) <= 1e-3 * std::abs(cpu) + 1e-6; }
 
+// One case's GPU terms against the CPU's: counts (and reports the first few) that differ, and
+// keeps the largest relative lobe difference where the lobe is above 1e-3.
+void compare_case(std::size_t k, double gd, double gs, double cd, double cs, int& bad, double& worst) {
+  if (!close(gd, cd) || !close(gs, cs)) {
+    if (++bad <= 5)
+      ADD_FAILURE() << "case " << k << ": gpu (" << gd << ", " << gs << ") cpu (" << cd << ", " << cs << ")";
+  }
+  if (cs > 1e-3) worst = std::max(worst, std::abs(gs - cs) / cs);
+}
+
 TEST(GlslWard, EqualsTheCpuFormulaWithinOneThousandth) {
   const std::vector<Case> cases = random_cases(20000);
   const render::LobeGlslResult r = render::run_lobe_glsl(flatten(cases), true);
@@ -96,12 +106,7 @@ TEST(GlslWard, EqualsTheCpuFormulaWithinOneThousandth) {
     else
       ++lobe;
     if (c.specular > 1e-3) ++lobe_large;
-    if (!close(gd, c.diffuse) || !close(gs, c.specular)) {
-      if (++bad <= 5)
-        ADD_FAILURE() << "case " << k << ": gpu (" << gd << ", " << gs << ") cpu (" << c.diffuse << ", " << c.specular
-                      << ")";
-    }
-    if (c.specular > 1e-3) worst = std::max(worst, std::abs(gs - c.specular) / c.specular);
+    compare_case(k, gd, gs, c.diffuse, c.specular, bad, worst);
     // The comparison can fail: a 1 % change of one roughness is caught.
     const svbrdf::WardTerms<double> p = cpu_terms(cases[k], 1.01);
     if (!close(gs, p.specular)) ++bad_perturbed;
@@ -146,12 +151,7 @@ TEST(GlslRenderManLobe, EqualsTheCpuFormulaWithinOneThousandth) {
     if (c.diffuse == 0 && c.specular > 0) ++behind;  // the lobe is not cut at n.l <= 0
     if (c.specular == 0) ++no_lobe;
     if (c.specular > 1e-3) ++lobe_large;
-    if (!close(gd, c.diffuse) || !close(gs, c.specular)) {
-      if (++bad <= 5)
-        ADD_FAILURE() << "case " << k << ": gpu (" << gd << ", " << gs << ") cpu (" << c.diffuse << ", " << c.specular
-                      << ")";
-    }
-    if (c.specular > 1e-3) worst = std::max(worst, std::abs(gs - c.specular) / c.specular);
+    compare_case(k, gd, gs, c.diffuse, c.specular, bad, worst);
     if (!close(gs, cpu_renderman(cases[k], 1.01).specular)) ++bad_perturbed;
   }
   EXPECT_EQ(bad, 0);
