@@ -1,6 +1,7 @@
 // Display mode "svbrdf": the BRDF maps of a bake (bake/svbrdf/maps.hpp) evaluated per pixel with
-// the Ward/GMD formula of glsl/include/ward.glsl under the frame's lights (FrameView::lights:
-// ambient, distant and point lights, at most kMaxLights of the latter), which the viewer moves.
+// each texel's lobe model (glsl/include/renderman_lobe.glsl or ward.glsl) under the frame's lights
+// (FrameView::lights: ambient, distant and point lights, at most kMaxLights of the latter), which
+// the viewer moves.
 //
 // Set 1 (glsl/include/svbrdf_bindings.glsl): the five parameter maps (RGBA16F, trilinear mips built
 // on the CPU like the texture mode's; parameters are filtered as numbers, the shader renormalises

@@ -1,6 +1,6 @@
 // What the viewer's BRDF mode reads from a bake: the SVBRDF parameter maps of an object
 // (bake/svbrdf/maps.hpp: diffuse.exr RGB rho_d + A coverage, specular.exr rho_s, lobe.exr
-// a_t a_b psi, normal.exr the lobe normal in the texel frame (T0, B0, N0), ambient.exr the
+// a_t a_b psi + A the lobe model, normal.exr the lobe normal in the texel frame (T0, B0, N0), ambient.exr the
 // response to ambient light + A opacity, fit_error.exr) and the scene's lights. No Vulkan here.
 #pragma once
 
