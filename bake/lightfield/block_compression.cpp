@@ -43,6 +43,19 @@ void depth_palette(int e0, int e1, int (&palette)[8]) {
 
 }  // namespace
 
+void block_samples(const SlabGrid& g, std::size_t b, std::size_t (&index)[kBlockTexels]) {
+  const std::size_t bx = std::size_t(g.nu / kBlockSide), per_layer = bx * std::size_t(g.nv / kBlockSide);
+  const std::size_t layer = b / per_layer, row = (b % per_layer) / bx, col = b % bx;
+  for (int y = 0; y < kBlockSide; ++y)
+    for (int x = 0; x < kBlockSide; ++x)
+      index[kBlockSide * y + x] = (layer * std::size_t(g.nv) + row * kBlockSide + std::size_t(y)) * std::size_t(g.nu) +
+                                  col * kBlockSide + std::size_t(x);
+}
+
+std::size_t blocks_per_slab(const SlabGrid& g) {
+  return g.layers() * std::size_t(g.nv / kBlockSide) * std::size_t(g.nu / kBlockSide);
+}
+
 std::size_t value_block_bytes(ValueFormat format) { return format == ValueFormat::Bc1Srgb ? 8 : 16; }
 
 float srgb_to_linear(std::uint8_t code) {

@@ -31,6 +31,13 @@ inline constexpr int kBlockSide = 4;
 inline constexpr int kBlockTexels = kBlockSide * kBlockSide;
 inline constexpr std::size_t kDepthBlockBytes = 8;  // BC4
 
+// The samples of block b of a slab's block-compressed region (blocks in the order the file and the
+// GPU keep them: layer by layer, rows of Nu / 4 blocks), in the block's texel order (4 y + x): their
+// indices in the slab's sample arrays (SlabGrid's sample order).
+void block_samples(const SlabGrid& grid, std::size_t b, std::size_t (&index)[kBlockTexels]);
+// The number of blocks of one slab's region.
+std::size_t blocks_per_slab(const SlabGrid& grid);
+
 // Bytes per block of a block-compressed value format (8 or 16).
 std::size_t value_block_bytes(ValueFormat format);
 

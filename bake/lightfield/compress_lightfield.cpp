@@ -47,18 +47,15 @@ CompressionStats compress_lightfield(LightField& field) {
       double local_max = 0, local_sum = 0;
       std::uint64_t local_count = 0;
       for (std::size_t r = range.begin(); r != range.end(); ++r) {
-        const std::size_t layer = r / by, row = r % by;
         for (std::size_t col = 0; col < bx; ++col) {
-          std::size_t index[kBlockTexels];
-          float rgba[kBlockTexels][4], depth[kBlockTexels];
-          for (int y = 0; y < kBlockSide; ++y)
-            for (int x = 0; x < kBlockSide; ++x) {
-              const int t = kBlockSide * y + x;
-              index[t] = (layer * g.nv + row * kBlockSide + y) * std::size_t(g.nu) + col * kBlockSide + x;
-              for (int c = 0; c < 4; ++c) rgba[t][c] = slab.value[4 * index[t] + c];
-              depth[t] = slab.depth[index[t]];
-            }
           const std::size_t b = r * bx + col;
+          std::size_t index[kBlockTexels];
+          block_samples(g, b, index);
+          float rgba[kBlockTexels][4], depth[kBlockTexels];
+          for (int t = 0; t < kBlockTexels; ++t) {
+            for (int c = 0; c < 4; ++c) rgba[t][c] = slab.value[4 * index[t] + c];
+            depth[t] = slab.depth[index[t]];
+          }
           std::byte* vblock = slab.value_blocks.data() + b * vb;
           std::byte* dblock = slab.depth_blocks.data() + b * kDepthBlockBytes;
           encode_value_block(rgba, stats.format, vblock);

@@ -35,13 +35,6 @@ std::uint64_t align_up(std::uint64_t x, std::uint64_t a) { return (x + a - 1) / 
 std::string error_format_of(ValueFormat f) { return is_block_compressed(f) ? "rg32f_block4" : "rg32f"; }
 std::string depth_format_of(ValueFormat f) { return is_block_compressed(f) ? "bc4" : "r16f"; }
 
-// Index of the block that holds sample (layer, k, l) in a block-compressed region, and of the
-// sample in its block.
-std::size_t block_of(const SlabGrid& g, std::size_t layer, int k, int l) {
-  return (layer * std::size_t(g.nv / kBlockSide) + std::size_t(l / kBlockSide)) * std::size_t(g.nu / kBlockSide) +
-         std::size_t(k / kBlockSide);
-}
-
 std::uint32_t crc32_of(std::span<const std::byte> data) {
   uLong crc = crc32(0L, Z_NULL, 0);
   const auto* p = reinterpret_cast<const Bytef*>(data.data());
@@ -462,13 +455,14 @@ std::vector<std::byte> encode_lightfield(const LightField& field) {
       std::memcpy(blob.data() + depth_offset, slab.depth_blocks.data(), depth_bytes);
       // One (R, G) pair per block: the largest of its samples.
       std::vector<float> block_error(error_bytes / sizeof(float), 0.0f);
-      for (std::size_t layer = 0; layer < g.layers(); ++layer)
-        for (int l = 0; l < g.nv; ++l)
-          for (int k = 0; k < g.nu; ++k) {
-            const std::size_t b = block_of(g, layer, k, l), i = (layer * g.nv + l) * std::size_t(g.nu) + k;
-            block_error[2 * b] = std::max(block_error[2 * b], slab.error[2 * i]);
-            block_error[2 * b + 1] = std::max(block_error[2 * b + 1], slab.error[2 * i + 1]);
-          }
+      for (std::size_t b = 0; b < blocks_per_slab(g); ++b) {
+        std::size_t index[kBlockTexels];
+        block_samples(g, b, index);
+        for (const std::size_t i : index) {
+          block_error[2 * b] = std::max(block_error[2 * b], slab.error[2 * i]);
+          block_error[2 * b + 1] = std::max(block_error[2 * b + 1], slab.error[2 * i + 1]);
+        }
+      }
       std::memcpy(blob.data() + error_offset, block_error.data(), error_bytes);
     } else {
       if (field.value_format == ValueFormat::Rgba16f) {
@@ -583,23 +577,20 @@ void decode_blocks(const LightFieldFile& file, const SlabHeader& sh, ValueFormat
   for (std::size_t b = 0; b < block_error.size(); ++b)
     if (!std::isfinite(block_error[b]) || block_error[b] < 0.0f)
       throw FormatError(where + ": block " + std::to_string(b / 2) + " has a negative or non-finite error bound");
-  const std::size_t vb = value_block_bytes(format), bx = std::size_t(g.nu / kBlockSide);
-  const std::size_t blocks = values.size() / vb;
-  for (std::size_t b = 0; b < blocks; ++b) {
+  const std::size_t vb = value_block_bytes(format);
+  for (std::size_t b = 0; b < values.size() / vb; ++b) {
     float rgba[kBlockTexels][4], depth[kBlockTexels];
     decode_value_block(values.data() + b * vb, format, rgba);
     decode_depth_block(depths.data() + b * kDepthBlockBytes, depth);
-    const std::size_t per_layer = bx * std::size_t(g.nv / kBlockSide);
-    const std::size_t layer = b / per_layer, row = (b % per_layer) / bx, col = b % bx;
-    for (int y = 0; y < kBlockSide; ++y)
-      for (int x = 0; x < kBlockSide; ++x) {
-        const std::size_t i = (layer * g.nv + row * kBlockSide + y) * std::size_t(g.nu) + col * kBlockSide + x;
-        const int t = kBlockSide * y + x;
-        for (int c = 0; c < 4; ++c) slab.value[4 * i + c] = rgba[t][c];
-        slab.depth[i] = depth[t];
-        slab.error[2 * i] = block_error[2 * b];
-        slab.error[2 * i + 1] = block_error[2 * b + 1];
-      }
+    std::size_t index[kBlockTexels];
+    block_samples(g, b, index);
+    for (int t = 0; t < kBlockTexels; ++t) {
+      const std::size_t i = index[t];
+      for (int c = 0; c < 4; ++c) slab.value[4 * i + c] = rgba[t][c];
+      slab.depth[i] = depth[t];
+      slab.error[2 * i] = block_error[2 * b];
+      slab.error[2 * i + 1] = block_error[2 * b + 1];
+    }
   }
 }
 
